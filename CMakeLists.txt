@@ -1,0 +1,39 @@
+# mechgen: model files → GiNaC derivation → optimised, emitted C++ kernels.
+cmake_minimum_required(VERSION 3.18)
+project(mechgen VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MECHGEN_TESTS "Build the test suite" ON)
+option(MECHGEN_BENCHMARKS "Build the benchmarks" ON)
+option(MECHGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Werror)
+if(MECHGEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(yaml-cpp REQUIRED)
+
+# The header-only runtime the emitted kernels include (<mechgen/...>).
+add_library(mechgen_runtime INTERFACE)
+target_include_directories(mechgen_runtime INTERFACE ${PROJECT_SOURCE_DIR}/runtime)
+
+add_subdirectory(generator)
+
+if(MECHGEN_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MECHGEN_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

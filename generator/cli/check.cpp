@@ -1,0 +1,154 @@
+// mechgen check: what was derived, what it costs, and whether the optimised programs (and
+// the compiled kernels, when built in) agree with the symbolic expressions.
+#include "../emitter.hpp"
+#include "../evaluate.hpp"
+#include "../loader.hpp"
+#include "../optimiser.hpp"
+#include "../sampling.hpp"
+#include "cli.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+namespace mechgen::cli {
+
+namespace {
+
+/// Runs the optimised programs of a kernel as the emitted code would (Newton included).
+Status run_programs(const CompiledKernel& c, const Kernel& k, const std::vector<double>& parameters,
+                    const std::vector<double>& inputs, std::vector<double>& outputs) {
+  std::vector<double> leaves = parameters;
+  leaves.insert(leaves.end(), inputs.begin(), inputs.end());
+  auto finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  };
+  if (!c.newton) {
+    outputs = c.body.evaluate(leaves);
+    return finite(outputs) ? Status::ok : Status::non_finite;
+  }
+  std::vector<double> u = c.guess.evaluate(leaves);
+  bool converged = false;
+  for (int it = 0; it < k.newton->max_iterations && !converged; ++it) {
+    std::vector<double> at = leaves;
+    at.insert(at.end(), u.begin(), u.end());
+    const std::vector<double> delta = c.step.evaluate(at);
+    double largest = 0;
+    for (size_t i = 0; i < u.size(); ++i) u[i] -= delta[i], largest = std::max(largest, std::fabs(delta[i]));
+    if (!std::isfinite(largest)) return Status::non_finite;
+    converged = largest <= k.newton->tolerance;
+  }
+  if (!converged) return Status::not_converged;
+  std::vector<double> at = leaves;
+  at.insert(at.end(), u.begin(), u.end());
+  outputs = c.body.evaluate(at);
+  return finite(outputs) ? Status::ok : Status::non_finite;
+}
+
+/// max_i |a_i − b_i| / max(max_i |b_i|, tiny): the norm-wise relative difference.
+double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double scale = 1e-300, worst = 0;
+  for (double v : b) scale = std::max(scale, std::fabs(v));
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+  return worst / scale;
+}
+
+std::string ops(const OpCount& c) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "%4d %4d %3d %4d %4d", c.add, c.mul, c.div, c.sqrt, c.trig);
+  return buffer;
+}
+
+}  // namespace
+
+int check(const std::vector<std::string>& args) {
+  std::vector<std::string> models;
+  int samples = 200;
+  unsigned long long seed = 1;
+  for (size_t i = 0; i < args.size(); ++i) {
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
+      return args[++i];
+    };
+    if (args[i] == "--samples") samples = std::atoi(value().c_str());
+    else if (args[i] == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
+    else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
+    else models.push_back(args[i]);
+  }
+  if (models.empty()) throw UsageError("check needs at least one model file");
+  if (samples < 1) throw UsageError("--samples must be at least 1");
+  bool all_good = true;
+  for (const std::string& path : models) {
+    const Model model = load_model(path);
+    const Derivation d = derive(model);
+    const std::vector<double> parameters = default_parameters(model);
+    const std::string hash = content_hash(model.file_content);
+    const mechgen_model_info* builtin = builtin_model(model.name);
+    const bool compiled = builtin && hash == builtin->model_hash;
+    std::printf("%s  (%s, FNV-1a %s)\n", model.name.c_str(), path.c_str(), hash.c_str());
+    std::printf("  %zu parameters, %zu actuated and %zu dependent coordinates, %zu constraints, %zu bodies\n",
+                model.parameters.size(), model.actuated.size(), model.dependent.size(),
+                model.constraints.size(), model.bodies.size());
+    std::printf("  inverse kinematics: %s\n",
+                d.inverse_kinematics.empty() ? ("by Newton only (" + d.inverse_kinematics_note + ")").c_str()
+                                             : "explicit (closed form)");
+    std::printf("  compiled kernels: %s\n",
+                compiled ? "built in, same model file: checked too"
+                         : builtin ? "built in from another version of the file: not checked (regenerate and rebuild)"
+                                   : "none built in");
+    std::mt19937_64 rng(seed);
+    std::vector<State> states;
+    int attempts = 0;
+    while (static_cast<int>(states.size()) < samples && attempts < 20 * samples) {
+      ++attempts;
+      State s;
+      if (sample_state(d, parameters, rng, s)) states.push_back(s);
+    }
+    std::printf("  %zu random consistent states (seed %llu)\n\n", states.size(), seed);
+    std::printf("  %-24s %3s %4s  %15s  %-24s %12s %12s\n", "kernel", "in", "out", "ops before→after",
+                "add  mul div sqrt trig", "vs symbolic", "compiled");
+    for (const Kernel& k : d.kernels) {
+      const CompiledKernel programs = compile_kernel(model, k, true);
+      OpCount before = count_unoptimised(k);
+      if (k.newton) before.add += count_unoptimised(k.step.front()).total();
+      const OpCount after = programs.count();
+      double worst_program = 0, worst_compiled = 0;
+      int mismatched_status = 0;
+      const mechgen_kernel_info* info = nullptr;
+      if (compiled)
+        for (int i = 0; i < builtin->n_kernels; ++i)
+          if (k.name == builtin->kernels[i].name) info = &builtin->kernels[i];
+      for (const State& s : states) {
+        const std::vector<double> in = kernel_inputs(d, k, s);
+        std::vector<double> expected, got, native(k.outputs.size());
+        const Status reference = evaluate_symbolic(model, k, parameters, in, expected);
+        const Status status = run_programs(programs, k, parameters, in, got);
+        if (reference != status) ++mismatched_status;
+        if (reference != Status::ok || status != Status::ok) continue;
+        worst_program = std::max(worst_program, relative_difference(got, expected));
+        if (info) {
+          const Status c = static_cast<Status>(info->run_d(parameters.data(), in.data(), native.data()));
+          if (c != Status::ok) ++mismatched_status;
+          else worst_compiled = std::max(worst_compiled, relative_difference(native, expected));
+        }
+      }
+      const bool good = worst_program <= 1e-10 && worst_compiled <= 1e-10 && mismatched_status == 0;
+      all_good = all_good && good;
+      char compiled_text[32] = "-";
+      if (info) std::snprintf(compiled_text, sizeof compiled_text, "%.1e", worst_compiled);
+      std::printf("  %-24s %3zu %4zu  %6d → %-6d  %-24s %12.1e %12s%s\n", k.name.c_str(), k.inputs.size(),
+                  k.outputs.size(), before.total(), after.total(), ops(after).c_str(), worst_program,
+                  compiled_text, good ? "" : "  FAILED");
+      if (mismatched_status)
+        std::printf("    %d states where the statuses disagree\n", mismatched_status);
+    }
+    std::printf("\n");
+  }
+  std::printf("%s\n", all_good ? "check: every kernel agrees with its symbolic expressions (≤ 1e-10 relative)"
+                               : "check: FAILED");
+  return all_good ? success : failure;
+}
+
+}  // namespace mechgen::cli

@@ -1,0 +1,63 @@
+// mechgen generate: every file is rendered in memory first, then written to a temporary
+// file and renamed, so that an error never leaves a half-written kernel behind.
+#include "../emitter.hpp"
+#include "../loader.hpp"
+#include "cli.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace mechgen::cli {
+
+namespace {
+
+void write_atomically(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    if (!file) throw std::runtime_error("cannot write " + temporary.string());
+    file << content;
+    if (!file.flush()) throw std::runtime_error("cannot write " + temporary.string());
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace
+
+int generate(const std::vector<std::string>& args) {
+  std::vector<std::string> models;
+  std::string output = "generated";
+  EmitOptions options;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "-o" || a == "--output") output = value();
+    else if (a == "--bake") options.bake_parameters = true;
+    else if (a == "--c-prefix") options.c_prefix = value();
+    else if (a == "--namespace") options.cpp_namespace = value();
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else models.push_back(a);
+  }
+  if (models.empty()) throw UsageError("generate needs at least one model file");
+  // Load, derive and render every model before writing anything.
+  std::vector<std::pair<std::string, std::vector<GeneratedFile>>> rendered;
+  for (const std::string& path : models) {
+    const Model model = load_model(path);
+    const Derivation derivation = derive(model);
+    rendered.emplace_back(model.name, emit(derivation, options));
+  }
+  for (const auto& [name, files] : rendered) {
+    const std::filesystem::path folder = std::filesystem::path(output) / name;
+    std::filesystem::create_directories(folder);
+    for (const GeneratedFile& file : files) write_atomically(folder / file.name, file.content);
+    std::cout << "mechgen: wrote " << files.size() << " files to " << folder.string() << '\n';
+  }
+  return success;
+}
+
+}  // namespace mechgen::cli

@@ -1,0 +1,64 @@
+// mechgen — model file → derived, optimised, emitted kernels. See `mechgen --help`.
+#include "../emitter.hpp"
+#include "../loader.hpp"
+#include "cli.hpp"
+
+#include <iostream>
+
+namespace {
+
+const char* const help = R"(usage: mechgen <command> [options]
+
+Turns a mechanism description (a YAML model file) into verified C++ kernels.
+
+commands:
+  generate MODEL... [-o DIR] [--bake] [--c-prefix P] [--namespace NS]
+      derive and emit every kernel of each model into DIR/<model>/ (default DIR: generated)
+  check MODEL... [--samples N] [--seed S]
+      load and derive; print dimensions, kernels and operation counts; evaluate the
+      optimised kernels against the symbolic expressions at N random states (default 200)
+  eval MODEL KERNEL [--set NAME=VALUE]... [--symbolic]
+      read CSV with a header from stdin (columns named after the kernel's inputs), write
+      CSV to stdout: the outputs (%.17g) and a final status column. Built-in models run
+      the compiled kernels; other model files (or --symbolic) run GiNaC numerics.
+  help                  this text
+  version               the generator's and GiNaC's versions
+
+exit status: 0 ok, 1 a check failed or a kernel returned a status, 2 usage, 3 bad model file
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::cerr << help;
+    return mechgen::cli::usage;
+  }
+  const std::string command = args.front();
+  args.erase(args.begin());
+  try {
+    if (command == "help" || command == "--help" || command == "-h") {
+      std::cout << help;
+      return mechgen::cli::success;
+    }
+    if (command == "version" || command == "--version") {
+      std::cout << "mechgen " << mechgen::generator_version() << " (GiNaC " << GiNaC::version_major
+                << '.' << GiNaC::version_minor << '.' << GiNaC::version_micro << ")\n";
+      return mechgen::cli::success;
+    }
+    if (command == "generate") return mechgen::cli::generate(args);
+    if (command == "check") return mechgen::cli::check(args);
+    if (command == "eval") return mechgen::cli::eval(args);
+    throw mechgen::cli::UsageError("unknown command '" + command + "'");
+  } catch (const mechgen::cli::UsageError& error) {
+    std::cerr << "mechgen: " << error.what() << " (see mechgen --help)\n";
+    return mechgen::cli::usage;
+  } catch (const mechgen::ModelError& error) {
+    std::cerr << error.formatted() << '\n';
+    return mechgen::cli::bad_model;
+  } catch (const std::exception& error) {
+    std::cerr << "mechgen: error: " << error.what() << '\n';
+    return mechgen::cli::bad_model;
+  }
+}

@@ -1,0 +1,202 @@
+#include "derivation.hpp"
+
+#include "kernels.hpp"
+#include "linear_algebra.hpp"
+
+#include <stdexcept>
+
+namespace mechgen {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+using GiNaC::symbol;
+
+std::vector<symbol> all_coordinates(const Derivation& d) {
+  std::vector<symbol> all = d.q_ind;
+  all.insert(all.end(), d.q_dep.begin(), d.q_dep.end());
+  return all;
+}
+
+namespace {
+
+std::vector<ex> point_vector(const Model& model, const std::string& name) {
+  const Point* p = model.find_point(name);
+  if (!p) throw std::runtime_error("unknown point " + name);
+  return {p->x, p->y, p->z};
+}
+
+std::string location(const SourceLocation& where) {
+  return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+}
+
+/// Γ_i of one constraint: the squared form |b − a|² − L² of paper 001, eq. 2, for distances.
+ex closure_equation(const Model& model, const Constraint& c) {
+  if (c.kind == Constraint::Kind::equation) return c.expression;
+  const std::vector<ex> a = point_vector(model, c.point_a), b = point_vector(model, c.point_b);
+  ex sum = 0;
+  for (int k = 0; k < 3; ++k) sum += GiNaC::pow(b[k] - a[k], 2);
+  return sum - GiNaC::pow(c.length, 2);
+}
+
+/// The time derivative of e along q̇ (and q̈ when given): Σ ∂e/∂q_j q̇_j.
+ex time_derivative(const ex& e, const std::vector<symbol>& q, const std::vector<symbol>& q_d) {
+  ex result = 0;
+  for (size_t j = 0; j < q.size(); ++j) result += e.diff(q[j]) * q_d[j];
+  return result;
+}
+
+
+/// The explicit inverse kinematics: each closure equation must contain exactly one actuated
+/// coordinate, be at most quadratic in it, and each actuated coordinate must be solved once.
+void derive_inverse_kinematics(Derivation& d) {
+  const Model& model = *d.model;
+  const size_t n = d.q_ind.size();
+  d.inverse_kinematics.assign(n, ex(0));
+  std::vector<bool> solved(n, false);
+  if (d.closure.size() != n) {
+    d.inverse_kinematics_note = "as many closure equations as actuated coordinates are needed";
+    d.inverse_kinematics.clear();
+    return;
+  }
+  for (size_t i = 0; i < d.closure.size(); ++i) {
+    const ex& gamma = d.closure[i];
+    int which = -1;
+    for (size_t j = 0; j < n; ++j) {
+      if (!gamma.has(d.q_ind[j])) continue;
+      if (which >= 0) {
+        d.inverse_kinematics_note = "closure equation " + std::to_string(i + 1) +
+                                    " couples several actuated coordinates";
+        d.inverse_kinematics.clear();
+        return;
+      }
+      which = static_cast<int>(j);
+    }
+    if (which < 0 || solved[which]) {
+      d.inverse_kinematics_note = "the closure equations do not pair off with the actuated coordinates";
+      d.inverse_kinematics.clear();
+      return;
+    }
+    const symbol& q = d.q_ind[which];
+    if (!GiNaC::expand(gamma.diff(q, 3)).is_zero()) {
+      d.inverse_kinematics_note = "closure equation " + std::to_string(i + 1) +
+                                  " is not quadratic in " + q.get_name();
+      d.inverse_kinematics.clear();
+      return;
+    }
+    // Γ = a q² + b q + c, with a, b, c taken by differentiation so that their
+    // factored structure survives (no expansion).
+    const ex a = GiNaC::normal(gamma.diff(q, 2) / 2);
+    const ex b = gamma.diff(q).subs(q == 0);
+    const ex c = gamma.subs(q == 0);
+    if (a.is_zero()) {
+      d.inverse_kinematics[which] = -c / b;
+    } else {
+      const auto branch = model.inverse_kinematics_branch.find(q.get_name());
+      if (branch == model.inverse_kinematics_branch.end()) {
+        d.inverse_kinematics_note = "closure equation " + std::to_string(i + 1) + " is quadratic in " +
+                                    q.get_name() + ": name its branch under inverse_kinematics";
+        d.inverse_kinematics.clear();
+        return;
+      }
+      const ex half_b = b / (2 * a);
+      d.inverse_kinematics[which] = -half_b + branch->second * GiNaC::sqrt(GiNaC::pow(half_b, 2) - c / a);
+    }
+    solved[which] = true;
+  }
+}
+
+
+/// T, U and E = d/dt ∂T/∂q̇ − ∂T/∂q + ∂U/∂q (= M q̈ + h + ∂U/∂q) from the model's bodies.
+void derive_dynamics(Derivation& d) {
+  const Model& model = *d.model;
+  if (model.bodies.empty()) return;
+  const std::vector<symbol> q = all_coordinates(d);
+  std::vector<symbol> q_d = d.q_ind_d, q_dd = d.q_ind_dd;
+  q_d.insert(q_d.end(), d.q_dep_d.begin(), d.q_dep_d.end());
+  q_dd.insert(q_dd.end(), d.q_dep_dd.begin(), d.q_dep_dd.end());
+  const std::vector<ex> gravity = model.gravity ? *model.gravity : std::vector<ex>{0, 0, 0};
+  auto velocity = [&](const std::vector<ex>& p) {
+    std::vector<ex> v;
+    for (const ex& component : p) v.push_back(time_derivative(component, q, q_d));
+    return v;
+  };
+  auto dot = [](const std::vector<ex>& a, const std::vector<ex>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  ex T = 0, U = 0;
+  for (const Body& body : model.bodies) {
+    const std::vector<ex> a = point_vector(model, body.point_a);
+    const std::vector<ex> va = velocity(a);
+    if (body.kind == Body::Kind::point_mass) {
+      T += body.mass / 2 * dot(va, va);
+      U -= body.mass * dot(gravity, a);
+      continue;
+    }
+    const std::vector<ex> b = point_vector(model, body.point_b);
+    const std::vector<ex> vb = velocity(b);
+    if (body.kind == Body::Kind::lumped_link)  // paper 001, Fig. 2: half the mass at each end
+      T += body.mass / 4 * (dot(va, va) + dot(vb, vb));
+    else  // slender uniform rod: ∫ ½ |v_a + s (v_b − v_a)|² m ds over s ∈ [0, 1]
+      T += body.mass / 6 * (dot(va, va) + dot(va, vb) + dot(vb, vb));
+    U -= body.mass * dot(gravity, {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2});
+  }
+  d.kinetic_energy = T;
+  d.potential_energy = U;
+  for (size_t j = 0; j < q.size(); ++j) {
+    const ex momentum = T.diff(q_d[j]);
+    ex rate = 0;  // d/dt ∂T/∂q̇_j along (q̇, q̈)
+    for (size_t k = 0; k < q.size(); ++k)
+      rate += momentum.diff(q[k]) * q_d[k] + momentum.diff(q_d[k]) * q_dd[k];
+    d.generalized_forces.push_back(rate - T.diff(q[j]) + U.diff(q[j]));
+  }
+  d.has_dynamics = true;
+}
+
+}  // namespace
+
+Derivation derive(const Model& model) {
+  Derivation d;
+  d.model = &model;
+  for (const Coordinate& c : model.actuated) {
+    d.q_ind.push_back(c.symbol);
+    d.q_ind_d.push_back(symbol(c.name + "_d"));
+    d.q_ind_dd.push_back(symbol(c.name + "_dd"));
+  }
+  for (const Coordinate& c : model.dependent) {
+    d.q_dep.push_back(c.symbol);
+    d.q_dep_d.push_back(symbol(c.name + "_d"));
+    d.q_dep_dd.push_back(symbol(c.name + "_dd"));
+  }
+  const std::vector<symbol> q = all_coordinates(d);
+  std::vector<symbol> q_d = d.q_ind_d;
+  q_d.insert(q_d.end(), d.q_dep_d.begin(), d.q_dep_d.end());
+
+  const size_t n = d.q_ind.size(), m = d.q_dep.size();
+  for (const Constraint& c : model.constraints) d.closure.push_back(closure_equation(model, c));
+  d.gamma_ind = matrix(m, n);
+  d.gamma_dep = matrix(m, m);
+  for (size_t i = 0; i < m; ++i) {
+    for (size_t j = 0; j < n; ++j) d.gamma_ind(i, j) = d.closure[i].diff(d.q_ind[j]);
+    for (size_t j = 0; j < m; ++j) d.gamma_dep(i, j) = d.closure[i].diff(d.q_dep[j]);
+    // γ_i = d/dt (Γ_q q̇) at q̈ = 0 = Σ_jk ∂²Γ_i/∂q_j∂q_k q̇_j q̇_k
+    d.gamma2.push_back(time_derivative(time_derivative(d.closure[i], q, q_d), q, q_d));
+  }
+  // A closure Jacobian that is singular at the home pose makes every kernel meaningless.
+  {
+    GiNaC::exmap home;
+    for (const Coordinate& c : model.actuated) home[c.symbol] = c.home;
+    for (const Coordinate& c : model.dependent) home[c.symbol] = c.home;
+    for (const Parameter& p : model.parameters) home[p.symbol] = p.value;
+    const ex det = substituted(d.gamma_dep, home).determinant();
+    if (GiNaC::evalf(det).is_zero())
+      throw std::runtime_error(location(model.dependent.front().where) +
+                               ": error: the closure Jacobian Γ_dep is singular at the home pose");
+  }
+  derive_inverse_kinematics(d);
+  derive_dynamics(d);
+
+  build_kernels(d);
+  return d;
+}
+
+}  // namespace mechgen

@@ -1,0 +1,51 @@
+// A kernel as the derivation hands it to the optimiser: named inputs, intermediate
+// bindings, named outputs — symbolic, before any code exists.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mechgen {
+
+/// A named scalar of a kernel's interface (an input or an output) with its unit.
+struct Variable {
+  std::string name;
+  GiNaC::ex value;  ///< inputs: the symbol; outputs: the expression
+  std::string unit;
+};
+
+/// An intermediate quantity computed once and then used by later bindings and outputs
+/// (e.g. the joint coordinates of the inverse kinematics inside a fused dynamics kernel).
+struct Binding {
+  GiNaC::symbol target;
+  GiNaC::ex value;
+};
+
+struct Kernel;
+
+/// Newton's method on a square system: the kernel's outputs solve residual(inputs, u) = 0.
+struct NewtonIteration {
+  std::vector<GiNaC::symbol> unknowns;   ///< u, in output order
+  std::vector<GiNaC::ex> initial_guess;  ///< u0 as expressions of the kernel's inputs
+  int max_iterations = 20;
+  double tolerance = 1e-10;       ///< on max |Δu|, in the unknowns' units (double)
+  double tolerance_float = 1e-5;  ///< the same for float
+};
+
+/// One emitted function. Straight-line kernels evaluate `bindings` then `outputs`;
+/// Newton kernels evaluate the `step` kernel (inputs + unknowns → Δu) until |Δu| ≤ tol.
+struct Kernel {
+  std::string name;      ///< e.g. "inverse_kinematics"
+  std::string summary;   ///< one sentence: the physics, for the doc comment
+  std::string equation;  ///< the equation implemented (paper and number, or the formula)
+  std::vector<Variable> inputs;
+  std::vector<Binding> bindings;
+  std::vector<Variable> outputs;
+  std::optional<NewtonIteration> newton;
+  std::vector<Kernel> step;  ///< exactly one element for Newton kernels: the step Δu
+};
+
+}  // namespace mechgen

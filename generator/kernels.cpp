@@ -1,0 +1,250 @@
+#include "kernels.hpp"
+
+#include "linear_algebra.hpp"
+
+#include <sstream>
+
+namespace mechgen {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+using GiNaC::symbol;
+
+namespace {
+
+std::string text(const ex& e) {
+  std::ostringstream out;
+  out << e;
+  return out.str();
+}
+
+std::string unit_of(const Model& model, const std::string& name, std::string* base = nullptr) {
+  for (const auto* list : {&model.actuated, &model.dependent})
+    for (const Coordinate& c : *list) {
+      if (base) *base = c.name;
+      if (name == c.name) return c.unit;
+      if (c.unit.empty()) continue;
+      if (name == c.name + "_d") return c.unit + "/s";
+      if (name == c.name + "_dd") return c.unit + "/s^2";
+    }
+  return "";
+}
+
+std::vector<Variable> inputs(const Model& model, std::initializer_list<const std::vector<symbol>*> lists) {
+  std::vector<Variable> v;
+  for (const auto* list : lists)
+    for (const symbol& s : *list) v.push_back({s.get_name(), s, unit_of(model, s.get_name())});
+  return v;
+}
+
+void add_outputs(const Model& model, Kernel& k, const std::vector<symbol>& names,
+                 const std::vector<ex>& values) {
+  for (size_t i = 0; i < names.size(); ++i)
+    k.outputs.push_back({names[i].get_name(), values[i], unit_of(model, names[i].get_name())});
+}
+
+
+void bind_all(Kernel& k, const std::vector<symbol>& targets, const std::vector<ex>& values) {
+  for (size_t i = 0; i < targets.size(); ++i) k.bindings.push_back({targets[i], values[i]});
+}
+
+void matrix_outputs(Kernel& k, const std::string& name, const matrix& A, const ex& scale) {
+  for (unsigned i = 0; i < A.rows(); ++i)
+    for (unsigned j = 0; j < A.cols(); ++j)
+      k.outputs.push_back({name + "_" + std::to_string(i + 1) + "_" + std::to_string(j + 1),
+                           scale * A(i, j), ""});
+}
+
+/// The generic kernel builder: which coordinates are inputs, and what replaces the rest.
+class KernelBuilder {
+ public:
+  explicit KernelBuilder(Derivation& d) : d_(d), model_(*d.model) {
+    explicit_ik_ = !d.inverse_kinematics.empty();
+    square_ = d.q_ind.size() == d.q_dep.size();
+    if (explicit_ik_)
+      for (size_t i = 0; i < d.q_ind.size(); ++i) ik_[d.q_ind[i]] = d.inverse_kinematics[i];
+  }
+
+  void build() {
+    closure();
+    jacobians();
+    singularity();
+    if (explicit_ik_) inverse_kinematics();
+    forward_kinematics();
+    if (square_) inverse_velocity();
+    forward_velocity();
+    if (square_) inverse_acceleration();
+    forward_acceleration();
+    if (d_.has_dynamics) dynamics();
+  }
+
+ private:
+  /// The pose inputs of kernels that take a task pose: the task coordinates alone when the
+  /// IK is explicit (fused into the kernel), all coordinates otherwise.
+  std::vector<Variable> task_pose() const {
+    return explicit_ik_ ? inputs(model_, {&d_.q_dep}) : inputs(model_, {&d_.q_ind, &d_.q_dep});
+  }
+  matrix gamma_ind() const { return substituted(d_.gamma_ind, ik_); }
+  matrix gamma_dep() const { return substituted(d_.gamma_dep, ik_); }
+  std::vector<ex> gamma2() const { return substituted(d_.gamma2, ik_); }
+  const std::vector<symbol>& q_ind() const { return d_.q_ind; }
+
+  void closure() {
+    Kernel k{"closure", "The closure (loop) equations Γ(q), zero on every assembled pose.",
+             "Γ_i = |b − a|² − L² per distance constraint (paper 001, eq. 2)",
+             inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
+    for (size_t i = 0; i < d_.closure.size(); ++i)
+      k.outputs.push_back({"Gamma" + std::to_string(i + 1), d_.closure[i], ""});
+    d_.kernels.push_back(k);
+  }
+
+  void jacobians() {
+    const JacobianNaming& n = model_.jacobians;
+    Kernel k{"jacobians",
+             "The closure Jacobians " + n.dependent_name + " and " + n.actuated_name +
+                 " (row-major) at a pose.",
+             n.dependent_name + " = " + text(n.dependent_scale) + " ∂Γ/∂q_dep, " + n.actuated_name +
+                 " = " + text(n.actuated_scale) + " ∂Γ/∂q_ind (paper 001, eq. 3)",
+             inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
+    matrix_outputs(k, n.dependent_name, d_.gamma_dep, n.dependent_scale);
+    matrix_outputs(k, n.actuated_name, d_.gamma_ind, n.actuated_scale);
+    d_.kernels.push_back(k);
+  }
+
+  void singularity() {
+    if (d_.q_dep.size() > 3) return;
+    const JacobianNaming& n = model_.jacobians;
+    Kernel k{"singularity",
+             "The singularity measures: det " + n.dependent_name + " vanishes where the direct "
+                 "kinematics is singular, det " + n.actuated_name + " where the inverse is.",
+             "det(" + n.dependent_name + "), det(" + n.actuated_name + ")",
+             inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
+    const ex sd = n.dependent_scale, si = n.actuated_scale;
+    matrix dep = d_.gamma_dep.mul_scalar(sd), ind = d_.gamma_ind.mul_scalar(si);
+    k.outputs.push_back({"det_" + n.dependent_name, small_determinant(dep), ""});
+    if (square_) k.outputs.push_back({"det_" + n.actuated_name, small_determinant(ind), ""});
+    d_.kernels.push_back(k);
+  }
+
+  void inverse_kinematics() {
+    Kernel k{"inverse_kinematics",
+             "The actuated coordinates that place the dependent (task) coordinates, closed form.",
+             "each Γ_i quadratic in one actuated coordinate, the model's branch (paper 001, eq. 6)",
+             inputs(model_, {&d_.q_dep}), {}, {}, {}, {}};
+    add_outputs(model_, k, d_.q_ind, d_.inverse_kinematics);
+    d_.kernels.push_back(k);
+  }
+
+  /// The Newton iteration that all direct-kinematics kernels share: solves Γ(q_ind, u) = 0.
+  void make_newton(Kernel& k) {
+    const ForwardKinematicsSettings& s = model_.forward_kinematics;
+    NewtonIteration newton;
+    newton.unknowns = d_.q_dep;
+    for (const Coordinate& c : model_.dependent) {
+      const auto guess = s.initial_guess.find(c.name);
+      newton.initial_guess.push_back(guess == s.initial_guess.end() ? ex(c.home) : guess->second);
+    }
+    newton.max_iterations = s.max_iterations;
+    newton.tolerance = s.tolerance;
+    newton.tolerance_float = s.tolerance_float;
+    k.newton = newton;
+    Kernel step{k.name + "_step", "One Newton step Δq_dep = Γ_dep⁻¹ Γ on the closure.",
+                "Γ_dep Δ = Γ", inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
+    std::vector<symbol> delta;
+    for (const symbol& u : d_.q_dep) delta.push_back(symbol("delta_" + u.get_name()));
+    add_outputs(model_, step, delta, solve_small(step, d_.gamma_dep, d_.closure, "dep"));
+    for (size_t i = 0; i < delta.size(); ++i) step.outputs[i].unit = unit_of(model_, d_.q_dep[i].get_name());
+    k.step = {step};
+  }
+
+  void forward_kinematics() {
+    Kernel k{"forward_kinematics",
+             "The dependent (task) coordinates for given actuated coordinates, by Newton's method "
+             "on the closure from a warm start or the model's initial guess.",
+             "Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2)",
+             inputs(model_, {&d_.q_ind}), {}, {}, {}, {}};
+    make_newton(k);
+    add_outputs(model_, k, d_.q_dep, std::vector<ex>(d_.q_dep.begin(), d_.q_dep.end()));
+    d_.kernels.push_back(k);
+  }
+
+  /// q̇_ind from Γ_ind q̇_ind = −Γ_dep q̇_dep (paper 001, eq. 7), bound into k.
+  void bind_inverse_rates(Kernel& k) {
+    bind_all(k, d_.q_ind_d,
+         solve_small(k, gamma_ind(), negate(multiply(gamma_dep(), {d_.q_dep_d.begin(), d_.q_dep_d.end()})), "ind"));
+  }
+  void bind_forward_rates(Kernel& k) {
+    bind_all(k, d_.q_dep_d,
+         solve_small(k, d_.gamma_dep, negate(multiply(d_.gamma_ind, {d_.q_ind_d.begin(), d_.q_ind_d.end()})), "dep"));
+  }
+  /// q̈_ind from Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8).
+  std::vector<ex> inverse_accelerations(Kernel& k) {
+    const std::vector<ex> rhs =
+        subtract(negate(multiply(gamma_dep(), {d_.q_dep_dd.begin(), d_.q_dep_dd.end()})), gamma2());
+    return solve_small(k, gamma_ind(), rhs, "ind");
+  }
+  /// q̈_dep from Γ_dep q̈_dep = −Γ_ind q̈_ind − γ (paper 001, eq. 5).
+  std::vector<ex> forward_accelerations(Kernel& k) {
+    const std::vector<ex> rhs =
+        subtract(negate(multiply(d_.gamma_ind, {d_.q_ind_dd.begin(), d_.q_ind_dd.end()})), d_.gamma2);
+    return solve_small(k, d_.gamma_dep, rhs, "dep");
+  }
+
+  void inverse_velocity() {
+    Kernel k{"inverse_velocity", "The actuated rates that produce given task rates at a pose.",
+             "Γ_ind q̇_ind = −Γ_dep q̇_dep (paper 001, eq. 7)",
+             join(task_pose(), inputs(model_, {&d_.q_dep_d})), {}, {}, {}, {}};
+    bind_inverse_rates(k);
+    add_outputs(model_, k, d_.q_ind_d, {d_.q_ind_d.begin(), d_.q_ind_d.end()});
+    d_.kernels.push_back(k);
+  }
+
+  void forward_velocity() {
+    Kernel k{"forward_velocity", "The task rates that given actuated rates produce at a pose.",
+             "Γ_dep q̇_dep = −Γ_ind q̇_ind (paper 001, eq. 4)",
+             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d}), {}, {}, {}, {}};
+    bind_forward_rates(k);
+    add_outputs(model_, k, d_.q_dep_d, {d_.q_dep_d.begin(), d_.q_dep_d.end()});
+    d_.kernels.push_back(k);
+  }
+
+  void inverse_acceleration() {
+    Kernel k{"inverse_acceleration",
+             "The actuated accelerations that produce given task accelerations at a pose and rate.",
+             "Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8)",
+             join(task_pose(), inputs(model_, {&d_.q_dep_d, &d_.q_dep_dd})), {}, {}, {}, {}};
+    bind_inverse_rates(k);
+    add_outputs(model_, k, d_.q_ind_dd, inverse_accelerations(k));
+    d_.kernels.push_back(k);
+  }
+
+  void forward_acceleration() {
+    Kernel k{"forward_acceleration",
+             "The task accelerations that given actuated rates and accelerations produce at a pose.",
+             "Γ_dep q̈_dep = −Γ_ind q̈_ind − γ (paper 001, eq. 5)",
+             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_ind_dd}), {}, {}, {}, {}};
+    bind_forward_rates(k);
+    add_outputs(model_, k, d_.q_dep_dd, forward_accelerations(k));
+    d_.kernels.push_back(k);
+  }
+
+  void dynamics();
+
+  static std::vector<Variable> join(std::vector<Variable> a, const std::vector<Variable>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  }
+
+  Derivation& d_;
+  const Model& model_;
+  bool explicit_ik_ = false, square_ = false;
+  GiNaC::exmap ik_;
+};
+
+void KernelBuilder::dynamics() {}
+
+}  // namespace
+
+void build_kernels(Derivation& d) { KernelBuilder(d).build(); }
+
+}  // namespace mechgen

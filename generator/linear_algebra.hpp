@@ -1,0 +1,30 @@
+// Small symbolic linear algebra for the derivation: products, and the solution of systems
+// of at most 3×3 by one determinant (DESIGN.md: no symbolic inverse of larger matrices).
+#pragma once
+
+#include "kernel.hpp"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace mechgen {
+
+std::vector<GiNaC::ex> multiply(const GiNaC::matrix& A, const std::vector<GiNaC::ex>& v);
+std::vector<GiNaC::ex> multiply_transposed(const GiNaC::matrix& A, const std::vector<GiNaC::ex>& v);
+std::vector<GiNaC::ex> negate(const std::vector<GiNaC::ex>& v);
+std::vector<GiNaC::ex> subtract(const std::vector<GiNaC::ex>& a, const std::vector<GiNaC::ex>& b);
+GiNaC::matrix transposed(const GiNaC::matrix& A);
+GiNaC::matrix substituted(const GiNaC::matrix& A, const GiNaC::exmap& map);
+std::vector<GiNaC::ex> substituted(const std::vector<GiNaC::ex>& v, const GiNaC::exmap& map);
+
+/// det(A) for n ≤ 3 by cofactors of the first row, the entries left unexpanded.
+GiNaC::ex small_determinant(const GiNaC::matrix& A);
+
+/// Solves A x = b (n ≤ 3): row by row for a diagonal A, otherwise x = adj(A) b / det(A)
+/// with det(A) bound once in `kernel` (named det_<tag>) so that one reciprocal serves all rows.
+std::vector<GiNaC::ex> solve_small(Kernel& kernel, const GiNaC::matrix& A,
+                                   const std::vector<GiNaC::ex>& b, const std::string& tag);
+
+}  // namespace mechgen

@@ -1,0 +1,89 @@
+// The optimiser: symbolic kernel → a DAG of shared subexpressions (a Program) ready to print.
+//
+// GiNaC has no common-subexpression elimination, and its canonical forms are not the cheapest
+// to evaluate (it pulls numeric content out of powers: (x + a/2)² becomes ¼(2x + a)²). The
+// optimiser builds its own hash-consed DAG with:
+//   - signs lifted into sums, so that a − b and b − a share one node;
+//   - the parameter-only part of every sum grouped and made monic, so that
+//     x + ½(s_B − s_P) and x − ½(s_B − s_P) share s_B − s_P and ½(s_B − s_P);
+//   - numeric content pushed back into integer powers: ¼(2x + a)² → (x + a/2)²;
+//   - integer powers as products (x⁴ = (x²)²), x^(1/2) as sqrt, x^(−n) as a division;
+//   - one reciprocal per divisor used more than once;
+//   - symbol-free subexpressions folded into one constant, printed losslessly later.
+#pragma once
+
+#include "kernel.hpp"
+#include "model.hpp"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mechgen {
+
+/// One operation of a Program. Arguments always precede their users in Program::nodes.
+struct Node {
+  enum class Op { input, constant, add, mul, div, recip, neg, sqrt, function };
+  Op op = Op::constant;
+  std::vector<int> args;
+  std::vector<bool> negated;  ///< add: subtract this argument instead of adding it
+  std::string name;           ///< input: how the emitter spells it; function: its C name
+  GiNaC::ex value;            ///< constant: an exact symbol-free value (e.g. sqrt(3)/6)
+  int input_slot = -1;        ///< input: index into the leaf table the Program was built with
+};
+
+/// Operation counts of a Program, as printed in every generated file's header.
+struct OpCount {
+  int add = 0;   ///< additions, subtractions and negations
+  int mul = 0;
+  int div = 0;   ///< divisions and reciprocals
+  int sqrt = 0;
+  int trig = 0;  ///< sin, cos, tan, asin, acos, atan, atan2
+  int other = 0; ///< exp, log, pow, abs
+  int total() const { return add + mul + div + sqrt + trig + other; }
+};
+
+/// A leaf of a Program: a symbol with the spelling the emitter uses for it.
+struct Leaf {
+  GiNaC::symbol symbol;
+  std::string spelling;    ///< e.g. "x" (a kernel input) or "p.s_B" (a parameter)
+  bool invariant = false;  ///< a parameter: constant for the duration of a call
+  std::string array;       ///< where an input is read from ("in", "u"); empty for parameters
+  int index = 0;           ///< its index in that array
+};
+
+/// A straight-line program: nodes in dependency order, and the node of each output.
+struct Program {
+  std::vector<Node> nodes;
+  std::vector<int> outputs;
+  std::vector<Leaf> leaves;
+  /// Nodes needed by the outputs, in dependency order (what the emitter prints).
+  std::vector<int> schedule() const;
+  OpCount count() const;
+  /// Evaluates the program in double (leaf values by slot), for tests of the optimiser.
+  std::vector<double> evaluate(const std::vector<double>& leaf_values) const;
+};
+
+/// Builds the optimised program of a kernel's bindings and outputs over the given leaves.
+Program optimise(const Kernel& kernel, const std::vector<Leaf>& leaves);
+
+/// A kernel as programs: the body, and for Newton kernels the step and the initial guess.
+/// Leaves: the parameters (unless baked), then `in` (the kernel's inputs), then `u` (the
+/// Newton unknowns, for the step and the body of Newton kernels).
+struct CompiledKernel {
+  Program body, step, guess;
+  bool newton = false;
+  OpCount count() const;  ///< per call of a straight-line kernel; per iteration + body for Newton
+};
+
+/// Optimises every program of a kernel. With `parameters_as_leaves` false the kernel must
+/// already have its parameters substituted (--bake).
+CompiledKernel compile_kernel(const Model& model, const Kernel& kernel, bool parameters_as_leaves);
+
+/// The number of operations of the expressions as GiNaC holds them (before optimisation):
+/// every tree node counted every time it appears, integer powers by repeated multiplication.
+OpCount count_unoptimised(const Kernel& kernel);
+
+}  // namespace mechgen

@@ -1,0 +1,31 @@
+// Random consistent states of a model, for `mechgen check` and the tests: actuated
+// coordinates near the home pose, the rest by the model's own direct kinematics.
+#pragma once
+
+#include "derivation.hpp"
+
+#include <random>
+#include <vector>
+
+namespace mechgen {
+
+/// A consistent state: coordinates, rates and accelerations in [actuated; dependent] order.
+struct State {
+  std::vector<double> q, q_d, q_dd;
+};
+
+/// Draws a state: actuated coordinates home ± spread·max(|home|, 0.1), rates and
+/// accelerations uniform in ±1 (units/s, units/s²), the dependent ones solved symbolically.
+/// Returns false when the drawn actuated coordinates do not assemble.
+bool sample_state(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
+                  State& state, double spread = 0.1);
+
+/// The model's default parameter values, in declaration order.
+std::vector<double> default_parameters(const Model& model);
+
+/// The inputs of a kernel taken from a state, by name (x, x_d, x_dd, ...).
+std::vector<double> kernel_inputs(const Derivation& d, const Kernel& kernel, const State& state);
+
+const Kernel* find_kernel(const Derivation& d, const std::string& name);
+
+}  // namespace mechgen

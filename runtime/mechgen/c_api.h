@@ -1,0 +1,36 @@
+/* The C view of a generated model as data: every kernel's name, counts, input and output
+ * names and entry points, for C firmware, FFI bindings and generic tools. */
+#ifndef MECHGEN_C_API_H
+#define MECHGEN_C_API_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef int (*mechgen_kernel_d)(const double* param, const double* in, double* out);
+typedef int (*mechgen_kernel_f)(const float* param, const float* in, float* out);
+
+typedef struct {
+  const char* name;                /* e.g. "inverse_kinematics" */
+  int n_in, n_out;
+  const char* const* input_names;  /* n_in names, in input order */
+  const char* const* output_names; /* n_out names, in output order */
+  mechgen_kernel_d run_d;
+  mechgen_kernel_f run_f;
+} mechgen_kernel_info;
+
+typedef struct {
+  const char* name;         /* the model's name */
+  const char* model_hash;   /* FNV-1a 64 of the model file it was generated from */
+  int n_params;
+  const char* const* param_names;
+  const double* param_defaults;
+  int n_kernels;
+  const mechgen_kernel_info* kernels;
+} mechgen_model_info;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* MECHGEN_C_API_H */

@@ -1,0 +1,28 @@
+// The status every mechgen kernel returns. Outputs are written only on Status::ok.
+#pragma once
+
+#include "status.h"
+
+namespace mechgen {
+
+enum class Status : int {
+  ok = MECHGEN_OK,
+  outside_workspace = MECHGEN_OUTSIDE_WORKSPACE,  ///< a negative square root: no assembly
+  singular = MECHGEN_SINGULAR,                    ///< a divisor (a determinant) is exactly zero
+  not_converged = MECHGEN_NOT_CONVERGED,          ///< Newton's iteration cap was reached
+  non_finite = MECHGEN_NON_FINITE,                ///< an input or a result is inf or NaN
+};
+
+/// A short lower-case name, as the CLI prints it in its `status` column.
+constexpr const char* to_string(Status status) noexcept {
+  switch (status) {
+    case Status::ok: return "ok";
+    case Status::outside_workspace: return "outside_workspace";
+    case Status::singular: return "singular";
+    case Status::not_converged: return "not_converged";
+    case Status::non_finite: return "non_finite";
+  }
+  return "unknown";
+}
+
+}  // namespace mechgen
