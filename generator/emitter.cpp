@@ -90,10 +90,7 @@ class BodyPrinter {
         continue;
       }
       names_[id] = "k" + std::to_string(constants++);
-      std::ostringstream exact;
-      exact << n.value;
-      out_.print("const T $k$ = $v$;  // $exact$\n",
-                 {{"k", names_[id]}, {"v", spelling}, {"exact", exact.str()}});
+      out_.print("const T $k$ = $v$;  // $exact$\n", {{"k", names_[id]}, {"v", spelling}, {"exact", n.name}});
     }
     int temporaries = 0;
     for (int id : order) {

@@ -75,6 +75,12 @@ class Reader {
     const YAML::Mark mark = node.Mark();
     return {path_, mark.line + 1, mark.column + 1};
   }
+  /// Where the text of a scalar starts: after the quote of a quoted scalar.
+  SourceLocation text_at(const YAML::Node& node) const {
+    SourceLocation where = at(node);
+    if (node.IsScalar() && node.Tag() == "!") ++where.column;
+    return where;
+  }
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message,
                          const std::string& text = "") const {
     throw ModelError(at(node), message, text);
@@ -134,7 +140,7 @@ ex Reader::expression(const YAML::Node& node, const std::string& what) const {
   try {
     return parse(text);
   } catch (const std::exception& error) {
-    SourceLocation where = at(node);
+    SourceLocation where = text_at(node);
     const std::string message = error.what();
     static const std::regex unknown("symbol \"([^\"]+)\" not found");
     std::smatch m;
@@ -143,9 +149,7 @@ ex Reader::expression(const YAML::Node& node, const std::string& what) const {
       const std::regex word("\\b" + name + "\\b");
       std::smatch position;
       if (std::regex_search(text, position, word)) {
-        // The YAML mark points at the scalar; quoted scalars start one column earlier.
-        const bool quoted = node.Tag() == "!";
-        where.column += static_cast<int>(position.position(0)) + (quoted ? 1 : 0);
+        where.column += static_cast<int>(position.position(0));
       }
       throw ModelError(where, "unknown symbol '" + name + "' in " + what, text);
     }

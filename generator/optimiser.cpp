@@ -24,15 +24,51 @@ bool symbol_free(const ex& e) {
   return true;
 }
 
-bool negative_constant(const ex& c) {
-  const ex v = GiNaC::evalf(c);
-  return is_a<numeric>(v) && ex_to<numeric>(v).is_real() && ex_to<numeric>(v) < 0;
-}
+/// A canonical spelling of an expression, independent of GiNaC's term order. GiNaC orders
+/// sums and products by hash values that depend on memory addresses (ASLR), so traversing
+/// its operands as stored would make the generated files differ from run to run.
+class CanonicalOrder {
+ public:
+  const std::string& key(const ex& e) {
+    const auto found = keys_.find(e);
+    if (found != keys_.end()) return found->second;
+    std::string k;
+    if (is_a<GiNaC::symbol>(e)) {
+      k = ex_to<GiNaC::symbol>(e).get_name();
+    } else if (is_a<numeric>(e) || is_a<GiNaC::constant>(e)) {
+      std::ostringstream out;
+      out << e;
+      k = out.str();
+    } else {
+      std::vector<std::string> parts;
+      for (size_t i = 0; i < e.nops(); ++i) parts.push_back(key(e.op(i)));
+      if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) std::sort(parts.begin(), parts.end());
+      const std::string separator = is_a<GiNaC::add>(e) ? " + " : is_a<GiNaC::mul>(e) ? "*" : ", ";
+      std::string head = is_a<GiNaC::power>(e) ? "pow" : is_a<GiNaC::function>(e) ? ex_to<GiNaC::function>(e).get_name() : "";
+      k = head + "(";
+      for (size_t i = 0; i < parts.size(); ++i) k += (i ? separator : "") + parts[i];
+      k += ")";
+    }
+    return keys_.emplace(e, k).first->second;
+  }
+  /// The operands of a sum or a product in canonical order.
+  std::vector<ex> operands(const ex& e) {
+    std::vector<ex> ops;
+    for (size_t i = 0; i < e.nops(); ++i) ops.push_back(e.op(i));
+    std::sort(ops.begin(), ops.end(), [&](const ex& a, const ex& b) { return key(a) < key(b); });
+    return ops;
+  }
 
-/// A node and a sign: the value is −node when `negative`.
+ private:
+  std::map<ex, std::string, GiNaC::ex_is_less> keys_;
+};
+
+/// A node times an exact, symbol-free scale: the value is scale · node (node −1 means 1).
+/// Keeping numeric factors out of the nodes makes the DAG independent of the form GiNaC
+/// happened to choose (¼(2x + a)² and (x + a/2)² are one node), and lets them cancel.
 struct Ref {
   int node = -1;
-  bool negative = false;
+  ex scale = 1;
 };
 
 /// Hash-consing key: identical operations on identical arguments are one node.
@@ -48,7 +84,7 @@ class Builder {
       n.name = leaves[slot].spelling;
       n.input_slot = static_cast<int>(slot);
       const int id = add_node(n);
-      bound_[leaves[slot].symbol] = {id, false};
+      bound_[leaves[slot].symbol] = {id, 1};
       if (leaves[slot].invariant) invariant_.insert(id);
     }
   }
@@ -62,20 +98,36 @@ class Builder {
   }
 
  private:
-  int add_node(const Node& n) {
+  int add_node(Node n) {
+    if (n.op == Node::Op::input) n.shape = mix(0, text_hash("input " + n.name));
     program_.nodes.push_back(n);
     return static_cast<int>(program_.nodes.size()) - 1;
   }
 
+  static std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+    // splitmix64 of h ⊕ v: a well-spread, platform-independent combination
+    std::uint64_t z = h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  static std::uint64_t text_hash(const std::string& text) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+    return h;
+  }
+  std::uint64_t shape_of(const Node& n) const {
+    std::uint64_t h = mix(static_cast<std::uint64_t>(n.op) + 1, text_hash(n.name));
+    for (size_t k = 0; k < n.args.size(); ++k)
+      h = mix(h, mix(program_.nodes[n.args[k]].shape, k < n.negated.size() && n.negated[k] ? 2 : 1));
+    return h;
+  }
+  std::uint64_t shape(int id) const { return id < 0 ? 0 : program_.nodes[id].shape; }
+
   /// The node for an operation, reusing an identical one when it exists.
   int intern(Node n) {
-    std::string tag = n.name;
-    if (n.op == Node::Op::constant) {
-      std::ostringstream out;
-      out << n.value;
-      tag = out.str();
-    }
-    const Key key{static_cast<int>(n.op), n.args, n.negated, tag};
+    n.shape = shape_of(n);
+    const Key key{static_cast<int>(n.op), n.args, n.negated, n.name};
     const auto found = interned_.find(key);
     if (found != interned_.end()) return found->second;
     bool invariant = n.op != Node::Op::input;
@@ -90,75 +142,118 @@ class Builder {
     Node n;
     n.op = Node::Op::constant;
     n.value = value;
+    n.name = order_.key(value);  // the exact value, spelled the same in every run
     return intern(n);
   }
 
-  bool is_constant(int id, const ex& value) const {
-    const Node& n = program_.nodes[id];
-    return n.op == Node::Op::constant && (n.value - value).is_zero();
+  static bool is_negative(const ex& c) {
+    const ex v = GiNaC::evalf(c);
+    return is_a<numeric>(v) && ex_to<numeric>(v).is_real() && ex_to<numeric>(v) < 0;
+  }
+  static bool is_one(const ex& c) { return (c - 1).is_zero(); }
+
+  /// The node of a sum with every sign flipped (no negation needed afterwards).
+  int flipped(int id) {
+    Node n = program_.nodes[id];
+    for (size_t k = 0; k < n.negated.size(); ++k) n.negated[k] = !n.negated[k];
+    return intern(n);
   }
 
+  /// A node computing scale · node.
   int materialise(Ref r) {
-    if (!r.negative) return r.node;
-    if (program_.nodes[r.node].op == Node::Op::add) {
-      // −(a + b − c) is the sum −a − b + c: flip the signs instead of negating afterwards.
-      Node flipped = program_.nodes[r.node];
-      for (size_t k = 0; k < flipped.negated.size(); ++k) flipped.negated[k] = !flipped.negated[k];
-      return intern(flipped);
+    if (r.node < 0) return constant(r.scale);
+    if (is_one(r.scale)) return r.node;
+    ex scale = r.scale;
+    int node = r.node;
+    if (is_negative(scale)) {
+      scale = -scale;
+      if (program_.nodes[node].op == Node::Op::add) {
+        node = flipped(node);
+      } else if (is_one(scale)) {
+        Node n;
+        n.op = Node::Op::neg;
+        n.args = {node};
+        return intern(n);
+      } else {
+        scale = -scale;  // a negative constant factor costs no more than a positive one
+      }
     }
-    Node n;
-    n.op = Node::Op::neg;
-    n.args = {r.node};
-    return intern(n);
+    if (is_one(scale)) return node;
+    return make_product({constant(scale), node});
   }
 
-  Ref constant_ref(const ex& value) {
-    if (negative_constant(value)) return {constant(-value), true};
-    return {constant(value), false};
-  }
-
-  /// An n-ary sum of signed terms; normalised so that its first argument is added.
-  Ref make_sum(std::vector<Ref> terms) {
+  /// An n-ary sum of scaled terms, made monic: its first term (by node) has scale 1.
+  Ref make_sum(const std::vector<Ref>& terms) {
+    std::map<int, ex> merged;
+    for (const Ref& t : terms) {
+      auto [it, fresh] = merged.emplace(t.node, t.scale);
+      if (!fresh) it->second += t.scale;
+    }
     std::vector<Ref> kept;
-    for (const Ref& t : terms)
-      if (!is_constant(t.node, 0)) kept.push_back(t);
-    if (kept.empty()) return {constant(0), false};
-    if (kept.size() == 1) return kept.front();
-    std::sort(kept.begin(), kept.end(), [](const Ref& a, const Ref& b) {
-      return std::tie(a.node, a.negative) < std::tie(b.node, b.negative);
+    for (const auto& [node, scale] : merged)
+      if (!scale.is_zero()) kept.push_back({node, scale});
+    std::sort(kept.begin(), kept.end(), [&](const Ref& a, const Ref& b) {
+      return a.node < 0 ? b.node >= 0 : b.node >= 0 && shape(a.node) < shape(b.node);
     });
-    const bool flip = kept.front().negative;
+    if (kept.empty()) return {-1, 0};
+    if (kept.size() == 1) return kept.front();
+    // The scale pulled out: that of a coordinate-dependent term (parameter-only parts then
+    // absorb the factors, and are computed once), the one that leaves most terms at ±1.
+    bool any_variant = false;
+    for (const Ref& t : kept) any_variant = any_variant || (t.node >= 0 && !invariant_.count(t.node));
+    ex c0 = 0;
+    int best = -1;
+    for (const Ref& candidate : kept) {
+      if (candidate.node < 0 || (any_variant && invariant_.count(candidate.node))) continue;
+      int units = 0;
+      for (const Ref& t : kept) units += GiNaC::abs(ex_to<numeric>(GiNaC::evalf(t.scale / candidate.scale))) == 1;
+      if (units > best) best = units, c0 = candidate.scale;
+    }
     Node n;
     n.op = Node::Op::add;
     for (const Ref& t : kept) {
-      n.args.push_back(t.node);
-      n.negated.push_back(t.negative != flip);
+      const ex s = t.scale / c0;
+      const bool negative = is_negative(s);
+      n.args.push_back(t.node < 0 ? constant(negative ? -s : s)
+                                  : materialise({t.node, negative ? -s : s}));
+      n.negated.push_back(negative);
     }
-    return {intern(n), flip};
+    // canonical argument order (by node), kept with its signs
+    std::vector<size_t> order(n.args.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+      const bool nx = n.negated[x], ny = n.negated[y];
+      return n.args[x] != n.args[y] ? shape(n.args[x]) < shape(n.args[y]) : nx < ny;
+    });
+    Node sorted;
+    sorted.op = Node::Op::add;
+    for (size_t k : order) {
+      sorted.args.push_back(n.args[k]);
+      sorted.negated.push_back(n.negated[k]);
+    }
+    return {intern(sorted), c0};
   }
 
-  /// An n-ary product of (unsigned) factors times a sign.
-  Ref make_product(std::vector<int> factors, bool negative) {
+  /// An n-ary product of nodes (−1 entries, the unit, are dropped); −1 when empty.
+  int make_product(std::vector<int> factors) {
     std::vector<int> kept;
-    for (int f : factors) {
-      if (is_constant(f, 0)) return {constant(0), false};
-      if (!is_constant(f, 1)) kept.push_back(f);
-    }
-    if (kept.empty()) return {constant(1), negative};
-    if (kept.size() == 1) return {kept.front(), negative};
-    std::sort(kept.begin(), kept.end());
+    for (int f : factors)
+      if (f >= 0) kept.push_back(f);
+    if (kept.empty()) return -1;
+    if (kept.size() == 1) return kept.front();
+    std::sort(kept.begin(), kept.end(), [&](int a, int b) { return shape(a) < shape(b); });
     Node n;
     n.op = Node::Op::mul;
     n.args = kept;
-    return {intern(n), negative};
+    return intern(n);
   }
 
   /// base^exponent for a positive integer exponent, by squaring (x³ = x²·x, x⁴ = (x²)²).
   int power(int base, long exponent) {
     if (exponent == 1) return base;
     const int half = power(base, exponent / 2);
-    const int square = make_product({half, half}, false).node;
-    return exponent % 2 ? make_product({square, base}, false).node : square;
+    const int square = make_product({half, half});
+    return exponent % 2 ? make_product({square, base}) : square;
   }
 
   int unary(Node::Op op, int arg, const std::string& name = "") {
@@ -177,144 +272,67 @@ class Builder {
     return r;
   }
 
-  /// Splits a term c·r into its symbol-free coefficient c and the rest r.
-  static std::pair<ex, ex> split_coefficient(const ex& term) {
-    if (symbol_free(term)) return {term, 1};
-    if (!is_a<GiNaC::mul>(term)) return {1, term};
-    ex c = 1, rest = 1;
-    for (size_t i = 0; i < term.nops(); ++i)
-      (symbol_free(term.op(i)) ? c : rest) *= term.op(i);
-    return {c, rest};
-  }
-
-  bool invariant_expression(const ex& e) const {
-    if (is_a<GiNaC::symbol>(e)) {
-      const auto b = bound_.find(e);
-      return b != bound_.end() && invariant_.count(b->second.node) > 0;
-    }
-    for (size_t i = 0; i < e.nops(); ++i)
-      if (!invariant_expression(e.op(i))) return false;
-    return true;
-  }
-
-  Ref term(const ex& coefficient, const ex& rest) {
-    if (!(coefficient - 1).is_zero() && !(coefficient + 1).is_zero() &&
-        (is_a<GiNaC::power>(rest) || is_a<GiNaC::mul>(rest))) {
-      // c·(…)ⁿ: let the product see the coefficient, to push it into the power.
-      std::vector<ex> operands{coefficient};
-      if (is_a<GiNaC::power>(rest)) operands.push_back(rest);
-      else
-        for (size_t i = 0; i < rest.nops(); ++i) operands.push_back(rest.op(i));
-      return build_product(operands);
-    }
-    const Ref r = build(rest);
-    if ((coefficient - 1).is_zero()) return r;
-    if ((coefficient + 1).is_zero()) return {r.node, !r.negative};
-    const Ref c = constant_ref(coefficient);
-    const Ref product = make_product({c.node, r.node}, c.negative != r.negative);
-    return product;
-  }
-
   Ref build_sum(const ex& e) {
-    std::vector<std::pair<ex, ex>> variant, invariant;
-    for (size_t i = 0; i < e.nops(); ++i) {
-      const auto split = split_coefficient(e.op(i));
-      (invariant_expression(split.second) ? invariant : variant).push_back(split);
+    std::vector<Ref> variant, invariant;
+    for (const ex& operand : order_.operands(e)) {
+      const Ref r = build(operand);
+      (r.node < 0 || invariant_.count(r.node) ? invariant : variant).push_back(r);
     }
-    std::vector<Ref> terms;
-    for (const auto& [c, r] : variant) terms.push_back(term(c, r));
     if (invariant.size() >= 2 && !variant.empty()) {
-      // The parameter-only part: c0 · (r0 + c1/c0 r1 + …), shared by every sum that has it.
-      const ex c0 = invariant.front().first;
-      std::vector<Ref> inner;
-      for (const auto& [c, r] : invariant) inner.push_back(term(c / c0, r));
-      const Ref group = make_sum(inner);
-      const Ref scaled = term(c0, 1);  // c0 as a signed constant
-      terms.push_back(make_product({scaled.node, group.node}, scaled.negative != group.negative));
-    } else {
-      for (const auto& [c, r] : invariant) terms.push_back(term(c, r));
+      // The parameter-only part, one monic node shared by every sum that has it.
+      variant.push_back(make_sum(invariant));
+      return make_sum(variant);
     }
-    return make_sum(terms);
-  }
-
-  /// c · base^n with rational c = ±rⁿ: the content GiNaC pulled out goes back inside.
-  static bool push_content(const ex& coefficient, const ex& base, long n, ex& new_base, ex& sign) {
-    if (!is_a<numeric>(coefficient) || !is_a<GiNaC::add>(base) || n < 2) return false;
-    const numeric c = ex_to<numeric>(coefficient);
-    if (!c.is_rational() || c.is_zero()) return false;
-    const ex root = GiNaC::pow(GiNaC::abs(c), numeric(1, n));
-    if (!is_a<numeric>(root) || !ex_to<numeric>(root).is_rational()) return false;
-    new_base = GiNaC::expand(root * base);
-    sign = c < 0 ? -1 : 1;
-    return true;
+    variant.insert(variant.end(), invariant.begin(), invariant.end());
+    return make_sum(variant);
   }
 
   /// A product of factors (the operands of a GiNaC mul, or one lone power).
   Ref build_product(const std::vector<ex>& operands) {
-    struct Factor {
-      ex base, exponent;
-    };
-    std::vector<Factor> factors;
-    ex coefficient = 1;
+    ex scale = 1;
+    std::vector<int> numerator, denominator;
     for (const ex& f : operands) {
-      if (symbol_free(f)) coefficient *= f;
-      else if (is_a<GiNaC::power>(f)) factors.push_back({f.op(0), f.op(1)});
-      else factors.push_back({f, 1});
-    }
-    // Push a perfect-power numeric coefficient back into an integer power of a sum:
-    // GiNaC writes (x + a/2)² as ¼(2x + a)², which costs two more multiplications.
-    for (Factor& f : factors) {
-      if (!f.exponent.info(GiNaC::info_flags::posint)) continue;
-      ex new_base, sign;
-      if (push_content(coefficient, f.base, ex_to<numeric>(f.exponent).to_long(), new_base, sign)) {
-        coefficient = sign;
-        f.base = new_base;  // kept apart from GiNaC, which would pull the content out again
-        break;
+      if (symbol_free(f)) {
+        scale *= f;
+        continue;
+      }
+      ex base = f, exponent = 1;
+      if (is_a<GiNaC::power>(f)) base = f.op(0), exponent = f.op(1);
+      if (!is_a<numeric>(exponent) || !ex_to<numeric>(exponent).is_rational()) {
+        numerator.push_back(general_power(base, exponent));
+        continue;
+      }
+      const numeric k = ex_to<numeric>(exponent);
+      const numeric magnitude = GiNaC::abs(k);
+      std::vector<int>& side = k > 0 ? numerator : denominator;
+      const Ref b = build(base);
+      if (magnitude.is_integer()) {
+        const long n = magnitude.to_long();
+        if (b.node >= 0) side.push_back(power(b.node, n));
+        scale *= GiNaC::pow(b.scale, k);
+      } else if (magnitude.denom() == 2) {
+        // √(c·node) = √|c| · √(±node): the root of a monic (or flipped) node
+        const bool negative = is_negative(b.scale);
+        const int inner = negative ? materialise({b.node, -1}) : b.node;
+        const int root = unary(Node::Op::sqrt, inner);
+        side.push_back(power(root, magnitude.numer().to_long()));
+        scale *= GiNaC::pow(negative ? -b.scale : b.scale, k);
+      } else {
+        numerator.push_back(general_power(base, exponent));
       }
     }
-    bool negative = false;
-    std::vector<int> numerator, denominator;
-    if (!(coefficient - 1).is_zero()) {
-      const Ref c = constant_ref(coefficient);
-      negative = c.negative;
-      numerator.push_back(c.node);
-    }
-    for (const Factor& f : factors) add_power_factor(f.base, f.exponent, numerator, denominator, negative);
-    const Ref num = make_product(numerator, negative);
-    if (denominator.empty()) return num;
-    const int den = make_product(denominator, false).node;
+    const int num = make_product(numerator);
+    if (denominator.empty()) return {num, scale};
+    const int den = make_product(denominator);
     Node n;
-    if (is_constant(num.node, 1)) {
+    if (num < 0) {
       n.op = Node::Op::recip;
       n.args = {den};
     } else {
       n.op = Node::Op::div;
-      n.args = {num.node, den};
+      n.args = {num, den};
     }
-    return {intern(n), num.negative};
-  }
-
-  /// Puts base^exponent into the numerator or the denominator, as products and square roots.
-  void add_power_factor(const ex& base, const ex& exponent, std::vector<int>& numerator,
-                        std::vector<int>& denominator, bool& negative) {
-    if (!is_a<numeric>(exponent) || !ex_to<numeric>(exponent).is_rational()) {
-      numerator.push_back(general_power(base, exponent));
-      return;
-    }
-    const numeric k = ex_to<numeric>(exponent);
-    std::vector<int>& side = k > 0 ? numerator : denominator;
-    const numeric magnitude = GiNaC::abs(k);
-    if (magnitude.is_integer()) {
-      const Ref b = build(base);
-      const long n = magnitude.to_long();
-      if (b.negative && n % 2) negative = !negative;
-      side.push_back(power(b.node, n));
-    } else if (magnitude.denom() == 2) {
-      const int root = unary(Node::Op::sqrt, materialise(build(base)));
-      side.push_back(power(root, magnitude.numer().to_long()));
-    } else {
-      numerator.push_back(general_power(base, exponent));
-    }
+    return {intern(n), scale};
   }
 
   int general_power(const ex& base, const ex& exponent) {
@@ -328,22 +346,17 @@ class Builder {
   Ref build_function(const ex& e) {
     const std::string name = ex_to<GiNaC::function>(e).get_name();
     static const std::set<std::string> known = {"sin",  "cos", "tan", "asin", "acos",
-                                                "atan", "exp", "log", "abs"};
+                                                "atan", "atan2", "exp", "log", "abs"};
+    if (!known.count(name)) throw std::runtime_error("the emitter has no C function for '" + name + "'");
     Node n;
     n.op = Node::Op::function;
-    if (known.count(name)) {
-      n.name = name;
-    } else if (name == "atan2") {
-      n.name = "atan2";
-    } else {
-      throw std::runtime_error("the emitter has no C function for '" + name + "'");
-    }
+    n.name = name;
     for (size_t i = 0; i < e.nops(); ++i) n.args.push_back(materialise(build(e.op(i))));
-    return {intern(n), false};
+    return {intern(n), 1};
   }
 
   Ref build_uncached(const ex& e) {
-    if (symbol_free(e)) return constant_ref(e);
+    if (symbol_free(e)) return {-1, e};
     if (is_a<GiNaC::symbol>(e)) {
       const auto b = bound_.find(e);
       if (b == bound_.end())
@@ -353,11 +366,7 @@ class Builder {
     }
     if (is_a<GiNaC::add>(e)) return build_sum(e);
     if (is_a<GiNaC::power>(e)) return build_product({e});
-    if (is_a<GiNaC::mul>(e)) {
-      std::vector<ex> operands;
-      for (size_t i = 0; i < e.nops(); ++i) operands.push_back(e.op(i));
-      return build_product(operands);
-    }
+    if (is_a<GiNaC::mul>(e)) return build_product(order_.operands(e));
     if (is_a<GiNaC::function>(e)) return build_function(e);
     std::ostringstream out;
     out << e;
@@ -388,6 +397,7 @@ class Builder {
   }
 
   Program program_;
+  CanonicalOrder order_;
   std::map<ex, Ref, GiNaC::ex_is_less> bound_, memo_;
   std::map<Key, int> interned_;
   std::set<int> invariant_;

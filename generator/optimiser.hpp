@@ -17,6 +17,7 @@
 
 #include <ginac/ginac.h>
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,9 +30,13 @@ struct Node {
   Op op = Op::constant;
   std::vector<int> args;
   std::vector<bool> negated;  ///< add: subtract this argument instead of adding it
-  std::string name;           ///< input: how the emitter spells it; function: its C name
+  std::string name;           ///< input: its spelling; function: its C name; constant: its exact value
   GiNaC::ex value;            ///< constant: an exact symbol-free value (e.g. sqrt(3)/6)
   int input_slot = -1;        ///< input: index into the leaf table the Program was built with
+  /// A hash of what the node computes (its operation, name or value, and its arguments'
+  /// shapes), independent of the order nodes were made in: arguments are sorted by it, so
+  /// that the program, and the file printed from it, is the same in every run.
+  std::uint64_t shape = 0;
 };
 
 /// Operation counts of a Program, as printed in every generated file's header.

@@ -1,1 +1,41 @@
+# Tests in tiers (GiNaC's practice): exact results and papers' numbers, randomized
+# consistency against independent references and GiNaC, and the files the generator writes.
+find_package(GTest REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+include(GoogleTest)
 
+set(MECHGEN_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+
+function(mechgen_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main Eigen3::Eigen mechgen_runtime)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/reference
+                             ${PROJECT_SOURCE_DIR}/bench/handwritten)
+  target_compile_definitions(${name} PRIVATE MECHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Independent references checked against the papers' identities (no generator involved).
+mechgen_test(test_prismatic_delta_reference reference/test_prismatic_delta_reference.cpp)
+mechgen_test(test_trajectory reference/test_trajectory.cpp)
+
+# The generator's units.
+mechgen_test(test_loader generator/test_loader.cpp)
+target_link_libraries(test_loader PRIVATE mechgen_generator)
+mechgen_test(test_optimiser generator/test_optimiser.cpp)
+target_link_libraries(test_optimiser PRIVATE mechgen_generator)
+
+# The emitted kernels of the prismatic delta vs the reference and vs GiNaC.
+mechgen_test(test_prismatic_delta_kinematics prismatic_delta/test_kinematics.cpp)
+target_link_libraries(test_prismatic_delta_kinematics PRIVATE mechgen_generator mechgen_kernels)
+mechgen_test(test_generated_vs_symbolic generator/test_generated_vs_symbolic.cpp)
+target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechgen_kernels)
+
+# The command line, and regeneration of generated/ byte for byte.
+mechgen_test(test_cli generator/test_cli.cpp)
+target_link_libraries(test_cli PRIVATE mechgen_generator)
+target_compile_definitions(test_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
+add_dependencies(test_cli mechgen)
+add_test(NAME regeneration_is_byte_identical
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/regenerated -P ${CMAKE_CURRENT_SOURCE_DIR}/regeneration.cmake)

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2).
-// Operations per Newton iteration: 42 add, 67 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Operations per Newton iteration: 34 add, 46 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -25,112 +25,90 @@ namespace detail {
 template <typename T>
 inline Status forward_kinematics_step(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 3>& u,
                        std::array<T, 3>& delta) noexcept {
+  const T z = u[2];
+  const T q3 = in[2];
+  const T y = u[1];
+  const T q1 = in[0];
   const T x = u[0];
   const T q2 = in[1];
-  const T z = u[2];
-  const T y = u[1];
-  const T q3 = in[2];
-  const T q1 = in[0];
-  const T k0 = ::mechgen::constant<T>(0.018518518518518517, 0.018518519f);  // 1/54
-  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // sqrt(3)
-  const T k2 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
-  const T k3 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
-  const T k4 = ::mechgen::constant<T>(0.05555555555555555, 0.055555556f);  // 1/18
-  const T t0 = x * T(6);
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = z - q3;
   const T t1 = p.s_B - p.s_P;
-  const T t2 = t1 * T(3);
-  const T t3 = t0 - t2;
-  const T t4 = t3 * t3;
-  const T t5 = q2 * T(6);
-  const T t6 = z * T(6);
-  const T t7 = t5 - t6;
-  const T t8 = t7 * t7;
-  const T t9 = y * T(6);
-  const T t10 = t1 * k1;
-  const T t11 = t9 + t10;
+  const T t2 = t1 * k0;
+  const T t3 = t2 + y;
+  const T t4 = t0 * t3;
+  const T t5 = z - q1;
+  const T t6 = t1 * k1;
+  const T t7 = y - t6;
+  const T t8 = t5 * t7;
+  const T t9 = t4 - t8;
+  const T t10 = t1 * T(0.5);
+  const T t11 = x - t10;
   const T t12 = t11 * t11;
-  const T t13 = p.l * p.l;
-  const T t14 = T(36) * t13;
-  const T t15 = t4 + t8 + t12 - t14;
-  const T t16 = q3 - z;
-  const T t17 = t11 * t16;
-  const T t18 = y * T(3);
-  const T t19 = t10 - t18;
-  const T t20 = q1 - z;
-  const T t21 = T(2) * t19 * t20;
-  const T t22 = t17 + t21;
-  const T t23 = t15 * t22;
-  const T t24 = t11 * t20;
-  const T t25 = q2 - z;
-  const T t26 = t11 * t25;
-  const T t27 = t24 - t26;
-  const T t28 = z * T(3);
-  const T t29 = q3 * T(3);
-  const T t30 = t28 - t29;
-  const T t31 = t30 * t30;
-  const T t32 = x * x;
-  const T t33 = T(9) * t32;
-  const T t34 = t19 * t19;
-  const T t35 = t13 * T(9);
-  const T t36 = t31 + t33 + t34 - t35;
-  const T t37 = T(4) * t27 * t36;
-  const T t38 = T(2) * t25 * t19;
-  const T t39 = t38 + t17;
-  const T t40 = t0 + t2;
-  const T t41 = t40 * t40;
-  const T t42 = q1 * T(6);
-  const T t43 = t6 - t42;
-  const T t44 = t43 * t43;
-  const T t45 = t12 - t14 + t41 + t44;
-  const T t46 = t39 * t45;
-  const T t47 = t23 + t37 - t46;
-  const T t48 = k0 * t47;
-  const T t49 = x * T(2);
-  const T t50 = t1 - t49;
-  const T t51 = t50 * t16;
-  const T t52 = x * T(2) * t25;
-  const T t53 = t51 + t52;
-  const T t54 = k2 * t11 * t53;
-  const T t55 = t1 + t49;
-  const T t56 = k2 * t55 * t39;
-  const T t57 = x * t11;
-  const T t58 = t50 * t19;
-  const T t59 = t57 - t58;
-  const T t60 = k3 * t20 * t59;
-  const T t61 = t54 + t56 - t60;
-  if (t61 == T(0)) return ::mechgen::Status::singular;
-  const T t62 = T(1) / t61;
-  const T t63 = t48 * t62;
-  const T t64 = -t63;
-  const T t65 = x * T(2) * t20;
-  const T t66 = t16 * t55;
-  const T t67 = t65 - t66;
-  const T t68 = t15 * t67;
-  const T t69 = t25 * t55;
-  const T t70 = t50 * t20;
-  const T t71 = t69 + t70;
-  const T t72 = T(4) * t36 * t71;
-  const T t73 = t53 * t45;
-  const T t74 = t68 + t72 - t73;
-  const T t75 = k4 * t74;
-  const T t76 = t75 * t62;
-  const T t77 = -t76;
-  const T t78 = t11 * t50;
-  const T t79 = t11 * t55;
-  const T t80 = t78 + t79;
-  const T t81 = T(2) * t36 * t80;
-  const T t82 = t59 * t45;
-  const T t83 = t55 * t19;
-  const T t84 = t57 + t83;
-  const T t85 = t15 * t84;
-  const T t86 = t81 - t82 + t85;
-  const T t87 = k0 * t86;
-  const T t88 = t87 * t62;
-  const T t89 = -t88;
-  if (!::mechgen::finite(t64, t77, t89)) return ::mechgen::Status::non_finite;
-  delta[0] = t64;
-  delta[1] = t77;
-  delta[2] = t89;
+  const T t13 = t3 * t3;
+  const T t14 = z - q2;
+  const T t15 = t14 * t14;
+  const T t16 = p.l * p.l;
+  const T t17 = t12 + t13 + t15 - t16;
+  const T t18 = t9 * t17;
+  const T t19 = t10 + x;
+  const T t20 = t19 * t19;
+  const T t21 = t5 * t5;
+  const T t22 = t13 - t16 + t20 + t21;
+  const T t23 = t14 * t7;
+  const T t24 = t4 - t23;
+  const T t25 = t22 * t24;
+  const T t26 = t7 * t7;
+  const T t27 = x * x;
+  const T t28 = t0 * t0;
+  const T t29 = t26 - t16 + t27 + t28;
+  const T t30 = t5 * t3;
+  const T t31 = t3 * t14;
+  const T t32 = t30 - t31;
+  const T t33 = t29 * t32;
+  const T t34 = t18 - t25 + t33;
+  const T t35 = t24 * t19;
+  const T t36 = t11 * t7;
+  const T t37 = t3 * x;
+  const T t38 = t36 - t37;
+  const T t39 = t5 * t38;
+  const T t40 = t14 * x;
+  const T t41 = t0 * t11;
+  const T t42 = t40 - t41;
+  const T t43 = t3 * t42;
+  const T t44 = t35 + t39 + t43;
+  if (t44 == T(0)) return ::mechgen::Status::singular;
+  const T t45 = T(1) / t44;
+  const T t46 = t34 * t45;
+  const T t47 = T(-0.5) * t46;
+  const T t48 = t0 * t19;
+  const T t49 = t5 * x;
+  const T t50 = t48 - t49;
+  const T t51 = t50 * t17;
+  const T t52 = t14 * t19;
+  const T t53 = t5 * t11;
+  const T t54 = t52 - t53;
+  const T t55 = t29 * t54;
+  const T t56 = t22 * t42;
+  const T t57 = t51 - t55 + t56;
+  const T t58 = t57 * t45;
+  const T t59 = t58 * T(0.5);
+  const T t60 = t7 * t19;
+  const T t61 = t60 - t37;
+  const T t62 = t17 * t61;
+  const T t63 = t3 * t11;
+  const T t64 = t3 * t19;
+  const T t65 = t63 - t64;
+  const T t66 = t65 * t29;
+  const T t67 = t22 * t38;
+  const T t68 = t62 + t66 - t67;
+  const T t69 = t68 * t45;
+  const T t70 = t69 * T(-0.5);
+  if (!::mechgen::finite(t47, t59, t70)) return ::mechgen::Status::non_finite;
+  delta[0] = t47;
+  delta[1] = t59;
+  delta[2] = t70;
   return Status::ok;
 }
 
@@ -138,25 +116,24 @@ inline Status forward_kinematics_step(const Params<T>& p, const std::array<T, 3>
 template <typename T>
 inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::array<T, 3>& in,
                                 std::array<T, 3>& u) noexcept {
-  const T q2 = in[1];
   const T q1 = in[0];
   const T q3 = in[2];
+  const T q2 = in[1];
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
-  const T t0 = q2 * k0;
-  const T t1 = q1 * k0;
-  const T t2 = q3 * k0;
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * t0;
+  const T t2 = k0 * t1;
   const T t3 = p.l * p.l;
-  const T t4 = p.s_B - p.s_P;
-  const T t5 = t4 * t4;
-  const T t6 = k0 * t5;
-  const T t7 = t3 - t6;
-  if (!(t7 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t8 = std::sqrt(t7);
-  const T t9 = t0 + t1 + t2 - t8;
-  if (!::mechgen::finite(T(0), T(0), t9)) return ::mechgen::Status::non_finite;
+  const T t4 = t3 - t2;
+  if (!(t4 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t5 = std::sqrt(t4);
+  const T t6 = t5 * T(3);
+  const T t7 = q1 + q3 - t6 + q2;
+  const T t8 = t7 * k0;
+  if (!::mechgen::finite(T(0), T(0), t8)) return ::mechgen::Status::non_finite;
   u[0] = T(0);
   u[1] = T(0);
-  u[2] = t9;
+  u[2] = t8;
   return Status::ok;
 }
 

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep (paper 001, eq. 7).
-// Operations: 23 add, 30 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 19 add, 17 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -22,73 +22,59 @@ inline constexpr const char* inverse_velocity_output_names[] = {"q1_d", "q2_d", 
 /// out: q1_d [m/s], q2_d [m/s], q3_d [m/s] (written only on Status::ok)
 template <typename T>
 inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
-  const T y_d = in[4];
   const T y = in[1];
-  const T z_d = in[5];
-  const T x = in[0];
+  const T y_d = in[4];
   const T x_d = in[3];
-  const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
-  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // sqrt(3)
-  const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // 1/6*sqrt(3)
-  const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
-  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // 1/3*sqrt(3)
-  const T t0 = y * T(6);
-  const T t1 = p.s_B - p.s_P;
-  const T t2 = t1 * k1;
-  const T t3 = t0 + t2;
-  const T t4 = y_d * t3;
-  const T t5 = t1 * T(0.5);
-  const T t6 = x + t5;
-  const T t7 = t6 * t6;
-  const T t8 = t1 * k2;
-  const T t9 = y + t8;
-  const T t10 = t9 * t9;
-  const T t11 = p.l * p.l;
-  const T t12 = t11 - t7 - t10;
-  if (!(t12 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t13 = std::sqrt(t12);
-  const T t14 = z_d * T(6) * t13;
-  const T t15 = x * T(2);
-  const T t16 = t1 + t15;
-  const T t17 = x_d * T(3) * t16;
-  const T t18 = t4 - t14 + t17;
-  const T t19 = k0 * t18;
-  if (t13 == T(0)) return ::mechgen::Status::singular;
-  const T t20 = t19 / t13;
-  const T t21 = -t20;
-  const T t22 = x - t5;
-  const T t23 = t22 * t22;
-  const T t24 = t11 - t10 - t23;
-  if (!(t24 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t25 = std::sqrt(t24);
-  const T t26 = z_d * T(6) * t25;
-  const T t27 = t1 - t15;
-  const T t28 = x_d * T(3) * t27;
-  const T t29 = t4 - t26 - t28;
-  const T t30 = k0 * t29;
-  if (t25 == T(0)) return ::mechgen::Status::singular;
-  const T t31 = t30 / t25;
-  const T t32 = -t31;
-  const T t33 = x * x;
-  const T t34 = t1 * k4;
-  const T t35 = y - t34;
-  const T t36 = t35 * t35;
-  const T t37 = t11 - t33 - t36;
-  if (!(t37 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t38 = std::sqrt(t37);
-  const T t39 = z_d * T(3) * t38;
-  const T t40 = x * x_d * T(3);
-  const T t41 = y * T(3);
-  const T t42 = t2 - t41;
-  const T t43 = y_d * t42;
-  const T t44 = t39 - t40 + t43;
-  const T t45 = k3 * t44;
-  if (t38 == T(0)) return ::mechgen::Status::singular;
-  const T t46 = t45 / t38;
-  if (!::mechgen::finite(t21, t32, t46)) return ::mechgen::Status::non_finite;
-  out[0] = t21;
-  out[1] = t32;
-  out[2] = t46;
+  const T x = in[0];
+  const T z_d = in[5];
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * k0;
+  const T t2 = t1 + y;
+  const T t3 = t2 * y_d;
+  const T t4 = t0 * T(0.5);
+  const T t5 = t4 + x;
+  const T t6 = x_d * t5;
+  const T t7 = t2 * t2;
+  const T t8 = p.l * p.l;
+  const T t9 = t5 * t5;
+  const T t10 = t8 - t7 - t9;
+  if (!(t10 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t11 = std::sqrt(t10);
+  const T t12 = z_d * t11;
+  const T t13 = t3 + t6 - t12;
+  if (t11 == T(0)) return ::mechgen::Status::singular;
+  const T t14 = t13 / t11;
+  const T t15 = -t14;
+  const T t16 = x - t4;
+  const T t17 = t16 * t16;
+  const T t18 = t8 - t17 - t7;
+  if (!(t18 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t19 = std::sqrt(t18);
+  const T t20 = z_d * t19;
+  const T t21 = x_d * t16;
+  const T t22 = t20 - t21 - t3;
+  if (t19 == T(0)) return ::mechgen::Status::singular;
+  const T t23 = t22 / t19;
+  const T t24 = t0 * k1;
+  const T t25 = y - t24;
+  const T t26 = t25 * y_d;
+  const T t27 = t25 * t25;
+  const T t28 = x * x;
+  const T t29 = t8 - t27 - t28;
+  if (!(t29 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t30 = std::sqrt(t29);
+  const T t31 = z_d * t30;
+  const T t32 = x_d * x;
+  const T t33 = t26 - t31 + t32;
+  if (t30 == T(0)) return ::mechgen::Status::singular;
+  const T t34 = t33 / t30;
+  const T t35 = -t34;
+  if (!::mechgen::finite(t15, t23, t35)) return ::mechgen::Status::non_finite;
+  out[0] = t15;
+  out[1] = t23;
+  out[2] = t35;
   return Status::ok;
 }
 

@@ -24,17 +24,17 @@ template <typename T>
 inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
   const T x = in[3];
   const T y = in[4];
-  const T q1 = in[0];
   const T z = in[5];
+  const T q1 = in[0];
   const T q2 = in[1];
   const T q3 = in[2];
-  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // 1/6*sqrt(3)
-  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // 1/3*sqrt(3)
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T t0 = p.s_B - p.s_P;
   const T t1 = t0 * T(0.5);
-  const T t2 = x + t1;
+  const T t2 = t1 + x;
   const T t3 = t0 * k0;
-  const T t4 = y + t3;
+  const T t4 = t3 + y;
   const T t5 = z - q1;
   const T t6 = x - t1;
   const T t7 = z - q2;

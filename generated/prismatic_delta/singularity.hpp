@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: det(J_x), det(J_q).
-// Operations: 14 add, 20 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
+// Operations: 13 add, 14 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -22,45 +22,42 @@ inline constexpr const char* singularity_output_names[] = {"det_J_x", "det_J_q"}
 /// out: det_J_x, det_J_q (written only on Status::ok)
 template <typename T>
 inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
-  const T y = in[4];
-  const T x = in[3];
-  const T q3 = in[2];
   const T z = in[5];
+  const T q3 = in[2];
+  const T y = in[4];
   const T q2 = in[1];
+  const T x = in[3];
   const T q1 = in[0];
-  const T k0 = ::mechgen::constant<T>(0.08333333333333333, 0.083333336f);  // 1/12
-  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // sqrt(3)
-  const T k2 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
-  const T t0 = y * T(6);
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = z - q3;
   const T t1 = p.s_B - p.s_P;
-  const T t2 = t1 * k1;
-  const T t3 = t0 + t2;
-  const T t4 = x * T(2);
-  const T t5 = t1 - t4;
-  const T t6 = q3 - z;
-  const T t7 = t5 * t6;
-  const T t8 = q2 - z;
-  const T t9 = x * T(2) * t8;
-  const T t10 = t7 + t9;
-  const T t11 = k0 * t3 * t10;
-  const T t12 = t1 + t4;
-  const T t13 = y * T(3);
-  const T t14 = t2 - t13;
-  const T t15 = T(2) * t8 * t14;
-  const T t16 = t3 * t6;
-  const T t17 = t15 + t16;
-  const T t18 = k0 * t12 * t17;
-  const T t19 = q1 - z;
-  const T t20 = x * t3;
-  const T t21 = t5 * t14;
-  const T t22 = t20 - t21;
-  const T t23 = k2 * t19 * t22;
-  const T t24 = t23 - t11 - t18;
-  const T t25 = t6 * t8 * t19;
-  const T t26 = -t25;
-  if (!::mechgen::finite(t24, t26)) return ::mechgen::Status::non_finite;
-  out[0] = t24;
-  out[1] = t26;
+  const T t2 = t1 * k0;
+  const T t3 = t2 + y;
+  const T t4 = t0 * t3;
+  const T t5 = z - q2;
+  const T t6 = t1 * k1;
+  const T t7 = y - t6;
+  const T t8 = t5 * t7;
+  const T t9 = t4 - t8;
+  const T t10 = t1 * T(0.5);
+  const T t11 = t10 + x;
+  const T t12 = t9 * t11;
+  const T t13 = z - q1;
+  const T t14 = x - t10;
+  const T t15 = t14 * t7;
+  const T t16 = t3 * x;
+  const T t17 = t15 - t16;
+  const T t18 = t13 * t17;
+  const T t19 = t5 * x;
+  const T t20 = t0 * t14;
+  const T t21 = t19 - t20;
+  const T t22 = t3 * t21;
+  const T t23 = t12 + t18 + t22;
+  const T t24 = t13 * t0 * t5;
+  if (!::mechgen::finite(t23, t24)) return ::mechgen::Status::non_finite;
+  out[0] = t23;
+  out[1] = t24;
   return Status::ok;
 }
 

@@ -120,8 +120,13 @@ int check(const std::vector<std::string>& args) {
       if (compiled)
         for (int i = 0; i < builtin->n_kernels; ++i)
           if (k.name == builtin->kernels[i].name) info = &builtin->kernels[i];
+      std::mt19937_64 noise(seed + 1);
+      std::uniform_real_distribution<double> offset(-1e-3, 1e-3);
       for (const State& s : states) {
-        const std::vector<double> in = kernel_inputs(d, k, s);
+        std::vector<double> in = kernel_inputs(d, k, s);
+        // The closure vanishes on consistent states: off them, its relative error means something.
+        if (k.name == "closure")
+          for (double& v : in) v += offset(noise);
         std::vector<double> expected, got, native(k.outputs.size());
         const Status reference = evaluate_symbolic(model, k, parameters, in, expected);
         const Status status = run_programs(programs, k, parameters, in, got);

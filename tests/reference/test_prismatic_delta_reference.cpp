@@ -534,10 +534,11 @@ TEST(Trajectory, FloatInstantiationAgreesWithDouble) {
     mechgen::TaskSample<double> sd{};
     ASSERT_TRUE(mechgen::constant_speed_sample(pf, static_cast<float>(u), 0.2f, sf));
     ASSERT_TRUE(mechgen::constant_speed_sample(pd, u, 0.2, sd));
-    for (int i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < 3; ++i) {
       EXPECT_NEAR(static_cast<double>(sf.position[i]), sd.position[i], 1e-6);
       EXPECT_NEAR(static_cast<double>(sf.velocity[i]), sd.velocity[i], 1e-5);
-      EXPECT_NEAR(static_cast<double>(sf.acceleration[i]), sd.acceleration[i], 1e-3 * (1 + std::abs(sd.acceleration[i])));
+      EXPECT_NEAR(static_cast<double>(sf.acceleration[i]), sd.acceleration[i],
+                  1e-3 * (1 + std::abs(sd.acceleration[i])));
     }
   }
 }

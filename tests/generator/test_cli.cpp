@@ -1,0 +1,166 @@
+// exam_: the mechgen command as a user drives it — CSV through eval (compiled and GiNaC
+// paths), --set for another geometry checked against the independent reference, exit codes,
+// located errors for broken models, and no file written when generation fails.
+#include "prismatic_delta_reference.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+/// Runs mechgen with `args` and `input` on stdin.
+Result mechgen(const std::string& args, const std::string& input = "") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mechgen_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "in.csv") << input; }
+  const std::string command = std::string("cd ") + MECHGEN_SOURCE_DIR + " && " + MECHGEN_EXECUTABLE + " " + args +
+                              " < " + (dir / "in.csv").string() + " > " + (dir / "out").string() + " 2> " +
+                              (dir / "err").string();
+  const int status = std::system(command.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream out(dir / "out"), err(dir / "err");
+  std::stringstream o, e;
+  o << out.rdbuf();
+  e << err.rdbuf();
+  r.out = o.str();
+  r.err = e.str();
+  return r;
+}
+
+std::vector<std::vector<std::string>> csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> row;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(f);
+    if (!line.empty() && line.back() == ',') row.push_back("");
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+const std::string model = "models/prismatic_delta.yaml";
+
+TEST(Cli, HelpAndUsage) {
+  const Result help = mechgen("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("usage: mechgen"), std::string::npos);
+  EXPECT_EQ(mechgen("").exit_code, 2);
+  const Result unknown = mechgen("frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown command 'frobnicate'"), std::string::npos);
+  EXPECT_EQ(mechgen("eval " + model + " no_such_kernel").exit_code, 2);
+}
+
+TEST(Cli, EvalInverseKinematicsForAnotherGeometryMatchesTheReference) {
+  // A geometry other than the default, checked against the hand-written eq. 6.
+  reference::prismatic_delta::Params p;
+  p.s_B = 0.3;
+  p.s_P = 0.06;
+  p.l = 0.25;
+  const std::vector<Eigen::Vector3d> points = {{0, 0, 0.05}, {0.05, -0.03, 0.02}, {-0.07, 0.04, 0.1}};
+  std::string input = "x,y,z,ignored\n";
+  for (const auto& x : points) input += std::to_string(x[0]) + "," + std::to_string(x[1]) + "," + std::to_string(x[2]) + ",9\n";
+  for (const std::string extra : {"", " --symbolic"}) {
+    const Result r = mechgen("eval " + model + " inverse_kinematics --set s_B=0.3 --set s_P=0.06 --set l=0.25" + extra, input);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto rows = csv(r.out);
+    ASSERT_EQ(rows.size(), points.size() + 1);
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"q1", "q2", "q3", "status"}));
+    for (size_t i = 0; i < points.size(); ++i) {
+      Eigen::Vector3d x(std::stod(std::to_string(points[i][0])), std::stod(std::to_string(points[i][1])),
+                        std::stod(std::to_string(points[i][2])));
+      Eigen::Vector3d q;
+      ASSERT_TRUE(reference::prismatic_delta::inverse_kinematics(p, x, q));
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::stod(rows[i + 1][k]), q[k], 1e-15) << extra;
+      EXPECT_EQ(rows[i + 1][3], "ok");
+    }
+  }
+}
+
+TEST(Cli, EvalForwardKinematicsReturnsToThePointWithin1e12Metres) {
+  const std::string set = " --set s_B=0.3 --set s_P=0.06 --set l=0.25";
+  const Result ik = mechgen("eval " + model + " inverse_kinematics" + set, "x,y,z\n0.031,-0.047,0.062\n");
+  ASSERT_EQ(ik.exit_code, 0) << ik.err;
+  const auto q = csv(ik.out)[1];
+  const Result fk = mechgen("eval " + model + " forward_kinematics" + set,
+                         "q1,q2,q3\n" + q[0] + "," + q[1] + "," + q[2] + "\n");
+  ASSERT_EQ(fk.exit_code, 0) << fk.err;
+  const auto x = csv(fk.out)[1];
+  EXPECT_NEAR(std::stod(x[0]), 0.031, 1e-12);
+  EXPECT_NEAR(std::stod(x[1]), -0.047, 1e-12);
+  EXPECT_NEAR(std::stod(x[2]), 0.062, 1e-12);
+}
+
+TEST(Cli, EvalReportsStatusesAndMissingColumns) {
+  const Result r = mechgen("eval " + model + " inverse_kinematics", "x,y,z\n0,0,0.05\n0.5,0,0.05\n");
+  EXPECT_EQ(r.exit_code, 1) << "a row that failed";
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][3], "ok");
+  EXPECT_EQ(rows[2], (std::vector<std::string>{"", "", "", "outside_workspace"}));
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  const Result missing = mechgen("eval " + model + " inverse_kinematics", "x,y\n0,0\n");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("no column 'z'"), std::string::npos) << missing.err;
+  const Result bad_set = mechgen("eval " + model + " inverse_kinematics --set nope=1", "x,y,z\n0,0,0\n");
+  EXPECT_EQ(bad_set.exit_code, 2);
+  EXPECT_NE(bad_set.err.find("no parameter 'nope'"), std::string::npos);
+}
+
+TEST(Cli, AModelFileThatIsNotBuiltInRunsThroughGinac) {
+  // A copy with another geometry: its hash differs from the compiled one, so eval must
+  // evaluate the symbolic kernels, and agree with the compiled kernels run with --set.
+  const std::filesystem::path copy = std::filesystem::temp_directory_path() / "mechgen_delta_copy.yaml";
+  std::ifstream in(std::string(MECHGEN_SOURCE_DIR) + "/" + model);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string from = "{name: l,      value: 0.218";
+  ASSERT_NE(yaml.find(from), std::string::npos);
+  yaml.replace(yaml.find(from), from.size(), "{name: l,      value: 0.25");
+  std::ofstream(copy) << yaml;
+  const std::string input = "x,y,z,x_d,y_d,z_d\n0.01,0.02,0.05,0.1,-0.2,0.3\n";
+  const Result symbolic = mechgen("eval " + copy.string() + " inverse_velocity", input);
+  const Result compiled = mechgen("eval " + model + " inverse_velocity --set l=0.25", input);
+  ASSERT_EQ(symbolic.exit_code, 0) << symbolic.err;
+  ASSERT_EQ(compiled.exit_code, 0) << compiled.err;
+  const auto a = csv(symbolic.out)[1], b = csv(compiled.out)[1];
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::stod(a[k]), std::stod(b[k]), 1e-12 * std::fabs(std::stod(b[k])));
+}
+
+TEST(Cli, BrokenModelsFailWithTheirLocationAndWriteNothing) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "mechgen_cli_generate";
+  std::filesystem::remove_all(out);
+  const Result r = mechgen("generate tests/models/broken/unknown_symbol.yaml -o " + out.string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("tests/models/broken/unknown_symbol.yaml:12:11: error: unknown symbol 'w'"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // A good model and a broken one together: nothing is written either.
+  const Result both = mechgen("generate " + model + " tests/models/broken/duplicate_name.yaml -o " + out.string());
+  EXPECT_EQ(both.exit_code, 3);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, CheckPassesOnTheBuiltInModel) {
+  const Result r = mechgen("check " + model + " --samples 20");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("inverse_kinematics"), std::string::npos);
+  EXPECT_NE(r.out.find("built in, same model file"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,108 @@
+// check_: the optimised program of random expressions evaluates to what GiNaC evaluates, and
+// the rewrites that make it cheap (shared signs, content pushed into powers, one reciprocal
+// per divisor) happen.
+#include "optimiser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+
+struct Fixture {
+  symbol a{"a"}, b{"b"}, x{"x"}, y{"y"};
+  std::vector<mechgen::Leaf> leaves{{a, "p.a", true, "", 0}, {b, "p.b", true, "", 0},
+                                    {x, "x", false, "in", 0}, {y, "y", false, "in", 1}};
+  mechgen::Program program(const std::vector<ex>& outputs) const {
+    mechgen::Kernel k;
+    for (const ex& e : outputs) k.outputs.push_back({"out", e, ""});
+    return mechgen::optimise(k, leaves);
+  }
+};
+
+ex random_expression(std::mt19937& rng, const std::vector<symbol>& s, int depth) {
+  std::uniform_int_distribution<int> pick(0, depth <= 0 ? 1 : 7);
+  std::uniform_int_distribution<int> which(0, static_cast<int>(s.size()) - 1);
+  std::uniform_int_distribution<int> small(-3, 3);
+  switch (pick(rng)) {
+    case 0: return s[which(rng)];
+    case 1: return GiNaC::numeric(small(rng) == 0 ? 2 : small(rng), 2) * s[which(rng)];
+    case 2: return random_expression(rng, s, depth - 1) + random_expression(rng, s, depth - 1);
+    case 3: return random_expression(rng, s, depth - 1) - random_expression(rng, s, depth - 1);
+    case 4: return random_expression(rng, s, depth - 1) * random_expression(rng, s, depth - 1);
+    case 5: return GiNaC::pow(random_expression(rng, s, depth - 1), 2 + which(rng) % 3) / 4;
+    case 6: return GiNaC::sqrt(GiNaC::pow(random_expression(rng, s, depth - 1), 2) + 1) / 3;
+    default: return random_expression(rng, s, depth - 1) / (GiNaC::pow(random_expression(rng, s, depth - 1), 2) + 2);
+  }
+}
+
+TEST(Optimiser, RandomExpressionsEvaluateLikeGinac) {
+  Fixture f;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> value(-1.5, 1.5);
+  const std::vector<symbol> symbols{f.a, f.b, f.x, f.y};
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<ex> outputs;
+    for (int k = 0; k < 3; ++k) outputs.push_back(random_expression(rng, symbols, 4));
+    const mechgen::Program p = f.program(outputs);
+    const std::vector<double> at{value(rng), value(rng), value(rng), value(rng)};
+    const std::vector<double> got = p.evaluate(at);
+    GiNaC::exmap values{{f.a, at[0]}, {f.b, at[1]}, {f.x, at[2]}, {f.y, at[3]}};
+    for (size_t k = 0; k < outputs.size(); ++k) {
+      const double want = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(outputs[k].subs(values))).to_double();
+      EXPECT_NEAR(got[k], want, 1e-12 * (1 + std::fabs(want))) << "trial " << trial << ": " << outputs[k];
+    }
+  }
+}
+
+TEST(Optimiser, OppositeDifferencesShareOneNode) {
+  Fixture f;
+  const mechgen::Program p = f.program({f.x - f.y, f.y - f.x});
+  EXPECT_EQ(p.count().add, 2) << "x − y once, and its negation";
+  // a(x − y) + b(y − x): one difference, two products, one subtraction (not three adds)
+  const mechgen::Program q = f.program({(f.x - f.y) * f.a + (f.y - f.x) * f.b});
+  EXPECT_EQ(q.count().add, 2);
+  EXPECT_EQ(q.count().mul, 2);
+}
+
+TEST(Optimiser, ContentGoesBackIntoPowers) {
+  Fixture f;
+  // GiNaC writes (x + a/2)² as ¼(2x + a)²: printed as is, that is two extra multiplications.
+  const ex e = GiNaC::pow(f.x + f.a / 2, 2);
+  const mechgen::Program p = f.program({e});
+  EXPECT_EQ(p.count().mul, 2) << "a/2 and the square";
+  EXPECT_EQ(p.count().add, 1);
+}
+
+TEST(Optimiser, OneReciprocalPerDivisor) {
+  Fixture f;
+  const ex d = f.x * f.x + f.y;
+  const mechgen::Program p = f.program({f.a / d, f.b / d, (f.a + f.b) / d});
+  EXPECT_EQ(p.count().div, 1);
+  const mechgen::Program single = f.program({f.a / d});
+  EXPECT_EQ(single.count().div, 1);
+  EXPECT_EQ(single.count().mul, 1);
+}
+
+TEST(Optimiser, ParameterOnlyPartsOfSumsAreShared) {
+  Fixture f;
+  // x + (a − b)/2 and y − (a − b)/2 share a − b and (a − b)/2.
+  const mechgen::Program p = f.program({GiNaC::pow(f.x + f.a / 2 - f.b / 2, 2), f.y - f.a / 2 + f.b / 2});
+  EXPECT_EQ(p.count().add, 3) << "a − b, x + h, y − h";
+  EXPECT_EQ(p.count().mul, 2) << "h = ½(a − b), the square";
+}
+
+TEST(Optimiser, IntegerPowersAreProductsAndHalvesAreRoots) {
+  Fixture f;
+  const mechgen::Program p = f.program({GiNaC::pow(f.x, 4), GiNaC::sqrt(f.y), GiNaC::pow(f.y, GiNaC::numeric(-1, 2))});
+  EXPECT_EQ(p.count().mul, 2) << "x² and (x²)²";
+  EXPECT_EQ(p.count().sqrt, 1);
+  EXPECT_EQ(p.count().div, 1);
+  EXPECT_EQ(p.count().other, 0) << "no pow() call";
+}
+
+}  // namespace
