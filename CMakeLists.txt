@@ -18,6 +18,8 @@ add_compile_options(-Wall -Wextra -Werror)
 if(MECHGEN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # every executable carries the leak suppressions for CLN's static caches
+  link_libraries($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:mechgen_lsan_suppressions>)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -27,6 +29,10 @@ find_package(yaml-cpp REQUIRED)
 # The header-only runtime the emitted kernels include (<mechgen/...>).
 add_library(mechgen_runtime INTERFACE)
 target_include_directories(mechgen_runtime INTERFACE ${PROJECT_SOURCE_DIR}/runtime)
+
+if(MECHGEN_SANITIZE)
+  add_library(mechgen_lsan_suppressions OBJECT tests/support/lsan_suppressions.cpp)
+endif()
 
 add_subdirectory(generator)
 

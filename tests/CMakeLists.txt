@@ -39,3 +39,14 @@ add_dependencies(test_cli mechgen)
 add_test(NAME regeneration_is_byte_identical
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/regenerated -P ${CMAKE_CURRENT_SOURCE_DIR}/regeneration.cmake)
+
+# The kernels cross-compiled for a Cortex-M4F and run in QEMU (mps2-an386), compared with
+# the host; plus the symbol checks of kernels-only images (tests/embedded/README.md).
+option(MECHGEN_EMBEDDED_TESTS "Cross-compile the kernels and run them in QEMU" ON)
+if(MECHGEN_EMBEDDED_TESTS AND MECHGEN_MODELS)
+  string(REPLACE ";" "," models "${MECHGEN_MODELS}")
+  add_test(NAME embedded_qemu
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/embedded/ctest_entry.sh $<TARGET_FILE:mechgen>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/embedded ${models})
+  set_tests_properties(embedded_qemu PROPERTIES TIMEOUT 900 LABELS embedded)
+endif()

@@ -22,6 +22,7 @@ struct UsageError : std::runtime_error {
 int generate(const std::vector<std::string>& args);
 int check(const std::vector<std::string>& args);
 int eval(const std::vector<std::string>& args);
+int sample(const std::vector<std::string>& args);
 
 /// The models compiled into this executable (from generated/), by name.
 const mechgen_model_info* builtin_model(const std::string& name);

@@ -21,6 +21,9 @@ commands:
       read CSV with a header from stdin (columns named after the kernel's inputs), write
       CSV to stdout: the outputs (%.17g) and a final status column. Built-in models run
       the compiled kernels; other model files (or --symbolic) run GiNaC numerics.
+  sample MODEL [--kernel KERNEL] [--count N] [--seed S] [--set NAME=VALUE]...
+      seeded random consistent states as CSV: the kernel's inputs, or every coordinate,
+      rate and acceleration (test vectors for firmware and for eval)
   help                  this text
   version               the generator's and GiNaC's versions
 
@@ -50,6 +53,7 @@ int main(int argc, char** argv) {
     if (command == "generate") return mechgen::cli::generate(args);
     if (command == "check") return mechgen::cli::check(args);
     if (command == "eval") return mechgen::cli::eval(args);
+    if (command == "sample") return mechgen::cli::sample(args);
     throw mechgen::cli::UsageError("unknown command '" + command + "'");
   } catch (const mechgen::cli::UsageError& error) {
     std::cerr << "mechgen: " << error.what() << " (see mechgen --help)\n";

@@ -21,12 +21,9 @@ import argparse
 import os
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mechgen_elf as me  # noqa: E402
-
-
-def describe_chain(img, parent, name):
-    return " -> ".join(img.demangle(n) for n in me.Image.chain(parent, name))
 
 
 def check_image(img, baseline, kernels, model, scalar):
@@ -38,23 +35,39 @@ def check_image(img, baseline, kernels, model, scalar):
     missing = [r for r in roots if r not in img.functions]
     reach = {r: img.reachable(r) for r in roots if r in img.functions}
 
-    def who_needs(sym):
-        hits = [(r, describe_chain(img, p, sym)) for r, p in reach.items() if sym in p]
-        return hits or [("?", "(not reached from a kernel's code: a data or address reference)")]
-
-    offending = []
-    for sym in sorted(names):
+    def category(sym):
         for pat, what in me.FORBIDDEN:
             if pat.search(sym):
-                offending.append((sym, what))
-                break
-        else:
-            if scalar == "f" and me.DOUBLE_HELPER.search(sym):
-                offending.append((sym, "double-precision arithmetic in a float kernel"))
-    for sym, what in offending:
-        for root, chain in who_needs(sym):
-            violations.append("%s %s: `%s` (%s) needed by %s: %s" % (
-                model, "float" if scalar == "f" else "double", img.demangle(sym), what, root, chain))
+                return what
+        if scalar == "f" and me.DOUBLE_HELPER.search(sym):
+            return "double-precision arithmetic in a float kernel"
+        return None
+
+    typ = "float" if scalar == "f" else "double"
+    attributed = set()
+    kernel_of = dict(zip(roots, kernels))
+    for root, parent in reach.items():
+        by_cat = {}
+        for sym in parent:
+            cat = category(sym)
+            if cat is None:
+                continue
+            attributed.add(sym)
+            chain = me.Image.chain(parent, sym)
+            via = chain[1] if len(chain) > 1 else sym
+            cur = by_cat.setdefault(cat, {})
+            if via not in cur or len(chain) < len(cur[via]):
+                cur[via] = chain
+        for cat, vias in sorted(by_cat.items()):
+            example = min(vias.values(), key=len)
+            violations.append("%s/%s %s: %s, through %s; e.g. %s" % (
+                model, kernel_of[root], typ, cat, ", ".join(sorted(img.demangle(v) for v in vias)),
+                " -> ".join(img.demangle(n) for n in example)))
+    stray = sorted(sym for sym in names if category(sym) and sym not in attributed)
+    if stray and not violations:
+        violations.append("%s %s: the image holds %s, not reached from any kernel's code (data or address "
+                          "reference?)" % (model, typ, ", ".join(img.demangle(x) for x in stray)))
+
     state = sorted(sym for sym in names - base if me.MUTABLE_STATE_HINT.match(sym))
     if state:
         users = sorted(set(r for r, p in reach.items() for sym in state if sym in p))
@@ -71,11 +84,12 @@ def check_image(img, baseline, kernels, model, scalar):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--build-dir", required=True, help="cross build directory (has embedded_manifest.json)")
-    ap.add_argument("--cc", default=os.environ.get("CC", "cc"), help="host C compiler for the X-macro")
+    ap.add_argument("--cc", help="C preprocessor driver for the X-macro (default: the cross gcc)")
     args = ap.parse_args()
 
     man = me.load_manifest(args.build_dir)
     prefix = man["cross_prefix"]
+    args.cc = args.cc or prefix + "gcc"
     baseline = me.Image(man["baseline_image"], prefix)
     failures, n_checked = 0, 0
     for m in man["models"]:

@@ -134,8 +134,10 @@ def main():
         failures.append("target: no 'MECHGEN_EMBEDDED BEGIN' line: the image did not start or print "
                         "(last output line: %r)" % (raw[-1] if raw else ""))
     elif not ended:
-        failures.append("target: output ends before 'MECHGEN_EMBEDDED END' (crash, hang or timeout; "
-                        "last line: %r)" % (raw[-1] if raw else ""))
+        last_k = next((l for l in reversed(raw) if l.startswith("K ")), None)
+        failures.append("target: output ends before 'MECHGEN_EMBEDDED END' (crash, hang or timeout) %s; "
+                        "last line: %r" % ("in or after kernel %s" % "/".join(last_k.split()[1:3]) if last_k
+                                           else "before the first kernel", raw[-1] if raw else ""))
 
     for key in kernels:
         if key not in tkernels:
@@ -167,7 +169,8 @@ def main():
                     model, kernel, "double" if scalar == "d" else "float", row, msg,
                     " ".join("%s=%s" % (n, v) for n, v in zip(names, ins))))
 
-        for row in range(info["rows"]):
+        started = (model, kernel) in tkernels
+        for row in range(info["rows"] if started else 0):
             if (model, kernel, row) not in host:
                 failures.append("%s/%s row %d: no host result" % (model, kernel, row))
                 continue

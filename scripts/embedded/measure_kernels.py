@@ -12,12 +12,13 @@ and double, from the kernels-only images (minimal startup + the model, --gc-sect
                   wrote them, else from each library function's prologue)
   stack run       deepest stack seen on QEMU over the input rows (stack painting; only the paths
                   those rows took)
-  insns           instructions in the kernel function (objdump -d)
-  cycles body     static Cortex-M4F cycles of one pass over those instructions (TRM timings below)
-  calls           the kernel's direct calls (xN = call sites)
-  cycles est.     cycles body + each call: soft-float helpers at the assumed costs below, functions
-                  of the model's own translation unit by the same static sum; calls into libm/libc
-                  are not estimated ('+ N lib' says how many there are: see 'executed')
+  insns           instructions of the kernel's own code: its C-ABI function and the functions of
+                  the model's translation unit it calls (templates not inlined), each once
+  cycles own      static Cortex-M4F cycles of that code, each function once per call site (TRM
+                  timings below); a loop counts once ('loop' marks kernels with one)
+  lib calls       library calls per kernel call (xN: N times): soft-float helpers, libm, libc
+  cycles est.     cycles own + the soft-float helpers at the assumed costs below; libm/libc calls
+                  have no cost here ('+ N lib' says how many: see 'executed')
   executed        instructions the call really executed on QEMU (-icount, SysTick), mean and max
                   over the input rows, library code included; rows a kernel does not run show '-'
 
@@ -32,6 +33,7 @@ import subprocess
 import sys
 from collections import defaultdict
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mechgen_elf as me  # noqa: E402
 
@@ -79,8 +81,12 @@ def short_call(img, name):
     if name.startswith("__aeabi_"):
         return name[len("__aeabi_"):]
     d = img.demangle(name)
-    d = re.sub(r"\(.*\)$", "", d)
-    return d if len(d) <= 40 else d[:37] + "..."
+    prev = None
+    while prev != d:  # drop template arguments, innermost first
+        prev, d = d, re.sub(r"<[^<>]*>", "", d)
+    d = d.replace("(anonymous namespace)", "")
+    d = d.split("(")[0].split()[-1] if d.split("(")[0].split() else d
+    return d.split("::")[-1] + (".part" if ".part." in name else "")
 
 
 def reach_bytes(img, root, baseline_names):
@@ -100,11 +106,12 @@ def main():
     ap.add_argument("--build-dir", required=True)
     ap.add_argument("--qemu-output", help="output of the QEMU run (for the 'stack run' column)")
     ap.add_argument("--no-qemu", action="store_true", help="skip the -icount run ('executed' column)")
-    ap.add_argument("--cc", default=os.environ.get("CC", "cc"))
+    ap.add_argument("--cc", help="C preprocessor driver for the X-macro (default: the cross gcc)")
     args = ap.parse_args()
 
     man = me.load_manifest(args.build_dir)
     prefix = man["cross_prefix"]
+    args.cc = args.cc or prefix + "gcc"
     baseline = me.Image(man["baseline_image"], prefix)
     baseline_names = set(baseline.alias.get(n, n) for n in baseline.symbols)
     stack_run = run_stack(args.qemu_output)
@@ -113,7 +120,7 @@ def main():
     out = []
     out.append("## Kernel costs on Cortex-M4F (arm-none-eabi-gcc -Os, FPv4-SP hard-float)\n")
     out.append("| model | kernel | type | flash fn [B] | flash total [B] | stack own [B] | stack max [B] | "
-               "stack run [B] | insns | cycles body | calls | cycles est. | executed (mean / max) |")
+               "stack run [B] | insns | cycles own | lib calls | cycles est. | executed (mean / max) |")
     out.append("|---|---|---|--:|--:|--:|--:|--:|--:|--:|---|--:|--:|")
     totals = []
     for m in man["models"]:
@@ -133,21 +140,22 @@ def main():
                     continue
                 f = img.functions[fn]
                 smax, _, snotes = img.max_stack(fn, su)
-                cyc, calls, uncounted, cnotes = img.estimate_cycles(fn, own_code)
+                est = img.estimate_cycles(fn, own_code)
                 calls_txt = " ".join("%s%s" % (short_call(img, c), "x%d" % n if n > 1 else "")
-                                     for c, n in sorted(calls.items(), key=lambda x: (-x[1], x[0]))) or "-"
+                                     for c, n in sorted(est["libcalls"].items(), key=lambda x: (-x[1], x[0])))
                 ex = "-"
                 if executed is not None and (m["name"], k, s) in executed:
                     v = executed[(m["name"], k, s)]
                     ex = "%.0f / %.0f" % (sum(v) / len(v), max(v))
                 srun = stack_run.get((m["name"], k, s))
-                out.append("| %s | %s | %s | %d | %d | %s | %d%s | %s | %d | %d | %s | %d%s | %s |" % (
+                n_unc = sum(est["uncounted"].values())
+                out.append("| %s | %s | %s | %d | %d | %s | %d%s | %s | %d | %d%s | %s | %d%s | %s |" % (
                     m["name"], k, "float" if s == "f" else "double", f.size,
                     reach_bytes(img, fn, baseline_names), su.get(fn, "?"), smax,
-                    " (%s)" % ", ".join(n for n in snotes) if snotes else "",
-                    srun if srun is not None else "-", img.instruction_count(fn), img.static_cycles(fn),
-                    calls_txt, cyc, (" + %d lib" % sum(uncounted.values()) if uncounted else "") +
-                    (" (%s)" % "; ".join(cnotes) if cnotes else ""), ex))
+                    " (%s)" % ", ".join(snotes) if snotes else "",
+                    srun if srun is not None else "-", est["insns"], est["own_cycles"],
+                    " (loop)" if est["loops"] else "", calls_txt or "-", est["cycles"],
+                    " + %d lib" % n_unc if n_unc else "", ex))
     out.append("")
     out.append("| model | type | kernels-only image: flash over the startup [B] | RAM (.data+.bss) [B] |")
     out.append("|---|---|--:|--:|")

@@ -84,8 +84,6 @@ def load_manifest(build_dir):
     path = os.path.join(build_dir, "embedded_manifest.json")
     with open(path) as f:
         man = json.load(f)
-    for m in man["models"]:
-        m["kernels_only"].pop("_", None)
     return man
 
 
@@ -108,7 +106,25 @@ class Function:
         self.calls = Counter()   # callee name -> number of call sites (BL/BLX/tail B)
         self.refs = set()        # symbols whose address the function loads (literal pool words)
         self.indirect = 0        # BLX/BX through a register other than LR
-        self.backward_branches = 0
+        self.back_targets = []   # targets of backward branches inside the function
+        self.falls_into = None   # the next function, when this one's code runs on into it
+
+    @property
+    def backward_branches(self):
+        """Backward branches that form loops: not those that jump back to a shared epilogue."""
+        n = 0
+        for t in self.back_targets:
+            seq = [(m, o) for a, m, o in self.insns if a >= t][:4]
+            epilogue = False
+            for mnem, ops in seq:
+                b = _strip_cond(_base_mnemonic(mnem))[0]
+                if _is_pop_pc(b, ops) or (b == "bx" and ops.strip() == "lr"):
+                    epilogue = True
+                    break
+                if b not in ("pop", "vpop", "add", "mov", "movs", "ldr", "ldmia", "ldm"):
+                    break
+            n += 0 if epilogue else 1
+        return n
 
 
 class Image:
@@ -208,7 +224,7 @@ class Image:
                 continue
             addr, mnem, ops = int(m.group(1), 16), m.group(2), (m.group(3) or "")
             ops = ops.split("\t@")[0].split(" @ ")[0].strip()
-            if addr >= cur.addr + cur.size:
+            if cur.size > 0 and addr >= cur.addr + cur.size:
                 continue
             cur.insns.append((addr, mnem, ops))
             base, _ = _strip_cond(_base_mnemonic(mnem))
@@ -230,11 +246,28 @@ class Image:
                     if tname is not None and tname != cur.name:
                         cur.calls[tname] += 1
                     elif cur.addr <= taddr < addr:
-                        cur.backward_branches += 1
+                        cur.back_targets.append(taddr)
                 elif base in ("blx",):
                     cur.indirect += 1
             elif base == "bx" and ops.strip() != "lr":
                 cur.indirect += 1
+
+        # A function whose code runs on into the next symbol (libgcc's __aeabi_dsub flips a sign
+        # and falls into __aeabi_dadd) calls it, as far as stack and reach are concerned.
+        starts = sorted((f.addr, f.name) for f in self.functions.values())
+        for i, (addr, name) in enumerate(starts):
+            f = self.functions[name]
+            code = [(a, m, o) for a, m, o in f.insns if not m.startswith(".") and m != "nop"]
+            if not code or i + 1 >= len(starts):
+                continue
+            _, mnem, ops = code[-1]
+            b, cond = _strip_cond(_base_mnemonic(mnem))
+            ends = (b in ("b", "bx") and not cond) or _is_pop_pc(b, ops) or \
+                (b.startswith("ldr") and ops.replace(" ", "").startswith("pc,"))
+            nxt_addr, nxt = starts[i + 1]
+            if not ends and code[-1][0] < nxt_addr and nxt_addr - code[-1][0] <= 4:
+                f.calls[nxt] += 0  # an edge without a call site
+                f.falls_into = nxt
 
     # -- call graph ---------------------------------------------------------------------------
     def reachable(self, root, include_refs=True):
@@ -290,7 +323,7 @@ class Image:
                 if epi_start is None:
                     epi_start = depth
                 depth += n
-                if b == "pop" and "pc" in ops:
+                if _is_pop_pc(b, ops):
                     depth = epi_start
                     epi_start = None
         return best
@@ -340,37 +373,47 @@ class Image:
         return total
 
     def estimate_cycles(self, root, own_code=()):
-        """(cycles, calls, uncounted, notes) of one call of root: its static cycles, plus for each
-        call site the callee's cost: LIBCALL_CYCLES for soft-float helpers; for callees in own_code
-        (functions of the model's translation unit, e.g. a template the compiler did not inline)
-        their own estimate, recursively. Calls to anything else (libm, libc) are not counted; they
-        are returned in `uncounted` (name -> call sites). Branches and loops count once."""
-        memo = {}
-        uncounted = Counter()
+        """Static cost of one call of root. Its "own code" is root plus the functions of own_code
+        (the model's translation unit, e.g. templates the compiler did not inline) it calls,
+        transitively. Returns a dict:
+          own_cycles   static cycles of the own code, each function once per call site
+          cycles       own_cycles + soft-float helpers at LIBCALL_CYCLES
+          insns        instructions of the own code, each function once
+          libcalls     Counter of library calls made by the own code (per call, with multiplicity)
+          uncounted    the part of libcalls with no assumed cost (libm, libc)
+          loops        number of own-code functions with a loop (each loop counted once)
+        """
+        libcalls = Counter()
+        seen = set()
+        loops = [0]
         notes = set()
 
-        def visit(n, onpath, sites):
-            if n in LIBCALL_CYCLES:
-                return LIBCALL_CYCLES[n]
-            if n != root and n not in own_code:
-                uncounted[n] += sites
-                return 0
+        def visit(n, onpath, mult):
             if n in onpath:
                 notes.add("recursion")
                 return 0
             f = self.functions.get(n)
             if f is None:
                 return 0
-            if f.backward_branches:
-                notes.add("loop counted once" if n == root else "loop in %s counted once" % self.demangle(n))
+            if n not in seen:
+                seen.add(n)
+                loops[0] += 1 if f.backward_branches else 0
             c = self.static_cycles(n)
             for callee, k in f.calls.items():
-                c += k * visit(callee, onpath | {n}, k)
+                if k == 0:
+                    continue
+                if callee in own_code and callee not in LIBCALL_CYCLES:
+                    c += k * visit(callee, onpath | {n}, mult * k)
+                else:
+                    libcalls[callee] += k * mult
             return c
 
-        f = self.functions.get(root)
-        calls = Counter(f.calls) if f is not None else Counter()
-        return visit(root, frozenset(), 1), calls, uncounted, sorted(notes)
+        own = visit(root, frozenset(), 1)
+        soft = sum(LIBCALL_CYCLES[n] * k for n, k in libcalls.items() if n in LIBCALL_CYCLES)
+        return {"own_cycles": own, "cycles": own + soft,
+                "insns": sum(self.instruction_count(n) for n in seen), "libcalls": libcalls,
+                "uncounted": Counter({n: k for n, k in libcalls.items() if n not in LIBCALL_CYCLES}),
+                "loops": loops[0], "notes": sorted(notes)}
 
     def instruction_count(self, name):
         f = self.functions.get(name)
@@ -398,7 +441,8 @@ def read_su_frames(object_dir):
             if fn.endswith(".ci"):
                 with open(os.path.join(root, fn)) as f:
                     for m in node.finditer(f.read()):
-                        frames[m.group(1)] = int(m.group(2))
+                        # local functions are titled "<file>:<mangled name>"
+                        frames[m.group(1).rsplit(":", 1)[-1]] = int(m.group(2))
     return frames
 
 
@@ -456,6 +500,12 @@ def _sp_delta(b, ops):
         return _reglist_bytes(ops)
     if b in ("ldmia", "ldm", "ldmfd") and o.startswith("sp!"):
         return -_reglist_bytes(ops)
+    m = re.search(r"\[sp,#-(\d+)\]!$", o)
+    if m and (b.startswith("str") or b in ("vstr", "vstmdb")):
+        return int(m.group(1))                     # str lr, [sp, #-8]!
+    m = re.search(r"\[sp\],#(\d+)$", o)
+    if m and (b.startswith("ldr") or b == "vldr"):
+        return -int(m.group(1))                    # ldr pc, [sp], #8
     if b in ("sub", "subw") and (o.startswith("sp,#") or o.startswith("sp,sp,#")):
         return int(o.split("#")[1], 0)
     if b in ("add", "addw") and (o.startswith("sp,#") or o.startswith("sp,sp,#")):
@@ -463,10 +513,16 @@ def _sp_delta(b, ops):
     return None
 
 
+def _is_pop_pc(b, ops):
+    """POP {..., pc} or LDMIA sp!, {..., pc}: a return."""
+    o = ops.replace(" ", "")
+    return "pc" in o and (b == "pop" or (b in ("ldm", "ldmia", "ldmfd") and o.startswith("sp!")))
+
+
 def _is_return(b, ops, f, image):
     if b == "bx" and ops.strip() == "lr":
         return True
-    if b == "pop" and "pc" in ops:
+    if _is_pop_pc(b, ops):
         return True
     if b == "b":
         t = re.match(r"^([0-9a-f]+) <([^>+]+)>", ops.strip())
@@ -489,10 +545,10 @@ def _insn_cycles(mnem, ops, prev_single_ls):
         return 1 + P_REFILL // 2, False
     if b in ("bl", "blx", "bx"):
         return 1 + P_REFILL, False
-    if b in ("push", "stmdb", "stm", "stmia", "ldm", "ldmia", "ldmdb"):
-        return 1 + _reglist_count(ops), False
-    if b == "pop":
+    if b in ("pop", "ldm", "ldmia", "ldmfd", "ldmdb"):
         return 1 + _reglist_count(ops) + (P_REFILL if "pc" in ops else 0), False
+    if b in ("push", "stmdb", "stm", "stmia"):
+        return 1 + _reglist_count(ops), False
     if b in ("ldrd", "strd"):
         return 3, False
     if b.startswith("ldr") or b.startswith("str"):

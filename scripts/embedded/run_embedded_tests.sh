@@ -6,6 +6,7 @@
 #       [--states-dir DIR]       input rows, DIR/<model>/<kernel>.csv   (<repo>/tests/embedded/states)
 #       [--tolerances FILE]      per-kernel tolerances          (<repo>/tests/embedded/tolerances.cfg)
 #       [--allow-missing-states] run only the kernels that have a state table
+#       [--max-rows N]           use at most the first N rows of each table (all)
 #       [--measure]              also print the per-kernel cost table (Markdown) and keep it in
 #                                <dir>/kernel_costs.md
 #       [--skip-if-missing]      exit 77 (CTest SKIP_RETURN_CODE) when the cross toolchain or QEMU
@@ -22,7 +23,7 @@ set -u -o pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 harness="$(cd "$here/../../tests/embedded" && pwd)"
 
-repo="" build="" models="" states="" tolerances="" allow_missing=0 measure=0 skip_missing=0
+repo="" build="" models="" states="" tolerances="" allow_missing=0 measure=0 skip_missing=0 max_rows=""
 qemu_timeout=60 jobs="$(nproc 2>/dev/null || echo 2)"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -32,6 +33,7 @@ while [ $# -gt 0 ]; do
     --states-dir) states="$2"; shift 2 ;;
     --tolerances) tolerances="$2"; shift 2 ;;
     --allow-missing-states) allow_missing=1; shift ;;
+    --max-rows) max_rows="$2"; shift 2 ;;
     --measure) measure=1; shift ;;
     --skip-if-missing) skip_missing=1; shift ;;
     --qemu-timeout) qemu_timeout="$2"; shift 2 ;;
@@ -82,6 +84,7 @@ if cmake -S "$harness/host" -B "$build/host" -DMECHGEN_REPO_ROOT="$repo" -DMECHG
    cmake --build "$build/host" -j "$jobs" >"$build/host-build.log" 2>&1; then
   extra=()
   [ "$allow_missing" = 1 ] && extra+=(--allow-missing-states)
+  [ -n "$max_rows" ] && extra+=(--max-rows "$max_rows")
   if "$build/host/mechgen_embedded_host" --states-dir "$states" --out-inputs "$build/inputs.c" \
        --out-expected "$build/host_results.txt" "${extra[@]}"; then
     host_ok=1
@@ -124,12 +127,11 @@ if [ "$target_ok" = 1 ]; then
 
   # ---- 4. the run ------------------------------------------------------------------------
   step "4/6 QEMU run (mps2-an386)"
-  start=$(date +%s.%N)
+  start=$(date +%s%N)
   qemu >"$build/qemu_output.txt" 2>&1
   rc=$?
-  end=$(date +%s.%N)
-  printf 'QEMU exit status %d after %.2f s; %d result lines in %s\n' "$rc" "$(echo "$end - $start" | bc 2>/dev/null || echo 0)" \
-    "$(grep -c '^R ' "$build/qemu_output.txt")" "$build/qemu_output.txt"
+  ms=$(( ($(date +%s%N) - start) / 1000000 ))
+  echo "QEMU exit status $rc after ${ms} ms; $(grep -c '^R ' "$build/qemu_output.txt") result lines in $build/qemu_output.txt"
   if [ "$rc" != 0 ]; then
     tail -15 "$build/qemu_output.txt"
     [ "$rc" = 124 ] && fail "QEMU timed out after ${qemu_timeout}s" || fail "QEMU run exited $rc"

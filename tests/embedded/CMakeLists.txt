@@ -125,16 +125,15 @@ foreach(MODEL IN LISTS MECHGEN_MODELS)
     configure_file(target/keep_table.c.in "${keep}" @ONLY)
     mechgen_embedded_add_kernels_only_image(kernels_only_${MODEL}_${SUFFIX}.elf
       SOURCES "${keep}" OBJECTS mechgen_model_${MODEL})
-    string(APPEND images "\"${SUFFIX}\": \"$<TARGET_FILE:kernels_only_${MODEL}_${SUFFIX}.elf>\", ")
+    list(APPEND images "\"${SUFFIX}\": \"$<TARGET_FILE:kernels_only_${MODEL}_${SUFFIX}.elf>\"")
   endforeach()
-  string(APPEND manifest_models
-    "    {\"name\": \"${MODEL}\", \"header\": \"${MECHGEN_REPO_ROOT}/generated/${MODEL}/mechgen_${MODEL}.h\",\n"
-    "     \"object_dir\": \"${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/mechgen_model_${MODEL}.dir\",\n"
-    "     \"kernels_only\": {${images}\"_\": \"\"}},\n")
+  list(JOIN images ", " images)
+  list(APPEND manifest_models
+    "    {\"name\": \"${MODEL}\", \"header\": \"${MECHGEN_REPO_ROOT}/generated/${MODEL}/mechgen_${MODEL}.h\",\n     \"object_dir\": \"${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/mechgen_model_${MODEL}.dir\",\n     \"kernels_only\": {${images}}}")
 endforeach()
 
 # ---- manifest for the scripts -------------------------------------------------------------------
-string(REGEX REPLACE ",\n$" "\n" manifest_models "${manifest_models}")
+list(JOIN manifest_models ",\n" manifest_models)
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_manifest.json" CONTENT
 "{
   \"repo_root\": \"${MECHGEN_REPO_ROOT}\",
@@ -143,7 +142,8 @@ file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_manifest.json" CONTEN
   \"baseline_image\": \"$<TARGET_FILE:kernels_only_baseline.elf>\",
   \"include_dirs\": [\"${MECHGEN_REPO_ROOT}/runtime\", \"${MECHGEN_REPO_ROOT}/generated\"],
   \"models\": [
-${manifest_models}  ]
+${manifest_models}
+  ]
 }
 ")
 

@@ -92,15 +92,24 @@ static void end_line(void) {
   flush();
 }
 
-static void error_line(const char* model, const char* kernel, const char* what) {
+/* E <model> <kernel> [row <r>]: <what>; row < 0: not about one row. */
+static void error_line_row(const char* model, const char* kernel, int row, const char* what) {
   put_str("E ");
   put_str(model);
   put_char(' ');
   put_str(kernel);
+  if (row >= 0) {
+    put_str(" row ");
+    put_int(row);
+  }
   put_str(": ");
   put_str(what);
   end_line();
   ++n_errors;
+}
+
+static void error_line(const char* model, const char* kernel, const char* what) {
+  error_line_row(model, kernel, -1, what);
 }
 
 /* ---- calling a kernel with the stack painted --------------------------------------------- */
@@ -325,7 +334,10 @@ static void run_kernel(const mechgen_embedded_model* m, const mechgen_embedded_k
     for (unsigned i = k->n_out; i < k->n_out + MECHGEN_EMBEDDED_GUARD; ++i) {
       bits_d b;
       b.v = out_d[i];
-      if (b.u != MECHGEN_EMBEDDED_GUARD_D) error_line(m->name, k->name, "double kernel wrote past out[N_OUT-1]");
+      if (b.u != MECHGEN_EMBEDDED_GUARD_D) {
+        error_line_row(m->name, k->name, (int)r, "double kernel wrote past out[N_OUT-1]");
+        break;
+      }
     }
   }
   stack_line(m->name, k->name, 'd', max_d);
@@ -356,7 +368,10 @@ static void run_kernel(const mechgen_embedded_model* m, const mechgen_embedded_k
     for (unsigned i = k->n_out; i < k->n_out + MECHGEN_EMBEDDED_GUARD; ++i) {
       bits_f b;
       b.v = out_f[i];
-      if (b.u != MECHGEN_EMBEDDED_GUARD_F) error_line(m->name, k->name, "float kernel wrote past out[N_OUT-1]");
+      if (b.u != MECHGEN_EMBEDDED_GUARD_F) {
+        error_line_row(m->name, k->name, (int)r, "float kernel wrote past out[N_OUT-1]");
+        break;
+      }
     }
   }
   stack_line(m->name, k->name, 'f', max_f);

@@ -1,0 +1,76 @@
+// mechgen sample: seeded random consistent states of a model as CSV — test vectors for a
+// kernel (its inputs, in its order) or whole states (every coordinate, rate, acceleration).
+#include "../loader.hpp"
+#include "../sampling.hpp"
+#include "cli.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+namespace mechgen::cli {
+
+int sample(const std::vector<std::string>& args) {
+  std::vector<std::string> positional, assignments;
+  std::string kernel_name;
+  int count = 10;
+  unsigned long long seed = 1;
+  for (size_t i = 0; i < args.size(); ++i) {
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
+      return args[++i];
+    };
+    if (args[i] == "--kernel") kernel_name = value();
+    else if (args[i] == "--count") count = std::atoi(value().c_str());
+    else if (args[i] == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
+    else if (args[i] == "--set") assignments.push_back(value());
+    else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
+    else positional.push_back(args[i]);
+  }
+  if (positional.size() != 1) throw UsageError("sample needs one MODEL");
+  if (count < 1) throw UsageError("--count must be at least 1");
+  const Model model = load_model(positional[0]);
+  const Derivation d = derive(model);
+  const std::vector<double> parameters = parameters_with(model, assignments);
+  const Kernel* kernel = nullptr;
+  if (!kernel_name.empty() && !(kernel = find_kernel(d, kernel_name)))
+    throw UsageError("the model has no kernel '" + kernel_name + "'");
+  const std::vector<GiNaC::symbol> q = all_coordinates(d);
+  std::vector<std::string> header;
+  if (kernel) {
+    for (const Variable& in : kernel->inputs) header.push_back(in.name);
+  } else {
+    for (const char* suffix : {"", "_d", "_dd"})
+      for (const GiNaC::symbol& s : q) header.push_back(s.get_name() + suffix);
+  }
+  for (size_t i = 0; i < header.size(); ++i) std::cout << (i ? "," : "") << header[i];
+  std::cout << '\n';
+  std::mt19937_64 rng(seed);
+  int written = 0, attempts = 0;
+  while (written < count && attempts++ < 100 * count) {
+    State s;
+    if (!sample_state(d, parameters, rng, s)) continue;
+    std::vector<double> row;
+    if (kernel) {
+      row = kernel_inputs(d, *kernel, s);
+    } else {
+      row = s.q;
+      row.insert(row.end(), s.q_d.begin(), s.q_d.end());
+      row.insert(row.end(), s.q_dd.begin(), s.q_dd.end());
+    }
+    for (size_t i = 0; i < row.size(); ++i) {
+      char buffer[40];
+      std::snprintf(buffer, sizeof buffer, "%.17g", row[i]);
+      std::cout << (i ? "," : "") << buffer;
+    }
+    std::cout << '\n';
+    ++written;
+  }
+  if (written < count) {
+    std::cerr << "mechgen: only " << written << " of " << count << " drawn states assemble\n";
+    return failure;
+  }
+  return success;
+}
+
+}  // namespace mechgen::cli

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The whole test suite: install what is missing, build (Release) and run every test, then
+# build again with AddressSanitizer + UndefinedBehaviorSanitizer and run every test there.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+jobs=$(nproc)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMECHGEN_TESTS=ON >/dev/null
+cmake --build build -j"$jobs"
+(cd build && ctest -j"$jobs" --output-on-failure)
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DMECHGEN_SANITIZE=ON -DMECHGEN_BENCHMARKS=OFF \
+      -DMECHGEN_EMBEDDED_TESTS=OFF >/dev/null
+cmake --build build-sanitize -j"$jobs"
+(cd build-sanitize && ctest -j"$jobs" --output-on-failure)

@@ -1,0 +1,5 @@
+// Linked into every executable of a sanitizer build: CLN (under GiNaC) allocates caches at
+// static initialisation that it never frees. Those are the library's, not the project's.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libcln.so\nleak:libginac.so\n";
+}
