@@ -229,6 +229,10 @@ class KernelBuilder {
   }
 
   void dynamics();
+  void rod_tension();
+  void add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind, const matrix& g_dep,
+                  bool with_multipliers);
+  std::vector<ex> task_forces() const;
 
   static std::vector<Variable> join(std::vector<Variable> a, const std::vector<Variable>& b) {
     a.insert(a.end(), b.begin(), b.end());
@@ -241,7 +245,114 @@ class KernelBuilder {
   GiNaC::exmap ik_;
 };
 
-void KernelBuilder::dynamics() {}
+/// The inverse dynamics by partition (DESIGN.md): the dependent rows of
+/// E = M q̈ + h + ∂U/∂q = Γ_qᵀ λ + S Q give Γ_depᵀ λ = E_dep, the actuated rows
+/// Q = E_ind − Γ_indᵀ λ. `E`, Γ_ind and Γ_dep as the kernel sees them (IK substituted or not).
+void KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind,
+                               const matrix& g_dep, bool with_multipliers) {
+  const size_t n = d_.q_ind.size(), m = d_.q_dep.size();
+  const std::vector<ex> E_ind(E.begin(), E.begin() + static_cast<long>(n));
+  const std::vector<ex> E_dep(E.begin() + static_cast<long>(n), E.end());
+  std::vector<symbol> lambda;
+  for (size_t i = 0; i < m; ++i) lambda.push_back(symbol("lambda" + std::to_string(i + 1)));
+  bind_all(k, lambda, solve_small(k, transposed(g_dep), E_dep, "dep"));
+  const std::vector<ex> Q = subtract(E_ind, multiply_transposed(g_ind, {lambda.begin(), lambda.end()}));
+  for (size_t i = 0; i < n; ++i) k.outputs.push_back({"Q" + std::to_string(i + 1), Q[i], ""});
+  if (with_multipliers)
+    for (size_t i = 0; i < m; ++i) k.outputs.push_back({lambda[i].get_name(), lambda[i], ""});
+}
+
+/// The generalized forces E with the IK substituted (for kernels on a task state).
+std::vector<ex> KernelBuilder::task_forces() const { return substituted(d_.generalized_forces, ik_); }
+
+void KernelBuilder::dynamics() {
+  const std::string partition = "Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ";
+  {
+    Kernel k{"inverse_dynamics",
+             "The actuator forces Q and the multipliers λ along a consistent motion (full state).",
+             partition + " (paper 001, eqs. 9–12)",
+             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d, &d_.q_ind_dd, &d_.q_dep_dd}),
+             {}, {}, {}, {}};
+    add_forces(k, d_.generalized_forces, d_.gamma_ind, d_.gamma_dep, true);
+    d_.kernels.push_back(k);
+  }
+  if (explicit_ik_ && square_) {
+    Kernel k{"inverse_dynamics_task",
+             "The actuator forces Q and the multipliers λ for a task motion, fused with the inverse "
+             "kinematics, velocity and acceleration maps.",
+             partition + " with q, q̇, q̈ from the task motion (paper 001, eqs. 6–8 and 13–14)",
+             inputs(model_, {&d_.q_dep, &d_.q_dep_d, &d_.q_dep_dd}), {}, {}, {}, {}};
+    bind_inverse_rates(k);
+    bind_all(k, d_.q_ind_dd, inverse_accelerations(k));
+    add_forces(k, task_forces(), gamma_ind(), gamma_dep(), true);
+    d_.kernels.push_back(k);
+  }
+  {
+    Kernel k{"inverse_dynamics_joint",
+             "The actuator forces Q and the multipliers λ for a joint motion, through the direct "
+             "kinematics (Newton), velocity and acceleration maps.",
+             partition + " with q_dep, q̇_dep, q̈_dep from the joint motion",
+             inputs(model_, {&d_.q_ind, &d_.q_ind_d, &d_.q_ind_dd}), {}, {}, {}, {}};
+    make_newton(k);
+    bind_forward_rates(k);
+    bind_all(k, d_.q_dep_dd, forward_accelerations(k));
+    add_forces(k, d_.generalized_forces, d_.gamma_ind, d_.gamma_dep, true);
+    d_.kernels.push_back(k);
+  }
+  {
+    Kernel k{"static_forces", "The actuator forces that hold the mechanism at rest at a pose.",
+             "Q at q̇ = q̈ = 0: the gradient of U along the motion (paper 001, eq. 15)",
+             task_pose(), {}, {}, {}, {}};
+    GiNaC::exmap rest;
+    for (const auto* list : {&d_.q_ind_d, &d_.q_dep_d, &d_.q_ind_dd, &d_.q_dep_dd})
+      for (const symbol& s : *list) rest[s] = 0;
+    const std::vector<ex> E = substituted(explicit_ik_ ? task_forces() : d_.generalized_forces, rest);
+    add_forces(k, E, explicit_ik_ ? gamma_ind() : d_.gamma_ind, explicit_ik_ ? gamma_dep() : d_.gamma_dep,
+               false);
+    d_.kernels.push_back(k);
+  }
+  {
+    Kernel k{"energy", "The kinetic and potential energy of the mechanism in a state.",
+             "T = ½ Σ m v² (+ link terms), U = −Σ m g·p", inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d}),
+             {}, {}, {}, {}};
+    k.outputs.push_back({"T", d_.kinetic_energy, "J"});
+    k.outputs.push_back({"U", d_.potential_energy, "J"});
+    d_.kernels.push_back(k);
+  }
+  {
+    Kernel k{"power", "The mechanical power the actuators deliver along a consistent motion.",
+             "P = Qᵀ q̇_ind (paper 001, eq. 20)",
+             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d, &d_.q_ind_dd, &d_.q_dep_dd}),
+             {}, {}, {}, {}};
+    add_forces(k, d_.generalized_forces, d_.gamma_ind, d_.gamma_dep, false);
+    ex P = 0;
+    for (size_t i = 0; i < d_.q_ind.size(); ++i) P += k.outputs[i].value * d_.q_ind_d[i];
+    k.outputs = {{"P", P, "W"}};
+    d_.kernels.push_back(k);
+  }
+  rod_tension();
+}
+
+/// The axial force of every distance constraint (a rod), positive in tension. With
+/// Γ = |b − a|² − L², the constraint force on b is 2λ(b − a), so the tension is −2 L λ.
+void KernelBuilder::rod_tension() {
+  std::vector<size_t> rods;
+  for (size_t i = 0; i < model_.constraints.size(); ++i)
+    if (model_.constraints[i].kind == Constraint::Kind::distance) rods.push_back(i);
+  if (rods.empty() || !(explicit_ik_ && square_)) return;
+  Kernel k{"rod_tension", "The axial force in every rod (distance constraint) along a task motion, positive in tension.",
+           "tension_i = −2 L_i λ_i (paper 001, eq. 13)",
+           inputs(model_, {&d_.q_dep, &d_.q_dep_d, &d_.q_dep_dd}), {}, {}, {}, {}};
+  bind_inverse_rates(k);
+  bind_all(k, d_.q_ind_dd, inverse_accelerations(k));
+  add_forces(k, task_forces(), gamma_ind(), gamma_dep(), true);
+  std::vector<Variable> tensions;
+  for (size_t i : rods)
+    tensions.push_back({"tension" + std::to_string(i + 1),
+                        -2 * model_.constraints[i].length * k.outputs[d_.q_ind.size() + i].value, "N"});
+  k.outputs = tensions;
+  d_.kernels.push_back(k);
+}
 
 }  // namespace
 

@@ -225,13 +225,69 @@ class Builder {
       const bool nx = n.negated[x], ny = n.negated[y];
       return n.args[x] != n.args[y] ? shape(n.args[x]) < shape(n.args[y]) : nx < ny;
     });
+    std::vector<std::pair<int, bool>> signed_terms;
+    for (size_t k : order) signed_terms.emplace_back(n.args[k], n.negated[k]);
+    signed_terms = factor_common(signed_terms);
+    if (signed_terms.size() == 1 && !signed_terms.front().second) return {signed_terms.front().first, c0};
     Node sorted;
     sorted.op = Node::Op::add;
-    for (size_t k : order) {
-      sorted.args.push_back(n.args[k]);
-      sorted.negated.push_back(n.negated[k]);
+    for (const auto& [node, negated] : signed_terms) {
+      sorted.args.push_back(node);
+      sorted.negated.push_back(negated);
     }
     return {intern(sorted), c0};
+  }
+
+  /// The factors of a term: the arguments of a product, or the term itself.
+  std::vector<int> factors_of(int id) const {
+    const Node& n = program_.nodes[id];
+    if (n.op == Node::Op::mul) return n.args;
+    return {id};
+  }
+
+  /// a·c ± b·c ± d → (a ± b)·c ± d, greedily by the factor most terms share: k terms
+  /// sharing a factor save k − 1 multiplications.
+  std::vector<std::pair<int, bool>> factor_common(std::vector<std::pair<int, bool>> terms) {
+    for (;;) {
+      std::map<int, int> count;
+      for (const auto& t : terms) {
+        std::vector<int> f = factors_of(t.first);
+        if (f.size() < 2) continue;
+        std::sort(f.begin(), f.end());
+        f.erase(std::unique(f.begin(), f.end()), f.end());
+        for (int x : f) ++count[x];
+      }
+      int best = -1, best_count = 1;
+      for (const auto& [factor, c] : count)
+        if (c > best_count || (c == best_count && best >= 0 && shape(factor) < shape(best)))
+          best = factor, best_count = c;
+      if (best < 0) return terms;
+      std::vector<std::pair<int, bool>> rest, kept;
+      for (const auto& t : terms) {
+        std::vector<int> f = factors_of(t.first);
+        const auto at = f.size() >= 2 ? std::find(f.begin(), f.end(), best) : f.end();
+        if (at == f.end()) {
+          kept.push_back(t);
+          continue;
+        }
+        f.erase(at);
+        rest.emplace_back(make_product(f), t.second);
+      }
+      // the sum of the cofactors, its sign normalised so that its first term is added
+      std::sort(rest.begin(), rest.end(), [&](const auto& a, const auto& b) {
+        return shape(a.first) != shape(b.first) ? shape(a.first) < shape(b.first) : a.second < b.second;
+      });
+      const bool flip = rest.front().second;
+      Node inner;
+      inner.op = Node::Op::add;
+      for (const auto& r : rest) {
+        inner.args.push_back(r.first);
+        inner.negated.push_back(r.second != flip);
+      }
+      kept.emplace_back(make_product({intern(inner), best}), flip);
+      terms = kept;
+      if (terms.size() == 1) return terms;
+    }
   }
 
   /// An n-ary product of nodes (−1 entries, the unit, are dropped); −1 when empty.

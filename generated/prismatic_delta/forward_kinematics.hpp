@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2).
-// Operations per Newton iteration: 34 add, 46 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Operations per Newton iteration: 34 add, 44 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -59,56 +59,54 @@ inline Status forward_kinematics_step(const Params<T>& p, const std::array<T, 3>
   const T t23 = t14 * t7;
   const T t24 = t4 - t23;
   const T t25 = t22 * t24;
-  const T t26 = t7 * t7;
-  const T t27 = x * x;
-  const T t28 = t0 * t0;
-  const T t29 = t26 - t16 + t27 + t28;
-  const T t30 = t5 * t3;
-  const T t31 = t3 * t14;
-  const T t32 = t30 - t31;
-  const T t33 = t29 * t32;
-  const T t34 = t18 - t25 + t33;
-  const T t35 = t24 * t19;
-  const T t36 = t11 * t7;
-  const T t37 = t3 * x;
-  const T t38 = t36 - t37;
-  const T t39 = t5 * t38;
-  const T t40 = t14 * x;
-  const T t41 = t0 * t11;
-  const T t42 = t40 - t41;
-  const T t43 = t3 * t42;
-  const T t44 = t35 + t39 + t43;
-  if (t44 == T(0)) return ::mechgen::Status::singular;
-  const T t45 = T(1) / t44;
-  const T t46 = t34 * t45;
-  const T t47 = T(-0.5) * t46;
-  const T t48 = t0 * t19;
-  const T t49 = t5 * x;
-  const T t50 = t48 - t49;
-  const T t51 = t50 * t17;
-  const T t52 = t14 * t19;
-  const T t53 = t5 * t11;
-  const T t54 = t52 - t53;
-  const T t55 = t29 * t54;
-  const T t56 = t22 * t42;
-  const T t57 = t51 - t55 + t56;
-  const T t58 = t57 * t45;
-  const T t59 = t58 * T(0.5);
-  const T t60 = t7 * t19;
-  const T t61 = t60 - t37;
-  const T t62 = t17 * t61;
-  const T t63 = t3 * t11;
-  const T t64 = t3 * t19;
-  const T t65 = t63 - t64;
-  const T t66 = t65 * t29;
-  const T t67 = t22 * t38;
-  const T t68 = t62 + t66 - t67;
-  const T t69 = t68 * t45;
-  const T t70 = t69 * T(-0.5);
-  if (!::mechgen::finite(t47, t59, t70)) return ::mechgen::Status::non_finite;
-  delta[0] = t47;
-  delta[1] = t59;
-  delta[2] = t70;
+  const T t26 = t5 - t14;
+  const T t27 = t3 * t26;
+  const T t28 = t7 * t7;
+  const T t29 = x * x;
+  const T t30 = t0 * t0;
+  const T t31 = t28 - t16 + t29 + t30;
+  const T t32 = t27 * t31;
+  const T t33 = t18 - t25 + t32;
+  const T t34 = t24 * t19;
+  const T t35 = t11 * t7;
+  const T t36 = t3 * x;
+  const T t37 = t35 - t36;
+  const T t38 = t5 * t37;
+  const T t39 = t14 * x;
+  const T t40 = t0 * t11;
+  const T t41 = t39 - t40;
+  const T t42 = t3 * t41;
+  const T t43 = t34 + t38 + t42;
+  if (t43 == T(0)) return ::mechgen::Status::singular;
+  const T t44 = T(1) / t43;
+  const T t45 = t33 * t44;
+  const T t46 = t45 * T(-0.5);
+  const T t47 = t0 * t19;
+  const T t48 = t5 * x;
+  const T t49 = t47 - t48;
+  const T t50 = t49 * t17;
+  const T t51 = t14 * t19;
+  const T t52 = t5 * t11;
+  const T t53 = t51 - t52;
+  const T t54 = t31 * t53;
+  const T t55 = t22 * t41;
+  const T t56 = t50 - t54 + t55;
+  const T t57 = t56 * t44;
+  const T t58 = t57 * T(0.5);
+  const T t59 = t7 * t19;
+  const T t60 = t59 - t36;
+  const T t61 = t17 * t60;
+  const T t62 = t11 - t19;
+  const T t63 = t3 * t62;
+  const T t64 = t31 * t63;
+  const T t65 = t22 * t37;
+  const T t66 = t61 + t64 - t65;
+  const T t67 = t66 * t44;
+  const T t68 = t67 * T(-0.5);
+  if (!::mechgen::finite(t46, t58, t68)) return ::mechgen::Status::non_finite;
+  delta[0] = t46;
+  delta[1] = t58;
+  delta[2] = t68;
   return Status::ok;
 }
 

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind (paper 001, eq. 4).
-// Operations: 27 add, 43 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Operations: 27 add, 41 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -23,79 +23,77 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 template <typename T>
 inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z = in[5];
-  const T q3 = in[2];
-  const T q1 = in[0];
-  const T y = in[4];
   const T q2 = in[1];
-  const T q3_d = in[8];
   const T q2_d = in[7];
+  const T q3 = in[2];
+  const T y = in[4];
+  const T q1 = in[0];
   const T q1_d = in[6];
+  const T q3_d = in[8];
   const T x = in[3];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
-  const T t0 = z - q3;
-  const T t1 = z - q1;
+  const T t0 = z - q2;
+  const T t1 = z - q3;
   const T t2 = p.s_B - p.s_P;
   const T t3 = t2 * k0;
   const T t4 = t3 + y;
   const T t5 = t1 * t4;
-  const T t6 = z - q2;
-  const T t7 = t4 * t6;
-  const T t8 = t5 - t7;
-  const T t9 = t0 * t8 * q3_d;
-  const T t10 = t0 * t4;
-  const T t11 = t2 * k1;
-  const T t12 = y - t11;
-  const T t13 = t1 * t12;
-  const T t14 = t10 - t13;
-  const T t15 = t6 * q2_d * t14;
-  const T t16 = t6 * t12;
-  const T t17 = t10 - t16;
-  const T t18 = t1 * q1_d * t17;
-  const T t19 = t9 + t15 - t18;
-  const T t20 = t2 * T(0.5);
-  const T t21 = t20 + x;
-  const T t22 = t17 * t21;
-  const T t23 = x - t20;
-  const T t24 = t23 * t12;
-  const T t25 = t4 * x;
-  const T t26 = t24 - t25;
-  const T t27 = t1 * t26;
-  const T t28 = t6 * x;
-  const T t29 = t0 * t23;
-  const T t30 = t28 - t29;
-  const T t31 = t4 * t30;
-  const T t32 = t22 + t27 + t31;
-  if (t32 == T(0)) return ::mechgen::Status::singular;
-  const T t33 = T(1) / t32;
-  const T t34 = t19 * t33;
-  const T t35 = -t34;
-  const T t36 = t0 * t21;
-  const T t37 = t1 * x;
-  const T t38 = t36 - t37;
-  const T t39 = t6 * q2_d * t38;
-  const T t40 = t6 * t21;
-  const T t41 = t1 * t23;
-  const T t42 = t40 - t41;
-  const T t43 = t0 * t42 * q3_d;
-  const T t44 = t1 * q1_d * t30;
-  const T t45 = t39 - t43 + t44;
-  const T t46 = t45 * t33;
-  const T t47 = t12 * t21;
-  const T t48 = t47 - t25;
-  const T t49 = t6 * q2_d * t48;
-  const T t50 = t1 * q1_d * t26;
-  const T t51 = t4 * t23;
-  const T t52 = t4 * t21;
-  const T t53 = t51 - t52;
-  const T t54 = t0 * t53 * q3_d;
-  const T t55 = t49 - t50 + t54;
-  const T t56 = t55 * t33;
-  const T t57 = -t56;
-  if (!::mechgen::finite(t35, t46, t57)) return ::mechgen::Status::non_finite;
-  out[0] = t35;
-  out[1] = t46;
-  out[2] = t57;
+  const T t6 = z - q1;
+  const T t7 = t2 * k1;
+  const T t8 = y - t7;
+  const T t9 = t6 * t8;
+  const T t10 = t5 - t9;
+  const T t11 = t0 * q2_d * t10;
+  const T t12 = t0 * t8;
+  const T t13 = t5 - t12;
+  const T t14 = t6 * q1_d * t13;
+  const T t15 = t6 - t0;
+  const T t16 = t4 * t15;
+  const T t17 = t1 * t16 * q3_d;
+  const T t18 = t11 - t14 + t17;
+  const T t19 = t2 * T(0.5);
+  const T t20 = t19 + x;
+  const T t21 = t13 * t20;
+  const T t22 = x - t19;
+  const T t23 = t22 * t8;
+  const T t24 = t4 * x;
+  const T t25 = t23 - t24;
+  const T t26 = t6 * t25;
+  const T t27 = t0 * x;
+  const T t28 = t1 * t22;
+  const T t29 = t27 - t28;
+  const T t30 = t4 * t29;
+  const T t31 = t21 + t26 + t30;
+  if (t31 == T(0)) return ::mechgen::Status::singular;
+  const T t32 = T(1) / t31;
+  const T t33 = t18 * t32;
+  const T t34 = -t33;
+  const T t35 = t1 * t20;
+  const T t36 = t6 * x;
+  const T t37 = t35 - t36;
+  const T t38 = t0 * q2_d * t37;
+  const T t39 = t0 * t20;
+  const T t40 = t6 * t22;
+  const T t41 = t39 - t40;
+  const T t42 = t1 * t41 * q3_d;
+  const T t43 = t6 * q1_d * t29;
+  const T t44 = t38 - t42 + t43;
+  const T t45 = t44 * t32;
+  const T t46 = t22 - t20;
+  const T t47 = t4 * t46;
+  const T t48 = t1 * t47 * q3_d;
+  const T t49 = t8 * t20;
+  const T t50 = t49 - t24;
+  const T t51 = t0 * q2_d * t50;
+  const T t52 = t6 * q1_d * t25;
+  const T t53 = t48 + t51 - t52;
+  const T t54 = t53 * t32;
+  const T t55 = -t54;
+  if (!::mechgen::finite(t34, t45, t55)) return ::mechgen::Status::non_finite;
+  out[0] = t34;
+  out[1] = t45;
+  out[2] = t55;
   return Status::ok;
 }
 

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8).
-// Operations: 41 add, 39 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 38 add, 36 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -22,91 +22,88 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"q1_dd", "q2
 /// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2] (written only on Status::ok)
 template <typename T>
 inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
-  const T z_d = in[5];
-  const T y = in[1];
-  const T y_d = in[4];
-  const T x_d = in[3];
-  const T x = in[0];
   const T z_dd = in[8];
+  const T y = in[1];
+  const T x = in[0];
+  const T x_d = in[3];
   const T x_dd = in[6];
   const T y_dd = in[7];
+  const T y_d = in[4];
+  const T z_d = in[5];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T t0 = p.s_B - p.s_P;
   const T t1 = t0 * k0;
   const T t2 = t1 + y;
-  const T t3 = t2 * y_d;
-  const T t4 = t0 * T(0.5);
-  const T t5 = t4 + x;
-  const T t6 = x_d * t5;
-  const T t7 = t2 * t2;
-  const T t8 = p.l * p.l;
-  const T t9 = t5 * t5;
-  const T t10 = t8 - t7 - t9;
-  if (!(t10 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t11 = std::sqrt(t10);
-  const T t12 = z_d * t11;
-  const T t13 = t3 + t6 - t12;
-  if (t11 == T(0)) return ::mechgen::Status::singular;
-  const T t14 = T(1) / t11;
-  const T t15 = t13 * t14;
-  const T t16 = z_d + t15;
-  const T t17 = t16 * z_d;
-  const T t18 = t16 * t15;
-  const T t19 = z_dd * t11;
-  const T t20 = x_d * x_d;
-  const T t21 = x_dd * t5;
-  const T t22 = t2 * y_dd;
-  const T t23 = y_d * y_d;
-  const T t24 = t17 + t18 - t19 + t20 + t21 + t22 + t23;
-  const T t25 = t24 * t14;
-  const T t26 = -t25;
-  const T t27 = x - t4;
-  const T t28 = x_dd * t27;
-  const T t29 = t27 * t27;
-  const T t30 = t8 - t29 - t7;
-  if (!(t30 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t31 = std::sqrt(t30);
-  const T t32 = t31 * z_dd;
-  const T t33 = z_d * t31;
-  const T t34 = x_d * t27;
-  const T t35 = t33 - t34 - t3;
-  if (t31 == T(0)) return ::mechgen::Status::singular;
-  const T t36 = T(1) / t31;
-  const T t37 = t35 * t36;
-  const T t38 = z_d - t37;
-  const T t39 = z_d * t38;
-  const T t40 = t37 * t38;
-  const T t41 = t28 - t32 + t20 + t22 + t39 - t40 + t23;
-  const T t42 = t41 * t36;
-  const T t43 = -t42;
-  const T t44 = t0 * k1;
-  const T t45 = y - t44;
-  const T t46 = t45 * y_d;
-  const T t47 = t45 * t45;
-  const T t48 = x * x;
-  const T t49 = t8 - t47 - t48;
-  if (!(t49 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t50 = std::sqrt(t49);
-  const T t51 = z_d * t50;
-  const T t52 = x_d * x;
-  const T t53 = t46 - t51 + t52;
-  if (t50 == T(0)) return ::mechgen::Status::singular;
-  const T t54 = T(1) / t50;
-  const T t55 = t53 * t54;
-  const T t56 = z_d + t55;
-  const T t57 = t55 * t56;
-  const T t58 = x_dd * x;
-  const T t59 = z_dd * t50;
-  const T t60 = z_d * t56;
-  const T t61 = t45 * y_dd;
-  const T t62 = t57 + t58 + t20 - t59 + t60 + t61 + t23;
-  const T t63 = t62 * t54;
-  const T t64 = -t63;
-  if (!::mechgen::finite(t26, t43, t64)) return ::mechgen::Status::non_finite;
-  out[0] = t26;
-  out[1] = t43;
-  out[2] = t64;
+  const T t3 = t2 * t2;
+  const T t4 = p.l * p.l;
+  const T t5 = t0 * T(0.5);
+  const T t6 = t5 + x;
+  const T t7 = t6 * t6;
+  const T t8 = t4 - t3 - t7;
+  if (!(t8 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t9 = std::sqrt(t8);
+  const T t10 = z_dd * t9;
+  const T t11 = x_d * x_d;
+  const T t12 = x_dd * t6;
+  const T t13 = t2 * y_dd;
+  const T t14 = y_d * y_d;
+  const T t15 = t2 * y_d;
+  const T t16 = x_d * t6;
+  const T t17 = z_d * t9;
+  const T t18 = t15 + t16 - t17;
+  if (t9 == T(0)) return ::mechgen::Status::singular;
+  const T t19 = T(1) / t9;
+  const T t20 = t18 * t19;
+  const T t21 = z_d + t20;
+  const T t22 = t21 * t21;
+  const T t23 = t11 - t10 + t12 + t13 + t14 + t22;
+  const T t24 = t23 * t19;
+  const T t25 = -t24;
+  const T t26 = x - t5;
+  const T t27 = x_dd * t26;
+  const T t28 = t26 * t26;
+  const T t29 = t4 - t28 - t3;
+  if (!(t29 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t30 = std::sqrt(t29);
+  const T t31 = t30 * z_dd;
+  const T t32 = z_d * t30;
+  const T t33 = x_d * t26;
+  const T t34 = t32 - t33 - t15;
+  if (t30 == T(0)) return ::mechgen::Status::singular;
+  const T t35 = T(1) / t30;
+  const T t36 = t34 * t35;
+  const T t37 = z_d - t36;
+  const T t38 = t37 * t37;
+  const T t39 = t27 - t31 + t11 + t13 + t14 + t38;
+  const T t40 = t39 * t35;
+  const T t41 = -t40;
+  const T t42 = x_dd * x;
+  const T t43 = t0 * k1;
+  const T t44 = y - t43;
+  const T t45 = t44 * t44;
+  const T t46 = x * x;
+  const T t47 = t4 - t45 - t46;
+  if (!(t47 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t48 = std::sqrt(t47);
+  const T t49 = z_dd * t48;
+  const T t50 = t44 * y_dd;
+  const T t51 = t44 * y_d;
+  const T t52 = z_d * t48;
+  const T t53 = x_d * x;
+  const T t54 = t51 - t52 + t53;
+  if (t48 == T(0)) return ::mechgen::Status::singular;
+  const T t55 = T(1) / t48;
+  const T t56 = t54 * t55;
+  const T t57 = z_d + t56;
+  const T t58 = t57 * t57;
+  const T t59 = t42 + t11 - t49 + t50 + t14 + t58;
+  const T t60 = t59 * t55;
+  const T t61 = -t60;
+  if (!::mechgen::finite(t25, t41, t61)) return ::mechgen::Status::non_finite;
+  out[0] = t25;
+  out[1] = t41;
+  out[2] = t61;
   return Status::ok;
 }
 

@@ -158,6 +158,106 @@ extern "C" int mechgen_prismatic_delta_forward_acceleration_f(const float* param
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_inverse_dynamics_d(const double* param, const double* in, double* out) {
+  std::array<double, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics(params_or_defaults(param), load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_inverse_dynamics_f(const float* param, const float* in, float* out) {
+  std::array<float, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics(params_or_defaults(param), load<float, 18>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
+  std::array<double, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_task(params_or_defaults(param), load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
+  std::array<float, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_task(params_or_defaults(param), load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
+  std::array<double, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
+                                   double* out) {
+  std::array<double, 6> result{};
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
+  std::array<float, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
+                                   float* out) {
+  std::array<float, 6> result{};
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_static_forces_d(const double* param, const double* in, double* out) {
+  std::array<double, 3> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::static_forces(params_or_defaults(param), load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_static_forces_f(const float* param, const float* in, float* out) {
+  std::array<float, 3> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::static_forces(params_or_defaults(param), load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_energy_d(const double* param, const double* in, double* out) {
+  std::array<double, 2> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::energy(params_or_defaults(param), load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_energy_f(const float* param, const float* in, float* out) {
+  std::array<float, 2> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::energy(params_or_defaults(param), load<float, 12>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_power_d(const double* param, const double* in, double* out) {
+  std::array<double, 1> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::power(params_or_defaults(param), load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_power_f(const float* param, const float* in, float* out) {
+  std::array<float, 1> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::power(params_or_defaults(param), load<float, 18>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_rod_tension_d(const double* param, const double* in, double* out) {
+  std::array<double, 3> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::rod_tension(params_or_defaults(param), load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_rod_tension_f(const float* param, const float* in, float* out) {
+  std::array<float, 3> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta::rod_tension(params_or_defaults(param), load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
 namespace {
 
 const char* const closure_inputs[] = {"q1", "q2", "q3", "x", "y", "z"};
@@ -178,6 +278,20 @@ const char* const inverse_acceleration_inputs[] = {"x", "y", "z", "x_d", "y_d", 
 const char* const inverse_acceleration_outputs[] = {"q1_dd", "q2_dd", "q3_dd"};
 const char* const forward_acceleration_inputs[] = {"q1", "q2", "q3", "x", "y", "z", "q1_d", "q2_d", "q3_d", "q1_dd", "q2_dd", "q3_dd"};
 const char* const forward_acceleration_outputs[] = {"x_dd", "y_dd", "z_dd"};
+const char* const inverse_dynamics_inputs[] = {"q1", "q2", "q3", "x", "y", "z", "q1_d", "q2_d", "q3_d", "x_d", "y_d", "z_d", "q1_dd", "q2_dd", "q3_dd", "x_dd", "y_dd", "z_dd"};
+const char* const inverse_dynamics_outputs[] = {"Q1", "Q2", "Q3", "lambda1", "lambda2", "lambda3"};
+const char* const inverse_dynamics_task_inputs[] = {"x", "y", "z", "x_d", "y_d", "z_d", "x_dd", "y_dd", "z_dd"};
+const char* const inverse_dynamics_task_outputs[] = {"Q1", "Q2", "Q3", "lambda1", "lambda2", "lambda3"};
+const char* const inverse_dynamics_joint_inputs[] = {"q1", "q2", "q3", "q1_d", "q2_d", "q3_d", "q1_dd", "q2_dd", "q3_dd"};
+const char* const inverse_dynamics_joint_outputs[] = {"Q1", "Q2", "Q3", "lambda1", "lambda2", "lambda3"};
+const char* const static_forces_inputs[] = {"x", "y", "z"};
+const char* const static_forces_outputs[] = {"Q1", "Q2", "Q3"};
+const char* const energy_inputs[] = {"q1", "q2", "q3", "x", "y", "z", "q1_d", "q2_d", "q3_d", "x_d", "y_d", "z_d"};
+const char* const energy_outputs[] = {"T", "U"};
+const char* const power_inputs[] = {"q1", "q2", "q3", "x", "y", "z", "q1_d", "q2_d", "q3_d", "x_d", "y_d", "z_d", "q1_dd", "q2_dd", "q3_dd", "x_dd", "y_dd", "z_dd"};
+const char* const power_outputs[] = {"P"};
+const char* const rod_tension_inputs[] = {"x", "y", "z", "x_d", "y_d", "z_d", "x_dd", "y_dd", "z_dd"};
+const char* const rod_tension_outputs[] = {"tension1", "tension2", "tension3"};
 const char* const parameter_names[] = {"s_B", "s_P", "l", "PQ", "m_cart", "m_link", "m_plat", "g"};
 
 const mechgen_kernel_info kernels[] = {
@@ -190,9 +304,16 @@ const mechgen_kernel_info kernels[] = {
     {"forward_velocity", 9, 3, forward_velocity_inputs, forward_velocity_outputs, mechgen_prismatic_delta_forward_velocity_d, mechgen_prismatic_delta_forward_velocity_f},
     {"inverse_acceleration", 9, 3, inverse_acceleration_inputs, inverse_acceleration_outputs, mechgen_prismatic_delta_inverse_acceleration_d, mechgen_prismatic_delta_inverse_acceleration_f},
     {"forward_acceleration", 12, 3, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_prismatic_delta_forward_acceleration_d, mechgen_prismatic_delta_forward_acceleration_f},
+    {"inverse_dynamics", 18, 6, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_prismatic_delta_inverse_dynamics_d, mechgen_prismatic_delta_inverse_dynamics_f},
+    {"inverse_dynamics_task", 9, 6, inverse_dynamics_task_inputs, inverse_dynamics_task_outputs, mechgen_prismatic_delta_inverse_dynamics_task_d, mechgen_prismatic_delta_inverse_dynamics_task_f},
+    {"inverse_dynamics_joint", 9, 6, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_prismatic_delta_inverse_dynamics_joint_d, mechgen_prismatic_delta_inverse_dynamics_joint_f},
+    {"static_forces", 3, 3, static_forces_inputs, static_forces_outputs, mechgen_prismatic_delta_static_forces_d, mechgen_prismatic_delta_static_forces_f},
+    {"energy", 12, 2, energy_inputs, energy_outputs, mechgen_prismatic_delta_energy_d, mechgen_prismatic_delta_energy_f},
+    {"power", 18, 1, power_inputs, power_outputs, mechgen_prismatic_delta_power_d, mechgen_prismatic_delta_power_f},
+    {"rod_tension", 9, 3, rod_tension_inputs, rod_tension_outputs, mechgen_prismatic_delta_rod_tension_d, mechgen_prismatic_delta_rod_tension_f},
 };
 
 }  // namespace
 
 extern "C" const mechgen_model_info mechgen_prismatic_delta_model = {
-    "prismatic_delta", "d4bb12d10295f52a", 8, parameter_names, mechgen_prismatic_delta_param_defaults, 9, kernels};
+    "prismatic_delta", "d4bb12d10295f52a", 8, parameter_names, mechgen_prismatic_delta_param_defaults, 16, kernels};

@@ -97,6 +97,65 @@ int mechgen_prismatic_delta_inverse_acceleration_f(const float* param, const flo
 int mechgen_prismatic_delta_forward_acceleration_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_forward_acceleration_f(const float* param, const float* in, float* out);
 
+/* inverse_dynamics: The actuator forces Q and the multipliers λ along a consistent motion (full state). */
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_N_IN 18
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_N_OUT 6
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_INPUTS "q1 q2 q3 x y z q1_d q2_d q3_d x_d y_d z_d q1_dd q2_dd q3_dd x_dd y_dd z_dd"
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
+int mechgen_prismatic_delta_inverse_dynamics_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_dynamics_f(const float* param, const float* in, float* out);
+
+/* inverse_dynamics_task: The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps. */
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_TASK_N_IN 9
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_TASK_N_OUT 6
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_TASK_INPUTS "x y z x_d y_d z_d x_dd y_dd z_dd"
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_TASK_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
+int mechgen_prismatic_delta_inverse_dynamics_task_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_dynamics_task_f(const float* param, const float* in, float* out);
+
+/* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. */
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_N_IN 9
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_N_OUT 6
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_INPUTS "q1 q2 q3 q1_d q2_d q3_d q1_dd q2_dd q3_dd"
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
+int mechgen_prismatic_delta_inverse_dynamics_joint_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
+/* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_N_OUT values. */
+int mechgen_prismatic_delta_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
+int mechgen_prismatic_delta_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+
+/* static_forces: The actuator forces that hold the mechanism at rest at a pose. */
+#define MECHGEN_PRISMATIC_DELTA_STATIC_FORCES_N_IN 3
+#define MECHGEN_PRISMATIC_DELTA_STATIC_FORCES_N_OUT 3
+#define MECHGEN_PRISMATIC_DELTA_STATIC_FORCES_INPUTS "x y z"
+#define MECHGEN_PRISMATIC_DELTA_STATIC_FORCES_OUTPUTS "Q1 Q2 Q3"
+int mechgen_prismatic_delta_static_forces_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_static_forces_f(const float* param, const float* in, float* out);
+
+/* energy: The kinetic and potential energy of the mechanism in a state. */
+#define MECHGEN_PRISMATIC_DELTA_ENERGY_N_IN 12
+#define MECHGEN_PRISMATIC_DELTA_ENERGY_N_OUT 2
+#define MECHGEN_PRISMATIC_DELTA_ENERGY_INPUTS "q1 q2 q3 x y z q1_d q2_d q3_d x_d y_d z_d"
+#define MECHGEN_PRISMATIC_DELTA_ENERGY_OUTPUTS "T U"
+int mechgen_prismatic_delta_energy_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_energy_f(const float* param, const float* in, float* out);
+
+/* power: The mechanical power the actuators deliver along a consistent motion. */
+#define MECHGEN_PRISMATIC_DELTA_POWER_N_IN 18
+#define MECHGEN_PRISMATIC_DELTA_POWER_N_OUT 1
+#define MECHGEN_PRISMATIC_DELTA_POWER_INPUTS "q1 q2 q3 x y z q1_d q2_d q3_d x_d y_d z_d q1_dd q2_dd q3_dd x_dd y_dd z_dd"
+#define MECHGEN_PRISMATIC_DELTA_POWER_OUTPUTS "P"
+int mechgen_prismatic_delta_power_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_power_f(const float* param, const float* in, float* out);
+
+/* rod_tension: The axial force in every rod (distance constraint) along a task motion, positive in tension. */
+#define MECHGEN_PRISMATIC_DELTA_ROD_TENSION_N_IN 9
+#define MECHGEN_PRISMATIC_DELTA_ROD_TENSION_N_OUT 3
+#define MECHGEN_PRISMATIC_DELTA_ROD_TENSION_INPUTS "x y z x_d y_d z_d x_dd y_dd z_dd"
+#define MECHGEN_PRISMATIC_DELTA_ROD_TENSION_OUTPUTS "tension1 tension2 tension3"
+int mechgen_prismatic_delta_rod_tension_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_rod_tension_f(const float* param, const float* in, float* out);
+
 /* Every kernel as X(name, NAME), for generic harnesses. */
 #define MECHGEN_PRISMATIC_DELTA_KERNELS(X) \
   X(closure, CLOSURE) \
@@ -107,7 +166,14 @@ int mechgen_prismatic_delta_forward_acceleration_f(const float* param, const flo
   X(inverse_velocity, INVERSE_VELOCITY) \
   X(forward_velocity, FORWARD_VELOCITY) \
   X(inverse_acceleration, INVERSE_ACCELERATION) \
-  X(forward_acceleration, FORWARD_ACCELERATION)
+  X(forward_acceleration, FORWARD_ACCELERATION) \
+  X(inverse_dynamics, INVERSE_DYNAMICS) \
+  X(inverse_dynamics_task, INVERSE_DYNAMICS_TASK) \
+  X(inverse_dynamics_joint, INVERSE_DYNAMICS_JOINT) \
+  X(static_forces, STATIC_FORCES) \
+  X(energy, ENERGY) \
+  X(power, POWER) \
+  X(rod_tension, ROD_TENSION)
 
 /* The whole model as data: names, counts, defaults and function pointers. */
 extern const mechgen_model_info mechgen_prismatic_delta_model;

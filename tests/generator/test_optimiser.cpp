@@ -63,10 +63,10 @@ TEST(Optimiser, OppositeDifferencesShareOneNode) {
   Fixture f;
   const mechgen::Program p = f.program({f.x - f.y, f.y - f.x});
   EXPECT_EQ(p.count().add, 2) << "x − y once, and its negation";
-  // a(x − y) + b(y − x): one difference, two products, one subtraction (not three adds)
+  // a(x − y) + b(y − x) = (a − b)(x − y): two differences and one product
   const mechgen::Program q = f.program({(f.x - f.y) * f.a + (f.y - f.x) * f.b});
   EXPECT_EQ(q.count().add, 2);
-  EXPECT_EQ(q.count().mul, 2);
+  EXPECT_EQ(q.count().mul, 1);
 }
 
 TEST(Optimiser, ContentGoesBackIntoPowers) {
