@@ -167,8 +167,17 @@ class Builder {
     int node = r.node;
     if (is_negative(scale)) {
       scale = -scale;
-      if (program_.nodes[node].op == Node::Op::add) {
+      const Node& n = program_.nodes[node];
+      int sum_factor = -1;  // a product with a sum among its factors: flip that sum instead
+      if (n.op == Node::Op::mul)
+        for (int a : n.args)
+          if (program_.nodes[a].op == Node::Op::add) sum_factor = a;
+      if (n.op == Node::Op::add) {
         node = flipped(node);
+      } else if (sum_factor >= 0) {
+        std::vector<int> factors = n.args;
+        *std::find(factors.begin(), factors.end(), sum_factor) = flipped(sum_factor);
+        node = make_product(factors);
       } else if (is_one(scale)) {
         Node n;
         n.op = Node::Op::neg;
@@ -228,7 +237,8 @@ class Builder {
     std::vector<std::pair<int, bool>> signed_terms;
     for (size_t k : order) signed_terms.emplace_back(n.args[k], n.negated[k]);
     signed_terms = factor_common(signed_terms);
-    if (signed_terms.size() == 1 && !signed_terms.front().second) return {signed_terms.front().first, c0};
+    if (signed_terms.size() == 1)
+      return {signed_terms.front().first, signed_terms.front().second ? ex(-c0) : c0};
     Node sorted;
     sorted.op = Node::Op::add;
     for (const auto& [node, negated] : signed_terms) {

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: tension_i = −2 L_i λ_i (paper 001, eq. 13).
-// Operations: 33 add, 53 mul, 1 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 31 add, 53 mul, 1 div, 3 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -77,52 +77,51 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t42 = t22 - t21 - t41;
   if (!(t42 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t43 = std::sqrt(t42);
-  const T t44 = t24 - t43;
-  const T t45 = t16 * t44;
-  const T t46 = -t45;
-  const T t47 = t46 * x;
-  const T t48 = t13 * t43;
-  const T t49 = t48 - t34;
-  const T t50 = t11 * t49;
-  const T t51 = t40 * t35;
-  const T t52 = t47 - t50 + t51;
-  if (t52 == T(0)) return ::mechgen::Status::singular;
-  const T t53 = T(1) / t52;
-  const T t54 = t39 * t53;
-  const T t55 = t54 * p.l;
-  const T t56 = t55 * T(-3);
-  const T t57 = t13 * t40;
-  const T t58 = t57 - t17;
-  const T t59 = t8 * t58;
-  const T t60 = x_dd * t49;
-  const T t61 = t29 * t40;
-  const T t62 = x * t43;
-  const T t63 = t61 - t62;
-  const T t64 = t63 * y_dd;
-  const T t65 = t60 + t64;
-  const T t66 = t6 * t65;
-  const T t67 = t59 + t66;
-  const T t68 = t67 * t53;
-  const T t69 = t68 * p.l;
-  const T t70 = t69 * T(3);
-  const T t71 = t11 - t40;
-  const T t72 = t16 * t71;
-  const T t73 = t8 * t72;
+  const T t44 = t13 * t43;
+  const T t45 = t44 - t34;
+  const T t46 = t11 * t45;
+  const T t47 = t24 - t43;
+  const T t48 = t16 * t47;
+  const T t49 = t48 * x;
+  const T t50 = t40 * t35;
+  const T t51 = t46 + t49 - t50;
+  if (t51 == T(0)) return ::mechgen::Status::singular;
+  const T t52 = T(1) / t51;
+  const T t53 = t39 * t52;
+  const T t54 = t53 * p.l;
+  const T t55 = T(3) * t54;
+  const T t56 = t13 * t40;
+  const T t57 = t56 - t17;
+  const T t58 = t8 * t57;
+  const T t59 = x_dd * t45;
+  const T t60 = t29 * t40;
+  const T t61 = x * t43;
+  const T t62 = t60 - t61;
+  const T t63 = t62 * y_dd;
+  const T t64 = t59 + t63;
+  const T t65 = t6 * t64;
+  const T t66 = t58 + t65;
+  const T t67 = t66 * t52;
+  const T t68 = t67 * p.l;
+  const T t69 = T(-3) * t68;
+  const T t70 = t11 - t40;
+  const T t71 = t16 * t70;
+  const T t72 = t8 * t71;
+  const T t73 = t48 * x_dd;
   const T t74 = t11 * t43;
   const T t75 = t24 * t40;
   const T t76 = t74 - t75;
   const T t77 = t76 * y_dd;
-  const T t78 = x_dd * t46;
-  const T t79 = t77 - t78;
-  const T t80 = t6 * t79;
-  const T t81 = -t73 - t80;
-  const T t82 = t81 * t53;
-  const T t83 = t82 * p.l;
-  const T t84 = T(-3) * t83;
-  if (!::mechgen::finite(t56, t70, t84)) return ::mechgen::Status::non_finite;
-  out[0] = t56;
-  out[1] = t70;
-  out[2] = t84;
+  const T t78 = t73 + t77;
+  const T t79 = t6 * t78;
+  const T t80 = t72 + t79;
+  const T t81 = t80 * t52;
+  const T t82 = t81 * p.l;
+  const T t83 = T(-3) * t82;
+  if (!::mechgen::finite(t55, t69, t83)) return ::mechgen::Status::non_finite;
+  out[0] = t55;
+  out[1] = t69;
+  out[2] = t83;
   return Status::ok;
 }
 
