@@ -35,6 +35,7 @@ if(MECHGEN_SANITIZE)
 endif()
 
 add_subdirectory(generator)
+add_subdirectory(reproduce)
 
 if(MECHGEN_TESTS)
   enable_testing()

@@ -28,6 +28,8 @@ target_link_libraries(test_optimiser PRIVATE mechgen_generator)
 # The emitted kernels of the prismatic delta vs the reference and vs GiNaC.
 mechgen_test(test_prismatic_delta_kinematics prismatic_delta/test_kinematics.cpp)
 target_link_libraries(test_prismatic_delta_kinematics PRIVATE mechgen_generator mechgen_kernels)
+mechgen_test(test_prismatic_delta_dynamics prismatic_delta/test_dynamics.cpp)
+target_link_libraries(test_prismatic_delta_dynamics PRIVATE mechgen_generator mechgen_kernels)
 mechgen_test(test_generated_vs_symbolic generator/test_generated_vs_symbolic.cpp)
 target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechgen_kernels)
 
@@ -49,4 +51,11 @@ if(MECHGEN_EMBEDDED_TESTS AND MECHGEN_MODELS)
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/embedded/ctest_entry.sh $<TARGET_FILE:mechgen>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/embedded ${models})
   set_tests_properties(embedded_qemu PROPERTIES TIMEOUT 900 LABELS embedded)
+endif()
+
+# The paper's results program runs through (its numbers are asserted in the dynamics tests).
+if(TARGET reproduce_prismatic_delta)
+  add_test(NAME reproduce_prismatic_delta
+           COMMAND reproduce_prismatic_delta ${PROJECT_SOURCE_DIR}/models/prismatic_delta.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/reproduce_prismatic_delta)
 endif()

@@ -105,6 +105,44 @@ TEST(Cli, EvalForwardKinematicsReturnsToThePointWithin1e12Metres) {
   EXPECT_NEAR(std::stod(x[2]), 0.062, 1e-12);
 }
 
+TEST(Cli, EvalInverseDynamicsForAnotherGeometryAndMassesMatchesVirtualPower) {
+  // States made by the reference (eqs. 6–8), forces by its virtual-power method: nothing from
+  // the generator but the kernel under test.
+  namespace ref = reference::prismatic_delta;
+  ref::Params p;
+  p.s_B = 0.3, p.s_P = 0.06, p.l = 0.25, p.m_cart = 0.4, p.m_link = 0.035, p.m_plat = 0.8, p.g = 9.80665;
+  const std::string set = " --set s_B=0.3 --set s_P=0.06 --set l=0.25 --set m_cart=0.4 --set m_link=0.035"
+                          " --set m_plat=0.8 --set g=9.80665";
+  std::vector<ref::State> states;
+  const std::vector<std::array<double, 9>> motions = {
+      {0.02, -0.01, 0.05, 0.3, -0.2, 0.1, 4, -3, 8}, {-0.06, 0.04, 0.09, -0.5, 0.4, -0.3, -9, 6, -2},
+      {0.0, 0.07, 0.02, 0.1, 0.1, 0.6, 2, 2, 12}};
+  std::string input = "q1,q2,q3,x,y,z,q1_d,q2_d,q3_d,x_d,y_d,z_d,q1_dd,q2_dd,q3_dd,x_dd,y_dd,z_dd\n";
+  char buffer[64];
+  for (const auto& m : motions) {
+    ref::State s;
+    ASSERT_TRUE(ref::state_from_task(p, {m[0], m[1], m[2]}, {m[3], m[4], m[5]}, {m[6], m[7], m[8]}, s));
+    states.push_back(s);
+    for (const Eigen::Vector3d* v : {&s.q, &s.x, &s.qd, &s.xd, &s.qdd, &s.xdd})
+      for (int i = 0; i < 3; ++i) {
+        std::snprintf(buffer, sizeof buffer, "%.17g", (*v)[i]);
+        input += std::string(buffer) + (v == &s.xdd && i == 2 ? "\n" : ",");
+      }
+  }
+  const Result r = mechgen("eval " + model + " inverse_dynamics" + set, input);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), states.size() + 1);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"Q1", "Q2", "Q3", "lambda1", "lambda2", "lambda3", "status"}));
+  for (size_t k = 0; k < states.size(); ++k) {
+    const ref::Forces f = ref::inverse_dynamics_virtual_power(p, states[k], ref::RodModel::lumped);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(std::stod(rows[k + 1][i]), f.Q[i], 1e-9 * f.Q.cwiseAbs().maxCoeff());
+      EXPECT_NEAR(std::stod(rows[k + 1][3 + i]), f.lambda[i], 1e-9 * f.lambda.cwiseAbs().maxCoeff());
+    }
+  }
+}
+
 TEST(Cli, EvalReportsStatusesAndMissingColumns) {
   const Result r = mechgen("eval " + model + " inverse_kinematics", "x,y,z\n0,0,0.05\n0.5,0,0.05\n");
   EXPECT_EQ(r.exit_code, 1) << "a row that failed";
