@@ -29,13 +29,15 @@ std::string location(const SourceLocation& where) {
   return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
 }
 
-/// Γ_i of one constraint: the squared form |b − a|² − L² of paper 001, eq. 2, for distances.
-ex closure_equation(const Model& model, const Constraint& c) {
-  if (c.kind == Constraint::Kind::equation) return c.expression;
+/// The closure rows of one constraint: |b − a|² − L² for a distance (the squared form of
+/// paper 001, eq. 2), the three components of b − a for a coincidence, or the raw equation.
+std::vector<ex> closure_equations(const Model& model, const Constraint& c) {
+  if (c.kind == Constraint::Kind::equation) return {c.expression};
   const std::vector<ex> a = point_vector(model, c.point_a), b = point_vector(model, c.point_b);
+  if (c.kind == Constraint::Kind::coincident) return {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
   ex sum = 0;
   for (int k = 0; k < 3; ++k) sum += GiNaC::pow(b[k] - a[k], 2);
-  return sum - GiNaC::pow(c.length, 2);
+  return {sum - GiNaC::pow(c.length, 2)};
 }
 
 /// The time derivative of e along q̇ (and q̈ when given): Σ ∂e/∂q_j q̇_j.
@@ -123,32 +125,71 @@ void derive_dynamics(Derivation& d) {
   auto dot = [](const std::vector<ex>& a, const std::vector<ex>& b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   };
-  ex T = 0, U = 0;
-  for (const Body& body : model.bodies) {
+  // T and U of one body
+  auto energies = [&](const Body& body, ex& T, ex& U) {
+    if (body.kind == Body::Kind::rigid) {
+      const Frame& f = *model.find_frame(body.frame);
+      std::vector<ex> G(3);
+      for (unsigned i = 0; i < 3; ++i) {
+        G[i] = f.origin[i];
+        for (unsigned j = 0; j < 3; ++j) G[i] += f.rotation(i, j) * body.centre[j];
+      }
+      const std::vector<ex> vG = velocity(G);
+      // body angular velocity from the skew matrix Rᵀ Ṙ
+      GiNaC::matrix R_dot(3, 3);
+      for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j) R_dot(i, j) = time_derivative(f.rotation(i, j), q, q_d);
+      const GiNaC::matrix W = f.rotation.transpose().mul(R_dot);
+      const std::vector<ex> w{W(2, 1), W(0, 2), W(1, 0)};
+      ex rotational = 0;
+      for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j) rotational += w[i] * body.inertia(i, j) * w[j];
+      T = body.mass / 2 * dot(vG, vG) + rotational / 2;
+      U = -body.mass * dot(gravity, G);
+      return;
+    }
     const std::vector<ex> a = point_vector(model, body.point_a);
     const std::vector<ex> va = velocity(a);
     if (body.kind == Body::Kind::point_mass) {
-      T += body.mass / 2 * dot(va, va);
-      U -= body.mass * dot(gravity, a);
-      continue;
+      T = body.mass / 2 * dot(va, va);
+      U = -body.mass * dot(gravity, a);
+      return;
     }
     const std::vector<ex> b = point_vector(model, body.point_b);
     const std::vector<ex> vb = velocity(b);
     if (body.kind == Body::Kind::lumped_link)  // paper 001, Fig. 2: half the mass at each end
-      T += body.mass / 4 * (dot(va, va) + dot(vb, vb));
+      T = body.mass / 4 * (dot(va, va) + dot(vb, vb));
     else  // slender uniform rod: ∫ ½ |v_a + s (v_b − v_a)|² m ds over s ∈ [0, 1]
-      T += body.mass / 6 * (dot(va, va) + dot(va, vb) + dot(vb, vb));
-    U -= body.mass * dot(gravity, {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2});
+      T = body.mass / 6 * (dot(va, va) + dot(va, vb) + dot(vb, vb));
+    U = -body.mass * dot(gravity, {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2});
+  };
+  // E = d/dt ∂T/∂q̇ − ∂T/∂q + ∂U/∂q of the given energies
+  auto lagrange = [&](const ex& T, const ex& U) {
+    std::vector<ex> E;
+    for (size_t j = 0; j < q.size(); ++j) {
+      const ex momentum = T.diff(q_d[j]);
+      ex rate = 0;  // d/dt ∂T/∂q̇_j along (q̇, q̈)
+      for (size_t k = 0; k < q.size(); ++k)
+        rate += momentum.diff(q[k]) * q_d[k] + momentum.diff(q_d[k]) * q_dd[k];
+      E.push_back(rate - T.diff(q[j]) + U.diff(q[j]));
+    }
+    return E;
+  };
+  const std::vector<std::string> groups = model.groups();
+  std::vector<ex> group_T(groups.size(), 0), group_U(groups.size(), 0);
+  ex T = 0, U = 0;
+  for (const Body& body : model.bodies) {
+    ex t, u;
+    energies(body, t, u);
+    T += t;
+    U += u;
+    for (size_t g = 0; g < groups.size(); ++g)
+      if (body.group == groups[g]) group_T[g] += t, group_U[g] += u;
   }
   d.kinetic_energy = T;
   d.potential_energy = U;
-  for (size_t j = 0; j < q.size(); ++j) {
-    const ex momentum = T.diff(q_d[j]);
-    ex rate = 0;  // d/dt ∂T/∂q̇_j along (q̇, q̈)
-    for (size_t k = 0; k < q.size(); ++k)
-      rate += momentum.diff(q[k]) * q_d[k] + momentum.diff(q_d[k]) * q_dd[k];
-    d.generalized_forces.push_back(rate - T.diff(q[j]) + U.diff(q[j]));
-  }
+  d.generalized_forces = lagrange(T, U);
+  for (size_t g = 0; g < groups.size(); ++g) d.group_forces.push_back(lagrange(group_T[g], group_U[g]));
   d.has_dynamics = true;
 }
 
@@ -172,7 +213,10 @@ Derivation derive(const Model& model) {
   q_d.insert(q_d.end(), d.q_dep_d.begin(), d.q_dep_d.end());
 
   const size_t n = d.q_ind.size(), m = d.q_dep.size();
-  for (const Constraint& c : model.constraints) d.closure.push_back(closure_equation(model, c));
+  for (const Constraint& c : model.constraints) {
+    d.constraint_row.push_back(d.closure.size());
+    for (const ex& row : closure_equations(model, c)) d.closure.push_back(row);
+  }
   d.gamma_ind = matrix(m, n);
   d.gamma_dep = matrix(m, m);
   for (size_t i = 0; i < m; ++i) {

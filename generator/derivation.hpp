@@ -20,7 +20,8 @@ struct Derivation {
   std::vector<GiNaC::symbol> q_ind, q_dep;        ///< coordinates (actuated, dependent)
   std::vector<GiNaC::symbol> q_ind_d, q_dep_d;    ///< their first derivatives (name_d)
   std::vector<GiNaC::symbol> q_ind_dd, q_dep_dd;  ///< their second derivatives (name_dd)
-  std::vector<GiNaC::ex> closure;                 ///< Γ_i(q), one per constraint
+  std::vector<GiNaC::ex> closure;                 ///< Γ_i(q): one per distance, three per coincidence
+  std::vector<size_t> constraint_row;             ///< the first closure row of each constraint
   GiNaC::matrix gamma_ind, gamma_dep;             ///< ∂Γ/∂q_ind (m×n), ∂Γ/∂q_dep (m×m)
   std::vector<GiNaC::ex> gamma2;                  ///< γ_i = Σ_jk ∂²Γ_i/∂q_j∂q_k q̇_j q̇_k
   /// q_ind as expressions of q_dep, when every closure equation is linear or quadratic in
@@ -31,6 +32,8 @@ struct Derivation {
   GiNaC::ex kinetic_energy, potential_energy;  ///< T(q, q̇), U(q)
   /// E = d/dt ∂T/∂q̇ − ∂T/∂q + ∂U/∂q = M q̈ + h + ∂U/∂q, in [q_ind; q_dep] order.
   std::vector<GiNaC::ex> generalized_forces;
+  /// The same per body group (model.groups() order); they sum to generalized_forces.
+  std::vector<std::vector<GiNaC::ex>> group_forces;
 
   std::vector<Kernel> kernels;
 };

@@ -92,10 +92,18 @@ class BodyPrinter {
       names_[id] = "k" + std::to_string(constants++);
       out_.print("const T $k$ = $v$;  // $exact$\n", {{"k", names_[id]}, {"v", spelling}, {"exact", n.name}});
     }
-    int temporaries = 0;
+    int temporaries = 0, systems = 0;
     for (int id : order) {
       const Node& n = program_.nodes[id];
       if (n.op == Node::Op::input || n.op == Node::Op::constant) continue;
+      if (n.op == Node::Op::solve) {
+        print_solve(n, id, systems++);
+        continue;
+      }
+      if (n.op == Node::Op::solution) {
+        names_[id] = names_.at(n.args[0]) + "[" + n.name + "]";
+        continue;
+      }
       guard(n);
       names_[id] = "t" + std::to_string(temporaries++);
       out_.print("const T $t$ = $e$;\n", {{"t", names_[id]}, {"e", expression(n)}});
@@ -118,6 +126,26 @@ class BodyPrinter {
   }
 
  private:
+  /// A linear system solved in place by Gaussian elimination (runtime/mechgen/linear_solve.hpp).
+  void print_solve(const Node& n, int id, int index) {
+    const size_t size = std::stoul(n.name);
+    const std::string a = "system" + std::to_string(index), b = "solution" + std::to_string(index);
+    auto entries = [&](size_t from, size_t count, size_t per_line) {
+      std::string text;
+      for (size_t k = 0; k < count; ++k)
+        text += (k ? (k % per_line ? ", " : ",\n    ") : "") + names_.at(n.args[from + k]);
+      return text;
+    };
+    out_.print("std::array<T, $nn$> $a$ = {\n    $entries$};\n",
+               {{"nn", std::to_string(size * size)}, {"a", a}, {"entries", entries(0, size * size, size)}});
+    out_.print("std::array<T, $n$> $b$ = {$entries$};\n",
+               {{"n", std::to_string(size)}, {"b", b}, {"entries", entries(size * size, size, size)}});
+    out_.print("if (const Status solved = ::mechgen::solve_linear<T, $n$>($a$, $b$); solved != Status::ok)\n"
+               "  return solved;\n",
+               {{"n", std::to_string(size)}, {"a", a}, {"b", b}});
+    names_[id] = b;
+  }
+
   /// A status check before an operation that could produce inf or NaN.
   void guard(const Node& n) {
     if (n.op == Node::Op::div || n.op == Node::Op::recip) {
@@ -162,7 +190,9 @@ class BodyPrinter {
         return s + ")";
       }
       case Node::Op::input:
-      case Node::Op::constant: break;
+      case Node::Op::constant:
+      case Node::Op::solve:
+      case Node::Op::solution: break;
     }
     return "";
   }
@@ -228,8 +258,8 @@ class ModelEmitter {
   std::string params_header() const {
     Printer out;
     file_header(out, model_.name + ": parameters (" + model_.description + ")");
-    out.print("#pragma once\n\n#include <mechgen/scalar.hpp>\n#include <mechgen/status.hpp>\n\n"
-              "#include <array>\n#include <cmath>\n\nnamespace $ns$ {\n\n",
+    out.print("#pragma once\n\n#include <mechgen/linear_solve.hpp>\n#include <mechgen/scalar.hpp>\n"
+              "#include <mechgen/status.hpp>\n\n#include <array>\n#include <cmath>\n\nnamespace $ns$ {\n\n",
               {{"ns", ns_}});
     out.print("using ::mechgen::Status;\n\n");
     out.print("/// Number of parameters; Params<T>::from_array reads them in this (declaration) order.\n"

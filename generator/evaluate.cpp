@@ -1,5 +1,7 @@
 #include "evaluate.hpp"
 
+#include "linear_algebra.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -41,6 +43,21 @@ GiNaC::exmap base_values(const Model& model, const Kernel& kernel, const std::ve
 /// Bindings in order, then outputs.
 Status straight_line(const Kernel& kernel, GiNaC::exmap& values, std::vector<double>& outputs) {
   for (const Binding& b : kernel.bindings) {
+    if (b.system) {  // A x = b in double, as the kernel does
+      const size_t n = b.system->b.size();
+      std::vector<double> a(n * n), rhs(n);
+      for (size_t i = 0; i < n; ++i) {
+        for (size_t j = 0; j < n; ++j) {
+          const Status s = number(b.system->A(static_cast<unsigned>(i), static_cast<unsigned>(j)), values, a[i * n + j]);
+          if (s != Status::ok) return s;
+        }
+        const Status s = number(b.system->b[i], values, rhs[i]);
+        if (s != Status::ok) return s;
+      }
+      if (!solve_numeric(a, rhs)) return Status::singular;
+      for (size_t i = 0; i < n; ++i) values[b.system->x[i]] = rhs[i];
+      continue;
+    }
     double v = 0;
     const Status s = number(b.value, values, v);
     if (s != Status::ok) return s;

@@ -4,6 +4,7 @@
 
 #include <ginac/ginac.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,11 +18,22 @@ struct Variable {
   std::string unit;
 };
 
+/// A square linear system A x = b too large to invert symbolically (DESIGN.md: nothing above
+/// 3×3): its entries are expressions, and the kernel solves it numerically (Gaussian
+/// elimination with partial pivoting, runtime/mechgen/linear_solve.hpp).
+struct LinearSystem {
+  GiNaC::matrix A;
+  std::vector<GiNaC::ex> b;
+  std::vector<GiNaC::symbol> x;  ///< the unknowns, bound for later bindings and outputs
+};
+
 /// An intermediate quantity computed once and then used by later bindings and outputs
-/// (e.g. the joint coordinates of the inverse kinematics inside a fused dynamics kernel).
+/// (e.g. the joint coordinates of the inverse kinematics inside a fused dynamics kernel),
+/// or, when `system` is set, the solution of a linear system.
 struct Binding {
   GiNaC::symbol target;
   GiNaC::ex value;
+  std::shared_ptr<LinearSystem> system;
 };
 
 struct Kernel;

@@ -45,7 +45,7 @@ void add_outputs(const Model& model, Kernel& k, const std::vector<symbol>& names
 
 
 void bind_all(Kernel& k, const std::vector<symbol>& targets, const std::vector<ex>& values) {
-  for (size_t i = 0; i < targets.size(); ++i) k.bindings.push_back({targets[i], values[i]});
+  for (size_t i = 0; i < targets.size(); ++i) k.bindings.push_back({targets[i], values[i], nullptr});
 }
 
 void matrix_outputs(Kernel& k, const std::string& name, const matrix& A, const ex& scale) {
@@ -231,7 +231,8 @@ class KernelBuilder {
   void dynamics();
   void rod_tension();
   void add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind, const matrix& g_dep,
-                  bool with_multipliers);
+                  bool with_multipliers, bool split = false);
+  GiNaC::exmap forces_map_;  ///< what add_forces substitutes into the groups' forces
   std::vector<ex> task_forces() const;
 
   static std::vector<Variable> join(std::vector<Variable> a, const std::vector<Variable>& b) {
@@ -249,17 +250,43 @@ class KernelBuilder {
 /// E = M q̈ + h + ∂U/∂q = Γ_qᵀ λ + S Q give Γ_depᵀ λ = E_dep, the actuated rows
 /// Q = E_ind − Γ_indᵀ λ. `E`, Γ_ind and Γ_dep as the kernel sees them (IK substituted or not).
 void KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind,
-                               const matrix& g_dep, bool with_multipliers) {
+                               const matrix& g_dep, bool with_multipliers, bool split) {
   const size_t n = d_.q_ind.size(), m = d_.q_dep.size();
-  const std::vector<ex> E_ind(E.begin(), E.begin() + static_cast<long>(n));
-  const std::vector<ex> E_dep(E.begin() + static_cast<long>(n), E.end());
-  std::vector<symbol> lambda;
-  for (size_t i = 0; i < m; ++i) lambda.push_back(symbol("lambda" + std::to_string(i + 1)));
-  bind_all(k, lambda, solve_small(k, transposed(g_dep), E_dep, "dep"));
-  const std::vector<ex> Q = subtract(E_ind, multiply_transposed(g_ind, {lambda.begin(), lambda.end()}));
+  auto partition = [&](const std::vector<ex>& forces, const std::string& suffix, std::vector<ex>& Q,
+                       std::vector<symbol>& lambda) {
+    const std::vector<ex> E_ind(forces.begin(), forces.begin() + static_cast<long>(n));
+    const std::vector<ex> E_dep(forces.begin() + static_cast<long>(n), forces.end());
+    for (size_t i = 0; i < m; ++i) lambda.push_back(symbol("lambda" + std::to_string(i + 1) + suffix));
+    bind_all(k, lambda, solve_small(k, transposed(g_dep), E_dep, "dep" + suffix));
+    Q = subtract(E_ind, multiply_transposed(g_ind, {lambda.begin(), lambda.end()}));
+  };
+  const std::vector<std::string> groups = model_.groups();
+  std::vector<ex> Q;
+  std::vector<ex> lambda_total;
+  std::vector<Variable> shares;
+  if (split && !groups.empty()) {
+    // Q and λ are linear in E: the groups' shares, which sum to the total (paper 002, §3.3)
+    Q.assign(n, 0);
+    lambda_total.assign(m, 0);
+    for (size_t g = 0; g < groups.size(); ++g) {
+      std::vector<ex> Q_g;
+      std::vector<symbol> lambda_g;
+      partition(substituted(d_.group_forces[g], forces_map_), "_" + groups[g], Q_g, lambda_g);
+      for (size_t i = 0; i < n; ++i) {
+        Q[i] += Q_g[i];
+        shares.push_back({"Q" + std::to_string(i + 1) + "_" + groups[g], Q_g[i], ""});
+      }
+      for (size_t i = 0; i < m; ++i) lambda_total[i] += lambda_g[i];
+    }
+  } else {
+    std::vector<symbol> lambda;
+    partition(E, "", Q, lambda);
+    lambda_total.assign(lambda.begin(), lambda.end());
+  }
   for (size_t i = 0; i < n; ++i) k.outputs.push_back({"Q" + std::to_string(i + 1), Q[i], ""});
+  k.outputs.insert(k.outputs.end(), shares.begin(), shares.end());
   if (with_multipliers)
-    for (size_t i = 0; i < m; ++i) k.outputs.push_back({lambda[i].get_name(), lambda[i], ""});
+    for (size_t i = 0; i < m; ++i) k.outputs.push_back({"lambda" + std::to_string(i + 1), lambda_total[i], ""});
 }
 
 /// The generalized forces E with the IK substituted (for kernels on a task state).
@@ -296,7 +323,8 @@ void KernelBuilder::dynamics() {
     make_newton(k);
     bind_forward_rates(k);
     bind_all(k, d_.q_dep_dd, forward_accelerations(k));
-    add_forces(k, d_.generalized_forces, d_.gamma_ind, d_.gamma_dep, true);
+    forces_map_.clear();
+    add_forces(k, d_.generalized_forces, d_.gamma_ind, d_.gamma_dep, true, true);
     d_.kernels.push_back(k);
   }
   {
@@ -349,7 +377,8 @@ void KernelBuilder::rod_tension() {
   std::vector<Variable> tensions;
   for (size_t i : rods)
     tensions.push_back({"tension" + std::to_string(i + 1),
-                        -2 * model_.constraints[i].length * k.outputs[d_.q_ind.size() + i].value, "N"});
+                        -2 * model_.constraints[i].length * k.outputs[d_.q_ind.size() + d_.constraint_row[i]].value,
+                        "N"});
   k.outputs = tensions;
   d_.kernels.push_back(k);
 }

@@ -1,5 +1,6 @@
 #include "linear_algebra.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace mechgen {
@@ -74,6 +75,29 @@ GiNaC::numeric numeric_factor(const ex& e) {
 
 }  // namespace
 
+bool solve_numeric(std::vector<double> a, std::vector<double>& b) {
+  const size_t n = b.size();
+  for (size_t k = 0; k < n; ++k) {
+    size_t pivot = k;
+    for (size_t i = k + 1; i < n; ++i)
+      if (std::fabs(a[i * n + k]) > std::fabs(a[pivot * n + k])) pivot = i;
+    if (a[pivot * n + k] == 0 || !std::isfinite(a[pivot * n + k])) return false;
+    for (size_t j = 0; j < n; ++j) std::swap(a[k * n + j], a[pivot * n + j]);
+    std::swap(b[k], b[pivot]);
+    for (size_t i = k + 1; i < n; ++i) {
+      const double f = a[i * n + k] / a[k * n + k];
+      for (size_t j = k; j < n; ++j) a[i * n + j] -= f * a[k * n + j];
+      b[i] -= f * b[k];
+    }
+  }
+  for (size_t k = n; k-- > 0;) {
+    double sum = b[k];
+    for (size_t j = k + 1; j < n; ++j) sum -= a[k * n + j] * b[j];
+    b[k] = sum / a[k * n + k];
+  }
+  return true;
+}
+
 ex small_determinant(const matrix& A) {
   const unsigned n = A.rows();
   if (n == 1) return A(0, 0);
@@ -86,9 +110,19 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
                             const std::string& tag) {
   const unsigned n = A_in.rows();
   if (n != A_in.cols() || n != b_in.size()) throw std::logic_error("solve_small: shape mismatch");
-  if (n > 3)
-    throw std::runtime_error("a " + std::to_string(n) + "×" + std::to_string(n) +
-                             " system (" + tag + ") needs numeric elimination, not supported yet");
+  if (n > 3) {
+    // solved numerically in the kernel: no symbolic inverse of a large matrix
+    auto system = std::make_shared<LinearSystem>();
+    system->A = A_in;
+    system->b = b_in;
+    std::vector<ex> x;
+    for (unsigned i = 0; i < n; ++i) {
+      system->x.push_back(GiNaC::symbol(tag + "_x" + std::to_string(i + 1)));
+      x.push_back(system->x.back());
+    }
+    kernel.bindings.push_back({GiNaC::symbol(tag + "_system"), 0, system});
+    return x;
+  }
   // Scale each row by the numeric factor its entries share (e.g. the 2 of a squared-form
   // closure): the solution is the same and every cofactor loses a multiplication.
   matrix A = A_in;
@@ -117,7 +151,7 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
     return x;
   }
   const GiNaC::symbol det("det_" + tag);
-  kernel.bindings.push_back({det, small_determinant(A)});
+  kernel.bindings.push_back({det, small_determinant(A), nullptr});
   for (unsigned i = 0; i < n; ++i) {
     ex numerator = 0;  // (adj(A) b)_i, adj(A)_ij = cofactor_ji
     for (unsigned j = 0; j < n; ++j) numerator += cofactor(A, j, i) * b[j];

@@ -27,4 +27,8 @@ GiNaC::ex small_determinant(const GiNaC::matrix& A);
 std::vector<GiNaC::ex> solve_small(Kernel& kernel, const GiNaC::matrix& A,
                                    const std::vector<GiNaC::ex>& b, const std::string& tag);
 
+/// Solves the n×n row-major system a x = b in double, in place (b becomes x), with partial
+/// pivoting; false when a pivot is exactly zero. For the numeric evaluators of the generator.
+bool solve_numeric(std::vector<double> a, std::vector<double>& b);
+
 }  // namespace mechgen

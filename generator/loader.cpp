@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -21,6 +22,26 @@ std::string ModelError::formatted() const {
   out << where_.file << ':' << where_.line << ':' << where_.column << ": error: " << what();
   if (!offending_text_.empty()) out << ": '" << offending_text_ << "'";
   return out.str();
+}
+
+const Frame* Model::find_frame(const std::string& name) const {
+  for (const Frame& f : frames)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+size_t Model::closure_equations() const {
+  size_t n = 0;
+  for (const Constraint& c : constraints) n += c.kind == Constraint::Kind::coincident ? 3 : 1;
+  return n;
+}
+
+std::vector<std::string> Model::groups() const {
+  std::vector<std::string> result;
+  for (const Body& b : bodies)
+    if (!b.group.empty() && std::find(result.begin(), result.end(), b.group) == result.end())
+      result.push_back(b.group);
+  return result;
 }
 
 const Point* Model::find_point(const std::string& name) const {
@@ -104,6 +125,11 @@ class Reader {
   void read_parameters(const YAML::Node& list, Model& model);
   void read_coordinates(const YAML::Node& list, std::vector<Coordinate>& out);
   void read_definitions(const YAML::Node& map);
+  std::vector<ex> vector3(const YAML::Node& value, const std::string& what,
+                          const std::string& offending = "") const;
+  GiNaC::matrix matrix3(const YAML::Node& value, const std::string& what) const;
+  GiNaC::matrix rotation(const YAML::Node& value, const std::string& what) const;
+  void read_frames(const YAML::Node& map, Model& model);
   void read_points(const YAML::Node& map, Model& model);
   void read_constraints(const YAML::Node& list, Model& model);
   void read_bodies(const YAML::Node& list, Model& model);
@@ -212,6 +238,77 @@ void Reader::read_definitions(const YAML::Node& map) {
   }
 }
 
+std::vector<ex> Reader::vector3(const YAML::Node& value, const std::string& what,
+                                const std::string& offending) const {
+  if (!value.IsSequence() || value.size() != 3)
+    fail(value, "a point needs exactly 3 coordinates [x, y, z], got " +
+                    std::to_string(value.IsSequence() ? value.size() : 1),
+         offending.empty() ? what : offending);
+  return {expression(value[0], "x of " + what), expression(value[1], "y of " + what),
+          expression(value[2], "z of " + what)};
+}
+
+GiNaC::matrix Reader::matrix3(const YAML::Node& value, const std::string& what) const {
+  if (!value.IsSequence() || value.size() != 3)
+    fail(value, what + " is a 3×3 matrix [[..], [..], [..]] or a diagonal [a, b, c]");
+  GiNaC::matrix m(3, 3);
+  if (value[0].IsScalar()) {
+    for (unsigned i = 0; i < 3; ++i) m(i, i) = expression(value[i], what);
+    return m;
+  }
+  for (unsigned i = 0; i < 3; ++i) {
+    if (!value[i].IsSequence() || value[i].size() != 3) fail(value[i], what + ": a row needs 3 entries");
+    for (unsigned j = 0; j < 3; ++j) m(i, j) = expression(value[i][j], what);
+  }
+  return m;
+}
+
+/// A rotation: {zyx: [yaw, pitch, roll]} (R = Rz Ry Rx), {axis: [a, b, c], angle: θ}
+/// (Rodrigues, unit axis), or an explicit 3×3 matrix.
+GiNaC::matrix Reader::rotation(const YAML::Node& value, const std::string& what) const {
+  if (value.IsSequence()) return matrix3(value, what);
+  check_keys(value, {"zyx", "axis", "angle"}, what);
+  if (value["zyx"]) {
+    const std::vector<ex> a = vector3(value["zyx"], what);
+    auto Rz = [](const ex& t) {
+      return GiNaC::matrix(3, 3, GiNaC::lst{cos(t), -sin(t), 0, sin(t), cos(t), 0, 0, 0, 1});
+    };
+    auto Ry = [](const ex& t) {
+      return GiNaC::matrix(3, 3, GiNaC::lst{cos(t), 0, sin(t), 0, 1, 0, -sin(t), 0, cos(t)});
+    };
+    auto Rx = [](const ex& t) {
+      return GiNaC::matrix(3, 3, GiNaC::lst{1, 0, 0, 0, cos(t), -sin(t), 0, sin(t), cos(t)});
+    };
+    return Rz(a[0]).mul(Ry(a[1])).mul(Rx(a[2]));
+  }
+  const std::vector<ex> k = vector3(required(value, "axis", what), what + " axis");
+  const ex angle = expression(required(value, "angle", what), what + " angle");
+  ex norm2 = GiNaC::normal(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
+  if (!(norm2 - 1).is_zero()) fail(value["axis"], "a rotation axis must be a unit vector");
+  // R = I + sin θ K + (1 − cos θ) K², K the cross-product matrix of the axis
+  GiNaC::matrix K(3, 3, GiNaC::lst{0, -k[2], k[1], k[2], 0, -k[0], -k[1], k[0], 0});
+  GiNaC::matrix R = GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(3));
+  R = R.add(K.mul_scalar(sin(angle))).add(K.mul(K).mul_scalar(1 - cos(angle)));
+  for (unsigned i = 0; i < 3; ++i)
+    for (unsigned j = 0; j < 3; ++j) R(i, j) = GiNaC::expand(R(i, j));
+  return R;
+}
+
+void Reader::read_frames(const YAML::Node& map, Model& model) {
+  if (!map.IsMap()) fail(map, "'frames' must be a mapping of name: {origin: .., rotation: ..}");
+  for (const auto& entry : map) {
+    Frame frame;
+    frame.name = entry.first.Scalar();
+    frame.where = at(entry.first);
+    check_keys(entry.second, {"origin", "rotation"}, "a frame");
+    frame.origin = vector3(required(entry.second, "origin", "a frame"), "origin of frame " + frame.name);
+    frame.rotation = rotation(required(entry.second, "rotation", "a frame"), "rotation of frame " + frame.name);
+    if (names_.count(frame.name)) fail(entry.first, "duplicate name", frame.name);
+    names_.insert(frame.name);
+    model.frames.push_back(frame);
+  }
+}
+
 void Reader::read_points(const YAML::Node& map, Model& model) {
   if (!map.IsMap()) fail(map, "'points' must be a mapping of name: [x, y, z]");
   for (const auto& entry : map) {
@@ -219,13 +316,22 @@ void Reader::read_points(const YAML::Node& map, Model& model) {
     point.name = entry.first.Scalar();
     point.where = at(entry.first);
     const YAML::Node& value = entry.second;
-    if (!value.IsSequence() || value.size() != 3)
-      fail(value, "a point needs exactly 3 coordinates [x, y, z], got " +
-                      std::to_string(value.IsSequence() ? value.size() : 1),
-           point.name);
-    point.x = expression(value[0], "x of point " + point.name);
-    point.y = expression(value[1], "y of point " + point.name);
-    point.z = expression(value[2], "z of point " + point.name);
+    if (value.IsMap()) {  // {frame: F, at: [a, b, c]}: origin + R (a, b, c)
+      check_keys(value, {"frame", "at"}, "a point in a frame");
+      const std::string frame_name = scalar(required(value, "frame", "a point in a frame"), "frame name");
+      const Frame* frame = model.find_frame(frame_name);
+      if (!frame) fail(value["frame"], "unknown frame", frame_name);
+      const std::vector<ex> local = vector3(required(value, "at", "a point in a frame"), "point " + point.name);
+      std::vector<ex> p(3);
+      for (unsigned i = 0; i < 3; ++i) {
+        p[i] = frame->origin[i];
+        for (unsigned j = 0; j < 3; ++j) p[i] += frame->rotation(i, j) * local[j];
+      }
+      point.x = p[0], point.y = p[1], point.z = p[2];
+    } else {
+      const std::vector<ex> p = vector3(value, "point " + point.name, point.name);
+      point.x = p[0], point.y = p[1], point.z = p[2];
+    }
     if (model.find_point(point.name) || names_.count(point.name))
       fail(entry.first, "duplicate name", point.name);
     names_.insert(point.name);
@@ -236,7 +342,7 @@ void Reader::read_points(const YAML::Node& map, Model& model) {
 void Reader::read_constraints(const YAML::Node& list, Model& model) {
   if (!list.IsSequence()) fail(list, "'constraints' must be a list");
   for (const YAML::Node& item : list) {
-    check_keys(item, {"distance", "length", "equation", "doc"}, "a constraint");
+    check_keys(item, {"distance", "length", "coincident", "equation", "doc"}, "a constraint");
     Constraint constraint;
     constraint.where = at(item);
     if (item["distance"]) {
@@ -250,11 +356,21 @@ void Reader::read_constraints(const YAML::Node& list, Model& model) {
       }
       constraint.kind = Constraint::Kind::distance;
       constraint.length = expression(required(item, "length", "a distance constraint"), "length");
+    } else if (item["coincident"]) {
+      const YAML::Node pair = item["coincident"];
+      if (!pair.IsSequence() || pair.size() != 2)
+        fail(pair, "a coincidence names exactly two points: coincident: [A, B]");
+      for (int k = 0; k < 2; ++k) {
+        const std::string name = scalar(pair[k], "point name");
+        if (!model.find_point(name)) fail(pair[k], "unknown point", name);
+        (k == 0 ? constraint.point_a : constraint.point_b) = name;
+      }
+      constraint.kind = Constraint::Kind::coincident;
     } else if (item["equation"]) {
       constraint.kind = Constraint::Kind::equation;
       constraint.expression = expression(item["equation"], "constraint equation");
     } else {
-      fail(item, "a constraint is 'distance: [A, B]' with 'length', or 'equation: expr'");
+      fail(item, "a constraint is 'distance: [A, B]' with 'length', 'coincident: [A, B]', or 'equation: expr'");
     }
     model.constraints.push_back(constraint);
   }
@@ -263,7 +379,8 @@ void Reader::read_constraints(const YAML::Node& list, Model& model) {
 void Reader::read_bodies(const YAML::Node& list, Model& model) {
   if (!list.IsSequence()) fail(list, "'bodies' must be a list");
   for (const YAML::Node& item : list) {
-    check_keys(item, {"name", "point_mass", "link", "model", "mass", "doc"}, "a body");
+    check_keys(item, {"name", "point_mass", "link", "model", "rigid", "centre", "inertia", "mass", "group", "doc"},
+               "a body");
     Body body;
     body.where = at(item);
     body.name = scalar(required(item, "name", "a body"), "body name");
@@ -286,9 +403,16 @@ void Reader::read_bodies(const YAML::Node& list, Model& model) {
       if (kind == "lumped") body.kind = Body::Kind::lumped_link;
       else if (kind == "uniform") body.kind = Body::Kind::uniform_link;
       else fail(item["model"], "a link's model is 'lumped' or 'uniform'", kind);
+    } else if (item["rigid"]) {
+      body.kind = Body::Kind::rigid;
+      body.frame = scalar(item["rigid"], "frame name");
+      if (!model.find_frame(body.frame)) fail(item["rigid"], "unknown frame", body.frame);
+      if (item["centre"]) body.centre = vector3(item["centre"], "centre of " + body.name);
+      body.inertia = matrix3(required(item, "inertia", "a rigid body"), "inertia of " + body.name);
     } else {
-      fail(item, "a body is 'point_mass: P' or 'link: [A, B]'", body.name);
+      fail(item, "a body is 'point_mass: P', 'link: [A, B]' or 'rigid: FRAME'", body.name);
     }
+    if (item["group"]) body.group = scalar(item["group"], "group");
     model.bodies.push_back(body);
   }
 }
@@ -303,7 +427,7 @@ Model Reader::read() {
   }
   if (!root.IsMap()) throw ModelError({path_, 1, 1}, "a model file is a YAML mapping", "");
   check_keys(root,
-             {"name", "description", "parameters", "coordinates", "definitions", "points",
+             {"name", "description", "parameters", "coordinates", "definitions", "frames", "points",
               "constraints", "link_model", "bodies", "gravity", "jacobians", "inverse_kinematics",
               "forward_kinematics"},
              "the model");
@@ -324,11 +448,12 @@ Model Reader::read() {
   read_coordinates(required(coordinates, "actuated", "'coordinates'"), model.actuated);
   read_coordinates(required(coordinates, "dependent", "'coordinates'"), model.dependent);
   if (root["definitions"]) read_definitions(root["definitions"]);
+  if (root["frames"]) read_frames(root["frames"], model);
   read_points(required(root, "points", "the model"), model);
   const YAML::Node constraints = required(root, "constraints", "the model");
   read_constraints(constraints, model);
-  if (model.constraints.size() != model.dependent.size())
-    fail(constraints, "the number of constraints (" + std::to_string(model.constraints.size()) +
+  if (model.closure_equations() != model.dependent.size())
+    fail(constraints, "the number of closure equations (" + std::to_string(model.closure_equations()) +
                           ") must equal the number of dependent coordinates (" +
                           std::to_string(model.dependent.size()) + ")");
   if (root["link_model"]) {

@@ -42,6 +42,14 @@ struct Coordinate {
   SourceLocation where;
 };
 
+/// A named frame: an origin and a rotation matrix (columns: the frame's axes in the base).
+struct Frame {
+  std::string name;
+  std::vector<GiNaC::ex> origin;  ///< 3 expressions
+  GiNaC::matrix rotation;         ///< 3×3, orthonormal for every value of the coordinates
+  SourceLocation where;
+};
+
 /// A named point of the mechanism: three expressions of coordinates and parameters.
 struct Point {
   std::string name;
@@ -52,8 +60,9 @@ struct Point {
 /// A geometric constraint; the derivation turns each into one closure equation Γ_i = 0.
 struct Constraint {
   enum class Kind {
-    distance,  ///< |b − a|² − length² = 0 (the squared form of paper 001, eq. 2)
-    equation,  ///< a raw scalar expression = 0 (the escape hatch)
+    distance,    ///< |b − a|² − length² = 0 (the squared form of paper 001, eq. 2)
+    coincident,  ///< b − a = 0: three equations (a spherical joint)
+    equation,    ///< a raw scalar expression = 0 (the escape hatch)
   };
   Kind kind = Kind::distance;
   std::string point_a, point_b;  ///< for distance
@@ -68,11 +77,16 @@ struct Body {
     point_mass,     ///< mass m at point_a
     lumped_link,    ///< half the mass at each end (paper 001, Fig. 2)
     uniform_link,   ///< slender uniform rod: T = m/6 (v_a² + v_a·v_b + v_b²)
+    rigid,          ///< a rigid body attached to a frame: ½ m v_G² + ½ ω_bᵀ I ω_b
   };
   std::string name;
   Kind kind = Kind::point_mass;
   GiNaC::ex mass;
   std::string point_a, point_b;
+  std::string frame;                     ///< rigid: the frame the body moves with
+  std::vector<GiNaC::ex> centre{0, 0, 0};  ///< rigid: centre of mass in the frame's axes
+  GiNaC::matrix inertia{3, 3};           ///< rigid: inertia tensor about the centre, frame axes
+  std::string group;                     ///< for the split of the actuator forces (may be empty)
   SourceLocation where;
 };
 
@@ -101,6 +115,7 @@ struct Model {
   std::vector<Parameter> parameters;
   std::vector<Coordinate> actuated;
   std::vector<Coordinate> dependent;
+  std::vector<Frame> frames;
   std::vector<Point> points;
   std::vector<Constraint> constraints;
   std::vector<Body> bodies;
@@ -119,6 +134,11 @@ struct Model {
   std::vector<Derived> derived_kernels;
 
   const Point* find_point(const std::string& name) const;
+  const Frame* find_frame(const std::string& name) const;
+  /// The number of scalar closure equations the constraints give (coincidences count 3).
+  size_t closure_equations() const;
+  /// The body groups in first-appearance order (empty when no body names one).
+  std::vector<std::string> groups() const;
 };
 
 }  // namespace mechgen

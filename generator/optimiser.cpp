@@ -1,5 +1,9 @@
 #include "optimiser.hpp"
 
+#include "linear_algebra.hpp"
+
+#include <mechgen/linear_solve.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -90,6 +94,25 @@ class Builder {
   }
 
   void bind(const GiNaC::symbol& s, const ex& value) { bound_[s] = build(value); }
+
+  /// A x = b solved numerically in the kernel; x_i become nodes for what follows.
+  void bind_system(const LinearSystem& system) {
+    const unsigned n = system.A.rows();
+    Node solve;
+    solve.op = Node::Op::solve;
+    solve.name = std::to_string(n);
+    for (unsigned i = 0; i < n; ++i)
+      for (unsigned j = 0; j < n; ++j) solve.args.push_back(materialise(build(system.A(i, j))));
+    for (unsigned i = 0; i < n; ++i) solve.args.push_back(materialise(build(system.b[i])));
+    const int id = intern(solve);
+    for (unsigned i = 0; i < n; ++i) {
+      Node x;
+      x.op = Node::Op::solution;
+      x.args = {id};
+      x.name = std::to_string(i);
+      bound_[system.x[i]] = {intern(x), 1};
+    }
+  }
   void output(const ex& value) { program_.outputs.push_back(materialise(build(value))); }
 
   Program finish() {
@@ -504,6 +527,14 @@ OpCount Program::count() const {
         if (n.name == "exp" || n.name == "log" || n.name == "pow" || n.name == "abs") ++c.other;
         else ++c.trig;
         break;
+      case Node::Op::solve: {
+        const int size = std::stoi(n.name);
+        c.add += solve_linear_additions(size);
+        c.mul += solve_linear_multiplications(size);
+        c.div += size;
+        break;
+      }
+      case Node::Op::solution:
       case Node::Op::input:
       case Node::Op::constant: break;
     }
@@ -513,10 +544,21 @@ OpCount Program::count() const {
 
 std::vector<double> Program::evaluate(const std::vector<double>& leaf_values) const {
   std::vector<double> v(nodes.size(), 0.0);
+  std::map<int, std::vector<double>> solutions;
   for (int id : schedule()) {
     const Node& n = nodes[id];
     auto arg = [&](int k) { return v[n.args[k]]; };
     switch (n.op) {
+      case Node::Op::solve: {
+        const size_t size = std::stoul(n.name);
+        std::vector<double> a, b;
+        for (size_t k = 0; k < size * size; ++k) a.push_back(arg(static_cast<int>(k)));
+        for (size_t k = 0; k < size; ++k) b.push_back(arg(static_cast<int>(size * size + k)));
+        if (!solve_numeric(a, b)) b.assign(size, NAN);
+        solutions[id] = b;
+        break;
+      }
+      case Node::Op::solution: v[id] = solutions.at(n.args[0]).at(std::stoul(n.name)); break;
       case Node::Op::input: v[id] = leaf_values.at(n.input_slot); break;
       case Node::Op::constant: v[id] = ex_to<numeric>(GiNaC::evalf(n.value)).to_double(); break;
       case Node::Op::add: {
@@ -559,7 +601,10 @@ std::vector<double> Program::evaluate(const std::vector<double>& leaf_values) co
 
 Program optimise(const Kernel& kernel, const std::vector<Leaf>& leaves) {
   Builder builder(leaves);
-  for (const Binding& b : kernel.bindings) builder.bind(b.target, b.value);
+  for (const Binding& b : kernel.bindings) {
+    if (b.system) builder.bind_system(*b.system);
+    else builder.bind(b.target, b.value);
+  }
   for (const Variable& out : kernel.outputs) builder.output(out.value);
   return builder.finish();
 }
@@ -639,7 +684,20 @@ void count_tree(const ex& e, OpCount& c) {
 
 OpCount count_unoptimised(const Kernel& kernel) {
   OpCount c;
-  for (const Binding& b : kernel.bindings) count_tree(b.value, c);
+  for (const Binding& b : kernel.bindings) {
+    if (!b.system) {
+      count_tree(b.value, c);
+      continue;
+    }
+    const int n = static_cast<int>(b.system->A.rows());
+    for (unsigned i = 0; i < b.system->A.rows(); ++i) {
+      for (unsigned j = 0; j < b.system->A.cols(); ++j) count_tree(b.system->A(i, j), c);
+      count_tree(b.system->b[i], c);
+    }
+    c.add += solve_linear_additions(n);
+    c.mul += solve_linear_multiplications(n);
+    c.div += n;
+  }
   for (const Variable& out : kernel.outputs) count_tree(out.value, c);
   return c;
 }

@@ -26,7 +26,9 @@ namespace mechgen {
 
 /// One operation of a Program. Arguments always precede their users in Program::nodes.
 struct Node {
-  enum class Op { input, constant, add, mul, div, recip, neg, sqrt, function };
+  /// solve: A x = b numerically (args: A row-major, then b; name: n); solution: x_i of the
+  /// solve node in args[0] (name: i).
+  enum class Op { input, constant, add, mul, div, recip, neg, sqrt, function, solve, solution };
   Op op = Op::constant;
   std::vector<int> args;
   std::vector<bool> negated;  ///< add: subtract this argument instead of adding it

@@ -5,6 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 #pragma once
 
+#include <mechgen/linear_solve.hpp>
 #include <mechgen/scalar.hpp>
 #include <mechgen/status.hpp>
 

@@ -1,4 +1,4 @@
-# expect: wrong_constraint_count.yaml:14:3: error: the number of constraints (2) must equal the number of dependent coordinates (1)
+# expect: wrong_constraint_count.yaml:14:3: error: the number of closure equations (2) must equal the number of dependent coordinates (1)
 name: slider
 parameters:
   - {name: l, value: 0.5, unit: m}

@@ -1,0 +1,66 @@
+// Fixed-size Gaussian elimination with partial pivoting, for the linear systems the kernels
+// do not invert symbolically (larger than 3×3). No allocation; the matrix is row-major.
+#pragma once
+
+#include "status.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+namespace mechgen {
+
+/// Solves A x = b in place: `b` becomes x, `a` is overwritten. Returns Status::singular when a
+/// pivot is exactly zero (the matrix is singular) and Status::non_finite on inf or NaN.
+template <typename T, std::size_t N>
+inline Status solve_linear(std::array<T, N * N>& a, std::array<T, N>& b) noexcept {
+  for (std::size_t k = 0; k < N; ++k) {
+    std::size_t pivot = k;
+    T largest = std::fabs(a[k * N + k]);
+    for (std::size_t i = k + 1; i < N; ++i) {
+      const T size = std::fabs(a[i * N + k]);
+      if (size > largest) largest = size, pivot = i;
+    }
+    if (!std::isfinite(largest)) return Status::non_finite;
+    if (largest == T(0)) return Status::singular;
+    if (pivot != k) {
+      for (std::size_t j = k; j < N; ++j) {
+        const T t = a[k * N + j];
+        a[k * N + j] = a[pivot * N + j];
+        a[pivot * N + j] = t;
+      }
+      const T t = b[k];
+      b[k] = b[pivot];
+      b[pivot] = t;
+    }
+    const T inverse = T(1) / a[k * N + k];
+    for (std::size_t i = k + 1; i < N; ++i) {
+      const T factor = a[i * N + k] * inverse;
+      for (std::size_t j = k + 1; j < N; ++j) a[i * N + j] -= factor * a[k * N + j];
+      b[i] -= factor * b[k];
+    }
+    a[k * N + k] = inverse;  // kept for the back substitution
+  }
+  for (std::size_t k = N; k-- > 0;) {
+    T sum = b[k];
+    for (std::size_t j = k + 1; j < N; ++j) sum -= a[k * N + j] * b[j];
+    b[k] = sum * a[k * N + k];
+  }
+  for (std::size_t k = 0; k < N; ++k)
+    if (!std::isfinite(b[k])) return Status::non_finite;
+  return Status::ok;
+}
+
+/// Operation counts of solve_linear for size n (pivot comparisons and swaps not counted).
+constexpr int solve_linear_multiplications(int n) {
+  int m = 0;
+  for (int k = 0; k < n; ++k) m += (n - k - 1) * (1 + (n - k - 1) + 1);
+  return m + n * (n - 1) / 2 + n;
+}
+constexpr int solve_linear_additions(int n) {
+  int a = 0;
+  for (int k = 0; k < n; ++k) a += (n - k - 1) * ((n - k - 1) + 1);
+  return a + n * (n - 1) / 2;
+}
+
+}  // namespace mechgen
