@@ -73,6 +73,16 @@ GiNaC::numeric numeric_factor(const ex& e) {
   return 1;
 }
 
+/// How many negative powers (divisions) an expression holds.
+int negative_powers(const ex& e) {
+  int count = 0;
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)) < 0)
+    ++count;
+  for (size_t i = 0; i < e.nops(); ++i) count += negative_powers(e.op(i));
+  return count;
+}
+
 }  // namespace
 
 bool solve_numeric(std::vector<double> a, std::vector<double>& b) {
@@ -147,7 +157,21 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
       if (i != j && !A(i, j).is_zero()) diagonal = false;
   std::vector<ex> x(n);
   if (diagonal) {
-    for (unsigned i = 0; i < n; ++i) x[i] = b[i] / A(i, i);
+    // term by term, so that a term holding the divisor as a factor cancels it
+    // ((s ż + r)/s = ż + r/s): fewer operations, and what the optimiser can share
+    for (unsigned i = 0; i < n; ++i) {
+      if (!GiNaC::is_a<GiNaC::add>(b[i])) {
+        x[i] = b[i] / A(i, i);
+        continue;
+      }
+      ex cancelled = 0, rest = 0;
+      for (size_t t = 0; t < b[i].nops(); ++t) {
+        const ex term = b[i].op(t), quotient = term / A(i, i);
+        if (negative_powers(quotient) <= negative_powers(term)) cancelled += quotient;
+        else rest += term;
+      }
+      x[i] = cancelled + rest / A(i, i);
+    }
     return x;
   }
   const GiNaC::symbol det("det_" + tag);

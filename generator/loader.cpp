@@ -461,7 +461,14 @@ Model Reader::read() {
     if (link_model_ != "lumped" && link_model_ != "uniform")
       fail(root["link_model"], "link_model is 'lumped' or 'uniform'", link_model_);
   }
-  if (root["bodies"]) read_bodies(root["bodies"], model);
+  if (root["bodies"]) {
+    read_bodies(root["bodies"], model);
+    // a split of the actuator forces by groups must account for every body
+    const bool grouped = !model.groups().empty();
+    for (size_t i = 0; i < model.bodies.size(); ++i)
+      if (grouped && model.bodies[i].group.empty())
+        fail(root["bodies"][i], "every body needs a group once one body has one", model.bodies[i].name);
+  }
   if (root["gravity"]) {
     const YAML::Node g = root["gravity"];
     if (!g.IsSequence() || g.size() != 3) fail(g, "gravity is a vector [gx, gy, gz]");

@@ -116,6 +116,8 @@ class Builder {
   void output(const ex& value) { program_.outputs.push_back(materialise(build(value))); }
 
   Program finish() {
+    share_pairs(Node::Op::add);
+    share_pairs(Node::Op::mul);
     share_reciprocals();
     return std::move(program_);
   }
@@ -221,6 +223,29 @@ class Builder {
       auto [it, fresh] = merged.emplace(t.node, t.scale);
       if (!fresh) it->second += t.scale;
     }
+    // A term that is itself a sum is opened up when that cancels something:
+    // ż − (ż + r) is −r, not a subtraction of a sum that holds ż.
+    for (bool opened = true; opened;) {
+      opened = false;
+      for (const auto& [node, scale] : merged) {
+        if (node < 0 || scale.is_zero() || program_.nodes[node].op != Node::Op::add) continue;
+        const Node inner = program_.nodes[node];
+        std::map<int, ex> trial = merged;
+        trial.erase(node);
+        for (size_t k = 0; k < inner.args.size(); ++k) {
+          auto [it, fresh] = trial.emplace(inner.args[k], inner.negated[k] ? ex(-scale) : scale);
+          if (!fresh) it->second += inner.negated[k] ? ex(-scale) : scale;
+        }
+        size_t before = 0, after = 0;
+        for (const auto& t : merged) before += !t.second.is_zero();
+        for (const auto& t : trial) after += !t.second.is_zero();
+        if (after < before + inner.args.size() - 1) {
+          merged = trial;
+          opened = true;
+          break;
+        }
+      }
+    }
     std::vector<Ref> kept;
     for (const auto& [node, scale] : merged)
       if (!scale.is_zero()) kept.push_back({node, scale});
@@ -306,18 +331,17 @@ class Builder {
         f.erase(at);
         rest.emplace_back(make_product(f), t.second);
       }
-      // the sum of the cofactors, its sign normalised so that its first term is added
-      std::sort(rest.begin(), rest.end(), [&](const auto& a, const auto& b) {
-        return shape(a.first) != shape(b.first) ? shape(a.first) < shape(b.first) : a.second < b.second;
-      });
-      const bool flip = rest.front().second;
-      Node inner;
-      inner.op = Node::Op::add;
-      for (const auto& r : rest) {
-        inner.args.push_back(r.first);
-        inner.negated.push_back(r.second != flip);
-      }
-      kept.emplace_back(make_product({intern(inner), best}), flip);
+      // the sum of the cofactors, through make_sum (so that it cancels and shares too)
+      std::vector<Ref> cofactors;
+      for (const auto& r : rest) cofactors.push_back({r.first, r.second ? ex(-1) : ex(1)});
+      const Ref inner = make_sum(cofactors);
+      const bool negative = is_negative(inner.scale);
+      const ex magnitude = negative ? ex(-inner.scale) : inner.scale;
+      std::vector<int> factors{best};
+      if (inner.node >= 0) factors.push_back(inner.node);
+      if (!is_one(magnitude)) factors.push_back(constant(magnitude));
+      if (inner.scale.is_zero()) continue;  // everything cancelled
+      kept.emplace_back(make_product(factors), negative);
       terms = kept;
       if (terms.size() == 1) return terms;
     }
@@ -460,6 +484,98 @@ class Builder {
     std::ostringstream out;
     out << e;
     throw std::runtime_error("the optimiser cannot translate '" + out.str() + "'");
+  }
+
+  /// Argument-set intersection (as SymPy's opt_cse does, pair by pair): a pair of arguments
+  /// that several sums (or products) share is computed once. GiNaC's own hash-consing only
+  /// finds identical subtrees; a + b + c and a + b + d share a + b only after this pass.
+  /// Greedy: the pair in most nodes first; for sums the relative sign of the pair matters
+  /// (a + b vs a − b), and a sum may hold it negated.
+  void share_pairs(Node::Op op) {
+    for (int round = 0; round < 100000; ++round) {
+      // (first, second, opposite signs) → the nodes holding that pair
+      std::map<std::tuple<int, int, bool>, std::vector<int>> holders;
+      const std::vector<int> order = program_.schedule();
+      for (int id : order) {
+        const Node& n = program_.nodes[id];
+        if (n.op != op) continue;
+        for (size_t i = 0; i < n.args.size(); ++i)
+          for (size_t j = i + 1; j < n.args.size(); ++j) {
+            if (n.args[i] == n.args[j]) continue;
+            const bool opposite = op == Node::Op::add && n.negated[i] != n.negated[j];
+            const bool ordered = shape(n.args[i]) < shape(n.args[j]);
+            const auto key = ordered ? std::make_tuple(n.args[i], n.args[j], opposite)
+                                     : std::make_tuple(n.args[j], n.args[i], opposite);
+            std::vector<int>& list = holders[key];
+            if (list.empty() || list.back() != id) list.push_back(id);
+          }
+      }
+      // the pair that saves most: each holder of three or more arguments saves one operation;
+      // a holder that is exactly the pair serves as the shared node
+      int best_saving = 0;
+      std::tuple<int, int, bool> best{};
+      int best_existing = -1;
+      for (const auto& [key, list] : holders) {
+        int larger = 0, existing = -1;
+        for (int id : list) {
+          if (program_.nodes[id].args.size() > 2) ++larger;
+          else existing = id;
+        }
+        const int saving = larger - (existing < 0 ? 1 : 0);
+        // ties go to the pair of smallest shapes: the same choice in every run
+        const auto rank = [&](const std::tuple<int, int, bool>& k) {
+          return std::make_tuple(shape(std::get<0>(k)), shape(std::get<1>(k)), std::get<2>(k));
+        };
+        if (saving > best_saving || (saving == best_saving && saving > 0 && rank(key) < rank(best)))
+          best_saving = saving, best = key, best_existing = existing;
+      }
+      if (best_saving <= 0) return;
+      const auto [a, b, opposite] = best;
+      (void)opposite;
+      const std::vector<int> holding = holders[best];
+      auto sign_in = [&](int id, int arg) {
+        const Node& n = program_.nodes[id];
+        return op == Node::Op::add && n.negated[std::find(n.args.begin(), n.args.end(), arg) - n.args.begin()];
+      };
+      int shared = best_existing;
+      if (shared < 0) {
+        // oriented as the first holder has it (a − b stays a − b; −a − b becomes −(a + b)),
+        // so that no holder is left with only subtracted terms
+        int first = -1;
+        for (int id : holding)
+          if (program_.nodes[id].args.size() > 2 && first < 0) first = id;
+        const bool na = sign_in(first, a), nb = sign_in(first, b);
+        Node pair;
+        pair.op = op;
+        pair.args.push_back(a);  // (push_back: GCC 12 warns falsely on assigning a list here)
+        pair.args.push_back(b);
+        if (op == Node::Op::add) {
+          pair.negated.push_back(na && nb ? false : na);
+          pair.negated.push_back(na && nb ? false : nb);
+        }
+        shared = intern(pair);
+      }
+      const bool shared_a = sign_in(shared, a);  // the holder has +shared when its a has this sign
+      for (int id : holding) {
+        if (id == shared) continue;
+        Node& n = program_.nodes[id];
+        if (n.args.size() <= 2) continue;
+        const size_t ia = std::find(n.args.begin(), n.args.end(), a) - n.args.begin();
+        const size_t ib = std::find(n.args.begin(), n.args.end(), b) - n.args.begin();
+        const bool subtract = op == Node::Op::add && n.negated[ia] != shared_a;
+        std::vector<int> args;
+        std::vector<bool> negated;
+        for (size_t k = 0; k < n.args.size(); ++k) {
+          if (k == ia || k == ib) continue;
+          args.push_back(n.args[k]);
+          if (op == Node::Op::add) negated.push_back(n.negated[k]);
+        }
+        args.push_back(shared);
+        if (op == Node::Op::add) negated.push_back(subtract);
+        n.args = args;
+        if (op == Node::Op::add) n.negated.swap(negated);
+      }
+    }
   }
 
   /// Replaces divisions by a divisor used more than once with one reciprocal and products.

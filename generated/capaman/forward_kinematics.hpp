@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2).
-// Operations per Newton iteration: 334 add, 400 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
+// Operations per Newton iteration: 327 add, 385 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -44,124 +44,129 @@ inline Status forward_kinematics_step(const Params<T>& p, const std::array<T, 3>
   const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
-  const T t2 = t0 * p.r_p * t1;
-  const T t3 = -t2;
-  const T t4 = std::cos(yaw);
-  const T t5 = std::sin(pitch);
-  const T t6 = t4 * p.r_p * t5;
-  const T t7 = -t6;
-  const T t8 = t4 * p.r_p * t1;
-  const T t9 = t0 * p.r_p * t5;
-  const T t10 = -t9;
-  const T t11 = p.r_p * t1;
+  const T t2 = p.r_p * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = std::cos(yaw);
+  const T t6 = std::sin(pitch);
+  const T t7 = p.r_p * t6;
+  const T t8 = t5 * t7;
+  const T t9 = -t8;
+  const T t10 = t5 * t2;
+  const T t11 = t0 * t7;
   const T t12 = -t11;
-  const T t13 = std::cos(roll);
-  const T t14 = t4 * t13;
-  const T t15 = std::sin(roll);
-  const T t16 = t0 * t5 * t15;
-  const T t17 = t14 + t16;
-  const T t18 = p.r_p * t17;
-  const T t19 = k0 * t18;
-  const T t20 = t2 - t19;
-  const T t21 = t20 * T(0.5);
-  const T t22 = t4 * p.r_p * t1 * t15;
-  const T t23 = k2 * t6;
-  const T t24 = t22 + t23;
-  const T t25 = k1 * t24;
-  const T t26 = t4 * t5 * t13;
-  const T t27 = t0 * t15;
-  const T t28 = t26 + t27;
-  const T t29 = p.r_p * t28;
-  const T t30 = t29 * k1;
-  const T t31 = k2 * t8;
-  const T t32 = t0 * t13;
-  const T t33 = t4 * t5 * t15;
-  const T t34 = t32 - t33;
-  const T t35 = p.r_p * t34;
-  const T t36 = -t31 - t35;
-  const T t37 = k1 * t36;
-  const T t38 = t0 * p.r_p * t1 * t15;
-  const T t39 = k0 * t38;
-  const T t40 = t39 + t9;
-  const T t41 = T(0.5) * t40;
-  const T t42 = t0 * t5 * t13;
-  const T t43 = t4 * t15;
-  const T t44 = t42 - t43;
-  const T t45 = p.r_p * t44;
-  const T t46 = k1 * t45;
-  const T t47 = p.r_p * t5 * t15;
-  const T t48 = t11 * k2;
-  const T t49 = t48 - t47;
-  const T t50 = k1 * t49;
-  const T t51 = p.r_p * t13 * t1;
-  const T t52 = k1 * t51;
-  const T t53 = t2 + t19;
-  const T t54 = t53 * T(0.5);
-  const T t55 = t23 - t22;
-  const T t56 = k1 * t55;
-  const T t57 = -t26 - t27;
-  const T t58 = t57 * p.r_p;
-  const T t59 = k1 * t58;
-  const T t60 = t35 - t31;
-  const T t61 = k1 * t60;
-  const T t62 = t9 - t39;
-  const T t63 = t62 * T(0.5);
-  const T t64 = t43 - t42;
-  const T t65 = t64 * p.r_p;
-  const T t66 = t65 * k1;
-  const T t67 = t47 + t48;
-  const T t68 = k1 * t67;
-  const T t69 = t51 * k3;
-  const T t70 = x - p.r_b - s1 + t8;
-  const T t71 = std::cos(alpha1);
-  const T t72 = t71 * p.b;
-  const T t73 = t2 - t72 + y;
-  const T t74 = std::sin(alpha1);
-  const T t75 = p.b * t74;
-  const T t76 = p.r_p * t5;
-  const T t77 = z - t75 - t76 - p.h;
-  const T t78 = T(2) * x;
-  const T t79 = std::cos(alpha2);
-  const T t80 = t79 * p.b;
-  const T t81 = t35 - t80;
-  const T t82 = t81 * k0;
-  const T t83 = p.r_b + s2 + t78 - t8 - t82;
-  const T t84 = t83 * T(0.5);
-  const T t85 = k4 * y;
-  const T t86 = t2 - t80;
-  const T t87 = t86 * k2;
-  const T t88 = t85 - p.r_b - s2 + t18 - t87;
-  const T t89 = k1 * t88;
-  const T t90 = std::sin(alpha2);
-  const T t91 = t90 * p.b;
-  const T t92 = t76 * T(0.5);
-  const T t93 = p.r_p * t1 * t15;
-  const T t94 = k1 * t93;
-  const T t95 = z - t91 + t92 - p.h + t94;
-  const T t96 = std::cos(alpha3);
-  const T t97 = p.b * t96;
-  const T t98 = t97 - t35;
-  const T t99 = t98 * k0;
-  const T t100 = p.r_b + s3 + t78 - t8 - t99;
-  const T t101 = t100 * T(0.5);
-  const T t102 = t2 - t97;
-  const T t103 = t102 * k2;
-  const T t104 = p.r_b + t85 + s3 - t18 - t103;
-  const T t105 = t104 * k1;
-  const T t106 = std::sin(alpha3);
-  const T t107 = t106 * p.b;
-  const T t108 = z - t107 + t92 - p.h - t94;
+  const T t13 = -t2;
+  const T t14 = std::cos(roll);
+  const T t15 = t5 * t14;
+  const T t16 = std::sin(roll);
+  const T t17 = t0 * t16;
+  const T t18 = t6 * t17;
+  const T t19 = t15 + t18;
+  const T t20 = p.r_p * t19;
+  const T t21 = k0 * t20;
+  const T t22 = t3 - t21;
+  const T t23 = t22 * T(0.5);
+  const T t24 = t5 * t16;
+  const T t25 = t2 * t24;
+  const T t26 = k2 * t8;
+  const T t27 = t25 + t26;
+  const T t28 = k1 * t27;
+  const T t29 = t6 * t15;
+  const T t30 = t29 + t17;
+  const T t31 = p.r_p * t30;
+  const T t32 = t31 * k1;
+  const T t33 = k2 * t10;
+  const T t34 = t0 * t14;
+  const T t35 = t6 * t24;
+  const T t36 = t34 - t35;
+  const T t37 = p.r_p * t36;
+  const T t38 = -t33 - t37;
+  const T t39 = k1 * t38;
+  const T t40 = t2 * t17;
+  const T t41 = k0 * t40;
+  const T t42 = t41 + t11;
+  const T t43 = T(0.5) * t42;
+  const T t44 = t6 * t34;
+  const T t45 = t44 - t24;
+  const T t46 = p.r_p * t45;
+  const T t47 = k1 * t46;
+  const T t48 = t16 * t7;
+  const T t49 = t2 * k2;
+  const T t50 = t49 - t48;
+  const T t51 = k1 * t50;
+  const T t52 = t14 * t2;
+  const T t53 = k1 * t52;
+  const T t54 = t3 + t21;
+  const T t55 = t54 * T(0.5);
+  const T t56 = t26 - t25;
+  const T t57 = k1 * t56;
+  const T t58 = -t29 - t17;
+  const T t59 = t58 * p.r_p;
+  const T t60 = k1 * t59;
+  const T t61 = t37 - t33;
+  const T t62 = k1 * t61;
+  const T t63 = t11 - t41;
+  const T t64 = t63 * T(0.5);
+  const T t65 = t24 - t44;
+  const T t66 = t65 * p.r_p;
+  const T t67 = t66 * k1;
+  const T t68 = t48 + t49;
+  const T t69 = k1 * t68;
+  const T t70 = t52 * k3;
+  const T t71 = t10 - p.r_b;
+  const T t72 = x - s1 + t71;
+  const T t73 = std::cos(alpha1);
+  const T t74 = t73 * p.b;
+  const T t75 = t3 - t74 + y;
+  const T t76 = std::sin(alpha1);
+  const T t77 = p.b * t76;
+  const T t78 = z - p.h;
+  const T t79 = t78 - t77 - t7;
+  const T t80 = std::cos(alpha2);
+  const T t81 = t80 * p.b;
+  const T t82 = t37 - t81;
+  const T t83 = t82 * k0;
+  const T t84 = T(2) * x;
+  const T t85 = t84 - t71;
+  const T t86 = s2 - t83 + t85;
+  const T t87 = t86 * T(0.5);
+  const T t88 = k4 * y;
+  const T t89 = t3 - t81;
+  const T t90 = t89 * k2;
+  const T t91 = t20 - p.r_b;
+  const T t92 = t88 - s2 - t90 + t91;
+  const T t93 = k1 * t92;
+  const T t94 = std::sin(alpha2);
+  const T t95 = t94 * p.b;
+  const T t96 = t16 * t2;
+  const T t97 = k1 * t96;
+  const T t98 = t7 * T(0.5);
+  const T t99 = t78 + t98;
+  const T t100 = t97 - t95 + t99;
+  const T t101 = std::cos(alpha3);
+  const T t102 = p.b * t101;
+  const T t103 = t102 - t37;
+  const T t104 = t103 * k0;
+  const T t105 = s3 - t104 + t85;
+  const T t106 = t105 * T(0.5);
+  const T t107 = t3 - t102;
+  const T t108 = t107 * k2;
+  const T t109 = t88 + s3 - t108 - t91;
+  const T t110 = t109 * k1;
+  const T t111 = std::sin(alpha3);
+  const T t112 = t111 * p.b;
+  const T t113 = t99 - t112 - t97;
   std::array<T, 81> system0 = {
-      T(1), T(0), T(0), t3, t7, T(0), T(-1), T(0), T(0),
-    T(0), T(1), T(0), t8, t10, T(0), T(0), T(0), T(0),
-    T(0), T(0), T(1), T(0), t12, T(0), T(0), T(0), T(0),
-    T(1), T(0), T(0), t21, t25, t30, T(0), T(0.5), T(0),
-    T(0), T(1), T(0), t37, t41, t46, T(0), k3, T(0),
-    T(0), T(0), T(1), T(0), t50, t52, T(0), T(0), T(0),
-    T(1), T(0), T(0), t54, t56, t59, T(0), T(0), T(0.5),
-    T(0), T(1), T(0), t61, t63, t66, T(0), T(0), k1,
-    T(0), T(0), T(1), T(0), t68, t69, T(0), T(0), T(0)};
-  std::array<T, 9> solution0 = {t70, t73, t77, t84, t89, t95, t101, t105, t108};
+      T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+    T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+    T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+    T(1), T(0), T(0), t23, t28, t32, T(0), T(0.5), T(0),
+    T(0), T(1), T(0), t39, t43, t47, T(0), k3, T(0),
+    T(0), T(0), T(1), T(0), t51, t53, T(0), T(0), T(0),
+    T(1), T(0), T(0), t55, t57, t60, T(0), T(0), T(0.5),
+    T(0), T(1), T(0), t62, t64, t67, T(0), T(0), k1,
+    T(0), T(0), T(1), T(0), t69, t70, T(0), T(0), T(0)};
+  std::array<T, 9> solution0 = {t72, t75, t79, t87, t93, t100, t106, t110, t113};
   if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
     return solved;
   if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;

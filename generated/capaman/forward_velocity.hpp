@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind (paper 001, eq. 4).
-// Operations: 299 add, 395 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
+// Operations: 299 add, 381 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -27,112 +27,117 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T roll = in[8];
   const T alpha1 = in[0];
   const T alpha1_d = in[12];
-  const T alpha2_d = in[13];
   const T alpha2 = in[1];
-  const T alpha3_d = in[14];
+  const T alpha2_d = in[13];
   const T alpha3 = in[2];
+  const T alpha3_d = in[14];
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
-  const T t2 = t0 * p.r_p * t1;
-  const T t3 = -t2;
-  const T t4 = std::cos(yaw);
-  const T t5 = std::sin(pitch);
-  const T t6 = t4 * p.r_p * t5;
-  const T t7 = -t6;
-  const T t8 = t4 * p.r_p * t1;
-  const T t9 = t0 * p.r_p * t5;
-  const T t10 = -t9;
-  const T t11 = p.r_p * t1;
-  const T t12 = -t11;
-  const T t13 = std::cos(roll);
-  const T t14 = t4 * t13;
-  const T t15 = std::sin(roll);
-  const T t16 = t0 * t5 * t15;
-  const T t17 = t14 + t16;
-  const T t18 = p.r_p * t17;
-  const T t19 = k0 * t18;
-  const T t20 = t2 - t19;
-  const T t21 = t20 * T(0.5);
-  const T t22 = t4 * p.r_p * t1 * t15;
-  const T t23 = k2 * t6;
-  const T t24 = t22 + t23;
-  const T t25 = k1 * t24;
-  const T t26 = t4 * t5 * t13;
-  const T t27 = t0 * t15;
-  const T t28 = t26 + t27;
-  const T t29 = p.r_p * t28;
-  const T t30 = t29 * k1;
-  const T t31 = k2 * t8;
-  const T t32 = t0 * t13;
-  const T t33 = t4 * t5 * t15;
-  const T t34 = t32 - t33;
-  const T t35 = p.r_p * t34;
-  const T t36 = -t31 - t35;
-  const T t37 = k1 * t36;
-  const T t38 = t0 * p.r_p * t1 * t15;
-  const T t39 = k0 * t38;
-  const T t40 = t39 + t9;
-  const T t41 = T(0.5) * t40;
-  const T t42 = t0 * t5 * t13;
-  const T t43 = t4 * t15;
-  const T t44 = t42 - t43;
-  const T t45 = p.r_p * t44;
-  const T t46 = k1 * t45;
-  const T t47 = p.r_p * t5 * t15;
-  const T t48 = t11 * k2;
-  const T t49 = t48 - t47;
-  const T t50 = k1 * t49;
-  const T t51 = p.r_p * t13 * t1;
+  const T t2 = p.r_p * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = std::cos(yaw);
+  const T t6 = std::sin(pitch);
+  const T t7 = t5 * t6;
+  const T t8 = p.r_p * t7;
+  const T t9 = -t8;
+  const T t10 = t5 * t2;
+  const T t11 = t0 * t6;
+  const T t12 = p.r_p * t11;
+  const T t13 = -t12;
+  const T t14 = -t2;
+  const T t15 = std::cos(roll);
+  const T t16 = t5 * t15;
+  const T t17 = std::sin(roll);
+  const T t18 = t17 * t11;
+  const T t19 = t16 + t18;
+  const T t20 = p.r_p * t19;
+  const T t21 = k0 * t20;
+  const T t22 = t3 - t21;
+  const T t23 = t22 * T(0.5);
+  const T t24 = t17 * t10;
+  const T t25 = k2 * t8;
+  const T t26 = t24 + t25;
+  const T t27 = k1 * t26;
+  const T t28 = t15 * t7;
+  const T t29 = t0 * t17;
+  const T t30 = t28 + t29;
+  const T t31 = p.r_p * t30;
+  const T t32 = t31 * k1;
+  const T t33 = k2 * t10;
+  const T t34 = t0 * t15;
+  const T t35 = t17 * t7;
+  const T t36 = t34 - t35;
+  const T t37 = p.r_p * t36;
+  const T t38 = -t33 - t37;
+  const T t39 = k1 * t38;
+  const T t40 = t17 * t3;
+  const T t41 = k0 * t40;
+  const T t42 = t41 + t12;
+  const T t43 = T(0.5) * t42;
+  const T t44 = t15 * t11;
+  const T t45 = t5 * t17;
+  const T t46 = t44 - t45;
+  const T t47 = p.r_p * t46;
+  const T t48 = k1 * t47;
+  const T t49 = p.r_p * t6 * t17;
+  const T t50 = t2 * k2;
+  const T t51 = t50 - t49;
   const T t52 = k1 * t51;
-  const T t53 = t2 + t19;
-  const T t54 = t53 * T(0.5);
-  const T t55 = t23 - t22;
-  const T t56 = k1 * t55;
-  const T t57 = -t26 - t27;
-  const T t58 = t57 * p.r_p;
-  const T t59 = k1 * t58;
-  const T t60 = t35 - t31;
+  const T t53 = t15 * t2;
+  const T t54 = k1 * t53;
+  const T t55 = t3 + t21;
+  const T t56 = t55 * T(0.5);
+  const T t57 = t25 - t24;
+  const T t58 = k1 * t57;
+  const T t59 = -t28 - t29;
+  const T t60 = t59 * p.r_p;
   const T t61 = k1 * t60;
-  const T t62 = t9 - t39;
-  const T t63 = t62 * T(0.5);
-  const T t64 = t43 - t42;
-  const T t65 = t64 * p.r_p;
-  const T t66 = t65 * k1;
-  const T t67 = t47 + t48;
-  const T t68 = k1 * t67;
-  const T t69 = t51 * k3;
-  const T t70 = std::sin(alpha1);
-  const T t71 = p.b * t70 * alpha1_d;
-  const T t72 = -t71;
-  const T t73 = std::cos(alpha1);
-  const T t74 = t73 * p.b * alpha1_d;
-  const T t75 = std::sin(alpha2);
-  const T t76 = alpha2_d * t75 * p.b;
-  const T t77 = k1 * t76;
-  const T t78 = t76 * T(0.5);
-  const T t79 = std::cos(alpha2);
-  const T t80 = alpha2_d * t79 * p.b;
-  const T t81 = std::sin(alpha3);
-  const T t82 = alpha3_d * t81 * p.b;
-  const T t83 = k3 * t82;
-  const T t84 = T(0.5) * t82;
-  const T t85 = std::cos(alpha3);
-  const T t86 = alpha3_d * p.b * t85;
+  const T t62 = t37 - t33;
+  const T t63 = k1 * t62;
+  const T t64 = t12 - t41;
+  const T t65 = t64 * T(0.5);
+  const T t66 = t45 - t44;
+  const T t67 = t66 * p.r_p;
+  const T t68 = t67 * k1;
+  const T t69 = t49 + t50;
+  const T t70 = k1 * t69;
+  const T t71 = t53 * k3;
+  const T t72 = std::sin(alpha1);
+  const T t73 = p.b * alpha1_d;
+  const T t74 = t72 * t73;
+  const T t75 = -t74;
+  const T t76 = std::cos(alpha1);
+  const T t77 = t76 * t73;
+  const T t78 = std::sin(alpha2);
+  const T t79 = alpha2_d * p.b;
+  const T t80 = t78 * t79;
+  const T t81 = k1 * t80;
+  const T t82 = t80 * T(0.5);
+  const T t83 = std::cos(alpha2);
+  const T t84 = t83 * t79;
+  const T t85 = std::sin(alpha3);
+  const T t86 = alpha3_d * p.b;
+  const T t87 = t85 * t86;
+  const T t88 = k3 * t87;
+  const T t89 = T(0.5) * t87;
+  const T t90 = std::cos(alpha3);
+  const T t91 = t90 * t86;
   std::array<T, 81> system0 = {
-      T(1), T(0), T(0), t3, t7, T(0), T(-1), T(0), T(0),
-    T(0), T(1), T(0), t8, t10, T(0), T(0), T(0), T(0),
-    T(0), T(0), T(1), T(0), t12, T(0), T(0), T(0), T(0),
-    T(1), T(0), T(0), t21, t25, t30, T(0), T(0.5), T(0),
-    T(0), T(1), T(0), t37, t41, t46, T(0), k3, T(0),
-    T(0), T(0), T(1), T(0), t50, t52, T(0), T(0), T(0),
-    T(1), T(0), T(0), t54, t56, t59, T(0), T(0), T(0.5),
-    T(0), T(1), T(0), t61, t63, t66, T(0), T(0), k1,
-    T(0), T(0), T(1), T(0), t68, t69, T(0), T(0), T(0)};
-  std::array<T, 9> solution0 = {T(0), t72, t74, t77, t78, t80, t83, t84, t86};
+      T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+    T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0),
+    T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0),
+    T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0),
+    T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0),
+    T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0),
+    T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5),
+    T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1,
+    T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0)};
+  std::array<T, 9> solution0 = {T(0), t75, t77, t81, t82, t84, t88, t89, t91};
   if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
     return solved;
   if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: T = ½ Σ m v² (+ link terms), U = −Σ m g·p.
-// Operations: 26 add, 18 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
+// Operations: 20 add, 14 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -22,48 +22,47 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
 inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+  const T y_d = in[10];
   const T x_d = in[9];
   const T z_d = in[11];
-  const T y_d = in[10];
   const T q3_d = in[8];
   const T q2_d = in[7];
   const T q1_d = in[6];
-  const T q2 = in[1];
   const T z = in[5];
   const T q1 = in[0];
   const T q3 = in[2];
-  const T t0 = x_d * x_d;
-  const T t1 = z_d * z_d;
-  const T t2 = y_d * y_d;
-  const T t3 = t0 + t1 + t2;
-  const T t4 = t3 * p.m_plat;
-  const T t5 = q3_d * q3_d;
-  const T t6 = q2_d * q2_d;
-  const T t7 = q1_d * q1_d;
-  const T t8 = t5 + t6 + t7;
-  const T t9 = p.m_cart * t8;
-  const T t10 = t0 + t5 + t1 + t2;
-  const T t11 = t0 + t6 + t1 + t2;
-  const T t12 = t0 + t1 + t2 + t7;
-  const T t13 = t10 + t11 + t12;
-  const T t14 = p.m_link * t13;
-  const T t15 = t4 + t9 + t14;
-  const T t16 = t15 * T(0.5);
-  const T t17 = p.m_cart * q2;
-  const T t18 = z + q1;
-  const T t19 = t18 * p.m_link;
-  const T t20 = z + q3;
-  const T t21 = p.m_link * t20;
-  const T t22 = p.m_cart * q1;
-  const T t23 = z * p.m_plat;
-  const T t24 = p.m_cart * q3;
-  const T t25 = z + q2;
-  const T t26 = p.m_link * t25;
-  const T t27 = t17 + t19 + t21 + t22 + t23 + t24 + t26;
-  const T t28 = p.g * t27;
-  if (!::mechgen::finite(t16, t28)) return ::mechgen::Status::non_finite;
-  out[0] = t16;
-  out[1] = t28;
+  const T q2 = in[1];
+  const T t0 = y_d * y_d;
+  const T t1 = x_d * x_d;
+  const T t2 = z_d * z_d;
+  const T t3 = t1 + t2;
+  const T t4 = t0 + t3;
+  const T t5 = t4 * p.m_plat;
+  const T t6 = q3_d * q3_d;
+  const T t7 = q2_d * q2_d;
+  const T t8 = q1_d * q1_d;
+  const T t9 = t6 + t7 + t8;
+  const T t10 = p.m_cart * t9;
+  const T t11 = t6 + t4;
+  const T t12 = t7 + t4;
+  const T t13 = t8 + t4;
+  const T t14 = t11 + t12 + t13;
+  const T t15 = p.m_link * t14;
+  const T t16 = t5 + t10 + t15;
+  const T t17 = t16 * T(0.5);
+  const T t18 = z * p.m_plat;
+  const T t19 = q1 + q3 + q2;
+  const T t20 = p.m_cart * t19;
+  const T t21 = z + q1;
+  const T t22 = z + q3;
+  const T t23 = z + q2;
+  const T t24 = t21 + t22 + t23;
+  const T t25 = t24 * p.m_link;
+  const T t26 = t18 + t20 + t25;
+  const T t27 = t26 * p.g;
+  if (!::mechgen::finite(t17, t27)) return ::mechgen::Status::non_finite;
+  out[0] = t17;
+  out[1] = t27;
   return Status::ok;
 }
 

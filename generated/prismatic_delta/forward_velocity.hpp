@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind (paper 001, eq. 4).
-// Operations: 27 add, 41 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Operations: 27 add, 35 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -23,77 +23,80 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 template <typename T>
 inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z = in[5];
-  const T q2 = in[1];
-  const T q2_d = in[7];
   const T q3 = in[2];
   const T y = in[4];
   const T q1 = in[0];
+  const T q2 = in[1];
+  const T q2_d = in[7];
   const T q1_d = in[6];
   const T q3_d = in[8];
   const T x = in[3];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
-  const T t0 = z - q2;
-  const T t1 = z - q3;
-  const T t2 = p.s_B - p.s_P;
-  const T t3 = t2 * k0;
-  const T t4 = t3 + y;
-  const T t5 = t1 * t4;
-  const T t6 = z - q1;
-  const T t7 = t2 * k1;
-  const T t8 = y - t7;
-  const T t9 = t6 * t8;
-  const T t10 = t5 - t9;
-  const T t11 = t0 * q2_d * t10;
-  const T t12 = t0 * t8;
-  const T t13 = t5 - t12;
-  const T t14 = t6 * q1_d * t13;
-  const T t15 = t6 - t0;
-  const T t16 = t4 * t15;
-  const T t17 = t1 * t16 * q3_d;
-  const T t18 = t11 - t14 + t17;
-  const T t19 = t2 * T(0.5);
-  const T t20 = t19 + x;
-  const T t21 = t13 * t20;
-  const T t22 = x - t19;
-  const T t23 = t22 * t8;
-  const T t24 = t4 * x;
-  const T t25 = t23 - t24;
-  const T t26 = t6 * t25;
-  const T t27 = t0 * x;
-  const T t28 = t1 * t22;
-  const T t29 = t27 - t28;
-  const T t30 = t4 * t29;
-  const T t31 = t21 + t26 + t30;
-  if (t31 == T(0)) return ::mechgen::Status::singular;
-  const T t32 = T(1) / t31;
-  const T t33 = t18 * t32;
-  const T t34 = -t33;
-  const T t35 = t1 * t20;
-  const T t36 = t6 * x;
-  const T t37 = t35 - t36;
-  const T t38 = t0 * q2_d * t37;
-  const T t39 = t0 * t20;
-  const T t40 = t6 * t22;
-  const T t41 = t39 - t40;
-  const T t42 = t1 * t41 * q3_d;
-  const T t43 = t6 * q1_d * t29;
-  const T t44 = t38 - t42 + t43;
-  const T t45 = t44 * t32;
-  const T t46 = t22 - t20;
-  const T t47 = t4 * t46;
-  const T t48 = t1 * t47 * q3_d;
-  const T t49 = t8 * t20;
-  const T t50 = t49 - t24;
-  const T t51 = t0 * q2_d * t50;
-  const T t52 = t6 * q1_d * t25;
-  const T t53 = t48 + t51 - t52;
-  const T t54 = t53 * t32;
-  const T t55 = -t54;
-  if (!::mechgen::finite(t34, t45, t55)) return ::mechgen::Status::non_finite;
-  out[0] = t34;
-  out[1] = t45;
-  out[2] = t55;
+  const T t0 = z - q3;
+  const T t1 = p.s_B - p.s_P;
+  const T t2 = t1 * k0;
+  const T t3 = t2 + y;
+  const T t4 = t0 * t3;
+  const T t5 = z - q1;
+  const T t6 = t1 * k1;
+  const T t7 = y - t6;
+  const T t8 = t5 * t7;
+  const T t9 = t4 - t8;
+  const T t10 = z - q2;
+  const T t11 = t10 * q2_d;
+  const T t12 = t9 * t11;
+  const T t13 = t10 * t7;
+  const T t14 = t4 - t13;
+  const T t15 = t5 * q1_d;
+  const T t16 = t14 * t15;
+  const T t17 = t5 - t10;
+  const T t18 = t3 * t17;
+  const T t19 = t0 * q3_d;
+  const T t20 = t18 * t19;
+  const T t21 = t12 - t16 + t20;
+  const T t22 = t1 * T(0.5);
+  const T t23 = t22 + x;
+  const T t24 = t14 * t23;
+  const T t25 = x - t22;
+  const T t26 = t25 * t7;
+  const T t27 = t3 * x;
+  const T t28 = t26 - t27;
+  const T t29 = t5 * t28;
+  const T t30 = t10 * x;
+  const T t31 = t0 * t25;
+  const T t32 = t30 - t31;
+  const T t33 = t3 * t32;
+  const T t34 = t24 + t29 + t33;
+  if (t34 == T(0)) return ::mechgen::Status::singular;
+  const T t35 = T(1) / t34;
+  const T t36 = t21 * t35;
+  const T t37 = -t36;
+  const T t38 = t0 * t23;
+  const T t39 = t5 * x;
+  const T t40 = t38 - t39;
+  const T t41 = t40 * t11;
+  const T t42 = t10 * t23;
+  const T t43 = t5 * t25;
+  const T t44 = t42 - t43;
+  const T t45 = t44 * t19;
+  const T t46 = t32 * t15;
+  const T t47 = t41 - t45 + t46;
+  const T t48 = t47 * t35;
+  const T t49 = t25 - t23;
+  const T t50 = t3 * t49;
+  const T t51 = t50 * t19;
+  const T t52 = t7 * t23;
+  const T t53 = t52 - t27;
+  const T t54 = t53 * t11;
+  const T t55 = t28 * t15;
+  const T t56 = t51 + t54 - t55;
+  const T t57 = t56 * t35;
+  const T t58 = -t57;
+  if (!::mechgen::finite(t37, t48, t58)) return ::mechgen::Status::non_finite;
+  out[0] = t37;
+  out[1] = t48;
+  out[2] = t58;
   return Status::ok;
 }
 

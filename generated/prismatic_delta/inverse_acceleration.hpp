@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8).
-// Operations: 38 add, 36 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 25 add, 30 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -23,87 +23,80 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"q1_dd", "q2
 template <typename T>
 inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
-  const T y = in[1];
-  const T x = in[0];
-  const T x_d = in[3];
   const T x_dd = in[6];
-  const T y_dd = in[7];
+  const T x = in[0];
+  const T y = in[1];
   const T y_d = in[4];
-  const T z_d = in[5];
+  const T x_d = in[3];
+  const T y_dd = in[7];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T t0 = p.s_B - p.s_P;
-  const T t1 = t0 * k0;
-  const T t2 = t1 + y;
-  const T t3 = t2 * t2;
-  const T t4 = p.l * p.l;
-  const T t5 = t0 * T(0.5);
-  const T t6 = t5 + x;
-  const T t7 = t6 * t6;
-  const T t8 = t4 - t3 - t7;
-  if (!(t8 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t9 = std::sqrt(t8);
-  const T t10 = z_dd * t9;
-  const T t11 = x_d * x_d;
-  const T t12 = x_dd * t6;
-  const T t13 = t2 * y_dd;
-  const T t14 = y_d * y_d;
-  const T t15 = t2 * y_d;
-  const T t16 = x_d * t6;
-  const T t17 = z_d * t9;
-  const T t18 = t15 + t16 - t17;
-  if (t9 == T(0)) return ::mechgen::Status::singular;
-  const T t19 = T(1) / t9;
-  const T t20 = t18 * t19;
-  const T t21 = z_d + t20;
-  const T t22 = t21 * t21;
-  const T t23 = t11 - t10 + t12 + t13 + t14 + t22;
-  const T t24 = t23 * t19;
-  const T t25 = -t24;
-  const T t26 = x - t5;
+  const T t1 = t0 * T(0.5);
+  const T t2 = t1 + x;
+  const T t3 = x_dd * t2;
+  const T t4 = t0 * k0;
+  const T t5 = t4 + y;
+  const T t6 = t5 * y_d;
+  const T t7 = x_d * t2;
+  const T t8 = t6 + t7;
+  const T t9 = t2 * t2;
+  const T t10 = t5 * t5;
+  const T t11 = p.l * p.l;
+  const T t12 = t11 - t10;
+  const T t13 = t12 - t9;
+  if (!(t13 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t14 = std::sqrt(t13);
+  if (t14 == T(0)) return ::mechgen::Status::singular;
+  const T t15 = T(1) / t14;
+  const T t16 = t8 * t15;
+  const T t17 = t16 * t16;
+  const T t18 = t5 * y_dd;
+  const T t19 = x_d * x_d;
+  const T t20 = y_d * y_d;
+  const T t21 = t19 + t20;
+  const T t22 = t18 + t21;
+  const T t23 = t3 + t17 + t22;
+  const T t24 = t23 * t15;
+  const T t25 = z_dd - t24;
+  const T t26 = x - t1;
   const T t27 = x_dd * t26;
-  const T t28 = t26 * t26;
-  const T t29 = t4 - t28 - t3;
-  if (!(t29 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t30 = std::sqrt(t29);
-  const T t31 = t30 * z_dd;
-  const T t32 = z_d * t30;
-  const T t33 = x_d * t26;
-  const T t34 = t32 - t33 - t15;
-  if (t30 == T(0)) return ::mechgen::Status::singular;
-  const T t35 = T(1) / t30;
-  const T t36 = t34 * t35;
-  const T t37 = z_d - t36;
-  const T t38 = t37 * t37;
-  const T t39 = t27 - t31 + t11 + t13 + t14 + t38;
-  const T t40 = t39 * t35;
-  const T t41 = -t40;
-  const T t42 = x_dd * x;
-  const T t43 = t0 * k1;
-  const T t44 = y - t43;
-  const T t45 = t44 * t44;
-  const T t46 = x * x;
-  const T t47 = t4 - t45 - t46;
-  if (!(t47 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t48 = std::sqrt(t47);
-  const T t49 = z_dd * t48;
-  const T t50 = t44 * y_dd;
-  const T t51 = t44 * y_d;
-  const T t52 = z_d * t48;
-  const T t53 = x_d * x;
-  const T t54 = t51 - t52 + t53;
-  if (t48 == T(0)) return ::mechgen::Status::singular;
-  const T t55 = T(1) / t48;
-  const T t56 = t54 * t55;
-  const T t57 = z_d + t56;
-  const T t58 = t57 * t57;
-  const T t59 = t42 + t11 - t49 + t50 + t14 + t58;
-  const T t60 = t59 * t55;
-  const T t61 = -t60;
-  if (!::mechgen::finite(t25, t41, t61)) return ::mechgen::Status::non_finite;
+  const T t28 = x_d * t26;
+  const T t29 = t28 + t6;
+  const T t30 = t26 * t26;
+  const T t31 = t12 - t30;
+  if (!(t31 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t32 = std::sqrt(t31);
+  if (t32 == T(0)) return ::mechgen::Status::singular;
+  const T t33 = T(1) / t32;
+  const T t34 = t29 * t33;
+  const T t35 = t34 * t34;
+  const T t36 = t27 + t35 + t22;
+  const T t37 = t36 * t33;
+  const T t38 = z_dd - t37;
+  const T t39 = x_dd * x;
+  const T t40 = t0 * k1;
+  const T t41 = y - t40;
+  const T t42 = t41 * y_dd;
+  const T t43 = t41 * y_d;
+  const T t44 = x_d * x;
+  const T t45 = t43 + t44;
+  const T t46 = t41 * t41;
+  const T t47 = x * x;
+  const T t48 = t11 - t46 - t47;
+  if (!(t48 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t49 = std::sqrt(t48);
+  if (t49 == T(0)) return ::mechgen::Status::singular;
+  const T t50 = T(1) / t49;
+  const T t51 = t45 * t50;
+  const T t52 = t51 * t51;
+  const T t53 = t39 + t42 + t52 + t21;
+  const T t54 = t53 * t50;
+  const T t55 = z_dd - t54;
+  if (!::mechgen::finite(t25, t38, t55)) return ::mechgen::Status::non_finite;
   out[0] = t25;
-  out[1] = t41;
-  out[2] = t61;
+  out[1] = t38;
+  out[2] = t55;
   return Status::ok;
 }
 

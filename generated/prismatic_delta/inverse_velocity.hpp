@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep (paper 001, eq. 7).
-// Operations: 19 add, 17 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 16 add, 14 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -22,11 +22,11 @@ inline constexpr const char* inverse_velocity_output_names[] = {"q1_d", "q2_d", 
 /// out: q1_d [m/s], q2_d [m/s], q3_d [m/s] (written only on Status::ok)
 template <typename T>
 inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T z_d = in[5];
   const T y = in[1];
   const T y_d = in[4];
   const T x_d = in[3];
   const T x = in[0];
-  const T z_d = in[5];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T t0 = p.s_B - p.s_P;
@@ -36,45 +36,44 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t4 = t0 * T(0.5);
   const T t5 = t4 + x;
   const T t6 = x_d * t5;
-  const T t7 = t2 * t2;
-  const T t8 = p.l * p.l;
-  const T t9 = t5 * t5;
-  const T t10 = t8 - t7 - t9;
-  if (!(t10 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t11 = std::sqrt(t10);
-  const T t12 = z_d * t11;
-  const T t13 = t3 + t6 - t12;
-  if (t11 == T(0)) return ::mechgen::Status::singular;
-  const T t14 = t13 / t11;
-  const T t15 = -t14;
+  const T t7 = t3 + t6;
+  const T t8 = t5 * t5;
+  const T t9 = t2 * t2;
+  const T t10 = p.l * p.l;
+  const T t11 = t10 - t9;
+  const T t12 = t11 - t8;
+  if (!(t12 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t13 = std::sqrt(t12);
+  if (t13 == T(0)) return ::mechgen::Status::singular;
+  const T t14 = t7 / t13;
+  const T t15 = z_d - t14;
   const T t16 = x - t4;
-  const T t17 = t16 * t16;
-  const T t18 = t8 - t17 - t7;
-  if (!(t18 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t19 = std::sqrt(t18);
-  const T t20 = z_d * t19;
-  const T t21 = x_d * t16;
-  const T t22 = t20 - t21 - t3;
-  if (t19 == T(0)) return ::mechgen::Status::singular;
-  const T t23 = t22 / t19;
+  const T t17 = x_d * t16;
+  const T t18 = t17 + t3;
+  const T t19 = t16 * t16;
+  const T t20 = t11 - t19;
+  if (!(t20 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t21 = std::sqrt(t20);
+  if (t21 == T(0)) return ::mechgen::Status::singular;
+  const T t22 = t18 / t21;
+  const T t23 = z_d - t22;
   const T t24 = t0 * k1;
   const T t25 = y - t24;
   const T t26 = t25 * y_d;
-  const T t27 = t25 * t25;
-  const T t28 = x * x;
-  const T t29 = t8 - t27 - t28;
-  if (!(t29 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t30 = std::sqrt(t29);
-  const T t31 = z_d * t30;
-  const T t32 = x_d * x;
-  const T t33 = t26 - t31 + t32;
-  if (t30 == T(0)) return ::mechgen::Status::singular;
-  const T t34 = t33 / t30;
-  const T t35 = -t34;
-  if (!::mechgen::finite(t15, t23, t35)) return ::mechgen::Status::non_finite;
+  const T t27 = x_d * x;
+  const T t28 = t26 + t27;
+  const T t29 = t25 * t25;
+  const T t30 = x * x;
+  const T t31 = t10 - t29 - t30;
+  if (!(t31 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t32 = std::sqrt(t31);
+  if (t32 == T(0)) return ::mechgen::Status::singular;
+  const T t33 = t28 / t32;
+  const T t34 = z_d - t33;
+  if (!::mechgen::finite(t15, t23, t34)) return ::mechgen::Status::non_finite;
   out[0] = t15;
   out[1] = t23;
-  out[2] = t35;
+  out[2] = t34;
   return Status::ok;
 }
 

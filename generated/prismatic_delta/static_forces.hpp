@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion (paper 001, eq. 15).
-// Operations: 24 add, 33 mul, 1 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 23 add, 33 mul, 1 div, 3 sqrt, 0 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -41,56 +41,57 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t12 = t11 * x;
   const T t13 = t9 - t12;
   const T t14 = t3 * t13;
-  const T t15 = t11 * t11;
-  const T t16 = p.l * p.l;
-  const T t17 = t5 + x;
-  const T t18 = t17 * t17;
-  const T t19 = t16 - t15 - t18;
-  if (!(t19 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t20 = std::sqrt(t19);
-  const T t21 = t8 * t20;
-  const T t22 = t8 * t8;
-  const T t23 = x * x;
-  const T t24 = t16 - t22 - t23;
-  if (!(t24 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t25 = std::sqrt(t24);
-  const T t26 = t11 * t25;
-  const T t27 = t21 - t26;
-  const T t28 = t6 * t27;
-  const T t29 = t6 * t6;
-  const T t30 = t16 - t29 - t15;
-  if (!(t30 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t31 = std::sqrt(t30);
-  const T t32 = t31 - t20;
-  const T t33 = t11 * t32;
-  const T t34 = t33 * x;
-  const T t35 = t31 * t8;
-  const T t36 = t35 - t26;
-  const T t37 = t17 * t36;
-  const T t38 = t28 + t34 - t37;
-  if (t38 == T(0)) return ::mechgen::Status::singular;
-  const T t39 = T(1) / t38;
-  const T t40 = t14 * t39;
-  const T t41 = t40 * t20;
-  const T t42 = p.m_cart + p.m_link;
-  const T t43 = t42 * p.g;
-  const T t44 = t41 + t43;
-  const T t45 = t8 * t17;
-  const T t46 = t45 - t12;
-  const T t47 = t3 * t46;
-  const T t48 = t47 * t39;
-  const T t49 = t48 * t31;
-  const T t50 = t43 - t49;
-  const T t51 = t6 - t17;
-  const T t52 = t11 * t51;
-  const T t53 = t3 * t52;
-  const T t54 = t53 * t39;
-  const T t55 = t25 * t54;
-  const T t56 = t43 - t55;
-  if (!::mechgen::finite(t44, t50, t56)) return ::mechgen::Status::non_finite;
-  out[0] = t44;
-  out[1] = t50;
-  out[2] = t56;
+  const T t15 = t5 + x;
+  const T t16 = t15 * t15;
+  const T t17 = t11 * t11;
+  const T t18 = p.l * p.l;
+  const T t19 = t18 - t17;
+  const T t20 = t19 - t16;
+  if (!(t20 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t21 = std::sqrt(t20);
+  const T t22 = t8 * t21;
+  const T t23 = t8 * t8;
+  const T t24 = x * x;
+  const T t25 = t18 - t23 - t24;
+  if (!(t25 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t26 = std::sqrt(t25);
+  const T t27 = t11 * t26;
+  const T t28 = t22 - t27;
+  const T t29 = t6 * t28;
+  const T t30 = t6 * t6;
+  const T t31 = t19 - t30;
+  if (!(t31 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t32 = std::sqrt(t31);
+  const T t33 = t32 - t21;
+  const T t34 = t11 * t33;
+  const T t35 = t34 * x;
+  const T t36 = t32 * t8;
+  const T t37 = t36 - t27;
+  const T t38 = t15 * t37;
+  const T t39 = t29 + t35 - t38;
+  if (t39 == T(0)) return ::mechgen::Status::singular;
+  const T t40 = T(1) / t39;
+  const T t41 = t14 * t40;
+  const T t42 = t41 * t21;
+  const T t43 = p.m_cart + p.m_link;
+  const T t44 = t43 * p.g;
+  const T t45 = t42 + t44;
+  const T t46 = t8 * t15;
+  const T t47 = t46 - t12;
+  const T t48 = t3 * t47;
+  const T t49 = t48 * t40;
+  const T t50 = t49 * t32;
+  const T t51 = t44 - t50;
+  const T t52 = t6 - t15;
+  const T t53 = t11 * t52;
+  const T t54 = t3 * t53;
+  const T t55 = t54 * t40;
+  const T t56 = t26 * t55;
+  const T t57 = t44 - t56;
+  if (!::mechgen::finite(t45, t51, t57)) return ::mechgen::Status::non_finite;
+  out[0] = t45;
+  out[1] = t51;
+  out[2] = t57;
   return Status::ok;
 }
 

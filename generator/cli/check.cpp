@@ -88,9 +88,10 @@ int check(const std::vector<std::string>& args) {
     const mechgen_model_info* builtin = builtin_model(model.name);
     const bool compiled = builtin && hash == builtin->model_hash;
     std::printf("%s  (%s, FNV-1a %s)\n", model.name.c_str(), path.c_str(), hash.c_str());
-    std::printf("  %zu parameters, %zu actuated and %zu dependent coordinates, %zu constraints, %zu bodies\n",
+    std::printf("  %zu parameters, %zu actuated and %zu dependent coordinates, %zu constraints (%zu closure "
+                "equations), %zu bodies\n",
                 model.parameters.size(), model.actuated.size(), model.dependent.size(),
-                model.constraints.size(), model.bodies.size());
+                model.constraints.size(), model.closure_equations(), model.bodies.size());
     std::printf("  inverse kinematics: %s\n",
                 d.inverse_kinematics.empty() ? ("by Newton only (" + d.inverse_kinematics_note + ")").c_str()
                                              : "explicit (closed form)");
