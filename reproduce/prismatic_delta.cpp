@@ -101,7 +101,7 @@ void write_csv(const std::filesystem::path& file, const std::vector<Sample>& sam
 }
 
 const char* const gnuplot_script = R"gp(# Paper 001, Figs. 4 and 5, from the emitted kernels (reproduce/prismatic_delta.cpp)
-set terminal pngcairo size 900,600 font ",10"
+set terminal pngcairo size 900,600 font ",10" noenhanced
 set datafile separator ","
 set key autotitle columnhead
 set grid
@@ -123,7 +123,7 @@ unset multiplot
 set output "fig5_energy.png"
 set title "Fig. 5: d(T+U)/dt (central differences of the energy) and Q1 q1_d + Q2 q2_d + Q3 q3_d, v = 200 mm/s"
 set ylabel "power [W]"
-plot "v200.csv" using 1:18 with lines lw 3 title "d(T+U)/dt", "" using 1:17 with lines dt 2 lc rgb "black" title "Q^T q_d"
+plot "v200.csv" using 1:18 with lines lw 3 title "d(T+U)/dt", "" using 1:17 with lines dt 2 lc rgb "black" title "Q1 q1_d + Q2 q2_d + Q3 q3_d"
 set output "rod_tension.png"
 set title "Beyond the paper: axial tension of each leg (both rods), v = 200 mm/s"
 set ylabel "tension [N]"

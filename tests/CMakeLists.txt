@@ -59,3 +59,6 @@ if(TARGET reproduce_prismatic_delta)
            COMMAND reproduce_prismatic_delta ${PROJECT_SOURCE_DIR}/models/prismatic_delta.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/reproduce_prismatic_delta)
 endif()
+if(TARGET reproduce_capaman)
+  add_test(NAME reproduce_capaman COMMAND reproduce_capaman ${CMAKE_CURRENT_BINARY_DIR}/reproduce_capaman)
+endif()
