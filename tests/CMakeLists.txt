@@ -62,3 +62,6 @@ endif()
 if(TARGET reproduce_capaman)
   add_test(NAME reproduce_capaman COMMAND reproduce_capaman ${CMAKE_CURRENT_BINARY_DIR}/reproduce_capaman)
 endif()
+
+# docs/kernels.md lists what generated/ holds.
+add_test(NAME kernel_table_is_current COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/kernel_table.py --check)
