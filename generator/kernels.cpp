@@ -18,6 +18,9 @@ std::string text(const ex& e) {
   return out.str();
 }
 
+/// "½ " style prefix for a scale, empty for 1.
+std::string scaled(const ex& scale) { return (scale - 1).is_zero() ? "" : text(scale) + " "; }
+
 std::string unit_of(const Model& model, const std::string& name, std::string* base = nullptr) {
   for (const auto* list : {&model.actuated, &model.dependent})
     for (const Coordinate& c : *list) {
@@ -91,7 +94,7 @@ class KernelBuilder {
 
   void closure() {
     Kernel k{"closure", "The closure (loop) equations Γ(q), zero on every assembled pose.",
-             "Γ_i = |b − a|² − L² per distance constraint (paper 001, eq. 2)",
+             "Γ(q) = 0: |b − a|² − L² per distance (paper 001, eq. 2), b − a per coincidence",
              inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
     for (size_t i = 0; i < d_.closure.size(); ++i)
       k.outputs.push_back({"Gamma" + std::to_string(i + 1), d_.closure[i], ""});
@@ -103,8 +106,8 @@ class KernelBuilder {
     Kernel k{"jacobians",
              "The closure Jacobians " + n.dependent_name + " and " + n.actuated_name +
                  " (row-major) at a pose.",
-             n.dependent_name + " = " + text(n.dependent_scale) + " ∂Γ/∂q_dep, " + n.actuated_name +
-                 " = " + text(n.actuated_scale) + " ∂Γ/∂q_ind (paper 001, eq. 3)",
+             n.dependent_name + " = " + scaled(n.dependent_scale) + "∂Γ/∂q_dep, " + n.actuated_name +
+                 " = " + scaled(n.actuated_scale) + "∂Γ/∂q_ind (paper 001, eq. 3)",
              inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
     matrix_outputs(k, n.dependent_name, d_.gamma_dep, n.dependent_scale);
     matrix_outputs(k, n.actuated_name, d_.gamma_ind, n.actuated_scale);

@@ -4,7 +4,7 @@
 // Options: parameters at run time (Params<T>).
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
-// Implements: Γ_i = |b − a|² − L² per distance constraint (paper 001, eq. 2).
+// Implements: Γ(q) = 0: |b − a|² − L² per distance (paper 001, eq. 2), b − a per coincidence.
 // Operations: 31 add, 30 mul, 0 div, 0 sqrt, 12 trig (status checks not counted).
 #pragma once
 

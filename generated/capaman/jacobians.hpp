@@ -4,7 +4,7 @@
 // Options: parameters at run time (Params<T>).
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
-// Implements: Gamma_dep = 1 ∂Γ/∂q_dep, Gamma_ind = 1 ∂Γ/∂q_ind (paper 001, eq. 3).
+// Implements: Gamma_dep = ∂Γ/∂q_dep, Gamma_ind = ∂Γ/∂q_ind (paper 001, eq. 3).
 // Operations: 25 add, 57 mul, 0 div, 0 sqrt, 12 trig (status checks not counted).
 #pragma once
 
