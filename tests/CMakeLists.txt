@@ -65,3 +65,9 @@ endif()
 
 # docs/kernels.md lists what generated/ holds.
 add_test(NAME kernel_table_is_current COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/kernel_table.py --check)
+
+# CaPaMan (paper 002): the emitted kernels at the paper's poses and along its example.
+if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
+  mechgen_test(test_capaman capaman/test_kinematics_and_dynamics.cpp)
+  target_link_libraries(test_capaman PRIVATE mechgen_kernels)
+endif()

@@ -6,6 +6,8 @@
 #   kernels_only_<model>_<f|d>.elf  "kernels-only" images: minimal startup + the model's translation
 #                                   unit + a table that keeps its float (or double) kernels, linked
 #                                   with --gc-sections, for the size/symbol/stack/cycle checks;
+#   kernel_fns_<model>_<f|d>.elf    the same for the C++ kernel functions themselves (templates
+#                                   instantiated for float/double), without the C ABI wrappers;
 #   kernels_only_baseline.elf       the same startup with no kernels (the size baseline);
 #   embedded_manifest.json          what was built where, for scripts/embedded/*.py.
 # Standalone project (its own toolchain); scripts/embedded/run_embedded_tests.sh drives it:
@@ -71,7 +73,9 @@ mechgen_embedded_flags(mechgen_board)
 # -fstack-usage / -fcallgraph-info=su leave <obj>.su / <obj>.ci next to the object files: each
 # function's own frame, read by scripts/embedded/measure_kernels.py.
 foreach(m IN LISTS MECHGEN_MODELS)
-  add_library(mechgen_model_${m} OBJECT "${MECHGEN_REPO_ROOT}/generated/${m}/mechgen_${m}.cpp")
+  mechgen_embedded_model_info("${MECHGEN_REPO_ROOT}" "${m}")  # prefix, namespace, --bake
+  add_library(mechgen_model_${m} OBJECT
+              "${MECHGEN_REPO_ROOT}/generated/${m}/${MECHGEN_${m}_C_PREFIX}_${m}.cpp")
   mechgen_embedded_flags(mechgen_model_${m})
   target_compile_options(mechgen_model_${m} PRIVATE -fstack-usage -fcallgraph-info=su)
 endforeach()
@@ -108,11 +112,27 @@ function(mechgen_embedded_add_kernels_only_image name)
   mechgen_embedded_link(${name})
 endfunction()
 
+# (c) kernel-function images kernel_fns_<model>_<f|d>.elf: the same, but what they keep is the
+# C++ kernel functions themselves (each template instantiated for float or double, its address
+# taken by the .mechgen_keep table of target/keep_functions.cpp.in), without the flat C ABI
+# wrappers that copy the arrays in and out: what firmware calling the C++ header directly pays.
 mechgen_embedded_add_kernels_only_image(kernels_only_baseline.elf)
 set(manifest_models "")
 foreach(MODEL IN LISTS MECHGEN_MODELS)
   string(TOUPPER "${MODEL}" MODEL_UPPER)
+  set(C_PREFIX "${MECHGEN_${MODEL}_C_PREFIX}")
+  set(C_PREFIX_UPPER "${MECHGEN_${MODEL}_C_PREFIX_UPPER}")
+  set(CXX_NAMESPACE "${MECHGEN_${MODEL}_NAMESPACE}")
+  if(MECHGEN_${MODEL}_BAKED)
+    set(PARAMS_ARG "")
+    set(baked true)
+  else()
+    set(PARAMS_ARG "const ns::Params<S>&, ")
+    set(baked false)
+  endif()
   set(images "")
+  set(fn_images "")
+  set(fn_objdirs "")
   foreach(SUFFIX f d)
     if(SUFFIX STREQUAL "f")
       set(SCALAR float)
@@ -126,18 +146,35 @@ foreach(MODEL IN LISTS MECHGEN_MODELS)
     mechgen_embedded_add_kernels_only_image(kernels_only_${MODEL}_${SUFFIX}.elf
       SOURCES "${keep}" OBJECTS mechgen_model_${MODEL})
     list(APPEND images "\"${SUFFIX}\": \"$<TARGET_FILE:kernels_only_${MODEL}_${SUFFIX}.elf>\"")
+
+    set(keep_fns "${CMAKE_CURRENT_BINARY_DIR}/keep/keep_functions_${MODEL}_${SUFFIX}.cpp")
+    configure_file(target/keep_functions.cpp.in "${keep_fns}" @ONLY)
+    add_library(mechgen_kernel_fns_${MODEL}_${SUFFIX} OBJECT "${keep_fns}")
+    mechgen_embedded_flags(mechgen_kernel_fns_${MODEL}_${SUFFIX})
+    target_compile_options(mechgen_kernel_fns_${MODEL}_${SUFFIX} PRIVATE -fstack-usage -fcallgraph-info=su)
+    mechgen_embedded_add_kernels_only_image(kernel_fns_${MODEL}_${SUFFIX}.elf
+      OBJECTS mechgen_kernel_fns_${MODEL}_${SUFFIX})
+    list(APPEND fn_images "\"${SUFFIX}\": \"$<TARGET_FILE:kernel_fns_${MODEL}_${SUFFIX}.elf>\"")
+    list(APPEND fn_objdirs
+         "\"${SUFFIX}\": \"${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/mechgen_kernel_fns_${MODEL}_${SUFFIX}.dir\"")
   endforeach()
   list(JOIN images ", " images)
+  list(JOIN fn_images ", " fn_images)
+  list(JOIN fn_objdirs ", " fn_objdirs)
   list(APPEND manifest_models
-    "    {\"name\": \"${MODEL}\", \"header\": \"${MECHGEN_REPO_ROOT}/generated/${MODEL}/mechgen_${MODEL}.h\",\n     \"object_dir\": \"${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/mechgen_model_${MODEL}.dir\",\n     \"kernels_only\": {${images}}}")
+    "    {\"name\": \"${MODEL}\", \"c_prefix\": \"${C_PREFIX}\", \"namespace\": \"${CXX_NAMESPACE}\", \"baked\": ${baked},\n     \"header\": \"${MECHGEN_REPO_ROOT}/generated/${MODEL}/${C_PREFIX}_${MODEL}.h\",\n     \"object_dir\": \"${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/mechgen_model_${MODEL}.dir\",\n     \"kernels_only\": {${images}},\n     \"kernel_functions\": {${fn_images}},\n     \"kernel_functions_object_dirs\": {${fn_objdirs}}}")
 endforeach()
 
 # ---- manifest for the scripts -------------------------------------------------------------------
+list(JOIN MECHGEN_EMBEDDED_COMMON_FLAGS " " MECHGEN_EMBEDDED_COMMON_FLAGS_TEXT)
+list(JOIN MECHGEN_EMBEDDED_CXX_FLAGS " " MECHGEN_EMBEDDED_CXX_FLAGS_TEXT)
 list(JOIN manifest_models ",\n" manifest_models)
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/embedded_manifest.json" CONTENT
 "{
   \"repo_root\": \"${MECHGEN_REPO_ROOT}\",
   \"cross_prefix\": \"${MECHGEN_ARM_TRIPLE}-\",
+  \"compile_flags\": \"${CMAKE_CXX_FLAGS} ${MECHGEN_EMBEDDED_COMMON_FLAGS_TEXT} ${MECHGEN_EMBEDDED_CXX_FLAGS_TEXT} ${MECHGEN_EMBEDDED_EXTRA_FLAGS}\",
+  \"extra_flags\": \"${MECHGEN_EMBEDDED_EXTRA_FLAGS}\",
   \"qemu_image\": \"$<TARGET_FILE:mechgen_qemu.elf>\",
   \"baseline_image\": \"$<TARGET_FILE:kernels_only_baseline.elf>\",
   \"include_dirs\": [\"${MECHGEN_REPO_ROOT}/runtime\", \"${MECHGEN_REPO_ROOT}/generated\"],
@@ -156,4 +193,21 @@ if(MECHGEN_QEMU)
                    -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:mechgen_qemu.elf>)
   set_tests_properties(embedded_qemu_image_runs PROPERTIES TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "MECHGEN_EMBEDDED END records=[0-9]+ errors=0")
+endif()
+
+# ---- (d) the prismatic delta's print-volume float sweep on the target ----------------------------
+# delta_print_sweep.elf: host/delta_print_sweep.hpp run in QEMU (target/delta_print_sweep_main.cpp),
+# so that docs/embedded.md can give the float error of the kernels as the cross compiler built them
+# (fused multiply-adds included). Built when the model is there with the default C prefix and the
+# hand-written Marlin-style kernels are found.
+set(MECHGEN_HANDWRITTEN_DIR "${MECHGEN_REPO_ROOT}/bench/handwritten" CACHE PATH
+    "folder of prismatic_delta_handwritten.hpp")
+if("prismatic_delta" IN_LIST MECHGEN_MODELS AND MECHGEN_prismatic_delta_C_PREFIX STREQUAL "mechgen"
+   AND EXISTS "${MECHGEN_HANDWRITTEN_DIR}/prismatic_delta_handwritten.hpp")
+  add_executable(delta_print_sweep.elf target/delta_print_sweep_main.cpp
+                 $<TARGET_OBJECTS:mechgen_board> $<TARGET_OBJECTS:mechgen_model_prismatic_delta>)
+  mechgen_embedded_flags(delta_print_sweep.elf)
+  target_include_directories(delta_print_sweep.elf PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/host"
+                             "${MECHGEN_HANDWRITTEN_DIR}")
+  mechgen_embedded_link(delta_print_sweep.elf)
 endif()

@@ -8,14 +8,17 @@ get_filename_component(MECHGEN_EMBEDDED_DIR "${MECHGEN_EMBEDDED_DIR}" ABSOLUTE)
 
 # mechgen_embedded_resolve_models(<repo_root>): normalises MECHGEN_MODELS (a CMake list; ',' is
 # accepted as a separator too), globs <repo_root>/generated/* when it is empty, and checks that
-# every model has generated/<m>/mechgen_<m>.h and .cpp. Sets MECHGEN_MODELS in the caller.
+# every model has generated/<m>/<prefix>_<m>.h and .cpp (mechgen_embedded_model_info). Sets
+# MECHGEN_MODELS in the caller.
 function(mechgen_embedded_resolve_models repo_root)
   string(REPLACE "," ";" models "${MECHGEN_MODELS}")
   if(NOT models)
-    file(GLOB headers RELATIVE "${repo_root}/generated" "${repo_root}/generated/*/mechgen_*.h")
-    foreach(h IN LISTS headers)
-      get_filename_component(m "${h}" DIRECTORY)
-      list(APPEND models "${m}")
+    file(GLOB dirs LIST_DIRECTORIES true RELATIVE "${repo_root}/generated" "${repo_root}/generated/*")
+    foreach(m IN LISTS dirs)
+      file(GLOB h "${repo_root}/generated/${m}/*_${m}.h")
+      if(h)
+        list(APPEND models "${m}")
+      endif()
     endforeach()
     list(SORT models)
   endif()
@@ -23,13 +26,47 @@ function(mechgen_embedded_resolve_models repo_root)
     if(NOT m MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
       message(FATAL_ERROR "mechgen embedded: model name '${m}' is not a C identifier")
     endif()
-    foreach(f "${repo_root}/generated/${m}/mechgen_${m}.h" "${repo_root}/generated/${m}/mechgen_${m}.cpp")
-      if(NOT EXISTS "${f}")
-        message(FATAL_ERROR "mechgen embedded: model '${m}' has no ${f}")
-      endif()
-    endforeach()
+    mechgen_embedded_model_info("${repo_root}" "${m}")
   endforeach()
   set(MECHGEN_MODELS "${models}" PARENT_SCOPE)
+endfunction()
+
+# mechgen_embedded_model_info(<repo_root> <model>): what `mechgen generate` options made
+# generated/<model>/, read from its files. Sets in the caller (and checks that the files exist):
+#   MECHGEN_<model>_C_PREFIX        C symbol prefix (--c-prefix; "mechgen" by default): the flat C
+#                                   ABI is <prefix>_<model>.h/.cpp, <prefix>_<model>_<kernel>_f/_d
+#   MECHGEN_<model>_C_PREFIX_UPPER  the same in upper case (macros: <PREFIX>_<MODEL>_KERNELS)
+#   MECHGEN_<model>_NAMESPACE       C++ namespace of the kernels (--namespace; mechgen::<model>)
+#   MECHGEN_<model>_BAKED           ON when the parameters are baked in as literals (--bake)
+# The prefix is the one <x>_<model>.h of the folder; namespace and --bake come from the header's
+# "Options:" line, which every generated file carries.
+function(mechgen_embedded_model_info repo_root m)
+  file(GLOB headers RELATIVE "${repo_root}/generated/${m}" "${repo_root}/generated/${m}/*_${m}.h")
+  list(LENGTH headers n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "mechgen embedded: model '${m}' needs exactly one C header "
+                        "${repo_root}/generated/${m}/<prefix>_${m}.h (found: ${headers})")
+  endif()
+  string(REGEX REPLACE "_${m}\\.h$" "" prefix "${headers}")
+  foreach(f "${repo_root}/generated/${m}/${prefix}_${m}.cpp" "${repo_root}/generated/${m}/${m}.hpp")
+    if(NOT EXISTS "${f}")
+      message(FATAL_ERROR "mechgen embedded: model '${m}' has no ${f}")
+    endif()
+  endforeach()
+  file(STRINGS "${repo_root}/generated/${m}/${prefix}_${m}.h" options REGEX "Options:" LIMIT_COUNT 1)
+  set(namespace "mechgen::${m}")
+  if(options MATCHES "--namespace ([A-Za-z_][A-Za-z0-9_:]*[A-Za-z0-9_])")
+    set(namespace "${CMAKE_MATCH_1}")
+  endif()
+  set(baked OFF)
+  if(options MATCHES "--bake")
+    set(baked ON)
+  endif()
+  string(TOUPPER "${prefix}" prefix_upper)
+  set(MECHGEN_${m}_C_PREFIX "${prefix}" PARENT_SCOPE)
+  set(MECHGEN_${m}_C_PREFIX_UPPER "${prefix_upper}" PARENT_SCOPE)
+  set(MECHGEN_${m}_NAMESPACE "${namespace}" PARENT_SCOPE)
+  set(MECHGEN_${m}_BAKED "${baked}" PARENT_SCOPE)
 endfunction()
 
 # mechgen_embedded_generate_registry(<outdir> <out_sources_var>): writes one registry source per
@@ -40,6 +77,9 @@ function(mechgen_embedded_generate_registry outdir out_var)
   set(entries "")
   foreach(MODEL IN LISTS MECHGEN_MODELS)
     string(TOUPPER "${MODEL}" MODEL_UPPER)
+    mechgen_embedded_model_info("${MECHGEN_REPO_ROOT}" "${MODEL}")
+    set(C_PREFIX "${MECHGEN_${MODEL}_C_PREFIX}")
+    set(C_PREFIX_UPPER "${MECHGEN_${MODEL}_C_PREFIX_UPPER}")
     configure_file("${MECHGEN_EMBEDDED_DIR}/harness/model_registry.c.in"
                    "${outdir}/registry_${MODEL}.c" @ONLY)
     list(APPEND sources "${outdir}/registry_${MODEL}.c")
