@@ -18,6 +18,7 @@ endfunction()
 # Independent references checked against the papers' identities (no generator involved).
 mechgen_test(test_prismatic_delta_reference reference/test_prismatic_delta_reference.cpp)
 mechgen_test(test_trajectory reference/test_trajectory.cpp)
+mechgen_test(test_capaman_reference reference/test_capaman_reference.cpp)
 
 # The generator's units.
 mechgen_test(test_loader generator/test_loader.cpp)
@@ -68,6 +69,6 @@ add_test(NAME kernel_table_is_current COMMAND python3 ${PROJECT_SOURCE_DIR}/scri
 
 # CaPaMan (paper 002): the emitted kernels at the paper's poses and along its example.
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
-  mechgen_test(test_capaman capaman/test_kinematics_and_dynamics.cpp)
+  mechgen_test(test_capaman capaman/test_kinematics_and_dynamics.cpp capaman/test_vs_reference.cpp)
   target_link_libraries(test_capaman PRIVATE mechgen_kernels)
 endif()

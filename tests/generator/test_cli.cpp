@@ -1,6 +1,7 @@
 // exam_: the mechgen command as a user drives it — CSV through eval (compiled and GiNaC
 // paths), --set for another geometry checked against the independent reference, exit codes,
 // located errors for broken models, and no file written when generation fails.
+#include "capaman_reference.hpp"
 #include "prismatic_delta_reference.hpp"
 
 #include <gtest/gtest.h>
@@ -139,6 +140,38 @@ TEST(Cli, EvalInverseDynamicsForAnotherGeometryAndMassesMatchesVirtualPower) {
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(std::stod(rows[k + 1][i]), f.Q[i], 1e-9 * f.Q.cwiseAbs().maxCoeff());
       EXPECT_NEAR(std::stod(rows[k + 1][3 + i]), f.lambda[i], 1e-9 * f.lambda.cwiseAbs().maxCoeff());
+    }
+  }
+}
+
+TEST(Cli, EvalCapamanJointInverseDynamicsMatchesNewtonEuler) {
+  // asymmetric joint states (tilted platform, non-zero rates) against the Newton–Euler reference
+  const std::vector<std::array<double, 9>> states = {
+      {70, 100, 120, 1, -2, 0.5, 10, -5, 20}, {55, 95, 125, -2.5, 1.5, 3, -20, 25, 5}, {110, 65, 85, 0.3, 2, -1, 4, -8, -12}};
+  const double degree = M_PI / 180;
+  std::string input = "alpha1,alpha2,alpha3,alpha1_d,alpha2_d,alpha3_d,alpha1_dd,alpha2_dd,alpha3_dd\n";
+  char buffer[64];
+  for (const auto& s : states)
+    for (int i = 0; i < 9; ++i) {
+      std::snprintf(buffer, sizeof buffer, "%.17g", i < 3 ? s[i] * degree : s[i]);
+      input += std::string(buffer) + (i == 8 ? "\n" : ",");
+    }
+  const Result r = mechgen("eval models/capaman.yaml inverse_dynamics_joint", input);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), states.size() + 1);
+  EXPECT_EQ(rows[0][3], "Q1_platform");
+  for (size_t k = 0; k < states.size(); ++k) {
+    const auto& s = states[k];
+    reference::capaman::Torques want;
+    ASSERT_TRUE(reference::capaman::inverse_dynamics_joint(
+        reference::capaman::Params{}, {s[0] * degree, s[1] * degree, s[2] * degree}, {s[3], s[4], s[5]},
+        {s[6], s[7], s[8]}, want));
+    const double scale = want.Q.cwiseAbs().maxCoeff();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(std::stod(rows[k + 1][i]), want.Q[i], 1e-9 * scale);
+      EXPECT_NEAR(std::stod(rows[k + 1][3 + i]), want.Q_platform[i], 1e-9 * scale);
+      EXPECT_NEAR(std::stod(rows[k + 1][6 + i]), want.Q_legs[i], 1e-9 * scale);
     }
   }
 }
