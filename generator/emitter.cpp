@@ -336,6 +336,10 @@ class ModelEmitter {
               {{"eq", k.equation},
                {"per", k.newton ? " per Newton iteration" : ""},
                {"ops", count_text(k.newton ? step.count() : total)}});
+    const OpCount invariant = k.newton ? step.parameter_only_count() : compiled.parameter_only_count();
+    if (invariant.total() > 0)
+      out.print("// Of these, $ops$ on parameters only (what --bake folds into constants).\n",
+                {{"ops", count_text(invariant)}});
     if (k.newton && post.count().total() > 0)
       out.print("// Then, once: $ops$.\n", {{"ops", count_text(post.count())}});
     out.print("#pragma once\n\n#include \"params.hpp\"\n");

@@ -623,9 +623,26 @@ std::vector<int> Program::schedule() const {
   return order;
 }
 
-OpCount Program::count() const {
+OpCount Program::count() const { return count_where([](int) { return true; }); }
+
+OpCount Program::parameter_only_count() const {
+  std::vector<char> invariant(nodes.size(), 0);
+  for (int id : schedule()) {
+    const Node& n = nodes[id];
+    bool v = n.op == Node::Op::constant || (n.op == Node::Op::input && leaves[n.input_slot].invariant);
+    if (n.op != Node::Op::input && n.op != Node::Op::constant && n.op != Node::Op::solution) {
+      v = true;
+      for (int a : n.args) v = v && invariant[a];
+    }
+    invariant[id] = v;
+  }
+  return count_where([&](int id) { return invariant[id] != 0; });
+}
+
+OpCount Program::count_where(const std::function<bool(int)>& selected) const {
   OpCount c;
   for (int id : schedule()) {
+    if (!selected(id)) continue;
     const Node& n = nodes[id];
     const int arity = static_cast<int>(n.args.size());
     switch (n.op) {
@@ -759,6 +776,16 @@ CompiledKernel compile_kernel(const Model& model, const Kernel& kernel, bool par
   for (size_t i = 0; i < u.size(); ++i) guess.outputs.push_back({u[i].get_name(), kernel.newton->initial_guess[i], ""});
   c.guess = optimise(guess, leaves_for(model, kernel, parameters_as_leaves, nullptr));
   return c;
+}
+
+OpCount CompiledKernel::parameter_only_count() const {
+  OpCount total = body.parameter_only_count();
+  if (newton) {
+    const OpCount s = step.parameter_only_count();
+    total.add += s.add; total.mul += s.mul; total.div += s.div;
+    total.sqrt += s.sqrt; total.trig += s.trig; total.other += s.other;
+  }
+  return total;
 }
 
 OpCount CompiledKernel::count() const {

@@ -18,6 +18,7 @@
 #include <ginac/ginac.h>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -69,8 +70,14 @@ struct Program {
   /// Nodes needed by the outputs, in dependency order (what the emitter prints).
   std::vector<int> schedule() const;
   OpCount count() const;
+  /// The part of count() that depends on the parameters only (what --bake folds away, and
+  /// what a hand-written kernel precomputes once).
+  OpCount parameter_only_count() const;
   /// Evaluates the program in double (leaf values by slot), for tests of the optimiser.
   std::vector<double> evaluate(const std::vector<double>& leaf_values) const;
+
+ private:
+  OpCount count_where(const std::function<bool(int)>& selected) const;
 };
 
 /// Builds the optimised program of a kernel's bindings and outputs over the given leaves.
@@ -83,6 +90,7 @@ struct CompiledKernel {
   Program body, step, guess;
   bool newton = false;
   OpCount count() const;  ///< per call of a straight-line kernel; per iteration + body for Newton
+  OpCount parameter_only_count() const;  ///< the part of count() on parameters only
 };
 
 /// Optimises every program of a kernel. With `parameters_as_leaves` false the kernel must

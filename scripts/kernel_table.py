@@ -14,11 +14,14 @@ lines = [
     "`python3 scripts/kernel_table.py`; a test fails when it is stale). Operation counts are of the",
     "optimised straight-line code with the parameters at run time (`Params<T>`); status checks are",
     "not counted. For Newton kernels the first count is per iteration, the second the work once",
-    "converged. `mechgen check models/*.yaml` prints the counts before and after optimisation.",
+    "converged. The work on parameters only is what `--bake` folds into constants (and what a",
+    "hand-written kernel precomputes once). `mechgen check models/*.yaml` prints the counts before",
+    "and after optimisation.",
     "",
 ]
 for folder in sorted(p for p in (root / "generated").iterdir() if p.is_dir()):
-    lines += [f"## {folder.name}", "", "| kernel | inputs | outputs | operations | implements |", "|---|---|---|---|---|"]
+    lines += [f"## {folder.name}", "", "| kernel | inputs | outputs | operations | of which on parameters only | implements |",
+              "|---|---|---|---|---|---|"]
     header = (folder / f"mechgen_{folder.name}.h").read_text()
     kernels = re.findall(r"^\s*X\((\w+), \w+\)", header, re.M)
     for kernel in kernels:
@@ -27,7 +30,9 @@ for folder in sorted(p for p in (root / "generated").iterdir() if p.is_dir()):
         outputs = re.search(rf"{kernel}_output_names\[\] = \{{(.*?)\}};", text).group(1).replace('"', "")
         ops = re.findall(r"^// (?:Operations[^:]*|Then, once): (.*?)(?: \(status checks not counted\))?\.$", text, re.M)
         implements = re.search(r"^// Implements: (.*)\.$", text, re.M).group(1)
-        lines.append(f"| `{kernel}` | {inputs} | {outputs} | {'; then '.join(ops)} | {implements} |")
+        invariant = re.search(r"^// Of these, (.*) on parameters only", text, re.M)
+        invariant = invariant.group(1) if invariant else "none"
+        lines.append(f"| `{kernel}` | {inputs} | {outputs} | {'; then '.join(ops)} | {invariant} | {implements} |")
     lines.append("")
 text = "\n".join(lines)
 target = root / "docs" / "kernels.md"

@@ -6,6 +6,7 @@
 //
 // Implements: T = ½ Σ m v² (+ link terms), U = −Σ m g·p.
 // Operations: 55 add, 120 mul, 0 div, 0 sqrt, 12 trig (status checks not counted).
+// Of these, 2 add, 2 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

@@ -6,6 +6,7 @@
 //
 // Implements: P = Qᵀ q̇_ind (paper 001, eq. 20).
 // Operations: 494 add, 790 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
+// Of these, 2 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

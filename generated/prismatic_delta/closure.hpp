@@ -6,6 +6,7 @@
 //
 // Implements: Γ(q) = 0: |b − a|² − L² per distance (paper 001, eq. 2), b − a per coincidence.
 // Operations: 16 add, 12 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

@@ -6,6 +6,7 @@
 //
 // Implements: Γ_dep q̈_dep = −Γ_ind q̈_ind − γ (paper 001, eq. 5).
 // Operations: 44 add, 55 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

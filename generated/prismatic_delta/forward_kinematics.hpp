@@ -6,6 +6,7 @@
 //
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2).
 // Operations per Newton iteration: 33 add, 44 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

@@ -6,6 +6,7 @@
 //
 // Implements: Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8).
 // Operations: 25 add, 30 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

@@ -6,6 +6,7 @@
 //
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ (paper 001, eqs. 9–12).
 // Operations: 35 add, 53 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Of these, 4 add, 8 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

@@ -6,6 +6,7 @@
 //
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ with q_dep, q̇_dep, q̈_dep from the joint motion.
 // Operations per Newton iteration: 33 add, 44 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 // Then, once: 59 add, 90 mul, 2 div, 0 sqrt, 0 trig.
 #pragma once
 

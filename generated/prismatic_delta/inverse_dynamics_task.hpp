@@ -6,6 +6,7 @@
 //
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ with q, q̇, q̈ from the task motion (paper 001, eqs. 6–8 and 13–14).
 // Operations: 53 add, 80 mul, 4 div, 3 sqrt, 0 trig (status checks not counted).
+// Of these, 4 add, 9 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

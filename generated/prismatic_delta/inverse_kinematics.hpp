@@ -6,6 +6,7 @@
 //
 // Implements: each Γ_i quadratic in one actuated coordinate, the model's branch (paper 001, eq. 6).
 // Operations: 13 add, 9 mul, 0 div, 3 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

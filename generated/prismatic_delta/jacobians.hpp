@@ -6,6 +6,7 @@
 //
 // Implements: J_x = 1/2 ∂Γ/∂q_dep, J_q = -1/2 ∂Γ/∂q_ind (paper 001, eq. 3).
 // Operations: 8 add, 3 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

@@ -6,6 +6,7 @@
 //
 // Implements: P = Qᵀ q̇_ind (paper 001, eq. 20).
 // Operations: 37 add, 53 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
+// Of these, 4 add, 8 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

@@ -6,6 +6,7 @@
 //
 // Implements: tension_i = −2 L_i λ_i (paper 001, eq. 13).
 // Operations: 30 add, 53 mul, 1 div, 3 sqrt, 0 trig (status checks not counted).
+// Of these, 3 add, 9 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

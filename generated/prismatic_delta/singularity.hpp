@@ -6,6 +6,7 @@
 //
 // Implements: det(J_x), det(J_q).
 // Operations: 13 add, 14 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"

@@ -6,6 +6,7 @@
 //
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion (paper 001, eq. 15).
 // Operations: 23 add, 33 mul, 1 div, 3 sqrt, 0 trig (status checks not counted).
+// Of these, 3 add, 8 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"
