@@ -13,21 +13,108 @@ using GiNaC::numeric;
 
 namespace {
 
-/// The value of e at `values` as a real double, or the status that a kernel would report.
-Status number(const ex& e, const GiNaC::exmap& values, double& result) {
-  ex v;
-  try {
-    v = GiNaC::evalf(e.subs(values));
-  } catch (const GiNaC::pole_error&) {
-    return Status::singular;
-  } catch (const std::domain_error&) {
-    return Status::singular;
+/// Evaluates a GiNaC expression tree in double at the given symbol values, straight from the
+/// tree (no optimiser, no emitted code), reporting what a kernel would report: the root of a
+/// negative number is outside the workspace, a division by zero is singular. Shared subtrees
+/// are evaluated once (memoised by object) — GiNaC's subs() + evalf() gives the same numbers
+/// but is far slower on the large trees of the dynamics.
+class TreeEvaluator {
+ public:
+  explicit TreeEvaluator(const GiNaC::exmap& values) {
+    for (const auto& [symbol, value] : values) set(symbol, GiNaC::ex_to<numeric>(GiNaC::evalf(value)).to_double());
   }
-  if (!GiNaC::is_a<numeric>(v)) throw std::runtime_error("a kernel expression kept a free symbol");
-  const numeric n = ex_to<numeric>(v);
-  if (!n.is_real()) return Status::outside_workspace;  // the root of a negative number
-  result = n.to_double();
-  return std::isfinite(result) ? Status::ok : Status::non_finite;
+
+  /// Gives a symbol (an input, or a binding just computed) its value.
+  void set(const ex& symbol, double value) { symbols_[symbol] = value; }
+
+  Status operator()(const ex& e, double& result) {
+    status_ = Status::ok;
+    result = value(e);
+    if (status_ != Status::ok) return status_;
+    return std::isfinite(result) ? Status::ok : Status::non_finite;
+  }
+
+ private:
+  double value(const ex& e) {
+    // keyed by object; the map holds the ex so that a temporary (GiNaC's op() of a sum or a
+    // product may build one) stays alive and its address is never reused for another
+    const GiNaC::basic* key = &GiNaC::ex_to<GiNaC::basic>(e);
+    const auto memo = memo_.find(key);
+    if (memo != memo_.end()) return memo->second.second;
+    const double v = compute(e);
+    memo_.emplace(key, std::make_pair(e, v));
+    return v;
+  }
+
+  double fail(Status s) {
+    if (status_ == Status::ok) status_ = s;
+    return 0;
+  }
+
+  double compute(const ex& e) {
+    using GiNaC::is_a;
+    if (is_a<numeric>(e)) return GiNaC::ex_to<numeric>(e).to_double();
+    if (is_a<GiNaC::symbol>(e)) {
+      const auto found = symbols_.find(e);
+      if (found == symbols_.end()) throw std::runtime_error("a kernel expression kept a free symbol");
+      return found->second;
+    }
+    if (is_a<GiNaC::constant>(e)) return GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double();
+    if (is_a<GiNaC::add>(e)) {
+      double sum = 0;
+      for (size_t i = 0; i < e.nops(); ++i) sum += value(e.op(i));
+      return sum;
+    }
+    if (is_a<GiNaC::mul>(e)) {
+      double product = 1;
+      for (size_t i = 0; i < e.nops(); ++i) product *= value(e.op(i));
+      return product;
+    }
+    if (is_a<GiNaC::power>(e)) {
+      const double base = value(e.op(0));
+      const ex exponent = e.op(1);
+      if (is_a<numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_rational()) {
+        const numeric k = GiNaC::ex_to<numeric>(exponent);
+        if (base == 0 && k < 0) return fail(Status::singular);
+        if (k.is_integer()) return std::pow(base, k.to_double());
+        if (base < 0) return fail(Status::outside_workspace);
+        if (k.denom() == 2) return std::pow(std::sqrt(base), k.numer().to_double());
+        return std::pow(base, k.to_double());
+      }
+      const double x = value(exponent);
+      if (base < 0) return fail(Status::outside_workspace);
+      return std::pow(base, x);
+    }
+    if (is_a<GiNaC::function>(e)) {
+      const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      const double x = value(e.op(0));
+      if (name == "sin") return std::sin(x);
+      if (name == "cos") return std::cos(x);
+      if (name == "tan") return std::tan(x);
+      if (name == "exp") return std::exp(x);
+      if (name == "abs") return std::fabs(x);
+      if (name == "atan") return std::atan(x);
+      if (name == "atan2") return std::atan2(x, value(e.op(1)));
+      if (name == "asin" || name == "acos") {
+        if (x < -1 || x > 1) return fail(Status::outside_workspace);
+        return name == "asin" ? std::asin(x) : std::acos(x);
+      }
+      if (name == "log") {
+        if (x <= 0) return fail(Status::outside_workspace);
+        return std::log(x);
+      }
+    }
+    throw std::runtime_error("cannot evaluate a kernel expression numerically");
+  }
+
+  std::map<ex, double, GiNaC::ex_is_less> symbols_;
+  std::map<const GiNaC::basic*, std::pair<ex, double>> memo_;
+  Status status_ = Status::ok;
+};
+
+Status number(const ex& e, const GiNaC::exmap& values, double& result) {
+  TreeEvaluator evaluate(values);
+  return evaluate(e, result);
 }
 
 GiNaC::exmap base_values(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
@@ -40,33 +127,34 @@ GiNaC::exmap base_values(const Model& model, const Kernel& kernel, const std::ve
   return values;
 }
 
-/// Bindings in order, then outputs.
+/// Bindings in order, then outputs, with one evaluator (shared subtrees once).
 Status straight_line(const Kernel& kernel, GiNaC::exmap& values, std::vector<double>& outputs) {
+  TreeEvaluator evaluate(values);
   for (const Binding& b : kernel.bindings) {
     if (b.system) {  // A x = b in double, as the kernel does
       const size_t n = b.system->b.size();
       std::vector<double> a(n * n), rhs(n);
       for (size_t i = 0; i < n; ++i) {
         for (size_t j = 0; j < n; ++j) {
-          const Status s = number(b.system->A(static_cast<unsigned>(i), static_cast<unsigned>(j)), values, a[i * n + j]);
+          const Status s = evaluate(b.system->A(static_cast<unsigned>(i), static_cast<unsigned>(j)), a[i * n + j]);
           if (s != Status::ok) return s;
         }
-        const Status s = number(b.system->b[i], values, rhs[i]);
+        const Status s = evaluate(b.system->b[i], rhs[i]);
         if (s != Status::ok) return s;
       }
       if (!solve_numeric(a, rhs)) return Status::singular;
-      for (size_t i = 0; i < n; ++i) values[b.system->x[i]] = rhs[i];
+      for (size_t i = 0; i < n; ++i) evaluate.set(b.system->x[i], rhs[i]);
       continue;
     }
     double v = 0;
-    const Status s = number(b.value, values, v);
+    const Status s = evaluate(b.value, v);
     if (s != Status::ok) return s;
-    values[b.target] = v;
+    evaluate.set(b.target, v);
   }
   std::vector<double> result;
   for (const Variable& out : kernel.outputs) {
     double v = 0;
-    const Status s = number(out.value, values, v);
+    const Status s = evaluate(out.value, v);
     if (s != Status::ok) return s;
     result.push_back(v);
   }

@@ -1,4 +1,5 @@
-// Numeric evaluation of a kernel straight from its symbolic expressions (GiNaC numerics),
+// Numeric evaluation of a kernel straight from its symbolic expressions (GiNaC's expression
+// trees walked in double, shared subtrees once),
 // independent of the optimiser and the emitter: the second leg of the verification matrix,
 // and how `mechgen eval` runs a model file that has no compiled kernels.
 #pragma once
