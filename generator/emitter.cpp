@@ -47,8 +47,10 @@ Kernel baked(const Kernel& k, const Model& model) {
   Kernel r = k;
   for (Binding& b : r.bindings) b.value = b.value.subs(values);
   for (Variable& v : r.outputs) v.value = v.value.subs(values);
-  if (r.newton)
+  if (r.newton) {
     for (ex& g : r.newton->initial_guess) g = g.subs(values);
+    for (Binding& b : r.newton->guess_bindings) b.value = b.value.subs(values);
+  }
   for (Kernel& s : r.step) s = baked(s, model);
   return r;
 }
@@ -340,6 +342,8 @@ class ModelEmitter {
     if (invariant.total() > 0)
       out.print("// Of these, $ops$ on parameters only (what --bake folds into constants).\n",
                 {{"ops", count_text(invariant)}});
+    if (k.newton && k.newton->guess_is_exact)
+      out.print("// Without a warm start, in closed form: $ops$.\n", {{"ops", count_text(compiled.guess.count())}});
     if (k.newton && post.count().total() > 0)
       out.print("// Then, once: $ops$.\n", {{"ops", count_text(post.count())}});
     out.print("#pragma once\n\n#include \"params.hpp\"\n");
@@ -407,8 +411,12 @@ class ModelEmitter {
       body.print("delta");
       out.print("return Status::ok;\n");
     }
-    out.print("}\n\n/// The model's initial guess of $unknowns$ (fast, exact at the home pose).\n"
-              "template <typename T>\n"
+    v["guess_doc"] = k.newton->guess_is_exact
+                         ? "The exact solution for $unknowns$ in closed form (the model's closed_form)."
+                         : "The model's initial guess of $unknowns$ (fast, exact at the home pose).";
+    out.print("}\n\n/// ", v);
+    out.print(v["guess_doc"] + "\n", v);
+    out.print("template <typename T>\n"
               "inline Status $k$_initial_guess($p$const std::array<T, $ni$>& in,\n"
               "                                std::array<T, $nu$>& u) noexcept {\n",
               v);
@@ -417,6 +425,18 @@ class ModelEmitter {
       BodyPrinter body(out, compiled.guess);
       body.declare_arrays({"in"}, !options_.bake_parameters);
       body.print("u");
+      out.print("return Status::ok;\n");
+    }
+    out.print("}\n\n/// What $k$ computes once $unknowns$ are known.\n"
+              "template <typename T>\n"
+              "inline Status $k$_finish($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& u,\n"
+              "                         std::array<T, $no$>& out) noexcept {\n",
+              v);
+    {
+      Printer::Scope scope(out);
+      BodyPrinter body(out, compiled.body);
+      body.declare_arrays({"in", "u"}, !options_.bake_parameters);
+      body.print("out");
       out.print("return Status::ok;\n");
     }
     out.print("}\n\n}  // namespace detail\n\n");
@@ -435,21 +455,20 @@ class ModelEmitter {
                 "    [&](const std::array<T, $nu$>& at, std::array<T, $nu$>& delta) {\n"
                 "      return detail::$k$_step($pass_p$in, at, delta);\n"
                 "    });\n"
-                "if (solved != Status::ok) return solved;\n",
+                "if (solved != Status::ok) return solved;\n"
+                "return detail::$k$_finish($pass_p$in, u, out);\n",
                 v);
-      BodyPrinter body(out, compiled.body);
-      body.declare_arrays({"in", "u"}, !options_.bake_parameters);
-      body.print("out");
-      out.print("return Status::ok;\n");
     }
-    out.print("}\n\n/// $summary$ Starts from the model's initial guess.\n"
-              "template <typename T>\n"
-              "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
-              "  std::array<T, $nu$> u{};\n"
-              "  const Status guessed = detail::$k$_initial_guess($pass_p$in, u);\n"
-              "  if (guessed != Status::ok) return guessed;\n"
-              "  return $k$($pass_p$in, u, out);\n"
-              "}\n",
+    v["cold"] = k.newton->guess_is_exact ? "  return detail::$k$_finish($pass_p$in, u, out);\n"
+                                         : "  return $k$($pass_p$in, u, out);\n";
+    out.print(std::string("}\n\n/// $summary$ ") +
+                  (k.newton->guess_is_exact ? "In closed form: no iteration.\n" : "Starts from the model's initial guess.\n") +
+                  "template <typename T>\n"
+                  "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
+                  "  std::array<T, $nu$> u{};\n"
+                  "  const Status guessed = detail::$k$_initial_guess($pass_p$in, u);\n"
+                  "  if (guessed != Status::ok) return guessed;\n" +
+                  v["cold"] + "}\n",
               v);
   }
 

@@ -112,11 +112,6 @@ class TreeEvaluator {
   Status status_ = Status::ok;
 };
 
-Status number(const ex& e, const GiNaC::exmap& values, double& result) {
-  TreeEvaluator evaluate(values);
-  return evaluate(e, result);
-}
-
 GiNaC::exmap base_values(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
                          const std::vector<double>& inputs) {
   if (parameters.size() != model.parameters.size() || inputs.size() != kernel.inputs.size())
@@ -196,14 +191,16 @@ Status evaluate_symbolic(const Model& model, const Kernel& kernel, const std::ve
     return straight_line(kernel, values, outputs);
   }
   GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
+  Kernel guess_kernel;
+  guess_kernel.bindings = kernel.newton->guess_bindings;
+  for (const ex& g : kernel.newton->initial_guess) guess_kernel.outputs.push_back({"", g, ""});
   std::vector<double> guess;
-  for (const ex& g : kernel.newton->initial_guess) {
-    double v = 0;
-    const Status s = number(g, values, v);
-    if (s != Status::ok) return s;
-    guess.push_back(v);
-  }
-  return evaluate_symbolic_from(model, kernel, parameters, inputs, guess, outputs);
+  const Status s = straight_line(guess_kernel, values, guess);
+  if (s != Status::ok) return s;
+  if (!kernel.newton->guess_is_exact)
+    return evaluate_symbolic_from(model, kernel, parameters, inputs, guess, outputs);
+  for (size_t i = 0; i < guess.size(); ++i) values[kernel.newton->unknowns[i]] = guess[i];
+  return straight_line(kernel, values, outputs);
 }
 
 }  // namespace mechgen

@@ -42,6 +42,9 @@ struct Kernel;
 struct NewtonIteration {
   std::vector<GiNaC::symbol> unknowns;   ///< u, in output order
   std::vector<GiNaC::ex> initial_guess;  ///< u0 as expressions of the kernel's inputs
+  std::vector<Binding> guess_bindings;   ///< intermediates of the initial guess
+  /// The guess is the exact solution (a closed form): without a warm start no iteration runs.
+  bool guess_is_exact = false;
   int max_iterations = 20;
   double tolerance = 1e-10;       ///< on max |Δu|, in the unknowns' units (double)
   double tolerance_float = 1e-5;  ///< the same for float

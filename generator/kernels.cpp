@@ -150,6 +150,7 @@ class KernelBuilder {
     newton.max_iterations = s.max_iterations;
     newton.tolerance = s.tolerance;
     newton.tolerance_float = s.tolerance_float;
+    if (s.closed_form_branch != 0) closed_form(newton);
     k.newton = newton;
     Kernel step{k.name + "_step", "One Newton step Δq_dep = Γ_dep⁻¹ Γ on the closure.",
                 "Γ_dep Δ = Γ", inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
@@ -158,6 +159,80 @@ class KernelBuilder {
     add_outputs(model_, step, delta, solve_small(step, d_.gamma_dep, d_.closure, "dep"));
     for (size_t i = 0; i < delta.size(); ++i) step.outputs[i].unit = unit_of(model_, d_.q_dep[i].get_name());
     k.step = {step};
+  }
+
+  /// The direct kinematics in closed form, when the closure equations share one constant
+  /// Hessian in the dependent coordinates (spheres of equal radius, as the delta's rods are):
+  /// their differences Γ_i − Γ_1 are affine, so they give all but one coordinate as affine
+  /// functions of the free one, and Γ_1 becomes a quadratic in it (the three-spheres
+  /// intersection, found from the model rather than coded for it).
+  void closed_form(NewtonIteration& newton) {
+    const ForwardKinematicsSettings& s = model_.forward_kinematics;
+    const std::string where = s.closed_form_where.file + ":" + std::to_string(s.closed_form_where.line) + ":" +
+                              std::to_string(s.closed_form_where.column) + ": error: ";
+    const size_t m = d_.q_dep.size();
+    if (m < 2 || m > 4) throw std::runtime_error(where + "closed_form needs 2 to 4 dependent coordinates");
+    auto hessian = [&](const ex& e) {
+      matrix H(m, m);
+      for (size_t i = 0; i < m; ++i)
+        for (size_t j = 0; j < m; ++j) H(i, j) = GiNaC::expand(e.diff(d_.q_dep[i]).diff(d_.q_dep[j]));
+      return H;
+    };
+    const matrix H0 = hessian(d_.closure[0]);
+    for (size_t i = 0; i < m; ++i)
+      for (size_t j = 0; j < m; ++j)
+        if (!GiNaC::is_a<GiNaC::numeric>(H0(i, j)))
+          throw std::runtime_error(where + "closed_form needs closure equations quadratic in the dependent coordinates");
+    for (size_t r = 1; r < d_.closure.size(); ++r) {
+      const matrix H = hessian(d_.closure[r]);
+      for (size_t i = 0; i < m; ++i)
+        for (size_t j = 0; j < m; ++j)
+          if (!(H(i, j) - H0(i, j)).is_zero())
+            throw std::runtime_error(where + "closed_form needs closure equations that differ by affine terms");
+    }
+    size_t free = 0;
+    while (d_.q_dep[free].get_name() != s.closed_form_free) ++free;
+    // D_r = Γ_r − Γ_0 = Σ_j a_rj u_j + b_r, affine in u
+    GiNaC::exmap zero;
+    for (const symbol& u : d_.q_dep) zero[u] = 0;
+    matrix M(m - 1, m - 1);
+    std::vector<ex> minus_b, minus_a_free;
+    for (size_t r = 1; r < m; ++r) {
+      const ex D = d_.closure[r] - d_.closure[0];
+      for (size_t j = 0, col = 0; j < m; ++j) {
+        const ex a = GiNaC::expand(D.diff(d_.q_dep[j]));
+        if (j == free) minus_a_free.push_back(-a);
+        else M(r - 1, col++) = a;
+      }
+      minus_b.push_back(-GiNaC::expand(D.subs(zero)));
+    }
+    Kernel scratch;
+    const std::vector<ex> c = solve_small(scratch, M, minus_b, "fk");
+    const std::vector<ex> dd = solve_small(scratch, M, minus_a_free, "fk");
+    newton.guess_bindings = scratch.bindings;
+    std::vector<symbol> c_sym, d_sym;
+    for (size_t j = 0; j + 1 < m; ++j) {
+      c_sym.push_back(symbol("fk_c" + std::to_string(j + 1)));
+      d_sym.push_back(symbol("fk_d" + std::to_string(j + 1)));
+      newton.guess_bindings.push_back({c_sym.back(), c[j], nullptr});
+      newton.guess_bindings.push_back({d_sym.back(), dd[j], nullptr});
+    }
+    // Γ_0 along u_rest = c + d t: a quadratic in t
+    const symbol t("fk_t");
+    GiNaC::exmap along;
+    for (size_t j = 0, k = 0; j < m; ++j) along[d_.q_dep[j]] = j == free ? ex(t) : c_sym[k] + d_sym[k] * t, k += j != free;
+    const ex G = d_.closure[0].subs(along);
+    const ex a2 = GiNaC::expand(G.diff(t, 2) / 2);
+    if (a2.has(t)) throw std::runtime_error(where + "closed_form: the last equation is not quadratic");
+    const ex b1 = G.diff(t).subs(t == 0), c0 = G.subs(t == 0);
+    const ex half = b1 / (2 * a2);
+    const symbol root("fk_" + s.closed_form_free);
+    newton.guess_bindings.push_back({root, -half + s.closed_form_branch * GiNaC::sqrt(GiNaC::pow(half, 2) - c0 / a2), nullptr});
+    for (size_t j = 0, k = 0; j < m; ++j) {
+      newton.initial_guess[j] = j == free ? ex(root) : c_sym[k] + d_sym[k] * root;
+      k += j != free;
+    }
+    newton.guess_is_exact = true;
   }
 
   void forward_kinematics() {

@@ -502,7 +502,7 @@ Model Reader::read() {
     }
   }
   if (const YAML::Node fk = root["forward_kinematics"]) {
-    check_keys(fk, {"max_iterations", "tolerance", "tolerance_float", "initial_guess"},
+    check_keys(fk, {"max_iterations", "tolerance", "tolerance_float", "initial_guess", "closed_form"},
                "'forward_kinematics'");
     auto number = [&](const YAML::Node& node, const std::string& what) {
       numeric value;
@@ -516,6 +516,17 @@ Model Reader::read() {
     if (fk["tolerance"]) settings.tolerance = number(fk["tolerance"], "tolerance");
     if (fk["tolerance_float"])
       settings.tolerance_float = number(fk["tolerance_float"], "tolerance_float");
+    if (const YAML::Node closed = fk["closed_form"]) {
+      check_keys(closed, {"free", "branch"}, "'closed_form'");
+      settings.closed_form_free = scalar(required(closed, "free", "'closed_form'"), "free coordinate");
+      bool dependent = false;
+      for (const Coordinate& c : model.dependent) dependent = dependent || c.name == settings.closed_form_free;
+      if (!dependent) fail(closed["free"], "closed_form names an unknown dependent coordinate", settings.closed_form_free);
+      const std::string sign = scalar(required(closed, "branch", "'closed_form'"), "branch");
+      if (sign != "+" && sign != "-") fail(closed["branch"], "a branch is '+' or '-'", sign);
+      settings.closed_form_branch = sign == "+" ? 1 : -1;
+      settings.closed_form_where = at(closed);
+    }
     if (const YAML::Node guess = fk["initial_guess"]) {
       if (!guess.IsMap()) fail(guess, "initial_guess is a mapping: {x: expr, ...}");
       for (const auto& entry : guess) {

@@ -104,6 +104,11 @@ struct ForwardKinematicsSettings {
   double tolerance = 1e-10;        ///< on the Newton step, in the coordinates' units (double)
   double tolerance_float = 1e-5;   ///< the same for float kernels
   std::map<std::string, GiNaC::ex> initial_guess;  ///< dependent name → expr of actuated coords
+  /// Closed form (when the closure equations differ by affine terms only, as spheres do): the
+  /// dependent coordinate left free by the linear differences, and the root of the quadratic.
+  std::string closed_form_free;
+  int closed_form_branch = 0;  ///< +1 the larger root, −1 the smaller; 0: no closed form
+  SourceLocation closed_form_where;
 };
 
 /// A mechanism as the model file describes it.

@@ -772,7 +772,7 @@ CompiledKernel compile_kernel(const Model& model, const Kernel& kernel, bool par
   const std::vector<Leaf> with_unknowns = leaves_for(model, kernel, parameters_as_leaves, &u);
   c.step = optimise(kernel.step.front(), with_unknowns);
   c.body = optimise(kernel, with_unknowns);
-  Kernel guess{kernel.name + "_initial_guess", "", "", kernel.inputs, {}, {}, {}, {}};
+  Kernel guess{kernel.name + "_initial_guess", "", "", kernel.inputs, kernel.newton->guess_bindings, {}, {}, {}};
   for (size_t i = 0; i < u.size(); ++i) guess.outputs.push_back({u[i].get_name(), kernel.newton->initial_guess[i], ""});
   c.guess = optimise(guess, leaves_for(model, kernel, parameters_as_leaves, nullptr));
   return c;

@@ -71,7 +71,7 @@ forward_kinematics:
   max_iterations: 20
   tolerance: 1e-10        # m, on the Newton step (double)
   tolerance_float: 1e-5   # m, the same for float
-  initial_guess:          # exact for a centred platform
-    x: 0
-    y: 0
-    z: (q1 + q2 + q3)/3 - sqrt(l^2 - (s_B - s_P)^2/3)
+  # Without a warm start: the three-spheres intersection in closed form. The closure equations
+  # differ by affine terms, which give x and y as functions of z; the platform hangs below the
+  # carts (the smaller root). A warm start runs Newton from it instead.
+  closed_form: {free: z, branch: -}

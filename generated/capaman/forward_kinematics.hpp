@@ -211,22 +211,10 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   return Status::ok;
 }
 
-}  // namespace detail
-
-/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess.
-/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
-/// out: x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m] (written only on Status::ok)
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// What forward_kinematics computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
 template <typename T>
-inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 9>& warm_start,
-                  std::array<T, 9>& out) noexcept {
-  std::array<T, 9> u = warm_start;
-  const Status solved = ::mechgen::newton_solve(
-      u, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
-      [&](const std::array<T, 9>& at, std::array<T, 9>& delta) {
-        return detail::forward_kinematics_step(p, in, at, delta);
-      });
-  if (solved != Status::ok) return solved;
+inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 9>& u,
+                         std::array<T, 9>& out) noexcept {
   const T x = u[0];
   const T y = u[1];
   const T z = u[2];
@@ -249,6 +237,25 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   out[7] = s2;
   out[8] = s3;
   return Status::ok;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
+/// out: x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m] (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance.
+template <typename T>
+inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 9>& warm_start,
+                  std::array<T, 9>& out) noexcept {
+  std::array<T, 9> u = warm_start;
+  const Status solved = ::mechgen::newton_solve(
+      u, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 9>& at, std::array<T, 9>& delta) {
+        return detail::forward_kinematics_step(p, in, at, delta);
+      });
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_finish(p, in, u, out);
 }
 
 /// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. Starts from the model's initial guess.

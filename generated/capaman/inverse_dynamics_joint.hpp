@@ -212,22 +212,10 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   return Status::ok;
 }
 
-}  // namespace detail
-
-/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps.
-/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
-/// out: Q1, Q2, Q3, Q1_platform, Q2_platform, Q3_platform, Q1_legs, Q2_legs, Q3_legs, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9 (written only on Status::ok)
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// What inverse_dynamics_joint computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
 template <typename T>
-inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>& in, const std::array<T, 9>& warm_start,
-                  std::array<T, 18>& out) noexcept {
-  std::array<T, 9> u = warm_start;
-  const Status solved = ::mechgen::newton_solve(
-      u, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
-      [&](const std::array<T, 9>& at, std::array<T, 9>& delta) {
-        return detail::inverse_dynamics_joint_step(p, in, at, delta);
-      });
-  if (solved != Status::ok) return solved;
+inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array<T, 9>& in, const std::array<T, 9>& u,
+                         std::array<T, 18>& out) noexcept {
   const T alpha1 = in[0];
   const T yaw = u[3];
   const T pitch = u[4];
@@ -1150,6 +1138,25 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   out[16] = t722;
   out[17] = t824;
   return Status::ok;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
+/// out: Q1, Q2, Q3, Q1_platform, Q2_platform, Q3_platform, Q1_legs, Q2_legs, Q3_legs, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9 (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance.
+template <typename T>
+inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>& in, const std::array<T, 9>& warm_start,
+                  std::array<T, 18>& out) noexcept {
+  std::array<T, 9> u = warm_start;
+  const Status solved = ::mechgen::newton_solve(
+      u, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 9>& at, std::array<T, 9>& delta) {
+        return detail::inverse_dynamics_joint_step(p, in, at, delta);
+      });
+  if (solved != Status::ok) return solved;
+  return detail::inverse_dynamics_joint_finish(p, in, u, out);
 }
 
 /// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. Starts from the model's initial guess.

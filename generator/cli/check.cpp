@@ -30,7 +30,7 @@ Status run_programs(const CompiledKernel& c, const Kernel& k, const std::vector<
     return finite(outputs) ? Status::ok : Status::non_finite;
   }
   std::vector<double> u = c.guess.evaluate(leaves);
-  bool converged = false;
+  bool converged = k.newton->guess_is_exact;  // a closed form: no iteration without a warm start
   for (int it = 0; it < k.newton->max_iterations && !converged; ++it) {
     std::vector<double> at = leaves;
     at.insert(at.end(), u.begin(), u.end());
