@@ -324,11 +324,7 @@ class ModelEmitter {
     const Program& step = compiled.step;
     const Program& post = compiled.body;
     OpCount before = count_unoptimised(k);
-    if (k.newton) {
-      const OpCount s = count_unoptimised(k.step.front());
-      before.add += s.add; before.mul += s.mul; before.div += s.div; before.sqrt += s.sqrt;
-      before.trig += s.trig; before.other += s.other;
-    }
+    if (k.newton) before += count_unoptimised(k.step.front());
     const OpCount total = compiled.count();
     report = {k.name, static_cast<int>(k.inputs.size()), static_cast<int>(k.outputs.size()), before, total};
 

@@ -780,21 +780,13 @@ CompiledKernel compile_kernel(const Model& model, const Kernel& kernel, bool par
 
 OpCount CompiledKernel::parameter_only_count() const {
   OpCount total = body.parameter_only_count();
-  if (newton) {
-    const OpCount s = step.parameter_only_count();
-    total.add += s.add; total.mul += s.mul; total.div += s.div;
-    total.sqrt += s.sqrt; total.trig += s.trig; total.other += s.other;
-  }
+  if (newton) total += step.parameter_only_count();
   return total;
 }
 
 OpCount CompiledKernel::count() const {
   OpCount total = body.count();
-  if (newton) {
-    const OpCount s = step.count();
-    total.add += s.add; total.mul += s.mul; total.div += s.div;
-    total.sqrt += s.sqrt; total.trig += s.trig; total.other += s.other;
-  }
+  if (newton) total += step.count();
   return total;
 }
 

@@ -51,6 +51,10 @@ struct OpCount {
   int trig = 0;  ///< sin, cos, tan, asin, acos, atan, atan2
   int other = 0; ///< exp, log, pow, abs
   int total() const { return add + mul + div + sqrt + trig + other; }
+  OpCount& operator+=(const OpCount& o) {
+    add += o.add, mul += o.mul, div += o.div, sqrt += o.sqrt, trig += o.trig, other += o.other;
+    return *this;
+  }
 };
 
 /// A leaf of a Program: a symbol with the spelling the emitter uses for it.
