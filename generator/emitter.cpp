@@ -45,7 +45,17 @@ Kernel baked(const Kernel& k, const Model& model) {
   GiNaC::exmap values;
   for (const Parameter& p : model.parameters) values[p.symbol] = p.value;
   Kernel r = k;
-  for (Binding& b : r.bindings) b.value = b.value.subs(values);
+  for (Binding& b : r.bindings) {
+    b.value = b.value.subs(values);
+    if (b.system) {  // shared with the unbaked kernel: substitute into a copy
+      auto system = std::make_shared<LinearSystem>(*b.system);
+      for (unsigned i = 0; i < system->A.rows(); ++i) {
+        for (unsigned j = 0; j < system->A.cols(); ++j) system->A(i, j) = system->A(i, j).subs(values);
+        system->b[i] = system->b[i].subs(values);
+      }
+      b.system = system;
+    }
+  }
   for (Variable& v : r.outputs) v.value = v.value.subs(values);
   if (r.newton) {
     for (ex& g : r.newton->initial_guess) g = g.subs(values);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <regex>
 
 namespace mechgen::cli {
 
@@ -44,6 +45,14 @@ int generate(const std::vector<std::string>& args) {
     else models.push_back(a);
   }
   if (models.empty()) throw UsageError("generate needs at least one model file");
+  // C and C++ identifiers; a double underscore is reserved in C++
+  static const std::regex c_identifier(R"(^[A-Za-z][A-Za-z0-9]*(_[A-Za-z0-9]+)*$)");
+  static const std::regex cpp_namespace(R"(^[A-Za-z][A-Za-z0-9_]*(::[A-Za-z][A-Za-z0-9_]*)*$)");
+  if (!std::regex_match(options.c_prefix, c_identifier))
+    throw UsageError("--c-prefix must be a C identifier without a trailing or double '_': '" + options.c_prefix + "'");
+  if (!options.cpp_namespace.empty() &&
+      (!std::regex_match(options.cpp_namespace, cpp_namespace) || options.cpp_namespace.find("__") != std::string::npos))
+    throw UsageError("--namespace must be C++ names joined by '::': '" + options.cpp_namespace + "'");
   // Load, derive and render every model before writing anything.
   std::vector<std::pair<std::string, std::vector<GeneratedFile>>> rendered;
   for (const std::string& path : models) {

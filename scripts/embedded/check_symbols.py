@@ -26,12 +26,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mechgen_elf as me  # noqa: E402
 
 
-def check_image(img, baseline, kernels, model, scalar):
+def check_image(img, baseline, kernels, m, scalar):
     """Returns (violations, warnings, kernel_symbols_missing)."""
     violations, warnings = [], []
+    model = m["name"]
     base = set(baseline.alias.get(n, n) for n in baseline.symbols)
     names = set(img.alias.get(n, n) for n in img.symbols)
-    roots = ["mechgen_%s_%s_%s" % (model, k, scalar) for k in kernels]
+    roots = [me.c_function(m, k, scalar) for k in kernels]
     missing = [r for r in roots if r not in img.functions]
     reach = {r: img.reachable(r) for r in roots if r in img.functions}
 
@@ -93,10 +94,10 @@ def main():
     baseline = me.Image(man["baseline_image"], prefix)
     failures, n_checked = 0, 0
     for m in man["models"]:
-        kernels = me.kernel_names(m["header"], m["name"], man["include_dirs"], args.cc)
+        kernels = me.model_kernels(man, m, args.cc)
         for scalar in ("f", "d"):
             img = me.Image(m["kernels_only"][scalar], prefix)
-            violations, warnings, missing = check_image(img, baseline, kernels, m["name"], scalar)
+            violations, warnings, missing = check_image(img, baseline, kernels, m, scalar)
             n_checked += 1
             label = "%s %s" % (m["name"], "float" if scalar == "f" else "double")
             for k in missing:

@@ -21,8 +21,11 @@ and double, from the kernels-only images (minimal startup + the model, --gc-sect
                   have no cost here ('+ N lib' says how many: see 'executed')
   executed        instructions the call really executed on QEMU (-icount, SysTick), mean and max
                   over the input rows, library code included; rows a kernel does not run show '-'
+  cycles trace    (--trace) the TRM timings summed over the instructions each call executed on
+                  QEMU, library code and every loop iteration included, each branch priced as
+                  taken or not (mechgen_trace.py); mean and max over the input rows
 
-usage: measure_kernels.py --build-dir BUILD/target [--qemu-output qemu_output.txt] [--no-qemu]
+usage: measure_kernels.py --build-dir BUILD/target [--qemu-output qemu_output.txt] [--no-qemu] [--trace]
 """
 
 import argparse
@@ -101,74 +104,157 @@ def reach_bytes(img, root, baseline_names):
     return total
 
 
+def _libcalls_text(img, est):
+    return " ".join("%s%s" % (short_call(img, c), "x%d" % n if n > 1 else "")
+                    for c, n in sorted(est["libcalls"].items(), key=lambda x: (-x[1], x[0])))
+
+
+def _cost_row(img, fn, su, baseline_names):
+    """Static costs of function fn of image img (su: own frames of the model's code)."""
+    f = img.functions[fn]
+    smax, _, snotes = img.max_stack(fn, su)
+    est = img.estimate_cycles(fn, set(su))
+    return {"flash_fn": f.size, "flash_total": reach_bytes(img, fn, baseline_names),
+            "stack_own": su.get(fn), "stack_max": smax, "stack_notes": snotes, "insns": est["insns"],
+            "own_cycles": est["own_cycles"], "loops": est["loops"], "libcalls": _libcalls_text(img, est),
+            "cycles_est": est["cycles"], "uncounted": sum(est["uncounted"].values()),
+            "symbol": img.demangle(fn)}
+
+
+def collect(man, qemu_output=None, executed=None, trace=None, cc=None):
+    """Every number of the tables, as data: {"rows": [...], "functions": [...], "totals": [...]}.
+    rows: one dict per (model, kernel, scalar) for the C ABI functions of the kernels-only images;
+    functions: the same for the C++ kernel functions of the kernel-function images (when built);
+    executed / trace: the results of run_icount / mechgen_trace.trace_cycles, if any."""
+    prefix = man["cross_prefix"]
+    baseline = me.Image(man["baseline_image"], prefix)
+    baseline_names = set(baseline.alias.get(n, n) for n in baseline.symbols)
+    stack_run = run_stack(qemu_output)
+    rows, functions, totals = [], [], []
+    for m in man["models"]:
+        kernels = me.model_kernels(man, m, cc)
+        su = me.read_su_frames(m["object_dir"])
+        imgs = {s: me.Image(m["kernels_only"][s], prefix) for s in ("f", "d")}
+        for s in ("f", "d"):
+            totals.append({"model": m["name"], "scalar": s,
+                           "flash": imgs[s].flash_bytes() - baseline.flash_bytes(),
+                           "ram": imgs[s].ram_bytes() - baseline.ram_bytes()})
+        for k in kernels:
+            for s in ("f", "d"):
+                img = imgs[s]
+                fn = me.c_function(m, k, s)
+                row = {"model": m["name"], "kernel": k, "scalar": s, "function": fn}
+                if fn in img.functions:
+                    row.update(_cost_row(img, fn, su, baseline_names))
+                    row["stack_run"] = stack_run.get((m["name"], k, s))
+                    row["executed"] = (executed or {}).get((m["name"], k, s))
+                    row["trace"] = (trace or {}).get((m["name"], k, s))
+                else:
+                    row["missing"] = True
+                rows.append(row)
+        # the C++ kernel functions themselves: the keep table lists them in X-macro order
+        for s in ("f", "d"):
+            path = m.get("kernel_functions", {}).get(s)
+            if not path or not os.path.exists(path):
+                continue
+            img = me.Image(path, prefix)
+            fsu = me.read_su_frames(m["kernel_functions_object_dirs"][s])
+            table = "mechgen_keep_functions_%s_%s" % (m["name"], s)
+            if table not in img.symbols:
+                continue
+            addrs = img.words(table)
+            for k, a in zip(kernels, addrs):
+                fn = img.symbol_at(a & ~1)
+                fn = img.alias.get(fn, fn)
+                row = {"model": m["name"], "kernel": k, "scalar": s, "function": fn}
+                if fn in img.functions:
+                    row.update(_cost_row(img, fn, fsu, baseline_names))
+                else:
+                    row["missing"] = True
+                functions.append(row)
+    return {"rows": rows, "functions": functions, "totals": totals}
+
+
+def _mean_max(v):
+    return "%.0f / %.0f" % (sum(v) / len(v), max(v)) if v else "-"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--build-dir", required=True)
     ap.add_argument("--qemu-output", help="output of the QEMU run (for the 'stack run' column)")
     ap.add_argument("--no-qemu", action="store_true", help="skip the -icount run ('executed' column)")
+    ap.add_argument("--trace", action="store_true",
+                    help="also run the traced QEMU image ('cycles trace' column, mechgen_trace.py)")
     ap.add_argument("--cc", help="C preprocessor driver for the X-macro (default: the cross gcc)")
     args = ap.parse_args()
 
     man = me.load_manifest(args.build_dir)
-    prefix = man["cross_prefix"]
-    args.cc = args.cc or prefix + "gcc"
-    baseline = me.Image(man["baseline_image"], prefix)
-    baseline_names = set(baseline.alias.get(n, n) for n in baseline.symbols)
-    stack_run = run_stack(args.qemu_output)
     executed = None if args.no_qemu else run_icount(man["qemu_image"])
+    trace = None
+    if args.trace and not args.no_qemu:
+        import mechgen_trace  # noqa: E402
+        trace = mechgen_trace.trace_cycles(man)
+    data = collect(man, args.qemu_output, executed, trace, args.cc)
+    typ = {"f": "float", "d": "double"}
 
     out = []
     out.append("## Kernel costs on Cortex-M4F (arm-none-eabi-gcc -Os, FPv4-SP hard-float)\n")
     out.append("| model | kernel | type | flash fn [B] | flash total [B] | stack own [B] | stack max [B] | "
-               "stack run [B] | insns | cycles own | lib calls | cycles est. | executed (mean / max) |")
-    out.append("|---|---|---|--:|--:|--:|--:|--:|--:|--:|---|--:|--:|")
-    totals = []
-    for m in man["models"]:
-        kernels = me.kernel_names(m["header"], m["name"], man["include_dirs"], args.cc)
-        su = me.read_su_frames(m["object_dir"])
-        own_code = set(su)
-        imgs = {s: me.Image(m["kernels_only"][s], prefix) for s in ("f", "d")}
-        for s in ("f", "d"):
-            totals.append((m["name"], "float" if s == "f" else "double",
-                           imgs[s].flash_bytes() - baseline.flash_bytes(), imgs[s].ram_bytes() - baseline.ram_bytes()))
-        for k in kernels:
-            for s in ("f", "d"):
-                img = imgs[s]
-                fn = "mechgen_%s_%s_%s" % (m["name"], k, s)
-                if fn not in img.functions:
-                    out.append("| %s | %s | %s | (missing from image) |||||||||||" % (m["name"], k, s))
-                    continue
-                f = img.functions[fn]
-                smax, _, snotes = img.max_stack(fn, su)
-                est = img.estimate_cycles(fn, own_code)
-                calls_txt = " ".join("%s%s" % (short_call(img, c), "x%d" % n if n > 1 else "")
-                                     for c, n in sorted(est["libcalls"].items(), key=lambda x: (-x[1], x[0])))
-                ex = "-"
-                if executed is not None and (m["name"], k, s) in executed:
-                    v = executed[(m["name"], k, s)]
-                    ex = "%.0f / %.0f" % (sum(v) / len(v), max(v))
-                srun = stack_run.get((m["name"], k, s))
-                n_unc = sum(est["uncounted"].values())
-                out.append("| %s | %s | %s | %d | %d | %s | %d%s | %s | %d | %d%s | %s | %d%s | %s |" % (
-                    m["name"], k, "float" if s == "f" else "double", f.size,
-                    reach_bytes(img, fn, baseline_names), su.get(fn, "?"), smax,
-                    " (%s)" % ", ".join(snotes) if snotes else "",
-                    srun if srun is not None else "-", est["insns"], est["own_cycles"],
-                    " (loop)" if est["loops"] else "", calls_txt or "-", est["cycles"],
-                    " + %d lib" % n_unc if n_unc else "", ex))
+               "stack run [B] | insns | cycles own | lib calls | cycles est. | executed (mean / max) |"
+               + (" cycles trace (mean / max) |" if trace is not None else ""))
+    out.append("|---|---|---|--:|--:|--:|--:|--:|--:|--:|---|--:|--:|" + ("--:|" if trace is not None else ""))
+    for r in data["rows"]:
+        if r.get("missing"):
+            out.append("| %s | %s | %s | (missing from image) |||||||||||" % (r["model"], r["kernel"], r["scalar"]))
+            continue
+        line = "| %s | %s | %s | %d | %d | %s | %d%s | %s | %d | %d%s | %s | %d%s | %s |" % (
+            r["model"], r["kernel"], typ[r["scalar"]], r["flash_fn"], r["flash_total"],
+            r["stack_own"] if r["stack_own"] is not None else "?", r["stack_max"],
+            " (%s)" % ", ".join(r["stack_notes"]) if r["stack_notes"] else "",
+            r["stack_run"] if r["stack_run"] is not None else "-", r["insns"], r["own_cycles"],
+            " (loop)" if r["loops"] else "", r["libcalls"] or "-", r["cycles_est"],
+            " + %d lib" % r["uncounted"] if r["uncounted"] else "", _mean_max(r["executed"]))
+        if trace is not None:
+            line += " %s |" % _mean_max([c for c, _ in r["trace"] or []])
+        out.append(line)
     out.append("")
     out.append("| model | type | kernels-only image: flash over the startup [B] | RAM (.data+.bss) [B] |")
     out.append("|---|---|--:|--:|")
-    for name, typ, fl, ram in totals:
-        out.append("| %s | %s | %d | %d |" % (name, typ, fl, ram))
+    for t in data["totals"]:
+        out.append("| %s | %s | %d | %d |" % (t["model"], typ[t["scalar"]], t["flash"], t["ram"]))
+    if data["functions"]:
+        out.append("")
+        out.append("C++ kernel functions themselves (kernel_fns_<model>_<f|d>.elf, no C ABI wrapper):\n")
+        out.append("| model | kernel | type | flash fn [B] | flash total [B] | stack own [B] | stack max [B] | "
+                   "insns | cycles own | lib calls | cycles est. |")
+        out.append("|---|---|---|--:|--:|--:|--:|--:|--:|---|--:|")
+        for r in data["functions"]:
+            if r.get("missing"):
+                out.append("| %s | %s | %s | (missing from image) ||||||||" % (r["model"], r["kernel"], r["scalar"]))
+                continue
+            out.append("| %s | %s | %s | %d | %d | %s | %d | %d | %d%s | %s | %d%s |" % (
+                r["model"], r["kernel"], typ[r["scalar"]], r["flash_fn"], r["flash_total"],
+                r["stack_own"] if r["stack_own"] is not None else "?", r["stack_max"], r["insns"],
+                r["own_cycles"], " (loop)" if r["loops"] else "", r["libcalls"] or "-", r["cycles_est"],
+                " + %d lib" % r["uncounted"] if r["uncounted"] else ""))
     out.append("")
     out.append("Columns:\n")
     out.append("```")
     out.append(__doc__.split("\n\n")[2].rstrip())
     out.append("```")
     out.append("")
-    out.append("Static cycle timings (ARM Cortex-M4 TRM r0p1, Table 3-1 and FPU Table 7-1; "
-               "P = pipeline refill = %d):\n" % me.P_REFILL)
+    out.append(timings_text())
+    if executed is None and not args.no_qemu:
+        out.append("\n(No 'executed' column: qemu-system-arm or the QEMU image is missing.)")
+    print("\n".join(out))
+    return 0
+
+
+def timings_text():
+    """The Markdown paragraph that states the instruction timings of the estimates."""
+    out = ["Static cycle timings (ARM Cortex-M4 TRM r0p1, Table 3-1 and FPU Table 7-1; "
+           "P = pipeline refill = %d):\n" % me.P_REFILL]
     out.append("| instruction | cycles |")
     out.append("|---|---|")
     for what, c in me.TIMINGS_DOC:
@@ -180,10 +266,7 @@ def main():
                                                                                 key=lambda x: x[0])
                          if not n.startswith("__aeabi_dcmp") and not n.startswith("__aeabi_cd")) +
                ", compares 20-25.")
-    if executed is None and not args.no_qemu:
-        out.append("\n(No 'executed' column: qemu-system-arm or the QEMU image is missing.)")
-    print("\n".join(out))
-    return 0
+    return "\n".join(out)
 
 
 if __name__ == "__main__":

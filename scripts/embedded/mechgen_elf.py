@@ -84,13 +84,27 @@ def load_manifest(build_dir):
     path = os.path.join(build_dir, "embedded_manifest.json")
     with open(path) as f:
         man = json.load(f)
+    for m in man["models"]:
+        m.setdefault("c_prefix", "mechgen")
     return man
 
 
-def kernel_names(header, model, include_dirs=(), cc="cc"):
-    """The kernels of a model, in X-macro order, by expanding MECHGEN_<MODEL>_KERNELS(X)."""
+def c_function(m, kernel, scalar):
+    """Name of a kernel's flat C ABI function: <prefix>_<model>_<kernel>_<f|d>."""
+    return "%s_%s_%s_%s" % (m.get("c_prefix", "mechgen"), m["name"], kernel, scalar)
+
+
+def model_kernels(man, m, cc=None):
+    """The kernels of manifest model m, in X-macro order."""
+    return kernel_names(m["header"], m["name"], man["include_dirs"], cc or man["cross_prefix"] + "gcc",
+                        m.get("c_prefix", "mechgen"))
+
+
+def kernel_names(header, model, include_dirs=(), cc="cc", c_prefix="mechgen"):
+    """The kernels of a model, in X-macro order, by expanding <PREFIX>_<MODEL>_KERNELS(X) (the prefix
+    is `mechgen generate --c-prefix`, "mechgen" by default)."""
     src = ('#include "%s"\n#define MECHGEN_KERNEL_NAME(k, K) @@KERNEL@@ k\n'
-           "MECHGEN_%s_KERNELS(MECHGEN_KERNEL_NAME)\n" % (header, model.upper()))
+           "%s_%s_KERNELS(MECHGEN_KERNEL_NAME)\n" % (header, c_prefix.upper(), model.upper()))
     cmd = [cc, "-E", "-P", "-x", "c"] + ["-I" + d for d in include_dirs] + ["-"]
     out = subprocess.run(cmd, input=src, check=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          universal_newlines=True).stdout
@@ -200,6 +214,21 @@ class Image:
         s = self.section_sizes()
         return sum(v for k, v in s.items() if k in (".text", ".mechgen_keep", ".rodata", ".ARM.extab",
                                                      ".ARM.exidx", ".init_array", ".data"))
+
+    def words(self, symbol):
+        """The 32-bit little-endian words of a data object (e.g. a table of function addresses)."""
+        addr, size, _ = self.symbols[symbol]
+        out = run([self.prefix + "objdump", "-s", "--start-address=0x%x" % addr,
+                   "--stop-address=0x%x" % (addr + size), self.path])
+        data = b""
+        for line in out.splitlines():
+            f = line.split()
+            if len(f) >= 2 and re.match(r"^[0-9a-f]{4,}$", f[0]) and int(f[0], 16) >= addr:
+                for chunk in f[1:5]:
+                    if re.match(r"^[0-9a-f]{2,8}$", chunk):
+                        data += bytes.fromhex(chunk)
+        data = data[:size]
+        return [int.from_bytes(data[i:i + 4], "little") for i in range(0, len(data) - 3, 4)]
 
     def ram_bytes(self):
         s = self.section_sizes()

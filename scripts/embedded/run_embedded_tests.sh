@@ -12,8 +12,12 @@
 #       [--skip-if-missing]      exit 77 (CTest SKIP_RETURN_CODE) when the cross toolchain or QEMU
 #                                is not installed, instead of failing
 #       [--qemu-timeout S]       seconds (60)   [--jobs N] build parallelism (nproc)
+#       [--extra-flags "FLAGS"]  extra cross compile flags for the kernels, e.g. "-fno-math-errno"
+#                                (the cross build's MECHGEN_EMBEDDED_EXTRA_FLAGS; none by default)
 #
-# --models is a list separated by ';', ',' or spaces; empty = every generated/<m>/mechgen_<m>.h.
+# --models is a list separated by ';', ',' or spaces; empty = every generated/<m>/<prefix>_<m>.h.
+# <repo> is any folder with generated/ and runtime/: a variant made with `mechgen generate --bake
+# --c-prefix P --namespace NS -o <dir>/generated` runs the same way (--repo <dir>).
 # Steps: 1 host build + input tables/reference, 2 cross build, 3 QEMU exit-status self-test,
 # 4 QEMU run, 5 comparison, 6 symbol check, (7 measurement). All steps run and report; the exit
 # status is non-zero if any failed. Needs: cmake, a host C/C++ compiler, python3, and Debian's
@@ -24,7 +28,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 harness="$(cd "$here/../../tests/embedded" && pwd)"
 
 repo="" build="" models="" states="" tolerances="" allow_missing=0 measure=0 skip_missing=0 max_rows=""
-qemu_timeout=60 jobs="$(nproc 2>/dev/null || echo 2)"
+qemu_timeout=60 jobs="$(nproc 2>/dev/null || echo 2)" extra_flags=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --repo) repo="$2"; shift 2 ;;
@@ -38,6 +42,7 @@ while [ $# -gt 0 ]; do
     --skip-if-missing) skip_missing=1; shift ;;
     --qemu-timeout) qemu_timeout="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
+    --extra-flags) extra_flags="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^set -u/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "run_embedded_tests.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -63,7 +68,7 @@ fi
 # Models: the given list, else every folder of generated/ with a mechgen_<m>.h.
 models="$(printf '%s' "$models" | tr ',; ' '\n\n\n' | sed '/^$/d' | paste -sd ';' -)"
 if [ -z "$models" ]; then
-  models="$(cd "$repo/generated" 2>/dev/null && for d in */; do d="${d%/}"; [ -f "$d/mechgen_$d.h" ] && echo "$d"; done | paste -sd ';' -)"
+  models="$(cd "$repo/generated" 2>/dev/null && for d in */; do d="${d%/}"; ls "$d"/*_"$d".h >/dev/null 2>&1 && echo "$d"; done | paste -sd ';' -)"
 fi
 if [ -z "$models" ]; then
   echo "embedded: no models in $repo/generated: nothing to test"
@@ -103,6 +108,7 @@ inputs_arg=""
 target_ok=0
 if cmake -S "$harness" -B "$build/target" -DCMAKE_TOOLCHAIN_FILE="$harness/toolchain-arm-none-eabi.cmake" \
      -DMECHGEN_REPO_ROOT="$repo" -DMECHGEN_MODELS="$models" -DMECHGEN_EMBEDDED_INPUTS="$inputs_arg" \
+     -DMECHGEN_EMBEDDED_EXTRA_FLAGS="$extra_flags" \
      >"$build/target-configure.log" 2>&1 &&
    cmake --build "$build/target" -j "$jobs" >"$build/target-build.log" 2>&1; then
   target_ok=1

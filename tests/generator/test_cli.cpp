@@ -235,3 +235,22 @@ TEST(Cli, CheckPassesOnTheBuiltInModel) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, GenerateOptionsAreCheckedAndBakingWorksForEveryModel) {
+  const std::string out = (std::filesystem::temp_directory_path() / "mechgen_cli_bake").string();
+  std::filesystem::remove_all(out);
+  EXPECT_EQ(mechgen("generate models/prismatic_delta.yaml --c-prefix fw_ -o " + out).exit_code, 2);
+  EXPECT_EQ(mechgen("generate models/prismatic_delta.yaml --namespace 1bad::ns -o " + out).exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const Result baked = mechgen("generate models/prismatic_delta.yaml models/capaman.yaml --bake --c-prefix acme "
+                               "--namespace acme::kin -o " + out);
+  ASSERT_EQ(baked.exit_code, 0) << baked.err;
+  std::ifstream header(out + "/capaman/acme_capaman.h");
+  std::stringstream text;
+  text << header.rdbuf();
+  EXPECT_NE(text.str().find("int acme_capaman_inverse_dynamics_joint_d("), std::string::npos);
+}
+
+}  // namespace

@@ -3,6 +3,8 @@
 //   V <radius> <step_xy> <z_lo> <z_hi> <step_z>                    the volume [m]
 //   IK <kernel> <points> <unreachable> <max_um> <rms_um> <x> <y> <z> <worse_points>
 //   IKREF <max |emitted double - hand-written long double| [um]>
+//   IKGRID <step_xy> <step_z> <points> <emitted max> <emitted rms> <marlin max> <marlin rms>  [um],
+//          the same sweep on other grids
 //   ID <kernel> <points> <unreachable> <max_N> <rms_N> <x> <y> <z> <worse_points> <v_max> <a_max>
 //      <step_xy> <step_z> <max_Q_N>
 //
@@ -43,6 +45,16 @@ int main(int argc, char** argv) {
   line("IK", "marlin", ik.points, ik.unreachable, ik.marlin);
   std::printf("\n");
   std::printf("IKREF\t%.6g\n", ik.reference_check_um);
+  // How much the comparison of the maxima depends on the grid (the RMS does not).
+  const double grids[][2] = {{0.0005, 0.01}, {0.0007, 0.007}, {0.0013, 0.013}, {0.002, 0.005}, {0.001, 0.003}};
+  for (const auto& g : grids) {
+    ds::Volume v = ik_volume;
+    v.step_xy = g[0];
+    v.step_z = g[1];
+    const ds::IkResult r = ds::sweep_ik(v);
+    std::printf("IKGRID\t%g\t%g\t%zu\t%.6g\t%.6g\t%.6g\t%.6g\n", g[0], g[1], r.points, r.emitted.max, r.emitted.rms,
+                r.marlin.max, r.marlin.rms);
+  }
   const ds::DynamicsResult d = ds::sweep_dynamics(dyn_volume, v_max, a_max);
   line("ID", "emitted", d.points, d.unreachable, d.emitted);
   std::printf("\t%g\t%g\t%g\t%g\t%.6g\n", v_max, a_max, dyn_volume.step_xy, dyn_volume.step_z, d.max_q);

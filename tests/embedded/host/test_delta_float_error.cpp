@@ -23,6 +23,14 @@ TEST(DeltaFloatError, EmittedIkNoWorseThanMarlinOverPrintRadius) {
   EXPECT_LT(r.emitted.max, 1.0);
 }
 
+// The worst point is decided by which way a few roundings of the same size go (both maxima are
+// about 0.9 ulp of q at the top of the volume), the RMS by all of them: the RMS is the robust
+// comparison, and the emitted IK must not lose it either.
+TEST(DeltaFloatError, EmittedIkRmsNoWorseThanMarlinOverPrintRadius) {
+  const ds::IkResult r = ds::sweep_ik();
+  EXPECT_LE(r.emitted.rms, r.marlin.rms) << "emitted RMS " << r.emitted.rms << " um, Marlin-style " << r.marlin.rms;
+}
+
 TEST(DeltaFloatError, DoubleReferenceAgreesWithHandwrittenLongDouble) {
   ds::Volume coarse;
   coarse.step_xy = 0.005;

@@ -21,6 +21,8 @@
  * and reported as
  *   T <model> <kernel> <d|f> <row> <ticks>     (T - - - 0 / 1 <ticks>: calibration, an empty call
  *                                               and one of exactly 2000 more instructions)
+ * With --timing-only the untimed calls and their R lines are left out (the traced cycle estimate of
+ * scripts/embedded/mechgen_trace.py needs only the timed calls).
  * Under `qemu -icount shift=N` the virtual clock advances 2^N ns per executed instruction, so the
  * ticks count the instructions the call executed, library code included. */
 #include <stdint.h>
@@ -181,6 +183,7 @@ __attribute__((noinline)) static int call_f(mechgen_embedded_fn_f fn, const floa
 #define SYST_MASK 0x00FFFFFFu
 
 static int timing;
+static int timing_only; /* --timing-only: only the timed calls (for scripts/embedded/mechgen_trace.py) */
 
 static void systick_start(void) {
   SYST_CSR = 0u;
@@ -317,16 +320,18 @@ static void run_kernel(const mechgen_embedded_model* m, const mechgen_embedded_k
       out_d[i] = b.v;
     }
     uint32_t used = 0u;
-    const int status = call_d(k->fn_d, params_d, in_d, out_d, &used);
-    if (used > max_d) max_d = used;
-    record_head(m->name, k->name, 'd', r, status);
-    for (unsigned i = 0; i < k->n_out; ++i) {
-      bits_d b;
-      b.v = out_d[i];
-      put_char(' ');
-      put_hex(b.u, 16);
+    if (!timing_only) {
+      const int status = call_d(k->fn_d, params_d, in_d, out_d, &used);
+      if (used > max_d) max_d = used;
+      record_head(m->name, k->name, 'd', r, status);
+      for (unsigned i = 0; i < k->n_out; ++i) {
+        bits_d b;
+        b.v = out_d[i];
+        put_char(' ');
+        put_hex(b.u, 16);
+      }
+      end_line();
     }
-    end_line();
     if (timing) {
       int st2;
       time_line(m->name, k->name, 'd', r, time_d(k->fn_d, params_d, in_d, out_d, &st2));
@@ -351,16 +356,18 @@ static void run_kernel(const mechgen_embedded_model* m, const mechgen_embedded_k
       out_f[i] = b.v;
     }
     uint32_t used = 0u;
-    const int status = call_f(k->fn_f, params_f, in_f, out_f, &used);
-    if (used > max_f) max_f = used;
-    record_head(m->name, k->name, 'f', r, status);
-    for (unsigned i = 0; i < k->n_out; ++i) {
-      bits_f b;
-      b.v = out_f[i];
-      put_char(' ');
-      put_hex(b.u, 8);
+    if (!timing_only) {
+      const int status = call_f(k->fn_f, params_f, in_f, out_f, &used);
+      if (used > max_f) max_f = used;
+      record_head(m->name, k->name, 'f', r, status);
+      for (unsigned i = 0; i < k->n_out; ++i) {
+        bits_f b;
+        b.v = out_f[i];
+        put_char(' ');
+        put_hex(b.u, 8);
+      }
+      end_line();
     }
-    end_line();
     if (timing) {
       int st2;
       time_line(m->name, k->name, 'f', r, time_f(k->fn_f, params_f, in_f, out_f, &st2));
@@ -389,7 +396,8 @@ int main(void) {
     if (str_contains(cmdline, "--selftest-fault")) {
       __asm__ volatile("udf #0");
     }
-    timing = str_contains(cmdline, "--icount");
+    timing = str_contains(cmdline, "--icount") || str_contains(cmdline, "--timing-only");
+    timing_only = str_contains(cmdline, "--timing-only");
   }
   if (timing) {
     int st;
