@@ -20,7 +20,8 @@ commands:
   eval MODEL KERNEL [--set NAME=VALUE]... [--symbolic]
       read CSV with a header from stdin (columns named after the kernel's inputs), write
       CSV to stdout: the outputs (%.17g) and a final status column. Built-in models run
-      the compiled kernels; other model files (or --symbolic) run GiNaC numerics.
+      the compiled kernels; other model files (or --symbolic) evaluate the symbolic
+      expressions numerically.
   sample MODEL [--kernel KERNEL] [--count N] [--seed S] [--set NAME=VALUE]...
       seeded random consistent states as CSV: the kernel's inputs, or every coordinate,
       rate and acceleration (test vectors for firmware and for eval)
