@@ -21,10 +21,10 @@ std::string text(const ex& e) {
 /// "½ " style prefix for a scale, empty for 1.
 std::string scaled(const ex& scale) { return (scale - 1).is_zero() ? "" : text(scale) + " "; }
 
-std::string unit_of(const Model& model, const std::string& name, std::string* base = nullptr) {
+/// The unit of a coordinate, or of its rate (name_d) or acceleration (name_dd).
+std::string unit_of(const Model& model, const std::string& name) {
   for (const auto* list : {&model.actuated, &model.dependent})
     for (const Coordinate& c : *list) {
-      if (base) *base = c.name;
       if (name == c.name) return c.unit;
       if (c.unit.empty()) continue;
       if (name == c.name + "_d") return c.unit + "/s";
