@@ -25,10 +25,6 @@ std::vector<ex> point_vector(const Model& model, const std::string& name) {
   return {p->x, p->y, p->z};
 }
 
-std::string location(const SourceLocation& where) {
-  return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
-}
-
 /// The closure rows of one constraint: |b − a|² − L² for a distance (the squared form of
 /// paper 001, eq. 2), the three components of b − a for a coincidence, or the raw equation.
 std::vector<ex> closure_equations(const Model& model, const Constraint& c) {
@@ -233,7 +229,7 @@ Derivation derive(const Model& model) {
     for (const Parameter& p : model.parameters) home[p.symbol] = p.value;
     const ex det = substituted(d.gamma_dep, home).determinant();
     if (GiNaC::evalf(det).is_zero())
-      throw std::runtime_error(location(model.dependent.front().where) +
+      throw std::runtime_error(to_string(model.dependent.front().where) +
                                ": error: the closure Jacobian Γ_dep is singular at the home pose");
   }
   derive_inverse_kinematics(d);

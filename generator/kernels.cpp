@@ -168,8 +168,7 @@ class KernelBuilder {
   /// intersection, found from the model rather than coded for it).
   void closed_form(NewtonIteration& newton) {
     const ForwardKinematicsSettings& s = model_.forward_kinematics;
-    const std::string where = s.closed_form_where.file + ":" + std::to_string(s.closed_form_where.line) + ":" +
-                              std::to_string(s.closed_form_where.column) + ": error: ";
+    const std::string where = to_string(s.closed_form_where) + ": error: ";
     const size_t m = d_.q_dep.size();
     if (m < 2 || m > 4) throw std::runtime_error(where + "closed_form needs 2 to 4 dependent coordinates");
     auto hessian = [&](const ex& e) {

@@ -17,9 +17,13 @@ ModelError::ModelError(SourceLocation where, const std::string& message,
                        const std::string& offending_text)
     : std::runtime_error(message), where_(std::move(where)), offending_text_(offending_text) {}
 
+std::string to_string(const SourceLocation& where) {
+  return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+}
+
 std::string ModelError::formatted() const {
   std::ostringstream out;
-  out << where_.file << ':' << where_.line << ':' << where_.column << ": error: " << what();
+  out << to_string(where_) << ": error: " << what();
   if (!offending_text_.empty()) out << ": '" << offending_text_ << "'";
   return out.str();
 }

@@ -21,6 +21,9 @@ struct SourceLocation {
   int column = 0;
 };
 
+/// "file:line:column", the form compilers use, so that editors jump to it.
+std::string to_string(const SourceLocation& where);
+
 /// A scalar parameter of the mechanism (a length, a mass, g, ...), with its default value.
 struct Parameter {
   std::string name;

@@ -40,7 +40,7 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
                   State& state, double spread) {
   const Model& model = *d.model;
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const size_t n = d.q_ind.size(), m = d.q_dep.size();
+  const size_t n = d.q_ind.size();
   std::vector<double> actuated(n), rates(n), accelerations(n);
   for (size_t i = 0; i < n; ++i) {
     const double home = model.actuated[i].home.to_double();
@@ -65,7 +65,6 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
   state.q_d.insert(state.q_d.end(), dependent_rates.begin(), dependent_rates.end());
   state.q_dd = accelerations;
   state.q_dd.insert(state.q_dd.end(), dependent_accelerations.begin(), dependent_accelerations.end());
-  (void)m;
   return true;
 }
 
