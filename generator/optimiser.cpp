@@ -1,6 +1,7 @@
 #include "optimiser.hpp"
 
 #include "linear_algebra.hpp"
+#include "sparse_elimination.hpp"
 
 #include <mechgen/linear_solve.hpp>
 
@@ -95,7 +96,8 @@ class Builder {
 
   void bind(const GiNaC::symbol& s, const ex& value) { bound_[s] = build(value); }
 
-  /// A x = b solved numerically in the kernel; x_i become nodes for what follows.
+  /// A x = b solved numerically in the kernel; x_i become nodes for what follows. With probes,
+  /// by the elimination planned for it (sparse_elimination.hpp), checked at run time.
   void bind_system(const LinearSystem& system) {
     const unsigned n = system.A.rows();
     Node solve;
@@ -104,6 +106,23 @@ class Builder {
     for (unsigned i = 0; i < n; ++i)
       for (unsigned j = 0; j < n; ++j) solve.args.push_back(materialise(build(system.A(i, j))));
     for (unsigned i = 0; i < n; ++i) solve.args.push_back(materialise(build(system.b[i])));
+    const SparseElimination plan = eliminate(system, "lu" + std::to_string(systems_++));
+    if (!plan.x.empty()) {
+      for (const auto& [symbol, value] : plan.steps) bind(symbol, value);
+      for (const ex& pivot : plan.pivots) {
+        const Ref r = build(pivot);
+        if (r.node >= 0) program_.unguarded_divisors.insert(r.node);
+      }
+      for (const ex& x : plan.x) solve.args.push_back(materialise(build(x)));
+      for (const PivotCheck& c : plan.checks) {
+        Node check;
+        check.op = Node::Op::check;
+        check.args.push_back(materialise(build(c.pivot)));
+        for (const ex& other : c.others) check.args.push_back(materialise(build(other)));
+        solve.args.push_back(intern(check));
+      }
+      solve.name += " static pivots";
+    }
     const int id = intern(solve);
     for (unsigned i = 0; i < n; ++i) {
       Node x;
@@ -391,13 +410,17 @@ class Builder {
       const Ref r = build(operand);
       (r.node < 0 || invariant_.count(r.node) ? invariant : variant).push_back(r);
     }
-    if (invariant.size() >= 2 && !variant.empty()) {
-      // The parameter-only part, one monic node shared by every sum that has it.
-      variant.push_back(make_sum(invariant));
+    if (invariant.empty() || variant.empty()) {
+      variant.insert(variant.end(), invariant.begin(), invariant.end());
       return make_sum(variant);
     }
-    variant.insert(variant.end(), invariant.begin(), invariant.end());
-    return make_sum(variant);
+    // The parameter-only part, one monic node shared by every sum that has it, is added last,
+    // to the sum of the terms that vary: l² − (dx² + dy²), as hand-written kernels add their
+    // invariants. In float this rounds the smaller partial sum first (ρ² ≤ l², while l² − dy²
+    // stays near l²), and the invariant stays one operand that a caller could precompute.
+    const Ref varying = variant.size() >= 2 ? make_sum(variant) : variant.front();
+    const Ref fixed = invariant.size() >= 2 ? make_sum(invariant) : invariant.front();
+    return make_sum({varying, fixed});
   }
 
   /// A product of factors (the operands of a GiNaC mul, or one lone power).
@@ -606,6 +629,7 @@ class Builder {
   std::map<ex, Ref, GiNaC::ex_is_less> bound_, memo_;
   std::map<Key, int> interned_;
   std::set<int> invariant_;
+  int systems_ = 0;  ///< linear systems bound so far (names their elimination's symbols)
 };
 
 }  // namespace
@@ -639,6 +663,17 @@ OpCount Program::parameter_only_count() const {
   return count_where([&](int id) { return invariant[id] != 0; });
 }
 
+OpCount Program::count_depending_on(const std::string& array) const {
+  std::vector<char> varies(nodes.size(), 0);
+  for (int id : schedule()) {
+    const Node& n = nodes[id];
+    bool v = n.op == Node::Op::input && leaves[n.input_slot].array == array;
+    for (int a : n.args) v = v || varies[a];
+    varies[id] = v;
+  }
+  return count_where([&](int id) { return varies[id] != 0; });
+}
+
 OpCount Program::count_where(const std::function<bool(int)>& selected) const {
   OpCount c;
   for (int id : schedule()) {
@@ -661,12 +696,15 @@ OpCount Program::count_where(const std::function<bool(int)>& selected) const {
         else ++c.trig;
         break;
       case Node::Op::solve: {
+        // a planned elimination is counted in its own nodes (the general solve is its fallback)
+        if (n.args.size() > static_cast<size_t>(std::stoi(n.name)) * (std::stoi(n.name) + 1)) break;
         const int size = std::stoi(n.name);
         c.add += solve_linear_additions(size);
         c.mul += solve_linear_multiplications(size);
         c.div += size;
         break;
       }
+      case Node::Op::check:  // comparisons, like the status checks, are not counted
       case Node::Op::solution:
       case Node::Op::input:
       case Node::Op::constant: break;
@@ -687,11 +725,24 @@ std::vector<double> Program::evaluate(const std::vector<double>& leaf_values) co
         std::vector<double> a, b;
         for (size_t k = 0; k < size * size; ++k) a.push_back(arg(static_cast<int>(k)));
         for (size_t k = 0; k < size; ++k) b.push_back(arg(static_cast<int>(size * size + k)));
-        if (!solve_numeric(a, b)) b.assign(size, NAN);
+        // as the kernel does: the planned elimination when every pivot passes its check
+        bool planned = n.args.size() > size * (size + 1);
+        for (size_t k = size * (size + 2); k < n.args.size(); ++k) planned = planned && arg(static_cast<int>(k)) != 0;
+        if (planned) {
+          for (size_t k = 0; k < size; ++k) b[k] = arg(static_cast<int>(size * (size + 1) + k));
+        } else if (!solve_numeric(a, b)) {
+          b.assign(size, NAN);
+        }
         solutions[id] = b;
         break;
       }
       case Node::Op::solution: v[id] = solutions.at(n.args[0]).at(std::stoul(n.name)); break;
+      case Node::Op::check: {
+        bool ok = arg(0) != 0;
+        for (size_t k = 1; k < n.args.size(); ++k) ok = ok && std::fabs(arg(k)) <= 10 * std::fabs(arg(0));
+        v[id] = ok ? 1 : 0;
+        break;
+      }
       case Node::Op::input: v[id] = leaf_values.at(n.input_slot); break;
       case Node::Op::constant: v[id] = ex_to<numeric>(GiNaC::evalf(n.value)).to_double(); break;
       case Node::Op::add: {
@@ -768,6 +819,7 @@ CompiledKernel compile_kernel(const Model& model, const Kernel& kernel, bool par
     return c;
   }
   c.newton = true;
+  c.closed_form = kernel.newton->guess_is_exact;
   const std::vector<GiNaC::symbol>& u = kernel.newton->unknowns;
   const std::vector<Leaf> with_unknowns = leaves_for(model, kernel, parameters_as_leaves, &u);
   c.step = optimise(kernel.step.front(), with_unknowns);
@@ -780,13 +832,15 @@ CompiledKernel compile_kernel(const Model& model, const Kernel& kernel, bool par
 
 OpCount CompiledKernel::parameter_only_count() const {
   OpCount total = body.parameter_only_count();
-  if (newton) total += step.parameter_only_count();
+  if (closed_form) total += guess.parameter_only_count();
+  else if (newton) total += step.parameter_only_count();
   return total;
 }
 
 OpCount CompiledKernel::count() const {
   OpCount total = body.count();
-  if (newton) total += step.count();
+  if (closed_form) total += guess.count();
+  else if (newton) total += step.count();
   return total;
 }
 
@@ -835,6 +889,16 @@ OpCount count_unoptimised(const Kernel& kernel) {
   }
   for (const Variable& out : kernel.outputs) count_tree(out.value, c);
   return c;
+}
+
+OpCount count_unoptimised_call(const Kernel& kernel) {
+  OpCount c = count_unoptimised(kernel);
+  if (!kernel.newton) return c;
+  if (!kernel.newton->guess_is_exact) return c += count_unoptimised(kernel.step.front());
+  Kernel guess;
+  guess.bindings = kernel.newton->guess_bindings;
+  for (const ex& g : kernel.newton->initial_guess) guess.outputs.push_back({"", g, ""});
+  return c += count_unoptimised(guess);
 }
 
 }  // namespace mechgen

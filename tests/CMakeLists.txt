@@ -25,6 +25,8 @@ mechgen_test(test_loader generator/test_loader.cpp)
 target_link_libraries(test_loader PRIVATE mechgen_generator)
 mechgen_test(test_optimiser generator/test_optimiser.cpp)
 target_link_libraries(test_optimiser PRIVATE mechgen_generator)
+mechgen_test(test_sparse_elimination generator/test_sparse_elimination.cpp)
+target_link_libraries(test_sparse_elimination PRIVATE mechgen_generator)
 
 # The emitted kernels of the prismatic delta vs the reference and vs GiNaC.
 mechgen_test(test_prismatic_delta_kinematics prismatic_delta/test_kinematics.cpp)
@@ -75,17 +77,13 @@ endif()
 
 # Issue 5: the delta's float IK over the Anycubic Kossel's print volume, emitted against the
 # hand-written Marlin-style IK on the same points (tests/embedded/host/delta_print_sweep.hpp).
-# The strict comparison of the largest errors (EmittedIkNoWorseThanMarlinOverPrintRadius) is left
-# out of the suite: on this host it fails by 0.0008 µm (1.6 %, both about 0.9 ulp; which is larger
-# flips with the grid), while on the Cortex-M4F (QEMU, docs/embedded.md) the maxima are equal and
-# the emitted IK's RMS error is lower everywhere. Run it with
-# `tests/test_delta_float_error --gtest_filter=*NoWorseThanMarlin*`.
+# Both the largest error and the RMS are compared; the emitted IK adds the parameter-only l² last,
+# to dx² + dy², as Marlin does (generator/optimiser.cpp, build_sum).
 if("prismatic_delta" IN_LIST MECHGEN_MODELS)
   add_executable(test_delta_float_error embedded/host/test_delta_float_error.cpp)
   target_link_libraries(test_delta_float_error PRIVATE GTest::gtest_main mechgen_runtime mechgen_kernels)
   target_include_directories(test_delta_float_error PRIVATE ${PROJECT_SOURCE_DIR}/tests/reference
                              ${PROJECT_SOURCE_DIR}/bench/handwritten)
   target_compile_definitions(test_delta_float_error PRIVATE MECHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(test_delta_float_error DISCOVERY_TIMEOUT 60
-                       TEST_FILTER -*EmittedIkNoWorseThanMarlinOverPrintRadius*)
+  gtest_discover_tests(test_delta_float_error DISCOVERY_TIMEOUT 60)
 endif()

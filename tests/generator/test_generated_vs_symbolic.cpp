@@ -13,11 +13,32 @@
 
 namespace {
 
-double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double scale = 1e-300, worst = 0;
+double relative_difference(const std::vector<double>& a, const std::vector<double>& b, double floor = 1e-300) {
+  double scale = floor, worst = 0;
   for (double v : b) scale = std::max(scale, std::fabs(v));
   for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
   return worst / scale;
+}
+
+/// The scale of the power P = Σ Q_i q̇_i that bounds its rounding: Σ |Q_i q̇_i|. P itself can
+/// be any fraction of it (the terms cancel where the actuators brake one another), so that
+/// the error relative to |P| measures the state, not the kernel.
+double power_scale(const mechgen::Model& model, const mechgen::Derivation& d, const mechgen::Kernel& power,
+                   const std::vector<double>& parameters, const std::vector<double>& in) {
+  const mechgen::Kernel* dynamics = mechgen::find_kernel(d, "inverse_dynamics");
+  std::vector<double> q;
+  EXPECT_NE(dynamics, nullptr);
+  if (dynamics == nullptr) return 1e-300;
+  EXPECT_EQ(dynamics->inputs.size(), power.inputs.size()) << "power and inverse_dynamics take one state";
+  for (size_t k = 0; k < power.inputs.size() && k < dynamics->inputs.size(); ++k)
+    EXPECT_EQ(dynamics->inputs[k].name, power.inputs[k].name);
+  EXPECT_EQ(mechgen::evaluate_symbolic(model, *dynamics, parameters, in, q), mechgen::Status::ok);
+  if (q.size() < d.q_ind.size()) return 1e-300;
+  double sum = 0;
+  for (size_t i = 0; i < d.q_ind.size(); ++i)
+    for (size_t k = 0; k < power.inputs.size(); ++k)
+      if (power.inputs[k].name == d.q_ind[i].get_name() + "_d") sum += std::fabs(q[i] * in[k]);
+  return sum;
 }
 
 TEST(GeneratedVsSymbolic, EveryBuiltInKernelAgreesWithGinac) {
@@ -30,7 +51,8 @@ TEST(GeneratedVsSymbolic, EveryBuiltInKernelAgreesWithGinac) {
         << info->name << ": generated/ is stale; regenerate";
     const mechgen::Derivation d = mechgen::derive(model);
     const std::vector<double> parameters = mechgen::default_parameters(model);
-    std::vector<float> parameters_f(parameters.begin(), parameters.end());
+    const std::vector<float> parameters_f(parameters.begin(), parameters.end());
+    const std::vector<double> parameters_rounded(parameters_f.begin(), parameters_f.end());
     std::mt19937_64 rng(2026);
     std::vector<mechgen::State> states;
     while (states.size() < 1000) {
@@ -53,9 +75,21 @@ TEST(GeneratedVsSymbolic, EveryBuiltInKernelAgreesWithGinac) {
         ASSERT_EQ(mechgen::evaluate_symbolic(model, *symbolic, parameters, in, want), mechgen::Status::ok);
         ASSERT_EQ(kernel.run_d(parameters.data(), in.data(), got.data()), MECHGEN_OK) << kernel.name;
         worst = std::max(worst, relative_difference(got, want));
+        // float: against the symbolic value at the same float-rounded inputs and parameters, so
+        // that the difference is the float arithmetic's alone, not the rounding of the state
+        // (which a cancelling output such as the power would magnify)
         std::vector<float> in_f(in.begin(), in.end()), got_f(got.size());
         ASSERT_EQ(kernel.run_f(parameters_f.data(), in_f.data(), got_f.data()), MECHGEN_OK) << kernel.name;
-        worst_float = std::max(worst_float, relative_difference(std::vector<double>(got_f.begin(), got_f.end()), want));
+        std::vector<double> want_f;
+        ASSERT_EQ(mechgen::evaluate_symbolic(model, *symbolic, parameters_rounded,
+                                             std::vector<double>(in_f.begin(), in_f.end()), want_f),
+                  mechgen::Status::ok);
+        const double floor = std::string(kernel.name) == "power"
+                                 ? power_scale(model, d, *symbolic, parameters_rounded,
+                                               std::vector<double>(in_f.begin(), in_f.end()))
+                                 : 1e-300;
+        worst_float = std::max(worst_float,
+                               relative_difference(std::vector<double>(got_f.begin(), got_f.end()), want_f, floor));
       }
       EXPECT_LE(worst, 1e-10) << info->name << "::" << kernel.name;
       // float: 2^-24 ≈ 6e-8 per operation; the bound allows the conditioning of these
