@@ -71,12 +71,62 @@ class BodyPrinter {
  public:
   BodyPrinter(Printer& printer, const Program& program) : out_(printer), program_(program) {}
 
-  /// Writes the results into `target[i]` (or returns them through `assign` lines).
+  /// Writes the results into `target[i]`.
   void print(const std::string& target) {
     const std::vector<int> order = program_.schedule();
+    read_leaves(order, declared_arrays_);
+    print_constants(order);
+    print_operations(order);
+    print_outputs(target);
+  }
+
+  /// The same around a loop: what does not depend on the leaves read from `inner_array` is
+  /// printed first, once; then `open`, everything else inside it up to the outputs and
+  /// `return Status::ok;`, then `close`. (The Newton step: what the inputs alone decide, such
+  /// as the sines of the actuated joints, is not repeated every iteration.)
+  void print_split(const std::string& target, const std::string& inner_array, const std::string& open,
+                   const std::string& close) {
+    const std::vector<int> order = program_.schedule();
+    std::vector<char> varies(program_.nodes.size(), 0);
+    std::vector<int> outer, inner;
+    for (int id : order) {
+      const Node& n = program_.nodes[id];
+      bool v = n.op == Node::Op::input && program_.leaves[n.input_slot].array == inner_array;
+      for (int a : n.args) v = v || varies[a];
+      varies[id] = v;
+      (v ? inner : outer).push_back(id);
+    }
+    std::vector<std::string> outer_arrays;
+    for (const std::string& a : declared_arrays_)
+      if (a != inner_array) outer_arrays.push_back(a);
+    read_leaves(outer, outer_arrays);
+    print_constants(order);
+    print_operations(outer);
+    out_.print(open);
+    {
+      Printer::Scope scope(out_);  // the body of a lambda passed as an argument: 6 more
+      Printer::Scope more(out_);
+      Printer::Scope lambda(out_);
+      read_leaves(inner, {inner_array}, false);
+      print_operations(inner);
+      print_outputs(target);
+      out_.print("return Status::ok;\n");
+    }
+    out_.print(close);
+  }
+
+  void declare_arrays(std::vector<std::string> arrays, bool has_parameters) {
+    declared_arrays_ = std::move(arrays);
+    has_parameters_ = has_parameters;
+  }
+
+ private:
+  /// `const T x = in[0];` for every leaf among `ids`; `(void)` for the arrays of `arrays`
+  /// (and the parameters, when `mention_unused`) that none of them reads.
+  void read_leaves(const std::vector<int>& ids, const std::vector<std::string>& arrays, bool mention_unused = true) {
     bool uses_parameters = false;
     std::set<std::string> arrays_used;
-    for (int id : order) {
+    for (int id : ids) {
       const Node& n = program_.nodes[id];
       if (n.op != Node::Op::input) continue;
       const Leaf& source = program_.leaves[n.input_slot];
@@ -89,10 +139,14 @@ class BodyPrinter {
       out_.print("const T $name$ = $array$[$i$];\n",
                  {{"name", n.name}, {"array", source.array}, {"i", std::to_string(source.index)}});
     }
-    for (const std::string& array : declared_arrays_)
+    if (!mention_unused) return;
+    for (const std::string& array : arrays)
       if (!arrays_used.count(array)) out_.print("(void)$a$;\n", {{"a", array}});
     if (!uses_parameters && has_parameters_) out_.print("(void)p;\n");
-    int constants = 0;
+  }
+
+  /// The program's constants, pooled: `const T k0 = ...;` for those that are not a plain T(v).
+  void print_constants(const std::vector<int>& order) {
     for (int id : order) {
       const Node& n = program_.nodes[id];
       if (n.op != Node::Op::constant) continue;
@@ -101,15 +155,25 @@ class BodyPrinter {
         names_[id] = spelling;
         continue;
       }
-      names_[id] = "k" + std::to_string(constants++);
+      names_[id] = "k" + std::to_string(constants_++);
       out_.print("const T $k$ = $v$;  // $exact$\n", {{"k", names_[id]}, {"v", spelling}, {"exact", n.name}});
     }
-    int temporaries = 0, systems = 0;
-    for (int id : order) {
+  }
+
+  /// One statement per operation among `ids`, each after the status check it needs.
+  void print_operations(const std::vector<int>& ids) {
+    for (int id : ids) {
       const Node& n = program_.nodes[id];
       if (n.op == Node::Op::input || n.op == Node::Op::constant) continue;
       if (n.op == Node::Op::solve) {
-        print_solve(n, id, systems++);
+        print_solve(n, id, systems_++);
+        continue;
+      }
+      if (n.op == Node::Op::check) {
+        names_[id] = "pivot" + std::to_string(checks_++) + "_ok";
+        std::string args;
+        for (size_t k = 0; k < n.args.size(); ++k) args += (k ? ", " : "") + names_.at(n.args[k]);
+        out_.print("const bool $c$ = ::mechgen::pivot_acceptable($a$);\n", {{"c", names_[id]}, {"a", args}});
         continue;
       }
       if (n.op == Node::Op::solution) {
@@ -117,9 +181,13 @@ class BodyPrinter {
         continue;
       }
       guard(n);
-      names_[id] = "t" + std::to_string(temporaries++);
+      names_[id] = "t" + std::to_string(temporaries_++);
       out_.print("const T $t$ = $e$;\n", {{"t", names_[id]}, {"e", expression(n)}});
     }
+  }
+
+  /// The finiteness check of every output, then `target[i] = ...;`.
+  void print_outputs(const std::string& target) {
     std::string results;
     for (size_t i = 0; i < program_.outputs.size(); ++i)
       results += (i ? ", " : "") + names_.at(program_.outputs[i]);
@@ -132,37 +200,61 @@ class BodyPrinter {
                                            {"v", names_.at(program_.outputs[i])}});
   }
 
-  void declare_arrays(std::vector<std::string> arrays, bool has_parameters) {
-    declared_arrays_ = std::move(arrays);
-    has_parameters_ = has_parameters;
-  }
-
- private:
-  /// A linear system solved in place by Gaussian elimination (runtime/mechgen/linear_solve.hpp).
+  /// A linear system solved in place by Gaussian elimination (runtime/mechgen/linear_solve.hpp);
+  /// a planned one (sparse_elimination.hpp) takes the solution of its planned elimination and
+  /// falls back to that solve only when a pivot fails its check.
   void print_solve(const Node& n, int id, int index) {
     const size_t size = std::stoul(n.name);
     const std::string a = "system" + std::to_string(index), b = "solution" + std::to_string(index);
-    auto entries = [&](size_t from, size_t count, size_t per_line) {
+    auto entries = [&](size_t from, size_t count) {
       std::string text;
-      for (size_t k = 0; k < count; ++k)
-        text += (k ? (k % per_line ? ", " : ",\n    ") : "") + names_.at(n.args[from + k]);
+      for (size_t k = 0; k < count; ++k) text += (k ? ", " : "") + names_.at(n.args[from + k]);
       return text;
     };
-    out_.print("std::array<T, $nn$> $a$ = {\n    $entries$};\n",
-               {{"nn", std::to_string(size * size)}, {"a", a}, {"entries", entries(0, size * size, size)}});
-    out_.print("std::array<T, $n$> $b$ = {$entries$};\n",
-               {{"n", std::to_string(size)}, {"b", b}, {"entries", entries(size * size, size, size)}});
-    out_.print("if (const Status solved = ::mechgen::solve_linear<T, $n$>($a$, $b$); solved != Status::ok)\n"
-               "  return solved;\n",
-               {{"n", std::to_string(size)}, {"a", a}, {"b", b}});
+    const Printer::Vars v = {{"n", std::to_string(size)},
+                             {"nn", std::to_string(size * size)},
+                             {"a", a},
+                             {"b", b},
+                             {"rhs", entries(size * size, size)}};
+    auto general_solve = [&](bool declare) {
+      out_.print("std::array<T, $nn$> $a$ = {\n", v);
+      {
+        Printer::Scope scope(out_);
+        Printer::Scope more(out_);
+        for (size_t row = 0; row < size; ++row)
+          out_.print("$entries$$end$\n", {{"entries", entries(row * size, size)}, {"end", row + 1 < size ? "," : "};"}});
+      }
+      out_.print(declare ? "std::array<T, $n$> $b$ = {$rhs$};\n" : "$b$ = {$rhs$};\n", v);
+      out_.print("if (const Status solved = ::mechgen::solve_linear<T, $n$>($a$, $b$); solved != Status::ok)\n"
+                 "  return solved;\n",
+                 v);
+    };
     names_[id] = b;
+    if (n.args.size() == size * (size + 1)) {
+      general_solve(true);
+      return;
+    }
+    out_.print("std::array<T, $n$> $b$ = {$x$};  // by the planned elimination\n",
+               {{"n", v.at("n")}, {"b", b}, {"x", entries(size * (size + 1), size)}});
+    std::string checks;
+    for (size_t k = size * (size + 2); k < n.args.size(); ++k)
+      checks += (checks.empty() ? "" : " && ") + names_.at(n.args[k]);
+    if (checks.empty()) return;  // every pivot a constant that passes: no fallback needed
+    out_.print("if (!($checks$)) {\n", {{"checks", checks}});
+    {
+      Printer::Scope scope(out_);
+      out_.print("// a planned pivot is below a tenth of its column here: the general solve\n");
+      general_solve(false);
+    }
+    out_.print("}\n");
   }
 
   /// A status check before an operation that could produce inf or NaN.
   void guard(const Node& n) {
     if (n.op == Node::Op::div || n.op == Node::Op::recip) {
       const int den = n.args.back();
-      if (program_.nodes[den].op != Node::Op::constant && guarded_.insert(den).second)
+      if (program_.nodes[den].op != Node::Op::constant && !program_.unguarded_divisors.count(den) &&
+          guarded_.insert(den).second)
         out_.print("if ($d$ == T(0)) return ::mechgen::Status::singular;\n", {{"d", names_.at(den)}});
     }
     if (n.op == Node::Op::sqrt) {
@@ -204,7 +296,8 @@ class BodyPrinter {
       case Node::Op::input:
       case Node::Op::constant:
       case Node::Op::solve:
-      case Node::Op::solution: break;
+      case Node::Op::solution:
+      case Node::Op::check: break;
     }
     return "";
   }
@@ -215,6 +308,7 @@ class BodyPrinter {
   std::set<int> guarded_;
   std::vector<std::string> declared_arrays_;
   bool has_parameters_ = false;
+  int constants_ = 0, temporaries_ = 0, systems_ = 0, checks_ = 0;  ///< for the names k0, t0, ...
 };
 
 /// Everything the emitter knows about one model: it owns the file header and each file.
@@ -333,27 +427,34 @@ class ModelEmitter {
     const CompiledKernel compiled = compile_kernel(model_, k, !options_.bake_parameters);
     const Program& step = compiled.step;
     const Program& post = compiled.body;
-    OpCount before = count_unoptimised(k);
-    if (k.newton) before += count_unoptimised(k.step.front());
+    const OpCount before = count_unoptimised_call(k);
     const OpCount total = compiled.count();
     report = {k.name, static_cast<int>(k.inputs.size()), static_cast<int>(k.outputs.size()), before, total};
+    const bool iterates = compiled.newton && !compiled.closed_form;
 
     Printer out;
     file_header(out, model_.name + ": " + k.name + " — " + k.summary);
-    out.print("//\n// Implements: $eq$.\n// Operations$per$: $ops$ (status checks not counted).\n",
+    out.print("//\n// Implements: $eq$$how$.\n// Operations$per$: $ops$ (status checks not counted).\n",
               {{"eq", k.equation},
-               {"per", k.newton ? " per Newton iteration" : ""},
-               {"ops", count_text(k.newton ? step.count() : total)}});
-    const OpCount invariant = k.newton ? step.parameter_only_count() : compiled.parameter_only_count();
+               {"how", compiled.closed_form ? ", the direct kinematics in closed form (the model's closed_form)" : ""},
+               {"per", iterates ? " per Newton iteration" : ""},
+               {"ops", count_text(iterates ? step.count_depending_on("u") : total)}});
+    if (iterates) {
+      OpCount once = step.count(), repeated = step.count_depending_on("u");
+      once.add -= repeated.add, once.mul -= repeated.mul, once.div -= repeated.div;
+      once.sqrt -= repeated.sqrt, once.trig -= repeated.trig, once.other -= repeated.other;
+      if (once.total() > 0)
+        out.print("// Before the iterations, once: $ops$.\n",
+                  {{"ops", count_text(once)}});
+    }
+    const OpCount invariant = iterates ? step.parameter_only_count() : compiled.parameter_only_count();
     if (invariant.total() > 0)
       out.print("// Of these, $ops$ on parameters only (what --bake folds into constants).\n",
                 {{"ops", count_text(invariant)}});
-    if (k.newton && k.newton->guess_is_exact)
-      out.print("// Without a warm start, in closed form: $ops$.\n", {{"ops", count_text(compiled.guess.count())}});
-    if (k.newton && post.count().total() > 0)
+    if (iterates && post.count().total() > 0)
       out.print("// Then, once: $ops$.\n", {{"ops", count_text(post.count())}});
     out.print("#pragma once\n\n#include \"params.hpp\"\n");
-    if (k.newton) out.print("\n#include <mechgen/newton.hpp>\n");
+    if (iterates) out.print("\n#include <mechgen/newton.hpp>\n");
     out.print("\nnamespace $ns$ {\n\n", {{"ns", ns_}});
     const std::string n_in = std::to_string(k.inputs.size()), n_out = std::to_string(k.outputs.size());
     out.print("inline constexpr int $k$_input_count = $ni$;\n"
@@ -404,24 +505,10 @@ class ModelEmitter {
       const Literal tf = make_literal(GiNaC::numeric(shortest_double(newton.tolerance_float).c_str()));
       v["tol"] = "::mechgen::constant<T>(" + td.double_text + ", " + tf.float_text + ")";
     }
-    out.print("namespace detail {\n\n"
-              "/// One Newton step of $k$: delta = Γ_dep⁻¹ Γ at the current estimate u.\n"
-              "template <typename T>\n"
-              "inline Status $k$_step($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& u,\n"
-              "                       std::array<T, $nu$>& delta) noexcept {\n",
+    out.print("namespace detail {\n\n");
+    out.print(compiled.closed_form ? "/// The exact solution for $unknowns$ in closed form (the model's closed_form).\n"
+                                   : "/// The model's initial guess of $unknowns$ (fast, exact at the home pose).\n",
               v);
-    {
-      Printer::Scope scope(out);
-      BodyPrinter body(out, compiled.step);
-      body.declare_arrays({"in", "u"}, !options_.bake_parameters);
-      body.print("delta");
-      out.print("return Status::ok;\n");
-    }
-    v["guess_doc"] = k.newton->guess_is_exact
-                         ? "The exact solution for $unknowns$ in closed form (the model's closed_form)."
-                         : "The model's initial guess of $unknowns$ (fast, exact at the home pose).";
-    out.print("}\n\n/// ", v);
-    out.print(v["guess_doc"] + "\n", v);
     out.print("template <typename T>\n"
               "inline Status $k$_initial_guess($p$const std::array<T, $ni$>& in,\n"
               "                                std::array<T, $nu$>& u) noexcept {\n",
@@ -446,6 +533,30 @@ class ModelEmitter {
       out.print("return Status::ok;\n");
     }
     out.print("}\n\n}  // namespace detail\n\n");
+    if (compiled.closed_form) {
+      // The closed form is exact wherever the mechanism assembles on the model's branch: a start
+      // would buy nothing. The overload with a start stays, so that a caller (and the C ABI's
+      // _warm_ functions) need not know which models iterate.
+      out.print("/// $summary$ In closed form: no iteration.\n"
+                "/// in:  $inputs$\n"
+                "/// out: $outputs$ (written only on Status::ok)\n"
+                "template <typename T>\n"
+                "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
+                "  std::array<T, $nu$> u{};\n"
+                "  const Status solved = detail::$k$_initial_guess($pass_p$in, u);\n"
+                "  if (solved != Status::ok) return solved;\n"
+                "  return detail::$k$_finish($pass_p$in, u, out);\n"
+                "}\n\n"
+                "/// The same; the closed form needs no start, and warm_start ($unknowns$) is not read.\n"
+                "template <typename T>\n"
+                "inline Status $k$($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& warm_start,\n"
+                "                  std::array<T, $no$>& out) noexcept {\n"
+                "  (void)warm_start;\n"
+                "  return $k$($pass_p$in, out);\n"
+                "}\n",
+                v);
+      return;
+    }
     out.print("/// $summary$\n/// in:  $inputs$; warm_start: $unknowns$ (e.g. the previous pose)\n"
               "/// out: $outputs$ (written only on Status::ok)\n"
               "/// At most $max$ iterations; converged when the largest step is within the tolerance.\n"
@@ -454,27 +565,30 @@ class ModelEmitter {
               "                  std::array<T, $no$>& out) noexcept {\n",
               v);
     {
+      // The step Δ = Γ_dep⁻¹ Γ at the estimate u, with what depends on the inputs alone
+      // computed once before the iterations.
       Printer::Scope scope(out);
-      out.print("std::array<T, $nu$> u = warm_start;\n"
-                "const Status solved = ::mechgen::newton_solve(\n"
-                "    u, $max$, $tol$,\n"
-                "    [&](const std::array<T, $nu$>& at, std::array<T, $nu$>& delta) {\n"
-                "      return detail::$k$_step($pass_p$in, at, delta);\n"
-                "    });\n"
-                "if (solved != Status::ok) return solved;\n"
-                "return detail::$k$_finish($pass_p$in, u, out);\n",
+      BodyPrinter body(out, compiled.step);
+      body.declare_arrays({"in", "u"}, !options_.bake_parameters);
+      Printer open;
+      open.print("std::array<T, $nu$> estimate = warm_start;\n"
+                 "const Status solved = ::mechgen::newton_solve(\n"
+                 "    estimate, $max$, $tol$,\n"
+                 "    [&](const std::array<T, $nu$>& u, std::array<T, $nu$>& delta) noexcept -> Status {\n",
+                 v);
+      body.print_split("delta", "u", open.text(), "    });\n");
+      out.print("if (solved != Status::ok) return solved;\n"
+                "return detail::$k$_finish($pass_p$in, estimate, out);\n",
                 v);
     }
-    v["cold"] = k.newton->guess_is_exact ? "  return detail::$k$_finish($pass_p$in, u, out);\n"
-                                         : "  return $k$($pass_p$in, u, out);\n";
-    out.print(std::string("}\n\n/// $summary$ ") +
-                  (k.newton->guess_is_exact ? "In closed form: no iteration.\n" : "Starts from the model's initial guess.\n") +
-                  "template <typename T>\n"
-                  "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
-                  "  std::array<T, $nu$> u{};\n"
-                  "  const Status guessed = detail::$k$_initial_guess($pass_p$in, u);\n"
-                  "  if (guessed != Status::ok) return guessed;\n" +
-                  v["cold"] + "}\n",
+    out.print("}\n\n/// $summary$ Starts from the model's initial guess.\n"
+              "template <typename T>\n"
+              "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
+              "  std::array<T, $nu$> u{};\n"
+              "  const Status guessed = detail::$k$_initial_guess($pass_p$in, u);\n"
+              "  if (guessed != Status::ok) return guessed;\n"
+              "  return $k$($pass_p$in, u, out);\n"
+              "}\n",
               v);
   }
 

@@ -162,6 +162,8 @@ Status straight_line(const Kernel& kernel, GiNaC::exmap& values, std::vector<dou
 Status evaluate_symbolic_from(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
                               const std::vector<double>& inputs, const std::vector<double>& warm_start,
                               std::vector<double>& outputs) {
+  // a closed form is exact and needs no start: the emitted kernel does not read it either
+  if (kernel.newton->guess_is_exact) return evaluate_symbolic(model, kernel, parameters, inputs, outputs);
   GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
   const NewtonIteration& newton = *kernel.newton;
   std::vector<double> u = warm_start;

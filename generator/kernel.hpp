@@ -25,6 +25,9 @@ struct LinearSystem {
   GiNaC::matrix A;
   std::vector<GiNaC::ex> b;
   std::vector<GiNaC::symbol> x;  ///< the unknowns, bound for later bindings and outputs
+  /// A (row-major) at a few consistent states of the model, from which the pivots of its
+  /// elimination are chosen (generator/sparse_elimination.hpp); empty: by structure alone.
+  std::vector<std::vector<double>> probes;
 };
 
 /// An intermediate quantity computed once and then used by later bindings and outputs

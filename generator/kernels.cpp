@@ -1,6 +1,7 @@
 #include "kernels.hpp"
 
 #include "linear_algebra.hpp"
+#include "sampling.hpp"
 
 #include <sstream>
 
@@ -235,12 +236,14 @@ class KernelBuilder {
   }
 
   void forward_kinematics() {
-    Kernel k{"forward_kinematics",
-             "The dependent (task) coordinates for given actuated coordinates, by Newton's method "
-             "on the closure from a warm start or the model's initial guess.",
+    Kernel k{"forward_kinematics", "",
              "Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2)",
              inputs(model_, {&d_.q_ind}), {}, {}, {}, {}};
     make_newton(k);
+    k.summary = k.newton->guess_is_exact
+                    ? "The dependent (task) coordinates for given actuated coordinates."
+                    : "The dependent (task) coordinates for given actuated coordinates, by Newton's method "
+                      "on the closure from a warm start or the model's initial guess.";
     add_outputs(model_, k, d_.q_dep, std::vector<ex>(d_.q_dep.begin(), d_.q_dep.end()));
     d_.kernels.push_back(k);
   }
@@ -392,12 +395,13 @@ void KernelBuilder::dynamics() {
     d_.kernels.push_back(k);
   }
   {
-    Kernel k{"inverse_dynamics_joint",
-             "The actuator forces Q and the multipliers λ for a joint motion, through the direct "
-             "kinematics (Newton), velocity and acceleration maps.",
+    Kernel k{"inverse_dynamics_joint", "",
              partition + " with q_dep, q̇_dep, q̈_dep from the joint motion",
              inputs(model_, {&d_.q_ind, &d_.q_ind_d, &d_.q_ind_dd}), {}, {}, {}, {}};
     make_newton(k);
+    k.summary = std::string("The actuator forces Q and the multipliers λ for a joint motion, through the direct "
+                            "kinematics (") +
+                (k.newton->guess_is_exact ? "closed form" : "Newton") + "), velocity and acceleration maps.";
     bind_forward_rates(k);
     bind_all(k, d_.q_dep_dd, forward_accelerations(k));
     forces_map_.clear();
@@ -462,6 +466,9 @@ void KernelBuilder::rod_tension() {
 
 }  // namespace
 
-void build_kernels(Derivation& d) { KernelBuilder(d).build(); }
+void build_kernels(Derivation& d) {
+  KernelBuilder(d).build();
+  probe_linear_systems(d);
+}
 
 }  // namespace mechgen

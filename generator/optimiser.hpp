@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,11 @@ namespace mechgen {
 /// One operation of a Program. Arguments always precede their users in Program::nodes.
 struct Node {
   /// solve: A x = b numerically (args: A row-major, then b; name: n); solution: x_i of the
-  /// solve node in args[0] (name: i).
-  enum class Op { input, constant, add, mul, div, recip, neg, sqrt, function, solve, solution };
+  /// solve node in args[0] (name: i). A solve planned at generation time (name: "n static
+  /// pivots") has after b its solution by the planned elimination and the checks of its
+  /// pivots; the general solve runs only when a check fails. check: the pivot args[0] is not
+  /// zero and no other arg is more than 10 times larger.
+  enum class Op { input, constant, add, mul, div, recip, neg, sqrt, function, solve, solution, check };
   Op op = Op::constant;
   std::vector<int> args;
   std::vector<bool> negated;  ///< add: subtract this argument instead of adding it
@@ -71,12 +75,18 @@ struct Program {
   std::vector<Node> nodes;
   std::vector<int> outputs;
   std::vector<Leaf> leaves;
+  /// Divisors that get no status check before their division: the pivots of a planned
+  /// elimination, which their check sends to the general solve instead.
+  std::set<int> unguarded_divisors;
   /// Nodes needed by the outputs, in dependency order (what the emitter prints).
   std::vector<int> schedule() const;
   OpCount count() const;
   /// The part of count() that depends on the parameters only (what --bake folds away, and
   /// what a hand-written kernel precomputes once).
   OpCount parameter_only_count() const;
+  /// The part of count() that depends on a leaf read from `array` (for the Newton step, "u":
+  /// what each iteration repeats; the rest is computed once before them).
+  OpCount count_depending_on(const std::string& array) const;
   /// Evaluates the program in double (leaf values by slot), for tests of the optimiser.
   std::vector<double> evaluate(const std::vector<double>& leaf_values) const;
 
@@ -93,7 +103,12 @@ Program optimise(const Kernel& kernel, const std::vector<Leaf>& leaves);
 struct CompiledKernel {
   Program body, step, guess;
   bool newton = false;
-  OpCount count() const;  ///< per call of a straight-line kernel; per iteration + body for Newton
+  /// A Newton kernel whose guess is exact (the model's closed_form): it never iterates, and
+  /// `step` is not emitted.
+  bool closed_form = false;
+  /// Per call of a straight-line or closed-form kernel (guess + body); per iteration + body
+  /// for Newton.
+  OpCount count() const;
   OpCount parameter_only_count() const;  ///< the part of count() on parameters only
 };
 
@@ -104,5 +119,8 @@ CompiledKernel compile_kernel(const Model& model, const Kernel& kernel, bool par
 /// The number of operations of the expressions as GiNaC holds them (before optimisation):
 /// every tree node counted every time it appears, integer powers by repeated multiplication.
 OpCount count_unoptimised(const Kernel& kernel);
+/// The same for what count() of the compiled kernel covers: with the Newton step per
+/// iteration, or with the closed-form guess.
+OpCount count_unoptimised_call(const Kernel& kernel);
 
 }  // namespace mechgen

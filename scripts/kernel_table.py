@@ -13,10 +13,12 @@ lines = [
     "Every kernel in `generated/`, as its header states it (regenerate this page with",
     "`python3 scripts/kernel_table.py`; a test fails when it is stale). Operation counts are of the",
     "optimised straight-line code with the parameters at run time (`Params<T>`); status checks are",
-    "not counted. For Newton kernels the first count is per iteration, the second the work once",
-    "converged. The work on parameters only is what `--bake` folds into constants (and what a",
-    "hand-written kernel precomputes once). `mechgen check models/*.yaml` prints the counts before",
-    "and after optimisation.",
+    "not counted. For Newton kernels the first count is per iteration, the second what the step",
+    "needs from the inputs alone (computed once, before the iterations), the third the work once",
+    "converged; a kernel with the model's closed form for the direct kinematics never iterates.",
+    "The work on parameters only is what `--bake` folds into constants (and what a hand-written",
+    "kernel precomputes once). `mechgen check models/*.yaml` prints the counts before and after",
+    "optimisation.",
     "",
 ]
 for folder in sorted(p for p in (root / "generated").iterdir() if p.is_dir()):
@@ -28,11 +30,11 @@ for folder in sorted(p for p in (root / "generated").iterdir() if p.is_dir()):
         text = (folder / f"{kernel}.hpp").read_text()
         inputs = re.search(rf"{kernel}_input_names\[\] = \{{(.*?)\}};", text).group(1).replace('"', "")
         outputs = re.search(rf"{kernel}_output_names\[\] = \{{(.*?)\}};", text).group(1).replace('"', "")
-        ops = re.findall(r"^// (?:Operations[^:]*|Then, once): (.*?)(?: \(status checks not counted\))?\.$", text, re.M)
+        ops = re.findall(r"^// (?:Operations[^:]*|Before the iterations, once|Then, once): (.*?)(?: \(status checks not counted\))?\.$", text, re.M)
         implements = re.search(r"^// Implements: (.*)\.$", text, re.M).group(1)
         invariant = re.search(r"^// Of these, (.*) on parameters only", text, re.M)
         invariant = invariant.group(1) if invariant else "none"
-        lines.append(f"| `{kernel}` | {inputs} | {outputs} | {'; then '.join(ops)} | {invariant} | {implements} |")
+        lines.append(f"| `{kernel}` | {inputs} | {outputs} | {'; '.join(ops)} | {invariant} | {implements} |")
     lines.append("")
 text = "\n".join(lines)
 target = root / "docs" / "kernels.md"

@@ -112,8 +112,7 @@ int check(const std::vector<std::string>& args) {
                 "add  mul div sqrt trig", "vs symbolic", "compiled");
     for (const Kernel& k : d.kernels) {
       const CompiledKernel programs = compile_kernel(model, k, true);
-      OpCount before = count_unoptimised(k);
-      if (k.newton) before += count_unoptimised(k.step.front());
+      const OpCount before = count_unoptimised_call(k);
       const OpCount after = programs.count();
       double worst_program = 0, worst_compiled = 0;
       int mismatched_status = 0;

@@ -1,5 +1,7 @@
 // Fixed-size Gaussian elimination with partial pivoting, for the linear systems the kernels
-// do not invert symbolically (larger than 3×3). No allocation; the matrix is row-major.
+// do not invert symbolically (larger than 3×3), and the check of the pivots that the
+// generator planned for them (generator/sparse_elimination.hpp): solve_linear is then the
+// fallback. No allocation; the matrix is row-major.
 #pragma once
 
 #include "status.hpp"
@@ -35,6 +37,9 @@ inline Status solve_linear(std::array<T, N * N>& a, std::array<T, N>& b) noexcep
     }
     const T inverse = T(1) / a[k * N + k];
     for (std::size_t i = k + 1; i < N; ++i) {
+      // The kernels' systems (Γ_dep, its transpose) are mostly structural zeros: a row with
+      // nothing below the pivot needs no update, and skipping it changes no result.
+      if (a[i * N + k] == T(0)) continue;
       const T factor = a[i * N + k] * inverse;
       for (std::size_t j = k + 1; j < N; ++j) a[i * N + j] -= factor * a[k * N + j];
       b[i] -= factor * b[k];
@@ -49,6 +54,19 @@ inline Status solve_linear(std::array<T, N * N>& a, std::array<T, N>& b) noexcep
   for (std::size_t k = 0; k < N; ++k)
     if (!std::isfinite(b[k])) return Status::non_finite;
   return Status::ok;
+}
+
+/// The run-time check of a pivot chosen at generation time (threshold partial pivoting, as
+/// sparse LU codes do it with a threshold of 0.1): the pivot is not zero and no other entry of
+/// its column is more than 10 times larger. When it fails, the kernel solves by solve_linear.
+template <typename T, typename... Others>
+inline bool pivot_acceptable(T pivot, Others... others) noexcept {
+  if constexpr (sizeof...(Others) == 0) {
+    return pivot != T(0);
+  } else {
+    const T bound = T(10) * std::fabs(pivot);
+    return pivot != T(0) && ((std::fabs(others) <= bound) && ...);
+  }
 }
 
 /// Operation counts of solve_linear for size n (pivot comparisons and swaps not counted).

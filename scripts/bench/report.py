@@ -194,13 +194,26 @@ def emitted_header_facts(path):
     if m:
         facts["once"] = ops_tuple(m)
     facts["branches"] = len(re.findall(r"^\s*if \(", text, re.M))
-    facts["linear_solves"] = len(re.findall(r"solve_linear", text))
+    # linear systems: by the elimination planned at generation time (the general solve,
+    # solve_linear, only as its fallback) or by the general solve alone
+    facts["planned_solves"] = len(re.findall(r"// by the planned elimination", text))
+    facts["linear_solves"] = len(re.findall(r"solve_linear<", text)) - len(re.findall(r"// a planned pivot", text))
     facts["parameter_ops"] = parameter_only_ops(text)
-    facts["loop_invariant_ops"] = None
-    m = re.search(r"^inline Status \w+_step\(.*?^}", text, re.M | re.S)
-    if m and facts["per_iteration"]:
-        facts["loop_invariant_ops"] = parameter_only_ops(m.group(0), varying=r"\bu\[")
+    m = re.search(r"^// Before the iterations, once: " + OPS_RE, text, re.M)
+    facts["loop_invariant_ops"] = ops_tuple(m) if m else None  # hoisted out of the Newton loop
     return facts
+
+
+def solves_text(facts):
+    planned, general = facts.get("planned_solves") or 0, facts.get("linear_solves") or 0
+    parts = []
+    if planned:
+        parts.append("%d linear solve%s by an elimination planned at generation time (static pivots, checked at "
+                     "run time; mechgen/linear_solve.hpp only as the fallback)" % (planned, "s" if planned != 1 else ""))
+    if general:
+        parts.append("%d run-time linear solve%s (fixed-size elimination, mechgen/linear_solve.hpp)" %
+                     (general, "s" if general != 1 else ""))
+    return " and ".join(parts)
 
 
 def count_ops(expression):
@@ -648,7 +661,7 @@ def closed_form_why(model, kernel, hand, ratio, limit, medians, counters, labels
                      "path, %s iterations per call (mean) → about %s ops, every iteration depending on the last; "
                      "%d `if` statements in the kernel, plus the loop's convergence test." %
                      (fmt_ops(it), total(it),
-                      " and a run-time linear solve (mechgen/linear_solve.hpp)" if facts.get("linear_solves") else "",
+                      " and " + solves_text(facts) if solves_text(facts) else "",
                       "%.2f" % iterations if iterations else "?",
                       "%.0f" % (total(it) * iterations) if iterations else "?", facts["branches"]))
         if iterations:
@@ -656,12 +669,11 @@ def closed_form_why(model, kernel, hand, ratio, limit, medians, counters, labels
                          "%.2f iterations, the last only confirms that the one before had converged." % iterations)
         inv = facts.get("loop_invariant_ops")
         if inv and total(inv):
-            lines.append("Of the ops of each iteration, %s = %d depend only on the inputs and parameters "
-                         "(%s): computed once before the loop, they would not be repeated %s times." %
+            lines.append("What the step needs from the inputs alone, %s = %d ops (%s), is computed once, before "
+                         "the iterations." %
                          (fmt_ops(inv), total(inv),
                           "including %d trig calls of the actuated coordinates" % inv[4] if inv[4] else
-                          "the hand-written code keeps such values as invariants",
-                          "%.2f" % iterations if iterations else "every"))
+                          "as the hand-written code keeps its invariants"))
         step = newton_step_ns(model, "emitted_double", medians, counters)
         h_ns = medians.get((model, kernel, hand))
         if step and h_ns:
@@ -732,14 +744,12 @@ def dynamics_why(model, kernel, base, ratio, medians, counters, labels):
                          "kernel's ratio towards that of its straight-line part.")
     elif base == "generic_numeric" and facts["per_call"]:
         ops = facts["per_call"]
-        solves = facts.get("linear_solves") or 0
         lines.append("The emitted kernel runs %s = %d ops%s%s, %s ns, i.e. %.2f ns per op; "
                      "the generic path needs %s ns for finite-difference Jacobians of %s and the assembled "
                      "solve." %
                      (fmt_ops(ops), total(ops),
                       ", with %d trig calls (libm, each worth tens of ops)" % ops[4] if ops[4] else "",
-                      ", and %d run-time linear solve%s (fixed-size elimination, mechgen/linear_solve.hpp)" %
-                      (solves, "s" if solves != 1 else "") if solves else "",
+                      ", and " + solves_text(facts) if solves_text(facts) else "",
                       fmt_ns(e), e / max(total(ops), 1), fmt_ns(medians.get((model, kernel, base))),
                       "the closure and of every point"))
         lines.append("Closing the gap needs fewer operations in the emitted kernel.")
