@@ -5,7 +5,8 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ(q) = 0: |b − a|² − L² per distance (paper 001, eq. 2), b − a per coincidence.
-// Operations: 31 add, 30 mul, 0 div, 0 sqrt, 12 trig (status checks not counted).
+// Operations: 39 add, 32 mul, 0 div, 0 sqrt, 12 trig (status checks not counted).
+// Of these, 0 add, 2 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"
@@ -29,21 +30,21 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T alpha1 = in[0];
   const T y = in[4];
   const T z = in[5];
-  const T s2 = in[10];
   const T roll = in[8];
   const T alpha2 = in[1];
-  const T s3 = in[11];
+  const T s2 = in[10];
   const T alpha3 = in[2];
-  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
-  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
-  const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
-  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T s3 = in[11];
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T t0 = std::cos(yaw);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = t3 - p.r_b;
-  const T t5 = x - s1 + t4;
+  const T t4 = s1 - x - t3;
+  const T t5 = -p.r_b - t4;
   const T t6 = std::sin(yaw);
   const T t7 = t6 * t2;
   const T t8 = std::cos(alpha1);
@@ -53,63 +54,70 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T t12 = p.b * t11;
   const T t13 = std::sin(pitch);
   const T t14 = p.r_p * t13;
-  const T t15 = z - p.h;
-  const T t16 = t15 - t12 - t14;
-  const T t17 = std::cos(roll);
-  const T t18 = t6 * t17;
-  const T t19 = std::sin(roll);
-  const T t20 = t13 * t19;
-  const T t21 = t0 * t20;
-  const T t22 = t18 - t21;
-  const T t23 = p.r_p * t22;
-  const T t24 = std::cos(alpha2);
-  const T t25 = t24 * p.b;
-  const T t26 = t23 - t25;
-  const T t27 = t26 * k0;
-  const T t28 = T(2) * x;
-  const T t29 = t28 - t4;
-  const T t30 = s2 - t27 + t29;
-  const T t31 = t30 * T(0.5);
-  const T t32 = k2 * y;
-  const T t33 = t7 - t25;
-  const T t34 = t33 * k3;
-  const T t35 = t0 * t17;
-  const T t36 = t6 * t20;
-  const T t37 = t35 + t36;
-  const T t38 = p.r_p * t37;
-  const T t39 = t38 - p.r_b;
-  const T t40 = t32 - s2 - t34 + t39;
-  const T t41 = k1 * t40;
-  const T t42 = std::sin(alpha2);
-  const T t43 = t42 * p.b;
-  const T t44 = t19 * t2;
-  const T t45 = k1 * t44;
-  const T t46 = t14 * T(0.5);
-  const T t47 = t15 + t46;
-  const T t48 = t45 - t43 + t47;
-  const T t49 = std::cos(alpha3);
-  const T t50 = p.b * t49;
-  const T t51 = t50 - t23;
-  const T t52 = t51 * k0;
-  const T t53 = s3 - t52 + t29;
-  const T t54 = t53 * T(0.5);
-  const T t55 = t7 - t50;
-  const T t56 = t55 * k3;
-  const T t57 = t32 + s3 - t56 - t39;
-  const T t58 = t57 * k1;
-  const T t59 = std::sin(alpha3);
-  const T t60 = t59 * p.b;
-  const T t61 = t47 - t60 - t45;
-  if (!::mechgen::finite(t5, t10, t16, t31, t41, t48, t54, t58, t61)) return ::mechgen::Status::non_finite;
+  const T t15 = z - t12 - t14;
+  const T t16 = t15 - p.h;
+  const T t17 = k1 * x;
+  const T t18 = std::cos(roll);
+  const T t19 = t6 * t18;
+  const T t20 = std::sin(roll);
+  const T t21 = t13 * t20;
+  const T t22 = t0 * t21;
+  const T t23 = t19 - t22;
+  const T t24 = p.r_p * t23;
+  const T t25 = std::cos(alpha2);
+  const T t26 = t25 * p.b;
+  const T t27 = s2 - t3;
+  const T t28 = t27 * k2;
+  const T t29 = t24 - t17 - t26 - t28;
+  const T t30 = p.r_b * k2;
+  const T t31 = t30 - t29;
+  const T t32 = k0 * t31;
+  const T t33 = p.r_b * k3;
+  const T t34 = t0 * t18;
+  const T t35 = t6 * t21;
+  const T t36 = t34 + t35;
+  const T t37 = p.r_p * t36;
+  const T t38 = s2 - t37;
+  const T t39 = t38 * k3;
+  const T t40 = T(2) * y;
+  const T t41 = t7 - t40;
+  const T t42 = t39 - t26 + t41;
+  const T t43 = -t33 - t42;
+  const T t44 = t43 * T(0.5);
+  const T t45 = std::sin(alpha2);
+  const T t46 = t45 * p.b;
+  const T t47 = t20 * t2;
+  const T t48 = k0 * t47;
+  const T t49 = t14 * T(0.5);
+  const T t50 = z + t49;
+  const T t51 = t48 - t46 + t50;
+  const T t52 = t51 - p.h;
+  const T t53 = std::cos(alpha3);
+  const T t54 = p.b * t53;
+  const T t55 = s3 - t3;
+  const T t56 = t55 * k2;
+  const T t57 = t54 - t17 - t24 - t56;
+  const T t58 = t30 - t57;
+  const T t59 = k0 * t58;
+  const T t60 = s3 - t37;
+  const T t61 = t60 * k3;
+  const T t62 = t41 - t54 - t61;
+  const T t63 = t33 - t62;
+  const T t64 = T(0.5) * t63;
+  const T t65 = std::sin(alpha3);
+  const T t66 = t65 * p.b;
+  const T t67 = t66 + t48 - t50;
+  const T t68 = -p.h - t67;
+  if (!::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68)) return ::mechgen::Status::non_finite;
   out[0] = t5;
   out[1] = t10;
   out[2] = t16;
-  out[3] = t31;
-  out[4] = t41;
-  out[5] = t48;
-  out[6] = t54;
-  out[7] = t58;
-  out[8] = t61;
+  out[3] = t32;
+  out[4] = t44;
+  out[5] = t52;
+  out[6] = t59;
+  out[7] = t64;
+  out[8] = t68;
   return Status::ok;
 }
 

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_dep q̈_dep = −Γ_ind q̈_ind − γ (paper 001, eq. 5).
-// Operations: 637 add, 815 mul, 18 div, 0 sqrt, 12 trig (status checks not counted).
+// Operations: 163 add, 267 mul, 3 div, 0 sqrt, 12 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -27,10 +27,10 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T roll = in[8];
   const T alpha1 = in[0];
   const T alpha1_d = in[12];
-  const T alpha2 = in[1];
   const T alpha2_d = in[13];
-  const T alpha3 = in[2];
+  const T alpha2 = in[1];
   const T alpha3_d = in[14];
+  const T alpha3 = in[2];
   const T alpha1_dd = in[15];
   const T alpha2_dd = in[16];
   const T alpha3_dd = in[17];
@@ -38,7 +38,13 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
-  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k5 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.14433756729740643, 0.14433756f);  // (1/12*pow(3, 1/2))
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -113,203 +119,374 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t71 = k1 * t70;
   const T t72 = t54 * k3;
   const T t73 = std::sin(alpha1);
-  const T t74 = p.b * alpha1_d;
-  const T t75 = t73 * t74;
-  const T t76 = -t75;
-  const T t77 = std::cos(alpha1);
-  const T t78 = t77 * t74;
+  const T t74 = p.b * t73 * alpha1_d;
+  const T t75 = -t74;
+  const T t76 = std::cos(alpha1);
+  const T t77 = t76 * alpha1_d;
+  const T t78 = p.b * t77;
   const T t79 = std::sin(alpha2);
-  const T t80 = alpha2_d * p.b;
-  const T t81 = t79 * t80;
+  const T t80 = alpha2_d * t79;
+  const T t81 = p.b * t80;
   const T t82 = k1 * t81;
   const T t83 = t81 * T(0.5);
   const T t84 = std::cos(alpha2);
-  const T t85 = t84 * t80;
-  const T t86 = std::sin(alpha3);
-  const T t87 = alpha3_d * p.b;
-  const T t88 = t86 * t87;
-  const T t89 = k3 * t88;
-  const T t90 = T(0.5) * t88;
-  const T t91 = std::cos(alpha3);
-  const T t92 = t91 * t87;
-  std::array<T, 81> system0 = {
-      T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
-    T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
-    T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
-    T(1), T(0), T(0), t23, t27, t33, T(0), T(0.5), T(0),
-    T(0), T(1), T(0), t40, t44, t49, T(0), k3, T(0),
-    T(0), T(0), T(1), T(0), t53, t55, T(0), T(0), T(0),
-    T(1), T(0), T(0), t57, t59, t62, T(0), T(0), T(0.5),
-    T(0), T(1), T(0), t64, t66, t69, T(0), T(0), k1,
-    T(0), T(0), T(1), T(0), t71, t72, T(0), T(0), T(0)};
-  std::array<T, 9> solution0 = {T(0), t76, t78, t82, t83, t85, t89, t90, t92};
-  if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-    return solved;
-  const T t93 = solution0[4] * t17;
-  const T t94 = solution0[3] * t1;
-  const T t95 = t5 * t94;
-  const T t96 = t93 - t95;
-  const T t97 = p.r_p * t96;
-  const T t98 = solution0[3] * t97;
-  const T t99 = t1 * solution0[4];
-  const T t100 = t5 * t99;
-  const T t101 = solution0[3] * t17;
-  const T t102 = t100 - t101;
-  const T t103 = p.r_p * t102;
-  const T t104 = t103 * solution0[4];
-  const T t105 = t104 - t98;
-  const T t106 = solution0[4] * t28;
-  const T t107 = t0 * t94;
-  const T t108 = t106 + t107;
-  const T t109 = t108 * p.r_p;
-  const T t110 = t109 * solution0[3];
-  const T t111 = solution0[3] * t28;
-  const T t112 = t0 * t99;
-  const T t113 = t111 + t112;
-  const T t114 = t113 * p.r_p;
-  const T t115 = t114 * solution0[4];
-  const T t116 = alpha1_dd * t73;
-  const T t117 = alpha1_d * alpha1_d;
-  const T t118 = t77 * t117;
-  const T t119 = t116 + t118;
-  const T t120 = t119 * p.b;
-  const T t121 = t110 + t115 - t120;
-  const T t122 = solution0[4] * solution0[4];
-  const T t123 = t122 * t7;
-  const T t124 = t77 * alpha1_dd;
-  const T t125 = t117 * t73;
-  const T t126 = t124 - t125;
-  const T t127 = p.b * t126;
-  const T t128 = t127 - t123;
-  const T t129 = t5 * t50;
-  const T t130 = t129 - t34;
-  const T t131 = t130 * solution0[4];
-  const T t132 = t14 * solution0[5];
-  const T t133 = t10 * t132;
-  const T t134 = solution0[3] * t43;
-  const T t135 = t134 * k2;
-  const T t136 = t131 - t133 + t135;
-  const T t137 = t136 * solution0[4];
-  const T t138 = solution0[3] * t47;
-  const T t139 = t37 * solution0[5];
-  const T t140 = t14 * t100;
-  const T t141 = t138 - t139 - t140;
-  const T t142 = t141 * p.r_p;
-  const T t143 = t142 * solution0[5];
-  const T t144 = solution0[5] * t48;
-  const T t145 = t34 + t38;
-  const T t146 = solution0[3] * t145;
-  const T t147 = t43 * solution0[4];
-  const T t148 = t147 * k2;
-  const T t149 = t144 - t146 + t148;
-  const T t150 = t149 * solution0[3];
-  const T t151 = alpha2_d * alpha2_d;
-  const T t152 = t84 * t151;
-  const T t153 = t79 * alpha2_dd;
-  const T t154 = t152 + t153;
-  const T t155 = p.b * t154;
-  const T t156 = t137 + t143 + t150 + t155;
-  const T t157 = k1 * t156;
-  const T t158 = t14 * t112;
-  const T t159 = solution0[3] * t31;
-  const T t160 = t19 * solution0[5];
-  const T t161 = t158 + t159 - t160;
-  const T t162 = t161 * p.r_p;
-  const T t163 = t162 * solution0[5];
-  const T t164 = t22 * solution0[3];
-  const T t165 = t164 * k2;
-  const T t166 = solution0[5] * t32;
-  const T t167 = t26 * solution0[4];
-  const T t168 = t165 + t166 + t167;
-  const T t169 = t168 * solution0[3];
-  const T t170 = t0 * t50;
-  const T t171 = t3 * k2;
-  const T t172 = t170 - t171;
-  const T t173 = t172 * solution0[4];
-  const T t174 = solution0[3] * t26;
-  const T t175 = t3 * t132;
-  const T t176 = t173 - t174 - t175;
-  const T t177 = t176 * solution0[4];
-  const T t178 = t155 * k2;
-  const T t179 = t177 - t163 - t169 + t178;
-  const T t180 = k1 * t179;
-  const T t181 = t7 * t132;
-  const T t182 = t16 * t2;
-  const T t183 = k0 * t182;
-  const T t184 = t7 + t183;
-  const T t185 = t184 * solution0[4];
-  const T t186 = t185 * k2;
-  const T t187 = t181 + t186;
-  const T t188 = t187 * solution0[4];
-  const T t189 = t6 * t14 * solution0[4];
-  const T t190 = t1 * solution0[5] * t16;
-  const T t191 = t189 + t190;
-  const T t192 = p.r_p * t191;
-  const T t193 = t192 * solution0[5];
-  const T t194 = t188 + t193;
-  const T t195 = k1 * t194;
-  const T t196 = t79 * t151;
-  const T t197 = t84 * alpha2_dd;
-  const T t198 = t196 - t197;
-  const T t199 = t198 * p.b;
-  const T t200 = t195 - t199;
-  const T t201 = t34 + t129;
-  const T t202 = t201 * solution0[4];
-  const T t203 = solution0[3] * t65;
-  const T t204 = t203 * k2;
-  const T t205 = t202 - t133 - t204;
+  const T t85 = alpha2_d * t84;
+  const T t86 = p.b * t85;
+  const T t87 = std::sin(alpha3);
+  const T t88 = alpha3_d * t87;
+  const T t89 = p.b * t88;
+  const T t90 = k3 * t89;
+  const T t91 = T(0.5) * t89;
+  const T t92 = std::cos(alpha3);
+  const T t93 = alpha3_d * t92;
+  const T t94 = p.b * t93;
+  const T t95 = t74 + t91;
+  const T t96 = t80 + t88;
+  const T t97 = p.b * t96;
+  const T t98 = t74 + t83;
+  const T t99 = k4 * t98;
+  const T t100 = t97 + t99;
+  const T t101 = T(1.5) * t100;
+  const T t102 = t95 + t101;
+  const T t103 = k6 * t48;
+  const T t104 = t32 + t103;
+  const T t105 = t104 - t103;
+  const T t106 = t77 - t93;
+  const T t107 = t106 * p.b;
+  const T t108 = T(1) / t54;
+  const T t109 = t54 * t108;
+  const T t110 = t85 - t77;
+  const T t111 = t110 * p.b;
+  const T t112 = t109 * t111;
+  const T t113 = t107 - t112;
+  const T t114 = t50 - t51;
+  const T t115 = k1 * t114;
+  const T t116 = t2 - t115;
+  const T t117 = t109 * t116;
+  const T t118 = k7 * t2;
+  const T t119 = t70 + t118;
+  const T t120 = k1 * t119;
+  const T t121 = t117 + t120;
+  const T t122 = T(1) / t121;
+  const T t123 = t113 * t122;
+  const T t124 = t123 * t116;
+  const T t125 = t124 + t111;
+  const T t126 = t125 * t108;
+  const T t127 = t105 * t126;
+  const T t128 = k5 * t127;
+  const T t129 = T(3) * t11;
+  const T t130 = t129 + t42;
+  const T t131 = t24 - t25;
+  const T t132 = t131 + t26;
+  const T t133 = t132 * T(3);
+  const T t134 = t130 + t133;
+  const T t135 = t42 - t129;
+  const T t136 = t134 - t135;
+  const T t137 = t123 * t136;
+  const T t138 = t137 * T(0.5);
+  const T t139 = t102 - t128 + t138;
+  const T t140 = t34 + t38;
+  const T t141 = k7 * t10;
+  const T t142 = t140 + t141;
+  const T t143 = t22 - t56;
+  const T t144 = t142 - t143;
+  const T t145 = t63 - t141;
+  const T t146 = t144 - t145;
+  const T t147 = T(1) / t146;
+  const T t148 = t139 * t147;
+  const T t149 = t22 * t148;
+  const T t150 = t32 * t126;
+  const T t151 = k0 * t150;
+  const T t152 = t142 * t148;
+  const T t153 = t126 * t48;
+  const T t154 = t130 * t123;
+  const T t155 = t154 * T(0.5);
+  const T t156 = t152 + t153 - t155 - t98;
+  const T t157 = t123 * t26;
+  const T t158 = t157 + t81;
+  const T t159 = T(1.5) * t158;
+  const T t160 = t149 - t151 - t156 + t159;
+  const T t161 = t160 * k2;
+  const T t162 = t148 * t10;
+  const T t163 = t162 * k7;
+  const T t164 = t123 * t11;
+  const T t165 = t163 - t74 - t164;
+  const T t166 = t123 * t2;
+  const T t167 = t78 - t166;
+  const T t168 = t148 * k8;
+  const T t169 = -t123;
+  const T t170 = k7 * t126;
+  const T t171 = t3 * t148;
+  const T t172 = t171 * T(2);
+  const T t173 = t123 * t8;
+  const T t174 = t173 * k0;
+  const T t175 = t160 + t172 + t174;
+  const T t176 = t175 * k2;
+  const T t177 = k7 * t156;
+  const T t178 = t148 * t145;
+  const T t179 = t123 * t135;
+  const T t180 = t179 * T(0.5);
+  const T t181 = t178 - t180 + t95 + t153;
+  const T t182 = t181 * k7;
+  const T t183 = t146 * T(0.5);
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(t183);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(t55, t72);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(t121);
+  std::array<T, 9> solution0 = {t161, t165, t167, t168, t169, t170, t176, t177, t182};  // by the planned elimination
+  if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t27, t33, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t40, t44, t49, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t53, t55, T(0), T(0), T(0),
+        T(1), T(0), T(0), t57, t59, t62, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t64, t66, t69, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t71, t72, T(0), T(0), T(0)};
+    solution0 = {T(0), t75, t78, t82, t83, t86, t90, t91, t94};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return solved;
+  }
+  const T t184 = solution0[4] * t1;
+  const T t185 = t5 * t184;
+  const T t186 = solution0[3] * t17;
+  const T t187 = t185 - t186;
+  const T t188 = t187 * p.r_p;
+  const T t189 = solution0[4] * t188;
+  const T t190 = t1 * solution0[3];
+  const T t191 = t5 * t190;
+  const T t192 = solution0[4] * t17;
+  const T t193 = t191 - t192;
+  const T t194 = t193 * p.r_p;
+  const T t195 = t194 * solution0[3];
+  const T t196 = t189 + t195;
+  const T t197 = t0 * t190;
+  const T t198 = solution0[4] * t28;
+  const T t199 = t197 + t198;
+  const T t200 = p.r_p * t199;
+  const T t201 = t200 * solution0[3];
+  const T t202 = solution0[3] * t28;
+  const T t203 = t0 * t184;
+  const T t204 = t202 + t203;
+  const T t205 = p.r_p * t204;
   const T t206 = t205 * solution0[4];
-  const T t207 = solution0[3] * t63;
-  const T t208 = t65 * solution0[4];
-  const T t209 = t208 * k2;
-  const T t210 = t207 - t144 + t209;
-  const T t211 = solution0[3] * t210;
-  const T t212 = alpha3_dd * t86;
-  const T t213 = alpha3_d * alpha3_d;
-  const T t214 = t91 * t213;
-  const T t215 = t212 + t214;
-  const T t216 = t215 * p.b;
-  const T t217 = t211 - t206 - t143 - t216;
-  const T t218 = k1 * t217;
-  const T t219 = solution0[3] * t56;
-  const T t220 = t219 * k2;
-  const T t221 = t24 - t25;
-  const T t222 = t221 * solution0[4];
-  const T t223 = t166 - t220 + t222;
-  const T t224 = t223 * solution0[3];
-  const T t225 = t170 + t171;
-  const T t226 = solution0[4] * t225;
-  const T t227 = t221 * solution0[3];
-  const T t228 = t226 - t175 - t227;
-  const T t229 = solution0[4] * t228;
-  const T t230 = k2 * t216;
-  const T t231 = t224 + t163 - t229 + t230;
-  const T t232 = k1 * t231;
-  const T t233 = t7 - t183;
-  const T t234 = t233 * solution0[4];
-  const T t235 = k2 * t234;
-  const T t236 = t181 - t235;
-  const T t237 = t236 * solution0[4];
-  const T t238 = t86 * t213;
-  const T t239 = alpha3_dd * t91;
-  const T t240 = t238 - t239;
-  const T t241 = p.b * t240;
-  const T t242 = k4 * t241;
-  const T t243 = -t237 - t193 - t242;
-  const T t244 = k1 * t243;
-  std::array<T, 81> system1 = {
-      T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
-    T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
-    T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
-    T(1), T(0), T(0), t23, t27, t33, T(0), T(0.5), T(0),
-    T(0), T(1), T(0), t40, t44, t49, T(0), k3, T(0),
-    T(0), T(0), T(1), T(0), t53, t55, T(0), T(0), T(0),
-    T(1), T(0), T(0), t57, t59, t62, T(0), T(0), T(0.5),
-    T(0), T(1), T(0), t64, t66, t69, T(0), T(0), k1,
-    T(0), T(0), T(1), T(0), t71, t72, T(0), T(0), T(0)};
-  std::array<T, 9> solution1 = {t105, t121, t128, t157, t180, t200, t218, t232, t244};
-  if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
-    return solved;
+  const T t207 = alpha1_dd * t73;
+  const T t208 = alpha1_d * alpha1_d;
+  const T t209 = t76 * t208;
+  const T t210 = t207 + t209;
+  const T t211 = t210 * p.b;
+  const T t212 = t201 + t206 - t211;
+  const T t213 = solution0[4] * solution0[4];
+  const T t214 = t213 * t7;
+  const T t215 = t76 * alpha1_dd;
+  const T t216 = t208 * t73;
+  const T t217 = t215 - t216;
+  const T t218 = p.b * t217;
+  const T t219 = t218 - t214;
+  const T t220 = solution0[3] * t43;
+  const T t221 = t220 * k2;
+  const T t222 = t5 * t50;
+  const T t223 = t222 - t34;
+  const T t224 = solution0[4] * t223;
+  const T t225 = solution0[5] * t14;
+  const T t226 = t10 * t225;
+  const T t227 = t221 + t224 - t226;
+  const T t228 = solution0[4] * t227;
+  const T t229 = solution0[5] * t37;
+  const T t230 = solution0[3] * t47;
+  const T t231 = t184 * t15;
+  const T t232 = t229 - t230 + t231;
+  const T t233 = p.r_p * t232;
+  const T t234 = solution0[5] * t233;
+  const T t235 = solution0[4] * t43;
+  const T t236 = t235 * k2;
+  const T t237 = solution0[5] * p.r_p;
+  const T t238 = t47 * t237;
+  const T t239 = t140 * solution0[3];
+  const T t240 = t236 + t238 - t239;
+  const T t241 = t240 * solution0[3];
+  const T t242 = alpha2_d * alpha2_d;
+  const T t243 = t84 * t242;
+  const T t244 = t79 * alpha2_dd;
+  const T t245 = t243 + t244;
+  const T t246 = p.b * t245;
+  const T t247 = t228 - t234 + t241 + t246;
+  const T t248 = k1 * t247;
+  const T t249 = t0 * t50;
+  const T t250 = t3 * k2;
+  const T t251 = t249 - t250;
+  const T t252 = solution0[4] * t251;
+  const T t253 = t3 * t225;
+  const T t254 = t26 * solution0[3];
+  const T t255 = t252 - t253 - t254;
+  const T t256 = solution0[4] * t255;
+  const T t257 = t22 * solution0[3];
+  const T t258 = t257 * k2;
+  const T t259 = solution0[4] * t26;
+  const T t260 = t31 * t237;
+  const T t261 = t258 + t259 + t260;
+  const T t262 = solution0[3] * t261;
+  const T t263 = t184 * t35;
+  const T t264 = solution0[3] * t31;
+  const T t265 = solution0[5] * t19;
+  const T t266 = t263 + t264 - t265;
+  const T t267 = p.r_p * t266;
+  const T t268 = t267 * solution0[5];
+  const T t269 = t246 * k2;
+  const T t270 = t256 - t262 - t268 + t269;
+  const T t271 = k1 * t270;
+  const T t272 = t7 * t225;
+  const T t273 = t272 * k0;
+  const T t274 = t16 * t2;
+  const T t275 = k0 * t274;
+  const T t276 = t7 + t275;
+  const T t277 = t276 * solution0[4];
+  const T t278 = t273 + t277;
+  const T t279 = solution0[4] * t278;
+  const T t280 = t279 * T(0.5);
+  const T t281 = t79 * t242;
+  const T t282 = t84 * alpha2_dd;
+  const T t283 = t281 - t282;
+  const T t284 = t283 * p.b;
+  const T t285 = solution0[4] * t6 * t14;
+  const T t286 = solution0[5] * t1 * t16;
+  const T t287 = t285 + t286;
+  const T t288 = t287 * p.r_p;
+  const T t289 = solution0[5] * t288;
+  const T t290 = k1 * t289;
+  const T t291 = t290 - t284;
+  const T t292 = t280 + t291;
+  const T t293 = alpha3_dd * t87;
+  const T t294 = alpha3_d * alpha3_d;
+  const T t295 = t92 * t294;
+  const T t296 = t293 + t295;
+  const T t297 = t296 * p.b;
+  const T t298 = solution0[3] * t65;
+  const T t299 = t298 * k2;
+  const T t300 = t34 + t222;
+  const T t301 = solution0[4] * t300;
+  const T t302 = t299 + t226 - t301;
+  const T t303 = solution0[4] * t302;
+  const T t304 = solution0[4] * t65;
+  const T t305 = t304 * k2;
+  const T t306 = t63 * solution0[3];
+  const T t307 = t238 - t305 - t306;
+  const T t308 = solution0[3] * t307;
+  const T t309 = t234 - t308;
+  const T t310 = t303 + t309;
+  const T t311 = t310 - t297;
+  const T t312 = k1 * t311;
+  const T t313 = t131 * solution0[3];
+  const T t314 = t249 + t250;
+  const T t315 = solution0[4] * t314;
+  const T t316 = t253 + t313 - t315;
+  const T t317 = t316 * solution0[4];
+  const T t318 = t131 * solution0[4];
+  const T t319 = solution0[3] * t56;
+  const T t320 = t319 * k2;
+  const T t321 = t318 - t320 + t260;
+  const T t322 = t321 * solution0[3];
+  const T t323 = k2 * t297;
+  const T t324 = t317 + t322 + t268 + t323;
+  const T t325 = k1 * t324;
+  const T t326 = t7 - t275;
+  const T t327 = solution0[4] * t326;
+  const T t328 = t327 * k2;
+  const T t329 = t272 - t328;
+  const T t330 = solution0[4] * t329;
+  const T t331 = t87 * t294;
+  const T t332 = alpha3_dd * t92;
+  const T t333 = t331 - t332;
+  const T t334 = p.b * t333;
+  const T t335 = k7 * t334;
+  const T t336 = t289 + t335;
+  const T t337 = -t330 - t336;
+  const T t338 = k1 * t337;
+  const T t339 = -t280 - t291;
+  const T t340 = t214 - t218;
+  const T t341 = t339 - t340;
+  const T t342 = t330 + t336;
+  const T t343 = k1 * t342;
+  const T t344 = t340 - t343;
+  const T t345 = t109 * t341;
+  const T t346 = t344 - t345;
+  const T t347 = t346 * t122;
+  const T t348 = t347 * t116;
+  const T t349 = t341 + t348;
+  const T t350 = t349 * t108;
+  const T t351 = t32 * t350;
+  const T t352 = k7 * t351;
+  const T t353 = t347 * t26;
+  const T t354 = t350 * t105;
+  const T t355 = t347 * t136;
+  const T t356 = k10 * t355;
+  const T t357 = t297 - t310;
+  const T t358 = t357 + t247;
+  const T t359 = T(1.5) * t358;
+  const T t360 = t212 - t271;
+  const T t361 = t360 - t359;
+  const T t362 = t212 - t325;
+  const T t363 = t361 + t362;
+  const T t364 = k6 * t363;
+  const T t365 = t354 - t356 - t364;
+  const T t366 = t365 * t147;
+  const T t367 = t366 * t22;
+  const T t368 = k9 * t367;
+  const T t369 = t368 - t353;
+  const T t370 = t130 * t347;
+  const T t371 = t370 * T(0.5);
+  const T t372 = t350 * t48;
+  const T t373 = t372 - t360;
+  const T t374 = t366 * t142;
+  const T t375 = k5 * t374;
+  const T t376 = t373 - t375;
+  const T t377 = t376 - t371;
+  const T t378 = k4 * t377;
+  const T t379 = t369 + t378;
+  const T t380 = t379 + t247;
+  const T t381 = t352 + t380;
+  const T t382 = t381 * k1;
+  const T t383 = t347 * t11;
+  const T t384 = t366 * t10;
+  const T t385 = t384 * T(4);
+  const T t386 = t383 + t212 + t385;
+  const T t387 = t347 * t2;
+  const T t388 = t387 - t340;
+  const T t389 = t366 * T(-4);
+  const T t390 = t350 * k8;
+  const T t391 = t347 * t8;
+  const T t392 = -t352 - t380;
+  const T t393 = k1 * t392;
+  const T t394 = t3 * t366;
+  const T t395 = t394 * T(4);
+  const T t396 = t395 - t391 - t196 - t393;
+  const T t397 = t371 - t376;
+  const T t398 = k7 * t397;
+  const T t399 = t347 * t135;
+  const T t400 = t399 * T(0.5);
+  const T t401 = t366 * t145;
+  const T t402 = k5 * t401;
+  const T t403 = t400 - t372 + t402 - t362;
+  const T t404 = k7 * t403;
+  std::array<T, 9> solution1 = {t382, t386, t388, t389, t347, t390, t396, t398, t404};  // by the planned elimination
+  if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system1 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t27, t33, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t40, t44, t49, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t53, t55, T(0), T(0), T(0),
+        T(1), T(0), T(0), t57, t59, t62, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t64, t66, t69, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t71, t72, T(0), T(0), T(0)};
+    solution1 = {t196, t212, t219, t248, t271, t292, t312, t325, t338};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
+      return solved;
+  }
   if (!::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8])) return ::mechgen::Status::non_finite;
   out[0] = solution1[0];
   out[1] = solution1[1];

@@ -5,7 +5,9 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2).
-// Operations per Newton iteration: 327 add, 385 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
+// Operations per Newton iteration: 111 add, 104 mul, 3 div, 0 sqrt, 6 trig (status checks not counted).
+// Before the iterations, once: 0 add, 8 mul, 0 div, 0 sqrt, 6 trig.
+// Of these, 0 add, 2 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"
@@ -20,167 +22,6 @@ inline constexpr const char* forward_kinematics_input_names[] = {"alpha1", "alph
 inline constexpr const char* forward_kinematics_output_names[] = {"x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3"};
 
 namespace detail {
-
-/// One Newton step of forward_kinematics: delta = Γ_dep⁻¹ Γ at the current estimate u.
-template <typename T>
-inline Status forward_kinematics_step(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 9>& u,
-                       std::array<T, 9>& delta) noexcept {
-  const T yaw = u[3];
-  const T pitch = u[4];
-  const T roll = u[5];
-  const T s1 = u[6];
-  const T x = u[0];
-  const T alpha1 = in[0];
-  const T y = u[1];
-  const T z = u[2];
-  const T s2 = u[7];
-  const T alpha2 = in[1];
-  const T s3 = u[8];
-  const T alpha3 = in[2];
-  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
-  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
-  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
-  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
-  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
-  const T t0 = std::sin(yaw);
-  const T t1 = std::cos(pitch);
-  const T t2 = p.r_p * t1;
-  const T t3 = t0 * t2;
-  const T t4 = -t3;
-  const T t5 = std::cos(yaw);
-  const T t6 = std::sin(pitch);
-  const T t7 = p.r_p * t6;
-  const T t8 = t5 * t7;
-  const T t9 = -t8;
-  const T t10 = t5 * t2;
-  const T t11 = t0 * t7;
-  const T t12 = -t11;
-  const T t13 = -t2;
-  const T t14 = std::cos(roll);
-  const T t15 = t5 * t14;
-  const T t16 = std::sin(roll);
-  const T t17 = t0 * t16;
-  const T t18 = t6 * t17;
-  const T t19 = t15 + t18;
-  const T t20 = p.r_p * t19;
-  const T t21 = k0 * t20;
-  const T t22 = t3 - t21;
-  const T t23 = t22 * T(0.5);
-  const T t24 = t5 * t16;
-  const T t25 = t2 * t24;
-  const T t26 = k2 * t8;
-  const T t27 = t25 + t26;
-  const T t28 = k1 * t27;
-  const T t29 = t6 * t15;
-  const T t30 = t29 + t17;
-  const T t31 = p.r_p * t30;
-  const T t32 = t31 * k1;
-  const T t33 = k2 * t10;
-  const T t34 = t0 * t14;
-  const T t35 = t6 * t24;
-  const T t36 = t34 - t35;
-  const T t37 = p.r_p * t36;
-  const T t38 = -t33 - t37;
-  const T t39 = k1 * t38;
-  const T t40 = t2 * t17;
-  const T t41 = k0 * t40;
-  const T t42 = t41 + t11;
-  const T t43 = T(0.5) * t42;
-  const T t44 = t6 * t34;
-  const T t45 = t44 - t24;
-  const T t46 = p.r_p * t45;
-  const T t47 = k1 * t46;
-  const T t48 = t16 * t7;
-  const T t49 = t2 * k2;
-  const T t50 = t49 - t48;
-  const T t51 = k1 * t50;
-  const T t52 = t14 * t2;
-  const T t53 = k1 * t52;
-  const T t54 = t3 + t21;
-  const T t55 = t54 * T(0.5);
-  const T t56 = t26 - t25;
-  const T t57 = k1 * t56;
-  const T t58 = -t29 - t17;
-  const T t59 = t58 * p.r_p;
-  const T t60 = k1 * t59;
-  const T t61 = t37 - t33;
-  const T t62 = k1 * t61;
-  const T t63 = t11 - t41;
-  const T t64 = t63 * T(0.5);
-  const T t65 = t24 - t44;
-  const T t66 = t65 * p.r_p;
-  const T t67 = t66 * k1;
-  const T t68 = t48 + t49;
-  const T t69 = k1 * t68;
-  const T t70 = t52 * k3;
-  const T t71 = t10 - p.r_b;
-  const T t72 = x - s1 + t71;
-  const T t73 = std::cos(alpha1);
-  const T t74 = t73 * p.b;
-  const T t75 = t3 - t74 + y;
-  const T t76 = std::sin(alpha1);
-  const T t77 = p.b * t76;
-  const T t78 = z - p.h;
-  const T t79 = t78 - t77 - t7;
-  const T t80 = std::cos(alpha2);
-  const T t81 = t80 * p.b;
-  const T t82 = t37 - t81;
-  const T t83 = t82 * k0;
-  const T t84 = T(2) * x;
-  const T t85 = t84 - t71;
-  const T t86 = s2 - t83 + t85;
-  const T t87 = t86 * T(0.5);
-  const T t88 = k4 * y;
-  const T t89 = t3 - t81;
-  const T t90 = t89 * k2;
-  const T t91 = t20 - p.r_b;
-  const T t92 = t88 - s2 - t90 + t91;
-  const T t93 = k1 * t92;
-  const T t94 = std::sin(alpha2);
-  const T t95 = t94 * p.b;
-  const T t96 = t16 * t2;
-  const T t97 = k1 * t96;
-  const T t98 = t7 * T(0.5);
-  const T t99 = t78 + t98;
-  const T t100 = t97 - t95 + t99;
-  const T t101 = std::cos(alpha3);
-  const T t102 = p.b * t101;
-  const T t103 = t102 - t37;
-  const T t104 = t103 * k0;
-  const T t105 = s3 - t104 + t85;
-  const T t106 = t105 * T(0.5);
-  const T t107 = t3 - t102;
-  const T t108 = t107 * k2;
-  const T t109 = t88 + s3 - t108 - t91;
-  const T t110 = t109 * k1;
-  const T t111 = std::sin(alpha3);
-  const T t112 = t111 * p.b;
-  const T t113 = t99 - t112 - t97;
-  std::array<T, 81> system0 = {
-      T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
-    T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
-    T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
-    T(1), T(0), T(0), t23, t28, t32, T(0), T(0.5), T(0),
-    T(0), T(1), T(0), t39, t43, t47, T(0), k3, T(0),
-    T(0), T(0), T(1), T(0), t51, t53, T(0), T(0), T(0),
-    T(1), T(0), T(0), t55, t57, t60, T(0), T(0), T(0.5),
-    T(0), T(1), T(0), t62, t64, t67, T(0), T(0), k1,
-    T(0), T(0), T(1), T(0), t69, t70, T(0), T(0), T(0)};
-  std::array<T, 9> solution0 = {t72, t75, t79, t87, t93, t100, t106, t110, t113};
-  if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-    return solved;
-  if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
-  delta[0] = solution0[0];
-  delta[1] = solution0[1];
-  delta[2] = solution0[2];
-  delta[3] = solution0[3];
-  delta[4] = solution0[4];
-  delta[5] = solution0[5];
-  delta[6] = solution0[6];
-  delta[7] = solution0[7];
-  delta[8] = solution0[8];
-  return Status::ok;
-}
 
 /// The model's initial guess of x, y, z, yaw, pitch, roll, s1, s2, s3 (fast, exact at the home pose).
 template <typename T>
@@ -248,14 +89,279 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
 template <typename T>
 inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 9>& warm_start,
                   std::array<T, 9>& out) noexcept {
-  std::array<T, 9> u = warm_start;
+  const T alpha1 = in[0];
+  const T alpha2 = in[1];
+  const T alpha3 = in[2];
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k6 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k9 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T t0 = std::cos(alpha1);
+  const T t1 = t0 * p.b;
+  const T t2 = std::sin(alpha1);
+  const T t3 = p.b * t2;
+  const T t4 = std::cos(alpha2);
+  const T t5 = t4 * p.b;
+  const T t6 = p.r_b * k2;
+  const T t7 = p.r_b * k0;
+  const T t8 = std::sin(alpha2);
+  const T t9 = t8 * p.b;
+  const T t10 = std::cos(alpha3);
+  const T t11 = p.b * t10;
+  const T t12 = std::sin(alpha3);
+  const T t13 = t12 * p.b;
+  std::array<T, 9> estimate = warm_start;
   const Status solved = ::mechgen::newton_solve(
-      u, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
-      [&](const std::array<T, 9>& at, std::array<T, 9>& delta) {
-        return detail::forward_kinematics_step(p, in, at, delta);
+      estimate, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 9>& u, std::array<T, 9>& delta) noexcept -> Status {
+        const T yaw = u[3];
+        const T pitch = u[4];
+        const T roll = u[5];
+        const T s1 = u[6];
+        const T x = u[0];
+        const T y = u[1];
+        const T z = u[2];
+        const T s2 = u[7];
+        const T s3 = u[8];
+        const T t14 = std::sin(yaw);
+        const T t15 = std::cos(pitch);
+        const T t16 = p.r_p * t15;
+        const T t17 = t14 * t16;
+        const T t18 = -t17;
+        const T t19 = std::cos(yaw);
+        const T t20 = std::sin(pitch);
+        const T t21 = p.r_p * t20;
+        const T t22 = t19 * t21;
+        const T t23 = -t22;
+        const T t24 = t19 * t16;
+        const T t25 = t14 * t21;
+        const T t26 = -t25;
+        const T t27 = -t16;
+        const T t28 = std::cos(roll);
+        const T t29 = t19 * t28;
+        const T t30 = std::sin(roll);
+        const T t31 = t14 * t30;
+        const T t32 = t20 * t31;
+        const T t33 = t29 + t32;
+        const T t34 = p.r_p * t33;
+        const T t35 = k0 * t34;
+        const T t36 = t17 - t35;
+        const T t37 = t36 * T(0.5);
+        const T t38 = t19 * t30;
+        const T t39 = t16 * t38;
+        const T t40 = k2 * t22;
+        const T t41 = t39 + t40;
+        const T t42 = k1 * t41;
+        const T t43 = t20 * t29;
+        const T t44 = t43 + t31;
+        const T t45 = p.r_p * t44;
+        const T t46 = t45 * k1;
+        const T t47 = k2 * t24;
+        const T t48 = t14 * t28;
+        const T t49 = t20 * t38;
+        const T t50 = t48 - t49;
+        const T t51 = p.r_p * t50;
+        const T t52 = -t47 - t51;
+        const T t53 = k1 * t52;
+        const T t54 = t16 * t31;
+        const T t55 = k0 * t54;
+        const T t56 = t55 + t25;
+        const T t57 = T(0.5) * t56;
+        const T t58 = t20 * t48;
+        const T t59 = t58 - t38;
+        const T t60 = p.r_p * t59;
+        const T t61 = k1 * t60;
+        const T t62 = t30 * t21;
+        const T t63 = t16 * k2;
+        const T t64 = t63 - t62;
+        const T t65 = k1 * t64;
+        const T t66 = t28 * t16;
+        const T t67 = k1 * t66;
+        const T t68 = t17 + t35;
+        const T t69 = t68 * T(0.5);
+        const T t70 = t40 - t39;
+        const T t71 = k1 * t70;
+        const T t72 = -t43 - t31;
+        const T t73 = t72 * p.r_p;
+        const T t74 = k1 * t73;
+        const T t75 = t51 - t47;
+        const T t76 = k1 * t75;
+        const T t77 = t25 - t55;
+        const T t78 = t77 * T(0.5);
+        const T t79 = t38 - t58;
+        const T t80 = t79 * p.r_p;
+        const T t81 = t80 * k1;
+        const T t82 = t62 + t63;
+        const T t83 = k1 * t82;
+        const T t84 = t66 * k3;
+        const T t85 = s1 - x - t24;
+        const T t86 = -p.r_b - t85;
+        const T t87 = t17 - t1 + y;
+        const T t88 = z - t3 - t21;
+        const T t89 = t88 - p.h;
+        const T t90 = k4 * x;
+        const T t91 = s2 - t24;
+        const T t92 = t91 * k2;
+        const T t93 = t51 - t90 - t5 - t92;
+        const T t94 = t6 - t93;
+        const T t95 = k1 * t94;
+        const T t96 = s2 - t34;
+        const T t97 = t96 * k0;
+        const T t98 = T(2) * y;
+        const T t99 = t17 - t98;
+        const T t100 = t97 - t5 + t99;
+        const T t101 = -t7 - t100;
+        const T t102 = t101 * T(0.5);
+        const T t103 = t30 * t16;
+        const T t104 = k1 * t103;
+        const T t105 = t21 * T(0.5);
+        const T t106 = z + t105;
+        const T t107 = t104 - t9 + t106;
+        const T t108 = t107 - p.h;
+        const T t109 = s3 - t24;
+        const T t110 = t109 * k2;
+        const T t111 = t11 - t90 - t51 - t110;
+        const T t112 = t6 - t111;
+        const T t113 = k1 * t112;
+        const T t114 = s3 - t34;
+        const T t115 = t114 * k0;
+        const T t116 = t99 - t11 - t115;
+        const T t117 = t7 - t116;
+        const T t118 = T(0.5) * t117;
+        const T t119 = t13 + t104 - t106;
+        const T t120 = -p.h - t119;
+        const T t121 = p.h + t119;
+        const T t122 = t89 + t121;
+        const T t123 = T(1) / t66;
+        const T t124 = t66 * t123;
+        const T t125 = t108 - t89;
+        const T t126 = t124 * t125;
+        const T t127 = t122 - t126;
+        const T t128 = t62 - t63;
+        const T t129 = k1 * t128;
+        const T t130 = t16 - t129;
+        const T t131 = t124 * t130;
+        const T t132 = k4 * t16;
+        const T t133 = t82 + t132;
+        const T t134 = k1 * t133;
+        const T t135 = t131 + t134;
+        const T t136 = t127 / t135;
+        const T t137 = t136 * t130;
+        const T t138 = t137 + t125;
+        const T t139 = t138 * t123;
+        const T t140 = t139 * t60;
+        const T t141 = t7 + t100;
+        const T t142 = t141 * T(0.5);
+        const T t143 = t87 + t142;
+        const T t144 = T(3) * t25;
+        const T t145 = t144 + t55;
+        const T t146 = t145 * t136;
+        const T t147 = t39 - t40;
+        const T t148 = t147 + t41;
+        const T t149 = t148 * T(3);
+        const T t150 = t145 + t149;
+        const T t151 = t55 - t144;
+        const T t152 = t150 - t151;
+        const T t153 = t152 * t136;
+        const T t154 = k5 * t143;
+        const T t155 = t111 - t6;
+        const T t156 = t93 - t6;
+        const T t157 = t155 - t156;
+        const T t158 = t157 - t154;
+        const T t159 = t116 - t7;
+        const T t160 = t159 * T(0.5);
+        const T t161 = t87 + t160;
+        const T t162 = k5 * t161;
+        const T t163 = t158 - t162;
+        const T t164 = t163 * T(3);
+        const T t165 = k7 * t60;
+        const T t166 = t45 + t165;
+        const T t167 = t166 - t165;
+        const T t168 = t139 * t167;
+        const T t169 = k6 * t168;
+        const T t170 = t153 + t164 - t169;
+        const T t171 = t47 + t51;
+        const T t172 = k4 * t24;
+        const T t173 = t171 + t172;
+        const T t174 = t36 - t68;
+        const T t175 = t173 - t174;
+        const T t176 = t75 - t172;
+        const T t177 = t175 - t176;
+        const T t178 = t170 / t177;
+        const T t179 = t178 * t173;
+        const T t180 = t146 - t179;
+        const T t181 = t180 * T(0.5);
+        const T t182 = t140 + t143 - t181;
+        const T t183 = t182 * k5;
+        const T t184 = t45 * t139;
+        const T t185 = t184 * k4;
+        const T t186 = t36 * t178;
+        const T t187 = k8 * t186;
+        const T t188 = t41 * t136;
+        const T t189 = t187 - t183 - t185 + t188 - t156;
+        const T t190 = k1 * t189;
+        const T t191 = t25 * t136;
+        const T t192 = t178 * t24;
+        const T t193 = t192 * k2;
+        const T t194 = t87 - t191 + t193;
+        const T t195 = t16 * t136;
+        const T t196 = t89 - t195;
+        const T t197 = k9 * t178;
+        const T t198 = -t136;
+        const T t199 = k4 * t139;
+        const T t200 = t136 * t22;
+        const T t201 = t17 * t178;
+        const T t202 = t201 * k2;
+        const T t203 = p.r_b + t85;
+        const T t204 = t200 + t202 + t203 + t190;
+        const T t205 = t182 * k4;
+        const T t206 = t178 * t176;
+        const T t207 = t151 * t136;
+        const T t208 = t140 - t161;
+        const T t209 = t208 * T(2);
+        const T t210 = t206 - t207 + t209;
+        const T t211 = k2 * t210;
+        const T t212 = t177 * T(0.5);
+        const bool pivot0_ok = ::mechgen::pivot_acceptable(t212);
+        const bool pivot1_ok = ::mechgen::pivot_acceptable(t67, t84);
+        const bool pivot2_ok = ::mechgen::pivot_acceptable(t135);
+        std::array<T, 9> solution0 = {t190, t194, t196, t197, t198, t199, t204, t205, t211};  // by the planned elimination
+        if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+          // a planned pivot is below a tenth of its column here: the general solve
+          std::array<T, 81> system0 = {
+              T(1), T(0), T(0), t18, t23, T(0), T(-1), T(0), T(0),
+              T(0), T(1), T(0), t24, t26, T(0), T(0), T(0), T(0),
+              T(0), T(0), T(1), T(0), t27, T(0), T(0), T(0), T(0),
+              T(1), T(0), T(0), t37, t42, t46, T(0), T(0.5), T(0),
+              T(0), T(1), T(0), t53, t57, t61, T(0), k3, T(0),
+              T(0), T(0), T(1), T(0), t65, t67, T(0), T(0), T(0),
+              T(1), T(0), T(0), t69, t71, t74, T(0), T(0), T(0.5),
+              T(0), T(1), T(0), t76, t78, t81, T(0), T(0), k1,
+              T(0), T(0), T(1), T(0), t83, t84, T(0), T(0), T(0)};
+          solution0 = {t86, t87, t89, t95, t102, t108, t113, t118, t120};
+          if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+            return solved;
+        }
+        if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
+        delta[0] = solution0[0];
+        delta[1] = solution0[1];
+        delta[2] = solution0[2];
+        delta[3] = solution0[3];
+        delta[4] = solution0[4];
+        delta[5] = solution0[5];
+        delta[6] = solution0[6];
+        delta[7] = solution0[7];
+        delta[8] = solution0[8];
+        return Status::ok;
       });
   if (solved != Status::ok) return solved;
-  return detail::forward_kinematics_finish(p, in, u, out);
+  return detail::forward_kinematics_finish(p, in, estimate, out);
 }
 
 /// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. Starts from the model's initial guess.

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind (paper 001, eq. 4).
-// Operations: 299 add, 381 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
+// Operations: 68 add, 111 mul, 3 div, 0 sqrt, 12 trig (status checks not counted).
 #pragma once
 
 #include "params.hpp"
@@ -27,14 +27,19 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T roll = in[8];
   const T alpha1 = in[0];
   const T alpha1_d = in[12];
-  const T alpha2 = in[1];
   const T alpha2_d = in[13];
-  const T alpha3 = in[2];
+  const T alpha2 = in[1];
   const T alpha3_d = in[14];
+  const T alpha3 = in[2];
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k5 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -108,38 +113,134 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T t70 = k1 * t69;
   const T t71 = t53 * k3;
   const T t72 = std::sin(alpha1);
-  const T t73 = p.b * alpha1_d;
-  const T t74 = t72 * t73;
-  const T t75 = -t74;
-  const T t76 = std::cos(alpha1);
-  const T t77 = t76 * t73;
+  const T t73 = p.b * t72 * alpha1_d;
+  const T t74 = -t73;
+  const T t75 = std::cos(alpha1);
+  const T t76 = t75 * alpha1_d;
+  const T t77 = p.b * t76;
   const T t78 = std::sin(alpha2);
-  const T t79 = alpha2_d * p.b;
-  const T t80 = t78 * t79;
+  const T t79 = alpha2_d * t78;
+  const T t80 = p.b * t79;
   const T t81 = k1 * t80;
   const T t82 = t80 * T(0.5);
   const T t83 = std::cos(alpha2);
-  const T t84 = t83 * t79;
-  const T t85 = std::sin(alpha3);
-  const T t86 = alpha3_d * p.b;
-  const T t87 = t85 * t86;
-  const T t88 = k3 * t87;
-  const T t89 = T(0.5) * t87;
-  const T t90 = std::cos(alpha3);
-  const T t91 = t90 * t86;
-  std::array<T, 81> system0 = {
-      T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
-    T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0),
-    T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0),
-    T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0),
-    T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0),
-    T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0),
-    T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5),
-    T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1,
-    T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0)};
-  std::array<T, 9> solution0 = {T(0), t75, t77, t81, t82, t84, t88, t89, t91};
-  if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-    return solved;
+  const T t84 = alpha2_d * t83;
+  const T t85 = p.b * t84;
+  const T t86 = std::sin(alpha3);
+  const T t87 = alpha3_d * t86;
+  const T t88 = p.b * t87;
+  const T t89 = k3 * t88;
+  const T t90 = T(0.5) * t88;
+  const T t91 = std::cos(alpha3);
+  const T t92 = alpha3_d * t91;
+  const T t93 = p.b * t92;
+  const T t94 = t73 + t90;
+  const T t95 = t79 + t87;
+  const T t96 = p.b * t95;
+  const T t97 = t73 + t82;
+  const T t98 = k4 * t97;
+  const T t99 = t96 + t98;
+  const T t100 = T(1.5) * t99;
+  const T t101 = t94 + t100;
+  const T t102 = k6 * t47;
+  const T t103 = t31 + t102;
+  const T t104 = t103 - t102;
+  const T t105 = t76 - t92;
+  const T t106 = t105 * p.b;
+  const T t107 = T(1) / t53;
+  const T t108 = t53 * t107;
+  const T t109 = t84 - t76;
+  const T t110 = t109 * p.b;
+  const T t111 = t108 * t110;
+  const T t112 = t106 - t111;
+  const T t113 = t49 - t50;
+  const T t114 = k1 * t113;
+  const T t115 = t2 - t114;
+  const T t116 = t108 * t115;
+  const T t117 = k7 * t2;
+  const T t118 = t69 + t117;
+  const T t119 = k1 * t118;
+  const T t120 = t116 + t119;
+  const T t121 = t112 / t120;
+  const T t122 = t121 * t115;
+  const T t123 = t122 + t110;
+  const T t124 = t123 * t107;
+  const T t125 = t104 * t124;
+  const T t126 = k5 * t125;
+  const T t127 = T(3) * t12;
+  const T t128 = t127 + t41;
+  const T t129 = t24 - t25;
+  const T t130 = t129 + t26;
+  const T t131 = t130 * T(3);
+  const T t132 = t128 + t131;
+  const T t133 = t41 - t127;
+  const T t134 = t132 - t133;
+  const T t135 = t121 * t134;
+  const T t136 = t135 * T(0.5);
+  const T t137 = t101 - t126 + t136;
+  const T t138 = t33 + t37;
+  const T t139 = k7 * t10;
+  const T t140 = t138 + t139;
+  const T t141 = t22 - t55;
+  const T t142 = t140 - t141;
+  const T t143 = t62 - t139;
+  const T t144 = t142 - t143;
+  const T t145 = t137 / t144;
+  const T t146 = t22 * t145;
+  const T t147 = t31 * t124;
+  const T t148 = k0 * t147;
+  const T t149 = t140 * t145;
+  const T t150 = t124 * t47;
+  const T t151 = t128 * t121;
+  const T t152 = t151 * T(0.5);
+  const T t153 = t149 + t150 - t152 - t97;
+  const T t154 = t121 * t26;
+  const T t155 = t154 + t80;
+  const T t156 = T(1.5) * t155;
+  const T t157 = t146 - t148 - t153 + t156;
+  const T t158 = t157 * k2;
+  const T t159 = t145 * t10;
+  const T t160 = t159 * k7;
+  const T t161 = t121 * t12;
+  const T t162 = t160 - t73 - t161;
+  const T t163 = t121 * t2;
+  const T t164 = t77 - t163;
+  const T t165 = t145 * k8;
+  const T t166 = -t121;
+  const T t167 = k7 * t124;
+  const T t168 = t3 * t145;
+  const T t169 = t168 * T(2);
+  const T t170 = t121 * t8;
+  const T t171 = t170 * k0;
+  const T t172 = t157 + t169 + t171;
+  const T t173 = t172 * k2;
+  const T t174 = k7 * t153;
+  const T t175 = t145 * t143;
+  const T t176 = t121 * t133;
+  const T t177 = t176 * T(0.5);
+  const T t178 = t175 - t177 + t94 + t150;
+  const T t179 = t178 * k7;
+  const T t180 = t144 * T(0.5);
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(t180);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(t54, t71);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(t120);
+  std::array<T, 9> solution0 = {t158, t162, t164, t165, t166, t167, t173, t174, t179};  // by the planned elimination
+  if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0),
+        T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0)};
+    solution0 = {T(0), t74, t77, t81, t82, t85, t89, t90, t93};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return solved;
+  }
   if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
   out[0] = solution0[0];
   out[1] = solution0[1];

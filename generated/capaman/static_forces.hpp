@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion (paper 001, eq. 15).
-// Operations: 310 add, 397 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
+// Operations: 65 add, 108 mul, 2 div, 0 sqrt, 12 trig (status checks not counted).
 // Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
@@ -23,148 +23,225 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
 inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
-  const T alpha1 = in[0];
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
+  const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
-  const T t0 = std::sin(alpha1);
-  const T t1 = std::sin(yaw);
-  const T t2 = std::cos(pitch);
-  const T t3 = p.r_p * t2;
-  const T t4 = t1 * t3;
-  const T t5 = -t4;
-  const T t6 = std::cos(yaw);
-  const T t7 = t6 * t3;
-  const T t8 = std::cos(roll);
-  const T t9 = t6 * t8;
-  const T t10 = std::sin(roll);
-  const T t11 = std::sin(pitch);
-  const T t12 = t1 * t11;
-  const T t13 = t10 * t12;
-  const T t14 = t9 + t13;
-  const T t15 = p.r_p * t14;
-  const T t16 = k0 * t15;
-  const T t17 = t4 - t16;
-  const T t18 = t17 * T(0.5);
-  const T t19 = k2 * t7;
-  const T t20 = t1 * t8;
-  const T t21 = t6 * t11;
-  const T t22 = t10 * t21;
-  const T t23 = t20 - t22;
-  const T t24 = p.r_p * t23;
-  const T t25 = -t19 - t24;
-  const T t26 = k1 * t25;
-  const T t27 = t4 + t16;
-  const T t28 = t27 * T(0.5);
-  const T t29 = t24 - t19;
-  const T t30 = k1 * t29;
-  const T t31 = p.r_p * t21;
-  const T t32 = -t31;
-  const T t33 = p.r_p * t12;
-  const T t34 = -t33;
-  const T t35 = -t3;
-  const T t36 = t10 * t7;
-  const T t37 = k2 * t31;
-  const T t38 = t36 + t37;
-  const T t39 = k1 * t38;
-  const T t40 = t10 * t4;
-  const T t41 = k0 * t40;
-  const T t42 = t41 + t33;
-  const T t43 = T(0.5) * t42;
-  const T t44 = p.r_p * t11 * t10;
-  const T t45 = t3 * k2;
-  const T t46 = t45 - t44;
-  const T t47 = k1 * t46;
-  const T t48 = t37 - t36;
-  const T t49 = k1 * t48;
-  const T t50 = t33 - t41;
-  const T t51 = t50 * T(0.5);
-  const T t52 = t44 + t45;
-  const T t53 = k1 * t52;
-  const T t54 = t8 * t21;
-  const T t55 = t1 * t10;
-  const T t56 = t54 + t55;
-  const T t57 = p.r_p * t56;
-  const T t58 = t57 * k1;
-  const T t59 = t8 * t12;
-  const T t60 = t6 * t10;
-  const T t61 = t59 - t60;
-  const T t62 = p.r_p * t61;
-  const T t63 = k1 * t62;
-  const T t64 = t8 * t3;
-  const T t65 = k1 * t64;
-  const T t66 = -t54 - t55;
-  const T t67 = t66 * p.r_p;
-  const T t68 = k1 * t67;
-  const T t69 = t60 - t59;
-  const T t70 = t69 * p.r_p;
-  const T t71 = t70 * k1;
-  const T t72 = t64 * k3;
-  const T t73 = p.m * p.g;
-  std::array<T, 81> system0 = {
-      T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
-    T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
-    T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
-    t5, t7, T(0), t18, t26, T(0), t28, t30, T(0),
-    t32, t34, t35, t39, t43, t47, t49, t51, t53,
-    T(0), T(0), T(0), t58, t63, t65, t68, t71, t72,
-    T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
-    T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
-    T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
-  std::array<T, 9> solution0 = {T(0), T(0), t73, T(0), T(0), T(0), T(0), T(0), T(0)};
-  if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-    return solved;
-  const T t74 = t0 * solution0[1];
-  const T t75 = std::cos(alpha1);
-  const T t76 = p.m_c * p.g;
-  const T t77 = t76 + solution0[2];
-  const T t78 = t75 * t77;
-  const T t79 = t74 - t78;
-  const T t80 = t79 * p.b;
-  const T t81 = p.m_b + p.m_d;
-  const T t82 = t81 * p.g;
-  const T t83 = p.b * t82;
-  const T t84 = t75 * t83;
-  const T t85 = t84 * T(0.5);
-  const T t86 = t85 - t80;
-  const T t87 = std::sin(alpha2);
-  const T t88 = t87 * p.b * solution0[3];
-  const T t89 = t88 * k0;
-  const T t90 = t87 * solution0[4];
-  const T t91 = std::cos(alpha2);
-  const T t92 = t91 * t82;
-  const T t93 = t90 + t92;
-  const T t94 = p.b * t93;
-  const T t95 = solution0[5] + t76;
-  const T t96 = t95 * p.b;
-  const T t97 = t91 * t96;
-  const T t98 = t97 * T(2);
-  const T t99 = t89 + t94 + t98;
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = std::sin(yaw);
+  const T t1 = std::cos(pitch);
+  const T t2 = p.r_p * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = std::cos(yaw);
+  const T t6 = t5 * t2;
+  const T t7 = std::cos(roll);
+  const T t8 = t5 * t7;
+  const T t9 = std::sin(roll);
+  const T t10 = std::sin(pitch);
+  const T t11 = t0 * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 + t12;
+  const T t14 = p.r_p * t13;
+  const T t15 = k0 * t14;
+  const T t16 = t3 - t15;
+  const T t17 = t16 * T(0.5);
+  const T t18 = k2 * t6;
+  const T t19 = t0 * t7;
+  const T t20 = t5 * t10;
+  const T t21 = t9 * t20;
+  const T t22 = t19 - t21;
+  const T t23 = p.r_p * t22;
+  const T t24 = -t18 - t23;
+  const T t25 = k1 * t24;
+  const T t26 = t3 + t15;
+  const T t27 = t26 * T(0.5);
+  const T t28 = t23 - t18;
+  const T t29 = k1 * t28;
+  const T t30 = p.r_p * t20;
+  const T t31 = -t30;
+  const T t32 = p.r_p * t11;
+  const T t33 = -t32;
+  const T t34 = -t2;
+  const T t35 = t9 * t6;
+  const T t36 = k2 * t30;
+  const T t37 = t35 + t36;
+  const T t38 = k1 * t37;
+  const T t39 = t9 * t3;
+  const T t40 = k0 * t39;
+  const T t41 = t40 + t32;
+  const T t42 = T(0.5) * t41;
+  const T t43 = p.r_p * t10 * t9;
+  const T t44 = t2 * k2;
+  const T t45 = t44 - t43;
+  const T t46 = k1 * t45;
+  const T t47 = t36 - t35;
+  const T t48 = k1 * t47;
+  const T t49 = t32 - t40;
+  const T t50 = t49 * T(0.5);
+  const T t51 = t43 + t44;
+  const T t52 = k1 * t51;
+  const T t53 = t7 * t20;
+  const T t54 = t0 * t9;
+  const T t55 = t53 + t54;
+  const T t56 = p.r_p * t55;
+  const T t57 = t56 * k1;
+  const T t58 = t7 * t11;
+  const T t59 = t5 * t9;
+  const T t60 = t58 - t59;
+  const T t61 = p.r_p * t60;
+  const T t62 = k1 * t61;
+  const T t63 = t7 * t2;
+  const T t64 = k1 * t63;
+  const T t65 = -t53 - t54;
+  const T t66 = t65 * p.r_p;
+  const T t67 = k1 * t66;
+  const T t68 = t59 - t58;
+  const T t69 = t68 * p.r_p;
+  const T t70 = t69 * k1;
+  const T t71 = t63 * k3;
+  const T t72 = p.m * p.g;
+  const T t73 = k4 * t2;
+  const T t74 = t51 + t73;
+  const T t75 = t2 * t72;
+  const T t76 = t43 - t44;
+  const T t77 = k1 * t76;
+  const T t78 = t2 - t77;
+  const T t79 = T(1) / t78;
+  const T t80 = t63 * t79;
+  const T t81 = t75 * t80;
+  const T t82 = t80 * t74;
+  const T t83 = k1 * t82;
+  const T t84 = t63 + t83;
+  const T t85 = t81 / t84;
+  const T t86 = t74 * t85;
+  const T t87 = t75 * k4;
+  const T t88 = t86 - t87;
+  const T t89 = t88 * t79;
+  const T t90 = k1 * t89;
+  const T t91 = t85 - t90;
+  const T t92 = t72 - t91;
+  const T t93 = k3 * t89;
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(T(-1), T(1), t4, t31);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(T(1), t34);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(T(1), t6, t33);
+  const T t94 = t18 + t23;
+  const T t95 = k4 * t6;
+  const T t96 = -t94 - t95;
+  const T t97 = k1 * t96;
+  const T t98 = T(3) * t32;
+  const T t99 = t98 + t40;
   const T t100 = t99 * T(0.5);
-  const T t101 = std::sin(alpha3);
-  const T t102 = solution0[6] * t101 * p.b;
-  const T t103 = t102 * k0;
-  const T t104 = solution0[7] * t101;
-  const T t105 = std::cos(alpha3);
-  const T t106 = t105 * t82;
-  const T t107 = t104 + t106;
-  const T t108 = p.b * t107;
-  const T t109 = solution0[8] + t76;
-  const T t110 = t109 * t105;
-  const T t111 = p.b * t110;
-  const T t112 = T(2) * t111;
-  const T t113 = t108 - t103 + t112;
-  const T t114 = t113 * T(0.5);
-  if (!::mechgen::finite(t86, t100, t114)) return ::mechgen::Status::non_finite;
-  out[0] = t86;
-  out[1] = t100;
-  out[2] = t114;
+  const bool pivot3_ok = ::mechgen::pivot_acceptable(k3, t97, t100, t62);
+  const T t101 = t94 + t95;
+  const T t102 = t16 - t101;
+  const T t103 = t102 * T(0.5);
+  const T t104 = t37 * T(3);
+  const T t105 = t99 + t104;
+  const T t106 = t105 * k5;
+  const T t107 = k2 * t61;
+  const T t108 = t56 + t107;
+  const T t109 = k1 * t108;
+  const bool pivot4_ok = ::mechgen::pivot_acceptable(T(1), t103, t106, t109);
+  const T t110 = t26 - t102;
+  const T t111 = T(0.5) * t110;
+  const T t112 = t35 - t36;
+  const T t113 = t105 * k6;
+  const T t114 = -t112 - t113;
+  const T t115 = k1 * t114;
+  const T t116 = t107 * T(0.5);
+  const T t117 = -t56 - t116;
+  const T t118 = t117 * k0;
+  const bool pivot5_ok = ::mechgen::pivot_acceptable(T(0.5), t111, t115, t118);
+  const T t119 = t102 - t26;
+  const T t120 = t28 - t95;
+  const T t121 = t119 + t120;
+  const T t122 = k1 * t121;
+  const T t123 = t112 + t113;
+  const T t124 = T(3) * t123;
+  const T t125 = t40 - t98;
+  const T t126 = t124 - t125;
+  const T t127 = t126 * T(0.5);
+  const T t128 = t56 + t116;
+  const T t129 = k5 * t61;
+  const T t130 = t128 - t129;
+  const T t131 = t130 * T(3);
+  const bool pivot6_ok = ::mechgen::pivot_acceptable(t122, t127, t131);
+  const bool pivot7_ok = ::mechgen::pivot_acceptable(t78, t64);
+  const T t132 = -t63 - t83;
+  const T t133 = k1 * t132;
+  const bool pivot8_ok = ::mechgen::pivot_acceptable(t133);
+  std::array<T, 9> solution0 = {T(0), T(0), t92, T(0), T(0), t93, T(0), T(0), t85};  // by the planned elimination
+  if (!(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
+        T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
+        T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
+        t4, t6, T(0), t17, t25, T(0), t27, t29, T(0),
+        t31, t33, t34, t38, t42, t46, t48, t50, t52,
+        T(0), T(0), T(0), t57, t62, t64, t67, t70, t71,
+        T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
+    solution0 = {T(0), T(0), t72, T(0), T(0), T(0), T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return solved;
+  }
+  const T t134 = std::sin(alpha1);
+  const T t135 = solution0[1] * t134;
+  const T t136 = std::cos(alpha1);
+  const T t137 = p.m_c * p.g;
+  const T t138 = t137 + solution0[2];
+  const T t139 = t136 * t138;
+  const T t140 = t139 - t135;
+  const T t141 = p.b * t140;
+  const T t142 = p.m_b + p.m_d;
+  const T t143 = t142 * p.g;
+  const T t144 = p.b * t143;
+  const T t145 = t136 * t144;
+  const T t146 = t145 * T(0.5);
+  const T t147 = t141 + t146;
+  const T t148 = std::sin(alpha2);
+  const T t149 = t148 * p.b * solution0[3];
+  const T t150 = t149 * k0;
+  const T t151 = t148 * solution0[4];
+  const T t152 = std::cos(alpha2);
+  const T t153 = t152 * t143;
+  const T t154 = t151 + t153;
+  const T t155 = p.b * t154;
+  const T t156 = solution0[5] + t137;
+  const T t157 = p.b * t156;
+  const T t158 = t152 * t157;
+  const T t159 = t158 * T(2);
+  const T t160 = t150 + t155 + t159;
+  const T t161 = T(0.5) * t160;
+  const T t162 = std::sin(alpha3);
+  const T t163 = t162 * p.b * solution0[6];
+  const T t164 = t163 * k0;
+  const T t165 = t162 * solution0[7];
+  const T t166 = std::cos(alpha3);
+  const T t167 = t166 * t143;
+  const T t168 = t165 + t167;
+  const T t169 = t168 * p.b;
+  const T t170 = solution0[8] + t137;
+  const T t171 = t170 * t166;
+  const T t172 = p.b * t171;
+  const T t173 = t172 * T(2);
+  const T t174 = t169 - t164 + t173;
+  const T t175 = T(0.5) * t174;
+  if (!::mechgen::finite(t147, t161, t175)) return ::mechgen::Status::non_finite;
+  out[0] = t147;
+  out[1] = t161;
+  out[2] = t175;
   return Status::ok;
 }
 

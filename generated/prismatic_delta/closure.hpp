@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ(q) = 0: |b − a|² − L² per distance (paper 001, eq. 2), b − a per coincidence.
-// Operations: 16 add, 12 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
+// Operations: 17 add, 12 mul, 0 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
@@ -23,42 +23,44 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
 template <typename T>
 inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T y = in[4];
   const T x = in[3];
   const T z = in[5];
   const T q1 = in[0];
-  const T y = in[4];
   const T q2 = in[1];
   const T q3 = in[2];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
-  const T t0 = p.s_B - p.s_P;
-  const T t1 = t0 * T(0.5);
-  const T t2 = t1 + x;
-  const T t3 = t2 * t2;
-  const T t4 = z - q1;
-  const T t5 = t4 * t4;
-  const T t6 = t0 * k0;
-  const T t7 = t6 + y;
-  const T t8 = t7 * t7;
-  const T t9 = p.l * p.l;
-  const T t10 = t8 - t9;
-  const T t11 = t3 + t5 + t10;
-  const T t12 = x - t1;
+  const T t0 = p.l * p.l;
+  const T t1 = p.s_B - p.s_P;
+  const T t2 = t1 * k0;
+  const T t3 = t2 + y;
+  const T t4 = t3 * t3;
+  const T t5 = t1 * T(0.5);
+  const T t6 = t5 + x;
+  const T t7 = t6 * t6;
+  const T t8 = z - q1;
+  const T t9 = t8 * t8;
+  const T t10 = t4 + t7 + t9;
+  const T t11 = t10 - t0;
+  const T t12 = x - t5;
   const T t13 = t12 * t12;
   const T t14 = z - q2;
   const T t15 = t14 * t14;
-  const T t16 = t13 + t15 + t10;
-  const T t17 = t0 * k1;
-  const T t18 = y - t17;
-  const T t19 = t18 * t18;
-  const T t20 = x * x;
-  const T t21 = z - q3;
-  const T t22 = t21 * t21;
-  const T t23 = t19 - t9 + t20 + t22;
-  if (!::mechgen::finite(t11, t16, t23)) return ::mechgen::Status::non_finite;
+  const T t16 = t13 + t4 + t15;
+  const T t17 = t16 - t0;
+  const T t18 = t1 * k1;
+  const T t19 = y - t18;
+  const T t20 = t19 * t19;
+  const T t21 = x * x;
+  const T t22 = z - q3;
+  const T t23 = t22 * t22;
+  const T t24 = t20 + t21 + t23;
+  const T t25 = t24 - t0;
+  if (!::mechgen::finite(t11, t17, t25)) return ::mechgen::Status::non_finite;
   out[0] = t11;
-  out[1] = t16;
-  out[2] = t23;
+  out[1] = t17;
+  out[2] = t25;
   return Status::ok;
 }
 

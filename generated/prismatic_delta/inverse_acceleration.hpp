@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8).
-// Operations: 25 add, 30 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 27 add, 30 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
 // Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
@@ -41,11 +41,11 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t6 = t5 * y_d;
   const T t7 = x_d * t2;
   const T t8 = t6 + t7;
-  const T t9 = t2 * t2;
+  const T t9 = p.l * p.l;
   const T t10 = t5 * t5;
-  const T t11 = p.l * p.l;
-  const T t12 = t11 - t10;
-  const T t13 = t12 - t9;
+  const T t11 = t2 * t2;
+  const T t12 = t10 + t11;
+  const T t13 = t9 - t12;
   if (!(t13 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t14 = std::sqrt(t13);
   if (t14 == T(0)) return ::mechgen::Status::singular;
@@ -57,47 +57,49 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t20 = y_d * y_d;
   const T t21 = t19 + t20;
   const T t22 = t18 + t21;
-  const T t23 = t3 + t17 + t22;
+  const T t23 = -t3 - t17 - t22;
   const T t24 = t23 * t15;
-  const T t25 = z_dd - t24;
+  const T t25 = z_dd + t24;
   const T t26 = x - t1;
   const T t27 = x_dd * t26;
   const T t28 = x_d * t26;
   const T t29 = t28 + t6;
   const T t30 = t26 * t26;
-  const T t31 = t12 - t30;
-  if (!(t31 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t32 = std::sqrt(t31);
-  if (t32 == T(0)) return ::mechgen::Status::singular;
-  const T t33 = T(1) / t32;
-  const T t34 = t29 * t33;
-  const T t35 = t34 * t34;
-  const T t36 = t27 + t35 + t22;
-  const T t37 = t36 * t33;
-  const T t38 = z_dd - t37;
-  const T t39 = x_dd * x;
-  const T t40 = t0 * k1;
-  const T t41 = y - t40;
-  const T t42 = t41 * y_dd;
-  const T t43 = t41 * y_d;
-  const T t44 = x_d * x;
-  const T t45 = t43 + t44;
-  const T t46 = t41 * t41;
-  const T t47 = x * x;
-  const T t48 = t11 - t46 - t47;
-  if (!(t48 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t49 = std::sqrt(t48);
-  if (t49 == T(0)) return ::mechgen::Status::singular;
-  const T t50 = T(1) / t49;
-  const T t51 = t45 * t50;
-  const T t52 = t51 * t51;
-  const T t53 = t39 + t42 + t52 + t21;
-  const T t54 = t53 * t50;
-  const T t55 = z_dd - t54;
-  if (!::mechgen::finite(t25, t38, t55)) return ::mechgen::Status::non_finite;
+  const T t31 = t30 + t10;
+  const T t32 = t9 - t31;
+  if (!(t32 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t33 = std::sqrt(t32);
+  if (t33 == T(0)) return ::mechgen::Status::singular;
+  const T t34 = T(1) / t33;
+  const T t35 = t29 * t34;
+  const T t36 = t35 * t35;
+  const T t37 = t27 + t36 + t22;
+  const T t38 = t37 * t34;
+  const T t39 = z_dd - t38;
+  const T t40 = x_dd * x;
+  const T t41 = t0 * k1;
+  const T t42 = y - t41;
+  const T t43 = t42 * y_dd;
+  const T t44 = t42 * y_d;
+  const T t45 = x_d * x;
+  const T t46 = t44 + t45;
+  const T t47 = t42 * t42;
+  const T t48 = x * x;
+  const T t49 = t47 + t48;
+  const T t50 = t9 - t49;
+  if (!(t50 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t51 = std::sqrt(t50);
+  if (t51 == T(0)) return ::mechgen::Status::singular;
+  const T t52 = T(1) / t51;
+  const T t53 = t46 * t52;
+  const T t54 = t53 * t53;
+  const T t55 = t40 + t43 + t54 + t21;
+  const T t56 = t55 * t52;
+  const T t57 = z_dd - t56;
+  if (!::mechgen::finite(t25, t39, t57)) return ::mechgen::Status::non_finite;
   out[0] = t25;
-  out[1] = t38;
-  out[2] = t55;
+  out[1] = t39;
+  out[2] = t57;
   return Status::ok;
 }
 

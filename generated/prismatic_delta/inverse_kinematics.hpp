@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: each Γ_i quadratic in one actuated coordinate, the model's branch (paper 001, eq. 6).
-// Operations: 13 add, 9 mul, 0 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 14 add, 9 mul, 0 div, 3 sqrt, 0 trig (status checks not counted).
 // Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
@@ -24,41 +24,43 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"q1", "q2", "q
 template <typename T>
 inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T z = in[2];
-  const T x = in[0];
   const T y = in[1];
+  const T x = in[0];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
-  const T t0 = p.s_B - p.s_P;
-  const T t1 = t0 * T(0.5);
-  const T t2 = t1 + x;
-  const T t3 = t2 * t2;
-  const T t4 = t0 * k0;
-  const T t5 = t4 + y;
-  const T t6 = t5 * t5;
-  const T t7 = p.l * p.l;
-  const T t8 = t7 - t6;
-  const T t9 = t8 - t3;
+  const T t0 = p.l * p.l;
+  const T t1 = p.s_B - p.s_P;
+  const T t2 = t1 * k0;
+  const T t3 = t2 + y;
+  const T t4 = t3 * t3;
+  const T t5 = t1 * T(0.5);
+  const T t6 = t5 + x;
+  const T t7 = t6 * t6;
+  const T t8 = t4 + t7;
+  const T t9 = t0 - t8;
   if (!(t9 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t10 = std::sqrt(t9);
   const T t11 = z + t10;
-  const T t12 = x - t1;
+  const T t12 = x - t5;
   const T t13 = t12 * t12;
-  const T t14 = t8 - t13;
-  if (!(t14 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t15 = std::sqrt(t14);
-  const T t16 = z + t15;
-  const T t17 = t0 * k1;
-  const T t18 = y - t17;
-  const T t19 = t18 * t18;
-  const T t20 = x * x;
-  const T t21 = t7 - t19 - t20;
-  if (!(t21 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t22 = std::sqrt(t21);
-  const T t23 = z + t22;
-  if (!::mechgen::finite(t11, t16, t23)) return ::mechgen::Status::non_finite;
+  const T t14 = t13 + t4;
+  const T t15 = t0 - t14;
+  if (!(t15 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t16 = std::sqrt(t15);
+  const T t17 = z + t16;
+  const T t18 = t1 * k1;
+  const T t19 = y - t18;
+  const T t20 = t19 * t19;
+  const T t21 = x * x;
+  const T t22 = t20 + t21;
+  const T t23 = t0 - t22;
+  if (!(t23 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t24 = std::sqrt(t23);
+  const T t25 = z + t24;
+  if (!::mechgen::finite(t11, t17, t25)) return ::mechgen::Status::non_finite;
   out[0] = t11;
-  out[1] = t16;
-  out[2] = t23;
+  out[1] = t17;
+  out[2] = t25;
   return Status::ok;
 }
 

@@ -5,7 +5,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep (paper 001, eq. 7).
-// Operations: 16 add, 14 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
+// Operations: 17 add, 14 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
 // Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
@@ -38,11 +38,11 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t5 = t4 + x;
   const T t6 = x_d * t5;
   const T t7 = t3 + t6;
-  const T t8 = t5 * t5;
+  const T t8 = p.l * p.l;
   const T t9 = t2 * t2;
-  const T t10 = p.l * p.l;
-  const T t11 = t10 - t9;
-  const T t12 = t11 - t8;
+  const T t10 = t5 * t5;
+  const T t11 = t9 + t10;
+  const T t12 = t8 - t11;
   if (!(t12 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t13 = std::sqrt(t12);
   if (t13 == T(0)) return ::mechgen::Status::singular;
@@ -52,29 +52,31 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t17 = x_d * t16;
   const T t18 = t17 + t3;
   const T t19 = t16 * t16;
-  const T t20 = t11 - t19;
-  if (!(t20 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t21 = std::sqrt(t20);
-  if (t21 == T(0)) return ::mechgen::Status::singular;
-  const T t22 = t18 / t21;
-  const T t23 = z_d - t22;
-  const T t24 = t0 * k1;
-  const T t25 = y - t24;
-  const T t26 = t25 * y_d;
-  const T t27 = x_d * x;
-  const T t28 = t26 + t27;
-  const T t29 = t25 * t25;
-  const T t30 = x * x;
-  const T t31 = t10 - t29 - t30;
-  if (!(t31 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t32 = std::sqrt(t31);
-  if (t32 == T(0)) return ::mechgen::Status::singular;
-  const T t33 = t28 / t32;
-  const T t34 = z_d - t33;
-  if (!::mechgen::finite(t15, t23, t34)) return ::mechgen::Status::non_finite;
+  const T t20 = t19 + t9;
+  const T t21 = t8 - t20;
+  if (!(t21 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t22 = std::sqrt(t21);
+  if (t22 == T(0)) return ::mechgen::Status::singular;
+  const T t23 = t18 / t22;
+  const T t24 = z_d - t23;
+  const T t25 = t0 * k1;
+  const T t26 = y - t25;
+  const T t27 = t26 * y_d;
+  const T t28 = x_d * x;
+  const T t29 = t27 + t28;
+  const T t30 = t26 * t26;
+  const T t31 = x * x;
+  const T t32 = t30 + t31;
+  const T t33 = t8 - t32;
+  if (!(t33 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t34 = std::sqrt(t33);
+  if (t34 == T(0)) return ::mechgen::Status::singular;
+  const T t35 = t29 / t34;
+  const T t36 = z_d - t35;
+  if (!::mechgen::finite(t15, t24, t36)) return ::mechgen::Status::non_finite;
   out[0] = t15;
-  out[1] = t23;
-  out[2] = t34;
+  out[1] = t24;
+  out[2] = t36;
   return Status::ok;
 }
 

@@ -54,7 +54,7 @@ int mechgen_prismatic_delta_singularity_f(const float* param, const float* in, f
 int mechgen_prismatic_delta_inverse_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_inverse_kinematics_f(const float* param, const float* in, float* out);
 
-/* forward_kinematics: The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. */
+/* forward_kinematics: The dependent (task) coordinates for given actuated coordinates. */
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_KINEMATICS_N_IN 3
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_KINEMATICS_N_OUT 3
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_KINEMATICS_INPUTS "q1 q2 q3"
@@ -113,7 +113,7 @@ int mechgen_prismatic_delta_inverse_dynamics_f(const float* param, const float* 
 int mechgen_prismatic_delta_inverse_dynamics_task_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_inverse_dynamics_task_f(const float* param, const float* in, float* out);
 
-/* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. */
+/* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (closed form), velocity and acceleration maps. */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_N_IN 9
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_N_OUT 6
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_INPUTS "q1 q2 q3 q1_d q2_d q3_d q1_dd q2_dd q3_dd"
