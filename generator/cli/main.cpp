@@ -3,6 +3,7 @@
 #include "../loader.hpp"
 #include "cli.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 namespace {
@@ -42,7 +43,10 @@ int main(int argc, char** argv) {
   const std::string command = args.front();
   args.erase(args.begin());
   try {
-    if (command == "help" || command == "--help" || command == "-h") {
+    // `mechgen --help`, and `mechgen <command> --help` as most command lines accept it
+    const bool asks_help = std::find(args.begin(), args.end(), "--help") != args.end() ||
+                           std::find(args.begin(), args.end(), "-h") != args.end();
+    if (command == "help" || command == "--help" || command == "-h" || asks_help) {
       std::cout << help;
       return mechgen::cli::success;
     }

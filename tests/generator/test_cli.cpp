@@ -59,6 +59,11 @@ TEST(Cli, HelpAndUsage) {
   const Result help = mechgen("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("usage: mechgen"), std::string::npos);
+  for (const char* command : {"generate", "check", "eval", "sample"}) {
+    const Result sub = mechgen(std::string(command) + " --help");
+    EXPECT_EQ(sub.exit_code, 0) << command;
+    EXPECT_NE(sub.out.find("usage: mechgen"), std::string::npos) << command;
+  }
   EXPECT_EQ(mechgen("").exit_code, 2);
   const Result unknown = mechgen("frobnicate");
   EXPECT_EQ(unknown.exit_code, 2);
