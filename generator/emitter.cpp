@@ -239,8 +239,10 @@ class BodyPrinter {
     std::string checks;
     for (size_t k = size * (size + 2); k < n.args.size(); ++k)
       checks += (checks.empty() ? "" : " && ") + names_.at(n.args[k]);
-    if (checks.empty()) return;  // every pivot a constant that passes: no fallback needed
-    out_.print("if (!($checks$)) {\n", {{"checks", checks}});
+    // MECHGEN_GENERAL_SOLVE (runtime/mechgen/linear_solve.hpp, 0 unless defined) forces the
+    // general solve: for the test of this path, or for firmware that wants it always.
+    out_.print(checks.empty() ? "if (MECHGEN_GENERAL_SOLVE) {\n" : "if (MECHGEN_GENERAL_SOLVE || !($checks$)) {\n",
+               {{"checks", checks}});
     {
       Printer::Scope scope(out_);
       out_.print("// a planned pivot is below a tenth of its column here: the general solve\n");

@@ -73,6 +73,16 @@ add_test(NAME kernel_table_is_current COMMAND python3 ${PROJECT_SOURCE_DIR}/scri
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
   mechgen_test(test_capaman capaman/test_kinematics_and_dynamics.cpp capaman/test_vs_reference.cpp)
   target_link_libraries(test_capaman PRIVATE mechgen_kernels)
+  # The same comparison with every 9x9 system solved by the planned eliminations' fallback
+  # (MECHGEN_GENERAL_SOLVE), which real states hardly ever reach. Its own executable, without
+  # mechgen_kernels: the kernels are templates, and one binary must not mix the two builds.
+  add_executable(test_capaman_general_solve capaman/test_vs_reference.cpp)
+  target_link_libraries(test_capaman_general_solve PRIVATE GTest::gtest_main Eigen3::Eigen mechgen_runtime)
+  target_include_directories(test_capaman_general_solve PRIVATE ${PROJECT_SOURCE_DIR}/tests/reference
+                             ${PROJECT_SOURCE_DIR}/generated)
+  target_compile_definitions(test_capaman_general_solve PRIVATE MECHGEN_GENERAL_SOLVE=1
+                             MECHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_capaman_general_solve TEST_PREFIX "general_solve." DISCOVERY_TIMEOUT 60)
 endif()
 
 # Issue 5: the delta's float IK over the Anycubic Kossel's print volume, emitted against the

@@ -233,7 +233,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const bool pivot1_ok = ::mechgen::pivot_acceptable(t55, t72);
   const bool pivot2_ok = ::mechgen::pivot_acceptable(t121);
   std::array<T, 9> solution0 = {t161, t165, t167, t168, t169, t170, t176, t177, t182};  // by the planned elimination
-  if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system0 = {
         T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
@@ -471,7 +471,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t403 = t400 - t372 + t402 - t362;
   const T t404 = k7 * t403;
   std::array<T, 9> solution1 = {t382, t386, t388, t389, t347, t390, t396, t398, t404};  // by the planned elimination
-  if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system1 = {
         T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),

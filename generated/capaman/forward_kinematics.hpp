@@ -332,7 +332,7 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in,
         const bool pivot1_ok = ::mechgen::pivot_acceptable(t67, t84);
         const bool pivot2_ok = ::mechgen::pivot_acceptable(t135);
         std::array<T, 9> solution0 = {t190, t194, t196, t197, t198, t199, t204, t205, t211};  // by the planned elimination
-        if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+        if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
           // a planned pivot is below a tenth of its column here: the general solve
           std::array<T, 81> system0 = {
               T(1), T(0), T(0), t18, t23, T(0), T(-1), T(0), T(0),

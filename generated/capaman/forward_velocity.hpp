@@ -225,7 +225,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const bool pivot1_ok = ::mechgen::pivot_acceptable(t54, t71);
   const bool pivot2_ok = ::mechgen::pivot_acceptable(t120);
   std::array<T, 9> solution0 = {t158, t162, t164, t165, t166, t167, t173, t174, t179};  // by the planned elimination
-  if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system0 = {
         T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),

@@ -614,7 +614,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t545 = k1 * t544;
   const bool pivot8_ok = ::mechgen::pivot_acceptable(t545);
   std::array<T, 9> solution0 = {T(0), t475, t526, t472, t473, t525, t527, t474, t521};  // by the planned elimination
-  if (!(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system0 = {
         T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),

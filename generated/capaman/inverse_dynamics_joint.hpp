@@ -227,7 +227,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t126 = k1 * t125;
   const bool pivot8_ok = ::mechgen::pivot_acceptable(t126);
   std::array<T, 9> solution0 = {T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0)};  // by the planned elimination
-  if (!(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system0 = {
         T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
@@ -343,7 +343,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const bool pivot10_ok = ::mechgen::pivot_acceptable(t70, t77);
   const bool pivot11_ok = ::mechgen::pivot_acceptable(t168);
   std::array<T, 9> solution1 = {t200, t204, t206, t207, t208, t209, t215, t216, t221};  // by the planned elimination
-  if (!(pivot9_ok && pivot10_ok && pivot11_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot9_ok && pivot10_ok && pivot11_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system1 = {
         T(1), T(0), T(0), t6, t33, T(0), T(-1), T(0), T(0),
@@ -583,7 +583,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t444 = t441 - t413 + t443 - t403;
   const T t445 = k4 * t444;
   std::array<T, 9> solution2 = {t423, t427, t429, t430, t388, t431, t437, t439, t445};  // by the planned elimination
-  if (!(pivot9_ok && pivot10_ok && pivot11_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot9_ok && pivot10_ok && pivot11_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system2 = {
         T(1), T(0), T(0), t6, t33, T(0), T(-1), T(0), T(0),
@@ -988,7 +988,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t832 = k13 * t792;
   const T t833 = t820 * k14;
   std::array<T, 9> solution3 = {T(0), t796, t828, t829, t830, t831, t792, t832, t833};  // by the planned elimination
-  if (!(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system3 = {
         T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
@@ -1512,7 +1512,7 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
         const bool pivot1_ok = ::mechgen::pivot_acceptable(t67, t84);
         const bool pivot2_ok = ::mechgen::pivot_acceptable(t135);
         std::array<T, 9> solution0 = {t190, t194, t196, t197, t198, t199, t204, t205, t211};  // by the planned elimination
-        if (!(pivot0_ok && pivot1_ok && pivot2_ok)) {
+        if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
           // a planned pivot is below a tenth of its column here: the general solve
           std::array<T, 81> system0 = {
               T(1), T(0), T(0), t18, t23, T(0), T(-1), T(0), T(0),

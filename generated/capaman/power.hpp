@@ -600,7 +600,7 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t530 = k1 * t529;
   const bool pivot8_ok = ::mechgen::pivot_acceptable(t530);
   std::array<T, 9> solution0 = {T(0), t460, t511, t457, t458, t510, t512, t459, t506};  // by the planned elimination
-  if (!(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system0 = {
         T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),

@@ -180,7 +180,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   const T t133 = k1 * t132;
   const bool pivot8_ok = ::mechgen::pivot_acceptable(t133);
   std::array<T, 9> solution0 = {T(0), T(0), t92, T(0), T(0), t93, T(0), T(0), t85};  // by the planned elimination
-  if (!(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
     // a planned pivot is below a tenth of its column here: the general solve
     std::array<T, 81> system0 = {
         T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),

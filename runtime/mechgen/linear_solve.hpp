@@ -10,6 +10,14 @@
 #include <cmath>
 #include <cstddef>
 
+/// Define as 1 (before including the kernels) to solve every linear system by solve_linear,
+/// Gaussian elimination with partial pivoting, instead of the elimination the generator planned
+/// for it: slower, the same results to rounding. The planned eliminations fall back to it anyway
+/// where a pivot is too small; a test builds the CaPaMan kernels with it to cover that path.
+#ifndef MECHGEN_GENERAL_SOLVE
+#define MECHGEN_GENERAL_SOLVE 0
+#endif
+
 namespace mechgen {
 
 /// Solves A x = b in place: `b` becomes x, `a` is overwritten. Returns Status::singular when a
