@@ -87,15 +87,9 @@ class BodyPrinter {
   void print_split(const std::string& target, const std::string& inner_array, const std::string& open,
                    const std::string& close) {
     const std::vector<int> order = program_.schedule();
-    std::vector<char> varies(program_.nodes.size(), 0);
+    const std::vector<char> varies = program_.depends_on(inner_array);
     std::vector<int> outer, inner;
-    for (int id : order) {
-      const Node& n = program_.nodes[id];
-      bool v = n.op == Node::Op::input && program_.leaves[n.input_slot].array == inner_array;
-      for (int a : n.args) v = v || varies[a];
-      varies[id] = v;
-      (v ? inner : outer).push_back(id);
-    }
+    for (int id : order) (varies[id] ? inner : outer).push_back(id);
     std::vector<std::string> outer_arrays;
     for (const std::string& a : declared_arrays_)
       if (a != inner_array) outer_arrays.push_back(a);
@@ -204,7 +198,8 @@ class BodyPrinter {
   /// a planned one (sparse_elimination.hpp) takes the solution of its planned elimination and
   /// falls back to that solve only when a pivot fails its check.
   void print_solve(const Node& n, int id, int index) {
-    const size_t size = std::stoul(n.name);
+    const SolveArgs layout(n);
+    const size_t size = layout.n;
     const std::string a = "system" + std::to_string(index), b = "solution" + std::to_string(index);
     auto entries = [&](size_t from, size_t count) {
       std::string text;
@@ -215,7 +210,7 @@ class BodyPrinter {
                              {"nn", std::to_string(size * size)},
                              {"a", a},
                              {"b", b},
-                             {"rhs", entries(size * size, size)}};
+                             {"rhs", entries(layout.rhs, size)}};
     auto general_solve = [&](bool declare) {
       out_.print("std::array<T, $nn$> $a$ = {\n", v);
       {
@@ -230,14 +225,14 @@ class BodyPrinter {
                  v);
     };
     names_[id] = b;
-    if (n.args.size() == size * (size + 1)) {
+    if (!layout.planned()) {
       general_solve(true);
       return;
     }
     out_.print("std::array<T, $n$> $b$ = {$x$};  // by the planned elimination\n",
-               {{"n", v.at("n")}, {"b", b}, {"x", entries(size * (size + 1), size)}});
+               {{"n", v.at("n")}, {"b", b}, {"x", entries(layout.planned_x, size)}});
     std::string checks;
-    for (size_t k = size * (size + 2); k < n.args.size(); ++k)
+    for (size_t k = layout.checks; k < layout.end; ++k)
       checks += (checks.empty() ? "" : " && ") + names_.at(n.args[k]);
     // MECHGEN_GENERAL_SOLVE (runtime/mechgen/linear_solve.hpp, 0 unless defined) forces the
     // general solve: for the test of this path, or for firmware that wants it always.
@@ -442,9 +437,8 @@ class ModelEmitter {
                {"per", iterates ? " per Newton iteration" : ""},
                {"ops", count_text(iterates ? step.count_depending_on("u") : total)}});
     if (iterates) {
-      OpCount once = step.count(), repeated = step.count_depending_on("u");
-      once.add -= repeated.add, once.mul -= repeated.mul, once.div -= repeated.div;
-      once.sqrt -= repeated.sqrt, once.trig -= repeated.trig, once.other -= repeated.other;
+      OpCount once = step.count();
+      once -= step.count_depending_on("u");
       if (once.total() > 0)
         out.print("// Before the iterations, once: $ops$.\n",
                   {{"ops", count_text(once)}});

@@ -193,11 +193,8 @@ Status evaluate_symbolic(const Model& model, const Kernel& kernel, const std::ve
     return straight_line(kernel, values, outputs);
   }
   GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
-  Kernel guess_kernel;
-  guess_kernel.bindings = kernel.newton->guess_bindings;
-  for (const ex& g : kernel.newton->initial_guess) guess_kernel.outputs.push_back({"", g, ""});
   std::vector<double> guess;
-  const Status s = straight_line(guess_kernel, values, guess);
+  const Status s = straight_line(initial_guess_kernel(kernel), values, guess);
   if (s != Status::ok) return s;
   if (!kernel.newton->guess_is_exact)
     return evaluate_symbolic_from(model, kernel, parameters, inputs, guess, outputs);

@@ -8,6 +8,13 @@ namespace mechgen {
 using GiNaC::ex;
 using GiNaC::matrix;
 
+bool symbol_free(const ex& e) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) return false;
+  for (size_t i = 0; i < e.nops(); ++i)
+    if (!symbol_free(e.op(i))) return false;
+  return true;
+}
+
 std::vector<ex> multiply(const matrix& A, const std::vector<ex>& v) {
   std::vector<ex> r(A.rows(), 0);
   for (unsigned i = 0; i < A.rows(); ++i)

@@ -11,6 +11,9 @@
 
 namespace mechgen {
 
+/// True when `e` holds no symbol: an exact constant such as sqrt(3)/6.
+bool symbol_free(const GiNaC::ex& e);
+
 std::vector<GiNaC::ex> multiply(const GiNaC::matrix& A, const std::vector<GiNaC::ex>& v);
 std::vector<GiNaC::ex> multiply_transposed(const GiNaC::matrix& A, const std::vector<GiNaC::ex>& v);
 std::vector<GiNaC::ex> negate(const std::vector<GiNaC::ex>& v);

@@ -22,13 +22,6 @@ using GiNaC::numeric;
 
 namespace {
 
-bool symbol_free(const ex& e) {
-  if (is_a<GiNaC::symbol>(e)) return false;
-  for (size_t i = 0; i < e.nops(); ++i)
-    if (!symbol_free(e.op(i))) return false;
-  return true;
-}
-
 /// A canonical spelling of an expression, independent of GiNaC's term order. GiNaC orders
 /// sums and products by hash values that depend on memory addresses (ASLR), so traversing
 /// its operands as stored would make the generated files differ from run to run.
@@ -663,7 +656,7 @@ OpCount Program::parameter_only_count() const {
   return count_where([&](int id) { return invariant[id] != 0; });
 }
 
-OpCount Program::count_depending_on(const std::string& array) const {
+std::vector<char> Program::depends_on(const std::string& array) const {
   std::vector<char> varies(nodes.size(), 0);
   for (int id : schedule()) {
     const Node& n = nodes[id];
@@ -671,6 +664,11 @@ OpCount Program::count_depending_on(const std::string& array) const {
     for (int a : n.args) v = v || varies[a];
     varies[id] = v;
   }
+  return varies;
+}
+
+OpCount Program::count_depending_on(const std::string& array) const {
+  const std::vector<char> varies = depends_on(array);
   return count_where([&](int id) { return varies[id] != 0; });
 }
 
@@ -697,8 +695,9 @@ OpCount Program::count_where(const std::function<bool(int)>& selected) const {
         break;
       case Node::Op::solve: {
         // a planned elimination is counted in its own nodes (the general solve is its fallback)
-        if (n.args.size() > static_cast<size_t>(std::stoi(n.name)) * (std::stoi(n.name) + 1)) break;
-        const int size = std::stoi(n.name);
+        const SolveArgs layout(n);
+        if (layout.planned()) break;
+        const int size = static_cast<int>(layout.n);
         c.add += solve_linear_additions(size);
         c.mul += solve_linear_multiplications(size);
         c.div += size;
@@ -721,17 +720,17 @@ std::vector<double> Program::evaluate(const std::vector<double>& leaf_values) co
     auto arg = [&](int k) { return v[n.args[k]]; };
     switch (n.op) {
       case Node::Op::solve: {
-        const size_t size = std::stoul(n.name);
+        const SolveArgs layout(n);
         std::vector<double> a, b;
-        for (size_t k = 0; k < size * size; ++k) a.push_back(arg(static_cast<int>(k)));
-        for (size_t k = 0; k < size; ++k) b.push_back(arg(static_cast<int>(size * size + k)));
+        for (size_t k = 0; k < layout.rhs; ++k) a.push_back(arg(static_cast<int>(k)));
+        for (size_t k = 0; k < layout.n; ++k) b.push_back(arg(static_cast<int>(layout.rhs + k)));
         // as the kernel does: the planned elimination when every pivot passes its check
-        bool planned = n.args.size() > size * (size + 1);
-        for (size_t k = size * (size + 2); k < n.args.size(); ++k) planned = planned && arg(static_cast<int>(k)) != 0;
+        bool planned = layout.planned();
+        for (size_t k = layout.checks; k < layout.end; ++k) planned = planned && arg(static_cast<int>(k)) != 0;
         if (planned) {
-          for (size_t k = 0; k < size; ++k) b[k] = arg(static_cast<int>(size * (size + 1) + k));
+          for (size_t k = 0; k < layout.n; ++k) b[k] = arg(static_cast<int>(layout.planned_x + k));
         } else if (!solve_numeric(a, b)) {
-          b.assign(size, NAN);
+          b.assign(layout.n, NAN);
         }
         solutions[id] = b;
         break;
@@ -824,9 +823,7 @@ CompiledKernel compile_kernel(const Model& model, const Kernel& kernel, bool par
   const std::vector<Leaf> with_unknowns = leaves_for(model, kernel, parameters_as_leaves, &u);
   c.step = optimise(kernel.step.front(), with_unknowns);
   c.body = optimise(kernel, with_unknowns);
-  Kernel guess{kernel.name + "_initial_guess", "", "", kernel.inputs, kernel.newton->guess_bindings, {}, {}, {}};
-  for (size_t i = 0; i < u.size(); ++i) guess.outputs.push_back({u[i].get_name(), kernel.newton->initial_guess[i], ""});
-  c.guess = optimise(guess, leaves_for(model, kernel, parameters_as_leaves, nullptr));
+  c.guess = optimise(initial_guess_kernel(kernel), leaves_for(model, kernel, parameters_as_leaves, nullptr));
   return c;
 }
 
@@ -895,10 +892,7 @@ OpCount count_unoptimised_call(const Kernel& kernel) {
   OpCount c = count_unoptimised(kernel);
   if (!kernel.newton) return c;
   if (!kernel.newton->guess_is_exact) return c += count_unoptimised(kernel.step.front());
-  Kernel guess;
-  guess.bindings = kernel.newton->guess_bindings;
-  for (const ex& g : kernel.newton->initial_guess) guess.outputs.push_back({"", g, ""});
-  return c += count_unoptimised(guess);
+  return c += count_unoptimised(initial_guess_kernel(kernel));
 }
 
 }  // namespace mechgen

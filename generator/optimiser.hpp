@@ -17,6 +17,7 @@
 
 #include <ginac/ginac.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -46,6 +47,15 @@ struct Node {
   std::uint64_t shape = 0;
 };
 
+/// Where the arguments of a solve node are: A row-major from 0, b from `rhs`, and for a planned
+/// solve its solution from `planned_x` and its pivot checks from `checks` to the end.
+struct SolveArgs {
+  explicit SolveArgs(const Node& solve)
+      : n(std::stoul(solve.name)), rhs(n * n), planned_x(n * (n + 1)), checks(n * (n + 2)), end(solve.args.size()) {}
+  bool planned() const { return end > planned_x; }
+  std::size_t n, rhs, planned_x, checks, end;
+};
+
 /// Operation counts of a Program, as printed in every generated file's header.
 struct OpCount {
   int add = 0;   ///< additions, subtractions and negations
@@ -57,6 +67,10 @@ struct OpCount {
   int total() const { return add + mul + div + sqrt + trig + other; }
   OpCount& operator+=(const OpCount& o) {
     add += o.add, mul += o.mul, div += o.div, sqrt += o.sqrt, trig += o.trig, other += o.other;
+    return *this;
+  }
+  OpCount& operator-=(const OpCount& o) {
+    add -= o.add, mul -= o.mul, div -= o.div, sqrt -= o.sqrt, trig -= o.trig, other -= o.other;
     return *this;
   }
 };
@@ -84,8 +98,10 @@ struct Program {
   /// The part of count() that depends on the parameters only (what --bake folds away, and
   /// what a hand-written kernel precomputes once).
   OpCount parameter_only_count() const;
-  /// The part of count() that depends on a leaf read from `array` (for the Newton step, "u":
-  /// what each iteration repeats; the rest is computed once before them).
+  /// Per node: whether it depends on a leaf read from `array` (for the Newton step, "u": what
+  /// each iteration repeats; the rest is computed once before them).
+  std::vector<char> depends_on(const std::string& array) const;
+  /// The part of count() over the nodes that depends_on(array).
   OpCount count_depending_on(const std::string& array) const;
   /// Evaluates the program in double (leaf values by slot), for tests of the optimiser.
   std::vector<double> evaluate(const std::vector<double>& leaf_values) const;

@@ -1,7 +1,8 @@
 #include "sparse_elimination.hpp"
 
+#include "linear_algebra.hpp"
+
 #include <cmath>
-#include <limits>
 #include <tuple>
 
 namespace mechgen {
@@ -9,8 +10,6 @@ namespace mechgen {
 using GiNaC::ex;
 
 namespace {
-
-bool is_constant(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(e)); }
 
 double value_of(const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); }
 
@@ -50,7 +49,7 @@ std::vector<std::pair<unsigned, unsigned>> plan_pivots(const GiNaC::matrix& A,
         }
         const bool acceptable = relative >= 0.5;
         const long fill = acceptable ? static_cast<long>(in_row[i] - 1) * (in_col[j] - 1) : 0;
-        const Rank rank{acceptable ? 0 : 1, fill, is_constant(A(i, j)) ? 0 : 1, -relative, j, i};
+        const Rank rank{acceptable ? 0 : 1, fill, symbol_free(A(i, j)) ? 0 : 1, -relative, j, i};
         if (!found || rank < best) best = rank, found = true;
       }
     if (!found) return {};  // structurally singular: leave it to the general solve
@@ -79,7 +78,7 @@ SparseElimination eliminate(const LinearSystem& system, const std::string& tag) 
   // Every entry that is not a constant becomes a symbol of its own: the expressions stay one
   // operation deep, and the optimiser sees each step once.
   auto fresh = [&](const ex& value, const std::string& name) -> ex {
-    if (value.is_zero() || is_constant(value) || GiNaC::is_a<GiNaC::symbol>(value)) return value;
+    if (symbol_free(value) || GiNaC::is_a<GiNaC::symbol>(value)) return value;
     const GiNaC::symbol s(tag + "_" + name);
     result.steps.push_back({s, value});
     return s;
@@ -101,11 +100,11 @@ SparseElimination eliminate(const LinearSystem& system, const std::string& tag) 
     PivotCheck check{pivot, {}};
     for (unsigned i = 0; i < n; ++i)
       if (!row_done[i] && !E[i][c].is_zero()) check.others.push_back(E[i][c]);
-    bool needed = !is_constant(pivot);
+    bool needed = !symbol_free(pivot);
     for (const ex& other : check.others)
-      needed = needed || !is_constant(other) || std::fabs(value_of(other)) > 10 * std::fabs(value_of(pivot));
+      needed = needed || !symbol_free(other) || std::fabs(value_of(other)) > 10 * std::fabs(value_of(pivot));
     if (needed) result.checks.push_back(check);
-    if (!is_constant(pivot)) result.pivots.push_back(pivot);
+    if (!symbol_free(pivot)) result.pivots.push_back(pivot);
     for (unsigned i = 0; i < n; ++i) {
       if (row_done[i] || E[i][c].is_zero()) continue;
       const std::string at = std::to_string(k) + "_" + std::to_string(i);
