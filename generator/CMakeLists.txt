@@ -6,6 +6,7 @@ add_library(mechgen_generator STATIC
   linear_algebra.cpp
   sparse_elimination.cpp
   optimiser.cpp
+  functions.cpp
   literals.cpp
   printer.cpp
   emitter.cpp

@@ -1,5 +1,6 @@
 #include "emitter.hpp"
 
+#include "functions.hpp"
 #include "literals.hpp"
 #include "printer.hpp"
 
@@ -254,11 +255,16 @@ class BodyPrinter {
           guarded_.insert(den).second)
         out_.print("if ($d$ == T(0)) return ::mechgen::Status::singular;\n", {{"d", names_.at(den)}});
     }
-    if (n.op == Node::Op::sqrt) {
+    // a root, and every function of the table whose domain is not all reals (acos, log, ...)
+    Domain domain = Domain::all;
+    if (n.op == Node::Op::sqrt) domain = Domain::non_negative;
+    if (n.op == Node::Op::function) domain = find_function(n.name)->domain;
+    if (domain != Domain::all) {
       const int arg = n.args[0];
-      if (guarded_.insert(-1 - arg).second)
-        out_.print("if (!($a$ >= T(0))) return ::mechgen::Status::outside_workspace;\n",
-                   {{"a", names_.at(arg)}});
+      Printer condition;
+      condition.print(std::string(domain_condition(domain)), {{"x", names_.at(arg)}});
+      if (domain_guarded_.insert({arg, domain}).second)
+        out_.print("if (!($c$)) return ::mechgen::Status::outside_workspace;\n", {{"c", condition.text()}});
     }
   }
 
@@ -285,8 +291,7 @@ class BodyPrinter {
       case Node::Op::neg: return "-" + arg(0);
       case Node::Op::sqrt: return "std::sqrt(" + arg(0) + ")";
       case Node::Op::function: {
-        std::string name = n.name == "abs" ? "fabs" : n.name;
-        std::string s = "std::" + name + "(";
+        std::string s = "std::" + std::string(find_function(n.name)->c_name) + "(";
         for (size_t k = 0; k < n.args.size(); ++k) s += (k ? ", " : "") + arg(k);
         return s + ")";
       }
@@ -302,7 +307,8 @@ class BodyPrinter {
   Printer& out_;
   const Program& program_;
   std::map<int, std::string> names_;
-  std::set<int> guarded_;
+  std::set<int> guarded_;                        ///< divisors checked already
+  std::set<std::pair<int, Domain>> domain_guarded_;  ///< arguments checked already
   std::vector<std::string> declared_arrays_;
   bool has_parameters_ = false;
   int constants_ = 0, temporaries_ = 0, systems_ = 0, checks_ = 0;  ///< for the names k0, t0, ...

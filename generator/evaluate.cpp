@@ -1,5 +1,6 @@
 #include "evaluate.hpp"
 
+#include "functions.hpp"
 #include "linear_algebra.hpp"
 
 #include <cmath>
@@ -86,22 +87,11 @@ class TreeEvaluator {
       return std::pow(base, x);
     }
     if (is_a<GiNaC::function>(e)) {
-      const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-      const double x = value(e.op(0));
-      if (name == "sin") return std::sin(x);
-      if (name == "cos") return std::cos(x);
-      if (name == "tan") return std::tan(x);
-      if (name == "exp") return std::exp(x);
-      if (name == "abs") return std::fabs(x);
-      if (name == "atan") return std::atan(x);
-      if (name == "atan2") return std::atan2(x, value(e.op(1)));
-      if (name == "asin" || name == "acos") {
-        if (x < -1 || x > 1) return fail(Status::outside_workspace);
-        return name == "asin" ? std::asin(x) : std::acos(x);
-      }
-      if (name == "log") {
-        if (x <= 0) return fail(Status::outside_workspace);
-        return std::log(x);
+      const FunctionInfo* f = find_function(GiNaC::ex_to<GiNaC::function>(e).get_name());
+      if (f && e.nops() == static_cast<size_t>(f->arity)) {
+        const double x = value(e.op(0));
+        if (!domain_holds(f->domain, x)) return fail(Status::outside_workspace);
+        return f->arity == 1 ? f->evaluate1(x) : f->evaluate2(x, value(e.op(1)));
       }
     }
     throw std::runtime_error("cannot evaluate a kernel expression numerically");

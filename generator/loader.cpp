@@ -1,5 +1,7 @@
 #include "loader.hpp"
 
+#include "functions.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -83,8 +85,7 @@ const std::set<std::string>& reserved_names() {
       "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto",
       "if", "inline", "int", "long", "namespace", "new", "delete", "register", "return", "short",
       "signed", "sizeof", "static", "struct", "switch", "template", "this", "typedef", "union",
-      "unsigned", "using", "void", "volatile", "while", "class", "private", "public", "std",
-      "sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "exp", "log", "abs", "pow"};
+      "unsigned", "using", "void", "volatile", "while", "class", "private", "public", "std"};
   return names;
 }
 
@@ -158,7 +159,7 @@ void Reader::declare(const YAML::Node& node, const std::string& name, const ex& 
   static const std::regex temporary(R"(^[tk][0-9]+$)");
   if (!std::regex_match(name, identifier))
     fail(node, "a name must be a C identifier (a letter, then letters, digits, _)", name);
-  if (reserved_names().count(name) || std::regex_match(name, temporary))
+  if (reserved_names().count(name) || find_function(name) || std::regex_match(name, temporary))
     fail(node, "this name is reserved in generated code", name);
   if (!names_.insert(name).second) fail(node, "duplicate name", name);
   symbols_[name] = value;

@@ -1,5 +1,6 @@
 #include "optimiser.hpp"
 
+#include "functions.hpp"
 #include "linear_algebra.hpp"
 #include "sparse_elimination.hpp"
 
@@ -474,9 +475,10 @@ class Builder {
 
   Ref build_function(const ex& e) {
     const std::string name = ex_to<GiNaC::function>(e).get_name();
-    static const std::set<std::string> known = {"sin",  "cos", "tan", "asin", "acos",
-                                                "atan", "atan2", "exp", "log", "abs"};
-    if (!known.count(name)) throw std::runtime_error("the emitter has no C function for '" + name + "'");
+    // the loader admits only the functions of the table; a derivation makes no others
+    const FunctionInfo* info = find_function(name);
+    if (!info || static_cast<int>(e.nops()) != info->arity)
+      throw std::logic_error("the function table has no '" + name + "' of " + std::to_string(e.nops()) + " arguments");
     Node n;
     n.op = Node::Op::function;
     n.name = name;
@@ -690,8 +692,11 @@ OpCount Program::count_where(const std::function<bool(int)>& selected) const {
       case Node::Op::neg: ++c.add; break;
       case Node::Op::sqrt: ++c.sqrt; break;
       case Node::Op::function:
-        if (n.name == "exp" || n.name == "log" || n.name == "pow" || n.name == "abs") ++c.other;
-        else ++c.trig;
+        switch (find_function(n.name)->cost) {
+          case CostClass::sqrt: ++c.sqrt; break;
+          case CostClass::trig: ++c.trig; break;
+          case CostClass::other: ++c.other; break;
+        }
         break;
       case Node::Op::solve: {
         // a planned elimination is counted in its own nodes (the general solve is its fallback)
@@ -761,18 +766,8 @@ std::vector<double> Program::evaluate(const std::vector<double>& leaf_values) co
       case Node::Op::neg: v[id] = -arg(0); break;
       case Node::Op::sqrt: v[id] = std::sqrt(arg(0)); break;
       case Node::Op::function: {
-        const std::string& f = n.name;
-        if (f == "sin") v[id] = std::sin(arg(0));
-        else if (f == "cos") v[id] = std::cos(arg(0));
-        else if (f == "tan") v[id] = std::tan(arg(0));
-        else if (f == "asin") v[id] = std::asin(arg(0));
-        else if (f == "acos") v[id] = std::acos(arg(0));
-        else if (f == "atan") v[id] = std::atan(arg(0));
-        else if (f == "atan2") v[id] = std::atan2(arg(0), arg(1));
-        else if (f == "exp") v[id] = std::exp(arg(0));
-        else if (f == "log") v[id] = std::log(arg(0));
-        else if (f == "abs") v[id] = std::fabs(arg(0));
-        else if (f == "pow") v[id] = std::pow(arg(0), arg(1));
+        const FunctionInfo& f = *find_function(n.name);
+        v[id] = f.arity == 1 ? f.evaluate1(arg(0)) : f.evaluate2(arg(0), arg(1));
         break;
       }
     }
