@@ -7,12 +7,20 @@ add_library(mechgen_generator STATIC
   sparse_elimination.cpp
   optimiser.cpp
   functions.cpp
+  hash.cpp
+  compile.cpp
+  program_printer.cpp
+  emit_common.cpp
+  emit_cpp.cpp
+  emit_c_abi.cpp
+  kernel_id.cpp
   literals.cpp
+  source_text.cpp
   printer.cpp
-  emitter.cpp
   evaluate.cpp
   sampling.cpp)
 target_include_directories(mechgen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mechgen_generator PRIVATE MECHGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mechgen_generator PUBLIC PkgConfig::GINAC yaml-cpp mechgen_runtime)
 
 # The committed kernels of every model in generated/ (their flat C ABI), compiled into

@@ -25,8 +25,9 @@ std::vector<ex> point_vector(const Model& model, const std::string& name) {
   return {p->x, p->y, p->z};
 }
 
-/// The closure rows of one constraint: |b − a|² − L² for a distance (the squared form of
-/// paper 001, eq. 2), the three components of b − a for a coincidence, or the raw equation.
+/// The closure rows of one constraint: |b − a|² − L² for a distance (the squared form, which
+/// makes λ a force per unit length of the rod), the three components of b − a for a
+/// coincidence, or the raw equation.
 std::vector<ex> closure_equations(const Model& model, const Constraint& c) {
   if (c.kind == Constraint::Kind::equation) return {c.expression};
   const std::vector<ex> a = point_vector(model, c.point_a), b = point_vector(model, c.point_b);
@@ -153,7 +154,7 @@ void derive_dynamics(Derivation& d) {
     }
     const std::vector<ex> b = point_vector(model, body.point_b);
     const std::vector<ex> vb = velocity(b);
-    if (body.kind == Body::Kind::lumped_link)  // paper 001, Fig. 2: half the mass at each end
+    if (body.kind == Body::Kind::lumped_link)  // lumped: half the mass at each end
       T = body.mass / 4 * (dot(va, va) + dot(vb, vb));
     else  // slender uniform rod: ∫ ½ |v_a + s (v_b − v_a)|² m ds over s ∈ [0, 1]
       T = body.mass / 6 * (dot(va, va) + dot(va, vb) + dot(vb, vb));

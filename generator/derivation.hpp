@@ -2,7 +2,7 @@
 // where it exists, the Lagrangian dynamics — and from them the list of kernels.
 //
 // Everything here is symbolic (GiNaC) and generic: nothing depends on which model it is.
-// The mathematics follows DESIGN.md ("The mathematics (shared by all models)").
+// The mathematics is written up in docs/architecture.md ("The mathematics").
 #pragma once
 
 #include "kernel.hpp"

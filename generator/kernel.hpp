@@ -2,6 +2,8 @@
 // bindings, named outputs — symbolic, before any code exists.
 #pragma once
 
+#include "kernel_id.hpp"
+
 #include <ginac/ginac.h>
 
 #include <memory>
@@ -18,9 +20,9 @@ struct Variable {
   std::string unit;
 };
 
-/// A square linear system A x = b too large to invert symbolically (DESIGN.md: nothing above
-/// 3×3): its entries are expressions, and the kernel solves it numerically (Gaussian
-/// elimination with partial pivoting, runtime/mechgen/linear_solve.hpp).
+/// A square linear system A x = b too large to invert symbolically (nothing above 3×3: the
+/// cofactor expressions swell): its entries are expressions, and the kernel solves it
+/// numerically, by the elimination planned for it (generator/sparse_elimination.hpp).
 struct LinearSystem {
   GiNaC::matrix A;
   std::vector<GiNaC::ex> b;
@@ -56,9 +58,11 @@ struct NewtonIteration {
 /// One emitted function. Straight-line kernels evaluate `bindings` then `outputs`;
 /// Newton kernels evaluate the `step` kernel (inputs + unknowns → Δu) until |Δu| ≤ tol.
 struct Kernel {
-  std::string name;      ///< e.g. "inverse_kinematics"
+  KernelId id = KernelId::closure;  ///< which kernel (its step and guess share the id)
+  std::string name;      ///< kernel_name(id), or "<name>_step" / "<name>_initial_guess"
   std::string summary;   ///< one sentence: the physics, for the doc comment
-  std::string equation;  ///< the equation implemented (paper and number, or the formula)
+  std::string equation;  ///< the equation implemented, as a formula
+  std::string cite;      ///< where the model file says it comes from (its `references`), or empty
   std::vector<Variable> inputs;
   std::vector<Binding> bindings;
   std::vector<Variable> outputs;
@@ -70,7 +74,7 @@ struct Kernel {
 /// guess_bindings, then one output per unknown (what the emitter compiles as
 /// <kernel>_initial_guess, and what the evaluators and the op counts run).
 inline Kernel initial_guess_kernel(const Kernel& k) {
-  Kernel guess{k.name + "_initial_guess", "", "", k.inputs, k.newton->guess_bindings, {}, {}, {}};
+  Kernel guess{k.id, k.name + "_initial_guess", "", "", "", k.inputs, k.newton->guess_bindings, {}, {}, {}};
   for (size_t i = 0; i < k.newton->unknowns.size(); ++i)
     guess.outputs.push_back({k.newton->unknowns[i].get_name(), k.newton->initial_guess[i], ""});
   return guess;

@@ -59,6 +59,17 @@ void matrix_outputs(Kernel& k, const std::string& name, const matrix& A, const e
                            scale * A(i, j), ""});
 }
 
+/// A kernel with its name and the model's citation for it (from its `references`).
+Kernel make_kernel(KernelId id, std::string summary, std::string equation, std::vector<Variable> inputs) {
+  Kernel k;
+  k.id = id;
+  k.name = std::string(kernel_name(id));
+  k.summary = std::move(summary);
+  k.equation = std::move(equation);
+  k.inputs = std::move(inputs);
+  return k;
+}
+
 /// The generic kernel builder: which coordinates are inputs, and what replaces the rest.
 class KernelBuilder {
  public:
@@ -94,9 +105,9 @@ class KernelBuilder {
   const std::vector<symbol>& q_ind() const { return d_.q_ind; }
 
   void closure() {
-    Kernel k{"closure", "The closure (loop) equations Γ(q), zero on every assembled pose.",
-             "Γ(q) = 0: |b − a|² − L² per distance (paper 001, eq. 2), b − a per coincidence",
-             inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
+    Kernel k = make_kernel(KernelId::closure, "The closure (loop) equations Γ(q), zero on every assembled pose.",
+             "Γ(q) = 0: |b − a|² − L² per distance, b − a per coincidence",
+             inputs(model_, {&d_.q_ind, &d_.q_dep}));
     for (size_t i = 0; i < d_.closure.size(); ++i)
       k.outputs.push_back({"Gamma" + std::to_string(i + 1), d_.closure[i], ""});
     d_.kernels.push_back(k);
@@ -104,12 +115,12 @@ class KernelBuilder {
 
   void jacobians() {
     const JacobianNaming& n = model_.jacobians;
-    Kernel k{"jacobians",
+    Kernel k = make_kernel(KernelId::jacobians,
              "The closure Jacobians " + n.dependent_name + " and " + n.actuated_name +
                  " (row-major) at a pose.",
              n.dependent_name + " = " + scaled(n.dependent_scale) + "∂Γ/∂q_dep, " + n.actuated_name +
-                 " = " + scaled(n.actuated_scale) + "∂Γ/∂q_ind (paper 001, eq. 3)",
-             inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
+                 " = " + scaled(n.actuated_scale) + "∂Γ/∂q_ind",
+             inputs(model_, {&d_.q_ind, &d_.q_dep}));
     matrix_outputs(k, n.dependent_name, d_.gamma_dep, n.dependent_scale);
     matrix_outputs(k, n.actuated_name, d_.gamma_ind, n.actuated_scale);
     d_.kernels.push_back(k);
@@ -118,11 +129,11 @@ class KernelBuilder {
   void singularity() {
     if (d_.q_dep.size() > 3) return;
     const JacobianNaming& n = model_.jacobians;
-    Kernel k{"singularity",
+    Kernel k = make_kernel(KernelId::singularity,
              "The singularity measures: det " + n.dependent_name + " vanishes where the direct "
                  "kinematics is singular, det " + n.actuated_name + " where the inverse is.",
              "det(" + n.dependent_name + "), det(" + n.actuated_name + ")",
-             inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
+             inputs(model_, {&d_.q_ind, &d_.q_dep}));
     const ex sd = n.dependent_scale, si = n.actuated_scale;
     matrix dep = d_.gamma_dep.mul_scalar(sd), ind = d_.gamma_ind.mul_scalar(si);
     k.outputs.push_back({"det_" + n.dependent_name, small_determinant(dep), ""});
@@ -131,10 +142,10 @@ class KernelBuilder {
   }
 
   void inverse_kinematics() {
-    Kernel k{"inverse_kinematics",
+    Kernel k = make_kernel(KernelId::inverse_kinematics,
              "The actuated coordinates that place the dependent (task) coordinates, closed form.",
-             "each Γ_i quadratic in one actuated coordinate, the model's branch (paper 001, eq. 6)",
-             inputs(model_, {&d_.q_dep}), {}, {}, {}, {}};
+             "each Γ_i quadratic in one actuated coordinate, the model's branch",
+             inputs(model_, {&d_.q_dep}));
     add_outputs(model_, k, d_.q_ind, d_.inverse_kinematics);
     d_.kernels.push_back(k);
   }
@@ -153,8 +164,9 @@ class KernelBuilder {
     newton.tolerance_float = s.tolerance_float;
     if (s.closed_form_branch != 0) closed_form(newton);
     k.newton = newton;
-    Kernel step{k.name + "_step", "One Newton step Δq_dep = Γ_dep⁻¹ Γ on the closure.",
-                "Γ_dep Δ = Γ", inputs(model_, {&d_.q_ind, &d_.q_dep}), {}, {}, {}, {}};
+    Kernel step = make_kernel(k.id, "One Newton step Δq_dep = Γ_dep⁻¹ Γ on the closure.", "Γ_dep Δ = Γ",
+                              inputs(model_, {&d_.q_ind, &d_.q_dep}));
+    step.name = k.name + "_step";
     std::vector<symbol> delta;
     for (const symbol& u : d_.q_dep) delta.push_back(symbol("delta_" + u.get_name()));
     add_outputs(model_, step, delta, solve_small(step, d_.gamma_dep, d_.closure, "dep"));
@@ -236,9 +248,9 @@ class KernelBuilder {
   }
 
   void forward_kinematics() {
-    Kernel k{"forward_kinematics", "",
-             "Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2)",
-             inputs(model_, {&d_.q_ind}), {}, {}, {}, {}};
+    Kernel k = make_kernel(KernelId::forward_kinematics, "",
+             "Γ(q_ind, q_dep) = 0 solved for q_dep",
+             inputs(model_, {&d_.q_ind}));
     make_newton(k);
     k.summary = k.newton->guess_is_exact
                     ? "The dependent (task) coordinates for given actuated coordinates."
@@ -248,7 +260,7 @@ class KernelBuilder {
     d_.kernels.push_back(k);
   }
 
-  /// q̇_ind from Γ_ind q̇_ind = −Γ_dep q̇_dep (paper 001, eq. 7), bound into k.
+  /// q̇_ind from Γ_ind q̇_ind = −Γ_dep q̇_dep (the closure differentiated once), bound into k.
   void bind_inverse_rates(Kernel& k) {
     bind_all(k, d_.q_ind_d,
          solve_small(k, gamma_ind(), negate(multiply(gamma_dep(), {d_.q_dep_d.begin(), d_.q_dep_d.end()})), "ind"));
@@ -257,13 +269,13 @@ class KernelBuilder {
     bind_all(k, d_.q_dep_d,
          solve_small(k, d_.gamma_dep, negate(multiply(d_.gamma_ind, {d_.q_ind_d.begin(), d_.q_ind_d.end()})), "dep"));
   }
-  /// q̈_ind from Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8).
+  /// q̈_ind from Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (the closure differentiated twice).
   std::vector<ex> inverse_accelerations(Kernel& k) {
     const std::vector<ex> rhs =
         subtract(negate(multiply(gamma_dep(), {d_.q_dep_dd.begin(), d_.q_dep_dd.end()})), gamma2());
     return solve_small(k, gamma_ind(), rhs, "ind");
   }
-  /// q̈_dep from Γ_dep q̈_dep = −Γ_ind q̈_ind − γ (paper 001, eq. 5).
+  /// q̈_dep from Γ_dep q̈_dep = −Γ_ind q̈_ind − γ.
   std::vector<ex> forward_accelerations(Kernel& k) {
     const std::vector<ex> rhs =
         subtract(negate(multiply(d_.gamma_ind, {d_.q_ind_dd.begin(), d_.q_ind_dd.end()})), d_.gamma2);
@@ -271,38 +283,38 @@ class KernelBuilder {
   }
 
   void inverse_velocity() {
-    Kernel k{"inverse_velocity", "The actuated rates that produce given task rates at a pose.",
-             "Γ_ind q̇_ind = −Γ_dep q̇_dep (paper 001, eq. 7)",
-             join(task_pose(), inputs(model_, {&d_.q_dep_d})), {}, {}, {}, {}};
+    Kernel k = make_kernel(KernelId::inverse_velocity, "The actuated rates that produce given task rates at a pose.",
+             "Γ_ind q̇_ind = −Γ_dep q̇_dep",
+             join(task_pose(), inputs(model_, {&d_.q_dep_d})));
     bind_inverse_rates(k);
     add_outputs(model_, k, d_.q_ind_d, {d_.q_ind_d.begin(), d_.q_ind_d.end()});
     d_.kernels.push_back(k);
   }
 
   void forward_velocity() {
-    Kernel k{"forward_velocity", "The task rates that given actuated rates produce at a pose.",
-             "Γ_dep q̇_dep = −Γ_ind q̇_ind (paper 001, eq. 4)",
-             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d}), {}, {}, {}, {}};
+    Kernel k = make_kernel(KernelId::forward_velocity, "The task rates that given actuated rates produce at a pose.",
+             "Γ_dep q̇_dep = −Γ_ind q̇_ind",
+             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d}));
     bind_forward_rates(k);
     add_outputs(model_, k, d_.q_dep_d, {d_.q_dep_d.begin(), d_.q_dep_d.end()});
     d_.kernels.push_back(k);
   }
 
   void inverse_acceleration() {
-    Kernel k{"inverse_acceleration",
+    Kernel k = make_kernel(KernelId::inverse_acceleration,
              "The actuated accelerations that produce given task accelerations at a pose and rate.",
-             "Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8)",
-             join(task_pose(), inputs(model_, {&d_.q_dep_d, &d_.q_dep_dd})), {}, {}, {}, {}};
+             "Γ_ind q̈_ind = −Γ_dep q̈_dep − γ",
+             join(task_pose(), inputs(model_, {&d_.q_dep_d, &d_.q_dep_dd})));
     bind_inverse_rates(k);
     add_outputs(model_, k, d_.q_ind_dd, inverse_accelerations(k));
     d_.kernels.push_back(k);
   }
 
   void forward_acceleration() {
-    Kernel k{"forward_acceleration",
+    Kernel k = make_kernel(KernelId::forward_acceleration,
              "The task accelerations that given actuated rates and accelerations produce at a pose.",
-             "Γ_dep q̈_dep = −Γ_ind q̈_ind − γ (paper 001, eq. 5)",
-             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_ind_dd}), {}, {}, {}, {}};
+             "Γ_dep q̈_dep = −Γ_ind q̈_ind − γ",
+             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_ind_dd}));
     bind_forward_rates(k);
     add_outputs(model_, k, d_.q_dep_dd, forward_accelerations(k));
     d_.kernels.push_back(k);
@@ -326,7 +338,7 @@ class KernelBuilder {
   GiNaC::exmap ik_;
 };
 
-/// The inverse dynamics by partition (DESIGN.md): the dependent rows of
+/// The inverse dynamics by partition (docs/architecture.md, "The mathematics"): the dependent rows of
 /// E = M q̈ + h + ∂U/∂q = Γ_qᵀ λ + S Q give Γ_depᵀ λ = E_dep, the actuated rows
 /// Q = E_ind − Γ_indᵀ λ. `E`, Γ_ind and Γ_dep as the kernel sees them (IK substituted or not).
 void KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind,
@@ -345,7 +357,7 @@ void KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, const matrix
   std::vector<ex> lambda_total;
   std::vector<Variable> shares;
   if (split && !groups.empty()) {
-    // Q and λ are linear in E: the groups' shares, which sum to the total (paper 002, §3.3)
+    // Q and λ are linear in E: the groups' shares, which sum to the total
     Q.assign(n, 0);
     lambda_total.assign(m, 0);
     for (size_t g = 0; g < groups.size(); ++g) {
@@ -375,29 +387,28 @@ std::vector<ex> KernelBuilder::task_forces() const { return substituted(d_.gener
 void KernelBuilder::dynamics() {
   const std::string partition = "Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ";
   {
-    Kernel k{"inverse_dynamics",
+    Kernel k = make_kernel(KernelId::inverse_dynamics,
              "The actuator forces Q and the multipliers λ along a consistent motion (full state).",
-             partition + " (paper 001, eqs. 9–12)",
-             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d, &d_.q_ind_dd, &d_.q_dep_dd}),
-             {}, {}, {}, {}};
+             partition,
+             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d, &d_.q_ind_dd, &d_.q_dep_dd}));
     add_forces(k, d_.generalized_forces, d_.gamma_ind, d_.gamma_dep, true);
     d_.kernels.push_back(k);
   }
   if (explicit_ik_ && square_) {
-    Kernel k{"inverse_dynamics_task",
+    Kernel k = make_kernel(KernelId::inverse_dynamics_task,
              "The actuator forces Q and the multipliers λ for a task motion, fused with the inverse "
              "kinematics, velocity and acceleration maps.",
-             partition + " with q, q̇, q̈ from the task motion (paper 001, eqs. 6–8 and 13–14)",
-             inputs(model_, {&d_.q_dep, &d_.q_dep_d, &d_.q_dep_dd}), {}, {}, {}, {}};
+             partition + " with q, q̇, q̈ from the task motion",
+             inputs(model_, {&d_.q_dep, &d_.q_dep_d, &d_.q_dep_dd}));
     bind_inverse_rates(k);
     bind_all(k, d_.q_ind_dd, inverse_accelerations(k));
     add_forces(k, task_forces(), gamma_ind(), gamma_dep(), true);
     d_.kernels.push_back(k);
   }
   {
-    Kernel k{"inverse_dynamics_joint", "",
+    Kernel k = make_kernel(KernelId::inverse_dynamics_joint, "",
              partition + " with q_dep, q̇_dep, q̈_dep from the joint motion",
-             inputs(model_, {&d_.q_ind, &d_.q_ind_d, &d_.q_ind_dd}), {}, {}, {}, {}};
+             inputs(model_, {&d_.q_ind, &d_.q_ind_d, &d_.q_ind_dd}));
     make_newton(k);
     k.summary = std::string("The actuator forces Q and the multipliers λ for a joint motion, through the direct "
                             "kinematics (") +
@@ -409,9 +420,9 @@ void KernelBuilder::dynamics() {
     d_.kernels.push_back(k);
   }
   {
-    Kernel k{"static_forces", "The actuator forces that hold the mechanism at rest at a pose.",
-             "Q at q̇ = q̈ = 0: the gradient of U along the motion (paper 001, eq. 15)",
-             task_pose(), {}, {}, {}, {}};
+    Kernel k = make_kernel(KernelId::static_forces, "The actuator forces that hold the mechanism at rest at a pose.",
+             "Q at q̇ = q̈ = 0: the gradient of U along the motion",
+             task_pose());
     GiNaC::exmap rest;
     for (const auto* list : {&d_.q_ind_d, &d_.q_dep_d, &d_.q_ind_dd, &d_.q_dep_dd})
       for (const symbol& s : *list) rest[s] = 0;
@@ -421,18 +432,16 @@ void KernelBuilder::dynamics() {
     d_.kernels.push_back(k);
   }
   {
-    Kernel k{"energy", "The kinetic and potential energy of the mechanism in a state.",
-             "T = ½ Σ m v² (+ link terms), U = −Σ m g·p", inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d}),
-             {}, {}, {}, {}};
+    Kernel k = make_kernel(KernelId::energy, "The kinetic and potential energy of the mechanism in a state.",
+             "T = ½ Σ m v² (+ link terms), U = −Σ m g·p", inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d}));
     k.outputs.push_back({"T", d_.kinetic_energy, "J"});
     k.outputs.push_back({"U", d_.potential_energy, "J"});
     d_.kernels.push_back(k);
   }
   {
-    Kernel k{"power", "The mechanical power the actuators deliver along a consistent motion.",
-             "P = Qᵀ q̇_ind (paper 001, eq. 20)",
-             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d, &d_.q_ind_dd, &d_.q_dep_dd}),
-             {}, {}, {}, {}};
+    Kernel k = make_kernel(KernelId::power, "The mechanical power the actuators deliver along a consistent motion.",
+             "P = Qᵀ q̇_ind",
+             inputs(model_, {&d_.q_ind, &d_.q_dep, &d_.q_ind_d, &d_.q_dep_d, &d_.q_ind_dd, &d_.q_dep_dd}));
     add_forces(k, d_.generalized_forces, d_.gamma_ind, d_.gamma_dep, false);
     ex P = 0;
     for (size_t i = 0; i < d_.q_ind.size(); ++i) P += k.outputs[i].value * d_.q_ind_d[i];
@@ -449,9 +458,9 @@ void KernelBuilder::rod_tension() {
   for (size_t i = 0; i < model_.constraints.size(); ++i)
     if (model_.constraints[i].kind == Constraint::Kind::distance) rods.push_back(i);
   if (rods.empty() || !(explicit_ik_ && square_)) return;
-  Kernel k{"rod_tension", "The axial force in every rod (distance constraint) along a task motion, positive in tension.",
-           "tension_i = −2 L_i λ_i (paper 001, eq. 13)",
-           inputs(model_, {&d_.q_dep, &d_.q_dep_d, &d_.q_dep_dd}), {}, {}, {}, {}};
+  Kernel k = make_kernel(KernelId::rod_tension, "The axial force in every rod (distance constraint) along a task motion, positive in tension.",
+           "tension_i = −2 L_i λ_i",
+           inputs(model_, {&d_.q_dep, &d_.q_dep_d, &d_.q_dep_dd}));
   bind_inverse_rates(k);
   bind_all(k, d_.q_ind_dd, inverse_accelerations(k));
   add_forces(k, task_forces(), gamma_ind(), gamma_dep(), true);
@@ -468,6 +477,10 @@ void KernelBuilder::rod_tension() {
 
 void build_kernels(Derivation& d) {
   KernelBuilder(d).build();
+  for (Kernel& k : d.kernels) {
+    const auto cite = d.model->references.kernels.find(k.id);
+    if (cite != d.model->references.kernels.end()) k.cite = cite->second;
+  }
   probe_linear_systems(d);
 }
 

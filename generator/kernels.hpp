@@ -1,4 +1,4 @@
-// The list of kernels every model gets (DESIGN.md, "Kernel names"), built from a Derivation.
+// The list of kernels every model gets (docs/architecture.md, "Kernels"), built from a Derivation.
 #pragma once
 
 #include "derivation.hpp"

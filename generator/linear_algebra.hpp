@@ -1,5 +1,5 @@
 // Small symbolic linear algebra for the derivation: products, and the solution of systems
-// of at most 3×3 by one determinant (DESIGN.md: no symbolic inverse of larger matrices).
+// of at most 3×3 by one determinant (no symbolic inverse of larger matrices: the expressions swell).
 #pragma once
 
 #include "kernel.hpp"

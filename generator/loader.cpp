@@ -138,6 +138,7 @@ class Reader {
   void read_points(const YAML::Node& map, Model& model);
   void read_constraints(const YAML::Node& list, Model& model);
   void read_bodies(const YAML::Node& list, Model& model);
+  void read_references(const YAML::Node& map, Model& model);
 
   std::string path_, text_;
   GiNaC::symtab symbols_;
@@ -422,6 +423,20 @@ void Reader::read_bodies(const YAML::Node& list, Model& model) {
   }
 }
 
+void Reader::read_references(const YAML::Node& map, Model& model) {
+  check_keys(map, {"source", "kernels"}, "'references'");
+  if (map["source"]) model.references.source = scalar(map["source"], "references source");
+  if (const YAML::Node kernels = map["kernels"]) {
+    if (!kernels.IsMap()) fail(kernels, "references kernels is a mapping: {kernel: citation, ...}");
+    for (const auto& entry : kernels) {
+      const std::string name = entry.first.Scalar();
+      const std::optional<KernelId> id = kernel_id(name);
+      if (!id) fail(entry.first, "references names an unknown kernel", name);
+      model.references.kernels[*id] = scalar(entry.second, "citation of " + name);
+    }
+  }
+}
+
 Model Reader::read() {
   YAML::Node root;
   try {
@@ -434,7 +449,7 @@ Model Reader::read() {
   check_keys(root,
              {"name", "description", "parameters", "coordinates", "definitions", "frames", "points",
               "constraints", "link_model", "bodies", "gravity", "jacobians", "inverse_kinematics",
-              "forward_kinematics"},
+              "forward_kinematics", "references"},
              "the model");
   symbols_["pi"] = GiNaC::Pi;
 
@@ -446,6 +461,7 @@ Model Reader::read() {
   if (!std::regex_match(model.name, identifier))
     fail(root["name"], "a model name is lower-case letters, digits and _", model.name);
   if (root["description"]) model.description = scalar(root["description"], "description");
+  if (root["references"]) read_references(root["references"], model);
 
   read_parameters(required(root, "parameters", "the model"), model);
   const YAML::Node coordinates = required(root, "coordinates", "the model");

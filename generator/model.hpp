@@ -5,6 +5,8 @@
 // turns it into kernels. Expressions are GiNaC expressions over the model's symbols.
 #pragma once
 
+#include "kernel_id.hpp"
+
 #include <ginac/ginac.h>
 
 #include <map>
@@ -63,7 +65,7 @@ struct Point {
 /// A geometric constraint; the derivation turns each into one closure equation Γ_i = 0.
 struct Constraint {
   enum class Kind {
-    distance,    ///< |b − a|² − length² = 0 (the squared form of paper 001, eq. 2)
+    distance,    ///< |b − a|² − length² = 0 (the squared form)
     coincident,  ///< b − a = 0: three equations (a spherical joint)
     equation,    ///< a raw scalar expression = 0 (the escape hatch)
   };
@@ -78,7 +80,7 @@ struct Constraint {
 struct Body {
   enum class Kind {
     point_mass,     ///< mass m at point_a
-    lumped_link,    ///< half the mass at each end (paper 001, Fig. 2)
+    lumped_link,    ///< half the mass at each end
     uniform_link,   ///< slender uniform rod: T = m/6 (v_a² + v_a·v_b + v_b²)
     rigid,          ///< a rigid body attached to a frame: ½ m v_G² + ½ ω_bᵀ I ω_b
   };
@@ -93,7 +95,7 @@ struct Body {
   SourceLocation where;
 };
 
-/// Names and scales of the two closure Jacobians (paper 001 calls ½Γ_dep J_x, −½Γ_ind J_q).
+/// Names and scales of the two closure Jacobians (e.g. a paper's J_x = ½Γ_dep, J_q = −½Γ_ind).
 struct JacobianNaming {
   std::string dependent_name = "Gamma_dep";
   GiNaC::ex dependent_scale = 1;
@@ -114,6 +116,13 @@ struct ForwardKinematicsSettings {
   SourceLocation closed_form_where;
 };
 
+/// Where a model comes from (the model file's `references`), printed in the generated files:
+/// the source as a whole, and per kernel where its equations are in that source.
+struct References {
+  std::string source;
+  std::map<KernelId, std::string> kernels;
+};
+
 /// A mechanism as the model file describes it.
 struct Model {
   std::string name;
@@ -129,6 +138,7 @@ struct Model {
   std::vector<Body> bodies;
   std::optional<std::vector<GiNaC::ex>> gravity;  ///< a vector of parameter expressions
   JacobianNaming jacobians;
+  References references;
   ForwardKinematicsSettings forward_kinematics;
   /// Inverse-kinematics branch per actuated coordinate: +1 the larger root, −1 the smaller.
   std::map<std::string, int> inverse_kinematics_branch;

@@ -1,6 +1,7 @@
 #include "optimiser.hpp"
 
 #include "functions.hpp"
+#include "hash.hpp"
 #include "linear_algebra.hpp"
 #include "sparse_elimination.hpp"
 
@@ -149,11 +150,7 @@ class Builder {
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
   }
-  static std::uint64_t text_hash(const std::string& text) {
-    std::uint64_t h = 1469598103934665603ULL;
-    for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-    return h;
-  }
+  static std::uint64_t text_hash(const std::string& text) { return fnv1a64(text); }
   std::uint64_t shape_of(const Node& n) const {
     std::uint64_t h = mix(static_cast<std::uint64_t>(n.op) + 1, text_hash(n.name));
     for (size_t k = 0; k < n.args.size(); ++k)

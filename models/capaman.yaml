@@ -2,11 +2,16 @@
 # Cassino Parallel Manipulator" (paper 002). Three articulated parallelograms at δ_k = 0°,
 # 120°, 240° around the base; each coupler carries a vertical rod CB whose ball joint slides
 # freely along the leg's radial axis X_k (the passive prismatic joint SJ, coordinate s_k) and
-# holds the movable platform. Geometry reconstructed from eqs. 1 and 7 (DESIGN.md); data of §4
+# holds the movable platform. Geometry reconstructed from eqs. 1 and 7 (docs/capaman.md); data of §4
 # in SI units. The platform's inertia is not in the paper: a thin uniform disc of radius r_p is
 # assumed (I_xx = I_yy = m r_p²/4, I_zz = m r_p²/2).
 name: capaman
 description: Cassino Parallel Manipulator, paper 002 (Carvalho & Ceccarelli); platform inertia assumed a disc.
+references:   # printed in the generated headers
+  source: "paper 002: Carvalho & Ceccarelli, The Inverse Dynamics of Cassino Parallel Manipulator"
+  kernels:
+    forward_kinematics: the closure of paper 002, eq. 1, solved by Newton
+    inverse_dynamics_joint: paper 002, eqs. 3–11, derived again by Lagrange with multipliers, see docs/capaman.md
 
 parameters:
   - {name: b,    value: 0.080,   unit: m,      doc: crank and follower length b_k}

@@ -6,6 +6,22 @@
 # paper gives none. SI units throughout.
 name: prismatic_delta
 description: Linear delta (delta 3D printer), paper 001 (Colombo & Lentini).
+references:   # printed in the generated headers: where each kernel's equations are in the paper
+  source: "paper 001: Colombo & Lentini, Prismatic Delta Robot: A Lagrangian Approach"
+  kernels:
+    closure: paper 001, eq. 2
+    jacobians: paper 001, eq. 3
+    inverse_kinematics: paper 001, eq. 6
+    forward_kinematics: paper 001, eq. 2
+    inverse_velocity: paper 001, eq. 7
+    forward_velocity: paper 001, eq. 4
+    inverse_acceleration: paper 001, eq. 8, its sign of w corrected
+    forward_acceleration: paper 001, eq. 5
+    inverse_dynamics: paper 001, eqs. 9–12
+    inverse_dynamics_task: paper 001, eqs. 6–8 and 13–14
+    static_forces: paper 001, eq. 15
+    power: paper 001, eq. 20
+    rod_tension: paper 001, eq. 13
 
 parameters:
   - {name: s_B,    value: 0.218, unit: m,     doc: side of the base triangle B1 B2 B3}

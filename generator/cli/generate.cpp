@@ -31,6 +31,7 @@ int generate(const std::vector<std::string>& args) {
   std::vector<std::string> models;
   std::string output = "generated";
   EmitOptions options;
+  CompileOptions compile_options;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -38,7 +39,7 @@ int generate(const std::vector<std::string>& args) {
       return args[++i];
     };
     if (a == "-o" || a == "--output") output = value();
-    else if (a == "--bake") options.bake_parameters = true;
+    else if (a == "--bake") compile_options.bake_parameters = true;
     else if (a == "--c-prefix") options.c_prefix = value();
     else if (a == "--namespace") options.cpp_namespace = value();
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
@@ -58,7 +59,7 @@ int generate(const std::vector<std::string>& args) {
   for (const std::string& path : models) {
     const Model model = load_model(path);
     const Derivation derivation = derive(model);
-    rendered.emplace_back(model.name, emit(derivation, options));
+    rendered.emplace_back(model.name, emit(compile(derivation, compile_options), options));
   }
   for (const auto& [name, files] : rendered) {
     const std::filesystem::path folder = std::filesystem::path(output) / name;
