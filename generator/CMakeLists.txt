@@ -34,5 +34,5 @@ add_library(mechgen_kernels STATIC ${MECHGEN_GENERATED_SOURCES} ${PROJECT_SOURCE
 target_include_directories(mechgen_kernels PUBLIC ${PROJECT_SOURCE_DIR}/generated ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mechgen_kernels PUBLIC mechgen_runtime)
 
-add_executable(mechgen cli/main.cpp cli/generate.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp)
+add_executable(mechgen cli/main.cpp cli/generate.cpp cli/output_directory.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp)
 target_link_libraries(mechgen PRIVATE mechgen_generator mechgen_kernels)

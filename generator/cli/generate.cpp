@@ -1,31 +1,16 @@
-// mechgen generate: every file is rendered in memory first, then written to a temporary
-// file and renamed, so that an error never leaves a half-written kernel behind.
+// mechgen generate: every model is loaded, derived and rendered in memory first, so that a
+// broken model writes nothing; then each model's folder is replaced as a whole
+// (output_directory.cpp), so that a kill or a full disk never leaves it half old, half new.
 #include "../emitter.hpp"
 #include "../loader.hpp"
 #include "cli.hpp"
+#include "output_directory.hpp"
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <regex>
 
 namespace mechgen::cli {
-
-namespace {
-
-void write_atomically(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) throw std::runtime_error("cannot write " + temporary.string());
-    file << content;
-    if (!file.flush()) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::filesystem::rename(temporary, path);
-}
-
-}  // namespace
 
 int generate(const std::vector<std::string>& args) {
   std::vector<std::string> models;
@@ -62,9 +47,14 @@ int generate(const std::vector<std::string>& args) {
   }
   for (const auto& [name, files] : rendered) {
     const std::filesystem::path folder = std::filesystem::path(output) / name;
-    std::filesystem::create_directories(folder);
-    for (const GeneratedFile& file : files) write_atomically(folder / file.name, file.content);
-    std::cout << "mechgen: wrote " << files.size() << " files to " << folder.string() << '\n';
+    const Replacement done = replace_directory(folder, files);
+    if (done.up_to_date) {
+      std::cout << "mechgen: " << folder.string() << " is up to date (" << files.size() << " files)\n";
+      continue;
+    }
+    std::cout << "mechgen: wrote " << files.size() << " files to " << folder.string();
+    if (done.unchanged > 0) std::cout << " (" << done.unchanged << " unchanged, kept)";
+    std::cout << '\n';
   }
   return success;
 }

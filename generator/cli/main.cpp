@@ -4,6 +4,7 @@
 #include "cli.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -14,7 +15,8 @@ Turns a mechanism description (a YAML model file) into verified C++ kernels.
 
 commands:
   generate MODEL... [-o DIR] [--bake] [--c-prefix P] [--namespace NS]
-      derive and emit every kernel of each model into DIR/<model>/ (default DIR: generated)
+      derive and emit every kernel of each model into DIR/<model>/ (default DIR: generated);
+      the folder is replaced as a whole, and files that did not change keep their timestamps
   check MODEL... [--samples N] [--seed S]
       load and derive; print dimensions, kernels and operation counts; evaluate the
       optimised kernels against the symbolic expressions at N random states (default 200)
@@ -29,7 +31,8 @@ commands:
   help                  this text
   version               the generator's and GiNaC's versions
 
-exit status: 0 ok, 1 a check failed or a kernel returned a status, 2 usage, 3 bad model file
+exit status: 0 ok, 1 a check failed or a kernel returned a status, 2 usage, 3 bad model file,
+  4 an I/O error (a file or folder that cannot be written)
 )";
 
 }  // namespace
@@ -66,6 +69,13 @@ int main(int argc, char** argv) {
   } catch (const mechgen::ModelError& error) {
     std::cerr << error.formatted() << '\n';
     return mechgen::cli::bad_model;
+  } catch (const mechgen::cli::IoError& error) {
+    std::cerr << "mechgen: error: " << error.what() << '\n';
+    return mechgen::cli::io_error;
+  } catch (const std::filesystem::filesystem_error& error) {
+    // any other filesystem failure is not the model file's fault either
+    std::cerr << "mechgen: error: " << error.what() << '\n';
+    return mechgen::cli::io_error;
   } catch (const std::exception& error) {
     std::cerr << "mechgen: error: " << error.what() << '\n';
     return mechgen::cli::bad_model;
