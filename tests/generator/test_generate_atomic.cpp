@@ -22,6 +22,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using Listing = std::map<std::string, std::string>;  ///< relative path → content
 
 const std::string capaman = "models/capaman.yaml";  // the slowest model: the longest window to kill
 
@@ -73,13 +74,24 @@ Result mechgen(const std::vector<std::string>& args, const fs::path& scratch, co
 }
 
 /// Every entry below `folder` (relative path → content; folders as "<folder>").
-std::map<std::string, std::string> listing(const fs::path& folder) {
-  std::map<std::string, std::string> entries;
+Listing listing(const fs::path& folder) {
+  Listing entries;
   for (const auto& entry : fs::recursive_directory_iterator(folder)) {
     const std::string name = fs::relative(entry.path(), folder).string();
     entries[name] = entry.is_directory() ? "<folder>" : text_of(entry.path());
   }
   return entries;
+}
+
+/// The names that differ between two listings ("" if none): short messages, not whole files.
+std::string differences(const Listing& found, const Listing& wanted) {
+  std::string names;
+  for (const auto& [name, content] : found)
+    if (wanted.count(name) == 0) names += " extra:" + name;
+    else if (wanted.at(name) != content) names += " differs:" + name;
+  for (const auto& [name, content] : wanted)
+    if (found.count(name) == 0) names += " missing:" + name;
+  return names;
 }
 
 /// The names in `parent` that look like staging folders of `model`.
@@ -123,17 +135,19 @@ class GenerateAtomic : public ::testing::Test {
   /// makes it the new one and leaves no staging folder. Returns whether it was the new one.
   bool expect_one_generation_then_recover(const std::string& when) {
     const auto found = listing(out() / "capaman");
-    EXPECT_TRUE(found == old_generation || found == new_generation) << "a mixed folder after a kill " << when;
+    EXPECT_TRUE(found == old_generation || found == new_generation)
+        << "a mixed folder after a kill " << when << "; vs the old generation:" << differences(found, old_generation)
+        << "; vs the new one:" << differences(found, new_generation);
     const Result again = mechgen(new_run(), scratch);
     EXPECT_EQ(again.exit_code, 0) << when << ": " << again.output;
-    EXPECT_EQ(listing(out() / "capaman"), new_generation) << when;
+    EXPECT_EQ(differences(listing(out() / "capaman"), new_generation), "") << when;
     EXPECT_EQ(staging_folders(out(), "capaman"), std::vector<std::string>{}) << when;
     return found == new_generation;
   }
 
   fs::path scratch;
   std::chrono::steady_clock::duration run_time{};
-  std::map<std::string, std::string> old_generation, new_generation;
+  Listing old_generation, new_generation;
 };
 
 TEST_F(GenerateAtomic, KilledAtTwentyMomentsTheFolderIsTheOldOrTheNewGeneration) {
@@ -186,7 +200,7 @@ TEST_F(GenerateAtomic, AnUnwritableOutputExits4AndLeavesThePreviousGenerationAlo
   EXPECT_EQ(failed.exit_code, 4) << failed.output;
   EXPECT_NE(failed.output.find("mechgen: error: cannot write " + out().string() + "/.capaman.staging."), std::string::npos)
       << failed.output;
-  EXPECT_EQ(listing(out() / "capaman"), old_generation);
+  EXPECT_EQ(differences(listing(out() / "capaman"), old_generation), "");
   EXPECT_EQ(staging_folders(out(), "capaman"), std::vector<std::string>{});
 }
 
@@ -194,7 +208,7 @@ TEST_F(GenerateAtomic, ABrokenModelAmongSeveralLeavesThePreviousGenerationAlone)
   put_old_generation();
   const Result r = mechgen({"generate", capaman, "tests/models/broken/duplicate_name.yaml", "-o", out().string()}, scratch);
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_EQ(listing(out()), listing(scratch / "old"));
+  EXPECT_EQ(differences(listing(out()), listing(scratch / "old")), "");
 }
 
 TEST_F(GenerateAtomic, UnchangedFilesKeepTheirTimestamps) {
@@ -225,13 +239,13 @@ TEST_F(GenerateAtomic, UnchangedFilesKeepTheirTimestamps) {
   const Result one = mechgen(new_run(), scratch);
   ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_NE(one.output.find("(13 unchanged, kept)"), std::string::npos) << one.output;
-  EXPECT_EQ(listing(folder), new_generation);
+  EXPECT_EQ(differences(listing(folder), new_generation), "");
   for (const auto& [name, content] : new_generation) EXPECT_EQ(kept(name), name != "energy.hpp") << name;
 
   // Another option changes every file: all are rewritten.
   backdate();
   ASSERT_EQ(mechgen({"generate", capaman, "--bake", "-o", out().string()}, scratch).exit_code, 0);
-  EXPECT_EQ(listing(folder), old_generation);
+  EXPECT_EQ(differences(listing(folder), old_generation), "");
   for (const auto& [name, content] : old_generation) EXPECT_FALSE(kept(name)) << name;
 }
 
