@@ -59,6 +59,7 @@ TEST(Cli, HelpAndUsage) {
   const Result help = mechgen("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("usage: mechgen"), std::string::npos);
+  EXPECT_NE(help.out.find("3 bad model file,\n  4 an I/O error"), std::string::npos) << help.out;
   for (const char* command : {"generate", "check", "eval", "sample"}) {
     const Result sub = mechgen(std::string(command) + " --help");
     EXPECT_EQ(sub.exit_code, 0) << command;
