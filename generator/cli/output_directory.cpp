@@ -136,7 +136,11 @@ fs::path swap_in(const fs::path& staging, const fs::path& folder, bool folder_ex
   // run removes before generating again.
   const fs::path old = staging.string() + ".old";
   if (std::rename(folder.c_str(), old.c_str()) != 0) fail(folder, errno);
-  if (std::rename(staging.c_str(), folder.c_str()) != 0) fail(folder, errno);
+  if (std::rename(staging.c_str(), folder.c_str()) != 0) {
+    const int error = errno;
+    std::rename(old.c_str(), folder.c_str());  // put the previous generation back
+    fail(folder, error);
+  }
   return old;
 }
 
@@ -181,7 +185,13 @@ Replacement replace_directory(const fs::path& requested, const std::vector<Gener
     fs::remove_all(staging, ec);  // the previous generation is untouched; leave no half of a new one
     throw;
   }
-  const fs::path old = swap_in(staging, folder, exists);
+  fs::path old;
+  try {
+    old = swap_in(staging, folder, exists);
+  } catch (const IoError&) {
+    fs::remove_all(staging, ec);  // not swapped: the previous generation is still in place
+    throw;
+  }
   sync_directory(parent);
   pause_at("swapped");
   if (!old.empty()) {
