@@ -4,6 +4,7 @@ add_library(mechgen_generator STATIC
   derivation.cpp
   kernels.cpp
   linear_algebra.cpp
+  plan.cpp
   sparse_elimination.cpp
   optimiser.cpp
   functions.cpp

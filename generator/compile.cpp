@@ -1,5 +1,7 @@
 #include "compile.hpp"
 
+#include <stdexcept>
+
 namespace mechgen {
 
 using GiNaC::ex;
@@ -34,6 +36,7 @@ Kernel baked(const Kernel& k, const Model& model) {
 }  // namespace
 
 CompiledModel compile(const Derivation& derivation, const CompileOptions& options) {
+  if (!derivation.planned) throw std::logic_error("compile() needs a planned derivation: plan(derive(model))");
   CompiledModel result;
   result.model = derivation.model;
   result.baked = options.bake_parameters;

@@ -36,6 +36,7 @@ struct Derivation {
   std::vector<std::vector<GiNaC::ex>> group_forces;
 
   std::vector<Kernel> kernels;
+  bool planned = false;  ///< the plan stage has chosen every linear system's pivots
 };
 
 /// Derives every quantity and kernel of the model. Throws std::runtime_error with the

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mechgen {
@@ -27,9 +28,11 @@ struct LinearSystem {
   GiNaC::matrix A;
   std::vector<GiNaC::ex> b;
   std::vector<GiNaC::symbol> x;  ///< the unknowns, bound for later bindings and outputs
-  /// A (row-major) at a few consistent states of the model, from which the pivots of its
-  /// elimination are chosen (generator/sparse_elimination.hpp); empty: by structure alone.
+  /// Filled by the plan stage (generator/plan.hpp): A (row-major) at a few consistent states
+  /// of the model (empty: none assembled, pivots by structure alone), and the pivots of its
+  /// elimination as (row, column) in order (generator/sparse_elimination.hpp).
   std::vector<std::vector<double>> probes;
+  std::vector<std::pair<unsigned, unsigned>> pivot_order;
 };
 
 /// An intermediate quantity computed once and then used by later bindings and outputs

@@ -1,7 +1,6 @@
 #include "kernels.hpp"
 
 #include "linear_algebra.hpp"
-#include "sampling.hpp"
 
 #include <sstream>
 
@@ -481,7 +480,6 @@ void build_kernels(Derivation& d) {
     const auto cite = d.model->references.kernels.find(k.id);
     if (cite != d.model->references.kernels.end()) k.cite = cite->second;
   }
-  probe_linear_systems(d);
 }
 
 }  // namespace mechgen

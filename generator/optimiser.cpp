@@ -740,7 +740,7 @@ std::vector<double> Program::evaluate(const std::vector<double>& leaf_values) co
       case Node::Op::solution: v[id] = solutions.at(n.args[0]).at(std::stoul(n.name)); break;
       case Node::Op::check: {
         bool ok = arg(0) != 0;
-        for (size_t k = 1; k < n.args.size(); ++k) ok = ok && std::fabs(arg(k)) <= 10 * std::fabs(arg(0));
+        for (size_t k = 1; k < n.args.size(); ++k) ok = ok && std::fabs(arg(k)) <= pivot_growth_limit * std::fabs(arg(0));
         v[id] = ok ? 1 : 0;
         break;
       }

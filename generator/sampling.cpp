@@ -68,40 +68,4 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
   return true;
 }
 
-void probe_linear_systems(Derivation& d, int states) {
-  const std::vector<double> parameters = default_parameters(*d.model);
-  std::mt19937_64 rng(1);
-  GiNaC::exmap base;
-  for (size_t i = 0; i < parameters.size(); ++i) base[d.model->parameters[i].symbol] = parameters[i];
-  const std::vector<GiNaC::symbol> q = all_coordinates(d);
-  std::vector<GiNaC::exmap> at;
-  for (int attempt = 0; attempt < 20 * states && static_cast<int>(at.size()) < states; ++attempt) {
-    State s;
-    if (!sample_state(d, parameters, rng, s)) continue;
-    GiNaC::exmap values = base;
-    for (size_t i = 0; i < q.size(); ++i) values[q[i]] = s.q[i];
-    at.push_back(values);
-  }
-  auto probe = [&](Kernel& k) {
-    for (Binding& b : k.bindings) {
-      if (!b.system) continue;
-      LinearSystem& system = *b.system;
-      system.probes.clear();
-      for (const GiNaC::exmap& values : at) {
-        std::vector<double> a;
-        for (unsigned i = 0; i < system.A.rows(); ++i)
-          for (unsigned j = 0; j < system.A.cols(); ++j) {
-            const GiNaC::ex v = GiNaC::evalf(system.A(i, j).subs(values));
-            a.push_back(GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN);
-          }
-        system.probes.push_back(a);
-      }
-    }
-  };
-  for (Kernel& k : d.kernels) {
-    probe(k);
-    for (Kernel& step : k.step) probe(step);
-  }
-}
-
 }  // namespace mechgen

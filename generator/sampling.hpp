@@ -28,10 +28,4 @@ std::vector<double> kernel_inputs(const Derivation& d, const Kernel& kernel, con
 
 const Kernel* find_kernel(const Derivation& d, const std::string& name);
 
-/// Fills the probes of every linear system of every kernel (LinearSystem::probes): A at
-/// `states` consistent states drawn with a fixed seed and the default parameters, so that the
-/// generated code is the same in every run. Leaves them empty when no state assembles (the
-/// pivots are then chosen by structure alone, and checked at run time all the same).
-void probe_linear_systems(Derivation& d, int states = 3);
-
 }  // namespace mechgen

@@ -2,6 +2,8 @@
 
 #include "linear_algebra.hpp"
 
+#include <mechgen/linear_solve.hpp>
+
 #include <cmath>
 #include <tuple>
 
@@ -73,7 +75,7 @@ std::vector<std::pair<unsigned, unsigned>> plan_pivots(const GiNaC::matrix& A,
 SparseElimination eliminate(const LinearSystem& system, const std::string& tag) {
   const unsigned n = system.A.rows();
   SparseElimination result;
-  const std::vector<std::pair<unsigned, unsigned>> plan = plan_pivots(system.A, system.probes);
+  const std::vector<std::pair<unsigned, unsigned>>& plan = system.pivot_order;
   if (plan.size() != n) return result;
   // Every entry that is not a constant becomes a symbol of its own: the expressions stay one
   // operation deep, and the optimiser sees each step once.
@@ -102,7 +104,7 @@ SparseElimination eliminate(const LinearSystem& system, const std::string& tag) 
       if (!row_done[i] && !E[i][c].is_zero()) check.others.push_back(E[i][c]);
     bool needed = !symbol_free(pivot);
     for (const ex& other : check.others)
-      needed = needed || !symbol_free(other) || std::fabs(value_of(other)) > 10 * std::fabs(value_of(pivot));
+      needed = needed || !symbol_free(other) || std::fabs(value_of(other)) > pivot_growth_limit * std::fabs(value_of(pivot));
     if (needed) result.checks.push_back(check);
     if (!symbol_free(pivot)) result.pivots.push_back(pivot);
     for (unsigned i = 0; i < n; ++i) {

@@ -16,7 +16,8 @@
 
 namespace mechgen {
 
-/// A run-time check: |other| ≤ 10 |pivot| for every other, and pivot ≠ 0.
+/// A run-time check (mechgen::pivot_acceptable): |other| ≤ pivot_growth_limit · |pivot| for
+/// every other, and pivot ≠ 0.
 struct PivotCheck {
   GiNaC::ex pivot;
   std::vector<GiNaC::ex> others;
@@ -36,7 +37,8 @@ struct SparseElimination {
 std::vector<std::pair<unsigned, unsigned>> plan_pivots(const GiNaC::matrix& A,
                                                        const std::vector<std::vector<double>>& probes);
 
-/// The elimination of `system` with the planned pivots; `tag` names the fresh symbols.
+/// The elimination of `system` with its planned pivots (pivot_order; none: an empty result,
+/// the general solve); `tag` names the fresh symbols.
 SparseElimination eliminate(const LinearSystem& system, const std::string& tag);
 
 }  // namespace mechgen

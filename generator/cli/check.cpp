@@ -3,6 +3,7 @@
 #include "../emitter.hpp"
 #include "../evaluate.hpp"
 #include "../loader.hpp"
+#include "../plan.hpp"
 #include "../optimiser.hpp"
 #include "../sampling.hpp"
 #include "cli.hpp"
@@ -82,7 +83,7 @@ int check(const std::vector<std::string>& args) {
   bool all_good = true;
   for (const std::string& path : models) {
     const Model model = load_model(path);
-    const Derivation d = derive(model);
+    const Derivation d = plan(derive(model));
     const std::vector<double> parameters = default_parameters(model);
     const std::string hash = content_hash(model.file_content);
     const mechgen_model_info* builtin = builtin_model(model.name);

@@ -3,6 +3,7 @@
 // (output_directory.cpp), so that a kill or a full disk never leaves it half old, half new.
 #include "../emitter.hpp"
 #include "../loader.hpp"
+#include "../plan.hpp"
 #include "cli.hpp"
 #include "output_directory.hpp"
 
@@ -43,7 +44,7 @@ int generate(const std::vector<std::string>& args) {
   std::vector<std::pair<std::string, std::vector<GeneratedFile>>> rendered;
   for (const std::string& path : models) {
     const Model model = load_model(path);
-    const Derivation derivation = derive(model);
+    const Derivation derivation = plan(derive(model));
     rendered.emplace_back(model.name, emit(compile(derivation, compile_options), options));
   }
   for (const auto& [name, files] : rendered) {

@@ -64,15 +64,20 @@ inline Status solve_linear(std::array<T, N * N>& a, std::array<T, N>& b) noexcep
   return Status::ok;
 }
 
-/// The run-time check of a pivot chosen at generation time (threshold partial pivoting, as
-/// sparse LU codes do it with a threshold of 0.1): the pivot is not zero and no other entry of
-/// its column is more than 10 times larger. When it fails, the kernel solves by solve_linear.
+/// How much larger than a planned pivot another entry of its column may be (threshold partial
+/// pivoting, as sparse LU codes do it with a threshold of 1/10). The generator's planner and
+/// its evaluator use the same constant.
+inline constexpr int pivot_growth_limit = 10;
+
+/// The run-time check of a pivot chosen at generation time: the pivot is not zero and no other
+/// entry of its column is more than pivot_growth_limit times larger. When it fails, the kernel
+/// solves by solve_linear.
 template <typename T, typename... Others>
 inline bool pivot_acceptable(T pivot, Others... others) noexcept {
   if constexpr (sizeof...(Others) == 0) {
     return pivot != T(0);
   } else {
-    const T bound = T(10) * std::fabs(pivot);
+    const T bound = T(pivot_growth_limit) * std::fabs(pivot);
     return pivot != T(0) && ((std::fabs(others) <= bound) && ...);
   }
 }

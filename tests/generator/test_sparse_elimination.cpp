@@ -46,6 +46,7 @@ struct Fixture {
     s.b = b();
     for (int i = 0; i < 4; ++i) s.x.push_back(symbol("u" + std::to_string(i)));
     s.probes = {numeric_matrix(probe_x, probe_y)};
+    s.pivot_order = mechgen::plan_pivots(s.A, s.probes);  // what the plan stage does
     return s;
   }
 
