@@ -20,6 +20,17 @@ const Kernel* find_kernel(const Derivation& d, const std::string& name) {
   return nullptr;
 }
 
+namespace {
+
+/// The kernel sampling needs, or a clear error (a derivation without it cannot sample states).
+const Kernel& required_kernel(const Derivation& d, const std::string& name) {
+  if (const Kernel* k = find_kernel(d, name)) return *k;
+  throw std::runtime_error("sampling states of " + (d.model ? d.model->name : std::string("the model")) +
+                           " needs its " + name + " kernel, which the derivation does not have");
+}
+
+}  // namespace
+
 std::vector<double> kernel_inputs(const Derivation& d, const Kernel& kernel, const State& state) {
   const std::vector<GiNaC::symbol> q = all_coordinates(d);
   std::vector<double> inputs;
@@ -48,18 +59,18 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
     rates[i] = unit(rng);
     accelerations[i] = unit(rng);
   }
-  const Kernel* fk = find_kernel(d, "forward_kinematics");
-  const Kernel* fv = find_kernel(d, "forward_velocity");
-  const Kernel* fa = find_kernel(d, "forward_acceleration");
+  const Kernel& fk = required_kernel(d, "forward_kinematics");
+  const Kernel& fv = required_kernel(d, "forward_velocity");
+  const Kernel& fa = required_kernel(d, "forward_acceleration");
   std::vector<double> dependent, dependent_rates, dependent_accelerations;
-  if (evaluate_symbolic(model, *fk, parameters, actuated, dependent) != Status::ok) return false;
+  if (evaluate_symbolic(model, fk, parameters, actuated, dependent) != Status::ok) return false;
   std::vector<double> pose = actuated;
   pose.insert(pose.end(), dependent.begin(), dependent.end());
   std::vector<double> in = pose;
   in.insert(in.end(), rates.begin(), rates.end());
-  if (evaluate_symbolic(model, *fv, parameters, in, dependent_rates) != Status::ok) return false;
+  if (evaluate_symbolic(model, fv, parameters, in, dependent_rates) != Status::ok) return false;
   in.insert(in.end(), accelerations.begin(), accelerations.end());
-  if (evaluate_symbolic(model, *fa, parameters, in, dependent_accelerations) != Status::ok) return false;
+  if (evaluate_symbolic(model, fa, parameters, in, dependent_accelerations) != Status::ok) return false;
   state.q = pose;
   state.q_d = rates;
   state.q_d.insert(state.q_d.end(), dependent_rates.begin(), dependent_rates.end());
