@@ -15,10 +15,11 @@ add_library(mechgen_generator STATIC
 target_include_directories(mechgen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mechgen_generator PUBLIC PkgConfig::GINAC yaml-cpp mechgen_runtime)
 
-# The committed kernels of every model in generated/ (their flat C ABI), compiled into
-# mechgen so that `mechgen eval` runs them. The list is whatever folders generated/ holds.
-file(GLOB MECHGEN_GENERATED_SOURCES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/generated/*/mechgen_*.cpp)
+# The committed kernels: one folder per model in MECHGEN_GENERATED_DIR (generated/ unless
+# told otherwise; a build with an empty folder proves the generator needs none of it).
+set(MECHGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated CACHE PATH
+    "The folder of committed generated kernels (one subfolder per model)")
+file(GLOB MECHGEN_GENERATED_SOURCES CONFIGURE_DEPENDS ${MECHGEN_GENERATED_DIR}/*/mechgen_*.cpp)
 set(MECHGEN_BUILTIN_LIST "#define MECHGEN_BUILTIN_MODELS(X)")
 set(MECHGEN_MODELS "")
 foreach(source ${MECHGEN_GENERATED_SOURCES})
@@ -28,12 +29,35 @@ foreach(source ${MECHGEN_GENERATED_SOURCES})
   list(APPEND MECHGEN_MODELS ${model})
 endforeach()
 set(MECHGEN_MODELS ${MECHGEN_MODELS} PARENT_SCOPE)
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_list.inc
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/linked_models.inc
      CONTENT "${MECHGEN_BUILTIN_LIST}\n")
 
-add_library(mechgen_kernels STATIC ${MECHGEN_GENERATED_SOURCES} ${PROJECT_SOURCE_DIR}/generator/cli/builtin.cpp)
-target_include_directories(mechgen_kernels PUBLIC ${PROJECT_SOURCE_DIR}/generated ${CMAKE_CURRENT_BINARY_DIR})
+# Every model's kernels as one static library, for the tests and benchmarks that call them
+# directly (mechgen_kernels; cli::builtin_models() lists them). mechgen does not link it.
+add_library(mechgen_kernels STATIC ${MECHGEN_GENERATED_SOURCES} cli/linked_models.cpp)
+target_include_directories(mechgen_kernels PUBLIC ${MECHGEN_GENERATED_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mechgen_kernels PUBLIC mechgen_runtime)
 
-add_executable(mechgen cli/main.cpp cli/generate.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp)
-target_link_libraries(mechgen PRIVATE mechgen_generator mechgen_kernels)
+# ... and each model's kernels as a shared library, lib<prefix>_<model>.so, in one folder,
+# which `mechgen eval` and `mechgen check` load at run time (generator/cli/kernel_library.cpp).
+# Besides generated/, the variants the reproduce programs generate for themselves
+# (reproduce/generated/). Target mechgen_shared_kernels builds them all.
+set(MECHGEN_KERNEL_DIR ${CMAKE_BINARY_DIR}/kernels)
+set(MECHGEN_KERNEL_DIR ${MECHGEN_KERNEL_DIR} PARENT_SCOPE)
+file(GLOB MECHGEN_VARIANT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reproduce/generated/*/mechgen_*.cpp)
+add_custom_target(mechgen_shared_kernels)
+foreach(source ${MECHGEN_GENERATED_SOURCES} ${MECHGEN_VARIANT_SOURCES})
+  get_filename_component(folder ${source} DIRECTORY)
+  get_filename_component(model ${folder} NAME)
+  add_library(mechgen_${model}_shared SHARED ${source})
+  set_target_properties(mechgen_${model}_shared PROPERTIES OUTPUT_NAME mechgen_${model}
+                        LIBRARY_OUTPUT_DIRECTORY ${MECHGEN_KERNEL_DIR})
+  target_link_libraries(mechgen_${model}_shared PRIVATE mechgen_runtime)
+  add_dependencies(mechgen_shared_kernels mechgen_${model}_shared)
+endforeach()
+
+# The command: the generator and a loader of those libraries, no generated code.
+add_executable(mechgen cli/main.cpp cli/generate.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp
+                       cli/kernel_library.cpp)
+target_link_libraries(mechgen PRIVATE mechgen_generator ${CMAKE_DL_LIBS})
+target_compile_definitions(mechgen PRIVATE MECHGEN_DEFAULT_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")

@@ -40,7 +40,8 @@ target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechg
 mechgen_test(test_cli generator/test_cli.cpp)
 target_link_libraries(test_cli PRIVATE mechgen_generator)
 target_compile_definitions(test_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
-add_dependencies(test_cli mechgen)
+# mechgen runs the kernels through their shared libraries (build/kernels/libmechgen_<model>.so)
+add_dependencies(test_cli mechgen mechgen_shared_kernels)
 add_test(NAME regeneration_is_byte_identical
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/regenerated -P ${CMAKE_CURRENT_SOURCE_DIR}/regeneration.cmake)

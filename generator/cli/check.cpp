@@ -1,5 +1,5 @@
 // mechgen check: what was derived, what it costs, and whether the optimised programs (and
-// the compiled kernels, when built in) agree with the symbolic expressions.
+// the compiled kernels, when their shared library is found) agree with the symbolic expressions.
 #include "../emitter.hpp"
 #include "../evaluate.hpp"
 #include "../loader.hpp"
@@ -65,6 +65,7 @@ std::string ops(const OpCount& c) {
 
 int check(const std::vector<std::string>& args) {
   std::vector<std::string> models;
+  std::string kernels_dir;
   int samples = 200;
   unsigned long long seed = 1;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -73,6 +74,7 @@ int check(const std::vector<std::string>& args) {
       return args[++i];
     };
     if (args[i] == "--samples") samples = std::atoi(value().c_str());
+    else if (args[i] == "--kernels") kernels_dir = value();
     else if (args[i] == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
     else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
     else models.push_back(args[i]);
@@ -85,8 +87,7 @@ int check(const std::vector<std::string>& args) {
     const Derivation d = derive(model);
     const std::vector<double> parameters = default_parameters(model);
     const std::string hash = content_hash(model.file_content);
-    const mechgen_model_info* builtin = builtin_model(model.name);
-    const bool compiled = builtin && hash == builtin->model_hash;
+    const CompiledModel library = find_compiled_model(model, kernels_dir);
     std::printf("%s  (%s, FNV-1a %s)\n", model.name.c_str(), path.c_str(), hash.c_str());
     std::printf("  %zu parameters, %zu actuated and %zu dependent coordinates, %zu constraints (%zu closure "
                 "equations), %zu bodies\n",
@@ -95,10 +96,12 @@ int check(const std::vector<std::string>& args) {
     std::printf("  inverse kinematics: %s\n",
                 d.inverse_kinematics.empty() ? ("by Newton only (" + d.inverse_kinematics_note + ")").c_str()
                                              : "explicit (closed form)");
-    std::printf("  compiled kernels: %s\n",
-                compiled ? "built in, same model file: checked too"
-                         : builtin ? "built in from another version of the file: not checked (regenerate and rebuild)"
-                                   : "none built in");
+    if (library.info)
+      std::printf("  compiled kernels: %s, same model file: checked too\n", library.library.c_str());
+    else if (!library.library.empty())
+      std::printf("  compiled kernels: %s: not checked (regenerate and rebuild)\n", library.why_not.c_str());
+    else
+      std::printf("  compiled kernels: none: %s\n", library.why_not.c_str());
     std::mt19937_64 rng(seed);
     std::vector<State> states;
     int attempts = 0;
@@ -116,10 +119,7 @@ int check(const std::vector<std::string>& args) {
       const OpCount after = programs.count();
       double worst_program = 0, worst_compiled = 0;
       int mismatched_status = 0;
-      const mechgen_kernel_info* info = nullptr;
-      if (compiled)
-        for (int i = 0; i < builtin->n_kernels; ++i)
-          if (k.name == builtin->kernels[i].name) info = &builtin->kernels[i];
+      const mechgen_kernel_info* info = compiled_kernel(library, k);
       std::mt19937_64 noise(seed + 1);
       std::uniform_real_distribution<double> offset(-1e-3, 1e-3);
       for (const State& s : states) {

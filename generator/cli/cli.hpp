@@ -28,6 +28,31 @@ int sample(const std::vector<std::string>& args);
 const mechgen_model_info* builtin_model(const std::string& name);
 std::vector<const mechgen_model_info*> builtin_models();
 
+/// A model's compiled kernels as `mechgen eval` and `mechgen check` find them: the shared
+/// library lib<prefix>_<model>.so (its C ABI and its <prefix>_<model>_model table), loaded at
+/// run time from the first directory of kernel_search_path() that holds it.
+struct CompiledModel {
+  const mechgen_model_info* info = nullptr;  ///< the table, when built from this very model file
+  std::string library;                       ///< the library found; empty when there is none
+  std::string why_not;                       ///< when info is null: why, in a sentence
+};
+
+/// The directories searched, in order: `--kernels DIR` (when given), the entries of
+/// $MECHGEN_KERNEL_PATH (colon-separated), then the build's kernel directory and
+/// <executable's directory>/../kernels (both skipped when $MECHGEN_NO_DEFAULT_KERNELS is set
+/// to anything but empty or 0).
+std::vector<std::string> kernel_search_path(const std::string& kernels_option);
+
+/// Finds, loads and checks the library of `model` (non-null pointers, counts ≥ 0, its model
+/// name and, when its model_hash is the file's, its parameters); throws std::runtime_error
+/// naming the file for a library that cannot be loaded or whose table is malformed.
+CompiledModel find_compiled_model(const Model& model, const std::string& kernels_option,
+                                  const std::string& c_prefix = "mechgen");
+
+/// The compiled kernel named like `kernel`, or null when the library has none; throws
+/// std::runtime_error when its inputs or outputs are not the derived kernel's (names, order).
+const mechgen_kernel_info* compiled_kernel(const CompiledModel& compiled, const Kernel& kernel);
+
 /// `--set NAME=VALUE` pairs applied to the model's defaults (declaration order).
 std::vector<double> parameters_with(const Model& model, const std::vector<std::string>& assignments);
 

@@ -48,9 +48,13 @@ std::vector<double> parameters_with(const Model& model, const std::vector<std::s
 
 int eval(const std::vector<std::string>& args) {
   std::vector<std::string> positional, assignments;
+  std::string kernels_dir;
   bool symbolic = false;
   for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--set") {
+    if (args[i] == "--kernels") {
+      if (i + 1 >= args.size()) throw UsageError("--kernels needs a directory");
+      kernels_dir = args[++i];
+    } else if (args[i] == "--set") {
       if (i + 1 >= args.size()) throw UsageError("--set needs NAME=VALUE");
       assignments.push_back(args[++i]);
     } else if (args[i].rfind("--set=", 0) == 0) {
@@ -74,17 +78,17 @@ int eval(const std::vector<std::string>& args) {
   }
   const std::vector<double> parameters = parameters_with(model, assignments);
 
+  // The model's shared library when it was built from this very file; GiNaC numerics otherwise.
   const mechgen_kernel_info* compiled = nullptr;
   if (!symbolic) {
-    if (const mechgen_model_info* builtin = builtin_model(model.name)) {
-      if (content_hash(model.file_content) == builtin->model_hash) {
-        for (int k = 0; k < builtin->n_kernels; ++k)
-          if (positional[1] == builtin->kernels[k].name) compiled = &builtin->kernels[k];
-      } else {
-        std::cerr << "mechgen: note: " << positional[0]
-                  << " differs from the built-in kernels; evaluating with GiNaC numerics\n";
-      }
-    }
+    const CompiledModel library = find_compiled_model(model, kernels_dir);
+    compiled = compiled_kernel(library, *kernel);
+    if (!library.info)
+      std::cerr << "mechgen: note: " << positional[0] << ": " << library.why_not
+                << "; evaluating with GiNaC numerics\n";
+    else if (!compiled)
+      std::cerr << "mechgen: note: " << library.library << " has no kernel " << kernel->name
+                << "; evaluating with GiNaC numerics\n";
   }
 
   std::string line;

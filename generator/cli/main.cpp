@@ -15,14 +15,18 @@ Turns a mechanism description (a YAML model file) into verified C++ kernels.
 commands:
   generate MODEL... [-o DIR] [--bake] [--c-prefix P] [--namespace NS]
       derive and emit every kernel of each model into DIR/<model>/ (default DIR: generated)
-  check MODEL... [--samples N] [--seed S]
+  check MODEL... [--samples N] [--seed S] [--kernels DIR]
       load and derive; print dimensions, kernels and operation counts; evaluate the
-      optimised kernels against the symbolic expressions at N random states (default 200)
-  eval MODEL KERNEL [--set NAME=VALUE]... [--symbolic]
+      optimised kernels (and the compiled ones, when found) against the symbolic
+      expressions at N random states (default 200)
+  eval MODEL KERNEL [--set NAME=VALUE]... [--symbolic] [--kernels DIR]
       read CSV with a header from stdin (columns named after the kernel's inputs), write
-      CSV to stdout: the outputs (%.17g) and a final status column. Built-in models run
-      the compiled kernels; other model files (or --symbolic) evaluate the symbolic
-      expressions numerically.
+      CSV to stdout: the outputs (%.17g) and a final status column. A model whose shared
+      library libmechgen_<model>.so was built from this very file runs its compiled
+      kernels; other model files (or --symbolic) evaluate the symbolic expressions
+      numerically. The library is looked for in --kernels DIR, then $MECHGEN_KERNEL_PATH
+      (colon-separated), then the build's kernel folder ($MECHGEN_NO_DEFAULT_KERNELS=1
+      skips that one).
   sample MODEL [--kernel KERNEL] [--count N] [--seed S] [--set NAME=VALUE]...
       seeded random consistent states as CSV: the kernel's inputs, or every coordinate,
       rate and acceleration (test vectors for firmware and for eval)

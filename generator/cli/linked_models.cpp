@@ -1,10 +1,11 @@
-// The models compiled into the executable: the list comes from the build (CMake writes
-// builtin_list.inc from the folders in generated/), so nothing here names a model.
+// The models linked into a program with the static mechgen_kernels library (the tests and
+// benchmarks that call the kernels directly): the list comes from the build (CMake writes
+// linked_models.inc from the folders in generated/), so nothing here names a model. The
+// mechgen command does not use this: it loads each model's shared library at run time
+// (kernel_library.cpp).
 #include "cli.hpp"
 
-#include <cstring>
-
-#include "builtin_list.inc"  // MECHGEN_BUILTIN_MODELS(X): X(model) for every generated model
+#include "linked_models.inc"  // MECHGEN_BUILTIN_MODELS(X): X(model) for every generated model
 
 #define MECHGEN_DECLARE(model) extern "C" const mechgen_model_info mechgen_##model##_model;
 MECHGEN_BUILTIN_MODELS(MECHGEN_DECLARE)
