@@ -1,9 +1,19 @@
-# The papers' results, reproduced with the emitted kernels (one program per model).
-if(TARGET mechgen_kernels AND EXISTS ${PROJECT_SOURCE_DIR}/generated/prismatic_delta)
-  add_executable(reproduce_prismatic_delta prismatic_delta.cpp)
-  target_link_libraries(reproduce_prismatic_delta PRIVATE mechgen_generator mechgen_kernels)
+# The papers' results, reproduced with the emitted kernels and runtime/ alone (one program per
+# model; no generator, no GiNaC).
+# The variants a program needs beyond models/ (their model files here, their kernels emitted
+# into reproduce/generated/ and compared on regeneration like generated/).
+file(GLOB MECHGEN_REPRODUCE_VARIANTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generated/*/mechgen_*.cpp)
+if(MECHGEN_REPRODUCE_VARIANTS)
+  add_library(mechgen_reproduce_variants STATIC ${MECHGEN_REPRODUCE_VARIANTS})
+  target_include_directories(mechgen_reproduce_variants PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+  target_link_libraries(mechgen_reproduce_variants PUBLIC mechgen_runtime)
 endif()
-if(TARGET mechgen_kernels AND EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
+if(EXISTS ${MECHGEN_GENERATED_DIR}/prismatic_delta AND
+   EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generated/prismatic_delta_uniform)
+  add_executable(reproduce_prismatic_delta prismatic_delta.cpp)
+  target_link_libraries(reproduce_prismatic_delta PRIVATE mechgen_kernels mechgen_reproduce_variants)
+endif()
+if(EXISTS ${MECHGEN_GENERATED_DIR}/capaman)
   add_executable(reproduce_capaman capaman.cpp)
   target_link_libraries(reproduce_capaman PRIVATE mechgen_kernels)
 endif()

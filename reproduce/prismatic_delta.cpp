@@ -1,19 +1,23 @@
 // Paper 001 (Colombo & Lentini), §§4–5, reproduced with the emitted kernels: the actuator
 // forces along the Lissajous path (eq. 18) at constant speed (eq. 19) — Fig. 4 —, the energy
 // balance of eq. 20 — Fig. 5 —, the static identities of eqs. 16–17, and beyond the paper the
-// rod tensions and the difference uniform rods make (those through GiNaC numerics).
+// rod tensions and the difference uniform rods make. Uniform rods change the mass matrix (each
+// rod's rotational inertia), so that is a model of its own: reproduce/prismatic_delta_uniform.yaml,
+// the model file with `link_model: uniform`, emitted into reproduce/generated/. No GiNaC here.
 //
 //   reproduce_prismatic_delta MODEL_FILE OUTPUT_DIR
-// writes CSV files, a gnuplot script and (when gnuplot is installed) PNG plots into
-// OUTPUT_DIR, and prints a summary.
+// checks that MODEL_FILE is the file generated/prismatic_delta/ and (with uniform rods)
+// reproduce/generated/prismatic_delta_uniform/ were generated from, writes CSV files, a gnuplot
+// script and (when gnuplot is installed) PNG plots into OUTPUT_DIR, and prints a summary.
+#include <prismatic_delta/mechgen_prismatic_delta.h>
 #include <prismatic_delta/prismatic_delta.hpp>
-
-#include "derivation.hpp"
-#include "evaluate.hpp"
-#include "loader.hpp"
+#include <prismatic_delta_uniform/mechgen_prismatic_delta_uniform.h>
+#include <prismatic_delta_uniform/prismatic_delta_uniform.hpp>
 
 #include <mechgen/trajectory.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,12 +25,41 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace delta = mechgen::prismatic_delta;
+namespace uniform = mechgen::prismatic_delta_uniform;
 using mechgen::Status;
 
 namespace {
+
+/// The FNV-1a 64-bit hash of a file's bytes, as the generated tables record it (model_hash).
+std::string content_hash(const std::string& bytes) {
+  unsigned long long hash = 1469598103934665603ULL;
+  for (unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 1099511628211ULL;
+  }
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", hash);
+  return buffer;
+}
+
+/// reproduce/prismatic_delta_uniform.yaml as it must be for the model file `yaml`: a first
+/// comment line, then the file with its name and link model replaced. Empty when `yaml` has
+/// not exactly one line of each to replace.
+std::string uniform_variant(std::string yaml) {
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\nname: prismatic_delta\n",
+                                                                     "\nname: prismatic_delta_uniform\n"},
+                                 {"\nlink_model: lumped\n", "\nlink_model: uniform\n"}}) {
+    const auto at = yaml.find(from);
+    if (at == std::string::npos || yaml.find(from, at + 1) != std::string::npos) return "";
+    yaml.replace(at, from.size(), to);
+  }
+  return "# models/prismatic_delta.yaml with uniform rods (link_model: uniform), for reproduce/prismatic_delta.cpp.\n" +
+         yaml;
+}
 
 /// The path of the example: the paper's eq. 18 with its ω and φ; it gives no amplitudes, so
 /// ±60 mm (inside the Kossel's 85 mm print radius), and z = PQ so that the nozzle is on z = 0.
@@ -143,6 +176,35 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path out = argv[2];
   std::filesystem::create_directories(out);
+  {
+    std::ifstream in(argv[1], std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) {
+      std::fprintf(stderr, "reproduce: cannot read %s\n", argv[1]);
+      return 1;
+    }
+    if (content_hash(text.str()) != mechgen_prismatic_delta_model.model_hash) {
+      std::fprintf(stderr, "reproduce: generated/prismatic_delta was not generated from %s: regenerate it and rebuild\n",
+                   argv[1]);
+      return 1;
+    }
+    const std::string variant = uniform_variant(text.str());
+    if (variant.empty()) {
+      std::fprintf(stderr, "reproduce: %s has not one 'name: prismatic_delta' and one 'link_model: lumped' line\n",
+                   argv[1]);
+      return 1;
+    }
+    if (content_hash(variant) != mechgen_prismatic_delta_uniform_model.model_hash) {
+      std::ofstream(out / "prismatic_delta_uniform.yaml", std::ios::binary) << variant;
+      std::fprintf(stderr,
+                   "reproduce: reproduce/generated/prismatic_delta_uniform was not generated from the uniform-rod "
+                   "variant of %s; wrote it to %s: copy it to reproduce/, run `mechgen generate "
+                   "reproduce/prismatic_delta_uniform.yaml -o reproduce/generated` and rebuild\n",
+                   argv[1], (out / "prismatic_delta_uniform.yaml").string().c_str());
+      return 1;
+    }
+  }
   const delta::Params<double> p;
   const double Ts = 1e-3;
   std::printf("Paper 001 (prismatic delta), §§4–5, with the emitted kernels\n");
@@ -190,33 +252,20 @@ int main(int argc, char** argv) {
   }
   std::printf("(d(T+U)/dt by central differences over 2 Ts: the difference is the O(Ts²) truncation of that estimate)\n\n");
 
-  // Beyond the paper: uniform rods, through the generator's symbolic kernels (GiNaC numerics).
+  // Beyond the paper: uniform rods, through the emitted kernels of the uniform-rod variant.
   {
-    std::ifstream in(argv[1]);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string yaml = text.str();
-    const auto at = yaml.find("link_model: lumped");
-    if (at == std::string::npos) {
-      std::fprintf(stderr, "reproduce: %s has no 'link_model: lumped' line\n", argv[1]);
-      return 1;
-    }
-    yaml.replace(at, 18, "link_model: uniform");
-    const mechgen::Model uniform = mechgen::parse_model(yaml, "prismatic_delta (uniform rods)");
-    const mechgen::Derivation d = mechgen::derive(uniform);
-    const mechgen::Kernel* kernel = nullptr;
-    for (const auto& k : d.kernels)
-      if (k.name == "inverse_dynamics_task") kernel = &k;
-    const std::vector<double> parameters{p.s_B, p.s_P, p.l, p.PQ, p.m_cart, p.m_link, p.m_plat, p.g};
+    const uniform::Params<double> pu = uniform::Params<double>::from_array(
+        std::array<double, 8>{p.s_B, p.s_P, p.l, p.PQ, p.m_cart, p.m_link, p.m_plat, p.g}.data());
     const std::vector<Sample> samples = run(p, 0.200, Ts);
     std::ofstream csv(out / "uniform_v200.csv");
     csv << "t,Q1_lumped,Q1_uniform,Q_sum_uniform,dQ1\n";
     double largest = 0;
     for (size_t k = 0; k < samples.size(); k += 10) {
-      std::vector<double> f;
-      if (mechgen::evaluate_symbolic(uniform, *kernel, parameters, {samples[k].task.begin(), samples[k].task.end()}, f) !=
-          Status::ok)
+      std::array<double, 6> f{};
+      if (uniform::inverse_dynamics_task(pu, samples[k].task, f) != Status::ok) {
+        std::fprintf(stderr, "reproduce: the uniform-rod inverse_dynamics_task failed at t = %g\n", samples[k].t);
         return 1;
+      }
       const double dQ = f[0] - samples[k].forces[0];
       largest = std::max(largest, std::fabs(dQ));
       char line[160];

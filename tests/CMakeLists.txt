@@ -63,6 +63,16 @@ if(TARGET reproduce_prismatic_delta)
            COMMAND reproduce_prismatic_delta ${PROJECT_SOURCE_DIR}/models/prismatic_delta.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/reproduce_prismatic_delta)
 endif()
+# The uniform-rod variant the paper's program runs (reproduce/prismatic_delta_uniform.yaml): its
+# compiled kernels, loaded by mechgen from their shared library, against GiNaC.
+if(TARGET mechgen_prismatic_delta_uniform_shared)
+  add_test(NAME check_prismatic_delta_uniform
+           COMMAND mechgen check reproduce/prismatic_delta_uniform.yaml --samples 100
+                   --kernels ${MECHGEN_KERNEL_DIR}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(check_prismatic_delta_uniform PROPERTIES
+                       FAIL_REGULAR_EXPRESSION "FAILED;not checked;compiled kernels: none")
+endif()
 if(TARGET reproduce_capaman)
   add_test(NAME reproduce_capaman COMMAND reproduce_capaman ${CMAKE_CURRENT_BINARY_DIR}/reproduce_capaman)
 endif()
