@@ -40,8 +40,20 @@ target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechg
 mechgen_test(test_cli generator/test_cli.cpp)
 target_link_libraries(test_cli PRIVATE mechgen_generator)
 target_compile_definitions(test_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
-# mechgen runs the kernels through their shared libraries (build/kernels/libmechgen_<model>.so)
+# mechgen runs the kernels through their shared libraries (build/kernels/libmechgen_<model>.so);
+# test_cli also hands it impostors (tests/support/fake_kernels.c), one folder each.
 add_dependencies(test_cli mechgen mechgen_shared_kernels)
+foreach(kind MALFORMED STALE NO_TABLE)
+  string(TOLOWER ${kind} folder)
+  add_library(fake_kernels_${folder} SHARED support/fake_kernels.c)
+  target_compile_definitions(fake_kernels_${folder} PRIVATE FAKE_${kind})
+  target_link_libraries(fake_kernels_${folder} PRIVATE mechgen_runtime)
+  set_target_properties(fake_kernels_${folder} PROPERTIES OUTPUT_NAME mechgen_prismatic_delta
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_kernels/${folder})
+  add_dependencies(test_cli fake_kernels_${folder})
+endforeach()
+target_compile_definitions(test_cli PRIVATE MECHGEN_KERNEL_DIR="${MECHGEN_KERNEL_DIR}"
+                           MECHGEN_FAKE_KERNELS="${CMAKE_CURRENT_BINARY_DIR}/fake_kernels")
 add_test(NAME regeneration_is_byte_identical
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/regenerated -P ${CMAKE_CURRENT_SOURCE_DIR}/regeneration.cmake)

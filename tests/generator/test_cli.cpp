@@ -20,12 +20,12 @@ struct Result {
   std::string out, err;
 };
 
-/// Runs mechgen with `args` and `input` on stdin.
-Result mechgen(const std::string& args, const std::string& input = "") {
+/// Runs mechgen with `args` and `input` on stdin (`env`: NAME=VALUE assignments before it).
+Result mechgen(const std::string& args, const std::string& input = "", const std::string& env = "") {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mechgen_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   { std::ofstream(dir / "in.csv") << input; }
-  const std::string command = std::string("cd ") + MECHGEN_SOURCE_DIR + " && " + MECHGEN_EXECUTABLE + " " + args +
+  const std::string command = std::string("cd ") + MECHGEN_SOURCE_DIR + " && " + env + " " + MECHGEN_EXECUTABLE + " " + args +
                               " < " + (dir / "in.csv").string() + " > " + (dir / "out").string() + " 2> " +
                               (dir / "err").string();
   const int status = std::system(command.c_str());
@@ -236,7 +236,94 @@ TEST(Cli, CheckPassesOnTheBuiltInModel) {
   const Result r = mechgen("check " + model + " --samples 20");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("inverse_kinematics"), std::string::npos);
-  EXPECT_NE(r.out.find("built in, same model file"), std::string::npos);
+  EXPECT_NE(r.out.find("compiled kernels: " + std::string(MECHGEN_KERNEL_DIR) +
+                       "/libmechgen_prismatic_delta.so, same model file: checked too"),
+            std::string::npos)
+      << r.out;
+}
+
+// The compiled kernels come from the model's shared library, found at run time: mechgen links
+// no generated code.
+const std::string ik_input = "x,y,z\n0.031,-0.047,0.062\n0,0,0.05\n";
+const std::string no_default = "MECHGEN_NO_DEFAULT_KERNELS=1 ";
+
+TEST(Cli, EvalRunsTheSharedLibraryFoundOnTheSearchPath) {
+  const Result by_default = mechgen("eval " + model + " inverse_kinematics", ik_input, "MECHGEN_KERNEL_PATH=");
+  ASSERT_EQ(by_default.exit_code, 0) << by_default.err;
+  EXPECT_EQ(by_default.err, "") << "the build's kernel folder is the default";
+  const Result by_option = mechgen("eval " + model + " inverse_kinematics --kernels " + MECHGEN_KERNEL_DIR, ik_input,
+                                   no_default + "MECHGEN_KERNEL_PATH=/nonexistent");
+  ASSERT_EQ(by_option.exit_code, 0) << by_option.err;
+  EXPECT_EQ(by_option.err, "");
+  EXPECT_EQ(by_option.out, by_default.out);
+  const Result by_path = mechgen("eval " + model + " inverse_kinematics", ik_input,
+                                 no_default + "MECHGEN_KERNEL_PATH=/nonexistent:" + MECHGEN_KERNEL_DIR);
+  ASSERT_EQ(by_path.exit_code, 0) << by_path.err;
+  EXPECT_EQ(by_path.err, "");
+  EXPECT_EQ(by_path.out, by_default.out);
+  // --kernels comes first: an impostor there is used (and refused) before the real library
+  const Result first = mechgen("eval " + model + " inverse_kinematics --kernels " + MECHGEN_FAKE_KERNELS + "/stale",
+                               ik_input, "MECHGEN_KERNEL_PATH=" + std::string(MECHGEN_KERNEL_DIR));
+  EXPECT_NE(first.err.find(std::string(MECHGEN_FAKE_KERNELS) + "/stale/libmechgen_prismatic_delta.so was built from "
+                           "another version of the file"),
+            std::string::npos)
+      << first.err;
+}
+
+TEST(Cli, WithoutALibraryEvalAndCheckFallBackToGinacAndSaySo) {
+  const std::filesystem::path empty = std::filesystem::temp_directory_path() / "mechgen_cli_no_kernels";
+  std::filesystem::remove_all(empty);
+  std::filesystem::create_directories(empty);
+  const std::string env = no_default + "MECHGEN_KERNEL_PATH=" + empty.string();
+  const Result r = mechgen("eval " + model + " inverse_kinematics", ik_input, env);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("no compiled kernels found for prismatic_delta (no libmechgen_prismatic_delta.so in " +
+                       empty.string() + "); evaluating with GiNaC numerics"),
+            std::string::npos)
+      << r.err;
+  const Result compiled = mechgen("eval " + model + " inverse_kinematics", ik_input, "MECHGEN_KERNEL_PATH=");
+  ASSERT_EQ(compiled.exit_code, 0) << compiled.err;
+  const auto a = csv(r.out), b = csv(compiled.out);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  for (size_t row = 1; row < a.size(); ++row)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::stod(a[row][k]), std::stod(b[row][k]), 1e-15);
+  const Result check = mechgen("check " + model + " --samples 5", "", env);
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_NE(check.out.find("compiled kernels: none: no compiled kernels found for prismatic_delta"), std::string::npos)
+      << check.out;
+}
+
+TEST(Cli, ABadLibraryIsAnErrorNamingTheFileNotACrash) {
+  const std::string fake = MECHGEN_FAKE_KERNELS;
+  const std::string env = no_default + "MECHGEN_KERNEL_PATH=";
+  // not a shared library at all
+  const std::filesystem::path junk = std::filesystem::temp_directory_path() / "mechgen_cli_junk_kernels";
+  std::filesystem::create_directories(junk);
+  std::ofstream(junk / "libmechgen_prismatic_delta.so") << "not an ELF file\n";
+  const Result not_elf = mechgen("eval " + model + " inverse_kinematics --kernels " + junk.string(), ik_input, env);
+  EXPECT_EQ(not_elf.exit_code, 3);
+  EXPECT_NE(not_elf.err.find((junk / "libmechgen_prismatic_delta.so").string() + ": cannot load the compiled kernels"),
+            std::string::npos)
+      << not_elf.err;
+  const Result malformed = mechgen("eval " + model + " inverse_kinematics --kernels " + fake + "/malformed", ik_input, env);
+  EXPECT_EQ(malformed.exit_code, 3);
+  EXPECT_NE(malformed.err.find(fake + "/malformed/libmechgen_prismatic_delta.so: the table mechgen_prismatic_delta_model "
+                               "is malformed: the kernels are a null pointer"),
+            std::string::npos)
+      << malformed.err;
+  const Result no_table = mechgen("check " + model + " --samples 2 --kernels " + fake + "/no_table", "", env);
+  EXPECT_EQ(no_table.exit_code, 3);
+  EXPECT_NE(no_table.err.find(fake + "/no_table/libmechgen_prismatic_delta.so: no table mechgen_prismatic_delta_model"),
+            std::string::npos)
+      << no_table.err;
+  // a well-formed table of another version of the file: not used, and said so
+  const Result stale = mechgen("check " + model + " --samples 2 --kernels " + fake + "/stale", "", env);
+  EXPECT_EQ(stale.exit_code, 0) << stale.out << stale.err;
+  EXPECT_NE(stale.out.find("compiled kernels: " + fake + "/stale/libmechgen_prismatic_delta.so was built from another "
+                           "version of the file: not checked"),
+            std::string::npos)
+      << stale.out;
 }
 
 }  // namespace
