@@ -57,6 +57,11 @@ target_compile_definitions(test_cli PRIVATE MECHGEN_KERNEL_DIR="${MECHGEN_KERNEL
 add_test(NAME regeneration_is_byte_identical
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/regenerated -P ${CMAKE_CURRENT_SOURCE_DIR}/regeneration.cmake)
+# The generator builds whatever state generated/ is in (configure-only: tests/without_generated.cmake).
+add_test(NAME generator_configures_without_generated
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/without_generated
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/without_generated.cmake)
+set_tests_properties(generator_configures_without_generated PROPERTIES TIMEOUT 300)
 
 # The kernels cross-compiled for a Cortex-M4F and run in QEMU (mps2-an386), compared with
 # the host; plus the symbol checks of kernels-only images (tests/embedded/README.md).
