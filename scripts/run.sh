@@ -9,5 +9,6 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMECHGEN_TESTS=OFF -DMECHGEN_BEN
 cmake --build build -j"$(nproc)" --target mechgen >/dev/null
 build/generator/mechgen generate models/*.yaml
 cmake -S . -B build >/dev/null   # pick up any new folder in generated/
-cmake --build build -j"$(nproc)" --target mechgen >/dev/null
+# check runs the compiled kernels from their shared libraries (build/kernels/libmechgen_<model>.so)
+cmake --build build -j"$(nproc)" --target mechgen mechgen_shared_kernels >/dev/null
 build/generator/mechgen check models/*.yaml
