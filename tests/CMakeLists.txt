@@ -40,14 +40,32 @@ target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechg
 mechgen_test(test_cli generator/test_cli.cpp)
 target_link_libraries(test_cli PRIVATE mechgen_generator)
 target_compile_definitions(test_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
-add_dependencies(test_cli mechgen)
 # generate replaces a model's folder as a whole: kill -9 at any moment, I/O errors, timestamps.
 mechgen_test(test_generate_atomic generator/test_generate_atomic.cpp)
 target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
 add_dependencies(test_generate_atomic mechgen)
+# mechgen runs the kernels through their shared libraries (build/kernels/libmechgen_<model>.so);
+# test_cli also hands it impostors (tests/support/fake_kernels.c), one folder each.
+add_dependencies(test_cli mechgen mechgen_shared_kernels)
+foreach(kind MALFORMED STALE NO_TABLE)
+  string(TOLOWER ${kind} folder)
+  add_library(fake_kernels_${folder} SHARED support/fake_kernels.c)
+  target_compile_definitions(fake_kernels_${folder} PRIVATE FAKE_${kind})
+  target_link_libraries(fake_kernels_${folder} PRIVATE mechgen_runtime)
+  set_target_properties(fake_kernels_${folder} PROPERTIES OUTPUT_NAME mechgen_prismatic_delta
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_kernels/${folder})
+  add_dependencies(test_cli fake_kernels_${folder})
+endforeach()
+target_compile_definitions(test_cli PRIVATE MECHGEN_KERNEL_DIR="${MECHGEN_KERNEL_DIR}"
+                           MECHGEN_FAKE_KERNELS="${CMAKE_CURRENT_BINARY_DIR}/fake_kernels")
 add_test(NAME regeneration_is_byte_identical
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/regenerated -P ${CMAKE_CURRENT_SOURCE_DIR}/regeneration.cmake)
+# The generator builds whatever state generated/ is in (configure-only: tests/without_generated.cmake).
+add_test(NAME generator_configures_without_generated
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/without_generated
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/without_generated.cmake)
+set_tests_properties(generator_configures_without_generated PROPERTIES TIMEOUT 300)
 
 # The kernels cross-compiled for a Cortex-M4F and run in QEMU (mps2-an386), compared with
 # the host; plus the symbol checks of kernels-only images (tests/embedded/README.md).
@@ -65,6 +83,16 @@ if(TARGET reproduce_prismatic_delta)
   add_test(NAME reproduce_prismatic_delta
            COMMAND reproduce_prismatic_delta ${PROJECT_SOURCE_DIR}/models/prismatic_delta.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/reproduce_prismatic_delta)
+endif()
+# The uniform-rod variant the paper's program runs (reproduce/prismatic_delta_uniform.yaml): its
+# compiled kernels, loaded by mechgen from their shared library, against GiNaC.
+if(TARGET mechgen_prismatic_delta_uniform_shared)
+  add_test(NAME check_prismatic_delta_uniform
+           COMMAND mechgen check reproduce/prismatic_delta_uniform.yaml --samples 100
+                   --kernels ${MECHGEN_KERNEL_DIR}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(check_prismatic_delta_uniform PROPERTIES
+                       FAIL_REGULAR_EXPRESSION "FAILED;not checked;compiled kernels: none")
 endif()
 if(TARGET reproduce_capaman)
   add_test(NAME reproduce_capaman COMMAND reproduce_capaman ${CMAKE_CURRENT_BINARY_DIR}/reproduce_capaman)
