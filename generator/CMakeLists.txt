@@ -3,6 +3,9 @@ add_library(mechgen_generator STATIC
   loader.cpp
   derivation.cpp
   kernels.cpp
+  strategies/strategies.cpp
+  strategies/quadratic_inverse.cpp
+  strategies/affine_difference_direct.cpp
   linear_algebra.cpp
   plan.cpp
   sparse_elimination.cpp

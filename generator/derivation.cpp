@@ -2,6 +2,8 @@
 
 #include "kernels.hpp"
 #include "linear_algebra.hpp"
+#include "loader.hpp"
+#include "strategies/strategies.hpp"
 
 #include <stdexcept>
 
@@ -45,65 +47,19 @@ ex time_derivative(const ex& e, const std::vector<symbol>& q, const std::vector<
 }
 
 
-/// The explicit inverse kinematics: each closure equation must contain exactly one actuated
-/// coordinate, be at most quadratic in it, and each actuated coordinate must be solved once.
+/// The first inverse-kinematics strategy that applies, or why none does.
 void derive_inverse_kinematics(Derivation& d) {
-  const Model& model = *d.model;
-  const size_t n = d.q_ind.size();
-  d.inverse_kinematics.assign(n, ex(0));
-  std::vector<bool> solved(n, false);
-  if (d.closure.size() != n) {
-    d.inverse_kinematics_note = "as many closure equations as actuated coordinates are needed";
-    d.inverse_kinematics.clear();
-    return;
-  }
-  for (size_t i = 0; i < d.closure.size(); ++i) {
-    const ex& gamma = d.closure[i];
-    int which = -1;
-    for (size_t j = 0; j < n; ++j) {
-      if (!gamma.has(d.q_ind[j])) continue;
-      if (which >= 0) {
-        d.inverse_kinematics_note = "closure equation " + std::to_string(i + 1) +
-                                    " couples several actuated coordinates";
-        d.inverse_kinematics.clear();
-        return;
-      }
-      which = static_cast<int>(j);
-    }
-    if (which < 0 || solved[which]) {
-      d.inverse_kinematics_note = "the closure equations do not pair off with the actuated coordinates";
-      d.inverse_kinematics.clear();
+  std::string why_not;
+  for (const InverseKinematicsStrategy strategy : inverse_kinematics_strategies()) {
+    InverseKinematicsResult result = strategy(d);
+    if (!result.actuated.empty()) {
+      d.inverse_kinematics = std::move(result.actuated);
       return;
     }
-    const symbol& q = d.q_ind[which];
-    if (!GiNaC::expand(gamma.diff(q, 3)).is_zero()) {
-      d.inverse_kinematics_note = "closure equation " + std::to_string(i + 1) +
-                                  " is not quadratic in " + q.get_name();
-      d.inverse_kinematics.clear();
-      return;
-    }
-    // Γ = a q² + b q + c, with a, b, c taken by differentiation so that their
-    // factored structure survives (no expansion).
-    const ex a = GiNaC::normal(gamma.diff(q, 2) / 2);
-    const ex b = gamma.diff(q).subs(q == 0);
-    const ex c = gamma.subs(q == 0);
-    if (a.is_zero()) {
-      d.inverse_kinematics[which] = -c / b;
-    } else {
-      const auto branch = model.inverse_kinematics_branch.find(q.get_name());
-      if (branch == model.inverse_kinematics_branch.end()) {
-        d.inverse_kinematics_note = "closure equation " + std::to_string(i + 1) + " is quadratic in " +
-                                    q.get_name() + ": name its branch under inverse_kinematics";
-        d.inverse_kinematics.clear();
-        return;
-      }
-      const ex half_b = b / (2 * a);
-      d.inverse_kinematics[which] = -half_b + branch->second * GiNaC::sqrt(GiNaC::pow(half_b, 2) - c / a);
-    }
-    solved[which] = true;
+    why_not += (why_not.empty() ? "" : "; ") + result.why_not;
   }
+  d.inverse_kinematics_note = why_not;
 }
-
 
 /// T, U and E = d/dt ∂T/∂q̇ − ∂T/∂q + ∂U/∂q (= M q̈ + h + ∂U/∂q) from the model's bodies.
 void derive_dynamics(Derivation& d) {
@@ -230,8 +186,8 @@ Derivation derive(const Model& model) {
     for (const Parameter& p : model.parameters) home[p.symbol] = p.value;
     const ex det = substituted(d.gamma_dep, home).determinant();
     if (GiNaC::evalf(det).is_zero())
-      throw std::runtime_error(to_string(model.dependent.front().where) +
-                               ": error: the closure Jacobian Γ_dep is singular at the home pose");
+      throw ModelError(model.dependent.front().where, "the closure Jacobian Γ_dep is singular at the home pose",
+                       model.dependent.front().name);
   }
   derive_inverse_kinematics(d);
   derive_dynamics(d);

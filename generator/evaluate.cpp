@@ -3,6 +3,9 @@
 #include "functions.hpp"
 #include "linear_algebra.hpp"
 
+#include <mechgen/newton.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -156,22 +159,18 @@ Status evaluate_symbolic_from(const Model& model, const Kernel& kernel, const st
   if (kernel.newton->guess_is_exact) return evaluate_symbolic(model, kernel, parameters, inputs, outputs);
   GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
   const NewtonIteration& newton = *kernel.newton;
-  std::vector<double> u = warm_start;
-  bool converged = false;
-  for (int iteration = 0; iteration < newton.max_iterations && !converged; ++iteration) {
-    GiNaC::exmap at = values;
-    for (size_t i = 0; i < u.size(); ++i) at[newton.unknowns[i]] = u[i];
-    std::vector<double> delta;
-    const Status s = straight_line(kernel.step.front(), at, delta);
-    if (s != Status::ok) return s;
-    double largest = 0;
-    for (size_t i = 0; i < u.size(); ++i) {
-      u[i] -= delta[i];
-      largest = std::max(largest, std::fabs(delta[i]));
-    }
-    converged = largest <= newton.tolerance;
-  }
-  if (!converged) return Status::not_converged;
+  std::vector<double> u = warm_start, delta(u.size());
+  const Status solved = newton_iterate(u.data(), delta.data(), u.size(), newton.max_iterations, newton.tolerance,
+                                       [&]() {
+                                         GiNaC::exmap at = values;
+                                         for (size_t i = 0; i < u.size(); ++i) at[newton.unknowns[i]] = u[i];
+                                         std::vector<double> step;
+                                         const Status s = straight_line(kernel.step.front(), at, step);
+                                         if (s != Status::ok) return s;
+                                         std::copy(step.begin(), step.end(), delta.begin());
+                                         return Status::ok;
+                                       });
+  if (solved != Status::ok) return solved;
   for (size_t i = 0; i < u.size(); ++i) values[newton.unknowns[i]] = u[i];
   return straight_line(kernel, values, outputs);
 }

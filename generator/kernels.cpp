@@ -1,6 +1,7 @@
 #include "kernels.hpp"
 
 #include "linear_algebra.hpp"
+#include "strategies/strategies.hpp"
 
 #include <sstream>
 
@@ -101,7 +102,6 @@ class KernelBuilder {
   matrix gamma_ind() const { return substituted(d_.gamma_ind, ik_); }
   matrix gamma_dep() const { return substituted(d_.gamma_dep, ik_); }
   std::vector<ex> gamma2() const { return substituted(d_.gamma2, ik_); }
-  const std::vector<symbol>& q_ind() const { return d_.q_ind; }
 
   void closure() {
     Kernel k = make_kernel(KernelId::closure, "The closure (loop) equations Γ(q), zero on every assembled pose.",
@@ -161,7 +161,14 @@ class KernelBuilder {
     newton.max_iterations = s.max_iterations;
     newton.tolerance = s.tolerance;
     newton.tolerance_float = s.tolerance_float;
-    if (s.closed_form_branch != 0) closed_form(newton);
+    for (const DirectKinematicsStrategy strategy : direct_kinematics_strategies()) {
+      if (const std::optional<DirectKinematicsResult> closed = strategy(d_)) {
+        newton.guess_bindings = closed->bindings;
+        newton.initial_guess = closed->dependent;
+        newton.guess_is_exact = true;
+        break;
+      }
+    }
     k.newton = newton;
     Kernel step = make_kernel(k.id, "One Newton step Δq_dep = Γ_dep⁻¹ Γ on the closure.", "Γ_dep Δ = Γ",
                               inputs(model_, {&d_.q_ind, &d_.q_dep}));
@@ -171,79 +178,6 @@ class KernelBuilder {
     add_outputs(model_, step, delta, solve_small(step, d_.gamma_dep, d_.closure, "dep"));
     for (size_t i = 0; i < delta.size(); ++i) step.outputs[i].unit = unit_of(model_, d_.q_dep[i].get_name());
     k.step = {step};
-  }
-
-  /// The direct kinematics in closed form, when the closure equations share one constant
-  /// Hessian in the dependent coordinates (spheres of equal radius, as the delta's rods are):
-  /// their differences Γ_i − Γ_1 are affine, so they give all but one coordinate as affine
-  /// functions of the free one, and Γ_1 becomes a quadratic in it (the three-spheres
-  /// intersection, found from the model rather than coded for it).
-  void closed_form(NewtonIteration& newton) {
-    const ForwardKinematicsSettings& s = model_.forward_kinematics;
-    const std::string where = to_string(s.closed_form_where) + ": error: ";
-    const size_t m = d_.q_dep.size();
-    if (m < 2 || m > 4) throw std::runtime_error(where + "closed_form needs 2 to 4 dependent coordinates");
-    auto hessian = [&](const ex& e) {
-      matrix H(m, m);
-      for (size_t i = 0; i < m; ++i)
-        for (size_t j = 0; j < m; ++j) H(i, j) = GiNaC::expand(e.diff(d_.q_dep[i]).diff(d_.q_dep[j]));
-      return H;
-    };
-    const matrix H0 = hessian(d_.closure[0]);
-    for (size_t i = 0; i < m; ++i)
-      for (size_t j = 0; j < m; ++j)
-        if (!GiNaC::is_a<GiNaC::numeric>(H0(i, j)))
-          throw std::runtime_error(where + "closed_form needs closure equations quadratic in the dependent coordinates");
-    for (size_t r = 1; r < d_.closure.size(); ++r) {
-      const matrix H = hessian(d_.closure[r]);
-      for (size_t i = 0; i < m; ++i)
-        for (size_t j = 0; j < m; ++j)
-          if (!(H(i, j) - H0(i, j)).is_zero())
-            throw std::runtime_error(where + "closed_form needs closure equations that differ by affine terms");
-    }
-    size_t free = 0;
-    while (d_.q_dep[free].get_name() != s.closed_form_free) ++free;
-    // D_r = Γ_r − Γ_0 = Σ_j a_rj u_j + b_r, affine in u
-    GiNaC::exmap zero;
-    for (const symbol& u : d_.q_dep) zero[u] = 0;
-    matrix M(m - 1, m - 1);
-    std::vector<ex> minus_b, minus_a_free;
-    for (size_t r = 1; r < m; ++r) {
-      const ex D = d_.closure[r] - d_.closure[0];
-      for (size_t j = 0, col = 0; j < m; ++j) {
-        const ex a = GiNaC::expand(D.diff(d_.q_dep[j]));
-        if (j == free) minus_a_free.push_back(-a);
-        else M(r - 1, col++) = a;
-      }
-      minus_b.push_back(-GiNaC::expand(D.subs(zero)));
-    }
-    Kernel scratch;
-    const std::vector<ex> c = solve_small(scratch, M, minus_b, "fk");
-    const std::vector<ex> dd = solve_small(scratch, M, minus_a_free, "fk");
-    newton.guess_bindings = scratch.bindings;
-    std::vector<symbol> c_sym, d_sym;
-    for (size_t j = 0; j + 1 < m; ++j) {
-      c_sym.push_back(symbol("fk_c" + std::to_string(j + 1)));
-      d_sym.push_back(symbol("fk_d" + std::to_string(j + 1)));
-      newton.guess_bindings.push_back({c_sym.back(), c[j], nullptr});
-      newton.guess_bindings.push_back({d_sym.back(), dd[j], nullptr});
-    }
-    // Γ_0 along u_rest = c + d t: a quadratic in t
-    const symbol t("fk_t");
-    GiNaC::exmap along;
-    for (size_t j = 0, k = 0; j < m; ++j) along[d_.q_dep[j]] = j == free ? ex(t) : c_sym[k] + d_sym[k] * t, k += j != free;
-    const ex G = d_.closure[0].subs(along);
-    const ex a2 = GiNaC::expand(G.diff(t, 2) / 2);
-    if (a2.has(t)) throw std::runtime_error(where + "closed_form: the last equation is not quadratic");
-    const ex b1 = G.diff(t).subs(t == 0), c0 = G.subs(t == 0);
-    const ex half = b1 / (2 * a2);
-    const symbol root("fk_" + s.closed_form_free);
-    newton.guess_bindings.push_back({root, -half + s.closed_form_branch * GiNaC::sqrt(GiNaC::pow(half, 2) - c0 / a2), nullptr});
-    for (size_t j = 0, k = 0; j < m; ++j) {
-      newton.initial_guess[j] = j == free ? ex(root) : c_sym[k] + d_sym[k] * root;
-      k += j != free;
-    }
-    newton.guess_is_exact = true;
   }
 
   void forward_kinematics() {
@@ -321,10 +255,10 @@ class KernelBuilder {
 
   void dynamics();
   void rod_tension();
-  void add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind, const matrix& g_dep,
-                  bool with_multipliers, bool split = false);
-  GiNaC::exmap forces_map_;  ///< what add_forces substitutes into the groups' forces
+  std::vector<ex> add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind, const matrix& g_dep,
+                             bool with_multipliers, bool split = false);
   std::vector<ex> task_forces() const;
+  std::vector<ex> bind_task_dynamics(Kernel& k);
 
   static std::vector<Variable> join(std::vector<Variable> a, const std::vector<Variable>& b) {
     a.insert(a.end(), b.begin(), b.end());
@@ -340,8 +274,9 @@ class KernelBuilder {
 /// The inverse dynamics by partition (docs/architecture.md, "The mathematics"): the dependent rows of
 /// E = M q̈ + h + ∂U/∂q = Γ_qᵀ λ + S Q give Γ_depᵀ λ = E_dep, the actuated rows
 /// Q = E_ind − Γ_indᵀ λ. `E`, Γ_ind and Γ_dep as the kernel sees them (IK substituted or not).
-void KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind,
-                               const matrix& g_dep, bool with_multipliers, bool split) {
+/// Returns λ (the total over the groups when split).
+std::vector<ex> KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, const matrix& g_ind,
+                                          const matrix& g_dep, bool with_multipliers, bool split) {
   const size_t n = d_.q_ind.size(), m = d_.q_dep.size();
   auto partition = [&](const std::vector<ex>& forces, const std::string& suffix, std::vector<ex>& Q,
                        std::vector<symbol>& lambda) {
@@ -362,7 +297,7 @@ void KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, const matrix
     for (size_t g = 0; g < groups.size(); ++g) {
       std::vector<ex> Q_g;
       std::vector<symbol> lambda_g;
-      partition(substituted(d_.group_forces[g], forces_map_), "_" + groups[g], Q_g, lambda_g);
+      partition(d_.group_forces[g], "_" + groups[g], Q_g, lambda_g);
       for (size_t i = 0; i < n; ++i) {
         Q[i] += Q_g[i];
         shares.push_back({"Q" + std::to_string(i + 1) + "_" + groups[g], Q_g[i], ""});
@@ -378,6 +313,15 @@ void KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, const matrix
   k.outputs.insert(k.outputs.end(), shares.begin(), shares.end());
   if (with_multipliers)
     for (size_t i = 0; i < m; ++i) k.outputs.push_back({"lambda" + std::to_string(i + 1), lambda_total[i], ""});
+  return lambda_total;
+}
+
+/// The task-space inverse dynamics into k: the actuated rates and accelerations from the task
+/// motion (inverse velocity and acceleration maps), then Q and λ as outputs; returns λ.
+std::vector<ex> KernelBuilder::bind_task_dynamics(Kernel& k) {
+  bind_inverse_rates(k);
+  bind_all(k, d_.q_ind_dd, inverse_accelerations(k));
+  return add_forces(k, task_forces(), gamma_ind(), gamma_dep(), true);
 }
 
 /// The generalized forces E with the IK substituted (for kernels on a task state).
@@ -399,9 +343,7 @@ void KernelBuilder::dynamics() {
              "kinematics, velocity and acceleration maps.",
              partition + " with q, q̇, q̈ from the task motion",
              inputs(model_, {&d_.q_dep, &d_.q_dep_d, &d_.q_dep_dd}));
-    bind_inverse_rates(k);
-    bind_all(k, d_.q_ind_dd, inverse_accelerations(k));
-    add_forces(k, task_forces(), gamma_ind(), gamma_dep(), true);
+    bind_task_dynamics(k);
     d_.kernels.push_back(k);
   }
   {
@@ -414,7 +356,6 @@ void KernelBuilder::dynamics() {
                 (k.newton->guess_is_exact ? "closed form" : "Newton") + "), velocity and acceleration maps.";
     bind_forward_rates(k);
     bind_all(k, d_.q_dep_dd, forward_accelerations(k));
-    forces_map_.clear();
     add_forces(k, d_.generalized_forces, d_.gamma_ind, d_.gamma_dep, true, true);
     d_.kernels.push_back(k);
   }
@@ -460,14 +401,10 @@ void KernelBuilder::rod_tension() {
   Kernel k = make_kernel(KernelId::rod_tension, "The axial force in every rod (distance constraint) along a task motion, positive in tension.",
            "tension_i = −2 L_i λ_i",
            inputs(model_, {&d_.q_dep, &d_.q_dep_d, &d_.q_dep_dd}));
-  bind_inverse_rates(k);
-  bind_all(k, d_.q_ind_dd, inverse_accelerations(k));
-  add_forces(k, task_forces(), gamma_ind(), gamma_dep(), true);
+  const std::vector<ex> lambda = bind_task_dynamics(k);
   std::vector<Variable> tensions;
   for (size_t i : rods)
-    tensions.push_back({"tension" + std::to_string(i + 1),
-                        -2 * model_.constraints[i].length * k.outputs[d_.q_ind.size() + d_.constraint_row[i]].value,
-                        "N"});
+    tensions.push_back({"tension" + std::to_string(i + 1), -2 * model_.constraints[i].length * lambda[d_.constraint_row[i]], "N"});
   k.outputs = tensions;
   d_.kernels.push_back(k);
 }

@@ -1,5 +1,7 @@
 #include "linear_algebra.hpp"
 
+#include <mechgen/linear_solve.hpp>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -93,26 +95,8 @@ int negative_powers(const ex& e) {
 }  // namespace
 
 bool solve_numeric(std::vector<double> a, std::vector<double>& b) {
-  const size_t n = b.size();
-  for (size_t k = 0; k < n; ++k) {
-    size_t pivot = k;
-    for (size_t i = k + 1; i < n; ++i)
-      if (std::fabs(a[i * n + k]) > std::fabs(a[pivot * n + k])) pivot = i;
-    if (a[pivot * n + k] == 0 || !std::isfinite(a[pivot * n + k])) return false;
-    for (size_t j = 0; j < n; ++j) std::swap(a[k * n + j], a[pivot * n + j]);
-    std::swap(b[k], b[pivot]);
-    for (size_t i = k + 1; i < n; ++i) {
-      const double f = a[i * n + k] / a[k * n + k];
-      for (size_t j = k; j < n; ++j) a[i * n + j] -= f * a[k * n + j];
-      b[i] -= f * b[k];
-    }
-  }
-  for (size_t k = n; k-- > 0;) {
-    double sum = b[k];
-    for (size_t j = k + 1; j < n; ++j) sum -= a[k * n + j] * b[j];
-    b[k] = sum / a[k * n + k];
-  }
-  return true;
+  if (a.size() != b.size() * b.size()) throw std::logic_error("solve_numeric: shape mismatch");
+  return solve_linear_in_place(a.data(), b.data(), b.size()) == Status::ok;
 }
 
 ex small_determinant(const matrix& A) {

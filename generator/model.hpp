@@ -142,14 +142,6 @@ struct Model {
   ForwardKinematicsSettings forward_kinematics;
   /// Inverse-kinematics branch per actuated coordinate: +1 the larger root, −1 the smaller.
   std::map<std::string, int> inverse_kinematics_branch;
-  /// Names of extra outputs (e.g. "rod_tension") → one expression each, in terms of λ.
-  struct Derived {
-    std::string kernel;
-    std::string doc;
-    std::vector<std::pair<std::string, GiNaC::ex>> outputs;
-    SourceLocation where;
-  };
-  std::vector<Derived> derived_kernels;
 
   const Point* find_point(const std::string& name) const;
   const Frame* find_frame(const std::string& name) const;

@@ -20,48 +20,55 @@
 
 namespace mechgen {
 
-/// Solves A x = b in place: `b` becomes x, `a` is overwritten. Returns Status::singular when a
-/// pivot is exactly zero (the matrix is singular) and Status::non_finite on inf or NaN.
-template <typename T, std::size_t N>
-inline Status solve_linear(std::array<T, N * N>& a, std::array<T, N>& b) noexcept {
-  for (std::size_t k = 0; k < N; ++k) {
+/// Solves the n×n row-major system A x = b in place: `b` becomes x, `a` is overwritten.
+/// Returns Status::singular when a pivot is exactly zero (the matrix is singular) and
+/// Status::non_finite on inf or NaN. The generator's checking evaluator solves with it too.
+template <typename T>
+inline Status solve_linear_in_place(T* a, T* b, const std::size_t n) noexcept {
+  for (std::size_t k = 0; k < n; ++k) {
     std::size_t pivot = k;
-    T largest = std::fabs(a[k * N + k]);
-    for (std::size_t i = k + 1; i < N; ++i) {
-      const T size = std::fabs(a[i * N + k]);
+    T largest = std::fabs(a[k * n + k]);
+    for (std::size_t i = k + 1; i < n; ++i) {
+      const T size = std::fabs(a[i * n + k]);
       if (size > largest) largest = size, pivot = i;
     }
     if (!std::isfinite(largest)) return Status::non_finite;
     if (largest == T(0)) return Status::singular;
     if (pivot != k) {
-      for (std::size_t j = k; j < N; ++j) {
-        const T t = a[k * N + j];
-        a[k * N + j] = a[pivot * N + j];
-        a[pivot * N + j] = t;
+      for (std::size_t j = k; j < n; ++j) {
+        const T t = a[k * n + j];
+        a[k * n + j] = a[pivot * n + j];
+        a[pivot * n + j] = t;
       }
       const T t = b[k];
       b[k] = b[pivot];
       b[pivot] = t;
     }
-    const T inverse = T(1) / a[k * N + k];
-    for (std::size_t i = k + 1; i < N; ++i) {
+    const T inverse = T(1) / a[k * n + k];
+    for (std::size_t i = k + 1; i < n; ++i) {
       // The kernels' systems (Γ_dep, its transpose) are mostly structural zeros: a row with
       // nothing below the pivot needs no update, and skipping it changes no result.
-      if (a[i * N + k] == T(0)) continue;
-      const T factor = a[i * N + k] * inverse;
-      for (std::size_t j = k + 1; j < N; ++j) a[i * N + j] -= factor * a[k * N + j];
+      if (a[i * n + k] == T(0)) continue;
+      const T factor = a[i * n + k] * inverse;
+      for (std::size_t j = k + 1; j < n; ++j) a[i * n + j] -= factor * a[k * n + j];
       b[i] -= factor * b[k];
     }
-    a[k * N + k] = inverse;  // kept for the back substitution
+    a[k * n + k] = inverse;  // kept for the back substitution
   }
-  for (std::size_t k = N; k-- > 0;) {
+  for (std::size_t k = n; k-- > 0;) {
     T sum = b[k];
-    for (std::size_t j = k + 1; j < N; ++j) sum -= a[k * N + j] * b[j];
-    b[k] = sum * a[k * N + k];
+    for (std::size_t j = k + 1; j < n; ++j) sum -= a[k * n + j] * b[j];
+    b[k] = sum * a[k * n + k];
   }
-  for (std::size_t k = 0; k < N; ++k)
+  for (std::size_t k = 0; k < n; ++k)
     if (!std::isfinite(b[k])) return Status::non_finite;
   return Status::ok;
+}
+
+/// The same for a fixed size, as the kernels call it.
+template <typename T, std::size_t N>
+inline Status solve_linear(std::array<T, N * N>& a, std::array<T, N>& b) noexcept {
+  return solve_linear_in_place(a.data(), b.data(), N);
 }
 
 /// How much larger than a planned pivot another entry of its column may be (threshold partial
