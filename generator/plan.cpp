@@ -21,9 +21,7 @@ void probe_linear_systems(Derivation& d, int states) {
   for (size_t i = 0; i < parameters.size(); ++i) base[d.model->parameters[i].symbol] = parameters[i];
   const std::vector<GiNaC::symbol> q = all_coordinates(d);
   std::vector<GiNaC::exmap> at;
-  for (int attempt = 0; attempt < 20 * states && static_cast<int>(at.size()) < states; ++attempt) {
-    State s;
-    if (!sample_state(d, parameters, rng, s)) continue;
+  for (const State& s : sample_states(d, parameters, rng, states)) {
     GiNaC::exmap values = base;
     for (size_t i = 0; i < q.size(); ++i) values[q[i]] = s.q[i];
     at.push_back(values);

@@ -14,19 +14,24 @@ std::vector<double> default_parameters(const Model& model) {
   return values;
 }
 
-const Kernel* find_kernel(const Derivation& d, const std::string& name) {
+const Kernel* find_kernel(const Derivation& d, KernelId id) {
   for (const Kernel& k : d.kernels)
-    if (k.name == name) return &k;
+    if (k.id == id) return &k;
   return nullptr;
+}
+
+const Kernel* find_kernel(const Derivation& d, const std::string& name) {
+  const std::optional<KernelId> id = kernel_id(name);
+  return id ? find_kernel(d, *id) : nullptr;
 }
 
 namespace {
 
 /// The kernel sampling needs, or a clear error (a derivation without it cannot sample states).
-const Kernel& required_kernel(const Derivation& d, const std::string& name) {
-  if (const Kernel* k = find_kernel(d, name)) return *k;
+const Kernel& required_kernel(const Derivation& d, KernelId id) {
+  if (const Kernel* k = find_kernel(d, id)) return *k;
   throw std::runtime_error("sampling states of " + (d.model ? d.model->name : std::string("the model")) +
-                           " needs its " + name + " kernel, which the derivation does not have");
+                           " needs its " + std::string(kernel_name(id)) + " kernel, which the derivation does not have");
 }
 
 }  // namespace
@@ -59,9 +64,9 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
     rates[i] = unit(rng);
     accelerations[i] = unit(rng);
   }
-  const Kernel& fk = required_kernel(d, "forward_kinematics");
-  const Kernel& fv = required_kernel(d, "forward_velocity");
-  const Kernel& fa = required_kernel(d, "forward_acceleration");
+  const Kernel& fk = required_kernel(d, KernelId::forward_kinematics);
+  const Kernel& fv = required_kernel(d, KernelId::forward_velocity);
+  const Kernel& fa = required_kernel(d, KernelId::forward_acceleration);
   std::vector<double> dependent, dependent_rates, dependent_accelerations;
   if (evaluate_symbolic(model, fk, parameters, actuated, dependent) != Status::ok) return false;
   std::vector<double> pose = actuated;
@@ -77,6 +82,17 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
   state.q_dd = accelerations;
   state.q_dd.insert(state.q_dd.end(), dependent_accelerations.begin(), dependent_accelerations.end());
   return true;
+}
+
+std::vector<State> sample_states(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
+                                 int count, double spread) {
+  std::vector<State> states;
+  for (int attempt = 0; attempt < sampling_attempts_per_state * count && static_cast<int>(states.size()) < count;
+       ++attempt) {
+    State s;
+    if (sample_state(d, parameters, rng, s, spread)) states.push_back(std::move(s));
+  }
+  return states;
 }
 
 }  // namespace mechgen

@@ -104,14 +104,15 @@ int check(const std::vector<std::string>& args) {
     else
       std::printf("  compiled kernels: none: %s\n", library.why_not.c_str());
     std::mt19937_64 rng(seed);
-    std::vector<State> states;
-    int attempts = 0;
-    while (static_cast<int>(states.size()) < samples && attempts < 20 * samples) {
-      ++attempts;
-      State s;
-      if (sample_state(d, parameters, rng, s)) states.push_back(s);
-    }
+    const std::vector<State> states = sample_states(d, parameters, rng, samples);
     std::printf("  %zu random consistent states (seed %llu)\n\n", states.size(), seed);
+    if (states.empty()) {
+      // nothing to compare: a check that compared nothing must not pass
+      std::printf("  no drawn actuated coordinates near the home pose assemble (%d draws): the model is not checked\n\n",
+                  sampling_attempts_per_state * samples);
+      all_good = false;
+      continue;
+    }
     std::printf("  %-24s %3s %4s  %15s  %-24s %12s %12s\n", "kernel", "in", "out", "ops before→after",
                 "add  mul div sqrt trig", "vs symbolic", "compiled");
     for (const Kernel& k : d.kernels) {
@@ -126,7 +127,7 @@ int check(const std::vector<std::string>& args) {
       for (const State& s : states) {
         std::vector<double> in = kernel_inputs(d, k, s);
         // The closure vanishes on consistent states: off them, its relative error means something.
-        if (k.name == "closure")
+        if (k.id == KernelId::closure)
           for (double& v : in) v += offset(noise);
         std::vector<double> expected, got, native(k.outputs.size());
         const Status reference = evaluate_symbolic(model, k, parameters, in, expected);

@@ -46,10 +46,8 @@ int sample(const std::vector<std::string>& args) {
   for (size_t i = 0; i < header.size(); ++i) std::cout << (i ? "," : "") << header[i];
   std::cout << '\n';
   std::mt19937_64 rng(seed);
-  int written = 0, attempts = 0;
-  while (written < count && attempts++ < 100 * count) {
-    State s;
-    if (!sample_state(d, parameters, rng, s)) continue;
+  int written = 0;
+  for (const State& s : sample_states(d, parameters, rng, count)) {
     std::vector<double> row;
     if (kernel) {
       row = kernel_inputs(d, *kernel, s);
