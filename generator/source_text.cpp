@@ -11,6 +11,7 @@ std::string comment_text(const std::string& text) {
     if (u < 0x20 || u == 0x7f) out += ' ';
     else if (c == '\\') out += "\u29f5";  // REVERSE SOLIDUS OPERATOR: looks the same, splices nothing
     else if (c == '/' && !out.empty() && out.back() == '*') out += " /";
+    else if (c == '*' && !out.empty() && out.back() == '/') out += " *";  // no "/*": -Wcomment in /* */
     else if (c == '?' && !out.empty() && out.back() == '?') out += " ?";
     else out += c;
   }
