@@ -33,6 +33,8 @@ mechgen_test(test_printer generator/test_printer.cpp)
 target_link_libraries(test_printer PRIVATE mechgen_generator)
 mechgen_test(test_source_text generator/test_source_text.cpp)
 target_link_libraries(test_source_text PRIVATE mechgen_generator)
+mechgen_test(test_derivation generator/test_derivation.cpp)
+target_link_libraries(test_derivation PRIVATE mechgen_generator)
 
 # The emitted kernels of the prismatic delta vs the reference and vs GiNaC.
 mechgen_test(test_prismatic_delta_kinematics prismatic_delta/test_kinematics.cpp)
