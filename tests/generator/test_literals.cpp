@@ -226,6 +226,22 @@ TEST(Literal, NonRealOrSymbolicValuesAreRejected) {
   EXPECT_THROW(mechgen::make_literal(GiNaC::symbol("x")), std::runtime_error);
 }
 
+// BUG (found by this test, not fixed: generator/literals.cpp needs a policy, not one line):
+// beyond the float range make_literal's float is whatever static_cast<float> gives (undefined
+// behaviour in C++ for out-of-range values) and exact_of(inf) casts inf to long long (also
+// undefined). Observed: 1e39 gives 3.4028235e+38f, 1e300 gives "inff", which is no C++ literal:
+// a kernel emitted with such a constant does not compile. Whatever the policy (FLT_MAX, or
+// HUGE_VALF spelled as an expression), the text must be a literal that reads back.
+TEST(Literal, BUG_FloatOutOfRangeIsNotAValidLiteral) {
+  for (const char* decimal : {"1e39", "1e300"}) {
+    const mechgen::Literal l = mechgen::make_literal(numeric(decimal));
+    EXPECT_EQ(l.as_double, std::strtod(decimal, nullptr));
+    EXPECT_TRUE(is_floating_literal(l.float_text) && l.float_text.find("inf") == std::string::npos)
+        << decimal << " → " << l.float_text;
+    EXPECT_EQ(read_float(l.float_text), l.as_float) << decimal << " → " << l.float_text;
+  }
+}
+
 TEST(Literal, FloatTextIsShortest) {
   for (const ex& v : {ex(numeric(1, 3)), ex(numeric(1, 10)), GiNaC::sqrt(ex(3)) / 6, ex(GiNaC::Pi)}) {
     const mechgen::Literal l = mechgen::make_literal(v);
