@@ -1,5 +1,6 @@
 #include "literals.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +44,21 @@ numeric exact_of(double d) {
   return numeric(integer) * GiNaC::pow(numeric(2), numeric(exponent - 53));
 }
 
+/// The float nearest to `exact` (whose nearest double is d), as IEEE rounding to nearest
+/// gives it: beyond FLT_MAX, FLT_MAX up to the midpoint to 2^128 and infinity from there.
+float nearest_float(double d, const numeric& exact) {
+  if (std::fabs(d) > static_cast<double>(FLT_MAX)) {
+    const numeric midpoint = exact_of(static_cast<double>(FLT_MAX)) + numeric(2).power(103);
+    const float magnitude = GiNaC::abs(exact) >= midpoint ? HUGE_VALF : FLT_MAX;
+    return d < 0 ? -magnitude : magnitude;
+  }
+  float f = static_cast<float>(d);
+  for (float candidate : {std::nextafter(f, -INFINITY), std::nextafter(f, INFINITY)})
+    if (std::isfinite(candidate) && GiNaC::abs(exact_of(candidate) - exact) < GiNaC::abs(exact_of(f) - exact))
+      f = candidate;
+  return f;
+}
+
 }  // namespace
 
 Literal make_literal(const GiNaC::ex& exact_value) {
@@ -57,16 +73,17 @@ Literal make_literal(const GiNaC::ex& exact_value) {
   Literal literal;
   // The nearest double: CLN's conversion, checked against its neighbours.
   double d = v.to_double();
+  if (!std::isfinite(d)) throw std::runtime_error("a constant is outside the range of double");
   for (double candidate : {std::nextafter(d, -INFINITY), std::nextafter(d, INFINITY)})
-    if (GiNaC::abs(exact_of(candidate) - exact) < GiNaC::abs(exact_of(d) - exact)) d = candidate;
-  float f = static_cast<float>(d);
-  for (float candidate : {std::nextafter(f, -INFINITY), std::nextafter(f, INFINITY)})
-    if (GiNaC::abs(exact_of(candidate) - exact) < GiNaC::abs(exact_of(f) - exact)) f = candidate;
+    if (std::isfinite(candidate) && GiNaC::abs(exact_of(candidate) - exact) < GiNaC::abs(exact_of(d) - exact))
+      d = candidate;
+  const float f = nearest_float(d, exact);
   literal.as_double = d;
   literal.as_float = f;
   literal.double_text = shortest_double(d);
-  literal.float_text = shortest_float(f);
-  literal.exact_in_both = GiNaC::is_a<numeric>(exact_value) && (exact_of(d) - exact).is_zero() &&
+  // a float kernel that meets this constant computes with infinity, and so returns non_finite
+  literal.float_text = std::isinf(f) ? (f < 0 ? "-HUGE_VALF" : "HUGE_VALF") : shortest_float(f);
+  literal.exact_in_both = GiNaC::is_a<numeric>(exact_value) && std::isfinite(f) && (exact_of(d) - exact).is_zero() &&
                           (exact_of(static_cast<double>(f)) - exact).is_zero();
   return literal;
 }

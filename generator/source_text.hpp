@@ -7,7 +7,7 @@
 namespace mechgen {
 
 /// `text` made safe inside a // or /* */ comment of C and C++: one line (control characters,
-/// newlines included, become spaces), no "*/", no backslash (a line splice at the end of a
+/// newlines included, become spaces), no "*/" or "/*", no backslash (a line splice at the end of a
 /// // comment), no "??" (a trigraph in C99).
 std::string comment_text(const std::string& text);
 

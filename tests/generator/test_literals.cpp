@@ -232,14 +232,25 @@ TEST(Literal, NonRealOrSymbolicValuesAreRejected) {
 // undefined). Observed: 1e39 gives 3.4028235e+38f, 1e300 gives "inff", which is no C++ literal:
 // a kernel emitted with such a constant does not compile. Whatever the policy (FLT_MAX, or
 // HUGE_VALF spelled as an expression), the text must be a literal that reads back.
-TEST(Literal, BUG_FloatOutOfRangeIsNotAValidLiteral) {
-  for (const char* decimal : {"1e39", "1e300"}) {
-    const mechgen::Literal l = mechgen::make_literal(numeric(decimal));
-    EXPECT_EQ(l.as_double, std::strtod(decimal, nullptr));
-    EXPECT_TRUE(is_floating_literal(l.float_text) && l.float_text.find("inf") == std::string::npos)
-        << decimal << " → " << l.float_text;
-    EXPECT_EQ(read_float(l.float_text), l.as_float) << decimal << " → " << l.float_text;
+// Beyond the float range the nearest float is FLT_MAX up to the midpoint between FLT_MAX and
+// 2^128 (= FLT_MAX + 2^103), infinity from there on (IEEE 754 round to nearest); infinity is
+// spelled HUGE_VALF, a float constant expression of <cmath> (a float kernel that meets such a
+// constant returns non_finite). Beyond the double range make_literal throws.
+TEST(Literal, FloatOutOfRangeIsTheNearestFloatAndCompiles) {
+  const numeric flt_max = numeric(2).power(128) - numeric(2).power(104);  // (2 − 2⁻²³)·2¹²⁷
+  const numeric midpoint = flt_max + numeric(2).power(103);
+  const mechgen::Literal below = mechgen::make_literal(midpoint - 1);
+  EXPECT_EQ(below.as_float, FLT_MAX);
+  EXPECT_EQ(read_float(below.float_text), FLT_MAX) << below.float_text;
+  for (const numeric& beyond : {midpoint, numeric("1e39"), numeric("1e300")}) {
+    const mechgen::Literal l = mechgen::make_literal(beyond);
+    EXPECT_TRUE(std::isinf(l.as_float) && l.as_float > 0);
+    EXPECT_EQ(l.float_text, "HUGE_VALF");
+    EXPECT_FALSE(l.exact_in_both);
+    EXPECT_EQ(mechgen::make_literal(-beyond).float_text, "-HUGE_VALF");
   }
+  EXPECT_EQ(mechgen::make_literal(numeric("1e300")).as_double, 1e300);
+  EXPECT_THROW(mechgen::make_literal(numeric(10).power(400)), std::runtime_error);
 }
 
 TEST(Literal, FloatTextIsShortest) {
