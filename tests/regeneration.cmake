@@ -1,6 +1,6 @@
 # Regenerates every model of models/ (into generated/) and every variant of reproduce/ (into
 # reproduce/generated/) twice into a scratch folder and requires both runs to equal the
-# committed files byte for byte (DESIGN.md, verification item 7).
+# committed files byte for byte (docs/architecture.md, verification item 7).
 file(REMOVE_RECURSE ${SCRATCH})
 set(total 0)
 foreach(set models reproduce)

@@ -1,4 +1,4 @@
-// Benchmarks of the Cassino Parallel Manipulator (papers/002): every emitted kernel, double and
+// Benchmarks of the Cassino Parallel Manipulator (paper 002): every emitted kernel, double and
 // float, side by side with the reference (tests/reference/capaman_reference.hpp: Newton with an
 // analytic Jacobian for the pose, Newton–Euler of the platform plus virtual work of the legs), the
 // hand-written closed form of eq. 1 (bench/handwritten/capaman_handwritten.hpp) and the generic

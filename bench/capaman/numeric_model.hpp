@@ -1,5 +1,5 @@
-// The Cassino Parallel Manipulator (papers/002) as the generic numeric path sees it: the geometry
-// of DESIGN.md ("CaPaMan") coded as plain functions of
+// The Cassino Parallel Manipulator (paper 002) as the generic numeric path sees it: the geometry
+// of docs/capaman.md coded as plain functions of
 // q = [α1 α2 α3 | x y z yaw pitch roll s1 s2 s3] — ball joints on the legs
 // H_k = O_k + s_k X_k + b cos α_k Y_k + (b sin α_k + h) Z, on the platform H + R r_p X_k,
 // closure Γ_k = (platform joint) − (leg joint) (9 equations, the sign the emitted kernels use), and the

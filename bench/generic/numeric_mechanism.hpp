@@ -8,7 +8,7 @@
 //   * kinematics by Newton's method on Γ with a finite-difference Jacobian and Eigen's LU, rates
 //     and accelerations by LU solves of Γ_u u̇ = −Γ_k k̇ and Γ_u ü = −Γ_k k̈ − γ;
 //   * dynamics by assembling M = Σ m_k J_kᵀ J_k, h = Ṁ q̇ − ∂T/∂q = Σ m_k J_kᵀ J̇_k q̇ (exact for
-//     point masses) and ∂U/∂q = −Σ m_k J_kᵀ g, then the partitioned system of DESIGN.md:
+//     point masses) and ∂U/∂q = −Σ m_k J_kᵀ g, then the partitioned system of docs/architecture.md:
 //     Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep by LU, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ.
 // It shares nothing with the generator (no symbolic step, no generated code). A rigid body enters
 // as a dynamically equivalent cloud of point masses (same mass, centre and inertia tensor).

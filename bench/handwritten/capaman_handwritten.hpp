@@ -1,10 +1,10 @@
 // Hand-written closed form for the Cassino Parallel Manipulator (CaPaMan) of Carvalho & Ceccarelli
-// (papers/002): its direct kinematics, eq. 1 (with the typo in y corrected, see
+// (paper 002): its direct kinematics, eq. 1 (with the typo in y corrected, see
 // tests/reference/capaman_reference.hpp), as a firmware engineer would code it, kept as the speed
 // baseline for the generated Newton kernel. Header-only C++17, templated on T (float, double), no
 // heap, no exceptions, no Eigen. SI units. Legs 0..2 are the paper's 1..3.
 //
-// Frame and conventions as in DESIGN.md ("CaPaMan"): leg k at δ_k = 2πk/3, X_k radial, Y_k
+// Frame and conventions as in docs/capaman.md: leg k at δ_k = 2πk/3, X_k radial, Y_k
 // tangential, Z up; ball joint H_k = O_k + s_k X_k + b cos α_k Y_k + (b sin α_k + h) Z; platform
 // joints at H + R r_p X_k. Eq. 1 gives the centre H and the rotation as Rz(θ)·Ry(β)·Rz(ψ) (β = π/2 − φ
 // of the paper); the result is returned as the model's coordinates: x y z, Z-Y-X angles yaw pitch

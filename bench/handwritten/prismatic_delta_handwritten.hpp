@@ -1,9 +1,9 @@
 // Hand-written closed forms for the prismatic (linear) delta robot of Colombo & Lentini
-// (papers/001): what a careful firmware engineer writes by hand (Marlin / Klipper style), kept as
+// (paper 001): what a careful firmware engineer writes by hand (Marlin / Klipper style), kept as
 // the speed baseline for the generated kernels. Header-only C++17, templated on T (float, double),
 // no heap, no exceptions, no Eigen. SI units. Indices 0..2 are the paper's 1..3.
 //
-// Frame and conventions as in DESIGN.md: X from B1 to B2, Y towards B3, Z up, carts above the
+// Frame and conventions as in models/prismatic_delta.yaml: X from B1 to B2, Y towards B3, Z up, carts above the
 // platform. Every leg is reduced to one "tower" (a_i, b_i) = B_i − (platform joint offset): the
 // platform centre x lies at distance l from (a_i, b_i, q_i).
 //

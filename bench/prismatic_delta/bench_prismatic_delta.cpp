@@ -1,4 +1,4 @@
-// Benchmarks of the prismatic delta (papers/001): every emitted kernel, double and float, side by
+// Benchmarks of the prismatic delta (paper 001): every emitted kernel, double and float, side by
 // side with the reference (tests/reference, Eigen), the hand-written closed forms of
 // bench/handwritten (Marlin-style IK, Klipper-style trilateration, eqs. 6–8 + 13–14) and the
 // generic numeric path (bench/generic), over the fixture's batch of consistent states.
@@ -486,7 +486,7 @@ void register_dynamics() {
     return true;
   });
 
-  // Leg tensions −2 l λ_i (DESIGN.md, "Rod force").
+  // Leg tensions −2 l λ_i (the tension of a distance constraint, docs/architecture.md).
   R::add_emitted<RodTension>();
   R::add_reference<RodTension>("state_from_task + eq. 14, −2 l λ", [reference_task](const ref::Params& p, const auto& in, auto& out) {
     ref::Forces F;

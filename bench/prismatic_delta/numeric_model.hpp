@@ -1,7 +1,7 @@
-// The prismatic delta (papers/001) as the generic numeric path sees it: the geometry coded as
+// The prismatic delta (paper 001) as the generic numeric path sees it: the geometry coded as
 // plain functions of q = [q1 q2 q3 x y z] — carts A_i = B_i + q_i ẑ, platform joints
 // P_i = P + p_i, closure Γ_i = |P_i − A_i|² − l² (eq. 2) — and the lumped masses of the paper's
-// Fig. 2 as point masses. Written from DESIGN.md, independent of the generator and of
+// Fig. 2 as point masses. Written from the paper and docs/architecture.md, independent of the generator and of
 // tests/reference; generic_numeric::Mechanism derives everything else numerically.
 #pragma once
 

@@ -1,9 +1,9 @@
 // mechgen runtime: trajectory laws used to drive the kernels.
 //
 //  * Lissajous path of Colombo & Lentini, "Prismatic Delta Robot: A Lagrangian Approach"
-//    (papers/001), eq. 18, travelled at constant speed with the law of eq. 19.
+//    (paper 001), eq. 18, travelled at constant speed with the law of eq. 19.
 //  * Cubic point-to-point law of Carvalho & Ceccarelli, "The Inverse Dynamics of Cassino Parallel
-//    Manipulator" (papers/002), eq. 2.
+//    Manipulator" (paper 002), eq. 2.
 //
 // Header-only C++17, templated on the scalar T (float or double): no heap, no exceptions, no I/O,
 // no static mutable state, no Eigen. SI units: metres, seconds, radians.

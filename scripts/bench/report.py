@@ -27,7 +27,7 @@ import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
-# The kernel names every model shares (DESIGN.md), in the order the tables list them; the
+# The kernel names every model shares (docs/architecture.md), in the order the tables list them; the
 # `_warm` rows are the same kernels started from the previous pose.
 KERNEL_ORDER = [
     "closure", "jacobians", "singularity", "inverse_kinematics", "forward_kinematics",
@@ -552,7 +552,7 @@ def write_report(args, context, runs, medians, errors, counters, labels, generat
       "functions — the closure Γ(q) and the point masses' positions: Γ_q and the points' Jacobians by "
       "central differences (step 1e-6), γ and J̇q̇ by second differences along q̇ (step 1e-4 s), "
       "Newton with Eigen's PartialPivLU (same tolerance as the model), M = Σ m JᵀJ, "
-      "h = Σ m Jᵀ J̇q̇, ∂U/∂q = −Σ m Jᵀ g, and the partitioned solve of DESIGN.md. Fixed-size Eigen, no heap.")
+      "h = Σ m Jᵀ J̇q̇, ∂U/∂q = −Σ m Jᵀ g, and the partitioned solve of docs/architecture.md. Fixed-size Eigen, no heap.")
     w("- Times are CPU time (`per_call` counter), so time stolen by other processes is not counted, "
       "but a busy sibling hyper-thread still slows the arithmetic; the spread column of the appendix "
       "shows how stable each number was.")

@@ -55,7 +55,7 @@ LIBCALL_CYCLES = {
     "__aeabi_d2lz": 40, "__aeabi_d2ulz": 40,
 }
 
-# Symbols no kernel may need (DESIGN.md: no heap, no exceptions, no RTTI, no I/O).
+# Symbols no kernel may need (docs/architecture.md, kernel conventions: no heap, no exceptions, no RTTI, no I/O).
 FORBIDDEN = [
     (re.compile(r"^(_?malloc|_?free|_?calloc|_?realloc|memalign|_malloc_r|_free_r|_calloc_r|"
                 r"_realloc_r|_sbrk|_sbrk_r|posix_memalign|aligned_alloc)$"), "heap allocation"),

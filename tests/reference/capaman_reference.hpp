@@ -1,9 +1,9 @@
 // Independent reference for the Cassino Parallel Manipulator (CaPaMan) of Carvalho & Ceccarelli,
-// "The Inverse Dynamics of Cassino Parallel Manipulator" (papers/002), written by hand from the
+// "The Inverse Dynamics of Cassino Parallel Manipulator" (paper 002), written by hand from the
 // paper and from textbook mechanics. It must not include generated code nor share the generator's
-// derivation (DESIGN.md, "tests/reference/"). Write-up: docs/capaman.md.
+// derivation (docs/architecture.md, "Invariants"). Write-up: docs/capaman.md.
 //
-// Conventions (DESIGN.md, "CaPaMan (paper 002)"). SI units: m, kg, s, rad, N, N·m, J, W.
+// Conventions as in docs/capaman.md. SI units: m, kg, s, rad, N, N·m, J, W.
 //  * Legs k = 0, 1, 2 here are the paper's k = 1, 2, 3, at δ_k = 2πk/3. Leg frame k: origin
 //    O_k = r_b X_k (middle of the frame link a_k), X_k = (cos δ_k, sin δ_k, 0) radial,
 //    Y_k = (−sin δ_k, cos δ_k, 0) tangential, Z up.

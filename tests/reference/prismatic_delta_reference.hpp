@@ -1,8 +1,8 @@
 // Independent reference for the prismatic (linear) delta robot of Colombo & Lentini,
-// "Prismatic Delta Robot: A Lagrangian Approach" (papers/001), written by hand from the paper and
+// "Prismatic Delta Robot: A Lagrangian Approach" (paper 001), written by hand from the paper and
 // from textbook mechanics. It must not include generated code nor share the generator's derivation.
 //
-// Conventions (docs: DESIGN.md, "Prismatic delta"): frame origin at the centre of the base, X from
+// Conventions (as models/prismatic_delta.yaml states them): frame origin at the centre of the base, X from
 // B1 to B2, Y towards B3, Z up; the carts A_i = B_i + q_i ẑ run on vertical rails above the platform;
 // platform centre P = x = (x, y, z), platform joints P_i = P + (the base pattern with side s_P);
 // closure Γ_i = |d_i|² − l² with d_i = P_i − A_i (eq. 2); J_x has rows d_i (= ½ ∂Γ/∂x) and

@@ -1,6 +1,6 @@
 // Cross-checks of the independent CaPaMan reference (tests/reference/capaman_reference.hpp) against
 // the geometry and the example of Carvalho & Ceccarelli, "The Inverse Dynamics of Cassino Parallel
-// Manipulator" (papers/002), against finite differences, and against the energy balance; plus the
+// Manipulator" (paper 002), against finite differences, and against the energy balance; plus the
 // measurement of the paper's eqs. 1, 7 and 10–11 against exact mechanics (docs/capaman.md).
 // Tiers as in GiNaC: exact results (Exam), randomized consistency (Check), energy, report.
 // Random inputs come from a fixed seed; a failure prints the input that broke it.

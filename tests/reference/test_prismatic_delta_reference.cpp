@@ -1,7 +1,7 @@
 // Cross-checks of the independent reference (tests/reference/prismatic_delta_reference.hpp), the
 // hand-written firmware closed forms (bench/handwritten/prismatic_delta_handwritten.hpp) and the
 // trajectory laws (runtime/mechgen/trajectory.hpp) against each other and against the identities of
-// Colombo & Lentini, "Prismatic Delta Robot: A Lagrangian Approach" (papers/001).
+// Colombo & Lentini, "Prismatic Delta Robot: A Lagrangian Approach" (paper 001).
 // Random inputs come from a fixed seed; a failure prints the input that broke it.
 #include <gtest/gtest.h>
 

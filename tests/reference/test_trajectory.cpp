@@ -1,5 +1,5 @@
 // Tests of the cubic point-to-point law of Carvalho & Ceccarelli, "The Inverse Dynamics of Cassino
-// Parallel Manipulator" (papers/002), eq. 2, as implemented in runtime/mechgen/trajectory.hpp.
+// Parallel Manipulator" (paper 002), eq. 2, as implemented in runtime/mechgen/trajectory.hpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
