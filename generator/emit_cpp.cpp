@@ -31,6 +31,7 @@ class CppEmitter {
   void print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& v) const;
   void print_newton(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
   std::string umbrella_header() const;
+  void print_body(Printer& out, const Program& program, std::vector<std::string> arrays, const std::string& target) const;
 
   const EmitContext c_;
 };
@@ -126,19 +127,23 @@ std::string CppEmitter::kernel_header(const CompiledModelKernel& compiled) const
   return out.text();
 }
 
+/// A function body: the program reading `arrays` and writing `target`, then `return Status::ok;`.
+void CppEmitter::print_body(Printer& out, const Program& program, std::vector<std::string> arrays,
+                            const std::string& target) const {
+  Printer::Scope scope(out);
+  ProgramPrinter body(out, program);
+  body.declare_arrays(std::move(arrays), has_parameters());
+  body.print(target);
+  out.print("return Status::ok;\n");
+}
+
 void CppEmitter::print_straight_line(Printer& out, const CompiledModelKernel& compiled,
                                      const Printer::Vars& vars) const {
   out.print("/// $summary$\n/// in:  $inputs$\n/// out: $outputs$ (written only on Status::ok)\n"
             "template <typename T>\n"
             "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n",
             vars);
-  {
-    Printer::Scope scope(out);
-    ProgramPrinter body(out, compiled.programs.body);
-    body.declare_arrays({"in"}, has_parameters());
-    body.print("out");
-    out.print("return Status::ok;\n");
-  }
+  print_body(out, compiled.programs.body, {"in"}, "out");
   out.print("}\n");
 }
 
@@ -154,25 +159,13 @@ void CppEmitter::print_newton_detail(Printer& out, const CompiledModelKernel& co
             "inline Status $k$_initial_guess($p$const std::array<T, $ni$>& in,\n"
             "                                std::array<T, $nu$>& u) noexcept {\n",
             v);
-  {
-    Printer::Scope scope(out);
-    ProgramPrinter body(out, compiled.programs.guess);
-    body.declare_arrays({"in"}, has_parameters());
-    body.print("u");
-    out.print("return Status::ok;\n");
-  }
+  print_body(out, compiled.programs.guess, {"in"}, "u");
   out.print("}\n\n/// What $k$ computes once $unknowns$ are known.\n"
             "template <typename T>\n"
             "inline Status $k$_finish($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& u,\n"
             "                         std::array<T, $no$>& out) noexcept {\n",
             v);
-  {
-    Printer::Scope scope(out);
-    ProgramPrinter body(out, compiled.programs.body);
-    body.declare_arrays({"in", "u"}, has_parameters());
-    body.print("out");
-    out.print("return Status::ok;\n");
-  }
+  print_body(out, compiled.programs.body, {"in", "u"}, "out");
   out.print("}\n\n}  // namespace detail\n\n");
 }
 

@@ -70,18 +70,14 @@ int check(const std::vector<std::string>& args) {
   int samples = 200;
   unsigned long long seed = 1;
   for (size_t i = 0; i < args.size(); ++i) {
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-      return args[++i];
-    };
-    if (args[i] == "--samples") samples = std::atoi(value().c_str());
-    else if (args[i] == "--kernels") kernels_dir = value();
-    else if (args[i] == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
+    const std::string& a = args[i];
+    if (a == "--samples") samples = static_cast<int>(integer_value(a, option_value(args, i), 1, 1000000));
+    else if (a == "--kernels") kernels_dir = option_value(args, i);
+    else if (a == "--seed") seed = static_cast<unsigned long long>(integer_value(a, option_value(args, i), 0, 1LL << 62));
     else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
     else models.push_back(args[i]);
   }
   if (models.empty()) throw UsageError("check needs at least one model file");
-  if (samples < 1) throw UsageError("--samples must be at least 1");
   bool all_good = true;
   for (const std::string& path : models) {
     const Model model = load_model(path);

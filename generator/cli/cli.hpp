@@ -27,6 +27,12 @@ struct IoError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The value after the option args[i] (i moves to it), or a UsageError naming the option.
+std::string option_value(const std::vector<std::string>& args, std::size_t& i);
+
+/// A whole-number option value in [min, max], or a UsageError ("not a whole number", or the range).
+long long integer_value(const std::string& option, const std::string& text, long long min, long long max);
+
 int generate(const std::vector<std::string>& args);
 int check(const std::vector<std::string>& args);
 int eval(const std::vector<std::string>& args);

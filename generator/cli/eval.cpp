@@ -52,11 +52,9 @@ int eval(const std::vector<std::string>& args) {
   bool symbolic = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--kernels") {
-      if (i + 1 >= args.size()) throw UsageError("--kernels needs a directory");
-      kernels_dir = args[++i];
+      kernels_dir = option_value(args, i);
     } else if (args[i] == "--set") {
-      if (i + 1 >= args.size()) throw UsageError("--set needs NAME=VALUE");
-      assignments.push_back(args[++i]);
+      assignments.push_back(option_value(args, i));
     } else if (args[i].rfind("--set=", 0) == 0) {
       assignments.push_back(args[i].substr(6));
     } else if (args[i] == "--symbolic") {

@@ -20,14 +20,10 @@ int generate(const std::vector<std::string>& args) {
   CompileOptions compile_options;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "-o" || a == "--output") output = value();
+    if (a == "-o" || a == "--output") output = option_value(args, i);
     else if (a == "--bake") compile_options.bake_parameters = true;
-    else if (a == "--c-prefix") options.c_prefix = value();
-    else if (a == "--namespace") options.cpp_namespace = value();
+    else if (a == "--c-prefix") options.c_prefix = option_value(args, i);
+    else if (a == "--namespace") options.cpp_namespace = option_value(args, i);
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
     else models.push_back(a);
   }

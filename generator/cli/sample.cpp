@@ -16,19 +16,15 @@ int sample(const std::vector<std::string>& args) {
   int count = 10;
   unsigned long long seed = 1;
   for (size_t i = 0; i < args.size(); ++i) {
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-      return args[++i];
-    };
-    if (args[i] == "--kernel") kernel_name = value();
-    else if (args[i] == "--count") count = std::atoi(value().c_str());
-    else if (args[i] == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
-    else if (args[i] == "--set") assignments.push_back(value());
+    const std::string& a = args[i];
+    if (a == "--kernel") kernel_name = option_value(args, i);
+    else if (a == "--count") count = static_cast<int>(integer_value(a, option_value(args, i), 1, 100000000));
+    else if (a == "--seed") seed = static_cast<unsigned long long>(integer_value(a, option_value(args, i), 0, 1LL << 62));
+    else if (a == "--set") assignments.push_back(option_value(args, i));
     else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
     else positional.push_back(args[i]);
   }
   if (positional.size() != 1) throw UsageError("sample needs one MODEL");
-  if (count < 1) throw UsageError("--count must be at least 1");
   const Model model = load_model(positional[0]);
   const Derivation d = derive(model);
   const std::vector<double> parameters = parameters_with(model, assignments);

@@ -72,6 +72,24 @@ TEST(Cli, HelpAndUsage) {
   EXPECT_EQ(mechgen("eval " + model + " no_such_kernel").exit_code, 2);
 }
 
+TEST(Cli, NumericOptionsMustBeWholeNumbersInRange) {
+  const Result letters = mechgen("check " + model + " --samples abc");
+  EXPECT_EQ(letters.exit_code, 2);
+  EXPECT_NE(letters.err.find("--samples: not a whole number: 'abc'"), std::string::npos) << letters.err;
+  const Result fraction = mechgen("sample " + model + " --count 2.5");
+  EXPECT_EQ(fraction.exit_code, 2);
+  EXPECT_NE(fraction.err.find("--count: not a whole number: '2.5'"), std::string::npos) << fraction.err;
+  const Result zero = mechgen("sample " + model + " --count 0");
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_NE(zero.err.find("--count must be from 1 to"), std::string::npos) << zero.err;
+  const Result huge = mechgen("sample " + model + " --seed 99999999999999999999999");
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_NE(huge.err.find("--seed: not a whole number"), std::string::npos) << huge.err;
+  const Result missing = mechgen("check " + model + " --samples");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("--samples needs a value"), std::string::npos) << missing.err;
+}
+
 TEST(Cli, EvalInverseKinematicsForAnotherGeometryMatchesTheReference) {
   // A geometry other than the default, checked against the hand-written eq. 6.
   reference::prismatic_delta::Params p;
