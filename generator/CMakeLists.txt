@@ -6,6 +6,10 @@ add_library(mechgen_generator STATIC
   linear_algebra.cpp
   plan.cpp
   sparse_elimination.cpp
+  program.cpp
+  dag.cpp
+  lowering.cpp
+  sharing.cpp
   optimiser.cpp
   functions.cpp
   hash.cpp

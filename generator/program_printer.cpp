@@ -54,15 +54,15 @@ void ProgramPrinter::read_leaves(const std::vector<int>& ids, const std::vector<
   for (int id : ids) {
     const Node& n = program_.nodes[id];
     if (n.op != Node::Op::input) continue;
-    const Leaf& source = program_.leaves[n.input_slot];
-    names_[id] = n.name;
+    const Leaf& source = program_.leaves[n.input_slot()];
+    names_[id] = source.spelling;
     if (source.array.empty()) {
       uses_parameters = true;
       continue;
     }
     arrays_used.insert(source.array);
     out_.print("const $T$ $name$ = $array$[$i$];\n", {{"T", policy_.scalar},
-                                                       {"name", n.name},
+                                                       {"name", source.spelling},
                                                        {"array", source.array},
                                                        {"i", std::to_string(source.index)}});
   }
@@ -77,14 +77,14 @@ void ProgramPrinter::print_constants(const std::vector<int>& order) {
   for (int id : order) {
     const Node& n = program_.nodes[id];
     if (n.op != Node::Op::constant) continue;
-    const std::string spelling = spell_constant(make_literal(n.value));
+    const std::string spelling = spell_constant(make_literal(n.constant().exact));
     if (spelling.rfind("T(", 0) == 0) {
       names_[id] = spelling;
       continue;
     }
     names_[id] = "k" + std::to_string(constants_++);
     out_.print("const $T$ $k$ = $v$;  // $exact$\n",
-               {{"T", policy_.scalar}, {"k", names_[id]}, {"v", spelling}, {"exact", n.name}});
+               {{"T", policy_.scalar}, {"k", names_[id]}, {"v", spelling}, {"exact", n.constant().text}});
   }
 }
 
@@ -104,7 +104,7 @@ void ProgramPrinter::print_operations(const std::vector<int>& ids) {
       continue;
     }
     if (n.op == Node::Op::solution) {
-      names_[id] = names_.at(n.args[0]) + "[" + n.name + "]";
+      names_[id] = names_.at(n.args[0]) + "[" + std::to_string(n.solution_index()) + "]";
       continue;
     }
     guard(n);
@@ -197,7 +197,7 @@ void ProgramPrinter::guard(const Node& n) {
   }
   Domain domain = Domain::all;
   if (n.op == Node::Op::sqrt) domain = Domain::non_negative;
-  if (n.op == Node::Op::function) domain = find_function(n.name)->domain;
+  if (n.op == Node::Op::function) domain = n.function().domain;
   if (domain == Domain::all || !domain_guarded_.insert({n.args[0], domain}).second) return;
   Printer condition;
   condition.print(std::string(domain_condition(domain)), {{"x", names_.at(n.args[0])}});
@@ -227,7 +227,7 @@ std::string ProgramPrinter::expression(const Node& n) const {
     case Node::Op::neg: return "-" + arg(0);
     case Node::Op::sqrt: return policy_.math_prefix + "sqrt(" + arg(0) + ")";
     case Node::Op::function: {
-      std::string s = policy_.math_prefix + std::string(find_function(n.name)->c_name) + "(";
+      std::string s = policy_.math_prefix + std::string(n.function().c_name) + "(";
       for (size_t k = 0; k < n.args.size(); ++k) s += (k ? ", " : "") + arg(k);
       return s + ")";
     }
