@@ -163,8 +163,20 @@ int Dag::materialise(Ref r) {
   return make_product({constant(scale), node});
 }
 
+/// A node that materialise() made of a scaled node, c·x (or −x), as that Ref; any other as
+/// itself with scale 1.
+Ref Dag::unscaled(int id) const {
+  const Node& n = program_.nodes[id];
+  if (n.op == Node::Op::neg) return {n.args[0], -1};
+  if (n.op != Node::Op::mul || n.args.size() != 2) return {id, 1};
+  for (int k = 0; k < 2; ++k)
+    if (program_.nodes[n.args[k]].op == Node::Op::constant)
+      return {n.args[1 - k], program_.nodes[n.args[k]].constant().exact};
+  return {id, 1};
+}
+
 /// A term that is itself a sum is opened up when that cancels something:
-/// ż − (ż + r) is −r, not a subtraction of a sum that holds ż.
+/// ż − (ż + r) is −r, and (x + c·y) − c·y is x, not a subtraction of a sum that holds c·y.
 std::map<int, ex> Dag::open_cancelling_sums(std::map<int, ex> merged) const {
   for (bool opened = true; opened;) {
     opened = false;
@@ -174,8 +186,16 @@ std::map<int, ex> Dag::open_cancelling_sums(std::map<int, ex> merged) const {
       std::map<int, ex> trial = merged;
       trial.erase(node);
       for (size_t k = 0; k < inner.args.size(); ++k) {
-        auto [it, fresh] = trial.emplace(inner.args[k], inner.negated[k] ? ex(-scale) : scale);
-        if (!fresh) it->second += inner.negated[k] ? ex(-scale) : scale;
+        const ex sign = inner.negated[k] ? ex(-scale) : scale;
+        // an argument c·y of the inner sum that cancels a term y of the outer one:
+        // (x + c·y) − c·y is x
+        const Ref term = unscaled(inner.args[k]);
+        const auto outer = merged.find(term.node);
+        const bool cancels = outer != merged.end() && (outer->second + sign * term.scale).is_zero();
+        const int key = cancels ? term.node : inner.args[k];
+        const ex s = cancels ? ex(sign * term.scale) : sign;
+        auto [it, fresh] = trial.emplace(key, s);
+        if (!fresh) it->second += s;
       }
       size_t before = 0, after = 0;
       for (const auto& t : merged) before += !t.second.is_zero();

@@ -79,6 +79,7 @@ class Dag {
   std::uint64_t shape_of(const Node& n) const;
   int flipped(int id);
   std::map<int, GiNaC::ex> open_cancelling_sums(std::map<int, GiNaC::ex> merged) const;
+  Ref unscaled(int id) const;
   std::vector<int> factors_of(int id) const;
   std::vector<std::pair<int, bool>> factor_common(std::vector<std::pair<int, bool>> terms);
 

@@ -22,6 +22,13 @@ struct Fixture {
     for (const ex& e : outputs) k.outputs.push_back({"out", e, ""});
     return mechgen::optimise(k, leaves);
   }
+  /// The same with an intermediate `s` bound first (which GiNaC does not see through).
+  mechgen::Program program_with(const symbol& s, const ex& value, const std::vector<ex>& outputs) const {
+    mechgen::Kernel k;
+    k.bindings.push_back({s, value, nullptr});
+    for (const ex& e : outputs) k.outputs.push_back({"out", e, ""});
+    return mechgen::optimise(k, leaves);
+  }
 };
 
 ex random_expression(std::mt19937& rng, const std::vector<symbol>& s, int depth) {
@@ -103,6 +110,26 @@ TEST(Optimiser, IntegerPowersAreProductsAndHalvesAreRoots) {
   EXPECT_EQ(p.count().sqrt, 1);
   EXPECT_EQ(p.count().div, 1);
   EXPECT_EQ(p.count().other, 0) << "no pow() call";
+}
+
+TEST(Optimiser, ATermAddedAndSubtractedCancels) {
+  // s = x + 3y, then s − 3y: the sum holds 3y as a node and the difference subtracts y scaled
+  // by 3; it is x, with neither x + 3y nor a subtraction computed (capaman's forward
+  // kinematics had t166 = t45 + t165; t167 = t166 - t165).
+  Fixture f;
+  const symbol s("s");
+  const mechgen::Program p = f.program_with(s, f.x + 3 * f.y, {s - 3 * f.y});
+  EXPECT_EQ(p.count().total(), 0);
+  EXPECT_EQ(p.outputs.front(), 2) << "the input node of x (slot 2)";
+  const std::vector<double> at{0.5, -1.0, 0.25, 2.0};
+  EXPECT_EQ(p.evaluate(at).front(), 0.25);
+  // inside a product: b·(s − 3y) + a is b·x + a
+  const mechgen::Program q = f.program_with(s, f.x + 3 * f.y, {f.b * (s - 3 * f.y) + f.a});
+  EXPECT_EQ(q.count().add, 1);
+  EXPECT_EQ(q.count().mul, 1);
+  // a term that only partly cancels leaves the sum as it was: s − y is one subtraction
+  const mechgen::Program r = f.program_with(s, f.x + 3 * f.y, {s - f.y});
+  EXPECT_EQ(r.count().add, 2) << "x + 3y, then − y";
 }
 
 }  // namespace
