@@ -1,7 +1,9 @@
 // check_: the optimised program of random expressions evaluates to what GiNaC evaluates, and
 // the rewrites that make it cheap (shared signs, content pushed into powers, one reciprocal
 // per divisor) happen.
+#include "dag.hpp"
 #include "optimiser.hpp"
+#include "sharing.hpp"
 
 #include <gtest/gtest.h>
 
@@ -130,6 +132,39 @@ TEST(Optimiser, ATermAddedAndSubtractedCancels) {
   // a term that only partly cancels leaves the sum as it was: s − y is one subtraction
   const mechgen::Program r = f.program_with(s, f.x + 3 * f.y, {s - f.y});
   EXPECT_EQ(r.count().add, 2) << "x + 3y, then − y";
+}
+
+TEST(Dag, IdenticalOperationsAreOneNodeWithTypedData) {
+  Fixture f;
+  mechgen::Dag dag(f.leaves);
+  EXPECT_EQ(dag.node(2).input_slot(), 2);
+  EXPECT_EQ(mechgen::data_text(dag.node(0), f.leaves), "p.a") << "an input hashes its spelling";
+  const int half = dag.constant(GiNaC::numeric(1, 2));
+  EXPECT_EQ(dag.constant(GiNaC::numeric(2, 4)), half);
+  EXPECT_EQ(dag.node(half).constant().text, "1/2");
+  EXPECT_EQ(dag.make_product({2, 3}), dag.make_product({3, 2})) << "x·y and y·x";
+  mechgen::Node sine;
+  sine.op = mechgen::Node::Op::function;
+  sine.data = mechgen::FunctionRef{mechgen::find_function("sin")};
+  sine.args = {2};
+  const int id = dag.intern(sine);
+  EXPECT_EQ(dag.intern(sine), id);
+  EXPECT_EQ(dag.node(id).function().c_name, "sin");
+  EXPECT_THROW((void)dag.node(id).solve(), std::bad_variant_access);
+}
+
+TEST(Sharing, PairsCommonToSeveralSumsAreComputedOnce) {
+  Fixture f;
+  mechgen::Dag dag(f.leaves);
+  // x + y + a and x + y − b (distinct nodes of three arguments) share x + y
+  const mechgen::Ref s = dag.make_sum({{2, 1}, {3, 1}, {0, 1}}), t = dag.make_sum({{2, 1}, {3, 1}, {1, -1}});
+  dag.program().outputs = {dag.materialise(s), dag.materialise(t)};
+  EXPECT_EQ(dag.program().count().add, 4);
+  mechgen::share_pairs(dag, mechgen::Node::Op::add);
+  EXPECT_EQ(dag.program().count().add, 3);
+  const std::vector<double> v = dag.program().evaluate({0.5, -1.0, 0.25, 2.0});
+  EXPECT_DOUBLE_EQ(v[0], 2.75);
+  EXPECT_DOUBLE_EQ(v[1], 3.25);
 }
 
 }  // namespace
