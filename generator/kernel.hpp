@@ -53,9 +53,9 @@ struct NewtonIteration {
   std::vector<Binding> guess_bindings;   ///< intermediates of the initial guess
   /// The guess is the exact solution (a closed form): without a warm start no iteration runs.
   bool guess_is_exact = false;
-  int max_iterations = 20;
-  double tolerance = 1e-10;       ///< on max |Δu|, in the unknowns' units (double)
-  double tolerance_float = 1e-5;  ///< the same for float
+  int max_iterations = 0;         ///< from the model's ForwardKinematicsSettings (its defaults there)
+  double tolerance = 0;           ///< on max |Δu|, in the unknowns' units (double)
+  double tolerance_float = 0;     ///< the same for float
 };
 
 /// One emitted function. Straight-line kernels evaluate `bindings` then `outputs`;
