@@ -5,8 +5,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
-#include <regex>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -26,7 +28,12 @@ std::string to_string(const SourceLocation& where) {
 std::string ModelError::formatted() const {
   std::ostringstream out;
   out << to_string(where_) << ": error: " << what();
-  if (!offending_text_.empty()) out << ": '" << offending_text_ << "'";
+  // a hostile file's offending text may be 50 000 characters, or hold control bytes
+  if (!offending_text_.empty()) {
+    std::string shown;
+    for (char c : offending_text_.substr(0, 80)) shown += (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
+    out << ": '" << shown << (offending_text_.size() > 80 ? "..." : "") << "'";
+  }
   return out.str();
 }
 
@@ -56,38 +63,422 @@ const Point* Model::find_point(const std::string& name) const {
   return nullptr;
 }
 
-bool parse_exact_number(const std::string& text, numeric& value) {
-  static const std::regex decimal(R"(^\s*([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?\s*$)");
-  static const std::regex fraction(R"(^\s*([+-]?\d+)\s*/\s*(\d+)\s*$)");
-  std::smatch m;
-  if (std::regex_match(text, m, fraction)) {
-    numeric den(m[2].str().c_str());
-    if (den.is_zero()) return false;
-    value = numeric(m[1].str().c_str()) / den;
-    return true;
-  }
-  if (!std::regex_match(text, m, decimal)) return false;
-  const std::string integer = m[2].str(), fractional = m[3].str();
-  if (integer.empty() && fractional.empty()) return false;
-  const std::string digits = integer + fractional;
-  numeric result(("0" + digits).c_str());
-  result = result / GiNaC::pow(numeric(10), numeric(static_cast<long>(fractional.size())));
-  if (m[4].matched) result = result * GiNaC::pow(numeric(10), numeric(std::stol(m[4].str())));
-  value = m[1].str() == "-" ? -result : result;
+namespace {
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+bool is_word(char c) { return is_letter(c) || is_digit(c) || c == '_'; }
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+/// A C identifier: a letter, then letters, digits and _ (no leading _: those are reserved).
+bool is_identifier(std::string_view name) {
+  if (name.empty() || !is_letter(name[0])) return false;
+  for (char c : name)
+    if (!is_word(c)) return false;
   return true;
+}
+
+/// The exact bounds of a finite double: the largest, and the smallest subnormal.
+const numeric& largest_double() {
+  static const numeric value = (numeric(2).power(53) - 1) * numeric(2).power(971);
+  return value;
+}
+const numeric& smallest_double() {
+  static const numeric value = numeric(2).power(-1074);
+  return value;
+}
+
+/// A decimal literal's parts, scanned by hand (no regex: linear, no recursion).
+struct Decimal {
+  bool negative = false;
+  std::string digits;  ///< integer and fraction digits, leading zeros removed
+  long fraction_digits = 0;
+  long exponent = 0;
+};
+
+/// Scans [+-]digits[.digits][(e|E)[+-]digits] filling `d`; "" or the reason it is not one.
+std::string scan_decimal(std::string_view text, Decimal& d) {
+  size_t i = 0;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) d.negative = text[i++] == '-';
+  size_t integer = 0, fraction = 0;
+  std::string all;
+  while (i < text.size() && is_digit(text[i])) all += text[i++], ++integer;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    while (i < text.size() && is_digit(text[i])) all += text[i++], ++fraction;
+  }
+  if (integer + fraction == 0) return "not a number";
+  if (all.size() > limits::literal_digits)
+    return "a number has at most " + std::to_string(limits::literal_digits) + " digits";
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    bool negative = false;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
+    if (i == text.size() || !is_digit(text[i])) return "not a number";
+    long e = 0;
+    while (i < text.size() && is_digit(text[i])) {
+      e = e * 10 + (text[i++] - '0');
+      if (e > limits::literal_exponent)
+        return "a number's exponent is at most " + std::to_string(limits::literal_exponent) +
+               " in magnitude";
+    }
+    d.exponent = negative ? -e : e;
+  }
+  if (i != text.size()) return "not a number";
+  const size_t first = all.find_first_not_of('0');
+  d.digits = first == std::string::npos ? "" : all.substr(first);
+  d.fraction_digits = static_cast<long>(fraction);
+  return "";
+}
+
+std::string trimmed(const std::string& text) {
+  size_t a = 0, b = text.size();
+  while (a < b && is_space(text[a])) ++a;
+  while (b > a && is_space(text[b - 1])) --b;
+  return text.substr(a, b - a);
+}
+
+}  // namespace
+
+bool parse_exact_number(const std::string& raw, numeric& value, std::string* why) {
+  auto reject = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  const std::string text = trimmed(raw);
+  numeric result;
+  const size_t slash = text.find('/');
+  if (slash != std::string::npos) {  // n/d, both integers
+    Decimal n, d;
+    const std::string a = trimmed(text.substr(0, slash)), b = trimmed(text.substr(slash + 1));
+    const std::string reason_a = scan_decimal(a, n), reason_b = scan_decimal(b, d);
+    if (!reason_a.empty()) return reject(reason_a);
+    if (!reason_b.empty()) return reject(reason_b);
+    if (n.fraction_digits || n.exponent || d.fraction_digits || d.exponent || d.negative ||
+        a.find_first_of(".eE") != std::string::npos || b.find_first_of(".eE+") != std::string::npos)
+      return reject("a fraction is integer/integer");
+    if (d.digits.empty()) return reject("division by zero");
+    result = numeric(("0" + n.digits).c_str()) / numeric(d.digits.c_str());
+    if (n.negative) result = -result;
+  } else {
+    Decimal d;
+    const std::string reason = scan_decimal(text, d);
+    if (!reason.empty()) return reject(reason);
+    result = numeric(("0" + d.digits).c_str());
+    const long scale = d.exponent - d.fraction_digits;  // bounded: |scale| ≤ 400 + 40
+    if (scale) result = result * GiNaC::pow(numeric(10), numeric(scale));
+    if (d.negative) result = -result;
+  }
+  if (!result.is_zero()) {
+    const numeric magnitude = GiNaC::abs(result);
+    if (magnitude > largest_double()) return reject("a number must be a finite double (at most 1.8e308)");
+    if (magnitude < smallest_double()) return reject("a number must not underflow a double (at least 4.9e-324, or 0)");
+  }
+  value = result;
+  return true;
+}
+
+std::optional<ExpressionTextError> check_expression_text(
+    std::string_view text, const std::function<bool(std::string_view)>& is_known,
+    std::vector<NumberToken>* numbers) {
+  auto error = [&](size_t offset, std::string message, size_t length = 1) {
+    length = std::min(length, text.size() > offset ? text.size() - offset : 0);
+    return ExpressionTextError{offset, std::move(message), std::string(text.substr(offset, length))};
+  };
+  if (text.size() > limits::expression_chars)
+    return error(0, "an expression has at most " + std::to_string(limits::expression_chars) + " characters", 40);
+  struct Frame {
+    size_t open;          ///< offset of '('
+    const FunctionInfo* function;  ///< nullptr for a plain group
+    size_t name_offset, name_length;
+    int commas;
+    bool empty;           ///< nothing yet after '(' or the last ','
+    bool exponent;        ///< the group (or call) is an exponent
+  };
+  std::vector<Frame> frames;
+  bool operand_expected = true;
+  bool exponent_pending = false;  ///< the next operand is an exponent
+  bool last_was_exponent = false; ///< the operand just read was an exponent
+  int signs = 0;
+  auto in_exponent = [&] {
+    for (const Frame& f : frames)
+      if (f.exponent) return true;
+    return false;
+  };
+  size_t i = 0;
+  while (true) {
+    while (i < text.size() && is_space(text[i])) ++i;
+    if (i == text.size()) break;
+    const char c = text[i];
+    if (operand_expected) {
+      if (c == '+' || c == '-') {
+        if (++signs > limits::sign_run)
+          return error(i, "more than " + std::to_string(limits::sign_run) + " signs in a row");
+        ++i;
+        continue;
+      }
+      if (!frames.empty()) frames.back().empty = false;
+      if (is_digit(c) || c == '.') {
+        const size_t start = i;
+        while (i < text.size() && (is_digit(text[i]) || text[i] == '.')) ++i;
+        if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+          size_t j = i + 1;
+          if (j < text.size() && (text[j] == '+' || text[j] == '-')) ++j;
+          if (j < text.size() && is_digit(text[j])) {
+            i = j;
+            while (i < text.size() && is_digit(text[i])) ++i;
+          }
+        }
+        const std::string_view token = text.substr(start, i - start);
+        Decimal d;
+        const std::string reason = scan_decimal(token, d);
+        if (!reason.empty()) return error(start, reason == "not a number" ? "malformed number" : reason, token.size());
+        if (exponent_pending) {
+          // |value| ≤ power_exponent: few digits before the point, and a small decimal exponent
+          const double v = std::strtod(std::string(token).c_str(), nullptr);
+          if (!(std::fabs(v) <= static_cast<double>(limits::power_exponent)))
+            return error(start, "a constant exponent is at most " + std::to_string(limits::power_exponent) +
+                                    " in magnitude", token.size());
+        }
+        if (numbers) numbers->push_back({start, token.size()});
+        last_was_exponent = exponent_pending;
+        exponent_pending = false;
+        operand_expected = false;
+        signs = 0;
+        continue;
+      }
+      if (is_letter(c) || c == '_') {
+        const size_t start = i;
+        while (i < text.size() && is_word(text[i])) ++i;
+        const std::string_view name = text.substr(start, i - start);
+        if (name.size() > limits::name_chars)
+          return error(start, "a name has at most " + std::to_string(limits::name_chars) + " characters", 40);
+        size_t j = i;
+        while (j < text.size() && is_space(text[j])) ++j;
+        if (j < text.size() && text[j] == '(') {
+          const FunctionInfo* f = find_function(name);
+          if (name == "pow") return error(start, "write a power as x^y, not pow(x, y)", name.size());
+          if (!f || is_known(name))
+            return error(start, "unknown function '" + std::string(name) + "' (supported: " +
+                                    supported_function_list() + ")", name.size());
+          if (static_cast<int>(frames.size()) >= limits::nesting)
+            return error(j, "parentheses nest at most " + std::to_string(limits::nesting) + " deep");
+          frames.push_back({j, f, start, name.size(), 0, true, exponent_pending || in_exponent()});
+          exponent_pending = false;
+          signs = 0;
+          i = j + 1;
+          continue;
+        }
+        if (name != "pi" && !is_known(name)) {
+          if (find_function(name))
+            return error(start, "a function needs its arguments: " + std::string(name) + "(...)", name.size());
+          return error(start, "unknown symbol '" + std::string(name) + "'", name.size());
+        }
+        last_was_exponent = exponent_pending;
+        exponent_pending = false;
+        operand_expected = false;
+        signs = 0;
+        continue;
+      }
+      if (c == '(') {
+        if (static_cast<int>(frames.size()) >= limits::nesting)
+          return error(i, "parentheses nest at most " + std::to_string(limits::nesting) + " deep");
+        frames.push_back({i, nullptr, i, 0, 0, true, exponent_pending || in_exponent()});
+        exponent_pending = false;
+        signs = 0;
+        ++i;
+        continue;
+      }
+      if (c == ')' && !frames.empty() && frames.back().function && frames.back().empty &&
+          frames.back().commas == 0) {
+        const Frame& f = frames.back();
+        return error(f.name_offset, std::string(f.function->name) + "() needs " +
+                                        std::to_string(f.function->arity) + " argument" +
+                                        (f.function->arity == 1 ? "" : "s"), f.name_length);
+      }
+      if (c == ')' || c == ',' || c == '*' || c == '/' || c == '^')
+        return error(i, std::string("an operand is missing before '") + c + "'");
+      return error(i, std::string("unexpected character '") + c + "'");
+    }
+    // after an operand: an operator, ',' or ')'
+    if (c == '+' || c == '-' || c == '*' || c == '/') {
+      operand_expected = true;
+      last_was_exponent = false;
+      ++i;
+      continue;
+    }
+    if (c == '^') {
+      if (last_was_exponent) return error(i, "a power of a power needs parentheses: (a^b)^c or a^(b^c)");
+      if (in_exponent()) return error(i, "a power inside an exponent (a tower such as 10^(10^10))");
+      operand_expected = true;
+      exponent_pending = true;
+      ++i;
+      continue;
+    }
+    if (c == ',') {
+      if (frames.empty() || !frames.back().function) return error(i, "unexpected ','");
+      ++frames.back().commas;
+      frames.back().empty = true;
+      operand_expected = true;
+      last_was_exponent = false;
+      ++i;
+      continue;
+    }
+    if (c == ')') {
+      if (frames.empty()) return error(i, "unbalanced ')'");
+      const Frame f = frames.back();
+      frames.pop_back();
+      if (f.function && f.commas + 1 != f.function->arity)
+        return error(f.name_offset, std::string(f.function->name) + "() takes " +
+                                        std::to_string(f.function->arity) + " argument" +
+                                        (f.function->arity == 1 ? "" : "s") + ", not " +
+                                        std::to_string(f.commas + 1), f.name_length);
+      last_was_exponent = f.exponent && !in_exponent();
+      ++i;
+      continue;
+    }
+    if (is_word(c) || c == '.' || c == '(') return error(i, "an operator is missing before this");
+    return error(i, std::string("unexpected character '") + c + "'");
+  }
+  if (!frames.empty()) return error(frames.back().open, "unbalanced '('");
+  if (operand_expected) {
+    if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) return error(0, "an empty expression");
+    return error(text.size() ? text.size() - 1 : 0, "the expression ends where an operand is expected");
+  }
+  return std::nullopt;
 }
 
 namespace {
 
-const std::set<std::string>& reserved_names() {
+/// The generated code's own names in a kernel's scope, which a parameter, coordinate or
+/// definition must not take. This list must match generator/emitter.cpp (the locals and
+/// arrays of the kernels it prints) and generator/kernels.cpp (the names of derived inputs);
+/// the numbered ones (t0, k0, system0, solution0, pivot0_ok, lambda1, Q1, Gamma1, fk_c1, ...)
+/// are matched by `generated_numbered_name`.
+const std::set<std::string>& generated_names() {
   static const std::set<std::string> names = {
-      "T", "p", "in", "out", "status", "pi", "auto", "bool", "break", "case", "char", "const",
-      "continue", "default", "do", "double", "else", "enum", "extern", "float", "for", "goto",
-      "if", "inline", "int", "long", "namespace", "new", "delete", "register", "return", "short",
-      "signed", "sizeof", "static", "struct", "switch", "template", "this", "typedef", "union",
-      "unsigned", "using", "void", "volatile", "while", "class", "private", "public", "std"};
+      "T", "N", "p", "in", "out", "u", "delta", "estimate", "solved", "guessed", "status", "result",
+      "param", "values", "warm_start", "load", "store", "params_or_defaults", "from_array", "Params",
+      "Status", "detail", "std", "pi", "constant", "finite"};
   return names;
 }
+
+/// t<N>, k<N>, system<N>, solution<N>, pivot<N>_ok, lambda<N>..., Q<N>..., Gamma<N>, fk_...,
+/// delta_..., det_...: the generator's numbered temporaries and derived names.
+bool generated_numbered_name(const std::string& name) {
+  auto digits_from = [&](size_t from) {
+    if (from >= name.size() || !is_digit(name[from])) return std::string::npos;
+    while (from < name.size() && is_digit(name[from])) ++from;
+    return from;
+  };
+  for (const char* prefix : {"t", "k", "system", "solution", "Gamma"}) {
+    const size_t n = std::char_traits<char>::length(prefix);
+    if (name.compare(0, n, prefix) == 0 && digits_from(n) == name.size()) return true;
+  }
+  for (const char* prefix : {"lambda", "Q"}) {  // lambda1, lambda1_group, Q1_group
+    const size_t n = std::char_traits<char>::length(prefix);
+    if (name.compare(0, n, prefix) == 0 && digits_from(n) != std::string::npos) return true;
+  }
+  if (name.compare(0, 5, "pivot") == 0) {
+    const size_t end = digits_from(5);
+    if (end != std::string::npos && name.compare(end, std::string::npos, "_ok") == 0) return true;
+  }
+  for (const char* prefix : {"fk_", "delta_", "det_"})
+    if (name.compare(0, std::char_traits<char>::length(prefix), prefix) == 0) return true;
+  return false;
+}
+
+/// C++17 keywords and alternative tokens, C99/C11 keywords and the macros of their standard
+/// headers that are plain words (bool, true, complex, I, ...), and C++20's new keywords.
+const std::set<std::string>& keywords() {
+  static const std::set<std::string> names = {
+      // C++17
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
+      "case", "catch", "char", "char16_t", "char32_t", "class", "compl", "const", "constexpr",
+      "const_cast", "continue", "decltype", "default", "delete", "do", "double", "dynamic_cast",
+      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
+      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
+      "reinterpret_cast", "return", "short", "signed", "sizeof", "static", "static_assert",
+      "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true", "try",
+      "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
+      "wchar_t", "while", "xor", "xor_eq", "final", "override",
+      // C++20
+      "char8_t", "concept", "consteval", "constinit", "co_await", "co_return", "co_yield",
+      "requires", "import", "module",
+      // C99/C11 (the _Keywords are caught by the leading-underscore rule) and header macros
+      "restrict", "complex", "imaginary", "I", "noreturn", "fortran", "asm",
+      // macros of <math.h>, <stdio.h>, <errno.h>, <assert.h>, <stddef.h>, ... without an _
+      "NAN", "INFINITY", "EOF", "NULL", "EDOM", "ERANGE", "EILSEQ", "BUFSIZ", "errno", "assert",
+      "offsetof", "setjmp", "longjmp", "va_arg", "va_start", "va_end", "va_copy", "va_list",
+      "stdin", "stdout", "stderr", "isnan", "isinf", "isfinite", "isnormal", "signbit",
+      "fpclassify", "isgreater", "isgreaterequal", "isless", "islessequal", "islessgreater",
+      "isunordered", "math_errhandling", "unix", "linux", "i386",
+      // <cmath> names a kernel calls (the table's C spellings, e.g. fabs, are added below)
+      "fabs", "pow", "hypot", "fma", "fmin", "fmax", "floor", "ceil"};
+  return names;
+}
+
+bool all_upper_with_underscore(const std::string& name) {
+  bool underscore = false;
+  for (char c : name) {
+    if (c >= 'a' && c <= 'z') return false;
+    underscore = underscore || c == '_';
+  }
+  return underscore;
+}
+
+bool begins_with_mechgen(const std::string& name) {
+  static const std::string word = "mechgen";
+  if (name.size() < word.size()) return false;
+  for (size_t i = 0; i < word.size(); ++i)
+    if ((name[i] | 0x20) != word[i]) return false;
+  return true;
+}
+
+}  // namespace
+
+std::string reserved_name_reason(const std::string& name) {
+  if (name.empty()) return "a name must not be empty";
+  if (name.size() > limits::name_chars)
+    return "a name has at most " + std::to_string(limits::name_chars) + " characters";
+  if (name[0] == '_' || name.find("__") != std::string::npos)
+    return "names beginning with _ or containing __ are reserved to C and C++";
+  if (!is_identifier(name)) return "a name must be a C identifier (a letter, then letters, digits, _)";
+  if (keywords().count(name)) return "this name is a C or C++ keyword or a standard macro";
+  if (all_upper_with_underscore(name))
+    return "upper-case names with an _ are reserved to the standard macros (M_PI, DBL_MAX, ...)";
+  if (begins_with_mechgen(name)) return "names beginning with mechgen are reserved to the generator";
+  if (find_function(name)) return "this name is a function of expressions";
+  for (const FunctionInfo& f : supported_functions())
+    if (f.c_name == name) return "this name is a function of the generated code";
+  if (generated_names().count(name) || generated_numbered_name(name))
+    return "this name is reserved in generated code";
+  return "";
+}
+
+std::string model_name_reason(const std::string& name) {
+  if (name.empty()) return "a model name must not be empty";
+  if (name.size() > limits::name_chars)
+    return "a model name has at most " + std::to_string(limits::name_chars) + " characters";
+  if (!(name[0] >= 'a' && name[0] <= 'z')) return "a model name is lower-case letters, digits and _";
+  for (char c : name)
+    if (!((c >= 'a' && c <= 'z') || is_digit(c) || c == '_'))
+      return "a model name is lower-case letters, digits and _";
+  static const std::set<std::string> taken = {
+      // the kernels (header names in the model's folder), the folder's other files
+      "closure", "jacobians", "singularity", "inverse_kinematics", "forward_kinematics",
+      "inverse_velocity", "forward_velocity", "inverse_acceleration", "forward_acceleration",
+      "inverse_dynamics", "inverse_dynamics_task", "inverse_dynamics_joint", "static_forces",
+      "energy", "power", "rod_tension", "params", "detail", "std", "status", "runtime", "c_api"};
+  if (taken.count(name)) return "this name is taken by a kernel or by the generated code";
+  if (name.find("__") != std::string::npos || name.back() == '_')
+    return "a model name must not contain __ or end with _";
+  return reserved_name_reason(name);
+  return "";
+}
+
+namespace {
 
 /// Turns YAML nodes into model pieces, remembering the file for every location.
 class Reader {
@@ -124,8 +515,24 @@ class Reader {
   }
   void check_keys(const YAML::Node& map, const std::set<std::string>& allowed,
                   const std::string& context) const;
+  void check_structure(const YAML::Node& root) const;
+  void check_count(const YAML::Node& collection, size_t limit, const std::string& what) const;
+  std::string plain_name(const YAML::Node& node, const std::string& what) const;
   void declare(const YAML::Node& node, const std::string& name, const ex& value);
-  ex expression(const YAML::Node& node, const std::string& what) const;
+  ex expression(const YAML::Node& node, const std::string& what) const { return measured(node, what).value; }
+
+  /// An expression rebuilt from GiNaC's parse of its text with every literal and definition
+  /// still a placeholder symbol: the tree size it has with the definitions substituted
+  /// (counted without expanding) and whether it is free of parameters and coordinates.
+  struct Built {
+    ex value;
+    size_t size = 1;
+    bool constant = false;
+  };
+  Built rebuild(const ex& e, const GiNaC::exmap& literals, int depth) const;
+  Built finish(const ex& value, size_t size, bool constant) const;
+  /// An expression of the model file, checked (check_expression_text, then rebuild()).
+  Built measured(const YAML::Node& node, const std::string& what) const;
 
   void read_parameters(const YAML::Node& list, Model& model);
   void read_coordinates(const YAML::Node& list, std::vector<Coordinate>& out);
@@ -140,8 +547,12 @@ class Reader {
   void read_bodies(const YAML::Node& list, Model& model);
 
   std::string path_, text_;
-  GiNaC::symtab symbols_;
+  mutable GiNaC::symtab symbols_;  ///< names → parameter/coordinate symbols and definition placeholders
   std::set<std::string> names_;
+  std::map<std::string, SourceLocation> declared_at_;
+  /// definition placeholders → their values; literal placeholders, reused by every expression
+  std::map<ex, Built, GiNaC::ex_is_less> definitions_;
+  mutable std::vector<GiNaC::symbol> literal_symbols_;  ///< mechgen_n<k>, also in symbols_
   std::string link_model_ = "lumped";  ///< the default for links without their own model
 };
 
@@ -154,48 +565,183 @@ void Reader::check_keys(const YAML::Node& map, const std::set<std::string>& allo
   }
 }
 
-void Reader::declare(const YAML::Node& node, const std::string& name, const ex& value) {
-  static const std::regex identifier(R"(^[A-Za-z][A-Za-z0-9_]*$)");
-  static const std::regex temporary(R"(^[tk][0-9]+$)");
-  if (!std::regex_match(name, identifier))
-    fail(node, "a name must be a C identifier (a letter, then letters, digits, _)", name);
-  if (reserved_names().count(name) || find_function(name) || std::regex_match(name, temporary))
-    fail(node, "this name is reserved in generated code", name);
-  if (!names_.insert(name).second) fail(node, "duplicate name", name);
-  symbols_[name] = value;
+void Reader::check_count(const YAML::Node& collection, size_t limit, const std::string& what) const {
+  if (collection.size() > limit)
+    fail(collection, "too many " + what + " (" + std::to_string(collection.size()) + "; at most " +
+                         std::to_string(limit) + ")");
 }
 
-ex Reader::expression(const YAML::Node& node, const std::string& what) const {
-  const std::string text = scalar(node, what);
-  GiNaC::parser parse(symbols_, /*strict=*/true);
-  try {
-    return parse(text);
-  } catch (const std::exception& error) {
-    SourceLocation where = text_at(node);
-    const std::string message = error.what();
-    static const std::regex unknown("symbol \"([^\"]+)\" not found");
-    std::smatch m;
-    if (std::regex_search(message, m, unknown)) {
-      const std::string name = m[1].str();
-      const std::regex word("\\b" + name + "\\b");
-      std::smatch position;
-      if (std::regex_search(text, position, word)) {
-        where.column += static_cast<int>(position.position(0));
+/// Every mapping's keys are plain scalars, none twice; the whole document has at most
+/// limits::yaml_nodes nodes (an alias counts as often as it is used). No recursion.
+void Reader::check_structure(const YAML::Node& root) const {
+  std::vector<YAML::Node> stack{root};
+  size_t count = 0;
+  while (!stack.empty()) {
+    const YAML::Node node = stack.back();
+    stack.pop_back();
+    if (++count > limits::yaml_nodes)
+      fail(node, "a model file has at most " + std::to_string(limits::yaml_nodes) +
+                     " YAML nodes (an alias counts each time it is used)");
+    if (node.IsSequence()) {
+      for (const YAML::Node& item : node) stack.push_back(item);
+    } else if (node.IsMap()) {
+      std::set<std::string> keys;
+      for (const auto& entry : node) {
+        if (!entry.first.IsScalar() || entry.first.Scalar().empty())
+          fail(entry.first, "a key must be a non-empty plain name");
+        if (!keys.insert(entry.first.Scalar()).second)
+          fail(entry.first, "duplicate key", entry.first.Scalar());
+        stack.push_back(entry.second);
       }
-      throw ModelError(where, "unknown symbol '" + name + "' in " + what, text);
     }
-    if (message.find("parse error") != std::string::npos) {
-      std::string detail = message.substr(0, message.find('\n'));
-      const auto colon = detail.find("column 0: ");
-      if (colon != std::string::npos) detail = detail.substr(colon + 10);
-      throw ModelError(where, "cannot parse " + what + " (" + detail + ")", text);
+  }
+}
+
+/// The name of a frame, point, body, group or Jacobian: a C identifier of bounded length.
+std::string Reader::plain_name(const YAML::Node& node, const std::string& what) const {
+  const std::string name = scalar(node, what);
+  if (name.size() > limits::name_chars)
+    fail(node, "a name has at most " + std::to_string(limits::name_chars) + " characters", name);
+  if (!is_identifier(name)) fail(node, "a name must be a C identifier (a letter, then letters, digits, _)", name);
+  return name;
+}
+
+void Reader::declare(const YAML::Node& node, const std::string& name, const ex& value) {
+  const std::string reason = reserved_name_reason(name);
+  if (!reason.empty()) fail(node, reason, name);
+  if (!names_.insert(name).second) fail(node, "duplicate name", name);
+  symbols_[name] = value;
+  declared_at_[name] = at(node);
+}
+
+namespace {
+
+/// A limit of an expression's value, found while rebuilding it.
+struct ValueError {
+  std::string message;
+};
+
+size_t bits(const numeric& integer) { return static_cast<size_t>(GiNaC::abs(integer).int_length()); }
+
+}  // namespace
+
+Reader::Built Reader::finish(const ex& value, size_t size, bool constant) const {
+  if (size > limits::expression_nodes)
+    throw ValueError{"an expression has at most " + std::to_string(limits::expression_nodes) +
+                     " nodes with its definitions substituted (this one: more)"};
+  if (GiNaC::is_a<GiNaC::power>(value) && GiNaC::is_a<numeric>(value.op(1))) {
+    const numeric x = GiNaC::ex_to<numeric>(value.op(1));
+    if (x.is_rational() && (GiNaC::abs(x.numer()) > limits::power_exponent || x.denom() > limits::power_exponent))
+      throw ValueError{"a constant exponent is at most " + std::to_string(limits::power_exponent) +
+                       " in magnitude, over a denominator of at most " + std::to_string(limits::power_exponent)};
+  }
+  if (constant) {
+    if (GiNaC::is_a<numeric>(value)) {
+      const numeric n = GiNaC::ex_to<numeric>(value);
+      if (!n.is_real()) throw ValueError{"a constant is not a real number"};
+      if (n.is_rational()) {
+        if (bits(n.numer()) > limits::number_bits || bits(n.denom()) > limits::number_bits)
+          throw ValueError{"a constant is too large or too small for a double"};
+      } else if (!std::isfinite(n.to_double())) {
+        throw ValueError{"a constant is too large for a double"};
+      }
+    } else {
+      const ex approx = GiNaC::evalf(value);
+      if (!GiNaC::is_a<numeric>(approx) || !GiNaC::ex_to<numeric>(approx).is_real())
+        throw ValueError{"a constant is not a real number"};
+      if (!std::isfinite(GiNaC::ex_to<numeric>(approx).to_double()))
+        throw ValueError{"a constant is too large for a double"};
     }
-    throw ModelError(where, "cannot parse " + what + " (" + message + ")", text);
+  }
+  return {value, size, constant};
+}
+
+Reader::Built Reader::rebuild(const ex& e, const GiNaC::exmap& literals, int depth) const {
+  if (depth > 4 * limits::nesting + 64) throw ValueError{"an expression nests too deeply"};
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    if (const auto it = literals.find(e); it != literals.end()) return finish(it->second, 1, true);
+    if (const auto it = definitions_.find(e); it != definitions_.end()) return it->second;
+    return {e, 1, false};
+  }
+  if (e.nops() == 0) return finish(e, 1, true);  // a number the parser made (-1), pi
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const Built base = rebuild(e.op(0), literals, depth + 1);
+    const Built exponent = rebuild(e.op(1), literals, depth + 1);
+    if (GiNaC::is_a<numeric>(exponent.value)) {
+      const numeric x = GiNaC::ex_to<numeric>(exponent.value);
+      const bool small = x.is_rational()
+                             ? GiNaC::abs(x.numer()) <= limits::power_exponent && x.denom() <= limits::power_exponent
+                             : x.is_real() && GiNaC::abs(x) <= limits::power_exponent;
+      if (!small)
+        throw ValueError{"a constant exponent is at most " + std::to_string(limits::power_exponent) +
+                         " in magnitude, over a denominator of at most " + std::to_string(limits::power_exponent)};
+    }
+    return finish(GiNaC::pow(base.value, exponent.value), 1 + base.size + exponent.size,
+                  base.constant && exponent.constant);
+  }
+  struct Children : GiNaC::map_function {
+    const Reader& reader;
+    const GiNaC::exmap& literals;
+    int depth;
+    size_t size = 1;
+    bool constant = true;
+    Children(const Reader& r, const GiNaC::exmap& l, int d) : reader(r), literals(l), depth(d) {}
+    ex operator()(const ex& child) override {
+      const Built b = reader.rebuild(child, literals, depth + 1);
+      size = std::min(size + b.size, limits::expression_nodes + 1);
+      constant = constant && b.constant;
+      return b.value;
+    }
+  } children(*this, literals, depth);
+  const ex value = e.map(children);
+  return finish(value, children.size, children.constant);
+}
+
+Reader::Built Reader::measured(const YAML::Node& node, const std::string& what) const {
+  const std::string text = scalar(node, what);
+  const SourceLocation start = text_at(node);
+  std::vector<NumberToken> numbers;
+  const auto known = [&](std::string_view name) {
+    return !begins_with_mechgen(std::string(name)) && symbols_.count(std::string(name)) > 0;
+  };
+  if (const auto problem = check_expression_text(text, known, &numbers)) {
+    SourceLocation where = start;
+    where.column += static_cast<int>(problem->offset);
+    throw ModelError(where, problem->message + " in " + what, text);
+  }
+  // GiNaC evaluates while it parses: it sees every literal and definition as a placeholder
+  // symbol, so that rebuild() can check each power and constant before it is computed.
+  std::string rewritten;
+  GiNaC::exmap literals;
+  size_t from = 0;
+  for (size_t k = 0; k < numbers.size(); ++k) {
+    while (literal_symbols_.size() <= k) {
+      literal_symbols_.emplace_back("mechgen_n" + std::to_string(literal_symbols_.size()));
+      symbols_[literal_symbols_.back().get_name()] = literal_symbols_.back();
+    }
+    rewritten += text.substr(from, numbers[k].offset - from) + literal_symbols_[k].get_name();
+    from = numbers[k].offset + numbers[k].length;
+    literals[literal_symbols_[k]] = numeric(text.substr(numbers[k].offset, numbers[k].length).c_str());
+  }
+  rewritten += text.substr(from);
+  try {
+    GiNaC::parser parse(symbols_, /*strict=*/true);
+    const ex parsed = parse(rewritten);
+    return rebuild(parsed, literals, 0);
+  } catch (const ValueError& error) {
+    throw ModelError(start, error.message + " in " + what, text);
+  } catch (const std::exception& error) {
+    std::string detail = error.what();
+    detail = detail.substr(0, detail.find('\n'));
+    const auto colon = detail.find("column 0: ");
+    if (colon != std::string::npos) detail = detail.substr(colon + 10);
+    throw ModelError(start, "cannot parse " + what + " (" + detail + ")", text);
   }
 }
 
 void Reader::read_parameters(const YAML::Node& list, Model& model) {
   if (!list.IsSequence()) fail(list, "'parameters' must be a list");
+  check_count(list, limits::parameters, "parameters");
   for (const YAML::Node& item : list) {
     check_keys(item, {"name", "value", "unit", "doc"}, "a parameter");
     Parameter parameter;
@@ -204,8 +750,10 @@ void Reader::read_parameters(const YAML::Node& list, Model& model) {
     if (!item["value"].IsDefined() || item["value"].IsNull())
       fail(item, "parameter has no default value", parameter.name);
     parameter.value_text = scalar(item["value"], "parameter value");
-    if (!parse_exact_number(parameter.value_text, parameter.value))
-      fail(item["value"], "a parameter's value must be a number", parameter.value_text);
+    std::string why;
+    if (!parse_exact_number(parameter.value_text, parameter.value, &why))
+      fail(item["value"], why == "not a number" ? "a parameter's value must be a number" : why,
+           parameter.value_text);
     if (item["unit"]) parameter.unit = scalar(item["unit"], "unit");
     if (item["doc"]) parameter.doc = scalar(item["doc"], "doc");
     parameter.symbol = GiNaC::symbol(parameter.name);
@@ -224,8 +772,9 @@ void Reader::read_coordinates(const YAML::Node& list, std::vector<Coordinate>& o
     if (!item["home"].IsDefined() || item["home"].IsNull())
       fail(item, "coordinate has no home value", coordinate.name);
     const std::string home = scalar(item["home"], "home value");
-    if (!parse_exact_number(home, coordinate.home))
-      fail(item["home"], "a home value must be a number", home);
+    std::string why;
+    if (!parse_exact_number(home, coordinate.home, &why))
+      fail(item["home"], why == "not a number" ? "a home value must be a number" : why, home);
     if (item["unit"]) coordinate.unit = scalar(item["unit"], "unit");
     if (item["doc"]) coordinate.doc = scalar(item["doc"], "doc");
     coordinate.symbol = GiNaC::symbol(coordinate.name);
@@ -236,10 +785,15 @@ void Reader::read_coordinates(const YAML::Node& list, std::vector<Coordinate>& o
 
 void Reader::read_definitions(const YAML::Node& map) {
   if (!map.IsMap()) fail(map, "'definitions' must be a mapping of name: expression");
+  check_count(map, limits::definitions, "definitions");
   for (const auto& entry : map) {
     const std::string name = entry.first.Scalar();
-    const ex value = expression(entry.second, "definition of " + name);
-    declare(entry.first, name, value);
+    if (!reserved_name_reason(name).empty()) declare(entry.first, name, 0);  // fails
+    const Built value = measured(entry.second, "definition of " + name);
+    // later expressions see a placeholder, which rebuild() replaces with the value (and its size)
+    const GiNaC::symbol placeholder("mechgen_definition_" + name);
+    declare(entry.first, name, placeholder);
+    definitions_[placeholder] = value;
   }
 }
 
@@ -301,9 +855,10 @@ GiNaC::matrix Reader::rotation(const YAML::Node& value, const std::string& what)
 
 void Reader::read_frames(const YAML::Node& map, Model& model) {
   if (!map.IsMap()) fail(map, "'frames' must be a mapping of name: {origin: .., rotation: ..}");
+  check_count(map, limits::frames, "frames");
   for (const auto& entry : map) {
     Frame frame;
-    frame.name = entry.first.Scalar();
+    frame.name = plain_name(entry.first, "frame name");
     frame.where = at(entry.first);
     check_keys(entry.second, {"origin", "rotation"}, "a frame");
     frame.origin = vector3(required(entry.second, "origin", "a frame"), "origin of frame " + frame.name);
@@ -316,9 +871,10 @@ void Reader::read_frames(const YAML::Node& map, Model& model) {
 
 void Reader::read_points(const YAML::Node& map, Model& model) {
   if (!map.IsMap()) fail(map, "'points' must be a mapping of name: [x, y, z]");
+  check_count(map, limits::points, "points");
   for (const auto& entry : map) {
     Point point;
-    point.name = entry.first.Scalar();
+    point.name = plain_name(entry.first, "point name");
     point.where = at(entry.first);
     const YAML::Node& value = entry.second;
     if (value.IsMap()) {  // {frame: F, at: [a, b, c]}: origin + R (a, b, c)
@@ -346,6 +902,7 @@ void Reader::read_points(const YAML::Node& map, Model& model) {
 
 void Reader::read_constraints(const YAML::Node& list, Model& model) {
   if (!list.IsSequence()) fail(list, "'constraints' must be a list");
+  check_count(list, limits::constraints, "constraints");
   for (const YAML::Node& item : list) {
     check_keys(item, {"distance", "length", "coincident", "equation", "doc"}, "a constraint");
     Constraint constraint;
@@ -383,12 +940,13 @@ void Reader::read_constraints(const YAML::Node& list, Model& model) {
 
 void Reader::read_bodies(const YAML::Node& list, Model& model) {
   if (!list.IsSequence()) fail(list, "'bodies' must be a list");
+  check_count(list, limits::bodies, "bodies");
   for (const YAML::Node& item : list) {
     check_keys(item, {"name", "point_mass", "link", "model", "rigid", "centre", "inertia", "mass", "group", "doc"},
                "a body");
     Body body;
     body.where = at(item);
-    body.name = scalar(required(item, "name", "a body"), "body name");
+    body.name = plain_name(required(item, "name", "a body"), "body name");
     body.mass = expression(required(item, "mass", "a body"), "mass of " + body.name);
     auto point_name = [&](const YAML::Node& node) {
       const std::string name = scalar(node, "point name");
@@ -417,20 +975,29 @@ void Reader::read_bodies(const YAML::Node& list, Model& model) {
     } else {
       fail(item, "a body is 'point_mass: P', 'link: [A, B]' or 'rigid: FRAME'", body.name);
     }
-    if (item["group"]) body.group = scalar(item["group"], "group");
+    if (item["group"]) body.group = plain_name(item["group"], "group");
     model.bodies.push_back(body);
   }
 }
 
 Model Reader::read() {
-  YAML::Node root;
+  if (text_.size() > limits::file_bytes)
+    throw ModelError({path_, 1, 1}, "a model file has at most " + std::to_string(limits::file_bytes) + " bytes", "");
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text_);
-  } catch (const YAML::ParserException& error) {
-    throw ModelError({path_, error.mark.line + 1, error.mark.column + 1},
+    documents = YAML::LoadAll(text_);
+  } catch (const YAML::Exception& error) {
+    throw ModelError({path_, std::max(error.mark.line, 0) + 1, std::max(error.mark.column, 0) + 1},
                      "YAML syntax: " + error.msg, "");
   }
+  if (documents.size() > 1) {
+    SourceLocation where = at(documents[1]);
+    if (where.line < 1) where = {path_, 1, 1};
+    throw ModelError(where, "a model file holds one YAML document, not " + std::to_string(documents.size()), "");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsMap()) throw ModelError({path_, 1, 1}, "a model file is a YAML mapping", "");
+  check_structure(root);
   check_keys(root,
              {"name", "description", "parameters", "coordinates", "definitions", "frames", "points",
               "constraints", "link_model", "bodies", "gravity", "jacobians", "inverse_kinematics",
@@ -442,17 +1009,27 @@ Model Reader::read() {
   model.file = path_;
   model.file_content = text_;
   model.name = scalar(required(root, "name", "the model"), "model name");
-  static const std::regex identifier(R"(^[a-z][a-z0-9_]*$)");
-  if (!std::regex_match(model.name, identifier))
-    fail(root["name"], "a model name is lower-case letters, digits and _", model.name);
+  if (const std::string reason = model_name_reason(model.name); !reason.empty())
+    fail(root["name"], reason, model.name);
   if (root["description"]) model.description = scalar(root["description"], "description");
 
   read_parameters(required(root, "parameters", "the model"), model);
   const YAML::Node coordinates = required(root, "coordinates", "the model");
   check_keys(coordinates, {"actuated", "dependent"}, "'coordinates'");
-  read_coordinates(required(coordinates, "actuated", "'coordinates'"), model.actuated);
-  read_coordinates(required(coordinates, "dependent", "'coordinates'"), model.dependent);
+  const YAML::Node actuated = required(coordinates, "actuated", "'coordinates'");
+  if (actuated.IsSequence()) check_count(actuated, limits::actuated, "actuated coordinates");
+  read_coordinates(actuated, model.actuated);
+  const YAML::Node dependent = required(coordinates, "dependent", "'coordinates'");
+  if (dependent.IsSequence()) check_count(dependent, limits::dependent, "dependent coordinates");
+  read_coordinates(dependent, model.dependent);
   if (root["definitions"]) read_definitions(root["definitions"]);
+  // the kernels name a coordinate's rates <name>_d and <name>_dd
+  for (const std::vector<Coordinate>* list : {&model.actuated, &model.dependent})
+    for (const Coordinate& c : *list)
+      for (const char* suffix : {"_d", "_dd"})
+        if (const auto it = declared_at_.find(c.name + suffix); it != declared_at_.end())
+          throw ModelError(it->second, "this name is the rate of coordinate '" + c.name + "' in the kernels",
+                           it->first);
   if (root["frames"]) read_frames(root["frames"], model);
   read_points(required(root, "points", "the model"), model);
   const YAML::Node constraints = required(root, "constraints", "the model");
@@ -484,7 +1061,7 @@ Model Reader::read() {
     check_keys(j, {"dependent", "actuated"}, "'jacobians'");
     auto naming = [&](const YAML::Node& node, std::string& name, ex& scale) {
       check_keys(node, {"name", "scale"}, "a Jacobian naming");
-      name = scalar(required(node, "name", "a Jacobian naming"), "Jacobian name");
+      name = plain_name(required(node, "name", "a Jacobian naming"), "Jacobian name");
       if (node["scale"]) scale = expression(node["scale"], "Jacobian scale");
     };
     if (j["dependent"])
@@ -512,12 +1089,21 @@ Model Reader::read() {
     auto number = [&](const YAML::Node& node, const std::string& what) {
       numeric value;
       const std::string text = scalar(node, what);
-      if (!parse_exact_number(text, value) || !(value > 0)) fail(node, what + " must be a positive number", text);
+      if (!parse_exact_number(text, value) || !(value > 0) || value > 1)
+        fail(node, what + " must be a positive number at most 1", text);
       return value.to_double();
     };
     ForwardKinematicsSettings& settings = model.forward_kinematics;
-    if (fk["max_iterations"])
-      settings.max_iterations = static_cast<int>(number(fk["max_iterations"], "max_iterations"));
+    if (const YAML::Node node = fk["max_iterations"]) {
+      const std::string text = trimmed(scalar(node, "max_iterations"));
+      long n = 0;
+      bool integer = !text.empty() && text.size() <= 6;
+      for (char c : text) integer = integer && is_digit(c);
+      if (integer) n = std::stol(text);
+      if (!integer || n < 1 || n > limits::max_iterations)
+        fail(node, "max_iterations must be an integer from 1 to " + std::to_string(limits::max_iterations), text);
+      settings.max_iterations = static_cast<int>(n);
+    }
     if (fk["tolerance"]) settings.tolerance = number(fk["tolerance"], "tolerance");
     if (fk["tolerance_float"])
       settings.tolerance_float = number(fk["tolerance_float"], "tolerance_float");

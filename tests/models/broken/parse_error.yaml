@@ -1,4 +1,4 @@
-# expect: parse_error.yaml:11:14: error: cannot parse z of point A (expected ')', got: EOF): '(q + 1'
+# expect: parse_error.yaml:11:14: error: unbalanced '(' in z of point A: '(q + 1'
 name: slider
 parameters:
   - {name: l, value: 0.5, unit: m}
