@@ -31,7 +31,8 @@ std::string ModelError::formatted() const {
   // a hostile file's offending text may be 50 000 characters, or hold control bytes
   if (!offending_text_.empty()) {
     std::string shown;
-    for (char c : offending_text_.substr(0, 80)) shown += (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
+    for (char c : offending_text_.substr(0, 80))
+      shown += (c == '\n' || c == '\r' || c == '\t') ? ' ' : (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
     out << ": '" << shown << (offending_text_.size() > 80 ? "..." : "") << "'";
   }
   return out.str();
@@ -195,6 +196,13 @@ std::optional<ExpressionTextError> check_expression_text(
     bool empty;           ///< nothing yet after '(' or the last ','
     bool exponent;        ///< the group (or call) is an exponent
   };
+  const auto unexpected = [](char c) {
+    if (c > ' ' && c < 127) return std::string("unexpected character '") + c + "'";
+    static const char hex[] = "0123456789abcdef";
+    const unsigned byte = static_cast<unsigned char>(c);
+    return std::string("unexpected byte 0x") + hex[byte >> 4] + hex[byte & 15] +
+           " (an expression is ASCII: names, numbers, + - * / ^ ( ) ,)";
+  };
   std::vector<Frame> frames;
   bool operand_expected = true;
   bool exponent_pending = false;  ///< the next operand is an exponent
@@ -217,7 +225,7 @@ std::optional<ExpressionTextError> check_expression_text(
         ++i;
         continue;
       }
-      if (!frames.empty()) frames.back().empty = false;
+      if (!frames.empty() && (is_word(c) || c == '.' || c == '(')) frames.back().empty = false;
       if (is_digit(c) || c == '.') {
         const size_t start = i;
         while (i < text.size() && (is_digit(text[i]) || text[i] == '.')) ++i;
@@ -298,7 +306,7 @@ std::optional<ExpressionTextError> check_expression_text(
       }
       if (c == ')' || c == ',' || c == '*' || c == '/' || c == '^')
         return error(i, std::string("an operand is missing before '") + c + "'");
-      return error(i, std::string("unexpected character '") + c + "'");
+      return error(i, unexpected(c));
     }
     // after an operand: an operator, ',' or ')'
     if (c == '+' || c == '-' || c == '*' || c == '/') {
@@ -338,7 +346,7 @@ std::optional<ExpressionTextError> check_expression_text(
       continue;
     }
     if (is_word(c) || c == '.' || c == '(') return error(i, "an operator is missing before this");
-    return error(i, std::string("unexpected character '") + c + "'");
+    return error(i, unexpected(c));
   }
   if (!frames.empty()) return error(frames.back().open, "unbalanced '('");
   if (operand_expected) {
@@ -545,6 +553,7 @@ class Reader {
   void read_points(const YAML::Node& map, Model& model);
   void read_constraints(const YAML::Node& list, Model& model);
   void read_bodies(const YAML::Node& list, Model& model);
+  void check_closure_depends(const Model& model) const;
 
   std::string path_, text_;
   mutable GiNaC::symtab symbols_;  ///< names → parameter/coordinate symbols and definition placeholders
@@ -733,6 +742,8 @@ Reader::Built Reader::measured(const YAML::Node& node, const std::string& what) 
   } catch (const std::exception& error) {
     std::string detail = error.what();
     detail = detail.substr(0, detail.find('\n'));
+    if (detail.find("division by zero") != std::string::npos)
+      throw ModelError(start, "division by zero in " + what, text);
     const auto colon = detail.find("column 0: ");
     if (colon != std::string::npos) detail = detail.substr(colon + 10);
     throw ModelError(start, "cannot parse " + what + " (" + detail + ")", text);
@@ -980,6 +991,29 @@ void Reader::read_bodies(const YAML::Node& list, Model& model) {
   }
 }
 
+/// The closure equations as derivation.cpp forms them must depend on every actuated and every
+/// dependent coordinate (otherwise the kernels would divide by a Jacobian that is zero).
+void Reader::check_closure_depends(const Model& model) const {
+  std::vector<ex> closure;
+  for (const Constraint& c : model.constraints) {
+    if (c.kind == Constraint::Kind::equation) {
+      closure.push_back(c.expression);
+      continue;
+    }
+    const Point* a = model.find_point(c.point_a);
+    const Point* b = model.find_point(c.point_b);
+    const ex dx = b->x - a->x, dy = b->y - a->y, dz = b->z - a->z;
+    if (c.kind == Constraint::Kind::distance) closure.push_back(dx * dx + dy * dy + dz * dz - c.length * c.length);
+    else closure.insert(closure.end(), {dx, dy, dz});
+  }
+  for (const std::vector<Coordinate>* list : {&model.actuated, &model.dependent})
+    for (const Coordinate& c : *list) {
+      bool depends = false;
+      for (const ex& e : closure) depends = depends || !e.diff(c.symbol).is_zero();
+      if (!depends) throw ModelError(c.where, "the closure equations do not depend on this coordinate", c.name);
+    }
+}
+
 Model Reader::read() {
   if (text_.size() > limits::file_bytes)
     throw ModelError({path_, 1, 1}, "a model file has at most " + std::to_string(limits::file_bytes) + " bytes", "");
@@ -1038,6 +1072,7 @@ Model Reader::read() {
     fail(constraints, "the number of closure equations (" + std::to_string(model.closure_equations()) +
                           ") must equal the number of dependent coordinates (" +
                           std::to_string(model.dependent.size()) + ")");
+  check_closure_depends(model);
   if (root["link_model"]) {
     link_model_ = scalar(root["link_model"], "link_model");
     if (link_model_ != "lumped" && link_model_ != "uniform")

@@ -97,3 +97,13 @@ if("prismatic_delta" IN_LIST MECHGEN_MODELS)
   target_compile_definitions(test_delta_float_error PRIVATE MECHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_delta_float_error DISCOVERY_TIMEOUT 60)
 endif()
+
+# Hostile model files (tests/models/hostile/, written by scripts/fuzz/make_hostile.py): each
+# fails with its located error or generates C++ that compiles; none crashes, hangs or leaves files.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME hostile_models
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/models/hostile/run.py $<TARGET_FILE:mechgen>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hostile ${CMAKE_CXX_COMPILER})
+  set_tests_properties(hostile_models PROPERTIES TIMEOUT 600)
+endif()

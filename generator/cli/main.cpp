@@ -32,6 +32,22 @@ commands:
 exit status: 0 ok, 1 a check failed or a kernel returned a status, 2 usage, 3 bad model file
 )";
 
+/// Whether a message already starts with "FILE:LINE:COL: error:" (a model error a later stage
+/// located itself): then it is printed as it is, so that every model error's first line starts
+/// with its location.
+bool starts_with_location(const std::string& message) {
+  const size_t end = message.find(": error:");
+  if (end == std::string::npos) return false;
+  size_t i = end;
+  for (int number = 0; number < 2; ++number) {  // ":COL", then ":LINE", read backwards
+    size_t digits = 0;
+    while (i > 0 && message[i - 1] >= '0' && message[i - 1] <= '9') --i, ++digits;
+    if (digits == 0 || i == 0 || message[i - 1] != ':') return false;
+    --i;
+  }
+  return i > 0 && message.find('\n') > end;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,7 +83,8 @@ int main(int argc, char** argv) {
     std::cerr << error.formatted() << '\n';
     return mechgen::cli::bad_model;
   } catch (const std::exception& error) {
-    std::cerr << "mechgen: error: " << error.what() << '\n';
+    if (starts_with_location(error.what())) std::cerr << error.what() << '\n';
+    else std::cerr << "mechgen: error: " << error.what() << '\n';
     return mechgen::cli::bad_model;
   }
 }
