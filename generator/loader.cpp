@@ -220,6 +220,8 @@ std::optional<ExpressionTextError> check_expression_text(
     const char c = text[i];
     if (operand_expected) {
       if (c == '+' || c == '-') {
+        // GiNaC reads q^-2 + x as q^(-(2 + x)): a signed exponent needs its parentheses
+        if (exponent_pending) return error(i, "a signed exponent needs parentheses: x^(-2)");
         if (++signs > limits::sign_run)
           return error(i, "more than " + std::to_string(limits::sign_run) + " signs in a row");
         ++i;
@@ -536,9 +538,10 @@ class Reader {
     ex value;
     size_t size = 1;
     bool constant = false;
+    long degree = 0;  ///< total polynomial degree in the symbols, a function call counting its argument's
   };
   Built rebuild(const ex& e, const GiNaC::exmap& literals, int depth) const;
-  Built finish(const ex& value, size_t size, bool constant) const;
+  Built finish(const ex& value, size_t size, bool constant, long degree) const;
   /// An expression of the model file, checked (check_expression_text, then rebuild()).
   Built measured(const YAML::Node& node, const std::string& what) const;
 
@@ -634,7 +637,10 @@ size_t bits(const numeric& integer) { return static_cast<size_t>(GiNaC::abs(inte
 
 }  // namespace
 
-Reader::Built Reader::finish(const ex& value, size_t size, bool constant) const {
+Reader::Built Reader::finish(const ex& value, size_t size, bool constant, long degree) const {
+  if (degree > limits::expression_degree)
+    throw ValueError{"an expression has a polynomial degree of at most " + std::to_string(limits::expression_degree) +
+                     " with its definitions substituted (this one: " + std::to_string(degree) + ")"};
   if (size > limits::expression_nodes)
     throw ValueError{"an expression has at most " + std::to_string(limits::expression_nodes) +
                      " nodes with its definitions substituted (this one: more)"};
@@ -662,17 +668,17 @@ Reader::Built Reader::finish(const ex& value, size_t size, bool constant) const 
         throw ValueError{"a constant is too large for a double"};
     }
   }
-  return {value, size, constant};
+  return {value, size, constant, degree};
 }
 
 Reader::Built Reader::rebuild(const ex& e, const GiNaC::exmap& literals, int depth) const {
   if (depth > 4 * limits::nesting + 64) throw ValueError{"an expression nests too deeply"};
   if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    if (const auto it = literals.find(e); it != literals.end()) return finish(it->second, 1, true);
+    if (const auto it = literals.find(e); it != literals.end()) return finish(it->second, 1, true, 0);
     if (const auto it = definitions_.find(e); it != definitions_.end()) return it->second;
-    return {e, 1, false};
+    return {e, 1, false, 1};
   }
-  if (e.nops() == 0) return finish(e, 1, true);  // a number the parser made (-1), pi
+  if (e.nops() == 0) return finish(e, 1, true, 0);  // a number the parser made (-1), pi
   if (GiNaC::is_a<GiNaC::power>(e)) {
     const Built base = rebuild(e.op(0), literals, depth + 1);
     const Built exponent = rebuild(e.op(1), literals, depth + 1);
@@ -685,25 +691,33 @@ Reader::Built Reader::rebuild(const ex& e, const GiNaC::exmap& literals, int dep
         throw ValueError{"a constant exponent is at most " + std::to_string(limits::power_exponent) +
                          " in magnitude, over a denominator of at most " + std::to_string(limits::power_exponent)};
     }
+    long degree = base.degree + exponent.degree;  // x^y
+    if (GiNaC::is_a<numeric>(exponent.value)) {
+      const double x = std::fabs(GiNaC::ex_to<numeric>(exponent.value).to_double());  // ≤ 64
+      degree = base.degree * static_cast<long>(std::ceil(x));
+    }
     return finish(GiNaC::pow(base.value, exponent.value), 1 + base.size + exponent.size,
-                  base.constant && exponent.constant);
+                  base.constant && exponent.constant, degree);
   }
   struct Children : GiNaC::map_function {
     const Reader& reader;
     const GiNaC::exmap& literals;
     int depth;
+    bool product;
     size_t size = 1;
     bool constant = true;
-    Children(const Reader& r, const GiNaC::exmap& l, int d) : reader(r), literals(l), depth(d) {}
+    long degree = 0;
+    Children(const Reader& r, const GiNaC::exmap& l, int d, bool p) : reader(r), literals(l), depth(d), product(p) {}
     ex operator()(const ex& child) override {
       const Built b = reader.rebuild(child, literals, depth + 1);
       size = std::min(size + b.size, limits::expression_nodes + 1);
       constant = constant && b.constant;
+      degree = std::min(product ? degree + b.degree : std::max(degree, b.degree), 1L << 20);
       return b.value;
     }
-  } children(*this, literals, depth);
+  } children(*this, literals, depth, GiNaC::is_a<GiNaC::mul>(e));
   const ex value = e.map(children);
-  return finish(value, children.size, children.constant);
+  return finish(value, children.size, children.constant, children.degree);
 }
 
 Reader::Built Reader::measured(const YAML::Node& node, const std::string& what) const {

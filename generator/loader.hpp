@@ -39,6 +39,7 @@ inline constexpr long literal_exponent = 400;             ///< double's range is
 inline constexpr long power_exponent = 64;                ///< |n| of a constant exponent x^n
 inline constexpr std::size_t number_bits = 1100;          ///< an exact constant's numerator/denominator
 inline constexpr std::size_t expression_nodes = 5000;     ///< tree size after substituting definitions
+inline constexpr long expression_degree = 32;             ///< polynomial degree, the same (derivation expands)
 inline constexpr int max_iterations = 1000;               ///< forward_kinematics.max_iterations
 }  // namespace limits
 

@@ -107,3 +107,15 @@ if(Python3_FOUND)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hostile ${CMAKE_CXX_COMPILER})
   set_tests_properties(hostile_models PROPERTIES TIMEOUT 600)
 endif()
+
+# The loader's libFuzzer target (scripts/fuzz/run.sh configures a clang build with
+# -DMECHGEN_FUZZ=ON and -fsanitize=fuzzer-no-link,address,undefined for everything).
+option(MECHGEN_FUZZ "Build the libFuzzer target fuzz_loader (needs clang)" OFF)
+if(MECHGEN_FUZZ)
+  add_executable(fuzz_loader fuzz/fuzz_loader.cpp)
+  target_link_libraries(fuzz_loader PRIVATE mechgen_generator)
+  target_compile_options(fuzz_loader PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_loader PRIVATE -fsanitize=fuzzer)
+  # clang warns where g++ does not (an unused private field of the emitter)
+  target_compile_options(mechgen_generator PRIVATE -Wno-unused-private-field)
+endif()

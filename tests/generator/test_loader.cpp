@@ -82,7 +82,7 @@ void expect_problem(const std::string& text, size_t offset, const std::string& p
 
 TEST(Loader, ExpressionTextAcceptsTheModelsExpressions) {
   for (const char* text : {"x", "-q", "q^2 + x^2 - l^2", "sqrt(l^2 - (x - 1/2)^2)", "atan2(q, -x)",
-                           "sin(pi/4)*cos(q)", "q^(1/2)", "q^-2", "1e-3*x", ".5*q", "-(-(+q))",
+                           "sin(pi/4)*cos(q)", "q^(1/2)", "q^(-2)", "1e-3*x", ".5*q", "-(-(+q))",
                            "abs(q) + exp(-q^2) + log(l)", "(q^2)^3", "2^(-3)"})
     EXPECT_FALSE(text_problem(text).has_value()) << text << ": " << text_problem(text)->message;
 }
@@ -101,7 +101,7 @@ TEST(Loader, ExpressionTextLocatesEveryProblem) {
   expect_problem("q*" + std::string(41, '1'), 2, "at most 40 digits");
   expect_problem("1e401*q", 0, "exponent is at most 400");
   expect_problem("2^100000000", 2, "exponent is at most 64");
-  expect_problem("2^-65", 3, "exponent is at most 64");
+  expect_problem("2^-65", 2, "signed exponent needs parentheses");
   expect_problem("10^(10^10)", 6, "power inside an exponent");
   expect_problem("x^2^3", 3, "power of a power");
   expect_problem("q + " + std::string(65, 'y'), 4, "at most 64 characters");

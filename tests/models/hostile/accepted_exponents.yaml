@@ -12,7 +12,7 @@ coordinates:
     - {name: x, unit: m, home: 0.4}
 points:
   A: [0, 0, q]
-  P: [x, 0, "0*(q^(1/2) + q^-2 + (q^2)^3 + q^64 + 2^(-3))"]
+  P: [x, 0, "0*(q^(1/2) + q^(-2) + (q^2)^3 + q^32 + 2^(-3))"]
 constraints:
   - {distance: [A, P], length: l}
 bodies:

@@ -1,4 +1,4 @@
-# expect: error 23:9 an expression has at most 5000 nodes with its definitions substituted 
+# expect: error 19:8 an expression has a polynomial degree of at most 32
 name: slider
 description: one cart on a vertical rail driving a point on a horizontal line through one rod
 parameters:

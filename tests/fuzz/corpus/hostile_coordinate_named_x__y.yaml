@@ -1,4 +1,4 @@
-# expect: accepted
+# expect: error 12:14 names beginning with _ or containing __ are reserved to C and C++
 name: slider
 description: one cart on a vertical rail driving a point on a horizontal line through one rod
 parameters:
@@ -9,19 +9,10 @@ coordinates:
   actuated:
     - {name: q, unit: m, home: 0.3}
   dependent:
-    - {name: x, unit: m, home: 0.4}
-definitions:
-  d1: "(x+q)*(x-q)"
-  d2: "(d1+x)*(d1-q)"
-  d3: "(d2+x)*(d2-q)"
-  d4: "(d3+x)*(d3-q)"
-  d5: "(d4+x)*(d4-q)"
-  d6: "(d5+x)*(d5-q)"
-  d7: "(d6+x)*(d6-q)"
-  d8: "(d7+x)*(d7-q)"
+    - {name: x__y, unit: m, home: 0.4}
 points:
   A: [0, 0, q]
-  P: [x, 0, "0*d8"]
+  P: [x__y, 0, 0]
 constraints:
   - {distance: [A, P], length: l}
 bodies:

@@ -1,0 +1,35 @@
+# expect: error 23:9 an expression has at most 5000 nodes with its definitions substituted 
+name: slider
+description: one cart on a vertical rail driving a point on a horizontal line through one rod
+parameters:
+  - {name: l, value: 0.5, unit: m, doc: rod length}
+  - {name: m, value: 2, unit: kg, doc: mass at P}
+  - {name: g, value: 9.81, unit: m/s^2, doc: gravity}
+coordinates:
+  actuated:
+    - {name: q, unit: m, home: 0.3}
+  dependent:
+    - {name: x, unit: m, home: 0.4}
+definitions:
+  d1: "(x+q)*(x-q)"
+  d2: "(d1+x)*(d1-q)"
+  d3: "(d2+x)*(d2-q)"
+  d4: "(d3+x)*(d3-q)"
+  d5: "(d4+x)*(d4-q)"
+  d6: "(d5+x)*(d5-q)"
+  d7: "(d6+x)*(d6-q)"
+  d8: "(d7+x)*(d7-q)"
+  d9: "(d8+x)*(d8-q)"
+  d10: "(d9+x)*(d9-q)"
+  d11: "(d10+x)*(d10-q)"
+  d12: "(d11+x)*(d11-q)"
+points:
+  A: [0, 0, q]
+  P: [x, 0, 0]
+constraints:
+  - {distance: [A, P], length: l}
+bodies:
+  - {name: slider, point_mass: P, mass: m}
+gravity: [0, 0, -g]
+inverse_kinematics:
+  branch: {q: +}

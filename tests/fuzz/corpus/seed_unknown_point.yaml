@@ -1,0 +1,15 @@
+# expect: unknown_point.yaml:15:20: error: unknown point: 'B'
+name: slider
+parameters:
+  - {name: l, value: 0.5, unit: m}
+coordinates:
+  actuated:
+    - {name: q, home: 0.3}
+  dependent:
+    - {name: x, home: 0.4}
+points:
+  A: [0, 0, q]
+  P: [x, 0, 0]
+constraints:
+  - {distance: [A, P], length: l}
+  - {distance: [A, B], length: l}
