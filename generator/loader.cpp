@@ -2,6 +2,7 @@
 
 #include "functions.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -1031,19 +1032,37 @@ void Reader::check_closure_depends(const Model& model) const {
 Model Reader::read() {
   if (text_.size() > limits::file_bytes)
     throw ModelError({path_, 1, 1}, "a model file has at most " + std::to_string(limits::file_bytes) + " bytes", "");
-  std::vector<YAML::Node> documents;
+  // One document. Not YAML::LoadAll: yaml-cpp 0.7's loop over documents never ends on some
+  // malformed input (tests/models/hostile/fuzz_loadall_loop.yaml); a parser that looks at
+  // most at a second document does.
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text_);
+    root = YAML::Load(text_);
+    struct FirstMark : YAML::EventHandler {
+      YAML::Mark mark;
+      bool seen = false;
+      void OnDocumentStart(const YAML::Mark& m) override { mark = m, seen = true; }
+      void OnDocumentEnd() override {}
+      void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+      void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnSequenceEnd() override {}
+      void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+      void OnMapEnd() override {}
+    };
+    std::istringstream stream(text_);
+    YAML::Parser parser(stream);
+    FirstMark first, second;
+    if (parser.HandleNextDocument(first) && parser.HandleNextDocument(second)) {
+      SourceLocation where{path_, second.mark.line + 1, second.mark.column + 1};
+      if (where.line < 1) where = {path_, 1, 1};
+      throw ModelError(where, "a model file holds one YAML document, not more", "");
+    }
   } catch (const YAML::Exception& error) {
     throw ModelError({path_, std::max(error.mark.line, 0) + 1, std::max(error.mark.column, 0) + 1},
                      "YAML syntax: " + error.msg, "");
   }
-  if (documents.size() > 1) {
-    SourceLocation where = at(documents[1]);
-    if (where.line < 1) where = {path_, 1, 1};
-    throw ModelError(where, "a model file holds one YAML document, not " + std::to_string(documents.size()), "");
-  }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsMap()) throw ModelError({path_, 1, 1}, "a model file is a YAML mapping", "");
   check_structure(root);
   check_keys(root,

@@ -1,4 +1,4 @@
-# expect: error 24:1 a model file holds one YAML document, not 2
+# expect: error 23:1 a model file holds one YAML document
 name: slider
 description: one cart on a vertical rail driving a point on a horizontal line through one rod
 parameters:
