@@ -137,3 +137,25 @@ if("prismatic_delta" IN_LIST MECHGEN_MODELS)
   target_compile_definitions(test_delta_float_error PRIVATE MECHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_delta_float_error DISCOVERY_TIMEOUT 60)
 endif()
+
+# Hostile model files (tests/models/hostile/, written by scripts/fuzz/make_hostile.py): each
+# fails with its located error or generates C++ that compiles; none crashes, hangs or leaves files.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME hostile_models
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/models/hostile/run.py $<TARGET_FILE:mechgen>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hostile ${CMAKE_CXX_COMPILER})
+  set_tests_properties(hostile_models PROPERTIES TIMEOUT 600)
+endif()
+
+# The loader's libFuzzer target (scripts/fuzz/run.sh configures a clang build with
+# -DMECHGEN_FUZZ=ON and -fsanitize=fuzzer-no-link,address,undefined for everything).
+option(MECHGEN_FUZZ "Build the libFuzzer target fuzz_loader (needs clang)" OFF)
+if(MECHGEN_FUZZ)
+  add_executable(fuzz_loader fuzz/fuzz_loader.cpp)
+  target_link_libraries(fuzz_loader PRIVATE mechgen_generator)
+  target_compile_options(fuzz_loader PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_loader PRIVATE -fsanitize=fuzzer)
+  # clang warns where g++ does not (an unused private field of the emitter)
+  target_compile_options(mechgen_generator PRIVATE -Wno-unused-private-field)
+endif()
