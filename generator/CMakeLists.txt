@@ -1,32 +1,35 @@
-# The generator library (load → derive → optimise → emit) and the mechgen command.
+# The generator library and the mechgen command.
+# The generator library, one folder per stage (docs/architecture.md):
+# model/ (the shared vocabulary) → load/ → derive/ → plan/ → compile/ → emit/, and evaluate/
+# (the checking evaluator that plan and `mechgen check` use).
 add_library(mechgen_generator STATIC
-  loader.cpp
-  derivation.cpp
-  kernels.cpp
-  strategies/strategies.cpp
-  strategies/quadratic_inverse.cpp
-  strategies/affine_difference_direct.cpp
-  linear_algebra.cpp
-  plan.cpp
-  sparse_elimination.cpp
-  program.cpp
-  dag.cpp
-  lowering.cpp
-  sharing.cpp
-  optimiser.cpp
-  functions.cpp
-  hash.cpp
-  compile.cpp
-  program_printer.cpp
-  emit_common.cpp
-  emit_cpp.cpp
-  emit_c_abi.cpp
-  kernel_id.cpp
-  literals.cpp
-  source_text.cpp
-  printer.cpp
-  evaluate.cpp
-  sampling.cpp)
+  model/functions.cpp
+  model/hash.cpp
+  model/kernel_id.cpp
+  load/loader.cpp
+  derive/derivation.cpp
+  derive/kernels.cpp
+  derive/linear_algebra.cpp
+  derive/strategies/strategies.cpp
+  derive/strategies/quadratic_inverse.cpp
+  derive/strategies/affine_difference_direct.cpp
+  plan/plan.cpp
+  plan/sparse_elimination.cpp
+  compile/compile.cpp
+  compile/program.cpp
+  compile/dag.cpp
+  compile/lowering.cpp
+  compile/sharing.cpp
+  compile/optimiser.cpp
+  emit/emit_common.cpp
+  emit/emit_cpp.cpp
+  emit/emit_c_abi.cpp
+  emit/program_printer.cpp
+  emit/printer.cpp
+  emit/literals.cpp
+  emit/source_text.cpp
+  evaluate/evaluate.cpp
+  evaluate/sampling.cpp)
 target_include_directories(mechgen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mechgen_generator PRIVATE MECHGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mechgen_generator PUBLIC PkgConfig::GINAC yaml-cpp mechgen_runtime)
@@ -51,6 +54,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/linked_models.inc
 # Every model's kernels as one static library, for the tests and benchmarks that call them
 # directly (mechgen_kernels; cli::builtin_models() lists them). mechgen does not link it.
 add_library(mechgen_kernels STATIC ${MECHGEN_GENERATED_SOURCES} cli/linked_models.cpp)
+target_include_directories(mechgen_kernels PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # cli/cli.hpp
 target_include_directories(mechgen_kernels PUBLIC ${MECHGEN_GENERATED_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mechgen_kernels PUBLIC mechgen_runtime)
 

@@ -128,7 +128,7 @@ endif()
 # Issue 5: the delta's float IK over the Anycubic Kossel's print volume, emitted against the
 # hand-written Marlin-style IK on the same points (tests/embedded/host/delta_print_sweep.hpp).
 # Both the largest error and the RMS are compared; the emitted IK adds the parameter-only l² last,
-# to dx² + dy², as Marlin does (generator/optimiser.cpp, build_sum).
+# to dx² + dy², as Marlin does (generator/compile/dag.cpp, make_sum).
 if("prismatic_delta" IN_LIST MECHGEN_MODELS)
   add_executable(test_delta_float_error embedded/host/test_delta_float_error.cpp)
   target_link_libraries(test_delta_float_error PRIVATE GTest::gtest_main mechgen_runtime mechgen_kernels)

@@ -24,7 +24,7 @@ foreach(configuration empty full)
   execute_process(COMMAND ${CMAKE_COMMAND} --build ${SCRATCH}/build-${configuration} --target mechgen -- -n -k
                   OUTPUT_VARIABLE plan ERROR_VARIABLE err)
   # the plan is the real one: it compiles the generator and the command's own sources
-  foreach(source generator/derivation.cpp generator/cli/kernel_library.cpp)
+  foreach(source generator/derive/derivation.cpp generator/cli/kernel_library.cpp)
     string(FIND "${plan}" "${SOURCE}/${source}" at)
     if(at EQUAL -1)
       message(FATAL_ERROR "the plan of building mechgen (${configuration}) compiles no ${source}:\n${plan}\n${err}")

@@ -1,11 +1,11 @@
 // mechgen check: what was derived, what it costs, and whether the optimised programs (and
 // the compiled kernels, when their shared library is found) agree with the symbolic expressions.
-#include "../emitter.hpp"
-#include "../evaluate.hpp"
-#include "../loader.hpp"
-#include "../plan.hpp"
-#include "../optimiser.hpp"
-#include "../sampling.hpp"
+#include "emit/emitter.hpp"
+#include "evaluate/evaluate.hpp"
+#include "load/loader.hpp"
+#include "plan/plan.hpp"
+#include "compile/optimiser.hpp"
+#include "evaluate/sampling.hpp"
 #include "cli.hpp"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
 // The `mechgen` command line: shared pieces of its subcommands.
 #pragma once
 
-#include "../derivation.hpp"
-#include "../model.hpp"
+#include "derive/derivation.hpp"
+#include "model/model.hpp"
 
 #include <mechgen/c_api.h>
 

@@ -1,8 +1,8 @@
 // mechgen eval: CSV in (a header of input names), CSV out (output names, then status).
-#include "../emitter.hpp"
-#include "../evaluate.hpp"
-#include "../loader.hpp"
-#include "../sampling.hpp"
+#include "emit/emitter.hpp"
+#include "evaluate/evaluate.hpp"
+#include "load/loader.hpp"
+#include "evaluate/sampling.hpp"
 #include "cli.hpp"
 
 #include <cstdio>

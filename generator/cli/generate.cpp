@@ -1,9 +1,9 @@
 // mechgen generate: every model is loaded, derived and rendered in memory first, so that a
 // broken model writes nothing; then each model's folder is replaced as a whole
 // (output_directory.cpp), so that a kill or a full disk never leaves it half old, half new.
-#include "../emitter.hpp"
-#include "../loader.hpp"
-#include "../plan.hpp"
+#include "emit/emitter.hpp"
+#include "load/loader.hpp"
+#include "plan/plan.hpp"
 #include "cli.hpp"
 #include "output_directory.hpp"
 

@@ -2,7 +2,7 @@
 // (libmechgen_<model>.so, built by CMake from generated/<model>/mechgen_<model>.cpp), found on
 // a search path and loaded with dlopen at run time. mechgen itself links no generated code, so
 // that it builds whatever state generated/ is in.
-#include "../emitter.hpp"
+#include "emit/emitter.hpp"
 #include "cli.hpp"
 
 #include <dlfcn.h>

@@ -1,6 +1,6 @@
 // mechgen — model file → derived, optimised, emitted kernels. See `mechgen --help`.
-#include "../emitter.hpp"
-#include "../loader.hpp"
+#include "emit/emitter.hpp"
+#include "load/loader.hpp"
 #include "cli.hpp"
 
 #include <algorithm>

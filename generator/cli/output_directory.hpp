@@ -1,7 +1,7 @@
 // Replacing a model's output folder as a whole, atomically (mechgen generate).
 #pragma once
 
-#include "../emitter.hpp"
+#include "emit/emitter.hpp"
 
 #include <cstddef>
 #include <filesystem>

@@ -1,7 +1,7 @@
 // mechgen sample: seeded random consistent states of a model as CSV — test vectors for a
 // kernel (its inputs, in its order) or whole states (every coordinate, rate, acceleration).
-#include "../loader.hpp"
-#include "../sampling.hpp"
+#include "load/loader.hpp"
+#include "evaluate/sampling.hpp"
 #include "cli.hpp"
 
 #include <cstdio>

@@ -1,6 +1,6 @@
 // Fixed-size Gaussian elimination with partial pivoting, for the linear systems the kernels
 // do not invert symbolically (larger than 3×3), and the check of the pivots that the
-// generator planned for them (generator/sparse_elimination.hpp): solve_linear is then the
+// generator planned for them (generator/plan/sparse_elimination.hpp): solve_linear is then the
 // fallback. No allocation; the matrix is row-major.
 #pragma once
 

@@ -3,8 +3,8 @@
 // else — a crash, a sanitizer report, a hang (-timeout) or a blow-up (-rss_limit_mb) — is a
 // bug; scripts/fuzz/run.sh builds and runs this, and each finding becomes a file in
 // tests/models/hostile/.
-#include "derivation.hpp"
-#include "loader.hpp"
+#include "derive/derivation.hpp"
+#include "load/loader.hpp"
 
 #include <cstddef>
 #include <cstdint>

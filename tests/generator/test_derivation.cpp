@@ -5,14 +5,14 @@
 // check_: the Jacobians kernel agrees with central differences of the closure kernel at seeded
 // random points; every compiled program agrees with the symbolic evaluator at seeded random
 // consistent states; emit() is deterministic and every file starts with a comment.
-#include "compile.hpp"
-#include "derivation.hpp"
-#include "emitter.hpp"
-#include "evaluate.hpp"
-#include "kernel_id.hpp"
-#include "loader.hpp"
-#include "plan.hpp"
-#include "sampling.hpp"
+#include "compile/compile.hpp"
+#include "derive/derivation.hpp"
+#include "emit/emitter.hpp"
+#include "evaluate/evaluate.hpp"
+#include "model/kernel_id.hpp"
+#include "load/loader.hpp"
+#include "plan/plan.hpp"
+#include "evaluate/sampling.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 // its symbolic expressions evaluated by GiNaC, at seeded random consistent states, in double
 // to 1e-10 relative; the float kernels stay within a bound measured here and asserted.
 #include "../../generator/cli/cli.hpp"
-#include "emitter.hpp"
-#include "evaluate.hpp"
-#include "loader.hpp"
-#include "sampling.hpp"
+#include "emit/emitter.hpp"
+#include "evaluate/evaluate.hpp"
+#include "load/loader.hpp"
+#include "evaluate/sampling.hpp"
 
 #include <gtest/gtest.h>
 

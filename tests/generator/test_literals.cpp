@@ -2,7 +2,7 @@
 // by exact rational reasoning: the result's rounding interval contains the value), its texts
 // read back exactly, spell_constant's two spellings.
 // check_: shortest_double round-trips and is the shortest %.*g, on seeded random doubles.
-#include "literals.hpp"
+#include "emit/literals.hpp"
 
 #include <gtest/gtest.h>
 
@@ -226,12 +226,8 @@ TEST(Literal, NonRealOrSymbolicValuesAreRejected) {
   EXPECT_THROW(mechgen::make_literal(GiNaC::symbol("x")), std::runtime_error);
 }
 
-// BUG (found by this test, not fixed: generator/literals.cpp needs a policy, not one line):
-// beyond the float range make_literal's float is whatever static_cast<float> gives (undefined
-// behaviour in C++ for out-of-range values) and exact_of(inf) casts inf to long long (also
-// undefined). Observed: 1e39 gives 3.4028235e+38f, 1e300 gives "inff", which is no C++ literal:
-// a kernel emitted with such a constant does not compile. Whatever the policy (FLT_MAX, or
-// HUGE_VALF spelled as an expression), the text must be a literal that reads back.
+// Found by this file: beyond the float range make_literal once cast out of range (undefined
+// behaviour) and printed "inff", which is no C++ literal.
 // Beyond the float range the nearest float is FLT_MAX up to the midpoint between FLT_MAX and
 // 2^128 (= FLT_MAX + 2^103), infinity from there on (IEEE 754 round to nearest); infinity is
 // spelled HUGE_VALF, a float constant expression of <cmath> (a float kernel that meets such a

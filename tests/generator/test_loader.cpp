@@ -1,6 +1,6 @@
 // exam_: every broken model file yields exactly the error written in its first line, and
 // the valid models load with the counts they declare.
-#include "loader.hpp"
+#include "load/loader.hpp"
 
 #include <gtest/gtest.h>
 

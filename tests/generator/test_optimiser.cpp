@@ -1,9 +1,9 @@
 // check_: the optimised program of random expressions evaluates to what GiNaC evaluates, and
 // the rewrites that make it cheap (shared signs, content pushed into powers, one reciprocal
 // per divisor) happen.
-#include "dag.hpp"
-#include "optimiser.hpp"
-#include "sharing.hpp"
+#include "compile/dag.hpp"
+#include "compile/optimiser.hpp"
+#include "compile/sharing.hpp"
 
 #include <gtest/gtest.h>
 

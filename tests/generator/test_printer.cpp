@@ -1,6 +1,6 @@
 // exam_: the emitter's Printer — $var$ substitution, "$$", errors for unknown or unmatched
 // names, indentation of each new line (never mid-line, never on empty lines), scopes.
-#include "printer.hpp"
+#include "emit/printer.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // one harmless line; string_literal_text reads back (by an independent decoder written here,
 // following the C escape rules) as the original bytes, for a hostile set and for seeded random
 // byte strings.
-#include "source_text.hpp"
+#include "emit/source_text.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-// check_: the elimination planned at generation time (generator/sparse_elimination.hpp) picks
+// check_: the elimination planned at generation time (generator/plan/sparse_elimination.hpp) picks
 // pivots that are large at the probes, solves like the general solve, and falls back to it
 // where a planned pivot is too small at run time.
-#include "linear_algebra.hpp"
-#include "optimiser.hpp"
-#include "sparse_elimination.hpp"
+#include "derive/linear_algebra.hpp"
+#include "compile/optimiser.hpp"
+#include "plan/sparse_elimination.hpp"
 
 #include <gtest/gtest.h>
 

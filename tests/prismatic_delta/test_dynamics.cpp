@@ -3,9 +3,9 @@
 // the paper's Lissajous path, exam_ tier for the static identities.
 #include <prismatic_delta/prismatic_delta.hpp>
 
-#include "derivation.hpp"
-#include "evaluate.hpp"
-#include "loader.hpp"
+#include "derive/derivation.hpp"
+#include "evaluate/evaluate.hpp"
+#include "load/loader.hpp"
 #include "prismatic_delta_reference.hpp"
 
 #include <mechgen/trajectory.hpp>

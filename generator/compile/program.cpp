@@ -1,0 +1,162 @@
+// Program: scheduling, operation counts and a double evaluation of the IR (program.hpp).
+#include "compile/program.hpp"
+
+#include "derive/linear_algebra.hpp"
+
+#include <mechgen/linear_solve.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace mechgen {
+
+std::vector<int> Program::schedule() const {
+  std::vector<int> order;
+  std::vector<char> state(nodes.size(), 0);
+  std::function<void(int)> visit = [&](int id) {
+    if (state[id]) return;
+    state[id] = 1;
+    for (int a : nodes[id].args) visit(a);
+    order.push_back(id);
+  };
+  for (int out : outputs) visit(out);
+  return order;
+}
+
+OpCount Program::count() const { return count_where([](int) { return true; }); }
+
+OpCount Program::parameter_only_count() const {
+  std::vector<char> invariant(nodes.size(), 0);
+  for (int id : schedule()) {
+    const Node& n = nodes[id];
+    bool v = n.op == Node::Op::constant || (n.op == Node::Op::input && leaves[n.input_slot()].invariant);
+    if (n.op != Node::Op::input && n.op != Node::Op::constant && n.op != Node::Op::solution) {
+      v = true;
+      for (int a : n.args) v = v && invariant[a];
+    }
+    invariant[id] = v;
+  }
+  return count_where([&](int id) { return invariant[id] != 0; });
+}
+
+std::vector<char> Program::depends_on(const std::string& array) const {
+  std::vector<char> varies(nodes.size(), 0);
+  for (int id : schedule()) {
+    const Node& n = nodes[id];
+    bool v = n.op == Node::Op::input && leaves[n.input_slot()].array == array;
+    for (int a : n.args) v = v || varies[a];
+    varies[id] = v;
+  }
+  return varies;
+}
+
+OpCount Program::count_depending_on(const std::string& array) const {
+  const std::vector<char> varies = depends_on(array);
+  return count_where([&](int id) { return varies[id] != 0; });
+}
+
+OpCount Program::count_where(const std::function<bool(int)>& selected) const {
+  OpCount c;
+  for (int id : schedule()) {
+    if (!selected(id)) continue;
+    const Node& n = nodes[id];
+    const int arity = static_cast<int>(n.args.size());
+    switch (n.op) {
+      case Node::Op::add:
+        c.add += arity - 1;
+        // printed with a positive term first; only an all-negative sum needs a negation
+        if (std::all_of(n.negated.begin(), n.negated.end(), [](bool b) { return b; })) ++c.add;
+        break;
+      case Node::Op::mul: c.mul += arity - 1; break;
+      case Node::Op::div:
+      case Node::Op::recip: ++c.div; break;
+      case Node::Op::neg: ++c.add; break;
+      case Node::Op::sqrt: ++c.sqrt; break;
+      case Node::Op::function:
+        switch (n.function().cost) {
+          case CostClass::sqrt: ++c.sqrt; break;
+          case CostClass::trig: ++c.trig; break;
+          case CostClass::other: ++c.other; break;
+        }
+        break;
+      case Node::Op::solve: {
+        // a planned elimination is counted in its own nodes (the general solve is its fallback)
+        const SolveArgs layout(n);
+        if (layout.planned()) break;
+        const int size = static_cast<int>(layout.n);
+        c.add += solve_linear_additions(size);
+        c.mul += solve_linear_multiplications(size);
+        c.div += size;
+        break;
+      }
+      case Node::Op::check:  // comparisons, like the status checks, are not counted
+      case Node::Op::solution:
+      case Node::Op::input:
+      case Node::Op::constant: break;
+    }
+  }
+  return c;
+}
+
+std::vector<double> Program::evaluate(const std::vector<double>& leaf_values) const {
+  std::vector<double> v(nodes.size(), 0.0);
+  std::map<int, std::vector<double>> solutions;
+  for (int id : schedule()) {
+    const Node& n = nodes[id];
+    auto arg = [&](int k) { return v[n.args[k]]; };
+    switch (n.op) {
+      case Node::Op::solve: {
+        const SolveArgs layout(n);
+        std::vector<double> a, b;
+        for (size_t k = 0; k < layout.rhs; ++k) a.push_back(arg(static_cast<int>(k)));
+        for (size_t k = 0; k < layout.n; ++k) b.push_back(arg(static_cast<int>(layout.rhs + k)));
+        // as the kernel does: the planned elimination when every pivot passes its check
+        bool planned = layout.planned();
+        for (size_t k = layout.checks; k < layout.end; ++k) planned = planned && arg(static_cast<int>(k)) != 0;
+        if (planned) {
+          for (size_t k = 0; k < layout.n; ++k) b[k] = arg(static_cast<int>(layout.planned_x + k));
+        } else if (!solve_numeric(a, b)) {
+          b.assign(layout.n, NAN);
+        }
+        solutions[id] = b;
+        break;
+      }
+      case Node::Op::solution: v[id] = solutions.at(n.args[0]).at(n.solution_index()); break;
+      case Node::Op::check: {
+        bool ok = arg(0) != 0;
+        for (size_t k = 1; k < n.args.size(); ++k) ok = ok && std::fabs(arg(k)) <= pivot_growth_limit * std::fabs(arg(0));
+        v[id] = ok ? 1 : 0;
+        break;
+      }
+      case Node::Op::input: v[id] = leaf_values.at(n.input_slot()); break;
+      case Node::Op::constant: v[id] = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(n.constant().exact)).to_double(); break;
+      case Node::Op::add: {
+        double s = 0;
+        for (size_t k = 0; k < n.args.size(); ++k) s += n.negated[k] ? -arg(k) : arg(k);
+        v[id] = s;
+        break;
+      }
+      case Node::Op::mul: {
+        double p = 1;
+        for (size_t k = 0; k < n.args.size(); ++k) p *= arg(k);
+        v[id] = p;
+        break;
+      }
+      case Node::Op::div: v[id] = arg(0) / arg(1); break;
+      case Node::Op::recip: v[id] = 1.0 / arg(0); break;
+      case Node::Op::neg: v[id] = -arg(0); break;
+      case Node::Op::sqrt: v[id] = std::sqrt(arg(0)); break;
+      case Node::Op::function: {
+        const FunctionInfo& f = n.function();
+        v[id] = f.arity == 1 ? f.evaluate1(arg(0)) : f.evaluate2(arg(0), arg(1));
+        break;
+      }
+    }
+  }
+  std::vector<double> result;
+  for (int out : outputs) result.push_back(v[out]);
+  return result;
+}
+
+}  // namespace mechgen

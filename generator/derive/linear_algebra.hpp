@@ -1,0 +1,37 @@
+// Small symbolic linear algebra for the derivation: products, and the solution of systems
+// of at most 3×3 by one determinant (no symbolic inverse of larger matrices: the expressions swell).
+#pragma once
+
+#include "model/kernel.hpp"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace mechgen {
+
+/// True when `e` holds no symbol: an exact constant such as sqrt(3)/6.
+bool symbol_free(const GiNaC::ex& e);
+
+std::vector<GiNaC::ex> multiply(const GiNaC::matrix& A, const std::vector<GiNaC::ex>& v);
+std::vector<GiNaC::ex> multiply_transposed(const GiNaC::matrix& A, const std::vector<GiNaC::ex>& v);
+std::vector<GiNaC::ex> negate(const std::vector<GiNaC::ex>& v);
+std::vector<GiNaC::ex> subtract(const std::vector<GiNaC::ex>& a, const std::vector<GiNaC::ex>& b);
+GiNaC::matrix transposed(const GiNaC::matrix& A);
+GiNaC::matrix substituted(const GiNaC::matrix& A, const GiNaC::exmap& map);
+std::vector<GiNaC::ex> substituted(const std::vector<GiNaC::ex>& v, const GiNaC::exmap& map);
+
+/// det(A) for n ≤ 3 by cofactors of the first row, the entries left unexpanded.
+GiNaC::ex small_determinant(const GiNaC::matrix& A);
+
+/// Solves A x = b (n ≤ 3): row by row for a diagonal A, otherwise x = adj(A) b / det(A)
+/// with det(A) bound once in `kernel` (named det_<tag>) so that one reciprocal serves all rows.
+std::vector<GiNaC::ex> solve_small(Kernel& kernel, const GiNaC::matrix& A,
+                                   const std::vector<GiNaC::ex>& b, const std::string& tag);
+
+/// Solves the n×n row-major system a x = b in double, in place (b becomes x), with partial
+/// pivoting; false when a pivot is exactly zero. For the numeric evaluators of the generator.
+bool solve_numeric(std::vector<double> a, std::vector<double>& b);
+
+}  // namespace mechgen

@@ -1,0 +1,264 @@
+// The C++ target: params.hpp, one header-only template per kernel, and <model>.hpp.
+#include "emit/emit_common.hpp"
+#include "emit/literals.hpp"
+#include "emit/program_printer.hpp"
+#include "emit/source_text.hpp"
+
+namespace mechgen {
+
+namespace {
+
+class CppEmitter {
+ public:
+  explicit CppEmitter(const EmitContext& context) : c_(context) {}
+
+  std::vector<GeneratedFile> files() const {
+    std::vector<GeneratedFile> result;
+    result.push_back({"params.hpp", params_header()});
+    for (const CompiledModelKernel& k : c_.compiled.kernels) result.push_back({k.kernel.name + ".hpp", kernel_header(k)});
+    result.push_back({c_.model.name + ".hpp", umbrella_header()});
+    return result;
+  }
+
+ private:
+  bool has_parameters() const { return !c_.compiled.baked; }
+  std::string signature_parameters() const { return has_parameters() ? "const Params<T>& p, " : ""; }
+
+  std::string params_header() const;
+  std::string kernel_header(const CompiledModelKernel& compiled) const;
+  void print_operation_counts(Printer& out, const CompiledModelKernel& compiled) const;
+  void print_straight_line(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
+  void print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& v) const;
+  void print_newton(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
+  std::string umbrella_header() const;
+  void print_body(Printer& out, const Program& program, std::vector<std::string> arrays, const std::string& target) const;
+
+  const EmitContext c_;
+};
+
+std::string CppEmitter::params_header() const {
+  const Model& model = c_.model;
+  Printer out;
+  c_.file_header(out, model.name + ": parameters (" + model.description + ")");
+  out.print("#pragma once\n\n#include <mechgen/linear_solve.hpp>\n#include <mechgen/scalar.hpp>\n"
+            "#include <mechgen/status.hpp>\n\n#include <array>\n#include <cmath>\n\nnamespace $ns$ {\n\n",
+            {{"ns", c_.cpp_namespace}});
+  out.print("using ::mechgen::Status;\n\n");
+  out.print("/// Number of parameters; Params<T>::from_array reads them in this (declaration) order.\n"
+            "inline constexpr int parameter_count = $n$;\n"
+            "inline constexpr const char* parameter_names[] = {$names$};\n\n",
+            {{"n", std::to_string(model.parameters.size())}, {"names", quoted_names(parameter_names(model))}});
+  out.print("/// The mechanism's geometry and inertia, defaults from $file$. Changing a value\n"
+            "/// needs no regeneration$baked$.\n"
+            "template <typename T>\nstruct Params {\n",
+            {{"file", comment_text(c_.file_name())},
+             {"baked", has_parameters() ? "" : " (but these kernels were baked with the defaults and ignore it)"}});
+  {
+    Printer::Scope scope(out);
+    for (const Parameter& p : model.parameters) {
+      out.print("T $name$ = $value$;  ///< $doc$$unit$\n",
+                {{"name", p.name},
+                 {"value", spell_constant(make_literal(p.value))},
+                 {"doc", comment_text(p.doc.empty() ? p.name : p.doc)},
+                 {"unit", p.unit.empty() ? "" : " [" + comment_text(p.unit) + "]"}});
+    }
+    out.print("\n/// Reads parameter_count values in declaration order.\n"
+              "static Params from_array(const T* values) noexcept {\n"
+              "  Params p;\n");
+    for (size_t i = 0; i < model.parameters.size(); ++i)
+      out.print("  p.$name$ = values[$i$];\n", {{"name", model.parameters[i].name}, {"i", std::to_string(i)}});
+    out.print("  return p;\n}\n");
+  }
+  out.print("};\n\n}  // namespace $ns$\n", {{"ns", c_.cpp_namespace}});
+  return out.text();
+}
+
+/// The header's operation counts: per call, or per Newton iteration and what runs once.
+void CppEmitter::print_operation_counts(Printer& out, const CompiledModelKernel& compiled) const {
+  const Kernel& k = compiled.kernel;
+  const CompiledKernel& programs = compiled.programs;
+  const bool iterates = programs.newton && !programs.closed_form;
+  const std::string equation = k.equation + (k.cite.empty() ? "" : " (" + k.cite + ")");
+  out.print("//\n// Implements: $eq$$how$.\n// Operations$per$: $ops$ (status checks not counted).\n",
+            {{"eq", comment_text(equation)},
+             {"how", programs.closed_form ? ", the direct kinematics in closed form (the model's closed_form)" : ""},
+             {"per", iterates ? " per Newton iteration" : ""},
+             {"ops", count_text(iterates ? programs.step.count_depending_on("u") : programs.count())}});
+  if (iterates) {
+    OpCount once = programs.step.count();
+    once -= programs.step.count_depending_on("u");
+    if (once.total() > 0) out.print("// Before the iterations, once: $ops$.\n", {{"ops", count_text(once)}});
+  }
+  const OpCount invariant = iterates ? programs.step.parameter_only_count() : programs.parameter_only_count();
+  if (invariant.total() > 0)
+    out.print("// Of these, $ops$ on parameters only (what --bake folds into constants).\n",
+              {{"ops", count_text(invariant)}});
+  if (iterates && programs.body.count().total() > 0)
+    out.print("// Then, once: $ops$.\n", {{"ops", count_text(programs.body.count())}});
+}
+
+std::string CppEmitter::kernel_header(const CompiledModelKernel& compiled) const {
+  const Kernel& k = compiled.kernel;
+  Printer out;
+  c_.file_header(out, c_.model.name + ": " + k.name + " — " + k.summary);
+  print_operation_counts(out, compiled);
+  out.print("#pragma once\n\n#include \"params.hpp\"\n");
+  if (compiled.programs.newton && !compiled.programs.closed_form) out.print("\n#include <mechgen/newton.hpp>\n");
+  out.print("\nnamespace $ns$ {\n\n", {{"ns", c_.cpp_namespace}});
+  const std::string n_in = std::to_string(k.inputs.size()), n_out = std::to_string(k.outputs.size());
+  out.print("inline constexpr int $k$_input_count = $ni$;\n"
+            "inline constexpr int $k$_output_count = $no$;\n"
+            "inline constexpr const char* $k$_input_names[] = {$in$};\n"
+            "inline constexpr const char* $k$_output_names[] = {$on$};\n\n",
+            {{"k", k.name}, {"ni", n_in}, {"no", n_out}, {"in", quoted_names(names_of(k.inputs))},
+             {"on", quoted_names(names_of(k.outputs))}});
+  const Printer::Vars vars = {{"k", k.name},
+                              {"summary", comment_text(k.summary)},
+                              {"ni", n_in},
+                              {"no", n_out},
+                              {"nu", k.newton ? std::to_string(k.newton->unknowns.size()) : "0"},
+                              {"inputs", described(k.inputs)},
+                              {"outputs", described(k.outputs)},
+                              {"p", signature_parameters()},
+                              {"pass_p", has_parameters() ? "p, " : ""}};
+  if (k.newton) print_newton(out, compiled, vars);
+  else print_straight_line(out, compiled, vars);
+  out.print("\n}  // namespace $ns$\n", {{"ns", c_.cpp_namespace}});
+  return out.text();
+}
+
+/// A function body: the program reading `arrays` and writing `target`, then `return Status::ok;`.
+void CppEmitter::print_body(Printer& out, const Program& program, std::vector<std::string> arrays,
+                            const std::string& target) const {
+  Printer::Scope scope(out);
+  ProgramPrinter body(out, program);
+  body.declare_arrays(std::move(arrays), has_parameters());
+  body.print(target);
+  out.print("return Status::ok;\n");
+}
+
+void CppEmitter::print_straight_line(Printer& out, const CompiledModelKernel& compiled,
+                                     const Printer::Vars& vars) const {
+  out.print("/// $summary$\n/// in:  $inputs$\n/// out: $outputs$ (written only on Status::ok)\n"
+            "template <typename T>\n"
+            "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n",
+            vars);
+  print_body(out, compiled.programs.body, {"in"}, "out");
+  out.print("}\n");
+}
+
+/// detail::<k>_initial_guess and detail::<k>_finish: the guess (or closed form) of the
+/// unknowns, and what the kernel computes from them.
+void CppEmitter::print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& v) const {
+  out.print("namespace detail {\n\n");
+  out.print(compiled.programs.closed_form
+                ? "/// The exact solution for $unknowns$ in closed form (the model's closed_form).\n"
+                : "/// The model's initial guess of $unknowns$ (fast, exact at the home pose).\n",
+            v);
+  out.print("template <typename T>\n"
+            "inline Status $k$_initial_guess($p$const std::array<T, $ni$>& in,\n"
+            "                                std::array<T, $nu$>& u) noexcept {\n",
+            v);
+  print_body(out, compiled.programs.guess, {"in"}, "u");
+  out.print("}\n\n/// What $k$ computes once $unknowns$ are known.\n"
+            "template <typename T>\n"
+            "inline Status $k$_finish($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& u,\n"
+            "                         std::array<T, $no$>& out) noexcept {\n",
+            v);
+  print_body(out, compiled.programs.body, {"in", "u"}, "out");
+  out.print("}\n\n}  // namespace detail\n\n");
+}
+
+void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const {
+  const NewtonIteration& newton = *compiled.kernel.newton;
+  Printer::Vars v = vars;
+  v["unknowns"] = "";
+  for (size_t i = 0; i < newton.unknowns.size(); ++i) v["unknowns"] += (i ? ", " : "") + newton.unknowns[i].get_name();
+  v["max"] = std::to_string(newton.max_iterations);
+  {
+    // the tolerances are decimals of the model file: print them as such for both types
+    const Literal td = make_literal(GiNaC::numeric(shortest_double(newton.tolerance).c_str()));
+    const Literal tf = make_literal(GiNaC::numeric(shortest_double(newton.tolerance_float).c_str()));
+    v["tol"] = "::mechgen::constant<T>(" + td.double_text + ", " + tf.float_text + ")";
+  }
+  print_newton_detail(out, compiled, v);
+  if (compiled.programs.closed_form) {
+    // The closed form is exact wherever the mechanism assembles on the model's branch: a start
+    // would buy nothing. The overload with a start stays, so that a caller (and the C ABI's
+    // _warm_ functions) need not know which models iterate.
+    out.print("/// $summary$ In closed form: no iteration.\n"
+              "/// in:  $inputs$\n"
+              "/// out: $outputs$ (written only on Status::ok)\n"
+              "template <typename T>\n"
+              "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
+              "  std::array<T, $nu$> u{};\n"
+              "  const Status solved = detail::$k$_initial_guess($pass_p$in, u);\n"
+              "  if (solved != Status::ok) return solved;\n"
+              "  return detail::$k$_finish($pass_p$in, u, out);\n"
+              "}\n\n"
+              "/// The same; the closed form needs no start, and warm_start ($unknowns$) is not read.\n"
+              "template <typename T>\n"
+              "inline Status $k$($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& warm_start,\n"
+              "                  std::array<T, $no$>& out) noexcept {\n"
+              "  (void)warm_start;\n"
+              "  return $k$($pass_p$in, out);\n"
+              "}\n",
+              v);
+    return;
+  }
+  out.print("/// $summary$\n/// in:  $inputs$; warm_start: $unknowns$ (e.g. the previous pose)\n"
+            "/// out: $outputs$ (written only on Status::ok)\n"
+            "/// At most $max$ iterations; converged when the largest step is within the tolerance.\n"
+            "template <typename T>\n"
+            "inline Status $k$($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& warm_start,\n"
+            "                  std::array<T, $no$>& out) noexcept {\n",
+            v);
+  {
+    // The step Δ = Γ_dep⁻¹ Γ at the estimate u, with what depends on the inputs alone
+    // computed once before the iterations.
+    Printer::Scope scope(out);
+    ProgramPrinter body(out, compiled.programs.step);
+    body.declare_arrays({"in", "u"}, has_parameters());
+    Printer open;
+    open.print("std::array<T, $nu$> estimate = warm_start;\n"
+               "const Status solved = ::mechgen::newton_solve(\n"
+               "    estimate, $max$, $tol$,\n"
+               "    [&](const std::array<T, $nu$>& u, std::array<T, $nu$>& delta) noexcept -> Status {\n",
+               v);
+    body.print_split("delta", "u", open.text(), "    });\n");
+    out.print("if (solved != Status::ok) return solved;\n"
+              "return detail::$k$_finish($pass_p$in, estimate, out);\n",
+              v);
+  }
+  out.print("}\n\n/// $summary$ Starts from the model's initial guess.\n"
+            "template <typename T>\n"
+            "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
+            "  std::array<T, $nu$> u{};\n"
+            "  const Status guessed = detail::$k$_initial_guess($pass_p$in, u);\n"
+            "  if (guessed != Status::ok) return guessed;\n"
+            "  return $k$($pass_p$in, u, out);\n"
+            "}\n",
+            v);
+}
+
+std::string CppEmitter::umbrella_header() const {
+  Printer out;
+  c_.file_header(out, c_.model.name + ": every kernel");
+  out.print("#pragma once\n\n");
+  for (const CompiledModelKernel& k : c_.compiled.kernels) out.print("#include \"$k$.hpp\"\n", {{"k", k.kernel.name}});
+  return out.text();
+}
+
+}  // namespace
+
+std::vector<GeneratedFile> emit_cpp(const CompiledModel& compiled, const EmitOptions& options) {
+  return CppEmitter(EmitContext(compiled, options)).files();
+}
+
+std::vector<GeneratedFile> emit(const CompiledModel& compiled, const EmitOptions& options) {
+  std::vector<GeneratedFile> files = emit_cpp(compiled, options);
+  for (GeneratedFile& f : emit_c_abi(compiled, options)) files.push_back(std::move(f));
+  return files;
+}
+
+}  // namespace mechgen

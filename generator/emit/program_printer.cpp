@@ -1,0 +1,243 @@
+#include "emit/program_printer.hpp"
+
+#include "emit/literals.hpp"
+
+namespace mechgen {
+
+ProgramPrinter::ProgramPrinter(Printer& printer, const Program& program, PrintingPolicy policy)
+    : out_(printer), program_(program), policy_(std::move(policy)) {}
+
+void ProgramPrinter::declare_arrays(std::vector<std::string> arrays, bool has_parameters) {
+  declared_arrays_ = std::move(arrays);
+  has_parameters_ = has_parameters;
+}
+
+void ProgramPrinter::print(const std::string& target) {
+  const std::vector<int> order = program_.schedule();
+  read_leaves(order, declared_arrays_);
+  print_constants(order);
+  print_operations(order);
+  print_outputs(target);
+}
+
+void ProgramPrinter::print_split(const std::string& target, const std::string& inner_array,
+                                 const std::string& open, const std::string& close) {
+  const std::vector<int> order = program_.schedule();
+  const std::vector<char> varies = program_.depends_on(inner_array);
+  std::vector<int> outer, inner;
+  for (int id : order) (varies[id] ? inner : outer).push_back(id);
+  std::vector<std::string> outer_arrays;
+  for (const std::string& a : declared_arrays_)
+    if (a != inner_array) outer_arrays.push_back(a);
+  read_leaves(outer, outer_arrays);
+  print_constants(order);
+  print_operations(outer);
+  out_.print(open);
+  {
+    Printer::Scope scope(out_);  // the body of a lambda passed as an argument: 6 more
+    Printer::Scope more(out_);
+    Printer::Scope lambda(out_);
+    read_leaves(inner, {inner_array}, false);
+    print_operations(inner);
+    print_outputs(target);
+    out_.print("return Status::ok;\n");
+  }
+  out_.print(close);
+}
+
+/// `const T x = in[0];` for every leaf among `ids`; `(void)` for the arrays of `arrays`
+/// (and the parameters, when `mention_unused`) that none of them reads.
+void ProgramPrinter::read_leaves(const std::vector<int>& ids, const std::vector<std::string>& arrays,
+                                 bool mention_unused) {
+  bool uses_parameters = false;
+  std::set<std::string> arrays_used;
+  for (int id : ids) {
+    const Node& n = program_.nodes[id];
+    if (n.op != Node::Op::input) continue;
+    const Leaf& source = program_.leaves[n.input_slot()];
+    names_[id] = source.spelling;
+    if (source.array.empty()) {
+      uses_parameters = true;
+      continue;
+    }
+    arrays_used.insert(source.array);
+    out_.print("const $T$ $name$ = $array$[$i$];\n", {{"T", policy_.scalar},
+                                                       {"name", source.spelling},
+                                                       {"array", source.array},
+                                                       {"i", std::to_string(source.index)}});
+  }
+  if (!mention_unused) return;
+  for (const std::string& array : arrays)
+    if (!arrays_used.count(array)) out_.print("(void)$a$;\n", {{"a", array}});
+  if (!uses_parameters && has_parameters_) out_.print("(void)p;\n");
+}
+
+/// The program's constants, pooled: `const T k0 = ...;` for those that are not a plain T(v).
+void ProgramPrinter::print_constants(const std::vector<int>& order) {
+  for (int id : order) {
+    const Node& n = program_.nodes[id];
+    if (n.op != Node::Op::constant) continue;
+    const std::string spelling = spell_constant(make_literal(n.constant().exact));
+    if (spelling.rfind("T(", 0) == 0) {
+      names_[id] = spelling;
+      continue;
+    }
+    names_[id] = "k" + std::to_string(constants_++);
+    out_.print("const $T$ $k$ = $v$;  // $exact$\n",
+               {{"T", policy_.scalar}, {"k", names_[id]}, {"v", spelling}, {"exact", n.constant().text}});
+  }
+}
+
+/// One statement per operation among `ids`, each after the status check it needs.
+void ProgramPrinter::print_operations(const std::vector<int>& ids) {
+  for (int id : ids) {
+    const Node& n = program_.nodes[id];
+    if (n.op == Node::Op::input || n.op == Node::Op::constant) continue;
+    if (n.op == Node::Op::solve) {
+      print_solve(n, id, systems_++);
+      continue;
+    }
+    if (n.op == Node::Op::check) {
+      names_[id] = "pivot" + std::to_string(checks_++) + "_ok";
+      out_.print("const bool $c$ = ::mechgen::pivot_acceptable($a$);\n",
+                 {{"c", names_[id]}, {"a", entries(n, 0, n.args.size())}});
+      continue;
+    }
+    if (n.op == Node::Op::solution) {
+      names_[id] = names_.at(n.args[0]) + "[" + std::to_string(n.solution_index()) + "]";
+      continue;
+    }
+    guard(n);
+    names_[id] = "t" + std::to_string(temporaries_++);
+    out_.print("const $T$ $t$ = $e$;\n", {{"T", policy_.scalar}, {"t", names_[id]}, {"e", expression(n)}});
+  }
+}
+
+/// The finiteness check of every output, then `target[i] = ...;`.
+void ProgramPrinter::print_outputs(const std::string& target) {
+  std::string results;
+  for (size_t i = 0; i < program_.outputs.size(); ++i)
+    results += (i ? ", " : "") + names_.at(program_.outputs[i]);
+  if (!program_.outputs.empty()) fail_if("!::mechgen::finite(" + results + ")", "non_finite");
+  for (size_t i = 0; i < program_.outputs.size(); ++i)
+    out_.print("$target$[$i$] = $v$;\n",
+               {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
+}
+
+std::string ProgramPrinter::entries(const Node& n, std::size_t from, std::size_t count) const {
+  std::string text;
+  for (size_t k = 0; k < count; ++k) text += (k ? ", " : "") + names_.at(n.args[from + k]);
+  return text;
+}
+
+/// Gaussian elimination with partial pivoting in place (runtime/mechgen/linear_solve.hpp).
+void ProgramPrinter::print_general_solve(const Node& n, std::size_t size, const Printer::Vars& v, bool declare) {
+  out_.print("std::array<$T$, $nn$> $a$ = {\n", v);
+  {
+    Printer::Scope scope(out_);
+    Printer::Scope more(out_);
+    for (size_t row = 0; row < size; ++row)
+      out_.print("$entries$$end$\n", {{"entries", entries(n, row * size, size)}, {"end", row + 1 < size ? "," : "};"}});
+  }
+  out_.print(declare ? "std::array<$T$, $n$> $b$ = {$rhs$};\n" : "$b$ = {$rhs$};\n", v);
+  out_.print("if (const Status solved = ::mechgen::solve_linear<$T$, $n$>($a$, $b$); solved != Status::ok)\n"
+             "  return solved;\n",
+             v);
+}
+
+/// A linear system solved by Gaussian elimination; a planned one (sparse_elimination.hpp)
+/// takes the solution of its planned elimination and falls back to that solve only when a
+/// pivot fails its check.
+void ProgramPrinter::print_solve(const Node& n, int id, int index) {
+  const SolveArgs layout(n);
+  const size_t size = layout.n;
+  const std::string a = "system" + std::to_string(index), b = "solution" + std::to_string(index);
+  const Printer::Vars v = {{"T", policy_.scalar},
+                           {"n", std::to_string(size)},
+                           {"nn", std::to_string(size * size)},
+                           {"a", a},
+                           {"b", b},
+                           {"rhs", entries(n, layout.rhs, size)}};
+  names_[id] = b;
+  if (!layout.planned()) {
+    print_general_solve(n, size, v, true);
+    return;
+  }
+  out_.print("std::array<$T$, $n$> $b$ = {$x$};  // by the planned elimination\n",
+             {{"T", policy_.scalar}, {"n", v.at("n")}, {"b", b}, {"x", entries(n, layout.planned_x, size)}});
+  std::string checks;
+  for (size_t k = layout.checks; k < layout.end; ++k) checks += (checks.empty() ? "" : " && ") + names_.at(n.args[k]);
+  // MECHGEN_GENERAL_SOLVE (runtime/mechgen/linear_solve.hpp, 0 unless defined) forces the
+  // general solve: for the test of this path, or for firmware that wants it always.
+  out_.print(checks.empty() ? "if (MECHGEN_GENERAL_SOLVE) {\n" : "if (MECHGEN_GENERAL_SOLVE || !($checks$)) {\n",
+             {{"checks", checks}});
+  {
+    Printer::Scope scope(out_);
+    out_.print("// a planned pivot is below a tenth of its column here: the general solve\n");
+    print_general_solve(n, size, v, false);
+  }
+  out_.print("}\n");
+}
+
+void ProgramPrinter::fail_if(const std::string& condition, const std::string& status) {
+  Printer statement;
+  statement.print(policy_.fail, {{"status", status}});
+  out_.print("if ($c$) $fail$\n", {{"c", condition}, {"fail", statement.text()}});
+}
+
+/// A status check before an operation that could produce inf or NaN: a divisor that is not a
+/// constant (and not a planned pivot, which its own check covers), and the argument of a root
+/// or of a function of the table whose domain is not all reals (acos, log, ...).
+void ProgramPrinter::guard(const Node& n) {
+  if (n.op == Node::Op::div || n.op == Node::Op::recip) {
+    const int den = n.args.back();
+    if (program_.nodes[den].op != Node::Op::constant && !program_.unguarded_divisors.count(den) &&
+        guarded_.insert(den).second)
+      fail_if(names_.at(den) + " == " + policy_.scalar + "(0)", "singular");
+  }
+  Domain domain = Domain::all;
+  if (n.op == Node::Op::sqrt) domain = Domain::non_negative;
+  if (n.op == Node::Op::function) domain = n.function().domain;
+  if (domain == Domain::all || !domain_guarded_.insert({n.args[0], domain}).second) return;
+  Printer condition;
+  condition.print(std::string(domain_condition(domain)), {{"x", names_.at(n.args[0])}});
+  fail_if("!(" + condition.text() + ")", "outside_workspace");
+}
+
+std::string ProgramPrinter::expression(const Node& n) const {
+  auto arg = [&](size_t k) { return names_.at(n.args[k]); };
+  switch (n.op) {
+    case Node::Op::add: {
+      // a positive term first, so that a sum needs no leading negation when it has one
+      size_t first = 0;
+      while (first < n.args.size() && n.negated[first]) ++first;
+      if (first == n.args.size()) first = 0;
+      std::string s = (n.negated[first] ? "-" : "") + arg(first);
+      for (size_t k = 0; k < n.args.size(); ++k)
+        if (k != first) s += (n.negated[k] ? " - " : " + ") + arg(k);
+      return s;
+    }
+    case Node::Op::mul: {
+      std::string s = arg(0);
+      for (size_t k = 1; k < n.args.size(); ++k) s += " * " + arg(k);
+      return s;
+    }
+    case Node::Op::div: return arg(0) + " / " + arg(1);
+    case Node::Op::recip: return policy_.scalar + "(1) / " + arg(0);
+    case Node::Op::neg: return "-" + arg(0);
+    case Node::Op::sqrt: return policy_.math_prefix + "sqrt(" + arg(0) + ")";
+    case Node::Op::function: {
+      std::string s = policy_.math_prefix + std::string(n.function().c_name) + "(";
+      for (size_t k = 0; k < n.args.size(); ++k) s += (k ? ", " : "") + arg(k);
+      return s + ")";
+    }
+    case Node::Op::input:
+    case Node::Op::constant:
+    case Node::Op::solve:
+    case Node::Op::solution:
+    case Node::Op::check: break;
+  }
+  return "";
+}
+
+}  // namespace mechgen

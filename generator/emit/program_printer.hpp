@@ -1,0 +1,66 @@
+// Prints one optimised Program as the statements of a function body, for a target described
+// by a PrintingPolicy: how the scalar type, the math functions and a failed check are
+// spelled. The C++ templates use the default policy; another target (a batch kernel with
+// masks, another language) supplies its own.
+#pragma once
+
+#include "model/functions.hpp"
+#include "compile/optimiser.hpp"
+#include "emit/printer.hpp"
+
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mechgen {
+
+struct PrintingPolicy {
+  std::string scalar = "T";             ///< the scalar type of every temporary
+  std::string math_prefix = "std::";    ///< before every <cmath> function's name
+  /// What a failed check prints, a Printer template with $status$ (a ::mechgen::Status name).
+  std::string fail = "return ::mechgen::Status::$status$;";
+};
+
+class ProgramPrinter {
+ public:
+  ProgramPrinter(Printer& printer, const Program& program, PrintingPolicy policy = {});
+
+  /// The arrays the leaves are read from ("in", "u"), and whether a Params `p` is in scope.
+  void declare_arrays(std::vector<std::string> arrays, bool has_parameters);
+
+  /// Writes the results into `target[i]`.
+  void print(const std::string& target);
+
+  /// The same around a loop: what does not depend on the leaves read from `inner_array` is
+  /// printed first, once; then `open`, everything else inside it up to the outputs and
+  /// `return Status::ok;`, then `close`. (The Newton step: what the inputs alone decide, such
+  /// as the sines of the actuated joints, is not repeated every iteration.)
+  void print_split(const std::string& target, const std::string& inner_array, const std::string& open,
+                   const std::string& close);
+
+ private:
+  void read_leaves(const std::vector<int>& ids, const std::vector<std::string>& arrays, bool mention_unused = true);
+  void print_constants(const std::vector<int>& order);
+  void print_operations(const std::vector<int>& ids);
+  void print_outputs(const std::string& target);
+  void print_solve(const Node& n, int id, int index);
+  void print_general_solve(const Node& n, std::size_t size, const Printer::Vars& v, bool declare);
+  void guard(const Node& n);
+  void fail_if(const std::string& condition, const std::string& status);
+  std::string entries(const Node& n, std::size_t from, std::size_t count) const;
+  std::string expression(const Node& n) const;
+
+  Printer& out_;
+  const Program& program_;
+  PrintingPolicy policy_;
+  std::map<int, std::string> names_;
+  std::set<int> guarded_;                            ///< divisors checked already
+  std::set<std::pair<int, Domain>> domain_guarded_;  ///< arguments checked already
+  std::vector<std::string> declared_arrays_;
+  bool has_parameters_ = false;
+  int constants_ = 0, temporaries_ = 0, systems_ = 0, checks_ = 0;  ///< for the names k0, t0, ...
+};
+
+}  // namespace mechgen

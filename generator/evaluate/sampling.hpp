@@ -1,0 +1,41 @@
+// Random consistent states of a model, for `mechgen check` and the tests: actuated
+// coordinates near the home pose, the rest by the model's own direct kinematics.
+#pragma once
+
+#include "derive/derivation.hpp"
+
+#include <random>
+#include <vector>
+
+namespace mechgen {
+
+/// A consistent state: coordinates, rates and accelerations in [actuated; dependent] order.
+struct State {
+  std::vector<double> q, q_d, q_dd;
+};
+
+/// Draws a state: actuated coordinates home ± spread·max(|home|, 0.1), rates and
+/// accelerations uniform in ±1 (units/s, units/s²), the dependent ones solved symbolically.
+/// Returns false when the drawn actuated coordinates do not assemble.
+bool sample_state(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
+                  State& state, double spread = 0.1);
+
+/// The model's default parameter values, in declaration order.
+std::vector<double> default_parameters(const Model& model);
+
+/// The inputs of a kernel taken from a state, by name (x, x_d, x_dd, ...).
+std::vector<double> kernel_inputs(const Derivation& d, const Kernel& kernel, const State& state);
+
+/// The kernel of the derivation with that identity (or name, as a user types it), or nullptr.
+const Kernel* find_kernel(const Derivation& d, KernelId id);
+const Kernel* find_kernel(const Derivation& d, const std::string& name);
+
+/// How many draws sample_states makes per state it is asked for, at most: a model whose
+/// actuated range around home rarely assembles is reported short, not sampled for ever.
+inline constexpr int sampling_attempts_per_state = 20;
+
+/// Up to `count` consistent states (fewer when the attempts run out), in the order drawn.
+std::vector<State> sample_states(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
+                                 int count, double spread = 0.1);
+
+}  // namespace mechgen
