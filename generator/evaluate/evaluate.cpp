@@ -150,11 +150,21 @@ Status straight_line(const Kernel& kernel, GiNaC::exmap& values, std::vector<dou
   return Status::ok;
 }
 
+/// Whether every value is finite: a NaN or an infinity among the inputs or parameters is the
+/// kernels' non_finite (GiNaC has no number for them).
+bool all_finite(const std::vector<double>& a, const std::vector<double>& b) {
+  for (const std::vector<double>* values : {&a, &b})
+    for (double v : *values)
+      if (!std::isfinite(v)) return false;
+  return true;
+}
+
 }  // namespace
 
 Status evaluate_symbolic_from(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
                               const std::vector<double>& inputs, const std::vector<double>& warm_start,
                               std::vector<double>& outputs) {
+  if (!all_finite(parameters, inputs) || !all_finite(warm_start, {})) return Status::non_finite;
   // a closed form is exact and needs no start: the emitted kernel does not read it either
   if (kernel.newton->guess_is_exact) return evaluate_symbolic(model, kernel, parameters, inputs, outputs);
   GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
@@ -177,6 +187,7 @@ Status evaluate_symbolic_from(const Model& model, const Kernel& kernel, const st
 
 Status evaluate_symbolic(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
                          const std::vector<double>& inputs, std::vector<double>& outputs) {
+  if (!all_finite(parameters, inputs)) return Status::non_finite;
   if (!kernel.newton) {
     GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
     return straight_line(kernel, values, outputs);

@@ -90,6 +90,28 @@ TEST(Cli, NumericOptionsMustBeWholeNumbersInRange) {
   EXPECT_NE(missing.err.find("--samples needs a value"), std::string::npos) << missing.err;
 }
 
+// A row whose inputs (or a parameter) are not finite gets non_finite and the run goes on, on the
+// compiled and on the symbolic path alike (the symbolic path used to abort with exit 3).
+TEST(Cli, NonFiniteRowsGetTheirStatusOnBothPaths) {
+  const std::string rows = "x,y,z\n0,0,0.03\nnan,0,0.03\ninf,0,0.03\n0.5,0,0.03\n0,0,0.03\n";
+  for (const std::string path : {"", " --symbolic"}) {
+    const Result r = mechgen("eval " + model + " inverse_kinematics" + path, rows);
+    EXPECT_EQ(r.exit_code, 1) << path << r.err;
+    const auto table = csv(r.out);
+    ASSERT_EQ(table.size(), 6u) << path << r.out << r.err;
+    EXPECT_EQ(table[1].back(), "ok") << path;
+    EXPECT_EQ(table[2].back(), "non_finite") << path;
+    EXPECT_EQ(table[3].back(), "non_finite") << path;
+    EXPECT_EQ(table[4].back(), "outside_workspace") << path;
+    EXPECT_EQ(table[5].back(), "ok") << path;
+    const Result nan_rod = mechgen("eval " + model + " inverse_kinematics --set l=nan" + path, rows);
+    EXPECT_EQ(nan_rod.exit_code, 1) << path << nan_rod.err;
+    const auto all = csv(nan_rod.out);
+    ASSERT_EQ(all.size(), 6u) << path << nan_rod.out << nan_rod.err;
+    for (size_t i = 1; i < all.size(); ++i) EXPECT_EQ(all[i].back(), "non_finite") << path << " row " << i;
+  }
+}
+
 TEST(Cli, EvalInverseKinematicsForAnotherGeometryMatchesTheReference) {
   // A geometry other than the default, checked against the hand-written eq. 6.
   reference::prismatic_delta::Params p;
