@@ -112,7 +112,7 @@ int check(const std::vector<std::string>& args) {
     std::printf("  %-24s %3s %4s  %15s  %-24s %12s %12s\n", "kernel", "in", "out", "ops before→after",
                 "add  mul div sqrt trig", "vs symbolic", "compiled");
     for (const Kernel& k : d.kernels) {
-      const CompiledKernel programs = compile_kernel(model, k, true);
+      const CompiledKernel programs = located(model, "compile", [&] { return compile_kernel(model, k, true); });
       const OpCount before = count_unoptimised_call(k);
       const OpCount after = programs.count();
       double worst_program = 0, worst_compiled = 0;

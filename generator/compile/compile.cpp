@@ -1,5 +1,7 @@
 #include "compile/compile.hpp"
 
+#include "load/loader.hpp"
+
 #include <stdexcept>
 
 namespace mechgen {
@@ -37,19 +39,21 @@ Kernel baked(const Kernel& k, const Model& model) {
 
 CompiledModel compile(const Derivation& derivation, const CompileOptions& options) {
   if (!derivation.planned) throw std::logic_error("compile() needs a planned derivation: plan(derive(model))");
-  CompiledModel result;
-  result.model = derivation.model;
-  result.baked = options.bake_parameters;
-  for (const Kernel& symbolic : derivation.kernels) {
-    CompiledModelKernel k;
-    k.kernel = options.bake_parameters ? baked(symbolic, *derivation.model) : symbolic;
-    k.programs = compile_kernel(*derivation.model, k.kernel, !options.bake_parameters);
-    k.report = {k.kernel.name, static_cast<int>(k.kernel.inputs.size()),
-                static_cast<int>(k.kernel.outputs.size()), count_unoptimised_call(k.kernel),
-                k.programs.count()};
-    result.kernels.push_back(std::move(k));
-  }
-  return result;
+  return located(*derivation.model, "compile", [&] {
+    CompiledModel result;
+    result.model = derivation.model;
+    result.baked = options.bake_parameters;
+    for (const Kernel& symbolic : derivation.kernels) {
+      CompiledModelKernel k;
+      k.kernel = options.bake_parameters ? baked(symbolic, *derivation.model) : symbolic;
+      k.programs = compile_kernel(*derivation.model, k.kernel, !options.bake_parameters);
+      k.report = {k.kernel.name, static_cast<int>(k.kernel.inputs.size()),
+                  static_cast<int>(k.kernel.outputs.size()), count_unoptimised_call(k.kernel),
+                  k.programs.count()};
+      result.kernels.push_back(std::move(k));
+    }
+    return result;
+  });
 }
 
 }  // namespace mechgen

@@ -148,7 +148,9 @@ void derive_dynamics(Derivation& d) {
 
 }  // namespace
 
-Derivation derive(const Model& model) {
+namespace {
+
+Derivation derive_unlocated(const Model& model) {
   Derivation d;
   d.model = &model;
   for (const Coordinate& c : model.actuated) {
@@ -194,6 +196,12 @@ Derivation derive(const Model& model) {
 
   build_kernels(d);
   return d;
+}
+
+}  // namespace
+
+Derivation derive(const Model& model) {
+  return located(model, "derive", [&] { return derive_unlocated(model); });
 }
 
 }  // namespace mechgen

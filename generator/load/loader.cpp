@@ -1223,6 +1223,11 @@ Model Reader::read() {
 
 }  // namespace
 
+SourceLocation stage_location(const Model& model) {
+  if (!model.constraints.empty()) return model.constraints.front().where;
+  return {model.file, 1, 1};
+}
+
 Model parse_model(const std::string& text, const std::string& path) {
   return Reader(path, text).read();
 }

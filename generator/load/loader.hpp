@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -87,6 +88,27 @@ class ModelError : public std::runtime_error {
   SourceLocation where_;
   std::string offending_text_;
 };
+
+/// Where an error that a later stage finds in the model is reported: at its constraints (the
+/// closure every derived quantity comes from), or at the top of the file.
+SourceLocation stage_location(const Model& model);
+
+/// Runs a stage of the pipeline on `model`. An exception from inside it that carries no location
+/// of its own (GiNaC's "division by zero" on a degenerate model, say) becomes a ModelError at
+/// stage_location, so that every model error starts with FILE:LINE:COL; running out of memory
+/// stays what it is.
+template <typename Stage>
+auto located(const Model& model, const std::string& stage, Stage&& run) -> decltype(run()) {
+  try {
+    return run();
+  } catch (const ModelError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw ModelError(stage_location(model), "cannot " + stage + " this model (" + error.what() + ")", "");
+  }
+}
 
 /// Reads and checks a model file; throws ModelError (or std::runtime_error when unreadable).
 Model load_model(const std::string& path);

@@ -1,6 +1,7 @@
 #include "plan/plan.hpp"
 
 #include "evaluate/sampling.hpp"
+#include "load/loader.hpp"
 #include "plan/sparse_elimination.hpp"
 
 #include <cmath>
@@ -64,11 +65,13 @@ void choose_pivots(Kernel& k) {
 }  // namespace
 
 Derivation plan(Derivation derivation, int probe_states) {
-  for (Kernel& k : derivation.kernels) own_systems(k);
-  probe_linear_systems(derivation, probe_states);
-  for (Kernel& k : derivation.kernels) choose_pivots(k);
-  derivation.planned = true;
-  return derivation;
+  return located(*derivation.model, "plan", [&] {
+    for (Kernel& k : derivation.kernels) own_systems(k);
+    probe_linear_systems(derivation, probe_states);
+    for (Kernel& k : derivation.kernels) choose_pivots(k);
+    derivation.planned = true;
+    return std::move(derivation);
+  });
 }
 
 }  // namespace mechgen
