@@ -112,6 +112,18 @@ TEST(Cli, NonFiniteRowsGetTheirStatusOnBothPaths) {
   }
 }
 
+// A model that loads but never assembles near its home pose is not "checked": check says why
+// and fails (it used to report "0 random consistent states" and exit 0).
+TEST(Cli, CheckFailsWhenNoStateAssembles) {
+  for (const char* file : {"tests/models/hostile/zero_length_rod.yaml", "tests/models/hostile/home_1e300.yaml"}) {
+    const Result r = mechgen(std::string("check ") + file + " --samples 5");
+    EXPECT_EQ(r.exit_code, 1) << file << r.out << r.err;
+    EXPECT_NE(r.out.find("0 random consistent states"), std::string::npos) << file << r.out;
+    EXPECT_NE(r.out.find("assemble"), std::string::npos) << file << r.out;
+    EXPECT_NE(r.out.find("check: FAILED"), std::string::npos) << file << r.out;
+  }
+}
+
 TEST(Cli, EvalInverseKinematicsForAnotherGeometryMatchesTheReference) {
   // A geometry other than the default, checked against the hand-written eq. 6.
   reference::prismatic_delta::Params p;
