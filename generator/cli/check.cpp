@@ -18,6 +18,10 @@ namespace mechgen::cli {
 
 namespace {
 
+/// How closely the optimised programs and the compiled kernels must agree with the symbolic
+/// expressions (relative to the largest output), for `check` to pass.
+constexpr double agreement = 1e-10;
+
 /// Runs the optimised programs of a kernel as the emitted code would (Newton included).
 Status run_programs(const CompiledKernel& c, const Kernel& k, const std::vector<double>& parameters,
                     const std::vector<double>& inputs, std::vector<double>& outputs) {
@@ -137,7 +141,7 @@ int check(const std::vector<std::string>& args) {
           else worst_compiled = std::max(worst_compiled, relative_difference(native, expected));
         }
       }
-      const bool good = worst_program <= 1e-10 && worst_compiled <= 1e-10 && mismatched_status == 0;
+      const bool good = worst_program <= agreement && worst_compiled <= agreement && mismatched_status == 0;
       all_good = all_good && good;
       char compiled_text[32] = "-";
       if (info) std::snprintf(compiled_text, sizeof compiled_text, "%.1e", worst_compiled);
@@ -149,8 +153,8 @@ int check(const std::vector<std::string>& args) {
     }
     std::printf("\n");
   }
-  std::printf("%s\n", all_good ? "check: every kernel agrees with its symbolic expressions (≤ 1e-10 relative)"
-                               : "check: FAILED");
+  if (all_good) std::printf("check: every kernel agrees with its symbolic expressions (≤ %.0e relative)\n", agreement);
+  else std::printf("check: FAILED\n");
   return all_good ? success : failure;
 }
 

@@ -14,11 +14,14 @@ struct State {
   std::vector<double> q, q_d, q_dd;
 };
 
+/// How far from home the actuated coordinates are drawn, as a fraction of max(|home|, 0.1).
+inline constexpr double default_spread = 0.1;
+
 /// Draws a state: actuated coordinates home ± spread·max(|home|, 0.1), rates and
 /// accelerations uniform in ±1 (units/s, units/s²), the dependent ones solved symbolically.
 /// Returns false when the drawn actuated coordinates do not assemble.
 bool sample_state(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
-                  State& state, double spread = 0.1);
+                  State& state, double spread = default_spread);
 
 /// The model's default parameter values, in declaration order.
 std::vector<double> default_parameters(const Model& model);
@@ -36,6 +39,6 @@ inline constexpr int sampling_attempts_per_state = 20;
 
 /// Up to `count` consistent states (fewer when the attempts run out), in the order drawn.
 std::vector<State> sample_states(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
-                                 int count, double spread = 0.1);
+                                 int count, double spread = default_spread);
 
 }  // namespace mechgen
