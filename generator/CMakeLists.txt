@@ -7,6 +7,12 @@ add_library(mechgen_generator STATIC
   model/hash.cpp
   model/kernel_id.cpp
   load/loader.cpp
+  load/numbers.cpp
+  load/expression_text.cpp
+  load/names.cpp
+  load/reader.cpp
+  load/reader_sections.cpp
+  load/reader_expressions.cpp
   derive/derivation.cpp
   derive/kernels.cpp
   derive/linear_algebra.cpp

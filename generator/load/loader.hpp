@@ -68,7 +68,7 @@ std::optional<ExpressionTextError> check_expression_text(
 /// Why `name` may not name a parameter, coordinate or definition ("" when it may): C and C++
 /// keywords and alternative tokens, the macros a kernel's headers may define, names with a
 /// leading `_` or a `__`, names beginning with mechgen (any case), and the generated code's
-/// own local names (one list in loader.cpp, kept in step with generator/emit/).
+/// own local names (one list in names.cpp, kept in step with generator/emit/).
 std::string reserved_name_reason(const std::string& name);
 
 /// Why `name` may not name a model ("" when it may): a lower-case C identifier of at most
