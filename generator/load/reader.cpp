@@ -11,6 +11,16 @@
 
 namespace mechgen::load_detail {
 
+namespace {
+
+bool names_one_of(const std::vector<Coordinate>& coordinates, const std::string& name) {
+  for (const Coordinate& c : coordinates)
+    if (c.name == name) return true;
+  return false;
+}
+
+}  // namespace
+
 using GiNaC::numeric;
 
 void Reader::check_keys(const YAML::Node& map, const std::set<std::string>& allowed,
@@ -219,9 +229,7 @@ void Reader::read_kinematics_settings(YAML::Node& root, Model& model) {
     if (!branch.IsMap()) fail(branch, "branch is a mapping: {q1: +, q2: -, ...}");
     for (const auto& entry : branch) {
       const std::string name = entry.first.Scalar();
-      bool actuated = false;
-      for (const Coordinate& c : model.actuated) actuated = actuated || c.name == name;
-      if (!actuated) fail(entry.first, "branch names an unknown actuated coordinate", name);
+      if (!names_one_of(model.actuated, name)) fail(entry.first, "branch names an unknown actuated coordinate", name);
       const std::string sign = scalar(entry.second, "branch sign");
       if (sign != "+" && sign != "-") fail(entry.second, "a branch is '+' or '-'", sign);
       model.inverse_kinematics_branch[name] = sign == "+" ? 1 : -1;
@@ -257,9 +265,7 @@ void Reader::read_forward_kinematics(const YAML::Node& fk, Model& model) const {
   if (const YAML::Node closed = fk["closed_form"]) {
     check_keys(closed, {"free", "branch"}, "'closed_form'");
     settings.closed_form_free = scalar(required(closed, "free", "'closed_form'"), "free coordinate");
-    bool dependent = false;
-    for (const Coordinate& c : model.dependent) dependent = dependent || c.name == settings.closed_form_free;
-    if (!dependent) fail(closed["free"], "closed_form names an unknown dependent coordinate", settings.closed_form_free);
+    if (!names_one_of(model.dependent, settings.closed_form_free)) fail(closed["free"], "closed_form names an unknown dependent coordinate", settings.closed_form_free);
     const std::string sign = scalar(required(closed, "branch", "'closed_form'"), "branch");
     if (sign != "+" && sign != "-") fail(closed["branch"], "a branch is '+' or '-'", sign);
     settings.closed_form_branch = sign == "+" ? 1 : -1;
@@ -269,9 +275,7 @@ void Reader::read_forward_kinematics(const YAML::Node& fk, Model& model) const {
     if (!guess.IsMap()) fail(guess, "initial_guess is a mapping: {x: expr, ...}");
     for (const auto& entry : guess) {
       const std::string name = entry.first.Scalar();
-      bool dependent = false;
-      for (const Coordinate& c : model.dependent) dependent = dependent || c.name == name;
-      if (!dependent) fail(entry.first, "initial_guess names an unknown dependent coordinate", name);
+      if (!names_one_of(model.dependent, name)) fail(entry.first, "initial_guess names an unknown dependent coordinate", name);
       const ex value = expression(entry.second, "initial guess of " + name);
       for (const Coordinate& c : model.dependent)
         if (value.has(c.symbol))

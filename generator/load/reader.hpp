@@ -20,6 +20,12 @@ using GiNaC::ex;
 /// Turns YAML nodes into model pieces, remembering the file for every location.
 class Reader {
  public:
+  /// What a parameter and a coordinate share in the file.
+  struct NamedNumber {
+    std::string name, text, unit, doc;
+    GiNaC::numeric value;
+    SourceLocation where;
+  };
   Reader(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {}
 
   Model read();
@@ -81,7 +87,10 @@ class Reader {
   GiNaC::matrix rotation(const YAML::Node& value, const std::string& what) const;
   void read_frames(const YAML::Node& map, Model& model);
   void read_points(const YAML::Node& map, Model& model);
+  NamedNumber read_named_number(const YAML::Node& item, const std::string& what, const std::string& number_key) const;
   void read_constraints(const YAML::Node& list, Model& model);
+  void read_point_pair(const YAML::Node& pair, const std::string& usage, const Model& model,
+                       Constraint& constraint) const;
   void read_bodies(const YAML::Node& list, Model& model);
   void read_references(const YAML::Node& map, Model& model);
   void check_closure_depends(const Model& model) const;

@@ -9,24 +9,52 @@ namespace mechgen::load_detail {
 
 using GiNaC::numeric;
 
+/// The fields a parameter and a coordinate share: a name, an exact number under `number_key`
+/// ("value" or "home"), a unit and a doc; `what` names the kind in messages.
+Reader::NamedNumber Reader::read_named_number(const YAML::Node& item, const std::string& what,
+                                              const std::string& number_key) const {
+  check_keys(item, {"name", number_key, "unit", "doc"}, "a " + what);
+  NamedNumber n;
+  n.name = scalar(required(item, "name", "a " + what), what + " name");
+  n.where = at(item["name"]);
+  if (!item[number_key].IsDefined() || item[number_key].IsNull())
+    fail(item, what + " has no " + (number_key == "value" ? "default value" : "home value"), n.name);
+  n.text = scalar(item[number_key], what == "parameter" ? "parameter value" : "home value");
+  std::string why;
+  if (!parse_exact_number(n.text, n.value, &why))
+    fail(item[number_key],
+         why == "not a number" ? (what == "parameter" ? "a parameter's value must be a number" : "a home value must be a number")
+                               : why,
+         n.text);
+  if (item["unit"]) n.unit = scalar(item["unit"], "unit");
+  if (item["doc"]) n.doc = scalar(item["doc"], "doc");
+  return n;
+}
+
+namespace {
+
+/// A Parameter or a Coordinate with the shared fields filled and its own symbol.
+template <typename Named>
+Named named(const Reader::NamedNumber& n) {
+  Named x;
+  x.name = n.name;
+  x.where = n.where;
+  x.unit = n.unit;
+  x.doc = n.doc;
+  x.symbol = GiNaC::symbol(n.name);
+  return x;
+}
+
+}  // namespace
+
 void Reader::read_parameters(const YAML::Node& list, Model& model) {
   if (!list.IsSequence()) fail(list, "'parameters' must be a list");
   check_count(list, limits::parameters, "parameters");
   for (const YAML::Node& item : list) {
-    check_keys(item, {"name", "value", "unit", "doc"}, "a parameter");
-    Parameter parameter;
-    parameter.name = scalar(required(item, "name", "a parameter"), "parameter name");
-    parameter.where = at(item["name"]);
-    if (!item["value"].IsDefined() || item["value"].IsNull())
-      fail(item, "parameter has no default value", parameter.name);
-    parameter.value_text = scalar(item["value"], "parameter value");
-    std::string why;
-    if (!parse_exact_number(parameter.value_text, parameter.value, &why))
-      fail(item["value"], why == "not a number" ? "a parameter's value must be a number" : why,
-           parameter.value_text);
-    if (item["unit"]) parameter.unit = scalar(item["unit"], "unit");
-    if (item["doc"]) parameter.doc = scalar(item["doc"], "doc");
-    parameter.symbol = GiNaC::symbol(parameter.name);
+    const NamedNumber n = read_named_number(item, "parameter", "value");
+    Parameter parameter = named<Parameter>(n);
+    parameter.value = n.value;
+    parameter.value_text = n.text;
     declare(item["name"], parameter.name, parameter.symbol);
     model.parameters.push_back(parameter);
   }
@@ -35,19 +63,9 @@ void Reader::read_parameters(const YAML::Node& list, Model& model) {
 void Reader::read_coordinates(const YAML::Node& list, std::vector<Coordinate>& out) {
   if (!list.IsSequence()) fail(list, "a coordinate list must be a list");
   for (const YAML::Node& item : list) {
-    check_keys(item, {"name", "home", "unit", "doc"}, "a coordinate");
-    Coordinate coordinate;
-    coordinate.name = scalar(required(item, "name", "a coordinate"), "coordinate name");
-    coordinate.where = at(item["name"]);
-    if (!item["home"].IsDefined() || item["home"].IsNull())
-      fail(item, "coordinate has no home value", coordinate.name);
-    const std::string home = scalar(item["home"], "home value");
-    std::string why;
-    if (!parse_exact_number(home, coordinate.home, &why))
-      fail(item["home"], why == "not a number" ? "a home value must be a number" : why, home);
-    if (item["unit"]) coordinate.unit = scalar(item["unit"], "unit");
-    if (item["doc"]) coordinate.doc = scalar(item["doc"], "doc");
-    coordinate.symbol = GiNaC::symbol(coordinate.name);
+    const NamedNumber n = read_named_number(item, "coordinate", "home");
+    Coordinate coordinate = named<Coordinate>(n);
+    coordinate.home = n.value;
     declare(item["name"], coordinate.name, coordinate.symbol);
     out.push_back(coordinate);
   }
@@ -170,6 +188,17 @@ void Reader::read_points(const YAML::Node& map, Model& model) {
   }
 }
 
+/// The two points a constraint joins, each one the model declares.
+void Reader::read_point_pair(const YAML::Node& pair, const std::string& usage, const Model& model,
+                             Constraint& constraint) const {
+  if (!pair.IsSequence() || pair.size() != 2) fail(pair, usage);
+  for (int k = 0; k < 2; ++k) {
+    const std::string name = scalar(pair[k], "point name");
+    if (!model.find_point(name)) fail(pair[k], "unknown point", name);
+    (k == 0 ? constraint.point_a : constraint.point_b) = name;
+  }
+}
+
 void Reader::read_constraints(const YAML::Node& list, Model& model) {
   if (!list.IsSequence()) fail(list, "'constraints' must be a list");
   check_count(list, limits::constraints, "constraints");
@@ -178,25 +207,13 @@ void Reader::read_constraints(const YAML::Node& list, Model& model) {
     Constraint constraint;
     constraint.where = at(item);
     if (item["distance"]) {
-      const YAML::Node pair = item["distance"];
-      if (!pair.IsSequence() || pair.size() != 2)
-        fail(pair, "a distance constraint names exactly two points: distance: [A, B]");
-      for (int k = 0; k < 2; ++k) {
-        const std::string name = scalar(pair[k], "point name");
-        if (!model.find_point(name)) fail(pair[k], "unknown point", name);
-        (k == 0 ? constraint.point_a : constraint.point_b) = name;
-      }
+      read_point_pair(item["distance"], "a distance constraint names exactly two points: distance: [A, B]", model,
+                      constraint);
       constraint.kind = Constraint::Kind::distance;
       constraint.length = expression(required(item, "length", "a distance constraint"), "length");
     } else if (item["coincident"]) {
-      const YAML::Node pair = item["coincident"];
-      if (!pair.IsSequence() || pair.size() != 2)
-        fail(pair, "a coincidence names exactly two points: coincident: [A, B]");
-      for (int k = 0; k < 2; ++k) {
-        const std::string name = scalar(pair[k], "point name");
-        if (!model.find_point(name)) fail(pair[k], "unknown point", name);
-        (k == 0 ? constraint.point_a : constraint.point_b) = name;
-      }
+      read_point_pair(item["coincident"], "a coincidence names exactly two points: coincident: [A, B]", model,
+                      constraint);
       constraint.kind = Constraint::Kind::coincident;
     } else if (item["equation"]) {
       constraint.kind = Constraint::Kind::equation;
