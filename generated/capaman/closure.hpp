@@ -109,7 +109,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T t66 = t65 * p.b;
   const T t67 = t66 + t48 - t50;
   const T t68 = -p.h - t67;
-  if (!::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68)) return ::mechgen::Status::non_finite;
   out[0] = t5;
   out[1] = t10;
   out[2] = t16;

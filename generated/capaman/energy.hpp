@@ -207,7 +207,7 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T t162 = t161 * T(2);
   const T t163 = t156 + t162;
   const T t164 = t163 * T(0.5);
-  if (!::mechgen::finite(t152, t164)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t152, t164)) return ::mechgen::Status::non_finite;
   out[0] = t152;
   out[1] = t164;
   return Status::ok;

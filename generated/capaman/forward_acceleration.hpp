@@ -471,7 +471,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
       return solved;
   }
-  if (!::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8])) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8])) return ::mechgen::Status::non_finite;
   out[0] = solution1[0];
   out[1] = solution1[1];
   out[2] = solution1[2];

@@ -40,7 +40,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
   u[0] = T(0);
   u[1] = T(0);
   u[2] = t7;
@@ -68,7 +68,7 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T s3 = u[8];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3)) return ::mechgen::Status::non_finite;
   out[0] = x;
   out[1] = y;
   out[2] = z;
@@ -344,7 +344,7 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in,
           if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
             return solved;
         }
-        if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+        if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
         delta[0] = solution0[0];
         delta[1] = solution0[1];
         delta[2] = solution0[2];

@@ -240,7 +240,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
       return solved;
   }
-  if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
   out[0] = solution0[0];
   out[1] = solution0[1];
   out[2] = solution0[2];

@@ -793,7 +793,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t705 = t679 * t669;
   const T t706 = t660 - t662 - t693 + t698 + t702 + t704 + t705;
   const T t707 = T(0.046875) * t706;
-  if (!::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
   out[0] = t556;
   out[1] = t632;
   out[2] = t707;

@@ -41,7 +41,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
   u[0] = T(0);
   u[1] = T(0);
   u[2] = t7;
@@ -1231,7 +1231,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t1058 = t1046 - t1048 + t1052 + t1056 + t1057 + t995;
   const T t1059 = t1058 * T(0.046875);
   const T t1060 = solution3[0] + solution0[0];
-  if (!::mechgen::finite(t853, t932, t1009, t1013, t1021, t1028, t1034, t1045, t1059, t1060, t830, t827, t864, t854, t859, t1004, t959, t997)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t853, t932, t1009, t1013, t1021, t1028, t1034, t1045, t1059, t1060, t830, t827, t864, t854, t859, t1004, t959, t997)) return ::mechgen::Status::non_finite;
   out[0] = t853;
   out[1] = t932;
   out[2] = t1009;
@@ -1516,7 +1516,7 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
           if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
             return solved;
         }
-        if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+        if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
         delta[0] = solution0[0];
         delta[1] = solution0[1];
         delta[2] = solution0[2];

@@ -124,7 +124,7 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 12>& in, std::ar
   const T t88 = std::cos(alpha3);
   const T t89 = p.b * t88;
   const T t90 = -t89;
-  if (!::mechgen::finite(T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0), T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0), T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0), T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0), T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0), T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0), T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5), T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1, T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0), T(0), T(0), T(0), t73, T(0), T(0), t76, T(0), T(0), T(0), t79, T(0), T(0), t80, T(0), T(0), t83, T(0), T(0), T(0), t86, T(0), T(0), t87, T(0), T(0), t90)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0), T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0), T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0), T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0), T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0), T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0), T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5), T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1, T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0), T(0), T(0), T(0), t73, T(0), T(0), t76, T(0), T(0), T(0), t79, T(0), T(0), t80, T(0), T(0), t83, T(0), T(0), T(0), t86, T(0), T(0), t87, T(0), T(0), t90)) return ::mechgen::Status::non_finite;
   out[0] = T(1);
   out[1] = T(0);
   out[2] = T(0);

@@ -38,9 +38,6 @@ struct Params {
   T I_Gd = ::mechgen::constant<T>(0.00013, 0.00013f);  ///< follower moment of inertia about its centre [kg m^2]
   T g = ::mechgen::constant<T>(9.81, 9.81f);  ///< gravitational acceleration [m/s^2]
 
-  /// Whether every parameter is finite (the cold path of a failed check asks).
-  bool all_finite() const noexcept { return ::mechgen::finite(b, h, c, r_p, r_b, m, m_b, m_d, m_c, I_Gb, I_Gd, g); }
-
   /// Reads parameter_count values in declaration order.
   static Params from_array(const T* values) noexcept {
     Params p;

@@ -799,7 +799,7 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t710 = T(0.09375) * t709;
   const T t711 = t610 + t634 + t710;
   const T t712 = t711 * T(0.5);
-  if (!::mechgen::finite(t712)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t712)) return ::mechgen::Status::non_finite;
   out[0] = t712;
   return Status::ok;
 }

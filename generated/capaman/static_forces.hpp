@@ -239,7 +239,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   const T t173 = t172 * T(2);
   const T t174 = t169 - t164 + t173;
   const T t175 = T(0.5) * t174;
-  if (!::mechgen::finite(t147, t161, t175)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t147, t161, t175)) return ::mechgen::Status::non_finite;
   out[0] = t147;
   out[1] = t161;
   out[2] = t175;

@@ -61,7 +61,7 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t25 = t24 * p.m_link;
   const T t26 = t18 + t20 + t25;
   const T t27 = t26 * p.g;
-  if (!::mechgen::finite(t17, t27)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t17, t27)) return ::mechgen::Status::non_finite;
   out[0] = t17;
   out[1] = t27;
   return Status::ok;

@@ -74,7 +74,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t33 = t31 - t32;
   const T t34 = t4 * t33;
   const T t35 = t29 + t30 + t34;
-  if (t35 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t35 == T(0)) return ::mechgen::Status::singular;
   const T t36 = T(1) / t35;
   const T t37 = t25 * t36;
   const T t38 = q1_d + t37;
@@ -129,7 +129,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t87 = t84 + t85 - t86;
   const T t88 = t87 * t36;
   const T t89 = -t88;
-  if (!::mechgen::finite(t77, t83, t89)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t77, t83, t89)) return ::mechgen::Status::non_finite;
   out[0] = t77;
   out[1] = t83;
   out[2] = t89;

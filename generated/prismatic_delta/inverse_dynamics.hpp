@@ -85,7 +85,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t43 = t20 * t42;
   const T t44 = t43 * x;
   const T t45 = t39 - t41 + t44;
-  if (t45 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t45 == T(0)) return ::mechgen::Status::singular;
   const T t46 = T(1) / t45;
   const T t47 = t36 * t46;
   const T t48 = t3 * t47;
@@ -132,7 +132,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t89 = T(-1.5) * t47;
   const T t90 = T(1.5) * t63;
   const T t91 = t82 * T(1.5);
-  if (!::mechgen::finite(t51, t70, t88, t89, t90, t91)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t51, t70, t88, t89, t90, t91)) return ::mechgen::Status::non_finite;
   out[0] = t51;
   out[1] = t70;
   out[2] = t88;

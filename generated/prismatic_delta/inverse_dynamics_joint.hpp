@@ -38,7 +38,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t3 = t1 - t2;
   const T t4 = t0 * t3;
   const T t5 = t0 * t0;
-  if (t5 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t5 == T(0)) return ::mechgen::Status::singular;
   const T t6 = T(1) / t5;
   const T t7 = t4 * t6;
   const T t8 = t7 - t0;
@@ -67,12 +67,12 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t31 = t11 * t11;
   const T t32 = t30 + t31;
   const T t33 = t32 + T(1);
-  if (t33 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t33 == T(0)) return ::mechgen::Status::singular;
   const T t34 = T(1) / t33;
   const T t35 = t28 * t34;
   const T t36 = t28 * t28;
   const T t37 = t33 * t33;
-  if (t37 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t37 == T(0)) return ::mechgen::Status::singular;
   const T t38 = t36 / t37;
   const T t39 = p.l * p.l;
   const T t40 = t8 * t8;
@@ -83,7 +83,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  if (!(t47 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t47 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -94,7 +94,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (!::mechgen::finite(t53, t57, t49)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t53, t57, t49)) return ::mechgen::Status::non_finite;
   u[0] = t53;
   u[1] = t57;
   u[2] = t49;
@@ -163,7 +163,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t40 = t38 - t39;
   const T t41 = t11 * t40;
   const T t42 = t36 + t37 + t41;
-  if (t42 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t42 == T(0)) return ::mechgen::Status::singular;
   const T t43 = T(1) / t42;
   const T t44 = t32 * t43;
   const T t45 = q1_d + t44;
@@ -226,7 +226,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t102 = t13 * t48;
   const T t103 = t52 * x;
   const T t104 = t102 - t36 + t103;
-  if (t104 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t104 == T(0)) return ::mechgen::Status::singular;
   const T t105 = T(1) / t104;
   const T t106 = t101 * t105;
   const T t107 = t0 * t106;
@@ -267,7 +267,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t142 = T(1.5) * t106;
   const T t143 = t122 * T(-1.5);
   const T t144 = T(-1.5) * t135;
-  if (!::mechgen::finite(t115, t128, t141, t142, t143, t144)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t115, t128, t141, t142, t143, t144)) return ::mechgen::Status::non_finite;
   out[0] = t115;
   out[1] = t128;
   out[2] = t141;

@@ -44,7 +44,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  if (!(t9 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t9 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t10 = std::sqrt(t9);
   const T t11 = p.m_plat * p.g;
   const T t12 = p.m_link * p.g;
@@ -66,13 +66,13 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t28 = x * x;
   const T t29 = t27 + t28;
   const T t30 = t0 - t29;
-  if (!(t30 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t30 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t31 = std::sqrt(t30);
   const T t32 = t20 * t31;
   const T t33 = t20 * t20;
   const T t34 = t33 + t4;
   const T t35 = t0 - t34;
-  if (!(t35 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t35 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t36 = std::sqrt(t35);
   const T t37 = t36 * x;
   const T t38 = t32 - t37;
@@ -92,7 +92,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t52 = t40 - t51;
   const T t53 = t20 * t52;
   const T t54 = t47 + t50 - t53;
-  if (t54 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t54 == T(0)) return ::mechgen::Status::singular;
   const T t55 = T(1) / t54;
   const T t56 = t46 * t55;
   const T t57 = t10 * t56;
@@ -102,7 +102,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t61 = t3 * y_d;
   const T t62 = x_d * t6;
   const T t63 = t61 + t62;
-  if (t10 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t10 == T(0)) return ::mechgen::Status::singular;
   const T t64 = T(1) / t10;
   const T t65 = t63 * t64;
   const T t66 = t65 * t65;
@@ -134,7 +134,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t92 = x_dd * t20;
   const T t93 = x_d * t20;
   const T t94 = t93 + t61;
-  if (t36 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t36 == T(0)) return ::mechgen::Status::singular;
   const T t95 = T(1) / t36;
   const T t96 = t94 * t95;
   const T t97 = t96 * t96;
@@ -152,7 +152,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t109 = t22 * y_d;
   const T t110 = x_d * x;
   const T t111 = t109 + t110;
-  if (t31 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t31 == T(0)) return ::mechgen::Status::singular;
   const T t112 = T(1) / t31;
   const T t113 = t111 * t112;
   const T t114 = t113 * t113;
@@ -179,7 +179,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t135 = T(-1.5) * t56;
   const T t136 = T(1.5) * t90;
   const T t137 = T(1.5) * t130;
-  if (!::mechgen::finite(t78, t106, t134, t135, t136, t137)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t78, t106, t134, t135, t136, t137)) return ::mechgen::Status::non_finite;
   out[0] = t78;
   out[1] = t106;
   out[2] = t134;

@@ -34,9 +34,6 @@ struct Params {
   T m_plat = T(0.5);  ///< mass of the platform [kg]
   T g = ::mechgen::constant<T>(9.81, 9.81f);  ///< gravitational acceleration [m/s^2]
 
-  /// Whether every parameter is finite (the cold path of a failed check asks).
-  bool all_finite() const noexcept { return ::mechgen::finite(s_B, s_P, l, PQ, m_cart, m_link, m_plat, g); }
-
   /// Reads parameter_count values in declaration order.
   static Params from_array(const T* values) noexcept {
     Params p;

@@ -84,7 +84,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t39 = t38 * t14;
   const T t40 = t25 * x;
   const T t41 = t36 - t39 + t40;
-  if (t41 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t41 == T(0)) return ::mechgen::Status::singular;
   const T t42 = T(1) / t41;
   const T t43 = t29 * t42;
   const T t44 = t43 * t30;
@@ -136,7 +136,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t90 = t89 * k0;
   const T t91 = t52 + t71 + t90;
   const T t92 = t91 * T(3);
-  if (!::mechgen::finite(t92)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t92)) return ::mechgen::Status::non_finite;
   out[0] = t92;
   return Status::ok;
 }

@@ -57,14 +57,14 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t22 = t20 + t21;
   const T t23 = p.l * p.l;
   const T t24 = t23 - t22;
-  if (!(t24 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t24 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t25 = std::sqrt(t24);
   const T t26 = t11 * t25;
   const T t27 = t11 * t11;
   const T t28 = t16 * t16;
   const T t29 = t27 + t28;
   const T t30 = t23 - t29;
-  if (!(t30 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t30 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t31 = std::sqrt(t30);
   const T t32 = t31 * x;
   const T t33 = t26 - t32;
@@ -81,7 +81,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t44 = t42 * t42;
   const T t45 = t28 + t44;
   const T t46 = t23 - t45;
-  if (!(t46 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t46 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t47 = std::sqrt(t46);
   const T t48 = t31 - t47;
   const T t49 = t16 * t48;
@@ -90,7 +90,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t52 = t35 - t51;
   const T t53 = t11 * t52;
   const T t54 = t43 + t50 - t53;
-  if (t54 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t54 == T(0)) return ::mechgen::Status::singular;
   const T t55 = T(1) / t54;
   const T t56 = t41 * t55;
   const T t57 = p.l * t56;
@@ -123,7 +123,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t84 = t83 * t55;
   const T t85 = t84 * p.l;
   const T t86 = T(-3) * t85;
-  if (!::mechgen::finite(t58, t72, t86)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t58, t72, t86)) return ::mechgen::Status::non_finite;
   out[0] = t58;
   out[1] = t72;
   out[2] = t86;

@@ -5,6 +5,7 @@
 #include "evaluate/sampling.hpp"
 #include "cli.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -25,6 +26,12 @@ std::vector<std::string> split_csv(const std::string& line) {
   }
   if (!line.empty() && line.back() == ',') fields.push_back("");
   return fields;
+}
+
+bool all_finite(const std::vector<double>& values) {
+  for (double v : values)
+    if (!std::isfinite(v)) return false;
+  return true;
 }
 
 }  // namespace
@@ -124,9 +131,14 @@ int eval(const std::vector<std::string>& args) {
       inputs.push_back(v);
     }
     std::vector<double> outputs(kernel->outputs.size(), 0.0);
-    Status status;
-    if (compiled) status = static_cast<Status>(compiled->run_d(parameters.data(), inputs.data(), outputs.data()));
-    else status = evaluate_symbolic(model, *kernel, parameters, inputs, outputs);
+    // A NaN or an infinity fails whichever check a kernel meets first; eval names it the same way
+    // on both paths, before either runs (GiNaC has no number for it).
+    Status status = Status::non_finite;
+    const bool finite = all_finite(parameters) && all_finite(inputs);
+    if (finite && compiled)
+      status = static_cast<Status>(compiled->run_d(parameters.data(), inputs.data(), outputs.data()));
+    else if (finite)
+      status = evaluate_symbolic(model, *kernel, parameters, inputs, outputs);
     for (size_t i = 0; i < kernel->outputs.size(); ++i) {
       if (status == Status::ok) {
         char buffer[40];

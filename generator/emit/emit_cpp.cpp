@@ -62,11 +62,6 @@ std::string CppEmitter::params_header() const {
                  {"doc", comment_text(p.doc.empty() ? p.name : p.doc)},
                  {"unit", p.unit.empty() ? "" : " [" + comment_text(p.unit) + "]"}});
     }
-    std::string all;
-    for (const Parameter& p : model.parameters) all += (all.empty() ? "" : ", ") + p.name;
-    out.print("\n/// Whether every parameter is finite (the cold path of a failed check asks).\n"
-              "bool all_finite() const noexcept { return ::mechgen::finite($all$); }\n",
-              {{"all", all.empty() ? "T(0)" : all}});
     out.print("\n/// Reads parameter_count values in declaration order.\n"
               "static Params from_array(const T* values) noexcept {\n"
               "  Params p;\n");

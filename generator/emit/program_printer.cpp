@@ -181,7 +181,7 @@ void ProgramPrinter::print_solve(const Node& n, int id, int index) {
 
 void ProgramPrinter::fail_if(const std::string& condition, const std::string& status) {
   Printer statement;
-  statement.print(policy_.fail, {{"status", status}, {"p", has_parameters_ ? ", p" : ""}});
+  statement.print(policy_.fail, {{"status", status}});
   out_.print("if ($c$) $fail$\n", {{"c", condition}, {"fail", statement.text()}});
 }
 

@@ -19,10 +19,8 @@ namespace mechgen {
 struct PrintingPolicy {
   std::string scalar = "T";             ///< the scalar type of every temporary
   std::string math_prefix = "std::";    ///< before every <cmath> function's name
-  /// What a failed check prints, a Printer template with $status$ (a ::mechgen::Status name)
-  /// and $p$ (", p" where the kernel takes parameters): the cold path that tells a non-finite
-  /// input from the check's own status (runtime/mechgen/scalar.hpp).
-  std::string fail = "return ::mechgen::failed_check(::mechgen::Status::$status$, in$p$);";
+  /// What a failed check prints, a Printer template with $status$ (a ::mechgen::Status name).
+  std::string fail = "return ::mechgen::Status::$status$;";
 };
 
 class ProgramPrinter {

@@ -27,8 +27,7 @@ namespace {
 
 /// The generated code's own names in a kernel's scope, which a parameter, coordinate or
 /// definition must not take. This list must match generator/emit/ (emit_cpp.cpp and
-/// program_printer.cpp: the locals, members and arrays of the kernels they print), the
-/// runtime's names the kernels call unqualified or as members (Params<T>::all_finite), and
+/// program_printer.cpp: the locals, members and arrays of the kernels they print) and
 /// generator/derive/kernels.cpp (the names of derived inputs);
 /// the numbered ones (t0, k0, system0, solution0, pivot0_ok, lambda1, Q1, Gamma1, fk_c1, ...)
 /// are matched by `generated_numbered_name`.
@@ -36,7 +35,7 @@ const std::set<std::string>& generated_names() {
   static const std::set<std::string> names = {
       "T", "N", "p", "in", "out", "u", "delta", "estimate", "solved", "guessed", "status", "result",
       "param", "values", "warm_start", "load", "store", "params_or_defaults", "from_array", "Params",
-      "Status", "detail", "std", "pi", "constant", "finite", "all_finite", "failed_check"};
+      "Status", "detail", "std", "pi", "constant", "finite"};
   return names;
 }
 

@@ -58,7 +58,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t23 = t22 * t22;
   const T t24 = t20 + t21 + t23;
   const T t25 = t24 - t0;
-  if (!::mechgen::finite(t11, t17, t25)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t11, t17, t25)) return ::mechgen::Status::non_finite;
   out[0] = t11;
   out[1] = t17;
   out[2] = t25;

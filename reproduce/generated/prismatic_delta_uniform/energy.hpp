@@ -69,7 +69,7 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t32 = t31 * p.m_link;
   const T t33 = t25 + t27 + t32;
   const T t34 = t33 * p.g;
-  if (!::mechgen::finite(t24, t34)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t24, t34)) return ::mechgen::Status::non_finite;
   out[0] = t24;
   out[1] = t34;
   return Status::ok;

@@ -70,7 +70,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t32 = t30 - t31;
   const T t33 = t3 * t32;
   const T t34 = t24 + t29 + t33;
-  if (t34 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t34 == T(0)) return ::mechgen::Status::singular;
   const T t35 = T(1) / t34;
   const T t36 = t21 * t35;
   const T t37 = -t36;
@@ -95,7 +95,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t56 = t51 + t54 - t55;
   const T t57 = t56 * t35;
   const T t58 = -t57;
-  if (!::mechgen::finite(t37, t48, t58)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t37, t48, t58)) return ::mechgen::Status::non_finite;
   out[0] = t37;
   out[1] = t48;
   out[2] = t58;

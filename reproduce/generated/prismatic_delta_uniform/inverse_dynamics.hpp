@@ -89,7 +89,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t45 = t8 * t44;
   const T t46 = t45 * x;
   const T t47 = t41 - t43 + t46;
-  if (t47 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t47 == T(0)) return ::mechgen::Status::singular;
   const T t48 = T(1) / t47;
   const T t49 = t38 * t48;
   const T t50 = t0 * t49;
@@ -144,7 +144,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t99 = t59 + t98;
   const T t100 = -t49;
   const T t101 = -t77;
-  if (!::mechgen::finite(t62, t81, t99, t100, t101, t94)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t62, t81, t99, t100, t101, t94)) return ::mechgen::Status::non_finite;
   out[0] = t62;
   out[1] = t81;
   out[2] = t99;

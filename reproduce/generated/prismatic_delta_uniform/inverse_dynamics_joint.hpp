@@ -38,7 +38,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t3 = t1 - t2;
   const T t4 = t0 * t3;
   const T t5 = t0 * t0;
-  if (t5 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t5 == T(0)) return ::mechgen::Status::singular;
   const T t6 = T(1) / t5;
   const T t7 = t4 * t6;
   const T t8 = t7 - t0;
@@ -67,12 +67,12 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t31 = t11 * t11;
   const T t32 = t30 + t31;
   const T t33 = t32 + T(1);
-  if (t33 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t33 == T(0)) return ::mechgen::Status::singular;
   const T t34 = T(1) / t33;
   const T t35 = t28 * t34;
   const T t36 = t28 * t28;
   const T t37 = t33 * t33;
-  if (t37 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t37 == T(0)) return ::mechgen::Status::singular;
   const T t38 = t36 / t37;
   const T t39 = p.l * p.l;
   const T t40 = t8 * t8;
@@ -83,7 +83,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  if (!(t47 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t47 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -94,7 +94,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (!::mechgen::finite(t53, t57, t49)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t53, t57, t49)) return ::mechgen::Status::non_finite;
   u[0] = t53;
   u[1] = t57;
   u[2] = t49;
@@ -161,7 +161,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t36 = t34 - t35;
   const T t37 = t11 * t36;
   const T t38 = t32 + t33 + t37;
-  if (t38 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t38 == T(0)) return ::mechgen::Status::singular;
   const T t39 = T(1) / t38;
   const T t40 = t28 * t39;
   const T t41 = q1_d + t40;
@@ -236,7 +236,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t110 = t6 * t44;
   const T t111 = t48 * x;
   const T t112 = t110 - t32 + t111;
-  if (t112 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t112 == T(0)) return ::mechgen::Status::singular;
   const T t113 = T(1) / t112;
   const T t114 = t109 * t113;
   const T t115 = t3 * t114;
@@ -278,7 +278,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t151 = t2 - t150;
   const T t152 = t151 * T(2);
   const T t153 = -t146;
-  if (!::mechgen::finite(t124, t138, t152, t114, t134, t153)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t124, t138, t152, t114, t134, t153)) return ::mechgen::Status::non_finite;
   out[0] = t124;
   out[1] = t138;
   out[2] = t152;

@@ -52,9 +52,9 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t13 = t4 * t4;
   const T t14 = t12 + t13;
   const T t15 = t11 - t14;
-  if (!(t15 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t15 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t16 = std::sqrt(t15);
-  if (t16 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t16 == T(0)) return ::mechgen::Status::singular;
   const T t17 = T(1) / t16;
   const T t18 = t10 * t17;
   const T t19 = t18 * t18;
@@ -83,9 +83,9 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t42 = t38 * t38;
   const T t43 = t42 + t12;
   const T t44 = t11 - t43;
-  if (!(t44 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t44 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t45 = std::sqrt(t44);
-  if (t45 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t45 == T(0)) return ::mechgen::Status::singular;
   const T t46 = T(1) / t45;
   const T t47 = t41 * t46;
   const T t48 = t47 * t47;
@@ -103,9 +103,9 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t60 = x * x;
   const T t61 = t59 + t60;
   const T t62 = t11 - t61;
-  if (!(t62 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t62 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t63 = std::sqrt(t62);
-  if (t63 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t63 == T(0)) return ::mechgen::Status::singular;
   const T t64 = T(1) / t63;
   const T t65 = t58 * t64;
   const T t66 = t65 * t65;
@@ -140,7 +140,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t95 = t83 - t94;
   const T t96 = t38 * t95;
   const T t97 = t90 + t93 - t96;
-  if (t97 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t97 == T(0)) return ::mechgen::Status::singular;
   const T t98 = T(1) / t97;
   const T t99 = t89 * t98;
   const T t100 = t16 * t99;
@@ -191,7 +191,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t145 = t144 - t143;
   const T t146 = T(2) * t145;
   const T t147 = -t121;
-  if (!::mechgen::finite(t107, t125, t146, t99, t147, t139)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t107, t125, t146, t99, t147, t139)) return ::mechgen::Status::non_finite;
   out[0] = t107;
   out[1] = t125;
   out[2] = t146;

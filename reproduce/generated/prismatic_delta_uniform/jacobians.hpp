@@ -43,7 +43,7 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t8 = t0 * k1;
   const T t9 = y - t8;
   const T t10 = z - q3;
-  if (!::mechgen::finite(t2, t4, t5, t6, t4, t7, x, t9, t10, t5, T(0), T(0), T(0), t7, T(0), T(0), T(0), t10)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t2, t4, t5, t6, t4, t7, x, t9, t10, t5, T(0), T(0), T(0), t7, T(0), T(0), T(0), t10)) return ::mechgen::Status::non_finite;
   out[0] = t2;
   out[1] = t4;
   out[2] = t5;

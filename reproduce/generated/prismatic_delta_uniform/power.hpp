@@ -97,7 +97,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t50 = t25 * t49;
   const T t51 = t50 * x;
   const T t52 = t44 - t48 + t51;
-  if (t52 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t52 == T(0)) return ::mechgen::Status::singular;
   const T t53 = T(1) / t52;
   const T t54 = t42 * t53;
   const T t55 = t54 * t45;
@@ -149,7 +149,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t101 = q1_d * t100;
   const T t102 = t101 * k1;
   const T t103 = t61 + t80 + t102;
-  if (!::mechgen::finite(t103)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t103)) return ::mechgen::Status::non_finite;
   out[0] = t103;
   return Status::ok;
 }

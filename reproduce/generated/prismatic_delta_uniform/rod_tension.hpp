@@ -57,9 +57,9 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t20 = t15 * t15;
   const T t21 = t19 + t20;
   const T t22 = t18 - t21;
-  if (!(t22 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t22 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t23 = std::sqrt(t22);
-  if (t23 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t23 == T(0)) return ::mechgen::Status::singular;
   const T t24 = T(1) / t23;
   const T t25 = t17 * t24;
   const T t26 = t25 * t25;
@@ -78,9 +78,9 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t39 = t35 * t35;
   const T t40 = t20 + t39;
   const T t41 = t18 - t40;
-  if (!(t41 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t41 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t42 = std::sqrt(t41);
-  if (t42 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t42 == T(0)) return ::mechgen::Status::singular;
   const T t43 = T(1) / t42;
   const T t44 = t38 * t43;
   const T t45 = t44 * t44;
@@ -98,9 +98,9 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t57 = x * x;
   const T t58 = t56 + t57;
   const T t59 = t18 - t58;
-  if (!(t59 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t59 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t60 = std::sqrt(t59);
-  if (t60 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t60 == T(0)) return ::mechgen::Status::singular;
   const T t61 = T(1) / t60;
   const T t62 = t55 * t61;
   const T t63 = t62 * t62;
@@ -135,7 +135,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t92 = t80 - t91;
   const T t93 = t11 * t92;
   const T t94 = t87 + t90 - t93;
-  if (t94 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t94 == T(0)) return ::mechgen::Status::singular;
   const T t95 = T(1) / t94;
   const T t96 = t86 * t95;
   const T t97 = t96 * p.l;
@@ -170,7 +170,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t126 = t125 * t95;
   const T t127 = t126 * p.l;
   const T t128 = t127 * T(-2);
-  if (!::mechgen::finite(t98, t113, t128)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t98, t113, t128)) return ::mechgen::Status::non_finite;
   out[0] = t98;
   out[1] = t113;
   out[2] = t128;

@@ -57,7 +57,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t22 = t3 * t21;
   const T t23 = t12 + t18 + t22;
   const T t24 = t13 * t0 * t5;
-  if (!::mechgen::finite(t23, t24)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t23, t24)) return ::mechgen::Status::non_finite;
   out[0] = t23;
   out[1] = t24;
   return Status::ok;

@@ -50,14 +50,14 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t19 = t17 + t18;
   const T t20 = p.l * p.l;
   const T t21 = t20 - t19;
-  if (!(t21 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t21 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t22 = std::sqrt(t21);
   const T t23 = t13 * t22;
   const T t24 = t8 * t8;
   const T t25 = t13 * t13;
   const T t26 = t24 + t25;
   const T t27 = t20 - t26;
-  if (!(t27 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t27 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t28 = std::sqrt(t27);
   const T t29 = t28 * t10;
   const T t30 = t23 - t29;
@@ -66,7 +66,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t33 = t31 * t31;
   const T t34 = t25 + t33;
   const T t35 = t20 - t34;
-  if (!(t35 >= T(0))) return ::mechgen::failed_check(::mechgen::Status::outside_workspace, in, p);
+  if (!(t35 >= T(0))) return ::mechgen::Status::outside_workspace;
   const T t36 = std::sqrt(t35);
   const T t37 = t28 - t36;
   const T t38 = t13 * t37;
@@ -75,7 +75,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t41 = t23 - t40;
   const T t42 = t8 * t41;
   const T t43 = t32 + t39 - t42;
-  if (t43 == T(0)) return ::mechgen::failed_check(::mechgen::Status::singular, in, p);
+  if (t43 == T(0)) return ::mechgen::Status::singular;
   const T t44 = T(1) / t43;
   const T t45 = t16 * t44;
   const T t46 = t45 * t36;
@@ -92,7 +92,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t57 = t56 * t44;
   const T t58 = t57 * t22;
   const T t59 = t1 - t58;
-  if (!::mechgen::finite(t47, t53, t59)) return ::mechgen::failed_check(::mechgen::Status::non_finite, in, p);
+  if (!::mechgen::finite(t47, t53, t59)) return ::mechgen::Status::non_finite;
   out[0] = t47;
   out[1] = t53;
   out[2] = t59;
