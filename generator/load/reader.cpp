@@ -160,6 +160,8 @@ void Reader::read_symbols(YAML::Node& root, Model& model) {
   const YAML::Node actuated = required(coordinates, "actuated", "'coordinates'");
   if (actuated.IsSequence()) check_count(actuated, limits::actuated, "actuated coordinates");
   read_coordinates(actuated, model.actuated);
+  // a structure without an actuated coordinate does not move: nothing to drive, no kernel means anything
+  if (model.actuated.empty()) fail(actuated, "a mechanism needs at least one actuated coordinate");
   const YAML::Node dependent = required(coordinates, "dependent", "'coordinates'");
   if (dependent.IsSequence()) check_count(dependent, limits::dependent, "dependent coordinates");
   read_coordinates(dependent, model.dependent);
