@@ -120,6 +120,8 @@ class Lowering {
       if (magnitude.is_integer()) {
         const long n = magnitude.to_long();
         if (b.node >= 0) side.push_back(dag_.power(b.node, n));
+        // GiNaC leaks the power it allocates when its evaluation throws: say it first
+        if (k < 0 && b.scale.is_zero()) throw std::domain_error("a division by zero in the kernel's expressions");
         scale *= GiNaC::pow(b.scale, k);
       } else if (magnitude.denom() == 2) {
         // √(c·node) = √|c| · √(±node): the root of a monic (or flipped) node

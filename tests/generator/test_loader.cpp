@@ -148,8 +148,9 @@ TEST(Loader, ReservedNamesFollowOneRule) {
   for (const char* name : {"x", "q1", "s_B", "PQ", "I_Gb", "J_q", "m_cart", "and_", "Delta", "tk", "lambda",
                            "pivot", "theta"})
     EXPECT_TRUE(mechgen::reserved_name_reason(name).empty()) << name << ": " << mechgen::reserved_name_reason(name);
-  for (const char* name : {"int", "class", "std", "status", "params", "inverse_kinematics", "closure",
-                           "mechgen_x", "Slider", "a__b", "x_", std::string(65, 'a').c_str()})
+  for (const std::string& name : std::vector<std::string>{"int", "class", "std", "status", "params",
+                                                          "inverse_kinematics", "closure", "mechgen_x", "Slider",
+                                                          "a__b", "x_", std::string(65, 'a')})
     EXPECT_FALSE(mechgen::model_name_reason(name).empty()) << name;
   EXPECT_TRUE(mechgen::model_name_reason("prismatic_delta").empty());
   EXPECT_TRUE(mechgen::model_name_reason("capaman").empty());

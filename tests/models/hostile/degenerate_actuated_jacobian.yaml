@@ -1,4 +1,4 @@
-# expect: error 21:5 cannot compile this model (power::eval(): division by zero)
+# expect: error 21:5 cannot compile this model (a division by zero in the kernel
 name: twin
 description: two carts that only ever act through their sum, so Γ_ind is singular everywhere
 parameters:
