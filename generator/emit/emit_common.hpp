@@ -16,8 +16,8 @@ struct EmitContext {
   const CompiledModel& compiled;
   const Model& model;
   const EmitOptions& options;
-  std::string cpp_namespace;  ///< e.g. mechgen::prismatic_delta
-  std::string c_name;         ///< e.g. mechgen_prismatic_delta
+  std::string cpp_namespace;  ///< mechgen::<model> unless --namespace says otherwise
+  std::string c_name;         ///< <c_prefix>_<model>
 
   /// The model file's name without its folders.
   std::string file_name() const;

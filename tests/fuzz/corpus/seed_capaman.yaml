@@ -2,7 +2,7 @@
 # Cassino Parallel Manipulator" (paper 002). Three articulated parallelograms at δ_k = 0°,
 # 120°, 240° around the base; each coupler carries a vertical rod CB whose ball joint slides
 # freely along the leg's radial axis X_k (the passive prismatic joint SJ, coordinate s_k) and
-# holds the movable platform. Geometry reconstructed from eqs. 1 and 7 (DESIGN.md); data of §4
+# holds the movable platform. Geometry reconstructed from eqs. 1 and 7 (docs/capaman.md); data of §4
 # in SI units. The platform's inertia is not in the paper: a thin uniform disc of radius r_p is
 # assumed (I_xx = I_yy = m r_p²/4, I_zz = m r_p²/2).
 name: capaman
