@@ -82,8 +82,13 @@ foreach(source ${MECHGEN_GENERATED_SOURCES} ${MECHGEN_VARIANT_SOURCES})
   add_dependencies(mechgen_shared_kernels mechgen_${model}_shared)
 endforeach()
 
+# `mechgen gcode`'s G-code reader, motion planner and report (no GiNaC: unit-tested alone).
+add_library(mechgen_gcode STATIC cli/gcode/gcode_parser.cpp cli/gcode/motion_planner.cpp cli/gcode/job_report.cpp)
+target_include_directories(mechgen_gcode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(mechgen_gcode PUBLIC mechgen_runtime)
+
 # The command: the generator and a loader of those libraries, no generated code.
 add_executable(mechgen cli/main.cpp cli/arguments.cpp cli/generate.cpp cli/output_directory.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp
-                       cli/kernel_library.cpp)
-target_link_libraries(mechgen PRIVATE mechgen_generator ${CMAKE_DL_LIBS})
+                       cli/gcode.cpp cli/kernel_library.cpp)
+target_link_libraries(mechgen PRIVATE mechgen_generator mechgen_gcode ${CMAKE_DL_LIBS})
 target_compile_definitions(mechgen PRIVATE MECHGEN_DEFAULT_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")

@@ -56,7 +56,7 @@ std::vector<double> parameters_with(const Model& model, const std::vector<std::s
 int eval(const std::vector<std::string>& args) {
   std::vector<std::string> positional, assignments;
   std::string kernels_dir;
-  bool symbolic = false;
+  bool symbolic = false, keep_inputs = false;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--kernels") {
       kernels_dir = option_value(args, i);
@@ -66,6 +66,8 @@ int eval(const std::vector<std::string>& args) {
       assignments.push_back(args[i].substr(6));
     } else if (args[i] == "--symbolic") {
       symbolic = true;
+    } else if (args[i] == "--keep-inputs") {
+      keep_inputs = true;
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw UsageError("unknown option " + args[i]);
     } else {
@@ -113,6 +115,9 @@ int eval(const std::vector<std::string>& args) {
                        }() + ")");
     column.push_back(found);
   }
+  // --keep-inputs: every input column first, as read (a time or a line number passes through)
+  if (keep_inputs)
+    for (const std::string& name : header) std::cout << name << ',';
   for (const Variable& out : kernel->outputs) std::cout << out.name << ',';
   std::cout << "status\n";
   int failures = 0;
@@ -130,6 +135,8 @@ int eval(const std::vector<std::string>& args) {
                          "': not a number: '" + fields[column[i]] + "'");
       inputs.push_back(v);
     }
+    if (keep_inputs)
+      for (size_t c = 0; c < header.size(); ++c) std::cout << (c < fields.size() ? fields[c] : "") << ',';
     std::vector<double> outputs(kernel->outputs.size(), 0.0);
     // A NaN or an infinity fails whichever check a kernel meets first; eval names it the same way
     // on both paths, before either runs (GiNaC has no number for it).

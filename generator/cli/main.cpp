@@ -21,9 +21,11 @@ commands:
       load and derive; print dimensions, kernels and operation counts; evaluate the
       optimised kernels (and the compiled ones, when found) against the symbolic
       expressions at N random states (default 200)
-  eval MODEL KERNEL [--set NAME=VALUE]... [--symbolic] [--kernels DIR]
+  eval MODEL KERNEL [--keep-inputs] [--set NAME=VALUE]... [--symbolic] [--kernels DIR]
       read CSV with a header from stdin (columns named after the kernel's inputs), write
-      CSV to stdout: the outputs (%.17g) and a final status column. A model whose shared
+      CSV to stdout: the outputs (%.17g) and a final status column; --keep-inputs writes
+      every input column first, as read (also those the kernel does not use, such as a
+      time; a name that is also an output's appears twice). A model whose shared
       library libmechgen_<model>.so was built from this very file runs its compiled
       kernels; other model files (or --symbolic) evaluate the symbolic expressions
       numerically. The library is looked for in --kernels DIR, then $MECHGEN_KERNEL_PATH
@@ -32,6 +34,22 @@ commands:
   sample MODEL [--kernel KERNEL] [--count N] [--seed S] [--set NAME=VALUE]...
       seeded random consistent states as CSV: the kernel's inputs, or every coordinate,
       rate and acceleration (test vectors for firmware and for eval)
+  gcode MODEL JOB.gcode [-o CSV] [--summary FILE] [--plot FIGURE.png] [--rate HZ]
+        [--offset X,Y,Z] [--acceleration A] [--feed F] [--max-velocity V]
+        [--junction-deviation D | --square-corner-velocity V] [--pulley-radius R | --lead L]
+        [--set NAME=VALUE]... [--symbolic] [--kernels DIR]
+      plan the job's moves (G0/G1, G90/G91, G92, G4, F, M204 S/P/T, M201 X/Y/Z) as printer
+      firmware does (trapezoids, junction deviation D mm (default 0.013) or Klipper's square
+      corner velocity V mm/s, look-ahead over the whole job), sample them at HZ (default 1000)
+      and evaluate inverse_dynamics_task (and inverse_velocity, rod_tension) at each sample.
+      The task pose is (X, Y, Z + offset) in mm scaled to the model's unit; the default offset
+      is the model's home pose. CSV (to stdout or -o): t, G-code line, pose and its rates and
+      accelerations, the kernels' outputs, power Q q_d per actuator, torque and rpm with a
+      transmission (pulley radius R mm or lead L mm/rev), status. The summary (stderr or
+      --summary): peak and RMS of each with the time and G-code line of the peak, and the
+      samples that are not ok with their lines. --plot draws the forces with gnuplot
+      (script beside it, FIGURE.png.gp); defaults: A 3000 mm/s^2, F 50 mm/s until the G-code
+      sets them. docs/gcode.md describes it.
   help                  this text
   version               the generator's and GiNaC's versions
 
@@ -82,6 +100,7 @@ int main(int argc, char** argv) {
     if (command == "check") return mechgen::cli::check(args);
     if (command == "eval") return mechgen::cli::eval(args);
     if (command == "sample") return mechgen::cli::sample(args);
+    if (command == "gcode") return mechgen::cli::gcode(args);
     throw mechgen::cli::UsageError("unknown command '" + command + "'");
   } catch (const mechgen::cli::UsageError& error) {
     std::cerr << "mechgen: " << error.what() << " (see mechgen --help)\n";
