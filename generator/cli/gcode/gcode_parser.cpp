@@ -46,15 +46,18 @@ std::vector<Word> words_of(const std::string& text, const std::string& where) {
     const char letter = static_cast<char>(std::toupper(static_cast<unsigned char>(text[i])));
     if (!std::isalpha(static_cast<unsigned char>(letter)))
       throw GcodeError(where + ": expected a letter, got '" + std::string(1, text[i]) + "'");
-    size_t j = ++i;
-    while (j < text.size() && !std::isalpha(static_cast<unsigned char>(text[j])) &&
-           !std::isspace(static_cast<unsigned char>(text[j])))
+    size_t j = ++i;  // a number: digits, sign and point (G-code has no exponents)
+    while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.' ||
+                               text[j] == '-' || text[j] == '+'))
       ++j;
     const std::string number = text.substr(i, j - i);
     char* end = nullptr;
     const double value = std::strtod(number.c_str(), &end);
-    if (number.empty() || *end != '\0' || !std::isfinite(value))
-      throw GcodeError(where + ": " + std::string(1, letter) + " needs a number, got '" + number + "'");
+    if (number.empty() || *end != '\0' || !std::isfinite(value)) {
+      size_t token_end = i;
+      while (token_end < text.size() && !std::isspace(static_cast<unsigned char>(text[token_end]))) ++token_end;
+      throw GcodeError(where + ": " + std::string(1, letter) + " needs a number, got '" + text.substr(i, token_end - i) + "'");
+    }
     words.push_back({letter, value, number});
     i = j;
   }
@@ -93,14 +96,14 @@ void linear_move(State& s, const std::vector<Word>& words, int line, Program& pr
   const char axes[3] = {'X', 'Y', 'Z'};
   for (int k = 0; k < 3; ++k)
     if (const Word* w = find(words, axes[k])) target[k] = s.relative ? s.position[k] + w->value : w->value;
-  double e_delta = 0;
+  double e_change = 0;
   if (const Word* e = find(words, 'E')) {
-    e_delta = s.relative_e ? e->value : e->value - s.e;
+    e_change = s.relative_e ? e->value : e->value - s.e;
     s.e = s.relative_e ? s.e + e->value : e->value;
   }
-  std::array<double, 3> delta{};
+  std::array<double, 3> step{};
   double length2 = 0;
-  for (int k = 0; k < 3; ++k) delta[k] = target[k] - s.position[k], length2 += delta[k] * delta[k];
+  for (int k = 0; k < 3; ++k) step[k] = target[k] - s.position[k], length2 += step[k] * step[k];
   const double length = std::sqrt(length2);
   Move m;
   m.line = line;
@@ -110,16 +113,16 @@ void linear_move(State& s, const std::vector<Word>& words, int line, Program& pr
   if (length < 1e-9) {
     // an extruder-only move (a retraction): the tool point stands still while the filament
     // moves |ΔE| at F, so it is a stop of that length
-    if (e_delta != 0) {
+    if (e_change != 0) {
       m.end = m.start;
-      m.dwell = std::abs(e_delta) / s.feed;
+      m.dwell = std::abs(e_change) / s.feed;
       program.moves.push_back(m);
     }
     return;
   }
   std::array<double, 3> direction{};
-  for (int k = 0; k < 3; ++k) direction[k] = delta[k] / length;
-  const double acceleration = e_delta > 0 ? s.print_acceleration : s.travel_acceleration;
+  for (int k = 0; k < 3; ++k) direction[k] = step[k] / length;
+  const double acceleration = e_change > 0 ? s.print_acceleration : s.travel_acceleration;
   m.acceleration = capped_acceleration(acceleration, s.axis_acceleration, direction);
   s.position = target;
   program.moves.push_back(m);
