@@ -51,6 +51,11 @@ target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechg
 mechgen_test(test_cli generator/test_cli.cpp)
 target_link_libraries(test_cli PRIVATE mechgen_generator)
 target_compile_definitions(test_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
+# mechgen gcode on the committed sliced job (examples/gcode/) against mechgen eval; eval --keep-inputs.
+mechgen_test(test_gcode_cli generator/test_gcode_cli.cpp)
+target_link_libraries(test_gcode_cli PRIVATE yaml-cpp)
+target_compile_definitions(test_gcode_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
+add_dependencies(test_gcode_cli mechgen mechgen_shared_kernels)
 # generate replaces a model's folder as a whole: kill -9 at any moment, I/O errors, timestamps.
 mechgen_test(test_generate_atomic generator/test_generate_atomic.cpp)
 target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
