@@ -93,9 +93,10 @@ struct KernelCall {
   const mechgen_kernel_info* compiled = nullptr;
   std::vector<double> out;
   Status run(const Model& model, const std::vector<double>& parameters, const std::vector<double>& in) {
+    out.resize(kernel->outputs.size());
+    // the kernel's inputs are the first of `in` (task_kernel checked their names)
+    if (compiled) return static_cast<Status>(compiled->run_d(parameters.data(), in.data(), out.data()));
     const std::vector<double> inputs(in.begin(), in.begin() + static_cast<long>(kernel->inputs.size()));
-    out.assign(kernel->outputs.size(), 0.0);
-    if (compiled) return static_cast<Status>(compiled->run_d(parameters.data(), inputs.data(), out.data()));
     return evaluate_symbolic(model, *kernel, parameters, inputs, out);
   }
 };
