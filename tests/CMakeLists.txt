@@ -114,6 +114,11 @@ if(TARGET reproduce_capaman)
   add_test(NAME reproduce_capaman COMMAND reproduce_capaman ${CMAKE_CURRENT_BINARY_DIR}/reproduce_capaman)
 endif()
 
+# The committed G-code job is what its slicing script writes.
+add_test(NAME gcode_test_job_is_current
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/gcode/slice_test_object.py --check
+                 ${PROJECT_SOURCE_DIR}/examples/gcode/test_cylinder.gcode)
+
 # docs/kernels.md lists what generated/ holds.
 add_test(NAME kernel_table_is_current COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/kernel_table.py --check)
 

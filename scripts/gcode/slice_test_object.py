@@ -8,6 +8,7 @@ in a zig-zag. Between the parts: a retraction, a travel move (G0) and an unretra
 Acceleration and speed change per feature (M204 P/T, F), as slicers write them.
 
 Usage: scripts/gcode/slice_test_object.py [OUT]   (default examples/gcode/test_cylinder.gcode)
+       scripts/gcode/slice_test_object.py --check [FILE]   exit 1 unless FILE is what it writes
 The output is deterministic (no time stamps): re-running it reproduces the committed file.
 """
 import math
@@ -106,7 +107,11 @@ def layer(w, index):
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else "examples/gcode/test_cylinder.gcode"
+    args = sys.argv[1:]
+    check = bool(args) and args[0] == "--check"
+    if check:
+        args = args[1:]
+    out = args[0] if args else "examples/gcode/test_cylinder.gcode"
     w = Writer()
     w.emit("; test object for mechgen gcode: written by scripts/gcode/slice_test_object.py")
     w.emit(f"; cylinder {DIAMETER} mm x {LAYER * LAYERS:.1f} mm, {LAYERS} layers of {LAYER} mm, "
@@ -124,8 +129,15 @@ def main():
     w.emit(f"G0 Z20 F{TRAVEL_FEED}")
     w.emit("G0 X0 Y0")
     w.emit("G4 P500 ; rest")
+    text = "\n".join(w.lines) + "\n"
+    if check:
+        with open(out) as f:
+            if f.read() != text:
+                sys.exit(f"{out} is not what scripts/gcode/slice_test_object.py writes: run it again")
+        print(f"{out}: current ({len(w.lines)} lines)")
+        return
     with open(out, "w") as f:
-        f.write("\n".join(w.lines) + "\n")
+        f.write(text)
     print(f"{out}: {len(w.lines)} lines")
 
 
