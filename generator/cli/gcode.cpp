@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace mechgen::cli {
@@ -27,7 +28,7 @@ struct Options {
   std::vector<std::string> assignments;
   bool symbolic = false;
   double rate = 1000;
-  std::string offset;  // "X,Y,Z" mm; empty: the task coordinates' home pose
+  std::optional<std::array<double, 3>> offset;  // mm; none: the task coordinates' home pose
   gcode::ParserSettings parser;
   gcode::PlannerSettings planner;
   double pulley_radius = 0, lead = 0;  // mm, mm/rev; 0: none
@@ -67,7 +68,7 @@ Options parse_options(const std::vector<std::string>& args) {
     else if (a == "--set") o.assignments.push_back(option_value(args, i));
     else if (a == "--symbolic") o.symbolic = true;
     else if (a == "--rate") o.rate = positive_value(a, option_value(args, i));
-    else if (a == "--offset") o.offset = option_value(args, i);
+    else if (a == "--offset") o.offset = triple(a, option_value(args, i));
     else if (a == "--acceleration") o.parser.acceleration = positive_value(a, option_value(args, i));
     else if (a == "--feed") o.parser.feed = positive_value(a, option_value(args, i));
     else if (a == "--max-velocity") o.planner.max_velocity = positive_value(a, option_value(args, i));
@@ -160,10 +161,10 @@ std::unique_ptr<Setup> load_setup(const Options& o) {
   s->dynamics.kernel = dynamics;
   s->velocity = task_kernel(s->derivation, "inverse_velocity", *dynamics);
   s->tension = task_kernel(s->derivation, "rod_tension", *dynamics);
-  if (o.offset.empty())
-    for (int k = 0; k < 3; ++k) s->offset[k] = task[k].home.to_double() / s->to_model;
+  if (o.offset)
+    s->offset = *o.offset;
   else
-    s->offset = triple("--offset", o.offset);
+    for (int k = 0; k < 3; ++k) s->offset[k] = task[k].home.to_double() / s->to_model;
   if (!o.symbolic) {
     const CompiledModel library = find_compiled_model(s->model, o.kernels);
     if (!library.info)
@@ -206,7 +207,7 @@ std::vector<std::string> settings_text(const Options& o, const Setup& s) {
                   (std::isfinite(o.planner.max_velocity) ? ", speed cap " + number(o.planner.max_velocity) + " mm/s" : ""));
   lines.push_back("frame: (" + x + ", " + y + ", " + z + ") = (G-code X Y Z + offset) x " + number(s.to_model) + " " +
                   s.model.dependent[0].unit + "/mm; offset " + mm(s.offset) +
-                  (o.offset.empty() ? " (the model's home pose: G-code 0,0,0 is " + x + " " + y + " " + z + " home)" : ""));
+                  (!o.offset ? " (the model's home pose: G-code 0,0,0 is " + x + " " + y + " " + z + " home)" : ""));
   lines.push_back(std::string("kernels: ") + (s.dynamics.compiled ? "compiled" : "GiNaC numerics") + " inverse_dynamics_task" +
                   (s.velocity ? ", inverse_velocity (power)" : "") + (s.tension ? ", rod_tension" : ""));
   return lines;
@@ -352,9 +353,7 @@ int run_samples(const Options& o, Setup& s, const Transmission& drive, const gco
 
 int gcode(const std::vector<std::string>& args) {
   const Options o = parse_options(args);
-  const std::unique_ptr<Setup> setup = load_setup(o);
-  const Transmission drive = transmission(o, *setup);
-
+  // the job first: its errors need no model
   const gcode::ParserSettings& parser = o.parser;
   gcode::Program program;
   try {
@@ -369,6 +368,8 @@ int gcode(const std::vector<std::string>& args) {
     throw UsageError(std::string(error.what()));
   }
   const gcode::Plan plan = gcode::plan_motion(program.moves, o.planner);
+  const std::unique_ptr<Setup> setup = load_setup(o);
+  const Transmission drive = transmission(o, *setup);
 
   gcode::JobReport report;
   report.model = setup->model.name;

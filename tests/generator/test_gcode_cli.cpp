@@ -104,14 +104,14 @@ TEST(GcodeCommand, TheCommittedJobsPeaksAgreeWithEvalAtTheSameSamples) {
     EXPECT_GE(lines, 2000) << "the committed job is a few thousand lines";
   }
   const fs::path dir = scratch();
-  const Result run = mechgen("gcode " + model + " " + job + " --rate 200 -o " + (dir / "job.csv").string() +
+  const Result run = mechgen("gcode " + model + " " + job + " --rate 50 -o " + (dir / "job.csv").string() +
                              " --summary " + (dir / "summary.txt").string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string summary = slurp(dir / "summary.txt");
   EXPECT_NE(summary.find("every sample ok"), std::string::npos) << summary;
   EXPECT_NE(summary.find("offset (0, 0, 30) mm"), std::string::npos) << summary;
   const Csv forces = parse_csv(slurp(dir / "job.csv"));
-  ASSERT_GT(forces.rows.size(), 1000u);
+  ASSERT_GT(forces.rows.size(), 10000u);
 
   // the pose columns (and t and line, which eval passes through) → eval inverse_dynamics_task
   std::string poses;
