@@ -208,8 +208,9 @@ std::vector<std::string> settings_text(const Options& o, const Setup& s) {
   lines.push_back("frame: (" + x + ", " + y + ", " + z + ") = (G-code X Y Z + offset) x " + number(s.to_model) + " " +
                   s.model.dependent[0].unit + "/mm; offset " + mm(s.offset) +
                   (!o.offset ? " (the model's home pose: G-code 0,0,0 is " + x + " " + y + " " + z + " home)" : ""));
-  lines.push_back(std::string("kernels: ") + (s.dynamics.compiled ? "compiled" : "GiNaC numerics") + " inverse_dynamics_task" +
-                  (s.velocity ? ", inverse_velocity (power)" : "") + (s.tension ? ", rod_tension" : ""));
+  auto how = [](const KernelCall& k) { return k.kernel->name + (k.compiled ? " (compiled)" : " (GiNaC numerics)"); };
+  lines.push_back("kernels: " + how(s.dynamics) + (s.velocity ? ", " + how(*s.velocity) : "") +
+                  (s.tension ? ", " + how(*s.tension) : ""));
   return lines;
 }
 
