@@ -15,6 +15,7 @@ add_library(mechgen_generator STATIC
   load/reader_expressions.cpp
   derive/derivation.cpp
   derive/kernels.cpp
+  derive/dynamics_kernels.cpp
   derive/linear_algebra.cpp
   derive/strategies/strategies.cpp
   derive/strategies/quadratic_inverse.cpp

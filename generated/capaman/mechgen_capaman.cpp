@@ -151,6 +151,58 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param,
   return store(status, result, out);
 }
 
+extern "C" int mechgen_capaman_mass_matrix_d(const double* param, const double* in, double* out) {
+  std::array<double, 9> result{};
+  const int status = static_cast<int>(mechgen::capaman::mass_matrix(params_or_defaults(param), load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* out) {
+  std::array<float, 9> result{};
+  const int status = static_cast<int>(mechgen::capaman::mass_matrix(params_or_defaults(param), load<float, 12>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_d(const double* param, const double* in, double* out) {
+  std::array<double, 12> result{};
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics(params_or_defaults(param), load<double, 27>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, float* out) {
+  std::array<float, 12> result{};
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics(params_or_defaults(param), load<float, 27>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
+  std::array<double, 12> result{};
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
+                                   double* out) {
+  std::array<double, 12> result{};
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
+  std::array<float, 12> result{};
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
+                                   float* out) {
+  std::array<float, 12> result{};
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_static_forces_d(const double* param, const double* in, double* out) {
   std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::capaman::static_forces(params_or_defaults(param), load<double, 12>(in), result));
@@ -203,6 +255,12 @@ const char* const inverse_dynamics_inputs[] = {"alpha1", "alpha2", "alpha3", "x"
 const char* const inverse_dynamics_outputs[] = {"Q1", "Q2", "Q3", "lambda1", "lambda2", "lambda3", "lambda4", "lambda5", "lambda6", "lambda7", "lambda8", "lambda9"};
 const char* const inverse_dynamics_joint_inputs[] = {"alpha1", "alpha2", "alpha3", "alpha1_d", "alpha2_d", "alpha3_d", "alpha1_dd", "alpha2_dd", "alpha3_dd"};
 const char* const inverse_dynamics_joint_outputs[] = {"Q1", "Q2", "Q3", "Q1_platform", "Q2_platform", "Q3_platform", "Q1_legs", "Q2_legs", "Q3_legs", "lambda1", "lambda2", "lambda3", "lambda4", "lambda5", "lambda6", "lambda7", "lambda8", "lambda9"};
+const char* const mass_matrix_inputs[] = {"alpha1", "alpha2", "alpha3", "x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3"};
+const char* const mass_matrix_outputs[] = {"M_1_1", "M_1_2", "M_1_3", "M_2_1", "M_2_2", "M_2_3", "M_3_1", "M_3_2", "M_3_3"};
+const char* const forward_dynamics_inputs[] = {"alpha1", "alpha2", "alpha3", "x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3", "alpha1_d", "alpha2_d", "alpha3_d", "x_d", "y_d", "z_d", "yaw_d", "pitch_d", "roll_d", "s1_d", "s2_d", "s3_d", "Q1", "Q2", "Q3"};
+const char* const forward_dynamics_outputs[] = {"alpha1_dd", "alpha2_dd", "alpha3_dd", "lambda1", "lambda2", "lambda3", "lambda4", "lambda5", "lambda6", "lambda7", "lambda8", "lambda9"};
+const char* const forward_dynamics_joint_inputs[] = {"alpha1", "alpha2", "alpha3", "alpha1_d", "alpha2_d", "alpha3_d", "Q1", "Q2", "Q3"};
+const char* const forward_dynamics_joint_outputs[] = {"alpha1_dd", "alpha2_dd", "alpha3_dd", "lambda1", "lambda2", "lambda3", "lambda4", "lambda5", "lambda6", "lambda7", "lambda8", "lambda9"};
 const char* const static_forces_inputs[] = {"alpha1", "alpha2", "alpha3", "x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3"};
 const char* const static_forces_outputs[] = {"Q1", "Q2", "Q3"};
 const char* const energy_inputs[] = {"alpha1", "alpha2", "alpha3", "x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3", "alpha1_d", "alpha2_d", "alpha3_d", "x_d", "y_d", "z_d", "yaw_d", "pitch_d", "roll_d", "s1_d", "s2_d", "s3_d"};
@@ -219,6 +277,9 @@ const mechgen_kernel_info kernels[] = {
     {"forward_acceleration", 18, 9, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_capaman_forward_acceleration_d, mechgen_capaman_forward_acceleration_f},
     {"inverse_dynamics", 36, 12, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_capaman_inverse_dynamics_d, mechgen_capaman_inverse_dynamics_f},
     {"inverse_dynamics_joint", 9, 18, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_capaman_inverse_dynamics_joint_d, mechgen_capaman_inverse_dynamics_joint_f},
+    {"mass_matrix", 12, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_capaman_mass_matrix_d, mechgen_capaman_mass_matrix_f},
+    {"forward_dynamics", 27, 12, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_capaman_forward_dynamics_d, mechgen_capaman_forward_dynamics_f},
+    {"forward_dynamics_joint", 9, 12, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_capaman_forward_dynamics_joint_d, mechgen_capaman_forward_dynamics_joint_f},
     {"static_forces", 12, 3, static_forces_inputs, static_forces_outputs, mechgen_capaman_static_forces_d, mechgen_capaman_static_forces_f},
     {"energy", 24, 2, energy_inputs, energy_outputs, mechgen_capaman_energy_d, mechgen_capaman_energy_f},
     {"power", 36, 1, power_inputs, power_outputs, mechgen_capaman_power_d, mechgen_capaman_power_f},
@@ -227,4 +288,4 @@ const mechgen_kernel_info kernels[] = {
 }  // namespace
 
 extern "C" const mechgen_model_info mechgen_capaman_model = {
-    "capaman", "8611fdd9cdb7e8ca", 12, parameter_names, mechgen_capaman_param_defaults, 10, kernels};
+    "capaman", "8611fdd9cdb7e8ca", 12, parameter_names, mechgen_capaman_param_defaults, 13, kernels};

@@ -85,6 +85,33 @@ int mechgen_capaman_inverse_dynamics_joint_f(const float* param, const float* in
 int mechgen_capaman_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
 
+/* mass_matrix: The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major). */
+#define MECHGEN_CAPAMAN_MASS_MATRIX_N_IN 12
+#define MECHGEN_CAPAMAN_MASS_MATRIX_N_OUT 9
+#define MECHGEN_CAPAMAN_MASS_MATRIX_INPUTS "alpha1 alpha2 alpha3 x y z yaw pitch roll s1 s2 s3"
+#define MECHGEN_CAPAMAN_MASS_MATRIX_OUTPUTS "M_1_1 M_1_2 M_1_3 M_2_1 M_2_2 M_2_3 M_3_1 M_3_2 M_3_3"
+int mechgen_capaman_mass_matrix_d(const double* param, const double* in, double* out);
+int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* out);
+
+/* forward_dynamics: The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state). */
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_N_IN 27
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_N_OUT 12
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_INPUTS "alpha1 alpha2 alpha3 x y z yaw pitch roll s1 s2 s3 alpha1_d alpha2_d alpha3_d x_d y_d z_d yaw_d pitch_d roll_d s1_d s2_d s3_d Q1 Q2 Q3"
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_OUTPUTS "alpha1_dd alpha2_dd alpha3_dd lambda1 lambda2 lambda3 lambda4 lambda5 lambda6 lambda7 lambda8 lambda9"
+int mechgen_capaman_forward_dynamics_d(const double* param, const double* in, double* out);
+int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, float* out);
+
+/* forward_dynamics_joint: The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. */
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_N_IN 9
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_N_OUT 12
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_INPUTS "alpha1 alpha2 alpha3 alpha1_d alpha2_d alpha3_d Q1 Q2 Q3"
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_OUTPUTS "alpha1_dd alpha2_dd alpha3_dd lambda1 lambda2 lambda3 lambda4 lambda5 lambda6 lambda7 lambda8 lambda9"
+int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* in, double* out);
+int mechgen_capaman_forward_dynamics_joint_f(const float* param, const float* in, float* out);
+/* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_N_OUT values. */
+int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
+int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+
 /* static_forces: The actuator forces that hold the mechanism at rest at a pose. */
 #define MECHGEN_CAPAMAN_STATIC_FORCES_N_IN 12
 #define MECHGEN_CAPAMAN_STATIC_FORCES_N_OUT 3
@@ -118,6 +145,9 @@ int mechgen_capaman_power_f(const float* param, const float* in, float* out);
   X(forward_acceleration, FORWARD_ACCELERATION) \
   X(inverse_dynamics, INVERSE_DYNAMICS) \
   X(inverse_dynamics_joint, INVERSE_DYNAMICS_JOINT) \
+  X(mass_matrix, MASS_MATRIX) \
+  X(forward_dynamics, FORWARD_DYNAMICS) \
+  X(forward_dynamics_joint, FORWARD_DYNAMICS_JOINT) \
   X(static_forces, STATIC_FORCES) \
   X(energy, ENERGY) \
   X(power, POWER)

@@ -125,6 +125,33 @@ int mechgen_prismatic_delta_inverse_dynamics_joint_f(const float* param, const f
 int mechgen_prismatic_delta_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
 
+/* mass_matrix: The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major). */
+#define MECHGEN_PRISMATIC_DELTA_MASS_MATRIX_N_IN 6
+#define MECHGEN_PRISMATIC_DELTA_MASS_MATRIX_N_OUT 9
+#define MECHGEN_PRISMATIC_DELTA_MASS_MATRIX_INPUTS "q1 q2 q3 x y z"
+#define MECHGEN_PRISMATIC_DELTA_MASS_MATRIX_OUTPUTS "M_1_1 M_1_2 M_1_3 M_2_1 M_2_2 M_2_3 M_3_1 M_3_2 M_3_3"
+int mechgen_prismatic_delta_mass_matrix_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_mass_matrix_f(const float* param, const float* in, float* out);
+
+/* forward_dynamics: The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state). */
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_N_IN 15
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_N_OUT 6
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_INPUTS "q1 q2 q3 x y z q1_d q2_d q3_d x_d y_d z_d Q1 Q2 Q3"
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_OUTPUTS "q1_dd q2_dd q3_dd lambda1 lambda2 lambda3"
+int mechgen_prismatic_delta_forward_dynamics_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_forward_dynamics_f(const float* param, const float* in, float* out);
+
+/* forward_dynamics_joint: The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (closed form) and velocity map. */
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_JOINT_N_IN 9
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_JOINT_N_OUT 6
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_JOINT_INPUTS "q1 q2 q3 q1_d q2_d q3_d Q1 Q2 Q3"
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_JOINT_OUTPUTS "q1_dd q2_dd q3_dd lambda1 lambda2 lambda3"
+int mechgen_prismatic_delta_forward_dynamics_joint_d(const double* param, const double* in, double* out);
+int mechgen_prismatic_delta_forward_dynamics_joint_f(const float* param, const float* in, float* out);
+/* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_JOINT_N_OUT values. */
+int mechgen_prismatic_delta_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
+int mechgen_prismatic_delta_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+
 /* static_forces: The actuator forces that hold the mechanism at rest at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_STATIC_FORCES_N_IN 3
 #define MECHGEN_PRISMATIC_DELTA_STATIC_FORCES_N_OUT 3
@@ -171,6 +198,9 @@ int mechgen_prismatic_delta_rod_tension_f(const float* param, const float* in, f
   X(inverse_dynamics, INVERSE_DYNAMICS) \
   X(inverse_dynamics_task, INVERSE_DYNAMICS_TASK) \
   X(inverse_dynamics_joint, INVERSE_DYNAMICS_JOINT) \
+  X(mass_matrix, MASS_MATRIX) \
+  X(forward_dynamics, FORWARD_DYNAMICS) \
+  X(forward_dynamics_joint, FORWARD_DYNAMICS_JOINT) \
   X(static_forces, STATIC_FORCES) \
   X(energy, ENERGY) \
   X(power, POWER) \

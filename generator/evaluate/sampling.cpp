@@ -47,6 +47,8 @@ std::vector<double> kernel_inputs(const Derivation& d, const Kernel& kernel, con
       else if (in.name == name + "_d") inputs.push_back(state.q_d[i]), found = true;
       else if (in.name == name + "_dd") inputs.push_back(state.q_dd[i]), found = true;
     }
+    for (size_t i = 0; i < state.forces.size() && !found; ++i)
+      if (in.name == "Q" + std::to_string(i + 1)) inputs.push_back(state.forces[i]), found = true;
     if (!found) throw std::logic_error("kernel input " + in.name + " is not part of a state");
   }
   return inputs;
@@ -81,6 +83,13 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
   state.q_d.insert(state.q_d.end(), dependent_rates.begin(), dependent_rates.end());
   state.q_dd = accelerations;
   state.q_dd.insert(state.q_dd.end(), dependent_accelerations.begin(), dependent_accelerations.end());
+  state.forces.clear();
+  if (const Kernel* dynamics = find_kernel(d, KernelId::inverse_dynamics)) {
+    std::vector<double> forces;
+    if (evaluate_symbolic(model, *dynamics, parameters, kernel_inputs(d, *dynamics, state), forces) != Status::ok)
+      return false;
+    state.forces.assign(forces.begin(), forces.begin() + static_cast<long>(n));
+  }
   return true;
 }
 

@@ -9,16 +9,21 @@
 
 namespace mechgen {
 
-/// A consistent state: coordinates, rates and accelerations in [actuated; dependent] order.
+/// A consistent state: coordinates, rates and accelerations in [actuated; dependent] order, and
+/// (for a model with dynamics) the actuator forces Q that produce these accelerations, which
+/// the forward dynamics kernels take as inputs Q1..Qn.
 struct State {
   std::vector<double> q, q_d, q_dd;
+  std::vector<double> forces;
 };
 
 /// How far from home the actuated coordinates are drawn, as a fraction of max(|home|, 0.1).
 inline constexpr double default_spread = 0.1;
 
 /// Draws a state: actuated coordinates home ± spread·max(|home|, 0.1), rates and
-/// accelerations uniform in ±1 (units/s, units/s²), the dependent ones solved symbolically.
+/// accelerations uniform in ±1 (units/s, units/s²), the dependent ones solved symbolically, and
+/// the forces by the symbolic inverse dynamics (when the derivation has it; no random draw, so
+/// that the states drawn are the same with and without dynamics).
 /// Returns false when the drawn actuated coordinates do not assemble.
 bool sample_state(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
                   State& state, double spread = default_spread);

@@ -29,7 +29,7 @@ namespace {
 /// definition must not take. This list must match generator/emit/ (emit_cpp.cpp and
 /// program_printer.cpp: the locals, members and arrays of the kernels they print) and
 /// generator/derive/kernels.cpp (the names of derived inputs);
-/// the numbered ones (t0, k0, system0, solution0, pivot0_ok, lambda1, Q1, Gamma1, fk_c1, ...)
+/// the numbered ones (t0, k0, system0, solution0, pivot0_ok, lambda1, Q1, Gamma1, fk_c1, fd_g1, ...)
 /// are matched by `generated_numbered_name`.
 const std::set<std::string>& generated_names() {
   static const std::set<std::string> names = {
@@ -40,7 +40,7 @@ const std::set<std::string>& generated_names() {
 }
 
 /// t<N>, k<N>, system<N>, solution<N>, pivot<N>_ok, lambda<N>..., Q<N>..., Gamma<N>, fk_...,
-/// delta_..., det_...: the generator's numbered temporaries and derived names.
+/// fd_..., delta_..., det_...: the generator's numbered temporaries and derived names.
 bool generated_numbered_name(const std::string& name) {
   auto digits_from = [&](size_t from) {
     if (from >= name.size() || !is_digit(name[from])) return std::string::npos;
@@ -59,7 +59,7 @@ bool generated_numbered_name(const std::string& name) {
     const size_t end = digits_from(5);
     if (end != std::string::npos && name.compare(end, std::string::npos, "_ok") == 0) return true;
   }
-  for (const char* prefix : {"fk_", "delta_", "det_"})
+  for (const char* prefix : {"fk_", "fd_", "delta_", "det_"})
     if (name.compare(0, std::char_traits<char>::length(prefix), prefix) == 0) return true;
   return false;
 }

@@ -152,6 +152,7 @@ TEST(Derivation, SliderGetsEveryKernel) {
       KernelId::inverse_kinematics, KernelId::forward_kinematics, KernelId::inverse_velocity,
       KernelId::forward_velocity,  KernelId::inverse_acceleration, KernelId::forward_acceleration,
       KernelId::inverse_dynamics,  KernelId::inverse_dynamics_task, KernelId::inverse_dynamics_joint,
+      KernelId::mass_matrix,       KernelId::forward_dynamics,    KernelId::forward_dynamics_joint,
       KernelId::static_forces,     KernelId::energy,              KernelId::power,
       KernelId::rod_tension};
   const mechgen::Derivation& d = slider().derivation;

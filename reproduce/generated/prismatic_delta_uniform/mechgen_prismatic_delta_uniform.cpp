@@ -211,6 +211,58 @@ extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_warm_f(con
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_mass_matrix_d(const double* param, const double* in, double* out) {
+  std::array<double, 9> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::mass_matrix(params_or_defaults(param), load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_mass_matrix_f(const float* param, const float* in, float* out) {
+  std::array<float, 9> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::mass_matrix(params_or_defaults(param), load<float, 6>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_d(const double* param, const double* in, double* out) {
+  std::array<double, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics(params_or_defaults(param), load<double, 15>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_f(const float* param, const float* in, float* out) {
+  std::array<float, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics(params_or_defaults(param), load<float, 15>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
+  std::array<double, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
+                                   double* out) {
+  std::array<double, 6> result{};
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
+  std::array<float, 6> result{};
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
+                                   float* out) {
+  std::array<float, 6> result{};
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_static_forces_d(const double* param, const double* in, double* out) {
   std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::static_forces(params_or_defaults(param), load<double, 3>(in), result));
@@ -285,6 +337,12 @@ const char* const inverse_dynamics_task_inputs[] = {"x", "y", "z", "x_d", "y_d",
 const char* const inverse_dynamics_task_outputs[] = {"Q1", "Q2", "Q3", "lambda1", "lambda2", "lambda3"};
 const char* const inverse_dynamics_joint_inputs[] = {"q1", "q2", "q3", "q1_d", "q2_d", "q3_d", "q1_dd", "q2_dd", "q3_dd"};
 const char* const inverse_dynamics_joint_outputs[] = {"Q1", "Q2", "Q3", "lambda1", "lambda2", "lambda3"};
+const char* const mass_matrix_inputs[] = {"q1", "q2", "q3", "x", "y", "z"};
+const char* const mass_matrix_outputs[] = {"M_1_1", "M_1_2", "M_1_3", "M_2_1", "M_2_2", "M_2_3", "M_3_1", "M_3_2", "M_3_3"};
+const char* const forward_dynamics_inputs[] = {"q1", "q2", "q3", "x", "y", "z", "q1_d", "q2_d", "q3_d", "x_d", "y_d", "z_d", "Q1", "Q2", "Q3"};
+const char* const forward_dynamics_outputs[] = {"q1_dd", "q2_dd", "q3_dd", "lambda1", "lambda2", "lambda3"};
+const char* const forward_dynamics_joint_inputs[] = {"q1", "q2", "q3", "q1_d", "q2_d", "q3_d", "Q1", "Q2", "Q3"};
+const char* const forward_dynamics_joint_outputs[] = {"q1_dd", "q2_dd", "q3_dd", "lambda1", "lambda2", "lambda3"};
 const char* const static_forces_inputs[] = {"x", "y", "z"};
 const char* const static_forces_outputs[] = {"Q1", "Q2", "Q3"};
 const char* const energy_inputs[] = {"q1", "q2", "q3", "x", "y", "z", "q1_d", "q2_d", "q3_d", "x_d", "y_d", "z_d"};
@@ -308,6 +366,9 @@ const mechgen_kernel_info kernels[] = {
     {"inverse_dynamics", 18, 6, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_prismatic_delta_uniform_inverse_dynamics_d, mechgen_prismatic_delta_uniform_inverse_dynamics_f},
     {"inverse_dynamics_task", 9, 6, inverse_dynamics_task_inputs, inverse_dynamics_task_outputs, mechgen_prismatic_delta_uniform_inverse_dynamics_task_d, mechgen_prismatic_delta_uniform_inverse_dynamics_task_f},
     {"inverse_dynamics_joint", 9, 6, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_d, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_f},
+    {"mass_matrix", 6, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_prismatic_delta_uniform_mass_matrix_d, mechgen_prismatic_delta_uniform_mass_matrix_f},
+    {"forward_dynamics", 15, 6, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_prismatic_delta_uniform_forward_dynamics_d, mechgen_prismatic_delta_uniform_forward_dynamics_f},
+    {"forward_dynamics_joint", 9, 6, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_prismatic_delta_uniform_forward_dynamics_joint_d, mechgen_prismatic_delta_uniform_forward_dynamics_joint_f},
     {"static_forces", 3, 3, static_forces_inputs, static_forces_outputs, mechgen_prismatic_delta_uniform_static_forces_d, mechgen_prismatic_delta_uniform_static_forces_f},
     {"energy", 12, 2, energy_inputs, energy_outputs, mechgen_prismatic_delta_uniform_energy_d, mechgen_prismatic_delta_uniform_energy_f},
     {"power", 18, 1, power_inputs, power_outputs, mechgen_prismatic_delta_uniform_power_d, mechgen_prismatic_delta_uniform_power_f},
@@ -317,4 +378,4 @@ const mechgen_kernel_info kernels[] = {
 }  // namespace
 
 extern "C" const mechgen_model_info mechgen_prismatic_delta_uniform_model = {
-    "prismatic_delta_uniform", "6d72c8db2f943630", 8, parameter_names, mechgen_prismatic_delta_uniform_param_defaults, 16, kernels};
+    "prismatic_delta_uniform", "6d72c8db2f943630", 8, parameter_names, mechgen_prismatic_delta_uniform_param_defaults, 19, kernels};
