@@ -41,6 +41,8 @@ mechgen_test(test_prismatic_delta_kinematics prismatic_delta/test_kinematics.cpp
 target_link_libraries(test_prismatic_delta_kinematics PRIVATE mechgen_generator mechgen_kernels)
 mechgen_test(test_prismatic_delta_dynamics prismatic_delta/test_dynamics.cpp)
 target_link_libraries(test_prismatic_delta_dynamics PRIVATE mechgen_generator mechgen_kernels)
+mechgen_test(test_prismatic_delta_forward_dynamics prismatic_delta/test_forward_dynamics.cpp)
+target_link_libraries(test_prismatic_delta_forward_dynamics PRIVATE mechgen_kernels)
 mechgen_test(test_generated_vs_symbolic generator/test_generated_vs_symbolic.cpp)
 target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechgen_kernels)
 
@@ -113,10 +115,12 @@ add_test(NAME kernel_table_is_current COMMAND python3 ${PROJECT_SOURCE_DIR}/scri
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
   mechgen_test(test_capaman capaman/test_kinematics_and_dynamics.cpp capaman/test_vs_reference.cpp)
   target_link_libraries(test_capaman PRIVATE mechgen_kernels)
+  mechgen_test(test_capaman_forward_dynamics capaman/test_forward_dynamics.cpp)
+  target_link_libraries(test_capaman_forward_dynamics PRIVATE mechgen_kernels)
   # The same comparison with every 9x9 system solved by the planned eliminations' fallback
   # (MECHGEN_GENERAL_SOLVE), which real states hardly ever reach. Its own executable, without
   # mechgen_kernels: the kernels are templates, and one binary must not mix the two builds.
-  add_executable(test_capaman_general_solve capaman/test_vs_reference.cpp)
+  add_executable(test_capaman_general_solve capaman/test_vs_reference.cpp capaman/test_forward_dynamics.cpp)
   target_link_libraries(test_capaman_general_solve PRIVATE GTest::gtest_main Eigen3::Eigen mechgen_runtime)
   target_include_directories(test_capaman_general_solve PRIVATE ${PROJECT_SOURCE_DIR}/tests/reference
                              ${PROJECT_SOURCE_DIR}/generated)
