@@ -4,7 +4,8 @@
 # docs/performance.md.
 #
 # A model takes part when generated/<model>/ exists (MECHGEN_MODELS, from generator/) and
-# bench/<model>/bench_<model>.cpp exists: adding a model is adding that folder.
+# bench/<model>/bench_<model>.cpp exists (with bench/<model>/bench_<model>_*.cpp beside it, if any):
+# adding a model is adding that folder.
 find_package(benchmark REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
@@ -12,7 +13,8 @@ set(MECHGEN_BENCH_SOURCES main.cpp support/harness_baseline.cpp)
 set(MECHGEN_BENCH_MODELS "")
 foreach(model ${MECHGEN_MODELS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${model}/bench_${model}.cpp)
-    list(APPEND MECHGEN_BENCH_SOURCES ${model}/bench_${model}.cpp)
+    file(GLOB more RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${model}/bench_${model}_*.cpp)
+    list(APPEND MECHGEN_BENCH_SOURCES ${model}/bench_${model}.cpp ${more})
     list(APPEND MECHGEN_BENCH_MODELS ${model})
   endif()
 endforeach()

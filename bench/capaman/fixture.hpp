@@ -73,6 +73,11 @@ class Fixture {
     if (name == "pitch") return (*angles[order])[1];
     if (name == "roll") return (*angles[order])[2];
     if (name == "s1" || name == "s2" || name == "s3") return (*slides[order])[name[1] - '1'];
+    if (name == "Q1" || name == "Q2" || name == "Q3") {  // the forward dynamics' inputs: the state's own torques
+      ref::Torques t;
+      if (!ref::inverse_dynamics(instance().reference, s, t)) throw std::runtime_error("fixture: a singular state");
+      return t.Q[name[1] - '1'];
+    }
     throw std::invalid_argument("fixture: no value named " + std::string(name));
   }
 

@@ -9,7 +9,10 @@
 //     and accelerations by LU solves of Γ_u u̇ = −Γ_k k̇ and Γ_u ü = −Γ_k k̈ − γ;
 //   * dynamics by assembling M = Σ m_k J_kᵀ J_k, h = Ṁ q̇ − ∂T/∂q = Σ m_k J_kᵀ J̇_k q̇ (exact for
 //     point masses) and ∂U/∂q = −Σ m_k J_kᵀ g, then the partitioned system of docs/architecture.md:
-//     Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep by LU, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ.
+//     Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep by LU, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ;
+//   * forward dynamics on the same M, h, ∂U/∂q: the rate map Ĝ = [I; −Γ_dep⁻¹ Γ_ind] and
+//     ĝ = [0; −Γ_dep⁻¹ γ] from one LU of Γ_dep, the reduced system (Ĝᵀ M Ĝ) q̈_ind =
+//     Q − Ĝᵀ (M ĝ + h + ∂U/∂q) by Cholesky, then λ by the partition.
 // It shares nothing with the generator (no symbolic step, no generated code). A rigid body enters
 // as a dynamically equivalent cloud of point masses (same mass, centre and inertia tensor).
 //
@@ -213,6 +216,44 @@ class Mechanism {
   bool inverse_dynamics(const Coordinates& q, const Coordinates& qd, const Coordinates& qdd,
                         const ClosureJacobian& Gq, Actuated& Q, Residual& lambda) const {
     return partition(Gq, generalized_force(q, qd, qdd, point_jacobian(q), Weights::Ones()), Q, lambda);
+  }
+
+  /// Ĝ = [I; −Γ_dep⁻¹ Γ_ind], the map from actuated rates to all rates, and ĝ = [0; −Γ_dep⁻¹ γ]
+  /// (γ only when `qd` is given), by one LU of Γ_dep.
+  bool rate_map(const Coordinates& q, const Coordinates* qd, const ClosureJacobian& Gq,
+                Eigen::Matrix<double, n, na>& G, Coordinates& g_hat) const {
+    const Eigen::PartialPivLU<Square> lu(Gq.template rightCols<nd>());
+    G.template topRows<na>().setIdentity();
+    G.template bottomRows<nd>() = -lu.solve(Gq.template leftCols<na>());
+    g_hat.setZero();
+    if (qd) g_hat.template tail<nd>() = -lu.solve(convective(q, *qd));
+    return G.allFinite() && g_hat.allFinite();
+  }
+
+  /// The reduced mass matrix Ĝᵀ M Ĝ of the actuated coordinates at q.
+  bool reduced_mass_matrix(const Coordinates& q, const ClosureJacobian& Gq, Eigen::Matrix<double, na, na>& M_r) const {
+    Eigen::Matrix<double, n, na> G;
+    Coordinates g_hat;
+    if (!rate_map(q, nullptr, Gq, G, g_hat)) return false;
+    M_r = G.transpose() * mass_matrix(point_jacobian(q)) * G;
+    return true;
+  }
+
+  /// q̈_ind and λ that the actuator forces Q produce in a consistent state (q, q̇), Γ_q given at q.
+  bool forward_dynamics(const Coordinates& q, const Coordinates& qd, const ClosureJacobian& Gq, const Actuated& Q,
+                        Actuated& qdd_ind, Residual& lambda) const {
+    Eigen::Matrix<double, n, na> G;
+    Coordinates g_hat;
+    if (!rate_map(q, &qd, Gq, G, g_hat)) return false;
+    const PointJacobian J = point_jacobian(q);
+    const MassMatrix M = mass_matrix(J);
+    const Coordinates forces_without_actuation = bias(q, qd, J) + gravity_gradient(J);
+    const Eigen::LLT<Eigen::Matrix<double, na, na>> cholesky(G.transpose() * M * G);
+    if (cholesky.info() != Eigen::Success) return false;
+    qdd_ind = cholesky.solve(Q - G.transpose() * (M * g_hat + forces_without_actuation));
+    const Coordinates qdd = G * qdd_ind + g_hat;
+    Actuated Q_again;
+    return partition(Gq, M * qdd + forces_without_actuation, Q_again, lambda) && qdd_ind.allFinite();
   }
 
   /// Q and λ at rest at q (q̇ = q̈ = 0): only ∂U/∂q.

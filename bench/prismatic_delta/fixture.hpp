@@ -69,6 +69,8 @@ class Fixture {
     if (name == "x") return (*x[order])[0];
     if (name == "y") return (*x[order])[1];
     if (name == "z") return (*x[order])[2];
+    // the forward dynamics' inputs: the actuator forces of the state's own motion (eq. 14)
+    if (name == "Q1" || name == "Q2" || name == "Q3") return ref::inverse_dynamics_eq14(instance().reference, s).Q[name[1] - '1'];
     throw std::invalid_argument("fixture: no value named " + std::string(name));
   }
 

@@ -33,7 +33,8 @@ KERNEL_ORDER = [
     "closure", "jacobians", "singularity", "inverse_kinematics", "forward_kinematics",
     "forward_kinematics_warm", "inverse_velocity", "forward_velocity", "inverse_acceleration",
     "forward_acceleration", "inverse_dynamics", "inverse_dynamics_task", "inverse_dynamics_joint",
-    "inverse_dynamics_joint_warm", "static_forces", "energy", "power", "rod_tension",
+    "inverse_dynamics_joint_warm", "mass_matrix", "forward_dynamics", "forward_dynamics_joint",
+    "static_forces", "energy", "power", "rod_tension",
 ]
 VARIANT_ORDER = ["emitted_double", "emitted_float", "handwritten_double", "handwritten_float",
                  "reference", "generic_numeric"]
@@ -45,9 +46,11 @@ VARIANT_TITLE = {
 # Issue 6: "every emitted dynamics kernel at least 20× faster than the reference/generic numeric path":
 # the generic numeric path (finite differences, assembled M and h, LU), the numeric reference. The
 # hand-written Eigen references of tests/reference are closed forms of the same equations; the
-# report gives the ratio to them for scale, not as a target.
+# report gives the ratio to them for scale, not as a target. Issue 13 sets the same target for the
+# forward dynamics and the reduced mass matrix.
 DYNAMICS_KERNELS = ["inverse_dynamics", "inverse_dynamics_task", "inverse_dynamics_joint",
-                    "inverse_dynamics_joint_warm", "static_forces", "energy", "power", "rod_tension"]
+                    "inverse_dynamics_joint_warm", "mass_matrix", "forward_dynamics", "forward_dynamics_joint",
+                    "static_forces", "energy", "power", "rod_tension"]
 DYNAMICS_FACTOR = 20.0
 # Issue 6: emitted kernel / hand-written closed form, at most this ratio (double, one run).
 CLOSED_FORM_TARGETS = [

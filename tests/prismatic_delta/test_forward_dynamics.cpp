@@ -160,7 +160,8 @@ TEST(PrismaticDeltaForwardDynamics, AnExactSingularityGivesAStatus) {
   EXPECT_EQ(delta::mass_matrix(p, {z, z, z, 0, 0, z}, M), Status::singular);
   std::array<double, 6> out{7, 7, 7, 7, 7, 7};
   EXPECT_EQ(delta::forward_dynamics(p, {z, z, z, 0, 0, z, 0.1, -0.2, 0.3, 0, 0, 0, 1, 2, 3}, out), Status::singular);
-  EXPECT_NE(delta::forward_dynamics_joint(p, {z, z, z, 0.1, -0.2, 0.3, 1, 2, 3}, out), Status::ok);
+  // the direct kinematics assembles there (the spheres touch), then the rate map is singular
+  EXPECT_EQ(delta::forward_dynamics_joint(p, {z, z, z, 0.1, -0.2, 0.3, 1, 2, 3}, out), Status::singular);
   for (double v : M) EXPECT_EQ(v, 7) << "outputs are written only on ok";
   for (double v : out) EXPECT_EQ(v, 7) << "outputs are written only on ok";
   // Without mass the reduced mass matrix vanishes: no acceleration follows from the forces.
