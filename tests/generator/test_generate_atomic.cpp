@@ -227,7 +227,8 @@ TEST_F(GenerateAtomic, UnchangedFilesKeepTheirTimestamps) {
   ::stat(folder.c_str(), &before);
   const Result same = mechgen(new_run(), scratch);
   ASSERT_EQ(same.exit_code, 0) << same.output;
-  EXPECT_NE(same.output.find("is up to date (14 files)"), std::string::npos) << same.output;
+  const std::string files = std::to_string(new_generation.size());
+  EXPECT_NE(same.output.find("is up to date (" + files + " files)"), std::string::npos) << same.output;
   ::stat(folder.c_str(), &after);
   EXPECT_EQ(before.st_ino, after.st_ino) << "the folder was replaced";
   for (const auto& [name, content] : new_generation) EXPECT_TRUE(kept(name)) << name;
@@ -238,7 +239,8 @@ TEST_F(GenerateAtomic, UnchangedFilesKeepTheirTimestamps) {
   backdate();
   const Result one = mechgen(new_run(), scratch);
   ASSERT_EQ(one.exit_code, 0) << one.output;
-  EXPECT_NE(one.output.find("(13 unchanged, kept)"), std::string::npos) << one.output;
+  EXPECT_NE(one.output.find("(" + std::to_string(new_generation.size() - 1) + " unchanged, kept)"), std::string::npos)
+      << one.output;
   EXPECT_EQ(differences(listing(folder), new_generation), "");
   for (const auto& [name, content] : new_generation) EXPECT_EQ(kept(name), name != "energy.hpp") << name;
 
