@@ -28,7 +28,8 @@ namespace {
 /// The generated code's own names in a kernel's scope, which a parameter, coordinate or
 /// definition must not take. This list must match generator/emit/ (emit_cpp.cpp and
 /// program_printer.cpp: the locals, members and arrays of the kernels they print) and
-/// generator/derive/kernels.cpp (the names of derived inputs);
+/// generator/derive/kernels.cpp and dynamics_kernels.cpp (the names of derived inputs and
+/// intermediates: Q1.. of the forward dynamics, fd_...);
 /// the numbered ones (t0, k0, system0, solution0, pivot0_ok, lambda1, Q1, Gamma1, fk_c1, fd_g1, ...)
 /// are matched by `generated_numbered_name`.
 const std::set<std::string>& generated_names() {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -231,6 +233,34 @@ TEST(Cli, EvalCapamanJointInverseDynamicsMatchesNewtonEuler) {
       EXPECT_NEAR(std::stod(rows[k + 1][3 + i]), want.Q_platform[i], 1e-9 * scale);
       EXPECT_NEAR(std::stod(rows[k + 1][6 + i]), want.Q_legs[i], 1e-9 * scale);
     }
+  }
+}
+
+TEST(Cli, SampledForcesDriveTheForwardDynamicsToTheSampledAccelerations) {
+  // `sample --kernel forward_dynamics_joint` gives each state's actuator forces (the inverse
+  // dynamics' Q): `eval` of the compiled kernel must return that state's own accelerations, which
+  // `sample` without a kernel lists for the same seed.
+  for (const std::string model_file : {"models/prismatic_delta.yaml", "models/capaman.yaml"}) {
+    const Result inputs = mechgen("sample " + model_file + " --kernel forward_dynamics_joint --count 5 --seed 3");
+    const Result states = mechgen("sample " + model_file + " --count 5 --seed 3");
+    ASSERT_EQ(inputs.exit_code, 0) << inputs.err;
+    ASSERT_EQ(states.exit_code, 0) << states.err;
+    const Result r = mechgen("eval " + model_file + " forward_dynamics_joint", inputs.out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto got = csv(r.out), want = csv(states.out);
+    ASSERT_EQ(got.size(), 6u);
+    ASSERT_EQ(want.size(), 6u);
+    const auto& header = want[0];
+    for (size_t column = 0; column < got[0].size() && got[0][column].size() > 3 &&
+                            got[0][column].compare(got[0][column].size() - 3, 3, "_dd") == 0;
+         ++column) {
+      const size_t at = static_cast<size_t>(std::find(header.begin(), header.end(), got[0][column]) - header.begin());
+      ASSERT_LT(at, header.size()) << got[0][column];
+      for (size_t k = 1; k < got.size(); ++k)
+        EXPECT_NEAR(std::stod(got[k][column]), std::stod(want[k][at]), 1e-9 * (1 + std::fabs(std::stod(want[k][at]))))
+            << model_file << " " << got[0][column] << " row " << k;
+    }
+    EXPECT_EQ(got[0][0].substr(got[0][0].size() - 3), "_dd") << "the accelerations come first";
   }
 }
 
