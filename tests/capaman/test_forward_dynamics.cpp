@@ -132,7 +132,15 @@ TEST(CapamanForwardDynamics, AgreesWithTheReferenceSolvedForAccelerations) {
                                          joint),
               Status::ok);
     ASSERT_EQ(cm::forward_dynamics(Capaman::p(), in, full_state), Status::ok);
-    for (const auto* out : {&joint, &full_state})
+    // the warm-start overload, started from the state's pose moved by 1e-3 (a 1 kHz loop's last pose)
+    std::array<double, 9> warm{};
+    for (int k = 0; k < 9; ++k) warm[k] = f.q[3 + k] - 1e-3 * f.q_d[3 + k];
+    std::array<double, 12> warm_started{};
+    ASSERT_EQ(cm::forward_dynamics_joint(Capaman::p(), {s.alpha[0], s.alpha[1], s.alpha[2], s.alpha_d[0], s.alpha_d[1],
+                                                        s.alpha_d[2], Q[0], Q[1], Q[2]},
+                                         warm, warm_started),
+              Status::ok);
+    for (const auto* out : {&joint, &full_state, &warm_started})
       worst = std::max(worst, (Vec3((*out)[0], (*out)[1], (*out)[2]) - alpha_dd).cwiseAbs().maxCoeff() /
                                   alpha_dd.cwiseAbs().maxCoeff());
   }
