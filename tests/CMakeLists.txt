@@ -18,6 +18,7 @@ endfunction()
 # Independent references checked against the papers' identities (no generator involved).
 mechgen_test(test_prismatic_delta_reference reference/test_prismatic_delta_reference.cpp)
 mechgen_test(test_trajectory reference/test_trajectory.cpp)
+mechgen_test(test_simulate reference/test_simulate.cpp)
 mechgen_test(test_capaman_reference reference/test_capaman_reference.cpp)
 
 # The generator's units.
