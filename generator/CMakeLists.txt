@@ -84,6 +84,6 @@ endforeach()
 
 # The command: the generator and a loader of those libraries, no generated code.
 add_executable(mechgen cli/main.cpp cli/arguments.cpp cli/generate.cpp cli/output_directory.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp
-                       cli/kernel_library.cpp)
+                       cli/kernel_library.cpp cli/simulate.cpp cli/simulate_setup.cpp)
 target_link_libraries(mechgen PRIVATE mechgen_generator ${CMAKE_DL_LIBS})
 target_compile_definitions(mechgen PRIVATE MECHGEN_DEFAULT_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")

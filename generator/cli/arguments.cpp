@@ -1,7 +1,9 @@
 #include "cli.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 namespace mechgen::cli {
 
@@ -19,6 +21,27 @@ long long integer_value(const std::string& option, const std::string& text, long
   if (value < min || value > max)
     throw UsageError(option + " must be from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + text);
   return value;
+}
+
+double real_value(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value))
+    throw UsageError(option + ": not a finite number: '" + text + "'");
+  return value;
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) {
+    const auto first = field.find_first_not_of(" \t\r");
+    const auto last = field.find_last_not_of(" \t\r");
+    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
+  }
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
 }
 
 }  // namespace mechgen::cli

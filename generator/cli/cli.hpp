@@ -33,10 +33,17 @@ std::string option_value(const std::vector<std::string>& args, std::size_t& i);
 /// A whole-number option value in [min, max], or a UsageError ("not a whole number", or the range).
 long long integer_value(const std::string& option, const std::string& text, long long min, long long max);
 
+/// A finite real option value, or a UsageError ("not a finite number").
+double real_value(const std::string& option, const std::string& text);
+
+/// The fields of one CSV line, each trimmed of blanks (a trailing comma gives an empty field).
+std::vector<std::string> split_csv(const std::string& line);
+
 int generate(const std::vector<std::string>& args);
 int check(const std::vector<std::string>& args);
 int eval(const std::vector<std::string>& args);
 int sample(const std::vector<std::string>& args);
+int simulate(const std::vector<std::string>& args);
 
 /// The models compiled into this executable (from generated/), by name.
 const mechgen_model_info* builtin_model(const std::string& name);
@@ -49,7 +56,12 @@ struct CompiledModel {
   const mechgen_model_info* info = nullptr;  ///< the table, when built from this very model file
   std::string library;                       ///< the library found; empty when there is none
   std::string why_not;                       ///< when info is null: why, in a sentence
+  std::string symbol_prefix;                 ///< <prefix>_<model>, the C ABI's prefix of entry points
 };
+
+/// The C ABI entry point of a kernel from a warm start (<prefix>_<model>_<kernel>_warm_d):
+/// parameters, inputs, the start (the dependent coordinates), outputs; returns a mechgen_status.
+using WarmKernel = int (*)(const double* param, const double* in, const double* warm_start, double* out);
 
 /// The directories searched, in order: `--kernels DIR` (when given), the entries of
 /// $MECHGEN_KERNEL_PATH (colon-separated), then the build's kernel directory and
@@ -66,6 +78,9 @@ CompiledModel find_compiled_model(const Model& model, const std::string& kernels
 /// The compiled kernel named like `kernel`, or null when the library has none; throws
 /// std::runtime_error when its inputs or outputs are not the derived kernel's (names, order).
 const mechgen_kernel_info* compiled_kernel(const CompiledModel& compiled, const Kernel& kernel);
+
+/// The warm-start entry point of the compiled kernel `kernel`, or null when it has none.
+WarmKernel compiled_warm_kernel(const CompiledModel& compiled, const std::string& kernel);
 
 /// `--set NAME=VALUE` pairs applied to the model's defaults (declaration order).
 std::vector<double> parameters_with(const Model& model, const std::vector<std::string>& assignments);

@@ -146,6 +146,7 @@ CompiledModel find_compiled_model(const Model& model, const std::string& kernels
       malformed(found.library, symbol, "parameter " + std::to_string(i) + " is '" + info->param_names[i] +
                                            "', the model file's is '" + model.parameters[i].name + "'");
   found.info = info;
+  found.symbol_prefix = c_prefix + "_" + model.name;
   return found;
 }
 
@@ -169,6 +170,16 @@ const mechgen_kernel_info* compiled_kernel(const CompiledModel& compiled, const 
     return &c;
   }
   return nullptr;
+}
+
+WarmKernel compiled_warm_kernel(const CompiledModel& compiled, const std::string& kernel) {
+  if (!compiled.info) return nullptr;
+  void* handle = handles()[compiled.library];
+  if (!handle) return nullptr;
+  dlerror();
+  void* entry = dlsym(handle, (compiled.symbol_prefix + "_" + kernel + "_warm_d").c_str());
+  if (dlerror()) return nullptr;
+  return reinterpret_cast<WarmKernel>(entry);
 }
 
 }  // namespace mechgen::cli

@@ -32,6 +32,19 @@ commands:
   sample MODEL [--kernel KERNEL] [--count N] [--seed S] [--set NAME=VALUE]...
       seeded random consistent states as CSV: the kernel's inputs, or every coordinate,
       rate and acceleration (test vectors for firmware and for eval)
+  simulate MODEL [--duration T] [--dt H] [--integrator rk4|semi_implicit_euler]
+           [--free | --forces F.csv | --hold [--kp K] [--kd D]] [--set-initial NAME=VALUE]...
+           [--set NAME=VALUE]... [--every N] [-o FILE] [--kernels DIR]
+      integrate the motion with a fixed step H (default 1e-3 s) for T seconds (default 1) over
+      the actuated coordinates, through the model's compiled kernels (forward_dynamics_joint,
+      then forward_kinematics and forward_velocity after each step, both warm-started, so that
+      the closure holds); forces: zero (--free, the default), a CSV table with columns time and
+      the forces (linear interpolation, the end rows held beyond them) or a PD law holding the
+      initial pose (gains K, D, default 1000 and 50, plus the static forces there). The start
+      is the home pose at rest unless --set-initial sets an actuated coordinate or its rate
+      (NAME_d). Writes CSV (to FILE, default stdout): time, coordinates, rates, forces, T, U,
+      E = T + U, closure (max |Gamma|) and status, every N-th step; a kernel that fails ends
+      the run with a last row naming its status, a message and exit status 1
   help                  this text
   version               the generator's and GiNaC's versions
 
@@ -82,6 +95,7 @@ int main(int argc, char** argv) {
     if (command == "check") return mechgen::cli::check(args);
     if (command == "eval") return mechgen::cli::eval(args);
     if (command == "sample") return mechgen::cli::sample(args);
+    if (command == "simulate") return mechgen::cli::simulate(args);
     throw mechgen::cli::UsageError("unknown command '" + command + "'");
   } catch (const mechgen::cli::UsageError& error) {
     std::cerr << "mechgen: " << error.what() << " (see mechgen --help)\n";

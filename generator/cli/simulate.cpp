@@ -1,0 +1,223 @@
+// mechgen simulate: the motion of a model under given actuator forces, integrated with a fixed
+// step over the actuated coordinates (runtime/mechgen/simulate.hpp) through the model's compiled
+// kernels (its shared library, as eval finds it). Each evaluation of the accelerations is
+// forward_dynamics_joint from a warm start (the last dependent coordinates); after each step the
+// dependent coordinates come from warm-started forward_kinematics and their rates from
+// forward_velocity, so that the state stays on the closure. CSV out, one row per output step.
+#include "load/loader.hpp"
+#include "simulate_setup.hpp"
+
+#include <mechgen/simulate.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+
+namespace mechgen::cli {
+
+namespace {
+
+/// Progress on stderr, "\r"-updated, when stderr is a terminal and the run lasts over a second.
+class Progress {
+ public:
+  explicit Progress(double duration) : duration_(duration), enabled_(isatty(STDERR_FILENO) == 1) {}
+  void update(double t) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    std::fprintf(stderr, "\rmechgen: simulate: t = %.4f of %.4f s", t, duration_);
+    shown_ = true;
+  }
+  ~Progress() {
+    if (shown_) std::fputc('\n', stderr);
+  }
+
+ private:
+  double duration_;
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+};
+
+void write_number(std::ostream& out, double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  out << buffer << ',';
+}
+
+/// One simulation with N actuated coordinates.
+template <std::size_t N>
+class Simulation {
+ public:
+  using State = MotionState<double, N>;
+  using Vector = std::array<double, N>;
+
+  Simulation(const Setup& setup, std::ostream& out) : s_(setup), out_(out) {}
+
+  int run() {
+    State state;
+    std::copy(s_.initial_q.begin(), s_.initial_q.end(), state.q.begin());
+    std::copy(s_.initial_q_d.begin(), s_.initial_q_d.end(), state.q_d.begin());
+    dependent_ = s_.home_dependent;
+    write_header();
+    Status status = settle(state);
+    if (status == Status::ok) status = write_row(state);
+    written_initial_ = status == Status::ok;
+    Progress progress(s_.options.duration);
+    auto acceleration = [this](double t, const Vector& q, const Vector& q_d, Vector& q_dd) {
+      return accelerations(t, q, q_d, q_dd);
+    };
+    long step = 0;
+    auto after_step = [&](const State& now) {
+      ++step;
+      Status ok = settle(now);
+      if (ok == Status::ok && (step % s_.options.every == 0 || step == s_.steps)) ok = write_row(now);
+      if (step % 256 == 0) progress.update(now.t);
+      return ok;
+    };
+    if (status == Status::ok)
+      status = integrate(s_.options.integrator, state, s_.options.dt, s_.steps, acceleration, after_step);
+    if (status != Status::ok) return report_failure(state, status);
+    if (!out_.flush()) throw IoError("cannot write " + s_.options.output + ": the stream failed");
+    return success;
+  }
+
+ private:
+  /// Calls a kernel by its table entry (or its warm-start entry point, when it has one),
+  /// remembering which one failed.
+  Status call(const mechgen_kernel_info* kernel, WarmKernel warm, const double* in, double* out) {
+    const int code = warm ? warm(s_.parameters.data(), in, dependent_.data(), out)
+                          : kernel->run_d(s_.parameters.data(), in, out);
+    if (code != MECHGEN_OK) failed_ = kernel->name;
+    return static_cast<Status>(code);
+  }
+
+  Status forces(double t, const Vector& q, const Vector& q_d, Vector& force) {
+    switch (s_.options.forces) {
+      case ForceMode::free:
+        force.fill(0.0);
+        return Status::ok;
+      case ForceMode::table:
+        if (interpolate_table(s_.force_table.data(), s_.force_table.size() / (N + 1), t, force) == Status::ok)
+          return Status::ok;
+        failed_ = "the forces table";
+        return Status::non_finite;
+      case ForceMode::hold: {
+        PdGains<double, N> gains;
+        gains.kp.fill(s_.options.kp);
+        gains.kd.fill(s_.options.kd);
+        Vector q_ref{}, feed_forward{};
+        std::copy(s_.initial_q.begin(), s_.initial_q.end(), q_ref.begin());
+        std::copy(s_.hold_forces.begin(), s_.hold_forces.end(), feed_forward.begin());
+        pd_control(gains, q_ref, Vector{}, feed_forward, q, q_d, force);
+        return Status::ok;
+      }
+    }
+    return Status::non_finite;
+  }
+
+  Status accelerations(double t, const Vector& q, const Vector& q_d, Vector& q_dd) {
+    std::array<double, 3 * N> in{};
+    Vector force{};
+    const Status status = forces(t, q, q_d, force);
+    if (status != Status::ok) return status;
+    std::copy(q.begin(), q.end(), in.begin());
+    std::copy(q_d.begin(), q_d.end(), in.begin() + N);
+    std::copy(force.begin(), force.end(), in.begin() + 2 * N);
+    dynamics_out_.resize(static_cast<std::size_t>(s_.kernels.dynamics->n_out));
+    const Status solved = call(s_.kernels.dynamics, s_.kernels.dynamics_warm, in.data(), dynamics_out_.data());
+    if (solved == Status::ok) std::copy(dynamics_out_.begin(), dynamics_out_.begin() + N, q_dd.begin());
+    return solved;
+  }
+
+  /// The dependent coordinates and rates of `state`, from the previous ones as the warm start.
+  Status settle(const State& state) {
+    std::vector<double> solved(dependent_.size()), in(state.q.begin(), state.q.end());
+    Status status = call(s_.kernels.kinematics, s_.kernels.kinematics_warm, in.data(), solved.data());
+    if (status != Status::ok) return status;
+    dependent_ = solved;
+    in.insert(in.end(), dependent_.begin(), dependent_.end());
+    in.insert(in.end(), state.q_d.begin(), state.q_d.end());
+    dependent_d_.resize(dependent_.size());
+    return call(s_.kernels.velocity, nullptr, in.data(), dependent_d_.data());
+  }
+
+  void write_header() {
+    for (const std::string& name : s_.column_names) out_ << name << ',';
+    out_ << "status\n";
+  }
+
+  Status write_row(const State& state) {
+    Vector force{};
+    Status status = forces(state.t, state.q, state.q_d, force);
+    std::vector<double> in(state.q.begin(), state.q.end()), energy(2), closure(s_.closure_count);
+    in.insert(in.end(), dependent_.begin(), dependent_.end());
+    if (status == Status::ok) status = call(s_.kernels.closure, nullptr, in.data(), closure.data());
+    in.insert(in.end(), state.q_d.begin(), state.q_d.end());
+    in.insert(in.end(), dependent_d_.begin(), dependent_d_.end());
+    if (status == Status::ok) status = call(s_.kernels.energy, nullptr, in.data(), energy.data());
+    if (status != Status::ok) return status;
+    double residual = 0;
+    for (double gamma : closure) residual = std::max(residual, std::fabs(gamma));
+    write_number(out_, state.t);
+    for (double v : state.q) write_number(out_, v);
+    for (double v : dependent_) write_number(out_, v);
+    for (double v : state.q_d) write_number(out_, v);
+    for (double v : dependent_d_) write_number(out_, v);
+    for (double v : force) write_number(out_, v);
+    for (double v : {energy[0], energy[1], energy[0] + energy[1], residual}) write_number(out_, v);
+    out_ << "ok\n";
+    return Status::ok;
+  }
+
+  /// A last row with the time of the step that failed and the status; the message on stderr.
+  int report_failure(const State& last_ok, Status status) {
+    const double t = last_ok.t + (written_initial_ ? s_.options.dt : 0.0);
+    char when[40];
+    std::snprintf(when, sizeof when, "%.17g", t);
+    out_ << when;
+    for (std::size_t i = 1; i < s_.column_names.size(); ++i) out_ << ',';
+    out_ << ',' << to_string(status) << '\n';
+    out_.flush();
+    std::cerr << "mechgen: error: at t = " << when << " s: " << failed_ << " returned " << to_string(status) << '\n';
+    return failure;
+  }
+
+  const Setup& s_;
+  std::ostream& out_;
+  std::vector<double> dependent_, dependent_d_, dynamics_out_;
+  std::string failed_ = "the integrator (the new state is not finite)";
+  bool written_initial_ = false;
+};
+
+template <std::size_t N>
+int dispatch(const Setup& setup, std::ostream& out) {
+  if constexpr (N == 0) {
+    throw UsageError("simulate handles 1 to " + std::to_string(max_simulated_coordinates) + " actuated coordinates");
+  } else {
+    if (setup.initial_q.size() == N) return Simulation<N>(setup, out).run();
+    return dispatch<N - 1>(setup, out);
+  }
+}
+
+}  // namespace
+
+int simulate(const std::vector<std::string>& args) {
+  const SimulateOptions options = parse_simulate_options(args);
+  const Model model = load_model(options.model);
+  const Setup setup = prepare_simulation(model, options);
+  if (options.output == "-") return dispatch<max_simulated_coordinates>(setup, std::cout);
+  std::ofstream file(options.output);
+  if (!file) throw IoError("cannot write " + options.output + ": " + std::strerror(errno));
+  return dispatch<max_simulated_coordinates>(setup, file);
+}
+
+}  // namespace mechgen::cli
