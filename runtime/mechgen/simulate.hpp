@@ -129,14 +129,17 @@ inline Status integrate_step(Integrator integrator, MotionState<T, N>& state, T 
 }
 
 /// `steps` steps of length h; after each, `after_step(state)` returns a Status (a mechanism
-/// solves its dependent coordinates there, and may log). Stops at the first non-ok status and
-/// returns it; `state` then holds the last state that was ok.
+/// solves its dependent coordinates there, and may log). The time after step k is t₀ + k·h,
+/// not a running sum of h (which would be off by k rounding errors). Stops at the first non-ok
+/// status and returns it; `state` then holds the last state that was ok.
 template <typename T, std::size_t N, typename Acceleration, typename AfterStep>
 inline Status integrate(Integrator integrator, MotionState<T, N>& state, T h, long steps, Acceleration&& acceleration,
                         AfterStep&& after_step) noexcept {
+  const T t_start = state.t;
   for (long k = 0; k < steps; ++k) {
     const MotionState<T, N> before = state;
     Status status = integrate_step(integrator, state, h, acceleration);
+    state.t = t_start + static_cast<T>(k + 1) * h;
     if (status == Status::ok) status = after_step(static_cast<const MotionState<T, N>&>(state));
     if (status != Status::ok) {
       state = before;

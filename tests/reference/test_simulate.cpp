@@ -76,7 +76,7 @@ TEST(Rk4, GlobalErrorIsFourthOrder) {
 
 TEST(Rk4, MatchesTheExactOscillatorClosely) {
   const State1 end = run(Integrator::rk4, kOscillatorStart, 10.0, 1e-3, oscillator);
-  EXPECT_NEAR(end.t, 10.0, 1e-12);
+  EXPECT_EQ(end.t, 10000 * 1e-3);  // t0 + k·h, not a sum of 10 000 rounded steps
   EXPECT_NEAR(end.q[0], std::cos(kOmega * 10.0), 1e-11);
   EXPECT_NEAR(end.q_d[0], -kOmega * std::sin(kOmega * 10.0), 1e-11);
 }
