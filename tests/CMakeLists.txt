@@ -49,6 +49,11 @@ target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechg
 mechgen_test(test_cli generator/test_cli.cpp)
 target_link_libraries(test_cli PRIVATE mechgen_generator)
 target_compile_definitions(test_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
+# mechgen simulate through the compiled kernels: free motion, forces, hold, failures.
+mechgen_test(test_simulate_cli generator/test_simulate_cli.cpp)
+target_compile_definitions(test_simulate_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>"
+                           MECHGEN_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")
+add_dependencies(test_simulate_cli mechgen mechgen_shared_kernels)
 # generate replaces a model's folder as a whole: kill -9 at any moment, I/O errors, timestamps.
 mechgen_test(test_generate_atomic generator/test_generate_atomic.cpp)
 target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")

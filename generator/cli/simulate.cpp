@@ -67,6 +67,7 @@ class Simulation {
     std::copy(s_.initial_q.begin(), s_.initial_q.end(), state.q.begin());
     std::copy(s_.initial_q_d.begin(), s_.initial_q_d.end(), state.q_d.begin());
     dependent_ = s_.home_dependent;
+    dependent_d_.assign(dependent_.size(), 0.0);
     write_header();
     Status status = settle(state);
     if (status == Status::ok) status = write_row(state);
@@ -91,13 +92,26 @@ class Simulation {
   }
 
  private:
-  /// Calls a kernel by its table entry (or its warm-start entry point, when it has one),
-  /// remembering which one failed.
-  Status call(const mechgen_kernel_info* kernel, WarmKernel warm, const double* in, double* out) {
-    const int code = warm ? warm(s_.parameters.data(), in, dependent_.data(), out)
-                          : kernel->run_d(s_.parameters.data(), in, out);
-    if (code != MECHGEN_OK) failed_ = kernel->name;
+  /// Calls a kernel on the current slots, by its table entry or its warm-start entry point
+  /// (from the last dependent coordinates), remembering which one failed.
+  Status call(const GatheredKernel& kernel, WarmKernel warm, double* out) {
+    in_.resize(kernel.from.size());
+    for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = slots_[kernel.from[i]];
+    const int code = warm ? warm(s_.parameters.data(), in_.data(), dependent_.data(), out)
+                          : kernel.info->run_d(s_.parameters.data(), in_.data(), out);
+    if (code != MECHGEN_OK) failed_ = kernel.info->name;
     return static_cast<Status>(code);
+  }
+
+  /// Puts q (and q̇, Q when given) into their slots: q, x, q̇, ẋ, Q.
+  void fill_slots(const Vector& q, const Vector* q_d, const Vector* force) {
+    const std::size_t m = s_.dependent_count;
+    slots_.resize(3 * N + 2 * m);
+    std::copy(q.begin(), q.end(), slots_.begin());
+    std::copy(dependent_.begin(), dependent_.end(), slots_.begin() + N);
+    if (q_d) std::copy(q_d->begin(), q_d->end(), slots_.begin() + N + m);
+    std::copy(dependent_d_.begin(), dependent_d_.end(), slots_.begin() + 2 * N + m);
+    if (force) std::copy(force->begin(), force->end(), slots_.begin() + 2 * N + 2 * m);
   }
 
   Status forces(double t, const Vector& q, const Vector& q_d, Vector& force) {
@@ -125,29 +139,27 @@ class Simulation {
   }
 
   Status accelerations(double t, const Vector& q, const Vector& q_d, Vector& q_dd) {
-    std::array<double, 3 * N> in{};
     Vector force{};
     const Status status = forces(t, q, q_d, force);
     if (status != Status::ok) return status;
-    std::copy(q.begin(), q.end(), in.begin());
-    std::copy(q_d.begin(), q_d.end(), in.begin() + N);
-    std::copy(force.begin(), force.end(), in.begin() + 2 * N);
-    dynamics_out_.resize(static_cast<std::size_t>(s_.kernels.dynamics->n_out));
-    const Status solved = call(s_.kernels.dynamics, s_.kernels.dynamics_warm, in.data(), dynamics_out_.data());
+    fill_slots(q, &q_d, &force);
+    dynamics_out_.resize(static_cast<std::size_t>(s_.kernels.dynamics.info->n_out));
+    const Status solved = call(s_.kernels.dynamics, s_.kernels.dynamics_warm, dynamics_out_.data());
     if (solved == Status::ok) std::copy(dynamics_out_.begin(), dynamics_out_.begin() + N, q_dd.begin());
     return solved;
   }
 
   /// The dependent coordinates and rates of `state`, from the previous ones as the warm start.
   Status settle(const State& state) {
-    std::vector<double> solved(dependent_.size()), in(state.q.begin(), state.q.end());
-    Status status = call(s_.kernels.kinematics, s_.kernels.kinematics_warm, in.data(), solved.data());
+    std::vector<double> solved(s_.dependent_count), rates(s_.dependent_count);
+    fill_slots(state.q, &state.q_d, nullptr);
+    Status status = call(s_.kernels.kinematics, s_.kernels.kinematics_warm, solved.data());
     if (status != Status::ok) return status;
     dependent_ = solved;
-    in.insert(in.end(), dependent_.begin(), dependent_.end());
-    in.insert(in.end(), state.q_d.begin(), state.q_d.end());
-    dependent_d_.resize(dependent_.size());
-    return call(s_.kernels.velocity, nullptr, in.data(), dependent_d_.data());
+    fill_slots(state.q, &state.q_d, nullptr);
+    status = call(s_.kernels.velocity, nullptr, rates.data());
+    if (status == Status::ok) dependent_d_ = rates;
+    return status;
   }
 
   void write_header() {
@@ -158,12 +170,10 @@ class Simulation {
   Status write_row(const State& state) {
     Vector force{};
     Status status = forces(state.t, state.q, state.q_d, force);
-    std::vector<double> in(state.q.begin(), state.q.end()), energy(2), closure(s_.closure_count);
-    in.insert(in.end(), dependent_.begin(), dependent_.end());
-    if (status == Status::ok) status = call(s_.kernels.closure, nullptr, in.data(), closure.data());
-    in.insert(in.end(), state.q_d.begin(), state.q_d.end());
-    in.insert(in.end(), dependent_d_.begin(), dependent_d_.end());
-    if (status == Status::ok) status = call(s_.kernels.energy, nullptr, in.data(), energy.data());
+    std::vector<double> energy(2), closure(s_.closure_count);
+    fill_slots(state.q, &state.q_d, &force);
+    if (status == Status::ok) status = call(s_.kernels.closure, nullptr, closure.data());
+    if (status == Status::ok) status = call(s_.kernels.energy, nullptr, energy.data());
     if (status != Status::ok) return status;
     double residual = 0;
     for (double gamma : closure) residual = std::max(residual, std::fabs(gamma));
@@ -193,7 +203,8 @@ class Simulation {
 
   const Setup& s_;
   std::ostream& out_;
-  std::vector<double> dependent_, dependent_d_, dynamics_out_;
+  std::vector<double> dependent_, dependent_d_;  ///< x and ẋ of the last settled state
+  std::vector<double> slots_, in_, dynamics_out_;
   std::string failed_ = "the integrator (the new state is not finite)";
   bool written_initial_ = false;
 };

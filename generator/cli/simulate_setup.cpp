@@ -1,5 +1,6 @@
 #include "simulate_setup.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -29,39 +30,65 @@ std::string joined(const char* const* names, int n) {
   return text;
 }
 
-/// The compiled kernel `name`, whose first inputs and outputs are the given names (its inputs all
-/// of them unless `more_inputs` extra ones follow; its outputs at least these, and at least
-/// `min_outputs`); throws naming the library otherwise.
-const mechgen_kernel_info* simulation_kernel(const CompiledModel& compiled, const std::string& name,
-                                             const std::vector<std::string>& inputs, std::size_t more_inputs,
-                                             const std::vector<std::string>& outputs, int min_outputs = 1) {
+/// The slots' names: q, x, q_d, x_d, then the forces (forward_dynamics_joint's other inputs).
+std::vector<std::string> slot_names(const Model& model, const std::vector<std::string>& forces) {
+  return concatenated({names_of(model.actuated, ""), names_of(model.dependent, ""), names_of(model.actuated, "_d"),
+                       names_of(model.dependent, "_d"), forces});
+}
+
+/// The compiled kernel `name`, each of whose inputs is one of `slots`, and whose outputs start
+/// with `outputs` and number at least `min_outputs`; throws naming the library otherwise.
+GatheredKernel simulation_kernel(const CompiledModel& compiled, const std::string& name,
+                                 const std::vector<std::string>& slots, const std::vector<std::string>& outputs,
+                                 int min_outputs = 1) {
   for (int k = 0; k < compiled.info->n_kernels; ++k) {
     const mechgen_kernel_info& kernel = compiled.info->kernels[k];
     if (name != kernel.name) continue;
-    bool fits = kernel.n_in == static_cast<int>(inputs.size() + more_inputs) &&
-                kernel.n_out >= static_cast<int>(outputs.size()) && kernel.n_out >= min_outputs;
-    for (std::size_t i = 0; fits && i < inputs.size(); ++i) fits = inputs[i] == kernel.input_names[i];
+    GatheredKernel gathered{&kernel, {}};
+    bool fits = kernel.n_out >= static_cast<int>(outputs.size()) && kernel.n_out >= min_outputs;
     for (std::size_t i = 0; fits && i < outputs.size(); ++i) fits = outputs[i] == kernel.output_names[i];
+    for (int i = 0; fits && i < kernel.n_in; ++i) {
+      const auto slot = std::find(slots.begin(), slots.end(), kernel.input_names[i]);
+      fits = slot != slots.end();
+      gathered.from.push_back(static_cast<std::size_t>(slot - slots.begin()));
+    }
     if (!fits)
       throw std::runtime_error(compiled.library + ": kernel " + name + " (inputs " +
                                joined(kernel.input_names, kernel.n_in) + "; outputs " +
                                joined(kernel.output_names, kernel.n_out) + ") is not the one simulate calls");
-    return &kernel;
+    return gathered;
   }
   throw std::runtime_error(compiled.library + " has no kernel " + name + ", which simulate needs");
 }
 
-SimulationKernels find_simulation_kernels(const CompiledModel& compiled, const Model& model) {
-  const auto q = names_of(model.actuated, ""), x = names_of(model.dependent, "");
-  const auto q_d = names_of(model.actuated, "_d"), x_d = names_of(model.dependent, "_d");
+/// forward_dynamics_joint's inputs besides the coordinates and rates: the n actuator forces.
+std::vector<std::string> force_names(const CompiledModel& compiled, const Model& model) {
+  const std::vector<std::string> state = slot_names(model, {});
+  std::vector<std::string> forces;
+  bool found = false;
+  for (int k = 0; k < compiled.info->n_kernels; ++k) {
+    const mechgen_kernel_info& kernel = compiled.info->kernels[k];
+    if (std::string("forward_dynamics_joint") != kernel.name) continue;
+    found = true;
+    for (int i = 0; i < kernel.n_in; ++i)
+      if (std::find(state.begin(), state.end(), kernel.input_names[i]) == state.end())
+        forces.push_back(kernel.input_names[i]);
+  }
+  if (!found) throw std::runtime_error(compiled.library + " has no kernel forward_dynamics_joint, which simulate needs");
+  if (forces.size() != model.actuated.size())
+    throw std::runtime_error(compiled.library + ": forward_dynamics_joint takes " + std::to_string(forces.size()) +
+                             " forces besides the coordinates and rates, not one per actuated coordinate");
+  return forces;
+}
+
+SimulationKernels find_simulation_kernels(const CompiledModel& compiled, const Model& model,
+                                          const std::vector<std::string>& slots) {
   SimulationKernels k;
-  // inputs q, q̇, then one force per actuated coordinate; outputs q̈ first (then the multipliers)
-  k.dynamics = simulation_kernel(compiled, "forward_dynamics_joint", concatenated({q, q_d}), q.size(),
-                                 names_of(model.actuated, "_dd"));
-  k.kinematics = simulation_kernel(compiled, "forward_kinematics", q, 0, x);
-  k.velocity = simulation_kernel(compiled, "forward_velocity", concatenated({q, x, q_d}), 0, x_d);
-  k.energy = simulation_kernel(compiled, "energy", concatenated({q, x, q_d, x_d}), 0, {"T", "U"});
-  k.closure = simulation_kernel(compiled, "closure", concatenated({q, x}), 0, {});
+  k.dynamics = simulation_kernel(compiled, "forward_dynamics_joint", slots, names_of(model.actuated, "_dd"));
+  k.kinematics = simulation_kernel(compiled, "forward_kinematics", slots, names_of(model.dependent, ""));
+  k.velocity = simulation_kernel(compiled, "forward_velocity", slots, names_of(model.dependent, "_d"));
+  k.energy = simulation_kernel(compiled, "energy", slots, {"T", "U"});
+  k.closure = simulation_kernel(compiled, "closure", slots, {});
   k.dynamics_warm = compiled_warm_kernel(compiled, "forward_dynamics_joint");
   k.kinematics_warm = compiled_warm_kernel(compiled, "forward_kinematics");
   return k;
@@ -121,24 +148,34 @@ std::vector<double> read_force_table(const std::string& path, const std::vector<
   return table;
 }
 
+/// The inputs of `kernel` gathered from the slot values.
+std::vector<double> gather(const GatheredKernel& kernel, const std::vector<double>& slots) {
+  std::vector<double> in;
+  for (std::size_t from : kernel.from) in.push_back(slots[from]);
+  return in;
+}
+
 /// --hold: the static forces at the initial pose (its dependent coordinates by forward
 /// kinematics from the home pose), the feed-forward with which the PD law holds it without offset.
-std::vector<double> hold_forces(const CompiledModel& compiled, const Model& model, const Setup& s) {
-  const auto q = names_of(model.actuated, ""), x = names_of(model.dependent, "");
-  const mechgen_kernel_info* statics =
-      simulation_kernel(compiled, "static_forces", concatenated({q, x}), 0, {}, static_cast<int>(q.size()));
-  std::vector<double> in = s.initial_q, pose(x.size()), forces(static_cast<std::size_t>(statics->n_out));
+std::vector<double> hold_forces(const CompiledModel& compiled, const Model& model, const Setup& s,
+                                const std::vector<std::string>& slots) {
+  const std::size_t n = model.actuated.size(), m = model.dependent.size();
+  const GatheredKernel statics = simulation_kernel(compiled, "static_forces", slots, {}, static_cast<int>(n));
+  std::vector<double> values(3 * n + 2 * m, 0.0), pose(m), forces(static_cast<std::size_t>(statics.info->n_out));
+  std::copy(s.initial_q.begin(), s.initial_q.end(), values.begin());
+  std::vector<double> in = gather(s.kernels.kinematics, values);
   int code = s.kernels.kinematics_warm
                  ? s.kernels.kinematics_warm(s.parameters.data(), in.data(), s.home_dependent.data(), pose.data())
-                 : s.kernels.kinematics->run_d(s.parameters.data(), in.data(), pose.data());
+                 : s.kernels.kinematics.info->run_d(s.parameters.data(), in.data(), pose.data());
   if (code == MECHGEN_OK) {
-    in.insert(in.end(), pose.begin(), pose.end());
-    code = statics->run_d(s.parameters.data(), in.data(), forces.data());
+    std::copy(pose.begin(), pose.end(), values.begin() + static_cast<long>(n));
+    in = gather(statics, values);
+    code = statics.info->run_d(s.parameters.data(), in.data(), forces.data());
   }
   if (code != MECHGEN_OK)
     throw UsageError(std::string("--hold: no static forces at the initial pose (") +
                      to_string(static_cast<Status>(code)) + ")");
-  forces.resize(q.size());
+  forces.resize(n);
   return forces;
 }
 
@@ -184,19 +221,19 @@ Setup prepare_simulation(const Model& model, const SimulateOptions& options) {
   if (!compiled.info) throw std::runtime_error("simulate runs the compiled kernels: " + compiled.why_not);
   Setup s;
   s.options = options;
-  s.kernels = find_simulation_kernels(compiled, model);
+  const std::vector<std::string> forces = force_names(compiled, model);
+  const std::vector<std::string> slots = slot_names(model, forces);
+  s.kernels = find_simulation_kernels(compiled, model, slots);
   s.parameters = parameters_with(model, options.parameters);
   for (const Coordinate& c : model.actuated) s.initial_q.push_back(c.home.to_double());
   for (const Coordinate& c : model.dependent) s.home_dependent.push_back(c.home.to_double());
   s.initial_q_d.assign(s.initial_q.size(), 0.0);
   for (const std::string& a : options.initial) apply_initial(model, a, s.initial_q, s.initial_q_d);
-  s.closure_count = static_cast<std::size_t>(s.kernels.closure->n_out);
+  s.closure_count = static_cast<std::size_t>(s.kernels.closure.info->n_out);
+  s.dependent_count = model.dependent.size();
   s.steps = std::lround(options.duration / options.dt);
-  const std::size_t n = s.initial_q.size();
-  std::vector<std::string> forces;
-  for (std::size_t i = 2 * n; i < 3 * n; ++i) forces.push_back(s.kernels.dynamics->input_names[i]);
   if (options.forces == ForceMode::table) s.force_table = read_force_table(options.forces_file, forces);
-  if (options.forces == ForceMode::hold) s.hold_forces = hold_forces(compiled, model, s);
+  if (options.forces == ForceMode::hold) s.hold_forces = hold_forces(compiled, model, s, slots);
   s.column_names = concatenated({{"time"}, names_of(model.actuated, ""), names_of(model.dependent, ""),
                                  names_of(model.actuated, "_d"), names_of(model.dependent, "_d"), forces,
                                  {"T", "U", "E", "closure"}});

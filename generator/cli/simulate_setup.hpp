@@ -29,13 +29,20 @@ struct SimulateOptions {
   std::vector<std::string> initial;     ///< --set-initial NAME=VALUE (actuated q or q_d)
 };
 
+/// A compiled kernel and where each of its inputs comes from: an index into the run's slots
+/// q (n), x (m), q̇ (n), ẋ (m), Q (n) — a kernel takes only the inputs its expressions use.
+struct GatheredKernel {
+  const mechgen_kernel_info* info = nullptr;
+  std::vector<std::size_t> from;
+};
+
 /// The compiled kernels a run calls; the warm-start entry points may be null.
 struct SimulationKernels {
-  const mechgen_kernel_info* dynamics = nullptr;    ///< forward_dynamics_joint
-  const mechgen_kernel_info* kinematics = nullptr;  ///< forward_kinematics
-  const mechgen_kernel_info* velocity = nullptr;    ///< forward_velocity
-  const mechgen_kernel_info* energy = nullptr;
-  const mechgen_kernel_info* closure = nullptr;
+  GatheredKernel dynamics;    ///< forward_dynamics_joint: q̈ first
+  GatheredKernel kinematics;  ///< forward_kinematics: x
+  GatheredKernel velocity;    ///< forward_velocity: ẋ
+  GatheredKernel energy;      ///< T, U
+  GatheredKernel closure;     ///< Γ
   WarmKernel dynamics_warm = nullptr, kinematics_warm = nullptr;
 };
 
@@ -48,6 +55,7 @@ struct Setup {
   std::vector<double> hold_forces;             ///< --hold: the static forces at the initial pose
   std::vector<double> force_table;             ///< --forces: rows of time, Q1..Qn
   std::size_t closure_count = 0;
+  std::size_t dependent_count = 0;
   long steps = 0;
   std::vector<std::string> column_names;  ///< the CSV columns before `status`
 };
