@@ -81,6 +81,18 @@ TEST(Rk4, MatchesTheExactOscillatorClosely) {
   EXPECT_NEAR(end.q_d[0], -kOmega * std::sin(kOmega * 10.0), 1e-11);
 }
 
+TEST(Rk4, RunsInFloat) {
+  // The scalar of a microcontroller: the oscillator over one period, h = 1e-2.
+  mechgen::MotionState<float, 1> s{0.0f, {1.0f}, {0.0f}};
+  auto f = [](float, const std::array<float, 1>& q, const std::array<float, 1>&, std::array<float, 1>& a) {
+    a[0] = -4.0f * q[0];
+    return Status::ok;
+  };
+  const long steps = std::lround(3.14159265358979323846 / 1e-2);
+  ASSERT_EQ(mechgen::integrate(Integrator::rk4, s, 1e-2f, steps, f, [](const auto&) { return Status::ok; }), Status::ok);
+  EXPECT_NEAR(s.q[0], std::cos(2.0 * steps * 1e-2), 1e-5);
+}
+
 TEST(SemiImplicitEuler, GlobalErrorIsFirstOrder) {
   EXPECT_NEAR(observed_order(Integrator::semi_implicit_euler, kRest, 3.0, 1e-3, forced, forced_exact), 1.0, 0.05);
   EXPECT_NEAR(observed_order(Integrator::semi_implicit_euler, kDampedStart, 3.0, 1e-3, damped, damped_exact), 1.0, 0.05);
