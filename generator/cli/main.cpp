@@ -37,8 +37,8 @@ commands:
            [--set NAME=VALUE]... [--every N] [-o FILE] [--kernels DIR]
       integrate the motion with a fixed step H (default 1e-3 s) for T seconds (default 1) over
       the actuated coordinates, through the model's compiled kernels (forward_dynamics_joint,
-      then forward_kinematics and forward_velocity after each step, both warm-started, so that
-      the closure holds); forces: zero (--free, the default), a CSV table with columns time and
+      then forward_kinematics and forward_velocity after each step, the kinematics warm-started
+      from the last pose, so that the closure holds; no compiled kernels: exit status 3); forces: zero (--free, the default), a CSV table with columns time and
       the forces (linear interpolation, the end rows held beyond them) or a PD law holding the
       initial pose (gains K, D, default 1000 and 50, plus the static forces there). The start
       is the home pose at rest unless --set-initial sets an actuated coordinate or its rate
