@@ -33,14 +33,18 @@ commands:
       seeded random consistent states as CSV: the kernel's inputs, or every coordinate,
       rate and acceleration (test vectors for firmware and for eval)
   simulate MODEL [--duration T] [--dt H] [--integrator rk4|semi_implicit_euler]
-           [--free | --forces F.csv | --hold [--kp K] [--kd D]] [--set-initial NAME=VALUE]...
-           [--set NAME=VALUE]... [--every N] [-o FILE] [--kernels DIR]
+           [--free | --forces F.csv | --hold | --track [--target NAME=VALUE]... [--move-time M]]
+           [--kp K] [--kd D] [--set-initial NAME=VALUE]... [--set NAME=VALUE]... [--every N]
+           [-o FILE] [--kernels DIR]
       integrate the motion with a fixed step H (default 1e-3 s) for T seconds (default 1) over
       the actuated coordinates, through the model's compiled kernels (forward_dynamics_joint,
       then forward_kinematics and forward_velocity after each step, the kinematics warm-started
-      from the last pose, so that the closure holds; no compiled kernels: exit status 3); forces: zero (--free, the default), a CSV table with columns time and
-      the forces (linear interpolation, the end rows held beyond them) or a PD law holding the
-      initial pose (gains K, D, default 1000 and 50, plus the static forces there). The start
+      from the last pose, so that the closure holds; no compiled kernels: exit status 3).
+      Forces: zero (--free, the default), a CSV table with columns time and the forces
+      (linear interpolation, the end rows held beyond them), a PD law holding the
+      initial pose (gains K, D, default 100 and 10, plus the static forces there), or one
+      tracking the cubic move from the initial pose to the targets in M seconds (default T),
+      plus the move's inverse dynamics (inverse_dynamics_joint) as feed-forward. The start
       is the home pose at rest unless --set-initial sets an actuated coordinate or its rate
       (NAME_d). Writes CSV (to FILE, default stdout): time, coordinates, rates, forces, T, U,
       E = T + U, closure (max |Gamma|) and status, every N-th step; a kernel that fails ends

@@ -8,6 +8,7 @@
 #include "simulate_setup.hpp"
 
 #include <mechgen/simulate.hpp>
+#include <mechgen/trajectory.hpp>
 
 #include <unistd.h>
 
@@ -94,9 +95,12 @@ class Simulation {
  private:
   /// Calls a kernel on the current slots, by its table entry or its warm-start entry point
   /// (from the last dependent coordinates), remembering which one failed.
-  Status call(const GatheredKernel& kernel, WarmKernel warm, double* out) {
+  Status call(const GatheredKernel& kernel, WarmKernel warm, double* out) { return call(kernel, warm, slots_, out); }
+
+  /// The same on other slot values (the reference motion's, for the inverse dynamics).
+  Status call(const GatheredKernel& kernel, WarmKernel warm, const std::vector<double>& values, double* out) {
     in_.resize(kernel.from.size());
-    for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = slots_[kernel.from[i]];
+    for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = values[kernel.from[i]];
     const int code = warm ? warm(s_.parameters.data(), in_.data(), dependent_.data(), out)
                           : kernel.info->run_d(s_.parameters.data(), in_.data(), out);
     if (code != MECHGEN_OK) failed_ = kernel.info->name;
@@ -134,8 +138,33 @@ class Simulation {
         pd_control(gains, q_ref, Vector{}, feed_forward, q, q_d, force);
         return Status::ok;
       }
+      case ForceMode::track:
+        return tracking_forces(t, q, q_d, force);
     }
     return Status::non_finite;
+  }
+
+  /// PD on the cubic move from the initial pose to the target (paper 002 eq. 2, one per actuated
+  /// coordinate), plus the inverse dynamics of the move as feed-forward (computed torque).
+  Status tracking_forces(double t, const Vector& q, const Vector& q_d, Vector& force) {
+    Vector q_ref{}, q_d_ref{};
+    reference_.assign(3 * N, 0.0);
+    for (std::size_t i = 0; i < N; ++i) {
+      const CubicSample<double> r = cubic_law(CubicLaw<double>{s_.initial_q[i], s_.target_q[i], 0.0, s_.options.move_time}, t);
+      q_ref[i] = reference_[i] = r.alpha;
+      q_d_ref[i] = reference_[N + i] = r.alpha_d;
+      reference_[2 * N + i] = r.alpha_dd;
+    }
+    std::vector<double> out(static_cast<std::size_t>(s_.kernels.inverse_dynamics.info->n_out));
+    const Status status = call(s_.kernels.inverse_dynamics, s_.kernels.inverse_dynamics_warm, reference_, out.data());
+    if (status != Status::ok) return status;
+    PdGains<double, N> gains;
+    gains.kp.fill(s_.options.kp);
+    gains.kd.fill(s_.options.kd);
+    Vector feed_forward{};
+    std::copy(out.begin(), out.begin() + N, feed_forward.begin());
+    pd_control(gains, q_ref, q_d_ref, feed_forward, q, q_d, force);
+    return Status::ok;
   }
 
   Status accelerations(double t, const Vector& q, const Vector& q_d, Vector& q_dd) {
@@ -204,7 +233,7 @@ class Simulation {
   const Setup& s_;
   std::ostream& out_;
   std::vector<double> dependent_, dependent_d_;  ///< x and ẋ of the last settled state
-  std::vector<double> slots_, in_, dynamics_out_;
+  std::vector<double> slots_, in_, dynamics_out_, reference_;
   std::string failed_ = "the integrator (the new state is not finite)";
   bool written_initial_ = false;
 };

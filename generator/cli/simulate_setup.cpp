@@ -94,6 +94,17 @@ SimulationKernels find_simulation_kernels(const CompiledModel& compiled, const M
   return k;
 }
 
+/// --target NAME=VALUE for an actuated coordinate.
+void apply_target(const Model& model, const std::string& assignment, std::vector<double>& target) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos) throw UsageError("--target expects NAME=VALUE, got '" + assignment + "'");
+  const std::string name = assignment.substr(0, eq);
+  const double value = real_value("--target " + name, assignment.substr(eq + 1));
+  for (std::size_t i = 0; i < model.actuated.size(); ++i)
+    if (model.actuated[i].name == name) return void(target[i] = value);
+  throw UsageError("--target: the model has no actuated coordinate '" + name + "'");
+}
+
 /// --set-initial NAME=VALUE for an actuated coordinate (NAME) or its rate (NAME_d).
 void apply_initial(const Model& model, const std::string& assignment, std::vector<double>& q, std::vector<double>& q_d) {
   const auto eq = assignment.find('=');
@@ -195,6 +206,9 @@ SimulateOptions parse_simulate_options(const std::vector<std::string>& args) {
     else if (a == "--free") o.forces = ForceMode::free, ++force_modes;
     else if (a == "--hold") o.forces = ForceMode::hold, ++force_modes;
     else if (a == "--forces") o.forces_file = option_value(args, i), o.forces = ForceMode::table, ++force_modes;
+    else if (a == "--track") o.forces = ForceMode::track, ++force_modes;
+    else if (a == "--target") o.targets.push_back(option_value(args, i));
+    else if (a == "--move-time") o.move_time = real_value(a, option_value(args, i));
     else if (a == "--set") o.parameters.push_back(option_value(args, i));
     else if (a == "--set-initial") o.initial.push_back(option_value(args, i));
     else if (a == "--kernels") o.kernels = option_value(args, i);
@@ -209,7 +223,9 @@ SimulateOptions parse_simulate_options(const std::vector<std::string>& args) {
   }
   if (positional.size() != 1) throw UsageError("simulate needs one MODEL");
   o.model = positional[0];
-  if (force_modes > 1) throw UsageError("--free, --forces and --hold exclude each other");
+  if (force_modes > 1) throw UsageError("--free, --forces, --hold and --track exclude each other");
+  if (o.forces != ForceMode::track && (!o.targets.empty() || o.move_time >= 0))
+    throw UsageError("--target and --move-time go with --track");
   if (!(o.dt > 0)) throw UsageError("--dt must be positive");
   if (!(o.duration >= 0)) throw UsageError("--duration must not be negative");
   if (o.duration / o.dt > 1e9) throw UsageError("--duration / --dt is over 10^9 steps");
@@ -234,6 +250,17 @@ Setup prepare_simulation(const Model& model, const SimulateOptions& options) {
   s.steps = std::lround(options.duration / options.dt);
   if (options.forces == ForceMode::table) s.force_table = read_force_table(options.forces_file, forces);
   if (options.forces == ForceMode::hold) s.hold_forces = hold_forces(compiled, model, s, slots);
+  if (options.forces == ForceMode::track) {
+    s.target_q = s.initial_q;
+    for (const std::string& a : options.targets) apply_target(model, a, s.target_q);
+    if (s.options.move_time < 0) s.options.move_time = options.duration;
+    // its own slots q, q̇, q̈ (of the reference); its first outputs are the forces
+    s.kernels.inverse_dynamics = simulation_kernel(
+        compiled, "inverse_dynamics_joint",
+        concatenated({names_of(model.actuated, ""), names_of(model.actuated, "_d"), names_of(model.actuated, "_dd")}),
+        forces);
+    s.kernels.inverse_dynamics_warm = compiled_warm_kernel(compiled, "inverse_dynamics_joint");
+  }
   s.column_names = concatenated({{"time"}, names_of(model.actuated, ""), names_of(model.dependent, ""),
                                  names_of(model.actuated, "_d"), names_of(model.dependent, "_d"), forces,
                                  {"T", "U", "E", "closure"}});

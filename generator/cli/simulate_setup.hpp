@@ -12,9 +12,10 @@
 
 namespace mechgen::cli {
 
-/// How the actuator forces are chosen: zero (the motors disabled), a time table, or a PD law
-/// holding the initial pose (with the static forces there as feed-forward).
-enum class ForceMode { free, table, hold };
+/// How the actuator forces are chosen: zero (the motors disabled), a time table, a PD law
+/// holding the initial pose (with the static forces there as feed-forward), or a PD law tracking
+/// a cubic move from the initial pose to a target (with the inverse dynamics as feed-forward).
+enum class ForceMode { free, table, hold, track };
 
 struct SimulateOptions {
   std::string model, kernels, output = "-", forces_file;
@@ -22,11 +23,13 @@ struct SimulateOptions {
   Integrator integrator = Integrator::rk4;
   double duration = 1.0;  ///< [s]
   double dt = 1e-3;       ///< [s]
-  double kp = 1000.0;     ///< PD stiffness of --hold, per actuated coordinate
-  double kd = 50.0;       ///< PD damping of --hold
+  double kp = 100.0;      ///< PD stiffness of --hold and --track, per actuated coordinate
+  double kd = 10.0;       ///< PD damping of --hold and --track
+  double move_time = -1;  ///< --track: the move's duration [s] (negative: the whole run)
   long long every = 1;    ///< write every this many steps (and the last)
   std::vector<std::string> parameters;  ///< --set NAME=VALUE
   std::vector<std::string> initial;     ///< --set-initial NAME=VALUE (actuated q or q_d)
+  std::vector<std::string> targets;     ///< --target NAME=VALUE (actuated q), for --track
 };
 
 /// A compiled kernel and where each of its inputs comes from: an index into the run's slots
@@ -43,7 +46,8 @@ struct SimulationKernels {
   GatheredKernel velocity;    ///< forward_velocity: ẋ
   GatheredKernel energy;      ///< T, U
   GatheredKernel closure;     ///< Γ
-  WarmKernel dynamics_warm = nullptr, kinematics_warm = nullptr;
+  GatheredKernel inverse_dynamics;  ///< --track: inverse_dynamics_joint, from q, q̇, q̈ (its own slots)
+  WarmKernel dynamics_warm = nullptr, kinematics_warm = nullptr, inverse_dynamics_warm = nullptr;
 };
 
 struct Setup {
@@ -53,6 +57,7 @@ struct Setup {
   std::vector<double> initial_q, initial_q_d;  ///< actuated coordinates and rates at t = 0
   std::vector<double> home_dependent;          ///< the warm start of the first forward kinematics
   std::vector<double> hold_forces;             ///< --hold: the static forces at the initial pose
+  std::vector<double> target_q;                ///< --track: where the cubic move ends
   std::vector<double> force_table;             ///< --forces: rows of time, Q1..Qn
   std::size_t closure_count = 0;
   std::size_t dependent_count = 0;

@@ -1,6 +1,7 @@
 // `mechgen simulate` as a user runs it, through the compiled kernels: free motion under gravity of
 // both models (energy conserved, closure kept, the delta's mass centre on the free-fall parabola),
-// a forces table and the PD hold against closed-form motions, and the failure and usage paths.
+// a forces table, the PD hold and the tracking of a cubic move against closed-form motions, and
+// the failure and usage paths.
 // The expected values come from mechanics (the parabola, the paper's static force), not from
 // the code under test.
 #include <gtest/gtest.h>
@@ -179,6 +180,35 @@ TEST(Simulate, HoldKeepsTheHomePoseAndDampsAKick) {
   EXPECT_GT(max_abs_change(k["q1"]), 1e-3);
   EXPECT_LT(std::abs(k["q1"].back() - k["q1"][0]), 1e-6);
   EXPECT_LT(std::abs(k["q1_d"].back()), 1e-5);
+}
+
+TEST(Simulate, TrackFollowsTheCubicMoveWithTheInverseDynamicsAsFeedForward) {
+  // CaPaMan's cranks 60° → 120° in 0.5 s on the cubic law of paper 002 eq. 2. Without PD gains
+  // the motion follows from the feed-forward alone (inverse dynamics of the reference, forward
+  // dynamics of the simulation), about an unstable pose; with them too.
+  const double from = 3.14159265358979323846 / 3, to = 2 * from, move = 0.5;
+  // (Only the move: after it the reference's acceleration jumps to 0, which costs RK4 its order
+  // over the step after the jump.)
+  const std::string args = capaman + " --track --duration 0.5 --dt 1e-3 --every 10"
+                                     " --set-initial alpha1=1.0471975511965976 --set-initial alpha2=1.0471975511965976"
+                                     " --set-initial alpha3=1.0471975511965976 --target alpha1=2.0943951023931953"
+                                     " --target alpha2=2.0943951023931953 --target alpha3=2.0943951023931953";
+  for (const std::string gains : {" --kp 0 --kd 0", ""}) {
+    const Result r = simulate(args + gains);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Table t = parse(r.out);
+    ASSERT_EQ(t.rows(), 51u);
+    double worst = 0;
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+      const double tau = t["time"][k] / move;
+      const double reference = from + (to - from) * (3 * tau * tau - 2 * tau * tau * tau);
+      for (const char* crank : {"alpha1", "alpha2", "alpha3"}) worst = std::max(worst, std::abs(t[crank][k] - reference));
+    }
+    EXPECT_LT(worst, 1e-7) << "rad," << gains;
+    EXPECT_GT(t["Q1"][0], 0.5);  // it takes a torque to start the move
+    EXPECT_LT(t["Q1"][50], -0.5);  // and to stop it
+  }
+  EXPECT_EQ(simulate(delta + " --target q1=0.3").exit_code, 2);
 }
 
 TEST(Simulate, AFailingKernelEndsTheRunWithItsStatus) {
