@@ -46,7 +46,7 @@ int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out)
 #define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_OUTPUTS "x y z yaw pitch roll s1 s2 s3"
 int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_capaman_forward_kinematics_f(const float* param, const float* in, float* out);
-/* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds MECHGEN_CAPAMAN_FORWARD_KINEMATICS_N_OUT values. */
+/* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start, float* out);
 
@@ -81,7 +81,7 @@ int mechgen_capaman_inverse_dynamics_f(const float* param, const float* in, floa
 #define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_JOINT_OUTPUTS "Q1 Q2 Q3 Q1_platform Q2_platform Q3_platform Q1_legs Q2_legs Q3_legs lambda1 lambda2 lambda3 lambda4 lambda5 lambda6 lambda7 lambda8 lambda9"
 int mechgen_capaman_inverse_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_capaman_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
-/* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds MECHGEN_CAPAMAN_INVERSE_DYNAMICS_JOINT_N_OUT values. */
+/* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
 
@@ -108,7 +108,7 @@ int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, floa
 #define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_OUTPUTS "alpha1_dd alpha2_dd alpha3_dd lambda1 lambda2 lambda3 lambda4 lambda5 lambda6 lambda7 lambda8 lambda9"
 int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_capaman_forward_dynamics_joint_f(const float* param, const float* in, float* out);
-/* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_N_OUT values. */
+/* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
 

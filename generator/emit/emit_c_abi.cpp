@@ -90,11 +90,18 @@ void CAbiEmitter::print_kernel_declarations(Printer& out) const {
               "int $c$_$k$_d(const double* param, const double* in, double* out);\n"
               "int $c$_$k$_f(const float* param, const float* in, float* out);\n",
               v);
-    if (k.newton)
-      out.print("/* $k$ from a warm start (e.g. the previous pose): warm_start holds $C$_$K$_N_OUT values. */\n"
+    if (k.newton) {
+      std::vector<std::string> unknowns;
+      for (const GiNaC::symbol& u : k.newton->unknowns) unknowns.push_back(u.get_name());
+      // the start is the direct kinematics' unknowns (the dependent coordinates), not the outputs
+      Printer::Vars w = v;
+      w["nu"] = std::to_string(unknowns.size());
+      w["un"] = space_separated(unknowns);
+      out.print("/* $k$ from a warm start (e.g. the previous pose): warm_start holds the $nu$ values $un$. */\n"
                 "int $c$_$k$_warm_d(const double* param, const double* in, const double* warm_start, double* out);\n"
                 "int $c$_$k$_warm_f(const float* param, const float* in, const float* warm_start, float* out);\n",
-                v);
+                w);
+    }
     out.print("\n");
     xmacro += " \\\n  X(" + k.name + ", " + upper(k.name) + ")";
   }

@@ -62,7 +62,7 @@ int mechgen_prismatic_delta_uniform_inverse_kinematics_f(const float* param, con
 #define MECHGEN_PRISMATIC_DELTA_UNIFORM_FORWARD_KINEMATICS_OUTPUTS "x y z"
 int mechgen_prismatic_delta_uniform_forward_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_uniform_forward_kinematics_f(const float* param, const float* in, float* out);
-/* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds MECHGEN_PRISMATIC_DELTA_UNIFORM_FORWARD_KINEMATICS_N_OUT values. */
+/* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_uniform_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_uniform_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start, float* out);
 
@@ -121,7 +121,7 @@ int mechgen_prismatic_delta_uniform_inverse_dynamics_task_f(const float* param, 
 #define MECHGEN_PRISMATIC_DELTA_UNIFORM_INVERSE_DYNAMICS_JOINT_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
 int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
-/* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds MECHGEN_PRISMATIC_DELTA_UNIFORM_INVERSE_DYNAMICS_JOINT_N_OUT values. */
+/* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
 
@@ -148,7 +148,7 @@ int mechgen_prismatic_delta_uniform_forward_dynamics_f(const float* param, const
 #define MECHGEN_PRISMATIC_DELTA_UNIFORM_FORWARD_DYNAMICS_JOINT_OUTPUTS "q1_dd q2_dd q3_dd lambda1 lambda2 lambda3"
 int mechgen_prismatic_delta_uniform_forward_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_uniform_forward_dynamics_joint_f(const float* param, const float* in, float* out);
-/* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds MECHGEN_PRISMATIC_DELTA_UNIFORM_FORWARD_DYNAMICS_JOINT_N_OUT values. */
+/* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_uniform_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_uniform_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
 
