@@ -18,6 +18,7 @@ endfunction()
 # Independent references checked against the papers' identities (no generator involved).
 mechgen_test(test_prismatic_delta_reference reference/test_prismatic_delta_reference.cpp)
 mechgen_test(test_trajectory reference/test_trajectory.cpp)
+mechgen_test(test_simulate reference/test_simulate.cpp)
 mechgen_test(test_capaman_reference reference/test_capaman_reference.cpp)
 
 # The generator's units.
@@ -58,6 +59,11 @@ mechgen_test(test_gcode_cli generator/test_gcode_cli.cpp)
 target_link_libraries(test_gcode_cli PRIVATE yaml-cpp)
 target_compile_definitions(test_gcode_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
 add_dependencies(test_gcode_cli mechgen mechgen_shared_kernels)
+# mechgen simulate through the compiled kernels: free motion, forces, hold, failures.
+mechgen_test(test_simulate_cli generator/test_simulate_cli.cpp)
+target_compile_definitions(test_simulate_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>"
+                           MECHGEN_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")
+add_dependencies(test_simulate_cli mechgen mechgen_shared_kernels)
 # generate replaces a model's folder as a whole: kill -9 at any moment, I/O errors, timestamps.
 mechgen_test(test_generate_atomic generator/test_generate_atomic.cpp)
 target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
