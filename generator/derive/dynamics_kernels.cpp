@@ -227,7 +227,7 @@ void KernelBuilder::bind_forward_dynamics(Kernel& k) {
     for (unsigned i = 0; i < m; ++i) projected += G(i, j) * E0[n + i];
     rhs.push_back(forces_[j] - projected);
   }
-  bind_all(k, d_.q_ind_dd, solve_small(k, M_r, rhs, "fd_mass"));
+  bind_all(k, d_.q_ind_dd, solve_symmetric_positive_definite(k, M_r, rhs, "fd_mass"));
   std::vector<ex> dependent;
   for (unsigned i = 0; i < m; ++i) {
     ex value = g_hat[i];

@@ -175,4 +175,40 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
   return x;
 }
 
+std::vector<ex> solve_symmetric_positive_definite(Kernel& kernel, const matrix& A, const std::vector<ex>& b,
+                                                  const std::string& tag) {
+  const unsigned n = A.rows();
+  if (n != A.cols() || n != b.size()) throw std::logic_error("solve_symmetric_positive_definite: shape mismatch");
+  auto bind = [&](const std::string& name, const ex& value) -> ex {
+    const GiNaC::symbol s(tag + "_" + name);
+    kernel.bindings.push_back({s, value, nullptr});
+    return s;
+  };
+  std::vector<ex> d(n);  // the pivots of A = L D Lᵀ
+  std::vector<std::vector<ex>> L(n, std::vector<ex>(n, 0));  // unit lower triangular
+  for (unsigned j = 0; j < n; ++j) {
+    ex pivot = A(j, j);
+    for (unsigned k = 0; k < j; ++k) pivot -= L[j][k] * L[j][k] * d[k];
+    d[j] = bind("d" + std::to_string(j + 1), pivot);
+    for (unsigned i = j + 1; i < n; ++i) {
+      ex entry = A(i, j);
+      for (unsigned k = 0; k < j; ++k) entry -= L[i][k] * L[j][k] * d[k];
+      L[i][j] = bind("L_" + std::to_string(i + 1) + "_" + std::to_string(j + 1), entry / d[j]);
+    }
+  }
+  std::vector<ex> y(n);  // L y = b, then D z = y and Lᵀ x = z
+  for (unsigned i = 0; i < n; ++i) {
+    ex value = b[i];
+    for (unsigned k = 0; k < i; ++k) value -= L[i][k] * y[k];
+    y[i] = bind("y" + std::to_string(i + 1), value);
+  }
+  std::vector<ex> x(n);
+  for (unsigned i = n; i-- > 0;) {
+    ex value = y[i] / d[i];
+    for (unsigned k = i + 1; k < n; ++k) value -= L[k][i] * x[k];
+    x[i] = i == 0 ? value : bind("x" + std::to_string(i + 1), value);
+  }
+  return x;
+}
+
 }  // namespace mechgen

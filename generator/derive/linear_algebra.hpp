@@ -30,6 +30,14 @@ GiNaC::ex small_determinant(const GiNaC::matrix& A);
 std::vector<GiNaC::ex> solve_small(Kernel& kernel, const GiNaC::matrix& A,
                                    const std::vector<GiNaC::ex>& b, const std::string& tag);
 
+/// Solves A x = b for a symmetric positive definite A of any size by the LDLᵀ factorisation
+/// (no pivoting: every pivot of an SPD matrix is positive), written out at generation time as
+/// straight-line bindings in `kernel` named <tag>_d<j>, <tag>_L_<i>_<j>, <tag>_y<i>; only A's
+/// lower triangle is read. The kernel's status is `singular` where a pivot d_j is zero.
+std::vector<GiNaC::ex> solve_symmetric_positive_definite(Kernel& kernel, const GiNaC::matrix& A,
+                                                         const std::vector<GiNaC::ex>& b,
+                                                         const std::string& tag);
+
 /// Solves the n×n row-major system a x = b in double, in place (b becomes x), with partial
 /// pivoting; false when a pivot is exactly zero. For the numeric evaluators of the generator.
 bool solve_numeric(std::vector<double> a, std::vector<double>& b);

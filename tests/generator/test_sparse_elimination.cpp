@@ -128,3 +128,25 @@ TEST(SparseElimination, WithoutProbesThePlanFollowsTheStructure) {
 }
 
 }  // namespace
+
+// The LDLᵀ solve of a symmetric positive definite system written out as bindings (the forward
+// dynamics' reduced mass matrix) equals GiNaC's exact solution, at a size above the cofactor rule.
+TEST(SymmetricPositiveDefiniteSolve, EqualsTheExactSolutionOfA5x5System) {
+  const symbol s("s");
+  const unsigned n = 5;
+  GiNaC::matrix A(n, n), X(n, 1), B(n, 1);
+  for (unsigned i = 0; i < n; ++i) {
+    for (unsigned j = 0; j < n; ++j) A(i, j) = GiNaC::numeric(1, 1 + i + j);  // the Hilbert matrix: SPD
+    A(i, i) += s * s + 1;
+    X(i, 0) = symbol("x" + std::to_string(i));
+    B(i, 0) = GiNaC::numeric(static_cast<int>(i) - 2) + s;
+  }
+  std::vector<ex> b;
+  for (unsigned i = 0; i < n; ++i) b.push_back(B(i, 0));
+  mechgen::Kernel kernel;
+  const std::vector<ex> x = mechgen::solve_symmetric_positive_definite(kernel, A, b, "t");
+  GiNaC::exmap bound;  // the bindings in order, as the kernel evaluates them
+  for (const mechgen::Binding& binding : kernel.bindings) bound[binding.target] = binding.value.subs(bound).normal();
+  const GiNaC::matrix exact = A.solve(X, B);
+  for (unsigned i = 0; i < n; ++i) EXPECT_TRUE((x[i].subs(bound) - exact(i, 0)).normal().is_zero()) << "x" << i;
+}
