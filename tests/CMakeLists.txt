@@ -49,6 +49,10 @@ mechgen_test(test_prismatic_delta_forward_dynamics prismatic_delta/test_forward_
 target_link_libraries(test_prismatic_delta_forward_dynamics PRIVATE mechgen_kernels)
 mechgen_test(test_generated_vs_symbolic generator/test_generated_vs_symbolic.cpp)
 target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechgen_kernels)
+if(MECHGEN_SANITIZE)
+  # GiNaC's evaluation under ASan is the suite's longest item: 250 states there, 1000 in Release
+  target_compile_definitions(test_generated_vs_symbolic PRIVATE MECHGEN_SYMBOLIC_STATES=250)
+endif()
 
 # The command line, and regeneration of generated/ byte for byte.
 mechgen_test(test_cli generator/test_cli.cpp)

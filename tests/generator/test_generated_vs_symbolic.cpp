@@ -11,6 +11,13 @@
 
 #include <cmath>
 
+// 1000 states in Release (the accuracy the README states); the sanitizer build, whose purpose here is
+// memory and undefined-behaviour errors along every kernel, walks the GiNaC trees of fewer of them.
+#ifndef MECHGEN_SYMBOLIC_STATES
+#define MECHGEN_SYMBOLIC_STATES 1000
+#endif
+constexpr size_t symbolic_states = MECHGEN_SYMBOLIC_STATES;
+
 namespace {
 
 double relative_difference(const std::vector<double>& a, const std::vector<double>& b, double floor = 1e-300) {
@@ -55,7 +62,7 @@ TEST(GeneratedVsSymbolic, EveryBuiltInKernelAgreesWithGinac) {
     const std::vector<double> parameters_rounded(parameters_f.begin(), parameters_f.end());
     std::mt19937_64 rng(2026);
     std::vector<mechgen::State> states;
-    while (states.size() < 1000) {
+    while (states.size() < symbolic_states) {
       mechgen::State s;
       if (mechgen::sample_state(d, parameters, rng, s)) states.push_back(s);
     }
