@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -29,6 +30,12 @@ double real_value(const std::string& option, const std::string& text) {
   if (text.empty() || *end != '\0' || !std::isfinite(value))
     throw UsageError(option + ": not a finite number: '" + text + "'");
   return value;
+}
+
+std::string csv_number(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
 }
 
 std::vector<std::string> split_csv(const std::string& line) {

@@ -36,6 +36,9 @@ long long integer_value(const std::string& option, const std::string& text, long
 /// A finite real option value, or a UsageError ("not a finite number").
 double real_value(const std::string& option, const std::string& text);
 
+/// A value as the CSV outputs write it: 17 significant digits (%.17g), enough to round-trip a double.
+std::string csv_number(double value);
+
 /// The fields of one CSV line, each trimmed of blanks (a trailing comma gives an empty field).
 std::vector<std::string> split_csv(const std::string& line);
 

@@ -134,11 +134,7 @@ int eval(const std::vector<std::string>& args) {
     else if (finite)
       status = evaluate_symbolic(model, *kernel, parameters, inputs, outputs);
     for (size_t i = 0; i < kernel->outputs.size(); ++i) {
-      if (status == Status::ok) {
-        char buffer[40];
-        std::snprintf(buffer, sizeof buffer, "%.17g", outputs[i]);
-        std::cout << buffer;
-      }
+      if (status == Status::ok) std::cout << csv_number(outputs[i]);
       std::cout << ',';
     }
     std::cout << to_string(status) << '\n';

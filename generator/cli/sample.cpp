@@ -52,11 +52,7 @@ int sample(const std::vector<std::string>& args) {
       row.insert(row.end(), s.q_d.begin(), s.q_d.end());
       row.insert(row.end(), s.q_dd.begin(), s.q_dd.end());
     }
-    for (size_t i = 0; i < row.size(); ++i) {
-      char buffer[40];
-      std::snprintf(buffer, sizeof buffer, "%.17g", row[i]);
-      std::cout << (i ? "," : "") << buffer;
-    }
+    for (size_t i = 0; i < row.size(); ++i) std::cout << (i ? "," : "") << csv_number(row[i]);
     std::cout << '\n';
     ++written;
   }

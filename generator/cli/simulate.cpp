@@ -48,11 +48,7 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
 };
 
-void write_number(std::ostream& out, double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  out << buffer << ',';
-}
+void write_number(std::ostream& out, double value) { out << csv_number(value) << ','; }
 
 /// One simulation with N actuated coordinates.
 template <std::size_t N>
@@ -144,8 +140,8 @@ class Simulation {
     return Status::non_finite;
   }
 
-  /// PD on the cubic move from the initial pose to the target (paper 002 eq. 2, one per actuated
-  /// coordinate), plus the inverse dynamics of the move as feed-forward (computed torque).
+  /// PD on the cubic move from the initial pose to the target (runtime/mechgen/trajectory.hpp's rest-to-rest
+  /// cubic, one per actuated coordinate), plus the inverse dynamics of the move as feed-forward (computed torque).
   Status tracking_forces(double t, const Vector& q, const Vector& q_d, Vector& force) {
     Vector q_ref{}, q_d_ref{};
     reference_.assign(3 * N, 0.0);
@@ -155,14 +151,14 @@ class Simulation {
       q_d_ref[i] = reference_[N + i] = r.alpha_d;
       reference_[2 * N + i] = r.alpha_dd;
     }
-    std::vector<double> out(static_cast<std::size_t>(s_.kernels.inverse_dynamics.info->n_out));
-    const Status status = call(s_.kernels.inverse_dynamics, s_.kernels.inverse_dynamics_warm, reference_, out.data());
+    tracking_out_.resize(static_cast<std::size_t>(s_.kernels.inverse_dynamics.info->n_out));  // allocates once
+    const Status status = call(s_.kernels.inverse_dynamics, s_.kernels.inverse_dynamics_warm, reference_, tracking_out_.data());
     if (status != Status::ok) return status;
     PdGains<double, N> gains;
     gains.kp.fill(s_.options.kp);
     gains.kd.fill(s_.options.kd);
     Vector feed_forward{};
-    std::copy(out.begin(), out.begin() + N, feed_forward.begin());
+    std::copy(tracking_out_.begin(), tracking_out_.begin() + N, feed_forward.begin());
     pd_control(gains, q_ref, q_d_ref, feed_forward, q, q_d, force);
     return Status::ok;
   }
@@ -220,8 +216,7 @@ class Simulation {
   /// A last row with the time of the step that failed and the status; the message on stderr.
   int report_failure(const State& last_ok, Status status) {
     const double t = last_ok.t + (written_initial_ ? s_.options.dt : 0.0);
-    char when[40];
-    std::snprintf(when, sizeof when, "%.17g", t);
+    const std::string when = csv_number(t);
     out_ << when;
     for (std::size_t i = 1; i < s_.column_names.size(); ++i) out_ << ',';
     out_ << ',' << to_string(status) << '\n';
@@ -233,7 +228,7 @@ class Simulation {
   const Setup& s_;
   std::ostream& out_;
   std::vector<double> dependent_, dependent_d_;  ///< x and ẋ of the last settled state
-  std::vector<double> slots_, in_, dynamics_out_, reference_;
+  std::vector<double> slots_, in_, dynamics_out_, reference_, tracking_out_;
   std::string failed_ = "the integrator (the new state is not finite)";
   bool written_initial_ = false;
 };
