@@ -16,7 +16,9 @@ option(MECHGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 
 add_compile_options(-Wall -Wextra -Werror)
 if(MECHGEN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -g1 (line tables: the sanitizers' stack traces keep file:line) after the build type's -g:
+  # full debug information about doubled the compile time of the Eigen-heavy tests.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
   # every executable carries the leak suppressions for CLN's static caches
   link_libraries($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:mechgen_lsan_suppressions>)

@@ -58,9 +58,25 @@ set(MECHGEN_MODELS ${MECHGEN_MODELS} PARENT_SCOPE)
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/linked_models.inc
      CONTENT "${MECHGEN_BUILTIN_LIST}\n")
 
+# Each model's C ABI file is compiled once (position-independent), into an object library
+# mechgen_<model>_objects that both the static and the shared library below take.
+set(MECHGEN_KERNEL_DIR ${CMAKE_BINARY_DIR}/kernels)
+set(MECHGEN_KERNEL_DIR ${MECHGEN_KERNEL_DIR} PARENT_SCOPE)
+file(GLOB MECHGEN_VARIANT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reproduce/generated/*/mechgen_*.cpp)
+foreach(source ${MECHGEN_GENERATED_SOURCES} ${MECHGEN_VARIANT_SOURCES})
+  get_filename_component(folder ${source} DIRECTORY)
+  get_filename_component(model ${folder} NAME)
+  add_library(mechgen_${model}_objects OBJECT ${source})
+  set_target_properties(mechgen_${model}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(mechgen_${model}_objects PRIVATE mechgen_runtime)
+endforeach()
+
 # Every model's kernels as one static library, for the tests and benchmarks that call them
 # directly (mechgen_kernels; cli::builtin_models() lists them). mechgen does not link it.
-add_library(mechgen_kernels STATIC ${MECHGEN_GENERATED_SOURCES} cli/linked_models.cpp)
+add_library(mechgen_kernels STATIC cli/linked_models.cpp)
+foreach(model ${MECHGEN_MODELS})
+  target_sources(mechgen_kernels PRIVATE $<TARGET_OBJECTS:mechgen_${model}_objects>)
+endforeach()
 target_include_directories(mechgen_kernels PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # cli/cli.hpp
 target_include_directories(mechgen_kernels PUBLIC ${MECHGEN_GENERATED_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mechgen_kernels PUBLIC mechgen_runtime)
@@ -69,14 +85,11 @@ target_link_libraries(mechgen_kernels PUBLIC mechgen_runtime)
 # which `mechgen eval` and `mechgen check` load at run time (generator/cli/kernel_library.cpp).
 # Besides generated/, the variants the reproduce programs generate for themselves
 # (reproduce/generated/). Target mechgen_shared_kernels builds them all.
-set(MECHGEN_KERNEL_DIR ${CMAKE_BINARY_DIR}/kernels)
-set(MECHGEN_KERNEL_DIR ${MECHGEN_KERNEL_DIR} PARENT_SCOPE)
-file(GLOB MECHGEN_VARIANT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reproduce/generated/*/mechgen_*.cpp)
 add_custom_target(mechgen_shared_kernels)
 foreach(source ${MECHGEN_GENERATED_SOURCES} ${MECHGEN_VARIANT_SOURCES})
   get_filename_component(folder ${source} DIRECTORY)
   get_filename_component(model ${folder} NAME)
-  add_library(mechgen_${model}_shared SHARED ${source})
+  add_library(mechgen_${model}_shared SHARED $<TARGET_OBJECTS:mechgen_${model}_objects>)
   set_target_properties(mechgen_${model}_shared PROPERTIES OUTPUT_NAME mechgen_${model}
                         LIBRARY_OUTPUT_DIRECTORY ${MECHGEN_KERNEL_DIR})
   target_link_libraries(mechgen_${model}_shared PRIVATE mechgen_runtime)

@@ -7,11 +7,44 @@
 #include "cli.hpp"
 #include "output_directory.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <regex>
 
 namespace mechgen::cli {
+
+namespace {
+
+bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/// A C identifier that starts with a letter and whose '_' each join two alphanumeric runs
+/// (no leading, trailing or double '_': the emitted names append "_<model>_<kernel>").
+bool is_c_prefix(const std::string& text) {
+  if (text.empty() || !is_letter(text.front()) || text.back() == '_') return false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '_' ? text[i - 1] == '_' : !(is_letter(c) || is_digit(c))) return false;
+  }
+  return true;
+}
+
+/// C++ names (a letter, then letters, digits and '_') joined by "::"; no "__", which C++
+/// reserves.
+bool is_cpp_namespace(const std::string& text) {
+  if (text.find("__") != std::string::npos) return false;
+  size_t begin = 0;
+  while (true) {
+    const size_t end = std::min(text.find("::", begin), text.size());
+    if (end == begin || !is_letter(text[begin])) return false;
+    for (size_t i = begin; i < end; ++i)
+      if (!(is_letter(text[i]) || is_digit(text[i]) || text[i] == '_')) return false;
+    if (end == text.size()) return true;
+    begin = end + 2;
+  }
+}
+
+}  // namespace
 
 int generate(const std::vector<std::string>& args) {
   std::vector<std::string> models;
@@ -28,13 +61,9 @@ int generate(const std::vector<std::string>& args) {
     else models.push_back(a);
   }
   if (models.empty()) throw UsageError("generate needs at least one model file");
-  // C and C++ identifiers; a double underscore is reserved in C++
-  static const std::regex c_identifier(R"(^[A-Za-z][A-Za-z0-9]*(_[A-Za-z0-9]+)*$)");
-  static const std::regex cpp_namespace(R"(^[A-Za-z][A-Za-z0-9_]*(::[A-Za-z][A-Za-z0-9_]*)*$)");
-  if (!std::regex_match(options.c_prefix, c_identifier))
+  if (!is_c_prefix(options.c_prefix))
     throw UsageError("--c-prefix must be a C identifier without a trailing or double '_': '" + options.c_prefix + "'");
-  if (!options.cpp_namespace.empty() &&
-      (!std::regex_match(options.cpp_namespace, cpp_namespace) || options.cpp_namespace.find("__") != std::string::npos))
+  if (!options.cpp_namespace.empty() && !is_cpp_namespace(options.cpp_namespace))
     throw UsageError("--namespace must be C++ names joined by '::': '" + options.cpp_namespace + "'");
   // Load, derive and render every model before writing anything.
   std::vector<std::pair<std::string, std::vector<GeneratedFile>>> rendered;

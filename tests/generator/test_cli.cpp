@@ -418,6 +418,12 @@ TEST(Cli, GenerateOptionsAreCheckedAndBakingWorksForEveryModel) {
   std::filesystem::remove_all(out);
   EXPECT_EQ(mechgen("generate models/prismatic_delta.yaml --c-prefix fw_ -o " + out).exit_code, 2);
   EXPECT_EQ(mechgen("generate models/prismatic_delta.yaml --namespace 1bad::ns -o " + out).exit_code, 2);
+  for (const char* prefix : {"_fw", "fw__x", "fw-x", "9fw"})
+    EXPECT_EQ(mechgen(std::string("generate models/prismatic_delta.yaml --c-prefix ") + prefix + " -o " + out).exit_code, 2)
+        << prefix;
+  for (const char* name : {"acme::", "::acme", "acme__kin", "acme:kin", "acme::1kin", "acme::::kin"})
+    EXPECT_EQ(mechgen(std::string("generate models/prismatic_delta.yaml --namespace ") + name + " -o " + out).exit_code, 2)
+        << name;
   EXPECT_FALSE(std::filesystem::exists(out));
   const Result baked = mechgen("generate models/prismatic_delta.yaml models/capaman.yaml --bake --c-prefix acme "
                                "--namespace acme::kin -o " + out);
