@@ -19,6 +19,11 @@ foreach(model ${MECHGEN_MODELS})
   endif()
 endforeach()
 
+# The SymPy peer (bench/sympy, written by its script) in its own translation unit, C99.
+if("prismatic_delta" IN_LIST MECHGEN_BENCH_MODELS)
+  list(APPEND MECHGEN_BENCH_SOURCES sympy/prismatic_delta_sympy.c)
+endif()
+
 add_executable(mechgen_bench ${MECHGEN_BENCH_SOURCES})
 target_include_directories(mechgen_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_SOURCE_DIR}/handwritten ${PROJECT_SOURCE_DIR}/tests/reference)

@@ -72,6 +72,12 @@ add_dependencies(test_simulate_cli mechgen mechgen_shared_kernels)
 mechgen_test(test_generate_atomic generator/test_generate_atomic.cpp)
 target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
 add_dependencies(test_generate_atomic mechgen)
+if(MECHGEN_SANITIZE)
+  # each moment is two CaPaMan generations (killed, then recovering): ~16 s under ASan. The
+  # sanitizers look for memory errors along every path, which 6 moments cover (the write phase
+  # has its own pause points); the Release build kills at all 20.
+  target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_KILL_MOMENTS=6)
+endif()
 # mechgen runs the kernels through their shared libraries (build/kernels/libmechgen_<model>.so);
 # test_cli also hands it impostors (tests/support/fake_kernels.c), one folder each.
 add_dependencies(test_cli mechgen mechgen_shared_kernels)
@@ -130,6 +136,11 @@ endif()
 add_test(NAME gcode_test_job_is_current
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/gcode/slice_test_object.py --check
                  ${PROJECT_SOURCE_DIR}/examples/gcode/test_cylinder.gcode)
+
+# The benchmark's SymPy peer is what its script writes with Debian's python3-sympy.
+add_test(NAME sympy_peer_is_current
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/sympy/prismatic_delta_sympy.py --check
+                 ${PROJECT_SOURCE_DIR}/bench/sympy/prismatic_delta_sympy.c)
 
 # docs/kernels.md lists what generated/ holds.
 add_test(NAME kernel_table_is_current COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/kernel_table.py --check)

@@ -42,6 +42,7 @@ VARIANT_TITLE = {
     "emitted_double": "emitted double", "emitted_float": "emitted float",
     "handwritten_double": "hand-written double", "handwritten_float": "hand-written float",
     "reference": "reference (Eigen)", "generic_numeric": "generic numeric",
+    "emitted_c_abi": "emitted C ABI double", "sympy": "SymPy cse C99 double",
 }
 # Issue 6: "every emitted dynamics kernel at least 20× faster than the reference/generic numeric path":
 # the generic numeric path (finite differences, assembled M and h, LU), the numeric reference. The

@@ -150,8 +150,12 @@ class GenerateAtomic : public ::testing::Test {
   Listing old_generation, new_generation;
 };
 
+#ifndef MECHGEN_KILL_MOMENTS
+#define MECHGEN_KILL_MOMENTS 20
+#endif
+
 TEST_F(GenerateAtomic, KilledAtTwentyMomentsTheFolderIsTheOldOrTheNewGeneration) {
-  const int moments = 20;
+  const int moments = MECHGEN_KILL_MOMENTS;  // 20; fewer under the sanitizers (tests/CMakeLists.txt)
   int new_ones = 0;
   for (int i = 0; i < moments; ++i) {
     put_old_generation();
