@@ -36,6 +36,9 @@ mechgen_test(test_source_text generator/test_source_text.cpp)
 target_link_libraries(test_source_text PRIVATE mechgen_generator)
 mechgen_test(test_derivation generator/test_derivation.cpp)
 target_link_libraries(test_derivation PRIVATE mechgen_generator)
+# distance constraints whose length is a parameter, a definition, an actuated or a dependent coordinate.
+mechgen_test(test_distance_lengths generator/test_distance_lengths.cpp)
+target_link_libraries(test_distance_lengths PRIVATE mechgen_generator)
 # `mechgen gcode`'s G-code reader and motion planner (hand-computed profiles).
 mechgen_test(test_motion_planner generator/test_motion_planner.cpp)
 target_link_libraries(test_motion_planner PRIVATE mechgen_gcode)

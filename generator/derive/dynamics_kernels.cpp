@@ -131,7 +131,10 @@ void KernelBuilder::dynamics() {
 }
 
 /// The axial force of every distance constraint (a rod), positive in tension. With
-/// Γ = |b − a|² − L², the constraint force on b is 2λ(b − a), so the tension is −2 L λ.
+/// Γ = |b − a|² − L², the constraint force on b is 2λ(b − a), so the tension is −2 L λ. The
+/// length L may be any expression: of parameters and definitions, of the dependent coordinates
+/// (inputs here), or of the actuated ones (a prismatic leg), which this task-state kernel takes
+/// from the inverse kinematics like every other actuated quantity.
 void KernelBuilder::rod_tension() {
   std::vector<size_t> rods;
   for (size_t i = 0; i < model_.constraints.size(); ++i)
@@ -143,7 +146,8 @@ void KernelBuilder::rod_tension() {
   const std::vector<ex> lambda = bind_task_dynamics(k);
   std::vector<Variable> tensions;
   for (size_t i : rods)
-    tensions.push_back({"tension" + std::to_string(i + 1), -2 * model_.constraints[i].length * lambda[d_.constraint_row[i]], "N"});
+    tensions.push_back({"tension" + std::to_string(i + 1),
+                        -2 * model_.constraints[i].length.subs(ik_) * lambda[d_.constraint_row[i]], "N"});
   k.outputs = tensions;
   d_.kernels.push_back(k);
 }
