@@ -155,6 +155,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
   gtest_discover_tests(test_capaman_general_solve TEST_PREFIX "general_solve." DISCOVERY_TIMEOUT 60)
 endif()
 
+# The planar 3-RPR (models/planar_3rpr.yaml): the emitted kernels against the hand-written
+# reference (tests/reference/planar_3rpr_reference.hpp), the energy balance, statuses.
+if(EXISTS ${PROJECT_SOURCE_DIR}/generated/planar_3rpr)
+  mechgen_test(test_planar_3rpr planar_3rpr/test_vs_reference.cpp)
+  target_link_libraries(test_planar_3rpr PRIVATE mechgen_kernels)
+endif()
+
 # Issue 5: the delta's float IK over the Anycubic Kossel's print volume, emitted against the
 # hand-written Marlin-style IK on the same points (tests/embedded/host/delta_print_sweep.hpp).
 # Both the largest error and the RMS are compared; the emitted IK adds the parameter-only l² last,
