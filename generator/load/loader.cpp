@@ -63,6 +63,21 @@ SourceLocation stage_location(const Model& model) {
   return {model.file, 1, 1};
 }
 
+std::string stage_text(const Model& model) {
+  const SourceLocation where = stage_location(model);
+  size_t begin = 0;
+  for (int line = 1; line < where.line && begin != std::string::npos; ++line) {
+    begin = model.file_content.find('\n', begin);
+    if (begin != std::string::npos) ++begin;
+  }
+  if (begin == std::string::npos || begin >= model.file_content.size()) return "";
+  const size_t end = std::min(model.file_content.find('\n', begin), model.file_content.size());
+  std::string text = model.file_content.substr(begin, end - begin);
+  const size_t first = text.find_first_not_of(" \t-");
+  const size_t last = text.find_last_not_of(" \t\r");
+  return first == std::string::npos ? "" : text.substr(first, last - first + 1);
+}
+
 Model parse_model(const std::string& text, const std::string& path) {
   return load_detail::Reader(path, text).read();
 }

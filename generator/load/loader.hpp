@@ -93,6 +93,10 @@ class ModelError : public std::runtime_error {
 /// closure every derived quantity comes from), or at the top of the file.
 SourceLocation stage_location(const Model& model);
 
+/// The text of the model file's line at stage_location (trimmed), shown as the offending text
+/// of an error a later stage finds.
+std::string stage_text(const Model& model);
+
 /// Runs a stage of the pipeline on `model`. An exception from inside it that carries no location
 /// of its own (GiNaC's "division by zero" on a degenerate model, say) becomes a ModelError at
 /// stage_location, so that every model error starts with FILE:LINE:COL; running out of memory
@@ -106,7 +110,7 @@ auto located(const Model& model, const std::string& stage, Stage&& run) -> declt
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& error) {
-    throw ModelError(stage_location(model), "cannot " + stage + " this model (" + error.what() + ")", "");
+    throw ModelError(stage_location(model), "cannot " + stage + " this model (" + error.what() + ")", stage_text(model));
   }
 }
 

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -128,6 +129,26 @@ TEST(DistanceLengths, AnActuatedLengthLeavesTheActuatorForceEqualToTheCompressio
             Status::ok);
   EXPECT_NEAR(forces[0], -tension[0], 1e-12);
   EXPECT_NEAR(tension[0], 2 * 1.3 * std::hypot(0.35, 0.3) / 0.35, 1e-12);
+}
+
+TEST(DistanceLengths, ADegenerateLengthIsALocatedErrorWithTheConstraintsText) {
+  // |P − A| = q + x with A = (0, 0, q), P = (x, 0, 0): x² + q² = (q + x)² only where q x = 0, so
+  // the inverse kinematics is q = 0 and the rates divide by zero; the derivation's error names
+  // the constraint's line, column and text
+  const std::string text = cart_model("rod", "q + x", "");
+  const mechgen::Model model = mechgen::parse_model(text, "lengths.yaml");
+  const size_t at = text.find("{distance");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  const int column = 1 + static_cast<int>(at - text.rfind('\n', at) - 1);
+  try {
+    mechgen::plan(mechgen::derive(model));
+    FAIL() << "a rod of length q + x derived";
+  } catch (const mechgen::ModelError& error) {
+    const std::string message = error.formatted();
+    EXPECT_EQ(message.rfind("lengths.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ": error: ", 0), 0u)
+        << message;
+    EXPECT_NE(message.find(": '{distance: [A, P], length: q + x}'"), std::string::npos) << message;
+  }
 }
 
 }  // namespace
