@@ -36,6 +36,9 @@ mechgen_test(test_source_text generator/test_source_text.cpp)
 target_link_libraries(test_source_text PRIVATE mechgen_generator)
 mechgen_test(test_derivation generator/test_derivation.cpp)
 target_link_libraries(test_derivation PRIVATE mechgen_generator)
+# distance constraints whose length is a parameter, a definition, an actuated or a dependent coordinate.
+mechgen_test(test_distance_lengths generator/test_distance_lengths.cpp)
+target_link_libraries(test_distance_lengths PRIVATE mechgen_generator)
 # `mechgen gcode`'s G-code reader and motion planner (hand-computed profiles).
 mechgen_test(test_motion_planner generator/test_motion_planner.cpp)
 target_link_libraries(test_motion_planner PRIVATE mechgen_gcode)
@@ -161,6 +164,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
   target_compile_definitions(test_capaman_general_solve PRIVATE MECHGEN_GENERAL_SOLVE=1
                              MECHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_capaman_general_solve TEST_PREFIX "general_solve." DISCOVERY_TIMEOUT 60)
+endif()
+
+# The planar 3-RPR (models/planar_3rpr.yaml): the emitted kernels against the hand-written
+# reference (tests/reference/planar_3rpr_reference.hpp), the energy balance, statuses.
+if(EXISTS ${PROJECT_SOURCE_DIR}/generated/planar_3rpr)
+  mechgen_test(test_planar_3rpr planar_3rpr/test_vs_reference.cpp)
+  target_link_libraries(test_planar_3rpr PRIVATE mechgen_kernels)
 endif()
 
 # Issue 5: the delta's float IK over the Anycubic Kossel's print volume, emitted against the
