@@ -19,6 +19,7 @@ add_library(mechgen_generator STATIC
   derive/linear_algebra.cpp
   derive/strategies/strategies.cpp
   derive/strategies/quadratic_inverse.cpp
+  derive/strategies/trigonometric_inverse.cpp
   derive/strategies/affine_difference_direct.cpp
   plan/plan.cpp
   plan/sparse_elimination.cpp

@@ -36,6 +36,8 @@ mechgen_test(test_source_text generator/test_source_text.cpp)
 target_link_libraries(test_source_text PRIVATE mechgen_generator)
 mechgen_test(test_derivation generator/test_derivation.cpp)
 target_link_libraries(test_derivation PRIVATE mechgen_generator)
+mechgen_test(test_trigonometric_inverse generator/test_trigonometric_inverse.cpp)
+target_link_libraries(test_trigonometric_inverse PRIVATE mechgen_generator)
 # `mechgen gcode`'s G-code reader and motion planner (hand-computed profiles).
 mechgen_test(test_motion_planner generator/test_motion_planner.cpp)
 target_link_libraries(test_motion_planner PRIVATE mechgen_gcode)

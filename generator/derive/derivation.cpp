@@ -54,6 +54,7 @@ void derive_inverse_kinematics(Derivation& d) {
     InverseKinematicsResult result = strategy(d);
     if (!result.actuated.empty()) {
       d.inverse_kinematics = std::move(result.actuated);
+      d.inverse_kinematics_equation = std::move(result.equation);
       return;
     }
     why_not += (why_not.empty() ? "" : "; ") + result.why_not;

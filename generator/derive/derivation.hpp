@@ -24,9 +24,10 @@ struct Derivation {
   std::vector<size_t> constraint_row;             ///< the first closure row of each constraint
   GiNaC::matrix gamma_ind, gamma_dep;             ///< ∂Γ/∂q_ind (m×n), ∂Γ/∂q_dep (m×m)
   std::vector<GiNaC::ex> gamma2;                  ///< γ_i = Σ_jk ∂²Γ_i/∂q_j∂q_k q̇_j q̇_k
-  /// q_ind as expressions of q_dep, when every closure equation is linear or quadratic in
-  /// exactly one actuated coordinate; empty otherwise (then there is no explicit IK).
+  /// q_ind as expressions of q_dep, when a closed-form strategy (derive/strategies/) solves
+  /// the closure for them; empty otherwise (then there is no explicit IK).
   std::vector<GiNaC::ex> inverse_kinematics;
+  std::string inverse_kinematics_equation;  ///< what the strategy that gave it solves
   std::string inverse_kinematics_note;  ///< why there is none, when there is none
   bool has_dynamics = false;
   GiNaC::ex kinetic_energy, potential_energy;  ///< T(q, q̇), U(q)

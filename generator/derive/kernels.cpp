@@ -152,8 +152,7 @@ void KernelBuilder::singularity() {
 void KernelBuilder::inverse_kinematics() {
   Kernel k = make_kernel(KernelId::inverse_kinematics,
            "The actuated coordinates that place the dependent (task) coordinates, closed form.",
-           "each Γ_i quadratic in one actuated coordinate, the model's branch",
-           inputs(model_, {&d_.q_dep}));
+           d_.inverse_kinematics_equation, inputs(model_, {&d_.q_dep}));
   add_outputs(model_, k, d_.q_ind, d_.inverse_kinematics);
   d_.kernels.push_back(k);
 }

@@ -6,7 +6,7 @@ namespace mechgen {
 
 namespace {
 
-InverseKinematicsResult not_applicable(std::string why) { return {{}, std::move(why)}; }
+InverseKinematicsResult not_applicable(std::string why) { return {{}, std::move(why), {}}; }
 
 }  // namespace
 
@@ -16,6 +16,7 @@ InverseKinematicsResult try_quadratic_inverse(const Derivation& d) {
   if (d.closure.size() != n) return not_applicable("as many closure equations as actuated coordinates are needed");
   InverseKinematicsResult result;
   result.actuated.assign(n, GiNaC::ex(0));
+  result.equation = "each Γ_i quadratic in one actuated coordinate, the model's branch";
   std::vector<bool> solved(n, false);
   for (size_t i = 0; i < d.closure.size(); ++i) {
     const GiNaC::ex& gamma = d.closure[i];

@@ -4,7 +4,8 @@ namespace mechgen {
 
 const std::vector<InverseKinematicsStrategy>& inverse_kinematics_strategies() {
   static const std::vector<InverseKinematicsStrategy> strategies = {
-      try_quadratic_inverse,
+      try_quadratic_inverse,  // first: the models it solves keep their generated code
+      try_trigonometric_inverse,
   };
   return strategies;
 }

@@ -21,6 +21,7 @@ namespace mechgen {
 struct InverseKinematicsResult {
   std::vector<GiNaC::ex> actuated;  ///< in q_ind order; empty when the strategy does not apply
   std::string why_not;              ///< when it does not apply
+  std::string equation;             ///< what the kernel solves, for its header (when it applies)
 };
 
 using InverseKinematicsStrategy = InverseKinematicsResult (*)(const Derivation& d);
@@ -45,6 +46,10 @@ const std::vector<DirectKinematicsStrategy>& direct_kinematics_strategies();
 /// Each closure equation holds one actuated coordinate, at most quadratically: the root on
 /// the model's branch (quadratic_inverse.cpp).
 InverseKinematicsResult try_quadratic_inverse(const Derivation& d);
+
+/// Each closure equation holds one actuated angle θ as A cos θ + B sin θ + C: the root
+/// atan2(B, A) ± acos(−C/√(A² + B²)) on the model's branch (trigonometric_inverse.cpp).
+InverseKinematicsResult try_trigonometric_inverse(const Derivation& d);
 
 /// Closure equations with one constant Hessian in the dependent coordinates (spheres of equal
 /// radius): affine differences, then one quadratic (affine_difference_direct.cpp).
