@@ -154,6 +154,12 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
   gtest_discover_tests(test_capaman_general_solve TEST_PREFIX "general_solve." DISCOVERY_TIMEOUT 60)
 endif()
 
+# The rotary (Clavel) delta: the emitted kernels against the independent long-double reference.
+if(EXISTS ${PROJECT_SOURCE_DIR}/generated/rotary_delta)
+  mechgen_test(test_rotary_delta rotary_delta/test_vs_reference.cpp)
+  target_link_libraries(test_rotary_delta PRIVATE mechgen_kernels)
+endif()
+
 # Issue 5: the delta's float IK over the Anycubic Kossel's print volume, emitted against the
 # hand-written Marlin-style IK on the same points (tests/embedded/host/delta_print_sweep.hpp).
 # Both the largest error and the RMS are compared; the emitted IK adds the parameter-only l² last,
