@@ -156,7 +156,7 @@ endif()
 
 # The rotary (Clavel) delta: the emitted kernels against the independent long-double reference.
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/rotary_delta)
-  mechgen_test(test_rotary_delta rotary_delta/test_vs_reference.cpp)
+  mechgen_test(test_rotary_delta rotary_delta/test_vs_reference.cpp rotary_delta/test_singular.cpp)
   target_link_libraries(test_rotary_delta PRIVATE mechgen_kernels)
 endif()
 
