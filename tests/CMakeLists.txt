@@ -20,6 +20,7 @@ mechgen_test(test_prismatic_delta_reference reference/test_prismatic_delta_refer
 mechgen_test(test_trajectory reference/test_trajectory.cpp)
 mechgen_test(test_simulate reference/test_simulate.cpp)
 mechgen_test(test_capaman_reference reference/test_capaman_reference.cpp)
+mechgen_test(test_rotary_delta_reference reference/test_rotary_delta_reference.cpp)
 
 # The generator's units.
 mechgen_test(test_loader generator/test_loader.cpp)
