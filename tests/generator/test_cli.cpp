@@ -240,7 +240,7 @@ TEST(Cli, SampledForcesDriveTheForwardDynamicsToTheSampledAccelerations) {
   // `sample --kernel forward_dynamics_joint` gives each state's actuator forces (the inverse
   // dynamics' Q): `eval` of the compiled kernel must return that state's own accelerations, which
   // `sample` without a kernel lists for the same seed.
-  for (const std::string model_file : {"models/prismatic_delta.yaml", "models/capaman.yaml"}) {
+  for (const std::string model_file : {"models/prismatic_delta.yaml", "models/capaman.yaml", "models/rotary_delta.yaml"}) {
     const Result inputs = mechgen("sample " + model_file + " --kernel forward_dynamics_joint --count 5 --seed 3");
     const Result states = mechgen("sample " + model_file + " --count 5 --seed 3");
     ASSERT_EQ(inputs.exit_code, 0) << inputs.err;
