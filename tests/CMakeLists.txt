@@ -20,6 +20,7 @@ mechgen_test(test_prismatic_delta_reference reference/test_prismatic_delta_refer
 mechgen_test(test_trajectory reference/test_trajectory.cpp)
 mechgen_test(test_simulate reference/test_simulate.cpp)
 mechgen_test(test_capaman_reference reference/test_capaman_reference.cpp)
+mechgen_test(test_rotary_delta_reference reference/test_rotary_delta_reference.cpp)
 
 # The generator's units.
 mechgen_test(test_loader generator/test_loader.cpp)
@@ -39,6 +40,8 @@ target_link_libraries(test_derivation PRIVATE mechgen_generator)
 # distance constraints whose length is a parameter, a definition, an actuated or a dependent coordinate.
 mechgen_test(test_distance_lengths generator/test_distance_lengths.cpp)
 target_link_libraries(test_distance_lengths PRIVATE mechgen_generator)
+mechgen_test(test_trigonometric_inverse generator/test_trigonometric_inverse.cpp)
+target_link_libraries(test_trigonometric_inverse PRIVATE mechgen_generator)
 # `mechgen gcode`'s G-code reader and motion planner (hand-computed profiles).
 mechgen_test(test_motion_planner generator/test_motion_planner.cpp)
 target_link_libraries(test_motion_planner PRIVATE mechgen_gcode)
@@ -171,6 +174,12 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/planar_3rpr)
   mechgen_test(test_planar_3rpr planar_3rpr/test_vs_reference.cpp)
   target_link_libraries(test_planar_3rpr PRIVATE mechgen_kernels)
+endif()
+
+# The rotary (Clavel) delta: the emitted kernels against the independent long-double reference.
+if(EXISTS ${PROJECT_SOURCE_DIR}/generated/rotary_delta)
+  mechgen_test(test_rotary_delta rotary_delta/test_vs_reference.cpp rotary_delta/test_singular.cpp)
+  target_link_libraries(test_rotary_delta PRIVATE mechgen_kernels)
 endif()
 
 # Issue 5: the delta's float IK over the Anycubic Kossel's print volume, emitted against the
