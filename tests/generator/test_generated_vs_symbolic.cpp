@@ -48,10 +48,16 @@ double power_scale(const mechgen::Model& model, const mechgen::Derivation& d, co
   return sum;
 }
 
-TEST(GeneratedVsSymbolic, EveryBuiltInKernelAgreesWithGinac) {
-  const auto models = mechgen::cli::builtin_models();
-  ASSERT_FALSE(models.empty());
-  for (const mechgen_model_info* info : models) {
+/// One test per built-in model, so that ctest runs the models side by side.
+class GeneratedVsSymbolic : public ::testing::TestWithParam<const mechgen_model_info*> {};
+
+std::string model_name(const ::testing::TestParamInfo<const mechgen_model_info*>& info) { return info.param->name; }
+
+TEST(GeneratedVsSymbolicModels, SomeModelsAreBuiltIn) { EXPECT_FALSE(mechgen::cli::builtin_models().empty()); }
+
+TEST_P(GeneratedVsSymbolic, EveryKernelAgreesWithGinac) {
+  {
+    const mechgen_model_info* info = GetParam();
     const mechgen::Model model =
         mechgen::load_model(std::string(MECHGEN_SOURCE_DIR) + "/models/" + info->name + ".yaml");
     ASSERT_EQ(mechgen::content_hash(model.file_content), info->model_hash)
@@ -107,5 +113,7 @@ TEST(GeneratedVsSymbolic, EveryBuiltInKernelAgreesWithGinac) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, GeneratedVsSymbolic, ::testing::ValuesIn(mechgen::cli::builtin_models()), model_name);
 
 }  // namespace
