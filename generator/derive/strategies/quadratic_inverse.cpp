@@ -12,23 +12,15 @@ InverseKinematicsResult not_applicable(std::string why) { return {{}, std::move(
 
 InverseKinematicsResult try_quadratic_inverse(const Derivation& d) {
   const Model& model = *d.model;
-  const size_t n = d.q_ind.size();
-  if (d.closure.size() != n) return not_applicable("as many closure equations as actuated coordinates are needed");
+  const ActuatedPairing pairing = pair_equations_with_actuated(d);
+  if (!pairing.why_not.empty()) return not_applicable(pairing.why_not);
   InverseKinematicsResult result;
-  result.actuated.assign(n, GiNaC::ex(0));
+  result.actuated.assign(d.q_ind.size(), GiNaC::ex(0));
   result.equation = "each Γ_i quadratic in one actuated coordinate, the model's branch";
-  std::vector<bool> solved(n, false);
   for (size_t i = 0; i < d.closure.size(); ++i) {
     const GiNaC::ex& gamma = d.closure[i];
     const std::string equation = "closure equation " + std::to_string(i + 1);
-    int which = -1;
-    for (size_t j = 0; j < n; ++j) {
-      if (!gamma.has(d.q_ind[j])) continue;
-      if (which >= 0) return not_applicable(equation + " couples several actuated coordinates");
-      which = static_cast<int>(j);
-    }
-    if (which < 0 || solved[which])
-      return not_applicable("the closure equations do not pair off with the actuated coordinates");
+    const size_t which = pairing.coordinate_of_equation[i];
     const GiNaC::symbol& q = d.q_ind[which];
     if (!GiNaC::expand(gamma.diff(q, 3)).is_zero()) return not_applicable(equation + " is not quadratic in " + q.get_name());
     // Γ = a q² + b q + c, with a, b, c taken by differentiation so that their factored
@@ -45,7 +37,6 @@ InverseKinematicsResult try_quadratic_inverse(const Derivation& d) {
       const GiNaC::ex half_b = b / (2 * a);
       result.actuated[which] = -half_b + branch->second * GiNaC::sqrt(GiNaC::pow(half_b, 2) - c / a);
     }
-    solved[which] = true;
   }
   return result;
 }

@@ -41,6 +41,15 @@ using DirectKinematicsStrategy = std::optional<DirectKinematicsResult> (*)(const
 const std::vector<InverseKinematicsStrategy>& inverse_kinematics_strategies();
 const std::vector<DirectKinematicsStrategy>& direct_kinematics_strategies();
 
+/// Each closure equation paired with the one actuated coordinate it holds, which a
+/// closed-form inverse solves it for (coordinate_of_equation[i] = the index in q_ind), or why
+/// the equations do not pair off that way.
+struct ActuatedPairing {
+  std::vector<size_t> coordinate_of_equation;
+  std::string why_not;
+};
+ActuatedPairing pair_equations_with_actuated(const Derivation& d);
+
 // The strategies (one file each).
 
 /// Each closure equation holds one actuated coordinate, at most quadratically: the root on

@@ -53,23 +53,15 @@ TrigonometricForm trigonometric_form(const ex& gamma, const symbol& theta) {
 
 InverseKinematicsResult try_trigonometric_inverse(const Derivation& d) {
   const Model& model = *d.model;
-  const size_t n = d.q_ind.size();
-  if (d.closure.size() != n) return not_applicable("as many closure equations as actuated coordinates are needed");
+  const ActuatedPairing pairing = pair_equations_with_actuated(d);
+  if (!pairing.why_not.empty()) return not_applicable(pairing.why_not);
   InverseKinematicsResult result;
-  result.actuated.assign(n, ex(0));
+  result.actuated.assign(d.q_ind.size(), ex(0));
   result.equation = "each Γ_i = A cos θ + B sin θ + C in one actuated angle θ: θ = atan2(B, A) ± acos(−C/√(A² + B²)), "
                     "the model's branch";
-  std::vector<bool> solved(n, false);
   for (size_t i = 0; i < d.closure.size(); ++i) {
     const std::string equation = "closure equation " + std::to_string(i + 1);
-    int which = -1;
-    for (size_t j = 0; j < n; ++j) {
-      if (!d.closure[i].has(d.q_ind[j])) continue;
-      if (which >= 0) return not_applicable(equation + " couples several actuated coordinates");
-      which = static_cast<int>(j);
-    }
-    if (which < 0 || solved[which])
-      return not_applicable("the closure equations do not pair off with the actuated coordinates");
+    const size_t which = pairing.coordinate_of_equation[i];
     const symbol& theta = d.q_ind[which];
     const TrigonometricForm form = trigonometric_form(d.closure[i], theta);
     if (!form.why_not.empty()) return not_applicable(equation + " " + form.why_not);
@@ -79,7 +71,6 @@ InverseKinematicsResult try_trigonometric_inverse(const Derivation& d) {
                             " + C: name its branch under inverse_kinematics");
     const ex radius = GiNaC::sqrt(GiNaC::pow(form.A, 2) + GiNaC::pow(form.B, 2));
     result.actuated[which] = GiNaC::atan2(form.B, form.A) + branch->second * GiNaC::acos(-form.C / radius);
-    solved[which] = true;
   }
   return result;
 }
