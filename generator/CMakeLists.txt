@@ -89,7 +89,7 @@ target_include_directories(mechgen_gcode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(mechgen_gcode PUBLIC mechgen_runtime)
 
 # The command: the generator and a loader of those libraries, no generated code.
-add_executable(mechgen cli/main.cpp cli/arguments.cpp cli/generate.cpp cli/output_directory.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp
+add_executable(mechgen cli/main.cpp cli/help.cpp cli/arguments.cpp cli/output_file.cpp cli/progress.cpp cli/generate.cpp cli/output_directory.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp
                        cli/gcode.cpp cli/kernel_library.cpp cli/simulate.cpp cli/simulate_setup.cpp)
 target_link_libraries(mechgen PRIVATE mechgen_generator mechgen_gcode ${CMAKE_DL_LIBS})
 target_compile_definitions(mechgen PRIVATE MECHGEN_DEFAULT_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")

@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,22 +14,40 @@ std::string option_value(const std::vector<std::string>& args, std::size_t& i) {
   return args[++i];
 }
 
+namespace {
+
+/// Whether the whole text is one number as strtod reads it (no blank, no trailing "x").
+bool parses_as_number(const std::string& text, double& value) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return false;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return *end == '\0';
+}
+
+}  // namespace
+
 long long integer_value(const std::string& option, const std::string& text, long long min, long long max) {
+  double real = 0;
+  if (!parses_as_number(text, real)) throw UsageError(option + ": not a number: '" + text + "'");
   errno = 0;
   char* end = nullptr;
   const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE)
-    throw UsageError(option + ": not a whole number: '" + text + "'");
+  if (*end != '\0' || errno == ERANGE) throw UsageError(option + ": not a whole number: '" + text + "'");
   if (value < min || value > max)
     throw UsageError(option + " must be from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + text);
   return value;
 }
 
 double real_value(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value))
-    throw UsageError(option + ": not a finite number: '" + text + "'");
+  double value = 0;
+  if (!parses_as_number(text, value)) throw UsageError(option + ": not a number: '" + text + "'");
+  if (!std::isfinite(value)) throw UsageError(option + ": not a finite number: '" + text + "'");
+  return value;
+}
+
+double positive_value(const std::string& option, const std::string& text) {
+  const double value = real_value(option, text);
+  if (!(value > 0)) throw UsageError(option + " must be positive, got " + text);
   return value;
 }
 

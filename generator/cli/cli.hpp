@@ -30,11 +30,15 @@ struct IoError : std::runtime_error {
 /// The value after the option args[i] (i moves to it), or a UsageError naming the option.
 std::string option_value(const std::vector<std::string>& args, std::size_t& i);
 
-/// A whole-number option value in [min, max], or a UsageError ("not a whole number", or the range).
+/// A whole-number option value in [min, max], or a UsageError: "OPTION: not a number: 'abc'"
+/// (also for trailing garbage, "10x"), "not a whole number" (2.5, or beyond long long), or the range.
 long long integer_value(const std::string& option, const std::string& text, long long min, long long max);
 
-/// A finite real option value, or a UsageError ("not a finite number").
+/// A finite real option value, or a UsageError ("not a number", "not a finite number").
 double real_value(const std::string& option, const std::string& text);
+
+/// A finite real option value above zero, or a UsageError ("not a number", ..., "must be positive").
+double positive_value(const std::string& option, const std::string& text);
 
 /// A value as the CSV outputs write it: 17 significant digits (%.17g), enough to round-trip a double.
 std::string csv_number(double value);

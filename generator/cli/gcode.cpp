@@ -34,25 +34,16 @@ struct Options {
   double pulley_radius = 0, lead = 0;  // mm, mm/rev; 0: none
 };
 
-double positive_value(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || v <= 0)
-    throw UsageError(option + " needs a positive number, got '" + text + "'");
-  return v;
-}
-
 std::array<double, 3> triple(const std::string& option, const std::string& text) {
   std::array<double, 3> v{};
   std::istringstream in(text);
   std::string field;
   int n = 0;
   while (std::getline(in, field, ',')) {
-    char* end = nullptr;
-    if (n == 3 || field.empty() || (v[n++] = std::strtod(field.c_str(), &end), *end != '\0') || !std::isfinite(v[n - 1]))
-      throw UsageError(option + " needs X,Y,Z (three numbers, mm), got '" + text + "'");
+    if (n == 3) throw UsageError(option + " needs X,Y,Z (three numbers, mm), got '" + text + "'");
+    v[n++] = real_value(option, field);  // "not a number: 'a'" for a field that is not one
   }
-  if (n != 3) throw UsageError(option + " needs X,Y,Z (three numbers, mm), got '" + text + "'");
+  if (n != 3 || text.back() == ',') throw UsageError(option + " needs X,Y,Z (three numbers, mm), got '" + text + "'");
   return v;
 }
 

@@ -1,49 +1,109 @@
 // mechgen sample: seeded random consistent states of a model as CSV — test vectors for a
 // kernel (its inputs, in its order) or whole states (every coordinate, rate, acceleration).
+// The states are solved by the model's compiled kernels when its shared library was built from
+// this very model file (microseconds a state), else by the symbolic expressions (milliseconds).
 #include "load/loader.hpp"
+#include "evaluate/evaluate.hpp"
 #include "evaluate/sampling.hpp"
 #include "cli.hpp"
+#include "progress.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 
 namespace mechgen::cli {
 
-int sample(const std::vector<std::string>& args) {
-  std::vector<std::string> positional, assignments;
-  std::string kernel_name;
+namespace {
+
+struct SampleOptions {
+  std::string model, kernel, kernels_dir;
+  std::vector<std::string> assignments;
   int count = 10;
   unsigned long long seed = 1;
+  bool symbolic = false;
+};
+
+SampleOptions parse_sample_options(const std::vector<std::string>& args) {
+  SampleOptions o;
+  std::vector<std::string> positional;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--kernel") kernel_name = option_value(args, i);
-    else if (a == "--count") count = static_cast<int>(integer_value(a, option_value(args, i), 1, 100000000));
-    else if (a == "--seed") seed = static_cast<unsigned long long>(integer_value(a, option_value(args, i), 0, 1LL << 62));
-    else if (a == "--set") assignments.push_back(option_value(args, i));
-    else if (!args[i].empty() && args[i][0] == '-') throw UsageError("unknown option " + args[i]);
-    else positional.push_back(args[i]);
+    if (a == "--kernel") o.kernel = option_value(args, i);
+    else if (a == "--count") o.count = static_cast<int>(integer_value(a, option_value(args, i), 1, 100000000));
+    else if (a == "--seed") o.seed = static_cast<unsigned long long>(integer_value(a, option_value(args, i), 0, 1LL << 62));
+    else if (a == "--set") o.assignments.push_back(option_value(args, i));
+    else if (a == "--symbolic") o.symbolic = true;
+    else if (a == "--kernels") o.kernels_dir = option_value(args, i);
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else positional.push_back(a);
   }
   if (positional.size() != 1) throw UsageError("sample needs one MODEL");
-  const Model model = load_model(positional[0]);
-  const Derivation d = derive(model);
-  const std::vector<double> parameters = parameters_with(model, assignments);
-  const Kernel* kernel = nullptr;
-  if (!kernel_name.empty() && !(kernel = find_kernel(d, kernel_name)))
-    throw UsageError("the model has no kernel '" + kernel_name + "'");
-  const std::vector<GiNaC::symbol> q = all_coordinates(d);
+  o.model = positional[0];
+  return o;
+}
+
+/// The kernels sampling runs (direct kinematics, velocity, acceleration, inverse dynamics), each
+/// compiled when the model's library has it; the others evaluate the symbolic expressions.
+class SamplingKernels {
+ public:
+  SamplingKernels(const Model& model, const Derivation& d, const std::vector<double>& parameters,
+                  const SampleOptions& o)
+      : model_(model), parameters_(parameters) {
+    if (o.symbolic) return;
+    const CompiledModel library = find_compiled_model(model, o.kernels_dir);
+    if (!library.info)
+      std::cerr << "mechgen: note: " << o.model << ": " << library.why_not << "; solving the states with GiNaC numerics\n";
+    for (KernelId id : {KernelId::forward_kinematics, KernelId::forward_velocity, KernelId::forward_acceleration,
+                        KernelId::inverse_dynamics})
+      if (const Kernel* k = find_kernel(d, id))
+        if (const mechgen_kernel_info* c = compiled_kernel(library, *k)) compiled_[k] = c;
+  }
+
+  Status operator()(const Kernel& kernel, const std::vector<double>& in, std::vector<double>& out) const {
+    const auto found = compiled_.find(&kernel);
+    if (found == compiled_.end()) return evaluate_symbolic(model_, kernel, parameters_, in, out);
+    out.resize(kernel.outputs.size());
+    return static_cast<Status>(found->second->run_d(parameters_.data(), in.data(), out.data()));
+  }
+
+ private:
+  const Model& model_;
+  const std::vector<double>& parameters_;
+  std::map<const Kernel*, const mechgen_kernel_info*> compiled_;
+};
+
+std::vector<std::string> header_of(const Derivation& d, const Kernel* kernel) {
   std::vector<std::string> header;
   if (kernel) {
     for (const Variable& in : kernel->inputs) header.push_back(in.name);
-  } else {
-    for (const char* suffix : {"", "_d", "_dd"})
-      for (const GiNaC::symbol& s : q) header.push_back(s.get_name() + suffix);
+    return header;
   }
-  for (size_t i = 0; i < header.size(); ++i) std::cout << (i ? "," : "") << header[i];
-  std::cout << '\n';
-  std::mt19937_64 rng(seed);
+  for (const char* suffix : {"", "_d", "_dd"})
+    for (const GiNaC::symbol& s : all_coordinates(d)) header.push_back(s.get_name() + suffix);
+  return header;
+}
+
+void write_row(const std::vector<double>& row) {
+  std::string line;
+  for (size_t i = 0; i < row.size(); ++i) line += (i ? "," : "") + csv_number(row[i]);
+  line += '\n';
+  std::fwrite(line.data(), 1, line.size(), stdout);
+}
+
+/// Draws states until `o.count` assemble or the attempts run out; writes each as a CSV row (the
+/// kernel's inputs, or the whole state) and returns how many it wrote.
+int write_states(const Derivation& d, const std::vector<double>& parameters, const SamplingKernels& kernels,
+                 const Kernel* kernel, const SampleOptions& o) {
+  const KernelEvaluator evaluate = std::cref(kernels);
+  std::mt19937_64 rng(o.seed);
+  Progress progress("mechgen sample", static_cast<std::size_t>(o.count), "states");
   int written = 0;
-  for (const State& s : sample_states(d, parameters, rng, count)) {
+  const long long attempts = static_cast<long long>(sampling_attempts_per_state) * o.count;
+  for (long long attempt = 0; attempt < attempts && written < o.count; ++attempt) {
+    State s;
+    if (!sample_state(d, parameters, rng, s, default_spread, evaluate)) continue;
     std::vector<double> row;
     if (kernel) {
       row = kernel_inputs(d, *kernel, s);
@@ -52,12 +112,32 @@ int sample(const std::vector<std::string>& args) {
       row.insert(row.end(), s.q_d.begin(), s.q_d.end());
       row.insert(row.end(), s.q_dd.begin(), s.q_dd.end());
     }
-    for (size_t i = 0; i < row.size(); ++i) std::cout << (i ? "," : "") << csv_number(row[i]);
-    std::cout << '\n';
-    ++written;
+    write_row(row);
+    progress.update(static_cast<std::size_t>(++written));
   }
-  if (written < count) {
-    std::cerr << "mechgen: only " << written << " of " << count << " drawn states assemble\n";
+  return written;
+}
+
+}  // namespace
+
+int sample(const std::vector<std::string>& args) {
+  const SampleOptions o = parse_sample_options(args);
+  const Model model = load_model(o.model);
+  const Derivation d = derive(model);
+  const std::vector<double> parameters = parameters_with(model, o.assignments);
+  const Kernel* kernel = nullptr;
+  if (!o.kernel.empty() && !(kernel = find_kernel(d, o.kernel)))
+    throw UsageError("the model has no kernel '" + o.kernel + "'");
+  const std::vector<std::string> header = header_of(d, kernel);
+  std::string line;
+  for (size_t i = 0; i < header.size(); ++i) line += (i ? "," : "") + header[i];
+  std::cout << line << '\n' << std::flush;  // the rows go through stdio (fwrite) from here on
+
+  const SamplingKernels kernels(model, d, parameters, o);
+  const int written = write_states(d, parameters, kernels, kernel, o);
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw IoError("cannot write to stdout");
+  if (written < o.count) {
+    std::cerr << "mechgen: error: only " << written << " of " << o.count << " drawn states assemble\n";
     return failure;
   }
   return success;

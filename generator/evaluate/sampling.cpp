@@ -55,8 +55,11 @@ std::vector<double> kernel_inputs(const Derivation& d, const Kernel& kernel, con
 }
 
 bool sample_state(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
-                  State& state, double spread) {
+                  State& state, double spread, const KernelEvaluator& evaluate) {
   const Model& model = *d.model;
+  auto run = [&](const Kernel& kernel, const std::vector<double>& in, std::vector<double>& out) {
+    return evaluate ? evaluate(kernel, in, out) : evaluate_symbolic(model, kernel, parameters, in, out);
+  };
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const size_t n = d.q_ind.size();
   std::vector<double> actuated(n), rates(n), accelerations(n);
@@ -70,14 +73,14 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
   const Kernel& fv = required_kernel(d, KernelId::forward_velocity);
   const Kernel& fa = required_kernel(d, KernelId::forward_acceleration);
   std::vector<double> dependent, dependent_rates, dependent_accelerations;
-  if (evaluate_symbolic(model, fk, parameters, actuated, dependent) != Status::ok) return false;
+  if (run(fk, actuated, dependent) != Status::ok) return false;
   std::vector<double> pose = actuated;
   pose.insert(pose.end(), dependent.begin(), dependent.end());
   std::vector<double> in = pose;
   in.insert(in.end(), rates.begin(), rates.end());
-  if (evaluate_symbolic(model, fv, parameters, in, dependent_rates) != Status::ok) return false;
+  if (run(fv, in, dependent_rates) != Status::ok) return false;
   in.insert(in.end(), accelerations.begin(), accelerations.end());
-  if (evaluate_symbolic(model, fa, parameters, in, dependent_accelerations) != Status::ok) return false;
+  if (run(fa, in, dependent_accelerations) != Status::ok) return false;
   state.q = pose;
   state.q_d = rates;
   state.q_d.insert(state.q_d.end(), dependent_rates.begin(), dependent_rates.end());
@@ -86,7 +89,7 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
   state.forces.clear();
   if (const Kernel* dynamics = find_kernel(d, KernelId::inverse_dynamics)) {
     std::vector<double> forces;
-    if (evaluate_symbolic(model, *dynamics, parameters, kernel_inputs(d, *dynamics, state), forces) != Status::ok)
+    if (run(*dynamics, kernel_inputs(d, *dynamics, state), forces) != Status::ok)
       return false;
     state.forces.assign(forces.begin(), forces.begin() + static_cast<long>(n));
   }
@@ -94,12 +97,12 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
 }
 
 std::vector<State> sample_states(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
-                                 int count, double spread) {
+                                 int count, double spread, const KernelEvaluator& evaluate) {
   std::vector<State> states;
   for (int attempt = 0; attempt < sampling_attempts_per_state * count && static_cast<int>(states.size()) < count;
        ++attempt) {
     State s;
-    if (sample_state(d, parameters, rng, s, spread)) states.push_back(std::move(s));
+    if (sample_state(d, parameters, rng, s, spread, evaluate)) states.push_back(std::move(s));
   }
   return states;
 }

@@ -4,6 +4,9 @@
 
 #include "derive/derivation.hpp"
 
+#include <mechgen/status.hpp>
+
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -20,13 +23,20 @@ struct State {
 /// How far from home the actuated coordinates are drawn, as a fraction of max(|home|, 0.1).
 inline constexpr double default_spread = 0.1;
 
+/// How sampling evaluates a kernel (inputs in its order → outputs, and the kernel's status).
+/// Empty: the symbolic expressions (evaluate_symbolic); `mechgen sample` passes the model's
+/// compiled kernels, which make the same checks and return the same statuses, far faster.
+using KernelEvaluator =
+    std::function<Status(const Kernel& kernel, const std::vector<double>& inputs, std::vector<double>& outputs)>;
+
 /// Draws a state: actuated coordinates home ± spread·max(|home|, 0.1), rates and
-/// accelerations uniform in ±1 (units/s, units/s²), the dependent ones solved symbolically, and
-/// the forces by the symbolic inverse dynamics (when the derivation has it; no random draw, so
-/// that the states drawn are the same with and without dynamics).
-/// Returns false when the drawn actuated coordinates do not assemble.
+/// accelerations uniform in ±1 (units/s, units/s²), the dependent ones by the direct kinematics,
+/// velocity and acceleration kernels, and the forces by the inverse dynamics (when the
+/// derivation has it; no random draw, so that the states drawn are the same with and without
+/// dynamics). Returns false when the drawn actuated coordinates do not assemble (a kernel
+/// returned a status other than ok).
 bool sample_state(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
-                  State& state, double spread = default_spread);
+                  State& state, double spread = default_spread, const KernelEvaluator& evaluate = {});
 
 /// The model's default parameter values, in declaration order.
 std::vector<double> default_parameters(const Model& model);
@@ -44,6 +54,6 @@ inline constexpr int sampling_attempts_per_state = 20;
 
 /// Up to `count` consistent states (fewer when the attempts run out), in the order drawn.
 std::vector<State> sample_states(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
-                                 int count, double spread = default_spread);
+                                 int count, double spread = default_spread, const KernelEvaluator& evaluate = {});
 
 }  // namespace mechgen

@@ -6,6 +6,8 @@
 #include "load/reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -69,7 +71,8 @@ Model parse_model(const std::string& text, const std::string& path) {
 
 Model load_model(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error(path + ": error: cannot open the model file");
+  // no "error:" in the text: the command line adds its own prefix ("mechgen: error: ")
+  if (!file) throw std::runtime_error("cannot read the model file " + path + ": " + std::strerror(errno));
   std::ostringstream content;
   content << file.rdbuf();
   return parse_model(content.str(), path);

@@ -62,11 +62,6 @@ TEST(Cli, HelpAndUsage) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("usage: mechgen"), std::string::npos);
   EXPECT_NE(help.out.find("3 bad model file,\n  4 an I/O error"), std::string::npos) << help.out;
-  for (const char* command : {"generate", "check", "eval", "sample"}) {
-    const Result sub = mechgen(std::string(command) + " --help");
-    EXPECT_EQ(sub.exit_code, 0) << command;
-    EXPECT_NE(sub.out.find("usage: mechgen"), std::string::npos) << command;
-  }
   EXPECT_EQ(mechgen("").exit_code, 2);
   const Result unknown = mechgen("frobnicate");
   EXPECT_EQ(unknown.exit_code, 2);
@@ -74,10 +69,43 @@ TEST(Cli, HelpAndUsage) {
   EXPECT_EQ(mechgen("eval " + model + " no_such_kernel").exit_code, 2);
 }
 
+// `mechgen <command> --help` (or -h, or `mechgen help <command>`) is that command's usage, not
+// the general text; the general text lists every command; an unknown command's help is an error.
+TEST(Cli, EveryCommandHasItsOwnHelp) {
+  const Result general = mechgen("--help");
+  ASSERT_EQ(general.exit_code, 0);
+  // each command with options its help must name (and their defaults)
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"generate", {"-o, --output DIR", "default: generated", "--bake", "--c-prefix P", "--namespace NS"}},
+      {"check", {"--samples N", "default: 200", "--seed S", "--kernels DIR"}},
+      {"eval", {"KERNEL", "FILE", "-o OUT", "--keep-inputs", "--set NAME=VALUE", "--symbolic"}},
+      {"sample", {"--kernel KERNEL", "--count N", "default: 10", "--seed S", "--symbolic"}},
+      {"gcode", {"--rate HZ", "default: 1000", "--junction-deviation D", "default: 0.013", "--pulley-radius"}},
+      {"simulate", {"--duration T", "default: 1e-3", "--integrator", "--track", "--every N"}}};
+  for (const auto& [command, mentions] : commands) {
+    EXPECT_NE(general.out.find("\n  " + command + " "), std::string::npos) << command << " missing from --help";
+    const Result sub = mechgen(command + " --help");
+    EXPECT_EQ(sub.exit_code, 0) << command << sub.err;
+    EXPECT_EQ(sub.out.rfind("usage: mechgen " + command + " ", 0), 0u) << command << ":\n" << sub.out;
+    EXPECT_NE(sub.out.find("exit status: 0 ok"), std::string::npos) << command;
+    EXPECT_NE(sub.out, general.out) << command;
+    for (const std::string& mention : mentions) EXPECT_NE(sub.out.find(mention), std::string::npos) << command << ": " << mention;
+    EXPECT_EQ(mechgen(command + " -h").out, sub.out) << command;
+    EXPECT_EQ(mechgen("help " + command).out, sub.out) << command;
+    EXPECT_EQ(mechgen(command + " " + model + " --help").out, sub.out) << command << ": --help after arguments";
+  }
+  for (const std::string asks : {"no-such-command --help", "help no-such-command", "no-such-command -h"}) {
+    const Result r = mechgen(asks);
+    EXPECT_EQ(r.exit_code, 2) << asks;
+    EXPECT_EQ(r.out, "") << asks;
+    EXPECT_NE(r.err.find("mechgen: error: unknown command 'no-such-command'"), std::string::npos) << asks << r.err;
+  }
+}
+
 TEST(Cli, NumericOptionsMustBeWholeNumbersInRange) {
   const Result letters = mechgen("check " + model + " --samples abc");
   EXPECT_EQ(letters.exit_code, 2);
-  EXPECT_NE(letters.err.find("--samples: not a whole number: 'abc'"), std::string::npos) << letters.err;
+  EXPECT_NE(letters.err.find("--samples: not a number: 'abc'"), std::string::npos) << letters.err;
   const Result fraction = mechgen("sample " + model + " --count 2.5");
   EXPECT_EQ(fraction.exit_code, 2);
   EXPECT_NE(fraction.err.find("--count: not a whole number: '2.5'"), std::string::npos) << fraction.err;
@@ -90,6 +118,128 @@ TEST(Cli, NumericOptionsMustBeWholeNumbersInRange) {
   const Result missing = mechgen("check " + model + " --samples");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("--samples needs a value"), std::string::npos) << missing.err;
+}
+
+// Every numeric option of every command: letters, trailing garbage and blanks are "not a number"
+// (a usage error), never a range message such as "must be at least 1".
+TEST(Cli, NonNumericOptionValuesAreNotANumberInEveryCommand) {
+  const std::string job = "G1 X1\n";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> options = {
+      {"check " + model, {"--samples", "--seed"}},
+      {"sample " + model, {"--count", "--seed"}},
+      {"simulate " + model, {"--duration", "--dt", "--every", "--kp", "--kd"}},
+      {"simulate " + model + " --track", {"--move-time"}},
+      {"gcode " + model + " -", {"--rate", "--acceleration", "--feed", "--max-velocity", "--junction-deviation",
+                                 "--square-corner-velocity", "--pulley-radius", "--lead"}}};
+  for (const auto& [command, names] : options)
+    for (const std::string& option : names)
+      for (const std::string value : {"abc", "10x", "' 5'", "''"}) {
+        const Result r = mechgen(command + " " + option + " " + value, job);
+        const std::string shown = value.front() == '\'' ? value : "'" + value + "'";
+        EXPECT_EQ(r.exit_code, 2) << command << " " << option << " " << value << ": " << r.err;
+        EXPECT_NE(r.err.find(option + ": not a number: " + shown), std::string::npos)
+            << command << " " << option << " " << value << ": " << r.err;
+        EXPECT_EQ(r.err.find("must be"), std::string::npos) << r.err;
+      }
+  const Result offset = mechgen("gcode " + model + " - --offset 1,abc,3", job);
+  EXPECT_EQ(offset.exit_code, 2);
+  EXPECT_NE(offset.err.find("--offset: not a number: 'abc'"), std::string::npos) << offset.err;
+  EXPECT_EQ(mechgen("gcode " + model + " - --offset 1,2,3,4", job).exit_code, 2);
+  const Result set = mechgen("eval " + model + " inverse_kinematics --set l=0.2x", "x,y,z\n0,0,0.05\n");
+  EXPECT_EQ(set.exit_code, 2);
+  EXPECT_NE(set.err.find("--set l: not a number: '0.2x'"), std::string::npos) << set.err;
+}
+
+size_t occurrences(const std::string& text, const std::string& word) {
+  size_t n = 0;
+  for (size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
+  return n;
+}
+
+// Each failure is one message with one "error:" (a missing model file printed two).
+TEST(Cli, EveryErrorSaysErrorOnce) {
+  const std::vector<std::pair<std::string, int>> failures = {
+      {"generate /nonexistent.yaml", 3},
+      {"check /nonexistent.yaml", 3},
+      {"eval /nonexistent.yaml inverse_kinematics", 3},
+      {"sample /nonexistent.yaml", 3},
+      {"simulate /nonexistent.yaml", 3},
+      {"gcode /nonexistent.yaml -", 3},
+      {"generate tests/models/broken/unknown_symbol.yaml -o /nonexistent/x", 3},
+      {"eval " + model + " inverse_kinematics /nonexistent.csv", 4},
+      {"eval " + model + " inverse_kinematics --frobnicate", 2},
+      {"sample " + model + " --count abc", 2},
+      {"generate", 2},
+      {"frobnicate", 2}};
+  for (const auto& [args, code] : failures) {
+    const Result r = mechgen(args, "G1 X1\n");
+    EXPECT_EQ(r.exit_code, code) << args << ": " << r.err;
+    EXPECT_EQ(occurrences(r.err, "error:"), 1u) << args << ": " << r.err;
+  }
+  const Result missing = mechgen("generate /nonexistent.yaml");
+  EXPECT_EQ(missing.err, "mechgen: error: cannot read the model file /nonexistent.yaml: No such file or directory\n");
+}
+
+// `eval MODEL KERNEL FILE` reads FILE (- or none: stdin); `-o OUT` writes OUT whole (a temporary
+// file renamed into place), or nothing when the run fails; `-o -` is stdout.
+TEST(Cli, EvalReadsAFileAndWritesOutputWithMinusO) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mechgen_cli_eval_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string input = "x,y,z\n0,0,0.05\n0.01,-0.02,0.04\n", in = (dir / "poses.csv").string();
+  std::ofstream(in) << input;
+  const Result piped = mechgen("eval " + model + " inverse_kinematics", input);
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  ASSERT_EQ(csv(piped.out).size(), 3u);
+  for (const std::string& args : std::vector<std::string>{" " + in, " " + in + " -o -", " - -o -", " -o - " + in}) {
+    const Result r = mechgen("eval " + model + " inverse_kinematics" + args, args.find(in) == std::string::npos ? input : "");
+    EXPECT_EQ(r.exit_code, 0) << args << r.err;
+    EXPECT_EQ(r.out, piped.out) << args;
+    EXPECT_EQ(r.err.find("needs MODEL and KERNEL"), std::string::npos) << r.err;
+  }
+  const std::string out = (dir / "joints.csv").string();
+  const Result to_file = mechgen("eval " + model + " inverse_kinematics " + in + " -o " + out);
+  ASSERT_EQ(to_file.exit_code, 0) << to_file.err;
+  EXPECT_EQ(to_file.out, "");
+  std::ifstream written(out);
+  std::stringstream text;
+  text << written.rdbuf();
+  EXPECT_EQ(text.str(), piped.out);
+  // a row that is not a number: a usage error, and the previous OUT stays as it was
+  std::ofstream(dir / "bad.csv") << "x,y,z\n0,0,0.05\n0,zero,0.05\n";
+  const Result bad = mechgen("eval " + model + " inverse_kinematics " + (dir / "bad.csv").string() + " -o " + out);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("line 3, column 'y': not a number: 'zero'"), std::string::npos) << bad.err;
+  std::ifstream kept(out);
+  std::stringstream kept_text;
+  kept_text << kept.rdbuf();
+  EXPECT_EQ(kept_text.str(), piped.out);
+  size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) entries += entry.is_regular_file();
+  EXPECT_EQ(entries, 3u) << "no temporary file is left behind";
+  const Result two = mechgen("eval " + model + " inverse_kinematics " + in + " " + in);
+  EXPECT_EQ(two.exit_code, 2);
+  EXPECT_NE(two.err.find("one too many"), std::string::npos) << two.err;
+  std::filesystem::remove_all(dir);
+}
+
+// The progress bar goes to stderr only when it is a terminal (here it is a file: nothing), or
+// when the test hook MECHGEN_PROGRESS=always forces it; stdout is the same either way.
+TEST(Cli, ProgressGoesToStderrOnlyWhenAsked) {
+  const std::string command = "sample " + model + " --count 300";
+  const Result quiet = mechgen(command);
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  const Result shown = mechgen(command, "", "MECHGEN_PROGRESS=always");
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_EQ(shown.out, quiet.out);
+  EXPECT_NE(shown.err.find("\rmechgen sample [##############################] 100%"), std::string::npos) << shown.err;
+  EXPECT_NE(shown.err.find("\rmechgen sample [#.............................]   3%"), std::string::npos) << shown.err;
+  const Result rows = mechgen("sample " + model + " --kernel inverse_velocity --count 300");
+  ASSERT_EQ(rows.exit_code, 0) << rows.err;
+  const Result eval = mechgen("eval " + model + " inverse_velocity", rows.out, "MECHGEN_PROGRESS=always");
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  EXPECT_NE(eval.err.find("\rmechgen eval [##############################] 100%"), std::string::npos) << eval.err;
 }
 
 // A row whose inputs (or a parameter) are not finite gets non_finite and the run goes on, on the
@@ -261,6 +411,51 @@ TEST(Cli, SampledForcesDriveTheForwardDynamicsToTheSampledAccelerations) {
             << model_file << " " << got[0][column] << " row " << k;
     }
     EXPECT_EQ(got[0][0].substr(got[0][0].size() - 3), "_dd") << "the accelerations come first";
+  }
+}
+
+// `sample` solves its states with the compiled kernels: every state must be the independent
+// reference's (eqs. 3-5 from the drawn cart motion, forces by virtual power), for another
+// geometry and masses given with --set; and the symbolic path (--symbolic) must draw the same states.
+TEST(Cli, SampledStatesAreTheReferencesConsistentStates) {
+  namespace ref = reference::prismatic_delta;
+  ref::Params p;
+  p.s_B = 0.3, p.s_P = 0.06, p.l = 0.25, p.m_cart = 0.4, p.m_link = 0.035, p.m_plat = 0.8, p.g = 9.80665;
+  const std::string set = " --set s_B=0.3 --set s_P=0.06 --set l=0.25 --set m_cart=0.4 --set m_link=0.035"
+                          " --set m_plat=0.8 --set g=9.80665 --count 200 --seed 11";
+  const Result states = mechgen("sample " + model + set);
+  const Result inputs = mechgen("sample " + model + " --kernel forward_dynamics_joint" + set);
+  const Result symbolic = mechgen("sample " + model + " --symbolic" + set);
+  ASSERT_EQ(states.exit_code, 0) << states.err;
+  ASSERT_EQ(inputs.exit_code, 0) << inputs.err;
+  ASSERT_EQ(symbolic.exit_code, 0) << symbolic.err;
+  EXPECT_EQ(states.err, "") << "the compiled kernels are found";
+  const auto full = csv(states.out), forces = csv(inputs.out), slow = csv(symbolic.out);
+  ASSERT_EQ(full.size(), 201u);
+  ASSERT_EQ(forces.size(), 201u);
+  ASSERT_EQ(slow.size(), 201u);
+  EXPECT_EQ(full[0], (std::vector<std::string>{"q1", "q2", "q3", "x", "y", "z", "q1_d", "q2_d", "q3_d", "x_d", "y_d",
+                                               "z_d", "q1_dd", "q2_dd", "q3_dd", "x_dd", "y_dd", "z_dd"}));
+  EXPECT_EQ(forces[0], (std::vector<std::string>{"q1", "q2", "q3", "q1_d", "q2_d", "q3_d", "Q1", "Q2", "Q3"}));
+  EXPECT_EQ(slow[0], full[0]);
+  auto vec = [](const std::vector<std::string>& row, size_t first) {
+    return Eigen::Vector3d(std::stod(row[first]), std::stod(row[first + 1]), std::stod(row[first + 2]));
+  };
+  for (size_t k = 1; k < full.size(); ++k) {
+    ASSERT_EQ(full[k].size(), 18u) << k;
+    ref::State s;
+    ASSERT_TRUE(ref::state_from_joints(p, vec(full[k], 0), vec(full[k], 6), vec(full[k], 12), s)) << k;
+    EXPECT_LT((vec(full[k], 3) - s.x).norm(), 1e-12) << "row " << k;
+    EXPECT_LT((vec(full[k], 9) - s.xd).norm(), 1e-10 * (1 + s.xd.norm())) << "row " << k;
+    EXPECT_LT((vec(full[k], 15) - s.xdd).norm(), 1e-9 * (1 + s.xdd.norm())) << "row " << k;
+    // the kernel inputs of the same draw: the same cart motion, and the forces that produce it
+    EXPECT_EQ(std::vector<std::string>(forces[k].begin(), forces[k].begin() + 3),
+              std::vector<std::string>(full[k].begin(), full[k].begin() + 3));
+    const ref::Forces f = ref::inverse_dynamics_virtual_power(p, s, ref::RodModel::lumped);
+    EXPECT_LT((vec(forces[k], 6) - f.Q).norm(), 1e-9 * f.Q.norm()) << "row " << k;
+    for (size_t c = 0; c < 18; ++c)
+      EXPECT_NEAR(std::stod(slow[k][c]), std::stod(full[k][c]), 1e-12 * (1 + std::fabs(std::stod(full[k][c]))))
+          << "row " << k << " " << full[0][c];
   }
 }
 
