@@ -8,6 +8,7 @@
 #include "evaluate/sampling.hpp"
 #include "load/loader.hpp"
 #include "cli.hpp"
+#include "progress.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -323,9 +324,13 @@ int run_samples(const Options& o, Setup& s, const Transmission& drive, const gco
   declare_columns(r, s, drive);
   gcode::PlanSampler sampler(plan);
   const long count = static_cast<long>(std::floor(plan.duration * o.rate + 1e-9)) + 1;
-  for (long k = 0; k < count; ++k) {
-    const double t = static_cast<double>(k) / o.rate;
-    write_sample(csv, s, drive, t, sampler.at(t), r);
+  {
+    Progress progress("mechgen gcode", static_cast<std::size_t>(count), "samples");  // erased before the summary
+    for (long k = 0; k < count; ++k) {
+      const double t = static_cast<double>(k) / o.rate;
+      write_sample(csv, s, drive, t, sampler.at(t), r);
+      progress.update(static_cast<std::size_t>(k + 1));
+    }
   }
   r.samples = count;
   if (!csv.flush()) throw IoError("cannot write " + o.output);

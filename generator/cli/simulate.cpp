@@ -5,15 +5,13 @@
 // dependent coordinates come from warm-started forward_kinematics and their rates from
 // forward_velocity, so that the state stays on the closure. CSV out, one row per output step.
 #include "load/loader.hpp"
+#include "progress.hpp"
 #include "simulate_setup.hpp"
 
 #include <mechgen/simulate.hpp>
 #include <mechgen/trajectory.hpp>
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -24,29 +22,6 @@
 namespace mechgen::cli {
 
 namespace {
-
-/// Progress on stderr, "\r"-updated, when stderr is a terminal and the run lasts over a second.
-class Progress {
- public:
-  explicit Progress(double duration) : duration_(duration), enabled_(isatty(STDERR_FILENO) == 1) {}
-  void update(double t) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(200)) return;
-    last_ = now;
-    std::fprintf(stderr, "\rmechgen: simulate: t = %.4f of %.4f s", t, duration_);
-    shown_ = true;
-  }
-  ~Progress() {
-    if (shown_) std::fputc('\n', stderr);
-  }
-
- private:
-  double duration_;
-  bool enabled_;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
-};
 
 void write_number(std::ostream& out, double value) { out << csv_number(value) << ','; }
 
@@ -69,7 +44,16 @@ class Simulation {
     Status status = settle(state);
     if (status == Status::ok) status = write_row(state);
     written_initial_ = status == Status::ok;
-    Progress progress(s_.options.duration);
+    if (status == Status::ok) status = integrate_all(state);
+    if (status != Status::ok) return report_failure(state, status);
+    if (!out_.flush()) throw IoError("cannot write " + s_.options.output + ": the stream failed");
+    return success;
+  }
+
+ private:
+  /// Every step from `state` on (a progress bar on stderr while it runs, erased before any message).
+  Status integrate_all(State& state) {
+    Progress progress("mechgen simulate", static_cast<std::size_t>(s_.steps), "steps");
     auto acceleration = [this](double t, const Vector& q, const Vector& q_d, Vector& q_dd) {
       return accelerations(t, q, q_d, q_dd);
     };
@@ -78,17 +62,12 @@ class Simulation {
       ++step;
       Status ok = settle(now);
       if (ok == Status::ok && (step % s_.options.every == 0 || step == s_.steps)) ok = write_row(now);
-      if (step % 256 == 0) progress.update(now.t);
+      progress.update(static_cast<std::size_t>(step));
       return ok;
     };
-    if (status == Status::ok)
-      status = integrate(s_.options.integrator, state, s_.options.dt, s_.steps, acceleration, after_step);
-    if (status != Status::ok) return report_failure(state, status);
-    if (!out_.flush()) throw IoError("cannot write " + s_.options.output + ": the stream failed");
-    return success;
+    return integrate(s_.options.integrator, state, s_.options.dt, s_.steps, acceleration, after_step);
   }
 
- private:
   /// Calls a kernel on the current slots, by its table entry or its warm-start entry point
   /// (from the last dependent coordinates), remembering which one failed.
   Status call(const GatheredKernel& kernel, WarmKernel warm, double* out) { return call(kernel, warm, slots_, out); }

@@ -240,6 +240,17 @@ TEST(Cli, ProgressGoesToStderrOnlyWhenAsked) {
   const Result eval = mechgen("eval " + model + " inverse_velocity", rows.out, "MECHGEN_PROGRESS=always");
   ASSERT_EQ(eval.exit_code, 0) << eval.err;
   EXPECT_NE(eval.err.find("\rmechgen eval [##############################] 100%"), std::string::npos) << eval.err;
+  for (const std::string& command : {"simulate " + model + " --duration 0.1", "gcode " + model + " - -o /dev/null"}) {
+    const std::string name = command.substr(0, command.find(' '));
+    const Result plain = mechgen(command, "G1 X1 F600\n");
+    const Result forced = mechgen(command, "G1 X1 F600\n", "MECHGEN_PROGRESS=always");
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    ASSERT_EQ(forced.exit_code, 0) << forced.err;
+    EXPECT_EQ(forced.out, plain.out) << name;
+    EXPECT_EQ(plain.err.find("mechgen " + name + " ["), std::string::npos) << plain.err;
+    EXPECT_NE(forced.err.find("\rmechgen " + name + " [##############################] 100%"), std::string::npos)
+        << name << ": " << forced.err.substr(0, 300);
+  }
 }
 
 // A row whose inputs (or a parameter) are not finite gets non_finite and the run goes on, on the

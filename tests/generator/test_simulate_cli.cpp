@@ -243,7 +243,7 @@ TEST(Simulate, UsageIoAndLibraryErrors) {
                                  delta + " --integrator euler", delta + " --bogus", delta + " " + delta}) {
     const Result r = simulate(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
-    EXPECT_NE(r.err.find("see mechgen --help"), std::string::npos) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("see mechgen simulate --help"), std::string::npos) << args << ": " << r.err;
   }
   EXPECT_NE(simulate(delta + " --set-initial z=1").err.find("dependent coordinate"), std::string::npos);
   const Result help = simulate("--help");
