@@ -54,6 +54,16 @@ if(MECHGEN_SANITIZE)
   target_compile_definitions(test_generated_vs_symbolic PRIVATE MECHGEN_SYMBOLIC_STATES=250)
 endif()
 
+# The C ABI from C: status names and version macros, two models linked into one program.
+add_executable(test_c_abi_status_and_version c_abi/test_status_and_version.c)
+target_link_libraries(test_c_abi_status_and_version PRIVATE mechgen_kernels)
+set_target_properties(test_c_abi_status_and_version PROPERTIES LINKER_LANGUAGE CXX C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_compile_definitions(test_c_abi_status_and_version PRIVATE MECHGEN_PROJECT_VERSION="${PROJECT_VERSION}"
+                           MECHGEN_PROJECT_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+                           MECHGEN_PROJECT_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+                           MECHGEN_PROJECT_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+add_test(NAME c_abi_status_and_version COMMAND test_c_abi_status_and_version)
+
 # The command line, and regeneration of generated/ byte for byte.
 mechgen_test(test_cli generator/test_cli.cpp)
 target_link_libraries(test_cli PRIVATE mechgen_generator)

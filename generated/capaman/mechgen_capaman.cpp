@@ -12,6 +12,8 @@
 
 extern "C" const double mechgen_capaman_param_defaults[MECHGEN_CAPAMAN_N_PARAMS] = {0.08, 0.116, 0.2, 0.1095, 0.1095, 2.912, 0.103, 0.103, 0.547, 0.00013, 0.00013, 9.81};
 
+extern "C" const char* mechgen_capaman_status_string(int status) { return mechgen_status_string(status); }
+
 namespace {
 
 template <typename T>

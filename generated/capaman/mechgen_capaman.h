@@ -23,6 +23,16 @@ extern "C" {
 #define MECHGEN_CAPAMAN_PARAMS "b h c r_p r_b m m_b m_d m_c I_Gb I_Gd g"
 extern const double mechgen_capaman_param_defaults[MECHGEN_CAPAMAN_N_PARAMS];
 
+/* The mechgen that generated these files (<mechgen/version.h>: the runtime headers' own). */
+#define MECHGEN_CAPAMAN_GENERATOR_VERSION "0.1.0"
+#define MECHGEN_CAPAMAN_GENERATOR_VERSION_MAJOR 0
+#define MECHGEN_CAPAMAN_GENERATOR_VERSION_MINOR 1
+#define MECHGEN_CAPAMAN_GENERATOR_VERSION_PATCH 0
+
+/* A status's name ("ok", "outside_workspace", ...; "unknown" otherwise), for FFI that sees
+ * only this library; C and C++ code can call mechgen_status_string of <mechgen/status.h>. */
+const char* mechgen_capaman_status_string(int status);
+
 /* closure: The closure (loop) equations Γ(q), zero on every assembled pose. */
 #define MECHGEN_CAPAMAN_CLOSURE_N_IN 12
 #define MECHGEN_CAPAMAN_CLOSURE_N_OUT 9

@@ -12,6 +12,8 @@
 
 extern "C" const double mechgen_prismatic_delta_param_defaults[MECHGEN_PRISMATIC_DELTA_N_PARAMS] = {0.218, 0.05, 0.218, 0.03, 0.25, 0.02, 0.5, 9.81};
 
+extern "C" const char* mechgen_prismatic_delta_status_string(int status) { return mechgen_status_string(status); }
+
 namespace {
 
 template <typename T>

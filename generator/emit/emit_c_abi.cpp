@@ -8,6 +8,19 @@ namespace mechgen {
 
 namespace {
 
+/// The generator's version "MAJOR.MINOR.PATCH" (CMake's project version) as its three numbers.
+std::vector<std::string> version_numbers() {
+  std::vector<std::string> numbers(1);
+  for (const char* c = generator_version(); *c; ++c) {
+    if (*c == '.') numbers.emplace_back();
+    else numbers.back() += *c;
+  }
+  numbers.resize(3);
+  for (std::string& n : numbers)
+    if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos) n = "0";
+  return numbers;
+}
+
 std::string space_separated(const std::vector<std::string>& names) {
   std::string s;
   for (size_t i = 0; i < names.size(); ++i) s += (i ? " " : "") + names[i];
@@ -61,6 +74,15 @@ std::string CAbiEmitter::header() const {
   out.print("#define $C$_N_PARAMS $n$\n", {{"C", C}, {"n", std::to_string(model.parameters.size())}});
   out.print("#define $C$_PARAMS \"$names$\"\n", {{"C", C}, {"names", space_separated(parameter_names(model))}});
   out.print("extern const double $c$_param_defaults[$C$_N_PARAMS];\n\n", {{"c", c_.c_name}, {"C", C}});
+  const std::vector<std::string> version = version_numbers();
+  out.print("/* The mechgen that generated these files (<mechgen/version.h>: the runtime headers' own). */\n"
+            "#define $C$_GENERATOR_VERSION \"$v$\"\n#define $C$_GENERATOR_VERSION_MAJOR $major$\n"
+            "#define $C$_GENERATOR_VERSION_MINOR $minor$\n#define $C$_GENERATOR_VERSION_PATCH $patch$\n\n"
+            "/* A status's name (\"ok\", \"outside_workspace\", ...; \"unknown\" otherwise), for FFI that sees\n"
+            " * only this library; C and C++ code can call mechgen_status_string of <mechgen/status.h>. */\n"
+            "const char* $c$_status_string(int status);\n\n",
+            {{"C", C}, {"c", c_.c_name}, {"v", generator_version()}, {"major", version[0]},
+             {"minor", version[1]}, {"patch", version[2]}});
   print_kernel_declarations(out);
   out.print("/* The whole model as data: names, counts, defaults and function pointers. */\n"
             "extern const mechgen_model_info $c$_model;\n\n"
@@ -117,7 +139,8 @@ std::string CAbiEmitter::source() const {
   std::string defaults;
   for (size_t i = 0; i < model.parameters.size(); ++i)
     defaults += (i ? ", " : "") + make_literal(model.parameters[i].value).double_text;
-  out.print("extern \"C\" const double $c$_param_defaults[$C$_N_PARAMS] = {$d$};\n\n",
+  out.print("extern \"C\" const double $c$_param_defaults[$C$_N_PARAMS] = {$d$};\n\n"
+            "extern \"C\" const char* $c$_status_string(int status) { return mechgen_status_string(status); }\n\n",
             {{"c", c_.c_name}, {"C", upper(c_.c_name)}, {"d", defaults}});
   out.print("namespace {\n\n"
             "template <typename T>\n"

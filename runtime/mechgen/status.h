@@ -10,4 +10,20 @@
 #define MECHGEN_NOT_CONVERGED 3     /* Newton's method did not meet its tolerance in time */
 #define MECHGEN_NON_FINITE 4        /* an input or a result is infinite or NaN */
 
+/* The name of a status as mechgen's command line prints it: "ok", "outside_workspace",
+ * "singular", "not_converged", "non_finite"; "unknown" for any other value. A static string.
+ * Defined here (static inline), not in a model's library, so that a program that links the
+ * kernels of several models has it once per translation unit and no two definitions clash;
+ * FFI that sees only a library calls its <prefix>_<model>_status_string instead. */
+static inline const char* mechgen_status_string(int status) {
+  switch (status) {
+    case MECHGEN_OK: return "ok";
+    case MECHGEN_OUTSIDE_WORKSPACE: return "outside_workspace";
+    case MECHGEN_SINGULAR: return "singular";
+    case MECHGEN_NOT_CONVERGED: return "not_converged";
+    case MECHGEN_NON_FINITE: return "non_finite";
+    default: return "unknown";
+  }
+}
+
 #endif /* MECHGEN_STATUS_H */

@@ -23,6 +23,16 @@ extern "C" {
 #define MECHGEN_PRISMATIC_DELTA_UNIFORM_PARAMS "s_B s_P l PQ m_cart m_link m_plat g"
 extern const double mechgen_prismatic_delta_uniform_param_defaults[MECHGEN_PRISMATIC_DELTA_UNIFORM_N_PARAMS];
 
+/* The mechgen that generated these files (<mechgen/version.h>: the runtime headers' own). */
+#define MECHGEN_PRISMATIC_DELTA_UNIFORM_GENERATOR_VERSION "0.1.0"
+#define MECHGEN_PRISMATIC_DELTA_UNIFORM_GENERATOR_VERSION_MAJOR 0
+#define MECHGEN_PRISMATIC_DELTA_UNIFORM_GENERATOR_VERSION_MINOR 1
+#define MECHGEN_PRISMATIC_DELTA_UNIFORM_GENERATOR_VERSION_PATCH 0
+
+/* A status's name ("ok", "outside_workspace", ...; "unknown" otherwise), for FFI that sees
+ * only this library; C and C++ code can call mechgen_status_string of <mechgen/status.h>. */
+const char* mechgen_prismatic_delta_uniform_status_string(int status);
+
 /* closure: The closure (loop) equations Γ(q), zero on every assembled pose. */
 #define MECHGEN_PRISMATIC_DELTA_UNIFORM_CLOSURE_N_IN 6
 #define MECHGEN_PRISMATIC_DELTA_UNIFORM_CLOSURE_N_OUT 3
