@@ -144,8 +144,11 @@ int evaluate_rows(std::istream& in, std::ostream& out, const Model& model, const
     for (const std::string& name : header) out << name << ',';
   for (const Variable& v : kernel.outputs) out << v.name << ',';
   out << "status\n";
-  Progress progress("mechgen eval", size_of(o.input), "rows");
-  std::size_t bytes = header_line.size() + 1;
+  // the fraction of the file's bytes read when its size is known (a file, or stdin redirected
+  // from one), else the count of rows (a pipe)
+  const std::size_t total = size_of(o.input);
+  Progress progress("mechgen eval", total, "rows");
+  std::size_t bytes = header_line.size() + 1, rows = 0;
   int failures = 0;
   std::string line;
   for (int row = 2; std::getline(in, line); ++row) {
@@ -169,7 +172,8 @@ int evaluate_rows(std::istream& in, std::ostream& out, const Model& model, const
     }
     out << to_string(status) << '\n';
     if (status != Status::ok) ++failures;
-    progress.update(bytes += line.size() + 1);
+    bytes += line.size() + 1;
+    progress.update(total > 0 ? bytes : ++rows);
   }
   return failures;
 }

@@ -240,6 +240,20 @@ TEST(Cli, ProgressGoesToStderrOnlyWhenAsked) {
   const Result eval = mechgen("eval " + model + " inverse_velocity", rows.out, "MECHGEN_PROGRESS=always");
   ASSERT_EQ(eval.exit_code, 0) << eval.err;
   EXPECT_NE(eval.err.find("\rmechgen eval [##############################] 100%"), std::string::npos) << eval.err;
+  {  // from a pipe the size is unknown: the bar counts rows
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mechgen_cli_pipe_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "rows.csv") << rows.out;
+    const std::string command = "cd " + std::string(MECHGEN_SOURCE_DIR) + " && cat " + (dir / "rows.csv").string() +
+                                " | MECHGEN_PROGRESS=always " + MECHGEN_EXECUTABLE + " eval " + model +
+                                " inverse_velocity > /dev/null 2> " + (dir / "err").string();
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    std::ifstream err(dir / "err");
+    std::stringstream text;
+    text << err.rdbuf();
+    EXPECT_NE(text.str().find("\rmechgen eval: 300 rows"), std::string::npos) << text.str().substr(0, 300);
+    std::filesystem::remove_all(dir);
+  }
   for (const std::string& command : {"simulate " + model + " --duration 0.1", "gcode " + model + " - -o /dev/null"}) {
     const std::string name = command.substr(0, command.find(' '));
     const Result plain = mechgen(command, "G1 X1 F600\n");
