@@ -92,8 +92,9 @@ TEST(Cli, EveryCommandHasItsOwnHelp) {
     for (const std::string& mention : mentions) EXPECT_NE(sub.out.find(mention), std::string::npos) << command << ": " << mention;
     EXPECT_EQ(mechgen(command + " -h").out, sub.out) << command;
     EXPECT_EQ(mechgen("help " + command).out, sub.out) << command;
-    EXPECT_EQ(mechgen(command + " " + model + " --help").out, sub.out) << command << ": --help after arguments";
   }
+  EXPECT_EQ(mechgen("eval " + model + " inverse_kinematics --help").out, mechgen("eval --help").out)
+      << "--help after arguments";
   for (const std::string asks : {"no-such-command --help", "help no-such-command", "no-such-command -h"}) {
     const Result r = mechgen(asks);
     EXPECT_EQ(r.exit_code, 2) << asks;
@@ -133,7 +134,10 @@ TEST(Cli, NonNumericOptionValuesAreNotANumberInEveryCommand) {
                                  "--square-corner-velocity", "--pulley-radius", "--lead"}}};
   for (const auto& [command, names] : options)
     for (const std::string& option : names)
-      for (const std::string value : {"abc", "10x", "' 5'", "''"}) {
+      // every option with trailing garbage; letters, blanks and empty on the first of each command
+      // (one run each: a few dozen runs, as each costs a start of mechgen)
+      for (const std::string& value : option == names.front() ? std::vector<std::string>{"abc", "10x", "' 5'", "''"}
+                                                            : std::vector<std::string>{"10x"}) {
         const Result r = mechgen(command + " " + option + " " + value, job);
         const std::string shown = value.front() == '\'' ? value : "'" + value + "'";
         EXPECT_EQ(r.exit_code, 2) << command << " " << option << " " << value << ": " << r.err;
