@@ -8,6 +8,7 @@
 #include "evaluate/sampling.hpp"
 #include "load/loader.hpp"
 #include "cli.hpp"
+#include "progress.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -34,25 +35,16 @@ struct Options {
   double pulley_radius = 0, lead = 0;  // mm, mm/rev; 0: none
 };
 
-double positive_value(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || v <= 0)
-    throw UsageError(option + " needs a positive number, got '" + text + "'");
-  return v;
-}
-
 std::array<double, 3> triple(const std::string& option, const std::string& text) {
   std::array<double, 3> v{};
   std::istringstream in(text);
   std::string field;
   int n = 0;
   while (std::getline(in, field, ',')) {
-    char* end = nullptr;
-    if (n == 3 || field.empty() || (v[n++] = std::strtod(field.c_str(), &end), *end != '\0') || !std::isfinite(v[n - 1]))
-      throw UsageError(option + " needs X,Y,Z (three numbers, mm), got '" + text + "'");
+    if (n == 3) throw UsageError(option + " needs X,Y,Z (three numbers, mm), got '" + text + "'");
+    v[n++] = real_value(option, field);  // "not a number: 'a'" for a field that is not one
   }
-  if (n != 3) throw UsageError(option + " needs X,Y,Z (three numbers, mm), got '" + text + "'");
+  if (n != 3 || text.back() == ',') throw UsageError(option + " needs X,Y,Z (three numbers, mm), got '" + text + "'");
   return v;
 }
 
@@ -332,9 +324,13 @@ int run_samples(const Options& o, Setup& s, const Transmission& drive, const gco
   declare_columns(r, s, drive);
   gcode::PlanSampler sampler(plan);
   const long count = static_cast<long>(std::floor(plan.duration * o.rate + 1e-9)) + 1;
-  for (long k = 0; k < count; ++k) {
-    const double t = static_cast<double>(k) / o.rate;
-    write_sample(csv, s, drive, t, sampler.at(t), r);
+  {
+    Progress progress("mechgen gcode", static_cast<std::size_t>(count), "samples");  // erased before the summary
+    for (long k = 0; k < count; ++k) {
+      const double t = static_cast<double>(k) / o.rate;
+      write_sample(csv, s, drive, t, sampler.at(t), r);
+      progress.update(static_cast<std::size_t>(k + 1));
+    }
   }
   r.samples = count;
   if (!csv.flush()) throw IoError("cannot write " + o.output);
