@@ -12,6 +12,8 @@
 
 extern "C" const double mechgen_planar_3rpr_param_defaults[MECHGEN_PLANAR_3RPR_N_PARAMS] = {0.5, 0.1, 1.5, 0.004, 0.4, 9.81};
 
+extern "C" const char* mechgen_planar_3rpr_status_string(int status) { return mechgen_status_string(status); }
+
 namespace {
 
 template <typename T>

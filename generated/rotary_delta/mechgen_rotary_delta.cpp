@@ -12,6 +12,8 @@
 
 extern "C" const double mechgen_rotary_delta_param_defaults[MECHGEN_ROTARY_DELTA_N_PARAMS] = {0.2, 0.05, 0.3, 0.8, 0.4, 0.15, 0.012, 0.05, 0.3, 9.81};
 
+extern "C" const char* mechgen_rotary_delta_status_string(int status) { return mechgen_status_string(status); }
+
 namespace {
 
 template <typename T>

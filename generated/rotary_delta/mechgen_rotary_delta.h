@@ -23,6 +23,16 @@ extern "C" {
 #define MECHGEN_ROTARY_DELTA_PARAMS "R_b r_p L_a L_b m_a d_a I_a m_f m_p g"
 extern const double mechgen_rotary_delta_param_defaults[MECHGEN_ROTARY_DELTA_N_PARAMS];
 
+/* The mechgen that generated these files (<mechgen/version.h>: the runtime headers' own). */
+#define MECHGEN_ROTARY_DELTA_GENERATOR_VERSION "0.1.0"
+#define MECHGEN_ROTARY_DELTA_GENERATOR_VERSION_MAJOR 0
+#define MECHGEN_ROTARY_DELTA_GENERATOR_VERSION_MINOR 1
+#define MECHGEN_ROTARY_DELTA_GENERATOR_VERSION_PATCH 0
+
+/* A status's name ("ok", "outside_workspace", ...; "unknown" otherwise), for FFI that sees
+ * only this library; C and C++ code can call mechgen_status_string of <mechgen/status.h>. */
+const char* mechgen_rotary_delta_status_string(int status);
+
 /* closure: The closure (loop) equations Γ(q), zero on every assembled pose. */
 #define MECHGEN_ROTARY_DELTA_CLOSURE_N_IN 6
 #define MECHGEN_ROTARY_DELTA_CLOSURE_N_OUT 3
