@@ -171,6 +171,8 @@ plot data using 1:14 w l lt 11 t "rate (left axis)", "" using 1:18 w l lt 12 axe
 set key top right
 unset y2tics
 unset y2label
+# no trace on the right axis from here on
+set y2range [-1:1]
 set ylabel "crank torque, leg 1 [N m]"
 plot data using 1:19 w l lt 11 t "total Q₁", "" using 1:22 w l lt 12 t "platform's share", "" using 1:25 w l lt 13 t "legs' share"
 set ylabel "crank torque [N m]"

@@ -115,10 +115,14 @@ if(MECHGEN_EMBEDDED_TESTS AND MECHGEN_MODELS)
   set_tests_properties(embedded_qemu PROPERTIES TIMEOUT 900 LABELS embedded)
 endif()
 
-# The paper's results program runs through (its numbers are asserted in the dynamics tests).
+# The paper's results programs run through (their numbers are asserted in the dynamics tests), and
+# what they write is checked (tests/reproduce/check_outputs.py: summary.txt, CSV headers with units,
+# 17 significant digits, no empty cell, the decimated plot files).
+set(MECHGEN_CHECK_REPRODUCE /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduce/check_outputs.py)
 if(TARGET reproduce_prismatic_delta)
   add_test(NAME reproduce_prismatic_delta
-           COMMAND reproduce_prismatic_delta ${PROJECT_SOURCE_DIR}/models/prismatic_delta.yaml
+           COMMAND ${MECHGEN_CHECK_REPRODUCE} ${CMAKE_CURRENT_BINARY_DIR}/reproduce_prismatic_delta
+                   $<TARGET_FILE:reproduce_prismatic_delta> ${PROJECT_SOURCE_DIR}/models/prismatic_delta.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/reproduce_prismatic_delta)
 endif()
 # The uniform-rod variant the paper's program runs (reproduce/prismatic_delta_uniform.yaml): its
@@ -132,7 +136,9 @@ if(TARGET mechgen_prismatic_delta_uniform_shared)
                        FAIL_REGULAR_EXPRESSION "FAILED;not checked;compiled kernels: none")
 endif()
 if(TARGET reproduce_capaman)
-  add_test(NAME reproduce_capaman COMMAND reproduce_capaman ${CMAKE_CURRENT_BINARY_DIR}/reproduce_capaman)
+  add_test(NAME reproduce_capaman
+           COMMAND ${MECHGEN_CHECK_REPRODUCE} ${CMAKE_CURRENT_BINARY_DIR}/reproduce_capaman
+                   $<TARGET_FILE:reproduce_capaman> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_capaman)
 endif()
 
 # The committed G-code job is what its slicing script writes.
