@@ -145,7 +145,7 @@ void write_csv(const std::filesystem::path& file, const std::vector<Sample>& sam
 }
 
 /// Above this many rows a run also gets a decimated copy for the plots, of about plot_rows rows.
-constexpr size_t decimate_above = 20000, plot_rows = 5000;
+constexpr size_t decimate_above = 10000, plot_rows = 5000;
 
 /// The plots; the program writes the variables they need first (file names, the static load).
 const char* const gnuplot_script = R"gp(# Paper 001, Figs. 4 and 5, from the emitted kernels (reproduce/prismatic_delta.cpp); the

@@ -6,7 +6,7 @@
 - every row has as many cells as the header, none empty, each a number written with 17
   significant digits ('%.17g': the text is exactly what '%.17g' makes of its value, so every
   double round-trips);
-- a CSV above 20 000 rows has a decimated NAME_plot.csv beside it, of at most 5 001 rows.
+- a CSV above 10 000 rows has a decimated NAME_plot.csv beside it, of at most 5 001 rows.
 
   check_outputs.py OUTPUT_DIR PROGRAM [ARGUMENT...]   (the program's arguments, OUTPUT_DIR among them)
 """
@@ -70,7 +70,7 @@ def main():
     if not rows:
         problems.append("no CSV file")
     for name, count in rows.items():
-        if count > 20000 and not name.endswith("_plot.csv"):
+        if count > 10000 and not name.endswith("_plot.csv"):
             plot = name[:-4] + "_plot.csv"
             if plot not in rows:
                 problems.append(f"{name} has {count} rows and no decimated {plot}")
