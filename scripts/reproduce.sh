@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Reproduces a paper's results with the emitted kernels: CSV, plots and a summary.
+# Reproduces a paper's results with the emitted kernels: CSV files, PNG plots (gnuplot) and a
+# summary, printed and written to OUTPUT_DIR/summary.txt. docs/reproduce.md describes every file.
 #   scripts/reproduce.sh MODEL [OUTPUT_DIR]   (MODEL: prismatic_delta or capaman; default output: results/MODEL)
 set -euo pipefail
 cd "$(dirname "$0")/.."
