@@ -201,13 +201,15 @@ set title "Beyond the paper: axial force in each leg's pair of rods, v = 200 mm/
 set ylabel "rod force [N]   (> 0 tension, < 0 compression)"
 set style rect fc rgb "#f2e6e6" fs solid 1 noborder
 set obj 1 rect from graph 0, first -100 to graph 1, first 0 behind
-set label 1 "compression: the rods push the platform" at graph 0.01, first -0.25 front
+set label 1 "compression: the rods push the platform (also at rest, away from the leg's tower; docs/reproduce.md)" at graph 0.01, graph 0.03 front
+set offsets 0, 0, 0, graph 0.12
 plot file(3) using 1:13 with lines lc rgb "#1f77b4" lw 1.5 title "leg 1", \
      "" using 1:14 with lines lc rgb "#2ca02c" lw 1.5 dt 2 title "leg 2", \
      "" using 1:15 with lines lc rgb "#d62728" lw 1.5 dt 4 title "leg 3", \
      0 with lines lc rgb "black" lw 1 notitle
 unset obj 1
 unset label 1
+set offsets 0, 0, 0, 0
 
 set output "uniform_rods.png"
 set title "Beyond the paper: what uniform rods (their rotational inertia) change in actuator 1's force, v = 200 mm/s"
