@@ -171,8 +171,11 @@ set output "fig4_sum.png"
 set title "Fig. 4 bottom: sum of the three actuator forces; the dotted line is the static load (eq. 17)"
 set ylabel "Q₁ + Q₂ + Q₃ [N]"
 set key top center
-plot for [i=1:3] file(i) using 2:9 with lines lt 10 + i title sprintf("v = %s mm/s", word(speeds, i)), \
+set offsets 0, 0, graph 0.15, 0
+plot file(1) using 2:9 with lines lt 11 title sum_title_10, file(2) using 2:9 with lines lt 12 title sum_title_50, \
+     file(3) using 2:9 with lines lt 13 title sum_title_200, \
      static_load with lines lc rgb "black" lw 1.5 dt 3 title static_label
+set offsets 0, 0, 0, 0
 set key default
 set key box opaque
 
@@ -271,9 +274,10 @@ void report_statics(const delta::Params<double>& p, Report& report) {
 }
 
 /// Fig. 4 and 5: the path at the paper's three speeds, their CSV files (and decimated plot
-/// files for the long ones) and a line of the summary each. Returns the plot files' names.
+/// files for the long ones) and a line of the summary each. Returns the plots' variables: the
+/// files they read, and per speed the range of Q1 + Q2 + Q3 for its key.
 std::string report_paths(const delta::Params<double>& p, double Ts, const std::filesystem::path& out, Report& report) {
-  std::string plot_files;
+  std::string plot_files, sum_titles;
   report.say("%10s %10s %12s %12s %12s %14s %14s\n", "v [mm/s]", "samples", "Q1 min [N]", "Q1 max [N]",
              "ΣQ range [N]", "peak P [W]", "max |P−dE/dt|");
   for (const double v : {0.010, 0.050, 0.200}) {
@@ -299,9 +303,12 @@ std::string report_paths(const delta::Params<double>& p, double Ts, const std::f
     }
     report.say("%10.0f %10zu %12.4f %12.4f %5.3f–%-6.3f %14.4g %14.3g\n", v * 1e3, samples.size(), qmin, qmax, smin,
                smax, peak, worst);
+    char title[128];
+    std::snprintf(title, sizeof title, "sum_title_%d = \"v = %d mm/s: %.3f to %.3f N\"\n", mm_per_s, mm_per_s, smin, smax);
+    sum_titles += title;
   }
   report.say("(d(T+U)/dt by central differences over 2 Ts: the difference is the O(Ts²) truncation of that estimate)\n\n");
-  return plot_files;
+  return "files = \"" + plot_files + "\"\n" + sum_titles;
 }
 
 /// Beyond the paper: the leg tensions, and uniform rods through the emitted kernels of the
@@ -333,15 +340,15 @@ bool report_uniform_rods(const delta::Params<double>& p, double Ts, const std::f
 }
 
 /// Writes plots.gnuplot (its variables first) and runs gnuplot when it is installed.
-void write_plots(const delta::Params<double>& p, const std::string& plot_files, const std::filesystem::path& out,
+void write_plots(const delta::Params<double>& p, const std::string& plot_variables, const std::filesystem::path& out,
                  Report& report) {
   {
     std::ofstream script(out / "plots.gnuplot");
-    char prelude[512];
+    char prelude[1024];
     std::snprintf(prelude, sizeof prelude,
-                  "files = \"%s\"\nstatic_load = %.17g\n"
-                  "static_label = \"static load g(3 m_cart + 6 m_link + m_plat) = %.2f N\"\n",
-                  plot_files.c_str(), static_load(p), static_load(p));
+                  "%sstatic_load = %.17g\n"
+                  "static_label = \"static load (eq. 17): the weight of 3 carriages, 6 rods and the platform, %.2f N\"\n",
+                  plot_variables.c_str(), static_load(p), static_load(p));
     script << prelude << gnuplot_script;
   }
   const std::string command = "cd '" + out.string() + "' && gnuplot plots.gnuplot";
@@ -375,8 +382,8 @@ int main(int argc, char** argv) {
              p.m_cart, p.m_link, p.m_plat, p.g);
   report.say("path: eq. 18 with x0 = y0 = 60 mm (the paper gives none), z = PQ; eq. 19 with Ts = %.0f ms\n\n", Ts * 1e3);
   report_statics(p, report);
-  const std::string plot_files = report_paths(p, Ts, out, report);
+  const std::string plot_variables = report_paths(p, Ts, out, report);
   if (!report_uniform_rods(p, Ts, out, report)) return 1;
-  write_plots(p, plot_files, out, report);
+  write_plots(p, plot_variables, out, report);
   return 0;
 }
