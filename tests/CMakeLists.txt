@@ -182,6 +182,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/generated/rotary_delta)
   target_link_libraries(test_rotary_delta PRIVATE mechgen_kernels)
 endif()
 
+# The planar five-bar (models/planar_five_bar.yaml): the emitted kernels against the independent
+# long-double reference (tests/reference/planar_five_bar_reference.hpp), statuses at singularities.
+if(EXISTS ${PROJECT_SOURCE_DIR}/generated/planar_five_bar)
+  mechgen_test(test_planar_five_bar planar_five_bar/test_vs_reference.cpp planar_five_bar/test_singular.cpp)
+  target_link_libraries(test_planar_five_bar PRIVATE mechgen_kernels)
+endif()
+
 # Issue 5: the delta's float IK over the Anycubic Kossel's print volume, emitted against the
 # hand-written Marlin-style IK on the same points (tests/embedded/host/delta_print_sweep.hpp).
 # Both the largest error and the RMS are compared; the emitted IK adds the parameter-only l² last,
