@@ -81,8 +81,10 @@ TEST(PlanarFiveBarVsReference, KinematicsOn500States) {
     std::array<double, 2> out{};
     ASSERT_EQ(fb::inverse_kinematics(p, pack<2>({s.p}), out), Status::ok);
     worst[0] = std::max(worst[0], relative_angle(out, s.th));
+    Vec2 pose;  // the reference's two-circle intersection (the state's P up to rounding)
+    ASSERT_TRUE(ref::forward_kinematics(q, s.th, pose));
     ASSERT_EQ(fb::forward_kinematics(p, pack<2>({s.th}), out), Status::ok);
-    worst[1] = std::max(worst[1], relative(out, 0, s.p));
+    worst[1] = std::max(worst[1], relative(out, 0, pose));
     ASSERT_EQ(fb::inverse_velocity(p, pack<4>({s.p, s.pd}), out), Status::ok);
     worst[2] = std::max(worst[2], relative(out, 0, s.thd));
     ASSERT_EQ(fb::forward_velocity(p, pack<6>({s.th, s.p, s.thd}), out), Status::ok);
