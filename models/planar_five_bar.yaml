@@ -65,7 +65,8 @@ bodies:
 gravity: [0, -g, 0]
 
 inverse_kinematics:
-  # Γ_i = A_i cos th_i + B_i sin th_i + C_i with A_i = −2 L_p (x ∓ −d), B_i = −2 L_p y:
+  # Γ_i = A_i cos th_i + B_i sin th_i + C_i with A_1 = −2 L_p (x + d), A_2 = −2 L_p (x − d),
+  # B_i = −2 L_p y:
   # th_i = atan2(B_i, A_i) ± acos(−C_i/√(A_i² + B_i²)); elbows out is − for the left crank, + for
   # the right. atan2(B_i, A_i) is the direction from P to B_i, in (−π, 0) for P above the base,
   # so th1 comes out in (−2π, −π): the home th1 minus 2π. Continuous while P stays above the
