@@ -12,6 +12,8 @@
 
 extern "C" const double mechgen_planar_five_bar_param_defaults[MECHGEN_PLANAR_FIVE_BAR_N_PARAMS] = {0.1, 0.2, 0.3, 0.3, 0.1, 0.004, 0.1, 0.2, 9.81};
 
+extern "C" const char* mechgen_planar_five_bar_status_string(int status) { return mechgen_status_string(status); }
+
 namespace {
 
 template <typename T>

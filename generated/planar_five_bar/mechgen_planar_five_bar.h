@@ -23,6 +23,16 @@ extern "C" {
 #define MECHGEN_PLANAR_FIVE_BAR_PARAMS "d L_p L_d m_c d_c I_c m_d m_e g"
 extern const double mechgen_planar_five_bar_param_defaults[MECHGEN_PLANAR_FIVE_BAR_N_PARAMS];
 
+/* The mechgen that generated these files (<mechgen/version.h>: the runtime headers' own). */
+#define MECHGEN_PLANAR_FIVE_BAR_GENERATOR_VERSION "0.1.0"
+#define MECHGEN_PLANAR_FIVE_BAR_GENERATOR_VERSION_MAJOR 0
+#define MECHGEN_PLANAR_FIVE_BAR_GENERATOR_VERSION_MINOR 1
+#define MECHGEN_PLANAR_FIVE_BAR_GENERATOR_VERSION_PATCH 0
+
+/* A status's name ("ok", "outside_workspace", ...; "unknown" otherwise), for FFI that sees
+ * only this library; C and C++ code can call mechgen_status_string of <mechgen/status.h>. */
+const char* mechgen_planar_five_bar_status_string(int status);
+
 /* closure: The closure (loop) equations Γ(q), zero on every assembled pose. */
 #define MECHGEN_PLANAR_FIVE_BAR_CLOSURE_N_IN 4
 #define MECHGEN_PLANAR_FIVE_BAR_CLOSURE_N_OUT 2
