@@ -10,8 +10,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(MECHGEN_TESTS "Build the test suite" ON)
-option(MECHGEN_BENCHMARKS "Build the benchmarks" ON)
+# A project that takes mechgen in with add_subdirectory gets the generator and the runtime, not
+# mechgen's tests and benchmarks (PROJECT_IS_TOP_LEVEL needs CMake 3.21; this compares the folders).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(MECHGEN_IS_TOP_LEVEL ON)
+else()
+  set(MECHGEN_IS_TOP_LEVEL OFF)
+endif()
+option(MECHGEN_TESTS "Build the test suite" ${MECHGEN_IS_TOP_LEVEL})
+option(MECHGEN_BENCHMARKS "Build the benchmarks" ${MECHGEN_IS_TOP_LEVEL})
 option(MECHGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra -Werror)
@@ -31,6 +38,8 @@ find_package(yaml-cpp REQUIRED)
 # The header-only runtime the emitted kernels include (<mechgen/...>).
 add_library(mechgen_runtime INTERFACE)
 target_include_directories(mechgen_runtime INTERFACE ${PROJECT_SOURCE_DIR}/runtime)
+set_target_properties(mechgen_runtime PROPERTIES EXPORT_NAME runtime)
+add_library(mechgen::runtime ALIAS mechgen_runtime)
 
 if(MECHGEN_SANITIZE)
   add_library(mechgen_lsan_suppressions OBJECT tests/support/lsan_suppressions.cpp)

@@ -107,3 +107,4 @@ add_executable(mechgen cli/main.cpp cli/help.cpp cli/arguments.cpp cli/output_fi
                        cli/gcode.cpp cli/kernel_library.cpp cli/simulate.cpp cli/simulate_setup.cpp)
 target_link_libraries(mechgen PRIVATE mechgen_generator mechgen_gcode ${CMAKE_DL_LIBS})
 target_compile_definitions(mechgen PRIVATE MECHGEN_DEFAULT_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")
+add_executable(mechgen::mechgen ALIAS mechgen)
