@@ -37,7 +37,8 @@ find_package(yaml-cpp REQUIRED)
 
 # The header-only runtime the emitted kernels include (<mechgen/...>).
 add_library(mechgen_runtime INTERFACE)
-target_include_directories(mechgen_runtime INTERFACE ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(mechgen_runtime INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime>
+                                                     $<INSTALL_INTERFACE:include>)
 set_target_properties(mechgen_runtime PROPERTIES EXPORT_NAME runtime)
 add_library(mechgen::runtime ALIAS mechgen_runtime)
 
@@ -47,6 +48,11 @@ endif()
 
 add_subdirectory(generator)
 add_subdirectory(reproduce)
+
+# mechgen_add_model() for this tree and for add_subdirectory users (cmake/mechgen_add_model.cmake),
+# and the install rules of the package find_package(mechgen) finds (cmake/install.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/mechgen_add_model.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
 
 if(MECHGEN_TESTS)
   enable_testing()
