@@ -117,6 +117,30 @@ add_test(NAME generator_configures_without_generated
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/without_generated.cmake)
 set_tests_properties(generator_configures_without_generated PROPERTIES TIMEOUT 300)
 
+# The installed package from outside the tree: cmake --install of this build, then
+# examples/consumer/ with find_package(mechgen) + mechgen_add_model, rebuilt after a touch and
+# an edit of its model (tests/consumer.cmake). Ninja when there is one (as users mostly build).
+find_program(MECHGEN_NINJA ninja)
+if(MECHGEN_NINJA)
+  set(consumer_generator Ninja)
+else()
+  set(consumer_generator "Unix Makefiles")
+endif()
+add_test(NAME consumer_find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DGENERATOR=${consumer_generator}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 240)
+
+# mechgen_add_model inside this tree (the in-tree mechgen target): the consumer's program on its
+# own model, generated at build time into the build folder.
+mechgen_add_model(consumer_3rpr MODEL ${PROJECT_SOURCE_DIR}/examples/consumer/consumer_3rpr.yaml C_PREFIX acme)
+add_executable(consumer_in_tree ${PROJECT_SOURCE_DIR}/examples/consumer/main.cpp
+                                ${PROJECT_SOURCE_DIR}/examples/consumer/inverse.cpp ${PROJECT_SOURCE_DIR}/examples/consumer/check.cpp)
+target_link_libraries(consumer_in_tree PRIVATE consumer_3rpr consumer_3rpr_c)
+add_test(NAME consumer_in_tree COMMAND consumer_in_tree)
+set_tests_properties(consumer_in_tree PROPERTIES PASS_REGULAR_EXPRESSION "consumer: ok")
+
 # The kernels cross-compiled for a Cortex-M4F and run in QEMU (mps2-an386), compared with
 # the host; plus the symbol checks of kernels-only images (tests/embedded/README.md).
 option(MECHGEN_EMBEDDED_TESTS "Cross-compile the kernels and run them in QEMU" ON)
