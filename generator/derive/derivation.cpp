@@ -57,7 +57,9 @@ void derive_inverse_kinematics(Derivation& d) {
       d.inverse_kinematics_equation = std::move(result.equation);
       return;
     }
-    why_not += (why_not.empty() ? "" : "; ") + result.why_not;
+    // strategies that share a precondition give the same reason: say it once
+    const bool said = ("; " + why_not + "; ").find("; " + result.why_not + "; ") != std::string::npos;
+    if (!said) why_not += (why_not.empty() ? "" : "; ") + result.why_not;
   }
   d.inverse_kinematics_note = why_not;
 }

@@ -292,3 +292,15 @@ TEST(Derivation, EmitIsDeterministicAndEveryFileStartsWithAComment) {
 }
 
 }  // namespace
+
+TEST(Derivation, WhyThereIsNoInverseKinematicsIsSaidOnce) {
+  // CaPaMan has 9 closure equations and 3 actuated coordinates: both inverse strategies refuse
+  // it for the same reason, which the note (printed by `mechgen check`) gives once.
+  const mechgen::Model model = mechgen::load_model(std::string(MECHGEN_SOURCE_DIR) + "/models/capaman.yaml");
+  const mechgen::Derivation d = mechgen::derive(model);
+  ASSERT_TRUE(d.inverse_kinematics.empty());
+  const std::string reason = "as many closure equations as actuated coordinates are needed";
+  const size_t first = d.inverse_kinematics_note.find(reason);
+  ASSERT_NE(first, std::string::npos) << d.inverse_kinematics_note;
+  EXPECT_EQ(d.inverse_kinematics_note.find(reason, first + 1), std::string::npos) << d.inverse_kinematics_note;
+}

@@ -11,7 +11,9 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -24,7 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using Listing = std::map<std::string, std::string>;  ///< relative path → content
 
-const std::string capaman = "models/capaman.yaml";  // the slowest model: the longest window to kill
 
 struct Hooks {
   const char* pause_at = nullptr;  ///< MECHGEN_TEST_PAUSE_AT (generator/cli/output_directory.cpp)
@@ -103,48 +104,53 @@ std::vector<std::string> staging_folders(const fs::path& parent, const std::stri
   return found;
 }
 
-/// A scratch folder holding two reference generations of CaPaMan: `old` made with --bake and
-/// `fresh` without, so that every file differs between them.
+/// A scratch folder holding two reference generations of a model: `old` made with --bake and
+/// `new` without, so that every file differs between them. The prismatic delta generates fastest;
+/// the kill test (GenerateAtomicKilled) takes CaPaMan, the slowest model: the longest window to kill.
 class GenerateAtomic : public ::testing::Test {
  protected:
+  explicit GenerateAtomic(std::string model = "prismatic_delta")
+      : name(std::move(model)), model_file("models/" + name + ".yaml") {}
+
   void SetUp() override {
     scratch = fs::temp_directory_path() / ("mechgen_atomic_" + std::to_string(::getpid()));
     fs::remove_all(scratch);
     fs::create_directories(scratch);
-    ASSERT_EQ(mechgen({"generate", capaman, "--bake", "-o", (scratch / "old").string()}, scratch).exit_code, 0);
+    ASSERT_EQ(mechgen({"generate", model_file, "--bake", "-o", (scratch / "old").string()}, scratch).exit_code, 0);
     const auto begin = std::chrono::steady_clock::now();
-    ASSERT_EQ(mechgen({"generate", capaman, "-o", (scratch / "new").string()}, scratch).exit_code, 0);
+    ASSERT_EQ(mechgen({"generate", model_file, "-o", (scratch / "new").string()}, scratch).exit_code, 0);
     run_time = std::chrono::steady_clock::now() - begin;
-    old_generation = listing(scratch / "old/capaman");
-    new_generation = listing(scratch / "new/capaman");
+    old_generation = listing(scratch / "old" / name);
+    new_generation = listing(scratch / "new" / name);
     ASSERT_EQ(old_generation.size(), new_generation.size());
     for (const auto& [name, content] : old_generation) ASSERT_NE(content, new_generation[name]) << name;
   }
   void TearDown() override { fs::remove_all(scratch); }
 
-  /// out/capaman := the old generation.
+  /// out/<model> := the old generation.
   void put_old_generation() {
     fs::remove_all(out());
     fs::create_directories(out());
-    fs::copy(scratch / "old/capaman", out() / "capaman", fs::copy_options::recursive);
+    fs::copy(scratch / "old" / name, out() / name, fs::copy_options::recursive);
   }
   fs::path out() const { return scratch / "out"; }
-  std::vector<std::string> new_run() const { return {"generate", capaman, "-o", out().string()}; }
+  std::vector<std::string> new_run() const { return {"generate", model_file, "-o", out().string()}; }
 
-  /// After a killed run: out/capaman is one generation exactly; then a normal run succeeds,
+  /// After a killed run: out/<model> is one generation exactly; then a normal run succeeds,
   /// makes it the new one and leaves no staging folder. Returns whether it was the new one.
   bool expect_one_generation_then_recover(const std::string& when) {
-    const auto found = listing(out() / "capaman");
+    const auto found = listing(out() / name);
     EXPECT_TRUE(found == old_generation || found == new_generation)
         << "a mixed folder after a kill " << when << "; vs the old generation:" << differences(found, old_generation)
         << "; vs the new one:" << differences(found, new_generation);
     const Result again = mechgen(new_run(), scratch);
     EXPECT_EQ(again.exit_code, 0) << when << ": " << again.output;
-    EXPECT_EQ(differences(listing(out() / "capaman"), new_generation), "") << when;
-    EXPECT_EQ(staging_folders(out(), "capaman"), std::vector<std::string>{}) << when;
+    EXPECT_EQ(differences(listing(out() / name), new_generation), "") << when;
+    EXPECT_EQ(staging_folders(out(), name), std::vector<std::string>{}) << when;
     return found == new_generation;
   }
 
+  const std::string name, model_file;
   fs::path scratch;
   std::chrono::steady_clock::duration run_time{};
   Listing old_generation, new_generation;
@@ -154,7 +160,12 @@ class GenerateAtomic : public ::testing::Test {
 #define MECHGEN_KILL_MOMENTS 20
 #endif
 
-TEST_F(GenerateAtomic, KilledAtTwentyMomentsTheFolderIsTheOldOrTheNewGeneration) {
+class GenerateAtomicKilled : public GenerateAtomic {
+ protected:
+  GenerateAtomicKilled() : GenerateAtomic("capaman") {}
+};
+
+TEST_F(GenerateAtomicKilled, KilledAtTwentyMomentsTheFolderIsTheOldOrTheNewGeneration) {
   const int moments = MECHGEN_KILL_MOMENTS;  // 20; fewer under the sanitizers (tests/CMakeLists.txt)
   int new_ones = 0;
   for (int i = 0; i < moments; ++i) {
@@ -180,7 +191,7 @@ TEST_F(GenerateAtomic, KilledInTheWritePhaseTheFolderIsTheOldOrTheNewGeneration)
     int status = 0;
     ::waitpid(pid, &status, WUNTRACED);
     ASSERT_TRUE(WIFSTOPPED(status)) << point << ": " << text_of(scratch / "log");
-    EXPECT_EQ(staging_folders(out(), "capaman").size(), 1u) << point;
+    EXPECT_EQ(staging_folders(out(), name).size(), 1u) << point;
     ::kill(pid, SIGKILL);
     ::waitpid(pid, nullptr, 0);
     const bool swapped = expect_one_generation_then_recover(std::string("at ") + point);
@@ -192,7 +203,7 @@ TEST_F(GenerateAtomic, AnUnwritableOutputExits4AndLeavesThePreviousGenerationAlo
   // Under a regular file: no folder can be made there (chmod would not stop root).
   std::ofstream(scratch / "a_file") << "not a folder\n";
   const fs::path under_a_file = scratch / "a_file/out";
-  const Result blocked = mechgen({"generate", capaman, "-o", under_a_file.string()}, scratch);
+  const Result blocked = mechgen({"generate", model_file, "-o", under_a_file.string()}, scratch);
   EXPECT_EQ(blocked.exit_code, 4) << blocked.output;
   EXPECT_NE(blocked.output.find("mechgen: error: cannot write " + under_a_file.string() + ": "), std::string::npos)
       << blocked.output;
@@ -202,21 +213,22 @@ TEST_F(GenerateAtomic, AnUnwritableOutputExits4AndLeavesThePreviousGenerationAlo
   full.file_size_limit = 16384;
   const Result failed = mechgen(new_run(), scratch, full);
   EXPECT_EQ(failed.exit_code, 4) << failed.output;
-  EXPECT_NE(failed.output.find("mechgen: error: cannot write " + out().string() + "/.capaman.staging."), std::string::npos)
+  EXPECT_NE(failed.output.find("mechgen: error: cannot write " + out().string() + "/." + name + ".staging."),
+            std::string::npos)
       << failed.output;
-  EXPECT_EQ(differences(listing(out() / "capaman"), old_generation), "");
-  EXPECT_EQ(staging_folders(out(), "capaman"), std::vector<std::string>{});
+  EXPECT_EQ(differences(listing(out() / name), old_generation), "");
+  EXPECT_EQ(staging_folders(out(), name), std::vector<std::string>{});
 }
 
 TEST_F(GenerateAtomic, ABrokenModelAmongSeveralLeavesThePreviousGenerationAlone) {
   put_old_generation();
-  const Result r = mechgen({"generate", capaman, "tests/models/broken/duplicate_name.yaml", "-o", out().string()}, scratch);
+  const Result r = mechgen({"generate", model_file, "tests/models/broken/duplicate_name.yaml", "-o", out().string()}, scratch);
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_EQ(differences(listing(out()), listing(scratch / "old")), "");
 }
 
 TEST_F(GenerateAtomic, UnchangedFilesKeepTheirTimestamps) {
-  const fs::path folder = out() / "capaman";
+  const fs::path folder = out() / name;
   ASSERT_EQ(mechgen(new_run(), scratch).exit_code, 0);
   const auto an_hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);
   auto backdate = [&] {
@@ -227,7 +239,7 @@ TEST_F(GenerateAtomic, UnchangedFilesKeepTheirTimestamps) {
 
   // The same run again: the folder is left alone, and a leftover staging folder is removed.
   backdate();
-  fs::create_directories(out() / ".capaman.staging.999999/x");
+  fs::create_directories(out() / ("." + name + ".staging.999999/x"));
   ::stat(folder.c_str(), &before);
   const Result same = mechgen(new_run(), scratch);
   ASSERT_EQ(same.exit_code, 0) << same.output;
@@ -236,7 +248,7 @@ TEST_F(GenerateAtomic, UnchangedFilesKeepTheirTimestamps) {
   ::stat(folder.c_str(), &after);
   EXPECT_EQ(before.st_ino, after.st_ino) << "the folder was replaced";
   for (const auto& [name, content] : new_generation) EXPECT_TRUE(kept(name)) << name;
-  EXPECT_EQ(staging_folders(out(), "capaman"), std::vector<std::string>{});
+  EXPECT_EQ(staging_folders(out(), name), std::vector<std::string>{});
 
   // One file edited by hand: only that one is rewritten.
   std::ofstream(folder / "energy.hpp", std::ios::app) << "// edited\n";
@@ -250,7 +262,7 @@ TEST_F(GenerateAtomic, UnchangedFilesKeepTheirTimestamps) {
 
   // Another option changes every file: all are rewritten.
   backdate();
-  ASSERT_EQ(mechgen({"generate", capaman, "--bake", "-o", out().string()}, scratch).exit_code, 0);
+  ASSERT_EQ(mechgen({"generate", model_file, "--bake", "-o", out().string()}, scratch).exit_code, 0);
   EXPECT_EQ(differences(listing(folder), old_generation), "");
   for (const auto& [name, content] : old_generation) EXPECT_FALSE(kept(name)) << name;
 }
