@@ -17,9 +17,29 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 else()
   set(MECHGEN_IS_TOP_LEVEL OFF)
 endif()
-option(MECHGEN_TESTS "Build the test suite" ${MECHGEN_IS_TOP_LEVEL})
-option(MECHGEN_BENCHMARKS "Build the benchmarks" ${MECHGEN_IS_TOP_LEVEL})
+# Kernels only: the runtime headers and the committed kernels of generated/ (targets
+# mechgen::<model> and mechgen::<model>_c), and mechgen_add_model() on sources generated on the
+# host — without the generator, so without GiNaC and yaml-cpp. What a firmware cross build takes
+# (examples/firmware/); the default when cross-compiling.
+if(CMAKE_CROSSCOMPILING)
+  set(MECHGEN_KERNELS_ONLY_DEFAULT ON)
+else()
+  set(MECHGEN_KERNELS_ONLY_DEFAULT OFF)
+endif()
+option(MECHGEN_KERNELS_ONLY "Only the runtime and the kernels: no generator, no GiNaC, no yaml-cpp"
+       ${MECHGEN_KERNELS_ONLY_DEFAULT})
+if(MECHGEN_KERNELS_ONLY)
+  set(MECHGEN_TESTS_DEFAULT OFF)
+else()
+  set(MECHGEN_TESTS_DEFAULT ${MECHGEN_IS_TOP_LEVEL})
+endif()
+option(MECHGEN_TESTS "Build the test suite" ${MECHGEN_TESTS_DEFAULT})
+option(MECHGEN_BENCHMARKS "Build the benchmarks" ${MECHGEN_TESTS_DEFAULT})
 option(MECHGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MECHGEN_KERNELS_ONLY AND (MECHGEN_TESTS OR MECHGEN_BENCHMARKS OR MECHGEN_SANITIZE))
+  message(FATAL_ERROR "MECHGEN_KERNELS_ONLY builds no tests, benchmarks or sanitizer build: "
+                      "turn MECHGEN_TESTS, MECHGEN_BENCHMARKS and MECHGEN_SANITIZE off")
+endif()
 
 add_compile_options(-Wall -Wextra -Werror)
 if(MECHGEN_SANITIZE)
@@ -30,10 +50,6 @@ if(MECHGEN_SANITIZE)
   # every executable carries the leak suppressions for CLN's static caches
   link_libraries($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:mechgen_lsan_suppressions>)
 endif()
-
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
-find_package(yaml-cpp REQUIRED)
 
 # The header-only runtime the emitted kernels include (<mechgen/...>).
 add_library(mechgen_runtime INTERFACE)
@@ -46,12 +62,23 @@ if(MECHGEN_SANITIZE)
   add_library(mechgen_lsan_suppressions OBJECT tests/support/lsan_suppressions.cpp)
 endif()
 
+# mechgen_add_model() for this tree and for add_subdirectory users (cmake/mechgen_add_model.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/mechgen_add_model.cmake)
+
+if(MECHGEN_KERNELS_ONLY)
+  include(${PROJECT_SOURCE_DIR}/cmake/committed_kernels.cmake)
+  return()
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(yaml-cpp REQUIRED)
+
 add_subdirectory(generator)
 add_subdirectory(reproduce)
+include(${PROJECT_SOURCE_DIR}/cmake/committed_kernels.cmake)
 
-# mechgen_add_model() for this tree and for add_subdirectory users (cmake/mechgen_add_model.cmake),
-# and the install rules of the package find_package(mechgen) finds (cmake/install.cmake).
-include(${PROJECT_SOURCE_DIR}/cmake/mechgen_add_model.cmake)
+# The install rules of the package find_package(mechgen) finds (cmake/install.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
 
 if(MECHGEN_TESTS)

@@ -10,6 +10,11 @@
 # compiler's dependency scan follows. `generate` rewrites only the files whose content changed,
 # so an edit of the model recompiles only what includes a changed file.
 # Works with the installed package (find_package(mechgen)) and inside mechgen's own tree.
+#
+# Without the generator (a kernels-only build, MECHGEN_KERNELS_ONLY, e.g. cross-compiling for a
+# microcontroller) the kernels come from the host: set MECHGEN_EXECUTABLE to a mechgen built for
+# the host and the rule runs it; or leave it unset and the files must already be in
+# OUTPUT_DIR/<model>/ (`mechgen generate file.yaml -o OUTPUT_DIR` on the host, or committed).
 include_guard(GLOBAL)
 
 function(mechgen_add_model target)
@@ -50,13 +55,27 @@ function(mechgen_add_model target)
     list(APPEND options --namespace ${ARG_NAMESPACE})
   endif()
 
-  # mechgen::mechgen is an ALIAS in mechgen's tree and an imported target when installed.
-  get_target_property(generator mechgen::mechgen ALIASED_TARGET)
-  if(NOT generator)
-    set(generator mechgen::mechgen)
-  endif()
   set(folder "${output_dir}/${model}")
   set(c_source "${folder}/${ARG_C_PREFIX}_${model}.cpp")
+  # mechgen::mechgen is an ALIAS in mechgen's tree and an imported target when installed.
+  if(TARGET mechgen::mechgen)
+    get_target_property(generator mechgen::mechgen ALIASED_TARGET)
+    if(NOT generator)
+      set(generator mechgen::mechgen)
+    endif()
+    set(generator_command "$<TARGET_FILE:${generator}>")
+  elseif(MECHGEN_EXECUTABLE)
+    set(generator "${MECHGEN_EXECUTABLE}")
+    set(generator_command "${MECHGEN_EXECUTABLE}")
+  else()
+    if(NOT EXISTS "${c_source}")
+      message(FATAL_ERROR "mechgen_add_model(${target}): no generator in this build (kernels only) and no "
+                          "${c_source}: generate on the host (mechgen generate ${model_file} -o ${output_dir}"
+                          " --c-prefix ${ARG_C_PREFIX}) or set MECHGEN_EXECUTABLE to a host mechgen")
+    endif()
+    _mechgen_model_targets(${target} "${output_dir}" "${folder}" "${c_source}")
+    return()
+  endif()
   set(stamp "${CMAKE_CURRENT_BINARY_DIR}/${target}.mechgen_stamp")
   # The stamp is the rule's output; the generated files are byproducts, so that a file
   # `generate` left untouched (same content, old timestamp) neither reruns the rule nor
@@ -71,20 +90,23 @@ function(mechgen_add_model target)
   add_custom_command(
     OUTPUT "${stamp}"
     BYPRODUCTS ${byproducts}
-    COMMAND "$<TARGET_FILE:${generator}>" generate "${model_file}" ${options}
+    COMMAND "${generator_command}" generate "${model_file}" ${options}
     COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
     DEPENDS "${model_file}" ${generator}
     COMMENT "mechgen generate ${model} (${target})"
     VERBATIM)
   add_custom_target(${target}_generate DEPENDS "${stamp}")
+  _mechgen_model_targets(${target} "${output_dir}" "${folder}" "${c_source}")
+  add_dependencies(${target} ${target}_generate)
+  add_dependencies(${target}_c ${target}_generate)
+endfunction()
 
+# <target> (the C++ kernels, header-only) and <target>_c (the C ABI, static) on a model's files.
+function(_mechgen_model_targets target output_dir folder c_source)
   add_library(${target} INTERFACE)
   target_include_directories(${target} INTERFACE "${output_dir}")
   target_link_libraries(${target} INTERFACE mechgen::runtime)
-  add_dependencies(${target} ${target}_generate)
-
   add_library(${target}_c STATIC "${c_source}")
   target_include_directories(${target}_c PUBLIC "${folder}")
   target_link_libraries(${target}_c PUBLIC mechgen::runtime)
-  add_dependencies(${target}_c ${target}_generate)
 endfunction()

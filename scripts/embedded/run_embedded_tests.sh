@@ -106,7 +106,7 @@ step "2/6 cross build (arm-none-eabi, Cortex-M4F)"
 inputs_arg=""
 [ "$host_ok" = 1 ] && inputs_arg="$build/inputs.c"
 target_ok=0
-if cmake -S "$harness" -B "$build/target" -DCMAKE_TOOLCHAIN_FILE="$harness/toolchain-arm-none-eabi.cmake" \
+if cmake -S "$harness" -B "$build/target" -DCMAKE_TOOLCHAIN_FILE="$repo/cmake/toolchain-arm-none-eabi.cmake" \
      -DMECHGEN_REPO_ROOT="$repo" -DMECHGEN_MODELS="$models" -DMECHGEN_EMBEDDED_INPUTS="$inputs_arg" \
      -DMECHGEN_EMBEDDED_EXTRA_FLAGS="$extra_flags" \
      >"$build/target-configure.log" 2>&1 &&

@@ -13,7 +13,7 @@
 # Standalone project (its own toolchain); scripts/embedded/run_embedded_tests.sh drives it:
 #
 #   cmake -S tests/embedded -B build/embedded/target \
-#         -DCMAKE_TOOLCHAIN_FILE=tests/embedded/toolchain-arm-none-eabi.cmake \
+#         -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-arm-none-eabi.cmake \
 #         -DMECHGEN_REPO_ROOT=<repo> -DMECHGEN_MODELS="prismatic_delta;capaman" \
 #         -DMECHGEN_EMBEDDED_INPUTS=build/embedded/inputs.c
 #
@@ -21,13 +21,13 @@
 # = each header's X-macro MECHGEN_<MODEL>_KERNELS, expanded by the C preprocessor.
 cmake_minimum_required(VERSION 3.18)
 if(NOT CMAKE_TOOLCHAIN_FILE)
-  set(CMAKE_TOOLCHAIN_FILE "${CMAKE_CURRENT_LIST_DIR}/toolchain-arm-none-eabi.cmake")
+  set(CMAKE_TOOLCHAIN_FILE "${CMAKE_CURRENT_LIST_DIR}/../../cmake/toolchain-arm-none-eabi.cmake")
 endif()
 project(mechgen_embedded C CXX)
 
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic" OR NOT CMAKE_C_COMPILER MATCHES "arm-none-eabi")
   message(FATAL_ERROR "tests/embedded is a cross project: configure it with "
-                      "-DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_LIST_DIR}/toolchain-arm-none-eabi.cmake")
+                      "-DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_LIST_DIR}/../../cmake/toolchain-arm-none-eabi.cmake")
 endif()
 
 include(${CMAKE_CURRENT_LIST_DIR}/cmake/MechgenEmbedded.cmake)

@@ -1,10 +1,11 @@
 # CMake toolchain file: bare-metal Cortex-M4F (ARMv7E-M, FPv4-SP-D16, hard-float ABI) with Debian's
 # arm-none-eabi GCC + newlib (packages gcc-arm-none-eabi, libnewlib-arm-none-eabi,
 # libstdc++-arm-none-eabi-newlib). Only the target CPU and the way to link bare metal live here; the
-# optimisation and warning flags belong to the project (tests/embedded/CMakeLists.txt).
+# optimisation and warning flags belong to the project (tests/embedded/CMakeLists.txt,
+# examples/firmware/CMakeLists.txt). The embedded test and the firmware example both use it:
 #
-#   cmake -S tests/embedded -B build/embedded/target \
-#         -DCMAKE_TOOLCHAIN_FILE=tests/embedded/toolchain-arm-none-eabi.cmake
+#   cmake -S tests/embedded -B build/embedded/target -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-arm-none-eabi.cmake
+#   cmake -S examples/firmware -B build/firmware -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-arm-none-eabi.cmake
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
 
@@ -25,7 +26,7 @@ set(MECHGEN_ARM_CPU_FLAGS "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi
 set(CMAKE_C_FLAGS_INIT   "${MECHGEN_ARM_CPU_FLAGS}")
 set(CMAKE_CXX_FLAGS_INIT "${MECHGEN_ARM_CPU_FLAGS}")
 set(CMAKE_ASM_FLAGS_INIT "${MECHGEN_ARM_CPU_FLAGS}")
-# Our own startup (tests/embedded/board/) replaces crt0; newlib-nano + libnosys only back the
+# The project's own startup (tests/embedded/board/, examples/firmware/startup.c) replaces crt0; newlib-nano + libnosys only back the
 # few libc/libm functions a kernel may pull in (and let a forbidden malloc link, so that the symbol
 # check can name it instead of the link failing obscurely).
 set(CMAKE_EXE_LINKER_FLAGS_INIT
