@@ -1,6 +1,8 @@
 # cmake --install build --prefix P: the generator (bin/mechgen), the runtime headers
 # (include/mechgen/), the CMake package (lib/cmake/mechgen: mechgen::mechgen, mechgen::runtime,
-# mechgen_add_model) and a pkg-config file for the runtime headers (share/pkgconfig, relocatable).
+# mechgen_add_model), a pkg-config file for the runtime headers (share/pkgconfig, relocatable),
+# the built-in models' shared libraries (lib/mechgen/kernels) and the Python package that loads
+# them (lib/python3/dist-packages/mechgen: PYTHONPATH=P/lib/python3/dist-packages).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -22,3 +24,11 @@ install(FILES ${PROJECT_BINARY_DIR}/mechgenConfig.cmake ${PROJECT_BINARY_DIR}/me
 
 configure_file(${PROJECT_SOURCE_DIR}/cmake/mechgen-runtime.pc.in ${PROJECT_BINARY_DIR}/mechgen-runtime.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/mechgen-runtime.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+
+foreach(model ${MECHGEN_MODELS})
+  install(TARGETS mechgen_${model}_shared LIBRARY DESTINATION lib/mechgen/kernels)
+endforeach()
+# python/mechgen finds them from its own folder (lib/python3/dist-packages/mechgen → lib/mechgen/kernels);
+# lib/, not the multiarch libdir, where Debian's python3 looks (/usr/lib/python3/dist-packages)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/mechgen DESTINATION lib/python3/dist-packages
+        PATTERN __pycache__ EXCLUDE)

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config python3
   libginac-dev libcln-dev libeigen3-dev libyaml-cpp-dev
-  libgtest-dev libbenchmark-dev gnuplot-nox python3-sympy
+  libgtest-dev libbenchmark-dev gnuplot-nox python3-sympy python3-numpy python3-matplotlib
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
 )
 missing=()

@@ -69,6 +69,26 @@ target_compile_definitions(test_c_abi_status_and_version PRIVATE MECHGEN_PROJECT
                            MECHGEN_PROJECT_VERSION_MINOR=${PROJECT_VERSION_MINOR}
                            MECHGEN_PROJECT_VERSION_PATCH=${PROJECT_VERSION_PATCH})
 add_test(NAME c_abi_status_and_version COMMAND test_c_abi_status_and_version)
+# The Python package (python/mechgen) against the C++ kernels, from the build tree; the installed
+# package is checked by consumer_find_package. Debian's python3 with python3-numpy.
+add_test(NAME python_package
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python MECHGEN_KERNEL_PATH=${MECHGEN_KERNEL_DIR}
+                 MECHGEN_EXECUTABLE=$<TARGET_FILE:mechgen> PYTHONDONTWRITEBYTECODE=1
+                 /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_mechgen.py -v)
+set_tests_properties(python_package PROPERTIES TIMEOUT 120)
+# examples/python/workspace_map.py runs and writes its figure.
+add_test(NAME python_workspace_example
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python MECHGEN_KERNEL_PATH=${MECHGEN_KERNEL_DIR}
+                 PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
+                 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/workspace_map.py
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/workspace_map.png)
+set_tests_properties(python_workspace_example PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "wrote .*workspace_map.png")
+
+# The batch entry points against the scalar ones, every kernel of every model (from C).
+add_executable(test_c_abi_batch c_abi/test_batch.c)
+target_link_libraries(test_c_abi_batch PRIVATE mechgen_kernels)
+set_target_properties(test_c_abi_batch PROPERTIES LINKER_LANGUAGE CXX C_STANDARD 99 C_STANDARD_REQUIRED ON)
+add_test(NAME c_abi_batch COMMAND test_c_abi_batch)
 
 # The command line, and regeneration of generated/ byte for byte.
 mechgen_test(test_cli generator/test_cli.cpp)

@@ -40,7 +40,8 @@ set(prefix ${SCRATCH}/prefix)
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
 foreach(file bin/mechgen include/mechgen/status.hpp lib/cmake/mechgen/mechgenConfig.cmake
              lib/cmake/mechgen/mechgenConfigVersion.cmake lib/cmake/mechgen/mechgen_add_model.cmake
-             share/pkgconfig/mechgen-runtime.pc)
+             share/pkgconfig/mechgen-runtime.pc lib/mechgen/kernels/libmechgen_prismatic_delta.so
+             lib/python3/dist-packages/mechgen/__init__.py)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "cmake --install did not install ${file}")
   endif()
@@ -55,6 +56,23 @@ if(PKG_CONFIG)
   if(NOT EXISTS "${include_dir}/mechgen/status.hpp")
     message(FATAL_ERROR "pkg-config --cflags mechgen-runtime gave '${output}': no mechgen/status.hpp there")
   endif()
+endif()
+
+# The Python package against the installed libraries alone (no MECHGEN_KERNEL_PATH, no checkout):
+# the delta's inverse kinematics on 1000 poses, the library found under the prefix.
+set(python_check "import mechgen, numpy as np
+m = mechgen.load('prismatic_delta')
+assert m.library.startswith('${prefix}/'), m.library
+q, status = m.inverse_kinematics(np.tile([0.0, 0.0, 0.03], (1000, 1)))
+p = m.parameters  # carts at z + sqrt(l^2 - r^2), r = (s_B - s_P)/sqrt(3) from the centre (paper 001, eq. 6)
+want = 0.03 + (p['l']**2 - ((p['s_B'] - p['s_P']) / 3**0.5)**2)**0.5
+assert q.shape == (1000, 3) and (status == 0).all() and abs(q - want).max() < 1e-15, (q[0], want, status[0])
+print('python: ok', m.library)")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=MECHGEN_KERNEL_PATH
+                        PYTHONPATH=${prefix}/lib/python3/dist-packages /usr/bin/python3 -c "${python_check}"
+                WORKING_DIRECTORY ${SCRATCH} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "python: ok")
+  message(FATAL_ERROR "the installed Python package failed (${rc}):\n${out}")
 endif()
 
 file(COPY ${SOURCE}/examples/consumer/ DESTINATION ${SCRATCH}/source)

@@ -43,10 +43,36 @@ extern "C" int mechgen_capaman_closure_d(const double* param, const double* in, 
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_closure_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::closure(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result{};
   const int status = static_cast<int>(mechgen::capaman::closure(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_closure_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::closure(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_jacobians_d(const double* param, const double* in, double* out) {
@@ -55,16 +81,55 @@ extern "C" int mechgen_capaman_jacobians_d(const double* param, const double* in
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_jacobians_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 108> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::jacobians(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 108);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 108> result{};
   const int status = static_cast<int>(mechgen::capaman::jacobians(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 108> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::jacobians(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 108);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 9> result{};
   const int status = static_cast<int>(mechgen::capaman::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_kinematics(p, load<double, 3>(in + row * 3), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
@@ -81,6 +146,19 @@ extern "C" int mechgen_capaman_forward_kinematics_f(const float* param, const fl
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_kinematics(p, load<float, 3>(in + row * 3), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
   std::array<float, 9> result{};
@@ -95,10 +173,36 @@ extern "C" int mechgen_capaman_forward_velocity_d(const double* param, const dou
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_velocity(p, load<double, 15>(in + row * 15), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_forward_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result{};
   const int status = static_cast<int>(mechgen::capaman::forward_velocity(params_or_defaults(param), load<float, 15>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_velocity(p, load<float, 15>(in + row * 15), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -107,10 +211,36 @@ extern "C" int mechgen_capaman_forward_acceleration_d(const double* param, const
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_acceleration(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_forward_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result{};
   const int status = static_cast<int>(mechgen::capaman::forward_acceleration(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_acceleration(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -119,16 +249,55 @@ extern "C" int mechgen_capaman_inverse_dynamics_d(const double* param, const dou
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::inverse_dynamics(p, load<double, 36>(in + row * 36), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_inverse_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result{};
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::inverse_dynamics(p, load<float, 36>(in + row * 36), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 18> result{};
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 18> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::inverse_dynamics_joint(p, load<double, 9>(in + row * 9), result)), result,
+                        out + row * 18);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
@@ -145,6 +314,19 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_f(const float* param, cons
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 18> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::inverse_dynamics_joint(p, load<float, 9>(in + row * 9), result)), result,
+                        out + row * 18);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
   std::array<float, 18> result{};
@@ -159,10 +341,36 @@ extern "C" int mechgen_capaman_mass_matrix_d(const double* param, const double* 
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::mass_matrix(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result{};
   const int status = static_cast<int>(mechgen::capaman::mass_matrix(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::mass_matrix(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -171,16 +379,55 @@ extern "C" int mechgen_capaman_forward_dynamics_d(const double* param, const dou
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_dynamics(p, load<double, 27>(in + row * 27), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result{};
   const int status = static_cast<int>(mechgen::capaman::forward_dynamics(params_or_defaults(param), load<float, 27>(in), result));
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_dynamics(p, load<float, 27>(in + row * 27), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 12> result{};
   const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_dynamics_joint(p, load<double, 9>(in + row * 9), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
@@ -197,6 +444,19 @@ extern "C" int mechgen_capaman_forward_dynamics_joint_f(const float* param, cons
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::forward_dynamics_joint(p, load<float, 9>(in + row * 9), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
   std::array<float, 12> result{};
@@ -211,10 +471,36 @@ extern "C" int mechgen_capaman_static_forces_d(const double* param, const double
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_static_forces_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::static_forces(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::capaman::static_forces(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_static_forces_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::static_forces(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_energy_d(const double* param, const double* in, double* out) {
@@ -223,10 +509,36 @@ extern "C" int mechgen_capaman_energy_d(const double* param, const double* in, d
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_energy_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::energy(p, load<double, 24>(in + row * 24), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result{};
   const int status = static_cast<int>(mechgen::capaman::energy(params_or_defaults(param), load<float, 24>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_energy_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::energy(p, load<float, 24>(in + row * 24), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_capaman_power_d(const double* param, const double* in, double* out) {
@@ -235,10 +547,36 @@ extern "C" int mechgen_capaman_power_d(const double* param, const double* in, do
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_capaman_power_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 1> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::power(p, load<double, 36>(in + row * 36), result)), result,
+                        out + row * 1);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_power_f(const float* param, const float* in, float* out) {
   std::array<float, 1> result{};
   const int status = static_cast<int>(mechgen::capaman::power(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_power_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 1> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::power(p, load<float, 36>(in + row * 36), result)), result,
+                        out + row * 1);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 namespace {
@@ -272,19 +610,32 @@ const char* const power_outputs[] = {"P"};
 const char* const parameter_names[] = {"b", "h", "c", "r_p", "r_b", "m", "m_b", "m_d", "m_c", "I_Gb", "I_Gd", "g"};
 
 const mechgen_kernel_info kernels[] = {
-    {"closure", 12, 9, closure_inputs, closure_outputs, mechgen_capaman_closure_d, mechgen_capaman_closure_f},
-    {"jacobians", 12, 108, jacobians_inputs, jacobians_outputs, mechgen_capaman_jacobians_d, mechgen_capaman_jacobians_f},
-    {"forward_kinematics", 3, 9, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_capaman_forward_kinematics_d, mechgen_capaman_forward_kinematics_f},
-    {"forward_velocity", 15, 9, forward_velocity_inputs, forward_velocity_outputs, mechgen_capaman_forward_velocity_d, mechgen_capaman_forward_velocity_f},
-    {"forward_acceleration", 18, 9, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_capaman_forward_acceleration_d, mechgen_capaman_forward_acceleration_f},
-    {"inverse_dynamics", 36, 12, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_capaman_inverse_dynamics_d, mechgen_capaman_inverse_dynamics_f},
-    {"inverse_dynamics_joint", 9, 18, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_capaman_inverse_dynamics_joint_d, mechgen_capaman_inverse_dynamics_joint_f},
-    {"mass_matrix", 12, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_capaman_mass_matrix_d, mechgen_capaman_mass_matrix_f},
-    {"forward_dynamics", 27, 12, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_capaman_forward_dynamics_d, mechgen_capaman_forward_dynamics_f},
-    {"forward_dynamics_joint", 9, 12, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_capaman_forward_dynamics_joint_d, mechgen_capaman_forward_dynamics_joint_f},
-    {"static_forces", 12, 3, static_forces_inputs, static_forces_outputs, mechgen_capaman_static_forces_d, mechgen_capaman_static_forces_f},
-    {"energy", 24, 2, energy_inputs, energy_outputs, mechgen_capaman_energy_d, mechgen_capaman_energy_f},
-    {"power", 36, 1, power_inputs, power_outputs, mechgen_capaman_power_d, mechgen_capaman_power_f},
+    {"closure", 12, 9, closure_inputs, closure_outputs, mechgen_capaman_closure_d, mechgen_capaman_closure_f, mechgen_capaman_closure_batch_d,
+     mechgen_capaman_closure_batch_f},
+    {"jacobians", 12, 108, jacobians_inputs, jacobians_outputs, mechgen_capaman_jacobians_d, mechgen_capaman_jacobians_f, mechgen_capaman_jacobians_batch_d,
+     mechgen_capaman_jacobians_batch_f},
+    {"forward_kinematics", 3, 9, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_capaman_forward_kinematics_d, mechgen_capaman_forward_kinematics_f, mechgen_capaman_forward_kinematics_batch_d,
+     mechgen_capaman_forward_kinematics_batch_f},
+    {"forward_velocity", 15, 9, forward_velocity_inputs, forward_velocity_outputs, mechgen_capaman_forward_velocity_d, mechgen_capaman_forward_velocity_f, mechgen_capaman_forward_velocity_batch_d,
+     mechgen_capaman_forward_velocity_batch_f},
+    {"forward_acceleration", 18, 9, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_capaman_forward_acceleration_d, mechgen_capaman_forward_acceleration_f, mechgen_capaman_forward_acceleration_batch_d,
+     mechgen_capaman_forward_acceleration_batch_f},
+    {"inverse_dynamics", 36, 12, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_capaman_inverse_dynamics_d, mechgen_capaman_inverse_dynamics_f, mechgen_capaman_inverse_dynamics_batch_d,
+     mechgen_capaman_inverse_dynamics_batch_f},
+    {"inverse_dynamics_joint", 9, 18, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_capaman_inverse_dynamics_joint_d, mechgen_capaman_inverse_dynamics_joint_f, mechgen_capaman_inverse_dynamics_joint_batch_d,
+     mechgen_capaman_inverse_dynamics_joint_batch_f},
+    {"mass_matrix", 12, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_capaman_mass_matrix_d, mechgen_capaman_mass_matrix_f, mechgen_capaman_mass_matrix_batch_d,
+     mechgen_capaman_mass_matrix_batch_f},
+    {"forward_dynamics", 27, 12, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_capaman_forward_dynamics_d, mechgen_capaman_forward_dynamics_f, mechgen_capaman_forward_dynamics_batch_d,
+     mechgen_capaman_forward_dynamics_batch_f},
+    {"forward_dynamics_joint", 9, 12, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_capaman_forward_dynamics_joint_d, mechgen_capaman_forward_dynamics_joint_f, mechgen_capaman_forward_dynamics_joint_batch_d,
+     mechgen_capaman_forward_dynamics_joint_batch_f},
+    {"static_forces", 12, 3, static_forces_inputs, static_forces_outputs, mechgen_capaman_static_forces_d, mechgen_capaman_static_forces_f, mechgen_capaman_static_forces_batch_d,
+     mechgen_capaman_static_forces_batch_f},
+    {"energy", 24, 2, energy_inputs, energy_outputs, mechgen_capaman_energy_d, mechgen_capaman_energy_f, mechgen_capaman_energy_batch_d,
+     mechgen_capaman_energy_batch_f},
+    {"power", 36, 1, power_inputs, power_outputs, mechgen_capaman_power_d, mechgen_capaman_power_f, mechgen_capaman_power_batch_d,
+     mechgen_capaman_power_batch_f},
 };
 
 }  // namespace

@@ -8,7 +8,12 @@
  * param: 12 values in declaration order (NULL: the model's defaults);
  * in/out: the kernel's inputs and outputs in the order of its *_INPUTS / *_OUTPUTS.
  * Returns MECHGEN_OK (0) or a status of <mechgen/status.h>; out is written only on
- * MECHGEN_OK. The _f variants take float. */
+ * MECHGEN_OK. The _f variants take float.
+ *
+ * size_t mechgen_capaman_<kernel>_batch_d(const double* param, size_t n, const double* in, double* out,
+ *                            int* status);
+ * n states at once: in and out hold n rows (contiguous), status n statuses; the rows that
+ * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK). */
 #ifndef MECHGEN_CAPAMAN_H
 #define MECHGEN_CAPAMAN_H
 
@@ -40,6 +45,8 @@ const char* mechgen_capaman_status_string(int status);
 #define MECHGEN_CAPAMAN_CLOSURE_OUTPUTS "Gamma1 Gamma2 Gamma3 Gamma4 Gamma5 Gamma6 Gamma7 Gamma8 Gamma9"
 int mechgen_capaman_closure_d(const double* param, const double* in, double* out);
 int mechgen_capaman_closure_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_closure_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_closure_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* jacobians: The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose. */
 #define MECHGEN_CAPAMAN_JACOBIANS_N_IN 12
@@ -48,6 +55,8 @@ int mechgen_capaman_closure_f(const float* param, const float* in, float* out);
 #define MECHGEN_CAPAMAN_JACOBIANS_OUTPUTS "Gamma_dep_1_1 Gamma_dep_1_2 Gamma_dep_1_3 Gamma_dep_1_4 Gamma_dep_1_5 Gamma_dep_1_6 Gamma_dep_1_7 Gamma_dep_1_8 Gamma_dep_1_9 Gamma_dep_2_1 Gamma_dep_2_2 Gamma_dep_2_3 Gamma_dep_2_4 Gamma_dep_2_5 Gamma_dep_2_6 Gamma_dep_2_7 Gamma_dep_2_8 Gamma_dep_2_9 Gamma_dep_3_1 Gamma_dep_3_2 Gamma_dep_3_3 Gamma_dep_3_4 Gamma_dep_3_5 Gamma_dep_3_6 Gamma_dep_3_7 Gamma_dep_3_8 Gamma_dep_3_9 Gamma_dep_4_1 Gamma_dep_4_2 Gamma_dep_4_3 Gamma_dep_4_4 Gamma_dep_4_5 Gamma_dep_4_6 Gamma_dep_4_7 Gamma_dep_4_8 Gamma_dep_4_9 Gamma_dep_5_1 Gamma_dep_5_2 Gamma_dep_5_3 Gamma_dep_5_4 Gamma_dep_5_5 Gamma_dep_5_6 Gamma_dep_5_7 Gamma_dep_5_8 Gamma_dep_5_9 Gamma_dep_6_1 Gamma_dep_6_2 Gamma_dep_6_3 Gamma_dep_6_4 Gamma_dep_6_5 Gamma_dep_6_6 Gamma_dep_6_7 Gamma_dep_6_8 Gamma_dep_6_9 Gamma_dep_7_1 Gamma_dep_7_2 Gamma_dep_7_3 Gamma_dep_7_4 Gamma_dep_7_5 Gamma_dep_7_6 Gamma_dep_7_7 Gamma_dep_7_8 Gamma_dep_7_9 Gamma_dep_8_1 Gamma_dep_8_2 Gamma_dep_8_3 Gamma_dep_8_4 Gamma_dep_8_5 Gamma_dep_8_6 Gamma_dep_8_7 Gamma_dep_8_8 Gamma_dep_8_9 Gamma_dep_9_1 Gamma_dep_9_2 Gamma_dep_9_3 Gamma_dep_9_4 Gamma_dep_9_5 Gamma_dep_9_6 Gamma_dep_9_7 Gamma_dep_9_8 Gamma_dep_9_9 Gamma_ind_1_1 Gamma_ind_1_2 Gamma_ind_1_3 Gamma_ind_2_1 Gamma_ind_2_2 Gamma_ind_2_3 Gamma_ind_3_1 Gamma_ind_3_2 Gamma_ind_3_3 Gamma_ind_4_1 Gamma_ind_4_2 Gamma_ind_4_3 Gamma_ind_5_1 Gamma_ind_5_2 Gamma_ind_5_3 Gamma_ind_6_1 Gamma_ind_6_2 Gamma_ind_6_3 Gamma_ind_7_1 Gamma_ind_7_2 Gamma_ind_7_3 Gamma_ind_8_1 Gamma_ind_8_2 Gamma_ind_8_3 Gamma_ind_9_1 Gamma_ind_9_2 Gamma_ind_9_3"
 int mechgen_capaman_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_jacobians_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_kinematics: The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. */
 #define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_N_IN 3
@@ -56,6 +65,8 @@ int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out)
 #define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_OUTPUTS "x y z yaw pitch roll s1 s2 s3"
 int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_capaman_forward_kinematics_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -67,6 +78,8 @@ int mechgen_capaman_forward_kinematics_warm_f(const float* param, const float* i
 #define MECHGEN_CAPAMAN_FORWARD_VELOCITY_OUTPUTS "x_d y_d z_d yaw_d pitch_d roll_d s1_d s2_d s3_d"
 int mechgen_capaman_forward_velocity_d(const double* param, const double* in, double* out);
 int mechgen_capaman_forward_velocity_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_acceleration: The task accelerations that given actuated rates and accelerations produce at a pose. */
 #define MECHGEN_CAPAMAN_FORWARD_ACCELERATION_N_IN 18
@@ -75,6 +88,8 @@ int mechgen_capaman_forward_velocity_f(const float* param, const float* in, floa
 #define MECHGEN_CAPAMAN_FORWARD_ACCELERATION_OUTPUTS "x_dd y_dd z_dd yaw_dd pitch_dd roll_dd s1_dd s2_dd s3_dd"
 int mechgen_capaman_forward_acceleration_d(const double* param, const double* in, double* out);
 int mechgen_capaman_forward_acceleration_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics: The actuator forces Q and the multipliers λ along a consistent motion (full state). */
 #define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_N_IN 36
@@ -83,6 +98,8 @@ int mechgen_capaman_forward_acceleration_f(const float* param, const float* in, 
 #define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3 lambda4 lambda5 lambda6 lambda7 lambda8 lambda9"
 int mechgen_capaman_inverse_dynamics_d(const double* param, const double* in, double* out);
 int mechgen_capaman_inverse_dynamics_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. */
 #define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_JOINT_N_IN 9
@@ -91,6 +108,8 @@ int mechgen_capaman_inverse_dynamics_f(const float* param, const float* in, floa
 #define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_JOINT_OUTPUTS "Q1 Q2 Q3 Q1_platform Q2_platform Q3_platform Q1_legs Q2_legs Q3_legs lambda1 lambda2 lambda3 lambda4 lambda5 lambda6 lambda7 lambda8 lambda9"
 int mechgen_capaman_inverse_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_capaman_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -102,6 +121,8 @@ int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param, const floa
 #define MECHGEN_CAPAMAN_MASS_MATRIX_OUTPUTS "M_1_1 M_1_2 M_1_3 M_2_1 M_2_2 M_2_3 M_3_1 M_3_2 M_3_3"
 int mechgen_capaman_mass_matrix_d(const double* param, const double* in, double* out);
 int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_dynamics: The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state). */
 #define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_N_IN 27
@@ -110,6 +131,8 @@ int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* ou
 #define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_OUTPUTS "alpha1_dd alpha2_dd alpha3_dd lambda1 lambda2 lambda3 lambda4 lambda5 lambda6 lambda7 lambda8 lambda9"
 int mechgen_capaman_forward_dynamics_d(const double* param, const double* in, double* out);
 int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_dynamics_joint: The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. */
 #define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_N_IN 9
@@ -118,6 +141,8 @@ int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, floa
 #define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_OUTPUTS "alpha1_dd alpha2_dd alpha3_dd lambda1 lambda2 lambda3 lambda4 lambda5 lambda6 lambda7 lambda8 lambda9"
 int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_capaman_forward_dynamics_joint_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -129,6 +154,8 @@ int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param, const floa
 #define MECHGEN_CAPAMAN_STATIC_FORCES_OUTPUTS "Q1 Q2 Q3"
 int mechgen_capaman_static_forces_d(const double* param, const double* in, double* out);
 int mechgen_capaman_static_forces_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_static_forces_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_static_forces_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* energy: The kinetic and potential energy of the mechanism in a state. */
 #define MECHGEN_CAPAMAN_ENERGY_N_IN 24
@@ -137,6 +164,8 @@ int mechgen_capaman_static_forces_f(const float* param, const float* in, float* 
 #define MECHGEN_CAPAMAN_ENERGY_OUTPUTS "T U"
 int mechgen_capaman_energy_d(const double* param, const double* in, double* out);
 int mechgen_capaman_energy_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_energy_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_energy_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* power: The mechanical power the actuators deliver along a consistent motion. */
 #define MECHGEN_CAPAMAN_POWER_N_IN 36
@@ -145,6 +174,8 @@ int mechgen_capaman_energy_f(const float* param, const float* in, float* out);
 #define MECHGEN_CAPAMAN_POWER_OUTPUTS "P"
 int mechgen_capaman_power_d(const double* param, const double* in, double* out);
 int mechgen_capaman_power_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_power_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_power_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* Every kernel as X(name, NAME), for generic harnesses. */
 #define MECHGEN_CAPAMAN_KERNELS(X) \

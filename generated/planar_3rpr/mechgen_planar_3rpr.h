@@ -8,7 +8,12 @@
  * param: 6 values in declaration order (NULL: the model's defaults);
  * in/out: the kernel's inputs and outputs in the order of its *_INPUTS / *_OUTPUTS.
  * Returns MECHGEN_OK (0) or a status of <mechgen/status.h>; out is written only on
- * MECHGEN_OK. The _f variants take float. */
+ * MECHGEN_OK. The _f variants take float.
+ *
+ * size_t mechgen_planar_3rpr_<kernel>_batch_d(const double* param, size_t n, const double* in, double* out,
+ *                            int* status);
+ * n states at once: in and out hold n rows (contiguous), status n statuses; the rows that
+ * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK). */
 #ifndef MECHGEN_PLANAR_3RPR_H
 #define MECHGEN_PLANAR_3RPR_H
 
@@ -40,6 +45,8 @@ const char* mechgen_planar_3rpr_status_string(int status);
 #define MECHGEN_PLANAR_3RPR_CLOSURE_OUTPUTS "Gamma1 Gamma2 Gamma3"
 int mechgen_planar_3rpr_closure_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_closure_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_closure_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_closure_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* jacobians: The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose. */
 #define MECHGEN_PLANAR_3RPR_JACOBIANS_N_IN 6
@@ -48,6 +55,8 @@ int mechgen_planar_3rpr_closure_f(const float* param, const float* in, float* ou
 #define MECHGEN_PLANAR_3RPR_JACOBIANS_OUTPUTS "Gamma_dep_1_1 Gamma_dep_1_2 Gamma_dep_1_3 Gamma_dep_2_1 Gamma_dep_2_2 Gamma_dep_2_3 Gamma_dep_3_1 Gamma_dep_3_2 Gamma_dep_3_3 Gamma_ind_1_1 Gamma_ind_1_2 Gamma_ind_1_3 Gamma_ind_2_1 Gamma_ind_2_2 Gamma_ind_2_3 Gamma_ind_3_1 Gamma_ind_3_2 Gamma_ind_3_3"
 int mechgen_planar_3rpr_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_jacobians_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_jacobians_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_jacobians_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is. */
 #define MECHGEN_PLANAR_3RPR_SINGULARITY_N_IN 6
@@ -56,6 +65,8 @@ int mechgen_planar_3rpr_jacobians_f(const float* param, const float* in, float* 
 #define MECHGEN_PLANAR_3RPR_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind"
 int mechgen_planar_3rpr_singularity_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_singularity_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_singularity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_singularity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_kinematics: The actuated coordinates that place the dependent (task) coordinates, closed form. */
 #define MECHGEN_PLANAR_3RPR_INVERSE_KINEMATICS_N_IN 3
@@ -64,6 +75,8 @@ int mechgen_planar_3rpr_singularity_f(const float* param, const float* in, float
 #define MECHGEN_PLANAR_3RPR_INVERSE_KINEMATICS_OUTPUTS "L1 L2 L3"
 int mechgen_planar_3rpr_inverse_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_inverse_kinematics_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_inverse_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_inverse_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_kinematics: The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. */
 #define MECHGEN_PLANAR_3RPR_FORWARD_KINEMATICS_N_IN 3
@@ -72,6 +85,8 @@ int mechgen_planar_3rpr_inverse_kinematics_f(const float* param, const float* in
 #define MECHGEN_PLANAR_3RPR_FORWARD_KINEMATICS_OUTPUTS "x y phi"
 int mechgen_planar_3rpr_forward_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_forward_kinematics_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds the 3 values x y phi. */
 int mechgen_planar_3rpr_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_planar_3rpr_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -83,6 +98,8 @@ int mechgen_planar_3rpr_forward_kinematics_warm_f(const float* param, const floa
 #define MECHGEN_PLANAR_3RPR_INVERSE_VELOCITY_OUTPUTS "L1_d L2_d L3_d"
 int mechgen_planar_3rpr_inverse_velocity_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_inverse_velocity_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_inverse_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_inverse_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_velocity: The task rates that given actuated rates produce at a pose. */
 #define MECHGEN_PLANAR_3RPR_FORWARD_VELOCITY_N_IN 9
@@ -91,6 +108,8 @@ int mechgen_planar_3rpr_inverse_velocity_f(const float* param, const float* in, 
 #define MECHGEN_PLANAR_3RPR_FORWARD_VELOCITY_OUTPUTS "x_d y_d phi_d"
 int mechgen_planar_3rpr_forward_velocity_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_forward_velocity_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_acceleration: The actuated accelerations that produce given task accelerations at a pose and rate. */
 #define MECHGEN_PLANAR_3RPR_INVERSE_ACCELERATION_N_IN 9
@@ -99,6 +118,8 @@ int mechgen_planar_3rpr_forward_velocity_f(const float* param, const float* in, 
 #define MECHGEN_PLANAR_3RPR_INVERSE_ACCELERATION_OUTPUTS "L1_dd L2_dd L3_dd"
 int mechgen_planar_3rpr_inverse_acceleration_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_inverse_acceleration_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_inverse_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_inverse_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_acceleration: The task accelerations that given actuated rates and accelerations produce at a pose. */
 #define MECHGEN_PLANAR_3RPR_FORWARD_ACCELERATION_N_IN 12
@@ -107,6 +128,8 @@ int mechgen_planar_3rpr_inverse_acceleration_f(const float* param, const float* 
 #define MECHGEN_PLANAR_3RPR_FORWARD_ACCELERATION_OUTPUTS "x_dd y_dd phi_dd"
 int mechgen_planar_3rpr_forward_acceleration_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_forward_acceleration_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics: The actuator forces Q and the multipliers λ along a consistent motion (full state). */
 #define MECHGEN_PLANAR_3RPR_INVERSE_DYNAMICS_N_IN 18
@@ -115,6 +138,8 @@ int mechgen_planar_3rpr_forward_acceleration_f(const float* param, const float* 
 #define MECHGEN_PLANAR_3RPR_INVERSE_DYNAMICS_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
 int mechgen_planar_3rpr_inverse_dynamics_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_inverse_dynamics_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics_task: The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps. */
 #define MECHGEN_PLANAR_3RPR_INVERSE_DYNAMICS_TASK_N_IN 9
@@ -123,6 +148,8 @@ int mechgen_planar_3rpr_inverse_dynamics_f(const float* param, const float* in, 
 #define MECHGEN_PLANAR_3RPR_INVERSE_DYNAMICS_TASK_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
 int mechgen_planar_3rpr_inverse_dynamics_task_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_inverse_dynamics_task_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_inverse_dynamics_task_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_inverse_dynamics_task_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. */
 #define MECHGEN_PLANAR_3RPR_INVERSE_DYNAMICS_JOINT_N_IN 9
@@ -131,6 +158,8 @@ int mechgen_planar_3rpr_inverse_dynamics_task_f(const float* param, const float*
 #define MECHGEN_PLANAR_3RPR_INVERSE_DYNAMICS_JOINT_OUTPUTS "Q1 Q2 Q3 Q1_platform Q2_platform Q3_platform Q1_legs Q2_legs Q3_legs lambda1 lambda2 lambda3"
 int mechgen_planar_3rpr_inverse_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 3 values x y phi. */
 int mechgen_planar_3rpr_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_planar_3rpr_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -142,6 +171,8 @@ int mechgen_planar_3rpr_inverse_dynamics_joint_warm_f(const float* param, const 
 #define MECHGEN_PLANAR_3RPR_MASS_MATRIX_OUTPUTS "M_1_1 M_1_2 M_1_3 M_2_1 M_2_2 M_2_3 M_3_1 M_3_2 M_3_3"
 int mechgen_planar_3rpr_mass_matrix_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_mass_matrix_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_dynamics: The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state). */
 #define MECHGEN_PLANAR_3RPR_FORWARD_DYNAMICS_N_IN 15
@@ -150,6 +181,8 @@ int mechgen_planar_3rpr_mass_matrix_f(const float* param, const float* in, float
 #define MECHGEN_PLANAR_3RPR_FORWARD_DYNAMICS_OUTPUTS "L1_dd L2_dd L3_dd lambda1 lambda2 lambda3"
 int mechgen_planar_3rpr_forward_dynamics_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_forward_dynamics_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_dynamics_joint: The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. */
 #define MECHGEN_PLANAR_3RPR_FORWARD_DYNAMICS_JOINT_N_IN 9
@@ -158,6 +191,8 @@ int mechgen_planar_3rpr_forward_dynamics_f(const float* param, const float* in, 
 #define MECHGEN_PLANAR_3RPR_FORWARD_DYNAMICS_JOINT_OUTPUTS "L1_dd L2_dd L3_dd lambda1 lambda2 lambda3"
 int mechgen_planar_3rpr_forward_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_forward_dynamics_joint_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 3 values x y phi. */
 int mechgen_planar_3rpr_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_planar_3rpr_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -169,6 +204,8 @@ int mechgen_planar_3rpr_forward_dynamics_joint_warm_f(const float* param, const 
 #define MECHGEN_PLANAR_3RPR_STATIC_FORCES_OUTPUTS "Q1 Q2 Q3"
 int mechgen_planar_3rpr_static_forces_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_static_forces_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_static_forces_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_static_forces_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* energy: The kinetic and potential energy of the mechanism in a state. */
 #define MECHGEN_PLANAR_3RPR_ENERGY_N_IN 12
@@ -177,6 +214,8 @@ int mechgen_planar_3rpr_static_forces_f(const float* param, const float* in, flo
 #define MECHGEN_PLANAR_3RPR_ENERGY_OUTPUTS "T U"
 int mechgen_planar_3rpr_energy_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_energy_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_energy_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_energy_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* power: The mechanical power the actuators deliver along a consistent motion. */
 #define MECHGEN_PLANAR_3RPR_POWER_N_IN 18
@@ -185,6 +224,8 @@ int mechgen_planar_3rpr_energy_f(const float* param, const float* in, float* out
 #define MECHGEN_PLANAR_3RPR_POWER_OUTPUTS "P"
 int mechgen_planar_3rpr_power_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_power_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_power_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_power_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* rod_tension: The axial force in every rod (distance constraint) along a task motion, positive in tension. */
 #define MECHGEN_PLANAR_3RPR_ROD_TENSION_N_IN 9
@@ -193,6 +234,8 @@ int mechgen_planar_3rpr_power_f(const float* param, const float* in, float* out)
 #define MECHGEN_PLANAR_3RPR_ROD_TENSION_OUTPUTS "tension1 tension2 tension3"
 int mechgen_planar_3rpr_rod_tension_d(const double* param, const double* in, double* out);
 int mechgen_planar_3rpr_rod_tension_f(const float* param, const float* in, float* out);
+size_t mechgen_planar_3rpr_rod_tension_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_planar_3rpr_rod_tension_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* Every kernel as X(name, NAME), for generic harnesses. */
 #define MECHGEN_PLANAR_3RPR_KERNELS(X) \

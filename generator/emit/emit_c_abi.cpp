@@ -63,7 +63,12 @@ std::string CAbiEmitter::header() const {
             " * param: $np$ values in declaration order (NULL: the model's defaults$baked$);\n"
             " * in/out: the kernel's inputs and outputs in the order of its *_INPUTS / *_OUTPUTS.\n"
             " * Returns MECHGEN_OK (0) or a status of <mechgen/status.h>; out is written only on\n"
-            " * MECHGEN_OK. The _f variants take float. */\n"
+            " * MECHGEN_OK. The _f variants take float.\n"
+            " *\n"
+            " * size_t $c$_<kernel>_batch_d(const double* param, size_t n, const double* in, double* out,\n"
+            " *                            int* status);\n"
+            " * n states at once: in and out hold n rows (contiguous), status n statuses; the rows that\n"
+            " * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK). */\n"
             "#ifndef $guard$\n#define $guard$\n\n#include <mechgen/status.h>\n#include <mechgen/c_api.h>\n\n"
             "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n",
             {{"c", c_.c_name},
@@ -110,7 +115,9 @@ void CAbiEmitter::print_kernel_declarations(Printer& out) const {
               "#define $C$_$K$_N_IN $ni$\n#define $C$_$K$_N_OUT $no$\n"
               "#define $C$_$K$_INPUTS \"$in$\"\n#define $C$_$K$_OUTPUTS \"$on$\"\n"
               "int $c$_$k$_d(const double* param, const double* in, double* out);\n"
-              "int $c$_$k$_f(const float* param, const float* in, float* out);\n",
+              "int $c$_$k$_f(const float* param, const float* in, float* out);\n"
+              "size_t $c$_$k$_batch_d(const double* param, size_t n, const double* in, double* out, int* status);\n"
+              "size_t $c$_$k$_batch_f(const float* param, size_t n, const float* in, float* out, int* status);\n",
               v);
     if (k.newton) {
       std::vector<std::string> unknowns;
@@ -178,12 +185,29 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
                              {"no", std::to_string(k.outputs.size())},
                              {"nu", k.newton ? std::to_string(k.newton->unknowns.size()) : "0"},
                              {"pp", baked ? "" : "params_or_defaults(param), "},
+                             {"pb", baked ? "" : "p, "},
+                             {"params", baked ? "" : "  const auto p = params_or_defaults(param);\n"},
                              {"unused", baked ? "  (void)param;\n" : ""}};
     out.print("extern \"C\" int $c$_$k$_$s$(const $T$* param, const $T$* in, $T$* out) {\n"
               "$unused$"
               "  std::array<$T$, $no$> result{};\n"
               "  const int status = static_cast<int>($ns$::$k$($pp$load<$T$, $ni$>(in), result));\n"
               "  return store(status, result, out);\n"
+              "}\n\n",
+              v);
+    // the parameters are read once for all rows
+    out.print("extern \"C\" size_t $c$_$k$_batch_$s$(const $T$* param, size_t n, const $T$* in, $T$* out,\n"
+              "    int* status) {\n"
+              "$unused$"
+              "$params$"
+              "  size_t failed = 0;\n"
+              "  for (size_t row = 0; row < n; ++row) {\n"
+              "    std::array<$T$, $no$> result{};\n"
+              "    status[row] = store(static_cast<int>($ns$::$k$($pb$load<$T$, $ni$>(in + row * $ni$), result)), result,\n"
+              "                        out + row * $no$);\n"
+              "    failed += status[row] != 0;\n"
+              "  }\n"
+              "  return failed;\n"
               "}\n\n",
               v);
     if (k.newton)
@@ -212,7 +236,8 @@ void CAbiEmitter::print_model_table(Printer& out) const {
             {{"p", quoted_names(parameter_names(model))}});
   for (const CompiledModelKernel& compiled : c_.compiled.kernels) {
     const Kernel& k = compiled.kernel;
-    out.print("    {\"$k$\", $ni$, $no$, $k$_inputs, $k$_outputs, $c$_$k$_d, $c$_$k$_f},\n",
+    out.print("    {\"$k$\", $ni$, $no$, $k$_inputs, $k$_outputs, $c$_$k$_d, $c$_$k$_f, $c$_$k$_batch_d,\n"
+              "     $c$_$k$_batch_f},\n",
               {{"k", k.name}, {"c", c_.c_name}, {"ni", std::to_string(k.inputs.size())},
                {"no", std::to_string(k.outputs.size())}});
   }

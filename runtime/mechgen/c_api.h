@@ -7,8 +7,14 @@
 extern "C" {
 #endif
 
+#include <stddef.h>
+
 typedef int (*mechgen_kernel_d)(const double* param, const double* in, double* out);
 typedef int (*mechgen_kernel_f)(const float* param, const float* in, float* out);
+/* n states at once: in holds n rows of n_in values, out n rows of n_out, status n statuses; a
+ * row whose status is not MECHGEN_OK leaves its out row untouched. Returns how many failed. */
+typedef size_t (*mechgen_batch_kernel_d)(const double* param, size_t n, const double* in, double* out, int* status);
+typedef size_t (*mechgen_batch_kernel_f)(const float* param, size_t n, const float* in, float* out, int* status);
 
 typedef struct {
   const char* name;                /* e.g. "inverse_kinematics" */
@@ -17,6 +23,8 @@ typedef struct {
   const char* const* output_names; /* n_out names, in output order */
   mechgen_kernel_d run_d;
   mechgen_kernel_f run_f;
+  mechgen_batch_kernel_d run_batch_d;
+  mechgen_batch_kernel_f run_batch_f;
 } mechgen_kernel_info;
 
 typedef struct {
