@@ -70,16 +70,26 @@ target_compile_definitions(test_c_abi_status_and_version PRIVATE MECHGEN_PROJECT
                            MECHGEN_PROJECT_VERSION_PATCH=${PROJECT_VERSION_PATCH})
 add_test(NAME c_abi_status_and_version COMMAND test_c_abi_status_and_version)
 # The Python package (python/mechgen) against the C++ kernels, from the build tree; the installed
-# package is checked by consumer_find_package. Debian's python3 with python3-numpy.
+# package is checked by consumer_find_package. Debian's python3 with python3-numpy. In the
+# sanitizer build the kernels' libraries need the sanitizers' runtimes loaded first (python3 is
+# not built with them), and the interpreter's own allocations are not ours to check for leaks.
+set(MECHGEN_PYTHON_ENV PYTHONDONTWRITEBYTECODE=1)
+if(MECHGEN_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan_runtime
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND MECHGEN_PYTHON_ENV "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}" ASAN_OPTIONS=detect_leaks=0)
+endif()
 add_test(NAME python_package
          COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python MECHGEN_KERNEL_PATH=${MECHGEN_KERNEL_DIR}
-                 MECHGEN_EXECUTABLE=$<TARGET_FILE:mechgen> PYTHONDONTWRITEBYTECODE=1
+                 MECHGEN_EXECUTABLE=$<TARGET_FILE:mechgen> ${MECHGEN_PYTHON_ENV}
                  /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_mechgen.py -v)
 set_tests_properties(python_package PROPERTIES TIMEOUT 120)
 # examples/python/workspace_map.py runs and writes its figure.
 add_test(NAME python_workspace_example
          COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python MECHGEN_KERNEL_PATH=${MECHGEN_KERNEL_DIR}
-                 PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
+                 ${MECHGEN_PYTHON_ENV} MPLBACKEND=Agg
                  /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/workspace_map.py
                  -o ${CMAKE_CURRENT_BINARY_DIR}/workspace_map.png)
 set_tests_properties(python_workspace_example PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "wrote .*workspace_map.png")
@@ -149,7 +159,7 @@ endif()
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DGENERATOR=${consumer_generator}"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+                 "-DPYTHON_ENV=${MECHGEN_PYTHON_ENV}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 240)
 
 # mechgen_add_model inside this tree (the in-tree mechgen target): the consumer's program on its
@@ -159,6 +169,11 @@ add_executable(consumer_in_tree ${PROJECT_SOURCE_DIR}/examples/consumer/main.cpp
                                 ${PROJECT_SOURCE_DIR}/examples/consumer/inverse.cpp ${PROJECT_SOURCE_DIR}/examples/consumer/check.cpp)
 target_link_libraries(consumer_in_tree PRIVATE consumer_3rpr consumer_3rpr_c)
 add_test(NAME consumer_in_tree COMMAND consumer_in_tree)
+# ... and with every option: BAKE NAMESPACE acme::kin C_PREFIX fw.
+mechgen_add_model(consumer_3rpr_options MODEL ${PROJECT_SOURCE_DIR}/examples/consumer/consumer_3rpr.yaml
+                  BAKE NAMESPACE acme::kin C_PREFIX fw)
+mechgen_test(test_add_model_options generator/test_add_model_options.cpp)
+target_link_libraries(test_add_model_options PRIVATE consumer_3rpr_options consumer_3rpr_options_c consumer_3rpr_c)
 set_tests_properties(consumer_in_tree PROPERTIES PASS_REGULAR_EXPRESSION "consumer: ok")
 
 # The kernels cross-compiled for a Cortex-M4F and run in QEMU (mps2-an386), compared with

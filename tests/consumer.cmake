@@ -1,5 +1,5 @@
 # examples/consumer/ built against the installed package, as a user outside the tree would:
-#   cmake -DBUILD=<mechgen build> -DSOURCE=<checkout> -DSCRATCH=<folder> [-DGENERATOR=Ninja] -P consumer.cmake
+#   cmake -DBUILD=<mechgen build> -DSOURCE=<checkout> -DSCRATCH=<folder> [-DGENERATOR=Ninja] [-DPYTHON_ENV=VAR=value;...] -P consumer.cmake
 # 1. cmake --install BUILD to SCRATCH/prefix (and pkg-config on its .pc file); 2. configure the consumer (a scratch copy) with
 # find_package(mechgen), build and run it; 3. a build with nothing changed compiles nothing;
 # 4. the model file touched (same content): generation runs, finds the files up to date, and
@@ -68,7 +68,7 @@ p = m.parameters  # carts at z + sqrt(l^2 - r^2), r = (s_B - s_P)/sqrt(3) from t
 want = 0.03 + (p['l']**2 - ((p['s_B'] - p['s_P']) / 3**0.5)**2)**0.5
 assert q.shape == (1000, 3) and (status == 0).all() and abs(q - want).max() < 1e-15, (q[0], want, status[0])
 print('python: ok', m.library)")
-execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=MECHGEN_KERNEL_PATH
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=MECHGEN_KERNEL_PATH ${PYTHON_ENV}
                         PYTHONPATH=${prefix}/lib/python3/dist-packages /usr/bin/python3 -c "${python_check}"
                 WORKING_DIRECTORY ${SCRATCH} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "python: ok")
