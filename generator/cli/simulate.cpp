@@ -5,6 +5,7 @@
 // dependent coordinates come from warm-started forward_kinematics and their rates from
 // forward_velocity, so that the state stays on the closure. CSV out, one row per output step.
 #include "load/loader.hpp"
+#include "output_file.hpp"
 #include "progress.hpp"
 #include "simulate_setup.hpp"
 
@@ -228,10 +229,12 @@ int simulate(const std::vector<std::string>& args) {
   const SimulateOptions options = parse_simulate_options(args);
   const Model model = load_model(options.model);
   const Setup setup = prepare_simulation(model, options);
-  if (options.output == "-") return dispatch<max_simulated_coordinates>(setup, std::cout);
-  std::ofstream file(options.output);
-  if (!file) throw IoError("cannot write " + options.output + ": " + std::strerror(errno));
-  return dispatch<max_simulated_coordinates>(setup, file);
+  // The file appears when the run is over (also one a kernel stopped, whose rows up to the failure
+  // it holds, as eval keeps a table with failed rows); an exception on the way leaves none.
+  OutputFile output(options.output);
+  const int result = dispatch<max_simulated_coordinates>(setup, output.stream());
+  output.commit();
+  return result;
 }
 
 }  // namespace mechgen::cli

@@ -237,6 +237,28 @@ TEST(Simulate, HeaderSemiImplicitEulerAndEvery) {
   EXPECT_EQ(max_abs_change(t["alpha1"]), 0.0);  // the home pose is an equilibrium
 }
 
+TEST(Simulate, TheOutputFileAppearsWholeOrNotAtAll) {
+  const auto dir = scratch() / "whole";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "run.csv").string();
+  { std::ofstream(file) << "previous\n"; }
+  // Killed in the middle of a long run: the previous file is untouched.
+  const Result killed = simulate(delta + " --duration 1e6 --every 100000 -o " + file, "timeout -s KILL 1");
+  EXPECT_NE(killed.exit_code, 0);
+  std::stringstream before;
+  before << std::ifstream(file).rdbuf();
+  EXPECT_EQ(before.str(), "previous\n");
+  // A run that ends (here with a failing kernel) replaces it, with every row up to the failure.
+  const Result failed = simulate(delta + " --dt 1e-3 --set-initial q1_d=5 -o " + file);
+  EXPECT_EQ(failed.exit_code, 1);
+  std::stringstream after;
+  after << std::ifstream(file).rdbuf();
+  const Table t = parse(after.str());
+  ASSERT_GE(t.rows(), 2u);
+  EXPECT_EQ(t.status.back(), "outside_workspace");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Simulate, UsageIoAndLibraryErrors) {
   for (const std::string& args : std::vector<std::string>{"", "--dt 0 " + delta, "--dt abc " + delta, delta + " --free --hold",
                                  delta + " --set-initial x=0.1", delta + " --set-initial nope=1",
