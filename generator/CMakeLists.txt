@@ -16,6 +16,7 @@ add_library(mechgen_generator STATIC
   derive/derivation.cpp
   derive/kernels.cpp
   derive/dynamics_kernels.cpp
+  derive/sensitivity.cpp
   derive/linear_algebra.cpp
   derive/strategies/strategies.cpp
   derive/strategies/quadratic_inverse.cpp
@@ -37,10 +38,14 @@ add_library(mechgen_generator STATIC
   emit/literals.cpp
   emit/source_text.cpp
   evaluate/evaluate.cpp
-  evaluate/sampling.cpp)
+  evaluate/sampling.cpp
+  evaluate/identification.cpp)
 target_include_directories(mechgen_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mechgen_generator PRIVATE MECHGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mechgen_generator PUBLIC PkgConfig::GINAC yaml-cpp mechgen_runtime)
+# Eigen (header-only, Debian's libeigen3-dev): the least squares of `mechgen identify`.
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(mechgen_generator PRIVATE Eigen3::Eigen)
 
 # The committed kernels: one folder per model in MECHGEN_GENERATED_DIR (generated/ unless
 # told otherwise; a build with an empty folder proves the generator needs none of it).
@@ -104,7 +109,7 @@ target_link_libraries(mechgen_gcode PUBLIC mechgen_runtime)
 
 # The command: the generator and a loader of those libraries, no generated code.
 add_executable(mechgen cli/main.cpp cli/help.cpp cli/arguments.cpp cli/output_file.cpp cli/progress.cpp cli/generate.cpp cli/output_directory.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp
-                       cli/gcode.cpp cli/kernel_library.cpp cli/simulate.cpp cli/simulate_setup.cpp)
+                       cli/gcode.cpp cli/kernel_library.cpp cli/simulate.cpp cli/simulate_setup.cpp cli/identify.cpp)
 target_link_libraries(mechgen PRIVATE mechgen_generator mechgen_gcode ${CMAKE_DL_LIBS})
 target_compile_definitions(mechgen PRIVATE MECHGEN_DEFAULT_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")
 add_executable(mechgen::mechgen ALIAS mechgen)

@@ -105,3 +105,9 @@ forward_kinematics:
   tolerance_float: 1e-5   # the same for float
   initial_guess:          # exact for equal crank angles, up to the rotation about Z
     z: b*(sin(alpha1) + sin(alpha2) + sin(alpha3))/3 + h
+
+# Exact derivatives with respect to parameters (<kernel>_sensitivity kernels): the pose with the
+# legs' geometry, the torques with the masses (Q is linear in them).
+sensitivities:
+  forward_kinematics: [b, h, r_p]
+  inverse_dynamics_joint: [m, m_b, m_d, m_c]

@@ -40,6 +40,9 @@ target_link_libraries(test_derivation PRIVATE mechgen_generator)
 # distance constraints whose length is a parameter, a definition, an actuated or a dependent coordinate.
 mechgen_test(test_distance_lengths generator/test_distance_lengths.cpp)
 target_link_libraries(test_distance_lengths PRIVATE mechgen_generator)
+# the `sensitivities` key: kernel names, located errors, the slider's closed-form derivatives.
+mechgen_test(test_sensitivity_derivation generator/test_sensitivity_derivation.cpp)
+target_link_libraries(test_sensitivity_derivation PRIVATE mechgen_generator)
 mechgen_test(test_trigonometric_inverse generator/test_trigonometric_inverse.cpp)
 target_link_libraries(test_trigonometric_inverse PRIVATE mechgen_generator)
 # `mechgen gcode`'s G-code reader and motion planner (hand-computed profiles).
@@ -53,6 +56,9 @@ mechgen_test(test_prismatic_delta_dynamics prismatic_delta/test_dynamics.cpp)
 target_link_libraries(test_prismatic_delta_dynamics PRIVATE mechgen_generator mechgen_kernels)
 mechgen_test(test_prismatic_delta_forward_dynamics prismatic_delta/test_forward_dynamics.cpp)
 target_link_libraries(test_prismatic_delta_forward_dynamics PRIVATE mechgen_kernels)
+# The delta's parameter-sensitivity kernels vs central differences and the reference (Richardson).
+mechgen_test(test_prismatic_delta_sensitivity prismatic_delta/test_sensitivity.cpp)
+target_link_libraries(test_prismatic_delta_sensitivity PRIVATE mechgen_kernels)
 mechgen_test(test_generated_vs_symbolic generator/test_generated_vs_symbolic.cpp)
 target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechgen_kernels)
 if(MECHGEN_SANITIZE)
@@ -84,6 +90,11 @@ mechgen_test(test_simulate_cli generator/test_simulate_cli.cpp)
 target_compile_definitions(test_simulate_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>"
                            MECHGEN_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")
 add_dependencies(test_simulate_cli mechgen mechgen_shared_kernels)
+# mechgen identify on synthetic motions from the independent references: masses, base parameters.
+mechgen_test(test_identify_cli generator/test_identify_cli.cpp)
+target_compile_definitions(test_identify_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>"
+                           MECHGEN_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")
+add_dependencies(test_identify_cli mechgen mechgen_shared_kernels)
 # generate replaces a model's folder as a whole: kill -9 at any moment, I/O errors, timestamps.
 mechgen_test(test_generate_atomic generator/test_generate_atomic.cpp)
 target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
@@ -195,6 +206,8 @@ add_test(NAME kernel_table_is_current COMMAND python3 ${PROJECT_SOURCE_DIR}/scri
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
   mechgen_test(test_capaman capaman/test_kinematics_and_dynamics.cpp capaman/test_vs_reference.cpp)
   target_link_libraries(test_capaman PRIVATE mechgen_kernels)
+  mechgen_test(test_capaman_sensitivity capaman/test_sensitivity.cpp)
+  target_link_libraries(test_capaman_sensitivity PRIVATE mechgen_kernels)
   mechgen_test(test_capaman_forward_dynamics capaman/test_forward_dynamics.cpp)
   target_link_libraries(test_capaman_forward_dynamics PRIVATE mechgen_kernels)
   # The same comparison with every 9x9 system solved by the planned eliminations' fallback

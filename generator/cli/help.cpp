@@ -135,6 +135,29 @@ warm-started from the last pose, so that the closure holds. CSV: time, coordinat
 forces, T, U, E = T + U, closure (max |Gamma|) and status; a kernel that fails ends the run with
 a last row naming its status, a message and exit 1. docs/simulation.md describes it.
 )"},
+    {"identify", "MODEL --data FILE --fit NAME[,NAME...] [-o OUT] [--set NAME=VALUE]... [--symbolic] [--kernels DIR]",
+     "fit parameters the forces are linear in (masses, inertias) to a measured joint motion",
+     R"(arguments:
+  MODEL             a model file (YAML) whose sensitivities list inverse_dynamics_joint
+options:
+  --data FILE       CSV with a header: the joint motion (inverse_dynamics_joint's inputs, e.g.
+                    q1 q1_d q1_dd ...) and the measured forces Q1..Qn; extra columns are ignored
+  --fit NAMES       the parameters to fit, comma-separated; each must be among the model's
+                    sensitivities of inverse_dynamics_joint
+  -o OUT            write the report to OUT (a temporary file renamed into place; - : stdout)
+  --set NAME=VALUE  a parameter's value instead of the model's default (repeatable): the
+                    parameters not fitted keep these values
+  --symbolic        evaluate the symbolic expressions even when compiled kernels are found
+  --kernels DIR     look for libmechgen_<model>.so in DIR first
+The regressor Y = dQ/dtheta comes from inverse_dynamics_joint_sensitivity at the model's values
+theta; the fit is the linear least squares Y theta = Q - (Q(theta) - Y theta) over every row and
+force (Householder QR with column pivoting). The report (CSV after '#' comment lines) says
+whether the forces are linear in theta (Q(0) + Y theta reproduces Q(theta) to 1e-9 of the
+largest force; otherwise the fit is that of the linearisation at the model's values, and the exit
+status is 1), the rank, then quantity,value,standard_error per parameter or, for data that
+cannot tell some apart, per identifiable combination (base parameter, e.g. m_plat + 3*m_link),
+and the residual.
+)"},
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "derive/kernel_builder.hpp"
 #include "derive/linear_algebra.hpp"
+#include "derive/sensitivity.hpp"
 #include "derive/strategies/strategies.hpp"
 
 #include <sstream>
@@ -268,6 +269,7 @@ void KernelBuilder::forward_acceleration() {
 
 void build_kernels(Derivation& d) {
   kernel_building::KernelBuilder(d).build();
+  add_sensitivity_kernels(d);
   for (Kernel& k : d.kernels) {
     const auto cite = d.model->references.kernels.find(k.id);
     if (cite != d.model->references.kernels.end()) k.cite = cite->second;

@@ -16,13 +16,14 @@ std::vector<double> default_parameters(const Model& model) {
 
 const Kernel* find_kernel(const Derivation& d, KernelId id) {
   for (const Kernel& k : d.kernels)
-    if (k.id == id) return &k;
+    if (k.id == id && k.sensitivity_parameters.empty()) return &k;  // not a <kernel>_sensitivity
   return nullptr;
 }
 
 const Kernel* find_kernel(const Derivation& d, const std::string& name) {
-  const std::optional<KernelId> id = kernel_id(name);
-  return id ? find_kernel(d, *id) : nullptr;
+  for (const Kernel& k : d.kernels)  // by its emitted name: <kernel>_sensitivity too
+    if (k.name == name) return &k;
+  return nullptr;
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include "load/internal.hpp"
 #include "load/loader.hpp"
 #include "model/functions.hpp"
+#include "model/kernel_id.hpp"
 
 #include <set>
 
@@ -141,6 +142,10 @@ std::string model_name_reason(const std::string& name) {
       "inverse_dynamics", "inverse_dynamics_task", "inverse_dynamics_joint", "static_forces",
       "energy", "power", "rod_tension", "params", "detail", "std", "status", "runtime", "c_api"};
   if (taken.count(name)) return "this name is taken by a kernel or by the generated code";
+  static const std::string sensitivity = "_sensitivity";  // <kernel>_sensitivity.hpp
+  if (name.size() > sensitivity.size() && name.compare(name.size() - sensitivity.size(), std::string::npos, sensitivity) == 0 &&
+      kernel_id(name.substr(0, name.size() - sensitivity.size())))
+    return "this name is taken by a kernel or by the generated code";
   if (name.find("__") != std::string::npos || name.back() == '_')
     return "a model name must not contain __ or end with _";
   return reserved_name_reason(name);

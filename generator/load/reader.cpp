@@ -132,7 +132,7 @@ Model Reader::read() {
   check_keys(root,
              {"name", "description", "parameters", "coordinates", "definitions", "frames", "points",
               "constraints", "link_model", "bodies", "gravity", "jacobians", "inverse_kinematics",
-              "forward_kinematics", "references"},
+              "forward_kinematics", "references", "sensitivities"},
              "the model");
   symbols_["pi"] = GiNaC::Pi;
 
@@ -149,6 +149,7 @@ Model Reader::read() {
   read_geometry(root, model);
   read_options(root, model);
   read_kinematics_settings(root, model);
+  if (root["sensitivities"]) read_sensitivities(root["sensitivities"], model);
   return model;
 }
 

@@ -93,6 +93,7 @@ class Reader {
                        Constraint& constraint) const;
   void read_bodies(const YAML::Node& list, Model& model);
   void read_references(const YAML::Node& map, Model& model);
+  void read_sensitivities(const YAML::Node& map, Model& model) const;
   void check_closure_depends(const Model& model) const;
 
   // the top-level sections, in the order read() reads them (reader.cpp)

@@ -281,6 +281,31 @@ void Reader::read_references(const YAML::Node& map, Model& model) {
   }
 }
 
+/// `sensitivities: {kernel: [parameter, ...], ...}`: which kernels get a <kernel>_sensitivity
+/// twin, by which parameters. Whether the model has the kernel is for the derivation to say.
+void Reader::read_sensitivities(const YAML::Node& map, Model& model) const {
+  if (!map.IsMap()) fail(map, "'sensitivities' is a mapping: {kernel: [parameter, ...], ...}");
+  for (const auto& entry : map) {
+    const std::string name = entry.first.Scalar();
+    const std::optional<KernelId> id = kernel_id(name);
+    if (!id) fail(entry.first, "sensitivities names an unknown kernel", name);
+    Sensitivity sensitivity{*id, {}, at(entry.first), name};
+    const YAML::Node& list = entry.second;
+    if (!list.IsSequence() || list.size() == 0)
+      fail(list, "the sensitivities of " + name + " are a non-empty list of parameters: [p1, p2, ...]");
+    for (const YAML::Node& item : list) {
+      const std::string parameter = scalar(item, "parameter name");
+      size_t index = 0;
+      while (index < model.parameters.size() && model.parameters[index].name != parameter) ++index;
+      if (index == model.parameters.size()) fail(item, "sensitivities of " + name + " name an unknown parameter", parameter);
+      for (size_t earlier : sensitivity.parameters)
+        if (earlier == index) fail(item, "sensitivities of " + name + " list a parameter twice", parameter);
+      sensitivity.parameters.push_back(index);
+    }
+    model.sensitivities.push_back(sensitivity);
+  }
+}
+
 /// The closure equations as derivation.cpp forms them must depend on every actuated and every
 /// dependent coordinate (otherwise the kernels would divide by a Jacobian that is zero).
 void Reader::check_closure_depends(const Model& model) const {

@@ -71,13 +71,16 @@ struct Kernel {
   std::vector<Variable> outputs;
   std::optional<NewtonIteration> newton;
   std::vector<Kernel> step;  ///< exactly one element for Newton kernels: the step Δu
+  /// For a <kernel>_sensitivity kernel (same id as its base kernel): the parameters it
+  /// differentiates by, in order; empty for every other kernel.
+  std::vector<std::string> sensitivity_parameters;
 };
 
 /// The initial guess of a Newton kernel as a straight-line kernel of the same inputs: its
 /// guess_bindings, then one output per unknown (what the emitter compiles as
 /// <kernel>_initial_guess, and what the evaluators and the op counts run).
 inline Kernel initial_guess_kernel(const Kernel& k) {
-  Kernel guess{k.id, k.name + "_initial_guess", "", "", "", k.inputs, k.newton->guess_bindings, {}, {}, {}};
+  Kernel guess{k.id, k.name + "_initial_guess", "", "", "", k.inputs, k.newton->guess_bindings, {}, {}, {}, {}};
   for (size_t i = 0; i < k.newton->unknowns.size(); ++i)
     guess.outputs.push_back({k.newton->unknowns[i].get_name(), k.newton->initial_guess[i], ""});
   return guess;

@@ -123,6 +123,15 @@ struct References {
   std::map<KernelId, std::string> kernels;
 };
 
+/// One entry of the model's `sensitivities`: a kernel whose exact derivatives with respect to
+/// some parameters are emitted as the kernel <kernel>_sensitivity (derive/sensitivity.cpp).
+struct Sensitivity {
+  KernelId kernel = KernelId::closure;
+  std::vector<size_t> parameters;  ///< indices into Model::parameters, in the file's order
+  SourceLocation where;            ///< the kernel's key, for errors the derivation finds
+  std::string text;                ///< the kernel's name as written there
+};
+
 /// A mechanism as the model file describes it.
 struct Model {
   std::string name;
@@ -142,6 +151,7 @@ struct Model {
   ForwardKinematicsSettings forward_kinematics;
   /// Inverse-kinematics branch per actuated coordinate: +1 the larger root, −1 the smaller.
   std::map<std::string, int> inverse_kinematics_branch;
+  std::vector<Sensitivity> sensitivities;  ///< in the file's order
 
   const Point* find_point(const std::string& name) const;
   const Frame* find_frame(const std::string& name) const;
