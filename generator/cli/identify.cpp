@@ -229,7 +229,7 @@ int identify(const std::vector<std::string>& args) {
       << " equations), fitting " << fit_names << "\n"
       << "# regressor: " << kernel.name << (compiled ? " (compiled kernels)" : " (GiNaC numerics)") << "\n"
       << "# linear in the fitted parameters: " << (linear ? "yes" : "NO") << " (" << how
-      << (linear ? ")" : "; below, the least squares of the linearisation at the model's values") << "\n"
+      << (linear ? "" : "; below, the least squares of the linearisation at the model's values") << ")\n"
       << "# rank: " << fit.rank << " of " << fitted.size()
       << (fit.rank < static_cast<int>(fitted.size())
               ? ": the data fix only these combinations of the parameters (the base parameters)"

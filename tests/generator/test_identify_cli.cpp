@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <random>
 #include <sstream>
@@ -106,7 +107,7 @@ fs::path capaman_data(int count) {
     ref::Torques t;
     if (!ref::inverse_dynamics_joint(ref::Params{}, a, a_d, a_dd, t)) continue;
     out << i;
-    for (const Eigen::Vector3d* v : {&a, &a_d, &a_dd, &t.Q})
+    for (const Eigen::Vector3d* v : std::initializer_list<const Eigen::Vector3d*>{&a, &a_d, &a_dd, &t.Q})
       for (int k = 0; k < 3; ++k) out << ',' << number((*v)[k]);
     out << '\n';
   }
@@ -158,7 +159,7 @@ TEST(Identify, TheLumpedDeltaFixesTwoCombinationsOfItsThreeMasses) {
         continue;
       const ref::Forces f = ref::inverse_dynamics_virtual_power(p, s, ref::RodModel::lumped);
       bool first = true;
-      for (const Eigen::Vector3d* v : {&s.q, &s.qd, &s.qdd, &f.Q})
+      for (const Eigen::Vector3d* v : std::initializer_list<const Eigen::Vector3d*>{&s.q, &s.qd, &s.qdd, &f.Q})
         for (int k = 0; k < 3; ++k) out << (first ? "" : ",") << number((*v)[k]), first = false;
       out << '\n';
       ++rows;
