@@ -92,3 +92,11 @@ forward_kinematics:
   # differ by affine terms, which give x and y as functions of z; the platform hangs below the
   # carts (the smaller root). A warm start runs Newton from it instead.
   closed_form: {free: z, branch: -}
+
+# Exact derivatives with respect to parameters (<kernel>_sensitivity kernels): how the pose and
+# the joints move with the geometry (calibration), and the forces with the masses (a regressor
+# for identification; Q is linear in the masses).
+sensitivities:
+  forward_kinematics: [s_B, s_P, l]
+  inverse_kinematics: [s_B, s_P, l]
+  inverse_dynamics_joint: [m_cart, m_link, m_plat]
