@@ -27,8 +27,9 @@ Identification identify_least_squares(const std::vector<double>& Y, const std::v
   const Eigen::VectorXd Qty = qr.householderQ().adjoint() * y;
   // θ₁ + R₁₁⁻¹ R₁₂ θ₂ = R₁₁⁻¹ (Qᵀ y)₁: what the data fix, whatever θ₂ is
   const Eigen::VectorXd base = R11.triangularView<Eigen::Upper>().solve(Qty.head(r));
-  const Eigen::MatrixXd coupling =
-      R11.triangularView<Eigen::Upper>().solve(qr.matrixR().topRightCorner(r, k - r).eval());
+  // R₁₁⁻¹ R₁₂ (none when every column counts: Eigen's solve of an empty block reads a null pointer)
+  Eigen::MatrixXd coupling(r, k - r);
+  if (k > r) coupling = R11.triangularView<Eigen::Upper>().solve(qr.matrixR().topRightCorner(r, k - r).eval());
   // the residual of the solution with θ₂ = 0
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(k);
   for (Eigen::Index i = 0; i < r; ++i) theta[pivots[i]] = base[i];
