@@ -4,6 +4,7 @@
 // reference (tests/reference/prismatic_delta_reference.hpp) differentiated by Richardson
 // extrapolation of central differences.
 #include <prismatic_delta/prismatic_delta.hpp>
+#include <prismatic_delta/mechgen_prismatic_delta.h>
 
 #include "prismatic_delta_reference.hpp"
 #include "richardson.hpp"
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 namespace {
@@ -190,6 +192,42 @@ TEST(PrismaticDeltaSensitivity, JointInverseDynamicsByTheMasses) {
   EXPECT_LE(worst_reference, 1e-8);
   std::printf("inverse_dynamics_joint_sensitivity: vs central differences %.2e, vs the reference (Richardson) %.2e\n",
               worst_emitted, worst_reference);
+}
+
+TEST(PrismaticDeltaSensitivity, TheCAbiFindsTheDerivativesByName) {
+  // as a C caller does: the kernel and its output d<o>_d<p> looked up in the model table
+  const mechgen_kernel_info* kernel = nullptr;
+  for (int k = 0; k < mechgen_prismatic_delta_model.n_kernels; ++k)
+    if (std::strcmp(mechgen_prismatic_delta_model.kernels[k].name, "forward_kinematics_sensitivity") == 0)
+      kernel = &mechgen_prismatic_delta_model.kernels[k];
+  ASSERT_NE(kernel, nullptr);
+  int dz_dl = -1;
+  for (int i = 0; i < kernel->n_out; ++i)
+    if (std::strcmp(kernel->output_names[i], "dz_dl") == 0) dz_dl = i;
+  ASSERT_EQ(dz_dl, 11);
+  const ref::State s = states(1, 4).front();
+  const double in[3] = {s.q[0], s.q[1], s.q[2]};
+  double out[MECHGEN_PRISMATIC_DELTA_FORWARD_KINEMATICS_SENSITIVITY_N_OUT], warm[12];
+  ASSERT_EQ(kernel->run_d(nullptr, in, out), MECHGEN_OK);
+  const double start[3] = {s.x[0], s.x[1], s.x[2]};
+  ASSERT_EQ(mechgen_prismatic_delta_forward_kinematics_sensitivity_warm_d(nullptr, in, start, warm), MECHGEN_OK);
+  std::array<double, 12> cpp{};
+  ASSERT_EQ(delta::forward_kinematics_sensitivity(delta::Params<double>{}, {in[0], in[1], in[2]}, cpp), Status::ok);
+  EXPECT_EQ(out[dz_dl], cpp[11]);
+  EXPECT_NEAR(warm[dz_dl], cpp[11], 1e-12);
+  // and the independent reference, differentiated by Richardson extrapolation
+  Eigen::VectorXd derivative;
+  ASSERT_TRUE(reference::richardson_derivative(
+      [&](double l, Eigen::VectorXd& f) {
+        ref::Params p;
+        p.l = l;
+        Vec3 x;
+        if (!ref::forward_kinematics(p, s.q, x)) return false;
+        f = vector(x);
+        return true;
+      },
+      ref::Params{}.l, 1e-3 * ref::Params{}.l, derivative));
+  EXPECT_NEAR(out[dz_dl], derivative[2], 1e-8 * std::fabs(derivative[2]));
 }
 
 }  // namespace
