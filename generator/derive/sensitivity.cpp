@@ -6,8 +6,10 @@
 #include "derive/linear_algebra.hpp"
 #include "load/loader.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 namespace mechgen {
 
@@ -95,6 +97,11 @@ class SensitivityBuilder {
   /// The unknowns of the direct kinematics solve Γ(q_ind, q_dep, p) = 0; differentiating it,
   /// Γ_dep dq_dep/dp = −∂Γ/∂p at the converged solution (the implicit function theorem).
   void differentiate_solution(Kernel& k) {
+    // every Newton kernel iterates on the closure for the dependent coordinates (make_newton)
+    const std::vector<symbol>& unknowns = base_.newton->unknowns;
+    if (unknowns.size() != d_.q_dep.size() || !std::equal(unknowns.begin(), unknowns.end(), d_.q_dep.begin(),
+                                                          [](const symbol& a, const symbol& b) { return a.is_equal(b); }))
+      throw std::logic_error(base_.name + ": a Newton kernel on other unknowns than the dependent coordinates");
     for (size_t j = 0; j < parameters_.size(); ++j) {
       std::vector<ex> rhs;
       bool zero = true;
