@@ -155,7 +155,7 @@ force (Householder QR with column pivoting). The report (CSV after '#' comment l
 whether the forces are linear in theta (Q(0) + Y theta reproduces Q(theta) to 1e-9 of the
 largest force; otherwise the fit is that of the linearisation at the model's values, and the exit
 status is 1), the rank, then quantity,value,standard_error per parameter or, for data that
-cannot tell some apart, per identifiable combination (base parameter, e.g. m_plat + 3*m_link),
+cannot tell some apart, per identifiable combination (base parameter, e.g. m1 + 3*m2),
 and the residual.
 )"},
 };

@@ -102,7 +102,7 @@ double number_at(const std::vector<std::string>& fields, size_t c, const std::ve
   return v;
 }
 
-/// "m_cart + m_link", "m_plat + 3*m_link": a combination with its negligible terms left out.
+/// "m1 + m2", "m3 - 0.5*m1": a combination with its negligible terms left out.
 std::string combination_text(const std::vector<double>& coefficients, const std::vector<std::string>& names) {
   std::string text;
   for (size_t j = 0; j < coefficients.size(); ++j) {
