@@ -149,9 +149,12 @@ TEST(CapamanSensitivity, JointInverseDynamicsByTheMasses) {
       f = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(Q.data());
       return true;
     })));
+    // the masses move no pose: the reference's state once, its inverse dynamics per mass
+    ref::State state;
+    ASSERT_TRUE(ref::state_from_joint(ref::Params{}, s.alpha, s.alpha_d, s.alpha_dd, state));
     worst_reference = std::max(worst_reference, relative_error(got, reference_derivatives(masses, 9, [&](const ref::Params& p, Eigen::VectorXd& f) {
       ref::Torques t;
-      if (!ref::inverse_dynamics_joint(p, s.alpha, s.alpha_d, s.alpha_dd, t)) return false;
+      if (!ref::inverse_dynamics(p, state, t)) return false;
       f.resize(9);
       f << t.Q, t.Q_platform, t.Q_legs;
       return true;
