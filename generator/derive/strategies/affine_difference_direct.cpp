@@ -1,5 +1,6 @@
 // The direct kinematics in closed form when the closure equations share one constant Hessian
-// in the dependent coordinates (spheres of equal radius, as the rods of a linear delta are):
+// in the dependent coordinates (spheres of equal radius, as the rods of a linear delta are; the
+// Hessian may depend on parameters, e.g. a sheared frame such as a tilted bed's, not on the state):
 // their differences Γ_i − Γ_1 are affine, so they give all but one coordinate as affine
 // functions of the free one, and Γ_1 becomes a quadratic in it. This is the three-spheres
 // intersection, found from the model's equations rather than coded for a mechanism; the model
@@ -25,13 +26,22 @@ matrix hessian(const ex& e, const std::vector<symbol>& u) {
   return H;
 }
 
-/// Throws unless every closure equation has the first one's constant Hessian.
+/// Whether e depends on a coordinate (actuated or dependent).
+bool has_coordinate(const ex& e, const Derivation& d) {
+  for (const symbol& u : d.q_dep)
+    if (e.has(u)) return true;
+  for (const symbol& q : d.q_ind)
+    if (e.has(q)) return true;
+  return false;
+}
+
+/// Throws unless every closure equation has the first one's Hessian, free of the coordinates.
 void require_one_constant_hessian(const Derivation& d, const SourceLocation& where) {
   const size_t m = d.q_dep.size();
   const matrix H0 = hessian(d.closure[0], d.q_dep);
   for (size_t i = 0; i < m; ++i)
     for (size_t j = 0; j < m; ++j)
-      if (!GiNaC::is_a<GiNaC::numeric>(H0(i, j)))
+      if (has_coordinate(H0(i, j), d))
         throw ModelError(where, "closed_form needs closure equations quadratic in the dependent coordinates", "");
   for (size_t r = 1; r < d.closure.size(); ++r) {
     const matrix H = hessian(d.closure[r], d.q_dep);
