@@ -46,6 +46,7 @@ if(MECHGEN_SANITIZE)
   add_library(mechgen_lsan_suppressions OBJECT tests/support/lsan_suppressions.cpp)
 endif()
 
+add_subdirectory(calibration)
 add_subdirectory(generator)
 add_subdirectory(reproduce)
 

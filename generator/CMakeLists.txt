@@ -104,7 +104,7 @@ target_link_libraries(mechgen_gcode PUBLIC mechgen_runtime)
 
 # The command: the generator and a loader of those libraries, no generated code.
 add_executable(mechgen cli/main.cpp cli/help.cpp cli/arguments.cpp cli/output_file.cpp cli/progress.cpp cli/generate.cpp cli/output_directory.cpp cli/check.cpp cli/eval.cpp cli/sample.cpp
-                       cli/gcode.cpp cli/kernel_library.cpp cli/simulate.cpp cli/simulate_setup.cpp)
-target_link_libraries(mechgen PRIVATE mechgen_generator mechgen_gcode ${CMAKE_DL_LIBS})
+                       cli/gcode.cpp cli/kernel_library.cpp cli/simulate.cpp cli/simulate_setup.cpp cli/calibrate.cpp)
+target_link_libraries(mechgen PRIVATE mechgen_generator mechgen_gcode mechgen_calibration ${CMAKE_DL_LIBS})
 target_compile_definitions(mechgen PRIVATE MECHGEN_DEFAULT_KERNEL_DIR="${MECHGEN_KERNEL_DIR}")
 add_executable(mechgen::mechgen ALIAS mechgen)

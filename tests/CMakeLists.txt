@@ -46,6 +46,17 @@ target_link_libraries(test_trigonometric_inverse PRIVATE mechgen_generator)
 mechgen_test(test_motion_planner generator/test_motion_planner.cpp)
 target_link_libraries(test_motion_planner PRIVATE mechgen_gcode)
 
+# `mechgen calibrate`'s units (calibration/): Levenberg–Marquardt with hand-written providers,
+# the probe table's errors, the calibrated delta's firmware lines.
+mechgen_test(test_calibration calibration/test_levenberg_marquardt.cpp calibration/test_probe_table.cpp
+             calibration/test_delta_firmware.cpp)
+target_link_libraries(test_calibration PRIVATE mechgen_calibration)
+
+# The independent side of the calibration as a program: synthetic probes, RepRapFirmware's method.
+add_executable(delta_probe_tool calibration/delta_probe_tool.cpp)
+target_link_libraries(delta_probe_tool PRIVATE Eigen3::Eigen)
+target_include_directories(delta_probe_tool PRIVATE ${PROJECT_SOURCE_DIR}/tests/reference)
+
 # The emitted kernels of the prismatic delta vs the reference and vs GiNaC.
 mechgen_test(test_prismatic_delta_kinematics prismatic_delta/test_kinematics.cpp)
 target_link_libraries(test_prismatic_delta_kinematics PRIVATE mechgen_generator mechgen_kernels)
@@ -214,6 +225,26 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/planar_3rpr)
   mechgen_test(test_planar_3rpr planar_3rpr/test_vs_reference.cpp)
   target_link_libraries(test_planar_3rpr PRIVATE mechgen_kernels)
+endif()
+
+# The calibrated delta (models/prismatic_delta_calibrated.yaml, issue 16): every kernel equals the
+# symmetric model's at zero trims; its kinematics against the independent reference
+# (tests/reference/calibrated_delta_reference.hpp) at random trims.
+if(EXISTS ${PROJECT_SOURCE_DIR}/generated/prismatic_delta_calibrated AND EXISTS ${PROJECT_SOURCE_DIR}/generated/prismatic_delta)
+  mechgen_test(test_prismatic_delta_calibrated prismatic_delta_calibrated/test_zero_trims.cpp
+               prismatic_delta_calibrated/test_vs_reference.cpp)
+  target_link_libraries(test_prismatic_delta_calibrated PRIVATE mechgen_kernels)
+  # `mechgen calibrate`: its refusals, and (once the model's library has the sensitivity kernel)
+  # its fits against the reference's probes and RepRapFirmware's method.
+  set(calibrate_tests prismatic_delta_calibrated/test_calibrate_errors.cpp)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/generated/prismatic_delta_calibrated/mechgen_prismatic_delta_calibrated.h
+       sensitivity_kernel REGEX "forward_kinematics_sensitivity_d")
+  if(sensitivity_kernel)
+    list(APPEND calibrate_tests prismatic_delta_calibrated/test_calibrate_cli.cpp)
+  endif()
+  mechgen_test(test_calibrate_cli ${calibrate_tests})
+  target_compile_definitions(test_calibrate_cli PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
+  add_dependencies(test_calibrate_cli mechgen mechgen_shared_kernels)
 endif()
 
 # The rotary (Clavel) delta: the emitted kernels against the independent long-double reference.

@@ -52,6 +52,7 @@ int eval(const std::vector<std::string>& args);
 int sample(const std::vector<std::string>& args);
 int gcode(const std::vector<std::string>& args);
 int simulate(const std::vector<std::string>& args);
+int calibrate(const std::vector<std::string>& args);
 
 /// The models compiled into this executable (from generated/), by name.
 const mechgen_model_info* builtin_model(const std::string& name);

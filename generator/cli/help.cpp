@@ -135,6 +135,36 @@ warm-started from the last pose, so that the closure holds. CSV: time, coordinat
 forces, T, U, E = T + U, closure (max |Gamma|) and status; a kernel that fails ends the run with
 a last row naming its status, a message and exit 1. docs/simulation.md describes it.
 )"},
+    {"calibrate",
+     "MODEL --probes FILE --fit NAME,NAME,... [--set NAME=VALUE]... [--homed-height MM]\n"
+     "        [--height OUTPUT] [--height-offset PARAMETER] [--max-iterations N] [-o FILE] [--kernels DIR]",
+     "fit parameters to probe measurements (Levenberg-Marquardt) and print firmware settings",
+     R"(arguments:
+  MODEL             a model file (YAML) whose compiled kernels include
+                    forward_kinematics_sensitivity (the model's `sensitivities:` key)
+options:
+  --probes FILE     CSV with a header: the forward kinematics' inputs (the actuated coordinates
+                    at each probe, e.g. q1,q2,q3) and `height`, the nozzle's measured height
+                    above the bed there (0 for a nozzle-contact probe); other columns ignored
+  --fit NAMES       the parameters to fit, comma-separated; each needs its sensitivity
+  --set NAME=VALUE  a parameter's start value instead of the model's default (repeatable); the
+                    start values are the geometry the firmware used when it probed
+  --homed-height MM the firmware's current M665 H, for the absolute H in the printed lines
+  --height OUTPUT   the forward kinematics' output that is the height (default for the
+                    calibrated delta: z)
+  --height-offset P the parameter subtracted from it (default for the calibrated delta: PQ;
+                    - : none)
+  --max-iterations N  at most N Levenberg-Marquardt steps (default: 100)
+  -o FILE           write the report to FILE (temporary file, then renamed; default: stdout)
+  --kernels DIR     look for libmechgen_<model>.so in DIR first
+Residuals are (height output - offset)(probe; parameters) - measured height; their Jacobian comes
+from the compiled sensitivity kernel, never from finite differences. The report: iterations,
+RMS and largest residual before and after, the fitted values with their standard errors
+(sigma^2 (J^T J)^-1, sigma^2 = |r|^2/(m - n)), the correlation matrix, and for the calibrated
+delta the RepRapFirmware and Marlin M665/M666 lines and what they cannot take. A fit that does
+not converge exits 1; a bad probe file prints FILE:LINE:COLUMN and exits 2. docs/calibration.md
+describes the probe format and the firmware mapping.
+)"},
 };
 
 }  // namespace

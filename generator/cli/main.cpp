@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     if (command == "sample") return mechgen::cli::sample(args);
     if (command == "gcode") return mechgen::cli::gcode(args);
     if (command == "simulate") return mechgen::cli::simulate(args);
+    if (command == "calibrate") return mechgen::cli::calibrate(args);
     throw mechgen::cli::UsageError("unknown command '" + command + "'");
   } catch (const mechgen::cli::UsageError& error) {
     const bool known = mechgen::cli::command_help(command) != nullptr;
