@@ -53,14 +53,13 @@ FitResult levenberg_marquardt(const ResidualProvider& provider, const Eigen::Vec
     return result;
   }
   double cost = 0.5 * r.squaredNorm();
-  double lambda = -1;
+  double lambda = options.initial_damping;
   while (result.iterations < options.max_iterations) {
     if (cost <= options.cost_tolerance) {
       result.converged = true;
       break;
     }
     const Eigen::VectorXd scale2 = J.colwise().squaredNorm().transpose().cwiseMax(1e-300);
-    if (lambda < 0) lambda = options.initial_damping;
     bool accepted = false, small_step = false;
     for (int attempt = 0; attempt < 60 && !accepted; ++attempt) {
       Eigen::MatrixXd A(m + n, n);
@@ -79,12 +78,12 @@ FitResult levenberg_marquardt(const ResidualProvider& provider, const Eigen::Vec
         r = trial_r;
         J = trial_J;
         cost = 0.5 * r.squaredNorm();
-        lambda = std::max(lambda / 10, 1e-12);
+        lambda = lambda / 10 < 1e-12 ? 0.0 : lambda / 10;
         accepted = true;
         ++result.iterations;
       } else {
         if (small_step) break;  // no lower cost within rounding of p: a minimum
-        lambda *= 10;
+        lambda = lambda == 0 ? 1e-4 : lambda * 10;
       }
     }
     if (small_step || !accepted) {

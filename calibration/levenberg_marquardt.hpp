@@ -18,9 +18,14 @@ using ResidualProvider =
 
 struct FitOptions {
   int max_iterations = 100;
-  double step_tolerance = 1e-13;      ///< stop when every |Δp_j| ≤ this · (|p_j| + 1e-3)
+  /// stop when every |Δp_j| ≤ this · (|p_j| + 1e-3): in metres, 1e-10 · (|p| + 1 mm), i.e.
+  /// 1e-10 · (|p| + 1) in millimetres — 3e-13 m for a 2 mm trim
+  double step_tolerance = 1e-10;
   double cost_tolerance = 1e-30;      ///< stop when ½|r|² ≤ this (an exact fit)
-  double initial_damping = 1e-3;      ///< λ relative to the largest diagonal entry of JᵀJ
+  /// λ of the first step, relative to diag(JᵀJ). 0: the first step is Gauss–Newton's, which
+  /// converges quadratically on a small-residual problem such as probing; damping starts
+  /// (at 1e-4, then tenfold) only when a step does not lower the cost.
+  double initial_damping = 0;
 };
 
 struct FitResult {
@@ -42,7 +47,7 @@ double max_abs(const Eigen::VectorXd& r);
 /// Fits p from p0. Each step solves the damped system [J; √λ D] Δ = [−r; 0] by QR (not the normal
 /// equations, whose condition number is the square of J's), D² = diag(JᵀJ) (Marquardt's scaling,
 /// which makes the step independent of the parameters' units); λ shrinks tenfold on a step that
-/// lowers the cost and grows tenfold on one that does not.
+/// lowers the cost (to 0 below 1e-12) and grows tenfold on one that does not.
 FitResult levenberg_marquardt(const ResidualProvider& provider, const Eigen::VectorXd& p0,
                               const FitOptions& options = {});
 

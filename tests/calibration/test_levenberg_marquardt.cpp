@@ -48,6 +48,8 @@ TEST(LevenbergMarquardt, FollowsRosenbrocksValley) {
   };
   const FitResult fit = levenberg_marquardt(provider, Eigen::Vector2d(-1.2, 1));
   ASSERT_TRUE(fit.converged) << fit.why_not;
+  // the first Gauss–Newton step leaves the valley (y = −3.84) and is refused: damping takes over
+  EXPECT_GT(fit.evaluations, fit.iterations + 1);
   EXPECT_NEAR(fit.parameters[0], 1, 1e-12);
   EXPECT_NEAR(fit.parameters[1], 1, 1e-12);
 }
