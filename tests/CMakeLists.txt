@@ -49,7 +49,7 @@ target_link_libraries(test_motion_planner PRIVATE mechgen_gcode)
 # `mechgen calibrate`'s units (calibration/): Levenberg–Marquardt with hand-written providers,
 # the probe table's errors, the calibrated delta's firmware lines.
 mechgen_test(test_calibration calibration/test_levenberg_marquardt.cpp calibration/test_probe_table.cpp
-             calibration/test_delta_firmware.cpp)
+             calibration/test_delta_firmware.cpp calibration/test_rrf_method.cpp)
 target_link_libraries(test_calibration PRIVATE mechgen_calibration)
 
 # The independent side of the calibration as a program: synthetic probes, RepRapFirmware's method.
