@@ -96,6 +96,11 @@ jacobians:
 inverse_kinematics:
   branch: {q1: +, q2: +, q3: +}
 
+# The forward kinematics' exact derivatives in every parameter firmware calibrates (and the
+# nozzle offset), for `mechgen calibrate` (docs/calibration.md).
+sensitivities:
+  forward_kinematics: [s_B, s_P, l, PQ, da1, da2, da3, dr1, dr2, dr3, dl1, dl2, dl3, e1, e2, e3, tilt_x, tilt_y]
+
 forward_kinematics:
   max_iterations: 20
   tolerance: 1e-10

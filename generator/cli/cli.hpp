@@ -53,6 +53,7 @@ int sample(const std::vector<std::string>& args);
 int gcode(const std::vector<std::string>& args);
 int simulate(const std::vector<std::string>& args);
 int calibrate(const std::vector<std::string>& args);
+int identify(const std::vector<std::string>& args);
 
 /// The models compiled into this executable (from generated/), by name.
 const mechgen_model_info* builtin_model(const std::string& name);

@@ -76,12 +76,21 @@ TEST(CalibrateErrors, AMissingProbeFileIsAnIoError) {
 }
 
 TEST(CalibrateErrors, ALibraryWithoutTheSensitivityKernelIsRefused) {
-  // the symmetric delta lists no sensitivities: its library has no forward_kinematics_sensitivity
-  const fs::path file = probe_file("ok.csv", "q1,q2,q3,height\n0.2,0.2,0.2,0\n");
-  const Result r = run(source + "/models/prismatic_delta.yaml --probes " + file.string() + " --fit l --height z --height-offset PQ");
+  // the rotary delta lists no sensitivities: its library has no forward_kinematics_sensitivity
+  const fs::path file = probe_file("ok.csv", "th1,th2,th3,height\n0.4,0.4,0.4,0\n");
+  const Result r = run(source + "/models/rotary_delta.yaml --probes " + file.string() + " --fit L_a --height z");
   fs::remove(file);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("has no kernel forward_kinematics_sensitivity"), std::string::npos) << r.output;
+}
+
+TEST(CalibrateErrors, AParameterWithoutItsSensitivityIsRefused) {
+  // the symmetric delta's forward_kinematics_sensitivity has s_B, s_P and l only
+  const fs::path file = probe_file("ok3.csv", "q1,q2,q3,height\n0.2,0.2,0.2,0\n");
+  const Result r = run(source + "/models/prismatic_delta.yaml --probes " + file.string() + " --fit PQ --height z");
+  fs::remove(file);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("forward_kinematics_sensitivity has no output dz_dPQ"), std::string::npos) << r.output;
 }
 
 }  // namespace
