@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 const std::string model = std::string(MECHGEN_SOURCE_DIR) + "/models/prismatic_delta_calibrated.yaml";
 
-struct Run {
+struct CalibrateRun {
   int exit_code = -1;
   std::string report;
   std::map<std::string, double> fitted;
@@ -50,12 +50,12 @@ void write_probes(const fs::path& file, const std::vector<cd::Probe>& probes) {
 }
 
 /// Runs mechgen calibrate on the probes, parses the report's table.
-Run calibrate(const std::vector<cd::Probe>& probes, const std::string& fit, const std::string& tag) {
+CalibrateRun calibrate(const std::vector<cd::Probe>& probes, const std::string& fit, const std::string& tag) {
   const fs::path csv = scratch(tag + ".csv"), report = scratch(tag + ".txt");
   write_probes(csv, probes);
   const std::string command = std::string(MECHGEN_EXECUTABLE) + " calibrate " + model + " --probes " + csv.string() +
                               " --fit " + fit + " --homed-height 250 -o " + report.string() + " 2>&1";
-  Run run;
+  CalibrateRun run;
   const int status = std::system(command.c_str());
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(report);
@@ -97,7 +97,7 @@ cd::Geometry nine_factor_truth() {
   return g;
 }
 
-void expect_recovered(const Run& run, const cd::Geometry& truth, const std::vector<std::string>& names) {
+void expect_recovered(const CalibrateRun& run, const cd::Geometry& truth, const std::vector<std::string>& names) {
   const double mm = 1e-3;
   for (const std::string& name : names) {
     ASSERT_TRUE(run.fitted.count(name)) << name << "\n" << run.report;
@@ -119,7 +119,7 @@ TEST(CalibrateCli, RecoversNineFactorsFromNoiselessProbes) {
   const cd::Geometry truth = nine_factor_truth();
   std::vector<cd::Probe> probes;
   ASSERT_TRUE(cd::make_probes(cd::Geometry{}, truth, 16, 0.07L, 0, 1, probes));
-  const Run run = calibrate(probes, "e1,e2,e3,s_B,da1,da2,l,tilt_x,tilt_y", "nine");
+  const CalibrateRun run = calibrate(probes, "e1,e2,e3,s_B,da1,da2,l,tilt_x,tilt_y", "nine");
   ASSERT_EQ(run.exit_code, 0) << run.report;
   expect_recovered(run, truth, {"e1", "e2", "e3", "s_B", "da1", "da2", "l", "tilt_x", "tilt_y"});
   EXPECT_NE(run.report.find("M666 X"), std::string::npos);
@@ -134,9 +134,48 @@ TEST(CalibrateCli, RecoversPerTowerRodsFromNoiselessProbes) {
   truth.s_B -= 0.0018L;
   std::vector<cd::Probe> probes;
   ASSERT_TRUE(cd::make_probes(cd::Geometry{}, truth, 37, 0.07L, 0, 1, probes));
-  const Run run = calibrate(probes, "e1,e2,e3,s_B,da1,da2,dl1,dl2,dl3", "rods");
+  const CalibrateRun run = calibrate(probes, "e1,e2,e3,s_B,da1,da2,dl1,dl2,dl3", "rods");
   ASSERT_EQ(run.exit_code, 0) << run.report;
   expect_recovered(run, truth, {"e1", "e2", "e3", "s_B", "da1", "da2", "dl1", "dl2", "dl3"});
+}
+
+/// The reference geometry with the report's fitted values (names as the model's).
+cd::Geometry geometry_from(const std::map<std::string, double>& fitted) {
+  cd::Geometry g;
+  for (const auto& [name, value] : fitted) {
+    const cd::real v = value;
+    for (int i = 0; i < 3; ++i) {
+      const std::string k = std::to_string(i + 1);
+      if (name == "e" + k) g.e[i] = v;
+      if (name == "da" + k) g.da[i] = v;
+      if (name == "dl" + k) g.dl[i] = v;
+      if (name == "dr" + k) g.dr[i] = v;
+    }
+    if (name == "s_B") g.s_B = v;
+    if (name == "l") g.l = v;
+    if (name == "tilt_x") g.tilt_x = v;
+    if (name == "tilt_y") g.tilt_y = v;
+  }
+  return g;
+}
+
+/// The largest |∂(½|r|²)/∂p_j| / (|∂r/∂p_j| |r|) at the fitted values, with the reference's
+/// residuals and central differences (long double): zero at a least-squares minimum.
+double stationarity(const std::map<std::string, double>& fitted, const std::vector<cd::Probe>& probes) {
+  Eigen::VectorXd r;
+  EXPECT_TRUE(reference::rrf_calibration::residuals(geometry_from(fitted), probes, r));
+  double worst = 0;
+  for (const auto& [name, value] : fitted) {
+    const double h = 1e-7;
+    auto hi = fitted, lo = fitted;
+    hi[name] = value + h, lo[name] = value - h;
+    Eigen::VectorXd r_hi, r_lo;
+    EXPECT_TRUE(reference::rrf_calibration::residuals(geometry_from(hi), probes, r_hi));
+    EXPECT_TRUE(reference::rrf_calibration::residuals(geometry_from(lo), probes, r_lo));
+    const Eigen::VectorXd column = (r_hi - r_lo) / (2 * h);
+    worst = std::max(worst, std::abs(column.dot(r)) / (column.norm() * r.norm()));
+  }
+  return worst;
 }
 
 TEST(CalibrateCli, ReachesTheTrueGeometrysResidualWithTenMicronNoise) {
@@ -144,11 +183,16 @@ TEST(CalibrateCli, ReachesTheTrueGeometrysResidualWithTenMicronNoise) {
   std::vector<cd::Probe> probes;
   ASSERT_TRUE(cd::make_probes(cd::Geometry{}, truth, 16, 0.07L, 10e-6L, 5, probes));
   const double true_rms = rms_of(truth, probes);
-  const Run run = calibrate(probes, "e1,e2,e3,s_B,da1,da2,l,tilt_x,tilt_y", "noisy");
+  const CalibrateRun run = calibrate(probes, "e1,e2,e3,s_B,da1,da2,l,tilt_x,tilt_y", "noisy");
   ASSERT_EQ(run.exit_code, 0) << run.report;
   std::printf("10 um noise: the true geometry's RMS %.4g m, the fit's %.4g m\n", true_rms, run.rms_after);
   EXPECT_GT(true_rms, 3e-6);  // the noise is there
   EXPECT_LE(run.rms_after, true_rms * (1 + 1e-5));  // the report prints 7 digits
+  // and it is the least-squares minimum: the residuals are orthogonal to every parameter's
+  // direction, by the independent reference's own heights and derivatives
+  const double cosine = stationarity(run.fitted, probes);
+  std::printf("largest cosine between the residuals and a parameter's direction: %.2g\n", cosine);
+  EXPECT_LT(cosine, 1e-6);
 }
 
 /// mechgen's fit and RRF's method (run to convergence) on the same probes.
@@ -161,7 +205,7 @@ void compare_with_rrf(int factors, double noise, const std::string& tag) {
   std::vector<cd::Probe> probes;
   ASSERT_TRUE(cd::make_probes(cd::Geometry{}, truth, 16, 0.07L, static_cast<cd::real>(noise), 3, probes));
   const std::string fit = factors == 7 ? "e1,e2,e3,s_B,da1,da2,l" : "e1,e2,e3,s_B,da1,da2";
-  const Run ours = calibrate(probes, fit, tag);
+  const CalibrateRun ours = calibrate(probes, fit, tag);
   ASSERT_EQ(ours.exit_code, 0) << ours.report;
   const auto rrf_default = reference::rrf_calibration::calibrate(cd::Geometry{}, probes, factors, 2);
   const auto rrf = reference::rrf_calibration::calibrate(cd::Geometry{}, probes, factors, 100, 1e-10);
