@@ -73,7 +73,8 @@ FitResult levenberg_marquardt(const ResidualProvider& provider, const Eigen::Vec
         if (std::abs(step[j]) > options.step_tolerance * (std::abs(p[j]) + 1e-3)) small_step = false;
       const Eigen::VectorXd trial = p + step;
       ++result.evaluations;
-      if (provider(trial, trial_r, trial_J, why) && 0.5 * trial_r.squaredNorm() <= cost) {
+      const bool evaluated = provider(trial, trial_r, trial_J, why);
+      if (evaluated && 0.5 * trial_r.squaredNorm() <= cost) {
         p = trial;
         r = trial_r;
         J = trial_J;
@@ -82,7 +83,9 @@ FitResult levenberg_marquardt(const ResidualProvider& provider, const Eigen::Vec
         accepted = true;
         ++result.iterations;
       } else {
-        if (small_step) break;  // no lower cost within rounding of p: a minimum
+        // no lower cost within rounding of p, or of the cost itself: a minimum
+        if (evaluated && 0.5 * trial_r.squaredNorm() <= cost * (1 + options.cost_rounding)) small_step = true;
+        if (small_step) break;
         lambda = lambda == 0 ? 1e-4 : lambda * 10;
       }
     }

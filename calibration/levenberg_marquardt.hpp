@@ -22,6 +22,11 @@ struct FitOptions {
   /// 1e-10 · (|p| + 1) in millimetres — 3e-13 m for a 2 mm trim
   double step_tolerance = 1e-10;
   double cost_tolerance = 1e-30;      ///< stop when ½|r|² ≤ this (an exact fit)
+  /// stop when a refused step's cost is within this relative amount of the current one: the
+  /// cost cannot be lowered beyond its rounding (MINPACK's ftol criterion). The residuals are
+  /// heights of ~0.2 m rounded to ~1e-17 m, so with 10 µm residuals the cost is known only to
+  /// ~1e-12 relative.
+  double cost_rounding = 1e-10;
   /// λ of the first step, relative to diag(JᵀJ). 0: the first step is Gauss–Newton's, which
   /// converges quadratically on a small-residual problem such as probing; damping starts
   /// (at 1e-4, then tenfold) only when a step does not lower the cost.
