@@ -32,6 +32,7 @@ struct CalibrateOptions {
   std::vector<std::string> fit, assignments;
   std::optional<double> homed_height;
   int max_iterations = 100;
+  bool no_height_offset = false;  ///< --height-offset -
 };
 
 std::vector<std::string> split_names(const std::string& text) {
@@ -67,7 +68,7 @@ CalibrateOptions parse_calibrate_options(const std::vector<std::string>& args) {
   if (positional.size() > 1) throw UsageError("calibrate takes one MODEL; '" + positional[1] + "' is one too many");
   if (o.probes.empty()) throw UsageError("calibrate needs --probes FILE");
   if (o.fit.empty()) throw UsageError("calibrate needs --fit NAME,NAME,... (the parameters to fit)");
-  if (offset_given && o.height_offset == "-") o.height_offset.clear();
+  if (offset_given && o.height_offset == "-") o.height_offset.clear(), o.no_height_offset = true;
   o.model = positional[0];
   return o;
 }
@@ -156,7 +157,7 @@ int calibrate(const std::vector<std::string>& args) {
   if (delta) {
     const calibration::HeightDefinition h = calibration::calibrated_delta_height();
     if (height_output.empty()) height_output = h.height_output;
-    if (height_offset.empty() && o.height_offset.empty()) height_offset = h.height_offset;
+    if (height_offset.empty() && !o.no_height_offset) height_offset = h.height_offset;
   }
   if (height_output.empty())
     throw UsageError("which output is the measured height? give --height OUTPUT (and --height-offset PARAMETER)");

@@ -50,11 +50,12 @@ void write_probes(const fs::path& file, const std::vector<cd::Probe>& probes) {
 }
 
 /// Runs mechgen calibrate on the probes, parses the report's table.
-CalibrateRun calibrate(const std::vector<cd::Probe>& probes, const std::string& fit, const std::string& tag) {
+CalibrateRun calibrate(const std::vector<cd::Probe>& probes, const std::string& fit, const std::string& tag,
+                       const std::string& options = "") {
   const fs::path csv = scratch(tag + ".csv"), report = scratch(tag + ".txt");
   write_probes(csv, probes);
   const std::string command = std::string(MECHGEN_EXECUTABLE) + " calibrate " + model + " --probes " + csv.string() +
-                              " --fit " + fit + " --homed-height 250 -o " + report.string() + " 2>&1";
+                              " --fit " + fit + " --homed-height 250 " + options + " -o " + report.string() + " 2>&1";
   CalibrateRun run;
   const int status = std::system(command.c_str());
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -124,6 +125,18 @@ TEST(CalibrateCli, RecoversNineFactorsFromNoiselessProbes) {
   expect_recovered(run, truth, {"e1", "e2", "e3", "s_B", "da1", "da2", "l", "tilt_x", "tilt_y"});
   EXPECT_NE(run.report.find("M666 X"), std::string::npos);
   std::printf("nine factors, noiseless: %d iterations, RMS after %.3g m\n", run.iterations, run.rms_after);
+}
+
+TEST(CalibrateCli, HeightWithoutTheOffsetParameter) {
+  // --height-offset -: the residual is z − height; heights of PQ (the platform centre above the
+  // bed when the nozzle touches it) are the same probes
+  const cd::Geometry truth = nine_factor_truth();
+  std::vector<cd::Probe> probes;
+  ASSERT_TRUE(cd::make_probes(cd::Geometry{}, truth, 16, 0.07L, 0, 1, probes));
+  for (cd::Probe& p : probes) p.height = 0.030L;
+  const CalibrateRun run = calibrate(probes, "e1,e2,e3,s_B,da1,da2,l,tilt_x,tilt_y", "offset", "--height z --height-offset -");
+  ASSERT_EQ(run.exit_code, 0) << run.report;
+  expect_recovered(run, truth, {"e1", "e2", "e3", "s_B", "da1", "da2", "l", "tilt_x", "tilt_y"});
 }
 
 TEST(CalibrateCli, RecoversPerTowerRodsFromNoiselessProbes) {
