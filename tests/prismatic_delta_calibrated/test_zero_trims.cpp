@@ -1,7 +1,9 @@
 // Issue 16: at zero trims the calibrated delta (models/prismatic_delta_calibrated.yaml) is the
-// symmetric one (models/prismatic_delta.yaml): every kernel of both, through their C ABI tables,
-// on random consistent states (the symmetric model's forward kinematics, velocity and
-// acceleration give the dependent coordinates and their rates).
+// symmetric one (models/prismatic_delta.yaml): every kernel of the calibrated model against the
+// symmetric model's kernel of that name, output by output where both have the output (the
+// sensitivity kernels list different parameters), through their C ABI tables, on random
+// consistent states (the symmetric model's forward kinematics, velocity and acceleration give
+// the dependent coordinates and their rates).
 #include <prismatic_delta/mechgen_prismatic_delta.h>
 #include <prismatic_delta_calibrated/mechgen_prismatic_delta_calibrated.h>
 
@@ -52,16 +54,24 @@ TEST(PrismaticDeltaCalibrated, EveryKernelEqualsTheSymmetricModelsAtZeroTrims) {
   const std::vector<double> pc = calibrated_parameters(s, c);
   std::mt19937 rng(16);
   std::uniform_real_distribution<double> around(-0.04, 0.04), unit(-1, 1);
-  int compared_kernels = 0;
+  int compared_kernels = 0, compared_outputs = 0;
   double worst = 0;
   std::string worst_kernel;
-  for (int k = 0; k < s.n_kernels; ++k) {
-    const mechgen_kernel_info& ks = s.kernels[k];
-    const mechgen_kernel_info* kc = kernel(c, ks.name);
-    ASSERT_NE(kc, nullptr) << ks.name;
+  for (int k = 0; k < c.n_kernels; ++k) {
+    const mechgen_kernel_info* kc = &c.kernels[k];
+    const mechgen_kernel_info* found = kernel(s, kc->name);
+    ASSERT_NE(found, nullptr) << kc->name;
+    const mechgen_kernel_info& ks = *found;
     ASSERT_EQ(ks.n_in, kc->n_in) << ks.name;
-    ASSERT_EQ(ks.n_out, kc->n_out) << ks.name;
+    for (int i = 0; i < ks.n_in; ++i) ASSERT_STREQ(ks.input_names[i], kc->input_names[i]) << ks.name;
+    // the calibrated output of each symmetric output, by name
+    std::vector<int> same;
+    for (int i = 0; i < ks.n_out; ++i)
+      for (int j = 0; j < kc->n_out; ++j)
+        if (std::string(ks.output_names[i]) == kc->output_names[j]) same.push_back(j);
+    ASSERT_EQ(static_cast<int>(same.size()), ks.n_out) << ks.name;
     ++compared_kernels;
+    compared_outputs += ks.n_out;
     for (int n = 0; n < 200; ++n) {
       std::map<std::string, double> state;
       const char* q[] = {"q1", "q2", "q3"};
@@ -88,7 +98,7 @@ TEST(PrismaticDeltaCalibrated, EveryKernelEqualsTheSymmetricModelsAtZeroTrims) {
       double norm = 0, diff = 0;
       for (int i = 0; i < ks.n_out; ++i) {
         norm = std::max(norm, std::abs(a[i]));
-        diff = std::max(diff, std::abs(a[i] - b[i]));
+        diff = std::max(diff, std::abs(a[i] - b[static_cast<std::size_t>(same[static_cast<std::size_t>(i)])]));
       }
       // relative, with a floor: the closure's outputs are rounding noise about zero
       const double relative = diff / std::max(norm, 1e-3);
@@ -96,9 +106,9 @@ TEST(PrismaticDeltaCalibrated, EveryKernelEqualsTheSymmetricModelsAtZeroTrims) {
       ASSERT_LE(relative, 1e-12) << ks.name << " state " << n;
     }
   }
-  EXPECT_EQ(compared_kernels, s.n_kernels);
-  std::printf("largest relative difference over %d kernels x 200 states: %.2g (%s)\n", compared_kernels, worst,
-              worst_kernel.c_str());
+  EXPECT_EQ(compared_kernels, c.n_kernels);
+  std::printf("largest relative difference over %d kernels (%d outputs) x 200 states: %.2g (%s)\n", compared_kernels,
+              compared_outputs, worst, worst_kernel.c_str());
 }
 
 }  // namespace
