@@ -74,6 +74,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(yaml-cpp REQUIRED)
 
+add_subdirectory(calibration)
 add_subdirectory(generator)
 add_subdirectory(reproduce)
 include(${PROJECT_SOURCE_DIR}/cmake/committed_kernels.cmake)
