@@ -43,10 +43,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_closure_d(const double* param,
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::closure(p, load<double, 6>(in + row * 6), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::closure(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::closure(p, load<float, 6>(in + row * 6), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_d(const double* param, const double* in, double* out) {
@@ -55,10 +81,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_jacobians_d(const double* para
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 18> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::jacobians(p, load<double, 6>(in + row * 6), result)), result,
+                        out + row * 18);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 18> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::jacobians(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 18> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::jacobians(p, load<float, 6>(in + row * 6), result)), result,
+                        out + row * 18);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_d(const double* param, const double* in, double* out) {
@@ -67,10 +119,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_singularity_d(const double* pa
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(p, load<double, 6>(in + row * 6), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(p, load<float, 6>(in + row * 6), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -79,16 +157,55 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_d(const dou
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_kinematics(p, load<double, 3>(in + row * 3), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_kinematics(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_kinematics(p, load<float, 3>(in + row * 3), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(p, load<double, 3>(in + row * 3), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
@@ -105,6 +222,19 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_f(const flo
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(p, load<float, 3>(in + row * 3), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
   std::array<float, 3> result{};
@@ -119,10 +249,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_d(const doubl
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_velocity(p, load<double, 6>(in + row * 6), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_velocity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_velocity(p, load<float, 6>(in + row * 6), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -131,10 +287,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_d(const doubl
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_velocity(p, load<double, 9>(in + row * 9), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_velocity(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_velocity(p, load<float, 9>(in + row * 9), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -143,10 +325,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_d(const d
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_acceleration(p, load<double, 9>(in + row * 9), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_acceleration(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_acceleration(p, load<float, 9>(in + row * 9), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -155,10 +363,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_d(const d
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_acceleration(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_acceleration(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_acceleration(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -167,10 +401,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_d(const doubl
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -179,16 +439,55 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d(const 
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_task(p, load<double, 9>(in + row * 9), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_task(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_task(p, load<float, 9>(in + row * 9), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(p, load<double, 9>(in + row * 9), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
@@ -205,6 +504,19 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_f(const
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(p, load<float, 9>(in + row * 9), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
   std::array<float, 6> result{};
@@ -219,10 +531,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_d(const double* pa
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::mass_matrix(p, load<double, 6>(in + row * 6), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::mass_matrix(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 9> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::mass_matrix(p, load<float, 6>(in + row * 6), result)), result,
+                        out + row * 9);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -231,16 +569,55 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_d(const doubl
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics(p, load<double, 15>(in + row * 15), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics(params_or_defaults(param), load<float, 15>(in), result));
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics(p, load<float, 15>(in + row * 15), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(p, load<double, 9>(in + row * 9), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
@@ -257,6 +634,19 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_f(const
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(p, load<float, 9>(in + row * 9), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
   std::array<float, 6> result{};
@@ -271,10 +661,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_static_forces_d(const double* 
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::static_forces(p, load<double, 3>(in + row * 3), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::static_forces(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::static_forces(p, load<float, 3>(in + row * 3), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_energy_d(const double* param, const double* in, double* out) {
@@ -283,10 +699,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_energy_d(const double* param, 
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::energy(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::energy(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::energy(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_power_d(const double* param, const double* in, double* out) {
@@ -295,10 +737,36 @@ extern "C" int mechgen_prismatic_delta_calibrated_power_d(const double* param, c
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 1> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::power(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 1);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_power_f(const float* param, const float* in, float* out) {
   std::array<float, 1> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::power(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 1> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::power(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 1);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_d(const double* param, const double* in, double* out) {
@@ -307,16 +775,55 @@ extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_d(const double* pa
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::rod_tension(p, load<double, 9>(in + row * 9), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::rod_tension(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::rod_tension(p, load<float, 9>(in + row * 9), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
   std::array<double, 57> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 57> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(p, load<double, 3>(in + row * 3), result)), result,
+                        out + row * 57);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_warm_d(const double* param, const double* in, const double* warm_start,
@@ -331,6 +838,19 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity
   std::array<float, 57> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 57> result{};
+    status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(p, load<float, 3>(in + row * 3), result)), result,
+                        out + row * 57);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_warm_f(const float* param, const float* in, const float* warm_start,
@@ -386,26 +906,46 @@ const char* const forward_kinematics_sensitivity_outputs[] = {"x", "y", "z", "dx
 const char* const parameter_names[] = {"s_B", "s_P", "l", "PQ", "m_cart", "m_link", "m_plat", "g", "da1", "da2", "da3", "dr1", "dr2", "dr3", "dl1", "dl2", "dl3", "e1", "e2", "e3", "tilt_x", "tilt_y"};
 
 const mechgen_kernel_info kernels[] = {
-    {"closure", 6, 3, closure_inputs, closure_outputs, mechgen_prismatic_delta_calibrated_closure_d, mechgen_prismatic_delta_calibrated_closure_f},
-    {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_prismatic_delta_calibrated_jacobians_d, mechgen_prismatic_delta_calibrated_jacobians_f},
-    {"singularity", 6, 2, singularity_inputs, singularity_outputs, mechgen_prismatic_delta_calibrated_singularity_d, mechgen_prismatic_delta_calibrated_singularity_f},
-    {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_prismatic_delta_calibrated_inverse_kinematics_d, mechgen_prismatic_delta_calibrated_inverse_kinematics_f},
-    {"forward_kinematics", 3, 3, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_prismatic_delta_calibrated_forward_kinematics_d, mechgen_prismatic_delta_calibrated_forward_kinematics_f},
-    {"inverse_velocity", 6, 3, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_prismatic_delta_calibrated_inverse_velocity_d, mechgen_prismatic_delta_calibrated_inverse_velocity_f},
-    {"forward_velocity", 9, 3, forward_velocity_inputs, forward_velocity_outputs, mechgen_prismatic_delta_calibrated_forward_velocity_d, mechgen_prismatic_delta_calibrated_forward_velocity_f},
-    {"inverse_acceleration", 9, 3, inverse_acceleration_inputs, inverse_acceleration_outputs, mechgen_prismatic_delta_calibrated_inverse_acceleration_d, mechgen_prismatic_delta_calibrated_inverse_acceleration_f},
-    {"forward_acceleration", 12, 3, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_prismatic_delta_calibrated_forward_acceleration_d, mechgen_prismatic_delta_calibrated_forward_acceleration_f},
-    {"inverse_dynamics", 18, 6, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_f},
-    {"inverse_dynamics_task", 9, 6, inverse_dynamics_task_inputs, inverse_dynamics_task_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f},
-    {"inverse_dynamics_joint", 9, 6, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_f},
-    {"mass_matrix", 6, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_prismatic_delta_calibrated_mass_matrix_d, mechgen_prismatic_delta_calibrated_mass_matrix_f},
-    {"forward_dynamics", 15, 6, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_prismatic_delta_calibrated_forward_dynamics_d, mechgen_prismatic_delta_calibrated_forward_dynamics_f},
-    {"forward_dynamics_joint", 9, 6, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_d, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_f},
-    {"static_forces", 3, 3, static_forces_inputs, static_forces_outputs, mechgen_prismatic_delta_calibrated_static_forces_d, mechgen_prismatic_delta_calibrated_static_forces_f},
-    {"energy", 12, 2, energy_inputs, energy_outputs, mechgen_prismatic_delta_calibrated_energy_d, mechgen_prismatic_delta_calibrated_energy_f},
-    {"power", 18, 1, power_inputs, power_outputs, mechgen_prismatic_delta_calibrated_power_d, mechgen_prismatic_delta_calibrated_power_f},
-    {"rod_tension", 9, 3, rod_tension_inputs, rod_tension_outputs, mechgen_prismatic_delta_calibrated_rod_tension_d, mechgen_prismatic_delta_calibrated_rod_tension_f},
-    {"forward_kinematics_sensitivity", 3, 57, forward_kinematics_sensitivity_inputs, forward_kinematics_sensitivity_outputs, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_d, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_f},
+    {"closure", 6, 3, closure_inputs, closure_outputs, mechgen_prismatic_delta_calibrated_closure_d, mechgen_prismatic_delta_calibrated_closure_f, mechgen_prismatic_delta_calibrated_closure_batch_d,
+     mechgen_prismatic_delta_calibrated_closure_batch_f},
+    {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_prismatic_delta_calibrated_jacobians_d, mechgen_prismatic_delta_calibrated_jacobians_f, mechgen_prismatic_delta_calibrated_jacobians_batch_d,
+     mechgen_prismatic_delta_calibrated_jacobians_batch_f},
+    {"singularity", 6, 2, singularity_inputs, singularity_outputs, mechgen_prismatic_delta_calibrated_singularity_d, mechgen_prismatic_delta_calibrated_singularity_f, mechgen_prismatic_delta_calibrated_singularity_batch_d,
+     mechgen_prismatic_delta_calibrated_singularity_batch_f},
+    {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_prismatic_delta_calibrated_inverse_kinematics_d, mechgen_prismatic_delta_calibrated_inverse_kinematics_f, mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d,
+     mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f},
+    {"forward_kinematics", 3, 3, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_prismatic_delta_calibrated_forward_kinematics_d, mechgen_prismatic_delta_calibrated_forward_kinematics_f, mechgen_prismatic_delta_calibrated_forward_kinematics_batch_d,
+     mechgen_prismatic_delta_calibrated_forward_kinematics_batch_f},
+    {"inverse_velocity", 6, 3, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_prismatic_delta_calibrated_inverse_velocity_d, mechgen_prismatic_delta_calibrated_inverse_velocity_f, mechgen_prismatic_delta_calibrated_inverse_velocity_batch_d,
+     mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f},
+    {"forward_velocity", 9, 3, forward_velocity_inputs, forward_velocity_outputs, mechgen_prismatic_delta_calibrated_forward_velocity_d, mechgen_prismatic_delta_calibrated_forward_velocity_f, mechgen_prismatic_delta_calibrated_forward_velocity_batch_d,
+     mechgen_prismatic_delta_calibrated_forward_velocity_batch_f},
+    {"inverse_acceleration", 9, 3, inverse_acceleration_inputs, inverse_acceleration_outputs, mechgen_prismatic_delta_calibrated_inverse_acceleration_d, mechgen_prismatic_delta_calibrated_inverse_acceleration_f, mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_d,
+     mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_f},
+    {"forward_acceleration", 12, 3, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_prismatic_delta_calibrated_forward_acceleration_d, mechgen_prismatic_delta_calibrated_forward_acceleration_f, mechgen_prismatic_delta_calibrated_forward_acceleration_batch_d,
+     mechgen_prismatic_delta_calibrated_forward_acceleration_batch_f},
+    {"inverse_dynamics", 18, 6, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_f, mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_d,
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f},
+    {"inverse_dynamics_task", 9, 6, inverse_dynamics_task_inputs, inverse_dynamics_task_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_d,
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_f},
+    {"inverse_dynamics_joint", 9, 6, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_f, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_d,
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_f},
+    {"mass_matrix", 6, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_prismatic_delta_calibrated_mass_matrix_d, mechgen_prismatic_delta_calibrated_mass_matrix_f, mechgen_prismatic_delta_calibrated_mass_matrix_batch_d,
+     mechgen_prismatic_delta_calibrated_mass_matrix_batch_f},
+    {"forward_dynamics", 15, 6, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_prismatic_delta_calibrated_forward_dynamics_d, mechgen_prismatic_delta_calibrated_forward_dynamics_f, mechgen_prismatic_delta_calibrated_forward_dynamics_batch_d,
+     mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f},
+    {"forward_dynamics_joint", 9, 6, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_d, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_f, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_d,
+     mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_f},
+    {"static_forces", 3, 3, static_forces_inputs, static_forces_outputs, mechgen_prismatic_delta_calibrated_static_forces_d, mechgen_prismatic_delta_calibrated_static_forces_f, mechgen_prismatic_delta_calibrated_static_forces_batch_d,
+     mechgen_prismatic_delta_calibrated_static_forces_batch_f},
+    {"energy", 12, 2, energy_inputs, energy_outputs, mechgen_prismatic_delta_calibrated_energy_d, mechgen_prismatic_delta_calibrated_energy_f, mechgen_prismatic_delta_calibrated_energy_batch_d,
+     mechgen_prismatic_delta_calibrated_energy_batch_f},
+    {"power", 18, 1, power_inputs, power_outputs, mechgen_prismatic_delta_calibrated_power_d, mechgen_prismatic_delta_calibrated_power_f, mechgen_prismatic_delta_calibrated_power_batch_d,
+     mechgen_prismatic_delta_calibrated_power_batch_f},
+    {"rod_tension", 9, 3, rod_tension_inputs, rod_tension_outputs, mechgen_prismatic_delta_calibrated_rod_tension_d, mechgen_prismatic_delta_calibrated_rod_tension_f, mechgen_prismatic_delta_calibrated_rod_tension_batch_d,
+     mechgen_prismatic_delta_calibrated_rod_tension_batch_f},
+    {"forward_kinematics_sensitivity", 3, 57, forward_kinematics_sensitivity_inputs, forward_kinematics_sensitivity_outputs, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_d, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_f, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_d,
+     mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_f},
 };
 
 }  // namespace

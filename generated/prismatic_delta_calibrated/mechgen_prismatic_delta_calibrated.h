@@ -8,7 +8,12 @@
  * param: 22 values in declaration order (NULL: the model's defaults);
  * in/out: the kernel's inputs and outputs in the order of its *_INPUTS / *_OUTPUTS.
  * Returns MECHGEN_OK (0) or a status of <mechgen/status.h>; out is written only on
- * MECHGEN_OK. The _f variants take float. */
+ * MECHGEN_OK. The _f variants take float.
+ *
+ * size_t mechgen_prismatic_delta_calibrated_<kernel>_batch_d(const double* param, size_t n, const double* in, double* out,
+ *                            int* status);
+ * n states at once: in and out hold n rows (contiguous), status n statuses; the rows that
+ * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK). */
 #ifndef MECHGEN_PRISMATIC_DELTA_CALIBRATED_H
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_H
 
@@ -40,6 +45,8 @@ const char* mechgen_prismatic_delta_calibrated_status_string(int status);
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_CLOSURE_OUTPUTS "Gamma1 Gamma2 Gamma3"
 int mechgen_prismatic_delta_calibrated_closure_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_closure_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_closure_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_closure_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* jacobians: The closure Jacobians J_x and J_q (row-major) at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_JACOBIANS_N_IN 6
@@ -48,6 +55,8 @@ int mechgen_prismatic_delta_calibrated_closure_f(const float* param, const float
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_JACOBIANS_OUTPUTS "J_x_1_1 J_x_1_2 J_x_1_3 J_x_2_1 J_x_2_2 J_x_2_3 J_x_3_1 J_x_3_2 J_x_3_3 J_q_1_1 J_q_1_2 J_q_1_3 J_q_2_1 J_q_2_2 J_q_2_3 J_q_3_1 J_q_3_2 J_q_3_3"
 int mechgen_prismatic_delta_calibrated_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_jacobians_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_jacobians_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_jacobians_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* singularity: The singularity measures: det J_x vanishes where the direct kinematics is singular, det J_q where the inverse is. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_SINGULARITY_N_IN 6
@@ -56,6 +65,8 @@ int mechgen_prismatic_delta_calibrated_jacobians_f(const float* param, const flo
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_SINGULARITY_OUTPUTS "det_J_x det_J_q"
 int mechgen_prismatic_delta_calibrated_singularity_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_singularity_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_singularity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_singularity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_kinematics: The actuated coordinates that place the dependent (task) coordinates, closed form. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_KINEMATICS_N_IN 3
@@ -64,6 +75,8 @@ int mechgen_prismatic_delta_calibrated_singularity_f(const float* param, const f
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_KINEMATICS_OUTPUTS "q1 q2 q3"
 int mechgen_prismatic_delta_calibrated_inverse_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_inverse_kinematics_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_kinematics: The dependent (task) coordinates for given actuated coordinates. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_KINEMATICS_N_IN 3
@@ -72,6 +85,8 @@ int mechgen_prismatic_delta_calibrated_inverse_kinematics_f(const float* param, 
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_KINEMATICS_OUTPUTS "x y z"
 int mechgen_prismatic_delta_calibrated_forward_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_forward_kinematics_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -83,6 +98,8 @@ int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_f(const float* pa
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_VELOCITY_OUTPUTS "q1_d q2_d q3_d"
 int mechgen_prismatic_delta_calibrated_inverse_velocity_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_inverse_velocity_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_velocity: The task rates that given actuated rates produce at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_VELOCITY_N_IN 9
@@ -91,6 +108,8 @@ int mechgen_prismatic_delta_calibrated_inverse_velocity_f(const float* param, co
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_VELOCITY_OUTPUTS "x_d y_d z_d"
 int mechgen_prismatic_delta_calibrated_forward_velocity_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_forward_velocity_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_acceleration: The actuated accelerations that produce given task accelerations at a pose and rate. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_ACCELERATION_N_IN 9
@@ -99,6 +118,8 @@ int mechgen_prismatic_delta_calibrated_forward_velocity_f(const float* param, co
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_ACCELERATION_OUTPUTS "q1_dd q2_dd q3_dd"
 int mechgen_prismatic_delta_calibrated_inverse_acceleration_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_inverse_acceleration_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_acceleration: The task accelerations that given actuated rates and accelerations produce at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_ACCELERATION_N_IN 12
@@ -107,6 +128,8 @@ int mechgen_prismatic_delta_calibrated_inverse_acceleration_f(const float* param
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_ACCELERATION_OUTPUTS "x_dd y_dd z_dd"
 int mechgen_prismatic_delta_calibrated_forward_acceleration_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_forward_acceleration_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics: The actuator forces Q and the multipliers λ along a consistent motion (full state). */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_DYNAMICS_N_IN 18
@@ -115,6 +138,8 @@ int mechgen_prismatic_delta_calibrated_forward_acceleration_f(const float* param
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_DYNAMICS_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
 int mechgen_prismatic_delta_calibrated_inverse_dynamics_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_inverse_dynamics_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics_task: The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_DYNAMICS_TASK_N_IN 9
@@ -123,6 +148,8 @@ int mechgen_prismatic_delta_calibrated_inverse_dynamics_f(const float* param, co
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_DYNAMICS_TASK_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
 int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (closed form), velocity and acceleration maps. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_DYNAMICS_JOINT_N_IN 9
@@ -131,6 +158,8 @@ int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f(const float* para
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_INVERSE_DYNAMICS_JOINT_OUTPUTS "Q1 Q2 Q3 lambda1 lambda2 lambda3"
 int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -142,6 +171,8 @@ int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_f(const float
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_MASS_MATRIX_OUTPUTS "M_1_1 M_1_2 M_1_3 M_2_1 M_2_2 M_2_3 M_3_1 M_3_2 M_3_3"
 int mechgen_prismatic_delta_calibrated_mass_matrix_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_mass_matrix_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_dynamics: The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state). */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_DYNAMICS_N_IN 15
@@ -150,6 +181,8 @@ int mechgen_prismatic_delta_calibrated_mass_matrix_f(const float* param, const f
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_DYNAMICS_OUTPUTS "q1_dd q2_dd q3_dd lambda1 lambda2 lambda3"
 int mechgen_prismatic_delta_calibrated_forward_dynamics_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_forward_dynamics_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_dynamics_joint: The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (closed form) and velocity map. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_DYNAMICS_JOINT_N_IN 9
@@ -158,6 +191,8 @@ int mechgen_prismatic_delta_calibrated_forward_dynamics_f(const float* param, co
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_DYNAMICS_JOINT_OUTPUTS "q1_dd q2_dd q3_dd lambda1 lambda2 lambda3"
 int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -169,6 +204,8 @@ int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_f(const float
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_STATIC_FORCES_OUTPUTS "Q1 Q2 Q3"
 int mechgen_prismatic_delta_calibrated_static_forces_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_static_forces_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_static_forces_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_static_forces_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* energy: The kinetic and potential energy of the mechanism in a state. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_ENERGY_N_IN 12
@@ -177,6 +214,8 @@ int mechgen_prismatic_delta_calibrated_static_forces_f(const float* param, const
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_ENERGY_OUTPUTS "T U"
 int mechgen_prismatic_delta_calibrated_energy_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_energy_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_energy_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_energy_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* power: The mechanical power the actuators deliver along a consistent motion. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_POWER_N_IN 18
@@ -185,6 +224,8 @@ int mechgen_prismatic_delta_calibrated_energy_f(const float* param, const float*
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_POWER_OUTPUTS "P"
 int mechgen_prismatic_delta_calibrated_power_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_power_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_power_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_power_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* rod_tension: The axial force in every rod (distance constraint) along a task motion, positive in tension. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_ROD_TENSION_N_IN 9
@@ -193,6 +234,8 @@ int mechgen_prismatic_delta_calibrated_power_f(const float* param, const float* 
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_ROD_TENSION_OUTPUTS "tension1 tension2 tension3"
 int mechgen_prismatic_delta_calibrated_rod_tension_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_rod_tension_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_kinematics_sensitivity: The dependent (task) coordinates for given actuated coordinates. With the exact derivatives of every output with respect to s_B, s_P, l, PQ, da1, da2, da3, dr1, dr2, dr3, dl1, dl2, dl3, e1, e2, e3, tilt_x, tilt_y. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_KINEMATICS_SENSITIVITY_N_IN 3
@@ -201,6 +244,8 @@ int mechgen_prismatic_delta_calibrated_rod_tension_f(const float* param, const f
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_FORWARD_KINEMATICS_SENSITIVITY_OUTPUTS "x y z dx_ds_B dx_ds_P dx_dl dx_dPQ dx_dda1 dx_dda2 dx_dda3 dx_ddr1 dx_ddr2 dx_ddr3 dx_ddl1 dx_ddl2 dx_ddl3 dx_de1 dx_de2 dx_de3 dx_dtilt_x dx_dtilt_y dy_ds_B dy_ds_P dy_dl dy_dPQ dy_dda1 dy_dda2 dy_dda3 dy_ddr1 dy_ddr2 dy_ddr3 dy_ddl1 dy_ddl2 dy_ddl3 dy_de1 dy_de2 dy_de3 dy_dtilt_x dy_dtilt_y dz_ds_B dz_ds_P dz_dl dz_dPQ dz_dda1 dz_dda2 dz_dda3 dz_ddr1 dz_ddr2 dz_ddr3 dz_ddl1 dz_ddl2 dz_ddl3 dz_de1 dz_de2 dz_de3 dz_dtilt_x dz_dtilt_y"
 int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out);
+size_t mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_kinematics_sensitivity from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_warm_f(const float* param, const float* in, const float* warm_start, float* out);
