@@ -83,7 +83,11 @@ function(mechgen_add_model target)
   target_link_libraries(${target} INTERFACE mechgen::runtime)
   add_dependencies(${target} ${target}_generate)
 
-  add_library(${target}_c STATIC "${c_source}")
+  # A large model's C ABI is split into <prefix>_<model>_part<N>.cpp (docs/architecture.md); which
+  # parts there are is known from the last generation (the reconfigure above), so the very first
+  # build of such a model lacks them and links only from the next build on.
+  file(GLOB c_parts CONFIGURE_DEPENDS "${folder}/${ARG_C_PREFIX}_${model}_part*.cpp")
+  add_library(${target}_c STATIC "${c_source}" ${c_parts})
   target_include_directories(${target}_c PUBLIC "${folder}")
   target_link_libraries(${target}_c PUBLIC mechgen::runtime)
   add_dependencies(${target}_c ${target}_generate)

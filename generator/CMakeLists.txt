@@ -46,11 +46,13 @@ target_link_libraries(mechgen_generator PUBLIC PkgConfig::GINAC yaml-cpp mechgen
 # told otherwise; a build with an empty folder proves the generator needs none of it).
 set(MECHGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated CACHE PATH
     "The folder of committed generated kernels (one subfolder per model)")
-file(GLOB MECHGEN_GENERATED_SOURCES CONFIGURE_DEPENDS ${MECHGEN_GENERATED_DIR}/*/mechgen_*.cpp)
+# A model is a folder with its C ABI header mechgen_<model>.h (its sources: mechgen_<model>.cpp
+# and, for a large model, mechgen_<model>_part<N>.cpp, docs/architecture.md).
+file(GLOB MECHGEN_GENERATED_HEADERS CONFIGURE_DEPENDS ${MECHGEN_GENERATED_DIR}/*/mechgen_*.h)
 set(MECHGEN_BUILTIN_LIST "#define MECHGEN_BUILTIN_MODELS(X)")
 set(MECHGEN_MODELS "")
-foreach(source ${MECHGEN_GENERATED_SOURCES})
-  get_filename_component(folder ${source} DIRECTORY)
+foreach(header ${MECHGEN_GENERATED_HEADERS})
+  get_filename_component(folder ${header} DIRECTORY)
   get_filename_component(model ${folder} NAME)
   string(APPEND MECHGEN_BUILTIN_LIST " X(${model})")
   list(APPEND MECHGEN_MODELS ${model})
@@ -63,11 +65,12 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/linked_models.inc
 # mechgen_<model>_objects that both the static and the shared library below take.
 set(MECHGEN_KERNEL_DIR ${CMAKE_BINARY_DIR}/kernels)
 set(MECHGEN_KERNEL_DIR ${MECHGEN_KERNEL_DIR} PARENT_SCOPE)
-file(GLOB MECHGEN_VARIANT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reproduce/generated/*/mechgen_*.cpp)
-foreach(source ${MECHGEN_GENERATED_SOURCES} ${MECHGEN_VARIANT_SOURCES})
-  get_filename_component(folder ${source} DIRECTORY)
+file(GLOB MECHGEN_VARIANT_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reproduce/generated/*/mechgen_*.h)
+foreach(header ${MECHGEN_GENERATED_HEADERS} ${MECHGEN_VARIANT_HEADERS})
+  get_filename_component(folder ${header} DIRECTORY)
   get_filename_component(model ${folder} NAME)
-  add_library(mechgen_${model}_objects OBJECT ${source})
+  file(GLOB parts CONFIGURE_DEPENDS ${folder}/mechgen_${model}_part*.cpp)
+  add_library(mechgen_${model}_objects OBJECT ${folder}/mechgen_${model}.cpp ${parts})
   set_target_properties(mechgen_${model}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(mechgen_${model}_objects PRIVATE mechgen_runtime)
 endforeach()
@@ -87,8 +90,8 @@ target_link_libraries(mechgen_kernels PUBLIC mechgen_runtime)
 # Besides generated/, the variants the reproduce programs generate for themselves
 # (reproduce/generated/). Target mechgen_shared_kernels builds them all.
 add_custom_target(mechgen_shared_kernels)
-foreach(source ${MECHGEN_GENERATED_SOURCES} ${MECHGEN_VARIANT_SOURCES})
-  get_filename_component(folder ${source} DIRECTORY)
+foreach(header ${MECHGEN_GENERATED_HEADERS} ${MECHGEN_VARIANT_HEADERS})
+  get_filename_component(folder ${header} DIRECTORY)
   get_filename_component(model ${folder} NAME)
   add_library(mechgen_${model}_shared SHARED $<TARGET_OBJECTS:mechgen_${model}_objects>)
   set_target_properties(mechgen_${model}_shared PROPERTIES OUTPUT_NAME mechgen_${model}

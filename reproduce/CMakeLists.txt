@@ -2,12 +2,12 @@
 # model; no generator, no GiNaC).
 # The variants a program needs beyond models/ (their model files here, their kernels emitted
 # into reproduce/generated/ and compared on regeneration like generated/).
-file(GLOB MECHGEN_REPRODUCE_VARIANTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generated/*/mechgen_*.cpp)
+file(GLOB MECHGEN_REPRODUCE_VARIANTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generated/*/mechgen_*.h)
 if(MECHGEN_REPRODUCE_VARIANTS)
   # compiled once, in generator/ (mechgen_<variant>_objects, shared with its .so)
   add_library(mechgen_reproduce_variants STATIC)
-  foreach(source ${MECHGEN_REPRODUCE_VARIANTS})
-    get_filename_component(folder ${source} DIRECTORY)
+  foreach(header ${MECHGEN_REPRODUCE_VARIANTS})
+    get_filename_component(folder ${header} DIRECTORY)
     get_filename_component(variant ${folder} NAME)
     target_sources(mechgen_reproduce_variants PRIVATE $<TARGET_OBJECTS:mechgen_${variant}_objects>)
   endforeach()

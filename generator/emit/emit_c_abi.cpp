@@ -1,5 +1,9 @@
 // The C ABI target: <prefix>_<model>.h (names, counts, prototypes, the model table) and
-// <prefix>_<model>.cpp (extern "C" wrappers over the C++ kernels).
+// <prefix>_<model>.cpp (extern "C" wrappers over the C++ kernels). A model whose kernels
+// together exceed c_abi_unit_budget operations puts the wrappers into further translation units,
+// <prefix>_<model>_part1.cpp, _part2.cpp, ..., each including only its kernels' headers, so that
+// the compiler holds one part at a time (the Gough–Stewart platform's single file needed 370 MB
+// and 17 s of g++ -O3); the model table and the parameter defaults stay in <prefix>_<model>.cpp.
 #include "emit/emit_common.hpp"
 #include "emit/literals.hpp"
 #include "emit/source_text.hpp"
@@ -31,12 +35,14 @@ class CAbiEmitter {
  public:
   explicit CAbiEmitter(const EmitContext& context) : c_(context) {}
 
-  std::vector<GeneratedFile> files() const { return {{c_.c_name + ".h", header()}, {c_.c_name + ".cpp", source()}}; }
+  std::vector<GeneratedFile> files() const;
 
  private:
   std::string header() const;
   void print_kernel_declarations(Printer& out) const;
-  std::string source() const;
+  std::string source(bool with_wrappers) const;
+  std::string part(const std::vector<const Kernel*>& kernels, size_t number) const;
+  void print_helpers(Printer& out) const;
   void print_wrappers(Printer& out, const Kernel& k) const;
   void print_model_table(Printer& out) const;
 
@@ -131,17 +137,67 @@ void CAbiEmitter::print_kernel_declarations(Printer& out) const {
             {{"C", C}, {"x", xmacro}});
 }
 
-std::string CAbiEmitter::source() const {
+/// The operations (of the optimised programs) above which a model's C ABI is split, and the most
+/// one part holds unless a single kernel is larger: about a third of the Gough–Stewart
+/// platform's kernels, ~120 MB and ~6 s of g++ -O3 per part; every other model stays one file.
+constexpr int c_abi_unit_budget = 12000;
+
+std::vector<GeneratedFile> CAbiEmitter::files() const {
+  // kernels in their order, packed into consecutive parts of at most the budget each
+  std::vector<std::vector<const Kernel*>> parts(1);
+  int total = 0, in_part = 0;
+  for (const CompiledModelKernel& compiled : c_.compiled.kernels) {
+    const int ops = compiled.report.after.total();
+    total += ops;
+    if (in_part > 0 && in_part + ops > c_abi_unit_budget) parts.emplace_back(), in_part = 0;
+    parts.back().push_back(&compiled.kernel);
+    in_part += ops;
+  }
+  const bool split = total > c_abi_unit_budget;
+  std::vector<GeneratedFile> files = {{c_.c_name + ".h", header()}, {c_.c_name + ".cpp", source(!split)}};
+  if (split)
+    for (size_t i = 0; i < parts.size(); ++i)
+      files.push_back({c_.c_name + "_part" + std::to_string(i + 1) + ".cpp", part(parts[i], i + 1)});
+  return files;
+}
+
+/// One part of a split C ABI: the wrappers of `kernels`, over their headers alone.
+std::string CAbiEmitter::part(const std::vector<const Kernel*>& kernels, size_t number) const {
+  Printer out;
+  c_.file_header(out, c_.model.name + ": the flat C ABI (extern \"C\"), part " + std::to_string(number) +
+                          " of the kernels' wrappers");
+  out.print("#include \"$c$.h\"\n\n", {{"c", c_.c_name}});
+  for (const Kernel* k : kernels) out.print("#include \"$k$.hpp\"\n", {{"k", k->name}});
+  out.print("\n#include <array>\n\n");
+  print_helpers(out);
+  for (const Kernel* k : kernels) print_wrappers(out, *k);
+  return out.text();
+}
+
+std::string CAbiEmitter::source(bool with_wrappers) const {
   const Model& model = c_.model;
   Printer out;
   c_.file_header(out, model.name + ": the flat C ABI (extern \"C\") over the C++ kernels");
-  out.print("#include \"$c$.h\"\n\n#include \"$m$.hpp\"\n\n#include <array>\n\n", {{"c", c_.c_name}, {"m", model.name}});
+  if (with_wrappers)
+    out.print("#include \"$c$.h\"\n\n#include \"$m$.hpp\"\n\n#include <array>\n\n", {{"c", c_.c_name}, {"m", model.name}});
+  else  // the wrappers are in the parts
+    out.print("#include \"$c$.h\"\n\n", {{"c", c_.c_name}});
   std::string defaults;
   for (size_t i = 0; i < model.parameters.size(); ++i)
     defaults += (i ? ", " : "") + make_literal(model.parameters[i].value).double_text;
   out.print("extern \"C\" const double $c$_param_defaults[$C$_N_PARAMS] = {$d$};\n\n"
             "extern \"C\" const char* $c$_status_string(int status) { return mechgen_status_string(status); }\n\n",
             {{"c", c_.c_name}, {"C", upper(c_.c_name)}, {"d", defaults}});
+  if (with_wrappers) {
+    print_helpers(out);
+    for (const CompiledModelKernel& compiled : c_.compiled.kernels) print_wrappers(out, compiled.kernel);
+  }
+  print_model_table(out);
+  return out.text();
+}
+
+/// params_or_defaults, load and store: the wrappers' helpers, in each file that has wrappers.
+void CAbiEmitter::print_helpers(Printer& out) const {
   out.print("namespace {\n\n"
             "template <typename T>\n"
             "$ns$::Params<T> params_or_defaults(const T* param) noexcept {\n"
@@ -160,9 +216,6 @@ std::string CAbiEmitter::source() const {
             "  return status;\n"
             "}\n\n}  // namespace\n\n",
             {{"ns", c_.cpp_namespace}});
-  for (const CompiledModelKernel& compiled : c_.compiled.kernels) print_wrappers(out, compiled.kernel);
-  print_model_table(out);
-  return out.text();
 }
 
 /// <c>_<k>_d and _f (and the _warm_ variants of kernels that take a start).
