@@ -216,6 +216,14 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/generated/planar_3rpr)
   target_link_libraries(test_planar_3rpr PRIVATE mechgen_kernels)
 endif()
 
+# The Gough–Stewart platform (models/gough_stewart.yaml): the emitted kernels against the
+# hand-written reference (tests/reference/gough_stewart_reference.hpp), the singularity measures,
+# the energy balance; the direct kinematics from the leg lengths alone over 1000 poses.
+if(EXISTS ${PROJECT_SOURCE_DIR}/generated/gough_stewart)
+  mechgen_test(test_gough_stewart gough_stewart/test_vs_reference.cpp gough_stewart/test_assembly_mode.cpp)
+  target_link_libraries(test_gough_stewart PRIVATE mechgen_kernels)
+endif()
+
 # The rotary (Clavel) delta: the emitted kernels against the independent long-double reference.
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/rotary_delta)
   mechgen_test(test_rotary_delta rotary_delta/test_vs_reference.cpp rotary_delta/test_singular.cpp)

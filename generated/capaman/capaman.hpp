@@ -8,6 +8,7 @@
 
 #include "closure.hpp"
 #include "jacobians.hpp"
+#include "singularity.hpp"
 #include "forward_kinematics.hpp"
 #include "forward_velocity.hpp"
 #include "forward_acceleration.hpp"

@@ -49,6 +49,14 @@ int mechgen_capaman_closure_f(const float* param, const float* in, float* out);
 int mechgen_capaman_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out);
 
+/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; each conditioning is Hadamard's ratio |det A| / ∏ |row_i| of A, in [0, 1], scale-free. */
+#define MECHGEN_CAPAMAN_SINGULARITY_N_IN 12
+#define MECHGEN_CAPAMAN_SINGULARITY_N_OUT 2
+#define MECHGEN_CAPAMAN_SINGULARITY_INPUTS "alpha1 alpha2 alpha3 x y z yaw pitch roll s1 s2 s3"
+#define MECHGEN_CAPAMAN_SINGULARITY_OUTPUTS "det_Gamma_dep conditioning_Gamma_dep"
+int mechgen_capaman_singularity_d(const double* param, const double* in, double* out);
+int mechgen_capaman_singularity_f(const float* param, const float* in, float* out);
+
 /* forward_kinematics: The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. */
 #define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_N_IN 3
 #define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_N_OUT 9
@@ -150,6 +158,7 @@ int mechgen_capaman_power_f(const float* param, const float* in, float* out);
 #define MECHGEN_CAPAMAN_KERNELS(X) \
   X(closure, CLOSURE) \
   X(jacobians, JACOBIANS) \
+  X(singularity, SINGULARITY) \
   X(forward_kinematics, FORWARD_KINEMATICS) \
   X(forward_velocity, FORWARD_VELOCITY) \
   X(forward_acceleration, FORWARD_ACCELERATION) \

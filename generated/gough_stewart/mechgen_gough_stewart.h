@@ -49,6 +49,14 @@ int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* 
 int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out);
 
+/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; each conditioning is Hadamard's ratio |det A| / ∏ |row_i| of A, in [0, 1], scale-free. */
+#define MECHGEN_GOUGH_STEWART_SINGULARITY_N_IN 12
+#define MECHGEN_GOUGH_STEWART_SINGULARITY_N_OUT 4
+#define MECHGEN_GOUGH_STEWART_SINGULARITY_INPUTS "L1 L2 L3 L4 L5 L6 x y z yaw pitch roll"
+#define MECHGEN_GOUGH_STEWART_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind conditioning_Gamma_dep conditioning_Gamma_ind"
+int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out);
+int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out);
+
 /* inverse_kinematics: The actuated coordinates that place the dependent (task) coordinates, closed form. */
 #define MECHGEN_GOUGH_STEWART_INVERSE_KINEMATICS_N_IN 6
 #define MECHGEN_GOUGH_STEWART_INVERSE_KINEMATICS_N_OUT 6
@@ -190,6 +198,7 @@ int mechgen_gough_stewart_rod_tension_f(const float* param, const float* in, flo
 #define MECHGEN_GOUGH_STEWART_KERNELS(X) \
   X(closure, CLOSURE) \
   X(jacobians, JACOBIANS) \
+  X(singularity, SINGULARITY) \
   X(inverse_kinematics, INVERSE_KINEMATICS) \
   X(forward_kinematics, FORWARD_KINEMATICS) \
   X(inverse_velocity, INVERSE_VELOCITY) \

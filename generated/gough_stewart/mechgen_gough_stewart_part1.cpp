@@ -8,6 +8,7 @@
 
 #include "closure.hpp"
 #include "jacobians.hpp"
+#include "singularity.hpp"
 #include "inverse_kinematics.hpp"
 #include "forward_kinematics.hpp"
 #include "inverse_velocity.hpp"
@@ -63,6 +64,18 @@ extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const doub
 extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 72> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::jacobians(params_or_defaults(param), load<float, 12>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out) {
+  std::array<double, 4> result{};
+  const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out) {
+  std::array<float, 4> result{};
+  const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
 

@@ -35,6 +35,15 @@ class Lowering {
   /// by the elimination planned for it (sparse_elimination.hpp), checked at run time.
   void bind_system(const LinearSystem& system) {
     const unsigned n = system.A.rows();
+    if (system.determinant) {  // det A by the planned elimination: its steps, no solve
+      LinearSystem planned = system;
+      if (planned.pivot_order.empty())  // not planned: the diagonal, in order
+        for (unsigned i = 0; i < n; ++i) planned.pivot_order.push_back({i, i});
+      const SparseElimination plan = eliminate(planned, "det" + std::to_string(systems_++));
+      for (const auto& [symbol, value] : plan.steps) bind(symbol, value);
+      bind(*system.determinant, plan.determinant);
+      return;
+    }
     Node solve;
     solve.op = Node::Op::solve;
     bool planned = false;

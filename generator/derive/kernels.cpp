@@ -134,18 +134,55 @@ void KernelBuilder::jacobians() {
   d_.kernels.push_back(k);
 }
 
+namespace {
+
+/// det A: by cofactors up to 3×3; above, bound in `k` to the elimination the plan stage chooses
+/// for A (LinearSystem::determinant: the product of its pivots with its permutations' sign).
+ex determinant(Kernel& k, const matrix& A, const std::string& tag) {
+  if (A.rows() <= 3) return small_determinant(A);
+  auto system = std::make_shared<LinearSystem>();
+  system->A = A;
+  system->b.assign(A.rows(), 0);
+  for (unsigned i = 0; i < A.rows(); ++i) system->x.push_back(symbol(tag + "_unused" + std::to_string(i + 1)));
+  const symbol det(tag);
+  system->determinant = det;
+  k.bindings.push_back({symbol(tag + "_system"), 0, system});
+  return det;
+}
+
+/// Hadamard's ratio |det A| / ∏ |row_i|: in [0, 1], 1 for orthogonal rows, 0 where A is singular,
+/// unchanged by scaling any row (any closure equation) or the whole matrix.
+ex hadamard_ratio(const ex& det, const matrix& A) {
+  ex rows = 1;
+  for (unsigned i = 0; i < A.rows(); ++i) {
+    ex squares = 0;
+    for (unsigned j = 0; j < A.cols(); ++j) squares += A(i, j) * A(i, j);
+    rows *= squares;
+  }
+  return GiNaC::abs(det) / GiNaC::sqrt(rows);
+}
+
+}  // namespace
+
 void KernelBuilder::singularity() {
-  if (d_.q_dep.size() > 3) return;
   const JacobianNaming& n = model_.jacobians;
   Kernel k = make_kernel(KernelId::singularity,
            "The singularity measures: det " + n.dependent_name + " vanishes where the direct "
-               "kinematics is singular, det " + n.actuated_name + " where the inverse is.",
-           "det(" + n.dependent_name + "), det(" + n.actuated_name + ")",
+               "kinematics is singular, det " + n.actuated_name + " where the inverse is; each "
+               "conditioning is Hadamard's ratio |det A| / ∏ |row_i| of A, in [0, 1], scale-free.",
+           "det(" + n.dependent_name + "), det(" + n.actuated_name + "); |det A| / ∏_i |A_i,:|",
            inputs(model_, {&d_.q_ind, &d_.q_dep}));
   const ex sd = n.dependent_scale, si = n.actuated_scale;
   matrix dep = d_.gamma_dep.mul_scalar(sd), ind = d_.gamma_ind.mul_scalar(si);
-  k.outputs.push_back({"det_" + n.dependent_name, small_determinant(dep), ""});
-  if (square_) k.outputs.push_back({"det_" + n.actuated_name, small_determinant(ind), ""});
+  const ex det_dep = determinant(k, dep, "det_" + n.dependent_name + "_lu");
+  k.outputs.push_back({"det_" + n.dependent_name, det_dep, ""});
+  ex det_ind;
+  if (square_) {
+    det_ind = determinant(k, ind, "det_" + n.actuated_name + "_lu");
+    k.outputs.push_back({"det_" + n.actuated_name, det_ind, ""});
+  }
+  k.outputs.push_back({"conditioning_" + n.dependent_name, hadamard_ratio(det_dep, dep), ""});
+  if (square_) k.outputs.push_back({"conditioning_" + n.actuated_name, hadamard_ratio(det_ind, ind), ""});
   d_.kernels.push_back(k);
 }
 

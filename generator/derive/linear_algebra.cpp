@@ -99,6 +99,28 @@ bool solve_numeric(std::vector<double> a, std::vector<double>& b) {
   return solve_linear_in_place(a.data(), b.data(), b.size()) == Status::ok;
 }
 
+double determinant_numeric(std::vector<double> a) {
+  const size_t n = static_cast<size_t>(std::llround(std::sqrt(static_cast<double>(a.size()))));
+  if (n * n != a.size()) throw std::logic_error("determinant_numeric: not square");
+  double det = 1;
+  for (size_t k = 0; k < n; ++k) {
+    size_t pivot = k;
+    for (size_t i = k + 1; i < n; ++i)
+      if (std::fabs(a[i * n + k]) > std::fabs(a[pivot * n + k])) pivot = i;
+    if (a[pivot * n + k] == 0) return 0;
+    if (pivot != k) {
+      for (size_t j = 0; j < n; ++j) std::swap(a[k * n + j], a[pivot * n + j]);
+      det = -det;
+    }
+    det *= a[k * n + k];
+    for (size_t i = k + 1; i < n; ++i) {
+      const double factor = a[i * n + k] / a[k * n + k];
+      for (size_t j = k; j < n; ++j) a[i * n + j] -= factor * a[k * n + j];
+    }
+  }
+  return det;
+}
+
 ex small_determinant(const matrix& A) {
   const unsigned n = A.rows();
   if (n == 1) return A(0, 0);

@@ -42,4 +42,7 @@ std::vector<GiNaC::ex> solve_symmetric_positive_definite(Kernel& kernel, const G
 /// pivoting; false when a pivot is exactly zero. For the numeric evaluators of the generator.
 bool solve_numeric(std::vector<double> a, std::vector<double>& b);
 
+/// det of the n×n row-major matrix a in double, by elimination with partial pivoting.
+double determinant_numeric(std::vector<double> a);
+
 }  // namespace mechgen

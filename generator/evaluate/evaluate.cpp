@@ -130,6 +130,10 @@ Status straight_line(const Kernel& kernel, GiNaC::exmap& values, std::vector<dou
         const Status s = evaluate(b.system->b[i], rhs[i]);
         if (s != Status::ok) return s;
       }
+      if (b.system->determinant) {
+        evaluate.set(*b.system->determinant, determinant_numeric(a));
+        continue;
+      }
       if (!solve_numeric(a, rhs)) return Status::singular;
       for (size_t i = 0; i < n; ++i) evaluate.set(b.system->x[i], rhs[i]);
       continue;

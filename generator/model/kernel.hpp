@@ -33,6 +33,10 @@ struct LinearSystem {
   /// elimination as (row, column) in order (generator/plan/sparse_elimination.hpp).
   std::vector<std::vector<double>> probes;
   std::vector<std::pair<unsigned, unsigned>> pivot_order;
+  /// Set when the kernel wants det A instead of a solution (b is then zero and x unused): the
+  /// symbol is bound to the product of the planned elimination's pivots with the sign of its
+  /// row and column permutations (the singularity kernel above 3×3).
+  std::optional<GiNaC::symbol> determinant;
 };
 
 /// An intermediate quantity computed once and then used by later bindings and outputs

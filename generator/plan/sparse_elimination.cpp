@@ -94,10 +94,17 @@ SparseElimination eliminate(const LinearSystem& system, const std::string& tag) 
   }
   std::vector<char> row_done(n, 0), col_done(n, 0);
   std::vector<ex> pivots;
+  // det A = sgn(rows) sgn(columns) ∏ pivots: P A Q = L U with the k-th pivot at (r_k, c_k)
+  int inversions = 0;
+  for (size_t k = 0; k < plan.size(); ++k)
+    for (size_t l = k + 1; l < plan.size(); ++l)
+      inversions += (plan[k].first > plan[l].first) + (plan[k].second > plan[l].second);
+  result.determinant = inversions % 2 ? -1 : 1;
   for (size_t k = 0; k < plan.size(); ++k) {
     const auto [r, c] = plan[k];
     const ex pivot = fresh(E[r][c], "p" + std::to_string(k));
     pivots.push_back(pivot);
+    result.determinant *= pivot;
     row_done[r] = col_done[c] = 1;
     PivotCheck check{pivot, {}};
     for (unsigned i = 0; i < n; ++i)

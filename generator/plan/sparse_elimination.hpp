@@ -30,6 +30,8 @@ struct SparseElimination {
   std::vector<PivotCheck> checks;
   std::vector<GiNaC::ex> pivots;  ///< the divisors (non-constant pivots): checked, not guarded
   std::vector<GiNaC::ex> x;
+  /// det A: every pivot's product, times the signs of the row and the column permutation
+  GiNaC::ex determinant;
 };
 
 /// The pivots, in order, as (row, column): Markowitz order (least fill-in) among the entries
