@@ -15,6 +15,7 @@
 #include "params.hpp"
 
 #include <mechgen/newton.hpp>
+#include "singularity.hpp"
 
 namespace mechgen::gough_stewart {
 
@@ -4277,13 +4278,12 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
 
 }  // namespace detail
 
-/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map.
-/// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], Q1, Q2, Q3, Q4, Q5, Q6; warm_start: x, y, z, yaw, pitch, roll (e.g. the previous pose)
-/// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2], lambda1, lambda2, lambda3, lambda4, lambda5, lambda6 (written only on Status::ok)
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
 /// At most 30 iterations; converged when the largest step is within the tolerance.
 template <typename T>
-inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 18>& in, const std::array<T, 6>& warm_start,
-                  std::array<T, 12>& out) noexcept {
+inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& estimate) noexcept {
   const T L1 = in[0];
   const T L2 = in[1];
   const T L3 = in[2];
@@ -4338,8 +4338,7 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 18>
   const T t11 = L4 * L4;
   const T t12 = L5 * L5;
   const T t13 = L6 * L6;
-  std::array<T, 6> estimate = warm_start;
-  const Status solved = ::mechgen::newton_solve(
+  return ::mechgen::newton_solve(
       estimate, 30, ::mechgen::constant<T>(1e-12, 1e-05f),
       [&](const std::array<T, 6>& u, std::array<T, 6>& delta) noexcept -> Status {
         const T x = u[0];
@@ -4952,17 +4951,54 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 18>
         delta[5] = solution0[5];
         return Status::ok;
       });
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map.
+/// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], Q1, Q2, Q3, Q4, Q5, Q6; warm_start: x, y, z, yaw, pitch, roll (e.g. the previous pose)
+/// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2], lambda1, lambda2, lambda3, lambda4, lambda5, lambda6 (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance.
+template <typename T>
+inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 18>& in, const std::array<T, 6>& warm_start,
+                  std::array<T, 12>& out) noexcept {
+  std::array<T, 6> estimate = warm_start;
+  const Status solved = detail::forward_dynamics_joint_converge(p, in, estimate);
   if (solved != Status::ok) return solved;
   return detail::forward_dynamics_joint_finish(p, in, estimate, out);
 }
 
-/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. Starts from the model's initial guess.
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. Starts from the model's initial guess; keeps the home pose's assembly mode
+/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.
 template <typename T>
 inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 12>& out) noexcept {
-  std::array<T, 6> u{};
-  const Status guessed = detail::forward_dynamics_joint_initial_guess(p, in, u);
-  if (guessed != Status::ok) return guessed;
-  return forward_dynamics_joint(p, in, u, out);
+  const std::array<T, 6> q = {in[0], in[1], in[2], in[3], in[4], in[5]};
+  const std::array<T, 6> home_q = {::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f)};
+  std::array<T, 18> home_in{};
+  for (std::size_t i = 0; i < 6; ++i) home_in[i] = home_q[i];
+  std::array<T, 6> u{}, home_u{};
+  Status status = detail::forward_dynamics_joint_initial_guess(p, in, u);
+  if (status != Status::ok) return status;
+  status = detail::forward_dynamics_joint_initial_guess(p, home_in, home_u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, 8,
+      [&](const std::array<T, 6>& at, std::array<T, 6>& estimate) noexcept {
+        std::array<T, 18> in_at = in;
+        for (std::size_t i = 0; i < 6; ++i) in_at[i] = at[i];
+        return detail::forward_dynamics_joint_converge(p, in_at, estimate);
+      },
+      [&](const std::array<T, 6>& at, const std::array<T, 6>& estimate, T& det) noexcept {
+        std::array<T, 12> coordinates{};
+        for (std::size_t i = 0; i < 6; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 6; ++i) coordinates[6 + i] = estimate[i];
+        std::array<T, 4> measures{};
+        const Status measured = singularity(p, coordinates, measures);
+        det = measures[0];
+        return measured;
+      });
+  if (status != Status::ok) return status;
+  return detail::forward_dynamics_joint_finish(p, in, u, out);
 }
 
 }  // namespace mechgen::gough_stewart

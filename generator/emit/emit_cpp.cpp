@@ -30,6 +30,14 @@ class CppEmitter {
   void print_straight_line(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
   void print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& v) const;
   void print_newton(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
+  void print_cold_start(Printer& out, const Printer::Vars& v) const;
+  /// The singularity kernel (its first output det Γ_dep), which the Newton kernels' cold start
+  /// checks the assembly mode with; null when the model has none.
+  const CompiledModelKernel* assembly_kernel() const {
+    for (const CompiledModelKernel& k : c_.compiled.kernels)
+      if (k.kernel.id == KernelId::singularity) return &k;
+    return nullptr;
+  }
   std::string umbrella_header() const;
   void print_body(Printer& out, const Program& program, std::vector<std::string> arrays, const std::string& target) const;
 
@@ -103,7 +111,10 @@ std::string CppEmitter::kernel_header(const CompiledModelKernel& compiled) const
   c_.file_header(out, c_.model.name + ": " + k.name + " — " + k.summary);
   print_operation_counts(out, compiled);
   out.print("#pragma once\n\n#include \"params.hpp\"\n");
-  if (compiled.programs.newton && !compiled.programs.closed_form) out.print("\n#include <mechgen/newton.hpp>\n");
+  if (compiled.programs.newton && !compiled.programs.closed_form) {
+    out.print("\n#include <mechgen/newton.hpp>\n");
+    if (assembly_kernel()) out.print("#include \"$s$.hpp\"\n", {{"s", assembly_kernel()->kernel.name}});
+  }
   out.print("\nnamespace $ns$ {\n\n", {{"ns", c_.cpp_namespace}});
   const std::string n_in = std::to_string(k.inputs.size()), n_out = std::to_string(k.outputs.size());
   out.print("inline constexpr int $k$_input_count = $ni$;\n"
@@ -206,37 +217,106 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
               v);
     return;
   }
+  {
+    // detail::<k>_converge: Newton in place from `estimate`; the step Δ = Γ_dep⁻¹ Γ at the
+    // estimate u, with what depends on the inputs alone computed once before the iterations.
+    out.print("namespace detail {\n\n"
+              "/// Newton's method on the closure from `estimate` (in place, the solution on ok).\n"
+              "/// At most $max$ iterations; converged when the largest step is within the tolerance.\n"
+              "template <typename T>\n"
+              "inline Status $k$_converge($p$const std::array<T, $ni$>& in, std::array<T, $nu$>& estimate) noexcept {\n",
+              v);
+    {
+      Printer::Scope scope(out);
+      ProgramPrinter body(out, compiled.programs.step);
+      body.declare_arrays({"in", "u"}, has_parameters());
+      Printer open;
+      open.print("return ::mechgen::newton_solve(\n"
+                 "    estimate, $max$, $tol$,\n"
+                 "    [&](const std::array<T, $nu$>& u, std::array<T, $nu$>& delta) noexcept -> Status {\n",
+                 v);
+      body.print_split("delta", "u", open.text(), "    });\n");
+    }
+    out.print("}\n\n}  // namespace detail\n\n");
+  }
   out.print("/// $summary$\n/// in:  $inputs$; warm_start: $unknowns$ (e.g. the previous pose)\n"
             "/// out: $outputs$ (written only on Status::ok)\n"
             "/// At most $max$ iterations; converged when the largest step is within the tolerance.\n"
             "template <typename T>\n"
             "inline Status $k$($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& warm_start,\n"
-            "                  std::array<T, $no$>& out) noexcept {\n",
+            "                  std::array<T, $no$>& out) noexcept {\n"
+            "  std::array<T, $nu$> estimate = warm_start;\n"
+            "  const Status solved = detail::$k$_converge($pass_p$in, estimate);\n"
+            "  if (solved != Status::ok) return solved;\n"
+            "  return detail::$k$_finish($pass_p$in, estimate, out);\n"
+            "}\n\n",
             v);
-  {
-    // The step Δ = Γ_dep⁻¹ Γ at the estimate u, with what depends on the inputs alone
-    // computed once before the iterations.
-    Printer::Scope scope(out);
-    ProgramPrinter body(out, compiled.programs.step);
-    body.declare_arrays({"in", "u"}, has_parameters());
-    Printer open;
-    open.print("std::array<T, $nu$> estimate = warm_start;\n"
-               "const Status solved = ::mechgen::newton_solve(\n"
-               "    estimate, $max$, $tol$,\n"
-               "    [&](const std::array<T, $nu$>& u, std::array<T, $nu$>& delta) noexcept -> Status {\n",
-               v);
-    body.print_split("delta", "u", open.text(), "    });\n");
-    out.print("if (solved != Status::ok) return solved;\n"
-              "return detail::$k$_finish($pass_p$in, estimate, out);\n",
-              v);
+  print_cold_start(out, v);
+}
+
+/// The overload without a start: from the model's initial guess, and, when the model has a
+/// singularity kernel, kept in the home pose's assembly mode (runtime/mechgen/newton.hpp,
+/// solve_in_home_assembly: the sign of det Γ_dep at home, a retry by continuation from home,
+/// Status::wrong_assembly). The actuated coordinates are the first inputs of every Newton kernel.
+void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const {
+  const CompiledModelKernel* assembly = assembly_kernel();
+  if (!assembly) {
+    out.print("/// $summary$ Starts from the model's initial guess.\n"
+              "template <typename T>\n"
+              "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
+              "  std::array<T, $nu$> u{};\n"
+              "  const Status guessed = detail::$k$_initial_guess($pass_p$in, u);\n"
+              "  if (guessed != Status::ok) return guessed;\n"
+              "  return $k$($pass_p$in, u, out);\n"
+              "}\n",
+              vars);
+    return;
   }
-  out.print("}\n\n/// $summary$ Starts from the model's initial guess.\n"
+  Printer::Vars v = vars;
+  const size_t n_actuated = c_.model.actuated.size();
+  v["nq"] = std::to_string(n_actuated);
+  v["ns"] = std::to_string(assembly->kernel.outputs.size());
+  v["nall"] = std::to_string(assembly->kernel.inputs.size());
+  v["s"] = assembly->kernel.name;
+  std::string q, home_q;
+  for (size_t i = 0; i < n_actuated; ++i) {
+    const Literal home = make_literal(c_.model.actuated[i].home);
+    q += (i ? ", " : "") + std::string("in[") + std::to_string(i) + "]";
+    home_q += (i ? ", " : "") + std::string("::mechgen::constant<T>(") + home.double_text + ", " + home.float_text + ")";
+  }
+  v["q"] = q;
+  v["home_q"] = home_q;
+  out.print("/// $summary$ Starts from the model's initial guess; keeps the home pose's assembly mode\n"
+            "/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.\n"
             "template <typename T>\n"
             "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
-            "  std::array<T, $nu$> u{};\n"
-            "  const Status guessed = detail::$k$_initial_guess($pass_p$in, u);\n"
-            "  if (guessed != Status::ok) return guessed;\n"
-            "  return $k$($pass_p$in, u, out);\n"
+            "  const std::array<T, $nq$> q = {$q$};\n"
+            "  const std::array<T, $nq$> home_q = {$home_q$};\n"
+            "  std::array<T, $ni$> home_in{};\n"
+            "  for (std::size_t i = 0; i < $nq$; ++i) home_in[i] = home_q[i];\n"
+            "  std::array<T, $nu$> u{}, home_u{};\n"
+            "  Status status = detail::$k$_initial_guess($pass_p$in, u);\n"
+            "  if (status != Status::ok) return status;\n"
+            "  status = detail::$k$_initial_guess($pass_p$home_in, home_u);\n"
+            "  if (status != Status::ok) return status;\n"
+            "  status = ::mechgen::solve_in_home_assembly(\n"
+            "      q, home_q, home_u, u, 8,\n"
+            "      [&](const std::array<T, $nq$>& at, std::array<T, $nu$>& estimate) noexcept {\n"
+            "        std::array<T, $ni$> in_at = in;\n"
+            "        for (std::size_t i = 0; i < $nq$; ++i) in_at[i] = at[i];\n"
+            "        return detail::$k$_converge($pass_p$in_at, estimate);\n"
+            "      },\n"
+            "      [&](const std::array<T, $nq$>& at, const std::array<T, $nu$>& estimate, T& det) noexcept {\n"
+            "        std::array<T, $nall$> coordinates{};\n"
+            "        for (std::size_t i = 0; i < $nq$; ++i) coordinates[i] = at[i];\n"
+            "        for (std::size_t i = 0; i < $nu$; ++i) coordinates[$nq$ + i] = estimate[i];\n"
+            "        std::array<T, $ns$> measures{};\n"
+            "        const Status measured = $s$($pass_p$coordinates, measures);\n"
+            "        det = measures[0];\n"
+            "        return measured;\n"
+            "      });\n"
+            "  if (status != Status::ok) return status;\n"
+            "  return detail::$k$_finish($pass_p$in, u, out);\n"
             "}\n",
             v);
 }

@@ -9,9 +9,10 @@
 #define MECHGEN_SINGULAR 2          /* a singularity measure (a divisor) is exactly zero */
 #define MECHGEN_NOT_CONVERGED 3     /* Newton's method did not meet its tolerance in time */
 #define MECHGEN_NON_FINITE 4        /* an input or a result is infinite or NaN */
+#define MECHGEN_WRONG_ASSEMBLY 5    /* Newton converged, but in another assembly mode than home's */
 
 /* The name of a status as mechgen's command line prints it: "ok", "outside_workspace",
- * "singular", "not_converged", "non_finite"; "unknown" for any other value. A static string.
+ * "singular", "not_converged", "non_finite", "wrong_assembly"; "unknown" for any other value. A static string.
  * Defined here (static inline), not in a model's library, so that a program that links the
  * kernels of several models has it once per translation unit and no two definitions clash;
  * FFI that sees only a library calls its <prefix>_<model>_status_string instead. */
@@ -22,6 +23,7 @@ static inline const char* mechgen_status_string(int status) {
     case MECHGEN_SINGULAR: return "singular";
     case MECHGEN_NOT_CONVERGED: return "not_converged";
     case MECHGEN_NON_FINITE: return "non_finite";
+    case MECHGEN_WRONG_ASSEMBLY: return "wrong_assembly";
     default: return "unknown";
   }
 }

@@ -11,6 +11,7 @@ enum class Status : int {
   singular = MECHGEN_SINGULAR,                    ///< a divisor (a determinant) is exactly zero
   not_converged = MECHGEN_NOT_CONVERGED,          ///< Newton's iteration cap was reached
   non_finite = MECHGEN_NON_FINITE,                ///< an input or a result is inf or NaN
+  wrong_assembly = MECHGEN_WRONG_ASSEMBLY,        ///< converged, but det Γ_dep's sign is not home's
 };
 
 /// A short lower-case name, as the CLI prints it in its `status` column.
@@ -21,6 +22,7 @@ constexpr const char* to_string(Status status) noexcept {
     case Status::singular: return "singular";
     case Status::not_converged: return "not_converged";
     case Status::non_finite: return "non_finite";
+    case Status::wrong_assembly: return "wrong_assembly";
   }
   return "unknown";
 }

@@ -36,8 +36,9 @@ int main(void) {
                {MECHGEN_SINGULAR, "singular"},
                {MECHGEN_NOT_CONVERGED, "not_converged"},
                {MECHGEN_NON_FINITE, "non_finite"},
+               {MECHGEN_WRONG_ASSEMBLY, "wrong_assembly"},
                {-1, "unknown"},
-               {5, "unknown"},
+               {6, "unknown"},
                {1000000, "unknown"}};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
     expect_string("mechgen_status_string", mechgen_status_string(names[i].status), names[i].name);

@@ -23,33 +23,71 @@ namespace ref = reference::gough_stewart;
 using mechgen::Status;
 using ref::Vec6;
 
-TEST(GoughStewartAssemblyMode, DISABLED_ColdForwardKinematicsNeverReturnsAWrongAssemblyAsOk) {
-  const ref::Params rp;
-  const gs::Params<double> p;
-  std::mt19937 rng(12);
-  std::uniform_real_distribution<double> offset(-0.4, 0.4), angle(-1.2, 1.2);
-  int right = 0, wrong_ok = 0, other_sign = 0;
+/// What the cold forward kinematics does over 1000 random poses near home.
+struct Counts {
+  int right = 0;                ///< ok, and the true pose
+  int another_pose = 0;         ///< ok, but another pose with the same leg lengths
+  int truth_in_home_mode = 0;   ///< ... of which the true pose is in home's mode
+  int ok_in_other_mode = 0;     ///< ok with det J of the other sign than home's
+  int truth_in_other_mode = 0;  ///< poses whose det J has the other sign than home's
   std::map<int, int> statuses;
-  for (int i = 0; i < 1000; ++i) {
-    Vec6 pose = ref::home();
-    for (int k = 0; k < 3; ++k) pose[k] += offset(rng), pose[3 + k] += angle(rng);
-    const double det = ref::jacobian(rp, pose).determinant(), det_home = ref::jacobian(rp, ref::home()).determinant();
-    if (det * det_home < 0) ++other_sign;
-    std::array<double, 6> truth{}, lengths{}, solved{};
-    for (int k = 0; k < 6; ++k) truth[k] = pose[k];
-    ASSERT_EQ(gs::inverse_kinematics(p, truth, lengths), Status::ok);
-    const Status s = gs::forward_kinematics(p, lengths, solved);
-    ++statuses[static_cast<int>(s)];
-    if (s != Status::ok) continue;
-    double error = 0;
-    for (int k = 0; k < 6; ++k) error = std::max(error, std::fabs(solved[k] - truth[k]));
-    (error < 1e-8 ? right : wrong_ok)++;
-  }
-  std::printf("1000 poses (%d with det J of the other sign than home's): ok and right %d, ok but another pose %d;",
-              other_sign, right, wrong_ok);
-  for (const auto& [status, count] : statuses) std::printf(" %s %d", mechgen_status_string(status), count);
-  std::printf("\n");
-  EXPECT_EQ(wrong_ok, 0);
+};
+
+const Counts& cold_start_counts() {
+  static const Counts counts = [] {
+    const ref::Params rp;
+    const gs::Params<double> p;
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> offset(-0.4, 0.4), angle(-1.2, 1.2);
+    const double det_home = ref::jacobian(rp, ref::home()).determinant();
+    Counts c;
+    for (int i = 0; i < 1000; ++i) {
+      Vec6 pose = ref::home();
+      for (int k = 0; k < 3; ++k) pose[k] += offset(rng), pose[3 + k] += angle(rng);
+      const bool truth_in_home_mode = ref::jacobian(rp, pose).determinant() * det_home > 0;
+      if (!truth_in_home_mode) ++c.truth_in_other_mode;
+      std::array<double, 6> truth{}, lengths{}, solved{};
+      for (int k = 0; k < 6; ++k) truth[k] = pose[k];
+      if (gs::inverse_kinematics(p, truth, lengths) != Status::ok) ADD_FAILURE() << "inverse kinematics";
+      const Status s = gs::forward_kinematics(p, lengths, solved);
+      ++c.statuses[static_cast<int>(s)];
+      if (s != Status::ok) continue;
+      double error = 0;
+      for (int k = 0; k < 6; ++k) error = std::max(error, std::fabs(solved[k] - truth[k]));
+      if (error < 1e-8) {
+        ++c.right;
+        continue;
+      }
+      ++c.another_pose;
+      if (truth_in_home_mode) ++c.truth_in_home_mode;
+      Vec6 got;
+      for (int k = 0; k < 6; ++k) got[k] = solved[k];
+      if (ref::jacobian(rp, got).determinant() * det_home <= 0) ++c.ok_in_other_mode;
+    }
+    std::printf("1000 poses within 0.4 m, 1.2 rad of home (%d of them in the other mode than home's): ok and right %d, "
+                "ok but another pose %d (%d of them with the truth in home's mode), ok in the other mode %d; statuses:",
+                c.truth_in_other_mode, c.right, c.another_pose, c.truth_in_home_mode, c.ok_in_other_mode);
+    for (const auto& [status, count] : c.statuses) std::printf(" %s %d", mechgen_status_string(status), count);
+    std::printf("\n");
+    return c;
+  }();
+  return counts;
+}
+
+/// What the kernel guarantees: `ok` only in home's assembly mode (the sign of det Γ_dep). Where
+/// the true pose is in the other mode, the leg lengths have a solution in home's too, and that is
+/// the one the kernel returns.
+TEST(GoughStewartAssemblyMode, ColdForwardKinematicsReturnsOkOnlyInHomesMode) {
+  const Counts& c = cold_start_counts();
+  EXPECT_EQ(c.ok_in_other_mode, 0);
+  EXPECT_GT(c.right, 700);
+}
+
+// Fails today (issue 12 asks for 0): a few poses of home's mode whose leg lengths Newton from
+// home maps to another solution of the same mode (6 of 1000: the sign of det Γ_dep tells two
+// modes apart, not the up to 40 assemblies of a Gough–Stewart platform).
+TEST(GoughStewartAssemblyMode, DISABLED_ColdForwardKinematicsNeverReturnsAnotherPoseOfHomesModeAsOk) {
+  EXPECT_EQ(cold_start_counts().truth_in_home_mode, 0);
 }
 
 }  // namespace

@@ -272,6 +272,7 @@ const char* status_name(Status s) {
     case Status::singular: return "singular";
     case Status::not_converged: return "not_converged";
     case Status::non_finite: return "non_finite";
+    case Status::wrong_assembly: return "wrong_assembly";
   }
   return "?";
 }
