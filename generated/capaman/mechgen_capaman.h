@@ -49,7 +49,7 @@ int mechgen_capaman_closure_f(const float* param, const float* in, float* out);
 int mechgen_capaman_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out);
 
-/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; each conditioning is Hadamard's ratio |det A| / ∏ |row_i| of A, in [0, 1], scale-free. */
+/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_CAPAMAN_SINGULARITY_N_IN 12
 #define MECHGEN_CAPAMAN_SINGULARITY_N_OUT 2
 #define MECHGEN_CAPAMAN_SINGULARITY_INPUTS "alpha1 alpha2 alpha3 x y z yaw pitch roll s1 s2 s3"

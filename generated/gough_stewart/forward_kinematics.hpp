@@ -780,7 +780,7 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 6>& in,
         std::array<T, 12> coordinates{};
         for (std::size_t i = 0; i < 6; ++i) coordinates[i] = at[i];
         for (std::size_t i = 0; i < 6; ++i) coordinates[6 + i] = estimate[i];
-        std::array<T, 4> measures{};
+        std::array<T, 3> measures{};
         const Status measured = singularity(p, coordinates, measures);
         det = measures[0];
         return measured;

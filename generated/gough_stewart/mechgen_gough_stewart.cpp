@@ -17,7 +17,7 @@ const char* const closure_outputs[] = {"Gamma1", "Gamma2", "Gamma3", "Gamma4", "
 const char* const jacobians_inputs[] = {"L1", "L2", "L3", "L4", "L5", "L6", "x", "y", "z", "yaw", "pitch", "roll"};
 const char* const jacobians_outputs[] = {"Gamma_dep_1_1", "Gamma_dep_1_2", "Gamma_dep_1_3", "Gamma_dep_1_4", "Gamma_dep_1_5", "Gamma_dep_1_6", "Gamma_dep_2_1", "Gamma_dep_2_2", "Gamma_dep_2_3", "Gamma_dep_2_4", "Gamma_dep_2_5", "Gamma_dep_2_6", "Gamma_dep_3_1", "Gamma_dep_3_2", "Gamma_dep_3_3", "Gamma_dep_3_4", "Gamma_dep_3_5", "Gamma_dep_3_6", "Gamma_dep_4_1", "Gamma_dep_4_2", "Gamma_dep_4_3", "Gamma_dep_4_4", "Gamma_dep_4_5", "Gamma_dep_4_6", "Gamma_dep_5_1", "Gamma_dep_5_2", "Gamma_dep_5_3", "Gamma_dep_5_4", "Gamma_dep_5_5", "Gamma_dep_5_6", "Gamma_dep_6_1", "Gamma_dep_6_2", "Gamma_dep_6_3", "Gamma_dep_6_4", "Gamma_dep_6_5", "Gamma_dep_6_6", "Gamma_ind_1_1", "Gamma_ind_1_2", "Gamma_ind_1_3", "Gamma_ind_1_4", "Gamma_ind_1_5", "Gamma_ind_1_6", "Gamma_ind_2_1", "Gamma_ind_2_2", "Gamma_ind_2_3", "Gamma_ind_2_4", "Gamma_ind_2_5", "Gamma_ind_2_6", "Gamma_ind_3_1", "Gamma_ind_3_2", "Gamma_ind_3_3", "Gamma_ind_3_4", "Gamma_ind_3_5", "Gamma_ind_3_6", "Gamma_ind_4_1", "Gamma_ind_4_2", "Gamma_ind_4_3", "Gamma_ind_4_4", "Gamma_ind_4_5", "Gamma_ind_4_6", "Gamma_ind_5_1", "Gamma_ind_5_2", "Gamma_ind_5_3", "Gamma_ind_5_4", "Gamma_ind_5_5", "Gamma_ind_5_6", "Gamma_ind_6_1", "Gamma_ind_6_2", "Gamma_ind_6_3", "Gamma_ind_6_4", "Gamma_ind_6_5", "Gamma_ind_6_6"};
 const char* const singularity_inputs[] = {"L1", "L2", "L3", "L4", "L5", "L6", "x", "y", "z", "yaw", "pitch", "roll"};
-const char* const singularity_outputs[] = {"det_Gamma_dep", "det_Gamma_ind", "conditioning_Gamma_dep", "conditioning_Gamma_ind"};
+const char* const singularity_outputs[] = {"det_Gamma_dep", "det_Gamma_ind", "conditioning_Gamma_dep"};
 const char* const inverse_kinematics_inputs[] = {"x", "y", "z", "yaw", "pitch", "roll"};
 const char* const inverse_kinematics_outputs[] = {"L1", "L2", "L3", "L4", "L5", "L6"};
 const char* const forward_kinematics_inputs[] = {"L1", "L2", "L3", "L4", "L5", "L6"};
@@ -55,7 +55,7 @@ const char* const parameter_names[] = {"R_b", "r_p", "m_p", "I_pxy", "I_pz", "m_
 const mechgen_kernel_info kernels[] = {
     {"closure", 12, 6, closure_inputs, closure_outputs, mechgen_gough_stewart_closure_d, mechgen_gough_stewart_closure_f},
     {"jacobians", 12, 72, jacobians_inputs, jacobians_outputs, mechgen_gough_stewart_jacobians_d, mechgen_gough_stewart_jacobians_f},
-    {"singularity", 12, 4, singularity_inputs, singularity_outputs, mechgen_gough_stewart_singularity_d, mechgen_gough_stewart_singularity_f},
+    {"singularity", 12, 3, singularity_inputs, singularity_outputs, mechgen_gough_stewart_singularity_d, mechgen_gough_stewart_singularity_f},
     {"inverse_kinematics", 6, 6, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_gough_stewart_inverse_kinematics_d, mechgen_gough_stewart_inverse_kinematics_f},
     {"forward_kinematics", 6, 6, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_gough_stewart_forward_kinematics_d, mechgen_gough_stewart_forward_kinematics_f},
     {"inverse_velocity", 12, 6, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_gough_stewart_inverse_velocity_d, mechgen_gough_stewart_inverse_velocity_f},

@@ -49,11 +49,11 @@ int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* 
 int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out);
 
-/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; each conditioning is Hadamard's ratio |det A| / ∏ |row_i| of A, in [0, 1], scale-free. */
+/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_GOUGH_STEWART_SINGULARITY_N_IN 12
-#define MECHGEN_GOUGH_STEWART_SINGULARITY_N_OUT 4
+#define MECHGEN_GOUGH_STEWART_SINGULARITY_N_OUT 3
 #define MECHGEN_GOUGH_STEWART_SINGULARITY_INPUTS "L1 L2 L3 L4 L5 L6 x y z yaw pitch roll"
-#define MECHGEN_GOUGH_STEWART_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind conditioning_Gamma_dep conditioning_Gamma_ind"
+#define MECHGEN_GOUGH_STEWART_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind conditioning_Gamma_dep"
 int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out);
 

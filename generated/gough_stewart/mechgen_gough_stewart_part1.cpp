@@ -68,13 +68,13 @@ extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float
 }
 
 extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }

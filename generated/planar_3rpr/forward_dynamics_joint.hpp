@@ -831,7 +831,7 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
         std::array<T, 6> coordinates{};
         for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
         for (std::size_t i = 0; i < 3; ++i) coordinates[3 + i] = estimate[i];
-        std::array<T, 4> measures{};
+        std::array<T, 3> measures{};
         const Status measured = singularity(p, coordinates, measures);
         det = measures[0];
         return measured;

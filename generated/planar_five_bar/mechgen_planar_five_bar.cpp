@@ -62,13 +62,13 @@ extern "C" int mechgen_planar_five_bar_jacobians_f(const float* param, const flo
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::planar_five_bar::singularity(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::planar_five_bar::singularity(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -320,7 +320,7 @@ const char* const closure_outputs[] = {"Gamma1", "Gamma2"};
 const char* const jacobians_inputs[] = {"th1", "th2", "x", "y"};
 const char* const jacobians_outputs[] = {"Gamma_dep_1_1", "Gamma_dep_1_2", "Gamma_dep_2_1", "Gamma_dep_2_2", "Gamma_ind_1_1", "Gamma_ind_1_2", "Gamma_ind_2_1", "Gamma_ind_2_2"};
 const char* const singularity_inputs[] = {"th1", "th2", "x", "y"};
-const char* const singularity_outputs[] = {"det_Gamma_dep", "det_Gamma_ind", "conditioning_Gamma_dep", "conditioning_Gamma_ind"};
+const char* const singularity_outputs[] = {"det_Gamma_dep", "det_Gamma_ind", "conditioning_Gamma_dep"};
 const char* const inverse_kinematics_inputs[] = {"x", "y"};
 const char* const inverse_kinematics_outputs[] = {"th1", "th2"};
 const char* const forward_kinematics_inputs[] = {"th1", "th2"};
@@ -358,7 +358,7 @@ const char* const parameter_names[] = {"d", "L_p", "L_d", "m_c", "d_c", "I_c", "
 const mechgen_kernel_info kernels[] = {
     {"closure", 4, 2, closure_inputs, closure_outputs, mechgen_planar_five_bar_closure_d, mechgen_planar_five_bar_closure_f},
     {"jacobians", 4, 8, jacobians_inputs, jacobians_outputs, mechgen_planar_five_bar_jacobians_d, mechgen_planar_five_bar_jacobians_f},
-    {"singularity", 4, 4, singularity_inputs, singularity_outputs, mechgen_planar_five_bar_singularity_d, mechgen_planar_five_bar_singularity_f},
+    {"singularity", 4, 3, singularity_inputs, singularity_outputs, mechgen_planar_five_bar_singularity_d, mechgen_planar_five_bar_singularity_f},
     {"inverse_kinematics", 2, 2, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_planar_five_bar_inverse_kinematics_d, mechgen_planar_five_bar_inverse_kinematics_f},
     {"forward_kinematics", 2, 2, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_planar_five_bar_forward_kinematics_d, mechgen_planar_five_bar_forward_kinematics_f},
     {"inverse_velocity", 4, 2, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_planar_five_bar_inverse_velocity_d, mechgen_planar_five_bar_inverse_velocity_f},

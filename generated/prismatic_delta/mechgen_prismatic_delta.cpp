@@ -62,13 +62,13 @@ extern "C" int mechgen_prismatic_delta_jacobians_f(const float* param, const flo
 }
 
 extern "C" int mechgen_prismatic_delta_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta::singularity(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta::singularity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -320,7 +320,7 @@ const char* const closure_outputs[] = {"Gamma1", "Gamma2", "Gamma3"};
 const char* const jacobians_inputs[] = {"q1", "q2", "q3", "x", "y", "z"};
 const char* const jacobians_outputs[] = {"J_x_1_1", "J_x_1_2", "J_x_1_3", "J_x_2_1", "J_x_2_2", "J_x_2_3", "J_x_3_1", "J_x_3_2", "J_x_3_3", "J_q_1_1", "J_q_1_2", "J_q_1_3", "J_q_2_1", "J_q_2_2", "J_q_2_3", "J_q_3_1", "J_q_3_2", "J_q_3_3"};
 const char* const singularity_inputs[] = {"q1", "q2", "q3", "x", "y", "z"};
-const char* const singularity_outputs[] = {"det_J_x", "det_J_q", "conditioning_J_x", "conditioning_J_q"};
+const char* const singularity_outputs[] = {"det_J_x", "det_J_q", "conditioning_J_x"};
 const char* const inverse_kinematics_inputs[] = {"x", "y", "z"};
 const char* const inverse_kinematics_outputs[] = {"q1", "q2", "q3"};
 const char* const forward_kinematics_inputs[] = {"q1", "q2", "q3"};
@@ -358,7 +358,7 @@ const char* const parameter_names[] = {"s_B", "s_P", "l", "PQ", "m_cart", "m_lin
 const mechgen_kernel_info kernels[] = {
     {"closure", 6, 3, closure_inputs, closure_outputs, mechgen_prismatic_delta_closure_d, mechgen_prismatic_delta_closure_f},
     {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_prismatic_delta_jacobians_d, mechgen_prismatic_delta_jacobians_f},
-    {"singularity", 6, 4, singularity_inputs, singularity_outputs, mechgen_prismatic_delta_singularity_d, mechgen_prismatic_delta_singularity_f},
+    {"singularity", 6, 3, singularity_inputs, singularity_outputs, mechgen_prismatic_delta_singularity_d, mechgen_prismatic_delta_singularity_f},
     {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_prismatic_delta_inverse_kinematics_d, mechgen_prismatic_delta_inverse_kinematics_f},
     {"forward_kinematics", 3, 3, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_prismatic_delta_forward_kinematics_d, mechgen_prismatic_delta_forward_kinematics_f},
     {"inverse_velocity", 6, 3, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_prismatic_delta_inverse_velocity_d, mechgen_prismatic_delta_inverse_velocity_f},

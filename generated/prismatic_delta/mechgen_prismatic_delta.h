@@ -49,11 +49,11 @@ int mechgen_prismatic_delta_closure_f(const float* param, const float* in, float
 int mechgen_prismatic_delta_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_jacobians_f(const float* param, const float* in, float* out);
 
-/* singularity: The singularity measures: det J_x vanishes where the direct kinematics is singular, det J_q where the inverse is; each conditioning is Hadamard's ratio |det A| / ∏ |row_i| of A, in [0, 1], scale-free. */
+/* singularity: The singularity measures: det J_x vanishes where the direct kinematics is singular, det J_q where the inverse is; the conditioning is Hadamard's ratio |det J_x| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_PRISMATIC_DELTA_SINGULARITY_N_IN 6
-#define MECHGEN_PRISMATIC_DELTA_SINGULARITY_N_OUT 4
+#define MECHGEN_PRISMATIC_DELTA_SINGULARITY_N_OUT 3
 #define MECHGEN_PRISMATIC_DELTA_SINGULARITY_INPUTS "q1 q2 q3 x y z"
-#define MECHGEN_PRISMATIC_DELTA_SINGULARITY_OUTPUTS "det_J_x det_J_q conditioning_J_x conditioning_J_q"
+#define MECHGEN_PRISMATIC_DELTA_SINGULARITY_OUTPUTS "det_J_x det_J_q conditioning_J_x"
 int mechgen_prismatic_delta_singularity_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_singularity_f(const float* param, const float* in, float* out);
 

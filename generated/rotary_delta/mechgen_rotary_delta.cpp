@@ -62,13 +62,13 @@ extern "C" int mechgen_rotary_delta_jacobians_f(const float* param, const float*
 }
 
 extern "C" int mechgen_rotary_delta_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::rotary_delta::singularity(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_rotary_delta_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::rotary_delta::singularity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -320,7 +320,7 @@ const char* const closure_outputs[] = {"Gamma1", "Gamma2", "Gamma3"};
 const char* const jacobians_inputs[] = {"th1", "th2", "th3", "x", "y", "z"};
 const char* const jacobians_outputs[] = {"Gamma_dep_1_1", "Gamma_dep_1_2", "Gamma_dep_1_3", "Gamma_dep_2_1", "Gamma_dep_2_2", "Gamma_dep_2_3", "Gamma_dep_3_1", "Gamma_dep_3_2", "Gamma_dep_3_3", "Gamma_ind_1_1", "Gamma_ind_1_2", "Gamma_ind_1_3", "Gamma_ind_2_1", "Gamma_ind_2_2", "Gamma_ind_2_3", "Gamma_ind_3_1", "Gamma_ind_3_2", "Gamma_ind_3_3"};
 const char* const singularity_inputs[] = {"th1", "th2", "th3", "x", "y", "z"};
-const char* const singularity_outputs[] = {"det_Gamma_dep", "det_Gamma_ind", "conditioning_Gamma_dep", "conditioning_Gamma_ind"};
+const char* const singularity_outputs[] = {"det_Gamma_dep", "det_Gamma_ind", "conditioning_Gamma_dep"};
 const char* const inverse_kinematics_inputs[] = {"x", "y", "z"};
 const char* const inverse_kinematics_outputs[] = {"th1", "th2", "th3"};
 const char* const forward_kinematics_inputs[] = {"th1", "th2", "th3"};
@@ -358,7 +358,7 @@ const char* const parameter_names[] = {"R_b", "r_p", "L_a", "L_b", "m_a", "d_a",
 const mechgen_kernel_info kernels[] = {
     {"closure", 6, 3, closure_inputs, closure_outputs, mechgen_rotary_delta_closure_d, mechgen_rotary_delta_closure_f},
     {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_rotary_delta_jacobians_d, mechgen_rotary_delta_jacobians_f},
-    {"singularity", 6, 4, singularity_inputs, singularity_outputs, mechgen_rotary_delta_singularity_d, mechgen_rotary_delta_singularity_f},
+    {"singularity", 6, 3, singularity_inputs, singularity_outputs, mechgen_rotary_delta_singularity_d, mechgen_rotary_delta_singularity_f},
     {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_rotary_delta_inverse_kinematics_d, mechgen_rotary_delta_inverse_kinematics_f},
     {"forward_kinematics", 3, 3, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_rotary_delta_forward_kinematics_d, mechgen_rotary_delta_forward_kinematics_f},
     {"inverse_velocity", 6, 3, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_rotary_delta_inverse_velocity_d, mechgen_rotary_delta_inverse_velocity_f},

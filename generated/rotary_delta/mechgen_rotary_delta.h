@@ -49,11 +49,11 @@ int mechgen_rotary_delta_closure_f(const float* param, const float* in, float* o
 int mechgen_rotary_delta_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_rotary_delta_jacobians_f(const float* param, const float* in, float* out);
 
-/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; each conditioning is Hadamard's ratio |det A| / ∏ |row_i| of A, in [0, 1], scale-free. */
+/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_ROTARY_DELTA_SINGULARITY_N_IN 6
-#define MECHGEN_ROTARY_DELTA_SINGULARITY_N_OUT 4
+#define MECHGEN_ROTARY_DELTA_SINGULARITY_N_OUT 3
 #define MECHGEN_ROTARY_DELTA_SINGULARITY_INPUTS "th1 th2 th3 x y z"
-#define MECHGEN_ROTARY_DELTA_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind conditioning_Gamma_dep conditioning_Gamma_ind"
+#define MECHGEN_ROTARY_DELTA_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind conditioning_Gamma_dep"
 int mechgen_rotary_delta_singularity_d(const double* param, const double* in, double* out);
 int mechgen_rotary_delta_singularity_f(const float* param, const float* in, float* out);
 

@@ -168,21 +168,20 @@ void KernelBuilder::singularity() {
   const JacobianNaming& n = model_.jacobians;
   Kernel k = make_kernel(KernelId::singularity,
            "The singularity measures: det " + n.dependent_name + " vanishes where the direct "
-               "kinematics is singular, det " + n.actuated_name + " where the inverse is; each "
-               "conditioning is Hadamard's ratio |det A| / ∏ |row_i| of A, in [0, 1], scale-free.",
-           "det(" + n.dependent_name + "), det(" + n.actuated_name + "); |det A| / ∏_i |A_i,:|",
+               "kinematics is singular, det " + n.actuated_name + " where the inverse is; the "
+               "conditioning is Hadamard's ratio |det " + n.dependent_name + "| / ∏ |row_i|, in [0, 1], scale-free.",
+           "det(" + n.dependent_name + "), det(" + n.actuated_name + "); |det A| / ∏_i |A_i,:| for A = " +
+               n.dependent_name,
            inputs(model_, {&d_.q_ind, &d_.q_dep}));
   const ex sd = n.dependent_scale, si = n.actuated_scale;
   matrix dep = d_.gamma_dep.mul_scalar(sd), ind = d_.gamma_ind.mul_scalar(si);
   const ex det_dep = determinant(k, dep, "det_" + n.dependent_name + "_lu");
   k.outputs.push_back({"det_" + n.dependent_name, det_dep, ""});
-  ex det_ind;
-  if (square_) {
-    det_ind = determinant(k, ind, "det_" + n.actuated_name + "_lu");
-    k.outputs.push_back({"det_" + n.actuated_name, det_ind, ""});
-  }
+  if (square_) k.outputs.push_back({"det_" + n.actuated_name, determinant(k, ind, "det_" + n.actuated_name + "_lu"), ""});
+  // Γ_dep only: its rows (a leg's or a link's direction) vanish only on a degenerate link, where
+  // `singular` is the answer, while a row of Γ_ind vanishes at an inverse-kinematics singularity
+  // (the delta's horizontal rod), where det Γ_ind = 0 must come out as a value.
   k.outputs.push_back({"conditioning_" + n.dependent_name, hadamard_ratio(det_dep, dep), ""});
-  if (square_) k.outputs.push_back({"conditioning_" + n.actuated_name, hadamard_ratio(det_ind, ind), ""});
   d_.kernels.push_back(k);
 }
 

@@ -53,6 +53,33 @@ class GeneratedVsSymbolic : public ::testing::TestWithParam<const mechgen_model_
 
 std::string model_name(const ::testing::TestParamInfo<const mechgen_model_info*>& info) { return info.param->name; }
 
+/// The nodes of an expression tree, shared subtrees counted each time (as GiNaC evaluates them).
+size_t tree_size(const GiNaC::ex& e) {
+  size_t n = 1;
+  for (size_t i = 0; i < e.nops(); ++i) n += tree_size(e.op(i));
+  return n;
+}
+
+/// The size of every symbolic kernel of a derivation: what one state costs GiNaC to evaluate.
+size_t symbolic_size(const mechgen::Derivation& d) {
+  size_t n = 0;
+  auto add = [&](const mechgen::Kernel& k) {
+    for (const mechgen::Binding& b : k.bindings) n += tree_size(b.value);
+    for (const mechgen::Variable& out : k.outputs) n += tree_size(out.value);
+  };
+  for (const mechgen::Kernel& k : d.kernels) {
+    add(k);
+    for (const mechgen::Kernel& step : k.step) add(step);
+  }
+  return n;
+}
+
+/// Symbolic nodes evaluated per model at most (states × size): the models up to CaPaMan's size get
+/// every state; a larger one (the Gough–Stewart platform: its forward dynamics alone is 386 000
+/// operations before optimisation) proportionally fewer, at least 50, so that the test takes
+/// seconds; its kernels are compared with its independent reference on 500 states each.
+constexpr double symbolic_node_budget = 1000.0 * 1.0e6;
+
 TEST(GeneratedVsSymbolicModels, SomeModelsAreBuiltIn) { EXPECT_FALSE(mechgen::cli::builtin_models().empty()); }
 
 TEST_P(GeneratedVsSymbolic, EveryKernelAgreesWithGinac) {
@@ -67,8 +94,12 @@ TEST_P(GeneratedVsSymbolic, EveryKernelAgreesWithGinac) {
     const std::vector<float> parameters_f(parameters.begin(), parameters.end());
     const std::vector<double> parameters_rounded(parameters_f.begin(), parameters_f.end());
     std::mt19937_64 rng(2026);
+    const size_t size = symbolic_size(d);
+    const size_t state_count = std::max<size_t>(
+        50, std::min<size_t>(symbolic_states, static_cast<size_t>(symbolic_node_budget / static_cast<double>(size))));
+    std::printf("%s: %zu symbolic nodes, %zu states\n", info->name, size, state_count);
     std::vector<mechgen::State> states;
-    while (states.size() < symbolic_states) {
+    while (states.size() < state_count) {
       mechgen::State s;
       if (mechgen::sample_state(d, parameters, rng, s)) states.push_back(s);
     }

@@ -133,22 +133,21 @@ double hadamard_ratio(const Mat6& A) {
 }
 
 TEST(GoughStewartVsReference, SingularityMeasuresAreEigensDeterminants) {
-  double worst[4] = {0, 0, 0, 0};
+  double worst[3] = {0, 0, 0};
   for (const ref::Motion& m : random_motions(4)) {
     const Vec6 L = ref::leg_lengths(rp, m.pose);
     const Mat6 dep = 2 * L.asDiagonal() * ref::jacobian(rp, m.pose);
     const Mat6 ind = -2 * Mat6(L.asDiagonal());
-    std::array<double, 4> s{};
+    std::array<double, 3> s{};
     ASSERT_EQ(gs::singularity(p, join<12>({L, m.pose}), s), Status::ok);
     const double det_dep = Eigen::PartialPivLU<Mat6>(dep).determinant();
     const double det_ind = Eigen::PartialPivLU<Mat6>(ind).determinant();
     worst[0] = std::max(worst[0], std::fabs(s[0] - det_dep) / std::fabs(det_dep));
     worst[1] = std::max(worst[1], std::fabs(s[1] - det_ind) / std::fabs(det_ind));
     worst[2] = std::max(worst[2], std::fabs(s[2] - hadamard_ratio(dep)));
-    worst[3] = std::max(worst[3], std::fabs(s[3] - 1.0));  // Γ_ind is diagonal: orthogonal rows
   }
-  std::printf("singularity: det_Gamma_dep %.3g, det_Gamma_ind %.3g, conditioning %.3g %.3g\n", worst[0], worst[1],
-              worst[2], worst[3]);
+  std::printf("singularity: det_Gamma_dep %.3g, det_Gamma_ind %.3g, conditioning %.3g\n", worst[0], worst[1],
+              worst[2]);
   for (double w : worst) EXPECT_LE(w, kTolerance);
 }
 
@@ -168,7 +167,7 @@ TEST(GoughStewartVsReference, ConditioningVanishesApproachingTheSingularTurn) {
   const double singular = (lo + hi) / 2;
   auto conditioning = [&](double yaw) {
     const Vec6 q = pose_at(yaw);
-    std::array<double, 4> s{};
+    std::array<double, 3> s{};
     EXPECT_EQ(gs::singularity(p, join<12>({ref::leg_lengths(rp, q), q}), s), Status::ok);
     return s[2];
   };

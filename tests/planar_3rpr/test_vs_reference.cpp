@@ -289,7 +289,7 @@ TEST(Planar3rprStatus, ForceKernelsAtTheSingularPoseWhereTheLegsLinesMeet) {
   const Vec3 pose(0, 0, ref::kPi / 3), rest = Vec3::Zero(), spin(0, 0, 1);
   const Vec3 L = ref::leg_lengths(rp, pose);
   EXPECT_NEAR(L[0], rp.R_b - rp.r_p, 1e-15);
-  std::array<double, 4> det{}, det_home{};
+  std::array<double, 3> det{}, det_home{};
   ASSERT_EQ(rpr::singularity(p, join<6>({L, pose}), det), Status::ok);
   ASSERT_EQ(rpr::singularity(p, join<6>({ref::leg_lengths(rp, rest), rest}), det_home), Status::ok);
   EXPECT_LE(std::fabs(det[0]), 1e-14 * std::fabs(det_home[0])) << "det Γ_dep vanishes up to rounding";

@@ -39,7 +39,7 @@ TEST(PlanarFiveBarSingular, ForceKernelsReturnSingularWhereTheDistalLinksAreAlig
   for (const double g : gamma) EXPECT_LE(std::fabs(g), 1e-15);
   const ref::Mat2 Jp = ref::jacobian_p(q, ref::Vec2(th, th), ref::Vec2(x, y));
   EXPECT_LE(std::fabs(static_cast<double>(Jp.determinant())), 1e-16);
-  std::array<double, 4> det{1, 1, 1, 1};
+  std::array<double, 3> det{1, 1, 1};
   ASSERT_EQ(fb::singularity(p, pose, det), Status::ok);
   EXPECT_EQ(det[0], 0.0) << "det Γ_dep";
 

@@ -117,7 +117,7 @@ TEST(PlanarFiveBarVsReference, JacobiansOn500States) {
         worst = std::max(worst, std::fabs(J[2 * i + j] - static_cast<double>(Jp(i, j))) / scale);
         worst = std::max(worst, std::fabs(J[4 + 2 * i + j] - (i == j ? static_cast<double>(jt[i]) : 0.0)) / scale);
       }
-    std::array<double, 4> det{};
+    std::array<double, 3> det{};
     ASSERT_EQ(fb::singularity(p, pack<4>({s.th, s.p}), det), Status::ok);
     worst_det = std::max({worst_det, std::fabs(det[0] - static_cast<double>(Jp.determinant())) / (scale * scale),
                           std::fabs(det[1] - static_cast<double>(jt[0] * jt[1])) / (scale * scale)});

@@ -104,7 +104,7 @@ TEST(PrismaticDeltaKinematics, JacobiansAndSingularityMeasuresMatchTheReference)
         EXPECT_NEAR(J[3 * i + j], Jx(i, j), 1e-14);
         EXPECT_NEAR(J[9 + 3 * i + j], Jq(i, j), 1e-14);
       }
-    std::array<double, 4> det{};
+    std::array<double, 3> det{};
     ASSERT_EQ(delta::singularity(p, cat<6>(s.q, s.x), det), Status::ok);
     EXPECT_NEAR(det[0], Jx.determinant(), 1e-12 * std::fabs(Jx.determinant()));
     EXPECT_NEAR(det[1], Jq.determinant(), 1e-12 * std::fabs(Jq.determinant()));
@@ -203,7 +203,7 @@ TEST(PrismaticDeltaKinematics, SingularPosesReturnSingular) {
   EXPECT_EQ(qd, (std::array<double, 3>{7, 7, 7}));
   // All rods in the base plane: det J_x = 0, and the forward maps report it.
   std::array<double, 9> flat{};
-  std::array<double, 4> det{};
+  std::array<double, 3> det{};
   for (int i = 0; i < 3; ++i) flat[i] = 0.1, flat[3 + i] = 0, flat[6 + i] = 0.01;
   flat[5] = 0.1;  // z = q_i: every rod horizontal (not assembled, but the map must not divide by 0)
   ASSERT_EQ(delta::singularity(p, {0.1, 0.1, 0.1, 0, 0, 0.1}, det), Status::ok);

@@ -50,7 +50,7 @@ TEST(RotaryDeltaSingular, ForceKernelsReturnSingularWhereTwoForearmsAreParallel)
   for (const double g : gamma) EXPECT_LE(std::fabs(g), 1e-15);
   const ref::Mat3 Jp = ref::jacobian_p(s.q, Vec3(s.pose[0], s.pose[1], s.pose[2]), Vec3(s.pose[3], s.pose[4], s.pose[5]));
   EXPECT_LE(std::fabs(static_cast<double>(Jp.row(0).cross(Jp.row(1)).norm())), 1e-15);
-  std::array<double, 4> det{1, 1, 1, 1};
+  std::array<double, 3> det{1, 1, 1};
   ASSERT_EQ(rd::singularity(s.p, s.pose, det), Status::ok);
   EXPECT_EQ(det[0], 0.0) << "det Γ_dep";
 
