@@ -74,11 +74,11 @@ size_t symbolic_size(const mechgen::Derivation& d) {
   return n;
 }
 
-/// Symbolic nodes evaluated per model at most (states × size): the models up to CaPaMan's size get
+/// Symbolic nodes evaluated per model at most (states × size): the models up to the rotary delta's size (1.6e5 nodes) get
 /// every state; a larger one (the Gough–Stewart platform: its forward dynamics alone is 386 000
 /// operations before optimisation) proportionally fewer, at least 50, so that the test takes
 /// seconds; its kernels are compared with its independent reference on 500 states each.
-constexpr double symbolic_node_budget = 1000.0 * 1.0e6;
+constexpr double symbolic_node_budget = 2.0e8;
 
 TEST(GeneratedVsSymbolicModels, SomeModelsAreBuiltIn) { EXPECT_FALSE(mechgen::cli::builtin_models().empty()); }
 
