@@ -2,8 +2,9 @@
 // <prefix>_<model>.cpp (extern "C" wrappers over the C++ kernels). A model whose kernels
 // together exceed c_abi_unit_budget operations puts the wrappers into further translation units,
 // <prefix>_<model>_part1.cpp, _part2.cpp, ..., each including only its kernels' headers, so that
-// the compiler holds one part at a time (the Gough–Stewart platform's single file needed 370 MB
-// and 17 s of g++ -O3); the model table and the parameter defaults stay in <prefix>_<model>.cpp.
+// the compiler holds one part at a time (a six-legged platform's single file needed 370 MB and
+// 17 s of g++ -O3; docs/architecture.md); the model table and the parameter defaults stay in
+// <prefix>_<model>.cpp.
 #include "emit/emit_common.hpp"
 #include "emit/literals.hpp"
 #include "emit/source_text.hpp"
@@ -138,8 +139,8 @@ void CAbiEmitter::print_kernel_declarations(Printer& out) const {
 }
 
 /// The operations (of the optimised programs) above which a model's C ABI is split, and the most
-/// one part holds unless a single kernel is larger: about a third of the Gough–Stewart
-/// platform's kernels, ~120 MB and ~6 s of g++ -O3 per part; every other model stays one file.
+/// one part holds unless a single kernel is larger: about a third of a six-legged platform's
+/// kernels, ≤ 245 MB and ≤ 7 s of g++ -O3 per part; the models with three legs stay one file.
 constexpr int c_abi_unit_budget = 12000;
 
 std::vector<GeneratedFile> CAbiEmitter::files() const {
