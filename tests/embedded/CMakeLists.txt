@@ -74,8 +74,10 @@ mechgen_embedded_flags(mechgen_board)
 # function's own frame, read by scripts/embedded/measure_kernels.py.
 foreach(m IN LISTS MECHGEN_MODELS)
   mechgen_embedded_model_info("${MECHGEN_REPO_ROOT}" "${m}")  # prefix, namespace, --bake
+  # a large model's C ABI is split into <prefix>_<model>_part<N>.cpp (docs/architecture.md)
+  file(GLOB parts "${MECHGEN_REPO_ROOT}/generated/${m}/${MECHGEN_${m}_C_PREFIX}_${m}_part*.cpp")
   add_library(mechgen_model_${m} OBJECT
-              "${MECHGEN_REPO_ROOT}/generated/${m}/${MECHGEN_${m}_C_PREFIX}_${m}.cpp")
+              "${MECHGEN_REPO_ROOT}/generated/${m}/${MECHGEN_${m}_C_PREFIX}_${m}.cpp" ${parts})
   mechgen_embedded_flags(mechgen_model_${m})
   target_compile_options(mechgen_model_${m} PRIVATE -fstack-usage -fcallgraph-info=su)
 endforeach()

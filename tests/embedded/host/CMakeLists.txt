@@ -17,7 +17,9 @@ mechgen_embedded_generate_registry("${CMAKE_CURRENT_BINARY_DIR}/registry" regist
 set(model_sources "")
 foreach(m IN LISTS MECHGEN_MODELS)
   mechgen_embedded_model_info("${MECHGEN_REPO_ROOT}" "${m}")
-  list(APPEND model_sources "${MECHGEN_REPO_ROOT}/generated/${m}/${MECHGEN_${m}_C_PREFIX}_${m}.cpp")
+  # a large model's C ABI is split into <prefix>_<model>_part<N>.cpp (docs/architecture.md)
+  file(GLOB parts "${MECHGEN_REPO_ROOT}/generated/${m}/${MECHGEN_${m}_C_PREFIX}_${m}_part*.cpp")
+  list(APPEND model_sources "${MECHGEN_REPO_ROOT}/generated/${m}/${MECHGEN_${m}_C_PREFIX}_${m}.cpp" ${parts})
 endforeach()
 
 add_executable(mechgen_embedded_host mechgen_embedded_host.cpp ${registry_sources} ${model_sources})
