@@ -6,9 +6,11 @@
 # cross build) it compiles the committed source itself, with the project's own flags.
 set(MECHGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated CACHE PATH
     "The folder of committed generated kernels (one subfolder per model)")
-file(GLOB mechgen_committed_sources CONFIGURE_DEPENDS ${MECHGEN_GENERATED_DIR}/*/mechgen_*.cpp)
-foreach(source ${mechgen_committed_sources})
-  get_filename_component(folder ${source} DIRECTORY)
+# A model is a folder with its C ABI header mechgen_<model>.h; its sources are mechgen_<model>.cpp
+# and, for a large model, mechgen_<model>_part<N>.cpp (docs/architecture.md).
+file(GLOB mechgen_committed_headers CONFIGURE_DEPENDS ${MECHGEN_GENERATED_DIR}/*/mechgen_*.h)
+foreach(header ${mechgen_committed_headers})
+  get_filename_component(folder ${header} DIRECTORY)
   get_filename_component(model ${folder} NAME)
   if(TARGET mechgen::${model})
     message(WARNING "mechgen: generated/${model} would shadow the target mechgen::${model}; not made")
@@ -22,7 +24,8 @@ foreach(source ${mechgen_committed_sources})
   if(TARGET mechgen_${model}_objects)
     add_library(mechgen_model_${model}_c STATIC $<TARGET_OBJECTS:mechgen_${model}_objects>)
   else()
-    add_library(mechgen_model_${model}_c STATIC ${source})
+    file(GLOB parts CONFIGURE_DEPENDS ${folder}/mechgen_${model}_part*.cpp)
+    add_library(mechgen_model_${model}_c STATIC ${folder}/mechgen_${model}.cpp ${parts})
   endif()
   target_include_directories(mechgen_model_${model}_c PUBLIC ${folder})
   target_link_libraries(mechgen_model_${model}_c PUBLIC mechgen_runtime)

@@ -106,7 +106,12 @@ function(_mechgen_model_targets target output_dir folder c_source)
   add_library(${target} INTERFACE)
   target_include_directories(${target} INTERFACE "${output_dir}")
   target_link_libraries(${target} INTERFACE mechgen::runtime)
-  add_library(${target}_c STATIC "${c_source}")
+  # A large model's C ABI is split into <prefix>_<model>_part<N>.cpp (docs/architecture.md); which
+  # parts there are is known from the last generation (the reconfigure above), so the very first
+  # build of such a model lacks them and links only from the next build on.
+  string(REGEX REPLACE "\\.cpp$" "_part*.cpp" parts_pattern "${c_source}")
+  file(GLOB c_parts CONFIGURE_DEPENDS "${parts_pattern}")
+  add_library(${target}_c STATIC "${c_source}" ${c_parts})
   target_include_directories(${target}_c PUBLIC "${folder}")
   target_link_libraries(${target}_c PUBLIC mechgen::runtime)
 endfunction()

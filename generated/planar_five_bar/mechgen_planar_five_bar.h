@@ -58,11 +58,11 @@ int mechgen_planar_five_bar_jacobians_f(const float* param, const float* in, flo
 size_t mechgen_planar_five_bar_jacobians_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_planar_five_bar_jacobians_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
-/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is. */
+/* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_PLANAR_FIVE_BAR_SINGULARITY_N_IN 4
-#define MECHGEN_PLANAR_FIVE_BAR_SINGULARITY_N_OUT 2
+#define MECHGEN_PLANAR_FIVE_BAR_SINGULARITY_N_OUT 3
 #define MECHGEN_PLANAR_FIVE_BAR_SINGULARITY_INPUTS "th1 th2 x y"
-#define MECHGEN_PLANAR_FIVE_BAR_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind"
+#define MECHGEN_PLANAR_FIVE_BAR_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind conditioning_Gamma_dep"
 int mechgen_planar_five_bar_singularity_d(const double* param, const double* in, double* out);
 int mechgen_planar_five_bar_singularity_f(const float* param, const float* in, float* out);
 size_t mechgen_planar_five_bar_singularity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
