@@ -25,7 +25,7 @@ import numpy as np
 __all__ = ["load", "Model", "Kernel", "MechgenError", "STATUS_NAMES"]
 
 # <mechgen/status.h>
-STATUS_NAMES = {0: "ok", 1: "outside_workspace", 2: "singular", 3: "not_converged", 4: "non_finite"}
+STATUS_NAMES = {0: "ok", 1: "outside_workspace", 2: "singular", 3: "not_converged", 4: "non_finite", 5: "wrong_assembly"}
 
 
 class MechgenError(RuntimeError):
