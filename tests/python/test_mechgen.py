@@ -87,6 +87,13 @@ class Interface(unittest.TestCase):
         self.assertEqual(list(self.delta.parameters), ["s_B", "s_P", "l", "PQ", "m_cart", "m_link", "m_plat", "g"])
         self.assertIn("forward_dynamics_joint", self.delta.kernels)
 
+    def test_status_names_are_the_librarys(self):
+        import ctypes
+        status_string = ctypes.CDLL(self.delta.library).mechgen_prismatic_delta_status_string
+        status_string.restype = ctypes.c_char_p
+        for code in range(-1, 10):
+            self.assertEqual(mechgen.STATUS_NAMES.get(code, "unknown"), status_string(code).decode(), code)
+
     def test_failed_rows_have_a_status_and_no_numbers(self):
         poses = np.array([[0.0, 0.0, 0.03], [0.5, 0.0, 0.03], [0.01, 0.02, 0.04]])
         q, status = self.delta.inverse_kinematics(poses)
