@@ -15,6 +15,7 @@
 #include "params.hpp"
 
 #include <mechgen/newton.hpp>
+#include "singularity.hpp"
 
 namespace mechgen::capaman {
 
@@ -422,13 +423,12 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
 
 }  // namespace detail
 
-/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. With the exact derivatives of every output with respect to b, h, r_p.
-/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
-/// out: x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], dx_db [m/m], dx_dh [m/m], dx_dr_p [m/m], dy_db [m/m], dy_dh [m/m], dy_dr_p [m/m], dz_db [m/m], dz_dh [m/m], dz_dr_p [m/m], dyaw_db [rad/m], dyaw_dh [rad/m], dyaw_dr_p [rad/m], dpitch_db [rad/m], dpitch_dh [rad/m], dpitch_dr_p [rad/m], droll_db [rad/m], droll_dh [rad/m], droll_dr_p [rad/m], ds1_db [m/m], ds1_dh [m/m], ds1_dr_p [m/m], ds2_db [m/m], ds2_dh [m/m], ds2_dr_p [m/m], ds3_db [m/m], ds3_dh [m/m], ds3_dr_p [m/m] (written only on Status::ok)
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
 /// At most 30 iterations; converged when the largest step is within the tolerance.
 template <typename T>
-inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 9>& warm_start,
-                  std::array<T, 36>& out) noexcept {
+inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 9>& estimate) noexcept {
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
@@ -455,8 +455,7 @@ inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::arra
   const T t11 = p.b * t10;
   const T t12 = std::sin(alpha3);
   const T t13 = t12 * p.b;
-  std::array<T, 9> estimate = warm_start;
-  const Status solved = ::mechgen::newton_solve(
+  return ::mechgen::newton_solve(
       estimate, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
       [&](const std::array<T, 9>& u, std::array<T, 9>& delta) noexcept -> Status {
         const T yaw = u[3];
@@ -695,17 +694,54 @@ inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::arra
         delta[8] = solution0[8];
         return Status::ok;
       });
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. With the exact derivatives of every output with respect to b, h, r_p.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
+/// out: x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], dx_db [m/m], dx_dh [m/m], dx_dr_p [m/m], dy_db [m/m], dy_dh [m/m], dy_dr_p [m/m], dz_db [m/m], dz_dh [m/m], dz_dr_p [m/m], dyaw_db [rad/m], dyaw_dh [rad/m], dyaw_dr_p [rad/m], dpitch_db [rad/m], dpitch_dh [rad/m], dpitch_dr_p [rad/m], droll_db [rad/m], droll_dh [rad/m], droll_dr_p [rad/m], ds1_db [m/m], ds1_dh [m/m], ds1_dr_p [m/m], ds2_db [m/m], ds2_dh [m/m], ds2_dr_p [m/m], ds3_db [m/m], ds3_dh [m/m], ds3_dr_p [m/m] (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance.
+template <typename T>
+inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 9>& warm_start,
+                  std::array<T, 36>& out) noexcept {
+  std::array<T, 9> estimate = warm_start;
+  const Status solved = detail::forward_kinematics_sensitivity_converge(p, in, estimate);
   if (solved != Status::ok) return solved;
   return detail::forward_kinematics_sensitivity_finish(p, in, estimate, out);
 }
 
-/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. With the exact derivatives of every output with respect to b, h, r_p. Starts from the model's initial guess.
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. With the exact derivatives of every output with respect to b, h, r_p. Starts from the model's initial guess; keeps the home pose's assembly mode
+/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.
 template <typename T>
 inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 36>& out) noexcept {
-  std::array<T, 9> u{};
-  const Status guessed = detail::forward_kinematics_sensitivity_initial_guess(p, in, u);
-  if (guessed != Status::ok) return guessed;
-  return forward_kinematics_sensitivity(p, in, u, out);
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f)};
+  std::array<T, 3> home_in{};
+  for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+  std::array<T, 9> u{}, home_u{};
+  Status status = detail::forward_kinematics_sensitivity_initial_guess(p, in, u);
+  if (status != Status::ok) return status;
+  status = detail::forward_kinematics_sensitivity_initial_guess(p, home_in, home_u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, 8,
+      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate) noexcept {
+        std::array<T, 3> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::forward_kinematics_sensitivity_converge(p, in_at, estimate);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 9>& estimate, T& det) noexcept {
+        std::array<T, 12> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 9; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 2> measures{};
+        const Status measured = singularity(p, coordinates, measures);
+        det = measures[0];
+        return measured;
+      });
+  if (status != Status::ok) return status;
+  return detail::forward_kinematics_sensitivity_finish(p, in, u, out);
 }
 
 }  // namespace mechgen::capaman

@@ -15,6 +15,7 @@
 #include "params.hpp"
 
 #include <mechgen/newton.hpp>
+#include "singularity.hpp"
 
 namespace mechgen::capaman {
 
@@ -1483,13 +1484,12 @@ inline Status inverse_dynamics_joint_sensitivity_finish(const Params<T>& p, cons
 
 }  // namespace detail
 
-/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. With the exact derivatives of every output with respect to m, m_b, m_d, m_c.
-/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
-/// out: Q1, Q2, Q3, Q1_platform, Q2_platform, Q3_platform, Q1_legs, Q2_legs, Q3_legs, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9, dQ1_dm [1/kg], dQ1_dm_b [1/kg], dQ1_dm_d [1/kg], dQ1_dm_c [1/kg], dQ2_dm [1/kg], dQ2_dm_b [1/kg], dQ2_dm_d [1/kg], dQ2_dm_c [1/kg], dQ3_dm [1/kg], dQ3_dm_b [1/kg], dQ3_dm_d [1/kg], dQ3_dm_c [1/kg], dQ1_platform_dm [1/kg], dQ1_platform_dm_b [1/kg], dQ1_platform_dm_d [1/kg], dQ1_platform_dm_c [1/kg], dQ2_platform_dm [1/kg], dQ2_platform_dm_b [1/kg], dQ2_platform_dm_d [1/kg], dQ2_platform_dm_c [1/kg], dQ3_platform_dm [1/kg], dQ3_platform_dm_b [1/kg], dQ3_platform_dm_d [1/kg], dQ3_platform_dm_c [1/kg], dQ1_legs_dm [1/kg], dQ1_legs_dm_b [1/kg], dQ1_legs_dm_d [1/kg], dQ1_legs_dm_c [1/kg], dQ2_legs_dm [1/kg], dQ2_legs_dm_b [1/kg], dQ2_legs_dm_d [1/kg], dQ2_legs_dm_c [1/kg], dQ3_legs_dm [1/kg], dQ3_legs_dm_b [1/kg], dQ3_legs_dm_d [1/kg], dQ3_legs_dm_c [1/kg], dlambda1_dm [1/kg], dlambda1_dm_b [1/kg], dlambda1_dm_d [1/kg], dlambda1_dm_c [1/kg], dlambda2_dm [1/kg], dlambda2_dm_b [1/kg], dlambda2_dm_d [1/kg], dlambda2_dm_c [1/kg], dlambda3_dm [1/kg], dlambda3_dm_b [1/kg], dlambda3_dm_d [1/kg], dlambda3_dm_c [1/kg], dlambda4_dm [1/kg], dlambda4_dm_b [1/kg], dlambda4_dm_d [1/kg], dlambda4_dm_c [1/kg], dlambda5_dm [1/kg], dlambda5_dm_b [1/kg], dlambda5_dm_d [1/kg], dlambda5_dm_c [1/kg], dlambda6_dm [1/kg], dlambda6_dm_b [1/kg], dlambda6_dm_d [1/kg], dlambda6_dm_c [1/kg], dlambda7_dm [1/kg], dlambda7_dm_b [1/kg], dlambda7_dm_d [1/kg], dlambda7_dm_c [1/kg], dlambda8_dm [1/kg], dlambda8_dm_b [1/kg], dlambda8_dm_d [1/kg], dlambda8_dm_c [1/kg], dlambda9_dm [1/kg], dlambda9_dm_b [1/kg], dlambda9_dm_d [1/kg], dlambda9_dm_c [1/kg] (written only on Status::ok)
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
 /// At most 30 iterations; converged when the largest step is within the tolerance.
 template <typename T>
-inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::array<T, 9>& in, const std::array<T, 9>& warm_start,
-                  std::array<T, 90>& out) noexcept {
+inline Status inverse_dynamics_joint_sensitivity_converge(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 9>& estimate) noexcept {
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
@@ -1516,8 +1516,7 @@ inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::
   const T t11 = p.b * t10;
   const T t12 = std::sin(alpha3);
   const T t13 = t12 * p.b;
-  std::array<T, 9> estimate = warm_start;
-  const Status solved = ::mechgen::newton_solve(
+  return ::mechgen::newton_solve(
       estimate, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
       [&](const std::array<T, 9>& u, std::array<T, 9>& delta) noexcept -> Status {
         const T yaw = u[3];
@@ -1756,17 +1755,54 @@ inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::
         delta[8] = solution0[8];
         return Status::ok;
       });
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. With the exact derivatives of every output with respect to m, m_b, m_d, m_c.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
+/// out: Q1, Q2, Q3, Q1_platform, Q2_platform, Q3_platform, Q1_legs, Q2_legs, Q3_legs, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9, dQ1_dm [1/kg], dQ1_dm_b [1/kg], dQ1_dm_d [1/kg], dQ1_dm_c [1/kg], dQ2_dm [1/kg], dQ2_dm_b [1/kg], dQ2_dm_d [1/kg], dQ2_dm_c [1/kg], dQ3_dm [1/kg], dQ3_dm_b [1/kg], dQ3_dm_d [1/kg], dQ3_dm_c [1/kg], dQ1_platform_dm [1/kg], dQ1_platform_dm_b [1/kg], dQ1_platform_dm_d [1/kg], dQ1_platform_dm_c [1/kg], dQ2_platform_dm [1/kg], dQ2_platform_dm_b [1/kg], dQ2_platform_dm_d [1/kg], dQ2_platform_dm_c [1/kg], dQ3_platform_dm [1/kg], dQ3_platform_dm_b [1/kg], dQ3_platform_dm_d [1/kg], dQ3_platform_dm_c [1/kg], dQ1_legs_dm [1/kg], dQ1_legs_dm_b [1/kg], dQ1_legs_dm_d [1/kg], dQ1_legs_dm_c [1/kg], dQ2_legs_dm [1/kg], dQ2_legs_dm_b [1/kg], dQ2_legs_dm_d [1/kg], dQ2_legs_dm_c [1/kg], dQ3_legs_dm [1/kg], dQ3_legs_dm_b [1/kg], dQ3_legs_dm_d [1/kg], dQ3_legs_dm_c [1/kg], dlambda1_dm [1/kg], dlambda1_dm_b [1/kg], dlambda1_dm_d [1/kg], dlambda1_dm_c [1/kg], dlambda2_dm [1/kg], dlambda2_dm_b [1/kg], dlambda2_dm_d [1/kg], dlambda2_dm_c [1/kg], dlambda3_dm [1/kg], dlambda3_dm_b [1/kg], dlambda3_dm_d [1/kg], dlambda3_dm_c [1/kg], dlambda4_dm [1/kg], dlambda4_dm_b [1/kg], dlambda4_dm_d [1/kg], dlambda4_dm_c [1/kg], dlambda5_dm [1/kg], dlambda5_dm_b [1/kg], dlambda5_dm_d [1/kg], dlambda5_dm_c [1/kg], dlambda6_dm [1/kg], dlambda6_dm_b [1/kg], dlambda6_dm_d [1/kg], dlambda6_dm_c [1/kg], dlambda7_dm [1/kg], dlambda7_dm_b [1/kg], dlambda7_dm_d [1/kg], dlambda7_dm_c [1/kg], dlambda8_dm [1/kg], dlambda8_dm_b [1/kg], dlambda8_dm_d [1/kg], dlambda8_dm_c [1/kg], dlambda9_dm [1/kg], dlambda9_dm_b [1/kg], dlambda9_dm_d [1/kg], dlambda9_dm_c [1/kg] (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance.
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::array<T, 9>& in, const std::array<T, 9>& warm_start,
+                  std::array<T, 90>& out) noexcept {
+  std::array<T, 9> estimate = warm_start;
+  const Status solved = detail::inverse_dynamics_joint_sensitivity_converge(p, in, estimate);
   if (solved != Status::ok) return solved;
   return detail::inverse_dynamics_joint_sensitivity_finish(p, in, estimate, out);
 }
 
-/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. With the exact derivatives of every output with respect to m, m_b, m_d, m_c. Starts from the model's initial guess.
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. With the exact derivatives of every output with respect to m, m_b, m_d, m_c. Starts from the model's initial guess; keeps the home pose's assembly mode
+/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.
 template <typename T>
 inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 90>& out) noexcept {
-  std::array<T, 9> u{};
-  const Status guessed = detail::inverse_dynamics_joint_sensitivity_initial_guess(p, in, u);
-  if (guessed != Status::ok) return guessed;
-  return inverse_dynamics_joint_sensitivity(p, in, u, out);
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f)};
+  std::array<T, 9> home_in{};
+  for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+  std::array<T, 9> u{}, home_u{};
+  Status status = detail::inverse_dynamics_joint_sensitivity_initial_guess(p, in, u);
+  if (status != Status::ok) return status;
+  status = detail::inverse_dynamics_joint_sensitivity_initial_guess(p, home_in, home_u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, 8,
+      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate) noexcept {
+        std::array<T, 9> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::inverse_dynamics_joint_sensitivity_converge(p, in_at, estimate);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 9>& estimate, T& det) noexcept {
+        std::array<T, 12> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 9; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 2> measures{};
+        const Status measured = singularity(p, coordinates, measures);
+        det = measures[0];
+        return measured;
+      });
+  if (status != Status::ok) return status;
+  return detail::inverse_dynamics_joint_sensitivity_finish(p, in, u, out);
 }
 
 }  // namespace mechgen::capaman

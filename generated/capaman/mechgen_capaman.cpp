@@ -113,6 +113,44 @@ extern "C" size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n
   return failed;
 }
 
+extern "C" int mechgen_capaman_singularity_d(const double* param, const double* in, double* out) {
+  std::array<double, 2> result{};
+  const int status = static_cast<int>(mechgen::capaman::singularity(params_or_defaults(param), load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_singularity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::singularity(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
+extern "C" int mechgen_capaman_singularity_f(const float* param, const float* in, float* out) {
+  std::array<float, 2> result{};
+  const int status = static_cast<int>(mechgen::capaman::singularity(params_or_defaults(param), load<float, 12>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" size_t mechgen_capaman_singularity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::capaman::singularity(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 9> result{};
   const int status = static_cast<int>(mechgen::capaman::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
@@ -693,6 +731,8 @@ const char* const closure_inputs[] = {"alpha1", "alpha2", "alpha3", "x", "y", "z
 const char* const closure_outputs[] = {"Gamma1", "Gamma2", "Gamma3", "Gamma4", "Gamma5", "Gamma6", "Gamma7", "Gamma8", "Gamma9"};
 const char* const jacobians_inputs[] = {"alpha1", "alpha2", "alpha3", "x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3"};
 const char* const jacobians_outputs[] = {"Gamma_dep_1_1", "Gamma_dep_1_2", "Gamma_dep_1_3", "Gamma_dep_1_4", "Gamma_dep_1_5", "Gamma_dep_1_6", "Gamma_dep_1_7", "Gamma_dep_1_8", "Gamma_dep_1_9", "Gamma_dep_2_1", "Gamma_dep_2_2", "Gamma_dep_2_3", "Gamma_dep_2_4", "Gamma_dep_2_5", "Gamma_dep_2_6", "Gamma_dep_2_7", "Gamma_dep_2_8", "Gamma_dep_2_9", "Gamma_dep_3_1", "Gamma_dep_3_2", "Gamma_dep_3_3", "Gamma_dep_3_4", "Gamma_dep_3_5", "Gamma_dep_3_6", "Gamma_dep_3_7", "Gamma_dep_3_8", "Gamma_dep_3_9", "Gamma_dep_4_1", "Gamma_dep_4_2", "Gamma_dep_4_3", "Gamma_dep_4_4", "Gamma_dep_4_5", "Gamma_dep_4_6", "Gamma_dep_4_7", "Gamma_dep_4_8", "Gamma_dep_4_9", "Gamma_dep_5_1", "Gamma_dep_5_2", "Gamma_dep_5_3", "Gamma_dep_5_4", "Gamma_dep_5_5", "Gamma_dep_5_6", "Gamma_dep_5_7", "Gamma_dep_5_8", "Gamma_dep_5_9", "Gamma_dep_6_1", "Gamma_dep_6_2", "Gamma_dep_6_3", "Gamma_dep_6_4", "Gamma_dep_6_5", "Gamma_dep_6_6", "Gamma_dep_6_7", "Gamma_dep_6_8", "Gamma_dep_6_9", "Gamma_dep_7_1", "Gamma_dep_7_2", "Gamma_dep_7_3", "Gamma_dep_7_4", "Gamma_dep_7_5", "Gamma_dep_7_6", "Gamma_dep_7_7", "Gamma_dep_7_8", "Gamma_dep_7_9", "Gamma_dep_8_1", "Gamma_dep_8_2", "Gamma_dep_8_3", "Gamma_dep_8_4", "Gamma_dep_8_5", "Gamma_dep_8_6", "Gamma_dep_8_7", "Gamma_dep_8_8", "Gamma_dep_8_9", "Gamma_dep_9_1", "Gamma_dep_9_2", "Gamma_dep_9_3", "Gamma_dep_9_4", "Gamma_dep_9_5", "Gamma_dep_9_6", "Gamma_dep_9_7", "Gamma_dep_9_8", "Gamma_dep_9_9", "Gamma_ind_1_1", "Gamma_ind_1_2", "Gamma_ind_1_3", "Gamma_ind_2_1", "Gamma_ind_2_2", "Gamma_ind_2_3", "Gamma_ind_3_1", "Gamma_ind_3_2", "Gamma_ind_3_3", "Gamma_ind_4_1", "Gamma_ind_4_2", "Gamma_ind_4_3", "Gamma_ind_5_1", "Gamma_ind_5_2", "Gamma_ind_5_3", "Gamma_ind_6_1", "Gamma_ind_6_2", "Gamma_ind_6_3", "Gamma_ind_7_1", "Gamma_ind_7_2", "Gamma_ind_7_3", "Gamma_ind_8_1", "Gamma_ind_8_2", "Gamma_ind_8_3", "Gamma_ind_9_1", "Gamma_ind_9_2", "Gamma_ind_9_3"};
+const char* const singularity_inputs[] = {"alpha1", "alpha2", "alpha3", "x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3"};
+const char* const singularity_outputs[] = {"det_Gamma_dep", "conditioning_Gamma_dep"};
 const char* const forward_kinematics_inputs[] = {"alpha1", "alpha2", "alpha3"};
 const char* const forward_kinematics_outputs[] = {"x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3"};
 const char* const forward_velocity_inputs[] = {"alpha1", "alpha2", "alpha3", "x", "y", "z", "yaw", "pitch", "roll", "s1", "s2", "s3", "alpha1_d", "alpha2_d", "alpha3_d"};
@@ -726,6 +766,8 @@ const mechgen_kernel_info kernels[] = {
      mechgen_capaman_closure_batch_f},
     {"jacobians", 12, 108, jacobians_inputs, jacobians_outputs, mechgen_capaman_jacobians_d, mechgen_capaman_jacobians_f, mechgen_capaman_jacobians_batch_d,
      mechgen_capaman_jacobians_batch_f},
+    {"singularity", 12, 2, singularity_inputs, singularity_outputs, mechgen_capaman_singularity_d, mechgen_capaman_singularity_f, mechgen_capaman_singularity_batch_d,
+     mechgen_capaman_singularity_batch_f},
     {"forward_kinematics", 3, 9, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_capaman_forward_kinematics_d, mechgen_capaman_forward_kinematics_f, mechgen_capaman_forward_kinematics_batch_d,
      mechgen_capaman_forward_kinematics_batch_f},
     {"forward_velocity", 15, 9, forward_velocity_inputs, forward_velocity_outputs, mechgen_capaman_forward_velocity_d, mechgen_capaman_forward_velocity_f, mechgen_capaman_forward_velocity_batch_d,
@@ -757,4 +799,4 @@ const mechgen_kernel_info kernels[] = {
 }  // namespace
 
 extern "C" const mechgen_model_info mechgen_capaman_model = {
-    "capaman", "e8ebdf515f9f95be", 12, parameter_names, mechgen_capaman_param_defaults, 15, kernels};
+    "capaman", "e8ebdf515f9f95be", 12, parameter_names, mechgen_capaman_param_defaults, 16, kernels};

@@ -65,6 +65,8 @@ size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n, const flo
 #define MECHGEN_CAPAMAN_SINGULARITY_OUTPUTS "det_Gamma_dep conditioning_Gamma_dep"
 int mechgen_capaman_singularity_d(const double* param, const double* in, double* out);
 int mechgen_capaman_singularity_f(const float* param, const float* in, float* out);
+size_t mechgen_capaman_singularity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_capaman_singularity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_kinematics: The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. */
 #define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_N_IN 3

@@ -8,7 +8,12 @@
  * param: 7 values in declaration order (NULL: the model's defaults);
  * in/out: the kernel's inputs and outputs in the order of its *_INPUTS / *_OUTPUTS.
  * Returns MECHGEN_OK (0) or a status of <mechgen/status.h>; out is written only on
- * MECHGEN_OK. The _f variants take float. */
+ * MECHGEN_OK. The _f variants take float.
+ *
+ * size_t mechgen_gough_stewart_<kernel>_batch_d(const double* param, size_t n, const double* in, double* out,
+ *                            int* status);
+ * n states at once: in and out hold n rows (contiguous), status n statuses; the rows that
+ * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK). */
 #ifndef MECHGEN_GOUGH_STEWART_H
 #define MECHGEN_GOUGH_STEWART_H
 
@@ -40,6 +45,8 @@ const char* mechgen_gough_stewart_status_string(int status);
 #define MECHGEN_GOUGH_STEWART_CLOSURE_OUTPUTS "Gamma1 Gamma2 Gamma3 Gamma4 Gamma5 Gamma6"
 int mechgen_gough_stewart_closure_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_closure_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_closure_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* jacobians: The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose. */
 #define MECHGEN_GOUGH_STEWART_JACOBIANS_N_IN 12
@@ -48,6 +55,8 @@ int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* 
 #define MECHGEN_GOUGH_STEWART_JACOBIANS_OUTPUTS "Gamma_dep_1_1 Gamma_dep_1_2 Gamma_dep_1_3 Gamma_dep_1_4 Gamma_dep_1_5 Gamma_dep_1_6 Gamma_dep_2_1 Gamma_dep_2_2 Gamma_dep_2_3 Gamma_dep_2_4 Gamma_dep_2_5 Gamma_dep_2_6 Gamma_dep_3_1 Gamma_dep_3_2 Gamma_dep_3_3 Gamma_dep_3_4 Gamma_dep_3_5 Gamma_dep_3_6 Gamma_dep_4_1 Gamma_dep_4_2 Gamma_dep_4_3 Gamma_dep_4_4 Gamma_dep_4_5 Gamma_dep_4_6 Gamma_dep_5_1 Gamma_dep_5_2 Gamma_dep_5_3 Gamma_dep_5_4 Gamma_dep_5_5 Gamma_dep_5_6 Gamma_dep_6_1 Gamma_dep_6_2 Gamma_dep_6_3 Gamma_dep_6_4 Gamma_dep_6_5 Gamma_dep_6_6 Gamma_ind_1_1 Gamma_ind_1_2 Gamma_ind_1_3 Gamma_ind_1_4 Gamma_ind_1_5 Gamma_ind_1_6 Gamma_ind_2_1 Gamma_ind_2_2 Gamma_ind_2_3 Gamma_ind_2_4 Gamma_ind_2_5 Gamma_ind_2_6 Gamma_ind_3_1 Gamma_ind_3_2 Gamma_ind_3_3 Gamma_ind_3_4 Gamma_ind_3_5 Gamma_ind_3_6 Gamma_ind_4_1 Gamma_ind_4_2 Gamma_ind_4_3 Gamma_ind_4_4 Gamma_ind_4_5 Gamma_ind_4_6 Gamma_ind_5_1 Gamma_ind_5_2 Gamma_ind_5_3 Gamma_ind_5_4 Gamma_ind_5_5 Gamma_ind_5_6 Gamma_ind_6_1 Gamma_ind_6_2 Gamma_ind_6_3 Gamma_ind_6_4 Gamma_ind_6_5 Gamma_ind_6_6"
 int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_jacobians_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_jacobians_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_GOUGH_STEWART_SINGULARITY_N_IN 12
@@ -56,6 +65,8 @@ int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float
 #define MECHGEN_GOUGH_STEWART_SINGULARITY_OUTPUTS "det_Gamma_dep det_Gamma_ind conditioning_Gamma_dep"
 int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_singularity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_singularity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_kinematics: The actuated coordinates that place the dependent (task) coordinates, closed form. */
 #define MECHGEN_GOUGH_STEWART_INVERSE_KINEMATICS_N_IN 6
@@ -64,6 +75,8 @@ int mechgen_gough_stewart_singularity_f(const float* param, const float* in, flo
 #define MECHGEN_GOUGH_STEWART_INVERSE_KINEMATICS_OUTPUTS "L1 L2 L3 L4 L5 L6"
 int mechgen_gough_stewart_inverse_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_inverse_kinematics_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_inverse_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_inverse_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_kinematics: The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. */
 #define MECHGEN_GOUGH_STEWART_FORWARD_KINEMATICS_N_IN 6
@@ -72,6 +85,8 @@ int mechgen_gough_stewart_inverse_kinematics_f(const float* param, const float* 
 #define MECHGEN_GOUGH_STEWART_FORWARD_KINEMATICS_OUTPUTS "x y z yaw pitch roll"
 int mechgen_gough_stewart_forward_kinematics_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_forward_kinematics_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds the 6 values x y z yaw pitch roll. */
 int mechgen_gough_stewart_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_gough_stewart_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -83,6 +98,8 @@ int mechgen_gough_stewart_forward_kinematics_warm_f(const float* param, const fl
 #define MECHGEN_GOUGH_STEWART_INVERSE_VELOCITY_OUTPUTS "L1_d L2_d L3_d L4_d L5_d L6_d"
 int mechgen_gough_stewart_inverse_velocity_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_inverse_velocity_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_inverse_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_inverse_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_velocity: The task rates that given actuated rates produce at a pose. */
 #define MECHGEN_GOUGH_STEWART_FORWARD_VELOCITY_N_IN 18
@@ -91,6 +108,8 @@ int mechgen_gough_stewart_inverse_velocity_f(const float* param, const float* in
 #define MECHGEN_GOUGH_STEWART_FORWARD_VELOCITY_OUTPUTS "x_d y_d z_d yaw_d pitch_d roll_d"
 int mechgen_gough_stewart_forward_velocity_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_forward_velocity_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_acceleration: The actuated accelerations that produce given task accelerations at a pose and rate. */
 #define MECHGEN_GOUGH_STEWART_INVERSE_ACCELERATION_N_IN 18
@@ -99,6 +118,8 @@ int mechgen_gough_stewart_forward_velocity_f(const float* param, const float* in
 #define MECHGEN_GOUGH_STEWART_INVERSE_ACCELERATION_OUTPUTS "L1_dd L2_dd L3_dd L4_dd L5_dd L6_dd"
 int mechgen_gough_stewart_inverse_acceleration_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_inverse_acceleration_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_inverse_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_inverse_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_acceleration: The task accelerations that given actuated rates and accelerations produce at a pose. */
 #define MECHGEN_GOUGH_STEWART_FORWARD_ACCELERATION_N_IN 24
@@ -107,6 +128,8 @@ int mechgen_gough_stewart_inverse_acceleration_f(const float* param, const float
 #define MECHGEN_GOUGH_STEWART_FORWARD_ACCELERATION_OUTPUTS "x_dd y_dd z_dd yaw_dd pitch_dd roll_dd"
 int mechgen_gough_stewart_forward_acceleration_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_forward_acceleration_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics: The actuator forces Q and the multipliers λ along a consistent motion (full state). */
 #define MECHGEN_GOUGH_STEWART_INVERSE_DYNAMICS_N_IN 36
@@ -115,6 +138,8 @@ int mechgen_gough_stewart_forward_acceleration_f(const float* param, const float
 #define MECHGEN_GOUGH_STEWART_INVERSE_DYNAMICS_OUTPUTS "Q1 Q2 Q3 Q4 Q5 Q6 lambda1 lambda2 lambda3 lambda4 lambda5 lambda6"
 int mechgen_gough_stewart_inverse_dynamics_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_inverse_dynamics_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics_task: The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps. */
 #define MECHGEN_GOUGH_STEWART_INVERSE_DYNAMICS_TASK_N_IN 18
@@ -123,6 +148,8 @@ int mechgen_gough_stewart_inverse_dynamics_f(const float* param, const float* in
 #define MECHGEN_GOUGH_STEWART_INVERSE_DYNAMICS_TASK_OUTPUTS "Q1 Q2 Q3 Q4 Q5 Q6 lambda1 lambda2 lambda3 lambda4 lambda5 lambda6"
 int mechgen_gough_stewart_inverse_dynamics_task_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_inverse_dynamics_task_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_inverse_dynamics_task_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_inverse_dynamics_task_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. */
 #define MECHGEN_GOUGH_STEWART_INVERSE_DYNAMICS_JOINT_N_IN 18
@@ -131,6 +158,8 @@ int mechgen_gough_stewart_inverse_dynamics_task_f(const float* param, const floa
 #define MECHGEN_GOUGH_STEWART_INVERSE_DYNAMICS_JOINT_OUTPUTS "Q1 Q2 Q3 Q4 Q5 Q6 Q1_platform Q2_platform Q3_platform Q4_platform Q5_platform Q6_platform Q1_legs Q2_legs Q3_legs Q4_legs Q5_legs Q6_legs lambda1 lambda2 lambda3 lambda4 lambda5 lambda6"
 int mechgen_gough_stewart_inverse_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 6 values x y z yaw pitch roll. */
 int mechgen_gough_stewart_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_gough_stewart_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -142,6 +171,8 @@ int mechgen_gough_stewart_inverse_dynamics_joint_warm_f(const float* param, cons
 #define MECHGEN_GOUGH_STEWART_MASS_MATRIX_OUTPUTS "M_1_1 M_1_2 M_1_3 M_1_4 M_1_5 M_1_6 M_2_1 M_2_2 M_2_3 M_2_4 M_2_5 M_2_6 M_3_1 M_3_2 M_3_3 M_3_4 M_3_5 M_3_6 M_4_1 M_4_2 M_4_3 M_4_4 M_4_5 M_4_6 M_5_1 M_5_2 M_5_3 M_5_4 M_5_5 M_5_6 M_6_1 M_6_2 M_6_3 M_6_4 M_6_5 M_6_6"
 int mechgen_gough_stewart_mass_matrix_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_mass_matrix_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_dynamics: The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state). */
 #define MECHGEN_GOUGH_STEWART_FORWARD_DYNAMICS_N_IN 30
@@ -150,6 +181,8 @@ int mechgen_gough_stewart_mass_matrix_f(const float* param, const float* in, flo
 #define MECHGEN_GOUGH_STEWART_FORWARD_DYNAMICS_OUTPUTS "L1_dd L2_dd L3_dd L4_dd L5_dd L6_dd lambda1 lambda2 lambda3 lambda4 lambda5 lambda6"
 int mechgen_gough_stewart_forward_dynamics_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_forward_dynamics_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* forward_dynamics_joint: The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. */
 #define MECHGEN_GOUGH_STEWART_FORWARD_DYNAMICS_JOINT_N_IN 18
@@ -158,6 +191,8 @@ int mechgen_gough_stewart_forward_dynamics_f(const float* param, const float* in
 #define MECHGEN_GOUGH_STEWART_FORWARD_DYNAMICS_JOINT_OUTPUTS "L1_dd L2_dd L3_dd L4_dd L5_dd L6_dd lambda1 lambda2 lambda3 lambda4 lambda5 lambda6"
 int mechgen_gough_stewart_forward_dynamics_joint_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_forward_dynamics_joint_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 /* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 6 values x y z yaw pitch roll. */
 int mechgen_gough_stewart_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_gough_stewart_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
@@ -169,6 +204,8 @@ int mechgen_gough_stewart_forward_dynamics_joint_warm_f(const float* param, cons
 #define MECHGEN_GOUGH_STEWART_STATIC_FORCES_OUTPUTS "Q1 Q2 Q3 Q4 Q5 Q6"
 int mechgen_gough_stewart_static_forces_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_static_forces_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_static_forces_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_static_forces_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* energy: The kinetic and potential energy of the mechanism in a state. */
 #define MECHGEN_GOUGH_STEWART_ENERGY_N_IN 24
@@ -177,6 +214,8 @@ int mechgen_gough_stewart_static_forces_f(const float* param, const float* in, f
 #define MECHGEN_GOUGH_STEWART_ENERGY_OUTPUTS "T U"
 int mechgen_gough_stewart_energy_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_energy_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_energy_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_energy_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* power: The mechanical power the actuators deliver along a consistent motion. */
 #define MECHGEN_GOUGH_STEWART_POWER_N_IN 36
@@ -185,6 +224,8 @@ int mechgen_gough_stewart_energy_f(const float* param, const float* in, float* o
 #define MECHGEN_GOUGH_STEWART_POWER_OUTPUTS "P"
 int mechgen_gough_stewart_power_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_power_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_power_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_power_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* rod_tension: The axial force in every rod (distance constraint) along a task motion, positive in tension. */
 #define MECHGEN_GOUGH_STEWART_ROD_TENSION_N_IN 18
@@ -193,6 +234,8 @@ int mechgen_gough_stewart_power_f(const float* param, const float* in, float* ou
 #define MECHGEN_GOUGH_STEWART_ROD_TENSION_OUTPUTS "tension1 tension2 tension3 tension4 tension5 tension6"
 int mechgen_gough_stewart_rod_tension_d(const double* param, const double* in, double* out);
 int mechgen_gough_stewart_rod_tension_f(const float* param, const float* in, float* out);
+size_t mechgen_gough_stewart_rod_tension_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
+size_t mechgen_gough_stewart_rod_tension_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
 /* Every kernel as X(name, NAME), for generic harnesses. */
 #define MECHGEN_GOUGH_STEWART_KERNELS(X) \

@@ -49,10 +49,36 @@ extern "C" int mechgen_gough_stewart_closure_d(const double* param, const double
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_closure_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::closure(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::closure(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_closure_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::closure(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out) {
@@ -61,10 +87,36 @@ extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const doub
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_jacobians_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 72> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::jacobians(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 72);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 72> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::jacobians(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_jacobians_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 72> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::jacobians(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 72);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out) {
@@ -73,10 +125,36 @@ extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const do
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_singularity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::singularity(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_singularity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 3> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::singularity(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 3);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -85,16 +163,55 @@ extern "C" int mechgen_gough_stewart_inverse_kinematics_d(const double* param, c
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_kinematics(p, load<double, 6>(in + row * 6), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_inverse_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_kinematics(p, load<float, 6>(in + row * 6), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_kinematics(p, load<double, 6>(in + row * 6), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
@@ -111,6 +228,19 @@ extern "C" int mechgen_gough_stewart_forward_kinematics_f(const float* param, co
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_kinematics(p, load<float, 6>(in + row * 6), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
   std::array<float, 6> result{};
@@ -125,10 +255,36 @@ extern "C" int mechgen_gough_stewart_inverse_velocity_d(const double* param, con
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_velocity(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_inverse_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_velocity(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -137,10 +293,36 @@ extern "C" int mechgen_gough_stewart_forward_velocity_d(const double* param, con
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_velocity(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_forward_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_velocity(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -149,10 +331,36 @@ extern "C" int mechgen_gough_stewart_inverse_acceleration_d(const double* param,
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_acceleration(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_inverse_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_acceleration(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -161,10 +369,36 @@ extern "C" int mechgen_gough_stewart_forward_acceleration_d(const double* param,
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_acceleration(p, load<double, 24>(in + row * 24), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_forward_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(params_or_defaults(param), load<float, 24>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_acceleration(p, load<float, 24>(in + row * 24), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -173,10 +407,36 @@ extern "C" int mechgen_gough_stewart_inverse_dynamics_d(const double* param, con
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_dynamics(p, load<double, 36>(in + row * 36), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_inverse_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_dynamics(p, load<float, 36>(in + row * 36), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -185,9 +445,35 @@ extern "C" int mechgen_gough_stewart_inverse_dynamics_task_d(const double* param
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_inverse_dynamics_task_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_inverse_dynamics_task_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 

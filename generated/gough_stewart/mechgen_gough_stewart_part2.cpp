@@ -41,6 +41,19 @@ extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_d(const double* para
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 24> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 24);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
   std::array<double, 24> result{};
@@ -53,6 +66,19 @@ extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_f(const float* param
   std::array<float, 24> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 24> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 24);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
@@ -69,10 +95,36 @@ extern "C" int mechgen_gough_stewart_mass_matrix_d(const double* param, const do
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 36> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::mass_matrix(p, load<double, 12>(in + row * 12), result)), result,
+                        out + row * 36);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_mass_matrix_f(const float* param, const float* in, float* out) {
   std::array<float, 36> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::mass_matrix(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 36> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::mass_matrix(p, load<float, 12>(in + row * 12), result)), result,
+                        out + row * 36);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -81,9 +133,35 @@ extern "C" int mechgen_gough_stewart_forward_dynamics_d(const double* param, con
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_dynamics(p, load<double, 30>(in + row * 30), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(params_or_defaults(param), load<float, 30>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_dynamics(p, load<float, 30>(in + row * 30), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 

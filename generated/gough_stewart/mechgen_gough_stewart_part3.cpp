@@ -43,6 +43,19 @@ extern "C" int mechgen_gough_stewart_forward_dynamics_joint_d(const double* para
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
   std::array<double, 12> result{};
@@ -55,6 +68,19 @@ extern "C" int mechgen_gough_stewart_forward_dynamics_joint_f(const float* param
   std::array<float, 12> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 12> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 12);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
@@ -71,10 +97,36 @@ extern "C" int mechgen_gough_stewart_static_forces_d(const double* param, const 
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_static_forces_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::static_forces(p, load<double, 6>(in + row * 6), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::static_forces(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_static_forces_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::static_forces(p, load<float, 6>(in + row * 6), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_energy_d(const double* param, const double* in, double* out) {
@@ -83,10 +135,36 @@ extern "C" int mechgen_gough_stewart_energy_d(const double* param, const double*
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_energy_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::energy(p, load<double, 24>(in + row * 24), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::energy(params_or_defaults(param), load<float, 24>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_energy_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 2> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::energy(p, load<float, 24>(in + row * 24), result)), result,
+                        out + row * 2);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_power_d(const double* param, const double* in, double* out) {
@@ -95,10 +173,36 @@ extern "C" int mechgen_gough_stewart_power_d(const double* param, const double* 
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_power_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 1> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::power(p, load<double, 36>(in + row * 36), result)), result,
+                        out + row * 1);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_power_f(const float* param, const float* in, float* out) {
   std::array<float, 1> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::power(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_power_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 1> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::power(p, load<float, 36>(in + row * 36), result)), result,
+                        out + row * 1);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 
 extern "C" int mechgen_gough_stewart_rod_tension_d(const double* param, const double* in, double* out) {
@@ -107,9 +211,35 @@ extern "C" int mechgen_gough_stewart_rod_tension_d(const double* param, const do
   return store(status, result, out);
 }
 
+extern "C" size_t mechgen_gough_stewart_rod_tension_batch_d(const double* param, size_t n, const double* in, double* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<double, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::rod_tension(p, load<double, 18>(in + row * 18), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
+}
+
 extern "C" int mechgen_gough_stewart_rod_tension_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result{};
   const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
+}
+
+extern "C" size_t mechgen_gough_stewart_rod_tension_batch_f(const float* param, size_t n, const float* in, float* out,
+    int* status) {
+  const auto p = params_or_defaults(param);
+  size_t failed = 0;
+  for (size_t row = 0; row < n; ++row) {
+    std::array<float, 6> result{};
+    status[row] = store(static_cast<int>(mechgen::gough_stewart::rod_tension(p, load<float, 18>(in + row * 18), result)), result,
+                        out + row * 6);
+    failed += status[row] != 0;
+  }
+  return failed;
 }
 

@@ -114,7 +114,7 @@ extern "C" size_t mechgen_planar_3rpr_jacobians_batch_f(const float* param, size
 }
 
 extern "C" int mechgen_planar_3rpr_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::planar_3rpr::singularity(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -124,16 +124,16 @@ extern "C" size_t mechgen_planar_3rpr_singularity_batch_d(const double* param, s
   const auto p = params_or_defaults(param);
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
-    std::array<double, 2> result{};
+    std::array<double, 3> result{};
     status[row] = store(static_cast<int>(mechgen::planar_3rpr::singularity(p, load<double, 6>(in + row * 6), result)), result,
-                        out + row * 2);
+                        out + row * 3);
     failed += status[row] != 0;
   }
   return failed;
 }
 
 extern "C" int mechgen_planar_3rpr_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::planar_3rpr::singularity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -143,9 +143,9 @@ extern "C" size_t mechgen_planar_3rpr_singularity_batch_f(const float* param, si
   const auto p = params_or_defaults(param);
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
-    std::array<float, 2> result{};
+    std::array<float, 3> result{};
     status[row] = store(static_cast<int>(mechgen::planar_3rpr::singularity(p, load<float, 6>(in + row * 6), result)), result,
-                        out + row * 2);
+                        out + row * 3);
     failed += status[row] != 0;
   }
   return failed;
@@ -814,7 +814,7 @@ const char* const closure_outputs[] = {"Gamma1", "Gamma2", "Gamma3"};
 const char* const jacobians_inputs[] = {"L1", "L2", "L3", "x", "y", "phi"};
 const char* const jacobians_outputs[] = {"Gamma_dep_1_1", "Gamma_dep_1_2", "Gamma_dep_1_3", "Gamma_dep_2_1", "Gamma_dep_2_2", "Gamma_dep_2_3", "Gamma_dep_3_1", "Gamma_dep_3_2", "Gamma_dep_3_3", "Gamma_ind_1_1", "Gamma_ind_1_2", "Gamma_ind_1_3", "Gamma_ind_2_1", "Gamma_ind_2_2", "Gamma_ind_2_3", "Gamma_ind_3_1", "Gamma_ind_3_2", "Gamma_ind_3_3"};
 const char* const singularity_inputs[] = {"L1", "L2", "L3", "x", "y", "phi"};
-const char* const singularity_outputs[] = {"det_Gamma_dep", "det_Gamma_ind"};
+const char* const singularity_outputs[] = {"det_Gamma_dep", "det_Gamma_ind", "conditioning_Gamma_dep"};
 const char* const inverse_kinematics_inputs[] = {"x", "y", "phi"};
 const char* const inverse_kinematics_outputs[] = {"L1", "L2", "L3"};
 const char* const forward_kinematics_inputs[] = {"L1", "L2", "L3"};
@@ -854,7 +854,7 @@ const mechgen_kernel_info kernels[] = {
      mechgen_planar_3rpr_closure_batch_f},
     {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_planar_3rpr_jacobians_d, mechgen_planar_3rpr_jacobians_f, mechgen_planar_3rpr_jacobians_batch_d,
      mechgen_planar_3rpr_jacobians_batch_f},
-    {"singularity", 6, 2, singularity_inputs, singularity_outputs, mechgen_planar_3rpr_singularity_d, mechgen_planar_3rpr_singularity_f, mechgen_planar_3rpr_singularity_batch_d,
+    {"singularity", 6, 3, singularity_inputs, singularity_outputs, mechgen_planar_3rpr_singularity_d, mechgen_planar_3rpr_singularity_f, mechgen_planar_3rpr_singularity_batch_d,
      mechgen_planar_3rpr_singularity_batch_f},
     {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_planar_3rpr_inverse_kinematics_d, mechgen_planar_3rpr_inverse_kinematics_f, mechgen_planar_3rpr_inverse_kinematics_batch_d,
      mechgen_planar_3rpr_inverse_kinematics_batch_f},

@@ -114,7 +114,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_f(const flo
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -124,16 +124,16 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_d(const d
   const auto p = params_or_defaults(param);
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
-    std::array<double, 2> result{};
+    std::array<double, 3> result{};
     status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(p, load<double, 6>(in + row * 6), result)), result,
-                        out + row * 2);
+                        out + row * 3);
     failed += status[row] != 0;
   }
   return failed;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 3> result{};
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -143,9 +143,9 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_f(const f
   const auto p = params_or_defaults(param);
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
-    std::array<float, 2> result{};
+    std::array<float, 3> result{};
     status[row] = store(static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(p, load<float, 6>(in + row * 6), result)), result,
-                        out + row * 2);
+                        out + row * 3);
     failed += status[row] != 0;
   }
   return failed;
@@ -868,7 +868,7 @@ const char* const closure_outputs[] = {"Gamma1", "Gamma2", "Gamma3"};
 const char* const jacobians_inputs[] = {"q1", "q2", "q3", "x", "y", "z"};
 const char* const jacobians_outputs[] = {"J_x_1_1", "J_x_1_2", "J_x_1_3", "J_x_2_1", "J_x_2_2", "J_x_2_3", "J_x_3_1", "J_x_3_2", "J_x_3_3", "J_q_1_1", "J_q_1_2", "J_q_1_3", "J_q_2_1", "J_q_2_2", "J_q_2_3", "J_q_3_1", "J_q_3_2", "J_q_3_3"};
 const char* const singularity_inputs[] = {"q1", "q2", "q3", "x", "y", "z"};
-const char* const singularity_outputs[] = {"det_J_x", "det_J_q"};
+const char* const singularity_outputs[] = {"det_J_x", "det_J_q", "conditioning_J_x"};
 const char* const inverse_kinematics_inputs[] = {"x", "y", "z"};
 const char* const inverse_kinematics_outputs[] = {"q1", "q2", "q3"};
 const char* const forward_kinematics_inputs[] = {"q1", "q2", "q3"};
@@ -910,7 +910,7 @@ const mechgen_kernel_info kernels[] = {
      mechgen_prismatic_delta_calibrated_closure_batch_f},
     {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_prismatic_delta_calibrated_jacobians_d, mechgen_prismatic_delta_calibrated_jacobians_f, mechgen_prismatic_delta_calibrated_jacobians_batch_d,
      mechgen_prismatic_delta_calibrated_jacobians_batch_f},
-    {"singularity", 6, 2, singularity_inputs, singularity_outputs, mechgen_prismatic_delta_calibrated_singularity_d, mechgen_prismatic_delta_calibrated_singularity_f, mechgen_prismatic_delta_calibrated_singularity_batch_d,
+    {"singularity", 6, 3, singularity_inputs, singularity_outputs, mechgen_prismatic_delta_calibrated_singularity_d, mechgen_prismatic_delta_calibrated_singularity_f, mechgen_prismatic_delta_calibrated_singularity_batch_d,
      mechgen_prismatic_delta_calibrated_singularity_batch_f},
     {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_prismatic_delta_calibrated_inverse_kinematics_d, mechgen_prismatic_delta_calibrated_inverse_kinematics_f, mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d,
      mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f},

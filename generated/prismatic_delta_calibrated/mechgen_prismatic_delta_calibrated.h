@@ -58,11 +58,11 @@ int mechgen_prismatic_delta_calibrated_jacobians_f(const float* param, const flo
 size_t mechgen_prismatic_delta_calibrated_jacobians_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_calibrated_jacobians_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
 
-/* singularity: The singularity measures: det J_x vanishes where the direct kinematics is singular, det J_q where the inverse is. */
+/* singularity: The singularity measures: det J_x vanishes where the direct kinematics is singular, det J_q where the inverse is; the conditioning is Hadamard's ratio |det J_x| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_SINGULARITY_N_IN 6
-#define MECHGEN_PRISMATIC_DELTA_CALIBRATED_SINGULARITY_N_OUT 2
+#define MECHGEN_PRISMATIC_DELTA_CALIBRATED_SINGULARITY_N_OUT 3
 #define MECHGEN_PRISMATIC_DELTA_CALIBRATED_SINGULARITY_INPUTS "q1 q2 q3 x y z"
-#define MECHGEN_PRISMATIC_DELTA_CALIBRATED_SINGULARITY_OUTPUTS "det_J_x det_J_q"
+#define MECHGEN_PRISMATIC_DELTA_CALIBRATED_SINGULARITY_OUTPUTS "det_J_x det_J_q conditioning_J_x"
 int mechgen_prismatic_delta_calibrated_singularity_d(const double* param, const double* in, double* out);
 int mechgen_prismatic_delta_calibrated_singularity_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_calibrated_singularity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
