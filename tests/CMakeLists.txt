@@ -80,8 +80,10 @@ target_link_libraries(test_prismatic_delta_sensitivity PRIVATE mechgen_kernels)
 mechgen_test(test_generated_vs_symbolic generator/test_generated_vs_symbolic.cpp COST 100)
 target_link_libraries(test_generated_vs_symbolic PRIVATE mechgen_generator mechgen_kernels)
 if(MECHGEN_SANITIZE)
-  # GiNaC's evaluation under ASan is the suite's longest item: 250 states there, 1000 in Release
-  target_compile_definitions(test_generated_vs_symbolic PRIVATE MECHGEN_SYMBOLIC_STATES=250)
+  # GiNaC's evaluation under ASan is the suite's longest item (88 s for CaPaMan at 250 states in
+  # a clean run): 100 states there, for the memory checks along every kernel; the agreement itself
+  # is measured on 1000 in Release
+  target_compile_definitions(test_generated_vs_symbolic PRIVATE MECHGEN_SYMBOLIC_STATES=100)
 endif()
 
 # The C ABI from C: status names and version macros, two models linked into one program.
