@@ -70,4 +70,13 @@ std::vector<std::string> split_csv(const std::string& line) {
   return fields;
 }
 
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> names;
+  std::string name;
+  std::istringstream in(text);
+  while (std::getline(in, name, ','))
+    if (!name.empty()) names.push_back(name);
+  return names;
+}
+
 }  // namespace mechgen::cli

@@ -35,15 +35,6 @@ struct CalibrateOptions {
   bool no_height_offset = false;  ///< --height-offset -
 };
 
-std::vector<std::string> split_names(const std::string& text) {
-  std::vector<std::string> names;
-  std::string name;
-  std::istringstream in(text);
-  while (std::getline(in, name, ','))
-    if (!name.empty()) names.push_back(name);
-  return names;
-}
-
 CalibrateOptions parse_calibrate_options(const std::vector<std::string>& args) {
   CalibrateOptions o;
   std::vector<std::string> positional;

@@ -46,6 +46,9 @@ std::string csv_number(double value);
 /// The fields of one CSV line, each trimmed of blanks (a trailing comma gives an empty field).
 std::vector<std::string> split_csv(const std::string& line);
 
+/// The names of a comma-separated option value (`--fit a,b,c`), empty names dropped.
+std::vector<std::string> split_names(const std::string& text);
+
 int generate(const std::vector<std::string>& args);
 int check(const std::vector<std::string>& args);
 int eval(const std::vector<std::string>& args);

@@ -34,14 +34,6 @@ struct IdentifyOptions {
   bool symbolic = false;
 };
 
-std::vector<std::string> comma_list(const std::string& text) {
-  std::vector<std::string> names;
-  std::stringstream in(text);
-  for (std::string name; std::getline(in, name, ',');)
-    if (!name.empty()) names.push_back(name);
-  return names;
-}
-
 IdentifyOptions parse_identify_options(const std::vector<std::string>& args) {
   IdentifyOptions o;
   std::vector<std::string> positional;
@@ -49,7 +41,7 @@ IdentifyOptions parse_identify_options(const std::vector<std::string>& args) {
     const std::string& a = args[i];
     if (a == "--data") o.data = option_value(args, i);
     else if (a == "--fit") {
-      for (const std::string& name : comma_list(option_value(args, i))) o.fit.push_back(name);
+      for (const std::string& name : split_names(option_value(args, i))) o.fit.push_back(name);
     } else if (a == "-o" || a == "--output") o.output = option_value(args, i);
     else if (a == "--set") o.assignments.push_back(option_value(args, i));
     else if (a.rfind("--set=", 0) == 0) o.assignments.push_back(a.substr(6));
