@@ -51,16 +51,12 @@ target_link_libraries(mechgen_generator PRIVATE Eigen3::Eigen)
 # told otherwise; a build with an empty folder proves the generator needs none of it).
 set(MECHGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated CACHE PATH
     "The folder of committed generated kernels (one subfolder per model)")
-# A model is a folder with its C ABI header mechgen_<model>.h (its sources: mechgen_<model>.cpp
-# and, for a large model, mechgen_<model>_part<N>.cpp, docs/architecture.md).
-file(GLOB MECHGEN_GENERATED_HEADERS CONFIGURE_DEPENDS ${MECHGEN_GENERATED_DIR}/*/mechgen_*.h)
+# A model is a folder with its C ABI header (cmake/committed_models.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/committed_models.cmake)
+mechgen_committed_models(${MECHGEN_GENERATED_DIR} MECHGEN_MODELS)
 set(MECHGEN_BUILTIN_LIST "#define MECHGEN_BUILTIN_MODELS(X)")
-set(MECHGEN_MODELS "")
-foreach(header ${MECHGEN_GENERATED_HEADERS})
-  get_filename_component(folder ${header} DIRECTORY)
-  get_filename_component(model ${folder} NAME)
+foreach(model ${MECHGEN_MODELS})
   string(APPEND MECHGEN_BUILTIN_LIST " X(${model})")
-  list(APPEND MECHGEN_MODELS ${model})
 endforeach()
 set(MECHGEN_MODELS ${MECHGEN_MODELS} PARENT_SCOPE)
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/linked_models.inc
@@ -70,12 +66,20 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/linked_models.inc
 # mechgen_<model>_objects that both the static and the shared library below take.
 set(MECHGEN_KERNEL_DIR ${CMAKE_BINARY_DIR}/kernels)
 set(MECHGEN_KERNEL_DIR ${MECHGEN_KERNEL_DIR} PARENT_SCOPE)
-file(GLOB MECHGEN_VARIANT_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reproduce/generated/*/mechgen_*.h)
-foreach(header ${MECHGEN_GENERATED_HEADERS} ${MECHGEN_VARIANT_HEADERS})
-  get_filename_component(folder ${header} DIRECTORY)
+set(MECHGEN_VARIANT_DIR ${PROJECT_SOURCE_DIR}/reproduce/generated)
+mechgen_committed_models(${MECHGEN_VARIANT_DIR} MECHGEN_VARIANTS)
+set(kernel_folders "")
+foreach(model ${MECHGEN_MODELS})
+  list(APPEND kernel_folders ${MECHGEN_GENERATED_DIR}/${model})
+endforeach()
+foreach(model ${MECHGEN_VARIANTS})
+  list(APPEND kernel_folders ${MECHGEN_VARIANT_DIR}/${model})
+endforeach()
+foreach(folder ${kernel_folders})
+  get_filename_component(dir ${folder} DIRECTORY)
   get_filename_component(model ${folder} NAME)
-  file(GLOB parts CONFIGURE_DEPENDS ${folder}/mechgen_${model}_part*.cpp)
-  add_library(mechgen_${model}_objects OBJECT ${folder}/mechgen_${model}.cpp ${parts})
+  mechgen_model_sources(${dir} ${model} sources)
+  add_library(mechgen_${model}_objects OBJECT ${sources})
   set_target_properties(mechgen_${model}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(mechgen_${model}_objects PRIVATE mechgen_runtime)
 endforeach()
@@ -95,9 +99,7 @@ target_link_libraries(mechgen_kernels PUBLIC mechgen_runtime)
 # Besides generated/, the variants the reproduce programs generate for themselves
 # (reproduce/generated/). Target mechgen_shared_kernels builds them all.
 add_custom_target(mechgen_shared_kernels)
-foreach(header ${MECHGEN_GENERATED_HEADERS} ${MECHGEN_VARIANT_HEADERS})
-  get_filename_component(folder ${header} DIRECTORY)
-  get_filename_component(model ${folder} NAME)
+foreach(model ${MECHGEN_MODELS} ${MECHGEN_VARIANTS})
   add_library(mechgen_${model}_shared SHARED $<TARGET_OBJECTS:mechgen_${model}_objects>)
   set_target_properties(mechgen_${model}_shared PROPERTIES OUTPUT_NAME mechgen_${model}
                         LIBRARY_OUTPUT_DIRECTORY ${MECHGEN_KERNEL_DIR})
