@@ -82,6 +82,9 @@ include(${PROJECT_SOURCE_DIR}/cmake/committed_kernels.cmake)
 # The install rules of the package find_package(mechgen) finds (cmake/install.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
 
+if(MECHGEN_TESTS OR MECHGEN_BENCHMARKS)
+  add_subdirectory(tests/reference)
+endif()
 if(MECHGEN_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -27,7 +27,7 @@ endif()
 add_executable(mechgen_bench ${MECHGEN_BENCH_SOURCES})
 target_include_directories(mechgen_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_SOURCE_DIR}/handwritten ${PROJECT_SOURCE_DIR}/tests/reference)
-target_link_libraries(mechgen_bench PRIVATE benchmark::benchmark Eigen3::Eigen mechgen_kernels)
+target_link_libraries(mechgen_bench PRIVATE benchmark::benchmark Eigen3::Eigen mechgen_kernels mechgen_references)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
 string(REPLACE ";" "," bench_models "${MECHGEN_BENCH_MODELS}")
 set(bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} (${CMAKE_BUILD_TYPE})")

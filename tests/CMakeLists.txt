@@ -11,7 +11,7 @@ set(MECHGEN_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 function(mechgen_test name)
   cmake_parse_arguments(ARG "" "COST" "" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main Eigen3::Eigen mechgen_runtime)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main Eigen3::Eigen mechgen_runtime mechgen_references)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/reference
                              ${PROJECT_SOURCE_DIR}/bench/handwritten)
   target_compile_definitions(${name} PRIVATE MECHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -279,7 +279,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/generated/capaman)
   # (MECHGEN_GENERAL_SOLVE), which real states hardly ever reach. Its own executable, without
   # mechgen_kernels: the kernels are templates, and one binary must not mix the two builds.
   add_executable(test_capaman_general_solve capaman/test_vs_reference.cpp capaman/test_forward_dynamics.cpp)
-  target_link_libraries(test_capaman_general_solve PRIVATE GTest::gtest_main Eigen3::Eigen mechgen_runtime)
+  target_link_libraries(test_capaman_general_solve PRIVATE GTest::gtest_main Eigen3::Eigen mechgen_runtime mechgen_references)
   target_include_directories(test_capaman_general_solve PRIVATE ${PROJECT_SOURCE_DIR}/tests/reference
                              ${PROJECT_SOURCE_DIR}/generated)
   target_compile_definitions(test_capaman_general_solve PRIVATE MECHGEN_GENERAL_SOLVE=1

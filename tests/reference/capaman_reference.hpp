@@ -76,140 +76,81 @@ struct Params {
 // ---------------------------------------------------------------------------------------------
 
 /// δ_k [rad] of leg k = 0, 1, 2 (the paper's δ_1..δ_3 = 0, 2π/3, 4π/3, eq. 6).
-inline double leg_angle(int k) { return 2 * kPi * k / 3; }
+double leg_angle(int k);
 
 /// X_k: radial unit vector of leg k, the slider's direction (also u_k of eq. 6 without r_p R).
-inline Vec3 leg_x(int k) { return Vec3(std::cos(leg_angle(k)), std::sin(leg_angle(k)), 0); }
+Vec3 leg_x(int k);
 
 /// Y_k: tangential unit vector of leg k, the parallelogram's horizontal axis.
-inline Vec3 leg_y(int k) { return Vec3(-std::sin(leg_angle(k)), std::cos(leg_angle(k)), 0); }
+Vec3 leg_y(int k);
 
 /// O_k = r_b X_k [m]: middle of the frame link of leg k.
-inline Vec3 leg_origin(const Params& p, int k) { return p.r_b * leg_x(k); }
+Vec3 leg_origin(const Params& p, int k);
 
 /// r_k = cos α Y_k + sin α Z: unit vector along crank and follower of leg k at crank angle α [rad].
-inline Vec3 link_direction(int k, double alpha) {
-  return std::cos(alpha) * leg_y(k) + std::sin(alpha) * Vec3::UnitZ();
-}
+Vec3 link_direction(int k, double alpha);
 
 /// t_k = ∂r_k/∂α = −sin α Y_k + cos α Z: direction of the crank tip's velocity.
-inline Vec3 link_tangent(int k, double alpha) {
-  return -std::sin(alpha) * leg_y(k) + std::cos(alpha) * Vec3::UnitZ();
-}
+Vec3 link_tangent(int k, double alpha);
 
 /// Crank pivot O_k − (c/2) Y_k [m].
-inline Vec3 crank_pivot(const Params& p, int k) { return leg_origin(p, k) - p.c / 2 * leg_y(k); }
+Vec3 crank_pivot(const Params& p, int k);
 
 /// Follower pivot O_k + (c/2) Y_k [m].
-inline Vec3 follower_pivot(const Params& p, int k) { return leg_origin(p, k) + p.c / 2 * leg_y(k); }
+Vec3 follower_pivot(const Params& p, int k);
 
 /// Crank tip (= left end of the coupler) [m].
-inline Vec3 crank_tip(const Params& p, int k, double alpha) {
-  return crank_pivot(p, k) + p.b * link_direction(k, alpha);
-}
+Vec3 crank_tip(const Params& p, int k, double alpha);
 
 /// Follower tip (= right end of the coupler) [m].
-inline Vec3 follower_tip(const Params& p, int k, double alpha) {
-  return follower_pivot(p, k) + p.b * link_direction(k, alpha);
-}
+Vec3 follower_tip(const Params& p, int k, double alpha);
 
 /// Coupler's middle O_k + b r_k [m] (its mass centre, §3.2; the foot of the rod CB).
-inline Vec3 coupler_centre(const Params& p, int k, double alpha) {
-  return leg_origin(p, k) + p.b * link_direction(k, alpha);
-}
+Vec3 coupler_centre(const Params& p, int k, double alpha);
 
 /// Crank's mass centre pivot + (b/2) r_k [m] (§3.2: mass centres at the figure centres).
-inline Vec3 crank_centre(const Params& p, int k, double alpha) {
-  return crank_pivot(p, k) + p.b / 2 * link_direction(k, alpha);
-}
+Vec3 crank_centre(const Params& p, int k, double alpha);
 
 /// Follower's mass centre [m].
-inline Vec3 follower_centre(const Params& p, int k, double alpha) {
-  return follower_pivot(p, k) + p.b / 2 * link_direction(k, alpha);
-}
+Vec3 follower_centre(const Params& p, int k, double alpha);
 
 /// Ball-joint centre of leg k, H_k = O_k + s X_k + b cos α Y_k + (b sin α + h) Z [m], for the
 /// crank angle α [rad] and the slide s [m].
-inline Vec3 leg_joint(const Params& p, int k, double alpha, double s) {
-  return coupler_centre(p, k, alpha) + s * leg_x(k) + p.h * Vec3::UnitZ();
-}
+Vec3 leg_joint(const Params& p, int k, double alpha, double s);
 
 /// ∂H_k/∂α = b t_k [m/rad]: the only way the crank moves H_k (the coupler translates).
-inline Vec3 leg_joint_dalpha(const Params& p, int k, double alpha) {
-  return p.b * link_tangent(k, alpha);
-}
+Vec3 leg_joint_dalpha(const Params& p, int k, double alpha);
 
 /// ∂²H_k/∂α² = −b r_k [m/rad²].
-inline Vec3 leg_joint_dalpha2(const Params& p, int k, double alpha) {
-  return -p.b * link_direction(k, alpha);
-}
+Vec3 leg_joint_dalpha2(const Params& p, int k, double alpha);
 
 /// The paper's leg-plane coordinates of H_k used by eq. 1: y_k = b cos α_k, z_k = b sin α_k + h [m].
-inline void leg_plane_coordinates(const Params& p, const Vec3& alpha, Vec3& y, Vec3& z) {
-  for (int k = 0; k < 3; ++k) {
-    y[k] = p.b * std::cos(alpha[k]);
-    z[k] = p.b * std::sin(alpha[k]) + p.h;
-  }
-}
+void leg_plane_coordinates(const Params& p, const Vec3& alpha, Vec3& y, Vec3& z);
 
 // ---------------------------------------------------------------------------------------------
 // Rotations
 // ---------------------------------------------------------------------------------------------
 
-inline Mat3 rot_x(double a) {
-  Mat3 R;
-  R << 1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a);
-  return R;
-}
-inline Mat3 rot_y(double a) {
-  Mat3 R;
-  R << std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a);
-  return R;
-}
-inline Mat3 rot_z(double a) {
-  Mat3 R;
-  R << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
-  return R;
-}
+Mat3 rot_x(double a);
+Mat3 rot_y(double a);
+Mat3 rot_z(double a);
 
 /// [v]×: the matrix of v × (·).
-inline Mat3 skew(const Vec3& v) {
-  Mat3 S;
-  S << 0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0;
-  return S;
-}
+Mat3 skew(const Vec3& v);
 
 /// R = Rz(yaw)·Ry(pitch)·Rx(roll) from angles = (yaw, pitch, roll) [rad] (the model's convention).
-inline Mat3 rotation_zyx(const Vec3& angles) {
-  return rot_z(angles[0]) * rot_y(angles[1]) * rot_x(angles[2]);
-}
+Mat3 rotation_zyx(const Vec3& angles);
 
 /// (yaw, pitch, roll) [rad] of a rotation matrix, pitch in [−π/2, π/2] (regular for |pitch| < π/2).
-inline Vec3 zyx_angles(const Mat3& R) {
-  const double sp = std::fmax(-1.0, std::fmin(1.0, -R(2, 0)));
-  return Vec3(std::atan2(R(1, 0), R(0, 0)), std::asin(sp), std::atan2(R(2, 1), R(2, 2)));
-}
+Vec3 zyx_angles(const Mat3& R);
 
 /// E(yaw, pitch): ω = E (yaw_d, pitch_d, roll_d) in the base frame; columns Z, Rz(yaw) Y,
 /// Rz(yaw) Ry(pitch) X (the axes of the three elementary rotations); det E = cos(pitch).
-inline Mat3 angular_velocity_map(const Vec3& angles) {
-  Mat3 E;
-  E.col(0) = Vec3::UnitZ();
-  E.col(1) = rot_z(angles[0]) * Vec3::UnitY();
-  E.col(2) = rot_z(angles[0]) * rot_y(angles[1]) * Vec3::UnitX();
-  return E;
-}
+Mat3 angular_velocity_map(const Vec3& angles);
 
 /// Ė for the angle rates angles_d [rad/s]: ω̇ = E ä + Ė ȧ [rad/s²]. Each column is the rate of a
 /// rotating axis: (yaw_d Z) × (Rz Y) and (yaw_d Z + pitch_d Rz Y) × (Rz Ry X).
-inline Mat3 angular_velocity_map_dot(const Vec3& angles, const Vec3& angles_d) {
-  const Mat3 E = angular_velocity_map(angles);
-  Mat3 Ed;
-  Ed.col(0).setZero();
-  Ed.col(1) = (angles_d[0] * E.col(0)).cross(E.col(1));
-  Ed.col(2) = (angles_d[0] * E.col(0) + angles_d[1] * E.col(1)).cross(E.col(2));
-  return Ed;
-}
+Mat3 angular_velocity_map_dot(const Vec3& angles, const Vec3& angles_d);
 
 /// Regularity test of an LU factorisation: smallest over largest |pivot| above 1e-10 (a cheap
 /// stand-in for the condition number; Eigen's rcond() trips -Wmaybe-uninitialized on g++ 12).
@@ -231,62 +172,25 @@ struct Pose {
 };
 
 /// q = (x, y, z, yaw, pitch, roll, s1, s2, s3).
-inline Vec9 pose_vector(const Pose& q) {
-  Vec9 v;
-  v << q.H, q.angles, q.s;
-  return v;
-}
-inline Pose pose_from_vector(const Vec9& v) {
-  Pose q;
-  q.H = v.segment<3>(0);
-  q.angles = v.segment<3>(3);
-  q.s = v.segment<3>(6);
-  return q;
-}
+Vec9 pose_vector(const Pose& q);
+Pose pose_from_vector(const Vec9& v);
 
 /// Home pose = the assembly at α_k = 90° (H = (0, 0, b + h), no rotation, s_k = r_p − r_b).
-inline Pose home_pose(const Params& p) {
-  Pose q;
-  q.H = Vec3(0, 0, p.b + p.h);
-  q.s = Vec3::Constant(p.r_p - p.r_b);
-  return q;
-}
+Pose home_pose(const Params& p);
 
 /// Platform ball joint k, H + R r_p u_k [m] (eqs. 4, 6).
-inline Vec3 platform_joint(const Params& p, const Pose& q, int k) {
-  return q.H + rotation_zyx(q.angles) * (p.r_p * leg_x(k));
-}
+Vec3 platform_joint(const Params& p, const Pose& q, int k);
 
 /// Closure Γ = (Γ_1; Γ_2; Γ_3), Γ_k = H + R r_p u_k − H_k(α_k, s_k) [m]; zero on the mechanism.
-inline Vec9 closure(const Params& p, const Vec3& alpha, const Pose& q) {
-  Vec9 G;
-  for (int k = 0; k < 3; ++k)
-    G.segment<3>(3 * k) = platform_joint(p, q, k) - leg_joint(p, k, alpha[k], q.s[k]);
-  return G;
-}
+Vec9 closure(const Params& p, const Vec3& alpha, const Pose& q);
 
 /// ∂Γ/∂q [m, m/rad] for q = (x, y, z, yaw, pitch, roll, s1, s2, s3). Hand-derived: ∂/∂H = I;
 /// ∂(R ρ⁰)/∂angle_j = e_j × (R ρ⁰) with e_j the columns of E (∂Rz/∂yaw = [Z]× Rz, and so on),
 /// i.e. −[ρ_k]× E with ρ_k = R r_p u_k; ∂Γ_k/∂s_k = −X_k.
-inline Mat9 closure_jacobian_dep(const Params& p, const Pose& q) {
-  const Mat3 R = rotation_zyx(q.angles);
-  const Mat3 E = angular_velocity_map(q.angles);
-  Mat9 J = Mat9::Zero();
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 rho = R * (p.r_p * leg_x(k));
-    J.block<3, 3>(3 * k, 0).setIdentity();
-    J.block<3, 3>(3 * k, 3) = -skew(rho) * E;
-    J.block<3, 1>(3 * k, 6 + k) = -leg_x(k);
-  }
-  return J;
-}
+Mat9 closure_jacobian_dep(const Params& p, const Pose& q);
 
 /// ∂Γ/∂α [m/rad]: column k is −∂H_k/∂α_k = −b t_k in the rows of leg k.
-inline Mat93 closure_jacobian_ind(const Params& p, const Vec3& alpha) {
-  Mat93 J = Mat93::Zero();
-  for (int k = 0; k < 3; ++k) J.block<3, 1>(3 * k, k) = -leg_joint_dalpha(p, k, alpha[k]);
-  return J;
-}
+Mat93 closure_jacobian_ind(const Params& p, const Vec3& alpha);
 
 // ---------------------------------------------------------------------------------------------
 // Direct kinematics by Newton (numeric; the closed form of eq. 1 is further below)
@@ -297,37 +201,9 @@ inline Mat93 closure_jacobian_ind(const Params& p, const Vec3& alpha) {
 /// pose). Returns false, leaving `out` untouched, if the mechanism does not assemble (no
 /// convergence to |Γ| ≤ tol [m] in max_iterations), if ∂Γ/∂q is singular there, or on non-finite
 /// input. Yaw and roll are returned in (−π, π].
-inline bool forward_kinematics(const Params& p, const Vec3& alpha, Pose& out,
-                               const Pose* warm_start = nullptr, int max_iterations = 60,
-                               double tol = 1e-13) {
-  if (!alpha.allFinite()) return false;
-  Vec9 q = pose_vector(warm_start ? *warm_start : home_pose(p));
-  Vec9 G = closure(p, alpha, pose_from_vector(q));
-  for (int it = 0; it <= max_iterations; ++it) {
-    const Mat9 J = closure_jacobian_dep(p, pose_from_vector(q));
-    const Eigen::PartialPivLU<Mat9> lu(J);
-    if (!is_regular(lu)) return false;  // singular: no regular assembly here
-    if (G.norm() <= tol) {
-      Pose r = pose_from_vector(q);
-      if (!(std::cos(r.angles[1]) > 1e-9)) return false;  // pitch ±90°: angles undefined
-      for (int j : {0, 2}) r.angles[j] = std::remainder(r.angles[j], 2 * kPi);
-      out = r;
-      return true;
-    }
-    const Vec9 dq = lu.solve(-G);
-    double t = 1;
-    Vec9 qn = q + dq, Gn = closure(p, alpha, pose_from_vector(qn));
-    while (!(Gn.norm() < (1 - 1e-4 * t) * G.norm()) && t > 1e-6) {  // Armijo backtracking
-      t /= 2;
-      qn = q + t * dq;
-      Gn = closure(p, alpha, pose_from_vector(qn));
-    }
-    if (!(Gn.norm() < G.norm())) return false;  // stalled at a minimum of |Γ| > 0: no assembly
-    q = qn;
-    G = Gn;
-  }
-  return false;
-}
+bool forward_kinematics(const Params& p, const Vec3& alpha, Pose& out,
+                        const Pose* warm_start = nullptr, int max_iterations = 60,
+                        double tol = 1e-13);
 
 // ---------------------------------------------------------------------------------------------
 // Velocity and acceleration (closure differentiated once and twice, solved linearly)
@@ -345,61 +221,18 @@ struct Accelerations {
 
 /// Matrix A of the velocity closure in the unknowns (v, ω, ṡ): leg k's rows say
 /// v + ω × ρ_k − ṡ_k X_k = Ḣ_k (ρ_k = R r_p u_k), i.e. A = [I, −[ρ_k]×, −X_k e_kᵀ] per leg.
-inline Mat9 velocity_matrix(const Params& p, const Pose& q) {
-  const Mat3 R = rotation_zyx(q.angles);
-  Mat9 A = Mat9::Zero();
-  for (int k = 0; k < 3; ++k) {
-    A.block<3, 3>(3 * k, 0).setIdentity();
-    A.block<3, 3>(3 * k, 3) = -skew(R * (p.r_p * leg_x(k)));
-    A.block<3, 1>(3 * k, 6 + k) = -leg_x(k);
-  }
-  return A;
-}
+Mat9 velocity_matrix(const Params& p, const Pose& q);
 
 /// Forward velocity: (v, ω, ṡ) from A x = (Ḣ_k = b α̇_k t_k), then angle rates = E⁻¹ ω; pose q must
 /// be the assembly for α [rad]; α̇ [rad/s]. False if A or E is singular.
-inline bool forward_velocity(const Params& p, const Vec3& alpha, const Pose& q, const Vec3& alpha_d,
-                             Rates& out) {
-  const Eigen::PartialPivLU<Mat9> lu(velocity_matrix(p, q));
-  if (!is_regular(lu)) return false;
-  Vec9 rhs;
-  for (int k = 0; k < 3; ++k)
-    rhs.segment<3>(3 * k) = leg_joint_dalpha(p, k, alpha[k]) * alpha_d[k];
-  const Vec9 x = lu.solve(rhs);
-  const Mat3 E = angular_velocity_map(q.angles);
-  if (!(std::fabs(E.determinant()) > 1e-12)) return false;
-  out.v = x.segment<3>(0);
-  out.omega = x.segment<3>(3);
-  out.s_d = x.segment<3>(6);
-  out.angles_d = E.partialPivLu().solve(out.omega);
-  return true;
-}
+bool forward_velocity(const Params& p, const Vec3& alpha, const Pose& q, const Vec3& alpha_d,
+                      Rates& out);
 
 /// Forward acceleration: the closure differentiated twice,
 ///   a + ω̇ × ρ_k + ω × (ω × ρ_k) − s̈_k X_k = b α̈_k t_k − b α̇_k² r_k,
 /// solved for (a, ω̇, s̈) with the same A; angle accelerations = E⁻¹ (ω̇ − Ė ȧ). Units as in Rates.
-inline bool forward_acceleration(const Params& p, const Vec3& alpha, const Pose& q, const Vec3& alpha_d,
-                                 const Rates& rates, const Vec3& alpha_dd, Accelerations& out) {
-  const Eigen::PartialPivLU<Mat9> lu(velocity_matrix(p, q));
-  if (!is_regular(lu)) return false;
-  const Mat3 R = rotation_zyx(q.angles);
-  Vec9 rhs;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 rho = R * (p.r_p * leg_x(k));
-    rhs.segment<3>(3 * k) = leg_joint_dalpha(p, k, alpha[k]) * alpha_dd[k] +
-                            leg_joint_dalpha2(p, k, alpha[k]) * alpha_d[k] * alpha_d[k] -
-                            rates.omega.cross(rates.omega.cross(rho));
-  }
-  const Vec9 x = lu.solve(rhs);
-  const Mat3 E = angular_velocity_map(q.angles);
-  if (!(std::fabs(E.determinant()) > 1e-12)) return false;
-  out.a = x.segment<3>(0);
-  out.omega_d = x.segment<3>(3);
-  out.s_dd = x.segment<3>(6);
-  out.angles_dd =
-      E.partialPivLu().solve(out.omega_d - angular_velocity_map_dot(q.angles, rates.angles_d) * rates.angles_d);
-  return true;
-}
+bool forward_acceleration(const Params& p, const Vec3& alpha, const Pose& q, const Vec3& alpha_d,
+                          const Rates& rates, const Vec3& alpha_dd, Accelerations& out);
 
 /// A full consistent state of the mechanism.
 struct State {
@@ -413,15 +246,8 @@ struct State {
 
 /// State from the joint motion α [rad], α̇ [rad/s], α̈ [rad/s²] through forward_kinematics,
 /// forward_velocity and forward_acceleration; false (s unspecified) where any of them fails.
-inline bool state_from_joint(const Params& p, const Vec3& alpha, const Vec3& alpha_d, const Vec3& alpha_dd,
-                             State& s, const Pose* warm_start = nullptr) {
-  s.alpha = alpha;
-  s.alpha_d = alpha_d;
-  s.alpha_dd = alpha_dd;
-  return forward_kinematics(p, alpha, s.pose, warm_start) &&
-         forward_velocity(p, alpha, s.pose, alpha_d, s.rates) &&
-         forward_acceleration(p, alpha, s.pose, alpha_d, s.rates, alpha_dd, s.acc);
-}
+bool state_from_joint(const Params& p, const Vec3& alpha, const Vec3& alpha_d, const Vec3& alpha_dd,
+                      State& s, const Pose* warm_start = nullptr);
 
 // ---------------------------------------------------------------------------------------------
 // The paper's closed-form direct kinematics, eq. 1
@@ -443,34 +269,13 @@ struct PaperPose {
 };
 
 /// The paper's rotation R = Rz(θ)·Ry(π/2 − φ)·Rz(ψ) (deduced from eq. 1, see above).
-inline Mat3 paper_rotation(double theta, double phi, double psi) {
-  return rot_z(theta) * rot_y(kPi / 2 - phi) * rot_z(psi);
-}
+Mat3 paper_rotation(double theta, double phi, double psi);
 
 /// Eq. 1 exactly as printed, from the leg-plane coordinates y_k, z_k [m] of H_k. The only
 /// interpretations: the second glyph "ϕ" in y is read as the φ it looks like (so y contains
 /// sin²φ), tan⁻¹ is the principal value of the printed quotient, and ψ = 0 when that quotient is
 /// 0/0 (level platform, where eq. 1 is undefined). False if an asin/acos argument leaves [−1, 1].
-inline bool eq1_printed(const Params& p, const Vec3& y, const Vec3& z, PaperPose& out) {
-  const double rp = p.r_p, r3 = std::sqrt(3.0);
-  const double num = r3 * (z[2] - z[1]), den = 2 * z[0] - z[1] - z[2];
-  const double psi = (num == 0 && den == 0) ? 0.0 : std::atan(num / den);
-  const double zc = (z[0] + z[1] + z[2]) / 3;
-  const double quad = z[0] * z[0] + z[1] * z[1] + z[2] * z[2] - z[0] * z[1] - z[1] * z[2] - z[0] * z[2];
-  const double cphi = (zc >= z[0] ? 1.0 : -1.0) * 2 / (3 * rp) * std::sqrt(std::fmax(quad, 0.0));
-  if (!(std::fabs(cphi) <= 1)) return false;
-  const double phi = std::acos(cphi);
-  const double st = 2 * (y[0] + y[1] + y[2]) / (3 * rp * (1 + std::sin(phi)));
-  if (!(std::fabs(st) <= 1)) return false;
-  const double theta = std::asin(st) - psi;
-  out.theta = theta;
-  out.phi = phi;
-  out.psi = psi;
-  out.H[0] = (y[2] - y[1]) / r3 - rp / 2 * (1 - std::sin(phi)) * std::cos(psi - theta);
-  out.H[1] = y[0] - rp * (std::sin(psi) * std::cos(theta) + std::cos(psi) * std::sin(phi) * std::sin(phi));
-  out.H[2] = zc;
-  return true;
-}
+bool eq1_printed(const Params& p, const Vec3& y, const Vec3& z, PaperPose& out);
 
 /// Eq. 1 corrected: y = y1 − r_p (sin ψ cos θ + cos ψ sin φ sin θ) (the printed "sin ϕ" is sin θ);
 /// ψ and the sign of cos φ are taken together from (z − z1, (z2 − z3)/√3) = r_p sin β (cos ψ, sin ψ),
@@ -478,111 +283,34 @@ inline bool eq1_printed(const Params& p, const Vec3& y, const Vec3& z, PaperPose
 /// 2z1 = z2 + z3); ψ = 0 for a level platform (then only θ + ψ is defined). Units as eq1_printed.
 /// False if the platform cannot close (|sin β| > 1 or |sin(θ + ψ)| > 1), which is exact: these
 /// two conditions are necessary and sufficient for the assembly.
-inline bool eq1_corrected(const Params& p, const Vec3& y, const Vec3& z, PaperPose& out) {
-  const double rp = p.r_p, r3 = std::sqrt(3.0);
-  const double zc = (z[0] + z[1] + z[2]) / 3;
-  const double A = zc - z[0], B = (z[1] - z[2]) / r3;  // = r_p sin β (cos ψ, sin ψ)
-  const double tilt = std::hypot(A, B) / rp;           // |sin β| = 2/(3 r_p) √(quadratic form)
-  if (!(tilt <= 1)) return false;
-  double psi = 0, sb = 0;
-  if (tilt > 0) {
-    psi = std::atan2(B, A);
-    sb = tilt;
-    if (psi > kPi / 2) {
-      psi -= kPi;
-      sb = -tilt;
-    } else if (psi <= -kPi / 2) {
-      psi += kPi;
-      sb = -tilt;
-    }
-  }
-  const double phi = std::acos(sb);            // cos φ = sin β, φ ∈ [0, π]
-  const double sphi = std::sqrt(1 - sb * sb);  // sin φ = cos β ≥ 0
-  const double st = 2 * (y[0] + y[1] + y[2]) / (3 * rp * (1 + sphi));
-  if (!(std::fabs(st) <= 1)) return false;
-  const double theta = std::asin(st) - psi;
-  out.theta = theta;
-  out.phi = phi;
-  out.psi = psi;
-  out.H[0] = (y[2] - y[1]) / r3 - rp / 2 * (1 - sphi) * std::cos(psi - theta);
-  out.H[1] = y[0] - rp * (std::sin(psi) * std::cos(theta) + std::cos(psi) * sphi * std::sin(theta));
-  out.H[2] = zc;
-  return true;
-}
+bool eq1_corrected(const Params& p, const Vec3& y, const Vec3& z, PaperPose& out);
 
 /// Convenience: eq1_corrected from the crank angles α [rad].
-inline bool eq1_corrected(const Params& p, const Vec3& alpha, PaperPose& out) {
-  Vec3 y, z;
-  leg_plane_coordinates(p, alpha, y, z);
-  return eq1_corrected(p, y, z, out);
-}
+bool eq1_corrected(const Params& p, const Vec3& alpha, PaperPose& out);
 
 /// Convenience: eq1_printed from the crank angles α [rad].
-inline bool eq1_printed(const Params& p, const Vec3& alpha, PaperPose& out) {
-  Vec3 y, z;
-  leg_plane_coordinates(p, alpha, y, z);
-  return eq1_printed(p, y, z, out);
-}
+bool eq1_printed(const Params& p, const Vec3& alpha, PaperPose& out);
 
 // ---------------------------------------------------------------------------------------------
 // Newton–Euler of the platform, eqs. 3–6
 // ---------------------------------------------------------------------------------------------
 
 /// Platform inertia tensor about H in the base frame, I = R I_c Rᵀ [kg m²] (§3.1; I_c assumed).
-inline Mat3 platform_inertia(const Params& p, const Mat3& R) {
-  return R * Eigen::Vector3d(p.I_pxx, p.I_pyy, p.I_pzz).asDiagonal() * R.transpose();
-}
+Mat3 platform_inertia(const Params& p, const Mat3& R);
 
 /// Eq. 5 as printed: the resultant (F_x, F_y, F_z, N_x, N_y, N_z) = M f of the unknown joint forces
 /// f = (F1y, F2y, F3y, F1z, F2z, F3z) [N], with u_k = r_p R (cos δ_k, sin δ_k, 0) [m] (eq. 6).
-inline Mat6 eq5_matrix(const Params& p, const Mat3& R) {
-  Vec3 u[3];
-  for (int k = 0; k < 3; ++k) u[k] = p.r_p * R * leg_x(k);
-  const double s3 = std::sqrt(3.0) / 2;
-  Mat6 M = Mat6::Zero();
-  // columns:   F1y              F2y                                 F3y
-  M.row(0) << 0, -s3, s3, 0, 0, 0;
-  M.row(1) << 1, -0.5, -0.5, 0, 0, 0;
-  M.row(2) << 0, 0, 0, 1, 1, 1;
-  M.row(3) << -u[0][2], 0.5 * u[1][2], 0.5 * u[2][2], u[0][1], u[1][1], u[2][1];
-  M.row(4) << 0, -s3 * u[1][2], s3 * u[2][2], -u[0][0], -u[1][0], -u[2][0];
-  M.row(5) << u[0][0], 0.5 * (std::sqrt(3.0) * u[1][1] - u[1][0]), -0.5 * (std::sqrt(3.0) * u[2][1] + u[2][0]),
-      0, 0, 0;
-  return M;
-}
+Mat6 eq5_matrix(const Params& p, const Mat3& R);
 
 /// The same resultant from eq. 4 directly: columns (Y_k; ρ_k × Y_k) for F_ky, (Z; ρ_k × Z) for F_kz.
-inline Mat6 resultant_matrix(const Params& p, const Mat3& R) {
-  Mat6 M;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 rho = p.r_p * R * leg_x(k);
-    M.block<3, 1>(0, k) = leg_y(k);
-    M.block<3, 1>(3, k) = rho.cross(leg_y(k));
-    M.block<3, 1>(0, 3 + k) = Vec3::UnitZ();
-    M.block<3, 1>(3, 3 + k) = rho.cross(Vec3::UnitZ());
-  }
-  return M;
-}
+Mat6 resultant_matrix(const Params& p, const Mat3& R);
 
 /// Joint forces on the platform F_ky, F_kz [N] (in leg frame k) from eqs. 3–6 with F_ext = N_ext = 0:
 /// Σ F_k = m (a_H + g Z), Σ ρ_k × F_k = I ω̇ + ω × (I ω). False if the 6×6 system is singular.
-inline bool platform_forces(const Params& p, const State& s, Vec3& F_y, Vec3& F_z) {
-  const Mat3 R = rotation_zyx(s.pose.angles);
-  const Mat3 I = platform_inertia(p, R);
-  Vec6 rhs;
-  rhs << p.m * (s.acc.a + p.g * Vec3::UnitZ()), I * s.acc.omega_d + s.rates.omega.cross(I * s.rates.omega);
-  const Eigen::PartialPivLU<Mat6> lu(eq5_matrix(p, R));
-  if (!is_regular(lu)) return false;
-  const Vec6 f = lu.solve(rhs);
-  F_y = f.head<3>();
-  F_z = f.tail<3>();
-  return true;
-}
+bool platform_forces(const Params& p, const State& s, Vec3& F_y, Vec3& F_z);
 
 /// F_k = F_ky Y_k + F_kz Z [N], the force of leg k on the platform in the base frame.
-inline Vec3 joint_force(int k, const Vec3& F_y, const Vec3& F_z) {
-  return F_y[k] * leg_y(k) + F_z[k] * Vec3::UnitZ();
-}
+Vec3 joint_force(int k, const Vec3& F_y, const Vec3& F_z);
 
 // ---------------------------------------------------------------------------------------------
 // Crank torques: exact (virtual work) and the paper's eqs. 7, 10–11
@@ -592,42 +320,20 @@ inline Vec3 joint_force(int k, const Vec3& F_y, const Vec3& F_z) {
 /// H_k; the leg's massless part (rod, slider; inertia is in legs_share_*) is in equilibrium, so by
 /// virtual work Q δα = F_k·δH_k = F_k·(b t_k δα + X_k δs) and F_k ⊥ X_k:
 /// τ_Pk = F_k·∂H_k/∂α_k = b (F_kz cos α_k − F_ky sin α_k). Replaces eq. 7.
-inline Vec3 platform_share_exact(const Params& p, const Vec3& alpha, const Vec3& F_y, const Vec3& F_z) {
-  Vec3 tau;
-  for (int k = 0; k < 3; ++k) tau[k] = joint_force(k, F_y, F_z).dot(leg_joint_dalpha(p, k, alpha[k]));
-  return tau;
-}
+Vec3 platform_share_exact(const Params& p, const Vec3& alpha, const Vec3& F_y, const Vec3& F_z);
 
 /// Eq. 7 as printed [N·m]: τ_Pk = F_kz (b cos α_k + c/2) − F_ky (b sin α_k + h), the moment of
 /// F_k about the crank pivot (exact minus this = −((c/2) F_kz − h F_ky)).
-inline Vec3 platform_share_eq7(const Params& p, const Vec3& alpha, const Vec3& F_y, const Vec3& F_z) {
-  Vec3 tau;
-  for (int k = 0; k < 3; ++k)
-    tau[k] = F_z[k] * (p.b * std::cos(alpha[k]) + p.c / 2) - F_y[k] * (p.b * std::sin(alpha[k]) + p.h);
-  return tau;
-}
+Vec3 platform_share_eq7(const Params& p, const Vec3& alpha, const Vec3& F_y, const Vec3& F_z);
 
 /// Legs' share of crank k's torque, exact [N·m], by virtual work of crank, follower and coupler:
 /// τ_Mk = Σ_bodies (m a_G − m g⃗)·∂G/∂α + (I_Gb + I_Gd) α̈, with ∂G/∂α = (b/2) t for the mass
 /// centres of crank and follower, b t for the translating coupler, a_G = ∂G/∂α α̈ − (lever) α̇² r.
-inline double legs_share_exact(const Params& p, int k, double alpha, double alpha_d, double alpha_dd) {
-  const Vec3 r = link_direction(k, alpha), t = link_tangent(k, alpha);
-  const Vec3 gvec(0, 0, -p.g);
-  const auto body = [&](double mass, double lever) {
-    const Vec3 dG = lever * t;                                         // ∂G/∂α
-    const Vec3 a = lever * (alpha_dd * t - alpha_d * alpha_d * r);      // a_G
-    return (mass * a - mass * gvec).dot(dG);
-  };
-  return body(p.m_b, p.b / 2) + p.I_Gb * alpha_dd + body(p.m_d, p.b / 2) + p.I_Gd * alpha_dd +
-         body(p.m_c, p.b);
-}
+double legs_share_exact(const Params& p, int k, double alpha, double alpha_d, double alpha_dd);
 
 /// Closed form of legs_share_exact (Lagrange: the leg's T = ½ J α̇² with constant J):
 /// τ_Mk = J α̈ + g b cos α (m_b/2 + m_d/2 + m_c), J = I_Gb + I_Gd + (m_b + m_d) b²/4 + m_c b² [kg m²].
-inline double legs_share_closed_form(const Params& p, double alpha, double alpha_dd) {
-  const double J = p.I_Gb + p.I_Gd + (p.m_b + p.m_d) * p.b * p.b / 4 + p.m_c * p.b * p.b;
-  return J * alpha_dd + p.g * p.b * std::cos(alpha) * (p.m_b / 2 + p.m_d / 2 + p.m_c);
-}
+double legs_share_closed_form(const Params& p, double alpha, double alpha_dd);
 
 /// How to read γ_k of eq. 11 (the printed formula does not give the direction of F_23).
 enum class GammaReading {
@@ -637,11 +343,8 @@ enum class GammaReading {
 
 /// Crank-tip acceleration in leg k's plane [m/s²]: (Y_k, Z) components of b (α̈ t − α̇² r); the
 /// coupler has it, crank and follower centres have half of it (common direction β_k of eq. 11).
-inline void tip_acceleration(const Params& p, double alpha, double alpha_d, double alpha_dd, double& ay,
-                             double& az) {
-  ay = p.b * (-alpha_dd * std::sin(alpha) - alpha_d * alpha_d * std::cos(alpha));
-  az = p.b * (alpha_dd * std::cos(alpha) - alpha_d * alpha_d * std::sin(alpha));
-}
+void tip_acceleration(const Params& p, double alpha, double alpha_d, double alpha_dd, double& ay,
+                      double& az);
 
 /// Eq. 10 with eqs. 8, 9, 11 as printed [N·m], for one leg:
 ///   τ_M = 2 l_b F_inb sin(α − β − π) + F_23 b sin(α + π − γ) + (b cos α + c/2) m_c g,
@@ -652,36 +355,8 @@ inline void tip_acceleration(const Params& p, double alpha, double alpha_d, doub
 /// for crank, follower and coupler); the factor 2 counts crank and follower (so it assumes
 /// m_d = m_b, I_Gd = I_Gb); where l_b F_inb is 0/0 (α̈ = 0 with a radial or zero acceleration) its
 /// limit I_Gb α̈ / sin(α − β + π) = 0 is used.
-inline double legs_share_eq10(const Params& p, double alpha, double alpha_d, double alpha_dd,
-                              GammaReading reading = GammaReading::printed) {
-  double ay, az;
-  tip_acceleration(p, alpha, alpha_d, alpha_dd, ay, az);
-  const double acc = std::hypot(ay, az);
-  const double beta = acc > 0 ? std::atan2(az, ay) : 0.0;
-  const double F_inb = p.m_b * acc / 2;  // eq. 8, magnitude
-  const double F_inc = p.m_c * acc;      // eq. 8, magnitude
-  // term of crank and follower: 2 l_b F_inb sin(α − β − π), l_b from eq. 11 (e_b of eq. 9)
-  const double s_plus = std::sin(alpha - beta + kPi);
-  double lbF;  // l_b F_inb
-  if (F_inb > 0 && s_plus != 0)
-    lbF = (p.b / 2 + p.I_Gb * alpha_dd / F_inb / s_plus) * F_inb;
-  else
-    lbF = p.b / 2 * F_inb;  // limit of the 0/0 case (then I_Gb α̈ = 0)
-  const double term_b = 2 * lbF * std::sin(alpha - beta - kPi);
-  // term of the coupler's inertia through F_23, eq. 11
-  const double Fy = F_inc * (std::cos(beta + kPi) + std::sin(kPi - beta) / (2 * std::tan(alpha)));
-  const double Fz = F_inc * std::sin(beta + kPi) / 2;
-  const double F23 = std::fabs(std::sqrt(Fy * Fy + Fz * Fz));
-  double gamma;
-  if (reading == GammaReading::printed)
-    gamma = (Fy == 0 && Fz == 0) ? 0.0 : std::atan(Fy / Fz);
-  else
-    gamma = std::atan2(-Fz, -Fy);  // (Fy, Fz) is the coupler's force on the crank; γ: its opposite
-  const double term_c = F23 * p.b * std::sin(alpha + kPi - gamma);
-  // coupler weight about the crank pivot
-  const double term_g = (p.b * std::cos(alpha) + p.c / 2) * p.m_c * p.g;
-  return term_b + term_c + term_g;
-}
+double legs_share_eq10(const Params& p, double alpha, double alpha_d, double alpha_dd,
+                       GammaReading reading = GammaReading::printed);
 
 /// Crank torques [N·m] with the paper's split (Fig. 4h): total Q = Q_platform (τ_P) + Q_legs (τ_M);
 /// F_y, F_z [N]: joint forces on the platform in the leg frames (eq. 5's unknowns).
@@ -692,47 +367,20 @@ struct Torques {
 
 /// Exact inverse dynamics for a consistent state: platform by Newton–Euler (eqs. 3–6), its share by
 /// virtual work (platform_share_exact), legs by virtual work (legs_share_exact). False if singular.
-inline bool inverse_dynamics(const Params& p, const State& s, Torques& out) {
-  Torques t;
-  if (!platform_forces(p, s, t.F_y, t.F_z)) return false;
-  t.Q_platform = platform_share_exact(p, s.alpha, t.F_y, t.F_z);
-  for (int k = 0; k < 3; ++k) t.Q_legs[k] = legs_share_exact(p, k, s.alpha[k], s.alpha_d[k], s.alpha_dd[k]);
-  t.Q = t.Q_platform + t.Q_legs;
-  out = t;
-  return true;
-}
+bool inverse_dynamics(const Params& p, const State& s, Torques& out);
 
 /// The paper's variant: same F_k (eqs. 3–6), τ_P by eq. 7, τ_M by eqs. 8–11 (legs_share_eq10).
-inline bool inverse_dynamics_paper(const Params& p, const State& s, Torques& out,
-                                   GammaReading reading = GammaReading::printed) {
-  Torques t;
-  if (!platform_forces(p, s, t.F_y, t.F_z)) return false;
-  t.Q_platform = platform_share_eq7(p, s.alpha, t.F_y, t.F_z);
-  for (int k = 0; k < 3; ++k) t.Q_legs[k] = legs_share_eq10(p, s.alpha[k], s.alpha_d[k], s.alpha_dd[k], reading);
-  t.Q = t.Q_platform + t.Q_legs;
-  out = t;
-  return true;
-}
+bool inverse_dynamics_paper(const Params& p, const State& s, Torques& out,
+                            GammaReading reading = GammaReading::printed);
 
 /// Exact inverse dynamics from the joint state α [rad], α̇ [rad/s], α̈ [rad/s²]: Q1..Q3 and the
 /// split [N·m]; the state (pose, rates, accelerations) goes to *state if given. False if the
 /// mechanism does not assemble or is singular there.
-inline bool inverse_dynamics_joint(const Params& p, const Vec3& alpha, const Vec3& alpha_d, const Vec3& alpha_dd,
-                                   Torques& out, State* state = nullptr, const Pose* warm_start = nullptr) {
-  State s;
-  if (!state_from_joint(p, alpha, alpha_d, alpha_dd, s, warm_start)) return false;
-  if (!inverse_dynamics(p, s, out)) return false;
-  if (state) *state = s;
-  return true;
-}
+bool inverse_dynamics_joint(const Params& p, const Vec3& alpha, const Vec3& alpha_d, const Vec3& alpha_dd,
+                            Torques& out, State* state = nullptr, const Pose* warm_start = nullptr);
 
 /// Crank torques at rest [N·m] (α̇ = α̈ = 0): the gradient of U along the mechanism's motion.
-inline bool static_forces(const Params& p, const Vec3& alpha, Vec3& Q, const Pose* warm_start = nullptr) {
-  Torques t;
-  if (!inverse_dynamics_joint(p, alpha, Vec3::Zero(), Vec3::Zero(), t, nullptr, warm_start)) return false;
-  Q = t.Q;
-  return true;
-}
+bool static_forces(const Params& p, const Vec3& alpha, Vec3& Q, const Pose* warm_start = nullptr);
 
 // ---------------------------------------------------------------------------------------------
 // Energy and power
@@ -746,26 +394,9 @@ struct Energy {
 };
 
 /// Energy of a state (any α̇ with its consistent platform rates): each body from its own velocity.
-inline Energy energy(const Params& p, const State& s) {
-  Energy e;
-  const Mat3 I = platform_inertia(p, rotation_zyx(s.pose.angles));
-  e.T_platform = 0.5 * p.m * s.rates.v.squaredNorm() + 0.5 * s.rates.omega.dot(I * s.rates.omega);
-  e.U_platform = p.m * p.g * s.pose.H[2];
-  for (int k = 0; k < 3; ++k) {
-    const double al = s.alpha[k], ad = s.alpha_d[k];
-    const Vec3 t = link_tangent(k, al);
-    const Vec3 v_b = p.b / 2 * ad * t, v_d = p.b / 2 * ad * t, v_c = p.b * ad * t;
-    e.T_legs += 0.5 * (p.m_b * v_b.squaredNorm() + p.I_Gb * ad * ad) +
-                0.5 * (p.m_d * v_d.squaredNorm() + p.I_Gd * ad * ad) + 0.5 * p.m_c * v_c.squaredNorm();
-    e.U_legs += p.g * (p.m_b * crank_centre(p, k, al)[2] + p.m_d * follower_centre(p, k, al)[2] +
-                       p.m_c * coupler_centre(p, k, al)[2]);
-  }
-  e.T = e.T_platform + e.T_legs;
-  e.U = e.U_platform + e.U_legs;
-  return e;
-}
+Energy energy(const Params& p, const State& s);
 
 /// Actuator power P = Σ Q_k α̇_k [W].
-inline double power(const Vec3& Q, const Vec3& alpha_d) { return Q.dot(alpha_d); }
+double power(const Vec3& Q, const Vec3& alpha_d);
 
 }  // namespace reference::capaman

@@ -58,56 +58,31 @@ struct Forces {
 
 /// Vertex i of the equilateral triangle of side s [m] centred at the origin, in the frame of §2
 /// (vertex 0 = B1 at (−s/2, −s/(2√3)), vertex 1 = B2 at (s/2, −s/(2√3)), vertex 2 = B3 at (0, s/√3)).
-inline Vec3 triangle_vertex(double s, int i) {
-  const double r3 = std::sqrt(3.0);
-  if (i == 0) return Vec3(-s / 2, -s / (2 * r3), 0);
-  if (i == 1) return Vec3(s / 2, -s / (2 * r3), 0);
-  return Vec3(0, s / r3, 0);
-}
+Vec3 triangle_vertex(double s, int i);
 
 /// Cart point A_i = B_i + q_i ẑ [m] (eq. 1).
-inline Vec3 cart_point(const Params& p, const Vec3& q, int i) {
-  return triangle_vertex(p.s_B, i) + q[i] * Vec3::UnitZ();
-}
+Vec3 cart_point(const Params& p, const Vec3& q, int i);
 
 /// Platform joint P_i = P + (platform pattern) [m] (eq. 1; the platform only translates).
-inline Vec3 platform_joint(const Params& p, const Vec3& x, int i) {
-  return x + triangle_vertex(p.s_P, i);
-}
+Vec3 platform_joint(const Params& p, const Vec3& x, int i);
 
 /// Leg vector d_i = P_i − A_i [m] from cart to platform, along the rods (eq. 1).
-inline Vec3 leg_vector(const Params& p, const Vec3& q, const Vec3& x, int i) {
-  return platform_joint(p, x, i) - cart_point(p, q, i);
-}
+Vec3 leg_vector(const Params& p, const Vec3& q, const Vec3& x, int i);
 
 /// Closure Γ_i = |P_i − A_i|² − l² [m²], zero on the mechanism (eq. 2).
-inline Vec3 closure(const Params& p, const Vec3& q, const Vec3& x) {
-  Vec3 G;
-  for (int i = 0; i < 3; ++i) G[i] = leg_vector(p, q, x, i).squaredNorm() - p.l * p.l;
-  return G;
-}
+Vec3 closure(const Params& p, const Vec3& q, const Vec3& x);
 
 /// Task Jacobian J_x [m] of eq. 3, rows d_i (= ½ ∂Γ/∂x).
-inline Mat3 jacobian_x(const Params& p, const Vec3& q, const Vec3& x) {
-  Mat3 J;
-  for (int i = 0; i < 3; ++i) J.row(i) = leg_vector(p, q, x, i).transpose();
-  return J;
-}
+Mat3 jacobian_x(const Params& p, const Vec3& q, const Vec3& x);
 
 /// Joint Jacobian J_q = diag(z − q_i) [m] of eq. 3 (= −½ ∂Γ/∂q).
-inline Mat3 jacobian_q(const Params&, const Vec3& q, const Vec3& x) {
-  return (Vec3::Constant(x[2]) - q).asDiagonal();
-}
+Mat3 jacobian_q(const Params&, const Vec3& q, const Vec3& x);
 
 /// det J_x [m³]: zero at a parallel (platform) singularity, where the rods become coplanar.
-inline double det_jacobian_x(const Params& p, const Vec3& q, const Vec3& x) {
-  return jacobian_x(p, q, x).determinant();
-}
+double det_jacobian_x(const Params& p, const Vec3& q, const Vec3& x);
 
 /// det J_q = Π (z − q_i) [m³]: zero at a serial singularity, where a rod is horizontal.
-inline double det_jacobian_q(const Params& p, const Vec3& q, const Vec3& x) {
-  return jacobian_q(p, q, x).determinant();
-}
+double det_jacobian_q(const Params& p, const Vec3& q, const Vec3& x);
 
 // ---------------------------------------------------------------------------------------------
 // Position kinematics, eq. 6 and the three-spheres intersection of §3.1
@@ -115,157 +90,70 @@ inline double det_jacobian_q(const Params& p, const Vec3& q, const Vec3& x) {
 
 /// Inverse kinematics, eq. 6 with the + branch (carts above the platform): q_i [m] from the
 /// platform centre x [m]; false if a rod cannot reach (l² − horizontal distance² ≤ 0).
-inline bool inverse_kinematics(const Params& p, const Vec3& x, Vec3& q) {
-  Vec3 out;
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 h = platform_joint(p, x, i) - triangle_vertex(p.s_B, i);  // P_i − B_i
-    const double r2 = p.l * p.l - h.head<2>().squaredNorm();
-    if (!(r2 > 0)) return false;  // q is written only on success
-    out[i] = x[2] + std::sqrt(r2);
-  }
-  q = out;
-  return true;
-}
+bool inverse_kinematics(const Params& p, const Vec3& x, Vec3& q);
 
 /// Forward kinematics by the three-spheres intersection (trilateration, §3.1 and its ref. 6):
 /// x [m] lies at distance l from the sphere centres C_i = A_i − (platform pattern); of the two
 /// intersections the one below the carts is returned; false if the spheres do not meet, the
 /// centres are collinear, or the lower point is not below every cart.
-inline bool forward_kinematics(const Params& p, const Vec3& q, Vec3& x) {
-  Vec3 C[3];
-  for (int i = 0; i < 3; ++i) C[i] = cart_point(p, q, i) - triangle_vertex(p.s_P, i);
-  const Vec3 c21 = C[1] - C[0], c31 = C[2] - C[0];
-  const double d = c21.norm();
-  if (!(d > 0)) return false;
-  const Vec3 ex = c21 / d;
-  const double i = ex.dot(c31);
-  const Vec3 ey_raw = c31 - i * ex;
-  const double j = ey_raw.norm();
-  if (!(j > 0)) return false;
-  const Vec3 ey = ey_raw / j;
-  Vec3 ez = ex.cross(ey);
-  if (ez[2] > 0) ez = -ez;  // the platform hangs below the plane of the centres
-  // Equal radii l: the in-plane coordinates follow from subtracting the sphere equations.
-  const double px = d / 2;
-  const double py = (i * i + j * j - 2 * i * px) / (2 * j);
-  const double pz2 = p.l * p.l - px * px - py * py;
-  if (!(pz2 > 0)) return false;
-  const Vec3 out = C[0] + px * ex + py * ey + std::sqrt(pz2) * ez;
-  for (int k = 0; k < 3; ++k)
-    if (!(out[2] < q[k])) return false;  // x is written only on success
-  x = out;
-  return true;
-}
+bool forward_kinematics(const Params& p, const Vec3& q, Vec3& x);
 
 // ---------------------------------------------------------------------------------------------
 // Velocity and acceleration, eqs. 4, 5, 7, 8
 // ---------------------------------------------------------------------------------------------
 
 /// Forward velocity ẋ = J_x⁻¹ J_q q̇ [m/s] (eq. 4).
-inline Vec3 forward_velocity(const Params& p, const Vec3& q, const Vec3& x, const Vec3& qd) {
-  return jacobian_x(p, q, x).partialPivLu().solve(jacobian_q(p, q, x) * qd);
-}
+Vec3 forward_velocity(const Params& p, const Vec3& q, const Vec3& x, const Vec3& qd);
 
 /// Inverse velocity q̇ = J_q⁻¹ J_x ẋ [m/s] (eq. 7).
-inline Vec3 inverse_velocity(const Params& p, const Vec3& q, const Vec3& x, const Vec3& xd) {
-  return (jacobian_x(p, q, x) * xd).cwiseQuotient(Vec3::Constant(x[2]) - q);
-}
+Vec3 inverse_velocity(const Params& p, const Vec3& q, const Vec3& x, const Vec3& xd);
 
 /// Velocity-product term w_i = |ḋ_i|² = ẋ² + ẏ² + (ż − q̇_i)² [m²/s²] of eqs. 5 and 8.
-inline Vec3 velocity_term(const Vec3& xd, const Vec3& qd) {
-  Vec3 w;
-  for (int i = 0; i < 3; ++i) w[i] = (xd - qd[i] * Vec3::UnitZ()).squaredNorm();
-  return w;
-}
+Vec3 velocity_term(const Vec3& xd, const Vec3& qd);
 
 /// Forward acceleration ẍ = J_x⁻¹ (J_q q̈ − w) [m/s²] (eq. 5, sign as printed, re-derived above).
-inline Vec3 forward_acceleration(const Params& p, const Vec3& q, const Vec3& x, const Vec3& xd,
-                                 const Vec3& qd, const Vec3& qdd) {
-  return jacobian_x(p, q, x).partialPivLu().solve(jacobian_q(p, q, x) * qdd - velocity_term(xd, qd));
-}
+Vec3 forward_acceleration(const Params& p, const Vec3& q, const Vec3& x, const Vec3& xd,
+                          const Vec3& qd, const Vec3& qdd);
 
 /// Inverse acceleration q̈ = J_q⁻¹ (J_x ẍ + w) [m/s²] (eq. 8 with its sign corrected: "+ w").
-inline Vec3 inverse_acceleration(const Params& p, const Vec3& q, const Vec3& x, const Vec3& xd,
-                                 const Vec3& qd, const Vec3& xdd) {
-  return (jacobian_x(p, q, x) * xdd + velocity_term(xd, qd)).cwiseQuotient(Vec3::Constant(x[2]) - q);
-}
+Vec3 inverse_acceleration(const Params& p, const Vec3& q, const Vec3& x, const Vec3& xd,
+                          const Vec3& qd, const Vec3& xdd);
 
 /// Full consistent state from the platform motion x, ẋ, ẍ via eqs. 6, 7, 8; false outside the workspace.
-inline bool state_from_task(const Params& p, const Vec3& x, const Vec3& xd, const Vec3& xdd, State& s) {
-  s.x = x;
-  s.xd = xd;
-  s.xdd = xdd;
-  if (!inverse_kinematics(p, x, s.q)) return false;
-  s.qd = inverse_velocity(p, s.q, x, xd);
-  s.qdd = inverse_acceleration(p, s.q, x, xd, s.qd, xdd);
-  return true;
-}
+bool state_from_task(const Params& p, const Vec3& x, const Vec3& xd, const Vec3& xdd, State& s);
 
 /// Full consistent state from the cart motion q, q̇, q̈ via trilateration and eqs. 4, 5; false if unreachable.
-inline bool state_from_joints(const Params& p, const Vec3& q, const Vec3& qd, const Vec3& qdd, State& s) {
-  s.q = q;
-  s.qd = qd;
-  s.qdd = qdd;
-  if (!forward_kinematics(p, q, s.x)) return false;
-  s.xd = forward_velocity(p, q, s.x, qd);
-  s.xdd = forward_acceleration(p, q, s.x, s.xd, qd, qdd);
-  return true;
-}
+bool state_from_joints(const Params& p, const Vec3& q, const Vec3& qd, const Vec3& qdd, State& s);
 
 // ---------------------------------------------------------------------------------------------
 // Dynamics of the lumped model, eqs. 13–15, and energies
 // ---------------------------------------------------------------------------------------------
 
 /// Lumped cart mass m_cart + m_link [kg] (each cart carries half of its leg's two rods, Fig. 2).
-inline double lumped_cart_mass(const Params& p) { return p.m_cart + p.m_link; }
+double lumped_cart_mass(const Params& p);
 
 /// Lumped platform mass m_plat + 3 m_link [kg] (the other halves of the six rods, Fig. 2).
-inline double lumped_platform_mass(const Params& p) { return p.m_plat + 3 * p.m_link; }
+double lumped_platform_mass(const Params& p);
 
 /// Inverse dynamics of the lumped model in closed form: λ = (M_p/2) J_xᵀ⁻¹ (ẍ + g ẑ) (eq. 13) and
 /// Q = m_c (q̈ + g 1) + M_p J_q J_xᵀ⁻¹ (ẍ + g ẑ) (eq. 14 with its parentheses restored).
-inline Forces inverse_dynamics_eq14(const Params& p, const State& s) {
-  const Mat3 Jx = jacobian_x(p, s.q, s.x), Jq = jacobian_q(p, s.q, s.x);
-  const double Mp = lumped_platform_mass(p), mc = lumped_cart_mass(p);
-  const Vec3 f = Jx.transpose().partialPivLu().solve(s.xdd + p.g * Vec3::UnitZ());  // J_xᵀ⁻¹ (ẍ + g ẑ)
-  return {mc * (s.qdd + p.g * Vec3::Ones()) + Mp * Jq * f, Mp / 2 * f};
-}
+Forces inverse_dynamics_eq14(const Params& p, const State& s);
 
 /// Static actuator forces Q [N] at rest, eq. 15 (= eq. 14 with q̈ = ẍ = 0).
-inline Vec3 static_forces(const Params& p, const Vec3& q, const Vec3& x) {
-  const Mat3 Jx = jacobian_x(p, q, x), Jq = jacobian_q(p, q, x);
-  const Vec3 f = Jx.transpose().partialPivLu().solve(p.g * Vec3::UnitZ());
-  return lumped_cart_mass(p) * p.g * Vec3::Ones() + lumped_platform_mass(p) * Jq * f;
-}
+Vec3 static_forces(const Params& p, const Vec3& q, const Vec3& x);
 
 /// Axial tension [N] of each leg (its two rods together), −2 l λ_i, positive when pulled: the
 /// multiplier's force on the platform is 2 λ_i d_i with |d_i| = l and d_i pointing cart → platform.
-inline Vec3 rod_tension(const Params& p, const Vec3& lambda) { return -2 * p.l * lambda; }
+Vec3 rod_tension(const Params& p, const Vec3& lambda);
 
 /// Kinetic energy T [J] (the K of eq. 20) for any cart rates q̇ and platform velocity ẋ [m/s] (consistent or not):
 /// carts and platform as point masses, each rod (two per leg, end velocities q̇_i ẑ and ẋ) either
 /// as two halves at its ends, m/4 (v_a² + v_b²), or as a uniform slender rod, m/6 (v_a² + v_a·v_b + v_b²).
-inline double kinetic_energy(const Params& p, const Vec3& qd, const Vec3& xd, RodModel model) {
-  double T = 0.5 * p.m_plat * xd.squaredNorm();
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 va = qd[i] * Vec3::UnitZ();  // cart end of the rods
-    const Vec3& vb = xd;                    // platform end
-    T += 0.5 * p.m_cart * va.squaredNorm();
-    if (model == RodModel::lumped)
-      T += 2 * p.m_link / 4 * (va.squaredNorm() + vb.squaredNorm());
-    else
-      T += 2 * p.m_link / 6 * (va.squaredNorm() + va.dot(vb) + vb.squaredNorm());
-  }
-  return T;
-}
+double kinetic_energy(const Params& p, const Vec3& qd, const Vec3& xd, RodModel model);
 
 /// Potential energy U [J] of gravity (eq. 20), heights from z = 0; a rod's centre of mass is its midpoint in
 /// both rod models, so U is the same for both.
-inline double potential_energy(const Params& p, const Vec3& q, const Vec3& x) {
-  double U = p.m_plat * p.g * x[2];
-  for (int i = 0; i < 3; ++i) U += p.g * (p.m_cart * q[i] + 2 * p.m_link * (q[i] + x[2]) / 2);
-  return U;
-}
+double potential_energy(const Params& p, const Vec3& q, const Vec3& x);
 
 // ---------------------------------------------------------------------------------------------
 // Second method: virtual power (d'Alembert–Lagrange), lumped or uniform rods
@@ -289,21 +177,6 @@ inline double potential_energy(const Params& p, const Vec3& q, const Vec3& x) {
 // For lumped rods this reproduces eqs. 13–14; for uniform rods it is the only reference here.
 
 /// Inverse dynamics by virtual power: Q [N] and λ [N/m] for a consistent state and either rod model.
-inline Forces inverse_dynamics_virtual_power(const Params& p, const State& s, RodModel model) {
-  const double alpha = model == RodModel::uniform ? 1.0 / 3 : 0.5;
-  const double beta = model == RodModel::uniform ? 1.0 / 6 : 0.0;
-  const double m_rods = 2 * p.m_link;                   // the two rods of one leg
-  const Vec3 a_plat = s.xdd + p.g * Vec3::UnitZ();      // ã at the platform and the rods' platform ends
-  Vec3 R = p.m_plat * a_plat;                           // platform rows, δẋ = e_k
-  Vec3 C;                                               // cart rows, δq̇ = e_j
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 a_cart = (s.qdd[i] + p.g) * Vec3::UnitZ();  // ã at cart i and its rods' cart ends
-    R += m_rods * (alpha * a_plat + beta * a_cart);
-    C[i] = p.m_cart * a_cart[2] + m_rods * (alpha * a_cart[2] + beta * a_plat[2]);
-  }
-  const Mat3 Jx = jacobian_x(p, s.q, s.x), Jq = jacobian_q(p, s.q, s.x);
-  const Mat3 H = Jx.partialPivLu().solve(Jq);  // ẋ = H q̇, eq. 4
-  return {C + H.transpose() * R, 0.5 * Jx.transpose().partialPivLu().solve(R)};
-}
+Forces inverse_dynamics_virtual_power(const Params& p, const State& s, RodModel model);
 
 }  // namespace reference::prismatic_delta
