@@ -55,13 +55,15 @@ libmechgen_<model>.so was built from this very file runs its compiled kernels; o
 --kernels DIR, then $MECHGEN_KERNEL_PATH (colon-separated), then the build's kernel folder
 ($MECHGEN_NO_DEFAULT_KERNELS=1 skips that one). A row whose kernel fails exits 1.
 )"},
-    {"sample", "MODEL [--kernel KERNEL] [--count N] [--seed S] [--set NAME=VALUE]... [--symbolic] [--kernels DIR]",
+    {"sample", "MODEL [--kernel KERNEL | --every-kernel DIR] [--count N] [--seed S] [--set NAME=VALUE]... [--symbolic] [--kernels DIR]",
      "seeded random consistent states as CSV (test vectors for firmware and for eval)",
      R"(arguments:
   MODEL             a model file (YAML)
 options:
   --kernel KERNEL   write that kernel's inputs, in its order (default: every coordinate, rate
                     and acceleration)
+  --every-kernel DIR  write every kernel's inputs, DIR/KERNEL.csv each (the same states --kernel
+                    writes), from one derivation; no file appears unless all states assemble
   --count N         how many states (default: 10, 1 to 100000000)
   --seed S          the random generator's seed (default: 1)
   --set NAME=VALUE  a parameter's value instead of the model's default (repeatable)

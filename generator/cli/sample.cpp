@@ -6,11 +6,14 @@
 #include "evaluate/evaluate.hpp"
 #include "evaluate/sampling.hpp"
 #include "cli.hpp"
+#include "output_file.hpp"
 #include "progress.hpp"
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <map>
 
 namespace mechgen::cli {
@@ -19,6 +22,7 @@ namespace {
 
 struct SampleOptions {
   std::string model, kernel, kernels_dir;
+  std::string every_kernel_dir;  ///< --every-kernel: one CSV per kernel in this folder
   std::vector<std::string> assignments;
   int count = 10;
   unsigned long long seed = 1;
@@ -31,6 +35,7 @@ SampleOptions parse_sample_options(const std::vector<std::string>& args) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--kernel") o.kernel = option_value(args, i);
+    else if (a == "--every-kernel") o.every_kernel_dir = option_value(args, i);
     else if (a == "--count") o.count = static_cast<int>(integer_value(a, option_value(args, i), 1, 100000000));
     else if (a == "--seed") o.seed = static_cast<unsigned long long>(integer_value(a, option_value(args, i), 0, 1LL << 62));
     else if (a == "--set") o.assignments.push_back(option_value(args, i));
@@ -40,6 +45,7 @@ SampleOptions parse_sample_options(const std::vector<std::string>& args) {
     else positional.push_back(a);
   }
   if (positional.size() != 1) throw UsageError("sample needs one MODEL");
+  if (!o.kernel.empty() && !o.every_kernel_dir.empty()) throw UsageError("--kernel and --every-kernel exclude each other");
   o.model = positional[0];
   return o;
 }
@@ -85,17 +91,70 @@ std::vector<std::string> header_of(const Derivation& d, const Kernel* kernel) {
   return header;
 }
 
-void write_row(const std::vector<double>& row) {
+std::string csv_line(const std::vector<std::string>& cells) {
   std::string line;
-  for (size_t i = 0; i < row.size(); ++i) line += (i ? "," : "") + csv_number(row[i]);
-  line += '\n';
-  std::fwrite(line.data(), 1, line.size(), stdout);
+  for (size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
+  return line + '\n';
 }
 
-/// Draws states until `o.count` assemble or the attempts run out; writes each as a CSV row (the
-/// kernel's inputs, or the whole state) and returns how many it wrote.
+std::string csv_row(const std::vector<double>& row) {
+  std::string line;
+  for (size_t i = 0; i < row.size(); ++i) line += (i ? "," : "") + csv_number(row[i]);
+  return line + '\n';
+}
+
+/// Where the rows go: stdout (one kernel's inputs, or whole states), or with --every-kernel one
+/// file per kernel, each what `--kernel` would write for it, from the one derivation (a firmware
+/// test writes every kernel's vectors at the cost of a single `sample`).
+class StateSink {
+ public:
+  StateSink(const Derivation& d, const Kernel* kernel, const std::string& every_kernel_dir) : d_(d) {
+    if (every_kernel_dir.empty()) {
+      if (kernel) kernels_.push_back(kernel);
+      std::cout << csv_line(header_of(d, kernel)) << std::flush;  // the rows go through stdio (fwrite)
+      return;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(every_kernel_dir, ec);
+    if (ec) throw IoError("cannot create " + every_kernel_dir + ": " + ec.message());
+    for (const Kernel& k : d.kernels) {
+      kernels_.push_back(&k);
+      files_.push_back(std::make_unique<OutputFile>(every_kernel_dir + "/" + k.name + ".csv"));
+      files_.back()->stream() << csv_line(header_of(d, &k));
+    }
+  }
+  void write(const State& s) {
+    if (files_.empty()) {
+      std::vector<double> row = kernels_.empty() ? s.q : kernel_inputs(d_, *kernels_[0], s);
+      if (kernels_.empty()) {
+        row.insert(row.end(), s.q_d.begin(), s.q_d.end());
+        row.insert(row.end(), s.q_dd.begin(), s.q_dd.end());
+      }
+      const std::string line = csv_row(row);
+      std::fwrite(line.data(), 1, line.size(), stdout);
+      return;
+    }
+    for (size_t i = 0; i < kernels_.size(); ++i) files_[i]->stream() << csv_row(kernel_inputs(d_, *kernels_[i], s));
+  }
+  /// Flushes stdout, or renames every file into place (none appears before all are complete).
+  void commit() {
+    if (files_.empty()) {
+      if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw IoError("cannot write to stdout");
+      return;
+    }
+    for (auto& file : files_) file->commit();
+  }
+
+ private:
+  const Derivation& d_;
+  std::vector<const Kernel*> kernels_;
+  std::vector<std::unique_ptr<OutputFile>> files_;
+};
+
+/// Draws states until `o.count` assemble or the attempts run out; writes each to `sink` and
+/// returns how many it wrote.
 int write_states(const Derivation& d, const std::vector<double>& parameters, const SamplingKernels& kernels,
-                 const Kernel* kernel, const SampleOptions& o) {
+                 StateSink& sink, const SampleOptions& o) {
   const KernelEvaluator evaluate = std::cref(kernels);
   std::mt19937_64 rng(o.seed);
   Progress progress("mechgen sample", static_cast<std::size_t>(o.count), "states");
@@ -104,15 +163,7 @@ int write_states(const Derivation& d, const std::vector<double>& parameters, con
   for (long long attempt = 0; attempt < attempts && written < o.count; ++attempt) {
     State s;
     if (!sample_state(d, parameters, rng, s, default_spread, evaluate)) continue;
-    std::vector<double> row;
-    if (kernel) {
-      row = kernel_inputs(d, *kernel, s);
-    } else {
-      row = s.q;
-      row.insert(row.end(), s.q_d.begin(), s.q_d.end());
-      row.insert(row.end(), s.q_dd.begin(), s.q_dd.end());
-    }
-    write_row(row);
+    sink.write(s);
     progress.update(static_cast<std::size_t>(++written));
   }
   return written;
@@ -128,18 +179,14 @@ int sample(const std::vector<std::string>& args) {
   const Kernel* kernel = nullptr;
   if (!o.kernel.empty() && !(kernel = find_kernel(d, o.kernel)))
     throw UsageError("the model has no kernel '" + o.kernel + "'");
-  const std::vector<std::string> header = header_of(d, kernel);
-  std::string line;
-  for (size_t i = 0; i < header.size(); ++i) line += (i ? "," : "") + header[i];
-  std::cout << line << '\n' << std::flush;  // the rows go through stdio (fwrite) from here on
-
+  StateSink sink(d, kernel, o.every_kernel_dir);
   const SamplingKernels kernels(model, d, parameters, o);
-  const int written = write_states(d, parameters, kernels, kernel, o);
-  if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw IoError("cannot write to stdout");
+  const int written = write_states(d, parameters, kernels, sink, o);
   if (written < o.count) {
     std::cerr << "mechgen: error: only " << written << " of " << o.count << " drawn states assemble\n";
     return failure;
   }
+  sink.commit();
   return success;
 }
 

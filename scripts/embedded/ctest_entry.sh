@@ -7,14 +7,9 @@ set -euo pipefail
 mechgen=$1 repo=$2 build=$3 models=$4
 shift 4
 states="$build/states"
-mkdir -p "$states"
 for model in ${models//,/ }; do
-  header="$repo/generated/$model/mechgen_$model.h"
-  mkdir -p "$states/$model"
-  for kernel in $(sed -n 's/^ *X(\([a-z0-9_]*\), [A-Z0-9_]*).*/\1/p' "$header"); do
-    "$mechgen" sample "$repo/models/$model.yaml" --kernel "$kernel" --count 8 --seed 11 \
-      > "$states/$model/$kernel.csv"
-  done
+  # one derivation per model writes every kernel's rows (the same as --kernel K for each)
+  "$mechgen" sample "$repo/models/$model.yaml" --every-kernel "$states/$model" --count 8 --seed 11
 done
 exec bash "$repo/scripts/embedded/run_embedded_tests.sh" --repo "$repo" --build-dir "$build" \
   --models "$models" --states-dir "$states" "$@"

@@ -437,7 +437,7 @@ def main():
       "once per call site, library calls excluded (`+N lib`; soft-float helpers at assumed costs, "
       "below); **executed** instructions the call executed on QEMU (worst row, library code "
       "included); **cycles traced** the TRM timings over those executed instructions (worst row); "
-      "**kHz** 168 MHz / cycles traced. Input rows: `mechgen sample MODEL --kernel K --count 8 "
+      "**kHz** 168 MHz / cycles traced. Input rows: `mechgen sample MODEL --every-kernel DIR --count 8 "
       "--seed 11` (consistent states, the ctest test's).")
     w("")
     for rn, title in (("params_nme", "Params&lt;T&gt; kernels, firmware build (-fno-math-errno)"),

@@ -66,11 +66,8 @@ note "models: $(echo $models)"
 states="$build/states"
 rm -rf "$states"
 for m in $models; do
-  mkdir -p "$states/$m"
-  for k in $(sed -n 's/^ *X(\([a-z0-9_]*\), [A-Z0-9_]*).*/\1/p' "$repo/generated/$m/mechgen_$m.h"); do
-    run "$mechgen" sample "$repo/models/$m.yaml" --kernel "$k" --count 8 --seed 11 >"$states/$m/$k.csv" \
-      2>>"$build/sample.log" || { echo "report.sh: mechgen sample $m $k failed" >&2; status=1; }
-  done
+  run "$mechgen" sample "$repo/models/$m.yaml" --every-kernel "$states/$m" --count 8 --seed 11 \
+    2>>"$build/sample.log" || { echo "report.sh: mechgen sample $m failed" >&2; status=1; }
 done
 
 # ---- 2. variants ---------------------------------------------------------------------------------

@@ -227,6 +227,35 @@ TEST(Cli, EvalReadsAFileAndWritesOutputWithMinusO) {
   std::filesystem::remove_all(dir);
 }
 
+// `sample --every-kernel DIR` writes DIR/<kernel>.csv for every kernel of the model, each byte for
+// byte what `sample --kernel <kernel>` writes with the same seed (one derivation instead of one
+// per kernel); --kernel and --every-kernel together are a usage error.
+TEST(Cli, SampleEveryKernelWritesWhatKernelByKernelWrites) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mechgen_every_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const Result every = mechgen("sample " + model + " --every-kernel " + dir.string() + " --count 5 --seed 4");
+  ASSERT_EQ(every.exit_code, 0) << every.err;
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++files;
+    const std::string kernel = entry.path().stem().string();
+    const Result one = mechgen("sample " + model + " --kernel " + kernel + " --count 5 --seed 4");
+    ASSERT_EQ(one.exit_code, 0) << kernel << ": " << one.err;
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(text.str(), one.out) << kernel;
+    EXPECT_EQ(std::count(one.out.begin(), one.out.end(), '\n'), 6) << kernel;  // header and 5 rows
+  }
+  EXPECT_GE(files, 15);  // the delta has a kernel per map, force and energy, and their sensitivities
+  for (const char* kernel : {"inverse_kinematics", "forward_dynamics", "rod_tension"})
+    EXPECT_TRUE(std::filesystem::exists(dir / (std::string(kernel) + ".csv"))) << kernel;
+  const Result both = mechgen("sample " + model + " --kernel closure --every-kernel " + dir.string());
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--kernel and --every-kernel exclude each other"), std::string::npos) << both.err;
+  std::filesystem::remove_all(dir);
+}
+
 // The progress bar goes to stderr only when it is a terminal (here it is a file: nothing), or
 // when the test hook MECHGEN_PROGRESS=always forces it; stdout is the same either way.
 TEST(Cli, ProgressGoesToStderrOnlyWhenAsked) {
