@@ -7,6 +7,7 @@
 //
 // Implements: Γ_dep q̈_dep = −Γ_ind q̈_ind − γ.
 // Operations: 160 add, 257 mul, 3 div, 0 sqrt, 12 trig (status checks not counted).
+// Status checks: the conditioning of its divisors adds 21 add, 43 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -43,6 +44,13 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T k5 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k6 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
   const T k7 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -244,7 +252,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
         T(0), T(0), T(1), T(0), t71, t72, T(0), T(0), T(0)};
     solution0 = {T(0), t75, t78, t82, t83, t86, t90, t91, t94};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t183 = solution0[4] * t1;
   const T t184 = t5 * t183;
@@ -469,9 +477,62 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
         T(0), T(0), T(1), T(0), t71, t72, T(0), T(0), T(0)};
     solution1 = {t195, t211, t218, t246, t269, t290, t310, t323, t333};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  if (!::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8])) return ::mechgen::Status::non_finite;
+  const T t391 = t54 * t149 * t110;
+  const T t392 = p.r_p * p.r_p;
+  const T t393 = t5 * t5;
+  const T t394 = t6 * t6;
+  const T t395 = t393 * t394;
+  const T t396 = t0 * t0;
+  const T t397 = t1 * t1;
+  const T t398 = t396 * t397;
+  const T t399 = t395 + t398;
+  const T t400 = t392 * t399;
+  const T t401 = t400 + T(2);
+  const T t402 = t392 * t397;
+  const T t403 = t402 + T(1);
+  const T t404 = t397 * t393;
+  const T t405 = t396 * t394;
+  const T t406 = t404 + t405;
+  const T t407 = t406 * t392;
+  const T t408 = t407 + T(1);
+  const T t409 = t26 * t26;
+  const T t410 = t22 * t22;
+  const T t411 = t410 * k8;
+  const T t412 = t31 * t31;
+  const T t413 = t412 * t392;
+  const T t414 = t409 + t411 + t413;
+  const T t415 = t414 + k9;
+  const T t416 = t43 * t43;
+  const T t417 = k8 * t416;
+  const T t418 = t124 * t124;
+  const T t419 = t47 * t47;
+  const T t420 = t392 * t419;
+  const T t421 = t417 + t418 + t420;
+  const T t422 = k10 + t421;
+  const T t423 = t70 * t70;
+  const T t424 = t14 * t14;
+  const T t425 = t424 * t402;
+  const T t426 = t423 + t425;
+  const T t427 = k11 + t426;
+  const T t428 = t137 * t137;
+  const T t429 = t56 * t56;
+  const T t430 = t429 * k8;
+  const T t431 = t428 + t413 + t430;
+  const T t432 = t431 + k9;
+  const T t433 = t103 * t103;
+  const T t434 = t425 + t433;
+  const T t435 = k11 + t434;
+  const T t436 = t63 * t63;
+  const T t437 = t65 * t65;
+  const T t438 = t437 * k8;
+  const T t439 = t436 + t438 + t420;
+  const T t440 = t439 + k10;
+  const T t441 = t401 * t403 * t408 * t415 * t422 * t427 * t432 * t435 * t440;
+  const T t442 = t441 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t391, t442));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8])); status != Status::ok) return status;
   out[0] = solution1[0];
   out[1] = solution1[1];
   out[2] = solution1[2];

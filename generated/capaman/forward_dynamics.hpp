@@ -8,6 +8,7 @@
 // Implements: M_r q̈_ind = Q − Ĝᵀ E(q̈ = [0; ĝ]), Γ_dep ĝ = −γ; q̈_dep = Ĝ_dep q̈_ind + ĝ; Γ_depᵀ λ = E_dep(q̈), M_r = Ĝᵀ M Ĝ, M = ∂E/∂q̈.
 // Operations: 508 add, 882 mul, 9 div, 0 sqrt, 12 trig (status checks not counted).
 // Of these, 2 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 32 add, 48 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -55,6 +56,11 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T k13 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k14 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T k15 = ::mechgen::constant<T>(0.14433756729740643, 0.14433756f);  // (1/12*pow(3, 1/2))
+  const T k16 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k17 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -392,7 +398,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution0 = {t90, t105, t111, t143, t168, t186, t203, t217, t229};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t319 = solution0[2] + p.g;
   const T t320 = p.m * t319;
@@ -458,7 +464,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution1 = {T(0), T(0), T(0), T(0), T(0), T(0), t321, t322, t189};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t368 = t320 * solution1[2];
   const T t369 = p.m_c * p.g;
@@ -524,7 +530,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution2 = {T(0), T(0), T(0), t372, t373, t138, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system2, solution2); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t417 = solution2[2] * t320;
   const T t418 = t98 * t369;
@@ -590,7 +596,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution3 = {T(0), t419, t98, T(0), T(0), T(0), T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system3, solution3); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t466 = solution3[2] * t320;
   const T t467 = t0 * t49;
@@ -999,7 +1005,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t870 = p.I_Gb + p.I_Gd;
   const T t871 = t869 * t870;
   const T t872 = t845 + t863 + t868 + t871;
-  if (t872 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t872 == T(0));
   const T t873 = T(1) / t872;
   const T t874 = t839 * t873;
   const T t875 = t816 * t874;
@@ -1125,7 +1131,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t995 = t975 - t973 - t974 + t984 + t985 + t988 + t991 + t994;
   const T t996 = T(0.25) * t995;
   const T t997 = t972 - t996;
-  if (t997 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t997 == T(0));
   const T t998 = T(1) / t997;
   const T t999 = t970 * t998;
   const T t1000 = t933 * t999;
@@ -1218,7 +1224,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t1087 = t1065 + t1066 + t1067 + t1076 + t1079 + t1082 + t1083 + t1086;
   const T t1088 = T(0.25) * t1087;
   const T t1089 = t1062 - t1064 + t1088;
-  if (t1089 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t1089 == T(0));
   const T t1090 = t1060 / t1089;
   const T t1091 = t1090 * t999;
   const T t1092 = t933 * t998;
@@ -1385,9 +1391,71 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
         T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
     solution4 = {t1106, t1111, t1117, t1134, t1139, t1144, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system4, solution4); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  if (!::mechgen::finite(t1097, t1098, t1099, solution4[0], solution4[1], solution4[2], solution4[3], solution4[4], solution4[5], solution4[6], solution4[7], solution4[8])) return ::mechgen::Status::non_finite;
+  const T t1232 = t57 * t280 * t246;
+  const T t1233 = t487 * t485;
+  const T t1234 = t486 * t476;
+  const T t1235 = t1233 + t1234;
+  const T t1236 = t494 * t1235;
+  const T t1237 = t1236 + T(2);
+  const T t1238 = t494 * t476;
+  const T t1239 = t1238 + T(1);
+  const T t1240 = t476 * t487;
+  const T t1241 = t486 * t485;
+  const T t1242 = t1240 + t1241;
+  const T t1243 = t1242 * t494;
+  const T t1244 = t1243 + T(1);
+  const T t1245 = t28 * t28;
+  const T t1246 = t22 * t22;
+  const T t1247 = t1246 * k13;
+  const T t1248 = t473 * t494;
+  const T t1249 = t1245 + t1247 + t1248;
+  const T t1250 = t1249 + k16;
+  const T t1251 = t45 * t45;
+  const T t1252 = k13 * t1251;
+  const T t1253 = t114 * t114;
+  const T t1254 = t494 * t474;
+  const T t1255 = t1252 + t1253 + t1254;
+  const T t1256 = k17 + t1255;
+  const T t1257 = t73 * t73;
+  const T t1258 = t475 * t1238;
+  const T t1259 = t1257 + t1258;
+  const T t1260 = k14 + t1259;
+  const T t1261 = t206 * t206;
+  const T t1262 = t59 * t59;
+  const T t1263 = t1262 * k13;
+  const T t1264 = t1261 + t1248 + t1263;
+  const T t1265 = t1264 + k16;
+  const T t1266 = t239 * t239;
+  const T t1267 = t1258 + t1266;
+  const T t1268 = k14 + t1267;
+  const T t1269 = t66 * t66;
+  const T t1270 = t68 * t68;
+  const T t1271 = t1270 * k13;
+  const T t1272 = t1269 + t1271 + t1254;
+  const T t1273 = t1272 + k17;
+  const T t1274 = t1237 * t1239 * t1244 * t1250 * t1256 * t1260 * t1265 * t1268 * t1273;
+  const T t1275 = t1274 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1232, t1275));
+  const T t1276 = t1154 * t241 * t1199;
+  const T t1277 = t489 * t494;
+  const T t1278 = k14 * t1277;
+  const T t1279 = t1262 + t1246;
+  const T t1280 = t1279 * k13;
+  const T t1281 = t1269 + t1253 + t1278 + t1280;
+  const T t1282 = t494 * t478;
+  const T t1283 = t488 * t485;
+  const T t1284 = t476 + t1283;
+  const T t1285 = t1284 * t494;
+  const T t1286 = k14 * t1285;
+  const T t1287 = t1270 + t1251;
+  const T t1288 = t1287 * k13;
+  const T t1289 = t1257 + t1261 + t1245 + t1266 + t1286 + t1288;
+  const T t1290 = t1281 * t1282 * t1289;
+  const T t1291 = T(40.5) * t1290;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1276, t1291));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1097, t1098, t1099, solution4[0], solution4[1], solution4[2], solution4[3], solution4[4], solution4[5], solution4[6], solution4[7], solution4[8])); status != Status::ok) return status;
   out[0] = t1097;
   out[1] = t1098;
   out[2] = t1099;

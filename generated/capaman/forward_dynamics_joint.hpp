@@ -10,6 +10,7 @@
 // Before the iterations, once: 0 add, 8 mul, 0 div, 0 sqrt, 6 trig.
 // Of these, 0 add, 2 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 // Then, once: 534 add, 938 mul, 9 div, 0 sqrt, 12 trig.
+// Status checks: the conditioning of its divisors adds 53 add, 91 mul, 0 div, 0 sqrt, 0 trig (per Newton iteration and once, together).
 #pragma once
 
 #include "params.hpp"
@@ -89,6 +90,11 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T k15 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T k16 = ::mechgen::constant<T>(0.14433756729740643, 0.14433756f);  // (1/12*pow(3, 1/2))
   const T k17 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
+  const T k18 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k19 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -262,7 +268,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution0 = {T(0), t78, t80, T(0), T(0), T(0), T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t155 = std::sin(alpha2);
   const T t156 = t155 * p.b;
@@ -328,7 +334,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution1 = {T(0), T(0), T(0), t157, t158, t160, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t204 = solution0[2] * solution1[2];
   const T t205 = solution0[1] * solution1[1];
@@ -468,7 +474,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t339 = p.I_Gb + p.I_Gd;
   const T t340 = t338 * t339;
   const T t341 = t313 + t332 + t337 + t340;
-  if (t341 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t341 == T(0));
   const T t342 = T(1) / t341;
   const T t343 = t307 * t342;
   const T t344 = std::cos(alpha3);
@@ -539,7 +545,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution2 = {T(0), T(0), T(0), T(0), T(0), T(0), t350, t351, t345};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system2, solution2); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t397 = solution0[1] * solution2[1];
   const T t398 = solution0[2] * solution2[2];
@@ -657,7 +663,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution3 = {T(0), t423, t424, t427, t428, t430, t433, t434, t436};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system3, solution3); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t498 = solution3[4] * t1;
   const T t499 = t5 * t498;
@@ -878,7 +884,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
         T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
     solution4 = {t512, t525, t529, t556, t579, t596, t613, t626, t636};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system4, solution4); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t702 = solution4[2] + p.g;
   const T t703 = p.m * t702;
@@ -1253,7 +1259,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t1072 = t1052 - t1050 - t1051 + t1061 + t1062 + t1065 + t1068 + t1071;
   const T t1073 = T(0.25) * t1072;
   const T t1074 = t1049 - t1073;
-  if (t1074 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t1074 == T(0));
   const T t1075 = T(1) / t1074;
   const T t1076 = t1047 * t1075;
   const T t1077 = t1034 * t1076;
@@ -1344,7 +1350,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t1162 = t1140 + t1141 + t1142 + t1151 + t1154 + t1157 + t1158 + t1161;
   const T t1163 = T(0.25) * t1162;
   const T t1164 = t1137 - t1139 + t1163;
-  if (t1164 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t1164 == T(0));
   const T t1165 = t1135 / t1164;
   const T t1166 = t1165 * t1076;
   const T t1167 = t1034 * t1075;
@@ -1514,9 +1520,71 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
         T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
     solution5 = {t1179, t1186, t1192, t1209, t1216, t1221, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system5, solution5); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  if (!::mechgen::finite(t1172, t1173, t1174, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8])) return ::mechgen::Status::non_finite;
+  const T t1310 = t57 * t117 * t92;
+  const T t1311 = t230 * t228;
+  const T t1312 = t229 * t213;
+  const T t1313 = t1311 + t1312;
+  const T t1314 = t220 * t1313;
+  const T t1315 = t1314 + T(2);
+  const T t1316 = t220 * t213;
+  const T t1317 = t1316 + T(1);
+  const T t1318 = t213 * t230;
+  const T t1319 = t229 * t228;
+  const T t1320 = t1318 + t1319;
+  const T t1321 = t1320 * t220;
+  const T t1322 = t1321 + T(1);
+  const T t1323 = t28 * t28;
+  const T t1324 = t22 * t22;
+  const T t1325 = t1324 * k14;
+  const T t1326 = t254 * t220;
+  const T t1327 = t1323 + t1325 + t1326;
+  const T t1328 = t1327 + k18;
+  const T t1329 = t45 * t45;
+  const T t1330 = k14 * t1329;
+  const T t1331 = t111 * t111;
+  const T t1332 = t220 * t255;
+  const T t1333 = t1330 + t1331 + t1332;
+  const T t1334 = k19 + t1333;
+  const T t1335 = t73 * t73;
+  const T t1336 = t256 * t1316;
+  const T t1337 = t1335 + t1336;
+  const T t1338 = k15 + t1337;
+  const T t1339 = t102 * t102;
+  const T t1340 = t59 * t59;
+  const T t1341 = t1340 * k14;
+  const T t1342 = t1339 + t1326 + t1341;
+  const T t1343 = t1342 + k18;
+  const T t1344 = t85 * t85;
+  const T t1345 = t1336 + t1344;
+  const T t1346 = k15 + t1345;
+  const T t1347 = t66 * t66;
+  const T t1348 = t68 * t68;
+  const T t1349 = t1348 * k14;
+  const T t1350 = t1347 + t1349 + t1332;
+  const T t1351 = t1350 + k19;
+  const T t1352 = t1315 * t1317 * t1322 * t1328 * t1334 * t1338 * t1343 * t1346 * t1351;
+  const T t1353 = t1352 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1310, t1353));
+  const T t1354 = t1232 * t87 * t1277;
+  const T t1355 = t232 * t220;
+  const T t1356 = k15 * t1355;
+  const T t1357 = t1340 + t1324;
+  const T t1358 = t1357 * k14;
+  const T t1359 = t1347 + t1331 + t1356 + t1358;
+  const T t1360 = t220 * t258;
+  const T t1361 = t231 * t228;
+  const T t1362 = t213 + t1361;
+  const T t1363 = t1362 * t220;
+  const T t1364 = k15 * t1363;
+  const T t1365 = t1348 + t1329;
+  const T t1366 = t1365 * k14;
+  const T t1367 = t1335 + t1339 + t1323 + t1344 + t1364 + t1366;
+  const T t1368 = t1359 * t1360 * t1367;
+  const T t1369 = T(40.5) * t1368;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1354, t1369));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1172, t1173, t1174, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8])); status != Status::ok) return status;
   out[0] = t1172;
   out[1] = t1173;
   out[2] = t1174;
@@ -1552,6 +1620,9 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T k6 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k8 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T t0 = std::cos(alpha1);
   const T t1 = t0 * p.b;
   const T t2 = std::sin(alpha1);
@@ -1566,6 +1637,7 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T t11 = p.b * t10;
   const T t12 = std::sin(alpha3);
   const T t13 = t12 * p.b;
+  const T t14 = p.r_p * p.r_p;
   return ::mechgen::newton_solve(
       estimate, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
       [&](const std::array<T, 9>& u, std::array<T, 9>& delta) noexcept -> Status {
@@ -1578,222 +1650,277 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
         const T z = u[2];
         const T s2 = u[7];
         const T s3 = u[8];
-        const T t14 = std::sin(yaw);
-        const T t15 = std::cos(pitch);
-        const T t16 = p.r_p * t15;
-        const T t17 = t14 * t16;
-        const T t18 = -t17;
-        const T t19 = std::cos(yaw);
-        const T t20 = std::sin(pitch);
-        const T t21 = p.r_p * t20;
-        const T t22 = t19 * t21;
-        const T t23 = -t22;
-        const T t24 = t19 * t16;
-        const T t25 = t14 * t21;
-        const T t26 = -t25;
-        const T t27 = -t16;
-        const T t28 = std::cos(roll);
-        const T t29 = t19 * t28;
-        const T t30 = std::sin(roll);
-        const T t31 = t14 * t30;
-        const T t32 = t20 * t31;
-        const T t33 = t29 + t32;
-        const T t34 = p.r_p * t33;
-        const T t35 = k0 * t34;
-        const T t36 = t17 - t35;
-        const T t37 = t36 * T(0.5);
-        const T t38 = t19 * t30;
-        const T t39 = t16 * t38;
-        const T t40 = k2 * t22;
-        const T t41 = t39 + t40;
-        const T t42 = k1 * t41;
-        const T t43 = t20 * t29;
-        const T t44 = t43 + t31;
-        const T t45 = p.r_p * t44;
-        const T t46 = t45 * k1;
-        const T t47 = k2 * t24;
-        const T t48 = t14 * t28;
-        const T t49 = t20 * t38;
-        const T t50 = t48 - t49;
-        const T t51 = p.r_p * t50;
-        const T t52 = -t47 - t51;
-        const T t53 = k1 * t52;
-        const T t54 = t16 * t31;
-        const T t55 = k0 * t54;
-        const T t56 = t55 + t25;
-        const T t57 = T(0.5) * t56;
-        const T t58 = t20 * t48;
-        const T t59 = t58 - t38;
-        const T t60 = p.r_p * t59;
-        const T t61 = k1 * t60;
-        const T t62 = t30 * t21;
-        const T t63 = t16 * k2;
-        const T t64 = t63 - t62;
-        const T t65 = k1 * t64;
-        const T t66 = t28 * t16;
-        const T t67 = k1 * t66;
-        const T t68 = t17 + t35;
-        const T t69 = t68 * T(0.5);
-        const T t70 = t40 - t39;
-        const T t71 = k1 * t70;
-        const T t72 = -t43 - t31;
-        const T t73 = t72 * p.r_p;
-        const T t74 = k1 * t73;
-        const T t75 = t51 - t47;
-        const T t76 = k1 * t75;
-        const T t77 = t25 - t55;
-        const T t78 = t77 * T(0.5);
-        const T t79 = t38 - t58;
-        const T t80 = t79 * p.r_p;
-        const T t81 = t80 * k1;
-        const T t82 = t62 + t63;
-        const T t83 = k1 * t82;
-        const T t84 = t66 * k3;
-        const T t85 = s1 - x - t24;
-        const T t86 = -p.r_b - t85;
-        const T t87 = t17 - t1 + y;
-        const T t88 = z - t3 - t21;
-        const T t89 = t88 - p.h;
-        const T t90 = k4 * x;
-        const T t91 = s2 - t24;
-        const T t92 = t91 * k2;
-        const T t93 = t51 - t90 - t5 - t92;
-        const T t94 = t6 - t93;
-        const T t95 = k1 * t94;
-        const T t96 = s2 - t34;
-        const T t97 = t96 * k0;
-        const T t98 = T(2) * y;
-        const T t99 = t17 - t98;
-        const T t100 = t97 - t5 + t99;
-        const T t101 = -t7 - t100;
-        const T t102 = t101 * T(0.5);
-        const T t103 = t30 * t16;
-        const T t104 = k1 * t103;
-        const T t105 = t21 * T(0.5);
-        const T t106 = z + t105;
-        const T t107 = t104 - t9 + t106;
-        const T t108 = t107 - p.h;
-        const T t109 = s3 - t24;
-        const T t110 = t109 * k2;
-        const T t111 = t11 - t90 - t51 - t110;
-        const T t112 = t6 - t111;
-        const T t113 = k1 * t112;
-        const T t114 = s3 - t34;
-        const T t115 = t114 * k0;
-        const T t116 = t99 - t11 - t115;
-        const T t117 = t7 - t116;
-        const T t118 = T(0.5) * t117;
-        const T t119 = t13 + t104 - t106;
-        const T t120 = -p.h - t119;
-        const T t121 = p.h + t119;
-        const T t122 = t89 + t121;
-        const T t123 = T(1) / t66;
-        const T t124 = t66 * t123;
-        const T t125 = t108 - t89;
-        const T t126 = t124 * t125;
-        const T t127 = t122 - t126;
-        const T t128 = t62 - t63;
-        const T t129 = k1 * t128;
-        const T t130 = t16 - t129;
-        const T t131 = t124 * t130;
-        const T t132 = k4 * t16;
-        const T t133 = t82 + t132;
-        const T t134 = k1 * t133;
-        const T t135 = t131 + t134;
-        const T t136 = t127 / t135;
-        const T t137 = t136 * t130;
-        const T t138 = t137 + t125;
-        const T t139 = t138 * t123;
-        const T t140 = t45 * t139;
-        const T t141 = t140 * k4;
-        const T t142 = T(3) * t25;
-        const T t143 = t142 + t55;
-        const T t144 = t39 - t40;
-        const T t145 = t144 + t41;
-        const T t146 = t145 * T(3);
-        const T t147 = t143 + t146;
-        const T t148 = t55 - t142;
-        const T t149 = t147 - t148;
-        const T t150 = t149 * t136;
-        const T t151 = t140 * k5;
-        const T t152 = t7 + t100;
-        const T t153 = t152 * T(0.5);
-        const T t154 = t87 + t153;
-        const T t155 = k6 * t154;
-        const T t156 = t111 - t6;
-        const T t157 = t93 - t6;
-        const T t158 = t156 - t157;
-        const T t159 = t158 - t155;
-        const T t160 = t116 - t7;
-        const T t161 = t160 * T(0.5);
-        const T t162 = t87 + t161;
-        const T t163 = k6 * t162;
-        const T t164 = t159 - t163;
-        const T t165 = t164 * T(3);
-        const T t166 = t150 - t151 + t165;
-        const T t167 = t47 + t51;
-        const T t168 = k4 * t24;
-        const T t169 = t167 + t168;
-        const T t170 = t36 - t68;
-        const T t171 = t169 - t170;
-        const T t172 = t75 - t168;
-        const T t173 = t171 - t172;
-        const T t174 = t166 / t173;
-        const T t175 = t174 * t36;
-        const T t176 = t175 * k7;
-        const T t177 = t139 * t60;
-        const T t178 = t143 * t136;
-        const T t179 = t174 * t169;
-        const T t180 = t178 - t179;
-        const T t181 = T(0.5) * t180;
-        const T t182 = t177 + t154 - t181;
-        const T t183 = k6 * t182;
-        const T t184 = t41 * t136;
-        const T t185 = t176 - t141 - t183 + t184 - t157;
-        const T t186 = k1 * t185;
-        const T t187 = t25 * t136;
-        const T t188 = t174 * t24;
-        const T t189 = t188 * k2;
-        const T t190 = t87 - t187 + t189;
-        const T t191 = t16 * t136;
-        const T t192 = t89 - t191;
-        const T t193 = t174 * k8;
-        const T t194 = -t136;
-        const T t195 = k4 * t139;
-        const T t196 = t17 * t174;
-        const T t197 = t196 * k2;
-        const T t198 = t136 * t22;
-        const T t199 = p.r_b + t85;
-        const T t200 = t197 + t198 + t199 + t186;
-        const T t201 = k4 * t182;
-        const T t202 = t148 * t136;
-        const T t203 = t174 * t172;
-        const T t204 = t202 - t203;
-        const T t205 = t204 * T(0.5);
-        const T t206 = t177 - t162 - t205;
-        const T t207 = k4 * t206;
-        const T t208 = t173 * T(0.5);
-        const bool pivot0_ok = ::mechgen::pivot_acceptable(t208);
-        const bool pivot1_ok = ::mechgen::pivot_acceptable(t67, t84);
-        const bool pivot2_ok = ::mechgen::pivot_acceptable(t135);
-        std::array<T, 9> solution0 = {t186, t190, t192, t193, t194, t195, t200, t201, t207};  // by the planned elimination
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t15 = std::sin(yaw);
+        const T t16 = std::cos(pitch);
+        const T t17 = p.r_p * t16;
+        const T t18 = t15 * t17;
+        const T t19 = -t18;
+        const T t20 = std::cos(yaw);
+        const T t21 = std::sin(pitch);
+        const T t22 = p.r_p * t21;
+        const T t23 = t20 * t22;
+        const T t24 = -t23;
+        const T t25 = t20 * t17;
+        const T t26 = t15 * t22;
+        const T t27 = -t26;
+        const T t28 = -t17;
+        const T t29 = std::cos(roll);
+        const T t30 = t20 * t29;
+        const T t31 = std::sin(roll);
+        const T t32 = t15 * t31;
+        const T t33 = t21 * t32;
+        const T t34 = t30 + t33;
+        const T t35 = p.r_p * t34;
+        const T t36 = k0 * t35;
+        const T t37 = t18 - t36;
+        const T t38 = t37 * T(0.5);
+        const T t39 = t20 * t31;
+        const T t40 = t17 * t39;
+        const T t41 = k2 * t23;
+        const T t42 = t40 + t41;
+        const T t43 = k1 * t42;
+        const T t44 = t21 * t30;
+        const T t45 = t44 + t32;
+        const T t46 = p.r_p * t45;
+        const T t47 = t46 * k1;
+        const T t48 = k2 * t25;
+        const T t49 = t15 * t29;
+        const T t50 = t21 * t39;
+        const T t51 = t49 - t50;
+        const T t52 = p.r_p * t51;
+        const T t53 = -t48 - t52;
+        const T t54 = k1 * t53;
+        const T t55 = t17 * t32;
+        const T t56 = k0 * t55;
+        const T t57 = t56 + t26;
+        const T t58 = T(0.5) * t57;
+        const T t59 = t21 * t49;
+        const T t60 = t59 - t39;
+        const T t61 = p.r_p * t60;
+        const T t62 = k1 * t61;
+        const T t63 = t31 * t22;
+        const T t64 = t17 * k2;
+        const T t65 = t64 - t63;
+        const T t66 = k1 * t65;
+        const T t67 = t29 * t17;
+        const T t68 = k1 * t67;
+        const T t69 = t18 + t36;
+        const T t70 = t69 * T(0.5);
+        const T t71 = t41 - t40;
+        const T t72 = k1 * t71;
+        const T t73 = -t44 - t32;
+        const T t74 = t73 * p.r_p;
+        const T t75 = k1 * t74;
+        const T t76 = t52 - t48;
+        const T t77 = k1 * t76;
+        const T t78 = t26 - t56;
+        const T t79 = t78 * T(0.5);
+        const T t80 = t39 - t59;
+        const T t81 = t80 * p.r_p;
+        const T t82 = t81 * k1;
+        const T t83 = t63 + t64;
+        const T t84 = k1 * t83;
+        const T t85 = t67 * k3;
+        const T t86 = s1 - x - t25;
+        const T t87 = -p.r_b - t86;
+        const T t88 = t18 - t1 + y;
+        const T t89 = z - t3 - t22;
+        const T t90 = t89 - p.h;
+        const T t91 = k4 * x;
+        const T t92 = s2 - t25;
+        const T t93 = t92 * k2;
+        const T t94 = t52 - t91 - t5 - t93;
+        const T t95 = t6 - t94;
+        const T t96 = k1 * t95;
+        const T t97 = s2 - t35;
+        const T t98 = t97 * k0;
+        const T t99 = T(2) * y;
+        const T t100 = t18 - t99;
+        const T t101 = t98 - t5 + t100;
+        const T t102 = -t7 - t101;
+        const T t103 = t102 * T(0.5);
+        const T t104 = t31 * t17;
+        const T t105 = k1 * t104;
+        const T t106 = t22 * T(0.5);
+        const T t107 = z + t106;
+        const T t108 = t105 - t9 + t107;
+        const T t109 = t108 - p.h;
+        const T t110 = s3 - t25;
+        const T t111 = t110 * k2;
+        const T t112 = t11 - t91 - t52 - t111;
+        const T t113 = t6 - t112;
+        const T t114 = k1 * t113;
+        const T t115 = s3 - t35;
+        const T t116 = t115 * k0;
+        const T t117 = t100 - t11 - t116;
+        const T t118 = t7 - t117;
+        const T t119 = T(0.5) * t118;
+        const T t120 = t13 + t105 - t107;
+        const T t121 = -p.h - t120;
+        const T t122 = p.h + t120;
+        const T t123 = t90 + t122;
+        const T t124 = T(1) / t67;
+        const T t125 = t67 * t124;
+        const T t126 = t109 - t90;
+        const T t127 = t125 * t126;
+        const T t128 = t123 - t127;
+        const T t129 = t63 - t64;
+        const T t130 = k1 * t129;
+        const T t131 = t17 - t130;
+        const T t132 = t125 * t131;
+        const T t133 = k4 * t17;
+        const T t134 = t83 + t133;
+        const T t135 = k1 * t134;
+        const T t136 = t132 + t135;
+        const T t137 = t128 / t136;
+        const T t138 = t137 * t131;
+        const T t139 = t138 + t126;
+        const T t140 = t139 * t124;
+        const T t141 = t46 * t140;
+        const T t142 = t141 * k4;
+        const T t143 = T(3) * t26;
+        const T t144 = t143 + t56;
+        const T t145 = t40 - t41;
+        const T t146 = t145 + t42;
+        const T t147 = t146 * T(3);
+        const T t148 = t144 + t147;
+        const T t149 = t56 - t143;
+        const T t150 = t148 - t149;
+        const T t151 = t150 * t137;
+        const T t152 = t141 * k5;
+        const T t153 = t7 + t101;
+        const T t154 = t153 * T(0.5);
+        const T t155 = t88 + t154;
+        const T t156 = k6 * t155;
+        const T t157 = t112 - t6;
+        const T t158 = t94 - t6;
+        const T t159 = t157 - t158;
+        const T t160 = t159 - t156;
+        const T t161 = t117 - t7;
+        const T t162 = t161 * T(0.5);
+        const T t163 = t88 + t162;
+        const T t164 = k6 * t163;
+        const T t165 = t160 - t164;
+        const T t166 = t165 * T(3);
+        const T t167 = t151 - t152 + t166;
+        const T t168 = t48 + t52;
+        const T t169 = k4 * t25;
+        const T t170 = t168 + t169;
+        const T t171 = t37 - t69;
+        const T t172 = t170 - t171;
+        const T t173 = t76 - t169;
+        const T t174 = t172 - t173;
+        const T t175 = t167 / t174;
+        const T t176 = t175 * t37;
+        const T t177 = t176 * k7;
+        const T t178 = t140 * t61;
+        const T t179 = t144 * t137;
+        const T t180 = t175 * t170;
+        const T t181 = t179 - t180;
+        const T t182 = T(0.5) * t181;
+        const T t183 = t178 + t155 - t182;
+        const T t184 = k6 * t183;
+        const T t185 = t42 * t137;
+        const T t186 = t177 - t142 - t184 + t185 - t158;
+        const T t187 = k1 * t186;
+        const T t188 = t26 * t137;
+        const T t189 = t175 * t25;
+        const T t190 = t189 * k2;
+        const T t191 = t88 - t188 + t190;
+        const T t192 = t17 * t137;
+        const T t193 = t90 - t192;
+        const T t194 = t175 * k8;
+        const T t195 = -t137;
+        const T t196 = k4 * t140;
+        const T t197 = t18 * t175;
+        const T t198 = t197 * k2;
+        const T t199 = t137 * t23;
+        const T t200 = p.r_b + t86;
+        const T t201 = t198 + t199 + t200 + t187;
+        const T t202 = k4 * t183;
+        const T t203 = t149 * t137;
+        const T t204 = t175 * t173;
+        const T t205 = t203 - t204;
+        const T t206 = t205 * T(0.5);
+        const T t207 = t178 - t163 - t206;
+        const T t208 = k4 * t207;
+        const T t209 = t174 * T(0.5);
+        const bool pivot0_ok = ::mechgen::pivot_acceptable(t209);
+        const bool pivot1_ok = ::mechgen::pivot_acceptable(t68, t85);
+        const bool pivot2_ok = ::mechgen::pivot_acceptable(t136);
+        std::array<T, 9> solution0 = {t187, t191, t193, t194, t195, t196, t201, t202, t208};  // by the planned elimination
         if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
           // a planned pivot is below a tenth of its column here: the general solve
           std::array<T, 81> system0 = {
-              T(1), T(0), T(0), t18, t23, T(0), T(-1), T(0), T(0),
-              T(0), T(1), T(0), t24, t26, T(0), T(0), T(0), T(0),
-              T(0), T(0), T(1), T(0), t27, T(0), T(0), T(0), T(0),
-              T(1), T(0), T(0), t37, t42, t46, T(0), T(0.5), T(0),
-              T(0), T(1), T(0), t53, t57, t61, T(0), k3, T(0),
-              T(0), T(0), T(1), T(0), t65, t67, T(0), T(0), T(0),
-              T(1), T(0), T(0), t69, t71, t74, T(0), T(0), T(0.5),
-              T(0), T(1), T(0), t76, t78, t81, T(0), T(0), k1,
-              T(0), T(0), T(1), T(0), t83, t84, T(0), T(0), T(0)};
-          solution0 = {t86, t87, t89, t95, t102, t108, t113, t118, t120};
+              T(1), T(0), T(0), t19, t24, T(0), T(-1), T(0), T(0),
+              T(0), T(1), T(0), t25, t27, T(0), T(0), T(0), T(0),
+              T(0), T(0), T(1), T(0), t28, T(0), T(0), T(0), T(0),
+              T(1), T(0), T(0), t38, t43, t47, T(0), T(0.5), T(0),
+              T(0), T(1), T(0), t54, t58, t62, T(0), k3, T(0),
+              T(0), T(0), T(1), T(0), t66, t68, T(0), T(0), T(0),
+              T(1), T(0), T(0), t70, t72, t75, T(0), T(0), T(0.5),
+              T(0), T(1), T(0), t77, t79, t82, T(0), T(0), k1,
+              T(0), T(0), T(1), T(0), t84, t85, T(0), T(0), T(0)};
+          solution0 = {t87, t88, t90, t96, t103, t109, t114, t119, t121};
           if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-            return solved;
+            return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
         }
-        if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
+        const T t210 = t67 * t174 * t136;
+        const T t211 = t20 * t20;
+        const T t212 = t21 * t21;
+        const T t213 = t211 * t212;
+        const T t214 = t15 * t15;
+        const T t215 = t16 * t16;
+        const T t216 = t214 * t215;
+        const T t217 = t213 + t216;
+        const T t218 = t14 * t217;
+        const T t219 = t218 + T(2);
+        const T t220 = t14 * t215;
+        const T t221 = t220 + T(1);
+        const T t222 = t215 * t211;
+        const T t223 = t214 * t212;
+        const T t224 = t222 + t223;
+        const T t225 = t224 * t14;
+        const T t226 = t225 + T(1);
+        const T t227 = t42 * t42;
+        const T t228 = t37 * t37;
+        const T t229 = t228 * k7;
+        const T t230 = t45 * t45;
+        const T t231 = t230 * t14;
+        const T t232 = t227 + t229 + t231;
+        const T t233 = t232 + k9;
+        const T t234 = t57 * t57;
+        const T t235 = k7 * t234;
+        const T t236 = t168 * t168;
+        const T t237 = t60 * t60;
+        const T t238 = t14 * t237;
+        const T t239 = t235 + t236 + t238;
+        const T t240 = k10 + t239;
+        const T t241 = t83 * t83;
+        const T t242 = t29 * t29;
+        const T t243 = t242 * t220;
+        const T t244 = t241 + t243;
+        const T t245 = k11 + t244;
+        const T t246 = t145 * t145;
+        const T t247 = t69 * t69;
+        const T t248 = t247 * k7;
+        const T t249 = t246 + t231 + t248;
+        const T t250 = t249 + k9;
+        const T t251 = t129 * t129;
+        const T t252 = t243 + t251;
+        const T t253 = k11 + t252;
+        const T t254 = t76 * t76;
+        const T t255 = t78 * t78;
+        const T t256 = t255 * k7;
+        const T t257 = t254 + t256 + t238;
+        const T t258 = t257 + k10;
+        const T t259 = t219 * t221 * t226 * t233 * t240 * t245 * t250 * t253 * t258;
+        const T t260 = t259 * T(0.94921875);
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t210, t260));
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
         delta[0] = solution0[0];
         delta[1] = solution0[1];
         delta[2] = solution0[2];

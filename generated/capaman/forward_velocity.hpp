@@ -7,6 +7,7 @@
 //
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind.
 // Operations: 68 add, 109 mul, 3 div, 0 sqrt, 12 trig (status checks not counted).
+// Status checks: the conditioning of its divisors adds 21 add, 43 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -40,6 +41,13 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T k5 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k6 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
   const T k7 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -238,9 +246,62 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
         T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0)};
     solution0 = {T(0), t74, t77, t81, t82, t85, t89, t90, t93};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
+  const T t180 = t53 * t147 * t109;
+  const T t181 = p.r_p * p.r_p;
+  const T t182 = t5 * t5;
+  const T t183 = t6 * t6;
+  const T t184 = t182 * t183;
+  const T t185 = t0 * t0;
+  const T t186 = t1 * t1;
+  const T t187 = t185 * t186;
+  const T t188 = t184 + t187;
+  const T t189 = t181 * t188;
+  const T t190 = t189 + T(2);
+  const T t191 = t181 * t186;
+  const T t192 = t191 + T(1);
+  const T t193 = t186 * t182;
+  const T t194 = t185 * t183;
+  const T t195 = t193 + t194;
+  const T t196 = t195 * t181;
+  const T t197 = t196 + T(1);
+  const T t198 = t26 * t26;
+  const T t199 = t22 * t22;
+  const T t200 = t199 * k8;
+  const T t201 = t30 * t30;
+  const T t202 = t201 * t181;
+  const T t203 = t198 + t200 + t202;
+  const T t204 = t203 + k9;
+  const T t205 = t42 * t42;
+  const T t206 = k8 * t205;
+  const T t207 = t122 * t122;
+  const T t208 = t46 * t46;
+  const T t209 = t181 * t208;
+  const T t210 = t206 + t207 + t209;
+  const T t211 = k10 + t210;
+  const T t212 = t69 * t69;
+  const T t213 = t15 * t15;
+  const T t214 = t213 * t191;
+  const T t215 = t212 + t214;
+  const T t216 = k11 + t215;
+  const T t217 = t135 * t135;
+  const T t218 = t55 * t55;
+  const T t219 = t218 * k8;
+  const T t220 = t217 + t202 + t219;
+  const T t221 = t220 + k9;
+  const T t222 = t102 * t102;
+  const T t223 = t214 + t222;
+  const T t224 = k11 + t223;
+  const T t225 = t62 * t62;
+  const T t226 = t64 * t64;
+  const T t227 = t226 * k8;
+  const T t228 = t225 + t227 + t209;
+  const T t229 = t228 + k10;
+  const T t230 = t190 * t192 * t197 * t204 * t211 * t216 * t221 * t224 * t229;
+  const T t231 = t230 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t180, t231));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
   out[0] = solution0[0];
   out[1] = solution0[1];
   out[2] = solution0[2];

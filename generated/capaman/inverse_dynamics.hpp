@@ -8,6 +8,7 @@
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ.
 // Operations: 260 add, 514 mul, 3 div, 0 sqrt, 12 trig (status checks not counted).
 // Of these, 2 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 11 add, 23 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -59,6 +60,9 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T k12 = ::mechgen::constant<T>(18.475208614068023, 18.475208f);  // (32/3*pow(3, 1/2))
   const T k13 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T k14 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(alpha1);
   const T t1 = t0 * t0;
   const T t2 = std::cos(alpha1);
@@ -629,7 +633,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
         T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
     solution0 = {t92, t93, t95, t317, t406, t455, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t546 = solution0[1] * t0;
   const T t547 = p.m_c * p.g;
@@ -793,7 +797,34 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t705 = t679 * t669;
   const T t706 = t660 - t662 - t693 + t698 + t702 + t704 + t705;
   const T t707 = T(0.046875) * t706;
-  if (!::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])) return ::mechgen::Status::non_finite;
+  const T t708 = t468 * t501 * t520;
+  const T t709 = t44 * t44;
+  const T t710 = t459 * t459;
+  const T t711 = t270 * t101;
+  const T t712 = k13 * t711;
+  const T t713 = t42 * t42;
+  const T t714 = t33 * t33;
+  const T t715 = t713 + t714;
+  const T t716 = t715 * k7;
+  const T t717 = t709 + t710 + t712 + t716;
+  const T t718 = t101 * t130;
+  const T t719 = t69 * t69;
+  const T t720 = t489 * t489;
+  const T t721 = t55 * t55;
+  const T t722 = t499 * t499;
+  const T t723 = t269 * t266;
+  const T t724 = t128 + t723;
+  const T t725 = t724 * t101;
+  const T t726 = k13 * t725;
+  const T t727 = t67 * t67;
+  const T t728 = t59 * t59;
+  const T t729 = t727 + t728;
+  const T t730 = t729 * k7;
+  const T t731 = t719 + t720 + t721 + t722 + t726 + t730;
+  const T t732 = t717 * t718 * t731;
+  const T t733 = T(40.5) * t732;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t708, t733));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
   out[0] = t556;
   out[1] = t632;
   out[2] = t707;

@@ -8,6 +8,7 @@
 // Implements: M_r = Ĝᵀ M Ĝ, M = ∂E/∂q̈, Ĝ = [I; Ĝ_dep], Γ_dep Ĝ_dep = −Γ_ind.
 // Operations: 186 add, 351 mul, 3 div, 0 sqrt, 12 trig (status checks not counted).
 // Of these, 2 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 21 add, 35 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -44,6 +45,12 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T k11 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
   const T k12 = ::mechgen::constant<T>(-2.309401076758503, -2.309401f);  // (-4/3*pow(3, 1/2))
   const T k13 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k14 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k15 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k16 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(alpha1);
   const T t1 = t0 * t0;
   const T t2 = std::cos(alpha1);
@@ -220,7 +227,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         T(0), T(0), T(1), T(0), t79, t80, T(0), T(0), T(0)};
     solution0 = {T(0), t82, t83, T(0), T(0), T(0), T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t158 = t13 * t45;
   const T t159 = t8 * t27;
@@ -394,7 +401,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         T(0), T(0), T(1), T(0), t79, t80, T(0), T(0), T(0)};
     solution1 = {T(0), T(0), T(0), t268, t269, t271, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t315 = solution0[2] * solution1[2];
   const T t316 = solution0[1] * solution1[1];
@@ -485,7 +492,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         T(0), T(0), T(1), T(0), t79, t80, T(0), T(0), T(0)};
     solution2 = {T(0), T(0), T(0), T(0), T(0), T(0), t340, t341, t343};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system2, solution2); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t389 = solution0[1] * solution2[1];
   const T t390 = solution0[2] * solution2[2];
@@ -589,7 +596,52 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t488 = t487 * T(0.140625);
   const T t489 = t457 + t458 + t459 + t471 + t481 + t484 + t485 + t488;
   const T t490 = T(0.25) * t489;
-  if (!::mechgen::finite(t265, t337, t411, t337, t445, t456, t411, t456, t490)) return ::mechgen::Status::non_finite;
+  const T t491 = t62 * t120 * t95;
+  const T t492 = t191 * t189;
+  const T t493 = t190 * t174;
+  const T t494 = t492 + t493;
+  const T t495 = t179 * t494;
+  const T t496 = t495 + T(2);
+  const T t497 = t179 * t174;
+  const T t498 = t497 + T(1);
+  const T t499 = t174 * t191;
+  const T t500 = t190 * t189;
+  const T t501 = t499 + t500;
+  const T t502 = t501 * t179;
+  const T t503 = t502 + T(1);
+  const T t504 = t34 * t34;
+  const T t505 = t30 * t30;
+  const T t506 = t505 * k13;
+  const T t507 = t171 * t179;
+  const T t508 = t504 + t506 + t507;
+  const T t509 = t508 + k14;
+  const T t510 = t51 * t51;
+  const T t511 = k13 * t510;
+  const T t512 = t114 * t114;
+  const T t513 = t179 * t172;
+  const T t514 = t511 + t512 + t513;
+  const T t515 = k15 + t514;
+  const T t516 = t78 * t78;
+  const T t517 = t173 * t497;
+  const T t518 = t516 + t517;
+  const T t519 = k16 + t518;
+  const T t520 = t105 * t105;
+  const T t521 = t64 * t64;
+  const T t522 = t521 * k13;
+  const T t523 = t520 + t507 + t522;
+  const T t524 = t523 + k14;
+  const T t525 = t88 * t88;
+  const T t526 = t517 + t525;
+  const T t527 = k16 + t526;
+  const T t528 = t71 * t71;
+  const T t529 = t73 * t73;
+  const T t530 = t529 * k13;
+  const T t531 = t528 + t530 + t513;
+  const T t532 = t531 + k15;
+  const T t533 = t496 * t498 * t503 * t509 * t515 * t519 * t524 * t527 * t532;
+  const T t534 = t533 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t491, t534));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t265, t337, t411, t337, t445, t456, t411, t456, t490)); status != Status::ok) return status;
   out[0] = t265;
   out[1] = t337;
   out[2] = t411;

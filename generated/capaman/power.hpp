@@ -8,6 +8,7 @@
 // Implements: P = Qᵀ q̇_ind.
 // Operations: 262 add, 518 mul, 3 div, 0 sqrt, 12 trig (status checks not counted).
 // Of these, 2 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 11 add, 23 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -60,6 +61,9 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T k12 = ::mechgen::constant<T>(18.475208614068023, 18.475208f);  // (32/3*pow(3, 1/2))
   const T k13 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T k14 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(alpha2);
   const T t1 = std::cos(pitch);
   const T t2 = std::sin(yaw);
@@ -615,7 +619,7 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
         T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
     solution0 = {t77, t78, t80, t302, t391, t440, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t531 = t0 * solution0[3] * p.b;
   const T t532 = t531 * k0;
@@ -799,7 +803,34 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t710 = T(0.09375) * t709;
   const T t711 = t610 + t634 + t710;
   const T t712 = t711 * T(0.5);
-  if (!::mechgen::finite(t712)) return ::mechgen::Status::non_finite;
+  const T t713 = t453 * t486 * t505;
+  const T t714 = t29 * t29;
+  const T t715 = t444 * t444;
+  const T t716 = t255 * t86;
+  const T t717 = k13 * t716;
+  const T t718 = t27 * t27;
+  const T t719 = t18 * t18;
+  const T t720 = t718 + t719;
+  const T t721 = t720 * k7;
+  const T t722 = t714 + t715 + t717 + t721;
+  const T t723 = t86 * t115;
+  const T t724 = t54 * t54;
+  const T t725 = t474 * t474;
+  const T t726 = t40 * t40;
+  const T t727 = t484 * t484;
+  const T t728 = t254 * t251;
+  const T t729 = t113 + t728;
+  const T t730 = t729 * t86;
+  const T t731 = k13 * t730;
+  const T t732 = t52 * t52;
+  const T t733 = t44 * t44;
+  const T t734 = t732 + t733;
+  const T t735 = t734 * k7;
+  const T t736 = t724 + t725 + t726 + t727 + t731 + t735;
+  const T t737 = t722 * t723 * t736;
+  const T t738 = T(40.5) * t737;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t713, t738));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t712)); status != Status::ok) return status;
   out[0] = t712;
   return Status::ok;
 }

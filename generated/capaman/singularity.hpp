@@ -37,6 +37,9 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T k7 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
   const T k8 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
   const T k9 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(roll);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -69,7 +72,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t29 = t14 - t6;
   const T t30 = t29 - t16;
   const T t31 = t28 - t30;
-  if (t3 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t3 == T(0));
   const T t32 = t3 / t3;
   const T t33 = p.r_p * t10 * t9;
   const T t34 = t2 * k0;
@@ -151,12 +154,12 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t110 = t106 + t109 + t89;
   const T t111 = t110 + k8;
   const T t112 = t56 * t58 * t63 * t77 * t91 * t96 * t102 * t105 * t111;
-  if (!(t112 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t112 >= T(0)), singular));
   const T t113 = std::sqrt(t112);
-  if (t113 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t113 == T(0));
   const T t114 = t46 / t113;
   const T t115 = k5 * t114;
-  if (!::mechgen::finite(t45, t115)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45, t115)); status != Status::ok) return status;
   out[0] = t45;
   out[1] = t115;
   return Status::ok;

@@ -8,6 +8,7 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion.
 // Operations: 65 add, 108 mul, 2 div, 0 sqrt, 12 trig (status checks not counted).
 // Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 14 add, 33 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -37,6 +38,10 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k5 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(yaw);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -195,7 +200,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
         T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
     solution0 = {T(0), T(0), t72, T(0), T(0), T(0), T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t134 = std::sin(alpha1);
   const T t135 = solution0[1] * t134;
@@ -239,7 +244,46 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   const T t173 = t172 * T(2);
   const T t174 = t169 - t164 + t173;
   const T t175 = T(0.5) * t174;
-  if (!::mechgen::finite(t147, t161, t175)) return ::mechgen::Status::non_finite;
+  const T t176 = t121 * t78 * t84;
+  const T t177 = t28 * t28;
+  const T t178 = t94 * t94;
+  const T t179 = t0 * t0;
+  const T t180 = t5 * t5;
+  const T t181 = t179 + t180;
+  const T t182 = t1 * t1;
+  const T t183 = t181 * t182;
+  const T t184 = p.r_p * p.r_p;
+  const T t185 = t183 * t184;
+  const T t186 = k7 * t185;
+  const T t187 = t26 * t26;
+  const T t188 = t16 * t16;
+  const T t189 = t187 + t188;
+  const T t190 = t189 * k6;
+  const T t191 = t177 + t178 + t186 + t190;
+  const T t192 = t55 * t55;
+  const T t193 = t60 * t60;
+  const T t194 = t7 * t7;
+  const T t195 = t194 * t182;
+  const T t196 = t192 + t193 + t195;
+  const T t197 = t184 * t196;
+  const T t198 = t51 * t51;
+  const T t199 = t112 * t112;
+  const T t200 = t37 * t37;
+  const T t201 = t76 * t76;
+  const T t202 = t10 * t10;
+  const T t203 = t181 * t202;
+  const T t204 = t182 + t203;
+  const T t205 = t204 * t184;
+  const T t206 = k7 * t205;
+  const T t207 = t49 * t49;
+  const T t208 = t41 * t41;
+  const T t209 = t207 + t208;
+  const T t210 = t209 * k6;
+  const T t211 = t198 + t199 + t200 + t201 + t206 + t210;
+  const T t212 = t191 * t197 * t211;
+  const T t213 = T(40.5) * t212;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t176, t213));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t147, t161, t175)); status != Status::ok) return status;
   out[0] = t147;
   out[1] = t161;
   out[2] = t175;

@@ -8,6 +8,7 @@
 // Implements: Γ_dep q̈_dep = −Γ_ind q̈_ind − γ.
 // Operations: 541 add, 848 mul, 6 div, 0 sqrt, 6 trig (status checks not counted).
 // Of these, 0 add, 7 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 30 add, 63 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -82,6 +83,15 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& 
   const T k31 = ::mechgen::constant<T>(0.277401416484059, 0.27740142f);  // ((-3 + pow(3, 1/2))*-2*pow((3 + pow(3, 1/2)), -2)*pow(6, 1/2))
   const T k32 = ::mechgen::constant<T>(14.41953704021501, 14.419537f);  // ((3 + pow(3, 1/2))*2*pow((-3 + pow(3, 1/2)), -2)*pow(6, 1/2))
   const T k33 = ::mechgen::constant<T>(-0.7071067811865476, -0.70710677f);  // (-1/2*pow(2, 1/2))
+  const T k34 = ::mechgen::constant<T>(0.017949192431122706, 0.017949192f);  // (1/144*pow((-3 + pow(3, 1/2)), 4))
+  const T k35 = ::mechgen::constant<T>(0.9330127018922193, 0.9330127f);  // (1/24*pow((3 + pow(3, 1/2)), 2))
+  const T k36 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k37 = ::mechgen::constant<T>(0.06698729810778067, 0.0669873f);  // (1/24*pow((-3 + pow(3, 1/2)), 2))
+  const T k38 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k39 = ::mechgen::constant<T>(16.0, 16.0f);  // (576*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * x;
   const T t1 = std::cos(yaw);
   const T t2 = std::cos(pitch);
@@ -651,7 +661,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& 
         t239, t242, t244, t249, t259, t267};
     solution0 = {t269, t271, t273, t275, t277, t279};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t551 = solution0[0] * t41;
   const T t552 = solution0[1] * t39;
@@ -1340,9 +1350,75 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& 
         t239, t242, t244, t249, t259, t267};
     solution1 = {t651, t732, t846, t955, t1053, t1152};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system1, solution1); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  if (!::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5])) return ::mechgen::Status::non_finite;
+  const T t1226 = t280 * t437 * t491 * t369 * t321 * t291;
+  const T t1227 = t69 * t69;
+  const T t1228 = t75 * t75;
+  const T t1229 = t81 * t81;
+  const T t1230 = t87 * t87;
+  const T t1231 = t92 * t92;
+  const T t1232 = t78 * t78;
+  const T t1233 = t1230 + t1231 + t1232;
+  const T t1234 = t1233 * T(0.5);
+  const T t1235 = t1227 + t1228 + t1229 + t1234;
+  const T t1236 = t214 * t214;
+  const T t1237 = t1236 * k30;
+  const T t1238 = t216 * t216;
+  const T t1239 = k35 * t1238;
+  const T t1240 = t205 * t205;
+  const T t1241 = t210 * t210;
+  const T t1242 = k36 * t1241;
+  const T t1243 = t226 * t226;
+  const T t1244 = t376 * t376;
+  const T t1245 = t1244 * k37;
+  const T t1246 = t1237 + t1239 + t1240 + t1242 + t1243 + t1245;
+  const T t1247 = t482 * t482;
+  const T t1248 = t241 * t241;
+  const T t1249 = t1248 * k38;
+  const T t1250 = t421 * t421;
+  const T t1251 = t243 * t243;
+  const T t1252 = k39 * t1251;
+  const T t1253 = t238 * t238;
+  const T t1254 = t258 * t258;
+  const T t1255 = t1253 + t1254;
+  const T t1256 = k36 * t1255;
+  const T t1257 = t1247 + t1249 + t1250 + t1252 + t1256;
+  const T t1258 = t123 * t123;
+  const T t1259 = t1258 * k37;
+  const T t1260 = t110 * t110;
+  const T t1261 = k21 * t1260;
+  const T t1262 = t119 * t119;
+  const T t1263 = t329 * t329;
+  const T t1264 = t117 * t117;
+  const T t1265 = k38 * t1264;
+  const T t1266 = t397 * t397;
+  const T t1267 = k35 * t1266;
+  const T t1268 = t1259 + t1261 + t1262 + t1263 + t1265 + t1267;
+  const T t1269 = t374 * t374;
+  const T t1270 = t174 * t174;
+  const T t1271 = k36 * t1270;
+  const T t1272 = t172 * t172;
+  const T t1273 = k39 * t1272;
+  const T t1274 = t179 * t179;
+  const T t1275 = t176 * t176;
+  const T t1276 = t280 * t280;
+  const T t1277 = t1275 + t1276;
+  const T t1278 = k38 * t1277;
+  const T t1279 = t1269 + t1271 + t1273 + t1274 + t1278;
+  const T t1280 = t28 * t28;
+  const T t1281 = t46 * t46;
+  const T t1282 = t16 * t16;
+  const T t1283 = t384 * t384;
+  const T t1284 = t299 * t299;
+  const T t1285 = t38 * t38;
+  const T t1286 = t1283 + t1284 + t1285;
+  const T t1287 = t1286 * T(0.5);
+  const T t1288 = t1280 + t1281 + t1282 + t1287;
+  const T t1289 = t1235 * t1246 * t1257 * t1268 * t1279 * t1288;
+  const T t1290 = k34 * t1289;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1226, t1290));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5])); status != Status::ok) return status;
   out[0] = solution1[0];
   out[1] = solution1[1];
   out[2] = solution1[2];

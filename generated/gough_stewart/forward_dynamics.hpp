@@ -8,6 +8,7 @@
 // Implements: M_r q̈_ind = Q − Ĝᵀ E(q̈ = [0; ĝ]), Γ_dep ĝ = −γ; q̈_dep = Ĝ_dep q̈_ind + ĝ; Γ_depᵀ λ = E_dep(q̈), M_r = Ĝᵀ M Ĝ, M = ∂E/∂q̈.
 // Operations: 1652 add, 2788 mul, 18 div, 0 sqrt, 6 trig (status checks not counted).
 // Of these, 2 add, 13 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 60 add, 85 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -161,6 +162,18 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
   const T k104 = ::mechgen::constant<T>(2.6389584337646843, 2.6389585f);  // (1/12*pow((3 + pow(3, 1/2)), 2)*pow(2, 1/2))
   const T k105 = ::mechgen::constant<T>(0.6597396084411711, 0.6597396f);  // ((-3 + pow(3, 1/2))*-1/288*pow((3 + pow(3, 1/2)), 3)*pow(2, 1/2))
   const T k106 = ::mechgen::constant<T>(0.39230484541326377, 0.39230484f);  // ((-3 + pow(3, 1/2))*-2*pow((3 + pow(3, 1/2)), -2)*pow(2, 1/2)*pow(6, 1/2))
+  const T k107 = ::mechgen::constant<T>(0.017949192431122706, 0.017949192f);  // (1/144*pow((-3 + pow(3, 1/2)), 4))
+  const T k108 = ::mechgen::constant<T>(0.9330127018922193, 0.9330127f);  // (1/24*pow((3 + pow(3, 1/2)), 2))
+  const T k109 = ::mechgen::constant<T>(0.06698729810778067, 0.0669873f);  // (1/24*pow((-3 + pow(3, 1/2)), 2))
+  const T k110 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k111 = ::mechgen::constant<T>(16.0, 16.0f);  // (576*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  const T k112 = ::mechgen::constant<T>(4.0, 4.0f);  // (144*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  const T k113 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // (1/6*pow((-3 + pow(3, 1/2)), 2))
+  const T k114 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // (1/6*pow((3 + pow(3, 1/2)), 2))
+  const T k115 = ::mechgen::constant<T>(1.7410254037844386, 1.7410254f);  // (1/288*pow((3 + pow(3, 1/2)), 4))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * x;
   const T t1 = std::cos(yaw);
   const T t2 = std::cos(pitch);
@@ -690,7 +703,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
         t240, t243, t245, t250, t260, t268};
     solution0 = {t269, T(0), T(0), T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t511 = p.m_p * p.g;
   const T t512 = t511 * k30;
@@ -1413,7 +1426,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
         t240, t243, t245, t250, t260, t268};
     solution1 = {t622, t714, t826, t939, t1042, t1146};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system1, solution1); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t1220 = t80 - t42;
   const T t1221 = t1220 * p.r_p;
@@ -2711,7 +2724,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
   const T t2513 = t2506 - t2512;
   const T t2514 = t2513 * k10;
   const T t2515 = t2472 - t2477 + t2484 - t2496 - t2514;
-  if (t2515 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t2515 == T(0));
   const T t2516 = T(1) / t2515;
   const T t2517 = t2465 * t2516;
   const T t2518 = T(2) * L6;
@@ -2764,7 +2777,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
         t240, t243, t245, t250, t260, t268};
     solution2 = {T(0), T(0), T(0), T(0), T(0), t2518};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system2, solution2); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t2556 = t1403 * solution2[0];
   const T t2557 = t2556 * k42;
@@ -2818,7 +2831,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
         t240, t243, t245, t250, t260, t268};
     solution3 = {T(0), t2560, T(0), T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system3, solution3); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t2596 = t1344 * solution2[0];
   const T t2597 = t2596 * k51;
@@ -2954,7 +2967,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
   const T t2727 = t2710 * t2710;
   const T t2728 = t2515 * t2727;
   const T t2729 = t2726 + t2728;
-  if (t2729 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t2729 == T(0));
   const T t2730 = T(1) / t2729;
   const T t2731 = t2714 * t2730;
   const T t2732 = t2462 * solution3[3];
@@ -3028,7 +3041,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
         t240, t243, t245, t250, t260, t268};
     solution4 = {T(0), T(0), t2750, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system4, solution4); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t2791 = solution4[4] * t1929;
   const T t2792 = t2791 * k52;
@@ -3148,7 +3161,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
   const T t2906 = t2905 * t2515;
   const T t2907 = k67 * t2906;
   const T t2908 = t2901 - t2904 + t2907;
-  if (t2908 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t2908 == T(0));
   const T t2909 = T(1) / t2908;
   const T t2910 = t2890 * t2909;
   const T t2911 = t2872 * t2910;
@@ -3229,7 +3242,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
         t240, t243, t245, t250, t260, t268};
     solution5 = {T(0), T(0), T(0), T(0), t2917, T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system5, solution5); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t2977 = solution5[3] * t1275;
   const T t2978 = t2977 * k7;
@@ -3398,7 +3411,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
         t240, t243, t245, t250, t260, t268};
     solution6 = {T(0), T(0), T(0), t3061, T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system6, solution6); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t3132 = t1354 * solution6[4];
   const T t3133 = solution6[0] * t1232;
@@ -3522,7 +3535,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
   const T t3251 = t3209 * t3209;
   const T t3252 = t3251 * t2729;
   const T t3253 = t3248 - t3237 + t3250 - t3252;
-  if (t3253 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t3253 == T(0));
   const T t3254 = T(1) / t3253;
   const T t3255 = t3234 * t3254;
   const T t3256 = solution6[2] * t1263;
@@ -3614,7 +3627,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
   const T t3342 = t3028 * t3028;
   const T t3343 = t2515 * t3342;
   const T t3344 = t3324 - t3336 + t3339 + t3341 - t3343;
-  if (t3344 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t3344 == T(0));
   const T t3345 = T(1) / t3344;
   const T t3346 = t3322 * t3345;
   const T t3347 = t3286 * t3346;
@@ -3647,7 +3660,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
   const T t3374 = t2908 * t3373;
   const T t3375 = k59 * t3374;
   const T t3376 = t3353 - t3355 - t3358 + t3360 - t3372 - t3375;
-  if (t3376 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t3376 == T(0));
   const T t3377 = t3351 / t3376;
   const T t3378 = t3377 * t3346;
   const T t3379 = k8 * t3378;
@@ -4137,9 +4150,105 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
         t61, t93, t155, t203, t236, t268};
     solution7 = {t3467, t3488, t3507, t3533, t3555, t3563};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system7, solution7); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  if (!::mechgen::finite(t3418, t3420, t3421, t3423, t3425, t3426, solution7[0], solution7[1], solution7[2], solution7[3], solution7[4], solution7[5])) return ::mechgen::Status::non_finite;
+  const T t3848 = t270 * t406 * t451 * t336 * t299 * t281;
+  const T t3849 = t70 * t70;
+  const T t3850 = t76 * t76;
+  const T t3851 = t82 * t82;
+  const T t3852 = t88 * t88;
+  const T t3853 = t93 * t93;
+  const T t3854 = t79 * t79;
+  const T t3855 = t3852 + t3853 + t3854;
+  const T t3856 = t3855 * T(0.5);
+  const T t3857 = t3849 + t3850 + t3851 + t3856;
+  const T t3858 = t215 * t215;
+  const T t3859 = t3858 * k33;
+  const T t3860 = t217 * t217;
+  const T t3861 = k108 * t3860;
+  const T t3862 = t206 * t206;
+  const T t3863 = t211 * t211;
+  const T t3864 = k62 * t3863;
+  const T t3865 = t227 * t227;
+  const T t3866 = t345 * t345;
+  const T t3867 = t3866 * k109;
+  const T t3868 = t3859 + t3861 + t3862 + t3864 + t3865 + t3867;
+  const T t3869 = t442 * t442;
+  const T t3870 = t242 * t242;
+  const T t3871 = t3870 * k110;
+  const T t3872 = t390 * t390;
+  const T t3873 = t244 * t244;
+  const T t3874 = k111 * t3873;
+  const T t3875 = t239 * t239;
+  const T t3876 = t259 * t259;
+  const T t3877 = t3875 + t3876;
+  const T t3878 = k62 * t3877;
+  const T t3879 = t3869 + t3871 + t3872 + t3874 + t3878;
+  const T t3880 = t123 * t123;
+  const T t3881 = t3880 * k109;
+  const T t3882 = t110 * t110;
+  const T t3883 = k18 * t3882;
+  const T t3884 = t119 * t119;
+  const T t3885 = t276 * t276;
+  const T t3886 = t117 * t117;
+  const T t3887 = k110 * t3886;
+  const T t3888 = t366 * t366;
+  const T t3889 = k108 * t3888;
+  const T t3890 = t3881 + t3883 + t3884 + t3885 + t3887 + t3889;
+  const T t3891 = t343 * t343;
+  const T t3892 = t175 * t175;
+  const T t3893 = k62 * t3892;
+  const T t3894 = t173 * t173;
+  const T t3895 = k111 * t3894;
+  const T t3896 = t180 * t180;
+  const T t3897 = t177 * t177;
+  const T t3898 = t270 * t270;
+  const T t3899 = t3897 + t3898;
+  const T t3900 = k110 * t3899;
+  const T t3901 = t3891 + t3893 + t3895 + t3896 + t3900;
+  const T t3902 = t27 * t27;
+  const T t3903 = t44 * t44;
+  const T t3904 = t16 * t16;
+  const T t3905 = t353 * t353;
+  const T t3906 = t289 * t289;
+  const T t3907 = t37 * t37;
+  const T t3908 = t3905 + t3906 + t3907;
+  const T t3909 = t3908 * T(0.5);
+  const T t3910 = t3902 + t3903 + t3904 + t3909;
+  const T t3911 = t3857 * t3868 * t3879 * t3890 * t3901 * t3910;
+  const T t3912 = k107 * t3911;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t3848, t3912));
+  const T t3913 = t3577 * t3669 * t3744 * t3786 * t44 * t3609;
+  const T t3914 = t3854 + t3907;
+  const T t3915 = k112 * t3914;
+  const T t3916 = t3869 + t3880 + t3896 + t3860 + t3915;
+  const T t3917 = t3888 * k33;
+  const T t3918 = k18 * t3866;
+  const T t3919 = t3853 + t3905;
+  const T t3920 = k112 * t3919;
+  const T t3921 = t3891 + t3917 + t3872 + t3918 + t3920;
+  const T t3922 = t3870 + t3882;
+  const T t3923 = t3922 * k17;
+  const T t3924 = t3858 + t3892;
+  const T t3925 = t3924 * k13;
+  const T t3926 = t3849 + t3902 + t3923 + t3925;
+  const T t3927 = t3903 + t3851;
+  const T t3928 = T(0.5) * t3927;
+  const T t3929 = t3873 + t3894 + t3886 + t3863 + t3928;
+  const T t3930 = t3898 + t3865;
+  const T t3931 = t3930 * k113;
+  const T t3932 = t3885 + t3876;
+  const T t3933 = t3932 * k114;
+  const T t3934 = t3852 + t3906 + t3931 + t3933;
+  const T t3935 = t3884 + t3875;
+  const T t3936 = t3935 * k33;
+  const T t3937 = t3850 + t3904;
+  const T t3938 = t3937 * k46;
+  const T t3939 = t3897 + t3862 + t3936 + t3938;
+  const T t3940 = t3916 * t3921 * t3926 * t3929 * t3934 * t3939;
+  const T t3941 = t3940 * k115;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t3913, t3941));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t3418, t3420, t3421, t3423, t3425, t3426, solution7[0], solution7[1], solution7[2], solution7[3], solution7[4], solution7[5])); status != Status::ok) return status;
   out[0] = t3418;
   out[1] = t3420;
   out[2] = t3421;

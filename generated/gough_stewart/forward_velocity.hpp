@@ -8,6 +8,7 @@
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind.
 // Operations: 216 add, 346 mul, 6 div, 0 sqrt, 6 trig (status checks not counted).
 // Of these, 0 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 30 add, 63 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -72,6 +73,16 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 18>& in, 
   const T k27 = ::mechgen::constant<T>(7.464101615137754, 7.464102f);  // ((3 + pow(3, 1/2))*-2*pow((-3 + pow(3, 1/2)), -1))
   const T k28 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // ((3 + pow(3, 1/2))*1/6*pow(2, 1/2)*pow(6, 1/2))
   const T k29 = ::mechgen::constant<T>(0.6830127018922193, 0.6830127f);  // ((3 + pow(3, 1/2))*1/24*pow(2, 1/2)*pow(6, 1/2))
+  const T k30 = ::mechgen::constant<T>(0.017949192431122706, 0.017949192f);  // (1/144*pow((-3 + pow(3, 1/2)), 4))
+  const T k31 = ::mechgen::constant<T>(13.928203230275509, 13.928204f);  // (pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), 2))
+  const T k32 = ::mechgen::constant<T>(0.9330127018922193, 0.9330127f);  // (1/24*pow((3 + pow(3, 1/2)), 2))
+  const T k33 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k34 = ::mechgen::constant<T>(0.06698729810778067, 0.0669873f);  // (1/24*pow((-3 + pow(3, 1/2)), 2))
+  const T k35 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k36 = ::mechgen::constant<T>(16.0, 16.0f);  // (576*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * x;
   const T t1 = std::cos(yaw);
   const T t2 = std::cos(pitch);
@@ -640,9 +651,75 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 18>& in, 
         t239, t242, t244, t249, t259, t267};
     solution0 = {t269, t271, t273, t275, t277, t279};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])) return ::mechgen::Status::non_finite;
+  const T t550 = t280 * t437 * t491 * t369 * t321 * t291;
+  const T t551 = t69 * t69;
+  const T t552 = t75 * t75;
+  const T t553 = t81 * t81;
+  const T t554 = t87 * t87;
+  const T t555 = t92 * t92;
+  const T t556 = t78 * t78;
+  const T t557 = t554 + t555 + t556;
+  const T t558 = t557 * T(0.5);
+  const T t559 = t551 + t552 + t553 + t558;
+  const T t560 = t214 * t214;
+  const T t561 = t560 * k31;
+  const T t562 = t216 * t216;
+  const T t563 = k32 * t562;
+  const T t564 = t205 * t205;
+  const T t565 = t210 * t210;
+  const T t566 = k33 * t565;
+  const T t567 = t226 * t226;
+  const T t568 = t376 * t376;
+  const T t569 = t568 * k34;
+  const T t570 = t561 + t563 + t564 + t566 + t567 + t569;
+  const T t571 = t482 * t482;
+  const T t572 = t241 * t241;
+  const T t573 = t572 * k35;
+  const T t574 = t421 * t421;
+  const T t575 = t243 * t243;
+  const T t576 = k36 * t575;
+  const T t577 = t238 * t238;
+  const T t578 = t258 * t258;
+  const T t579 = t577 + t578;
+  const T t580 = k33 * t579;
+  const T t581 = t571 + t573 + t574 + t576 + t580;
+  const T t582 = t123 * t123;
+  const T t583 = t582 * k34;
+  const T t584 = t110 * t110;
+  const T t585 = k21 * t584;
+  const T t586 = t119 * t119;
+  const T t587 = t329 * t329;
+  const T t588 = t117 * t117;
+  const T t589 = k35 * t588;
+  const T t590 = t397 * t397;
+  const T t591 = k32 * t590;
+  const T t592 = t583 + t585 + t586 + t587 + t589 + t591;
+  const T t593 = t374 * t374;
+  const T t594 = t174 * t174;
+  const T t595 = k33 * t594;
+  const T t596 = t172 * t172;
+  const T t597 = k36 * t596;
+  const T t598 = t179 * t179;
+  const T t599 = t176 * t176;
+  const T t600 = t280 * t280;
+  const T t601 = t599 + t600;
+  const T t602 = k35 * t601;
+  const T t603 = t593 + t595 + t597 + t598 + t602;
+  const T t604 = t28 * t28;
+  const T t605 = t46 * t46;
+  const T t606 = t16 * t16;
+  const T t607 = t384 * t384;
+  const T t608 = t299 * t299;
+  const T t609 = t38 * t38;
+  const T t610 = t607 + t608 + t609;
+  const T t611 = t610 * T(0.5);
+  const T t612 = t604 + t605 + t606 + t611;
+  const T t613 = t559 * t570 * t581 * t592 * t603 * t612;
+  const T t614 = k30 * t613;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t550, t614));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
   out[0] = solution0[0];
   out[1] = solution0[1];
   out[2] = solution0[2];

@@ -8,6 +8,7 @@
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ with q, q̇, q̈ from the task motion.
 // Operations: 883 add, 1362 mul, 6 div, 6 sqrt, 6 trig (status checks not counted).
 // Of these, 2 add, 12 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 30 add, 50 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -114,6 +115,13 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T k69 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
   const T k70 = ::mechgen::constant<T>(0.5176380902050415, 0.5176381f);  // (1/12*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), 1/2))
   const T k71 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k72 = ::mechgen::constant<T>(4.0, 4.0f);  // (144*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  const T k73 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // (1/6*pow((-3 + pow(3, 1/2)), 2))
+  const T k74 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // (1/6*pow((3 + pow(3, 1/2)), 2))
+  const T k75 = ::mechgen::constant<T>(1.7410254037844386, 1.7410254f);  // (1/288*pow((3 + pow(3, 1/2)), 4))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * y;
   const T t1 = std::sin(yaw);
   const T t2 = std::cos(pitch);
@@ -150,7 +158,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t33 = t31 - t32;
   const T t34 = t33 * t33;
   const T t35 = t17 + t23 + t34;
-  if (!(t35 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = std::sqrt(t35);
   const T t37 = k0 * t33;
   const T t38 = t25 - t28;
@@ -2119,7 +2127,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
         t235, t240, t251, t259, t267, t275};
     solution0 = {t388, t494, t549, t1053, t1467, t1686};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t1986 = t36 * solution0[0];
   const T t1987 = k0 * t1986;
@@ -2127,7 +2135,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t1989 = t122 * t122;
   const T t1990 = t161 * t161;
   const T t1991 = t1988 + t1989 + t1990;
-  if (!(t1991 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t1991 >= T(0)));
   const T t1992 = std::sqrt(t1991);
   const T t1993 = t1992 * solution0[1];
   const T t1994 = k0 * t1993;
@@ -2137,7 +2145,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t1998 = t108 * t108;
   const T t1999 = k69 * t1998;
   const T t2000 = t1996 + t1997 + t1999;
-  if (!(t2000 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t2000 >= T(0)));
   const T t2001 = std::sqrt(t2000);
   const T t2002 = solution0[2] * t2001;
   const T t2003 = k68 * t2002;
@@ -2147,7 +2155,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t2007 = t113 * t113;
   const T t2008 = k71 * t2007;
   const T t2009 = t2004 + t2006 + t2008;
-  if (!(t2009 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t2009 >= T(0)));
   const T t2010 = std::sqrt(t2009);
   const T t2011 = solution0[3] * t2010;
   const T t2012 = k70 * t2011;
@@ -2157,7 +2165,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t2016 = t115 * t115;
   const T t2017 = k69 * t2016;
   const T t2018 = t2013 + t2015 + t2017;
-  if (!(t2018 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t2018 >= T(0)));
   const T t2019 = std::sqrt(t2018);
   const T t2020 = solution0[4] * t2019;
   const T t2021 = t2020 * k68;
@@ -2167,11 +2175,62 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t2025 = t66 * t66;
   const T t2026 = t2025 * k30;
   const T t2027 = t2023 + t2024 + t2026;
-  if (!(t2027 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t2027 >= T(0)));
   const T t2028 = std::sqrt(t2027);
   const T t2029 = solution0[5] * t2028;
   const T t2030 = t2029 * k70;
-  if (!::mechgen::finite(t1987, t1994, t2003, t2012, t2021, t2030, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])) return ::mechgen::Status::non_finite;
+  const T t2031 = t36 * t1992 * t2019 * t2028 * t2001 * t2010;
+  const T t2032 = t35 * t2000 * t2027 * t1991 * t2018 * t2009;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t2031, t2032));
+  const T t2033 = t1702 * t1761 * t1857 * t1920 * t22 * t1733;
+  const T t2034 = t1876 * t1876;
+  const T t2035 = t130 * t130;
+  const T t2036 = t137 * t137;
+  const T t2037 = t143 * t143;
+  const T t2038 = t125 * t125;
+  const T t2039 = t121 * t121;
+  const T t2040 = t2038 + t2039;
+  const T t2041 = k72 * t2040;
+  const T t2042 = t2034 + t2035 + t2036 + t2037 + t2041;
+  const T t2043 = t1692 * t1692;
+  const T t2044 = t1722 * t1722;
+  const T t2045 = t2044 * k30;
+  const T t2046 = t1880 * t1880;
+  const T t2047 = t1801 * t1801;
+  const T t2048 = k35 * t2047;
+  const T t2049 = t240 * t240;
+  const T t2050 = t1694 * t1694;
+  const T t2051 = t2049 + t2050;
+  const T t2052 = k72 * t2051;
+  const T t2053 = t2043 + t2045 + t2046 + t2048 + t2052;
+  const T t2054 = t2024 + t1995;
+  const T t2055 = t2054 * k17;
+  const T t2056 = t2013 + t2005;
+  const T t2057 = t2056 * k16;
+  const T t2058 = t1988 + t17 + t2055 + t2057;
+  const T t2059 = t23 + t1990;
+  const T t2060 = T(0.5) * t2059;
+  const T t2061 = t2022 + t2007 + t1998 + t2016 + t2060;
+  const T t2062 = t167 * t167;
+  const T t2063 = t1740 * t1740;
+  const T t2064 = t1739 * t1739;
+  const T t2065 = t210 * t210;
+  const T t2066 = t2064 + t2065;
+  const T t2067 = t2066 * k73;
+  const T t2068 = t1754 * t1754;
+  const T t2069 = t220 * t220;
+  const T t2070 = t2068 + t2069;
+  const T t2071 = t2070 * k74;
+  const T t2072 = t2062 + t2063 + t2067 + t2071;
+  const T t2073 = t1997 + t2025;
+  const T t2074 = t2073 * k30;
+  const T t2075 = t1989 + t34;
+  const T t2076 = t2075 * k29;
+  const T t2077 = t2004 + t2014 + t2074 + t2076;
+  const T t2078 = t2042 * t2053 * t2058 * t2061 * t2072 * t2077;
+  const T t2079 = t2078 * k75;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t2033, t2079));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1987, t1994, t2003, t2012, t2021, t2030, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
   out[0] = t1987;
   out[1] = t1994;
   out[2] = t2003;

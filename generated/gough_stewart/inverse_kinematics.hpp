@@ -48,6 +48,9 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T k15 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
   const T k16 = ::mechgen::constant<T>(13.928203230275509, 13.928204f);  // (pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), 2))
   const T k17 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * y;
   const T t1 = std::sin(yaw);
   const T t2 = std::cos(pitch);
@@ -84,7 +87,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t33 = t31 - t32;
   const T t34 = t33 * t33;
   const T t35 = t17 + t23 + t34;
-  if (!(t35 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = std::sqrt(t35);
   const T t37 = t36 * k3;
   const T t38 = t3 + t11;
@@ -102,7 +105,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t50 = t49 - t18;
   const T t51 = t50 * t50;
   const T t52 = t42 + t47 + t51;
-  if (!(t52 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t52 >= T(0)));
   const T t53 = std::sqrt(t52);
   const T t54 = t53 * k3;
   const T t55 = p.R_b * k6;
@@ -134,7 +137,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t81 = t80 * t80;
   const T t82 = k10 * t81;
   const T t83 = t65 + t74 + t82;
-  if (!(t83 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
   const T t84 = std::sqrt(t83);
   const T t85 = k4 * t84;
   const T t86 = k14 * p.R_b;
@@ -159,7 +162,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t105 = t104 * t104;
   const T t106 = k17 * t105;
   const T t107 = t92 + t100 + t106;
-  if (!(t107 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t107 >= T(0)));
   const T t108 = std::sqrt(t107);
   const T t109 = k13 * t108;
   const T t110 = t94 + t96;
@@ -173,7 +176,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t118 = t117 * t117;
   const T t119 = k10 * t118;
   const T t120 = t112 + t116 + t119;
-  if (!(t120 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t120 >= T(0)));
   const T t121 = std::sqrt(t120);
   const T t122 = k4 * t121;
   const T t123 = t79 - t76;
@@ -187,10 +190,10 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t131 = t130 * t130;
   const T t132 = t131 * k16;
   const T t133 = t125 + t128 + t132;
-  if (!(t133 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t133 >= T(0)));
   const T t134 = std::sqrt(t133);
   const T t135 = t134 * k13;
-  if (!::mechgen::finite(t37, t54, t85, t109, t122, t135)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t37, t54, t85, t109, t122, t135)); status != Status::ok) return status;
   out[0] = t37;
   out[1] = t54;
   out[2] = t85;

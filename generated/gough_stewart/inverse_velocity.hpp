@@ -8,6 +8,7 @@
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep.
 // Operations: 144 add, 227 mul, 6 div, 6 sqrt, 6 trig (status checks not counted).
 // Of these, 0 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 0 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -65,6 +66,9 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
   const T k26 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*-1/24*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), -1/2))
   const T k27 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1/12*pow((3 + pow(3, 1/2)), -1)*pow(24, 1/2)*pow(6, 1/2))
   const T k28 = ::mechgen::constant<T>(-0.9659258262890683, -0.9659258f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*1/24*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), -1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * y;
   const T t1 = std::sin(yaw);
   const T t2 = std::cos(pitch);
@@ -102,7 +106,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
   const T t34 = t32 - t33;
   const T t35 = t34 * t34;
   const T t36 = t17 + t23 + t35;
-  if (!(t36 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t36 >= T(0)));
   const T t37 = std::sqrt(t36);
   const T t38 = t37 * k3;
   const T t39 = t3 + t11;
@@ -120,7 +124,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
   const T t51 = t50 - t18;
   const T t52 = t51 * t51;
   const T t53 = t43 + t48 + t52;
-  if (!(t53 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t53 >= T(0)));
   const T t54 = std::sqrt(t53);
   const T t55 = t54 * k3;
   const T t56 = p.R_b * k6;
@@ -152,7 +156,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
   const T t82 = t81 * t81;
   const T t83 = k10 * t82;
   const T t84 = t66 + t75 + t83;
-  if (!(t84 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t84 >= T(0)));
   const T t85 = std::sqrt(t84);
   const T t86 = k4 * t85;
   const T t87 = k14 * p.R_b;
@@ -177,7 +181,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
   const T t106 = t105 * t105;
   const T t107 = k17 * t106;
   const T t108 = t93 + t101 + t107;
-  if (!(t108 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t108 >= T(0)));
   const T t109 = std::sqrt(t108);
   const T t110 = k13 * t109;
   const T t111 = t95 + t97;
@@ -192,7 +196,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
   const T t120 = t119 * t119;
   const T t121 = k10 * t120;
   const T t122 = t113 + t118 + t121;
-  if (!(t122 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t122 >= T(0)));
   const T t123 = std::sqrt(t122);
   const T t124 = t123 * k4;
   const T t125 = t80 - t77;
@@ -207,7 +211,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
   const T t134 = t133 * t133;
   const T t135 = t134 * k16;
   const T t136 = t127 + t130 + t135;
-  if (!(t136 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t136 >= T(0)));
   const T t137 = std::sqrt(t136);
   const T t138 = k13 * t137;
   const T t139 = t16 * y_d;
@@ -449,9 +453,12 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
         T(0), T(0), T(0), T(0), T(0), t138};
     solution0 = {t172, t199, t241, t278, t313, t344};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  if (!::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])) return ::mechgen::Status::non_finite;
+  const T t360 = t37 * t54 * t123 * t137 * t85 * t109;
+  const T t361 = t36 * t84 * t136 * t53 * t122 * t108;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t360, t361));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
   out[0] = solution0[0];
   out[1] = solution0[1];
   out[2] = solution0[2];

@@ -8,6 +8,7 @@
 // Implements: M_r = Ĝᵀ M Ĝ, M = ∂E/∂q̈, Ĝ = [I; Ĝ_dep], Γ_dep Ĝ_dep = −Γ_ind.
 // Operations: 603 add, 1143 mul, 6 div, 0 sqrt, 6 trig (status checks not counted).
 // Of these, 1 add, 8 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 30 add, 63 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -101,6 +102,15 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T k62 = ::mechgen::constant<T>(4.0, 4.0f);  // (-24*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), -1))
   const T k63 = ::mechgen::constant<T>(0.11785113019775792, 0.11785113f);  // (1/12*pow(2, 1/2))
   const T k64 = ::mechgen::constant<T>(0.011164549684630112, 0.01116455f);  // (1/144*pow((-3 + pow(3, 1/2)), 2))
+  const T k65 = ::mechgen::constant<T>(0.017949192431122706, 0.017949192f);  // (1/144*pow((-3 + pow(3, 1/2)), 4))
+  const T k66 = ::mechgen::constant<T>(0.9330127018922193, 0.9330127f);  // (1/24*pow((3 + pow(3, 1/2)), 2))
+  const T k67 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k68 = ::mechgen::constant<T>(0.06698729810778067, 0.0669873f);  // (1/24*pow((-3 + pow(3, 1/2)), 2))
+  const T k69 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k70 = ::mechgen::constant<T>(16.0, 16.0f);  // (576*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k1 * x;
   const T t1 = std::cos(yaw);
   const T t2 = std::cos(pitch);
@@ -630,7 +640,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         t240, t243, t245, t250, t260, t268};
     solution0 = {t269, T(0), T(0), T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t511 = t32 + t72;
   const T t512 = p.r_p * t511;
@@ -1028,7 +1038,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         t240, t243, t245, t250, t260, t268};
     solution1 = {T(0), t859, T(0), T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system1, solution1); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t895 = t536 * solution1[1];
   const T t896 = t895 * k42;
@@ -1135,7 +1145,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         t240, t243, t245, t250, t260, t268};
     solution2 = {T(0), T(0), t947, T(0), T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system2, solution2); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t988 = solution2[4] * t752;
   const T t989 = t988 * k41;
@@ -1272,7 +1282,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         t240, t243, t245, t250, t260, t268};
     solution3 = {T(0), T(0), T(0), t1040, T(0), T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system3, solution3); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t1111 = t703 * solution3[3];
   const T t1112 = k10 * t1111;
@@ -1398,7 +1408,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         t240, t243, t245, t250, t260, t268};
     solution4 = {T(0), T(0), T(0), T(0), t1163, T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system4, solution4); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t1223 = solution4[3] * t536;
   const T t1224 = t1223 * k8;
@@ -1502,7 +1512,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
         t240, t243, t245, t250, t260, t268};
     solution5 = {T(0), T(0), T(0), T(0), T(0), t1275};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system5, solution5); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t1313 = t567 * solution5[0];
   const T t1314 = t1313 * k43;
@@ -1736,7 +1746,73 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t1542 = t1541 * k9;
   const T t1543 = t1534 - t1536 - t1537 - t1538 + t1542;
   const T t1544 = k39 * t1543;
-  if (!::mechgen::finite(t858, t946, t1039, t1162, t1274, t1364, t946, t1376, t1388, t1400, t1412, t1424, t1039, t1388, t1436, t1448, t1460, t1472, t1162, t1400, t1448, t1484, t1496, t1508, t1274, t1412, t1460, t1496, t1520, t1532, t1364, t1424, t1472, t1508, t1532, t1544)) return ::mechgen::Status::non_finite;
+  const T t1545 = t270 * t406 * t451 * t336 * t299 * t281;
+  const T t1546 = t70 * t70;
+  const T t1547 = t76 * t76;
+  const T t1548 = t82 * t82;
+  const T t1549 = t88 * t88;
+  const T t1550 = t93 * t93;
+  const T t1551 = t79 * t79;
+  const T t1552 = t1549 + t1550 + t1551;
+  const T t1553 = t1552 * T(0.5);
+  const T t1554 = t1546 + t1547 + t1548 + t1553;
+  const T t1555 = t215 * t215;
+  const T t1556 = t1555 * k34;
+  const T t1557 = t217 * t217;
+  const T t1558 = k66 * t1557;
+  const T t1559 = t206 * t206;
+  const T t1560 = t211 * t211;
+  const T t1561 = k67 * t1560;
+  const T t1562 = t227 * t227;
+  const T t1563 = t345 * t345;
+  const T t1564 = t1563 * k68;
+  const T t1565 = t1556 + t1558 + t1559 + t1561 + t1562 + t1564;
+  const T t1566 = t442 * t442;
+  const T t1567 = t242 * t242;
+  const T t1568 = t1567 * k69;
+  const T t1569 = t390 * t390;
+  const T t1570 = t244 * t244;
+  const T t1571 = k70 * t1570;
+  const T t1572 = t239 * t239;
+  const T t1573 = t259 * t259;
+  const T t1574 = t1572 + t1573;
+  const T t1575 = k67 * t1574;
+  const T t1576 = t1566 + t1568 + t1569 + t1571 + t1575;
+  const T t1577 = t124 * t124;
+  const T t1578 = t1577 * k68;
+  const T t1579 = t111 * t111;
+  const T t1580 = k19 * t1579;
+  const T t1581 = t120 * t120;
+  const T t1582 = t276 * t276;
+  const T t1583 = t118 * t118;
+  const T t1584 = k69 * t1583;
+  const T t1585 = t366 * t366;
+  const T t1586 = k66 * t1585;
+  const T t1587 = t1578 + t1580 + t1581 + t1582 + t1584 + t1586;
+  const T t1588 = t343 * t343;
+  const T t1589 = t175 * t175;
+  const T t1590 = k67 * t1589;
+  const T t1591 = t173 * t173;
+  const T t1592 = k70 * t1591;
+  const T t1593 = t180 * t180;
+  const T t1594 = t177 * t177;
+  const T t1595 = t270 * t270;
+  const T t1596 = t1594 + t1595;
+  const T t1597 = k69 * t1596;
+  const T t1598 = t1588 + t1590 + t1592 + t1593 + t1597;
+  const T t1599 = t28 * t28;
+  const T t1600 = t46 * t46;
+  const T t1601 = t16 * t16;
+  const T t1602 = t353 * t353;
+  const T t1603 = t289 * t289;
+  const T t1604 = t38 * t38;
+  const T t1605 = t1602 + t1603 + t1604;
+  const T t1606 = t1605 * T(0.5);
+  const T t1607 = t1599 + t1600 + t1601 + t1606;
+  const T t1608 = t1554 * t1565 * t1576 * t1587 * t1598 * t1607;
+  const T t1609 = k65 * t1608;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1545, t1609));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t858, t946, t1039, t1162, t1274, t1364, t946, t1376, t1388, t1400, t1412, t1424, t1039, t1388, t1436, t1448, t1460, t1472, t1162, t1400, t1448, t1484, t1496, t1508, t1274, t1412, t1460, t1496, t1520, t1532, t1364, t1424, t1472, t1508, t1532, t1544)); status != Status::ok) return status;
   out[0] = t858;
   out[1] = t946;
   out[2] = t1039;

@@ -8,6 +8,7 @@
 // Implements: P = Qᵀ q̇_ind.
 // Operations: 876 add, 1337 mul, 6 div, 0 sqrt, 6 trig (status checks not counted).
 // Of these, 2 add, 12 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 30 add, 58 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -122,6 +123,13 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T k65 = ::mechgen::constant<T>(0.6597396084411711, 0.6597396f);  // ((-3 + pow(3, 1/2))*-1/288*pow((3 + pow(3, 1/2)), 3)*pow(2, 1/2))
   const T k66 = ::mechgen::constant<T>(0.39230484541326377, 0.39230484f);  // ((-3 + pow(3, 1/2))*-2*pow((3 + pow(3, 1/2)), -2)*pow(2, 1/2)*pow(6, 1/2))
   const T k67 = ::mechgen::constant<T>(0.378937381963012, 0.3789374f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k68 = ::mechgen::constant<T>(4.0, 4.0f);  // (144*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  const T k69 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // (1/6*pow((-3 + pow(3, 1/2)), 2))
+  const T k70 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // (1/6*pow((3 + pow(3, 1/2)), 2))
+  const T k71 = ::mechgen::constant<T>(1.7410254037844386, 1.7410254f);  // (1/288*pow((3 + pow(3, 1/2)), 4))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * x;
   const T t1 = std::cos(yaw);
   const T t2 = std::cos(pitch);
@@ -2121,7 +2129,7 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
         t230, t235, t246, t254, t262, t270};
     solution0 = {t383, t489, t544, t1048, t1462, t1681};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t1981 = solution0[3] * L4_d * L4;
   const T t1982 = L3_d * solution0[2] * L3;
@@ -2131,7 +2139,73 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t1986 = solution0[5] * L6_d * L6;
   const T t1987 = t1981 + t1982 + t1983 + t1984 + t1985 + t1986;
   const T t1988 = t1987 * T(2);
-  if (!::mechgen::finite(t1988)) return ::mechgen::Status::non_finite;
+  const T t1989 = t1697 * t1756 * t1852 * t1915 * t150 * t1728;
+  const T t1990 = t1871 * t1871;
+  const T t1991 = t124 * t124;
+  const T t1992 = t131 * t131;
+  const T t1993 = t137 * t137;
+  const T t1994 = t119 * t119;
+  const T t1995 = t115 * t115;
+  const T t1996 = t1994 + t1995;
+  const T t1997 = k68 * t1996;
+  const T t1998 = t1990 + t1991 + t1992 + t1993 + t1997;
+  const T t1999 = t1687 * t1687;
+  const T t2000 = t1717 * t1717;
+  const T t2001 = t2000 * k30;
+  const T t2002 = t1875 * t1875;
+  const T t2003 = t1796 * t1796;
+  const T t2004 = k35 * t2003;
+  const T t2005 = t235 * t235;
+  const T t2006 = t1689 * t1689;
+  const T t2007 = t2005 + t2006;
+  const T t2008 = k68 * t2007;
+  const T t2009 = t1999 + t2001 + t2002 + t2004 + t2008;
+  const T t2010 = t62 * t62;
+  const T t2011 = t57 * t57;
+  const T t2012 = t85 * t85;
+  const T t2013 = t72 * t72;
+  const T t2014 = t2012 + t2013;
+  const T t2015 = t2014 * k17;
+  const T t2016 = t135 * t135;
+  const T t2017 = t126 * t126;
+  const T t2018 = t2016 + t2017;
+  const T t2019 = t2018 * k16;
+  const T t2020 = t2010 + t2011 + t2015 + t2019;
+  const T t2021 = t111 * t111;
+  const T t2022 = t107 * t107;
+  const T t2023 = t102 * t102;
+  const T t2024 = t109 * t109;
+  const T t2025 = t150 * t150;
+  const T t2026 = t156 * t156;
+  const T t2027 = t2025 + t2026;
+  const T t2028 = T(0.5) * t2027;
+  const T t2029 = t2021 + t2022 + t2023 + t2024 + t2028;
+  const T t2030 = t162 * t162;
+  const T t2031 = t1735 * t1735;
+  const T t2032 = t1734 * t1734;
+  const T t2033 = t205 * t205;
+  const T t2034 = t2032 + t2033;
+  const T t2035 = t2034 * k69;
+  const T t2036 = t1749 * t1749;
+  const T t2037 = t215 * t215;
+  const T t2038 = t2036 + t2037;
+  const T t2039 = t2038 * k70;
+  const T t2040 = t2030 + t2031 + t2035 + t2039;
+  const T t2041 = t128 * t128;
+  const T t2042 = t42 * t42;
+  const T t2043 = t120 * t120;
+  const T t2044 = t46 * t46;
+  const T t2045 = t2043 + t2044;
+  const T t2046 = t2045 * k30;
+  const T t2047 = t116 * t116;
+  const T t2048 = t16 * t16;
+  const T t2049 = t2047 + t2048;
+  const T t2050 = t2049 * k29;
+  const T t2051 = t2041 + t2042 + t2046 + t2050;
+  const T t2052 = t1998 * t2009 * t2020 * t2029 * t2040 * t2051;
+  const T t2053 = t2052 * k71;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1989, t2053));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1988)); status != Status::ok) return status;
   out[0] = t1988;
   return Status::ok;
 }

@@ -61,6 +61,9 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T k22 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
   const T k23 = ::mechgen::constant<T>(16.0, 16.0f);  // (576*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
   const T k24 = ::mechgen::constant<T>(2.0, 2.0f);  // (432*pow((pow((-3 + pow(3, 1/2)), 6)*pow((3 + pow(3, 1/2)), 6)), -1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(roll);
   const T t1 = std::sin(pitch);
   const T t2 = p.r_p * t1;
@@ -143,7 +146,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t79 = t76 * t78;
   const T t80 = k9 * t79;
   const T t81 = t69 - t75 - t80;
-  if (t53 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t53 == T(0));
   const T t82 = T(1) / t53;
   const T t83 = t81 * t82;
   const T t84 = t66 * t83;
@@ -189,7 +192,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t124 = t122 + t123;
   const T t125 = t46 * t83;
   const T t126 = t78 + t125;
-  if (t126 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t126 == T(0));
   const T t127 = T(1) / t126;
   const T t128 = t124 * t127;
   const T t129 = t92 * t128;
@@ -250,7 +253,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t184 = t182 + t183;
   const T t185 = t142 * t128;
   const T t186 = t184 - t185;
-  if (t186 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t186 == T(0));
   const T t187 = T(1) / t186;
   const T t188 = t181 * t187;
   const T t189 = t140 * t188;
@@ -316,7 +319,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t249 = t247 + t248;
   const T t250 = k16 * t249;
   const T t251 = t245 - t250;
-  if (t251 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t251 == T(0));
   const T t252 = T(1) / t251;
   const T t253 = t218 * t252;
   const T t254 = t140 * t244;
@@ -432,7 +435,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t364 = k10 * t363;
   const T t365 = t266 * t348;
   const T t366 = t364 + t365;
-  if (t268 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t268 == T(0));
   const T t367 = t366 / t268;
   const T t368 = t253 * t339;
   const T t369 = t319 * t188;
@@ -518,12 +521,12 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t449 = t448 * T(0.5);
   const T t450 = t442 + t443 + t444 + t449;
   const T t451 = t397 * t408 * t419 * t430 * t441 * t450;
-  if (!(t451 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t451 >= T(0)), singular));
   const T t452 = std::sqrt(t451);
-  if (t452 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t452 == T(0));
   const T t453 = t388 / t452;
   const T t454 = t453 * k24;
-  if (!::mechgen::finite(t385, t387, t454)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385, t387, t454)); status != Status::ok) return status;
   out[0] = t385;
   out[1] = t387;
   out[2] = t454;

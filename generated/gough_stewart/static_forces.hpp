@@ -8,6 +8,7 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion.
 // Operations: 230 add, 404 mul, 6 div, 6 sqrt, 6 trig (status checks not counted).
 // Of these, 1 add, 11 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 30 add, 40 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -80,6 +81,14 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T k47 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
   const T k48 = ::mechgen::constant<T>(0.5176380902050415, 0.5176381f);  // (1/12*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), 1/2))
   const T k49 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k50 = ::mechgen::constant<T>(4.0, 4.0f);  // (144*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  const T k51 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // (1/6*pow((-3 + pow(3, 1/2)), 2))
+  const T k52 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // (1/6*pow((3 + pow(3, 1/2)), 2))
+  const T k53 = ::mechgen::constant<T>(7.464101615137754, 7.464102f);  // (12*pow((-3 + pow(3, 1/2)), -2))
+  const T k54 = ::mechgen::constant<T>(1.7410254037844386, 1.7410254f);  // (1/288*pow((3 + pow(3, 1/2)), 4))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * y;
   const T t1 = std::sin(yaw);
   const T t2 = std::cos(pitch);
@@ -117,7 +126,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t34 = t32 - t33;
   const T t35 = t34 * t34;
   const T t36 = t17 + t23 + t35;
-  if (!(t36 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t36 >= T(0)));
   const T t37 = std::sqrt(t36);
   const T t38 = k0 * t34;
   const T t39 = t25 - t29;
@@ -675,7 +684,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
         t232, t237, t248, t256, t264, t272};
     solution0 = {T(0), T(0), t277, T(0), t292, T(0)};
     if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
-      return solved;
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
   const T t576 = t37 * solution0[0];
   const T t577 = k0 * t576;
@@ -683,7 +692,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t579 = t122 * t122;
   const T t580 = t162 * t162;
   const T t581 = t578 + t579 + t580;
-  if (!(t581 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t581 >= T(0)));
   const T t582 = std::sqrt(t581);
   const T t583 = t582 * solution0[1];
   const T t584 = k0 * t583;
@@ -693,7 +702,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t588 = t108 * t108;
   const T t589 = k47 * t588;
   const T t590 = t586 + t587 + t589;
-  if (!(t590 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t590 >= T(0)));
   const T t591 = std::sqrt(t590);
   const T t592 = solution0[2] * t591;
   const T t593 = k46 * t592;
@@ -703,7 +712,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t597 = t113 * t113;
   const T t598 = k49 * t597;
   const T t599 = t594 + t596 + t598;
-  if (!(t599 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t599 >= T(0)));
   const T t600 = std::sqrt(t599);
   const T t601 = solution0[3] * t600;
   const T t602 = k48 * t601;
@@ -713,7 +722,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t606 = t115 * t115;
   const T t607 = k47 * t606;
   const T t608 = t603 + t605 + t607;
-  if (!(t608 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t608 >= T(0)));
   const T t609 = std::sqrt(t608);
   const T t610 = solution0[4] * t609;
   const T t611 = t610 * k46;
@@ -723,11 +732,59 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t615 = t67 * t67;
   const T t616 = t615 * k32;
   const T t617 = t613 + t614 + t616;
-  if (!(t617 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t617 >= T(0)));
   const T t618 = std::sqrt(t617);
   const T t619 = solution0[5] * t618;
   const T t620 = k48 * t619;
-  if (!::mechgen::finite(t577, t584, t593, t602, t611, t620)) return ::mechgen::Status::non_finite;
+  const T t621 = t304 * t379 * t454 * t513 * t22 * t328;
+  const T t622 = t469 * t469;
+  const T t623 = t130 * t130;
+  const T t624 = t137 * t137;
+  const T t625 = t143 * t143;
+  const T t626 = t125 * t125;
+  const T t627 = t121 * t121;
+  const T t628 = t626 + t627;
+  const T t629 = k50 * t628;
+  const T t630 = t622 + t623 + t624 + t625 + t629;
+  const T t631 = t341 * t341;
+  const T t632 = t313 * t313;
+  const T t633 = t632 * k32;
+  const T t634 = t473 * t473;
+  const T t635 = t398 * t398;
+  const T t636 = k31 * t635;
+  const T t637 = t237 * t237;
+  const T t638 = t298 * t298;
+  const T t639 = t637 + t638;
+  const T t640 = k50 * t639;
+  const T t641 = t631 + t633 + t634 + t636 + t640;
+  const T t642 = t614 + t585;
+  const T t643 = t642 * k17;
+  const T t644 = t603 + t595;
+  const T t645 = t644 * k16;
+  const T t646 = t578 + t17 + t643 + t645;
+  const T t647 = t23 + t580;
+  const T t648 = T(0.5) * t647;
+  const T t649 = t612 + t597 + t588 + t606 + t648;
+  const T t650 = t168 * t168;
+  const T t651 = t358 * t358;
+  const T t652 = t357 * t357;
+  const T t653 = t210 * t210;
+  const T t654 = t652 + t653;
+  const T t655 = t654 * k51;
+  const T t656 = t372 * t372;
+  const T t657 = t220 * t220;
+  const T t658 = t656 + t657;
+  const T t659 = t658 * k52;
+  const T t660 = t650 + t651 + t655 + t659;
+  const T t661 = t587 + t615;
+  const T t662 = t661 * k32;
+  const T t663 = t579 + t35;
+  const T t664 = t663 * k53;
+  const T t665 = t594 + t604 + t662 + t664;
+  const T t666 = t630 * t641 * t646 * t649 * t660 * t665;
+  const T t667 = t666 * k54;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t621, t667));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t577, t584, t593, t602, t611, t620)); status != Status::ok) return status;
   out[0] = t577;
   out[1] = t584;
   out[2] = t593;

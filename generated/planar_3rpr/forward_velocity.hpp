@@ -8,6 +8,7 @@
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind.
 // Operations: 36 add, 67 mul, 1 div, 0 sqrt, 2 trig (status checks not counted).
 // Of these, 0 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 16 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -39,6 +40,11 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k5 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(phi);
   const T t1 = t0 * p.r_p;
   const T t2 = std::sin(phi);
@@ -95,57 +101,75 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t53 = L2_d * L2;
   const T t54 = t52 * t53;
   const T t55 = t48 - t32 - t54;
-  const T t56 = t17 * t39;
-  const T t57 = t10 * t42;
-  const T t58 = T(2) * t57;
-  const T t59 = t56 - t58;
-  const T t60 = t59 * t21;
-  const T t61 = t35 * t10;
-  const T t62 = t39 * t14;
-  const T t63 = t62 * k4;
-  const T t64 = t61 - t63;
-  const T t65 = t64 * t27;
-  const T t66 = t65 * k2;
-  const T t67 = t23 * t46;
-  const T t68 = t67 * T(2);
-  const T t69 = t60 - t66 - t68;
-  if (t69 == T(0)) return ::mechgen::Status::singular;
-  const T t70 = T(1) / t69;
-  const T t71 = t55 * t70;
-  const T t72 = k0 * t71;
-  const T t73 = t59 * t47;
-  const T t74 = t17 * t23;
-  const T t75 = t10 * t27;
-  const T t76 = t74 - t75;
-  const T t77 = t76 * t30;
-  const T t78 = k5 * t77;
-  const T t79 = t39 * t27;
-  const T t80 = t23 * t42;
-  const T t81 = t80 * T(2);
+  const T t56 = t42 * t42;
+  const T t57 = t35 * t35;
+  const T t58 = t39 * t39;
+  const T t59 = t56 + t57 + t58;
+  const T t60 = t14 * t14;
+  const T t61 = k6 * t60;
+  const T t62 = t10 * t10;
+  const T t63 = t17 * t17;
+  const T t64 = T(0.25) * t63;
+  const T t65 = t61 + t62 + t64;
+  const T t66 = t27 * t27;
+  const T t67 = t23 * t23;
+  const T t68 = t67 * T(4);
+  const T t69 = t21 * t21;
+  const T t70 = k7 * t69;
+  const T t71 = t66 + t68 + t70;
+  const T t72 = t59 * t65 * t71;
+  const T t73 = T(3) * t72;
+  const T t74 = t17 * t39;
+  const T t75 = t10 * t42;
+  const T t76 = T(2) * t75;
+  const T t77 = t74 - t76;
+  const T t78 = t77 * t21;
+  const T t79 = t35 * t10;
+  const T t80 = t39 * t14;
+  const T t81 = t80 * k4;
   const T t82 = t79 - t81;
-  const T t83 = t82 * t53;
-  const T t84 = t73 - t78 + t83;
-  const T t85 = t84 * t70;
-  const T t86 = T(2) * t85;
-  const T t87 = t35 * t23;
-  const T t88 = k2 * t87;
-  const T t89 = t39 * t21;
-  const T t90 = t88 + t89;
-  const T t91 = t90 * t53;
-  const T t92 = k3 * t91;
-  const T t93 = t10 * t21;
-  const T t94 = t23 * t14;
-  const T t95 = t93 + t94;
-  const T t96 = t95 * t30;
-  const T t97 = t64 * t47;
-  const T t98 = T(2) * t97;
-  const T t99 = t92 + t96 + t98;
-  const T t100 = t99 * t70;
-  const T t101 = t100 * T(2);
-  if (!::mechgen::finite(t72, t86, t101)) return ::mechgen::Status::non_finite;
-  out[0] = t72;
-  out[1] = t86;
-  out[2] = t101;
+  const T t83 = t82 * t27;
+  const T t84 = t83 * k2;
+  const T t85 = t23 * t46;
+  const T t86 = t85 * T(2);
+  const T t87 = t78 - t84 - t86;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t87, t73));
+  const T t88 = T(1) / t87;
+  const T t89 = t55 * t88;
+  const T t90 = k0 * t89;
+  const T t91 = t77 * t47;
+  const T t92 = t17 * t23;
+  const T t93 = t10 * t27;
+  const T t94 = t92 - t93;
+  const T t95 = t94 * t30;
+  const T t96 = k5 * t95;
+  const T t97 = t39 * t27;
+  const T t98 = t23 * t42;
+  const T t99 = t98 * T(2);
+  const T t100 = t97 - t99;
+  const T t101 = t100 * t53;
+  const T t102 = t91 - t96 + t101;
+  const T t103 = t102 * t88;
+  const T t104 = T(2) * t103;
+  const T t105 = t35 * t23;
+  const T t106 = k2 * t105;
+  const T t107 = t39 * t21;
+  const T t108 = t106 + t107;
+  const T t109 = t108 * t53;
+  const T t110 = k3 * t109;
+  const T t111 = t10 * t21;
+  const T t112 = t23 * t14;
+  const T t113 = t111 + t112;
+  const T t114 = t113 * t30;
+  const T t115 = t82 * t47;
+  const T t116 = T(2) * t115;
+  const T t117 = t110 + t114 + t116;
+  const T t118 = t117 * t88;
+  const T t119 = t118 * T(2);
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t90, t104, t119)); status != Status::ok) return status;
+  out[0] = t90;
+  out[1] = t104;
+  out[2] = t119;
   return Status::ok;
 }
 

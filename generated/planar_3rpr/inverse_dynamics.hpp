@@ -8,6 +8,7 @@
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ.
 // Operations: 76 add, 158 mul, 1 div, 0 sqrt, 2 trig (status checks not counted).
 // Of these, 2 add, 9 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 16 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -46,9 +47,13 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T k7 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
   const T k8 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k9 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
-  const T k10 = ::mechgen::constant<T>(-0.21650635094610965, -0.21650635f);  // (-1/8*pow(3, 1/2))
-  const T k11 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
-  const T k12 = ::mechgen::constant<T>(-0.10825317547305482, -0.10825317f);  // (-1/16*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k11 = ::mechgen::constant<T>(-0.21650635094610965, -0.21650635f);  // (-1/8*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(-0.10825317547305482, -0.10825317f);  // (-1/16*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(phi);
   const T t1 = t0 * p.r_p;
   const T t2 = p.m_leg * phi_d;
@@ -216,70 +221,88 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t164 = t146 * t163;
   const T t165 = k9 * t164;
   const T t166 = t142 - t55 - t165;
-  const T t167 = p.R_b * T(2);
-  const T t168 = t30 + t19;
-  const T t169 = t168 - t167;
-  const T t170 = t169 * t42;
-  const T t171 = t6 - t45;
-  const T t172 = t171 * t19;
-  const T t173 = t8 * t169;
-  const T t174 = t172 - t173;
-  const T t175 = t35 * t174;
-  const T t176 = k6 * t175;
-  const T t177 = t170 + t176;
-  const T t178 = t177 * t47;
-  const T t179 = t171 * t53;
-  const T t180 = t50 * t169;
-  const T t181 = t32 * t174;
-  const T t182 = t180 + t181;
-  const T t183 = t182 * t39;
-  const T t184 = t183 * T(0.5);
-  const T t185 = t178 + t179 - t184;
-  if (t185 == T(0)) return ::mechgen::Status::singular;
-  const T t186 = T(1) / t185;
-  const T t187 = t166 * t186;
-  const T t188 = t187 * L1;
-  const T t189 = k0 * t188;
-  const T t190 = t29 * t177;
-  const T t191 = t39 * t174;
-  const T t192 = t171 * t42;
-  const T t193 = t192 * T(2);
-  const T t194 = t191 - t193;
-  const T t195 = t194 * t163;
-  const T t196 = t195 * T(0.5);
-  const T t197 = t35 * t171;
-  const T t198 = k3 * t197;
-  const T t199 = t39 * t169;
+  const T t167 = t42 * t42;
+  const T t168 = t35 * t35;
+  const T t169 = t39 * t39;
+  const T t170 = t167 + t168 + t169;
+  const T t171 = t32 * t32;
+  const T t172 = k8 * t171;
+  const T t173 = t47 * t47;
+  const T t174 = t50 * t50;
+  const T t175 = T(0.25) * t174;
+  const T t176 = t172 + t173 + t175;
+  const T t177 = t6 - t45;
+  const T t178 = t177 * t19;
+  const T t179 = p.R_b * T(2);
+  const T t180 = t30 + t19;
+  const T t181 = t180 - t179;
+  const T t182 = t8 * t181;
+  const T t183 = t178 - t182;
+  const T t184 = t183 * t183;
+  const T t185 = t177 * t177;
+  const T t186 = t185 * T(4);
+  const T t187 = t181 * t181;
+  const T t188 = k10 * t187;
+  const T t189 = t184 + t186 + t188;
+  const T t190 = t170 * t176 * t189;
+  const T t191 = T(0.75) * t190;
+  const T t192 = t181 * t42;
+  const T t193 = t35 * t183;
+  const T t194 = k6 * t193;
+  const T t195 = t192 + t194;
+  const T t196 = t195 * t47;
+  const T t197 = t177 * t53;
+  const T t198 = t50 * t181;
+  const T t199 = t32 * t183;
   const T t200 = t198 + t199;
-  const T t201 = t200 * t141;
-  const T t202 = t190 - t196 + t201;
-  const T t203 = t202 * t186;
-  const T t204 = L2 * t203;
-  const T t205 = t204 * T(-0.5);
-  const T t206 = t50 * t171;
-  const T t207 = t47 * t174;
-  const T t208 = t206 - t207;
-  const T t209 = t208 * t163;
-  const T t210 = t182 * t29;
-  const T t211 = t47 * t169;
-  const T t212 = t171 * t32;
-  const T t213 = t211 + t212;
-  const T t214 = t141 * t213;
-  const T t215 = T(2) * t214;
-  const T t216 = t209 + t210 + t215;
-  const T t217 = t216 * t186;
-  const T t218 = t217 * L3;
-  const T t219 = t218 * k10;
-  const T t220 = k11 * t187;
-  const T t221 = T(-0.25) * t203;
-  const T t222 = k12 * t217;
-  if (!::mechgen::finite(t189, t205, t219, t220, t221, t222)) return ::mechgen::Status::non_finite;
-  out[0] = t189;
-  out[1] = t205;
-  out[2] = t219;
-  out[3] = t220;
-  out[4] = t221;
-  out[5] = t222;
+  const T t201 = t200 * t39;
+  const T t202 = t201 * T(0.5);
+  const T t203 = t196 + t197 - t202;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t203, t191));
+  const T t204 = T(1) / t203;
+  const T t205 = t166 * t204;
+  const T t206 = t205 * L1;
+  const T t207 = k0 * t206;
+  const T t208 = t29 * t195;
+  const T t209 = t39 * t183;
+  const T t210 = t177 * t42;
+  const T t211 = t210 * T(2);
+  const T t212 = t209 - t211;
+  const T t213 = t212 * t163;
+  const T t214 = t213 * T(0.5);
+  const T t215 = t35 * t177;
+  const T t216 = k3 * t215;
+  const T t217 = t39 * t181;
+  const T t218 = t216 + t217;
+  const T t219 = t218 * t141;
+  const T t220 = t208 - t214 + t219;
+  const T t221 = t220 * t204;
+  const T t222 = L2 * t221;
+  const T t223 = t222 * T(-0.5);
+  const T t224 = t50 * t177;
+  const T t225 = t47 * t183;
+  const T t226 = t224 - t225;
+  const T t227 = t226 * t163;
+  const T t228 = t200 * t29;
+  const T t229 = t47 * t181;
+  const T t230 = t177 * t32;
+  const T t231 = t229 + t230;
+  const T t232 = t141 * t231;
+  const T t233 = T(2) * t232;
+  const T t234 = t227 + t228 + t233;
+  const T t235 = t234 * t204;
+  const T t236 = t235 * L3;
+  const T t237 = t236 * k11;
+  const T t238 = k12 * t205;
+  const T t239 = T(-0.25) * t221;
+  const T t240 = k13 * t235;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t207, t223, t237, t238, t239, t240)); status != Status::ok) return status;
+  out[0] = t207;
+  out[1] = t223;
+  out[2] = t237;
+  out[3] = t238;
+  out[4] = t239;
+  out[5] = t240;
   return Status::ok;
 }
 

@@ -32,6 +32,9 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k4 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.R_b * T(2);
   const T t1 = std::sin(phi);
   const T t2 = t1 * p.r_p;
@@ -50,7 +53,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  if (!(t17 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const T t19 = t18 * T(0.5);
   const T t20 = t7 - t3;
@@ -61,7 +64,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t25 = t24 - p.R_b;
   const T t26 = t25 * t25;
   const T t27 = t23 + t26;
-  if (!(t27 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t27 >= T(0)));
   const T t28 = std::sqrt(t27);
   const T t29 = t28 * k4;
   const T t30 = p.R_b * T(0.5);
@@ -73,9 +76,9 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t36 = t34 - t35;
   const T t37 = t36 * t36;
   const T t38 = t33 + t37;
-  if (!(t38 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t38 >= T(0)));
   const T t39 = std::sqrt(t38);
-  if (!::mechgen::finite(t19, t29, t39)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t29, t39)); status != Status::ok) return status;
   out[0] = t19;
   out[1] = t29;
   out[2] = t39;

@@ -8,6 +8,7 @@
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep.
 // Operations: 30 add, 37 mul, 3 div, 3 sqrt, 2 trig (status checks not counted).
 // Of these, 0 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 4 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -24,99 +25,116 @@ inline constexpr const char* inverse_velocity_output_names[] = {"L1_d", "L2_d", 
 /// out: L1_d [m/s], L2_d [m/s], L3_d [m/s] (written only on Status::ok)
 template <typename T>
 inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
-  const T y_d = in[4];
-  const T y = in[1];
   const T phi = in[2];
-  const T phi_d = in[5];
   const T x = in[0];
+  const T y = in[1];
+  const T y_d = in[4];
+  const T phi_d = in[5];
   const T x_d = in[3];
-  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
-  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
-  const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
-  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
-  const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
-  const T t0 = p.R_b * T(2);
-  const T t1 = T(2) * y;
-  const T t2 = std::cos(phi);
-  const T t3 = t2 * p.r_p;
-  const T t4 = std::sin(phi);
-  const T t5 = t4 * p.r_p;
-  const T t6 = k0 * t5;
-  const T t7 = t3 + t6;
-  const T t8 = t1 + t7;
-  const T t9 = t8 - t0;
-  const T t10 = y_d * t9;
-  const T t11 = k2 * x;
-  const T t12 = k3 * t5;
-  const T t13 = t11 - t12;
-  const T t14 = t3 + t13;
-  const T t15 = t14 * t7;
-  const T t16 = t3 - t12;
-  const T t17 = t16 * t9;
-  const T t18 = t15 - t17;
-  const T t19 = phi_d * t18;
-  const T t20 = k1 * t19;
-  const T t21 = x_d * t14;
-  const T t22 = k0 * t21;
-  const T t23 = t10 - t20 + t22;
-  const T t24 = t9 * t9;
-  const T t25 = t14 * t14;
-  const T t26 = t25 * T(3);
-  const T t27 = t24 + t26;
-  if (!(t27 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t28 = std::sqrt(t27);
-  if (t28 == T(0)) return ::mechgen::Status::singular;
-  const T t29 = t23 / t28;
-  const T t30 = t3 - t13;
-  const T t31 = t30 - p.R_b;
-  const T t32 = x_d * t31;
-  const T t33 = t3 - t6;
-  const T t34 = t1 + t33;
-  const T t35 = t34 + p.R_b;
-  const T t36 = t35 * y_d;
-  const T t37 = t36 * k3;
-  const T t38 = t33 * t31;
-  const T t39 = t3 + t12;
-  const T t40 = t35 * t39;
-  const T t41 = t38 - t40;
-  const T t42 = t41 * phi_d;
-  const T t43 = t42 * T(0.5);
-  const T t44 = t32 - t37 - t43;
-  const T t45 = t35 * t35;
-  const T t46 = k4 * t45;
-  const T t47 = t31 * t31;
-  const T t48 = t46 + t47;
-  if (!(t48 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t49 = std::sqrt(t48);
-  if (t49 == T(0)) return ::mechgen::Status::singular;
-  const T t50 = t44 / t49;
-  const T t51 = -t50;
-  const T t52 = p.R_b * T(0.5);
-  const T t53 = t3 - y;
-  const T t54 = t53 - t52;
-  const T t55 = t4 * t54;
-  const T t56 = x + t5;
-  const T t57 = k1 * p.R_b;
-  const T t58 = t56 - t57;
-  const T t59 = t2 * t58;
-  const T t60 = t55 - t59;
-  const T t61 = p.r_p * t60;
-  const T t62 = phi_d * t61;
-  const T t63 = t54 * y_d;
-  const T t64 = t58 * x_d;
-  const T t65 = t62 + t63 - t64;
-  const T t66 = t54 * t54;
-  const T t67 = t58 * t58;
-  const T t68 = t66 + t67;
-  if (!(t68 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t69 = std::sqrt(t68);
-  if (t69 == T(0)) return ::mechgen::Status::singular;
-  const T t70 = t65 / t69;
-  const T t71 = -t70;
-  if (!::mechgen::finite(t29, t51, t71)) return ::mechgen::Status::non_finite;
-  out[0] = t29;
-  out[1] = t51;
-  out[2] = t71;
+  const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k4 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = std::cos(phi);
+  const T t1 = t0 * p.r_p;
+  const T t2 = k0 * x;
+  const T t3 = std::sin(phi);
+  const T t4 = t3 * p.r_p;
+  const T t5 = k1 * t4;
+  const T t6 = t2 - t5;
+  const T t7 = t1 + t6;
+  const T t8 = k2 * t4;
+  const T t9 = t1 + t8;
+  const T t10 = t7 * t9;
+  const T t11 = t1 - t5;
+  const T t12 = p.R_b * T(2);
+  const T t13 = T(2) * y;
+  const T t14 = t13 + t9;
+  const T t15 = t14 - t12;
+  const T t16 = t11 * t15;
+  const T t17 = t10 - t16;
+  const T t18 = t17 * t17;
+  const T t19 = t7 * t7;
+  const T t20 = t19 * T(8);
+  const T t21 = t15 * t15;
+  const T t22 = k3 * t21;
+  const T t23 = t18 + t20 + t22;
+  const T t24 = T(0.75) * t23;
+  const T t25 = y_d * t15;
+  const T t26 = phi_d * t17;
+  const T t27 = k4 * t26;
+  const T t28 = x_d * t7;
+  const T t29 = k2 * t28;
+  const T t30 = t25 - t27 + t29;
+  const T t31 = t19 * T(3);
+  const T t32 = t21 + t31;
+  outside = ::mechgen::either(outside, !(t32 >= T(0)));
+  const T t33 = std::sqrt(t32);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t33, t24));
+  const T t34 = t30 / t33;
+  const T t35 = t1 - t8;
+  const T t36 = t1 - t6;
+  const T t37 = t36 - p.R_b;
+  const T t38 = t35 * t37;
+  const T t39 = t13 + t35;
+  const T t40 = t39 + p.R_b;
+  const T t41 = t1 + t5;
+  const T t42 = t40 * t41;
+  const T t43 = t38 - t42;
+  const T t44 = t43 * t43;
+  const T t45 = T(0.125) * t44;
+  const T t46 = t40 * t40;
+  const T t47 = k5 * t46;
+  const T t48 = t37 * t37;
+  const T t49 = t47 + t48;
+  const T t50 = t45 + t49;
+  const T t51 = T(2) * t50;
+  const T t52 = x_d * t37;
+  const T t53 = t40 * y_d;
+  const T t54 = t53 * k1;
+  const T t55 = t43 * phi_d;
+  const T t56 = t55 * T(0.5);
+  const T t57 = t52 - t54 - t56;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t49 >= T(0)), singular));
+  const T t58 = std::sqrt(t49);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t58, t51));
+  const T t59 = t57 / t58;
+  const T t60 = -t59;
+  const T t61 = p.R_b * T(0.5);
+  const T t62 = t1 - y;
+  const T t63 = t62 - t61;
+  const T t64 = t3 * t63;
+  const T t65 = x + t4;
+  const T t66 = k4 * p.R_b;
+  const T t67 = t65 - t66;
+  const T t68 = t0 * t67;
+  const T t69 = t64 - t68;
+  const T t70 = p.r_p * t69;
+  const T t71 = t70 * t70;
+  const T t72 = t71 * T(0.5);
+  const T t73 = t63 * t63;
+  const T t74 = t67 * t67;
+  const T t75 = t73 + t74;
+  const T t76 = t72 + t75;
+  const T t77 = t76 * T(2);
+  const T t78 = phi_d * t70;
+  const T t79 = t63 * y_d;
+  const T t80 = t67 * x_d;
+  const T t81 = t78 + t79 - t80;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t75 >= T(0)), singular));
+  const T t82 = std::sqrt(t75);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t77));
+  const T t83 = t81 / t82;
+  const T t84 = -t83;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t34, t60, t84)); status != Status::ok) return status;
+  out[0] = t34;
+  out[1] = t60;
+  out[2] = t84;
   return Status::ok;
 }
 

@@ -8,6 +8,7 @@
 // Implements: P = Qᵀ q̇_ind.
 // Operations: 79 add, 158 mul, 1 div, 0 sqrt, 2 trig (status checks not counted).
 // Of these, 2 add, 9 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 16 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -47,8 +48,12 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T k5 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k6 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
-  const T k8 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
-  const T k9 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k9 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(phi);
   const T t1 = t0 * p.r_p;
   const T t2 = p.m_leg * phi_d;
@@ -95,8 +100,8 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t43 = p.r_p * t42;
   const T t44 = t33 * t43;
   const T t45 = k1 * x;
-  const T t46 = t45 - t7;
-  const T t47 = t6 + t46;
+  const T t46 = t7 - t45;
+  const T t47 = t6 - t46;
   const T t48 = t47 * t19;
   const T t49 = t8 * t33;
   const T t50 = t48 - t49;
@@ -215,64 +220,82 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t163 = t109 + t110 + t112 - t125 - t140 + t162;
   const T t164 = t85 * t163;
   const T t165 = t54 - t81 + t164;
-  const T t166 = t6 - t46;
-  const T t167 = t166 - p.R_b;
-  const T t168 = t53 * t167;
-  const T t169 = t31 + t18;
-  const T t170 = t169 + p.R_b;
-  const T t171 = t170 * t43;
-  const T t172 = t18 * t167;
-  const T t173 = t170 * t9;
-  const T t174 = t172 - t173;
-  const T t175 = t174 * t36;
-  const T t176 = k6 * t175;
-  const T t177 = t171 - t176;
-  const T t178 = t47 * t177;
-  const T t179 = t174 * t33;
-  const T t180 = t170 * t50;
-  const T t181 = t179 + t180;
-  const T t182 = t181 * t40;
-  const T t183 = t182 * T(0.5);
-  const T t184 = t168 + t178 - t183;
-  if (t184 == T(0)) return ::mechgen::Status::singular;
-  const T t185 = T(1) / t184;
-  const T t186 = t165 * t185;
-  const T t187 = L2_d * L2 * t186;
-  const T t188 = k0 * t187;
-  const T t189 = t174 * t47;
-  const T t190 = t167 * t50;
-  const T t191 = t189 - t190;
-  const T t192 = t191 * t79;
-  const T t193 = t181 * t29;
-  const T t194 = t167 * t33;
-  const T t195 = t47 * t170;
-  const T t196 = t194 + t195;
-  const T t197 = t163 * t196;
-  const T t198 = T(2) * t197;
-  const T t199 = t192 + t193 + t198;
-  const T t200 = t199 * t185;
-  const T t201 = L3_d * t200 * L3;
-  const T t202 = t29 * t177;
-  const T t203 = t202 * k2;
-  const T t204 = t36 * t167;
-  const T t205 = t40 * t170;
-  const T t206 = t205 * k2;
-  const T t207 = t204 - t206;
-  const T t208 = t207 * t163;
-  const T t209 = t174 * t40;
-  const T t210 = t167 * t43;
-  const T t211 = T(2) * t210;
-  const T t212 = t209 - t211;
-  const T t213 = t212 * t79;
-  const T t214 = k8 * t213;
-  const T t215 = t208 - t203 - t214;
-  const T t216 = t215 * t185;
-  const T t217 = t216 * L1_d * L1;
-  const T t218 = T(4) * t217;
-  const T t219 = -t188 - t201 - t218;
-  const T t220 = t219 * k9;
-  if (!::mechgen::finite(t220)) return ::mechgen::Status::non_finite;
-  out[0] = t220;
+  const T t166 = t43 * t43;
+  const T t167 = t36 * t36;
+  const T t168 = t40 * t40;
+  const T t169 = t166 + t167 + t168;
+  const T t170 = t31 + t18;
+  const T t171 = t170 + p.R_b;
+  const T t172 = t171 * t171;
+  const T t173 = k7 * t172;
+  const T t174 = t6 + t46;
+  const T t175 = t174 - p.R_b;
+  const T t176 = t175 * t175;
+  const T t177 = t18 * t175;
+  const T t178 = t171 * t9;
+  const T t179 = t177 - t178;
+  const T t180 = t179 * t179;
+  const T t181 = T(0.25) * t180;
+  const T t182 = t173 + t176 + t181;
+  const T t183 = t50 * t50;
+  const T t184 = t47 * t47;
+  const T t185 = t184 * T(4);
+  const T t186 = t33 * t33;
+  const T t187 = k8 * t186;
+  const T t188 = t183 + t185 + t187;
+  const T t189 = t169 * t182 * t188;
+  const T t190 = T(0.75) * t189;
+  const T t191 = t53 * t175;
+  const T t192 = t171 * t43;
+  const T t193 = t179 * t36;
+  const T t194 = k6 * t193;
+  const T t195 = t192 - t194;
+  const T t196 = t47 * t195;
+  const T t197 = t179 * t33;
+  const T t198 = t171 * t50;
+  const T t199 = t197 + t198;
+  const T t200 = t199 * t40;
+  const T t201 = t200 * T(0.5);
+  const T t202 = t191 + t196 - t201;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t202, t190));
+  const T t203 = T(1) / t202;
+  const T t204 = t165 * t203;
+  const T t205 = L2_d * L2 * t204;
+  const T t206 = k0 * t205;
+  const T t207 = t179 * t47;
+  const T t208 = t175 * t50;
+  const T t209 = t207 - t208;
+  const T t210 = t209 * t79;
+  const T t211 = t199 * t29;
+  const T t212 = t175 * t33;
+  const T t213 = t47 * t171;
+  const T t214 = t212 + t213;
+  const T t215 = t163 * t214;
+  const T t216 = T(2) * t215;
+  const T t217 = t210 + t211 + t216;
+  const T t218 = t217 * t203;
+  const T t219 = L3_d * t218 * L3;
+  const T t220 = t29 * t195;
+  const T t221 = t220 * k2;
+  const T t222 = t36 * t175;
+  const T t223 = t40 * t171;
+  const T t224 = t223 * k2;
+  const T t225 = t222 - t224;
+  const T t226 = t225 * t163;
+  const T t227 = t179 * t40;
+  const T t228 = t175 * t43;
+  const T t229 = T(2) * t228;
+  const T t230 = t227 - t229;
+  const T t231 = t230 * t79;
+  const T t232 = k9 * t231;
+  const T t233 = t226 - t221 - t232;
+  const T t234 = t233 * t203;
+  const T t235 = t234 * L1_d * L1;
+  const T t236 = T(4) * t235;
+  const T t237 = -t206 - t219 - t236;
+  const T t238 = t237 * k10;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t238)); status != Status::ok) return status;
+  out[0] = t238;
   return Status::ok;
 }
 

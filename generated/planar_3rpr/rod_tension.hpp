@@ -8,6 +8,7 @@
 // Implements: tension_i = −2 L_i λ_i.
 // Operations: 79 add, 163 mul, 1 div, 3 sqrt, 2 trig (status checks not counted).
 // Of these, 2 add, 9 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 8 add, 16 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -43,7 +44,12 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T k7 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
   const T k8 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k9 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
-  const T k10 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k11 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.R_b * T(2);
   const T t1 = T(2) * y;
   const T t2 = std::cos(phi);
@@ -62,7 +68,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  if (!(t17 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const T t19 = p.m_leg * phi_d;
   const T t20 = t5 * t19;
@@ -221,71 +227,95 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t173 = t155 * t172;
   const T t174 = k9 * t173;
   const T t175 = t151 - t64 - t174;
-  const T t176 = t9 * t53;
-  const T t177 = t14 * t7;
-  const T t178 = t22 * t9;
-  const T t179 = t177 - t178;
-  const T t180 = t46 * t179;
-  const T t181 = k6 * t180;
-  const T t182 = t176 + t181;
-  const T t183 = t182 * t56;
-  const T t184 = t14 * t62;
-  const T t185 = t59 * t9;
-  const T t186 = t43 * t179;
-  const T t187 = t185 + t186;
-  const T t188 = t187 * t50;
-  const T t189 = t188 * T(0.5);
-  const T t190 = t183 + t184 - t189;
-  if (t190 == T(0)) return ::mechgen::Status::singular;
-  const T t191 = T(1) / t190;
-  const T t192 = t175 * t191;
-  const T t193 = t18 * t192;
-  const T t194 = k0 * t193;
-  const T t195 = t43 * t43;
-  const T t196 = k8 * t195;
-  const T t197 = t56 * t56;
-  const T t198 = t196 + t197;
-  if (!(t198 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t199 = std::sqrt(t198);
-  const T t200 = t41 * t182;
-  const T t201 = t50 * t179;
-  const T t202 = t14 * t53;
-  const T t203 = t202 * T(2);
-  const T t204 = t201 - t203;
-  const T t205 = t204 * t172;
-  const T t206 = t205 * T(0.5);
-  const T t207 = t46 * t14;
-  const T t208 = k1 * t207;
-  const T t209 = t50 * t9;
-  const T t210 = t208 + t209;
-  const T t211 = t210 * t150;
-  const T t212 = t200 - t206 + t211;
-  const T t213 = t212 * t191;
-  const T t214 = t199 * t213;
-  const T t215 = t214 * k0;
-  const T t216 = t59 * t14;
-  const T t217 = t56 * t179;
-  const T t218 = t216 - t217;
+  const T t176 = t53 * t53;
+  const T t177 = t46 * t46;
+  const T t178 = t50 * t50;
+  const T t179 = t177 + t178;
+  const T t180 = t176 + t179;
+  const T t181 = t59 * t59;
+  const T t182 = T(0.25) * t181;
+  const T t183 = t43 * t43;
+  const T t184 = k8 * t183;
+  const T t185 = t56 * t56;
+  const T t186 = t184 + t185;
+  const T t187 = t182 + t186;
+  const T t188 = t14 * t7;
+  const T t189 = t22 * t9;
+  const T t190 = t188 - t189;
+  const T t191 = t190 * t190;
+  const T t192 = t15 * T(4);
+  const T t193 = k10 * t10;
+  const T t194 = t191 + t192 + t193;
+  const T t195 = t180 * t187 * t194;
+  const T t196 = T(0.75) * t195;
+  const T t197 = t9 * t53;
+  const T t198 = t46 * t190;
+  const T t199 = k6 * t198;
+  const T t200 = t197 + t199;
+  const T t201 = t200 * t56;
+  const T t202 = t14 * t62;
+  const T t203 = t59 * t9;
+  const T t204 = t43 * t190;
+  const T t205 = t203 + t204;
+  const T t206 = t205 * t50;
+  const T t207 = t206 * T(0.5);
+  const T t208 = t201 + t202 - t207;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t208, t196));
+  const T t209 = T(1) / t208;
+  const T t210 = t175 * t209;
+  const T t211 = t18 * t210;
+  const T t212 = k0 * t211;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t186 >= T(0)), singular));
+  const T t213 = std::sqrt(t186);
+  const T t214 = t41 * t200;
+  const T t215 = t50 * t190;
+  const T t216 = t14 * t53;
+  const T t217 = t216 * T(2);
+  const T t218 = t215 - t217;
   const T t219 = t218 * t172;
-  const T t220 = t187 * t41;
-  const T t221 = t56 * t9;
-  const T t222 = t14 * t43;
-  const T t223 = t221 + t222;
-  const T t224 = t150 * t223;
-  const T t225 = T(2) * t224;
-  const T t226 = t219 + t220 + t225;
-  const T t227 = t226 * t191;
-  const T t228 = t46 * t46;
-  const T t229 = t50 * t50;
-  const T t230 = t228 + t229;
-  if (!(t230 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t231 = std::sqrt(t230);
-  const T t232 = t227 * t231;
-  const T t233 = t232 * k10;
-  if (!::mechgen::finite(t194, t215, t233)) return ::mechgen::Status::non_finite;
-  out[0] = t194;
-  out[1] = t215;
-  out[2] = t233;
+  const T t220 = t219 * T(0.5);
+  const T t221 = t46 * t14;
+  const T t222 = k1 * t221;
+  const T t223 = t50 * t9;
+  const T t224 = t222 + t223;
+  const T t225 = t224 * t150;
+  const T t226 = t214 - t220 + t225;
+  const T t227 = t226 * t209;
+  const T t228 = t213 * t227;
+  const T t229 = t228 * k0;
+  const T t230 = t59 * t14;
+  const T t231 = t56 * t190;
+  const T t232 = t230 - t231;
+  const T t233 = t232 * t172;
+  const T t234 = t205 * t41;
+  const T t235 = t56 * t9;
+  const T t236 = t14 * t43;
+  const T t237 = t235 + t236;
+  const T t238 = t150 * t237;
+  const T t239 = T(2) * t238;
+  const T t240 = t233 + t234 + t239;
+  const T t241 = t240 * t209;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t179 >= T(0)), singular));
+  const T t242 = std::sqrt(t179);
+  const T t243 = t241 * t242;
+  const T t244 = t243 * k11;
+  const T t245 = t15 * T(8);
+  const T t246 = k12 * t10;
+  const T t247 = t191 + t245 + t246;
+  const T t248 = T(0.75) * t247;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t18, t248));
+  const T t249 = T(0.125) * t181;
+  const T t250 = t249 + t186;
+  const T t251 = T(2) * t250;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t213, t251));
+  const T t252 = t176 * T(0.5);
+  const T t253 = t252 + t179;
+  const T t254 = t253 * T(2);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t242, t254));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244)); status != Status::ok) return status;
+  out[0] = t212;
+  out[1] = t229;
+  out[2] = t244;
   return Status::ok;
 }
 

@@ -36,6 +36,9 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k5 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(phi);
   const T t1 = t0 * p.r_p;
   const T t2 = std::sin(phi);
@@ -112,12 +115,12 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t73 = k5 * t72;
   const T t74 = t69 + t71 + t73;
   const T t75 = t62 * t68 * t74;
-  if (!(t75 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t75 >= T(0)));
   const T t76 = std::sqrt(t75);
-  if (t76 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t76 == T(0));
   const T t77 = t58 / t76;
   const T t78 = t77 * k4;
-  if (!::mechgen::finite(t55, t57, t78)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t55, t57, t78)); status != Status::ok) return status;
   out[0] = t55;
   out[1] = t57;
   out[2] = t78;

@@ -8,6 +8,7 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion.
 // Operations: 39 add, 77 mul, 1 div, 3 sqrt, 2 trig (status checks not counted).
 // Of these, 1 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 4 add, 9 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -34,6 +35,10 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T k4 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k5 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.R_b * T(2);
   const T t1 = T(2) * y;
   const T t2 = std::cos(phi);
@@ -52,7 +57,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  if (!(t17 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const T t19 = p.m_leg * p.g;
   const T t20 = t5 * t19;
@@ -96,73 +101,84 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t58 = t46 * t57;
   const T t59 = t58 * k1;
   const T t60 = t43 + t59;
-  const T t61 = t9 * t54;
-  const T t62 = t14 * t7;
-  const T t63 = t22 * t9;
-  const T t64 = t62 - t63;
-  const T t65 = t30 * t64;
-  const T t66 = k4 * t65;
-  const T t67 = t61 + t66;
-  const T t68 = t67 * t32;
-  const T t69 = t39 * t54;
-  const T t70 = t49 * t30;
-  const T t71 = k4 * t70;
-  const T t72 = t69 - t71;
-  const T t73 = t14 * t72;
-  const T t74 = t49 * t9;
-  const T t75 = t39 * t64;
-  const T t76 = t74 + t75;
-  const T t77 = t76 * t36;
-  const T t78 = t77 * T(0.5);
-  const T t79 = t68 + t73 - t78;
-  if (t79 == T(0)) return ::mechgen::Status::singular;
-  const T t80 = T(1) / t79;
-  const T t81 = t60 * t80;
-  const T t82 = t18 * t81;
-  const T t83 = k0 * t82;
-  const T t84 = t39 * t39;
-  const T t85 = k6 * t84;
-  const T t86 = t32 * t32;
-  const T t87 = t85 + t86;
-  if (!(t87 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t88 = std::sqrt(t87);
-  const T t89 = t30 * t14;
-  const T t90 = k1 * t89;
-  const T t91 = t36 * t9;
-  const T t92 = t90 + t91;
-  const T t93 = t27 * t92;
-  const T t94 = t36 * t64;
-  const T t95 = t14 * t54;
-  const T t96 = t95 * T(2);
-  const T t97 = t94 - t96;
-  const T t98 = t46 * t97;
-  const T t99 = T(3) * t98;
-  const T t100 = t93 + t99;
-  const T t101 = t100 * t80;
-  const T t102 = t88 * t101;
-  const T t103 = k0 * t102;
-  const T t104 = t49 * t14;
-  const T t105 = t32 * t64;
-  const T t106 = t104 - t105;
-  const T t107 = t46 * t106;
-  const T t108 = T(3) * t107;
-  const T t109 = t32 * t9;
-  const T t110 = t14 * t39;
-  const T t111 = t109 + t110;
-  const T t112 = t27 * t111;
-  const T t113 = t112 - t108;
-  const T t114 = t113 * t80;
-  const T t115 = t30 * t30;
-  const T t116 = t36 * t36;
-  const T t117 = t115 + t116;
-  if (!(t117 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t118 = std::sqrt(t117);
-  const T t119 = t114 * t118;
-  const T t120 = k0 * t119;
-  if (!::mechgen::finite(t83, t103, t120)) return ::mechgen::Status::non_finite;
-  out[0] = t83;
-  out[1] = t103;
-  out[2] = t120;
+  const T t61 = t54 * t54;
+  const T t62 = t30 * t30;
+  const T t63 = t36 * t36;
+  const T t64 = t62 + t63;
+  const T t65 = t61 + t64;
+  const T t66 = t49 * t49;
+  const T t67 = T(0.25) * t66;
+  const T t68 = t39 * t39;
+  const T t69 = k6 * t68;
+  const T t70 = t32 * t32;
+  const T t71 = t69 + t70;
+  const T t72 = t67 + t71;
+  const T t73 = t14 * t7;
+  const T t74 = t22 * t9;
+  const T t75 = t73 - t74;
+  const T t76 = t75 * t75;
+  const T t77 = t15 * T(4);
+  const T t78 = k7 * t10;
+  const T t79 = t76 + t77 + t78;
+  const T t80 = t65 * t72 * t79;
+  const T t81 = T(0.75) * t80;
+  const T t82 = t9 * t54;
+  const T t83 = t30 * t75;
+  const T t84 = k4 * t83;
+  const T t85 = t82 + t84;
+  const T t86 = t85 * t32;
+  const T t87 = t39 * t54;
+  const T t88 = t49 * t30;
+  const T t89 = k4 * t88;
+  const T t90 = t87 - t89;
+  const T t91 = t14 * t90;
+  const T t92 = t49 * t9;
+  const T t93 = t39 * t75;
+  const T t94 = t92 + t93;
+  const T t95 = t94 * t36;
+  const T t96 = t95 * T(0.5);
+  const T t97 = t86 + t91 - t96;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t97, t81));
+  const T t98 = T(1) / t97;
+  const T t99 = t60 * t98;
+  const T t100 = t18 * t99;
+  const T t101 = k0 * t100;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t71 >= T(0)), singular));
+  const T t102 = std::sqrt(t71);
+  const T t103 = t30 * t14;
+  const T t104 = k1 * t103;
+  const T t105 = t36 * t9;
+  const T t106 = t104 + t105;
+  const T t107 = t27 * t106;
+  const T t108 = t36 * t75;
+  const T t109 = t14 * t54;
+  const T t110 = t109 * T(2);
+  const T t111 = t108 - t110;
+  const T t112 = t46 * t111;
+  const T t113 = T(3) * t112;
+  const T t114 = t107 + t113;
+  const T t115 = t114 * t98;
+  const T t116 = t102 * t115;
+  const T t117 = k0 * t116;
+  const T t118 = t49 * t14;
+  const T t119 = t32 * t75;
+  const T t120 = t118 - t119;
+  const T t121 = t46 * t120;
+  const T t122 = T(3) * t121;
+  const T t123 = t32 * t9;
+  const T t124 = t14 * t39;
+  const T t125 = t123 + t124;
+  const T t126 = t27 * t125;
+  const T t127 = t126 - t122;
+  const T t128 = t127 * t98;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t64 >= T(0)), singular));
+  const T t129 = std::sqrt(t64);
+  const T t130 = t128 * t129;
+  const T t131 = k0 * t130;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t117, t131)); status != Status::ok) return status;
+  out[0] = t101;
+  out[1] = t117;
+  out[2] = t131;
   return Status::ok;
 }
 

@@ -27,6 +27,9 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
                                 std::array<T, 2>& u) noexcept {
   const T th1 = in[0];
   const T th2 = in[1];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(th1);
   const T t1 = std::sin(th2);
   const T t2 = t0 - t1;
@@ -37,7 +40,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t7 = t5 - t6;
   const T t8 = p.L_p * t7;
   const T t9 = t4 + t8;
-  if (t9 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t9 == T(0));
   const T t10 = T(1) / t9;
   const T t11 = t3 * t10;
   const T t12 = p.L_p * t0;
@@ -64,24 +67,24 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t33 = t11 * t11;
   const T t34 = t33 + T(1);
   const T t35 = t34 * t34;
-  if (t35 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t35 == T(0));
   const T t36 = t32 / t35;
   const T t37 = t13 * t15;
   const T t38 = t29 * t29;
   const T t39 = t37 + t38;
   const T t40 = p.L_d * p.L_d;
   const T t41 = t39 - t40;
-  if (t34 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t34 == T(0));
   const T t42 = T(1) / t34;
   const T t43 = t41 * t42;
   const T t44 = t36 - t43;
-  if (!(t44 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), singular));
   const T t45 = std::sqrt(t44);
   const T t46 = t31 * t42;
   const T t47 = t45 + t46;
   const T t48 = t11 * t47;
   const T t49 = t48 - t26;
-  if (!::mechgen::finite(t49, t47)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47)); status != Status::ok) return status;
   u[0] = t49;
   u[1] = t47;
   return Status::ok;

@@ -7,6 +7,7 @@
 //
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind.
 // Operations: 12 add, 20 mul, 1 div, 0 sqrt, 4 trig (status checks not counted).
+// Status checks: the conditioning of its divisors adds 2 add, 5 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -29,6 +30,9 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T th2 = in[1];
   const T x = in[2];
   const T th1_d = in[4];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - y;
@@ -56,20 +60,27 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t24 = t23 * th1_d;
   const T t25 = t10 * t24;
   const T t26 = t15 - t25;
-  const T t27 = t2 * t7;
-  const T t28 = t10 * t19;
-  const T t29 = t27 - t28;
-  if (t29 == T(0)) return ::mechgen::Status::singular;
-  const T t30 = T(1) / t29;
-  const T t31 = t26 * t30;
-  const T t32 = -t31;
-  const T t33 = t19 * t14;
-  const T t34 = t7 * t24;
-  const T t35 = t33 - t34;
-  const T t36 = t35 * t30;
-  if (!::mechgen::finite(t32, t36)) return ::mechgen::Status::non_finite;
-  out[0] = t32;
-  out[1] = t36;
+  const T t27 = t2 * t2;
+  const T t28 = t19 * t19;
+  const T t29 = t27 + t28;
+  const T t30 = t7 * t7;
+  const T t31 = t10 * t10;
+  const T t32 = t30 + t31;
+  const T t33 = t29 * t32;
+  const T t34 = t2 * t7;
+  const T t35 = t10 * t19;
+  const T t36 = t34 - t35;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t36, t33));
+  const T t37 = T(1) / t36;
+  const T t38 = t26 * t37;
+  const T t39 = -t38;
+  const T t40 = t19 * t14;
+  const T t41 = t7 * t24;
+  const T t42 = t40 - t41;
+  const T t43 = t42 * t37;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t43)); status != Status::ok) return status;
+  out[0] = t39;
+  out[1] = t43;
   return Status::ok;
 }
 

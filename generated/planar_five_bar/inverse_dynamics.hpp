@@ -8,6 +8,7 @@
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ.
 // Operations: 26 add, 56 mul, 1 div, 0 sqrt, 4 trig (status checks not counted).
 // Of these, 2 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 2 add, 5 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -32,6 +33,9 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, 
   const T y_dd = in[11];
   const T th1_dd = in[8];
   const T th2_dd = in[9];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - x;
@@ -57,68 +61,75 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, 
   const T t22 = p.d + t21;
   const T t23 = t18 * t22;
   const T t24 = t16 - t23;
-  const T t25 = t7 * t22;
-  const T t26 = t13 * t3;
-  const T t27 = t25 - t26;
-  if (t27 == T(0)) return ::mechgen::Status::singular;
-  const T t28 = T(1) / t27;
-  const T t29 = t24 * t28;
-  const T t30 = t10 * t29;
-  const T t31 = p.d_c * p.d_c;
-  const T t32 = t4 * t4;
-  const T t33 = t0 * t0;
-  const T t34 = t32 + t33;
-  const T t35 = t31 * t34;
-  const T t36 = t35 * p.m_c;
-  const T t37 = t34 * t34;
-  const T t38 = t31 * p.m_c;
-  const T t39 = p.I_c - t38;
-  const T t40 = t37 * t39;
-  const T t41 = p.L_p * p.L_p;
-  const T t42 = t41 * t34;
-  const T t43 = t42 * p.m_d;
-  const T t44 = t43 * T(0.5);
-  const T t45 = t36 + t40 + t44;
-  const T t46 = t45 * th1_dd;
-  const T t47 = p.m_c * p.d_c;
-  const T t48 = t47 * p.g;
-  const T t49 = t0 * t48;
-  const T t50 = p.g * p.m_d;
-  const T t51 = t1 * t50;
-  const T t52 = t51 * T(0.5);
-  const T t53 = t30 + t46 + t49 + t52;
-  const T t54 = t20 * t50;
-  const T t55 = t54 * T(0.5);
-  const T t56 = t19 * t48;
-  const T t57 = t11 * t11;
-  const T t58 = t19 * t19;
-  const T t59 = t57 + t58;
-  const T t60 = t41 * t59;
-  const T t61 = t60 * p.m_d;
+  const T t25 = t7 * t7;
+  const T t26 = t3 * t3;
+  const T t27 = t25 + t26;
+  const T t28 = t22 * t22;
+  const T t29 = t13 * t13;
+  const T t30 = t28 + t29;
+  const T t31 = t27 * t30;
+  const T t32 = t7 * t22;
+  const T t33 = t13 * t3;
+  const T t34 = t32 - t33;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t34, t31));
+  const T t35 = T(1) / t34;
+  const T t36 = t24 * t35;
+  const T t37 = t10 * t36;
+  const T t38 = p.d_c * p.d_c;
+  const T t39 = t4 * t4;
+  const T t40 = t0 * t0;
+  const T t41 = t39 + t40;
+  const T t42 = t38 * t41;
+  const T t43 = t42 * p.m_c;
+  const T t44 = t41 * t41;
+  const T t45 = t38 * p.m_c;
+  const T t46 = p.I_c - t45;
+  const T t47 = t44 * t46;
+  const T t48 = p.L_p * p.L_p;
+  const T t49 = t48 * t41;
+  const T t50 = t49 * p.m_d;
+  const T t51 = t50 * T(0.5);
+  const T t52 = t43 + t47 + t51;
+  const T t53 = t52 * th1_dd;
+  const T t54 = p.m_c * p.d_c;
+  const T t55 = t54 * p.g;
+  const T t56 = t0 * t55;
+  const T t57 = p.g * p.m_d;
+  const T t58 = t1 * t57;
+  const T t59 = t58 * T(0.5);
+  const T t60 = t37 + t53 + t56 + t59;
+  const T t61 = t20 * t57;
   const T t62 = t61 * T(0.5);
-  const T t63 = t31 * t59;
-  const T t64 = t63 * p.m_c;
-  const T t65 = t59 * t59;
-  const T t66 = t65 * t39;
-  const T t67 = t62 + t64 + t66;
-  const T t68 = t67 * th2_dd;
-  const T t69 = t3 * t18;
-  const T t70 = t7 * t15;
-  const T t71 = t69 - t70;
-  const T t72 = t71 * t28;
-  const T t73 = t11 * t22;
-  const T t74 = t13 * t19;
-  const T t75 = t73 - t74;
-  const T t76 = t75 * p.L_p;
-  const T t77 = t72 * t76;
-  const T t78 = t55 + t56 + t68 + t77;
-  const T t79 = t29 * T(0.5);
-  const T t80 = t72 * T(0.5);
-  if (!::mechgen::finite(t53, t78, t79, t80)) return ::mechgen::Status::non_finite;
-  out[0] = t53;
-  out[1] = t78;
-  out[2] = t79;
-  out[3] = t80;
+  const T t63 = t19 * t55;
+  const T t64 = t11 * t11;
+  const T t65 = t19 * t19;
+  const T t66 = t64 + t65;
+  const T t67 = t48 * t66;
+  const T t68 = t67 * p.m_d;
+  const T t69 = t68 * T(0.5);
+  const T t70 = t38 * t66;
+  const T t71 = t70 * p.m_c;
+  const T t72 = t66 * t66;
+  const T t73 = t72 * t46;
+  const T t74 = t69 + t71 + t73;
+  const T t75 = t74 * th2_dd;
+  const T t76 = t3 * t18;
+  const T t77 = t7 * t15;
+  const T t78 = t76 - t77;
+  const T t79 = t78 * t35;
+  const T t80 = t11 * t22;
+  const T t81 = t13 * t19;
+  const T t82 = t80 - t81;
+  const T t83 = t82 * p.L_p;
+  const T t84 = t79 * t83;
+  const T t85 = t62 + t63 + t75 + t84;
+  const T t86 = t36 * T(0.5);
+  const T t87 = t79 * T(0.5);
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t85, t86, t87)); status != Status::ok) return status;
+  out[0] = t60;
+  out[1] = t85;
+  out[2] = t86;
+  out[3] = t87;
   return Status::ok;
 }
 

@@ -26,6 +26,9 @@ template <typename T>
 inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.L_p * y;
   const T t1 = t0 * T(-2);
   const T t2 = -x - p.d;
@@ -41,12 +44,12 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 2>& in,
   const T t12 = t10 + t11;
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
-  if (!(t14 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = std::sqrt(t14);
-  if (t15 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t15 == T(0));
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
-  if (!(t17 >= T(-1) && t17 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular));
   const T t18 = std::acos(t17);
   const T t19 = t5 - t18;
   const T t20 = x - p.d;
@@ -54,19 +57,19 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 2>& in,
   const T t22 = t11 + t21;
   const T t23 = t22 + t8;
   const T t24 = t22 * t6;
-  if (!(t24 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(0)), singular));
   const T t25 = std::sqrt(t24);
-  if (t25 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t25 == T(0));
   const T t26 = t23 / t25;
   const T t27 = t26 * T(-0.5);
-  if (!(t27 >= T(-1) && t27 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t27 >= T(-1) && t27 <= T(1)), singular));
   const T t28 = std::acos(t27);
   const T t29 = p.d - x;
   const T t30 = p.L_p * t29;
   const T t31 = T(2) * t30;
   const T t32 = std::atan2(t1, t31);
   const T t33 = t28 + t32;
-  if (!::mechgen::finite(t19, t33)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t33)); status != Status::ok) return status;
   out[0] = t19;
   out[1] = t33;
   return Status::ok;

@@ -8,6 +8,7 @@
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep.
 // Operations: 24 add, 29 mul, 4 div, 2 sqrt, 8 trig (status checks not counted).
 // Of these, 1 add, 2 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 4 add, 6 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -24,10 +25,13 @@ inline constexpr const char* inverse_velocity_output_names[] = {"th1_d", "th2_d"
 /// out: th1_d [rad/s], th2_d [rad/s] (written only on Status::ok)
 template <typename T>
 inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
-  const T x_d = in[2];
   const T y = in[1];
   const T x = in[0];
+  const T x_d = in[2];
   const T y_d = in[3];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.L_p * y;
   const T t1 = t0 * T(-2);
   const T t2 = -x - p.d;
@@ -43,68 +47,76 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, s
   const T t12 = t10 + t11;
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
-  if (!(t14 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = std::sqrt(t14);
-  if (t15 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t15 == T(0));
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
-  if (!(t17 >= T(-1) && t17 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular));
   const T t18 = std::acos(t17);
   const T t19 = t5 - t18;
   const T t20 = std::cos(t19);
   const T t21 = p.L_p * t20;
   const T t22 = t21 - x;
   const T t23 = t22 - p.d;
-  const T t24 = x_d * t23;
+  const T t24 = t23 * t23;
   const T t25 = std::sin(t19);
   const T t26 = p.L_p * t25;
   const T t27 = y - t26;
-  const T t28 = y_d * t27;
-  const T t29 = t24 - t28;
-  const T t30 = t20 * t27;
-  const T t31 = t25 * t23;
-  const T t32 = t30 + t31;
-  const T t33 = p.L_p * t32;
-  if (t33 == T(0)) return ::mechgen::Status::singular;
-  const T t34 = t29 / t33;
-  const T t35 = -t34;
-  const T t36 = x - p.d;
-  const T t37 = t36 * t36;
-  const T t38 = t11 + t37;
-  const T t39 = t38 + t8;
-  const T t40 = t38 * t6;
-  if (!(t40 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t41 = std::sqrt(t40);
-  if (t41 == T(0)) return ::mechgen::Status::singular;
-  const T t42 = t39 / t41;
-  const T t43 = t42 * T(-0.5);
-  if (!(t43 >= T(-1) && t43 <= T(1))) return ::mechgen::Status::outside_workspace;
-  const T t44 = std::acos(t43);
-  const T t45 = p.d - x;
-  const T t46 = p.L_p * t45;
-  const T t47 = T(2) * t46;
-  const T t48 = std::atan2(t1, t47);
-  const T t49 = t44 + t48;
-  const T t50 = std::sin(t49);
-  const T t51 = p.L_p * t50;
-  const T t52 = t51 - y;
-  const T t53 = y_d * t52;
-  const T t54 = std::cos(t49);
+  const T t28 = t27 * t27;
+  const T t29 = t20 * t27;
+  const T t30 = t25 * t23;
+  const T t31 = t29 + t30;
+  const T t32 = p.L_p * t31;
+  const T t33 = t32 * t32;
+  const T t34 = t24 + t28 + t33;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t32, t34));
+  const T t35 = x_d * t23;
+  const T t36 = y_d * t27;
+  const T t37 = t35 - t36;
+  const T t38 = t37 / t32;
+  const T t39 = -t38;
+  const T t40 = x - p.d;
+  const T t41 = t40 * t40;
+  const T t42 = t11 + t41;
+  const T t43 = t42 + t8;
+  const T t44 = t42 * t6;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), singular));
+  const T t45 = std::sqrt(t44);
+  singular = ::mechgen::either(singular, t45 == T(0));
+  const T t46 = t43 / t45;
+  const T t47 = t46 * T(-0.5);
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(-1) && t47 <= T(1)), singular));
+  const T t48 = std::acos(t47);
+  const T t49 = p.d - x;
+  const T t50 = p.L_p * t49;
+  const T t51 = T(2) * t50;
+  const T t52 = std::atan2(t1, t51);
+  const T t53 = t48 + t52;
+  const T t54 = std::cos(t53);
   const T t55 = t54 * p.L_p;
   const T t56 = t55 - x;
   const T t57 = t56 + p.d;
-  const T t58 = x_d * t57;
-  const T t59 = t53 + t58;
-  const T t60 = t50 * t57;
-  const T t61 = t54 * t52;
-  const T t62 = t60 - t61;
-  const T t63 = p.L_p * t62;
-  if (t63 == T(0)) return ::mechgen::Status::singular;
-  const T t64 = t59 / t63;
-  const T t65 = -t64;
-  if (!::mechgen::finite(t35, t65)) return ::mechgen::Status::non_finite;
-  out[0] = t35;
-  out[1] = t65;
+  const T t58 = t57 * t57;
+  const T t59 = std::sin(t53);
+  const T t60 = p.L_p * t59;
+  const T t61 = t60 - y;
+  const T t62 = t61 * t61;
+  const T t63 = t59 * t57;
+  const T t64 = t54 * t61;
+  const T t65 = t63 - t64;
+  const T t66 = p.L_p * t65;
+  const T t67 = t66 * t66;
+  const T t68 = t58 + t62 + t67;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t66, t68));
+  const T t69 = y_d * t61;
+  const T t70 = x_d * t57;
+  const T t71 = t69 + t70;
+  const T t72 = t71 / t66;
+  const T t73 = -t72;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t73)); status != Status::ok) return status;
+  out[0] = t39;
+  out[1] = t73;
   return Status::ok;
 }
 

@@ -8,6 +8,7 @@
 // Implements: M_r = Ĝᵀ M Ĝ, M = ∂E/∂q̈, Ĝ = [I; Ĝ_dep], Γ_dep Ĝ_dep = −Γ_ind.
 // Operations: 24 add, 50 mul, 1 div, 0 sqrt, 4 trig (status checks not counted).
 // Of these, 4 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 2 add, 5 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -28,6 +29,9 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T x = in[2];
   const T y = in[3];
   const T th2 = in[1];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.d_c * p.d_c;
   const T t1 = std::sin(th1);
   const T t2 = t1 * t1;
@@ -58,56 +62,63 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t27 = t26 - x;
   const T t28 = p.d + t27;
   const T t29 = t24 * t28;
-  const T t30 = t21 * t28;
-  const T t31 = std::sin(th2);
-  const T t32 = p.L_p * t31;
-  const T t33 = t32 - y;
-  const T t34 = t33 * t18;
-  const T t35 = t30 - t34;
-  if (t35 == T(0)) return ::mechgen::Status::singular;
-  const T t36 = T(1) / t35;
-  const T t37 = t29 * t36;
-  const T t38 = t37 * t37;
-  const T t39 = t33 * t24;
-  const T t40 = t39 * t36;
-  const T t41 = t40 * t40;
-  const T t42 = t38 + t41;
-  const T t43 = p.m_e + p.m_d;
-  const T t44 = t42 * t43;
-  const T t45 = t7 + t11 + t15 + t44;
-  const T t46 = t31 * t28;
-  const T t47 = t33 * t25;
-  const T t48 = t46 - t47;
-  const T t49 = t48 * p.L_p;
-  const T t50 = t21 * t49;
-  const T t51 = t50 * t36;
-  const T t52 = t40 * t51;
-  const T t53 = t18 * t49;
-  const T t54 = t53 * t36;
-  const T t55 = t37 * t54;
-  const T t56 = t52 + t55;
-  const T t57 = -p.m_e - p.m_d;
-  const T t58 = t56 * t57;
-  const T t59 = t31 * t31;
-  const T t60 = t25 * t25;
-  const T t61 = t59 + t60;
-  const T t62 = t12 * t61;
-  const T t63 = t62 * p.m_d;
-  const T t64 = t63 * T(0.5);
-  const T t65 = t0 * t61;
-  const T t66 = t65 * p.m_c;
-  const T t67 = t61 * t61;
-  const T t68 = t67 * t10;
-  const T t69 = t54 * t54;
-  const T t70 = t51 * t51;
-  const T t71 = t69 + t70;
-  const T t72 = t71 * t43;
-  const T t73 = t64 + t66 + t68 + t72;
-  if (!::mechgen::finite(t45, t58, t58, t73)) return ::mechgen::Status::non_finite;
-  out[0] = t45;
-  out[1] = t58;
-  out[2] = t58;
-  out[3] = t73;
+  const T t30 = t21 * t21;
+  const T t31 = t18 * t18;
+  const T t32 = t30 + t31;
+  const T t33 = t28 * t28;
+  const T t34 = std::sin(th2);
+  const T t35 = p.L_p * t34;
+  const T t36 = t35 - y;
+  const T t37 = t36 * t36;
+  const T t38 = t33 + t37;
+  const T t39 = t32 * t38;
+  const T t40 = t21 * t28;
+  const T t41 = t36 * t18;
+  const T t42 = t40 - t41;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t42, t39));
+  const T t43 = T(1) / t42;
+  const T t44 = t29 * t43;
+  const T t45 = t44 * t44;
+  const T t46 = t36 * t24;
+  const T t47 = t46 * t43;
+  const T t48 = t47 * t47;
+  const T t49 = t45 + t48;
+  const T t50 = p.m_e + p.m_d;
+  const T t51 = t49 * t50;
+  const T t52 = t7 + t11 + t15 + t51;
+  const T t53 = t34 * t28;
+  const T t54 = t36 * t25;
+  const T t55 = t53 - t54;
+  const T t56 = t55 * p.L_p;
+  const T t57 = t21 * t56;
+  const T t58 = t57 * t43;
+  const T t59 = t47 * t58;
+  const T t60 = t18 * t56;
+  const T t61 = t60 * t43;
+  const T t62 = t44 * t61;
+  const T t63 = t59 + t62;
+  const T t64 = -p.m_e - p.m_d;
+  const T t65 = t63 * t64;
+  const T t66 = t34 * t34;
+  const T t67 = t25 * t25;
+  const T t68 = t66 + t67;
+  const T t69 = t12 * t68;
+  const T t70 = t69 * p.m_d;
+  const T t71 = t70 * T(0.5);
+  const T t72 = t0 * t68;
+  const T t73 = t72 * p.m_c;
+  const T t74 = t68 * t68;
+  const T t75 = t74 * t10;
+  const T t76 = t61 * t61;
+  const T t77 = t58 * t58;
+  const T t78 = t76 + t77;
+  const T t79 = t78 * t50;
+  const T t80 = t71 + t73 + t75 + t79;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t52, t65, t65, t80)); status != Status::ok) return status;
+  out[0] = t52;
+  out[1] = t65;
+  out[2] = t65;
+  out[3] = t80;
   return Status::ok;
 }
 

@@ -8,6 +8,7 @@
 // Implements: P = Qᵀ q̇_ind.
 // Operations: 27 add, 56 mul, 1 div, 0 sqrt, 4 trig (status checks not counted).
 // Of these, 2 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 2 add, 5 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -34,6 +35,9 @@ inline Status power(const Params<T>& p, const std::array<T, 12>& in, std::array<
   const T th1_d = in[4];
   const T th2_dd = in[9];
   const T th2_d = in[5];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - x;
@@ -59,66 +63,73 @@ inline Status power(const Params<T>& p, const std::array<T, 12>& in, std::array<
   const T t22 = p.d + t21;
   const T t23 = t18 * t22;
   const T t24 = t16 - t23;
-  const T t25 = t7 * t22;
-  const T t26 = t13 * t3;
-  const T t27 = t25 - t26;
-  if (t27 == T(0)) return ::mechgen::Status::singular;
-  const T t28 = T(1) / t27;
-  const T t29 = t24 * t28;
-  const T t30 = t10 * t29;
-  const T t31 = p.d_c * p.d_c;
-  const T t32 = t4 * t4;
-  const T t33 = t0 * t0;
-  const T t34 = t32 + t33;
-  const T t35 = t31 * t34;
-  const T t36 = t35 * p.m_c;
-  const T t37 = t34 * t34;
-  const T t38 = t31 * p.m_c;
-  const T t39 = p.I_c - t38;
-  const T t40 = t37 * t39;
-  const T t41 = p.L_p * p.L_p;
-  const T t42 = t41 * t34;
-  const T t43 = t42 * p.m_d;
-  const T t44 = t43 * T(0.5);
-  const T t45 = t36 + t40 + t44;
-  const T t46 = t45 * th1_dd;
-  const T t47 = p.m_c * p.d_c;
-  const T t48 = t47 * p.g;
-  const T t49 = t0 * t48;
-  const T t50 = p.g * p.m_d;
-  const T t51 = t1 * t50;
-  const T t52 = t51 * T(0.5);
-  const T t53 = t30 + t46 + t49 + t52;
-  const T t54 = t53 * th1_d;
-  const T t55 = t20 * t50;
-  const T t56 = t55 * T(0.5);
-  const T t57 = t19 * t48;
-  const T t58 = t11 * t11;
-  const T t59 = t19 * t19;
-  const T t60 = t58 + t59;
-  const T t61 = t41 * t60;
-  const T t62 = t61 * p.m_d;
+  const T t25 = t7 * t7;
+  const T t26 = t3 * t3;
+  const T t27 = t25 + t26;
+  const T t28 = t22 * t22;
+  const T t29 = t13 * t13;
+  const T t30 = t28 + t29;
+  const T t31 = t27 * t30;
+  const T t32 = t7 * t22;
+  const T t33 = t13 * t3;
+  const T t34 = t32 - t33;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t34, t31));
+  const T t35 = T(1) / t34;
+  const T t36 = t24 * t35;
+  const T t37 = t10 * t36;
+  const T t38 = p.d_c * p.d_c;
+  const T t39 = t4 * t4;
+  const T t40 = t0 * t0;
+  const T t41 = t39 + t40;
+  const T t42 = t38 * t41;
+  const T t43 = t42 * p.m_c;
+  const T t44 = t41 * t41;
+  const T t45 = t38 * p.m_c;
+  const T t46 = p.I_c - t45;
+  const T t47 = t44 * t46;
+  const T t48 = p.L_p * p.L_p;
+  const T t49 = t48 * t41;
+  const T t50 = t49 * p.m_d;
+  const T t51 = t50 * T(0.5);
+  const T t52 = t43 + t47 + t51;
+  const T t53 = t52 * th1_dd;
+  const T t54 = p.m_c * p.d_c;
+  const T t55 = t54 * p.g;
+  const T t56 = t0 * t55;
+  const T t57 = p.g * p.m_d;
+  const T t58 = t1 * t57;
+  const T t59 = t58 * T(0.5);
+  const T t60 = t37 + t53 + t56 + t59;
+  const T t61 = t60 * th1_d;
+  const T t62 = t20 * t57;
   const T t63 = t62 * T(0.5);
-  const T t64 = t31 * t60;
-  const T t65 = t64 * p.m_c;
-  const T t66 = t60 * t60;
-  const T t67 = t66 * t39;
-  const T t68 = t63 + t65 + t67;
-  const T t69 = t68 * th2_dd;
-  const T t70 = t3 * t18;
-  const T t71 = t7 * t15;
-  const T t72 = t70 - t71;
-  const T t73 = t72 * t28;
-  const T t74 = t11 * t22;
-  const T t75 = t13 * t19;
-  const T t76 = t74 - t75;
-  const T t77 = t76 * p.L_p;
-  const T t78 = t73 * t77;
-  const T t79 = t56 + t57 + t69 + t78;
-  const T t80 = t79 * th2_d;
-  const T t81 = t54 + t80;
-  if (!::mechgen::finite(t81)) return ::mechgen::Status::non_finite;
-  out[0] = t81;
+  const T t64 = t19 * t55;
+  const T t65 = t11 * t11;
+  const T t66 = t19 * t19;
+  const T t67 = t65 + t66;
+  const T t68 = t48 * t67;
+  const T t69 = t68 * p.m_d;
+  const T t70 = t69 * T(0.5);
+  const T t71 = t38 * t67;
+  const T t72 = t71 * p.m_c;
+  const T t73 = t67 * t67;
+  const T t74 = t73 * t46;
+  const T t75 = t70 + t72 + t74;
+  const T t76 = t75 * th2_dd;
+  const T t77 = t3 * t18;
+  const T t78 = t7 * t15;
+  const T t79 = t77 - t78;
+  const T t80 = t79 * t35;
+  const T t81 = t11 * t22;
+  const T t82 = t13 * t19;
+  const T t83 = t81 - t82;
+  const T t84 = t83 * p.L_p;
+  const T t85 = t80 * t84;
+  const T t86 = t63 + t64 + t76 + t85;
+  const T t87 = t86 * th2_d;
+  const T t88 = t61 + t87;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t88)); status != Status::ok) return status;
+  out[0] = t88;
   return Status::ok;
 }
 

@@ -8,6 +8,7 @@
 // Implements: tension_i = −2 L_i λ_i.
 // Operations: 23 add, 31 mul, 3 div, 2 sqrt, 8 trig (status checks not counted).
 // Of these, 2 add, 2 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 13 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -28,6 +29,9 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T x = in[0];
   const T x_dd = in[4];
   const T y_dd = in[5];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = y * y;
   const T t1 = x - p.d;
   const T t2 = t1 * t1;
@@ -37,12 +41,12 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t6 = t4 - t5;
   const T t7 = t3 + t6;
   const T t8 = t3 * t4;
-  if (!(t8 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t8 >= T(0)));
   const T t9 = std::sqrt(t8);
-  if (t9 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t9 == T(0));
   const T t10 = t7 / t9;
   const T t11 = t10 * T(-0.5);
-  if (!(t11 >= T(-1) && t11 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t11 >= T(-1) && t11 <= T(1)), singular));
   const T t12 = std::acos(t11);
   const T t13 = p.L_p * y;
   const T t14 = t13 * T(-2);
@@ -74,36 +78,57 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t40 = t39 + t0;
   const T t41 = t6 + t40;
   const T t42 = t4 * t40;
-  if (!(t42 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t42 >= T(0)), singular));
   const T t43 = std::sqrt(t42);
-  if (t43 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t43 == T(0));
   const T t44 = t41 / t43;
   const T t45 = t44 * T(-0.5);
-  if (!(t45 >= T(-1) && t45 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t45 >= T(-1) && t45 <= T(1)), singular));
   const T t46 = std::acos(t45);
   const T t47 = t37 - t46;
   const T t48 = std::cos(t47);
   const T t49 = p.L_p * t48;
   const T t50 = t49 - x;
   const T t51 = t50 - p.d;
-  const T t52 = t22 * t51;
+  const T t52 = t51 * t51;
   const T t53 = std::sin(t47);
   const T t54 = p.L_p * t53;
   const T t55 = y - t54;
-  const T t56 = t31 * t55;
+  const T t56 = t55 * t55;
   const T t57 = t52 + t56;
-  if (t57 == T(0)) return ::mechgen::Status::singular;
-  const T t58 = T(1) / t57;
-  const T t59 = t33 * t58;
-  const T t60 = p.L_d * t59;
-  const T t61 = t27 * t51;
-  const T t62 = t55 * t24;
-  const T t63 = t61 + t62;
-  const T t64 = t63 * t58;
-  const T t65 = t64 * p.L_d;
-  if (!::mechgen::finite(t60, t65)) return ::mechgen::Status::non_finite;
-  out[0] = t60;
-  out[1] = t65;
+  const T t58 = t31 * t31;
+  const T t59 = t22 * t22;
+  const T t60 = t58 + t59;
+  const T t61 = t57 * t60;
+  const T t62 = t22 * t51;
+  const T t63 = t31 * t55;
+  const T t64 = t62 + t63;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t64, t61));
+  const T t65 = T(1) / t64;
+  const T t66 = t33 * t65;
+  const T t67 = p.L_d * t66;
+  const T t68 = t27 * t51;
+  const T t69 = t55 * t24;
+  const T t70 = t68 + t69;
+  const T t71 = t70 * t65;
+  const T t72 = t71 * p.L_d;
+  const T t73 = t48 * t55;
+  const T t74 = t53 * t51;
+  const T t75 = t73 + t74;
+  const T t76 = p.L_p * t75;
+  const T t77 = t76 * t76;
+  const T t78 = t77 + t57;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t76, t78));
+  const T t79 = t20 * t31;
+  const T t80 = t28 * t22;
+  const T t81 = t79 - t80;
+  const T t82 = p.L_p * t81;
+  const T t83 = t82 * t82;
+  const T t84 = t83 + t60;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t84));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t67, t72)); status != Status::ok) return status;
+  out[0] = t67;
+  out[1] = t72;
   return Status::ok;
 }
 

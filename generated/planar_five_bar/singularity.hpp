@@ -27,6 +27,9 @@ inline Status singularity(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T y = in[3];
   const T th2 = in[1];
   const T x = in[2];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - y;
@@ -63,12 +66,12 @@ inline Status singularity(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t33 = t10 * t10;
   const T t34 = t32 + t33;
   const T t35 = t31 * t34;
-  if (!(t35 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = std::sqrt(t35);
-  if (t36 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t36 == T(0));
   const T t37 = t28 / t36;
   const T t38 = t37 * T(0.25);
-  if (!::mechgen::finite(t17, t27, t38)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t38)); status != Status::ok) return status;
   out[0] = t17;
   out[1] = t27;
   out[2] = t38;

@@ -8,6 +8,7 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion.
 // Operations: 26 add, 43 mul, 3 div, 2 sqrt, 8 trig (status checks not counted).
 // Of these, 2 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 2 add, 5 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -26,6 +27,9 @@ template <typename T>
 inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.m_e + p.m_d;
   const T t1 = p.g * t0;
   const T t2 = y * y;
@@ -37,12 +41,12 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std:
   const T t8 = t6 - t7;
   const T t9 = t5 + t8;
   const T t10 = t5 * t6;
-  if (!(t10 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t10 >= T(0)));
   const T t11 = std::sqrt(t10);
-  if (t11 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t11 == T(0));
   const T t12 = t9 / t11;
   const T t13 = t12 * T(-0.5);
-  if (!(t13 >= T(-1) && t13 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t13 >= T(-1) && t13 <= T(1)), singular));
   const T t14 = std::acos(t13);
   const T t15 = p.L_p * y;
   const T t16 = t15 * T(-2);
@@ -56,65 +60,72 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std:
   const T t24 = t23 - x;
   const T t25 = t24 + p.d;
   const T t26 = t1 * t25;
-  const T t27 = std::sin(t21);
+  const T t27 = -x - p.d;
   const T t28 = p.L_p * t27;
-  const T t29 = t28 - y;
-  const T t30 = -x - p.d;
-  const T t31 = p.L_p * t30;
-  const T t32 = T(2) * t31;
-  const T t33 = std::atan2(t16, t32);
-  const T t34 = x + p.d;
-  const T t35 = t34 * t34;
-  const T t36 = t35 + t2;
-  const T t37 = t8 + t36;
-  const T t38 = t6 * t36;
-  if (!(t38 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t39 = std::sqrt(t38);
-  if (t39 == T(0)) return ::mechgen::Status::singular;
-  const T t40 = t37 / t39;
-  const T t41 = t40 * T(-0.5);
-  if (!(t41 >= T(-1) && t41 <= T(1))) return ::mechgen::Status::outside_workspace;
-  const T t42 = std::acos(t41);
-  const T t43 = t33 - t42;
-  const T t44 = std::cos(t43);
-  const T t45 = p.L_p * t44;
-  const T t46 = t45 - x;
-  const T t47 = t46 - p.d;
-  const T t48 = t29 * t47;
-  const T t49 = std::sin(t43);
-  const T t50 = p.L_p * t49;
-  const T t51 = y - t50;
-  const T t52 = t25 * t51;
-  const T t53 = t48 + t52;
-  if (t53 == T(0)) return ::mechgen::Status::singular;
-  const T t54 = T(1) / t53;
-  const T t55 = t26 * t54;
-  const T t56 = t44 * t51;
-  const T t57 = t49 * t47;
-  const T t58 = t56 + t57;
-  const T t59 = p.L_p * t58;
-  const T t60 = t55 * t59;
-  const T t61 = p.m_c * p.d_c;
-  const T t62 = t61 * p.g;
-  const T t63 = t44 * t62;
-  const T t64 = p.g * p.m_d;
-  const T t65 = t45 * t64;
-  const T t66 = t65 * T(0.5);
-  const T t67 = t60 + t63 + t66;
-  const T t68 = t27 * t25;
-  const T t69 = t22 * t29;
-  const T t70 = t68 - t69;
-  const T t71 = p.L_p * t70;
-  const T t72 = t1 * t47;
-  const T t73 = t72 * t54;
-  const T t74 = t71 * t73;
-  const T t75 = t23 * t64;
-  const T t76 = t75 * T(0.5);
-  const T t77 = t22 * t62;
-  const T t78 = t76 - t74 + t77;
-  if (!::mechgen::finite(t67, t78)) return ::mechgen::Status::non_finite;
-  out[0] = t67;
-  out[1] = t78;
+  const T t29 = T(2) * t28;
+  const T t30 = std::atan2(t16, t29);
+  const T t31 = x + p.d;
+  const T t32 = t31 * t31;
+  const T t33 = t32 + t2;
+  const T t34 = t8 + t33;
+  const T t35 = t6 * t33;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t35 >= T(0)), singular));
+  const T t36 = std::sqrt(t35);
+  singular = ::mechgen::either(singular, t36 == T(0));
+  const T t37 = t34 / t36;
+  const T t38 = t37 * T(-0.5);
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t38 >= T(-1) && t38 <= T(1)), singular));
+  const T t39 = std::acos(t38);
+  const T t40 = t30 - t39;
+  const T t41 = std::cos(t40);
+  const T t42 = p.L_p * t41;
+  const T t43 = t42 - x;
+  const T t44 = t43 - p.d;
+  const T t45 = t44 * t44;
+  const T t46 = std::sin(t40);
+  const T t47 = p.L_p * t46;
+  const T t48 = y - t47;
+  const T t49 = t48 * t48;
+  const T t50 = t45 + t49;
+  const T t51 = t25 * t25;
+  const T t52 = std::sin(t21);
+  const T t53 = p.L_p * t52;
+  const T t54 = t53 - y;
+  const T t55 = t54 * t54;
+  const T t56 = t51 + t55;
+  const T t57 = t50 * t56;
+  const T t58 = t54 * t44;
+  const T t59 = t25 * t48;
+  const T t60 = t58 + t59;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t60, t57));
+  const T t61 = T(1) / t60;
+  const T t62 = t26 * t61;
+  const T t63 = t41 * t48;
+  const T t64 = t46 * t44;
+  const T t65 = t63 + t64;
+  const T t66 = p.L_p * t65;
+  const T t67 = t62 * t66;
+  const T t68 = p.m_c * p.d_c;
+  const T t69 = t68 * p.g;
+  const T t70 = t41 * t69;
+  const T t71 = p.g * p.m_d;
+  const T t72 = t42 * t71;
+  const T t73 = t72 * T(0.5);
+  const T t74 = t67 + t70 + t73;
+  const T t75 = t52 * t25;
+  const T t76 = t22 * t54;
+  const T t77 = t75 - t76;
+  const T t78 = p.L_p * t77;
+  const T t79 = t1 * t44;
+  const T t80 = t79 * t61;
+  const T t81 = t78 * t80;
+  const T t82 = t23 * t71;
+  const T t83 = t82 * T(0.5);
+  const T t84 = t22 * t69;
+  const T t85 = t83 - t81 + t84;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t85)); status != Status::ok) return status;
+  out[0] = t74;
+  out[1] = t85;
   return Status::ok;
 }
 

@@ -32,13 +32,16 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(0.08333333333333333, 0.083333336f);  // 1/12
   const T k3 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.s_B - p.s_P;
   const T t1 = q1 * q1;
   const T t2 = q2 * q2;
   const T t3 = t1 - t2;
   const T t4 = t0 * t3;
   const T t5 = t0 * t0;
-  if (t5 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t5 == T(0));
   const T t6 = T(1) / t5;
   const T t7 = t4 * t6;
   const T t8 = t7 - t0;
@@ -67,12 +70,12 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t31 = t11 * t11;
   const T t32 = t30 + t31;
   const T t33 = t32 + T(1);
-  if (t33 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t33 == T(0));
   const T t34 = T(1) / t33;
   const T t35 = t28 * t34;
   const T t36 = t28 * t28;
   const T t37 = t33 * t33;
-  if (t37 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t37 == T(0));
   const T t38 = t36 / t37;
   const T t39 = p.l * p.l;
   const T t40 = t8 * t8;
@@ -83,7 +86,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  if (!(t47 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), singular));
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -94,7 +97,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (!::mechgen::finite(t53, t57, t49)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49)); status != Status::ok) return status;
   u[0] = t53;
   u[1] = t57;
   u[2] = t49;

@@ -8,6 +8,7 @@
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ (paper 001, eqs. 9–12).
 // Operations: 35 add, 57 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 4 add, 10 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -39,6 +40,9 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.m_cart + p.m_link;
   const T t1 = t0 * p.g;
   const T t2 = t0 * q1_dd;
@@ -76,69 +80,81 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t34 = t29 + t33;
   const T t35 = t10 * t34;
   const T t36 = t23 + t35;
-  const T t37 = t3 * t17;
-  const T t38 = t25 - t37;
-  const T t39 = t15 * t38;
-  const T t40 = t14 + x;
-  const T t41 = t28 * t40;
-  const T t42 = t3 - t26;
-  const T t43 = t20 * t42;
-  const T t44 = t43 * x;
-  const T t45 = t39 - t41 + t44;
-  if (t45 == T(0)) return ::mechgen::Status::singular;
-  const T t46 = T(1) / t45;
-  const T t47 = t36 * t46;
-  const T t48 = t3 * t47;
-  const T t49 = t48 * T(3);
-  const T t50 = t2 - t49;
-  const T t51 = t1 + t50;
-  const T t52 = t17 * t40;
-  const T t53 = t52 - t21;
-  const T t54 = t12 * t53;
-  const T t55 = t24 * t40;
-  const T t56 = t3 * x;
-  const T t57 = t55 - t56;
-  const T t58 = y_dd * t57;
-  const T t59 = x_dd * t38;
-  const T t60 = t58 - t59;
-  const T t61 = t10 * t60;
-  const T t62 = t54 - t61;
-  const T t63 = t62 * t46;
-  const T t64 = t26 * t63;
-  const T t65 = t0 * q2_dd;
-  const T t66 = k0 * t65;
-  const T t67 = t64 + t66;
-  const T t68 = t1 * k0;
-  const T t69 = t67 + t68;
-  const T t70 = T(3) * t69;
-  const T t71 = t15 - t40;
-  const T t72 = t20 * t71;
-  const T t73 = t12 * t72;
-  const T t74 = t26 * t40;
-  const T t75 = t3 * t15;
-  const T t76 = t74 - t75;
-  const T t77 = y_dd * t76;
-  const T t78 = x_dd * t43;
-  const T t79 = t77 + t78;
-  const T t80 = t10 * t79;
-  const T t81 = t73 + t80;
-  const T t82 = t81 * t46;
-  const T t83 = t82 * t24;
-  const T t84 = t0 * q3_dd;
-  const T t85 = k0 * t84;
-  const T t86 = t83 + t85;
-  const T t87 = t86 + t68;
-  const T t88 = t87 * T(3);
-  const T t89 = T(-1.5) * t47;
-  const T t90 = T(1.5) * t63;
-  const T t91 = t82 * T(1.5);
-  if (!::mechgen::finite(t51, t70, t88, t89, t90, t91)) return ::mechgen::Status::non_finite;
-  out[0] = t51;
-  out[1] = t70;
-  out[2] = t88;
-  out[3] = t89;
-  out[4] = t90;
-  out[5] = t91;
+  const T t37 = t15 * t15;
+  const T t38 = t20 * t20;
+  const T t39 = t26 * t26;
+  const T t40 = t37 + t38 + t39;
+  const T t41 = t14 + x;
+  const T t42 = t41 * t41;
+  const T t43 = t3 * t3;
+  const T t44 = t38 + t42 + t43;
+  const T t45 = t17 * t17;
+  const T t46 = x * x;
+  const T t47 = t24 * t24;
+  const T t48 = t45 + t46 + t47;
+  const T t49 = t40 * t44 * t48;
+  const T t50 = t3 * t17;
+  const T t51 = t25 - t50;
+  const T t52 = t15 * t51;
+  const T t53 = t28 * t41;
+  const T t54 = t3 - t26;
+  const T t55 = t20 * t54;
+  const T t56 = t55 * x;
+  const T t57 = t52 - t53 + t56;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t57, t49));
+  const T t58 = T(1) / t57;
+  const T t59 = t36 * t58;
+  const T t60 = t3 * t59;
+  const T t61 = t60 * T(3);
+  const T t62 = t2 - t61;
+  const T t63 = t1 + t62;
+  const T t64 = t17 * t41;
+  const T t65 = t64 - t21;
+  const T t66 = t12 * t65;
+  const T t67 = t24 * t41;
+  const T t68 = t3 * x;
+  const T t69 = t67 - t68;
+  const T t70 = y_dd * t69;
+  const T t71 = x_dd * t51;
+  const T t72 = t70 - t71;
+  const T t73 = t10 * t72;
+  const T t74 = t66 - t73;
+  const T t75 = t74 * t58;
+  const T t76 = t26 * t75;
+  const T t77 = t0 * q2_dd;
+  const T t78 = k0 * t77;
+  const T t79 = t76 + t78;
+  const T t80 = t1 * k0;
+  const T t81 = t79 + t80;
+  const T t82 = T(3) * t81;
+  const T t83 = t15 - t41;
+  const T t84 = t20 * t83;
+  const T t85 = t12 * t84;
+  const T t86 = t26 * t41;
+  const T t87 = t3 * t15;
+  const T t88 = t86 - t87;
+  const T t89 = y_dd * t88;
+  const T t90 = x_dd * t55;
+  const T t91 = t89 + t90;
+  const T t92 = t10 * t91;
+  const T t93 = t85 + t92;
+  const T t94 = t93 * t58;
+  const T t95 = t94 * t24;
+  const T t96 = t0 * q3_dd;
+  const T t97 = k0 * t96;
+  const T t98 = t95 + t97;
+  const T t99 = t98 + t80;
+  const T t100 = t99 * T(3);
+  const T t101 = T(-1.5) * t59;
+  const T t102 = T(1.5) * t75;
+  const T t103 = t94 * T(1.5);
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t82, t100, t101, t102, t103)); status != Status::ok) return status;
+  out[0] = t63;
+  out[1] = t82;
+  out[2] = t100;
+  out[3] = t101;
+  out[4] = t102;
+  out[5] = t103;
   return Status::ok;
 }
 

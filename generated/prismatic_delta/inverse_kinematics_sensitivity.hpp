@@ -33,6 +33,9 @@ inline Status inverse_kinematics_sensitivity(const Params<T>& p, const std::arra
   const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k4 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
   const T k5 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.l * p.l;
   const T t1 = p.s_B - p.s_P;
   const T t2 = t1 * k0;
@@ -43,14 +46,14 @@ inline Status inverse_kinematics_sensitivity(const Params<T>& p, const std::arra
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  if (!(t9 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   const T t10 = std::sqrt(t9);
   const T t11 = z + t10;
   const T t12 = x - t5;
   const T t13 = t12 * t12;
   const T t14 = t13 + t4;
   const T t15 = t0 - t14;
-  if (!(t15 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t15 >= T(0)));
   const T t16 = std::sqrt(t15);
   const T t17 = z + t16;
   const T t18 = t1 * k1;
@@ -59,14 +62,14 @@ inline Status inverse_kinematics_sensitivity(const Params<T>& p, const std::arra
   const T t21 = x * x;
   const T t22 = t20 + t21;
   const T t23 = t0 - t22;
-  if (!(t23 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = std::sqrt(t23);
   const T t25 = z + t24;
   const T t26 = k2 * x;
   const T t27 = t3 + t26;
   const T t28 = t1 * k3;
   const T t29 = t27 + t28;
-  if (t10 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t10 == T(0));
   const T t30 = T(1) / t10;
   const T t31 = t29 * t30;
   const T t32 = t31 * k4;
@@ -74,19 +77,19 @@ inline Status inverse_kinematics_sensitivity(const Params<T>& p, const std::arra
   const T t34 = p.l * t30;
   const T t35 = t3 - t26;
   const T t36 = t35 + t28;
-  if (t16 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t16 == T(0));
   const T t37 = T(1) / t16;
   const T t38 = t36 * t37;
   const T t39 = t38 * k4;
   const T t40 = t38 * k0;
   const T t41 = p.l * t37;
-  if (t24 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t24 == T(0));
   const T t42 = T(1) / t24;
   const T t43 = t19 * t42;
   const T t44 = t43 * k1;
   const T t45 = t43 * k5;
   const T t46 = p.l * t42;
-  if (!::mechgen::finite(t11, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46)); status != Status::ok) return status;
   out[0] = t11;
   out[1] = t17;
   out[2] = t25;

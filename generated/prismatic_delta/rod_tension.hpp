@@ -8,6 +8,7 @@
 // Implements: tension_i = −2 L_i λ_i (paper 001, eq. 13).
 // Operations: 31 add, 53 mul, 1 div, 3 sqrt, 0 trig (status checks not counted).
 // Of these, 3 add, 9 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 3 add, 3 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -32,6 +33,9 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.m_plat * p.g;
   const T t1 = p.m_link * p.g;
   const T t2 = t1 * T(3);
@@ -57,14 +61,14 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t22 = t20 + t21;
   const T t23 = p.l * p.l;
   const T t24 = t23 - t22;
-  if (!(t24 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = std::sqrt(t24);
   const T t26 = t11 * t25;
   const T t27 = t11 * t11;
   const T t28 = t16 * t16;
   const T t29 = t27 + t28;
   const T t30 = t23 - t29;
-  if (!(t30 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t30 >= T(0)));
   const T t31 = std::sqrt(t30);
   const T t32 = t31 * x;
   const T t33 = t26 - t32;
@@ -76,57 +80,66 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t39 = t34 - t38;
   const T t40 = t6 * t39;
   const T t41 = t19 + t40;
-  const T t42 = t10 + x;
-  const T t43 = t37 * t42;
-  const T t44 = t42 * t42;
-  const T t45 = t28 + t44;
-  const T t46 = t23 - t45;
-  if (!(t46 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t47 = std::sqrt(t46);
-  const T t48 = t31 - t47;
-  const T t49 = t16 * t48;
-  const T t50 = t49 * x;
-  const T t51 = t13 * t47;
-  const T t52 = t35 - t51;
-  const T t53 = t11 * t52;
-  const T t54 = t43 + t50 - t53;
-  if (t54 == T(0)) return ::mechgen::Status::singular;
-  const T t55 = T(1) / t54;
-  const T t56 = t41 * t55;
-  const T t57 = p.l * t56;
-  const T t58 = t57 * T(3);
-  const T t59 = t13 * t42;
-  const T t60 = t59 - t17;
-  const T t61 = t8 * t60;
-  const T t62 = x_dd * t52;
-  const T t63 = t47 * x;
-  const T t64 = t25 * t42;
-  const T t65 = t63 - t64;
-  const T t66 = t65 * y_dd;
-  const T t67 = t62 + t66;
-  const T t68 = t6 * t67;
-  const T t69 = t61 - t68;
-  const T t70 = t69 * t55;
-  const T t71 = t70 * p.l;
-  const T t72 = T(-3) * t71;
-  const T t73 = t11 - t42;
-  const T t74 = t16 * t73;
-  const T t75 = t8 * t74;
-  const T t76 = t49 * x_dd;
-  const T t77 = t11 * t47;
-  const T t78 = t31 * t42;
-  const T t79 = t77 - t78;
-  const T t80 = y_dd * t79;
-  const T t81 = t76 + t80;
-  const T t82 = t6 * t81;
-  const T t83 = t75 + t82;
-  const T t84 = t83 * t55;
-  const T t85 = t84 * p.l;
-  const T t86 = T(-3) * t85;
-  if (!::mechgen::finite(t58, t72, t86)) return ::mechgen::Status::non_finite;
-  out[0] = t58;
-  out[1] = t72;
-  out[2] = t86;
+  const T t42 = t23 * p.l;
+  const T t43 = t42 * t42;
+  const T t44 = t10 + x;
+  const T t45 = t37 * t44;
+  const T t46 = t44 * t44;
+  const T t47 = t28 + t46;
+  const T t48 = t23 - t47;
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
+  const T t49 = std::sqrt(t48);
+  const T t50 = t31 - t49;
+  const T t51 = t16 * t50;
+  const T t52 = t51 * x;
+  const T t53 = t13 * t49;
+  const T t54 = t35 - t53;
+  const T t55 = t11 * t54;
+  const T t56 = t45 + t52 - t55;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t56, t43));
+  const T t57 = T(1) / t56;
+  const T t58 = t41 * t57;
+  const T t59 = p.l * t58;
+  const T t60 = t59 * T(3);
+  const T t61 = t13 * t44;
+  const T t62 = t61 - t17;
+  const T t63 = t8 * t62;
+  const T t64 = x_dd * t54;
+  const T t65 = t49 * x;
+  const T t66 = t25 * t44;
+  const T t67 = t65 - t66;
+  const T t68 = t67 * y_dd;
+  const T t69 = t64 + t68;
+  const T t70 = t6 * t69;
+  const T t71 = t63 - t70;
+  const T t72 = t71 * t57;
+  const T t73 = t72 * p.l;
+  const T t74 = T(-3) * t73;
+  const T t75 = t11 - t44;
+  const T t76 = t16 * t75;
+  const T t77 = t8 * t76;
+  const T t78 = t51 * x_dd;
+  const T t79 = t11 * t49;
+  const T t80 = t31 * t44;
+  const T t81 = t79 - t80;
+  const T t82 = y_dd * t81;
+  const T t83 = t78 + t82;
+  const T t84 = t6 * t83;
+  const T t85 = t77 + t84;
+  const T t86 = t85 * t57;
+  const T t87 = t86 * p.l;
+  const T t88 = T(-3) * t87;
+  const T t89 = t23 * T(2);
+  const T t90 = t89 - t47;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t49, t90));
+  const T t91 = t89 - t29;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t31, t91));
+  const T t92 = t89 - t22;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t92));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t74, t88)); status != Status::ok) return status;
+  out[0] = t60;
+  out[1] = t74;
+  out[2] = t88;
   return Status::ok;
 }
 

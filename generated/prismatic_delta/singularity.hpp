@@ -32,6 +32,9 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T q1 = in[0];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = z - q3;
   const T t1 = p.s_B - p.s_P;
   const T t2 = t1 * k0;
@@ -70,11 +73,11 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t35 = t0 * t0;
   const T t36 = t33 + t34 + t35;
   const T t37 = t29 * t32 * t36;
-  if (!(t37 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const T t38 = std::sqrt(t37);
-  if (t38 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t38 == T(0));
   const T t39 = t25 / t38;
-  if (!::mechgen::finite(t23, t24, t39)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t23, t24, t39)); status != Status::ok) return status;
   out[0] = t23;
   out[1] = t24;
   out[2] = t39;

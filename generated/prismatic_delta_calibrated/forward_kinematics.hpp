@@ -37,6 +37,9 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T k6 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k7 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k8 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = q1 - q3;
   const T t1 = p.tilt_y * t0;
   const T t2 = k0 + p.da3;
@@ -176,7 +179,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t136 = t128 - t135;
   const T t137 = t117 * t136;
   const T t138 = t127 - t137;
-  if (t138 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t138 == T(0));
   const T t139 = T(1) / t138;
   const T t140 = t119 * t139;
   const T t141 = t9 + t0;
@@ -233,7 +236,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t192 = t181 + t184 + t186 + t183 + t191;
   const T t193 = t192 + T(1);
   const T t194 = t193 * t193;
-  if (t194 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t194 == T(0));
   const T t195 = t180 / t194;
   const T t196 = p.dl1 + p.l;
   const T t197 = t196 * t196;
@@ -243,11 +246,11 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t201 = t161 * t161;
   const T t202 = t199 + t200 + t201;
   const T t203 = t202 - t198;
-  if (t193 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t193 == T(0));
   const T t204 = T(1) / t193;
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
-  if (!(t206 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), singular));
   const T t207 = std::sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;
@@ -259,7 +262,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t215 = t214 * T(0.5);
   const T t216 = -t207 - t208;
   const T t217 = t216 * T(0.5);
-  if (!::mechgen::finite(t212, t215, t217)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217)); status != Status::ok) return status;
   u[0] = t212;
   u[1] = t215;
   u[2] = t217;

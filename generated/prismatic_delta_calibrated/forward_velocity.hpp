@@ -8,6 +8,7 @@
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind.
 // Operations: 50 add, 63 mul, 1 div, 0 sqrt, 6 trig (status checks not counted).
 // Of these, 11 add, 19 mul, 0 div, 0 sqrt, 6 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 11 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -40,6 +41,9 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T k4 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
   const T k5 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
   const T k6 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 + p.da3;
   const T t1 = std::sin(t0);
   const T t2 = p.dr3 * k1;
@@ -98,69 +102,82 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t55 = t12 * q3_d;
   const T t56 = t54 * t55;
   const T t57 = t35 - t51 + t56;
-  const T t58 = std::cos(t21);
-  const T t59 = t20 * t58;
-  const T t60 = k6 * t59;
-  const T t61 = p.s_P + t60;
-  const T t62 = t61 * T(0.5);
-  const T t63 = p.tilt_x * t17;
-  const T t64 = t63 + x;
-  const T t65 = t64 - t62;
-  const T t66 = t65 * t49;
-  const T t67 = p.tilt_x * t12;
-  const T t68 = t67 + x;
-  const T t69 = std::cos(t0);
-  const T t70 = t69 * t3;
-  const T t71 = t70 * k2;
-  const T t72 = t68 - t71;
-  const T t73 = t47 * t72;
-  const T t74 = std::cos(t41);
-  const T t75 = t74 * t40;
-  const T t76 = k6 * t75;
-  const T t77 = p.s_P - t76;
-  const T t78 = t77 * T(0.5);
-  const T t79 = t33 * p.tilt_x;
-  const T t80 = x + t79;
-  const T t81 = t78 + t80;
-  const T t82 = t81 * t15;
-  const T t83 = t73 - t82;
-  const T t84 = t83 * t17;
-  const T t85 = t33 * t72;
-  const T t86 = t81 * t12;
-  const T t87 = t85 - t86;
-  const T t88 = t29 * t87;
-  const T t89 = t66 + t84 - t88;
-  if (t89 == T(0)) return ::mechgen::Status::singular;
-  const T t90 = T(1) / t89;
-  const T t91 = t57 * t90;
-  const T t92 = -t91;
-  const T t93 = t87 * t50;
-  const T t94 = t81 * t17;
-  const T t95 = t65 * t33;
+  const T t58 = t12 * t12;
+  const T t59 = p.tilt_x * t12;
+  const T t60 = t59 + x;
+  const T t61 = std::cos(t0);
+  const T t62 = t61 * t3;
+  const T t63 = t62 * k2;
+  const T t64 = t60 - t63;
+  const T t65 = t64 * t64;
+  const T t66 = t15 * t15;
+  const T t67 = t58 + t65 + t66;
+  const T t68 = t33 * t33;
+  const T t69 = t47 * t47;
+  const T t70 = std::cos(t41);
+  const T t71 = t70 * t40;
+  const T t72 = k6 * t71;
+  const T t73 = p.s_P - t72;
+  const T t74 = t73 * T(0.5);
+  const T t75 = t33 * p.tilt_x;
+  const T t76 = x + t75;
+  const T t77 = t74 + t76;
+  const T t78 = t77 * t77;
+  const T t79 = t68 + t69 + t78;
+  const T t80 = std::cos(t21);
+  const T t81 = t20 * t80;
+  const T t82 = k6 * t81;
+  const T t83 = p.s_P + t82;
+  const T t84 = t83 * T(0.5);
+  const T t85 = p.tilt_x * t17;
+  const T t86 = t85 + x;
+  const T t87 = t86 - t84;
+  const T t88 = t87 * t87;
+  const T t89 = t29 * t29;
+  const T t90 = t17 * t17;
+  const T t91 = t88 + t89 + t90;
+  const T t92 = t67 * t79 * t91;
+  const T t93 = t87 * t49;
+  const T t94 = t47 * t64;
+  const T t95 = t77 * t15;
   const T t96 = t94 - t95;
-  const T t97 = t96 * t55;
-  const T t98 = t72 * t17;
-  const T t99 = t65 * t12;
+  const T t97 = t96 * t17;
+  const T t98 = t33 * t64;
+  const T t99 = t77 * t12;
   const T t100 = t98 - t99;
-  const T t101 = t100 * t34;
+  const T t101 = t29 * t100;
   const T t102 = t93 + t97 - t101;
-  const T t103 = t102 * t90;
-  const T t104 = -t103;
-  const T t105 = t65 * t15;
-  const T t106 = t29 * t72;
-  const T t107 = t105 - t106;
-  const T t108 = t107 * t34;
-  const T t109 = t83 * t50;
-  const T t110 = t29 * t81;
-  const T t111 = t65 * t47;
-  const T t112 = t110 - t111;
-  const T t113 = t112 * t55;
-  const T t114 = t108 + t109 + t113;
-  const T t115 = t114 * t90;
-  if (!::mechgen::finite(t92, t104, t115)) return ::mechgen::Status::non_finite;
-  out[0] = t92;
-  out[1] = t104;
-  out[2] = t115;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t102, t92));
+  const T t103 = T(1) / t102;
+  const T t104 = t57 * t103;
+  const T t105 = -t104;
+  const T t106 = t100 * t50;
+  const T t107 = t77 * t17;
+  const T t108 = t87 * t33;
+  const T t109 = t107 - t108;
+  const T t110 = t109 * t55;
+  const T t111 = t64 * t17;
+  const T t112 = t87 * t12;
+  const T t113 = t111 - t112;
+  const T t114 = t113 * t34;
+  const T t115 = t106 + t110 - t114;
+  const T t116 = t115 * t103;
+  const T t117 = -t116;
+  const T t118 = t87 * t15;
+  const T t119 = t29 * t64;
+  const T t120 = t118 - t119;
+  const T t121 = t120 * t34;
+  const T t122 = t96 * t50;
+  const T t123 = t29 * t77;
+  const T t124 = t87 * t47;
+  const T t125 = t123 - t124;
+  const T t126 = t125 * t55;
+  const T t127 = t121 + t122 + t126;
+  const T t128 = t127 * t103;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t105, t117, t128)); status != Status::ok) return status;
+  out[0] = t105;
+  out[1] = t117;
+  out[2] = t128;
   return Status::ok;
 }
 

@@ -34,6 +34,9 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
   const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k6 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.dl1 + p.l;
   const T t1 = t0 * t0;
   const T t2 = p.dr1 * k1;
@@ -55,7 +58,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t18 = t17 * t17;
   const T t19 = t11 + t18;
   const T t20 = t1 - t19;
-  if (!(t20 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t20 >= T(0)));
   const T t21 = std::sqrt(t20);
   const T t22 = p.tilt_x * x;
   const T t23 = z + t22;
@@ -84,7 +87,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t46 = p.dl2 + p.l;
   const T t47 = t46 * t46;
   const T t48 = t47 - t45;
-  if (!(t48 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
   const T t49 = std::sqrt(t48);
   const T t50 = t49 + t25;
   const T t51 = t50 - p.e2;
@@ -106,11 +109,11 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t67 = p.dl3 + p.l;
   const T t68 = t67 * t67;
   const T t69 = t68 - t66;
-  if (!(t69 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t69 >= T(0)));
   const T t70 = std::sqrt(t69);
   const T t71 = t70 + t25;
   const T t72 = t71 - p.e3;
-  if (!::mechgen::finite(t27, t51, t72)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t51, t72)); status != Status::ok) return status;
   out[0] = t27;
   out[1] = t51;
   out[2] = t72;

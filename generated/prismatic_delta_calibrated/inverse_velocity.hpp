@@ -8,6 +8,7 @@
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep.
 // Operations: 44 add, 40 mul, 3 div, 3 sqrt, 6 trig (status checks not counted).
 // Of these, 14 add, 22 mul, 0 div, 0 sqrt, 6 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 9 add, 12 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -25,9 +26,9 @@ inline constexpr const char* inverse_velocity_output_names[] = {"q1_d", "q2_d", 
 template <typename T>
 inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z_d = in[5];
-  const T x_d = in[3];
   const T x = in[0];
   const T y = in[1];
+  const T x_d = in[3];
   const T y_d = in[4];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -36,6 +37,9 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
   const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k6 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.dl1 + p.l;
   const T t1 = t0 * t0;
   const T t2 = p.dr1 * k1;
@@ -57,91 +61,110 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t18 = t17 * t17;
   const T t19 = t11 + t18;
   const T t20 = t1 - t19;
-  if (!(t20 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t20 >= T(0)));
   const T t21 = std::sqrt(t20);
   const T t22 = p.tilt_x * t21;
   const T t23 = x - t22;
   const T t24 = t23 - t16;
-  const T t25 = x_d * t24;
+  const T t25 = t24 * t24;
   const T t26 = p.tilt_y * t21;
   const T t27 = t26 - y;
   const T t28 = t9 + t27;
-  const T t29 = y_d * t28;
-  const T t30 = t25 - t29;
-  if (t21 == T(0)) return ::mechgen::Status::singular;
-  const T t31 = t30 / t21;
-  const T t32 = z_d - t31;
-  const T t33 = k4 + p.da2;
-  const T t34 = std::cos(t33);
-  const T t35 = k1 * p.dr2;
-  const T t36 = p.s_B + t35;
-  const T t37 = t34 * t36;
-  const T t38 = k3 * t37;
-  const T t39 = p.s_P - t38;
-  const T t40 = t39 * T(0.5);
-  const T t41 = t40 + x;
-  const T t42 = t41 * t41;
-  const T t43 = std::sin(t33);
-  const T t44 = t36 * t43;
-  const T t45 = p.s_P * T(0.5);
-  const T t46 = t44 + t45;
-  const T t47 = t46 * k5;
-  const T t48 = y - t47;
-  const T t49 = t48 * t48;
-  const T t50 = t42 + t49;
-  const T t51 = p.dl2 + p.l;
-  const T t52 = t51 * t51;
-  const T t53 = t52 - t50;
-  if (!(t53 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t54 = std::sqrt(t53);
-  const T t55 = p.tilt_y * t54;
-  const T t56 = t55 - y;
-  const T t57 = t56 + t47;
-  const T t58 = t57 * y_d;
-  const T t59 = p.tilt_x * t54;
-  const T t60 = t59 - x;
-  const T t61 = t60 - t40;
-  const T t62 = x_d * t61;
-  const T t63 = t58 + t62;
-  if (t54 == T(0)) return ::mechgen::Status::singular;
-  const T t64 = t63 / t54;
-  const T t65 = z_d + t64;
-  const T t66 = k6 + p.da3;
-  const T t67 = std::sin(t66);
-  const T t68 = p.dr3 * k1;
-  const T t69 = p.s_B + t68;
-  const T t70 = t67 * t69;
-  const T t71 = p.s_P - t70;
-  const T t72 = t71 * k5;
-  const T t73 = t72 + y;
-  const T t74 = t73 * t73;
-  const T t75 = std::cos(t66);
-  const T t76 = t75 * t69;
-  const T t77 = t76 * k5;
-  const T t78 = x - t77;
-  const T t79 = t78 * t78;
-  const T t80 = t74 + t79;
-  const T t81 = p.dl3 + p.l;
-  const T t82 = t81 * t81;
-  const T t83 = t82 - t80;
-  if (!(t83 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t84 = std::sqrt(t83);
-  const T t85 = t84 * p.tilt_y;
-  const T t86 = t85 - y;
-  const T t87 = t86 - t72;
-  const T t88 = y_d * t87;
-  const T t89 = t84 * p.tilt_x;
-  const T t90 = x - t89;
-  const T t91 = t90 - t77;
-  const T t92 = t91 * x_d;
-  const T t93 = t88 - t92;
-  if (t84 == T(0)) return ::mechgen::Status::singular;
-  const T t94 = t93 / t84;
-  const T t95 = z_d + t94;
-  if (!::mechgen::finite(t32, t65, t95)) return ::mechgen::Status::non_finite;
-  out[0] = t32;
-  out[1] = t65;
-  out[2] = t95;
+  const T t29 = t28 * t28;
+  const T t30 = t19 * T(2);
+  const T t31 = t25 + t29 - t30;
+  const T t32 = t1 * T(2);
+  const T t33 = t31 + t32;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t21, t33));
+  const T t34 = x_d * t24;
+  const T t35 = y_d * t28;
+  const T t36 = t34 - t35;
+  const T t37 = t36 / t21;
+  const T t38 = z_d - t37;
+  const T t39 = k4 + p.da2;
+  const T t40 = std::cos(t39);
+  const T t41 = k1 * p.dr2;
+  const T t42 = p.s_B + t41;
+  const T t43 = t40 * t42;
+  const T t44 = k3 * t43;
+  const T t45 = p.s_P - t44;
+  const T t46 = t45 * T(0.5);
+  const T t47 = t46 + x;
+  const T t48 = t47 * t47;
+  const T t49 = std::sin(t39);
+  const T t50 = t42 * t49;
+  const T t51 = p.s_P * T(0.5);
+  const T t52 = t50 + t51;
+  const T t53 = t52 * k5;
+  const T t54 = y - t53;
+  const T t55 = t54 * t54;
+  const T t56 = t48 + t55;
+  const T t57 = p.dl2 + p.l;
+  const T t58 = t57 * t57;
+  const T t59 = t58 - t56;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t59 >= T(0)), singular));
+  const T t60 = std::sqrt(t59);
+  const T t61 = p.tilt_x * t60;
+  const T t62 = t61 - x;
+  const T t63 = t62 - t46;
+  const T t64 = t63 * t63;
+  const T t65 = p.tilt_y * t60;
+  const T t66 = t65 - y;
+  const T t67 = t66 + t53;
+  const T t68 = t67 * t67;
+  const T t69 = t64 + t68;
+  const T t70 = t69 * T(0.5);
+  const T t71 = t56 - t70;
+  const T t72 = t58 - t71;
+  const T t73 = t72 * T(2);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t60, t73));
+  const T t74 = t67 * y_d;
+  const T t75 = x_d * t63;
+  const T t76 = t74 + t75;
+  const T t77 = t76 / t60;
+  const T t78 = z_d + t77;
+  const T t79 = k6 + p.da3;
+  const T t80 = std::cos(t79);
+  const T t81 = p.dr3 * k1;
+  const T t82 = p.s_B + t81;
+  const T t83 = t80 * t82;
+  const T t84 = t83 * k5;
+  const T t85 = std::sin(t79);
+  const T t86 = t85 * t82;
+  const T t87 = p.s_P - t86;
+  const T t88 = t87 * k5;
+  const T t89 = t88 + y;
+  const T t90 = t89 * t89;
+  const T t91 = x - t84;
+  const T t92 = t91 * t91;
+  const T t93 = t90 + t92;
+  const T t94 = p.dl3 + p.l;
+  const T t95 = t94 * t94;
+  const T t96 = t95 - t93;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), singular));
+  const T t97 = std::sqrt(t96);
+  const T t98 = t97 * p.tilt_x;
+  const T t99 = x - t98;
+  const T t100 = t99 - t84;
+  const T t101 = t100 * t100;
+  const T t102 = t97 * p.tilt_y;
+  const T t103 = t102 - y;
+  const T t104 = t103 - t88;
+  const T t105 = t104 * t104;
+  const T t106 = t93 * T(2);
+  const T t107 = t101 + t105 - t106;
+  const T t108 = t95 * T(2);
+  const T t109 = t107 + t108;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t97, t109));
+  const T t110 = y_d * t104;
+  const T t111 = t100 * x_d;
+  const T t112 = t110 - t111;
+  const T t113 = t112 / t97;
+  const T t114 = z_d + t113;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t38, t78, t114)); status != Status::ok) return status;
+  out[0] = t38;
+  out[1] = t78;
+  out[2] = t114;
   return Status::ok;
 }
 

@@ -37,6 +37,9 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k5 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
   const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.dr1 * k1;
   const T t1 = p.s_B + t0;
   const T t2 = k2 + p.da1;
@@ -129,11 +132,11 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t89 = t13 * t13;
   const T t90 = t87 + t88 + t89;
   const T t91 = t82 * t86 * t90;
-  if (!(t91 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t91 >= T(0)));
   const T t92 = std::sqrt(t91);
-  if (t92 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t92 == T(0));
   const T t93 = t78 / t92;
-  if (!::mechgen::finite(t76, t77, t93)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t76, t77, t93)); status != Status::ok) return status;
   out[0] = t76;
   out[1] = t77;
   out[2] = t93;

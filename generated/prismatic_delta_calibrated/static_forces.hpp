@@ -8,6 +8,7 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion.
 // Operations: 62 add, 80 mul, 1 div, 3 sqrt, 6 trig (status checks not counted).
 // Of these, 18 add, 32 mul, 0 div, 0 sqrt, 6 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 10 add, 8 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -33,6 +34,9 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
   const T k5 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k6 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.m_plat * p.g;
   const T t1 = p.tilt_y * t0;
   const T t2 = p.m_link * p.g;
@@ -57,7 +61,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t21 = p.dl3 + p.l;
   const T t22 = t21 * t21;
   const T t23 = t22 - t20;
-  if (!(t23 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = std::sqrt(t23);
   const T t25 = k4 + p.da2;
   const T t26 = std::cos(t25);
@@ -80,7 +84,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t43 = p.dl2 + p.l;
   const T t44 = t43 * t43;
   const T t45 = t44 - t42;
-  if (!(t45 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t45 >= T(0)));
   const T t46 = std::sqrt(t45);
   const T t47 = p.tilt_x * t46;
   const T t48 = t47 - x;
@@ -113,82 +117,95 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t75 = t0 + t74;
   const T t76 = t73 * t75;
   const T t77 = t56 - t70 - t76;
-  const T t78 = p.dr1 * k1;
-  const T t79 = p.s_B + t78;
-  const T t80 = k6 + p.da1;
-  const T t81 = std::sin(t80);
-  const T t82 = t79 * t81;
-  const T t83 = T(2) * t82;
-  const T t84 = p.s_P + t83;
-  const T t85 = k5 * t84;
-  const T t86 = p.dl1 + p.l;
-  const T t87 = t86 * t86;
-  const T t88 = y - t85;
+  const T t78 = p.dl1 + p.l;
+  const T t79 = t78 * t78;
+  const T t80 = p.dr1 * k1;
+  const T t81 = p.s_B + t80;
+  const T t82 = k6 + p.da1;
+  const T t83 = std::sin(t82);
+  const T t84 = t81 * t83;
+  const T t85 = T(2) * t84;
+  const T t86 = p.s_P + t85;
+  const T t87 = k5 * t86;
+  const T t88 = y - t87;
   const T t89 = t88 * t88;
-  const T t90 = std::cos(t80);
-  const T t91 = t79 * t90;
+  const T t90 = std::cos(t82);
+  const T t91 = t81 * t90;
   const T t92 = k3 * t91;
   const T t93 = p.s_P + t92;
   const T t94 = t93 * T(0.5);
   const T t95 = x - t94;
   const T t96 = t95 * t95;
   const T t97 = t89 + t96;
-  const T t98 = t87 - t97;
-  if (!(t98 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t98 = t79 - t97;
+  outside = ::mechgen::either(outside, !(t98 >= T(0)));
   const T t99 = std::sqrt(t98);
-  const T t100 = p.tilt_y * t99;
-  const T t101 = t100 - y;
-  const T t102 = t85 + t101;
-  const T t103 = t24 * t102;
-  const T t104 = t67 * t99;
-  const T t105 = t103 - t104;
-  const T t106 = t105 * t49;
-  const T t107 = t63 * t99;
-  const T t108 = t102 * t46;
-  const T t109 = t107 - t108;
-  const T t110 = t53 * t109;
-  const T t111 = p.tilt_x * t99;
-  const T t112 = x - t111;
-  const T t113 = t112 - t94;
-  const T t114 = t69 * t113;
-  const T t115 = t106 - t110 + t114;
-  if (t115 == T(0)) return ::mechgen::Status::singular;
-  const T t116 = T(1) / t115;
-  const T t117 = t77 * t116;
-  const T t118 = t117 * t99;
-  const T t119 = p.m_cart + p.m_link;
-  const T t120 = t119 * p.g;
-  const T t121 = t118 + t120;
-  const T t122 = t67 * t113;
-  const T t123 = t53 * t102;
-  const T t124 = t122 - t123;
-  const T t125 = t75 * t124;
-  const T t126 = t24 * t113;
-  const T t127 = t53 * t99;
-  const T t128 = t126 - t127;
-  const T t129 = t5 * t128;
-  const T t130 = t105 * t60;
-  const T t131 = t125 - t129 - t130;
-  const T t132 = t131 * t116;
-  const T t133 = t132 * t46;
-  const T t134 = t120 - t133;
-  const T t135 = t102 * t49;
-  const T t136 = t63 * t113;
-  const T t137 = t135 + t136;
-  const T t138 = t137 * t75;
-  const T t139 = t109 * t60;
-  const T t140 = t46 * t113;
-  const T t141 = t49 * t99;
-  const T t142 = t140 + t141;
-  const T t143 = t5 * t142;
-  const T t144 = t138 + t139 - t143;
-  const T t145 = t144 * t116;
-  const T t146 = t145 * t24;
-  const T t147 = t120 + t146;
-  if (!::mechgen::finite(t121, t134, t147)) return ::mechgen::Status::non_finite;
-  out[0] = t121;
-  out[1] = t134;
-  out[2] = t147;
+  const T t100 = p.tilt_x * t99;
+  const T t101 = x - t100;
+  const T t102 = t101 - t94;
+  const T t103 = t102 * t102;
+  const T t104 = p.tilt_y * t99;
+  const T t105 = t104 - y;
+  const T t106 = t87 + t105;
+  const T t107 = t106 * t106;
+  const T t108 = t103 + t107 - t97;
+  const T t109 = t79 + t108;
+  const T t110 = t49 * t49;
+  const T t111 = t63 * t63;
+  const T t112 = t42 - t110 - t111;
+  const T t113 = t112 - t44;
+  const T t114 = t53 * t53;
+  const T t115 = t67 * t67;
+  const T t116 = t114 + t115 - t20;
+  const T t117 = -t116 - t22;
+  const T t118 = t109 * t113 * t117;
+  const T t119 = t24 * t106;
+  const T t120 = t67 * t99;
+  const T t121 = t119 - t120;
+  const T t122 = t121 * t49;
+  const T t123 = t63 * t99;
+  const T t124 = t106 * t46;
+  const T t125 = t123 - t124;
+  const T t126 = t53 * t125;
+  const T t127 = t69 * t102;
+  const T t128 = t122 - t126 + t127;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t128, t118));
+  const T t129 = T(1) / t128;
+  const T t130 = t77 * t129;
+  const T t131 = t130 * t99;
+  const T t132 = p.m_cart + p.m_link;
+  const T t133 = t132 * p.g;
+  const T t134 = t131 + t133;
+  const T t135 = t67 * t102;
+  const T t136 = t53 * t106;
+  const T t137 = t135 - t136;
+  const T t138 = t75 * t137;
+  const T t139 = t24 * t102;
+  const T t140 = t53 * t99;
+  const T t141 = t139 - t140;
+  const T t142 = t5 * t141;
+  const T t143 = t121 * t60;
+  const T t144 = t138 - t142 - t143;
+  const T t145 = t144 * t129;
+  const T t146 = t145 * t46;
+  const T t147 = t133 - t146;
+  const T t148 = t106 * t49;
+  const T t149 = t63 * t102;
+  const T t150 = t148 + t149;
+  const T t151 = t150 * t75;
+  const T t152 = t125 * t60;
+  const T t153 = t46 * t102;
+  const T t154 = t49 * t99;
+  const T t155 = t153 + t154;
+  const T t156 = t5 * t155;
+  const T t157 = t151 + t152 - t156;
+  const T t158 = t157 * t129;
+  const T t159 = t158 * t24;
+  const T t160 = t133 + t159;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t147, t160)); status != Status::ok) return status;
+  out[0] = t134;
+  out[1] = t147;
+  out[2] = t160;
   return Status::ok;
 }
 

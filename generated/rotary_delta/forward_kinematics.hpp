@@ -32,6 +32,9 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(th3);
   const T t1 = t0 * p.L_a;
   const T t2 = p.R_b - p.r_p;
@@ -81,7 +84,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t46 = t44 + t45;
   const T t47 = t46 * t33;
   const T t48 = t42 + t47;
-  if (t48 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t48 == T(0));
   const T t49 = T(1) / t48;
   const T t50 = t35 * t49;
   const T t51 = t46 * t20;
@@ -114,7 +117,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t78 = t77 * T(3);
   const T t79 = t76 + t78;
   const T t80 = t79 + T(3);
-  if (t80 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t80 == T(0));
   const T t81 = T(1) / t80;
   const T t82 = t75 * t81;
   const T t83 = t82 * k0;
@@ -128,11 +131,11 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t91 = t90 * t81;
   const T t92 = t75 * t75;
   const T t93 = t80 * t80;
-  if (t93 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t93 == T(0));
   const T t94 = t92 / t93;
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
-  if (!(t96 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), singular));
   const T t97 = std::sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
@@ -143,7 +146,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t104 = t103 - t102;
   const T t105 = -t83 - t97;
   const T t106 = t105 * k0;
-  if (!::mechgen::finite(t101, t104, t106)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106)); status != Status::ok) return status;
   u[0] = t101;
   u[1] = t104;
   u[2] = t106;

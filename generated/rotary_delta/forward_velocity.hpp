@@ -8,6 +8,7 @@
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind.
 // Operations: 46 add, 88 mul, 1 div, 0 sqrt, 6 trig (status checks not counted).
 // Of these, 1 add, 2 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 16 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -40,9 +41,14 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T k4 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
   const T k5 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
   const T k6 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
-  const T k7 = ::mechgen::constant<T>(-12.316805742712017, -12.316806f);  // (-64/9*pow(3, 1/2))
-  const T k8 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
-  const T k9 = ::mechgen::constant<T>(-2.6666666666666665, -2.6666667f);  // -8/3
+  const T k7 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k8 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k9 = ::mechgen::constant<T>(-12.316805742712017, -12.316806f);  // (-64/9*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(-2.6666666666666665, -2.6666667f);  // -8/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(th2);
   const T t1 = t0 + k1;
   const T t2 = p.L_a * t1;
@@ -125,58 +131,76 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t79 = t69 * t78;
   const T t80 = t79 * k0;
   const T t81 = t47 - t65 - t80;
-  const T t82 = t10 * t42;
-  const T t83 = t60 * t34;
-  const T t84 = t82 + t83;
-  const T t85 = t84 * t13;
-  const T t86 = t69 * t74;
-  const T t87 = T(8) * t86;
-  const T t88 = t42 * t18;
-  const T t89 = t60 * t24;
-  const T t90 = t89 * T(3);
-  const T t91 = t88 - t90;
-  const T t92 = y * t91;
-  const T t93 = k2 * t92;
-  const T t94 = t85 + t87 + t93;
-  if (t94 == T(0)) return ::mechgen::Status::singular;
-  const T t95 = T(1) / t94;
-  const T t96 = t81 * t95;
-  const T t97 = t96 * k7;
-  const T t98 = t24 * t74;
-  const T t99 = T(8) * t98;
-  const T t100 = t42 * t13;
-  const T t101 = t99 + t100;
-  const T t102 = t101 * t64;
-  const T t103 = t60 * t13;
-  const T t104 = T(0.375) * t103;
-  const T t105 = t18 * t74;
-  const T t106 = t104 + t105;
-  const T t107 = t106 * t46;
-  const T t108 = t107 * T(8);
-  const T t109 = t91 * t78;
-  const T t110 = t102 - t108 - t109;
-  const T t111 = t110 * t95;
-  const T t112 = k2 * t111;
-  const T t113 = t34 * t74;
-  const T t114 = t42 * y;
-  const T t115 = t114 * k8;
-  const T t116 = t113 + t115;
-  const T t117 = t116 * t64;
-  const T t118 = t84 * t78;
-  const T t119 = T(0.375) * t118;
-  const T t120 = t60 * y;
-  const T t121 = k8 * t120;
-  const T t122 = t10 * t74;
-  const T t123 = t122 - t121;
-  const T t124 = t123 * t46;
-  const T t125 = T(3) * t124;
-  const T t126 = t117 + t119 + t125;
-  const T t127 = t126 * t95;
-  const T t128 = t127 * k9;
-  if (!::mechgen::finite(t97, t112, t128)) return ::mechgen::Status::non_finite;
-  out[0] = t97;
-  out[1] = t112;
-  out[2] = t128;
+  const T t82 = t34 * t34;
+  const T t83 = t42 * t42;
+  const T t84 = t83 * k1;
+  const T t85 = t24 * t24;
+  const T t86 = k7 * t85;
+  const T t87 = t82 + t84 + t86;
+  const T t88 = t10 * t10;
+  const T t89 = t60 * t60;
+  const T t90 = t89 * k1;
+  const T t91 = t18 * t18;
+  const T t92 = t91 * k8;
+  const T t93 = t88 + t90 + t92;
+  const T t94 = y * y;
+  const T t95 = t74 * t74;
+  const T t96 = t13 * t13;
+  const T t97 = t94 + t95 + t96;
+  const T t98 = t87 * t93 * t97;
+  const T t99 = t98 * T(3);
+  const T t100 = t10 * t42;
+  const T t101 = t60 * t34;
+  const T t102 = t100 + t101;
+  const T t103 = t102 * t13;
+  const T t104 = t69 * t74;
+  const T t105 = T(8) * t104;
+  const T t106 = t42 * t18;
+  const T t107 = t60 * t24;
+  const T t108 = t107 * T(3);
+  const T t109 = t106 - t108;
+  const T t110 = y * t109;
+  const T t111 = k2 * t110;
+  const T t112 = t103 + t105 + t111;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t112, t99));
+  const T t113 = T(1) / t112;
+  const T t114 = t81 * t113;
+  const T t115 = t114 * k9;
+  const T t116 = t24 * t74;
+  const T t117 = T(8) * t116;
+  const T t118 = t42 * t13;
+  const T t119 = t117 + t118;
+  const T t120 = t119 * t64;
+  const T t121 = t60 * t13;
+  const T t122 = T(0.375) * t121;
+  const T t123 = t18 * t74;
+  const T t124 = t122 + t123;
+  const T t125 = t124 * t46;
+  const T t126 = t125 * T(8);
+  const T t127 = t109 * t78;
+  const T t128 = t120 - t126 - t127;
+  const T t129 = t128 * t113;
+  const T t130 = k2 * t129;
+  const T t131 = t34 * t74;
+  const T t132 = t42 * y;
+  const T t133 = t132 * k10;
+  const T t134 = t131 + t133;
+  const T t135 = t134 * t64;
+  const T t136 = t102 * t78;
+  const T t137 = T(0.375) * t136;
+  const T t138 = t60 * y;
+  const T t139 = k10 * t138;
+  const T t140 = t10 * t74;
+  const T t141 = t140 - t139;
+  const T t142 = t141 * t46;
+  const T t143 = T(3) * t142;
+  const T t144 = t135 + t137 + t143;
+  const T t145 = t144 * t113;
+  const T t146 = t145 * k11;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t130, t146)); status != Status::ok) return status;
+  out[0] = t115;
+  out[1] = t130;
+  out[2] = t146;
   return Status::ok;
 }
 

@@ -29,6 +29,9 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T y = in[1];
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = z * p.L_a;
   const T t1 = T(2) * t0;
   const T t2 = p.R_b - p.r_p;
@@ -47,12 +50,12 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t15 = t13 - t14;
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
-  if (!(t17 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
-  if (t18 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t18 == T(0));
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
-  if (!(t20 >= T(-1) && t20 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular));
   const T t21 = std::acos(t20);
   const T t22 = t6 + t21;
   const T t23 = k0 * t2;
@@ -72,12 +75,12 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t37 = T(0.25) * t36;
   const T t38 = t10 * t14;
   const T t39 = t37 + t38;
-  if (!(t39 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t39 >= T(0)), singular));
   const T t40 = std::sqrt(t39);
-  if (t40 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t40 == T(0));
   const T t41 = t31 / t40;
   const T t42 = t41 * T(-0.5);
-  if (!(t42 >= T(-1) && t42 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t42 >= T(-1) && t42 <= T(1)), singular));
   const T t43 = std::acos(t42);
   const T t44 = std::atan2(t1, t35);
   const T t45 = t43 + t44;
@@ -92,15 +95,15 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t54 = T(4) * t38;
   const T t55 = t49 * t49;
   const T t56 = t54 + t55;
-  if (!(t56 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t56 >= T(0)), singular));
   const T t57 = std::sqrt(t56);
-  if (t57 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t57 == T(0));
   const T t58 = t53 / t57;
   const T t59 = -t58;
-  if (!(t59 >= T(-1) && t59 <= T(1))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t59 >= T(-1) && t59 <= T(1)), singular));
   const T t60 = std::acos(t59);
   const T t61 = t50 + t60;
-  if (!::mechgen::finite(t22, t45, t61)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t22, t45, t61)); status != Status::ok) return status;
   out[0] = t22;
   out[1] = t45;
   out[2] = t61;

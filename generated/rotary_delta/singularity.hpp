@@ -39,6 +39,9 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T k6 = ::mechgen::constant<T>(0.8888888888888888, 0.8888889f);  // 8/9
   const T k7 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
   const T k8 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(th2);
   const T t1 = t0 + k0;
   const T t2 = p.L_a * t1;
@@ -139,12 +142,12 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t97 = t38 * t38;
   const T t98 = t95 + t96 + t97;
   const T t99 = t88 * t94 * t98;
-  if (!(t99 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t99 >= T(0)));
   const T t100 = std::sqrt(t99);
-  if (t100 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t100 == T(0));
   const T t101 = t82 / t100;
   const T t102 = k6 * t101;
-  if (!::mechgen::finite(t63, t81, t102)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t81, t102)); status != Status::ok) return status;
   out[0] = t63;
   out[1] = t81;
   out[2] = t102;

@@ -27,6 +27,7 @@ Kernel baked(const Kernel& k, const Model& model) {
     }
   }
   for (Variable& v : r.outputs) v.value = v.value.subs(values);
+  for (Conditioning& c : r.conditions) c.value = c.value.subs(values), c.scale = c.scale.subs(values);
   if (r.newton) {
     for (ex& g : r.newton->initial_guess) g = g.subs(values);
     for (Binding& b : r.newton->guess_bindings) b.value = b.value.subs(values);

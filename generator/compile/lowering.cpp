@@ -57,6 +57,16 @@ class Lowering {
         const Ref r = build(pivot);
         if (r.node >= 0) dag_.program().unguarded_divisors.insert(r.node);
       }
+      // the planned elimination's conditioning: Hadamard's ratio |∏ pivots| / ∏ ‖row_i‖ (the
+      // product of the pivots is ± det A), against the same threshold as a small solve's
+      ex pivots = 1, rows = 1;
+      for (const ex& pivot : plan.pivots) pivots *= pivot;
+      for (unsigned i = 0; i < n; ++i) {
+        ex row = 0;
+        for (unsigned j = 0; j < n; ++j) row += system.A(i, j) * system.A(i, j);
+        rows *= row;
+      }
+      condition(pivots, rows);
       for (const ex& x : plan.x) solve.args.push_back(dag_.materialise(build(x)));
       for (const PivotCheck& c : plan.checks) {
         Node check;
@@ -78,6 +88,18 @@ class Lowering {
     }
   }
   void output(const ex& value) { dag_.program().outputs.push_back(dag_.materialise(build(value))); }
+
+  /// A conditioning check (Kernel::conditions) on the node the divisions use: with
+  /// value = c · node (c the numeric factor lowering keeps apart), value² ≤ ε s ⟺ node² ≤ ε s / c².
+  void condition(const ex& value, const ex& scale) {
+    const Ref v = build(value);
+    if (v.node < 0) return;  // a constant: no check
+    const ConditionCheck check{v.node, dag_.materialise(build(scale / (v.scale * v.scale)))};
+    std::vector<ConditionCheck>& checks = dag_.program().conditions;
+    for (const ConditionCheck& c : checks)
+      if (c.value == check.value && c.scale == check.scale) return;
+    checks.push_back(check);
+  }
 
  private:
   Ref build(const ex& e) {
@@ -211,6 +233,7 @@ Dag lower(const Kernel& kernel, const std::vector<Leaf>& leaves) {
     else lowering.bind(b.target, b.value);
   }
   for (const Variable& out : kernel.outputs) lowering.output(out.value);
+  for (const Conditioning& c : kernel.conditions) lowering.condition(c.value, c.scale);
   return dag;
 }
 

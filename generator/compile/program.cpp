@@ -12,19 +12,50 @@
 namespace mechgen {
 
 std::vector<int> Program::schedule() const {
+  std::multimap<int, int> scale_of;  // divisor node → the scales of its checks
+  for (const ConditionCheck& c : conditions) scale_of.insert({c.value, c.scale});
   std::vector<int> order;
   std::vector<char> state(nodes.size(), 0);
   std::function<void(int)> visit = [&](int id) {
     if (state[id]) return;
     state[id] = 1;
-    for (int a : nodes[id].args) visit(a);
+    const Node& n = nodes[id];
+    if (n.op == Node::Op::div || n.op == Node::Op::recip) {
+      // the divisor's conditioning scale first, so that its check precedes the division
+      const auto [from, to] = scale_of.equal_range(n.args.back());
+      for (auto it = from; it != to; ++it) visit(it->second);
+    }
+    for (int a : n.args) visit(a);
     order.push_back(id);
   };
   for (int out : outputs) visit(out);
+  for (const ConditionCheck& c : conditions) visit(c.value), visit(c.scale);
   return order;
 }
 
+std::vector<char> Program::needed_by_outputs() const {
+  std::vector<char> needed(nodes.size(), 0);
+  std::function<void(int)> visit = [&](int id) {
+    if (needed[id]) return;
+    needed[id] = 1;
+    for (int a : nodes[id].args) visit(a);
+  };
+  for (int out : outputs) visit(out);
+  return needed;
+}
+
 OpCount Program::count() const { return count_where([](int) { return true; }); }
+
+OpCount Program::condition_count() const {
+  // count_where counts among the nodes the outputs need: a copy whose "outputs" are the
+  // checks' nodes, restricted to what the real outputs do not need
+  const std::vector<char> needed = needed_by_outputs();
+  Program checks = *this;
+  checks.outputs.clear();
+  for (const ConditionCheck& k : conditions) checks.outputs.push_back(k.value), checks.outputs.push_back(k.scale);
+  checks.conditions.clear();
+  return checks.count_where([&](int id) { return needed[id] == 0; });
+}
 
 OpCount Program::parameter_only_count() const {
   std::vector<char> invariant(nodes.size(), 0);
@@ -58,8 +89,9 @@ OpCount Program::count_depending_on(const std::string& array) const {
 
 OpCount Program::count_where(const std::function<bool(int)>& selected) const {
   OpCount c;
+  const std::vector<char> needed = needed_by_outputs();
   for (int id : schedule()) {
-    if (!selected(id)) continue;
+    if (!needed[id] || !selected(id)) continue;
     const Node& n = nodes[id];
     const int arity = static_cast<int>(n.args.size());
     switch (n.op) {

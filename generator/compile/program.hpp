@@ -103,6 +103,13 @@ struct OpCount {
   }
 };
 
+/// A conditioning check (model/kernel.hpp, Conditioning): `singular` where
+/// node[value]² ≤ ε · node[scale]. `value` is the divisor's node when a division uses it.
+struct ConditionCheck {
+  int value = -1;
+  int scale = -1;
+};
+
 /// A leaf of a Program: a symbol with the spelling the emitter uses for it.
 struct Leaf {
   GiNaC::symbol symbol;
@@ -120,9 +127,15 @@ struct Program {
   /// Divisors that get no status check before their division: the pivots of a planned
   /// elimination, which their check sends to the general solve instead.
   std::set<int> unguarded_divisors;
-  /// Nodes needed by the outputs, in dependency order (what the emitter prints).
+  /// The conditioning checks of the divisors (and of each planned elimination's pivots).
+  std::vector<ConditionCheck> conditions;
+  /// Nodes needed by the outputs and the conditioning checks, in dependency order (what the
+  /// emitter prints); a check's scale comes before the first division by its value.
   std::vector<int> schedule() const;
+  /// The operations the outputs need (status checks not counted).
   OpCount count() const;
+  /// The operations only the conditioning checks need (their scales).
+  OpCount condition_count() const;
   /// The part of count() that depends on the parameters only (what --bake folds away, and
   /// what a hand-written kernel precomputes once).
   OpCount parameter_only_count() const;
@@ -136,6 +149,8 @@ struct Program {
 
  private:
   OpCount count_where(const std::function<bool(int)>& selected) const;
+  /// Per node: whether the outputs need it.
+  std::vector<char> needed_by_outputs() const;
 };
 
 }  // namespace mechgen

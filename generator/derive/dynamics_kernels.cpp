@@ -21,7 +21,7 @@ std::vector<ex> KernelBuilder::add_forces(Kernel& k, const std::vector<ex>& E, c
     const std::vector<ex> E_ind(forces.begin(), forces.begin() + static_cast<long>(n));
     const std::vector<ex> E_dep(forces.begin() + static_cast<long>(n), forces.end());
     for (size_t i = 0; i < m; ++i) lambda.push_back(symbol("lambda" + std::to_string(i + 1) + suffix));
-    bind_all(k, lambda, solve_small(k, transposed(g_dep), E_dep, "dep" + suffix));
+    bind_all(k, lambda, solve_small(k, transposed(g_dep), E_dep, "dep" + suffix, &g_dep));
     Q = subtract(E_ind, multiply_transposed(g_ind, {lambda.begin(), lambda.end()}));
   };
   const std::vector<std::string> groups = model_.groups();
@@ -240,7 +240,7 @@ void KernelBuilder::bind_forward_dynamics(Kernel& k) {
   }
   bind_all(k, d_.q_dep_dd, dependent);
   const std::vector<ex> E_dep(d_.generalized_forces.begin() + static_cast<long>(n), d_.generalized_forces.end());
-  const std::vector<ex> lambda = solve_small(k, transposed(d_.gamma_dep), E_dep, "fd_lambda");
+  const std::vector<ex> lambda = solve_small(k, transposed(d_.gamma_dep), E_dep, "fd_lambda", &d_.gamma_dep);
   add_outputs(model_, k, d_.q_ind_dd, {d_.q_ind_dd.begin(), d_.q_ind_dd.end()});
   for (size_t i = 0; i < m; ++i) k.outputs.push_back({index_name("lambda", i), lambda[i], ""});
 }

@@ -240,8 +240,10 @@ void KernelBuilder::forward_kinematics() {
 
 /// q̇_ind from Γ_ind q̇_ind = −Γ_dep q̇_dep (the closure differentiated once), bound into k.
 void KernelBuilder::bind_inverse_rates(Kernel& k) {
+  const matrix rows = side_by_side(gamma_ind(), gamma_dep());  // conditioning: the whole closure rows
   bind_all(k, d_.q_ind_d,
-       solve_small(k, gamma_ind(), negate(multiply(gamma_dep(), {d_.q_dep_d.begin(), d_.q_dep_d.end()})), "ind"));
+       solve_small(k, gamma_ind(), negate(multiply(gamma_dep(), {d_.q_dep_d.begin(), d_.q_dep_d.end()})), "ind",
+                   &rows));
 }
 
 void KernelBuilder::bind_forward_rates(Kernel& k) {
@@ -253,7 +255,8 @@ void KernelBuilder::bind_forward_rates(Kernel& k) {
 std::vector<ex> KernelBuilder::inverse_accelerations(Kernel& k) {
   const std::vector<ex> rhs =
       subtract(negate(multiply(gamma_dep(), {d_.q_dep_dd.begin(), d_.q_dep_dd.end()})), gamma2());
-  return solve_small(k, gamma_ind(), rhs, "ind");
+  const matrix rows = side_by_side(gamma_ind(), gamma_dep());  // conditioning: the whole closure rows
+  return solve_small(k, gamma_ind(), rhs, "ind", &rows);
 }
 
 /// q̈_dep from Γ_dep q̈_dep = −Γ_ind q̈_ind − γ.

@@ -129,8 +129,30 @@ ex small_determinant(const matrix& A) {
   return det;
 }
 
+matrix side_by_side(const matrix& A, const matrix& B) {
+  if (A.rows() != B.rows()) throw std::logic_error("side_by_side: row counts differ");
+  matrix C(A.rows(), A.cols() + B.cols());
+  for (unsigned i = 0; i < A.rows(); ++i) {
+    for (unsigned j = 0; j < A.cols(); ++j) C(i, j) = A(i, j);
+    for (unsigned j = 0; j < B.cols(); ++j) C(i, A.cols() + j) = B(i, j);
+  }
+  return C;
+}
+
+namespace {
+
+/// Σ_j R(i, j)², the squared norm of row i.
+ex squared_norm(const matrix& R, unsigned i) {
+  ex sum = 0;
+  for (unsigned j = 0; j < R.cols(); ++j) sum += R(i, j) * R(i, j);
+  return sum;
+}
+
+}  // namespace
+
 std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vector<ex>& b_in,
-                            const std::string& tag) {
+                            const std::string& tag, const matrix* conditioning_rows) {
+  const matrix& rows = conditioning_rows ? *conditioning_rows : A_in;
   const unsigned n = A_in.rows();
   if (n != A_in.cols() || n != b_in.size()) throw std::logic_error("solve_small: shape mismatch");
   if (n > 3) {
@@ -148,8 +170,10 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
   }
   // Scale each row by the numeric factor its entries share (e.g. the 2 of a squared-form
   // closure): the solution is the same and every cofactor loses a multiplication.
+  if (rows.rows() != n) throw std::logic_error("solve_small: conditioning rows do not match");
   matrix A = A_in;
   std::vector<ex> b = b_in;
+  std::vector<GiNaC::numeric> scaled_by(n, 1);  // row i of A and b divided by scaled_by[i]
   for (unsigned i = 0; i < n; ++i) {
     GiNaC::numeric factor = 0;
     for (unsigned j = 0; j < n; ++j) {
@@ -163,6 +187,7 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
     if (!common) continue;
     for (unsigned j = 0; j < n; ++j) A(i, j) = A(i, j) / factor;
     b[i] = b[i] / factor;
+    scaled_by[i] = factor;
   }
   bool diagonal = true;
   for (unsigned i = 0; i < n; ++i)
@@ -170,6 +195,14 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
       if (i != j && !A(i, j).is_zero()) diagonal = false;
   std::vector<ex> x(n);
   if (diagonal) {
+    // each pivot A(i, i) against its row of `rows` (the same factor removed); a row with
+    // nothing else would compare the pivot with itself: its zero check is all there is
+    for (unsigned i = 0; i < n; ++i) {
+      unsigned others = 0;
+      for (unsigned j = 0; j < rows.cols(); ++j) others += rows(i, j).is_zero() ? 0 : 1;
+      if (others > 1)
+        kernel.conditions.push_back({A(i, i), squared_norm(rows, i) / (scaled_by[i] * scaled_by[i])});
+    }
     // term by term, so that a term holding the divisor as a factor cancels it
     // ((s ż + r)/s = ż + r/s): fewer operations, and what the optimiser can share
     for (unsigned i = 0; i < n; ++i) {
@@ -189,6 +222,11 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
   }
   const GiNaC::symbol det("det_" + tag);
   kernel.bindings.push_back({det, small_determinant(A), nullptr});
+  // Hadamard's ratio |det A_in| / ∏ ‖rows_i‖ (det A_in = det · ∏ scaled_by): the singularity
+  // kernel's conditioning when `rows` are Γ_dep's
+  ex scale = 1;
+  for (unsigned i = 0; i < n; ++i) scale *= squared_norm(rows, i) / (scaled_by[i] * scaled_by[i]);
+  kernel.conditions.push_back({det, scale});
   for (unsigned i = 0; i < n; ++i) {
     ex numerator = 0;  // (adj(A) b)_i, adj(A)_ij = cofactor_ji
     for (unsigned j = 0; j < n; ++j) numerator += cofactor(A, j, i) * b[j];

@@ -25,10 +25,20 @@ std::vector<GiNaC::ex> substituted(const std::vector<GiNaC::ex>& v, const GiNaC:
 /// det(A) for n ≤ 3 by cofactors of the first row, the entries left unexpanded.
 GiNaC::ex small_determinant(const GiNaC::matrix& A);
 
+/// [A B]: the rows of A continued by those of B.
+GiNaC::matrix side_by_side(const GiNaC::matrix& A, const GiNaC::matrix& B);
+
 /// Solves A x = b (n ≤ 3): row by row for a diagonal A, otherwise x = adj(A) b / det(A)
 /// with det(A) bound once in `kernel` (named det_<tag>) so that one reciprocal serves all rows.
+/// Adds the divisors' conditioning checks to kernel.conditions (Kernel::conditions): det(A)
+/// against the product of the norms of `conditioning_rows` (Hadamard's ratio; A's own rows by
+/// default; Γ_dep's for a solve with Γ_depᵀ, so that the ratio is the singularity kernel's), and
+/// each pivot of a diagonal A against its row of `conditioning_rows` (for Γ_ind, the whole
+/// closure row [Γ_ind Γ_dep]: the pivot vanishes at an inverse-kinematics singularity while the
+/// row does not).
 std::vector<GiNaC::ex> solve_small(Kernel& kernel, const GiNaC::matrix& A,
-                                   const std::vector<GiNaC::ex>& b, const std::string& tag);
+                                   const std::vector<GiNaC::ex>& b, const std::string& tag,
+                                   const GiNaC::matrix* conditioning_rows = nullptr);
 
 /// Solves A x = b for a symmetric positive definite A of any size by the LDLᵀ factorisation
 /// (no pivoting: every pivot of an SPD matrix is positive), written out at generation time as

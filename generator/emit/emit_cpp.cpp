@@ -103,6 +103,13 @@ void CppEmitter::print_operation_counts(Printer& out, const CompiledModelKernel&
               {{"ops", count_text(invariant)}});
   if (iterates && programs.body.count().total() > 0)
     out.print("// Then, once: $ops$.\n", {{"ops", count_text(programs.body.count())}});
+  // the conditioning checks' scales (Program::conditions), the only status checks that compute
+  OpCount checks = programs.body.condition_count();
+  if (programs.closed_form) checks += programs.guess.condition_count();
+  else if (programs.newton) checks += programs.step.condition_count();
+  if (checks.total() > 0)
+    out.print("// Status checks: the conditioning of its divisors adds $ops$$per$.\n",
+              {{"ops", count_text(checks)}, {"per", iterates ? " (per Newton iteration and once, together)" : ""}});
 }
 
 std::string CppEmitter::kernel_header(const CompiledModelKernel& compiled) const {

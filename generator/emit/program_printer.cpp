@@ -2,10 +2,12 @@
 
 #include "emit/literals.hpp"
 
+#include <stdexcept>
+
 namespace mechgen {
 
 ProgramPrinter::ProgramPrinter(Printer& printer, const Program& program, PrintingPolicy policy)
-    : out_(printer), program_(program), policy_(std::move(policy)) {}
+    : out_(printer), program_(program), policy_(std::move(policy)), condition_printed_(program.conditions.size(), 0) {}
 
 void ProgramPrinter::declare_arrays(std::vector<std::string> arrays, bool has_parameters) {
   declared_arrays_ = std::move(arrays);
@@ -16,6 +18,7 @@ void ProgramPrinter::print(const std::string& target) {
   const std::vector<int> order = program_.schedule();
   read_leaves(order, declared_arrays_);
   print_constants(order);
+  if (needs_conditions(order)) declare_conditions();
   print_operations(order);
   print_outputs(target);
 }
@@ -31,13 +34,22 @@ void ProgramPrinter::print_split(const std::string& target, const std::string& i
     if (a != inner_array) outer_arrays.push_back(a);
   read_leaves(outer, outer_arrays);
   print_constants(order);
-  print_operations(outer);
+  if (needs_conditions(outer)) {
+    // decided before the iterations: what the inputs alone decide fails the same in each
+    declare_conditions();
+    print_operations(outer);
+    decide("true");
+  } else {
+    print_operations(outer);
+  }
   out_.print(open);
   {
     Printer::Scope scope(out_);  // the body of a lambda passed as an argument: 6 more
     Printer::Scope more(out_);
     Printer::Scope lambda(out_);
+    conditions_declared_ = singular_before_ = false;  // the lambda's own conditions, per step
     read_leaves(inner, {inner_array}, false);
+    if (needs_conditions(inner)) declare_conditions();
     print_operations(inner);
     print_outputs(target);
     out_.print("return Status::ok;\n");
@@ -92,6 +104,7 @@ void ProgramPrinter::print_constants(const std::vector<int>& order) {
 void ProgramPrinter::print_operations(const std::vector<int>& ids) {
   for (int id : ids) {
     const Node& n = program_.nodes[id];
+    printed_.insert(id);
     if (n.op == Node::Op::input || n.op == Node::Op::constant) continue;
     if (n.op == Node::Op::solve) {
       print_solve(n, id, systems_++);
@@ -110,15 +123,67 @@ void ProgramPrinter::print_operations(const std::vector<int>& ids) {
     guard(n);
     names_[id] = "t" + std::to_string(temporaries_++);
     out_.print("const $T$ $t$ = $e$;\n", {{"T", policy_.scalar}, {"t", names_[id]}, {"e", expression(n)}});
+    print_ready_conditions();
   }
 }
 
-/// The finiteness check of every output, then `target[i] = ...;`.
+/// Whether the operations among `ids` check anything besides the finiteness of the results: a
+/// divisor, a function's domain, a linear solve or a conditioning check.
+bool ProgramPrinter::needs_conditions(const std::vector<int>& ids) const {
+  for (int id : ids) {
+    const Node& n = program_.nodes[id];
+    if (n.op == Node::Op::div || n.op == Node::Op::recip || n.op == Node::Op::sqrt || n.op == Node::Op::solve)
+      return true;
+    if (n.op == Node::Op::function && n.function().domain != Domain::all) return true;
+    for (const ConditionCheck& c : program_.conditions)
+      if (c.value == id || c.scale == id) return true;
+  }
+  return false;
+}
+
+void ProgramPrinter::declare_conditions() {
+  out_.print("// Status: the checks below set these without branching; the end decides once.\n"
+             "$C$ outside = false;   // an argument outside its function's domain: no assembly\n"
+             "$C$ singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold\n",
+             {{"C", policy_.condition}});
+  conditions_declared_ = true;
+}
+
+/// The conditioning checks not printed yet whose value and scale are now both in scope (those
+/// of the divisors come at the divisor's guard; these are the planned eliminations').
+void ProgramPrinter::print_ready_conditions() {
+  for (size_t k = 0; k < program_.conditions.size(); ++k) {
+    const ConditionCheck& c = program_.conditions[k];
+    if (condition_printed_[k] || !printed_.count(c.value) || !printed_.count(c.scale)) continue;
+    condition_printed_[k] = 1;
+    set_condition("singular", "::mechgen::ill_conditioned(" + names_.at(c.value) + ", " + names_.at(c.scale) + ")");
+  }
+}
+
+/// `flag = either(flag, condition);` — for `outside`, masked where an earlier divisor was
+/// singular (its inf or NaN may be what left the domain): the status is that of the first
+/// failing check in program order, as with early returns, outside_workspace first among equals.
+void ProgramPrinter::set_condition(const std::string& flag, const std::string& condition) {
+  const std::string c = flag == "outside" && singular_before_ ? "::mechgen::but_not(" + condition + ", singular)" : condition;
+  out_.print("$f$ = ::mechgen::either($f$, $c$);\n", {{"f", flag}, {"c", c}});
+  if (flag == "singular") singular_before_ = true;
+}
+
+void ProgramPrinter::decide(const std::string& finite) {
+  Printer statement;
+  statement.print(conditions_declared_ ? policy_.decide : policy_.decide_finite, {{"finite", finite}});
+  out_.print("$s$\n", {{"s", statement.text()}});
+}
+
+/// The decision (the conditions and the finiteness of every output), then `target[i] = ...;`.
 void ProgramPrinter::print_outputs(const std::string& target) {
+  for (size_t k = 0; k < program_.conditions.size(); ++k)
+    if (!condition_printed_[k]) throw std::logic_error("a conditioning check was not printed");
   std::string results;
   for (size_t i = 0; i < program_.outputs.size(); ++i)
     results += (i ? ", " : "") + names_.at(program_.outputs[i]);
-  if (!program_.outputs.empty()) fail_if("!::mechgen::finite(" + results + ")", "non_finite");
+  if (!program_.outputs.empty() || conditions_declared_)
+    decide(program_.outputs.empty() ? "true" : "::mechgen::finite(" + results + ")");
   for (size_t i = 0; i < program_.outputs.size(); ++i)
     out_.print("$target$[$i$] = $v$;\n",
                {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
@@ -140,8 +205,10 @@ void ProgramPrinter::print_general_solve(const Node& n, std::size_t size, const 
       out_.print("$entries$$end$\n", {{"entries", entries(n, row * size, size)}, {"end", row + 1 < size ? "," : "};"}});
   }
   out_.print(declare ? "std::array<$T$, $n$> $b$ = {$rhs$};\n" : "$b$ = {$rhs$};\n", v);
+  // a structural branch: the solve stops at a singular pivot; the status keeps the priority of
+  // the conditions so far (outside_workspace before singular before non_finite)
   out_.print("if (const Status solved = ::mechgen::solve_linear<$T$, $n$>($a$, $b$); solved != Status::ok)\n"
-             "  return solved;\n",
+             "  return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);\n",
              v);
 }
 
@@ -179,21 +246,28 @@ void ProgramPrinter::print_solve(const Node& n, int id, int index) {
   out_.print("}\n");
 }
 
-void ProgramPrinter::fail_if(const std::string& condition, const std::string& status) {
-  Printer statement;
-  statement.print(policy_.fail, {{"status", status}});
-  out_.print("if ($c$) $fail$\n", {{"c", condition}, {"fail", statement.text()}});
-}
-
 /// A status check before an operation that could produce inf or NaN: a divisor that is not a
-/// constant (and not a planned pivot, which its own check covers), and the argument of a root
-/// or of a function of the table whose domain is not all reals (acos, log, ...).
+/// constant (and not a planned pivot, which its own check covers) is zero, or below the
+/// conditioning threshold when the program has a check for it (Program::conditions); the
+/// argument of a root or of a function of the table whose domain is not all reals (acos,
+/// log, ...) is outside it. The operation itself runs regardless (IEEE arithmetic: a NaN or an
+/// inf, no trap), and the decision at the end sees the condition.
 void ProgramPrinter::guard(const Node& n) {
   if (n.op == Node::Op::div || n.op == Node::Op::recip) {
     const int den = n.args.back();
     if (program_.nodes[den].op != Node::Op::constant && !program_.unguarded_divisors.count(den) &&
-        guarded_.insert(den).second)
-      fail_if(names_.at(den) + " == " + policy_.scalar + "(0)", "singular");
+        guarded_.insert(den).second) {
+      bool conditioned = false;
+      for (size_t k = 0; k < program_.conditions.size(); ++k) {
+        const ConditionCheck& c = program_.conditions[k];
+        if (c.value != den || !printed_.count(c.scale)) continue;
+        conditioned = true;
+        if (condition_printed_[k]) continue;
+        condition_printed_[k] = 1;
+        set_condition("singular", "::mechgen::ill_conditioned(" + names_.at(den) + ", " + names_.at(c.scale) + ")");
+      }
+      if (!conditioned) set_condition("singular", names_.at(den) + " == " + policy_.scalar + "(0)");
+    }
   }
   Domain domain = Domain::all;
   if (n.op == Node::Op::sqrt) domain = Domain::non_negative;
@@ -201,7 +275,7 @@ void ProgramPrinter::guard(const Node& n) {
   if (domain == Domain::all || !domain_guarded_.insert({n.args[0], domain}).second) return;
   Printer condition;
   condition.print(std::string(domain_condition(domain)), {{"x", names_.at(n.args[0])}});
-  fail_if("!(" + condition.text() + ")", "outside_workspace");
+  set_condition("outside", "!(" + condition.text() + ")");
 }
 
 std::string ProgramPrinter::expression(const Node& n) const {

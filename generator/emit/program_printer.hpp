@@ -16,11 +16,21 @@
 
 namespace mechgen {
 
+/// How a kernel decides its status (docs/architecture.md, "How a kernel decides its status"):
+/// the checks do not branch; each one sets a condition, `outside` (an argument outside its
+/// function's domain) or `singular` (a divisor zero or ill-conditioned), and the kernel
+/// decides once, at the end, with the finiteness of its results.
 struct PrintingPolicy {
   std::string scalar = "T";             ///< the scalar type of every temporary
   std::string math_prefix = "std::";    ///< before every <cmath> function's name
-  /// What a failed check prints, a Printer template with $status$ (a ::mechgen::Status name).
-  std::string fail = "return ::mechgen::Status::$status$;";
+  /// The type of a condition (a bool per state; a mask for a SIMD scalar).
+  std::string condition = "::mechgen::condition<T>";
+  /// The decision at the end, a Printer template with $finite$ (a condition: the results are
+  /// finite); it leaves the outputs untouched unless every condition is clear.
+  std::string decide =
+      "if (const Status status = ::mechgen::decide(outside, singular, $finite$); status != Status::ok) return status;";
+  /// The same for a program without domain or divisor checks.
+  std::string decide_finite = "if (!$finite$) return ::mechgen::Status::non_finite;";
 };
 
 class ProgramPrinter {
@@ -48,7 +58,11 @@ class ProgramPrinter {
   void print_solve(const Node& n, int id, int index);
   void print_general_solve(const Node& n, std::size_t size, const Printer::Vars& v, bool declare);
   void guard(const Node& n);
-  void fail_if(const std::string& condition, const std::string& status);
+  bool needs_conditions(const std::vector<int>& ids) const;
+  void declare_conditions();
+  void print_ready_conditions();
+  void set_condition(const std::string& flag, const std::string& condition);
+  void decide(const std::string& finite);
   std::string entries(const Node& n, std::size_t from, std::size_t count) const;
   std::string expression(const Node& n) const;
 
@@ -58,6 +72,10 @@ class ProgramPrinter {
   std::map<int, std::string> names_;
   std::set<int> guarded_;                            ///< divisors checked already
   std::set<std::pair<int, Domain>> domain_guarded_;  ///< arguments checked already
+  std::set<int> printed_;                            ///< nodes with a name in scope
+  std::vector<char> condition_printed_;              ///< per Program::conditions entry
+  bool conditions_declared_ = false;  ///< `outside` and `singular` exist in this scope
+  bool singular_before_ = false;      ///< a singular check precedes in this scope
   std::vector<std::string> declared_arrays_;
   bool has_parameters_ = false;
   int constants_ = 0, temporaries_ = 0, systems_ = 0, checks_ = 0;  ///< for the names k0, t0, ...

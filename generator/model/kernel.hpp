@@ -50,6 +50,16 @@ struct Binding {
 
 struct Kernel;
 
+/// A divisor's conditioning check: the kernel returns `singular` where value² ≤ ε · scale
+/// (ε the scalar's machine epsilon: the scale-free ratio |value| / √scale at most √ε,
+/// mechgen::ill_conditioned in runtime/mechgen/scalar.hpp). `value` is a determinant by
+/// cofactors (scale: the product of the squared norms of its rows) or a diagonal pivot
+/// (scale: its row's squared norm), as solve_small binds them (derive/linear_algebra.hpp).
+struct Conditioning {
+  GiNaC::ex value;
+  GiNaC::ex scale;
+};
+
 /// Newton's method on a square system: the kernel's outputs solve residual(inputs, u) = 0.
 struct NewtonIteration {
   std::vector<GiNaC::symbol> unknowns;   ///< u, in output order
@@ -78,13 +88,15 @@ struct Kernel {
   /// For a <kernel>_sensitivity kernel (same id as its base kernel): the parameters it
   /// differentiates by, in order; empty for every other kernel.
   std::vector<std::string> sensitivity_parameters;
+  /// The conditioning checks of the divisors its solves introduce.
+  std::vector<Conditioning> conditions;
 };
 
 /// The initial guess of a Newton kernel as a straight-line kernel of the same inputs: its
 /// guess_bindings, then one output per unknown (what the emitter compiles as
 /// <kernel>_initial_guess, and what the evaluators and the op counts run).
 inline Kernel initial_guess_kernel(const Kernel& k) {
-  Kernel guess{k.id, k.name + "_initial_guess", "", "", "", k.inputs, k.newton->guess_bindings, {}, {}, {}, {}};
+  Kernel guess{k.id, k.name + "_initial_guess", "", "", "", k.inputs, k.newton->guess_bindings, {}, {}, {}, {}, {}};
   for (size_t i = 0; i < k.newton->unknowns.size(); ++i)
     guess.outputs.push_back({k.newton->unknowns[i].get_name(), k.newton->initial_guess[i], ""});
   return guess;

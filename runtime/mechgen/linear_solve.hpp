@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 /// Define as 1 (before including the kernels) to solve every linear system by solve_linear,
 /// Gaussian elimination with partial pivoting, instead of the elimination the generator planned
@@ -21,10 +22,19 @@
 namespace mechgen {
 
 /// Solves the n×n row-major system A x = b in place: `b` becomes x, `a` is overwritten.
-/// Returns Status::singular when a pivot is exactly zero (the matrix is singular) and
+/// Returns Status::singular when a pivot is exactly zero or when A's Hadamard ratio
+/// |det A| / ∏ ‖row_i‖ (det A = ± the product of the pivots) is at most √ε, the threshold of
+/// mechgen::ill_conditioned (scalar.hpp) that the kernels' own divisors use, and
 /// Status::non_finite on inf or NaN. The generator's checking evaluator solves with it too.
 template <typename T>
 inline Status solve_linear_in_place(T* a, T* b, const std::size_t n) noexcept {
+  // the squared ratio, accumulated as ∏ (pivot_k² / ‖row_k‖²) so that it neither overflows nor
+  // underflows where the product of the pivots alone would
+  T ratio = T(1);
+  std::array<T, 64> row_norms{};  // the kernels' systems are far smaller
+  if (n > row_norms.size()) return Status::non_finite;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) row_norms[i] += a[i * n + j] * a[i * n + j];
   for (std::size_t k = 0; k < n; ++k) {
     std::size_t pivot = k;
     T largest = std::fabs(a[k * n + k]);
@@ -44,6 +54,7 @@ inline Status solve_linear_in_place(T* a, T* b, const std::size_t n) noexcept {
       b[k] = b[pivot];
       b[pivot] = t;
     }
+    ratio *= a[k * n + k] * a[k * n + k] / row_norms[k];  // (pivots and rows pair in any order)
     const T inverse = T(1) / a[k * n + k];
     for (std::size_t i = k + 1; i < n; ++i) {
       // The kernels' systems (Γ_dep, its transpose) are mostly structural zeros: a row with
@@ -55,6 +66,7 @@ inline Status solve_linear_in_place(T* a, T* b, const std::size_t n) noexcept {
     }
     a[k * n + k] = inverse;  // kept for the back substitution
   }
+  if (!(ratio > std::numeric_limits<T>::epsilon())) return Status::singular;
   for (std::size_t k = n; k-- > 0;) {
     T sum = b[k];
     for (std::size_t j = k + 1; j < n; ++j) sum -= a[k * n + j] * b[j];

@@ -1,9 +1,26 @@
 // Scalar helpers for the emitted kernels: lossless constants in float and double, and the
-// finiteness check that keeps NaN out of every output. No allocation, no I/O.
+// status conditions a kernel accumulates while it computes and decides on once, at its end
+// (compute, then decide: docs/architecture.md, "How a kernel decides its status"). No
+// allocation, no I/O.
+//
+// A kernel never tests a condition with `||` or `&&` on bools: it goes through either(),
+// but_not(), finite() and decide() below, and holds its conditions as condition<T>. For float
+// and double these are plain bools combined without short-circuit (so without branches); a
+// SIMD scalar type supplies its own condition<T> (its comparison mask) and overloads of these
+// helpers, and the same emitted code then keeps one condition per lane.
 #pragma once
 
+#include "status.hpp"
+
 #include <cmath>
+#include <limits>
 #include <type_traits>
+
+#if defined(__GNUC__) || defined(__clang__)
+#define MECHGEN_LIKELY(x) __builtin_expect(!!(x), 1)
+#else
+#define MECHGEN_LIKELY(x) (x)
+#endif
 
 namespace mechgen {
 
@@ -20,10 +37,51 @@ constexpr T constant(double as_double, float as_float) noexcept {
   }
 }
 
-/// True when every argument is finite (neither infinite nor NaN).
+/// The type of a status condition for the scalar T: what T's comparisons return.
+template <typename T>
+struct condition_of {
+  using type = bool;
+};
+template <typename T>
+using condition = typename condition_of<T>::type;
+
+/// a or b, both evaluated (no branch).
+constexpr bool either(bool a, bool b) noexcept { return a | b; }
+
+/// a and not b, both evaluated (no branch): a domain failure that counts only where no earlier
+/// divisor was singular (its argument may be the inf or NaN of that division).
+constexpr bool but_not(bool a, bool b) noexcept { return a & !b; }
+
+/// Whether the condition holds (for a SIMD mask: in any lane).
+constexpr bool any(bool c) noexcept { return c; }
+
+/// True when every argument is finite (neither infinite nor NaN), without a branch per value.
 template <typename... Ts>
 inline bool finite(Ts... values) noexcept {
-  return (std::isfinite(values) && ...);
+  return (true & ... & static_cast<bool>(std::isfinite(values)));
+}
+
+/// The conditioning threshold of every divisor that is a Jacobian's determinant or pivot: the
+/// kernel returns `singular` where the scale-free ratio r = |value| / √scale (Hadamard's ratio
+/// |det A| / ∏ ‖row_i‖, or a diagonal pivot over its row's norm) is at most √ε, ε the machine
+/// epsilon of T (√ε = 1.5e-8 in double, 3.5e-4 in float). Above it the row-equilibrated
+/// matrix has a condition number κ ≤ n^(n/2) / r, so the solution keeps about half of T's
+/// digits (κ ε ≤ n^(n/2) √ε); below it the amplification 1/r exceeds what T can resolve
+/// (docs/architecture.md). Tested as value² ≤ ε · scale, without a root; false on NaN (a NaN
+/// reaches the outputs and is `non_finite`, or was caused by an earlier condition).
+template <typename T>
+inline bool ill_conditioned(T value, T scale) noexcept {
+  return value * value <= std::numeric_limits<T>::epsilon() * scale;
+}
+
+/// The kernel's status from its accumulated conditions: ok on the hot path (one branch, taken
+/// almost always); otherwise, in priority order, outside_workspace, singular, non_finite.
+template <typename C>
+inline Status decide(C outside, C singular, C results_finite) noexcept {
+  if (MECHGEN_LIKELY(!any(either(either(outside, singular), !results_finite)))) return Status::ok;
+  if (any(outside)) return Status::outside_workspace;
+  if (any(singular)) return Status::singular;
+  return Status::non_finite;
 }
 
 }  // namespace mechgen

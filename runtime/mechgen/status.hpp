@@ -8,7 +8,7 @@ namespace mechgen {
 enum class Status : int {
   ok = MECHGEN_OK,
   outside_workspace = MECHGEN_OUTSIDE_WORKSPACE,  ///< a negative square root: no assembly
-  singular = MECHGEN_SINGULAR,                    ///< a divisor (a determinant) is exactly zero
+  singular = MECHGEN_SINGULAR,                    ///< a divisor is zero, or a Jacobian's conditioning is below √ε
   not_converged = MECHGEN_NOT_CONVERGED,          ///< Newton's iteration cap was reached
   non_finite = MECHGEN_NON_FINITE,                ///< an input or a result is inf or NaN
   wrong_assembly = MECHGEN_WRONG_ASSEMBLY,        ///< converged, but det Γ_dep's sign is not home's

@@ -76,7 +76,7 @@ TEST(PlanarFiveBarSingular, ForceKernelsReturnSingularWhereTheDistalLinksAreAlig
 // th1 = −2π (rounded), whose sine is 2.4e-16, not 0, so ∂Γ_1/∂θ_1 is a few units of rounding
 // instead of exactly zero; the kernels test divisors for exact zero only, and
 // inverse_dynamics_task returns ok with Q1 ≈ −1.0e12 N m (inverse_velocity ok, θ̇_1 = 0.1333).
-TEST(PlanarFiveBarSingular, DISABLED_TaskKernelsReturnSingularWhereALegIsStretched) {
+TEST(PlanarFiveBarSingular, TaskKernelsReturnSingularWhereALegIsStretched) {
   fb::Params<double> p;
   p.d = 0.125, p.L_p = 0.25, p.L_d = 0.5;
   const std::array<double, 2> pose{0.625, 0};

@@ -73,7 +73,7 @@ TEST(RotaryDeltaSingular, ForceKernelsReturnSingularWhereTwoForearmsAreParallel)
 // Fails today (issue 12, "singularity for any size"): a few units of rounding away from the
 // same singularity (another direction, det Γ_dep ≈ 1.4e-16 instead of 0) inverse_dynamics
 // returns ok with Q ≈ 4e15 N m and λ ≈ 1e16; the kernels test divisors for exact zero only.
-TEST(RotaryDeltaSingular, DISABLED_ForceKernelsReturnSingularNextToTheSingularity) {
+TEST(RotaryDeltaSingular, ForceKernelsReturnSingularNextToTheSingularity) {
   const SingularPose s = singular_pose(Vec3(0.5L, 0, -1));
   std::array<double, 18> full{};
   for (int i = 0; i < 6; ++i) full[i] = s.pose[i];

@@ -8,6 +8,7 @@
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep; then d/dp of every binding by the chain rule, from Γ_dep dq_dep/dp = −∂Γ/∂p at the solution (implicit function theorem) (paper 001, eq. 2), the direct kinematics in closed form (the model's closed_form).
 // Operations: 56 add, 85 mul, 4 div, 1 sqrt, 0 trig (status checks not counted).
 // Of these, 2 add, 6 mul, 1 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -32,13 +33,16 @@ inline Status forward_kinematics_sensitivity_initial_guess(const Params<T>& p, c
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(0.08333333333333333, 0.083333336f);  // 1/12
   const T k3 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.s_B - p.s_P;
   const T t1 = q1 * q1;
   const T t2 = q2 * q2;
   const T t3 = t1 - t2;
   const T t4 = t0 * t3;
   const T t5 = t0 * t0;
-  if (t5 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t5 == T(0));
   const T t6 = T(1) / t5;
   const T t7 = t4 * t6;
   const T t8 = t7 - t0;
@@ -67,12 +71,12 @@ inline Status forward_kinematics_sensitivity_initial_guess(const Params<T>& p, c
   const T t31 = t11 * t11;
   const T t32 = t30 + t31;
   const T t33 = t32 + T(1);
-  if (t33 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t33 == T(0));
   const T t34 = T(1) / t33;
   const T t35 = t28 * t34;
   const T t36 = t28 * t28;
   const T t37 = t33 * t33;
-  if (t37 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t37 == T(0));
   const T t38 = t36 / t37;
   const T t39 = p.l * p.l;
   const T t40 = t8 * t8;
@@ -83,7 +87,7 @@ inline Status forward_kinematics_sensitivity_initial_guess(const Params<T>& p, c
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  if (!(t47 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), singular));
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -94,7 +98,7 @@ inline Status forward_kinematics_sensitivity_initial_guess(const Params<T>& p, c
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (!::mechgen::finite(t53, t57, t49)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49)); status != Status::ok) return status;
   u[0] = t53;
   u[1] = t57;
   u[2] = t49;
@@ -116,6 +120,9 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k4 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.s_B - p.s_P;
   const T t1 = t0 * k0;
   const T t2 = t1 + y;
@@ -143,72 +150,84 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   const T t24 = t21 * t23;
   const T t25 = t19 - t10 - t24;
   const T t26 = t0 * T(0.5);
-  const T t27 = t26 + x;
-  const T t28 = t23 * t27;
-  const T t29 = x - t26;
-  const T t30 = t29 * t8;
-  const T t31 = t2 * x;
-  const T t32 = t30 - t31;
-  const T t33 = t3 * t32;
-  const T t34 = t4 * x;
-  const T t35 = t15 * t29;
-  const T t36 = t34 - t35;
-  const T t37 = t2 * t36;
-  const T t38 = t28 + t33 + t37;
-  if (t38 == T(0)) return ::mechgen::Status::singular;
-  const T t39 = T(1) / t38;
-  const T t40 = t25 * t39;
-  const T t41 = k0 * t40;
-  const T t42 = t40 * k4;
-  const T t43 = t6 + t18 - t23;
-  const T t44 = t43 * p.l;
-  const T t45 = t44 * t39;
-  const T t46 = -t45;
-  const T t47 = t21 * t36;
-  const T t48 = t4 * t27;
-  const T t49 = t3 * t29;
-  const T t50 = t48 - t49;
-  const T t51 = t8 * t50;
-  const T t52 = t51 * T(2);
-  const T t53 = t15 * t27;
-  const T t54 = t3 * x;
-  const T t55 = t53 - t54;
-  const T t56 = t14 * t55;
-  const T t57 = t47 + t52 + t56;
-  const T t58 = t57 * t39;
-  const T t59 = t58 * k4;
-  const T t60 = k0 * t58;
-  const T t61 = t36 + t55 - t50;
-  const T t62 = t61 * p.l;
-  const T t63 = t62 * t39;
-  const T t64 = t8 * t27;
-  const T t65 = t64 - t31;
-  const T t66 = t14 * t65;
-  const T t67 = t21 * t32;
-  const T t68 = t29 - t27;
-  const T t69 = t2 * t68;
-  const T t70 = t8 * t69;
-  const T t71 = t70 * T(2);
-  const T t72 = t66 - t67 - t71;
-  const T t73 = t72 * t39;
-  const T t74 = k0 * t73;
-  const T t75 = t73 * k4;
-  const T t76 = t32 - t65 - t69;
-  const T t77 = p.l * t76;
-  const T t78 = t77 * t39;
-  if (!::mechgen::finite(x, y, z, t41, t42, t46, t59, t60, t63, t74, t75, t78)) return ::mechgen::Status::non_finite;
+  const T t27 = x - t26;
+  const T t28 = t27 * t27;
+  const T t29 = t2 * t2;
+  const T t30 = t4 * t4;
+  const T t31 = t28 + t29 + t30;
+  const T t32 = t26 + x;
+  const T t33 = t32 * t32;
+  const T t34 = t3 * t3;
+  const T t35 = t29 + t33 + t34;
+  const T t36 = t8 * t8;
+  const T t37 = x * x;
+  const T t38 = t15 * t15;
+  const T t39 = t36 + t37 + t38;
+  const T t40 = t31 * t35 * t39;
+  const T t41 = t23 * t32;
+  const T t42 = t27 * t8;
+  const T t43 = t2 * x;
+  const T t44 = t42 - t43;
+  const T t45 = t3 * t44;
+  const T t46 = t4 * x;
+  const T t47 = t15 * t27;
+  const T t48 = t46 - t47;
+  const T t49 = t2 * t48;
+  const T t50 = t41 + t45 + t49;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t50, t40));
+  const T t51 = T(1) / t50;
+  const T t52 = t25 * t51;
+  const T t53 = k0 * t52;
+  const T t54 = t52 * k4;
+  const T t55 = t6 + t18 - t23;
+  const T t56 = t55 * p.l;
+  const T t57 = t56 * t51;
+  const T t58 = -t57;
+  const T t59 = t21 * t48;
+  const T t60 = t4 * t32;
+  const T t61 = t3 * t27;
+  const T t62 = t60 - t61;
+  const T t63 = t8 * t62;
+  const T t64 = t63 * T(2);
+  const T t65 = t15 * t32;
+  const T t66 = t3 * x;
+  const T t67 = t65 - t66;
+  const T t68 = t14 * t67;
+  const T t69 = t59 + t64 + t68;
+  const T t70 = t69 * t51;
+  const T t71 = t70 * k4;
+  const T t72 = k0 * t70;
+  const T t73 = t48 + t67 - t62;
+  const T t74 = t73 * p.l;
+  const T t75 = t74 * t51;
+  const T t76 = t8 * t32;
+  const T t77 = t76 - t43;
+  const T t78 = t14 * t77;
+  const T t79 = t21 * t44;
+  const T t80 = t27 - t32;
+  const T t81 = t2 * t80;
+  const T t82 = t8 * t81;
+  const T t83 = t82 * T(2);
+  const T t84 = t78 - t79 - t83;
+  const T t85 = t84 * t51;
+  const T t86 = k0 * t85;
+  const T t87 = t85 * k4;
+  const T t88 = t44 - t77 - t81;
+  const T t89 = p.l * t88;
+  const T t90 = t89 * t51;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, t53, t54, t58, t71, t72, t75, t86, t87, t90)); status != Status::ok) return status;
   out[0] = x;
   out[1] = y;
   out[2] = z;
-  out[3] = t41;
-  out[4] = t42;
-  out[5] = t46;
-  out[6] = t59;
-  out[7] = t60;
-  out[8] = t63;
-  out[9] = t74;
-  out[10] = t75;
-  out[11] = t78;
+  out[3] = t53;
+  out[4] = t54;
+  out[5] = t58;
+  out[6] = t71;
+  out[7] = t72;
+  out[8] = t75;
+  out[9] = t86;
+  out[10] = t87;
+  out[11] = t90;
   return Status::ok;
 }
 

@@ -8,6 +8,7 @@
 // Implements: Γ_dep q̇_dep = −Γ_ind q̇_ind (paper 001, eq. 4).
 // Operations: 27 add, 35 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 1 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -35,6 +36,9 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T x = in[3];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = z - q3;
   const T t1 = p.s_B - p.s_P;
   const T t2 = t1 * k0;
@@ -58,47 +62,59 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t20 = t18 * t19;
   const T t21 = t12 - t16 + t20;
   const T t22 = t1 * T(0.5);
-  const T t23 = t22 + x;
-  const T t24 = t14 * t23;
-  const T t25 = x - t22;
-  const T t26 = t25 * t7;
-  const T t27 = t3 * x;
-  const T t28 = t26 - t27;
-  const T t29 = t5 * t28;
-  const T t30 = t10 * x;
-  const T t31 = t0 * t25;
-  const T t32 = t30 - t31;
-  const T t33 = t3 * t32;
-  const T t34 = t24 + t29 + t33;
-  if (t34 == T(0)) return ::mechgen::Status::singular;
-  const T t35 = T(1) / t34;
-  const T t36 = t21 * t35;
-  const T t37 = -t36;
-  const T t38 = t0 * t23;
-  const T t39 = t5 * x;
+  const T t23 = x - t22;
+  const T t24 = t23 * t23;
+  const T t25 = t3 * t3;
+  const T t26 = t10 * t10;
+  const T t27 = t24 + t25 + t26;
+  const T t28 = t22 + x;
+  const T t29 = t28 * t28;
+  const T t30 = t5 * t5;
+  const T t31 = t25 + t29 + t30;
+  const T t32 = t7 * t7;
+  const T t33 = x * x;
+  const T t34 = t0 * t0;
+  const T t35 = t32 + t33 + t34;
+  const T t36 = t27 * t31 * t35;
+  const T t37 = t14 * t28;
+  const T t38 = t23 * t7;
+  const T t39 = t3 * x;
   const T t40 = t38 - t39;
-  const T t41 = t40 * t11;
-  const T t42 = t10 * t23;
-  const T t43 = t5 * t25;
+  const T t41 = t5 * t40;
+  const T t42 = t10 * x;
+  const T t43 = t0 * t23;
   const T t44 = t42 - t43;
-  const T t45 = t44 * t19;
-  const T t46 = t32 * t15;
-  const T t47 = t41 - t45 + t46;
-  const T t48 = t47 * t35;
-  const T t49 = t25 - t23;
-  const T t50 = t3 * t49;
-  const T t51 = t50 * t19;
-  const T t52 = t7 * t23;
-  const T t53 = t52 - t27;
-  const T t54 = t53 * t11;
-  const T t55 = t28 * t15;
-  const T t56 = t51 + t54 - t55;
-  const T t57 = t56 * t35;
-  const T t58 = -t57;
-  if (!::mechgen::finite(t37, t48, t58)) return ::mechgen::Status::non_finite;
-  out[0] = t37;
-  out[1] = t48;
-  out[2] = t58;
+  const T t45 = t3 * t44;
+  const T t46 = t37 + t41 + t45;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t46, t36));
+  const T t47 = T(1) / t46;
+  const T t48 = t21 * t47;
+  const T t49 = -t48;
+  const T t50 = t0 * t28;
+  const T t51 = t5 * x;
+  const T t52 = t50 - t51;
+  const T t53 = t52 * t11;
+  const T t54 = t10 * t28;
+  const T t55 = t5 * t23;
+  const T t56 = t54 - t55;
+  const T t57 = t56 * t19;
+  const T t58 = t44 * t15;
+  const T t59 = t53 - t57 + t58;
+  const T t60 = t59 * t47;
+  const T t61 = t23 - t28;
+  const T t62 = t3 * t61;
+  const T t63 = t62 * t19;
+  const T t64 = t7 * t28;
+  const T t65 = t64 - t39;
+  const T t66 = t65 * t11;
+  const T t67 = t40 * t15;
+  const T t68 = t63 + t66 - t67;
+  const T t69 = t68 * t47;
+  const T t70 = -t69;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t60, t70)); status != Status::ok) return status;
+  out[0] = t49;
+  out[1] = t60;
+  out[2] = t70;
   return Status::ok;
 }
 

@@ -8,6 +8,7 @@
 // Implements: Γ_ind q̈_ind = −Γ_dep q̈_dep − γ (paper 001, eq. 8, its sign of w corrected).
 // Operations: 27 add, 30 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
 // Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 3 add, 1 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -33,6 +34,9 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T y_dd = in[7];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.s_B - p.s_P;
   const T t1 = t0 * T(0.5);
   const T t2 = t1 + x;
@@ -43,64 +47,68 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t7 = x_d * t2;
   const T t8 = t6 + t7;
   const T t9 = p.l * p.l;
-  const T t10 = t5 * t5;
-  const T t11 = t2 * t2;
-  const T t12 = t10 + t11;
-  const T t13 = t9 - t12;
-  if (!(t13 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t14 = std::sqrt(t13);
-  if (t14 == T(0)) return ::mechgen::Status::singular;
-  const T t15 = T(1) / t14;
-  const T t16 = t8 * t15;
-  const T t17 = t16 * t16;
-  const T t18 = t5 * y_dd;
-  const T t19 = x_d * x_d;
-  const T t20 = y_d * y_d;
-  const T t21 = t19 + t20;
-  const T t22 = t18 + t21;
-  const T t23 = -t3 - t17 - t22;
-  const T t24 = t23 * t15;
-  const T t25 = z_dd + t24;
-  const T t26 = x - t1;
-  const T t27 = x_dd * t26;
-  const T t28 = x_d * t26;
-  const T t29 = t28 + t6;
-  const T t30 = t26 * t26;
-  const T t31 = t30 + t10;
-  const T t32 = t9 - t31;
-  if (!(t32 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t33 = std::sqrt(t32);
-  if (t33 == T(0)) return ::mechgen::Status::singular;
-  const T t34 = T(1) / t33;
-  const T t35 = t29 * t34;
-  const T t36 = t35 * t35;
-  const T t37 = t27 + t36 + t22;
-  const T t38 = t37 * t34;
-  const T t39 = z_dd - t38;
-  const T t40 = x_dd * x;
-  const T t41 = t0 * k1;
-  const T t42 = y - t41;
-  const T t43 = t42 * y_dd;
-  const T t44 = t42 * y_d;
-  const T t45 = x_d * x;
-  const T t46 = t44 + t45;
-  const T t47 = t42 * t42;
-  const T t48 = x * x;
+  const T t10 = t9 * T(2);
+  const T t11 = t5 * t5;
+  const T t12 = t2 * t2;
+  const T t13 = t11 + t12;
+  const T t14 = t10 - t13;
+  const T t15 = t9 - t13;
+  outside = ::mechgen::either(outside, !(t15 >= T(0)));
+  const T t16 = std::sqrt(t15);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t16, t14));
+  const T t17 = T(1) / t16;
+  const T t18 = t8 * t17;
+  const T t19 = t18 * t18;
+  const T t20 = t5 * y_dd;
+  const T t21 = x_d * x_d;
+  const T t22 = y_d * y_d;
+  const T t23 = t21 + t22;
+  const T t24 = t20 + t23;
+  const T t25 = -t3 - t19 - t24;
+  const T t26 = t25 * t17;
+  const T t27 = z_dd + t26;
+  const T t28 = x - t1;
+  const T t29 = x_dd * t28;
+  const T t30 = x_d * t28;
+  const T t31 = t30 + t6;
+  const T t32 = t28 * t28;
+  const T t33 = t32 + t11;
+  const T t34 = t10 - t33;
+  const T t35 = t9 - t33;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t35 >= T(0)), singular));
+  const T t36 = std::sqrt(t35);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t36, t34));
+  const T t37 = T(1) / t36;
+  const T t38 = t31 * t37;
+  const T t39 = t38 * t38;
+  const T t40 = t29 + t39 + t24;
+  const T t41 = t40 * t37;
+  const T t42 = z_dd - t41;
+  const T t43 = x_dd * x;
+  const T t44 = t0 * k1;
+  const T t45 = y - t44;
+  const T t46 = t45 * y_dd;
+  const T t47 = t45 * y_d;
+  const T t48 = x_d * x;
   const T t49 = t47 + t48;
-  const T t50 = t9 - t49;
-  if (!(t50 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t51 = std::sqrt(t50);
-  if (t51 == T(0)) return ::mechgen::Status::singular;
-  const T t52 = T(1) / t51;
-  const T t53 = t46 * t52;
-  const T t54 = t53 * t53;
-  const T t55 = t40 + t43 + t54 + t21;
-  const T t56 = t55 * t52;
-  const T t57 = z_dd - t56;
-  if (!::mechgen::finite(t25, t39, t57)) return ::mechgen::Status::non_finite;
-  out[0] = t25;
-  out[1] = t39;
-  out[2] = t57;
+  const T t50 = t45 * t45;
+  const T t51 = x * x;
+  const T t52 = t50 + t51;
+  const T t53 = t10 - t52;
+  const T t54 = t9 - t52;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t54 >= T(0)), singular));
+  const T t55 = std::sqrt(t54);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t55, t53));
+  const T t56 = T(1) / t55;
+  const T t57 = t49 * t56;
+  const T t58 = t57 * t57;
+  const T t59 = t43 + t46 + t58 + t23;
+  const T t60 = t59 * t56;
+  const T t61 = z_dd - t60;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t42, t61)); status != Status::ok) return status;
+  out[0] = t27;
+  out[1] = t42;
+  out[2] = t61;
   return Status::ok;
 }
 

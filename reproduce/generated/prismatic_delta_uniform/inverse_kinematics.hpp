@@ -29,6 +29,9 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T x = in[0];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.l * p.l;
   const T t1 = p.s_B - p.s_P;
   const T t2 = t1 * k0;
@@ -39,14 +42,14 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  if (!(t9 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   const T t10 = std::sqrt(t9);
   const T t11 = z + t10;
   const T t12 = x - t5;
   const T t13 = t12 * t12;
   const T t14 = t13 + t4;
   const T t15 = t0 - t14;
-  if (!(t15 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t15 >= T(0)));
   const T t16 = std::sqrt(t15);
   const T t17 = z + t16;
   const T t18 = t1 * k1;
@@ -55,10 +58,10 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t21 = x * x;
   const T t22 = t20 + t21;
   const T t23 = t0 - t22;
-  if (!(t23 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = std::sqrt(t23);
   const T t25 = z + t24;
-  if (!::mechgen::finite(t11, t17, t25)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25)); status != Status::ok) return status;
   out[0] = t11;
   out[1] = t17;
   out[2] = t25;

@@ -8,6 +8,7 @@
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep (paper 001, eq. 7).
 // Operations: 17 add, 14 mul, 3 div, 3 sqrt, 0 trig (status checks not counted).
 // Of these, 1 add, 4 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 3 add, 1 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -26,58 +27,65 @@ template <typename T>
 inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z_d = in[5];
   const T y = in[1];
+  const T x = in[0];
   const T y_d = in[4];
   const T x_d = in[3];
-  const T x = in[0];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
-  const T t0 = p.s_B - p.s_P;
-  const T t1 = t0 * k0;
-  const T t2 = t1 + y;
-  const T t3 = t2 * y_d;
-  const T t4 = t0 * T(0.5);
-  const T t5 = t4 + x;
-  const T t6 = x_d * t5;
-  const T t7 = t3 + t6;
-  const T t8 = p.l * p.l;
-  const T t9 = t2 * t2;
-  const T t10 = t5 * t5;
-  const T t11 = t9 + t10;
-  const T t12 = t8 - t11;
-  if (!(t12 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t13 = std::sqrt(t12);
-  if (t13 == T(0)) return ::mechgen::Status::singular;
-  const T t14 = t7 / t13;
-  const T t15 = z_d - t14;
-  const T t16 = x - t4;
-  const T t17 = x_d * t16;
-  const T t18 = t17 + t3;
-  const T t19 = t16 * t16;
-  const T t20 = t19 + t9;
-  const T t21 = t8 - t20;
-  if (!(t21 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t22 = std::sqrt(t21);
-  if (t22 == T(0)) return ::mechgen::Status::singular;
-  const T t23 = t18 / t22;
-  const T t24 = z_d - t23;
-  const T t25 = t0 * k1;
-  const T t26 = y - t25;
-  const T t27 = t26 * y_d;
-  const T t28 = x_d * x;
-  const T t29 = t27 + t28;
-  const T t30 = t26 * t26;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = p.l * p.l;
+  const T t1 = t0 * T(2);
+  const T t2 = p.s_B - p.s_P;
+  const T t3 = t2 * k0;
+  const T t4 = t3 + y;
+  const T t5 = t4 * t4;
+  const T t6 = t2 * T(0.5);
+  const T t7 = t6 + x;
+  const T t8 = t7 * t7;
+  const T t9 = t5 + t8;
+  const T t10 = t1 - t9;
+  const T t11 = t4 * y_d;
+  const T t12 = x_d * t7;
+  const T t13 = t11 + t12;
+  const T t14 = t0 - t9;
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
+  const T t15 = std::sqrt(t14);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t15, t10));
+  const T t16 = t13 / t15;
+  const T t17 = z_d - t16;
+  const T t18 = x - t6;
+  const T t19 = t18 * t18;
+  const T t20 = t19 + t5;
+  const T t21 = t1 - t20;
+  const T t22 = x_d * t18;
+  const T t23 = t22 + t11;
+  const T t24 = t0 - t20;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(0)), singular));
+  const T t25 = std::sqrt(t24);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t21));
+  const T t26 = t23 / t25;
+  const T t27 = z_d - t26;
+  const T t28 = t2 * k1;
+  const T t29 = y - t28;
+  const T t30 = t29 * t29;
   const T t31 = x * x;
   const T t32 = t30 + t31;
-  const T t33 = t8 - t32;
-  if (!(t33 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t34 = std::sqrt(t33);
-  if (t34 == T(0)) return ::mechgen::Status::singular;
-  const T t35 = t29 / t34;
-  const T t36 = z_d - t35;
-  if (!::mechgen::finite(t15, t24, t36)) return ::mechgen::Status::non_finite;
-  out[0] = t15;
-  out[1] = t24;
-  out[2] = t36;
+  const T t33 = t1 - t32;
+  const T t34 = t29 * y_d;
+  const T t35 = x_d * x;
+  const T t36 = t34 + t35;
+  const T t37 = t0 - t32;
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t37 >= T(0)), singular));
+  const T t38 = std::sqrt(t37);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t38, t33));
+  const T t39 = t36 / t38;
+  const T t40 = z_d - t39;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t40)); status != Status::ok) return status;
+  out[0] = t17;
+  out[1] = t27;
+  out[2] = t40;
   return Status::ok;
 }
 

@@ -8,6 +8,7 @@
 // Implements: P = Qᵀ q̇_ind (paper 001, eq. 20).
 // Operations: 44 add, 65 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 5 add, 11 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -44,6 +45,9 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T k2 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
   const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k4 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * p.m_link;
   const T t1 = p.m_cart + t0;
   const T t2 = q2_dd * t1;
@@ -88,69 +92,81 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t41 = t40 * t6;
   const T t42 = t41 - t29;
   const T t43 = x - t21;
-  const T t44 = t43 * t38;
-  const T t45 = z - q2;
-  const T t46 = t45 * t20;
-  const T t47 = t36 - t46;
-  const T t48 = t47 * t22;
-  const T t49 = t32 - t45;
-  const T t50 = t25 * t49;
-  const T t51 = t50 * x;
-  const T t52 = t44 - t48 + t51;
-  if (t52 == T(0)) return ::mechgen::Status::singular;
-  const T t53 = T(1) / t52;
-  const T t54 = t42 * t53;
-  const T t55 = t54 * t45;
-  const T t56 = T(2) * t55;
-  const T t57 = t2 + t4 - t56;
-  const T t58 = p.m_cart + p.m_link;
-  const T t59 = t58 * p.g;
-  const T t60 = t57 + t59;
-  const T t61 = q2_d * t60;
-  const T t62 = t43 - t22;
-  const T t63 = t25 * t62;
-  const T t64 = t17 * t63;
-  const T t65 = t64 * k2;
-  const T t66 = t45 * t22;
-  const T t67 = t32 * t43;
-  const T t68 = t66 - t67;
-  const T t69 = y_dd * t68;
-  const T t70 = x_dd * t50;
-  const T t71 = t69 + t70;
-  const T t72 = t71 * t6;
-  const T t73 = t65 + t72;
-  const T t74 = t73 * t53;
-  const T t75 = t30 * t74;
-  const T t76 = T(2) * t75;
-  const T t77 = q3_dd * t1;
-  const T t78 = t76 + t4 + t77;
-  const T t79 = t59 + t78;
-  const T t80 = t79 * q3_d;
-  const T t81 = t43 * t20;
-  const T t82 = t81 - t26;
-  const T t83 = t82 * t17;
-  const T t84 = k2 * t83;
-  const T t85 = x_dd * t47;
-  const T t86 = t45 * x;
-  const T t87 = t30 * t43;
-  const T t88 = t86 - t87;
-  const T t89 = t88 * y_dd;
-  const T t90 = t85 + t89;
-  const T t91 = t90 * t6;
-  const T t92 = t84 + t91;
-  const T t93 = t92 * t53;
-  const T t94 = t32 * t93;
-  const T t95 = T(6) * t94;
-  const T t96 = q1_dd * t1;
-  const T t97 = T(3) * t96;
-  const T t98 = t97 - t95 + t3;
-  const T t99 = t59 * T(3);
-  const T t100 = t98 + t99;
-  const T t101 = q1_d * t100;
-  const T t102 = t101 * k1;
-  const T t103 = t61 + t80 + t102;
-  if (!::mechgen::finite(t103)) return ::mechgen::Status::non_finite;
-  out[0] = t103;
+  const T t44 = t43 * t43;
+  const T t45 = t25 * t25;
+  const T t46 = z - q2;
+  const T t47 = t46 * t46;
+  const T t48 = t44 + t45 + t47;
+  const T t49 = t22 * t22;
+  const T t50 = t32 * t32;
+  const T t51 = t45 + t49 + t50;
+  const T t52 = t20 * t20;
+  const T t53 = x * x;
+  const T t54 = t30 * t30;
+  const T t55 = t52 + t53 + t54;
+  const T t56 = t48 * t51 * t55;
+  const T t57 = t43 * t38;
+  const T t58 = t46 * t20;
+  const T t59 = t36 - t58;
+  const T t60 = t59 * t22;
+  const T t61 = t32 - t46;
+  const T t62 = t25 * t61;
+  const T t63 = t62 * x;
+  const T t64 = t57 - t60 + t63;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t64, t56));
+  const T t65 = T(1) / t64;
+  const T t66 = t42 * t65;
+  const T t67 = t66 * t46;
+  const T t68 = T(2) * t67;
+  const T t69 = t2 + t4 - t68;
+  const T t70 = p.m_cart + p.m_link;
+  const T t71 = t70 * p.g;
+  const T t72 = t69 + t71;
+  const T t73 = q2_d * t72;
+  const T t74 = t43 - t22;
+  const T t75 = t25 * t74;
+  const T t76 = t17 * t75;
+  const T t77 = t76 * k2;
+  const T t78 = t46 * t22;
+  const T t79 = t32 * t43;
+  const T t80 = t78 - t79;
+  const T t81 = y_dd * t80;
+  const T t82 = x_dd * t62;
+  const T t83 = t81 + t82;
+  const T t84 = t83 * t6;
+  const T t85 = t77 + t84;
+  const T t86 = t85 * t65;
+  const T t87 = t30 * t86;
+  const T t88 = T(2) * t87;
+  const T t89 = q3_dd * t1;
+  const T t90 = t88 + t4 + t89;
+  const T t91 = t71 + t90;
+  const T t92 = t91 * q3_d;
+  const T t93 = t43 * t20;
+  const T t94 = t93 - t26;
+  const T t95 = t94 * t17;
+  const T t96 = k2 * t95;
+  const T t97 = x_dd * t59;
+  const T t98 = t46 * x;
+  const T t99 = t30 * t43;
+  const T t100 = t98 - t99;
+  const T t101 = t100 * y_dd;
+  const T t102 = t97 + t101;
+  const T t103 = t102 * t6;
+  const T t104 = t96 + t103;
+  const T t105 = t104 * t65;
+  const T t106 = t32 * t105;
+  const T t107 = T(6) * t106;
+  const T t108 = q1_dd * t1;
+  const T t109 = T(3) * t108;
+  const T t110 = t109 - t107 + t3;
+  const T t111 = t71 * T(3);
+  const T t112 = t110 + t111;
+  const T t113 = q1_d * t112;
+  const T t114 = t113 * k1;
+  const T t115 = t73 + t92 + t114;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115)); status != Status::ok) return status;
+  out[0] = t115;
   return Status::ok;
 }
 

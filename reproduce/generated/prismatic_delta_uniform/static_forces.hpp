@@ -8,6 +8,7 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion (paper 001, eq. 15).
 // Operations: 24 add, 33 mul, 1 div, 3 sqrt, 0 trig (status checks not counted).
 // Of these, 3 add, 8 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status checks: the conditioning of its divisors adds 0 add, 2 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -28,6 +29,9 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T y = in[1];
   const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.m_cart + p.m_link;
   const T t1 = t0 * p.g;
   const T t2 = p.m_plat * p.g;
@@ -45,57 +49,59 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t14 = t13 * x;
   const T t15 = t11 - t14;
   const T t16 = t5 * t15;
-  const T t17 = t10 * t10;
-  const T t18 = x * x;
-  const T t19 = t17 + t18;
-  const T t20 = p.l * p.l;
-  const T t21 = t20 - t19;
-  if (!(t21 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t22 = std::sqrt(t21);
-  const T t23 = t13 * t22;
-  const T t24 = t8 * t8;
-  const T t25 = t13 * t13;
-  const T t26 = t24 + t25;
-  const T t27 = t20 - t26;
-  if (!(t27 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t28 = std::sqrt(t27);
-  const T t29 = t28 * t10;
-  const T t30 = t23 - t29;
-  const T t31 = t7 + x;
-  const T t32 = t30 * t31;
-  const T t33 = t31 * t31;
-  const T t34 = t25 + t33;
-  const T t35 = t20 - t34;
-  if (!(t35 >= T(0))) return ::mechgen::Status::outside_workspace;
-  const T t36 = std::sqrt(t35);
-  const T t37 = t28 - t36;
-  const T t38 = t13 * t37;
-  const T t39 = t38 * x;
-  const T t40 = t10 * t36;
-  const T t41 = t23 - t40;
-  const T t42 = t8 * t41;
-  const T t43 = t32 + t39 - t42;
-  if (t43 == T(0)) return ::mechgen::Status::singular;
-  const T t44 = T(1) / t43;
-  const T t45 = t16 * t44;
-  const T t46 = t45 * t36;
-  const T t47 = t1 + t46;
-  const T t48 = t10 * t31;
-  const T t49 = t48 - t14;
-  const T t50 = t5 * t49;
-  const T t51 = t50 * t44;
-  const T t52 = t28 * t51;
-  const T t53 = t1 - t52;
-  const T t54 = t8 - t31;
-  const T t55 = t13 * t54;
-  const T t56 = t5 * t55;
-  const T t57 = t56 * t44;
-  const T t58 = t57 * t22;
-  const T t59 = t1 - t58;
-  if (!::mechgen::finite(t47, t53, t59)) return ::mechgen::Status::non_finite;
-  out[0] = t47;
-  out[1] = t53;
-  out[2] = t59;
+  const T t17 = p.l * p.l;
+  const T t18 = t17 * p.l;
+  const T t19 = t18 * t18;
+  const T t20 = t10 * t10;
+  const T t21 = x * x;
+  const T t22 = t20 + t21;
+  const T t23 = t17 - t22;
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
+  const T t24 = std::sqrt(t23);
+  const T t25 = t13 * t24;
+  const T t26 = t8 * t8;
+  const T t27 = t13 * t13;
+  const T t28 = t26 + t27;
+  const T t29 = t17 - t28;
+  outside = ::mechgen::either(outside, !(t29 >= T(0)));
+  const T t30 = std::sqrt(t29);
+  const T t31 = t30 * t10;
+  const T t32 = t25 - t31;
+  const T t33 = t7 + x;
+  const T t34 = t32 * t33;
+  const T t35 = t33 * t33;
+  const T t36 = t27 + t35;
+  const T t37 = t17 - t36;
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
+  const T t38 = std::sqrt(t37);
+  const T t39 = t30 - t38;
+  const T t40 = t13 * t39;
+  const T t41 = t40 * x;
+  const T t42 = t10 * t38;
+  const T t43 = t25 - t42;
+  const T t44 = t8 * t43;
+  const T t45 = t34 + t41 - t44;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t45, t19));
+  const T t46 = T(1) / t45;
+  const T t47 = t16 * t46;
+  const T t48 = t47 * t38;
+  const T t49 = t1 + t48;
+  const T t50 = t10 * t33;
+  const T t51 = t50 - t14;
+  const T t52 = t5 * t51;
+  const T t53 = t52 * t46;
+  const T t54 = t30 * t53;
+  const T t55 = t1 - t54;
+  const T t56 = t8 - t33;
+  const T t57 = t13 * t56;
+  const T t58 = t5 * t57;
+  const T t59 = t58 * t46;
+  const T t60 = t59 * t24;
+  const T t61 = t1 - t60;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t55, t61)); status != Status::ok) return status;
+  out[0] = t49;
+  out[1] = t55;
+  out[2] = t61;
   return Status::ok;
 }
 
