@@ -10,7 +10,9 @@
 // Before the iterations, once: 0 add, 14 mul, 0 div, 0 sqrt, 0 trig.
 // Of these, 0 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 // Then, once: 1245 add, 2006 mul, 12 div, 0 sqrt, 6 trig.
-// Status checks: the conditioning of its divisors adds 86 add, 130 mul, 0 div, 0 sqrt, 0 trig (per Newton iteration and once, together).
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 86 add, 130 mul, 0 div, 0 sqrt, 0 trig (per Newton iteration and once, together).
 #pragma once
 
 #include "params.hpp"

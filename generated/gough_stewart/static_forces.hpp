@@ -8,7 +8,9 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion.
 // Operations: 230 add, 404 mul, 6 div, 6 sqrt, 6 trig (status checks not counted).
 // Of these, 1 add, 11 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 30 add, 40 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 30 add, 40 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

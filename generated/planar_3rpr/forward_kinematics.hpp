@@ -9,7 +9,9 @@
 // Operations per Newton iteration: 43 add, 70 mul, 1 div, 0 sqrt, 2 trig (status checks not counted).
 // Before the iterations, once: 0 add, 8 mul, 0 div, 0 sqrt, 0 trig.
 // Of these, 0 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 4 add, 9 mul, 0 div, 0 sqrt, 0 trig (per Newton iteration and once, together).
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 4 add, 9 mul, 0 div, 0 sqrt, 0 trig (per Newton iteration and once, together).
 #pragma once
 
 #include "params.hpp"

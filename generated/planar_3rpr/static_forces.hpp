@@ -8,7 +8,9 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion.
 // Operations: 39 add, 77 mul, 1 div, 3 sqrt, 2 trig (status checks not counted).
 // Of these, 1 add, 6 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 4 add, 9 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 4 add, 9 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

@@ -8,7 +8,9 @@
 // Implements: M_r q̈_ind = Q − Ĝᵀ E(q̈ = [0; ĝ]), Γ_dep ĝ = −γ; q̈_dep = Ĝ_dep q̈_ind + ĝ; Γ_depᵀ λ = E_dep(q̈), M_r = Ĝᵀ M Ĝ, M = ∂E/∂q̈.
 // Operations: 93 add, 151 mul, 5 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 4 add, 11 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

@@ -8,7 +8,9 @@
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ with q_dep, q̇_dep, q̈_dep from the joint motion; then d/dp of every binding by the chain rule, from Γ_dep dq_dep/dp = −∂Γ/∂p at the solution (implicit function theorem), the direct kinematics in closed form (the model's closed_form).
 // Operations: 94 add, 154 mul, 5 div, 1 sqrt, 0 trig (status checks not counted).
 // Of these, 5 add, 13 mul, 1 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

@@ -8,7 +8,9 @@
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ with q, q̇, q̈ from the task motion (paper 001, eqs. 6–8 and 13–14).
 // Operations: 54 add, 83 mul, 4 div, 3 sqrt, 0 trig (status checks not counted).
 // Of these, 4 add, 11 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 3 add, 3 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 3 add, 3 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

@@ -8,7 +8,9 @@
 // Implements: M_r = Ĝᵀ M Ĝ, M = ∂E/∂q̈, Ĝ = [I; Ĝ_dep], Γ_dep Ĝ_dep = −Γ_ind.
 // Operations: 37 add, 69 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 3 add, 5 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

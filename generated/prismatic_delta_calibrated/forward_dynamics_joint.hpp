@@ -8,7 +8,9 @@
 // Implements: M_r q̈_ind = Q − Ĝᵀ E(q̈ = [0; ĝ]), Γ_dep ĝ = −γ; q̈_dep = Ĝ_dep q̈_ind + ĝ; Γ_depᵀ λ = E_dep(q̈) with q_dep, q̇_dep from the joint state, the direct kinematics in closed form (the model's closed_form).
 // Operations: 296 add, 422 mul, 8 div, 1 sqrt, 12 trig (status checks not counted).
 // Of these, 86 add, 132 mul, 0 div, 0 sqrt, 12 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 6 add, 11 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 11 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

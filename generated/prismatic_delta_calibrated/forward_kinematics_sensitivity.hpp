@@ -8,7 +8,9 @@
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep; then d/dp of every binding by the chain rule, from Γ_dep dq_dep/dp = −∂Γ/∂p at the solution (implicit function theorem) (paper 001, eq. 2, likewise), the direct kinematics in closed form (the model's closed_form).
 // Operations: 212 add, 322 mul, 4 div, 1 sqrt, 12 trig (status checks not counted).
 // Of these, 77 add, 101 mul, 0 div, 0 sqrt, 12 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 6 add, 11 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 11 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

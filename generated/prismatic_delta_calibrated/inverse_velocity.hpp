@@ -8,7 +8,9 @@
 // Implements: Γ_ind q̇_ind = −Γ_dep q̇_dep.
 // Operations: 44 add, 40 mul, 3 div, 3 sqrt, 6 trig (status checks not counted).
 // Of these, 14 add, 22 mul, 0 div, 0 sqrt, 6 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 9 add, 12 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 9 add, 12 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

@@ -8,7 +8,9 @@
 // Implements: tension_i = −2 L_i λ_i.
 // Operations: 67 add, 102 mul, 4 div, 3 sqrt, 12 trig (status checks not counted).
 // Of these, 4 add, 10 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 14 add, 33 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 14 add, 33 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

@@ -8,7 +8,9 @@
 // Implements: Q at q̇ = q̈ = 0: the gradient of U along the motion.
 // Operations: 64 add, 101 mul, 4 div, 3 sqrt, 12 trig (status checks not counted).
 // Of these, 4 add, 11 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
-// Status checks: the conditioning of its divisors adds 6 add, 15 mul, 0 div, 0 sqrt, 0 trig.
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 15 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"

@@ -108,7 +108,9 @@ void CppEmitter::print_operation_counts(Printer& out, const CompiledModelKernel&
   if (programs.closed_form) checks += programs.guess.condition_count();
   else if (programs.newton) checks += programs.step.condition_count();
   if (checks.total() > 0)
-    out.print("// Status checks: the conditioning of its divisors adds $ops$$per$.\n",
+    out.print("// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a\n"
+              "// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float\n"
+              "// (docs/architecture.md, \"How a kernel decides its status\"); that check adds $ops$$per$.\n",
               {{"ops", count_text(checks)}, {"per", iterates ? " (per Newton iteration and once, together)" : ""}});
 }
 

@@ -148,6 +148,47 @@ TEST(CapamanForwardDynamics, AgreesWithTheReferenceSolvedForAccelerations) {
   std::printf("vs the reference: α̈ %.1e (norm-wise relative, 1000 states)\n", worst);
 }
 
+// Issue 12: Γ_dep (9×9, the planned elimination) at an exactly singular configuration. With the
+// platform level, the rows of leg k across X_k are (t_k, r_p cos yaw) in (x, y, yaw) (the
+// reference's ∂Γ/∂q: ∂H_k/∂yaw = Z × R r_p u_k), so at yaw = π/2 a turn about Z moves every ball
+// joint along its slide: Γ_dep is singular, up to the rounding of π/2 (cos = 6e-17). The
+// configuration does not assemble (the cranks would need b cos α_k = r_p > b: the state is only
+// where Γ_dep is evaluated, as for the delta's flat rods), but the kernels of all coordinates must
+// not divide by its pivots: `singular` (Hadamard's ratio of the planned pivots below √ε), where they
+// returned ok with |λ| of order 1e16 before.
+TEST(CapamanForwardDynamics, KernelsOfAllCoordinatesReturnSingularWhereATurnAboutZMovesOnlyTheSlides) {
+  const ref::Params rp;
+  ref::Pose pose = ref::home_pose(rp);
+  pose.angles[0] = M_PI_2;
+  const Eigen::Matrix<double, 9, 9> J = ref::closure_jacobian_dep(rp, pose);
+  double rows = 1;
+  for (int i = 0; i < 9; ++i) rows *= J.row(i).norm();
+  EXPECT_LE(std::fabs(J.determinant()) / rows, 1e-15) << "the reference's Γ_dep is singular";
+  std::array<double, 12> coordinates{M_PI_2, M_PI_2, M_PI_2};
+  for (int i = 0; i < 9; ++i) coordinates[3 + i] = ref::pose_vector(pose)[i];
+  std::array<double, 9> M{};
+  EXPECT_EQ(cm::mass_matrix(Capaman::p(), coordinates, M), Status::singular);
+  std::array<double, 36> full{};
+  for (int i = 0; i < 12; ++i) full[i] = coordinates[i];
+  full[24] = 1;  // a crank acceleration
+  std::array<double, 12> out{};
+  out.fill(7);
+  EXPECT_EQ(cm::inverse_dynamics(Capaman::p(), full, out), Status::singular) << "Q1 = " << out[0];
+  std::array<double, 27> with_forces{};
+  for (int i = 0; i < 12; ++i) with_forces[i] = coordinates[i];
+  with_forces[24] = 1;
+  EXPECT_EQ(cm::forward_dynamics(Capaman::p(), with_forces, out), Status::singular);
+  for (double v : out) EXPECT_EQ(v, 7) << "outputs are written only on ok";
+  // the same through the general solve alone (its Hadamard test, runtime/mechgen/linear_solve.hpp)
+  std::array<double, 81> a{};
+  std::array<double, 9> b{};
+  for (int i = 0; i < 9; ++i) {
+    b[i] = 1;
+    for (int j = 0; j < 9; ++j) a[9 * i + j] = J(i, j);
+  }
+  EXPECT_EQ((mechgen::solve_linear<double, 9>(a, b)), Status::singular);
+}
+
 TEST(CapamanForwardDynamics, WithoutMassTheReducedMassMatrixIsSingular) {
   cm::Params<double> massless;
   massless.m = massless.m_b = massless.m_d = massless.m_c = massless.I_Gb = massless.I_Gd = 0;

@@ -185,6 +185,37 @@ TEST(GoughStewartVsReference, ConditioningVanishesApproachingTheSingularTurn) {
   std::printf("\n");
 }
 
+/// At that singular turn (bisected on the reference's det J to the last bit of the yaw: exactly
+/// singular up to the rounding of the yaw itself) every kernel that solves with Γ_dep or its
+/// transpose returns `singular`: the planned elimination's Hadamard ratio |∏ pivots| / ∏ ‖row_i‖
+/// is far below √ε (before issue 12 they returned ok with forces of order 1e14 N).
+TEST(GoughStewartVsReference, ForceKernelsReturnSingularAtTheSingularTurn) {
+  auto pose_at = [](double yaw) {
+    Vec6 q = ref::home();
+    q[3] = yaw;
+    return q;
+  };
+  auto det = [&](double yaw) { return ref::jacobian(rp, pose_at(yaw)).determinant(); };
+  double lo = 0, hi = ref::kPi;
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) (det(lo) * det((lo + hi) / 2) <= 0 ? hi : lo) = (lo + hi) / 2;
+  const Vec6 q = pose_at((lo + hi) / 2), L = ref::leg_lengths(rp, q), zero = Vec6::Zero();
+  Vec6 spin = zero;
+  spin[3] = 1;  // an angular acceleration about Z: the moment no leg force gives there
+  std::array<double, 6> six{7, 7, 7, 7, 7, 7};
+  std::array<double, 12> twelve{};
+  std::array<double, 36> M{};
+  EXPECT_EQ(gs::static_forces(p, as_array(q), six), Status::singular);
+  EXPECT_EQ(gs::inverse_dynamics_task(p, join<18>({q, zero, spin}), twelve), Status::singular);
+  EXPECT_EQ(gs::rod_tension(p, join<18>({q, zero, spin}), six), Status::singular);
+  EXPECT_EQ(gs::inverse_dynamics(p, join<36>({L, q, zero, zero, zero, spin}), twelve), Status::singular);
+  EXPECT_EQ(gs::mass_matrix(p, join<12>({L, q}), M), Status::singular);
+  EXPECT_EQ(gs::forward_dynamics(p, join<30>({L, q, zero, zero, zero}), twelve), Status::singular);
+  for (double v : six) EXPECT_EQ(v, 7) << "outputs are written only on ok";
+  // and a well-conditioned pose beside it is ok (the threshold is not the whole neighbourhood)
+  const Vec6 near = pose_at((lo + hi) / 2 - 1e-3);
+  EXPECT_EQ(gs::static_forces(p, as_array(near), six), Status::ok);
+}
+
 TEST(GoughStewartVsReference, VelocityAndAccelerationMaps) {
   double worst[4] = {0, 0, 0, 0};
   for (const ref::Motion& m : random_motions(5)) {

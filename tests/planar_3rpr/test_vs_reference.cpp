@@ -280,11 +280,11 @@ const char* status_name(Status s) {
 /// The platform centred and turned by 60°: every leg points at the centre, the three legs'
 /// lines meet there and the legs exert no moment about it (a singularity of the direct
 /// kinematics: det Γ_dep = 0 up to rounding, the cosines and sines of 60° being rounded). An
-/// angular acceleration needs a moment no leg force gives: the exact Q is infinite, so a kernel
-/// must say `singular` (or another status) or return a huge Q — what they do today is printed
-/// (issue 12 asks for `singular`; no singularity threshold exists yet). At rest under gravity the
-/// load passes through the meeting point: Q is not unique (the legs can pull against each other)
-/// and the kernels return one of them, as printed.
+/// angular acceleration needs a moment no leg force gives: the exact Q is infinite. At rest under
+/// gravity the load passes through the meeting point: Q is not unique (the legs can pull against
+/// each other). Either way every force kernel must return `singular` (issue 12): Γ_dep's Hadamard
+/// ratio is a few units of rounding, far below the threshold √ε (before, they returned ok with
+/// |Q| of order 1e15, or one of the non-unique Q at rest).
 TEST(Planar3rprStatus, ForceKernelsAtTheSingularPoseWhereTheLegsLinesMeet) {
   const Vec3 pose(0, 0, ref::kPi / 3), rest = Vec3::Zero(), spin(0, 0, 1);
   const Vec3 L = ref::leg_lengths(rp, pose);
@@ -313,11 +313,10 @@ TEST(Planar3rprStatus, ForceKernelsAtTheSingularPoseWhereTheLegsLinesMeet) {
                   largest(six, 3)});
   std::printf("singular pose: det_Gamma_dep %.3g (%.3g at home), det_Gamma_ind %.3g\n", det[0], det_home[0], det[1]);
   std::printf("  static_forces (at rest, Q not unique) %s, max |Q| %.3g\n", status_name(at_rest), at_rest_largest);
+  EXPECT_EQ(at_rest, Status::singular) << "static_forces, max |Q| " << at_rest_largest;
   for (const Row& r : rows) {
     std::printf("  %-22s %-14s max |out| %.3g\n", r.kernel, status_name(r.status), r.status == Status::ok ? r.largest : 0.0);
-    if (r.status == Status::ok) {
-      EXPECT_GT(r.largest, 1e6) << r.kernel << ": ok with a moderate value at a singular pose";
-    }
+    EXPECT_EQ(r.status, Status::singular) << r.kernel << ", max |out| " << r.largest;
   }
 }
 

@@ -3,6 +3,7 @@
 // dynamics (eqs. 13–14) solved for q̈ numerically; at an exact singularity a status (exam_ tier).
 #include <prismatic_delta/prismatic_delta.hpp>
 
+#include "../support/delta_antiparallel_rods.hpp"
 #include "../support/forward_dynamics_checks.hpp"
 #include "prismatic_delta_reference.hpp"
 
@@ -147,6 +148,35 @@ TEST(PrismaticDeltaForwardDynamics, AgreesWithTheReferenceSolvedForAccelerations
   EXPECT_LE(worst, 1e-9);
   EXPECT_LE(worst_lambda, 1e-9);
   std::printf("vs the reference: q̈ %.1e, λ %.1e (norm-wise relative, 1000 states)\n", worst, worst_lambda);
+}
+
+// Issue 12: at an exactly singular pose whose determinant rounds to a few units of rounding
+// instead of 0 (rods 1 and 2 antiparallel, support/delta_antiparallel_rods.hpp), every kernel
+// that solves with Γ_dep or Γ_depᵀ returns `singular`: Hadamard's ratio |det J_x| / ∏ ‖row‖ is
+// far below √ε.
+TEST(PrismaticDeltaForwardDynamics, ForceKernelsReturnSingularWhereTwoRodsAreAntiparallel) {
+  const ref::Params rp;
+  const std::array<double, 6> s = delta_singular::antiparallel_rods(rp);
+  const Vec3 q(s[0], s[1], s[2]), x(s[3], s[4], s[5]);
+  // assembled, and singular by the reference: d_1 + d_2 = 0 up to rounding
+  EXPECT_LE(ref::closure(rp, q, x).cwiseAbs().maxCoeff(), 1e-16);
+  EXPECT_LE((ref::leg_vector(rp, q, x, 0) + ref::leg_vector(rp, q, x, 1)).norm(), 1e-16);
+  std::array<double, 3> measures{};
+  ASSERT_EQ(delta::singularity(Delta::p(), s, measures), Status::ok);
+  EXPECT_LE(measures[2], 1e-14) << "conditioning_J_x";
+  std::array<double, 18> full{s[0], s[1], s[2], s[3], s[4], s[5]};
+  full[17] = 1;  // an upward platform acceleration (inconsistent with q̈ = 0, which the kernel does not need)
+  std::array<double, 6> out{7, 7, 7, 7, 7, 7};
+  EXPECT_EQ(delta::inverse_dynamics(Delta::p(), full, out), Status::singular) << "Q1 = " << out[0];
+  std::array<double, 15> with_forces{s[0], s[1], s[2], s[3], s[4], s[5]};
+  with_forces[12] = 1;
+  EXPECT_EQ(delta::forward_dynamics(Delta::p(), with_forces, out), Status::singular);
+  std::array<double, 9> M{};
+  EXPECT_EQ(delta::mass_matrix(Delta::p(), s, M), Status::singular);
+  std::array<double, 9> rates{s[0], s[1], s[2], s[3], s[4], s[5], 0.1, 0, 0};
+  std::array<double, 3> xd{};
+  EXPECT_EQ(delta::forward_velocity(Delta::p(), rates, xd), Status::singular);
+  for (double v : out) EXPECT_EQ(v, 7) << "outputs are written only on ok";
 }
 
 TEST(PrismaticDeltaForwardDynamics, AnExactSingularityGivesAStatus) {

@@ -3,7 +3,9 @@
 // random trims of up to 2 mm and 1° (and bed slopes up to 1 %), and the probe generator's
 // promise: at its carriage positions the true geometry's nozzle is on the bed.
 #include <prismatic_delta_calibrated/mechgen_prismatic_delta_calibrated.h>
+#include <prismatic_delta_calibrated/prismatic_delta_calibrated.hpp>
 
+#include "../support/delta_antiparallel_rods.hpp"
 #include "calibrated_delta_reference.hpp"
 
 #include <gtest/gtest.h>
@@ -92,6 +94,36 @@ TEST(PrismaticDeltaCalibrated, ProbesPutTheTrueNozzleOnTheBed) {
     ASSERT_EQ(mechgen_prismatic_delta_calibrated_forward_kinematics_d(p.data(), q, x), 0);
     EXPECT_NEAR(x[2] - 0.030, 0.0, 1e-15);  // z − PQ: the nozzle on the bed
   }
+}
+
+}  // namespace
+
+// Issue 12: the calibrated delta at zero trims at the symmetric delta's exactly singular state
+// (rods 1 and 2 antiparallel, support/delta_antiparallel_rods.hpp, built from the symmetric
+// reference's geometry): every kernel that solves with Γ_dep or Γ_depᵀ returns `singular`, the
+// determinant being a few units of rounding (far below √ε of Hadamard's bound).
+namespace {
+
+TEST(CalibratedDeltaSingular, ForceKernelsReturnSingularWhereTwoRodsAreAntiparallel) {
+  namespace cd = mechgen::prismatic_delta_calibrated;
+  const reference::prismatic_delta::Params rp;
+  const std::array<double, 6> s = delta_singular::antiparallel_rods(rp);
+  const cd::Params<double> p;  // zero trims
+  ASSERT_EQ(p.s_B, rp.s_B);
+  ASSERT_EQ(p.l, rp.l);
+  std::array<double, 3> gamma{};
+  ASSERT_EQ(cd::closure(p, s, gamma), mechgen::Status::ok);
+  for (double g : gamma) EXPECT_LE(std::fabs(g), 1e-16);
+  std::array<double, 18> full{s[0], s[1], s[2], s[3], s[4], s[5]};
+  full[17] = 1;
+  std::array<double, 6> out{7, 7, 7, 7, 7, 7};
+  EXPECT_EQ(cd::inverse_dynamics(p, full, out), mechgen::Status::singular) << "Q1 = " << out[0];
+  std::array<double, 15> with_forces{s[0], s[1], s[2], s[3], s[4], s[5]};
+  with_forces[12] = 1;
+  EXPECT_EQ(cd::forward_dynamics(p, with_forces, out), mechgen::Status::singular);
+  std::array<double, 9> M{};
+  EXPECT_EQ(cd::mass_matrix(p, s, M), mechgen::Status::singular);
+  for (double v : out) EXPECT_EQ(v, 7) << "outputs are written only on ok";
 }
 
 }  // namespace
