@@ -154,7 +154,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t110 = t106 + t109 + t89;
   const T t111 = t110 + k8;
   const T t112 = t56 * t58 * t63 * t77 * t91 * t96 * t102 * t105 * t111;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t112 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t112 >= T(0)));
   const T t113 = std::sqrt(t112);
   singular = ::mechgen::either(singular, t113 == T(0));
   const T t114 = t46 / t113;

@@ -521,7 +521,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t449 = t448 * T(0.5);
   const T t450 = t442 + t443 + t444 + t449;
   const T t451 = t397 * t408 * t419 * t430 * t441 * t450;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t451 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t451 >= T(0)));
   const T t452 = std::sqrt(t451);
   singular = ::mechgen::either(singular, t452 == T(0));
   const T t453 = t388 / t452;

@@ -142,7 +142,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t89 = t87 + t88;
   const T t90 = t85 + t89;
   const T t91 = T(2) * t90;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t89 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t89 >= T(0)));
   const T t92 = std::sqrt(t89);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t92, t91));
   const T t93 = T(1) / t92;
@@ -203,7 +203,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t148 = t146 + t147;
   const T t149 = t145 + t148;
   const T t150 = t149 * T(2);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t148 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t148 >= T(0)));
   const T t151 = std::sqrt(t148);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t151, t150));
   const T t152 = T(1) / t151;

@@ -102,7 +102,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t55 = t43 * phi_d;
   const T t56 = t55 * T(0.5);
   const T t57 = t52 - t54 - t56;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t49 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t49 >= T(0)));
   const T t58 = std::sqrt(t49);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t58, t51));
   const T t59 = t57 / t58;
@@ -128,7 +128,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t79 = t63 * y_d;
   const T t80 = t67 * x_d;
   const T t81 = t78 + t79 - t80;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t75 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t75 >= T(0)));
   const T t82 = std::sqrt(t75);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t77));
   const T t83 = t81 / t82;

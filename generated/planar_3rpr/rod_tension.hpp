@@ -267,7 +267,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t210 = t175 * t209;
   const T t211 = t18 * t210;
   const T t212 = k0 * t211;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t186 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t186 >= T(0)));
   const T t213 = std::sqrt(t186);
   const T t214 = t41 * t200;
   const T t215 = t50 * t190;
@@ -297,7 +297,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t239 = T(2) * t238;
   const T t240 = t233 + t234 + t239;
   const T t241 = t240 * t209;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t179 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t179 >= T(0)));
   const T t242 = std::sqrt(t179);
   const T t243 = t241 * t242;
   const T t244 = t243 * k11;

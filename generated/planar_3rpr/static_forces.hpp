@@ -145,7 +145,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t99 = t60 * t98;
   const T t100 = t18 * t99;
   const T t101 = k0 * t100;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t71 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t71 >= T(0)));
   const T t102 = std::sqrt(t71);
   const T t103 = t30 * t14;
   const T t104 = k1 * t103;
@@ -173,7 +173,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t126 = t27 * t125;
   const T t127 = t126 - t122;
   const T t128 = t127 * t98;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t64 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t64 >= T(0)));
   const T t129 = std::sqrt(t64);
   const T t130 = t128 * t129;
   const T t131 = k0 * t130;

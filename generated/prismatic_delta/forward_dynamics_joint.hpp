@@ -44,7 +44,8 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t3 = t1 - t2;
   const T t4 = t0 * t3;
   const T t5 = t0 * t0;
-  singular = ::mechgen::either(singular, t5 == T(0));
+  const ::mechgen::condition<T> singular_t5 = t5 == T(0);
+  singular = ::mechgen::either(singular, singular_t5);
   const T t6 = T(1) / t5;
   const T t7 = t4 * t6;
   const T t8 = t7 - t0;
@@ -73,12 +74,14 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t31 = t11 * t11;
   const T t32 = t30 + t31;
   const T t33 = t32 + T(1);
-  singular = ::mechgen::either(singular, t33 == T(0));
+  const ::mechgen::condition<T> singular_t33 = t33 == T(0);
+  singular = ::mechgen::either(singular, singular_t33);
   const T t34 = T(1) / t33;
   const T t35 = t28 * t34;
   const T t36 = t28 * t28;
   const T t37 = t33 * t33;
-  singular = ::mechgen::either(singular, t37 == T(0));
+  const ::mechgen::condition<T> singular_t37 = t37 == T(0);
+  singular = ::mechgen::either(singular, singular_t37);
   const T t38 = t36 / t37;
   const T t39 = p.l * p.l;
   const T t40 = t8 * t8;
@@ -89,7 +92,7 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), singular));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;

@@ -64,7 +64,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t22 = x_d * t18;
   const T t23 = t22 + t11;
   const T t24 = t0 - t20;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = std::sqrt(t24);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t21));
   const T t26 = t23 / t25;
@@ -79,7 +79,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t35 = x_d * x;
   const T t36 = t34 + t35;
   const T t37 = t0 - t32;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t37 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const T t38 = std::sqrt(t37);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t38, t33));
   const T t39 = t36 / t38;

@@ -182,7 +182,8 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t136 = t128 - t135;
   const T t137 = t117 * t136;
   const T t138 = t127 - t137;
-  singular = ::mechgen::either(singular, t138 == T(0));
+  const ::mechgen::condition<T> singular_t138 = t138 == T(0);
+  singular = ::mechgen::either(singular, singular_t138);
   const T t139 = T(1) / t138;
   const T t140 = t119 * t139;
   const T t141 = t9 + t0;
@@ -239,7 +240,8 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t192 = t181 + t184 + t186 + t183 + t191;
   const T t193 = t192 + T(1);
   const T t194 = t193 * t193;
-  singular = ::mechgen::either(singular, t194 == T(0));
+  const ::mechgen::condition<T> singular_t194 = t194 == T(0);
+  singular = ::mechgen::either(singular, singular_t194);
   const T t195 = t180 / t194;
   const T t196 = p.dl1 + p.l;
   const T t197 = t196 * t196;
@@ -249,11 +251,12 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t201 = t161 * t161;
   const T t202 = t199 + t200 + t201;
   const T t203 = t202 - t198;
-  singular = ::mechgen::either(singular, t193 == T(0));
+  const ::mechgen::condition<T> singular_t193 = t193 == T(0);
+  singular = ::mechgen::either(singular, singular_t193);
   const T t204 = T(1) / t193;
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), singular));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
   const T t207 = std::sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;

@@ -130,7 +130,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t81 = p.dl2 + p.l;
   const T t82 = t81 * t81;
   const T t83 = t82 - t80;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t83 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
   const T t84 = std::sqrt(t83);
   const T t85 = p.tilt_y * t84;
   const T t86 = t85 - y;
@@ -184,7 +184,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t133 = p.dl3 + p.l;
   const T t134 = t133 * t133;
   const T t135 = t134 - t132;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t135 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t135 >= T(0)));
   const T t136 = std::sqrt(t135);
   const T t137 = t136 * p.tilt_y;
   const T t138 = t137 - y;

@@ -131,7 +131,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t81 = p.dl3 + p.l;
   const T t82 = t81 * t81;
   const T t83 = t82 - t80;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t83 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
   const T t84 = std::sqrt(t83);
   const T t85 = k6 + p.da2;
   const T t86 = std::cos(t85);
@@ -154,7 +154,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t103 = p.dl2 + p.l;
   const T t104 = t103 * t103;
   const T t105 = t104 - t102;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t105 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t105 >= T(0)));
   const T t106 = std::sqrt(t105);
   const T t107 = p.tilt_x * t106;
   const T t108 = t107 - x;

@@ -77,10 +77,10 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t31 = t25 + t29 - t30;
   const T t32 = t1 * T(2);
   const T t33 = t31 + t32;
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t21, t33));
   const T t34 = x_d * t24;
   const T t35 = y_d * t28;
   const T t36 = t34 - t35;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t21, t33));
   const T t37 = t36 / t21;
   const T t38 = z_d - t37;
   const T t39 = k4 + p.da2;
@@ -104,7 +104,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t57 = p.dl2 + p.l;
   const T t58 = t57 * t57;
   const T t59 = t58 - t56;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t59 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t59 >= T(0)));
   const T t60 = std::sqrt(t59);
   const T t61 = p.tilt_x * t60;
   const T t62 = t61 - x;
@@ -119,10 +119,10 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t71 = t56 - t70;
   const T t72 = t58 - t71;
   const T t73 = t72 * T(2);
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t60, t73));
   const T t74 = t67 * y_d;
   const T t75 = x_d * t63;
   const T t76 = t74 + t75;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t60, t73));
   const T t77 = t76 / t60;
   const T t78 = z_d + t77;
   const T t79 = k6 + p.da3;
@@ -143,7 +143,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t94 = p.dl3 + p.l;
   const T t95 = t94 * t94;
   const T t96 = t95 - t93;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t96 >= T(0)));
   const T t97 = std::sqrt(t96);
   const T t98 = t97 * p.tilt_x;
   const T t99 = x - t98;
@@ -157,10 +157,10 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t107 = t101 + t105 - t106;
   const T t108 = t95 * T(2);
   const T t109 = t107 + t108;
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t97, t109));
   const T t110 = y_d * t104;
   const T t111 = t100 * x_d;
   const T t112 = t110 - t111;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t97, t109));
   const T t113 = t112 / t97;
   const T t114 = z_d + t113;
   if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t38, t78, t114)); status != Status::ok) return status;

@@ -84,7 +84,8 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t46 = t44 + t45;
   const T t47 = t46 * t33;
   const T t48 = t42 + t47;
-  singular = ::mechgen::either(singular, t48 == T(0));
+  const ::mechgen::condition<T> singular_t48 = t48 == T(0);
+  singular = ::mechgen::either(singular, singular_t48);
   const T t49 = T(1) / t48;
   const T t50 = t35 * t49;
   const T t51 = t46 * t20;
@@ -117,7 +118,8 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t78 = t77 * T(3);
   const T t79 = t76 + t78;
   const T t80 = t79 + T(3);
-  singular = ::mechgen::either(singular, t80 == T(0));
+  const ::mechgen::condition<T> singular_t80 = t80 == T(0);
+  singular = ::mechgen::either(singular, singular_t80);
   const T t81 = T(1) / t80;
   const T t82 = t75 * t81;
   const T t83 = t82 * k0;
@@ -131,11 +133,12 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t91 = t90 * t81;
   const T t92 = t75 * t75;
   const T t93 = t80 * t80;
-  singular = ::mechgen::either(singular, t93 == T(0));
+  const ::mechgen::condition<T> singular_t93 = t93 == T(0);
+  singular = ::mechgen::either(singular, singular_t93);
   const T t94 = t92 / t93;
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), singular));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
   const T t97 = std::sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;

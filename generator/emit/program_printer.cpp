@@ -18,6 +18,7 @@ void ProgramPrinter::print(const std::string& target) {
   const std::vector<int> order = program_.schedule();
   read_leaves(order, declared_arrays_);
   print_constants(order);
+  find_masking_divisors(order);
   if (needs_conditions(order)) declare_conditions();
   print_operations(order);
   print_outputs(target);
@@ -34,6 +35,7 @@ void ProgramPrinter::print_split(const std::string& target, const std::string& i
     if (a != inner_array) outer_arrays.push_back(a);
   read_leaves(outer, outer_arrays);
   print_constants(order);
+  find_masking_divisors(order);
   if (needs_conditions(outer)) {
     // decided before the iterations: what the inputs alone decide fails the same in each
     declare_conditions();
@@ -47,7 +49,7 @@ void ProgramPrinter::print_split(const std::string& target, const std::string& i
     Printer::Scope scope(out_);  // the body of a lambda passed as an argument: 6 more
     Printer::Scope more(out_);
     Printer::Scope lambda(out_);
-    conditions_declared_ = singular_before_ = false;  // the lambda's own conditions, per step
+    conditions_declared_ = false;  // the lambda's own conditions, per step
     read_leaves(inner, {inner_array}, false);
     if (needs_conditions(inner)) declare_conditions();
     print_operations(inner);
@@ -151,22 +153,57 @@ void ProgramPrinter::declare_conditions() {
 
 /// The conditioning checks not printed yet whose value and scale are now both in scope (those
 /// of the divisors come at the divisor's guard; these are the planned eliminations').
-void ProgramPrinter::print_ready_conditions() {
+void ProgramPrinter::print_ready_conditions(bool flush) {
   for (size_t k = 0; k < program_.conditions.size(); ++k) {
     const ConditionCheck& c = program_.conditions[k];
     if (condition_printed_[k] || !printed_.count(c.value) || !printed_.count(c.scale)) continue;
+    if (divided_by_.count(c.value) && !flush) continue;  // printed at the division's guard
     condition_printed_[k] = 1;
     set_condition("singular", "::mechgen::ill_conditioned(" + names_.at(c.value) + ", " + names_.at(c.scale) + ")");
   }
 }
 
-/// `flag = either(flag, condition);` — for `outside`, masked where an earlier divisor was
-/// singular (its inf or NaN may be what left the domain): the status is that of the first
-/// failing check in program order, as with early returns, outside_workspace first among equals.
+/// `flag = either(flag, condition);`.
 void ProgramPrinter::set_condition(const std::string& flag, const std::string& condition) {
-  const std::string c = flag == "outside" && singular_before_ ? "::mechgen::but_not(" + condition + ", singular)" : condition;
-  out_.print("$f$ = ::mechgen::either($f$, $c$);\n", {{"f", flag}, {"c", c}});
-  if (flag == "singular") singular_before_ = true;
+  out_.print("$f$ = ::mechgen::either($f$, $c$);\n", {{"f", flag}, {"c", condition}});
+}
+
+/// Whether a division by `den` gets a status check: not by a constant, and not by a planned
+/// pivot (its check chooses the general solve instead).
+bool ProgramPrinter::guardable_divisor(int den) const {
+  return program_.nodes[den].op != Node::Op::constant && !program_.unguarded_divisors.count(den);
+}
+
+/// The guarded divisors that `node` is computed from through a division by them.
+std::set<int> ProgramPrinter::divisors_feeding(int node) const {
+  std::set<int> found;
+  std::set<int> seen;
+  std::vector<int> todo{node};
+  while (!todo.empty()) {
+    const int id = todo.back();
+    todo.pop_back();
+    if (!seen.insert(id).second) continue;
+    const Node& n = program_.nodes[id];
+    if ((n.op == Node::Op::div || n.op == Node::Op::recip) && guardable_divisor(n.args.back()))
+      found.insert(n.args.back());
+    for (int a : n.args) todo.push_back(a);
+  }
+  return found;
+}
+
+/// A domain check whose argument comes from a division by a divisor that may fail is masked by
+/// that divisor's condition: its argument may be the division's inf or NaN, and the status is
+/// then `singular`, not `outside_workspace` (as the first failing check gave it with early
+/// returns). Every other domain check counts, so that outside_workspace comes first.
+void ProgramPrinter::find_masking_divisors(const std::vector<int>& order) {
+  for (int id : order) {
+    const Node& n = program_.nodes[id];
+    if ((n.op == Node::Op::div || n.op == Node::Op::recip) && guardable_divisor(n.args.back()))
+      divided_by_.insert(n.args.back());
+    const bool domain = n.op == Node::Op::sqrt || (n.op == Node::Op::function && n.function().domain != Domain::all);
+    if (!domain) continue;
+    for (int d : divisors_feeding(n.args[0])) masking_divisors_.insert(d);
+  }
 }
 
 void ProgramPrinter::decide(const std::string& finite) {
@@ -177,6 +214,7 @@ void ProgramPrinter::decide(const std::string& finite) {
 
 /// The decision (the conditions and the finiteness of every output), then `target[i] = ...;`.
 void ProgramPrinter::print_outputs(const std::string& target) {
+  print_ready_conditions(true);
   for (size_t k = 0; k < program_.conditions.size(); ++k)
     if (!condition_printed_[k]) throw std::logic_error("a conditioning check was not printed");
   std::string results;
@@ -257,16 +295,23 @@ void ProgramPrinter::guard(const Node& n) {
     const int den = n.args.back();
     if (program_.nodes[den].op != Node::Op::constant && !program_.unguarded_divisors.count(den) &&
         guarded_.insert(den).second) {
-      bool conditioned = false;
+      std::string condition;
       for (size_t k = 0; k < program_.conditions.size(); ++k) {
         const ConditionCheck& c = program_.conditions[k];
         if (c.value != den || !printed_.count(c.scale)) continue;
-        conditioned = true;
-        if (condition_printed_[k]) continue;
+        const std::string check = "::mechgen::ill_conditioned(" + names_.at(den) + ", " + names_.at(c.scale) + ")";
+        condition = condition.empty() ? check : "::mechgen::either(" + condition + ", " + check + ")";
         condition_printed_[k] = 1;
-        set_condition("singular", "::mechgen::ill_conditioned(" + names_.at(den) + ", " + names_.at(c.scale) + ")");
       }
-      if (!conditioned) set_condition("singular", names_.at(den) + " == " + policy_.scalar + "(0)");
+      if (condition.empty()) condition = names_.at(den) + " == " + policy_.scalar + "(0)";
+      if (masking_divisors_.count(den)) {
+        // named: a domain check below depends on this division
+        const std::string name = "singular_" + names_.at(den);
+        out_.print("const $C$ $n$ = $c$;\n", {{"C", policy_.condition}, {"n", name}, {"c", condition}});
+        divisor_condition_[den] = name;
+        condition = name;
+      }
+      set_condition("singular", condition);
     }
   }
   Domain domain = Domain::all;
@@ -275,7 +320,14 @@ void ProgramPrinter::guard(const Node& n) {
   if (domain == Domain::all || !domain_guarded_.insert({n.args[0], domain}).second) return;
   Printer condition;
   condition.print(std::string(domain_condition(domain)), {{"x", names_.at(n.args[0])}});
-  set_condition("outside", "!(" + condition.text() + ")");
+  std::string masked = "!(" + condition.text() + ")", by;
+  for (int d : divisors_feeding(n.args[0])) {
+    const auto named = divisor_condition_.find(d);
+    if (named == divisor_condition_.end()) continue;
+    by = by.empty() ? named->second : "::mechgen::either(" + by + ", " + named->second + ")";
+  }
+  if (!by.empty()) masked = "::mechgen::but_not(" + masked + ", " + by + ")";
+  set_condition("outside", masked);
 }
 
 std::string ProgramPrinter::expression(const Node& n) const {

@@ -59,8 +59,11 @@ class ProgramPrinter {
   void print_general_solve(const Node& n, std::size_t size, const Printer::Vars& v, bool declare);
   void guard(const Node& n);
   bool needs_conditions(const std::vector<int>& ids) const;
+  std::set<int> divisors_feeding(int node) const;
+  void find_masking_divisors(const std::vector<int>& order);
+  bool guardable_divisor(int den) const;
   void declare_conditions();
-  void print_ready_conditions();
+  void print_ready_conditions(bool flush = false);
   void set_condition(const std::string& flag, const std::string& condition);
   void decide(const std::string& finite);
   std::string entries(const Node& n, std::size_t from, std::size_t count) const;
@@ -75,7 +78,11 @@ class ProgramPrinter {
   std::set<int> printed_;                            ///< nodes with a name in scope
   std::vector<char> condition_printed_;              ///< per Program::conditions entry
   bool conditions_declared_ = false;  ///< `outside` and `singular` exist in this scope
-  bool singular_before_ = false;      ///< a singular check precedes in this scope
+  /// Divisors whose failure a later domain check depends on (through a division by them):
+  /// their condition gets a name, singular_<divisor>, that masks that domain check.
+  std::set<int> masking_divisors_;
+  std::set<int> divided_by_;  ///< the guarded divisors of the program's divisions
+  std::map<int, std::string> divisor_condition_;  ///< divisor → the name of its condition, once printed
   std::vector<std::string> declared_arrays_;
   bool has_parameters_ = false;
   int constants_ = 0, temporaries_ = 0, systems_ = 0, checks_ = 0;  ///< for the names k0, t0, ...

@@ -100,3 +100,30 @@ TEST(PlanarFiveBarSingular, TaskKernelsReturnSingularWhereALegIsStretched) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 14: the status priority, outside_workspace before singular before non_finite, whatever
+// the order of the checks in the kernel. With the pivots 1 m apart (d = 0.5) and P on the left
+// pivot, leg 1's √(A² + B²) is exactly 0 (a divisor: singular) and P is out of leg 2's reach
+// (L_p + L_d = 0.5 m < 1 m: outside_workspace). The state is both, and the status is
+// outside_workspace; leg 1's acos argument, 0/0, is the singular division's NaN and does not
+// count as outside (a state with only that is singular, below).
+TEST(PlanarFiveBarStatusPriority, OutsideTheWorkspaceComesBeforeSingular) {
+  fb::Params<double> p;
+  p.d = 0.5;
+  ASSERT_LT(p.L_p + p.L_d, 2 * p.d);
+  std::array<double, 2> th{7, 7};
+  EXPECT_EQ(fb::inverse_kinematics(p, {-p.d, 0}, th), Status::outside_workspace);
+  std::array<double, 2> thd{7, 7};
+  EXPECT_EQ(fb::inverse_velocity(p, {-p.d, 0, 0.1, 0}, thd), Status::outside_workspace);
+  std::array<double, 4> out{};
+  EXPECT_EQ(fb::inverse_dynamics_task(p, {-p.d, 0, 0, 0.1, 0, 0}, out), Status::outside_workspace);
+  EXPECT_EQ(th, (std::array<double, 2>{7, 7}));
+  EXPECT_EQ(thd, (std::array<double, 2>{7, 7}));
+  // the default pivots, 0.2 m apart: P on the left pivot is within leg 2's reach, and only singular
+  const fb::Params<double> near;
+  EXPECT_EQ(fb::inverse_kinematics(near, {-near.d, 0}, th), Status::singular);
+}
+
+}  // namespace

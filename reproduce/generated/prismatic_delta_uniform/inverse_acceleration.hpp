@@ -77,7 +77,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t33 = t32 + t11;
   const T t34 = t10 - t33;
   const T t35 = t9 - t33;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t35 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = std::sqrt(t35);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t36, t34));
   const T t37 = T(1) / t36;
@@ -98,7 +98,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t52 = t50 + t51;
   const T t53 = t10 - t52;
   const T t54 = t9 - t52;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t54 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t54 >= T(0)));
   const T t55 = std::sqrt(t54);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t55, t53));
   const T t56 = T(1) / t55;

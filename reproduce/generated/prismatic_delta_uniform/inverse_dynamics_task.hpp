@@ -92,7 +92,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t45 = t44 + t13;
   const T t46 = t12 - t45;
   const T t47 = t11 - t45;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t47 >= T(0)));
   const T t48 = std::sqrt(t47);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t48, t46));
   const T t49 = T(1) / t48;
@@ -113,7 +113,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t64 = t62 + t63;
   const T t65 = t12 - t64;
   const T t66 = t11 - t64;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t66 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t66 >= T(0)));
   const T t67 = std::sqrt(t66);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t67, t65));
   const T t68 = T(1) / t67;

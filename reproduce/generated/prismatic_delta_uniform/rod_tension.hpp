@@ -87,7 +87,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t42 = t19 + t41;
   const T t43 = t22 - t42;
   const T t44 = t21 - t42;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t44 >= T(0)));
   const T t45 = std::sqrt(t44);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t45, t43));
   const T t46 = T(1) / t45;
@@ -108,7 +108,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t61 = t59 + t60;
   const T t62 = t22 - t61;
   const T t63 = t21 - t61;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t63 >= T(0)), singular));
+  outside = ::mechgen::either(outside, !(t63 >= T(0)));
   const T t64 = std::sqrt(t63);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t64, t62));
   const T t65 = T(1) / t64;
