@@ -1,6 +1,6 @@
 // Prints one optimised Program as the statements of a function body, for a target described
-// by a PrintingPolicy: how the scalar type, the math functions and a failed check are
-// spelled. The C++ templates use the default policy; another target (a batch kernel with
+// by a PrintingPolicy: how the scalar type, the math functions, a status condition and the
+// decision at the end are spelled. The C++ templates use the default policy; another target (a batch kernel with
 // masks, another language) supplies its own.
 #pragma once
 
