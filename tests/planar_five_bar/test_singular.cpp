@@ -72,10 +72,10 @@ TEST(PlanarFiveBarSingular, ForceKernelsReturnSingularWhereTheDistalLinksAreAlig
   for (const Status s : {s_joint, s_fdj, s_static, s_task, s_rod}) EXPECT_NE(s, Status::ok);
 }
 
-// Fails today (issue 12, "singularity for any size"): the inverse kinematics returns
-// th1 = −2π (rounded), whose sine is 2.4e-16, not 0, so ∂Γ_1/∂θ_1 is a few units of rounding
-// instead of exactly zero; the kernels test divisors for exact zero only, and
-// inverse_dynamics_task returns ok with Q1 ≈ −1.0e12 N m (inverse_velocity ok, θ̇_1 = 0.1333).
+// Issue 12, "singularity for any size": the inverse kinematics returns th1 = −2π (rounded),
+// whose sine is 2.4e-16, not 0, so ∂Γ_1/∂θ_1 is a few units of rounding instead of exactly zero;
+// with exact-zero checks inverse_dynamics_task returned ok with Q1 ≈ −1.0e12 N m
+// (inverse_velocity ok, θ̇_1 = 0.1333). The pivot over its closure row is far below √ε: `singular`.
 TEST(PlanarFiveBarSingular, TaskKernelsReturnSingularWhereALegIsStretched) {
   fb::Params<double> p;
   p.d = 0.125, p.L_p = 0.25, p.L_d = 0.5;

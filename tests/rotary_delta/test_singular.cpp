@@ -70,9 +70,10 @@ TEST(RotaryDeltaSingular, ForceKernelsReturnSingularWhereTwoForearmsAreParallel)
   EXPECT_EQ(rd::forward_velocity(s.p, rates, pd), Status::singular);
 }
 
-// Fails today (issue 12, "singularity for any size"): a few units of rounding away from the
-// same singularity (another direction, det Γ_dep ≈ 1.4e-16 instead of 0) inverse_dynamics
-// returns ok with Q ≈ 4e15 N m and λ ≈ 1e16; the kernels test divisors for exact zero only.
+// Issue 12, "singularity for any size": a few units of rounding away from the same singularity
+// (another direction, det Γ_dep ≈ 1.4e-16 instead of 0) inverse_dynamics returned ok with
+// Q ≈ 4e15 N m and λ ≈ 1e16 while the kernels tested divisors for exact zero only; Hadamard's
+// ratio is far below the threshold √ε (docs/architecture.md): `singular`.
 TEST(RotaryDeltaSingular, ForceKernelsReturnSingularNextToTheSingularity) {
   const SingularPose s = singular_pose(Vec3(0.5L, 0, -1));
   std::array<double, 18> full{};
