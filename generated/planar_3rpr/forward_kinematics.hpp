@@ -9,6 +9,9 @@
 // Operations per Newton iteration: 43 add, 70 mul, 1 div, 0 sqrt, 2 trig (status checks not counted).
 // Before the iterations, once: 0 add, 8 mul, 0 div, 0 sqrt, 0 trig.
 // Of these, 0 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 4 add, 9 mul, 0 div, 0 sqrt, 0 trig (per Newton iteration and once, together).
 #pragma once
 
 #include "params.hpp"
@@ -86,6 +89,9 @@ inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T
         const T y = u[1];
         const T phi = u[2];
         const T x = u[0];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
         const T t8 = T(2) * y;
         const T t9 = std::cos(phi);
         const T t10 = t9 * p.r_p;
@@ -135,71 +141,84 @@ inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T
         const T t54 = t48 + t53;
         const T t55 = t18 * t18;
         const T t56 = t21 * t21;
-        const T t57 = t5 - t55 - t56;
-        const T t58 = t54 * t57;
-        const T t59 = k4 * t58;
-        const T t60 = t40 * t24;
-        const T t61 = t18 * t52;
-        const T t62 = k2 * t61;
-        const T t63 = t60 + t62;
-        const T t64 = t16 * t16;
-        const T t65 = k0 * t64;
-        const T t66 = t30 * t30;
-        const T t67 = t65 - t7 + t66;
-        const T t68 = t63 * t67;
-        const T t69 = t68 - t47 - t59;
-        const T t70 = t34 * t21;
-        const T t71 = t30 * t24;
-        const T t72 = T(2) * t71;
-        const T t73 = t70 - t72;
-        const T t74 = t73 * t40;
-        const T t75 = t18 * t30;
-        const T t76 = t21 * t16;
-        const T t77 = t76 * k4;
-        const T t78 = t75 - t77;
-        const T t79 = t78 * t52;
-        const T t80 = t79 * k1;
-        const T t81 = t42 * t37;
-        const T t82 = t81 * T(2);
-        const T t83 = t74 - t80 - t82;
-        if (t83 == T(0)) return ::mechgen::Status::singular;
-        const T t84 = T(1) / t83;
-        const T t85 = t69 * t84;
-        const T t86 = t85 * k2;
-        const T t87 = t73 * t45;
-        const T t88 = t34 * t42;
-        const T t89 = t30 * t52;
-        const T t90 = t88 - t89;
-        const T t91 = t90 * t57;
-        const T t92 = k6 * t91;
-        const T t93 = t21 * t52;
-        const T t94 = t42 * t24;
+        const T t57 = t55 + t56;
+        const T t58 = t5 - t57;
+        const T t59 = t54 * t58;
+        const T t60 = k4 * t59;
+        const T t61 = t40 * t24;
+        const T t62 = t18 * t52;
+        const T t63 = k2 * t62;
+        const T t64 = t61 + t63;
+        const T t65 = t16 * t16;
+        const T t66 = k0 * t65;
+        const T t67 = t30 * t30;
+        const T t68 = t66 + t67;
+        const T t69 = t68 - t7;
+        const T t70 = t64 * t69;
+        const T t71 = t70 - t47 - t60;
+        const T t72 = t24 * t24;
+        const T t73 = t72 + t57;
+        const T t74 = t34 * t34;
+        const T t75 = T(0.25) * t74;
+        const T t76 = t75 + t68;
+        const T t77 = t52 * t52;
+        const T t78 = t43 * T(4);
+        const T t79 = k5 * t41;
+        const T t80 = t77 + t78 + t79;
+        const T t81 = t73 * t76 * t80;
+        const T t82 = T(3) * t81;
+        const T t83 = t34 * t21;
+        const T t84 = t30 * t24;
+        const T t85 = T(2) * t84;
+        const T t86 = t83 - t85;
+        const T t87 = t86 * t40;
+        const T t88 = t18 * t30;
+        const T t89 = t21 * t16;
+        const T t90 = t89 * k4;
+        const T t91 = t88 - t90;
+        const T t92 = t91 * t52;
+        const T t93 = t92 * k1;
+        const T t94 = t42 * t37;
         const T t95 = t94 * T(2);
-        const T t96 = t93 - t95;
-        const T t97 = t96 * t67;
-        const T t98 = t97 * T(3);
-        const T t99 = t87 + t92 + t98;
-        const T t100 = t99 * t84;
-        const T t101 = t100 * T(0.25);
-        const T t102 = t78 * t45;
-        const T t103 = t102 * T(0.5);
-        const T t104 = t30 * t40;
-        const T t105 = t42 * t16;
-        const T t106 = t104 + t105;
-        const T t107 = t57 * t106;
-        const T t108 = t18 * t42;
-        const T t109 = k1 * t108;
-        const T t110 = t21 * t40;
-        const T t111 = t109 + t110;
-        const T t112 = t111 * t67;
-        const T t113 = k2 * t112;
-        const T t114 = t107 - t103 - t113;
-        const T t115 = t114 * t84;
-        const T t116 = -t115;
-        if (!::mechgen::finite(t86, t101, t116)) return ::mechgen::Status::non_finite;
-        delta[0] = t86;
-        delta[1] = t101;
-        delta[2] = t116;
+        const T t96 = t87 - t93 - t95;
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t96, t82));
+        const T t97 = T(1) / t96;
+        const T t98 = t71 * t97;
+        const T t99 = t98 * k2;
+        const T t100 = t86 * t45;
+        const T t101 = t34 * t42;
+        const T t102 = t30 * t52;
+        const T t103 = t101 - t102;
+        const T t104 = t103 * t58;
+        const T t105 = k6 * t104;
+        const T t106 = t21 * t52;
+        const T t107 = t42 * t24;
+        const T t108 = t107 * T(2);
+        const T t109 = t106 - t108;
+        const T t110 = t109 * t69;
+        const T t111 = t110 * T(3);
+        const T t112 = t100 + t105 + t111;
+        const T t113 = t112 * t97;
+        const T t114 = t113 * T(0.25);
+        const T t115 = t91 * t45;
+        const T t116 = t115 * T(0.5);
+        const T t117 = t30 * t40;
+        const T t118 = t42 * t16;
+        const T t119 = t117 + t118;
+        const T t120 = t58 * t119;
+        const T t121 = t18 * t42;
+        const T t122 = k1 * t121;
+        const T t123 = t21 * t40;
+        const T t124 = t122 + t123;
+        const T t125 = t124 * t69;
+        const T t126 = k2 * t125;
+        const T t127 = t120 - t116 - t126;
+        const T t128 = t127 * t97;
+        const T t129 = -t128;
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t99, t114, t129)); status != Status::ok) return status;
+        delta[0] = t99;
+        delta[1] = t114;
+        delta[2] = t129;
         return Status::ok;
       });
 }

@@ -8,6 +8,9 @@
 // Implements: Γ_dep q̈_dep = −Γ_ind q̈_ind − γ (paper 001, eq. 5).
 // Operations: 44 add, 55 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 1 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -38,6 +41,9 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T q2_dd = in[10];
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = z - q1;
   const T t1 = t0 * q1_dd;
   const T t2 = p.s_B - p.s_P;
@@ -64,75 +70,87 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t23 = t0 * q1_d;
   const T t24 = t22 * t23;
   const T t25 = t12 + t20 - t24;
-  const T t26 = t10 * t4;
-  const T t27 = t18 * t14;
-  const T t28 = t26 - t27;
-  const T t29 = t28 * t7;
-  const T t30 = t0 * t22;
-  const T t31 = t18 * x;
-  const T t32 = t10 * t6;
-  const T t33 = t31 - t32;
-  const T t34 = t4 * t33;
-  const T t35 = t29 + t30 + t34;
-  if (t35 == T(0)) return ::mechgen::Status::singular;
-  const T t36 = T(1) / t35;
-  const T t37 = t25 * t36;
-  const T t38 = q1_d + t37;
-  const T t39 = t38 * t38;
-  const T t40 = t0 * t14;
-  const T t41 = t26 - t40;
-  const T t42 = t41 * t19;
-  const T t43 = t28 * t23;
-  const T t44 = t0 - t18;
-  const T t45 = t4 * t44;
-  const T t46 = t45 * t11;
-  const T t47 = t42 - t43 + t46;
-  const T t48 = t47 * t36;
-  const T t49 = t48 * t48;
-  const T t50 = t10 * t7;
-  const T t51 = t0 * x;
-  const T t52 = t50 - t51;
-  const T t53 = t52 * t19;
-  const T t54 = t18 * t7;
-  const T t55 = t0 * t6;
-  const T t56 = t54 - t55;
-  const T t57 = t56 * t11;
-  const T t58 = t33 * t23;
-  const T t59 = t53 - t57 + t58;
-  const T t60 = t59 * t36;
+  const T t26 = t6 * t6;
+  const T t27 = t4 * t4;
+  const T t28 = t18 * t18;
+  const T t29 = t26 + t27 + t28;
+  const T t30 = t7 * t7;
+  const T t31 = t0 * t0;
+  const T t32 = t27 + t30 + t31;
+  const T t33 = t14 * t14;
+  const T t34 = x * x;
+  const T t35 = t10 * t10;
+  const T t36 = t33 + t34 + t35;
+  const T t37 = t29 * t32 * t36;
+  const T t38 = t10 * t4;
+  const T t39 = t18 * t14;
+  const T t40 = t38 - t39;
+  const T t41 = t40 * t7;
+  const T t42 = t0 * t22;
+  const T t43 = t18 * x;
+  const T t44 = t10 * t6;
+  const T t45 = t43 - t44;
+  const T t46 = t4 * t45;
+  const T t47 = t41 + t42 + t46;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t47, t37));
+  const T t48 = T(1) / t47;
+  const T t49 = t25 * t48;
+  const T t50 = q1_d + t49;
+  const T t51 = t50 * t50;
+  const T t52 = t0 * t14;
+  const T t53 = t38 - t52;
+  const T t54 = t53 * t19;
+  const T t55 = t40 * t23;
+  const T t56 = t0 - t18;
+  const T t57 = t4 * t56;
+  const T t58 = t57 * t11;
+  const T t59 = t54 - t55 + t58;
+  const T t60 = t59 * t48;
   const T t61 = t60 * t60;
-  const T t62 = t49 + t61;
-  const T t63 = t39 - t1 + t62;
-  const T t64 = t63 * t28;
-  const T t65 = t10 * q3_dd;
-  const T t66 = t37 + q3_d;
-  const T t67 = t66 * t66;
-  const T t68 = t67 - t65 + t62;
-  const T t69 = t68 * t45;
-  const T t70 = t18 * q2_dd;
-  const T t71 = t37 + q2_d;
-  const T t72 = t71 * t71;
-  const T t73 = t70 - t72 - t62;
-  const T t74 = t41 * t73;
-  const T t75 = t64 - t69 + t74;
-  const T t76 = t75 * t36;
-  const T t77 = -t76;
-  const T t78 = t63 * t33;
-  const T t79 = t68 * t56;
-  const T t80 = t73 * t52;
-  const T t81 = t78 - t79 - t80;
-  const T t82 = t81 * t36;
-  const T t83 = -t82;
-  const T t84 = t63 * t22;
-  const T t85 = t73 * t17;
-  const T t86 = t68 * t9;
-  const T t87 = t84 + t85 - t86;
-  const T t88 = t87 * t36;
+  const T t62 = t10 * t7;
+  const T t63 = t0 * x;
+  const T t64 = t62 - t63;
+  const T t65 = t64 * t19;
+  const T t66 = t18 * t7;
+  const T t67 = t0 * t6;
+  const T t68 = t66 - t67;
+  const T t69 = t68 * t11;
+  const T t70 = t45 * t23;
+  const T t71 = t65 - t69 + t70;
+  const T t72 = t71 * t48;
+  const T t73 = t72 * t72;
+  const T t74 = t61 + t73;
+  const T t75 = t51 - t1 + t74;
+  const T t76 = t75 * t40;
+  const T t77 = t10 * q3_dd;
+  const T t78 = t49 + q3_d;
+  const T t79 = t78 * t78;
+  const T t80 = t79 - t77 + t74;
+  const T t81 = t80 * t57;
+  const T t82 = t18 * q2_dd;
+  const T t83 = t49 + q2_d;
+  const T t84 = t83 * t83;
+  const T t85 = t82 - t84 - t74;
+  const T t86 = t53 * t85;
+  const T t87 = t76 - t81 + t86;
+  const T t88 = t87 * t48;
   const T t89 = -t88;
-  if (!::mechgen::finite(t77, t83, t89)) return ::mechgen::Status::non_finite;
-  out[0] = t77;
-  out[1] = t83;
-  out[2] = t89;
+  const T t90 = t75 * t45;
+  const T t91 = t80 * t68;
+  const T t92 = t85 * t64;
+  const T t93 = t90 - t91 - t92;
+  const T t94 = t93 * t48;
+  const T t95 = -t94;
+  const T t96 = t75 * t22;
+  const T t97 = t85 * t17;
+  const T t98 = t80 * t9;
+  const T t99 = t96 + t97 - t98;
+  const T t100 = t99 * t48;
+  const T t101 = -t100;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t89, t95, t101)); status != Status::ok) return status;
+  out[0] = t89;
+  out[1] = t95;
+  out[2] = t101;
   return Status::ok;
 }
 

@@ -8,6 +8,9 @@
 // Implements: P = Qᵀ q̇_ind (paper 001, eq. 20).
 // Operations: 37 add, 57 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 4 add, 10 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -42,6 +45,9 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.m_plat * p.g;
   const T t1 = p.m_link * p.g;
   const T t2 = t1 * T(3);
@@ -72,72 +78,84 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t27 = t23 + t26;
   const T t28 = t6 * t27;
   const T t29 = t17 + t28;
-  const T t30 = z - q3;
-  const T t31 = t30 * t11;
-  const T t32 = t9 * k2;
-  const T t33 = y - t32;
-  const T t34 = t20 * t33;
-  const T t35 = t31 - t34;
-  const T t36 = t13 * t35;
-  const T t37 = t18 * t33;
-  const T t38 = t31 - t37;
-  const T t39 = t38 * t14;
-  const T t40 = t25 * x;
-  const T t41 = t36 - t39 + t40;
-  if (t41 == T(0)) return ::mechgen::Status::singular;
-  const T t42 = T(1) / t41;
-  const T t43 = t29 * t42;
-  const T t44 = t43 * t30;
-  const T t45 = p.m_cart + p.m_link;
-  const T t46 = t45 * q3_dd;
-  const T t47 = k0 * t46;
-  const T t48 = t44 + t47;
-  const T t49 = t45 * p.g;
-  const T t50 = t49 * k0;
-  const T t51 = t48 + t50;
-  const T t52 = t51 * q3_d;
-  const T t53 = t33 * t14;
-  const T t54 = t11 * x;
-  const T t55 = t53 - t54;
-  const T t56 = t8 * t55;
-  const T t57 = t30 * t14;
-  const T t58 = t20 * x;
-  const T t59 = t57 - t58;
-  const T t60 = y_dd * t59;
-  const T t61 = x_dd * t35;
-  const T t62 = t60 - t61;
-  const T t63 = t6 * t62;
-  const T t64 = t56 - t63;
-  const T t65 = t64 * t42;
-  const T t66 = t18 * t65;
-  const T t67 = t45 * q2_dd;
-  const T t68 = k0 * t67;
-  const T t69 = t66 + t68;
-  const T t70 = t69 + t50;
-  const T t71 = q2_d * t70;
-  const T t72 = t45 * q1_dd;
-  const T t73 = t13 * t33;
-  const T t74 = t73 - t54;
-  const T t75 = t8 * t74;
-  const T t76 = x_dd * t38;
-  const T t77 = t18 * x;
-  const T t78 = t30 * t13;
-  const T t79 = t77 - t78;
-  const T t80 = t79 * y_dd;
-  const T t81 = t76 + t80;
-  const T t82 = t6 * t81;
-  const T t83 = t75 + t82;
-  const T t84 = t83 * t42;
-  const T t85 = t20 * t84;
-  const T t86 = t85 * T(3);
-  const T t87 = t72 - t86;
-  const T t88 = t49 + t87;
-  const T t89 = q1_d * t88;
-  const T t90 = t89 * k0;
-  const T t91 = t52 + t71 + t90;
-  const T t92 = t91 * T(3);
-  if (!::mechgen::finite(t92)) return ::mechgen::Status::non_finite;
-  out[0] = t92;
+  const T t30 = t13 * t13;
+  const T t31 = t11 * t11;
+  const T t32 = t18 * t18;
+  const T t33 = t30 + t31 + t32;
+  const T t34 = t14 * t14;
+  const T t35 = t20 * t20;
+  const T t36 = t31 + t34 + t35;
+  const T t37 = t9 * k2;
+  const T t38 = y - t37;
+  const T t39 = t38 * t38;
+  const T t40 = x * x;
+  const T t41 = z - q3;
+  const T t42 = t41 * t41;
+  const T t43 = t39 + t40 + t42;
+  const T t44 = t33 * t36 * t43;
+  const T t45 = t41 * t11;
+  const T t46 = t20 * t38;
+  const T t47 = t45 - t46;
+  const T t48 = t13 * t47;
+  const T t49 = t18 * t38;
+  const T t50 = t45 - t49;
+  const T t51 = t50 * t14;
+  const T t52 = t25 * x;
+  const T t53 = t48 - t51 + t52;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t53, t44));
+  const T t54 = T(1) / t53;
+  const T t55 = t29 * t54;
+  const T t56 = t55 * t41;
+  const T t57 = p.m_cart + p.m_link;
+  const T t58 = t57 * q3_dd;
+  const T t59 = k0 * t58;
+  const T t60 = t56 + t59;
+  const T t61 = t57 * p.g;
+  const T t62 = t61 * k0;
+  const T t63 = t60 + t62;
+  const T t64 = t63 * q3_d;
+  const T t65 = t38 * t14;
+  const T t66 = t11 * x;
+  const T t67 = t65 - t66;
+  const T t68 = t8 * t67;
+  const T t69 = t41 * t14;
+  const T t70 = t20 * x;
+  const T t71 = t69 - t70;
+  const T t72 = y_dd * t71;
+  const T t73 = x_dd * t47;
+  const T t74 = t72 - t73;
+  const T t75 = t6 * t74;
+  const T t76 = t68 - t75;
+  const T t77 = t76 * t54;
+  const T t78 = t18 * t77;
+  const T t79 = t57 * q2_dd;
+  const T t80 = k0 * t79;
+  const T t81 = t78 + t80;
+  const T t82 = t81 + t62;
+  const T t83 = q2_d * t82;
+  const T t84 = t57 * q1_dd;
+  const T t85 = t13 * t38;
+  const T t86 = t85 - t66;
+  const T t87 = t8 * t86;
+  const T t88 = x_dd * t50;
+  const T t89 = t18 * x;
+  const T t90 = t41 * t13;
+  const T t91 = t89 - t90;
+  const T t92 = t91 * y_dd;
+  const T t93 = t88 + t92;
+  const T t94 = t6 * t93;
+  const T t95 = t87 + t94;
+  const T t96 = t95 * t54;
+  const T t97 = t20 * t96;
+  const T t98 = t97 * T(3);
+  const T t99 = t84 - t98;
+  const T t100 = t61 + t99;
+  const T t101 = q1_d * t100;
+  const T t102 = t101 * k0;
+  const T t103 = t64 + t83 + t102;
+  const T t104 = t103 * T(3);
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t104)); status != Status::ok) return status;
+  out[0] = t104;
   return Status::ok;
 }
 

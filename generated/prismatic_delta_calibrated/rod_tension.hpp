@@ -8,6 +8,9 @@
 // Implements: tension_i = −2 L_i λ_i.
 // Operations: 79 add, 116 mul, 1 div, 3 sqrt, 6 trig (status checks not counted).
 // Of these, 29 add, 51 mul, 0 div, 0 sqrt, 6 trig on parameters only (what --bake folds into constants).
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 16 add, 14 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -37,6 +40,9 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k7 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = -p.dl1 - p.l;
   const T t1 = k0 + p.da3;
   const T t2 = std::sin(t1);
@@ -56,7 +62,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t16 = p.dl3 + p.l;
   const T t17 = t16 * t16;
   const T t18 = t17 - t15;
-  if (!(t18 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t18 >= T(0)));
   const T t19 = std::sqrt(t18);
   const T t20 = k4 + p.da2;
   const T t21 = std::cos(t20);
@@ -79,7 +85,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t38 = p.dl2 + p.l;
   const T t39 = t38 * t38;
   const T t40 = t39 - t37;
-  if (!(t40 >= T(0))) return ::mechgen::Status::outside_workspace;
+  outside = ::mechgen::either(outside, !(t40 >= T(0)));
   const T t41 = std::sqrt(t40);
   const T t42 = p.tilt_x * t41;
   const T t43 = t42 - x;
@@ -164,83 +170,114 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t122 = t120 - t121;
   const T t123 = t119 * t122;
   const T t124 = t103 - t76 + t123;
-  const T t125 = p.dr1 * k1;
-  const T t126 = p.s_B + t125;
-  const T t127 = k7 + p.da1;
-  const T t128 = std::sin(t127);
-  const T t129 = t126 * t128;
-  const T t130 = T(2) * t129;
-  const T t131 = p.s_P + t130;
-  const T t132 = k6 * t131;
-  const T t133 = p.dl1 + p.l;
-  const T t134 = t133 * t133;
-  const T t135 = y - t132;
+  const T t125 = p.dl1 + p.l;
+  const T t126 = t125 * t125;
+  const T t127 = p.dr1 * k1;
+  const T t128 = p.s_B + t127;
+  const T t129 = k7 + p.da1;
+  const T t130 = std::sin(t129);
+  const T t131 = t128 * t130;
+  const T t132 = T(2) * t131;
+  const T t133 = p.s_P + t132;
+  const T t134 = k6 * t133;
+  const T t135 = y - t134;
   const T t136 = t135 * t135;
-  const T t137 = std::cos(t127);
-  const T t138 = t126 * t137;
+  const T t137 = std::cos(t129);
+  const T t138 = t128 * t137;
   const T t139 = k3 * t138;
   const T t140 = p.s_P + t139;
   const T t141 = t140 * T(0.5);
   const T t142 = x - t141;
   const T t143 = t142 * t142;
   const T t144 = t136 + t143;
-  const T t145 = t134 - t144;
-  if (!(t145 >= T(0))) return ::mechgen::Status::outside_workspace;
+  const T t145 = t126 - t144;
+  outside = ::mechgen::either(outside, !(t145 >= T(0)));
   const T t146 = std::sqrt(t145);
-  const T t147 = p.tilt_y * t146;
-  const T t148 = t147 - y;
-  const T t149 = t132 + t148;
-  const T t150 = t19 * t149;
-  const T t151 = t83 * t146;
-  const T t152 = t150 - t151;
-  const T t153 = t152 * t44;
-  const T t154 = t79 * t146;
-  const T t155 = t149 * t41;
-  const T t156 = t154 - t155;
-  const T t157 = t48 * t156;
-  const T t158 = p.tilt_x * t146;
-  const T t159 = x - t158;
-  const T t160 = t159 - t141;
-  const T t161 = t122 * t160;
-  const T t162 = t153 - t157 + t161;
-  if (t162 == T(0)) return ::mechgen::Status::singular;
-  const T t163 = T(1) / t162;
-  const T t164 = t124 * t163;
-  const T t165 = t0 * t164;
-  const T t166 = t165 * T(3);
-  const T t167 = t83 * t160;
-  const T t168 = t48 * t149;
-  const T t169 = t167 - t168;
-  const T t170 = t102 * t169;
-  const T t171 = t119 * t152;
-  const T t172 = t19 * t160;
-  const T t173 = t48 * t146;
-  const T t174 = t172 - t173;
-  const T t175 = t174 * t74;
-  const T t176 = t175 * k5;
-  const T t177 = t170 - t171 - t176;
-  const T t178 = t177 * t163;
-  const T t179 = -p.dl2 - p.l;
-  const T t180 = t178 * t179;
-  const T t181 = t180 * T(3);
-  const T t182 = t41 * t160;
-  const T t183 = t44 * t146;
-  const T t184 = t182 + t183;
-  const T t185 = t184 * t74;
-  const T t186 = t185 * k5;
-  const T t187 = t149 * t44;
-  const T t188 = t79 * t160;
-  const T t189 = t187 + t188;
-  const T t190 = t189 * t102;
-  const T t191 = t119 * t156;
-  const T t192 = t190 - t186 + t191;
-  const T t193 = t192 * t163;
-  const T t194 = t16 * t193;
-  const T t195 = t194 * T(3);
-  if (!::mechgen::finite(t166, t181, t195)) return ::mechgen::Status::non_finite;
-  out[0] = t166;
-  out[1] = t181;
-  out[2] = t195;
+  const T t147 = p.tilt_x * t146;
+  const T t148 = x - t147;
+  const T t149 = t148 - t141;
+  const T t150 = t149 * t149;
+  const T t151 = p.tilt_y * t146;
+  const T t152 = t151 - y;
+  const T t153 = t134 + t152;
+  const T t154 = t153 * t153;
+  const T t155 = t150 + t154;
+  const T t156 = t155 - t144;
+  const T t157 = t126 + t156;
+  const T t158 = t44 * t44;
+  const T t159 = t79 * t79;
+  const T t160 = t158 + t159;
+  const T t161 = t37 - t160;
+  const T t162 = t161 - t39;
+  const T t163 = t48 * t48;
+  const T t164 = t83 * t83;
+  const T t165 = t163 + t164;
+  const T t166 = t165 - t15;
+  const T t167 = -t166 - t17;
+  const T t168 = t157 * t162 * t167;
+  const T t169 = t19 * t153;
+  const T t170 = t83 * t146;
+  const T t171 = t169 - t170;
+  const T t172 = t171 * t44;
+  const T t173 = t79 * t146;
+  const T t174 = t153 * t41;
+  const T t175 = t173 - t174;
+  const T t176 = t48 * t175;
+  const T t177 = t122 * t149;
+  const T t178 = t172 - t176 + t177;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t178, t168));
+  const T t179 = T(1) / t178;
+  const T t180 = t124 * t179;
+  const T t181 = t0 * t180;
+  const T t182 = t181 * T(3);
+  const T t183 = t83 * t149;
+  const T t184 = t48 * t153;
+  const T t185 = t183 - t184;
+  const T t186 = t102 * t185;
+  const T t187 = t119 * t171;
+  const T t188 = t19 * t149;
+  const T t189 = t48 * t146;
+  const T t190 = t188 - t189;
+  const T t191 = t190 * t74;
+  const T t192 = t191 * k5;
+  const T t193 = t186 - t187 - t192;
+  const T t194 = t193 * t179;
+  const T t195 = -p.dl2 - p.l;
+  const T t196 = t194 * t195;
+  const T t197 = t196 * T(3);
+  const T t198 = t41 * t149;
+  const T t199 = t44 * t146;
+  const T t200 = t198 + t199;
+  const T t201 = t200 * t74;
+  const T t202 = t201 * k5;
+  const T t203 = t153 * t44;
+  const T t204 = t79 * t149;
+  const T t205 = t203 + t204;
+  const T t206 = t205 * t102;
+  const T t207 = t119 * t175;
+  const T t208 = t206 - t202 + t207;
+  const T t209 = t208 * t179;
+  const T t210 = t16 * t209;
+  const T t211 = t210 * T(3);
+  const T t212 = t144 * T(2);
+  const T t213 = t155 - t212;
+  const T t214 = t126 * T(2);
+  const T t215 = t213 + t214;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t146, t215));
+  const T t216 = t160 * T(0.5);
+  const T t217 = t37 - t216;
+  const T t218 = t39 - t217;
+  const T t219 = t218 * T(2);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t41, t219));
+  const T t220 = t15 * T(2);
+  const T t221 = t165 - t220;
+  const T t222 = t17 * T(2);
+  const T t223 = t221 + t222;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t19, t223));
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t182, t197, t211)); status != Status::ok) return status;
+  out[0] = t182;
+  out[1] = t197;
+  out[2] = t211;
   return Status::ok;
 }
 

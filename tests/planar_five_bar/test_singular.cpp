@@ -72,11 +72,11 @@ TEST(PlanarFiveBarSingular, ForceKernelsReturnSingularWhereTheDistalLinksAreAlig
   for (const Status s : {s_joint, s_fdj, s_static, s_task, s_rod}) EXPECT_NE(s, Status::ok);
 }
 
-// Fails today (issue 12, "singularity for any size"): the inverse kinematics returns
-// th1 = −2π (rounded), whose sine is 2.4e-16, not 0, so ∂Γ_1/∂θ_1 is a few units of rounding
-// instead of exactly zero; the kernels test divisors for exact zero only, and
-// inverse_dynamics_task returns ok with Q1 ≈ −1.0e12 N m (inverse_velocity ok, θ̇_1 = 0.1333).
-TEST(PlanarFiveBarSingular, DISABLED_TaskKernelsReturnSingularWhereALegIsStretched) {
+// Issue 12, "singularity for any size": the inverse kinematics returns th1 = −2π (rounded),
+// whose sine is 2.4e-16, not 0, so ∂Γ_1/∂θ_1 is a few units of rounding instead of exactly zero;
+// with exact-zero checks inverse_dynamics_task returned ok with Q1 ≈ −1.0e12 N m
+// (inverse_velocity ok, θ̇_1 = 0.1333). The pivot over its closure row is far below √ε: `singular`.
+TEST(PlanarFiveBarSingular, TaskKernelsReturnSingularWhereALegIsStretched) {
   fb::Params<double> p;
   p.d = 0.125, p.L_p = 0.25, p.L_d = 0.5;
   const std::array<double, 2> pose{0.625, 0};
@@ -97,6 +97,33 @@ TEST(PlanarFiveBarSingular, DISABLED_TaskKernelsReturnSingularWhereALegIsStretch
   EXPECT_EQ(s_ik, Status::ok);  // the stretched leg is reachable: acos(−1) = π
   EXPECT_EQ(s_vel, Status::singular) << "θ̇_1 = " << thd[0];
   EXPECT_EQ(s_task, Status::singular) << "Q1 = " << out[0];
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 14: the status priority, outside_workspace before singular before non_finite, whatever
+// the order of the checks in the kernel. With the pivots 1 m apart (d = 0.5) and P on the left
+// pivot, leg 1's √(A² + B²) is exactly 0 (a divisor: singular) and P is out of leg 2's reach
+// (L_p + L_d = 0.5 m < 1 m: outside_workspace). The state is both, and the status is
+// outside_workspace; leg 1's acos argument, 0/0, is the singular division's NaN and does not
+// count as outside (a state with only that is singular, below).
+TEST(PlanarFiveBarStatusPriority, OutsideTheWorkspaceComesBeforeSingular) {
+  fb::Params<double> p;
+  p.d = 0.5;
+  ASSERT_LT(p.L_p + p.L_d, 2 * p.d);
+  std::array<double, 2> th{7, 7};
+  EXPECT_EQ(fb::inverse_kinematics(p, {-p.d, 0}, th), Status::outside_workspace);
+  std::array<double, 2> thd{7, 7};
+  EXPECT_EQ(fb::inverse_velocity(p, {-p.d, 0, 0.1, 0}, thd), Status::outside_workspace);
+  std::array<double, 4> out{};
+  EXPECT_EQ(fb::inverse_dynamics_task(p, {-p.d, 0, 0, 0.1, 0, 0}, out), Status::outside_workspace);
+  EXPECT_EQ(th, (std::array<double, 2>{7, 7}));
+  EXPECT_EQ(thd, (std::array<double, 2>{7, 7}));
+  // the default pivots, 0.2 m apart: P on the left pivot is within leg 2's reach, and only singular
+  const fb::Params<double> near;
+  EXPECT_EQ(fb::inverse_kinematics(near, {-near.d, 0}, th), Status::singular);
 }
 
 }  // namespace

@@ -8,6 +8,9 @@
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ (paper 001, eqs. 9–12).
 // Operations: 44 add, 62 mul, 1 div, 0 sqrt, 0 trig (status checks not counted).
 // Of these, 5 add, 11 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
+// diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
+// (docs/architecture.md, "How a kernel decides its status"); that check adds 6 add, 10 mul, 0 div, 0 sqrt, 0 trig.
 #pragma once
 
 #include "params.hpp"
@@ -41,6 +44,9 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = z - q1;
   const T t1 = p.s_B - p.s_P;
   const T t2 = t1 * T(0.5);
@@ -80,77 +86,89 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t36 = t31 + t35;
   const T t37 = t36 * t12;
   const T t38 = t25 + t37;
-  const T t39 = t0 * t5;
-  const T t40 = t27 - t39;
-  const T t41 = t3 * t40;
-  const T t42 = t2 + x;
-  const T t43 = t30 * t42;
-  const T t44 = t0 - t28;
-  const T t45 = t8 * t44;
-  const T t46 = t45 * x;
-  const T t47 = t41 - t43 + t46;
-  if (t47 == T(0)) return ::mechgen::Status::singular;
-  const T t48 = T(1) / t47;
-  const T t49 = t38 * t48;
-  const T t50 = t0 * t49;
-  const T t51 = T(6) * t50;
-  const T t52 = k3 * p.m_link;
-  const T t53 = p.m_cart + t52;
-  const T t54 = q1_dd * t53;
-  const T t55 = T(3) * t54;
-  const T t56 = z_dd * p.m_link;
-  const T t57 = t55 - t51 + t56;
-  const T t58 = p.m_cart + p.m_link;
-  const T t59 = t58 * p.g;
-  const T t60 = t59 * T(3);
-  const T t61 = t57 + t60;
-  const T t62 = t61 * k4;
-  const T t63 = q2_dd * t53;
-  const T t64 = t56 * k4;
-  const T t65 = t5 * t42;
-  const T t66 = t65 - t9;
-  const T t67 = t23 * t66;
-  const T t68 = k0 * t67;
-  const T t69 = t26 * t42;
-  const T t70 = t0 * x;
-  const T t71 = t69 - t70;
-  const T t72 = y_dd * t71;
-  const T t73 = x_dd * t40;
-  const T t74 = t72 - t73;
-  const T t75 = t74 * t12;
-  const T t76 = t75 - t68;
-  const T t77 = t76 * t48;
-  const T t78 = t77 * t28;
-  const T t79 = T(2) * t78;
-  const T t80 = t63 + t64 - t79;
-  const T t81 = t80 + t59;
-  const T t82 = t3 - t42;
-  const T t83 = t8 * t82;
-  const T t84 = t23 * t83;
-  const T t85 = t84 * k0;
-  const T t86 = t28 * t42;
-  const T t87 = t0 * t3;
-  const T t88 = t86 - t87;
-  const T t89 = y_dd * t88;
-  const T t90 = x_dd * t45;
-  const T t91 = t89 + t90;
-  const T t92 = t91 * t12;
-  const T t93 = t85 + t92;
-  const T t94 = t93 * t48;
-  const T t95 = t26 * t94;
-  const T t96 = T(2) * t95;
-  const T t97 = q3_dd * t53;
-  const T t98 = t96 + t64 + t97;
-  const T t99 = t59 + t98;
-  const T t100 = -t49;
-  const T t101 = -t77;
-  if (!::mechgen::finite(t62, t81, t99, t100, t101, t94)) return ::mechgen::Status::non_finite;
-  out[0] = t62;
-  out[1] = t81;
-  out[2] = t99;
-  out[3] = t100;
-  out[4] = t101;
-  out[5] = t94;
+  const T t39 = t3 * t3;
+  const T t40 = t8 * t8;
+  const T t41 = t28 * t28;
+  const T t42 = t39 + t40 + t41;
+  const T t43 = t2 + x;
+  const T t44 = t43 * t43;
+  const T t45 = t0 * t0;
+  const T t46 = t40 + t44 + t45;
+  const T t47 = t5 * t5;
+  const T t48 = x * x;
+  const T t49 = t26 * t26;
+  const T t50 = t47 + t48 + t49;
+  const T t51 = t42 * t46 * t50;
+  const T t52 = t0 * t5;
+  const T t53 = t27 - t52;
+  const T t54 = t3 * t53;
+  const T t55 = t30 * t43;
+  const T t56 = t0 - t28;
+  const T t57 = t8 * t56;
+  const T t58 = t57 * x;
+  const T t59 = t54 - t55 + t58;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t59, t51));
+  const T t60 = T(1) / t59;
+  const T t61 = t38 * t60;
+  const T t62 = t0 * t61;
+  const T t63 = T(6) * t62;
+  const T t64 = k3 * p.m_link;
+  const T t65 = p.m_cart + t64;
+  const T t66 = q1_dd * t65;
+  const T t67 = T(3) * t66;
+  const T t68 = z_dd * p.m_link;
+  const T t69 = t67 - t63 + t68;
+  const T t70 = p.m_cart + p.m_link;
+  const T t71 = t70 * p.g;
+  const T t72 = t71 * T(3);
+  const T t73 = t69 + t72;
+  const T t74 = t73 * k4;
+  const T t75 = q2_dd * t65;
+  const T t76 = t68 * k4;
+  const T t77 = t5 * t43;
+  const T t78 = t77 - t9;
+  const T t79 = t23 * t78;
+  const T t80 = k0 * t79;
+  const T t81 = t26 * t43;
+  const T t82 = t0 * x;
+  const T t83 = t81 - t82;
+  const T t84 = y_dd * t83;
+  const T t85 = x_dd * t53;
+  const T t86 = t84 - t85;
+  const T t87 = t86 * t12;
+  const T t88 = t87 - t80;
+  const T t89 = t88 * t60;
+  const T t90 = t89 * t28;
+  const T t91 = T(2) * t90;
+  const T t92 = t75 + t76 - t91;
+  const T t93 = t92 + t71;
+  const T t94 = t3 - t43;
+  const T t95 = t8 * t94;
+  const T t96 = t23 * t95;
+  const T t97 = t96 * k0;
+  const T t98 = t28 * t43;
+  const T t99 = t0 * t3;
+  const T t100 = t98 - t99;
+  const T t101 = y_dd * t100;
+  const T t102 = x_dd * t57;
+  const T t103 = t101 + t102;
+  const T t104 = t103 * t12;
+  const T t105 = t97 + t104;
+  const T t106 = t105 * t60;
+  const T t107 = t26 * t106;
+  const T t108 = T(2) * t107;
+  const T t109 = q3_dd * t65;
+  const T t110 = t108 + t76 + t109;
+  const T t111 = t71 + t110;
+  const T t112 = -t61;
+  const T t113 = -t89;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t93, t111, t112, t113, t106)); status != Status::ok) return status;
+  out[0] = t74;
+  out[1] = t93;
+  out[2] = t111;
+  out[3] = t112;
+  out[4] = t113;
+  out[5] = t106;
   return Status::ok;
 }
 
