@@ -426,9 +426,12 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
 namespace detail {
 
 /// Newton's method on the closure from `estimate` (in place, the solution on ok).
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
 template <typename T>
-inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 9>& estimate) noexcept {
+inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 9>& estimate,
+                           bool* contracted = nullptr) noexcept {
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
@@ -693,7 +696,8 @@ inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const 
         delta[7] = solution0[7];
         delta[8] = solution0[8];
         return Status::ok;
-      });
+      },
+      contracted);
 }
 
 }  // namespace detail
@@ -701,7 +705,8 @@ inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const 
 /// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. With the exact derivatives of every output with respect to b, h, r_p.
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
 /// out: x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], dx_db [m/m], dx_dh [m/m], dx_dr_p [m/m], dy_db [m/m], dy_dh [m/m], dy_dr_p [m/m], dz_db [m/m], dz_dh [m/m], dz_dr_p [m/m], dyaw_db [rad/m], dyaw_dh [rad/m], dyaw_dr_p [rad/m], dpitch_db [rad/m], dpitch_dh [rad/m], dpitch_dr_p [rad/m], droll_db [rad/m], droll_dh [rad/m], droll_dr_p [rad/m], ds1_db [m/m], ds1_dh [m/m], ds1_dr_p [m/m], ds2_db [m/m], ds2_dh [m/m], ds2_dr_p [m/m], ds3_db [m/m], ds3_dh [m/m], ds3_dr_p [m/m] (written only on Status::ok)
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
 template <typename T>
 inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::array<T, 3>& in, const std::array<T, 9>& warm_start,
                   std::array<T, 36>& out) noexcept {
@@ -725,11 +730,11 @@ inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::arra
   status = detail::forward_kinematics_sensitivity_initial_guess(p, home_in, home_u);
   if (status != Status::ok) return status;
   status = ::mechgen::solve_in_home_assembly(
-      q, home_q, home_u, u, 8,
-      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate) noexcept {
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate, bool& contracted) noexcept {
         std::array<T, 3> in_at = in;
         for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
-        return detail::forward_kinematics_sensitivity_converge(p, in_at, estimate);
+        return detail::forward_kinematics_sensitivity_converge(p, in_at, estimate, &contracted);
       },
       [&](const std::array<T, 3>& at, const std::array<T, 9>& estimate, T& det) noexcept {
         std::array<T, 12> coordinates{};

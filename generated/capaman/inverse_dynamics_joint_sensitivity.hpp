@@ -1487,9 +1487,12 @@ inline Status inverse_dynamics_joint_sensitivity_finish(const Params<T>& p, cons
 namespace detail {
 
 /// Newton's method on the closure from `estimate` (in place, the solution on ok).
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
 template <typename T>
-inline Status inverse_dynamics_joint_sensitivity_converge(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 9>& estimate) noexcept {
+inline Status inverse_dynamics_joint_sensitivity_converge(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 9>& estimate,
+                           bool* contracted = nullptr) noexcept {
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
@@ -1754,7 +1757,8 @@ inline Status inverse_dynamics_joint_sensitivity_converge(const Params<T>& p, co
         delta[7] = solution0[7];
         delta[8] = solution0[8];
         return Status::ok;
-      });
+      },
+      contracted);
 }
 
 }  // namespace detail
@@ -1762,7 +1766,8 @@ inline Status inverse_dynamics_joint_sensitivity_converge(const Params<T>& p, co
 /// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. With the exact derivatives of every output with respect to m, m_b, m_d, m_c.
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
 /// out: Q1, Q2, Q3, Q1_platform, Q2_platform, Q3_platform, Q1_legs, Q2_legs, Q3_legs, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9, dQ1_dm [1/kg], dQ1_dm_b [1/kg], dQ1_dm_d [1/kg], dQ1_dm_c [1/kg], dQ2_dm [1/kg], dQ2_dm_b [1/kg], dQ2_dm_d [1/kg], dQ2_dm_c [1/kg], dQ3_dm [1/kg], dQ3_dm_b [1/kg], dQ3_dm_d [1/kg], dQ3_dm_c [1/kg], dQ1_platform_dm [1/kg], dQ1_platform_dm_b [1/kg], dQ1_platform_dm_d [1/kg], dQ1_platform_dm_c [1/kg], dQ2_platform_dm [1/kg], dQ2_platform_dm_b [1/kg], dQ2_platform_dm_d [1/kg], dQ2_platform_dm_c [1/kg], dQ3_platform_dm [1/kg], dQ3_platform_dm_b [1/kg], dQ3_platform_dm_d [1/kg], dQ3_platform_dm_c [1/kg], dQ1_legs_dm [1/kg], dQ1_legs_dm_b [1/kg], dQ1_legs_dm_d [1/kg], dQ1_legs_dm_c [1/kg], dQ2_legs_dm [1/kg], dQ2_legs_dm_b [1/kg], dQ2_legs_dm_d [1/kg], dQ2_legs_dm_c [1/kg], dQ3_legs_dm [1/kg], dQ3_legs_dm_b [1/kg], dQ3_legs_dm_d [1/kg], dQ3_legs_dm_c [1/kg], dlambda1_dm [1/kg], dlambda1_dm_b [1/kg], dlambda1_dm_d [1/kg], dlambda1_dm_c [1/kg], dlambda2_dm [1/kg], dlambda2_dm_b [1/kg], dlambda2_dm_d [1/kg], dlambda2_dm_c [1/kg], dlambda3_dm [1/kg], dlambda3_dm_b [1/kg], dlambda3_dm_d [1/kg], dlambda3_dm_c [1/kg], dlambda4_dm [1/kg], dlambda4_dm_b [1/kg], dlambda4_dm_d [1/kg], dlambda4_dm_c [1/kg], dlambda5_dm [1/kg], dlambda5_dm_b [1/kg], dlambda5_dm_d [1/kg], dlambda5_dm_c [1/kg], dlambda6_dm [1/kg], dlambda6_dm_b [1/kg], dlambda6_dm_d [1/kg], dlambda6_dm_c [1/kg], dlambda7_dm [1/kg], dlambda7_dm_b [1/kg], dlambda7_dm_d [1/kg], dlambda7_dm_c [1/kg], dlambda8_dm [1/kg], dlambda8_dm_b [1/kg], dlambda8_dm_d [1/kg], dlambda8_dm_c [1/kg], dlambda9_dm [1/kg], dlambda9_dm_b [1/kg], dlambda9_dm_d [1/kg], dlambda9_dm_c [1/kg] (written only on Status::ok)
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
 template <typename T>
 inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::array<T, 9>& in, const std::array<T, 9>& warm_start,
                   std::array<T, 90>& out) noexcept {
@@ -1786,11 +1791,11 @@ inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::
   status = detail::inverse_dynamics_joint_sensitivity_initial_guess(p, home_in, home_u);
   if (status != Status::ok) return status;
   status = ::mechgen::solve_in_home_assembly(
-      q, home_q, home_u, u, 8,
-      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate) noexcept {
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate, bool& contracted) noexcept {
         std::array<T, 9> in_at = in;
         for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
-        return detail::inverse_dynamics_joint_sensitivity_converge(p, in_at, estimate);
+        return detail::inverse_dynamics_joint_sensitivity_converge(p, in_at, estimate, &contracted);
       },
       [&](const std::array<T, 3>& at, const std::array<T, 9>& estimate, T& det) noexcept {
         std::array<T, 12> coordinates{};

@@ -69,9 +69,12 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
 namespace detail {
 
 /// Newton's method on the closure from `estimate` (in place, the solution on ok).
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
 template <typename T>
-inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 6>& estimate) noexcept {
+inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 6>& estimate,
+                           bool* contracted = nullptr) noexcept {
   const T L1 = in[0];
   const T L2 = in[1];
   const T L3 = in[2];
@@ -738,7 +741,8 @@ inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T
         delta[4] = solution0[4];
         delta[5] = solution0[5];
         return Status::ok;
-      });
+      },
+      contracted);
 }
 
 }  // namespace detail
@@ -746,7 +750,8 @@ inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T
 /// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess.
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m]; warm_start: x, y, z, yaw, pitch, roll (e.g. the previous pose)
 /// out: x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad] (written only on Status::ok)
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
 template <typename T>
 inline Status forward_kinematics(const Params<T>& p, const std::array<T, 6>& in, const std::array<T, 6>& warm_start,
                   std::array<T, 6>& out) noexcept {
@@ -770,11 +775,11 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   status = detail::forward_kinematics_initial_guess(p, home_in, home_u);
   if (status != Status::ok) return status;
   status = ::mechgen::solve_in_home_assembly(
-      q, home_q, home_u, u, 8,
-      [&](const std::array<T, 6>& at, std::array<T, 6>& estimate) noexcept {
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 6>& at, std::array<T, 6>& estimate, bool& contracted) noexcept {
         std::array<T, 6> in_at = in;
         for (std::size_t i = 0; i < 6; ++i) in_at[i] = at[i];
-        return detail::forward_kinematics_converge(p, in_at, estimate);
+        return detail::forward_kinematics_converge(p, in_at, estimate, &contracted);
       },
       [&](const std::array<T, 6>& at, const std::array<T, 6>& estimate, T& det) noexcept {
         std::array<T, 12> coordinates{};

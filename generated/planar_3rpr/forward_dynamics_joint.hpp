@@ -647,9 +647,12 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
 namespace detail {
 
 /// Newton's method on the closure from `estimate` (in place, the solution on ok).
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
 template <typename T>
-inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& estimate) noexcept {
+inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& estimate,
+                           bool* contracted = nullptr) noexcept {
   const T L1 = in[0];
   const T L3 = in[2];
   const T L2 = in[1];
@@ -789,7 +792,8 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
         delta[1] = t101;
         delta[2] = t116;
         return Status::ok;
-      });
+      },
+      contracted);
 }
 
 }  // namespace detail
@@ -797,7 +801,8 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
 /// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map.
 /// in:  L1 [m], L2 [m], L3 [m], L1_d [m/s], L2_d [m/s], L3_d [m/s], Q1, Q2, Q3; warm_start: x, y, phi (e.g. the previous pose)
 /// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
 template <typename T>
 inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
                   std::array<T, 6>& out) noexcept {
@@ -821,11 +826,11 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   status = detail::forward_dynamics_joint_initial_guess(p, home_in, home_u);
   if (status != Status::ok) return status;
   status = ::mechgen::solve_in_home_assembly(
-      q, home_q, home_u, u, 8,
-      [&](const std::array<T, 3>& at, std::array<T, 3>& estimate) noexcept {
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 3>& estimate, bool& contracted) noexcept {
         std::array<T, 9> in_at = in;
         for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
-        return detail::forward_dynamics_joint_converge(p, in_at, estimate);
+        return detail::forward_dynamics_joint_converge(p, in_at, estimate, &contracted);
       },
       [&](const std::array<T, 3>& at, const std::array<T, 3>& estimate, T& det) noexcept {
         std::array<T, 6> coordinates{};

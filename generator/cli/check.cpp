@@ -6,6 +6,7 @@
 #include "plan/plan.hpp"
 #include "compile/optimiser.hpp"
 #include "evaluate/sampling.hpp"
+#include <mechgen/newton.hpp>
 #include "cli.hpp"
 
 #include <algorithm>
@@ -35,17 +36,19 @@ Status run_programs(const CompiledKernel& c, const Kernel& k, const std::vector<
     return finite(outputs) ? Status::ok : Status::non_finite;
   }
   std::vector<double> u = c.guess.evaluate(leaves);
-  bool converged = k.newton->guess_is_exact;  // a closed form: no iteration without a warm start
-  for (int it = 0; it < k.newton->max_iterations && !converged; ++it) {
-    std::vector<double> at = leaves;
-    at.insert(at.end(), u.begin(), u.end());
-    const std::vector<double> delta = c.step.evaluate(at);
-    double largest = 0;
-    for (size_t i = 0; i < u.size(); ++i) u[i] -= delta[i], largest = std::max(largest, std::fabs(delta[i]));
-    if (!std::isfinite(largest)) return Status::non_finite;
-    converged = largest <= k.newton->tolerance;
+  if (!k.newton->guess_is_exact) {  // a closed form: no iteration without a warm start
+    // the emitted kernels' loop, so that both stop on the same rule (runtime/mechgen/newton.hpp)
+    std::vector<double> delta(u.size());
+    const Status solved = newton_iterate(u.data(), delta.data(), u.size(), k.newton->max_iterations,
+                                         k.newton->tolerance, [&]() {
+                                           std::vector<double> at = leaves;
+                                           at.insert(at.end(), u.begin(), u.end());
+                                           const std::vector<double> step = c.step.evaluate(at);
+                                           std::copy(step.begin(), step.end(), delta.begin());
+                                           return Status::ok;
+                                         });
+    if (solved != Status::ok) return solved;
   }
-  if (!converged) return Status::not_converged;
   std::vector<double> at = leaves;
   at.insert(at.end(), u.begin(), u.end());
   outputs = c.body.evaluate(at);

@@ -222,9 +222,12 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
     // estimate u, with what depends on the inputs alone computed once before the iterations.
     out.print("namespace detail {\n\n"
               "/// Newton's method on the closure from `estimate` (in place, the solution on ok).\n"
-              "/// At most $max$ iterations; converged when the largest step is within the tolerance.\n"
+              "/// At most $max$ iterations; stops by mechgen::newton_iterate's rule (a step within the\n"
+              "/// tolerance, or a next step predicted below rounding); `contracted`, when given, says\n"
+              "/// whether every step was at most half the one before.\n"
               "template <typename T>\n"
-              "inline Status $k$_converge($p$const std::array<T, $ni$>& in, std::array<T, $nu$>& estimate) noexcept {\n",
+              "inline Status $k$_converge($p$const std::array<T, $ni$>& in, std::array<T, $nu$>& estimate,\n"
+              "                           bool* contracted = nullptr) noexcept {\n",
               v);
     {
       Printer::Scope scope(out);
@@ -235,13 +238,14 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
                  "    estimate, $max$, $tol$,\n"
                  "    [&](const std::array<T, $nu$>& u, std::array<T, $nu$>& delta) noexcept -> Status {\n",
                  v);
-      body.print_split("delta", "u", open.text(), "    });\n");
+      body.print_split("delta", "u", open.text(), "    },\n    contracted);\n");
     }
     out.print("}\n\n}  // namespace detail\n\n");
   }
   out.print("/// $summary$\n/// in:  $inputs$; warm_start: $unknowns$ (e.g. the previous pose)\n"
             "/// out: $outputs$ (written only on Status::ok)\n"
-            "/// At most $max$ iterations; converged when the largest step is within the tolerance.\n"
+            "/// At most $max$ iterations; converged when the largest step is within the tolerance, or\n"
+            "/// when the next step is predicted below rounding (mechgen::newton_iterate).\n"
             "template <typename T>\n"
             "inline Status $k$($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& warm_start,\n"
             "                  std::array<T, $no$>& out) noexcept {\n"
@@ -300,11 +304,11 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
             "  status = detail::$k$_initial_guess($pass_p$home_in, home_u);\n"
             "  if (status != Status::ok) return status;\n"
             "  status = ::mechgen::solve_in_home_assembly(\n"
-            "      q, home_q, home_u, u, 8,\n"
-            "      [&](const std::array<T, $nq$>& at, std::array<T, $nu$>& estimate) noexcept {\n"
+            "      q, home_q, home_u, u, $tol$,\n"
+            "      [&](const std::array<T, $nq$>& at, std::array<T, $nu$>& estimate, bool& contracted) noexcept {\n"
             "        std::array<T, $ni$> in_at = in;\n"
             "        for (std::size_t i = 0; i < $nq$; ++i) in_at[i] = at[i];\n"
-            "        return detail::$k$_converge($pass_p$in_at, estimate);\n"
+            "        return detail::$k$_converge($pass_p$in_at, estimate, &contracted);\n"
             "      },\n"
             "      [&](const std::array<T, $nq$>& at, const std::array<T, $nu$>& estimate, T& det) noexcept {\n"
             "        std::array<T, $nall$> coordinates{};\n"

@@ -83,10 +83,13 @@ TEST(GoughStewartAssemblyMode, ColdForwardKinematicsReturnsOkOnlyInHomesMode) {
   EXPECT_GT(c.right, 700);
 }
 
-// Fails today (issue 12 asks for 0): a few poses of home's mode whose leg lengths Newton from
-// home maps to another solution of the same mode (6 of 1000: the sign of det Γ_dep tells two
-// modes apart, not the up to 40 assemblies of a Gough–Stewart platform).
-TEST(GoughStewartAssemblyMode, DISABLED_ColdForwardKinematicsNeverReturnsAnotherPoseOfHomesModeAsOk) {
+// Issue 12: no pose of home's mode comes back as another solution with `ok`. The sign of
+// det Γ_dep tells two modes apart, not the up to 40 assemblies of a Gough–Stewart platform;
+// what keeps the cold start on home's branch is the continuation from home (a solution far
+// from the start is trusted only when Newton converged monotonically) and the ambiguity check
+// (runtime/mechgen/newton.hpp, solve_in_home_assembly). Poses where the kernel cannot be sure
+// come back as not_converged or wrong_assembly, counted in the line printed above.
+TEST(GoughStewartAssemblyMode, ColdForwardKinematicsNeverReturnsAnotherPoseOfHomesModeAsOk) {
   EXPECT_EQ(cold_start_counts().truth_in_home_mode, 0);
 }
 
