@@ -403,7 +403,7 @@ void register_dynamics() {
 }
 
 /// Mean Newton iterations of the generic direct kinematics from the model's guess and from the
-/// warm start (the emitted Newton starts from the same points with the same stopping rule).
+/// warm start (the emitted Newton starts from the same points with the same stopping rule, runtime/mechgen/newton.hpp).
 void register_newton_counts() {
   auto count = [](bool warm) {
     return [warm](benchmark::State& state) {

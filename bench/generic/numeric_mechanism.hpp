@@ -28,6 +28,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace generic_numeric {
 
@@ -111,7 +112,11 @@ class Mechanism {
 
   /// Newton's method on Γ(q) = 0 for the `unknowns` of q (the others fixed), from the values q
   /// holds; false if it does not converge within the cap. `iterations` gets the steps taken.
+  /// It stops on the emitted kernels' rule (runtime/mechgen/newton.hpp, restated here): a step
+  /// within the tolerance, or a contracting step after which the quadratic-convergence estimate
+  /// of the next, 10 d_k³/d_{k−1}², is below the rounding of the unknowns.
   bool solve(Coordinates& q, const Unknowns& unknowns, int* iterations = nullptr) const {
+    double previous = 0;
     for (int it = 1; it <= settings_.max_iterations; ++it) {
       const Eigen::PartialPivLU<Square> lu(closure_columns(q, unknowns));
       const Residual step = lu.solve(closure(q));
@@ -121,10 +126,18 @@ class Mechanism {
         largest = std::fmax(largest, std::fabs(step[c]));
       }
       if (!std::isfinite(largest)) return false;
-      if (largest <= settings_.tolerance) {
+      bool converged = largest <= settings_.tolerance;
+      if (!converged && it > 1 && largest <= 0.5 * previous) {
+        double scale = 0;
+        for (int c = 0; c < nd; ++c) scale = std::fmax(scale, std::fabs(q[unknowns[c]]));
+        const double rounding = std::fmin(settings_.tolerance, std::numeric_limits<double>::epsilon() * scale);
+        converged = 10 * largest * largest * largest <= rounding * previous * previous;
+      }
+      if (converged) {
         if (iterations) *iterations = it;
         return true;
       }
+      previous = largest;
     }
     return false;
   }

@@ -1827,6 +1827,73 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return detail::forward_dynamics_joint_finish(p, in, estimate, out);
 }
 
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+  const T roll = in[8];
+  const T pitch = in[7];
+  const T yaw = in[6];
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3247595264191645, 0.3247595f);  // (3/16*pow(3, 1/2))
+  const T t0 = std::cos(roll);
+  const T t1 = std::cos(pitch);
+  const T t2 = p.r_p * t1;
+  const T t3 = t0 * t2;
+  const T t4 = std::cos(yaw);
+  const T t5 = t4 * t2;
+  const T t6 = k0 * t5;
+  const T t7 = std::sin(yaw);
+  const T t8 = t7 * t0;
+  const T t9 = std::sin(roll);
+  const T t10 = std::sin(pitch);
+  const T t11 = t4 * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 - t12;
+  const T t14 = p.r_p * t13;
+  const T t15 = t6 + t14;
+  const T t16 = k1 * t5;
+  const T t17 = t15 + t16;
+  const T t18 = t7 * t2;
+  const T t19 = t4 * t0;
+  const T t20 = t7 * t10;
+  const T t21 = t9 * t20;
+  const T t22 = t19 + t21;
+  const T t23 = p.r_p * t22;
+  const T t24 = k2 * t23;
+  const T t25 = t18 - t24;
+  const T t26 = t18 + t24;
+  const T t27 = t25 - t26;
+  const T t28 = t17 - t27;
+  const T t29 = t14 - t6;
+  const T t30 = t29 - t16;
+  const T t31 = t28 - t30;
+  if (t3 == T(0)) return ::mechgen::Status::singular;
+  const T t32 = t3 / t3;
+  const T t33 = p.r_p * t10 * t9;
+  const T t34 = t2 * k0;
+  const T t35 = t33 - t34;
+  const T t36 = k3 * t35;
+  const T t37 = t2 - t36;
+  const T t38 = t32 * t37;
+  const T t39 = t33 + t34;
+  const T t40 = k1 * t2;
+  const T t41 = t39 + t40;
+  const T t42 = k3 * t41;
+  const T t43 = t38 + t42;
+  const T t44 = t3 * t31 * t43;
+  const T t45 = t44 * k4;
+  if (!::mechgen::finite(t45)) return ::mechgen::Status::non_finite;
+  out[0] = t45;
+  return Status::ok;
+}
+
+}  // namespace detail
+
 /// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. Starts from the model's initial guess; keeps the home pose's assembly mode
 /// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.
 template <typename T>
@@ -1851,8 +1918,8 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
         std::array<T, 12> coordinates{};
         for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
         for (std::size_t i = 0; i < 9; ++i) coordinates[3 + i] = estimate[i];
-        std::array<T, 2> measures{};
-        const Status measured = singularity(p, coordinates, measures);
+        std::array<T, 1> measures{};
+        const Status measured = detail::forward_dynamics_joint_mode_determinant(p, coordinates, measures);
         det = measures[0];
         return measured;
       });

@@ -812,6 +812,81 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return detail::forward_dynamics_joint_finish(p, in, estimate, out);
 }
 
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 1>& out) noexcept {
+  const T phi = in[5];
+  const T x = in[3];
+  const T y = in[4];
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = std::cos(phi);
+  const T t1 = t0 * p.r_p;
+  const T t2 = std::sin(phi);
+  const T t3 = t2 * p.r_p;
+  const T t4 = k0 * t3;
+  const T t5 = t1 - t4;
+  const T t6 = k1 * x;
+  const T t7 = k2 * t3;
+  const T t8 = t7 - t6;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - p.R_b;
+  const T t11 = t5 * t10;
+  const T t12 = T(2) * y;
+  const T t13 = t12 + t5;
+  const T t14 = t13 + p.R_b;
+  const T t15 = t1 + t7;
+  const T t16 = t14 * t15;
+  const T t17 = t11 - t16;
+  const T t18 = x + t3;
+  const T t19 = k3 * p.R_b;
+  const T t20 = t18 - t19;
+  const T t21 = t17 * t20;
+  const T t22 = p.R_b * T(0.5);
+  const T t23 = t1 - y;
+  const T t24 = t23 - t22;
+  const T t25 = t2 * t24;
+  const T t26 = t0 * t20;
+  const T t27 = t25 - t26;
+  const T t28 = p.r_p * t27;
+  const T t29 = t10 * t28;
+  const T t30 = T(2) * t29;
+  const T t31 = t21 - t30;
+  const T t32 = p.R_b * T(2);
+  const T t33 = t1 + t4;
+  const T t34 = t12 + t33;
+  const T t35 = t34 - t32;
+  const T t36 = t31 * t35;
+  const T t37 = t24 * t10;
+  const T t38 = t20 * t14;
+  const T t39 = t38 * k2;
+  const T t40 = t37 - t39;
+  const T t41 = t1 - t8;
+  const T t42 = t41 * t33;
+  const T t43 = t1 - t7;
+  const T t44 = t43 * t35;
+  const T t45 = t42 - t44;
+  const T t46 = t40 * t45;
+  const T t47 = t46 * k0;
+  const T t48 = t14 * t28;
+  const T t49 = t17 * t24;
+  const T t50 = k3 * t49;
+  const T t51 = t48 - t50;
+  const T t52 = t41 * t51;
+  const T t53 = t52 * T(2);
+  const T t54 = t36 - t47 - t53;
+  const T t55 = t54 * k0;
+  if (!::mechgen::finite(t55)) return ::mechgen::Status::non_finite;
+  out[0] = t55;
+  return Status::ok;
+}
+
+}  // namespace detail
+
 /// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. Starts from the model's initial guess; keeps the home pose's assembly mode
 /// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.
 template <typename T>
@@ -836,8 +911,8 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
         std::array<T, 6> coordinates{};
         for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
         for (std::size_t i = 0; i < 3; ++i) coordinates[3 + i] = estimate[i];
-        std::array<T, 3> measures{};
-        const Status measured = singularity(p, coordinates, measures);
+        std::array<T, 1> measures{};
+        const Status measured = detail::forward_dynamics_joint_mode_determinant(p, coordinates, measures);
         det = measures[0];
         return measured;
       });

@@ -38,6 +38,15 @@ class CppEmitter {
       if (k.kernel.id == KernelId::singularity) return &k;
     return nullptr;
   }
+  /// The assembly kernel's program with its first output alone, det Γ_dep: the cold start
+  /// evaluates it twice per call (at home and at the solution) and needs neither det Γ_ind nor
+  /// the conditioning. The program prints only the nodes its outputs need (Program::schedule),
+  /// so this is the same arithmetic as the kernel's first output, without the rest.
+  Program mode_determinant() const {
+    Program det = assembly_kernel()->programs.body;
+    det.outputs.resize(1);
+    return det;
+  }
   std::string umbrella_header() const;
   void print_body(Printer& out, const Program& program, std::vector<std::string> arrays, const std::string& target) const;
 
@@ -279,7 +288,6 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
   Printer::Vars v = vars;
   const size_t n_actuated = c_.model.actuated.size();
   v["nq"] = std::to_string(n_actuated);
-  v["ns"] = std::to_string(assembly->kernel.outputs.size());
   v["nall"] = std::to_string(assembly->kernel.inputs.size());
   v["s"] = assembly->kernel.name;
   std::string q, home_q;
@@ -290,6 +298,13 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
   }
   v["q"] = q;
   v["home_q"] = home_q;
+  out.print("namespace detail {\n\n"
+            "/// det Γ_dep alone ($s$'s first output): its sign is the assembly mode the cold start keeps.\n"
+            "template <typename T>\n"
+            "inline Status $k$_mode_determinant($p$const std::array<T, $nall$>& in, std::array<T, 1>& out) noexcept {\n",
+            v);
+  print_body(out, mode_determinant(), {"in"}, "out");
+  out.print("}\n\n}  // namespace detail\n\n");
   out.print("/// $summary$ Starts from the model's initial guess; keeps the home pose's assembly mode\n"
             "/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.\n"
             "template <typename T>\n"
@@ -314,8 +329,8 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
             "        std::array<T, $nall$> coordinates{};\n"
             "        for (std::size_t i = 0; i < $nq$; ++i) coordinates[i] = at[i];\n"
             "        for (std::size_t i = 0; i < $nu$; ++i) coordinates[$nq$ + i] = estimate[i];\n"
-            "        std::array<T, $ns$> measures{};\n"
-            "        const Status measured = $s$($pass_p$coordinates, measures);\n"
+            "        std::array<T, 1> measures{};\n"
+            "        const Status measured = detail::$k$_mode_determinant($pass_p$coordinates, measures);\n"
             "        det = measures[0];\n"
             "        return measured;\n"
             "      });\n"

@@ -93,18 +93,21 @@ template <typename T, std::size_t N, std::size_t M, typename Converge, typename 
 inline Status solve_in_home_assembly(const std::array<T, N>& q, const std::array<T, N>& home_q,
                                      const std::array<T, M>& home_u, std::array<T, M>& u, T tolerance,
                                      Converge&& converge, Determinant&& det) noexcept {
+  // Newton first, then both determinants: the two are independent, so that the processor
+  // overlaps their evaluation.
+  bool contracted = true;
+  const Status direct_status = converge(q, u, contracted);
   T home_det = T(0);
   Status status = det(home_q, home_u, home_det);
   if (status != Status::ok) return status;
-  bool contracted = true;
-  if (home_det == T(0)) return converge(q, u, contracted);  // home itself is singular: no mode to keep
+  if (home_det == T(0)) return direct_status;  // home itself is singular: no mode to keep
   auto same_mode = [&](const std::array<T, N>& at, const std::array<T, M>& v) noexcept -> Status {
     T d = T(0);
     const Status s = det(at, v, d);
     if (s != Status::ok) return s;
     return (d > T(0)) == (home_det > T(0)) && d != T(0) ? Status::ok : Status::wrong_assembly;
   };
-  status = converge(q, u, contracted);
+  status = direct_status;
   if (status == Status::ok) status = same_mode(q, u);
   if ((status == Status::ok && contracted) || status == Status::non_finite) return status;
   const bool direct_in_mode = status == Status::ok;

@@ -517,7 +517,8 @@ def write_report(args, context, runs, medians, errors, counters, labels, generat
         if newton:
             w("Newton iterations per call of the direct kinematics (mean over the batch; counted on the "
               "generic path, whose iterates are the emitted kernel's: same start, exact Jacobian up to "
-              "rounding, same stopping rule `max |step| ≤ tolerance`): " +
+              "rounding, same stopping rule: a step within the tolerance, or a next step predicted below "
+              "rounding, runtime/mechgen/newton.hpp): " +
               ", ".join("%s %.2f" % (name.replace("_", " "), it) for name, it in newton if it is not None) + ".")
             w("")
         if harness:
@@ -689,8 +690,9 @@ def closed_form_why(model, kernel, hand, ratio, limit, medians, counters, labels
                       "%.2f" % iterations if iterations else "?",
                       "%.0f" % (total(it) * iterations) if iterations else "?", facts["branches"]))
         if iterations:
-            lines.append("The stopping rule `max |step| ≤ tolerance` needs the step after convergence: of the "
-                         "%.2f iterations, the last only confirms that the one before had converged." % iterations)
+            lines.append("The stopping rule (a step within the tolerance, or a contracting step after which the "
+                         "quadratic-convergence estimate of the next is below rounding) spends no iteration on "
+                         "only confirming convergence once the estimate applies.")
         inv = facts.get("loop_invariant_ops")
         if inv and total(inv):
             lines.append("What the step needs from the inputs alone, %s = %d ops (%s), is computed once, before "
@@ -715,10 +717,10 @@ def closed_form_why(model, kernel, hand, ratio, limit, medians, counters, labels
         step = newton_step_ns(model, "emitted_double", medians, counters)
         if step and h_ns and step / h_ns > limit:
             lines.append("Only a closed form for the direct kinematics, as the hand-written code is, meets this "
-                         "target; a better start or a stopping rule without the confirming step only narrows the gap.")
+                         "target; a better start only narrows the gap.")
         else:
             lines.append("Closing the gap needs fewer iterations, not a cheaper step: a closed form for the "
-                         "direct kinematics, or a stopping rule that does not pay for the confirming step.")
+                         "direct kinematics, or a better start.")
     elif e_ns and h_ns:
         lines.append("Measured: %s ns against %s ns, a difference of %s ns per call." %
                      (fmt_ns(e_ns), fmt_ns(h_ns), fmt_ns(abs(e_ns - h_ns))))

@@ -30,6 +30,7 @@ struct Counts {
   int truth_in_home_mode = 0;   ///< ... of which the true pose is in home's mode
   int ok_in_other_mode = 0;     ///< ok with det J of the other sign than home's
   int truth_in_other_mode = 0;  ///< poses whose det J has the other sign than home's
+  int refused_in_home_mode = 0;  ///< not ok, with the truth in home's mode
   std::map<int, int> statuses;
 };
 
@@ -51,7 +52,10 @@ const Counts& cold_start_counts() {
       if (gs::inverse_kinematics(p, truth, lengths) != Status::ok) ADD_FAILURE() << "inverse kinematics";
       const Status s = gs::forward_kinematics(p, lengths, solved);
       ++c.statuses[static_cast<int>(s)];
-      if (s != Status::ok) continue;
+      if (s != Status::ok) {
+        if (truth_in_home_mode) ++c.refused_in_home_mode;
+        continue;
+      }
       double error = 0;
       for (int k = 0; k < 6; ++k) error = std::max(error, std::fabs(solved[k] - truth[k]));
       if (error < 1e-8) {
@@ -68,7 +72,7 @@ const Counts& cold_start_counts() {
                 "ok but another pose %d (%d of them with the truth in home's mode), ok in the other mode %d; statuses:",
                 c.truth_in_other_mode, c.right, c.another_pose, c.truth_in_home_mode, c.ok_in_other_mode);
     for (const auto& [status, count] : c.statuses) std::printf(" %s %d", mechgen_status_string(status), count);
-    std::printf("\n");
+    std::printf(" (not ok with the truth in home's mode: %d)\n", c.refused_in_home_mode);
     return c;
   }();
   return counts;
