@@ -887,8 +887,13 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
 
 }  // namespace detail
 
-/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. Starts from the model's initial guess; keeps the home pose's assembly mode
-/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
 template <typename T>
 inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const std::array<T, 3> q = {in[0], in[1], in[2]};

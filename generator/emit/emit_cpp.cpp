@@ -305,8 +305,13 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
             v);
   print_body(out, mode_determinant(), {"in"}, "out");
   out.print("}\n\n}  // namespace detail\n\n");
-  out.print("/// $summary$ Starts from the model's initial guess; keeps the home pose's assembly mode\n"
-            "/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.\n"
+  out.print("/// $summary$ Without a start: the solution reached from the home pose by continuation\n"
+            "/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).\n"
+            "/// Newton from the model's initial guess is kept when every step was at most half the one\n"
+            "/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to\n"
+            "/// `in` in steps that halve on failure and double on success (each: Newton converging\n"
+            "/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where\n"
+            "/// that fails, or where the two ways end at different solutions of home's sign.\n"
             "template <typename T>\n"
             "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
             "  const std::array<T, $nq$> q = {$q$};\n"
