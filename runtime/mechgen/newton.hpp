@@ -45,10 +45,18 @@ inline Status newton_iterate(T* u, T* delta, std::size_t n, int max_iterations, 
     if (!std::isfinite(largest)) return Status::non_finite;
     if (iteration > 0) {
       if (largest <= T(0.5) * previous) {
-        T scale = T(0);
-        for (std::size_t i = 0; i < n; ++i) scale = std::fmax(scale, std::fabs(u[i]));
-        const T rounding = std::fmin(tolerance, std::numeric_limits<T>::epsilon() * scale);
-        if (T(10) * largest * largest * largest <= rounding * previous * previous) return Status::ok;
+        // rounding ≤ tolerance: test against the tolerance first, so that the scale of the
+        // unknowns is looked at only in the iteration that may stop (plain comparisons, no
+        // std::fmax: without -ffinite-math-only that is a library call)
+        const T predicted = T(10) * largest * largest * largest, previous_squared = previous * previous;
+        if (predicted <= tolerance * previous_squared) {
+          T scale = T(0);
+          for (std::size_t i = 0; i < n; ++i) {
+            const T magnitude = std::fabs(u[i]);
+            if (magnitude > scale) scale = magnitude;
+          }
+          if (predicted <= std::numeric_limits<T>::epsilon() * scale * previous_squared) return Status::ok;
+        }
       } else if (contracted) {
         *contracted = false;
       }
