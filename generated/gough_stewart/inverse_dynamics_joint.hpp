@@ -3296,9 +3296,12 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
 namespace detail {
 
 /// Newton's method on the closure from `estimate` (in place, the solution on ok).
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
 template <typename T>
-inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& estimate) noexcept {
+inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& estimate,
+                           bool* contracted = nullptr) noexcept {
   const T L1 = in[0];
   const T L2 = in[1];
   const T L3 = in[2];
@@ -4025,7 +4028,8 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
         delta[4] = solution0[4];
         delta[5] = solution0[5];
         return Status::ok;
-      });
+      },
+      contracted);
 }
 
 }  // namespace detail
@@ -4033,7 +4037,8 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
 /// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps.
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2]; warm_start: x, y, z, yaw, pitch, roll (e.g. the previous pose)
 /// out: Q1, Q2, Q3, Q4, Q5, Q6, Q1_platform, Q2_platform, Q3_platform, Q4_platform, Q5_platform, Q6_platform, Q1_legs, Q2_legs, Q3_legs, Q4_legs, Q5_legs, Q6_legs, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6 (written only on Status::ok)
-/// At most 30 iterations; converged when the largest step is within the tolerance.
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
 template <typename T>
 inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 18>& in, const std::array<T, 6>& warm_start,
                   std::array<T, 24>& out) noexcept {
@@ -4043,8 +4048,440 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 18>
   return detail::inverse_dynamics_joint_finish(p, in, estimate, out);
 }
 
-/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. Starts from the model's initial guess; keeps the home pose's assembly mode
-/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+  const T roll = in[11];
+  const T pitch = in[10];
+  const T z = in[8];
+  const T x = in[6];
+  const T yaw = in[9];
+  const T y = in[7];
+  const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
+  const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k8 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k9 = ::mechgen::constant<T>(3.6048842600537525, 3.6048841f);  // (-1/12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k10 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k11 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k12 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k13 = ::mechgen::constant<T>(0.378937381963012, 0.3789374f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k14 = ::mechgen::constant<T>(0.06935035412101476, 0.069350354f);  // (1/12*pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k15 = ::mechgen::constant<T>(0.07179676972449082, 0.07179677f);  // (pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -2))
+  const T k16 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
+  const T k17 = ::mechgen::constant<T>(2.6389584337646843, 2.6389585f);  // ((3 + pow(3, 1/2))*-1/2*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T t0 = std::sin(roll);
+  const T t1 = std::sin(pitch);
+  const T t2 = p.r_p * t1;
+  const T t3 = t0 * t2;
+  const T t4 = std::cos(pitch);
+  const T t5 = p.r_p * t4;
+  const T t6 = t5 * k1;
+  const T t7 = t3 - t6;
+  const T t8 = t0 * t5;
+  const T t9 = t8 * k2;
+  const T t10 = k3 * t2;
+  const T t11 = z + t10;
+  const T t12 = t9 + t11;
+  const T t13 = t7 * t12;
+  const T t14 = k4 * p.R_b;
+  const T t15 = x * k5;
+  const T t16 = std::sin(yaw);
+  const T t17 = std::cos(roll);
+  const T t18 = t16 * t17;
+  const T t19 = std::cos(yaw);
+  const T t20 = t19 * t0;
+  const T t21 = t1 * t20;
+  const T t22 = t18 - t21;
+  const T t23 = p.r_p * t22;
+  const T t24 = t19 * t5;
+  const T t25 = k1 * t24;
+  const T t26 = t23 + t25;
+  const T t27 = t26 - t15;
+  const T t28 = t27 - t14;
+  const T t29 = t5 * t20;
+  const T t30 = t19 * t2;
+  const T t31 = k1 * t30;
+  const T t32 = t29 + t31;
+  const T t33 = t28 * t32;
+  const T t34 = t33 * k2;
+  const T t35 = p.R_b * k6;
+  const T t36 = t19 * t17;
+  const T t37 = t16 * t0;
+  const T t38 = t1 * t37;
+  const T t39 = t36 + t38;
+  const T t40 = p.r_p * t39;
+  const T t41 = k7 * t40;
+  const T t42 = t16 * t5;
+  const T t43 = k8 * y;
+  const T t44 = t42 - t43;
+  const T t45 = t44 - t41;
+  const T t46 = t35 + t45;
+  const T t47 = t5 * t37;
+  const T t48 = k7 * t47;
+  const T t49 = t16 * t2;
+  const T t50 = t48 + t49;
+  const T t51 = t46 * t50;
+  const T t52 = t51 * k9;
+  const T t53 = t13 + t34 + t52;
+  const T t54 = t1 * t18;
+  const T t55 = t54 - t20;
+  const T t56 = p.r_p * t55;
+  const T t57 = t46 * t56;
+  const T t58 = t5 * t17;
+  const T t59 = t12 * t58;
+  const T t60 = t59 * k8;
+  const T t61 = t1 * t36;
+  const T t62 = t61 + t37;
+  const T t63 = p.r_p * t62;
+  const T t64 = t28 * t63;
+  const T t65 = k7 * t64;
+  const T t66 = t57 - t60 + t65;
+  const T t67 = t11 - t9;
+  const T t68 = t3 + t6;
+  const T t69 = t67 * t68;
+  const T t70 = t29 - t31;
+  const T t71 = t23 - t25;
+  const T t72 = t15 + t71;
+  const T t73 = t14 + t72;
+  const T t74 = t70 * t73;
+  const T t75 = t74 * k2;
+  const T t76 = t49 - t48;
+  const T t77 = t41 + t44;
+  const T t78 = t77 - t35;
+  const T t79 = t76 * t78;
+  const T t80 = k9 * t79;
+  const T t81 = t69 - t75 - t80;
+  if (t53 == T(0)) return ::mechgen::Status::singular;
+  const T t82 = T(1) / t53;
+  const T t83 = t81 * t82;
+  const T t84 = t66 * t83;
+  const T t85 = t73 * t63;
+  const T t86 = t67 * t58;
+  const T t87 = t86 * k5;
+  const T t88 = t78 * t56;
+  const T t89 = t88 * k1;
+  const T t90 = t85 + t87 - t89;
+  const T t91 = k7 * t90;
+  const T t92 = t84 + t91;
+  const T t93 = t4 * t0;
+  const T t94 = t1 + t93;
+  const T t95 = t94 * p.r_p;
+  const T t96 = t19 * t95;
+  const T t97 = k10 * x;
+  const T t98 = t19 * t4;
+  const T t99 = t98 + t22;
+  const T t100 = p.r_p * t99;
+  const T t101 = t97 + t100;
+  const T t102 = k11 * p.R_b;
+  const T t103 = t101 - t102;
+  const T t104 = t96 * t103;
+  const T t105 = t1 * t0;
+  const T t106 = t105 - t4;
+  const T t107 = t106 * p.r_p;
+  const T t108 = k10 * z;
+  const T t109 = t95 - t108;
+  const T t110 = t107 * t109;
+  const T t111 = k10 * y;
+  const T t112 = t16 * t4;
+  const T t113 = t112 - t39;
+  const T t114 = t113 * p.r_p;
+  const T t115 = t111 + t114;
+  const T t116 = p.R_b * k12;
+  const T t117 = t115 + t116;
+  const T t118 = t16 * t95;
+  const T t119 = t117 * t118;
+  const T t120 = t104 + t110 + t119;
+  const T t121 = t120 * t82;
+  const T t122 = t46 * t121;
+  const T t123 = k13 * t117;
+  const T t124 = t122 + t123;
+  const T t125 = t46 * t83;
+  const T t126 = t78 + t125;
+  if (t126 == T(0)) return ::mechgen::Status::singular;
+  const T t127 = T(1) / t126;
+  const T t128 = t124 * t127;
+  const T t129 = t92 * t128;
+  const T t130 = k3 * t129;
+  const T t131 = t66 * t121;
+  const T t132 = k3 * t131;
+  const T t133 = t103 * t62;
+  const T t134 = t117 * t55;
+  const T t135 = t17 * t4;
+  const T t136 = t109 * t135;
+  const T t137 = t133 + t134 - t136;
+  const T t138 = p.r_p * t137;
+  const T t139 = t138 - t132;
+  const T t140 = t130 + t139;
+  const T t141 = t83 * t12;
+  const T t142 = t141 + t67;
+  const T t143 = k7 * t5;
+  const T t144 = t3 - t143;
+  const T t145 = k3 * t8;
+  const T t146 = t2 * k2;
+  const T t147 = z - t146;
+  const T t148 = t147 - t145;
+  const T t149 = t144 * t148;
+  const T t150 = t47 * k1;
+  const T t151 = t150 + t49;
+  const T t152 = p.R_b * k1;
+  const T t153 = k1 * t40;
+  const T t154 = k5 * y;
+  const T t155 = t42 + t154;
+  const T t156 = t155 - t153;
+  const T t157 = t152 + t156;
+  const T t158 = t151 * t157;
+  const T t159 = t158 * k14;
+  const T t160 = k7 * t30;
+  const T t161 = t29 + t160;
+  const T t162 = k7 * p.R_b;
+  const T t163 = k8 * x;
+  const T t164 = k7 * t24;
+  const T t165 = t164 + t23;
+  const T t166 = t163 + t165;
+  const T t167 = t162 + t166;
+  const T t168 = t161 * t167;
+  const T t169 = k3 * t168;
+  const T t170 = t149 - t159 - t169;
+  const T t171 = t170 * t82;
+  const T t172 = t46 * t171;
+  const T t173 = t157 * k15;
+  const T t174 = t172 - t173;
+  const T t175 = t174 * t127;
+  const T t176 = t142 * t175;
+  const T t177 = t176 * k1;
+  const T t178 = t171 * t12;
+  const T t179 = t178 * k1;
+  const T t180 = t148 + t179;
+  const T t181 = t180 - t177;
+  const T t182 = t121 * t12;
+  const T t183 = k12 * t109;
+  const T t184 = t182 + t183;
+  const T t185 = t142 * t128;
+  const T t186 = t184 - t185;
+  if (t186 == T(0)) return ::mechgen::Status::singular;
+  const T t187 = T(1) / t186;
+  const T t188 = t181 * t187;
+  const T t189 = t140 * t188;
+  const T t190 = t175 * t92;
+  const T t191 = k1 * t190;
+  const T t192 = t148 * t58;
+  const T t193 = t192 * k5;
+  const T t194 = t167 * t63;
+  const T t195 = t194 * k1;
+  const T t196 = t157 * t56;
+  const T t197 = t193 + t195 + t196;
+  const T t198 = t66 * t171;
+  const T t199 = t198 * k1;
+  const T t200 = t197 + t199;
+  const T t201 = t200 - t191;
+  const T t202 = k3 * t201;
+  const T t203 = t189 + t202;
+  const T t204 = t28 * t83;
+  const T t205 = t204 - t73;
+  const T t206 = t205 * t128;
+  const T t207 = k16 * t206;
+  const T t208 = t28 * t121;
+  const T t209 = t208 * k16;
+  const T t210 = t103 + t209;
+  const T t211 = t210 - t207;
+  const T t212 = t188 * t211;
+  const T t213 = t28 * t171;
+  const T t214 = t167 - t213;
+  const T t215 = t175 * t205;
+  const T t216 = t214 + t215;
+  const T t217 = t216 * k17;
+  const T t218 = t212 + t217;
+  const T t219 = t153 + t155;
+  const T t220 = t219 - t152;
+  const T t221 = k15 * t220;
+  const T t222 = t49 - t150;
+  const T t223 = t222 * t220;
+  const T t224 = k14 * t223;
+  const T t225 = t3 + t143;
+  const T t226 = t145 + t147;
+  const T t227 = t225 * t226;
+  const T t228 = t29 - t160;
+  const T t229 = t23 - t164;
+  const T t230 = t229 - t163;
+  const T t231 = t230 - t162;
+  const T t232 = t228 * t231;
+  const T t233 = k3 * t232;
+  const T t234 = t224 + t227 + t233;
+  const T t235 = t234 * t82;
+  const T t236 = t46 * t235;
+  const T t237 = t221 + t236;
+  const T t238 = t237 * t127;
+  const T t239 = t142 * t238;
+  const T t240 = t235 * t12;
+  const T t241 = k7 * t226;
+  const T t242 = t240 - t241;
+  const T t243 = t239 - t242;
+  const T t244 = t243 * t187;
+  const T t245 = t244 * t211;
+  const T t246 = t28 * t235;
+  const T t247 = t231 - t246;
+  const T t248 = t238 * t205;
+  const T t249 = t247 + t248;
+  const T t250 = k16 * t249;
+  const T t251 = t245 - t250;
+  if (t251 == T(0)) return ::mechgen::Status::singular;
+  const T t252 = T(1) / t251;
+  const T t253 = t218 * t252;
+  const T t254 = t140 * t244;
+  const T t255 = t226 * t58;
+  const T t256 = k8 * t255;
+  const T t257 = t220 * t56;
+  const T t258 = k7 * t257;
+  const T t259 = t231 * t63;
+  const T t260 = t259 - t256 - t258;
+  const T t261 = t66 * t235;
+  const T t262 = t260 - t261;
+  const T t263 = t92 * t238;
+  const T t264 = t262 + t263;
+  const T t265 = k3 * t264;
+  const T t266 = t254 + t265;
+  const T t267 = t253 * t266;
+  const T t268 = t203 - t267;
+  const T t269 = t112 + t39;
+  const T t270 = t269 * p.r_p;
+  const T t271 = t98 - t22;
+  const T t272 = p.r_p * t271;
+  const T t273 = -t97 - t272;
+  const T t274 = t102 + t273;
+  const T t275 = t270 * t274;
+  const T t276 = t111 + t270;
+  const T t277 = t276 - t116;
+  const T t278 = t272 * t277;
+  const T t279 = t275 + t278;
+  const T t280 = t46 * t26;
+  const T t281 = t42 - t41;
+  const T t282 = t28 * t281;
+  const T t283 = t280 - t282;
+  const T t284 = t105 + t4;
+  const T t285 = t284 * p.r_p;
+  const T t286 = t1 - t93;
+  const T t287 = p.r_p * t286;
+  const T t288 = t287 - t108;
+  const T t289 = t285 * t288;
+  const T t290 = t287 * t19;
+  const T t291 = t290 * t274;
+  const T t292 = t16 * t287;
+  const T t293 = t292 * t277;
+  const T t294 = t289 + t291 - t293;
+  const T t295 = t294 * t82;
+  const T t296 = t283 * t295;
+  const T t297 = k3 * t296;
+  const T t298 = t279 + t297;
+  const T t299 = k8 * t298;
+  const T t300 = t42 + t41;
+  const T t301 = t300 * t73;
+  const T t302 = t71 * t78;
+  const T t303 = t301 - t302;
+  const T t304 = t83 * t283;
+  const T t305 = t303 + t304;
+  const T t306 = k13 * t277;
+  const T t307 = t46 * t295;
+  const T t308 = t307 - t306;
+  const T t309 = t308 * t127;
+  const T t310 = t305 * t309;
+  const T t311 = t310 - t299;
+  const T t312 = t283 * t121;
+  const T t313 = t117 * t100;
+  const T t314 = t103 * t114;
+  const T t315 = t313 - t314;
+  const T t316 = k8 * t315;
+  const T t317 = t312 - t316;
+  const T t318 = t305 * t128;
+  const T t319 = t317 - t318;
+  const T t320 = k12 * t288;
+  const T t321 = t295 * t12;
+  const T t322 = t321 - t320;
+  const T t323 = t142 * t309;
+  const T t324 = t322 - t323;
+  const T t325 = t324 * t187;
+  const T t326 = t319 * t325;
+  const T t327 = t311 + t326;
+  const T t328 = k10 * t327;
+  const T t329 = t319 * t244;
+  const T t330 = t42 + t153;
+  const T t331 = t231 * t330;
+  const T t332 = t229 * t220;
+  const T t333 = t331 - t332;
+  const T t334 = k7 * t333;
+  const T t335 = t235 * t283;
+  const T t336 = t335 - t334;
+  const T t337 = t305 * t238;
+  const T t338 = t336 - t337;
+  const T t339 = t329 + t338;
+  const T t340 = t211 * t325;
+  const T t341 = k10 * t340;
+  const T t342 = t28 * t295;
+  const T t343 = k10 * t274;
+  const T t344 = t342 + t343;
+  const T t345 = t309 * t205;
+  const T t346 = t344 - t345;
+  const T t347 = t346 - t341;
+  const T t348 = t347 * t252;
+  const T t349 = t339 * t348;
+  const T t350 = t328 + t349;
+  const T t351 = t140 * t325;
+  const T t352 = t92 * t309;
+  const T t353 = t66 * t295;
+  const T t354 = t277 * t55;
+  const T t355 = t274 * t62;
+  const T t356 = t288 * t135;
+  const T t357 = t354 - t355 - t356;
+  const T t358 = t357 * p.r_p;
+  const T t359 = t358 * k8;
+  const T t360 = t353 - t359;
+  const T t361 = t352 - t360;
+  const T t362 = k3 * t361;
+  const T t363 = t351 - t362;
+  const T t364 = k10 * t363;
+  const T t365 = t266 * t348;
+  const T t366 = t364 + t365;
+  if (t268 == T(0)) return ::mechgen::Status::singular;
+  const T t367 = t366 / t268;
+  const T t368 = t253 * t339;
+  const T t369 = t319 * t188;
+  const T t370 = t171 * t283;
+  const T t371 = t42 - t153;
+  const T t372 = t167 * t371;
+  const T t373 = t165 * t157;
+  const T t374 = t372 - t373;
+  const T t375 = k7 * t374;
+  const T t376 = t370 - t375;
+  const T t377 = t175 * t305;
+  const T t378 = t376 - t377;
+  const T t379 = t378 * k1;
+  const T t380 = t369 - t379;
+  const T t381 = t368 - t380;
+  const T t382 = t367 * t381;
+  const T t383 = t350 + t382;
+  const T t384 = t53 * t268 * t383 * t251 * t186 * t126;
+  const T t385 = k0 * t384;
+  if (!::mechgen::finite(t385)) return ::mechgen::Status::non_finite;
+  out[0] = t385;
+  return Status::ok;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
 template <typename T>
 inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 24>& out) noexcept {
   const std::array<T, 6> q = {in[0], in[1], in[2], in[3], in[4], in[5]};
@@ -4057,18 +4494,18 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 18>
   status = detail::inverse_dynamics_joint_initial_guess(p, home_in, home_u);
   if (status != Status::ok) return status;
   status = ::mechgen::solve_in_home_assembly(
-      q, home_q, home_u, u, 8,
-      [&](const std::array<T, 6>& at, std::array<T, 6>& estimate) noexcept {
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 6>& at, std::array<T, 6>& estimate, bool& contracted) noexcept {
         std::array<T, 18> in_at = in;
         for (std::size_t i = 0; i < 6; ++i) in_at[i] = at[i];
-        return detail::inverse_dynamics_joint_converge(p, in_at, estimate);
+        return detail::inverse_dynamics_joint_converge(p, in_at, estimate, &contracted);
       },
       [&](const std::array<T, 6>& at, const std::array<T, 6>& estimate, T& det) noexcept {
         std::array<T, 12> coordinates{};
         for (std::size_t i = 0; i < 6; ++i) coordinates[i] = at[i];
         for (std::size_t i = 0; i < 6; ++i) coordinates[6 + i] = estimate[i];
-        std::array<T, 3> measures{};
-        const Status measured = singularity(p, coordinates, measures);
+        std::array<T, 1> measures{};
+        const Status measured = detail::inverse_dynamics_joint_mode_determinant(p, coordinates, measures);
         det = measures[0];
         return measured;
       });

@@ -38,6 +38,15 @@ class CppEmitter {
       if (k.kernel.id == KernelId::singularity) return &k;
     return nullptr;
   }
+  /// The assembly kernel's program with its first output alone, det Γ_dep: the cold start
+  /// evaluates it twice per call (at home and at the solution) and needs neither det Γ_ind nor
+  /// the conditioning. The program prints only the nodes its outputs need (Program::schedule),
+  /// so this is the same arithmetic as the kernel's first output, without the rest.
+  Program mode_determinant() const {
+    Program det = assembly_kernel()->programs.body;
+    det.outputs.resize(1);
+    return det;
+  }
   std::string umbrella_header() const;
   void print_body(Printer& out, const Program& program, std::vector<std::string> arrays, const std::string& target) const;
 
@@ -231,9 +240,12 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
     // estimate u, with what depends on the inputs alone computed once before the iterations.
     out.print("namespace detail {\n\n"
               "/// Newton's method on the closure from `estimate` (in place, the solution on ok).\n"
-              "/// At most $max$ iterations; converged when the largest step is within the tolerance.\n"
+              "/// At most $max$ iterations; stops by mechgen::newton_iterate's rule (a step within the\n"
+              "/// tolerance, or a next step predicted below rounding); `contracted`, when given, says\n"
+              "/// whether every step was at most half the one before.\n"
               "template <typename T>\n"
-              "inline Status $k$_converge($p$const std::array<T, $ni$>& in, std::array<T, $nu$>& estimate) noexcept {\n",
+              "inline Status $k$_converge($p$const std::array<T, $ni$>& in, std::array<T, $nu$>& estimate,\n"
+              "                           bool* contracted = nullptr) noexcept {\n",
               v);
     {
       Printer::Scope scope(out);
@@ -244,13 +256,14 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
                  "    estimate, $max$, $tol$,\n"
                  "    [&](const std::array<T, $nu$>& u, std::array<T, $nu$>& delta) noexcept -> Status {\n",
                  v);
-      body.print_split("delta", "u", open.text(), "    });\n");
+      body.print_split("delta", "u", open.text(), "    },\n    contracted);\n");
     }
     out.print("}\n\n}  // namespace detail\n\n");
   }
   out.print("/// $summary$\n/// in:  $inputs$; warm_start: $unknowns$ (e.g. the previous pose)\n"
             "/// out: $outputs$ (written only on Status::ok)\n"
-            "/// At most $max$ iterations; converged when the largest step is within the tolerance.\n"
+            "/// At most $max$ iterations; converged when the largest step is within the tolerance, or\n"
+            "/// when the next step is predicted below rounding (mechgen::newton_iterate).\n"
             "template <typename T>\n"
             "inline Status $k$($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& warm_start,\n"
             "                  std::array<T, $no$>& out) noexcept {\n"
@@ -284,7 +297,6 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
   Printer::Vars v = vars;
   const size_t n_actuated = c_.model.actuated.size();
   v["nq"] = std::to_string(n_actuated);
-  v["ns"] = std::to_string(assembly->kernel.outputs.size());
   v["nall"] = std::to_string(assembly->kernel.inputs.size());
   v["s"] = assembly->kernel.name;
   std::string q, home_q;
@@ -295,8 +307,20 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
   }
   v["q"] = q;
   v["home_q"] = home_q;
-  out.print("/// $summary$ Starts from the model's initial guess; keeps the home pose's assembly mode\n"
-            "/// (the sign of det Γ_dep), retrying by continuation from home, else Status::wrong_assembly.\n"
+  out.print("namespace detail {\n\n"
+            "/// det Γ_dep alone ($s$'s first output): its sign is the assembly mode the cold start keeps.\n"
+            "template <typename T>\n"
+            "inline Status $k$_mode_determinant($p$const std::array<T, $nall$>& in, std::array<T, 1>& out) noexcept {\n",
+            v);
+  print_body(out, mode_determinant(), {"in"}, "out");
+  out.print("}\n\n}  // namespace detail\n\n");
+  out.print("/// $summary$ Without a start: the solution reached from the home pose by continuation\n"
+            "/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).\n"
+            "/// Newton from the model's initial guess is kept when every step was at most half the one\n"
+            "/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to\n"
+            "/// `in` in steps that halve on failure and double on success (each: Newton converging\n"
+            "/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where\n"
+            "/// that fails, or where the two ways end at different solutions of home's sign.\n"
             "template <typename T>\n"
             "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
             "  const std::array<T, $nq$> q = {$q$};\n"
@@ -309,18 +333,18 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
             "  status = detail::$k$_initial_guess($pass_p$home_in, home_u);\n"
             "  if (status != Status::ok) return status;\n"
             "  status = ::mechgen::solve_in_home_assembly(\n"
-            "      q, home_q, home_u, u, 8,\n"
-            "      [&](const std::array<T, $nq$>& at, std::array<T, $nu$>& estimate) noexcept {\n"
+            "      q, home_q, home_u, u, $tol$,\n"
+            "      [&](const std::array<T, $nq$>& at, std::array<T, $nu$>& estimate, bool& contracted) noexcept {\n"
             "        std::array<T, $ni$> in_at = in;\n"
             "        for (std::size_t i = 0; i < $nq$; ++i) in_at[i] = at[i];\n"
-            "        return detail::$k$_converge($pass_p$in_at, estimate);\n"
+            "        return detail::$k$_converge($pass_p$in_at, estimate, &contracted);\n"
             "      },\n"
             "      [&](const std::array<T, $nq$>& at, const std::array<T, $nu$>& estimate, T& det) noexcept {\n"
             "        std::array<T, $nall$> coordinates{};\n"
             "        for (std::size_t i = 0; i < $nq$; ++i) coordinates[i] = at[i];\n"
             "        for (std::size_t i = 0; i < $nu$; ++i) coordinates[$nq$ + i] = estimate[i];\n"
-            "        std::array<T, $ns$> measures{};\n"
-            "        const Status measured = $s$($pass_p$coordinates, measures);\n"
+            "        std::array<T, 1> measures{};\n"
+            "        const Status measured = detail::$k$_mode_determinant($pass_p$coordinates, measures);\n"
             "        det = measures[0];\n"
             "        return measured;\n"
             "      });\n"
