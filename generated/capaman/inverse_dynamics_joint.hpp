@@ -1691,6 +1691,9 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k4 = ::mechgen::constant<T>(0.3247595264191645, 0.3247595f);  // (3/16*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::cos(roll);
   const T t1 = std::cos(pitch);
   const T t2 = p.r_p * t1;
@@ -1723,7 +1726,7 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t29 = t14 - t6;
   const T t30 = t29 - t16;
   const T t31 = t28 - t30;
-  if (t3 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t3 == T(0));
   const T t32 = t3 / t3;
   const T t33 = p.r_p * t10 * t9;
   const T t34 = t2 * k0;
@@ -1738,7 +1741,7 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  if (!::mechgen::finite(t45)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45)); status != Status::ok) return status;
   out[0] = t45;
   return Status::ok;
 }

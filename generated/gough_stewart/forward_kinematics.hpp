@@ -853,6 +853,9 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T k15 = ::mechgen::constant<T>(0.07179676972449082, 0.07179677f);  // (pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -2))
   const T k16 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
   const T k17 = ::mechgen::constant<T>(2.6389584337646843, 2.6389585f);  // ((3 + pow(3, 1/2))*-1/2*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = std::sin(roll);
   const T t1 = std::sin(pitch);
   const T t2 = p.r_p * t1;
@@ -935,7 +938,7 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t79 = t76 * t78;
   const T t80 = k9 * t79;
   const T t81 = t69 - t75 - t80;
-  if (t53 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t53 == T(0));
   const T t82 = T(1) / t53;
   const T t83 = t81 * t82;
   const T t84 = t66 * t83;
@@ -981,7 +984,7 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t124 = t122 + t123;
   const T t125 = t46 * t83;
   const T t126 = t78 + t125;
-  if (t126 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t126 == T(0));
   const T t127 = T(1) / t126;
   const T t128 = t124 * t127;
   const T t129 = t92 * t128;
@@ -1042,7 +1045,7 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t184 = t182 + t183;
   const T t185 = t142 * t128;
   const T t186 = t184 - t185;
-  if (t186 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t186 == T(0));
   const T t187 = T(1) / t186;
   const T t188 = t181 * t187;
   const T t189 = t140 * t188;
@@ -1108,7 +1111,7 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t249 = t247 + t248;
   const T t250 = k16 * t249;
   const T t251 = t245 - t250;
-  if (t251 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t251 == T(0));
   const T t252 = T(1) / t251;
   const T t253 = t218 * t252;
   const T t254 = t140 * t244;
@@ -1224,7 +1227,7 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t364 = k10 * t363;
   const T t365 = t266 * t348;
   const T t366 = t364 + t365;
-  if (t268 == T(0)) return ::mechgen::Status::singular;
+  singular = ::mechgen::either(singular, t268 == T(0));
   const T t367 = t366 / t268;
   const T t368 = t253 * t339;
   const T t369 = t319 * t188;
@@ -1244,7 +1247,7 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t383 = t350 + t382;
   const T t384 = t53 * t268 * t383 * t251 * t186 * t126;
   const T t385 = k0 * t384;
-  if (!::mechgen::finite(t385)) return ::mechgen::Status::non_finite;
+  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385)); status != Status::ok) return status;
   out[0] = t385;
   return Status::ok;
 }
