@@ -173,6 +173,9 @@ add_test(NAME regeneration_is_byte_identical
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/regenerated -P ${CMAKE_CURRENT_SOURCE_DIR}/regeneration.cmake)
 set_tests_properties(regeneration_is_byte_identical PROPERTIES COST 50)
+# generator/ names no model (tests/generator_names_no_model.cmake).
+add_test(NAME generator_names_no_model
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/generator_names_no_model.cmake)
 # The generator builds whatever state generated/ is in (configure-only: tests/without_generated.cmake).
 add_test(NAME generator_configures_without_generated
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/without_generated

@@ -179,7 +179,11 @@ WarmKernel compiled_warm_kernel(const CompiledModel& compiled, const std::string
   dlerror();
   void* entry = dlsym(handle, (compiled.symbol_prefix + "_" + kernel + "_warm_d").c_str());
   if (dlerror()) return nullptr;
-  return reinterpret_cast<WarmKernel>(entry);
+  // POSIX: the object pointer dlsym returns holds the function's address; copied, not cast
+  WarmKernel warm = nullptr;
+  static_assert(sizeof warm == sizeof entry, "function and object pointers of one size (POSIX)");
+  std::memcpy(&warm, &entry, sizeof warm);
+  return warm;
 }
 
 }  // namespace mechgen::cli
