@@ -151,20 +151,28 @@ TEST(GoughStewartVsReference, SingularityMeasuresAreEigensDeterminants) {
   for (double w : worst) EXPECT_LE(w, kTolerance);
 }
 
+/// Home turned about Z by `yaw` [rad].
+Vec6 turned_home(double yaw) {
+  Vec6 q = ref::home();
+  q[3] = yaw;
+  return q;
+}
+
 /// The classic singularity of this platform: turned about Z from home, the Jacobian's determinant
-/// changes sign between 0 and 180°. Bisected with the reference; the kernel's conditioning goes
-/// to 0 there as the distance to it, and is of order 0.1 at home.
-TEST(GoughStewartVsReference, ConditioningVanishesApproachingTheSingularTurn) {
-  auto pose_at = [](double yaw) {
-    Vec6 q = ref::home();
-    q[3] = yaw;
-    return q;
-  };
-  auto det = [&](double yaw) { return ref::jacobian(rp, pose_at(yaw)).determinant(); };
+/// changes sign between 0 and 180°; bisected on the reference's det J to the last bit of the yaw.
+double singular_turn_yaw() {
+  auto det = [](double yaw) { return ref::jacobian(rp, turned_home(yaw)).determinant(); };
   double lo = 0, hi = ref::kPi;
-  ASSERT_LT(det(lo) * det(hi), 0) << "no sign change of det J turning about Z";
+  EXPECT_LT(det(lo) * det(hi), 0) << "no sign change of det J turning about Z";
   for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) (det(lo) * det((lo + hi) / 2) <= 0 ? hi : lo) = (lo + hi) / 2;
-  const double singular = (lo + hi) / 2;
+  return (lo + hi) / 2;
+}
+
+/// The kernel's conditioning goes to 0 at the singular turn as the distance to it, and is of
+/// order 0.1 at home.
+TEST(GoughStewartVsReference, ConditioningVanishesApproachingTheSingularTurn) {
+  const auto pose_at = turned_home;
+  const double singular = singular_turn_yaw();
   auto conditioning = [&](double yaw) {
     const Vec6 q = pose_at(yaw);
     std::array<double, 3> s{};
@@ -190,15 +198,8 @@ TEST(GoughStewartVsReference, ConditioningVanishesApproachingTheSingularTurn) {
 /// transpose returns `singular`: the planned elimination's Hadamard ratio |∏ pivots| / ∏ ‖row_i‖
 /// is far below √ε (before issue 12 they returned ok with forces of order 1e14 N).
 TEST(GoughStewartVsReference, ForceKernelsReturnSingularAtTheSingularTurn) {
-  auto pose_at = [](double yaw) {
-    Vec6 q = ref::home();
-    q[3] = yaw;
-    return q;
-  };
-  auto det = [&](double yaw) { return ref::jacobian(rp, pose_at(yaw)).determinant(); };
-  double lo = 0, hi = ref::kPi;
-  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) (det(lo) * det((lo + hi) / 2) <= 0 ? hi : lo) = (lo + hi) / 2;
-  const Vec6 q = pose_at((lo + hi) / 2), L = ref::leg_lengths(rp, q), zero = Vec6::Zero();
+  const double singular = singular_turn_yaw();
+  const Vec6 q = turned_home(singular), L = ref::leg_lengths(rp, q), zero = Vec6::Zero();
   Vec6 spin = zero;
   spin[3] = 1;  // an angular acceleration about Z: the moment no leg force gives there
   std::array<double, 6> six{7, 7, 7, 7, 7, 7};
@@ -212,7 +213,7 @@ TEST(GoughStewartVsReference, ForceKernelsReturnSingularAtTheSingularTurn) {
   EXPECT_EQ(gs::forward_dynamics(p, join<30>({L, q, zero, zero, zero}), twelve), Status::singular);
   for (double v : six) EXPECT_EQ(v, 7) << "outputs are written only on ok";
   // and a well-conditioned pose beside it is ok (the threshold is not the whole neighbourhood)
-  const Vec6 near = pose_at((lo + hi) / 2 - 1e-3);
+  const Vec6 near = turned_home(singular - 1e-3);
   EXPECT_EQ(gs::static_forces(p, as_array(near), six), Status::ok);
 }
 
