@@ -59,14 +59,9 @@ class Lowering {
       }
       // the planned elimination's conditioning: Hadamard's ratio |∏ pivots| / ∏ ‖row_i‖ (the
       // product of the pivots is ± det A), against the same threshold as a small solve's
-      ex pivots = 1, rows = 1;
+      ex pivots = 1;
       for (const ex& pivot : plan.pivots) pivots *= pivot;
-      for (unsigned i = 0; i < n; ++i) {
-        ex row = 0;
-        for (unsigned j = 0; j < n; ++j) row += system.A(i, j) * system.A(i, j);
-        rows *= row;
-      }
-      condition(pivots, rows);
+      condition(pivots, squared_row_norms_product(system.A));
       for (const ex& x : plan.x) solve.args.push_back(dag_.materialise(build(x)));
       for (const PivotCheck& c : plan.checks) {
         Node check;

@@ -154,13 +154,7 @@ ex determinant(Kernel& k, const matrix& A, const std::string& tag) {
 /// Hadamard's ratio |det A| / ∏ |row_i|: in [0, 1], 1 for orthogonal rows, 0 where A is singular,
 /// unchanged by scaling any row (any closure equation) or the whole matrix.
 ex hadamard_ratio(const ex& det, const matrix& A) {
-  ex rows = 1;
-  for (unsigned i = 0; i < A.rows(); ++i) {
-    ex squares = 0;
-    for (unsigned j = 0; j < A.cols(); ++j) squares += A(i, j) * A(i, j);
-    rows *= squares;
-  }
-  return GiNaC::abs(det) / GiNaC::sqrt(rows);
+  return GiNaC::abs(det) / GiNaC::sqrt(squared_row_norms_product(A));
 }
 
 }  // namespace

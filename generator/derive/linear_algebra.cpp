@@ -139,16 +139,17 @@ matrix side_by_side(const matrix& A, const matrix& B) {
   return C;
 }
 
-namespace {
-
-/// Σ_j R(i, j)², the squared norm of row i.
-ex squared_norm(const matrix& R, unsigned i) {
+ex squared_row_norm(const matrix& A, unsigned i) {
   ex sum = 0;
-  for (unsigned j = 0; j < R.cols(); ++j) sum += R(i, j) * R(i, j);
+  for (unsigned j = 0; j < A.cols(); ++j) sum += A(i, j) * A(i, j);
   return sum;
 }
 
-}  // namespace
+ex squared_row_norms_product(const matrix& A) {
+  ex product = 1;
+  for (unsigned i = 0; i < A.rows(); ++i) product *= squared_row_norm(A, i);
+  return product;
+}
 
 std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vector<ex>& b_in,
                             const std::string& tag, const matrix* conditioning_rows) {
@@ -201,7 +202,7 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
       unsigned others = 0;
       for (unsigned j = 0; j < rows.cols(); ++j) others += rows(i, j).is_zero() ? 0 : 1;
       if (others > 1)
-        kernel.conditions.push_back({A(i, i), squared_norm(rows, i) / (scaled_by[i] * scaled_by[i])});
+        kernel.conditions.push_back({A(i, i), squared_row_norm(rows, i) / (scaled_by[i] * scaled_by[i])});
     }
     // term by term, so that a term holding the divisor as a factor cancels it
     // ((s ż + r)/s = ż + r/s): fewer operations, and what the optimiser can share
@@ -225,7 +226,7 @@ std::vector<ex> solve_small(Kernel& kernel, const matrix& A_in, const std::vecto
   // Hadamard's ratio |det A_in| / ∏ ‖rows_i‖ (det A_in = det · ∏ scaled_by): the singularity
   // kernel's conditioning when `rows` are Γ_dep's
   ex scale = 1;
-  for (unsigned i = 0; i < n; ++i) scale *= squared_norm(rows, i) / (scaled_by[i] * scaled_by[i]);
+  for (unsigned i = 0; i < n; ++i) scale *= squared_row_norm(rows, i) / (scaled_by[i] * scaled_by[i]);
   kernel.conditions.push_back({det, scale});
   for (unsigned i = 0; i < n; ++i) {
     ex numerator = 0;  // (adj(A) b)_i, adj(A)_ij = cofactor_ji

@@ -25,6 +25,12 @@ std::vector<GiNaC::ex> substituted(const std::vector<GiNaC::ex>& v, const GiNaC:
 /// det(A) for n ≤ 3 by cofactors of the first row, the entries left unexpanded.
 GiNaC::ex small_determinant(const GiNaC::matrix& A);
 
+/// Σ_j A(i, j)², the squared norm of row i.
+GiNaC::ex squared_row_norm(const GiNaC::matrix& A, unsigned i);
+
+/// ∏_i ‖row_i‖², the square of the denominator of Hadamard's ratio |det A| / ∏ ‖row_i‖.
+GiNaC::ex squared_row_norms_product(const GiNaC::matrix& A);
+
 /// [A B]: the rows of A continued by those of B.
 GiNaC::matrix side_by_side(const GiNaC::matrix& A, const GiNaC::matrix& B);
 
