@@ -40,3 +40,33 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bench_config.hpp CONTENT [=[
 #define MECHGEN_BENCH_MODELS "${bench_models}"
 ]=])
 target_include_directories(mechgen_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
+# The batch kernels' throughput (bench/batch/bench_batch.cpp): the delta's inverse_kinematics and
+# inverse_dynamics_task over 1024 states, scalar against SIMD lanes. Each binary compiles the
+# delta's C ABI itself, with the binary's own flags (not mechgen_kernels, whose objects are
+# portable): mechgen_bench_batch for the machine's vector ISA, MECHGEN_BENCH_BATCH_FLAGS, when
+# the compiler accepts them (it skips itself at run time on a CPU without AVX2 and FMA), and
+# mechgen_bench_batch_portable with the default flags. -ffp-contract=off in both: with FMA
+# instructions available GCC may contract a*b+c in the scalar code and not in the vector code
+# (or the other way), and the binary checks the two bit for bit before timing.
+if("prismatic_delta" IN_LIST MECHGEN_BENCH_MODELS)
+  set(MECHGEN_BENCH_BATCH_FLAGS "-march=x86-64-v3" CACHE STRING
+      "Flags of mechgen_bench_batch, the batch kernels' benchmark for the machine's vector ISA")
+  separate_arguments(batch_flags UNIX_COMMAND "${MECHGEN_BENCH_BATCH_FLAGS}")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("${MECHGEN_BENCH_BATCH_FLAGS}" MECHGEN_BENCH_BATCH_FLAGS_ACCEPTED)
+  function(mechgen_batch_bench name flags)
+    add_executable(${name} batch/bench_batch.cpp ${MECHGEN_GENERATED_DIR}/prismatic_delta/mechgen_prismatic_delta.cpp)
+    target_include_directories(${name} PRIVATE ${MECHGEN_GENERATED_DIR} ${MECHGEN_GENERATED_DIR}/prismatic_delta)
+    target_link_libraries(${name} PRIVATE benchmark::benchmark mechgen_runtime)
+    target_compile_options(${name} PRIVATE ${flags} -ffp-contract=off)
+    string(REPLACE ";" " " flag_text "${flags}")
+    target_compile_definitions(${name} PRIVATE "MECHGEN_BENCH_BATCH_FLAGS=\"${flag_text} -ffp-contract=off\"")
+  endfunction()
+  mechgen_batch_bench(mechgen_bench_batch_portable "")
+  if(MECHGEN_BENCH_BATCH_FLAGS_ACCEPTED)
+    mechgen_batch_bench(mechgen_bench_batch "${batch_flags}")
+  else()
+    message(STATUS "mechgen_bench_batch: the compiler does not accept ${MECHGEN_BENCH_BATCH_FLAGS}; not built")
+  endif()
+endif()

@@ -126,6 +126,13 @@ target_link_libraries(test_c_abi_batch PRIVATE mechgen_kernels)
 set_target_properties(test_c_abi_batch PROPERTIES LINKER_LANGUAGE CXX C_STANDARD 99 C_STANDARD_REQUIRED ON)
 add_test(NAME c_abi_batch COMMAND test_c_abi_batch)
 
+# The batch kernels on SIMD lanes (mechgen/simd.hpp) against the scalar kernel, bit for bit per
+# lane, through the C++ template and the C ABI, on groups that mix ok and failing states.
+if("prismatic_delta" IN_LIST MECHGEN_MODELS AND "rotary_delta" IN_LIST MECHGEN_MODELS)
+  mechgen_test(test_batch_simd batch/test_batch_simd.cpp)
+  target_link_libraries(test_batch_simd PRIVATE mechgen_kernels)
+endif()
+
 # The command line, and regeneration of generated/ byte for byte.
 mechgen_test(test_cli generator/test_cli.cpp)
 target_link_libraries(test_cli PRIVATE mechgen_generator)

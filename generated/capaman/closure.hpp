@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
 /// out: Gamma1, Gamma2, Gamma3, Gamma4, Gamma5, Gamma6, Gamma7, Gamma8, Gamma9 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
   const T s1 = in[9];
   const T x = in[3];
   const T yaw = in[6];
@@ -36,36 +36,38 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T s2 = in[10];
   const T alpha3 = in[2];
   const T s3 = in[11];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
-  const T t0 = std::cos(yaw);
-  const T t1 = std::cos(pitch);
+  const T t0 = cos(yaw);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
   const T t4 = s1 - x - t3;
   const T t5 = -p.r_b - t4;
-  const T t6 = std::sin(yaw);
+  const T t6 = sin(yaw);
   const T t7 = t6 * t2;
-  const T t8 = std::cos(alpha1);
+  const T t8 = cos(alpha1);
   const T t9 = t8 * p.b;
   const T t10 = t7 - t9 + y;
-  const T t11 = std::sin(alpha1);
+  const T t11 = sin(alpha1);
   const T t12 = p.b * t11;
-  const T t13 = std::sin(pitch);
+  const T t13 = sin(pitch);
   const T t14 = p.r_p * t13;
   const T t15 = z - t12 - t14;
   const T t16 = t15 - p.h;
   const T t17 = k1 * x;
-  const T t18 = std::cos(roll);
+  const T t18 = cos(roll);
   const T t19 = t6 * t18;
-  const T t20 = std::sin(roll);
+  const T t20 = sin(roll);
   const T t21 = t13 * t20;
   const T t22 = t0 * t21;
   const T t23 = t19 - t22;
   const T t24 = p.r_p * t23;
-  const T t25 = std::cos(alpha2);
+  const T t25 = cos(alpha2);
   const T t26 = t25 * p.b;
   const T t27 = s2 - t3;
   const T t28 = t27 * k2;
@@ -85,7 +87,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T t42 = t39 - t26 + t41;
   const T t43 = -t33 - t42;
   const T t44 = t43 * T(0.5);
-  const T t45 = std::sin(alpha2);
+  const T t45 = sin(alpha2);
   const T t46 = t45 * p.b;
   const T t47 = t20 * t2;
   const T t48 = k0 * t47;
@@ -93,7 +95,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T t50 = z + t49;
   const T t51 = t48 - t46 + t50;
   const T t52 = t51 - p.h;
-  const T t53 = std::cos(alpha3);
+  const T t53 = cos(alpha3);
   const T t54 = p.b * t53;
   const T t55 = s3 - t3;
   const T t56 = t55 * k2;
@@ -105,20 +107,33 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T t62 = t41 - t54 - t61;
   const T t63 = t33 - t62;
   const T t64 = T(0.5) * t63;
-  const T t65 = std::sin(alpha3);
+  const T t65 = sin(alpha3);
   const T t66 = t65 * p.b;
   const T t67 = t66 + t48 - t50;
   const T t68 = -p.h - t67;
-  if (!::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68)) return ::mechgen::Status::non_finite;
-  out[0] = t5;
-  out[1] = t10;
-  out[2] = t16;
-  out[3] = t32;
-  out[4] = t44;
-  out[5] = t52;
-  out[6] = t59;
-  out[7] = t64;
-  out[8] = t68;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68)))) {
+    out[0] = t5;
+    out[1] = t10;
+    out[2] = t16;
+    out[3] = t32;
+    out[4] = t44;
+    out[5] = t52;
+    out[6] = t59;
+    out[7] = t64;
+    out[8] = t68;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68));
+  ::mechgen::store_if_ok(status, out[0], t5);
+  ::mechgen::store_if_ok(status, out[1], t10);
+  ::mechgen::store_if_ok(status, out[2], t16);
+  ::mechgen::store_if_ok(status, out[3], t32);
+  ::mechgen::store_if_ok(status, out[4], t44);
+  ::mechgen::store_if_ok(status, out[5], t52);
+  ::mechgen::store_if_ok(status, out[6], t59);
+  ::mechgen::store_if_ok(status, out[7], t64);
+  ::mechgen::store_if_ok(status, out[8], t68);
+  return status;
   return Status::ok;
 }
 

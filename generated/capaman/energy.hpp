@@ -23,7 +23,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
   const T yaw = in[6];
   const T yaw_d = in[18];
   const T pitch = in[7];
@@ -40,21 +40,23 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T alpha1_d = in[12];
   const T roll_d = in[20];
   const T z = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T t0 = p.r_p * p.r_p;
-  const T t1 = std::sin(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
   const T t3 = yaw_d * t2;
   const T t4 = t1 * t3;
-  const T t5 = std::cos(yaw);
-  const T t6 = std::sin(pitch);
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
   const T t7 = pitch_d * t6;
   const T t8 = t5 * t7;
   const T t9 = t4 + t8;
-  const T t10 = std::cos(roll);
+  const T t10 = cos(roll);
   const T t11 = t1 * t10;
-  const T t12 = std::sin(roll);
+  const T t12 = sin(roll);
   const T t13 = t5 * t12;
   const T t14 = t6 * t13;
   const T t15 = t11 - t14;
@@ -79,25 +81,25 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T t34 = t31 + t32 + t33;
   const T t35 = p.m * t34;
   const T t36 = p.b * p.b;
-  const T t37 = std::cos(alpha2);
+  const T t37 = cos(alpha2);
   const T t38 = t37 * t37;
-  const T t39 = std::sin(alpha2);
+  const T t39 = sin(alpha2);
   const T t40 = t39 * t39;
   const T t41 = t38 + t40;
   const T t42 = alpha2_d * alpha2_d;
   const T t43 = t41 * t42;
   const T t44 = t36 * t43;
   const T t45 = alpha3_d * alpha3_d;
-  const T t46 = std::cos(alpha3);
+  const T t46 = cos(alpha3);
   const T t47 = t46 * t46;
-  const T t48 = std::sin(alpha3);
+  const T t48 = sin(alpha3);
   const T t49 = t48 * t48;
   const T t50 = t47 + t49;
   const T t51 = t50 * t36;
   const T t52 = t45 * t51;
-  const T t53 = std::sin(alpha1);
+  const T t53 = sin(alpha1);
   const T t54 = t53 * t53;
-  const T t55 = std::cos(alpha1);
+  const T t55 = cos(alpha1);
   const T t56 = t55 * t55;
   const T t57 = t54 + t56;
   const T t58 = t57 * t36;
@@ -207,9 +209,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T t162 = t161 * T(2);
   const T t163 = t156 + t162;
   const T t164 = t163 * T(0.5);
-  if (!::mechgen::finite(t152, t164)) return ::mechgen::Status::non_finite;
-  out[0] = t152;
-  out[1] = t164;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t152, t164)))) {
+    out[0] = t152;
+    out[1] = t164;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t152, t164));
+  ::mechgen::store_if_ok(status, out[0], t152);
+  ::mechgen::store_if_ok(status, out[1], t164);
+  return status;
   return Status::ok;
 }
 

@@ -25,7 +25,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2], s1_dd [m/s^2], s2_dd [m/s^2], s3_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 9>& out) noexcept {
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
@@ -38,6 +38,8 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T alpha1_dd = in[15];
   const T alpha2_dd = in[16];
   const T alpha3_dd = in[17];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -53,13 +55,13 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(yaw);
-  const T t1 = std::cos(pitch);
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
   const T t4 = -t3;
-  const T t5 = std::cos(yaw);
-  const T t6 = std::sin(pitch);
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
   const T t7 = p.r_p * t6;
   const T t8 = t5 * t7;
   const T t9 = -t8;
@@ -67,9 +69,9 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t11 = t0 * t7;
   const T t12 = -t11;
   const T t13 = -t2;
-  const T t14 = std::cos(roll);
+  const T t14 = cos(roll);
   const T t15 = t5 * t14;
-  const T t16 = std::sin(roll);
+  const T t16 = sin(roll);
   const T t17 = t0 * t6;
   const T t18 = t16 * t17;
   const T t19 = t15 + t18;
@@ -126,26 +128,26 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t70 = t50 + t51;
   const T t71 = k1 * t70;
   const T t72 = t54 * k3;
-  const T t73 = std::sin(alpha1);
+  const T t73 = sin(alpha1);
   const T t74 = p.b * t73 * alpha1_d;
   const T t75 = -t74;
-  const T t76 = std::cos(alpha1);
+  const T t76 = cos(alpha1);
   const T t77 = t76 * alpha1_d;
   const T t78 = p.b * t77;
-  const T t79 = std::sin(alpha2);
+  const T t79 = sin(alpha2);
   const T t80 = alpha2_d * t79;
   const T t81 = p.b * t80;
   const T t82 = k1 * t81;
   const T t83 = t81 * T(0.5);
-  const T t84 = std::cos(alpha2);
+  const T t84 = cos(alpha2);
   const T t85 = alpha2_d * t84;
   const T t86 = p.b * t85;
-  const T t87 = std::sin(alpha3);
+  const T t87 = sin(alpha3);
   const T t88 = alpha3_d * t87;
   const T t89 = p.b * t88;
   const T t90 = k3 * t89;
   const T t91 = T(0.5) * t89;
-  const T t92 = std::cos(alpha3);
+  const T t92 = cos(alpha3);
   const T t93 = alpha3_d * t92;
   const T t94 = p.b * t93;
   const T t95 = t77 - t93;
@@ -534,16 +536,29 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t441 = t401 * t403 * t408 * t415 * t422 * t427 * t432 * t435 * t440;
   const T t442 = t441 * T(0.94921875);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t391, t442));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8])); status != Status::ok) return status;
-  out[0] = solution1[0];
-  out[1] = solution1[1];
-  out[2] = solution1[2];
-  out[3] = solution1[3];
-  out[4] = solution1[4];
-  out[5] = solution1[5];
-  out[6] = solution1[6];
-  out[7] = solution1[7];
-  out[8] = solution1[8];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8]), singular)))) {
+    out[0] = solution1[0];
+    out[1] = solution1[1];
+    out[2] = solution1[2];
+    out[3] = solution1[3];
+    out[4] = solution1[4];
+    out[5] = solution1[5];
+    out[6] = solution1[6];
+    out[7] = solution1[7];
+    out[8] = solution1[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8]));
+  ::mechgen::store_if_ok(status, out[0], solution1[0]);
+  ::mechgen::store_if_ok(status, out[1], solution1[1]);
+  ::mechgen::store_if_ok(status, out[2], solution1[2]);
+  ::mechgen::store_if_ok(status, out[3], solution1[3]);
+  ::mechgen::store_if_ok(status, out[4], solution1[4]);
+  ::mechgen::store_if_ok(status, out[5], solution1[5]);
+  ::mechgen::store_if_ok(status, out[6], solution1[6]);
+  ::mechgen::store_if_ok(status, out[7], solution1[7]);
+  ::mechgen::store_if_ok(status, out[8], solution1[8]);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"alpha1_dd", "al
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s], Q1, Q2, Q3
 /// out: alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2], lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, std::array<T, 12>& out) noexcept {
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
@@ -42,6 +42,8 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T Q2 = in[25];
   const T Q1 = in[24];
   const T Q3 = in[26];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -63,13 +65,13 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(yaw);
-  const T t1 = std::cos(pitch);
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
   const T t4 = -t3;
-  const T t5 = std::cos(yaw);
-  const T t6 = std::sin(pitch);
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
   const T t7 = p.r_p * t6;
   const T t8 = t5 * t7;
   const T t9 = -t8;
@@ -77,9 +79,9 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t11 = t0 * t7;
   const T t12 = -t11;
   const T t13 = -t2;
-  const T t14 = std::cos(roll);
+  const T t14 = cos(roll);
   const T t15 = t5 * t14;
-  const T t16 = std::sin(roll);
+  const T t16 = sin(roll);
   const T t17 = t6 * t16;
   const T t18 = t0 * t17;
   const T t19 = t15 + t18;
@@ -160,7 +162,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t94 = t93 * p.r_p;
   const T t95 = pitch_d * t94;
   const T t96 = alpha1_d * alpha1_d;
-  const T t97 = std::cos(alpha1);
+  const T t97 = cos(alpha1);
   const T t98 = t97 * p.b;
   const T t99 = t96 * t98;
   const T t100 = t1 * t76;
@@ -169,7 +171,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t103 = t102 * p.r_p;
   const T t104 = yaw_d * t103;
   const T t105 = t95 - t99 + t104;
-  const T t106 = std::sin(alpha1);
+  const T t106 = sin(alpha1);
   const T t107 = p.b * t106;
   const T t108 = t96 * t107;
   const T t109 = pitch_d * pitch_d;
@@ -200,7 +202,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t134 = t130 - t128 - t133;
   const T t135 = pitch_d * t134;
   const T t136 = alpha2_d * alpha2_d;
-  const T t137 = std::cos(alpha2);
+  const T t137 = cos(alpha2);
   const T t138 = t137 * p.b;
   const T t139 = t136 * t138;
   const T t140 = t139 - t135;
@@ -244,14 +246,14 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t178 = t176 + t177;
   const T t179 = t178 * p.r_p;
   const T t180 = t179 * roll_d;
-  const T t181 = std::sin(alpha2);
+  const T t181 = sin(alpha2);
   const T t182 = t181 * p.b;
   const T t183 = t136 * t182;
   const T t184 = t183 * k4;
   const T t185 = t175 + t180 - t184;
   const T t186 = k1 * t185;
   const T t187 = alpha3_d * alpha3_d;
-  const T t188 = std::cos(alpha3);
+  const T t188 = cos(alpha3);
   const T t189 = p.b * t188;
   const T t190 = t187 * t189;
   const T t191 = yaw_d * t68;
@@ -286,7 +288,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t220 = t219 * k2;
   const T t221 = t173 - t220;
   const T t222 = pitch_d * t221;
-  const T t223 = std::sin(alpha3);
+  const T t223 = sin(alpha3);
   const T t224 = t223 * p.b;
   const T t225 = t187 * t224;
   const T t226 = k4 * t225;
@@ -1457,19 +1459,35 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t1290 = t1281 * t1282 * t1289;
   const T t1291 = T(40.5) * t1290;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1276, t1291));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1097, t1098, t1099, solution4[0], solution4[1], solution4[2], solution4[3], solution4[4], solution4[5], solution4[6], solution4[7], solution4[8])); status != Status::ok) return status;
-  out[0] = t1097;
-  out[1] = t1098;
-  out[2] = t1099;
-  out[3] = solution4[0];
-  out[4] = solution4[1];
-  out[5] = solution4[2];
-  out[6] = solution4[3];
-  out[7] = solution4[4];
-  out[8] = solution4[5];
-  out[9] = solution4[6];
-  out[10] = solution4[7];
-  out[11] = solution4[8];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1097, t1098, t1099, solution4[0], solution4[1], solution4[2], solution4[3], solution4[4], solution4[5], solution4[6], solution4[7], solution4[8]), singular)))) {
+    out[0] = t1097;
+    out[1] = t1098;
+    out[2] = t1099;
+    out[3] = solution4[0];
+    out[4] = solution4[1];
+    out[5] = solution4[2];
+    out[6] = solution4[3];
+    out[7] = solution4[4];
+    out[8] = solution4[5];
+    out[9] = solution4[6];
+    out[10] = solution4[7];
+    out[11] = solution4[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1097, t1098, t1099, solution4[0], solution4[1], solution4[2], solution4[3], solution4[4], solution4[5], solution4[6], solution4[7], solution4[8]));
+  ::mechgen::store_if_ok(status, out[0], t1097);
+  ::mechgen::store_if_ok(status, out[1], t1098);
+  ::mechgen::store_if_ok(status, out[2], t1099);
+  ::mechgen::store_if_ok(status, out[3], solution4[0]);
+  ::mechgen::store_if_ok(status, out[4], solution4[1]);
+  ::mechgen::store_if_ok(status, out[5], solution4[2]);
+  ::mechgen::store_if_ok(status, out[6], solution4[3]);
+  ::mechgen::store_if_ok(status, out[7], solution4[4]);
+  ::mechgen::store_if_ok(status, out[8], solution4[5]);
+  ::mechgen::store_if_ok(status, out[9], solution4[6]);
+  ::mechgen::store_if_ok(status, out[10], solution4[7]);
+  ::mechgen::store_if_ok(status, out[11], solution4[8]);
+  return status;
   return Status::ok;
 }
 

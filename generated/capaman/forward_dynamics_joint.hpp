@@ -36,25 +36,39 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T alpha2 = in[1];
   const T alpha3 = in[2];
   const T alpha1 = in[0];
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T t0 = p.h * T(3);
-  const T t1 = std::sin(alpha2);
-  const T t2 = std::sin(alpha3);
-  const T t3 = std::sin(alpha1);
+  const T t1 = sin(alpha2);
+  const T t2 = sin(alpha3);
+  const T t3 = sin(alpha1);
   const T t4 = t1 + t2 + t3;
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = t7;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  u[6] = T(0);
-  u[7] = T(0);
-  u[8] = T(0);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = t7;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    u[6] = T(0);
+    u[7] = T(0);
+    u[8] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], t7);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  ::mechgen::store_if_ok(status, u[6], T(0));
+  ::mechgen::store_if_ok(status, u[7], T(0));
+  ::mechgen::store_if_ok(status, u[8], T(0));
+  return status;
   return Status::ok;
 }
 
@@ -74,6 +88,8 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T alpha3_d = in[5];
   const T Q3 = in[8];
   const T Q2 = in[7];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -97,13 +113,13 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(yaw);
-  const T t1 = std::cos(pitch);
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
   const T t4 = -t3;
-  const T t5 = std::cos(yaw);
-  const T t6 = std::sin(pitch);
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
   const T t7 = p.r_p * t6;
   const T t8 = t5 * t7;
   const T t9 = -t8;
@@ -111,9 +127,9 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t11 = t0 * t7;
   const T t12 = -t11;
   const T t13 = -t2;
-  const T t14 = std::cos(roll);
+  const T t14 = cos(roll);
   const T t15 = t5 * t14;
-  const T t16 = std::sin(roll);
+  const T t16 = sin(roll);
   const T t17 = t6 * t16;
   const T t18 = t0 * t17;
   const T t19 = t15 + t18;
@@ -173,10 +189,10 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t73 = t52 + t53;
   const T t74 = k1 * t73;
   const T t75 = t57 * k3;
-  const T t76 = std::sin(alpha1);
+  const T t76 = sin(alpha1);
   const T t77 = p.b * t76;
   const T t78 = -t77;
-  const T t79 = std::cos(alpha1);
+  const T t79 = cos(alpha1);
   const T t80 = t79 * p.b;
   const T t81 = T(1) / t57;
   const T t82 = t57 * t81;
@@ -272,11 +288,11 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
       return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  const T t155 = std::sin(alpha2);
+  const T t155 = sin(alpha2);
   const T t156 = t155 * p.b;
   const T t157 = k1 * t156;
   const T t158 = t156 * T(0.5);
-  const T t159 = std::cos(alpha2);
+  const T t159 = cos(alpha2);
   const T t160 = t159 * p.b;
   const T t161 = t82 * t160;
   const T t162 = t161 * t93;
@@ -479,11 +495,11 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   singular = ::mechgen::either(singular, t341 == T(0));
   const T t342 = T(1) / t341;
   const T t343 = t307 * t342;
-  const T t344 = std::cos(alpha3);
+  const T t344 = cos(alpha3);
   const T t345 = p.b * t344;
   const T t346 = p.m_c * p.g;
   const T t347 = t345 * t346;
-  const T t348 = std::sin(alpha3);
+  const T t348 = sin(alpha3);
   const T t349 = t348 * p.b;
   const T t350 = t349 * k3;
   const T t351 = t349 * T(0.5);
@@ -1586,19 +1602,35 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t1368 = t1359 * t1360 * t1367;
   const T t1369 = T(40.5) * t1368;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1354, t1369));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1172, t1173, t1174, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8])); status != Status::ok) return status;
-  out[0] = t1172;
-  out[1] = t1173;
-  out[2] = t1174;
-  out[3] = solution5[0];
-  out[4] = solution5[1];
-  out[5] = solution5[2];
-  out[6] = solution5[3];
-  out[7] = solution5[4];
-  out[8] = solution5[5];
-  out[9] = solution5[6];
-  out[10] = solution5[7];
-  out[11] = solution5[8];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1172, t1173, t1174, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8]), singular)))) {
+    out[0] = t1172;
+    out[1] = t1173;
+    out[2] = t1174;
+    out[3] = solution5[0];
+    out[4] = solution5[1];
+    out[5] = solution5[2];
+    out[6] = solution5[3];
+    out[7] = solution5[4];
+    out[8] = solution5[5];
+    out[9] = solution5[6];
+    out[10] = solution5[7];
+    out[11] = solution5[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1172, t1173, t1174, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8]));
+  ::mechgen::store_if_ok(status, out[0], t1172);
+  ::mechgen::store_if_ok(status, out[1], t1173);
+  ::mechgen::store_if_ok(status, out[2], t1174);
+  ::mechgen::store_if_ok(status, out[3], solution5[0]);
+  ::mechgen::store_if_ok(status, out[4], solution5[1]);
+  ::mechgen::store_if_ok(status, out[5], solution5[2]);
+  ::mechgen::store_if_ok(status, out[6], solution5[3]);
+  ::mechgen::store_if_ok(status, out[7], solution5[4]);
+  ::mechgen::store_if_ok(status, out[8], solution5[5]);
+  ::mechgen::store_if_ok(status, out[9], solution5[6]);
+  ::mechgen::store_if_ok(status, out[10], solution5[7]);
+  ::mechgen::store_if_ok(status, out[11], solution5[8]);
+  return status;
   return Status::ok;
 }
 
@@ -1616,6 +1648,8 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -1628,19 +1662,19 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
   const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
   const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
-  const T t0 = std::cos(alpha1);
+  const T t0 = cos(alpha1);
   const T t1 = t0 * p.b;
-  const T t2 = std::sin(alpha1);
+  const T t2 = sin(alpha1);
   const T t3 = p.b * t2;
-  const T t4 = std::cos(alpha2);
+  const T t4 = cos(alpha2);
   const T t5 = t4 * p.b;
   const T t6 = p.r_b * k2;
   const T t7 = p.r_b * k0;
-  const T t8 = std::sin(alpha2);
+  const T t8 = sin(alpha2);
   const T t9 = t8 * p.b;
-  const T t10 = std::cos(alpha3);
+  const T t10 = cos(alpha3);
   const T t11 = p.b * t10;
-  const T t12 = std::sin(alpha3);
+  const T t12 = sin(alpha3);
   const T t13 = t12 * p.b;
   const T t14 = p.r_p * p.r_p;
   return ::mechgen::newton_solve(
@@ -1658,13 +1692,13 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
         // Status: the checks below set these without branching; the end decides once.
         ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
         ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-        const T t15 = std::sin(yaw);
-        const T t16 = std::cos(pitch);
+        const T t15 = sin(yaw);
+        const T t16 = cos(pitch);
         const T t17 = p.r_p * t16;
         const T t18 = t15 * t17;
         const T t19 = -t18;
-        const T t20 = std::cos(yaw);
-        const T t21 = std::sin(pitch);
+        const T t20 = cos(yaw);
+        const T t21 = sin(pitch);
         const T t22 = p.r_p * t21;
         const T t23 = t20 * t22;
         const T t24 = -t23;
@@ -1672,9 +1706,9 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
         const T t26 = t15 * t22;
         const T t27 = -t26;
         const T t28 = -t17;
-        const T t29 = std::cos(roll);
+        const T t29 = cos(roll);
         const T t30 = t20 * t29;
-        const T t31 = std::sin(roll);
+        const T t31 = sin(roll);
         const T t32 = t15 * t31;
         const T t33 = t21 * t32;
         const T t34 = t30 + t33;
@@ -1964,6 +1998,8 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T roll = in[8];
   const T pitch = in[7];
   const T yaw = in[6];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -1972,17 +2008,17 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(roll);
-  const T t1 = std::cos(pitch);
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = std::cos(yaw);
+  const T t4 = cos(yaw);
   const T t5 = t4 * t2;
   const T t6 = k0 * t5;
-  const T t7 = std::sin(yaw);
+  const T t7 = sin(yaw);
   const T t8 = t7 * t0;
-  const T t9 = std::sin(roll);
-  const T t10 = std::sin(pitch);
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
   const T t11 = t4 * t10;
   const T t12 = t9 * t11;
   const T t13 = t8 - t12;
@@ -2019,8 +2055,13 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45)); status != Status::ok) return status;
-  out[0] = t45;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
   return Status::ok;
 }
 

@@ -36,25 +36,39 @@ inline Status forward_kinematics_sensitivity_initial_guess(const Params<T>& p, c
   const T alpha2 = in[1];
   const T alpha3 = in[2];
   const T alpha1 = in[0];
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T t0 = p.h * T(3);
-  const T t1 = std::sin(alpha2);
-  const T t2 = std::sin(alpha3);
-  const T t3 = std::sin(alpha1);
+  const T t1 = sin(alpha2);
+  const T t2 = sin(alpha3);
+  const T t3 = sin(alpha1);
   const T t4 = t1 + t2 + t3;
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = t7;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  u[6] = T(0);
-  u[7] = T(0);
-  u[8] = T(0);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = t7;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    u[6] = T(0);
+    u[7] = T(0);
+    u[8] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], t7);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  ::mechgen::store_if_ok(status, u[6], T(0));
+  ::mechgen::store_if_ok(status, u[7], T(0));
+  ::mechgen::store_if_ok(status, u[8], T(0));
+  return status;
   return Status::ok;
 }
 
@@ -74,6 +88,8 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -90,13 +106,13 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(yaw);
-  const T t1 = std::cos(pitch);
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
   const T t4 = -t3;
-  const T t5 = std::cos(yaw);
-  const T t6 = std::sin(pitch);
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
   const T t7 = t5 * t6;
   const T t8 = p.r_p * t7;
   const T t9 = -t8;
@@ -105,9 +121,9 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   const T t12 = p.r_p * t11;
   const T t13 = -t12;
   const T t14 = -t2;
-  const T t15 = std::cos(roll);
+  const T t15 = cos(roll);
   const T t16 = t5 * t15;
-  const T t17 = std::sin(roll);
+  const T t17 = sin(roll);
   const T t18 = t17 * t11;
   const T t19 = t16 + t18;
   const T t20 = p.r_p * t19;
@@ -162,16 +178,16 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   const T t69 = t49 + t50;
   const T t70 = k1 * t69;
   const T t71 = t53 * k3;
-  const T t72 = std::cos(alpha1);
-  const T t73 = std::sin(alpha1);
-  const T t74 = std::cos(alpha2);
+  const T t72 = cos(alpha1);
+  const T t73 = sin(alpha1);
+  const T t74 = cos(alpha2);
   const T t75 = k3 * t74;
   const T t76 = t74 * T(-0.5);
-  const T t77 = std::sin(alpha2);
-  const T t78 = std::cos(alpha3);
+  const T t77 = sin(alpha2);
+  const T t78 = cos(alpha3);
   const T t79 = k1 * t78;
   const T t80 = t78 * T(-0.5);
-  const T t81 = std::sin(alpha3);
+  const T t81 = sin(alpha3);
   const T t82 = t77 - t73;
   const T t83 = t81 - t73;
   const T t84 = T(1) / t53;
@@ -443,43 +459,83 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   const T t296 = t256 * t258 * t263 * t270 * t277 * t282 * t287 * t290 * t295;
   const T t297 = t296 * T(0.94921875);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t246, t297));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3, solution0[0], solution1[0], solution2[0], solution0[1], solution1[1], solution2[1], solution0[2], solution1[2], solution2[2], solution0[3], solution1[3], solution2[3], solution0[4], solution1[4], solution2[4], solution0[5], solution1[5], solution2[5], solution0[6], solution1[6], solution2[6], solution0[7], solution1[7], solution2[7], solution0[8], solution1[8], solution2[8])); status != Status::ok) return status;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  out[3] = yaw;
-  out[4] = pitch;
-  out[5] = roll;
-  out[6] = s1;
-  out[7] = s2;
-  out[8] = s3;
-  out[9] = solution0[0];
-  out[10] = solution1[0];
-  out[11] = solution2[0];
-  out[12] = solution0[1];
-  out[13] = solution1[1];
-  out[14] = solution2[1];
-  out[15] = solution0[2];
-  out[16] = solution1[2];
-  out[17] = solution2[2];
-  out[18] = solution0[3];
-  out[19] = solution1[3];
-  out[20] = solution2[3];
-  out[21] = solution0[4];
-  out[22] = solution1[4];
-  out[23] = solution2[4];
-  out[24] = solution0[5];
-  out[25] = solution1[5];
-  out[26] = solution2[5];
-  out[27] = solution0[6];
-  out[28] = solution1[6];
-  out[29] = solution2[6];
-  out[30] = solution0[7];
-  out[31] = solution1[7];
-  out[32] = solution2[7];
-  out[33] = solution0[8];
-  out[34] = solution1[8];
-  out[35] = solution2[8];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3, solution0[0], solution1[0], solution2[0], solution0[1], solution1[1], solution2[1], solution0[2], solution1[2], solution2[2], solution0[3], solution1[3], solution2[3], solution0[4], solution1[4], solution2[4], solution0[5], solution1[5], solution2[5], solution0[6], solution1[6], solution2[6], solution0[7], solution1[7], solution2[7], solution0[8], solution1[8], solution2[8]), singular)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = yaw;
+    out[4] = pitch;
+    out[5] = roll;
+    out[6] = s1;
+    out[7] = s2;
+    out[8] = s3;
+    out[9] = solution0[0];
+    out[10] = solution1[0];
+    out[11] = solution2[0];
+    out[12] = solution0[1];
+    out[13] = solution1[1];
+    out[14] = solution2[1];
+    out[15] = solution0[2];
+    out[16] = solution1[2];
+    out[17] = solution2[2];
+    out[18] = solution0[3];
+    out[19] = solution1[3];
+    out[20] = solution2[3];
+    out[21] = solution0[4];
+    out[22] = solution1[4];
+    out[23] = solution2[4];
+    out[24] = solution0[5];
+    out[25] = solution1[5];
+    out[26] = solution2[5];
+    out[27] = solution0[6];
+    out[28] = solution1[6];
+    out[29] = solution2[6];
+    out[30] = solution0[7];
+    out[31] = solution1[7];
+    out[32] = solution2[7];
+    out[33] = solution0[8];
+    out[34] = solution1[8];
+    out[35] = solution2[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3, solution0[0], solution1[0], solution2[0], solution0[1], solution1[1], solution2[1], solution0[2], solution1[2], solution2[2], solution0[3], solution1[3], solution2[3], solution0[4], solution1[4], solution2[4], solution0[5], solution1[5], solution2[5], solution0[6], solution1[6], solution2[6], solution0[7], solution1[7], solution2[7], solution0[8], solution1[8], solution2[8]));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], yaw);
+  ::mechgen::store_if_ok(status, out[4], pitch);
+  ::mechgen::store_if_ok(status, out[5], roll);
+  ::mechgen::store_if_ok(status, out[6], s1);
+  ::mechgen::store_if_ok(status, out[7], s2);
+  ::mechgen::store_if_ok(status, out[8], s3);
+  ::mechgen::store_if_ok(status, out[9], solution0[0]);
+  ::mechgen::store_if_ok(status, out[10], solution1[0]);
+  ::mechgen::store_if_ok(status, out[11], solution2[0]);
+  ::mechgen::store_if_ok(status, out[12], solution0[1]);
+  ::mechgen::store_if_ok(status, out[13], solution1[1]);
+  ::mechgen::store_if_ok(status, out[14], solution2[1]);
+  ::mechgen::store_if_ok(status, out[15], solution0[2]);
+  ::mechgen::store_if_ok(status, out[16], solution1[2]);
+  ::mechgen::store_if_ok(status, out[17], solution2[2]);
+  ::mechgen::store_if_ok(status, out[18], solution0[3]);
+  ::mechgen::store_if_ok(status, out[19], solution1[3]);
+  ::mechgen::store_if_ok(status, out[20], solution2[3]);
+  ::mechgen::store_if_ok(status, out[21], solution0[4]);
+  ::mechgen::store_if_ok(status, out[22], solution1[4]);
+  ::mechgen::store_if_ok(status, out[23], solution2[4]);
+  ::mechgen::store_if_ok(status, out[24], solution0[5]);
+  ::mechgen::store_if_ok(status, out[25], solution1[5]);
+  ::mechgen::store_if_ok(status, out[26], solution2[5]);
+  ::mechgen::store_if_ok(status, out[27], solution0[6]);
+  ::mechgen::store_if_ok(status, out[28], solution1[6]);
+  ::mechgen::store_if_ok(status, out[29], solution2[6]);
+  ::mechgen::store_if_ok(status, out[30], solution0[7]);
+  ::mechgen::store_if_ok(status, out[31], solution1[7]);
+  ::mechgen::store_if_ok(status, out[32], solution2[7]);
+  ::mechgen::store_if_ok(status, out[33], solution0[8]);
+  ::mechgen::store_if_ok(status, out[34], solution1[8]);
+  ::mechgen::store_if_ok(status, out[35], solution2[8]);
+  return status;
   return Status::ok;
 }
 
@@ -497,6 +553,8 @@ inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const 
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -509,19 +567,19 @@ inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const 
   const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
   const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
   const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
-  const T t0 = std::cos(alpha1);
+  const T t0 = cos(alpha1);
   const T t1 = t0 * p.b;
-  const T t2 = std::sin(alpha1);
+  const T t2 = sin(alpha1);
   const T t3 = p.b * t2;
-  const T t4 = std::cos(alpha2);
+  const T t4 = cos(alpha2);
   const T t5 = t4 * p.b;
   const T t6 = p.r_b * k2;
   const T t7 = p.r_b * k0;
-  const T t8 = std::sin(alpha2);
+  const T t8 = sin(alpha2);
   const T t9 = t8 * p.b;
-  const T t10 = std::cos(alpha3);
+  const T t10 = cos(alpha3);
   const T t11 = p.b * t10;
-  const T t12 = std::sin(alpha3);
+  const T t12 = sin(alpha3);
   const T t13 = t12 * p.b;
   const T t14 = p.r_p * p.r_p;
   return ::mechgen::newton_solve(
@@ -539,13 +597,13 @@ inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const 
         // Status: the checks below set these without branching; the end decides once.
         ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
         ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-        const T t15 = std::sin(yaw);
-        const T t16 = std::cos(pitch);
+        const T t15 = sin(yaw);
+        const T t16 = cos(pitch);
         const T t17 = p.r_p * t16;
         const T t18 = t15 * t17;
         const T t19 = -t18;
-        const T t20 = std::cos(yaw);
-        const T t21 = std::sin(pitch);
+        const T t20 = cos(yaw);
+        const T t21 = sin(pitch);
         const T t22 = p.r_p * t21;
         const T t23 = t20 * t22;
         const T t24 = -t23;
@@ -553,9 +611,9 @@ inline Status forward_kinematics_sensitivity_converge(const Params<T>& p, const 
         const T t26 = t15 * t22;
         const T t27 = -t26;
         const T t28 = -t17;
-        const T t29 = std::cos(roll);
+        const T t29 = cos(roll);
         const T t30 = t20 * t29;
-        const T t31 = std::sin(roll);
+        const T t31 = sin(roll);
         const T t32 = t15 * t31;
         const T t33 = t21 * t32;
         const T t34 = t30 + t33;
@@ -845,6 +903,8 @@ inline Status forward_kinematics_sensitivity_mode_determinant(const Params<T>& p
   const T roll = in[8];
   const T pitch = in[7];
   const T yaw = in[6];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -853,17 +913,17 @@ inline Status forward_kinematics_sensitivity_mode_determinant(const Params<T>& p
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(roll);
-  const T t1 = std::cos(pitch);
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = std::cos(yaw);
+  const T t4 = cos(yaw);
   const T t5 = t4 * t2;
   const T t6 = k0 * t5;
-  const T t7 = std::sin(yaw);
+  const T t7 = sin(yaw);
   const T t8 = t7 * t0;
-  const T t9 = std::sin(roll);
-  const T t10 = std::sin(pitch);
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
   const T t11 = t4 * t10;
   const T t12 = t9 * t11;
   const T t13 = t8 - t12;
@@ -900,8 +960,13 @@ inline Status forward_kinematics_sensitivity_mode_determinant(const Params<T>& p
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45)); status != Status::ok) return status;
-  out[0] = t45;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
   return Status::ok;
 }
 

@@ -25,7 +25,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s]
 /// out: x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 9>& out) noexcept {
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
@@ -35,6 +35,8 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T alpha2 = in[1];
   const T alpha3_d = in[14];
   const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -50,13 +52,13 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(yaw);
-  const T t1 = std::cos(pitch);
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
   const T t4 = -t3;
-  const T t5 = std::cos(yaw);
-  const T t6 = std::sin(pitch);
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
   const T t7 = t5 * t6;
   const T t8 = p.r_p * t7;
   const T t9 = -t8;
@@ -65,9 +67,9 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T t12 = p.r_p * t11;
   const T t13 = -t12;
   const T t14 = -t2;
-  const T t15 = std::cos(roll);
+  const T t15 = cos(roll);
   const T t16 = t5 * t15;
-  const T t17 = std::sin(roll);
+  const T t17 = sin(roll);
   const T t18 = t17 * t11;
   const T t19 = t16 + t18;
   const T t20 = p.r_p * t19;
@@ -122,26 +124,26 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T t69 = t49 + t50;
   const T t70 = k1 * t69;
   const T t71 = t53 * k3;
-  const T t72 = std::sin(alpha1);
+  const T t72 = sin(alpha1);
   const T t73 = p.b * t72 * alpha1_d;
   const T t74 = -t73;
-  const T t75 = std::cos(alpha1);
+  const T t75 = cos(alpha1);
   const T t76 = t75 * alpha1_d;
   const T t77 = p.b * t76;
-  const T t78 = std::sin(alpha2);
+  const T t78 = sin(alpha2);
   const T t79 = alpha2_d * t78;
   const T t80 = p.b * t79;
   const T t81 = k1 * t80;
   const T t82 = t80 * T(0.5);
-  const T t83 = std::cos(alpha2);
+  const T t83 = cos(alpha2);
   const T t84 = alpha2_d * t83;
   const T t85 = p.b * t84;
-  const T t86 = std::sin(alpha3);
+  const T t86 = sin(alpha3);
   const T t87 = alpha3_d * t86;
   const T t88 = p.b * t87;
   const T t89 = k3 * t88;
   const T t90 = T(0.5) * t88;
-  const T t91 = std::cos(alpha3);
+  const T t91 = cos(alpha3);
   const T t92 = alpha3_d * t91;
   const T t93 = p.b * t92;
   const T t94 = t76 - t92;
@@ -303,16 +305,29 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T t230 = t190 * t192 * t197 * t204 * t211 * t216 * t221 * t224 * t229;
   const T t231 = t230 * T(0.94921875);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t180, t231));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
-  out[0] = solution0[0];
-  out[1] = solution0[1];
-  out[2] = solution0[2];
-  out[3] = solution0[3];
-  out[4] = solution0[4];
-  out[5] = solution0[5];
-  out[6] = solution0[6];
-  out[7] = solution0[7];
-  out[8] = solution0[8];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]), singular)))) {
+    out[0] = solution0[0];
+    out[1] = solution0[1];
+    out[2] = solution0[2];
+    out[3] = solution0[3];
+    out[4] = solution0[4];
+    out[5] = solution0[5];
+    out[6] = solution0[6];
+    out[7] = solution0[7];
+    out[8] = solution0[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]));
+  ::mechgen::store_if_ok(status, out[0], solution0[0]);
+  ::mechgen::store_if_ok(status, out[1], solution0[1]);
+  ::mechgen::store_if_ok(status, out[2], solution0[2]);
+  ::mechgen::store_if_ok(status, out[3], solution0[3]);
+  ::mechgen::store_if_ok(status, out[4], solution0[4]);
+  ::mechgen::store_if_ok(status, out[5], solution0[5]);
+  ::mechgen::store_if_ok(status, out[6], solution0[6]);
+  ::mechgen::store_if_ok(status, out[7], solution0[7]);
+  ::mechgen::store_if_ok(status, out[8], solution0[8]);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2], s1_dd [m/s^2], s2_dd [m/s^2], s3_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 12>& out) noexcept {
   const T alpha1_dd = in[24];
   const T alpha1 = in[0];
   const T pitch = in[7];
@@ -47,6 +47,8 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T alpha3_dd = in[26];
   const T alpha3 = in[2];
   const T alpha3_d = in[14];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -65,9 +67,9 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(alpha1);
+  const T t0 = sin(alpha1);
   const T t1 = t0 * t0;
-  const T t2 = std::cos(alpha1);
+  const T t2 = cos(alpha1);
   const T t3 = t2 * t2;
   const T t4 = t1 + t3;
   const T t5 = p.b * p.b;
@@ -81,18 +83,18 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t13 = T(0.25) * t12;
   const T t14 = t7 + t10 + t13;
   const T t15 = alpha1_dd * t14;
-  const T t16 = std::cos(pitch);
-  const T t17 = std::sin(yaw);
+  const T t16 = cos(pitch);
+  const T t17 = sin(yaw);
   const T t18 = t17 * p.r_p;
   const T t19 = t16 * t18;
   const T t20 = -t19;
-  const T t21 = std::cos(yaw);
+  const T t21 = cos(yaw);
   const T t22 = t21 * p.r_p;
   const T t23 = t16 * t22;
-  const T t24 = std::cos(roll);
+  const T t24 = cos(roll);
   const T t25 = t21 * t24;
-  const T t26 = std::sin(pitch);
-  const T t27 = std::sin(roll);
+  const T t26 = sin(pitch);
+  const T t27 = sin(roll);
   const T t28 = t26 * t27;
   const T t29 = t17 * t28;
   const T t30 = t25 + t29;
@@ -648,10 +650,10 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t554 = t2 * t553;
   const T t555 = t554 * T(0.5);
   const T t556 = t15 + t551 + t555;
-  const T t557 = std::sin(alpha2);
+  const T t557 = sin(alpha2);
   const T t558 = t557 * solution0[3] * p.b;
   const T t559 = t558 * k0;
-  const T t560 = std::cos(alpha2);
+  const T t560 = cos(alpha2);
   const T t561 = t560 * t560;
   const T t562 = t557 * t557;
   const T t563 = t561 + t562;
@@ -724,9 +726,9 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t630 = t629 * T(0.28125);
   const T t631 = t559 + t586 + t590 - t624 + t628 + t630;
   const T t632 = T(0.5) * t631;
-  const T t633 = std::cos(alpha3);
+  const T t633 = cos(alpha3);
   const T t634 = t633 * t633;
-  const T t635 = std::sin(alpha3);
+  const T t635 = sin(alpha3);
   const T t636 = t635 * t635;
   const T t637 = t634 + t636;
   const T t638 = t637 * t5;
@@ -826,19 +828,35 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t732 = t717 * t718 * t731;
   const T t733 = T(40.5) * t732;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t708, t733));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
-  out[0] = t556;
-  out[1] = t632;
-  out[2] = t707;
-  out[3] = solution0[0];
-  out[4] = solution0[1];
-  out[5] = solution0[2];
-  out[6] = solution0[3];
-  out[7] = solution0[4];
-  out[8] = solution0[5];
-  out[9] = solution0[6];
-  out[10] = solution0[7];
-  out[11] = solution0[8];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]), singular)))) {
+    out[0] = t556;
+    out[1] = t632;
+    out[2] = t707;
+    out[3] = solution0[0];
+    out[4] = solution0[1];
+    out[5] = solution0[2];
+    out[6] = solution0[3];
+    out[7] = solution0[4];
+    out[8] = solution0[5];
+    out[9] = solution0[6];
+    out[10] = solution0[7];
+    out[11] = solution0[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]));
+  ::mechgen::store_if_ok(status, out[0], t556);
+  ::mechgen::store_if_ok(status, out[1], t632);
+  ::mechgen::store_if_ok(status, out[2], t707);
+  ::mechgen::store_if_ok(status, out[3], solution0[0]);
+  ::mechgen::store_if_ok(status, out[4], solution0[1]);
+  ::mechgen::store_if_ok(status, out[5], solution0[2]);
+  ::mechgen::store_if_ok(status, out[6], solution0[3]);
+  ::mechgen::store_if_ok(status, out[7], solution0[4]);
+  ::mechgen::store_if_ok(status, out[8], solution0[5]);
+  ::mechgen::store_if_ok(status, out[9], solution0[6]);
+  ::mechgen::store_if_ok(status, out[10], solution0[7]);
+  ::mechgen::store_if_ok(status, out[11], solution0[8]);
+  return status;
   return Status::ok;
 }
 

@@ -36,25 +36,39 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T alpha2 = in[1];
   const T alpha3 = in[2];
   const T alpha1 = in[0];
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T t0 = p.h * T(3);
-  const T t1 = std::sin(alpha2);
-  const T t2 = std::sin(alpha3);
-  const T t3 = std::sin(alpha1);
+  const T t1 = sin(alpha2);
+  const T t2 = sin(alpha3);
+  const T t3 = sin(alpha1);
   const T t4 = t1 + t2 + t3;
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = t7;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  u[6] = T(0);
-  u[7] = T(0);
-  u[8] = T(0);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = t7;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    u[6] = T(0);
+    u[7] = T(0);
+    u[8] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], t7);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  ::mechgen::store_if_ok(status, u[6], T(0));
+  ::mechgen::store_if_ok(status, u[7], T(0));
+  ::mechgen::store_if_ok(status, u[8], T(0));
+  return status;
   return Status::ok;
 }
 
@@ -74,6 +88,8 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T alpha1_dd = in[6];
   const T alpha2_dd = in[7];
   const T alpha3_dd = in[8];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -100,17 +116,17 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.m_c * p.g;
-  const T t1 = std::sin(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
   const T t3 = p.r_p * t2;
   const T t4 = t1 * t3;
   const T t5 = -t4;
-  const T t6 = std::cos(yaw);
+  const T t6 = cos(yaw);
   const T t7 = t6 * t3;
-  const T t8 = std::cos(roll);
+  const T t8 = cos(roll);
   const T t9 = t6 * t8;
-  const T t10 = std::sin(pitch);
-  const T t11 = std::sin(roll);
+  const T t10 = sin(pitch);
+  const T t11 = sin(roll);
   const T t12 = t10 * t11;
   const T t13 = t1 * t12;
   const T t14 = t9 + t13;
@@ -251,26 +267,26 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
       return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  const T t126 = std::sin(alpha1);
+  const T t126 = sin(alpha1);
   const T t127 = p.b * t126 * alpha1_d;
   const T t128 = -t127;
-  const T t129 = std::cos(alpha1);
+  const T t129 = cos(alpha1);
   const T t130 = t129 * alpha1_d;
   const T t131 = p.b * t130;
-  const T t132 = std::sin(alpha2);
+  const T t132 = sin(alpha2);
   const T t133 = alpha2_d * t132;
   const T t134 = p.b * t133;
   const T t135 = k1 * t134;
   const T t136 = t134 * T(0.5);
-  const T t137 = std::cos(alpha2);
+  const T t137 = cos(alpha2);
   const T t138 = alpha2_d * t137;
   const T t139 = p.b * t138;
-  const T t140 = std::sin(alpha3);
+  const T t140 = sin(alpha3);
   const T t141 = alpha3_d * t140;
   const T t142 = p.b * t141;
   const T t143 = k3 * t142;
   const T t144 = T(0.5) * t142;
-  const T t145 = std::cos(alpha3);
+  const T t145 = cos(alpha3);
   const T t146 = alpha3_d * t145;
   const T t147 = p.b * t146;
   const T t148 = t130 - t146;
@@ -1302,25 +1318,47 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t1119 = t1110 * t1111 * t1118;
   const T t1120 = T(40.5) * t1119;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1105, t1120));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t853, t932, t1009, t1013, t1021, t1028, t1034, t1045, t1059, t1060, t830, t827, t864, t854, t859, t1004, t959, t997)); status != Status::ok) return status;
-  out[0] = t853;
-  out[1] = t932;
-  out[2] = t1009;
-  out[3] = t1013;
-  out[4] = t1021;
-  out[5] = t1028;
-  out[6] = t1034;
-  out[7] = t1045;
-  out[8] = t1059;
-  out[9] = t1060;
-  out[10] = t830;
-  out[11] = t827;
-  out[12] = t864;
-  out[13] = t854;
-  out[14] = t859;
-  out[15] = t1004;
-  out[16] = t959;
-  out[17] = t997;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t853, t932, t1009, t1013, t1021, t1028, t1034, t1045, t1059, t1060, t830, t827, t864, t854, t859, t1004, t959, t997), singular)))) {
+    out[0] = t853;
+    out[1] = t932;
+    out[2] = t1009;
+    out[3] = t1013;
+    out[4] = t1021;
+    out[5] = t1028;
+    out[6] = t1034;
+    out[7] = t1045;
+    out[8] = t1059;
+    out[9] = t1060;
+    out[10] = t830;
+    out[11] = t827;
+    out[12] = t864;
+    out[13] = t854;
+    out[14] = t859;
+    out[15] = t1004;
+    out[16] = t959;
+    out[17] = t997;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t853, t932, t1009, t1013, t1021, t1028, t1034, t1045, t1059, t1060, t830, t827, t864, t854, t859, t1004, t959, t997));
+  ::mechgen::store_if_ok(status, out[0], t853);
+  ::mechgen::store_if_ok(status, out[1], t932);
+  ::mechgen::store_if_ok(status, out[2], t1009);
+  ::mechgen::store_if_ok(status, out[3], t1013);
+  ::mechgen::store_if_ok(status, out[4], t1021);
+  ::mechgen::store_if_ok(status, out[5], t1028);
+  ::mechgen::store_if_ok(status, out[6], t1034);
+  ::mechgen::store_if_ok(status, out[7], t1045);
+  ::mechgen::store_if_ok(status, out[8], t1059);
+  ::mechgen::store_if_ok(status, out[9], t1060);
+  ::mechgen::store_if_ok(status, out[10], t830);
+  ::mechgen::store_if_ok(status, out[11], t827);
+  ::mechgen::store_if_ok(status, out[12], t864);
+  ::mechgen::store_if_ok(status, out[13], t854);
+  ::mechgen::store_if_ok(status, out[14], t859);
+  ::mechgen::store_if_ok(status, out[15], t1004);
+  ::mechgen::store_if_ok(status, out[16], t959);
+  ::mechgen::store_if_ok(status, out[17], t997);
+  return status;
   return Status::ok;
 }
 
@@ -1338,6 +1376,8 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -1350,19 +1390,19 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
   const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
   const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
-  const T t0 = std::cos(alpha1);
+  const T t0 = cos(alpha1);
   const T t1 = t0 * p.b;
-  const T t2 = std::sin(alpha1);
+  const T t2 = sin(alpha1);
   const T t3 = p.b * t2;
-  const T t4 = std::cos(alpha2);
+  const T t4 = cos(alpha2);
   const T t5 = t4 * p.b;
   const T t6 = p.r_b * k2;
   const T t7 = p.r_b * k0;
-  const T t8 = std::sin(alpha2);
+  const T t8 = sin(alpha2);
   const T t9 = t8 * p.b;
-  const T t10 = std::cos(alpha3);
+  const T t10 = cos(alpha3);
   const T t11 = p.b * t10;
-  const T t12 = std::sin(alpha3);
+  const T t12 = sin(alpha3);
   const T t13 = t12 * p.b;
   const T t14 = p.r_p * p.r_p;
   return ::mechgen::newton_solve(
@@ -1380,13 +1420,13 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
         // Status: the checks below set these without branching; the end decides once.
         ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
         ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-        const T t15 = std::sin(yaw);
-        const T t16 = std::cos(pitch);
+        const T t15 = sin(yaw);
+        const T t16 = cos(pitch);
         const T t17 = p.r_p * t16;
         const T t18 = t15 * t17;
         const T t19 = -t18;
-        const T t20 = std::cos(yaw);
-        const T t21 = std::sin(pitch);
+        const T t20 = cos(yaw);
+        const T t21 = sin(pitch);
         const T t22 = p.r_p * t21;
         const T t23 = t20 * t22;
         const T t24 = -t23;
@@ -1394,9 +1434,9 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
         const T t26 = t15 * t22;
         const T t27 = -t26;
         const T t28 = -t17;
-        const T t29 = std::cos(roll);
+        const T t29 = cos(roll);
         const T t30 = t20 * t29;
-        const T t31 = std::sin(roll);
+        const T t31 = sin(roll);
         const T t32 = t15 * t31;
         const T t33 = t21 * t32;
         const T t34 = t30 + t33;
@@ -1686,6 +1726,8 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T roll = in[8];
   const T pitch = in[7];
   const T yaw = in[6];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -1694,17 +1736,17 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(roll);
-  const T t1 = std::cos(pitch);
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = std::cos(yaw);
+  const T t4 = cos(yaw);
   const T t5 = t4 * t2;
   const T t6 = k0 * t5;
-  const T t7 = std::sin(yaw);
+  const T t7 = sin(yaw);
   const T t8 = t7 * t0;
-  const T t9 = std::sin(roll);
-  const T t10 = std::sin(pitch);
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
   const T t11 = t4 * t10;
   const T t12 = t9 * t11;
   const T t13 = t8 - t12;
@@ -1741,8 +1783,13 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45)); status != Status::ok) return status;
-  out[0] = t45;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
   return Status::ok;
 }
 

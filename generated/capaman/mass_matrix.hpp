@@ -26,13 +26,15 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
   const T alpha1 = in[0];
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -53,21 +55,21 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(alpha1);
+  const T t0 = sin(alpha1);
   const T t1 = t0 * t0;
-  const T t2 = std::cos(alpha1);
+  const T t2 = cos(alpha1);
   const T t3 = t2 * t2;
   const T t4 = t1 + t3;
   const T t5 = p.b * p.b;
   const T t6 = t4 * t5;
   const T t7 = t6 * p.m_c;
-  const T t8 = std::sin(yaw);
-  const T t9 = std::cos(pitch);
+  const T t8 = sin(yaw);
+  const T t9 = cos(pitch);
   const T t10 = p.r_p * t9;
   const T t11 = t8 * t10;
   const T t12 = -t11;
-  const T t13 = std::cos(yaw);
-  const T t14 = std::sin(pitch);
+  const T t13 = cos(yaw);
+  const T t14 = sin(pitch);
   const T t15 = p.r_p * t14;
   const T t16 = t13 * t15;
   const T t17 = -t16;
@@ -75,9 +77,9 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t19 = t8 * t15;
   const T t20 = -t19;
   const T t21 = -t10;
-  const T t22 = std::cos(roll);
+  const T t22 = cos(roll);
   const T t23 = t13 * t22;
-  const T t24 = std::sin(roll);
+  const T t24 = sin(roll);
   const T t25 = t14 * t24;
   const T t26 = t8 * t25;
   const T t27 = t23 + t26;
@@ -339,11 +341,11 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t263 = p.I_Gb + p.I_Gd;
   const T t264 = t262 * t263;
   const T t265 = t7 + t256 + t261 + t264;
-  const T t266 = std::sin(alpha2);
+  const T t266 = sin(alpha2);
   const T t267 = t266 * p.b;
   const T t268 = k1 * t267;
   const T t269 = t267 * T(0.5);
-  const T t270 = std::cos(alpha2);
+  const T t270 = cos(alpha2);
   const T t271 = t270 * p.b;
   const T t272 = t85 * t271;
   const T t273 = t272 * t96;
@@ -428,11 +430,11 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t335 = t324 - t329 + t334;
   const T t336 = T(0.25) * t335;
   const T t337 = t319 - t336;
-  const T t338 = std::sin(alpha3);
+  const T t338 = sin(alpha3);
   const T t339 = t338 * p.b;
   const T t340 = t339 * k3;
   const T t341 = t339 * T(0.5);
-  const T t342 = std::cos(alpha3);
+  const T t342 = cos(alpha3);
   const T t343 = p.b * t342;
   const T t344 = t343 * t96;
   const T t345 = t344 * t90;
@@ -643,16 +645,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t533 = t496 * t498 * t503 * t509 * t515 * t519 * t524 * t527 * t532;
   const T t534 = t533 * T(0.94921875);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t491, t534));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t265, t337, t411, t337, t445, t456, t411, t456, t490)); status != Status::ok) return status;
-  out[0] = t265;
-  out[1] = t337;
-  out[2] = t411;
-  out[3] = t337;
-  out[4] = t445;
-  out[5] = t456;
-  out[6] = t411;
-  out[7] = t456;
-  out[8] = t490;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t265, t337, t411, t337, t445, t456, t411, t456, t490), singular)))) {
+    out[0] = t265;
+    out[1] = t337;
+    out[2] = t411;
+    out[3] = t337;
+    out[4] = t445;
+    out[5] = t456;
+    out[6] = t411;
+    out[7] = t456;
+    out[8] = t490;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t265, t337, t411, t337, t445, t456, t411, t456, t490));
+  ::mechgen::store_if_ok(status, out[0], t265);
+  ::mechgen::store_if_ok(status, out[1], t337);
+  ::mechgen::store_if_ok(status, out[2], t411);
+  ::mechgen::store_if_ok(status, out[3], t337);
+  ::mechgen::store_if_ok(status, out[4], t445);
+  ::mechgen::store_if_ok(status, out[5], t456);
+  ::mechgen::store_if_ok(status, out[6], t411);
+  ::mechgen::store_if_ok(status, out[7], t456);
+  ::mechgen::store_if_ok(status, out[8], t490);
+  return status;
   return Status::ok;
 }
 

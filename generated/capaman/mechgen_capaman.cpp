@@ -6,6 +6,14 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 #include "mechgen_capaman.h"
 
+#if !defined(MECHGEN_NO_SIMD_BATCH) && defined(__x86_64__) && defined(__GNUC__) && \
+    !defined(__clang__) && __cplusplus >= 201703L && __has_include(<experimental/simd>)
+#include <mechgen/simd.hpp>
+#define MECHGEN_SIMD_BATCH 1
+#else
+#define MECHGEN_SIMD_BATCH 0
+#endif
+
 #include "capaman.hpp"
 
 #include <array>
@@ -46,6 +54,15 @@ extern "C" int mechgen_capaman_closure_d(const double* param, const double* in, 
 extern "C" size_t mechgen_capaman_closure_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 9>(
+      n, in, out, status,
+      [&](const std::array<double, 12>& x, std::array<double, 9>& y) noexcept { return mechgen::capaman::closure(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 9>& y) noexcept { return mechgen::capaman::closure(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 9> result{};
@@ -54,6 +71,7 @@ extern "C" size_t mechgen_capaman_closure_batch_d(const double* param, size_t n,
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_capaman_closure_f(const float* param, const float* in, float* out) {
@@ -65,6 +83,15 @@ extern "C" int mechgen_capaman_closure_f(const float* param, const float* in, fl
 extern "C" size_t mechgen_capaman_closure_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 9>(
+      n, in, out, status,
+      [&](const std::array<float, 12>& x, std::array<float, 9>& y) noexcept { return mechgen::capaman::closure(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 9>& y) noexcept { return mechgen::capaman::closure(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 9> result{};
@@ -73,6 +100,7 @@ extern "C" size_t mechgen_capaman_closure_batch_f(const float* param, size_t n, 
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_capaman_jacobians_d(const double* param, const double* in, double* out) {
@@ -84,6 +112,15 @@ extern "C" int mechgen_capaman_jacobians_d(const double* param, const double* in
 extern "C" size_t mechgen_capaman_jacobians_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 108>(
+      n, in, out, status,
+      [&](const std::array<double, 12>& x, std::array<double, 108>& y) noexcept { return mechgen::capaman::jacobians(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 108>& y) noexcept { return mechgen::capaman::jacobians(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 108> result{};
@@ -92,6 +129,7 @@ extern "C" size_t mechgen_capaman_jacobians_batch_d(const double* param, size_t 
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out) {
@@ -103,6 +141,15 @@ extern "C" int mechgen_capaman_jacobians_f(const float* param, const float* in, 
 extern "C" size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 108>(
+      n, in, out, status,
+      [&](const std::array<float, 12>& x, std::array<float, 108>& y) noexcept { return mechgen::capaman::jacobians(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 108>& y) noexcept { return mechgen::capaman::jacobians(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 108> result{};
@@ -111,6 +158,7 @@ extern "C" size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_capaman_singularity_d(const double* param, const double* in, double* out) {
@@ -122,6 +170,15 @@ extern "C" int mechgen_capaman_singularity_d(const double* param, const double* 
 extern "C" size_t mechgen_capaman_singularity_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 2>(
+      n, in, out, status,
+      [&](const std::array<double, 12>& x, std::array<double, 2>& y) noexcept { return mechgen::capaman::singularity(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 2>& y) noexcept { return mechgen::capaman::singularity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 2> result{};
@@ -130,6 +187,7 @@ extern "C" size_t mechgen_capaman_singularity_batch_d(const double* param, size_
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_capaman_singularity_f(const float* param, const float* in, float* out) {
@@ -141,6 +199,15 @@ extern "C" int mechgen_capaman_singularity_f(const float* param, const float* in
 extern "C" size_t mechgen_capaman_singularity_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 2>(
+      n, in, out, status,
+      [&](const std::array<float, 12>& x, std::array<float, 2>& y) noexcept { return mechgen::capaman::singularity(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 2>& y) noexcept { return mechgen::capaman::singularity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 2> result{};
@@ -149,6 +216,7 @@ extern "C" size_t mechgen_capaman_singularity_batch_f(const float* param, size_t
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, double* out) {
@@ -550,6 +618,15 @@ extern "C" int mechgen_capaman_energy_d(const double* param, const double* in, d
 extern "C" size_t mechgen_capaman_energy_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 24, 2>(
+      n, in, out, status,
+      [&](const std::array<double, 24>& x, std::array<double, 2>& y) noexcept { return mechgen::capaman::energy(p, x, y); },
+      [&](const std::array<L, 24>& x, std::array<L, 2>& y) noexcept { return mechgen::capaman::energy(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 2> result{};
@@ -558,6 +635,7 @@ extern "C" size_t mechgen_capaman_energy_batch_d(const double* param, size_t n, 
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_capaman_energy_f(const float* param, const float* in, float* out) {
@@ -569,6 +647,15 @@ extern "C" int mechgen_capaman_energy_f(const float* param, const float* in, flo
 extern "C" size_t mechgen_capaman_energy_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 24, 2>(
+      n, in, out, status,
+      [&](const std::array<float, 24>& x, std::array<float, 2>& y) noexcept { return mechgen::capaman::energy(p, x, y); },
+      [&](const std::array<L, 24>& x, std::array<L, 2>& y) noexcept { return mechgen::capaman::energy(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 2> result{};
@@ -577,6 +664,7 @@ extern "C" size_t mechgen_capaman_energy_batch_f(const float* param, size_t n, c
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_capaman_power_d(const double* param, const double* in, double* out) {

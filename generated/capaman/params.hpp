@@ -55,6 +55,26 @@ struct Params {
     p.g = values[11];
     return p;
   }
+
+  /// The same values in the scalar type U, each U(value): for a batch kernel, every
+  /// parameter in every lane of a SIMD scalar type (<mechgen/simd.hpp>).
+  template <typename U>
+  Params<U> as() const noexcept {
+    Params<U> q;
+    q.b = U(b);
+    q.h = U(h);
+    q.c = U(c);
+    q.r_p = U(r_p);
+    q.r_b = U(r_b);
+    q.m = U(m);
+    q.m_b = U(m_b);
+    q.m_d = U(m_d);
+    q.m_c = U(m_c);
+    q.I_Gb = U(I_Gb);
+    q.I_Gd = U(I_Gd);
+    q.g = U(g);
+    return q;
+  }
 };
 
 }  // namespace mechgen::capaman

@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2], s1_dd [m/s^2], s2_dd [m/s^2], s3_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 1>& out) noexcept {
   const T alpha2_d = in[13];
   const T alpha2 = in[1];
   const T pitch = in[7];
@@ -48,6 +48,8 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T alpha3_d = in[14];
   const T alpha3_dd = in[26];
   const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -66,19 +68,19 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(alpha2);
-  const T t1 = std::cos(pitch);
-  const T t2 = std::sin(yaw);
+  const T t0 = sin(alpha2);
+  const T t1 = cos(pitch);
+  const T t2 = sin(yaw);
   const T t3 = t2 * p.r_p;
   const T t4 = t1 * t3;
   const T t5 = -t4;
-  const T t6 = std::cos(yaw);
+  const T t6 = cos(yaw);
   const T t7 = t6 * p.r_p;
   const T t8 = t1 * t7;
-  const T t9 = std::cos(roll);
+  const T t9 = cos(roll);
   const T t10 = t6 * t9;
-  const T t11 = std::sin(pitch);
-  const T t12 = std::sin(roll);
+  const T t11 = sin(pitch);
+  const T t12 = sin(roll);
   const T t13 = t11 * t12;
   const T t14 = t2 * t13;
   const T t15 = t10 + t14;
@@ -625,7 +627,7 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   }
   const T t531 = t0 * solution0[3] * p.b;
   const T t532 = t531 * k0;
-  const T t533 = std::cos(alpha2);
+  const T t533 = cos(alpha2);
   const T t534 = t533 * t533;
   const T t535 = t0 * t0;
   const T t536 = t534 + t535;
@@ -703,9 +705,9 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t608 = t607 * T(0.28125);
   const T t609 = t532 + t562 + t567 - t601 + t606 + t608;
   const T t610 = alpha2_d * t609;
-  const T t611 = std::sin(alpha1);
+  const T t611 = sin(alpha1);
   const T t612 = t611 * t611;
-  const T t613 = std::cos(alpha1);
+  const T t613 = cos(alpha1);
   const T t614 = t613 * t613;
   const T t615 = t612 + t614;
   const T t616 = t615 * t537;
@@ -727,9 +729,9 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t632 = t623 + t628 + t631;
   const T t633 = t632 * alpha1_d;
   const T t634 = t633 * T(2);
-  const T t635 = std::cos(alpha3);
+  const T t635 = cos(alpha3);
   const T t636 = t635 * t635;
-  const T t637 = std::sin(alpha3);
+  const T t637 = sin(alpha3);
   const T t638 = t637 * t637;
   const T t639 = t636 + t638;
   const T t640 = t639 * t537;
@@ -832,8 +834,13 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t737 = t722 * t723 * t736;
   const T t738 = T(40.5) * t737;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t713, t738));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t712)); status != Status::ok) return status;
-  out[0] = t712;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t712), singular)))) {
+    out[0] = t712;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t712));
+  ::mechgen::store_if_ok(status, out[0], t712);
+  return status;
   return Status::ok;
 }
 

@@ -23,10 +23,14 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "con
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
 /// out: det_Gamma_dep, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
   const T roll = in[8];
   const T pitch = in[7];
   const T yaw = in[6];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -40,17 +44,17 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(roll);
-  const T t1 = std::cos(pitch);
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = std::cos(yaw);
+  const T t4 = cos(yaw);
   const T t5 = t4 * t2;
   const T t6 = k0 * t5;
-  const T t7 = std::sin(yaw);
+  const T t7 = sin(yaw);
   const T t8 = t7 * t0;
-  const T t9 = std::sin(roll);
-  const T t10 = std::sin(pitch);
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
   const T t11 = t4 * t10;
   const T t12 = t9 * t11;
   const T t13 = t8 - t12;
@@ -87,7 +91,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  const T t46 = std::fabs(t45);
+  const T t46 = fabs(t45);
   const T t47 = p.r_p * p.r_p;
   const T t48 = t4 * t4;
   const T t49 = t10 * t10;
@@ -155,13 +159,19 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t111 = t110 + k8;
   const T t112 = t56 * t58 * t63 * t77 * t91 * t96 * t102 * t105 * t111;
   outside = ::mechgen::either(outside, !(t112 >= T(0)));
-  const T t113 = std::sqrt(t112);
+  const T t113 = sqrt(t112);
   singular = ::mechgen::either(singular, t113 == T(0));
   const T t114 = t46 / t113;
   const T t115 = k5 * t114;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45, t115)); status != Status::ok) return status;
-  out[0] = t45;
-  out[1] = t115;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45, t115), singular)))) {
+    out[0] = t45;
+    out[1] = t115;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45, t115));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  ::mechgen::store_if_ok(status, out[1], t115);
+  return status;
   return Status::ok;
 }
 

@@ -26,13 +26,15 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
   const T alpha1 = in[0];
   const T alpha2 = in[1];
   const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -44,17 +46,17 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(yaw);
-  const T t1 = std::cos(pitch);
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
   const T t4 = -t3;
-  const T t5 = std::cos(yaw);
+  const T t5 = cos(yaw);
   const T t6 = t5 * t2;
-  const T t7 = std::cos(roll);
+  const T t7 = cos(roll);
   const T t8 = t5 * t7;
-  const T t9 = std::sin(roll);
-  const T t10 = std::sin(pitch);
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
   const T t11 = t0 * t10;
   const T t12 = t9 * t11;
   const T t13 = t8 + t12;
@@ -204,9 +206,9 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
     if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
       return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
   }
-  const T t134 = std::sin(alpha1);
+  const T t134 = sin(alpha1);
   const T t135 = solution0[1] * t134;
-  const T t136 = std::cos(alpha1);
+  const T t136 = cos(alpha1);
   const T t137 = p.m_c * p.g;
   const T t138 = t137 + solution0[2];
   const T t139 = t136 * t138;
@@ -218,11 +220,11 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   const T t145 = t136 * t144;
   const T t146 = t145 * T(0.5);
   const T t147 = t141 + t146;
-  const T t148 = std::sin(alpha2);
+  const T t148 = sin(alpha2);
   const T t149 = t148 * p.b * solution0[3];
   const T t150 = t149 * k0;
   const T t151 = t148 * solution0[4];
-  const T t152 = std::cos(alpha2);
+  const T t152 = cos(alpha2);
   const T t153 = t152 * t143;
   const T t154 = t151 + t153;
   const T t155 = p.b * t154;
@@ -232,11 +234,11 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   const T t159 = t158 * T(2);
   const T t160 = t150 + t155 + t159;
   const T t161 = T(0.5) * t160;
-  const T t162 = std::sin(alpha3);
+  const T t162 = sin(alpha3);
   const T t163 = t162 * p.b * solution0[6];
   const T t164 = t163 * k0;
   const T t165 = t162 * solution0[7];
-  const T t166 = std::cos(alpha3);
+  const T t166 = cos(alpha3);
   const T t167 = t166 * t143;
   const T t168 = t165 + t167;
   const T t169 = t168 * p.b;
@@ -285,10 +287,17 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   const T t212 = t191 * t197 * t211;
   const T t213 = T(40.5) * t212;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t176, t213));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t147, t161, t175)); status != Status::ok) return status;
-  out[0] = t147;
-  out[1] = t161;
-  out[2] = t175;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t147, t161, t175), singular)))) {
+    out[0] = t147;
+    out[1] = t161;
+    out[2] = t175;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t147, t161, t175));
+  ::mechgen::store_if_ok(status, out[0], t147);
+  ::mechgen::store_if_ok(status, out[1], t161);
+  ::mechgen::store_if_ok(status, out[2], t175);
+  return status;
   return Status::ok;
 }
 

@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
 /// out: Gamma1, Gamma2, Gamma3, Gamma4, Gamma5, Gamma6 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 6>& out) noexcept {
   const T y = in[7];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -36,6 +36,8 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T L4 = in[3];
   const T L5 = in[4];
   const T L6 = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -50,14 +52,14 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T k11 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
   const T k12 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
   const T t0 = k0 * y;
-  const T t1 = std::sin(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::cos(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t7 * t8;
   const T t10 = t1 * t9;
   const T t11 = t6 + t10;
@@ -183,13 +185,23 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T t131 = k3 * t130;
   const T t132 = L6 * L6;
   const T t133 = t123 + t127 + t131 - t132;
-  if (!::mechgen::finite(t38, t56, t86, t109, t121, t133)) return ::mechgen::Status::non_finite;
-  out[0] = t38;
-  out[1] = t56;
-  out[2] = t86;
-  out[3] = t109;
-  out[4] = t121;
-  out[5] = t133;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t38, t56, t86, t109, t121, t133)))) {
+    out[0] = t38;
+    out[1] = t56;
+    out[2] = t86;
+    out[3] = t109;
+    out[4] = t121;
+    out[5] = t133;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t38, t56, t86, t109, t121, t133));
+  ::mechgen::store_if_ok(status, out[0], t38);
+  ::mechgen::store_if_ok(status, out[1], t56);
+  ::mechgen::store_if_ok(status, out[2], t86);
+  ::mechgen::store_if_ok(status, out[3], t109);
+  ::mechgen::store_if_ok(status, out[4], t121);
+  ::mechgen::store_if_ok(status, out[5], t133);
+  return status;
   return Status::ok;
 }
 

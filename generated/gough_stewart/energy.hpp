@@ -22,7 +22,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
   const T x_d = in[18];
   const T z_d = in[20];
   const T y_d = in[19];
@@ -33,6 +33,8 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T roll = in[11];
   const T roll_d = in[23];
   const T z = in[8];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.03349364905389034, 0.03349365f);  // (1/48*pow((-3 + pow(3, 1/2)), 2))
   const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
   const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
@@ -48,18 +50,18 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T t2 = y_d * y_d;
   const T t3 = t0 + t1 + t2;
   const T t4 = p.m_p * t3;
-  const T t5 = std::sin(yaw);
-  const T t6 = std::cos(pitch);
+  const T t5 = sin(yaw);
+  const T t6 = cos(pitch);
   const T t7 = yaw_d * t6;
   const T t8 = t5 * t7;
-  const T t9 = std::cos(yaw);
-  const T t10 = std::sin(pitch);
+  const T t9 = cos(yaw);
+  const T t10 = sin(pitch);
   const T t11 = pitch_d * t10;
   const T t12 = t9 * t11;
   const T t13 = t8 + t12;
-  const T t14 = std::cos(roll);
+  const T t14 = cos(roll);
   const T t15 = t5 * t14;
-  const T t16 = std::sin(roll);
+  const T t16 = sin(roll);
   const T t17 = t10 * t16;
   const T t18 = t9 * t17;
   const T t19 = t15 - t18;
@@ -313,9 +315,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T t267 = k9 * t266;
   const T t268 = t246 + t260 - t267;
   const T t269 = T(0.5) * t268;
-  if (!::mechgen::finite(t244, t269)) return ::mechgen::Status::non_finite;
-  out[0] = t244;
-  out[1] = t269;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t244, t269)))) {
+    out[0] = t244;
+    out[1] = t269;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t244, t269));
+  ::mechgen::store_if_ok(status, out[0], t244);
+  ::mechgen::store_if_ok(status, out[1], t269);
+  return status;
   return Status::ok;
 }
 

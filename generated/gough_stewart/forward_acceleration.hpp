@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 6>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -51,6 +51,8 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& 
   const T L4_dd = in[21];
   const T L5_dd = in[22];
   const T L6_dd = in[23];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -95,14 +97,14 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& 
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * x;
-  const T t1 = std::cos(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = cos(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::sin(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = sin(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t1 * t8;
   const T t10 = t7 * t9;
   const T t11 = t6 - t10;
@@ -1420,13 +1422,23 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& 
   const T t1289 = t1235 * t1246 * t1257 * t1268 * t1279 * t1288;
   const T t1290 = k34 * t1289;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1226, t1290));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5])); status != Status::ok) return status;
-  out[0] = solution1[0];
-  out[1] = solution1[1];
-  out[2] = solution1[2];
-  out[3] = solution1[3];
-  out[4] = solution1[4];
-  out[5] = solution1[5];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5]), singular)))) {
+    out[0] = solution1[0];
+    out[1] = solution1[1];
+    out[2] = solution1[2];
+    out[3] = solution1[3];
+    out[4] = solution1[4];
+    out[5] = solution1[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5]));
+  ::mechgen::store_if_ok(status, out[0], solution1[0]);
+  ::mechgen::store_if_ok(status, out[1], solution1[1]);
+  ::mechgen::store_if_ok(status, out[2], solution1[2]);
+  ::mechgen::store_if_ok(status, out[3], solution1[3]);
+  ::mechgen::store_if_ok(status, out[4], solution1[4]);
+  ::mechgen::store_if_ok(status, out[5], solution1[5]);
+  return status;
   return Status::ok;
 }
 

@@ -36,13 +36,23 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   (void)in;
   (void)p;
   const T k0 = ::mechgen::constant<T>(0.8, 0.8f);  // 4/5
-  if (!::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = k0;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = k0;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], k0);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  return status;
   return Status::ok;
 }
 
@@ -74,6 +84,8 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T Q3 = in[14];
   const T Q4 = in[15];
   const T Q6 = in[17];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.12940952255126037, 0.12940952f);  // ((-3 + pow(3, 1/2))*-1/24*pow(6, 1/2))
   const T k1 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
@@ -195,14 +207,14 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k2 * x;
-  const T t1 = std::cos(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = cos(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::sin(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = sin(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t7 * t8;
   const T t10 = t1 * t9;
   const T t11 = t6 - t10;
@@ -4371,19 +4383,35 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t4029 = t4005 * t4010 * t4015 * t4018 * t4023 * t4028;
   const T t4030 = t4029 * k116;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t4002, t4030));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t3501, t3502, t3504, t3506, t3508, t3509, solution8[0], solution8[1], solution8[2], solution8[3], solution8[4], solution8[5])); status != Status::ok) return status;
-  out[0] = t3501;
-  out[1] = t3502;
-  out[2] = t3504;
-  out[3] = t3506;
-  out[4] = t3508;
-  out[5] = t3509;
-  out[6] = solution8[0];
-  out[7] = solution8[1];
-  out[8] = solution8[2];
-  out[9] = solution8[3];
-  out[10] = solution8[4];
-  out[11] = solution8[5];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t3501, t3502, t3504, t3506, t3508, t3509, solution8[0], solution8[1], solution8[2], solution8[3], solution8[4], solution8[5]), singular)))) {
+    out[0] = t3501;
+    out[1] = t3502;
+    out[2] = t3504;
+    out[3] = t3506;
+    out[4] = t3508;
+    out[5] = t3509;
+    out[6] = solution8[0];
+    out[7] = solution8[1];
+    out[8] = solution8[2];
+    out[9] = solution8[3];
+    out[10] = solution8[4];
+    out[11] = solution8[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t3501, t3502, t3504, t3506, t3508, t3509, solution8[0], solution8[1], solution8[2], solution8[3], solution8[4], solution8[5]));
+  ::mechgen::store_if_ok(status, out[0], t3501);
+  ::mechgen::store_if_ok(status, out[1], t3502);
+  ::mechgen::store_if_ok(status, out[2], t3504);
+  ::mechgen::store_if_ok(status, out[3], t3506);
+  ::mechgen::store_if_ok(status, out[4], t3508);
+  ::mechgen::store_if_ok(status, out[5], t3509);
+  ::mechgen::store_if_ok(status, out[6], solution8[0]);
+  ::mechgen::store_if_ok(status, out[7], solution8[1]);
+  ::mechgen::store_if_ok(status, out[8], solution8[2]);
+  ::mechgen::store_if_ok(status, out[9], solution8[3]);
+  ::mechgen::store_if_ok(status, out[10], solution8[4]);
+  ::mechgen::store_if_ok(status, out[11], solution8[5]);
+  return status;
   return Status::ok;
 }
 
@@ -4404,6 +4432,8 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T L4 = in[3];
   const T L5 = in[4];
   const T L6 = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -4470,14 +4500,14 @@ inline Status forward_dynamics_joint_converge(const Params<T>& p, const std::arr
         ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
         ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
         const T t14 = k0 * x;
-        const T t15 = std::cos(yaw);
-        const T t16 = std::cos(pitch);
+        const T t15 = cos(yaw);
+        const T t16 = cos(pitch);
         const T t17 = t15 * t16;
-        const T t18 = std::sin(yaw);
-        const T t19 = std::cos(roll);
+        const T t18 = sin(yaw);
+        const T t19 = cos(roll);
         const T t20 = t18 * t19;
-        const T t21 = std::sin(pitch);
-        const T t22 = std::sin(roll);
+        const T t21 = sin(pitch);
+        const T t22 = sin(roll);
         const T t23 = t15 * t22;
         const T t24 = t21 * t23;
         const T t25 = t20 - t24;
@@ -5155,6 +5185,8 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T x = in[6];
   const T yaw = in[9];
   const T y = in[7];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
   const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
   const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
@@ -5176,11 +5208,11 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(roll);
-  const T t1 = std::sin(pitch);
+  const T t0 = sin(roll);
+  const T t1 = sin(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = std::cos(pitch);
+  const T t4 = cos(pitch);
   const T t5 = p.r_p * t4;
   const T t6 = t5 * k1;
   const T t7 = t3 - t6;
@@ -5192,10 +5224,10 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t13 = t7 * t12;
   const T t14 = k4 * p.R_b;
   const T t15 = x * k5;
-  const T t16 = std::sin(yaw);
-  const T t17 = std::cos(roll);
+  const T t16 = sin(yaw);
+  const T t17 = cos(roll);
   const T t18 = t16 * t17;
-  const T t19 = std::cos(yaw);
+  const T t19 = cos(yaw);
   const T t20 = t19 * t0;
   const T t21 = t1 * t20;
   const T t22 = t18 - t21;
@@ -5567,8 +5599,13 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t383 = t350 + t382;
   const T t384 = t53 * t268 * t383 * t251 * t186 * t126;
   const T t385 = k0 * t384;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385)); status != Status::ok) return status;
-  out[0] = t385;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t385), singular)))) {
+    out[0] = t385;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385));
+  ::mechgen::store_if_ok(status, out[0], t385);
+  return status;
   return Status::ok;
 }
 

@@ -35,13 +35,23 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   (void)in;
   (void)p;
   const T k0 = ::mechgen::constant<T>(0.8, 0.8f);  // 4/5
-  if (!::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = k0;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = k0;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], k0);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  return status;
   return Status::ok;
 }
 
@@ -57,13 +67,23 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T roll = u[5];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, z, yaw, pitch, roll)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  out[3] = yaw;
-  out[4] = pitch;
-  out[5] = roll;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z, yaw, pitch, roll)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = yaw;
+    out[4] = pitch;
+    out[5] = roll;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, z, yaw, pitch, roll));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], yaw);
+  ::mechgen::store_if_ok(status, out[4], pitch);
+  ::mechgen::store_if_ok(status, out[5], roll);
+  return status;
   return Status::ok;
 }
 
@@ -84,6 +104,8 @@ inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T
   const T L4 = in[3];
   const T L5 = in[4];
   const T L6 = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -150,14 +172,14 @@ inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T
         ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
         ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
         const T t14 = k0 * x;
-        const T t15 = std::cos(yaw);
-        const T t16 = std::cos(pitch);
+        const T t15 = cos(yaw);
+        const T t16 = cos(pitch);
         const T t17 = t15 * t16;
-        const T t18 = std::sin(yaw);
-        const T t19 = std::cos(roll);
+        const T t18 = sin(yaw);
+        const T t19 = cos(roll);
         const T t20 = t18 * t19;
-        const T t21 = std::sin(pitch);
-        const T t22 = std::sin(roll);
+        const T t21 = sin(pitch);
+        const T t22 = sin(roll);
         const T t23 = t15 * t22;
         const T t24 = t21 * t23;
         const T t25 = t20 - t24;
@@ -835,6 +857,8 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T x = in[6];
   const T yaw = in[9];
   const T y = in[7];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
   const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
   const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
@@ -856,11 +880,11 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(roll);
-  const T t1 = std::sin(pitch);
+  const T t0 = sin(roll);
+  const T t1 = sin(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = std::cos(pitch);
+  const T t4 = cos(pitch);
   const T t5 = p.r_p * t4;
   const T t6 = t5 * k1;
   const T t7 = t3 - t6;
@@ -872,10 +896,10 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t13 = t7 * t12;
   const T t14 = k4 * p.R_b;
   const T t15 = x * k5;
-  const T t16 = std::sin(yaw);
-  const T t17 = std::cos(roll);
+  const T t16 = sin(yaw);
+  const T t17 = cos(roll);
   const T t18 = t16 * t17;
-  const T t19 = std::cos(yaw);
+  const T t19 = cos(yaw);
   const T t20 = t19 * t0;
   const T t21 = t1 * t20;
   const T t22 = t18 - t21;
@@ -1247,8 +1271,13 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t383 = t350 + t382;
   const T t384 = t53 * t268 * t383 * t251 * t186 * t126;
   const T t385 = k0 * t384;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385)); status != Status::ok) return status;
-  out[0] = t385;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t385), singular)))) {
+    out[0] = t385;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385));
+  ::mechgen::store_if_ok(status, out[0], t385);
+  return status;
   return Status::ok;
 }
 

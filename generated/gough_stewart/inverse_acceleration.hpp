@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"L1_dd", "L2
 /// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2]
 /// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T yaw = in[3];
   const T pitch = in[4];
@@ -45,6 +45,9 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T roll_dd = in[17];
   const T yaw_dd = in[15];
   const T pitch_dd = in[16];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -82,14 +85,14 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * y;
-  const T t1 = std::sin(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::cos(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t1 * t8;
   const T t10 = t7 * t9;
   const T t11 = t6 + t10;
@@ -119,7 +122,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t35 = t34 * t34;
   const T t36 = t17 + t23 + t35;
   outside = ::mechgen::either(outside, !(t36 >= T(0)));
-  const T t37 = std::sqrt(t36);
+  const T t37 = sqrt(t36);
   const T t38 = t37 * k3;
   const T t39 = t3 + t11;
   const T t40 = t39 * p.r_p;
@@ -137,7 +140,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t52 = t51 * t51;
   const T t53 = t43 + t48 + t52;
   outside = ::mechgen::either(outside, !(t53 >= T(0)));
-  const T t54 = std::sqrt(t53);
+  const T t54 = sqrt(t53);
   const T t55 = t54 * k3;
   const T t56 = p.R_b * k6;
   const T t57 = p.r_p * t11;
@@ -169,7 +172,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t83 = k10 * t82;
   const T t84 = t66 + t75 + t83;
   outside = ::mechgen::either(outside, !(t84 >= T(0)));
-  const T t85 = std::sqrt(t84);
+  const T t85 = sqrt(t84);
   const T t86 = k4 * t85;
   const T t87 = k14 * p.R_b;
   const T t88 = x * k7;
@@ -194,7 +197,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t107 = k17 * t106;
   const T t108 = t93 + t101 + t107;
   outside = ::mechgen::either(outside, !(t108 >= T(0)));
-  const T t109 = std::sqrt(t108);
+  const T t109 = sqrt(t108);
   const T t110 = k13 * t109;
   const T t111 = t95 + t97;
   const T t112 = t111 - t94;
@@ -209,7 +212,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t121 = k10 * t120;
   const T t122 = t113 + t118 + t121;
   outside = ::mechgen::either(outside, !(t122 >= T(0)));
-  const T t123 = std::sqrt(t122);
+  const T t123 = sqrt(t122);
   const T t124 = t123 * k4;
   const T t125 = t80 - t77;
   const T t126 = t125 * t125;
@@ -224,7 +227,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t135 = t134 * k16;
   const T t136 = t127 + t130 + t135;
   outside = ::mechgen::either(outside, !(t136 >= T(0)));
-  const T t137 = std::sqrt(t136);
+  const T t137 = sqrt(t136);
   const T t138 = k13 * t137;
   const T t139 = z_dd * t22;
   const T t140 = t16 * y_dd;
@@ -1160,13 +1163,23 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t1036 = t37 * t54 * t123 * t137 * t85 * t109;
   const T t1037 = t36 * t84 * t136 * t53 * t122 * t108;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1036, t1037));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5])); status != Status::ok) return status;
-  out[0] = solution1[0];
-  out[1] = solution1[1];
-  out[2] = solution1[2];
-  out[3] = solution1[3];
-  out[4] = solution1[4];
-  out[5] = solution1[5];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5]), singular)))) {
+    out[0] = solution1[0];
+    out[1] = solution1[1];
+    out[2] = solution1[2];
+    out[3] = solution1[3];
+    out[4] = solution1[4];
+    out[5] = solution1[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5]));
+  ::mechgen::store_if_ok(status, out[0], solution1[0]);
+  ::mechgen::store_if_ok(status, out[1], solution1[1]);
+  ::mechgen::store_if_ok(status, out[2], solution1[2]);
+  ::mechgen::store_if_ok(status, out[3], solution1[3]);
+  ::mechgen::store_if_ok(status, out[4], solution1[4]);
+  ::mechgen::store_if_ok(status, out[5], solution1[5]);
+  return status;
   return Status::ok;
 }
 

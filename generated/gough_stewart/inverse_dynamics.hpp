@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2]
 /// out: Q1, Q2, Q3, Q4, Q5, Q6, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 12>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -51,6 +51,8 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T L4 = in[3];
   const T L5 = in[4];
   const T L6 = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
@@ -127,14 +129,14 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * x;
-  const T t1 = std::cos(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = cos(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::sin(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = sin(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t7 * t8;
   const T t10 = t1 * t9;
   const T t11 = t6 - t10;
@@ -2205,19 +2207,35 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t2056 = t2002 * t2013 * t2024 * t2033 * t2044 * t2055;
   const T t2057 = t2056 * k71;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1993, t2057));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1982, t1984, t1986, t1988, t1990, t1992, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
-  out[0] = t1982;
-  out[1] = t1984;
-  out[2] = t1986;
-  out[3] = t1988;
-  out[4] = t1990;
-  out[5] = t1992;
-  out[6] = solution0[0];
-  out[7] = solution0[1];
-  out[8] = solution0[2];
-  out[9] = solution0[3];
-  out[10] = solution0[4];
-  out[11] = solution0[5];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1982, t1984, t1986, t1988, t1990, t1992, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]), singular)))) {
+    out[0] = t1982;
+    out[1] = t1984;
+    out[2] = t1986;
+    out[3] = t1988;
+    out[4] = t1990;
+    out[5] = t1992;
+    out[6] = solution0[0];
+    out[7] = solution0[1];
+    out[8] = solution0[2];
+    out[9] = solution0[3];
+    out[10] = solution0[4];
+    out[11] = solution0[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1982, t1984, t1986, t1988, t1990, t1992, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]));
+  ::mechgen::store_if_ok(status, out[0], t1982);
+  ::mechgen::store_if_ok(status, out[1], t1984);
+  ::mechgen::store_if_ok(status, out[2], t1986);
+  ::mechgen::store_if_ok(status, out[3], t1988);
+  ::mechgen::store_if_ok(status, out[4], t1990);
+  ::mechgen::store_if_ok(status, out[5], t1992);
+  ::mechgen::store_if_ok(status, out[6], solution0[0]);
+  ::mechgen::store_if_ok(status, out[7], solution0[1]);
+  ::mechgen::store_if_ok(status, out[8], solution0[2]);
+  ::mechgen::store_if_ok(status, out[9], solution0[3]);
+  ::mechgen::store_if_ok(status, out[10], solution0[4]);
+  ::mechgen::store_if_ok(status, out[11], solution0[5]);
+  return status;
   return Status::ok;
 }
 

@@ -36,13 +36,23 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   (void)in;
   (void)p;
   const T k0 = ::mechgen::constant<T>(0.8, 0.8f);  // 4/5
-  if (!::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = k0;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = k0;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], k0);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  return status;
   return Status::ok;
 }
 
@@ -74,6 +84,8 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T L4_dd = in[15];
   const T L5_dd = in[16];
   const T L6_dd = in[17];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
@@ -163,14 +175,14 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * x;
-  const T t1 = std::cos(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = cos(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::sin(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = sin(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t7 * t8;
   const T t10 = t1 * t9;
   const T t11 = t6 - t10;
@@ -3263,31 +3275,59 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t3029 = t3005 * t3010 * t3015 * t3018 * t3023 * t3028;
   const T t3030 = t3029 * k84;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t3002, t3030));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t2897, t2900, t2903, t2906, t2909, t2912, t2914, t2916, t2918, t2920, t2922, t2924, t2926, t2928, t2930, t2932, t2934, t2936, t2895, t2898, t2901, t2904, t2907, t2910)); status != Status::ok) return status;
-  out[0] = t2897;
-  out[1] = t2900;
-  out[2] = t2903;
-  out[3] = t2906;
-  out[4] = t2909;
-  out[5] = t2912;
-  out[6] = t2914;
-  out[7] = t2916;
-  out[8] = t2918;
-  out[9] = t2920;
-  out[10] = t2922;
-  out[11] = t2924;
-  out[12] = t2926;
-  out[13] = t2928;
-  out[14] = t2930;
-  out[15] = t2932;
-  out[16] = t2934;
-  out[17] = t2936;
-  out[18] = t2895;
-  out[19] = t2898;
-  out[20] = t2901;
-  out[21] = t2904;
-  out[22] = t2907;
-  out[23] = t2910;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t2897, t2900, t2903, t2906, t2909, t2912, t2914, t2916, t2918, t2920, t2922, t2924, t2926, t2928, t2930, t2932, t2934, t2936, t2895, t2898, t2901, t2904, t2907, t2910), singular)))) {
+    out[0] = t2897;
+    out[1] = t2900;
+    out[2] = t2903;
+    out[3] = t2906;
+    out[4] = t2909;
+    out[5] = t2912;
+    out[6] = t2914;
+    out[7] = t2916;
+    out[8] = t2918;
+    out[9] = t2920;
+    out[10] = t2922;
+    out[11] = t2924;
+    out[12] = t2926;
+    out[13] = t2928;
+    out[14] = t2930;
+    out[15] = t2932;
+    out[16] = t2934;
+    out[17] = t2936;
+    out[18] = t2895;
+    out[19] = t2898;
+    out[20] = t2901;
+    out[21] = t2904;
+    out[22] = t2907;
+    out[23] = t2910;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t2897, t2900, t2903, t2906, t2909, t2912, t2914, t2916, t2918, t2920, t2922, t2924, t2926, t2928, t2930, t2932, t2934, t2936, t2895, t2898, t2901, t2904, t2907, t2910));
+  ::mechgen::store_if_ok(status, out[0], t2897);
+  ::mechgen::store_if_ok(status, out[1], t2900);
+  ::mechgen::store_if_ok(status, out[2], t2903);
+  ::mechgen::store_if_ok(status, out[3], t2906);
+  ::mechgen::store_if_ok(status, out[4], t2909);
+  ::mechgen::store_if_ok(status, out[5], t2912);
+  ::mechgen::store_if_ok(status, out[6], t2914);
+  ::mechgen::store_if_ok(status, out[7], t2916);
+  ::mechgen::store_if_ok(status, out[8], t2918);
+  ::mechgen::store_if_ok(status, out[9], t2920);
+  ::mechgen::store_if_ok(status, out[10], t2922);
+  ::mechgen::store_if_ok(status, out[11], t2924);
+  ::mechgen::store_if_ok(status, out[12], t2926);
+  ::mechgen::store_if_ok(status, out[13], t2928);
+  ::mechgen::store_if_ok(status, out[14], t2930);
+  ::mechgen::store_if_ok(status, out[15], t2932);
+  ::mechgen::store_if_ok(status, out[16], t2934);
+  ::mechgen::store_if_ok(status, out[17], t2936);
+  ::mechgen::store_if_ok(status, out[18], t2895);
+  ::mechgen::store_if_ok(status, out[19], t2898);
+  ::mechgen::store_if_ok(status, out[20], t2901);
+  ::mechgen::store_if_ok(status, out[21], t2904);
+  ::mechgen::store_if_ok(status, out[22], t2907);
+  ::mechgen::store_if_ok(status, out[23], t2910);
+  return status;
   return Status::ok;
 }
 
@@ -3308,6 +3348,8 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T L4 = in[3];
   const T L5 = in[4];
   const T L6 = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -3374,14 +3416,14 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
         ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
         ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
         const T t14 = k0 * x;
-        const T t15 = std::cos(yaw);
-        const T t16 = std::cos(pitch);
+        const T t15 = cos(yaw);
+        const T t16 = cos(pitch);
         const T t17 = t15 * t16;
-        const T t18 = std::sin(yaw);
-        const T t19 = std::cos(roll);
+        const T t18 = sin(yaw);
+        const T t19 = cos(roll);
         const T t20 = t18 * t19;
-        const T t21 = std::sin(pitch);
-        const T t22 = std::sin(roll);
+        const T t21 = sin(pitch);
+        const T t22 = sin(roll);
         const T t23 = t15 * t22;
         const T t24 = t21 * t23;
         const T t25 = t20 - t24;
@@ -4059,6 +4101,8 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T x = in[6];
   const T yaw = in[9];
   const T y = in[7];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
   const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
   const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
@@ -4080,11 +4124,11 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(roll);
-  const T t1 = std::sin(pitch);
+  const T t0 = sin(roll);
+  const T t1 = sin(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = std::cos(pitch);
+  const T t4 = cos(pitch);
   const T t5 = p.r_p * t4;
   const T t6 = t5 * k1;
   const T t7 = t3 - t6;
@@ -4096,10 +4140,10 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t13 = t7 * t12;
   const T t14 = k4 * p.R_b;
   const T t15 = x * k5;
-  const T t16 = std::sin(yaw);
-  const T t17 = std::cos(roll);
+  const T t16 = sin(yaw);
+  const T t17 = cos(roll);
   const T t18 = t16 * t17;
-  const T t19 = std::cos(yaw);
+  const T t19 = cos(yaw);
   const T t20 = t19 * t0;
   const T t21 = t1 * t20;
   const T t22 = t18 - t21;
@@ -4471,8 +4515,13 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t383 = t350 + t382;
   const T t384 = t53 * t268 * t383 * t251 * t186 * t126;
   const T t385 = k0 * t384;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385)); status != Status::ok) return status;
-  out[0] = t385;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t385), singular)))) {
+    out[0] = t385;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385));
+  ::mechgen::store_if_ok(status, out[0], t385);
+  return status;
   return Status::ok;
 }
 

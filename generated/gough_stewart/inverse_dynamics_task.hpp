@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2]
 /// out: Q1, Q2, Q3, Q4, Q5, Q6, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 12>& out) noexcept {
   const T y = in[1];
   const T yaw = in[3];
   const T pitch = in[4];
@@ -45,6 +45,9 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T x_d = in[6];
   const T roll_dd = in[17];
   const T z_d = in[8];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -125,14 +128,14 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * y;
-  const T t1 = std::sin(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::cos(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t7 * t8;
   const T t10 = t1 * t9;
   const T t11 = t6 + t10;
@@ -161,7 +164,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t34 = t33 * t33;
   const T t35 = t17 + t23 + t34;
   outside = ::mechgen::either(outside, !(t35 >= T(0)));
-  const T t36 = std::sqrt(t35);
+  const T t36 = sqrt(t35);
   const T t37 = k0 * t33;
   const T t38 = t25 - t28;
   const T t39 = p.r_p * t38;
@@ -2138,7 +2141,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t1990 = t161 * t161;
   const T t1991 = t1988 + t1989 + t1990;
   outside = ::mechgen::either(outside, !(t1991 >= T(0)));
-  const T t1992 = std::sqrt(t1991);
+  const T t1992 = sqrt(t1991);
   const T t1993 = t1992 * solution0[1];
   const T t1994 = k0 * t1993;
   const T t1995 = t82 * t82;
@@ -2148,7 +2151,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t1999 = k69 * t1998;
   const T t2000 = t1996 + t1997 + t1999;
   outside = ::mechgen::either(outside, !(t2000 >= T(0)));
-  const T t2001 = std::sqrt(t2000);
+  const T t2001 = sqrt(t2000);
   const T t2002 = solution0[2] * t2001;
   const T t2003 = k68 * t2002;
   const T t2004 = t134 * t134;
@@ -2158,7 +2161,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t2008 = k71 * t2007;
   const T t2009 = t2004 + t2006 + t2008;
   outside = ::mechgen::either(outside, !(t2009 >= T(0)));
-  const T t2010 = std::sqrt(t2009);
+  const T t2010 = sqrt(t2009);
   const T t2011 = solution0[3] * t2010;
   const T t2012 = k70 * t2011;
   const T t2013 = t141 * t141;
@@ -2168,7 +2171,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t2017 = k69 * t2016;
   const T t2018 = t2013 + t2015 + t2017;
   outside = ::mechgen::either(outside, !(t2018 >= T(0)));
-  const T t2019 = std::sqrt(t2018);
+  const T t2019 = sqrt(t2018);
   const T t2020 = solution0[4] * t2019;
   const T t2021 = t2020 * k68;
   const T t2022 = t117 * t117;
@@ -2178,7 +2181,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t2026 = t2025 * k30;
   const T t2027 = t2023 + t2024 + t2026;
   outside = ::mechgen::either(outside, !(t2027 >= T(0)));
-  const T t2028 = std::sqrt(t2027);
+  const T t2028 = sqrt(t2027);
   const T t2029 = solution0[5] * t2028;
   const T t2030 = t2029 * k70;
   const T t2031 = t36 * t1992 * t2019 * t2028 * t2001 * t2010;
@@ -2232,19 +2235,35 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 18>&
   const T t2078 = t2042 * t2053 * t2058 * t2061 * t2072 * t2077;
   const T t2079 = t2078 * k75;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t2033, t2079));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1987, t1994, t2003, t2012, t2021, t2030, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
-  out[0] = t1987;
-  out[1] = t1994;
-  out[2] = t2003;
-  out[3] = t2012;
-  out[4] = t2021;
-  out[5] = t2030;
-  out[6] = solution0[0];
-  out[7] = solution0[1];
-  out[8] = solution0[2];
-  out[9] = solution0[3];
-  out[10] = solution0[4];
-  out[11] = solution0[5];
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1987, t1994, t2003, t2012, t2021, t2030, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]), singular)))) {
+    out[0] = t1987;
+    out[1] = t1994;
+    out[2] = t2003;
+    out[3] = t2012;
+    out[4] = t2021;
+    out[5] = t2030;
+    out[6] = solution0[0];
+    out[7] = solution0[1];
+    out[8] = solution0[2];
+    out[9] = solution0[3];
+    out[10] = solution0[4];
+    out[11] = solution0[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1987, t1994, t2003, t2012, t2021, t2030, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]));
+  ::mechgen::store_if_ok(status, out[0], t1987);
+  ::mechgen::store_if_ok(status, out[1], t1994);
+  ::mechgen::store_if_ok(status, out[2], t2003);
+  ::mechgen::store_if_ok(status, out[3], t2012);
+  ::mechgen::store_if_ok(status, out[4], t2021);
+  ::mechgen::store_if_ok(status, out[5], t2030);
+  ::mechgen::store_if_ok(status, out[6], solution0[0]);
+  ::mechgen::store_if_ok(status, out[7], solution0[1]);
+  ::mechgen::store_if_ok(status, out[8], solution0[2]);
+  ::mechgen::store_if_ok(status, out[9], solution0[3]);
+  ::mechgen::store_if_ok(status, out[10], solution0[4]);
+  ::mechgen::store_if_ok(status, out[11], solution0[5]);
+  return status;
   return Status::ok;
 }
 

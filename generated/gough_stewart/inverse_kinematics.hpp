@@ -23,13 +23,16 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"L1", "L2", "L
 /// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
 /// out: L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T yaw = in[3];
   const T pitch = in[4];
   const T roll = in[5];
   const T z = in[2];
   const T x = in[0];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -52,14 +55,14 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * y;
-  const T t1 = std::sin(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::cos(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t7 * t8;
   const T t10 = t1 * t9;
   const T t11 = t6 + t10;
@@ -88,7 +91,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t34 = t33 * t33;
   const T t35 = t17 + t23 + t34;
   outside = ::mechgen::either(outside, !(t35 >= T(0)));
-  const T t36 = std::sqrt(t35);
+  const T t36 = sqrt(t35);
   const T t37 = t36 * k3;
   const T t38 = t3 + t11;
   const T t39 = t38 * p.r_p;
@@ -106,7 +109,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t51 = t50 * t50;
   const T t52 = t42 + t47 + t51;
   outside = ::mechgen::either(outside, !(t52 >= T(0)));
-  const T t53 = std::sqrt(t52);
+  const T t53 = sqrt(t52);
   const T t54 = t53 * k3;
   const T t55 = p.R_b * k6;
   const T t56 = p.r_p * t11;
@@ -138,7 +141,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t82 = k10 * t81;
   const T t83 = t65 + t74 + t82;
   outside = ::mechgen::either(outside, !(t83 >= T(0)));
-  const T t84 = std::sqrt(t83);
+  const T t84 = sqrt(t83);
   const T t85 = k4 * t84;
   const T t86 = k14 * p.R_b;
   const T t87 = x * k7;
@@ -163,7 +166,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t106 = k17 * t105;
   const T t107 = t92 + t100 + t106;
   outside = ::mechgen::either(outside, !(t107 >= T(0)));
-  const T t108 = std::sqrt(t107);
+  const T t108 = sqrt(t107);
   const T t109 = k13 * t108;
   const T t110 = t94 + t96;
   const T t111 = t110 - t93;
@@ -177,7 +180,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t119 = k10 * t118;
   const T t120 = t112 + t116 + t119;
   outside = ::mechgen::either(outside, !(t120 >= T(0)));
-  const T t121 = std::sqrt(t120);
+  const T t121 = sqrt(t120);
   const T t122 = k4 * t121;
   const T t123 = t79 - t76;
   const T t124 = t123 * t123;
@@ -191,15 +194,25 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   const T t132 = t131 * k16;
   const T t133 = t125 + t128 + t132;
   outside = ::mechgen::either(outside, !(t133 >= T(0)));
-  const T t134 = std::sqrt(t133);
+  const T t134 = sqrt(t133);
   const T t135 = t134 * k13;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t37, t54, t85, t109, t122, t135)); status != Status::ok) return status;
-  out[0] = t37;
-  out[1] = t54;
-  out[2] = t85;
-  out[3] = t109;
-  out[4] = t122;
-  out[5] = t135;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t37, t54, t85, t109, t122, t135), singular)))) {
+    out[0] = t37;
+    out[1] = t54;
+    out[2] = t85;
+    out[3] = t109;
+    out[4] = t122;
+    out[5] = t135;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t37, t54, t85, t109, t122, t135));
+  ::mechgen::store_if_ok(status, out[0], t37);
+  ::mechgen::store_if_ok(status, out[1], t54);
+  ::mechgen::store_if_ok(status, out[2], t85);
+  ::mechgen::store_if_ok(status, out[3], t109);
+  ::mechgen::store_if_ok(status, out[4], t122);
+  ::mechgen::store_if_ok(status, out[5], t135);
+  return status;
   return Status::ok;
 }
 

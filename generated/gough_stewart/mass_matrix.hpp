@@ -26,7 +26,7 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
 /// out: M_1_1, M_1_2, M_1_3, M_1_4, M_1_5, M_1_6, M_2_1, M_2_2, M_2_3, M_2_4, M_2_5, M_2_6, M_3_1, M_3_2, M_3_3, M_3_4, M_3_5, M_3_6, M_4_1, M_4_2, M_4_3, M_4_4, M_4_5, M_4_6, M_5_1, M_5_2, M_5_3, M_5_4, M_5_5, M_5_6, M_6_1, M_6_2, M_6_3, M_6_4, M_6_5, M_6_6 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 36>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 36>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -39,6 +39,8 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T L4 = in[3];
   const T L5 = in[4];
   const T L6 = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.12940952255126037, 0.12940952f);  // ((-3 + pow(3, 1/2))*-1/24*pow(6, 1/2))
   const T k1 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -114,14 +116,14 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k1 * x;
-  const T t1 = std::cos(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = cos(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::sin(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = sin(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t1 * t8;
   const T t10 = t7 * t9;
   const T t11 = t6 - t10;
@@ -1814,43 +1816,83 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t1608 = t1554 * t1565 * t1576 * t1587 * t1598 * t1607;
   const T t1609 = k65 * t1608;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1545, t1609));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t858, t946, t1039, t1162, t1274, t1364, t946, t1376, t1388, t1400, t1412, t1424, t1039, t1388, t1436, t1448, t1460, t1472, t1162, t1400, t1448, t1484, t1496, t1508, t1274, t1412, t1460, t1496, t1520, t1532, t1364, t1424, t1472, t1508, t1532, t1544)); status != Status::ok) return status;
-  out[0] = t858;
-  out[1] = t946;
-  out[2] = t1039;
-  out[3] = t1162;
-  out[4] = t1274;
-  out[5] = t1364;
-  out[6] = t946;
-  out[7] = t1376;
-  out[8] = t1388;
-  out[9] = t1400;
-  out[10] = t1412;
-  out[11] = t1424;
-  out[12] = t1039;
-  out[13] = t1388;
-  out[14] = t1436;
-  out[15] = t1448;
-  out[16] = t1460;
-  out[17] = t1472;
-  out[18] = t1162;
-  out[19] = t1400;
-  out[20] = t1448;
-  out[21] = t1484;
-  out[22] = t1496;
-  out[23] = t1508;
-  out[24] = t1274;
-  out[25] = t1412;
-  out[26] = t1460;
-  out[27] = t1496;
-  out[28] = t1520;
-  out[29] = t1532;
-  out[30] = t1364;
-  out[31] = t1424;
-  out[32] = t1472;
-  out[33] = t1508;
-  out[34] = t1532;
-  out[35] = t1544;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t858, t946, t1039, t1162, t1274, t1364, t946, t1376, t1388, t1400, t1412, t1424, t1039, t1388, t1436, t1448, t1460, t1472, t1162, t1400, t1448, t1484, t1496, t1508, t1274, t1412, t1460, t1496, t1520, t1532, t1364, t1424, t1472, t1508, t1532, t1544), singular)))) {
+    out[0] = t858;
+    out[1] = t946;
+    out[2] = t1039;
+    out[3] = t1162;
+    out[4] = t1274;
+    out[5] = t1364;
+    out[6] = t946;
+    out[7] = t1376;
+    out[8] = t1388;
+    out[9] = t1400;
+    out[10] = t1412;
+    out[11] = t1424;
+    out[12] = t1039;
+    out[13] = t1388;
+    out[14] = t1436;
+    out[15] = t1448;
+    out[16] = t1460;
+    out[17] = t1472;
+    out[18] = t1162;
+    out[19] = t1400;
+    out[20] = t1448;
+    out[21] = t1484;
+    out[22] = t1496;
+    out[23] = t1508;
+    out[24] = t1274;
+    out[25] = t1412;
+    out[26] = t1460;
+    out[27] = t1496;
+    out[28] = t1520;
+    out[29] = t1532;
+    out[30] = t1364;
+    out[31] = t1424;
+    out[32] = t1472;
+    out[33] = t1508;
+    out[34] = t1532;
+    out[35] = t1544;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t858, t946, t1039, t1162, t1274, t1364, t946, t1376, t1388, t1400, t1412, t1424, t1039, t1388, t1436, t1448, t1460, t1472, t1162, t1400, t1448, t1484, t1496, t1508, t1274, t1412, t1460, t1496, t1520, t1532, t1364, t1424, t1472, t1508, t1532, t1544));
+  ::mechgen::store_if_ok(status, out[0], t858);
+  ::mechgen::store_if_ok(status, out[1], t946);
+  ::mechgen::store_if_ok(status, out[2], t1039);
+  ::mechgen::store_if_ok(status, out[3], t1162);
+  ::mechgen::store_if_ok(status, out[4], t1274);
+  ::mechgen::store_if_ok(status, out[5], t1364);
+  ::mechgen::store_if_ok(status, out[6], t946);
+  ::mechgen::store_if_ok(status, out[7], t1376);
+  ::mechgen::store_if_ok(status, out[8], t1388);
+  ::mechgen::store_if_ok(status, out[9], t1400);
+  ::mechgen::store_if_ok(status, out[10], t1412);
+  ::mechgen::store_if_ok(status, out[11], t1424);
+  ::mechgen::store_if_ok(status, out[12], t1039);
+  ::mechgen::store_if_ok(status, out[13], t1388);
+  ::mechgen::store_if_ok(status, out[14], t1436);
+  ::mechgen::store_if_ok(status, out[15], t1448);
+  ::mechgen::store_if_ok(status, out[16], t1460);
+  ::mechgen::store_if_ok(status, out[17], t1472);
+  ::mechgen::store_if_ok(status, out[18], t1162);
+  ::mechgen::store_if_ok(status, out[19], t1400);
+  ::mechgen::store_if_ok(status, out[20], t1448);
+  ::mechgen::store_if_ok(status, out[21], t1484);
+  ::mechgen::store_if_ok(status, out[22], t1496);
+  ::mechgen::store_if_ok(status, out[23], t1508);
+  ::mechgen::store_if_ok(status, out[24], t1274);
+  ::mechgen::store_if_ok(status, out[25], t1412);
+  ::mechgen::store_if_ok(status, out[26], t1460);
+  ::mechgen::store_if_ok(status, out[27], t1496);
+  ::mechgen::store_if_ok(status, out[28], t1520);
+  ::mechgen::store_if_ok(status, out[29], t1532);
+  ::mechgen::store_if_ok(status, out[30], t1364);
+  ::mechgen::store_if_ok(status, out[31], t1424);
+  ::mechgen::store_if_ok(status, out[32], t1472);
+  ::mechgen::store_if_ok(status, out[33], t1508);
+  ::mechgen::store_if_ok(status, out[34], t1532);
+  ::mechgen::store_if_ok(status, out[35], t1544);
+  return status;
   return Status::ok;
 }
 

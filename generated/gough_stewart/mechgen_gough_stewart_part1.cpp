@@ -6,6 +6,14 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 #include "mechgen_gough_stewart.h"
 
+#if !defined(MECHGEN_NO_SIMD_BATCH) && defined(__x86_64__) && defined(__GNUC__) && \
+    !defined(__clang__) && __cplusplus >= 201703L && __has_include(<experimental/simd>)
+#include <mechgen/simd.hpp>
+#define MECHGEN_SIMD_BATCH 1
+#else
+#define MECHGEN_SIMD_BATCH 0
+#endif
+
 #include "closure.hpp"
 #include "jacobians.hpp"
 #include "singularity.hpp"
@@ -52,6 +60,15 @@ extern "C" int mechgen_gough_stewart_closure_d(const double* param, const double
 extern "C" size_t mechgen_gough_stewart_closure_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 6>(
+      n, in, out, status,
+      [&](const std::array<double, 12>& x, std::array<double, 6>& y) noexcept { return mechgen::gough_stewart::closure(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 6>& y) noexcept { return mechgen::gough_stewart::closure(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 6> result{};
@@ -60,6 +77,7 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_d(const double* param, siz
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* out) {
@@ -71,6 +89,15 @@ extern "C" int mechgen_gough_stewart_closure_f(const float* param, const float* 
 extern "C" size_t mechgen_gough_stewart_closure_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 6>(
+      n, in, out, status,
+      [&](const std::array<float, 12>& x, std::array<float, 6>& y) noexcept { return mechgen::gough_stewart::closure(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 6>& y) noexcept { return mechgen::gough_stewart::closure(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 6> result{};
@@ -79,6 +106,7 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_f(const float* param, size
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out) {
@@ -90,6 +118,15 @@ extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const doub
 extern "C" size_t mechgen_gough_stewart_jacobians_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 72>(
+      n, in, out, status,
+      [&](const std::array<double, 12>& x, std::array<double, 72>& y) noexcept { return mechgen::gough_stewart::jacobians(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 72>& y) noexcept { return mechgen::gough_stewart::jacobians(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 72> result{};
@@ -98,6 +135,7 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_d(const double* param, s
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out) {
@@ -109,6 +147,15 @@ extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float
 extern "C" size_t mechgen_gough_stewart_jacobians_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 72>(
+      n, in, out, status,
+      [&](const std::array<float, 12>& x, std::array<float, 72>& y) noexcept { return mechgen::gough_stewart::jacobians(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 72>& y) noexcept { return mechgen::gough_stewart::jacobians(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 72> result{};
@@ -117,6 +164,7 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_f(const float* param, si
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out) {
@@ -128,6 +176,15 @@ extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const do
 extern "C" size_t mechgen_gough_stewart_singularity_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 12>& x, std::array<double, 3>& y) noexcept { return mechgen::gough_stewart::singularity(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 3>& y) noexcept { return mechgen::gough_stewart::singularity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -136,6 +193,7 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_d(const double* param,
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out) {
@@ -147,6 +205,15 @@ extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const flo
 extern "C" size_t mechgen_gough_stewart_singularity_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 12>& x, std::array<float, 3>& y) noexcept { return mechgen::gough_stewart::singularity(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 3>& y) noexcept { return mechgen::gough_stewart::singularity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -155,6 +222,7 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_f(const float* param, 
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -166,6 +234,15 @@ extern "C" int mechgen_gough_stewart_inverse_kinematics_d(const double* param, c
 extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 6>(
+      n, in, out, status,
+      [&](const std::array<double, 6>& x, std::array<double, 6>& y) noexcept { return mechgen::gough_stewart::inverse_kinematics(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 6>& y) noexcept { return mechgen::gough_stewart::inverse_kinematics(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 6> result{};
@@ -174,6 +251,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_d(const double*
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_f(const float* param, const float* in, float* out) {
@@ -185,6 +263,15 @@ extern "C" int mechgen_gough_stewart_inverse_kinematics_f(const float* param, co
 extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 6>(
+      n, in, out, status,
+      [&](const std::array<float, 6>& x, std::array<float, 6>& y) noexcept { return mechgen::gough_stewart::inverse_kinematics(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 6>& y) noexcept { return mechgen::gough_stewart::inverse_kinematics(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 6> result{};
@@ -193,6 +280,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_f(const float* 
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_d(const double* param, const double* in, double* out) {

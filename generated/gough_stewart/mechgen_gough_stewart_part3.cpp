@@ -6,6 +6,14 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 #include "mechgen_gough_stewart.h"
 
+#if !defined(MECHGEN_NO_SIMD_BATCH) && defined(__x86_64__) && defined(__GNUC__) && \
+    !defined(__clang__) && __cplusplus >= 201703L && __has_include(<experimental/simd>)
+#include <mechgen/simd.hpp>
+#define MECHGEN_SIMD_BATCH 1
+#else
+#define MECHGEN_SIMD_BATCH 0
+#endif
+
 #include "forward_dynamics_joint.hpp"
 #include "static_forces.hpp"
 #include "energy.hpp"
@@ -138,6 +146,15 @@ extern "C" int mechgen_gough_stewart_energy_d(const double* param, const double*
 extern "C" size_t mechgen_gough_stewart_energy_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 24, 2>(
+      n, in, out, status,
+      [&](const std::array<double, 24>& x, std::array<double, 2>& y) noexcept { return mechgen::gough_stewart::energy(p, x, y); },
+      [&](const std::array<L, 24>& x, std::array<L, 2>& y) noexcept { return mechgen::gough_stewart::energy(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 2> result{};
@@ -146,6 +163,7 @@ extern "C" size_t mechgen_gough_stewart_energy_batch_d(const double* param, size
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_energy_f(const float* param, const float* in, float* out) {
@@ -157,6 +175,15 @@ extern "C" int mechgen_gough_stewart_energy_f(const float* param, const float* i
 extern "C" size_t mechgen_gough_stewart_energy_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 24, 2>(
+      n, in, out, status,
+      [&](const std::array<float, 24>& x, std::array<float, 2>& y) noexcept { return mechgen::gough_stewart::energy(p, x, y); },
+      [&](const std::array<L, 24>& x, std::array<L, 2>& y) noexcept { return mechgen::gough_stewart::energy(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 2> result{};
@@ -165,6 +192,7 @@ extern "C" size_t mechgen_gough_stewart_energy_batch_f(const float* param, size_
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_gough_stewart_power_d(const double* param, const double* in, double* out) {

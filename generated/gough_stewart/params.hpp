@@ -45,6 +45,21 @@ struct Params {
     p.g = values[6];
     return p;
   }
+
+  /// The same values in the scalar type U, each U(value): for a batch kernel, every
+  /// parameter in every lane of a SIMD scalar type (<mechgen/simd.hpp>).
+  template <typename U>
+  Params<U> as() const noexcept {
+    Params<U> q;
+    q.R_b = U(R_b);
+    q.r_p = U(r_p);
+    q.m_p = U(m_p);
+    q.I_pxy = U(I_pxy);
+    q.I_pz = U(I_pz);
+    q.m_leg = U(m_leg);
+    q.g = U(g);
+    return q;
+  }
 };
 
 }  // namespace mechgen::gough_stewart

@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 1>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -57,6 +57,8 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T L5_d = in[16];
   const T L6_d = in[17];
   const T L6 = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
@@ -133,14 +135,14 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * x;
-  const T t1 = std::cos(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = cos(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::sin(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = sin(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t7 * t8;
   const T t10 = t1 * t9;
   const T t11 = t6 - t10;
@@ -2207,8 +2209,13 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t2052 = t1998 * t2009 * t2020 * t2029 * t2040 * t2051;
   const T t2053 = t2052 * k71;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1989, t2053));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1988)); status != Status::ok) return status;
-  out[0] = t1988;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1988), singular)))) {
+    out[0] = t1988;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1988));
+  ::mechgen::store_if_ok(status, out[0], t1988);
+  return status;
   return Status::ok;
 }
 

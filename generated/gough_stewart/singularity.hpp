@@ -23,7 +23,7 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "det
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
 /// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T roll = in[11];
   const T pitch = in[10];
   const T z = in[8];
@@ -36,6 +36,10 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T L4 = in[3];
   const T L1 = in[0];
   const T L6 = in[5];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
   const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
   const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
@@ -64,11 +68,11 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(roll);
-  const T t1 = std::sin(pitch);
+  const T t0 = sin(roll);
+  const T t1 = sin(pitch);
   const T t2 = p.r_p * t1;
   const T t3 = t0 * t2;
-  const T t4 = std::cos(pitch);
+  const T t4 = cos(pitch);
   const T t5 = p.r_p * t4;
   const T t6 = t5 * k1;
   const T t7 = t3 - t6;
@@ -80,10 +84,10 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t13 = t7 * t12;
   const T t14 = k4 * p.R_b;
   const T t15 = x * k5;
-  const T t16 = std::sin(yaw);
-  const T t17 = std::cos(roll);
+  const T t16 = sin(yaw);
+  const T t17 = cos(roll);
   const T t18 = t16 * t17;
-  const T t19 = std::cos(yaw);
+  const T t19 = cos(yaw);
   const T t20 = t19 * t0;
   const T t21 = t1 * t20;
   const T t22 = t18 - t21;
@@ -457,7 +461,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t385 = k0 * t384;
   const T t386 = L2 * L5 * L3 * L4 * L1 * L6;
   const T t387 = t386 * T(64);
-  const T t388 = std::fabs(t385);
+  const T t388 = fabs(t385);
   const T t389 = t277 * t277;
   const T t390 = t274 * t274;
   const T t391 = t288 * t288;
@@ -522,14 +526,21 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t450 = t442 + t443 + t444 + t449;
   const T t451 = t397 * t408 * t419 * t430 * t441 * t450;
   outside = ::mechgen::either(outside, !(t451 >= T(0)));
-  const T t452 = std::sqrt(t451);
+  const T t452 = sqrt(t451);
   singular = ::mechgen::either(singular, t452 == T(0));
   const T t453 = t388 / t452;
   const T t454 = t453 * k24;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385, t387, t454)); status != Status::ok) return status;
-  out[0] = t385;
-  out[1] = t387;
-  out[2] = t454;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t385, t387, t454), singular)))) {
+    out[0] = t385;
+    out[1] = t387;
+    out[2] = t454;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385, t387, t454));
+  ::mechgen::store_if_ok(status, out[0], t385);
+  ::mechgen::store_if_ok(status, out[1], t387);
+  ::mechgen::store_if_ok(status, out[2], t454);
+  return status;
   return Status::ok;
 }
 

@@ -26,13 +26,16 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3", "
 /// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
 /// out: Q1, Q2, Q3, Q4, Q5, Q6 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T yaw = in[3];
   const T pitch = in[4];
   const T roll = in[5];
   const T z = in[2];
   const T x = in[0];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -92,14 +95,14 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 * y;
-  const T t1 = std::sin(yaw);
-  const T t2 = std::cos(pitch);
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
   const T t3 = t1 * t2;
-  const T t4 = std::cos(yaw);
-  const T t5 = std::cos(roll);
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
   const T t6 = t4 * t5;
-  const T t7 = std::sin(pitch);
-  const T t8 = std::sin(roll);
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
   const T t9 = t1 * t8;
   const T t10 = t7 * t9;
   const T t11 = t6 + t10;
@@ -129,7 +132,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t35 = t34 * t34;
   const T t36 = t17 + t23 + t35;
   outside = ::mechgen::either(outside, !(t36 >= T(0)));
-  const T t37 = std::sqrt(t36);
+  const T t37 = sqrt(t36);
   const T t38 = k0 * t34;
   const T t39 = t25 - t29;
   const T t40 = p.r_p * t39;
@@ -695,7 +698,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t580 = t162 * t162;
   const T t581 = t578 + t579 + t580;
   outside = ::mechgen::either(outside, !(t581 >= T(0)));
-  const T t582 = std::sqrt(t581);
+  const T t582 = sqrt(t581);
   const T t583 = t582 * solution0[1];
   const T t584 = k0 * t583;
   const T t585 = t82 * t82;
@@ -705,7 +708,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t589 = k47 * t588;
   const T t590 = t586 + t587 + t589;
   outside = ::mechgen::either(outside, !(t590 >= T(0)));
-  const T t591 = std::sqrt(t590);
+  const T t591 = sqrt(t590);
   const T t592 = solution0[2] * t591;
   const T t593 = k46 * t592;
   const T t594 = t134 * t134;
@@ -715,7 +718,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t598 = k49 * t597;
   const T t599 = t594 + t596 + t598;
   outside = ::mechgen::either(outside, !(t599 >= T(0)));
-  const T t600 = std::sqrt(t599);
+  const T t600 = sqrt(t599);
   const T t601 = solution0[3] * t600;
   const T t602 = k48 * t601;
   const T t603 = t141 * t141;
@@ -725,7 +728,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t607 = k47 * t606;
   const T t608 = t603 + t605 + t607;
   outside = ::mechgen::either(outside, !(t608 >= T(0)));
-  const T t609 = std::sqrt(t608);
+  const T t609 = sqrt(t608);
   const T t610 = solution0[4] * t609;
   const T t611 = t610 * k46;
   const T t612 = t117 * t117;
@@ -735,7 +738,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t616 = t615 * k32;
   const T t617 = t613 + t614 + t616;
   outside = ::mechgen::either(outside, !(t617 >= T(0)));
-  const T t618 = std::sqrt(t617);
+  const T t618 = sqrt(t617);
   const T t619 = solution0[5] * t618;
   const T t620 = k48 * t619;
   const T t621 = t304 * t379 * t454 * t513 * t22 * t328;
@@ -786,13 +789,23 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t666 = t630 * t641 * t646 * t649 * t660 * t665;
   const T t667 = t666 * k54;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t621, t667));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t577, t584, t593, t602, t611, t620)); status != Status::ok) return status;
-  out[0] = t577;
-  out[1] = t584;
-  out[2] = t593;
-  out[3] = t602;
-  out[4] = t611;
-  out[5] = t620;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t577, t584, t593, t602, t611, t620), singular)))) {
+    out[0] = t577;
+    out[1] = t584;
+    out[2] = t593;
+    out[3] = t602;
+    out[4] = t611;
+    out[5] = t620;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t577, t584, t593, t602, t611, t620));
+  ::mechgen::store_if_ok(status, out[0], t577);
+  ::mechgen::store_if_ok(status, out[1], t584);
+  ::mechgen::store_if_ok(status, out[2], t593);
+  ::mechgen::store_if_ok(status, out[3], t602);
+  ::mechgen::store_if_ok(status, out[4], t611);
+  ::mechgen::store_if_ok(status, out[5], t620);
+  return status;
   return Status::ok;
 }
 

@@ -23,13 +23,15 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
 /// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[5];
   const T y = in[4];
   const T L1 = in[0];
   const T x = in[3];
   const T L2 = in[1];
   const T L3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -37,10 +39,10 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k5 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T t0 = p.R_b * T(2);
-  const T t1 = std::sin(phi);
+  const T t1 = sin(phi);
   const T t2 = t1 * p.r_p;
   const T t3 = k0 * t2;
-  const T t4 = std::cos(phi);
+  const T t4 = cos(phi);
   const T t5 = t4 * p.r_p;
   const T t6 = T(2) * y;
   const T t7 = t5 + t6;
@@ -78,10 +80,17 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t39 = t37 - t38;
   const T t40 = t39 * t39;
   const T t41 = t36 - t32 + t40;
-  if (!::mechgen::finite(t20, t31, t41)) return ::mechgen::Status::non_finite;
-  out[0] = t20;
-  out[1] = t31;
-  out[2] = t41;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t20, t31, t41)))) {
+    out[0] = t20;
+    out[1] = t31;
+    out[2] = t41;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t20, t31, t41));
+  ::mechgen::store_if_ok(status, out[0], t20);
+  ::mechgen::store_if_ok(status, out[1], t31);
+  ::mechgen::store_if_ok(status, out[2], t41);
+  return status;
   return Status::ok;
 }
 

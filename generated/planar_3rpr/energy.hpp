@@ -23,12 +23,14 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
   const T x_d = in[9];
   const T y_d = in[10];
   const T phi_d = in[11];
   const T phi = in[5];
   const T y = in[4];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -37,9 +39,9 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t1 = y_d * y_d;
   const T t2 = t0 + t1;
   const T t3 = p.m_p * t2;
-  const T t4 = std::sin(phi);
+  const T t4 = sin(phi);
   const T t5 = t4 * t4;
-  const T t6 = std::cos(phi);
+  const T t6 = cos(phi);
   const T t7 = t6 * t6;
   const T t8 = t5 + t7;
   const T t9 = phi_d * t8;
@@ -104,9 +106,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t68 = t67 * p.m_leg;
   const T t69 = t54 - t59 + t68;
   const T t70 = T(0.25) * t69;
-  if (!::mechgen::finite(t52, t70)) return ::mechgen::Status::non_finite;
-  out[0] = t52;
-  out[1] = t70;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t52, t70)))) {
+    out[0] = t52;
+    out[1] = t70;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t52, t70));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  ::mechgen::store_if_ok(status, out[1], t70);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T y = in[4];
   const T phi = in[5];
   const T x = in[3];
@@ -39,6 +39,8 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T L1_dd = in[9];
   const T L3_dd = in[11];
   const T L2_dd = in[10];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(-2.309401076758503, -2.309401f);  // (-4/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
@@ -55,9 +57,9 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = T(2) * y;
-  const T t1 = std::cos(phi);
+  const T t1 = cos(phi);
   const T t2 = t1 * p.r_p;
-  const T t3 = std::sin(phi);
+  const T t3 = sin(phi);
   const T t4 = t3 * p.r_p;
   const T t5 = k1 * t4;
   const T t6 = t2 - t5;
@@ -276,10 +278,17 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t218 = t214 + t215 + t217;
   const T t219 = t218 * t89;
   const T t220 = k7 * t219;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t205, t212, t220)); status != Status::ok) return status;
-  out[0] = t205;
-  out[1] = t212;
-  out[2] = t220;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t205, t212, t220), singular)))) {
+    out[0] = t205;
+    out[1] = t212;
+    out[2] = t220;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t205, t212, t220));
+  ::mechgen::store_if_ok(status, out[0], t205);
+  ::mechgen::store_if_ok(status, out[1], t212);
+  ::mechgen::store_if_ok(status, out[2], t220);
+  return status;
   return Status::ok;
 }
 

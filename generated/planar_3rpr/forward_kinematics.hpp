@@ -34,10 +34,17 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
                                 std::array<T, 3>& u) noexcept {
   (void)in;
   (void)p;
-  if (!::mechgen::finite(T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = T(0);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], T(0));
+  return status;
   return Status::ok;
 }
 
@@ -50,10 +57,17 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T phi = u[2];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, phi)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = phi;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, phi)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = phi;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, phi));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], phi);
+  return status;
   return Status::ok;
 }
 
@@ -71,6 +85,8 @@ inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T
   const T L1 = in[0];
   const T L3 = in[2];
   const T L2 = in[1];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
@@ -96,9 +112,9 @@ inline Status forward_kinematics_converge(const Params<T>& p, const std::array<T
         ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
         ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
         const T t8 = T(2) * y;
-        const T t9 = std::cos(phi);
+        const T t9 = cos(phi);
         const T t10 = t9 * p.r_p;
-        const T t11 = std::sin(phi);
+        const T t11 = sin(phi);
         const T t12 = t11 * p.r_p;
         const T t13 = k1 * t12;
         const T t14 = t10 - t13;
@@ -251,13 +267,15 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T phi = in[5];
   const T x = in[3];
   const T y = in[4];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
-  const T t0 = std::cos(phi);
+  const T t0 = cos(phi);
   const T t1 = t0 * p.r_p;
-  const T t2 = std::sin(phi);
+  const T t2 = sin(phi);
   const T t3 = t2 * p.r_p;
   const T t4 = k0 * t3;
   const T t5 = t1 - t4;
@@ -311,8 +329,13 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t53 = t52 * T(2);
   const T t54 = t36 - t47 - t53;
   const T t55 = t54 * k0;
-  if (!::mechgen::finite(t55)) return ::mechgen::Status::non_finite;
-  out[0] = t55;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t55)))) {
+    out[0] = t55;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t55));
+  ::mechgen::store_if_ok(status, out[0], t55);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "p
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s]
 /// out: x_d [m/s], y_d [m/s], phi_d [rad/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[5];
   const T x = in[3];
   const T y = in[4];
@@ -36,6 +36,8 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T L1 = in[0];
   const T L2_d = in[7];
   const T L2 = in[1];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(-2.309401076758503, -2.309401f);  // (-4/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -47,9 +49,9 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(phi);
+  const T t0 = cos(phi);
   const T t1 = t0 * p.r_p;
-  const T t2 = std::sin(phi);
+  const T t2 = sin(phi);
   const T t3 = t2 * p.r_p;
   const T t4 = k2 * t3;
   const T t5 = t1 - t4;
@@ -168,10 +170,17 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t117 = t110 + t114 + t116;
   const T t118 = t117 * t88;
   const T t119 = t118 * T(2);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t90, t104, t119)); status != Status::ok) return status;
-  out[0] = t90;
-  out[1] = t104;
-  out[2] = t119;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t90, t104, t119), singular)))) {
+    out[0] = t90;
+    out[1] = t104;
+    out[2] = t119;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t90, t104, t119));
+  ::mechgen::store_if_ok(status, out[0], t90);
+  ::mechgen::store_if_ok(status, out[1], t104);
+  ::mechgen::store_if_ok(status, out[2], t119);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"L1_dd", "L2
 /// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[2];
   const T phi_d = in[5];
   const T y_d = in[4];
@@ -36,6 +36,9 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T x_d = in[3];
   const T x_dd = in[6];
   const T y_dd = in[7];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
@@ -48,9 +51,9 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(phi);
+  const T t0 = cos(phi);
   const T t1 = t0 * p.r_p;
-  const T t2 = std::sin(phi);
+  const T t2 = sin(phi);
   const T t3 = t2 * p.r_p;
   const T t4 = k1 * t3;
   const T t5 = t1 - t4;
@@ -88,7 +91,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t37 = t31 * T(3);
   const T t38 = t33 + t37;
   outside = ::mechgen::either(outside, !(t38 >= T(0)));
-  const T t39 = std::sqrt(t38);
+  const T t39 = sqrt(t38);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t39, t36));
   const T t40 = T(1) / t39;
   const T t41 = t29 * t40;
@@ -143,7 +146,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t90 = t85 + t89;
   const T t91 = T(2) * t90;
   outside = ::mechgen::either(outside, !(t89 >= T(0)));
-  const T t92 = std::sqrt(t89);
+  const T t92 = sqrt(t89);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t92, t91));
   const T t93 = T(1) / t92;
   const T t94 = t83 * t93;
@@ -204,7 +207,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t149 = t145 + t148;
   const T t150 = t149 * T(2);
   outside = ::mechgen::either(outside, !(t148 >= T(0)));
-  const T t151 = std::sqrt(t148);
+  const T t151 = sqrt(t148);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t151, t150));
   const T t152 = T(1) / t151;
   const T t153 = t143 * t152;
@@ -234,10 +237,17 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t177 = t132 * y_dd;
   const T t178 = t129 - t154 + t171 - t172 + t173 + t176 - t177;
   const T t179 = t178 * t152;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t68, t126, t179)); status != Status::ok) return status;
-  out[0] = t68;
-  out[1] = t126;
-  out[2] = t179;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t68, t126, t179), singular)))) {
+    out[0] = t68;
+    out[1] = t126;
+    out[2] = t179;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t68, t126, t179));
+  ::mechgen::store_if_ok(status, out[0], t68);
+  ::mechgen::store_if_ok(status, out[1], t126);
+  ::mechgen::store_if_ok(status, out[2], t179);
+  return status;
   return Status::ok;
 }
 

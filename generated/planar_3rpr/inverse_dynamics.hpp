@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T phi = in[5];
   const T phi_d = in[11];
   const T phi_dd = in[17];
@@ -39,6 +39,8 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T L1 = in[0];
   const T L2 = in[1];
   const T L3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -56,12 +58,12 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(phi);
+  const T t0 = sin(phi);
   const T t1 = t0 * p.r_p;
   const T t2 = p.m_leg * phi_d;
   const T t3 = t1 * t2;
   const T t4 = k1 * t3;
-  const T t5 = std::cos(phi);
+  const T t5 = cos(phi);
   const T t6 = t5 * p.r_p;
   const T t7 = k2 * t1;
   const T t8 = t6 - t7;
@@ -298,13 +300,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t238 = k12 * t205;
   const T t239 = T(-0.25) * t221;
   const T t240 = k13 * t235;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t207, t223, t237, t238, t239, t240)); status != Status::ok) return status;
-  out[0] = t207;
-  out[1] = t223;
-  out[2] = t237;
-  out[3] = t238;
-  out[4] = t239;
-  out[5] = t240;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t207, t223, t237, t238, t239, t240), singular)))) {
+    out[0] = t207;
+    out[1] = t223;
+    out[2] = t237;
+    out[3] = t238;
+    out[4] = t239;
+    out[5] = t240;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t207, t223, t237, t238, t239, t240));
+  ::mechgen::store_if_ok(status, out[0], t207);
+  ::mechgen::store_if_ok(status, out[1], t223);
+  ::mechgen::store_if_ok(status, out[2], t237);
+  ::mechgen::store_if_ok(status, out[3], t238);
+  ::mechgen::store_if_ok(status, out[4], t239);
+  ::mechgen::store_if_ok(status, out[5], t240);
+  return status;
   return Status::ok;
 }
 

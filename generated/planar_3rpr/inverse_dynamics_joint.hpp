@@ -35,10 +35,17 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
                                 std::array<T, 3>& u) noexcept {
   (void)in;
   (void)p;
-  if (!::mechgen::finite(T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = T(0);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], T(0));
+  return status;
   return Status::ok;
 }
 
@@ -58,6 +65,8 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T L2 = in[1];
   const T L1_dd = in[6];
   const T L2_dd = in[7];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -77,9 +86,9 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(phi);
+  const T t0 = cos(phi);
   const T t1 = t0 * p.r_p;
-  const T t2 = std::sin(phi);
+  const T t2 = sin(phi);
   const T t3 = t2 * p.r_p;
   const T t4 = k0 * t3;
   const T t5 = t1 - t4;
@@ -469,19 +478,35 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t387 = t372 * T(2);
   const T t388 = t363 + t387;
   const T t389 = k4 * t388;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t341, t357, t375, t376, t377, t378, t379, t380, t381, t383, t386, t389)); status != Status::ok) return status;
-  out[0] = t341;
-  out[1] = t357;
-  out[2] = t375;
-  out[3] = t376;
-  out[4] = t377;
-  out[5] = t378;
-  out[6] = t379;
-  out[7] = t380;
-  out[8] = t381;
-  out[9] = t383;
-  out[10] = t386;
-  out[11] = t389;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t341, t357, t375, t376, t377, t378, t379, t380, t381, t383, t386, t389), singular)))) {
+    out[0] = t341;
+    out[1] = t357;
+    out[2] = t375;
+    out[3] = t376;
+    out[4] = t377;
+    out[5] = t378;
+    out[6] = t379;
+    out[7] = t380;
+    out[8] = t381;
+    out[9] = t383;
+    out[10] = t386;
+    out[11] = t389;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t341, t357, t375, t376, t377, t378, t379, t380, t381, t383, t386, t389));
+  ::mechgen::store_if_ok(status, out[0], t341);
+  ::mechgen::store_if_ok(status, out[1], t357);
+  ::mechgen::store_if_ok(status, out[2], t375);
+  ::mechgen::store_if_ok(status, out[3], t376);
+  ::mechgen::store_if_ok(status, out[4], t377);
+  ::mechgen::store_if_ok(status, out[5], t378);
+  ::mechgen::store_if_ok(status, out[6], t379);
+  ::mechgen::store_if_ok(status, out[7], t380);
+  ::mechgen::store_if_ok(status, out[8], t381);
+  ::mechgen::store_if_ok(status, out[9], t383);
+  ::mechgen::store_if_ok(status, out[10], t386);
+  ::mechgen::store_if_ok(status, out[11], t389);
+  return status;
   return Status::ok;
 }
 
@@ -499,6 +524,8 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
   const T L1 = in[0];
   const T L3 = in[2];
   const T L2 = in[1];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
@@ -524,9 +551,9 @@ inline Status inverse_dynamics_joint_converge(const Params<T>& p, const std::arr
         ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
         ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
         const T t8 = T(2) * y;
-        const T t9 = std::cos(phi);
+        const T t9 = cos(phi);
         const T t10 = t9 * p.r_p;
-        const T t11 = std::sin(phi);
+        const T t11 = sin(phi);
         const T t12 = t11 * p.r_p;
         const T t13 = k1 * t12;
         const T t14 = t10 - t13;
@@ -679,13 +706,15 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T phi = in[5];
   const T x = in[3];
   const T y = in[4];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
-  const T t0 = std::cos(phi);
+  const T t0 = cos(phi);
   const T t1 = t0 * p.r_p;
-  const T t2 = std::sin(phi);
+  const T t2 = sin(phi);
   const T t3 = t2 * p.r_p;
   const T t4 = k0 * t3;
   const T t5 = t1 - t4;
@@ -739,8 +768,13 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t53 = t52 * T(2);
   const T t54 = t36 - t47 - t53;
   const T t55 = t54 * k0;
-  if (!::mechgen::finite(t55)) return ::mechgen::Status::non_finite;
-  out[0] = t55;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t55)))) {
+    out[0] = t55;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t55));
+  ::mechgen::store_if_ok(status, out[0], t55);
+  return status;
   return Status::ok;
 }
 

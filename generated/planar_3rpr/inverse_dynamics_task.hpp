@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T phi = in[2];
   const T x = in[0];
@@ -36,6 +36,9 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T y_dd = in[7];
   const T y_d = in[4];
   const T x_d = in[3];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
@@ -55,9 +58,9 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.R_b * T(2);
   const T t1 = T(2) * y;
-  const T t2 = std::cos(phi);
+  const T t2 = cos(phi);
   const T t3 = t2 * p.r_p;
-  const T t4 = std::sin(phi);
+  const T t4 = sin(phi);
   const T t5 = t4 * p.r_p;
   const T t6 = k1 * t5;
   const T t7 = t3 + t6;
@@ -72,7 +75,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  const T t18 = std::sqrt(t17);
+  const T t18 = sqrt(t17);
   const T t19 = p.m_leg * phi_d;
   const T t20 = t5 * t19;
   const T t21 = k2 * t20;
@@ -269,7 +272,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t211 = t18 * t210;
   const T t212 = k0 * t211;
   outside = ::mechgen::either(outside, !(t186 >= T(0)));
-  const T t213 = std::sqrt(t186);
+  const T t213 = sqrt(t186);
   const T t214 = t41 * t200;
   const T t215 = t50 * t190;
   const T t216 = t14 * t53;
@@ -299,7 +302,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t240 = t233 + t234 + t239;
   const T t241 = t240 * t209;
   outside = ::mechgen::either(outside, !(t179 >= T(0)));
-  const T t242 = std::sqrt(t179);
+  const T t242 = sqrt(t179);
   const T t243 = t241 * t242;
   const T t244 = t243 * k11;
   const T t245 = k0 * t210;
@@ -318,13 +321,23 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t256 = t255 + t179;
   const T t257 = t256 * T(2);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t242, t257));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244, t245, t246, t247)); status != Status::ok) return status;
-  out[0] = t212;
-  out[1] = t229;
-  out[2] = t244;
-  out[3] = t245;
-  out[4] = t246;
-  out[5] = t247;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t229, t244, t245, t246, t247), singular)))) {
+    out[0] = t212;
+    out[1] = t229;
+    out[2] = t244;
+    out[3] = t245;
+    out[4] = t246;
+    out[5] = t247;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244, t245, t246, t247));
+  ::mechgen::store_if_ok(status, out[0], t212);
+  ::mechgen::store_if_ok(status, out[1], t229);
+  ::mechgen::store_if_ok(status, out[2], t244);
+  ::mechgen::store_if_ok(status, out[3], t245);
+  ::mechgen::store_if_ok(status, out[4], t246);
+  ::mechgen::store_if_ok(status, out[5], t247);
+  return status;
   return Status::ok;
 }
 

@@ -23,10 +23,13 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"L1", "L2", "L
 /// in:  x [m], y [m], phi [rad]
 /// out: L1 [m], L2 [m], L3 [m] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[2];
   const T y = in[1];
   const T x = in[0];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -36,10 +39,10 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.R_b * T(2);
-  const T t1 = std::sin(phi);
+  const T t1 = sin(phi);
   const T t2 = t1 * p.r_p;
   const T t3 = k0 * t2;
-  const T t4 = std::cos(phi);
+  const T t4 = cos(phi);
   const T t5 = t4 * p.r_p;
   const T t6 = T(2) * y;
   const T t7 = t5 + t6;
@@ -54,7 +57,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  const T t18 = std::sqrt(t17);
+  const T t18 = sqrt(t17);
   const T t19 = t18 * T(0.5);
   const T t20 = t7 - t3;
   const T t21 = t20 + p.R_b;
@@ -65,7 +68,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t26 = t25 * t25;
   const T t27 = t23 + t26;
   outside = ::mechgen::either(outside, !(t27 >= T(0)));
-  const T t28 = std::sqrt(t27);
+  const T t28 = sqrt(t27);
   const T t29 = t28 * k4;
   const T t30 = p.R_b * T(0.5);
   const T t31 = t5 - y;
@@ -77,11 +80,18 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t37 = t36 * t36;
   const T t38 = t33 + t37;
   outside = ::mechgen::either(outside, !(t38 >= T(0)));
-  const T t39 = std::sqrt(t38);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t29, t39)); status != Status::ok) return status;
-  out[0] = t19;
-  out[1] = t29;
-  out[2] = t39;
+  const T t39 = sqrt(t38);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t19, t29, t39), singular)))) {
+    out[0] = t19;
+    out[1] = t29;
+    out[2] = t39;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t29, t39));
+  ::mechgen::store_if_ok(status, out[0], t19);
+  ::mechgen::store_if_ok(status, out[1], t29);
+  ::mechgen::store_if_ok(status, out[2], t39);
+  return status;
   return Status::ok;
 }
 

@@ -26,13 +26,16 @@ inline constexpr const char* inverse_velocity_output_names[] = {"L1_d", "L2_d", 
 /// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s]
 /// out: L1_d [m/s], L2_d [m/s], L3_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[2];
   const T x = in[0];
   const T y = in[1];
   const T y_d = in[4];
   const T phi_d = in[5];
   const T x_d = in[3];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -42,10 +45,10 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(phi);
+  const T t0 = cos(phi);
   const T t1 = t0 * p.r_p;
   const T t2 = k0 * x;
-  const T t3 = std::sin(phi);
+  const T t3 = sin(phi);
   const T t4 = t3 * p.r_p;
   const T t5 = k1 * t4;
   const T t6 = t2 - t5;
@@ -76,7 +79,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t31 = t19 * T(3);
   const T t32 = t21 + t31;
   outside = ::mechgen::either(outside, !(t32 >= T(0)));
-  const T t33 = std::sqrt(t32);
+  const T t33 = sqrt(t32);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t33, t24));
   const T t34 = t30 / t33;
   const T t35 = t1 - t8;
@@ -103,7 +106,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t56 = t55 * T(0.5);
   const T t57 = t52 - t54 - t56;
   outside = ::mechgen::either(outside, !(t49 >= T(0)));
-  const T t58 = std::sqrt(t49);
+  const T t58 = sqrt(t49);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t58, t51));
   const T t59 = t57 / t58;
   const T t60 = -t59;
@@ -129,14 +132,21 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t80 = t67 * x_d;
   const T t81 = t78 + t79 - t80;
   outside = ::mechgen::either(outside, !(t75 >= T(0)));
-  const T t82 = std::sqrt(t75);
+  const T t82 = sqrt(t75);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t77));
   const T t83 = t81 / t82;
   const T t84 = -t83;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t34, t60, t84)); status != Status::ok) return status;
-  out[0] = t34;
-  out[1] = t60;
-  out[2] = t84;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t34, t60, t84), singular)))) {
+    out[0] = t34;
+    out[1] = t60;
+    out[2] = t84;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t34, t60, t84));
+  ::mechgen::store_if_ok(status, out[0], t34);
+  ::mechgen::store_if_ok(status, out[1], t60);
+  ::mechgen::store_if_ok(status, out[2], t84);
+  return status;
   return Status::ok;
 }
 

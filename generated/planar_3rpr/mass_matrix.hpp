@@ -26,13 +26,15 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
   const T phi = in[5];
   const T y = in[4];
   const T x = in[3];
   const T L1 = in[0];
   const T L2 = in[1];
   const T L3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -51,12 +53,12 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.R_b * T(0.5);
-  const T t1 = std::cos(phi);
+  const T t1 = cos(phi);
   const T t2 = t1 * p.r_p;
   const T t3 = t2 - y;
   const T t4 = t3 - t0;
   const T t5 = k1 * x;
-  const T t6 = std::sin(phi);
+  const T t6 = sin(phi);
   const T t7 = t6 * p.r_p;
   const T t8 = k2 * t7;
   const T t9 = t8 - t5;
@@ -282,16 +284,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t228 = T(8) * t227;
   const T t229 = t228 - t224 - t226;
   const T t230 = T(0.5) * t229;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t173, t209, t173, t216, t223, t209, t223, t230)); status != Status::ok) return status;
-  out[0] = t134;
-  out[1] = t173;
-  out[2] = t209;
-  out[3] = t173;
-  out[4] = t216;
-  out[5] = t223;
-  out[6] = t209;
-  out[7] = t223;
-  out[8] = t230;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t134, t173, t209, t173, t216, t223, t209, t223, t230), singular)))) {
+    out[0] = t134;
+    out[1] = t173;
+    out[2] = t209;
+    out[3] = t173;
+    out[4] = t216;
+    out[5] = t223;
+    out[6] = t209;
+    out[7] = t223;
+    out[8] = t230;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t173, t209, t173, t216, t223, t209, t223, t230));
+  ::mechgen::store_if_ok(status, out[0], t134);
+  ::mechgen::store_if_ok(status, out[1], t173);
+  ::mechgen::store_if_ok(status, out[2], t209);
+  ::mechgen::store_if_ok(status, out[3], t173);
+  ::mechgen::store_if_ok(status, out[4], t216);
+  ::mechgen::store_if_ok(status, out[5], t223);
+  ::mechgen::store_if_ok(status, out[6], t209);
+  ::mechgen::store_if_ok(status, out[7], t223);
+  ::mechgen::store_if_ok(status, out[8], t230);
+  return status;
   return Status::ok;
 }
 

@@ -43,6 +43,20 @@ struct Params {
     p.g = values[5];
     return p;
   }
+
+  /// The same values in the scalar type U, each U(value): for a batch kernel, every
+  /// parameter in every lane of a SIMD scalar type (<mechgen/simd.hpp>).
+  template <typename U>
+  Params<U> as() const noexcept {
+    Params<U> q;
+    q.R_b = U(R_b);
+    q.r_p = U(r_p);
+    q.m_p = U(m_p);
+    q.I_p = U(I_p);
+    q.m_leg = U(m_leg);
+    q.g = U(g);
+    return q;
+  }
 };
 
 }  // namespace mechgen::planar_3rpr

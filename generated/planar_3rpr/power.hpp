@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
   const T L2_d = in[7];
   const T L2 = in[1];
   const T phi = in[5];
@@ -42,6 +42,8 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T L3 = in[2];
   const T L1_d = in[6];
   const T L1 = in[0];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -56,12 +58,12 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(phi);
+  const T t0 = sin(phi);
   const T t1 = t0 * p.r_p;
   const T t2 = p.m_leg * phi_d;
   const T t3 = t1 * t2;
   const T t4 = k1 * t3;
-  const T t5 = std::cos(phi);
+  const T t5 = cos(phi);
   const T t6 = t5 * p.r_p;
   const T t7 = k2 * t1;
   const T t8 = t6 - t7;
@@ -296,8 +298,13 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t236 = T(4) * t235;
   const T t237 = -t206 - t219 - t236;
   const T t238 = t237 * k10;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t238)); status != Status::ok) return status;
-  out[0] = t238;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t238), singular)))) {
+    out[0] = t238;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t238));
+  ::mechgen::store_if_ok(status, out[0], t238);
+  return status;
   return Status::ok;
 }
 

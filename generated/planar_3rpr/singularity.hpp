@@ -23,13 +23,17 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "det
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
 /// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[5];
   const T x = in[3];
   const T y = in[4];
   const T L2 = in[1];
   const T L3 = in[2];
   const T L1 = in[0];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -39,9 +43,9 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(phi);
+  const T t0 = cos(phi);
   const T t1 = t0 * p.r_p;
-  const T t2 = std::sin(phi);
+  const T t2 = sin(phi);
   const T t3 = t2 * p.r_p;
   const T t4 = k0 * t3;
   const T t5 = t1 - t4;
@@ -97,7 +101,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t55 = t54 * k0;
   const T t56 = L2 * L3 * L1;
   const T t57 = T(-8) * t56;
-  const T t58 = std::fabs(t55);
+  const T t58 = fabs(t55);
   const T t59 = t28 * t28;
   const T t60 = t24 * t24;
   const T t61 = t20 * t20;
@@ -116,14 +120,21 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t74 = t69 + t71 + t73;
   const T t75 = t62 * t68 * t74;
   outside = ::mechgen::either(outside, !(t75 >= T(0)));
-  const T t76 = std::sqrt(t75);
+  const T t76 = sqrt(t75);
   singular = ::mechgen::either(singular, t76 == T(0));
   const T t77 = t58 / t76;
   const T t78 = t77 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t55, t57, t78)); status != Status::ok) return status;
-  out[0] = t55;
-  out[1] = t57;
-  out[2] = t78;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t55, t57, t78), singular)))) {
+    out[0] = t55;
+    out[1] = t57;
+    out[2] = t78;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t55, t57, t78));
+  ::mechgen::store_if_ok(status, out[0], t55);
+  ::mechgen::store_if_ok(status, out[1], t57);
+  ::mechgen::store_if_ok(status, out[2], t78);
+  return status;
   return Status::ok;
 }
 

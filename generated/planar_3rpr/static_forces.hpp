@@ -26,10 +26,13 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  x [m], y [m], phi [rad]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T phi = in[2];
   const T x = in[0];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
@@ -43,9 +46,9 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.R_b * T(2);
   const T t1 = T(2) * y;
-  const T t2 = std::cos(phi);
+  const T t2 = cos(phi);
   const T t3 = t2 * p.r_p;
-  const T t4 = std::sin(phi);
+  const T t4 = sin(phi);
   const T t5 = t4 * p.r_p;
   const T t6 = k1 * t5;
   const T t7 = t3 + t6;
@@ -60,7 +63,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  const T t18 = std::sqrt(t17);
+  const T t18 = sqrt(t17);
   const T t19 = p.m_leg * p.g;
   const T t20 = t5 * t19;
   const T t21 = k2 * t20;
@@ -146,7 +149,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t100 = t18 * t99;
   const T t101 = k0 * t100;
   outside = ::mechgen::either(outside, !(t71 >= T(0)));
-  const T t102 = std::sqrt(t71);
+  const T t102 = sqrt(t71);
   const T t103 = t30 * t14;
   const T t104 = k1 * t103;
   const T t105 = t36 * t9;
@@ -174,13 +177,20 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t127 = t126 - t122;
   const T t128 = t127 * t98;
   outside = ::mechgen::either(outside, !(t64 >= T(0)));
-  const T t129 = std::sqrt(t64);
+  const T t129 = sqrt(t64);
   const T t130 = t128 * t129;
   const T t131 = k0 * t130;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t117, t131)); status != Status::ok) return status;
-  out[0] = t101;
-  out[1] = t117;
-  out[2] = t131;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t117, t131), singular)))) {
+    out[0] = t101;
+    out[1] = t117;
+    out[2] = t131;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t117, t131));
+  ::mechgen::store_if_ok(status, out[0], t101);
+  ::mechgen::store_if_ok(status, out[1], t117);
+  ::mechgen::store_if_ok(status, out[2], t131);
+  return status;
   return Status::ok;
 }
 

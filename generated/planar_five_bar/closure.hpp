@@ -23,16 +23,18 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2"};
 /// in:  th1 [rad], th2 [rad], x [m], y [m]
 /// out: Gamma1, Gamma2 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
   const T th1 = in[0];
   const T y = in[3];
   const T x = in[2];
   const T th2 = in[1];
-  const T t0 = std::sin(th1);
+  using std::cos;
+  using std::sin;
+  const T t0 = sin(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - y;
   const T t3 = t2 * t2;
-  const T t4 = std::cos(th1);
+  const T t4 = cos(th1);
   const T t5 = p.L_p * t4;
   const T t6 = t5 - x;
   const T t7 = t6 - p.d;
@@ -40,20 +42,26 @@ inline Status closure(const Params<T>& p, const std::array<T, 4>& in, std::array
   const T t9 = t3 + t8;
   const T t10 = p.L_d * p.L_d;
   const T t11 = t9 - t10;
-  const T t12 = std::cos(th2);
+  const T t12 = cos(th2);
   const T t13 = p.L_p * t12;
   const T t14 = t13 - x;
   const T t15 = p.d + t14;
   const T t16 = t15 * t15;
-  const T t17 = std::sin(th2);
+  const T t17 = sin(th2);
   const T t18 = p.L_p * t17;
   const T t19 = t18 - y;
   const T t20 = t19 * t19;
   const T t21 = t16 + t20;
   const T t22 = t21 - t10;
-  if (!::mechgen::finite(t11, t22)) return ::mechgen::Status::non_finite;
-  out[0] = t11;
-  out[1] = t22;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t11, t22)))) {
+    out[0] = t11;
+    out[1] = t22;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t11, t22));
+  ::mechgen::store_if_ok(status, out[0], t11);
+  ::mechgen::store_if_ok(status, out[1], t22);
+  return status;
   return Status::ok;
 }
 

@@ -23,7 +23,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
   const T x_d = in[6];
   const T y_d = in[7];
   const T th1_d = in[4];
@@ -31,20 +31,22 @@ inline Status energy(const Params<T>& p, const std::array<T, 8>& in, std::array<
   const T th2 = in[1];
   const T th2_d = in[5];
   const T y = in[3];
+  using std::cos;
+  using std::sin;
   const T t0 = x_d * x_d;
   const T t1 = y_d * y_d;
   const T t2 = t0 + t1;
   const T t3 = p.m_e * t2;
   const T t4 = th1_d * th1_d;
-  const T t5 = std::sin(th1);
+  const T t5 = sin(th1);
   const T t6 = t5 * t5;
-  const T t7 = std::cos(th1);
+  const T t7 = cos(th1);
   const T t8 = t7 * t7;
   const T t9 = t6 + t8;
   const T t10 = t4 * t9;
-  const T t11 = std::sin(th2);
+  const T t11 = sin(th2);
   const T t12 = t11 * t11;
-  const T t13 = std::cos(th2);
+  const T t13 = cos(th2);
   const T t14 = t13 * t13;
   const T t15 = t12 + t14;
   const T t16 = th2_d * th2_d;
@@ -86,9 +88,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 8>& in, std::array<
   const T t52 = t51 * p.g;
   const T t53 = t52 * T(0.5);
   const T t54 = t45 + t53;
-  if (!::mechgen::finite(t39, t54)) return ::mechgen::Status::non_finite;
-  out[0] = t39;
-  out[1] = t54;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t39, t54)))) {
+    out[0] = t39;
+    out[1] = t54;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t39, t54));
+  ::mechgen::store_if_ok(status, out[0], t39);
+  ::mechgen::store_if_ok(status, out[1], t54);
+  return status;
   return Status::ok;
 }
 

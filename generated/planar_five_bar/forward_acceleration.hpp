@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], th1_dd [rad/s^2], th2_dd [rad/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
   const T th1 = in[0];
   const T y = in[3];
   const T x = in[2];
@@ -35,18 +35,20 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 8>& i
   const T th1_d = in[4];
   const T th2_dd = in[7];
   const T th1_dd = in[6];
+  using std::cos;
+  using std::sin;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
+  const T t0 = sin(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - y;
-  const T t3 = std::cos(th1);
+  const T t3 = cos(th1);
   const T t4 = p.L_p * t3;
   const T t5 = t4 - x;
   const T t6 = t5 - p.d;
-  const T t7 = std::sin(th2);
-  const T t8 = std::cos(th2);
+  const T t7 = sin(th2);
+  const T t8 = cos(th2);
   const T t9 = p.L_p * t8;
   const T t10 = t9 - x;
   const T t11 = p.d + t10;
@@ -142,9 +144,15 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 8>& i
   const T t100 = t98 + t99;
   const T t101 = t100 * t37;
   const T t102 = -t101;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t97, t102)); status != Status::ok) return status;
-  out[0] = t97;
-  out[1] = t102;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t97, t102), singular)))) {
+    out[0] = t97;
+    out[1] = t102;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t97, t102));
+  ::mechgen::store_if_ok(status, out[0], t97);
+  ::mechgen::store_if_ok(status, out[1], t102);
+  return status;
   return Status::ok;
 }
 

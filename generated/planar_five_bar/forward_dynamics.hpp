@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"th1_dd", "th2_d
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s], Q1, Q2
 /// out: th1_dd [rad/s^2], th2_dd [rad/s^2], lambda1, lambda2 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 10>& in, std::array<T, 4>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 10>& in, std::array<T, 4>& out) noexcept {
   const T th2 = in[1];
   const T y = in[3];
   const T th1 = in[0];
@@ -37,17 +37,19 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 10>& in, 
   const T th1_d = in[4];
   const T Q2 = in[9];
   const T Q1 = in[8];
+  using std::cos;
+  using std::sin;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th2);
+  const T t0 = sin(th2);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - y;
-  const T t3 = std::cos(th1);
+  const T t3 = cos(th1);
   const T t4 = p.L_p * t3;
   const T t5 = t4 - x;
   const T t6 = t5 - p.d;
-  const T t7 = std::sin(th1);
+  const T t7 = sin(th1);
   const T t8 = t6 * t7;
   const T t9 = p.L_p * t7;
   const T t10 = t9 - y;
@@ -58,7 +60,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 10>& in, 
   const T t15 = t10 * t10;
   const T t16 = t6 * t6;
   const T t17 = t15 + t16;
-  const T t18 = std::cos(th2);
+  const T t18 = cos(th2);
   const T t19 = p.L_p * t18;
   const T t20 = t19 - x;
   const T t21 = p.d + t20;
@@ -216,11 +218,19 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 10>& in, 
   const T t170 = t168 - t169;
   const T t171 = t170 * t29;
   const T t172 = t171 * T(-0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t153, t150, t167, t172)); status != Status::ok) return status;
-  out[0] = t153;
-  out[1] = t150;
-  out[2] = t167;
-  out[3] = t172;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t153, t150, t167, t172), singular)))) {
+    out[0] = t153;
+    out[1] = t150;
+    out[2] = t167;
+    out[3] = t172;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t153, t150, t167, t172));
+  ::mechgen::store_if_ok(status, out[0], t153);
+  ::mechgen::store_if_ok(status, out[1], t150);
+  ::mechgen::store_if_ok(status, out[2], t167);
+  ::mechgen::store_if_ok(status, out[3], t172);
+  return status;
   return Status::ok;
 }
 

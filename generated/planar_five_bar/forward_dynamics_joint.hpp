@@ -30,16 +30,19 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
                                 std::array<T, 2>& u) noexcept {
   const T th1 = in[0];
   const T th2 = in[1];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
-  const T t1 = std::sin(th2);
+  const T t0 = sin(th1);
+  const T t1 = sin(th2);
   const T t2 = t0 - t1;
   const T t3 = t2 * p.L_p;
   const T t4 = T(2) * p.d;
-  const T t5 = std::cos(th2);
-  const T t6 = std::cos(th1);
+  const T t5 = cos(th2);
+  const T t6 = cos(th1);
   const T t7 = t5 - t6;
   const T t8 = p.L_p * t7;
   const T t9 = t4 + t8;
@@ -85,14 +88,20 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t43 = t41 * t42;
   const T t44 = t36 - t43;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
-  const T t45 = std::sqrt(t44);
+  const T t45 = sqrt(t44);
   const T t46 = t31 * t42;
   const T t47 = t45 + t46;
   const T t48 = t11 * t47;
   const T t49 = t48 - t26;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47)); status != Status::ok) return status;
-  u[0] = t49;
-  u[1] = t47;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t47), singular)))) {
+    u[0] = t49;
+    u[1] = t47;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47));
+  ::mechgen::store_if_ok(status, u[0], t49);
+  ::mechgen::store_if_ok(status, u[1], t47);
+  return status;
   return Status::ok;
 }
 
@@ -108,15 +117,17 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T y = u[1];
   const T th1_d = in[2];
   const T Q2 = in[5];
+  using std::cos;
+  using std::sin;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(th1);
+  const T t0 = cos(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - x;
   const T t3 = t2 - p.d;
-  const T t4 = std::sin(th2);
-  const T t5 = std::cos(th2);
+  const T t4 = sin(th2);
+  const T t5 = cos(th2);
   const T t6 = p.L_p * t5;
   const T t7 = t6 - x;
   const T t8 = p.d + t7;
@@ -128,7 +139,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t14 = t13 * p.L_p;
   const T t15 = th2_d * t14;
   const T t16 = t3 * t15;
-  const T t17 = std::sin(th1);
+  const T t17 = sin(th1);
   const T t18 = t3 * t17;
   const T t19 = p.L_p * t17;
   const T t20 = t19 - y;
@@ -297,11 +308,19 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t180 = t178 + t179;
   const T t181 = t180 * t37;
   const T t182 = t181 * T(-0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t162, t163, t177, t182)); status != Status::ok) return status;
-  out[0] = t162;
-  out[1] = t163;
-  out[2] = t177;
-  out[3] = t182;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t162, t163, t177, t182), singular)))) {
+    out[0] = t162;
+    out[1] = t163;
+    out[2] = t177;
+    out[3] = t182;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t162, t163, t177, t182));
+  ::mechgen::store_if_ok(status, out[0], t162);
+  ::mechgen::store_if_ok(status, out[1], t163);
+  ::mechgen::store_if_ok(status, out[2], t177);
+  ::mechgen::store_if_ok(status, out[3], t182);
+  return status;
   return Status::ok;
 }
 

@@ -27,16 +27,19 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
                                 std::array<T, 2>& u) noexcept {
   const T th1 = in[0];
   const T th2 = in[1];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
-  const T t1 = std::sin(th2);
+  const T t0 = sin(th1);
+  const T t1 = sin(th2);
   const T t2 = t0 - t1;
   const T t3 = t2 * p.L_p;
   const T t4 = T(2) * p.d;
-  const T t5 = std::cos(th2);
-  const T t6 = std::cos(th1);
+  const T t5 = cos(th2);
+  const T t6 = cos(th1);
   const T t7 = t5 - t6;
   const T t8 = p.L_p * t7;
   const T t9 = t4 + t8;
@@ -82,14 +85,20 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t43 = t41 * t42;
   const T t44 = t36 - t43;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
-  const T t45 = std::sqrt(t44);
+  const T t45 = sqrt(t44);
   const T t46 = t31 * t42;
   const T t47 = t45 + t46;
   const T t48 = t11 * t47;
   const T t49 = t48 - t26;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47)); status != Status::ok) return status;
-  u[0] = t49;
-  u[1] = t47;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t47), singular)))) {
+    u[0] = t49;
+    u[1] = t47;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47));
+  ::mechgen::store_if_ok(status, u[0], t49);
+  ::mechgen::store_if_ok(status, u[1], t47);
+  return status;
   return Status::ok;
 }
 
@@ -101,9 +110,15 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T y = u[1];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y)))) {
+    out[0] = x;
+    out[1] = y;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  return status;
   return Status::ok;
 }
 

@@ -25,21 +25,23 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d"};
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s]
 /// out: x_d [m/s], y_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
   const T th1 = in[0];
   const T y = in[3];
   const T th2_d = in[5];
   const T th2 = in[1];
   const T x = in[2];
   const T th1_d = in[4];
+  using std::cos;
+  using std::sin;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
+  const T t0 = sin(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - y;
-  const T t3 = std::sin(th2);
-  const T t4 = std::cos(th2);
+  const T t3 = sin(th2);
+  const T t4 = cos(th2);
   const T t5 = p.L_p * t4;
   const T t6 = t5 - x;
   const T t7 = p.d + t6;
@@ -51,7 +53,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t13 = t12 * p.L_p;
   const T t14 = th2_d * t13;
   const T t15 = t2 * t14;
-  const T t16 = std::cos(th1);
+  const T t16 = cos(th1);
   const T t17 = p.L_p * t16;
   const T t18 = t17 - x;
   const T t19 = t18 - p.d;
@@ -80,9 +82,15 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t41 = t7 * t24;
   const T t42 = t40 - t41;
   const T t43 = t42 * t37;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t43)); status != Status::ok) return status;
-  out[0] = t39;
-  out[1] = t43;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t39, t43), singular)))) {
+    out[0] = t39;
+    out[1] = t43;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t43));
+  ::mechgen::store_if_ok(status, out[0], t39);
+  ::mechgen::store_if_ok(status, out[1], t43);
+  return status;
   return Status::ok;
 }
 

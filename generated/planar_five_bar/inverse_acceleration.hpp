@@ -26,13 +26,18 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"th1_dd", "t
 /// in:  x [m], y [m], x_d [m/s], y_d [m/s], x_dd [m/s^2], y_dd [m/s^2]
 /// out: th1_dd [rad/s^2], th2_dd [rad/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T x_d = in[2];
   const T y_d = in[3];
   const T y_dd = in[5];
   const T x_dd = in[4];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -41,7 +46,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& i
   const T t2 = -x - p.d;
   const T t3 = p.L_p * t2;
   const T t4 = T(2) * t3;
-  const T t5 = std::atan2(t1, t4);
+  const T t5 = atan2(t1, t4);
   const T t6 = p.L_p * p.L_p;
   const T t7 = p.L_d * p.L_d;
   const T t8 = t6 - t7;
@@ -52,19 +57,19 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& i
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
   outside = ::mechgen::either(outside, !(t14 >= T(0)));
-  const T t15 = std::sqrt(t14);
+  const T t15 = sqrt(t14);
   const ::mechgen::condition<T> singular_t15 = t15 == T(0);
   singular = ::mechgen::either(singular, singular_t15);
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
-  const T t18 = std::acos(t17);
+  const T t18 = acos(t17);
   const T t19 = t5 - t18;
-  const T t20 = std::sin(t19);
+  const T t20 = sin(t19);
   const T t21 = p.L_p * t20;
   const T t22 = y - t21;
   const T t23 = t20 * t22;
-  const T t24 = std::cos(t19);
+  const T t24 = cos(t19);
   const T t25 = p.L_p * t24;
   const T t26 = t25 - x;
   const T t27 = t26 - p.d;
@@ -114,23 +119,23 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& i
   const T t70 = t69 + t8;
   const T t71 = t69 * t6;
   outside = ::mechgen::either(outside, !(t71 >= T(0)));
-  const T t72 = std::sqrt(t71);
+  const T t72 = sqrt(t71);
   const ::mechgen::condition<T> singular_t72 = t72 == T(0);
   singular = ::mechgen::either(singular, singular_t72);
   const T t73 = t70 / t72;
   const T t74 = t73 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t74 >= T(-1) && t74 <= T(1)), singular_t72));
-  const T t75 = std::acos(t74);
+  const T t75 = acos(t74);
   const T t76 = p.d - x;
   const T t77 = p.L_p * t76;
   const T t78 = T(2) * t77;
-  const T t79 = std::atan2(t1, t78);
+  const T t79 = atan2(t1, t78);
   const T t80 = t75 + t79;
-  const T t81 = std::sin(t80);
+  const T t81 = sin(t80);
   const T t82 = p.L_p * t81;
   const T t83 = t82 - y;
   const T t84 = y_d * t83;
-  const T t85 = std::cos(t80);
+  const T t85 = cos(t80);
   const T t86 = t85 * p.L_p;
   const T t87 = t86 - x;
   const T t88 = t87 + p.d;
@@ -173,9 +178,15 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& i
   const T t124 = y_dd * t83;
   const T t125 = t103 + t119 - t120 + t123 - t124;
   const T t126 = t125 * t99;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t66, t126)); status != Status::ok) return status;
-  out[0] = t66;
-  out[1] = t126;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t66, t126), singular)))) {
+    out[0] = t66;
+    out[1] = t126;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t66, t126));
+  ::mechgen::store_if_ok(status, out[0], t66);
+  ::mechgen::store_if_ok(status, out[1], t126);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "lam
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2]
 /// out: Q1, Q2, lambda1, lambda2 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 4>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 4>& out) noexcept {
   const T th1 = in[0];
   const T x = in[2];
   const T y = in[3];
@@ -35,21 +35,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, 
   const T y_dd = in[11];
   const T th1_dd = in[8];
   const T th2_dd = in[9];
+  using std::cos;
+  using std::sin;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(th1);
+  const T t0 = cos(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - x;
   const T t3 = t2 - p.d;
-  const T t4 = std::sin(th1);
+  const T t4 = sin(th1);
   const T t5 = t3 * t4;
   const T t6 = p.L_p * t4;
   const T t7 = t6 - y;
   const T t8 = t7 * t0;
   const T t9 = t5 - t8;
   const T t10 = t9 * p.L_p;
-  const T t11 = std::sin(th2);
+  const T t11 = sin(th2);
   const T t12 = p.L_p * t11;
   const T t13 = t12 - y;
   const T t14 = p.m_e + p.m_d;
@@ -57,7 +59,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, 
   const T t16 = t13 * t15;
   const T t17 = y_dd + p.g;
   const T t18 = t17 * t14;
-  const T t19 = std::cos(th2);
+  const T t19 = cos(th2);
   const T t20 = p.L_p * t19;
   const T t21 = t20 - x;
   const T t22 = p.d + t21;
@@ -127,11 +129,19 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, 
   const T t85 = t62 + t63 + t75 + t84;
   const T t86 = t36 * T(0.5);
   const T t87 = t79 * T(0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t85, t86, t87)); status != Status::ok) return status;
-  out[0] = t60;
-  out[1] = t85;
-  out[2] = t86;
-  out[3] = t87;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t60, t85, t86, t87), singular)))) {
+    out[0] = t60;
+    out[1] = t85;
+    out[2] = t86;
+    out[3] = t87;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t85, t86, t87));
+  ::mechgen::store_if_ok(status, out[0], t60);
+  ::mechgen::store_if_ok(status, out[1], t85);
+  ::mechgen::store_if_ok(status, out[2], t86);
+  ::mechgen::store_if_ok(status, out[3], t87);
+  return status;
   return Status::ok;
 }
 

@@ -30,16 +30,19 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
                                 std::array<T, 2>& u) noexcept {
   const T th1 = in[0];
   const T th2 = in[1];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
-  const T t1 = std::sin(th2);
+  const T t0 = sin(th1);
+  const T t1 = sin(th2);
   const T t2 = t0 - t1;
   const T t3 = t2 * p.L_p;
   const T t4 = T(2) * p.d;
-  const T t5 = std::cos(th2);
-  const T t6 = std::cos(th1);
+  const T t5 = cos(th2);
+  const T t6 = cos(th1);
   const T t7 = t5 - t6;
   const T t8 = p.L_p * t7;
   const T t9 = t4 + t8;
@@ -85,14 +88,20 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t43 = t41 * t42;
   const T t44 = t36 - t43;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
-  const T t45 = std::sqrt(t44);
+  const T t45 = sqrt(t44);
   const T t46 = t31 * t42;
   const T t47 = t45 + t46;
   const T t48 = t11 * t47;
   const T t49 = t48 - t26;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47)); status != Status::ok) return status;
-  u[0] = t49;
-  u[1] = t47;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t47), singular)))) {
+    u[0] = t49;
+    u[1] = t47;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47));
+  ::mechgen::store_if_ok(status, u[0], t49);
+  ::mechgen::store_if_ok(status, u[1], t47);
+  return status;
   return Status::ok;
 }
 
@@ -108,13 +117,15 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T th2 = in[1];
   const T th1_d = in[2];
   const T th2_dd = in[5];
+  using std::cos;
+  using std::sin;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.d_c * p.d_c;
-  const T t1 = std::sin(th1);
+  const T t1 = sin(th1);
   const T t2 = t1 * t1;
-  const T t3 = std::cos(th1);
+  const T t3 = cos(th1);
   const T t4 = t3 * t3;
   const T t5 = t2 + t4;
   const T t6 = t0 * t5;
@@ -141,8 +152,8 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t27 = t26 * t3;
   const T t28 = t24 - t27;
   const T t29 = t28 * p.L_p;
-  const T t30 = std::sin(th2);
-  const T t31 = std::cos(th2);
+  const T t30 = sin(th2);
+  const T t31 = cos(th2);
   const T t32 = p.L_p * t31;
   const T t33 = t32 - x;
   const T t34 = p.d + t33;
@@ -258,11 +269,19 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t143 = t133 - t131 + t134 + t142;
   const T t144 = t121 * T(0.5);
   const T t145 = t130 * T(-0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t126, t143, t144, t145)); status != Status::ok) return status;
-  out[0] = t126;
-  out[1] = t143;
-  out[2] = t144;
-  out[3] = t145;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t126, t143, t144, t145), singular)))) {
+    out[0] = t126;
+    out[1] = t143;
+    out[2] = t144;
+    out[3] = t145;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t126, t143, t144, t145));
+  ::mechgen::store_if_ok(status, out[0], t126);
+  ::mechgen::store_if_ok(status, out[1], t143);
+  ::mechgen::store_if_ok(status, out[2], t144);
+  ::mechgen::store_if_ok(status, out[3], t145);
+  return status;
   return Status::ok;
 }
 

@@ -26,11 +26,16 @@ inline constexpr const char* inverse_velocity_output_names[] = {"th1_d", "th2_d"
 /// in:  x [m], y [m], x_d [m/s], y_d [m/s]
 /// out: th1_d [rad/s], th2_d [rad/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T x_d = in[2];
   const T y_d = in[3];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -39,7 +44,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, s
   const T t2 = -x - p.d;
   const T t3 = p.L_p * t2;
   const T t4 = T(2) * t3;
-  const T t5 = std::atan2(t1, t4);
+  const T t5 = atan2(t1, t4);
   const T t6 = p.L_p * p.L_p;
   const T t7 = p.L_d * p.L_d;
   const T t8 = t6 - t7;
@@ -50,20 +55,20 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, s
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
   outside = ::mechgen::either(outside, !(t14 >= T(0)));
-  const T t15 = std::sqrt(t14);
+  const T t15 = sqrt(t14);
   const ::mechgen::condition<T> singular_t15 = t15 == T(0);
   singular = ::mechgen::either(singular, singular_t15);
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
-  const T t18 = std::acos(t17);
+  const T t18 = acos(t17);
   const T t19 = t5 - t18;
-  const T t20 = std::cos(t19);
+  const T t20 = cos(t19);
   const T t21 = p.L_p * t20;
   const T t22 = t21 - x;
   const T t23 = t22 - p.d;
   const T t24 = t23 * t23;
-  const T t25 = std::sin(t19);
+  const T t25 = sin(t19);
   const T t26 = p.L_p * t25;
   const T t27 = y - t26;
   const T t28 = t27 * t27;
@@ -85,24 +90,24 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, s
   const T t43 = t42 + t8;
   const T t44 = t42 * t6;
   outside = ::mechgen::either(outside, !(t44 >= T(0)));
-  const T t45 = std::sqrt(t44);
+  const T t45 = sqrt(t44);
   const ::mechgen::condition<T> singular_t45 = t45 == T(0);
   singular = ::mechgen::either(singular, singular_t45);
   const T t46 = t43 / t45;
   const T t47 = t46 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(-1) && t47 <= T(1)), singular_t45));
-  const T t48 = std::acos(t47);
+  const T t48 = acos(t47);
   const T t49 = p.d - x;
   const T t50 = p.L_p * t49;
   const T t51 = T(2) * t50;
-  const T t52 = std::atan2(t1, t51);
+  const T t52 = atan2(t1, t51);
   const T t53 = t48 + t52;
-  const T t54 = std::cos(t53);
+  const T t54 = cos(t53);
   const T t55 = t54 * p.L_p;
   const T t56 = t55 - x;
   const T t57 = t56 + p.d;
   const T t58 = t57 * t57;
-  const T t59 = std::sin(t53);
+  const T t59 = sin(t53);
   const T t60 = p.L_p * t59;
   const T t61 = t60 - y;
   const T t62 = t61 * t61;
@@ -118,9 +123,15 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, s
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t66, t68));
   const T t72 = t71 / t66;
   const T t73 = -t72;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t73)); status != Status::ok) return status;
-  out[0] = t39;
-  out[1] = t73;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t39, t73), singular)))) {
+    out[0] = t39;
+    out[1] = t73;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t73));
+  ::mechgen::store_if_ok(status, out[0], t39);
+  ::mechgen::store_if_ok(status, out[1], t73);
+  return status;
   return Status::ok;
 }
 

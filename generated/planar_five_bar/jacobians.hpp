@@ -22,26 +22,28 @@ inline constexpr const char* jacobians_output_names[] = {"Gamma_dep_1_1", "Gamma
 /// in:  th1 [rad], th2 [rad], x [m], y [m]
 /// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_2_1, Gamma_ind_2_2 (written only on Status::ok)
 template <typename T>
-inline Status jacobians(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 8>& out) noexcept {
+inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 8>& out) noexcept {
   const T th1 = in[0];
   const T x = in[2];
   const T y = in[3];
   const T th2 = in[1];
-  const T t0 = std::cos(th1);
+  using std::cos;
+  using std::sin;
+  const T t0 = cos(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - x;
   const T t3 = p.d - t2;
   const T t4 = T(2) * t3;
-  const T t5 = std::sin(th1);
+  const T t5 = sin(th1);
   const T t6 = p.L_p * t5;
   const T t7 = y - t6;
   const T t8 = t7 * T(2);
-  const T t9 = std::cos(th2);
+  const T t9 = cos(th2);
   const T t10 = p.L_p * t9;
   const T t11 = t10 - x;
   const T t12 = -p.d - t11;
   const T t13 = t12 * T(2);
-  const T t14 = std::sin(th2);
+  const T t14 = sin(th2);
   const T t15 = p.L_p * t14;
   const T t16 = y - t15;
   const T t17 = t16 * T(2);
@@ -59,15 +61,27 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 4>& in, std::arr
   const T t29 = t28 - t26;
   const T t30 = t29 * p.L_p;
   const T t31 = T(2) * t30;
-  if (!::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31)) return ::mechgen::Status::non_finite;
-  out[0] = t4;
-  out[1] = t8;
-  out[2] = t13;
-  out[3] = t17;
-  out[4] = t24;
-  out[5] = T(0);
-  out[6] = T(0);
-  out[7] = t31;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31)))) {
+    out[0] = t4;
+    out[1] = t8;
+    out[2] = t13;
+    out[3] = t17;
+    out[4] = t24;
+    out[5] = T(0);
+    out[6] = T(0);
+    out[7] = t31;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31));
+  ::mechgen::store_if_ok(status, out[0], t4);
+  ::mechgen::store_if_ok(status, out[1], t8);
+  ::mechgen::store_if_ok(status, out[2], t13);
+  ::mechgen::store_if_ok(status, out[3], t17);
+  ::mechgen::store_if_ok(status, out[4], t24);
+  ::mechgen::store_if_ok(status, out[5], T(0));
+  ::mechgen::store_if_ok(status, out[6], T(0));
+  ::mechgen::store_if_ok(status, out[7], t31);
+  return status;
   return Status::ok;
 }
 

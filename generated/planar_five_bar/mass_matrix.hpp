@@ -26,18 +26,20 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  th1 [rad], th2 [rad], x [m], y [m]
 /// out: M_1_1, M_1_2, M_2_1, M_2_2 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 4>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 4>& out) noexcept {
   const T th1 = in[0];
   const T x = in[2];
   const T y = in[3];
   const T th2 = in[1];
+  using std::cos;
+  using std::sin;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = p.d_c * p.d_c;
-  const T t1 = std::sin(th1);
+  const T t1 = sin(th1);
   const T t2 = t1 * t1;
-  const T t3 = std::cos(th1);
+  const T t3 = cos(th1);
   const T t4 = t3 * t3;
   const T t5 = t2 + t4;
   const T t6 = t0 * t5;
@@ -59,7 +61,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t22 = t21 * t3;
   const T t23 = t19 - t22;
   const T t24 = t23 * p.L_p;
-  const T t25 = std::cos(th2);
+  const T t25 = cos(th2);
   const T t26 = p.L_p * t25;
   const T t27 = t26 - x;
   const T t28 = p.d + t27;
@@ -68,7 +70,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t31 = t18 * t18;
   const T t32 = t30 + t31;
   const T t33 = t28 * t28;
-  const T t34 = std::sin(th2);
+  const T t34 = sin(th2);
   const T t35 = p.L_p * t34;
   const T t36 = t35 - y;
   const T t37 = t36 * t36;
@@ -116,11 +118,19 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t78 = t76 + t77;
   const T t79 = t78 * t50;
   const T t80 = t71 + t73 + t75 + t79;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t52, t65, t65, t80)); status != Status::ok) return status;
-  out[0] = t52;
-  out[1] = t65;
-  out[2] = t65;
-  out[3] = t80;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t52, t65, t65, t80), singular)))) {
+    out[0] = t52;
+    out[1] = t65;
+    out[2] = t65;
+    out[3] = t80;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t52, t65, t65, t80));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  ::mechgen::store_if_ok(status, out[1], t65);
+  ::mechgen::store_if_ok(status, out[2], t65);
+  ::mechgen::store_if_ok(status, out[3], t80);
+  return status;
   return Status::ok;
 }
 

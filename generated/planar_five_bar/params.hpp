@@ -49,6 +49,23 @@ struct Params {
     p.g = values[8];
     return p;
   }
+
+  /// The same values in the scalar type U, each U(value): for a batch kernel, every
+  /// parameter in every lane of a SIMD scalar type (<mechgen/simd.hpp>).
+  template <typename U>
+  Params<U> as() const noexcept {
+    Params<U> q;
+    q.d = U(d);
+    q.L_p = U(L_p);
+    q.L_d = U(L_d);
+    q.m_c = U(m_c);
+    q.d_c = U(d_c);
+    q.I_c = U(I_c);
+    q.m_d = U(m_d);
+    q.m_e = U(m_e);
+    q.g = U(g);
+    return q;
+  }
 };
 
 }  // namespace mechgen::planar_five_bar

@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
   const T th1 = in[0];
   const T x = in[2];
   const T y = in[3];
@@ -37,21 +37,23 @@ inline Status power(const Params<T>& p, const std::array<T, 12>& in, std::array<
   const T th1_d = in[4];
   const T th2_dd = in[9];
   const T th2_d = in[5];
+  using std::cos;
+  using std::sin;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(th1);
+  const T t0 = cos(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - x;
   const T t3 = t2 - p.d;
-  const T t4 = std::sin(th1);
+  const T t4 = sin(th1);
   const T t5 = t3 * t4;
   const T t6 = p.L_p * t4;
   const T t7 = t6 - y;
   const T t8 = t7 * t0;
   const T t9 = t5 - t8;
   const T t10 = t9 * p.L_p;
-  const T t11 = std::sin(th2);
+  const T t11 = sin(th2);
   const T t12 = p.L_p * t11;
   const T t13 = t12 - y;
   const T t14 = p.m_e + p.m_d;
@@ -59,7 +61,7 @@ inline Status power(const Params<T>& p, const std::array<T, 12>& in, std::array<
   const T t16 = t13 * t15;
   const T t17 = y_dd + p.g;
   const T t18 = t17 * t14;
-  const T t19 = std::cos(th2);
+  const T t19 = cos(th2);
   const T t20 = p.L_p * t19;
   const T t21 = t20 - x;
   const T t22 = p.d + t21;
@@ -130,8 +132,13 @@ inline Status power(const Params<T>& p, const std::array<T, 12>& in, std::array<
   const T t86 = t63 + t64 + t76 + t85;
   const T t87 = t86 * th2_d;
   const T t88 = t61 + t87;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t88)); status != Status::ok) return status;
-  out[0] = t88;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t88), singular)))) {
+    out[0] = t88;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t88));
+  ::mechgen::store_if_ok(status, out[0], t88);
+  return status;
   return Status::ok;
 }
 

@@ -26,11 +26,16 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], x_d [m/s], y_d [m/s], x_dd [m/s^2], y_dd [m/s^2]
 /// out: tension1 [N], tension2 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T x_dd = in[4];
   const T y_dd = in[5];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -44,21 +49,21 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t7 = t3 + t6;
   const T t8 = t3 * t4;
   outside = ::mechgen::either(outside, !(t8 >= T(0)));
-  const T t9 = std::sqrt(t8);
+  const T t9 = sqrt(t8);
   const ::mechgen::condition<T> singular_t9 = t9 == T(0);
   singular = ::mechgen::either(singular, singular_t9);
   const T t10 = t7 / t9;
   const T t11 = t10 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t11 >= T(-1) && t11 <= T(1)), singular_t9));
-  const T t12 = std::acos(t11);
+  const T t12 = acos(t11);
   const T t13 = p.L_p * y;
   const T t14 = t13 * T(-2);
   const T t15 = p.d - x;
   const T t16 = p.L_p * t15;
   const T t17 = T(2) * t16;
-  const T t18 = std::atan2(t14, t17);
+  const T t18 = atan2(t14, t17);
   const T t19 = t12 + t18;
-  const T t20 = std::sin(t19);
+  const T t20 = sin(t19);
   const T t21 = p.L_p * t20;
   const T t22 = t21 - y;
   const T t23 = p.m_e + p.m_d;
@@ -66,7 +71,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t25 = t22 * t24;
   const T t26 = y_dd + p.g;
   const T t27 = t26 * t23;
-  const T t28 = std::cos(t19);
+  const T t28 = cos(t19);
   const T t29 = t28 * p.L_p;
   const T t30 = t29 - x;
   const T t31 = t30 + p.d;
@@ -75,27 +80,27 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t34 = -x - p.d;
   const T t35 = p.L_p * t34;
   const T t36 = T(2) * t35;
-  const T t37 = std::atan2(t14, t36);
+  const T t37 = atan2(t14, t36);
   const T t38 = x + p.d;
   const T t39 = t38 * t38;
   const T t40 = t39 + t0;
   const T t41 = t6 + t40;
   const T t42 = t4 * t40;
   outside = ::mechgen::either(outside, !(t42 >= T(0)));
-  const T t43 = std::sqrt(t42);
+  const T t43 = sqrt(t42);
   const ::mechgen::condition<T> singular_t43 = t43 == T(0);
   singular = ::mechgen::either(singular, singular_t43);
   const T t44 = t41 / t43;
   const T t45 = t44 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t45 >= T(-1) && t45 <= T(1)), singular_t43));
-  const T t46 = std::acos(t45);
+  const T t46 = acos(t45);
   const T t47 = t37 - t46;
-  const T t48 = std::cos(t47);
+  const T t48 = cos(t47);
   const T t49 = p.L_p * t48;
   const T t50 = t49 - x;
   const T t51 = t50 - p.d;
   const T t52 = t51 * t51;
-  const T t53 = std::sin(t47);
+  const T t53 = sin(t47);
   const T t54 = p.L_p * t53;
   const T t55 = y - t54;
   const T t56 = t55 * t55;
@@ -130,9 +135,15 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t83 = t82 * t82;
   const T t84 = t83 + t60;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t84));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t67, t72)); status != Status::ok) return status;
-  out[0] = t67;
-  out[1] = t72;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t67, t72), singular)))) {
+    out[0] = t67;
+    out[1] = t72;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t67, t72));
+  ::mechgen::store_if_ok(status, out[0], t67);
+  ::mechgen::store_if_ok(status, out[1], t72);
+  return status;
   return Status::ok;
 }
 

@@ -22,26 +22,30 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "det
 /// in:  th1 [rad], th2 [rad], x [m], y [m]
 /// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 3>& out) noexcept {
   const T th1 = in[0];
   const T y = in[3];
   const T th2 = in[1];
   const T x = in[2];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
+  const T t0 = sin(th1);
   const T t1 = p.L_p * t0;
   const T t2 = t1 - y;
-  const T t3 = std::cos(th2);
+  const T t3 = cos(th2);
   const T t4 = p.L_p * t3;
   const T t5 = t4 - x;
   const T t6 = p.d + t5;
   const T t7 = t2 * t6;
-  const T t8 = std::sin(th2);
+  const T t8 = sin(th2);
   const T t9 = p.L_p * t8;
   const T t10 = t9 - y;
-  const T t11 = std::cos(th1);
+  const T t11 = cos(th1);
   const T t12 = p.L_p * t11;
   const T t13 = t12 - x;
   const T t14 = t13 - p.d;
@@ -58,7 +62,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t25 = t24 * p.L_p;
   const T t26 = t21 * t25;
   const T t27 = t26 * T(4);
-  const T t28 = std::fabs(t17);
+  const T t28 = fabs(t17);
   const T t29 = t2 * t2;
   const T t30 = t14 * t14;
   const T t31 = t29 + t30;
@@ -67,14 +71,21 @@ inline Status singularity(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t34 = t32 + t33;
   const T t35 = t31 * t34;
   outside = ::mechgen::either(outside, !(t35 >= T(0)));
-  const T t36 = std::sqrt(t35);
+  const T t36 = sqrt(t35);
   singular = ::mechgen::either(singular, t36 == T(0));
   const T t37 = t28 / t36;
   const T t38 = t37 * T(0.25);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t38)); status != Status::ok) return status;
-  out[0] = t17;
-  out[1] = t27;
-  out[2] = t38;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t17, t27, t38), singular)))) {
+    out[0] = t17;
+    out[1] = t27;
+    out[2] = t38;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t38));
+  ::mechgen::store_if_ok(status, out[0], t17);
+  ::mechgen::store_if_ok(status, out[1], t27);
+  ::mechgen::store_if_ok(status, out[2], t38);
+  return status;
   return Status::ok;
 }
 

@@ -26,9 +26,14 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2"};
 /// in:  x [m], y [m]
 /// out: Q1, Q2 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -44,21 +49,21 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std:
   const T t9 = t5 + t8;
   const T t10 = t5 * t6;
   outside = ::mechgen::either(outside, !(t10 >= T(0)));
-  const T t11 = std::sqrt(t10);
+  const T t11 = sqrt(t10);
   const ::mechgen::condition<T> singular_t11 = t11 == T(0);
   singular = ::mechgen::either(singular, singular_t11);
   const T t12 = t9 / t11;
   const T t13 = t12 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t13 >= T(-1) && t13 <= T(1)), singular_t11));
-  const T t14 = std::acos(t13);
+  const T t14 = acos(t13);
   const T t15 = p.L_p * y;
   const T t16 = t15 * T(-2);
   const T t17 = p.d - x;
   const T t18 = p.L_p * t17;
   const T t19 = T(2) * t18;
-  const T t20 = std::atan2(t16, t19);
+  const T t20 = atan2(t16, t19);
   const T t21 = t14 + t20;
-  const T t22 = std::cos(t21);
+  const T t22 = cos(t21);
   const T t23 = t22 * p.L_p;
   const T t24 = t23 - x;
   const T t25 = t24 + p.d;
@@ -66,33 +71,33 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std:
   const T t27 = -x - p.d;
   const T t28 = p.L_p * t27;
   const T t29 = T(2) * t28;
-  const T t30 = std::atan2(t16, t29);
+  const T t30 = atan2(t16, t29);
   const T t31 = x + p.d;
   const T t32 = t31 * t31;
   const T t33 = t32 + t2;
   const T t34 = t8 + t33;
   const T t35 = t6 * t33;
   outside = ::mechgen::either(outside, !(t35 >= T(0)));
-  const T t36 = std::sqrt(t35);
+  const T t36 = sqrt(t35);
   const ::mechgen::condition<T> singular_t36 = t36 == T(0);
   singular = ::mechgen::either(singular, singular_t36);
   const T t37 = t34 / t36;
   const T t38 = t37 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t38 >= T(-1) && t38 <= T(1)), singular_t36));
-  const T t39 = std::acos(t38);
+  const T t39 = acos(t38);
   const T t40 = t30 - t39;
-  const T t41 = std::cos(t40);
+  const T t41 = cos(t40);
   const T t42 = p.L_p * t41;
   const T t43 = t42 - x;
   const T t44 = t43 - p.d;
   const T t45 = t44 * t44;
-  const T t46 = std::sin(t40);
+  const T t46 = sin(t40);
   const T t47 = p.L_p * t46;
   const T t48 = y - t47;
   const T t49 = t48 * t48;
   const T t50 = t45 + t49;
   const T t51 = t25 * t25;
-  const T t52 = std::sin(t21);
+  const T t52 = sin(t21);
   const T t53 = p.L_p * t52;
   const T t54 = t53 - y;
   const T t55 = t54 * t54;
@@ -127,9 +132,15 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std:
   const T t83 = t82 * T(0.5);
   const T t84 = t22 * t69;
   const T t85 = t83 - t81 + t84;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t85)); status != Status::ok) return status;
-  out[0] = t74;
-  out[1] = t85;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t74, t85), singular)))) {
+    out[0] = t74;
+    out[1] = t85;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t85));
+  ::mechgen::store_if_ok(status, out[0], t74);
+  ::mechgen::store_if_ok(status, out[1], t85);
+  return status;
   return Status::ok;
 }
 

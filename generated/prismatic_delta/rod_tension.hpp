@@ -26,12 +26,13 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T x = in[0];
   const T y = in[1];
   const T y_dd = in[7];
   const T x_dd = in[6];
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
@@ -64,14 +65,14 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t23 = p.l * p.l;
   const T t24 = t23 - t22;
   outside = ::mechgen::either(outside, !(t24 >= T(0)));
-  const T t25 = std::sqrt(t24);
+  const T t25 = sqrt(t24);
   const T t26 = t11 * t25;
   const T t27 = t11 * t11;
   const T t28 = t16 * t16;
   const T t29 = t27 + t28;
   const T t30 = t23 - t29;
   outside = ::mechgen::either(outside, !(t30 >= T(0)));
-  const T t31 = std::sqrt(t30);
+  const T t31 = sqrt(t30);
   const T t32 = t31 * x;
   const T t33 = t26 - t32;
   const T t34 = t33 * y_dd;
@@ -90,7 +91,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t47 = t28 + t46;
   const T t48 = t23 - t47;
   outside = ::mechgen::either(outside, !(t48 >= T(0)));
-  const T t49 = std::sqrt(t48);
+  const T t49 = sqrt(t48);
   const T t50 = t31 - t49;
   const T t51 = t16 * t50;
   const T t52 = t51 * x;
@@ -138,10 +139,17 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t31, t91));
   const T t92 = t89 - t22;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t92));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t74, t88)); status != Status::ok) return status;
-  out[0] = t60;
-  out[1] = t74;
-  out[2] = t88;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t60, t74, t88), singular)))) {
+    out[0] = t60;
+    out[1] = t74;
+    out[2] = t88;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t74, t88));
+  ::mechgen::store_if_ok(status, out[0], t60);
+  ::mechgen::store_if_ok(status, out[1], t74);
+  ::mechgen::store_if_ok(status, out[2], t88);
+  return status;
   return Status::ok;
 }
 

@@ -23,13 +23,15 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T q1 = in[0];
   const T z = in[5];
   const T x = in[3];
   const T y = in[4];
   const T q2 = in[1];
   const T q3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -49,14 +51,14 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t9 = p.dr1 * k1;
   const T t10 = p.s_B + t9;
   const T t11 = k2 + p.da1;
-  const T t12 = std::sin(t11);
+  const T t12 = sin(t11);
   const T t13 = t10 * t12;
   const T t14 = T(2) * t13;
   const T t15 = p.s_P + t14;
   const T t16 = k0 * t15;
   const T t17 = y - t16;
   const T t18 = t17 * t17;
-  const T t19 = std::cos(t11);
+  const T t19 = cos(t11);
   const T t20 = t10 * t19;
   const T t21 = k3 * t20;
   const T t22 = p.s_P + t21;
@@ -66,7 +68,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t26 = t8 + t18 + t25;
   const T t27 = t26 - t1;
   const T t28 = k4 + p.da2;
-  const T t29 = std::cos(t28);
+  const T t29 = cos(t28);
   const T t30 = k1 * p.dr2;
   const T t31 = p.s_B + t30;
   const T t32 = t29 * t31;
@@ -78,7 +80,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t38 = t5 - q2;
   const T t39 = t38 - p.e2;
   const T t40 = t39 * t39;
-  const T t41 = std::sin(t28);
+  const T t41 = sin(t28);
   const T t42 = t31 * t41;
   const T t43 = p.s_P * T(0.5);
   const T t44 = t42 + t43;
@@ -95,7 +97,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t55 = t54 - p.e3;
   const T t56 = t55 * t55;
   const T t57 = k6 + p.da3;
-  const T t58 = std::sin(t57);
+  const T t58 = sin(t57);
   const T t59 = p.dr3 * k1;
   const T t60 = p.s_B + t59;
   const T t61 = t58 * t60;
@@ -103,17 +105,24 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t63 = t62 * k5;
   const T t64 = t63 + y;
   const T t65 = t64 * t64;
-  const T t66 = std::cos(t57);
+  const T t66 = cos(t57);
   const T t67 = t66 * t60;
   const T t68 = t67 * k5;
   const T t69 = x - t68;
   const T t70 = t69 * t69;
   const T t71 = t56 + t65 + t70;
   const T t72 = t71 - t53;
-  if (!::mechgen::finite(t27, t51, t72)) return ::mechgen::Status::non_finite;
-  out[0] = t27;
-  out[1] = t51;
-  out[2] = t72;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t27, t51, t72)))) {
+    out[0] = t27;
+    out[1] = t51;
+    out[2] = t72;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t27, t51, t72));
+  ::mechgen::store_if_ok(status, out[0], t27);
+  ::mechgen::store_if_ok(status, out[1], t51);
+  ::mechgen::store_if_ok(status, out[2], t72);
+  return status;
   return Status::ok;
 }
 

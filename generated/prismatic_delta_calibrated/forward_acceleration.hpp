@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T q2 = in[1];
   const T z = in[5];
   const T x = in[3];
@@ -39,6 +39,8 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T q3_d = in[8];
   const T q3_dd = in[11];
   const T q2_dd = in[10];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -56,7 +58,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t4 = t3 - q2;
   const T t5 = t4 - p.e2;
   const T t6 = k0 + p.da3;
-  const T t7 = std::sin(t6);
+  const T t7 = sin(t6);
   const T t8 = p.dr3 * k1;
   const T t9 = p.s_B + t8;
   const T t10 = t7 * t9;
@@ -73,7 +75,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t21 = k1 * p.dr2;
   const T t22 = p.s_B + t21;
   const T t23 = k3 + p.da2;
-  const T t24 = std::sin(t23);
+  const T t24 = sin(t23);
   const T t25 = t22 * t24;
   const T t26 = p.s_P * T(0.5);
   const T t27 = t25 + t26;
@@ -88,7 +90,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t36 = p.dr1 * k1;
   const T t37 = p.s_B + t36;
   const T t38 = k5 + p.da1;
-  const T t39 = std::sin(t38);
+  const T t39 = sin(t38);
   const T t40 = t37 * t39;
   const T t41 = T(2) * t40;
   const T t42 = p.s_P + t41;
@@ -111,7 +113,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t59 = t14 * t14;
   const T t60 = p.tilt_x * t14;
   const T t61 = t60 + x;
-  const T t62 = std::cos(t6);
+  const T t62 = cos(t6);
   const T t63 = t62 * t9;
   const T t64 = t63 * k2;
   const T t65 = t61 - t64;
@@ -120,7 +122,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t68 = t59 + t66 + t67;
   const T t69 = t5 * t5;
   const T t70 = t29 * t29;
-  const T t71 = std::cos(t23);
+  const T t71 = cos(t23);
   const T t72 = t71 * t22;
   const T t73 = k6 * t72;
   const T t74 = p.s_P - t73;
@@ -130,7 +132,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t78 = t75 + t77;
   const T t79 = t78 * t78;
   const T t80 = t69 + t70 + t79;
-  const T t81 = std::cos(t38);
+  const T t81 = cos(t38);
   const T t82 = t37 * t81;
   const T t83 = k6 * t82;
   const T t84 = p.s_P + t83;
@@ -244,10 +246,17 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t191 = t188 + t189 - t190;
   const T t192 = t191 * t104;
   const T t193 = -t192;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t181, t187, t193)); status != Status::ok) return status;
-  out[0] = t181;
-  out[1] = t187;
-  out[2] = t193;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t181, t187, t193), singular)))) {
+    out[0] = t181;
+    out[1] = t187;
+    out[2] = t193;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t181, t187, t193));
+  ::mechgen::store_if_ok(status, out[0], t181);
+  ::mechgen::store_if_ok(status, out[1], t187);
+  ::mechgen::store_if_ok(status, out[2], t193);
+  return status;
   return Status::ok;
 }
 

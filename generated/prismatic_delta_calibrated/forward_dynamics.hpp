@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"q1_dd", "q2_dd"
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], Q1, Q2, Q3
 /// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
   const T Q2 = in[13];
   const T Q1 = in[12];
   const T y_d = in[10];
@@ -42,6 +42,8 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T q1_d = in[6];
   const T q2_d = in[7];
   const T Q3 = in[14];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -90,7 +92,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t33 = p.dr1 * k1;
   const T t34 = p.s_B + t33;
   const T t35 = k2 + p.da1;
-  const T t36 = std::sin(t35);
+  const T t36 = sin(t35);
   const T t37 = t34 * t36;
   const T t38 = T(2) * t37;
   const T t39 = p.s_P + t38;
@@ -105,7 +107,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t48 = t47 + y;
   const T t49 = t48 - t40;
   const T t50 = k4 + p.da2;
-  const T t51 = std::cos(t50);
+  const T t51 = cos(t50);
   const T t52 = k1 * p.dr2;
   const T t53 = p.s_B + t52;
   const T t54 = t51 * t53;
@@ -118,7 +120,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t61 = x + t60;
   const T t62 = t57 + t61;
   const T t63 = t49 * t62;
-  const T t64 = std::cos(t35);
+  const T t64 = cos(t35);
   const T t65 = t34 * t64;
   const T t66 = k3 * t65;
   const T t67 = p.s_P + t66;
@@ -128,7 +130,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t71 = t70 - t68;
   const T t72 = p.tilt_y * t59;
   const T t73 = t72 + y;
-  const T t74 = std::sin(t50);
+  const T t74 = sin(t50);
   const T t75 = t53 * t74;
   const T t76 = p.s_P * T(0.5);
   const T t77 = t75 + t76;
@@ -142,14 +144,14 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t85 = p.tilt_x * t84;
   const T t86 = t85 + x;
   const T t87 = k6 + p.da3;
-  const T t88 = std::cos(t87);
+  const T t88 = cos(t87);
   const T t89 = p.dr3 * k1;
   const T t90 = p.s_B + t89;
   const T t91 = t88 * t90;
   const T t92 = t91 * k5;
   const T t93 = t86 - t92;
   const T t94 = t79 * t93;
-  const T t95 = std::sin(t87);
+  const T t95 = sin(t87);
   const T t96 = t95 * t90;
   const T t97 = p.s_P - t96;
   const T t98 = t97 * k5;
@@ -487,13 +489,23 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t425 = t421 + t423 + t424;
   const T t426 = t425 * t411;
   const T t427 = T(0.5) * t426;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t366, t368, t369, t413, t420, t427)); status != Status::ok) return status;
-  out[0] = t366;
-  out[1] = t368;
-  out[2] = t369;
-  out[3] = t413;
-  out[4] = t420;
-  out[5] = t427;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t366, t368, t369, t413, t420, t427), singular)))) {
+    out[0] = t366;
+    out[1] = t368;
+    out[2] = t369;
+    out[3] = t413;
+    out[4] = t420;
+    out[5] = t427;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t366, t368, t369, t413, t420, t427));
+  ::mechgen::store_if_ok(status, out[0], t366);
+  ::mechgen::store_if_ok(status, out[1], t368);
+  ::mechgen::store_if_ok(status, out[2], t369);
+  ::mechgen::store_if_ok(status, out[3], t413);
+  ::mechgen::store_if_ok(status, out[4], t420);
+  ::mechgen::store_if_ok(status, out[5], t427);
+  return status;
   return Status::ok;
 }
 

@@ -31,6 +31,9 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T q1 = in[0];
   const T q3 = in[2];
   const T q2 = in[1];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -46,11 +49,11 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t0 = q1 - q3;
   const T t1 = p.tilt_y * t0;
   const T t2 = k0 + p.da3;
-  const T t3 = std::sin(t2);
+  const T t3 = sin(t2);
   const T t4 = t3 * p.dr3;
   const T t5 = p.s_P * k1;
   const T t6 = k2 + p.da1;
-  const T t7 = std::sin(t6);
+  const T t7 = sin(t6);
   const T t8 = p.dr1 * t7;
   const T t9 = p.e1 - p.e3;
   const T t10 = t9 * p.tilt_y;
@@ -61,14 +64,14 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t15 = t1 - t14;
   const T t16 = p.e2 * p.e2;
   const T t17 = p.dl2 * p.dl2;
-  const T t18 = std::cos(t6);
+  const T t18 = cos(t6);
   const T t19 = t18 * t18;
   const T t20 = t7 * t7;
   const T t21 = t19 + t20;
   const T t22 = k5 + p.da2;
-  const T t23 = std::sin(t22);
+  const T t23 = sin(t22);
   const T t24 = t23 * t23;
-  const T t25 = std::cos(t22);
+  const T t25 = cos(t22);
   const T t26 = t25 * t25;
   const T t27 = t24 + t26;
   const T t28 = t27 - t21;
@@ -124,7 +127,7 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t78 = p.dl3 * p.dl3;
   const T t79 = p.dr3 * t75;
   const T t80 = t3 * t3;
-  const T t81 = std::cos(t2);
+  const T t81 = cos(t2);
   const T t82 = t81 * t81;
   const T t83 = t80 + t82;
   const T t84 = p.dr3 * t83;
@@ -257,7 +260,7 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
-  const T t207 = std::sqrt(t206);
+  const T t207 = sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;
   const T t210 = t146 * t209;
@@ -268,10 +271,17 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t215 = t214 * T(0.5);
   const T t216 = -t207 - t208;
   const T t217 = t216 * T(0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217)); status != Status::ok) return status;
-  u[0] = t212;
-  u[1] = t215;
-  u[2] = t217;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t215, t217), singular)))) {
+    u[0] = t212;
+    u[1] = t215;
+    u[2] = t217;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217));
+  ::mechgen::store_if_ok(status, u[0], t212);
+  ::mechgen::store_if_ok(status, u[1], t215);
+  ::mechgen::store_if_ok(status, u[2], t217);
+  return status;
   return Status::ok;
 }
 
@@ -291,6 +301,8 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T q3_d = in[5];
   const T Q2 = in[7];
   const T Q3 = in[8];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -317,7 +329,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t12 = k0 * p.dr2;
   const T t13 = p.s_B + t12;
   const T t14 = k1 + p.da2;
-  const T t15 = std::sin(t14);
+  const T t15 = sin(t14);
   const T t16 = t13 * t15;
   const T t17 = p.s_P * T(0.5);
   const T t18 = t16 + t17;
@@ -328,14 +340,14 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t23 = p.tilt_x * t22;
   const T t24 = t23 + x;
   const T t25 = k3 + p.da3;
-  const T t26 = std::cos(t25);
+  const T t26 = cos(t25);
   const T t27 = p.dr3 * k0;
   const T t28 = p.s_B + t27;
   const T t29 = t26 * t28;
   const T t30 = t29 * k2;
   const T t31 = t24 - t30;
   const T t32 = t20 * t31;
-  const T t33 = std::cos(t14);
+  const T t33 = cos(t14);
   const T t34 = t33 * t13;
   const T t35 = k4 * t34;
   const T t36 = p.s_P - t35;
@@ -343,7 +355,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t38 = t9 * p.tilt_x;
   const T t39 = x + t38;
   const T t40 = t37 + t39;
-  const T t41 = std::sin(t25);
+  const T t41 = sin(t25);
   const T t42 = t41 * t28;
   const T t43 = p.s_P - t42;
   const T t44 = t43 * k2;
@@ -358,7 +370,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t53 = p.dr1 * k0;
   const T t54 = p.s_B + t53;
   const T t55 = k6 + p.da1;
-  const T t56 = std::sin(t55);
+  const T t56 = sin(t55);
   const T t57 = t54 * t56;
   const T t58 = T(2) * t57;
   const T t59 = p.s_P + t58;
@@ -389,7 +401,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t84 = t20 * t20;
   const T t85 = t40 * t40;
   const T t86 = t83 + t84 + t85;
-  const T t87 = std::cos(t55);
+  const T t87 = cos(t55);
   const T t88 = t54 * t87;
   const T t89 = k4 * t88;
   const T t90 = p.s_P + t89;
@@ -753,13 +765,23 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t443 = t439 + t440 + t442;
   const T t444 = t443 * t429;
   const T t445 = T(0.5) * t444;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t384, t386, t387, t431, t438, t445)); status != Status::ok) return status;
-  out[0] = t384;
-  out[1] = t386;
-  out[2] = t387;
-  out[3] = t431;
-  out[4] = t438;
-  out[5] = t445;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t384, t386, t387, t431, t438, t445), singular)))) {
+    out[0] = t384;
+    out[1] = t386;
+    out[2] = t387;
+    out[3] = t431;
+    out[4] = t438;
+    out[5] = t445;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t384, t386, t387, t431, t438, t445));
+  ::mechgen::store_if_ok(status, out[0], t384);
+  ::mechgen::store_if_ok(status, out[1], t386);
+  ::mechgen::store_if_ok(status, out[2], t387);
+  ::mechgen::store_if_ok(status, out[3], t431);
+  ::mechgen::store_if_ok(status, out[4], t438);
+  ::mechgen::store_if_ok(status, out[5], t445);
+  return status;
   return Status::ok;
 }
 

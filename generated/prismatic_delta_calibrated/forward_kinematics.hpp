@@ -28,6 +28,9 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T q1 = in[0];
   const T q3 = in[2];
   const T q2 = in[1];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -43,11 +46,11 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t0 = q1 - q3;
   const T t1 = p.tilt_y * t0;
   const T t2 = k0 + p.da3;
-  const T t3 = std::sin(t2);
+  const T t3 = sin(t2);
   const T t4 = t3 * p.dr3;
   const T t5 = p.s_P * k1;
   const T t6 = k2 + p.da1;
-  const T t7 = std::sin(t6);
+  const T t7 = sin(t6);
   const T t8 = p.dr1 * t7;
   const T t9 = p.e1 - p.e3;
   const T t10 = t9 * p.tilt_y;
@@ -58,14 +61,14 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t15 = t1 - t14;
   const T t16 = p.e2 * p.e2;
   const T t17 = p.dl2 * p.dl2;
-  const T t18 = std::cos(t6);
+  const T t18 = cos(t6);
   const T t19 = t18 * t18;
   const T t20 = t7 * t7;
   const T t21 = t19 + t20;
   const T t22 = k5 + p.da2;
-  const T t23 = std::sin(t22);
+  const T t23 = sin(t22);
   const T t24 = t23 * t23;
-  const T t25 = std::cos(t22);
+  const T t25 = cos(t22);
   const T t26 = t25 * t25;
   const T t27 = t24 + t26;
   const T t28 = t27 - t21;
@@ -121,7 +124,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t78 = p.dl3 * p.dl3;
   const T t79 = p.dr3 * t75;
   const T t80 = t3 * t3;
-  const T t81 = std::cos(t2);
+  const T t81 = cos(t2);
   const T t82 = t81 * t81;
   const T t83 = t80 + t82;
   const T t84 = p.dr3 * t83;
@@ -254,7 +257,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
-  const T t207 = std::sqrt(t206);
+  const T t207 = sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;
   const T t210 = t146 * t209;
@@ -265,10 +268,17 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t215 = t214 * T(0.5);
   const T t216 = -t207 - t208;
   const T t217 = t216 * T(0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217)); status != Status::ok) return status;
-  u[0] = t212;
-  u[1] = t215;
-  u[2] = t217;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t215, t217), singular)))) {
+    u[0] = t212;
+    u[1] = t215;
+    u[2] = t217;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217));
+  ::mechgen::store_if_ok(status, u[0], t212);
+  ::mechgen::store_if_ok(status, u[1], t215);
+  ::mechgen::store_if_ok(status, u[2], t217);
+  return status;
   return Status::ok;
 }
 
@@ -281,10 +291,17 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T z = u[2];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, z)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, z));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  return status;
   return Status::ok;
 }
 

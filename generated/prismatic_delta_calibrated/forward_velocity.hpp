@@ -26,7 +26,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s]
 /// out: x_d [m/s], y_d [m/s], z_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T q3 = in[2];
   const T z = in[5];
   const T x = in[3];
@@ -36,6 +36,8 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T q2_d = in[7];
   const T q1_d = in[6];
   const T q3_d = in[8];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -47,7 +49,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k0 + p.da3;
-  const T t1 = std::sin(t0);
+  const T t1 = sin(t0);
   const T t2 = p.dr3 * k1;
   const T t3 = p.s_B + t2;
   const T t4 = t1 * t3;
@@ -68,7 +70,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t19 = p.dr1 * k1;
   const T t20 = p.s_B + t19;
   const T t21 = k4 + p.da1;
-  const T t22 = std::sin(t21);
+  const T t22 = sin(t21);
   const T t23 = t20 * t22;
   const T t24 = T(2) * t23;
   const T t25 = p.s_P + t24;
@@ -88,7 +90,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t39 = k1 * p.dr2;
   const T t40 = p.s_B + t39;
   const T t41 = k5 + p.da2;
-  const T t42 = std::sin(t41);
+  const T t42 = sin(t41);
   const T t43 = t40 * t42;
   const T t44 = p.s_P * T(0.5);
   const T t45 = t43 + t44;
@@ -107,7 +109,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t58 = t12 * t12;
   const T t59 = p.tilt_x * t12;
   const T t60 = t59 + x;
-  const T t61 = std::cos(t0);
+  const T t61 = cos(t0);
   const T t62 = t61 * t3;
   const T t63 = t62 * k2;
   const T t64 = t60 - t63;
@@ -116,7 +118,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t67 = t58 + t65 + t66;
   const T t68 = t33 * t33;
   const T t69 = t47 * t47;
-  const T t70 = std::cos(t41);
+  const T t70 = cos(t41);
   const T t71 = t70 * t40;
   const T t72 = k6 * t71;
   const T t73 = p.s_P - t72;
@@ -126,7 +128,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t77 = t74 + t76;
   const T t78 = t77 * t77;
   const T t79 = t68 + t69 + t78;
-  const T t80 = std::cos(t21);
+  const T t80 = cos(t21);
   const T t81 = t20 * t80;
   const T t82 = k6 * t81;
   const T t83 = p.s_P + t82;
@@ -176,10 +178,17 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t126 = t125 * t55;
   const T t127 = t121 + t122 + t126;
   const T t128 = t127 * t103;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t105, t117, t128)); status != Status::ok) return status;
-  out[0] = t105;
-  out[1] = t117;
-  out[2] = t128;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t105, t117, t128), singular)))) {
+    out[0] = t105;
+    out[1] = t117;
+    out[2] = t128;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t105, t117, t128));
+  ::mechgen::store_if_ok(status, out[0], t105);
+  ::mechgen::store_if_ok(status, out[1], t117);
+  ::mechgen::store_if_ok(status, out[2], t128);
+  return status;
   return Status::ok;
 }
 

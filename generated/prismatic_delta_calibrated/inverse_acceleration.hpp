@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"q1_dd", "q2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T y_dd = in[7];
   const T y = in[1];
@@ -34,6 +34,9 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T y_d = in[4];
   const T x_d = in[3];
   const T x_dd = in[6];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -47,7 +50,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t0 = p.dr1 * k1;
   const T t1 = p.s_B + t0;
   const T t2 = k2 + p.da1;
-  const T t3 = std::sin(t2);
+  const T t3 = sin(t2);
   const T t4 = t1 * t3;
   const T t5 = T(2) * t4;
   const T t6 = p.s_P + t5;
@@ -56,7 +59,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t9 = t8 * t8;
   const T t10 = y - t7;
   const T t11 = t10 * t10;
-  const T t12 = std::cos(t2);
+  const T t12 = cos(t2);
   const T t13 = t1 * t12;
   const T t14 = k3 * t13;
   const T t15 = p.s_P + t14;
@@ -66,7 +69,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t19 = t11 + t18;
   const T t20 = t9 - t19;
   outside = ::mechgen::either(outside, !(t20 >= T(0)));
-  const T t21 = std::sqrt(t20);
+  const T t21 = sqrt(t20);
   const T t22 = p.tilt_y * t21;
   const T t23 = t22 - y;
   const T t24 = t7 + t23;
@@ -110,7 +113,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t61 = t60 * t42;
   const T t62 = z_dd + t61;
   const T t63 = k4 + p.da2;
-  const T t64 = std::cos(t63);
+  const T t64 = cos(t63);
   const T t65 = k1 * p.dr2;
   const T t66 = p.s_B + t65;
   const T t67 = t64 * t66;
@@ -119,7 +122,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t70 = t69 * T(0.5);
   const T t71 = t70 + x;
   const T t72 = t71 * t71;
-  const T t73 = std::sin(t63);
+  const T t73 = sin(t63);
   const T t74 = t66 * t73;
   const T t75 = p.s_P * T(0.5);
   const T t76 = t74 + t75;
@@ -131,7 +134,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t82 = t81 * t81;
   const T t83 = t82 - t80;
   outside = ::mechgen::either(outside, !(t83 >= T(0)));
-  const T t84 = std::sqrt(t83);
+  const T t84 = sqrt(t83);
   const T t85 = p.tilt_y * t84;
   const T t86 = t85 - y;
   const T t87 = t86 + t77;
@@ -167,7 +170,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t116 = t115 * t101;
   const T t117 = z_dd + t116;
   const T t118 = k6 + p.da3;
-  const T t119 = std::sin(t118);
+  const T t119 = sin(t118);
   const T t120 = p.dr3 * k1;
   const T t121 = p.s_B + t120;
   const T t122 = t119 * t121;
@@ -175,7 +178,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t124 = t123 * k5;
   const T t125 = t124 + y;
   const T t126 = t125 * t125;
-  const T t127 = std::cos(t118);
+  const T t127 = cos(t118);
   const T t128 = t127 * t121;
   const T t129 = t128 * k5;
   const T t130 = x - t129;
@@ -185,7 +188,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t134 = t133 * t133;
   const T t135 = t134 - t132;
   outside = ::mechgen::either(outside, !(t135 >= T(0)));
-  const T t136 = std::sqrt(t135);
+  const T t136 = sqrt(t135);
   const T t137 = t136 * p.tilt_y;
   const T t138 = t137 - y;
   const T t139 = t138 - t124;
@@ -219,10 +222,17 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t166 = t144 - t140 - t159 - t163 + t165;
   const T t167 = t166 * t154;
   const T t168 = z_dd - t167;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t62, t117, t168)); status != Status::ok) return status;
-  out[0] = t62;
-  out[1] = t117;
-  out[2] = t168;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t62, t117, t168), singular)))) {
+    out[0] = t62;
+    out[1] = t117;
+    out[2] = t168;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t62, t117, t168));
+  ::mechgen::store_if_ok(status, out[0], t62);
+  ::mechgen::store_if_ok(status, out[1], t117);
+  ::mechgen::store_if_ok(status, out[2], t168);
+  return status;
   return Status::ok;
 }
 

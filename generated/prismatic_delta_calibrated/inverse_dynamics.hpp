@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T z_dd = in[17];
   const T y_dd = in[16];
   const T x_dd = in[15];
@@ -39,6 +39,8 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T q1_dd = in[12];
   const T q2_dd = in[13];
   const T q3_dd = in[14];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -83,7 +85,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t30 = t29 - q2;
   const T t31 = t30 - p.e2;
   const T t32 = k1 + p.da3;
-  const T t33 = std::sin(t32);
+  const T t33 = sin(t32);
   const T t34 = p.dr3 * k2;
   const T t35 = p.s_B + t34;
   const T t36 = t33 * t35;
@@ -100,7 +102,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t47 = k2 * p.dr2;
   const T t48 = p.s_B + t47;
   const T t49 = k4 + p.da2;
-  const T t50 = std::sin(t49);
+  const T t50 = sin(t49);
   const T t51 = t48 * t50;
   const T t52 = p.s_P * T(0.5);
   const T t53 = t51 + t52;
@@ -129,12 +131,12 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t76 = t62 + t75;
   const T t77 = p.tilt_x * t40;
   const T t78 = t77 + x;
-  const T t79 = std::cos(t32);
+  const T t79 = cos(t32);
   const T t80 = t79 * t35;
   const T t81 = t80 * k3;
   const T t82 = t78 - t81;
   const T t83 = t31 * t82;
-  const T t84 = std::cos(t49);
+  const T t84 = cos(t49);
   const T t85 = t84 * t48;
   const T t86 = k5 * t85;
   const T t87 = p.s_P - t86;
@@ -175,7 +177,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t122 = p.dr1 * k2;
   const T t123 = p.s_B + t122;
   const T t124 = k6 + p.da1;
-  const T t125 = std::cos(t124);
+  const T t125 = cos(t124);
   const T t126 = t123 * t125;
   const T t127 = k5 * t126;
   const T t128 = p.s_P + t127;
@@ -186,7 +188,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t133 = t132 + x;
   const T t134 = t133 - t129;
   const T t135 = t134 * t134;
-  const T t136 = std::sin(t124);
+  const T t136 = sin(t124);
   const T t137 = t123 * t136;
   const T t138 = T(2) * t137;
   const T t139 = p.s_P + t138;
@@ -259,13 +261,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t205 = T(1.5) * t159;
   const T t206 = t180 * T(1.5);
   const T t207 = T(1.5) * t198;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t168, t186, t204, t205, t206, t207)); status != Status::ok) return status;
-  out[0] = t168;
-  out[1] = t186;
-  out[2] = t204;
-  out[3] = t205;
-  out[4] = t206;
-  out[5] = t207;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t168, t186, t204, t205, t206, t207), singular)))) {
+    out[0] = t168;
+    out[1] = t186;
+    out[2] = t204;
+    out[3] = t205;
+    out[4] = t206;
+    out[5] = t207;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t168, t186, t204, t205, t206, t207));
+  ::mechgen::store_if_ok(status, out[0], t168);
+  ::mechgen::store_if_ok(status, out[1], t186);
+  ::mechgen::store_if_ok(status, out[2], t204);
+  ::mechgen::store_if_ok(status, out[3], t205);
+  ::mechgen::store_if_ok(status, out[4], t206);
+  ::mechgen::store_if_ok(status, out[5], t207);
+  return status;
   return Status::ok;
 }
 

@@ -31,6 +31,9 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T q1 = in[0];
   const T q3 = in[2];
   const T q2 = in[1];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -46,11 +49,11 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t0 = q1 - q3;
   const T t1 = p.tilt_y * t0;
   const T t2 = k0 + p.da3;
-  const T t3 = std::sin(t2);
+  const T t3 = sin(t2);
   const T t4 = t3 * p.dr3;
   const T t5 = p.s_P * k1;
   const T t6 = k2 + p.da1;
-  const T t7 = std::sin(t6);
+  const T t7 = sin(t6);
   const T t8 = p.dr1 * t7;
   const T t9 = p.e1 - p.e3;
   const T t10 = t9 * p.tilt_y;
@@ -61,14 +64,14 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t15 = t1 - t14;
   const T t16 = p.e2 * p.e2;
   const T t17 = p.dl2 * p.dl2;
-  const T t18 = std::cos(t6);
+  const T t18 = cos(t6);
   const T t19 = t18 * t18;
   const T t20 = t7 * t7;
   const T t21 = t19 + t20;
   const T t22 = k5 + p.da2;
-  const T t23 = std::sin(t22);
+  const T t23 = sin(t22);
   const T t24 = t23 * t23;
-  const T t25 = std::cos(t22);
+  const T t25 = cos(t22);
   const T t26 = t25 * t25;
   const T t27 = t24 + t26;
   const T t28 = t27 - t21;
@@ -124,7 +127,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t78 = p.dl3 * p.dl3;
   const T t79 = p.dr3 * t75;
   const T t80 = t3 * t3;
-  const T t81 = std::cos(t2);
+  const T t81 = cos(t2);
   const T t82 = t81 * t81;
   const T t83 = t80 + t82;
   const T t84 = p.dr3 * t83;
@@ -257,7 +260,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
-  const T t207 = std::sqrt(t206);
+  const T t207 = sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;
   const T t210 = t146 * t209;
@@ -268,10 +271,17 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t215 = t214 * T(0.5);
   const T t216 = -t207 - t208;
   const T t217 = t216 * T(0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217)); status != Status::ok) return status;
-  u[0] = t212;
-  u[1] = t215;
-  u[2] = t217;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t215, t217), singular)))) {
+    u[0] = t212;
+    u[1] = t215;
+    u[2] = t217;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217));
+  ::mechgen::store_if_ok(status, u[0], t212);
+  ::mechgen::store_if_ok(status, u[1], t215);
+  ::mechgen::store_if_ok(status, u[2], t217);
+  return status;
   return Status::ok;
 }
 
@@ -291,6 +301,8 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T q2_dd = in[7];
   const T q1_dd = in[6];
   const T q3_dd = in[8];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -309,7 +321,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t4 = t3 - q2;
   const T t5 = t4 - p.e2;
   const T t6 = k0 + p.da3;
-  const T t7 = std::sin(t6);
+  const T t7 = sin(t6);
   const T t8 = p.dr3 * k1;
   const T t9 = p.s_B + t8;
   const T t10 = t7 * t9;
@@ -326,7 +338,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t21 = k1 * p.dr2;
   const T t22 = p.s_B + t21;
   const T t23 = k3 + p.da2;
-  const T t24 = std::sin(t23);
+  const T t24 = sin(t23);
   const T t25 = t22 * t24;
   const T t26 = p.s_P * T(0.5);
   const T t27 = t25 + t26;
@@ -336,7 +348,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t31 = t18 - t30;
   const T t32 = p.tilt_x * t14;
   const T t33 = t32 + x;
-  const T t34 = std::cos(t6);
+  const T t34 = cos(t6);
   const T t35 = t34 * t9;
   const T t36 = t35 * k2;
   const T t37 = t33 - t36;
@@ -346,7 +358,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t41 = p.dr1 * k1;
   const T t42 = p.s_B + t41;
   const T t43 = k5 + p.da1;
-  const T t44 = std::cos(t43);
+  const T t44 = cos(t43);
   const T t45 = t42 * t44;
   const T t46 = k4 * t45;
   const T t47 = p.s_P + t46;
@@ -357,7 +369,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t52 = t51 * t14;
   const T t53 = t40 - t52;
   const T t54 = t5 * t37;
-  const T t55 = std::cos(t23);
+  const T t55 = cos(t23);
   const T t56 = t55 * t22;
   const T t57 = k4 * t56;
   const T t58 = p.s_P - t57;
@@ -386,7 +398,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t81 = t62 * t62;
   const T t82 = t79 + t80 + t81;
   const T t83 = t51 * t51;
-  const T t84 = std::sin(t43);
+  const T t84 = sin(t43);
   const T t85 = t42 * t84;
   const T t86 = T(2) * t85;
   const T t87 = p.s_P + t86;
@@ -595,13 +607,23 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t288 = t254 * T(-1.5);
   const T t289 = t269 * T(-1.5);
   const T t290 = T(1.5) * t281;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t263, t275, t287, t288, t289, t290)); status != Status::ok) return status;
-  out[0] = t263;
-  out[1] = t275;
-  out[2] = t287;
-  out[3] = t288;
-  out[4] = t289;
-  out[5] = t290;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t263, t275, t287, t288, t289, t290), singular)))) {
+    out[0] = t263;
+    out[1] = t275;
+    out[2] = t287;
+    out[3] = t288;
+    out[4] = t289;
+    out[5] = t290;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t263, t275, t287, t288, t289, t290));
+  ::mechgen::store_if_ok(status, out[0], t263);
+  ::mechgen::store_if_ok(status, out[1], t275);
+  ::mechgen::store_if_ok(status, out[2], t287);
+  ::mechgen::store_if_ok(status, out[3], t288);
+  ::mechgen::store_if_ok(status, out[4], t289);
+  ::mechgen::store_if_ok(status, out[5], t290);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T z_dd = in[8];
   const T y_dd = in[7];
   const T y = in[1];
@@ -34,6 +34,9 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T y_d = in[4];
   const T x_d = in[3];
   const T x_dd = in[6];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -49,7 +52,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t1 = p.dr1 * k1;
   const T t2 = p.s_B + t1;
   const T t3 = k2 + p.da1;
-  const T t4 = std::sin(t3);
+  const T t4 = sin(t3);
   const T t5 = t2 * t4;
   const T t6 = T(2) * t5;
   const T t7 = p.s_P + t6;
@@ -58,7 +61,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t10 = t9 * t9;
   const T t11 = y - t8;
   const T t12 = t11 * t11;
-  const T t13 = std::cos(t3);
+  const T t13 = cos(t3);
   const T t14 = t2 * t13;
   const T t15 = k3 * t14;
   const T t16 = p.s_P + t15;
@@ -68,7 +71,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t20 = t12 + t19;
   const T t21 = t10 - t20;
   outside = ::mechgen::either(outside, !(t21 >= T(0)));
-  const T t22 = std::sqrt(t21);
+  const T t22 = sqrt(t21);
   const T t23 = p.tilt_y * t22;
   const T t24 = t23 - y;
   const T t25 = t8 + t24;
@@ -114,7 +117,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t64 = z_dd + t63;
   const T t65 = t0 * t64;
   const T t66 = k4 + p.da3;
-  const T t67 = std::sin(t66);
+  const T t67 = sin(t66);
   const T t68 = p.dr3 * k1;
   const T t69 = p.s_B + t68;
   const T t70 = t67 * t69;
@@ -122,7 +125,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t72 = t71 * k5;
   const T t73 = t72 + y;
   const T t74 = t73 * t73;
-  const T t75 = std::cos(t66);
+  const T t75 = cos(t66);
   const T t76 = t75 * t69;
   const T t77 = t76 * k5;
   const T t78 = x - t77;
@@ -132,9 +135,9 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t82 = t81 * t81;
   const T t83 = t82 - t80;
   outside = ::mechgen::either(outside, !(t83 >= T(0)));
-  const T t84 = std::sqrt(t83);
+  const T t84 = sqrt(t83);
   const T t85 = k6 + p.da2;
-  const T t86 = std::cos(t85);
+  const T t86 = cos(t85);
   const T t87 = k1 * p.dr2;
   const T t88 = p.s_B + t87;
   const T t89 = t86 * t88;
@@ -143,7 +146,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t92 = t91 * T(0.5);
   const T t93 = t92 + x;
   const T t94 = t93 * t93;
-  const T t95 = std::sin(t85);
+  const T t95 = sin(t85);
   const T t96 = t88 * t95;
   const T t97 = p.s_P * T(0.5);
   const T t98 = t96 + t97;
@@ -155,7 +158,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t104 = t103 * t103;
   const T t105 = t104 - t102;
   outside = ::mechgen::either(outside, !(t105 >= T(0)));
-  const T t106 = std::sqrt(t105);
+  const T t106 = sqrt(t105);
   const T t107 = p.tilt_x * t106;
   const T t108 = t107 - x;
   const T t109 = t108 - t92;
@@ -355,13 +358,23 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t300 = T(1.5) * t210;
   const T t301 = t252 * T(1.5);
   const T t302 = t268 * T(-1.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t215, t256, t299, t300, t301, t302)); status != Status::ok) return status;
-  out[0] = t215;
-  out[1] = t256;
-  out[2] = t299;
-  out[3] = t300;
-  out[4] = t301;
-  out[5] = t302;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t215, t256, t299, t300, t301, t302), singular)))) {
+    out[0] = t215;
+    out[1] = t256;
+    out[2] = t299;
+    out[3] = t300;
+    out[4] = t301;
+    out[5] = t302;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t215, t256, t299, t300, t301, t302));
+  ::mechgen::store_if_ok(status, out[0], t215);
+  ::mechgen::store_if_ok(status, out[1], t256);
+  ::mechgen::store_if_ok(status, out[2], t299);
+  ::mechgen::store_if_ok(status, out[3], t300);
+  ::mechgen::store_if_ok(status, out[4], t301);
+  ::mechgen::store_if_ok(status, out[5], t302);
+  return status;
   return Status::ok;
 }
 

@@ -23,10 +23,13 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"q1", "q2", "q
 /// in:  x [m], y [m], z [m]
 /// out: q1 [m], q2 [m], q3 [m] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T z = in[2];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -42,14 +45,14 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t2 = p.dr1 * k1;
   const T t3 = p.s_B + t2;
   const T t4 = k2 + p.da1;
-  const T t5 = std::sin(t4);
+  const T t5 = sin(t4);
   const T t6 = t3 * t5;
   const T t7 = T(2) * t6;
   const T t8 = p.s_P + t7;
   const T t9 = k0 * t8;
   const T t10 = y - t9;
   const T t11 = t10 * t10;
-  const T t12 = std::cos(t4);
+  const T t12 = cos(t4);
   const T t13 = t3 * t12;
   const T t14 = k3 * t13;
   const T t15 = p.s_P + t14;
@@ -59,7 +62,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t19 = t11 + t18;
   const T t20 = t1 - t19;
   outside = ::mechgen::either(outside, !(t20 >= T(0)));
-  const T t21 = std::sqrt(t20);
+  const T t21 = sqrt(t20);
   const T t22 = p.tilt_x * x;
   const T t23 = z + t22;
   const T t24 = p.tilt_y * y;
@@ -67,7 +70,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t26 = t21 + t25;
   const T t27 = t26 - p.e1;
   const T t28 = k4 + p.da2;
-  const T t29 = std::cos(t28);
+  const T t29 = cos(t28);
   const T t30 = k1 * p.dr2;
   const T t31 = p.s_B + t30;
   const T t32 = t29 * t31;
@@ -76,7 +79,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t35 = t34 * T(0.5);
   const T t36 = t35 + x;
   const T t37 = t36 * t36;
-  const T t38 = std::sin(t28);
+  const T t38 = sin(t28);
   const T t39 = t31 * t38;
   const T t40 = p.s_P * T(0.5);
   const T t41 = t39 + t40;
@@ -88,11 +91,11 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t47 = t46 * t46;
   const T t48 = t47 - t45;
   outside = ::mechgen::either(outside, !(t48 >= T(0)));
-  const T t49 = std::sqrt(t48);
+  const T t49 = sqrt(t48);
   const T t50 = t49 + t25;
   const T t51 = t50 - p.e2;
   const T t52 = k6 + p.da3;
-  const T t53 = std::sin(t52);
+  const T t53 = sin(t52);
   const T t54 = p.dr3 * k1;
   const T t55 = p.s_B + t54;
   const T t56 = t53 * t55;
@@ -100,7 +103,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t58 = t57 * k5;
   const T t59 = t58 + y;
   const T t60 = t59 * t59;
-  const T t61 = std::cos(t52);
+  const T t61 = cos(t52);
   const T t62 = t61 * t55;
   const T t63 = t62 * k5;
   const T t64 = x - t63;
@@ -110,13 +113,20 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t68 = t67 * t67;
   const T t69 = t68 - t66;
   outside = ::mechgen::either(outside, !(t69 >= T(0)));
-  const T t70 = std::sqrt(t69);
+  const T t70 = sqrt(t69);
   const T t71 = t70 + t25;
   const T t72 = t71 - p.e3;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t51, t72)); status != Status::ok) return status;
-  out[0] = t27;
-  out[1] = t51;
-  out[2] = t72;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t27, t51, t72), singular)))) {
+    out[0] = t27;
+    out[1] = t51;
+    out[2] = t72;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t51, t72));
+  ::mechgen::store_if_ok(status, out[0], t27);
+  ::mechgen::store_if_ok(status, out[1], t51);
+  ::mechgen::store_if_ok(status, out[2], t72);
+  return status;
   return Status::ok;
 }
 

@@ -26,12 +26,15 @@ inline constexpr const char* inverse_velocity_output_names[] = {"q1_d", "q2_d", 
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: q1_d [m/s], q2_d [m/s], q3_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z_d = in[5];
   const T x = in[0];
   const T y = in[1];
   const T x_d = in[3];
   const T y_d = in[4];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -47,14 +50,14 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t2 = p.dr1 * k1;
   const T t3 = p.s_B + t2;
   const T t4 = k2 + p.da1;
-  const T t5 = std::sin(t4);
+  const T t5 = sin(t4);
   const T t6 = t3 * t5;
   const T t7 = T(2) * t6;
   const T t8 = p.s_P + t7;
   const T t9 = k0 * t8;
   const T t10 = y - t9;
   const T t11 = t10 * t10;
-  const T t12 = std::cos(t4);
+  const T t12 = cos(t4);
   const T t13 = t3 * t12;
   const T t14 = k3 * t13;
   const T t15 = p.s_P + t14;
@@ -64,7 +67,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t19 = t11 + t18;
   const T t20 = t1 - t19;
   outside = ::mechgen::either(outside, !(t20 >= T(0)));
-  const T t21 = std::sqrt(t20);
+  const T t21 = sqrt(t20);
   const T t22 = p.tilt_x * t21;
   const T t23 = x - t22;
   const T t24 = t23 - t16;
@@ -84,7 +87,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t37 = t36 / t21;
   const T t38 = z_d - t37;
   const T t39 = k4 + p.da2;
-  const T t40 = std::cos(t39);
+  const T t40 = cos(t39);
   const T t41 = k1 * p.dr2;
   const T t42 = p.s_B + t41;
   const T t43 = t40 * t42;
@@ -93,7 +96,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t46 = t45 * T(0.5);
   const T t47 = t46 + x;
   const T t48 = t47 * t47;
-  const T t49 = std::sin(t39);
+  const T t49 = sin(t39);
   const T t50 = t42 * t49;
   const T t51 = p.s_P * T(0.5);
   const T t52 = t50 + t51;
@@ -105,7 +108,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t58 = t57 * t57;
   const T t59 = t58 - t56;
   outside = ::mechgen::either(outside, !(t59 >= T(0)));
-  const T t60 = std::sqrt(t59);
+  const T t60 = sqrt(t59);
   const T t61 = p.tilt_x * t60;
   const T t62 = t61 - x;
   const T t63 = t62 - t46;
@@ -126,12 +129,12 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t77 = t76 / t60;
   const T t78 = z_d + t77;
   const T t79 = k6 + p.da3;
-  const T t80 = std::cos(t79);
+  const T t80 = cos(t79);
   const T t81 = p.dr3 * k1;
   const T t82 = p.s_B + t81;
   const T t83 = t80 * t82;
   const T t84 = t83 * k5;
-  const T t85 = std::sin(t79);
+  const T t85 = sin(t79);
   const T t86 = t85 * t82;
   const T t87 = p.s_P - t86;
   const T t88 = t87 * k5;
@@ -144,7 +147,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t95 = t94 * t94;
   const T t96 = t95 - t93;
   outside = ::mechgen::either(outside, !(t96 >= T(0)));
-  const T t97 = std::sqrt(t96);
+  const T t97 = sqrt(t96);
   const T t98 = t97 * p.tilt_x;
   const T t99 = x - t98;
   const T t100 = t99 - t84;
@@ -163,10 +166,17 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t97, t109));
   const T t113 = t112 / t97;
   const T t114 = z_d + t113;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t38, t78, t114)); status != Status::ok) return status;
-  out[0] = t38;
-  out[1] = t78;
-  out[2] = t114;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t38, t78, t114), singular)))) {
+    out[0] = t38;
+    out[1] = t78;
+    out[2] = t114;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t38, t78, t114));
+  ::mechgen::store_if_ok(status, out[0], t38);
+  ::mechgen::store_if_ok(status, out[1], t78);
+  ::mechgen::store_if_ok(status, out[2], t114);
+  return status;
   return Status::ok;
 }
 

@@ -23,13 +23,15 @@ inline constexpr const char* jacobians_output_names[] = {"J_x_1_1", "J_x_1_2", "
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: J_x_1_1, J_x_1_2, J_x_1_3, J_x_2_1, J_x_2_2, J_x_2_3, J_x_3_1, J_x_3_2, J_x_3_3, J_q_1_1, J_q_1_2, J_q_1_3, J_q_2_1, J_q_2_2, J_q_2_3, J_q_3_1, J_q_3_2, J_q_3_3 (written only on Status::ok)
 template <typename T>
-inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
   const T q1 = in[0];
   const T z = in[5];
   const T x = in[3];
   const T y = in[4];
   const T q2 = in[1];
   const T q3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -40,7 +42,7 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t0 = p.dr1 * k1;
   const T t1 = p.s_B + t0;
   const T t2 = k2 + p.da1;
-  const T t3 = std::cos(t2);
+  const T t3 = cos(t2);
   const T t4 = t1 * t3;
   const T t5 = k0 * t4;
   const T t6 = p.s_P + t5;
@@ -54,7 +56,7 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t14 = p.tilt_x * t13;
   const T t15 = t14 + x;
   const T t16 = t15 - t7;
-  const T t17 = std::sin(t2);
+  const T t17 = sin(t2);
   const T t18 = t1 * t17;
   const T t19 = T(2) * t18;
   const T t20 = p.s_P + t19;
@@ -63,7 +65,7 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t23 = t22 + y;
   const T t24 = t23 - t21;
   const T t25 = k4 + p.da2;
-  const T t26 = std::cos(t25);
+  const T t26 = cos(t25);
   const T t27 = k1 * p.dr2;
   const T t28 = p.s_B + t27;
   const T t29 = t26 * t28;
@@ -77,7 +79,7 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t37 = t32 + t36;
   const T t38 = p.tilt_y * t34;
   const T t39 = t38 + y;
-  const T t40 = std::sin(t25);
+  const T t40 = sin(t25);
   const T t41 = t28 * t40;
   const T t42 = p.s_P * T(0.5);
   const T t43 = t41 + t42;
@@ -88,38 +90,60 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t48 = p.tilt_x * t47;
   const T t49 = t48 + x;
   const T t50 = k6 + p.da3;
-  const T t51 = std::cos(t50);
+  const T t51 = cos(t50);
   const T t52 = p.dr3 * k1;
   const T t53 = p.s_B + t52;
   const T t54 = t51 * t53;
   const T t55 = t54 * k5;
   const T t56 = t49 - t55;
-  const T t57 = std::sin(t50);
+  const T t57 = sin(t50);
   const T t58 = t57 * t53;
   const T t59 = p.s_P - t58;
   const T t60 = t59 * k5;
   const T t61 = p.tilt_y * t47;
   const T t62 = t61 + y;
   const T t63 = t60 + t62;
-  if (!::mechgen::finite(t16, t24, t13, t37, t45, t34, t56, t63, t47, t13, T(0), T(0), T(0), t34, T(0), T(0), T(0), t47)) return ::mechgen::Status::non_finite;
-  out[0] = t16;
-  out[1] = t24;
-  out[2] = t13;
-  out[3] = t37;
-  out[4] = t45;
-  out[5] = t34;
-  out[6] = t56;
-  out[7] = t63;
-  out[8] = t47;
-  out[9] = t13;
-  out[10] = T(0);
-  out[11] = T(0);
-  out[12] = T(0);
-  out[13] = t34;
-  out[14] = T(0);
-  out[15] = T(0);
-  out[16] = T(0);
-  out[17] = t47;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t16, t24, t13, t37, t45, t34, t56, t63, t47, t13, T(0), T(0), T(0), t34, T(0), T(0), T(0), t47)))) {
+    out[0] = t16;
+    out[1] = t24;
+    out[2] = t13;
+    out[3] = t37;
+    out[4] = t45;
+    out[5] = t34;
+    out[6] = t56;
+    out[7] = t63;
+    out[8] = t47;
+    out[9] = t13;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t34;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t47;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t16, t24, t13, t37, t45, t34, t56, t63, t47, t13, T(0), T(0), T(0), t34, T(0), T(0), T(0), t47));
+  ::mechgen::store_if_ok(status, out[0], t16);
+  ::mechgen::store_if_ok(status, out[1], t24);
+  ::mechgen::store_if_ok(status, out[2], t13);
+  ::mechgen::store_if_ok(status, out[3], t37);
+  ::mechgen::store_if_ok(status, out[4], t45);
+  ::mechgen::store_if_ok(status, out[5], t34);
+  ::mechgen::store_if_ok(status, out[6], t56);
+  ::mechgen::store_if_ok(status, out[7], t63);
+  ::mechgen::store_if_ok(status, out[8], t47);
+  ::mechgen::store_if_ok(status, out[9], t13);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t34);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t47);
+  return status;
   return Status::ok;
 }
 

@@ -26,13 +26,15 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
   const T q2 = in[1];
   const T z = in[5];
   const T x = in[3];
   const T y = in[4];
   const T q3 = in[2];
   const T q1 = in[0];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -53,7 +55,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t6 = t5 - q2;
   const T t7 = t6 - p.e2;
   const T t8 = k1 + p.da3;
-  const T t9 = std::sin(t8);
+  const T t9 = sin(t8);
   const T t10 = p.dr3 * k2;
   const T t11 = p.s_B + t10;
   const T t12 = t9 * t11;
@@ -70,7 +72,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t23 = k2 * p.dr2;
   const T t24 = p.s_B + t23;
   const T t25 = k4 + p.da2;
-  const T t26 = std::sin(t25);
+  const T t26 = sin(t25);
   const T t27 = t24 * t26;
   const T t28 = p.s_P * T(0.5);
   const T t29 = t27 + t28;
@@ -84,7 +86,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t37 = t16 * t16;
   const T t38 = p.tilt_x * t16;
   const T t39 = t38 + x;
-  const T t40 = std::cos(t8);
+  const T t40 = cos(t8);
   const T t41 = t40 * t11;
   const T t42 = t41 * k3;
   const T t43 = t39 - t42;
@@ -93,7 +95,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t46 = t37 + t44 + t45;
   const T t47 = t7 * t7;
   const T t48 = t31 * t31;
-  const T t49 = std::cos(t25);
+  const T t49 = cos(t25);
   const T t50 = t49 * t24;
   const T t51 = k5 * t50;
   const T t52 = p.s_P - t51;
@@ -106,7 +108,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t59 = p.dr1 * k2;
   const T t60 = p.s_B + t59;
   const T t61 = k6 + p.da1;
-  const T t62 = std::cos(t61);
+  const T t62 = cos(t61);
   const T t63 = t60 * t62;
   const T t64 = k5 * t63;
   const T t65 = p.s_P + t64;
@@ -115,7 +117,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t68 = t67 + x;
   const T t69 = t68 - t66;
   const T t70 = t69 * t69;
-  const T t71 = std::sin(t61);
+  const T t71 = sin(t61);
   const T t72 = t60 * t71;
   const T t73 = T(2) * t72;
   const T t74 = p.s_P + t73;
@@ -281,16 +283,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t233 = t229 - t230 + t232;
   const T t234 = t1 - t233;
   const T t235 = t234 * T(3);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t145, t180, t215, t180, t222, t228, t215, t228, t235)); status != Status::ok) return status;
-  out[0] = t145;
-  out[1] = t180;
-  out[2] = t215;
-  out[3] = t180;
-  out[4] = t222;
-  out[5] = t228;
-  out[6] = t215;
-  out[7] = t228;
-  out[8] = t235;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t145, t180, t215, t180, t222, t228, t215, t228, t235), singular)))) {
+    out[0] = t145;
+    out[1] = t180;
+    out[2] = t215;
+    out[3] = t180;
+    out[4] = t222;
+    out[5] = t228;
+    out[6] = t215;
+    out[7] = t228;
+    out[8] = t235;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t145, t180, t215, t180, t222, t228, t215, t228, t235));
+  ::mechgen::store_if_ok(status, out[0], t145);
+  ::mechgen::store_if_ok(status, out[1], t180);
+  ::mechgen::store_if_ok(status, out[2], t215);
+  ::mechgen::store_if_ok(status, out[3], t180);
+  ::mechgen::store_if_ok(status, out[4], t222);
+  ::mechgen::store_if_ok(status, out[5], t228);
+  ::mechgen::store_if_ok(status, out[6], t215);
+  ::mechgen::store_if_ok(status, out[7], t228);
+  ::mechgen::store_if_ok(status, out[8], t235);
+  return status;
   return Status::ok;
 }
 

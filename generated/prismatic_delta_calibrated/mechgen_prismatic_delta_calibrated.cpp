@@ -6,6 +6,14 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 #include "mechgen_prismatic_delta_calibrated.h"
 
+#if !defined(MECHGEN_NO_SIMD_BATCH) && defined(__x86_64__) && defined(__GNUC__) && \
+    !defined(__clang__) && __cplusplus >= 201703L && __has_include(<experimental/simd>)
+#include <mechgen/simd.hpp>
+#define MECHGEN_SIMD_BATCH 1
+#else
+#define MECHGEN_SIMD_BATCH 0
+#endif
+
 #include "prismatic_delta_calibrated.hpp"
 
 #include <array>
@@ -46,6 +54,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_closure_d(const double* param,
 extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 6>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::closure(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::closure(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -54,6 +71,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_d(const doubl
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_closure_f(const float* param, const float* in, float* out) {
@@ -65,6 +83,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_closure_f(const float* param, 
 extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 6>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::closure(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::closure(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -73,6 +100,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_f(const float
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_d(const double* param, const double* in, double* out) {
@@ -84,6 +112,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_jacobians_d(const double* para
 extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 18>(
+      n, in, out, status,
+      [&](const std::array<double, 6>& x, std::array<double, 18>& y) noexcept { return mechgen::prismatic_delta_calibrated::jacobians(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 18>& y) noexcept { return mechgen::prismatic_delta_calibrated::jacobians(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 18> result{};
@@ -92,6 +129,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_d(const dou
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_f(const float* param, const float* in, float* out) {
@@ -103,6 +141,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_jacobians_f(const float* param
 extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 18>(
+      n, in, out, status,
+      [&](const std::array<float, 6>& x, std::array<float, 18>& y) noexcept { return mechgen::prismatic_delta_calibrated::jacobians(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 18>& y) noexcept { return mechgen::prismatic_delta_calibrated::jacobians(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 18> result{};
@@ -111,6 +158,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_f(const flo
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_d(const double* param, const double* in, double* out) {
@@ -122,6 +170,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_singularity_d(const double* pa
 extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 6>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::singularity(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::singularity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -130,6 +187,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_d(const d
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_f(const float* param, const float* in, float* out) {
@@ -141,6 +199,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_singularity_f(const float* par
 extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 6>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::singularity(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::singularity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -149,6 +216,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_f(const f
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -160,6 +228,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_d(const dou
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 3, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 3>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_kinematics(p, x, y); },
+      [&](const std::array<L, 3>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_kinematics(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -168,6 +245,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d(
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_f(const float* param, const float* in, float* out) {
@@ -179,6 +257,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_f(const flo
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 3, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 3>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_kinematics(p, x, y); },
+      [&](const std::array<L, 3>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_kinematics(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -187,6 +274,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f(
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_d(const double* param, const double* in, double* out) {
@@ -252,6 +340,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_d(const doubl
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 6>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_velocity(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_velocity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -260,6 +357,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_d(co
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_f(const float* param, const float* in, float* out) {
@@ -271,6 +369,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_f(const float
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 6>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_velocity(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_velocity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -279,6 +386,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f(co
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -290,6 +398,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_d(const doubl
 extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 9, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 9>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_velocity(p, x, y); },
+      [&](const std::array<L, 9>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_velocity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -298,6 +415,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_d(co
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_f(const float* param, const float* in, float* out) {
@@ -309,6 +427,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_f(const float
 extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 9, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 9>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_velocity(p, x, y); },
+      [&](const std::array<L, 9>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_velocity(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -317,6 +444,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_f(co
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -328,6 +456,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_d(const d
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 9, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 9>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_acceleration(p, x, y); },
+      [&](const std::array<L, 9>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_acceleration(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -336,6 +473,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_f(const float* param, const float* in, float* out) {
@@ -347,6 +485,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_f(const f
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 9, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 9>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_acceleration(p, x, y); },
+      [&](const std::array<L, 9>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_acceleration(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -355,6 +502,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -366,6 +514,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_d(const d
 extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 12>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_acceleration(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_acceleration(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -374,6 +531,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_f(const float* param, const float* in, float* out) {
@@ -385,6 +543,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_f(const f
 extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 12>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_acceleration(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_acceleration(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -393,6 +560,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -404,6 +572,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_d(const doubl
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 18, 6>(
+      n, in, out, status,
+      [&](const std::array<double, 18>& x, std::array<double, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_dynamics(p, x, y); },
+      [&](const std::array<L, 18>& x, std::array<L, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_dynamics(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 6> result{};
@@ -412,6 +589,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_d(co
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_f(const float* param, const float* in, float* out) {
@@ -423,6 +601,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_f(const float
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 18, 6>(
+      n, in, out, status,
+      [&](const std::array<float, 18>& x, std::array<float, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_dynamics(p, x, y); },
+      [&](const std::array<L, 18>& x, std::array<L, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_dynamics(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 6> result{};
@@ -431,6 +618,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f(co
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -442,6 +630,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d(const 
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 9, 6>(
+      n, in, out, status,
+      [&](const std::array<double, 9>& x, std::array<double, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_dynamics_task(p, x, y); },
+      [&](const std::array<L, 9>& x, std::array<L, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_dynamics_task(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 6> result{};
@@ -450,6 +647,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
@@ -461,6 +659,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f(const 
 extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 9, 6>(
+      n, in, out, status,
+      [&](const std::array<float, 9>& x, std::array<float, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_dynamics_task(p, x, y); },
+      [&](const std::array<L, 9>& x, std::array<L, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::inverse_dynamics_task(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 6> result{};
@@ -469,6 +676,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -534,6 +742,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_d(const double* pa
 extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 9>(
+      n, in, out, status,
+      [&](const std::array<double, 6>& x, std::array<double, 9>& y) noexcept { return mechgen::prismatic_delta_calibrated::mass_matrix(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 9>& y) noexcept { return mechgen::prismatic_delta_calibrated::mass_matrix(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 9> result{};
@@ -542,6 +759,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_d(const d
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_f(const float* param, const float* in, float* out) {
@@ -553,6 +771,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_f(const float* par
 extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 6, 9>(
+      n, in, out, status,
+      [&](const std::array<float, 6>& x, std::array<float, 9>& y) noexcept { return mechgen::prismatic_delta_calibrated::mass_matrix(p, x, y); },
+      [&](const std::array<L, 6>& x, std::array<L, 9>& y) noexcept { return mechgen::prismatic_delta_calibrated::mass_matrix(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 9> result{};
@@ -561,6 +788,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_f(const f
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -572,6 +800,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_d(const doubl
 extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 15, 6>(
+      n, in, out, status,
+      [&](const std::array<double, 15>& x, std::array<double, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_dynamics(p, x, y); },
+      [&](const std::array<L, 15>& x, std::array<L, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_dynamics(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 6> result{};
@@ -580,6 +817,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_d(co
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_f(const float* param, const float* in, float* out) {
@@ -591,6 +829,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_f(const float
 extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 15, 6>(
+      n, in, out, status,
+      [&](const std::array<float, 15>& x, std::array<float, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_dynamics(p, x, y); },
+      [&](const std::array<L, 15>& x, std::array<L, 6>& y) noexcept { return mechgen::prismatic_delta_calibrated::forward_dynamics(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 6> result{};
@@ -599,6 +846,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f(co
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -664,6 +912,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_static_forces_d(const double* 
 extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 3, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 3>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::static_forces(p, x, y); },
+      [&](const std::array<L, 3>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::static_forces(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -672,6 +929,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_d(const
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_f(const float* param, const float* in, float* out) {
@@ -683,6 +941,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_static_forces_f(const float* p
 extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 3, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 3>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::static_forces(p, x, y); },
+      [&](const std::array<L, 3>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::static_forces(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -691,6 +958,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_f(const
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_energy_d(const double* param, const double* in, double* out) {
@@ -702,6 +970,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_energy_d(const double* param, 
 extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 2>(
+      n, in, out, status,
+      [&](const std::array<double, 12>& x, std::array<double, 2>& y) noexcept { return mechgen::prismatic_delta_calibrated::energy(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 2>& y) noexcept { return mechgen::prismatic_delta_calibrated::energy(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 2> result{};
@@ -710,6 +987,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_d(const double
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_energy_f(const float* param, const float* in, float* out) {
@@ -721,6 +999,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_energy_f(const float* param, c
 extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 12, 2>(
+      n, in, out, status,
+      [&](const std::array<float, 12>& x, std::array<float, 2>& y) noexcept { return mechgen::prismatic_delta_calibrated::energy(p, x, y); },
+      [&](const std::array<L, 12>& x, std::array<L, 2>& y) noexcept { return mechgen::prismatic_delta_calibrated::energy(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 2> result{};
@@ -729,6 +1016,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_f(const float*
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_power_d(const double* param, const double* in, double* out) {
@@ -740,6 +1028,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_power_d(const double* param, c
 extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 18, 1>(
+      n, in, out, status,
+      [&](const std::array<double, 18>& x, std::array<double, 1>& y) noexcept { return mechgen::prismatic_delta_calibrated::power(p, x, y); },
+      [&](const std::array<L, 18>& x, std::array<L, 1>& y) noexcept { return mechgen::prismatic_delta_calibrated::power(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 1> result{};
@@ -748,6 +1045,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_d(const double*
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_power_f(const float* param, const float* in, float* out) {
@@ -759,6 +1057,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_power_f(const float* param, co
 extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 18, 1>(
+      n, in, out, status,
+      [&](const std::array<float, 18>& x, std::array<float, 1>& y) noexcept { return mechgen::prismatic_delta_calibrated::power(p, x, y); },
+      [&](const std::array<L, 18>& x, std::array<L, 1>& y) noexcept { return mechgen::prismatic_delta_calibrated::power(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 1> result{};
@@ -767,6 +1074,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_f(const float* 
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_d(const double* param, const double* in, double* out) {
@@ -778,6 +1086,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_d(const double* pa
 extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_d(const double* param, size_t n, const double* in, double* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<double>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 9, 3>(
+      n, in, out, status,
+      [&](const std::array<double, 9>& x, std::array<double, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::rod_tension(p, x, y); },
+      [&](const std::array<L, 9>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::rod_tension(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<double, 3> result{};
@@ -786,6 +1103,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_d(const d
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_f(const float* param, const float* in, float* out) {
@@ -797,6 +1115,15 @@ extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_f(const float* par
 extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_f(const float* param, size_t n, const float* in, float* out,
     int* status) {
   const auto p = params_or_defaults(param);
+#if MECHGEN_SIMD_BATCH
+  // the same kernel on lanes of the machine's width; the rows left over one by one
+  using L = ::mechgen::native_lanes<float>;
+  const auto pv = p.as<L>();  // every parameter in every lane
+  return ::mechgen::run_batch<L::size, 9, 3>(
+      n, in, out, status,
+      [&](const std::array<float, 9>& x, std::array<float, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::rod_tension(p, x, y); },
+      [&](const std::array<L, 9>& x, std::array<L, 3>& y) noexcept { return mechgen::prismatic_delta_calibrated::rod_tension(pv, x, y); });
+#else
   size_t failed = 0;
   for (size_t row = 0; row < n; ++row) {
     std::array<float, 3> result{};
@@ -805,6 +1132,7 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_f(const f
     failed += status[row] != 0;
   }
   return failed;
+#endif
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {

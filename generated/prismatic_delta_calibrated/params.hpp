@@ -75,6 +75,36 @@ struct Params {
     p.tilt_y = values[21];
     return p;
   }
+
+  /// The same values in the scalar type U, each U(value): for a batch kernel, every
+  /// parameter in every lane of a SIMD scalar type (<mechgen/simd.hpp>).
+  template <typename U>
+  Params<U> as() const noexcept {
+    Params<U> q;
+    q.s_B = U(s_B);
+    q.s_P = U(s_P);
+    q.l = U(l);
+    q.PQ = U(PQ);
+    q.m_cart = U(m_cart);
+    q.m_link = U(m_link);
+    q.m_plat = U(m_plat);
+    q.g = U(g);
+    q.da1 = U(da1);
+    q.da2 = U(da2);
+    q.da3 = U(da3);
+    q.dr1 = U(dr1);
+    q.dr2 = U(dr2);
+    q.dr3 = U(dr3);
+    q.dl1 = U(dl1);
+    q.dl2 = U(dl2);
+    q.dl3 = U(dl3);
+    q.e1 = U(e1);
+    q.e2 = U(e2);
+    q.e3 = U(e3);
+    q.tilt_x = U(tilt_x);
+    q.tilt_y = U(tilt_y);
+    return q;
+  }
 };
 
 }  // namespace mechgen::prismatic_delta_calibrated

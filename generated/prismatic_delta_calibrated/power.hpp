@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
   const T x_dd = in[15];
   const T y_dd = in[16];
   const T z_dd = in[17];
@@ -42,6 +42,8 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T q3_d = in[8];
   const T q1_d = in[6];
   const T q1_dd = in[12];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -77,7 +79,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t21 = p.dr1 * k2;
   const T t22 = p.s_B + t21;
   const T t23 = k3 + p.da1;
-  const T t24 = std::cos(t23);
+  const T t24 = cos(t23);
   const T t25 = t22 * t24;
   const T t26 = k1 * t25;
   const T t27 = p.s_P + t26;
@@ -92,7 +94,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t36 = t35 + x;
   const T t37 = t36 - t28;
   const T t38 = k4 + p.da3;
-  const T t39 = std::sin(t38);
+  const T t39 = sin(t38);
   const T t40 = p.dr3 * k2;
   const T t41 = p.s_B + t40;
   const T t42 = t39 * t41;
@@ -104,7 +106,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t48 = t47 + y;
   const T t49 = t44 + t48;
   const T t50 = t37 * t49;
-  const T t51 = std::sin(t23);
+  const T t51 = sin(t23);
   const T t52 = t22 * t51;
   const T t53 = T(2) * t52;
   const T t54 = p.s_P + t53;
@@ -114,7 +116,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t58 = t57 - t55;
   const T t59 = p.tilt_x * t46;
   const T t60 = t59 + x;
-  const T t61 = std::cos(t38);
+  const T t61 = cos(t38);
   const T t62 = t61 * t41;
   const T t63 = t62 * k5;
   const T t64 = t60 - t63;
@@ -179,14 +181,14 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t123 = k2 * p.dr2;
   const T t124 = p.s_B + t123;
   const T t125 = k7 + p.da2;
-  const T t126 = std::sin(t125);
+  const T t126 = sin(t125);
   const T t127 = t124 * t126;
   const T t128 = p.s_P * T(0.5);
   const T t129 = t127 + t128;
   const T t130 = t129 * k5;
   const T t131 = t122 - t130;
   const T t132 = t131 * t131;
-  const T t133 = std::cos(t125);
+  const T t133 = cos(t125);
   const T t134 = t133 * t124;
   const T t135 = k1 * t134;
   const T t136 = p.s_P - t135;
@@ -261,8 +263,13 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t204 = q1_d * t203;
   const T t205 = t168 + t186 + t204;
   const T t206 = t205 * T(3);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t206)); status != Status::ok) return status;
-  out[0] = t206;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t206), singular)))) {
+    out[0] = t206;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t206));
+  ::mechgen::store_if_ok(status, out[0], t206);
+  return status;
   return Status::ok;
 }
 

@@ -26,12 +26,15 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T x_dd = in[6];
   const T y_dd = in[7];
   const T z_dd = in[8];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -45,7 +48,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = -p.dl1 - p.l;
   const T t1 = k0 + p.da3;
-  const T t2 = std::sin(t1);
+  const T t2 = sin(t1);
   const T t3 = p.dr3 * k1;
   const T t4 = p.s_B + t3;
   const T t5 = t2 * t4;
@@ -53,7 +56,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t7 = t6 * k2;
   const T t8 = t7 + y;
   const T t9 = t8 * t8;
-  const T t10 = std::cos(t1);
+  const T t10 = cos(t1);
   const T t11 = t10 * t4;
   const T t12 = t11 * k2;
   const T t13 = x - t12;
@@ -63,9 +66,9 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t17 = t16 * t16;
   const T t18 = t17 - t15;
   outside = ::mechgen::either(outside, !(t18 >= T(0)));
-  const T t19 = std::sqrt(t18);
+  const T t19 = sqrt(t18);
   const T t20 = k4 + p.da2;
-  const T t21 = std::cos(t20);
+  const T t21 = cos(t20);
   const T t22 = k1 * p.dr2;
   const T t23 = p.s_B + t22;
   const T t24 = t21 * t23;
@@ -74,7 +77,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t27 = t26 * T(0.5);
   const T t28 = t27 + x;
   const T t29 = t28 * t28;
-  const T t30 = std::sin(t20);
+  const T t30 = sin(t20);
   const T t31 = t23 * t30;
   const T t32 = p.s_P * T(0.5);
   const T t33 = t31 + t32;
@@ -86,7 +89,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t39 = t38 * t38;
   const T t40 = t39 - t37;
   outside = ::mechgen::either(outside, !(t40 >= T(0)));
-  const T t41 = std::sqrt(t40);
+  const T t41 = sqrt(t40);
   const T t42 = p.tilt_x * t41;
   const T t43 = t42 - x;
   const T t44 = t43 - t27;
@@ -175,14 +178,14 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t127 = p.dr1 * k1;
   const T t128 = p.s_B + t127;
   const T t129 = k7 + p.da1;
-  const T t130 = std::sin(t129);
+  const T t130 = sin(t129);
   const T t131 = t128 * t130;
   const T t132 = T(2) * t131;
   const T t133 = p.s_P + t132;
   const T t134 = k6 * t133;
   const T t135 = y - t134;
   const T t136 = t135 * t135;
-  const T t137 = std::cos(t129);
+  const T t137 = cos(t129);
   const T t138 = t128 * t137;
   const T t139 = k3 * t138;
   const T t140 = p.s_P + t139;
@@ -192,7 +195,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t144 = t136 + t143;
   const T t145 = t126 - t144;
   outside = ::mechgen::either(outside, !(t145 >= T(0)));
-  const T t146 = std::sqrt(t145);
+  const T t146 = sqrt(t145);
   const T t147 = p.tilt_x * t146;
   const T t148 = x - t147;
   const T t149 = t148 - t141;
@@ -274,10 +277,17 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t222 = t17 * T(2);
   const T t223 = t221 + t222;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t19, t223));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t182, t197, t211)); status != Status::ok) return status;
-  out[0] = t182;
-  out[1] = t197;
-  out[2] = t211;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t182, t197, t211), singular)))) {
+    out[0] = t182;
+    out[1] = t197;
+    out[2] = t211;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t182, t197, t211));
+  ::mechgen::store_if_ok(status, out[0], t182);
+  ::mechgen::store_if_ok(status, out[1], t197);
+  ::mechgen::store_if_ok(status, out[2], t211);
+  return status;
   return Status::ok;
 }
 

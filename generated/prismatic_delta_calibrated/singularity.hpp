@@ -23,13 +23,17 @@ inline constexpr const char* singularity_output_names[] = {"det_J_x", "det_J_q",
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: det_J_x, det_J_q, conditioning_J_x (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T q1 = in[0];
   const T z = in[5];
   const T x = in[3];
   const T y = in[4];
   const T q2 = in[1];
   const T q3 = in[2];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -43,7 +47,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t0 = p.dr1 * k1;
   const T t1 = p.s_B + t0;
   const T t2 = k2 + p.da1;
-  const T t3 = std::cos(t2);
+  const T t3 = cos(t2);
   const T t4 = t1 * t3;
   const T t5 = k0 * t4;
   const T t6 = p.s_P + t5;
@@ -60,7 +64,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t17 = t11 - q2;
   const T t18 = t17 - p.e2;
   const T t19 = k3 + p.da3;
-  const T t20 = std::sin(t19);
+  const T t20 = sin(t19);
   const T t21 = p.dr3 * k1;
   const T t22 = p.s_B + t21;
   const T t23 = t20 * t22;
@@ -77,7 +81,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t34 = k1 * p.dr2;
   const T t35 = p.s_B + t34;
   const T t36 = k5 + p.da2;
-  const T t37 = std::sin(t36);
+  const T t37 = sin(t36);
   const T t38 = t35 * t37;
   const T t39 = p.s_P * T(0.5);
   const T t40 = t38 + t39;
@@ -88,12 +92,12 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t45 = t16 * t44;
   const T t46 = p.tilt_x * t27;
   const T t47 = t46 + x;
-  const T t48 = std::cos(t19);
+  const T t48 = cos(t19);
   const T t49 = t48 * t22;
   const T t50 = t49 * k4;
   const T t51 = t47 - t50;
   const T t52 = t42 * t51;
-  const T t53 = std::cos(t36);
+  const T t53 = cos(t36);
   const T t54 = t53 * t35;
   const T t55 = k0 * t54;
   const T t56 = p.s_P - t55;
@@ -104,7 +108,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t61 = t60 * t30;
   const T t62 = t52 - t61;
   const T t63 = t62 * t13;
-  const T t64 = std::sin(t2);
+  const T t64 = sin(t2);
   const T t65 = t1 * t64;
   const T t66 = T(2) * t65;
   const T t67 = p.s_P + t66;
@@ -118,7 +122,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t75 = t71 * t74;
   const T t76 = t75 - t45 - t63;
   const T t77 = t18 * t13 * t27;
-  const T t78 = std::fabs(t76);
+  const T t78 = fabs(t76);
   const T t79 = t27 * t27;
   const T t80 = t51 * t51;
   const T t81 = t30 * t30;
@@ -133,13 +137,20 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t90 = t87 + t88 + t89;
   const T t91 = t82 * t86 * t90;
   outside = ::mechgen::either(outside, !(t91 >= T(0)));
-  const T t92 = std::sqrt(t91);
+  const T t92 = sqrt(t91);
   singular = ::mechgen::either(singular, t92 == T(0));
   const T t93 = t78 / t92;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t76, t77, t93)); status != Status::ok) return status;
-  out[0] = t76;
-  out[1] = t77;
-  out[2] = t93;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t76, t77, t93), singular)))) {
+    out[0] = t76;
+    out[1] = t77;
+    out[2] = t93;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t76, t77, t93));
+  ::mechgen::store_if_ok(status, out[0], t76);
+  ::mechgen::store_if_ok(status, out[1], t77);
+  ::mechgen::store_if_ok(status, out[2], t93);
+  return status;
   return Status::ok;
 }
 

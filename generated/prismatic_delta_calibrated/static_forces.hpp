@@ -26,9 +26,12 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  x [m], y [m], z [m]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -46,7 +49,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t4 = t3 * T(3);
   const T t5 = t1 + t4;
   const T t6 = k0 + p.da3;
-  const T t7 = std::sin(t6);
+  const T t7 = sin(t6);
   const T t8 = p.dr3 * k1;
   const T t9 = p.s_B + t8;
   const T t10 = t7 * t9;
@@ -54,7 +57,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t12 = t11 * k2;
   const T t13 = t12 + y;
   const T t14 = t13 * t13;
-  const T t15 = std::cos(t6);
+  const T t15 = cos(t6);
   const T t16 = t15 * t9;
   const T t17 = t16 * k2;
   const T t18 = x - t17;
@@ -64,9 +67,9 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t22 = t21 * t21;
   const T t23 = t22 - t20;
   outside = ::mechgen::either(outside, !(t23 >= T(0)));
-  const T t24 = std::sqrt(t23);
+  const T t24 = sqrt(t23);
   const T t25 = k4 + p.da2;
-  const T t26 = std::cos(t25);
+  const T t26 = cos(t25);
   const T t27 = k1 * p.dr2;
   const T t28 = p.s_B + t27;
   const T t29 = t26 * t28;
@@ -75,7 +78,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t32 = t31 * T(0.5);
   const T t33 = t32 + x;
   const T t34 = t33 * t33;
-  const T t35 = std::sin(t25);
+  const T t35 = sin(t25);
   const T t36 = t28 * t35;
   const T t37 = p.s_P * T(0.5);
   const T t38 = t36 + t37;
@@ -87,7 +90,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t44 = t43 * t43;
   const T t45 = t44 - t42;
   outside = ::mechgen::either(outside, !(t45 >= T(0)));
-  const T t46 = std::sqrt(t45);
+  const T t46 = sqrt(t45);
   const T t47 = p.tilt_x * t46;
   const T t48 = t47 - x;
   const T t49 = t48 - t32;
@@ -124,14 +127,14 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t80 = p.dr1 * k1;
   const T t81 = p.s_B + t80;
   const T t82 = k6 + p.da1;
-  const T t83 = std::sin(t82);
+  const T t83 = sin(t82);
   const T t84 = t81 * t83;
   const T t85 = T(2) * t84;
   const T t86 = p.s_P + t85;
   const T t87 = k5 * t86;
   const T t88 = y - t87;
   const T t89 = t88 * t88;
-  const T t90 = std::cos(t82);
+  const T t90 = cos(t82);
   const T t91 = t81 * t90;
   const T t92 = k3 * t91;
   const T t93 = p.s_P + t92;
@@ -141,7 +144,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t97 = t89 + t96;
   const T t98 = t79 - t97;
   outside = ::mechgen::either(outside, !(t98 >= T(0)));
-  const T t99 = std::sqrt(t98);
+  const T t99 = sqrt(t98);
   const T t100 = p.tilt_x * t99;
   const T t101 = x - t100;
   const T t102 = t101 - t94;
@@ -204,10 +207,17 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t158 = t157 * t129;
   const T t159 = t158 * t24;
   const T t160 = t133 + t159;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t147, t160)); status != Status::ok) return status;
-  out[0] = t134;
-  out[1] = t147;
-  out[2] = t160;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t134, t147, t160), singular)))) {
+    out[0] = t134;
+    out[1] = t147;
+    out[2] = t160;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t147, t160));
+  ::mechgen::store_if_ok(status, out[0], t134);
+  ::mechgen::store_if_ok(status, out[1], t147);
+  ::mechgen::store_if_ok(status, out[2], t160);
+  return status;
   return Status::ok;
 }
 

@@ -23,13 +23,15 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
 /// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T y = in[4];
   const T th1 = in[0];
   const T x = in[3];
   const T z = in[5];
   const T th2 = in[1];
   const T th3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
@@ -39,20 +41,20 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T k6 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
   const T t0 = p.L_b * p.L_b;
   const T t1 = y * y;
-  const T t2 = std::cos(th1);
+  const T t2 = cos(th1);
   const T t3 = p.L_a * t2;
   const T t4 = t3 - x;
   const T t5 = p.R_b - p.r_p;
   const T t6 = t4 + t5;
   const T t7 = t6 * t6;
-  const T t8 = std::sin(th1);
+  const T t8 = sin(th1);
   const T t9 = t8 * p.L_a;
   const T t10 = z + t9;
   const T t11 = t10 * t10;
   const T t12 = t1 + t7 + t11;
   const T t13 = t12 - t0;
   const T t14 = t0 * k0;
-  const T t15 = std::cos(th2);
+  const T t15 = cos(th2);
   const T t16 = t15 + k1;
   const T t17 = p.L_a * t16;
   const T t18 = t15 - T(1);
@@ -71,7 +73,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t31 = t30 + t23;
   const T t32 = t31 * t31;
   const T t33 = t32 * k1;
-  const T t34 = std::sin(th2);
+  const T t34 = sin(th2);
   const T t35 = t34 * p.L_a;
   const T t36 = z + t35;
   const T t37 = t36 * t36;
@@ -79,7 +81,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t39 = t25 + t33 + t38;
   const T t40 = t39 - t14;
   const T t41 = t40 * T(0.421875);
-  const T t42 = std::cos(th3);
+  const T t42 = cos(th3);
   const T t43 = t42 - T(1);
   const T t44 = p.L_a * t43;
   const T t45 = t42 + k1;
@@ -98,7 +100,7 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t58 = t50 + t57;
   const T t59 = t58 * t58;
   const T t60 = t59 * k1;
-  const T t61 = std::sin(th3);
+  const T t61 = sin(th3);
   const T t62 = t61 * p.L_a;
   const T t63 = z + t62;
   const T t64 = t63 * t63;
@@ -107,10 +109,17 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t67 = k6 * t0;
   const T t68 = t66 - t67;
   const T t69 = t68 * T(0.046875);
-  if (!::mechgen::finite(t13, t41, t69)) return ::mechgen::Status::non_finite;
-  out[0] = t13;
-  out[1] = t41;
-  out[2] = t69;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t13, t41, t69)))) {
+    out[0] = t13;
+    out[1] = t41;
+    out[2] = t69;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t13, t41, t69));
+  ::mechgen::store_if_ok(status, out[0], t13);
+  ::mechgen::store_if_ok(status, out[1], t41);
+  ::mechgen::store_if_ok(status, out[2], t69);
+  return status;
   return Status::ok;
 }
 

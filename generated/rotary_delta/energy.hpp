@@ -23,7 +23,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
   const T th2 = in[1];
   const T th2_d = in[7];
   const T y_d = in[10];
@@ -34,19 +34,21 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T th3 = in[2];
   const T th3_d = in[8];
   const T z = in[5];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T t0 = p.d_a * p.d_a;
   const T t1 = t0 * p.m_a;
   const T t2 = t1 - p.I_a;
-  const T t3 = std::cos(th2);
+  const T t3 = cos(th2);
   const T t4 = t3 - T(1);
   const T t5 = th2_d * t3;
   const T t6 = t4 * t5;
   const T t7 = t3 + T(3);
   const T t8 = t7 * t5;
   const T t9 = t8 * k0;
-  const T t10 = std::sin(th2);
+  const T t10 = sin(th2);
   const T t11 = t10 * t10;
   const T t12 = t11 * th2_d;
   const T t13 = k1 * t12;
@@ -65,17 +67,17 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t26 = t14 * t14;
   const T t27 = t2 * t26;
   const T t28 = t27 * T(0.03515625);
-  const T t29 = std::sin(th1);
+  const T t29 = sin(th1);
   const T t30 = t29 * t29;
-  const T t31 = std::cos(th1);
+  const T t31 = cos(th1);
   const T t32 = t31 * t31;
   const T t33 = t30 + t32;
   const T t34 = th1_d * t33;
   const T t35 = t34 * t34;
   const T t36 = t2 * t35;
-  const T t37 = std::cos(th3);
+  const T t37 = cos(th3);
   const T t38 = t37 - T(1);
-  const T t39 = std::sin(th3);
+  const T t39 = sin(th3);
   const T t40 = t39 * th3_d;
   const T t41 = t38 * t40;
   const T t42 = t37 * th3_d;
@@ -159,9 +161,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t120 = p.m_f * t119;
   const T t121 = t109 - t112 + t120;
   const T t122 = p.g * t121;
-  if (!::mechgen::finite(t108, t122)) return ::mechgen::Status::non_finite;
-  out[0] = t108;
-  out[1] = t122;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t108, t122)))) {
+    out[0] = t108;
+    out[1] = t122;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t108, t122));
+  ::mechgen::store_if_ok(status, out[0], t108);
+  ::mechgen::store_if_ok(status, out[1], t122);
+  return status;
   return Status::ok;
 }
 

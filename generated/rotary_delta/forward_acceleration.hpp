@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T th3_d = in[8];
   const T th3 = in[2];
   const T z = in[5];
@@ -39,6 +39,8 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T th3_dd = in[11];
   const T th2_dd = in[10];
   const T th1_dd = in[9];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(-75.85185185185185, -75.85185f);  // -2048/27
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
@@ -67,11 +69,11 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th3);
+  const T t0 = sin(th3);
   const T t1 = t0 * p.L_a;
   const T t2 = th3_d * t1;
   const T t3 = z + t1;
-  const T t4 = std::cos(th1);
+  const T t4 = cos(th1);
   const T t5 = p.L_a * t4;
   const T t6 = t5 - x;
   const T t7 = p.R_b - p.r_p;
@@ -80,7 +82,7 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t10 = T(8) * t9;
   const T t11 = T(4) * t7;
   const T t12 = T(8) * x;
-  const T t13 = std::cos(th3);
+  const T t13 = cos(th3);
   const T t14 = t13 - T(1);
   const T t15 = p.L_a * t14;
   const T t16 = t15 * T(3);
@@ -88,15 +90,15 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t18 = t17 * p.L_a;
   const T t19 = t12 + t16 + t18;
   const T t20 = t11 + t19;
-  const T t21 = std::sin(th1);
+  const T t21 = sin(th1);
   const T t22 = t21 * p.L_a;
   const T t23 = z + t22;
   const T t24 = t20 * t23;
   const T t25 = t10 + t24;
-  const T t26 = std::sin(th2);
+  const T t26 = sin(th2);
   const T t27 = t26 * p.L_a;
   const T t28 = z + t27;
-  const T t29 = std::cos(th2);
+  const T t29 = cos(th2);
   const T t30 = t29 * p.L_a;
   const T t31 = t28 * t30;
   const T t32 = t29 + k1;
@@ -338,10 +340,17 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t267 = t263 + t265 - t266;
   const T t268 = t267 * t116;
   const T t269 = t268 * k24;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t254, t262, t269)); status != Status::ok) return status;
-  out[0] = t254;
-  out[1] = t262;
-  out[2] = t269;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t254, t262, t269), singular)))) {
+    out[0] = t254;
+    out[1] = t262;
+    out[2] = t269;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t254, t262, t269));
+  ::mechgen::store_if_ok(status, out[0], t254);
+  ::mechgen::store_if_ok(status, out[1], t262);
+  ::mechgen::store_if_ok(status, out[2], t269);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"th1_dd", "th2_d
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], Q1, Q2, Q3
 /// out: th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
   const T z = in[5];
   const T th2 = in[1];
   const T y = in[4];
@@ -42,6 +42,8 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T Q2 = in[13];
   const T Q1 = in[12];
   const T Q3 = in[14];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.01014873520059889, 0.010148735f);  // (3/512*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.024056261216234408, 0.024056261f);  // (1/72*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
@@ -76,10 +78,10 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th2);
+  const T t0 = sin(th2);
   const T t1 = t0 * p.L_a;
   const T t2 = z + t1;
-  const T t3 = std::cos(th2);
+  const T t3 = cos(th2);
   const T t4 = t3 * p.L_a;
   const T t5 = t2 * t4;
   const T t6 = t3 + k2;
@@ -103,10 +105,10 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t24 = t23 * t1;
   const T t25 = T(0.1875) * t24;
   const T t26 = t5 - t17 - t25;
-  const T t27 = std::sin(th3);
+  const T t27 = sin(th3);
   const T t28 = t27 * p.L_a;
   const T t29 = z + t28;
-  const T t30 = std::cos(th1);
+  const T t30 = cos(th1);
   const T t31 = p.L_a * t30;
   const T t32 = t31 - x;
   const T t33 = t32 + t13;
@@ -114,7 +116,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t35 = T(8) * t34;
   const T t36 = T(4) * t13;
   const T t37 = T(8) * x;
-  const T t38 = std::cos(th3);
+  const T t38 = cos(th3);
   const T t39 = t38 - T(1);
   const T t40 = p.L_a * t39;
   const T t41 = t40 * T(3);
@@ -122,7 +124,7 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t43 = t42 * p.L_a;
   const T t44 = t37 + t41 + t43;
   const T t45 = t36 + t44;
-  const T t46 = std::sin(th1);
+  const T t46 = sin(th1);
   const T t47 = t46 * p.L_a;
   const T t48 = z + t47;
   const T t49 = t45 * t48;
@@ -676,13 +678,23 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t592 = t587 - t591;
   const T t593 = t592 * t575;
   const T t594 = k30 * t593;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t535, t536, t537, t577, t585, t594)); status != Status::ok) return status;
-  out[0] = t535;
-  out[1] = t536;
-  out[2] = t537;
-  out[3] = t577;
-  out[4] = t585;
-  out[5] = t594;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t535, t536, t537, t577, t585, t594), singular)))) {
+    out[0] = t535;
+    out[1] = t536;
+    out[2] = t537;
+    out[3] = t577;
+    out[4] = t585;
+    out[5] = t594;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t535, t536, t537, t577, t585, t594));
+  ::mechgen::store_if_ok(status, out[0], t535);
+  ::mechgen::store_if_ok(status, out[1], t536);
+  ::mechgen::store_if_ok(status, out[2], t537);
+  ::mechgen::store_if_ok(status, out[3], t577);
+  ::mechgen::store_if_ok(status, out[4], t585);
+  ::mechgen::store_if_ok(status, out[5], t594);
+  return status;
   return Status::ok;
 }
 

@@ -31,6 +31,9 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T th3 = in[2];
   const T th2 = in[1];
   const T th1 = in[0];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
@@ -38,19 +41,19 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(th3);
+  const T t0 = cos(th3);
   const T t1 = t0 * p.L_a;
   const T t2 = p.R_b - p.r_p;
   const T t3 = t1 + t2;
-  const T t4 = std::cos(th2);
-  const T t5 = std::cos(th1);
+  const T t4 = cos(th2);
+  const T t5 = cos(th1);
   const T t6 = t4 - t5;
   const T t7 = t6 * t2;
   const T t8 = t7 * p.L_a;
-  const T t9 = std::sin(th2);
+  const T t9 = sin(th2);
   const T t10 = t9 * t9;
   const T t11 = t4 * t4;
-  const T t12 = std::sin(th1);
+  const T t12 = sin(th1);
   const T t13 = t12 * t12;
   const T t14 = t5 * t5;
   const T t15 = t13 + t14;
@@ -64,7 +67,7 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t23 = t22 * t2;
   const T t24 = p.L_a * t23;
   const T t25 = t0 * t0;
-  const T t26 = std::sin(th3);
+  const T t26 = sin(th3);
   const T t27 = t26 * t26;
   const T t28 = t15 - t25 - t27;
   const T t29 = t17 * t28;
@@ -142,7 +145,7 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
-  const T t97 = std::sqrt(t96);
+  const T t97 = sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
   const T t100 = k0 * t99;
@@ -152,10 +155,17 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t104 = t103 - t102;
   const T t105 = -t83 - t97;
   const T t106 = t105 * k0;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106)); status != Status::ok) return status;
-  u[0] = t101;
-  u[1] = t104;
-  u[2] = t106;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t104, t106), singular)))) {
+    u[0] = t101;
+    u[1] = t104;
+    u[2] = t106;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
+  ::mechgen::store_if_ok(status, u[0], t101);
+  ::mechgen::store_if_ok(status, u[1], t104);
+  ::mechgen::store_if_ok(status, u[2], t106);
+  return status;
   return Status::ok;
 }
 
@@ -175,6 +185,8 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T th1_d = in[3];
   const T Q1 = in[6];
   const T Q3 = in[8];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.01014873520059889, 0.010148735f);  // (3/512*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.024056261216234408, 0.024056261f);  // (1/72*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
@@ -222,10 +234,10 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
+  const T t0 = sin(th1);
   const T t1 = t0 * p.L_a;
   const T t2 = z + t1;
-  const T t3 = std::cos(th1);
+  const T t3 = cos(th1);
   const T t4 = t2 * t3;
   const T t5 = p.L_a * t3;
   const T t6 = t5 - x;
@@ -236,7 +248,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t11 = t10 * p.L_a;
   const T t12 = T(4) * t7;
   const T t13 = T(8) * x;
-  const T t14 = std::cos(th3);
+  const T t14 = cos(th3);
   const T t15 = t14 - T(1);
   const T t16 = p.L_a * t15;
   const T t17 = t16 * T(3);
@@ -244,12 +256,12 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t19 = t18 * p.L_a;
   const T t20 = t13 + t17 + t19;
   const T t21 = t12 + t20;
-  const T t22 = std::sin(th2);
+  const T t22 = sin(th2);
   const T t23 = t22 * p.L_a;
   const T t24 = z + t23;
   const T t25 = t21 * t24;
   const T t26 = k2 * x;
-  const T t27 = std::cos(th2);
+  const T t27 = cos(th2);
   const T t28 = t27 + T(3);
   const T t29 = t28 * p.L_a;
   const T t30 = t29 * k3;
@@ -258,7 +270,7 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t33 = t26 + t30 + t32;
   const T t34 = k4 * t7;
   const T t35 = t33 + t34;
-  const T t36 = std::sin(th3);
+  const T t36 = sin(th3);
   const T t37 = t36 * p.L_a;
   const T t38 = z + t37;
   const T t39 = t35 * t38;
@@ -853,13 +865,23 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t623 = t620 - t619 + t622;
   const T t624 = t623 * t607;
   const T t625 = t624 * T(0.0087890625);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t568, t569, t570, t609, t617, t625)); status != Status::ok) return status;
-  out[0] = t568;
-  out[1] = t569;
-  out[2] = t570;
-  out[3] = t609;
-  out[4] = t617;
-  out[5] = t625;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t568, t569, t570, t609, t617, t625), singular)))) {
+    out[0] = t568;
+    out[1] = t569;
+    out[2] = t570;
+    out[3] = t609;
+    out[4] = t617;
+    out[5] = t625;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t568, t569, t570, t609, t617, t625));
+  ::mechgen::store_if_ok(status, out[0], t568);
+  ::mechgen::store_if_ok(status, out[1], t569);
+  ::mechgen::store_if_ok(status, out[2], t570);
+  ::mechgen::store_if_ok(status, out[3], t609);
+  ::mechgen::store_if_ok(status, out[4], t617);
+  ::mechgen::store_if_ok(status, out[5], t625);
+  return status;
   return Status::ok;
 }
 

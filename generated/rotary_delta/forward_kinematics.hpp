@@ -28,6 +28,9 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T th3 = in[2];
   const T th2 = in[1];
   const T th1 = in[0];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
@@ -35,19 +38,19 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(th3);
+  const T t0 = cos(th3);
   const T t1 = t0 * p.L_a;
   const T t2 = p.R_b - p.r_p;
   const T t3 = t1 + t2;
-  const T t4 = std::cos(th2);
-  const T t5 = std::cos(th1);
+  const T t4 = cos(th2);
+  const T t5 = cos(th1);
   const T t6 = t4 - t5;
   const T t7 = t6 * t2;
   const T t8 = t7 * p.L_a;
-  const T t9 = std::sin(th2);
+  const T t9 = sin(th2);
   const T t10 = t9 * t9;
   const T t11 = t4 * t4;
-  const T t12 = std::sin(th1);
+  const T t12 = sin(th1);
   const T t13 = t12 * t12;
   const T t14 = t5 * t5;
   const T t15 = t13 + t14;
@@ -61,7 +64,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t23 = t22 * t2;
   const T t24 = p.L_a * t23;
   const T t25 = t0 * t0;
-  const T t26 = std::sin(th3);
+  const T t26 = sin(th3);
   const T t27 = t26 * t26;
   const T t28 = t15 - t25 - t27;
   const T t29 = t17 * t28;
@@ -139,7 +142,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
-  const T t97 = std::sqrt(t96);
+  const T t97 = sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
   const T t100 = k0 * t99;
@@ -149,10 +152,17 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t104 = t103 - t102;
   const T t105 = -t83 - t97;
   const T t106 = t105 * k0;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106)); status != Status::ok) return status;
-  u[0] = t101;
-  u[1] = t104;
-  u[2] = t106;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t104, t106), singular)))) {
+    u[0] = t101;
+    u[1] = t104;
+    u[2] = t106;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
+  ::mechgen::store_if_ok(status, u[0], t101);
+  ::mechgen::store_if_ok(status, u[1], t104);
+  ::mechgen::store_if_ok(status, u[2], t106);
+  return status;
   return Status::ok;
 }
 
@@ -165,10 +175,17 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T z = u[2];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, z)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, z));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s]
 /// out: x_d [m/s], y_d [m/s], z_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T th2 = in[1];
   const T y = in[4];
   const T z = in[5];
@@ -36,6 +36,8 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T x = in[3];
   const T th2_d = in[7];
   const T th1_d = in[6];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
@@ -51,7 +53,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(th2);
+  const T t0 = cos(th2);
   const T t1 = t0 + k1;
   const T t2 = p.L_a * t1;
   const T t3 = t0 - T(1);
@@ -62,18 +64,18 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t8 = p.R_b - p.r_p;
   const T t9 = k3 * t8;
   const T t10 = t7 + t9;
-  const T t11 = std::sin(th1);
+  const T t11 = sin(th1);
   const T t12 = t11 * p.L_a;
   const T t13 = z + t12;
   const T t14 = t10 * t13;
   const T t15 = k0 * t14;
-  const T t16 = std::sin(th2);
+  const T t16 = sin(th2);
   const T t17 = t16 * p.L_a;
   const T t18 = z + t17;
   const T t19 = t18 * y;
   const T t20 = t15 + t19;
-  const T t21 = std::cos(th3);
-  const T t22 = std::sin(th3);
+  const T t21 = cos(th3);
+  const T t22 = sin(th3);
   const T t23 = t22 * p.L_a;
   const T t24 = z + t23;
   const T t25 = t21 * t24 * p.L_a;
@@ -121,7 +123,7 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t67 = t66 * k1;
   const T t68 = t10 * t24;
   const T t69 = t67 + t68;
-  const T t70 = std::cos(th1);
+  const T t70 = cos(th1);
   const T t71 = t13 * t70;
   const T t72 = p.L_a * t70;
   const T t73 = t72 - x;
@@ -199,10 +201,17 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t144 = t135 + t137 + t143;
   const T t145 = t144 * t113;
   const T t146 = t145 * k11;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t130, t146)); status != Status::ok) return status;
-  out[0] = t115;
-  out[1] = t130;
-  out[2] = t146;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t115, t130, t146), singular)))) {
+    out[0] = t115;
+    out[1] = t130;
+    out[2] = t146;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t130, t146));
+  ::mechgen::store_if_ok(status, out[0], t115);
+  ::mechgen::store_if_ok(status, out[1], t130);
+  ::mechgen::store_if_ok(status, out[2], t146);
+  return status;
   return Status::ok;
 }
 

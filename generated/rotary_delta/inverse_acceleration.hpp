@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"th1_dd", "t
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T z = in[2];
   const T x = in[0];
@@ -36,6 +36,11 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T y_d = in[4];
   const T z_d = in[5];
   const T y_dd = in[7];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
@@ -53,7 +58,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t3 = t2 - x;
   const T t4 = t3 * p.L_a;
   const T t5 = t4 * T(2);
-  const T t6 = std::atan2(t1, t5);
+  const T t6 = atan2(t1, t5);
   const T t7 = y * y;
   const T t8 = x - t2;
   const T t9 = t8 * t8;
@@ -66,19 +71,19 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  const T t18 = std::sqrt(t17);
+  const T t18 = sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
-  const T t21 = std::acos(t20);
+  const T t21 = acos(t20);
   const T t22 = t6 + t21;
-  const T t23 = std::sin(t22);
+  const T t23 = sin(t22);
   const T t24 = t23 * p.L_a;
   const T t25 = z + t24;
   const T t26 = z_dd * t25;
-  const T t27 = std::cos(t22);
+  const T t27 = cos(t22);
   const T t28 = t27 * p.L_a;
   const T t29 = t28 - x;
   const T t30 = t29 + t2;
@@ -143,16 +148,16 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t88 = t10 * t14;
   const T t89 = t87 + t88;
   outside = ::mechgen::either(outside, !(t89 >= T(0)));
-  const T t90 = std::sqrt(t89);
+  const T t90 = sqrt(t89);
   const ::mechgen::condition<T> singular_t90 = t90 == T(0);
   singular = ::mechgen::either(singular, singular_t90);
   const T t91 = t81 / t90;
   const T t92 = t91 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t92 >= T(-1) && t92 <= T(1)), singular_t90));
-  const T t93 = std::acos(t92);
-  const T t94 = std::atan2(t1, t85);
+  const T t93 = acos(t92);
+  const T t94 = atan2(t1, t85);
   const T t95 = t93 + t94;
-  const T t96 = std::sin(t95);
+  const T t96 = sin(t95);
   const T t97 = t96 * p.L_a;
   const T t98 = z + t97;
   const T t99 = z_dd * t98;
@@ -160,7 +165,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t101 = t98 * t97;
   const T t102 = T(4) * t2;
   const T t103 = T(8) * x;
-  const T t104 = std::cos(t95);
+  const T t104 = cos(t95);
   const T t105 = T(3) + t104;
   const T t106 = t105 * p.L_a;
   const T t107 = t104 - T(1);
@@ -237,7 +242,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t177 = t176 * p.L_a;
   const T t178 = k1 * t177;
   const T t179 = t82 + t178;
-  const T t180 = std::atan2(t1, t179);
+  const T t180 = atan2(t1, t179);
   const T t181 = t176 * t176;
   const T t182 = t181 + t79;
   const T t183 = t182 - t15;
@@ -245,15 +250,15 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t185 = t179 * t179;
   const T t186 = t184 + t185;
   outside = ::mechgen::either(outside, !(t186 >= T(0)));
-  const T t187 = std::sqrt(t186);
+  const T t187 = sqrt(t186);
   const ::mechgen::condition<T> singular_t187 = t187 == T(0);
   singular = ::mechgen::either(singular, singular_t187);
   const T t188 = t183 / t187;
   const T t189 = -t188;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t189 >= T(-1) && t189 <= T(1)), singular_t187));
-  const T t190 = std::acos(t189);
+  const T t190 = acos(t189);
   const T t191 = t180 + t190;
-  const T t192 = std::cos(t191);
+  const T t192 = cos(t191);
   const T t193 = t192 + k2;
   const T t194 = t193 * p.L_a;
   const T t195 = T(3) * t194;
@@ -269,7 +274,7 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t205 = t102 + t204;
   const T t206 = t205 * x_d;
   const T t207 = t206 * k6;
-  const T t208 = std::sin(t191);
+  const T t208 = sin(t191);
   const T t209 = p.L_a * t208;
   const T t210 = z + t209;
   const T t211 = t210 * z_d;
@@ -331,10 +336,17 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t266 = t233 + t235 + t239 + t241 + t261 + t264 + t265;
   const T t267 = t266 * t228;
   const T t268 = -t267;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t72, t175, t268)); status != Status::ok) return status;
-  out[0] = t72;
-  out[1] = t175;
-  out[2] = t268;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t72, t175, t268), singular)))) {
+    out[0] = t72;
+    out[1] = t175;
+    out[2] = t268;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t72, t175, t268));
+  ::mechgen::store_if_ok(status, out[0], t72);
+  ::mechgen::store_if_ok(status, out[1], t175);
+  ::mechgen::store_if_ok(status, out[2], t268);
+  return status;
   return Status::ok;
 }
 

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T z = in[5];
   const T th1 = in[0];
   const T x = in[3];
@@ -41,6 +41,8 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T th2_dd = in[13];
   const T th3_d = in[8];
   const T th3_dd = in[14];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
@@ -59,10 +61,10 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
+  const T t0 = sin(th1);
   const T t1 = t0 * p.L_a;
   const T t2 = z + t1;
-  const T t3 = std::cos(th1);
+  const T t3 = cos(th1);
   const T t4 = t2 * t3;
   const T t5 = p.L_a * t3;
   const T t6 = t5 - x;
@@ -71,10 +73,10 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t9 = t0 * t8;
   const T t10 = t4 - t9;
   const T t11 = t10 * p.L_a;
-  const T t12 = std::sin(th2);
+  const T t12 = sin(th2);
   const T t13 = t12 * p.L_a;
   const T t14 = z + t13;
-  const T t15 = std::cos(th3);
+  const T t15 = cos(th3);
   const T t16 = t15 - T(1);
   const T t17 = p.L_a * t16;
   const T t18 = t15 + k0;
@@ -86,7 +88,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t24 = t22 + t23;
   const T t25 = t14 * t24;
   const T t26 = t25 * k0;
-  const T t27 = std::cos(th2);
+  const T t27 = cos(th2);
   const T t28 = t27 + k0;
   const T t29 = p.L_a * t28;
   const T t30 = t27 - T(1);
@@ -96,7 +98,7 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t34 = t29 + t32 - t33;
   const T t35 = k3 * t7;
   const T t36 = t34 + t35;
-  const T t37 = std::sin(th3);
+  const T t37 = sin(th3);
   const T t38 = t37 * p.L_a;
   const T t39 = z + t38;
   const T t40 = t36 * t39;
@@ -421,13 +423,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t358 = t111 * k13;
   const T t359 = k3 * t235;
   const T t360 = t259 * k14;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t243, t357, t358, t359, t360)); status != Status::ok) return status;
-  out[0] = t134;
-  out[1] = t243;
-  out[2] = t357;
-  out[3] = t358;
-  out[4] = t359;
-  out[5] = t360;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t134, t243, t357, t358, t359, t360), singular)))) {
+    out[0] = t134;
+    out[1] = t243;
+    out[2] = t357;
+    out[3] = t358;
+    out[4] = t359;
+    out[5] = t360;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t243, t357, t358, t359, t360));
+  ::mechgen::store_if_ok(status, out[0], t134);
+  ::mechgen::store_if_ok(status, out[1], t243);
+  ::mechgen::store_if_ok(status, out[2], t357);
+  ::mechgen::store_if_ok(status, out[3], t358);
+  ::mechgen::store_if_ok(status, out[4], t359);
+  ::mechgen::store_if_ok(status, out[5], t360);
+  return status;
   return Status::ok;
 }
 

@@ -31,6 +31,9 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T th3 = in[2];
   const T th2 = in[1];
   const T th1 = in[0];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
@@ -38,19 +41,19 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(th3);
+  const T t0 = cos(th3);
   const T t1 = t0 * p.L_a;
   const T t2 = p.R_b - p.r_p;
   const T t3 = t1 + t2;
-  const T t4 = std::cos(th2);
-  const T t5 = std::cos(th1);
+  const T t4 = cos(th2);
+  const T t5 = cos(th1);
   const T t6 = t4 - t5;
   const T t7 = t6 * t2;
   const T t8 = t7 * p.L_a;
-  const T t9 = std::sin(th2);
+  const T t9 = sin(th2);
   const T t10 = t9 * t9;
   const T t11 = t4 * t4;
-  const T t12 = std::sin(th1);
+  const T t12 = sin(th1);
   const T t13 = t12 * t12;
   const T t14 = t5 * t5;
   const T t15 = t13 + t14;
@@ -64,7 +67,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t23 = t22 * t2;
   const T t24 = p.L_a * t23;
   const T t25 = t0 * t0;
-  const T t26 = std::sin(th3);
+  const T t26 = sin(th3);
   const T t27 = t26 * t26;
   const T t28 = t15 - t25 - t27;
   const T t29 = t17 * t28;
@@ -142,7 +145,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
-  const T t97 = std::sqrt(t96);
+  const T t97 = sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
   const T t100 = k0 * t99;
@@ -152,10 +155,17 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t104 = t103 - t102;
   const T t105 = -t83 - t97;
   const T t106 = t105 * k0;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106)); status != Status::ok) return status;
-  u[0] = t101;
-  u[1] = t104;
-  u[2] = t106;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t104, t106), singular)))) {
+    u[0] = t101;
+    u[1] = t104;
+    u[2] = t106;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
+  ::mechgen::store_if_ok(status, u[0], t101);
+  ::mechgen::store_if_ok(status, u[1], t104);
+  ::mechgen::store_if_ok(status, u[2], t106);
+  return status;
   return Status::ok;
 }
 
@@ -175,6 +185,8 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T th3_dd = in[8];
   const T th2_dd = in[7];
   const T th1_dd = in[6];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.5132002392796673, 0.5132002f);  // (8/27*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
@@ -208,10 +220,10 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
+  const T t0 = sin(th1);
   const T t1 = t0 * p.L_a;
   const T t2 = z + t1;
-  const T t3 = std::cos(th1);
+  const T t3 = cos(th1);
   const T t4 = t2 * t3;
   const T t5 = p.L_a * t3;
   const T t6 = t5 - x;
@@ -220,10 +232,10 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t9 = t0 * t8;
   const T t10 = t4 - t9;
   const T t11 = t10 * p.L_a;
-  const T t12 = std::sin(th2);
+  const T t12 = sin(th2);
   const T t13 = t12 * p.L_a;
   const T t14 = z + t13;
-  const T t15 = std::cos(th3);
+  const T t15 = cos(th3);
   const T t16 = t15 - T(1);
   const T t17 = p.L_a * t16;
   const T t18 = t15 + k1;
@@ -235,7 +247,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t24 = t22 + t23;
   const T t25 = t14 * t24;
   const T t26 = t25 * k1;
-  const T t27 = std::cos(th2);
+  const T t27 = cos(th2);
   const T t28 = t27 + k1;
   const T t29 = p.L_a * t28;
   const T t30 = t27 - T(1);
@@ -245,7 +257,7 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t34 = t29 + t32 - t33;
   const T t35 = k4 * t7;
   const T t36 = t34 + t35;
-  const T t37 = std::sin(th3);
+  const T t37 = sin(th3);
   const T t38 = t37 * p.L_a;
   const T t39 = z + t38;
   const T t40 = t36 * t39;
@@ -709,13 +721,23 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t496 = t292 * k27;
   const T t497 = t392 * k28;
   const T t498 = t407 * k29;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t310, t400, t495, t496, t497, t498)); status != Status::ok) return status;
-  out[0] = t310;
-  out[1] = t400;
-  out[2] = t495;
-  out[3] = t496;
-  out[4] = t497;
-  out[5] = t498;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t310, t400, t495, t496, t497, t498), singular)))) {
+    out[0] = t310;
+    out[1] = t400;
+    out[2] = t495;
+    out[3] = t496;
+    out[4] = t497;
+    out[5] = t498;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t310, t400, t495, t496, t497, t498));
+  ::mechgen::store_if_ok(status, out[0], t310);
+  ::mechgen::store_if_ok(status, out[1], t400);
+  ::mechgen::store_if_ok(status, out[2], t495);
+  ::mechgen::store_if_ok(status, out[3], t496);
+  ::mechgen::store_if_ok(status, out[4], t497);
+  ::mechgen::store_if_ok(status, out[5], t498);
+  return status;
   return Status::ok;
 }
 

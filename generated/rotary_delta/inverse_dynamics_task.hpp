@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T z_dd = in[8];
   const T z = in[2];
   const T x = in[0];
@@ -36,6 +36,11 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T y_d = in[4];
   const T z_d = in[5];
   const T y_dd = in[7];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
@@ -55,7 +60,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t3 = t2 - x;
   const T t4 = t3 * p.L_a;
   const T t5 = t4 * T(2);
-  const T t6 = std::atan2(t1, t5);
+  const T t6 = atan2(t1, t5);
   const T t7 = y * y;
   const T t8 = x - t2;
   const T t9 = t8 * t8;
@@ -68,19 +73,19 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  const T t18 = std::sqrt(t17);
+  const T t18 = sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
-  const T t21 = std::acos(t20);
+  const T t21 = acos(t20);
   const T t22 = t6 + t21;
-  const T t23 = std::sin(t22);
+  const T t23 = sin(t22);
   const T t24 = t23 * p.L_a;
   const T t25 = z + t24;
   const T t26 = z_dd * t25;
-  const T t27 = std::cos(t22);
+  const T t27 = cos(t22);
   const T t28 = t27 * p.L_a;
   const T t29 = t28 - x;
   const T t30 = t29 + t2;
@@ -147,7 +152,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t90 = t89 * p.L_a;
   const T t91 = k0 * t90;
   const T t92 = t87 + t91;
-  const T t93 = std::atan2(t1, t92);
+  const T t93 = atan2(t1, t92);
   const T t94 = t89 * t89;
   const T t95 = t86 * t86;
   const T t96 = t10 + t95;
@@ -158,15 +163,15 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t101 = t92 * t92;
   const T t102 = t100 + t101;
   outside = ::mechgen::either(outside, !(t102 >= T(0)));
-  const T t103 = std::sqrt(t102);
+  const T t103 = sqrt(t102);
   const ::mechgen::condition<T> singular_t103 = t103 == T(0);
   singular = ::mechgen::either(singular, singular_t103);
   const T t104 = t98 / t103;
   const T t105 = -t104;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t105 >= T(-1) && t105 <= T(1)), singular_t103));
-  const T t106 = std::acos(t105);
+  const T t106 = acos(t105);
   const T t107 = t93 + t106;
-  const T t108 = std::cos(t107);
+  const T t108 = cos(t107);
   const T t109 = t108 + k2;
   const T t110 = t109 * p.L_a;
   const T t111 = T(3) * t110;
@@ -186,23 +191,23 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t125 = T(0.25) * t124;
   const T t126 = t125 + t99;
   outside = ::mechgen::either(outside, !(t126 >= T(0)));
-  const T t127 = std::sqrt(t126);
+  const T t127 = sqrt(t126);
   const ::mechgen::condition<T> singular_t127 = t127 == T(0);
   singular = ::mechgen::either(singular, singular_t127);
   const T t128 = t120 / t127;
   const T t129 = t128 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t129 >= T(-1) && t129 <= T(1)), singular_t127));
-  const T t130 = std::acos(t129);
-  const T t131 = std::atan2(t1, t123);
+  const T t130 = acos(t129);
+  const T t131 = atan2(t1, t123);
   const T t132 = t130 + t131;
-  const T t133 = std::sin(t132);
+  const T t133 = sin(t132);
   const T t134 = t133 * p.L_a;
   const T t135 = z + t134;
   const T t136 = t116 * t135;
-  const T t137 = std::sin(t107);
+  const T t137 = sin(t107);
   const T t138 = p.L_a * t137;
   const T t139 = z + t138;
-  const T t140 = std::cos(t132);
+  const T t140 = cos(t132);
   const T t141 = t140 - T(1);
   const T t142 = t141 * p.L_a;
   const T t143 = k2 + t140;
@@ -601,13 +606,23 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t533 = k1 * t215;
   const T t534 = t339 * T(0.5);
   const T t535 = t474 * k9;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t223, t376, t532, t533, t534, t535)); status != Status::ok) return status;
-  out[0] = t223;
-  out[1] = t376;
-  out[2] = t532;
-  out[3] = t533;
-  out[4] = t534;
-  out[5] = t535;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t223, t376, t532, t533, t534, t535), singular)))) {
+    out[0] = t223;
+    out[1] = t376;
+    out[2] = t532;
+    out[3] = t533;
+    out[4] = t534;
+    out[5] = t535;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t223, t376, t532, t533, t534, t535));
+  ::mechgen::store_if_ok(status, out[0], t223);
+  ::mechgen::store_if_ok(status, out[1], t376);
+  ::mechgen::store_if_ok(status, out[2], t532);
+  ::mechgen::store_if_ok(status, out[3], t533);
+  ::mechgen::store_if_ok(status, out[4], t534);
+  ::mechgen::store_if_ok(status, out[5], t535);
+  return status;
   return Status::ok;
 }
 

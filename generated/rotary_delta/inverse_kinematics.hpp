@@ -23,10 +23,13 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"th1", "th2", 
 /// in:  x [m], y [m], z [m]
 /// out: th1 [rad], th2 [rad], th3 [rad] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T z = in[2];
   const T x = in[0];
   const T y = in[1];
+  using std::acos;
+  using std::atan2;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   // Status: the checks below set these without branching; the end decides once.
@@ -38,7 +41,7 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t3 = t2 - x;
   const T t4 = t3 * p.L_a;
   const T t5 = t4 * T(2);
-  const T t6 = std::atan2(t1, t5);
+  const T t6 = atan2(t1, t5);
   const T t7 = y * y;
   const T t8 = x - t2;
   const T t9 = t8 * t8;
@@ -51,13 +54,13 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  const T t18 = std::sqrt(t17);
+  const T t18 = sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
-  const T t21 = std::acos(t20);
+  const T t21 = acos(t20);
   const T t22 = t6 + t21;
   const T t23 = k0 * t2;
   const T t24 = y - t23;
@@ -77,20 +80,20 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t38 = t10 * t14;
   const T t39 = t37 + t38;
   outside = ::mechgen::either(outside, !(t39 >= T(0)));
-  const T t40 = std::sqrt(t39);
+  const T t40 = sqrt(t39);
   const ::mechgen::condition<T> singular_t40 = t40 == T(0);
   singular = ::mechgen::either(singular, singular_t40);
   const T t41 = t31 / t40;
   const T t42 = t41 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t42 >= T(-1) && t42 <= T(1)), singular_t40));
-  const T t43 = std::acos(t42);
-  const T t44 = std::atan2(t1, t35);
+  const T t43 = acos(t42);
+  const T t44 = atan2(t1, t35);
   const T t45 = t43 + t44;
   const T t46 = t23 + y;
   const T t47 = t46 * p.L_a;
   const T t48 = k1 * t47;
   const T t49 = t32 + t48;
-  const T t50 = std::atan2(t1, t49);
+  const T t50 = atan2(t1, t49);
   const T t51 = t46 * t46;
   const T t52 = t51 + t29;
   const T t53 = t52 - t15;
@@ -98,18 +101,25 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t55 = t49 * t49;
   const T t56 = t54 + t55;
   outside = ::mechgen::either(outside, !(t56 >= T(0)));
-  const T t57 = std::sqrt(t56);
+  const T t57 = sqrt(t56);
   const ::mechgen::condition<T> singular_t57 = t57 == T(0);
   singular = ::mechgen::either(singular, singular_t57);
   const T t58 = t53 / t57;
   const T t59 = -t58;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t59 >= T(-1) && t59 <= T(1)), singular_t57));
-  const T t60 = std::acos(t59);
+  const T t60 = acos(t59);
   const T t61 = t50 + t60;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t22, t45, t61)); status != Status::ok) return status;
-  out[0] = t22;
-  out[1] = t45;
-  out[2] = t61;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t22, t45, t61), singular)))) {
+    out[0] = t22;
+    out[1] = t45;
+    out[2] = t61;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t22, t45, t61));
+  ::mechgen::store_if_ok(status, out[0], t22);
+  ::mechgen::store_if_ok(status, out[1], t45);
+  ::mechgen::store_if_ok(status, out[2], t61);
+  return status;
   return Status::ok;
 }
 

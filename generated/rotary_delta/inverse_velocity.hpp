@@ -26,13 +26,18 @@ inline constexpr const char* inverse_velocity_output_names[] = {"th1_d", "th2_d"
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: th1_d [rad/s], th2_d [rad/s], th3_d [rad/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z = in[2];
   const T x = in[0];
   const T y = in[1];
   const T y_d = in[4];
   const T x_d = in[3];
   const T z_d = in[5];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
@@ -48,7 +53,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t3 = t2 - x;
   const T t4 = t3 * p.L_a;
   const T t5 = t4 * T(2);
-  const T t6 = std::atan2(t1, t5);
+  const T t6 = atan2(t1, t5);
   const T t7 = y * y;
   const T t8 = x - t2;
   const T t9 = t8 * t8;
@@ -61,18 +66,18 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  const T t18 = std::sqrt(t17);
+  const T t18 = sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
-  const T t21 = std::acos(t20);
+  const T t21 = acos(t20);
   const T t22 = t6 + t21;
-  const T t23 = std::sin(t22);
+  const T t23 = sin(t22);
   const T t24 = t23 * p.L_a;
   const T t25 = z + t24;
-  const T t26 = std::cos(t22);
+  const T t26 = cos(t22);
   const T t27 = t25 * t26;
   const T t28 = t26 * p.L_a;
   const T t29 = t28 - x;
@@ -111,16 +116,16 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t61 = t10 * t14;
   const T t62 = t60 + t61;
   outside = ::mechgen::either(outside, !(t62 >= T(0)));
-  const T t63 = std::sqrt(t62);
+  const T t63 = sqrt(t62);
   const ::mechgen::condition<T> singular_t63 = t63 == T(0);
   singular = ::mechgen::either(singular, singular_t63);
   const T t64 = t54 / t63;
   const T t65 = t64 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t65 >= T(-1) && t65 <= T(1)), singular_t63));
-  const T t66 = std::acos(t65);
-  const T t67 = std::atan2(t1, t58);
+  const T t66 = acos(t65);
+  const T t67 = atan2(t1, t58);
   const T t68 = t66 + t67;
-  const T t69 = std::cos(t68);
+  const T t69 = cos(t68);
   const T t70 = T(3) + t69;
   const T t71 = t70 * p.L_a;
   const T t72 = t69 - T(1);
@@ -130,7 +135,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t76 = t44 + t75;
   const T t77 = t76 * t76;
   const T t78 = T(0.015625) * t77;
-  const T t79 = std::sin(t68);
+  const T t79 = sin(t68);
   const T t80 = t79 * p.L_a;
   const T t81 = z + t80;
   const T t82 = p.L_a * t81 * t69;
@@ -163,7 +168,7 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t108 = t107 * p.L_a;
   const T t109 = k1 * t108;
   const T t110 = t55 + t109;
-  const T t111 = std::atan2(t1, t110);
+  const T t111 = atan2(t1, t110);
   const T t112 = t107 * t107;
   const T t113 = t112 + t52;
   const T t114 = t113 - t15;
@@ -171,19 +176,19 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t116 = t110 * t110;
   const T t117 = t115 + t116;
   outside = ::mechgen::either(outside, !(t117 >= T(0)));
-  const T t118 = std::sqrt(t117);
+  const T t118 = sqrt(t117);
   const ::mechgen::condition<T> singular_t118 = t118 == T(0);
   singular = ::mechgen::either(singular, singular_t118);
   const T t119 = t114 / t118;
   const T t120 = -t119;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
-  const T t121 = std::acos(t120);
+  const T t121 = acos(t120);
   const T t122 = t111 + t121;
-  const T t123 = std::sin(t122);
+  const T t123 = sin(t122);
   const T t124 = p.L_a * t123;
   const T t125 = z + t124;
   const T t126 = t125 * t125;
-  const T t127 = std::cos(t122);
+  const T t127 = cos(t122);
   const T t128 = t127 + k2;
   const T t129 = t128 * p.L_a;
   const T t130 = T(3) * t129;
@@ -217,10 +222,17 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t147, t151));
   const T t158 = t157 / t147;
   const T t159 = t158 * k5;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t43, t106, t159)); status != Status::ok) return status;
-  out[0] = t43;
-  out[1] = t106;
-  out[2] = t159;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t43, t106, t159), singular)))) {
+    out[0] = t43;
+    out[1] = t106;
+    out[2] = t159;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t43, t106, t159));
+  ::mechgen::store_if_ok(status, out[0], t43);
+  ::mechgen::store_if_ok(status, out[1], t106);
+  ::mechgen::store_if_ok(status, out[2], t159);
+  return status;
   return Status::ok;
 }
 

@@ -23,13 +23,15 @@ inline constexpr const char* jacobians_output_names[] = {"Gamma_dep_1_1", "Gamma
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
 /// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_1_3, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_dep_2_3, Gamma_dep_3_1, Gamma_dep_3_2, Gamma_dep_3_3, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_1_3, Gamma_ind_2_1, Gamma_ind_2_2, Gamma_ind_2_3, Gamma_ind_3_1, Gamma_ind_3_2, Gamma_ind_3_3 (written only on Status::ok)
 template <typename T>
-inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
   const T th1 = in[0];
   const T x = in[3];
   const T y = in[4];
   const T z = in[5];
   const T th2 = in[1];
   const T th3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
@@ -37,19 +39,19 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T k4 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
   const T k5 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
   const T k6 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
-  const T t0 = std::cos(th1);
+  const T t0 = cos(th1);
   const T t1 = p.L_a * t0;
   const T t2 = t1 - x;
   const T t3 = p.R_b - p.r_p;
   const T t4 = -t2 - t3;
   const T t5 = T(2) * t4;
   const T t6 = T(2) * y;
-  const T t7 = std::sin(th1);
+  const T t7 = sin(th1);
   const T t8 = t7 * p.L_a;
   const T t9 = z + t8;
   const T t10 = t9 * T(2);
   const T t11 = k0 * x;
-  const T t12 = std::cos(th2);
+  const T t12 = cos(th2);
   const T t13 = t12 + T(3);
   const T t14 = t13 * p.L_a;
   const T t15 = t14 * k1;
@@ -66,13 +68,13 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t26 = t23 + t24 - t25;
   const T t27 = -t26 - t19;
   const T t28 = k3 * t27;
-  const T t29 = std::sin(th2);
+  const T t29 = sin(th2);
   const T t30 = t29 * p.L_a;
   const T t31 = z + t30;
   const T t32 = t31 * T(2);
   const T t33 = T(4) * t3;
   const T t34 = T(8) * x;
-  const T t35 = std::cos(th3);
+  const T t35 = cos(th3);
   const T t36 = t35 - T(1);
   const T t37 = p.L_a * t36;
   const T t38 = t37 * T(3);
@@ -88,7 +90,7 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t48 = t37 + t46 + t47;
   const T t49 = t48 + t33;
   const T t50 = k5 * t49;
-  const T t51 = std::sin(th3);
+  const T t51 = sin(th3);
   const T t52 = t51 * p.L_a;
   const T t53 = z + t52;
   const T t54 = t53 * T(2);
@@ -113,25 +115,47 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t73 = t72 * T(0.0625);
   const T t74 = t69 - t71 - t73;
   const T t75 = T(2) * t74;
-  if (!::mechgen::finite(t5, t6, t10, t21, t28, t32, t43, t50, t54, t60, T(0), T(0), T(0), t68, T(0), T(0), T(0), t75)) return ::mechgen::Status::non_finite;
-  out[0] = t5;
-  out[1] = t6;
-  out[2] = t10;
-  out[3] = t21;
-  out[4] = t28;
-  out[5] = t32;
-  out[6] = t43;
-  out[7] = t50;
-  out[8] = t54;
-  out[9] = t60;
-  out[10] = T(0);
-  out[11] = T(0);
-  out[12] = T(0);
-  out[13] = t68;
-  out[14] = T(0);
-  out[15] = T(0);
-  out[16] = T(0);
-  out[17] = t75;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t5, t6, t10, t21, t28, t32, t43, t50, t54, t60, T(0), T(0), T(0), t68, T(0), T(0), T(0), t75)))) {
+    out[0] = t5;
+    out[1] = t6;
+    out[2] = t10;
+    out[3] = t21;
+    out[4] = t28;
+    out[5] = t32;
+    out[6] = t43;
+    out[7] = t50;
+    out[8] = t54;
+    out[9] = t60;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t68;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t75;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t5, t6, t10, t21, t28, t32, t43, t50, t54, t60, T(0), T(0), T(0), t68, T(0), T(0), T(0), t75));
+  ::mechgen::store_if_ok(status, out[0], t5);
+  ::mechgen::store_if_ok(status, out[1], t6);
+  ::mechgen::store_if_ok(status, out[2], t10);
+  ::mechgen::store_if_ok(status, out[3], t21);
+  ::mechgen::store_if_ok(status, out[4], t28);
+  ::mechgen::store_if_ok(status, out[5], t32);
+  ::mechgen::store_if_ok(status, out[6], t43);
+  ::mechgen::store_if_ok(status, out[7], t50);
+  ::mechgen::store_if_ok(status, out[8], t54);
+  ::mechgen::store_if_ok(status, out[9], t60);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t68);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t75);
+  return status;
   return Status::ok;
 }
 

@@ -26,13 +26,15 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
   const T th1 = in[0];
   const T z = in[5];
   const T x = in[3];
   const T th2 = in[1];
   const T y = in[4];
   const T th3 = in[2];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
@@ -54,9 +56,9 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::sin(th1);
+  const T t0 = sin(th1);
   const T t1 = t0 * t0;
-  const T t2 = std::cos(th1);
+  const T t2 = cos(th1);
   const T t3 = t2 * t2;
   const T t4 = t1 + t3;
   const T t5 = t4 * t4;
@@ -76,7 +78,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t19 = t0 * t18;
   const T t20 = t14 - t19;
   const T t21 = t20 * p.L_a;
-  const T t22 = std::cos(th2);
+  const T t22 = cos(th2);
   const T t23 = t22 + k0;
   const T t24 = p.L_a * t23;
   const T t25 = t22 - T(1);
@@ -88,7 +90,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t31 = t29 + t30;
   const T t32 = T(4) * t17;
   const T t33 = T(8) * x;
-  const T t34 = std::cos(th3);
+  const T t34 = cos(th3);
   const T t35 = t34 - T(1);
   const T t36 = p.L_a * t35;
   const T t37 = t36 * T(3);
@@ -115,7 +117,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t58 = t54 * t54;
   const T t59 = t41 * t41;
   const T t60 = t59 * k0;
-  const T t61 = std::sin(th3);
+  const T t61 = sin(th3);
   const T t62 = t61 * p.L_a;
   const T t63 = z + t62;
   const T t64 = t63 * t63;
@@ -124,7 +126,7 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t67 = t31 * t31;
   const T t68 = t48 * t48;
   const T t69 = t68 * k0;
-  const T t70 = std::sin(th2);
+  const T t70 = sin(th2);
   const T t71 = t70 * p.L_a;
   const T t72 = z + t71;
   const T t73 = t72 * t72;
@@ -322,16 +324,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t264 = t263 * t11;
   const T t265 = t238 - t235 - t247 - t251 - t254 + t260 + t264;
   const T t266 = k15 * t265;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t146, t180, t146, t219, t226, t180, t226, t266)); status != Status::ok) return status;
-  out[0] = t115;
-  out[1] = t146;
-  out[2] = t180;
-  out[3] = t146;
-  out[4] = t219;
-  out[5] = t226;
-  out[6] = t180;
-  out[7] = t226;
-  out[8] = t266;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t115, t146, t180, t146, t219, t226, t180, t226, t266), singular)))) {
+    out[0] = t115;
+    out[1] = t146;
+    out[2] = t180;
+    out[3] = t146;
+    out[4] = t219;
+    out[5] = t226;
+    out[6] = t180;
+    out[7] = t226;
+    out[8] = t266;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t146, t180, t146, t219, t226, t180, t226, t266));
+  ::mechgen::store_if_ok(status, out[0], t115);
+  ::mechgen::store_if_ok(status, out[1], t146);
+  ::mechgen::store_if_ok(status, out[2], t180);
+  ::mechgen::store_if_ok(status, out[3], t146);
+  ::mechgen::store_if_ok(status, out[4], t219);
+  ::mechgen::store_if_ok(status, out[5], t226);
+  ::mechgen::store_if_ok(status, out[6], t180);
+  ::mechgen::store_if_ok(status, out[7], t226);
+  ::mechgen::store_if_ok(status, out[8], t266);
+  return status;
   return Status::ok;
 }
 

@@ -51,6 +51,24 @@ struct Params {
     p.g = values[9];
     return p;
   }
+
+  /// The same values in the scalar type U, each U(value): for a batch kernel, every
+  /// parameter in every lane of a SIMD scalar type (<mechgen/simd.hpp>).
+  template <typename U>
+  Params<U> as() const noexcept {
+    Params<U> q;
+    q.R_b = U(R_b);
+    q.r_p = U(r_p);
+    q.L_a = U(L_a);
+    q.L_b = U(L_b);
+    q.m_a = U(m_a);
+    q.d_a = U(d_a);
+    q.I_a = U(I_a);
+    q.m_f = U(m_f);
+    q.m_p = U(m_p);
+    q.g = U(g);
+    return q;
+  }
 };
 
 }  // namespace mechgen::rotary_delta

@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
   const T x = in[3];
   const T th2 = in[1];
   const T y = in[4];
@@ -42,6 +42,8 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T th2_dd = in[13];
   const T th1_d = in[6];
   const T th1_dd = in[12];
+  using std::cos;
+  using std::sin;
   const T k0 = ::mechgen::constant<T>(56.888888888888886, 56.88889f);  // 512/9
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
@@ -59,7 +61,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
   const T t0 = k2 * x;
-  const T t1 = std::cos(th2);
+  const T t1 = cos(th2);
   const T t2 = t1 + T(3);
   const T t3 = t2 * p.L_a;
   const T t4 = t3 * k3;
@@ -77,7 +79,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t16 = k5 * y;
   const T t17 = t14 + t15 - t16;
   const T t18 = t17 + t9;
-  const T t19 = std::cos(th1);
+  const T t19 = cos(th1);
   const T t20 = p.L_a * t19;
   const T t21 = t20 - x;
   const T t22 = t21 + t8;
@@ -94,12 +96,12 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t33 = t29 + t32;
   const T t34 = t24 * t33;
   const T t35 = t34 * k6;
-  const T t36 = std::sin(th1);
+  const T t36 = sin(th1);
   const T t37 = t36 * p.L_a;
   const T t38 = z + t37;
   const T t39 = t10 * t38;
   const T t40 = T(0.375) * t39;
-  const T t41 = std::sin(th2);
+  const T t41 = sin(th2);
   const T t42 = t41 * p.L_a;
   const T t43 = z + t42;
   const T t44 = t43 * t22;
@@ -113,7 +115,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t52 = t46 + t51;
   const T t53 = t52 * t31;
   const T t54 = t35 + t53;
-  const T t55 = std::cos(th3);
+  const T t55 = cos(th3);
   const T t56 = t55 - T(1);
   const T t57 = p.L_a * t56;
   const T t58 = t55 + k3;
@@ -132,7 +134,7 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t71 = t63 + t70;
   const T t72 = t71 * t71;
   const T t73 = t72 * k3;
-  const T t74 = std::sin(th3);
+  const T t74 = sin(th3);
   const T t75 = t74 * p.L_a;
   const T t76 = z + t75;
   const T t77 = t76 * t76;
@@ -421,8 +423,13 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t359 = t357 - t346 + t358;
   const T t360 = th1_d * t359;
   const T t361 = -t214 - t326 - t360;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t361)); status != Status::ok) return status;
-  out[0] = t361;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t361), singular)))) {
+    out[0] = t361;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t361));
+  ::mechgen::store_if_ok(status, out[0], t361);
+  return status;
   return Status::ok;
 }
 

@@ -26,13 +26,18 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z = in[2];
   const T x = in[0];
   const T y = in[1];
   const T x_dd = in[6];
   const T z_dd = in[8];
   const T y_dd = in[7];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(-1.7320508075688772, -1.7320508f);  // (-1*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
@@ -55,7 +60,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t9 = t8 * p.L_a;
   const T t10 = k1 * t9;
   const T t11 = t6 + t10;
-  const T t12 = std::atan2(t3, t11);
+  const T t12 = atan2(t3, t11);
   const T t13 = t8 * t8;
   const T t14 = z * z;
   const T t15 = t5 * t5;
@@ -70,15 +75,15 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t24 = t11 * t11;
   const T t25 = t23 + t24;
   outside = ::mechgen::either(outside, !(t25 >= T(0)));
-  const T t26 = std::sqrt(t25);
+  const T t26 = sqrt(t25);
   const ::mechgen::condition<T> singular_t26 = t26 == T(0);
   singular = ::mechgen::either(singular, singular_t26);
   const T t27 = t21 / t26;
   const T t28 = -t27;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t28 >= T(-1) && t28 <= T(1)), singular_t26));
-  const T t29 = std::acos(t28);
+  const T t29 = acos(t28);
   const T t30 = t12 + t29;
-  const T t31 = std::cos(t30);
+  const T t31 = cos(t30);
   const T t32 = t31 + k3;
   const T t33 = t32 * p.L_a;
   const T t34 = T(3) * t33;
@@ -98,23 +103,23 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t48 = T(0.25) * t47;
   const T t49 = t48 + t22;
   outside = ::mechgen::either(outside, !(t49 >= T(0)));
-  const T t50 = std::sqrt(t49);
+  const T t50 = sqrt(t49);
   const ::mechgen::condition<T> singular_t50 = t50 == T(0);
   singular = ::mechgen::either(singular, singular_t50);
   const T t51 = t43 / t50;
   const T t52 = t51 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
-  const T t53 = std::acos(t52);
-  const T t54 = std::atan2(t3, t46);
+  const T t53 = acos(t52);
+  const T t54 = atan2(t3, t46);
   const T t55 = t53 + t54;
-  const T t56 = std::sin(t55);
+  const T t56 = sin(t55);
   const T t57 = t56 * p.L_a;
   const T t58 = z + t57;
   const T t59 = t39 * t58;
-  const T t60 = std::sin(t30);
+  const T t60 = sin(t30);
   const T t61 = p.L_a * t60;
   const T t62 = z + t61;
-  const T t63 = std::cos(t55);
+  const T t63 = cos(t55);
   const T t64 = t63 - T(1);
   const T t65 = t64 * p.L_a;
   const T t66 = k3 + t63;
@@ -161,7 +166,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t107 = t0 - x;
   const T t108 = t107 * p.L_a;
   const T t109 = t108 * T(2);
-  const T t110 = std::atan2(t3, t109);
+  const T t110 = atan2(t3, t109);
   const T t111 = y * y;
   const T t112 = x - t0;
   const T t113 = t112 * t112;
@@ -170,19 +175,19 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t116 = t115 - t20;
   const T t117 = t114 * t19;
   outside = ::mechgen::either(outside, !(t117 >= T(0)));
-  const T t118 = std::sqrt(t117);
+  const T t118 = sqrt(t117);
   const ::mechgen::condition<T> singular_t118 = t118 == T(0);
   singular = ::mechgen::either(singular, singular_t118);
   const T t119 = t116 / t118;
   const T t120 = t119 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
-  const T t121 = std::acos(t120);
+  const T t121 = acos(t120);
   const T t122 = t110 + t121;
-  const T t123 = std::sin(t122);
+  const T t123 = sin(t122);
   const T t124 = t123 * p.L_a;
   const T t125 = z + t124;
   const T t126 = t125 * t125;
-  const T t127 = std::cos(t122);
+  const T t127 = cos(t122);
   const T t128 = t127 * p.L_a;
   const T t129 = t128 - x;
   const T t130 = t129 + t0;
@@ -281,10 +286,17 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t220 = t219 * t219;
   const T t221 = t220 + t147;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t219, t221));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t167, t183, t199)); status != Status::ok) return status;
-  out[0] = t167;
-  out[1] = t183;
-  out[2] = t199;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t167, t183, t199), singular)))) {
+    out[0] = t167;
+    out[1] = t183;
+    out[2] = t199;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t167, t183, t199));
+  ::mechgen::store_if_ok(status, out[0], t167);
+  ::mechgen::store_if_ok(status, out[1], t183);
+  ::mechgen::store_if_ok(status, out[2], t199);
+  return status;
   return Status::ok;
 }
 

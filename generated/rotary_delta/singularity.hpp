@@ -23,13 +23,17 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "det
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
 /// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T th2 = in[1];
   const T y = in[4];
   const T x = in[3];
   const T th3 = in[2];
   const T z = in[5];
   const T th1 = in[0];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
@@ -42,7 +46,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = std::cos(th2);
+  const T t0 = cos(th2);
   const T t1 = t0 + k0;
   const T t2 = p.L_a * t1;
   const T t3 = t0 - T(1);
@@ -55,7 +59,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t10 = t7 + t9;
   const T t11 = T(4) * t8;
   const T t12 = T(8) * x;
-  const T t13 = std::cos(th3);
+  const T t13 = cos(th3);
   const T t14 = t13 - T(1);
   const T t15 = p.L_a * t14;
   const T t16 = t15 * T(3);
@@ -78,21 +82,21 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t33 = t32 + t11;
   const T t34 = t27 * t33;
   const T t35 = t21 + t34;
-  const T t36 = std::sin(th1);
+  const T t36 = sin(th1);
   const T t37 = t36 * p.L_a;
   const T t38 = z + t37;
   const T t39 = t35 * t38;
-  const T t40 = std::sin(th2);
+  const T t40 = sin(th2);
   const T t41 = t40 * p.L_a;
   const T t42 = z + t41;
   const T t43 = t42 * t33;
   const T t44 = t43 * k0;
-  const T t45 = std::sin(th3);
+  const T t45 = sin(th3);
   const T t46 = t45 * p.L_a;
   const T t47 = z + t46;
   const T t48 = t10 * t47;
   const T t49 = t44 + t48;
-  const T t50 = std::cos(th1);
+  const T t50 = cos(th1);
   const T t51 = p.L_a * t50;
   const T t52 = t51 - x;
   const T t53 = t52 + t8;
@@ -124,7 +128,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t79 = t74 - t76 - t78;
   const T t80 = t69 * t73 * t79;
   const T t81 = t80 * T(8);
-  const T t82 = std::fabs(t63);
+  const T t82 = fabs(t63);
   const T t83 = t33 * t33;
   const T t84 = t20 * t20;
   const T t85 = t84 * k0;
@@ -143,14 +147,21 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t98 = t95 + t96 + t97;
   const T t99 = t88 * t94 * t98;
   outside = ::mechgen::either(outside, !(t99 >= T(0)));
-  const T t100 = std::sqrt(t99);
+  const T t100 = sqrt(t99);
   singular = ::mechgen::either(singular, t100 == T(0));
   const T t101 = t82 / t100;
   const T t102 = k6 * t101;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t81, t102)); status != Status::ok) return status;
-  out[0] = t63;
-  out[1] = t81;
-  out[2] = t102;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t63, t81, t102), singular)))) {
+    out[0] = t63;
+    out[1] = t81;
+    out[2] = t102;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t81, t102));
+  ::mechgen::store_if_ok(status, out[0], t63);
+  ::mechgen::store_if_ok(status, out[1], t81);
+  ::mechgen::store_if_ok(status, out[2], t102);
+  return status;
   return Status::ok;
 }
 

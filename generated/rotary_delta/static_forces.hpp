@@ -26,10 +26,15 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  x [m], y [m], z [m]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T x = in[0];
   const T z = in[2];
   const T y = in[1];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
@@ -54,7 +59,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t10 = t9 * p.L_a;
   const T t11 = k1 * t10;
   const T t12 = t7 + t11;
-  const T t13 = std::atan2(t4, t12);
+  const T t13 = atan2(t4, t12);
   const T t14 = t9 * t9;
   const T t15 = z * z;
   const T t16 = t6 * t6;
@@ -69,15 +74,15 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t25 = t12 * t12;
   const T t26 = t24 + t25;
   outside = ::mechgen::either(outside, !(t26 >= T(0)));
-  const T t27 = std::sqrt(t26);
+  const T t27 = sqrt(t26);
   const ::mechgen::condition<T> singular_t27 = t27 == T(0);
   singular = ::mechgen::either(singular, singular_t27);
   const T t28 = t22 / t27;
   const T t29 = -t28;
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t29 >= T(-1) && t29 <= T(1)), singular_t27));
-  const T t30 = std::acos(t29);
+  const T t30 = acos(t29);
   const T t31 = t13 + t30;
-  const T t32 = std::cos(t31);
+  const T t32 = cos(t31);
   const T t33 = t32 + T(3);
   const T t34 = t33 * p.L_a;
   const T t35 = t32 - T(1);
@@ -96,16 +101,16 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t48 = T(0.25) * t47;
   const T t49 = t48 + t23;
   outside = ::mechgen::either(outside, !(t49 >= T(0)));
-  const T t50 = std::sqrt(t49);
+  const T t50 = sqrt(t49);
   const ::mechgen::condition<T> singular_t50 = t50 == T(0);
   singular = ::mechgen::either(singular, singular_t50);
   const T t51 = t43 / t50;
   const T t52 = t51 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
-  const T t53 = std::acos(t52);
-  const T t54 = std::atan2(t4, t46);
+  const T t53 = acos(t52);
+  const T t54 = atan2(t4, t46);
   const T t55 = t53 + t54;
-  const T t56 = std::cos(t55);
+  const T t56 = cos(t55);
   const T t57 = t56 - T(1);
   const T t58 = t57 * p.L_a;
   const T t59 = k3 + t56;
@@ -136,7 +141,7 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t84 = t0 - x;
   const T t85 = t84 * p.L_a;
   const T t86 = t85 * T(2);
-  const T t87 = std::atan2(t4, t86);
+  const T t87 = atan2(t4, t86);
   const T t88 = x - t0;
   const T t89 = t88 * t88;
   const T t90 = t89 + t15;
@@ -144,34 +149,34 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t92 = t91 - t21;
   const T t93 = t90 * t20;
   outside = ::mechgen::either(outside, !(t93 >= T(0)));
-  const T t94 = std::sqrt(t93);
+  const T t94 = sqrt(t93);
   const ::mechgen::condition<T> singular_t94 = t94 == T(0);
   singular = ::mechgen::either(singular, singular_t94);
   const T t95 = t92 / t94;
   const T t96 = t95 * T(-0.5);
   outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(-1) && t96 <= T(1)), singular_t94));
-  const T t97 = std::acos(t96);
+  const T t97 = acos(t96);
   const T t98 = t87 + t97;
-  const T t99 = std::cos(t98);
+  const T t99 = cos(t98);
   const T t100 = t99 * p.L_a;
   const T t101 = t100 - x;
   const T t102 = t101 + t0;
   const T t103 = t102 * t102;
-  const T t104 = std::sin(t98);
+  const T t104 = sin(t98);
   const T t105 = t104 * p.L_a;
   const T t106 = z + t105;
   const T t107 = t106 * t106;
   const T t108 = t83 + t103 + t107;
   const T t109 = t70 * t70;
   const T t110 = T(0.015625) * t109;
-  const T t111 = std::sin(t55);
+  const T t111 = sin(t55);
   const T t112 = t111 * p.L_a;
   const T t113 = z + t112;
   const T t114 = t113 * t113;
   const T t115 = t64 * t64;
   const T t116 = T(0.046875) * t115;
   const T t117 = t110 + t114 + t116;
-  const T t118 = std::sin(t31);
+  const T t118 = sin(t31);
   const T t119 = p.L_a * t118;
   const T t120 = z + t119;
   const T t121 = t120 * t120;
@@ -246,10 +251,17 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t189 = t188 * k7;
   const T t190 = t32 * t157;
   const T t191 = t189 - t190;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t159, t175, t191)); status != Status::ok) return status;
-  out[0] = t159;
-  out[1] = t175;
-  out[2] = t191;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t159, t175, t191), singular)))) {
+    out[0] = t159;
+    out[1] = t175;
+    out[2] = t191;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t159, t175, t191));
+  ::mechgen::store_if_ok(status, out[0], t159);
+  ::mechgen::store_if_ok(status, out[1], t175);
+  ::mechgen::store_if_ok(status, out[2], t191);
+  return status;
   return Status::ok;
 }
 

@@ -26,6 +26,12 @@ std::vector<std::string> version_numbers() {
   return numbers;
 }
 
+/// The variables with $endif$: the end of the scalar loop's #else when the batch has lanes.
+Printer::Vars w_end(Printer::Vars v, bool simd) {
+  v["endif"] = simd ? "#endif\n" : "";
+  return v;
+}
+
 std::string space_separated(const std::vector<std::string>& names) {
   std::string s;
   for (size_t i = 0; i < names.size(); ++i) s += (i ? " " : "") + names[i];
@@ -45,6 +51,8 @@ class CAbiEmitter {
   std::string part(const std::vector<const Kernel*>& kernels, size_t number) const;
   void print_helpers(Printer& out) const;
   void print_wrappers(Printer& out, const Kernel& k) const;
+  bool simd_batch(const Kernel& k) const;
+  void print_simd_include(Printer& out, const std::vector<const Kernel*>& kernels) const;
   void print_model_table(Printer& out) const;
 
   const EmitContext c_;
@@ -175,6 +183,7 @@ std::string CAbiEmitter::part(const std::vector<const Kernel*>& kernels, size_t 
   c_.file_header(out, c_.model.name + ": the flat C ABI (extern \"C\"), part " + std::to_string(number) +
                           " of the kernels' wrappers");
   out.print("#include \"$c$.h\"\n\n", {{"c", c_.c_name}});
+  print_simd_include(out, kernels);
   for (const Kernel* k : kernels) out.print("#include \"$k$.hpp\"\n", {{"k", k->name}});
   out.print("\n#include <array>\n\n");
   print_helpers(out);
@@ -186,8 +195,13 @@ std::string CAbiEmitter::source(bool with_wrappers) const {
   const Model& model = c_.model;
   Printer out;
   c_.file_header(out, model.name + ": the flat C ABI (extern \"C\") over the C++ kernels");
-  if (with_wrappers)
-    out.print("#include \"$c$.h\"\n\n#include \"$m$.hpp\"\n\n#include <array>\n\n", {{"c", c_.c_name}, {"m", model.name}});
+  if (with_wrappers) {
+    out.print("#include \"$c$.h\"\n\n", {{"c", c_.c_name}});
+    std::vector<const Kernel*> kernels;
+    for (const CompiledModelKernel& compiled : c_.compiled.kernels) kernels.push_back(&compiled.kernel);
+    print_simd_include(out, kernels);
+    out.print("#include \"$m$.hpp\"\n\n#include <array>\n\n", {{"m", model.name}});
+  }
   else  // the wrappers are in the parts
     out.print("#include \"$c$.h\"\n\n", {{"c", c_.c_name}});
   std::string defaults;
@@ -226,6 +240,37 @@ void CAbiEmitter::print_helpers(Printer& out) const {
             {{"ns", c_.cpp_namespace}});
 }
 
+/// Whether the batch entry points run the kernel on SIMD lanes: a straight-line kernel without
+/// a linear solve (a Newton iteration and a solve's pivoting branch per state; their batch is
+/// a loop over the scalar kernel, docs/architecture.md).
+bool CAbiEmitter::simd_batch(const Kernel& k) const {
+  if (k.newton) return false;
+  for (const CompiledModelKernel& compiled : c_.compiled.kernels) {
+    if (compiled.kernel.name != k.name) continue;
+    for (const Node& n : compiled.programs.body.nodes)
+      if (n.op == Node::Op::solve || n.op == Node::Op::check) return false;
+    return true;
+  }
+  return false;
+}
+
+/// <mechgen/simd.hpp> before the kernel headers (its overloads must precede the kernels'
+/// qualified calls), where it is available: GCC's <experimental/simd> on x86-64. Elsewhere
+/// (the Cortex-M firmware, another compiler) MECHGEN_SIMD_BATCH is 0 and every batch entry
+/// point is the scalar loop. -DMECHGEN_NO_SIMD_BATCH forces that loop.
+void CAbiEmitter::print_simd_include(Printer& out, const std::vector<const Kernel*>& kernels) const {
+  bool any = false;
+  for (const Kernel* k : kernels) any = any || simd_batch(*k);
+  if (!any) return;
+  out.print("#if !defined(MECHGEN_NO_SIMD_BATCH) && defined(__x86_64__) && defined(__GNUC__) && \\\n"
+            "    !defined(__clang__) && __cplusplus >= 201703L && __has_include(<experimental/simd>)\n"
+            "#include <mechgen/simd.hpp>\n"
+            "#define MECHGEN_SIMD_BATCH 1\n"
+            "#else\n"
+            "#define MECHGEN_SIMD_BATCH 0\n"
+            "#endif\n\n");
+}
+
 /// <c>_<k>_d and _f (and the _warm_ variants of kernels that take a start).
 void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
   const bool baked = c_.compiled.baked;
@@ -250,11 +295,32 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
               "}\n\n",
               v);
     // the parameters are read once for all rows
-    out.print("extern \"C\" size_t $c$_$k$_batch_$s$(const $T$* param, size_t n, const $T$* in, $T$* out,\n"
-              "    int* status) {\n"
-              "$unused$"
-              "$params$"
-              "  size_t failed = 0;\n"
+    if (simd_batch(k)) {
+      Printer::Vars w = v;
+      w["pv"] = baked ? "" : "pv, ";
+      w["lanes_params"] = baked ? "" : "  const auto pv = p.as<L>();  // every parameter in every lane\n";
+      out.print("extern \"C\" size_t $c$_$k$_batch_$s$(const $T$* param, size_t n, const $T$* in, $T$* out,\n"
+                "    int* status) {\n"
+                "$unused$"
+                "$params$"
+                "#if MECHGEN_SIMD_BATCH\n"
+                "  // the same kernel on lanes of the machine's width; the rows left over one by one\n"
+                "  using L = ::mechgen::native_lanes<$T$>;\n"
+                "$lanes_params$"
+                "  return ::mechgen::run_batch<L::size, $ni$, $no$>(\n"
+                "      n, in, out, status,\n"
+                "      [&](const std::array<$T$, $ni$>& x, std::array<$T$, $no$>& y) noexcept { return $ns$::$k$($pb$x, y); },\n"
+                "      [&](const std::array<L, $ni$>& x, std::array<L, $no$>& y) noexcept { return $ns$::$k$($pv$x, y); });\n"
+                "#else\n",
+                w);
+    } else {
+      out.print("extern \"C\" size_t $c$_$k$_batch_$s$(const $T$* param, size_t n, const $T$* in, $T$* out,\n"
+                "    int* status) {\n"
+                "$unused$"
+                "$params$",
+                v);
+    }
+    out.print("  size_t failed = 0;\n"
               "  for (size_t row = 0; row < n; ++row) {\n"
               "    std::array<$T$, $no$> result{};\n"
               "    status[row] = store(static_cast<int>($ns$::$k$($pb$load<$T$, $ni$>(in + row * $ni$), result)), result,\n"
@@ -262,8 +328,9 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
               "    failed += status[row] != 0;\n"
               "  }\n"
               "  return failed;\n"
+              "$endif$"
               "}\n\n",
-              v);
+              w_end(v, simd_batch(k)));
     if (k.newton)
       out.print("extern \"C\" int $c$_$k$_warm_$s$(const $T$* param, const $T$* in, const $T$* warm_start,\n"
                 "                                   $T$* out) {\n"

@@ -84,7 +84,15 @@ std::string CppEmitter::params_header() const {
               "  Params p;\n");
     for (size_t i = 0; i < model.parameters.size(); ++i)
       out.print("  p.$name$ = values[$i$];\n", {{"name", model.parameters[i].name}, {"i", std::to_string(i)}});
-    out.print("  return p;\n}\n");
+    out.print("  return p;\n}\n"
+              "\n/// The same values in the scalar type U, each U(value): for a batch kernel, every\n"
+              "/// parameter in every lane of a SIMD scalar type (<mechgen/simd.hpp>).\n"
+              "template <typename U>\n"
+              "Params<U> as() const noexcept {\n"
+              "  Params<U> q;\n");
+    for (const auto& parameter : model.parameters)
+      out.print("  q.$name$ = U($name$);\n", {{"name", parameter.name}});
+    out.print("  return q;\n}\n");
   }
   out.print("};\n\n}  // namespace $ns$\n", {{"ns", c_.cpp_namespace}});
   return out.text();
@@ -170,7 +178,7 @@ void CppEmitter::print_straight_line(Printer& out, const CompiledModelKernel& co
                                      const Printer::Vars& vars) const {
   out.print("/// $summary$\n/// in:  $inputs$\n/// out: $outputs$ (written only on Status::ok)\n"
             "template <typename T>\n"
-            "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n",
+            "inline ::mechgen::status_of<T> $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n",
             vars);
   print_body(out, compiled.programs.body, {"in"}, "out");
   out.print("}\n");

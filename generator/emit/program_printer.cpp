@@ -17,10 +17,12 @@ void ProgramPrinter::declare_arrays(std::vector<std::string> arrays, bool has_pa
 void ProgramPrinter::print(const std::string& target) {
   const std::vector<int> order = program_.schedule();
   read_leaves(order, declared_arrays_);
+  print_math_declarations(order);
   print_constants(order);
   find_masking_divisors(order);
   if (needs_conditions(order)) declare_conditions();
   print_operations(order);
+  straight_line_ = true;
   print_outputs(target);
 }
 
@@ -34,6 +36,7 @@ void ProgramPrinter::print_split(const std::string& target, const std::string& i
   for (const std::string& a : declared_arrays_)
     if (a != inner_array) outer_arrays.push_back(a);
   read_leaves(outer, outer_arrays);
+  print_math_declarations(order);
   print_constants(order);
   find_masking_divisors(order);
   if (needs_conditions(outer)) {
@@ -84,6 +87,21 @@ void ProgramPrinter::read_leaves(const std::vector<int>& ids, const std::vector<
   for (const std::string& array : arrays)
     if (!arrays_used.count(array)) out_.print("(void)$a$;\n", {{"a", array}});
   if (!uses_parameters && has_parameters_) out_.print("(void)p;\n");
+}
+
+/// `using std::sqrt;` ... for the <cmath> functions the program calls, which it then calls
+/// unqualified: for float and double these are std::'s; for a SIMD scalar type
+/// (runtime/mechgen/simd.hpp) argument-dependent lookup finds its own overloads.
+void ProgramPrinter::print_math_declarations(const std::vector<int>& order) {
+  if (policy_.math_using.empty()) return;
+  std::set<std::string> functions;
+  for (int id : order) {
+    const Node& n = program_.nodes[id];
+    if (n.op == Node::Op::sqrt) functions.insert("sqrt");
+    if (n.op == Node::Op::function) functions.insert(std::string(n.function().c_name));
+  }
+  for (const std::string& f : functions)
+    out_.print("using $ns$::$f$;\n", {{"ns", policy_.math_using}, {"f", f}});
 }
 
 /// The program's constants, pooled: `const T k0 = ...;` for those that are not a plain T(v).
@@ -220,6 +238,29 @@ void ProgramPrinter::print_outputs(const std::string& target) {
   std::string results;
   for (size_t i = 0; i < program_.outputs.size(); ++i)
     results += (i ? ", " : "") + names_.at(program_.outputs[i]);
+  if (straight_line_ && !program_.outputs.empty()) {
+    const std::string finite = "::mechgen::finite(" + results + ")";
+    const std::string singular = conditions_declared_ ? "singular" : "";
+    const std::string hot = singular.empty() ? finite : "::mechgen::but_not(" + finite + ", singular)";
+    out_.print("if (MECHGEN_LIKELY(::mechgen::all($hot$))) {\n", {{"hot", hot}});
+    {
+      Printer::Scope scope(out_);
+      for (size_t i = 0; i < program_.outputs.size(); ++i)
+        out_.print("$target$[$i$] = $v$;\n",
+                   {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
+      out_.print("return ::mechgen::status_ok<T>();\n");
+    }
+    out_.print("}\n");
+    const std::string none = "::mechgen::condition<T>(false)";
+    out_.print("const ::mechgen::status_of<T> status = ::mechgen::decide($o$, $s$, $f$);\n",
+               {{"o", conditions_declared_ ? "outside" : none}, {"s", conditions_declared_ ? "singular" : none},
+                {"f", finite}});
+    for (size_t i = 0; i < program_.outputs.size(); ++i)
+      out_.print("::mechgen::store_if_ok(status, $target$[$i$], $v$);\n",
+                 {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
+    out_.print("return status;\n");
+    return;
+  }
   if (!program_.outputs.empty() || conditions_declared_)
     decide(program_.outputs.empty() ? "true" : "::mechgen::finite(" + results + ")");
   for (size_t i = 0; i < program_.outputs.size(); ++i)

@@ -22,7 +22,11 @@ namespace mechgen {
 /// decides once, at the end, with the finiteness of its results.
 struct PrintingPolicy {
   std::string scalar = "T";             ///< the scalar type of every temporary
-  std::string math_prefix = "std::";    ///< before every <cmath> function's name
+  std::string math_prefix;              ///< before every <cmath> function's name
+  /// The namespace of a `using ns::f;` for each <cmath> function the program calls (none when
+  /// empty): the calls are then unqualified, and a SIMD scalar type's overloads are found by
+  /// argument-dependent lookup (runtime/mechgen/simd.hpp).
+  std::string math_using = "std";
   /// The type of a condition (a bool per state; a mask for a SIMD scalar).
   std::string condition = "::mechgen::condition<T>";
   /// The decision at the end, a Printer template with $finite$ (a condition: the results are
@@ -52,6 +56,7 @@ class ProgramPrinter {
 
  private:
   void read_leaves(const std::vector<int>& ids, const std::vector<std::string>& arrays, bool mention_unused = true);
+  void print_math_declarations(const std::vector<int>& order);
   void print_constants(const std::vector<int>& order);
   void print_operations(const std::vector<int>& ids);
   void print_outputs(const std::string& target);
@@ -77,6 +82,7 @@ class ProgramPrinter {
   std::set<std::pair<int, Domain>> domain_guarded_;  ///< arguments checked already
   std::set<int> printed_;                            ///< nodes with a name in scope
   std::vector<char> condition_printed_;              ///< per Program::conditions entry
+  bool straight_line_ = false;  ///< print(), not print_split(): the end with a hot path
   bool conditions_declared_ = false;  ///< `outside` and `singular` exist in this scope
   /// Divisors whose failure a later domain check depends on (through a division by them):
   /// their condition gets a name, singular_<divisor>, that masks that domain check.

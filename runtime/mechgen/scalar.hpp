@@ -24,11 +24,18 @@
 
 namespace mechgen {
 
+/// The number type of a scalar T: T itself for float and double; a SIMD scalar type
+/// (mechgen/simd.hpp) names the type of its lanes.
+template <typename T>
+struct value_type_of {
+  using type = T;
+};
+
 /// A constant printed twice, correctly rounded for double and for float, so that a float
 /// kernel never converts a double at run time (and never rounds twice).
 template <typename T>
 constexpr T constant(double as_double, float as_float) noexcept {
-  if constexpr (std::is_same_v<T, float>) {
+  if constexpr (std::is_same_v<typename value_type_of<T>::type, float>) {
     (void)as_double;
     return as_float;
   } else {
@@ -55,6 +62,9 @@ constexpr bool but_not(bool a, bool b) noexcept { return a & !b; }
 /// Whether the condition holds (for a SIMD mask: in any lane).
 constexpr bool any(bool c) noexcept { return c; }
 
+/// Whether the condition holds everywhere (for a SIMD mask: in every lane).
+constexpr bool all(bool c) noexcept { return c; }
+
 /// True when every argument is finite (neither infinite nor NaN), without a branch per value.
 template <typename... Ts>
 inline bool finite(Ts... values) noexcept {
@@ -72,6 +82,26 @@ inline bool finite(Ts... values) noexcept {
 template <typename T>
 inline bool ill_conditioned(T value, T scale) noexcept {
   return value * value <= std::numeric_limits<T>::epsilon() * scale;
+}
+
+/// What a kernel on the scalar T returns: a Status (a SIMD scalar type: one per lane).
+template <typename T>
+struct status_type_of {
+  using type = Status;
+};
+template <typename T>
+using status_of = typename status_type_of<T>::type;
+
+/// ok (in every lane).
+template <typename T>
+constexpr status_of<T> status_ok() noexcept {
+  return status_of<T>(Status::ok);
+}
+
+/// out = value where the status is ok; otherwise out keeps its value.
+template <typename T>
+inline void store_if_ok(Status status, T& out, const T& value) noexcept {
+  if (status == Status::ok) out = value;
 }
 
 /// The kernel's status from its accumulated conditions: ok on the hot path (one branch, taken

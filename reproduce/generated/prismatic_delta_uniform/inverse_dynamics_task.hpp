@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T z_dd = in[8];
   const T x_dd = in[6];
   const T x = in[0];
@@ -34,6 +34,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T y_d = in[4];
   const T x_d = in[3];
   const T y_dd = in[7];
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
@@ -61,7 +62,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t16 = t12 - t15;
   const T t17 = t11 - t15;
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  const T t18 = std::sqrt(t17);
+  const T t18 = sqrt(t17);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t18, t16));
   const T t19 = T(1) / t18;
   const T t20 = t10 * t19;
@@ -93,7 +94,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t46 = t12 - t45;
   const T t47 = t11 - t45;
   outside = ::mechgen::either(outside, !(t47 >= T(0)));
-  const T t48 = std::sqrt(t47);
+  const T t48 = sqrt(t47);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t48, t46));
   const T t49 = T(1) / t48;
   const T t50 = t43 * t49;
@@ -114,7 +115,7 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t65 = t12 - t64;
   const T t66 = t11 - t64;
   outside = ::mechgen::either(outside, !(t66 >= T(0)));
-  const T t67 = std::sqrt(t66);
+  const T t67 = sqrt(t66);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t67, t65));
   const T t68 = T(1) / t67;
   const T t69 = t61 * t68;
@@ -203,13 +204,23 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t151 = t150 - t149;
   const T t152 = T(2) * t151;
   const T t153 = -t127;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t113, t131, t152, t105, t153, t145)); status != Status::ok) return status;
-  out[0] = t113;
-  out[1] = t131;
-  out[2] = t152;
-  out[3] = t105;
-  out[4] = t153;
-  out[5] = t145;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t113, t131, t152, t105, t153, t145), singular)))) {
+    out[0] = t113;
+    out[1] = t131;
+    out[2] = t152;
+    out[3] = t105;
+    out[4] = t153;
+    out[5] = t145;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t113, t131, t152, t105, t153, t145));
+  ::mechgen::store_if_ok(status, out[0], t113);
+  ::mechgen::store_if_ok(status, out[1], t131);
+  ::mechgen::store_if_ok(status, out[2], t152);
+  ::mechgen::store_if_ok(status, out[3], t105);
+  ::mechgen::store_if_ok(status, out[4], t153);
+  ::mechgen::store_if_ok(status, out[5], t145);
+  return status;
   return Status::ok;
 }
 

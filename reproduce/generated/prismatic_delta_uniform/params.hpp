@@ -47,6 +47,22 @@ struct Params {
     p.g = values[7];
     return p;
   }
+
+  /// The same values in the scalar type U, each U(value): for a batch kernel, every
+  /// parameter in every lane of a SIMD scalar type (<mechgen/simd.hpp>).
+  template <typename U>
+  Params<U> as() const noexcept {
+    Params<U> q;
+    q.s_B = U(s_B);
+    q.s_P = U(s_P);
+    q.l = U(l);
+    q.PQ = U(PQ);
+    q.m_cart = U(m_cart);
+    q.m_link = U(m_link);
+    q.m_plat = U(m_plat);
+    q.g = U(g);
+    return q;
+  }
 };
 
 }  // namespace mechgen::prismatic_delta_uniform

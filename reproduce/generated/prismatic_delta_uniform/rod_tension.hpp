@@ -26,7 +26,7 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T x_dd = in[6];
   const T x = in[0];
@@ -34,6 +34,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T y = in[1];
   const T y_d = in[4];
   const T y_dd = in[7];
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
   const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -66,7 +67,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t23 = t22 - t20;
   const T t24 = t21 - t20;
   outside = ::mechgen::either(outside, !(t24 >= T(0)));
-  const T t25 = std::sqrt(t24);
+  const T t25 = sqrt(t24);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t23));
   const T t26 = T(1) / t25;
   const T t27 = t17 * t26;
@@ -88,7 +89,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t43 = t22 - t42;
   const T t44 = t21 - t42;
   outside = ::mechgen::either(outside, !(t44 >= T(0)));
-  const T t45 = std::sqrt(t44);
+  const T t45 = sqrt(t44);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t45, t43));
   const T t46 = T(1) / t45;
   const T t47 = t40 * t46;
@@ -109,7 +110,7 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t62 = t22 - t61;
   const T t63 = t21 - t61;
   outside = ::mechgen::either(outside, !(t63 >= T(0)));
-  const T t64 = std::sqrt(t63);
+  const T t64 = sqrt(t63);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t64, t62));
   const T t65 = T(1) / t64;
   const T t66 = t58 * t65;
@@ -182,10 +183,17 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t132 = t131 * t101;
   const T t133 = t132 * p.l;
   const T t134 = t133 * T(-2);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t104, t119, t134)); status != Status::ok) return status;
-  out[0] = t104;
-  out[1] = t119;
-  out[2] = t134;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t104, t119, t134), singular)))) {
+    out[0] = t104;
+    out[1] = t119;
+    out[2] = t134;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t104, t119, t134));
+  ::mechgen::store_if_ok(status, out[0], t104);
+  ::mechgen::store_if_ok(status, out[1], t119);
+  ::mechgen::store_if_ok(status, out[2], t134);
+  return status;
   return Status::ok;
 }
 

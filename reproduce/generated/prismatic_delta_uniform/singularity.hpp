@@ -23,13 +23,15 @@ inline constexpr const char* singularity_output_names[] = {"det_J_x", "det_J_q",
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: det_J_x, det_J_q, conditioning_J_x (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z = in[5];
   const T q3 = in[2];
   const T y = in[4];
   const T q2 = in[1];
   const T x = in[3];
   const T q1 = in[0];
+  using std::fabs;
+  using std::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   // Status: the checks below set these without branching; the end decides once.
@@ -60,7 +62,7 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t22 = t3 * t21;
   const T t23 = t12 + t18 + t22;
   const T t24 = t13 * t0 * t5;
-  const T t25 = std::fabs(t23);
+  const T t25 = fabs(t23);
   const T t26 = t14 * t14;
   const T t27 = t3 * t3;
   const T t28 = t5 * t5;
@@ -74,13 +76,20 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t36 = t33 + t34 + t35;
   const T t37 = t29 * t32 * t36;
   outside = ::mechgen::either(outside, !(t37 >= T(0)));
-  const T t38 = std::sqrt(t37);
+  const T t38 = sqrt(t37);
   singular = ::mechgen::either(singular, t38 == T(0));
   const T t39 = t25 / t38;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t23, t24, t39)); status != Status::ok) return status;
-  out[0] = t23;
-  out[1] = t24;
-  out[2] = t39;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t23, t24, t39), singular)))) {
+    out[0] = t23;
+    out[1] = t24;
+    out[2] = t39;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t23, t24, t39));
+  ::mechgen::store_if_ok(status, out[0], t23);
+  ::mechgen::store_if_ok(status, out[1], t24);
+  ::mechgen::store_if_ok(status, out[2], t39);
+  return status;
   return Status::ok;
 }
 

@@ -1,0 +1,215 @@
+// The batch kernels on SIMD lanes (runtime/mechgen/simd.hpp) against the scalar kernel, bit for
+// bit per lane: every straight-line kernel of the prismatic delta and the rotary delta's inverse
+// kinematics (acos, atan2), through the C++ template instantiated on mechgen::lanes (the
+// machine's width and a wider fixed one) and through the C ABI's _batch_d/_f (every kernel of
+// both models: lanes or the scalar loop, whichever the C ABI chose). The rows mix, inside every
+// group of lanes, states the kernel accepts with states outside the workspace, at a singular
+// pose (rods horizontal, to the last bits), and with NaN or infinite inputs; n is not a multiple
+// of the width (the tail). A failed state's outputs must keep the sentinel written before.
+#include <mechgen/simd.hpp>  // before the kernel headers (simd.hpp says why)
+
+#include <prismatic_delta/mechgen_prismatic_delta.h>
+#include <prismatic_delta/prismatic_delta.hpp>
+#include <rotary_delta/inverse_kinematics.hpp>
+#include <rotary_delta/mechgen_rotary_delta.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace pd = mechgen::prismatic_delta;
+namespace rd = mechgen::rotary_delta;
+using mechgen::Status;
+
+constexpr std::size_t rows = 61;  // not a multiple of 2, 4 or 8: a tail for every width
+
+/// A fixed pseudo-random sequence in [-0.5, 0.5): the same rows on every machine.
+struct Sequence {
+  std::uint64_t state;
+  double next() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+  }
+};
+
+/// The x at which the prismatic delta's first rod is horizontal for y on that leg's centre
+/// line: (x + (s_B − s_P)/2)² + (y + (s_B − s_P)√3/6)² = l² with y = −(s_B − s_P)√3/6
+/// (paper 001, eq. 6, the quadratic's discriminant zero).
+double delta_horizontal_rod_x() {
+  const double s_B = 0.218, s_P = 0.05, l = 0.218;  // prismatic_delta.yaml's defaults
+  return l - (s_B - s_P) / 2;
+}
+double delta_horizontal_rod_y() { return -(0.218 - 0.05) * std::sqrt(3.0) / 6; }
+
+/// Rows of n_in values in five kinds (period 5: every group of 2, 4 or 8 lanes holds several):
+/// a small random state, one ten times wider (often outside the workspace), one with a NaN or
+/// an infinity in one input, and two at the delta's horizontal-rod boundary (x a few ulps either
+/// side: outside, singular or just inside) when `delta_task` (inputs x, y, z first).
+template <typename T>
+std::vector<T> make_rows(std::size_t n_in, bool delta_task, std::uint64_t seed) {
+  Sequence s{seed};
+  std::vector<T> in(rows * n_in);
+  for (std::size_t r = 0; r < rows; ++r) {
+    T* row = in.data() + r * n_in;
+    const std::size_t kind = r % 5;
+    for (std::size_t j = 0; j < n_in; ++j) row[j] = static_cast<T>((kind == 1 ? 2.0 : 0.2) * s.next());
+    if (kind == 2) {
+      const T bad[] = {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity(),
+                       -std::numeric_limits<T>::infinity()};
+      row[(r / 5) % n_in] = bad[(r / 5) % 3];
+    }
+    if (delta_task && kind >= 3 && n_in >= 3) {
+      T x = static_cast<T>(delta_horizontal_rod_x());
+      const int steps = static_cast<int>(r % 7) - 3 - (kind == 4 ? 200 : 0);
+      for (int k = 0; k < std::abs(steps); ++k)
+        x = std::nextafter(x, steps < 0 ? T(0) : T(1));
+      row[0] = x;
+      row[1] = static_cast<T>(delta_horizontal_rod_y());
+      row[2] = T(-0.15);
+    }
+  }
+  return in;
+}
+
+template <typename T>
+bool same_bits(T a, T b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+template <typename T>
+constexpr T sentinel() {
+  return static_cast<T>(-12345.678);
+}
+
+/// Every status's count over the rows, for the coverage checks.
+using Counts = std::map<Status, int>;
+
+/// The kernel on lanes<T, W>: per lane the scalar kernel's status, its outputs bit for bit where
+/// ok, the sentinel elsewhere.
+template <typename T, std::size_t W, std::size_t NI, std::size_t NO, typename P, typename K>
+Counts check_template(const char* name, const P& params, const std::vector<T>& in, K kernel) {
+  using L = mechgen::lanes<T, W>;
+  const auto pv = params.template as<L>();
+  Counts counts;
+  for (std::size_t row = 0; row + W <= rows; row += W) {
+    std::array<L, NI> x;
+    for (std::size_t j = 0; j < NI; ++j)
+      for (std::size_t i = 0; i < W; ++i) x[j].set(i, in[(row + i) * NI + j]);
+    std::array<L, NO> y;
+    for (L& v : y) v = L(sentinel<T>());
+    const mechgen::lane_status<W> status = kernel(pv, x, y);
+    for (std::size_t i = 0; i < W; ++i) {
+      std::array<T, NI> xs;
+      for (std::size_t j = 0; j < NI; ++j) xs[j] = in[(row + i) * NI + j];
+      std::array<T, NO> ys;
+      ys.fill(sentinel<T>());
+      const Status want = kernel(params, xs, ys);
+      ++counts[want];
+      EXPECT_EQ(status[i], want) << name << " W=" << W << " row " << row + i;
+      for (std::size_t j = 0; j < NO; ++j)
+        EXPECT_TRUE(same_bits(y[j][i], ys[j]))
+            << name << " W=" << W << " row " << row + i << " output " << j << ": " << y[j][i] << " vs " << ys[j]
+            << (want == Status::ok ? "" : " (a failed lane was written)");
+    }
+  }
+  return counts;
+}
+
+/// Both widths (the machine's and a fixed wider one) in T.
+template <typename T, std::size_t NI, std::size_t NO, typename P, typename K>
+Counts check_both_widths(const char* name, const P& params, bool delta_task, K kernel) {
+  const std::vector<T> in = make_rows<T>(NI, delta_task, 11u + NI);
+  Counts counts = check_template<T, mechgen::native_lanes<T>::size, NI, NO>(name, params, in, kernel);
+  check_template<T, 32 / sizeof(T), NI, NO>(name, params, in, kernel);
+  return counts;
+}
+
+#define KERNEL(ns, k) [](const auto& p, const auto& x, auto& y) { return ns::k(p, x, y); }
+#define CHECK_DELTA(k, task)                                                                            \
+  check_both_widths<T, pd::k##_input_count, pd::k##_output_count>(#k, pd::Params<T>{}, task, KERNEL(pd, k))
+
+template <typename T>
+void check_delta_templates() {
+  // the kernels whose inputs start with the task coordinates x, y, z get the boundary rows
+  const Counts ik = CHECK_DELTA(inverse_kinematics, true);
+  const Counts idt = CHECK_DELTA(inverse_dynamics_task, true);
+  CHECK_DELTA(closure, false);
+  CHECK_DELTA(energy, false);
+  CHECK_DELTA(forward_acceleration, false);
+  CHECK_DELTA(forward_dynamics, false);
+  CHECK_DELTA(forward_velocity, false);
+  CHECK_DELTA(inverse_acceleration, true);
+  CHECK_DELTA(inverse_dynamics, false);
+  CHECK_DELTA(inverse_kinematics_sensitivity, true);
+  CHECK_DELTA(inverse_velocity, true);
+  CHECK_DELTA(jacobians, false);
+  CHECK_DELTA(mass_matrix, false);
+  CHECK_DELTA(power, false);
+  CHECK_DELTA(rod_tension, false);
+  CHECK_DELTA(singularity, false);
+  CHECK_DELTA(static_forces, false);
+  // the rows reach every outcome of the two kernels the issue names
+  for (const Status s : {Status::ok, Status::outside_workspace, Status::non_finite})
+    EXPECT_GT(ik.count(s) ? ik.at(s) : 0, 0) << "inverse_kinematics never " << mechgen::to_string(s);
+  for (const Status s : {Status::ok, Status::outside_workspace, Status::singular, Status::non_finite})
+    EXPECT_GT(idt.count(s) ? idt.at(s) : 0, 0) << "inverse_dynamics_task never " << mechgen::to_string(s);
+}
+
+TEST(BatchSimd, DeltaTemplateDouble) { check_delta_templates<double>(); }
+TEST(BatchSimd, DeltaTemplateFloat) { check_delta_templates<float>(); }
+
+template <typename T>
+void check_rotary_ik() {
+  const Counts c = check_both_widths<T, rd::inverse_kinematics_input_count, rd::inverse_kinematics_output_count>(
+      "rotary_delta/inverse_kinematics", rd::Params<T>{}, false, KERNEL(rd, inverse_kinematics));
+  // (a NaN input fails a root's or acos's domain check here: outside_workspace, not non_finite)
+  for (const Status s : {Status::ok, Status::outside_workspace})
+    EXPECT_GT(c.count(s) ? c.at(s) : 0, 0) << "rotary inverse_kinematics never " << mechgen::to_string(s);
+}
+
+TEST(BatchSimd, RotaryInverseKinematicsDouble) { check_rotary_ik<double>(); }
+TEST(BatchSimd, RotaryInverseKinematicsFloat) { check_rotary_ik<float>(); }
+
+/// Through the C ABI: every kernel of the model, batch against the scalar entry point, rows
+/// prefilled with the sentinel; the count returned is the number of failed rows.
+template <typename T, typename Batch, typename Scalar>
+void check_c_abi(const mechgen_model_info& m, const mechgen_kernel_info& k, Batch batch, Scalar scalar) {
+  const std::size_t ni = static_cast<std::size_t>(k.n_in), no = static_cast<std::size_t>(k.n_out);
+  const bool task = std::string(m.name) == "prismatic_delta" && ni >= 3 && std::string(k.input_names[0]) == "x";
+  const std::vector<T> in = make_rows<T>(ni, task, 5u + ni);
+  std::vector<T> out(rows * no, sentinel<T>()), one(no);
+  std::vector<int> status(rows, -1);
+  const std::size_t failed = batch(nullptr, rows, in.data(), out.data(), status.data());
+  std::size_t counted = 0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (T& v : one) v = sentinel<T>();
+    const int want = scalar(nullptr, in.data() + r * ni, one.data());
+    EXPECT_EQ(status[r], want) << m.name << "/" << k.name << " row " << r;
+    for (std::size_t j = 0; j < no; ++j)
+      EXPECT_TRUE(same_bits(out[r * no + j], one[j])) << m.name << "/" << k.name << " row " << r << " output " << j;
+    counted += want != 0;
+  }
+  EXPECT_EQ(failed, counted) << m.name << "/" << k.name;
+}
+
+void check_model(const mechgen_model_info& m) {
+  for (int i = 0; i < m.n_kernels; ++i) {
+    const mechgen_kernel_info& k = m.kernels[i];
+    check_c_abi<double>(m, k, k.run_batch_d, k.run_d);
+    check_c_abi<float>(m, k, k.run_batch_f, k.run_f);
+  }
+}
+
+TEST(BatchSimd, CAbiPrismaticDelta) { check_model(mechgen_prismatic_delta_model); }
+TEST(BatchSimd, CAbiRotaryDelta) { check_model(mechgen_rotary_delta_model); }
+
+}  // namespace
