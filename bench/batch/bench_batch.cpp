@@ -77,6 +77,7 @@ struct CAbi<float> {
 /// The kernel K (a generic lambda over the scalar type) with NI inputs and NO outputs.
 template <typename T, std::size_t NI, std::size_t NO, typename K>
 struct Case {
+  Case(K k, typename CAbi<T>::Scalar s, typename CAbi<T>::Batch b) : kernel(k), c_scalar(s), c_batch(b) {}
   K kernel;
   typename CAbi<T>::Scalar c_scalar;
   typename CAbi<T>::Batch c_batch;
@@ -113,6 +114,35 @@ struct Case {
   }
   // the parameters as an array, as a caller passes them (NULL would let the compiler fold the
   // defaults into the kernel)
+  /// The kernel alone on lanes already in place (structure of arrays: what a caller whose data
+  /// are per coordinate gets), without run_batch's rows-to-lanes transposition and back.
+  using L = mechgen::native_lanes<T>;
+  std::vector<std::array<L, NI>> soa_in;
+  std::vector<std::array<L, NO>> soa_out = std::vector<std::array<L, NO>>(states / L::size);
+  std::vector<mechgen::lane_status<L::size>> soa_status = std::vector<mechgen::lane_status<L::size>>(states / L::size);
+  void template_lanes() {
+    const auto pv = p.template as<L>();
+    for (std::size_t g = 0; g < soa_in.size(); ++g) {
+      benchmark::DoNotOptimize(pv);
+      soa_status[g] = kernel(pv, soa_in[g], soa_out[g]);
+    }
+  }
+  void to_lanes() {
+    soa_in.resize(states / L::size);
+    for (std::size_t g = 0; g < soa_in.size(); ++g)
+      for (std::size_t j = 0; j < NI; ++j)
+        for (std::size_t i = 0; i < L::size; ++i) soa_in[g][j].set(i, in[(g * L::size + i) * NI + j]);
+  }
+  void from_lanes() {
+    for (std::size_t g = 0; g < soa_out.size(); ++g)
+      for (std::size_t j = 0; j < NO; ++j)
+        for (std::size_t i = 0; i < L::size; ++i) out[(g * L::size + i) * NO + j] = soa_out[g][j][i];
+  }
+  void template_lanes_rows() {  // for the check: template_lanes, its results back in rows
+    template_lanes();
+    from_lanes();
+  }
+
   void c_abi_scalar() {
     for (std::size_t r = 0; r < states; ++r)
       status[r] = c_scalar(param.data(), in.data() + r * NI, out.data() + r * NO);
@@ -128,7 +158,9 @@ struct Case {
         std::printf("%s: a state of the benchmark is not ok (status %d)\n", name, s);
         return false;
       }
-    void (Case::*paths[])() = {&Case::template_batch, &Case::c_abi_scalar, &Case::c_abi_batch};
+    to_lanes();
+    void (Case::*paths[])() = {&Case::template_batch, &Case::template_lanes_rows, &Case::c_abi_scalar,
+                               &Case::c_abi_batch};
     for (auto path : paths) {
       std::fill(out.begin(), out.end(), T(0));
       (this->*path)();
@@ -143,7 +175,7 @@ struct Case {
 
 template <typename T, std::size_t NI, std::size_t NO, typename K>
 Case<T, NI, NO, K>* make_case(K kernel, typename CAbi<T>::Scalar s, typename CAbi<T>::Batch b) {
-  return new Case<T, NI, NO, K>{kernel, s, b};  // lives as long as the program
+  return new Case<T, NI, NO, K>(kernel, s, b);  // lives as long as the program
 }
 
 template <typename C>
@@ -153,6 +185,7 @@ void register_case(const std::string& name, C* c) {
       for (auto _ : state) {
         (c->*run)();
         benchmark::DoNotOptimize(c->out.data());
+      benchmark::DoNotOptimize(c->soa_out.data());
         benchmark::ClobberMemory();
       }
       state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(states));
@@ -160,6 +193,7 @@ void register_case(const std::string& name, C* c) {
   };
   add("template_scalar", &C::template_scalar);
   add("template_batch", &C::template_batch);
+  add("template_lanes", &C::template_lanes);
   add("c_abi_scalar", &C::c_abi_scalar);
   add("c_abi_batch", &C::c_abi_batch);
 }

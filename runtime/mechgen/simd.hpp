@@ -254,23 +254,39 @@ inline Status lane_of(const lane_status<N>& s, std::size_t i) noexcept {
 template <std::size_t W, std::size_t NI, std::size_t NO, typename T, typename Scalar, typename Vector>
 inline std::size_t run_batch(std::size_t n, const T* in, T* out, int* status, Scalar scalar, Vector vector) noexcept {
   using L = lanes<T, W>;
-  std::size_t failed = 0, row = 0;
-  for (; row + W <= n; row += W) {
+  std::size_t failed = 0;
+  const std::size_t whole = n - n % W;  // the rows in whole groups of W
+  for (std::size_t row = 0; row < whole; row += W) {
+    // rows to lanes through a buffer in lane order: W * NI scalar copies, then one vector load
+    // per input (AVX2's gather instructions were slower still: bench/README.md)
+    alignas(64) T buffer[W * (NI > NO ? NI : NO)];
+    const T* rows_in = in + row * NI;
+    for (std::size_t i = 0; i < W; ++i)
+      for (std::size_t j = 0; j < NI; ++j) buffer[j * W + i] = rows_in[i * NI + j];
     std::array<L, NI> x;
-    // rows to lanes: input j of lane i is in[(row + i) * NI + j]
-    for (std::size_t j = 0; j < NI; ++j)
-      x[j] = L(typename L::simd_type([&](auto i) { return in[(row + i) * NI + j]; }));
+    for (std::size_t j = 0; j < NI; ++j) x[j].v.copy_from(buffer + j * W, stdx::element_aligned);
     std::array<L, NO> y;
     const lane_status<W> s = vector(x, y);
+    bool all_ok = true;
     for (std::size_t i = 0; i < W; ++i) {
       const int code = static_cast<int>(s[i]);
       status[row + i] = code;
       failed += code != 0;
-      if (code == 0)
-        for (std::size_t j = 0; j < NO; ++j) out[(row + i) * NO + j] = y[j][i];
+      all_ok &= code == 0;
+    }
+    // lanes back to rows, the same way; a failed row's outputs are not written
+    for (std::size_t j = 0; j < NO; ++j) y[j].v.copy_to(buffer + j * W, stdx::element_aligned);
+    T* rows_out = out + row * NO;
+    if (all_ok) {
+      for (std::size_t i = 0; i < W; ++i)
+        for (std::size_t j = 0; j < NO; ++j) rows_out[i * NO + j] = buffer[j * W + i];
+    } else {
+      for (std::size_t i = 0; i < W; ++i)
+        if (s[i] == Status::ok)
+          for (std::size_t j = 0; j < NO; ++j) rows_out[i * NO + j] = buffer[j * W + i];
     }
   }
-  for (; row < n; ++row) {
+  for (std::size_t row = whole; row < n; ++row) {
     std::array<T, NI> x;
     for (std::size_t j = 0; j < NI; ++j) x[j] = in[row * NI + j];
     std::array<T, NO> y{};
