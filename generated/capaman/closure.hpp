@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
 /// out: Gamma1, Gamma2, Gamma3, Gamma4, Gamma5, Gamma6, Gamma7, Gamma8, Gamma9 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
   const T s1 = in[9];
   const T x = in[3];
   const T yaw = in[6];
@@ -109,17 +109,29 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T t66 = t65 * p.b;
   const T t67 = t66 + t48 - t50;
   const T t68 = -p.h - t67;
-  if (!::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68)) return ::mechgen::Status::non_finite;
-  out[0] = t5;
-  out[1] = t10;
-  out[2] = t16;
-  out[3] = t32;
-  out[4] = t44;
-  out[5] = t52;
-  out[6] = t59;
-  out[7] = t64;
-  out[8] = t68;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68)))) {
+    out[0] = t5;
+    out[1] = t10;
+    out[2] = t16;
+    out[3] = t32;
+    out[4] = t44;
+    out[5] = t52;
+    out[6] = t59;
+    out[7] = t64;
+    out[8] = t68;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68));
+  ::mechgen::store_if_ok(status, out[0], t5);
+  ::mechgen::store_if_ok(status, out[1], t10);
+  ::mechgen::store_if_ok(status, out[2], t16);
+  ::mechgen::store_if_ok(status, out[3], t32);
+  ::mechgen::store_if_ok(status, out[4], t44);
+  ::mechgen::store_if_ok(status, out[5], t52);
+  ::mechgen::store_if_ok(status, out[6], t59);
+  ::mechgen::store_if_ok(status, out[7], t64);
+  ::mechgen::store_if_ok(status, out[8], t68);
+  return status;
 }
 
 }  // namespace mechgen::capaman

@@ -23,7 +23,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
   const T yaw = in[6];
   const T yaw_d = in[18];
   const T pitch = in[7];
@@ -207,10 +207,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T t162 = t161 * T(2);
   const T t163 = t156 + t162;
   const T t164 = t163 * T(0.5);
-  if (!::mechgen::finite(t152, t164)) return ::mechgen::Status::non_finite;
-  out[0] = t152;
-  out[1] = t164;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t152, t164)))) {
+    out[0] = t152;
+    out[1] = t164;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t152, t164));
+  ::mechgen::store_if_ok(status, out[0], t152);
+  ::mechgen::store_if_ok(status, out[1], t164);
+  return status;
 }
 
 }  // namespace mechgen::capaman

@@ -25,7 +25,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2], s1_dd [m/s^2], s2_dd [m/s^2], s3_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 9>& out) noexcept {
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
@@ -534,17 +534,29 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t441 = t401 * t403 * t408 * t415 * t422 * t427 * t432 * t435 * t440;
   const T t442 = t441 * T(0.94921875);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t391, t442));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8])); status != Status::ok) return status;
-  out[0] = solution1[0];
-  out[1] = solution1[1];
-  out[2] = solution1[2];
-  out[3] = solution1[3];
-  out[4] = solution1[4];
-  out[5] = solution1[5];
-  out[6] = solution1[6];
-  out[7] = solution1[7];
-  out[8] = solution1[8];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8]), singular)))) {
+    out[0] = solution1[0];
+    out[1] = solution1[1];
+    out[2] = solution1[2];
+    out[3] = solution1[3];
+    out[4] = solution1[4];
+    out[5] = solution1[5];
+    out[6] = solution1[6];
+    out[7] = solution1[7];
+    out[8] = solution1[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8]));
+  ::mechgen::store_if_ok(status, out[0], solution1[0]);
+  ::mechgen::store_if_ok(status, out[1], solution1[1]);
+  ::mechgen::store_if_ok(status, out[2], solution1[2]);
+  ::mechgen::store_if_ok(status, out[3], solution1[3]);
+  ::mechgen::store_if_ok(status, out[4], solution1[4]);
+  ::mechgen::store_if_ok(status, out[5], solution1[5]);
+  ::mechgen::store_if_ok(status, out[6], solution1[6]);
+  ::mechgen::store_if_ok(status, out[7], solution1[7]);
+  ::mechgen::store_if_ok(status, out[8], solution1[8]);
+  return status;
 }
 
 }  // namespace mechgen::capaman

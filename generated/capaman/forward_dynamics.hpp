@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"alpha1_dd", "al
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s], Q1, Q2, Q3
 /// out: alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2], lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, std::array<T, 12>& out) noexcept {
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
@@ -1457,20 +1457,35 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 27>& in, 
   const T t1290 = t1281 * t1282 * t1289;
   const T t1291 = T(40.5) * t1290;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1276, t1291));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1097, t1098, t1099, solution4[0], solution4[1], solution4[2], solution4[3], solution4[4], solution4[5], solution4[6], solution4[7], solution4[8])); status != Status::ok) return status;
-  out[0] = t1097;
-  out[1] = t1098;
-  out[2] = t1099;
-  out[3] = solution4[0];
-  out[4] = solution4[1];
-  out[5] = solution4[2];
-  out[6] = solution4[3];
-  out[7] = solution4[4];
-  out[8] = solution4[5];
-  out[9] = solution4[6];
-  out[10] = solution4[7];
-  out[11] = solution4[8];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1097, t1098, t1099, solution4[0], solution4[1], solution4[2], solution4[3], solution4[4], solution4[5], solution4[6], solution4[7], solution4[8]), singular)))) {
+    out[0] = t1097;
+    out[1] = t1098;
+    out[2] = t1099;
+    out[3] = solution4[0];
+    out[4] = solution4[1];
+    out[5] = solution4[2];
+    out[6] = solution4[3];
+    out[7] = solution4[4];
+    out[8] = solution4[5];
+    out[9] = solution4[6];
+    out[10] = solution4[7];
+    out[11] = solution4[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1097, t1098, t1099, solution4[0], solution4[1], solution4[2], solution4[3], solution4[4], solution4[5], solution4[6], solution4[7], solution4[8]));
+  ::mechgen::store_if_ok(status, out[0], t1097);
+  ::mechgen::store_if_ok(status, out[1], t1098);
+  ::mechgen::store_if_ok(status, out[2], t1099);
+  ::mechgen::store_if_ok(status, out[3], solution4[0]);
+  ::mechgen::store_if_ok(status, out[4], solution4[1]);
+  ::mechgen::store_if_ok(status, out[5], solution4[2]);
+  ::mechgen::store_if_ok(status, out[6], solution4[3]);
+  ::mechgen::store_if_ok(status, out[7], solution4[4]);
+  ::mechgen::store_if_ok(status, out[8], solution4[5]);
+  ::mechgen::store_if_ok(status, out[9], solution4[6]);
+  ::mechgen::store_if_ok(status, out[10], solution4[7]);
+  ::mechgen::store_if_ok(status, out[11], solution4[8]);
+  return status;
 }
 
 }  // namespace mechgen::capaman

@@ -45,17 +45,29 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = t7;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  u[6] = T(0);
-  u[7] = T(0);
-  u[8] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = t7;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    u[6] = T(0);
+    u[7] = T(0);
+    u[8] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], t7);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  ::mechgen::store_if_ok(status, u[6], T(0));
+  ::mechgen::store_if_ok(status, u[7], T(0));
+  ::mechgen::store_if_ok(status, u[8], T(0));
+  return status;
 }
 
 /// What forward_dynamics_joint computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
@@ -1586,20 +1598,35 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t1368 = t1359 * t1360 * t1367;
   const T t1369 = T(40.5) * t1368;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1354, t1369));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1172, t1173, t1174, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8])); status != Status::ok) return status;
-  out[0] = t1172;
-  out[1] = t1173;
-  out[2] = t1174;
-  out[3] = solution5[0];
-  out[4] = solution5[1];
-  out[5] = solution5[2];
-  out[6] = solution5[3];
-  out[7] = solution5[4];
-  out[8] = solution5[5];
-  out[9] = solution5[6];
-  out[10] = solution5[7];
-  out[11] = solution5[8];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1172, t1173, t1174, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8]), singular)))) {
+    out[0] = t1172;
+    out[1] = t1173;
+    out[2] = t1174;
+    out[3] = solution5[0];
+    out[4] = solution5[1];
+    out[5] = solution5[2];
+    out[6] = solution5[3];
+    out[7] = solution5[4];
+    out[8] = solution5[5];
+    out[9] = solution5[6];
+    out[10] = solution5[7];
+    out[11] = solution5[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1172, t1173, t1174, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8]));
+  ::mechgen::store_if_ok(status, out[0], t1172);
+  ::mechgen::store_if_ok(status, out[1], t1173);
+  ::mechgen::store_if_ok(status, out[2], t1174);
+  ::mechgen::store_if_ok(status, out[3], solution5[0]);
+  ::mechgen::store_if_ok(status, out[4], solution5[1]);
+  ::mechgen::store_if_ok(status, out[5], solution5[2]);
+  ::mechgen::store_if_ok(status, out[6], solution5[3]);
+  ::mechgen::store_if_ok(status, out[7], solution5[4]);
+  ::mechgen::store_if_ok(status, out[8], solution5[5]);
+  ::mechgen::store_if_ok(status, out[9], solution5[6]);
+  ::mechgen::store_if_ok(status, out[10], solution5[7]);
+  ::mechgen::store_if_ok(status, out[11], solution5[8]);
+  return status;
 }
 
 }  // namespace detail
@@ -2019,9 +2046,13 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45)); status != Status::ok) return status;
-  out[0] = t45;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
 }
 
 }  // namespace detail

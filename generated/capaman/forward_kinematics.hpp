@@ -44,17 +44,29 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = t7;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  u[6] = T(0);
-  u[7] = T(0);
-  u[8] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = t7;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    u[6] = T(0);
+    u[7] = T(0);
+    u[8] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], t7);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  ::mechgen::store_if_ok(status, u[6], T(0));
+  ::mechgen::store_if_ok(status, u[7], T(0));
+  ::mechgen::store_if_ok(status, u[8], T(0));
+  return status;
 }
 
 /// What forward_kinematics computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
@@ -72,17 +84,29 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T s3 = u[8];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  out[3] = yaw;
-  out[4] = pitch;
-  out[5] = roll;
-  out[6] = s1;
-  out[7] = s2;
-  out[8] = s3;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = yaw;
+    out[4] = pitch;
+    out[5] = roll;
+    out[6] = s1;
+    out[7] = s2;
+    out[8] = s3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], yaw);
+  ::mechgen::store_if_ok(status, out[4], pitch);
+  ::mechgen::store_if_ok(status, out[5], roll);
+  ::mechgen::store_if_ok(status, out[6], s1);
+  ::mechgen::store_if_ok(status, out[7], s2);
+  ::mechgen::store_if_ok(status, out[8], s3);
+  return status;
 }
 
 }  // namespace detail
@@ -502,9 +526,13 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45)); status != Status::ok) return status;
-  out[0] = t45;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
 }
 
 }  // namespace detail

@@ -45,17 +45,29 @@ inline Status forward_kinematics_sensitivity_initial_guess(const Params<T>& p, c
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = t7;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  u[6] = T(0);
-  u[7] = T(0);
-  u[8] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = t7;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    u[6] = T(0);
+    u[7] = T(0);
+    u[8] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], t7);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  ::mechgen::store_if_ok(status, u[6], T(0));
+  ::mechgen::store_if_ok(status, u[7], T(0));
+  ::mechgen::store_if_ok(status, u[8], T(0));
+  return status;
 }
 
 /// What forward_kinematics_sensitivity computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
@@ -443,44 +455,83 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   const T t296 = t256 * t258 * t263 * t270 * t277 * t282 * t287 * t290 * t295;
   const T t297 = t296 * T(0.94921875);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t246, t297));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3, solution0[0], solution1[0], solution2[0], solution0[1], solution1[1], solution2[1], solution0[2], solution1[2], solution2[2], solution0[3], solution1[3], solution2[3], solution0[4], solution1[4], solution2[4], solution0[5], solution1[5], solution2[5], solution0[6], solution1[6], solution2[6], solution0[7], solution1[7], solution2[7], solution0[8], solution1[8], solution2[8])); status != Status::ok) return status;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  out[3] = yaw;
-  out[4] = pitch;
-  out[5] = roll;
-  out[6] = s1;
-  out[7] = s2;
-  out[8] = s3;
-  out[9] = solution0[0];
-  out[10] = solution1[0];
-  out[11] = solution2[0];
-  out[12] = solution0[1];
-  out[13] = solution1[1];
-  out[14] = solution2[1];
-  out[15] = solution0[2];
-  out[16] = solution1[2];
-  out[17] = solution2[2];
-  out[18] = solution0[3];
-  out[19] = solution1[3];
-  out[20] = solution2[3];
-  out[21] = solution0[4];
-  out[22] = solution1[4];
-  out[23] = solution2[4];
-  out[24] = solution0[5];
-  out[25] = solution1[5];
-  out[26] = solution2[5];
-  out[27] = solution0[6];
-  out[28] = solution1[6];
-  out[29] = solution2[6];
-  out[30] = solution0[7];
-  out[31] = solution1[7];
-  out[32] = solution2[7];
-  out[33] = solution0[8];
-  out[34] = solution1[8];
-  out[35] = solution2[8];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3, solution0[0], solution1[0], solution2[0], solution0[1], solution1[1], solution2[1], solution0[2], solution1[2], solution2[2], solution0[3], solution1[3], solution2[3], solution0[4], solution1[4], solution2[4], solution0[5], solution1[5], solution2[5], solution0[6], solution1[6], solution2[6], solution0[7], solution1[7], solution2[7], solution0[8], solution1[8], solution2[8]), singular)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = yaw;
+    out[4] = pitch;
+    out[5] = roll;
+    out[6] = s1;
+    out[7] = s2;
+    out[8] = s3;
+    out[9] = solution0[0];
+    out[10] = solution1[0];
+    out[11] = solution2[0];
+    out[12] = solution0[1];
+    out[13] = solution1[1];
+    out[14] = solution2[1];
+    out[15] = solution0[2];
+    out[16] = solution1[2];
+    out[17] = solution2[2];
+    out[18] = solution0[3];
+    out[19] = solution1[3];
+    out[20] = solution2[3];
+    out[21] = solution0[4];
+    out[22] = solution1[4];
+    out[23] = solution2[4];
+    out[24] = solution0[5];
+    out[25] = solution1[5];
+    out[26] = solution2[5];
+    out[27] = solution0[6];
+    out[28] = solution1[6];
+    out[29] = solution2[6];
+    out[30] = solution0[7];
+    out[31] = solution1[7];
+    out[32] = solution2[7];
+    out[33] = solution0[8];
+    out[34] = solution1[8];
+    out[35] = solution2[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3, solution0[0], solution1[0], solution2[0], solution0[1], solution1[1], solution2[1], solution0[2], solution1[2], solution2[2], solution0[3], solution1[3], solution2[3], solution0[4], solution1[4], solution2[4], solution0[5], solution1[5], solution2[5], solution0[6], solution1[6], solution2[6], solution0[7], solution1[7], solution2[7], solution0[8], solution1[8], solution2[8]));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], yaw);
+  ::mechgen::store_if_ok(status, out[4], pitch);
+  ::mechgen::store_if_ok(status, out[5], roll);
+  ::mechgen::store_if_ok(status, out[6], s1);
+  ::mechgen::store_if_ok(status, out[7], s2);
+  ::mechgen::store_if_ok(status, out[8], s3);
+  ::mechgen::store_if_ok(status, out[9], solution0[0]);
+  ::mechgen::store_if_ok(status, out[10], solution1[0]);
+  ::mechgen::store_if_ok(status, out[11], solution2[0]);
+  ::mechgen::store_if_ok(status, out[12], solution0[1]);
+  ::mechgen::store_if_ok(status, out[13], solution1[1]);
+  ::mechgen::store_if_ok(status, out[14], solution2[1]);
+  ::mechgen::store_if_ok(status, out[15], solution0[2]);
+  ::mechgen::store_if_ok(status, out[16], solution1[2]);
+  ::mechgen::store_if_ok(status, out[17], solution2[2]);
+  ::mechgen::store_if_ok(status, out[18], solution0[3]);
+  ::mechgen::store_if_ok(status, out[19], solution1[3]);
+  ::mechgen::store_if_ok(status, out[20], solution2[3]);
+  ::mechgen::store_if_ok(status, out[21], solution0[4]);
+  ::mechgen::store_if_ok(status, out[22], solution1[4]);
+  ::mechgen::store_if_ok(status, out[23], solution2[4]);
+  ::mechgen::store_if_ok(status, out[24], solution0[5]);
+  ::mechgen::store_if_ok(status, out[25], solution1[5]);
+  ::mechgen::store_if_ok(status, out[26], solution2[5]);
+  ::mechgen::store_if_ok(status, out[27], solution0[6]);
+  ::mechgen::store_if_ok(status, out[28], solution1[6]);
+  ::mechgen::store_if_ok(status, out[29], solution2[6]);
+  ::mechgen::store_if_ok(status, out[30], solution0[7]);
+  ::mechgen::store_if_ok(status, out[31], solution1[7]);
+  ::mechgen::store_if_ok(status, out[32], solution2[7]);
+  ::mechgen::store_if_ok(status, out[33], solution0[8]);
+  ::mechgen::store_if_ok(status, out[34], solution1[8]);
+  ::mechgen::store_if_ok(status, out[35], solution2[8]);
+  return status;
 }
 
 }  // namespace detail
@@ -900,9 +951,13 @@ inline Status forward_kinematics_sensitivity_mode_determinant(const Params<T>& p
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45)); status != Status::ok) return status;
-  out[0] = t45;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
 }
 
 }  // namespace detail

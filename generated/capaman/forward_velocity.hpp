@@ -25,7 +25,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s]
 /// out: x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 9>& out) noexcept {
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
@@ -303,17 +303,29 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 15>& in, 
   const T t230 = t190 * t192 * t197 * t204 * t211 * t216 * t221 * t224 * t229;
   const T t231 = t230 * T(0.94921875);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t180, t231));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
-  out[0] = solution0[0];
-  out[1] = solution0[1];
-  out[2] = solution0[2];
-  out[3] = solution0[3];
-  out[4] = solution0[4];
-  out[5] = solution0[5];
-  out[6] = solution0[6];
-  out[7] = solution0[7];
-  out[8] = solution0[8];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]), singular)))) {
+    out[0] = solution0[0];
+    out[1] = solution0[1];
+    out[2] = solution0[2];
+    out[3] = solution0[3];
+    out[4] = solution0[4];
+    out[5] = solution0[5];
+    out[6] = solution0[6];
+    out[7] = solution0[7];
+    out[8] = solution0[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]));
+  ::mechgen::store_if_ok(status, out[0], solution0[0]);
+  ::mechgen::store_if_ok(status, out[1], solution0[1]);
+  ::mechgen::store_if_ok(status, out[2], solution0[2]);
+  ::mechgen::store_if_ok(status, out[3], solution0[3]);
+  ::mechgen::store_if_ok(status, out[4], solution0[4]);
+  ::mechgen::store_if_ok(status, out[5], solution0[5]);
+  ::mechgen::store_if_ok(status, out[6], solution0[6]);
+  ::mechgen::store_if_ok(status, out[7], solution0[7]);
+  ::mechgen::store_if_ok(status, out[8], solution0[8]);
+  return status;
 }
 
 }  // namespace mechgen::capaman

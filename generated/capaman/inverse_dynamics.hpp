@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2], s1_dd [m/s^2], s2_dd [m/s^2], s3_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 12>& out) noexcept {
   const T alpha1_dd = in[24];
   const T alpha1 = in[0];
   const T pitch = in[7];
@@ -826,20 +826,35 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t732 = t717 * t718 * t731;
   const T t733 = T(40.5) * t732;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t708, t733));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
-  out[0] = t556;
-  out[1] = t632;
-  out[2] = t707;
-  out[3] = solution0[0];
-  out[4] = solution0[1];
-  out[5] = solution0[2];
-  out[6] = solution0[3];
-  out[7] = solution0[4];
-  out[8] = solution0[5];
-  out[9] = solution0[6];
-  out[10] = solution0[7];
-  out[11] = solution0[8];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]), singular)))) {
+    out[0] = t556;
+    out[1] = t632;
+    out[2] = t707;
+    out[3] = solution0[0];
+    out[4] = solution0[1];
+    out[5] = solution0[2];
+    out[6] = solution0[3];
+    out[7] = solution0[4];
+    out[8] = solution0[5];
+    out[9] = solution0[6];
+    out[10] = solution0[7];
+    out[11] = solution0[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t556, t632, t707, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]));
+  ::mechgen::store_if_ok(status, out[0], t556);
+  ::mechgen::store_if_ok(status, out[1], t632);
+  ::mechgen::store_if_ok(status, out[2], t707);
+  ::mechgen::store_if_ok(status, out[3], solution0[0]);
+  ::mechgen::store_if_ok(status, out[4], solution0[1]);
+  ::mechgen::store_if_ok(status, out[5], solution0[2]);
+  ::mechgen::store_if_ok(status, out[6], solution0[3]);
+  ::mechgen::store_if_ok(status, out[7], solution0[4]);
+  ::mechgen::store_if_ok(status, out[8], solution0[5]);
+  ::mechgen::store_if_ok(status, out[9], solution0[6]);
+  ::mechgen::store_if_ok(status, out[10], solution0[7]);
+  ::mechgen::store_if_ok(status, out[11], solution0[8]);
+  return status;
 }
 
 }  // namespace mechgen::capaman

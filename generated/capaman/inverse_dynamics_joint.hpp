@@ -45,17 +45,29 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t5 = t4 * p.b;
   const T t6 = t0 + t5;
   const T t7 = t6 * k0;
-  if (!::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = t7;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  u[6] = T(0);
-  u[7] = T(0);
-  u[8] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = t7;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    u[6] = T(0);
+    u[7] = T(0);
+    u[8] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], t7);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  ::mechgen::store_if_ok(status, u[6], T(0));
+  ::mechgen::store_if_ok(status, u[7], T(0));
+  ::mechgen::store_if_ok(status, u[8], T(0));
+  return status;
 }
 
 /// What inverse_dynamics_joint computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
@@ -1302,26 +1314,47 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t1119 = t1110 * t1111 * t1118;
   const T t1120 = T(40.5) * t1119;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1105, t1120));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t853, t932, t1009, t1013, t1021, t1028, t1034, t1045, t1059, t1060, t830, t827, t864, t854, t859, t1004, t959, t997)); status != Status::ok) return status;
-  out[0] = t853;
-  out[1] = t932;
-  out[2] = t1009;
-  out[3] = t1013;
-  out[4] = t1021;
-  out[5] = t1028;
-  out[6] = t1034;
-  out[7] = t1045;
-  out[8] = t1059;
-  out[9] = t1060;
-  out[10] = t830;
-  out[11] = t827;
-  out[12] = t864;
-  out[13] = t854;
-  out[14] = t859;
-  out[15] = t1004;
-  out[16] = t959;
-  out[17] = t997;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t853, t932, t1009, t1013, t1021, t1028, t1034, t1045, t1059, t1060, t830, t827, t864, t854, t859, t1004, t959, t997), singular)))) {
+    out[0] = t853;
+    out[1] = t932;
+    out[2] = t1009;
+    out[3] = t1013;
+    out[4] = t1021;
+    out[5] = t1028;
+    out[6] = t1034;
+    out[7] = t1045;
+    out[8] = t1059;
+    out[9] = t1060;
+    out[10] = t830;
+    out[11] = t827;
+    out[12] = t864;
+    out[13] = t854;
+    out[14] = t859;
+    out[15] = t1004;
+    out[16] = t959;
+    out[17] = t997;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t853, t932, t1009, t1013, t1021, t1028, t1034, t1045, t1059, t1060, t830, t827, t864, t854, t859, t1004, t959, t997));
+  ::mechgen::store_if_ok(status, out[0], t853);
+  ::mechgen::store_if_ok(status, out[1], t932);
+  ::mechgen::store_if_ok(status, out[2], t1009);
+  ::mechgen::store_if_ok(status, out[3], t1013);
+  ::mechgen::store_if_ok(status, out[4], t1021);
+  ::mechgen::store_if_ok(status, out[5], t1028);
+  ::mechgen::store_if_ok(status, out[6], t1034);
+  ::mechgen::store_if_ok(status, out[7], t1045);
+  ::mechgen::store_if_ok(status, out[8], t1059);
+  ::mechgen::store_if_ok(status, out[9], t1060);
+  ::mechgen::store_if_ok(status, out[10], t830);
+  ::mechgen::store_if_ok(status, out[11], t827);
+  ::mechgen::store_if_ok(status, out[12], t864);
+  ::mechgen::store_if_ok(status, out[13], t854);
+  ::mechgen::store_if_ok(status, out[14], t859);
+  ::mechgen::store_if_ok(status, out[15], t1004);
+  ::mechgen::store_if_ok(status, out[16], t959);
+  ::mechgen::store_if_ok(status, out[17], t997);
+  return status;
 }
 
 }  // namespace detail
@@ -1741,9 +1774,13 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t43 = t38 + t42;
   const T t44 = t3 * t31 * t43;
   const T t45 = t44 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45)); status != Status::ok) return status;
-  out[0] = t45;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
 }
 
 }  // namespace detail

@@ -26,7 +26,7 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
   const T alpha1 = in[0];
   const T yaw = in[6];
   const T pitch = in[7];
@@ -643,17 +643,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t533 = t496 * t498 * t503 * t509 * t515 * t519 * t524 * t527 * t532;
   const T t534 = t533 * T(0.94921875);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t491, t534));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t265, t337, t411, t337, t445, t456, t411, t456, t490)); status != Status::ok) return status;
-  out[0] = t265;
-  out[1] = t337;
-  out[2] = t411;
-  out[3] = t337;
-  out[4] = t445;
-  out[5] = t456;
-  out[6] = t411;
-  out[7] = t456;
-  out[8] = t490;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t265, t337, t411, t337, t445, t456, t411, t456, t490), singular)))) {
+    out[0] = t265;
+    out[1] = t337;
+    out[2] = t411;
+    out[3] = t337;
+    out[4] = t445;
+    out[5] = t456;
+    out[6] = t411;
+    out[7] = t456;
+    out[8] = t490;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t265, t337, t411, t337, t445, t456, t411, t456, t490));
+  ::mechgen::store_if_ok(status, out[0], t265);
+  ::mechgen::store_if_ok(status, out[1], t337);
+  ::mechgen::store_if_ok(status, out[2], t411);
+  ::mechgen::store_if_ok(status, out[3], t337);
+  ::mechgen::store_if_ok(status, out[4], t445);
+  ::mechgen::store_if_ok(status, out[5], t456);
+  ::mechgen::store_if_ok(status, out[6], t411);
+  ::mechgen::store_if_ok(status, out[7], t456);
+  ::mechgen::store_if_ok(status, out[8], t490);
+  return status;
 }
 
 }  // namespace mechgen::capaman

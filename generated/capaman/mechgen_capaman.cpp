@@ -9,6 +9,7 @@
 #include "capaman.hpp"
 
 #include <array>
+#include <utility>
 
 extern "C" const double mechgen_capaman_param_defaults[MECHGEN_CAPAMAN_N_PARAMS] = {0.08, 0.116, 0.2, 0.1095, 0.1095, 2.912, 0.103, 0.103, 0.547, 0.00013, 0.00013, 9.81};
 
@@ -21,24 +22,33 @@ mechgen::capaman::Params<T> params_or_defaults(const T* param) noexcept {
   return param ? mechgen::capaman::Params<T>::from_array(param) : mechgen::capaman::Params<T>{};
 }
 
+// load and store element by element (index sequences, not loops): -Os keeps a copy loop as
+// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
 template <typename T, std::size_t N>
 std::array<T, N> load(const T* values) noexcept {
-  std::array<T, N> a{};
-  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];
-  return a;
+  return load_each(values, std::make_index_sequence<N>{});
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = a[I]), ...);
 }
 
 template <typename T, std::size_t N>
 int store(int status, const std::array<T, N>& a, T* values) noexcept {
-  if (status == 0)
-    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];
+  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});
   return status;
 }
 
 }  // namespace
 
 extern "C" int mechgen_capaman_closure_d(const double* param, const double* in, double* out) {
-  std::array<double, 9> result{};
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::closure(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -57,7 +67,7 @@ extern "C" size_t mechgen_capaman_closure_batch_d(const double* param, size_t n,
 }
 
 extern "C" int mechgen_capaman_closure_f(const float* param, const float* in, float* out) {
-  std::array<float, 9> result{};
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::closure(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -76,7 +86,7 @@ extern "C" size_t mechgen_capaman_closure_batch_f(const float* param, size_t n, 
 }
 
 extern "C" int mechgen_capaman_jacobians_d(const double* param, const double* in, double* out) {
-  std::array<double, 108> result{};
+  std::array<double, 108> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::jacobians(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -95,7 +105,7 @@ extern "C" size_t mechgen_capaman_jacobians_batch_d(const double* param, size_t 
 }
 
 extern "C" int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out) {
-  std::array<float, 108> result{};
+  std::array<float, 108> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::jacobians(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -114,7 +124,7 @@ extern "C" size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n
 }
 
 extern "C" int mechgen_capaman_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::singularity(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -133,7 +143,7 @@ extern "C" size_t mechgen_capaman_singularity_batch_d(const double* param, size_
 }
 
 extern "C" int mechgen_capaman_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::singularity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -152,7 +162,7 @@ extern "C" size_t mechgen_capaman_singularity_batch_f(const float* param, size_t
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 9> result{};
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
 }
@@ -172,14 +182,14 @@ extern "C" size_t mechgen_capaman_forward_kinematics_batch_d(const double* param
 
 extern "C" int mechgen_capaman_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 9> result{};
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_kinematics(params_or_defaults(param), load<double, 3>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 9> result{};
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_kinematics(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
 }
@@ -199,14 +209,14 @@ extern "C" size_t mechgen_capaman_forward_kinematics_batch_f(const float* param,
 
 extern "C" int mechgen_capaman_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 9> result{};
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_kinematics(params_or_defaults(param), load<float, 3>(in), load<float, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_forward_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 9> result{};
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_velocity(params_or_defaults(param), load<double, 15>(in), result));
   return store(status, result, out);
 }
@@ -225,7 +235,7 @@ extern "C" size_t mechgen_capaman_forward_velocity_batch_d(const double* param, 
 }
 
 extern "C" int mechgen_capaman_forward_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 9> result{};
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_velocity(params_or_defaults(param), load<float, 15>(in), result));
   return store(status, result, out);
 }
@@ -244,7 +254,7 @@ extern "C" size_t mechgen_capaman_forward_velocity_batch_f(const float* param, s
 }
 
 extern "C" int mechgen_capaman_forward_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 9> result{};
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_acceleration(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -263,7 +273,7 @@ extern "C" size_t mechgen_capaman_forward_acceleration_batch_d(const double* par
 }
 
 extern "C" int mechgen_capaman_forward_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 9> result{};
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_acceleration(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -282,7 +292,7 @@ extern "C" size_t mechgen_capaman_forward_acceleration_batch_f(const float* para
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(params_or_defaults(param), load<double, 36>(in), result));
   return store(status, result, out);
 }
@@ -301,7 +311,7 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_batch_d(const double* param, 
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
 }
@@ -320,7 +330,7 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_batch_f(const float* param, s
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 18> result{};
+  std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -340,14 +350,14 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_joint_batch_d(const double* p
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 18> result{};
+  std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 18> result{};
+  std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -367,14 +377,14 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_joint_batch_f(const float* pa
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 18> result{};
+  std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_mass_matrix_d(const double* param, const double* in, double* out) {
-  std::array<double, 9> result{};
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::mass_matrix(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -393,7 +403,7 @@ extern "C" size_t mechgen_capaman_mass_matrix_batch_d(const double* param, size_
 }
 
 extern "C" int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* out) {
-  std::array<float, 9> result{};
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::mass_matrix(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -412,7 +422,7 @@ extern "C" size_t mechgen_capaman_mass_matrix_batch_f(const float* param, size_t
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_dynamics(params_or_defaults(param), load<double, 27>(in), result));
   return store(status, result, out);
 }
@@ -431,7 +441,7 @@ extern "C" size_t mechgen_capaman_forward_dynamics_batch_d(const double* param, 
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_dynamics(params_or_defaults(param), load<float, 27>(in), result));
   return store(status, result, out);
 }
@@ -450,7 +460,7 @@ extern "C" size_t mechgen_capaman_forward_dynamics_batch_f(const float* param, s
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -470,14 +480,14 @@ extern "C" size_t mechgen_capaman_forward_dynamics_joint_batch_d(const double* p
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -497,14 +507,14 @@ extern "C" size_t mechgen_capaman_forward_dynamics_joint_batch_f(const float* pa
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_static_forces_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::static_forces(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -523,7 +533,7 @@ extern "C" size_t mechgen_capaman_static_forces_batch_d(const double* param, siz
 }
 
 extern "C" int mechgen_capaman_static_forces_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::static_forces(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -542,7 +552,7 @@ extern "C" size_t mechgen_capaman_static_forces_batch_f(const float* param, size
 }
 
 extern "C" int mechgen_capaman_energy_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::energy(params_or_defaults(param), load<double, 24>(in), result));
   return store(status, result, out);
 }
@@ -561,7 +571,7 @@ extern "C" size_t mechgen_capaman_energy_batch_d(const double* param, size_t n, 
 }
 
 extern "C" int mechgen_capaman_energy_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::energy(params_or_defaults(param), load<float, 24>(in), result));
   return store(status, result, out);
 }
@@ -580,7 +590,7 @@ extern "C" size_t mechgen_capaman_energy_batch_f(const float* param, size_t n, c
 }
 
 extern "C" int mechgen_capaman_power_d(const double* param, const double* in, double* out) {
-  std::array<double, 1> result{};
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::power(params_or_defaults(param), load<double, 36>(in), result));
   return store(status, result, out);
 }
@@ -599,7 +609,7 @@ extern "C" size_t mechgen_capaman_power_batch_d(const double* param, size_t n, c
 }
 
 extern "C" int mechgen_capaman_power_f(const float* param, const float* in, float* out) {
-  std::array<float, 1> result{};
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::power(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
 }
@@ -618,7 +628,7 @@ extern "C" size_t mechgen_capaman_power_batch_f(const float* param, size_t n, co
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
-  std::array<double, 36> result{};
+  std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
 }
@@ -638,14 +648,14 @@ extern "C" size_t mechgen_capaman_forward_kinematics_sensitivity_batch_d(const d
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 36> result{};
+  std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
-  std::array<float, 36> result{};
+  std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
 }
@@ -665,14 +675,14 @@ extern "C" size_t mechgen_capaman_forward_kinematics_sensitivity_batch_f(const f
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 36> result{};
+  std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), load<float, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_d(const double* param, const double* in, double* out) {
-  std::array<double, 90> result{};
+  std::array<double, 90> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -692,14 +702,14 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_joint_sensitivity_batch_d(con
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 90> result{};
+  std::array<double, 90> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<double, 9>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_f(const float* param, const float* in, float* out) {
-  std::array<float, 90> result{};
+  std::array<float, 90> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -719,7 +729,7 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_joint_sensitivity_batch_f(con
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 90> result{};
+  std::array<float, 90> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<float, 9>(in), load<float, 9>(warm_start), result));
   return store(status, result, out);

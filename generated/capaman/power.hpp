@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2], s1_dd [m/s^2], s2_dd [m/s^2], s3_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 1>& out) noexcept {
   const T alpha2_d = in[13];
   const T alpha2 = in[1];
   const T pitch = in[7];
@@ -832,9 +832,13 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t737 = t722 * t723 * t736;
   const T t738 = T(40.5) * t737;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t713, t738));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t712)); status != Status::ok) return status;
-  out[0] = t712;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t712), singular)))) {
+    out[0] = t712;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t712));
+  ::mechgen::store_if_ok(status, out[0], t712);
+  return status;
 }
 
 }  // namespace mechgen::capaman

@@ -23,7 +23,7 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "con
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
 /// out: det_Gamma_dep, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
   const T roll = in[8];
   const T pitch = in[7];
   const T yaw = in[6];
@@ -154,15 +154,21 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t110 = t106 + t109 + t89;
   const T t111 = t110 + k8;
   const T t112 = t56 * t58 * t63 * t77 * t91 * t96 * t102 * t105 * t111;
-  outside = ::mechgen::either(outside, !(t112 >= T(0)));
   const T t113 = std::sqrt(t112);
   singular = ::mechgen::either(singular, t113 == T(0));
   const T t114 = t46 / t113;
   const T t115 = k5 * t114;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45, t115)); status != Status::ok) return status;
-  out[0] = t45;
-  out[1] = t115;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45, t115), singular)))) {
+    out[0] = t45;
+    out[1] = t115;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t112 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45, t115));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  ::mechgen::store_if_ok(status, out[1], t115);
+  return status;
 }
 
 }  // namespace mechgen::capaman

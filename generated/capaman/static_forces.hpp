@@ -26,7 +26,7 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T yaw = in[6];
   const T pitch = in[7];
   const T roll = in[8];
@@ -285,11 +285,17 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 12>& in, std
   const T t212 = t191 * t197 * t211;
   const T t213 = T(40.5) * t212;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t176, t213));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t147, t161, t175)); status != Status::ok) return status;
-  out[0] = t147;
-  out[1] = t161;
-  out[2] = t175;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t147, t161, t175), singular)))) {
+    out[0] = t147;
+    out[1] = t161;
+    out[2] = t175;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t147, t161, t175));
+  ::mechgen::store_if_ok(status, out[0], t147);
+  ::mechgen::store_if_ok(status, out[1], t161);
+  ::mechgen::store_if_ok(status, out[2], t175);
+  return status;
 }
 
 }  // namespace mechgen::capaman

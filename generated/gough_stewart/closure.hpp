@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
 /// out: Gamma1, Gamma2, Gamma3, Gamma4, Gamma5, Gamma6 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 6>& out) noexcept {
   const T y = in[7];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -183,14 +183,23 @@ inline Status closure(const Params<T>& p, const std::array<T, 12>& in, std::arra
   const T t131 = k3 * t130;
   const T t132 = L6 * L6;
   const T t133 = t123 + t127 + t131 - t132;
-  if (!::mechgen::finite(t38, t56, t86, t109, t121, t133)) return ::mechgen::Status::non_finite;
-  out[0] = t38;
-  out[1] = t56;
-  out[2] = t86;
-  out[3] = t109;
-  out[4] = t121;
-  out[5] = t133;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t38, t56, t86, t109, t121, t133)))) {
+    out[0] = t38;
+    out[1] = t56;
+    out[2] = t86;
+    out[3] = t109;
+    out[4] = t121;
+    out[5] = t133;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t38, t56, t86, t109, t121, t133));
+  ::mechgen::store_if_ok(status, out[0], t38);
+  ::mechgen::store_if_ok(status, out[1], t56);
+  ::mechgen::store_if_ok(status, out[2], t86);
+  ::mechgen::store_if_ok(status, out[3], t109);
+  ::mechgen::store_if_ok(status, out[4], t121);
+  ::mechgen::store_if_ok(status, out[5], t133);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

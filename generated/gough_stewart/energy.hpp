@@ -22,7 +22,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
   const T x_d = in[18];
   const T z_d = in[20];
   const T y_d = in[19];
@@ -313,10 +313,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 24>& in, std::array
   const T t267 = k9 * t266;
   const T t268 = t246 + t260 - t267;
   const T t269 = T(0.5) * t268;
-  if (!::mechgen::finite(t244, t269)) return ::mechgen::Status::non_finite;
-  out[0] = t244;
-  out[1] = t269;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t244, t269)))) {
+    out[0] = t244;
+    out[1] = t269;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t244, t269));
+  ::mechgen::store_if_ok(status, out[0], t244);
+  ::mechgen::store_if_ok(status, out[1], t269);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 24>& in, std::array<T, 6>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -1420,14 +1420,23 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 24>& 
   const T t1289 = t1235 * t1246 * t1257 * t1268 * t1279 * t1288;
   const T t1290 = k34 * t1289;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1226, t1290));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5])); status != Status::ok) return status;
-  out[0] = solution1[0];
-  out[1] = solution1[1];
-  out[2] = solution1[2];
-  out[3] = solution1[3];
-  out[4] = solution1[4];
-  out[5] = solution1[5];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5]), singular)))) {
+    out[0] = solution1[0];
+    out[1] = solution1[1];
+    out[2] = solution1[2];
+    out[3] = solution1[3];
+    out[4] = solution1[4];
+    out[5] = solution1[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5]));
+  ::mechgen::store_if_ok(status, out[0], solution1[0]);
+  ::mechgen::store_if_ok(status, out[1], solution1[1]);
+  ::mechgen::store_if_ok(status, out[2], solution1[2]);
+  ::mechgen::store_if_ok(status, out[3], solution1[3]);
+  ::mechgen::store_if_ok(status, out[4], solution1[4]);
+  ::mechgen::store_if_ok(status, out[5], solution1[5]);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"L1_dd", "L2_dd"
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], Q1, Q2, Q3, Q4, Q5, Q6
 /// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2], lambda1, lambda2, lambda3, lambda4, lambda5, lambda6 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, std::array<T, 12>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -4250,20 +4250,35 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 30>& in, 
   const T t3940 = t3916 * t3921 * t3926 * t3929 * t3934 * t3939;
   const T t3941 = t3940 * k115;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t3913, t3941));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t3418, t3420, t3421, t3423, t3425, t3426, solution7[0], solution7[1], solution7[2], solution7[3], solution7[4], solution7[5])); status != Status::ok) return status;
-  out[0] = t3418;
-  out[1] = t3420;
-  out[2] = t3421;
-  out[3] = t3423;
-  out[4] = t3425;
-  out[5] = t3426;
-  out[6] = solution7[0];
-  out[7] = solution7[1];
-  out[8] = solution7[2];
-  out[9] = solution7[3];
-  out[10] = solution7[4];
-  out[11] = solution7[5];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t3418, t3420, t3421, t3423, t3425, t3426, solution7[0], solution7[1], solution7[2], solution7[3], solution7[4], solution7[5]), singular)))) {
+    out[0] = t3418;
+    out[1] = t3420;
+    out[2] = t3421;
+    out[3] = t3423;
+    out[4] = t3425;
+    out[5] = t3426;
+    out[6] = solution7[0];
+    out[7] = solution7[1];
+    out[8] = solution7[2];
+    out[9] = solution7[3];
+    out[10] = solution7[4];
+    out[11] = solution7[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t3418, t3420, t3421, t3423, t3425, t3426, solution7[0], solution7[1], solution7[2], solution7[3], solution7[4], solution7[5]));
+  ::mechgen::store_if_ok(status, out[0], t3418);
+  ::mechgen::store_if_ok(status, out[1], t3420);
+  ::mechgen::store_if_ok(status, out[2], t3421);
+  ::mechgen::store_if_ok(status, out[3], t3423);
+  ::mechgen::store_if_ok(status, out[4], t3425);
+  ::mechgen::store_if_ok(status, out[5], t3426);
+  ::mechgen::store_if_ok(status, out[6], solution7[0]);
+  ::mechgen::store_if_ok(status, out[7], solution7[1]);
+  ::mechgen::store_if_ok(status, out[8], solution7[2]);
+  ::mechgen::store_if_ok(status, out[9], solution7[3]);
+  ::mechgen::store_if_ok(status, out[10], solution7[4]);
+  ::mechgen::store_if_ok(status, out[11], solution7[5]);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -36,14 +36,23 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   (void)in;
   (void)p;
   const T k0 = ::mechgen::constant<T>(0.8, 0.8f);  // 4/5
-  if (!::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = k0;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = k0;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], k0);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  return status;
 }
 
 /// What forward_dynamics_joint computes once x, y, z, yaw, pitch, roll are known.
@@ -4371,20 +4380,35 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t4029 = t4005 * t4010 * t4015 * t4018 * t4023 * t4028;
   const T t4030 = t4029 * k116;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t4002, t4030));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t3501, t3502, t3504, t3506, t3508, t3509, solution8[0], solution8[1], solution8[2], solution8[3], solution8[4], solution8[5])); status != Status::ok) return status;
-  out[0] = t3501;
-  out[1] = t3502;
-  out[2] = t3504;
-  out[3] = t3506;
-  out[4] = t3508;
-  out[5] = t3509;
-  out[6] = solution8[0];
-  out[7] = solution8[1];
-  out[8] = solution8[2];
-  out[9] = solution8[3];
-  out[10] = solution8[4];
-  out[11] = solution8[5];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t3501, t3502, t3504, t3506, t3508, t3509, solution8[0], solution8[1], solution8[2], solution8[3], solution8[4], solution8[5]), singular)))) {
+    out[0] = t3501;
+    out[1] = t3502;
+    out[2] = t3504;
+    out[3] = t3506;
+    out[4] = t3508;
+    out[5] = t3509;
+    out[6] = solution8[0];
+    out[7] = solution8[1];
+    out[8] = solution8[2];
+    out[9] = solution8[3];
+    out[10] = solution8[4];
+    out[11] = solution8[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t3501, t3502, t3504, t3506, t3508, t3509, solution8[0], solution8[1], solution8[2], solution8[3], solution8[4], solution8[5]));
+  ::mechgen::store_if_ok(status, out[0], t3501);
+  ::mechgen::store_if_ok(status, out[1], t3502);
+  ::mechgen::store_if_ok(status, out[2], t3504);
+  ::mechgen::store_if_ok(status, out[3], t3506);
+  ::mechgen::store_if_ok(status, out[4], t3508);
+  ::mechgen::store_if_ok(status, out[5], t3509);
+  ::mechgen::store_if_ok(status, out[6], solution8[0]);
+  ::mechgen::store_if_ok(status, out[7], solution8[1]);
+  ::mechgen::store_if_ok(status, out[8], solution8[2]);
+  ::mechgen::store_if_ok(status, out[9], solution8[3]);
+  ::mechgen::store_if_ok(status, out[10], solution8[4]);
+  ::mechgen::store_if_ok(status, out[11], solution8[5]);
+  return status;
 }
 
 }  // namespace detail
@@ -5567,9 +5591,13 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t383 = t350 + t382;
   const T t384 = t53 * t268 * t383 * t251 * t186 * t126;
   const T t385 = k0 * t384;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385)); status != Status::ok) return status;
-  out[0] = t385;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t385), singular)))) {
+    out[0] = t385;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385));
+  ::mechgen::store_if_ok(status, out[0], t385);
+  return status;
 }
 
 }  // namespace detail

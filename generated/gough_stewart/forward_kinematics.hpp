@@ -35,14 +35,23 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   (void)in;
   (void)p;
   const T k0 = ::mechgen::constant<T>(0.8, 0.8f);  // 4/5
-  if (!::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = k0;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = k0;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], k0);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  return status;
 }
 
 /// What forward_kinematics computes once x, y, z, yaw, pitch, roll are known.
@@ -57,14 +66,23 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T roll = u[5];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, z, yaw, pitch, roll)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  out[3] = yaw;
-  out[4] = pitch;
-  out[5] = roll;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z, yaw, pitch, roll)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = yaw;
+    out[4] = pitch;
+    out[5] = roll;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z, yaw, pitch, roll));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], yaw);
+  ::mechgen::store_if_ok(status, out[4], pitch);
+  ::mechgen::store_if_ok(status, out[5], roll);
+  return status;
 }
 
 }  // namespace detail
@@ -1247,9 +1265,13 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t383 = t350 + t382;
   const T t384 = t53 * t268 * t383 * t251 * t186 * t126;
   const T t385 = k0 * t384;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385)); status != Status::ok) return status;
-  out[0] = t385;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t385), singular)))) {
+    out[0] = t385;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385));
+  ::mechgen::store_if_ok(status, out[0], t385);
+  return status;
 }
 
 }  // namespace detail

@@ -26,7 +26,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s]
 /// out: x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -721,14 +721,23 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 18>& in, 
   const T t613 = t559 * t570 * t581 * t592 * t603 * t612;
   const T t614 = k30 * t613;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t550, t614));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
-  out[0] = solution0[0];
-  out[1] = solution0[1];
-  out[2] = solution0[2];
-  out[3] = solution0[3];
-  out[4] = solution0[4];
-  out[5] = solution0[5];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]), singular)))) {
+    out[0] = solution0[0];
+    out[1] = solution0[1];
+    out[2] = solution0[2];
+    out[3] = solution0[3];
+    out[4] = solution0[4];
+    out[5] = solution0[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]));
+  ::mechgen::store_if_ok(status, out[0], solution0[0]);
+  ::mechgen::store_if_ok(status, out[1], solution0[1]);
+  ::mechgen::store_if_ok(status, out[2], solution0[2]);
+  ::mechgen::store_if_ok(status, out[3], solution0[3]);
+  ::mechgen::store_if_ok(status, out[4], solution0[4]);
+  ::mechgen::store_if_ok(status, out[5], solution0[5]);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

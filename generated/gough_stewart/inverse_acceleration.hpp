@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"L1_dd", "L2
 /// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2]
 /// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T yaw = in[3];
   const T pitch = in[4];
@@ -1160,14 +1160,23 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 18>& 
   const T t1036 = t37 * t54 * t123 * t137 * t85 * t109;
   const T t1037 = t36 * t84 * t136 * t53 * t122 * t108;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1036, t1037));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5])); status != Status::ok) return status;
-  out[0] = solution1[0];
-  out[1] = solution1[1];
-  out[2] = solution1[2];
-  out[3] = solution1[3];
-  out[4] = solution1[4];
-  out[5] = solution1[5];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5]), singular)))) {
+    out[0] = solution1[0];
+    out[1] = solution1[1];
+    out[2] = solution1[2];
+    out[3] = solution1[3];
+    out[4] = solution1[4];
+    out[5] = solution1[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5]));
+  ::mechgen::store_if_ok(status, out[0], solution1[0]);
+  ::mechgen::store_if_ok(status, out[1], solution1[1]);
+  ::mechgen::store_if_ok(status, out[2], solution1[2]);
+  ::mechgen::store_if_ok(status, out[3], solution1[3]);
+  ::mechgen::store_if_ok(status, out[4], solution1[4]);
+  ::mechgen::store_if_ok(status, out[5], solution1[5]);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

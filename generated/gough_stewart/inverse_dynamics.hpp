@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2]
 /// out: Q1, Q2, Q3, Q4, Q5, Q6, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 12>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -2205,20 +2205,35 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 36>& in, 
   const T t2056 = t2002 * t2013 * t2024 * t2033 * t2044 * t2055;
   const T t2057 = t2056 * k71;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1993, t2057));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1982, t1984, t1986, t1988, t1990, t1992, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
-  out[0] = t1982;
-  out[1] = t1984;
-  out[2] = t1986;
-  out[3] = t1988;
-  out[4] = t1990;
-  out[5] = t1992;
-  out[6] = solution0[0];
-  out[7] = solution0[1];
-  out[8] = solution0[2];
-  out[9] = solution0[3];
-  out[10] = solution0[4];
-  out[11] = solution0[5];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1982, t1984, t1986, t1988, t1990, t1992, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]), singular)))) {
+    out[0] = t1982;
+    out[1] = t1984;
+    out[2] = t1986;
+    out[3] = t1988;
+    out[4] = t1990;
+    out[5] = t1992;
+    out[6] = solution0[0];
+    out[7] = solution0[1];
+    out[8] = solution0[2];
+    out[9] = solution0[3];
+    out[10] = solution0[4];
+    out[11] = solution0[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1982, t1984, t1986, t1988, t1990, t1992, solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]));
+  ::mechgen::store_if_ok(status, out[0], t1982);
+  ::mechgen::store_if_ok(status, out[1], t1984);
+  ::mechgen::store_if_ok(status, out[2], t1986);
+  ::mechgen::store_if_ok(status, out[3], t1988);
+  ::mechgen::store_if_ok(status, out[4], t1990);
+  ::mechgen::store_if_ok(status, out[5], t1992);
+  ::mechgen::store_if_ok(status, out[6], solution0[0]);
+  ::mechgen::store_if_ok(status, out[7], solution0[1]);
+  ::mechgen::store_if_ok(status, out[8], solution0[2]);
+  ::mechgen::store_if_ok(status, out[9], solution0[3]);
+  ::mechgen::store_if_ok(status, out[10], solution0[4]);
+  ::mechgen::store_if_ok(status, out[11], solution0[5]);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -36,14 +36,23 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   (void)in;
   (void)p;
   const T k0 = ::mechgen::constant<T>(0.8, 0.8f);  // 4/5
-  if (!::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = k0;
-  u[3] = T(0);
-  u[4] = T(0);
-  u[5] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = k0;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], k0);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  return status;
 }
 
 /// What inverse_dynamics_joint computes once x, y, z, yaw, pitch, roll are known.
@@ -3263,32 +3272,59 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t3029 = t3005 * t3010 * t3015 * t3018 * t3023 * t3028;
   const T t3030 = t3029 * k84;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t3002, t3030));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t2897, t2900, t2903, t2906, t2909, t2912, t2914, t2916, t2918, t2920, t2922, t2924, t2926, t2928, t2930, t2932, t2934, t2936, t2895, t2898, t2901, t2904, t2907, t2910)); status != Status::ok) return status;
-  out[0] = t2897;
-  out[1] = t2900;
-  out[2] = t2903;
-  out[3] = t2906;
-  out[4] = t2909;
-  out[5] = t2912;
-  out[6] = t2914;
-  out[7] = t2916;
-  out[8] = t2918;
-  out[9] = t2920;
-  out[10] = t2922;
-  out[11] = t2924;
-  out[12] = t2926;
-  out[13] = t2928;
-  out[14] = t2930;
-  out[15] = t2932;
-  out[16] = t2934;
-  out[17] = t2936;
-  out[18] = t2895;
-  out[19] = t2898;
-  out[20] = t2901;
-  out[21] = t2904;
-  out[22] = t2907;
-  out[23] = t2910;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t2897, t2900, t2903, t2906, t2909, t2912, t2914, t2916, t2918, t2920, t2922, t2924, t2926, t2928, t2930, t2932, t2934, t2936, t2895, t2898, t2901, t2904, t2907, t2910), singular)))) {
+    out[0] = t2897;
+    out[1] = t2900;
+    out[2] = t2903;
+    out[3] = t2906;
+    out[4] = t2909;
+    out[5] = t2912;
+    out[6] = t2914;
+    out[7] = t2916;
+    out[8] = t2918;
+    out[9] = t2920;
+    out[10] = t2922;
+    out[11] = t2924;
+    out[12] = t2926;
+    out[13] = t2928;
+    out[14] = t2930;
+    out[15] = t2932;
+    out[16] = t2934;
+    out[17] = t2936;
+    out[18] = t2895;
+    out[19] = t2898;
+    out[20] = t2901;
+    out[21] = t2904;
+    out[22] = t2907;
+    out[23] = t2910;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t2897, t2900, t2903, t2906, t2909, t2912, t2914, t2916, t2918, t2920, t2922, t2924, t2926, t2928, t2930, t2932, t2934, t2936, t2895, t2898, t2901, t2904, t2907, t2910));
+  ::mechgen::store_if_ok(status, out[0], t2897);
+  ::mechgen::store_if_ok(status, out[1], t2900);
+  ::mechgen::store_if_ok(status, out[2], t2903);
+  ::mechgen::store_if_ok(status, out[3], t2906);
+  ::mechgen::store_if_ok(status, out[4], t2909);
+  ::mechgen::store_if_ok(status, out[5], t2912);
+  ::mechgen::store_if_ok(status, out[6], t2914);
+  ::mechgen::store_if_ok(status, out[7], t2916);
+  ::mechgen::store_if_ok(status, out[8], t2918);
+  ::mechgen::store_if_ok(status, out[9], t2920);
+  ::mechgen::store_if_ok(status, out[10], t2922);
+  ::mechgen::store_if_ok(status, out[11], t2924);
+  ::mechgen::store_if_ok(status, out[12], t2926);
+  ::mechgen::store_if_ok(status, out[13], t2928);
+  ::mechgen::store_if_ok(status, out[14], t2930);
+  ::mechgen::store_if_ok(status, out[15], t2932);
+  ::mechgen::store_if_ok(status, out[16], t2934);
+  ::mechgen::store_if_ok(status, out[17], t2936);
+  ::mechgen::store_if_ok(status, out[18], t2895);
+  ::mechgen::store_if_ok(status, out[19], t2898);
+  ::mechgen::store_if_ok(status, out[20], t2901);
+  ::mechgen::store_if_ok(status, out[21], t2904);
+  ::mechgen::store_if_ok(status, out[22], t2907);
+  ::mechgen::store_if_ok(status, out[23], t2910);
+  return status;
 }
 
 }  // namespace detail
@@ -4471,9 +4507,13 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t383 = t350 + t382;
   const T t384 = t53 * t268 * t383 * t251 * t186 * t126;
   const T t385 = k0 * t384;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385)); status != Status::ok) return status;
-  out[0] = t385;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t385), singular)))) {
+    out[0] = t385;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385));
+  ::mechgen::store_if_ok(status, out[0], t385);
+  return status;
 }
 
 }  // namespace detail

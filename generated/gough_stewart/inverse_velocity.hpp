@@ -26,7 +26,7 @@ inline constexpr const char* inverse_velocity_output_names[] = {"L1_d", "L2_d", 
 /// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s]
 /// out: L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T yaw = in[3];
   const T pitch = in[4];
@@ -460,14 +460,23 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 12>& in, 
   const T t360 = t37 * t54 * t123 * t137 * t85 * t109;
   const T t361 = t36 * t84 * t136 * t53 * t122 * t108;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t360, t361));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
-  out[0] = solution0[0];
-  out[1] = solution0[1];
-  out[2] = solution0[2];
-  out[3] = solution0[3];
-  out[4] = solution0[4];
-  out[5] = solution0[5];
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]), singular)))) {
+    out[0] = solution0[0];
+    out[1] = solution0[1];
+    out[2] = solution0[2];
+    out[3] = solution0[3];
+    out[4] = solution0[4];
+    out[5] = solution0[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]));
+  ::mechgen::store_if_ok(status, out[0], solution0[0]);
+  ::mechgen::store_if_ok(status, out[1], solution0[1]);
+  ::mechgen::store_if_ok(status, out[2], solution0[2]);
+  ::mechgen::store_if_ok(status, out[3], solution0[3]);
+  ::mechgen::store_if_ok(status, out[4], solution0[4]);
+  ::mechgen::store_if_ok(status, out[5], solution0[5]);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

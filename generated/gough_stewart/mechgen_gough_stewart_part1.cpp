@@ -19,6 +19,7 @@
 #include "inverse_dynamics_task.hpp"
 
 #include <array>
+#include <utility>
 
 namespace {
 
@@ -27,24 +28,33 @@ mechgen::gough_stewart::Params<T> params_or_defaults(const T* param) noexcept {
   return param ? mechgen::gough_stewart::Params<T>::from_array(param) : mechgen::gough_stewart::Params<T>{};
 }
 
+// load and store element by element (index sequences, not loops): -Os keeps a copy loop as
+// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
 template <typename T, std::size_t N>
 std::array<T, N> load(const T* values) noexcept {
-  std::array<T, N> a{};
-  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];
-  return a;
+  return load_each(values, std::make_index_sequence<N>{});
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = a[I]), ...);
 }
 
 template <typename T, std::size_t N>
 int store(int status, const std::array<T, N>& a, T* values) noexcept {
-  if (status == 0)
-    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];
+  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});
   return status;
 }
 
 }  // namespace
 
 extern "C" int mechgen_gough_stewart_closure_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::closure(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -63,7 +73,7 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_d(const double* param, siz
 }
 
 extern "C" int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::closure(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -82,7 +92,7 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_f(const float* param, size
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out) {
-  std::array<double, 72> result{};
+  std::array<double, 72> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::jacobians(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -101,7 +111,7 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_d(const double* param, s
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out) {
-  std::array<float, 72> result{};
+  std::array<float, 72> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::jacobians(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -120,7 +130,7 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_f(const float* param, si
 }
 
 extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -139,7 +149,7 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_d(const double* param,
 }
 
 extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -158,7 +168,7 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_f(const float* param, 
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -177,7 +187,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_d(const double*
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -196,7 +206,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_f(const float* 
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -216,14 +226,14 @@ extern "C" size_t mechgen_gough_stewart_forward_kinematics_batch_d(const double*
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<double, 6>(in), load<double, 6>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -243,14 +253,14 @@ extern "C" size_t mechgen_gough_stewart_forward_kinematics_batch_f(const float* 
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<float, 6>(in), load<float, 6>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -269,7 +279,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_d(const double* p
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -288,7 +298,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_f(const float* pa
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -307,7 +317,7 @@ extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_d(const double* p
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -326,7 +336,7 @@ extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_f(const float* pa
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -345,7 +355,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_d(const doubl
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -364,7 +374,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_f(const float
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(params_or_defaults(param), load<double, 24>(in), result));
   return store(status, result, out);
 }
@@ -383,7 +393,7 @@ extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_d(const doubl
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(params_or_defaults(param), load<float, 24>(in), result));
   return store(status, result, out);
 }
@@ -402,7 +412,7 @@ extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_f(const float
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(params_or_defaults(param), load<double, 36>(in), result));
   return store(status, result, out);
 }
@@ -421,7 +431,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_d(const double* p
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
 }
@@ -440,7 +450,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_f(const float* pa
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -459,7 +469,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_task_batch_d(const doub
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }

@@ -11,6 +11,7 @@
 #include "forward_dynamics.hpp"
 
 #include <array>
+#include <utility>
 
 namespace {
 
@@ -19,24 +20,33 @@ mechgen::gough_stewart::Params<T> params_or_defaults(const T* param) noexcept {
   return param ? mechgen::gough_stewart::Params<T>::from_array(param) : mechgen::gough_stewart::Params<T>{};
 }
 
+// load and store element by element (index sequences, not loops): -Os keeps a copy loop as
+// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
 template <typename T, std::size_t N>
 std::array<T, N> load(const T* values) noexcept {
-  std::array<T, N> a{};
-  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];
-  return a;
+  return load_each(values, std::make_index_sequence<N>{});
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = a[I]), ...);
 }
 
 template <typename T, std::size_t N>
 int store(int status, const std::array<T, N>& a, T* values) noexcept {
-  if (status == 0)
-    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];
+  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});
   return status;
 }
 
 }  // namespace
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 24> result{};
+  std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -56,14 +66,14 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_joint_batch_d(const dou
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 24> result{};
+  std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::inverse_dynamics_joint(params_or_defaults(param), load<double, 18>(in), load<double, 6>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 24> result{};
+  std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -83,14 +93,14 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_joint_batch_f(const flo
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 24> result{};
+  std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::inverse_dynamics_joint(params_or_defaults(param), load<float, 18>(in), load<float, 6>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_mass_matrix_d(const double* param, const double* in, double* out) {
-  std::array<double, 36> result{};
+  std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::mass_matrix(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -109,7 +119,7 @@ extern "C" size_t mechgen_gough_stewart_mass_matrix_batch_d(const double* param,
 }
 
 extern "C" int mechgen_gough_stewart_mass_matrix_f(const float* param, const float* in, float* out) {
-  std::array<float, 36> result{};
+  std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::mass_matrix(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -128,7 +138,7 @@ extern "C" size_t mechgen_gough_stewart_mass_matrix_batch_f(const float* param, 
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(params_or_defaults(param), load<double, 30>(in), result));
   return store(status, result, out);
 }
@@ -147,7 +157,7 @@ extern "C" size_t mechgen_gough_stewart_forward_dynamics_batch_d(const double* p
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(params_or_defaults(param), load<float, 30>(in), result));
   return store(status, result, out);
 }

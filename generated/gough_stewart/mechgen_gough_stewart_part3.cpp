@@ -13,6 +13,7 @@
 #include "rod_tension.hpp"
 
 #include <array>
+#include <utility>
 
 namespace {
 
@@ -21,24 +22,33 @@ mechgen::gough_stewart::Params<T> params_or_defaults(const T* param) noexcept {
   return param ? mechgen::gough_stewart::Params<T>::from_array(param) : mechgen::gough_stewart::Params<T>{};
 }
 
+// load and store element by element (index sequences, not loops): -Os keeps a copy loop as
+// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
 template <typename T, std::size_t N>
 std::array<T, N> load(const T* values) noexcept {
-  std::array<T, N> a{};
-  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];
-  return a;
+  return load_each(values, std::make_index_sequence<N>{});
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = a[I]), ...);
 }
 
 template <typename T, std::size_t N>
 int store(int status, const std::array<T, N>& a, T* values) noexcept {
-  if (status == 0)
-    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];
+  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});
   return status;
 }
 
 }  // namespace
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -58,14 +68,14 @@ extern "C" size_t mechgen_gough_stewart_forward_dynamics_joint_batch_d(const dou
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::forward_dynamics_joint(params_or_defaults(param), load<double, 18>(in), load<double, 6>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -85,14 +95,14 @@ extern "C" size_t mechgen_gough_stewart_forward_dynamics_joint_batch_f(const flo
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::forward_dynamics_joint(params_or_defaults(param), load<float, 18>(in), load<float, 6>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_static_forces_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::static_forces(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -111,7 +121,7 @@ extern "C" size_t mechgen_gough_stewart_static_forces_batch_d(const double* para
 }
 
 extern "C" int mechgen_gough_stewart_static_forces_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::static_forces(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -130,7 +140,7 @@ extern "C" size_t mechgen_gough_stewart_static_forces_batch_f(const float* param
 }
 
 extern "C" int mechgen_gough_stewart_energy_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::energy(params_or_defaults(param), load<double, 24>(in), result));
   return store(status, result, out);
 }
@@ -149,7 +159,7 @@ extern "C" size_t mechgen_gough_stewart_energy_batch_d(const double* param, size
 }
 
 extern "C" int mechgen_gough_stewart_energy_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::energy(params_or_defaults(param), load<float, 24>(in), result));
   return store(status, result, out);
 }
@@ -168,7 +178,7 @@ extern "C" size_t mechgen_gough_stewart_energy_batch_f(const float* param, size_
 }
 
 extern "C" int mechgen_gough_stewart_power_d(const double* param, const double* in, double* out) {
-  std::array<double, 1> result{};
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::power(params_or_defaults(param), load<double, 36>(in), result));
   return store(status, result, out);
 }
@@ -187,7 +197,7 @@ extern "C" size_t mechgen_gough_stewart_power_batch_d(const double* param, size_
 }
 
 extern "C" int mechgen_gough_stewart_power_f(const float* param, const float* in, float* out) {
-  std::array<float, 1> result{};
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::power(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
 }
@@ -206,7 +216,7 @@ extern "C" size_t mechgen_gough_stewart_power_batch_f(const float* param, size_t
 }
 
 extern "C" int mechgen_gough_stewart_rod_tension_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -225,7 +235,7 @@ extern "C" size_t mechgen_gough_stewart_rod_tension_batch_d(const double* param,
 }
 
 extern "C" int mechgen_gough_stewart_rod_tension_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }

@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], L4_dd [m/s^2], L5_dd [m/s^2], L6_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 36>& in, std::array<T, 1>& out) noexcept {
   const T x = in[6];
   const T yaw = in[9];
   const T pitch = in[10];
@@ -2207,9 +2207,13 @@ inline Status power(const Params<T>& p, const std::array<T, 36>& in, std::array<
   const T t2052 = t1998 * t2009 * t2020 * t2029 * t2040 * t2051;
   const T t2053 = t2052 * k71;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1989, t2053));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1988)); status != Status::ok) return status;
-  out[0] = t1988;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1988), singular)))) {
+    out[0] = t1988;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1988));
+  ::mechgen::store_if_ok(status, out[0], t1988);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -26,7 +26,7 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N], tension4 [N], tension5 [N], tension6 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T yaw = in[3];
   const T pitch = in[4];
@@ -2233,14 +2233,23 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 18>& in, std::
   const T t2078 = t2042 * t2053 * t2058 * t2061 * t2072 * t2077;
   const T t2079 = t2078 * k76;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t2033, t2079));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1987, t1994, t2003, t2012, t2021, t2030)); status != Status::ok) return status;
-  out[0] = t1987;
-  out[1] = t1994;
-  out[2] = t2003;
-  out[3] = t2012;
-  out[4] = t2021;
-  out[5] = t2030;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1987, t1994, t2003, t2012, t2021, t2030), singular)))) {
+    out[0] = t1987;
+    out[1] = t1994;
+    out[2] = t2003;
+    out[3] = t2012;
+    out[4] = t2021;
+    out[5] = t2030;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1987, t1994, t2003, t2012, t2021, t2030));
+  ::mechgen::store_if_ok(status, out[0], t1987);
+  ::mechgen::store_if_ok(status, out[1], t1994);
+  ::mechgen::store_if_ok(status, out[2], t2003);
+  ::mechgen::store_if_ok(status, out[3], t2012);
+  ::mechgen::store_if_ok(status, out[4], t2021);
+  ::mechgen::store_if_ok(status, out[5], t2030);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

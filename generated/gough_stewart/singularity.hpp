@@ -23,7 +23,7 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "det
 /// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
 /// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T roll = in[11];
   const T pitch = in[10];
   const T z = in[8];
@@ -521,16 +521,23 @@ inline Status singularity(const Params<T>& p, const std::array<T, 12>& in, std::
   const T t449 = t448 * T(0.5);
   const T t450 = t442 + t443 + t444 + t449;
   const T t451 = t397 * t408 * t419 * t430 * t441 * t450;
-  outside = ::mechgen::either(outside, !(t451 >= T(0)));
   const T t452 = std::sqrt(t451);
   singular = ::mechgen::either(singular, t452 == T(0));
   const T t453 = t388 / t452;
   const T t454 = t453 * k24;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385, t387, t454)); status != Status::ok) return status;
-  out[0] = t385;
-  out[1] = t387;
-  out[2] = t454;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t385, t387, t454), singular)))) {
+    out[0] = t385;
+    out[1] = t387;
+    out[2] = t454;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t451 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385, t387, t454));
+  ::mechgen::store_if_ok(status, out[0], t385);
+  ::mechgen::store_if_ok(status, out[1], t387);
+  ::mechgen::store_if_ok(status, out[2], t454);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -26,7 +26,7 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3", "
 /// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
 /// out: Q1, Q2, Q3, Q4, Q5, Q6 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T yaw = in[3];
   const T pitch = in[4];
@@ -786,14 +786,23 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 6>& in, std:
   const T t666 = t630 * t641 * t646 * t649 * t660 * t665;
   const T t667 = t666 * k54;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t621, t667));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t577, t584, t593, t602, t611, t620)); status != Status::ok) return status;
-  out[0] = t577;
-  out[1] = t584;
-  out[2] = t593;
-  out[3] = t602;
-  out[4] = t611;
-  out[5] = t620;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t577, t584, t593, t602, t611, t620), singular)))) {
+    out[0] = t577;
+    out[1] = t584;
+    out[2] = t593;
+    out[3] = t602;
+    out[4] = t611;
+    out[5] = t620;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t577, t584, t593, t602, t611, t620));
+  ::mechgen::store_if_ok(status, out[0], t577);
+  ::mechgen::store_if_ok(status, out[1], t584);
+  ::mechgen::store_if_ok(status, out[2], t593);
+  ::mechgen::store_if_ok(status, out[3], t602);
+  ::mechgen::store_if_ok(status, out[4], t611);
+  ::mechgen::store_if_ok(status, out[5], t620);
+  return status;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
 /// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[5];
   const T y = in[4];
   const T L1 = in[0];
@@ -78,11 +78,17 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t39 = t37 - t38;
   const T t40 = t39 * t39;
   const T t41 = t36 - t32 + t40;
-  if (!::mechgen::finite(t20, t31, t41)) return ::mechgen::Status::non_finite;
-  out[0] = t20;
-  out[1] = t31;
-  out[2] = t41;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t20, t31, t41)))) {
+    out[0] = t20;
+    out[1] = t31;
+    out[2] = t41;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t20, t31, t41));
+  ::mechgen::store_if_ok(status, out[0], t20);
+  ::mechgen::store_if_ok(status, out[1], t31);
+  ::mechgen::store_if_ok(status, out[2], t41);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

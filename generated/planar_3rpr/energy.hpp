@@ -23,7 +23,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
   const T x_d = in[9];
   const T y_d = in[10];
   const T phi_d = in[11];
@@ -104,10 +104,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t68 = t67 * p.m_leg;
   const T t69 = t54 - t59 + t68;
   const T t70 = T(0.25) * t69;
-  if (!::mechgen::finite(t52, t70)) return ::mechgen::Status::non_finite;
-  out[0] = t52;
-  out[1] = t70;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t52, t70)))) {
+    out[0] = t52;
+    out[1] = t70;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t52, t70));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  ::mechgen::store_if_ok(status, out[1], t70);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

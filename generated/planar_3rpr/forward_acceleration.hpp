@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T y = in[4];
   const T phi = in[5];
   const T x = in[3];
@@ -276,11 +276,17 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t218 = t214 + t215 + t217;
   const T t219 = t218 * t89;
   const T t220 = k7 * t219;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t205, t212, t220)); status != Status::ok) return status;
-  out[0] = t205;
-  out[1] = t212;
-  out[2] = t220;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t205, t212, t220), singular)))) {
+    out[0] = t205;
+    out[1] = t212;
+    out[2] = t220;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t205, t212, t220));
+  ::mechgen::store_if_ok(status, out[0], t205);
+  ::mechgen::store_if_ok(status, out[1], t212);
+  ::mechgen::store_if_ok(status, out[2], t220);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"L1_dd", "L2_dd"
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s], Q1, Q2, Q3
 /// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
   const T y = in[4];
   const T phi = in[5];
   const T x = in[3];
@@ -588,14 +588,23 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t511 = t507 + t508 - t510;
   const T t512 = t511 * t496;
   const T t513 = t512 * k23;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t442, t443, t444, t498, t505, t513)); status != Status::ok) return status;
-  out[0] = t442;
-  out[1] = t443;
-  out[2] = t444;
-  out[3] = t498;
-  out[4] = t505;
-  out[5] = t513;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t442, t443, t444, t498, t505, t513), singular)))) {
+    out[0] = t442;
+    out[1] = t443;
+    out[2] = t444;
+    out[3] = t498;
+    out[4] = t505;
+    out[5] = t513;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t442, t443, t444, t498, t505, t513));
+  ::mechgen::store_if_ok(status, out[0], t442);
+  ::mechgen::store_if_ok(status, out[1], t443);
+  ::mechgen::store_if_ok(status, out[2], t444);
+  ::mechgen::store_if_ok(status, out[3], t498);
+  ::mechgen::store_if_ok(status, out[4], t505);
+  ::mechgen::store_if_ok(status, out[5], t513);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

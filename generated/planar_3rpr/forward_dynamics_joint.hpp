@@ -35,11 +35,17 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
                                 std::array<T, 3>& u) noexcept {
   (void)in;
   (void)p;
-  if (!::mechgen::finite(T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], T(0));
+  return status;
 }
 
 /// What forward_dynamics_joint computes once x, y, phi are known.
@@ -657,14 +663,23 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t545 = t540 + t542 - t544;
   const T t546 = t545 * t529;
   const T t547 = t546 * k42;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t475, t476, t477, t531, t539, t547)); status != Status::ok) return status;
-  out[0] = t475;
-  out[1] = t476;
-  out[2] = t477;
-  out[3] = t531;
-  out[4] = t539;
-  out[5] = t547;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t475, t476, t477, t531, t539, t547), singular)))) {
+    out[0] = t475;
+    out[1] = t476;
+    out[2] = t477;
+    out[3] = t531;
+    out[4] = t539;
+    out[5] = t547;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t475, t476, t477, t531, t539, t547));
+  ::mechgen::store_if_ok(status, out[0], t475);
+  ::mechgen::store_if_ok(status, out[1], t476);
+  ::mechgen::store_if_ok(status, out[2], t477);
+  ::mechgen::store_if_ok(status, out[3], t531);
+  ::mechgen::store_if_ok(status, out[4], t539);
+  ::mechgen::store_if_ok(status, out[5], t547);
+  return status;
 }
 
 }  // namespace detail
@@ -921,9 +936,13 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t53 = t52 * T(2);
   const T t54 = t36 - t47 - t53;
   const T t55 = t54 * k0;
-  if (!::mechgen::finite(t55)) return ::mechgen::Status::non_finite;
-  out[0] = t55;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t55)))) {
+    out[0] = t55;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t55));
+  ::mechgen::store_if_ok(status, out[0], t55);
+  return status;
 }
 
 }  // namespace detail

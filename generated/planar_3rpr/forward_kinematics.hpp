@@ -34,11 +34,17 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
                                 std::array<T, 3>& u) noexcept {
   (void)in;
   (void)p;
-  if (!::mechgen::finite(T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], T(0));
+  return status;
 }
 
 /// What forward_kinematics computes once x, y, phi are known.
@@ -50,11 +56,17 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T phi = u[2];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, phi)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = phi;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, phi)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = phi;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, phi));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], phi);
+  return status;
 }
 
 }  // namespace detail
@@ -311,9 +323,13 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const T t53 = t52 * T(2);
   const T t54 = t36 - t47 - t53;
   const T t55 = t54 * k0;
-  if (!::mechgen::finite(t55)) return ::mechgen::Status::non_finite;
-  out[0] = t55;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t55)))) {
+    out[0] = t55;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t55));
+  ::mechgen::store_if_ok(status, out[0], t55);
+  return status;
 }
 
 }  // namespace detail

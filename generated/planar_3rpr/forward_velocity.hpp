@@ -26,7 +26,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "p
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s]
 /// out: x_d [m/s], y_d [m/s], phi_d [rad/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[5];
   const T x = in[3];
   const T y = in[4];
@@ -168,11 +168,17 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t117 = t110 + t114 + t116;
   const T t118 = t117 * t88;
   const T t119 = t118 * T(2);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t90, t104, t119)); status != Status::ok) return status;
-  out[0] = t90;
-  out[1] = t104;
-  out[2] = t119;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t90, t104, t119), singular)))) {
+    out[0] = t90;
+    out[1] = t104;
+    out[2] = t119;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t90, t104, t119));
+  ::mechgen::store_if_ok(status, out[0], t90);
+  ::mechgen::store_if_ok(status, out[1], t104);
+  ::mechgen::store_if_ok(status, out[2], t119);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

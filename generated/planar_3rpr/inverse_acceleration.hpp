@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"L1_dd", "L2
 /// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[2];
   const T phi_d = in[5];
   const T y_d = in[4];
@@ -87,7 +87,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t36 = T(0.75) * t35;
   const T t37 = t31 * T(3);
   const T t38 = t33 + t37;
-  outside = ::mechgen::either(outside, !(t38 >= T(0)));
   const T t39 = std::sqrt(t38);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t39, t36));
   const T t40 = T(1) / t39;
@@ -142,7 +141,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t89 = t87 + t88;
   const T t90 = t85 + t89;
   const T t91 = T(2) * t90;
-  outside = ::mechgen::either(outside, !(t89 >= T(0)));
   const T t92 = std::sqrt(t89);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t92, t91));
   const T t93 = T(1) / t92;
@@ -203,7 +201,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t148 = t146 + t147;
   const T t149 = t145 + t148;
   const T t150 = t149 * T(2);
-  outside = ::mechgen::either(outside, !(t148 >= T(0)));
   const T t151 = std::sqrt(t148);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t151, t150));
   const T t152 = T(1) / t151;
@@ -234,11 +231,21 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t177 = t132 * y_dd;
   const T t178 = t129 - t154 + t171 - t172 + t173 + t176 - t177;
   const T t179 = t178 * t152;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t68, t126, t179)); status != Status::ok) return status;
-  out[0] = t68;
-  out[1] = t126;
-  out[2] = t179;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t68, t126, t179), singular)))) {
+    out[0] = t68;
+    out[1] = t126;
+    out[2] = t179;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t38 >= T(0)));
+  outside = ::mechgen::either(outside, !(t89 >= T(0)));
+  outside = ::mechgen::either(outside, !(t148 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t68, t126, t179));
+  ::mechgen::store_if_ok(status, out[0], t68);
+  ::mechgen::store_if_ok(status, out[1], t126);
+  ::mechgen::store_if_ok(status, out[2], t179);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

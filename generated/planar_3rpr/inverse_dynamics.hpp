@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T phi = in[5];
   const T phi_d = in[11];
   const T phi_dd = in[17];
@@ -298,14 +298,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t238 = k12 * t205;
   const T t239 = T(-0.25) * t221;
   const T t240 = k13 * t235;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t207, t223, t237, t238, t239, t240)); status != Status::ok) return status;
-  out[0] = t207;
-  out[1] = t223;
-  out[2] = t237;
-  out[3] = t238;
-  out[4] = t239;
-  out[5] = t240;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t207, t223, t237, t238, t239, t240), singular)))) {
+    out[0] = t207;
+    out[1] = t223;
+    out[2] = t237;
+    out[3] = t238;
+    out[4] = t239;
+    out[5] = t240;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t207, t223, t237, t238, t239, t240));
+  ::mechgen::store_if_ok(status, out[0], t207);
+  ::mechgen::store_if_ok(status, out[1], t223);
+  ::mechgen::store_if_ok(status, out[2], t237);
+  ::mechgen::store_if_ok(status, out[3], t238);
+  ::mechgen::store_if_ok(status, out[4], t239);
+  ::mechgen::store_if_ok(status, out[5], t240);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -35,11 +35,17 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
                                 std::array<T, 3>& u) noexcept {
   (void)in;
   (void)p;
-  if (!::mechgen::finite(T(0), T(0), T(0))) return ::mechgen::Status::non_finite;
-  u[0] = T(0);
-  u[1] = T(0);
-  u[2] = T(0);
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], T(0));
+  return status;
 }
 
 /// What inverse_dynamics_joint computes once x, y, phi are known.
@@ -469,20 +475,35 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t387 = t372 * T(2);
   const T t388 = t363 + t387;
   const T t389 = k4 * t388;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t341, t357, t375, t376, t377, t378, t379, t380, t381, t383, t386, t389)); status != Status::ok) return status;
-  out[0] = t341;
-  out[1] = t357;
-  out[2] = t375;
-  out[3] = t376;
-  out[4] = t377;
-  out[5] = t378;
-  out[6] = t379;
-  out[7] = t380;
-  out[8] = t381;
-  out[9] = t383;
-  out[10] = t386;
-  out[11] = t389;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t341, t357, t375, t376, t377, t378, t379, t380, t381, t383, t386, t389), singular)))) {
+    out[0] = t341;
+    out[1] = t357;
+    out[2] = t375;
+    out[3] = t376;
+    out[4] = t377;
+    out[5] = t378;
+    out[6] = t379;
+    out[7] = t380;
+    out[8] = t381;
+    out[9] = t383;
+    out[10] = t386;
+    out[11] = t389;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t341, t357, t375, t376, t377, t378, t379, t380, t381, t383, t386, t389));
+  ::mechgen::store_if_ok(status, out[0], t341);
+  ::mechgen::store_if_ok(status, out[1], t357);
+  ::mechgen::store_if_ok(status, out[2], t375);
+  ::mechgen::store_if_ok(status, out[3], t376);
+  ::mechgen::store_if_ok(status, out[4], t377);
+  ::mechgen::store_if_ok(status, out[5], t378);
+  ::mechgen::store_if_ok(status, out[6], t379);
+  ::mechgen::store_if_ok(status, out[7], t380);
+  ::mechgen::store_if_ok(status, out[8], t381);
+  ::mechgen::store_if_ok(status, out[9], t383);
+  ::mechgen::store_if_ok(status, out[10], t386);
+  ::mechgen::store_if_ok(status, out[11], t389);
+  return status;
 }
 
 }  // namespace detail
@@ -739,9 +760,13 @@ inline Status inverse_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const T t53 = t52 * T(2);
   const T t54 = t36 - t47 - t53;
   const T t55 = t54 * k0;
-  if (!::mechgen::finite(t55)) return ::mechgen::Status::non_finite;
-  out[0] = t55;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t55)))) {
+    out[0] = t55;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t55));
+  ::mechgen::store_if_ok(status, out[0], t55);
+  return status;
 }
 
 }  // namespace detail

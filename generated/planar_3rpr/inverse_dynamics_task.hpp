@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T phi = in[2];
   const T x = in[0];
@@ -71,7 +71,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const T t19 = p.m_leg * phi_d;
   const T t20 = t5 * t19;
@@ -268,7 +267,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t210 = t175 * t209;
   const T t211 = t18 * t210;
   const T t212 = k0 * t211;
-  outside = ::mechgen::either(outside, !(t186 >= T(0)));
   const T t213 = std::sqrt(t186);
   const T t214 = t41 * t200;
   const T t215 = t50 * t190;
@@ -298,7 +296,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t239 = T(2) * t238;
   const T t240 = t233 + t234 + t239;
   const T t241 = t240 * t209;
-  outside = ::mechgen::either(outside, !(t179 >= T(0)));
   const T t242 = std::sqrt(t179);
   const T t243 = t241 * t242;
   const T t244 = t243 * k11;
@@ -318,14 +315,27 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t256 = t255 + t179;
   const T t257 = t256 * T(2);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t242, t257));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244, t245, t246, t247)); status != Status::ok) return status;
-  out[0] = t212;
-  out[1] = t229;
-  out[2] = t244;
-  out[3] = t245;
-  out[4] = t246;
-  out[5] = t247;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t229, t244, t245, t246, t247), singular)))) {
+    out[0] = t212;
+    out[1] = t229;
+    out[2] = t244;
+    out[3] = t245;
+    out[4] = t246;
+    out[5] = t247;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t186 >= T(0)));
+  outside = ::mechgen::either(outside, !(t179 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244, t245, t246, t247));
+  ::mechgen::store_if_ok(status, out[0], t212);
+  ::mechgen::store_if_ok(status, out[1], t229);
+  ::mechgen::store_if_ok(status, out[2], t244);
+  ::mechgen::store_if_ok(status, out[3], t245);
+  ::mechgen::store_if_ok(status, out[4], t246);
+  ::mechgen::store_if_ok(status, out[5], t247);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -23,7 +23,7 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"L1", "L2", "L
 /// in:  x [m], y [m], phi [rad]
 /// out: L1 [m], L2 [m], L3 [m] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[2];
   const T y = in[1];
   const T x = in[0];
@@ -53,7 +53,6 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const T t19 = t18 * T(0.5);
   const T t20 = t7 - t3;
@@ -64,7 +63,6 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t25 = t24 - p.R_b;
   const T t26 = t25 * t25;
   const T t27 = t23 + t26;
-  outside = ::mechgen::either(outside, !(t27 >= T(0)));
   const T t28 = std::sqrt(t27);
   const T t29 = t28 * k4;
   const T t30 = p.R_b * T(0.5);
@@ -76,13 +74,22 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t36 = t34 - t35;
   const T t37 = t36 * t36;
   const T t38 = t33 + t37;
-  outside = ::mechgen::either(outside, !(t38 >= T(0)));
   const T t39 = std::sqrt(t38);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t29, t39)); status != Status::ok) return status;
-  out[0] = t19;
-  out[1] = t29;
-  out[2] = t39;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t19, t29, t39)))) {
+    out[0] = t19;
+    out[1] = t29;
+    out[2] = t39;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t27 >= T(0)));
+  outside = ::mechgen::either(outside, !(t38 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t29, t39));
+  ::mechgen::store_if_ok(status, out[0], t19);
+  ::mechgen::store_if_ok(status, out[1], t29);
+  ::mechgen::store_if_ok(status, out[2], t39);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

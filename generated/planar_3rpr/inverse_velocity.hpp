@@ -26,7 +26,7 @@ inline constexpr const char* inverse_velocity_output_names[] = {"L1_d", "L2_d", 
 /// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s]
 /// out: L1_d [m/s], L2_d [m/s], L3_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[2];
   const T x = in[0];
   const T y = in[1];
@@ -75,7 +75,6 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t30 = t25 - t27 + t29;
   const T t31 = t19 * T(3);
   const T t32 = t21 + t31;
-  outside = ::mechgen::either(outside, !(t32 >= T(0)));
   const T t33 = std::sqrt(t32);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t33, t24));
   const T t34 = t30 / t33;
@@ -102,7 +101,6 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t55 = t43 * phi_d;
   const T t56 = t55 * T(0.5);
   const T t57 = t52 - t54 - t56;
-  outside = ::mechgen::either(outside, !(t49 >= T(0)));
   const T t58 = std::sqrt(t49);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t58, t51));
   const T t59 = t57 / t58;
@@ -128,16 +126,25 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t79 = t63 * y_d;
   const T t80 = t67 * x_d;
   const T t81 = t78 + t79 - t80;
-  outside = ::mechgen::either(outside, !(t75 >= T(0)));
   const T t82 = std::sqrt(t75);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t77));
   const T t83 = t81 / t82;
   const T t84 = -t83;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t34, t60, t84)); status != Status::ok) return status;
-  out[0] = t34;
-  out[1] = t60;
-  out[2] = t84;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t34, t60, t84), singular)))) {
+    out[0] = t34;
+    out[1] = t60;
+    out[2] = t84;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t32 >= T(0)));
+  outside = ::mechgen::either(outside, !(t49 >= T(0)));
+  outside = ::mechgen::either(outside, !(t75 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t34, t60, t84));
+  ::mechgen::store_if_ok(status, out[0], t34);
+  ::mechgen::store_if_ok(status, out[1], t60);
+  ::mechgen::store_if_ok(status, out[2], t84);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

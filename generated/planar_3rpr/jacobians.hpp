@@ -23,7 +23,7 @@ inline constexpr const char* jacobians_output_names[] = {"Gamma_dep_1_1", "Gamma
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
 /// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_1_3, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_dep_2_3, Gamma_dep_3_1, Gamma_dep_3_2, Gamma_dep_3_3, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_1_3, Gamma_ind_2_1, Gamma_ind_2_2, Gamma_ind_2_3, Gamma_ind_3_1, Gamma_ind_3_2, Gamma_ind_3_3 (written only on Status::ok)
 template <typename T>
-inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
   const T phi = in[5];
   const T x = in[3];
   const T y = in[4];
@@ -83,26 +83,47 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t46 = T(-2) * L1;
   const T t47 = L2 * T(-2);
   const T t48 = T(-2) * L3;
-  if (!::mechgen::finite(t8, t14, t19, t22, t25, t31, t35, t39, t45, t46, T(0), T(0), T(0), t47, T(0), T(0), T(0), t48)) return ::mechgen::Status::non_finite;
-  out[0] = t8;
-  out[1] = t14;
-  out[2] = t19;
-  out[3] = t22;
-  out[4] = t25;
-  out[5] = t31;
-  out[6] = t35;
-  out[7] = t39;
-  out[8] = t45;
-  out[9] = t46;
-  out[10] = T(0);
-  out[11] = T(0);
-  out[12] = T(0);
-  out[13] = t47;
-  out[14] = T(0);
-  out[15] = T(0);
-  out[16] = T(0);
-  out[17] = t48;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t8, t14, t19, t22, t25, t31, t35, t39, t45, t46, T(0), T(0), T(0), t47, T(0), T(0), T(0), t48)))) {
+    out[0] = t8;
+    out[1] = t14;
+    out[2] = t19;
+    out[3] = t22;
+    out[4] = t25;
+    out[5] = t31;
+    out[6] = t35;
+    out[7] = t39;
+    out[8] = t45;
+    out[9] = t46;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t47;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t48;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t8, t14, t19, t22, t25, t31, t35, t39, t45, t46, T(0), T(0), T(0), t47, T(0), T(0), T(0), t48));
+  ::mechgen::store_if_ok(status, out[0], t8);
+  ::mechgen::store_if_ok(status, out[1], t14);
+  ::mechgen::store_if_ok(status, out[2], t19);
+  ::mechgen::store_if_ok(status, out[3], t22);
+  ::mechgen::store_if_ok(status, out[4], t25);
+  ::mechgen::store_if_ok(status, out[5], t31);
+  ::mechgen::store_if_ok(status, out[6], t35);
+  ::mechgen::store_if_ok(status, out[7], t39);
+  ::mechgen::store_if_ok(status, out[8], t45);
+  ::mechgen::store_if_ok(status, out[9], t46);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t47);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t48);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

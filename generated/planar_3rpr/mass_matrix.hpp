@@ -26,7 +26,7 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
   const T phi = in[5];
   const T y = in[4];
   const T x = in[3];
@@ -282,17 +282,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t228 = T(8) * t227;
   const T t229 = t228 - t224 - t226;
   const T t230 = T(0.5) * t229;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t173, t209, t173, t216, t223, t209, t223, t230)); status != Status::ok) return status;
-  out[0] = t134;
-  out[1] = t173;
-  out[2] = t209;
-  out[3] = t173;
-  out[4] = t216;
-  out[5] = t223;
-  out[6] = t209;
-  out[7] = t223;
-  out[8] = t230;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t134, t173, t209, t173, t216, t223, t209, t223, t230), singular)))) {
+    out[0] = t134;
+    out[1] = t173;
+    out[2] = t209;
+    out[3] = t173;
+    out[4] = t216;
+    out[5] = t223;
+    out[6] = t209;
+    out[7] = t223;
+    out[8] = t230;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t173, t209, t173, t216, t223, t209, t223, t230));
+  ::mechgen::store_if_ok(status, out[0], t134);
+  ::mechgen::store_if_ok(status, out[1], t173);
+  ::mechgen::store_if_ok(status, out[2], t209);
+  ::mechgen::store_if_ok(status, out[3], t173);
+  ::mechgen::store_if_ok(status, out[4], t216);
+  ::mechgen::store_if_ok(status, out[5], t223);
+  ::mechgen::store_if_ok(status, out[6], t209);
+  ::mechgen::store_if_ok(status, out[7], t223);
+  ::mechgen::store_if_ok(status, out[8], t230);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
   const T L2_d = in[7];
   const T L2 = in[1];
   const T phi = in[5];
@@ -296,9 +296,13 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t236 = T(4) * t235;
   const T t237 = -t206 - t219 - t236;
   const T t238 = t237 * k10;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t238)); status != Status::ok) return status;
-  out[0] = t238;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t238), singular)))) {
+    out[0] = t238;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t238));
+  ::mechgen::store_if_ok(status, out[0], t238);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

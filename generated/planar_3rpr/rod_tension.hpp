@@ -26,7 +26,7 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T phi = in[2];
   const T x = in[0];
@@ -70,7 +70,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const T t19 = p.m_leg * phi_d;
   const T t20 = t5 * t19;
@@ -267,7 +266,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t210 = t175 * t209;
   const T t211 = t18 * t210;
   const T t212 = k0 * t211;
-  outside = ::mechgen::either(outside, !(t186 >= T(0)));
   const T t213 = std::sqrt(t186);
   const T t214 = t41 * t200;
   const T t215 = t50 * t190;
@@ -297,7 +295,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t239 = T(2) * t238;
   const T t240 = t233 + t234 + t239;
   const T t241 = t240 * t209;
-  outside = ::mechgen::either(outside, !(t179 >= T(0)));
   const T t242 = std::sqrt(t179);
   const T t243 = t241 * t242;
   const T t244 = t243 * k11;
@@ -314,11 +311,21 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t253 = t252 + t179;
   const T t254 = t253 * T(2);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t242, t254));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244)); status != Status::ok) return status;
-  out[0] = t212;
-  out[1] = t229;
-  out[2] = t244;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t229, t244), singular)))) {
+    out[0] = t212;
+    out[1] = t229;
+    out[2] = t244;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t186 >= T(0)));
+  outside = ::mechgen::either(outside, !(t179 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244));
+  ::mechgen::store_if_ok(status, out[0], t212);
+  ::mechgen::store_if_ok(status, out[1], t229);
+  ::mechgen::store_if_ok(status, out[2], t244);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -23,7 +23,7 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "det
 /// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
 /// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T phi = in[5];
   const T x = in[3];
   const T y = in[4];
@@ -115,16 +115,23 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t73 = k5 * t72;
   const T t74 = t69 + t71 + t73;
   const T t75 = t62 * t68 * t74;
-  outside = ::mechgen::either(outside, !(t75 >= T(0)));
   const T t76 = std::sqrt(t75);
   singular = ::mechgen::either(singular, t76 == T(0));
   const T t77 = t58 / t76;
   const T t78 = t77 * k4;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t55, t57, t78)); status != Status::ok) return status;
-  out[0] = t55;
-  out[1] = t57;
-  out[2] = t78;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t55, t57, t78), singular)))) {
+    out[0] = t55;
+    out[1] = t57;
+    out[2] = t78;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t75 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t55, t57, t78));
+  ::mechgen::store_if_ok(status, out[0], t55);
+  ::mechgen::store_if_ok(status, out[1], t57);
+  ::mechgen::store_if_ok(status, out[2], t78);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -26,7 +26,7 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  x [m], y [m], phi [rad]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T phi = in[2];
   const T x = in[0];
@@ -59,7 +59,6 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const T t19 = p.m_leg * p.g;
   const T t20 = t5 * t19;
@@ -145,7 +144,6 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t99 = t60 * t98;
   const T t100 = t18 * t99;
   const T t101 = k0 * t100;
-  outside = ::mechgen::either(outside, !(t71 >= T(0)));
   const T t102 = std::sqrt(t71);
   const T t103 = t30 * t14;
   const T t104 = k1 * t103;
@@ -173,15 +171,24 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t126 = t27 * t125;
   const T t127 = t126 - t122;
   const T t128 = t127 * t98;
-  outside = ::mechgen::either(outside, !(t64 >= T(0)));
   const T t129 = std::sqrt(t64);
   const T t130 = t128 * t129;
   const T t131 = k0 * t130;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t117, t131)); status != Status::ok) return status;
-  out[0] = t101;
-  out[1] = t117;
-  out[2] = t131;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t117, t131), singular)))) {
+    out[0] = t101;
+    out[1] = t117;
+    out[2] = t131;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t71 >= T(0)));
+  outside = ::mechgen::either(outside, !(t64 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t117, t131));
+  ::mechgen::store_if_ok(status, out[0], t101);
+  ::mechgen::store_if_ok(status, out[1], t117);
+  ::mechgen::store_if_ok(status, out[2], t131);
+  return status;
 }
 
 }  // namespace mechgen::planar_3rpr

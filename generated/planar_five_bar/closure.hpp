@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2"};
 /// in:  th1 [rad], th2 [rad], x [m], y [m]
 /// out: Gamma1, Gamma2 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
   const T th1 = in[0];
   const T y = in[3];
   const T x = in[2];
@@ -51,10 +51,15 @@ inline Status closure(const Params<T>& p, const std::array<T, 4>& in, std::array
   const T t20 = t19 * t19;
   const T t21 = t16 + t20;
   const T t22 = t21 - t10;
-  if (!::mechgen::finite(t11, t22)) return ::mechgen::Status::non_finite;
-  out[0] = t11;
-  out[1] = t22;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t11, t22)))) {
+    out[0] = t11;
+    out[1] = t22;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t11, t22));
+  ::mechgen::store_if_ok(status, out[0], t11);
+  ::mechgen::store_if_ok(status, out[1], t22);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

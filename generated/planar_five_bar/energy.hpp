@@ -23,7 +23,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
   const T x_d = in[6];
   const T y_d = in[7];
   const T th1_d = in[4];
@@ -86,10 +86,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 8>& in, std::array<
   const T t52 = t51 * p.g;
   const T t53 = t52 * T(0.5);
   const T t54 = t45 + t53;
-  if (!::mechgen::finite(t39, t54)) return ::mechgen::Status::non_finite;
-  out[0] = t39;
-  out[1] = t54;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t39, t54)))) {
+    out[0] = t39;
+    out[1] = t54;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t39, t54));
+  ::mechgen::store_if_ok(status, out[0], t39);
+  ::mechgen::store_if_ok(status, out[1], t54);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], th1_dd [rad/s^2], th2_dd [rad/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
   const T th1 = in[0];
   const T y = in[3];
   const T x = in[2];
@@ -142,10 +142,15 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 8>& i
   const T t100 = t98 + t99;
   const T t101 = t100 * t37;
   const T t102 = -t101;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t97, t102)); status != Status::ok) return status;
-  out[0] = t97;
-  out[1] = t102;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t97, t102), singular)))) {
+    out[0] = t97;
+    out[1] = t102;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t97, t102));
+  ::mechgen::store_if_ok(status, out[0], t97);
+  ::mechgen::store_if_ok(status, out[1], t102);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

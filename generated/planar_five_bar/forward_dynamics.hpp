@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"th1_dd", "th2_d
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s], Q1, Q2
 /// out: th1_dd [rad/s^2], th2_dd [rad/s^2], lambda1, lambda2 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 10>& in, std::array<T, 4>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 10>& in, std::array<T, 4>& out) noexcept {
   const T th2 = in[1];
   const T y = in[3];
   const T th1 = in[0];
@@ -216,12 +216,19 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 10>& in, 
   const T t170 = t168 - t169;
   const T t171 = t170 * t29;
   const T t172 = t171 * T(-0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t153, t150, t167, t172)); status != Status::ok) return status;
-  out[0] = t153;
-  out[1] = t150;
-  out[2] = t167;
-  out[3] = t172;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t153, t150, t167, t172), singular)))) {
+    out[0] = t153;
+    out[1] = t150;
+    out[2] = t167;
+    out[3] = t172;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t153, t150, t167, t172));
+  ::mechgen::store_if_ok(status, out[0], t153);
+  ::mechgen::store_if_ok(status, out[1], t150);
+  ::mechgen::store_if_ok(status, out[2], t167);
+  ::mechgen::store_if_ok(status, out[3], t172);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

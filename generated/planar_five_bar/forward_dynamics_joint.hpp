@@ -84,16 +84,22 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t42 = T(1) / t34;
   const T t43 = t41 * t42;
   const T t44 = t36 - t43;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
   const T t45 = std::sqrt(t44);
   const T t46 = t31 * t42;
   const T t47 = t45 + t46;
   const T t48 = t11 * t47;
   const T t49 = t48 - t26;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47)); status != Status::ok) return status;
-  u[0] = t49;
-  u[1] = t47;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t47), singular)))) {
+    u[0] = t49;
+    u[1] = t47;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47));
+  ::mechgen::store_if_ok(status, u[0], t49);
+  ::mechgen::store_if_ok(status, u[1], t47);
+  return status;
 }
 
 /// What forward_dynamics_joint computes once x, y are known.
@@ -297,12 +303,19 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t180 = t178 + t179;
   const T t181 = t180 * t37;
   const T t182 = t181 * T(-0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t162, t163, t177, t182)); status != Status::ok) return status;
-  out[0] = t162;
-  out[1] = t163;
-  out[2] = t177;
-  out[3] = t182;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t162, t163, t177, t182), singular)))) {
+    out[0] = t162;
+    out[1] = t163;
+    out[2] = t177;
+    out[3] = t182;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t162, t163, t177, t182));
+  ::mechgen::store_if_ok(status, out[0], t162);
+  ::mechgen::store_if_ok(status, out[1], t163);
+  ::mechgen::store_if_ok(status, out[2], t177);
+  ::mechgen::store_if_ok(status, out[3], t182);
+  return status;
 }
 
 }  // namespace detail

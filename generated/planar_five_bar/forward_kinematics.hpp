@@ -81,16 +81,22 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t42 = T(1) / t34;
   const T t43 = t41 * t42;
   const T t44 = t36 - t43;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
   const T t45 = std::sqrt(t44);
   const T t46 = t31 * t42;
   const T t47 = t45 + t46;
   const T t48 = t11 * t47;
   const T t49 = t48 - t26;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47)); status != Status::ok) return status;
-  u[0] = t49;
-  u[1] = t47;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t47), singular)))) {
+    u[0] = t49;
+    u[1] = t47;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47));
+  ::mechgen::store_if_ok(status, u[0], t49);
+  ::mechgen::store_if_ok(status, u[1], t47);
+  return status;
 }
 
 /// What forward_kinematics computes once x, y are known.
@@ -101,10 +107,15 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T y = u[1];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y)))) {
+    out[0] = x;
+    out[1] = y;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  return status;
 }
 
 }  // namespace detail

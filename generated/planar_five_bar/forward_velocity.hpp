@@ -25,7 +25,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d"};
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s]
 /// out: x_d [m/s], y_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
   const T th1 = in[0];
   const T y = in[3];
   const T th2_d = in[5];
@@ -80,10 +80,15 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t41 = t7 * t24;
   const T t42 = t40 - t41;
   const T t43 = t42 * t37;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t43)); status != Status::ok) return status;
-  out[0] = t39;
-  out[1] = t43;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t39, t43), singular)))) {
+    out[0] = t39;
+    out[1] = t43;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t43));
+  ::mechgen::store_if_ok(status, out[0], t39);
+  ::mechgen::store_if_ok(status, out[1], t43);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"th1_dd", "t
 /// in:  x [m], y [m], x_d [m/s], y_d [m/s], x_dd [m/s^2], y_dd [m/s^2]
 /// out: th1_dd [rad/s^2], th2_dd [rad/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T x_d = in[2];
@@ -51,13 +51,11 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& i
   const T t12 = t10 + t11;
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
-  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = std::sqrt(t14);
   const ::mechgen::condition<T> singular_t15 = t15 == T(0);
   singular = ::mechgen::either(singular, singular_t15);
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
   const T t18 = std::acos(t17);
   const T t19 = t5 - t18;
   const T t20 = std::sin(t19);
@@ -113,13 +111,11 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& i
   const T t69 = t11 + t68;
   const T t70 = t69 + t8;
   const T t71 = t69 * t6;
-  outside = ::mechgen::either(outside, !(t71 >= T(0)));
   const T t72 = std::sqrt(t71);
   const ::mechgen::condition<T> singular_t72 = t72 == T(0);
   singular = ::mechgen::either(singular, singular_t72);
   const T t73 = t70 / t72;
   const T t74 = t73 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t74 >= T(-1) && t74 <= T(1)), singular_t72));
   const T t75 = std::acos(t74);
   const T t76 = p.d - x;
   const T t77 = p.L_p * t76;
@@ -173,10 +169,20 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 6>& i
   const T t124 = y_dd * t83;
   const T t125 = t103 + t119 - t120 + t123 - t124;
   const T t126 = t125 * t99;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t66, t126)); status != Status::ok) return status;
-  out[0] = t66;
-  out[1] = t126;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t66, t126), singular)))) {
+    out[0] = t66;
+    out[1] = t126;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
+  outside = ::mechgen::either(outside, !(t71 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t74 >= T(-1) && t74 <= T(1)), singular_t72));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t66, t126));
+  ::mechgen::store_if_ok(status, out[0], t66);
+  ::mechgen::store_if_ok(status, out[1], t126);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

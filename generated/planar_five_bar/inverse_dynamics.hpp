@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "lam
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2]
 /// out: Q1, Q2, lambda1, lambda2 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 4>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 4>& out) noexcept {
   const T th1 = in[0];
   const T x = in[2];
   const T y = in[3];
@@ -127,12 +127,19 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 12>& in, 
   const T t85 = t62 + t63 + t75 + t84;
   const T t86 = t36 * T(0.5);
   const T t87 = t79 * T(0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t85, t86, t87)); status != Status::ok) return status;
-  out[0] = t60;
-  out[1] = t85;
-  out[2] = t86;
-  out[3] = t87;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t60, t85, t86, t87), singular)))) {
+    out[0] = t60;
+    out[1] = t85;
+    out[2] = t86;
+    out[3] = t87;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t85, t86, t87));
+  ::mechgen::store_if_ok(status, out[0], t60);
+  ::mechgen::store_if_ok(status, out[1], t85);
+  ::mechgen::store_if_ok(status, out[2], t86);
+  ::mechgen::store_if_ok(status, out[3], t87);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

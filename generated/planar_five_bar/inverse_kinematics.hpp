@@ -23,7 +23,7 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"th1", "th2"};
 /// in:  x [m], y [m]
 /// out: th1 [rad], th2 [rad] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   // Status: the checks below set these without branching; the end decides once.
@@ -44,13 +44,11 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 2>& in,
   const T t12 = t10 + t11;
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
-  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = std::sqrt(t14);
   const ::mechgen::condition<T> singular_t15 = t15 == T(0);
   singular = ::mechgen::either(singular, singular_t15);
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
   const T t18 = std::acos(t17);
   const T t19 = t5 - t18;
   const T t20 = x - p.d;
@@ -58,23 +56,31 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 2>& in,
   const T t22 = t11 + t21;
   const T t23 = t22 + t8;
   const T t24 = t22 * t6;
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = std::sqrt(t24);
   const ::mechgen::condition<T> singular_t25 = t25 == T(0);
   singular = ::mechgen::either(singular, singular_t25);
   const T t26 = t23 / t25;
   const T t27 = t26 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t27 >= T(-1) && t27 <= T(1)), singular_t25));
   const T t28 = std::acos(t27);
   const T t29 = p.d - x;
   const T t30 = p.L_p * t29;
   const T t31 = T(2) * t30;
   const T t32 = std::atan2(t1, t31);
   const T t33 = t28 + t32;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t33)); status != Status::ok) return status;
-  out[0] = t19;
-  out[1] = t33;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t19, t33), singular)))) {
+    out[0] = t19;
+    out[1] = t33;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t27 >= T(-1) && t27 <= T(1)), singular_t25));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t33));
+  ::mechgen::store_if_ok(status, out[0], t19);
+  ::mechgen::store_if_ok(status, out[1], t33);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_velocity_output_names[] = {"th1_d", "th2_d"
 /// in:  x [m], y [m], x_d [m/s], y_d [m/s]
 /// out: th1_d [rad/s], th2_d [rad/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T x_d = in[2];
@@ -49,13 +49,11 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, s
   const T t12 = t10 + t11;
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
-  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = std::sqrt(t14);
   const ::mechgen::condition<T> singular_t15 = t15 == T(0);
   singular = ::mechgen::either(singular, singular_t15);
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
   const T t18 = std::acos(t17);
   const T t19 = t5 - t18;
   const T t20 = std::cos(t19);
@@ -84,13 +82,11 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, s
   const T t42 = t11 + t41;
   const T t43 = t42 + t8;
   const T t44 = t42 * t6;
-  outside = ::mechgen::either(outside, !(t44 >= T(0)));
   const T t45 = std::sqrt(t44);
   const ::mechgen::condition<T> singular_t45 = t45 == T(0);
   singular = ::mechgen::either(singular, singular_t45);
   const T t46 = t43 / t45;
   const T t47 = t46 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(-1) && t47 <= T(1)), singular_t45));
   const T t48 = std::acos(t47);
   const T t49 = p.d - x;
   const T t50 = p.L_p * t49;
@@ -118,10 +114,20 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 4>& in, s
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t66, t68));
   const T t72 = t71 / t66;
   const T t73 = -t72;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t73)); status != Status::ok) return status;
-  out[0] = t39;
-  out[1] = t73;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t39, t73), singular)))) {
+    out[0] = t39;
+    out[1] = t73;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
+  outside = ::mechgen::either(outside, !(t44 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(-1) && t47 <= T(1)), singular_t45));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t73));
+  ::mechgen::store_if_ok(status, out[0], t39);
+  ::mechgen::store_if_ok(status, out[1], t73);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

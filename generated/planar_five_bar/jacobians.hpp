@@ -22,7 +22,7 @@ inline constexpr const char* jacobians_output_names[] = {"Gamma_dep_1_1", "Gamma
 /// in:  th1 [rad], th2 [rad], x [m], y [m]
 /// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_2_1, Gamma_ind_2_2 (written only on Status::ok)
 template <typename T>
-inline Status jacobians(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 8>& out) noexcept {
+inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 8>& out) noexcept {
   const T th1 = in[0];
   const T x = in[2];
   const T y = in[3];
@@ -59,16 +59,27 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 4>& in, std::arr
   const T t29 = t28 - t26;
   const T t30 = t29 * p.L_p;
   const T t31 = T(2) * t30;
-  if (!::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31)) return ::mechgen::Status::non_finite;
-  out[0] = t4;
-  out[1] = t8;
-  out[2] = t13;
-  out[3] = t17;
-  out[4] = t24;
-  out[5] = T(0);
-  out[6] = T(0);
-  out[7] = t31;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31)))) {
+    out[0] = t4;
+    out[1] = t8;
+    out[2] = t13;
+    out[3] = t17;
+    out[4] = t24;
+    out[5] = T(0);
+    out[6] = T(0);
+    out[7] = t31;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31));
+  ::mechgen::store_if_ok(status, out[0], t4);
+  ::mechgen::store_if_ok(status, out[1], t8);
+  ::mechgen::store_if_ok(status, out[2], t13);
+  ::mechgen::store_if_ok(status, out[3], t17);
+  ::mechgen::store_if_ok(status, out[4], t24);
+  ::mechgen::store_if_ok(status, out[5], T(0));
+  ::mechgen::store_if_ok(status, out[6], T(0));
+  ::mechgen::store_if_ok(status, out[7], t31);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

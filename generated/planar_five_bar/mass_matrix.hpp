@@ -26,7 +26,7 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  th1 [rad], th2 [rad], x [m], y [m]
 /// out: M_1_1, M_1_2, M_2_1, M_2_2 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 4>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 4>& out) noexcept {
   const T th1 = in[0];
   const T x = in[2];
   const T y = in[3];
@@ -116,12 +116,19 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t78 = t76 + t77;
   const T t79 = t78 * t50;
   const T t80 = t71 + t73 + t75 + t79;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t52, t65, t65, t80)); status != Status::ok) return status;
-  out[0] = t52;
-  out[1] = t65;
-  out[2] = t65;
-  out[3] = t80;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t52, t65, t65, t80), singular)))) {
+    out[0] = t52;
+    out[1] = t65;
+    out[2] = t65;
+    out[3] = t80;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t52, t65, t65, t80));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  ::mechgen::store_if_ok(status, out[1], t65);
+  ::mechgen::store_if_ok(status, out[2], t65);
+  ::mechgen::store_if_ok(status, out[3], t80);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -9,6 +9,7 @@
 #include "planar_five_bar.hpp"
 
 #include <array>
+#include <utility>
 
 extern "C" const double mechgen_planar_five_bar_param_defaults[MECHGEN_PLANAR_FIVE_BAR_N_PARAMS] = {0.1, 0.2, 0.3, 0.3, 0.1, 0.004, 0.1, 0.2, 9.81};
 
@@ -21,24 +22,33 @@ mechgen::planar_five_bar::Params<T> params_or_defaults(const T* param) noexcept 
   return param ? mechgen::planar_five_bar::Params<T>::from_array(param) : mechgen::planar_five_bar::Params<T>{};
 }
 
+// load and store element by element (index sequences, not loops): -Os keeps a copy loop as
+// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
 template <typename T, std::size_t N>
 std::array<T, N> load(const T* values) noexcept {
-  std::array<T, N> a{};
-  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];
-  return a;
+  return load_each(values, std::make_index_sequence<N>{});
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = a[I]), ...);
 }
 
 template <typename T, std::size_t N>
 int store(int status, const std::array<T, N>& a, T* values) noexcept {
-  if (status == 0)
-    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];
+  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});
   return status;
 }
 
 }  // namespace
 
 extern "C" int mechgen_planar_five_bar_closure_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::closure(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -57,7 +67,7 @@ extern "C" size_t mechgen_planar_five_bar_closure_batch_d(const double* param, s
 }
 
 extern "C" int mechgen_planar_five_bar_closure_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::closure(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -76,7 +86,7 @@ extern "C" size_t mechgen_planar_five_bar_closure_batch_f(const float* param, si
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_d(const double* param, const double* in, double* out) {
-  std::array<double, 8> result{};
+  std::array<double, 8> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -95,7 +105,7 @@ extern "C" size_t mechgen_planar_five_bar_jacobians_batch_d(const double* param,
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_f(const float* param, const float* in, float* out) {
-  std::array<float, 8> result{};
+  std::array<float, 8> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -114,7 +124,7 @@ extern "C" size_t mechgen_planar_five_bar_jacobians_batch_f(const float* param, 
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::singularity(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -133,7 +143,7 @@ extern "C" size_t mechgen_planar_five_bar_singularity_batch_d(const double* para
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::singularity(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -152,7 +162,7 @@ extern "C" size_t mechgen_planar_five_bar_singularity_batch_f(const float* param
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(params_or_defaults(param), load<double, 2>(in), result));
   return store(status, result, out);
 }
@@ -171,7 +181,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_kinematics_batch_d(const doubl
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(params_or_defaults(param), load<float, 2>(in), result));
   return store(status, result, out);
 }
@@ -190,7 +200,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_kinematics_batch_f(const float
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<double, 2>(in), result));
   return store(status, result, out);
 }
@@ -210,14 +220,14 @@ extern "C" size_t mechgen_planar_five_bar_forward_kinematics_batch_d(const doubl
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<double, 2>(in), load<double, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<float, 2>(in), result));
   return store(status, result, out);
 }
@@ -237,14 +247,14 @@ extern "C" size_t mechgen_planar_five_bar_forward_kinematics_batch_f(const float
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<float, 2>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -263,7 +273,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_velocity_batch_d(const double*
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -282,7 +292,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_velocity_batch_f(const float* 
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -301,7 +311,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_velocity_batch_d(const double*
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -320,7 +330,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_velocity_batch_f(const float* 
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -339,7 +349,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_acceleration_batch_d(const dou
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -358,7 +368,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_acceleration_batch_f(const flo
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(params_or_defaults(param), load<double, 8>(in), result));
   return store(status, result, out);
 }
@@ -377,7 +387,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_acceleration_batch_d(const dou
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(params_or_defaults(param), load<float, 8>(in), result));
   return store(status, result, out);
 }
@@ -396,7 +406,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_acceleration_batch_f(const flo
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -415,7 +425,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_batch_d(const double*
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -434,7 +444,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_batch_f(const float* 
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -453,7 +463,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_task_batch_d(const do
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -472,7 +482,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_task_batch_f(const fl
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -492,14 +502,14 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_joint_batch_d(const d
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<double, 6>(in), load<double, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -519,14 +529,14 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_joint_batch_f(const f
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<float, 6>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_mass_matrix_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -545,7 +555,7 @@ extern "C" size_t mechgen_planar_five_bar_mass_matrix_batch_d(const double* para
 }
 
 extern "C" int mechgen_planar_five_bar_mass_matrix_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -564,7 +574,7 @@ extern "C" size_t mechgen_planar_five_bar_mass_matrix_batch_f(const float* param
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(params_or_defaults(param), load<double, 10>(in), result));
   return store(status, result, out);
 }
@@ -583,7 +593,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_batch_d(const double*
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(params_or_defaults(param), load<float, 10>(in), result));
   return store(status, result, out);
 }
@@ -602,7 +612,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_batch_f(const float* 
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -622,14 +632,14 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_joint_batch_d(const d
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<double, 6>(in), load<double, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -649,14 +659,14 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_joint_batch_f(const f
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<float, 6>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_static_forces_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(params_or_defaults(param), load<double, 2>(in), result));
   return store(status, result, out);
 }
@@ -675,7 +685,7 @@ extern "C" size_t mechgen_planar_five_bar_static_forces_batch_d(const double* pa
 }
 
 extern "C" int mechgen_planar_five_bar_static_forces_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(params_or_defaults(param), load<float, 2>(in), result));
   return store(status, result, out);
 }
@@ -694,7 +704,7 @@ extern "C" size_t mechgen_planar_five_bar_static_forces_batch_f(const float* par
 }
 
 extern "C" int mechgen_planar_five_bar_energy_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::energy(params_or_defaults(param), load<double, 8>(in), result));
   return store(status, result, out);
 }
@@ -713,7 +723,7 @@ extern "C" size_t mechgen_planar_five_bar_energy_batch_d(const double* param, si
 }
 
 extern "C" int mechgen_planar_five_bar_energy_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::energy(params_or_defaults(param), load<float, 8>(in), result));
   return store(status, result, out);
 }
@@ -732,7 +742,7 @@ extern "C" size_t mechgen_planar_five_bar_energy_batch_f(const float* param, siz
 }
 
 extern "C" int mechgen_planar_five_bar_power_d(const double* param, const double* in, double* out) {
-  std::array<double, 1> result{};
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::power(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -751,7 +761,7 @@ extern "C" size_t mechgen_planar_five_bar_power_batch_d(const double* param, siz
 }
 
 extern "C" int mechgen_planar_five_bar_power_f(const float* param, const float* in, float* out) {
-  std::array<float, 1> result{};
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::power(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -770,7 +780,7 @@ extern "C" size_t mechgen_planar_five_bar_power_batch_f(const float* param, size
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -789,7 +799,7 @@ extern "C" size_t mechgen_planar_five_bar_rod_tension_batch_d(const double* para
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }

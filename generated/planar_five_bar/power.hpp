@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
   const T th1 = in[0];
   const T x = in[2];
   const T y = in[3];
@@ -130,9 +130,13 @@ inline Status power(const Params<T>& p, const std::array<T, 12>& in, std::array<
   const T t86 = t63 + t64 + t76 + t85;
   const T t87 = t86 * th2_d;
   const T t88 = t61 + t87;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t88)); status != Status::ok) return status;
-  out[0] = t88;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t88), singular)))) {
+    out[0] = t88;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t88));
+  ::mechgen::store_if_ok(status, out[0], t88);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

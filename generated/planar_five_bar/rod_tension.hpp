@@ -26,7 +26,7 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], x_d [m/s], y_d [m/s], x_dd [m/s^2], y_dd [m/s^2]
 /// out: tension1 [N], tension2 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T x_dd = in[4];
@@ -43,13 +43,11 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t6 = t4 - t5;
   const T t7 = t3 + t6;
   const T t8 = t3 * t4;
-  outside = ::mechgen::either(outside, !(t8 >= T(0)));
   const T t9 = std::sqrt(t8);
   const ::mechgen::condition<T> singular_t9 = t9 == T(0);
   singular = ::mechgen::either(singular, singular_t9);
   const T t10 = t7 / t9;
   const T t11 = t10 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t11 >= T(-1) && t11 <= T(1)), singular_t9));
   const T t12 = std::acos(t11);
   const T t13 = p.L_p * y;
   const T t14 = t13 * T(-2);
@@ -81,13 +79,11 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t40 = t39 + t0;
   const T t41 = t6 + t40;
   const T t42 = t4 * t40;
-  outside = ::mechgen::either(outside, !(t42 >= T(0)));
   const T t43 = std::sqrt(t42);
   const ::mechgen::condition<T> singular_t43 = t43 == T(0);
   singular = ::mechgen::either(singular, singular_t43);
   const T t44 = t41 / t43;
   const T t45 = t44 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t45 >= T(-1) && t45 <= T(1)), singular_t43));
   const T t46 = std::acos(t45);
   const T t47 = t37 - t46;
   const T t48 = std::cos(t47);
@@ -130,10 +126,20 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t83 = t82 * t82;
   const T t84 = t83 + t60;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t84));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t67, t72)); status != Status::ok) return status;
-  out[0] = t67;
-  out[1] = t72;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t67, t72), singular)))) {
+    out[0] = t67;
+    out[1] = t72;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t8 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t11 >= T(-1) && t11 <= T(1)), singular_t9));
+  outside = ::mechgen::either(outside, !(t42 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t45 >= T(-1) && t45 <= T(1)), singular_t43));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t67, t72));
+  ::mechgen::store_if_ok(status, out[0], t67);
+  ::mechgen::store_if_ok(status, out[1], t72);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

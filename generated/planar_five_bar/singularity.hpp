@@ -22,7 +22,7 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "det
 /// in:  th1 [rad], th2 [rad], x [m], y [m]
 /// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 4>& in, std::array<T, 3>& out) noexcept {
   const T th1 = in[0];
   const T y = in[3];
   const T th2 = in[1];
@@ -66,16 +66,23 @@ inline Status singularity(const Params<T>& p, const std::array<T, 4>& in, std::a
   const T t33 = t10 * t10;
   const T t34 = t32 + t33;
   const T t35 = t31 * t34;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = std::sqrt(t35);
   singular = ::mechgen::either(singular, t36 == T(0));
   const T t37 = t28 / t36;
   const T t38 = t37 * T(0.25);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t38)); status != Status::ok) return status;
-  out[0] = t17;
-  out[1] = t27;
-  out[2] = t38;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t17, t27, t38), singular)))) {
+    out[0] = t17;
+    out[1] = t27;
+    out[2] = t38;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t38));
+  ::mechgen::store_if_ok(status, out[0], t17);
+  ::mechgen::store_if_ok(status, out[1], t27);
+  ::mechgen::store_if_ok(status, out[2], t38);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -26,7 +26,7 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2"};
 /// in:  x [m], y [m]
 /// out: Q1, Q2 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   // Status: the checks below set these without branching; the end decides once.
@@ -43,13 +43,11 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std:
   const T t8 = t6 - t7;
   const T t9 = t5 + t8;
   const T t10 = t5 * t6;
-  outside = ::mechgen::either(outside, !(t10 >= T(0)));
   const T t11 = std::sqrt(t10);
   const ::mechgen::condition<T> singular_t11 = t11 == T(0);
   singular = ::mechgen::either(singular, singular_t11);
   const T t12 = t9 / t11;
   const T t13 = t12 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t13 >= T(-1) && t13 <= T(1)), singular_t11));
   const T t14 = std::acos(t13);
   const T t15 = p.L_p * y;
   const T t16 = t15 * T(-2);
@@ -72,13 +70,11 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std:
   const T t33 = t32 + t2;
   const T t34 = t8 + t33;
   const T t35 = t6 * t33;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = std::sqrt(t35);
   const ::mechgen::condition<T> singular_t36 = t36 == T(0);
   singular = ::mechgen::either(singular, singular_t36);
   const T t37 = t34 / t36;
   const T t38 = t37 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t38 >= T(-1) && t38 <= T(1)), singular_t36));
   const T t39 = std::acos(t38);
   const T t40 = t30 - t39;
   const T t41 = std::cos(t40);
@@ -127,10 +123,20 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 2>& in, std:
   const T t83 = t82 * T(0.5);
   const T t84 = t22 * t69;
   const T t85 = t83 - t81 + t84;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t85)); status != Status::ok) return status;
-  out[0] = t74;
-  out[1] = t85;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t74, t85), singular)))) {
+    out[0] = t74;
+    out[1] = t85;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t10 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t13 >= T(-1) && t13 <= T(1)), singular_t11));
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t38 >= T(-1) && t38 <= T(1)), singular_t36));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t85));
+  ::mechgen::store_if_ok(status, out[0], t74);
+  ::mechgen::store_if_ok(status, out[1], t85);
+  return status;
 }
 
 }  // namespace mechgen::planar_five_bar

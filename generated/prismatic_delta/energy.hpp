@@ -22,7 +22,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
   const T y_d = in[10];
   const T x_d = in[9];
   const T z_d = in[11];
@@ -61,10 +61,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t25 = t24 * p.m_link;
   const T t26 = t18 + t20 + t25;
   const T t27 = t26 * p.g;
-  if (!::mechgen::finite(t17, t27)) return ::mechgen::Status::non_finite;
-  out[0] = t17;
-  out[1] = t27;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t17, t27)))) {
+    out[0] = t17;
+    out[1] = t27;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t17, t27));
+  ::mechgen::store_if_ok(status, out[0], t17);
+  ::mechgen::store_if_ok(status, out[1], t27);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T z = in[5];
   const T q1 = in[0];
   const T q1_dd = in[9];
@@ -147,11 +147,17 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t99 = t96 + t97 - t98;
   const T t100 = t99 * t48;
   const T t101 = -t100;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t89, t95, t101)); status != Status::ok) return status;
-  out[0] = t89;
-  out[1] = t95;
-  out[2] = t101;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t89, t95, t101), singular)))) {
+    out[0] = t89;
+    out[1] = t95;
+    out[2] = t101;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t89, t95, t101));
+  ::mechgen::store_if_ok(status, out[0], t89);
+  ::mechgen::store_if_ok(status, out[1], t95);
+  ::mechgen::store_if_ok(status, out[2], t101);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

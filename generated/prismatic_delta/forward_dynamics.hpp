@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"q1_dd", "q2_dd"
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], Q1, Q2, Q3
 /// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
   const T z = in[5];
   const T q2 = in[1];
   const T q3 = in[2];
@@ -287,14 +287,23 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t231 = t230 - t226;
   const T t232 = t231 * t215;
   const T t233 = T(1.5) * t232;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t190, t186, t191, t217, t225, t233)); status != Status::ok) return status;
-  out[0] = t190;
-  out[1] = t186;
-  out[2] = t191;
-  out[3] = t217;
-  out[4] = t225;
-  out[5] = t233;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t190, t186, t191, t217, t225, t233), singular)))) {
+    out[0] = t190;
+    out[1] = t186;
+    out[2] = t191;
+    out[3] = t217;
+    out[4] = t225;
+    out[5] = t233;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t190, t186, t191, t217, t225, t233));
+  ::mechgen::store_if_ok(status, out[0], t190);
+  ::mechgen::store_if_ok(status, out[1], t186);
+  ::mechgen::store_if_ok(status, out[2], t191);
+  ::mechgen::store_if_ok(status, out[3], t217);
+  ::mechgen::store_if_ok(status, out[4], t225);
+  ::mechgen::store_if_ok(status, out[5], t233);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -92,7 +92,6 @@ inline Status forward_kinematics_sensitivity_initial_guess(const Params<T>& p, c
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -103,11 +102,19 @@ inline Status forward_kinematics_sensitivity_initial_guess(const Params<T>& p, c
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49)); status != Status::ok) return status;
-  u[0] = t53;
-  u[1] = t57;
-  u[2] = t49;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t53, t57, t49), singular)))) {
+    u[0] = t53;
+    u[1] = t57;
+    u[2] = t49;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49));
+  ::mechgen::store_if_ok(status, u[0], t53);
+  ::mechgen::store_if_ok(status, u[1], t57);
+  ::mechgen::store_if_ok(status, u[2], t49);
+  return status;
 }
 
 /// What forward_kinematics_sensitivity computes once x, y, z are known.
@@ -220,20 +227,35 @@ inline Status forward_kinematics_sensitivity_finish(const Params<T>& p, const st
   const T t88 = t44 - t77 - t81;
   const T t89 = p.l * t88;
   const T t90 = t89 * t51;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, t53, t54, t58, t71, t72, t75, t86, t87, t90)); status != Status::ok) return status;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  out[3] = t53;
-  out[4] = t54;
-  out[5] = t58;
-  out[6] = t71;
-  out[7] = t72;
-  out[8] = t75;
-  out[9] = t86;
-  out[10] = t87;
-  out[11] = t90;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(x, y, z, t53, t54, t58, t71, t72, t75, t86, t87, t90), singular)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = t53;
+    out[4] = t54;
+    out[5] = t58;
+    out[6] = t71;
+    out[7] = t72;
+    out[8] = t75;
+    out[9] = t86;
+    out[10] = t87;
+    out[11] = t90;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, t53, t54, t58, t71, t72, t75, t86, t87, t90));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], t53);
+  ::mechgen::store_if_ok(status, out[4], t54);
+  ::mechgen::store_if_ok(status, out[5], t58);
+  ::mechgen::store_if_ok(status, out[6], t71);
+  ::mechgen::store_if_ok(status, out[7], t72);
+  ::mechgen::store_if_ok(status, out[8], t75);
+  ::mechgen::store_if_ok(status, out[9], t86);
+  ::mechgen::store_if_ok(status, out[10], t87);
+  ::mechgen::store_if_ok(status, out[11], t90);
+  return status;
 }
 
 }  // namespace detail

@@ -26,7 +26,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s]
 /// out: x_d [m/s], y_d [m/s], z_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z = in[5];
   const T q3 = in[2];
   const T y = in[4];
@@ -113,11 +113,17 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t68 = t63 + t66 - t67;
   const T t69 = t68 * t47;
   const T t70 = -t69;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t60, t70)); status != Status::ok) return status;
-  out[0] = t49;
-  out[1] = t60;
-  out[2] = t70;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t60, t70), singular)))) {
+    out[0] = t49;
+    out[1] = t60;
+    out[2] = t70;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t60, t70));
+  ::mechgen::store_if_ok(status, out[0], t49);
+  ::mechgen::store_if_ok(status, out[1], t60);
+  ::mechgen::store_if_ok(status, out[2], t70);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

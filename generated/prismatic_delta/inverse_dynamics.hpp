@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T q1_dd = in[12];
   const T z = in[5];
   const T q1 = in[0];
@@ -150,14 +150,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t101 = T(-1.5) * t59;
   const T t102 = T(1.5) * t75;
   const T t103 = t94 * T(1.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t82, t100, t101, t102, t103)); status != Status::ok) return status;
-  out[0] = t63;
-  out[1] = t82;
-  out[2] = t100;
-  out[3] = t101;
-  out[4] = t102;
-  out[5] = t103;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t63, t82, t100, t101, t102, t103), singular)))) {
+    out[0] = t63;
+    out[1] = t82;
+    out[2] = t100;
+    out[3] = t101;
+    out[4] = t102;
+    out[5] = t103;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t82, t100, t101, t102, t103));
+  ::mechgen::store_if_ok(status, out[0], t63);
+  ::mechgen::store_if_ok(status, out[1], t82);
+  ::mechgen::store_if_ok(status, out[2], t100);
+  ::mechgen::store_if_ok(status, out[3], t101);
+  ::mechgen::store_if_ok(status, out[4], t102);
+  ::mechgen::store_if_ok(status, out[5], t103);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

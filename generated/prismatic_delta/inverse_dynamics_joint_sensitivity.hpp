@@ -92,7 +92,6 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -103,11 +102,19 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49)); status != Status::ok) return status;
-  u[0] = t53;
-  u[1] = t57;
-  u[2] = t49;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t53, t57, t49), singular)))) {
+    u[0] = t53;
+    u[1] = t57;
+    u[2] = t49;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49));
+  ::mechgen::store_if_ok(status, u[0], t53);
+  ::mechgen::store_if_ok(status, u[1], t57);
+  ::mechgen::store_if_ok(status, u[2], t49);
+  return status;
 }
 
 /// What inverse_dynamics_joint_sensitivity computes once x, y, z are known.
@@ -329,32 +336,59 @@ inline Status inverse_dynamics_joint_sensitivity_finish(const Params<T>& p, cons
   const T t192 = t171 * T(-0.5);
   const T t193 = t182 * T(-1.5);
   const T t194 = t182 * T(-0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t127, t140, t153, t154, t155, t156, t157, t167, t164, t168, t176, t178, t179, t186, t188, T(0), t189, t190, T(0), t191, t192, T(0), t193, t194)); status != Status::ok) return status;
-  out[0] = t127;
-  out[1] = t140;
-  out[2] = t153;
-  out[3] = t154;
-  out[4] = t155;
-  out[5] = t156;
-  out[6] = t157;
-  out[7] = t167;
-  out[8] = t164;
-  out[9] = t168;
-  out[10] = t176;
-  out[11] = t178;
-  out[12] = t179;
-  out[13] = t186;
-  out[14] = t188;
-  out[15] = T(0);
-  out[16] = t189;
-  out[17] = t190;
-  out[18] = T(0);
-  out[19] = t191;
-  out[20] = t192;
-  out[21] = T(0);
-  out[22] = t193;
-  out[23] = t194;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t127, t140, t153, t154, t155, t156, t157, t167, t164, t168, t176, t178, t179, t186, t188, T(0), t189, t190, T(0), t191, t192, T(0), t193, t194), singular)))) {
+    out[0] = t127;
+    out[1] = t140;
+    out[2] = t153;
+    out[3] = t154;
+    out[4] = t155;
+    out[5] = t156;
+    out[6] = t157;
+    out[7] = t167;
+    out[8] = t164;
+    out[9] = t168;
+    out[10] = t176;
+    out[11] = t178;
+    out[12] = t179;
+    out[13] = t186;
+    out[14] = t188;
+    out[15] = T(0);
+    out[16] = t189;
+    out[17] = t190;
+    out[18] = T(0);
+    out[19] = t191;
+    out[20] = t192;
+    out[21] = T(0);
+    out[22] = t193;
+    out[23] = t194;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t127, t140, t153, t154, t155, t156, t157, t167, t164, t168, t176, t178, t179, t186, t188, T(0), t189, t190, T(0), t191, t192, T(0), t193, t194));
+  ::mechgen::store_if_ok(status, out[0], t127);
+  ::mechgen::store_if_ok(status, out[1], t140);
+  ::mechgen::store_if_ok(status, out[2], t153);
+  ::mechgen::store_if_ok(status, out[3], t154);
+  ::mechgen::store_if_ok(status, out[4], t155);
+  ::mechgen::store_if_ok(status, out[5], t156);
+  ::mechgen::store_if_ok(status, out[6], t157);
+  ::mechgen::store_if_ok(status, out[7], t167);
+  ::mechgen::store_if_ok(status, out[8], t164);
+  ::mechgen::store_if_ok(status, out[9], t168);
+  ::mechgen::store_if_ok(status, out[10], t176);
+  ::mechgen::store_if_ok(status, out[11], t178);
+  ::mechgen::store_if_ok(status, out[12], t179);
+  ::mechgen::store_if_ok(status, out[13], t186);
+  ::mechgen::store_if_ok(status, out[14], t188);
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], t189);
+  ::mechgen::store_if_ok(status, out[17], t190);
+  ::mechgen::store_if_ok(status, out[18], T(0));
+  ::mechgen::store_if_ok(status, out[19], t191);
+  ::mechgen::store_if_ok(status, out[20], t192);
+  ::mechgen::store_if_ok(status, out[21], T(0));
+  ::mechgen::store_if_ok(status, out[22], t193);
+  ::mechgen::store_if_ok(status, out[23], t194);
+  return status;
 }
 
 }  // namespace detail

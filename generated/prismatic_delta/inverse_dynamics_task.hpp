@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T z_dd = in[8];
@@ -50,7 +50,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   const T t10 = std::sqrt(t9);
   const T t11 = p.m_plat * p.g;
   const T t12 = p.m_link * p.g;
@@ -72,13 +71,11 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t28 = x * x;
   const T t29 = t27 + t28;
   const T t30 = t0 - t29;
-  outside = ::mechgen::either(outside, !(t30 >= T(0)));
   const T t31 = std::sqrt(t30);
   const T t32 = t20 * t31;
   const T t33 = t20 * t20;
   const T t34 = t33 + t4;
   const T t35 = t0 - t34;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = std::sqrt(t35);
   const T t37 = t36 * x;
   const T t38 = t32 - t37;
@@ -191,14 +188,27 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t141 = T(-1.5) * t58;
   const T t142 = T(1.5) * t94;
   const T t143 = T(1.5) * t136;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t82, t111, t140, t141, t142, t143)); status != Status::ok) return status;
-  out[0] = t82;
-  out[1] = t111;
-  out[2] = t140;
-  out[3] = t141;
-  out[4] = t142;
-  out[5] = t143;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t82, t111, t140, t141, t142, t143), singular)))) {
+    out[0] = t82;
+    out[1] = t111;
+    out[2] = t140;
+    out[3] = t141;
+    out[4] = t142;
+    out[5] = t143;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
+  outside = ::mechgen::either(outside, !(t30 >= T(0)));
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t82, t111, t140, t141, t142, t143));
+  ::mechgen::store_if_ok(status, out[0], t82);
+  ::mechgen::store_if_ok(status, out[1], t111);
+  ::mechgen::store_if_ok(status, out[2], t140);
+  ::mechgen::store_if_ok(status, out[3], t141);
+  ::mechgen::store_if_ok(status, out[4], t142);
+  ::mechgen::store_if_ok(status, out[5], t143);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -23,7 +23,7 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"q1", "q2", "q
 /// in:  x [m], y [m], z [m]
 /// out: q1 [m], q2 [m], q3 [m] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T z = in[2];
   const T y = in[1];
   const T x = in[0];
@@ -42,14 +42,12 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   const T t10 = std::sqrt(t9);
   const T t11 = z + t10;
   const T t12 = x - t5;
   const T t13 = t12 * t12;
   const T t14 = t13 + t4;
   const T t15 = t0 - t14;
-  outside = ::mechgen::either(outside, !(t15 >= T(0)));
   const T t16 = std::sqrt(t15);
   const T t17 = z + t16;
   const T t18 = t1 * k1;
@@ -58,14 +56,23 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t21 = x * x;
   const T t22 = t20 + t21;
   const T t23 = t0 - t22;
-  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = std::sqrt(t23);
   const T t25 = z + t24;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25)); status != Status::ok) return status;
-  out[0] = t11;
-  out[1] = t17;
-  out[2] = t25;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t11, t17, t25)))) {
+    out[0] = t11;
+    out[1] = t17;
+    out[2] = t25;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
+  outside = ::mechgen::either(outside, !(t15 >= T(0)));
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25));
+  ::mechgen::store_if_ok(status, out[0], t11);
+  ::mechgen::store_if_ok(status, out[1], t17);
+  ::mechgen::store_if_ok(status, out[2], t25);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_velocity_output_names[] = {"q1_d", "q2_d", 
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: q1_d [m/s], q2_d [m/s], q3_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z_d = in[5];
   const T y = in[1];
   const T x = in[0];
@@ -52,7 +52,6 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t12 = x_d * t7;
   const T t13 = t11 + t12;
   const T t14 = t0 - t9;
-  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = std::sqrt(t14);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t15, t10));
   const T t16 = t13 / t15;
@@ -64,7 +63,6 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t22 = x_d * t18;
   const T t23 = t22 + t11;
   const T t24 = t0 - t20;
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = std::sqrt(t24);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t21));
   const T t26 = t23 / t25;
@@ -79,16 +77,25 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t35 = x_d * x;
   const T t36 = t34 + t35;
   const T t37 = t0 - t32;
-  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const T t38 = std::sqrt(t37);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t38, t33));
   const T t39 = t36 / t38;
   const T t40 = z_d - t39;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t40)); status != Status::ok) return status;
-  out[0] = t17;
-  out[1] = t27;
-  out[2] = t40;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t17, t27, t40), singular)))) {
+    out[0] = t17;
+    out[1] = t27;
+    out[2] = t40;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t40));
+  ::mechgen::store_if_ok(status, out[0], t17);
+  ::mechgen::store_if_ok(status, out[1], t27);
+  ::mechgen::store_if_ok(status, out[2], t40);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -23,7 +23,7 @@ inline constexpr const char* jacobians_output_names[] = {"J_x_1_1", "J_x_1_2", "
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: J_x_1_1, J_x_1_2, J_x_1_3, J_x_2_1, J_x_2_2, J_x_2_3, J_x_3_1, J_x_3_2, J_x_3_3, J_q_1_1, J_q_1_2, J_q_1_3, J_q_2_1, J_q_2_2, J_q_2_3, J_q_3_1, J_q_3_2, J_q_3_3 (written only on Status::ok)
 template <typename T>
-inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
   const T x = in[3];
   const T y = in[4];
   const T z = in[5];
@@ -43,26 +43,47 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t8 = t0 * k1;
   const T t9 = y - t8;
   const T t10 = z - q3;
-  if (!::mechgen::finite(t2, t4, t5, t6, t4, t7, x, t9, t10, t5, T(0), T(0), T(0), t7, T(0), T(0), T(0), t10)) return ::mechgen::Status::non_finite;
-  out[0] = t2;
-  out[1] = t4;
-  out[2] = t5;
-  out[3] = t6;
-  out[4] = t4;
-  out[5] = t7;
-  out[6] = x;
-  out[7] = t9;
-  out[8] = t10;
-  out[9] = t5;
-  out[10] = T(0);
-  out[11] = T(0);
-  out[12] = T(0);
-  out[13] = t7;
-  out[14] = T(0);
-  out[15] = T(0);
-  out[16] = T(0);
-  out[17] = t10;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t2, t4, t5, t6, t4, t7, x, t9, t10, t5, T(0), T(0), T(0), t7, T(0), T(0), T(0), t10)))) {
+    out[0] = t2;
+    out[1] = t4;
+    out[2] = t5;
+    out[3] = t6;
+    out[4] = t4;
+    out[5] = t7;
+    out[6] = x;
+    out[7] = t9;
+    out[8] = t10;
+    out[9] = t5;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t7;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t10;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t2, t4, t5, t6, t4, t7, x, t9, t10, t5, T(0), T(0), T(0), t7, T(0), T(0), T(0), t10));
+  ::mechgen::store_if_ok(status, out[0], t2);
+  ::mechgen::store_if_ok(status, out[1], t4);
+  ::mechgen::store_if_ok(status, out[2], t5);
+  ::mechgen::store_if_ok(status, out[3], t6);
+  ::mechgen::store_if_ok(status, out[4], t4);
+  ::mechgen::store_if_ok(status, out[5], t7);
+  ::mechgen::store_if_ok(status, out[6], x);
+  ::mechgen::store_if_ok(status, out[7], t9);
+  ::mechgen::store_if_ok(status, out[8], t10);
+  ::mechgen::store_if_ok(status, out[9], t5);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t7);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t10);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -26,7 +26,7 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
   const T z = in[5];
   const T q1 = in[0];
   const T x = in[3];
@@ -151,17 +151,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t108 = t3 * t107;
   const T t109 = t1 + t108;
   const T t110 = T(3) * t109;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t52, t71, t90, t71, t97, t103, t90, t103, t110)); status != Status::ok) return status;
-  out[0] = t52;
-  out[1] = t71;
-  out[2] = t90;
-  out[3] = t71;
-  out[4] = t97;
-  out[5] = t103;
-  out[6] = t90;
-  out[7] = t103;
-  out[8] = t110;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t52, t71, t90, t71, t97, t103, t90, t103, t110), singular)))) {
+    out[0] = t52;
+    out[1] = t71;
+    out[2] = t90;
+    out[3] = t71;
+    out[4] = t97;
+    out[5] = t103;
+    out[6] = t90;
+    out[7] = t103;
+    out[8] = t110;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t52, t71, t90, t71, t97, t103, t90, t103, t110));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  ::mechgen::store_if_ok(status, out[1], t71);
+  ::mechgen::store_if_ok(status, out[2], t90);
+  ::mechgen::store_if_ok(status, out[3], t71);
+  ::mechgen::store_if_ok(status, out[4], t97);
+  ::mechgen::store_if_ok(status, out[5], t103);
+  ::mechgen::store_if_ok(status, out[6], t90);
+  ::mechgen::store_if_ok(status, out[7], t103);
+  ::mechgen::store_if_ok(status, out[8], t110);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

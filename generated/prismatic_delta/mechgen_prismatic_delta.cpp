@@ -9,6 +9,7 @@
 #include "prismatic_delta.hpp"
 
 #include <array>
+#include <utility>
 
 extern "C" const double mechgen_prismatic_delta_param_defaults[MECHGEN_PRISMATIC_DELTA_N_PARAMS] = {0.218, 0.05, 0.218, 0.03, 0.25, 0.02, 0.5, 9.81};
 
@@ -21,24 +22,33 @@ mechgen::prismatic_delta::Params<T> params_or_defaults(const T* param) noexcept 
   return param ? mechgen::prismatic_delta::Params<T>::from_array(param) : mechgen::prismatic_delta::Params<T>{};
 }
 
+// load and store element by element (index sequences, not loops): -Os keeps a copy loop as
+// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
 template <typename T, std::size_t N>
 std::array<T, N> load(const T* values) noexcept {
-  std::array<T, N> a{};
-  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];
-  return a;
+  return load_each(values, std::make_index_sequence<N>{});
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = a[I]), ...);
 }
 
 template <typename T, std::size_t N>
 int store(int status, const std::array<T, N>& a, T* values) noexcept {
-  if (status == 0)
-    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];
+  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});
   return status;
 }
 
 }  // namespace
 
 extern "C" int mechgen_prismatic_delta_closure_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::closure(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -57,7 +67,7 @@ extern "C" size_t mechgen_prismatic_delta_closure_batch_d(const double* param, s
 }
 
 extern "C" int mechgen_prismatic_delta_closure_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::closure(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -76,7 +86,7 @@ extern "C" size_t mechgen_prismatic_delta_closure_batch_f(const float* param, si
 }
 
 extern "C" int mechgen_prismatic_delta_jacobians_d(const double* param, const double* in, double* out) {
-  std::array<double, 18> result{};
+  std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::jacobians(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -95,7 +105,7 @@ extern "C" size_t mechgen_prismatic_delta_jacobians_batch_d(const double* param,
 }
 
 extern "C" int mechgen_prismatic_delta_jacobians_f(const float* param, const float* in, float* out) {
-  std::array<float, 18> result{};
+  std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::jacobians(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -114,7 +124,7 @@ extern "C" size_t mechgen_prismatic_delta_jacobians_batch_f(const float* param, 
 }
 
 extern "C" int mechgen_prismatic_delta_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::singularity(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -133,7 +143,7 @@ extern "C" size_t mechgen_prismatic_delta_singularity_batch_d(const double* para
 }
 
 extern "C" int mechgen_prismatic_delta_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::singularity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -152,7 +162,7 @@ extern "C" size_t mechgen_prismatic_delta_singularity_batch_f(const float* param
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_kinematics(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
 }
@@ -171,7 +181,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_kinematics_batch_d(const doubl
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_kinematics(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
 }
@@ -190,7 +200,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_kinematics_batch_f(const float
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
 }
@@ -210,14 +220,14 @@ extern "C" size_t mechgen_prismatic_delta_forward_kinematics_batch_d(const doubl
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::forward_kinematics(params_or_defaults(param), load<double, 3>(in), load<double, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
 }
@@ -237,14 +247,14 @@ extern "C" size_t mechgen_prismatic_delta_forward_kinematics_batch_f(const float
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::forward_kinematics(params_or_defaults(param), load<float, 3>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_velocity(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -263,7 +273,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_velocity_batch_d(const double*
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_velocity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -282,7 +292,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_velocity_batch_f(const float* 
 }
 
 extern "C" int mechgen_prismatic_delta_forward_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_velocity(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -301,7 +311,7 @@ extern "C" size_t mechgen_prismatic_delta_forward_velocity_batch_d(const double*
 }
 
 extern "C" int mechgen_prismatic_delta_forward_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_velocity(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -320,7 +330,7 @@ extern "C" size_t mechgen_prismatic_delta_forward_velocity_batch_f(const float* 
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_acceleration(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -339,7 +349,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_acceleration_batch_d(const dou
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_acceleration(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -358,7 +368,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_acceleration_batch_f(const flo
 }
 
 extern "C" int mechgen_prismatic_delta_forward_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_acceleration(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -377,7 +387,7 @@ extern "C" size_t mechgen_prismatic_delta_forward_acceleration_batch_d(const dou
 }
 
 extern "C" int mechgen_prismatic_delta_forward_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_acceleration(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -396,7 +406,7 @@ extern "C" size_t mechgen_prismatic_delta_forward_acceleration_batch_f(const flo
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -415,7 +425,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_batch_d(const double*
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -434,7 +444,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_batch_f(const float* 
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_task(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -453,7 +463,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_task_batch_d(const do
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_task(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -472,7 +482,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_task_batch_f(const fl
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -492,14 +502,14 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_joint_batch_d(const d
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -519,14 +529,14 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_joint_batch_f(const f
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_mass_matrix_d(const double* param, const double* in, double* out) {
-  std::array<double, 9> result{};
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::mass_matrix(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -545,7 +555,7 @@ extern "C" size_t mechgen_prismatic_delta_mass_matrix_batch_d(const double* para
 }
 
 extern "C" int mechgen_prismatic_delta_mass_matrix_f(const float* param, const float* in, float* out) {
-  std::array<float, 9> result{};
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::mass_matrix(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -564,7 +574,7 @@ extern "C" size_t mechgen_prismatic_delta_mass_matrix_batch_f(const float* param
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics(params_or_defaults(param), load<double, 15>(in), result));
   return store(status, result, out);
 }
@@ -583,7 +593,7 @@ extern "C" size_t mechgen_prismatic_delta_forward_dynamics_batch_d(const double*
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics(params_or_defaults(param), load<float, 15>(in), result));
   return store(status, result, out);
 }
@@ -602,7 +612,7 @@ extern "C" size_t mechgen_prismatic_delta_forward_dynamics_batch_f(const float* 
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -622,14 +632,14 @@ extern "C" size_t mechgen_prismatic_delta_forward_dynamics_joint_batch_d(const d
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -649,14 +659,14 @@ extern "C" size_t mechgen_prismatic_delta_forward_dynamics_joint_batch_f(const f
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_static_forces_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::static_forces(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
 }
@@ -675,7 +685,7 @@ extern "C" size_t mechgen_prismatic_delta_static_forces_batch_d(const double* pa
 }
 
 extern "C" int mechgen_prismatic_delta_static_forces_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::static_forces(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
 }
@@ -694,7 +704,7 @@ extern "C" size_t mechgen_prismatic_delta_static_forces_batch_f(const float* par
 }
 
 extern "C" int mechgen_prismatic_delta_energy_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::energy(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -713,7 +723,7 @@ extern "C" size_t mechgen_prismatic_delta_energy_batch_d(const double* param, si
 }
 
 extern "C" int mechgen_prismatic_delta_energy_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::energy(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -732,7 +742,7 @@ extern "C" size_t mechgen_prismatic_delta_energy_batch_f(const float* param, siz
 }
 
 extern "C" int mechgen_prismatic_delta_power_d(const double* param, const double* in, double* out) {
-  std::array<double, 1> result{};
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::power(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -751,7 +761,7 @@ extern "C" size_t mechgen_prismatic_delta_power_batch_d(const double* param, siz
 }
 
 extern "C" int mechgen_prismatic_delta_power_f(const float* param, const float* in, float* out) {
-  std::array<float, 1> result{};
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::power(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -770,7 +780,7 @@ extern "C" size_t mechgen_prismatic_delta_power_batch_f(const float* param, size
 }
 
 extern "C" int mechgen_prismatic_delta_rod_tension_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::rod_tension(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -789,7 +799,7 @@ extern "C" size_t mechgen_prismatic_delta_rod_tension_batch_d(const double* para
 }
 
 extern "C" int mechgen_prismatic_delta_rod_tension_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::rod_tension(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -808,7 +818,7 @@ extern "C" size_t mechgen_prismatic_delta_rod_tension_batch_f(const float* param
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
 }
@@ -828,14 +838,14 @@ extern "C" size_t mechgen_prismatic_delta_forward_kinematics_sensitivity_batch_d
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::forward_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), load<double, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
 }
@@ -855,14 +865,14 @@ extern "C" size_t mechgen_prismatic_delta_forward_kinematics_sensitivity_batch_f
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), result));
   return store(status, result, out);
 }
@@ -881,7 +891,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_kinematics_sensitivity_batch_d
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), result));
   return store(status, result, out);
 }
@@ -900,7 +910,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_kinematics_sensitivity_batch_f
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_d(const double* param, const double* in, double* out) {
-  std::array<double, 24> result{};
+  std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<double, 9>(in), result));
   return store(status, result, out);
 }
@@ -920,14 +930,14 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_bat
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 24> result{};
+  std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<double, 9>(in), load<double, 3>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_f(const float* param, const float* in, float* out) {
-  std::array<float, 24> result{};
+  std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<float, 9>(in), result));
   return store(status, result, out);
 }
@@ -947,7 +957,7 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_bat
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 24> result{};
+  std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);

@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
   const T z_dd = in[17];
   const T y = in[4];
   const T x = in[3];
@@ -154,9 +154,13 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t102 = t101 * k0;
   const T t103 = t64 + t83 + t102;
   const T t104 = t103 * T(3);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t104)); status != Status::ok) return status;
-  out[0] = t104;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t104), singular)))) {
+    out[0] = t104;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t104));
+  ::mechgen::store_if_ok(status, out[0], t104);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

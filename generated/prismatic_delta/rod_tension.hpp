@@ -26,7 +26,7 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T x = in[0];
   const T y = in[1];
@@ -63,14 +63,12 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t22 = t20 + t21;
   const T t23 = p.l * p.l;
   const T t24 = t23 - t22;
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = std::sqrt(t24);
   const T t26 = t11 * t25;
   const T t27 = t11 * t11;
   const T t28 = t16 * t16;
   const T t29 = t27 + t28;
   const T t30 = t23 - t29;
-  outside = ::mechgen::either(outside, !(t30 >= T(0)));
   const T t31 = std::sqrt(t30);
   const T t32 = t31 * x;
   const T t33 = t26 - t32;
@@ -89,7 +87,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t46 = t44 * t44;
   const T t47 = t28 + t46;
   const T t48 = t23 - t47;
-  outside = ::mechgen::either(outside, !(t48 >= T(0)));
   const T t49 = std::sqrt(t48);
   const T t50 = t31 - t49;
   const T t51 = t16 * t50;
@@ -138,11 +135,21 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t31, t91));
   const T t92 = t89 - t22;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t92));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t74, t88)); status != Status::ok) return status;
-  out[0] = t60;
-  out[1] = t74;
-  out[2] = t88;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t60, t74, t88), singular)))) {
+    out[0] = t60;
+    out[1] = t74;
+    out[2] = t88;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  outside = ::mechgen::either(outside, !(t30 >= T(0)));
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t74, t88));
+  ::mechgen::store_if_ok(status, out[0], t60);
+  ::mechgen::store_if_ok(status, out[1], t74);
+  ::mechgen::store_if_ok(status, out[2], t88);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

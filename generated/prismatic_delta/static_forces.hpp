@@ -26,7 +26,7 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  x [m], y [m], z [m]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T x = in[0];
   const T y = in[1];
   const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -58,14 +58,12 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t21 = x * x;
   const T t22 = t20 + t21;
   const T t23 = t17 - t22;
-  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = std::sqrt(t23);
   const T t25 = t13 * t24;
   const T t26 = t8 * t8;
   const T t27 = t13 * t13;
   const T t28 = t26 + t27;
   const T t29 = t17 - t28;
-  outside = ::mechgen::either(outside, !(t29 >= T(0)));
   const T t30 = std::sqrt(t29);
   const T t31 = t30 * t10;
   const T t32 = t25 - t31;
@@ -74,7 +72,6 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t35 = t33 * t33;
   const T t36 = t27 + t35;
   const T t37 = t17 - t36;
-  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const T t38 = std::sqrt(t37);
   const T t39 = t30 - t38;
   const T t40 = t13 * t39;
@@ -100,11 +97,21 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t59 = t58 * t46;
   const T t60 = t59 * t24;
   const T t61 = t1 - t60;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t55, t61)); status != Status::ok) return status;
-  out[0] = t49;
-  out[1] = t55;
-  out[2] = t61;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t55, t61), singular)))) {
+    out[0] = t49;
+    out[1] = t55;
+    out[2] = t61;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
+  outside = ::mechgen::either(outside, !(t29 >= T(0)));
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t55, t61));
+  ::mechgen::store_if_ok(status, out[0], t49);
+  ::mechgen::store_if_ok(status, out[1], t55);
+  ::mechgen::store_if_ok(status, out[2], t61);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T q1 = in[0];
   const T z = in[5];
   const T x = in[3];
@@ -110,11 +110,17 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t70 = t69 * t69;
   const T t71 = t56 + t65 + t70;
   const T t72 = t71 - t53;
-  if (!::mechgen::finite(t27, t51, t72)) return ::mechgen::Status::non_finite;
-  out[0] = t27;
-  out[1] = t51;
-  out[2] = t72;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t27, t51, t72)))) {
+    out[0] = t27;
+    out[1] = t51;
+    out[2] = t72;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t27, t51, t72));
+  ::mechgen::store_if_ok(status, out[0], t27);
+  ::mechgen::store_if_ok(status, out[1], t51);
+  ::mechgen::store_if_ok(status, out[2], t72);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -22,7 +22,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
   const T y_d = in[10];
   const T x_d = in[9];
   const T z_d = in[11];
@@ -76,10 +76,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t38 = p.m_link * t37;
   const T t39 = t25 + t30 + t38;
   const T t40 = t39 * p.g;
-  if (!::mechgen::finite(t20, t40)) return ::mechgen::Status::non_finite;
-  out[0] = t20;
-  out[1] = t40;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t20, t40)))) {
+    out[0] = t20;
+    out[1] = t40;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t20, t40));
+  ::mechgen::store_if_ok(status, out[0], t20);
+  ::mechgen::store_if_ok(status, out[1], t40);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"q1_dd", "q2_dd"
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], Q1, Q2, Q3
 /// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
   const T Q2 = in[13];
   const T Q1 = in[12];
   const T y_d = in[10];
@@ -487,14 +487,23 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t425 = t421 + t423 + t424;
   const T t426 = t425 * t411;
   const T t427 = T(0.5) * t426;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t366, t368, t369, t413, t420, t427)); status != Status::ok) return status;
-  out[0] = t366;
-  out[1] = t368;
-  out[2] = t369;
-  out[3] = t413;
-  out[4] = t420;
-  out[5] = t427;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t366, t368, t369, t413, t420, t427), singular)))) {
+    out[0] = t366;
+    out[1] = t368;
+    out[2] = t369;
+    out[3] = t413;
+    out[4] = t420;
+    out[5] = t427;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t366, t368, t369, t413, t420, t427));
+  ::mechgen::store_if_ok(status, out[0], t366);
+  ::mechgen::store_if_ok(status, out[1], t368);
+  ::mechgen::store_if_ok(status, out[2], t369);
+  ::mechgen::store_if_ok(status, out[3], t413);
+  ::mechgen::store_if_ok(status, out[4], t420);
+  ::mechgen::store_if_ok(status, out[5], t427);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

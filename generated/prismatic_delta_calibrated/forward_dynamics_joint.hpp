@@ -256,7 +256,6 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t204 = T(1) / t193;
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
   const T t207 = std::sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;
@@ -268,11 +267,19 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t215 = t214 * T(0.5);
   const T t216 = -t207 - t208;
   const T t217 = t216 * T(0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217)); status != Status::ok) return status;
-  u[0] = t212;
-  u[1] = t215;
-  u[2] = t217;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t215, t217), singular)))) {
+    u[0] = t212;
+    u[1] = t215;
+    u[2] = t217;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217));
+  ::mechgen::store_if_ok(status, u[0], t212);
+  ::mechgen::store_if_ok(status, u[1], t215);
+  ::mechgen::store_if_ok(status, u[2], t217);
+  return status;
 }
 
 /// What forward_dynamics_joint computes once x, y, z are known.
@@ -753,14 +760,23 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t443 = t439 + t440 + t442;
   const T t444 = t443 * t429;
   const T t445 = T(0.5) * t444;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t384, t386, t387, t431, t438, t445)); status != Status::ok) return status;
-  out[0] = t384;
-  out[1] = t386;
-  out[2] = t387;
-  out[3] = t431;
-  out[4] = t438;
-  out[5] = t445;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t384, t386, t387, t431, t438, t445), singular)))) {
+    out[0] = t384;
+    out[1] = t386;
+    out[2] = t387;
+    out[3] = t431;
+    out[4] = t438;
+    out[5] = t445;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t384, t386, t387, t431, t438, t445));
+  ::mechgen::store_if_ok(status, out[0], t384);
+  ::mechgen::store_if_ok(status, out[1], t386);
+  ::mechgen::store_if_ok(status, out[2], t387);
+  ::mechgen::store_if_ok(status, out[3], t431);
+  ::mechgen::store_if_ok(status, out[4], t438);
+  ::mechgen::store_if_ok(status, out[5], t445);
+  return status;
 }
 
 }  // namespace detail

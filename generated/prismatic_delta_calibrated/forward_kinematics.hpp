@@ -253,7 +253,6 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t204 = T(1) / t193;
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
   const T t207 = std::sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;
@@ -265,11 +264,19 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t215 = t214 * T(0.5);
   const T t216 = -t207 - t208;
   const T t217 = t216 * T(0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217)); status != Status::ok) return status;
-  u[0] = t212;
-  u[1] = t215;
-  u[2] = t217;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t215, t217), singular)))) {
+    u[0] = t212;
+    u[1] = t215;
+    u[2] = t217;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217));
+  ::mechgen::store_if_ok(status, u[0], t212);
+  ::mechgen::store_if_ok(status, u[1], t215);
+  ::mechgen::store_if_ok(status, u[2], t217);
+  return status;
 }
 
 /// What forward_kinematics computes once x, y, z are known.
@@ -281,11 +288,17 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T z = u[2];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, z)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  return status;
 }
 
 }  // namespace detail

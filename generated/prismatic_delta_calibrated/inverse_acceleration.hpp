@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"q1_dd", "q2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T y_dd = in[7];
   const T y = in[1];
@@ -65,7 +65,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t18 = t17 * t17;
   const T t19 = t11 + t18;
   const T t20 = t9 - t19;
-  outside = ::mechgen::either(outside, !(t20 >= T(0)));
   const T t21 = std::sqrt(t20);
   const T t22 = p.tilt_y * t21;
   const T t23 = t22 - y;
@@ -130,7 +129,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t81 = p.dl2 + p.l;
   const T t82 = t81 * t81;
   const T t83 = t82 - t80;
-  outside = ::mechgen::either(outside, !(t83 >= T(0)));
   const T t84 = std::sqrt(t83);
   const T t85 = p.tilt_y * t84;
   const T t86 = t85 - y;
@@ -184,7 +182,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t133 = p.dl3 + p.l;
   const T t134 = t133 * t133;
   const T t135 = t134 - t132;
-  outside = ::mechgen::either(outside, !(t135 >= T(0)));
   const T t136 = std::sqrt(t135);
   const T t137 = t136 * p.tilt_y;
   const T t138 = t137 - y;
@@ -219,11 +216,21 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t166 = t144 - t140 - t159 - t163 + t165;
   const T t167 = t166 * t154;
   const T t168 = z_dd - t167;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t62, t117, t168)); status != Status::ok) return status;
-  out[0] = t62;
-  out[1] = t117;
-  out[2] = t168;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t62, t117, t168), singular)))) {
+    out[0] = t62;
+    out[1] = t117;
+    out[2] = t168;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t20 >= T(0)));
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
+  outside = ::mechgen::either(outside, !(t135 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t62, t117, t168));
+  ::mechgen::store_if_ok(status, out[0], t62);
+  ::mechgen::store_if_ok(status, out[1], t117);
+  ::mechgen::store_if_ok(status, out[2], t168);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T z_dd = in[17];
   const T y_dd = in[16];
   const T x_dd = in[15];
@@ -259,14 +259,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t205 = T(1.5) * t159;
   const T t206 = t180 * T(1.5);
   const T t207 = T(1.5) * t198;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t168, t186, t204, t205, t206, t207)); status != Status::ok) return status;
-  out[0] = t168;
-  out[1] = t186;
-  out[2] = t204;
-  out[3] = t205;
-  out[4] = t206;
-  out[5] = t207;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t168, t186, t204, t205, t206, t207), singular)))) {
+    out[0] = t168;
+    out[1] = t186;
+    out[2] = t204;
+    out[3] = t205;
+    out[4] = t206;
+    out[5] = t207;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t168, t186, t204, t205, t206, t207));
+  ::mechgen::store_if_ok(status, out[0], t168);
+  ::mechgen::store_if_ok(status, out[1], t186);
+  ::mechgen::store_if_ok(status, out[2], t204);
+  ::mechgen::store_if_ok(status, out[3], t205);
+  ::mechgen::store_if_ok(status, out[4], t206);
+  ::mechgen::store_if_ok(status, out[5], t207);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -256,7 +256,6 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t204 = T(1) / t193;
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
   const T t207 = std::sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;
@@ -268,11 +267,19 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t215 = t214 * T(0.5);
   const T t216 = -t207 - t208;
   const T t217 = t216 * T(0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217)); status != Status::ok) return status;
-  u[0] = t212;
-  u[1] = t215;
-  u[2] = t217;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t212, t215, t217), singular)))) {
+    u[0] = t212;
+    u[1] = t215;
+    u[2] = t217;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217));
+  ::mechgen::store_if_ok(status, u[0], t212);
+  ::mechgen::store_if_ok(status, u[1], t215);
+  ::mechgen::store_if_ok(status, u[2], t217);
+  return status;
 }
 
 /// What inverse_dynamics_joint computes once x, y, z are known.
@@ -595,14 +602,23 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t288 = t254 * T(-1.5);
   const T t289 = t269 * T(-1.5);
   const T t290 = T(1.5) * t281;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t263, t275, t287, t288, t289, t290)); status != Status::ok) return status;
-  out[0] = t263;
-  out[1] = t275;
-  out[2] = t287;
-  out[3] = t288;
-  out[4] = t289;
-  out[5] = t290;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t263, t275, t287, t288, t289, t290), singular)))) {
+    out[0] = t263;
+    out[1] = t275;
+    out[2] = t287;
+    out[3] = t288;
+    out[4] = t289;
+    out[5] = t290;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t263, t275, t287, t288, t289, t290));
+  ::mechgen::store_if_ok(status, out[0], t263);
+  ::mechgen::store_if_ok(status, out[1], t275);
+  ::mechgen::store_if_ok(status, out[2], t287);
+  ::mechgen::store_if_ok(status, out[3], t288);
+  ::mechgen::store_if_ok(status, out[4], t289);
+  ::mechgen::store_if_ok(status, out[5], t290);
+  return status;
 }
 
 }  // namespace detail

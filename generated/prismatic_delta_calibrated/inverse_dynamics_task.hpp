@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T z_dd = in[8];
   const T y_dd = in[7];
   const T y = in[1];
@@ -67,7 +67,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t19 = t18 * t18;
   const T t20 = t12 + t19;
   const T t21 = t10 - t20;
-  outside = ::mechgen::either(outside, !(t21 >= T(0)));
   const T t22 = std::sqrt(t21);
   const T t23 = p.tilt_y * t22;
   const T t24 = t23 - y;
@@ -131,7 +130,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t81 = p.dl3 + p.l;
   const T t82 = t81 * t81;
   const T t83 = t82 - t80;
-  outside = ::mechgen::either(outside, !(t83 >= T(0)));
   const T t84 = std::sqrt(t83);
   const T t85 = k6 + p.da2;
   const T t86 = std::cos(t85);
@@ -154,7 +152,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t103 = p.dl2 + p.l;
   const T t104 = t103 * t103;
   const T t105 = t104 - t102;
-  outside = ::mechgen::either(outside, !(t105 >= T(0)));
   const T t106 = std::sqrt(t105);
   const T t107 = p.tilt_x * t106;
   const T t108 = t107 - x;
@@ -355,14 +352,27 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t300 = T(1.5) * t210;
   const T t301 = t252 * T(1.5);
   const T t302 = t268 * T(-1.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t215, t256, t299, t300, t301, t302)); status != Status::ok) return status;
-  out[0] = t215;
-  out[1] = t256;
-  out[2] = t299;
-  out[3] = t300;
-  out[4] = t301;
-  out[5] = t302;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t215, t256, t299, t300, t301, t302), singular)))) {
+    out[0] = t215;
+    out[1] = t256;
+    out[2] = t299;
+    out[3] = t300;
+    out[4] = t301;
+    out[5] = t302;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t21 >= T(0)));
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
+  outside = ::mechgen::either(outside, !(t105 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t215, t256, t299, t300, t301, t302));
+  ::mechgen::store_if_ok(status, out[0], t215);
+  ::mechgen::store_if_ok(status, out[1], t256);
+  ::mechgen::store_if_ok(status, out[2], t299);
+  ::mechgen::store_if_ok(status, out[3], t300);
+  ::mechgen::store_if_ok(status, out[4], t301);
+  ::mechgen::store_if_ok(status, out[5], t302);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -23,7 +23,7 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"q1", "q2", "q
 /// in:  x [m], y [m], z [m]
 /// out: q1 [m], q2 [m], q3 [m] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T z = in[2];
@@ -58,7 +58,6 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t18 = t17 * t17;
   const T t19 = t11 + t18;
   const T t20 = t1 - t19;
-  outside = ::mechgen::either(outside, !(t20 >= T(0)));
   const T t21 = std::sqrt(t20);
   const T t22 = p.tilt_x * x;
   const T t23 = z + t22;
@@ -87,7 +86,6 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t46 = p.dl2 + p.l;
   const T t47 = t46 * t46;
   const T t48 = t47 - t45;
-  outside = ::mechgen::either(outside, !(t48 >= T(0)));
   const T t49 = std::sqrt(t48);
   const T t50 = t49 + t25;
   const T t51 = t50 - p.e2;
@@ -109,15 +107,24 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t67 = p.dl3 + p.l;
   const T t68 = t67 * t67;
   const T t69 = t68 - t66;
-  outside = ::mechgen::either(outside, !(t69 >= T(0)));
   const T t70 = std::sqrt(t69);
   const T t71 = t70 + t25;
   const T t72 = t71 - p.e3;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t51, t72)); status != Status::ok) return status;
-  out[0] = t27;
-  out[1] = t51;
-  out[2] = t72;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t27, t51, t72)))) {
+    out[0] = t27;
+    out[1] = t51;
+    out[2] = t72;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t20 >= T(0)));
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
+  outside = ::mechgen::either(outside, !(t69 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t51, t72));
+  ::mechgen::store_if_ok(status, out[0], t27);
+  ::mechgen::store_if_ok(status, out[1], t51);
+  ::mechgen::store_if_ok(status, out[2], t72);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

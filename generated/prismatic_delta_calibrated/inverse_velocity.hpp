@@ -26,7 +26,7 @@ inline constexpr const char* inverse_velocity_output_names[] = {"q1_d", "q2_d", 
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: q1_d [m/s], q2_d [m/s], q3_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z_d = in[5];
   const T x = in[0];
   const T y = in[1];
@@ -63,7 +63,6 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t18 = t17 * t17;
   const T t19 = t11 + t18;
   const T t20 = t1 - t19;
-  outside = ::mechgen::either(outside, !(t20 >= T(0)));
   const T t21 = std::sqrt(t20);
   const T t22 = p.tilt_x * t21;
   const T t23 = x - t22;
@@ -104,7 +103,6 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t57 = p.dl2 + p.l;
   const T t58 = t57 * t57;
   const T t59 = t58 - t56;
-  outside = ::mechgen::either(outside, !(t59 >= T(0)));
   const T t60 = std::sqrt(t59);
   const T t61 = p.tilt_x * t60;
   const T t62 = t61 - x;
@@ -143,7 +141,6 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t94 = p.dl3 + p.l;
   const T t95 = t94 * t94;
   const T t96 = t95 - t93;
-  outside = ::mechgen::either(outside, !(t96 >= T(0)));
   const T t97 = std::sqrt(t96);
   const T t98 = t97 * p.tilt_x;
   const T t99 = x - t98;
@@ -163,11 +160,21 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t97, t109));
   const T t113 = t112 / t97;
   const T t114 = z_d + t113;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t38, t78, t114)); status != Status::ok) return status;
-  out[0] = t38;
-  out[1] = t78;
-  out[2] = t114;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t38, t78, t114), singular)))) {
+    out[0] = t38;
+    out[1] = t78;
+    out[2] = t114;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t20 >= T(0)));
+  outside = ::mechgen::either(outside, !(t59 >= T(0)));
+  outside = ::mechgen::either(outside, !(t96 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t38, t78, t114));
+  ::mechgen::store_if_ok(status, out[0], t38);
+  ::mechgen::store_if_ok(status, out[1], t78);
+  ::mechgen::store_if_ok(status, out[2], t114);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -23,7 +23,7 @@ inline constexpr const char* jacobians_output_names[] = {"J_x_1_1", "J_x_1_2", "
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: J_x_1_1, J_x_1_2, J_x_1_3, J_x_2_1, J_x_2_2, J_x_2_3, J_x_3_1, J_x_3_2, J_x_3_3, J_q_1_1, J_q_1_2, J_q_1_3, J_q_2_1, J_q_2_2, J_q_2_3, J_q_3_1, J_q_3_2, J_q_3_3 (written only on Status::ok)
 template <typename T>
-inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
   const T q1 = in[0];
   const T z = in[5];
   const T x = in[3];
@@ -101,26 +101,47 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t61 = p.tilt_y * t47;
   const T t62 = t61 + y;
   const T t63 = t60 + t62;
-  if (!::mechgen::finite(t16, t24, t13, t37, t45, t34, t56, t63, t47, t13, T(0), T(0), T(0), t34, T(0), T(0), T(0), t47)) return ::mechgen::Status::non_finite;
-  out[0] = t16;
-  out[1] = t24;
-  out[2] = t13;
-  out[3] = t37;
-  out[4] = t45;
-  out[5] = t34;
-  out[6] = t56;
-  out[7] = t63;
-  out[8] = t47;
-  out[9] = t13;
-  out[10] = T(0);
-  out[11] = T(0);
-  out[12] = T(0);
-  out[13] = t34;
-  out[14] = T(0);
-  out[15] = T(0);
-  out[16] = T(0);
-  out[17] = t47;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t16, t24, t13, t37, t45, t34, t56, t63, t47, t13, T(0), T(0), T(0), t34, T(0), T(0), T(0), t47)))) {
+    out[0] = t16;
+    out[1] = t24;
+    out[2] = t13;
+    out[3] = t37;
+    out[4] = t45;
+    out[5] = t34;
+    out[6] = t56;
+    out[7] = t63;
+    out[8] = t47;
+    out[9] = t13;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t34;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t47;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t16, t24, t13, t37, t45, t34, t56, t63, t47, t13, T(0), T(0), T(0), t34, T(0), T(0), T(0), t47));
+  ::mechgen::store_if_ok(status, out[0], t16);
+  ::mechgen::store_if_ok(status, out[1], t24);
+  ::mechgen::store_if_ok(status, out[2], t13);
+  ::mechgen::store_if_ok(status, out[3], t37);
+  ::mechgen::store_if_ok(status, out[4], t45);
+  ::mechgen::store_if_ok(status, out[5], t34);
+  ::mechgen::store_if_ok(status, out[6], t56);
+  ::mechgen::store_if_ok(status, out[7], t63);
+  ::mechgen::store_if_ok(status, out[8], t47);
+  ::mechgen::store_if_ok(status, out[9], t13);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t34);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t47);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -26,7 +26,7 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
   const T q2 = in[1];
   const T z = in[5];
   const T x = in[3];
@@ -281,17 +281,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t233 = t229 - t230 + t232;
   const T t234 = t1 - t233;
   const T t235 = t234 * T(3);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t145, t180, t215, t180, t222, t228, t215, t228, t235)); status != Status::ok) return status;
-  out[0] = t145;
-  out[1] = t180;
-  out[2] = t215;
-  out[3] = t180;
-  out[4] = t222;
-  out[5] = t228;
-  out[6] = t215;
-  out[7] = t228;
-  out[8] = t235;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t145, t180, t215, t180, t222, t228, t215, t228, t235), singular)))) {
+    out[0] = t145;
+    out[1] = t180;
+    out[2] = t215;
+    out[3] = t180;
+    out[4] = t222;
+    out[5] = t228;
+    out[6] = t215;
+    out[7] = t228;
+    out[8] = t235;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t145, t180, t215, t180, t222, t228, t215, t228, t235));
+  ::mechgen::store_if_ok(status, out[0], t145);
+  ::mechgen::store_if_ok(status, out[1], t180);
+  ::mechgen::store_if_ok(status, out[2], t215);
+  ::mechgen::store_if_ok(status, out[3], t180);
+  ::mechgen::store_if_ok(status, out[4], t222);
+  ::mechgen::store_if_ok(status, out[5], t228);
+  ::mechgen::store_if_ok(status, out[6], t215);
+  ::mechgen::store_if_ok(status, out[7], t228);
+  ::mechgen::store_if_ok(status, out[8], t235);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

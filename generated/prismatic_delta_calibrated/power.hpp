@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
   const T x_dd = in[15];
   const T y_dd = in[16];
   const T z_dd = in[17];
@@ -261,9 +261,13 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t204 = q1_d * t203;
   const T t205 = t168 + t186 + t204;
   const T t206 = t205 * T(3);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t206)); status != Status::ok) return status;
-  out[0] = t206;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t206), singular)))) {
+    out[0] = t206;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t206));
+  ::mechgen::store_if_ok(status, out[0], t206);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -26,7 +26,7 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T x_dd = in[6];
@@ -62,7 +62,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t16 = p.dl3 + p.l;
   const T t17 = t16 * t16;
   const T t18 = t17 - t15;
-  outside = ::mechgen::either(outside, !(t18 >= T(0)));
   const T t19 = std::sqrt(t18);
   const T t20 = k4 + p.da2;
   const T t21 = std::cos(t20);
@@ -85,7 +84,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t38 = p.dl2 + p.l;
   const T t39 = t38 * t38;
   const T t40 = t39 - t37;
-  outside = ::mechgen::either(outside, !(t40 >= T(0)));
   const T t41 = std::sqrt(t40);
   const T t42 = p.tilt_x * t41;
   const T t43 = t42 - x;
@@ -191,7 +189,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t143 = t142 * t142;
   const T t144 = t136 + t143;
   const T t145 = t126 - t144;
-  outside = ::mechgen::either(outside, !(t145 >= T(0)));
   const T t146 = std::sqrt(t145);
   const T t147 = p.tilt_x * t146;
   const T t148 = x - t147;
@@ -274,11 +271,21 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t222 = t17 * T(2);
   const T t223 = t221 + t222;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t19, t223));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t182, t197, t211)); status != Status::ok) return status;
-  out[0] = t182;
-  out[1] = t197;
-  out[2] = t211;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t182, t197, t211), singular)))) {
+    out[0] = t182;
+    out[1] = t197;
+    out[2] = t211;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t18 >= T(0)));
+  outside = ::mechgen::either(outside, !(t40 >= T(0)));
+  outside = ::mechgen::either(outside, !(t145 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t182, t197, t211));
+  ::mechgen::store_if_ok(status, out[0], t182);
+  ::mechgen::store_if_ok(status, out[1], t197);
+  ::mechgen::store_if_ok(status, out[2], t211);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

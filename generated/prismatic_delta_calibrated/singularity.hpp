@@ -23,7 +23,7 @@ inline constexpr const char* singularity_output_names[] = {"det_J_x", "det_J_q",
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: det_J_x, det_J_q, conditioning_J_x (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T q1 = in[0];
   const T z = in[5];
   const T x = in[3];
@@ -132,15 +132,22 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t89 = t13 * t13;
   const T t90 = t87 + t88 + t89;
   const T t91 = t82 * t86 * t90;
-  outside = ::mechgen::either(outside, !(t91 >= T(0)));
   const T t92 = std::sqrt(t91);
   singular = ::mechgen::either(singular, t92 == T(0));
   const T t93 = t78 / t92;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t76, t77, t93)); status != Status::ok) return status;
-  out[0] = t76;
-  out[1] = t77;
-  out[2] = t93;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t76, t77, t93), singular)))) {
+    out[0] = t76;
+    out[1] = t77;
+    out[2] = t93;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t91 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t76, t77, t93));
+  ::mechgen::store_if_ok(status, out[0], t76);
+  ::mechgen::store_if_ok(status, out[1], t77);
+  ::mechgen::store_if_ok(status, out[2], t93);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

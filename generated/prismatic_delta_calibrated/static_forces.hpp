@@ -26,7 +26,7 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  x [m], y [m], z [m]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T y = in[1];
   const T x = in[0];
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
@@ -63,7 +63,6 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t21 = p.dl3 + p.l;
   const T t22 = t21 * t21;
   const T t23 = t22 - t20;
-  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = std::sqrt(t23);
   const T t25 = k4 + p.da2;
   const T t26 = std::cos(t25);
@@ -86,7 +85,6 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t43 = p.dl2 + p.l;
   const T t44 = t43 * t43;
   const T t45 = t44 - t42;
-  outside = ::mechgen::either(outside, !(t45 >= T(0)));
   const T t46 = std::sqrt(t45);
   const T t47 = p.tilt_x * t46;
   const T t48 = t47 - x;
@@ -140,7 +138,6 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t96 = t95 * t95;
   const T t97 = t89 + t96;
   const T t98 = t79 - t97;
-  outside = ::mechgen::either(outside, !(t98 >= T(0)));
   const T t99 = std::sqrt(t98);
   const T t100 = p.tilt_x * t99;
   const T t101 = x - t100;
@@ -204,11 +201,21 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t158 = t157 * t129;
   const T t159 = t158 * t24;
   const T t160 = t133 + t159;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t147, t160)); status != Status::ok) return status;
-  out[0] = t134;
-  out[1] = t147;
-  out[2] = t160;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t134, t147, t160), singular)))) {
+    out[0] = t134;
+    out[1] = t147;
+    out[2] = t160;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
+  outside = ::mechgen::either(outside, !(t45 >= T(0)));
+  outside = ::mechgen::either(outside, !(t98 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t147, t160));
+  ::mechgen::store_if_ok(status, out[0], t134);
+  ::mechgen::store_if_ok(status, out[1], t147);
+  ::mechgen::store_if_ok(status, out[2], t160);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

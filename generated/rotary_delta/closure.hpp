@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
 /// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T y = in[4];
   const T th1 = in[0];
   const T x = in[3];
@@ -107,11 +107,17 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t67 = k6 * t0;
   const T t68 = t66 - t67;
   const T t69 = t68 * T(0.046875);
-  if (!::mechgen::finite(t13, t41, t69)) return ::mechgen::Status::non_finite;
-  out[0] = t13;
-  out[1] = t41;
-  out[2] = t69;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t13, t41, t69)))) {
+    out[0] = t13;
+    out[1] = t41;
+    out[2] = t69;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t13, t41, t69));
+  ::mechgen::store_if_ok(status, out[0], t13);
+  ::mechgen::store_if_ok(status, out[1], t41);
+  ::mechgen::store_if_ok(status, out[2], t69);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

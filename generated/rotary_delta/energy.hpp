@@ -23,7 +23,7 @@ inline constexpr const char* energy_output_names[] = {"T", "U"};
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: T [J], U [J] (written only on Status::ok)
 template <typename T>
-inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
   const T th2 = in[1];
   const T th2_d = in[7];
   const T y_d = in[10];
@@ -159,10 +159,15 @@ inline Status energy(const Params<T>& p, const std::array<T, 12>& in, std::array
   const T t120 = p.m_f * t119;
   const T t121 = t109 - t112 + t120;
   const T t122 = p.g * t121;
-  if (!::mechgen::finite(t108, t122)) return ::mechgen::Status::non_finite;
-  out[0] = t108;
-  out[1] = t122;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t108, t122)))) {
+    out[0] = t108;
+    out[1] = t122;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t108, t122));
+  ::mechgen::store_if_ok(status, out[0], t108);
+  ::mechgen::store_if_ok(status, out[1], t122);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -26,7 +26,7 @@ inline constexpr const char* forward_acceleration_output_names[] = {"x_dd", "y_d
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2]
 /// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
   const T th3_d = in[8];
   const T th3 = in[2];
   const T z = in[5];
@@ -338,11 +338,17 @@ inline Status forward_acceleration(const Params<T>& p, const std::array<T, 12>& 
   const T t267 = t263 + t265 - t266;
   const T t268 = t267 * t116;
   const T t269 = t268 * k24;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t254, t262, t269)); status != Status::ok) return status;
-  out[0] = t254;
-  out[1] = t262;
-  out[2] = t269;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t254, t262, t269), singular)))) {
+    out[0] = t254;
+    out[1] = t262;
+    out[2] = t269;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t254, t262, t269));
+  ::mechgen::store_if_ok(status, out[0], t254);
+  ::mechgen::store_if_ok(status, out[1], t262);
+  ::mechgen::store_if_ok(status, out[2], t269);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"th1_dd", "th2_d
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], Q1, Q2, Q3
 /// out: th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
   const T z = in[5];
   const T th2 = in[1];
   const T y = in[4];
@@ -676,14 +676,23 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t592 = t587 - t591;
   const T t593 = t592 * t575;
   const T t594 = k30 * t593;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t535, t536, t537, t577, t585, t594)); status != Status::ok) return status;
-  out[0] = t535;
-  out[1] = t536;
-  out[2] = t537;
-  out[3] = t577;
-  out[4] = t585;
-  out[5] = t594;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t535, t536, t537, t577, t585, t594), singular)))) {
+    out[0] = t535;
+    out[1] = t536;
+    out[2] = t537;
+    out[3] = t577;
+    out[4] = t585;
+    out[5] = t594;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t535, t536, t537, t577, t585, t594));
+  ::mechgen::store_if_ok(status, out[0], t535);
+  ::mechgen::store_if_ok(status, out[1], t536);
+  ::mechgen::store_if_ok(status, out[2], t537);
+  ::mechgen::store_if_ok(status, out[3], t577);
+  ::mechgen::store_if_ok(status, out[4], t585);
+  ::mechgen::store_if_ok(status, out[5], t594);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

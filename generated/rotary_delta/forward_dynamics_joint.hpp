@@ -141,7 +141,6 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t94 = t92 / t93;
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
   const T t97 = std::sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
@@ -152,11 +151,19 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t104 = t103 - t102;
   const T t105 = -t83 - t97;
   const T t106 = t105 * k0;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106)); status != Status::ok) return status;
-  u[0] = t101;
-  u[1] = t104;
-  u[2] = t106;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t104, t106), singular)))) {
+    u[0] = t101;
+    u[1] = t104;
+    u[2] = t106;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
+  ::mechgen::store_if_ok(status, u[0], t101);
+  ::mechgen::store_if_ok(status, u[1], t104);
+  ::mechgen::store_if_ok(status, u[2], t106);
+  return status;
 }
 
 /// What forward_dynamics_joint computes once x, y, z are known.
@@ -853,14 +860,23 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t623 = t620 - t619 + t622;
   const T t624 = t623 * t607;
   const T t625 = t624 * T(0.0087890625);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t568, t569, t570, t609, t617, t625)); status != Status::ok) return status;
-  out[0] = t568;
-  out[1] = t569;
-  out[2] = t570;
-  out[3] = t609;
-  out[4] = t617;
-  out[5] = t625;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t568, t569, t570, t609, t617, t625), singular)))) {
+    out[0] = t568;
+    out[1] = t569;
+    out[2] = t570;
+    out[3] = t609;
+    out[4] = t617;
+    out[5] = t625;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t568, t569, t570, t609, t617, t625));
+  ::mechgen::store_if_ok(status, out[0], t568);
+  ::mechgen::store_if_ok(status, out[1], t569);
+  ::mechgen::store_if_ok(status, out[2], t570);
+  ::mechgen::store_if_ok(status, out[3], t609);
+  ::mechgen::store_if_ok(status, out[4], t617);
+  ::mechgen::store_if_ok(status, out[5], t625);
+  return status;
 }
 
 }  // namespace detail

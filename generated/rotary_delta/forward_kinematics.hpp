@@ -138,7 +138,6 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t94 = t92 / t93;
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
   const T t97 = std::sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
@@ -149,11 +148,19 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t104 = t103 - t102;
   const T t105 = -t83 - t97;
   const T t106 = t105 * k0;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106)); status != Status::ok) return status;
-  u[0] = t101;
-  u[1] = t104;
-  u[2] = t106;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t104, t106), singular)))) {
+    u[0] = t101;
+    u[1] = t104;
+    u[2] = t106;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
+  ::mechgen::store_if_ok(status, u[0], t101);
+  ::mechgen::store_if_ok(status, u[1], t104);
+  ::mechgen::store_if_ok(status, u[2], t106);
+  return status;
 }
 
 /// What forward_kinematics computes once x, y, z are known.
@@ -165,11 +172,17 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   const T z = u[2];
   (void)in;
   (void)p;
-  if (!::mechgen::finite(x, y, z)) return ::mechgen::Status::non_finite;
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  return status;
 }
 
 }  // namespace detail

@@ -26,7 +26,7 @@ inline constexpr const char* forward_velocity_output_names[] = {"x_d", "y_d", "z
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s]
 /// out: x_d [m/s], y_d [m/s], z_d [m/s] (written only on Status::ok)
 template <typename T>
-inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T th2 = in[1];
   const T y = in[4];
   const T z = in[5];
@@ -199,11 +199,17 @@ inline Status forward_velocity(const Params<T>& p, const std::array<T, 9>& in, s
   const T t144 = t135 + t137 + t143;
   const T t145 = t144 * t113;
   const T t146 = t145 * k11;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t130, t146)); status != Status::ok) return status;
-  out[0] = t115;
-  out[1] = t130;
-  out[2] = t146;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t115, t130, t146), singular)))) {
+    out[0] = t115;
+    out[1] = t130;
+    out[2] = t146;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t130, t146));
+  ::mechgen::store_if_ok(status, out[0], t115);
+  ::mechgen::store_if_ok(status, out[1], t130);
+  ::mechgen::store_if_ok(status, out[2], t146);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

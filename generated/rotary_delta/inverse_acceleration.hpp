@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"th1_dd", "t
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T z = in[2];
   const T x = in[0];
@@ -65,13 +65,11 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t15 = t13 - t14;
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
   const T t21 = std::acos(t20);
   const T t22 = t6 + t21;
   const T t23 = std::sin(t22);
@@ -142,13 +140,11 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t87 = T(0.25) * t86;
   const T t88 = t10 * t14;
   const T t89 = t87 + t88;
-  outside = ::mechgen::either(outside, !(t89 >= T(0)));
   const T t90 = std::sqrt(t89);
   const ::mechgen::condition<T> singular_t90 = t90 == T(0);
   singular = ::mechgen::either(singular, singular_t90);
   const T t91 = t81 / t90;
   const T t92 = t91 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t92 >= T(-1) && t92 <= T(1)), singular_t90));
   const T t93 = std::acos(t92);
   const T t94 = std::atan2(t1, t85);
   const T t95 = t93 + t94;
@@ -244,13 +240,11 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t184 = T(4) * t88;
   const T t185 = t179 * t179;
   const T t186 = t184 + t185;
-  outside = ::mechgen::either(outside, !(t186 >= T(0)));
   const T t187 = std::sqrt(t186);
   const ::mechgen::condition<T> singular_t187 = t187 == T(0);
   singular = ::mechgen::either(singular, singular_t187);
   const T t188 = t183 / t187;
   const T t189 = -t188;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t189 >= T(-1) && t189 <= T(1)), singular_t187));
   const T t190 = std::acos(t189);
   const T t191 = t180 + t190;
   const T t192 = std::cos(t191);
@@ -331,11 +325,24 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t266 = t233 + t235 + t239 + t241 + t261 + t264 + t265;
   const T t267 = t266 * t228;
   const T t268 = -t267;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t72, t175, t268)); status != Status::ok) return status;
-  out[0] = t72;
-  out[1] = t175;
-  out[2] = t268;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t72, t175, t268), singular)))) {
+    out[0] = t72;
+    out[1] = t175;
+    out[2] = t268;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
+  outside = ::mechgen::either(outside, !(t89 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t92 >= T(-1) && t92 <= T(1)), singular_t90));
+  outside = ::mechgen::either(outside, !(t186 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t189 >= T(-1) && t189 <= T(1)), singular_t187));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t72, t175, t268));
+  ::mechgen::store_if_ok(status, out[0], t72);
+  ::mechgen::store_if_ok(status, out[1], t175);
+  ::mechgen::store_if_ok(status, out[2], t268);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T z = in[5];
   const T th1 = in[0];
   const T x = in[3];
@@ -421,14 +421,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t358 = t111 * k13;
   const T t359 = k3 * t235;
   const T t360 = t259 * k14;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t243, t357, t358, t359, t360)); status != Status::ok) return status;
-  out[0] = t134;
-  out[1] = t243;
-  out[2] = t357;
-  out[3] = t358;
-  out[4] = t359;
-  out[5] = t360;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t134, t243, t357, t358, t359, t360), singular)))) {
+    out[0] = t134;
+    out[1] = t243;
+    out[2] = t357;
+    out[3] = t358;
+    out[4] = t359;
+    out[5] = t360;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t243, t357, t358, t359, t360));
+  ::mechgen::store_if_ok(status, out[0], t134);
+  ::mechgen::store_if_ok(status, out[1], t243);
+  ::mechgen::store_if_ok(status, out[2], t357);
+  ::mechgen::store_if_ok(status, out[3], t358);
+  ::mechgen::store_if_ok(status, out[4], t359);
+  ::mechgen::store_if_ok(status, out[5], t360);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -141,7 +141,6 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t94 = t92 / t93;
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
   const T t97 = std::sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
@@ -152,11 +151,19 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t104 = t103 - t102;
   const T t105 = -t83 - t97;
   const T t106 = t105 * k0;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106)); status != Status::ok) return status;
-  u[0] = t101;
-  u[1] = t104;
-  u[2] = t106;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t104, t106), singular)))) {
+    u[0] = t101;
+    u[1] = t104;
+    u[2] = t106;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
+  ::mechgen::store_if_ok(status, u[0], t101);
+  ::mechgen::store_if_ok(status, u[1], t104);
+  ::mechgen::store_if_ok(status, u[2], t106);
+  return status;
 }
 
 /// What inverse_dynamics_joint computes once x, y, z are known.
@@ -709,14 +716,23 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t496 = t292 * k27;
   const T t497 = t392 * k28;
   const T t498 = t407 * k29;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t310, t400, t495, t496, t497, t498)); status != Status::ok) return status;
-  out[0] = t310;
-  out[1] = t400;
-  out[2] = t495;
-  out[3] = t496;
-  out[4] = t497;
-  out[5] = t498;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t310, t400, t495, t496, t497, t498), singular)))) {
+    out[0] = t310;
+    out[1] = t400;
+    out[2] = t495;
+    out[3] = t496;
+    out[4] = t497;
+    out[5] = t498;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t310, t400, t495, t496, t497, t498));
+  ::mechgen::store_if_ok(status, out[0], t310);
+  ::mechgen::store_if_ok(status, out[1], t400);
+  ::mechgen::store_if_ok(status, out[2], t495);
+  ::mechgen::store_if_ok(status, out[3], t496);
+  ::mechgen::store_if_ok(status, out[4], t497);
+  ::mechgen::store_if_ok(status, out[5], t498);
+  return status;
 }
 
 }  // namespace detail

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T z_dd = in[8];
   const T z = in[2];
   const T x = in[0];
@@ -67,13 +67,11 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t15 = t13 - t14;
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
   const T t21 = std::acos(t20);
   const T t22 = t6 + t21;
   const T t23 = std::sin(t22);
@@ -157,13 +155,11 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t100 = T(4) * t99;
   const T t101 = t92 * t92;
   const T t102 = t100 + t101;
-  outside = ::mechgen::either(outside, !(t102 >= T(0)));
   const T t103 = std::sqrt(t102);
   const ::mechgen::condition<T> singular_t103 = t103 == T(0);
   singular = ::mechgen::either(singular, singular_t103);
   const T t104 = t98 / t103;
   const T t105 = -t104;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t105 >= T(-1) && t105 <= T(1)), singular_t103));
   const T t106 = std::acos(t105);
   const T t107 = t93 + t106;
   const T t108 = std::cos(t107);
@@ -185,13 +181,11 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t124 = t123 * t123;
   const T t125 = T(0.25) * t124;
   const T t126 = t125 + t99;
-  outside = ::mechgen::either(outside, !(t126 >= T(0)));
   const T t127 = std::sqrt(t126);
   const ::mechgen::condition<T> singular_t127 = t127 == T(0);
   singular = ::mechgen::either(singular, singular_t127);
   const T t128 = t120 / t127;
   const T t129 = t128 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t129 >= T(-1) && t129 <= T(1)), singular_t127));
   const T t130 = std::acos(t129);
   const T t131 = std::atan2(t1, t123);
   const T t132 = t130 + t131;
@@ -601,14 +595,30 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t533 = k1 * t215;
   const T t534 = t339 * T(0.5);
   const T t535 = t474 * k9;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t223, t376, t532, t533, t534, t535)); status != Status::ok) return status;
-  out[0] = t223;
-  out[1] = t376;
-  out[2] = t532;
-  out[3] = t533;
-  out[4] = t534;
-  out[5] = t535;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t223, t376, t532, t533, t534, t535), singular)))) {
+    out[0] = t223;
+    out[1] = t376;
+    out[2] = t532;
+    out[3] = t533;
+    out[4] = t534;
+    out[5] = t535;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
+  outside = ::mechgen::either(outside, !(t102 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t105 >= T(-1) && t105 <= T(1)), singular_t103));
+  outside = ::mechgen::either(outside, !(t126 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t129 >= T(-1) && t129 <= T(1)), singular_t127));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t223, t376, t532, t533, t534, t535));
+  ::mechgen::store_if_ok(status, out[0], t223);
+  ::mechgen::store_if_ok(status, out[1], t376);
+  ::mechgen::store_if_ok(status, out[2], t532);
+  ::mechgen::store_if_ok(status, out[3], t533);
+  ::mechgen::store_if_ok(status, out[4], t534);
+  ::mechgen::store_if_ok(status, out[5], t535);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

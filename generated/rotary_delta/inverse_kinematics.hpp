@@ -23,7 +23,7 @@ inline constexpr const char* inverse_kinematics_output_names[] = {"th1", "th2", 
 /// in:  x [m], y [m], z [m]
 /// out: th1 [rad], th2 [rad], th3 [rad] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T z = in[2];
   const T x = in[0];
   const T y = in[1];
@@ -50,13 +50,11 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t15 = t13 - t14;
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
   const T t21 = std::acos(t20);
   const T t22 = t6 + t21;
   const T t23 = k0 * t2;
@@ -76,13 +74,11 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t37 = T(0.25) * t36;
   const T t38 = t10 * t14;
   const T t39 = t37 + t38;
-  outside = ::mechgen::either(outside, !(t39 >= T(0)));
   const T t40 = std::sqrt(t39);
   const ::mechgen::condition<T> singular_t40 = t40 == T(0);
   singular = ::mechgen::either(singular, singular_t40);
   const T t41 = t31 / t40;
   const T t42 = t41 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t42 >= T(-1) && t42 <= T(1)), singular_t40));
   const T t43 = std::acos(t42);
   const T t44 = std::atan2(t1, t35);
   const T t45 = t43 + t44;
@@ -97,20 +93,31 @@ inline Status inverse_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   const T t54 = T(4) * t38;
   const T t55 = t49 * t49;
   const T t56 = t54 + t55;
-  outside = ::mechgen::either(outside, !(t56 >= T(0)));
   const T t57 = std::sqrt(t56);
   const ::mechgen::condition<T> singular_t57 = t57 == T(0);
   singular = ::mechgen::either(singular, singular_t57);
   const T t58 = t53 / t57;
   const T t59 = -t58;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t59 >= T(-1) && t59 <= T(1)), singular_t57));
   const T t60 = std::acos(t59);
   const T t61 = t50 + t60;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t22, t45, t61)); status != Status::ok) return status;
-  out[0] = t22;
-  out[1] = t45;
-  out[2] = t61;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t22, t45, t61), singular)))) {
+    out[0] = t22;
+    out[1] = t45;
+    out[2] = t61;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
+  outside = ::mechgen::either(outside, !(t39 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t42 >= T(-1) && t42 <= T(1)), singular_t40));
+  outside = ::mechgen::either(outside, !(t56 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t59 >= T(-1) && t59 <= T(1)), singular_t57));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t22, t45, t61));
+  ::mechgen::store_if_ok(status, out[0], t22);
+  ::mechgen::store_if_ok(status, out[1], t45);
+  ::mechgen::store_if_ok(status, out[2], t61);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

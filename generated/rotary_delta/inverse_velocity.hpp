@@ -26,7 +26,7 @@ inline constexpr const char* inverse_velocity_output_names[] = {"th1_d", "th2_d"
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s]
 /// out: th1_d [rad/s], th2_d [rad/s], th3_d [rad/s] (written only on Status::ok)
 template <typename T>
-inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z = in[2];
   const T x = in[0];
   const T y = in[1];
@@ -60,13 +60,11 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t15 = t13 - t14;
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
   const T t21 = std::acos(t20);
   const T t22 = t6 + t21;
   const T t23 = std::sin(t22);
@@ -110,13 +108,11 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t60 = T(0.25) * t59;
   const T t61 = t10 * t14;
   const T t62 = t60 + t61;
-  outside = ::mechgen::either(outside, !(t62 >= T(0)));
   const T t63 = std::sqrt(t62);
   const ::mechgen::condition<T> singular_t63 = t63 == T(0);
   singular = ::mechgen::either(singular, singular_t63);
   const T t64 = t54 / t63;
   const T t65 = t64 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t65 >= T(-1) && t65 <= T(1)), singular_t63));
   const T t66 = std::acos(t65);
   const T t67 = std::atan2(t1, t58);
   const T t68 = t66 + t67;
@@ -170,13 +166,11 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   const T t115 = T(4) * t61;
   const T t116 = t110 * t110;
   const T t117 = t115 + t116;
-  outside = ::mechgen::either(outside, !(t117 >= T(0)));
   const T t118 = std::sqrt(t117);
   const ::mechgen::condition<T> singular_t118 = t118 == T(0);
   singular = ::mechgen::either(singular, singular_t118);
   const T t119 = t114 / t118;
   const T t120 = -t119;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
   const T t121 = std::acos(t120);
   const T t122 = t111 + t121;
   const T t123 = std::sin(t122);
@@ -217,11 +211,24 @@ inline Status inverse_velocity(const Params<T>& p, const std::array<T, 6>& in, s
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t147, t151));
   const T t158 = t157 / t147;
   const T t159 = t158 * k5;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t43, t106, t159)); status != Status::ok) return status;
-  out[0] = t43;
-  out[1] = t106;
-  out[2] = t159;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t43, t106, t159), singular)))) {
+    out[0] = t43;
+    out[1] = t106;
+    out[2] = t159;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
+  outside = ::mechgen::either(outside, !(t62 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t65 >= T(-1) && t65 <= T(1)), singular_t63));
+  outside = ::mechgen::either(outside, !(t117 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t43, t106, t159));
+  ::mechgen::store_if_ok(status, out[0], t43);
+  ::mechgen::store_if_ok(status, out[1], t106);
+  ::mechgen::store_if_ok(status, out[2], t159);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

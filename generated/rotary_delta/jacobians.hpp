@@ -23,7 +23,7 @@ inline constexpr const char* jacobians_output_names[] = {"Gamma_dep_1_1", "Gamma
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
 /// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_1_3, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_dep_2_3, Gamma_dep_3_1, Gamma_dep_3_2, Gamma_dep_3_3, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_1_3, Gamma_ind_2_1, Gamma_ind_2_2, Gamma_ind_2_3, Gamma_ind_3_1, Gamma_ind_3_2, Gamma_ind_3_3 (written only on Status::ok)
 template <typename T>
-inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
   const T th1 = in[0];
   const T x = in[3];
   const T y = in[4];
@@ -113,26 +113,47 @@ inline Status jacobians(const Params<T>& p, const std::array<T, 6>& in, std::arr
   const T t73 = t72 * T(0.0625);
   const T t74 = t69 - t71 - t73;
   const T t75 = T(2) * t74;
-  if (!::mechgen::finite(t5, t6, t10, t21, t28, t32, t43, t50, t54, t60, T(0), T(0), T(0), t68, T(0), T(0), T(0), t75)) return ::mechgen::Status::non_finite;
-  out[0] = t5;
-  out[1] = t6;
-  out[2] = t10;
-  out[3] = t21;
-  out[4] = t28;
-  out[5] = t32;
-  out[6] = t43;
-  out[7] = t50;
-  out[8] = t54;
-  out[9] = t60;
-  out[10] = T(0);
-  out[11] = T(0);
-  out[12] = T(0);
-  out[13] = t68;
-  out[14] = T(0);
-  out[15] = T(0);
-  out[16] = T(0);
-  out[17] = t75;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t5, t6, t10, t21, t28, t32, t43, t50, t54, t60, T(0), T(0), T(0), t68, T(0), T(0), T(0), t75)))) {
+    out[0] = t5;
+    out[1] = t6;
+    out[2] = t10;
+    out[3] = t21;
+    out[4] = t28;
+    out[5] = t32;
+    out[6] = t43;
+    out[7] = t50;
+    out[8] = t54;
+    out[9] = t60;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t68;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t75;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t5, t6, t10, t21, t28, t32, t43, t50, t54, t60, T(0), T(0), T(0), t68, T(0), T(0), T(0), t75));
+  ::mechgen::store_if_ok(status, out[0], t5);
+  ::mechgen::store_if_ok(status, out[1], t6);
+  ::mechgen::store_if_ok(status, out[2], t10);
+  ::mechgen::store_if_ok(status, out[3], t21);
+  ::mechgen::store_if_ok(status, out[4], t28);
+  ::mechgen::store_if_ok(status, out[5], t32);
+  ::mechgen::store_if_ok(status, out[6], t43);
+  ::mechgen::store_if_ok(status, out[7], t50);
+  ::mechgen::store_if_ok(status, out[8], t54);
+  ::mechgen::store_if_ok(status, out[9], t60);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t68);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t75);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -26,7 +26,7 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
   const T th1 = in[0];
   const T z = in[5];
   const T x = in[3];
@@ -322,17 +322,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t264 = t263 * t11;
   const T t265 = t238 - t235 - t247 - t251 - t254 + t260 + t264;
   const T t266 = k15 * t265;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t146, t180, t146, t219, t226, t180, t226, t266)); status != Status::ok) return status;
-  out[0] = t115;
-  out[1] = t146;
-  out[2] = t180;
-  out[3] = t146;
-  out[4] = t219;
-  out[5] = t226;
-  out[6] = t180;
-  out[7] = t226;
-  out[8] = t266;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t115, t146, t180, t146, t219, t226, t180, t226, t266), singular)))) {
+    out[0] = t115;
+    out[1] = t146;
+    out[2] = t180;
+    out[3] = t146;
+    out[4] = t219;
+    out[5] = t226;
+    out[6] = t180;
+    out[7] = t226;
+    out[8] = t266;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115, t146, t180, t146, t219, t226, t180, t226, t266));
+  ::mechgen::store_if_ok(status, out[0], t115);
+  ::mechgen::store_if_ok(status, out[1], t146);
+  ::mechgen::store_if_ok(status, out[2], t180);
+  ::mechgen::store_if_ok(status, out[3], t146);
+  ::mechgen::store_if_ok(status, out[4], t219);
+  ::mechgen::store_if_ok(status, out[5], t226);
+  ::mechgen::store_if_ok(status, out[6], t180);
+  ::mechgen::store_if_ok(status, out[7], t226);
+  ::mechgen::store_if_ok(status, out[8], t266);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
   const T x = in[3];
   const T th2 = in[1];
   const T y = in[4];
@@ -421,9 +421,13 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t359 = t357 - t346 + t358;
   const T t360 = th1_d * t359;
   const T t361 = -t214 - t326 - t360;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t361)); status != Status::ok) return status;
-  out[0] = t361;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t361), singular)))) {
+    out[0] = t361;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t361));
+  ::mechgen::store_if_ok(status, out[0], t361);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

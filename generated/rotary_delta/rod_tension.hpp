@@ -26,7 +26,7 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z = in[2];
   const T x = in[0];
   const T y = in[1];
@@ -69,13 +69,11 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t23 = T(4) * t22;
   const T t24 = t11 * t11;
   const T t25 = t23 + t24;
-  outside = ::mechgen::either(outside, !(t25 >= T(0)));
   const T t26 = std::sqrt(t25);
   const ::mechgen::condition<T> singular_t26 = t26 == T(0);
   singular = ::mechgen::either(singular, singular_t26);
   const T t27 = t21 / t26;
   const T t28 = -t27;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t28 >= T(-1) && t28 <= T(1)), singular_t26));
   const T t29 = std::acos(t28);
   const T t30 = t12 + t29;
   const T t31 = std::cos(t30);
@@ -97,13 +95,11 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t47 = t46 * t46;
   const T t48 = T(0.25) * t47;
   const T t49 = t48 + t22;
-  outside = ::mechgen::either(outside, !(t49 >= T(0)));
   const T t50 = std::sqrt(t49);
   const ::mechgen::condition<T> singular_t50 = t50 == T(0);
   singular = ::mechgen::either(singular, singular_t50);
   const T t51 = t43 / t50;
   const T t52 = t51 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
   const T t53 = std::acos(t52);
   const T t54 = std::atan2(t3, t46);
   const T t55 = t53 + t54;
@@ -169,13 +165,11 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t115 = t111 + t114;
   const T t116 = t115 - t20;
   const T t117 = t114 * t19;
-  outside = ::mechgen::either(outside, !(t117 >= T(0)));
   const T t118 = std::sqrt(t117);
   const ::mechgen::condition<T> singular_t118 = t118 == T(0);
   singular = ::mechgen::either(singular, singular_t118);
   const T t119 = t116 / t118;
   const T t120 = t119 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
   const T t121 = std::acos(t120);
   const T t122 = t110 + t121;
   const T t123 = std::sin(t122);
@@ -281,11 +275,24 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t220 = t219 * t219;
   const T t221 = t220 + t147;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t219, t221));
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t167, t183, t199)); status != Status::ok) return status;
-  out[0] = t167;
-  out[1] = t183;
-  out[2] = t199;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t167, t183, t199), singular)))) {
+    out[0] = t167;
+    out[1] = t183;
+    out[2] = t199;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t25 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t28 >= T(-1) && t28 <= T(1)), singular_t26));
+  outside = ::mechgen::either(outside, !(t49 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
+  outside = ::mechgen::either(outside, !(t117 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t167, t183, t199));
+  ::mechgen::store_if_ok(status, out[0], t167);
+  ::mechgen::store_if_ok(status, out[1], t183);
+  ::mechgen::store_if_ok(status, out[2], t199);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -23,7 +23,7 @@ inline constexpr const char* singularity_output_names[] = {"det_Gamma_dep", "det
 /// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
 /// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T th2 = in[1];
   const T y = in[4];
   const T x = in[3];
@@ -142,16 +142,23 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t97 = t38 * t38;
   const T t98 = t95 + t96 + t97;
   const T t99 = t88 * t94 * t98;
-  outside = ::mechgen::either(outside, !(t99 >= T(0)));
   const T t100 = std::sqrt(t99);
   singular = ::mechgen::either(singular, t100 == T(0));
   const T t101 = t82 / t100;
   const T t102 = k6 * t101;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t81, t102)); status != Status::ok) return status;
-  out[0] = t63;
-  out[1] = t81;
-  out[2] = t102;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t63, t81, t102), singular)))) {
+    out[0] = t63;
+    out[1] = t81;
+    out[2] = t102;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t99 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t81, t102));
+  ::mechgen::store_if_ok(status, out[0], t63);
+  ::mechgen::store_if_ok(status, out[1], t81);
+  ::mechgen::store_if_ok(status, out[2], t102);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

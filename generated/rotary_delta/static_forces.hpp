@@ -26,7 +26,7 @@ inline constexpr const char* static_forces_output_names[] = {"Q1", "Q2", "Q3"};
 /// in:  x [m], y [m], z [m]
 /// out: Q1, Q2, Q3 (written only on Status::ok)
 template <typename T>
-inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T x = in[0];
   const T z = in[2];
   const T y = in[1];
@@ -68,13 +68,11 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t24 = T(4) * t23;
   const T t25 = t12 * t12;
   const T t26 = t24 + t25;
-  outside = ::mechgen::either(outside, !(t26 >= T(0)));
   const T t27 = std::sqrt(t26);
   const ::mechgen::condition<T> singular_t27 = t27 == T(0);
   singular = ::mechgen::either(singular, singular_t27);
   const T t28 = t22 / t27;
   const T t29 = -t28;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t29 >= T(-1) && t29 <= T(1)), singular_t27));
   const T t30 = std::acos(t29);
   const T t31 = t13 + t30;
   const T t32 = std::cos(t31);
@@ -95,13 +93,11 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t47 = t46 * t46;
   const T t48 = T(0.25) * t47;
   const T t49 = t48 + t23;
-  outside = ::mechgen::either(outside, !(t49 >= T(0)));
   const T t50 = std::sqrt(t49);
   const ::mechgen::condition<T> singular_t50 = t50 == T(0);
   singular = ::mechgen::either(singular, singular_t50);
   const T t51 = t43 / t50;
   const T t52 = t51 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
   const T t53 = std::acos(t52);
   const T t54 = std::atan2(t4, t46);
   const T t55 = t53 + t54;
@@ -143,13 +139,11 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t91 = t83 + t90;
   const T t92 = t91 - t21;
   const T t93 = t90 * t20;
-  outside = ::mechgen::either(outside, !(t93 >= T(0)));
   const T t94 = std::sqrt(t93);
   const ::mechgen::condition<T> singular_t94 = t94 == T(0);
   singular = ::mechgen::either(singular, singular_t94);
   const T t95 = t92 / t94;
   const T t96 = t95 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(-1) && t96 <= T(1)), singular_t94));
   const T t97 = std::acos(t96);
   const T t98 = t87 + t97;
   const T t99 = std::cos(t98);
@@ -246,11 +240,24 @@ inline Status static_forces(const Params<T>& p, const std::array<T, 3>& in, std:
   const T t189 = t188 * k7;
   const T t190 = t32 * t157;
   const T t191 = t189 - t190;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t159, t175, t191)); status != Status::ok) return status;
-  out[0] = t159;
-  out[1] = t175;
-  out[2] = t191;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t159, t175, t191), singular)))) {
+    out[0] = t159;
+    out[1] = t175;
+    out[2] = t191;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t26 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t29 >= T(-1) && t29 <= T(1)), singular_t27));
+  outside = ::mechgen::either(outside, !(t49 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
+  outside = ::mechgen::either(outside, !(t93 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(-1) && t96 <= T(1)), singular_t94));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t159, t175, t191));
+  ::mechgen::store_if_ok(status, out[0], t159);
+  ::mechgen::store_if_ok(status, out[1], t175);
+  ::mechgen::store_if_ok(status, out[2], t191);
+  return status;
 }
 
 }  // namespace mechgen::rotary_delta

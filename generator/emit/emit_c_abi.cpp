@@ -176,7 +176,7 @@ std::string CAbiEmitter::part(const std::vector<const Kernel*>& kernels, size_t 
                           " of the kernels' wrappers");
   out.print("#include \"$c$.h\"\n\n", {{"c", c_.c_name}});
   for (const Kernel* k : kernels) out.print("#include \"$k$.hpp\"\n", {{"k", k->name}});
-  out.print("\n#include <array>\n\n");
+  out.print("\n#include <array>\n#include <utility>\n\n");
   print_helpers(out);
   for (const Kernel* k : kernels) print_wrappers(out, *k);
   return out.text();
@@ -187,7 +187,7 @@ std::string CAbiEmitter::source(bool with_wrappers) const {
   Printer out;
   c_.file_header(out, model.name + ": the flat C ABI (extern \"C\") over the C++ kernels");
   if (with_wrappers)
-    out.print("#include \"$c$.h\"\n\n#include \"$m$.hpp\"\n\n#include <array>\n\n", {{"c", c_.c_name}, {"m", model.name}});
+    out.print("#include \"$c$.h\"\n\n#include \"$m$.hpp\"\n\n#include <array>\n#include <utility>\n\n", {{"c", c_.c_name}, {"m", model.name}});
   else  // the wrappers are in the parts
     out.print("#include \"$c$.h\"\n\n", {{"c", c_.c_name}});
   std::string defaults;
@@ -211,16 +211,23 @@ void CAbiEmitter::print_helpers(Printer& out) const {
             "$ns$::Params<T> params_or_defaults(const T* param) noexcept {\n"
             "  return param ? $ns$::Params<T>::from_array(param) : $ns$::Params<T>{};\n"
             "}\n\n"
+            "// load and store element by element (index sequences, not loops): -Os keeps a copy loop as\n"
+            "// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores\n"
+            "template <typename T, std::size_t... I>\n"
+            "std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {\n"
+            "  return {values[I]...};\n"
+            "}\n\n"
             "template <typename T, std::size_t N>\n"
             "std::array<T, N> load(const T* values) noexcept {\n"
-            "  std::array<T, N> a{};\n"
-            "  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];\n"
-            "  return a;\n"
+            "  return load_each(values, std::make_index_sequence<N>{});\n"
+            "}\n\n"
+            "template <typename T, std::size_t N, std::size_t... I>\n"
+            "void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {\n"
+            "  ((values[I] = a[I]), ...);\n"
             "}\n\n"
             "template <typename T, std::size_t N>\n"
             "int store(int status, const std::array<T, N>& a, T* values) noexcept {\n"
-            "  if (status == 0)\n"
-            "    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];\n"
+            "  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});\n"
             "  return status;\n"
             "}\n\n}  // namespace\n\n",
             {{"ns", c_.cpp_namespace}});
@@ -244,7 +251,7 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
                              {"unused", baked ? "  (void)param;\n" : ""}};
     out.print("extern \"C\" int $c$_$k$_$s$(const $T$* param, const $T$* in, $T$* out) {\n"
               "$unused$"
-              "  std::array<$T$, $no$> result{};\n"
+              "  std::array<$T$, $no$> result;  // read only on ok, when the kernel wrote all of it\n"
               "  const int status = static_cast<int>($ns$::$k$($pp$load<$T$, $ni$>(in), result));\n"
               "  return store(status, result, out);\n"
               "}\n\n",
@@ -268,7 +275,7 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
       out.print("extern \"C\" int $c$_$k$_warm_$s$(const $T$* param, const $T$* in, const $T$* warm_start,\n"
                 "                                   $T$* out) {\n"
                 "$unused$"
-                "  std::array<$T$, $no$> result{};\n"
+                "  std::array<$T$, $no$> result;  // read only on ok, when the kernel wrote all of it\n"
                 "  const int status = static_cast<int>(\n"
                 "      $ns$::$k$($pp$load<$T$, $ni$>(in), load<$T$, $nu$>(warm_start), result));\n"
                 "  return store(status, result, out);\n"

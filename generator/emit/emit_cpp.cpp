@@ -156,21 +156,20 @@ std::string CppEmitter::kernel_header(const CompiledModelKernel& compiled) const
   return out.text();
 }
 
-/// A function body: the program reading `arrays` and writing `target`, then `return Status::ok;`.
+/// A function body: the program reading `arrays` and writing `target`, up to its return.
 void CppEmitter::print_body(Printer& out, const Program& program, std::vector<std::string> arrays,
                             const std::string& target) const {
   Printer::Scope scope(out);
   ProgramPrinter body(out, program);
   body.declare_arrays(std::move(arrays), has_parameters());
   body.print(target);
-  out.print("return Status::ok;\n");
 }
 
 void CppEmitter::print_straight_line(Printer& out, const CompiledModelKernel& compiled,
                                      const Printer::Vars& vars) const {
   out.print("/// $summary$\n/// in:  $inputs$\n/// out: $outputs$ (written only on Status::ok)\n"
             "template <typename T>\n"
-            "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n",
+            "inline ::mechgen::status_of<T> $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n",
             vars);
   print_body(out, compiled.programs.body, {"in"}, "out");
   out.print("}\n");

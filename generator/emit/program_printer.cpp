@@ -19,9 +19,10 @@ void ProgramPrinter::print(const std::string& target) {
   read_leaves(order, declared_arrays_);
   print_constants(order);
   find_masking_divisors(order);
+  find_deferrable_checks(order);
   if (needs_conditions(order)) declare_conditions();
   print_operations(order);
-  print_outputs(target);
+  print_ending(target);
 }
 
 void ProgramPrinter::print_split(const std::string& target, const std::string& inner_array,
@@ -122,7 +123,7 @@ void ProgramPrinter::print_operations(const std::vector<int>& ids) {
       names_[id] = names_.at(n.args[0]) + "[" + std::to_string(n.solution_index()) + "]";
       continue;
     }
-    guard(n);
+    guard(n, id);
     names_[id] = "t" + std::to_string(temporaries_++);
     out_.print("const $T$ $t$ = $e$;\n", {{"T", policy_.scalar}, {"t", names_[id]}, {"e", expression(n)}});
     print_ready_conditions();
@@ -160,6 +161,7 @@ void ProgramPrinter::print_ready_conditions(bool flush) {
     if (divided_by_.count(c.value) && !flush) continue;  // printed at the division's guard
     condition_printed_[k] = 1;
     set_condition("singular", "::mechgen::ill_conditioned(" + names_.at(c.value) + ", " + names_.at(c.scale) + ")");
+    singular_on_hot_path_ = true;
   }
 }
 
@@ -290,7 +292,7 @@ void ProgramPrinter::print_solve(const Node& n, int id, int index) {
 /// argument of a root or of a function of the table whose domain is not all reals (acos,
 /// log, ...) is outside it. The operation itself runs regardless (IEEE arithmetic: a NaN or an
 /// inf, no trap), and the decision at the end sees the condition.
-void ProgramPrinter::guard(const Node& n) {
+void ProgramPrinter::guard(const Node& n, int id) {
   if (n.op == Node::Op::div || n.op == Node::Op::recip) {
     const int den = n.args.back();
     if (program_.nodes[den].op != Node::Op::constant && !program_.unguarded_divisors.count(den) &&
@@ -304,7 +306,8 @@ void ProgramPrinter::guard(const Node& n) {
         condition_printed_[k] = 1;
       }
       if (condition.empty()) condition = names_.at(den) + " == " + policy_.scalar + "(0)";
-      if (masking_divisors_.count(den)) {
+      const bool masking = masking_divisors_.count(den) > 0;
+      if (masking) {
         // named: a domain check below depends on this division
         const std::string name = "singular_" + names_.at(den);
         out_.print("const $C$ $n$ = $c$;\n", {{"C", policy_.condition}, {"n", name}, {"c", condition}});
@@ -312,6 +315,7 @@ void ProgramPrinter::guard(const Node& n) {
         condition = name;
       }
       set_condition("singular", condition);
+      singular_on_hot_path_ = true;
     }
   }
   Domain domain = Domain::all;
@@ -327,7 +331,94 @@ void ProgramPrinter::guard(const Node& n) {
     by = by.empty() ? named->second : "::mechgen::either(" + by + ", " + named->second + ")";
   }
   if (!by.empty()) masked = "::mechgen::but_not(" + masked + ", " + by + ")";
+  if (nan_reaches_results_.count(id)) {
+    deferred_domain_checks_.push_back(masked);  // printed on the cold path (print_ending)
+    return;
+  }
   set_condition("outside", masked);
+}
+
+/// Whether a NaN argument makes this operation's result NaN: every arithmetic operation and
+/// table function but pow (pow(NaN, 0) is 1).
+static bool propagates_nan(const Node& n) {
+  switch (n.op) {
+    case Node::Op::add:
+    case Node::Op::mul:
+    case Node::Op::div:
+    case Node::Op::recip:
+    case Node::Op::neg:
+    case Node::Op::sqrt: return true;
+    case Node::Op::function: return n.function().name != "pow";
+    default: return false;
+  }
+}
+
+/// The domain checks the hot path can leave out (compute, then decide): a root of a negative
+/// number and an arcsine or arccosine outside [−1, 1] are NaN, and a NaN that reaches a result
+/// through operations that keep it makes that result non-finite, which the one branch at the
+/// end sees; the cold path then tests these arguments to tell outside_workspace from the
+/// rest. Only in a program without linear solves: a solve's early return (a singular pivot)
+/// must know `outside` already. Other domains stay on the hot path: log(0) is −inf and pow of
+/// a negative base can be finite.
+void ProgramPrinter::find_deferrable_checks(const std::vector<int>& order) {
+  for (int id : order)
+    if (program_.nodes[id].op == Node::Op::solve) return;
+  std::vector<char> reaches(program_.nodes.size(), 0);
+  for (int out : program_.outputs) reaches[out] = 1;
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const Node& n = program_.nodes[*it];
+    if (!reaches[*it] || !propagates_nan(n)) continue;
+    for (int a : n.args) reaches[a] = 1;
+  }
+  for (int id : order) {
+    const Node& n = program_.nodes[id];
+    const bool nan_outside = n.op == Node::Op::sqrt ||
+                             (n.op == Node::Op::function && n.function().domain == Domain::unit_interval);
+    if (nan_outside && reaches[id]) nan_reaches_results_.insert(id);
+  }
+}
+
+/// The end of a kernel (compute, then decide): one branch on the hot path, taken when every
+/// condition kept so far is clear and the results are finite; it writes the results. The cold
+/// path tests the deferred domain checks and works out the status in priority order
+/// (outside_workspace, singular, non_finite); a result is written only where the status is ok
+/// (for a SIMD scalar, the lanes that are).
+void ProgramPrinter::print_ending(const std::string& target) {
+  print_ready_conditions(true);
+  for (size_t k = 0; k < program_.conditions.size(); ++k)
+    if (!condition_printed_[k]) throw std::logic_error("a conditioning check was not printed");
+  const Printer::Vars t = {{"T", policy_.scalar}};
+  if (program_.outputs.empty()) {
+    if (conditions_declared_) decide("true");
+    out_.print("return ::mechgen::status_ok<$T$>();\n", t);
+    return;
+  }
+  std::string results;
+  for (size_t i = 0; i < program_.outputs.size(); ++i)
+    results += (i ? ", " : "") + names_.at(program_.outputs[i]);
+  const std::string finite = "::mechgen::finite(" + results + ")";
+  std::string hot = finite;
+  if (singular_on_hot_path_) hot = "::mechgen::but_not(" + hot + ", singular)";
+  out_.print("if (MECHGEN_LIKELY(::mechgen::all($hot$))) {\n", {{"hot", hot}});
+  {
+    Printer::Scope scope(out_);
+    for (size_t i = 0; i < program_.outputs.size(); ++i)
+      out_.print("$target$[$i$] = $v$;\n",
+                 {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
+    out_.print("return ::mechgen::status_ok<$T$>();\n", t);
+  }
+  out_.print("}\n");
+  if (!deferred_domain_checks_.empty())
+    out_.print("// not ok: the domain checks left off the hot path (their NaN reached the results)\n");
+  for (const std::string& check : deferred_domain_checks_) set_condition("outside", check);
+  out_.print(conditions_declared_
+                 ? "const ::mechgen::status_of<$T$> status = ::mechgen::decide(outside, singular, $finite$);\n"
+                 : "const ::mechgen::status_of<$T$> status = ::mechgen::decide($finite$);\n",
+             {{"T", policy_.scalar}, {"finite", finite}});
+  for (size_t i = 0; i < program_.outputs.size(); ++i)
+    out_.print("::mechgen::store_if_ok(status, $target$[$i$], $v$);\n",
+               {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
+  out_.print("return status;\n");
 }
 
 std::string ProgramPrinter::expression(const Node& n) const {

@@ -40,7 +40,7 @@ class ProgramPrinter {
   /// The arrays the leaves are read from ("in", "u"), and whether a Params `p` is in scope.
   void declare_arrays(std::vector<std::string> arrays, bool has_parameters);
 
-  /// Writes the results into `target[i]`.
+  /// Writes the results into `target[i]` and returns the status (the whole end of a body).
   void print(const std::string& target);
 
   /// The same around a loop: what does not depend on the leaves read from `inner_array` is
@@ -55,9 +55,11 @@ class ProgramPrinter {
   void print_constants(const std::vector<int>& order);
   void print_operations(const std::vector<int>& ids);
   void print_outputs(const std::string& target);
+  void print_ending(const std::string& target);
+  void find_deferrable_checks(const std::vector<int>& order);
   void print_solve(const Node& n, int id, int index);
   void print_general_solve(const Node& n, std::size_t size, const Printer::Vars& v, bool declare);
-  void guard(const Node& n);
+  void guard(const Node& n, int id);
   bool needs_conditions(const std::vector<int>& ids) const;
   std::set<int> divisors_feeding(int node) const;
   void find_masking_divisors(const std::vector<int>& order);
@@ -83,6 +85,11 @@ class ProgramPrinter {
   std::set<int> masking_divisors_;
   std::set<int> divided_by_;  ///< the guarded divisors of the program's divisions
   std::map<int, std::string> divisor_condition_;  ///< divisor → the name of its condition, once printed
+  /// Roots and arcs whose NaN outside their domain reaches a result (find_deferrable_checks):
+  /// their domain checks go to the cold path, in this order.
+  std::set<int> nan_reaches_results_;
+  std::vector<std::string> deferred_domain_checks_;
+  bool singular_on_hot_path_ = false;  ///< a `singular` condition is set before the end
   std::vector<std::string> declared_arrays_;
   bool has_parameters_ = false;
   int constants_ = 0, temporaries_ = 0, systems_ = 0, checks_ = 0;  ///< for the names k0, t0, ...

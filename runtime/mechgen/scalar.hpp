@@ -55,10 +55,27 @@ constexpr bool but_not(bool a, bool b) noexcept { return a & !b; }
 /// Whether the condition holds (for a SIMD mask: in any lane).
 constexpr bool any(bool c) noexcept { return c; }
 
-/// True when every argument is finite (neither infinite nor NaN), without a branch per value.
-template <typename... Ts>
-inline bool finite(Ts... values) noexcept {
-  return (true & ... & static_cast<bool>(std::isfinite(values)));
+/// Whether the condition holds in every lane (for float and double: whether it holds).
+constexpr bool all(bool c) noexcept { return c; }
+
+/// True when every argument is finite (neither infinite nor NaN), with one comparison: x − x
+/// is +0 for a finite x and NaN for an infinite or NaN one, and a sum of those is 0 only when
+/// every term is (summed pairwise, so that the chain stays short).
+template <typename T>
+inline T nan_unless_finite(T x) noexcept {
+  return x - x;
+}
+template <typename T, typename... Ts>
+inline T nan_unless_finite(T x, T y, Ts... rest) noexcept {
+  if constexpr (sizeof...(rest) == 0) {
+    return (x - x) + (y - y);
+  } else {
+    return ((x - x) + (y - y)) + nan_unless_finite(rest...);
+  }
+}
+template <typename T, typename... Ts>
+inline auto finite(T x, Ts... rest) noexcept {
+  return nan_unless_finite(x, rest...) == T(0);
 }
 
 /// The conditioning threshold of every divisor that is a Jacobian's determinant or pivot: the
@@ -74,6 +91,20 @@ inline bool ill_conditioned(T value, T scale) noexcept {
   return value * value <= std::numeric_limits<T>::epsilon() * scale;
 }
 
+/// What a kernel returns for the scalar T: a Status (a SIMD scalar supplies one per lane).
+template <typename T>
+struct status_of_type {
+  using type = Status;
+};
+template <typename T>
+using status_of = typename status_of_type<T>::type;
+
+/// Status::ok (for a SIMD scalar: in every lane).
+template <typename T>
+constexpr status_of<T> status_ok() noexcept {
+  return Status::ok;
+}
+
 /// The kernel's status from its accumulated conditions: ok on the hot path (one branch, taken
 /// almost always); otherwise, in priority order, outside_workspace, singular, non_finite.
 template <typename C>
@@ -82,6 +113,16 @@ inline Status decide(C outside, C singular, C results_finite) noexcept {
   if (any(outside)) return Status::outside_workspace;
   if (any(singular)) return Status::singular;
   return Status::non_finite;
+}
+
+/// The same for a kernel without domain or divisor checks: ok, or non_finite.
+inline Status decide(bool results_finite) noexcept { return results_finite ? Status::ok : Status::non_finite; }
+
+/// target = value where the status is ok (the cold path's write; a SIMD scalar writes the ok
+/// lanes and leaves the others untouched).
+template <typename T>
+inline void store_if_ok(Status status, T& target, const T& value) noexcept {
+  if (status == Status::ok) target = value;
 }
 
 }  // namespace mechgen

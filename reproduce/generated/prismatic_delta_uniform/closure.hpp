@@ -23,7 +23,7 @@ inline constexpr const char* closure_output_names[] = {"Gamma1", "Gamma2", "Gamm
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
 template <typename T>
-inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T y = in[4];
   const T x = in[3];
   const T z = in[5];
@@ -58,11 +58,17 @@ inline Status closure(const Params<T>& p, const std::array<T, 6>& in, std::array
   const T t23 = t22 * t22;
   const T t24 = t20 + t21 + t23;
   const T t25 = t24 - t0;
-  if (!::mechgen::finite(t11, t17, t25)) return ::mechgen::Status::non_finite;
-  out[0] = t11;
-  out[1] = t17;
-  out[2] = t25;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t11, t17, t25)))) {
+    out[0] = t11;
+    out[1] = t17;
+    out[2] = t25;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t11, t17, t25));
+  ::mechgen::store_if_ok(status, out[0], t11);
+  ::mechgen::store_if_ok(status, out[1], t17);
+  ::mechgen::store_if_ok(status, out[2], t25);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

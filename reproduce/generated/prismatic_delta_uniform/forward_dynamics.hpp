@@ -26,7 +26,7 @@ inline constexpr const char* forward_dynamics_output_names[] = {"q1_dd", "q2_dd"
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], Q1, Q2, Q3
 /// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
   const T z = in[5];
   const T q3 = in[2];
   const T y = in[4];
@@ -321,14 +321,23 @@ inline Status forward_dynamics(const Params<T>& p, const std::array<T, 15>& in, 
   const T t264 = t263 * t44;
   const T t265 = t264 - t260;
   const T t266 = t265 * t247;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t214, t215, t216, t249, t258, t266)); status != Status::ok) return status;
-  out[0] = t214;
-  out[1] = t215;
-  out[2] = t216;
-  out[3] = t249;
-  out[4] = t258;
-  out[5] = t266;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t214, t215, t216, t249, t258, t266), singular)))) {
+    out[0] = t214;
+    out[1] = t215;
+    out[2] = t216;
+    out[3] = t249;
+    out[4] = t258;
+    out[5] = t266;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t214, t215, t216, t249, t258, t266));
+  ::mechgen::store_if_ok(status, out[0], t214);
+  ::mechgen::store_if_ok(status, out[1], t215);
+  ::mechgen::store_if_ok(status, out[2], t216);
+  ::mechgen::store_if_ok(status, out[3], t249);
+  ::mechgen::store_if_ok(status, out[4], t258);
+  ::mechgen::store_if_ok(status, out[5], t266);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

@@ -92,7 +92,6 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -103,11 +102,19 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49)); status != Status::ok) return status;
-  u[0] = t53;
-  u[1] = t57;
-  u[2] = t49;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t53, t57, t49), singular)))) {
+    u[0] = t53;
+    u[1] = t57;
+    u[2] = t49;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49));
+  ::mechgen::store_if_ok(status, u[0], t53);
+  ::mechgen::store_if_ok(status, u[1], t57);
+  ::mechgen::store_if_ok(status, u[2], t49);
+  return status;
 }
 
 /// What forward_dynamics_joint computes once x, y, z are known.
@@ -418,14 +425,23 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t277 = t93 * t276;
   const T t278 = t273 + t277;
   const T t279 = t278 * t262;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t231, t232, t224, t263, t271, t279)); status != Status::ok) return status;
-  out[0] = t231;
-  out[1] = t232;
-  out[2] = t224;
-  out[3] = t263;
-  out[4] = t271;
-  out[5] = t279;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t231, t232, t224, t263, t271, t279), singular)))) {
+    out[0] = t231;
+    out[1] = t232;
+    out[2] = t224;
+    out[3] = t263;
+    out[4] = t271;
+    out[5] = t279;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t231, t232, t224, t263, t271, t279));
+  ::mechgen::store_if_ok(status, out[0], t231);
+  ::mechgen::store_if_ok(status, out[1], t232);
+  ::mechgen::store_if_ok(status, out[2], t224);
+  ::mechgen::store_if_ok(status, out[3], t263);
+  ::mechgen::store_if_ok(status, out[4], t271);
+  ::mechgen::store_if_ok(status, out[5], t279);
+  return status;
 }
 
 }  // namespace detail

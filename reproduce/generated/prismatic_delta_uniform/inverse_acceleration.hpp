@@ -26,7 +26,7 @@ inline constexpr const char* inverse_acceleration_output_names[] = {"q1_dd", "q2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2] (written only on Status::ok)
 template <typename T>
-inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T x_dd = in[6];
   const T x = in[0];
@@ -55,7 +55,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t13 = t11 + t12;
   const T t14 = t10 - t13;
   const T t15 = t9 - t13;
-  outside = ::mechgen::either(outside, !(t15 >= T(0)));
   const T t16 = std::sqrt(t15);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t16, t14));
   const T t17 = T(1) / t16;
@@ -77,7 +76,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t33 = t32 + t11;
   const T t34 = t10 - t33;
   const T t35 = t9 - t33;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = std::sqrt(t35);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t36, t34));
   const T t37 = T(1) / t36;
@@ -98,7 +96,6 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t52 = t50 + t51;
   const T t53 = t10 - t52;
   const T t54 = t9 - t52;
-  outside = ::mechgen::either(outside, !(t54 >= T(0)));
   const T t55 = std::sqrt(t54);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t55, t53));
   const T t56 = T(1) / t55;
@@ -107,11 +104,21 @@ inline Status inverse_acceleration(const Params<T>& p, const std::array<T, 9>& i
   const T t59 = t43 + t46 + t58 + t23;
   const T t60 = t59 * t56;
   const T t61 = z_dd - t60;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t42, t61)); status != Status::ok) return status;
-  out[0] = t27;
-  out[1] = t42;
-  out[2] = t61;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t27, t42, t61), singular)))) {
+    out[0] = t27;
+    out[1] = t42;
+    out[2] = t61;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t15 >= T(0)));
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  outside = ::mechgen::either(outside, !(t54 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t42, t61));
+  ::mechgen::store_if_ok(status, out[0], t27);
+  ::mechgen::store_if_ok(status, out[1], t42);
+  ::mechgen::store_if_ok(status, out[2], t61);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_output_names[] = {"Q1", "Q2", "Q3"
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
   const T z = in[5];
   const T q1 = in[0];
   const T x = in[3];
@@ -162,14 +162,23 @@ inline Status inverse_dynamics(const Params<T>& p, const std::array<T, 18>& in, 
   const T t111 = t71 + t110;
   const T t112 = -t61;
   const T t113 = -t89;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t93, t111, t112, t113, t106)); status != Status::ok) return status;
-  out[0] = t74;
-  out[1] = t93;
-  out[2] = t111;
-  out[3] = t112;
-  out[4] = t113;
-  out[5] = t106;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t74, t93, t111, t112, t113, t106), singular)))) {
+    out[0] = t74;
+    out[1] = t93;
+    out[2] = t111;
+    out[3] = t112;
+    out[4] = t113;
+    out[5] = t106;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t93, t111, t112, t113, t106));
+  ::mechgen::store_if_ok(status, out[0], t74);
+  ::mechgen::store_if_ok(status, out[1], t93);
+  ::mechgen::store_if_ok(status, out[2], t111);
+  ::mechgen::store_if_ok(status, out[3], t112);
+  ::mechgen::store_if_ok(status, out[4], t113);
+  ::mechgen::store_if_ok(status, out[5], t106);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

@@ -92,7 +92,6 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -103,11 +102,19 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49)); status != Status::ok) return status;
-  u[0] = t53;
-  u[1] = t57;
-  u[2] = t49;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t53, t57, t49), singular)))) {
+    u[0] = t53;
+    u[1] = t57;
+    u[2] = t49;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49));
+  ::mechgen::store_if_ok(status, u[0], t53);
+  ::mechgen::store_if_ok(status, u[1], t57);
+  ::mechgen::store_if_ok(status, u[2], t49);
+  return status;
 }
 
 /// What inverse_dynamics_joint computes once x, y, z are known.
@@ -302,14 +309,23 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   const T t163 = t2 - t162;
   const T t164 = t163 * T(2);
   const T t165 = -t158;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t136, t150, t164, t126, t146, t165)); status != Status::ok) return status;
-  out[0] = t136;
-  out[1] = t150;
-  out[2] = t164;
-  out[3] = t126;
-  out[4] = t146;
-  out[5] = t165;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t136, t150, t164, t126, t146, t165), singular)))) {
+    out[0] = t136;
+    out[1] = t150;
+    out[2] = t164;
+    out[3] = t126;
+    out[4] = t146;
+    out[5] = t165;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t136, t150, t164, t126, t146, t165));
+  ::mechgen::store_if_ok(status, out[0], t136);
+  ::mechgen::store_if_ok(status, out[1], t150);
+  ::mechgen::store_if_ok(status, out[2], t164);
+  ::mechgen::store_if_ok(status, out[3], t126);
+  ::mechgen::store_if_ok(status, out[4], t146);
+  ::mechgen::store_if_ok(status, out[5], t165);
+  return status;
 }
 
 }  // namespace detail

@@ -92,7 +92,6 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const T t48 = std::sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -103,11 +102,19 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
   const T t55 = t54 * T(2);
   const T t56 = t19 - t55;
   const T t57 = t56 * k3;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49)); status != Status::ok) return status;
-  u[0] = t53;
-  u[1] = t57;
-  u[2] = t49;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t53, t57, t49), singular)))) {
+    u[0] = t53;
+    u[1] = t57;
+    u[2] = t49;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49));
+  ::mechgen::store_if_ok(status, u[0], t53);
+  ::mechgen::store_if_ok(status, u[1], t57);
+  ::mechgen::store_if_ok(status, u[2], t49);
+  return status;
 }
 
 /// What inverse_dynamics_joint_sensitivity computes once x, y, z are known.
@@ -360,32 +367,59 @@ inline Status inverse_dynamics_joint_sensitivity_finish(const Params<T>& p, cons
   const T t221 = t202 * T(-0.5);
   const T t222 = -t208;
   const T t223 = t217 * T(-0.5);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t137, t151, t165, t127, t147, t166, t167, t182, t187, t188, t198, t203, t204, t214, t219, T(0), t176, t220, T(0), t192, t221, T(0), t222, t223)); status != Status::ok) return status;
-  out[0] = t137;
-  out[1] = t151;
-  out[2] = t165;
-  out[3] = t127;
-  out[4] = t147;
-  out[5] = t166;
-  out[6] = t167;
-  out[7] = t182;
-  out[8] = t187;
-  out[9] = t188;
-  out[10] = t198;
-  out[11] = t203;
-  out[12] = t204;
-  out[13] = t214;
-  out[14] = t219;
-  out[15] = T(0);
-  out[16] = t176;
-  out[17] = t220;
-  out[18] = T(0);
-  out[19] = t192;
-  out[20] = t221;
-  out[21] = T(0);
-  out[22] = t222;
-  out[23] = t223;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t137, t151, t165, t127, t147, t166, t167, t182, t187, t188, t198, t203, t204, t214, t219, T(0), t176, t220, T(0), t192, t221, T(0), t222, t223), singular)))) {
+    out[0] = t137;
+    out[1] = t151;
+    out[2] = t165;
+    out[3] = t127;
+    out[4] = t147;
+    out[5] = t166;
+    out[6] = t167;
+    out[7] = t182;
+    out[8] = t187;
+    out[9] = t188;
+    out[10] = t198;
+    out[11] = t203;
+    out[12] = t204;
+    out[13] = t214;
+    out[14] = t219;
+    out[15] = T(0);
+    out[16] = t176;
+    out[17] = t220;
+    out[18] = T(0);
+    out[19] = t192;
+    out[20] = t221;
+    out[21] = T(0);
+    out[22] = t222;
+    out[23] = t223;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t137, t151, t165, t127, t147, t166, t167, t182, t187, t188, t198, t203, t204, t214, t219, T(0), t176, t220, T(0), t192, t221, T(0), t222, t223));
+  ::mechgen::store_if_ok(status, out[0], t137);
+  ::mechgen::store_if_ok(status, out[1], t151);
+  ::mechgen::store_if_ok(status, out[2], t165);
+  ::mechgen::store_if_ok(status, out[3], t127);
+  ::mechgen::store_if_ok(status, out[4], t147);
+  ::mechgen::store_if_ok(status, out[5], t166);
+  ::mechgen::store_if_ok(status, out[6], t167);
+  ::mechgen::store_if_ok(status, out[7], t182);
+  ::mechgen::store_if_ok(status, out[8], t187);
+  ::mechgen::store_if_ok(status, out[9], t188);
+  ::mechgen::store_if_ok(status, out[10], t198);
+  ::mechgen::store_if_ok(status, out[11], t203);
+  ::mechgen::store_if_ok(status, out[12], t204);
+  ::mechgen::store_if_ok(status, out[13], t214);
+  ::mechgen::store_if_ok(status, out[14], t219);
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], t176);
+  ::mechgen::store_if_ok(status, out[17], t220);
+  ::mechgen::store_if_ok(status, out[18], T(0));
+  ::mechgen::store_if_ok(status, out[19], t192);
+  ::mechgen::store_if_ok(status, out[20], t221);
+  ::mechgen::store_if_ok(status, out[21], T(0));
+  ::mechgen::store_if_ok(status, out[22], t222);
+  ::mechgen::store_if_ok(status, out[23], t223);
+  return status;
 }
 
 }  // namespace detail

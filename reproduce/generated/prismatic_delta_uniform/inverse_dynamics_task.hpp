@@ -26,7 +26,7 @@ inline constexpr const char* inverse_dynamics_task_output_names[] = {"Q1", "Q2",
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
 template <typename T>
-inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
   const T z_dd = in[8];
   const T x_dd = in[6];
   const T x = in[0];
@@ -60,7 +60,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t15 = t13 + t14;
   const T t16 = t12 - t15;
   const T t17 = t11 - t15;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = std::sqrt(t17);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t18, t16));
   const T t19 = T(1) / t18;
@@ -92,7 +91,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t45 = t44 + t13;
   const T t46 = t12 - t45;
   const T t47 = t11 - t45;
-  outside = ::mechgen::either(outside, !(t47 >= T(0)));
   const T t48 = std::sqrt(t47);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t48, t46));
   const T t49 = T(1) / t48;
@@ -113,7 +111,6 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t64 = t62 + t63;
   const T t65 = t12 - t64;
   const T t66 = t11 - t64;
-  outside = ::mechgen::either(outside, !(t66 >= T(0)));
   const T t67 = std::sqrt(t66);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t67, t65));
   const T t68 = T(1) / t67;
@@ -203,14 +200,27 @@ inline Status inverse_dynamics_task(const Params<T>& p, const std::array<T, 9>& 
   const T t151 = t150 - t149;
   const T t152 = T(2) * t151;
   const T t153 = -t127;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t113, t131, t152, t105, t153, t145)); status != Status::ok) return status;
-  out[0] = t113;
-  out[1] = t131;
-  out[2] = t152;
-  out[3] = t105;
-  out[4] = t153;
-  out[5] = t145;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t113, t131, t152, t105, t153, t145), singular)))) {
+    out[0] = t113;
+    out[1] = t131;
+    out[2] = t152;
+    out[3] = t105;
+    out[4] = t153;
+    out[5] = t145;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t47 >= T(0)));
+  outside = ::mechgen::either(outside, !(t66 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t113, t131, t152, t105, t153, t145));
+  ::mechgen::store_if_ok(status, out[0], t113);
+  ::mechgen::store_if_ok(status, out[1], t131);
+  ::mechgen::store_if_ok(status, out[2], t152);
+  ::mechgen::store_if_ok(status, out[3], t105);
+  ::mechgen::store_if_ok(status, out[4], t153);
+  ::mechgen::store_if_ok(status, out[5], t145);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

@@ -23,7 +23,7 @@ inline constexpr const char* inverse_kinematics_sensitivity_output_names[] = {"q
 /// in:  x [m], y [m], z [m]
 /// out: q1 [m], q2 [m], q3 [m], dq1_ds_B [m/m], dq1_ds_P [m/m], dq1_dl [m/m], dq2_ds_B [m/m], dq2_ds_P [m/m], dq2_dl [m/m], dq3_ds_B [m/m], dq3_ds_P [m/m], dq3_dl [m/m] (written only on Status::ok)
 template <typename T>
-inline Status inverse_kinematics_sensitivity(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 12>& out) noexcept {
+inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 12>& out) noexcept {
   const T z = in[2];
   const T y = in[1];
   const T x = in[0];
@@ -46,14 +46,12 @@ inline Status inverse_kinematics_sensitivity(const Params<T>& p, const std::arra
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   const T t10 = std::sqrt(t9);
   const T t11 = z + t10;
   const T t12 = x - t5;
   const T t13 = t12 * t12;
   const T t14 = t13 + t4;
   const T t15 = t0 - t14;
-  outside = ::mechgen::either(outside, !(t15 >= T(0)));
   const T t16 = std::sqrt(t15);
   const T t17 = z + t16;
   const T t18 = t1 * k1;
@@ -62,7 +60,6 @@ inline Status inverse_kinematics_sensitivity(const Params<T>& p, const std::arra
   const T t21 = x * x;
   const T t22 = t20 + t21;
   const T t23 = t0 - t22;
-  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = std::sqrt(t23);
   const T t25 = z + t24;
   const T t26 = k2 * x;
@@ -89,20 +86,39 @@ inline Status inverse_kinematics_sensitivity(const Params<T>& p, const std::arra
   const T t44 = t43 * k1;
   const T t45 = t43 * k5;
   const T t46 = p.l * t42;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46)); status != Status::ok) return status;
-  out[0] = t11;
-  out[1] = t17;
-  out[2] = t25;
-  out[3] = t32;
-  out[4] = t33;
-  out[5] = t34;
-  out[6] = t39;
-  out[7] = t40;
-  out[8] = t41;
-  out[9] = t44;
-  out[10] = t45;
-  out[11] = t46;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t11, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46), singular)))) {
+    out[0] = t11;
+    out[1] = t17;
+    out[2] = t25;
+    out[3] = t32;
+    out[4] = t33;
+    out[5] = t34;
+    out[6] = t39;
+    out[7] = t40;
+    out[8] = t41;
+    out[9] = t44;
+    out[10] = t45;
+    out[11] = t46;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
+  outside = ::mechgen::either(outside, !(t15 >= T(0)));
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46));
+  ::mechgen::store_if_ok(status, out[0], t11);
+  ::mechgen::store_if_ok(status, out[1], t17);
+  ::mechgen::store_if_ok(status, out[2], t25);
+  ::mechgen::store_if_ok(status, out[3], t32);
+  ::mechgen::store_if_ok(status, out[4], t33);
+  ::mechgen::store_if_ok(status, out[5], t34);
+  ::mechgen::store_if_ok(status, out[6], t39);
+  ::mechgen::store_if_ok(status, out[7], t40);
+  ::mechgen::store_if_ok(status, out[8], t41);
+  ::mechgen::store_if_ok(status, out[9], t44);
+  ::mechgen::store_if_ok(status, out[10], t45);
+  ::mechgen::store_if_ok(status, out[11], t46);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

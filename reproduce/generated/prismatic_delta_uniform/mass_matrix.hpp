@@ -26,7 +26,7 @@ inline constexpr const char* mass_matrix_output_names[] = {"M_1_1", "M_1_2", "M_
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
 template <typename T>
-inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
   const T z = in[5];
   const T q1 = in[0];
   const T x = in[3];
@@ -172,17 +172,29 @@ inline Status mass_matrix(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t128 = t123 - t89 + t127;
   const T t129 = t128 + t2;
   const T t130 = t129 * T(2);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t59, t83, t107, t83, t115, t122, t107, t122, t130)); status != Status::ok) return status;
-  out[0] = t59;
-  out[1] = t83;
-  out[2] = t107;
-  out[3] = t83;
-  out[4] = t115;
-  out[5] = t122;
-  out[6] = t107;
-  out[7] = t122;
-  out[8] = t130;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t59, t83, t107, t83, t115, t122, t107, t122, t130), singular)))) {
+    out[0] = t59;
+    out[1] = t83;
+    out[2] = t107;
+    out[3] = t83;
+    out[4] = t115;
+    out[5] = t122;
+    out[6] = t107;
+    out[7] = t122;
+    out[8] = t130;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t59, t83, t107, t83, t115, t122, t107, t122, t130));
+  ::mechgen::store_if_ok(status, out[0], t59);
+  ::mechgen::store_if_ok(status, out[1], t83);
+  ::mechgen::store_if_ok(status, out[2], t107);
+  ::mechgen::store_if_ok(status, out[3], t83);
+  ::mechgen::store_if_ok(status, out[4], t115);
+  ::mechgen::store_if_ok(status, out[5], t122);
+  ::mechgen::store_if_ok(status, out[6], t107);
+  ::mechgen::store_if_ok(status, out[7], t122);
+  ::mechgen::store_if_ok(status, out[8], t130);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

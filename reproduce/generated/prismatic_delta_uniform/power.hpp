@@ -26,7 +26,7 @@ inline constexpr const char* power_output_names[] = {"P"};
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: P [W] (written only on Status::ok)
 template <typename T>
-inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
   const T q2_d = in[7];
   const T q2_dd = in[13];
   const T z_dd = in[17];
@@ -167,9 +167,13 @@ inline Status power(const Params<T>& p, const std::array<T, 18>& in, std::array<
   const T t113 = q1_d * t112;
   const T t114 = t113 * k1;
   const T t115 = t73 + t92 + t114;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115)); status != Status::ok) return status;
-  out[0] = t115;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t115), singular)))) {
+    out[0] = t115;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t115));
+  ::mechgen::store_if_ok(status, out[0], t115);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

@@ -26,7 +26,7 @@ inline constexpr const char* rod_tension_output_names[] = {"tension1", "tension2
 /// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
 /// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
 template <typename T>
-inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
   const T z_dd = in[8];
   const T x_dd = in[6];
   const T x = in[0];
@@ -65,7 +65,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t22 = t21 * T(2);
   const T t23 = t22 - t20;
   const T t24 = t21 - t20;
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = std::sqrt(t24);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t23));
   const T t26 = T(1) / t25;
@@ -87,7 +86,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t42 = t19 + t41;
   const T t43 = t22 - t42;
   const T t44 = t21 - t42;
-  outside = ::mechgen::either(outside, !(t44 >= T(0)));
   const T t45 = std::sqrt(t44);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t45, t43));
   const T t46 = T(1) / t45;
@@ -108,7 +106,6 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t61 = t59 + t60;
   const T t62 = t22 - t61;
   const T t63 = t21 - t61;
-  outside = ::mechgen::either(outside, !(t63 >= T(0)));
   const T t64 = std::sqrt(t63);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t64, t62));
   const T t65 = T(1) / t64;
@@ -182,11 +179,21 @@ inline Status rod_tension(const Params<T>& p, const std::array<T, 9>& in, std::a
   const T t132 = t131 * t101;
   const T t133 = t132 * p.l;
   const T t134 = t133 * T(-2);
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t104, t119, t134)); status != Status::ok) return status;
-  out[0] = t104;
-  out[1] = t119;
-  out[2] = t134;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t104, t119, t134), singular)))) {
+    out[0] = t104;
+    out[1] = t119;
+    out[2] = t134;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  outside = ::mechgen::either(outside, !(t44 >= T(0)));
+  outside = ::mechgen::either(outside, !(t63 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t104, t119, t134));
+  ::mechgen::store_if_ok(status, out[0], t104);
+  ::mechgen::store_if_ok(status, out[1], t119);
+  ::mechgen::store_if_ok(status, out[2], t134);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

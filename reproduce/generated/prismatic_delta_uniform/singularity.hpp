@@ -23,7 +23,7 @@ inline constexpr const char* singularity_output_names[] = {"det_J_x", "det_J_q",
 /// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
 /// out: det_J_x, det_J_q, conditioning_J_x (written only on Status::ok)
 template <typename T>
-inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
   const T z = in[5];
   const T q3 = in[2];
   const T y = in[4];
@@ -73,15 +73,22 @@ inline Status singularity(const Params<T>& p, const std::array<T, 6>& in, std::a
   const T t35 = t0 * t0;
   const T t36 = t33 + t34 + t35;
   const T t37 = t29 * t32 * t36;
-  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const T t38 = std::sqrt(t37);
   singular = ::mechgen::either(singular, t38 == T(0));
   const T t39 = t25 / t38;
-  if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t23, t24, t39)); status != Status::ok) return status;
-  out[0] = t23;
-  out[1] = t24;
-  out[2] = t39;
-  return Status::ok;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t23, t24, t39), singular)))) {
+    out[0] = t23;
+    out[1] = t24;
+    out[2] = t39;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t23, t24, t39));
+  ::mechgen::store_if_ok(status, out[0], t23);
+  ::mechgen::store_if_ok(status, out[1], t24);
+  ::mechgen::store_if_ok(status, out[2], t39);
+  return status;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform
