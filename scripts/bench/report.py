@@ -72,6 +72,30 @@ CLOSED_FORM_TARGETS = [
 ]
 
 
+# Issue 14: the emitted kernel (through the C++ template and through the C ABI) against a peer,
+# at most this ratio (double, one run): model, kernel, emitted variant, peer variant, limit, what.
+ISSUE14_TARGETS = [
+    ("prismatic_delta", "inverse_dynamics_task", "emitted_double", "sympy", 0.9,
+     "`inverse_dynamics_task`, template, ≤ 0.9× SymPy cse + C99"),
+    ("prismatic_delta", "inverse_dynamics_task", "emitted_c_abi", "sympy", 0.9,
+     "`inverse_dynamics_task`, C ABI, ≤ 0.9× SymPy cse + C99 (both out of line)"),
+    ("prismatic_delta", "inverse_dynamics_task", "emitted_double", "handwritten_double", 1.0,
+     "`inverse_dynamics_task`, template, ≤ 1.0× hand-written eqs. 6–8 + 13–14"),
+    ("prismatic_delta", "inverse_dynamics_task", "emitted_c_abi", "handwritten_double", 1.0,
+     "`inverse_dynamics_task`, C ABI, ≤ 1.0× hand-written (inlined)"),
+    ("prismatic_delta", "inverse_kinematics", "emitted_double", "handwritten_double", 1.0,
+     "`inverse_kinematics`, template, ≤ 1.0× Marlin-style IK"),
+    ("prismatic_delta", "inverse_kinematics", "emitted_c_abi", "handwritten_double", 1.0,
+     "`inverse_kinematics`, C ABI, ≤ 1.0× Marlin-style IK (inlined)"),
+    ("prismatic_delta", "forward_kinematics", "emitted_double", "handwritten_double", 1.3,
+     "`forward_kinematics`, template, ≤ 1.3× trilateration"),
+    ("prismatic_delta", "forward_kinematics", "emitted_c_abi", "handwritten_double", 1.3,
+     "`forward_kinematics`, C ABI, ≤ 1.3× trilateration (inlined)"),
+    ("capaman", "forward_kinematics", "emitted_double", "handwritten_double", 2.5,
+     "CaPaMan `forward_kinematics` (cold), template, ≤ 2.5× eq. 1 in closed form"),
+]
+
+
 # ------------------------------------------------------------------------------------------------
 # Running things
 # ------------------------------------------------------------------------------------------------
@@ -466,6 +490,7 @@ def write_report(args, context, runs, medians, errors, counters, labels, generat
         for row in scale_rows:
             w(row)
         w("")
+    write_issue14_targets(w, medians, runs, errors)
     if why_notes:
         w("### Why, target by target")
         w("")
@@ -597,6 +622,40 @@ def write_report(args, context, runs, medians, errors, counters, labels, generat
                                                   spread * 100, "%.1e" % diff if diff is not None else ""))
     w("")
     return "\n".join(out)
+
+
+def write_issue14_targets(w, medians, runs, errors):
+    """Issue 14's ratios: the emitted kernels through the template and the C ABI against SymPy's
+    and the hand-written code (the peers are the bench's own variants; the C ABI is called out of
+    line, the hand-written code inlined, SymPy's kernel out of line from its own translation unit)."""
+    w("## Issue 14's targets in this run")
+    w("")
+    w("The same ratios of medians (and of the fastest repetitions) for issue 14. \"C ABI\" is "
+      "`mechgen_<model>_<kernel>_d`, called out of line as firmware and FFI call it; the SymPy kernel is "
+      "out of line too (bench/sympy), the hand-written code is inlined. The batch throughput is in its own "
+      "table below (bench/batch).")
+    w("")
+    w("| target | measured | fastest runs | limit | met? |")
+    w("|---|---|---|---|---|")
+    met_count = 0
+    rows = 0
+    for model, kernel, variant, peer, limit, what in ISSUE14_TARGETS:
+        e = medians.get((model, kernel, variant))
+        h = medians.get((model, kernel, peer))
+        if e is None or h is None:
+            w("| %s | not measured (%s) | | ≤ %.2f× | – |" % (what, errors.get((model, kernel, variant), "missing"), limit))
+            continue
+        rows += 1
+        ratio = e / h
+        met = ratio <= limit
+        met_count += met
+        verdict = "yes" if met else "**no**: %.0f%% over the limit" % ((ratio / limit - 1) * 100)
+        w("| %s | %s / %s ns = **%.2f×** | %.2f× | ≤ %.2f× | %s |" %
+          (what, fmt_ns(e), fmt_ns(h), ratio, min(runs[(model, kernel, variant)]) / min(runs[(model, kernel, peer)]),
+           limit, verdict))
+    w("")
+    w("Met in this run: %d of %d." % (met_count, rows))
+    w("")
 
 
 def write_generation(w, model, checks, generation):
