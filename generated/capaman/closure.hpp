@@ -123,7 +123,7 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 1
     out[8] = t68;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t5, t10, t16, t32, t44, t52, t59, t64, t68));
   ::mechgen::store_if_ok(status, out[0], t5);
   ::mechgen::store_if_ok(status, out[1], t10);
   ::mechgen::store_if_ok(status, out[2], t16);
@@ -134,7 +134,6 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 1
   ::mechgen::store_if_ok(status, out[7], t64);
   ::mechgen::store_if_ok(status, out[8], t68);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

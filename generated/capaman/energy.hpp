@@ -214,11 +214,10 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 24
     out[1] = t164;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t152, t164));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t152, t164));
   ::mechgen::store_if_ok(status, out[0], t152);
   ::mechgen::store_if_ok(status, out[1], t164);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

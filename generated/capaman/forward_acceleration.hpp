@@ -559,7 +559,6 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   ::mechgen::store_if_ok(status, out[7], solution1[7]);
   ::mechgen::store_if_ok(status, out[8], solution1[8]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

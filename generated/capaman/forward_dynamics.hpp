@@ -1488,7 +1488,6 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[10], solution4[7]);
   ::mechgen::store_if_ok(status, out[11], solution4[8]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

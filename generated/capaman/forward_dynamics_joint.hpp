@@ -58,7 +58,7 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
     u[8] = T(0);
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
   ::mechgen::store_if_ok(status, u[0], T(0));
   ::mechgen::store_if_ok(status, u[1], T(0));
   ::mechgen::store_if_ok(status, u[2], t7);
@@ -69,7 +69,6 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   ::mechgen::store_if_ok(status, u[7], T(0));
   ::mechgen::store_if_ok(status, u[8], T(0));
   return status;
-  return Status::ok;
 }
 
 /// What forward_dynamics_joint computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
@@ -1631,7 +1630,6 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::store_if_ok(status, out[10], solution5[7]);
   ::mechgen::store_if_ok(status, out[11], solution5[8]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail
@@ -2062,7 +2060,6 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
   ::mechgen::store_if_ok(status, out[0], t45);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

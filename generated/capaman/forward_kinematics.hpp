@@ -57,7 +57,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
     u[8] = T(0);
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
   ::mechgen::store_if_ok(status, u[0], T(0));
   ::mechgen::store_if_ok(status, u[1], T(0));
   ::mechgen::store_if_ok(status, u[2], t7);
@@ -68,7 +68,6 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   ::mechgen::store_if_ok(status, u[7], T(0));
   ::mechgen::store_if_ok(status, u[8], T(0));
   return status;
-  return Status::ok;
 }
 
 /// What forward_kinematics computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
@@ -98,7 +97,7 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
     out[8] = s3;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3));
   ::mechgen::store_if_ok(status, out[0], x);
   ::mechgen::store_if_ok(status, out[1], y);
   ::mechgen::store_if_ok(status, out[2], z);
@@ -109,7 +108,6 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   ::mechgen::store_if_ok(status, out[7], s2);
   ::mechgen::store_if_ok(status, out[8], s3);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail
@@ -540,7 +538,6 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
   ::mechgen::store_if_ok(status, out[0], t45);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

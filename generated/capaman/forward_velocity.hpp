@@ -328,7 +328,6 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[7], solution0[7]);
   ::mechgen::store_if_ok(status, out[8], solution0[8]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

@@ -857,7 +857,6 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[10], solution0[7]);
   ::mechgen::store_if_ok(status, out[11], solution0[8]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

@@ -58,7 +58,7 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
     u[8] = T(0);
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), t7, T(0), T(0), T(0), T(0), T(0), T(0)));
   ::mechgen::store_if_ok(status, u[0], T(0));
   ::mechgen::store_if_ok(status, u[1], T(0));
   ::mechgen::store_if_ok(status, u[2], t7);
@@ -69,7 +69,6 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
   ::mechgen::store_if_ok(status, u[7], T(0));
   ::mechgen::store_if_ok(status, u[8], T(0));
   return status;
-  return Status::ok;
 }
 
 /// What inverse_dynamics_joint_sensitivity computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
@@ -1659,7 +1658,6 @@ inline Status inverse_dynamics_joint_sensitivity_finish(const Params<T>& p, cons
   ::mechgen::store_if_ok(status, out[88], T(0));
   ::mechgen::store_if_ok(status, out[89], T(0));
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail
@@ -2090,7 +2088,6 @@ inline Status inverse_dynamics_joint_sensitivity_mode_determinant(const Params<T
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
   ::mechgen::store_if_ok(status, out[0], t45);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

@@ -237,7 +237,7 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
     out[107] = t90;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0), T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0), T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0), T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0), T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0), T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0), T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5), T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1, T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0), T(0), T(0), T(0), t73, T(0), T(0), t76, T(0), T(0), T(0), t79, T(0), T(0), t80, T(0), T(0), t83, T(0), T(0), T(0), t86, T(0), T(0), t87, T(0), T(0), t90));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0), T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0), T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0), T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0), T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0), T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0), T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5), T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1, T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0), T(0), T(0), T(0), t73, T(0), T(0), t76, T(0), T(0), T(0), t79, T(0), T(0), t80, T(0), T(0), t83, T(0), T(0), T(0), t86, T(0), T(0), t87, T(0), T(0), t90));
   ::mechgen::store_if_ok(status, out[0], T(1));
   ::mechgen::store_if_ok(status, out[1], T(0));
   ::mechgen::store_if_ok(status, out[2], T(0));
@@ -347,7 +347,6 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   ::mechgen::store_if_ok(status, out[106], T(0));
   ::mechgen::store_if_ok(status, out[107], t90);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

@@ -841,7 +841,6 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 36>
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t712));
   ::mechgen::store_if_ok(status, out[0], t712);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

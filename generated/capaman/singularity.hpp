@@ -158,7 +158,6 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   const T t110 = t106 + t109 + t89;
   const T t111 = t110 + k8;
   const T t112 = t56 * t58 * t63 * t77 * t91 * t96 * t102 * t105 * t111;
-  outside = ::mechgen::either(outside, !(t112 >= T(0)));
   const T t113 = sqrt(t112);
   singular = ::mechgen::either(singular, t113 == T(0));
   const T t114 = t46 / t113;
@@ -168,11 +167,12 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
     out[1] = t115;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t112 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45, t115));
   ::mechgen::store_if_ok(status, out[0], t45);
   ::mechgen::store_if_ok(status, out[1], t115);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

@@ -298,7 +298,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   ::mechgen::store_if_ok(status, out[1], t161);
   ::mechgen::store_if_ok(status, out[2], t175);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::capaman

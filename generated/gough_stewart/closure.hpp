@@ -194,7 +194,7 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 1
     out[5] = t133;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t38, t56, t86, t109, t121, t133));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t38, t56, t86, t109, t121, t133));
   ::mechgen::store_if_ok(status, out[0], t38);
   ::mechgen::store_if_ok(status, out[1], t56);
   ::mechgen::store_if_ok(status, out[2], t86);
@@ -202,7 +202,6 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 1
   ::mechgen::store_if_ok(status, out[4], t121);
   ::mechgen::store_if_ok(status, out[5], t133);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -320,11 +320,10 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 24
     out[1] = t269;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t244, t269));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t244, t269));
   ::mechgen::store_if_ok(status, out[0], t244);
   ::mechgen::store_if_ok(status, out[1], t269);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -1439,7 +1439,6 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   ::mechgen::store_if_ok(status, out[4], solution1[4]);
   ::mechgen::store_if_ok(status, out[5], solution1[5]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

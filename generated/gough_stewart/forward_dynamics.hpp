@@ -4281,7 +4281,6 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[10], solution7[4]);
   ::mechgen::store_if_ok(status, out[11], solution7[5]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -45,7 +45,7 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
     u[5] = T(0);
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
   ::mechgen::store_if_ok(status, u[0], T(0));
   ::mechgen::store_if_ok(status, u[1], T(0));
   ::mechgen::store_if_ok(status, u[2], k0);
@@ -53,7 +53,6 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   ::mechgen::store_if_ok(status, u[4], T(0));
   ::mechgen::store_if_ok(status, u[5], T(0));
   return status;
-  return Status::ok;
 }
 
 /// What forward_dynamics_joint computes once x, y, z, yaw, pitch, roll are known.
@@ -4412,7 +4411,6 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::store_if_ok(status, out[10], solution8[4]);
   ::mechgen::store_if_ok(status, out[11], solution8[5]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail
@@ -5606,7 +5604,6 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385));
   ::mechgen::store_if_ok(status, out[0], t385);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

@@ -44,7 +44,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
     u[5] = T(0);
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
   ::mechgen::store_if_ok(status, u[0], T(0));
   ::mechgen::store_if_ok(status, u[1], T(0));
   ::mechgen::store_if_ok(status, u[2], k0);
@@ -52,7 +52,6 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   ::mechgen::store_if_ok(status, u[4], T(0));
   ::mechgen::store_if_ok(status, u[5], T(0));
   return status;
-  return Status::ok;
 }
 
 /// What forward_kinematics computes once x, y, z, yaw, pitch, roll are known.
@@ -76,7 +75,7 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
     out[5] = roll;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, z, yaw, pitch, roll));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z, yaw, pitch, roll));
   ::mechgen::store_if_ok(status, out[0], x);
   ::mechgen::store_if_ok(status, out[1], y);
   ::mechgen::store_if_ok(status, out[2], z);
@@ -84,7 +83,6 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
   ::mechgen::store_if_ok(status, out[4], pitch);
   ::mechgen::store_if_ok(status, out[5], roll);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail
@@ -1278,7 +1276,6 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385));
   ::mechgen::store_if_ok(status, out[0], t385);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

@@ -2236,7 +2236,6 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[10], solution0[4]);
   ::mechgen::store_if_ok(status, out[11], solution0[5]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

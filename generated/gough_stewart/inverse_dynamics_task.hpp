@@ -2264,7 +2264,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   ::mechgen::store_if_ok(status, out[10], solution0[4]);
   ::mechgen::store_if_ok(status, out[11], solution0[5]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -90,7 +90,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t33 = t31 - t32;
   const T t34 = t33 * t33;
   const T t35 = t17 + t23 + t34;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = sqrt(t35);
   const T t37 = t36 * k3;
   const T t38 = t3 + t11;
@@ -108,7 +107,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t50 = t49 - t18;
   const T t51 = t50 * t50;
   const T t52 = t42 + t47 + t51;
-  outside = ::mechgen::either(outside, !(t52 >= T(0)));
   const T t53 = sqrt(t52);
   const T t54 = t53 * k3;
   const T t55 = p.R_b * k6;
@@ -140,7 +138,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t81 = t80 * t80;
   const T t82 = k10 * t81;
   const T t83 = t65 + t74 + t82;
-  outside = ::mechgen::either(outside, !(t83 >= T(0)));
   const T t84 = sqrt(t83);
   const T t85 = k4 * t84;
   const T t86 = k14 * p.R_b;
@@ -165,7 +162,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t105 = t104 * t104;
   const T t106 = k17 * t105;
   const T t107 = t92 + t100 + t106;
-  outside = ::mechgen::either(outside, !(t107 >= T(0)));
   const T t108 = sqrt(t107);
   const T t109 = k13 * t108;
   const T t110 = t94 + t96;
@@ -179,7 +175,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t118 = t117 * t117;
   const T t119 = k10 * t118;
   const T t120 = t112 + t116 + t119;
-  outside = ::mechgen::either(outside, !(t120 >= T(0)));
   const T t121 = sqrt(t120);
   const T t122 = k4 * t121;
   const T t123 = t79 - t76;
@@ -193,10 +188,9 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t131 = t130 * t130;
   const T t132 = t131 * k16;
   const T t133 = t125 + t128 + t132;
-  outside = ::mechgen::either(outside, !(t133 >= T(0)));
   const T t134 = sqrt(t133);
   const T t135 = t134 * k13;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t37, t54, t85, t109, t122, t135), singular)))) {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t37, t54, t85, t109, t122, t135)))) {
     out[0] = t37;
     out[1] = t54;
     out[2] = t85;
@@ -205,6 +199,13 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
     out[5] = t135;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  outside = ::mechgen::either(outside, !(t52 >= T(0)));
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
+  outside = ::mechgen::either(outside, !(t107 >= T(0)));
+  outside = ::mechgen::either(outside, !(t120 >= T(0)));
+  outside = ::mechgen::either(outside, !(t133 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t37, t54, t85, t109, t122, t135));
   ::mechgen::store_if_ok(status, out[0], t37);
   ::mechgen::store_if_ok(status, out[1], t54);
@@ -213,7 +214,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   ::mechgen::store_if_ok(status, out[4], t122);
   ::mechgen::store_if_ok(status, out[5], t135);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

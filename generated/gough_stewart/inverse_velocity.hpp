@@ -480,7 +480,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[4], solution0[4]);
   ::mechgen::store_if_ok(status, out[5], solution0[5]);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

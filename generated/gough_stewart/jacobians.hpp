@@ -397,7 +397,7 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
     out[71] = t265;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t17, t29, t35, t38, t48, t58, t63, t68, t72, t76, t85, t90, t100, t109, t116, t122, t140, t150, t157, t164, t169, t176, t189, t196, t200, t203, t205, t211, t221, t228, t232, t235, t237, t242, t252, t259, t260, T(0), T(0), T(0), T(0), T(0), T(0), t261, T(0), T(0), T(0), T(0), T(0), T(0), t262, T(0), T(0), T(0), T(0), T(0), T(0), t263, T(0), T(0), T(0), T(0), T(0), T(0), t264, T(0), T(0), T(0), T(0), T(0), T(0), t265));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t17, t29, t35, t38, t48, t58, t63, t68, t72, t76, t85, t90, t100, t109, t116, t122, t140, t150, t157, t164, t169, t176, t189, t196, t200, t203, t205, t211, t221, t228, t232, t235, t237, t242, t252, t259, t260, T(0), T(0), T(0), T(0), T(0), T(0), t261, T(0), T(0), T(0), T(0), T(0), T(0), t262, T(0), T(0), T(0), T(0), T(0), T(0), t263, T(0), T(0), T(0), T(0), T(0), T(0), t264, T(0), T(0), T(0), T(0), T(0), T(0), t265));
   ::mechgen::store_if_ok(status, out[0], t17);
   ::mechgen::store_if_ok(status, out[1], t29);
   ::mechgen::store_if_ok(status, out[2], t35);
@@ -471,7 +471,6 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   ::mechgen::store_if_ok(status, out[70], T(0));
   ::mechgen::store_if_ok(status, out[71], t265);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -1893,7 +1893,6 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   ::mechgen::store_if_ok(status, out[34], t1532);
   ::mechgen::store_if_ok(status, out[35], t1544);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -27,6 +27,7 @@
 #include "inverse_dynamics_task.hpp"
 
 #include <array>
+#include <utility>
 
 namespace {
 
@@ -35,24 +36,33 @@ mechgen::gough_stewart::Params<T> params_or_defaults(const T* param) noexcept {
   return param ? mechgen::gough_stewart::Params<T>::from_array(param) : mechgen::gough_stewart::Params<T>{};
 }
 
+// load and store element by element (index sequences, not loops): -Os keeps a copy loop as
+// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
 template <typename T, std::size_t N>
 std::array<T, N> load(const T* values) noexcept {
-  std::array<T, N> a{};
-  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];
-  return a;
+  return load_each(values, std::make_index_sequence<N>{});
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = a[I]), ...);
 }
 
 template <typename T, std::size_t N>
 int store(int status, const std::array<T, N>& a, T* values) noexcept {
-  if (status == 0)
-    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];
+  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});
   return status;
 }
 
 }  // namespace
 
 extern "C" int mechgen_gough_stewart_closure_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::closure(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -81,7 +91,7 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_d(const double* param, siz
 }
 
 extern "C" int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::closure(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -110,7 +120,7 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_f(const float* param, size
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out) {
-  std::array<double, 72> result{};
+  std::array<double, 72> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::jacobians(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -139,7 +149,7 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_d(const double* param, s
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out) {
-  std::array<float, 72> result{};
+  std::array<float, 72> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::jacobians(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -168,7 +178,7 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_f(const float* param, si
 }
 
 extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -197,7 +207,7 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_d(const double* param,
 }
 
 extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -226,7 +236,7 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_f(const float* param, 
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -255,7 +265,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_d(const double*
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -284,7 +294,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_f(const float* 
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -304,14 +314,14 @@ extern "C" size_t mechgen_gough_stewart_forward_kinematics_batch_d(const double*
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<double, 6>(in), load<double, 6>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -331,14 +341,14 @@ extern "C" size_t mechgen_gough_stewart_forward_kinematics_batch_f(const float* 
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<float, 6>(in), load<float, 6>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -357,7 +367,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_d(const double* p
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -376,7 +386,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_f(const float* pa
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -395,7 +405,7 @@ extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_d(const double* p
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -414,7 +424,7 @@ extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_f(const float* pa
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -433,7 +443,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_d(const doubl
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }
@@ -452,7 +462,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_f(const float
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 6> result{};
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(params_or_defaults(param), load<double, 24>(in), result));
   return store(status, result, out);
 }
@@ -471,7 +481,7 @@ extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_d(const doubl
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 6> result{};
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(params_or_defaults(param), load<float, 24>(in), result));
   return store(status, result, out);
 }
@@ -490,7 +500,7 @@ extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_f(const float
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(params_or_defaults(param), load<double, 36>(in), result));
   return store(status, result, out);
 }
@@ -509,7 +519,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_d(const double* p
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(params_or_defaults(param), load<float, 36>(in), result));
   return store(status, result, out);
 }
@@ -528,7 +538,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_f(const float* pa
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
-  std::array<double, 12> result{};
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(params_or_defaults(param), load<double, 18>(in), result));
   return store(status, result, out);
 }
@@ -547,7 +557,7 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_task_batch_d(const doub
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
-  std::array<float, 12> result{};
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(params_or_defaults(param), load<float, 18>(in), result));
   return store(status, result, out);
 }

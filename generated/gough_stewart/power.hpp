@@ -2216,7 +2216,6 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 36>
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1988));
   ::mechgen::store_if_ok(status, out[0], t1988);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

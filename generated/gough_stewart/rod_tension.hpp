@@ -2253,7 +2253,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   ::mechgen::store_if_ok(status, out[4], t2021);
   ::mechgen::store_if_ok(status, out[5], t2030);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

@@ -525,7 +525,6 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   const T t449 = t448 * T(0.5);
   const T t450 = t442 + t443 + t444 + t449;
   const T t451 = t397 * t408 * t419 * t430 * t441 * t450;
-  outside = ::mechgen::either(outside, !(t451 >= T(0)));
   const T t452 = sqrt(t451);
   singular = ::mechgen::either(singular, t452 == T(0));
   const T t453 = t388 / t452;
@@ -536,12 +535,13 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
     out[2] = t454;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t451 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t385, t387, t454));
   ::mechgen::store_if_ok(status, out[0], t385);
   ::mechgen::store_if_ok(status, out[1], t387);
   ::mechgen::store_if_ok(status, out[2], t454);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

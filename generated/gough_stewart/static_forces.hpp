@@ -806,7 +806,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   ::mechgen::store_if_ok(status, out[4], t611);
   ::mechgen::store_if_ok(status, out[5], t620);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::gough_stewart

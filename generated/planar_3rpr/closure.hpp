@@ -86,12 +86,11 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6
     out[2] = t41;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t20, t31, t41));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t20, t31, t41));
   ::mechgen::store_if_ok(status, out[0], t20);
   ::mechgen::store_if_ok(status, out[1], t31);
   ::mechgen::store_if_ok(status, out[2], t41);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -111,11 +111,10 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
     out[1] = t70;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t52, t70));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t52, t70));
   ::mechgen::store_if_ok(status, out[0], t52);
   ::mechgen::store_if_ok(status, out[1], t70);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

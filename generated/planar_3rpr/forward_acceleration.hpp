@@ -289,7 +289,6 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   ::mechgen::store_if_ok(status, out[1], t212);
   ::mechgen::store_if_ok(status, out[2], t220);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -607,7 +607,6 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[4], t505);
   ::mechgen::store_if_ok(status, out[5], t513);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -41,12 +41,11 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
     u[2] = T(0);
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), T(0)));
   ::mechgen::store_if_ok(status, u[0], T(0));
   ::mechgen::store_if_ok(status, u[1], T(0));
   ::mechgen::store_if_ok(status, u[2], T(0));
   return status;
-  return Status::ok;
 }
 
 /// What forward_dynamics_joint computes once x, y, phi are known.
@@ -683,7 +682,6 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::store_if_ok(status, out[4], t539);
   ::mechgen::store_if_ok(status, out[5], t547);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail
@@ -948,10 +946,9 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
     out[0] = t55;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t55));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t55));
   ::mechgen::store_if_ok(status, out[0], t55);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

@@ -40,12 +40,11 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
     u[2] = T(0);
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(T(0), T(0), T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), T(0)));
   ::mechgen::store_if_ok(status, u[0], T(0));
   ::mechgen::store_if_ok(status, u[1], T(0));
   ::mechgen::store_if_ok(status, u[2], T(0));
   return status;
-  return Status::ok;
 }
 
 /// What forward_kinematics computes once x, y, phi are known.
@@ -63,12 +62,11 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
     out[2] = phi;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, phi));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, phi));
   ::mechgen::store_if_ok(status, out[0], x);
   ::mechgen::store_if_ok(status, out[1], y);
   ::mechgen::store_if_ok(status, out[2], phi);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail
@@ -333,10 +331,9 @@ inline Status forward_kinematics_mode_determinant(const Params<T>& p, const std:
     out[0] = t55;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t55));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t55));
   ::mechgen::store_if_ok(status, out[0], t55);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

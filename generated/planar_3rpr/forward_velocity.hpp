@@ -181,7 +181,6 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[1], t104);
   ::mechgen::store_if_ok(status, out[2], t119);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

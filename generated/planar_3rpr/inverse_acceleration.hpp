@@ -90,7 +90,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t36 = T(0.75) * t35;
   const T t37 = t31 * T(3);
   const T t38 = t33 + t37;
-  outside = ::mechgen::either(outside, !(t38 >= T(0)));
   const T t39 = sqrt(t38);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t39, t36));
   const T t40 = T(1) / t39;
@@ -145,7 +144,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t89 = t87 + t88;
   const T t90 = t85 + t89;
   const T t91 = T(2) * t90;
-  outside = ::mechgen::either(outside, !(t89 >= T(0)));
   const T t92 = sqrt(t89);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t92, t91));
   const T t93 = T(1) / t92;
@@ -206,7 +204,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t148 = t146 + t147;
   const T t149 = t145 + t148;
   const T t150 = t149 * T(2);
-  outside = ::mechgen::either(outside, !(t148 >= T(0)));
   const T t151 = sqrt(t148);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t151, t150));
   const T t152 = T(1) / t151;
@@ -243,12 +240,15 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
     out[2] = t179;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t38 >= T(0)));
+  outside = ::mechgen::either(outside, !(t89 >= T(0)));
+  outside = ::mechgen::either(outside, !(t148 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t68, t126, t179));
   ::mechgen::store_if_ok(status, out[0], t68);
   ::mechgen::store_if_ok(status, out[1], t126);
   ::mechgen::store_if_ok(status, out[2], t179);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -317,7 +317,6 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[4], t239);
   ::mechgen::store_if_ok(status, out[5], t240);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

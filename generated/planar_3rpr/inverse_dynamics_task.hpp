@@ -74,7 +74,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = sqrt(t17);
   const T t19 = p.m_leg * phi_d;
   const T t20 = t5 * t19;
@@ -271,7 +270,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t210 = t175 * t209;
   const T t211 = t18 * t210;
   const T t212 = k0 * t211;
-  outside = ::mechgen::either(outside, !(t186 >= T(0)));
   const T t213 = sqrt(t186);
   const T t214 = t41 * t200;
   const T t215 = t50 * t190;
@@ -301,7 +299,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t239 = T(2) * t238;
   const T t240 = t233 + t234 + t239;
   const T t241 = t240 * t209;
-  outside = ::mechgen::either(outside, !(t179 >= T(0)));
   const T t242 = sqrt(t179);
   const T t243 = t241 * t242;
   const T t244 = t243 * k11;
@@ -330,6 +327,10 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
     out[5] = t247;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t186 >= T(0)));
+  outside = ::mechgen::either(outside, !(t179 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244, t245, t246, t247));
   ::mechgen::store_if_ok(status, out[0], t212);
   ::mechgen::store_if_ok(status, out[1], t229);
@@ -338,7 +339,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   ::mechgen::store_if_ok(status, out[4], t246);
   ::mechgen::store_if_ok(status, out[5], t247);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

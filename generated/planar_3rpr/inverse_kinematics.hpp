@@ -56,7 +56,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = sqrt(t17);
   const T t19 = t18 * T(0.5);
   const T t20 = t7 - t3;
@@ -67,7 +66,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t25 = t24 - p.R_b;
   const T t26 = t25 * t25;
   const T t27 = t23 + t26;
-  outside = ::mechgen::either(outside, !(t27 >= T(0)));
   const T t28 = sqrt(t27);
   const T t29 = t28 * k4;
   const T t30 = p.R_b * T(0.5);
@@ -79,20 +77,22 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t36 = t34 - t35;
   const T t37 = t36 * t36;
   const T t38 = t33 + t37;
-  outside = ::mechgen::either(outside, !(t38 >= T(0)));
   const T t39 = sqrt(t38);
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t19, t29, t39), singular)))) {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t19, t29, t39)))) {
     out[0] = t19;
     out[1] = t29;
     out[2] = t39;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t27 >= T(0)));
+  outside = ::mechgen::either(outside, !(t38 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t29, t39));
   ::mechgen::store_if_ok(status, out[0], t19);
   ::mechgen::store_if_ok(status, out[1], t29);
   ::mechgen::store_if_ok(status, out[2], t39);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

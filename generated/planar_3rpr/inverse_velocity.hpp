@@ -78,7 +78,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t30 = t25 - t27 + t29;
   const T t31 = t19 * T(3);
   const T t32 = t21 + t31;
-  outside = ::mechgen::either(outside, !(t32 >= T(0)));
   const T t33 = sqrt(t32);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t33, t24));
   const T t34 = t30 / t33;
@@ -105,7 +104,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t55 = t43 * phi_d;
   const T t56 = t55 * T(0.5);
   const T t57 = t52 - t54 - t56;
-  outside = ::mechgen::either(outside, !(t49 >= T(0)));
   const T t58 = sqrt(t49);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t58, t51));
   const T t59 = t57 / t58;
@@ -131,7 +129,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t79 = t63 * y_d;
   const T t80 = t67 * x_d;
   const T t81 = t78 + t79 - t80;
-  outside = ::mechgen::either(outside, !(t75 >= T(0)));
   const T t82 = sqrt(t75);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t77));
   const T t83 = t81 / t82;
@@ -142,12 +139,15 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
     out[2] = t84;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t32 >= T(0)));
+  outside = ::mechgen::either(outside, !(t49 >= T(0)));
+  outside = ::mechgen::either(outside, !(t75 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t34, t60, t84));
   ::mechgen::store_if_ok(status, out[0], t34);
   ::mechgen::store_if_ok(status, out[1], t60);
   ::mechgen::store_if_ok(status, out[2], t84);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

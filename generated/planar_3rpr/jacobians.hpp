@@ -106,7 +106,7 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
     out[17] = t48;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t8, t14, t19, t22, t25, t31, t35, t39, t45, t46, T(0), T(0), T(0), t47, T(0), T(0), T(0), t48));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t8, t14, t19, t22, t25, t31, t35, t39, t45, t46, T(0), T(0), T(0), t47, T(0), T(0), T(0), t48));
   ::mechgen::store_if_ok(status, out[0], t8);
   ::mechgen::store_if_ok(status, out[1], t14);
   ::mechgen::store_if_ok(status, out[2], t19);
@@ -126,7 +126,6 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   ::mechgen::store_if_ok(status, out[16], T(0));
   ::mechgen::store_if_ok(status, out[17], t48);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

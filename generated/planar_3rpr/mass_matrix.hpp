@@ -307,7 +307,6 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   ::mechgen::store_if_ok(status, out[7], t223);
   ::mechgen::store_if_ok(status, out[8], t230);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -73,7 +73,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = sqrt(t17);
   const T t19 = p.m_leg * phi_d;
   const T t20 = t5 * t19;
@@ -270,7 +269,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t210 = t175 * t209;
   const T t211 = t18 * t210;
   const T t212 = k0 * t211;
-  outside = ::mechgen::either(outside, !(t186 >= T(0)));
   const T t213 = sqrt(t186);
   const T t214 = t41 * t200;
   const T t215 = t50 * t190;
@@ -300,7 +298,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t239 = T(2) * t238;
   const T t240 = t233 + t234 + t239;
   const T t241 = t240 * t209;
-  outside = ::mechgen::either(outside, !(t179 >= T(0)));
   const T t242 = sqrt(t179);
   const T t243 = t241 * t242;
   const T t244 = t243 * k11;
@@ -323,12 +320,15 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
     out[2] = t244;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t186 >= T(0)));
+  outside = ::mechgen::either(outside, !(t179 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t229, t244));
   ::mechgen::store_if_ok(status, out[0], t212);
   ::mechgen::store_if_ok(status, out[1], t229);
   ::mechgen::store_if_ok(status, out[2], t244);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -119,7 +119,6 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   const T t73 = k5 * t72;
   const T t74 = t69 + t71 + t73;
   const T t75 = t62 * t68 * t74;
-  outside = ::mechgen::either(outside, !(t75 >= T(0)));
   const T t76 = sqrt(t75);
   singular = ::mechgen::either(singular, t76 == T(0));
   const T t77 = t58 / t76;
@@ -130,12 +129,13 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
     out[2] = t78;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t75 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t55, t57, t78));
   ::mechgen::store_if_ok(status, out[0], t55);
   ::mechgen::store_if_ok(status, out[1], t57);
   ::mechgen::store_if_ok(status, out[2], t78);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

@@ -62,7 +62,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = sqrt(t17);
   const T t19 = p.m_leg * p.g;
   const T t20 = t5 * t19;
@@ -148,7 +147,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t99 = t60 * t98;
   const T t100 = t18 * t99;
   const T t101 = k0 * t100;
-  outside = ::mechgen::either(outside, !(t71 >= T(0)));
   const T t102 = sqrt(t71);
   const T t103 = t30 * t14;
   const T t104 = k1 * t103;
@@ -176,7 +174,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t126 = t27 * t125;
   const T t127 = t126 - t122;
   const T t128 = t127 * t98;
-  outside = ::mechgen::either(outside, !(t64 >= T(0)));
   const T t129 = sqrt(t64);
   const T t130 = t128 * t129;
   const T t131 = k0 * t130;
@@ -186,12 +183,15 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
     out[2] = t131;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t71 >= T(0)));
+  outside = ::mechgen::either(outside, !(t64 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t117, t131));
   ::mechgen::store_if_ok(status, out[0], t101);
   ::mechgen::store_if_ok(status, out[1], t117);
   ::mechgen::store_if_ok(status, out[2], t131);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_3rpr

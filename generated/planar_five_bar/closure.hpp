@@ -58,11 +58,10 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 4
     out[1] = t22;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t11, t22));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t11, t22));
   ::mechgen::store_if_ok(status, out[0], t11);
   ::mechgen::store_if_ok(status, out[1], t22);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -93,11 +93,10 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 8>
     out[1] = t54;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t39, t54));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t39, t54));
   ::mechgen::store_if_ok(status, out[0], t39);
   ::mechgen::store_if_ok(status, out[1], t54);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -153,7 +153,6 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   ::mechgen::store_if_ok(status, out[0], t97);
   ::mechgen::store_if_ok(status, out[1], t102);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

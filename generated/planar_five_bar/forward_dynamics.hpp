@@ -231,7 +231,6 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[2], t167);
   ::mechgen::store_if_ok(status, out[3], t172);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

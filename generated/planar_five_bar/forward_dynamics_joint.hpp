@@ -87,7 +87,6 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t42 = T(1) / t34;
   const T t43 = t41 * t42;
   const T t44 = t36 - t43;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
   const T t45 = sqrt(t44);
   const T t46 = t31 * t42;
   const T t47 = t45 + t46;
@@ -98,11 +97,12 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
     u[1] = t47;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47));
   ::mechgen::store_if_ok(status, u[0], t49);
   ::mechgen::store_if_ok(status, u[1], t47);
   return status;
-  return Status::ok;
 }
 
 /// What forward_dynamics_joint computes once x, y are known.
@@ -321,7 +321,6 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::store_if_ok(status, out[2], t177);
   ::mechgen::store_if_ok(status, out[3], t182);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

@@ -91,7 +91,6 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[0], t39);
   ::mechgen::store_if_ok(status, out[1], t43);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -56,13 +56,11 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t12 = t10 + t11;
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
-  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = sqrt(t14);
   const ::mechgen::condition<T> singular_t15 = t15 == T(0);
   singular = ::mechgen::either(singular, singular_t15);
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
   const T t18 = acos(t17);
   const T t19 = t5 - t18;
   const T t20 = sin(t19);
@@ -118,13 +116,11 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t69 = t11 + t68;
   const T t70 = t69 + t8;
   const T t71 = t69 * t6;
-  outside = ::mechgen::either(outside, !(t71 >= T(0)));
   const T t72 = sqrt(t71);
   const ::mechgen::condition<T> singular_t72 = t72 == T(0);
   singular = ::mechgen::either(singular, singular_t72);
   const T t73 = t70 / t72;
   const T t74 = t73 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t74 >= T(-1) && t74 <= T(1)), singular_t72));
   const T t75 = acos(t74);
   const T t76 = p.d - x;
   const T t77 = p.L_p * t76;
@@ -183,11 +179,15 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
     out[1] = t126;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
+  outside = ::mechgen::either(outside, !(t71 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t74 >= T(-1) && t74 <= T(1)), singular_t72));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t66, t126));
   ::mechgen::store_if_ok(status, out[0], t66);
   ::mechgen::store_if_ok(status, out[1], t126);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

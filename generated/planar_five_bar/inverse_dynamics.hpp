@@ -142,7 +142,6 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[2], t86);
   ::mechgen::store_if_ok(status, out[3], t87);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

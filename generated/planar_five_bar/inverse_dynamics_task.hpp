@@ -50,13 +50,11 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t6 = t4 - t5;
   const T t7 = t3 + t6;
   const T t8 = t3 * t4;
-  outside = ::mechgen::either(outside, !(t8 >= T(0)));
   const T t9 = sqrt(t8);
   const ::mechgen::condition<T> singular_t9 = t9 == T(0);
   singular = ::mechgen::either(singular, singular_t9);
   const T t10 = t7 / t9;
   const T t11 = t10 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t11 >= T(-1) && t11 <= T(1)), singular_t9));
   const T t12 = acos(t11);
   const T t13 = p.L_p * y;
   const T t14 = t13 * T(-2);
@@ -88,13 +86,11 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t40 = t39 + t0;
   const T t41 = t6 + t40;
   const T t42 = t4 * t40;
-  outside = ::mechgen::either(outside, !(t42 >= T(0)));
   const T t43 = sqrt(t42);
   const ::mechgen::condition<T> singular_t43 = t43 == T(0);
   singular = ::mechgen::either(singular, singular_t43);
   const T t44 = t41 / t43;
   const T t45 = t44 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t45 >= T(-1) && t45 <= T(1)), singular_t43));
   const T t46 = acos(t45);
   const T t47 = t37 - t46;
   const T t48 = cos(t47);
@@ -238,13 +234,17 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
     out[3] = t178;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t8 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t11 >= T(-1) && t11 <= T(1)), singular_t9));
+  outside = ::mechgen::either(outside, !(t42 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t45 >= T(-1) && t45 <= T(1)), singular_t43));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t122, t176, t177, t178));
   ::mechgen::store_if_ok(status, out[0], t122);
   ::mechgen::store_if_ok(status, out[1], t176);
   ::mechgen::store_if_ok(status, out[2], t177);
   ::mechgen::store_if_ok(status, out[3], t178);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -54,13 +54,11 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t12 = t10 + t11;
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
-  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = sqrt(t14);
   const ::mechgen::condition<T> singular_t15 = t15 == T(0);
   singular = ::mechgen::either(singular, singular_t15);
   const T t16 = t13 / t15;
   const T t17 = t16 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
   const T t18 = acos(t17);
   const T t19 = t5 - t18;
   const T t20 = cos(t19);
@@ -89,13 +87,11 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t42 = t11 + t41;
   const T t43 = t42 + t8;
   const T t44 = t42 * t6;
-  outside = ::mechgen::either(outside, !(t44 >= T(0)));
   const T t45 = sqrt(t44);
   const ::mechgen::condition<T> singular_t45 = t45 == T(0);
   singular = ::mechgen::either(singular, singular_t45);
   const T t46 = t43 / t45;
   const T t47 = t46 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(-1) && t47 <= T(1)), singular_t45));
   const T t48 = acos(t47);
   const T t49 = p.d - x;
   const T t50 = p.L_p * t49;
@@ -128,11 +124,15 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
     out[1] = t73;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
+  outside = ::mechgen::either(outside, !(t44 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(-1) && t47 <= T(1)), singular_t45));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t73));
   ::mechgen::store_if_ok(status, out[0], t39);
   ::mechgen::store_if_ok(status, out[1], t73);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -72,7 +72,7 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
     out[7] = t31;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31));
   ::mechgen::store_if_ok(status, out[0], t4);
   ::mechgen::store_if_ok(status, out[1], t8);
   ::mechgen::store_if_ok(status, out[2], t13);
@@ -82,7 +82,6 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   ::mechgen::store_if_ok(status, out[6], T(0));
   ::mechgen::store_if_ok(status, out[7], t31);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

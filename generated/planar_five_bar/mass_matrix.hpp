@@ -131,7 +131,6 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   ::mechgen::store_if_ok(status, out[2], t65);
   ::mechgen::store_if_ok(status, out[3], t80);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -17,6 +17,7 @@
 #include "planar_five_bar.hpp"
 
 #include <array>
+#include <utility>
 
 extern "C" const double mechgen_planar_five_bar_param_defaults[MECHGEN_PLANAR_FIVE_BAR_N_PARAMS] = {0.1, 0.2, 0.3, 0.3, 0.1, 0.004, 0.1, 0.2, 9.81};
 
@@ -29,24 +30,33 @@ mechgen::planar_five_bar::Params<T> params_or_defaults(const T* param) noexcept 
   return param ? mechgen::planar_five_bar::Params<T>::from_array(param) : mechgen::planar_five_bar::Params<T>{};
 }
 
+// load and store element by element (index sequences, not loops): -Os keeps a copy loop as
+// a loop, which on a Cortex-M4F costs more than the kernel's own loads and stores
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_each(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
 template <typename T, std::size_t N>
 std::array<T, N> load(const T* values) noexcept {
-  std::array<T, N> a{};
-  for (std::size_t i = 0; i < N; ++i) a[i] = values[i];
-  return a;
+  return load_each(values, std::make_index_sequence<N>{});
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+void store_each(const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = a[I]), ...);
 }
 
 template <typename T, std::size_t N>
 int store(int status, const std::array<T, N>& a, T* values) noexcept {
-  if (status == 0)
-    for (std::size_t i = 0; i < N; ++i) values[i] = a[i];
+  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});
   return status;
 }
 
 }  // namespace
 
 extern "C" int mechgen_planar_five_bar_closure_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::closure(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -75,7 +85,7 @@ extern "C" size_t mechgen_planar_five_bar_closure_batch_d(const double* param, s
 }
 
 extern "C" int mechgen_planar_five_bar_closure_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::closure(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -104,7 +114,7 @@ extern "C" size_t mechgen_planar_five_bar_closure_batch_f(const float* param, si
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_d(const double* param, const double* in, double* out) {
-  std::array<double, 8> result{};
+  std::array<double, 8> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -133,7 +143,7 @@ extern "C" size_t mechgen_planar_five_bar_jacobians_batch_d(const double* param,
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_f(const float* param, const float* in, float* out) {
-  std::array<float, 8> result{};
+  std::array<float, 8> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -162,7 +172,7 @@ extern "C" size_t mechgen_planar_five_bar_jacobians_batch_f(const float* param, 
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_d(const double* param, const double* in, double* out) {
-  std::array<double, 3> result{};
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::singularity(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -191,7 +201,7 @@ extern "C" size_t mechgen_planar_five_bar_singularity_batch_d(const double* para
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_f(const float* param, const float* in, float* out) {
-  std::array<float, 3> result{};
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::singularity(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -220,7 +230,7 @@ extern "C" size_t mechgen_planar_five_bar_singularity_batch_f(const float* param
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(params_or_defaults(param), load<double, 2>(in), result));
   return store(status, result, out);
 }
@@ -249,7 +259,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_kinematics_batch_d(const doubl
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(params_or_defaults(param), load<float, 2>(in), result));
   return store(status, result, out);
 }
@@ -278,7 +288,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_kinematics_batch_f(const float
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<double, 2>(in), result));
   return store(status, result, out);
 }
@@ -298,14 +308,14 @@ extern "C" size_t mechgen_planar_five_bar_forward_kinematics_batch_d(const doubl
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<double, 2>(in), load<double, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<float, 2>(in), result));
   return store(status, result, out);
 }
@@ -325,14 +335,14 @@ extern "C" size_t mechgen_planar_five_bar_forward_kinematics_batch_f(const float
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<float, 2>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -361,7 +371,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_velocity_batch_d(const double*
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -390,7 +400,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_velocity_batch_f(const float* 
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -419,7 +429,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_velocity_batch_d(const double*
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -448,7 +458,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_velocity_batch_f(const float* 
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -477,7 +487,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_acceleration_batch_d(const dou
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -506,7 +516,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_acceleration_batch_f(const flo
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(params_or_defaults(param), load<double, 8>(in), result));
   return store(status, result, out);
 }
@@ -535,7 +545,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_acceleration_batch_d(const dou
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(params_or_defaults(param), load<float, 8>(in), result));
   return store(status, result, out);
 }
@@ -564,7 +574,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_acceleration_batch_f(const flo
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -593,7 +603,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_batch_d(const double*
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -622,7 +632,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_batch_f(const float* 
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -651,7 +661,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_task_batch_d(const do
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -680,7 +690,7 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_task_batch_f(const fl
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -700,14 +710,14 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_joint_batch_d(const d
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<double, 6>(in), load<double, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -727,14 +737,14 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_joint_batch_f(const f
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<float, 6>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_mass_matrix_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(params_or_defaults(param), load<double, 4>(in), result));
   return store(status, result, out);
 }
@@ -763,7 +773,7 @@ extern "C" size_t mechgen_planar_five_bar_mass_matrix_batch_d(const double* para
 }
 
 extern "C" int mechgen_planar_five_bar_mass_matrix_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(params_or_defaults(param), load<float, 4>(in), result));
   return store(status, result, out);
 }
@@ -792,7 +802,7 @@ extern "C" size_t mechgen_planar_five_bar_mass_matrix_batch_f(const float* param
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(params_or_defaults(param), load<double, 10>(in), result));
   return store(status, result, out);
 }
@@ -821,7 +831,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_batch_d(const double*
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(params_or_defaults(param), load<float, 10>(in), result));
   return store(status, result, out);
 }
@@ -850,7 +860,7 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_batch_f(const float* 
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -870,14 +880,14 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_joint_batch_d(const d
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start,
                                    double* out) {
-  std::array<double, 4> result{};
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<double, 6>(in), load<double, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }
@@ -897,14 +907,14 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_joint_batch_f(const f
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start,
                                    float* out) {
-  std::array<float, 4> result{};
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<float, 6>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_static_forces_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(params_or_defaults(param), load<double, 2>(in), result));
   return store(status, result, out);
 }
@@ -933,7 +943,7 @@ extern "C" size_t mechgen_planar_five_bar_static_forces_batch_d(const double* pa
 }
 
 extern "C" int mechgen_planar_five_bar_static_forces_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(params_or_defaults(param), load<float, 2>(in), result));
   return store(status, result, out);
 }
@@ -962,7 +972,7 @@ extern "C" size_t mechgen_planar_five_bar_static_forces_batch_f(const float* par
 }
 
 extern "C" int mechgen_planar_five_bar_energy_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::energy(params_or_defaults(param), load<double, 8>(in), result));
   return store(status, result, out);
 }
@@ -991,7 +1001,7 @@ extern "C" size_t mechgen_planar_five_bar_energy_batch_d(const double* param, si
 }
 
 extern "C" int mechgen_planar_five_bar_energy_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::energy(params_or_defaults(param), load<float, 8>(in), result));
   return store(status, result, out);
 }
@@ -1020,7 +1030,7 @@ extern "C" size_t mechgen_planar_five_bar_energy_batch_f(const float* param, siz
 }
 
 extern "C" int mechgen_planar_five_bar_power_d(const double* param, const double* in, double* out) {
-  std::array<double, 1> result{};
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::power(params_or_defaults(param), load<double, 12>(in), result));
   return store(status, result, out);
 }
@@ -1049,7 +1059,7 @@ extern "C" size_t mechgen_planar_five_bar_power_batch_d(const double* param, siz
 }
 
 extern "C" int mechgen_planar_five_bar_power_f(const float* param, const float* in, float* out) {
-  std::array<float, 1> result{};
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::power(params_or_defaults(param), load<float, 12>(in), result));
   return store(status, result, out);
 }
@@ -1078,7 +1088,7 @@ extern "C" size_t mechgen_planar_five_bar_power_batch_f(const float* param, size
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_d(const double* param, const double* in, double* out) {
-  std::array<double, 2> result{};
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(params_or_defaults(param), load<double, 6>(in), result));
   return store(status, result, out);
 }
@@ -1107,7 +1117,7 @@ extern "C" size_t mechgen_planar_five_bar_rod_tension_batch_d(const double* para
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_f(const float* param, const float* in, float* out) {
-  std::array<float, 2> result{};
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(params_or_defaults(param), load<float, 6>(in), result));
   return store(status, result, out);
 }

@@ -139,7 +139,6 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 12>
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t88));
   ::mechgen::store_if_ok(status, out[0], t88);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

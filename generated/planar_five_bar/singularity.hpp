@@ -70,7 +70,6 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   const T t33 = t10 * t10;
   const T t34 = t32 + t33;
   const T t35 = t31 * t34;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = sqrt(t35);
   singular = ::mechgen::either(singular, t36 == T(0));
   const T t37 = t28 / t36;
@@ -81,12 +80,13 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
     out[2] = t38;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t38));
   ::mechgen::store_if_ok(status, out[0], t17);
   ::mechgen::store_if_ok(status, out[1], t27);
   ::mechgen::store_if_ok(status, out[2], t38);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

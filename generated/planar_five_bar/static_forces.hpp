@@ -48,13 +48,11 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t8 = t6 - t7;
   const T t9 = t5 + t8;
   const T t10 = t5 * t6;
-  outside = ::mechgen::either(outside, !(t10 >= T(0)));
   const T t11 = sqrt(t10);
   const ::mechgen::condition<T> singular_t11 = t11 == T(0);
   singular = ::mechgen::either(singular, singular_t11);
   const T t12 = t9 / t11;
   const T t13 = t12 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t13 >= T(-1) && t13 <= T(1)), singular_t11));
   const T t14 = acos(t13);
   const T t15 = p.L_p * y;
   const T t16 = t15 * T(-2);
@@ -77,13 +75,11 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t33 = t32 + t2;
   const T t34 = t8 + t33;
   const T t35 = t6 * t33;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = sqrt(t35);
   const ::mechgen::condition<T> singular_t36 = t36 == T(0);
   singular = ::mechgen::either(singular, singular_t36);
   const T t37 = t34 / t36;
   const T t38 = t37 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t38 >= T(-1) && t38 <= T(1)), singular_t36));
   const T t39 = acos(t38);
   const T t40 = t30 - t39;
   const T t41 = cos(t40);
@@ -137,11 +133,15 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
     out[1] = t85;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t10 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t13 >= T(-1) && t13 <= T(1)), singular_t11));
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t38 >= T(-1) && t38 <= T(1)), singular_t36));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t74, t85));
   ::mechgen::store_if_ok(status, out[0], t74);
   ::mechgen::store_if_ok(status, out[1], t85);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::planar_five_bar

@@ -64,12 +64,11 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6
     out[2] = t25;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t11, t17, t25));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t11, t17, t25));
   ::mechgen::store_if_ok(status, out[0], t11);
   ::mechgen::store_if_ok(status, out[1], t17);
   ::mechgen::store_if_ok(status, out[2], t25);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -66,11 +66,10 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
     out[1] = t27;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t17, t27));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t17, t27));
   ::mechgen::store_if_ok(status, out[0], t17);
   ::mechgen::store_if_ok(status, out[1], t27);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -304,7 +304,6 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[4], t225);
   ::mechgen::store_if_ok(status, out[5], t233);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -90,7 +90,6 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const T t48 = sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -107,12 +106,13 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
     u[2] = t49;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49));
   ::mechgen::store_if_ok(status, u[0], t53);
   ::mechgen::store_if_ok(status, u[1], t57);
   ::mechgen::store_if_ok(status, u[2], t49);
   return status;
-  return Status::ok;
 }
 
 /// What forward_kinematics computes once x, y, z are known.
@@ -130,12 +130,11 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
     out[2] = z;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, z));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z));
   ::mechgen::store_if_ok(status, out[0], x);
   ::mechgen::store_if_ok(status, out[1], y);
   ::mechgen::store_if_ok(status, out[2], z);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

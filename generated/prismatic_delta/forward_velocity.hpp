@@ -124,7 +124,6 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[1], t60);
   ::mechgen::store_if_ok(status, out[2], t70);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -56,7 +56,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t13 = t11 + t12;
   const T t14 = t10 - t13;
   const T t15 = t9 - t13;
-  outside = ::mechgen::either(outside, !(t15 >= T(0)));
   const T t16 = sqrt(t15);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t16, t14));
   const T t17 = T(1) / t16;
@@ -78,7 +77,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t33 = t32 + t11;
   const T t34 = t10 - t33;
   const T t35 = t9 - t33;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = sqrt(t35);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t36, t34));
   const T t37 = T(1) / t36;
@@ -99,7 +97,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t52 = t50 + t51;
   const T t53 = t10 - t52;
   const T t54 = t9 - t52;
-  outside = ::mechgen::either(outside, !(t54 >= T(0)));
   const T t55 = sqrt(t54);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t55, t53));
   const T t56 = T(1) / t55;
@@ -114,12 +111,15 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
     out[2] = t61;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t15 >= T(0)));
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  outside = ::mechgen::either(outside, !(t54 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t42, t61));
   ::mechgen::store_if_ok(status, out[0], t27);
   ::mechgen::store_if_ok(status, out[1], t42);
   ::mechgen::store_if_ok(status, out[2], t61);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -167,7 +167,6 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[4], t102);
   ::mechgen::store_if_ok(status, out[5], t103);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -51,7 +51,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   const T t10 = sqrt(t9);
   const T t11 = p.m_plat * p.g;
   const T t12 = p.m_link * p.g;
@@ -73,13 +72,11 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t28 = x * x;
   const T t29 = t27 + t28;
   const T t30 = t0 - t29;
-  outside = ::mechgen::either(outside, !(t30 >= T(0)));
   const T t31 = sqrt(t30);
   const T t32 = t20 * t31;
   const T t33 = t20 * t20;
   const T t34 = t33 + t4;
   const T t35 = t0 - t34;
-  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const T t36 = sqrt(t35);
   const T t37 = t36 * x;
   const T t38 = t32 - t37;
@@ -201,6 +198,10 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
     out[5] = t143;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
+  outside = ::mechgen::either(outside, !(t30 >= T(0)));
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t82, t111, t140, t141, t142, t143));
   ::mechgen::store_if_ok(status, out[0], t82);
   ::mechgen::store_if_ok(status, out[1], t111);
@@ -209,7 +210,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   ::mechgen::store_if_ok(status, out[4], t142);
   ::mechgen::store_if_ok(status, out[5], t143);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -53,7 +53,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t12 = x_d * t7;
   const T t13 = t11 + t12;
   const T t14 = t0 - t9;
-  outside = ::mechgen::either(outside, !(t14 >= T(0)));
   const T t15 = sqrt(t14);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t15, t10));
   const T t16 = t13 / t15;
@@ -65,7 +64,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t22 = x_d * t18;
   const T t23 = t22 + t11;
   const T t24 = t0 - t20;
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = sqrt(t24);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t21));
   const T t26 = t23 / t25;
@@ -80,7 +78,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t35 = x_d * x;
   const T t36 = t34 + t35;
   const T t37 = t0 - t32;
-  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const T t38 = sqrt(t37);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t38, t33));
   const T t39 = t36 / t38;
@@ -91,12 +88,15 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
     out[2] = t40;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t14 >= T(0)));
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t40));
   ::mechgen::store_if_ok(status, out[0], t17);
   ::mechgen::store_if_ok(status, out[1], t27);
   ::mechgen::store_if_ok(status, out[2], t40);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -64,14 +64,12 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t22 = t20 + t21;
   const T t23 = p.l * p.l;
   const T t24 = t23 - t22;
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = sqrt(t24);
   const T t26 = t11 * t25;
   const T t27 = t11 * t11;
   const T t28 = t16 * t16;
   const T t29 = t27 + t28;
   const T t30 = t23 - t29;
-  outside = ::mechgen::either(outside, !(t30 >= T(0)));
   const T t31 = sqrt(t30);
   const T t32 = t31 * x;
   const T t33 = t26 - t32;
@@ -90,7 +88,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t46 = t44 * t44;
   const T t47 = t28 + t46;
   const T t48 = t23 - t47;
-  outside = ::mechgen::either(outside, !(t48 >= T(0)));
   const T t49 = sqrt(t48);
   const T t50 = t31 - t49;
   const T t51 = t16 * t50;
@@ -145,12 +142,15 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
     out[2] = t88;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  outside = ::mechgen::either(outside, !(t30 >= T(0)));
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t74, t88));
   ::mechgen::store_if_ok(status, out[0], t60);
   ::mechgen::store_if_ok(status, out[1], t74);
   ::mechgen::store_if_ok(status, out[2], t88);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -59,14 +59,12 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t21 = x * x;
   const T t22 = t20 + t21;
   const T t23 = t17 - t22;
-  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = sqrt(t23);
   const T t25 = t13 * t24;
   const T t26 = t8 * t8;
   const T t27 = t13 * t13;
   const T t28 = t26 + t27;
   const T t29 = t17 - t28;
-  outside = ::mechgen::either(outside, !(t29 >= T(0)));
   const T t30 = sqrt(t29);
   const T t31 = t30 * t10;
   const T t32 = t25 - t31;
@@ -75,7 +73,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t35 = t33 * t33;
   const T t36 = t27 + t35;
   const T t37 = t17 - t36;
-  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const T t38 = sqrt(t37);
   const T t39 = t30 - t38;
   const T t40 = t13 * t39;
@@ -107,12 +104,15 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
     out[2] = t61;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
+  outside = ::mechgen::either(outside, !(t29 >= T(0)));
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t55, t61));
   ::mechgen::store_if_ok(status, out[0], t49);
   ::mechgen::store_if_ok(status, out[1], t55);
   ::mechgen::store_if_ok(status, out[2], t61);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta

@@ -118,12 +118,11 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6
     out[2] = t72;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t27, t51, t72));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t27, t51, t72));
   ::mechgen::store_if_ok(status, out[0], t27);
   ::mechgen::store_if_ok(status, out[1], t51);
   ::mechgen::store_if_ok(status, out[2], t72);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -81,11 +81,10 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
     out[1] = t40;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t20, t40));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t20, t40));
   ::mechgen::store_if_ok(status, out[0], t20);
   ::mechgen::store_if_ok(status, out[1], t40);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -257,7 +257,6 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   ::mechgen::store_if_ok(status, out[1], t187);
   ::mechgen::store_if_ok(status, out[2], t193);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

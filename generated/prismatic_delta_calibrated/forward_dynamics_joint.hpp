@@ -259,7 +259,6 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t204 = T(1) / t193;
   const T t205 = t203 * t204;
   const T t206 = t195 - t205;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
   const T t207 = sqrt(t206);
   const T t208 = t179 * t204;
   const T t209 = t207 + t208;
@@ -277,12 +276,13 @@ inline Status forward_dynamics_joint_initial_guess(const Params<T>& p, const std
     u[2] = t217;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t206 >= T(0)), ::mechgen::either(::mechgen::either(singular_t138, singular_t193), singular_t194)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t212, t215, t217));
   ::mechgen::store_if_ok(status, u[0], t212);
   ::mechgen::store_if_ok(status, u[1], t215);
   ::mechgen::store_if_ok(status, u[2], t217);
   return status;
-  return Status::ok;
 }
 
 /// What forward_dynamics_joint computes once x, y, z are known.
@@ -782,7 +782,6 @@ inline Status forward_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::store_if_ok(status, out[4], t438);
   ::mechgen::store_if_ok(status, out[5], t445);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

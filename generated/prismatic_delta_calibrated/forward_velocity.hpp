@@ -189,7 +189,6 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[1], t117);
   ::mechgen::store_if_ok(status, out[2], t128);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

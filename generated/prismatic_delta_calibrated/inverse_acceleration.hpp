@@ -68,7 +68,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t18 = t17 * t17;
   const T t19 = t11 + t18;
   const T t20 = t9 - t19;
-  outside = ::mechgen::either(outside, !(t20 >= T(0)));
   const T t21 = sqrt(t20);
   const T t22 = p.tilt_y * t21;
   const T t23 = t22 - y;
@@ -133,7 +132,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t81 = p.dl2 + p.l;
   const T t82 = t81 * t81;
   const T t83 = t82 - t80;
-  outside = ::mechgen::either(outside, !(t83 >= T(0)));
   const T t84 = sqrt(t83);
   const T t85 = p.tilt_y * t84;
   const T t86 = t85 - y;
@@ -187,7 +185,6 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T t133 = p.dl3 + p.l;
   const T t134 = t133 * t133;
   const T t135 = t134 - t132;
-  outside = ::mechgen::either(outside, !(t135 >= T(0)));
   const T t136 = sqrt(t135);
   const T t137 = t136 * p.tilt_y;
   const T t138 = t137 - y;
@@ -228,12 +225,15 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
     out[2] = t168;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t20 >= T(0)));
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
+  outside = ::mechgen::either(outside, !(t135 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t62, t117, t168));
   ::mechgen::store_if_ok(status, out[0], t62);
   ::mechgen::store_if_ok(status, out[1], t117);
   ::mechgen::store_if_ok(status, out[2], t168);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -70,7 +70,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t19 = t18 * t18;
   const T t20 = t12 + t19;
   const T t21 = t10 - t20;
-  outside = ::mechgen::either(outside, !(t21 >= T(0)));
   const T t22 = sqrt(t21);
   const T t23 = p.tilt_y * t22;
   const T t24 = t23 - y;
@@ -134,7 +133,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t81 = p.dl3 + p.l;
   const T t82 = t81 * t81;
   const T t83 = t82 - t80;
-  outside = ::mechgen::either(outside, !(t83 >= T(0)));
   const T t84 = sqrt(t83);
   const T t85 = k6 + p.da2;
   const T t86 = cos(t85);
@@ -157,7 +155,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t103 = p.dl2 + p.l;
   const T t104 = t103 * t103;
   const T t105 = t104 - t102;
-  outside = ::mechgen::either(outside, !(t105 >= T(0)));
   const T t106 = sqrt(t105);
   const T t107 = p.tilt_x * t106;
   const T t108 = t107 - x;
@@ -367,6 +364,10 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
     out[5] = t302;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t21 >= T(0)));
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
+  outside = ::mechgen::either(outside, !(t105 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t215, t256, t299, t300, t301, t302));
   ::mechgen::store_if_ok(status, out[0], t215);
   ::mechgen::store_if_ok(status, out[1], t256);
@@ -375,7 +376,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   ::mechgen::store_if_ok(status, out[4], t301);
   ::mechgen::store_if_ok(status, out[5], t302);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

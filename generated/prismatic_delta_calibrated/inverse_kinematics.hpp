@@ -61,7 +61,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t18 = t17 * t17;
   const T t19 = t11 + t18;
   const T t20 = t1 - t19;
-  outside = ::mechgen::either(outside, !(t20 >= T(0)));
   const T t21 = sqrt(t20);
   const T t22 = p.tilt_x * x;
   const T t23 = z + t22;
@@ -90,7 +89,6 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t46 = p.dl2 + p.l;
   const T t47 = t46 * t46;
   const T t48 = t47 - t45;
-  outside = ::mechgen::either(outside, !(t48 >= T(0)));
   const T t49 = sqrt(t48);
   const T t50 = t49 + t25;
   const T t51 = t50 - p.e2;
@@ -112,22 +110,24 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t67 = p.dl3 + p.l;
   const T t68 = t67 * t67;
   const T t69 = t68 - t66;
-  outside = ::mechgen::either(outside, !(t69 >= T(0)));
   const T t70 = sqrt(t69);
   const T t71 = t70 + t25;
   const T t72 = t71 - p.e3;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t27, t51, t72), singular)))) {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t27, t51, t72)))) {
     out[0] = t27;
     out[1] = t51;
     out[2] = t72;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t20 >= T(0)));
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
+  outside = ::mechgen::either(outside, !(t69 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t51, t72));
   ::mechgen::store_if_ok(status, out[0], t27);
   ::mechgen::store_if_ok(status, out[1], t51);
   ::mechgen::store_if_ok(status, out[2], t72);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

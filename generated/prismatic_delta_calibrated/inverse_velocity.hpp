@@ -66,7 +66,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t18 = t17 * t17;
   const T t19 = t11 + t18;
   const T t20 = t1 - t19;
-  outside = ::mechgen::either(outside, !(t20 >= T(0)));
   const T t21 = sqrt(t20);
   const T t22 = p.tilt_x * t21;
   const T t23 = x - t22;
@@ -107,7 +106,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t57 = p.dl2 + p.l;
   const T t58 = t57 * t57;
   const T t59 = t58 - t56;
-  outside = ::mechgen::either(outside, !(t59 >= T(0)));
   const T t60 = sqrt(t59);
   const T t61 = p.tilt_x * t60;
   const T t62 = t61 - x;
@@ -146,7 +144,6 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t94 = p.dl3 + p.l;
   const T t95 = t94 * t94;
   const T t96 = t95 - t93;
-  outside = ::mechgen::either(outside, !(t96 >= T(0)));
   const T t97 = sqrt(t96);
   const T t98 = t97 * p.tilt_x;
   const T t99 = x - t98;
@@ -172,12 +169,15 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
     out[2] = t114;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t20 >= T(0)));
+  outside = ::mechgen::either(outside, !(t59 >= T(0)));
+  outside = ::mechgen::either(outside, !(t96 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t38, t78, t114));
   ::mechgen::store_if_ok(status, out[0], t38);
   ::mechgen::store_if_ok(status, out[1], t78);
   ::mechgen::store_if_ok(status, out[2], t114);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -124,7 +124,7 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
     out[17] = t47;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t16, t24, t13, t37, t45, t34, t56, t63, t47, t13, T(0), T(0), T(0), t34, T(0), T(0), T(0), t47));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t16, t24, t13, t37, t45, t34, t56, t63, t47, t13, T(0), T(0), T(0), t34, T(0), T(0), T(0), t47));
   ::mechgen::store_if_ok(status, out[0], t16);
   ::mechgen::store_if_ok(status, out[1], t24);
   ::mechgen::store_if_ok(status, out[2], t13);
@@ -144,7 +144,6 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   ::mechgen::store_if_ok(status, out[16], T(0));
   ::mechgen::store_if_ok(status, out[17], t47);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

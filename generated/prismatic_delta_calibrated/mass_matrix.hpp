@@ -306,7 +306,6 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   ::mechgen::store_if_ok(status, out[7], t228);
   ::mechgen::store_if_ok(status, out[8], t235);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -65,7 +65,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t16 = p.dl3 + p.l;
   const T t17 = t16 * t16;
   const T t18 = t17 - t15;
-  outside = ::mechgen::either(outside, !(t18 >= T(0)));
   const T t19 = sqrt(t18);
   const T t20 = k4 + p.da2;
   const T t21 = cos(t20);
@@ -88,7 +87,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t38 = p.dl2 + p.l;
   const T t39 = t38 * t38;
   const T t40 = t39 - t37;
-  outside = ::mechgen::either(outside, !(t40 >= T(0)));
   const T t41 = sqrt(t40);
   const T t42 = p.tilt_x * t41;
   const T t43 = t42 - x;
@@ -194,7 +192,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t143 = t142 * t142;
   const T t144 = t136 + t143;
   const T t145 = t126 - t144;
-  outside = ::mechgen::either(outside, !(t145 >= T(0)));
   const T t146 = sqrt(t145);
   const T t147 = p.tilt_x * t146;
   const T t148 = x - t147;
@@ -283,12 +280,15 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
     out[2] = t211;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t18 >= T(0)));
+  outside = ::mechgen::either(outside, !(t40 >= T(0)));
+  outside = ::mechgen::either(outside, !(t145 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t182, t197, t211));
   ::mechgen::store_if_ok(status, out[0], t182);
   ::mechgen::store_if_ok(status, out[1], t197);
   ::mechgen::store_if_ok(status, out[2], t211);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

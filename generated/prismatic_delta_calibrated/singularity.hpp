@@ -136,7 +136,6 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   const T t89 = t13 * t13;
   const T t90 = t87 + t88 + t89;
   const T t91 = t82 * t86 * t90;
-  outside = ::mechgen::either(outside, !(t91 >= T(0)));
   const T t92 = sqrt(t91);
   singular = ::mechgen::either(singular, t92 == T(0));
   const T t93 = t78 / t92;
@@ -146,12 +145,13 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
     out[2] = t93;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t91 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t76, t77, t93));
   ::mechgen::store_if_ok(status, out[0], t76);
   ::mechgen::store_if_ok(status, out[1], t77);
   ::mechgen::store_if_ok(status, out[2], t93);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -66,7 +66,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t21 = p.dl3 + p.l;
   const T t22 = t21 * t21;
   const T t23 = t22 - t20;
-  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = sqrt(t23);
   const T t25 = k4 + p.da2;
   const T t26 = cos(t25);
@@ -89,7 +88,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t43 = p.dl2 + p.l;
   const T t44 = t43 * t43;
   const T t45 = t44 - t42;
-  outside = ::mechgen::either(outside, !(t45 >= T(0)));
   const T t46 = sqrt(t45);
   const T t47 = p.tilt_x * t46;
   const T t48 = t47 - x;
@@ -143,7 +141,6 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t96 = t95 * t95;
   const T t97 = t89 + t96;
   const T t98 = t79 - t97;
-  outside = ::mechgen::either(outside, !(t98 >= T(0)));
   const T t99 = sqrt(t98);
   const T t100 = p.tilt_x * t99;
   const T t101 = x - t100;
@@ -213,12 +210,15 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
     out[2] = t160;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
+  outside = ::mechgen::either(outside, !(t45 >= T(0)));
+  outside = ::mechgen::either(outside, !(t98 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t134, t147, t160));
   ::mechgen::store_if_ok(status, out[0], t134);
   ::mechgen::store_if_ok(status, out[1], t147);
   ::mechgen::store_if_ok(status, out[2], t160);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -115,12 +115,11 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6
     out[2] = t69;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t13, t41, t69));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t13, t41, t69));
   ::mechgen::store_if_ok(status, out[0], t13);
   ::mechgen::store_if_ok(status, out[1], t41);
   ::mechgen::store_if_ok(status, out[2], t69);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

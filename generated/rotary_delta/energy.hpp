@@ -166,11 +166,10 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
     out[1] = t122;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t108, t122));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t108, t122));
   ::mechgen::store_if_ok(status, out[0], t108);
   ::mechgen::store_if_ok(status, out[1], t122);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -351,7 +351,6 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   ::mechgen::store_if_ok(status, out[1], t262);
   ::mechgen::store_if_ok(status, out[2], t269);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

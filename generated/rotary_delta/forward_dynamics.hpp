@@ -695,7 +695,6 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[4], t585);
   ::mechgen::store_if_ok(status, out[5], t594);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

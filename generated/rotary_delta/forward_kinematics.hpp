@@ -141,7 +141,6 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T t94 = t92 / t93;
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
   const T t97 = sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
@@ -158,12 +157,13 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
     u[2] = t106;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
   ::mechgen::store_if_ok(status, u[0], t101);
   ::mechgen::store_if_ok(status, u[1], t104);
   ::mechgen::store_if_ok(status, u[2], t106);
   return status;
-  return Status::ok;
 }
 
 /// What forward_kinematics computes once x, y, z are known.
@@ -181,12 +181,11 @@ inline Status forward_kinematics_finish(const Params<T>& p, const std::array<T, 
     out[2] = z;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(x, y, z));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z));
   ::mechgen::store_if_ok(status, out[0], x);
   ::mechgen::store_if_ok(status, out[1], y);
   ::mechgen::store_if_ok(status, out[2], z);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

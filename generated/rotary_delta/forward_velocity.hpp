@@ -212,7 +212,6 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[1], t130);
   ::mechgen::store_if_ok(status, out[2], t146);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

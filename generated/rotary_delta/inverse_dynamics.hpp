@@ -440,7 +440,6 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   ::mechgen::store_if_ok(status, out[4], t359);
   ::mechgen::store_if_ok(status, out[5], t360);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

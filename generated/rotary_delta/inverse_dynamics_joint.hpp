@@ -144,7 +144,6 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t94 = t92 / t93;
   const T t95 = T(3) * t94;
   const T t96 = t95 - t91;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
   const T t97 = sqrt(t96);
   const T t98 = t83 + t97;
   const T t99 = t98 * t73;
@@ -161,12 +160,13 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
     u[2] = t106;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
   ::mechgen::store_if_ok(status, u[0], t101);
   ::mechgen::store_if_ok(status, u[1], t104);
   ::mechgen::store_if_ok(status, u[2], t106);
   return status;
-  return Status::ok;
 }
 
 /// What inverse_dynamics_joint computes once x, y, z are known.
@@ -738,7 +738,6 @@ inline Status inverse_dynamics_joint_finish(const Params<T>& p, const std::array
   ::mechgen::store_if_ok(status, out[4], t497);
   ::mechgen::store_if_ok(status, out[5], t498);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

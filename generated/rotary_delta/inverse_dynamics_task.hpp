@@ -72,13 +72,11 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t15 = t13 - t14;
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
   const T t21 = acos(t20);
   const T t22 = t6 + t21;
   const T t23 = sin(t22);
@@ -162,13 +160,11 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t100 = T(4) * t99;
   const T t101 = t92 * t92;
   const T t102 = t100 + t101;
-  outside = ::mechgen::either(outside, !(t102 >= T(0)));
   const T t103 = sqrt(t102);
   const ::mechgen::condition<T> singular_t103 = t103 == T(0);
   singular = ::mechgen::either(singular, singular_t103);
   const T t104 = t98 / t103;
   const T t105 = -t104;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t105 >= T(-1) && t105 <= T(1)), singular_t103));
   const T t106 = acos(t105);
   const T t107 = t93 + t106;
   const T t108 = cos(t107);
@@ -190,13 +186,11 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t124 = t123 * t123;
   const T t125 = T(0.25) * t124;
   const T t126 = t125 + t99;
-  outside = ::mechgen::either(outside, !(t126 >= T(0)));
   const T t127 = sqrt(t126);
   const ::mechgen::condition<T> singular_t127 = t127 == T(0);
   singular = ::mechgen::either(singular, singular_t127);
   const T t128 = t120 / t127;
   const T t129 = t128 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t129 >= T(-1) && t129 <= T(1)), singular_t127));
   const T t130 = acos(t129);
   const T t131 = atan2(t1, t123);
   const T t132 = t130 + t131;
@@ -615,6 +609,13 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
     out[5] = t535;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
+  outside = ::mechgen::either(outside, !(t102 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t105 >= T(-1) && t105 <= T(1)), singular_t103));
+  outside = ::mechgen::either(outside, !(t126 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t129 >= T(-1) && t129 <= T(1)), singular_t127));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t223, t376, t532, t533, t534, t535));
   ::mechgen::store_if_ok(status, out[0], t223);
   ::mechgen::store_if_ok(status, out[1], t376);
@@ -623,7 +624,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   ::mechgen::store_if_ok(status, out[4], t534);
   ::mechgen::store_if_ok(status, out[5], t535);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

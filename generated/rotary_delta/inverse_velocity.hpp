@@ -65,13 +65,11 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t15 = t13 - t14;
   const T t16 = t12 - t15;
   const T t17 = t11 * t14;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = sqrt(t17);
   const ::mechgen::condition<T> singular_t18 = t18 == T(0);
   singular = ::mechgen::either(singular, singular_t18);
   const T t19 = t16 / t18;
   const T t20 = t19 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
   const T t21 = acos(t20);
   const T t22 = t6 + t21;
   const T t23 = sin(t22);
@@ -115,13 +113,11 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t60 = T(0.25) * t59;
   const T t61 = t10 * t14;
   const T t62 = t60 + t61;
-  outside = ::mechgen::either(outside, !(t62 >= T(0)));
   const T t63 = sqrt(t62);
   const ::mechgen::condition<T> singular_t63 = t63 == T(0);
   singular = ::mechgen::either(singular, singular_t63);
   const T t64 = t54 / t63;
   const T t65 = t64 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t65 >= T(-1) && t65 <= T(1)), singular_t63));
   const T t66 = acos(t65);
   const T t67 = atan2(t1, t58);
   const T t68 = t66 + t67;
@@ -175,13 +171,11 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t115 = T(4) * t61;
   const T t116 = t110 * t110;
   const T t117 = t115 + t116;
-  outside = ::mechgen::either(outside, !(t117 >= T(0)));
   const T t118 = sqrt(t117);
   const ::mechgen::condition<T> singular_t118 = t118 == T(0);
   singular = ::mechgen::either(singular, singular_t118);
   const T t119 = t114 / t118;
   const T t120 = -t119;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
   const T t121 = acos(t120);
   const T t122 = t111 + t121;
   const T t123 = sin(t122);
@@ -228,12 +222,18 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
     out[2] = t159;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t18));
+  outside = ::mechgen::either(outside, !(t62 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t65 >= T(-1) && t65 <= T(1)), singular_t63));
+  outside = ::mechgen::either(outside, !(t117 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t43, t106, t159));
   ::mechgen::store_if_ok(status, out[0], t43);
   ::mechgen::store_if_ok(status, out[1], t106);
   ::mechgen::store_if_ok(status, out[2], t159);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

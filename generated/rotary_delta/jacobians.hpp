@@ -136,7 +136,7 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
     out[17] = t75;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t5, t6, t10, t21, t28, t32, t43, t50, t54, t60, T(0), T(0), T(0), t68, T(0), T(0), T(0), t75));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t5, t6, t10, t21, t28, t32, t43, t50, t54, t60, T(0), T(0), T(0), t68, T(0), T(0), T(0), t75));
   ::mechgen::store_if_ok(status, out[0], t5);
   ::mechgen::store_if_ok(status, out[1], t6);
   ::mechgen::store_if_ok(status, out[2], t10);
@@ -156,7 +156,6 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   ::mechgen::store_if_ok(status, out[16], T(0));
   ::mechgen::store_if_ok(status, out[17], t75);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

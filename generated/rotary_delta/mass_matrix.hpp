@@ -347,7 +347,6 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   ::mechgen::store_if_ok(status, out[7], t226);
   ::mechgen::store_if_ok(status, out[8], t266);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

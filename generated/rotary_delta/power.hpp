@@ -430,7 +430,6 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t361));
   ::mechgen::store_if_ok(status, out[0], t361);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -74,13 +74,11 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t23 = T(4) * t22;
   const T t24 = t11 * t11;
   const T t25 = t23 + t24;
-  outside = ::mechgen::either(outside, !(t25 >= T(0)));
   const T t26 = sqrt(t25);
   const ::mechgen::condition<T> singular_t26 = t26 == T(0);
   singular = ::mechgen::either(singular, singular_t26);
   const T t27 = t21 / t26;
   const T t28 = -t27;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t28 >= T(-1) && t28 <= T(1)), singular_t26));
   const T t29 = acos(t28);
   const T t30 = t12 + t29;
   const T t31 = cos(t30);
@@ -102,13 +100,11 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t47 = t46 * t46;
   const T t48 = T(0.25) * t47;
   const T t49 = t48 + t22;
-  outside = ::mechgen::either(outside, !(t49 >= T(0)));
   const T t50 = sqrt(t49);
   const ::mechgen::condition<T> singular_t50 = t50 == T(0);
   singular = ::mechgen::either(singular, singular_t50);
   const T t51 = t43 / t50;
   const T t52 = t51 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
   const T t53 = acos(t52);
   const T t54 = atan2(t3, t46);
   const T t55 = t53 + t54;
@@ -174,13 +170,11 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t115 = t111 + t114;
   const T t116 = t115 - t20;
   const T t117 = t114 * t19;
-  outside = ::mechgen::either(outside, !(t117 >= T(0)));
   const T t118 = sqrt(t117);
   const ::mechgen::condition<T> singular_t118 = t118 == T(0);
   singular = ::mechgen::either(singular, singular_t118);
   const T t119 = t116 / t118;
   const T t120 = t119 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
   const T t121 = acos(t120);
   const T t122 = t110 + t121;
   const T t123 = sin(t122);
@@ -292,12 +286,18 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
     out[2] = t199;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t25 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t28 >= T(-1) && t28 <= T(1)), singular_t26));
+  outside = ::mechgen::either(outside, !(t49 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
+  outside = ::mechgen::either(outside, !(t117 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t120 >= T(-1) && t120 <= T(1)), singular_t118));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t167, t183, t199));
   ::mechgen::store_if_ok(status, out[0], t167);
   ::mechgen::store_if_ok(status, out[1], t183);
   ::mechgen::store_if_ok(status, out[2], t199);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

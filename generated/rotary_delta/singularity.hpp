@@ -146,7 +146,6 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   const T t97 = t38 * t38;
   const T t98 = t95 + t96 + t97;
   const T t99 = t88 * t94 * t98;
-  outside = ::mechgen::either(outside, !(t99 >= T(0)));
   const T t100 = sqrt(t99);
   singular = ::mechgen::either(singular, t100 == T(0));
   const T t101 = t82 / t100;
@@ -157,12 +156,13 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
     out[2] = t102;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t99 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t81, t102));
   ::mechgen::store_if_ok(status, out[0], t63);
   ::mechgen::store_if_ok(status, out[1], t81);
   ::mechgen::store_if_ok(status, out[2], t102);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -73,13 +73,11 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t24 = T(4) * t23;
   const T t25 = t12 * t12;
   const T t26 = t24 + t25;
-  outside = ::mechgen::either(outside, !(t26 >= T(0)));
   const T t27 = sqrt(t26);
   const ::mechgen::condition<T> singular_t27 = t27 == T(0);
   singular = ::mechgen::either(singular, singular_t27);
   const T t28 = t22 / t27;
   const T t29 = -t28;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t29 >= T(-1) && t29 <= T(1)), singular_t27));
   const T t30 = acos(t29);
   const T t31 = t13 + t30;
   const T t32 = cos(t31);
@@ -100,13 +98,11 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t47 = t46 * t46;
   const T t48 = T(0.25) * t47;
   const T t49 = t48 + t23;
-  outside = ::mechgen::either(outside, !(t49 >= T(0)));
   const T t50 = sqrt(t49);
   const ::mechgen::condition<T> singular_t50 = t50 == T(0);
   singular = ::mechgen::either(singular, singular_t50);
   const T t51 = t43 / t50;
   const T t52 = t51 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
   const T t53 = acos(t52);
   const T t54 = atan2(t4, t46);
   const T t55 = t53 + t54;
@@ -148,13 +144,11 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T t91 = t83 + t90;
   const T t92 = t91 - t21;
   const T t93 = t90 * t20;
-  outside = ::mechgen::either(outside, !(t93 >= T(0)));
   const T t94 = sqrt(t93);
   const ::mechgen::condition<T> singular_t94 = t94 == T(0);
   singular = ::mechgen::either(singular, singular_t94);
   const T t95 = t92 / t94;
   const T t96 = t95 * T(-0.5);
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(-1) && t96 <= T(1)), singular_t94));
   const T t97 = acos(t96);
   const T t98 = t87 + t97;
   const T t99 = cos(t98);
@@ -257,12 +251,18 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
     out[2] = t191;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t26 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t29 >= T(-1) && t29 <= T(1)), singular_t27));
+  outside = ::mechgen::either(outside, !(t49 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t52 >= T(-1) && t52 <= T(1)), singular_t50));
+  outside = ::mechgen::either(outside, !(t93 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(-1) && t96 <= T(1)), singular_t94));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t159, t175, t191));
   ::mechgen::store_if_ok(status, out[0], t159);
   ::mechgen::store_if_ok(status, out[1], t175);
   ::mechgen::store_if_ok(status, out[2], t191);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::rotary_delta

@@ -164,14 +164,13 @@ std::string CppEmitter::kernel_header(const CompiledModelKernel& compiled) const
   return out.text();
 }
 
-/// A function body: the program reading `arrays` and writing `target`, then `return Status::ok;`.
+/// A function body: the program reading `arrays` and writing `target`, up to its return.
 void CppEmitter::print_body(Printer& out, const Program& program, std::vector<std::string> arrays,
                             const std::string& target) const {
   Printer::Scope scope(out);
   ProgramPrinter body(out, program);
   body.declare_arrays(std::move(arrays), has_parameters());
   body.print(target);
-  out.print("return Status::ok;\n");
 }
 
 void CppEmitter::print_straight_line(Printer& out, const CompiledModelKernel& compiled,

@@ -122,7 +122,7 @@ struct lane_status {
 };
 
 template <typename T, std::size_t N>
-struct status_type_of<lanes<T, N>> {
+struct status_of_type<lanes<T, N>> {
   using type = lane_status<N>;
 };
 
@@ -230,6 +230,14 @@ inline lane_status<N> decide(const lane_mask<T, N>& outside, const lane_mask<T, 
                 : singular[i]          ? Status::singular
                 : !results_finite[i]   ? Status::non_finite
                                        : Status::ok;
+  return s;
+}
+
+/// The same for a kernel without domain or divisor checks: per lane ok, or non_finite.
+template <typename T, std::size_t N>
+inline lane_status<N> decide(const lane_mask<T, N>& results_finite) noexcept {
+  lane_status<N> s;
+  for (std::size_t i = 0; i < N; ++i) s.lane[i] = results_finite[i] ? Status::ok : Status::non_finite;
   return s;
 }
 

@@ -74,11 +74,10 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
     out[1] = t34;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t24, t34));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t24, t34));
   ::mechgen::store_if_ok(status, out[0], t24);
   ::mechgen::store_if_ok(status, out[1], t34);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

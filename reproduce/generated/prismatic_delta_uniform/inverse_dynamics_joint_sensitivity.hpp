@@ -93,7 +93,6 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
   const T t45 = t44 - t39;
   const T t46 = t45 * t34;
   const T t47 = t38 - t46;
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const T t48 = sqrt(t47);
   const T t49 = t35 - t48;
   const T t50 = t49 * t11;
@@ -110,12 +109,13 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
     u[2] = t49;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49));
   ::mechgen::store_if_ok(status, u[0], t53);
   ::mechgen::store_if_ok(status, u[1], t57);
   ::mechgen::store_if_ok(status, u[2], t49);
   return status;
-  return Status::ok;
 }
 
 /// What inverse_dynamics_joint_sensitivity computes once x, y, z are known.
@@ -421,7 +421,6 @@ inline Status inverse_dynamics_joint_sensitivity_finish(const Params<T>& p, cons
   ::mechgen::store_if_ok(status, out[22], t222);
   ::mechgen::store_if_ok(status, out[23], t223);
   return status;
-  return Status::ok;
 }
 
 }  // namespace detail

@@ -61,7 +61,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t15 = t13 + t14;
   const T t16 = t12 - t15;
   const T t17 = t11 - t15;
-  outside = ::mechgen::either(outside, !(t17 >= T(0)));
   const T t18 = sqrt(t17);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t18, t16));
   const T t19 = T(1) / t18;
@@ -93,7 +92,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t45 = t44 + t13;
   const T t46 = t12 - t45;
   const T t47 = t11 - t45;
-  outside = ::mechgen::either(outside, !(t47 >= T(0)));
   const T t48 = sqrt(t47);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t48, t46));
   const T t49 = T(1) / t48;
@@ -114,7 +112,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T t64 = t62 + t63;
   const T t65 = t12 - t64;
   const T t66 = t11 - t64;
-  outside = ::mechgen::either(outside, !(t66 >= T(0)));
   const T t67 = sqrt(t66);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t67, t65));
   const T t68 = T(1) / t67;
@@ -213,6 +210,10 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
     out[5] = t145;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t17 >= T(0)));
+  outside = ::mechgen::either(outside, !(t47 >= T(0)));
+  outside = ::mechgen::either(outside, !(t66 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t113, t131, t152, t105, t153, t145));
   ::mechgen::store_if_ok(status, out[0], t113);
   ::mechgen::store_if_ok(status, out[1], t131);
@@ -221,7 +222,6 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   ::mechgen::store_if_ok(status, out[4], t153);
   ::mechgen::store_if_ok(status, out[5], t145);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

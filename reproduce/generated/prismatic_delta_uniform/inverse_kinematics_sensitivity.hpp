@@ -47,14 +47,12 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   const T t10 = sqrt(t9);
   const T t11 = z + t10;
   const T t12 = x - t5;
   const T t13 = t12 * t12;
   const T t14 = t13 + t4;
   const T t15 = t0 - t14;
-  outside = ::mechgen::either(outside, !(t15 >= T(0)));
   const T t16 = sqrt(t15);
   const T t17 = z + t16;
   const T t18 = t1 * k1;
@@ -63,7 +61,6 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   const T t21 = x * x;
   const T t22 = t20 + t21;
   const T t23 = t0 - t22;
-  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const T t24 = sqrt(t23);
   const T t25 = z + t24;
   const T t26 = k2 * x;
@@ -105,6 +102,10 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
     out[11] = t46;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
+  outside = ::mechgen::either(outside, !(t15 >= T(0)));
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46));
   ::mechgen::store_if_ok(status, out[0], t11);
   ::mechgen::store_if_ok(status, out[1], t17);
@@ -119,7 +120,6 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   ::mechgen::store_if_ok(status, out[10], t45);
   ::mechgen::store_if_ok(status, out[11], t46);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

@@ -64,7 +64,7 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
     out[17] = t10;
     return ::mechgen::status_ok<T>();
   }
-  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::condition<T>(false), ::mechgen::condition<T>(false), ::mechgen::finite(t2, t4, t5, t6, t4, t7, x, t9, t10, t5, T(0), T(0), T(0), t7, T(0), T(0), T(0), t10));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t2, t4, t5, t6, t4, t7, x, t9, t10, t5, T(0), T(0), T(0), t7, T(0), T(0), T(0), t10));
   ::mechgen::store_if_ok(status, out[0], t2);
   ::mechgen::store_if_ok(status, out[1], t4);
   ::mechgen::store_if_ok(status, out[2], t5);
@@ -84,7 +84,6 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   ::mechgen::store_if_ok(status, out[16], T(0));
   ::mechgen::store_if_ok(status, out[17], t10);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

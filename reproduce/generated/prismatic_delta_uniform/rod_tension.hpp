@@ -66,7 +66,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t22 = t21 * T(2);
   const T t23 = t22 - t20;
   const T t24 = t21 - t20;
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   const T t25 = sqrt(t24);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t23));
   const T t26 = T(1) / t25;
@@ -88,7 +87,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t42 = t19 + t41;
   const T t43 = t22 - t42;
   const T t44 = t21 - t42;
-  outside = ::mechgen::either(outside, !(t44 >= T(0)));
   const T t45 = sqrt(t44);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t45, t43));
   const T t46 = T(1) / t45;
@@ -109,7 +107,6 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t61 = t59 + t60;
   const T t62 = t22 - t61;
   const T t63 = t21 - t61;
-  outside = ::mechgen::either(outside, !(t63 >= T(0)));
   const T t64 = sqrt(t63);
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t64, t62));
   const T t65 = T(1) / t64;
@@ -189,12 +186,15 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
     out[2] = t134;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  outside = ::mechgen::either(outside, !(t44 >= T(0)));
+  outside = ::mechgen::either(outside, !(t63 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t104, t119, t134));
   ::mechgen::store_if_ok(status, out[0], t104);
   ::mechgen::store_if_ok(status, out[1], t119);
   ::mechgen::store_if_ok(status, out[2], t134);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform

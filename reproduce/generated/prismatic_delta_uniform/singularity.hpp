@@ -75,7 +75,6 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   const T t35 = t0 * t0;
   const T t36 = t33 + t34 + t35;
   const T t37 = t29 * t32 * t36;
-  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const T t38 = sqrt(t37);
   singular = ::mechgen::either(singular, t38 == T(0));
   const T t39 = t25 / t38;
@@ -85,12 +84,13 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
     out[2] = t39;
     return ::mechgen::status_ok<T>();
   }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t23, t24, t39));
   ::mechgen::store_if_ok(status, out[0], t23);
   ::mechgen::store_if_ok(status, out[1], t24);
   ::mechgen::store_if_ok(status, out[2], t39);
   return status;
-  return Status::ok;
 }
 
 }  // namespace mechgen::prismatic_delta_uniform
