@@ -128,7 +128,8 @@ add_test(NAME c_abi_batch COMMAND test_c_abi_batch)
 
 # The batch kernels on SIMD lanes (mechgen/simd.hpp) against the scalar kernel, bit for bit per
 # lane, through the C++ template and the C ABI, on groups that mix ok and failing states.
-if("prismatic_delta" IN_LIST MECHGEN_MODELS AND "rotary_delta" IN_LIST MECHGEN_MODELS)
+if("prismatic_delta" IN_LIST MECHGEN_MODELS AND "rotary_delta" IN_LIST MECHGEN_MODELS AND
+   "planar_five_bar" IN_LIST MECHGEN_MODELS)
   mechgen_test(test_batch_simd batch/test_batch_simd.cpp)
   target_link_libraries(test_batch_simd PRIVATE mechgen_kernels)
 endif()

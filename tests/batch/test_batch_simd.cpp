@@ -1,7 +1,7 @@
 // The batch kernels on SIMD lanes (runtime/mechgen/simd.hpp) against the scalar kernel, bit for
-// bit per lane: every straight-line kernel of the prismatic delta and the rotary delta's inverse
-// kinematics (acos, atan2), through the C++ template instantiated on mechgen::lanes (the
-// machine's width and a wider fixed one) and through the C ABI's _batch_d/_f (every kernel of
+// bit per lane: every straight-line kernel of the prismatic delta, the rotary delta's inverse
+// kinematics (acos, atan2) and the five-bar's (the status priority per lane), through the C++
+// template instantiated on mechgen::lanes (the machine's width and a wider fixed one) and through the C ABI's _batch_d/_f (every kernel of
 // both models: lanes or the scalar loop, whichever the C ABI chose). The rows mix, inside every
 // group of lanes, states the kernel accepts with states outside the workspace, at a singular
 // pose (rods horizontal, to the last bits), and with NaN or infinite inputs; n is not a multiple
@@ -10,6 +10,7 @@
 
 #include <prismatic_delta/mechgen_prismatic_delta.h>
 #include <prismatic_delta/prismatic_delta.hpp>
+#include <planar_five_bar/inverse_kinematics.hpp>
 #include <rotary_delta/inverse_kinematics.hpp>
 #include <rotary_delta/mechgen_rotary_delta.h>
 
@@ -28,6 +29,7 @@ namespace {
 
 namespace pd = mechgen::prismatic_delta;
 namespace rd = mechgen::rotary_delta;
+namespace fb = mechgen::planar_five_bar;
 using mechgen::Status;
 
 constexpr std::size_t rows = 61;  // not a multiple of 2, 4 or 8: a tail for every width
@@ -178,6 +180,39 @@ void check_rotary_ik() {
 
 TEST(BatchSimd, RotaryInverseKinematicsDouble) { check_rotary_ik<double>(); }
 TEST(BatchSimd, RotaryInverseKinematicsFloat) { check_rotary_ik<float>(); }
+
+/// The priority per lane: the five-bar with its pivots 1 m apart (d = 0.5) and P on a pivot is
+/// both singular (that leg's √(A² + B²) = 0, a divisor) and out of the other leg's reach, and
+/// the scalar kernel says outside_workspace (tests/planar_five_bar/test_singular.cpp); with the
+/// default pivots the same point is only singular. Those lanes beside ok, out-of-reach and NaN
+/// ones.
+template <typename T>
+void check_five_bar_priority() {
+  for (const bool wide_pivots : {true, false}) {
+    fb::Params<T> p;
+    if (wide_pivots) p.d = T(0.5);
+    Sequence s{3u};
+    std::vector<T> in(rows * 2);
+    for (std::size_t r = 0; r < rows; ++r) {
+      T* row = in.data() + r * 2;
+      const std::size_t kind = r % 5;
+      row[0] = kind == 0 ? -p.d : kind == 1 ? p.d : static_cast<T>((kind == 4 ? 2.0 : 0.2) * s.next());
+      row[1] = kind <= 1 ? T(0) : static_cast<T>(0.3 + 0.2 * s.next());  // above the pivots: in reach
+      if (kind == 3) row[r % 2] = std::numeric_limits<T>::quiet_NaN();
+    }
+    const Counts c = check_template<T, mechgen::native_lanes<T>::size, 2, 2>(
+        "planar_five_bar/inverse_kinematics", p, in, KERNEL(fb, inverse_kinematics));
+    check_template<T, 32 / sizeof(T), 2, 2>("planar_five_bar/inverse_kinematics", p, in, KERNEL(fb, inverse_kinematics));
+    // (with the pivots 1 m apart hardly any point is in both legs' reach: no ok lanes there)
+    const std::vector<Status> reached = wide_pivots ? std::vector<Status>{Status::outside_workspace}
+                                                    : std::vector<Status>{Status::ok, Status::singular};
+    for (const Status st : reached)
+      EXPECT_GT(c.count(st) ? c.at(st) : 0, 0) << "five-bar never " << mechgen::to_string(st);
+  }
+}
+
+TEST(BatchSimd, FiveBarPriorityDouble) { check_five_bar_priority<double>(); }
+TEST(BatchSimd, FiveBarPriorityFloat) { check_five_bar_priority<float>(); }
 
 /// Through the C ABI: every kernel of the model, batch against the scalar entry point, rows
 /// prefilled with the sentinel; the count returned is the number of failed rows.
