@@ -491,6 +491,14 @@ def write_report(args, context, runs, medians, errors, counters, labels, generat
             w(row)
         w("")
     write_issue14_targets(w, medians, runs, errors)
+    w("## Batch kernels: throughput")
+    w("")
+    batches = [(title, b) for title, b in context.get("batch", []) if b]
+    if not batches:
+        w("Not measured: bench/batch's binaries were not built, or this CPU lacks the vector ISA.")
+        w("")
+    for title, b in batches:
+        write_batch_table(w, title, b)
     if why_notes:
         w("### Why, target by target")
         w("")
@@ -655,6 +663,64 @@ def write_issue14_targets(w, medians, runs, errors):
            limit, verdict))
     w("")
     w("Met in this run: %d of %d." % (met_count, rows))
+    w("")
+
+
+BATCH_VARIANTS = ["template_scalar", "template_batch", "template_lanes", "c_abi_scalar", "c_abi_batch"]
+BATCH_TARGET = {"double": 3.0, "float": 5.0}  # issue 14: batch over scalar throughput, 1024 states
+
+
+def run_batch_benchmarks(binary, repetitions, min_time):
+    """Runs bench/batch's binary; returns (context, {(kernel, type, variant): [ns per state per run]})
+    or None when it was not built or skipped itself (no AVX2/FMA)."""
+    if not binary or not os.access(binary, os.X_OK):
+        return None
+    log("running %s" % os.path.relpath(binary, ROOT))
+    done = subprocess.run([binary, "--benchmark_format=json", "--benchmark_repetitions=%d" % repetitions,
+                           "--benchmark_min_time=%g" % min_time, "--benchmark_enable_random_interleaving=true"],
+                          capture_output=True, text=True, check=False)
+    if done.returncode != 0 or not done.stdout.lstrip().startswith("{"):
+        log("%s: %s" % (binary, (done.stdout + done.stderr).strip()[:200]))
+        return None
+    data = json.loads(done.stdout)
+    per_state = {}
+    for b in data.get("benchmarks", []):
+        if b.get("run_type") != "iteration" or "items_per_second" not in b:
+            continue
+        kernel, scalar, variant = b["name"].split("/")[:3]
+        per_state.setdefault((kernel, scalar, variant), []).append(1e9 / b["items_per_second"])
+    return data.get("context", {}), per_state
+
+
+def write_batch_table(w, title, batch):
+    """The batch throughput table of one bench/batch binary."""
+    context, per_state = batch
+    median = lambda v: sorted(v)[len(v) // 2]
+    w("### %s" % title)
+    w("")
+    w("Built with `%s`; lanes: %s double, %s float; %s states a call. Time per state (median of the "
+      "repetitions), and throughput of the batch over the scalar kernel in a loop; \"lanes alone\" is "
+      "the kernel on data already laid out by lane (no rows-to-lanes copy)." %
+      (context.get("mechgen_batch_flags") or "default flags", context.get("mechgen_lanes_double", "?"),
+       context.get("mechgen_lanes_float", "?"), context.get("mechgen_states", "?")))
+    w("")
+    w("| kernel | type | template: scalar / batch [ns] | template batch ÷ scalar | C ABI: scalar / batch [ns] "
+      "| C ABI batch ÷ scalar | lanes alone | target |")
+    w("|---|---|---|---|---|---|---|---|")
+    for kernel in ("inverse_kinematics", "inverse_dynamics_task"):
+        for scalar in ("double", "float"):
+            m = {v: per_state.get((kernel, scalar, v)) for v in BATCH_VARIANTS}
+            if any(x is None for x in m.values()):
+                continue
+            m = {v: median(x) for v, x in m.items()}
+            limit = BATCH_TARGET[scalar]
+            t = m["template_scalar"] / m["template_batch"]
+            c = m["c_abi_scalar"] / m["c_abi_batch"]
+            alone = m["template_scalar"] / m["template_lanes"]
+            mark = lambda r: "**%.2f×**%s" % (r, "" if r >= limit else " (no)")
+            w("| `%s` | %s | %.2f / %.2f | %s | %.2f / %.2f | %s | %.2f× | ≥ %.0f× |" %
+              (kernel, scalar, m["template_scalar"], m["template_batch"], mark(t), m["c_abi_scalar"],
+               m["c_abi_batch"], mark(c), alone, limit))
     w("")
 
 
@@ -852,6 +918,8 @@ def main():
     parser.add_argument("--json", help="reuse this JSON result instead of running the benchmarks")
     parser.add_argument("--keep-json", help="where to keep the raw JSON (default: BUILD/bench/results.json)")
     parser.add_argument("--generation-runs", type=int, default=3)
+    parser.add_argument("--batch-bench", help="bench/batch's binary for the vector ISA "
+                        "(default: BUILD/bench/mechgen_bench_batch)")
     args = parser.parse_args()
 
     bench = args.bench or os.path.join(args.build_dir, "bench", "mechgen_bench")
@@ -864,6 +932,10 @@ def main():
     if not args.json:
         run_benchmarks(bench, json_path, args.repetitions, args.min_time, args.filter)
     context, runs, medians, errors, counters, labels = load_results(json_path)
+    batch_dir = os.path.dirname(bench)
+    context["batch"] = [(title, run_batch_benchmarks(path, args.repetitions, args.min_time)) for title, path in (
+        ("For the vector ISA (mechgen_bench_batch)", args.batch_bench or os.path.join(batch_dir, "mechgen_bench_batch")),
+        ("Portable build (mechgen_bench_batch_portable)", os.path.join(batch_dir, "mechgen_bench_batch_portable")))]
 
     generation, checks = {}, {}
     for model_file in sorted(glob.glob(os.path.join(ROOT, "models", "*.yaml"))):
