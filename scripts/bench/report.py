@@ -498,7 +498,7 @@ def write_report(args, context, runs, medians, errors, counters, labels, generat
         w("Not measured: bench/batch's binaries were not built, or this CPU lacks the vector ISA.")
         w("")
     for title, b in batches:
-        write_batch_table(w, title, b)
+        write_batch_table(w, title, b, "portable" not in title)
     if why_notes:
         w("### Why, target by target")
         w("")
@@ -692,8 +692,9 @@ def run_batch_benchmarks(binary, repetitions, min_time):
     return data.get("context", {}), per_state
 
 
-def write_batch_table(w, title, batch):
-    """The batch throughput table of one bench/batch binary."""
+def write_batch_table(w, title, batch, with_target):
+    """The batch throughput table of one bench/batch binary (issue 14's targets are for the build
+    for the vector ISA; the portable build is shown for scale)."""
     context, per_state = batch
     median = lambda v: sorted(v)[len(v) // 2]
     w("### %s" % title)
@@ -701,7 +702,7 @@ def write_batch_table(w, title, batch):
     w("Built with `%s`; lanes: %s double, %s float; %s states a call. Time per state (median of the "
       "repetitions), and throughput of the batch over the scalar kernel in a loop; \"lanes alone\" is "
       "the kernel on data already laid out by lane (no rows-to-lanes copy)." %
-      (context.get("mechgen_batch_flags") or "default flags", context.get("mechgen_lanes_double", "?"),
+      ((context.get("mechgen_batch_flags") or "").strip() or "default flags", context.get("mechgen_lanes_double", "?"),
        context.get("mechgen_lanes_float", "?"), context.get("mechgen_states", "?")))
     w("")
     w("| kernel | type | template: scalar / batch [ns] | template batch ÷ scalar | C ABI: scalar / batch [ns] "
@@ -717,10 +718,15 @@ def write_batch_table(w, title, batch):
             t = m["template_scalar"] / m["template_batch"]
             c = m["c_abi_scalar"] / m["c_abi_batch"]
             alone = m["template_scalar"] / m["template_lanes"]
-            mark = lambda r: "**%.2f×**%s" % (r, "" if r >= limit else " (no)")
-            w("| `%s` | %s | %.2f / %.2f | %s | %.2f / %.2f | %s | %.2f× | ≥ %.0f× |" %
+            if with_target:
+                mark = lambda r: "**%.2f×**%s" % (r, "" if r >= limit else " (no)")
+                target = "≥ %.0f×" % limit
+            else:
+                mark = lambda r: "%.2f×" % r
+                target = "– (portable)"
+            w("| `%s` | %s | %.2f / %.2f | %s | %.2f / %.2f | %s | %.2f× | %s |" %
               (kernel, scalar, m["template_scalar"], m["template_batch"], mark(t), m["c_abi_scalar"],
-               m["c_abi_batch"], mark(c), alone, limit))
+               m["c_abi_batch"], mark(c), alone, target))
     w("")
 
 
