@@ -13,7 +13,7 @@
 #   1. `mechgen sample` input rows for every kernel (as the ctest test: --count 8 --seed 11);
 #   2. variants of generated/: "params" (generated/ itself, the Params<T> kernels) and "bake"
 #      (`mechgen generate --bake` into DIR), plus, only to check that the options build and run,
-#      "prefixed" (--c-prefix acme --namespace acme::kin) and "bake_prefixed" (all three);
+#      "prefixed" (--c-prefix acme --namespace acme::kin::<model>) and "bake_prefixed" (all three);
 #   3. scripts/embedded/run_embedded_tests.sh for params and bake, each with the issue's flags and
 #      with -fno-math-errno, and for the prefixed variants with -fno-math-errno;
 #   4. the float-versus-double sweeps on the host (mechgen_float_sweep: `mechgen sample` states,
@@ -71,9 +71,12 @@ for m in $models; do
 done
 
 # ---- 2. variants ---------------------------------------------------------------------------------
-# A variant is a folder with generated/ (from `mechgen generate`) and links to runtime/ and bench/.
+# A variant is a folder with generated/ (from `mechgen generate`) and links to runtime/, bench/
+# and cmake/ (the cross toolchain file, cmake/toolchain-arm-none-eabi.cmake).
 # The models that generated go to <variant>/models; a failure (model, options, the generator's
-# message) to <variant>/failed.txt, for the report.
+# message) to <variant>/failed.txt, for the report. @MODEL@ in an option is the model's name: each
+# model needs a namespace of its own (two models' kernels in one namespace, linked into one
+# image, break the one-definition rule).
 failed=()
 make_variant() {
   local name=$1; shift
@@ -81,10 +84,11 @@ make_variant() {
   rm -rf "$dir" && mkdir -p "$dir/generated"
   ln -s "$repo/runtime" "$dir/runtime"
   ln -s "$repo/bench" "$dir/bench"
+  ln -s "$repo/cmake" "$dir/cmake"
   : >"$dir/models"
   : >"$dir/failed.txt"
   for m in $models; do
-    if run "$mechgen" generate "$repo/models/$m.yaml" -o "$dir/generated" "$@" >"$dir/generate-$m.log" 2>&1; then
+    if run "$mechgen" generate "$repo/models/$m.yaml" -o "$dir/generated" "${@//@MODEL@/$m}" >"$dir/generate-$m.log" 2>&1; then
       echo "$m" >>"$dir/models"
     else
       printf '%s\t%s\t%s\n' "$m" "$*" "$(grep -v '^mechgen: wrote' "$dir/generate-$m.log" | head -3 | tr '\t\n' '  ')" \
@@ -97,8 +101,8 @@ make_variant() {
   failed+=(--failed "$name=$dir/failed.txt")
 }
 make_variant bake --bake
-make_variant prefixed --c-prefix acme --namespace acme::kin
-make_variant bake_prefixed --bake --c-prefix acme --namespace acme::kin
+make_variant prefixed --c-prefix acme --namespace acme::kin::@MODEL@
+make_variant bake_prefixed --bake --c-prefix acme --namespace acme::kin::@MODEL@
 
 # ---- 3. the embedded test and measurements per variant and flags ---------------------------------
 model_list=$(echo $models | tr ' ' ',')
