@@ -26,12 +26,6 @@ std::vector<std::string> version_numbers() {
   return numbers;
 }
 
-/// The variables with $endif$: the end of the scalar loop's #else when the batch has lanes.
-Printer::Vars w_end(Printer::Vars v, bool simd) {
-  v["endif"] = simd ? "#endif\n" : "";
-  return v;
-}
-
 std::string space_separated(const std::vector<std::string>& names) {
   std::string s;
   for (size_t i = 0; i < names.size(); ++i) s += (i ? " " : "") + names[i];
@@ -302,15 +296,17 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
               "}\n\n",
               v);
     // the parameters are read once for all rows
-    if (simd_batch(k)) {
+    const bool lanes = simd_batch(k);
+    out.print("extern \"C\" size_t $c$_$k$_batch_$s$(const $T$* param, size_t n, const $T$* in, $T$* out,\n"
+              "    int* status) {\n"
+              "$unused$"
+              "$params$",
+              v);
+    if (lanes) {
       Printer::Vars w = v;
       w["pv"] = baked ? "" : "pv, ";
       w["lanes_params"] = baked ? "" : "  const auto pv = p.as<L>();  // every parameter in every lane\n";
-      out.print("extern \"C\" size_t $c$_$k$_batch_$s$(const $T$* param, size_t n, const $T$* in, $T$* out,\n"
-                "    int* status) {\n"
-                "$unused$"
-                "$params$"
-                "#if MECHGEN_SIMD_BATCH\n"
+      out.print("#if MECHGEN_SIMD_BATCH\n"
                 "  // the same kernel on lanes of the machine's width; the rows left over one by one\n"
                 "  using L = ::mechgen::native_lanes<$T$>;\n"
                 "$lanes_params$"
@@ -320,13 +316,9 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
                 "      [&](const std::array<L, $ni$>& x, std::array<L, $no$>& y) noexcept { return $ns$::$k$($pv$x, y); });\n"
                 "#else\n",
                 w);
-    } else {
-      out.print("extern \"C\" size_t $c$_$k$_batch_$s$(const $T$* param, size_t n, const $T$* in, $T$* out,\n"
-                "    int* status) {\n"
-                "$unused$"
-                "$params$",
-                v);
     }
+    Printer::Vars loop = v;
+    loop["endif"] = lanes ? "#endif\n" : "";  // of the scalar loop's #else
     out.print("  size_t failed = 0;\n"
               "  for (size_t row = 0; row < n; ++row) {\n"
               "    std::array<$T$, $no$> result{};\n"
@@ -337,7 +329,7 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
               "  return failed;\n"
               "$endif$"
               "}\n\n",
-              w_end(v, simd_batch(k)));
+              loop);
     if (k.newton)
       out.print("extern \"C\" int $c$_$k$_warm_$s$(const $T$* param, const $T$* in, const $T$* warm_start,\n"
                 "                                   $T$* out) {\n"

@@ -233,17 +233,30 @@ void ProgramPrinter::decide(const std::string& finite) {
 
 /// The decision (the conditions and the finiteness of every output), then `target[i] = ...;`.
 void ProgramPrinter::print_outputs(const std::string& target) {
+  flush_conditions();
+  if (!program_.outputs.empty() || conditions_declared_)
+    decide(program_.outputs.empty() ? "true" : "::mechgen::finite(" + results() + ")");
+  print_writes("$target$[$i$] = $v$;\n", target);
+}
+
+/// The conditioning checks still due, before a decision (each must have been printed).
+void ProgramPrinter::flush_conditions() {
   print_ready_conditions(true);
   for (size_t k = 0; k < program_.conditions.size(); ++k)
     if (!condition_printed_[k]) throw std::logic_error("a conditioning check was not printed");
-  std::string results;
+}
+
+/// "t11, t17, t25": the outputs' names.
+std::string ProgramPrinter::results() const {
+  std::string text;
+  for (size_t i = 0; i < program_.outputs.size(); ++i) text += (i ? ", " : "") + names_.at(program_.outputs[i]);
+  return text;
+}
+
+/// One statement per output, `statement` a Printer template over $target$, $i$ and $v$.
+void ProgramPrinter::print_writes(const std::string& statement, const std::string& target) {
   for (size_t i = 0; i < program_.outputs.size(); ++i)
-    results += (i ? ", " : "") + names_.at(program_.outputs[i]);
-  if (!program_.outputs.empty() || conditions_declared_)
-    decide(program_.outputs.empty() ? "true" : "::mechgen::finite(" + results + ")");
-  for (size_t i = 0; i < program_.outputs.size(); ++i)
-    out_.print("$target$[$i$] = $v$;\n",
-               {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
+    out_.print(statement, {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
 }
 
 std::string ProgramPrinter::entries(const Node& n, std::size_t from, std::size_t count) const {
@@ -401,27 +414,20 @@ void ProgramPrinter::find_deferrable_checks(const std::vector<int>& order) {
 /// (outside_workspace, singular, non_finite); a result is written only where the status is ok
 /// (for a SIMD scalar, the lanes that are).
 void ProgramPrinter::print_ending(const std::string& target) {
-  print_ready_conditions(true);
-  for (size_t k = 0; k < program_.conditions.size(); ++k)
-    if (!condition_printed_[k]) throw std::logic_error("a conditioning check was not printed");
+  flush_conditions();
   const Printer::Vars t = {{"T", policy_.scalar}};
   if (program_.outputs.empty()) {
     if (conditions_declared_) decide("true");
     out_.print("return ::mechgen::status_ok<$T$>();\n", t);
     return;
   }
-  std::string results;
-  for (size_t i = 0; i < program_.outputs.size(); ++i)
-    results += (i ? ", " : "") + names_.at(program_.outputs[i]);
-  const std::string finite = "::mechgen::finite(" + results + ")";
+  const std::string finite = "::mechgen::finite(" + results() + ")";
   std::string hot = finite;
   if (singular_on_hot_path_) hot = "::mechgen::but_not(" + hot + ", singular)";
   out_.print("if (MECHGEN_LIKELY(::mechgen::all($hot$))) {\n", {{"hot", hot}});
   {
     Printer::Scope scope(out_);
-    for (size_t i = 0; i < program_.outputs.size(); ++i)
-      out_.print("$target$[$i$] = $v$;\n",
-                 {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
+    print_writes("$target$[$i$] = $v$;\n", target);
     out_.print("return ::mechgen::status_ok<$T$>();\n", t);
   }
   out_.print("}\n");
@@ -432,9 +438,7 @@ void ProgramPrinter::print_ending(const std::string& target) {
                  ? "const ::mechgen::status_of<$T$> status = ::mechgen::decide(outside, singular, $finite$);\n"
                  : "const ::mechgen::status_of<$T$> status = ::mechgen::decide($finite$);\n",
              {{"T", policy_.scalar}, {"finite", finite}});
-  for (size_t i = 0; i < program_.outputs.size(); ++i)
-    out_.print("::mechgen::store_if_ok(status, $target$[$i$], $v$);\n",
-               {{"target", target}, {"i", std::to_string(i)}, {"v", names_.at(program_.outputs[i])}});
+  print_writes("::mechgen::store_if_ok(status, $target$[$i$], $v$);\n", target);
   out_.print("return status;\n");
 }
 

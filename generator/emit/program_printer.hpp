@@ -61,6 +61,9 @@ class ProgramPrinter {
   void print_operations(const std::vector<int>& ids);
   void print_outputs(const std::string& target);
   void print_ending(const std::string& target);
+  void flush_conditions();
+  std::string results() const;
+  void print_writes(const std::string& statement, const std::string& target);
   void find_deferrable_checks(const std::vector<int>& order);
   void print_solve(const Node& n, int id, int index);
   void print_general_solve(const Node& n, std::size_t size, const Printer::Vars& v, bool declare);
