@@ -331,6 +331,16 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/generated/gough_stewart)
   mechgen_test(test_gough_stewart gough_stewart/test_vs_reference.cpp gough_stewart/test_assembly_mode.cpp)
   target_link_libraries(test_gough_stewart PRIVATE mechgen_kernels)
+  # the same kernels baked (--bake) at build time, in float against the double ones: a baked
+  # constant that cancelled unseen became −inf in float (generator/compile/dag.cpp). Only the
+  # headers are used: the baked C ABI is not built.
+  mechgen_add_model(gough_stewart_baked MODEL ${PROJECT_SOURCE_DIR}/models/gough_stewart.yaml BAKE
+                    NAMESPACE mechgen::gough_stewart_baked OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/baked_kernels/baked)
+  set_target_properties(gough_stewart_baked_c PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  mechgen_test(test_gough_stewart_baked gough_stewart/test_baked_float.cpp)
+  target_link_libraries(test_gough_stewart_baked PRIVATE mechgen_kernels)
+  target_include_directories(test_gough_stewart_baked PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/baked_kernels)
+  add_dependencies(test_gough_stewart_baked gough_stewart_baked_generate)
 endif()
 
 # The rotary (Clavel) delta: the emitted kernels against the independent long-double reference.

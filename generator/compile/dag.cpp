@@ -125,6 +125,29 @@ bool Dag::is_negative(const ex& c) {
 
 bool Dag::is_one(const ex& c) { return (c - 1).is_zero(); }
 
+// GiNaC sees most exact zeros, not all: a sum of products of radicals such as
+// (3 + √3)√6 + (√3 − 3)√6 − 6√2 stays as it is (to it √3·√6 is not 3√2). Such a zero kept as a
+// term's scale could become the scale pulled out of a sum (make_sum), a divisor: a baked
+// six-leg platform's inverse dynamics got the constant −3.8·10⁷⁸ (−inf in float) that way.
+// So a constant sum counts as zero when, at 60 digits, it is below 10⁻⁴⁰ of its largest
+// term: no constant of a model cancels forty digits by accident.
+ex Dag::zero_if_cancelled(const ex& c) {
+  if (!is_a<GiNaC::add>(c)) return c;
+  const long saved = GiNaC::Digits;
+  GiNaC::Digits = 60;
+  const ex value = GiNaC::evalf(c);
+  numeric largest = 0;
+  bool real = is_a<numeric>(value) && ex_to<numeric>(value).is_real();
+  for (size_t k = 0; real && k < c.nops(); ++k) {
+    const ex term = GiNaC::evalf(c.op(k));
+    real = is_a<numeric>(term) && ex_to<numeric>(term).is_real();
+    if (real && largest < GiNaC::abs(ex_to<numeric>(term))) largest = GiNaC::abs(ex_to<numeric>(term));
+  }
+  GiNaC::Digits = saved;
+  if (!real) return c;
+  return GiNaC::abs(ex_to<numeric>(value)) <= largest * numeric(1, 10).power(40) ? ex(0) : c;
+}
+
 /// The node of a sum with every sign flipped (no negation needed afterwards).
 int Dag::flipped(int id) {
   Node n = program_.nodes[id];
@@ -191,11 +214,11 @@ std::map<int, ex> Dag::open_cancelling_sums(std::map<int, ex> merged) const {
         // (x + c·y) − c·y is x
         const Ref term = unscaled(inner.args[k]);
         const auto outer = merged.find(term.node);
-        const bool cancels = outer != merged.end() && (outer->second + sign * term.scale).is_zero();
+        const bool cancels = outer != merged.end() && zero_if_cancelled(outer->second + sign * term.scale).is_zero();
         const int key = cancels ? term.node : inner.args[k];
         const ex s = cancels ? ex(sign * term.scale) : sign;
         auto [it, fresh] = trial.emplace(key, s);
-        if (!fresh) it->second += s;
+        if (!fresh) it->second = zero_if_cancelled(it->second + s);
       }
       size_t before = 0, after = 0;
       for (const auto& t : merged) before += !t.second.is_zero();
@@ -215,12 +238,12 @@ Ref Dag::make_sum(const std::vector<Ref>& terms) {
   std::map<int, ex> merged;
   for (const Ref& t : terms) {
     auto [it, fresh] = merged.emplace(t.node, t.scale);
-    if (!fresh) it->second += t.scale;
+    if (!fresh) it->second = zero_if_cancelled(it->second + t.scale);
   }
   merged = open_cancelling_sums(merged);
   std::vector<Ref> kept;
   for (const auto& [node, scale] : merged)
-    if (!scale.is_zero()) kept.push_back({node, scale});
+    if (!zero_if_cancelled(scale).is_zero()) kept.push_back({node, scale});
   std::sort(kept.begin(), kept.end(), [&](const Ref& a, const Ref& b) {
     return a.node < 0 ? b.node >= 0 : b.node >= 0 && shape(a.node) < shape(b.node);
   });

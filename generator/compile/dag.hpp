@@ -70,6 +70,8 @@ class Dag {
 
   static bool is_negative(const GiNaC::ex& c);
   static bool is_one(const GiNaC::ex& c);
+  /// A constant as it is, or 0 when it is a sum that cancels (dag.cpp: the zeros GiNaC misses).
+  static GiNaC::ex zero_if_cancelled(const GiNaC::ex& c);
 
  private:
   /// Hash-consing key: the operation, its arguments and signs, and its data as hashed.

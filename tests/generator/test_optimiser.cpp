@@ -97,6 +97,22 @@ TEST(Optimiser, OneReciprocalPerDivisor) {
   EXPECT_EQ(single.count().mul, 1);
 }
 
+TEST(Optimiser, ScalesThatCancelAsRadicalsLeaveNoTerm) {
+  // (3 + √3)√6 + (√3 − 3)√6 − 6√2 is 0, which GiNaC does not see (√3·√6 is not 3√2 to it).
+  // Kept, such a scale became a divisor: a baked six-leg platform's inverse dynamics had the
+  // constant −3.8e78, −inf in float. x times it must vanish from the sum.
+  Fixture f;
+  const ex c1 = (3 + GiNaC::sqrt(ex(3))) * GiNaC::sqrt(ex(6)), c2 = (GiNaC::sqrt(ex(3)) - 3) * GiNaC::sqrt(ex(6));
+  const ex c3 = -6 * GiNaC::sqrt(ex(2));
+  ASSERT_FALSE((c1 + c2 + c3).is_zero()) << "GiNaC simplifies this now: the test needs another zero";
+  const mechgen::Program p = f.program({c1 * f.x + c2 * f.x + c3 * f.x + f.y, f.a * f.y + (c1 + c2 + c3) * f.x * f.y});
+  EXPECT_EQ(p.outputs.front(), 3) << "the input node of y (slot 3)";
+  EXPECT_EQ(p.count().total(), 1) << "a·y alone";
+  const std::vector<double> at{0.5, -1.0, 0.25, 2.0};
+  EXPECT_EQ(p.evaluate(at).front(), 2.0);
+  EXPECT_EQ(p.evaluate(at).back(), 1.0);
+}
+
 TEST(Optimiser, ParameterOnlyPartsOfSumsAreShared) {
   Fixture f;
   // x + (a − b)/2 and y − (a − b)/2 share a − b and (a − b)/2.
