@@ -127,13 +127,14 @@ int check(const std::vector<std::string>& args) {
       const mechgen_kernel_info* info = compiled_kernel(library, k);
       std::mt19937_64 noise(seed + 1);
       std::uniform_real_distribution<double> offset(-1e-3, 1e-3);
+      const SymbolicEvaluator symbolic(model, k);
       for (const State& s : states) {
         std::vector<double> in = kernel_inputs(d, k, s);
         // The closure vanishes on consistent states: off them, its relative error means something.
         if (k.id == KernelId::closure)
           for (double& v : in) v += offset(noise);
         std::vector<double> expected, got, native(k.outputs.size());
-        const Status reference = evaluate_symbolic(model, k, parameters, in, expected);
+        const Status reference = symbolic(parameters, in, expected);
         const Status status = run_programs(programs, k, parameters, in, got);
         if (reference != status) ++mismatched_status;
         if (reference != Status::ok || status != Status::ok) continue;

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace mechgen::cli {
@@ -151,6 +152,7 @@ int evaluate_rows(std::istream& in, std::ostream& out, const Model& model, const
   std::size_t bytes = header_line.size() + 1, rows = 0;
   int failures = 0;
   std::string line;
+  std::optional<SymbolicEvaluator> symbolic;  // each kernel's trees walked once, when the rows need them
   for (int row = 2; std::getline(in, line); ++row) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::vector<std::string> fields = split_csv(line);
@@ -165,7 +167,7 @@ int evaluate_rows(std::istream& in, std::ostream& out, const Model& model, const
     if (finite && compiled)
       status = static_cast<Status>(compiled->run_d(parameters.data(), inputs.data(), outputs.data()));
     else if (finite)
-      status = evaluate_symbolic(model, kernel, parameters, inputs, outputs);
+      status = (symbolic ? *symbolic : symbolic.emplace(model, kernel))(parameters, inputs, outputs);
     for (size_t i = 0; i < kernel.outputs.size(); ++i) {
       if (status == Status::ok) out << csv_number(outputs[i]);
       out << ',';

@@ -69,7 +69,7 @@ class SamplingKernels {
 
   Status operator()(const Kernel& kernel, const std::vector<double>& in, std::vector<double>& out) const {
     const auto found = compiled_.find(&kernel);
-    if (found == compiled_.end()) return evaluate_symbolic(model_, kernel, parameters_, in, out);
+    if (found == compiled_.end()) return symbolic_(kernel, in, out);
     out.resize(kernel.outputs.size());
     return static_cast<Status>(found->second->run_d(parameters_.data(), in.data(), out.data()));
   }
@@ -78,6 +78,7 @@ class SamplingKernels {
   const Model& model_;
   const std::vector<double>& parameters_;
   std::map<const Kernel*, const mechgen_kernel_info*> compiled_;
+  KernelEvaluator symbolic_ = symbolic_kernels(model_, parameters_);  // each kernel's trees walked once
 };
 
 std::vector<std::string> header_of(const Derivation& d, const Kernel* kernel) {

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace mechgen {
@@ -17,142 +19,228 @@ using GiNaC::numeric;
 
 namespace {
 
-/// Evaluates a GiNaC expression tree in double at the given symbol values, straight from the
-/// tree (no optimiser, no emitted code), reporting what a kernel would report: the root of a
-/// negative number is outside the workspace, a division by zero is singular. Shared subtrees
-/// are evaluated once (memoised by object) — GiNaC's subs() + evalf() gives the same numbers
-/// but is far slower on the large trees of the dynamics.
-class TreeEvaluator {
+/// A straight-line kernel (bindings, then outputs) flattened into a list of double operations:
+/// each distinct subtree once (keyed by object, as GiNaC shares them), in the order a
+/// depth-first walk of the bindings and then the outputs first meets it, so that evaluating
+/// the list gives the numbers and the status of that walk (no optimiser, no emitted code).
+/// A root of a negative number is outside the workspace, a division by zero singular, as in
+/// a kernel. Built once, it evaluates a state without touching GiNaC's trees.
+class Tape {
  public:
-  explicit TreeEvaluator(const GiNaC::exmap& values) {
-    for (const auto& [symbol, value] : values) set(symbol, GiNaC::ex_to<numeric>(GiNaC::evalf(value)).to_double());
+  /// `known`: the symbols given values before the bindings (parameters, inputs, unknowns).
+  Tape(const Kernel& kernel, const std::vector<GiNaC::symbol>& known) {
+    for (const GiNaC::symbol& s : known) slot_of(s);
+    for (const Binding& b : kernel.bindings) {
+      Step step;
+      if (b.system) {
+        const size_t n = b.system->b.size();
+        step.system = b.system.get();
+        for (size_t i = 0; i < n; ++i) {
+          for (size_t j = 0; j < n; ++j) step.values.push_back(expression(b.system->A(i, j)));
+          step.values.push_back(expression(b.system->b[i]));
+        }
+        if (b.system->determinant) step.targets.push_back(slot_of(*b.system->determinant));
+        else
+          for (const GiNaC::symbol& x : b.system->x) step.targets.push_back(slot_of(x));
+      } else {
+        step.values.push_back(expression(b.value));
+        step.targets.push_back(slot_of(GiNaC::ex_to<GiNaC::symbol>(b.target)));
+      }
+      steps_.push_back(std::move(step));
+    }
+    for (const Variable& out : kernel.outputs) outputs_.push_back(expression(out.value));
   }
 
-  /// Gives a symbol (an input, or a binding just computed) its value.
-  void set(const ex& symbol, double value) { symbols_[symbol] = value; }
-
-  Status operator()(const ex& e, double& result) {
-    status_ = Status::ok;
-    result = value(e);
-    if (status_ != Status::ok) return status_;
-    return std::isfinite(result) ? Status::ok : Status::non_finite;
+  /// The kernel at `known` (the values of the constructor's symbols, in its order).
+  Status operator()(const std::vector<double>& known, std::vector<double>& outputs) const {
+    std::vector<double> slots(slot_count_, 0.0), values(code_.size(), 0.0);
+    std::copy(known.begin(), known.end(), slots.begin());
+    size_t done = 0;  // code_[0, done) is evaluated
+    auto evaluate = [&](const Expression& e, double& result) {
+      Status status = Status::ok;
+      for (; done < e.end; ++done) values[done] = run(code_[done], values, slots, status);
+      result = values[e.result];
+      if (status != Status::ok) return status;
+      return std::isfinite(result) ? Status::ok : Status::non_finite;
+    };
+    for (const Step& step : steps_) {
+      std::vector<double> v(step.values.size());
+      for (size_t k = 0; k < v.size(); ++k) {
+        const Status s = evaluate(step.values[k], v[k]);
+        if (s != Status::ok) return s;
+      }
+      if (!step.system) {
+        slots[step.targets[0]] = v[0];
+        continue;
+      }
+      // A x = b in double, as the kernel does: A row by row, each row followed by its b
+      const size_t n = step.system->b.size();
+      std::vector<double> a(n * n), rhs(n);
+      for (size_t i = 0; i < n; ++i) {
+        for (size_t j = 0; j < n; ++j) a[i * n + j] = v[i * (n + 1) + j];
+        rhs[i] = v[i * (n + 1) + n];
+      }
+      if (step.system->determinant) {
+        slots[step.targets[0]] = determinant_numeric(a);
+        continue;
+      }
+      if (!solve_numeric(a, rhs)) return Status::singular;
+      for (size_t i = 0; i < n; ++i) slots[step.targets[i]] = rhs[i];
+    }
+    std::vector<double> result(outputs_.size());
+    for (size_t k = 0; k < outputs_.size(); ++k) {
+      const Status s = evaluate(outputs_[k], result[k]);
+      if (s != Status::ok) return s;
+    }
+    outputs = result;
+    return Status::ok;
   }
 
  private:
-  double value(const ex& e) {
-    // keyed by object; the map holds the ex so that a temporary (GiNaC's op() of a sum or a
+  enum class Op { number, symbol, add, mul, integer_power, half_power, rational_power, power, function };
+  struct Instruction {
+    Op op = Op::number;
+    double number = 0;          ///< number: its value; the powers: the exponent (half_power: its numerator)
+    int slot = 0;               ///< symbol
+    std::vector<size_t> args;   ///< indices into the code
+    const FunctionInfo* function = nullptr;
+  };
+  /// The code up to `end` computes the expression; its value is code_[result].
+  struct Expression {
+    size_t end = 0, result = 0;
+  };
+  struct Step {
+    std::vector<Expression> values;  ///< a binding's value, or a system's A row by row, each row's b after it
+    std::vector<int> targets;        ///< the slot of the binding, or of the system's x (or determinant)
+    const LinearSystem* system = nullptr;
+  };
+
+  int slot_of(const GiNaC::symbol& s) {
+    const auto [it, fresh] = slots_.emplace(s, slot_count_);
+    if (fresh) ++slot_count_;
+    return it->second;
+  }
+
+  Expression expression(const ex& e) {
+    const size_t result = node(e);
+    return {code_.size(), result};
+  }
+
+  size_t node(const ex& e) {
+    // keyed by object; `kept_` holds the ex so that a temporary (GiNaC's op() of a sum or a
     // product may build one) stays alive and its address is never reused for another
     const GiNaC::basic* key = &GiNaC::ex_to<GiNaC::basic>(e);
     const auto memo = memo_.find(key);
-    if (memo != memo_.end()) return memo->second.second;
-    const double v = compute(e);
-    memo_.emplace(key, std::make_pair(e, v));
-    return v;
+    if (memo != memo_.end()) return memo->second;
+    Instruction in = instruction(e);
+    code_.push_back(std::move(in));
+    kept_.push_back(e);
+    memo_.emplace(key, code_.size() - 1);
+    return code_.size() - 1;
   }
 
-  double fail(Status s) {
-    if (status_ == Status::ok) status_ = s;
-    return 0;
-  }
-
-  double compute(const ex& e) {
+  Instruction instruction(const ex& e) {
     using GiNaC::is_a;
-    if (is_a<numeric>(e)) return GiNaC::ex_to<numeric>(e).to_double();
+    Instruction in;
+    if (is_a<numeric>(e)) return in.number = ex_to<numeric>(e).to_double(), in;
+    if (is_a<GiNaC::constant>(e)) return in.number = ex_to<numeric>(GiNaC::evalf(e)).to_double(), in;
     if (is_a<GiNaC::symbol>(e)) {
-      const auto found = symbols_.find(e);
-      if (found == symbols_.end()) throw std::runtime_error("a kernel expression kept a free symbol");
-      return found->second;
+      const auto found = slots_.find(ex_to<GiNaC::symbol>(e));
+      if (found == slots_.end()) throw std::runtime_error("a kernel expression kept a free symbol");
+      in.op = Op::symbol, in.slot = found->second;
+      return in;
     }
-    if (is_a<GiNaC::constant>(e)) return GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double();
-    if (is_a<GiNaC::add>(e)) {
-      double sum = 0;
-      for (size_t i = 0; i < e.nops(); ++i) sum += value(e.op(i));
-      return sum;
-    }
-    if (is_a<GiNaC::mul>(e)) {
-      double product = 1;
-      for (size_t i = 0; i < e.nops(); ++i) product *= value(e.op(i));
-      return product;
+    if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
+      in.op = is_a<GiNaC::add>(e) ? Op::add : Op::mul;
+      for (size_t i = 0; i < e.nops(); ++i) in.args.push_back(node(e.op(i)));
+      return in;
     }
     if (is_a<GiNaC::power>(e)) {
-      const double base = value(e.op(0));
+      in.args.push_back(node(e.op(0)));
       const ex exponent = e.op(1);
-      if (is_a<numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_rational()) {
-        const numeric k = GiNaC::ex_to<numeric>(exponent);
-        if (base == 0 && k < 0) return fail(Status::singular);
-        if (k.is_integer()) return std::pow(base, k.to_double());
-        if (base < 0) return fail(Status::outside_workspace);
-        if (k.denom() == 2) return std::pow(std::sqrt(base), k.numer().to_double());
-        return std::pow(base, k.to_double());
+      if (is_a<numeric>(exponent) && ex_to<numeric>(exponent).is_rational()) {
+        const numeric k = ex_to<numeric>(exponent);
+        in.op = k.is_integer() ? Op::integer_power : k.denom() == 2 ? Op::half_power : Op::rational_power;
+        in.number = in.op == Op::half_power ? k.numer().to_double() : k.to_double();
+        return in;
       }
-      const double x = value(exponent);
-      if (base < 0) return fail(Status::outside_workspace);
-      return std::pow(base, x);
+      in.op = Op::power;
+      in.args.push_back(node(exponent));
+      return in;
     }
     if (is_a<GiNaC::function>(e)) {
-      const FunctionInfo* f = find_function(GiNaC::ex_to<GiNaC::function>(e).get_name());
+      const FunctionInfo* f = find_function(ex_to<GiNaC::function>(e).get_name());
       if (f && e.nops() == static_cast<size_t>(f->arity)) {
-        const double x = value(e.op(0));
-        if (!domain_holds(f->domain, x)) return fail(Status::outside_workspace);
-        return f->arity == 1 ? f->evaluate1(x) : f->evaluate2(x, value(e.op(1)));
+        // a tree walk evaluates the second argument only inside the first one's domain; no
+        // function of two arguments restricts its first (atan2; pow is a GiNaC power)
+        if (f->arity == 2 && f->domain != Domain::all) throw std::logic_error("Tape: a two-argument function with a domain");
+        in.op = Op::function, in.function = f;
+        for (size_t i = 0; i < e.nops(); ++i) in.args.push_back(node(e.op(i)));
+        return in;
       }
     }
     throw std::runtime_error("cannot evaluate a kernel expression numerically");
   }
 
-  std::map<ex, double, GiNaC::ex_is_less> symbols_;
-  std::map<const GiNaC::basic*, std::pair<ex, double>> memo_;
-  Status status_ = Status::ok;
-};
-
-GiNaC::exmap base_values(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
-                         const std::vector<double>& inputs) {
-  if (parameters.size() != model.parameters.size() || inputs.size() != kernel.inputs.size())
-    throw std::invalid_argument("evaluate_symbolic: wrong number of parameters or inputs");
-  GiNaC::exmap values;
-  for (size_t i = 0; i < parameters.size(); ++i) values[model.parameters[i].symbol] = parameters[i];
-  for (size_t i = 0; i < inputs.size(); ++i) values[kernel.inputs[i].value] = inputs[i];
-  return values;
-}
-
-/// Bindings in order, then outputs, with one evaluator (shared subtrees once).
-Status straight_line(const Kernel& kernel, GiNaC::exmap& values, std::vector<double>& outputs) {
-  TreeEvaluator evaluate(values);
-  for (const Binding& b : kernel.bindings) {
-    if (b.system) {  // A x = b in double, as the kernel does
-      const size_t n = b.system->b.size();
-      std::vector<double> a(n * n), rhs(n);
-      for (size_t i = 0; i < n; ++i) {
-        for (size_t j = 0; j < n; ++j) {
-          const Status s = evaluate(b.system->A(static_cast<unsigned>(i), static_cast<unsigned>(j)), a[i * n + j]);
-          if (s != Status::ok) return s;
-        }
-        const Status s = evaluate(b.system->b[i], rhs[i]);
-        if (s != Status::ok) return s;
+  /// One instruction; a failure sets `status` if it is the first and gives 0.
+  static double run(const Instruction& in, const std::vector<double>& values, const std::vector<double>& slots,
+                    Status& status) {
+    auto fail = [&](Status s) {
+      if (status == Status::ok) status = s;
+      return 0.0;
+    };
+    switch (in.op) {
+      case Op::number: return in.number;
+      case Op::symbol: return slots[static_cast<size_t>(in.slot)];
+      case Op::add: {
+        double sum = 0;
+        for (size_t a : in.args) sum += values[a];
+        return sum;
       }
-      if (b.system->determinant) {
-        evaluate.set(*b.system->determinant, determinant_numeric(a));
-        continue;
+      case Op::mul: {
+        double product = 1;
+        for (size_t a : in.args) product *= values[a];
+        return product;
       }
-      if (!solve_numeric(a, rhs)) return Status::singular;
-      for (size_t i = 0; i < n; ++i) evaluate.set(b.system->x[i], rhs[i]);
-      continue;
+      case Op::integer_power: {
+        const double base = values[in.args[0]];
+        if (base == 0 && in.number < 0) return fail(Status::singular);
+        return std::pow(base, in.number);
+      }
+      case Op::half_power: {
+        const double base = values[in.args[0]];
+        if (base == 0 && in.number < 0) return fail(Status::singular);
+        if (base < 0) return fail(Status::outside_workspace);
+        return std::pow(std::sqrt(base), in.number);
+      }
+      case Op::rational_power: {
+        const double base = values[in.args[0]];
+        if (base == 0 && in.number < 0) return fail(Status::singular);
+        if (base < 0) return fail(Status::outside_workspace);
+        return std::pow(base, in.number);
+      }
+      case Op::power: {
+        const double base = values[in.args[0]], x = values[in.args[1]];
+        if (base < 0) return fail(Status::outside_workspace);
+        return std::pow(base, x);
+      }
+      case Op::function: {
+        const double x = values[in.args[0]];
+        if (!domain_holds(in.function->domain, x)) return fail(Status::outside_workspace);
+        return in.function->arity == 1 ? in.function->evaluate1(x) : in.function->evaluate2(x, values[in.args[1]]);
+      }
     }
-    double v = 0;
-    const Status s = evaluate(b.value, v);
-    if (s != Status::ok) return s;
-    evaluate.set(b.target, v);
+    return 0;
   }
-  std::vector<double> result;
-  for (const Variable& out : kernel.outputs) {
-    double v = 0;
-    const Status s = evaluate(out.value, v);
-    if (s != Status::ok) return s;
-    result.push_back(v);
-  }
-  outputs = result;
-  return Status::ok;
-}
+
+  std::map<GiNaC::symbol, int, GiNaC::ex_is_less> slots_;
+  int slot_count_ = 0;
+  std::vector<Instruction> code_;
+  std::vector<ex> kept_;
+  std::map<const GiNaC::basic*, size_t> memo_;
+  std::vector<Step> steps_;
+  std::vector<Expression> outputs_;
+};
 
 /// Whether every value is finite: a NaN or an infinity among the inputs or parameters is the
 /// kernels' non_finite (GiNaC has no number for them).
@@ -165,45 +253,94 @@ bool all_finite(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-Status evaluate_symbolic_from(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
-                              const std::vector<double>& inputs, const std::vector<double>& warm_start,
-                              std::vector<double>& outputs) {
+/// The kernel's tapes: the kernel itself (after the unknowns, for a Newton kernel), its
+/// initial guess and its Newton step.
+struct SymbolicEvaluator::Tapes {
+  Tape kernel;
+  std::optional<Tape> guess, step;
+};
+
+namespace {
+
+/// What a kernel's tape takes first: the parameters, the inputs, then `unknowns`.
+std::vector<GiNaC::symbol> known_symbols(const Model& model, const Kernel& kernel,
+                                         const std::vector<GiNaC::symbol>& unknowns) {
+  std::vector<GiNaC::symbol> known;
+  for (const Parameter& p : model.parameters) known.push_back(p.symbol);
+  for (const Variable& in : kernel.inputs) known.push_back(ex_to<GiNaC::symbol>(in.value));
+  known.insert(known.end(), unknowns.begin(), unknowns.end());
+  return known;
+}
+
+std::vector<double> joined(const std::vector<double>& a, const std::vector<double>& b,
+                           const std::vector<double>& c = {}) {
+  std::vector<double> all(a);
+  all.insert(all.end(), b.begin(), b.end());
+  all.insert(all.end(), c.begin(), c.end());
+  return all;
+}
+
+}  // namespace
+
+SymbolicEvaluator::SymbolicEvaluator(const Model& model, const Kernel& kernel)
+    : model_(&model), kernel_(&kernel) {
+  const std::vector<GiNaC::symbol> none, unknowns = kernel.newton ? kernel.newton->unknowns : none;
+  tapes_ = std::make_unique<Tapes>(Tapes{Tape(kernel, known_symbols(model, kernel, unknowns)), {}, {}});
+  if (kernel.newton) {
+    tapes_->guess.emplace(initial_guess_kernel(kernel), known_symbols(model, kernel, none));
+    if (!kernel.step.empty()) tapes_->step.emplace(kernel.step.front(), known_symbols(model, kernel, unknowns));
+  }
+}
+
+SymbolicEvaluator::~SymbolicEvaluator() = default;
+
+Status SymbolicEvaluator::operator()(const std::vector<double>& parameters, const std::vector<double>& inputs,
+                                     std::vector<double>& outputs) const {
+  check_sizes(parameters, inputs);
+  if (!all_finite(parameters, inputs)) return Status::non_finite;
+  if (!kernel_->newton) return tapes_->kernel(joined(parameters, inputs), outputs);
+  std::vector<double> guess;
+  const Status s = (*tapes_->guess)(joined(parameters, inputs), guess);
+  if (s != Status::ok) return s;
+  if (!kernel_->newton->guess_is_exact) return from(parameters, inputs, guess, outputs);
+  return tapes_->kernel(joined(parameters, inputs, guess), outputs);
+}
+
+Status SymbolicEvaluator::from(const std::vector<double>& parameters, const std::vector<double>& inputs,
+                               const std::vector<double>& warm_start, std::vector<double>& outputs) const {
+  check_sizes(parameters, inputs);
   if (!all_finite(parameters, inputs) || !all_finite(warm_start, {})) return Status::non_finite;
   // a closed form is exact and needs no start: the emitted kernel does not read it either
-  if (kernel.newton->guess_is_exact) return evaluate_symbolic(model, kernel, parameters, inputs, outputs);
-  GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
-  const NewtonIteration& newton = *kernel.newton;
+  if (kernel_->newton->guess_is_exact) return (*this)(parameters, inputs, outputs);
+  const NewtonIteration& newton = *kernel_->newton;
+  if (!tapes_->step) throw std::logic_error("a Newton kernel without its step");
   std::vector<double> u = warm_start, delta(u.size());
   const Status solved = newton_iterate(u.data(), delta.data(), u.size(), newton.max_iterations, newton.tolerance,
                                        [&]() {
-                                         GiNaC::exmap at = values;
-                                         for (size_t i = 0; i < u.size(); ++i) at[newton.unknowns[i]] = u[i];
                                          std::vector<double> step;
-                                         const Status s = straight_line(kernel.step.front(), at, step);
+                                         const Status s = (*tapes_->step)(joined(parameters, inputs, u), step);
                                          if (s != Status::ok) return s;
                                          std::copy(step.begin(), step.end(), delta.begin());
                                          return Status::ok;
                                        });
   if (solved != Status::ok) return solved;
-  for (size_t i = 0; i < u.size(); ++i) values[newton.unknowns[i]] = u[i];
-  return straight_line(kernel, values, outputs);
+  return tapes_->kernel(joined(parameters, inputs, u), outputs);
+}
+
+void SymbolicEvaluator::check_sizes(const std::vector<double>& parameters, const std::vector<double>& inputs) const {
+  if (parameters.size() != model_->parameters.size() || inputs.size() != kernel_->inputs.size())
+    throw std::invalid_argument("evaluate_symbolic: wrong number of parameters or inputs");
+}
+
+Status evaluate_symbolic_from(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
+                              const std::vector<double>& inputs, const std::vector<double>& warm_start,
+                              std::vector<double>& outputs) {
+  return SymbolicEvaluator(model, kernel).from(parameters, inputs, warm_start, outputs);
 }
 
 Status evaluate_symbolic(const Model& model, const Kernel& kernel, const std::vector<double>& parameters,
                          const std::vector<double>& inputs, std::vector<double>& outputs) {
-  if (!all_finite(parameters, inputs)) return Status::non_finite;
-  if (!kernel.newton) {
-    GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
-    return straight_line(kernel, values, outputs);
-  }
-  GiNaC::exmap values = base_values(model, kernel, parameters, inputs);
-  std::vector<double> guess;
-  const Status s = straight_line(initial_guess_kernel(kernel), values, guess);
-  if (s != Status::ok) return s;
-  if (!kernel.newton->guess_is_exact)
-    return evaluate_symbolic_from(model, kernel, parameters, inputs, guess, outputs);
-  for (size_t i = 0; i < guess.size(); ++i) values[kernel.newton->unknowns[i]] = guess[i];
-  return straight_line(kernel, values, outputs);
+  return SymbolicEvaluator(model, kernel)(parameters, inputs, outputs);
 }
 
 }  // namespace mechgen

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <stdexcept>
 
 namespace mechgen {
@@ -55,6 +57,16 @@ std::vector<double> kernel_inputs(const Derivation& d, const Kernel& kernel, con
   return inputs;
 }
 
+KernelEvaluator symbolic_kernels(const Model& model, const std::vector<double>& parameters) {
+  auto evaluators = std::make_shared<std::map<const Kernel*, std::unique_ptr<SymbolicEvaluator>>>();
+  return [&model, parameters, evaluators](const Kernel& kernel, const std::vector<double>& in,
+                                          std::vector<double>& out) {
+    std::unique_ptr<SymbolicEvaluator>& e = (*evaluators)[&kernel];
+    if (!e) e = std::make_unique<SymbolicEvaluator>(model, kernel);
+    return (*e)(parameters, in, out);
+  };
+}
+
 bool sample_state(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
                   State& state, double spread, const KernelEvaluator& evaluate) {
   const Model& model = *d.model;
@@ -100,10 +112,11 @@ bool sample_state(const Derivation& d, const std::vector<double>& parameters, st
 std::vector<State> sample_states(const Derivation& d, const std::vector<double>& parameters, std::mt19937_64& rng,
                                  int count, double spread, const KernelEvaluator& evaluate) {
   std::vector<State> states;
+  const KernelEvaluator run = evaluate ? evaluate : symbolic_kernels(*d.model, parameters);
   for (int attempt = 0; attempt < sampling_attempts_per_state * count && static_cast<int>(states.size()) < count;
        ++attempt) {
     State s;
-    if (sample_state(d, parameters, rng, s, spread, evaluate)) states.push_back(std::move(s));
+    if (sample_state(d, parameters, rng, s, spread, run)) states.push_back(std::move(s));
   }
   return states;
 }

@@ -29,6 +29,11 @@ inline constexpr double default_spread = 0.1;
 using KernelEvaluator =
     std::function<Status(const Kernel& kernel, const std::vector<double>& inputs, std::vector<double>& outputs)>;
 
+/// The symbolic expressions, each kernel's trees walked once (SymbolicEvaluator) the first time
+/// the evaluator meets it and kept: for drawing many states. The model and the kernels it is
+/// given must outlive it.
+KernelEvaluator symbolic_kernels(const Model& model, const std::vector<double>& parameters);
+
 /// Draws a state: actuated coordinates home ± spread·max(|home|, 0.1), rates and
 /// accelerations uniform in ±1 (units/s, units/s²), the dependent ones by the direct kinematics,
 /// velocity and acceleration kernels, and the forces by the inverse dynamics (when the

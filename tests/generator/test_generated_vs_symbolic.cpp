@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 // 1000 states in Release (the accuracy the README states); the sanitizer build, whose purpose here is
 // memory and undefined-behaviour errors along every kernel, walks the GiNaC trees of fewer of them.
@@ -29,23 +30,29 @@ double relative_difference(const std::vector<double>& a, const std::vector<doubl
 
 /// The scale of the power P = Σ Q_i q̇_i that bounds its rounding: Σ |Q_i q̇_i|. P itself can
 /// be any fraction of it (the terms cancel where the actuators brake one another), so that
-/// the error relative to |P| measures the state, not the kernel.
-double power_scale(const mechgen::Model& model, const mechgen::Derivation& d, const mechgen::Kernel& power,
+/// the error relative to |P| measures the state, not the kernel. `dynamics` evaluates the
+/// inverse dynamics symbolically.
+double power_scale(const mechgen::Derivation& d, const mechgen::Kernel& power, const mechgen::SymbolicEvaluator& dynamics,
                    const std::vector<double>& parameters, const std::vector<double>& in) {
-  const mechgen::Kernel* dynamics = mechgen::find_kernel(d, "inverse_dynamics");
   std::vector<double> q;
-  EXPECT_NE(dynamics, nullptr);
-  if (dynamics == nullptr) return 1e-300;
-  EXPECT_EQ(dynamics->inputs.size(), power.inputs.size()) << "power and inverse_dynamics take one state";
-  for (size_t k = 0; k < power.inputs.size() && k < dynamics->inputs.size(); ++k)
-    EXPECT_EQ(dynamics->inputs[k].name, power.inputs[k].name);
-  EXPECT_EQ(mechgen::evaluate_symbolic(model, *dynamics, parameters, in, q), mechgen::Status::ok);
+  EXPECT_EQ(dynamics(parameters, in, q), mechgen::Status::ok);
   if (q.size() < d.q_ind.size()) return 1e-300;
   double sum = 0;
   for (size_t i = 0; i < d.q_ind.size(); ++i)
     for (size_t k = 0; k < power.inputs.size(); ++k)
       if (power.inputs[k].name == d.q_ind[i].get_name() + "_d") sum += std::fabs(q[i] * in[k]);
   return sum;
+}
+
+/// The inverse dynamics of a model with a power kernel, whose inputs must be the power's.
+const mechgen::Kernel* dynamics_of_power(const mechgen::Derivation& d, const mechgen::Kernel& power) {
+  const mechgen::Kernel* dynamics = mechgen::find_kernel(d, "inverse_dynamics");
+  EXPECT_NE(dynamics, nullptr);
+  if (dynamics == nullptr) return nullptr;
+  EXPECT_EQ(dynamics->inputs.size(), power.inputs.size()) << "power and inverse_dynamics take one state";
+  for (size_t k = 0; k < power.inputs.size() && k < dynamics->inputs.size(); ++k)
+    EXPECT_EQ(dynamics->inputs[k].name, power.inputs[k].name);
+  return dynamics;
 }
 
 /// One test per built-in model, so that ctest runs the models side by side.
@@ -99,14 +106,21 @@ TEST_P(GeneratedVsSymbolic, EveryKernelAgreesWithGinac) {
         50, std::min<size_t>(symbolic_states, static_cast<size_t>(symbolic_node_budget / static_cast<double>(size))));
     std::printf("%s: %zu symbolic nodes, %zu states\n", info->name, size, state_count);
     std::vector<mechgen::State> states;
+    const mechgen::KernelEvaluator sampler = mechgen::symbolic_kernels(model, parameters);
     while (states.size() < state_count) {
       mechgen::State s;
-      if (mechgen::sample_state(d, parameters, rng, s)) states.push_back(s);
+      if (mechgen::sample_state(d, parameters, rng, s, mechgen::default_spread, sampler)) states.push_back(s);
     }
     for (int k = 0; k < info->n_kernels; ++k) {
       const mechgen_kernel_info& kernel = info->kernels[k];
       const mechgen::Kernel* symbolic = mechgen::find_kernel(d, kernel.name);
       ASSERT_NE(symbolic, nullptr) << kernel.name;
+      const mechgen::SymbolicEvaluator evaluate(model, *symbolic);  // the trees walked once, not per state
+      const bool is_power = std::string(kernel.name) == "power";
+      const mechgen::Kernel* dynamics = is_power ? dynamics_of_power(d, *symbolic) : nullptr;
+      ASSERT_TRUE(!is_power || dynamics != nullptr);
+      std::unique_ptr<mechgen::SymbolicEvaluator> evaluate_dynamics;
+      if (is_power) evaluate_dynamics = std::make_unique<mechgen::SymbolicEvaluator>(model, *dynamics);
       double worst = 0, worst_float = 0;
       std::mt19937_64 noise(7);
       std::uniform_real_distribution<double> offset(-1e-3, 1e-3);
@@ -116,7 +130,7 @@ TEST_P(GeneratedVsSymbolic, EveryKernelAgreesWithGinac) {
         if (std::string(kernel.name) == "closure")
           for (double& v : in) v += offset(noise);
         std::vector<double> want, got(static_cast<size_t>(kernel.n_out));
-        ASSERT_EQ(mechgen::evaluate_symbolic(model, *symbolic, parameters, in, want), mechgen::Status::ok);
+        ASSERT_EQ(evaluate(parameters, in, want), mechgen::Status::ok);
         ASSERT_EQ(kernel.run_d(parameters.data(), in.data(), got.data()), MECHGEN_OK) << kernel.name;
         worst = std::max(worst, relative_difference(got, want));
         // float: against the symbolic value at the same float-rounded inputs and parameters, so
@@ -125,13 +139,11 @@ TEST_P(GeneratedVsSymbolic, EveryKernelAgreesWithGinac) {
         std::vector<float> in_f(in.begin(), in.end()), got_f(got.size());
         ASSERT_EQ(kernel.run_f(parameters_f.data(), in_f.data(), got_f.data()), MECHGEN_OK) << kernel.name;
         std::vector<double> want_f;
-        ASSERT_EQ(mechgen::evaluate_symbolic(model, *symbolic, parameters_rounded,
-                                             std::vector<double>(in_f.begin(), in_f.end()), want_f),
+        ASSERT_EQ(evaluate(parameters_rounded, std::vector<double>(in_f.begin(), in_f.end()), want_f),
                   mechgen::Status::ok);
-        const double floor = std::string(kernel.name) == "power"
-                                 ? power_scale(model, d, *symbolic, parameters_rounded,
-                                               std::vector<double>(in_f.begin(), in_f.end()))
-                                 : 1e-300;
+        const double floor = is_power ? power_scale(d, *symbolic, *evaluate_dynamics, parameters_rounded,
+                                                    std::vector<double>(in_f.begin(), in_f.end()))
+                                      : 1e-300;
         worst_float = std::max(worst_float,
                                relative_difference(std::vector<double>(got_f.begin(), got_f.end()), want_f, floor));
       }
