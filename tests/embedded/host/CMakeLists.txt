@@ -22,15 +22,22 @@ foreach(m IN LISTS MECHGEN_MODELS)
   list(APPEND model_sources "${MECHGEN_REPO_ROOT}/generated/${m}/${MECHGEN_${m}_C_PREFIX}_${m}.cpp" ${parts})
 endforeach()
 
-add_executable(mechgen_embedded_host mechgen_embedded_host.cpp ${registry_sources} ${model_sources})
+# The models' C ABI, compiled once for both programs below (the largest model's takes most of
+# this build). The reference is the plain double result: no fast-math, no FMA contraction, so
+# that the target's double kernels (soft-float, always exactly rounded) can be compared bit for
+# bit where the expression order is the same.
+add_library(mechgen_embedded_models OBJECT ${model_sources})
+target_include_directories(mechgen_embedded_models PRIVATE "${MECHGEN_REPO_ROOT}/runtime" "${MECHGEN_REPO_ROOT}/generated")
+set_target_properties(mechgen_embedded_models PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(mechgen_embedded_models PRIVATE -O2 -ffp-contract=off -Wall -Wextra)
+
+add_executable(mechgen_embedded_host mechgen_embedded_host.cpp ${registry_sources}
+               $<TARGET_OBJECTS:mechgen_embedded_models>)
 target_include_directories(mechgen_embedded_host PRIVATE
   "${MECHGEN_EMBEDDED_DIR}/harness" "${MECHGEN_REPO_ROOT}/runtime" "${MECHGEN_REPO_ROOT}/generated")
 set_target_properties(mechgen_embedded_host PROPERTIES
   C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-# The reference is the plain double result: no fast-math, no FMA contraction, so that the target's
-# double kernels (soft-float, always exactly rounded) can be compared bit for bit where the
-# expression order is the same.
 target_compile_options(mechgen_embedded_host PRIVATE -O2 -ffp-contract=off -Wall -Wextra)
 
 # ---- float-versus-double error sweeps (scripts/embedded/report.py, docs/embedded.md) ----------
@@ -56,7 +63,8 @@ const mechgen_model_info* const mechgen_sweep_models[] = {
 ${sweep_entries}};
 const unsigned mechgen_sweep_n_models = ${n_models}u;
 ")
-add_executable(mechgen_float_sweep float_error_sweep.cpp "${CMAKE_CURRENT_BINARY_DIR}/sweep_models.c" ${model_sources})
+add_executable(mechgen_float_sweep float_error_sweep.cpp "${CMAKE_CURRENT_BINARY_DIR}/sweep_models.c"
+               $<TARGET_OBJECTS:mechgen_embedded_models>)
 target_include_directories(mechgen_float_sweep PRIVATE "${MECHGEN_REPO_ROOT}/runtime" "${MECHGEN_REPO_ROOT}/generated")
 set_target_properties(mechgen_float_sweep PROPERTIES
   C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
@@ -70,8 +78,7 @@ set(MECHGEN_HANDWRITTEN_DIR "${MECHGEN_REPO_ROOT}/bench/handwritten" CACHE PATH
     "folder of prismatic_delta_handwritten.hpp")
 if("prismatic_delta" IN_LIST MECHGEN_MODELS AND MECHGEN_prismatic_delta_C_PREFIX STREQUAL "mechgen"
    AND EXISTS "${MECHGEN_HANDWRITTEN_DIR}/prismatic_delta_handwritten.hpp")
-  add_executable(mechgen_delta_print_sweep delta_print_sweep.cpp
-                 "${MECHGEN_REPO_ROOT}/generated/prismatic_delta/mechgen_prismatic_delta.cpp")
+  add_executable(mechgen_delta_print_sweep delta_print_sweep.cpp $<TARGET_OBJECTS:mechgen_embedded_models>)
   target_include_directories(mechgen_delta_print_sweep PRIVATE "${MECHGEN_REPO_ROOT}/runtime"
                              "${MECHGEN_REPO_ROOT}/generated" "${MECHGEN_HANDWRITTEN_DIR}")
   set_target_properties(mechgen_delta_print_sweep PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
