@@ -132,6 +132,15 @@ if("prismatic_delta" IN_LIST MECHGEN_MODELS AND "rotary_delta" IN_LIST MECHGEN_M
    "planar_five_bar" IN_LIST MECHGEN_MODELS)
   mechgen_test(test_batch_simd batch/test_batch_simd.cpp)
   target_link_libraries(test_batch_simd PRIVATE mechgen_kernels)
+  # the same for AVX2 lanes (run_batch's AVX transposition; the C ABI part is the library's, built
+  # with the default flags); -ffp-contract=off as bench/batch's (scalar and lanes round alike)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=x86-64-v3" MECHGEN_TEST_BATCH_NATIVE_ACCEPTED)
+  if(MECHGEN_TEST_BATCH_NATIVE_ACCEPTED)
+    mechgen_test(test_batch_simd_native batch/test_batch_simd.cpp)
+    target_link_libraries(test_batch_simd_native PRIVATE mechgen_kernels)
+    target_compile_options(test_batch_simd_native PRIVATE -march=x86-64-v3 -ffp-contract=off)
+  endif()
 endif()
 
 # The command line, and regeneration of generated/ byte for byte.

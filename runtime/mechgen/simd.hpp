@@ -25,6 +25,11 @@
 #include <cstddef>
 #include <experimental/simd>
 #include <type_traits>
+#include <utility>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace mechgen {
 
@@ -254,6 +259,223 @@ inline Status lane_of(const lane_status<N>& s, std::size_t i) noexcept {
   return s[i];
 }
 
+// -- rows to lanes and back: the batch driver's transposition --
+//
+// A group of W rows of N values, contiguous (row i's value j at i * N + j), is the W × N matrix
+// whose columns are the N lanes<T, W> of the kernel. The generic way copies every value through
+// a buffer in lane order and loads it as a vector: W * N scalar stores, then N vector loads that
+// each wait for W stores the CPU cannot forward to one load (a store-forwarding stall; about the
+// kernel's own cost on the AMD EPYC of bench/README.md). Where the lanes are a whole SSE or AVX
+// register, rows_lanes<T, W> transposes in registers instead: W rows of W values by W unaligned
+// vector loads, the W × W transpose by unpack and permute shuffles, the columns out as lanes
+// (and the reverse for the outputs). Pure data movement: the values keep their bits.
+
+namespace detail {
+
+/// The register transposition of W × W blocks, where it applies (`available`): the lanes are one
+/// SSE2 register (2 double / 4 float) or one AVX register (4 / 8) and the build enables it.
+template <typename T, std::size_t W, typename = void>
+struct rows_lanes {
+  static constexpr bool available = false;
+};
+
+#if defined(__SSE2__)
+/// Lanes 0 .. k-1 of x to p (k < 2): the stores of a row that ends before the register does.
+inline void store_first(double* p, __m128d x, std::size_t k) noexcept {
+  if (k == 1) _mm_store_sd(p, x);
+}
+inline void store_first(float* p, __m128 x, std::size_t k) noexcept {
+  if (k >= 2) _mm_storel_pi(reinterpret_cast<__m64*>(p), x);
+  if (k == 1) _mm_store_ss(p, x);
+  if (k == 3) _mm_store_ss(p + 2, _mm_movehl_ps(x, x));
+}
+
+template <>
+struct rows_lanes<double, 2> {
+  static constexpr bool available = true;
+  using reg = __m128d;
+  static reg load(const double* p) noexcept { return _mm_loadu_pd(p); }
+  /// Values 0 .. k-1 from p (k < 2), reading nothing beyond them (the last row of the batch).
+  static reg load_first(const double* p, std::size_t) noexcept { return _mm_load_sd(p); }
+  static void store(double* p, reg x) noexcept { _mm_storeu_pd(p, x); }
+  static void store_first(double* p, reg x, std::size_t k) noexcept { detail::store_first(p, x, k); }
+  static void transpose(reg* r) noexcept {
+    const reg t0 = _mm_unpacklo_pd(r[0], r[1]), t1 = _mm_unpackhi_pd(r[0], r[1]);
+    r[0] = t0;
+    r[1] = t1;
+  }
+};
+
+template <>
+struct rows_lanes<float, 4> {
+  static constexpr bool available = true;
+  using reg = __m128;
+  static reg load(const float* p) noexcept { return _mm_loadu_ps(p); }
+  static reg load_first(const float* p, std::size_t k) noexcept {
+    if (k == 1) return _mm_load_ss(p);
+    const reg two = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p)));
+    return k == 2 ? two : _mm_movelh_ps(two, _mm_load_ss(p + 2));
+  }
+  static void store(float* p, reg x) noexcept { _mm_storeu_ps(p, x); }
+  static void store_first(float* p, reg x, std::size_t k) noexcept { detail::store_first(p, x, k); }
+  static void transpose(reg* r) noexcept { _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]); }
+};
+#endif
+
+#if defined(__AVX__)
+/// The first k of the 8 lanes set: a mask for vmaskmovps/vmaskmovpd loads (which read only
+/// those lanes' memory).
+inline __m256i first_lanes(std::size_t k, std::size_t lane_bytes) noexcept {
+  alignas(32) static constexpr int table[16] = {-1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0};
+  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(table + 8 - k * (lane_bytes / 4)));
+}
+
+template <>
+struct rows_lanes<double, 4> {
+  static constexpr bool available = true;
+  using reg = __m256d;
+  static reg load(const double* p) noexcept { return _mm256_loadu_pd(p); }
+  static reg load_first(const double* p, std::size_t k) noexcept { return _mm256_maskload_pd(p, first_lanes(k, 8)); }
+  static void store(double* p, reg x) noexcept { _mm256_storeu_pd(p, x); }
+  /// (vmaskmovpd's store form is slow on AMD: the halves' stores instead)
+  static void store_first(double* p, reg x, std::size_t k) noexcept {
+    const __m128d lo = _mm256_castpd256_pd128(x);
+    if (k < 2) return detail::store_first(p, lo, k);
+    _mm_storeu_pd(p, lo);
+    detail::store_first(p + 2, _mm256_extractf128_pd(x, 1), k - 2);
+  }
+  /// 4 × 4: pairs within the 128-bit halves, then the halves across.
+  static void transpose(reg* r) noexcept {
+    const reg t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
+    const reg t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
+    r[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+    r[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    r[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    r[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+  }
+};
+
+template <>
+struct rows_lanes<float, 8> {
+  static constexpr bool available = true;
+  using reg = __m256;
+  static reg load(const float* p) noexcept { return _mm256_loadu_ps(p); }
+  static reg load_first(const float* p, std::size_t k) noexcept { return _mm256_maskload_ps(p, first_lanes(k, 4)); }
+  static void store(float* p, reg x) noexcept { _mm256_storeu_ps(p, x); }
+  static void store_first(float* p, reg x, std::size_t k) noexcept {
+    const __m128 lo = _mm256_castps256_ps128(x);
+    if (k < 4) return detail::store_first(p, lo, k);
+    _mm_storeu_ps(p, lo);
+    detail::store_first(p + 4, _mm256_extractf128_ps(x, 1), k - 4);
+  }
+  /// 8 × 8: pairs, then quadruples within the 128-bit halves, then the halves across.
+  static void transpose(reg* r) noexcept {
+    const reg t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+    const reg t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    const reg t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+    const reg t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+    const reg u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+    const reg u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+    const reg u4 = _mm256_shuffle_ps(t4, t6, 0x44), u5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+    const reg u6 = _mm256_shuffle_ps(t5, t7, 0x44), u7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+    r[0] = _mm256_permute2f128_ps(u0, u4, 0x20);
+    r[1] = _mm256_permute2f128_ps(u1, u5, 0x20);
+    r[2] = _mm256_permute2f128_ps(u2, u6, 0x20);
+    r[3] = _mm256_permute2f128_ps(u3, u7, 0x20);
+    r[4] = _mm256_permute2f128_ps(u0, u4, 0x31);
+    r[5] = _mm256_permute2f128_ps(u1, u5, 0x31);
+    r[6] = _mm256_permute2f128_ps(u2, u6, 0x31);
+    r[7] = _mm256_permute2f128_ps(u3, u7, 0x31);
+  }
+};
+#endif
+
+/// Whether lanes<T, W> can go to and from rows_lanes' register (the lanes are that register:
+/// not a fixed_size simd made of several).
+template <typename T, std::size_t W, typename = void>
+struct register_lanes : std::false_type {};
+template <typename T, std::size_t W>
+struct register_lanes<T, W, std::enable_if_t<rows_lanes<T, W>::available>>
+    : std::bool_constant<std::is_constructible_v<typename rows_lanes<T, W>::reg, typename lanes<T, W>::simd_type> &&
+                         std::is_constructible_v<typename lanes<T, W>::simd_type, typename rows_lanes<T, W>::reg>> {};
+
+/// The column blocks of a row of N values: [0, W), [W, 2W), ..., and when W does not divide N a
+/// last one ending at N, [N − W, N), overlapping the one before (its shared columns are loaded
+/// twice, or stored twice with the same values). N < W: the one block [0, W), of which N columns
+/// are the row's (load_rows, store_rows say how they stay inside the group).
+template <std::size_t W, std::size_t N>
+constexpr std::size_t block_count = N < W ? 1 : (N + W - 1) / W;
+template <std::size_t W, std::size_t N>
+constexpr std::size_t block_start(std::size_t b) {
+  return N < W ? 0 : (b + 1) * W <= N ? b * W : N - W;
+}
+
+/// Rows p[0 .. W*N) to the lanes x: per block, W row loads and one transpose. With N < W, a
+/// row's load also takes the next rows' first values (in the group, not used); a row whose
+/// W values would pass the group's end loads only its N.
+template <typename T, std::size_t W, std::size_t N, std::size_t... B>
+inline void load_rows(const T* p, std::array<lanes<T, W>, N>& x, std::index_sequence<B...>) noexcept {
+  using R = rows_lanes<T, W>;
+  auto block = [&](std::size_t j0) {
+    typename R::reg r[W];
+    for (std::size_t i = 0; i < W; ++i)
+      r[i] = N >= W || i * N + W <= W * N ? R::load(p + i * N + j0) : R::load_first(p + i * N, N);
+    R::transpose(r);
+    for (std::size_t k = 0; k < W && j0 + k < N; ++k) x[j0 + k].v = typename lanes<T, W>::simd_type(r[k]);
+  };
+  (block(block_start<W, N>(B)), ...);
+}
+
+/// The lanes y to rows q[0 .. W*N), every row (its status ok). With N < W the rows go in order,
+/// each W-wide store's extra values (zeros) overwritten by the next rows' own; a row whose W
+/// values would pass the group's end stores only its N: nothing outside the group is written.
+template <typename T, std::size_t W, std::size_t N, std::size_t... B>
+inline void store_rows(T* q, const std::array<lanes<T, W>, N>& y, std::index_sequence<B...>) noexcept {
+  using R = rows_lanes<T, W>;
+  auto block = [&](std::size_t j0) {
+    typename R::reg r[W];
+    for (std::size_t k = 0; k < W; ++k)
+      r[k] = j0 + k < N ? static_cast<typename R::reg>(y[j0 + k].v) : static_cast<typename R::reg>(lanes<T, W>(T(0)).v);
+    R::transpose(r);
+    for (std::size_t i = 0; i < W; ++i) {
+      if (N >= W || i * N + W <= W * N)
+        R::store(q + i * N + j0, r[i]);
+      else
+        R::store_first(q + i * N, r[i], N);
+    }
+  };
+  (block(block_start<W, N>(B)), ...);
+}
+
+/// W rows of N values at p to lanes: the register transpose where it applies, else through a
+/// buffer in lane order (W * N scalar copies, then one vector load per lane vector).
+template <typename T, std::size_t W, std::size_t N>
+inline void rows_to_lanes(const T* p, std::array<lanes<T, W>, N>& x) noexcept {
+  if constexpr (register_lanes<T, W>::value) {
+    load_rows<T, W, N>(p, x, std::make_index_sequence<block_count<W, N>>());
+  } else {
+    alignas(64) T buffer[W * N];
+    for (std::size_t i = 0; i < W; ++i)
+      for (std::size_t j = 0; j < N; ++j) buffer[j * W + i] = p[i * N + j];
+    for (std::size_t j = 0; j < N; ++j) x[j].v.copy_from(buffer + j * W, stdx::element_aligned);
+  }
+}
+
+/// The lanes y to W rows of N values at q, every row (all W statuses ok).
+template <typename T, std::size_t W, std::size_t N>
+inline void lanes_to_rows(const std::array<lanes<T, W>, N>& y, T* q) noexcept {
+  if constexpr (register_lanes<T, W>::value) {
+    store_rows<T, W, N>(q, y, std::make_index_sequence<block_count<W, N>>());
+  } else {
+    alignas(64) T buffer[W * N];
+    for (std::size_t j = 0; j < N; ++j) y[j].v.copy_to(buffer + j * W, stdx::element_aligned);
+    for (std::size_t i = 0; i < W; ++i)
+      for (std::size_t j = 0; j < N; ++j) q[i * N + j] = buffer[j * W + i];
+  }
+}
+
+}  // namespace detail
+
 // -- the batch driver the C ABI's _batch_ functions call --
 
 /// n states of rows of NI inputs (in) and NO outputs (out), contiguous: whole groups of the
@@ -265,33 +487,25 @@ inline std::size_t run_batch(std::size_t n, const T* in, T* out, int* status, Sc
   std::size_t failed = 0;
   const std::size_t whole = n - n % W;  // the rows in whole groups of W
   for (std::size_t row = 0; row < whole; row += W) {
-    // rows to lanes through a buffer in lane order: W * NI scalar copies, then one vector load
-    // per input (AVX2's gather instructions were slower still: bench/README.md)
-    alignas(64) T buffer[W * (NI > NO ? NI : NO)];
-    const T* rows_in = in + row * NI;
-    for (std::size_t i = 0; i < W; ++i)
-      for (std::size_t j = 0; j < NI; ++j) buffer[j * W + i] = rows_in[i * NI + j];
     std::array<L, NI> x;
-    for (std::size_t j = 0; j < NI; ++j) x[j].v.copy_from(buffer + j * W, stdx::element_aligned);
+    detail::rows_to_lanes<T, W, NI>(in + row * NI, x);
     std::array<L, NO> y;
     const lane_status<W> s = vector(x, y);
-    bool all_ok = true;
+    std::size_t group_failed = 0;
     for (std::size_t i = 0; i < W; ++i) {
       const int code = static_cast<int>(s[i]);
       status[row + i] = code;
-      failed += code != 0;
-      all_ok &= code == 0;
+      group_failed += code != 0;
     }
-    // lanes back to rows, the same way; a failed row's outputs are not written
-    for (std::size_t j = 0; j < NO; ++j) y[j].v.copy_to(buffer + j * W, stdx::element_aligned);
+    failed += group_failed;
+    // lanes back to rows; a failed row's outputs are not written
     T* rows_out = out + row * NO;
-    if (all_ok) {
-      for (std::size_t i = 0; i < W; ++i)
-        for (std::size_t j = 0; j < NO; ++j) rows_out[i * NO + j] = buffer[j * W + i];
+    if (group_failed == 0) {
+      detail::lanes_to_rows<T, W, NO>(y, rows_out);
     } else {
       for (std::size_t i = 0; i < W; ++i)
         if (s[i] == Status::ok)
-          for (std::size_t j = 0; j < NO; ++j) rows_out[i * NO + j] = buffer[j * W + i];
+          for (std::size_t j = 0; j < NO; ++j) rows_out[i * NO + j] = y[j][i];
     }
   }
   for (std::size_t row = whole; row < n; ++row) {

@@ -25,6 +25,17 @@
 #include <string>
 #include <vector>
 
+// Built twice (tests/CMakeLists.txt): with the default flags, and as test_batch_simd_native with
+// -march=x86-64-v3 (AVX2 lanes: run_batch's AVX transposition), which skips itself on a CPU
+// without AVX2 or FMA.
+#if defined(__AVX2__) || defined(__FMA__)
+#define MECHGEN_REQUIRE_ISA()                                                          \
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))               \
+  GTEST_SKIP() << "built for AVX2/FMA, which this CPU lacks"
+#else
+#define MECHGEN_REQUIRE_ISA() (void)0
+#endif
+
 namespace {
 
 namespace pd = mechgen::prismatic_delta;
@@ -166,8 +177,14 @@ void check_delta_templates() {
     EXPECT_GT(idt.count(s) ? idt.at(s) : 0, 0) << "inverse_dynamics_task never " << mechgen::to_string(s);
 }
 
-TEST(BatchSimd, DeltaTemplateDouble) { check_delta_templates<double>(); }
-TEST(BatchSimd, DeltaTemplateFloat) { check_delta_templates<float>(); }
+TEST(BatchSimd, DeltaTemplateDouble) {
+  MECHGEN_REQUIRE_ISA();
+  check_delta_templates<double>();
+}
+TEST(BatchSimd, DeltaTemplateFloat) {
+  MECHGEN_REQUIRE_ISA();
+  check_delta_templates<float>();
+}
 
 template <typename T>
 void check_rotary_ik() {
@@ -178,8 +195,14 @@ void check_rotary_ik() {
     EXPECT_GT(c.count(s) ? c.at(s) : 0, 0) << "rotary inverse_kinematics never " << mechgen::to_string(s);
 }
 
-TEST(BatchSimd, RotaryInverseKinematicsDouble) { check_rotary_ik<double>(); }
-TEST(BatchSimd, RotaryInverseKinematicsFloat) { check_rotary_ik<float>(); }
+TEST(BatchSimd, RotaryInverseKinematicsDouble) {
+  MECHGEN_REQUIRE_ISA();
+  check_rotary_ik<double>();
+}
+TEST(BatchSimd, RotaryInverseKinematicsFloat) {
+  MECHGEN_REQUIRE_ISA();
+  check_rotary_ik<float>();
+}
 
 /// The priority per lane: the five-bar with its pivots 1 m apart (d = 0.5) and P on a pivot is
 /// both singular (that leg's √(A² + B²) = 0, a divisor) and out of the other leg's reach, and
@@ -211,8 +234,104 @@ void check_five_bar_priority() {
   }
 }
 
-TEST(BatchSimd, FiveBarPriorityDouble) { check_five_bar_priority<double>(); }
-TEST(BatchSimd, FiveBarPriorityFloat) { check_five_bar_priority<float>(); }
+TEST(BatchSimd, FiveBarPriorityDouble) {
+  MECHGEN_REQUIRE_ISA();
+  check_five_bar_priority<double>();
+}
+TEST(BatchSimd, FiveBarPriorityFloat) {
+  MECHGEN_REQUIRE_ISA();
+  check_five_bar_priority<float>();
+}
+
+/// run_batch's rows-to-lanes transposition and back (simd.hpp: in registers where the lanes are
+/// one SSE or AVX register, else through a buffer), for NI inputs and NO outputs below, at and
+/// above the width and not multiples of it, with a synthetic kernel whose every output mixes two
+/// inputs (output j = x[j % NI] · (j + 1) + x[(j + 1) % NI], exact to compare) and that fails the
+/// rows whose first input is negative (every third group all ok, the others mixed). Every n up
+/// to three groups and a tail: the statuses, the ok rows' outputs bit for bit, the failed rows'
+/// and everything after the last row untouched; the input vector has exactly n rows (a read
+/// past it is a sanitizer's heap-buffer-overflow).
+template <typename T, std::size_t W, std::size_t NI, std::size_t NO>
+void check_run_batch() {
+  using L = mechgen::lanes<T, W>;
+  auto value = [](std::size_t r, std::size_t j) {
+    // the first input negative in rows 1 and 2 of every group of the first and third kind
+    const bool fail = j == 0 && (r / W) % 3 != 1 && r % W % 3 != 0;
+    return static_cast<T>((fail ? -1.0 : 1.0) * (1.0 + 0.001 * static_cast<double>(r) + 0.25 * static_cast<double>(j)));
+  };
+  auto scalar = [](const std::array<T, NI>& x, std::array<T, NO>& y) noexcept {
+    if (x[0] < T(0)) return Status::outside_workspace;
+    for (std::size_t j = 0; j < NO; ++j) y[j] = x[j % NI] * static_cast<T>(j + 1) + x[(j + 1) % NI];
+    return Status::ok;
+  };
+  auto vector = [](const std::array<L, NI>& x, std::array<L, NO>& y) noexcept {
+    mechgen::lane_status<W> s;
+    for (std::size_t i = 0; i < W; ++i) s.lane[i] = x[0][i] < T(0) ? Status::outside_workspace : Status::ok;
+    for (std::size_t j = 0; j < NO; ++j) mechgen::store_if_ok(s, y[j], x[j % NI] * L(static_cast<T>(j + 1)) + x[(j + 1) % NI]);
+    return s;
+  };
+  constexpr std::size_t guard = 2 * W + 1;  // output values after the last row, never written
+  for (std::size_t n = 0; n <= 3 * W + 1; ++n) {
+    std::vector<T> in(n * NI);
+    for (std::size_t r = 0; r < n; ++r)
+      for (std::size_t j = 0; j < NI; ++j) in[r * NI + j] = value(r, j);
+    std::vector<T> out(n * NO + guard, sentinel<T>());
+    std::vector<int> status(n, -1);
+    const std::size_t failed =
+        mechgen::run_batch<W, NI, NO>(n, in.empty() ? nullptr : in.data(), out.data(), status.data(), scalar, vector);
+    std::size_t counted = 0;
+    for (std::size_t r = 0; r < n; ++r) {
+      std::array<T, NI> x;
+      for (std::size_t j = 0; j < NI; ++j) x[j] = in[r * NI + j];
+      std::array<T, NO> want;
+      want.fill(sentinel<T>());
+      const int code = static_cast<int>(scalar(x, want));
+      counted += code != 0;
+      EXPECT_EQ(status[r], code) << "W=" << W << " NI=" << NI << " NO=" << NO << " n=" << n << " row " << r;
+      for (std::size_t j = 0; j < NO; ++j)
+        EXPECT_TRUE(same_bits(out[r * NO + j], want[j]))
+            << "W=" << W << " NI=" << NI << " NO=" << NO << " n=" << n << " row " << r << " output " << j << ": "
+            << out[r * NO + j] << " vs " << want[j];
+    }
+    for (std::size_t k = n * NO; k < out.size(); ++k)
+      EXPECT_TRUE(same_bits(out[k], sentinel<T>())) << "W=" << W << " NI=" << NI << " NO=" << NO << " n=" << n
+                                                    << ": written after the last row, at " << k;
+    EXPECT_EQ(failed, counted) << "W=" << W << " NI=" << NI << " NO=" << NO << " n=" << n;
+  }
+}
+
+template <typename T, std::size_t W>
+void check_run_batch_shapes() {
+  // below, at and above W, and between its multiples: every block layout of the transposition
+  check_run_batch<T, W, 1, 1>();
+  check_run_batch<T, W, 2, 3>();
+  check_run_batch<T, W, 3, 3>();
+  check_run_batch<T, W, 3, 2>();
+  check_run_batch<T, W, 4, 5>();
+  check_run_batch<T, W, 6, 3>();
+  check_run_batch<T, W, 7, 8>();
+  check_run_batch<T, W, 9, 6>();
+  check_run_batch<T, W, 8, 9>();
+  check_run_batch<T, W, 6, 18>();
+  check_run_batch<T, W, 17, 16>();
+}
+
+// the machine's width (the register transposition where it applies), half of it when that is
+// still a register (an SSE one under AVX), and fixed wider ones (the buffer)
+TEST(BatchSimd, RunBatchDouble) {
+  MECHGEN_REQUIRE_ISA();
+  check_run_batch_shapes<double, mechgen::native_lanes<double>::size>();
+  check_run_batch_shapes<double, 2>();
+  check_run_batch_shapes<double, 4>();
+  check_run_batch_shapes<double, 8>();
+}
+TEST(BatchSimd, RunBatchFloat) {
+  MECHGEN_REQUIRE_ISA();
+  check_run_batch_shapes<float, mechgen::native_lanes<float>::size>();
+  check_run_batch_shapes<float, 4>();
+  check_run_batch_shapes<float, 8>();
+  check_run_batch_shapes<float, 16>();
+}
 
 /// Through the C ABI: every kernel of the model, batch against the scalar entry point, rows
 /// prefilled with the sentinel; the count returned is the number of failed rows.
@@ -244,7 +363,13 @@ void check_model(const mechgen_model_info& m) {
   }
 }
 
-TEST(BatchSimd, CAbiPrismaticDelta) { check_model(mechgen_prismatic_delta_model); }
-TEST(BatchSimd, CAbiRotaryDelta) { check_model(mechgen_rotary_delta_model); }
+TEST(BatchSimd, CAbiPrismaticDelta) {
+  MECHGEN_REQUIRE_ISA();
+  check_model(mechgen_prismatic_delta_model);
+}
+TEST(BatchSimd, CAbiRotaryDelta) {
+  MECHGEN_REQUIRE_ISA();
+  check_model(mechgen_rotary_delta_model);
+}
 
 }  // namespace
