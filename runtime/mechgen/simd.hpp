@@ -23,6 +23,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <experimental/simd>
 #include <type_traits>
 #include <utility>
@@ -292,7 +294,7 @@ inline void store_first(float* p, __m128 x, std::size_t k) noexcept {
 
 template <>
 struct rows_lanes<double, 2> {
-  static constexpr bool available = true;
+  static constexpr bool available = true, halves = false;
   using reg = __m128d;
   static reg load(const double* p) noexcept { return _mm_loadu_pd(p); }
   /// Values 0 .. k-1 from p (k < 2), reading nothing beyond them (the last row of the batch).
@@ -308,7 +310,7 @@ struct rows_lanes<double, 2> {
 
 template <>
 struct rows_lanes<float, 4> {
-  static constexpr bool available = true;
+  static constexpr bool available = true, halves = false;
   using reg = __m128;
   static reg load(const float* p) noexcept { return _mm_loadu_ps(p); }
   static reg load_first(const float* p, std::size_t k) noexcept {
@@ -332,8 +334,26 @@ inline __m256i first_lanes(std::size_t k, std::size_t lane_bytes) noexcept {
 
 template <>
 struct rows_lanes<double, 4> {
-  static constexpr bool available = true;
+  static constexpr bool available = true, halves = true;
   using reg = __m256d;
+  // by 128-bit halves (load_rows says why)
+  using half = __m128d;
+  static half load_half(const double* p, std::ptrdiff_t k) noexcept {
+    return k >= 2 ? _mm_loadu_pd(p) : k == 1 ? _mm_load_sd(p) : _mm_setzero_pd();
+  }
+  static void store_half(double* p, half x, std::ptrdiff_t k) noexcept {
+    if (k >= 2) _mm_storeu_pd(p, x);
+    if (k == 1) _mm_store_sd(p, x);
+  }
+  static reg combine(half lo, half hi) noexcept { return _mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1); }
+  static half lo(reg x) noexcept { return _mm256_castpd256_pd128(x); }
+  static half hi(reg x) noexcept { return _mm256_extractf128_pd(x, 1); }
+  /// The 2 × 2 transposes within each 128-bit half of v[0], v[1].
+  static void lane_transpose(reg* v) noexcept {
+    const reg t0 = _mm256_unpacklo_pd(v[0], v[1]), t1 = _mm256_unpackhi_pd(v[0], v[1]);
+    v[0] = t0;
+    v[1] = t1;
+  }
   static reg load(const double* p) noexcept { return _mm256_loadu_pd(p); }
   static reg load_first(const double* p, std::size_t k) noexcept { return _mm256_maskload_pd(p, first_lanes(k, 8)); }
   static void store(double* p, reg x) noexcept { _mm256_storeu_pd(p, x); }
@@ -357,8 +377,28 @@ struct rows_lanes<double, 4> {
 
 template <>
 struct rows_lanes<float, 8> {
-  static constexpr bool available = true;
+  static constexpr bool available = true, halves = true;
   using reg = __m256;
+  using half = __m128;
+  static half load_half(const float* p, std::ptrdiff_t k) noexcept {
+    return k >= 4 ? _mm_loadu_ps(p) : k >= 1 ? rows_lanes<float, 4>::load_first(p, static_cast<std::size_t>(k)) : _mm_setzero_ps();
+  }
+  static void store_half(float* p, half x, std::ptrdiff_t k) noexcept {
+    if (k >= 4) _mm_storeu_ps(p, x);
+    else if (k >= 1) detail::store_first(p, x, static_cast<std::size_t>(k));
+  }
+  static reg combine(half lo, half hi) noexcept { return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1); }
+  static half lo(reg x) noexcept { return _mm256_castps256_ps128(x); }
+  static half hi(reg x) noexcept { return _mm256_extractf128_ps(x, 1); }
+  /// The 4 × 4 transposes within each 128-bit half of v[0] .. v[3].
+  static void lane_transpose(reg* v) noexcept {
+    const reg t0 = _mm256_unpacklo_ps(v[0], v[1]), t1 = _mm256_unpacklo_ps(v[2], v[3]);
+    const reg t2 = _mm256_unpackhi_ps(v[0], v[1]), t3 = _mm256_unpackhi_ps(v[2], v[3]);
+    v[0] = _mm256_shuffle_ps(t0, t1, 0x44);
+    v[1] = _mm256_shuffle_ps(t0, t1, 0xEE);
+    v[2] = _mm256_shuffle_ps(t2, t3, 0x44);
+    v[3] = _mm256_shuffle_ps(t2, t3, 0xEE);
+  }
   static reg load(const float* p) noexcept { return _mm256_loadu_ps(p); }
   static reg load_first(const float* p, std::size_t k) noexcept { return _mm256_maskload_ps(p, first_lanes(k, 4)); }
   static void store(float* p, reg x) noexcept { _mm256_storeu_ps(p, x); }
@@ -410,38 +450,69 @@ constexpr std::size_t block_start(std::size_t b) {
   return N < W ? 0 : (b + 1) * W <= N ? b * W : N - W;
 }
 
-/// Rows p[0 .. W*N) to the lanes x: per block, W row loads and one transpose. With N < W, a
-/// row's load also takes the next rows' first values (in the group, not used); a row whose
-/// W values would pass the group's end loads only its N.
+/// Rows p[0 .. W*N) to the lanes x, per column block. By whole registers (SSE): W row loads and
+/// one W × W transpose. By halves (AVX): register b·H + i (H = W/2 values a half) is row i's
+/// half b below row i + H's (a 128-bit load and an insert from memory, which the CPU does
+/// without the shuffle unit that the cross-half permutes of a whole-register transpose need),
+/// then H × H transposes within the halves. With N < W, a row's load also takes the next rows'
+/// first values (in the group, not used); a load that would pass the group's end takes only the
+/// values before it.
 template <typename T, std::size_t W, std::size_t N, std::size_t... B>
 inline void load_rows(const T* p, std::array<lanes<T, W>, N>& x, std::index_sequence<B...>) noexcept {
   using R = rows_lanes<T, W>;
+  constexpr std::ptrdiff_t end = static_cast<std::ptrdiff_t>(W * N);
   auto block = [&](std::size_t j0) {
     typename R::reg r[W];
-    for (std::size_t i = 0; i < W; ++i)
-      r[i] = N >= W || i * N + W <= W * N ? R::load(p + i * N + j0) : R::load_first(p + i * N, N);
-    R::transpose(r);
+    if constexpr (R::halves) {
+      constexpr std::size_t H = W / 2;
+      for (std::size_t b = 0; b < 2; ++b)
+        for (std::size_t i = 0; i < H; ++i) {
+          const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(i * N + j0 + b * H), below = at + static_cast<std::ptrdiff_t>(H * N);
+          r[b * H + i] = R::combine(R::load_half(p + at, end - at), R::load_half(p + below, end - below));
+        }
+      R::lane_transpose(r);
+      R::lane_transpose(r + H);
+    } else {
+      for (std::size_t i = 0; i < W; ++i)
+        r[i] = N >= W || i * N + W <= W * N ? R::load(p + i * N + j0) : R::load_first(p + i * N, N);
+      R::transpose(r);
+    }
     for (std::size_t k = 0; k < W && j0 + k < N; ++k) x[j0 + k].v = typename lanes<T, W>::simd_type(r[k]);
   };
   (block(block_start<W, N>(B)), ...);
 }
 
-/// The lanes y to rows q[0 .. W*N), every row (its status ok). With N < W the rows go in order,
-/// each W-wide store's extra values (zeros) overwritten by the next rows' own; a row whose W
-/// values would pass the group's end stores only its N: nothing outside the group is written.
+/// The lanes y to rows q[0 .. W*N), every row (its status ok), the reverse of load_rows. With
+/// N < W the rows go in order, a store's extra values (zeros) overwritten by the next rows' own;
+/// a store that would pass the group's end writes only the values before it: nothing outside
+/// the group is written.
 template <typename T, std::size_t W, std::size_t N, std::size_t... B>
 inline void store_rows(T* q, const std::array<lanes<T, W>, N>& y, std::index_sequence<B...>) noexcept {
   using R = rows_lanes<T, W>;
+  constexpr std::ptrdiff_t end = static_cast<std::ptrdiff_t>(W * N);
   auto block = [&](std::size_t j0) {
     typename R::reg r[W];
     for (std::size_t k = 0; k < W; ++k)
       r[k] = j0 + k < N ? static_cast<typename R::reg>(y[j0 + k].v) : static_cast<typename R::reg>(lanes<T, W>(T(0)).v);
-    R::transpose(r);
-    for (std::size_t i = 0; i < W; ++i) {
-      if (N >= W || i * N + W <= W * N)
-        R::store(q + i * N + j0, r[i]);
-      else
-        R::store_first(q + i * N, r[i], N);
+    if constexpr (R::halves) {
+      constexpr std::size_t H = W / 2;
+      R::lane_transpose(r);
+      R::lane_transpose(r + H);
+      for (std::size_t i = 0; i < W; ++i)      // rows in order
+        for (std::size_t b = 0; b < 2; ++b) {  // and the halves of each
+          if (N < W && b * H >= N) continue;   // none of the row's values
+          const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(i * N + j0 + b * H);
+          const typename R::reg& v = r[b * H + i % H];
+          R::store_half(q + at, i < H ? R::lo(v) : R::hi(v), end - at);
+        }
+    } else {
+      R::transpose(r);
+      for (std::size_t i = 0; i < W; ++i) {
+        if (N >= W || i * N + W <= W * N)
+          R::store(q + i * N + j0, r[i]);
+        else
+          R::store_first(q + i * N, r[i], N);
+      }
     }
   };
   (block(block_start<W, N>(B)), ...);
@@ -491,21 +562,23 @@ inline std::size_t run_batch(std::size_t n, const T* in, T* out, int* status, Sc
     detail::rows_to_lanes<T, W, NI>(in + row * NI, x);
     std::array<L, NO> y;
     const lane_status<W> s = vector(x, y);
-    std::size_t group_failed = 0;
-    for (std::size_t i = 0; i < W; ++i) {
-      const int code = static_cast<int>(s[i]);
-      status[row + i] = code;
-      group_failed += code != 0;
-    }
-    failed += group_failed;
+    // the statuses as they are (Status is an int: one copy), and whether any lane failed by an OR
+    // of the codes (ok is 0); the count only then. (A loop of int stores and compares was
+    // vectorised by GCC from the returned status spilled by halves: a store-forwarding stall.)
+    static_assert(sizeof(Status) == sizeof(int) && static_cast<int>(Status::ok) == 0, "Status as the C ABI's int");
+    std::memcpy(status + row, s.lane.data(), W * sizeof(int));
+    int any_failed = 0;
+    for (std::size_t i = 0; i < W; ++i) any_failed |= static_cast<int>(s[i]);
     // lanes back to rows; a failed row's outputs are not written
     T* rows_out = out + row * NO;
-    if (group_failed == 0) {
+    if (MECHGEN_LIKELY(any_failed == 0)) {
       detail::lanes_to_rows<T, W, NO>(y, rows_out);
     } else {
-      for (std::size_t i = 0; i < W; ++i)
+      for (std::size_t i = 0; i < W; ++i) {
+        failed += s[i] != Status::ok;
         if (s[i] == Status::ok)
           for (std::size_t j = 0; j < NO; ++j) rows_out[i * NO + j] = y[j][i];
+      }
     }
   }
   for (std::size_t row = whole; row < n; ++row) {
