@@ -23,7 +23,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <cstring>
 #include <experimental/simd>
 #include <type_traits>
@@ -268,9 +267,10 @@ inline Status lane_of(const lane_status<N>& s, std::size_t i) noexcept {
 // a buffer in lane order and loads it as a vector: W * N scalar stores, then N vector loads that
 // each wait for W stores the CPU cannot forward to one load (a store-forwarding stall; about the
 // kernel's own cost on the AMD EPYC of bench/README.md). Where the lanes are a whole SSE or AVX
-// register, rows_lanes<T, W> transposes in registers instead: W rows of W values by W unaligned
-// vector loads, the W × W transpose by unpack and permute shuffles, the columns out as lanes
-// (and the reverse for the outputs). Pure data movement: the values keep their bits.
+// register, rows_lanes<T, W> transposes in registers instead, by blocks of W columns: W rows of
+// W values by unaligned vector loads (AVX: by 128-bit halves, load_rows), the W × W transpose by
+// unpack and shuffle instructions, the columns out as lanes (and the reverse for the outputs).
+// Pure data movement: the values keep their bits.
 
 namespace detail {
 
