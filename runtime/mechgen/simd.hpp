@@ -325,18 +325,11 @@ struct rows_lanes<float, 4> {
 #endif
 
 #if defined(__AVX__)
-/// The first k of the 8 lanes set: a mask for vmaskmovps/vmaskmovpd loads (which read only
-/// those lanes' memory).
-inline __m256i first_lanes(std::size_t k, std::size_t lane_bytes) noexcept {
-  alignas(32) static constexpr int table[16] = {-1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0};
-  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(table + 8 - k * (lane_bytes / 4)));
-}
-
 template <>
 struct rows_lanes<double, 4> {
   static constexpr bool available = true, halves = true;
   using reg = __m256d;
-  // by 128-bit halves (load_rows says why)
+  // by 128-bit halves (load_rows says why; whole-row loads and vperm2f128 were slower)
   using half = __m128d;
   static half load_half(const double* p, std::ptrdiff_t k) noexcept {
     return k >= 2 ? _mm_loadu_pd(p) : k == 1 ? _mm_load_sd(p) : _mm_setzero_pd();
@@ -353,25 +346,6 @@ struct rows_lanes<double, 4> {
     const reg t0 = _mm256_unpacklo_pd(v[0], v[1]), t1 = _mm256_unpackhi_pd(v[0], v[1]);
     v[0] = t0;
     v[1] = t1;
-  }
-  static reg load(const double* p) noexcept { return _mm256_loadu_pd(p); }
-  static reg load_first(const double* p, std::size_t k) noexcept { return _mm256_maskload_pd(p, first_lanes(k, 8)); }
-  static void store(double* p, reg x) noexcept { _mm256_storeu_pd(p, x); }
-  /// (vmaskmovpd's store form is slow on AMD: the halves' stores instead)
-  static void store_first(double* p, reg x, std::size_t k) noexcept {
-    const __m128d lo = _mm256_castpd256_pd128(x);
-    if (k < 2) return detail::store_first(p, lo, k);
-    _mm_storeu_pd(p, lo);
-    detail::store_first(p + 2, _mm256_extractf128_pd(x, 1), k - 2);
-  }
-  /// 4 × 4: pairs within the 128-bit halves, then the halves across.
-  static void transpose(reg* r) noexcept {
-    const reg t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
-    const reg t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
-    r[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
-    r[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
-    r[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
-    r[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
   }
 };
 
@@ -398,34 +372,6 @@ struct rows_lanes<float, 8> {
     v[1] = _mm256_shuffle_ps(t0, t1, 0xEE);
     v[2] = _mm256_shuffle_ps(t2, t3, 0x44);
     v[3] = _mm256_shuffle_ps(t2, t3, 0xEE);
-  }
-  static reg load(const float* p) noexcept { return _mm256_loadu_ps(p); }
-  static reg load_first(const float* p, std::size_t k) noexcept { return _mm256_maskload_ps(p, first_lanes(k, 4)); }
-  static void store(float* p, reg x) noexcept { _mm256_storeu_ps(p, x); }
-  static void store_first(float* p, reg x, std::size_t k) noexcept {
-    const __m128 lo = _mm256_castps256_ps128(x);
-    if (k < 4) return detail::store_first(p, lo, k);
-    _mm_storeu_ps(p, lo);
-    detail::store_first(p + 4, _mm256_extractf128_ps(x, 1), k - 4);
-  }
-  /// 8 × 8: pairs, then quadruples within the 128-bit halves, then the halves across.
-  static void transpose(reg* r) noexcept {
-    const reg t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-    const reg t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-    const reg t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
-    const reg t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
-    const reg u0 = _mm256_shuffle_ps(t0, t2, 0x44), u1 = _mm256_shuffle_ps(t0, t2, 0xEE);
-    const reg u2 = _mm256_shuffle_ps(t1, t3, 0x44), u3 = _mm256_shuffle_ps(t1, t3, 0xEE);
-    const reg u4 = _mm256_shuffle_ps(t4, t6, 0x44), u5 = _mm256_shuffle_ps(t4, t6, 0xEE);
-    const reg u6 = _mm256_shuffle_ps(t5, t7, 0x44), u7 = _mm256_shuffle_ps(t5, t7, 0xEE);
-    r[0] = _mm256_permute2f128_ps(u0, u4, 0x20);
-    r[1] = _mm256_permute2f128_ps(u1, u5, 0x20);
-    r[2] = _mm256_permute2f128_ps(u2, u6, 0x20);
-    r[3] = _mm256_permute2f128_ps(u3, u7, 0x20);
-    r[4] = _mm256_permute2f128_ps(u0, u4, 0x31);
-    r[5] = _mm256_permute2f128_ps(u1, u5, 0x31);
-    r[6] = _mm256_permute2f128_ps(u2, u6, 0x31);
-    r[7] = _mm256_permute2f128_ps(u3, u7, 0x31);
   }
 };
 #endif
@@ -468,7 +414,9 @@ inline void load_rows(const T* p, std::array<lanes<T, W>, N>& x, std::index_sequ
       for (std::size_t b = 0; b < 2; ++b)
         for (std::size_t i = 0; i < H; ++i) {
           const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(i * N + j0 + b * H), below = at + static_cast<std::ptrdiff_t>(H * N);
-          r[b * H + i] = R::combine(R::load_half(p + at, end - at), R::load_half(p + below, end - below));
+          // (a half beyond a short row's values is not needed: not loaded)
+          const std::ptrdiff_t none = N < W && b * H >= N ? end : 0;
+          r[b * H + i] = R::combine(R::load_half(p + at, end - at - none), R::load_half(p + below, end - below - none));
         }
       R::lane_transpose(r);
       R::lane_transpose(r + H);
