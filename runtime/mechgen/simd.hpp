@@ -315,7 +315,8 @@ struct rows_lanes<float, 4> {
   static reg load(const float* p) noexcept { return _mm_loadu_ps(p); }
   static reg load_first(const float* p, std::size_t k) noexcept {
     if (k == 1) return _mm_load_ss(p);
-    const reg two = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p)));
+    // (movq: 8 bytes without a double's alignment, which a float pointer does not have)
+    const reg two = _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
     return k == 2 ? two : _mm_movelh_ps(two, _mm_load_ss(p + 2));
   }
   static void store(float* p, reg x) noexcept { _mm_storeu_ps(p, x); }
