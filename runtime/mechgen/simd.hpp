@@ -415,9 +415,11 @@ inline void load_rows(const T* p, std::array<lanes<T, W>, N>& x, std::index_sequ
       for (std::size_t b = 0; b < 2; ++b)
         for (std::size_t i = 0; i < H; ++i) {
           const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(i * N + j0 + b * H), below = at + static_cast<std::ptrdiff_t>(H * N);
-          // (a half beyond a short row's values is not needed: not loaded)
-          const std::ptrdiff_t none = N < W && b * H >= N ? end : 0;
-          r[b * H + i] = R::combine(R::load_half(p + at, end - at - none), R::load_half(p + below, end - below - none));
+          // (a half beyond a short row's values is not needed: not loaded; nor is a pointer
+          // past the group formed for a half that reads nothing)
+          const bool none = N < W && b * H >= N;
+          const std::ptrdiff_t k_at = none ? 0 : end - at, k_below = none ? 0 : end - below;
+          r[b * H + i] = R::combine(R::load_half(k_at > 0 ? p + at : p, k_at), R::load_half(k_below > 0 ? p + below : p, k_below));
         }
       R::lane_transpose(r);
       R::lane_transpose(r + H);
