@@ -50,6 +50,35 @@ definitions:   # cos δ_k, sin δ_k of the legs' directions
   sd2: sqrt(3)/2
   cd3: -1/2
   sd3: -sqrt(3)/2
+  # The direct kinematics in closed form, the forward kinematics' initial guess: eq. 1 as
+  # corrected in docs/capaman.md §3, written in the model's Z-Y-X angles and without branches.
+  # The ball joints in their leg planes are y_k = b cos α_k, z_k = b sin α_k + h; z = Σ z_k / 3.
+  cf_s1: sin(alpha1)
+  cf_s2: sin(alpha2)
+  cf_s3: sin(alpha3)
+  cf_a: b*(cf_s2 + cf_s3 - 2*cf_s1)/3            # z − z_1 = r_p sin(pitch) (= −r_p R31)
+  cf_b: b*(cf_s2 - cf_s3)/sqrt(3)                # (z_2 − z_3)/√3 = r_p cos(pitch) sin(roll) (= r_p R32)
+  cf_ra: sqrt(r_p^2 - cf_a^2)                    # r_p cos(pitch)
+  cf_rab: sqrt(r_p^2 - cf_a^2 - cf_b^2)          # r_p cos(pitch) cos(roll) = r_p R33 ≥ 0: the normal up
+  # Σ y_k = (3/2) r_p (R21 − R12), R21 − R12 = sin(yaw) (cos pitch + cos roll) − cos(yaw) sin pitch
+  # sin roll; times r_p ra: N sin(yaw − φ) = (2/3) Σ y_k ra, (N cos φ, N sin φ) = (cf_q, cf_p),
+  # N = ra (r_p + rab). So yaw = φ + asin(cf_st / (r_p + rab)), the asin's principal branch (eq. 1's:
+  # |θ + ψ| ≤ 90°, the one Newton reaches from home): (cf_ny, cf_nx) = ra (r_p + rab)² (sin yaw, cos yaw).
+  cf_p: cf_a*cf_b
+  cf_q: r_p^2 - cf_a^2 + r_p*cf_rab
+  cf_st: 2*b*(cos(alpha1) + cos(alpha2) + cos(alpha3))/3
+  cf_ct: sqrt((r_p + cf_rab)^2 - cf_st^2)
+  cf_ny: cf_p*cf_ct + cf_q*cf_st
+  cf_nx: cf_q*cf_ct - cf_p*cf_st
+  # r_p R, R = Rz(yaw) Ry(pitch) Rx(roll): the entries the centre and the slides need (ra² written
+  # r_p² − a², and no sin or cos of yaw, to keep these within the loader's degree limit)
+  cf_R11: cf_nx/(r_p + cf_rab)^2                         # r_p cos yaw cos pitch
+  cf_R21: cf_ny/(r_p + cf_rab)^2                         # r_p sin yaw cos pitch
+  cf_R12: (cf_nx*cf_p - cf_ny*cf_rab*r_p)/((r_p^2 - cf_a^2)*(r_p + cf_rab)^2)  # r_p (cos yaw sin pitch sin roll − sin yaw cos roll)
+  cf_R22: (cf_ny*cf_p + cf_nx*cf_rab*r_p)/((r_p^2 - cf_a^2)*(r_p + cf_rab)^2)  # r_p (sin yaw sin pitch sin roll + cos yaw cos roll)
+  # the closure's Y_3 − Y_2 and Y_1 components: x and y; the slides are X_k·(H + R r_p u_k) − r_b
+  cf_x: b*(cos(alpha3) - cos(alpha2))/sqrt(3) + (cf_R11 - cf_R22)/2
+  cf_y: b*cos(alpha1) - cf_R21
 
 frames:
   platform: {origin: [x, y, z], rotation: {zyx: [yaw, pitch, roll]}}
@@ -103,8 +132,16 @@ forward_kinematics:
   max_iterations: 30
   tolerance: 1e-11        # m and rad, on the Newton step (double)
   tolerance_float: 1e-5   # the same for float
-  initial_guess:          # exact for equal crank angles, up to the rotation about Z
-    z: b*(sin(alpha1) + sin(alpha2) + sin(alpha3))/3 + h
+  initial_guess:          # the closed form of the definitions above: exact, Newton's first step is rounding
+    x: cf_x
+    y: cf_y
+    z: b*(cf_s1 + cf_s2 + cf_s3)/3 + h
+    yaw: atan2(cf_ny, cf_nx)
+    pitch: atan2(cf_a, cf_ra)
+    roll: atan2(cf_b, cf_rab)
+    s1: cf_x + cf_R11 - r_b
+    s2: cd2*(cf_x + cf_R11*cd2 + cf_R12*sd2) + sd2*(cf_y + cf_R21*cd2 + cf_R22*sd2) - r_b
+    s3: cd3*(cf_x + cf_R11*cd3 + cf_R12*sd3) + sd3*(cf_y + cf_R21*cd3 + cf_R22*sd3) - r_b
 
 # Exact derivatives with respect to parameters (<kernel>_sensitivity kernels): the pose with the
 # legs' geometry, the torques with the masses (Q is linear in them).

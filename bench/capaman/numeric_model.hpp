@@ -97,11 +97,26 @@ class NumericModel {
   Eigen::Matrix<double, point_count, 1> masses() const { return masses_; }
   Eigen::Vector3d gravity() const { return Eigen::Vector3d(0, 0, -g_); }
 
-  /// Start of Newton for the pose, the same as the model file's initial guess: level, centred,
-  /// at the mean height of the ball joints.
+  /// Start of Newton for the pose, the same as the model file's initial guess: the direct
+  /// kinematics in closed form (its `cf_` definitions; eq. 1 corrected, in Z-Y-X angles).
   Eigen::Matrix<double, 9, 1> pose_guess(const Eigen::Vector3d& alpha) const {
-    Eigen::Matrix<double, 9, 1> u = Eigen::Matrix<double, 9, 1>::Zero();
-    u[2] = b_ * (std::sin(alpha[0]) + std::sin(alpha[1]) + std::sin(alpha[2])) / 3 + h_;
+    const double s1 = std::sin(alpha[0]), s2 = std::sin(alpha[1]), s3 = std::sin(alpha[2]);
+    const double c1 = std::cos(alpha[0]), c2 = std::cos(alpha[1]), c3 = std::cos(alpha[2]);
+    const double rp2 = r_p_ * r_p_, sqrt3 = std::sqrt(3.0);
+    const double a = b_ * (s2 + s3 - 2 * s1) / 3, bb = b_ * (s2 - s3) / sqrt3;  // r_p sin pitch, r_p R32
+    const double ra = std::sqrt(rp2 - a * a), rab = std::sqrt(rp2 - a * a - bb * bb);
+    const double P = a * bb, Q = rp2 - a * a + r_p_ * rab;
+    const double st = 2 * b_ * (c1 + c2 + c3) / 3, ct = std::sqrt((r_p_ + rab) * (r_p_ + rab) - st * st);
+    const double yaw = std::atan2(P * ct + Q * st, Q * ct - P * st);
+    const double sy = std::sin(yaw), cy = std::cos(yaw);
+    const double R11 = cy * ra, R21 = sy * ra;  // r_p R
+    const double R12 = (cy * P - sy * rab * r_p_) / ra, R22 = (sy * P + cy * rab * r_p_) / ra;
+    const double x = b_ * (c3 - c2) / sqrt3 + (R11 - R22) / 2, y = b_ * c1 - R21;
+    Eigen::Matrix<double, 9, 1> u;
+    u << x, y, b_ * (s1 + s2 + s3) / 3 + h_, yaw, std::atan2(a, ra), std::atan2(bb, rab), 0, 0, 0;
+    for (int k = 0; k < 3; ++k)  // s_k = X_k·(H + r_p R u_k) − r_b, u_k = X_k
+      u[6 + k] = X_[k].x() * (x + R11 * X_[k].x() + R12 * X_[k].y()) +
+                 X_[k].y() * (y + R21 * X_[k].x() + R22 * X_[k].y()) - r_b_;
     return u;
   }
 

@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace {
@@ -35,6 +37,36 @@ std::vector<Draw> asymmetric_states(int count, unsigned seed) {
 
 double relative(const Eigen::VectorXd& got, const Eigen::VectorXd& want) {
   return (got - want).cwiseAbs().maxCoeff() / want.cwiseAbs().maxCoeff();
+}
+
+TEST(CapamanVsReference, TheInitialGuessIsTheDirectKinematics) {
+  // models/capaman.yaml guesses the pose by eq. 1 in closed form (docs/capaman.md §3, in Z-Y-X
+  // angles): it must be exact — within rounding of the emitted Newton solution, so that the cold
+  // forward_kinematics stops after one step — and on the reference's branch (its Newton stops at
+  // |Γ| ≤ 1e-13 m, so agrees to ~1e-12), over the cranks' range of CapamanCheck (tilts to ~70°).
+  const ref::Params rp;
+  const cm::Params<double> p;
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> near(45 * degree, 135 * degree), wide(-30 * degree, 150 * degree);
+  double worst_solved = 0, worst_reference = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const Eigen::Vector3d alpha = n % 2 ? Eigen::Vector3d(near(rng), near(rng), near(rng))
+                                        : Eigen::Vector3d(wide(rng), wide(rng), wide(rng));
+    ref::Pose want;
+    ASSERT_TRUE(ref::forward_kinematics(rp, alpha, want));
+    const Eigen::Matrix<double, 9, 1> q = ref::pose_vector(want);
+    std::array<double, 9> guess{}, solved{};
+    ASSERT_EQ(cm::detail::forward_kinematics_initial_guess(p, {alpha[0], alpha[1], alpha[2]}, guess), Status::ok);
+    ASSERT_EQ(cm::forward_kinematics(p, {alpha[0], alpha[1], alpha[2]}, solved), Status::ok);
+    for (int k = 0; k < 9; ++k) {
+      worst_solved = std::max(worst_solved, std::fabs(guess[k] - solved[k]));
+      worst_reference = std::max(worst_reference, std::fabs(guess[k] - q[k]));
+    }
+  }
+  std::printf("[ info ] initial guess: max |guess − emitted Newton| %.2e, max |guess − reference| %.2e (m, rad)\n",
+              worst_solved, worst_reference);
+  EXPECT_LT(worst_solved, 1e-14);    // rounding; the first Newton step's tolerance is 1e-11
+  EXPECT_LT(worst_reference, 1e-11);
 }
 
 TEST(CapamanVsReference, DirectKinematicsAndRates) {
