@@ -785,14 +785,23 @@ FASTEST = {}
 
 def newton_step_ns(model, variant, medians, counters):
     """Time of one Newton iteration of the direct kinematics: the slope between the fastest cold
-    and warm-started forward_kinematics runs, which differ only in the number of iterations."""
+    and warm-started forward_kinematics runs, which differ only in the number of iterations when
+    the model's guess is cheap. None when the cold start iterates less than the warm one: its
+    guess is then the costly part (CaPaMan's closed form), and the slope would measure that."""
     cold = FASTEST.get((model, "forward_kinematics", variant))
     warm = FASTEST.get((model, "forward_kinematics_warm", variant))
     it_cold = counters.get((model, "newton", "from_guess"), {}).get("iterations")
     it_warm = counters.get((model, "newton", "from_warm_start"), {}).get("iterations")
-    if not (cold and warm and it_cold and it_warm) or abs(it_cold - it_warm) < 0.5:
+    if not (cold and warm and it_cold and it_warm) or it_cold - it_warm < 0.5:
         return None
     return (cold - warm) / (it_cold - it_warm)
+
+
+def one_iteration(model, kernel, counters):
+    """Whether the direct kinematics of this (cold or warm) kernel takes one Newton iteration per call."""
+    start = "from_warm_start" if kernel.endswith("_warm") else "from_guess"
+    iterations = counters.get((model, "newton", start), {}).get("iterations")
+    return iterations is not None and iterations <= 1.05
 
 
 def closed_form_why(model, kernel, hand, ratio, limit, medians, counters, labels, met):
@@ -849,6 +858,11 @@ def closed_form_why(model, kernel, hand, ratio, limit, medians, counters, labels
         if step and h_ns and step / h_ns > limit:
             lines.append("Only a closed form for the direct kinematics, as the hand-written code is, meets this "
                          "target; a better start only narrows the gap.")
+        elif one_iteration(model, kernel, counters):
+            lines.append("Newton already stops after its first iteration (the model's initial guess is exact): "
+                         "what remains is the guess itself, that iteration, and the cold start's checks of the "
+                         "assembly mode (the guess and det Γ_dep at home, det Γ_dep at the solution: "
+                         "solve_in_home_assembly, runtime/mechgen/newton.hpp).")
         else:
             lines.append("Closing the gap needs fewer iterations, not a cheaper step: a closed form for the "
                          "direct kinematics, or a better start.")
@@ -885,8 +899,13 @@ def dynamics_why(model, kernel, base, ratio, medians, counters, labels):
                              "is %s faster than the generic path's rest." %
                              (fmt_ns(se), fmt_ns(sg), fmt_ratio(sg / se),
                               rest_ratio(model, kernel, medians, warm)))
-            lines.append("A closed-form direct kinematics in the generator, or fewer iterations, moves this "
-                         "kernel's ratio towards that of its straight-line part.")
+            if one_iteration(model, kernel, counters):
+                lines.append("Its direct kinematics already stops after one iteration on both paths (the model's "
+                             "guess is exact): fewer iterations cannot move this ratio; a cheaper cold start or "
+                             "straight-line part can.")
+            else:
+                lines.append("A closed-form direct kinematics in the generator, or fewer iterations, moves this "
+                             "kernel's ratio towards that of its straight-line part.")
     elif base == "generic_numeric" and facts["per_call"]:
         ops = facts["per_call"]
         lines.append("The emitted kernel runs %s = %d ops%s%s, %s ns, i.e. %.2f ns per op; "
