@@ -2,6 +2,7 @@
 
 #include "emit/literals.hpp"
 
+#include <cctype>
 #include <stdexcept>
 
 namespace mechgen {
@@ -338,8 +339,11 @@ void ProgramPrinter::guard(const Node& n, int id) {
       if (condition.empty()) condition = names_.at(den) + " == " + policy_.scalar + "(0)";
       const bool masking = masking_divisors_.count(den) > 0;
       if (masking) {
-        // named: a domain check below depends on this division
-        const std::string name = "singular_" + names_.at(den);
+        // named: a domain check below depends on this division. The divisor may be a parameter
+        // (`p.r_p`): its spelling with every character that cannot be in a C++ name made '_'.
+        std::string name = "singular_" + names_.at(den);
+        for (char& c : name)
+          if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) c = '_';
         out_.print("const $C$ $n$ = $c$;\n", {{"C", policy_.condition}, {"n", name}, {"c", condition}});
         divisor_condition_[den] = name;
         condition = name;

@@ -123,6 +123,10 @@ case("accepted_functions", point_z("0*(abs(q) + atan2(q, l) + sin(q)^2 + cos(pi/
 case("accepted_names", BASE.replace("{name: x,", "{name: and_,").replace("P: [x, 0, 0]", "P: [and_, 0, 0]")
      .replace("{name: m, value: 2", "{name: Delta, value: 2").replace("mass: m}", "mass: Delta}"))
 case("accepted_exponents", point_z("0*(q^(1/2) + q^(-2) + (q^2)^3 + q^32 + 2^(-3))"))
+# accepted: a domain check (asin) whose argument is divided by a parameter: the emitted flag of
+# that division is named after the divisor, p.l (once an invalid C++ name)
+case("accepted_domain_over_parameter", BASE.replace("gravity: [0, 0, -g]\n", "gravity: [0, 0, -g]\n"
+     "forward_kinematics:\n  initial_guess: {x: \"sqrt(l^2 - q^2) + asin(q/l)/1000\"}\n"))
 
 if __name__ == "__main__":
     os.makedirs(OUT, exist_ok=True)
