@@ -2224,13 +2224,11 @@ inline Status inverse_dynamics_joint_sensitivity_mode_determinant(const Params<T
 template <typename T>
 inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::array<T, 9>& in, std::array<T, 90>& out) noexcept {
   const std::array<T, 3> q = {in[0], in[1], in[2]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
   const std::array<T, 3> home_q = {::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f)};
-  std::array<T, 9> home_in{};
-  for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
-  std::array<T, 9> u{}, home_u{};
+  const std::array<T, 9> home_u = {::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.196, 0.196f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f)};
+  std::array<T, 9> u{};
   Status status = detail::inverse_dynamics_joint_sensitivity_initial_guess(p, in, u);
-  if (status != Status::ok) return status;
-  status = detail::inverse_dynamics_joint_sensitivity_initial_guess(p, home_in, home_u);
   if (status != Status::ok) return status;
   status = ::mechgen::solve_in_home_assembly(
       q, home_q, home_u, u, ::mechgen::constant<T>(1e-11, 1e-05f),
@@ -2247,6 +2245,11 @@ inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::
         const Status measured = detail::inverse_dynamics_joint_sensitivity_mode_determinant(p, coordinates, measures);
         det = measures[0];
         return measured;
+      },
+      [&](std::array<T, 9>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 9> home_in{};
+        for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+        return detail::inverse_dynamics_joint_sensitivity_initial_guess(p, home_in, start);
       });
   if (status != Status::ok) return status;
   return detail::inverse_dynamics_joint_sensitivity_finish(p, in, u, out);

@@ -5618,13 +5618,11 @@ inline Status forward_dynamics_joint_mode_determinant(const Params<T>& p, const 
 template <typename T>
 inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 18>& in, std::array<T, 12>& out) noexcept {
   const std::array<T, 6> q = {in[0], in[1], in[2], in[3], in[4], in[5]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
   const std::array<T, 6> home_q = {::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f)};
-  std::array<T, 18> home_in{};
-  for (std::size_t i = 0; i < 6; ++i) home_in[i] = home_q[i];
-  std::array<T, 6> u{}, home_u{};
+  const std::array<T, 6> home_u = {::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.8, 0.8f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f)};
+  std::array<T, 6> u{};
   Status status = detail::forward_dynamics_joint_initial_guess(p, in, u);
-  if (status != Status::ok) return status;
-  status = detail::forward_dynamics_joint_initial_guess(p, home_in, home_u);
   if (status != Status::ok) return status;
   status = ::mechgen::solve_in_home_assembly(
       q, home_q, home_u, u, ::mechgen::constant<T>(1e-12, 1e-05f),
@@ -5641,6 +5639,11 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 18>
         const Status measured = detail::forward_dynamics_joint_mode_determinant(p, coordinates, measures);
         det = measures[0];
         return measured;
+      },
+      [&](std::array<T, 6>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 18> home_in{};
+        for (std::size_t i = 0; i < 6; ++i) home_in[i] = home_q[i];
+        return detail::forward_dynamics_joint_initial_guess(p, home_in, start);
       });
   if (status != Status::ok) return status;
   return detail::forward_dynamics_joint_finish(p, in, u, out);

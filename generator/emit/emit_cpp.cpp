@@ -30,7 +30,7 @@ class CppEmitter {
   void print_straight_line(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
   void print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& v) const;
   void print_newton(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
-  void print_cold_start(Printer& out, const Printer::Vars& v) const;
+  void print_cold_start(Printer& out, const Kernel& kernel, const Printer::Vars& v) const;
   /// The singularity kernel (its first output det Γ_dep), which the Newton kernels' cold start
   /// checks the assembly mode with; null when the model has none.
   const CompiledModelKernel* assembly_kernel() const {
@@ -280,14 +280,14 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
             "  return detail::$k$_finish($pass_p$in, estimate, out);\n"
             "}\n\n",
             v);
-  print_cold_start(out, v);
+  print_cold_start(out, compiled.kernel, v);
 }
 
 /// The overload without a start: from the model's initial guess, and, when the model has a
 /// singularity kernel, kept in the home pose's assembly mode (runtime/mechgen/newton.hpp,
 /// solve_in_home_assembly: the sign of det Γ_dep at home, a retry by continuation from home,
 /// Status::wrong_assembly). The actuated coordinates are the first inputs of every Newton kernel.
-void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const {
+void CppEmitter::print_cold_start(Printer& out, const Kernel& kernel, const Printer::Vars& vars) const {
   const CompiledModelKernel* assembly = assembly_kernel();
   if (!assembly) {
     out.print("/// $summary$ Starts from the model's initial guess.\n"
@@ -312,8 +312,20 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
     q += (i ? ", " : "") + std::string("in[") + std::to_string(i) + "]";
     home_q += (i ? ", " : "") + std::string("::mechgen::constant<T>(") + home.double_text + ", " + home.float_text + ")";
   }
+  // the unknowns' declared home values, in the unknowns' order
+  std::string home_u;
+  const std::vector<GiNaC::symbol>& unknowns = kernel.newton->unknowns;
+  for (size_t i = 0; i < unknowns.size(); ++i) {
+    const Coordinate* found = nullptr;
+    for (const Coordinate& c : c_.model.dependent)
+      if (c.name == unknowns[i].get_name()) found = &c;
+    if (!found) throw std::logic_error("print_cold_start: an unknown that is no dependent coordinate");
+    const Literal home = make_literal(found->home);
+    home_u += (i ? ", " : "") + std::string("::mechgen::constant<T>(") + home.double_text + ", " + home.float_text + ")";
+  }
   v["q"] = q;
   v["home_q"] = home_q;
+  v["home_u"] = home_u;
   out.print("namespace detail {\n\n"
             "/// det Γ_dep alone ($s$'s first output): its sign is the assembly mode the cold start keeps.\n"
             "template <typename T>\n"
@@ -331,13 +343,11 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
             "template <typename T>\n"
             "inline Status $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n"
             "  const std::array<T, $nq$> q = {$q$};\n"
+            "  // the model's declared home pose: det Γ_dep's sign there is the mode kept\n"
             "  const std::array<T, $nq$> home_q = {$home_q$};\n"
-            "  std::array<T, $ni$> home_in{};\n"
-            "  for (std::size_t i = 0; i < $nq$; ++i) home_in[i] = home_q[i];\n"
-            "  std::array<T, $nu$> u{}, home_u{};\n"
+            "  const std::array<T, $nu$> home_u = {$home_u$};\n"
+            "  std::array<T, $nu$> u{};\n"
             "  Status status = detail::$k$_initial_guess($pass_p$in, u);\n"
-            "  if (status != Status::ok) return status;\n"
-            "  status = detail::$k$_initial_guess($pass_p$home_in, home_u);\n"
             "  if (status != Status::ok) return status;\n"
             "  status = ::mechgen::solve_in_home_assembly(\n"
             "      q, home_q, home_u, u, $tol$,\n"
@@ -354,6 +364,11 @@ void CppEmitter::print_cold_start(Printer& out, const Printer::Vars& vars) const
             "        const Status measured = detail::$k$_mode_determinant($pass_p$coordinates, measures);\n"
             "        det = measures[0];\n"
             "        return measured;\n"
+            "      },\n"
+            "      [&](std::array<T, $nu$>& start) noexcept {  // the continuation's start: the guess at home\n"
+            "        std::array<T, $ni$> home_in{};\n"
+            "        for (std::size_t i = 0; i < $nq$; ++i) home_in[i] = home_q[i];\n"
+            "        return detail::$k$_initial_guess($pass_p$home_in, start);\n"
             "      });\n"
             "  if (status != Status::ok) return status;\n"
             "  return detail::$k$_finish($pass_p$in, u, out);\n"

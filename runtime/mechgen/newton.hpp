@@ -80,15 +80,18 @@ inline Status newton_solve(std::array<T, N>& u, int max_iterations, T tolerance,
 /// The direct kinematics from a cold start, kept in the home pose's assembly mode: the solution
 /// reached from home by continuation in the actuated coordinates, without crossing det Γ_dep = 0.
 /// `converge(q, u, contracted)` runs Newton in place from u for the actuated coordinates q (and
-/// says whether it converged monotonically, newton_iterate), `det(q, u, d)` is det Γ_dep.
+/// says whether it converged monotonically, newton_iterate), `det(q, u, d)` is det Γ_dep, and
+/// `home_start(u)` gives the continuation its start at home_q (the model's guess there).
+/// The mode is the sign of det Γ_dep at the model's declared home pose (home_q, home_u) with the
+/// caller's parameters: constants, so that a compiler folds what does not depend on them.
 ///  1. Newton from u (the model's guess). A solution reached with every step at most half the
 ///     one before and with det Γ_dep of home's sign is returned at once: the fast path, no
 ///     extra work beyond the two determinants.
 ///  2. Otherwise, continuation from home: the actuated coordinates go from `home_q` to `q` along
-///     the straight line, q(t) = home_q + t (q − home_q), starting at home_u and a step of
-///     t of 1/2. Newton runs at each q(t) from the last accepted solution; the step is accepted
-///     when that Newton converges monotonically and det Γ_dep keeps home's sign, and the next
-///     step is then twice as long; a rejected step is halved. Below a step of 2⁻¹⁰, or after
+///     the straight line, q(t) = home_q + t (q − home_q), starting at home_start's solution and a
+///     step of t of 1/2. Newton runs at each q(t) from the last accepted solution; the step is
+///     accepted when that Newton converges monotonically and det Γ_dep keeps home's sign, and the
+///     next step is then twice as long; a rejected step is halved. Below a step of 2⁻¹⁰, or after
 ///     64 Newton solves, the continuation gives up: with Newton's status when it failed,
 ///     Status::wrong_assembly when the sign changed, Status::not_converged otherwise.
 ///  3. When step 1 had converged in home's sign too but to another solution than the
@@ -97,10 +100,10 @@ inline Status newton_solve(std::array<T, N>& u, int max_iterations, T tolerance,
 ///     Status::wrong_assembly.
 /// Status::non_finite from step 1 (a NaN or infinite input) is returned as it is.
 /// u holds the solution on ok.
-template <typename T, std::size_t N, std::size_t M, typename Converge, typename Determinant>
+template <typename T, std::size_t N, std::size_t M, typename Converge, typename Determinant, typename HomeStart>
 inline Status solve_in_home_assembly(const std::array<T, N>& q, const std::array<T, N>& home_q,
                                      const std::array<T, M>& home_u, std::array<T, M>& u, T tolerance,
-                                     Converge&& converge, Determinant&& det) noexcept {
+                                     Converge&& converge, Determinant&& det, HomeStart&& home_start) noexcept {
   // Newton first, then both determinants: the two are independent, so that the processor
   // overlaps their evaluation.
   bool contracted = true;
@@ -123,7 +126,9 @@ inline Status solve_in_home_assembly(const std::array<T, N>& q, const std::array
   // 2. the continuation from home
   constexpr int max_solves = 64;
   const T min_step = T(1) / T(1024);
-  std::array<T, M> accepted = home_u, trial{};
+  std::array<T, M> accepted{}, trial{};
+  status = home_start(accepted);
+  if (status != Status::ok) return status;
   std::array<T, N> along{};
   T t = T(0), step = T(0.5);
   Status failure = Status::not_converged;
