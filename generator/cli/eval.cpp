@@ -166,8 +166,10 @@ int evaluate_rows(std::istream& in, std::ostream& out, const Model& model, const
     const bool finite = all_finite(parameters) && all_finite(inputs);
     if (finite && compiled)
       status = static_cast<Status>(compiled->run_d(parameters.data(), inputs.data(), outputs.data()));
-    else if (finite)
-      status = (symbolic ? *symbolic : symbolic.emplace(model, kernel))(parameters, inputs, outputs);
+    else if (finite) {
+      if (!symbolic) symbolic.emplace(model, kernel);
+      status = (*symbolic)(parameters, inputs, outputs);
+    }
     for (size_t i = 0; i < kernel.outputs.size(); ++i) {
       if (status == Status::ok) out << csv_number(outputs[i]);
       out << ',';
