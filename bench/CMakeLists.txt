@@ -45,7 +45,8 @@ target_include_directories(mechgen_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 # inverse_dynamics_task over 1024 states, scalar against SIMD lanes. Each binary compiles the
 # delta's C ABI itself, with the binary's own flags (not mechgen_kernels, whose objects are
 # portable): mechgen_bench_batch for the machine's vector ISA, MECHGEN_BENCH_BATCH_FLAGS, when
-# the compiler accepts them (it skips itself at run time on a CPU without AVX2 and FMA), and
+# the compiler accepts them (it skips itself at run time on a CPU without AVX2 and FMA),
+# mechgen_bench_batch_avx512 with -march=x86-64-v4 (skipped without AVX-512), and
 # mechgen_bench_batch_portable with the default flags. -ffp-contract=off in both: with FMA
 # instructions available GCC may contract a*b+c in the scalar code and not in the vector code
 # (or the other way), and the binary checks the two bit for bit before timing.
@@ -68,5 +69,10 @@ if("prismatic_delta" IN_LIST MECHGEN_BENCH_MODELS)
     mechgen_batch_bench(mechgen_bench_batch "${batch_flags}")
   else()
     message(STATUS "mechgen_bench_batch: the compiler does not accept ${MECHGEN_BENCH_BATCH_FLAGS}; not built")
+  endif()
+  # and for AVX-512 (x86-64-v4: 8 double / 16 float lanes), which skips itself on a CPU without it
+  check_cxx_compiler_flag("-march=x86-64-v4" MECHGEN_BENCH_BATCH_AVX512_ACCEPTED)
+  if(MECHGEN_BENCH_BATCH_AVX512_ACCEPTED)
+    mechgen_batch_bench(mechgen_bench_batch_avx512 "-march=x86-64-v4")
   endif()
 endif()

@@ -141,6 +141,13 @@ if("prismatic_delta" IN_LIST MECHGEN_MODELS AND "rotary_delta" IN_LIST MECHGEN_M
     target_link_libraries(test_batch_simd_native PRIVATE mechgen_kernels)
     target_compile_options(test_batch_simd_native PRIVATE -march=x86-64-v3 -ffp-contract=off)
   endif()
+  # and for AVX-512 lanes (8 double / 16 float: run_batch's AVX transposition by two halves)
+  check_cxx_compiler_flag("-march=x86-64-v4" MECHGEN_TEST_BATCH_AVX512_ACCEPTED)
+  if(MECHGEN_TEST_BATCH_AVX512_ACCEPTED)
+    mechgen_test(test_batch_simd_avx512 batch/test_batch_simd.cpp)
+    target_link_libraries(test_batch_simd_avx512 PRIVATE mechgen_kernels)
+    target_compile_options(test_batch_simd_avx512 PRIVATE -march=x86-64-v4 -ffp-contract=off)
+  endif()
 endif()
 
 # The command line, and regeneration of generated/ byte for byte.

@@ -203,8 +203,15 @@ void register_case(const std::string& name, C* c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-#if defined(__AVX2__) || defined(__FMA__)
   // built for a vector ISA the running CPU may lack: say so instead of an illegal instruction
+#if defined(__AVX512F__)
+  __builtin_cpu_init();
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512bw") ||
+      !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512vl")) {
+    std::printf("skipped: this benchmark was built with %s, and this CPU has no AVX-512\n", MECHGEN_BENCH_BATCH_FLAGS);
+    return 0;
+  }
+#elif defined(__AVX2__) || defined(__FMA__)
   __builtin_cpu_init();
   if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) {
     std::printf("skipped: mechgen_bench_batch was built with %s, and this CPU has no AVX2/FMA\n",

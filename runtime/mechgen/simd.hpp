@@ -138,6 +138,19 @@ struct status_of_type<lanes<T, N>> {
 /// Vectorised: IEEE square root, correctly rounded in every lane as the scalar one.
 template <typename T, std::size_t N>
 inline lanes<T, N> sqrt(const lanes<T, N>& x) noexcept {
+#if defined(__AVX512F__)
+  // A whole AVX-512 register: the masked root with every lane selected, the same instruction.
+  // (GCC 12's _mm512_sqrt_pd, which stdx::sqrt calls, passes _mm512_undefined_pd() as the
+  // unused source, and -Wuninitialized reports it wherever it is inlined: GCC bug 105593.)
+  // (lanes of 8 double or 16 float are one register when AVX-512F is enabled)
+  if constexpr (std::is_same_v<T, double> && N == 8) {
+    const __m512d r = static_cast<__m512d>(x.v);
+    return lanes<T, N>(typename lanes<T, N>::simd_type(_mm512_mask_sqrt_pd(r, static_cast<__mmask8>(0xFF), r)));
+  } else if constexpr (std::is_same_v<T, float> && N == 16) {
+    const __m512 r = static_cast<__m512>(x.v);
+    return lanes<T, N>(typename lanes<T, N>::simd_type(_mm512_mask_sqrt_ps(r, static_cast<__mmask16>(0xFFFF), r)));
+  }
+#endif
   return lanes<T, N>(stdx::sqrt(x.v));
 }
 
@@ -386,6 +399,47 @@ struct register_lanes<T, W, std::enable_if_t<rows_lanes<T, W>::available>>
     : std::bool_constant<std::is_constructible_v<typename rows_lanes<T, W>::reg, typename lanes<T, W>::simd_type> &&
                          std::is_constructible_v<typename lanes<T, W>::simd_type, typename rows_lanes<T, W>::reg>> {};
 
+/// Lanes that are one AVX-512 register (8 double / 16 float): moved as two groups of W/2 rows by
+/// the AVX transposition above, the two halves joined into one register per lane vector (and
+/// split again for the outputs), one insert or extract each.
+template <typename T, std::size_t W, typename = void>
+struct split_lanes : std::false_type {};
+template <typename T>
+struct wide_register;  // the register and its halves, with AVX-512F
+
+#if defined(__AVX512F__)
+// (The masked forms with every lane selected, the same instructions: GCC 12's unmasked insert,
+// extract and 512-to-256 cast pass an undefined source that -Wuninitialized reports, as for
+// sqrt above.)
+template <>
+struct wide_register<double> {
+  static constexpr std::size_t width = 8;
+  using reg = __m512d;
+  using half = __m256d;
+  static reg join(half lo, half hi) noexcept {
+    const reg low = _mm512_castpd256_pd512(lo);
+    return _mm512_mask_insertf64x4(low, static_cast<__mmask8>(0xFF), low, hi, 1);
+  }
+  static half lo(reg x) noexcept { return _mm512_mask_extractf64x4_pd(_mm256_setzero_pd(), static_cast<__mmask8>(0xF), x, 0); }
+  static half hi(reg x) noexcept { return _mm512_mask_extractf64x4_pd(_mm256_setzero_pd(), static_cast<__mmask8>(0xF), x, 1); }
+};
+template <>
+struct wide_register<float> {
+  static constexpr std::size_t width = 16;
+  using reg = __m512;
+  using half = __m256;
+  // (by the double forms: the float ones, insertf32x8, need AVX-512DQ)
+  static reg join(half lo, half hi) noexcept {
+    return _mm512_castpd_ps(wide_register<double>::join(_mm256_castps_pd(lo), _mm256_castps_pd(hi)));
+  }
+  static half lo(reg x) noexcept { return _mm256_castpd_ps(wide_register<double>::lo(_mm512_castps_pd(x))); }
+  static half hi(reg x) noexcept { return _mm256_castpd_ps(wide_register<double>::hi(_mm512_castps_pd(x))); }
+};
+template <typename T, std::size_t W>
+struct split_lanes<T, W, std::enable_if_t<W == wide_register<T>::width>>
+    : std::bool_constant<register_lanes<T, W / 2>::value> {};
+#endif
+
 /// The column blocks of a row of N values: [0, W), [W, 2W), ..., and when W does not divide N a
 /// last one ending at N, [N − W, N), overlapping the one before (its shared columns are loaded
 /// twice, or stored twice with the same values). N < W: the one block [0, W), of which N columns
@@ -469,12 +523,20 @@ inline void store_rows(T* q, const std::array<lanes<T, W>, N>& y, std::index_seq
   (block(block_start<W, N>(B)), ...);
 }
 
-/// W rows of N values at p to lanes: the register transpose where it applies, else through a
-/// buffer in lane order (W * N scalar copies, then one vector load per lane vector).
+/// W rows of N values at p to lanes: the register transpose where it applies (by two halves for
+/// an AVX-512 register), else through a buffer in lane order (W * N scalar copies, then one vector load per lane vector).
 template <typename T, std::size_t W, std::size_t N>
 inline void rows_to_lanes(const T* p, std::array<lanes<T, W>, N>& x) noexcept {
   if constexpr (register_lanes<T, W>::value) {
     load_rows<T, W, N>(p, x, std::make_index_sequence<block_count<W, N>>());
+  } else if constexpr (split_lanes<T, W>::value) {
+    constexpr std::size_t V = W / 2;
+    using R = wide_register<T>;
+    std::array<lanes<T, V>, N> lo, hi;
+    load_rows<T, V, N>(p, lo, std::make_index_sequence<block_count<V, N>>());
+    load_rows<T, V, N>(p + V * N, hi, std::make_index_sequence<block_count<V, N>>());
+    for (std::size_t j = 0; j < N; ++j)
+      x[j].v = typename lanes<T, W>::simd_type(R::join(static_cast<typename R::half>(lo[j].v), static_cast<typename R::half>(hi[j].v)));
   } else {
     alignas(64) T buffer[W * N];
     for (std::size_t i = 0; i < W; ++i)
@@ -488,6 +550,17 @@ template <typename T, std::size_t W, std::size_t N>
 inline void lanes_to_rows(const std::array<lanes<T, W>, N>& y, T* q) noexcept {
   if constexpr (register_lanes<T, W>::value) {
     store_rows<T, W, N>(q, y, std::make_index_sequence<block_count<W, N>>());
+  } else if constexpr (split_lanes<T, W>::value) {
+    constexpr std::size_t V = W / 2;
+    using R = wide_register<T>;
+    std::array<lanes<T, V>, N> lo, hi;
+    for (std::size_t j = 0; j < N; ++j) {
+      const typename R::reg r = static_cast<typename R::reg>(y[j].v);
+      lo[j].v = typename lanes<T, V>::simd_type(R::lo(r));
+      hi[j].v = typename lanes<T, V>::simd_type(R::hi(r));
+    }
+    store_rows<T, V, N>(q, lo, std::make_index_sequence<block_count<V, N>>());
+    store_rows<T, V, N>(q + V * N, hi, std::make_index_sequence<block_count<V, N>>());
   } else {
     alignas(64) T buffer[W * N];
     for (std::size_t j = 0; j < N; ++j) y[j].v.copy_to(buffer + j * W, stdx::element_aligned);

@@ -493,12 +493,14 @@ def write_report(args, context, runs, medians, errors, counters, labels, generat
     write_issue14_targets(w, medians, runs, errors)
     w("## Batch kernels: throughput")
     w("")
-    batches = [(title, b) for title, b in context.get("batch", []) if b]
-    if not batches:
-        w("Not measured: bench/batch's binaries were not built, or this CPU lacks the vector ISA.")
-        w("")
-    for title, b in batches:
-        write_batch_table(w, title, b, "portable" not in title)
+    for title, b in context.get("batch", []):
+        if b:
+            write_batch_table(w, title, b, "portable" not in title)
+        else:
+            w("### %s" % title)
+            w("")
+            w("Not measured: the binary was not built, or this CPU lacks its vector ISA.")
+            w("")
     if why_notes:
         w("### Why, target by target")
         w("")
@@ -672,7 +674,7 @@ BATCH_TARGET = {"double": 3.0, "float": 5.0}  # issue 14: batch over scalar thro
 
 def run_batch_benchmarks(binary, repetitions, min_time):
     """Runs bench/batch's binary; returns (context, {(kernel, type, variant): [ns per state per run]})
-    or None when it was not built or skipped itself (no AVX2/FMA)."""
+    or None when it was not built or skipped itself (the CPU lacks its ISA)."""
     if not binary or not os.access(binary, os.X_OK):
         return None
     log("running %s" % os.path.relpath(binary, ROOT))
@@ -960,6 +962,7 @@ def main():
     batch_dir = os.path.dirname(bench)
     context["batch"] = [(title, run_batch_benchmarks(path, args.repetitions, args.min_time)) for title, path in (
         ("For the vector ISA (mechgen_bench_batch)", args.batch_bench or os.path.join(batch_dir, "mechgen_bench_batch")),
+        ("For AVX-512 (mechgen_bench_batch_avx512)", os.path.join(batch_dir, "mechgen_bench_batch_avx512")),
         ("Portable build (mechgen_bench_batch_portable)", os.path.join(batch_dir, "mechgen_bench_batch_portable")))]
 
     generation, checks = {}, {}

@@ -25,10 +25,16 @@
 #include <string>
 #include <vector>
 
-// Built twice (tests/CMakeLists.txt): with the default flags, and as test_batch_simd_native with
-// -march=x86-64-v3 (AVX2 lanes: run_batch's AVX transposition), which skips itself on a CPU
-// without AVX2 or FMA.
-#if defined(__AVX2__) || defined(__FMA__)
+// Built three times (tests/CMakeLists.txt): with the default flags, as test_batch_simd_native
+// with -march=x86-64-v3 (AVX2 lanes: run_batch's AVX transposition), which skips itself on a CPU
+// without AVX2 or FMA, and as test_batch_simd_avx512 with -march=x86-64-v4 (AVX-512 lanes, 8
+// double / 16 float: the AVX transposition by halves), which skips itself without AVX-512.
+#if defined(__AVX512F__)
+#define MECHGEN_REQUIRE_ISA()                                                                          \
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512bw") ||                     \
+      !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512vl"))                      \
+  GTEST_SKIP() << "built for AVX-512 (x86-64-v4), which this CPU lacks"
+#elif defined(__AVX2__) || defined(__FMA__)
 #define MECHGEN_REQUIRE_ISA()                                                          \
   if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))               \
   GTEST_SKIP() << "built for AVX2/FMA, which this CPU lacks"
@@ -315,6 +321,13 @@ void check_run_batch_shapes() {
   check_run_batch<T, W, 6, 18>();
   check_run_batch<T, W, 17, 16>();
 }
+
+#if defined(__AVX512F__)
+// what test_batch_simd_avx512 is for: the native width takes the transposition by halves
+static_assert(mechgen::detail::split_lanes<double, mechgen::native_lanes<double>::size>::value &&
+                  mechgen::detail::split_lanes<float, mechgen::native_lanes<float>::size>::value,
+              "AVX-512 lanes go through two AVX transpositions");
+#endif
 
 // the machine's width (the register transposition where it applies), half of it when that is
 // still a register (an SSE one under AVX), and fixed wider ones (the buffer)
