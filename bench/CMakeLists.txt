@@ -57,7 +57,9 @@ if("prismatic_delta" IN_LIST MECHGEN_BENCH_MODELS)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag("${MECHGEN_BENCH_BATCH_FLAGS}" MECHGEN_BENCH_BATCH_FLAGS_ACCEPTED)
   function(mechgen_batch_bench name flags)
-    add_executable(${name} batch/bench_batch.cpp ${MECHGEN_GENERATED_DIR}/prismatic_delta/mechgen_prismatic_delta.cpp)
+    # not in `all` (the test build): scripts/bench/report.sh builds them by name; the runtime
+    # code they time is tested by test_batch_simd* with the same flags
+    add_executable(${name} EXCLUDE_FROM_ALL batch/bench_batch.cpp ${MECHGEN_GENERATED_DIR}/prismatic_delta/mechgen_prismatic_delta.cpp)
     target_include_directories(${name} PRIVATE ${MECHGEN_GENERATED_DIR} ${MECHGEN_GENERATED_DIR}/prismatic_delta)
     target_link_libraries(${name} PRIVATE benchmark::benchmark mechgen_runtime)
     target_compile_options(${name} PRIVATE ${flags} -ffp-contract=off)

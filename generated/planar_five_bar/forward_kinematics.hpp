@@ -6,7 +6,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep (the two circles of radius L_d about the elbows, intersected), the direct kinematics in closed form (the model's closed_form).
-// Operations: 18 add, 27 mul, 3 div, 1 sqrt, 4 trig (status checks not counted).
+// Operations: 13 add, 20 mul, 2 div, 1 sqrt, 4 trig (status checks not counted).
 // Of these, 0 add, 3 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
@@ -33,72 +33,57 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = sin(th1);
-  const T t1 = sin(th2);
-  const T t2 = t0 - t1;
-  const T t3 = t2 * p.L_p;
-  const T t4 = T(2) * p.d;
+  const T t0 = T(2) * p.d;
+  const T t1 = sin(th1);
+  const T t2 = sin(th2);
+  const T t3 = t1 - t2;
+  const T t4 = t3 * p.L_p;
   const T t5 = cos(th2);
   const T t6 = cos(th1);
   const T t7 = t5 - t6;
   const T t8 = p.L_p * t7;
-  const T t9 = t4 + t8;
+  const T t9 = t0 + t8;
   const ::mechgen::condition<T> singular_t9 = t9 == T(0);
   singular = ::mechgen::either(singular, singular_t9);
   const T t10 = T(1) / t9;
-  const T t11 = t3 * t10;
-  const T t12 = p.L_p * t0;
-  const T t13 = p.L_p * p.L_p;
-  const T t14 = t1 * t1;
-  const T t15 = t0 * t0;
-  const T t16 = t6 * t6;
-  const T t17 = t5 * t5;
-  const T t18 = t14 - t15 - t16 + t17;
-  const T t19 = t13 * t18;
-  const T t20 = t5 + t6;
-  const T t21 = p.d * t20;
-  const T t22 = p.L_p * t21;
-  const T t23 = T(2) * t22;
-  const T t24 = -t19 - t23;
-  const T t25 = t24 * t10;
-  const T t26 = t25 * T(0.5);
-  const T t27 = p.L_p * t6;
-  const T t28 = t26 + t27;
-  const T t29 = t28 - p.d;
+  const T t11 = t4 * t10;
+  const T t12 = t4 * t4;
+  const T t13 = t12 * t10;
+  const T t14 = t13 + t8;
+  const T t15 = t0 + t14;
+  const T t16 = t15 * t15;
+  const T t17 = p.L_d * p.L_d;
+  const T t18 = T(4) * t17;
+  const T t19 = t16 - t18;
+  const T t20 = t11 * t11;
+  const T t21 = t20 + T(1);
+  const T t22 = T(1) / t21;
+  const T t23 = t19 * t22;
+  const T t24 = t11 * t15;
+  const T t25 = t24 * t22;
+  const T t26 = t25 * t25;
+  const T t27 = t26 - t23;
+  const T t28 = sqrt(t27);
+  const T t29 = t28 - t25;
   const T t30 = t11 * t29;
-  const T t31 = t12 + t30;
-  const T t32 = t31 * t31;
-  const T t33 = t11 * t11;
-  const T t34 = t33 + T(1);
-  const T t35 = t34 * t34;
-  const ::mechgen::condition<T> singular_t35 = t35 == T(0);
-  singular = ::mechgen::either(singular, singular_t35);
-  const T t36 = t32 / t35;
-  const T t37 = t13 * t15;
-  const T t38 = t29 * t29;
-  const T t39 = t37 + t38;
-  const T t40 = p.L_d * p.L_d;
-  const T t41 = t39 - t40;
-  const ::mechgen::condition<T> singular_t34 = t34 == T(0);
-  singular = ::mechgen::either(singular, singular_t34);
-  const T t42 = T(1) / t34;
-  const T t43 = t41 * t42;
-  const T t44 = t36 - t43;
-  const T t45 = sqrt(t44);
-  const T t46 = t31 * t42;
-  const T t47 = t45 + t46;
-  const T t48 = t11 * t47;
-  const T t49 = t48 - t26;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t47), singular)))) {
-    u[0] = t49;
-    u[1] = t47;
+  const T t31 = p.L_p * t6;
+  const T t32 = t31 * T(2);
+  const T t33 = t30 + t15 + t32;
+  const T t34 = t33 - t0;
+  const T t35 = t34 * T(0.5);
+  const T t36 = p.L_p * t1;
+  const T t37 = T(0.5) * t29;
+  const T t38 = t36 + t37;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t35, t38), singular)))) {
+    u[0] = t35;
+    u[1] = t38;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(0)), ::mechgen::either(::mechgen::either(singular_t9, singular_t34), singular_t35)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t47));
-  ::mechgen::store_if_ok(status, u[0], t49);
-  ::mechgen::store_if_ok(status, u[1], t47);
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t27 >= T(0)), singular_t9));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t35, t38));
+  ::mechgen::store_if_ok(status, u[0], t35);
+  ::mechgen::store_if_ok(status, u[1], t38);
   return status;
 }
 

@@ -6,8 +6,8 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ(q_ind, q_dep) = 0 solved for q_dep (paper 001, eq. 2), the direct kinematics in closed form (the model's closed_form).
-// Operations: 20 add, 36 mul, 3 div, 1 sqrt, 0 trig (status checks not counted).
-// Of these, 1 add, 2 mul, 1 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
+// Operations: 20 add, 31 mul, 2 div, 1 sqrt, 0 trig (status checks not counted).
+// Of these, 1 add, 4 mul, 1 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 #pragma once
 
 #include "params.hpp"
@@ -29,89 +29,79 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T q2 = in[1];
   const T q3 = in[2];
   using std::sqrt;
-  const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
-  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
-  const T k2 = ::mechgen::constant<T>(0.08333333333333333, 0.083333336f);  // 1/12
-  const T k3 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
-  const T t0 = p.s_B - p.s_P;
-  const T t1 = q1 * q1;
-  const T t2 = q2 * q2;
-  const T t3 = t1 - t2;
-  const T t4 = t0 * t3;
-  const T t5 = t0 * t0;
-  const ::mechgen::condition<T> singular_t5 = t5 == T(0);
-  singular = ::mechgen::either(singular, singular_t5);
-  const T t6 = T(1) / t5;
-  const T t7 = t4 * t6;
-  const T t8 = t7 - t0;
-  const T t9 = q1 - q2;
-  const T t10 = t0 * t9;
-  const T t11 = t10 * t6;
-  const T t12 = t8 * t11;
-  const T t13 = T(0.5) * t12;
-  const T t14 = q3 * q3;
-  const T t15 = t1 - t14;
-  const T t16 = t0 * t15;
-  const T t17 = T(2) * t16;
-  const T t18 = t4 - t17;
-  const T t19 = t18 * t6;
-  const T t20 = t0 + t19;
-  const T t21 = q1 - q3;
-  const T t22 = t0 * t21;
-  const T t23 = T(2) * t22;
-  const T t24 = t10 - t23;
-  const T t25 = t24 * t6;
-  const T t26 = t20 * t25;
-  const T t27 = k0 * t26;
-  const T t28 = t13 + q1 + t27;
-  const T t29 = t25 * t25;
-  const T t30 = t29 * k1;
-  const T t31 = t11 * t11;
-  const T t32 = t30 + t31;
-  const T t33 = t32 + T(1);
-  const ::mechgen::condition<T> singular_t33 = t33 == T(0);
-  singular = ::mechgen::either(singular, singular_t33);
-  const T t34 = T(1) / t33;
-  const T t35 = t28 * t34;
-  const T t36 = t28 * t28;
-  const T t37 = t33 * t33;
-  const ::mechgen::condition<T> singular_t37 = t37 == T(0);
-  singular = ::mechgen::either(singular, singular_t37);
-  const T t38 = t36 / t37;
-  const T t39 = p.l * p.l;
-  const T t40 = t8 * t8;
-  const T t41 = T(0.25) * t40;
-  const T t42 = t20 * t20;
-  const T t43 = k2 * t42;
-  const T t44 = t41 + t1 + t43;
-  const T t45 = t44 - t39;
-  const T t46 = t45 * t34;
-  const T t47 = t38 - t46;
-  const T t48 = sqrt(t47);
-  const T t49 = t35 - t48;
-  const T t50 = t49 * t11;
-  const T t51 = T(2) * t50;
-  const T t52 = t51 - t7;
-  const T t53 = t52 * T(0.5);
-  const T t54 = t49 * t25;
-  const T t55 = t54 * T(2);
-  const T t56 = t19 - t55;
-  const T t57 = t56 * k3;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t53, t57, t49), singular)))) {
-    u[0] = t53;
-    u[1] = t57;
-    u[2] = t49;
+  const T t0 = q1 - q2;
+  const T t1 = t0 * t0;
+  const T t2 = p.s_B - p.s_P;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const ::mechgen::condition<T> singular_t2 = t2 == T(0);
+  singular = ::mechgen::either(singular, singular_t2);
+  const T t5 = T(1) / t2;
+  const T t6 = t4 * t5;
+  const T t7 = q1 - q3;
+  const T t8 = t7 * t5;
+  const T t9 = t8 * T(2);
+  const T t10 = t0 * t5;
+  const T t11 = t10 - t9;
+  const T t12 = t7 * t7;
+  const T t13 = t12 + t3;
+  const T t14 = t13 * t5;
+  const T t15 = t6 * T(0.5);
+  const T t16 = t14 - t15;
+  const T t17 = t11 * t16;
+  const T t18 = t6 * t10;
+  const T t19 = T(1.5) * t18;
+  const T t20 = t17 - t19;
+  const T t21 = t11 * t11;
+  const T t22 = t10 * t10;
+  const T t23 = t22 * T(3);
+  const T t24 = t21 + t23;
+  const T t25 = T(3) + t24;
+  const T t26 = T(1) / t25;
+  const T t27 = t20 * t26;
+  const T t28 = t27 * t27;
+  const T t29 = k1 * t28;
+  const T t30 = t16 * t16;
+  const T t31 = k1 * t30;
+  const T t32 = t6 * t6;
+  const T t33 = t31 + t32;
+  const T t34 = p.l * p.l;
+  const T t35 = t34 * T(4);
+  const T t36 = t33 - t35;
+  const T t37 = t36 * t26;
+  const T t38 = t29 - t37;
+  const T t39 = sqrt(t38);
+  const T t40 = k0 * t39;
+  const T t41 = t27 - t40;
+  const T t42 = t41 * t10;
+  const T t43 = t42 * T(2);
+  const T t44 = t6 + t43;
+  const T t45 = t44 - t2;
+  const T t46 = t45 * T(0.5);
+  const T t47 = t2 * T(0.5);
+  const T t48 = t41 * t11;
+  const T t49 = t48 - t16;
+  const T t50 = -t47 - t49;
+  const T t51 = t50 * k2;
+  const T t52 = q1 + t41;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t46, t51, t52), singular)))) {
+    u[0] = t46;
+    u[1] = t51;
+    u[2] = t52;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t47 >= T(0)), ::mechgen::either(::mechgen::either(singular_t5, singular_t33), singular_t37)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t53, t57, t49));
-  ::mechgen::store_if_ok(status, u[0], t53);
-  ::mechgen::store_if_ok(status, u[1], t57);
-  ::mechgen::store_if_ok(status, u[2], t49);
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t38 >= T(0)), singular_t2));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t46, t51, t52));
+  ::mechgen::store_if_ok(status, u[0], t46);
+  ::mechgen::store_if_ok(status, u[1], t51);
+  ::mechgen::store_if_ok(status, u[2], t52);
   return status;
 }
 

@@ -6,7 +6,7 @@
 // Do not edit: regenerate with `mechgen generate` from the model file.
 //
 // Implements: Γ_depᵀ λ = (M q̈ + h + ∂U/∂q)_dep, Q = (M q̈ + h + ∂U/∂q)_ind − Γ_indᵀ λ with q_dep, q̇_dep, q̈_dep from the joint motion, the direct kinematics in closed form (the model's closed_form).
-// Operations: 211 add, 442 mul, 5 div, 1 sqrt, 12 trig (status checks not counted).
+// Operations: 211 add, 442 mul, 4 div, 1 sqrt, 12 trig (status checks not counted).
 // Of these, 6 add, 17 mul, 0 div, 0 sqrt, 0 trig on parameters only (what --bake folds into constants).
 // Status: singular where a Jacobian it divides by has Hadamard's ratio |det| / ∏ ‖row‖ (or a
 // diagonal pivot over its closure row) at most √ε: 1.5e-8 in double, 3.5e-4 in float
@@ -34,10 +34,11 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
-  const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
-  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -109,7 +110,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t63 = t58 + t62;
   const T t64 = t63 * t49;
   const T t65 = t55 * t64;
-  const T t66 = k1 * t65;
+  const T t66 = k0 * t65;
   const T t67 = t12 * p.L_a;
   const T t68 = t50 - t36;
   const T t69 = t68 - t2;
@@ -124,11 +125,9 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t78 = t77 * T(3);
   const T t79 = t76 + t78;
   const T t80 = t79 + T(3);
-  const ::mechgen::condition<T> singular_t80 = t80 == T(0);
-  singular = ::mechgen::either(singular, singular_t80);
   const T t81 = T(1) / t80;
   const T t82 = t75 * t81;
-  const T t83 = t82 * k0;
+  const T t83 = t82 * k1;
   const T t84 = p.L_b * p.L_b;
   const T t85 = t55 * t55;
   const T t86 = k2 * t85;
@@ -137,35 +136,32 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T t89 = t86 + t87 + t88;
   const T t90 = t89 - t84;
   const T t91 = t90 * t81;
-  const T t92 = t75 * t75;
-  const T t93 = t80 * t80;
-  const ::mechgen::condition<T> singular_t93 = t93 == T(0);
-  singular = ::mechgen::either(singular, singular_t93);
-  const T t94 = t92 / t93;
-  const T t95 = T(3) * t94;
-  const T t96 = t95 - t91;
-  const T t97 = sqrt(t96);
-  const T t98 = t83 + t97;
-  const T t99 = t98 * t73;
-  const T t100 = k0 * t99;
-  const T t101 = t50 + t100;
-  const T t102 = k3 * t55;
-  const T t103 = t98 * t64;
-  const T t104 = t103 - t102;
-  const T t105 = -t83 - t97;
-  const T t106 = t105 * k0;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t101, t104, t106), singular)))) {
-    u[0] = t101;
-    u[1] = t104;
-    u[2] = t106;
+  const T t92 = t82 * t82;
+  const T t93 = t92 * T(3);
+  const T t94 = t93 - t91;
+  const T t95 = sqrt(t94);
+  const T t96 = t83 + t95;
+  const T t97 = t96 * t73;
+  const T t98 = t97 * k1;
+  const T t99 = t50 + t98;
+  const T t100 = t96 * t64;
+  const T t101 = k3 * t100;
+  const T t102 = t101 - t55;
+  const T t103 = t102 * k4;
+  const T t104 = -t83 - t95;
+  const T t105 = t104 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t99, t103, t105), singular)))) {
+    u[0] = t99;
+    u[1] = t103;
+    u[2] = t105;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t96 >= T(0)), ::mechgen::either(::mechgen::either(singular_t48, singular_t80), singular_t93)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t101, t104, t106));
-  ::mechgen::store_if_ok(status, u[0], t101);
-  ::mechgen::store_if_ok(status, u[1], t104);
-  ::mechgen::store_if_ok(status, u[2], t106);
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t94 >= T(0)), singular_t48));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t99, t103, t105));
+  ::mechgen::store_if_ok(status, u[0], t99);
+  ::mechgen::store_if_ok(status, u[1], t103);
+  ::mechgen::store_if_ok(status, u[2], t105);
   return status;
 }
 

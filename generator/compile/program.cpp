@@ -131,6 +131,47 @@ OpCount Program::count_where(const std::function<bool(int)>& selected) const {
   return c;
 }
 
+std::vector<char> Program::bounded_away_from_zero() const {
+  enum : char { unknown, non_negative, positive };  // positive: ≥ some constant c > 0, or NaN
+  std::vector<char> sign(nodes.size(), unknown);
+  for (size_t id = 0; id < nodes.size(); ++id) {
+    const Node& n = nodes[id];
+    switch (n.op) {
+      case Node::Op::constant: {
+        const GiNaC::ex value = GiNaC::evalf(n.constant().exact);
+        if (!GiNaC::is_a<GiNaC::numeric>(value)) break;
+        const GiNaC::numeric x = GiNaC::ex_to<GiNaC::numeric>(value);
+        if (x.is_real()) sign[id] = x.is_positive() ? positive : x.is_zero() ? non_negative : unknown;
+        break;
+      }
+      case Node::Op::mul: {
+        // non-negative when every argument that is not is repeated an even number of times
+        // (x·x); never positive: a product of small positive values underflows to 0
+        std::map<int, int> times;
+        for (int a : n.args) ++times[a];
+        bool ok = true;
+        for (const auto& [a, k] : times) ok = ok && (k % 2 == 0 || sign[a] != unknown);
+        if (ok) sign[id] = non_negative;
+        break;
+      }
+      case Node::Op::add: {
+        bool ok = true, one_positive = false;
+        for (size_t k = 0; k < n.args.size(); ++k) {
+          ok = ok && !n.negated[k] && sign[n.args[k]] != unknown;
+          one_positive = one_positive || sign[n.args[k]] == positive;
+        }
+        if (ok) sign[id] = one_positive ? positive : non_negative;
+        break;
+      }
+      case Node::Op::sqrt: sign[id] = sign[n.args[0]]; break;
+      default: break;
+    }
+  }
+  std::vector<char> bounded(nodes.size(), 0);
+  for (size_t id = 0; id < nodes.size(); ++id) bounded[id] = sign[id] == positive;
+  return bounded;
+}
+
 std::vector<double> Program::evaluate(const std::vector<double>& leaf_values) const {
   std::vector<double> v(nodes.size(), 0.0);
   std::map<int, std::vector<double>> solutions;

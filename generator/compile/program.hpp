@@ -144,6 +144,12 @@ struct Program {
   std::vector<char> depends_on(const std::string& array) const;
   /// The part of count() over the nodes that depends_on(array).
   OpCount count_depending_on(const std::string& array) const;
+  /// Per node: whether its value is, by construction, at least some positive constant or NaN,
+  /// in IEEE arithmetic (rounding is monotone): a positive constant, a sum without subtracted
+  /// terms of non-negative values (squares, products and roots of them) with one such positive
+  /// term, the root of one. 1 + x² + y² is one; x² is not (it underflows to 0), nor is 1 − x².
+  /// A division by such a node needs no zero check: it can never be zero.
+  std::vector<char> bounded_away_from_zero() const;
   /// Evaluates the program in double (leaf values by slot), for tests of the optimiser.
   std::vector<double> evaluate(const std::vector<double>& leaf_values) const;
 

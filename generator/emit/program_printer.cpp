@@ -8,7 +8,11 @@
 namespace mechgen {
 
 ProgramPrinter::ProgramPrinter(Printer& printer, const Program& program, PrintingPolicy policy)
-    : out_(printer), program_(program), policy_(std::move(policy)), condition_printed_(program.conditions.size(), 0) {}
+    : out_(printer),
+      program_(program),
+      policy_(std::move(policy)),
+      condition_printed_(program.conditions.size(), 0),
+      bounded_(program.bounded_away_from_zero()) {}
 
 void ProgramPrinter::declare_arrays(std::vector<std::string> arrays, bool has_parameters) {
   declared_arrays_ = std::move(arrays);
@@ -188,10 +192,15 @@ void ProgramPrinter::set_condition(const std::string& flag, const std::string& c
   out_.print("$f$ = ::mechgen::either($f$, $c$);\n", {{"f", flag}, {"c", condition}});
 }
 
-/// Whether a division by `den` gets a status check: not by a constant, and not by a planned
-/// pivot (its check chooses the general solve instead).
+/// Whether a division by `den` gets a status check: not by a constant, not by a planned pivot
+/// (its check chooses the general solve instead), and not by a value that cannot be zero (1 +
+/// Σ squares: Program::bounded_away_from_zero) unless a conditioning check asks for more.
 bool ProgramPrinter::guardable_divisor(int den) const {
-  return program_.nodes[den].op != Node::Op::constant && !program_.unguarded_divisors.count(den);
+  if (program_.nodes[den].op == Node::Op::constant || program_.unguarded_divisors.count(den)) return false;
+  if (!bounded_[den]) return true;
+  for (const ConditionCheck& c : program_.conditions)
+    if (c.value == den) return true;
+  return false;
 }
 
 /// The guarded divisors that `node` is computed from through a division by them.
@@ -326,8 +335,7 @@ void ProgramPrinter::print_solve(const Node& n, int id, int index) {
 void ProgramPrinter::guard(const Node& n, int id) {
   if (n.op == Node::Op::div || n.op == Node::Op::recip) {
     const int den = n.args.back();
-    if (program_.nodes[den].op != Node::Op::constant && !program_.unguarded_divisors.count(den) &&
-        guarded_.insert(den).second) {
+    if (guardable_divisor(den) && guarded_.insert(den).second) {
       std::string condition;
       for (size_t k = 0; k < program_.conditions.size(); ++k) {
         const ConditionCheck& c = program_.conditions[k];

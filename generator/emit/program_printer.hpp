@@ -87,6 +87,7 @@ class ProgramPrinter {
   std::set<std::pair<int, Domain>> domain_guarded_;  ///< arguments checked already
   std::set<int> printed_;                            ///< nodes with a name in scope
   std::vector<char> condition_printed_;              ///< per Program::conditions entry
+  std::vector<char> bounded_;                        ///< Program::bounded_away_from_zero()
   bool conditions_declared_ = false;  ///< `outside` and `singular` exist in this scope
   /// Divisors whose failure a later domain check depends on (through a division by them):
   /// their condition gets a name, singular_<divisor>, that masks that domain check.

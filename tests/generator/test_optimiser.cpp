@@ -4,6 +4,7 @@
 #include "compile/dag.hpp"
 #include "compile/optimiser.hpp"
 #include "compile/sharing.hpp"
+#include "emit/program_printer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -111,6 +112,48 @@ TEST(Optimiser, ScalesThatCancelAsRadicalsLeaveNoTerm) {
   const std::vector<double> at{0.5, -1.0, 0.25, 2.0};
   EXPECT_EQ(p.evaluate(at).front(), 2.0);
   EXPECT_EQ(p.evaluate(at).back(), 1.0);
+}
+
+/// The divisor of the program's first division (a/d, or a·(1/d)); −1 when it has none.
+int first_divisor(const mechgen::Program& p) {
+  for (const mechgen::Node& n : p.nodes)
+    if (n.op == mechgen::Node::Op::div || n.op == mechgen::Node::Op::recip) return n.args.back();
+  return -1;
+}
+
+TEST(Optimiser, DivisorsThatCannotBeZeroAreKnown) {
+  // ≥ a positive constant in IEEE arithmetic (or NaN): a positive constant plus non-negative
+  // terms, a root of that; a sum of squares alone underflows to 0, a subtraction may cancel
+  Fixture f;
+  auto bounded = [&](const ex& d) {
+    const mechgen::Program p = f.program({f.a / d});
+    const int divisor = first_divisor(p);
+    return divisor >= 0 && p.bounded_away_from_zero()[divisor] != 0;
+  };
+  EXPECT_TRUE(bounded(1 + f.x * f.x + f.y * f.y));
+  EXPECT_TRUE(bounded(ex(3) / 2 + GiNaC::pow(f.x * f.b, 2) + GiNaC::pow(f.x - f.y, 2)));
+  EXPECT_TRUE(bounded(GiNaC::sqrt(2 + f.x * f.x) + f.y * f.y));
+  EXPECT_FALSE(bounded(f.x * f.x + f.y * f.y)) << "no positive term: it underflows to 0";
+  EXPECT_FALSE(bounded(1 + f.x * f.x - f.y * f.y)) << "a subtraction";
+  EXPECT_FALSE(bounded(1 + f.x * f.y)) << "x·y may be negative";
+  EXPECT_FALSE(bounded(f.x * f.x - 1)) << "a negative constant";
+  EXPECT_FALSE(bounded(1 + f.x)) << "x may be −1";
+}
+
+TEST(Optimiser, NoZeroCheckOfADivisorThatCannotBeZero) {
+  // the kernel would test 1 + x² == 0, which never holds: the printer leaves the test out
+  Fixture f;
+  auto printed = [&](const ex& e) {
+    const mechgen::Program p = f.program({e});
+    mechgen::Printer out;
+    mechgen::ProgramPrinter printer(out, p);
+    printer.declare_arrays({"in"}, true);
+    printer.print("out");
+    return out.text();
+  };
+  const std::string bounded = printed(f.a / (1 + f.x * f.x)), unbounded = printed(f.a / (f.y + f.x * f.x));
+  EXPECT_EQ(bounded.find("== T(0)"), std::string::npos) << bounded;
+  EXPECT_NE(unbounded.find("== T(0)"), std::string::npos) << unbounded;
 }
 
 TEST(Optimiser, ParameterOnlyPartsOfSumsAreShared) {
