@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 jobs=$(nproc)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMECHGEN_TESTS=ON >/dev/null
+# the benchmarks are not part of the suite (scripts/bench/report.sh configures them back on)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMECHGEN_TESTS=ON -DMECHGEN_BENCHMARKS=OFF >/dev/null
 cmake --build build -j"$jobs"
 (cd build && ctest -j"$jobs" --output-on-failure)
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DMECHGEN_SANITIZE=ON -DMECHGEN_BENCHMARKS=OFF \
