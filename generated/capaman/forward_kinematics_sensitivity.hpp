@@ -1103,7 +1103,7 @@ inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::arra
   const std::array<T, 3> q = {in[0], in[1], in[2]};
   // the model's declared home pose: det Γ_dep's sign there is the mode kept
   const std::array<T, 3> home_q = {::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f)};
-  const std::array<T, 9> home_u = {::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.196, 0.196f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f)};
+  const std::array<T, 9> home_u = {T(0), T(0), ::mechgen::constant<T>(0.196, 0.196f), T(0), T(0), T(0), T(0), T(0), T(0)};
   std::array<T, 9> u{};
   Status status = detail::forward_kinematics_sensitivity_initial_guess(p, in, u);
   if (status != Status::ok) return status;

@@ -5620,7 +5620,7 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 18>
   const std::array<T, 6> q = {in[0], in[1], in[2], in[3], in[4], in[5]};
   // the model's declared home pose: det Γ_dep's sign there is the mode kept
   const std::array<T, 6> home_q = {::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f)};
-  const std::array<T, 6> home_u = {::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.8, 0.8f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f)};
+  const std::array<T, 6> home_u = {T(0), T(0), ::mechgen::constant<T>(0.8, 0.8f), T(0), T(0), T(0)};
   std::array<T, 6> u{};
   Status status = detail::forward_dynamics_joint_initial_guess(p, in, u);
   if (status != Status::ok) return status;

@@ -965,7 +965,7 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   const std::array<T, 3> q = {in[0], in[1], in[2]};
   // the model's declared home pose: det Γ_dep's sign there is the mode kept
   const std::array<T, 3> home_q = {::mechgen::constant<T>(0.458257569495584, 0.45825756f), ::mechgen::constant<T>(0.458257569495584, 0.45825756f), ::mechgen::constant<T>(0.458257569495584, 0.45825756f)};
-  const std::array<T, 3> home_u = {::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f), ::mechgen::constant<T>(0.0, 0.0f)};
+  const std::array<T, 3> home_u = {T(0), T(0), T(0)};
   std::array<T, 3> u{};
   Status status = detail::forward_dynamics_joint_initial_guess(p, in, u);
   if (status != Status::ok) return status;

@@ -308,9 +308,8 @@ void CppEmitter::print_cold_start(Printer& out, const Kernel& kernel, const Prin
   v["s"] = assembly->kernel.name;
   std::string q, home_q;
   for (size_t i = 0; i < n_actuated; ++i) {
-    const Literal home = make_literal(c_.model.actuated[i].home);
     q += (i ? ", " : "") + std::string("in[") + std::to_string(i) + "]";
-    home_q += (i ? ", " : "") + std::string("::mechgen::constant<T>(") + home.double_text + ", " + home.float_text + ")";
+    home_q += (i ? ", " : "") + spell_constant(make_literal(c_.model.actuated[i].home));
   }
   // the unknowns' declared home values, in the unknowns' order
   std::string home_u;
@@ -320,8 +319,7 @@ void CppEmitter::print_cold_start(Printer& out, const Kernel& kernel, const Prin
     for (const Coordinate& c : c_.model.dependent)
       if (c.name == unknowns[i].get_name()) found = &c;
     if (!found) throw std::logic_error("print_cold_start: an unknown that is no dependent coordinate");
-    const Literal home = make_literal(found->home);
-    home_u += (i ? ", " : "") + std::string("::mechgen::constant<T>(") + home.double_text + ", " + home.float_text + ")";
+    home_u += (i ? ", " : "") + spell_constant(make_literal(found->home));
   }
   v["q"] = q;
   v["home_q"] = home_q;

@@ -92,11 +92,16 @@ CentredClosure centre_on_first_equation(const Derivation& d) {
   return centred;
 }
 
+/// The closure as it is: δ = u, u0 = 0.
+CentredClosure uncentred(const Derivation& d) {
+  return {std::vector<ex>(d.q_dep.size(), 0), d.q_dep, d.closure};
+}
+
 /// How one candidate closed form is written; try_affine_difference_direct keeps the cheapest.
 struct Form {
-  bool centred;             ///< about the first sphere's centre (u = u0 + δ), or in u itself
-  bool expanded_constants;  ///< the differences' constants b_r expanded (sin² + cos² cancels), or as they come
-  bool scaled_rows;         ///< every row of M divided by its common factor, when each has one
+  const CentredClosure& closure;  ///< about the first sphere's centre (u = u0 + δ), or in u itself
+  bool expanded_constants;        ///< the differences' constants b_r expanded (sin² + cos² cancels), or as they come
+  bool scaled_rows;               ///< every row of M divided by its common factor, when each has one
 };
 
 /// The operations of a candidate once optimised (compile/optimiser.hpp, the stage that will
@@ -116,17 +121,7 @@ DirectKinematicsResult closed_form(const Derivation& d, size_t free, const Form&
   const ForwardKinematicsSettings& s = d.model->forward_kinematics;
   const SourceLocation& where = s.closed_form_where;
   const size_t m = d.q_dep.size();
-  // Centred on the first equation's stationary point (the centre of the first sphere): u = u0 + δ,
-  // so Γ_0 has no linear term in δ and the other equations' constants are differences of
-  // centres. The same solution; the hand-written trilateration's w = z − q1 without coding it.
-  CentredClosure centred;
-  if (form.centred) {
-    centred = centre_on_first_equation(d);
-  } else {
-    centred.closure = d.closure;
-    centred.delta = d.q_dep;
-    centred.origin.assign(m, 0);
-  }
+  const CentredClosure& centred = form.closure;
   const std::vector<symbol>& delta = centred.delta;
   // D_r = Γ_r − Γ_0 = Σ_j a_rj δ_j + b_r, affine in δ
   GiNaC::exmap zero;
@@ -142,11 +137,12 @@ DirectKinematicsResult closed_form(const Derivation& d, size_t free, const Form&
     }
     minus_b.push_back(form.expanded_constants ? -GiNaC::expand(D.subs(zero)) : -D.subs(zero));
   }
-  // When every row's entries are one expression times numbers (the rails' 2(a_1 − a_r), all
-  // proportional to s_B − s_P), each row is divided by its expression: M becomes numeric, so its determinant is a
-  // number folded at generation time, and what remains is one parameter divisor, not det M's
-  // square of it. (Multiplying the quadratic by that divisor's square instead, to take the
-  // division off the root's path, measured faster but lost float accuracy: kept out.)
+  // When every row's entries are one expression times numbers (rails on a regular triangle:
+  // 2(a_1 − a_r), all proportional to its side), each row is divided by its expression: M
+  // becomes numeric, so its determinant is a number folded at generation time, and what remains
+  // is one parameter divisor, not det M's square of it. (Multiplying the quadratic by that
+  // divisor's square instead, to take the division off the root's path, measured faster but
+  // lost float accuracy: kept out.)
   std::vector<ex> row_factor(m - 1, 0);
   bool every_row = form.scaled_rows;
   for (size_t r = 0; r + 1 < m && every_row; ++r) {
@@ -209,12 +205,16 @@ std::optional<DirectKinematicsResult> try_affine_difference_direct(const Derivat
   // (spheres about points fixed to the frame are best centred; centres that move with sines and
   // cosines of the actuated joints best expanded, where sin² + cos² cancels): the one the
   // optimiser makes the fewest operations of, the first on a tie.
+  // Centred on the first equation's stationary point (the centre of the first sphere): u = u0 + δ,
+  // so Γ_0 has no linear term in δ and the other equations' constants are differences of
+  // centres. The same solution; the hand-written trilateration's w = z − q1 without coding it.
+  const CentredClosure about_centre = centre_on_first_equation(d), as_is = uncentred(d);
   std::optional<DirectKinematicsResult> best;
   int best_cost = 0;
-  for (const bool centred : {true, false})
+  for (const CentredClosure* closure : {&about_centre, &as_is})
     for (const bool expanded : {false, true})
       for (const bool scaled : {true, false}) {
-        DirectKinematicsResult candidate = closed_form(d, free, Form{centred, expanded, scaled});
+        DirectKinematicsResult candidate = closed_form(d, free, Form{*closure, expanded, scaled});
         const int cost = optimised_operations(d, candidate);
         if (!best || cost < best_cost) best = std::move(candidate), best_cost = cost;
       }
