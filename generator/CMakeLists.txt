@@ -26,6 +26,7 @@ add_library(mechgen_generator STATIC
   plan/sparse_elimination.cpp
   compile/compile.cpp
   compile/program.cpp
+  compile/parameter_split.cpp
   compile/dag.cpp
   compile/lowering.cpp
   compile/sharing.cpp
@@ -33,6 +34,7 @@ add_library(mechgen_generator STATIC
   emit/emit_common.cpp
   emit/emit_cpp.cpp
   emit/emit_c_abi.cpp
+  emit/prepared_form.cpp
   emit/program_printer.cpp
   emit/printer.cpp
   emit/literals.cpp

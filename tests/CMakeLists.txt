@@ -34,6 +34,8 @@ mechgen_test(test_loader generator/test_loader.cpp)
 target_link_libraries(test_loader PRIVATE mechgen_generator)
 mechgen_test(test_optimiser generator/test_optimiser.cpp)
 target_link_libraries(test_optimiser PRIVATE mechgen_generator)
+mechgen_test(test_parameter_split generator/test_parameter_split.cpp)
+target_link_libraries(test_parameter_split PRIVATE mechgen_generator)
 mechgen_test(test_sparse_elimination generator/test_sparse_elimination.cpp)
 target_link_libraries(test_sparse_elimination PRIVATE mechgen_generator)
 mechgen_test(test_literals generator/test_literals.cpp)
@@ -125,6 +127,11 @@ add_executable(test_c_abi_batch c_abi/test_batch.c)
 target_link_libraries(test_c_abi_batch PRIVATE mechgen_kernels)
 set_target_properties(test_c_abi_batch PROPERTIES LINKER_LANGUAGE CXX C_STANDARD 99 C_STANDARD_REQUIRED ON)
 add_test(NAME c_abi_batch COMMAND test_c_abi_batch)
+# The prepared form against the kernels with parameters, every kernel of every model (from C).
+add_executable(test_c_abi_prepared c_abi/test_prepared.c)
+target_link_libraries(test_c_abi_prepared PRIVATE mechgen_kernels)
+set_target_properties(test_c_abi_prepared PROPERTIES LINKER_LANGUAGE CXX C_STANDARD 99 C_STANDARD_REQUIRED ON)
+add_test(NAME c_abi_prepared COMMAND test_c_abi_prepared)
 
 # The batch kernels on SIMD lanes (mechgen/simd.hpp) against the scalar kernel, bit for bit per
 # lane, through the C++ template and the C ABI, on groups that mix ok and failing states.

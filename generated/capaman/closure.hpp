@@ -136,4 +136,175 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 1
   return status;
 }
 
+/// closure's prepared form: the 6 values of its arithmetic that depend on the parameters
+/// alone. prepare_closure computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of closure that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ClosurePrepared : std::array<T, 6> {};
+
+namespace detail {
+
+/// body's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status closure_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T t0 = p.r_b * k0;
+  const T t1 = p.r_b * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_b, p.r_p, p.b, p.h, t0, t1)))) {
+    prepared[0] = p.r_b;
+    prepared[1] = p.r_p;
+    prepared[2] = p.b;
+    prepared[3] = p.h;
+    prepared[4] = t0;
+    prepared[5] = t1;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_b, p.r_p, p.b, p.h, t0, t1));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_b);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[2], p.b);
+  ::mechgen::store_if_ok(status, prepared[3], p.h);
+  ::mechgen::store_if_ok(status, prepared[4], t0);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes closure's prepared values from the parameters: Status::ok, or the status every call
+/// of closure with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_closure(const Params<T>& p, ClosurePrepared<T>& prepared) noexcept {
+  ClosurePrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::closure_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// closure and its details again, reading prepare_closure's values instead of Params.
+
+/// The closure (loop) equations Γ(q), zero on every assembled pose.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
+/// out: Gamma1, Gamma2, Gamma3, Gamma4, Gamma5, Gamma6, Gamma7, Gamma8, Gamma9 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> closure(const ClosurePrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T s1 = in[9];
+  const T x = in[3];
+  const T yaw = in[6];
+  const T prepared1 = prepared[1];
+  const T pitch = in[7];
+  const T alpha1 = in[0];
+  const T prepared2 = prepared[2];
+  const T y = in[4];
+  const T prepared3 = prepared[3];
+  const T z = in[5];
+  const T roll = in[8];
+  const T alpha2 = in[1];
+  const T s2 = in[10];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T alpha3 = in[2];
+  const T s3 = in[11];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T t0 = cos(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = prepared1 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = s1 - x - t3;
+  const T t5 = -prepared0 - t4;
+  const T t6 = sin(yaw);
+  const T t7 = t6 * t2;
+  const T t8 = cos(alpha1);
+  const T t9 = t8 * prepared2;
+  const T t10 = t7 - t9 + y;
+  const T t11 = sin(alpha1);
+  const T t12 = prepared2 * t11;
+  const T t13 = sin(pitch);
+  const T t14 = prepared1 * t13;
+  const T t15 = z - t12 - t14;
+  const T t16 = t15 - prepared3;
+  const T t17 = k1 * x;
+  const T t18 = cos(roll);
+  const T t19 = t6 * t18;
+  const T t20 = sin(roll);
+  const T t21 = t13 * t20;
+  const T t22 = t0 * t21;
+  const T t23 = t19 - t22;
+  const T t24 = prepared1 * t23;
+  const T t25 = cos(alpha2);
+  const T t26 = t25 * prepared2;
+  const T t27 = s2 - t3;
+  const T t28 = t27 * k2;
+  const T t29 = t24 - t17 - t26 - t28;
+  const T t30 = prepared4 - t29;
+  const T t31 = k0 * t30;
+  const T t32 = t0 * t18;
+  const T t33 = t6 * t21;
+  const T t34 = t32 + t33;
+  const T t35 = prepared1 * t34;
+  const T t36 = s2 - t35;
+  const T t37 = t36 * k3;
+  const T t38 = T(2) * y;
+  const T t39 = t7 - t38;
+  const T t40 = t37 - t26 + t39;
+  const T t41 = -prepared5 - t40;
+  const T t42 = t41 * T(0.5);
+  const T t43 = sin(alpha2);
+  const T t44 = t43 * prepared2;
+  const T t45 = t20 * t2;
+  const T t46 = k0 * t45;
+  const T t47 = t14 * T(0.5);
+  const T t48 = z + t47;
+  const T t49 = t46 - t44 + t48;
+  const T t50 = t49 - prepared3;
+  const T t51 = cos(alpha3);
+  const T t52 = prepared2 * t51;
+  const T t53 = s3 - t3;
+  const T t54 = t53 * k2;
+  const T t55 = t52 - t17 - t24 - t54;
+  const T t56 = prepared4 - t55;
+  const T t57 = k0 * t56;
+  const T t58 = s3 - t35;
+  const T t59 = t58 * k3;
+  const T t60 = t39 - t52 - t59;
+  const T t61 = prepared5 - t60;
+  const T t62 = T(0.5) * t61;
+  const T t63 = sin(alpha3);
+  const T t64 = t63 * prepared2;
+  const T t65 = t64 + t46 - t48;
+  const T t66 = -prepared3 - t65;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t5, t10, t16, t31, t42, t50, t57, t62, t66)))) {
+    out[0] = t5;
+    out[1] = t10;
+    out[2] = t16;
+    out[3] = t31;
+    out[4] = t42;
+    out[5] = t50;
+    out[6] = t57;
+    out[7] = t62;
+    out[8] = t66;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t5, t10, t16, t31, t42, t50, t57, t62, t66));
+  ::mechgen::store_if_ok(status, out[0], t5);
+  ::mechgen::store_if_ok(status, out[1], t10);
+  ::mechgen::store_if_ok(status, out[2], t16);
+  ::mechgen::store_if_ok(status, out[3], t31);
+  ::mechgen::store_if_ok(status, out[4], t42);
+  ::mechgen::store_if_ok(status, out[5], t50);
+  ::mechgen::store_if_ok(status, out[6], t57);
+  ::mechgen::store_if_ok(status, out[7], t62);
+  ::mechgen::store_if_ok(status, out[8], t66);
+  return status;
+}
+
 }  // namespace mechgen::capaman

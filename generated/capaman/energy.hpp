@@ -220,4 +220,263 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 24
   return status;
 }
 
+/// energy's prepared form: the 8 values of its arithmetic that depend on the parameters
+/// alone. prepare_energy computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of energy that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct EnergyPrepared : std::array<T, 8> {};
+
+namespace detail {
+
+/// body's 8 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status energy_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.r_p * p.r_p;
+  const T t1 = p.b * p.b;
+  const T t2 = p.I_Gb + p.I_Gd;
+  const T t3 = p.m_b + p.m_d;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m, t0, p.b, t1, p.m_c, t2, t3, p.g)))) {
+    prepared[0] = p.m;
+    prepared[1] = t0;
+    prepared[2] = p.b;
+    prepared[3] = t1;
+    prepared[4] = p.m_c;
+    prepared[5] = t2;
+    prepared[6] = t3;
+    prepared[7] = p.g;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m, t0, p.b, t1, p.m_c, t2, t3, p.g));
+  ::mechgen::store_if_ok(status, prepared[0], p.m);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.b);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[5], t2);
+  ::mechgen::store_if_ok(status, prepared[6], t3);
+  ::mechgen::store_if_ok(status, prepared[7], p.g);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes energy's prepared values from the parameters: Status::ok, or the status every call
+/// of energy with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_energy(const Params<T>& p, EnergyPrepared<T>& prepared) noexcept {
+  EnergyPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::energy_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// energy and its details again, reading prepare_energy's values instead of Params.
+
+/// The kinetic and potential energy of the mechanism in a state.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s]
+/// out: T [J], U [J] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> energy(const EnergyPrepared<T>& prepared, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T yaw = in[6];
+  const T yaw_d = in[18];
+  const T pitch = in[7];
+  const T pitch_d = in[19];
+  const T roll = in[8];
+  const T x_d = in[15];
+  const T z_d = in[17];
+  const T y_d = in[16];
+  const T prepared3 = prepared[3];
+  const T alpha2 = in[1];
+  const T alpha2_d = in[13];
+  const T alpha3_d = in[14];
+  const T alpha3 = in[2];
+  const T alpha1 = in[0];
+  const T alpha1_d = in[12];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T roll_d = in[20];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared2 = prepared[2];
+  const T z = in[5];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = yaw_d * t1;
+  const T t3 = t0 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = sin(pitch);
+  const T t6 = pitch_d * t5;
+  const T t7 = t4 * t6;
+  const T t8 = t3 + t7;
+  const T t9 = cos(roll);
+  const T t10 = t0 * t9;
+  const T t11 = sin(roll);
+  const T t12 = t4 * t11;
+  const T t13 = t5 * t12;
+  const T t14 = t10 - t13;
+  const T t15 = t8 * t14;
+  const T t16 = t4 * t9;
+  const T t17 = t0 * t11;
+  const T t18 = t5 * t17;
+  const T t19 = t16 + t18;
+  const T t20 = t0 * t6;
+  const T t21 = t4 * t2;
+  const T t22 = t20 - t21;
+  const T t23 = t19 * t22;
+  const T t24 = t1 * t1;
+  const T t25 = pitch_d * t24 * t11;
+  const T t26 = t15 - t23 - t25;
+  const T t27 = t26 * t26;
+  const T t28 = prepared0 * prepared1 * t27;
+  const T t29 = t28 * T(2);
+  const T t30 = x_d * x_d;
+  const T t31 = z_d * z_d;
+  const T t32 = y_d * y_d;
+  const T t33 = t30 + t31 + t32;
+  const T t34 = prepared0 * t33;
+  const T t35 = cos(alpha2);
+  const T t36 = t35 * t35;
+  const T t37 = sin(alpha2);
+  const T t38 = t37 * t37;
+  const T t39 = t36 + t38;
+  const T t40 = alpha2_d * alpha2_d;
+  const T t41 = t39 * t40;
+  const T t42 = prepared3 * t41;
+  const T t43 = alpha3_d * alpha3_d;
+  const T t44 = cos(alpha3);
+  const T t45 = t44 * t44;
+  const T t46 = sin(alpha3);
+  const T t47 = t46 * t46;
+  const T t48 = t45 + t47;
+  const T t49 = t48 * prepared3;
+  const T t50 = t43 * t49;
+  const T t51 = sin(alpha1);
+  const T t52 = t51 * t51;
+  const T t53 = cos(alpha1);
+  const T t54 = t53 * t53;
+  const T t55 = t52 + t54;
+  const T t56 = t55 * prepared3;
+  const T t57 = alpha1_d * alpha1_d;
+  const T t58 = t56 * t57;
+  const T t59 = t42 + t50 + t58;
+  const T t60 = t59 * prepared4;
+  const T t61 = t55 * alpha1_d;
+  const T t62 = t61 * t61;
+  const T t63 = prepared5 * t62;
+  const T t64 = t34 + t60 + t63;
+  const T t65 = t64 * T(4);
+  const T t66 = alpha2_d * t39;
+  const T t67 = t66 * t66;
+  const T t68 = alpha3_d * t48;
+  const T t69 = t68 * t68;
+  const T t70 = t67 + t69;
+  const T t71 = t70 * prepared5;
+  const T t72 = T(0.25) * t71;
+  const T t73 = t11 * t6;
+  const T t74 = t9 * t1;
+  const T t75 = roll_d * t74;
+  const T t76 = t73 - t75;
+  const T t77 = t76 * t74;
+  const T t78 = t5 * t16;
+  const T t79 = t78 + t17;
+  const T t80 = t79 * roll_d;
+  const T t81 = yaw_d * t19;
+  const T t82 = pitch_d * t1;
+  const T t83 = t82 * t12;
+  const T t84 = t80 - t81 + t83;
+  const T t85 = t84 * t79;
+  const T t86 = t82 * t17;
+  const T t87 = yaw_d * t14;
+  const T t88 = t5 * t10;
+  const T t89 = t88 - t12;
+  const T t90 = roll_d * t89;
+  const T t91 = t86 - t87 + t90;
+  const T t92 = t91 * t89;
+  const T t93 = t77 - t85 - t92;
+  const T t94 = t93 * t93;
+  const T t95 = t1 * roll_d * t11;
+  const T t96 = t9 * t6;
+  const T t97 = t95 + t96;
+  const T t98 = t97 * t5;
+  const T t99 = t82 * t16;
+  const T t100 = roll_d * t14;
+  const T t101 = yaw_d * t89;
+  const T t102 = t99 + t100 - t101;
+  const T t103 = t4 * t102;
+  const T t104 = yaw_d * t79;
+  const T t105 = t82 * t10;
+  const T t106 = t19 * roll_d;
+  const T t107 = t104 + t105 - t106;
+  const T t108 = t0 * t107;
+  const T t109 = t103 + t108;
+  const T t110 = t109 * t1;
+  const T t111 = t98 + t110;
+  const T t112 = t111 * t111;
+  const T t113 = t94 + t112;
+  const T t114 = prepared1 * t113;
+  const T t115 = prepared0 * t114;
+  const T t116 = alpha2_d * t38;
+  const T t117 = t35 - T(1);
+  const T t118 = alpha2_d * t35;
+  const T t119 = t117 * t118;
+  const T t120 = T(0.25) * t119;
+  const T t121 = t35 + k0;
+  const T t122 = t121 * t118;
+  const T t123 = T(0.75) * t122;
+  const T t124 = t116 + t120 + t123;
+  const T t125 = prepared5 * t124;
+  const T t126 = t66 * t125;
+  const T t127 = T(1.5) * t126;
+  const T t128 = t59 * prepared6;
+  const T t129 = prepared5 * t68;
+  const T t130 = t44 + k0;
+  const T t131 = alpha3_d * t44;
+  const T t132 = t130 * t131;
+  const T t133 = t44 - T(1);
+  const T t134 = t133 * t131;
+  const T t135 = k0 * t134;
+  const T t136 = alpha3_d * t47;
+  const T t137 = k1 * t136;
+  const T t138 = t132 + t135 + t137;
+  const T t139 = t129 * t138;
+  const T t140 = T(1.125) * t139;
+  const T t141 = t138 * t138;
+  const T t142 = prepared5 * t141;
+  const T t143 = T(1.265625) * t142;
+  const T t144 = t124 * t124;
+  const T t145 = t144 * prepared5;
+  const T t146 = t145 * T(2.25);
+  const T t147 = t29 + t65 + t72 + t115 + t127 + t128 + t140 + t143 + t146;
+  const T t148 = T(0.125) * t147;
+  const T t149 = t37 + t46 + t51;
+  const T t150 = t149 * prepared6;
+  const T t151 = t150 * prepared7;
+  const T t152 = t151 * prepared2;
+  const T t153 = prepared0 * z;
+  const T t154 = t149 * prepared4;
+  const T t155 = prepared2 * t154;
+  const T t156 = t153 + t155;
+  const T t157 = t156 * prepared7;
+  const T t158 = t157 * T(2);
+  const T t159 = t152 + t158;
+  const T t160 = t159 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t148, t160)))) {
+    out[0] = t148;
+    out[1] = t160;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t148, t160));
+  ::mechgen::store_if_ok(status, out[0], t148);
+  ::mechgen::store_if_ok(status, out[1], t160);
+  return status;
+}
+
 }  // namespace mechgen::capaman

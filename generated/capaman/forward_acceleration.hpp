@@ -561,4 +561,587 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// forward_acceleration's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardAccelerationPrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// body's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.b, t0)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.b;
+    prepared[2] = t0;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.b, t0));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_acceleration(const Params<T>& p, ForwardAccelerationPrepared<T>& prepared) noexcept {
+  ForwardAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_acceleration and its details again, reading prepare_forward_acceleration's values instead of Params.
+
+/// The task accelerations that given actuated rates and accelerations produce at a pose.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]
+/// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2], yaw_dd [rad/s^2], pitch_dd [rad/s^2], roll_dd [rad/s^2], s1_dd [m/s^2], s2_dd [m/s^2], s3_dd [m/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_acceleration(const ForwardAccelerationPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 9>& out) noexcept {
+  const T yaw = in[6];
+  const T prepared0 = prepared[0];
+  const T pitch = in[7];
+  const T roll = in[8];
+  const T prepared1 = prepared[1];
+  const T alpha1 = in[0];
+  const T alpha1_d = in[12];
+  const T alpha2_d = in[13];
+  const T alpha2 = in[1];
+  const T alpha3_d = in[14];
+  const T alpha3 = in[2];
+  const T alpha1_dd = in[15];
+  const T alpha2_dd = in[16];
+  const T alpha3_dd = in[17];
+  const T prepared2 = prepared[2];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k6 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = prepared0 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
+  const T t7 = prepared0 * t6;
+  const T t8 = t5 * t7;
+  const T t9 = -t8;
+  const T t10 = t5 * t2;
+  const T t11 = t0 * t7;
+  const T t12 = -t11;
+  const T t13 = -t2;
+  const T t14 = cos(roll);
+  const T t15 = t5 * t14;
+  const T t16 = sin(roll);
+  const T t17 = t0 * t6;
+  const T t18 = t16 * t17;
+  const T t19 = t15 + t18;
+  const T t20 = prepared0 * t19;
+  const T t21 = k0 * t20;
+  const T t22 = t3 - t21;
+  const T t23 = t22 * T(0.5);
+  const T t24 = t16 * t10;
+  const T t25 = k2 * t8;
+  const T t26 = t24 + t25;
+  const T t27 = k1 * t26;
+  const T t28 = t5 * t6;
+  const T t29 = t14 * t28;
+  const T t30 = t0 * t16;
+  const T t31 = t29 + t30;
+  const T t32 = prepared0 * t31;
+  const T t33 = t32 * k1;
+  const T t34 = k2 * t10;
+  const T t35 = t0 * t14;
+  const T t36 = t16 * t28;
+  const T t37 = t35 - t36;
+  const T t38 = prepared0 * t37;
+  const T t39 = -t34 - t38;
+  const T t40 = k1 * t39;
+  const T t41 = t16 * t3;
+  const T t42 = k0 * t41;
+  const T t43 = t42 + t11;
+  const T t44 = T(0.5) * t43;
+  const T t45 = t14 * t17;
+  const T t46 = t5 * t16;
+  const T t47 = t45 - t46;
+  const T t48 = prepared0 * t47;
+  const T t49 = k1 * t48;
+  const T t50 = t16 * t7;
+  const T t51 = t2 * k2;
+  const T t52 = t51 - t50;
+  const T t53 = k1 * t52;
+  const T t54 = t14 * t2;
+  const T t55 = k1 * t54;
+  const T t56 = t3 + t21;
+  const T t57 = t56 * T(0.5);
+  const T t58 = t25 - t24;
+  const T t59 = k1 * t58;
+  const T t60 = -t29 - t30;
+  const T t61 = t60 * prepared0;
+  const T t62 = k1 * t61;
+  const T t63 = t38 - t34;
+  const T t64 = k1 * t63;
+  const T t65 = t11 - t42;
+  const T t66 = t65 * T(0.5);
+  const T t67 = t46 - t45;
+  const T t68 = t67 * prepared0;
+  const T t69 = t68 * k1;
+  const T t70 = t50 + t51;
+  const T t71 = k1 * t70;
+  const T t72 = t54 * k3;
+  const T t73 = sin(alpha1);
+  const T t74 = prepared1 * t73 * alpha1_d;
+  const T t75 = -t74;
+  const T t76 = cos(alpha1);
+  const T t77 = t76 * alpha1_d;
+  const T t78 = prepared1 * t77;
+  const T t79 = sin(alpha2);
+  const T t80 = alpha2_d * t79;
+  const T t81 = prepared1 * t80;
+  const T t82 = k1 * t81;
+  const T t83 = t81 * T(0.5);
+  const T t84 = cos(alpha2);
+  const T t85 = alpha2_d * t84;
+  const T t86 = prepared1 * t85;
+  const T t87 = sin(alpha3);
+  const T t88 = alpha3_d * t87;
+  const T t89 = prepared1 * t88;
+  const T t90 = k3 * t89;
+  const T t91 = T(0.5) * t89;
+  const T t92 = cos(alpha3);
+  const T t93 = alpha3_d * t92;
+  const T t94 = prepared1 * t93;
+  const T t95 = t77 - t93;
+  const T t96 = t95 * prepared1;
+  const T t97 = T(1) / t54;
+  const T t98 = t54 * t97;
+  const T t99 = t85 - t77;
+  const T t100 = t99 * prepared1;
+  const T t101 = t98 * t100;
+  const T t102 = t96 - t101;
+  const T t103 = t50 - t51;
+  const T t104 = k1 * t103;
+  const T t105 = t2 - t104;
+  const T t106 = t98 * t105;
+  const T t107 = k4 * t2;
+  const T t108 = t70 + t107;
+  const T t109 = k1 * t108;
+  const T t110 = t106 + t109;
+  const T t111 = T(1) / t110;
+  const T t112 = t102 * t111;
+  const T t113 = t112 * t26;
+  const T t114 = t113 + t81;
+  const T t115 = T(1.5) * t114;
+  const T t116 = t112 * t105;
+  const T t117 = t116 + t100;
+  const T t118 = t117 * t97;
+  const T t119 = t118 * t48;
+  const T t120 = T(3) * t11;
+  const T t121 = t120 + t42;
+  const T t122 = t121 * t112;
+  const T t123 = t122 * T(0.5);
+  const T t124 = t34 + t38;
+  const T t125 = k4 * t10;
+  const T t126 = t124 + t125;
+  const T t127 = t74 + t91;
+  const T t128 = t80 + t88;
+  const T t129 = prepared1 * t128;
+  const T t130 = t74 + t83;
+  const T t131 = k5 * t130;
+  const T t132 = t129 + t131;
+  const T t133 = T(1.5) * t132;
+  const T t134 = t127 + t133;
+  const T t135 = t32 * t118;
+  const T t136 = k6 * t135;
+  const T t137 = t24 - t25;
+  const T t138 = t137 + t26;
+  const T t139 = t138 * T(3);
+  const T t140 = t121 + t139;
+  const T t141 = t42 - t120;
+  const T t142 = t140 - t141;
+  const T t143 = t112 * t142;
+  const T t144 = t143 * T(0.5);
+  const T t145 = t134 - t136 + t144;
+  const T t146 = t22 - t56;
+  const T t147 = t126 - t146;
+  const T t148 = t63 - t125;
+  const T t149 = t147 - t148;
+  const T t150 = T(1) / t149;
+  const T t151 = t145 * t150;
+  const T t152 = t126 * t151;
+  const T t153 = t119 - t123 + t152 - t130;
+  const T t154 = t22 * t151;
+  const T t155 = t154 - t153;
+  const T t156 = k0 * t135;
+  const T t157 = t155 - t156;
+  const T t158 = t115 + t157;
+  const T t159 = t158 * k2;
+  const T t160 = t112 * t11;
+  const T t161 = t10 * t151;
+  const T t162 = k4 * t161;
+  const T t163 = t162 - t74 - t160;
+  const T t164 = t112 * t2;
+  const T t165 = t78 - t164;
+  const T t166 = k7 * t151;
+  const T t167 = -t112;
+  const T t168 = k4 * t118;
+  const T t169 = -t115 - t157;
+  const T t170 = t3 * t151;
+  const T t171 = t170 * T(2);
+  const T t172 = t112 * t8;
+  const T t173 = t172 * k0;
+  const T t174 = t171 - t169 + t173;
+  const T t175 = k2 * t174;
+  const T t176 = k4 * t153;
+  const T t177 = t112 * t141;
+  const T t178 = t177 * T(0.5);
+  const T t179 = t148 * t151;
+  const T t180 = t127 - t178 + t119 + t179;
+  const T t181 = k4 * t180;
+  const T t182 = t149 * T(0.5);
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(t182);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(t55, t72);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(t110);
+  std::array<T, 9> solution0 = {t159, t163, t165, t166, t167, t168, t175, t176, t181};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t27, t33, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t40, t44, t49, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t53, t55, T(0), T(0), T(0),
+        T(1), T(0), T(0), t57, t59, t62, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t64, t66, t69, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t71, t72, T(0), T(0), T(0)};
+    solution0 = {T(0), t75, t78, t82, t83, t86, t90, t91, t94};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t183 = solution0[4] * t1;
+  const T t184 = t5 * t183;
+  const T t185 = solution0[3] * t17;
+  const T t186 = t184 - t185;
+  const T t187 = prepared0 * t186;
+  const T t188 = t187 * solution0[4];
+  const T t189 = solution0[4] * t17;
+  const T t190 = solution0[3] * t1;
+  const T t191 = t5 * t190;
+  const T t192 = t189 - t191;
+  const T t193 = t192 * prepared0;
+  const T t194 = solution0[3] * t193;
+  const T t195 = t188 - t194;
+  const T t196 = solution0[4] * t28;
+  const T t197 = t0 * t190;
+  const T t198 = t196 + t197;
+  const T t199 = prepared0 * t198;
+  const T t200 = solution0[3] * t199;
+  const T t201 = t0 * t183;
+  const T t202 = solution0[3] * t28;
+  const T t203 = t201 + t202;
+  const T t204 = prepared0 * t203;
+  const T t205 = t204 * solution0[4];
+  const T t206 = alpha1_dd * t73;
+  const T t207 = alpha1_d * alpha1_d;
+  const T t208 = t76 * t207;
+  const T t209 = t206 + t208;
+  const T t210 = t209 * prepared1;
+  const T t211 = t200 + t205 - t210;
+  const T t212 = solution0[4] * solution0[4];
+  const T t213 = t212 * t7;
+  const T t214 = t76 * alpha1_dd;
+  const T t215 = t207 * t73;
+  const T t216 = t214 - t215;
+  const T t217 = prepared1 * t216;
+  const T t218 = t217 - t213;
+  const T t219 = solution0[5] * t48;
+  const T t220 = solution0[4] * t43;
+  const T t221 = t220 * k2;
+  const T t222 = solution0[3] * t124;
+  const T t223 = t219 + t221 - t222;
+  const T t224 = solution0[3] * t223;
+  const T t225 = t5 * t50;
+  const T t226 = t225 - t34;
+  const T t227 = solution0[4] * t226;
+  const T t228 = t14 * solution0[5];
+  const T t229 = t10 * t228;
+  const T t230 = solution0[3] * t43;
+  const T t231 = t230 * k2;
+  const T t232 = t227 - t229 + t231;
+  const T t233 = t232 * solution0[4];
+  const T t234 = solution0[5] * t37;
+  const T t235 = t14 * t184;
+  const T t236 = solution0[3] * t47;
+  const T t237 = t234 + t235 - t236;
+  const T t238 = t237 * prepared0;
+  const T t239 = t238 * solution0[5];
+  const T t240 = alpha2_d * alpha2_d;
+  const T t241 = t84 * t240;
+  const T t242 = t79 * alpha2_dd;
+  const T t243 = t241 + t242;
+  const T t244 = prepared1 * t243;
+  const T t245 = t224 + t233 - t239 + t244;
+  const T t246 = k1 * t245;
+  const T t247 = t0 * t50;
+  const T t248 = t3 * k2;
+  const T t249 = t247 - t248;
+  const T t250 = solution0[4] * t249;
+  const T t251 = t3 * t228;
+  const T t252 = solution0[3] * t26;
+  const T t253 = t250 - t251 - t252;
+  const T t254 = t253 * solution0[4];
+  const T t255 = solution0[3] * t22;
+  const T t256 = t255 * k2;
+  const T t257 = solution0[5] * t32;
+  const T t258 = solution0[4] * t26;
+  const T t259 = t256 + t257 + t258;
+  const T t260 = solution0[3] * t259;
+  const T t261 = t19 * solution0[5];
+  const T t262 = t14 * t201;
+  const T t263 = solution0[3] * t31;
+  const T t264 = t261 - t262 - t263;
+  const T t265 = t264 * prepared0;
+  const T t266 = solution0[5] * t265;
+  const T t267 = t244 * k2;
+  const T t268 = t254 - t260 + t266 + t267;
+  const T t269 = k1 * t268;
+  const T t270 = solution0[4] * t6 * t14;
+  const T t271 = t1 * solution0[5] * t16;
+  const T t272 = t270 + t271;
+  const T t273 = prepared0 * t272;
+  const T t274 = t273 * solution0[5];
+  const T t275 = k1 * t274;
+  const T t276 = t79 * t240;
+  const T t277 = t84 * alpha2_dd;
+  const T t278 = t276 - t277;
+  const T t279 = t278 * prepared1;
+  const T t280 = t7 * t228;
+  const T t281 = t280 * k0;
+  const T t282 = t16 * t2;
+  const T t283 = k0 * t282;
+  const T t284 = t7 + t283;
+  const T t285 = t284 * solution0[4];
+  const T t286 = t281 + t285;
+  const T t287 = solution0[4] * t286;
+  const T t288 = t287 * T(0.5);
+  const T t289 = t288 - t279;
+  const T t290 = t275 + t289;
+  const T t291 = alpha3_dd * t87;
+  const T t292 = alpha3_d * alpha3_d;
+  const T t293 = t92 * t292;
+  const T t294 = t291 + t293;
+  const T t295 = t294 * prepared1;
+  const T t296 = solution0[3] * t63;
+  const T t297 = solution0[4] * t65;
+  const T t298 = t297 * k2;
+  const T t299 = t219 - t296 - t298;
+  const T t300 = solution0[3] * t299;
+  const T t301 = solution0[3] * t65;
+  const T t302 = t301 * k2;
+  const T t303 = t34 + t225;
+  const T t304 = solution0[4] * t303;
+  const T t305 = t304 - t302 - t229;
+  const T t306 = t305 * solution0[4];
+  const T t307 = t239 - t306;
+  const T t308 = t307 - t300;
+  const T t309 = t308 - t295;
+  const T t310 = k1 * t309;
+  const T t311 = solution0[3] * t56;
+  const T t312 = t311 * k2;
+  const T t313 = t137 * solution0[4];
+  const T t314 = t257 - t312 + t313;
+  const T t315 = solution0[3] * t314;
+  const T t316 = t137 * solution0[3];
+  const T t317 = t247 + t248;
+  const T t318 = solution0[4] * t317;
+  const T t319 = t316 - t318 + t251;
+  const T t320 = solution0[4] * t319;
+  const T t321 = k2 * t295;
+  const T t322 = t315 + t320 - t266 + t321;
+  const T t323 = k1 * t322;
+  const T t324 = t7 - t283;
+  const T t325 = solution0[4] * t324;
+  const T t326 = t325 - t281;
+  const T t327 = t326 * solution0[4];
+  const T t328 = t327 * T(0.5);
+  const T t329 = t87 * t292;
+  const T t330 = alpha3_dd * t92;
+  const T t331 = t329 - t330;
+  const T t332 = prepared1 * t331;
+  const T t333 = t328 - t275 - t332;
+  const T t334 = t213 - t217;
+  const T t335 = t333 + t334;
+  const T t336 = -t275 - t289;
+  const T t337 = t336 - t334;
+  const T t338 = t337 * t98;
+  const T t339 = t335 - t338;
+  const T t340 = t339 * t111;
+  const T t341 = t340 * t105;
+  const T t342 = t341 + t337;
+  const T t343 = t342 * t97;
+  const T t344 = t32 * t343;
+  const T t345 = k6 * t344;
+  const T t346 = t211 - t269;
+  const T t347 = t295 - t308;
+  const T t348 = t245 + t347;
+  const T t349 = T(1.5) * t348;
+  const T t350 = t346 - t349;
+  const T t351 = t211 - t323;
+  const T t352 = t350 + t351;
+  const T t353 = t142 * t340;
+  const T t354 = T(0.5) * t353;
+  const T t355 = t352 - t345 + t354;
+  const T t356 = t355 * t150;
+  const T t357 = t22 * t356;
+  const T t358 = t344 * k0;
+  const T t359 = t121 * t340;
+  const T t360 = T(0.5) * t359;
+  const T t361 = t343 * t48;
+  const T t362 = t356 * t126;
+  const T t363 = t360 + t346 - t361 - t362;
+  const T t364 = t26 * t340;
+  const T t365 = t364 - t245;
+  const T t366 = t365 * T(1.5);
+  const T t367 = t363 + t366;
+  const T t368 = t358 - t367;
+  const T t369 = t368 - t357;
+  const T t370 = t369 * k2;
+  const T t371 = t11 * t340;
+  const T t372 = t356 * t10;
+  const T t373 = k4 * t372;
+  const T t374 = t371 + t211 - t373;
+  const T t375 = t2 * t340;
+  const T t376 = t375 - t334;
+  const T t377 = k4 * t356;
+  const T t378 = k7 * t343;
+  const T t379 = t340 * t8;
+  const T t380 = t357 - t368;
+  const T t381 = t380 * k2;
+  const T t382 = t3 * t356;
+  const T t383 = k4 * t382;
+  const T t384 = -t379 - t381 - t383 - t195;
+  const T t385 = t363 * k4;
+  const T t386 = t141 * t340;
+  const T t387 = t386 * T(0.5);
+  const T t388 = t356 * t148;
+  const T t389 = t387 - t388 - t361 - t351;
+  const T t390 = k4 * t389;
+  std::array<T, 9> solution1 = {t370, t374, t376, t377, t340, t378, t384, t385, t390};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system1 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t27, t33, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t40, t44, t49, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t53, t55, T(0), T(0), T(0),
+        T(1), T(0), T(0), t57, t59, t62, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t64, t66, t69, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t71, t72, T(0), T(0), T(0)};
+    solution1 = {t195, t211, t218, t246, t269, t290, t310, t323, t333};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t391 = t54 * t149 * t110;
+  const T t392 = t5 * t5;
+  const T t393 = t6 * t6;
+  const T t394 = t392 * t393;
+  const T t395 = t0 * t0;
+  const T t396 = t1 * t1;
+  const T t397 = t395 * t396;
+  const T t398 = t394 + t397;
+  const T t399 = prepared2 * t398;
+  const T t400 = t399 + T(2);
+  const T t401 = prepared2 * t396;
+  const T t402 = t401 + T(1);
+  const T t403 = t396 * t392;
+  const T t404 = t395 * t393;
+  const T t405 = t403 + t404;
+  const T t406 = t405 * prepared2;
+  const T t407 = t406 + T(1);
+  const T t408 = t26 * t26;
+  const T t409 = t22 * t22;
+  const T t410 = t409 * k8;
+  const T t411 = t31 * t31;
+  const T t412 = t411 * prepared2;
+  const T t413 = t408 + t410 + t412;
+  const T t414 = t413 + k9;
+  const T t415 = t43 * t43;
+  const T t416 = k8 * t415;
+  const T t417 = t124 * t124;
+  const T t418 = t47 * t47;
+  const T t419 = prepared2 * t418;
+  const T t420 = t416 + t417 + t419;
+  const T t421 = k10 + t420;
+  const T t422 = t70 * t70;
+  const T t423 = t14 * t14;
+  const T t424 = t423 * t401;
+  const T t425 = t422 + t424;
+  const T t426 = k11 + t425;
+  const T t427 = t137 * t137;
+  const T t428 = t56 * t56;
+  const T t429 = t428 * k8;
+  const T t430 = t427 + t412 + t429;
+  const T t431 = t430 + k9;
+  const T t432 = t103 * t103;
+  const T t433 = t424 + t432;
+  const T t434 = k11 + t433;
+  const T t435 = t63 * t63;
+  const T t436 = t65 * t65;
+  const T t437 = t436 * k8;
+  const T t438 = t435 + t437 + t419;
+  const T t439 = t438 + k10;
+  const T t440 = t400 * t402 * t407 * t414 * t421 * t426 * t431 * t434 * t439;
+  const T t441 = t440 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t391, t441));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8]), singular)))) {
+    out[0] = solution1[0];
+    out[1] = solution1[1];
+    out[2] = solution1[2];
+    out[3] = solution1[3];
+    out[4] = solution1[4];
+    out[5] = solution1[5];
+    out[6] = solution1[6];
+    out[7] = solution1[7];
+    out[8] = solution1[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution1[0], solution1[1], solution1[2], solution1[3], solution1[4], solution1[5], solution1[6], solution1[7], solution1[8]));
+  ::mechgen::store_if_ok(status, out[0], solution1[0]);
+  ::mechgen::store_if_ok(status, out[1], solution1[1]);
+  ::mechgen::store_if_ok(status, out[2], solution1[2]);
+  ::mechgen::store_if_ok(status, out[3], solution1[3]);
+  ::mechgen::store_if_ok(status, out[4], solution1[4]);
+  ::mechgen::store_if_ok(status, out[5], solution1[5]);
+  ::mechgen::store_if_ok(status, out[6], solution1[6]);
+  ::mechgen::store_if_ok(status, out[7], solution1[7]);
+  ::mechgen::store_if_ok(status, out[8], solution1[8]);
+  return status;
+}
+
 }  // namespace mechgen::capaman

@@ -2227,4 +2227,2364 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return detail::forward_dynamics_joint_finish(p, in, u, out);
 }
 
+/// forward_dynamics_joint's prepared form: the 30 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsJointPrepared : std::array<T, 30> {};
+
+namespace detail {
+
+/// initial_guess's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3849001794597505, 0.38490018f);  // (2/9*pow(3, 1/2))
+  const T t0 = p.r_p * p.r_p;
+  const T t1 = T(9) * t0;
+  const T t2 = p.b * p.b;
+  const T t3 = p.r_p * T(3);
+  const T t4 = p.b * t2;
+  const T t5 = p.h * T(3);
+  const T t6 = p.r_b * k0;
+  const T t7 = p.r_b * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.b, p.r_p, t1, t2, t3, t4, t5, t6, t7)))) {
+    prepared[0] = p.b;
+    prepared[1] = p.r_p;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    prepared[7] = t6;
+    prepared[8] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.b, p.r_p, t1, t2, t3, t4, t5, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.b);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  ::mechgen::store_if_ok(status, prepared[7], t6);
+  ::mechgen::store_if_ok(status, prepared[8], t7);
+  return status;
+}
+
+/// converge's 7 prepared values, from the parameters alone (prepared[9] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_converge(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T t0 = p.r_b * k0;
+  const T t1 = p.r_b * k1;
+  const T t2 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.r_b, p.b, p.h, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.r_b;
+    prepared[2] = p.b;
+    prepared[3] = p.h;
+    prepared[4] = t0;
+    prepared[5] = t1;
+    prepared[6] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.r_b, p.b, p.h, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_b);
+  ::mechgen::store_if_ok(status, prepared[2], p.b);
+  ::mechgen::store_if_ok(status, prepared[3], p.h);
+  ::mechgen::store_if_ok(status, prepared[4], t0);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  ::mechgen::store_if_ok(status, prepared[6], t2);
+  return status;
+}
+
+/// finish's 13 prepared values, from the parameters alone (prepared[16] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.r_p * p.r_p;
+  const T t1 = p.m * t0;
+  const T t2 = p.b * p.b;
+  const T t3 = p.m_b + p.m_d;
+  const T t4 = p.I_Gb + p.I_Gd;
+  const T t5 = p.m_c * p.g;
+  const T t6 = t3 * p.g;
+  const T t7 = p.b * t6;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m, p.r_p, p.b, t0, t1, t2, p.m_c, t3, t4, p.g, t5, t6, t7)))) {
+    prepared[0] = p.m;
+    prepared[1] = p.r_p;
+    prepared[2] = p.b;
+    prepared[3] = t0;
+    prepared[4] = t1;
+    prepared[5] = t2;
+    prepared[6] = p.m_c;
+    prepared[7] = t3;
+    prepared[8] = t4;
+    prepared[9] = p.g;
+    prepared[10] = t5;
+    prepared[11] = t6;
+    prepared[12] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m, p.r_p, p.b, t0, t1, t2, p.m_c, t3, t4, p.g, t5, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.m);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[2], p.b);
+  ::mechgen::store_if_ok(status, prepared[3], t0);
+  ::mechgen::store_if_ok(status, prepared[4], t1);
+  ::mechgen::store_if_ok(status, prepared[5], t2);
+  ::mechgen::store_if_ok(status, prepared[6], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[7], t3);
+  ::mechgen::store_if_ok(status, prepared[8], t4);
+  ::mechgen::store_if_ok(status, prepared[9], p.g);
+  ::mechgen::store_if_ok(status, prepared[10], t5);
+  ::mechgen::store_if_ok(status, prepared[11], t6);
+  ::mechgen::store_if_ok(status, prepared[12], t7);
+  return status;
+}
+
+/// mode_determinant's 1 prepared values, from the parameters alone (prepared[29] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_mode_determinant(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p)))) {
+    prepared[0] = p.r_p;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics_joint(const Params<T>& p, ForwardDynamicsJointPrepared<T>& prepared) noexcept {
+  ForwardDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_converge(p, values.data() + 9);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_finish(p, values.data() + 16);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_mode_determinant(p, values.data() + 29);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics_joint and its details again, reading prepare_forward_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The model's initial guess of x, y, z, yaw, pitch, roll, s1, s2, s3 (fast, exact at the home pose).
+template <typename T>
+inline Status forward_dynamics_joint_initial_guess(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 9>& u) noexcept {
+  const T alpha2 = in[1];
+  const T alpha3 = in[2];
+  const T prepared0 = prepared[0];
+  const T alpha1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared1 = prepared[1];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k4 = ::mechgen::constant<T>(0.06415002990995841, 0.06415003f);  // (1/27*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.12830005981991682, 0.12830006f);  // (2/27*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k7 = ::mechgen::constant<T>(2.598076211353316, 2.598076f);  // (3/2*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k10 = ::mechgen::constant<T>(0.1111111111111111, 0.11111111f);  // 1/9
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(alpha2);
+  const T t1 = cos(alpha3);
+  const T t2 = t0 - t1;
+  const T t3 = t2 * prepared0;
+  const T t4 = cos(alpha1);
+  const T t5 = t4 + t0 + t1;
+  const T t6 = sin(alpha2);
+  const T t7 = sin(alpha3);
+  const T t8 = t6 - t7;
+  const T t9 = t8 * t8;
+  const T t10 = t9 * prepared3;
+  const T t11 = t10 * T(3);
+  const T t12 = sin(alpha1);
+  const T t13 = T(2) * t12;
+  const T t14 = t6 + t7;
+  const T t15 = t14 - t13;
+  const T t16 = t15 * t15;
+  const T t17 = t16 * prepared3;
+  const T t18 = t11 + t17;
+  const T t19 = prepared2 - t18;
+  const T t20 = sqrt(t19);
+  const T t21 = t20 * prepared1;
+  const T t22 = t21 * T(3);
+  const T t23 = t17 - t22;
+  const T t24 = t23 - prepared2;
+  const T t25 = t5 * prepared0 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t20 + prepared4;
+  const T t28 = t27 * t27;
+  const T t29 = t5 * t5;
+  const T t30 = prepared3 * t29;
+  const T t31 = T(4) * t30;
+  const T t32 = t28 - t31;
+  const T t33 = sqrt(t32);
+  const T t34 = t8 * t15;
+  const T t35 = prepared3 * t34;
+  const T t36 = t33 * t35;
+  const T t37 = t36 - t26;
+  const T t38 = t37 * t35;
+  const T t39 = k0 * t38;
+  const T t40 = t33 * t24;
+  const T t41 = t40 * k0;
+  const T t42 = t5 * prepared5 * t34;
+  const T t43 = t41 + t42;
+  const T t44 = t43 * t21;
+  const T t45 = t44 - t39;
+  const T t46 = t17 - prepared2;
+  const T t47 = t28 * t46;
+  singular = ::mechgen::either(singular, t47 == T(0));
+  const T t48 = T(1) / t47;
+  const T t49 = t45 * t48;
+  const T t50 = t49 * T(3);
+  singular = ::mechgen::either(singular, t28 == T(0));
+  const T t51 = T(1) / t28;
+  const T t52 = t43 * t51;
+  const T t53 = -t3 - t50 - t52;
+  const T t54 = t53 * k2;
+  const T t55 = t37 * t51;
+  const T t56 = k2 * t55;
+  const T t57 = t4 * prepared0;
+  const T t58 = t57 - t56;
+  const T t59 = t12 + t14;
+  const T t60 = t59 * prepared0;
+  const T t61 = prepared6 + t60;
+  const T t62 = t61 * k3;
+  const T t63 = k4 * t37;
+  const T t64 = -t41 - t42;
+  const T t65 = t64 * k5;
+  const T t66 = atan2(t63, t65);
+  const T t67 = prepared0 * t15;
+  const T t68 = k3 * t67;
+  const T t69 = prepared2 - t17;
+  const T t70 = sqrt(t69);
+  const T t71 = t70 * k3;
+  const T t72 = atan2(t68, t71);
+  const T t73 = prepared0 * t8;
+  const T t74 = k2 * t73;
+  const T t75 = t20 * k3;
+  const T t76 = atan2(t74, t75);
+  const T t77 = t3 * k3;
+  const T t78 = t49 + t52 + t77;
+  const T t79 = -t78 - prepared7;
+  const T t80 = t79 * k6;
+  const T t81 = k0 * t55;
+  const T t82 = t43 * t35;
+  const T t83 = t37 * t21;
+  const T t84 = k8 * t83;
+  const T t85 = t82 + t84;
+  const T t86 = t85 * t48;
+  const T t87 = t57 - t86;
+  const T t88 = k3 * t87;
+  const T t89 = t81 - t88;
+  const T t90 = k9 * t49;
+  const T t91 = t3 * k10;
+  const T t92 = t90 + t91;
+  const T t93 = t89 - t92;
+  const T t94 = -prepared8 - t93;
+  const T t95 = k7 * t94;
+  const T t96 = t89 + t92;
+  const T t97 = t96 - prepared8;
+  const T t98 = k7 * t97;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t54, t58, t62, t66, t72, t76, t80, t95, t98), singular)))) {
+    u[0] = t54;
+    u[1] = t58;
+    u[2] = t62;
+    u[3] = t66;
+    u[4] = t72;
+    u[5] = t76;
+    u[6] = t80;
+    u[7] = t95;
+    u[8] = t98;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t19 >= T(0)));
+  outside = ::mechgen::either(outside, !(t32 >= T(0)));
+  outside = ::mechgen::either(outside, !(t69 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t54, t58, t62, t66, t72, t76, t80, t95, t98));
+  ::mechgen::store_if_ok(status, u[0], t54);
+  ::mechgen::store_if_ok(status, u[1], t58);
+  ::mechgen::store_if_ok(status, u[2], t62);
+  ::mechgen::store_if_ok(status, u[3], t66);
+  ::mechgen::store_if_ok(status, u[4], t72);
+  ::mechgen::store_if_ok(status, u[5], t76);
+  ::mechgen::store_if_ok(status, u[6], t80);
+  ::mechgen::store_if_ok(status, u[7], t95);
+  ::mechgen::store_if_ok(status, u[8], t98);
+  return status;
+}
+
+/// What forward_dynamics_joint computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
+template <typename T>
+inline Status forward_dynamics_joint_finish(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 9>& u,
+                         std::array<T, 12>& out) noexcept {
+  const T prepared16 = prepared[16];
+  const T yaw = u[3];
+  const T prepared17 = prepared[17];
+  const T pitch = u[4];
+  const T roll = u[5];
+  const T prepared18 = prepared[18];
+  const T alpha1 = in[0];
+  const T alpha2 = in[1];
+  const T prepared20 = prepared[20];
+  const T prepared19 = prepared[19];
+  const T prepared21 = prepared[21];
+  const T prepared22 = prepared[22];
+  const T prepared23 = prepared[23];
+  const T prepared24 = prepared[24];
+  const T alpha3 = in[2];
+  const T prepared26 = prepared[26];
+  const T Q1 = in[6];
+  const T alpha1_d = in[3];
+  const T alpha2_d = in[4];
+  const T alpha3_d = in[5];
+  const T prepared25 = prepared[25];
+  const T prepared28 = prepared[28];
+  const T Q3 = in[8];
+  const T Q2 = in[7];
+  const T prepared27 = prepared[27];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(-2.309401076758503, -2.309401f);  // (-4/3*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k14 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k15 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k16 = ::mechgen::constant<T>(0.14433756729740643, 0.14433756f);  // (1/12*pow(3, 1/2))
+  const T k17 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
+  const T k18 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k19 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = prepared17 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
+  const T t7 = prepared17 * t6;
+  const T t8 = t5 * t7;
+  const T t9 = -t8;
+  const T t10 = t5 * t2;
+  const T t11 = t0 * t7;
+  const T t12 = -t11;
+  const T t13 = -t2;
+  const T t14 = cos(roll);
+  const T t15 = t5 * t14;
+  const T t16 = sin(roll);
+  const T t17 = t6 * t16;
+  const T t18 = t0 * t17;
+  const T t19 = t15 + t18;
+  const T t20 = prepared17 * t19;
+  const T t21 = k0 * t20;
+  const T t22 = t3 - t21;
+  const T t23 = t22 * T(0.5);
+  const T t24 = t1 * t16;
+  const T t25 = prepared17 * t24;
+  const T t26 = t5 * t25;
+  const T t27 = k2 * t8;
+  const T t28 = t26 + t27;
+  const T t29 = k1 * t28;
+  const T t30 = t6 * t14;
+  const T t31 = t5 * t30;
+  const T t32 = t0 * t16;
+  const T t33 = t31 + t32;
+  const T t34 = prepared17 * t33;
+  const T t35 = t34 * k1;
+  const T t36 = k2 * t10;
+  const T t37 = t0 * t14;
+  const T t38 = t5 * t17;
+  const T t39 = t37 - t38;
+  const T t40 = prepared17 * t39;
+  const T t41 = -t36 - t40;
+  const T t42 = k1 * t41;
+  const T t43 = t0 * t25;
+  const T t44 = k0 * t43;
+  const T t45 = t44 + t11;
+  const T t46 = T(0.5) * t45;
+  const T t47 = t0 * t30;
+  const T t48 = t5 * t16;
+  const T t49 = t47 - t48;
+  const T t50 = prepared17 * t49;
+  const T t51 = k1 * t50;
+  const T t52 = t16 * t7;
+  const T t53 = t2 * k2;
+  const T t54 = t53 - t52;
+  const T t55 = k1 * t54;
+  const T t56 = t14 * t1;
+  const T t57 = prepared17 * t56;
+  const T t58 = k1 * t57;
+  const T t59 = t3 + t21;
+  const T t60 = t59 * T(0.5);
+  const T t61 = t27 - t26;
+  const T t62 = k1 * t61;
+  const T t63 = -t31 - t32;
+  const T t64 = t63 * prepared17;
+  const T t65 = k1 * t64;
+  const T t66 = t40 - t36;
+  const T t67 = k1 * t66;
+  const T t68 = t11 - t44;
+  const T t69 = t68 * T(0.5);
+  const T t70 = t48 - t47;
+  const T t71 = t70 * prepared17;
+  const T t72 = t71 * k1;
+  const T t73 = t52 + t53;
+  const T t74 = k1 * t73;
+  const T t75 = t57 * k3;
+  const T t76 = sin(alpha1);
+  const T t77 = prepared18 * t76;
+  const T t78 = -t77;
+  const T t79 = cos(alpha1);
+  const T t80 = t79 * prepared18;
+  const T t81 = T(1) / t57;
+  const T t82 = t57 * t81;
+  const T t83 = t82 * t80;
+  const T t84 = t80 + t83;
+  const T t85 = t52 - t53;
+  const T t86 = k1 * t85;
+  const T t87 = t2 - t86;
+  const T t88 = t82 * t87;
+  const T t89 = k6 * t2;
+  const T t90 = t73 + t89;
+  const T t91 = k1 * t90;
+  const T t92 = t88 + t91;
+  const T t93 = T(1) / t92;
+  const T t94 = t84 * t93;
+  const T t95 = t94 * t87;
+  const T t96 = t95 - t80;
+  const T t97 = t96 * t81;
+  const T t98 = t34 * t97;
+  const T t99 = k5 * t98;
+  const T t100 = T(3) * t11;
+  const T t101 = t100 + t44;
+  const T t102 = t26 - t27;
+  const T t103 = t102 + t28;
+  const T t104 = t103 * T(3);
+  const T t105 = t101 + t104;
+  const T t106 = t44 - t100;
+  const T t107 = t105 - t106;
+  const T t108 = t94 * t107;
+  const T t109 = t77 * T(4);
+  const T t110 = t108 - t99 + t109;
+  const T t111 = t36 + t40;
+  const T t112 = k6 * t10;
+  const T t113 = t111 + t112;
+  const T t114 = t22 - t59;
+  const T t115 = t113 - t114;
+  const T t116 = t66 - t112;
+  const T t117 = t115 - t116;
+  const T t118 = T(1) / t117;
+  const T t119 = t110 * t118;
+  const T t120 = t22 * t119;
+  const T t121 = t113 * t119;
+  const T t122 = t97 * t50;
+  const T t123 = t77 - t122;
+  const T t124 = t123 * T(2);
+  const T t125 = t101 * t94;
+  const T t126 = t124 + t125;
+  const T t127 = t126 - t121;
+  const T t128 = k7 * t98;
+  const T t129 = t94 * t28;
+  const T t130 = T(3) * t129;
+  const T t131 = t120 + t127 - t128 + t130;
+  const T t132 = k4 * t131;
+  const T t133 = t94 * t11;
+  const T t134 = t119 * t10;
+  const T t135 = t134 * k2;
+  const T t136 = t135 - t77 - t133;
+  const T t137 = t94 * t2;
+  const T t138 = t80 - t137;
+  const T t139 = k8 * t119;
+  const T t140 = -t94;
+  const T t141 = k6 * t97;
+  const T t142 = t94 * t8;
+  const T t143 = t3 * t119;
+  const T t144 = k2 * t143;
+  const T t145 = t132 + t142 + t144;
+  const T t146 = t121 - t126;
+  const T t147 = t146 * k2;
+  const T t148 = t94 * t106;
+  const T t149 = t119 * t116;
+  const T t150 = t77 + t122;
+  const T t151 = T(2) * t150;
+  const T t152 = t149 - t148 + t151;
+  const T t153 = k2 * t152;
+  const T t154 = t117 * T(0.5);
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(t154);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(t58, t75);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(t92);
+  std::array<T, 9> solution0 = {t132, t136, t138, t139, t140, t141, t145, t147, t153};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t29, t35, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t42, t46, t51, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t55, t58, T(0), T(0), T(0),
+        T(1), T(0), T(0), t60, t62, t65, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t67, t69, t72, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
+    solution0 = {T(0), t78, t80, T(0), T(0), T(0), T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t155 = sin(alpha2);
+  const T t156 = t155 * prepared18;
+  const T t157 = k1 * t156;
+  const T t158 = t156 * T(0.5);
+  const T t159 = cos(alpha2);
+  const T t160 = t159 * prepared18;
+  const T t161 = t82 * t160;
+  const T t162 = t161 * t93;
+  const T t163 = t162 * t87;
+  const T t164 = t163 - t160;
+  const T t165 = t164 * t81;
+  const T t166 = t34 * t165;
+  const T t167 = k7 * t166;
+  const T t168 = t162 * t28;
+  const T t169 = t168 * T(3);
+  const T t170 = t156 * T(4);
+  const T t171 = t162 * t107;
+  const T t172 = k5 * t166;
+  const T t173 = t171 - t172 - t170;
+  const T t174 = t173 * t118;
+  const T t175 = t22 - t113;
+  const T t176 = t174 * t175;
+  const T t177 = t101 * t162;
+  const T t178 = t165 * t50;
+  const T t179 = t178 * T(2);
+  const T t180 = t179 - t177;
+  const T t181 = t167 - t169 + t170 - t176 + t180;
+  const T t182 = t181 * k4;
+  const T t183 = t174 * t10;
+  const T t184 = t162 * t11;
+  const T t185 = k0 * t184;
+  const T t186 = t185 - t183;
+  const T t187 = k2 * t186;
+  const T t188 = t162 * t2;
+  const T t189 = t174 * k2;
+  const T t190 = t165 * k9;
+  const T t191 = t3 * t174;
+  const T t192 = t162 * t8;
+  const T t193 = k0 * t192;
+  const T t194 = t181 * T(0.5);
+  const T t195 = t194 - t191 - t193;
+  const T t196 = t195 * k2;
+  const T t197 = t174 * t113;
+  const T t198 = -t197 - t156 - t180;
+  const T t199 = t198 * k2;
+  const T t200 = t174 * t116;
+  const T t201 = t162 * t106;
+  const T t202 = t201 - t200 - t179;
+  const T t203 = t202 * k2;
+  std::array<T, 9> solution1 = {t182, t187, t188, t189, t162, t190, t196, t199, t203};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system1 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t29, t35, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t42, t46, t51, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t55, t58, T(0), T(0), T(0),
+        T(1), T(0), T(0), t60, t62, t65, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t67, t69, t72, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
+    solution1 = {T(0), T(0), T(0), t157, t158, t160, T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t204 = solution0[2] * solution1[2];
+  const T t205 = solution0[1] * solution1[1];
+  const T t206 = solution0[0] * solution1[0];
+  const T t207 = t204 + t205 + t206;
+  const T t208 = prepared16 * t207;
+  const T t209 = t0 * t39;
+  const T t210 = t5 * t19;
+  const T t211 = t209 + t210;
+  const T t212 = t211 * t1;
+  const T t213 = t1 * t1;
+  const T t214 = t213 * t16;
+  const T t215 = t5 * t39;
+  const T t216 = t0 * t19;
+  const T t217 = t215 - t216;
+  const T t218 = t217 * t6;
+  const T t219 = t214 - t218;
+  const T t220 = t212 * t219 * prepared20;
+  const T t221 = T(2) * t220;
+  const T t222 = t0 * t33;
+  const T t223 = t5 * t49;
+  const T t224 = t222 - t223;
+  const T t225 = t1 * t224;
+  const T t226 = t6 * t6;
+  const T t227 = t0 * t0;
+  const T t228 = t5 * t5;
+  const T t229 = t227 + t228;
+  const T t230 = t229 * t213;
+  const T t231 = t226 + t230;
+  const T t232 = t14 * t231;
+  const T t233 = t225 * t232;
+  const T t234 = t49 * t39;
+  const T t235 = t19 * t33;
+  const T t236 = t234 + t235;
+  const T t237 = t0 * t49;
+  const T t238 = t5 * t33;
+  const T t239 = t237 + t238;
+  const T t240 = t239 - t30;
+  const T t241 = t240 * t16;
+  const T t242 = t1 * t241;
+  const T t243 = t236 * t242;
+  const T t244 = t233 - t243;
+  const T t245 = prepared19 * t244;
+  const T t246 = prepared16 * t245;
+  const T t247 = t221 - t246;
+  const T t248 = t247 * solution1[4];
+  const T t249 = t17 + t217;
+  const T t250 = t249 * t1;
+  const T t251 = t250 * t225;
+  const T t252 = t33 * t33;
+  const T t253 = t49 * t49;
+  const T t254 = t14 * t14;
+  const T t255 = t254 * t213;
+  const T t256 = t252 + t253 + t255;
+  const T t257 = t236 * t256;
+  const T t258 = t251 - t257;
+  const T t259 = t258 * prepared19;
+  const T t260 = prepared16 * t259;
+  const T t261 = solution1[5] * t260;
+  const T t262 = t212 * t212;
+  const T t263 = t262 * prepared20;
+  const T t264 = T(2) * t263;
+  const T t265 = t236 * t236;
+  const T t266 = t225 * t225;
+  const T t267 = t265 + t266;
+  const T t268 = prepared19 * t267;
+  const T t269 = prepared16 * t268;
+  const T t270 = t264 + t269;
+  const T t271 = solution1[3] * t270;
+  const T t272 = t248 - t261 - t271;
+  const T t273 = solution0[3] * t272;
+  const T t274 = t242 * t256;
+  const T t275 = t250 * t232;
+  const T t276 = t274 + t275;
+  const T t277 = t276 * prepared19;
+  const T t278 = prepared16 * t277;
+  const T t279 = solution1[4] * t278;
+  const T t280 = t256 * t256;
+  const T t281 = t250 * t250;
+  const T t282 = t280 + t281;
+  const T t283 = prepared19 * t282;
+  const T t284 = prepared16 * t283;
+  const T t285 = solution1[5] * t284;
+  const T t286 = solution1[3] * t260;
+  const T t287 = t279 + t285 + t286;
+  const T t288 = solution0[5] * t287;
+  const T t289 = t247 * solution1[3];
+  const T t290 = solution1[5] * t278;
+  const T t291 = t219 * t219;
+  const T t292 = t291 * prepared20;
+  const T t293 = t292 * T(2);
+  const T t294 = t232 * t232;
+  const T t295 = t242 * t242;
+  const T t296 = t294 + t295;
+  const T t297 = t296 * prepared19;
+  const T t298 = prepared16 * t297;
+  const T t299 = t293 + t298;
+  const T t300 = solution1[4] * t299;
+  const T t301 = t289 - t290 - t300;
+  const T t302 = t301 * solution0[4];
+  const T t303 = t273 - t288 + t302;
+  const T t304 = T(0.25) * t303;
+  const T t305 = t208 - t304;
+  const T t306 = t76 * t76;
+  const T t307 = t79 * t79;
+  const T t308 = t306 + t307;
+  const T t309 = t308 * prepared21;
+  const T t310 = t309 * prepared22;
+  const T t311 = t260 * solution0[3];
+  const T t312 = solution0[4] * t278;
+  const T t313 = solution0[5] * t284;
+  const T t314 = t311 + t312 + t313;
+  const T t315 = solution0[5] * t314;
+  const T t316 = t299 * solution0[4];
+  const T t317 = t247 * solution0[3];
+  const T t318 = solution0[5] * t278;
+  const T t319 = t316 - t317 + t318;
+  const T t320 = solution0[4] * t319;
+  const T t321 = solution0[3] * t270;
+  const T t322 = t247 * solution0[4];
+  const T t323 = solution0[5] * t260;
+  const T t324 = t321 - t322 + t323;
+  const T t325 = solution0[3] * t324;
+  const T t326 = t309 * prepared23;
+  const T t327 = t315 + t320 + t325 + t326;
+  const T t328 = T(0.25) * t327;
+  const T t329 = solution0[0] * solution0[0];
+  const T t330 = solution0[1] * solution0[1];
+  const T t331 = solution0[2] * solution0[2];
+  const T t332 = t329 + t330 + t331;
+  const T t333 = prepared16 * t332;
+  const T t334 = t308 * t308;
+  const T t335 = t334 * prepared24;
+  const T t336 = t310 + t328 + t333 + t335;
+  singular = ::mechgen::either(singular, t336 == T(0));
+  const T t337 = T(1) / t336;
+  const T t338 = t305 * t337;
+  const T t339 = cos(alpha3);
+  const T t340 = prepared18 * t339;
+  const T t341 = t340 * prepared26;
+  const T t342 = sin(alpha3);
+  const T t343 = t342 * prepared18;
+  const T t344 = t343 * k3;
+  const T t345 = t343 * T(0.5);
+  const T t346 = t340 * t93;
+  const T t347 = t346 * t87;
+  const T t348 = t347 * t81;
+  const T t349 = t34 * t348;
+  const T t350 = k7 * t349;
+  const T t351 = t346 * t107;
+  const T t352 = T(0.25) * t351;
+  const T t353 = t349 * k0;
+  const T t354 = t343 - t352 + t353;
+  const T t355 = t354 * t118;
+  const T t356 = t22 * t355;
+  const T t357 = t356 * T(4);
+  const T t358 = t355 * t113;
+  const T t359 = t358 * T(4);
+  const T t360 = t101 * t346;
+  const T t361 = t348 * t50;
+  const T t362 = T(2) * t361;
+  const T t363 = t359 + t360 - t362;
+  const T t364 = t346 * t28;
+  const T t365 = t364 * T(3);
+  const T t366 = t363 + t365;
+  const T t367 = t357 - t366;
+  const T t368 = t350 + t367;
+  const T t369 = k4 * t368;
+  const T t370 = t355 * t10;
+  const T t371 = t346 * t11;
+  const T t372 = k11 * t371;
+  const T t373 = t370 + t372;
+  const T t374 = k10 * t373;
+  const T t375 = t346 * t2;
+  const T t376 = k12 * t355;
+  const T t377 = t348 * k9;
+  const T t378 = -t350 - t367;
+  const T t379 = t3 * t355;
+  const T t380 = t379 * T(8);
+  const T t381 = t346 * t8;
+  const T t382 = k7 * t381;
+  const T t383 = t380 - t378 - t382;
+  const T t384 = t383 * k4;
+  const T t385 = t363 * k2;
+  const T t386 = t346 * t106;
+  const T t387 = t355 * t116;
+  const T t388 = t387 * T(4);
+  const T t389 = t343 + t386 - t362 + t388;
+  const T t390 = t389 * k2;
+  std::array<T, 9> solution2 = {t369, t374, t375, t376, t346, t377, t384, t385, t390};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system2 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t29, t35, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t42, t46, t51, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t55, t58, T(0), T(0), T(0),
+        T(1), T(0), T(0), t60, t62, t65, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t67, t69, t72, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
+    solution2 = {T(0), T(0), T(0), T(0), T(0), T(0), t344, t345, t340};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system2, solution2); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t391 = solution0[1] * solution2[1];
+  const T t392 = solution0[2] * solution2[2];
+  const T t393 = solution0[0] * solution2[0];
+  const T t394 = t391 + t392 + t393;
+  const T t395 = prepared16 * t394;
+  const T t396 = solution2[5] * t278;
+  const T t397 = t299 * solution2[4];
+  const T t398 = t247 * solution2[3];
+  const T t399 = t396 + t397 - t398;
+  const T t400 = t399 * solution0[4];
+  const T t401 = solution2[5] * t260;
+  const T t402 = t247 * solution2[4];
+  const T t403 = t270 * solution2[3];
+  const T t404 = t401 - t402 + t403;
+  const T t405 = solution0[3] * t404;
+  const T t406 = solution2[4] * t278;
+  const T t407 = solution2[5] * t284;
+  const T t408 = t260 * solution2[3];
+  const T t409 = t406 + t407 + t408;
+  const T t410 = solution0[5] * t409;
+  const T t411 = t400 + t405 + t410;
+  const T t412 = t411 * T(0.25);
+  const T t413 = t395 + t412;
+  const T t414 = t413 * t337;
+  const T t415 = t80 * prepared26;
+  const T t416 = alpha1_d * t77;
+  const T t417 = -t416;
+  const T t418 = alpha1_d * t80;
+  const T t419 = alpha2_d * t155;
+  const T t420 = prepared18 * t419;
+  const T t421 = k1 * t420;
+  const T t422 = t420 * T(0.5);
+  const T t423 = alpha2_d * t159;
+  const T t424 = prepared18 * t423;
+  const T t425 = alpha3_d * t342;
+  const T t426 = prepared18 * t425;
+  const T t427 = k3 * t426;
+  const T t428 = T(0.5) * t426;
+  const T t429 = alpha3_d * t339;
+  const T t430 = prepared18 * t429;
+  const T t431 = t79 * alpha1_d;
+  const T t432 = t431 - t429;
+  const T t433 = t432 * prepared18;
+  const T t434 = t423 - t431;
+  const T t435 = t434 * prepared18;
+  const T t436 = t82 * t435;
+  const T t437 = t433 - t436;
+  const T t438 = t437 * t93;
+  const T t439 = t438 * t28;
+  const T t440 = t439 + t420;
+  const T t441 = T(1.5) * t440;
+  const T t442 = t438 * t87;
+  const T t443 = t442 + t435;
+  const T t444 = t443 * t81;
+  const T t445 = t444 * t50;
+  const T t446 = t101 * t438;
+  const T t447 = t446 * T(0.5);
+  const T t448 = t416 + t428;
+  const T t449 = t419 + t425;
+  const T t450 = prepared18 * t449;
+  const T t451 = t416 + t422;
+  const T t452 = k13 * t451;
+  const T t453 = t450 + t452;
+  const T t454 = T(1.5) * t453;
+  const T t455 = t448 + t454;
+  const T t456 = t34 * t444;
+  const T t457 = k7 * t456;
+  const T t458 = t438 * t107;
+  const T t459 = t458 * T(0.5);
+  const T t460 = t455 - t457 + t459;
+  const T t461 = t460 * t118;
+  const T t462 = t113 * t461;
+  const T t463 = t445 - t447 + t462 - t451;
+  const T t464 = t22 * t461;
+  const T t465 = t464 - t463;
+  const T t466 = k0 * t456;
+  const T t467 = t465 - t466;
+  const T t468 = t441 + t467;
+  const T t469 = t468 * k2;
+  const T t470 = t438 * t11;
+  const T t471 = t10 * t461;
+  const T t472 = k6 * t471;
+  const T t473 = t472 - t416 - t470;
+  const T t474 = t438 * t2;
+  const T t475 = t418 - t474;
+  const T t476 = k9 * t461;
+  const T t477 = -t438;
+  const T t478 = k6 * t444;
+  const T t479 = -t441 - t467;
+  const T t480 = t3 * t461;
+  const T t481 = t480 * T(2);
+  const T t482 = t438 * t8;
+  const T t483 = t482 * k0;
+  const T t484 = t481 - t479 + t483;
+  const T t485 = k2 * t484;
+  const T t486 = k6 * t463;
+  const T t487 = t438 * t106;
+  const T t488 = t487 * T(0.5);
+  const T t489 = t116 * t461;
+  const T t490 = t448 - t488 + t445 + t489;
+  const T t491 = k6 * t490;
+  std::array<T, 9> solution3 = {t469, t473, t475, t476, t477, t478, t485, t486, t491};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system3 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t29, t35, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t42, t46, t51, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t55, t58, T(0), T(0), T(0),
+        T(1), T(0), T(0), t60, t62, t65, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t67, t69, t72, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
+    solution3 = {T(0), t417, t418, t421, t422, t424, t427, t428, t430};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system3, solution3); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t492 = solution3[4] * t1;
+  const T t493 = t5 * t492;
+  const T t494 = solution3[3] * t0;
+  const T t495 = t6 * t494;
+  const T t496 = t493 - t495;
+  const T t497 = prepared17 * t496;
+  const T t498 = t497 * solution3[4];
+  const T t499 = solution3[4] * t6;
+  const T t500 = t0 * t499;
+  const T t501 = solution3[3] * t5;
+  const T t502 = t1 * t501;
+  const T t503 = t500 - t502;
+  const T t504 = t503 * prepared17;
+  const T t505 = solution3[3] * t504;
+  const T t506 = t498 - t505;
+  const T t507 = t5 * t499;
+  const T t508 = t1 * t494;
+  const T t509 = t507 + t508;
+  const T t510 = prepared17 * t509;
+  const T t511 = solution3[3] * t510;
+  const T t512 = alpha1_d * alpha1_d;
+  const T t513 = t512 * t80;
+  const T t514 = t0 * t492;
+  const T t515 = t6 * t501;
+  const T t516 = t514 + t515;
+  const T t517 = prepared17 * t516;
+  const T t518 = t517 * solution3[4];
+  const T t519 = t511 - t513 + t518;
+  const T t520 = t512 * t77;
+  const T t521 = solution3[4] * solution3[4];
+  const T t522 = t521 * t7;
+  const T t523 = -t520 - t522;
+  const T t524 = prepared17 * solution3[5];
+  const T t525 = t49 * t524;
+  const T t526 = solution3[4] * t45;
+  const T t527 = t526 * k2;
+  const T t528 = solution3[3] * t111;
+  const T t529 = t525 + t527 - t528;
+  const T t530 = solution3[3] * t529;
+  const T t531 = alpha2_d * alpha2_d;
+  const T t532 = t531 * t160;
+  const T t533 = t5 * t52;
+  const T t534 = t533 - t36;
+  const T t535 = solution3[4] * t534;
+  const T t536 = t56 * t524;
+  const T t537 = t5 * t536;
+  const T t538 = solution3[3] * t45;
+  const T t539 = t538 * k2;
+  const T t540 = t535 - t537 + t539;
+  const T t541 = t540 * solution3[4];
+  const T t542 = solution3[5] * t39;
+  const T t543 = solution3[4] * t56;
+  const T t544 = t5 * t543;
+  const T t545 = solution3[3] * t49;
+  const T t546 = t542 + t544 - t545;
+  const T t547 = t546 * prepared17;
+  const T t548 = t547 * solution3[5];
+  const T t549 = t530 + t532 + t541 - t548;
+  const T t550 = k1 * t549;
+  const T t551 = t0 * t52;
+  const T t552 = t3 * k2;
+  const T t553 = t551 - t552;
+  const T t554 = solution3[4] * t553;
+  const T t555 = t0 * t536;
+  const T t556 = solution3[3] * t28;
+  const T t557 = t554 - t555 - t556;
+  const T t558 = t557 * solution3[4];
+  const T t559 = t532 * k2;
+  const T t560 = solution3[3] * t22;
+  const T t561 = t560 * k2;
+  const T t562 = t33 * t524;
+  const T t563 = solution3[4] * t28;
+  const T t564 = t561 + t562 + t563;
+  const T t565 = solution3[3] * t564;
+  const T t566 = t19 * solution3[5];
+  const T t567 = t0 * t543;
+  const T t568 = solution3[3] * t33;
+  const T t569 = t566 - t567 - t568;
+  const T t570 = t569 * prepared17;
+  const T t571 = solution3[5] * t570;
+  const T t572 = t558 + t559 - t565 + t571;
+  const T t573 = k1 * t572;
+  const T t574 = t14 * t499;
+  const T t575 = solution3[5] * t24;
+  const T t576 = t574 + t575;
+  const T t577 = prepared17 * t576;
+  const T t578 = t577 * solution3[5];
+  const T t579 = k1 * t578;
+  const T t580 = t531 * t156;
+  const T t581 = t14 * solution3[5] * t7;
+  const T t582 = t581 * k0;
+  const T t583 = k0 * t25;
+  const T t584 = t7 + t583;
+  const T t585 = t584 * solution3[4];
+  const T t586 = t582 + t585;
+  const T t587 = solution3[4] * t586;
+  const T t588 = t587 * T(0.5);
+  const T t589 = t588 - t580;
+  const T t590 = t579 + t589;
+  const T t591 = solution3[3] * t66;
+  const T t592 = solution3[4] * t68;
+  const T t593 = t592 * k2;
+  const T t594 = t525 - t591 - t593;
+  const T t595 = solution3[3] * t594;
+  const T t596 = solution3[3] * t68;
+  const T t597 = t596 * k2;
+  const T t598 = t36 + t533;
+  const T t599 = solution3[4] * t598;
+  const T t600 = t599 - t597 - t537;
+  const T t601 = t600 * solution3[4];
+  const T t602 = alpha3_d * alpha3_d;
+  const T t603 = t602 * t340;
+  const T t604 = t601 + t603;
+  const T t605 = t548 - t604;
+  const T t606 = t605 - t595;
+  const T t607 = k1 * t606;
+  const T t608 = solution3[3] * t59;
+  const T t609 = t608 * k2;
+  const T t610 = t102 * solution3[4];
+  const T t611 = t562 - t609 + t610;
+  const T t612 = solution3[3] * t611;
+  const T t613 = t102 * solution3[3];
+  const T t614 = t551 + t552;
+  const T t615 = solution3[4] * t614;
+  const T t616 = t613 - t615 + t555;
+  const T t617 = solution3[4] * t616;
+  const T t618 = t603 * k2;
+  const T t619 = t612 + t617 - t571 + t618;
+  const T t620 = k1 * t619;
+  const T t621 = t7 - t583;
+  const T t622 = solution3[4] * t621;
+  const T t623 = t622 - t582;
+  const T t624 = t623 * solution3[4];
+  const T t625 = t624 * k2;
+  const T t626 = t602 * t343;
+  const T t627 = k6 * t626;
+  const T t628 = t578 + t627;
+  const T t629 = t625 - t628;
+  const T t630 = t629 * k1;
+  const T t631 = t520 + t522;
+  const T t632 = -t579 - t589;
+  const T t633 = t631 - t632;
+  const T t634 = t628 - t625;
+  const T t635 = k1 * t634;
+  const T t636 = t631 - t635;
+  const T t637 = t82 * t633;
+  const T t638 = t636 + t637;
+  const T t639 = t638 * t93;
+  const T t640 = t639 * t87;
+  const T t641 = t633 - t640;
+  const T t642 = t641 * t81;
+  const T t643 = t34 * t642;
+  const T t644 = k7 * t643;
+  const T t645 = t639 * t107;
+  const T t646 = t643 * k5;
+  const T t647 = t595 - t605;
+  const T t648 = t549 + t647;
+  const T t649 = k6 * t519;
+  const T t650 = t572 - t649;
+  const T t651 = t650 * k2;
+  const T t652 = t648 + t651;
+  const T t653 = k0 * t652;
+  const T t654 = t619 - t649;
+  const T t655 = t653 + t654;
+  const T t656 = k0 * t655;
+  const T t657 = t645 + t646 - t656;
+  const T t658 = t657 * t118;
+  const T t659 = t658 * t22;
+  const T t660 = t650 * k0;
+  const T t661 = t658 * t113;
+  const T t662 = t660 + t661;
+  const T t663 = t50 * t642;
+  const T t664 = t663 * T(2);
+  const T t665 = t101 * t639;
+  const T t666 = t664 + t665;
+  const T t667 = t662 - t666;
+  const T t668 = t667 - t659;
+  const T t669 = t639 * t28;
+  const T t670 = t669 - t549;
+  const T t671 = t670 * T(3);
+  const T t672 = t668 - t671;
+  const T t673 = t672 - t644;
+  const T t674 = t673 * k4;
+  const T t675 = t639 * t11;
+  const T t676 = t658 * t10;
+  const T t677 = t676 * k2;
+  const T t678 = t675 - t677 + t519;
+  const T t679 = t2 * t639;
+  const T t680 = t679 - t631;
+  const T t681 = t658 * k2;
+  const T t682 = k6 * t642;
+  const T t683 = t3 * t658;
+  const T t684 = t683 * k2;
+  const T t685 = t639 * t8;
+  const T t686 = t644 - t672;
+  const T t687 = t686 * k4;
+  const T t688 = -t506 - t684 - t685 - t687;
+  const T t689 = t666 - t662;
+  const T t690 = t689 * k2;
+  const T t691 = t639 * t106;
+  const T t692 = t658 * t116;
+  const T t693 = t654 * k0;
+  const T t694 = t691 + t664 - t692 + t693;
+  const T t695 = k2 * t694;
+  std::array<T, 9> solution4 = {t674, t678, t680, t681, t639, t682, t688, t690, t695};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system4 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t12, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t13, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t29, t35, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t42, t46, t51, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t55, t58, T(0), T(0), T(0),
+        T(1), T(0), T(0), t60, t62, t65, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t67, t69, t72, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t74, t75, T(0), T(0), T(0)};
+    solution4 = {t506, t519, t523, t550, t573, t590, t607, t620, t630};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system4, solution4); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t696 = solution4[2] + prepared25;
+  const T t697 = prepared16 * t696;
+  const T t698 = solution0[2] * t697;
+  const T t699 = t260 * solution4[5];
+  const T t700 = t247 * solution4[4];
+  const T t701 = solution4[3] * t270;
+  const T t702 = t33 * solution3[5];
+  const T t703 = solution3[4] * t24;
+  const T t704 = t5 * t703;
+  const T t705 = solution3[3] * t19;
+  const T t706 = t702 + t704 - t705;
+  const T t707 = t706 * t39;
+  const T t708 = t546 * t33;
+  const T t709 = solution3[5] * t49;
+  const T t710 = t0 * t703;
+  const T t711 = solution3[3] * t39;
+  const T t712 = t709 + t710 - t711;
+  const T t713 = t19 * t712;
+  const T t714 = t569 * t49;
+  const T t715 = solution3[5] * t56;
+  const T t716 = t16 * t499;
+  const T t717 = t715 - t716;
+  const T t718 = t717 * t16;
+  const T t719 = t14 * t576;
+  const T t720 = t718 + t719;
+  const T t721 = t720 * t1;
+  const T t722 = t713 - t707 - t708 + t714 + t721;
+  const T t723 = t236 * t722;
+  const T t724 = t717 * t6;
+  const T t725 = t0 * t712;
+  const T t726 = t706 * t5;
+  const T t727 = t725 + t726;
+  const T t728 = t727 * t1;
+  const T t729 = t728 - t724;
+  const T t730 = t225 * t729;
+  const T t731 = t6 * t576;
+  const T t732 = t569 * t0;
+  const T t733 = t546 * t5;
+  const T t734 = t732 - t733;
+  const T t735 = t1 * t734;
+  const T t736 = t731 - t735;
+  const T t737 = t212 * t736;
+  const T t738 = t723 - t730 + t737;
+  const T t739 = prepared19 * t738;
+  const T t740 = prepared16 * t739;
+  const T t741 = t503 * t49;
+  const T t742 = t33 * t509;
+  const T t743 = t14 * t213;
+  const T t744 = solution3[4] * t743;
+  const T t745 = t741 + t742 + t744;
+  const T t746 = t212 * t745;
+  const T t747 = t503 * t19;
+  const T t748 = t509 * t39;
+  const T t749 = solution3[4] * t214;
+  const T t750 = t747 - t748 + t749;
+  const T t751 = t225 * t750;
+  const T t752 = t746 - t751;
+  const T t753 = t752 * prepared19;
+  const T t754 = prepared16 * t753;
+  const T t755 = T(2) * t754;
+  const T t756 = t740 - t755;
+  const T t757 = t756 * solution3[5];
+  const T t758 = solution3[5] * t17;
+  const T t759 = t758 - t543;
+  const T t760 = t759 - t734;
+  const T t761 = t6 * t760;
+  const T t762 = t56 * t501;
+  const T t763 = t0 * t576;
+  const T t764 = t762 - t763;
+  const T t765 = t0 * t764;
+  const T t766 = t56 * t494;
+  const T t767 = t5 * t576;
+  const T t768 = t766 + t767;
+  const T t769 = t5 * t768;
+  const T t770 = t765 - t769 + t576;
+  const T t771 = t770 * t1;
+  const T t772 = t761 - t771;
+  const T t773 = t225 * t772;
+  const T t774 = t14 * t39;
+  const T t775 = t33 * t16;
+  const T t776 = t774 + t775;
+  const T t777 = t776 * t0;
+  const T t778 = t14 * t19;
+  const T t779 = t49 * t16;
+  const T t780 = t778 - t779;
+  const T t781 = t780 * t5;
+  const T t782 = t777 + t781;
+  const T t783 = t782 * t1;
+  const T t784 = t712 * t49;
+  const T t785 = t706 * t33;
+  const T t786 = t717 * t56;
+  const T t787 = t784 + t785 + t786;
+  const T t788 = t783 * t787;
+  const T t789 = t24 * t494;
+  const T t790 = t717 * t5;
+  const T t791 = t789 - t790;
+  const T t792 = t791 * t33;
+  const T t793 = t24 * t501;
+  const T t794 = t0 * t717;
+  const T t795 = -t793 - t794;
+  const T t796 = t795 * t49;
+  const T t797 = solution3[5] * t30;
+  const T t798 = t703 + t797;
+  const T t799 = t798 - t727;
+  const T t800 = t799 * t1;
+  const T t801 = -t724 - t800;
+  const T t802 = t801 * t14;
+  const T t803 = t802 - t792 - t796;
+  const T t804 = t803 * t236;
+  const T t805 = t6 * t224;
+  const T t806 = t805 * t736;
+  const T t807 = t773 + t788 + t804 + t806;
+  const T t808 = t807 * prepared19;
+  const T t809 = prepared16 * t808;
+  const T t810 = t211 * t6;
+  const T t811 = t750 * t810;
+  const T t812 = t496 * t39;
+  const T t813 = t19 * t516;
+  const T t814 = t24 * t499;
+  const T t815 = t814 * T(2);
+  const T t816 = t503 * t0;
+  const T t817 = t5 * t509;
+  const T t818 = t816 + t817;
+  const T t819 = t818 * t16;
+  const T t820 = t819 * t1;
+  const T t821 = t812 - t813 + t815 - t820;
+  const T t822 = t821 * t212;
+  const T t823 = t811 + t822;
+  const T t824 = t823 * prepared19;
+  const T t825 = prepared16 * t824;
+  const T t826 = t825 * T(2);
+  const T t827 = t809 - t826;
+  const T t828 = solution3[4] * t827;
+  const T t829 = t757 - t828;
+  const T t830 = t699 - t700 + t701 + t829;
+  const T t831 = t830 * solution0[3];
+  const T t832 = solution4[3] * t260;
+  const T t833 = solution4[4] * t278;
+  const T t834 = t284 * solution4[5];
+  const T t835 = prepared20 * t750;
+  const T t836 = t745 * t835;
+  const T t837 = t836 * T(2);
+  const T t838 = t254 * t6;
+  const T t839 = t239 * t14;
+  const T t840 = t839 - t838;
+  const T t841 = t840 * t1;
+  const T t842 = prepared20 * t787;
+  const T t843 = t841 * t842;
+  const T t844 = t843 * T(2);
+  const T t845 = t803 * t256;
+  const T t846 = t250 * t772;
+  const T t847 = t231 - t213;
+  const T t848 = t847 * t16;
+  const T t849 = -t848 - t218;
+  const T t850 = t849 * t736;
+  const T t851 = t845 - t846 + t850;
+  const T t852 = prepared19 * t851;
+  const T t853 = prepared16 * t852;
+  const T t854 = t844 + t853;
+  const T t855 = t854 * solution3[4];
+  const T t856 = t16 * t743;
+  const T t857 = t33 * t39;
+  const T t858 = t19 * t49;
+  const T t859 = t856 - t857 + t858;
+  const T t860 = t859 * t842;
+  const T t861 = t860 * T(2);
+  const T t862 = t256 * t722;
+  const T t863 = t250 * t729;
+  const T t864 = t1 * t240;
+  const T t865 = t864 * t736;
+  const T t866 = t862 + t863 + t865;
+  const T t867 = prepared19 * t866;
+  const T t868 = prepared16 * t867;
+  const T t869 = t861 + t868;
+  const T t870 = t869 * solution3[5];
+  const T t871 = t855 - t870;
+  const T t872 = t787 * t722;
+  const T t873 = t736 * t729;
+  const T t874 = t872 + t873;
+  const T t875 = prepared19 * t874;
+  const T t876 = prepared16 * t875;
+  const T t877 = t871 + t876;
+  const T t878 = t877 - t837;
+  const T t879 = t832 + t833 + t834 + t878;
+  const T t880 = solution0[5] * t879;
+  const T t881 = t278 * solution4[5];
+  const T t882 = solution4[4] * t299;
+  const T t883 = t247 * solution4[3];
+  const T t884 = t232 * t772;
+  const T t885 = t847 * t14;
+  const T t886 = t239 * t6;
+  const T t887 = t886 - t885;
+  const T t888 = t887 * t16;
+  const T t889 = t787 * t888;
+  const T t890 = t803 * t242;
+  const T t891 = t884 + t889 - t890;
+  const T t892 = prepared19 * t891;
+  const T t893 = prepared16 * t892;
+  const T t894 = t229 * t1;
+  const T t895 = t1 - t894;
+  const T t896 = t14 * t895;
+  const T t897 = t896 * t6;
+  const T t898 = t897 * t736;
+  const T t899 = t6 * t24;
+  const T t900 = t899 * T(2);
+  const T t901 = t229 * t16;
+  const T t902 = t901 * t6;
+  const T t903 = t902 - t217;
+  const T t904 = t903 * t1;
+  const T t905 = t900 - t904;
+  const T t906 = t750 * t905;
+  const T t907 = t821 * t219;
+  const T t908 = t898 - t906 - t907;
+  const T t909 = prepared19 * t908;
+  const T t910 = prepared16 * t909;
+  const T t911 = t910 * T(2);
+  const T t912 = t893 - t911;
+  const T t913 = solution3[4] * t912;
+  const T t914 = t242 * t722;
+  const T t915 = t14 * t49;
+  const T t916 = t19 * t16;
+  const T t917 = t915 - t916;
+  const T t918 = t0 * t917;
+  const T t919 = t39 * t16;
+  const T t920 = t14 * t33;
+  const T t921 = t919 + t920;
+  const T t922 = t921 * t5;
+  const T t923 = t16 * t16;
+  const T t924 = t923 - t254;
+  const T t925 = t6 * t924;
+  const T t926 = t918 + t922 + t925;
+  const T t927 = t926 * t1;
+  const T t928 = t927 * t787;
+  const T t929 = t16 * t231;
+  const T t930 = t736 * t929;
+  const T t931 = t729 * t232;
+  const T t932 = t914 - t928 + t930 + t931;
+  const T t933 = t932 * prepared19;
+  const T t934 = prepared16 * t933;
+  const T t935 = t745 * t219;
+  const T t936 = t743 + t886;
+  const T t937 = t750 * t936;
+  const T t938 = t935 + t937;
+  const T t939 = t938 * prepared19;
+  const T t940 = prepared16 * t939;
+  const T t941 = t940 * T(2);
+  const T t942 = t934 - t941;
+  const T t943 = t942 * solution3[5];
+  const T t944 = t913 + t943;
+  const T t945 = t821 * t835;
+  const T t946 = t945 * T(2);
+  const T t947 = t946 - t944;
+  const T t948 = t803 * t787;
+  const T t949 = t736 * t772;
+  const T t950 = t948 - t949;
+  const T t951 = t950 * prepared19;
+  const T t952 = prepared16 * t951;
+  const T t953 = t947 - t952;
+  const T t954 = t881 + t882 - t883 + t953;
+  const T t955 = t954 * solution0[4];
+  const T t956 = t831 + t880 + t955;
+  const T t957 = T(0.25) * t956;
+  const T t958 = solution0[1] * solution4[1];
+  const T t959 = solution0[0] * solution4[0];
+  const T t960 = t958 + t959;
+  const T t961 = prepared16 * t960;
+  const T t962 = t79 * prepared28;
+  const T t963 = t962 * T(0.5);
+  const T t964 = t415 - Q1 + t698 + t957 + t961 + t963;
+  const T t965 = t414 * t964;
+  const T t966 = t697 * solution2[2];
+  const T t967 = t338 * t964;
+  const T t968 = t160 * prepared26;
+  const T t969 = solution1[2] * t697;
+  const T t970 = solution1[5] * t879;
+  const T t971 = solution1[4] * t954;
+  const T t972 = solution1[3] * t830;
+  const T t973 = t970 + t971 + t972;
+  const T t974 = T(0.25) * t973;
+  const T t975 = t159 * t159;
+  const T t976 = t155 * t155;
+  const T t977 = t975 + t976;
+  const T t978 = alpha2_d * t977;
+  const T t979 = t159 - T(1);
+  const T t980 = t155 * t979;
+  const T t981 = t155 * t159;
+  const T t982 = t981 * T(4);
+  const T t983 = t159 + k14;
+  const T t984 = t983 * t155;
+  const T t985 = T(3) * t984;
+  const T t986 = t980 - t982 + t985;
+  const T t987 = prepared24 * t986;
+  const T t988 = t978 * t987;
+  const T t989 = t979 * t419;
+  const T t990 = t983 * t419;
+  const T t991 = t990 * T(3);
+  const T t992 = t159 * t419;
+  const T t993 = T(4) * t992;
+  const T t994 = t989 + t991 - t993;
+  const T t995 = prepared24 * t994;
+  const T t996 = t979 * t159;
+  const T t997 = t976 * T(4);
+  const T t998 = t983 * t159;
+  const T t999 = t998 * T(3);
+  const T t1000 = t996 + t997 + t999;
+  const T t1001 = t995 * t1000;
+  const T t1002 = T(0.75) * t1001;
+  const T t1003 = t995 * t977;
+  const T t1004 = alpha2_d * t976;
+  const T t1005 = t979 * t423;
+  const T t1006 = T(0.25) * t1005;
+  const T t1007 = t983 * t423;
+  const T t1008 = T(0.75) * t1007;
+  const T t1009 = t1004 + t1006 + t1008;
+  const T t1010 = prepared24 * t1009;
+  const T t1011 = t1010 * t986;
+  const T t1012 = t1011 * T(3);
+  const T t1013 = t988 + t1002 + t1003 + t1012;
+  const T t1014 = alpha2_d * t1013;
+  const T t1015 = t978 * t995;
+  const T t1016 = t1014 - t1015;
+  const T t1017 = T(0.046875) * t1016;
+  const T t1018 = solution1[1] * solution4[1];
+  const T t1019 = solution1[0] * solution4[0];
+  const T t1020 = t1018 + t1019;
+  const T t1021 = prepared16 * t1020;
+  const T t1022 = t159 * prepared28;
+  const T t1023 = t1022 * T(0.5);
+  const T t1024 = t1010 * t994;
+  const T t1025 = t1024 * T(0.140625);
+  const T t1026 = Q2 + t967 - t968 - t969 - t974 + t1017 - t1021 - t1023 - t1025;
+  const T t1027 = solution1[1] * solution2[1];
+  const T t1028 = solution1[0] * solution2[0];
+  const T t1029 = solution1[2] * solution2[2];
+  const T t1030 = t1027 + t1028 + t1029;
+  const T t1031 = prepared16 * t1030;
+  const T t1032 = solution1[3] * t404;
+  const T t1033 = solution1[5] * t409;
+  const T t1034 = solution1[4] * t399;
+  const T t1035 = t1032 + t1033 + t1034;
+  const T t1036 = T(0.25) * t1035;
+  const T t1037 = t1031 + t1036;
+  const T t1038 = t338 * t336 * t414;
+  const T t1039 = t1037 - t1038;
+  const T t1040 = t338 * t338;
+  const T t1041 = t1040 * t336;
+  const T t1042 = solution1[4] * t301;
+  const T t1043 = solution1[3] * t272;
+  const T t1044 = solution1[5] * t287;
+  const T t1045 = t977 * prepared21;
+  const T t1046 = t1045 * prepared22;
+  const T t1047 = solution1[1] * solution1[1];
+  const T t1048 = solution1[2] * solution1[2];
+  const T t1049 = solution1[0] * solution1[0];
+  const T t1050 = t1047 + t1048 + t1049;
+  const T t1051 = prepared16 * t1050;
+  const T t1052 = t1046 + t1051;
+  const T t1053 = t1052 * T(4);
+  const T t1054 = t1045 * prepared23;
+  const T t1055 = prepared24 * t977;
+  const T t1056 = t1000 * t1055;
+  const T t1057 = T(0.375) * t1056;
+  const T t1058 = t977 * t977;
+  const T t1059 = prepared24 * t1058;
+  const T t1060 = t1059 * T(0.25);
+  const T t1061 = t1000 * t1000;
+  const T t1062 = prepared24 * t1061;
+  const T t1063 = t1062 * T(0.140625);
+  const T t1064 = t1044 - t1042 - t1043 + t1053 + t1054 + t1057 + t1060 + t1063;
+  const T t1065 = T(0.25) * t1064;
+  const T t1066 = t1041 - t1065;
+  singular = ::mechgen::either(singular, t1066 == T(0));
+  const T t1067 = T(1) / t1066;
+  const T t1068 = t1039 * t1067;
+  const T t1069 = t1026 * t1068;
+  const T t1070 = solution2[5] * t879;
+  const T t1071 = t954 * solution2[4];
+  const T t1072 = t830 * solution2[3];
+  const T t1073 = t1070 + t1071 + t1072;
+  const T t1074 = T(0.25) * t1073;
+  const T t1075 = t339 - T(1);
+  const T t1076 = t342 * t1075;
+  const T t1077 = t342 * t339;
+  const T t1078 = t1077 * T(4);
+  const T t1079 = t339 + k14;
+  const T t1080 = t1079 * t342;
+  const T t1081 = T(3) * t1080;
+  const T t1082 = t1076 - t1078 + t1081;
+  const T t1083 = t339 * t339;
+  const T t1084 = t342 * t342;
+  const T t1085 = t1083 + t1084;
+  const T t1086 = alpha3_d * t1085;
+  const T t1087 = prepared24 * t1086;
+  const T t1088 = t1082 * t1087;
+  const T t1089 = t1075 * t425;
+  const T t1090 = t1079 * t425;
+  const T t1091 = t1090 * T(3);
+  const T t1092 = t339 * t425;
+  const T t1093 = T(4) * t1092;
+  const T t1094 = t1089 + t1091 - t1093;
+  const T t1095 = prepared24 * t1094;
+  const T t1096 = t1095 * t1085;
+  const T t1097 = t1079 * t429;
+  const T t1098 = t1075 * t429;
+  const T t1099 = k14 * t1098;
+  const T t1100 = alpha3_d * t1084;
+  const T t1101 = k15 * t1100;
+  const T t1102 = t1097 + t1099 + t1101;
+  const T t1103 = prepared24 * t1102;
+  const T t1104 = t1082 * t1103;
+  const T t1105 = T(2.25) * t1104;
+  const T t1106 = t1079 * t339;
+  const T t1107 = T(3) * t1106;
+  const T t1108 = t1075 * t339;
+  const T t1109 = t1084 * T(4);
+  const T t1110 = t1107 + t1108 + t1109;
+  const T t1111 = t1095 * t1110;
+  const T t1112 = T(0.75) * t1111;
+  const T t1113 = t1088 + t1096 + t1105 + t1112;
+  const T t1114 = alpha3_d * t1113;
+  const T t1115 = t1095 * t1086;
+  const T t1116 = t1115 - t1114;
+  const T t1117 = t1116 * T(0.046875);
+  const T t1118 = solution4[0] * solution2[0];
+  const T t1119 = solution4[1] * solution2[1];
+  const T t1120 = t1118 + t1119;
+  const T t1121 = prepared16 * t1120;
+  const T t1122 = t1095 * t1102;
+  const T t1123 = T(0.10546875) * t1122;
+  const T t1124 = t339 * prepared27;
+  const T t1125 = t1124 * prepared18;
+  const T t1126 = t1125 * T(0.5);
+  const T t1127 = t341 - t965 + t966 - Q3 - t1069 + t1074 + t1117 + t1121 + t1123 + t1126;
+  const T t1128 = t1068 * t1068;
+  const T t1129 = t1128 * t1066;
+  const T t1130 = t414 * t414;
+  const T t1131 = t336 * t1130;
+  const T t1132 = solution2[5] * t409;
+  const T t1133 = solution2[3] * t404;
+  const T t1134 = t399 * solution2[4];
+  const T t1135 = t1085 * prepared21;
+  const T t1136 = prepared22 * t1135;
+  const T t1137 = solution2[1] * solution2[1];
+  const T t1138 = solution2[2] * solution2[2];
+  const T t1139 = solution2[0] * solution2[0];
+  const T t1140 = t1137 + t1138 + t1139;
+  const T t1141 = prepared16 * t1140;
+  const T t1142 = t1136 + t1141;
+  const T t1143 = t1142 * T(4);
+  const T t1144 = prepared24 * t1110;
+  const T t1145 = t1085 * t1144;
+  const T t1146 = T(0.375) * t1145;
+  const T t1147 = t1085 * t1085;
+  const T t1148 = prepared24 * t1147;
+  const T t1149 = T(0.25) * t1148;
+  const T t1150 = prepared23 * t1135;
+  const T t1151 = t1110 * t1110;
+  const T t1152 = t1151 * prepared24;
+  const T t1153 = t1152 * T(0.140625);
+  const T t1154 = t1132 + t1133 + t1134 + t1143 + t1146 + t1149 + t1150 + t1153;
+  const T t1155 = T(0.25) * t1154;
+  const T t1156 = t1129 - t1131 + t1155;
+  singular = ::mechgen::either(singular, t1156 == T(0));
+  const T t1157 = t1127 / t1156;
+  const T t1158 = t1157 * t1068;
+  const T t1159 = t1026 * t1067;
+  const T t1160 = t1158 + t1159;
+  const T t1161 = t338 * t1160;
+  const T t1162 = t1157 * t414;
+  const T t1163 = t964 * t337;
+  const T t1164 = t1161 + t1162 - t1163;
+  const T t1165 = -t1158 - t1159;
+  const T t1166 = -t1157;
+  const T t1167 = t1164 * solution0[0];
+  const T t1168 = t1157 * solution2[0];
+  const T t1169 = solution1[0] * t1160;
+  const T t1170 = t1167 - t1168 - t1169 + solution4[0];
+  const T t1171 = prepared16 * t1170;
+  const T t1172 = solution1[1] * t1160;
+  const T t1173 = t1157 * solution2[1];
+  const T t1174 = t1164 * solution0[1];
+  const T t1175 = t1174 - t1173;
+  const T t1176 = t1175 + solution4[1];
+  const T t1177 = t1176 - t1172;
+  const T t1178 = prepared16 * t1177;
+  const T t1179 = t1157 * solution2[2];
+  const T t1180 = t1164 * solution0[2];
+  const T t1181 = solution1[2] * t1160;
+  const T t1182 = t1179 - solution4[2] - t1180 + t1181;
+  const T t1183 = prepared25 - t1182;
+  const T t1184 = prepared16 * t1183;
+  const T t1185 = t1157 * solution2[5];
+  const T t1186 = t1164 * solution0[5];
+  const T t1187 = solution1[5] * t1160;
+  const T t1188 = t1185 - t1186 + t1187 - solution4[5];
+  const T t1189 = t1188 * t260;
+  const T t1190 = t1157 * solution2[3];
+  const T t1191 = t1164 * solution0[3];
+  const T t1192 = solution1[3] * t1160;
+  const T t1193 = solution4[3] - t1190 + t1191 - t1192;
+  const T t1194 = t1193 * t270;
+  const T t1195 = solution1[4] * t1160;
+  const T t1196 = t1157 * solution2[4];
+  const T t1197 = t1164 * solution0[4];
+  const T t1198 = solution4[4] - t1195 - t1196 + t1197;
+  const T t1199 = t247 * t1198;
+  const T t1200 = t1194 - t1189 - t1199 + t829;
+  const T t1201 = T(0.25) * t1200;
+  const T t1202 = t1188 * t278;
+  const T t1203 = t247 * t1193;
+  const T t1204 = t299 * t1198;
+  const T t1205 = t1204 - t1203;
+  const T t1206 = t1205 + t953;
+  const T t1207 = t1206 - t1202;
+  const T t1208 = T(0.25) * t1207;
+  const T t1209 = t1188 * t284;
+  const T t1210 = t278 * t1198;
+  const T t1211 = t1193 * t260;
+  const T t1212 = t1210 - t1209 + t1211 + t878;
+  const T t1213 = t1212 * T(0.25);
+  const T t1214 = t1172 - t1176;
+  const T t1215 = prepared16 * t1214;
+  const T t1216 = k2 * t1171;
+  const T t1217 = t1215 * t10;
+  const T t1218 = T(4) * t1217;
+  const T t1219 = t1200 + t1218;
+  const T t1220 = t1219 * T(0.5);
+  const T t1221 = t175 * t1171;
+  const T t1222 = t1221 - t1220;
+  const T t1223 = t175 - t59;
+  const T t1224 = t1223 + t116;
+  const T t1225 = T(1) / t1224;
+  const T t1226 = t1222 * t1225;
+  const T t1227 = k6 * t1226;
+  const T t1228 = t1227 - t1215 - t1216;
+  const T t1229 = k2 * t50;
+  const T t1230 = t1229 * T(0.5);
+  const T t1231 = t34 + t1230;
+  const T t1232 = k4 * t50;
+  const T t1233 = t1231 - t1232;
+  const T t1234 = t1233 * t1225;
+  const T t1235 = t1222 * t1234;
+  const T t1236 = t34 + t1229;
+  const T t1237 = t1236 * t1171;
+  const T t1238 = k7 * t1237;
+  const T t1239 = t1212 - t1238;
+  const T t1240 = k16 * t1239;
+  const T t1241 = t1235 + t1240;
+  const T t1242 = t28 * T(3);
+  const T t1243 = t101 + t1242;
+  const T t1244 = t1243 * k14;
+  const T t1245 = t102 + t1244;
+  const T t1246 = T(3) * t1245;
+  const T t1247 = t106 - t1246;
+  const T t1248 = t1247 * t1225;
+  const T t1249 = t1222 * t1248;
+  const T t1250 = t1243 * t1171;
+  const T t1251 = t1215 * t11;
+  const T t1252 = t1202 - t1206;
+  const T t1253 = T(0.25) * t1252;
+  const T t1254 = t1182 - prepared25;
+  const T t1255 = prepared16 * t1254;
+  const T t1256 = t2 * t1255;
+  const T t1257 = t1253 + t1256;
+  const T t1258 = t1251 + t1257;
+  const T t1259 = k7 * t1258;
+  const T t1260 = t1250 + t1259;
+  const T t1261 = t1249 + t1260;
+  const T t1262 = T(1) / t87;
+  const T t1263 = t57 * t1262;
+  const T t1264 = t1261 * t1263;
+  const T t1265 = k16 * t1264;
+  const T t1266 = t1241 + t1265;
+  const T t1267 = t1263 * t90;
+  const T t1268 = k1 * t1267;
+  const T t1269 = t57 + t1268;
+  const T t1270 = t1266 / t1269;
+  const T t1271 = t1255 * T(0.5);
+  const T t1272 = t1270 * t90;
+  const T t1273 = T(6) * t1272;
+  const T t1274 = t1261 - t1273;
+  const T t1275 = t1274 * t1262;
+  const T t1276 = k16 * t1275;
+  const T t1277 = t1270 - t1271 + t1276;
+  const T t1278 = t1277 * T(2);
+  const T t1279 = t1171 - t1226;
+  const T t1280 = t1279 * k2;
+  const T t1281 = t1275 * k17;
+  const T t1282 = t1226 * k8;
+  const T t1283 = t1270 * T(-2);
+  const bool pivot3_ok = ::mechgen::pivot_acceptable(T(-1), T(1), t4, t9);
+  const bool pivot4_ok = ::mechgen::pivot_acceptable(T(1), t13);
+  const bool pivot5_ok = ::mechgen::pivot_acceptable(T(1), t10, t12);
+  const T t1284 = -t111 - t112;
+  const T t1285 = k1 * t1284;
+  const T t1286 = t101 * T(0.5);
+  const bool pivot6_ok = ::mechgen::pivot_acceptable(k3, t1285, t1286, t51);
+  const T t1287 = t175 * T(0.5);
+  const T t1288 = t1243 * k4;
+  const T t1289 = k1 * t1236;
+  const bool pivot7_ok = ::mechgen::pivot_acceptable(T(1), t1287, t1288, t1289);
+  const T t1290 = t59 - t175;
+  const T t1291 = T(0.5) * t1290;
+  const T t1292 = -t102 - t1244;
+  const T t1293 = k1 * t1292;
+  const T t1294 = -t34 - t1230;
+  const T t1295 = t1294 * k0;
+  const bool pivot8_ok = ::mechgen::pivot_acceptable(T(0.5), t1291, t1293, t1295);
+  const T t1296 = k1 * t1224;
+  const T t1297 = t1246 - t106;
+  const T t1298 = t1297 * T(0.5);
+  const T t1299 = t1233 * T(3);
+  const bool pivot9_ok = ::mechgen::pivot_acceptable(t1296, t1298, t1299);
+  const bool pivot10_ok = ::mechgen::pivot_acceptable(t87, t58);
+  const T t1300 = -t57 - t1268;
+  const T t1301 = k1 * t1300;
+  const bool pivot11_ok = ::mechgen::pivot_acceptable(t1301);
+  std::array<T, 9> solution5 = {T(0), t1228, t1278, t1279, t1280, t1281, t1226, t1282, t1283};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok && pivot9_ok && pivot10_ok && pivot11_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system5 = {
+        T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
+        T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
+        T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
+        t4, t10, T(0), t23, t42, T(0), t60, t67, T(0),
+        t9, t12, t13, t29, t46, t55, t62, t69, t74,
+        T(0), T(0), T(0), t35, t51, t58, t65, t72, t75,
+        T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
+    solution5 = {t1171, t1178, t1184, t1201, t1208, t1213, T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system5, solution5); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t1302 = t57 * t117 * t92;
+  const T t1303 = t228 * t226;
+  const T t1304 = t227 * t213;
+  const T t1305 = t1303 + t1304;
+  const T t1306 = prepared19 * t1305;
+  const T t1307 = t1306 + T(2);
+  const T t1308 = prepared19 * t213;
+  const T t1309 = t1308 + T(1);
+  const T t1310 = t213 * t228;
+  const T t1311 = t227 * t226;
+  const T t1312 = t1310 + t1311;
+  const T t1313 = t1312 * prepared19;
+  const T t1314 = t1313 + T(1);
+  const T t1315 = t28 * t28;
+  const T t1316 = t22 * t22;
+  const T t1317 = t1316 * k14;
+  const T t1318 = t252 * prepared19;
+  const T t1319 = t1315 + t1317 + t1318;
+  const T t1320 = t1319 + k18;
+  const T t1321 = t45 * t45;
+  const T t1322 = k14 * t1321;
+  const T t1323 = t111 * t111;
+  const T t1324 = prepared19 * t253;
+  const T t1325 = t1322 + t1323 + t1324;
+  const T t1326 = k19 + t1325;
+  const T t1327 = t73 * t73;
+  const T t1328 = t254 * t1308;
+  const T t1329 = t1327 + t1328;
+  const T t1330 = k15 + t1329;
+  const T t1331 = t102 * t102;
+  const T t1332 = t59 * t59;
+  const T t1333 = t1332 * k14;
+  const T t1334 = t1331 + t1318 + t1333;
+  const T t1335 = t1334 + k18;
+  const T t1336 = t85 * t85;
+  const T t1337 = t1328 + t1336;
+  const T t1338 = k15 + t1337;
+  const T t1339 = t66 * t66;
+  const T t1340 = t68 * t68;
+  const T t1341 = t1340 * k14;
+  const T t1342 = t1339 + t1341 + t1324;
+  const T t1343 = t1342 + k19;
+  const T t1344 = t1307 * t1309 * t1314 * t1320 * t1326 * t1330 * t1335 * t1338 * t1343;
+  const T t1345 = t1344 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1302, t1345));
+  const T t1346 = t1224 * t87 * t1269;
+  const T t1347 = t230 * prepared19;
+  const T t1348 = k15 * t1347;
+  const T t1349 = t1332 + t1316;
+  const T t1350 = t1349 * k14;
+  const T t1351 = t1339 + t1323 + t1348 + t1350;
+  const T t1352 = prepared19 * t256;
+  const T t1353 = t229 * t226;
+  const T t1354 = t213 + t1353;
+  const T t1355 = t1354 * prepared19;
+  const T t1356 = k15 * t1355;
+  const T t1357 = t1340 + t1321;
+  const T t1358 = t1357 * k14;
+  const T t1359 = t1327 + t1331 + t1315 + t1336 + t1356 + t1358;
+  const T t1360 = t1351 * t1352 * t1359;
+  const T t1361 = T(40.5) * t1360;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1346, t1361));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t1164, t1165, t1166, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8]), singular)))) {
+    out[0] = t1164;
+    out[1] = t1165;
+    out[2] = t1166;
+    out[3] = solution5[0];
+    out[4] = solution5[1];
+    out[5] = solution5[2];
+    out[6] = solution5[3];
+    out[7] = solution5[4];
+    out[8] = solution5[5];
+    out[9] = solution5[6];
+    out[10] = solution5[7];
+    out[11] = solution5[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t1164, t1165, t1166, solution5[0], solution5[1], solution5[2], solution5[3], solution5[4], solution5[5], solution5[6], solution5[7], solution5[8]));
+  ::mechgen::store_if_ok(status, out[0], t1164);
+  ::mechgen::store_if_ok(status, out[1], t1165);
+  ::mechgen::store_if_ok(status, out[2], t1166);
+  ::mechgen::store_if_ok(status, out[3], solution5[0]);
+  ::mechgen::store_if_ok(status, out[4], solution5[1]);
+  ::mechgen::store_if_ok(status, out[5], solution5[2]);
+  ::mechgen::store_if_ok(status, out[6], solution5[3]);
+  ::mechgen::store_if_ok(status, out[7], solution5[4]);
+  ::mechgen::store_if_ok(status, out[8], solution5[5]);
+  ::mechgen::store_if_ok(status, out[9], solution5[6]);
+  ::mechgen::store_if_ok(status, out[10], solution5[7]);
+  ::mechgen::store_if_ok(status, out[11], solution5[8]);
+  return status;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
+template <typename T>
+inline Status forward_dynamics_joint_converge(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 9>& estimate,
+                           bool* contracted = nullptr) noexcept {
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T alpha1 = in[0];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T alpha2 = in[1];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T alpha3 = in[2];
+  const T prepared15 = prepared[15];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k8 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = cos(alpha1);
+  const T t1 = t0 * prepared11;
+  const T t2 = sin(alpha1);
+  const T t3 = prepared11 * t2;
+  const T t4 = cos(alpha2);
+  const T t5 = t4 * prepared11;
+  const T t6 = sin(alpha2);
+  const T t7 = t6 * prepared11;
+  const T t8 = cos(alpha3);
+  const T t9 = prepared11 * t8;
+  const T t10 = sin(alpha3);
+  const T t11 = t10 * prepared11;
+  return ::mechgen::newton_solve(
+      estimate, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 9>& u, std::array<T, 9>& delta) noexcept -> Status {
+        const T yaw = u[3];
+        const T pitch = u[4];
+        const T roll = u[5];
+        const T s1 = u[6];
+        const T x = u[0];
+        const T y = u[1];
+        const T z = u[2];
+        const T s2 = u[7];
+        const T s3 = u[8];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t12 = sin(yaw);
+        const T t13 = cos(pitch);
+        const T t14 = prepared9 * t13;
+        const T t15 = t12 * t14;
+        const T t16 = -t15;
+        const T t17 = cos(yaw);
+        const T t18 = sin(pitch);
+        const T t19 = prepared9 * t18;
+        const T t20 = t17 * t19;
+        const T t21 = -t20;
+        const T t22 = t17 * t14;
+        const T t23 = t12 * t19;
+        const T t24 = -t23;
+        const T t25 = -t14;
+        const T t26 = cos(roll);
+        const T t27 = t17 * t26;
+        const T t28 = sin(roll);
+        const T t29 = t12 * t28;
+        const T t30 = t18 * t29;
+        const T t31 = t27 + t30;
+        const T t32 = prepared9 * t31;
+        const T t33 = k0 * t32;
+        const T t34 = t15 - t33;
+        const T t35 = t34 * T(0.5);
+        const T t36 = t17 * t28;
+        const T t37 = t14 * t36;
+        const T t38 = k2 * t20;
+        const T t39 = t37 + t38;
+        const T t40 = k1 * t39;
+        const T t41 = t18 * t27;
+        const T t42 = t41 + t29;
+        const T t43 = prepared9 * t42;
+        const T t44 = t43 * k1;
+        const T t45 = k2 * t22;
+        const T t46 = t12 * t26;
+        const T t47 = t18 * t36;
+        const T t48 = t46 - t47;
+        const T t49 = prepared9 * t48;
+        const T t50 = -t45 - t49;
+        const T t51 = k1 * t50;
+        const T t52 = t14 * t29;
+        const T t53 = k0 * t52;
+        const T t54 = t53 + t23;
+        const T t55 = T(0.5) * t54;
+        const T t56 = t18 * t46;
+        const T t57 = t56 - t36;
+        const T t58 = prepared9 * t57;
+        const T t59 = k1 * t58;
+        const T t60 = t28 * t19;
+        const T t61 = t14 * k2;
+        const T t62 = t61 - t60;
+        const T t63 = k1 * t62;
+        const T t64 = t26 * t14;
+        const T t65 = k1 * t64;
+        const T t66 = t15 + t33;
+        const T t67 = t66 * T(0.5);
+        const T t68 = t38 - t37;
+        const T t69 = k1 * t68;
+        const T t70 = -t41 - t29;
+        const T t71 = t70 * prepared9;
+        const T t72 = k1 * t71;
+        const T t73 = t49 - t45;
+        const T t74 = k1 * t73;
+        const T t75 = t23 - t53;
+        const T t76 = t75 * T(0.5);
+        const T t77 = t36 - t56;
+        const T t78 = t77 * prepared9;
+        const T t79 = t78 * k1;
+        const T t80 = t60 + t61;
+        const T t81 = k1 * t80;
+        const T t82 = t64 * k3;
+        const T t83 = s1 - x - t22;
+        const T t84 = -prepared10 - t83;
+        const T t85 = t15 - t1 + y;
+        const T t86 = z - t3 - t19;
+        const T t87 = t86 - prepared12;
+        const T t88 = k4 * x;
+        const T t89 = s2 - t22;
+        const T t90 = t89 * k2;
+        const T t91 = t49 - t88 - t5 - t90;
+        const T t92 = prepared13 - t91;
+        const T t93 = k1 * t92;
+        const T t94 = s2 - t32;
+        const T t95 = t94 * k0;
+        const T t96 = T(2) * y;
+        const T t97 = t15 - t96;
+        const T t98 = t95 - t5 + t97;
+        const T t99 = -prepared14 - t98;
+        const T t100 = t99 * T(0.5);
+        const T t101 = t28 * t14;
+        const T t102 = k1 * t101;
+        const T t103 = t19 * T(0.5);
+        const T t104 = z + t103;
+        const T t105 = t102 - t7 + t104;
+        const T t106 = t105 - prepared12;
+        const T t107 = s3 - t22;
+        const T t108 = t107 * k2;
+        const T t109 = t9 - t88 - t49 - t108;
+        const T t110 = prepared13 - t109;
+        const T t111 = k1 * t110;
+        const T t112 = s3 - t32;
+        const T t113 = t112 * k0;
+        const T t114 = t97 - t9 - t113;
+        const T t115 = prepared14 - t114;
+        const T t116 = T(0.5) * t115;
+        const T t117 = t11 + t102 - t104;
+        const T t118 = -prepared12 - t117;
+        const T t119 = prepared12 + t117;
+        const T t120 = t87 + t119;
+        const T t121 = T(1) / t64;
+        const T t122 = t64 * t121;
+        const T t123 = t106 - t87;
+        const T t124 = t122 * t123;
+        const T t125 = t120 - t124;
+        const T t126 = t60 - t61;
+        const T t127 = k1 * t126;
+        const T t128 = t14 - t127;
+        const T t129 = t122 * t128;
+        const T t130 = k4 * t14;
+        const T t131 = t80 + t130;
+        const T t132 = k1 * t131;
+        const T t133 = t129 + t132;
+        const T t134 = t125 / t133;
+        const T t135 = t134 * t128;
+        const T t136 = t135 + t123;
+        const T t137 = t136 * t121;
+        const T t138 = t43 * t137;
+        const T t139 = t138 * k4;
+        const T t140 = T(3) * t23;
+        const T t141 = t140 + t53;
+        const T t142 = t37 - t38;
+        const T t143 = t142 + t39;
+        const T t144 = t143 * T(3);
+        const T t145 = t141 + t144;
+        const T t146 = t53 - t140;
+        const T t147 = t145 - t146;
+        const T t148 = t147 * t134;
+        const T t149 = t138 * k5;
+        const T t150 = prepared14 + t98;
+        const T t151 = t150 * T(0.5);
+        const T t152 = t85 + t151;
+        const T t153 = k6 * t152;
+        const T t154 = t109 - prepared13;
+        const T t155 = t91 - prepared13;
+        const T t156 = t154 - t155;
+        const T t157 = t156 - t153;
+        const T t158 = t114 - prepared14;
+        const T t159 = t158 * T(0.5);
+        const T t160 = t85 + t159;
+        const T t161 = k6 * t160;
+        const T t162 = t157 - t161;
+        const T t163 = t162 * T(3);
+        const T t164 = t148 - t149 + t163;
+        const T t165 = t45 + t49;
+        const T t166 = k4 * t22;
+        const T t167 = t165 + t166;
+        const T t168 = t34 - t66;
+        const T t169 = t167 - t168;
+        const T t170 = t73 - t166;
+        const T t171 = t169 - t170;
+        const T t172 = t164 / t171;
+        const T t173 = t172 * t34;
+        const T t174 = t173 * k7;
+        const T t175 = t137 * t58;
+        const T t176 = t141 * t134;
+        const T t177 = t172 * t167;
+        const T t178 = t176 - t177;
+        const T t179 = T(0.5) * t178;
+        const T t180 = t175 + t152 - t179;
+        const T t181 = k6 * t180;
+        const T t182 = t39 * t134;
+        const T t183 = t174 - t139 - t181 + t182 - t155;
+        const T t184 = k1 * t183;
+        const T t185 = t23 * t134;
+        const T t186 = t172 * t22;
+        const T t187 = t186 * k2;
+        const T t188 = t85 - t185 + t187;
+        const T t189 = t14 * t134;
+        const T t190 = t87 - t189;
+        const T t191 = t172 * k8;
+        const T t192 = -t134;
+        const T t193 = k4 * t137;
+        const T t194 = t15 * t172;
+        const T t195 = t194 * k2;
+        const T t196 = t134 * t20;
+        const T t197 = prepared10 + t83;
+        const T t198 = t195 + t196 + t197 + t184;
+        const T t199 = k4 * t180;
+        const T t200 = t146 * t134;
+        const T t201 = t172 * t170;
+        const T t202 = t200 - t201;
+        const T t203 = t202 * T(0.5);
+        const T t204 = t175 - t160 - t203;
+        const T t205 = k4 * t204;
+        const T t206 = t171 * T(0.5);
+        const bool pivot0_ok = ::mechgen::pivot_acceptable(t206);
+        const bool pivot1_ok = ::mechgen::pivot_acceptable(t65, t82);
+        const bool pivot2_ok = ::mechgen::pivot_acceptable(t133);
+        std::array<T, 9> solution0 = {t184, t188, t190, t191, t192, t193, t198, t199, t205};  // by the planned elimination
+        if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+          // a planned pivot is below a tenth of its column here: the general solve
+          std::array<T, 81> system0 = {
+              T(1), T(0), T(0), t16, t21, T(0), T(-1), T(0), T(0),
+              T(0), T(1), T(0), t22, t24, T(0), T(0), T(0), T(0),
+              T(0), T(0), T(1), T(0), t25, T(0), T(0), T(0), T(0),
+              T(1), T(0), T(0), t35, t40, t44, T(0), T(0.5), T(0),
+              T(0), T(1), T(0), t51, t55, t59, T(0), k3, T(0),
+              T(0), T(0), T(1), T(0), t63, t65, T(0), T(0), T(0),
+              T(1), T(0), T(0), t67, t69, t72, T(0), T(0), T(0.5),
+              T(0), T(1), T(0), t74, t76, t79, T(0), T(0), k1,
+              T(0), T(0), T(1), T(0), t81, t82, T(0), T(0), T(0)};
+          solution0 = {t84, t85, t87, t93, t100, t106, t111, t116, t118};
+          if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+            return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+        }
+        const T t207 = t64 * t171 * t133;
+        const T t208 = t17 * t17;
+        const T t209 = t18 * t18;
+        const T t210 = t208 * t209;
+        const T t211 = t12 * t12;
+        const T t212 = t13 * t13;
+        const T t213 = t211 * t212;
+        const T t214 = t210 + t213;
+        const T t215 = prepared15 * t214;
+        const T t216 = t215 + T(2);
+        const T t217 = prepared15 * t212;
+        const T t218 = t217 + T(1);
+        const T t219 = t212 * t208;
+        const T t220 = t211 * t209;
+        const T t221 = t219 + t220;
+        const T t222 = t221 * prepared15;
+        const T t223 = t222 + T(1);
+        const T t224 = t39 * t39;
+        const T t225 = t34 * t34;
+        const T t226 = t225 * k7;
+        const T t227 = t42 * t42;
+        const T t228 = t227 * prepared15;
+        const T t229 = t224 + t226 + t228;
+        const T t230 = t229 + k9;
+        const T t231 = t54 * t54;
+        const T t232 = k7 * t231;
+        const T t233 = t165 * t165;
+        const T t234 = t57 * t57;
+        const T t235 = prepared15 * t234;
+        const T t236 = t232 + t233 + t235;
+        const T t237 = k10 + t236;
+        const T t238 = t80 * t80;
+        const T t239 = t26 * t26;
+        const T t240 = t239 * t217;
+        const T t241 = t238 + t240;
+        const T t242 = k11 + t241;
+        const T t243 = t142 * t142;
+        const T t244 = t66 * t66;
+        const T t245 = t244 * k7;
+        const T t246 = t243 + t228 + t245;
+        const T t247 = t246 + k9;
+        const T t248 = t126 * t126;
+        const T t249 = t240 + t248;
+        const T t250 = k11 + t249;
+        const T t251 = t73 * t73;
+        const T t252 = t75 * t75;
+        const T t253 = t252 * k7;
+        const T t254 = t251 + t253 + t235;
+        const T t255 = t254 + k10;
+        const T t256 = t216 * t218 * t223 * t230 * t237 * t242 * t247 * t250 * t255;
+        const T t257 = t256 * T(0.94921875);
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t207, t257));
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
+        delta[0] = solution0[0];
+        delta[1] = solution0[1];
+        delta[2] = solution0[2];
+        delta[3] = solution0[3];
+        delta[4] = solution0[4];
+        delta[5] = solution0[5];
+        delta[6] = solution0[6];
+        delta[7] = solution0[7];
+        delta[8] = solution0[8];
+        return Status::ok;
+      },
+      contracted);
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], Q1, Q2, Q3; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
+/// out: alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2], lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9 (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 9>& warm_start,
+                  std::array<T, 12>& out) noexcept {
+  std::array<T, 9> estimate = warm_start;
+  const Status solved = detail::forward_dynamics_joint_converge(prepared, in, estimate);
+  if (solved != Status::ok) return solved;
+  return detail::forward_dynamics_joint_finish(prepared, in, estimate, out);
+}
+
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status forward_dynamics_joint_mode_determinant(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+  const T roll = in[8];
+  const T prepared29 = prepared[29];
+  const T pitch = in[7];
+  const T yaw = in[6];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3247595264191645, 0.3247595f);  // (3/16*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
+  const T t2 = prepared29 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = t4 * t2;
+  const T t6 = k0 * t5;
+  const T t7 = sin(yaw);
+  const T t8 = t7 * t0;
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
+  const T t11 = t4 * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 - t12;
+  const T t14 = prepared29 * t13;
+  const T t15 = t6 + t14;
+  const T t16 = k1 * t5;
+  const T t17 = t15 + t16;
+  const T t18 = t7 * t2;
+  const T t19 = t4 * t0;
+  const T t20 = t7 * t10;
+  const T t21 = t9 * t20;
+  const T t22 = t19 + t21;
+  const T t23 = prepared29 * t22;
+  const T t24 = k2 * t23;
+  const T t25 = t18 - t24;
+  const T t26 = t18 + t24;
+  const T t27 = t25 - t26;
+  const T t28 = t17 - t27;
+  const T t29 = t14 - t6;
+  const T t30 = t29 - t16;
+  const T t31 = t28 - t30;
+  singular = ::mechgen::either(singular, t3 == T(0));
+  const T t32 = t3 / t3;
+  const T t33 = prepared29 * t10 * t9;
+  const T t34 = t2 * k0;
+  const T t35 = t33 - t34;
+  const T t36 = k3 * t35;
+  const T t37 = t2 - t36;
+  const T t38 = t32 * t37;
+  const T t39 = t33 + t34;
+  const T t40 = k1 * t2;
+  const T t41 = t39 + t40;
+  const T t42 = k3 * t41;
+  const T t43 = t38 + t42;
+  const T t44 = t3 * t31 * t43;
+  const T t45 = t44 * k4;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 12>& out) noexcept {
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f)};
+  const std::array<T, 9> home_u = {T(0), T(0), ::mechgen::constant<T>(0.196, 0.196f), T(0), T(0), T(0), T(0), T(0), T(0)};
+  std::array<T, 9> u{};
+  Status status = detail::forward_dynamics_joint_initial_guess(prepared, in, u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate, bool& contracted) noexcept {
+        std::array<T, 9> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::forward_dynamics_joint_converge(prepared, in_at, estimate, &contracted);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 9>& estimate, T& det) noexcept {
+        std::array<T, 12> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 9; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 1> measures{};
+        const Status measured = detail::forward_dynamics_joint_mode_determinant(prepared, coordinates, measures);
+        det = measures[0];
+        return measured;
+      },
+      [&](std::array<T, 9>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 9> home_in{};
+        for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+        return detail::forward_dynamics_joint_initial_guess(prepared, home_in, start);
+      });
+  if (status != Status::ok) return status;
+  return detail::forward_dynamics_joint_finish(prepared, in, u, out);
+}
+
 }  // namespace mechgen::capaman

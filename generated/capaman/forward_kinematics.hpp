@@ -705,4 +705,793 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   return detail::forward_kinematics_finish(p, in, u, out);
 }
 
+/// forward_kinematics's prepared form: the 17 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsPrepared : std::array<T, 17> {};
+
+namespace detail {
+
+/// initial_guess's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3849001794597505, 0.38490018f);  // (2/9*pow(3, 1/2))
+  const T t0 = p.r_p * p.r_p;
+  const T t1 = T(9) * t0;
+  const T t2 = p.b * p.b;
+  const T t3 = p.r_p * T(3);
+  const T t4 = p.b * t2;
+  const T t5 = p.h * T(3);
+  const T t6 = p.r_b * k0;
+  const T t7 = p.r_b * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.b, p.r_p, t1, t2, t3, t4, t5, t6, t7)))) {
+    prepared[0] = p.b;
+    prepared[1] = p.r_p;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    prepared[7] = t6;
+    prepared[8] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.b, p.r_p, t1, t2, t3, t4, t5, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.b);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  ::mechgen::store_if_ok(status, prepared[7], t6);
+  ::mechgen::store_if_ok(status, prepared[8], t7);
+  return status;
+}
+
+/// converge's 7 prepared values, from the parameters alone (prepared[9] on).
+template <typename T>
+inline Status forward_kinematics_prepare_converge(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T t0 = p.r_b * k0;
+  const T t1 = p.r_b * k1;
+  const T t2 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.r_b, p.b, p.h, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.r_b;
+    prepared[2] = p.b;
+    prepared[3] = p.h;
+    prepared[4] = t0;
+    prepared[5] = t1;
+    prepared[6] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.r_b, p.b, p.h, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_b);
+  ::mechgen::store_if_ok(status, prepared[2], p.b);
+  ::mechgen::store_if_ok(status, prepared[3], p.h);
+  ::mechgen::store_if_ok(status, prepared[4], t0);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  ::mechgen::store_if_ok(status, prepared[6], t2);
+  return status;
+}
+
+/// mode_determinant's 1 prepared values, from the parameters alone (prepared[16] on).
+template <typename T>
+inline Status forward_kinematics_prepare_mode_determinant(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p)))) {
+    prepared[0] = p.r_p;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics(const Params<T>& p, ForwardKinematicsPrepared<T>& prepared) noexcept {
+  ForwardKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_converge(p, values.data() + 9);
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_mode_determinant(p, values.data() + 16);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics and its details again, reading prepare_forward_kinematics's values instead of Params.
+
+namespace detail {
+
+/// The model's initial guess of x, y, z, yaw, pitch, roll, s1, s2, s3 (fast, exact at the home pose).
+template <typename T>
+inline Status forward_kinematics_initial_guess(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in,
+                                std::array<T, 9>& u) noexcept {
+  const T alpha2 = in[1];
+  const T alpha3 = in[2];
+  const T prepared0 = prepared[0];
+  const T alpha1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared1 = prepared[1];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k4 = ::mechgen::constant<T>(0.06415002990995841, 0.06415003f);  // (1/27*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.12830005981991682, 0.12830006f);  // (2/27*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k7 = ::mechgen::constant<T>(2.598076211353316, 2.598076f);  // (3/2*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k10 = ::mechgen::constant<T>(0.1111111111111111, 0.11111111f);  // 1/9
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(alpha2);
+  const T t1 = cos(alpha3);
+  const T t2 = t0 - t1;
+  const T t3 = t2 * prepared0;
+  const T t4 = cos(alpha1);
+  const T t5 = t4 + t0 + t1;
+  const T t6 = sin(alpha2);
+  const T t7 = sin(alpha3);
+  const T t8 = t6 - t7;
+  const T t9 = t8 * t8;
+  const T t10 = t9 * prepared3;
+  const T t11 = t10 * T(3);
+  const T t12 = sin(alpha1);
+  const T t13 = T(2) * t12;
+  const T t14 = t6 + t7;
+  const T t15 = t14 - t13;
+  const T t16 = t15 * t15;
+  const T t17 = t16 * prepared3;
+  const T t18 = t11 + t17;
+  const T t19 = prepared2 - t18;
+  const T t20 = sqrt(t19);
+  const T t21 = t20 * prepared1;
+  const T t22 = t21 * T(3);
+  const T t23 = t17 - t22;
+  const T t24 = t23 - prepared2;
+  const T t25 = t5 * prepared0 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t20 + prepared4;
+  const T t28 = t27 * t27;
+  const T t29 = t5 * t5;
+  const T t30 = prepared3 * t29;
+  const T t31 = T(4) * t30;
+  const T t32 = t28 - t31;
+  const T t33 = sqrt(t32);
+  const T t34 = t8 * t15;
+  const T t35 = prepared3 * t34;
+  const T t36 = t33 * t35;
+  const T t37 = t36 - t26;
+  const T t38 = t37 * t35;
+  const T t39 = k0 * t38;
+  const T t40 = t33 * t24;
+  const T t41 = t40 * k0;
+  const T t42 = t5 * prepared5 * t34;
+  const T t43 = t41 + t42;
+  const T t44 = t43 * t21;
+  const T t45 = t44 - t39;
+  const T t46 = t17 - prepared2;
+  const T t47 = t28 * t46;
+  singular = ::mechgen::either(singular, t47 == T(0));
+  const T t48 = T(1) / t47;
+  const T t49 = t45 * t48;
+  const T t50 = t49 * T(3);
+  singular = ::mechgen::either(singular, t28 == T(0));
+  const T t51 = T(1) / t28;
+  const T t52 = t43 * t51;
+  const T t53 = -t3 - t50 - t52;
+  const T t54 = t53 * k2;
+  const T t55 = t37 * t51;
+  const T t56 = k2 * t55;
+  const T t57 = t4 * prepared0;
+  const T t58 = t57 - t56;
+  const T t59 = t12 + t14;
+  const T t60 = t59 * prepared0;
+  const T t61 = prepared6 + t60;
+  const T t62 = t61 * k3;
+  const T t63 = k4 * t37;
+  const T t64 = -t41 - t42;
+  const T t65 = t64 * k5;
+  const T t66 = atan2(t63, t65);
+  const T t67 = prepared0 * t15;
+  const T t68 = k3 * t67;
+  const T t69 = prepared2 - t17;
+  const T t70 = sqrt(t69);
+  const T t71 = t70 * k3;
+  const T t72 = atan2(t68, t71);
+  const T t73 = prepared0 * t8;
+  const T t74 = k2 * t73;
+  const T t75 = t20 * k3;
+  const T t76 = atan2(t74, t75);
+  const T t77 = t3 * k3;
+  const T t78 = t49 + t52 + t77;
+  const T t79 = -t78 - prepared7;
+  const T t80 = t79 * k6;
+  const T t81 = k0 * t55;
+  const T t82 = t43 * t35;
+  const T t83 = t37 * t21;
+  const T t84 = k8 * t83;
+  const T t85 = t82 + t84;
+  const T t86 = t85 * t48;
+  const T t87 = t57 - t86;
+  const T t88 = k3 * t87;
+  const T t89 = t81 - t88;
+  const T t90 = k9 * t49;
+  const T t91 = t3 * k10;
+  const T t92 = t90 + t91;
+  const T t93 = t89 - t92;
+  const T t94 = -prepared8 - t93;
+  const T t95 = k7 * t94;
+  const T t96 = t89 + t92;
+  const T t97 = t96 - prepared8;
+  const T t98 = k7 * t97;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t54, t58, t62, t66, t72, t76, t80, t95, t98), singular)))) {
+    u[0] = t54;
+    u[1] = t58;
+    u[2] = t62;
+    u[3] = t66;
+    u[4] = t72;
+    u[5] = t76;
+    u[6] = t80;
+    u[7] = t95;
+    u[8] = t98;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t19 >= T(0)));
+  outside = ::mechgen::either(outside, !(t32 >= T(0)));
+  outside = ::mechgen::either(outside, !(t69 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t54, t58, t62, t66, t72, t76, t80, t95, t98));
+  ::mechgen::store_if_ok(status, u[0], t54);
+  ::mechgen::store_if_ok(status, u[1], t58);
+  ::mechgen::store_if_ok(status, u[2], t62);
+  ::mechgen::store_if_ok(status, u[3], t66);
+  ::mechgen::store_if_ok(status, u[4], t72);
+  ::mechgen::store_if_ok(status, u[5], t76);
+  ::mechgen::store_if_ok(status, u[6], t80);
+  ::mechgen::store_if_ok(status, u[7], t95);
+  ::mechgen::store_if_ok(status, u[8], t98);
+  return status;
+}
+
+/// What forward_kinematics computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
+template <typename T>
+inline Status forward_kinematics_finish(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 9>& u,
+                         std::array<T, 9>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  const T z = u[2];
+  const T yaw = u[3];
+  const T pitch = u[4];
+  const T roll = u[5];
+  const T s1 = u[6];
+  const T s2 = u[7];
+  const T s3 = u[8];
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = yaw;
+    out[4] = pitch;
+    out[5] = roll;
+    out[6] = s1;
+    out[7] = s2;
+    out[8] = s3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z, yaw, pitch, roll, s1, s2, s3));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], yaw);
+  ::mechgen::store_if_ok(status, out[4], pitch);
+  ::mechgen::store_if_ok(status, out[5], roll);
+  ::mechgen::store_if_ok(status, out[6], s1);
+  ::mechgen::store_if_ok(status, out[7], s2);
+  ::mechgen::store_if_ok(status, out[8], s3);
+  return status;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
+template <typename T>
+inline Status forward_kinematics_converge(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 9>& estimate,
+                           bool* contracted = nullptr) noexcept {
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T alpha1 = in[0];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T alpha2 = in[1];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T alpha3 = in[2];
+  const T prepared15 = prepared[15];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k8 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = cos(alpha1);
+  const T t1 = t0 * prepared11;
+  const T t2 = sin(alpha1);
+  const T t3 = prepared11 * t2;
+  const T t4 = cos(alpha2);
+  const T t5 = t4 * prepared11;
+  const T t6 = sin(alpha2);
+  const T t7 = t6 * prepared11;
+  const T t8 = cos(alpha3);
+  const T t9 = prepared11 * t8;
+  const T t10 = sin(alpha3);
+  const T t11 = t10 * prepared11;
+  return ::mechgen::newton_solve(
+      estimate, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 9>& u, std::array<T, 9>& delta) noexcept -> Status {
+        const T yaw = u[3];
+        const T pitch = u[4];
+        const T roll = u[5];
+        const T s1 = u[6];
+        const T x = u[0];
+        const T y = u[1];
+        const T z = u[2];
+        const T s2 = u[7];
+        const T s3 = u[8];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t12 = sin(yaw);
+        const T t13 = cos(pitch);
+        const T t14 = prepared9 * t13;
+        const T t15 = t12 * t14;
+        const T t16 = -t15;
+        const T t17 = cos(yaw);
+        const T t18 = sin(pitch);
+        const T t19 = prepared9 * t18;
+        const T t20 = t17 * t19;
+        const T t21 = -t20;
+        const T t22 = t17 * t14;
+        const T t23 = t12 * t19;
+        const T t24 = -t23;
+        const T t25 = -t14;
+        const T t26 = cos(roll);
+        const T t27 = t17 * t26;
+        const T t28 = sin(roll);
+        const T t29 = t12 * t28;
+        const T t30 = t18 * t29;
+        const T t31 = t27 + t30;
+        const T t32 = prepared9 * t31;
+        const T t33 = k0 * t32;
+        const T t34 = t15 - t33;
+        const T t35 = t34 * T(0.5);
+        const T t36 = t17 * t28;
+        const T t37 = t14 * t36;
+        const T t38 = k2 * t20;
+        const T t39 = t37 + t38;
+        const T t40 = k1 * t39;
+        const T t41 = t18 * t27;
+        const T t42 = t41 + t29;
+        const T t43 = prepared9 * t42;
+        const T t44 = t43 * k1;
+        const T t45 = k2 * t22;
+        const T t46 = t12 * t26;
+        const T t47 = t18 * t36;
+        const T t48 = t46 - t47;
+        const T t49 = prepared9 * t48;
+        const T t50 = -t45 - t49;
+        const T t51 = k1 * t50;
+        const T t52 = t14 * t29;
+        const T t53 = k0 * t52;
+        const T t54 = t53 + t23;
+        const T t55 = T(0.5) * t54;
+        const T t56 = t18 * t46;
+        const T t57 = t56 - t36;
+        const T t58 = prepared9 * t57;
+        const T t59 = k1 * t58;
+        const T t60 = t28 * t19;
+        const T t61 = t14 * k2;
+        const T t62 = t61 - t60;
+        const T t63 = k1 * t62;
+        const T t64 = t26 * t14;
+        const T t65 = k1 * t64;
+        const T t66 = t15 + t33;
+        const T t67 = t66 * T(0.5);
+        const T t68 = t38 - t37;
+        const T t69 = k1 * t68;
+        const T t70 = -t41 - t29;
+        const T t71 = t70 * prepared9;
+        const T t72 = k1 * t71;
+        const T t73 = t49 - t45;
+        const T t74 = k1 * t73;
+        const T t75 = t23 - t53;
+        const T t76 = t75 * T(0.5);
+        const T t77 = t36 - t56;
+        const T t78 = t77 * prepared9;
+        const T t79 = t78 * k1;
+        const T t80 = t60 + t61;
+        const T t81 = k1 * t80;
+        const T t82 = t64 * k3;
+        const T t83 = s1 - x - t22;
+        const T t84 = -prepared10 - t83;
+        const T t85 = t15 - t1 + y;
+        const T t86 = z - t3 - t19;
+        const T t87 = t86 - prepared12;
+        const T t88 = k4 * x;
+        const T t89 = s2 - t22;
+        const T t90 = t89 * k2;
+        const T t91 = t49 - t88 - t5 - t90;
+        const T t92 = prepared13 - t91;
+        const T t93 = k1 * t92;
+        const T t94 = s2 - t32;
+        const T t95 = t94 * k0;
+        const T t96 = T(2) * y;
+        const T t97 = t15 - t96;
+        const T t98 = t95 - t5 + t97;
+        const T t99 = -prepared14 - t98;
+        const T t100 = t99 * T(0.5);
+        const T t101 = t28 * t14;
+        const T t102 = k1 * t101;
+        const T t103 = t19 * T(0.5);
+        const T t104 = z + t103;
+        const T t105 = t102 - t7 + t104;
+        const T t106 = t105 - prepared12;
+        const T t107 = s3 - t22;
+        const T t108 = t107 * k2;
+        const T t109 = t9 - t88 - t49 - t108;
+        const T t110 = prepared13 - t109;
+        const T t111 = k1 * t110;
+        const T t112 = s3 - t32;
+        const T t113 = t112 * k0;
+        const T t114 = t97 - t9 - t113;
+        const T t115 = prepared14 - t114;
+        const T t116 = T(0.5) * t115;
+        const T t117 = t11 + t102 - t104;
+        const T t118 = -prepared12 - t117;
+        const T t119 = prepared12 + t117;
+        const T t120 = t87 + t119;
+        const T t121 = T(1) / t64;
+        const T t122 = t64 * t121;
+        const T t123 = t106 - t87;
+        const T t124 = t122 * t123;
+        const T t125 = t120 - t124;
+        const T t126 = t60 - t61;
+        const T t127 = k1 * t126;
+        const T t128 = t14 - t127;
+        const T t129 = t122 * t128;
+        const T t130 = k4 * t14;
+        const T t131 = t80 + t130;
+        const T t132 = k1 * t131;
+        const T t133 = t129 + t132;
+        const T t134 = t125 / t133;
+        const T t135 = t134 * t128;
+        const T t136 = t135 + t123;
+        const T t137 = t136 * t121;
+        const T t138 = t43 * t137;
+        const T t139 = t138 * k4;
+        const T t140 = T(3) * t23;
+        const T t141 = t140 + t53;
+        const T t142 = t37 - t38;
+        const T t143 = t142 + t39;
+        const T t144 = t143 * T(3);
+        const T t145 = t141 + t144;
+        const T t146 = t53 - t140;
+        const T t147 = t145 - t146;
+        const T t148 = t147 * t134;
+        const T t149 = t138 * k5;
+        const T t150 = prepared14 + t98;
+        const T t151 = t150 * T(0.5);
+        const T t152 = t85 + t151;
+        const T t153 = k6 * t152;
+        const T t154 = t109 - prepared13;
+        const T t155 = t91 - prepared13;
+        const T t156 = t154 - t155;
+        const T t157 = t156 - t153;
+        const T t158 = t114 - prepared14;
+        const T t159 = t158 * T(0.5);
+        const T t160 = t85 + t159;
+        const T t161 = k6 * t160;
+        const T t162 = t157 - t161;
+        const T t163 = t162 * T(3);
+        const T t164 = t148 - t149 + t163;
+        const T t165 = t45 + t49;
+        const T t166 = k4 * t22;
+        const T t167 = t165 + t166;
+        const T t168 = t34 - t66;
+        const T t169 = t167 - t168;
+        const T t170 = t73 - t166;
+        const T t171 = t169 - t170;
+        const T t172 = t164 / t171;
+        const T t173 = t172 * t34;
+        const T t174 = t173 * k7;
+        const T t175 = t137 * t58;
+        const T t176 = t141 * t134;
+        const T t177 = t172 * t167;
+        const T t178 = t176 - t177;
+        const T t179 = T(0.5) * t178;
+        const T t180 = t175 + t152 - t179;
+        const T t181 = k6 * t180;
+        const T t182 = t39 * t134;
+        const T t183 = t174 - t139 - t181 + t182 - t155;
+        const T t184 = k1 * t183;
+        const T t185 = t23 * t134;
+        const T t186 = t172 * t22;
+        const T t187 = t186 * k2;
+        const T t188 = t85 - t185 + t187;
+        const T t189 = t14 * t134;
+        const T t190 = t87 - t189;
+        const T t191 = t172 * k8;
+        const T t192 = -t134;
+        const T t193 = k4 * t137;
+        const T t194 = t15 * t172;
+        const T t195 = t194 * k2;
+        const T t196 = t134 * t20;
+        const T t197 = prepared10 + t83;
+        const T t198 = t195 + t196 + t197 + t184;
+        const T t199 = k4 * t180;
+        const T t200 = t146 * t134;
+        const T t201 = t172 * t170;
+        const T t202 = t200 - t201;
+        const T t203 = t202 * T(0.5);
+        const T t204 = t175 - t160 - t203;
+        const T t205 = k4 * t204;
+        const T t206 = t171 * T(0.5);
+        const bool pivot0_ok = ::mechgen::pivot_acceptable(t206);
+        const bool pivot1_ok = ::mechgen::pivot_acceptable(t65, t82);
+        const bool pivot2_ok = ::mechgen::pivot_acceptable(t133);
+        std::array<T, 9> solution0 = {t184, t188, t190, t191, t192, t193, t198, t199, t205};  // by the planned elimination
+        if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+          // a planned pivot is below a tenth of its column here: the general solve
+          std::array<T, 81> system0 = {
+              T(1), T(0), T(0), t16, t21, T(0), T(-1), T(0), T(0),
+              T(0), T(1), T(0), t22, t24, T(0), T(0), T(0), T(0),
+              T(0), T(0), T(1), T(0), t25, T(0), T(0), T(0), T(0),
+              T(1), T(0), T(0), t35, t40, t44, T(0), T(0.5), T(0),
+              T(0), T(1), T(0), t51, t55, t59, T(0), k3, T(0),
+              T(0), T(0), T(1), T(0), t63, t65, T(0), T(0), T(0),
+              T(1), T(0), T(0), t67, t69, t72, T(0), T(0), T(0.5),
+              T(0), T(1), T(0), t74, t76, t79, T(0), T(0), k1,
+              T(0), T(0), T(1), T(0), t81, t82, T(0), T(0), T(0)};
+          solution0 = {t84, t85, t87, t93, t100, t106, t111, t116, t118};
+          if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+            return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+        }
+        const T t207 = t64 * t171 * t133;
+        const T t208 = t17 * t17;
+        const T t209 = t18 * t18;
+        const T t210 = t208 * t209;
+        const T t211 = t12 * t12;
+        const T t212 = t13 * t13;
+        const T t213 = t211 * t212;
+        const T t214 = t210 + t213;
+        const T t215 = prepared15 * t214;
+        const T t216 = t215 + T(2);
+        const T t217 = prepared15 * t212;
+        const T t218 = t217 + T(1);
+        const T t219 = t212 * t208;
+        const T t220 = t211 * t209;
+        const T t221 = t219 + t220;
+        const T t222 = t221 * prepared15;
+        const T t223 = t222 + T(1);
+        const T t224 = t39 * t39;
+        const T t225 = t34 * t34;
+        const T t226 = t225 * k7;
+        const T t227 = t42 * t42;
+        const T t228 = t227 * prepared15;
+        const T t229 = t224 + t226 + t228;
+        const T t230 = t229 + k9;
+        const T t231 = t54 * t54;
+        const T t232 = k7 * t231;
+        const T t233 = t165 * t165;
+        const T t234 = t57 * t57;
+        const T t235 = prepared15 * t234;
+        const T t236 = t232 + t233 + t235;
+        const T t237 = k10 + t236;
+        const T t238 = t80 * t80;
+        const T t239 = t26 * t26;
+        const T t240 = t239 * t217;
+        const T t241 = t238 + t240;
+        const T t242 = k11 + t241;
+        const T t243 = t142 * t142;
+        const T t244 = t66 * t66;
+        const T t245 = t244 * k7;
+        const T t246 = t243 + t228 + t245;
+        const T t247 = t246 + k9;
+        const T t248 = t126 * t126;
+        const T t249 = t240 + t248;
+        const T t250 = k11 + t249;
+        const T t251 = t73 * t73;
+        const T t252 = t75 * t75;
+        const T t253 = t252 * k7;
+        const T t254 = t251 + t253 + t235;
+        const T t255 = t254 + k10;
+        const T t256 = t216 * t218 * t223 * t230 * t237 * t242 * t247 * t250 * t255;
+        const T t257 = t256 * T(0.94921875);
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t207, t257));
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
+        delta[0] = solution0[0];
+        delta[1] = solution0[1];
+        delta[2] = solution0[2];
+        delta[3] = solution0[3];
+        delta[4] = solution0[4];
+        delta[5] = solution0[5];
+        delta[6] = solution0[6];
+        delta[7] = solution0[7];
+        delta[8] = solution0[8];
+        return Status::ok;
+      },
+      contracted);
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
+/// out: x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m] (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 9>& warm_start,
+                  std::array<T, 9>& out) noexcept {
+  std::array<T, 9> estimate = warm_start;
+  const Status solved = detail::forward_kinematics_converge(prepared, in, estimate);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_finish(prepared, in, estimate, out);
+}
+
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status forward_kinematics_mode_determinant(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+  const T roll = in[8];
+  const T prepared16 = prepared[16];
+  const T pitch = in[7];
+  const T yaw = in[6];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3247595264191645, 0.3247595f);  // (3/16*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
+  const T t2 = prepared16 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = t4 * t2;
+  const T t6 = k0 * t5;
+  const T t7 = sin(yaw);
+  const T t8 = t7 * t0;
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
+  const T t11 = t4 * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 - t12;
+  const T t14 = prepared16 * t13;
+  const T t15 = t6 + t14;
+  const T t16 = k1 * t5;
+  const T t17 = t15 + t16;
+  const T t18 = t7 * t2;
+  const T t19 = t4 * t0;
+  const T t20 = t7 * t10;
+  const T t21 = t9 * t20;
+  const T t22 = t19 + t21;
+  const T t23 = prepared16 * t22;
+  const T t24 = k2 * t23;
+  const T t25 = t18 - t24;
+  const T t26 = t18 + t24;
+  const T t27 = t25 - t26;
+  const T t28 = t17 - t27;
+  const T t29 = t14 - t6;
+  const T t30 = t29 - t16;
+  const T t31 = t28 - t30;
+  singular = ::mechgen::either(singular, t3 == T(0));
+  const T t32 = t3 / t3;
+  const T t33 = prepared16 * t10 * t9;
+  const T t34 = t2 * k0;
+  const T t35 = t33 - t34;
+  const T t36 = k3 * t35;
+  const T t37 = t2 - t36;
+  const T t38 = t32 * t37;
+  const T t39 = t33 + t34;
+  const T t40 = k1 * t2;
+  const T t41 = t39 + t40;
+  const T t42 = k3 * t41;
+  const T t43 = t38 + t42;
+  const T t44 = t3 * t31 * t43;
+  const T t45 = t44 * k4;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 9>& out) noexcept {
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f)};
+  const std::array<T, 9> home_u = {T(0), T(0), ::mechgen::constant<T>(0.196, 0.196f), T(0), T(0), T(0), T(0), T(0), T(0)};
+  std::array<T, 9> u{};
+  Status status = detail::forward_kinematics_initial_guess(prepared, in, u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate, bool& contracted) noexcept {
+        std::array<T, 3> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::forward_kinematics_converge(prepared, in_at, estimate, &contracted);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 9>& estimate, T& det) noexcept {
+        std::array<T, 12> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 9; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 1> measures{};
+        const Status measured = detail::forward_kinematics_mode_determinant(prepared, coordinates, measures);
+        det = measures[0];
+        return measured;
+      },
+      [&](std::array<T, 9>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 3> home_in{};
+        for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+        return detail::forward_kinematics_initial_guess(prepared, home_in, start);
+      });
+  if (status != Status::ok) return status;
+  return detail::forward_kinematics_finish(prepared, in, u, out);
+}
+
 }  // namespace mechgen::capaman

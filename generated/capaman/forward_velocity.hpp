@@ -330,4 +330,356 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_velocity's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardVelocityPrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// body's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.b, t0)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.b;
+    prepared[2] = t0;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.b, t0));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_velocity(const Params<T>& p, ForwardVelocityPrepared<T>& prepared) noexcept {
+  ForwardVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_velocity and its details again, reading prepare_forward_velocity's values instead of Params.
+
+/// The task rates that given actuated rates produce at a pose.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s]
+/// out: x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s], s1_d [m/s], s2_d [m/s], s3_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_velocity(const ForwardVelocityPrepared<T>& prepared, const std::array<T, 15>& in, std::array<T, 9>& out) noexcept {
+  const T yaw = in[6];
+  const T prepared0 = prepared[0];
+  const T pitch = in[7];
+  const T roll = in[8];
+  const T prepared1 = prepared[1];
+  const T alpha1 = in[0];
+  const T alpha1_d = in[12];
+  const T alpha2_d = in[13];
+  const T alpha2 = in[1];
+  const T alpha3_d = in[14];
+  const T alpha3 = in[2];
+  const T prepared2 = prepared[2];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k6 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = prepared0 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
+  const T t7 = t5 * t6;
+  const T t8 = prepared0 * t7;
+  const T t9 = -t8;
+  const T t10 = t5 * t2;
+  const T t11 = t0 * t6;
+  const T t12 = prepared0 * t11;
+  const T t13 = -t12;
+  const T t14 = -t2;
+  const T t15 = cos(roll);
+  const T t16 = t5 * t15;
+  const T t17 = sin(roll);
+  const T t18 = t17 * t11;
+  const T t19 = t16 + t18;
+  const T t20 = prepared0 * t19;
+  const T t21 = k0 * t20;
+  const T t22 = t3 - t21;
+  const T t23 = t22 * T(0.5);
+  const T t24 = t17 * t10;
+  const T t25 = k2 * t8;
+  const T t26 = t24 + t25;
+  const T t27 = k1 * t26;
+  const T t28 = t15 * t7;
+  const T t29 = t0 * t17;
+  const T t30 = t28 + t29;
+  const T t31 = prepared0 * t30;
+  const T t32 = t31 * k1;
+  const T t33 = k2 * t10;
+  const T t34 = t0 * t15;
+  const T t35 = t17 * t7;
+  const T t36 = t34 - t35;
+  const T t37 = prepared0 * t36;
+  const T t38 = -t33 - t37;
+  const T t39 = k1 * t38;
+  const T t40 = t17 * t3;
+  const T t41 = k0 * t40;
+  const T t42 = t41 + t12;
+  const T t43 = T(0.5) * t42;
+  const T t44 = t15 * t11;
+  const T t45 = t5 * t17;
+  const T t46 = t44 - t45;
+  const T t47 = prepared0 * t46;
+  const T t48 = k1 * t47;
+  const T t49 = prepared0 * t6 * t17;
+  const T t50 = t2 * k2;
+  const T t51 = t50 - t49;
+  const T t52 = k1 * t51;
+  const T t53 = t15 * t2;
+  const T t54 = k1 * t53;
+  const T t55 = t3 + t21;
+  const T t56 = t55 * T(0.5);
+  const T t57 = t25 - t24;
+  const T t58 = k1 * t57;
+  const T t59 = -t28 - t29;
+  const T t60 = t59 * prepared0;
+  const T t61 = k1 * t60;
+  const T t62 = t37 - t33;
+  const T t63 = k1 * t62;
+  const T t64 = t12 - t41;
+  const T t65 = t64 * T(0.5);
+  const T t66 = t45 - t44;
+  const T t67 = t66 * prepared0;
+  const T t68 = t67 * k1;
+  const T t69 = t49 + t50;
+  const T t70 = k1 * t69;
+  const T t71 = t53 * k3;
+  const T t72 = sin(alpha1);
+  const T t73 = prepared1 * t72 * alpha1_d;
+  const T t74 = -t73;
+  const T t75 = cos(alpha1);
+  const T t76 = t75 * alpha1_d;
+  const T t77 = prepared1 * t76;
+  const T t78 = sin(alpha2);
+  const T t79 = alpha2_d * t78;
+  const T t80 = prepared1 * t79;
+  const T t81 = k1 * t80;
+  const T t82 = t80 * T(0.5);
+  const T t83 = cos(alpha2);
+  const T t84 = alpha2_d * t83;
+  const T t85 = prepared1 * t84;
+  const T t86 = sin(alpha3);
+  const T t87 = alpha3_d * t86;
+  const T t88 = prepared1 * t87;
+  const T t89 = k3 * t88;
+  const T t90 = T(0.5) * t88;
+  const T t91 = cos(alpha3);
+  const T t92 = alpha3_d * t91;
+  const T t93 = prepared1 * t92;
+  const T t94 = t76 - t92;
+  const T t95 = t94 * prepared1;
+  const T t96 = T(1) / t53;
+  const T t97 = t53 * t96;
+  const T t98 = t84 - t76;
+  const T t99 = t98 * prepared1;
+  const T t100 = t97 * t99;
+  const T t101 = t95 - t100;
+  const T t102 = t49 - t50;
+  const T t103 = k1 * t102;
+  const T t104 = t2 - t103;
+  const T t105 = t97 * t104;
+  const T t106 = k4 * t2;
+  const T t107 = t69 + t106;
+  const T t108 = k1 * t107;
+  const T t109 = t105 + t108;
+  const T t110 = t101 / t109;
+  const T t111 = t110 * t26;
+  const T t112 = t111 + t80;
+  const T t113 = T(1.5) * t112;
+  const T t114 = t110 * t104;
+  const T t115 = t114 + t99;
+  const T t116 = t115 * t96;
+  const T t117 = t116 * t47;
+  const T t118 = T(3) * t12;
+  const T t119 = t118 + t41;
+  const T t120 = t119 * t110;
+  const T t121 = t120 * T(0.5);
+  const T t122 = t33 + t37;
+  const T t123 = k4 * t10;
+  const T t124 = t122 + t123;
+  const T t125 = t73 + t90;
+  const T t126 = t79 + t87;
+  const T t127 = prepared1 * t126;
+  const T t128 = t73 + t82;
+  const T t129 = k5 * t128;
+  const T t130 = t127 + t129;
+  const T t131 = T(1.5) * t130;
+  const T t132 = t125 + t131;
+  const T t133 = t31 * t116;
+  const T t134 = k6 * t133;
+  const T t135 = t24 - t25;
+  const T t136 = t135 + t26;
+  const T t137 = t136 * T(3);
+  const T t138 = t119 + t137;
+  const T t139 = t41 - t118;
+  const T t140 = t138 - t139;
+  const T t141 = t110 * t140;
+  const T t142 = t141 * T(0.5);
+  const T t143 = t132 - t134 + t142;
+  const T t144 = t22 - t55;
+  const T t145 = t124 - t144;
+  const T t146 = t62 - t123;
+  const T t147 = t145 - t146;
+  const T t148 = t143 / t147;
+  const T t149 = t124 * t148;
+  const T t150 = t117 - t121 + t149 - t128;
+  const T t151 = t22 * t148;
+  const T t152 = t151 - t150;
+  const T t153 = k0 * t133;
+  const T t154 = t152 - t153;
+  const T t155 = t113 + t154;
+  const T t156 = t155 * k2;
+  const T t157 = t110 * t12;
+  const T t158 = t10 * t148;
+  const T t159 = k4 * t158;
+  const T t160 = t159 - t73 - t157;
+  const T t161 = t110 * t2;
+  const T t162 = t77 - t161;
+  const T t163 = k7 * t148;
+  const T t164 = -t110;
+  const T t165 = k4 * t116;
+  const T t166 = -t113 - t154;
+  const T t167 = t3 * t148;
+  const T t168 = t167 * T(2);
+  const T t169 = t110 * t8;
+  const T t170 = t169 * k0;
+  const T t171 = t168 - t166 + t170;
+  const T t172 = k2 * t171;
+  const T t173 = k4 * t150;
+  const T t174 = t110 * t139;
+  const T t175 = t174 * T(0.5);
+  const T t176 = t146 * t148;
+  const T t177 = t125 - t175 + t117 + t176;
+  const T t178 = k4 * t177;
+  const T t179 = t147 * T(0.5);
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(t179);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(t54, t71);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(t109);
+  std::array<T, 9> solution0 = {t156, t160, t162, t163, t164, t165, t172, t173, t178};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0),
+        T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0)};
+    solution0 = {T(0), t74, t77, t81, t82, t85, t89, t90, t93};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t180 = t53 * t147 * t109;
+  const T t181 = t5 * t5;
+  const T t182 = t6 * t6;
+  const T t183 = t181 * t182;
+  const T t184 = t0 * t0;
+  const T t185 = t1 * t1;
+  const T t186 = t184 * t185;
+  const T t187 = t183 + t186;
+  const T t188 = prepared2 * t187;
+  const T t189 = t188 + T(2);
+  const T t190 = prepared2 * t185;
+  const T t191 = t190 + T(1);
+  const T t192 = t185 * t181;
+  const T t193 = t184 * t182;
+  const T t194 = t192 + t193;
+  const T t195 = t194 * prepared2;
+  const T t196 = t195 + T(1);
+  const T t197 = t26 * t26;
+  const T t198 = t22 * t22;
+  const T t199 = t198 * k8;
+  const T t200 = t30 * t30;
+  const T t201 = t200 * prepared2;
+  const T t202 = t197 + t199 + t201;
+  const T t203 = t202 + k9;
+  const T t204 = t42 * t42;
+  const T t205 = k8 * t204;
+  const T t206 = t122 * t122;
+  const T t207 = t46 * t46;
+  const T t208 = prepared2 * t207;
+  const T t209 = t205 + t206 + t208;
+  const T t210 = k10 + t209;
+  const T t211 = t69 * t69;
+  const T t212 = t15 * t15;
+  const T t213 = t212 * t190;
+  const T t214 = t211 + t213;
+  const T t215 = k11 + t214;
+  const T t216 = t135 * t135;
+  const T t217 = t55 * t55;
+  const T t218 = t217 * k8;
+  const T t219 = t216 + t201 + t218;
+  const T t220 = t219 + k9;
+  const T t221 = t102 * t102;
+  const T t222 = t213 + t221;
+  const T t223 = k11 + t222;
+  const T t224 = t62 * t62;
+  const T t225 = t64 * t64;
+  const T t226 = t225 * k8;
+  const T t227 = t224 + t226 + t208;
+  const T t228 = t227 + k10;
+  const T t229 = t189 * t191 * t196 * t203 * t210 * t215 * t220 * t223 * t228;
+  const T t230 = t229 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t180, t230));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]), singular)))) {
+    out[0] = solution0[0];
+    out[1] = solution0[1];
+    out[2] = solution0[2];
+    out[3] = solution0[3];
+    out[4] = solution0[4];
+    out[5] = solution0[5];
+    out[6] = solution0[6];
+    out[7] = solution0[7];
+    out[8] = solution0[8];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8]));
+  ::mechgen::store_if_ok(status, out[0], solution0[0]);
+  ::mechgen::store_if_ok(status, out[1], solution0[1]);
+  ::mechgen::store_if_ok(status, out[2], solution0[2]);
+  ::mechgen::store_if_ok(status, out[3], solution0[3]);
+  ::mechgen::store_if_ok(status, out[4], solution0[4]);
+  ::mechgen::store_if_ok(status, out[5], solution0[5]);
+  ::mechgen::store_if_ok(status, out[6], solution0[6]);
+  ::mechgen::store_if_ok(status, out[7], solution0[7]);
+  ::mechgen::store_if_ok(status, out[8], solution0[8]);
+  return status;
+}
+
 }  // namespace mechgen::capaman

@@ -1955,4 +1955,2092 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return detail::inverse_dynamics_joint_finish(p, in, u, out);
 }
 
+/// inverse_dynamics_joint's prepared form: the 30 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsJointPrepared : std::array<T, 30> {};
+
+namespace detail {
+
+/// initial_guess's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3849001794597505, 0.38490018f);  // (2/9*pow(3, 1/2))
+  const T t0 = p.r_p * p.r_p;
+  const T t1 = T(9) * t0;
+  const T t2 = p.b * p.b;
+  const T t3 = p.r_p * T(3);
+  const T t4 = p.b * t2;
+  const T t5 = p.h * T(3);
+  const T t6 = p.r_b * k0;
+  const T t7 = p.r_b * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.b, p.r_p, t1, t2, t3, t4, t5, t6, t7)))) {
+    prepared[0] = p.b;
+    prepared[1] = p.r_p;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    prepared[7] = t6;
+    prepared[8] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.b, p.r_p, t1, t2, t3, t4, t5, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.b);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  ::mechgen::store_if_ok(status, prepared[7], t6);
+  ::mechgen::store_if_ok(status, prepared[8], t7);
+  return status;
+}
+
+/// converge's 7 prepared values, from the parameters alone (prepared[9] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_converge(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T t0 = p.r_b * k0;
+  const T t1 = p.r_b * k1;
+  const T t2 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.r_b, p.b, p.h, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.r_b;
+    prepared[2] = p.b;
+    prepared[3] = p.h;
+    prepared[4] = t0;
+    prepared[5] = t1;
+    prepared[6] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.r_b, p.b, p.h, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_b);
+  ::mechgen::store_if_ok(status, prepared[2], p.b);
+  ::mechgen::store_if_ok(status, prepared[3], p.h);
+  ::mechgen::store_if_ok(status, prepared[4], t0);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  ::mechgen::store_if_ok(status, prepared[6], t2);
+  return status;
+}
+
+/// finish's 13 prepared values, from the parameters alone (prepared[16] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.m_c * p.g;
+  const T t1 = p.r_p * p.r_p;
+  const T t2 = p.m * t1;
+  const T t3 = p.b * p.b;
+  const T t4 = p.I_Gb + p.I_Gd;
+  const T t5 = p.m_b + p.m_d;
+  const T t6 = t5 * p.g;
+  const T t7 = p.b * t6;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.b, p.m_c, p.g, t0, p.r_p, p.m, t1, t2, t3, t4, t5, t6, t7)))) {
+    prepared[0] = p.b;
+    prepared[1] = p.m_c;
+    prepared[2] = p.g;
+    prepared[3] = t0;
+    prepared[4] = p.r_p;
+    prepared[5] = p.m;
+    prepared[6] = t1;
+    prepared[7] = t2;
+    prepared[8] = t3;
+    prepared[9] = t4;
+    prepared[10] = t5;
+    prepared[11] = t6;
+    prepared[12] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.b, p.m_c, p.g, t0, p.r_p, p.m, t1, t2, t3, t4, t5, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.b);
+  ::mechgen::store_if_ok(status, prepared[1], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[2], p.g);
+  ::mechgen::store_if_ok(status, prepared[3], t0);
+  ::mechgen::store_if_ok(status, prepared[4], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[5], p.m);
+  ::mechgen::store_if_ok(status, prepared[6], t1);
+  ::mechgen::store_if_ok(status, prepared[7], t2);
+  ::mechgen::store_if_ok(status, prepared[8], t3);
+  ::mechgen::store_if_ok(status, prepared[9], t4);
+  ::mechgen::store_if_ok(status, prepared[10], t5);
+  ::mechgen::store_if_ok(status, prepared[11], t6);
+  ::mechgen::store_if_ok(status, prepared[12], t7);
+  return status;
+}
+
+/// mode_determinant's 1 prepared values, from the parameters alone (prepared[29] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_mode_determinant(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p)))) {
+    prepared[0] = p.r_p;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_joint(const Params<T>& p, InverseDynamicsJointPrepared<T>& prepared) noexcept {
+  InverseDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_converge(p, values.data() + 9);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_finish(p, values.data() + 16);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_mode_determinant(p, values.data() + 29);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_joint and its details again, reading prepare_inverse_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The model's initial guess of x, y, z, yaw, pitch, roll, s1, s2, s3 (fast, exact at the home pose).
+template <typename T>
+inline Status inverse_dynamics_joint_initial_guess(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 9>& u) noexcept {
+  const T alpha2 = in[1];
+  const T alpha3 = in[2];
+  const T prepared0 = prepared[0];
+  const T alpha1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared1 = prepared[1];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k4 = ::mechgen::constant<T>(0.06415002990995841, 0.06415003f);  // (1/27*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.12830005981991682, 0.12830006f);  // (2/27*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k7 = ::mechgen::constant<T>(2.598076211353316, 2.598076f);  // (3/2*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k10 = ::mechgen::constant<T>(0.1111111111111111, 0.11111111f);  // 1/9
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(alpha2);
+  const T t1 = cos(alpha3);
+  const T t2 = t0 - t1;
+  const T t3 = t2 * prepared0;
+  const T t4 = cos(alpha1);
+  const T t5 = t4 + t0 + t1;
+  const T t6 = sin(alpha2);
+  const T t7 = sin(alpha3);
+  const T t8 = t6 - t7;
+  const T t9 = t8 * t8;
+  const T t10 = t9 * prepared3;
+  const T t11 = t10 * T(3);
+  const T t12 = sin(alpha1);
+  const T t13 = T(2) * t12;
+  const T t14 = t6 + t7;
+  const T t15 = t14 - t13;
+  const T t16 = t15 * t15;
+  const T t17 = t16 * prepared3;
+  const T t18 = t11 + t17;
+  const T t19 = prepared2 - t18;
+  const T t20 = sqrt(t19);
+  const T t21 = t20 * prepared1;
+  const T t22 = t21 * T(3);
+  const T t23 = t17 - t22;
+  const T t24 = t23 - prepared2;
+  const T t25 = t5 * prepared0 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t20 + prepared4;
+  const T t28 = t27 * t27;
+  const T t29 = t5 * t5;
+  const T t30 = prepared3 * t29;
+  const T t31 = T(4) * t30;
+  const T t32 = t28 - t31;
+  const T t33 = sqrt(t32);
+  const T t34 = t8 * t15;
+  const T t35 = prepared3 * t34;
+  const T t36 = t33 * t35;
+  const T t37 = t36 - t26;
+  const T t38 = t37 * t35;
+  const T t39 = k0 * t38;
+  const T t40 = t33 * t24;
+  const T t41 = t40 * k0;
+  const T t42 = t5 * prepared5 * t34;
+  const T t43 = t41 + t42;
+  const T t44 = t43 * t21;
+  const T t45 = t44 - t39;
+  const T t46 = t17 - prepared2;
+  const T t47 = t28 * t46;
+  singular = ::mechgen::either(singular, t47 == T(0));
+  const T t48 = T(1) / t47;
+  const T t49 = t45 * t48;
+  const T t50 = t49 * T(3);
+  singular = ::mechgen::either(singular, t28 == T(0));
+  const T t51 = T(1) / t28;
+  const T t52 = t43 * t51;
+  const T t53 = -t3 - t50 - t52;
+  const T t54 = t53 * k2;
+  const T t55 = t37 * t51;
+  const T t56 = k2 * t55;
+  const T t57 = t4 * prepared0;
+  const T t58 = t57 - t56;
+  const T t59 = t12 + t14;
+  const T t60 = t59 * prepared0;
+  const T t61 = prepared6 + t60;
+  const T t62 = t61 * k3;
+  const T t63 = k4 * t37;
+  const T t64 = -t41 - t42;
+  const T t65 = t64 * k5;
+  const T t66 = atan2(t63, t65);
+  const T t67 = prepared0 * t15;
+  const T t68 = k3 * t67;
+  const T t69 = prepared2 - t17;
+  const T t70 = sqrt(t69);
+  const T t71 = t70 * k3;
+  const T t72 = atan2(t68, t71);
+  const T t73 = prepared0 * t8;
+  const T t74 = k2 * t73;
+  const T t75 = t20 * k3;
+  const T t76 = atan2(t74, t75);
+  const T t77 = t3 * k3;
+  const T t78 = t49 + t52 + t77;
+  const T t79 = -t78 - prepared7;
+  const T t80 = t79 * k6;
+  const T t81 = k0 * t55;
+  const T t82 = t43 * t35;
+  const T t83 = t37 * t21;
+  const T t84 = k8 * t83;
+  const T t85 = t82 + t84;
+  const T t86 = t85 * t48;
+  const T t87 = t57 - t86;
+  const T t88 = k3 * t87;
+  const T t89 = t81 - t88;
+  const T t90 = k9 * t49;
+  const T t91 = t3 * k10;
+  const T t92 = t90 + t91;
+  const T t93 = t89 - t92;
+  const T t94 = -prepared8 - t93;
+  const T t95 = k7 * t94;
+  const T t96 = t89 + t92;
+  const T t97 = t96 - prepared8;
+  const T t98 = k7 * t97;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t54, t58, t62, t66, t72, t76, t80, t95, t98), singular)))) {
+    u[0] = t54;
+    u[1] = t58;
+    u[2] = t62;
+    u[3] = t66;
+    u[4] = t72;
+    u[5] = t76;
+    u[6] = t80;
+    u[7] = t95;
+    u[8] = t98;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t19 >= T(0)));
+  outside = ::mechgen::either(outside, !(t32 >= T(0)));
+  outside = ::mechgen::either(outside, !(t69 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t54, t58, t62, t66, t72, t76, t80, t95, t98));
+  ::mechgen::store_if_ok(status, u[0], t54);
+  ::mechgen::store_if_ok(status, u[1], t58);
+  ::mechgen::store_if_ok(status, u[2], t62);
+  ::mechgen::store_if_ok(status, u[3], t66);
+  ::mechgen::store_if_ok(status, u[4], t72);
+  ::mechgen::store_if_ok(status, u[5], t76);
+  ::mechgen::store_if_ok(status, u[6], t80);
+  ::mechgen::store_if_ok(status, u[7], t95);
+  ::mechgen::store_if_ok(status, u[8], t98);
+  return status;
+}
+
+/// What inverse_dynamics_joint computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
+template <typename T>
+inline Status inverse_dynamics_joint_finish(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 9>& u,
+                         std::array<T, 18>& out) noexcept {
+  const T prepared16 = prepared[16];
+  const T prepared19 = prepared[19];
+  const T yaw = u[3];
+  const T prepared20 = prepared[20];
+  const T pitch = u[4];
+  const T roll = u[5];
+  const T prepared21 = prepared[21];
+  const T alpha1 = in[0];
+  const T alpha1_d = in[3];
+  const T alpha2_d = in[4];
+  const T alpha2 = in[1];
+  const T alpha3_d = in[5];
+  const T alpha3 = in[2];
+  const T alpha1_dd = in[6];
+  const T alpha2_dd = in[7];
+  const T alpha3_dd = in[8];
+  const T prepared18 = prepared[18];
+  const T prepared22 = prepared[22];
+  const T prepared23 = prepared[23];
+  const T prepared24 = prepared[24];
+  const T prepared17 = prepared[17];
+  const T prepared25 = prepared[25];
+  const T prepared26 = prepared[26];
+  const T prepared28 = prepared[28];
+  const T prepared27 = prepared[27];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k8 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(13.856406460551018, 13.856406f);  // (8*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
+  const T k14 = ::mechgen::constant<T>(10.666666666666666, 10.666667f);  // 32/3
+  const T k15 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k16 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k17 = ::mechgen::constant<T>(5.333333333333333, 5.3333335f);  // 16/3
+  const T k18 = ::mechgen::constant<T>(18.475208614068023, 18.475208f);  // (32/3*pow(3, 1/2))
+  const T k19 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k20 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k21 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = prepared20 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = cos(yaw);
+  const T t6 = t5 * t2;
+  const T t7 = cos(roll);
+  const T t8 = t5 * t7;
+  const T t9 = sin(pitch);
+  const T t10 = sin(roll);
+  const T t11 = t9 * t10;
+  const T t12 = t0 * t11;
+  const T t13 = t8 + t12;
+  const T t14 = prepared20 * t13;
+  const T t15 = k0 * t14;
+  const T t16 = t3 - t15;
+  const T t17 = t16 * T(0.5);
+  const T t18 = k2 * t6;
+  const T t19 = t0 * t7;
+  const T t20 = t5 * t11;
+  const T t21 = t19 - t20;
+  const T t22 = prepared20 * t21;
+  const T t23 = -t18 - t22;
+  const T t24 = k1 * t23;
+  const T t25 = t3 + t15;
+  const T t26 = t25 * T(0.5);
+  const T t27 = t22 - t18;
+  const T t28 = k1 * t27;
+  const T t29 = prepared20 * t9;
+  const T t30 = t5 * t29;
+  const T t31 = -t30;
+  const T t32 = t0 * t29;
+  const T t33 = -t32;
+  const T t34 = -t2;
+  const T t35 = t1 * t10;
+  const T t36 = prepared20 * t35;
+  const T t37 = t5 * t36;
+  const T t38 = k2 * t30;
+  const T t39 = t37 + t38;
+  const T t40 = k1 * t39;
+  const T t41 = t0 * t36;
+  const T t42 = k0 * t41;
+  const T t43 = t42 + t32;
+  const T t44 = T(0.5) * t43;
+  const T t45 = t10 * t29;
+  const T t46 = t2 * k2;
+  const T t47 = t46 - t45;
+  const T t48 = k1 * t47;
+  const T t49 = t38 - t37;
+  const T t50 = k1 * t49;
+  const T t51 = t32 - t42;
+  const T t52 = t51 * T(0.5);
+  const T t53 = t45 + t46;
+  const T t54 = k1 * t53;
+  const T t55 = t9 * t7;
+  const T t56 = t5 * t55;
+  const T t57 = t0 * t10;
+  const T t58 = t56 + t57;
+  const T t59 = prepared20 * t58;
+  const T t60 = t59 * k1;
+  const T t61 = t0 * t55;
+  const T t62 = t5 * t10;
+  const T t63 = t61 - t62;
+  const T t64 = prepared20 * t63;
+  const T t65 = k1 * t64;
+  const T t66 = t7 * t1;
+  const T t67 = prepared20 * t66;
+  const T t68 = k1 * t67;
+  const T t69 = -t56 - t57;
+  const T t70 = t69 * prepared20;
+  const T t71 = k1 * t70;
+  const T t72 = t62 - t61;
+  const T t73 = t72 * prepared20;
+  const T t74 = t73 * k1;
+  const T t75 = t67 * k3;
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(T(-1), T(1), t4, t31);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(T(1), t34);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(T(1), t6, t33);
+  const T t76 = t18 + t22;
+  const T t77 = k4 * t6;
+  const T t78 = -t76 - t77;
+  const T t79 = k1 * t78;
+  const T t80 = T(3) * t32;
+  const T t81 = t80 + t42;
+  const T t82 = t81 * T(0.5);
+  const bool pivot3_ok = ::mechgen::pivot_acceptable(k3, t79, t82, t65);
+  const T t83 = t76 + t77;
+  const T t84 = t16 - t83;
+  const T t85 = t84 * T(0.5);
+  const T t86 = t39 * T(3);
+  const T t87 = t81 + t86;
+  const T t88 = t87 * k5;
+  const T t89 = k2 * t64;
+  const T t90 = t59 + t89;
+  const T t91 = k1 * t90;
+  const bool pivot4_ok = ::mechgen::pivot_acceptable(T(1), t85, t88, t91);
+  const T t92 = t25 - t84;
+  const T t93 = T(0.5) * t92;
+  const T t94 = t37 - t38;
+  const T t95 = t87 * k6;
+  const T t96 = -t94 - t95;
+  const T t97 = k1 * t96;
+  const T t98 = t89 * T(0.5);
+  const T t99 = -t59 - t98;
+  const T t100 = t99 * k0;
+  const bool pivot5_ok = ::mechgen::pivot_acceptable(T(0.5), t93, t97, t100);
+  const T t101 = t84 - t25;
+  const T t102 = t27 - t77;
+  const T t103 = t101 + t102;
+  const T t104 = k1 * t103;
+  const T t105 = t94 + t95;
+  const T t106 = T(3) * t105;
+  const T t107 = t42 - t80;
+  const T t108 = t106 - t107;
+  const T t109 = t108 * T(0.5);
+  const T t110 = t59 + t98;
+  const T t111 = k5 * t64;
+  const T t112 = t110 - t111;
+  const T t113 = t112 * T(3);
+  const bool pivot6_ok = ::mechgen::pivot_acceptable(t104, t109, t113);
+  const T t114 = t45 - t46;
+  const T t115 = k1 * t114;
+  const T t116 = t2 - t115;
+  const bool pivot7_ok = ::mechgen::pivot_acceptable(t116, t68);
+  const T t117 = T(1) / t116;
+  const T t118 = t67 * t117;
+  const T t119 = k4 * t2;
+  const T t120 = t53 + t119;
+  const T t121 = t118 * t120;
+  const T t122 = k1 * t121;
+  const T t123 = -t67 - t122;
+  const T t124 = k1 * t123;
+  const bool pivot8_ok = ::mechgen::pivot_acceptable(t124);
+  std::array<T, 9> solution0 = {T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0)};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
+        T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
+        T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
+        t4, t6, T(0), t17, t24, T(0), t26, t28, T(0),
+        t31, t33, t34, t40, t44, t48, t50, t52, t54,
+        T(0), T(0), T(0), t60, t65, t68, t71, t74, t75,
+        T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
+    solution0 = {T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t125 = sin(alpha1);
+  const T t126 = prepared16 * t125 * alpha1_d;
+  const T t127 = -t126;
+  const T t128 = cos(alpha1);
+  const T t129 = t128 * alpha1_d;
+  const T t130 = prepared16 * t129;
+  const T t131 = sin(alpha2);
+  const T t132 = alpha2_d * t131;
+  const T t133 = prepared16 * t132;
+  const T t134 = k1 * t133;
+  const T t135 = t133 * T(0.5);
+  const T t136 = cos(alpha2);
+  const T t137 = alpha2_d * t136;
+  const T t138 = prepared16 * t137;
+  const T t139 = sin(alpha3);
+  const T t140 = alpha3_d * t139;
+  const T t141 = prepared16 * t140;
+  const T t142 = k3 * t141;
+  const T t143 = T(0.5) * t141;
+  const T t144 = cos(alpha3);
+  const T t145 = alpha3_d * t144;
+  const T t146 = prepared16 * t145;
+  const T t147 = t129 - t145;
+  const T t148 = t147 * prepared16;
+  const T t149 = T(1) / t67;
+  const T t150 = t67 * t149;
+  const T t151 = t137 - t129;
+  const T t152 = t151 * prepared16;
+  const T t153 = t150 * t152;
+  const T t154 = t148 - t153;
+  const T t155 = t150 * t116;
+  const T t156 = k1 * t120;
+  const T t157 = t155 + t156;
+  const T t158 = T(1) / t157;
+  const T t159 = t154 * t158;
+  const T t160 = t159 * t39;
+  const T t161 = t160 + t133;
+  const T t162 = T(1.5) * t161;
+  const T t163 = t159 * t116;
+  const T t164 = t163 + t152;
+  const T t165 = t164 * t149;
+  const T t166 = t165 * t64;
+  const T t167 = t81 * t159;
+  const T t168 = t167 * T(0.5);
+  const T t169 = t126 + t143;
+  const T t170 = t132 + t140;
+  const T t171 = prepared16 * t170;
+  const T t172 = t126 + t135;
+  const T t173 = k7 * t172;
+  const T t174 = t171 + t173;
+  const T t175 = T(1.5) * t174;
+  const T t176 = t169 + t175;
+  const T t177 = t59 * t165;
+  const T t178 = k8 * t177;
+  const T t179 = t94 + t39;
+  const T t180 = t179 * T(3);
+  const T t181 = t81 + t180;
+  const T t182 = t181 - t107;
+  const T t183 = t159 * t182;
+  const T t184 = t183 * T(0.5);
+  const T t185 = t176 - t178 + t184;
+  const T t186 = t16 - t25;
+  const T t187 = t83 - t186;
+  const T t188 = t187 - t102;
+  const T t189 = T(1) / t188;
+  const T t190 = t185 * t189;
+  const T t191 = t83 * t190;
+  const T t192 = t166 - t168 + t191 - t172;
+  const T t193 = t16 * t190;
+  const T t194 = t193 - t192;
+  const T t195 = k0 * t177;
+  const T t196 = t194 - t195;
+  const T t197 = t162 + t196;
+  const T t198 = t197 * k2;
+  const T t199 = t159 * t32;
+  const T t200 = t6 * t190;
+  const T t201 = k4 * t200;
+  const T t202 = t201 - t126 - t199;
+  const T t203 = t159 * t2;
+  const T t204 = t130 - t203;
+  const T t205 = k9 * t190;
+  const T t206 = -t159;
+  const T t207 = k4 * t165;
+  const T t208 = -t162 - t196;
+  const T t209 = t3 * t190;
+  const T t210 = t209 * T(2);
+  const T t211 = t159 * t30;
+  const T t212 = t211 * k0;
+  const T t213 = t210 - t208 + t212;
+  const T t214 = k2 * t213;
+  const T t215 = k4 * t192;
+  const T t216 = t159 * t107;
+  const T t217 = t216 * T(0.5);
+  const T t218 = t102 * t190;
+  const T t219 = t169 - t217 + t166 + t218;
+  const T t220 = k4 * t219;
+  const T t221 = t188 * T(0.5);
+  const bool pivot9_ok = ::mechgen::pivot_acceptable(t221);
+  const bool pivot10_ok = ::mechgen::pivot_acceptable(t68, t75);
+  const bool pivot11_ok = ::mechgen::pivot_acceptable(t157);
+  std::array<T, 9> solution1 = {t198, t202, t204, t205, t206, t207, t214, t215, t220};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot9_ok && pivot10_ok && pivot11_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system1 = {
+        T(1), T(0), T(0), t4, t31, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t6, t33, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t34, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t17, t40, t60, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t24, t44, t65, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t48, t68, T(0), T(0), T(0),
+        T(1), T(0), T(0), t26, t50, t71, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t28, t52, t74, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t54, t75, T(0), T(0), T(0)};
+    solution1 = {T(0), t127, t130, t134, t135, t138, t142, t143, t146};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t222 = solution1[4] * t1;
+  const T t223 = t5 * t222;
+  const T t224 = solution1[3] * t0;
+  const T t225 = t9 * t224;
+  const T t226 = t223 - t225;
+  const T t227 = prepared20 * t226;
+  const T t228 = t227 * solution1[4];
+  const T t229 = solution1[4] * t9;
+  const T t230 = t0 * t229;
+  const T t231 = solution1[3] * t5;
+  const T t232 = t1 * t231;
+  const T t233 = t230 - t232;
+  const T t234 = t233 * prepared20;
+  const T t235 = solution1[3] * t234;
+  const T t236 = t228 - t235;
+  const T t237 = t5 * t229;
+  const T t238 = t1 * t224;
+  const T t239 = t237 + t238;
+  const T t240 = prepared20 * t239;
+  const T t241 = solution1[3] * t240;
+  const T t242 = t0 * t222;
+  const T t243 = t9 * t231;
+  const T t244 = t242 + t243;
+  const T t245 = prepared20 * t244;
+  const T t246 = t245 * solution1[4];
+  const T t247 = alpha1_dd * t125;
+  const T t248 = alpha1_d * alpha1_d;
+  const T t249 = t128 * t248;
+  const T t250 = t247 + t249;
+  const T t251 = t250 * prepared16;
+  const T t252 = t241 + t246 - t251;
+  const T t253 = solution1[4] * solution1[4];
+  const T t254 = t253 * t29;
+  const T t255 = t128 * alpha1_dd;
+  const T t256 = t248 * t125;
+  const T t257 = t255 - t256;
+  const T t258 = prepared16 * t257;
+  const T t259 = t258 - t254;
+  const T t260 = prepared20 * solution1[5];
+  const T t261 = t63 * t260;
+  const T t262 = solution1[4] * t43;
+  const T t263 = t262 * k2;
+  const T t264 = solution1[3] * t76;
+  const T t265 = t261 + t263 - t264;
+  const T t266 = solution1[3] * t265;
+  const T t267 = t5 * t45;
+  const T t268 = t267 - t18;
+  const T t269 = solution1[4] * t268;
+  const T t270 = t66 * t260;
+  const T t271 = t5 * t270;
+  const T t272 = solution1[3] * t43;
+  const T t273 = t272 * k2;
+  const T t274 = t269 - t271 + t273;
+  const T t275 = t274 * solution1[4];
+  const T t276 = solution1[5] * t21;
+  const T t277 = solution1[4] * t66;
+  const T t278 = t5 * t277;
+  const T t279 = solution1[3] * t63;
+  const T t280 = t276 + t278 - t279;
+  const T t281 = t280 * prepared20;
+  const T t282 = t281 * solution1[5];
+  const T t283 = alpha2_d * alpha2_d;
+  const T t284 = t136 * t283;
+  const T t285 = t131 * alpha2_dd;
+  const T t286 = t284 + t285;
+  const T t287 = prepared16 * t286;
+  const T t288 = t266 + t275 - t282 + t287;
+  const T t289 = k1 * t288;
+  const T t290 = t0 * t45;
+  const T t291 = t3 * k2;
+  const T t292 = t290 - t291;
+  const T t293 = solution1[4] * t292;
+  const T t294 = t0 * t270;
+  const T t295 = solution1[3] * t39;
+  const T t296 = t293 - t294 - t295;
+  const T t297 = t296 * solution1[4];
+  const T t298 = solution1[3] * t16;
+  const T t299 = t298 * k2;
+  const T t300 = t58 * t260;
+  const T t301 = solution1[4] * t39;
+  const T t302 = t299 + t300 + t301;
+  const T t303 = solution1[3] * t302;
+  const T t304 = t13 * solution1[5];
+  const T t305 = t0 * t277;
+  const T t306 = solution1[3] * t58;
+  const T t307 = t304 - t305 - t306;
+  const T t308 = t307 * prepared20;
+  const T t309 = solution1[5] * t308;
+  const T t310 = t287 * k2;
+  const T t311 = t297 - t303 + t309 + t310;
+  const T t312 = k1 * t311;
+  const T t313 = t7 * t229;
+  const T t314 = solution1[5] * t35;
+  const T t315 = t313 + t314;
+  const T t316 = prepared20 * t315;
+  const T t317 = t316 * solution1[5];
+  const T t318 = k1 * t317;
+  const T t319 = t131 * t283;
+  const T t320 = t136 * alpha2_dd;
+  const T t321 = t319 - t320;
+  const T t322 = t321 * prepared16;
+  const T t323 = t7 * solution1[5] * t29;
+  const T t324 = t323 * k0;
+  const T t325 = k0 * t36;
+  const T t326 = t29 + t325;
+  const T t327 = t326 * solution1[4];
+  const T t328 = t324 + t327;
+  const T t329 = solution1[4] * t328;
+  const T t330 = t329 * T(0.5);
+  const T t331 = t330 - t322;
+  const T t332 = t318 + t331;
+  const T t333 = alpha3_dd * t139;
+  const T t334 = alpha3_d * alpha3_d;
+  const T t335 = t144 * t334;
+  const T t336 = t333 + t335;
+  const T t337 = t336 * prepared16;
+  const T t338 = solution1[3] * t27;
+  const T t339 = solution1[4] * t51;
+  const T t340 = t339 * k2;
+  const T t341 = t261 - t338 - t340;
+  const T t342 = solution1[3] * t341;
+  const T t343 = solution1[3] * t51;
+  const T t344 = t343 * k2;
+  const T t345 = t18 + t267;
+  const T t346 = solution1[4] * t345;
+  const T t347 = t346 - t344 - t271;
+  const T t348 = t347 * solution1[4];
+  const T t349 = t282 - t348;
+  const T t350 = t349 - t342;
+  const T t351 = t350 - t337;
+  const T t352 = k1 * t351;
+  const T t353 = solution1[3] * t25;
+  const T t354 = t353 * k2;
+  const T t355 = t94 * solution1[4];
+  const T t356 = t300 - t354 + t355;
+  const T t357 = solution1[3] * t356;
+  const T t358 = t94 * solution1[3];
+  const T t359 = t290 + t291;
+  const T t360 = solution1[4] * t359;
+  const T t361 = t358 - t360 + t294;
+  const T t362 = solution1[4] * t361;
+  const T t363 = k2 * t337;
+  const T t364 = t357 + t362 - t309 + t363;
+  const T t365 = k1 * t364;
+  const T t366 = t29 - t325;
+  const T t367 = solution1[4] * t366;
+  const T t368 = t367 - t324;
+  const T t369 = t368 * solution1[4];
+  const T t370 = t369 * T(0.5);
+  const T t371 = t139 * t334;
+  const T t372 = alpha3_dd * t144;
+  const T t373 = t371 - t372;
+  const T t374 = prepared16 * t373;
+  const T t375 = t370 - t318 - t374;
+  const T t376 = t254 - t258;
+  const T t377 = t375 + t376;
+  const T t378 = -t318 - t331;
+  const T t379 = t378 - t376;
+  const T t380 = t379 * t150;
+  const T t381 = t377 - t380;
+  const T t382 = t381 * t158;
+  const T t383 = t382 * t116;
+  const T t384 = t383 + t379;
+  const T t385 = t384 * t149;
+  const T t386 = t59 * t385;
+  const T t387 = k8 * t386;
+  const T t388 = t252 - t312;
+  const T t389 = t337 - t350;
+  const T t390 = t288 + t389;
+  const T t391 = T(1.5) * t390;
+  const T t392 = t388 - t391;
+  const T t393 = t252 - t365;
+  const T t394 = t392 + t393;
+  const T t395 = t182 * t382;
+  const T t396 = T(0.5) * t395;
+  const T t397 = t394 - t387 + t396;
+  const T t398 = t397 * t189;
+  const T t399 = t16 * t398;
+  const T t400 = t386 * k0;
+  const T t401 = t81 * t382;
+  const T t402 = T(0.5) * t401;
+  const T t403 = t385 * t64;
+  const T t404 = t398 * t83;
+  const T t405 = t402 + t388 - t403 - t404;
+  const T t406 = t39 * t382;
+  const T t407 = t406 - t288;
+  const T t408 = t407 * T(1.5);
+  const T t409 = t405 + t408;
+  const T t410 = t400 - t409;
+  const T t411 = t410 - t399;
+  const T t412 = t411 * k2;
+  const T t413 = t32 * t382;
+  const T t414 = t398 * t6;
+  const T t415 = k4 * t414;
+  const T t416 = t413 + t252 - t415;
+  const T t417 = t2 * t382;
+  const T t418 = t417 - t376;
+  const T t419 = k4 * t398;
+  const T t420 = k9 * t385;
+  const T t421 = t382 * t30;
+  const T t422 = t399 - t410;
+  const T t423 = t422 * k2;
+  const T t424 = t3 * t398;
+  const T t425 = k4 * t424;
+  const T t426 = -t421 - t423 - t425 - t236;
+  const T t427 = t405 * k4;
+  const T t428 = t107 * t382;
+  const T t429 = t428 * T(0.5);
+  const T t430 = t398 * t102;
+  const T t431 = t429 - t430 - t403 - t393;
+  const T t432 = k4 * t431;
+  std::array<T, 9> solution2 = {t412, t416, t418, t419, t382, t420, t426, t427, t432};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot9_ok && pivot10_ok && pivot11_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system2 = {
+        T(1), T(0), T(0), t4, t31, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t6, t33, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t34, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t17, t40, t60, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t24, t44, t65, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t48, t68, T(0), T(0), T(0),
+        T(1), T(0), T(0), t26, t50, t71, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t28, t52, t74, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t54, t75, T(0), T(0), T(0)};
+    solution2 = {t236, t252, t259, t289, t312, t332, t352, t365, t375};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system2, solution2); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t433 = prepared21 * solution2[0];
+  const T t434 = prepared21 * solution2[1];
+  const T t435 = solution2[2] + prepared18;
+  const T t436 = prepared21 * t435;
+  const T t437 = t5 * t21;
+  const T t438 = t0 * t13;
+  const T t439 = t437 - t438;
+  const T t440 = t11 + t439;
+  const T t441 = t440 * t1;
+  const T t442 = t0 * t58;
+  const T t443 = t5 * t63;
+  const T t444 = t442 - t443;
+  const T t445 = t1 * t444;
+  const T t446 = t441 * t445;
+  const T t447 = t63 * t21;
+  const T t448 = t13 * t58;
+  const T t449 = t447 + t448;
+  const T t450 = t58 * t58;
+  const T t451 = t63 * t63;
+  const T t452 = t7 * t7;
+  const T t453 = t1 * t1;
+  const T t454 = t452 * t453;
+  const T t455 = t450 + t451 + t454;
+  const T t456 = t449 * t455;
+  const T t457 = t446 - t456;
+  const T t458 = t457 * prepared22;
+  const T t459 = prepared21 * t458;
+  const T t460 = solution2[5] * t459;
+  const T t461 = t58 * solution1[5];
+  const T t462 = solution1[4] * t35;
+  const T t463 = t5 * t462;
+  const T t464 = solution1[3] * t13;
+  const T t465 = t461 + t463 - t464;
+  const T t466 = t465 * t21;
+  const T t467 = t280 * t58;
+  const T t468 = solution1[5] * t63;
+  const T t469 = t0 * t462;
+  const T t470 = solution1[3] * t21;
+  const T t471 = t468 + t469 - t470;
+  const T t472 = t13 * t471;
+  const T t473 = t307 * t63;
+  const T t474 = solution1[5] * t66;
+  const T t475 = t10 * t229;
+  const T t476 = t474 - t475;
+  const T t477 = t476 * t10;
+  const T t478 = t7 * t315;
+  const T t479 = t477 + t478;
+  const T t480 = t479 * t1;
+  const T t481 = t472 - t466 - t467 + t473 + t480;
+  const T t482 = t449 * t481;
+  const T t483 = t476 * t9;
+  const T t484 = t0 * t471;
+  const T t485 = t465 * t5;
+  const T t486 = t484 + t485;
+  const T t487 = t486 * t1;
+  const T t488 = t487 - t483;
+  const T t489 = t445 * t488;
+  const T t490 = t0 * t21;
+  const T t491 = t5 * t13;
+  const T t492 = t490 + t491;
+  const T t493 = t492 * t1;
+  const T t494 = t9 * t315;
+  const T t495 = t307 * t0;
+  const T t496 = t280 * t5;
+  const T t497 = t495 - t496;
+  const T t498 = t1 * t497;
+  const T t499 = t494 - t498;
+  const T t500 = t493 * t499;
+  const T t501 = t482 - t489 + t500;
+  const T t502 = prepared22 * t501;
+  const T t503 = prepared21 * t502;
+  const T t504 = t233 * t63;
+  const T t505 = t58 * t239;
+  const T t506 = t7 * t453;
+  const T t507 = solution1[4] * t506;
+  const T t508 = t504 + t505 + t507;
+  const T t509 = t493 * t508;
+  const T t510 = t233 * t13;
+  const T t511 = t239 * t21;
+  const T t512 = t453 * t10;
+  const T t513 = solution1[4] * t512;
+  const T t514 = t510 - t511 + t513;
+  const T t515 = t445 * t514;
+  const T t516 = t509 - t515;
+  const T t517 = t516 * prepared22;
+  const T t518 = prepared21 * t517;
+  const T t519 = T(2) * t518;
+  const T t520 = t503 - t519;
+  const T t521 = t520 * solution1[5];
+  const T t522 = t493 * t493;
+  const T t523 = t522 * prepared23;
+  const T t524 = T(2) * t523;
+  const T t525 = t449 * t449;
+  const T t526 = t445 * t445;
+  const T t527 = t525 + t526;
+  const T t528 = prepared22 * t527;
+  const T t529 = prepared21 * t528;
+  const T t530 = t524 + t529;
+  const T t531 = solution2[3] * t530;
+  const T t532 = solution1[5] * t11;
+  const T t533 = t532 - t277;
+  const T t534 = t533 - t497;
+  const T t535 = t9 * t534;
+  const T t536 = t66 * t231;
+  const T t537 = t0 * t315;
+  const T t538 = t536 - t537;
+  const T t539 = t0 * t538;
+  const T t540 = t66 * t224;
+  const T t541 = t5 * t315;
+  const T t542 = t540 + t541;
+  const T t543 = t5 * t542;
+  const T t544 = t539 - t543 + t315;
+  const T t545 = t544 * t1;
+  const T t546 = t535 - t545;
+  const T t547 = t445 * t546;
+  const T t548 = t7 * t21;
+  const T t549 = t58 * t10;
+  const T t550 = t548 + t549;
+  const T t551 = t550 * t0;
+  const T t552 = t7 * t13;
+  const T t553 = t63 * t10;
+  const T t554 = t552 - t553;
+  const T t555 = t554 * t5;
+  const T t556 = t551 + t555;
+  const T t557 = t556 * t1;
+  const T t558 = t471 * t63;
+  const T t559 = t465 * t58;
+  const T t560 = t476 * t66;
+  const T t561 = t558 + t559 + t560;
+  const T t562 = t557 * t561;
+  const T t563 = t35 * t224;
+  const T t564 = t476 * t5;
+  const T t565 = t563 - t564;
+  const T t566 = t565 * t58;
+  const T t567 = t35 * t231;
+  const T t568 = t0 * t476;
+  const T t569 = -t567 - t568;
+  const T t570 = t569 * t63;
+  const T t571 = solution1[5] * t55;
+  const T t572 = t462 + t571;
+  const T t573 = t572 - t486;
+  const T t574 = t573 * t1;
+  const T t575 = -t483 - t574;
+  const T t576 = t575 * t7;
+  const T t577 = t576 - t566 - t570;
+  const T t578 = t577 * t449;
+  const T t579 = t9 * t444;
+  const T t580 = t579 * t499;
+  const T t581 = t547 + t562 + t578 + t580;
+  const T t582 = t581 * prepared22;
+  const T t583 = prepared21 * t582;
+  const T t584 = t492 * t9;
+  const T t585 = t514 * t584;
+  const T t586 = t226 * t21;
+  const T t587 = t13 * t244;
+  const T t588 = t35 * t229;
+  const T t589 = t588 * T(2);
+  const T t590 = t233 * t0;
+  const T t591 = t5 * t239;
+  const T t592 = t590 + t591;
+  const T t593 = t592 * t10;
+  const T t594 = t593 * t1;
+  const T t595 = t586 - t587 + t589 - t594;
+  const T t596 = t595 * t493;
+  const T t597 = t585 + t596;
+  const T t598 = t597 * prepared22;
+  const T t599 = prepared21 * t598;
+  const T t600 = t599 * T(2);
+  const T t601 = t583 - t600;
+  const T t602 = solution1[4] * t601;
+  const T t603 = t439 * t9;
+  const T t604 = t512 - t603;
+  const T t605 = t493 * t604 * prepared23;
+  const T t606 = T(2) * t605;
+  const T t607 = t9 * t9;
+  const T t608 = t0 * t0;
+  const T t609 = t5 * t5;
+  const T t610 = t608 + t609;
+  const T t611 = t610 * t453;
+  const T t612 = t607 + t611;
+  const T t613 = t7 * t612;
+  const T t614 = t445 * t613;
+  const T t615 = t0 * t63;
+  const T t616 = t5 * t58;
+  const T t617 = t615 + t616;
+  const T t618 = t617 - t55;
+  const T t619 = t618 * t10;
+  const T t620 = t1 * t619;
+  const T t621 = t449 * t620;
+  const T t622 = t614 - t621;
+  const T t623 = prepared22 * t622;
+  const T t624 = prepared21 * t623;
+  const T t625 = t606 - t624;
+  const T t626 = t625 * solution2[4];
+  const T t627 = t460 + t521 + t531 - t602 - t626;
+  const T t628 = T(0.25) * t627;
+  const T t629 = t577 * t561;
+  const T t630 = t499 * t546;
+  const T t631 = t629 - t630;
+  const T t632 = t631 * prepared22;
+  const T t633 = prepared21 * t632;
+  const T t634 = t604 * t604;
+  const T t635 = t634 * prepared23;
+  const T t636 = t635 * T(2);
+  const T t637 = t613 * t613;
+  const T t638 = t620 * t620;
+  const T t639 = t637 + t638;
+  const T t640 = t639 * prepared22;
+  const T t641 = prepared21 * t640;
+  const T t642 = t636 + t641;
+  const T t643 = t642 * solution2[4];
+  const T t644 = t620 * t481;
+  const T t645 = t7 * t63;
+  const T t646 = t13 * t10;
+  const T t647 = t645 - t646;
+  const T t648 = t0 * t647;
+  const T t649 = t21 * t10;
+  const T t650 = t7 * t58;
+  const T t651 = t649 + t650;
+  const T t652 = t651 * t5;
+  const T t653 = t10 * t10;
+  const T t654 = t653 - t452;
+  const T t655 = t9 * t654;
+  const T t656 = t648 + t652 + t655;
+  const T t657 = t656 * t1;
+  const T t658 = t657 * t561;
+  const T t659 = t10 * t612;
+  const T t660 = t499 * t659;
+  const T t661 = t488 * t613;
+  const T t662 = t644 - t658 + t660 + t661;
+  const T t663 = t662 * prepared22;
+  const T t664 = prepared21 * t663;
+  const T t665 = t508 * t604;
+  const T t666 = t617 * t9;
+  const T t667 = t506 + t666;
+  const T t668 = t514 * t667;
+  const T t669 = t665 + t668;
+  const T t670 = t669 * prepared22;
+  const T t671 = prepared21 * t670;
+  const T t672 = t671 * T(2);
+  const T t673 = t664 - t672;
+  const T t674 = t673 * solution1[5];
+  const T t675 = prepared23 * t514;
+  const T t676 = t595 * t675;
+  const T t677 = t676 * T(2);
+  const T t678 = t677 - t674;
+  const T t679 = t613 * t546;
+  const T t680 = t612 - t453;
+  const T t681 = t680 * t7;
+  const T t682 = t666 - t681;
+  const T t683 = t682 * t10;
+  const T t684 = t561 * t683;
+  const T t685 = t577 * t620;
+  const T t686 = t679 + t684 - t685;
+  const T t687 = prepared22 * t686;
+  const T t688 = prepared21 * t687;
+  const T t689 = t610 * t1;
+  const T t690 = t1 - t689;
+  const T t691 = t7 * t690;
+  const T t692 = t691 * t9;
+  const T t693 = t692 * t499;
+  const T t694 = t9 * t35;
+  const T t695 = t694 * T(2);
+  const T t696 = t610 * t10;
+  const T t697 = t696 * t9;
+  const T t698 = t697 - t439;
+  const T t699 = t698 * t1;
+  const T t700 = t695 - t699;
+  const T t701 = t514 * t700;
+  const T t702 = t595 * t604;
+  const T t703 = t693 - t701 - t702;
+  const T t704 = prepared22 * t703;
+  const T t705 = prepared21 * t704;
+  const T t706 = t705 * T(2);
+  const T t707 = t688 - t706;
+  const T t708 = solution1[4] * t707;
+  const T t709 = solution2[3] * t625;
+  const T t710 = t708 + t709;
+  const T t711 = t678 - t710;
+  const T t712 = t643 + t711;
+  const T t713 = t620 * t455;
+  const T t714 = t441 * t613;
+  const T t715 = t713 + t714;
+  const T t716 = t715 * prepared22;
+  const T t717 = prepared21 * t716;
+  const T t718 = solution2[5] * t717;
+  const T t719 = t712 + t718;
+  const T t720 = t719 - t633;
+  const T t721 = T(0.25) * t720;
+  const T t722 = t452 * t9;
+  const T t723 = t617 * t7;
+  const T t724 = t723 - t722;
+  const T t725 = t724 * t1;
+  const T t726 = prepared23 * t561;
+  const T t727 = t725 * t726;
+  const T t728 = t727 * T(2);
+  const T t729 = t577 * t455;
+  const T t730 = t441 * t546;
+  const T t731 = t680 * t10;
+  const T t732 = -t731 - t603;
+  const T t733 = t732 * t499;
+  const T t734 = t729 - t730 + t733;
+  const T t735 = prepared22 * t734;
+  const T t736 = prepared21 * t735;
+  const T t737 = t728 + t736;
+  const T t738 = t737 * solution1[4];
+  const T t739 = t717 * solution2[4];
+  const T t740 = t10 * t506;
+  const T t741 = t58 * t21;
+  const T t742 = t13 * t63;
+  const T t743 = t740 - t741 + t742;
+  const T t744 = t743 * t726;
+  const T t745 = t744 * T(2);
+  const T t746 = t455 * t481;
+  const T t747 = t441 * t488;
+  const T t748 = t1 * t618;
+  const T t749 = t748 * t499;
+  const T t750 = t746 + t747 + t749;
+  const T t751 = prepared22 * t750;
+  const T t752 = prepared21 * t751;
+  const T t753 = t745 + t752;
+  const T t754 = t753 * solution1[5];
+  const T t755 = t455 * t455;
+  const T t756 = t441 * t441;
+  const T t757 = t755 + t756;
+  const T t758 = prepared22 * t757;
+  const T t759 = prepared21 * t758;
+  const T t760 = solution2[5] * t759;
+  const T t761 = solution2[3] * t459;
+  const T t762 = t508 * t675;
+  const T t763 = t762 * T(2);
+  const T t764 = t561 * t481;
+  const T t765 = t499 * t488;
+  const T t766 = t764 + t765;
+  const T t767 = prepared22 * t766;
+  const T t768 = prepared21 * t767;
+  const T t769 = t738 + t739 - t754 + t760 + t761 - t763 + t768;
+  const T t770 = t769 * T(0.25);
+  const T t771 = t434 * t6;
+  const T t772 = t771 - t628;
+  const T t773 = t433 * t84;
+  const T t774 = t773 * T(0.5);
+  const T t775 = t772 + t774;
+  const T t776 = T(1) / t103;
+  const T t777 = t775 * t776;
+  const T t778 = t433 * T(0.5);
+  const T t779 = t778 * T(0.5);
+  const T t780 = k11 * t434;
+  const T t781 = t777 - t779 + t780;
+  const T t782 = k10 * t781;
+  const T t783 = t433 * t90;
+  const T t784 = k8 * t783;
+  const T t785 = t769 - t784;
+  const T t786 = t112 * t776;
+  const T t787 = t786 * t775;
+  const T t788 = k12 * t787;
+  const T t789 = t785 + t788;
+  const T t790 = t107 - t106;
+  const T t791 = t790 * t776;
+  const T t792 = t791 * t775;
+  const T t793 = T(2) * t792;
+  const T t794 = t32 * t434;
+  const T t795 = t633 - t719;
+  const T t796 = t2 * t436;
+  const T t797 = T(4) * t796;
+  const T t798 = t795 - t797;
+  const T t799 = T(0.25) * t798;
+  const T t800 = t794 - t799;
+  const T t801 = k8 * t800;
+  const T t802 = t433 * t87;
+  const T t803 = t802 - t801;
+  const T t804 = t793 + t803;
+  const T t805 = t804 * t118;
+  const T t806 = t789 + t805;
+  const T t807 = t67 + t122;
+  const T t808 = t806 / t807;
+  const T t809 = t120 * t808;
+  const T t810 = t804 * k4;
+  const T t811 = t809 - t810;
+  const T t812 = t811 * t117;
+  const T t813 = T(4) * t436;
+  const T t814 = k4 * t808;
+  const T t815 = t813 - t812 + t814;
+  const T t816 = t815 * T(0.25);
+  const T t817 = t778 - t777;
+  const T t818 = T(2) * t817;
+  const T t819 = k4 * t817;
+  const T t820 = t812 * T(0.25);
+  const T t821 = t777 * T(2);
+  const T t822 = t777 * k9;
+  const T t823 = k13 * t808;
+  std::array<T, 9> solution3 = {T(0), t782, t816, t818, t819, t820, t821, t822, t823};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system3 = {
+        T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
+        T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
+        T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
+        t4, t6, T(0), t17, t24, T(0), t26, t28, T(0),
+        t31, t33, t34, t40, t44, t48, t50, t52, t54,
+        T(0), T(0), T(0), t60, t65, t68, t71, t74, t75,
+        T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
+    solution3 = {t433, t434, t436, t628, t721, t770, T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system3, solution3); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t824 = solution0[2] + solution3[2];
+  const T t825 = prepared19 + t824;
+  const T t826 = t825 * t128;
+  const T t827 = solution0[1] + solution3[1];
+  const T t828 = t827 * t125;
+  const T t829 = t826 - t828;
+  const T t830 = prepared16 * t829;
+  const T t831 = t125 * t125;
+  const T t832 = t128 * t128;
+  const T t833 = t831 + t832;
+  const T t834 = t833 * prepared24;
+  const T t835 = t834 * prepared17;
+  const T t836 = t833 * t833;
+  const T t837 = t836 * prepared25;
+  const T t838 = t834 * prepared26;
+  const T t839 = T(0.25) * t838;
+  const T t840 = t835 + t837 + t839;
+  const T t841 = alpha1_dd * t840;
+  const T t842 = t128 * prepared28;
+  const T t843 = t842 * T(0.5);
+  const T t844 = t841 + t843;
+  const T t845 = t830 + t844;
+  const T t846 = solution0[4] + solution3[4];
+  const T t847 = t131 * t846;
+  const T t848 = t136 * prepared27;
+  const T t849 = t847 + t848;
+  const T t850 = t849 * prepared16;
+  const T t851 = solution3[5] + solution0[5];
+  const T t852 = prepared19 + t851;
+  const T t853 = prepared16 * t852;
+  const T t854 = t136 * t853;
+  const T t855 = t854 * T(2);
+  const T t856 = solution3[3] + solution0[3];
+  const T t857 = t856 * prepared16;
+  const T t858 = t131 * t857;
+  const T t859 = t858 * k0;
+  const T t860 = t136 * t136;
+  const T t861 = t131 * t131;
+  const T t862 = t860 + t861;
+  const T t863 = alpha2_d * t862;
+  const T t864 = t136 - T(1);
+  const T t865 = t131 * t864;
+  const T t866 = t131 * t136;
+  const T t867 = t866 * T(4);
+  const T t868 = t136 + k6;
+  const T t869 = t868 * t131;
+  const T t870 = T(3) * t869;
+  const T t871 = t865 - t867 + t870;
+  const T t872 = prepared25 * t871;
+  const T t873 = t863 * t872;
+  const T t874 = t864 * t132;
+  const T t875 = t868 * t132;
+  const T t876 = t875 * T(3);
+  const T t877 = t136 * t132;
+  const T t878 = T(4) * t877;
+  const T t879 = t874 + t876 - t878;
+  const T t880 = prepared25 * t879;
+  const T t881 = t864 * t136;
+  const T t882 = t861 * T(4);
+  const T t883 = t868 * t136;
+  const T t884 = t883 * T(3);
+  const T t885 = t881 + t882 + t884;
+  const T t886 = t880 * t885;
+  const T t887 = T(0.75) * t886;
+  const T t888 = t880 * t862;
+  const T t889 = alpha2_d * t861;
+  const T t890 = t864 * t137;
+  const T t891 = T(0.25) * t890;
+  const T t892 = t868 * t137;
+  const T t893 = T(0.75) * t892;
+  const T t894 = t889 + t891 + t893;
+  const T t895 = prepared25 * t894;
+  const T t896 = t895 * t871;
+  const T t897 = t896 * T(3);
+  const T t898 = t873 + t887 + t888 + t897;
+  const T t899 = alpha2_d * t898;
+  const T t900 = t863 * t880;
+  const T t901 = t899 - t900;
+  const T t902 = T(0.09375) * t901;
+  const T t903 = t862 * prepared24;
+  const T t904 = t903 * prepared17;
+  const T t905 = t904 * k14;
+  const T t906 = t885 * t885;
+  const T t907 = prepared25 * t906;
+  const T t908 = T(0.375) * t907;
+  const T t909 = t903 * prepared26;
+  const T t910 = t909 * k15;
+  const T t911 = t862 * t862;
+  const T t912 = prepared25 * t911;
+  const T t913 = t912 * k7;
+  const T t914 = prepared25 * t862;
+  const T t915 = t885 * t914;
+  const T t916 = t905 + t908 + t910 + t913 + t915;
+  const T t917 = t916 * alpha2_dd;
+  const T t918 = T(0.1875) * t917;
+  const T t919 = t918 - t902;
+  const T t920 = t895 * t879;
+  const T t921 = t920 * T(0.28125);
+  const T t922 = t919 + t921;
+  const T t923 = t850 + t855 + t859 + t922;
+  const T t924 = t923 * T(0.5);
+  const T t925 = t144 * t144;
+  const T t926 = t139 * t139;
+  const T t927 = t925 + t926;
+  const T t928 = t927 * prepared24;
+  const T t929 = prepared17 * t928;
+  const T t930 = t929 * T(4);
+  const T t931 = t144 + k6;
+  const T t932 = t931 * t144;
+  const T t933 = T(3) * t932;
+  const T t934 = t144 - T(1);
+  const T t935 = t934 * t144;
+  const T t936 = t926 * T(4);
+  const T t937 = t933 + t935 + t936;
+  const T t938 = prepared25 * t937;
+  const T t939 = t927 * t938;
+  const T t940 = T(0.375) * t939;
+  const T t941 = t927 * t927;
+  const T t942 = prepared25 * t941;
+  const T t943 = T(0.25) * t942;
+  const T t944 = prepared26 * t928;
+  const T t945 = t937 * t937;
+  const T t946 = t945 * prepared25;
+  const T t947 = t946 * T(0.140625);
+  const T t948 = t930 + t940 + t943 + t944 + t947;
+  const T t949 = alpha3_dd * t948;
+  const T t950 = t949 * T(0.5);
+  const T t951 = solution3[7] + solution0[7];
+  const T t952 = t139 * t951;
+  const T t953 = t144 * prepared27;
+  const T t954 = t952 + t953;
+  const T t955 = t954 * prepared16;
+  const T t956 = t139 * t934;
+  const T t957 = t139 * t144;
+  const T t958 = t957 * T(4);
+  const T t959 = t931 * t139;
+  const T t960 = T(3) * t959;
+  const T t961 = t956 - t958 + t960;
+  const T t962 = alpha3_d * t927;
+  const T t963 = prepared25 * t962;
+  const T t964 = t961 * t963;
+  const T t965 = t934 * t140;
+  const T t966 = t931 * t140;
+  const T t967 = t966 * T(3);
+  const T t968 = t144 * t140;
+  const T t969 = T(4) * t968;
+  const T t970 = t965 + t967 - t969;
+  const T t971 = prepared25 * t970;
+  const T t972 = t971 * t927;
+  const T t973 = t931 * t145;
+  const T t974 = t934 * t145;
+  const T t975 = k6 * t974;
+  const T t976 = alpha3_d * t926;
+  const T t977 = k16 * t976;
+  const T t978 = t973 + t975 + t977;
+  const T t979 = prepared25 * t978;
+  const T t980 = t961 * t979;
+  const T t981 = T(2.25) * t980;
+  const T t982 = t971 * t937;
+  const T t983 = T(0.75) * t982;
+  const T t984 = t964 + t972 + t981 + t983;
+  const T t985 = alpha3_d * t984;
+  const T t986 = t971 * t962;
+  const T t987 = t986 - t985;
+  const T t988 = T(0.09375) * t987;
+  const T t989 = solution0[8] + solution3[8];
+  const T t990 = prepared19 + t989;
+  const T t991 = t990 * t144;
+  const T t992 = prepared16 * t991;
+  const T t993 = t992 * T(2);
+  const T t994 = t971 * t978;
+  const T t995 = T(0.2109375) * t994;
+  const T t996 = solution0[6] + solution3[6];
+  const T t997 = prepared16 * t996;
+  const T t998 = t139 * t997;
+  const T t999 = t998 * k0;
+  const T t1000 = t950 + t955 + t988 + t993 + t995 - t999;
+  const T t1001 = t1000 * T(0.5);
+  const T t1002 = t128 * solution3[2];
+  const T t1003 = t125 * solution3[1];
+  const T t1004 = t1002 - t1003;
+  const T t1005 = prepared16 * t1004;
+  const T t1006 = t131 * prepared16;
+  const T t1007 = solution3[4] * t1006;
+  const T t1008 = solution3[3] * t1006;
+  const T t1009 = t1008 * k0;
+  const T t1010 = solution3[5] * t136 * prepared16;
+  const T t1011 = t1010 * T(2);
+  const T t1012 = t1007 + t1009 + t1011;
+  const T t1013 = t1012 * T(0.5);
+  const T t1014 = t139 * prepared16;
+  const T t1015 = solution3[6] * t1014;
+  const T t1016 = k1 * t1015;
+  const T t1017 = solution3[8] * prepared16 * t144;
+  const T t1018 = solution3[7] * t1014;
+  const T t1019 = t1018 * T(0.5);
+  const T t1020 = t1017 - t1016 + t1019;
+  const T t1021 = solution0[1] * t125;
+  const T t1022 = solution0[2] + prepared19;
+  const T t1023 = t128 * t1022;
+  const T t1024 = t1023 - t1021;
+  const T t1025 = t1024 * prepared16;
+  const T t1026 = t1025 + t844;
+  const T t1027 = solution0[3] * t1006;
+  const T t1028 = k0 * t1027;
+  const T t1029 = solution0[4] * t131;
+  const T t1030 = t1029 + t848;
+  const T t1031 = t1030 * prepared16;
+  const T t1032 = prepared19 + solution0[5];
+  const T t1033 = t1032 * prepared16;
+  const T t1034 = t136 * t1033;
+  const T t1035 = T(2) * t1034;
+  const T t1036 = t1028 + t1031 + t1035 + t922;
+  const T t1037 = t1036 * T(0.5);
+  const T t1038 = t949 * k17;
+  const T t1039 = solution0[6] * t1014;
+  const T t1040 = k18 * t1039;
+  const T t1041 = t139 * solution0[7];
+  const T t1042 = t1041 + t953;
+  const T t1043 = t1042 * prepared16;
+  const T t1044 = t1043 * k14;
+  const T t1045 = solution0[8] + prepared19;
+  const T t1046 = t1045 * t144;
+  const T t1047 = prepared16 * t1046;
+  const T t1048 = t1047 * k19;
+  const T t1049 = T(2.25) * t994;
+  const T t1050 = t1038 - t1040 + t1044 + t1048 + t1049 + t987;
+  const T t1051 = t1050 * T(0.046875);
+  const T t1052 = solution3[0] + solution0[0];
+  const T t1053 = t67 * t188 * t157;
+  const T t1054 = t609 * t607;
+  const T t1055 = t608 * t453;
+  const T t1056 = t1054 + t1055;
+  const T t1057 = prepared22 * t1056;
+  const T t1058 = t1057 + T(2);
+  const T t1059 = prepared22 * t453;
+  const T t1060 = t1059 + T(1);
+  const T t1061 = t453 * t609;
+  const T t1062 = t608 * t607;
+  const T t1063 = t1061 + t1062;
+  const T t1064 = t1063 * prepared22;
+  const T t1065 = t1064 + T(1);
+  const T t1066 = t39 * t39;
+  const T t1067 = t16 * t16;
+  const T t1068 = t1067 * k6;
+  const T t1069 = t450 * prepared22;
+  const T t1070 = t1066 + t1068 + t1069;
+  const T t1071 = t1070 + k20;
+  const T t1072 = t43 * t43;
+  const T t1073 = k6 * t1072;
+  const T t1074 = t76 * t76;
+  const T t1075 = prepared22 * t451;
+  const T t1076 = t1073 + t1074 + t1075;
+  const T t1077 = k21 + t1076;
+  const T t1078 = t53 * t53;
+  const T t1079 = t452 * t1059;
+  const T t1080 = t1078 + t1079;
+  const T t1081 = k16 + t1080;
+  const T t1082 = t94 * t94;
+  const T t1083 = t25 * t25;
+  const T t1084 = t1083 * k6;
+  const T t1085 = t1082 + t1069 + t1084;
+  const T t1086 = t1085 + k20;
+  const T t1087 = t114 * t114;
+  const T t1088 = t1079 + t1087;
+  const T t1089 = k16 + t1088;
+  const T t1090 = t27 * t27;
+  const T t1091 = t51 * t51;
+  const T t1092 = t1091 * k6;
+  const T t1093 = t1090 + t1092 + t1075;
+  const T t1094 = t1093 + k21;
+  const T t1095 = t1058 * t1060 * t1065 * t1071 * t1077 * t1081 * t1086 * t1089 * t1094;
+  const T t1096 = t1095 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1053, t1096));
+  const T t1097 = t103 * t116 * t807;
+  const T t1098 = t611 * prepared22;
+  const T t1099 = k16 * t1098;
+  const T t1100 = t1083 + t1067;
+  const T t1101 = t1100 * k6;
+  const T t1102 = t1090 + t1074 + t1099 + t1101;
+  const T t1103 = prepared22 * t455;
+  const T t1104 = t610 * t607;
+  const T t1105 = t453 + t1104;
+  const T t1106 = t1105 * prepared22;
+  const T t1107 = k16 * t1106;
+  const T t1108 = t1091 + t1072;
+  const T t1109 = t1108 * k6;
+  const T t1110 = t1078 + t1082 + t1066 + t1087 + t1107 + t1109;
+  const T t1111 = t1102 * t1103 * t1110;
+  const T t1112 = T(40.5) * t1111;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1097, t1112));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t845, t924, t1001, t1005, t1013, t1020, t1026, t1037, t1051, t1052, t827, t824, t856, t846, t851, t996, t951, t989), singular)))) {
+    out[0] = t845;
+    out[1] = t924;
+    out[2] = t1001;
+    out[3] = t1005;
+    out[4] = t1013;
+    out[5] = t1020;
+    out[6] = t1026;
+    out[7] = t1037;
+    out[8] = t1051;
+    out[9] = t1052;
+    out[10] = t827;
+    out[11] = t824;
+    out[12] = t856;
+    out[13] = t846;
+    out[14] = t851;
+    out[15] = t996;
+    out[16] = t951;
+    out[17] = t989;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t845, t924, t1001, t1005, t1013, t1020, t1026, t1037, t1051, t1052, t827, t824, t856, t846, t851, t996, t951, t989));
+  ::mechgen::store_if_ok(status, out[0], t845);
+  ::mechgen::store_if_ok(status, out[1], t924);
+  ::mechgen::store_if_ok(status, out[2], t1001);
+  ::mechgen::store_if_ok(status, out[3], t1005);
+  ::mechgen::store_if_ok(status, out[4], t1013);
+  ::mechgen::store_if_ok(status, out[5], t1020);
+  ::mechgen::store_if_ok(status, out[6], t1026);
+  ::mechgen::store_if_ok(status, out[7], t1037);
+  ::mechgen::store_if_ok(status, out[8], t1051);
+  ::mechgen::store_if_ok(status, out[9], t1052);
+  ::mechgen::store_if_ok(status, out[10], t827);
+  ::mechgen::store_if_ok(status, out[11], t824);
+  ::mechgen::store_if_ok(status, out[12], t856);
+  ::mechgen::store_if_ok(status, out[13], t846);
+  ::mechgen::store_if_ok(status, out[14], t851);
+  ::mechgen::store_if_ok(status, out[15], t996);
+  ::mechgen::store_if_ok(status, out[16], t951);
+  ::mechgen::store_if_ok(status, out[17], t989);
+  return status;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
+template <typename T>
+inline Status inverse_dynamics_joint_converge(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 9>& estimate,
+                           bool* contracted = nullptr) noexcept {
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T alpha1 = in[0];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T alpha2 = in[1];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T alpha3 = in[2];
+  const T prepared15 = prepared[15];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k8 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = cos(alpha1);
+  const T t1 = t0 * prepared11;
+  const T t2 = sin(alpha1);
+  const T t3 = prepared11 * t2;
+  const T t4 = cos(alpha2);
+  const T t5 = t4 * prepared11;
+  const T t6 = sin(alpha2);
+  const T t7 = t6 * prepared11;
+  const T t8 = cos(alpha3);
+  const T t9 = prepared11 * t8;
+  const T t10 = sin(alpha3);
+  const T t11 = t10 * prepared11;
+  return ::mechgen::newton_solve(
+      estimate, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 9>& u, std::array<T, 9>& delta) noexcept -> Status {
+        const T yaw = u[3];
+        const T pitch = u[4];
+        const T roll = u[5];
+        const T s1 = u[6];
+        const T x = u[0];
+        const T y = u[1];
+        const T z = u[2];
+        const T s2 = u[7];
+        const T s3 = u[8];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t12 = sin(yaw);
+        const T t13 = cos(pitch);
+        const T t14 = prepared9 * t13;
+        const T t15 = t12 * t14;
+        const T t16 = -t15;
+        const T t17 = cos(yaw);
+        const T t18 = sin(pitch);
+        const T t19 = prepared9 * t18;
+        const T t20 = t17 * t19;
+        const T t21 = -t20;
+        const T t22 = t17 * t14;
+        const T t23 = t12 * t19;
+        const T t24 = -t23;
+        const T t25 = -t14;
+        const T t26 = cos(roll);
+        const T t27 = t17 * t26;
+        const T t28 = sin(roll);
+        const T t29 = t12 * t28;
+        const T t30 = t18 * t29;
+        const T t31 = t27 + t30;
+        const T t32 = prepared9 * t31;
+        const T t33 = k0 * t32;
+        const T t34 = t15 - t33;
+        const T t35 = t34 * T(0.5);
+        const T t36 = t17 * t28;
+        const T t37 = t14 * t36;
+        const T t38 = k2 * t20;
+        const T t39 = t37 + t38;
+        const T t40 = k1 * t39;
+        const T t41 = t18 * t27;
+        const T t42 = t41 + t29;
+        const T t43 = prepared9 * t42;
+        const T t44 = t43 * k1;
+        const T t45 = k2 * t22;
+        const T t46 = t12 * t26;
+        const T t47 = t18 * t36;
+        const T t48 = t46 - t47;
+        const T t49 = prepared9 * t48;
+        const T t50 = -t45 - t49;
+        const T t51 = k1 * t50;
+        const T t52 = t14 * t29;
+        const T t53 = k0 * t52;
+        const T t54 = t53 + t23;
+        const T t55 = T(0.5) * t54;
+        const T t56 = t18 * t46;
+        const T t57 = t56 - t36;
+        const T t58 = prepared9 * t57;
+        const T t59 = k1 * t58;
+        const T t60 = t28 * t19;
+        const T t61 = t14 * k2;
+        const T t62 = t61 - t60;
+        const T t63 = k1 * t62;
+        const T t64 = t26 * t14;
+        const T t65 = k1 * t64;
+        const T t66 = t15 + t33;
+        const T t67 = t66 * T(0.5);
+        const T t68 = t38 - t37;
+        const T t69 = k1 * t68;
+        const T t70 = -t41 - t29;
+        const T t71 = t70 * prepared9;
+        const T t72 = k1 * t71;
+        const T t73 = t49 - t45;
+        const T t74 = k1 * t73;
+        const T t75 = t23 - t53;
+        const T t76 = t75 * T(0.5);
+        const T t77 = t36 - t56;
+        const T t78 = t77 * prepared9;
+        const T t79 = t78 * k1;
+        const T t80 = t60 + t61;
+        const T t81 = k1 * t80;
+        const T t82 = t64 * k3;
+        const T t83 = s1 - x - t22;
+        const T t84 = -prepared10 - t83;
+        const T t85 = t15 - t1 + y;
+        const T t86 = z - t3 - t19;
+        const T t87 = t86 - prepared12;
+        const T t88 = k4 * x;
+        const T t89 = s2 - t22;
+        const T t90 = t89 * k2;
+        const T t91 = t49 - t88 - t5 - t90;
+        const T t92 = prepared13 - t91;
+        const T t93 = k1 * t92;
+        const T t94 = s2 - t32;
+        const T t95 = t94 * k0;
+        const T t96 = T(2) * y;
+        const T t97 = t15 - t96;
+        const T t98 = t95 - t5 + t97;
+        const T t99 = -prepared14 - t98;
+        const T t100 = t99 * T(0.5);
+        const T t101 = t28 * t14;
+        const T t102 = k1 * t101;
+        const T t103 = t19 * T(0.5);
+        const T t104 = z + t103;
+        const T t105 = t102 - t7 + t104;
+        const T t106 = t105 - prepared12;
+        const T t107 = s3 - t22;
+        const T t108 = t107 * k2;
+        const T t109 = t9 - t88 - t49 - t108;
+        const T t110 = prepared13 - t109;
+        const T t111 = k1 * t110;
+        const T t112 = s3 - t32;
+        const T t113 = t112 * k0;
+        const T t114 = t97 - t9 - t113;
+        const T t115 = prepared14 - t114;
+        const T t116 = T(0.5) * t115;
+        const T t117 = t11 + t102 - t104;
+        const T t118 = -prepared12 - t117;
+        const T t119 = prepared12 + t117;
+        const T t120 = t87 + t119;
+        const T t121 = T(1) / t64;
+        const T t122 = t64 * t121;
+        const T t123 = t106 - t87;
+        const T t124 = t122 * t123;
+        const T t125 = t120 - t124;
+        const T t126 = t60 - t61;
+        const T t127 = k1 * t126;
+        const T t128 = t14 - t127;
+        const T t129 = t122 * t128;
+        const T t130 = k4 * t14;
+        const T t131 = t80 + t130;
+        const T t132 = k1 * t131;
+        const T t133 = t129 + t132;
+        const T t134 = t125 / t133;
+        const T t135 = t134 * t128;
+        const T t136 = t135 + t123;
+        const T t137 = t136 * t121;
+        const T t138 = t43 * t137;
+        const T t139 = t138 * k4;
+        const T t140 = T(3) * t23;
+        const T t141 = t140 + t53;
+        const T t142 = t37 - t38;
+        const T t143 = t142 + t39;
+        const T t144 = t143 * T(3);
+        const T t145 = t141 + t144;
+        const T t146 = t53 - t140;
+        const T t147 = t145 - t146;
+        const T t148 = t147 * t134;
+        const T t149 = t138 * k5;
+        const T t150 = prepared14 + t98;
+        const T t151 = t150 * T(0.5);
+        const T t152 = t85 + t151;
+        const T t153 = k6 * t152;
+        const T t154 = t109 - prepared13;
+        const T t155 = t91 - prepared13;
+        const T t156 = t154 - t155;
+        const T t157 = t156 - t153;
+        const T t158 = t114 - prepared14;
+        const T t159 = t158 * T(0.5);
+        const T t160 = t85 + t159;
+        const T t161 = k6 * t160;
+        const T t162 = t157 - t161;
+        const T t163 = t162 * T(3);
+        const T t164 = t148 - t149 + t163;
+        const T t165 = t45 + t49;
+        const T t166 = k4 * t22;
+        const T t167 = t165 + t166;
+        const T t168 = t34 - t66;
+        const T t169 = t167 - t168;
+        const T t170 = t73 - t166;
+        const T t171 = t169 - t170;
+        const T t172 = t164 / t171;
+        const T t173 = t172 * t34;
+        const T t174 = t173 * k7;
+        const T t175 = t137 * t58;
+        const T t176 = t141 * t134;
+        const T t177 = t172 * t167;
+        const T t178 = t176 - t177;
+        const T t179 = T(0.5) * t178;
+        const T t180 = t175 + t152 - t179;
+        const T t181 = k6 * t180;
+        const T t182 = t39 * t134;
+        const T t183 = t174 - t139 - t181 + t182 - t155;
+        const T t184 = k1 * t183;
+        const T t185 = t23 * t134;
+        const T t186 = t172 * t22;
+        const T t187 = t186 * k2;
+        const T t188 = t85 - t185 + t187;
+        const T t189 = t14 * t134;
+        const T t190 = t87 - t189;
+        const T t191 = t172 * k8;
+        const T t192 = -t134;
+        const T t193 = k4 * t137;
+        const T t194 = t15 * t172;
+        const T t195 = t194 * k2;
+        const T t196 = t134 * t20;
+        const T t197 = prepared10 + t83;
+        const T t198 = t195 + t196 + t197 + t184;
+        const T t199 = k4 * t180;
+        const T t200 = t146 * t134;
+        const T t201 = t172 * t170;
+        const T t202 = t200 - t201;
+        const T t203 = t202 * T(0.5);
+        const T t204 = t175 - t160 - t203;
+        const T t205 = k4 * t204;
+        const T t206 = t171 * T(0.5);
+        const bool pivot0_ok = ::mechgen::pivot_acceptable(t206);
+        const bool pivot1_ok = ::mechgen::pivot_acceptable(t65, t82);
+        const bool pivot2_ok = ::mechgen::pivot_acceptable(t133);
+        std::array<T, 9> solution0 = {t184, t188, t190, t191, t192, t193, t198, t199, t205};  // by the planned elimination
+        if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+          // a planned pivot is below a tenth of its column here: the general solve
+          std::array<T, 81> system0 = {
+              T(1), T(0), T(0), t16, t21, T(0), T(-1), T(0), T(0),
+              T(0), T(1), T(0), t22, t24, T(0), T(0), T(0), T(0),
+              T(0), T(0), T(1), T(0), t25, T(0), T(0), T(0), T(0),
+              T(1), T(0), T(0), t35, t40, t44, T(0), T(0.5), T(0),
+              T(0), T(1), T(0), t51, t55, t59, T(0), k3, T(0),
+              T(0), T(0), T(1), T(0), t63, t65, T(0), T(0), T(0),
+              T(1), T(0), T(0), t67, t69, t72, T(0), T(0), T(0.5),
+              T(0), T(1), T(0), t74, t76, t79, T(0), T(0), k1,
+              T(0), T(0), T(1), T(0), t81, t82, T(0), T(0), T(0)};
+          solution0 = {t84, t85, t87, t93, t100, t106, t111, t116, t118};
+          if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+            return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+        }
+        const T t207 = t64 * t171 * t133;
+        const T t208 = t17 * t17;
+        const T t209 = t18 * t18;
+        const T t210 = t208 * t209;
+        const T t211 = t12 * t12;
+        const T t212 = t13 * t13;
+        const T t213 = t211 * t212;
+        const T t214 = t210 + t213;
+        const T t215 = prepared15 * t214;
+        const T t216 = t215 + T(2);
+        const T t217 = prepared15 * t212;
+        const T t218 = t217 + T(1);
+        const T t219 = t212 * t208;
+        const T t220 = t211 * t209;
+        const T t221 = t219 + t220;
+        const T t222 = t221 * prepared15;
+        const T t223 = t222 + T(1);
+        const T t224 = t39 * t39;
+        const T t225 = t34 * t34;
+        const T t226 = t225 * k7;
+        const T t227 = t42 * t42;
+        const T t228 = t227 * prepared15;
+        const T t229 = t224 + t226 + t228;
+        const T t230 = t229 + k9;
+        const T t231 = t54 * t54;
+        const T t232 = k7 * t231;
+        const T t233 = t165 * t165;
+        const T t234 = t57 * t57;
+        const T t235 = prepared15 * t234;
+        const T t236 = t232 + t233 + t235;
+        const T t237 = k10 + t236;
+        const T t238 = t80 * t80;
+        const T t239 = t26 * t26;
+        const T t240 = t239 * t217;
+        const T t241 = t238 + t240;
+        const T t242 = k11 + t241;
+        const T t243 = t142 * t142;
+        const T t244 = t66 * t66;
+        const T t245 = t244 * k7;
+        const T t246 = t243 + t228 + t245;
+        const T t247 = t246 + k9;
+        const T t248 = t126 * t126;
+        const T t249 = t240 + t248;
+        const T t250 = k11 + t249;
+        const T t251 = t73 * t73;
+        const T t252 = t75 * t75;
+        const T t253 = t252 * k7;
+        const T t254 = t251 + t253 + t235;
+        const T t255 = t254 + k10;
+        const T t256 = t216 * t218 * t223 * t230 * t237 * t242 * t247 * t250 * t255;
+        const T t257 = t256 * T(0.94921875);
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t207, t257));
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
+        delta[0] = solution0[0];
+        delta[1] = solution0[1];
+        delta[2] = solution0[2];
+        delta[3] = solution0[3];
+        delta[4] = solution0[4];
+        delta[5] = solution0[5];
+        delta[6] = solution0[6];
+        delta[7] = solution0[7];
+        delta[8] = solution0[8];
+        return Status::ok;
+      },
+      contracted);
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
+/// out: Q1, Q2, Q3, Q1_platform, Q2_platform, Q3_platform, Q1_legs, Q2_legs, Q3_legs, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9 (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 9>& warm_start,
+                  std::array<T, 18>& out) noexcept {
+  std::array<T, 9> estimate = warm_start;
+  const Status solved = detail::inverse_dynamics_joint_converge(prepared, in, estimate);
+  if (solved != Status::ok) return solved;
+  return detail::inverse_dynamics_joint_finish(prepared, in, estimate, out);
+}
+
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status inverse_dynamics_joint_mode_determinant(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+  const T roll = in[8];
+  const T prepared29 = prepared[29];
+  const T pitch = in[7];
+  const T yaw = in[6];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3247595264191645, 0.3247595f);  // (3/16*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
+  const T t2 = prepared29 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = t4 * t2;
+  const T t6 = k0 * t5;
+  const T t7 = sin(yaw);
+  const T t8 = t7 * t0;
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
+  const T t11 = t4 * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 - t12;
+  const T t14 = prepared29 * t13;
+  const T t15 = t6 + t14;
+  const T t16 = k1 * t5;
+  const T t17 = t15 + t16;
+  const T t18 = t7 * t2;
+  const T t19 = t4 * t0;
+  const T t20 = t7 * t10;
+  const T t21 = t9 * t20;
+  const T t22 = t19 + t21;
+  const T t23 = prepared29 * t22;
+  const T t24 = k2 * t23;
+  const T t25 = t18 - t24;
+  const T t26 = t18 + t24;
+  const T t27 = t25 - t26;
+  const T t28 = t17 - t27;
+  const T t29 = t14 - t6;
+  const T t30 = t29 - t16;
+  const T t31 = t28 - t30;
+  singular = ::mechgen::either(singular, t3 == T(0));
+  const T t32 = t3 / t3;
+  const T t33 = prepared29 * t10 * t9;
+  const T t34 = t2 * k0;
+  const T t35 = t33 - t34;
+  const T t36 = k3 * t35;
+  const T t37 = t2 - t36;
+  const T t38 = t32 * t37;
+  const T t39 = t33 + t34;
+  const T t40 = k1 * t2;
+  const T t41 = t39 + t40;
+  const T t42 = k3 * t41;
+  const T t43 = t38 + t42;
+  const T t44 = t3 * t31 * t43;
+  const T t45 = t44 * k4;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 18>& out) noexcept {
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f)};
+  const std::array<T, 9> home_u = {T(0), T(0), ::mechgen::constant<T>(0.196, 0.196f), T(0), T(0), T(0), T(0), T(0), T(0)};
+  std::array<T, 9> u{};
+  Status status = detail::inverse_dynamics_joint_initial_guess(prepared, in, u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate, bool& contracted) noexcept {
+        std::array<T, 9> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::inverse_dynamics_joint_converge(prepared, in_at, estimate, &contracted);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 9>& estimate, T& det) noexcept {
+        std::array<T, 12> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 9; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 1> measures{};
+        const Status measured = detail::inverse_dynamics_joint_mode_determinant(prepared, coordinates, measures);
+        det = measures[0];
+        return measured;
+      },
+      [&](std::array<T, 9>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 9> home_in{};
+        for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+        return detail::inverse_dynamics_joint_initial_guess(prepared, home_in, start);
+      });
+  if (status != Status::ok) return status;
+  return detail::inverse_dynamics_joint_finish(prepared, in, u, out);
+}
+
 }  // namespace mechgen::capaman

@@ -2255,4 +2255,2392 @@ inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::
   return detail::inverse_dynamics_joint_sensitivity_finish(p, in, u, out);
 }
 
+/// inverse_dynamics_joint_sensitivity's prepared form: the 30 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_joint_sensitivity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_joint_sensitivity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsJointSensitivityPrepared : std::array<T, 30> {};
+
+namespace detail {
+
+/// initial_guess's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3849001794597505, 0.38490018f);  // (2/9*pow(3, 1/2))
+  const T t0 = p.r_p * p.r_p;
+  const T t1 = T(9) * t0;
+  const T t2 = p.b * p.b;
+  const T t3 = p.r_p * T(3);
+  const T t4 = p.b * t2;
+  const T t5 = p.h * T(3);
+  const T t6 = p.r_b * k0;
+  const T t7 = p.r_b * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.b, p.r_p, t1, t2, t3, t4, t5, t6, t7)))) {
+    prepared[0] = p.b;
+    prepared[1] = p.r_p;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    prepared[7] = t6;
+    prepared[8] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.b, p.r_p, t1, t2, t3, t4, t5, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.b);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  ::mechgen::store_if_ok(status, prepared[7], t6);
+  ::mechgen::store_if_ok(status, prepared[8], t7);
+  return status;
+}
+
+/// converge's 7 prepared values, from the parameters alone (prepared[9] on).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_prepare_converge(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T t0 = p.r_b * k0;
+  const T t1 = p.r_b * k1;
+  const T t2 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.r_b, p.b, p.h, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.r_b;
+    prepared[2] = p.b;
+    prepared[3] = p.h;
+    prepared[4] = t0;
+    prepared[5] = t1;
+    prepared[6] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.r_b, p.b, p.h, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_b);
+  ::mechgen::store_if_ok(status, prepared[2], p.b);
+  ::mechgen::store_if_ok(status, prepared[3], p.h);
+  ::mechgen::store_if_ok(status, prepared[4], t0);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  ::mechgen::store_if_ok(status, prepared[6], t2);
+  return status;
+}
+
+/// finish's 13 prepared values, from the parameters alone (prepared[16] on).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.m_c * p.g;
+  const T t1 = p.r_p * p.r_p;
+  const T t2 = p.m * t1;
+  const T t3 = p.b * p.b;
+  const T t4 = p.I_Gb + p.I_Gd;
+  const T t5 = p.m_b + p.m_d;
+  const T t6 = t5 * p.g;
+  const T t7 = p.b * t6;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.b, p.m_c, p.g, t0, p.r_p, p.m, t1, t2, t3, t4, t5, t6, t7)))) {
+    prepared[0] = p.b;
+    prepared[1] = p.m_c;
+    prepared[2] = p.g;
+    prepared[3] = t0;
+    prepared[4] = p.r_p;
+    prepared[5] = p.m;
+    prepared[6] = t1;
+    prepared[7] = t2;
+    prepared[8] = t3;
+    prepared[9] = t4;
+    prepared[10] = t5;
+    prepared[11] = t6;
+    prepared[12] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.b, p.m_c, p.g, t0, p.r_p, p.m, t1, t2, t3, t4, t5, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.b);
+  ::mechgen::store_if_ok(status, prepared[1], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[2], p.g);
+  ::mechgen::store_if_ok(status, prepared[3], t0);
+  ::mechgen::store_if_ok(status, prepared[4], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[5], p.m);
+  ::mechgen::store_if_ok(status, prepared[6], t1);
+  ::mechgen::store_if_ok(status, prepared[7], t2);
+  ::mechgen::store_if_ok(status, prepared[8], t3);
+  ::mechgen::store_if_ok(status, prepared[9], t4);
+  ::mechgen::store_if_ok(status, prepared[10], t5);
+  ::mechgen::store_if_ok(status, prepared[11], t6);
+  ::mechgen::store_if_ok(status, prepared[12], t7);
+  return status;
+}
+
+/// mode_determinant's 1 prepared values, from the parameters alone (prepared[29] on).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_prepare_mode_determinant(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p)))) {
+    prepared[0] = p.r_p;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_joint_sensitivity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_joint_sensitivity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_joint_sensitivity(const Params<T>& p, InverseDynamicsJointSensitivityPrepared<T>& prepared) noexcept {
+  InverseDynamicsJointSensitivityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_sensitivity_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_sensitivity_prepare_converge(p, values.data() + 9);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_sensitivity_prepare_finish(p, values.data() + 16);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_sensitivity_prepare_mode_determinant(p, values.data() + 29);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_joint_sensitivity and its details again, reading prepare_inverse_dynamics_joint_sensitivity's values instead of Params.
+
+namespace detail {
+
+/// The model's initial guess of x, y, z, yaw, pitch, roll, s1, s2, s3 (fast, exact at the home pose).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_initial_guess(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 9>& u) noexcept {
+  const T alpha2 = in[1];
+  const T alpha3 = in[2];
+  const T prepared0 = prepared[0];
+  const T alpha1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared1 = prepared[1];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k4 = ::mechgen::constant<T>(0.06415002990995841, 0.06415003f);  // (1/27*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.12830005981991682, 0.12830006f);  // (2/27*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k7 = ::mechgen::constant<T>(2.598076211353316, 2.598076f);  // (3/2*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k10 = ::mechgen::constant<T>(0.1111111111111111, 0.11111111f);  // 1/9
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(alpha2);
+  const T t1 = cos(alpha3);
+  const T t2 = t0 - t1;
+  const T t3 = t2 * prepared0;
+  const T t4 = cos(alpha1);
+  const T t5 = t4 + t0 + t1;
+  const T t6 = sin(alpha2);
+  const T t7 = sin(alpha3);
+  const T t8 = t6 - t7;
+  const T t9 = t8 * t8;
+  const T t10 = t9 * prepared3;
+  const T t11 = t10 * T(3);
+  const T t12 = sin(alpha1);
+  const T t13 = T(2) * t12;
+  const T t14 = t6 + t7;
+  const T t15 = t14 - t13;
+  const T t16 = t15 * t15;
+  const T t17 = t16 * prepared3;
+  const T t18 = t11 + t17;
+  const T t19 = prepared2 - t18;
+  const T t20 = sqrt(t19);
+  const T t21 = t20 * prepared1;
+  const T t22 = t21 * T(3);
+  const T t23 = t17 - t22;
+  const T t24 = t23 - prepared2;
+  const T t25 = t5 * prepared0 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t20 + prepared4;
+  const T t28 = t27 * t27;
+  const T t29 = t5 * t5;
+  const T t30 = prepared3 * t29;
+  const T t31 = T(4) * t30;
+  const T t32 = t28 - t31;
+  const T t33 = sqrt(t32);
+  const T t34 = t8 * t15;
+  const T t35 = prepared3 * t34;
+  const T t36 = t33 * t35;
+  const T t37 = t36 - t26;
+  const T t38 = t37 * t35;
+  const T t39 = k0 * t38;
+  const T t40 = t33 * t24;
+  const T t41 = t40 * k0;
+  const T t42 = t5 * prepared5 * t34;
+  const T t43 = t41 + t42;
+  const T t44 = t43 * t21;
+  const T t45 = t44 - t39;
+  const T t46 = t17 - prepared2;
+  const T t47 = t28 * t46;
+  singular = ::mechgen::either(singular, t47 == T(0));
+  const T t48 = T(1) / t47;
+  const T t49 = t45 * t48;
+  const T t50 = t49 * T(3);
+  singular = ::mechgen::either(singular, t28 == T(0));
+  const T t51 = T(1) / t28;
+  const T t52 = t43 * t51;
+  const T t53 = -t3 - t50 - t52;
+  const T t54 = t53 * k2;
+  const T t55 = t37 * t51;
+  const T t56 = k2 * t55;
+  const T t57 = t4 * prepared0;
+  const T t58 = t57 - t56;
+  const T t59 = t12 + t14;
+  const T t60 = t59 * prepared0;
+  const T t61 = prepared6 + t60;
+  const T t62 = t61 * k3;
+  const T t63 = k4 * t37;
+  const T t64 = -t41 - t42;
+  const T t65 = t64 * k5;
+  const T t66 = atan2(t63, t65);
+  const T t67 = prepared0 * t15;
+  const T t68 = k3 * t67;
+  const T t69 = prepared2 - t17;
+  const T t70 = sqrt(t69);
+  const T t71 = t70 * k3;
+  const T t72 = atan2(t68, t71);
+  const T t73 = prepared0 * t8;
+  const T t74 = k2 * t73;
+  const T t75 = t20 * k3;
+  const T t76 = atan2(t74, t75);
+  const T t77 = t3 * k3;
+  const T t78 = t49 + t52 + t77;
+  const T t79 = -t78 - prepared7;
+  const T t80 = t79 * k6;
+  const T t81 = k0 * t55;
+  const T t82 = t43 * t35;
+  const T t83 = t37 * t21;
+  const T t84 = k8 * t83;
+  const T t85 = t82 + t84;
+  const T t86 = t85 * t48;
+  const T t87 = t57 - t86;
+  const T t88 = k3 * t87;
+  const T t89 = t81 - t88;
+  const T t90 = k9 * t49;
+  const T t91 = t3 * k10;
+  const T t92 = t90 + t91;
+  const T t93 = t89 - t92;
+  const T t94 = -prepared8 - t93;
+  const T t95 = k7 * t94;
+  const T t96 = t89 + t92;
+  const T t97 = t96 - prepared8;
+  const T t98 = k7 * t97;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t54, t58, t62, t66, t72, t76, t80, t95, t98), singular)))) {
+    u[0] = t54;
+    u[1] = t58;
+    u[2] = t62;
+    u[3] = t66;
+    u[4] = t72;
+    u[5] = t76;
+    u[6] = t80;
+    u[7] = t95;
+    u[8] = t98;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t19 >= T(0)));
+  outside = ::mechgen::either(outside, !(t32 >= T(0)));
+  outside = ::mechgen::either(outside, !(t69 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t54, t58, t62, t66, t72, t76, t80, t95, t98));
+  ::mechgen::store_if_ok(status, u[0], t54);
+  ::mechgen::store_if_ok(status, u[1], t58);
+  ::mechgen::store_if_ok(status, u[2], t62);
+  ::mechgen::store_if_ok(status, u[3], t66);
+  ::mechgen::store_if_ok(status, u[4], t72);
+  ::mechgen::store_if_ok(status, u[5], t76);
+  ::mechgen::store_if_ok(status, u[6], t80);
+  ::mechgen::store_if_ok(status, u[7], t95);
+  ::mechgen::store_if_ok(status, u[8], t98);
+  return status;
+}
+
+/// What inverse_dynamics_joint_sensitivity computes once x, y, z, yaw, pitch, roll, s1, s2, s3 are known.
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_finish(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 9>& u,
+                         std::array<T, 90>& out) noexcept {
+  const T prepared16 = prepared[16];
+  const T prepared19 = prepared[19];
+  const T yaw = u[3];
+  const T prepared20 = prepared[20];
+  const T pitch = u[4];
+  const T roll = u[5];
+  const T prepared21 = prepared[21];
+  const T alpha1 = in[0];
+  const T alpha1_d = in[3];
+  const T alpha2_d = in[4];
+  const T alpha2 = in[1];
+  const T alpha3_d = in[5];
+  const T alpha3 = in[2];
+  const T alpha1_dd = in[6];
+  const T alpha2_dd = in[7];
+  const T alpha3_dd = in[8];
+  const T prepared18 = prepared[18];
+  const T prepared22 = prepared[22];
+  const T prepared23 = prepared[23];
+  const T prepared24 = prepared[24];
+  const T prepared17 = prepared[17];
+  const T prepared25 = prepared[25];
+  const T prepared26 = prepared[26];
+  const T prepared28 = prepared[28];
+  const T prepared27 = prepared[27];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k8 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(13.856406460551018, 13.856406f);  // (8*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
+  const T k14 = ::mechgen::constant<T>(10.666666666666666, 10.666667f);  // 32/3
+  const T k15 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k16 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k17 = ::mechgen::constant<T>(5.333333333333333, 5.3333335f);  // 16/3
+  const T k18 = ::mechgen::constant<T>(18.475208614068023, 18.475208f);  // (32/3*pow(3, 1/2))
+  const T k19 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k20 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k21 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k22 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k23 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = prepared20 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = cos(yaw);
+  const T t6 = t5 * t2;
+  const T t7 = cos(roll);
+  const T t8 = t5 * t7;
+  const T t9 = sin(pitch);
+  const T t10 = sin(roll);
+  const T t11 = t9 * t10;
+  const T t12 = t0 * t11;
+  const T t13 = t8 + t12;
+  const T t14 = prepared20 * t13;
+  const T t15 = k0 * t14;
+  const T t16 = t3 - t15;
+  const T t17 = t16 * T(0.5);
+  const T t18 = k2 * t6;
+  const T t19 = t0 * t7;
+  const T t20 = t5 * t11;
+  const T t21 = t19 - t20;
+  const T t22 = prepared20 * t21;
+  const T t23 = -t18 - t22;
+  const T t24 = k1 * t23;
+  const T t25 = t3 + t15;
+  const T t26 = t25 * T(0.5);
+  const T t27 = t22 - t18;
+  const T t28 = k1 * t27;
+  const T t29 = prepared20 * t9;
+  const T t30 = t5 * t29;
+  const T t31 = -t30;
+  const T t32 = t0 * t29;
+  const T t33 = -t32;
+  const T t34 = -t2;
+  const T t35 = t1 * t10;
+  const T t36 = prepared20 * t35;
+  const T t37 = t5 * t36;
+  const T t38 = k2 * t30;
+  const T t39 = t37 + t38;
+  const T t40 = k1 * t39;
+  const T t41 = t0 * t36;
+  const T t42 = k0 * t41;
+  const T t43 = t42 + t32;
+  const T t44 = T(0.5) * t43;
+  const T t45 = t10 * t29;
+  const T t46 = t2 * k2;
+  const T t47 = t46 - t45;
+  const T t48 = k1 * t47;
+  const T t49 = t38 - t37;
+  const T t50 = k1 * t49;
+  const T t51 = t32 - t42;
+  const T t52 = t51 * T(0.5);
+  const T t53 = t45 + t46;
+  const T t54 = k1 * t53;
+  const T t55 = t9 * t7;
+  const T t56 = t5 * t55;
+  const T t57 = t0 * t10;
+  const T t58 = t56 + t57;
+  const T t59 = prepared20 * t58;
+  const T t60 = t59 * k1;
+  const T t61 = t0 * t55;
+  const T t62 = t5 * t10;
+  const T t63 = t61 - t62;
+  const T t64 = prepared20 * t63;
+  const T t65 = k1 * t64;
+  const T t66 = t7 * t1;
+  const T t67 = prepared20 * t66;
+  const T t68 = k1 * t67;
+  const T t69 = -t56 - t57;
+  const T t70 = t69 * prepared20;
+  const T t71 = k1 * t70;
+  const T t72 = t62 - t61;
+  const T t73 = t72 * prepared20;
+  const T t74 = t73 * k1;
+  const T t75 = t67 * k3;
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(T(-1), T(1), t4, t31);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(T(1), t34);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(T(1), t6, t33);
+  const T t76 = t18 + t22;
+  const T t77 = k4 * t6;
+  const T t78 = -t76 - t77;
+  const T t79 = k1 * t78;
+  const T t80 = T(3) * t32;
+  const T t81 = t80 + t42;
+  const T t82 = t81 * T(0.5);
+  const bool pivot3_ok = ::mechgen::pivot_acceptable(k3, t79, t82, t65);
+  const T t83 = t76 + t77;
+  const T t84 = t16 - t83;
+  const T t85 = t84 * T(0.5);
+  const T t86 = t39 * T(3);
+  const T t87 = t81 + t86;
+  const T t88 = t87 * k5;
+  const T t89 = k2 * t64;
+  const T t90 = t59 + t89;
+  const T t91 = k1 * t90;
+  const bool pivot4_ok = ::mechgen::pivot_acceptable(T(1), t85, t88, t91);
+  const T t92 = t25 - t84;
+  const T t93 = T(0.5) * t92;
+  const T t94 = t37 - t38;
+  const T t95 = t87 * k6;
+  const T t96 = -t94 - t95;
+  const T t97 = k1 * t96;
+  const T t98 = t89 * T(0.5);
+  const T t99 = -t59 - t98;
+  const T t100 = t99 * k0;
+  const bool pivot5_ok = ::mechgen::pivot_acceptable(T(0.5), t93, t97, t100);
+  const T t101 = t84 - t25;
+  const T t102 = t27 - t77;
+  const T t103 = t101 + t102;
+  const T t104 = k1 * t103;
+  const T t105 = t94 + t95;
+  const T t106 = T(3) * t105;
+  const T t107 = t42 - t80;
+  const T t108 = t106 - t107;
+  const T t109 = t108 * T(0.5);
+  const T t110 = t59 + t98;
+  const T t111 = k5 * t64;
+  const T t112 = t110 - t111;
+  const T t113 = t112 * T(3);
+  const bool pivot6_ok = ::mechgen::pivot_acceptable(t104, t109, t113);
+  const T t114 = t45 - t46;
+  const T t115 = k1 * t114;
+  const T t116 = t2 - t115;
+  const bool pivot7_ok = ::mechgen::pivot_acceptable(t116, t68);
+  const T t117 = T(1) / t116;
+  const T t118 = t67 * t117;
+  const T t119 = k4 * t2;
+  const T t120 = t53 + t119;
+  const T t121 = t118 * t120;
+  const T t122 = k1 * t121;
+  const T t123 = -t67 - t122;
+  const T t124 = k1 * t123;
+  const bool pivot8_ok = ::mechgen::pivot_acceptable(t124);
+  std::array<T, 9> solution0 = {T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0)};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
+        T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
+        T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
+        t4, t6, T(0), t17, t24, T(0), t26, t28, T(0),
+        t31, t33, t34, t40, t44, t48, t50, t52, t54,
+        T(0), T(0), T(0), t60, t65, t68, t71, t74, t75,
+        T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
+    solution0 = {T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t125 = sin(alpha1);
+  const T t126 = prepared16 * t125 * alpha1_d;
+  const T t127 = -t126;
+  const T t128 = cos(alpha1);
+  const T t129 = t128 * prepared16;
+  const T t130 = alpha1_d * t129;
+  const T t131 = sin(alpha2);
+  const T t132 = t131 * prepared16;
+  const T t133 = alpha2_d * t132;
+  const T t134 = k1 * t133;
+  const T t135 = t133 * T(0.5);
+  const T t136 = cos(alpha2);
+  const T t137 = alpha2_d * t136;
+  const T t138 = prepared16 * t137;
+  const T t139 = sin(alpha3);
+  const T t140 = t139 * prepared16;
+  const T t141 = alpha3_d * t140;
+  const T t142 = k3 * t141;
+  const T t143 = T(0.5) * t141;
+  const T t144 = cos(alpha3);
+  const T t145 = alpha3_d * t144;
+  const T t146 = prepared16 * t145;
+  const T t147 = t128 * alpha1_d;
+  const T t148 = t147 - t145;
+  const T t149 = t148 * prepared16;
+  const T t150 = T(1) / t67;
+  const T t151 = t67 * t150;
+  const T t152 = t137 - t147;
+  const T t153 = t152 * prepared16;
+  const T t154 = t151 * t153;
+  const T t155 = t149 - t154;
+  const T t156 = t151 * t116;
+  const T t157 = k1 * t120;
+  const T t158 = t156 + t157;
+  const T t159 = T(1) / t158;
+  const T t160 = t155 * t159;
+  const T t161 = t160 * t39;
+  const T t162 = t161 + t133;
+  const T t163 = T(1.5) * t162;
+  const T t164 = t160 * t116;
+  const T t165 = t164 + t153;
+  const T t166 = t165 * t150;
+  const T t167 = t166 * t64;
+  const T t168 = t81 * t160;
+  const T t169 = t168 * T(0.5);
+  const T t170 = t126 + t143;
+  const T t171 = alpha2_d * t131;
+  const T t172 = alpha3_d * t139;
+  const T t173 = t171 + t172;
+  const T t174 = prepared16 * t173;
+  const T t175 = t126 + t135;
+  const T t176 = k7 * t175;
+  const T t177 = t174 + t176;
+  const T t178 = T(1.5) * t177;
+  const T t179 = t170 + t178;
+  const T t180 = t59 * t166;
+  const T t181 = k8 * t180;
+  const T t182 = t94 + t39;
+  const T t183 = t182 * T(3);
+  const T t184 = t81 + t183;
+  const T t185 = t184 - t107;
+  const T t186 = t160 * t185;
+  const T t187 = t186 * T(0.5);
+  const T t188 = t179 - t181 + t187;
+  const T t189 = t16 - t25;
+  const T t190 = t83 - t189;
+  const T t191 = t190 - t102;
+  const T t192 = T(1) / t191;
+  const T t193 = t188 * t192;
+  const T t194 = t83 * t193;
+  const T t195 = t167 - t169 + t194 - t175;
+  const T t196 = t16 * t193;
+  const T t197 = t196 - t195;
+  const T t198 = k0 * t180;
+  const T t199 = t197 - t198;
+  const T t200 = t163 + t199;
+  const T t201 = t200 * k2;
+  const T t202 = t160 * t32;
+  const T t203 = t6 * t193;
+  const T t204 = k4 * t203;
+  const T t205 = t204 - t126 - t202;
+  const T t206 = t160 * t2;
+  const T t207 = t130 - t206;
+  const T t208 = k9 * t193;
+  const T t209 = -t160;
+  const T t210 = k4 * t166;
+  const T t211 = -t163 - t199;
+  const T t212 = t3 * t193;
+  const T t213 = t212 * T(2);
+  const T t214 = t160 * t30;
+  const T t215 = t214 * k0;
+  const T t216 = t213 - t211 + t215;
+  const T t217 = k2 * t216;
+  const T t218 = k4 * t195;
+  const T t219 = t160 * t107;
+  const T t220 = t219 * T(0.5);
+  const T t221 = t102 * t193;
+  const T t222 = t170 - t220 + t167 + t221;
+  const T t223 = k4 * t222;
+  const T t224 = t191 * T(0.5);
+  const bool pivot9_ok = ::mechgen::pivot_acceptable(t224);
+  const bool pivot10_ok = ::mechgen::pivot_acceptable(t68, t75);
+  const bool pivot11_ok = ::mechgen::pivot_acceptable(t158);
+  std::array<T, 9> solution1 = {t201, t205, t207, t208, t209, t210, t217, t218, t223};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot9_ok && pivot10_ok && pivot11_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system1 = {
+        T(1), T(0), T(0), t4, t31, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t6, t33, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t34, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t17, t40, t60, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t24, t44, t65, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t48, t68, T(0), T(0), T(0),
+        T(1), T(0), T(0), t26, t50, t71, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t28, t52, t74, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t54, t75, T(0), T(0), T(0)};
+    solution1 = {T(0), t127, t130, t134, t135, t138, t142, t143, t146};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t225 = solution1[4] * t1;
+  const T t226 = t5 * t225;
+  const T t227 = solution1[3] * t0;
+  const T t228 = t9 * t227;
+  const T t229 = t226 - t228;
+  const T t230 = prepared20 * t229;
+  const T t231 = t230 * solution1[4];
+  const T t232 = solution1[4] * t9;
+  const T t233 = t0 * t232;
+  const T t234 = solution1[3] * t5;
+  const T t235 = t1 * t234;
+  const T t236 = t233 - t235;
+  const T t237 = t236 * prepared20;
+  const T t238 = solution1[3] * t237;
+  const T t239 = t231 - t238;
+  const T t240 = t5 * t232;
+  const T t241 = t1 * t227;
+  const T t242 = t240 + t241;
+  const T t243 = prepared20 * t242;
+  const T t244 = solution1[3] * t243;
+  const T t245 = t0 * t225;
+  const T t246 = t9 * t234;
+  const T t247 = t245 + t246;
+  const T t248 = prepared20 * t247;
+  const T t249 = t248 * solution1[4];
+  const T t250 = alpha1_dd * t125;
+  const T t251 = alpha1_d * alpha1_d;
+  const T t252 = t128 * t251;
+  const T t253 = t250 + t252;
+  const T t254 = t253 * prepared16;
+  const T t255 = t244 + t249 - t254;
+  const T t256 = solution1[4] * solution1[4];
+  const T t257 = t256 * t29;
+  const T t258 = t128 * alpha1_dd;
+  const T t259 = t251 * t125;
+  const T t260 = t258 - t259;
+  const T t261 = prepared16 * t260;
+  const T t262 = t261 - t257;
+  const T t263 = prepared20 * solution1[5];
+  const T t264 = t63 * t263;
+  const T t265 = solution1[4] * t43;
+  const T t266 = t265 * k2;
+  const T t267 = solution1[3] * t76;
+  const T t268 = t264 + t266 - t267;
+  const T t269 = solution1[3] * t268;
+  const T t270 = t5 * t45;
+  const T t271 = t270 - t18;
+  const T t272 = solution1[4] * t271;
+  const T t273 = t66 * t263;
+  const T t274 = t5 * t273;
+  const T t275 = solution1[3] * t43;
+  const T t276 = t275 * k2;
+  const T t277 = t272 - t274 + t276;
+  const T t278 = t277 * solution1[4];
+  const T t279 = solution1[5] * t21;
+  const T t280 = solution1[4] * t66;
+  const T t281 = t5 * t280;
+  const T t282 = solution1[3] * t63;
+  const T t283 = t279 + t281 - t282;
+  const T t284 = t283 * prepared20;
+  const T t285 = t284 * solution1[5];
+  const T t286 = alpha2_d * alpha2_d;
+  const T t287 = t136 * t286;
+  const T t288 = t131 * alpha2_dd;
+  const T t289 = t287 + t288;
+  const T t290 = prepared16 * t289;
+  const T t291 = t269 + t278 - t285 + t290;
+  const T t292 = k1 * t291;
+  const T t293 = t0 * t45;
+  const T t294 = t3 * k2;
+  const T t295 = t293 - t294;
+  const T t296 = solution1[4] * t295;
+  const T t297 = t0 * t273;
+  const T t298 = solution1[3] * t39;
+  const T t299 = t296 - t297 - t298;
+  const T t300 = t299 * solution1[4];
+  const T t301 = solution1[3] * t16;
+  const T t302 = t301 * k2;
+  const T t303 = t58 * t263;
+  const T t304 = solution1[4] * t39;
+  const T t305 = t302 + t303 + t304;
+  const T t306 = solution1[3] * t305;
+  const T t307 = t13 * solution1[5];
+  const T t308 = t0 * t280;
+  const T t309 = solution1[3] * t58;
+  const T t310 = t307 - t308 - t309;
+  const T t311 = t310 * prepared20;
+  const T t312 = solution1[5] * t311;
+  const T t313 = t290 * k2;
+  const T t314 = t300 - t306 + t312 + t313;
+  const T t315 = k1 * t314;
+  const T t316 = t7 * t232;
+  const T t317 = solution1[5] * t35;
+  const T t318 = t316 + t317;
+  const T t319 = prepared20 * t318;
+  const T t320 = t319 * solution1[5];
+  const T t321 = k1 * t320;
+  const T t322 = t131 * t286;
+  const T t323 = t136 * alpha2_dd;
+  const T t324 = t322 - t323;
+  const T t325 = t324 * prepared16;
+  const T t326 = t7 * solution1[5] * t29;
+  const T t327 = t326 * k0;
+  const T t328 = k0 * t36;
+  const T t329 = t29 + t328;
+  const T t330 = t329 * solution1[4];
+  const T t331 = t327 + t330;
+  const T t332 = solution1[4] * t331;
+  const T t333 = t332 * T(0.5);
+  const T t334 = t333 - t325;
+  const T t335 = t321 + t334;
+  const T t336 = alpha3_dd * t139;
+  const T t337 = alpha3_d * alpha3_d;
+  const T t338 = t144 * t337;
+  const T t339 = t336 + t338;
+  const T t340 = t339 * prepared16;
+  const T t341 = solution1[3] * t27;
+  const T t342 = solution1[4] * t51;
+  const T t343 = t342 * k2;
+  const T t344 = t264 - t341 - t343;
+  const T t345 = solution1[3] * t344;
+  const T t346 = solution1[3] * t51;
+  const T t347 = t346 * k2;
+  const T t348 = t18 + t270;
+  const T t349 = solution1[4] * t348;
+  const T t350 = t349 - t347 - t274;
+  const T t351 = t350 * solution1[4];
+  const T t352 = t285 - t351;
+  const T t353 = t352 - t345;
+  const T t354 = t353 - t340;
+  const T t355 = k1 * t354;
+  const T t356 = solution1[3] * t25;
+  const T t357 = t356 * k2;
+  const T t358 = t94 * solution1[4];
+  const T t359 = t303 - t357 + t358;
+  const T t360 = solution1[3] * t359;
+  const T t361 = t94 * solution1[3];
+  const T t362 = t293 + t294;
+  const T t363 = solution1[4] * t362;
+  const T t364 = t361 - t363 + t297;
+  const T t365 = solution1[4] * t364;
+  const T t366 = k2 * t340;
+  const T t367 = t360 + t365 - t312 + t366;
+  const T t368 = k1 * t367;
+  const T t369 = t29 - t328;
+  const T t370 = solution1[4] * t369;
+  const T t371 = t370 - t327;
+  const T t372 = t371 * solution1[4];
+  const T t373 = t372 * T(0.5);
+  const T t374 = t139 * t337;
+  const T t375 = alpha3_dd * t144;
+  const T t376 = t374 - t375;
+  const T t377 = prepared16 * t376;
+  const T t378 = t373 - t321 - t377;
+  const T t379 = t257 - t261;
+  const T t380 = t378 + t379;
+  const T t381 = -t321 - t334;
+  const T t382 = t381 - t379;
+  const T t383 = t382 * t151;
+  const T t384 = t380 - t383;
+  const T t385 = t384 * t159;
+  const T t386 = t385 * t116;
+  const T t387 = t386 + t382;
+  const T t388 = t387 * t150;
+  const T t389 = t59 * t388;
+  const T t390 = k8 * t389;
+  const T t391 = t255 - t315;
+  const T t392 = t340 - t353;
+  const T t393 = t291 + t392;
+  const T t394 = T(1.5) * t393;
+  const T t395 = t391 - t394;
+  const T t396 = t255 - t368;
+  const T t397 = t395 + t396;
+  const T t398 = t185 * t385;
+  const T t399 = T(0.5) * t398;
+  const T t400 = t397 - t390 + t399;
+  const T t401 = t400 * t192;
+  const T t402 = t16 * t401;
+  const T t403 = t389 * k0;
+  const T t404 = t81 * t385;
+  const T t405 = T(0.5) * t404;
+  const T t406 = t388 * t64;
+  const T t407 = t401 * t83;
+  const T t408 = t405 + t391 - t406 - t407;
+  const T t409 = t39 * t385;
+  const T t410 = t409 - t291;
+  const T t411 = t410 * T(1.5);
+  const T t412 = t408 + t411;
+  const T t413 = t403 - t412;
+  const T t414 = t413 - t402;
+  const T t415 = t414 * k2;
+  const T t416 = t32 * t385;
+  const T t417 = t401 * t6;
+  const T t418 = k4 * t417;
+  const T t419 = t416 + t255 - t418;
+  const T t420 = t2 * t385;
+  const T t421 = t420 - t379;
+  const T t422 = k4 * t401;
+  const T t423 = k9 * t388;
+  const T t424 = t385 * t30;
+  const T t425 = t402 - t413;
+  const T t426 = t425 * k2;
+  const T t427 = t3 * t401;
+  const T t428 = k4 * t427;
+  const T t429 = -t424 - t426 - t428 - t239;
+  const T t430 = t408 * k4;
+  const T t431 = t107 * t385;
+  const T t432 = t431 * T(0.5);
+  const T t433 = t401 * t102;
+  const T t434 = t432 - t433 - t406 - t396;
+  const T t435 = k4 * t434;
+  std::array<T, 9> solution2 = {t415, t419, t421, t422, t385, t423, t429, t430, t435};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot9_ok && pivot10_ok && pivot11_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system2 = {
+        T(1), T(0), T(0), t4, t31, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t6, t33, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t34, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t17, t40, t60, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t24, t44, t65, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t48, t68, T(0), T(0), T(0),
+        T(1), T(0), T(0), t26, t50, t71, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t28, t52, t74, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t54, t75, T(0), T(0), T(0)};
+    solution2 = {t239, t255, t262, t292, t315, t335, t355, t368, t378};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system2, solution2); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t436 = prepared21 * solution2[0];
+  const T t437 = prepared21 * solution2[1];
+  const T t438 = solution2[2] + prepared18;
+  const T t439 = prepared21 * t438;
+  const T t440 = t5 * t21;
+  const T t441 = t0 * t13;
+  const T t442 = t440 - t441;
+  const T t443 = t11 + t442;
+  const T t444 = t443 * t1;
+  const T t445 = t0 * t58;
+  const T t446 = t5 * t63;
+  const T t447 = t445 - t446;
+  const T t448 = t1 * t447;
+  const T t449 = t444 * t448;
+  const T t450 = t63 * t21;
+  const T t451 = t13 * t58;
+  const T t452 = t450 + t451;
+  const T t453 = t58 * t58;
+  const T t454 = t63 * t63;
+  const T t455 = t7 * t7;
+  const T t456 = t1 * t1;
+  const T t457 = t455 * t456;
+  const T t458 = t453 + t454 + t457;
+  const T t459 = t452 * t458;
+  const T t460 = t449 - t459;
+  const T t461 = t460 * prepared22;
+  const T t462 = prepared21 * t461;
+  const T t463 = solution2[5] * t462;
+  const T t464 = t58 * solution1[5];
+  const T t465 = solution1[4] * t35;
+  const T t466 = t5 * t465;
+  const T t467 = solution1[3] * t13;
+  const T t468 = t464 + t466 - t467;
+  const T t469 = t468 * t21;
+  const T t470 = t283 * t58;
+  const T t471 = solution1[5] * t63;
+  const T t472 = t0 * t465;
+  const T t473 = solution1[3] * t21;
+  const T t474 = t471 + t472 - t473;
+  const T t475 = t13 * t474;
+  const T t476 = t310 * t63;
+  const T t477 = solution1[5] * t66;
+  const T t478 = t10 * t232;
+  const T t479 = t477 - t478;
+  const T t480 = t479 * t10;
+  const T t481 = t7 * t318;
+  const T t482 = t480 + t481;
+  const T t483 = t482 * t1;
+  const T t484 = t475 - t469 - t470 + t476 + t483;
+  const T t485 = t452 * t484;
+  const T t486 = t479 * t9;
+  const T t487 = t0 * t474;
+  const T t488 = t468 * t5;
+  const T t489 = t487 + t488;
+  const T t490 = t489 * t1;
+  const T t491 = t490 - t486;
+  const T t492 = t448 * t491;
+  const T t493 = t0 * t21;
+  const T t494 = t5 * t13;
+  const T t495 = t493 + t494;
+  const T t496 = t495 * t1;
+  const T t497 = t9 * t318;
+  const T t498 = t310 * t0;
+  const T t499 = t283 * t5;
+  const T t500 = t498 - t499;
+  const T t501 = t1 * t500;
+  const T t502 = t497 - t501;
+  const T t503 = t496 * t502;
+  const T t504 = t485 - t492 + t503;
+  const T t505 = prepared22 * t504;
+  const T t506 = prepared21 * t505;
+  const T t507 = t236 * t63;
+  const T t508 = t58 * t242;
+  const T t509 = t7 * t456;
+  const T t510 = solution1[4] * t509;
+  const T t511 = t507 + t508 + t510;
+  const T t512 = t496 * t511;
+  const T t513 = t236 * t13;
+  const T t514 = t242 * t21;
+  const T t515 = t456 * t10;
+  const T t516 = solution1[4] * t515;
+  const T t517 = t513 - t514 + t516;
+  const T t518 = t448 * t517;
+  const T t519 = t512 - t518;
+  const T t520 = t519 * prepared22;
+  const T t521 = prepared21 * t520;
+  const T t522 = T(2) * t521;
+  const T t523 = t506 - t522;
+  const T t524 = t523 * solution1[5];
+  const T t525 = t496 * t496;
+  const T t526 = t525 * prepared23;
+  const T t527 = T(2) * t526;
+  const T t528 = t452 * t452;
+  const T t529 = t448 * t448;
+  const T t530 = t528 + t529;
+  const T t531 = prepared22 * t530;
+  const T t532 = prepared21 * t531;
+  const T t533 = t527 + t532;
+  const T t534 = solution2[3] * t533;
+  const T t535 = solution1[5] * t11;
+  const T t536 = t535 - t280;
+  const T t537 = t536 - t500;
+  const T t538 = t9 * t537;
+  const T t539 = t66 * t234;
+  const T t540 = t0 * t318;
+  const T t541 = t539 - t540;
+  const T t542 = t0 * t541;
+  const T t543 = t66 * t227;
+  const T t544 = t5 * t318;
+  const T t545 = t543 + t544;
+  const T t546 = t5 * t545;
+  const T t547 = t542 - t546 + t318;
+  const T t548 = t547 * t1;
+  const T t549 = t538 - t548;
+  const T t550 = t448 * t549;
+  const T t551 = t7 * t21;
+  const T t552 = t58 * t10;
+  const T t553 = t551 + t552;
+  const T t554 = t553 * t0;
+  const T t555 = t7 * t13;
+  const T t556 = t63 * t10;
+  const T t557 = t555 - t556;
+  const T t558 = t557 * t5;
+  const T t559 = t554 + t558;
+  const T t560 = t559 * t1;
+  const T t561 = t474 * t63;
+  const T t562 = t468 * t58;
+  const T t563 = t479 * t66;
+  const T t564 = t561 + t562 + t563;
+  const T t565 = t560 * t564;
+  const T t566 = t35 * t227;
+  const T t567 = t479 * t5;
+  const T t568 = t566 - t567;
+  const T t569 = t568 * t58;
+  const T t570 = t35 * t234;
+  const T t571 = t0 * t479;
+  const T t572 = -t570 - t571;
+  const T t573 = t572 * t63;
+  const T t574 = solution1[5] * t55;
+  const T t575 = t465 + t574;
+  const T t576 = t575 - t489;
+  const T t577 = t576 * t1;
+  const T t578 = -t486 - t577;
+  const T t579 = t578 * t7;
+  const T t580 = t579 - t569 - t573;
+  const T t581 = t580 * t452;
+  const T t582 = t9 * t447;
+  const T t583 = t582 * t502;
+  const T t584 = t550 + t565 + t581 + t583;
+  const T t585 = t584 * prepared22;
+  const T t586 = prepared21 * t585;
+  const T t587 = t495 * t9;
+  const T t588 = t517 * t587;
+  const T t589 = t229 * t21;
+  const T t590 = t13 * t247;
+  const T t591 = t35 * t232;
+  const T t592 = t591 * T(2);
+  const T t593 = t236 * t0;
+  const T t594 = t5 * t242;
+  const T t595 = t593 + t594;
+  const T t596 = t595 * t10;
+  const T t597 = t596 * t1;
+  const T t598 = t589 - t590 + t592 - t597;
+  const T t599 = t598 * t496;
+  const T t600 = t588 + t599;
+  const T t601 = t600 * prepared22;
+  const T t602 = prepared21 * t601;
+  const T t603 = t602 * T(2);
+  const T t604 = t586 - t603;
+  const T t605 = solution1[4] * t604;
+  const T t606 = t442 * t9;
+  const T t607 = t515 - t606;
+  const T t608 = t496 * t607;
+  const T t609 = prepared23 * t608;
+  const T t610 = T(2) * t609;
+  const T t611 = t9 * t9;
+  const T t612 = t0 * t0;
+  const T t613 = t5 * t5;
+  const T t614 = t612 + t613;
+  const T t615 = t614 * t456;
+  const T t616 = t611 + t615;
+  const T t617 = t7 * t616;
+  const T t618 = t448 * t617;
+  const T t619 = t0 * t63;
+  const T t620 = t5 * t58;
+  const T t621 = t619 + t620;
+  const T t622 = t621 - t55;
+  const T t623 = t622 * t10;
+  const T t624 = t1 * t623;
+  const T t625 = t452 * t624;
+  const T t626 = t618 - t625;
+  const T t627 = prepared22 * t626;
+  const T t628 = prepared21 * t627;
+  const T t629 = t610 - t628;
+  const T t630 = t629 * solution2[4];
+  const T t631 = t463 + t524 + t534 - t605 - t630;
+  const T t632 = T(0.25) * t631;
+  const T t633 = t580 * t564;
+  const T t634 = t502 * t549;
+  const T t635 = t633 - t634;
+  const T t636 = t635 * prepared22;
+  const T t637 = prepared21 * t636;
+  const T t638 = t607 * t607;
+  const T t639 = t638 * prepared23;
+  const T t640 = t639 * T(2);
+  const T t641 = t617 * t617;
+  const T t642 = t624 * t624;
+  const T t643 = t641 + t642;
+  const T t644 = t643 * prepared22;
+  const T t645 = prepared21 * t644;
+  const T t646 = t640 + t645;
+  const T t647 = t646 * solution2[4];
+  const T t648 = t624 * t484;
+  const T t649 = t7 * t63;
+  const T t650 = t13 * t10;
+  const T t651 = t649 - t650;
+  const T t652 = t0 * t651;
+  const T t653 = t21 * t10;
+  const T t654 = t7 * t58;
+  const T t655 = t653 + t654;
+  const T t656 = t655 * t5;
+  const T t657 = t10 * t10;
+  const T t658 = t657 - t455;
+  const T t659 = t9 * t658;
+  const T t660 = t652 + t656 + t659;
+  const T t661 = t660 * t1;
+  const T t662 = t661 * t564;
+  const T t663 = t10 * t616;
+  const T t664 = t502 * t663;
+  const T t665 = t491 * t617;
+  const T t666 = t648 - t662 + t664 + t665;
+  const T t667 = t666 * prepared22;
+  const T t668 = prepared21 * t667;
+  const T t669 = t511 * t607;
+  const T t670 = t621 * t9;
+  const T t671 = t509 + t670;
+  const T t672 = t517 * t671;
+  const T t673 = t669 + t672;
+  const T t674 = t673 * prepared22;
+  const T t675 = prepared21 * t674;
+  const T t676 = t675 * T(2);
+  const T t677 = t668 - t676;
+  const T t678 = t677 * solution1[5];
+  const T t679 = prepared23 * t517;
+  const T t680 = t598 * t679;
+  const T t681 = t680 * T(2);
+  const T t682 = t681 - t678;
+  const T t683 = t617 * t549;
+  const T t684 = t616 - t456;
+  const T t685 = t684 * t7;
+  const T t686 = t670 - t685;
+  const T t687 = t686 * t10;
+  const T t688 = t564 * t687;
+  const T t689 = t580 * t624;
+  const T t690 = t683 + t688 - t689;
+  const T t691 = prepared22 * t690;
+  const T t692 = prepared21 * t691;
+  const T t693 = t614 * t1;
+  const T t694 = t1 - t693;
+  const T t695 = t7 * t694;
+  const T t696 = t695 * t9;
+  const T t697 = t696 * t502;
+  const T t698 = t9 * t35;
+  const T t699 = t698 * T(2);
+  const T t700 = t614 * t10;
+  const T t701 = t700 * t9;
+  const T t702 = t701 - t442;
+  const T t703 = t702 * t1;
+  const T t704 = t699 - t703;
+  const T t705 = t517 * t704;
+  const T t706 = t598 * t607;
+  const T t707 = t697 - t705 - t706;
+  const T t708 = prepared22 * t707;
+  const T t709 = prepared21 * t708;
+  const T t710 = t709 * T(2);
+  const T t711 = t692 - t710;
+  const T t712 = solution1[4] * t711;
+  const T t713 = solution2[3] * t629;
+  const T t714 = t712 + t713;
+  const T t715 = t682 - t714;
+  const T t716 = t647 + t715;
+  const T t717 = t624 * t458;
+  const T t718 = t444 * t617;
+  const T t719 = t717 + t718;
+  const T t720 = t719 * prepared22;
+  const T t721 = prepared21 * t720;
+  const T t722 = solution2[5] * t721;
+  const T t723 = t716 + t722;
+  const T t724 = t723 - t637;
+  const T t725 = T(0.25) * t724;
+  const T t726 = t455 * t9;
+  const T t727 = t621 * t7;
+  const T t728 = t727 - t726;
+  const T t729 = t728 * t1;
+  const T t730 = prepared23 * t564;
+  const T t731 = t729 * t730;
+  const T t732 = t731 * T(2);
+  const T t733 = t580 * t458;
+  const T t734 = t444 * t549;
+  const T t735 = t684 * t10;
+  const T t736 = -t735 - t606;
+  const T t737 = t736 * t502;
+  const T t738 = t733 - t734 + t737;
+  const T t739 = prepared22 * t738;
+  const T t740 = prepared21 * t739;
+  const T t741 = t732 + t740;
+  const T t742 = t741 * solution1[4];
+  const T t743 = t721 * solution2[4];
+  const T t744 = t10 * t509;
+  const T t745 = t58 * t21;
+  const T t746 = t13 * t63;
+  const T t747 = t744 - t745 + t746;
+  const T t748 = t747 * t730;
+  const T t749 = t748 * T(2);
+  const T t750 = t458 * t484;
+  const T t751 = t444 * t491;
+  const T t752 = t1 * t622;
+  const T t753 = t752 * t502;
+  const T t754 = t750 + t751 + t753;
+  const T t755 = prepared22 * t754;
+  const T t756 = prepared21 * t755;
+  const T t757 = t749 + t756;
+  const T t758 = t757 * solution1[5];
+  const T t759 = t458 * t458;
+  const T t760 = t444 * t444;
+  const T t761 = t759 + t760;
+  const T t762 = prepared22 * t761;
+  const T t763 = prepared21 * t762;
+  const T t764 = solution2[5] * t763;
+  const T t765 = solution2[3] * t462;
+  const T t766 = t511 * t679;
+  const T t767 = t766 * T(2);
+  const T t768 = t564 * t484;
+  const T t769 = t502 * t491;
+  const T t770 = t768 + t769;
+  const T t771 = prepared22 * t770;
+  const T t772 = prepared21 * t771;
+  const T t773 = t742 + t743 - t758 + t764 + t765 - t767 + t772;
+  const T t774 = t773 * T(0.25);
+  const T t775 = t437 * t6;
+  const T t776 = t775 - t632;
+  const T t777 = t436 * t84;
+  const T t778 = t777 * T(0.5);
+  const T t779 = t776 + t778;
+  const T t780 = T(1) / t103;
+  const T t781 = t779 * t780;
+  const T t782 = t436 * T(0.5);
+  const T t783 = t782 * T(0.5);
+  const T t784 = k11 * t437;
+  const T t785 = t781 - t783 + t784;
+  const T t786 = k10 * t785;
+  const T t787 = t436 * t90;
+  const T t788 = k8 * t787;
+  const T t789 = t773 - t788;
+  const T t790 = t112 * t780;
+  const T t791 = t790 * t779;
+  const T t792 = k12 * t791;
+  const T t793 = t789 + t792;
+  const T t794 = t107 - t106;
+  const T t795 = t794 * t780;
+  const T t796 = t795 * t779;
+  const T t797 = T(2) * t796;
+  const T t798 = t32 * t437;
+  const T t799 = t637 - t723;
+  const T t800 = t2 * t439;
+  const T t801 = T(4) * t800;
+  const T t802 = t799 - t801;
+  const T t803 = T(0.25) * t802;
+  const T t804 = t798 - t803;
+  const T t805 = k8 * t804;
+  const T t806 = t436 * t87;
+  const T t807 = t806 - t805;
+  const T t808 = t797 + t807;
+  const T t809 = t808 * t118;
+  const T t810 = t793 + t809;
+  const T t811 = t67 + t122;
+  const T t812 = T(1) / t811;
+  const T t813 = t810 * t812;
+  const T t814 = t120 * t813;
+  const T t815 = t808 * k4;
+  const T t816 = t814 - t815;
+  const T t817 = t816 * t117;
+  const T t818 = T(4) * t439;
+  const T t819 = k4 * t813;
+  const T t820 = t818 - t817 + t819;
+  const T t821 = t820 * T(0.25);
+  const T t822 = t782 - t781;
+  const T t823 = T(2) * t822;
+  const T t824 = k4 * t822;
+  const T t825 = t817 * T(0.25);
+  const T t826 = t781 * T(2);
+  const T t827 = t781 * k9;
+  const T t828 = k13 * t813;
+  std::array<T, 9> solution3 = {T(0), t786, t821, t823, t824, t825, t826, t827, t828};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system3 = {
+        T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
+        T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
+        T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
+        t4, t6, T(0), t17, t24, T(0), t26, t28, T(0),
+        t31, t33, t34, t40, t44, t48, t50, t52, t54,
+        T(0), T(0), T(0), t60, t65, t68, t71, t74, t75,
+        T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
+    solution3 = {t436, t437, t439, t632, t725, t774, T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system3, solution3); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t829 = solution0[2] + solution3[2];
+  const T t830 = prepared19 + t829;
+  const T t831 = t830 * t128;
+  const T t832 = solution0[1] + solution3[1];
+  const T t833 = t832 * t125;
+  const T t834 = t831 - t833;
+  const T t835 = prepared16 * t834;
+  const T t836 = t125 * t125;
+  const T t837 = t128 * t128;
+  const T t838 = t836 + t837;
+  const T t839 = t838 * prepared24;
+  const T t840 = t839 * prepared17;
+  const T t841 = t838 * t838;
+  const T t842 = t841 * prepared25;
+  const T t843 = t839 * prepared26;
+  const T t844 = T(0.25) * t843;
+  const T t845 = t840 + t842 + t844;
+  const T t846 = alpha1_dd * t845;
+  const T t847 = t128 * prepared28;
+  const T t848 = t847 * T(0.5);
+  const T t849 = t846 + t848;
+  const T t850 = t835 + t849;
+  const T t851 = solution0[4] + solution3[4];
+  const T t852 = t131 * t851;
+  const T t853 = t136 * prepared27;
+  const T t854 = t852 + t853;
+  const T t855 = t854 * prepared16;
+  const T t856 = solution3[5] + solution0[5];
+  const T t857 = prepared19 + t856;
+  const T t858 = prepared16 * t857;
+  const T t859 = t136 * t858;
+  const T t860 = t859 * T(2);
+  const T t861 = solution3[3] + solution0[3];
+  const T t862 = t861 * prepared16;
+  const T t863 = t131 * t862;
+  const T t864 = t863 * k0;
+  const T t865 = t136 * t136;
+  const T t866 = t131 * t131;
+  const T t867 = t865 + t866;
+  const T t868 = alpha2_d * t867;
+  const T t869 = t136 - T(1);
+  const T t870 = t131 * t869;
+  const T t871 = t131 * t136;
+  const T t872 = t871 * T(4);
+  const T t873 = t136 + k6;
+  const T t874 = t873 * t131;
+  const T t875 = T(3) * t874;
+  const T t876 = t870 - t872 + t875;
+  const T t877 = prepared25 * t876;
+  const T t878 = t868 * t877;
+  const T t879 = t869 * t171;
+  const T t880 = t873 * t171;
+  const T t881 = t880 * T(3);
+  const T t882 = t131 * t137;
+  const T t883 = T(4) * t882;
+  const T t884 = t879 + t881 - t883;
+  const T t885 = prepared25 * t884;
+  const T t886 = t869 * t136;
+  const T t887 = t866 * T(4);
+  const T t888 = t873 * t136;
+  const T t889 = t888 * T(3);
+  const T t890 = t886 + t887 + t889;
+  const T t891 = t885 * t890;
+  const T t892 = T(0.75) * t891;
+  const T t893 = t885 * t867;
+  const T t894 = alpha2_d * t866;
+  const T t895 = t869 * t137;
+  const T t896 = T(0.25) * t895;
+  const T t897 = t873 * t137;
+  const T t898 = T(0.75) * t897;
+  const T t899 = t894 + t896 + t898;
+  const T t900 = prepared25 * t899;
+  const T t901 = t900 * t876;
+  const T t902 = t901 * T(3);
+  const T t903 = t878 + t892 + t893 + t902;
+  const T t904 = alpha2_d * t903;
+  const T t905 = t868 * t885;
+  const T t906 = t904 - t905;
+  const T t907 = T(0.09375) * t906;
+  const T t908 = t867 * prepared24;
+  const T t909 = t908 * prepared17;
+  const T t910 = t909 * k14;
+  const T t911 = t890 * t890;
+  const T t912 = prepared25 * t911;
+  const T t913 = T(0.375) * t912;
+  const T t914 = t908 * prepared26;
+  const T t915 = t914 * k15;
+  const T t916 = t867 * t867;
+  const T t917 = prepared25 * t916;
+  const T t918 = t917 * k7;
+  const T t919 = prepared25 * t867;
+  const T t920 = t890 * t919;
+  const T t921 = t910 + t913 + t915 + t918 + t920;
+  const T t922 = t921 * alpha2_dd;
+  const T t923 = T(0.1875) * t922;
+  const T t924 = t923 - t907;
+  const T t925 = t900 * t884;
+  const T t926 = t925 * T(0.28125);
+  const T t927 = t924 + t926;
+  const T t928 = t855 + t860 + t864 + t927;
+  const T t929 = t928 * T(0.5);
+  const T t930 = t144 * t144;
+  const T t931 = t139 * t139;
+  const T t932 = t930 + t931;
+  const T t933 = t932 * prepared24;
+  const T t934 = prepared17 * t933;
+  const T t935 = t934 * T(4);
+  const T t936 = t144 + k6;
+  const T t937 = t936 * t144;
+  const T t938 = T(3) * t937;
+  const T t939 = t144 - T(1);
+  const T t940 = t939 * t144;
+  const T t941 = t931 * T(4);
+  const T t942 = t938 + t940 + t941;
+  const T t943 = prepared25 * t942;
+  const T t944 = t932 * t943;
+  const T t945 = T(0.375) * t944;
+  const T t946 = t932 * t932;
+  const T t947 = prepared25 * t946;
+  const T t948 = T(0.25) * t947;
+  const T t949 = prepared26 * t933;
+  const T t950 = t942 * t942;
+  const T t951 = t950 * prepared25;
+  const T t952 = t951 * T(0.140625);
+  const T t953 = t935 + t945 + t948 + t949 + t952;
+  const T t954 = alpha3_dd * t953;
+  const T t955 = t954 * T(0.5);
+  const T t956 = solution3[7] + solution0[7];
+  const T t957 = t139 * t956;
+  const T t958 = t144 * prepared27;
+  const T t959 = t957 + t958;
+  const T t960 = t959 * prepared16;
+  const T t961 = t139 * t939;
+  const T t962 = t139 * t144;
+  const T t963 = t962 * T(4);
+  const T t964 = t936 * t139;
+  const T t965 = T(3) * t964;
+  const T t966 = t961 - t963 + t965;
+  const T t967 = alpha3_d * t932;
+  const T t968 = prepared25 * t967;
+  const T t969 = t966 * t968;
+  const T t970 = t939 * t172;
+  const T t971 = t936 * t172;
+  const T t972 = t971 * T(3);
+  const T t973 = t139 * t145;
+  const T t974 = T(4) * t973;
+  const T t975 = t970 + t972 - t974;
+  const T t976 = prepared25 * t975;
+  const T t977 = t976 * t932;
+  const T t978 = t936 * t145;
+  const T t979 = t939 * t145;
+  const T t980 = k6 * t979;
+  const T t981 = alpha3_d * t931;
+  const T t982 = k16 * t981;
+  const T t983 = t978 + t980 + t982;
+  const T t984 = prepared25 * t983;
+  const T t985 = t966 * t984;
+  const T t986 = T(2.25) * t985;
+  const T t987 = t976 * t942;
+  const T t988 = T(0.75) * t987;
+  const T t989 = t969 + t977 + t986 + t988;
+  const T t990 = alpha3_d * t989;
+  const T t991 = t976 * t967;
+  const T t992 = t991 - t990;
+  const T t993 = T(0.09375) * t992;
+  const T t994 = solution0[8] + solution3[8];
+  const T t995 = prepared19 + t994;
+  const T t996 = t995 * t144;
+  const T t997 = prepared16 * t996;
+  const T t998 = t997 * T(2);
+  const T t999 = t976 * t983;
+  const T t1000 = T(0.2109375) * t999;
+  const T t1001 = solution0[6] + solution3[6];
+  const T t1002 = prepared16 * t1001;
+  const T t1003 = t139 * t1002;
+  const T t1004 = t1003 * k0;
+  const T t1005 = t955 + t960 + t993 + t998 + t1000 - t1004;
+  const T t1006 = t1005 * T(0.5);
+  const T t1007 = t128 * solution3[2];
+  const T t1008 = t125 * solution3[1];
+  const T t1009 = t1007 - t1008;
+  const T t1010 = prepared16 * t1009;
+  const T t1011 = solution3[4] * t132;
+  const T t1012 = solution3[3] * t132;
+  const T t1013 = t1012 * k0;
+  const T t1014 = t136 * prepared16;
+  const T t1015 = solution3[5] * t1014;
+  const T t1016 = t1015 * T(2);
+  const T t1017 = t1011 + t1013 + t1016;
+  const T t1018 = t1017 * T(0.5);
+  const T t1019 = solution3[6] * t140;
+  const T t1020 = k1 * t1019;
+  const T t1021 = prepared16 * t144;
+  const T t1022 = solution3[8] * t1021;
+  const T t1023 = solution3[7] * t140;
+  const T t1024 = t1023 * T(0.5);
+  const T t1025 = t1022 - t1020 + t1024;
+  const T t1026 = solution0[1] * t125;
+  const T t1027 = solution0[2] + prepared19;
+  const T t1028 = t128 * t1027;
+  const T t1029 = t1028 - t1026;
+  const T t1030 = t1029 * prepared16;
+  const T t1031 = t1030 + t849;
+  const T t1032 = solution0[3] * t132;
+  const T t1033 = k0 * t1032;
+  const T t1034 = solution0[4] * t131;
+  const T t1035 = t1034 + t853;
+  const T t1036 = t1035 * prepared16;
+  const T t1037 = prepared19 + solution0[5];
+  const T t1038 = t1037 * prepared16;
+  const T t1039 = t136 * t1038;
+  const T t1040 = T(2) * t1039;
+  const T t1041 = t1033 + t1036 + t1040 + t927;
+  const T t1042 = t1041 * T(0.5);
+  const T t1043 = t954 * k17;
+  const T t1044 = solution0[6] * t140;
+  const T t1045 = k18 * t1044;
+  const T t1046 = t139 * solution0[7];
+  const T t1047 = t1046 + t958;
+  const T t1048 = t1047 * prepared16;
+  const T t1049 = t1048 * k14;
+  const T t1050 = solution0[8] + prepared19;
+  const T t1051 = t1050 * t144;
+  const T t1052 = prepared16 * t1051;
+  const T t1053 = t1052 * k19;
+  const T t1054 = T(2.25) * t999;
+  const T t1055 = t1043 - t1045 + t1049 + t1053 + t1054 + t992;
+  const T t1056 = t1055 * T(0.046875);
+  const T t1057 = solution3[0] + solution0[0];
+  const T t1058 = prepared22 * t608;
+  const T t1059 = t1058 * T(2);
+  const T t1060 = t627 - t1059;
+  const T t1061 = t1060 * solution2[4];
+  const T t1062 = t520 * T(2);
+  const T t1063 = t505 - t1062;
+  const T t1064 = t1063 * solution1[5];
+  const T t1065 = solution2[5] * t461;
+  const T t1066 = t601 * T(2);
+  const T t1067 = t585 - t1066;
+  const T t1068 = solution1[4] * t1067;
+  const T t1069 = t525 * prepared22;
+  const T t1070 = t1069 * T(2);
+  const T t1071 = t1070 + t531;
+  const T t1072 = solution2[3] * t1071;
+  const T t1073 = t1061 + t1064 + t1065 - t1068 + t1072;
+  const T t1074 = t1073 * T(0.25);
+  const T t1075 = prepared22 * t517;
+  const T t1076 = t598 * t1075;
+  const T t1077 = t1076 * T(2);
+  const T t1078 = t708 * T(2);
+  const T t1079 = t1078 - t691;
+  const T t1080 = solution1[4] * t1079;
+  const T t1081 = T(2) * t674;
+  const T t1082 = t1081 - t667;
+  const T t1083 = t1082 * solution1[5];
+  const T t1084 = t1083 - t636;
+  const T t1085 = prepared22 * t638;
+  const T t1086 = t1085 * T(2);
+  const T t1087 = t1086 + t644;
+  const T t1088 = t1087 * solution2[4];
+  const T t1089 = t1084 + t1088;
+  const T t1090 = solution2[3] * t1060;
+  const T t1091 = t1089 + t1090;
+  const T t1092 = t1080 + t1091;
+  const T t1093 = solution2[5] * t720;
+  const T t1094 = t1092 + t1093;
+  const T t1095 = t1077 + t1094;
+  const T t1096 = T(0.25) * t1095;
+  const T t1097 = solution2[5] * t762;
+  const T t1098 = prepared22 * t564;
+  const T t1099 = t747 * t1098;
+  const T t1100 = t1099 * T(2);
+  const T t1101 = t1100 + t755;
+  const T t1102 = t1101 * solution1[5];
+  const T t1103 = t729 * t1098;
+  const T t1104 = t1103 * T(2);
+  const T t1105 = -t1104 - t739;
+  const T t1106 = t1105 * solution1[4];
+  const T t1107 = t511 * t1075;
+  const T t1108 = T(2) * t1107;
+  const T t1109 = solution2[3] * t461;
+  const T t1110 = solution2[4] * t720;
+  const T t1111 = t1097 - t1102 - t1106 - t1108 + t1109 + t1110 + t771;
+  const T t1112 = T(0.25) * t1111;
+  const T t1113 = k0 * solution2[1];
+  const T t1114 = t84 * solution2[0];
+  const T t1115 = solution2[1] * t6;
+  const T t1116 = t1115 * T(4);
+  const T t1117 = t1073 - t1116;
+  const T t1118 = t1117 * T(0.5);
+  const T t1119 = t1114 - t1118;
+  const T t1120 = t1119 * t780;
+  const T t1121 = T(2) * t1120;
+  const T t1122 = t1113 - solution2[0] + t1121;
+  const T t1123 = t1122 * k2;
+  const T t1124 = t87 * solution2[0];
+  const T t1125 = k5 * t1124;
+  const T t1126 = t32 * solution2[1];
+  const T t1127 = -t1077 - t1094;
+  const T t1128 = t2 * t438;
+  const T t1129 = t1128 * T(4);
+  const T t1130 = t1127 - t1129;
+  const T t1131 = T(0.25) * t1130;
+  const T t1132 = t1126 - t1131;
+  const T t1133 = t1132 - t1125;
+  const T t1134 = t1119 * t795;
+  const T t1135 = k5 * t1134;
+  const T t1136 = t1133 - t1135;
+  const T t1137 = t1136 * t118;
+  const T t1138 = t90 * solution2[0];
+  const T t1139 = k8 * t1138;
+  const T t1140 = t1111 - t1139;
+  const T t1141 = t1119 * t790;
+  const T t1142 = k20 * t1141;
+  const T t1143 = t1140 + t1142;
+  const T t1144 = k5 * t1143;
+  const T t1145 = t1137 - t1144;
+  const T t1146 = t1145 * t812;
+  const T t1147 = t1146 * t120;
+  const T t1148 = k1 * t1147;
+  const T t1149 = t1136 - t1148;
+  const T t1150 = t1149 * t117;
+  const T t1151 = t438 - t1150 - t1146;
+  const T t1152 = solution2[0] - t1120;
+  const T t1153 = t1152 * k2;
+  const T t1154 = k21 * t1120;
+  std::array<T, 9> solution4 = {T(0), t1123, t1151, t1152, t1153, t1150, t1120, t1154, t1146};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system4 = {
+        T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
+        T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
+        T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
+        t4, t6, T(0), t17, t24, T(0), t26, t28, T(0),
+        t31, t33, t34, t40, t44, t48, t50, t52, t54,
+        T(0), T(0), T(0), t60, t65, t68, t71, t74, t75,
+        T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
+    solution4 = {solution2[0], solution2[1], t438, t1074, t1096, t1112, T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system4, solution4); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t1155 = solution4[1] * t125;
+  const T t1156 = t128 * solution4[2];
+  const T t1157 = t1156 - t1155;
+  const T t1158 = prepared16 * t1157;
+  const T t1159 = t839 * alpha1_dd;
+  const T t1160 = prepared18 * t129;
+  const T t1161 = t1160 * T(2);
+  const T t1162 = t1159 + t1161;
+  const T t1163 = t1162 * T(0.25);
+  const T t1164 = t1159 + t1160;
+  const T t1165 = solution4[5] * t1014;
+  const T t1166 = solution4[3] * t132;
+  const T t1167 = k1 * t1166;
+  const T t1168 = solution4[4] * t132;
+  const T t1169 = t1168 * T(0.5);
+  const T t1170 = t1165 + t1167 + t1169;
+  const T t1171 = prepared18 * t1014;
+  const T t1172 = t908 * alpha2_dd;
+  const T t1173 = t1172 * T(0.5);
+  const T t1174 = t1171 + t1173;
+  const T t1175 = t1174 * T(0.5);
+  const T t1176 = t1171 + t1172;
+  const T t1177 = solution4[6] * t140;
+  const T t1178 = solution4[8] * t1021;
+  const T t1179 = k4 * t1178;
+  const T t1180 = solution4[7] * t140;
+  const T t1181 = t1180 * k2;
+  const T t1182 = t1179 - t1177 + t1181;
+  const T t1183 = k1 * t1182;
+  const T t1184 = prepared18 * t1021;
+  const T t1185 = alpha3_dd * t933;
+  const T t1186 = t1185 * T(0.5);
+  const T t1187 = t1184 + t1186;
+  const T t1188 = t1187 * T(0.5);
+  const T t1189 = t1184 + t1185;
+  const T t1190 = t67 * t191 * t158;
+  const T t1191 = t613 * t611;
+  const T t1192 = t612 * t456;
+  const T t1193 = t1191 + t1192;
+  const T t1194 = prepared22 * t1193;
+  const T t1195 = t1194 + T(2);
+  const T t1196 = prepared22 * t456;
+  const T t1197 = t1196 + T(1);
+  const T t1198 = t456 * t613;
+  const T t1199 = t612 * t611;
+  const T t1200 = t1198 + t1199;
+  const T t1201 = t1200 * prepared22;
+  const T t1202 = t1201 + T(1);
+  const T t1203 = t39 * t39;
+  const T t1204 = t16 * t16;
+  const T t1205 = t1204 * k6;
+  const T t1206 = t453 * prepared22;
+  const T t1207 = t1203 + t1205 + t1206;
+  const T t1208 = t1207 + k22;
+  const T t1209 = t43 * t43;
+  const T t1210 = k6 * t1209;
+  const T t1211 = t76 * t76;
+  const T t1212 = prepared22 * t454;
+  const T t1213 = t1210 + t1211 + t1212;
+  const T t1214 = k23 + t1213;
+  const T t1215 = t53 * t53;
+  const T t1216 = t455 * t1196;
+  const T t1217 = t1215 + t1216;
+  const T t1218 = k16 + t1217;
+  const T t1219 = t94 * t94;
+  const T t1220 = t25 * t25;
+  const T t1221 = t1220 * k6;
+  const T t1222 = t1219 + t1206 + t1221;
+  const T t1223 = t1222 + k22;
+  const T t1224 = t114 * t114;
+  const T t1225 = t1216 + t1224;
+  const T t1226 = k16 + t1225;
+  const T t1227 = t27 * t27;
+  const T t1228 = t51 * t51;
+  const T t1229 = t1228 * k6;
+  const T t1230 = t1227 + t1229 + t1212;
+  const T t1231 = t1230 + k23;
+  const T t1232 = t1195 * t1197 * t1202 * t1208 * t1214 * t1218 * t1223 * t1226 * t1231;
+  const T t1233 = t1232 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1190, t1233));
+  const T t1234 = t103 * t116 * t811;
+  const T t1235 = t615 * prepared22;
+  const T t1236 = k16 * t1235;
+  const T t1237 = t1220 + t1204;
+  const T t1238 = t1237 * k6;
+  const T t1239 = t1227 + t1211 + t1236 + t1238;
+  const T t1240 = prepared22 * t458;
+  const T t1241 = t614 * t611;
+  const T t1242 = t456 + t1241;
+  const T t1243 = t1242 * prepared22;
+  const T t1244 = k16 * t1243;
+  const T t1245 = t1228 + t1209;
+  const T t1246 = t1245 * k6;
+  const T t1247 = t1215 + t1219 + t1203 + t1224 + t1244 + t1246;
+  const T t1248 = t1239 * t1240 * t1247;
+  const T t1249 = T(40.5) * t1248;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t1234, t1249));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t850, t929, t1006, t1010, t1018, t1025, t1031, t1042, t1056, t1057, t832, t829, t861, t851, t856, t1001, t956, t994, t1158, t1163, t1163, t1164, t1170, t1175, t1175, t1176, t1183, t1188, t1188, t1189, t1158, T(0), T(0), T(0), t1170, T(0), T(0), T(0), t1183, T(0), T(0), T(0), T(0), t1163, t1163, t1164, T(0), t1175, t1175, t1176, T(0), t1188, t1188, t1189, solution4[0], T(0), T(0), T(0), solution4[1], T(0), T(0), T(0), solution4[2], T(0), T(0), T(0), solution4[3], T(0), T(0), T(0), solution4[4], T(0), T(0), T(0), solution4[5], T(0), T(0), T(0), solution4[6], T(0), T(0), T(0), solution4[7], T(0), T(0), T(0), solution4[8], T(0), T(0), T(0)), singular)))) {
+    out[0] = t850;
+    out[1] = t929;
+    out[2] = t1006;
+    out[3] = t1010;
+    out[4] = t1018;
+    out[5] = t1025;
+    out[6] = t1031;
+    out[7] = t1042;
+    out[8] = t1056;
+    out[9] = t1057;
+    out[10] = t832;
+    out[11] = t829;
+    out[12] = t861;
+    out[13] = t851;
+    out[14] = t856;
+    out[15] = t1001;
+    out[16] = t956;
+    out[17] = t994;
+    out[18] = t1158;
+    out[19] = t1163;
+    out[20] = t1163;
+    out[21] = t1164;
+    out[22] = t1170;
+    out[23] = t1175;
+    out[24] = t1175;
+    out[25] = t1176;
+    out[26] = t1183;
+    out[27] = t1188;
+    out[28] = t1188;
+    out[29] = t1189;
+    out[30] = t1158;
+    out[31] = T(0);
+    out[32] = T(0);
+    out[33] = T(0);
+    out[34] = t1170;
+    out[35] = T(0);
+    out[36] = T(0);
+    out[37] = T(0);
+    out[38] = t1183;
+    out[39] = T(0);
+    out[40] = T(0);
+    out[41] = T(0);
+    out[42] = T(0);
+    out[43] = t1163;
+    out[44] = t1163;
+    out[45] = t1164;
+    out[46] = T(0);
+    out[47] = t1175;
+    out[48] = t1175;
+    out[49] = t1176;
+    out[50] = T(0);
+    out[51] = t1188;
+    out[52] = t1188;
+    out[53] = t1189;
+    out[54] = solution4[0];
+    out[55] = T(0);
+    out[56] = T(0);
+    out[57] = T(0);
+    out[58] = solution4[1];
+    out[59] = T(0);
+    out[60] = T(0);
+    out[61] = T(0);
+    out[62] = solution4[2];
+    out[63] = T(0);
+    out[64] = T(0);
+    out[65] = T(0);
+    out[66] = solution4[3];
+    out[67] = T(0);
+    out[68] = T(0);
+    out[69] = T(0);
+    out[70] = solution4[4];
+    out[71] = T(0);
+    out[72] = T(0);
+    out[73] = T(0);
+    out[74] = solution4[5];
+    out[75] = T(0);
+    out[76] = T(0);
+    out[77] = T(0);
+    out[78] = solution4[6];
+    out[79] = T(0);
+    out[80] = T(0);
+    out[81] = T(0);
+    out[82] = solution4[7];
+    out[83] = T(0);
+    out[84] = T(0);
+    out[85] = T(0);
+    out[86] = solution4[8];
+    out[87] = T(0);
+    out[88] = T(0);
+    out[89] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t850, t929, t1006, t1010, t1018, t1025, t1031, t1042, t1056, t1057, t832, t829, t861, t851, t856, t1001, t956, t994, t1158, t1163, t1163, t1164, t1170, t1175, t1175, t1176, t1183, t1188, t1188, t1189, t1158, T(0), T(0), T(0), t1170, T(0), T(0), T(0), t1183, T(0), T(0), T(0), T(0), t1163, t1163, t1164, T(0), t1175, t1175, t1176, T(0), t1188, t1188, t1189, solution4[0], T(0), T(0), T(0), solution4[1], T(0), T(0), T(0), solution4[2], T(0), T(0), T(0), solution4[3], T(0), T(0), T(0), solution4[4], T(0), T(0), T(0), solution4[5], T(0), T(0), T(0), solution4[6], T(0), T(0), T(0), solution4[7], T(0), T(0), T(0), solution4[8], T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, out[0], t850);
+  ::mechgen::store_if_ok(status, out[1], t929);
+  ::mechgen::store_if_ok(status, out[2], t1006);
+  ::mechgen::store_if_ok(status, out[3], t1010);
+  ::mechgen::store_if_ok(status, out[4], t1018);
+  ::mechgen::store_if_ok(status, out[5], t1025);
+  ::mechgen::store_if_ok(status, out[6], t1031);
+  ::mechgen::store_if_ok(status, out[7], t1042);
+  ::mechgen::store_if_ok(status, out[8], t1056);
+  ::mechgen::store_if_ok(status, out[9], t1057);
+  ::mechgen::store_if_ok(status, out[10], t832);
+  ::mechgen::store_if_ok(status, out[11], t829);
+  ::mechgen::store_if_ok(status, out[12], t861);
+  ::mechgen::store_if_ok(status, out[13], t851);
+  ::mechgen::store_if_ok(status, out[14], t856);
+  ::mechgen::store_if_ok(status, out[15], t1001);
+  ::mechgen::store_if_ok(status, out[16], t956);
+  ::mechgen::store_if_ok(status, out[17], t994);
+  ::mechgen::store_if_ok(status, out[18], t1158);
+  ::mechgen::store_if_ok(status, out[19], t1163);
+  ::mechgen::store_if_ok(status, out[20], t1163);
+  ::mechgen::store_if_ok(status, out[21], t1164);
+  ::mechgen::store_if_ok(status, out[22], t1170);
+  ::mechgen::store_if_ok(status, out[23], t1175);
+  ::mechgen::store_if_ok(status, out[24], t1175);
+  ::mechgen::store_if_ok(status, out[25], t1176);
+  ::mechgen::store_if_ok(status, out[26], t1183);
+  ::mechgen::store_if_ok(status, out[27], t1188);
+  ::mechgen::store_if_ok(status, out[28], t1188);
+  ::mechgen::store_if_ok(status, out[29], t1189);
+  ::mechgen::store_if_ok(status, out[30], t1158);
+  ::mechgen::store_if_ok(status, out[31], T(0));
+  ::mechgen::store_if_ok(status, out[32], T(0));
+  ::mechgen::store_if_ok(status, out[33], T(0));
+  ::mechgen::store_if_ok(status, out[34], t1170);
+  ::mechgen::store_if_ok(status, out[35], T(0));
+  ::mechgen::store_if_ok(status, out[36], T(0));
+  ::mechgen::store_if_ok(status, out[37], T(0));
+  ::mechgen::store_if_ok(status, out[38], t1183);
+  ::mechgen::store_if_ok(status, out[39], T(0));
+  ::mechgen::store_if_ok(status, out[40], T(0));
+  ::mechgen::store_if_ok(status, out[41], T(0));
+  ::mechgen::store_if_ok(status, out[42], T(0));
+  ::mechgen::store_if_ok(status, out[43], t1163);
+  ::mechgen::store_if_ok(status, out[44], t1163);
+  ::mechgen::store_if_ok(status, out[45], t1164);
+  ::mechgen::store_if_ok(status, out[46], T(0));
+  ::mechgen::store_if_ok(status, out[47], t1175);
+  ::mechgen::store_if_ok(status, out[48], t1175);
+  ::mechgen::store_if_ok(status, out[49], t1176);
+  ::mechgen::store_if_ok(status, out[50], T(0));
+  ::mechgen::store_if_ok(status, out[51], t1188);
+  ::mechgen::store_if_ok(status, out[52], t1188);
+  ::mechgen::store_if_ok(status, out[53], t1189);
+  ::mechgen::store_if_ok(status, out[54], solution4[0]);
+  ::mechgen::store_if_ok(status, out[55], T(0));
+  ::mechgen::store_if_ok(status, out[56], T(0));
+  ::mechgen::store_if_ok(status, out[57], T(0));
+  ::mechgen::store_if_ok(status, out[58], solution4[1]);
+  ::mechgen::store_if_ok(status, out[59], T(0));
+  ::mechgen::store_if_ok(status, out[60], T(0));
+  ::mechgen::store_if_ok(status, out[61], T(0));
+  ::mechgen::store_if_ok(status, out[62], solution4[2]);
+  ::mechgen::store_if_ok(status, out[63], T(0));
+  ::mechgen::store_if_ok(status, out[64], T(0));
+  ::mechgen::store_if_ok(status, out[65], T(0));
+  ::mechgen::store_if_ok(status, out[66], solution4[3]);
+  ::mechgen::store_if_ok(status, out[67], T(0));
+  ::mechgen::store_if_ok(status, out[68], T(0));
+  ::mechgen::store_if_ok(status, out[69], T(0));
+  ::mechgen::store_if_ok(status, out[70], solution4[4]);
+  ::mechgen::store_if_ok(status, out[71], T(0));
+  ::mechgen::store_if_ok(status, out[72], T(0));
+  ::mechgen::store_if_ok(status, out[73], T(0));
+  ::mechgen::store_if_ok(status, out[74], solution4[5]);
+  ::mechgen::store_if_ok(status, out[75], T(0));
+  ::mechgen::store_if_ok(status, out[76], T(0));
+  ::mechgen::store_if_ok(status, out[77], T(0));
+  ::mechgen::store_if_ok(status, out[78], solution4[6]);
+  ::mechgen::store_if_ok(status, out[79], T(0));
+  ::mechgen::store_if_ok(status, out[80], T(0));
+  ::mechgen::store_if_ok(status, out[81], T(0));
+  ::mechgen::store_if_ok(status, out[82], solution4[7]);
+  ::mechgen::store_if_ok(status, out[83], T(0));
+  ::mechgen::store_if_ok(status, out[84], T(0));
+  ::mechgen::store_if_ok(status, out[85], T(0));
+  ::mechgen::store_if_ok(status, out[86], solution4[8]);
+  ::mechgen::store_if_ok(status, out[87], T(0));
+  ::mechgen::store_if_ok(status, out[88], T(0));
+  ::mechgen::store_if_ok(status, out[89], T(0));
+  return status;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_converge(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 9>& estimate,
+                           bool* contracted = nullptr) noexcept {
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T alpha1 = in[0];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T alpha2 = in[1];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T alpha3 = in[2];
+  const T prepared15 = prepared[15];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k8 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k10 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = cos(alpha1);
+  const T t1 = t0 * prepared11;
+  const T t2 = sin(alpha1);
+  const T t3 = prepared11 * t2;
+  const T t4 = cos(alpha2);
+  const T t5 = t4 * prepared11;
+  const T t6 = sin(alpha2);
+  const T t7 = t6 * prepared11;
+  const T t8 = cos(alpha3);
+  const T t9 = prepared11 * t8;
+  const T t10 = sin(alpha3);
+  const T t11 = t10 * prepared11;
+  return ::mechgen::newton_solve(
+      estimate, 30, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 9>& u, std::array<T, 9>& delta) noexcept -> Status {
+        const T yaw = u[3];
+        const T pitch = u[4];
+        const T roll = u[5];
+        const T s1 = u[6];
+        const T x = u[0];
+        const T y = u[1];
+        const T z = u[2];
+        const T s2 = u[7];
+        const T s3 = u[8];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t12 = sin(yaw);
+        const T t13 = cos(pitch);
+        const T t14 = prepared9 * t13;
+        const T t15 = t12 * t14;
+        const T t16 = -t15;
+        const T t17 = cos(yaw);
+        const T t18 = sin(pitch);
+        const T t19 = prepared9 * t18;
+        const T t20 = t17 * t19;
+        const T t21 = -t20;
+        const T t22 = t17 * t14;
+        const T t23 = t12 * t19;
+        const T t24 = -t23;
+        const T t25 = -t14;
+        const T t26 = cos(roll);
+        const T t27 = t17 * t26;
+        const T t28 = sin(roll);
+        const T t29 = t12 * t28;
+        const T t30 = t18 * t29;
+        const T t31 = t27 + t30;
+        const T t32 = prepared9 * t31;
+        const T t33 = k0 * t32;
+        const T t34 = t15 - t33;
+        const T t35 = t34 * T(0.5);
+        const T t36 = t17 * t28;
+        const T t37 = t14 * t36;
+        const T t38 = k2 * t20;
+        const T t39 = t37 + t38;
+        const T t40 = k1 * t39;
+        const T t41 = t18 * t27;
+        const T t42 = t41 + t29;
+        const T t43 = prepared9 * t42;
+        const T t44 = t43 * k1;
+        const T t45 = k2 * t22;
+        const T t46 = t12 * t26;
+        const T t47 = t18 * t36;
+        const T t48 = t46 - t47;
+        const T t49 = prepared9 * t48;
+        const T t50 = -t45 - t49;
+        const T t51 = k1 * t50;
+        const T t52 = t14 * t29;
+        const T t53 = k0 * t52;
+        const T t54 = t53 + t23;
+        const T t55 = T(0.5) * t54;
+        const T t56 = t18 * t46;
+        const T t57 = t56 - t36;
+        const T t58 = prepared9 * t57;
+        const T t59 = k1 * t58;
+        const T t60 = t28 * t19;
+        const T t61 = t14 * k2;
+        const T t62 = t61 - t60;
+        const T t63 = k1 * t62;
+        const T t64 = t26 * t14;
+        const T t65 = k1 * t64;
+        const T t66 = t15 + t33;
+        const T t67 = t66 * T(0.5);
+        const T t68 = t38 - t37;
+        const T t69 = k1 * t68;
+        const T t70 = -t41 - t29;
+        const T t71 = t70 * prepared9;
+        const T t72 = k1 * t71;
+        const T t73 = t49 - t45;
+        const T t74 = k1 * t73;
+        const T t75 = t23 - t53;
+        const T t76 = t75 * T(0.5);
+        const T t77 = t36 - t56;
+        const T t78 = t77 * prepared9;
+        const T t79 = t78 * k1;
+        const T t80 = t60 + t61;
+        const T t81 = k1 * t80;
+        const T t82 = t64 * k3;
+        const T t83 = s1 - x - t22;
+        const T t84 = -prepared10 - t83;
+        const T t85 = t15 - t1 + y;
+        const T t86 = z - t3 - t19;
+        const T t87 = t86 - prepared12;
+        const T t88 = k4 * x;
+        const T t89 = s2 - t22;
+        const T t90 = t89 * k2;
+        const T t91 = t49 - t88 - t5 - t90;
+        const T t92 = prepared13 - t91;
+        const T t93 = k1 * t92;
+        const T t94 = s2 - t32;
+        const T t95 = t94 * k0;
+        const T t96 = T(2) * y;
+        const T t97 = t15 - t96;
+        const T t98 = t95 - t5 + t97;
+        const T t99 = -prepared14 - t98;
+        const T t100 = t99 * T(0.5);
+        const T t101 = t28 * t14;
+        const T t102 = k1 * t101;
+        const T t103 = t19 * T(0.5);
+        const T t104 = z + t103;
+        const T t105 = t102 - t7 + t104;
+        const T t106 = t105 - prepared12;
+        const T t107 = s3 - t22;
+        const T t108 = t107 * k2;
+        const T t109 = t9 - t88 - t49 - t108;
+        const T t110 = prepared13 - t109;
+        const T t111 = k1 * t110;
+        const T t112 = s3 - t32;
+        const T t113 = t112 * k0;
+        const T t114 = t97 - t9 - t113;
+        const T t115 = prepared14 - t114;
+        const T t116 = T(0.5) * t115;
+        const T t117 = t11 + t102 - t104;
+        const T t118 = -prepared12 - t117;
+        const T t119 = prepared12 + t117;
+        const T t120 = t87 + t119;
+        const T t121 = T(1) / t64;
+        const T t122 = t64 * t121;
+        const T t123 = t106 - t87;
+        const T t124 = t122 * t123;
+        const T t125 = t120 - t124;
+        const T t126 = t60 - t61;
+        const T t127 = k1 * t126;
+        const T t128 = t14 - t127;
+        const T t129 = t122 * t128;
+        const T t130 = k4 * t14;
+        const T t131 = t80 + t130;
+        const T t132 = k1 * t131;
+        const T t133 = t129 + t132;
+        const T t134 = t125 / t133;
+        const T t135 = t134 * t128;
+        const T t136 = t135 + t123;
+        const T t137 = t136 * t121;
+        const T t138 = t43 * t137;
+        const T t139 = t138 * k4;
+        const T t140 = T(3) * t23;
+        const T t141 = t140 + t53;
+        const T t142 = t37 - t38;
+        const T t143 = t142 + t39;
+        const T t144 = t143 * T(3);
+        const T t145 = t141 + t144;
+        const T t146 = t53 - t140;
+        const T t147 = t145 - t146;
+        const T t148 = t147 * t134;
+        const T t149 = t138 * k5;
+        const T t150 = prepared14 + t98;
+        const T t151 = t150 * T(0.5);
+        const T t152 = t85 + t151;
+        const T t153 = k6 * t152;
+        const T t154 = t109 - prepared13;
+        const T t155 = t91 - prepared13;
+        const T t156 = t154 - t155;
+        const T t157 = t156 - t153;
+        const T t158 = t114 - prepared14;
+        const T t159 = t158 * T(0.5);
+        const T t160 = t85 + t159;
+        const T t161 = k6 * t160;
+        const T t162 = t157 - t161;
+        const T t163 = t162 * T(3);
+        const T t164 = t148 - t149 + t163;
+        const T t165 = t45 + t49;
+        const T t166 = k4 * t22;
+        const T t167 = t165 + t166;
+        const T t168 = t34 - t66;
+        const T t169 = t167 - t168;
+        const T t170 = t73 - t166;
+        const T t171 = t169 - t170;
+        const T t172 = t164 / t171;
+        const T t173 = t172 * t34;
+        const T t174 = t173 * k7;
+        const T t175 = t137 * t58;
+        const T t176 = t141 * t134;
+        const T t177 = t172 * t167;
+        const T t178 = t176 - t177;
+        const T t179 = T(0.5) * t178;
+        const T t180 = t175 + t152 - t179;
+        const T t181 = k6 * t180;
+        const T t182 = t39 * t134;
+        const T t183 = t174 - t139 - t181 + t182 - t155;
+        const T t184 = k1 * t183;
+        const T t185 = t23 * t134;
+        const T t186 = t172 * t22;
+        const T t187 = t186 * k2;
+        const T t188 = t85 - t185 + t187;
+        const T t189 = t14 * t134;
+        const T t190 = t87 - t189;
+        const T t191 = t172 * k8;
+        const T t192 = -t134;
+        const T t193 = k4 * t137;
+        const T t194 = t15 * t172;
+        const T t195 = t194 * k2;
+        const T t196 = t134 * t20;
+        const T t197 = prepared10 + t83;
+        const T t198 = t195 + t196 + t197 + t184;
+        const T t199 = k4 * t180;
+        const T t200 = t146 * t134;
+        const T t201 = t172 * t170;
+        const T t202 = t200 - t201;
+        const T t203 = t202 * T(0.5);
+        const T t204 = t175 - t160 - t203;
+        const T t205 = k4 * t204;
+        const T t206 = t171 * T(0.5);
+        const bool pivot0_ok = ::mechgen::pivot_acceptable(t206);
+        const bool pivot1_ok = ::mechgen::pivot_acceptable(t65, t82);
+        const bool pivot2_ok = ::mechgen::pivot_acceptable(t133);
+        std::array<T, 9> solution0 = {t184, t188, t190, t191, t192, t193, t198, t199, t205};  // by the planned elimination
+        if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+          // a planned pivot is below a tenth of its column here: the general solve
+          std::array<T, 81> system0 = {
+              T(1), T(0), T(0), t16, t21, T(0), T(-1), T(0), T(0),
+              T(0), T(1), T(0), t22, t24, T(0), T(0), T(0), T(0),
+              T(0), T(0), T(1), T(0), t25, T(0), T(0), T(0), T(0),
+              T(1), T(0), T(0), t35, t40, t44, T(0), T(0.5), T(0),
+              T(0), T(1), T(0), t51, t55, t59, T(0), k3, T(0),
+              T(0), T(0), T(1), T(0), t63, t65, T(0), T(0), T(0),
+              T(1), T(0), T(0), t67, t69, t72, T(0), T(0), T(0.5),
+              T(0), T(1), T(0), t74, t76, t79, T(0), T(0), k1,
+              T(0), T(0), T(1), T(0), t81, t82, T(0), T(0), T(0)};
+          solution0 = {t84, t85, t87, t93, t100, t106, t111, t116, t118};
+          if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+            return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+        }
+        const T t207 = t64 * t171 * t133;
+        const T t208 = t17 * t17;
+        const T t209 = t18 * t18;
+        const T t210 = t208 * t209;
+        const T t211 = t12 * t12;
+        const T t212 = t13 * t13;
+        const T t213 = t211 * t212;
+        const T t214 = t210 + t213;
+        const T t215 = prepared15 * t214;
+        const T t216 = t215 + T(2);
+        const T t217 = prepared15 * t212;
+        const T t218 = t217 + T(1);
+        const T t219 = t212 * t208;
+        const T t220 = t211 * t209;
+        const T t221 = t219 + t220;
+        const T t222 = t221 * prepared15;
+        const T t223 = t222 + T(1);
+        const T t224 = t39 * t39;
+        const T t225 = t34 * t34;
+        const T t226 = t225 * k7;
+        const T t227 = t42 * t42;
+        const T t228 = t227 * prepared15;
+        const T t229 = t224 + t226 + t228;
+        const T t230 = t229 + k9;
+        const T t231 = t54 * t54;
+        const T t232 = k7 * t231;
+        const T t233 = t165 * t165;
+        const T t234 = t57 * t57;
+        const T t235 = prepared15 * t234;
+        const T t236 = t232 + t233 + t235;
+        const T t237 = k10 + t236;
+        const T t238 = t80 * t80;
+        const T t239 = t26 * t26;
+        const T t240 = t239 * t217;
+        const T t241 = t238 + t240;
+        const T t242 = k11 + t241;
+        const T t243 = t142 * t142;
+        const T t244 = t66 * t66;
+        const T t245 = t244 * k7;
+        const T t246 = t243 + t228 + t245;
+        const T t247 = t246 + k9;
+        const T t248 = t126 * t126;
+        const T t249 = t240 + t248;
+        const T t250 = k11 + t249;
+        const T t251 = t73 * t73;
+        const T t252 = t75 * t75;
+        const T t253 = t252 * k7;
+        const T t254 = t251 + t253 + t235;
+        const T t255 = t254 + k10;
+        const T t256 = t216 * t218 * t223 * t230 * t237 * t242 * t247 * t250 * t255;
+        const T t257 = t256 * T(0.94921875);
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t207, t257));
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5], solution0[6], solution0[7], solution0[8])); status != Status::ok) return status;
+        delta[0] = solution0[0];
+        delta[1] = solution0[1];
+        delta[2] = solution0[2];
+        delta[3] = solution0[3];
+        delta[4] = solution0[4];
+        delta[5] = solution0[5];
+        delta[6] = solution0[6];
+        delta[7] = solution0[7];
+        delta[8] = solution0[8];
+        return Status::ok;
+      },
+      contracted);
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. With the exact derivatives of every output with respect to m, m_b, m_d, m_c.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], alpha1_d [rad/s], alpha2_d [rad/s], alpha3_d [rad/s], alpha1_dd [rad/s^2], alpha2_dd [rad/s^2], alpha3_dd [rad/s^2]; warm_start: x, y, z, yaw, pitch, roll, s1, s2, s3 (e.g. the previous pose)
+/// out: Q1, Q2, Q3, Q1_platform, Q2_platform, Q3_platform, Q1_legs, Q2_legs, Q3_legs, lambda1, lambda2, lambda3, lambda4, lambda5, lambda6, lambda7, lambda8, lambda9, dQ1_dm [1/kg], dQ1_dm_b [1/kg], dQ1_dm_d [1/kg], dQ1_dm_c [1/kg], dQ2_dm [1/kg], dQ2_dm_b [1/kg], dQ2_dm_d [1/kg], dQ2_dm_c [1/kg], dQ3_dm [1/kg], dQ3_dm_b [1/kg], dQ3_dm_d [1/kg], dQ3_dm_c [1/kg], dQ1_platform_dm [1/kg], dQ1_platform_dm_b [1/kg], dQ1_platform_dm_d [1/kg], dQ1_platform_dm_c [1/kg], dQ2_platform_dm [1/kg], dQ2_platform_dm_b [1/kg], dQ2_platform_dm_d [1/kg], dQ2_platform_dm_c [1/kg], dQ3_platform_dm [1/kg], dQ3_platform_dm_b [1/kg], dQ3_platform_dm_d [1/kg], dQ3_platform_dm_c [1/kg], dQ1_legs_dm [1/kg], dQ1_legs_dm_b [1/kg], dQ1_legs_dm_d [1/kg], dQ1_legs_dm_c [1/kg], dQ2_legs_dm [1/kg], dQ2_legs_dm_b [1/kg], dQ2_legs_dm_d [1/kg], dQ2_legs_dm_c [1/kg], dQ3_legs_dm [1/kg], dQ3_legs_dm_b [1/kg], dQ3_legs_dm_d [1/kg], dQ3_legs_dm_c [1/kg], dlambda1_dm [1/kg], dlambda1_dm_b [1/kg], dlambda1_dm_d [1/kg], dlambda1_dm_c [1/kg], dlambda2_dm [1/kg], dlambda2_dm_b [1/kg], dlambda2_dm_d [1/kg], dlambda2_dm_c [1/kg], dlambda3_dm [1/kg], dlambda3_dm_b [1/kg], dlambda3_dm_d [1/kg], dlambda3_dm_c [1/kg], dlambda4_dm [1/kg], dlambda4_dm_b [1/kg], dlambda4_dm_d [1/kg], dlambda4_dm_c [1/kg], dlambda5_dm [1/kg], dlambda5_dm_b [1/kg], dlambda5_dm_d [1/kg], dlambda5_dm_c [1/kg], dlambda6_dm [1/kg], dlambda6_dm_b [1/kg], dlambda6_dm_d [1/kg], dlambda6_dm_c [1/kg], dlambda7_dm [1/kg], dlambda7_dm_b [1/kg], dlambda7_dm_d [1/kg], dlambda7_dm_c [1/kg], dlambda8_dm [1/kg], dlambda8_dm_b [1/kg], dlambda8_dm_d [1/kg], dlambda8_dm_c [1/kg], dlambda9_dm [1/kg], dlambda9_dm_b [1/kg], dlambda9_dm_d [1/kg], dlambda9_dm_c [1/kg] (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 9>& warm_start,
+                  std::array<T, 90>& out) noexcept {
+  std::array<T, 9> estimate = warm_start;
+  const Status solved = detail::inverse_dynamics_joint_sensitivity_converge(prepared, in, estimate);
+  if (solved != Status::ok) return solved;
+  return detail::inverse_dynamics_joint_sensitivity_finish(prepared, in, estimate, out);
+}
+
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_mode_determinant(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+  const T roll = in[8];
+  const T prepared29 = prepared[29];
+  const T pitch = in[7];
+  const T yaw = in[6];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3247595264191645, 0.3247595f);  // (3/16*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
+  const T t2 = prepared29 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = t4 * t2;
+  const T t6 = k0 * t5;
+  const T t7 = sin(yaw);
+  const T t8 = t7 * t0;
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
+  const T t11 = t4 * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 - t12;
+  const T t14 = prepared29 * t13;
+  const T t15 = t6 + t14;
+  const T t16 = k1 * t5;
+  const T t17 = t15 + t16;
+  const T t18 = t7 * t2;
+  const T t19 = t4 * t0;
+  const T t20 = t7 * t10;
+  const T t21 = t9 * t20;
+  const T t22 = t19 + t21;
+  const T t23 = prepared29 * t22;
+  const T t24 = k2 * t23;
+  const T t25 = t18 - t24;
+  const T t26 = t18 + t24;
+  const T t27 = t25 - t26;
+  const T t28 = t17 - t27;
+  const T t29 = t14 - t6;
+  const T t30 = t29 - t16;
+  const T t31 = t28 - t30;
+  singular = ::mechgen::either(singular, t3 == T(0));
+  const T t32 = t3 / t3;
+  const T t33 = prepared29 * t10 * t9;
+  const T t34 = t2 * k0;
+  const T t35 = t33 - t34;
+  const T t36 = k3 * t35;
+  const T t37 = t2 - t36;
+  const T t38 = t32 * t37;
+  const T t39 = t33 + t34;
+  const T t40 = k1 * t2;
+  const T t41 = t39 + t40;
+  const T t42 = k3 * t41;
+  const T t43 = t38 + t42;
+  const T t44 = t3 * t31 * t43;
+  const T t45 = t44 * k4;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45), singular)))) {
+    out[0] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. With the exact derivatives of every output with respect to m, m_b, m_d, m_c. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 90>& out) noexcept {
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f), ::mechgen::constant<T>(1.5707963267948966, 1.5707964f)};
+  const std::array<T, 9> home_u = {T(0), T(0), ::mechgen::constant<T>(0.196, 0.196f), T(0), T(0), T(0), T(0), T(0), T(0)};
+  std::array<T, 9> u{};
+  Status status = detail::inverse_dynamics_joint_sensitivity_initial_guess(prepared, in, u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-11, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 9>& estimate, bool& contracted) noexcept {
+        std::array<T, 9> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::inverse_dynamics_joint_sensitivity_converge(prepared, in_at, estimate, &contracted);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 9>& estimate, T& det) noexcept {
+        std::array<T, 12> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 9; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 1> measures{};
+        const Status measured = detail::inverse_dynamics_joint_sensitivity_mode_determinant(prepared, coordinates, measures);
+        det = measures[0];
+        return measured;
+      },
+      [&](std::array<T, 9>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 9> home_in{};
+        for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+        return detail::inverse_dynamics_joint_sensitivity_initial_guess(prepared, home_in, start);
+      });
+  if (status != Status::ok) return status;
+  return detail::inverse_dynamics_joint_sensitivity_finish(prepared, in, u, out);
+}
+
 }  // namespace mechgen::capaman

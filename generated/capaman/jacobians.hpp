@@ -349,4 +349,375 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   return status;
 }
 
+/// jacobians's prepared form: the 2 values of its arithmetic that depend on the parameters
+/// alone. prepare_jacobians computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of jacobians that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct JacobiansPrepared : std::array<T, 2> {};
+
+namespace detail {
+
+/// body's 2 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status jacobians_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.b)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.b;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.b));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.b);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes jacobians's prepared values from the parameters: Status::ok, or the status every call
+/// of jacobians with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_jacobians(const Params<T>& p, JacobiansPrepared<T>& prepared) noexcept {
+  JacobiansPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::jacobians_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// jacobians and its details again, reading prepare_jacobians's values instead of Params.
+
+/// The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
+/// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_1_3, Gamma_dep_1_4, Gamma_dep_1_5, Gamma_dep_1_6, Gamma_dep_1_7, Gamma_dep_1_8, Gamma_dep_1_9, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_dep_2_3, Gamma_dep_2_4, Gamma_dep_2_5, Gamma_dep_2_6, Gamma_dep_2_7, Gamma_dep_2_8, Gamma_dep_2_9, Gamma_dep_3_1, Gamma_dep_3_2, Gamma_dep_3_3, Gamma_dep_3_4, Gamma_dep_3_5, Gamma_dep_3_6, Gamma_dep_3_7, Gamma_dep_3_8, Gamma_dep_3_9, Gamma_dep_4_1, Gamma_dep_4_2, Gamma_dep_4_3, Gamma_dep_4_4, Gamma_dep_4_5, Gamma_dep_4_6, Gamma_dep_4_7, Gamma_dep_4_8, Gamma_dep_4_9, Gamma_dep_5_1, Gamma_dep_5_2, Gamma_dep_5_3, Gamma_dep_5_4, Gamma_dep_5_5, Gamma_dep_5_6, Gamma_dep_5_7, Gamma_dep_5_8, Gamma_dep_5_9, Gamma_dep_6_1, Gamma_dep_6_2, Gamma_dep_6_3, Gamma_dep_6_4, Gamma_dep_6_5, Gamma_dep_6_6, Gamma_dep_6_7, Gamma_dep_6_8, Gamma_dep_6_9, Gamma_dep_7_1, Gamma_dep_7_2, Gamma_dep_7_3, Gamma_dep_7_4, Gamma_dep_7_5, Gamma_dep_7_6, Gamma_dep_7_7, Gamma_dep_7_8, Gamma_dep_7_9, Gamma_dep_8_1, Gamma_dep_8_2, Gamma_dep_8_3, Gamma_dep_8_4, Gamma_dep_8_5, Gamma_dep_8_6, Gamma_dep_8_7, Gamma_dep_8_8, Gamma_dep_8_9, Gamma_dep_9_1, Gamma_dep_9_2, Gamma_dep_9_3, Gamma_dep_9_4, Gamma_dep_9_5, Gamma_dep_9_6, Gamma_dep_9_7, Gamma_dep_9_8, Gamma_dep_9_9, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_1_3, Gamma_ind_2_1, Gamma_ind_2_2, Gamma_ind_2_3, Gamma_ind_3_1, Gamma_ind_3_2, Gamma_ind_3_3, Gamma_ind_4_1, Gamma_ind_4_2, Gamma_ind_4_3, Gamma_ind_5_1, Gamma_ind_5_2, Gamma_ind_5_3, Gamma_ind_6_1, Gamma_ind_6_2, Gamma_ind_6_3, Gamma_ind_7_1, Gamma_ind_7_2, Gamma_ind_7_3, Gamma_ind_8_1, Gamma_ind_8_2, Gamma_ind_8_3, Gamma_ind_9_1, Gamma_ind_9_2, Gamma_ind_9_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> jacobians(const JacobiansPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 108>& out) noexcept {
+  const T yaw = in[6];
+  const T prepared0 = prepared[0];
+  const T pitch = in[7];
+  const T roll = in[8];
+  const T prepared1 = prepared[1];
+  const T alpha1 = in[0];
+  const T alpha2 = in[1];
+  const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = prepared0 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = cos(yaw);
+  const T t6 = sin(pitch);
+  const T t7 = t5 * t6;
+  const T t8 = prepared0 * t7;
+  const T t9 = -t8;
+  const T t10 = t5 * t2;
+  const T t11 = t0 * t6;
+  const T t12 = prepared0 * t11;
+  const T t13 = -t12;
+  const T t14 = -t2;
+  const T t15 = cos(roll);
+  const T t16 = t5 * t15;
+  const T t17 = sin(roll);
+  const T t18 = t17 * t11;
+  const T t19 = t16 + t18;
+  const T t20 = prepared0 * t19;
+  const T t21 = k0 * t20;
+  const T t22 = t3 - t21;
+  const T t23 = t22 * T(0.5);
+  const T t24 = t17 * t10;
+  const T t25 = k2 * t8;
+  const T t26 = t24 + t25;
+  const T t27 = k1 * t26;
+  const T t28 = t15 * t7;
+  const T t29 = t0 * t17;
+  const T t30 = t28 + t29;
+  const T t31 = prepared0 * t30;
+  const T t32 = t31 * k1;
+  const T t33 = k2 * t10;
+  const T t34 = t0 * t15;
+  const T t35 = t17 * t7;
+  const T t36 = t34 - t35;
+  const T t37 = prepared0 * t36;
+  const T t38 = -t33 - t37;
+  const T t39 = k1 * t38;
+  const T t40 = t17 * t3;
+  const T t41 = k0 * t40;
+  const T t42 = t41 + t12;
+  const T t43 = T(0.5) * t42;
+  const T t44 = t15 * t11;
+  const T t45 = t5 * t17;
+  const T t46 = t44 - t45;
+  const T t47 = prepared0 * t46;
+  const T t48 = k1 * t47;
+  const T t49 = prepared0 * t6 * t17;
+  const T t50 = t2 * k2;
+  const T t51 = t50 - t49;
+  const T t52 = k1 * t51;
+  const T t53 = t15 * t2;
+  const T t54 = k1 * t53;
+  const T t55 = t3 + t21;
+  const T t56 = t55 * T(0.5);
+  const T t57 = t25 - t24;
+  const T t58 = k1 * t57;
+  const T t59 = -t28 - t29;
+  const T t60 = t59 * prepared0;
+  const T t61 = k1 * t60;
+  const T t62 = t37 - t33;
+  const T t63 = k1 * t62;
+  const T t64 = t12 - t41;
+  const T t65 = t64 * T(0.5);
+  const T t66 = t45 - t44;
+  const T t67 = t66 * prepared0;
+  const T t68 = t67 * k1;
+  const T t69 = t49 + t50;
+  const T t70 = k1 * t69;
+  const T t71 = t53 * k3;
+  const T t72 = sin(alpha1);
+  const T t73 = prepared1 * t72;
+  const T t74 = cos(alpha1);
+  const T t75 = t74 * prepared1;
+  const T t76 = -t75;
+  const T t77 = sin(alpha2);
+  const T t78 = t77 * prepared1;
+  const T t79 = k3 * t78;
+  const T t80 = t78 * T(-0.5);
+  const T t81 = cos(alpha2);
+  const T t82 = t81 * prepared1;
+  const T t83 = -t82;
+  const T t84 = sin(alpha3);
+  const T t85 = t84 * prepared1;
+  const T t86 = t85 * k1;
+  const T t87 = t85 * T(-0.5);
+  const T t88 = cos(alpha3);
+  const T t89 = prepared1 * t88;
+  const T t90 = -t89;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0), T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0), T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0), T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0), T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0), T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0), T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5), T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1, T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0), T(0), T(0), T(0), t73, T(0), T(0), t76, T(0), T(0), T(0), t79, T(0), T(0), t80, T(0), T(0), t83, T(0), T(0), T(0), t86, T(0), T(0), t87, T(0), T(0), t90)))) {
+    out[0] = T(1);
+    out[1] = T(0);
+    out[2] = T(0);
+    out[3] = t4;
+    out[4] = t9;
+    out[5] = T(0);
+    out[6] = T(-1);
+    out[7] = T(0);
+    out[8] = T(0);
+    out[9] = T(0);
+    out[10] = T(1);
+    out[11] = T(0);
+    out[12] = t10;
+    out[13] = t13;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = T(0);
+    out[18] = T(0);
+    out[19] = T(0);
+    out[20] = T(1);
+    out[21] = T(0);
+    out[22] = t14;
+    out[23] = T(0);
+    out[24] = T(0);
+    out[25] = T(0);
+    out[26] = T(0);
+    out[27] = T(1);
+    out[28] = T(0);
+    out[29] = T(0);
+    out[30] = t23;
+    out[31] = t27;
+    out[32] = t32;
+    out[33] = T(0);
+    out[34] = T(0.5);
+    out[35] = T(0);
+    out[36] = T(0);
+    out[37] = T(1);
+    out[38] = T(0);
+    out[39] = t39;
+    out[40] = t43;
+    out[41] = t48;
+    out[42] = T(0);
+    out[43] = k3;
+    out[44] = T(0);
+    out[45] = T(0);
+    out[46] = T(0);
+    out[47] = T(1);
+    out[48] = T(0);
+    out[49] = t52;
+    out[50] = t54;
+    out[51] = T(0);
+    out[52] = T(0);
+    out[53] = T(0);
+    out[54] = T(1);
+    out[55] = T(0);
+    out[56] = T(0);
+    out[57] = t56;
+    out[58] = t58;
+    out[59] = t61;
+    out[60] = T(0);
+    out[61] = T(0);
+    out[62] = T(0.5);
+    out[63] = T(0);
+    out[64] = T(1);
+    out[65] = T(0);
+    out[66] = t63;
+    out[67] = t65;
+    out[68] = t68;
+    out[69] = T(0);
+    out[70] = T(0);
+    out[71] = k1;
+    out[72] = T(0);
+    out[73] = T(0);
+    out[74] = T(1);
+    out[75] = T(0);
+    out[76] = t70;
+    out[77] = t71;
+    out[78] = T(0);
+    out[79] = T(0);
+    out[80] = T(0);
+    out[81] = T(0);
+    out[82] = T(0);
+    out[83] = T(0);
+    out[84] = t73;
+    out[85] = T(0);
+    out[86] = T(0);
+    out[87] = t76;
+    out[88] = T(0);
+    out[89] = T(0);
+    out[90] = T(0);
+    out[91] = t79;
+    out[92] = T(0);
+    out[93] = T(0);
+    out[94] = t80;
+    out[95] = T(0);
+    out[96] = T(0);
+    out[97] = t83;
+    out[98] = T(0);
+    out[99] = T(0);
+    out[100] = T(0);
+    out[101] = t86;
+    out[102] = T(0);
+    out[103] = T(0);
+    out[104] = t87;
+    out[105] = T(0);
+    out[106] = T(0);
+    out[107] = t90;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(1), T(0), T(0), t4, t9, T(0), T(-1), T(0), T(0), T(0), T(1), T(0), t10, t13, T(0), T(0), T(0), T(0), T(0), T(0), T(1), T(0), t14, T(0), T(0), T(0), T(0), T(1), T(0), T(0), t23, t27, t32, T(0), T(0.5), T(0), T(0), T(1), T(0), t39, t43, t48, T(0), k3, T(0), T(0), T(0), T(1), T(0), t52, t54, T(0), T(0), T(0), T(1), T(0), T(0), t56, t58, t61, T(0), T(0), T(0.5), T(0), T(1), T(0), t63, t65, t68, T(0), T(0), k1, T(0), T(0), T(1), T(0), t70, t71, T(0), T(0), T(0), T(0), T(0), T(0), t73, T(0), T(0), t76, T(0), T(0), T(0), t79, T(0), T(0), t80, T(0), T(0), t83, T(0), T(0), T(0), t86, T(0), T(0), t87, T(0), T(0), t90));
+  ::mechgen::store_if_ok(status, out[0], T(1));
+  ::mechgen::store_if_ok(status, out[1], T(0));
+  ::mechgen::store_if_ok(status, out[2], T(0));
+  ::mechgen::store_if_ok(status, out[3], t4);
+  ::mechgen::store_if_ok(status, out[4], t9);
+  ::mechgen::store_if_ok(status, out[5], T(0));
+  ::mechgen::store_if_ok(status, out[6], T(-1));
+  ::mechgen::store_if_ok(status, out[7], T(0));
+  ::mechgen::store_if_ok(status, out[8], T(0));
+  ::mechgen::store_if_ok(status, out[9], T(0));
+  ::mechgen::store_if_ok(status, out[10], T(1));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], t10);
+  ::mechgen::store_if_ok(status, out[13], t13);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], T(0));
+  ::mechgen::store_if_ok(status, out[18], T(0));
+  ::mechgen::store_if_ok(status, out[19], T(0));
+  ::mechgen::store_if_ok(status, out[20], T(1));
+  ::mechgen::store_if_ok(status, out[21], T(0));
+  ::mechgen::store_if_ok(status, out[22], t14);
+  ::mechgen::store_if_ok(status, out[23], T(0));
+  ::mechgen::store_if_ok(status, out[24], T(0));
+  ::mechgen::store_if_ok(status, out[25], T(0));
+  ::mechgen::store_if_ok(status, out[26], T(0));
+  ::mechgen::store_if_ok(status, out[27], T(1));
+  ::mechgen::store_if_ok(status, out[28], T(0));
+  ::mechgen::store_if_ok(status, out[29], T(0));
+  ::mechgen::store_if_ok(status, out[30], t23);
+  ::mechgen::store_if_ok(status, out[31], t27);
+  ::mechgen::store_if_ok(status, out[32], t32);
+  ::mechgen::store_if_ok(status, out[33], T(0));
+  ::mechgen::store_if_ok(status, out[34], T(0.5));
+  ::mechgen::store_if_ok(status, out[35], T(0));
+  ::mechgen::store_if_ok(status, out[36], T(0));
+  ::mechgen::store_if_ok(status, out[37], T(1));
+  ::mechgen::store_if_ok(status, out[38], T(0));
+  ::mechgen::store_if_ok(status, out[39], t39);
+  ::mechgen::store_if_ok(status, out[40], t43);
+  ::mechgen::store_if_ok(status, out[41], t48);
+  ::mechgen::store_if_ok(status, out[42], T(0));
+  ::mechgen::store_if_ok(status, out[43], k3);
+  ::mechgen::store_if_ok(status, out[44], T(0));
+  ::mechgen::store_if_ok(status, out[45], T(0));
+  ::mechgen::store_if_ok(status, out[46], T(0));
+  ::mechgen::store_if_ok(status, out[47], T(1));
+  ::mechgen::store_if_ok(status, out[48], T(0));
+  ::mechgen::store_if_ok(status, out[49], t52);
+  ::mechgen::store_if_ok(status, out[50], t54);
+  ::mechgen::store_if_ok(status, out[51], T(0));
+  ::mechgen::store_if_ok(status, out[52], T(0));
+  ::mechgen::store_if_ok(status, out[53], T(0));
+  ::mechgen::store_if_ok(status, out[54], T(1));
+  ::mechgen::store_if_ok(status, out[55], T(0));
+  ::mechgen::store_if_ok(status, out[56], T(0));
+  ::mechgen::store_if_ok(status, out[57], t56);
+  ::mechgen::store_if_ok(status, out[58], t58);
+  ::mechgen::store_if_ok(status, out[59], t61);
+  ::mechgen::store_if_ok(status, out[60], T(0));
+  ::mechgen::store_if_ok(status, out[61], T(0));
+  ::mechgen::store_if_ok(status, out[62], T(0.5));
+  ::mechgen::store_if_ok(status, out[63], T(0));
+  ::mechgen::store_if_ok(status, out[64], T(1));
+  ::mechgen::store_if_ok(status, out[65], T(0));
+  ::mechgen::store_if_ok(status, out[66], t63);
+  ::mechgen::store_if_ok(status, out[67], t65);
+  ::mechgen::store_if_ok(status, out[68], t68);
+  ::mechgen::store_if_ok(status, out[69], T(0));
+  ::mechgen::store_if_ok(status, out[70], T(0));
+  ::mechgen::store_if_ok(status, out[71], k1);
+  ::mechgen::store_if_ok(status, out[72], T(0));
+  ::mechgen::store_if_ok(status, out[73], T(0));
+  ::mechgen::store_if_ok(status, out[74], T(1));
+  ::mechgen::store_if_ok(status, out[75], T(0));
+  ::mechgen::store_if_ok(status, out[76], t70);
+  ::mechgen::store_if_ok(status, out[77], t71);
+  ::mechgen::store_if_ok(status, out[78], T(0));
+  ::mechgen::store_if_ok(status, out[79], T(0));
+  ::mechgen::store_if_ok(status, out[80], T(0));
+  ::mechgen::store_if_ok(status, out[81], T(0));
+  ::mechgen::store_if_ok(status, out[82], T(0));
+  ::mechgen::store_if_ok(status, out[83], T(0));
+  ::mechgen::store_if_ok(status, out[84], t73);
+  ::mechgen::store_if_ok(status, out[85], T(0));
+  ::mechgen::store_if_ok(status, out[86], T(0));
+  ::mechgen::store_if_ok(status, out[87], t76);
+  ::mechgen::store_if_ok(status, out[88], T(0));
+  ::mechgen::store_if_ok(status, out[89], T(0));
+  ::mechgen::store_if_ok(status, out[90], T(0));
+  ::mechgen::store_if_ok(status, out[91], t79);
+  ::mechgen::store_if_ok(status, out[92], T(0));
+  ::mechgen::store_if_ok(status, out[93], T(0));
+  ::mechgen::store_if_ok(status, out[94], t80);
+  ::mechgen::store_if_ok(status, out[95], T(0));
+  ::mechgen::store_if_ok(status, out[96], T(0));
+  ::mechgen::store_if_ok(status, out[97], t83);
+  ::mechgen::store_if_ok(status, out[98], T(0));
+  ::mechgen::store_if_ok(status, out[99], T(0));
+  ::mechgen::store_if_ok(status, out[100], T(0));
+  ::mechgen::store_if_ok(status, out[101], t86);
+  ::mechgen::store_if_ok(status, out[102], T(0));
+  ::mechgen::store_if_ok(status, out[103], T(0));
+  ::mechgen::store_if_ok(status, out[104], t87);
+  ::mechgen::store_if_ok(status, out[105], T(0));
+  ::mechgen::store_if_ok(status, out[106], T(0));
+  ::mechgen::store_if_ok(status, out[107], t90);
+  return status;
+}
+
 }  // namespace mechgen::capaman

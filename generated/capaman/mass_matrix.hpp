@@ -670,4 +670,713 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   return status;
 }
 
+/// mass_matrix's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_mass_matrix computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of mass_matrix that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct MassMatrixPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status mass_matrix_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.b * p.b;
+  const T t1 = p.r_p * p.r_p;
+  const T t2 = p.m * t1;
+  const T t3 = p.m_b + p.m_d;
+  const T t4 = p.I_Gb + p.I_Gd;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.b, t0, p.m_c, p.r_p, p.m, t1, t2, t3, t4)))) {
+    prepared[0] = p.b;
+    prepared[1] = t0;
+    prepared[2] = p.m_c;
+    prepared[3] = p.r_p;
+    prepared[4] = p.m;
+    prepared[5] = t1;
+    prepared[6] = t2;
+    prepared[7] = t3;
+    prepared[8] = t4;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.b, t0, p.m_c, p.r_p, p.m, t1, t2, t3, t4));
+  ::mechgen::store_if_ok(status, prepared[0], p.b);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[3], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[4], p.m);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  ::mechgen::store_if_ok(status, prepared[6], t2);
+  ::mechgen::store_if_ok(status, prepared[7], t3);
+  ::mechgen::store_if_ok(status, prepared[8], t4);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes mass_matrix's prepared values from the parameters: Status::ok, or the status every call
+/// of mass_matrix with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_mass_matrix(const Params<T>& p, MassMatrixPrepared<T>& prepared) noexcept {
+  MassMatrixPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::mass_matrix_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// mass_matrix and its details again, reading prepare_mass_matrix's values instead of Params.
+
+/// The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major).
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
+/// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> mass_matrix(const MassMatrixPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 9>& out) noexcept {
+  const T alpha1 = in[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T yaw = in[6];
+  const T prepared3 = prepared[3];
+  const T pitch = in[7];
+  const T roll = in[8];
+  const T prepared0 = prepared[0];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T alpha2 = in[1];
+  const T alpha3 = in[2];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(-1.1547005383792515, -1.1547005f);  // (-2/3*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(-2.309401076758503, -2.309401f);  // (-4/3*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k14 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k15 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k16 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(alpha1);
+  const T t1 = t0 * t0;
+  const T t2 = cos(alpha1);
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = t4 * prepared1;
+  const T t6 = t5 * prepared2;
+  const T t7 = sin(yaw);
+  const T t8 = cos(pitch);
+  const T t9 = prepared3 * t8;
+  const T t10 = t7 * t9;
+  const T t11 = -t10;
+  const T t12 = cos(yaw);
+  const T t13 = sin(pitch);
+  const T t14 = prepared3 * t13;
+  const T t15 = t12 * t14;
+  const T t16 = -t15;
+  const T t17 = t12 * t9;
+  const T t18 = t7 * t14;
+  const T t19 = -t18;
+  const T t20 = -t9;
+  const T t21 = cos(roll);
+  const T t22 = t12 * t21;
+  const T t23 = sin(roll);
+  const T t24 = t13 * t23;
+  const T t25 = t7 * t24;
+  const T t26 = t22 + t25;
+  const T t27 = prepared3 * t26;
+  const T t28 = k0 * t27;
+  const T t29 = t10 - t28;
+  const T t30 = t29 * T(0.5);
+  const T t31 = t23 * t17;
+  const T t32 = k2 * t15;
+  const T t33 = t31 + t32;
+  const T t34 = k1 * t33;
+  const T t35 = t13 * t21;
+  const T t36 = t12 * t35;
+  const T t37 = t7 * t23;
+  const T t38 = t36 + t37;
+  const T t39 = prepared3 * t38;
+  const T t40 = t39 * k1;
+  const T t41 = k2 * t17;
+  const T t42 = t7 * t21;
+  const T t43 = t12 * t24;
+  const T t44 = t42 - t43;
+  const T t45 = prepared3 * t44;
+  const T t46 = -t41 - t45;
+  const T t47 = k1 * t46;
+  const T t48 = t23 * t10;
+  const T t49 = k0 * t48;
+  const T t50 = t49 + t18;
+  const T t51 = T(0.5) * t50;
+  const T t52 = t7 * t35;
+  const T t53 = t12 * t23;
+  const T t54 = t52 - t53;
+  const T t55 = prepared3 * t54;
+  const T t56 = k1 * t55;
+  const T t57 = prepared3 * t24;
+  const T t58 = t9 * k2;
+  const T t59 = t58 - t57;
+  const T t60 = k1 * t59;
+  const T t61 = t21 * t9;
+  const T t62 = k1 * t61;
+  const T t63 = t10 + t28;
+  const T t64 = t63 * T(0.5);
+  const T t65 = t32 - t31;
+  const T t66 = k1 * t65;
+  const T t67 = -t36 - t37;
+  const T t68 = t67 * prepared3;
+  const T t69 = k1 * t68;
+  const T t70 = t45 - t41;
+  const T t71 = k1 * t70;
+  const T t72 = t18 - t49;
+  const T t73 = t72 * T(0.5);
+  const T t74 = t53 - t52;
+  const T t75 = t74 * prepared3;
+  const T t76 = t75 * k1;
+  const T t77 = t57 + t58;
+  const T t78 = k1 * t77;
+  const T t79 = t61 * k3;
+  const T t80 = prepared0 * t0;
+  const T t81 = -t80;
+  const T t82 = t2 * prepared0;
+  const T t83 = T(1) / t61;
+  const T t84 = t61 * t83;
+  const T t85 = t84 * t82;
+  const T t86 = t82 + t85;
+  const T t87 = t57 - t58;
+  const T t88 = k1 * t87;
+  const T t89 = t9 - t88;
+  const T t90 = t84 * t89;
+  const T t91 = k6 * t9;
+  const T t92 = t77 + t91;
+  const T t93 = k1 * t92;
+  const T t94 = t90 + t93;
+  const T t95 = T(1) / t94;
+  const T t96 = t86 * t95;
+  const T t97 = t96 * t89;
+  const T t98 = t97 - t82;
+  const T t99 = t98 * t83;
+  const T t100 = t39 * t99;
+  const T t101 = k5 * t100;
+  const T t102 = T(3) * t18;
+  const T t103 = t102 + t49;
+  const T t104 = t31 - t32;
+  const T t105 = t104 + t33;
+  const T t106 = t105 * T(3);
+  const T t107 = t103 + t106;
+  const T t108 = t49 - t102;
+  const T t109 = t107 - t108;
+  const T t110 = t96 * t109;
+  const T t111 = t80 * T(4);
+  const T t112 = t110 - t101 + t111;
+  const T t113 = t41 + t45;
+  const T t114 = k6 * t17;
+  const T t115 = t113 + t114;
+  const T t116 = t29 - t63;
+  const T t117 = t115 - t116;
+  const T t118 = t70 - t114;
+  const T t119 = t117 - t118;
+  const T t120 = T(1) / t119;
+  const T t121 = t112 * t120;
+  const T t122 = t29 * t121;
+  const T t123 = t115 * t121;
+  const T t124 = t99 * t55;
+  const T t125 = t80 - t124;
+  const T t126 = t125 * T(2);
+  const T t127 = t103 * t96;
+  const T t128 = t126 + t127;
+  const T t129 = t128 - t123;
+  const T t130 = k7 * t100;
+  const T t131 = t96 * t33;
+  const T t132 = T(3) * t131;
+  const T t133 = t122 + t129 - t130 + t132;
+  const T t134 = k4 * t133;
+  const T t135 = t96 * t18;
+  const T t136 = t121 * t17;
+  const T t137 = t136 * k2;
+  const T t138 = t137 - t80 - t135;
+  const T t139 = t96 * t9;
+  const T t140 = t82 - t139;
+  const T t141 = k8 * t121;
+  const T t142 = -t96;
+  const T t143 = k6 * t99;
+  const T t144 = t96 * t15;
+  const T t145 = t10 * t121;
+  const T t146 = k2 * t145;
+  const T t147 = t134 + t144 + t146;
+  const T t148 = t123 - t128;
+  const T t149 = t148 * k2;
+  const T t150 = t96 * t108;
+  const T t151 = t121 * t118;
+  const T t152 = t80 + t124;
+  const T t153 = T(2) * t152;
+  const T t154 = t151 - t150 + t153;
+  const T t155 = k2 * t154;
+  const T t156 = t119 * T(0.5);
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(t156);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(t62, t79);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(t94);
+  std::array<T, 9> solution0 = {t134, t138, t140, t141, t142, t143, t147, t149, t155};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), t11, t16, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t17, t19, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t20, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t30, t34, t40, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t47, t51, t56, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t60, t62, T(0), T(0), T(0),
+        T(1), T(0), T(0), t64, t66, t69, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t71, t73, t76, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t78, t79, T(0), T(0), T(0)};
+    solution0 = {T(0), t81, t82, T(0), T(0), T(0), T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t157 = t12 * t44;
+  const T t158 = t7 * t26;
+  const T t159 = t157 - t158;
+  const T t160 = t24 + t159;
+  const T t161 = t160 * t8;
+  const T t162 = t7 * t38;
+  const T t163 = t12 * t54;
+  const T t164 = t162 - t163;
+  const T t165 = t8 * t164;
+  const T t166 = t161 * t165;
+  const T t167 = t54 * t44;
+  const T t168 = t26 * t38;
+  const T t169 = t167 + t168;
+  const T t170 = t38 * t38;
+  const T t171 = t54 * t54;
+  const T t172 = t21 * t21;
+  const T t173 = t8 * t8;
+  const T t174 = t172 * t173;
+  const T t175 = t170 + t171 + t174;
+  const T t176 = t169 * t175;
+  const T t177 = t166 - t176;
+  const T t178 = t177 * prepared5;
+  const T t179 = prepared4 * t178;
+  const T t180 = t179 * solution0[3];
+  const T t181 = t7 * t54;
+  const T t182 = t12 * t38;
+  const T t183 = t181 - t35 + t182;
+  const T t184 = t183 * t23;
+  const T t185 = t8 * t184;
+  const T t186 = t185 * t175;
+  const T t187 = t13 * t13;
+  const T t188 = t7 * t7;
+  const T t189 = t12 * t12;
+  const T t190 = t188 + t189;
+  const T t191 = t190 * t173;
+  const T t192 = t187 + t191;
+  const T t193 = t21 * t192;
+  const T t194 = t161 * t193;
+  const T t195 = t186 + t194;
+  const T t196 = t195 * prepared5;
+  const T t197 = prepared4 * t196;
+  const T t198 = solution0[4] * t197;
+  const T t199 = t175 * t175;
+  const T t200 = t161 * t161;
+  const T t201 = t199 + t200;
+  const T t202 = prepared5 * t201;
+  const T t203 = prepared4 * t202;
+  const T t204 = solution0[5] * t203;
+  const T t205 = t180 + t198 + t204;
+  const T t206 = solution0[5] * t205;
+  const T t207 = t173 * t23;
+  const T t208 = t159 * t13;
+  const T t209 = t207 - t208;
+  const T t210 = t209 * t209;
+  const T t211 = t210 * prepared6;
+  const T t212 = t211 * T(2);
+  const T t213 = t193 * t193;
+  const T t214 = t185 * t185;
+  const T t215 = t213 + t214;
+  const T t216 = t215 * prepared5;
+  const T t217 = prepared4 * t216;
+  const T t218 = t212 + t217;
+  const T t219 = t218 * solution0[4];
+  const T t220 = t7 * t44;
+  const T t221 = t12 * t26;
+  const T t222 = t220 + t221;
+  const T t223 = t222 * t8;
+  const T t224 = t223 * t209 * prepared6;
+  const T t225 = T(2) * t224;
+  const T t226 = t165 * t193;
+  const T t227 = t169 * t185;
+  const T t228 = t226 - t227;
+  const T t229 = prepared5 * t228;
+  const T t230 = prepared4 * t229;
+  const T t231 = t225 - t230;
+  const T t232 = t231 * solution0[3];
+  const T t233 = solution0[5] * t197;
+  const T t234 = t219 - t232 + t233;
+  const T t235 = solution0[4] * t234;
+  const T t236 = t223 * t223;
+  const T t237 = t236 * prepared6;
+  const T t238 = T(2) * t237;
+  const T t239 = t169 * t169;
+  const T t240 = t165 * t165;
+  const T t241 = t239 + t240;
+  const T t242 = prepared5 * t241;
+  const T t243 = prepared4 * t242;
+  const T t244 = t238 + t243;
+  const T t245 = solution0[3] * t244;
+  const T t246 = t231 * solution0[4];
+  const T t247 = solution0[5] * t179;
+  const T t248 = t245 - t246 + t247;
+  const T t249 = solution0[3] * t248;
+  const T t250 = t5 * prepared7;
+  const T t251 = t206 + t235 + t249 + t250;
+  const T t252 = T(0.25) * t251;
+  const T t253 = solution0[0] * solution0[0];
+  const T t254 = solution0[1] * solution0[1];
+  const T t255 = solution0[2] * solution0[2];
+  const T t256 = t253 + t254 + t255;
+  const T t257 = prepared4 * t256;
+  const T t258 = t4 * t4;
+  const T t259 = t258 * prepared8;
+  const T t260 = t6 + t252 + t257 + t259;
+  const T t261 = sin(alpha2);
+  const T t262 = t261 * prepared0;
+  const T t263 = k1 * t262;
+  const T t264 = t262 * T(0.5);
+  const T t265 = cos(alpha2);
+  const T t266 = t265 * prepared0;
+  const T t267 = t84 * t266;
+  const T t268 = t267 * t95;
+  const T t269 = t268 * t89;
+  const T t270 = t269 - t266;
+  const T t271 = t270 * t83;
+  const T t272 = t39 * t271;
+  const T t273 = k7 * t272;
+  const T t274 = t268 * t33;
+  const T t275 = t274 * T(3);
+  const T t276 = t262 * T(4);
+  const T t277 = t268 * t109;
+  const T t278 = k5 * t272;
+  const T t279 = t277 - t278 - t276;
+  const T t280 = t279 * t120;
+  const T t281 = t29 - t115;
+  const T t282 = t280 * t281;
+  const T t283 = t103 * t268;
+  const T t284 = t271 * t55;
+  const T t285 = t284 * T(2);
+  const T t286 = t285 - t283;
+  const T t287 = t273 - t275 + t276 - t282 + t286;
+  const T t288 = t287 * k4;
+  const T t289 = t280 * t17;
+  const T t290 = t268 * t18;
+  const T t291 = k0 * t290;
+  const T t292 = t291 - t289;
+  const T t293 = k2 * t292;
+  const T t294 = t268 * t9;
+  const T t295 = t280 * k2;
+  const T t296 = t271 * k9;
+  const T t297 = t10 * t280;
+  const T t298 = t268 * t15;
+  const T t299 = k0 * t298;
+  const T t300 = t287 * T(0.5);
+  const T t301 = t300 - t297 - t299;
+  const T t302 = t301 * k2;
+  const T t303 = t280 * t115;
+  const T t304 = -t303 - t262 - t286;
+  const T t305 = t304 * k2;
+  const T t306 = t280 * t118;
+  const T t307 = t268 * t108;
+  const T t308 = t307 - t306 - t285;
+  const T t309 = t308 * k2;
+  std::array<T, 9> solution1 = {t288, t293, t294, t295, t268, t296, t302, t305, t309};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system1 = {
+        T(1), T(0), T(0), t11, t16, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t17, t19, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t20, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t30, t34, t40, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t47, t51, t56, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t60, t62, T(0), T(0), T(0),
+        T(1), T(0), T(0), t64, t66, t69, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t71, t73, t76, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t78, t79, T(0), T(0), T(0)};
+    solution1 = {T(0), T(0), T(0), t263, t264, t266, T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system1, solution1); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t310 = solution0[2] * solution1[2];
+  const T t311 = solution0[1] * solution1[1];
+  const T t312 = solution0[0] * solution1[0];
+  const T t313 = t310 + t311 + t312;
+  const T t314 = prepared4 * t313;
+  const T t315 = t231 * solution1[4];
+  const T t316 = solution1[5] * t179;
+  const T t317 = solution1[3] * t244;
+  const T t318 = t315 - t316 - t317;
+  const T t319 = solution0[3] * t318;
+  const T t320 = solution1[4] * t197;
+  const T t321 = solution1[5] * t203;
+  const T t322 = solution1[3] * t179;
+  const T t323 = t320 + t321 + t322;
+  const T t324 = solution0[5] * t323;
+  const T t325 = t231 * solution1[3];
+  const T t326 = solution1[5] * t197;
+  const T t327 = solution1[4] * t218;
+  const T t328 = t325 - t326 - t327;
+  const T t329 = t328 * solution0[4];
+  const T t330 = t319 - t324 + t329;
+  const T t331 = T(0.25) * t330;
+  const T t332 = t314 - t331;
+  const T t333 = sin(alpha3);
+  const T t334 = t333 * prepared0;
+  const T t335 = t334 * k3;
+  const T t336 = t334 * T(0.5);
+  const T t337 = cos(alpha3);
+  const T t338 = prepared0 * t337;
+  const T t339 = t338 * t95;
+  const T t340 = t339 * t89;
+  const T t341 = t340 * t83;
+  const T t342 = t39 * t341;
+  const T t343 = k7 * t342;
+  const T t344 = t339 * t109;
+  const T t345 = T(0.25) * t344;
+  const T t346 = t342 * k0;
+  const T t347 = t334 - t345 + t346;
+  const T t348 = t347 * t120;
+  const T t349 = t29 * t348;
+  const T t350 = t349 * T(4);
+  const T t351 = t348 * t115;
+  const T t352 = t351 * T(4);
+  const T t353 = t103 * t339;
+  const T t354 = t341 * t55;
+  const T t355 = T(2) * t354;
+  const T t356 = t352 + t353 - t355;
+  const T t357 = t339 * t33;
+  const T t358 = t357 * T(3);
+  const T t359 = t356 + t358;
+  const T t360 = t350 - t359;
+  const T t361 = t343 + t360;
+  const T t362 = k4 * t361;
+  const T t363 = t348 * t17;
+  const T t364 = t339 * t18;
+  const T t365 = k11 * t364;
+  const T t366 = t363 + t365;
+  const T t367 = k10 * t366;
+  const T t368 = t339 * t9;
+  const T t369 = k12 * t348;
+  const T t370 = t341 * k9;
+  const T t371 = -t343 - t360;
+  const T t372 = t10 * t348;
+  const T t373 = t372 * T(8);
+  const T t374 = t339 * t15;
+  const T t375 = k7 * t374;
+  const T t376 = t373 - t371 - t375;
+  const T t377 = t376 * k4;
+  const T t378 = t356 * k2;
+  const T t379 = t339 * t108;
+  const T t380 = t348 * t118;
+  const T t381 = t380 * T(4);
+  const T t382 = t334 + t379 - t355 + t381;
+  const T t383 = t382 * k2;
+  std::array<T, 9> solution2 = {t362, t367, t368, t369, t339, t370, t377, t378, t383};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system2 = {
+        T(1), T(0), T(0), t11, t16, T(0), T(-1), T(0), T(0),
+        T(0), T(1), T(0), t17, t19, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(1), T(0), t20, T(0), T(0), T(0), T(0),
+        T(1), T(0), T(0), t30, t34, t40, T(0), T(0.5), T(0),
+        T(0), T(1), T(0), t47, t51, t56, T(0), k3, T(0),
+        T(0), T(0), T(1), T(0), t60, t62, T(0), T(0), T(0),
+        T(1), T(0), T(0), t64, t66, t69, T(0), T(0), T(0.5),
+        T(0), T(1), T(0), t71, t73, t76, T(0), T(0), k1,
+        T(0), T(0), T(1), T(0), t78, t79, T(0), T(0), T(0)};
+    solution2 = {T(0), T(0), T(0), T(0), T(0), T(0), t335, t336, t338};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system2, solution2); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t384 = solution0[1] * solution2[1];
+  const T t385 = solution0[2] * solution2[2];
+  const T t386 = solution0[0] * solution2[0];
+  const T t387 = t384 + t385 + t386;
+  const T t388 = prepared4 * t387;
+  const T t389 = solution2[5] * t197;
+  const T t390 = t218 * solution2[4];
+  const T t391 = t231 * solution2[3];
+  const T t392 = t389 + t390 - t391;
+  const T t393 = t392 * solution0[4];
+  const T t394 = solution2[5] * t179;
+  const T t395 = t231 * solution2[4];
+  const T t396 = t244 * solution2[3];
+  const T t397 = t394 - t395 + t396;
+  const T t398 = solution0[3] * t397;
+  const T t399 = solution2[4] * t197;
+  const T t400 = solution2[5] * t203;
+  const T t401 = t179 * solution2[3];
+  const T t402 = t399 + t400 + t401;
+  const T t403 = solution0[5] * t402;
+  const T t404 = t393 + t398 + t403;
+  const T t405 = t404 * T(0.25);
+  const T t406 = t388 + t405;
+  const T t407 = solution1[4] * t328;
+  const T t408 = solution1[3] * t318;
+  const T t409 = solution1[5] * t323;
+  const T t410 = t265 * t265;
+  const T t411 = t261 * t261;
+  const T t412 = t410 + t411;
+  const T t413 = t412 * prepared1;
+  const T t414 = t413 * prepared2;
+  const T t415 = solution1[1] * solution1[1];
+  const T t416 = solution1[2] * solution1[2];
+  const T t417 = solution1[0] * solution1[0];
+  const T t418 = t415 + t416 + t417;
+  const T t419 = prepared4 * t418;
+  const T t420 = t414 + t419;
+  const T t421 = t420 * T(4);
+  const T t422 = t413 * prepared7;
+  const T t423 = t265 - T(1);
+  const T t424 = t423 * t265;
+  const T t425 = t411 * T(4);
+  const T t426 = t265 + k13;
+  const T t427 = t426 * t265;
+  const T t428 = t427 * T(3);
+  const T t429 = t424 + t425 + t428;
+  const T t430 = prepared8 * t412;
+  const T t431 = t429 * t430;
+  const T t432 = T(0.375) * t431;
+  const T t433 = t412 * t412;
+  const T t434 = prepared8 * t433;
+  const T t435 = t434 * T(0.25);
+  const T t436 = t429 * t429;
+  const T t437 = prepared8 * t436;
+  const T t438 = t437 * T(0.140625);
+  const T t439 = t409 - t407 - t408 + t421 + t422 + t432 + t435 + t438;
+  const T t440 = T(0.25) * t439;
+  const T t441 = solution1[1] * solution2[1];
+  const T t442 = solution1[0] * solution2[0];
+  const T t443 = solution1[2] * solution2[2];
+  const T t444 = t441 + t442 + t443;
+  const T t445 = prepared4 * t444;
+  const T t446 = solution1[3] * t397;
+  const T t447 = solution1[5] * t402;
+  const T t448 = solution1[4] * t392;
+  const T t449 = t446 + t447 + t448;
+  const T t450 = T(0.25) * t449;
+  const T t451 = t445 + t450;
+  const T t452 = solution2[5] * t402;
+  const T t453 = solution2[3] * t397;
+  const T t454 = t392 * solution2[4];
+  const T t455 = t337 * t337;
+  const T t456 = t333 * t333;
+  const T t457 = t455 + t456;
+  const T t458 = t457 * prepared1;
+  const T t459 = prepared2 * t458;
+  const T t460 = solution2[1] * solution2[1];
+  const T t461 = solution2[2] * solution2[2];
+  const T t462 = solution2[0] * solution2[0];
+  const T t463 = t460 + t461 + t462;
+  const T t464 = prepared4 * t463;
+  const T t465 = t459 + t464;
+  const T t466 = t465 * T(4);
+  const T t467 = t337 + k13;
+  const T t468 = t467 * t337;
+  const T t469 = T(3) * t468;
+  const T t470 = t337 - T(1);
+  const T t471 = t470 * t337;
+  const T t472 = t456 * T(4);
+  const T t473 = t469 + t471 + t472;
+  const T t474 = prepared8 * t473;
+  const T t475 = t457 * t474;
+  const T t476 = T(0.375) * t475;
+  const T t477 = t457 * t457;
+  const T t478 = prepared8 * t477;
+  const T t479 = T(0.25) * t478;
+  const T t480 = prepared7 * t458;
+  const T t481 = t473 * t473;
+  const T t482 = t481 * prepared8;
+  const T t483 = t482 * T(0.140625);
+  const T t484 = t452 + t453 + t454 + t466 + t476 + t479 + t480 + t483;
+  const T t485 = T(0.25) * t484;
+  const T t486 = t61 * t119 * t94;
+  const T t487 = t189 * t187;
+  const T t488 = t188 * t173;
+  const T t489 = t487 + t488;
+  const T t490 = prepared5 * t489;
+  const T t491 = t490 + T(2);
+  const T t492 = prepared5 * t173;
+  const T t493 = t492 + T(1);
+  const T t494 = t173 * t189;
+  const T t495 = t188 * t187;
+  const T t496 = t494 + t495;
+  const T t497 = t496 * prepared5;
+  const T t498 = t497 + T(1);
+  const T t499 = t33 * t33;
+  const T t500 = t29 * t29;
+  const T t501 = t500 * k13;
+  const T t502 = t170 * prepared5;
+  const T t503 = t499 + t501 + t502;
+  const T t504 = t503 + k14;
+  const T t505 = t50 * t50;
+  const T t506 = k13 * t505;
+  const T t507 = t113 * t113;
+  const T t508 = prepared5 * t171;
+  const T t509 = t506 + t507 + t508;
+  const T t510 = k15 + t509;
+  const T t511 = t77 * t77;
+  const T t512 = t172 * t492;
+  const T t513 = t511 + t512;
+  const T t514 = k16 + t513;
+  const T t515 = t104 * t104;
+  const T t516 = t63 * t63;
+  const T t517 = t516 * k13;
+  const T t518 = t515 + t502 + t517;
+  const T t519 = t518 + k14;
+  const T t520 = t87 * t87;
+  const T t521 = t512 + t520;
+  const T t522 = k16 + t521;
+  const T t523 = t70 * t70;
+  const T t524 = t72 * t72;
+  const T t525 = t524 * k13;
+  const T t526 = t523 + t525 + t508;
+  const T t527 = t526 + k15;
+  const T t528 = t491 * t493 * t498 * t504 * t510 * t514 * t519 * t522 * t527;
+  const T t529 = t528 * T(0.94921875);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t486, t529));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t260, t332, t406, t332, t440, t451, t406, t451, t485), singular)))) {
+    out[0] = t260;
+    out[1] = t332;
+    out[2] = t406;
+    out[3] = t332;
+    out[4] = t440;
+    out[5] = t451;
+    out[6] = t406;
+    out[7] = t451;
+    out[8] = t485;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t260, t332, t406, t332, t440, t451, t406, t451, t485));
+  ::mechgen::store_if_ok(status, out[0], t260);
+  ::mechgen::store_if_ok(status, out[1], t332);
+  ::mechgen::store_if_ok(status, out[2], t406);
+  ::mechgen::store_if_ok(status, out[3], t332);
+  ::mechgen::store_if_ok(status, out[4], t440);
+  ::mechgen::store_if_ok(status, out[5], t451);
+  ::mechgen::store_if_ok(status, out[6], t406);
+  ::mechgen::store_if_ok(status, out[7], t451);
+  ::mechgen::store_if_ok(status, out[8], t485);
+  return status;
+}
+
 }  // namespace mechgen::capaman

@@ -84,6 +84,18 @@ extern "C" size_t mechgen_capaman_closure_batch_d(const double* param, size_t n,
 #endif
 }
 
+extern "C" int mechgen_capaman_closure_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_closure_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::closure(mechgen::capaman::ClosurePrepared<double>{load<double, 6>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::closure(params_or_defaults(param), load<float, 12>(in), result));
@@ -111,6 +123,18 @@ extern "C" size_t mechgen_capaman_closure_batch_f(const float* param, size_t n, 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_capaman_closure_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_closure_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::closure(mechgen::capaman::ClosurePrepared<float>{load<float, 6>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_jacobians_d(const double* param, const double* in, double* out) {
@@ -142,6 +166,18 @@ extern "C" size_t mechgen_capaman_jacobians_batch_d(const double* param, size_t 
 #endif
 }
 
+extern "C" int mechgen_capaman_jacobians_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 108> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::jacobians(mechgen::capaman::JacobiansPrepared<double>{load<double, 2>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 108> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::jacobians(params_or_defaults(param), load<float, 12>(in), result));
@@ -169,6 +205,18 @@ extern "C" size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_capaman_jacobians_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 108> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::jacobians(mechgen::capaman::JacobiansPrepared<float>{load<float, 2>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_singularity_d(const double* param, const double* in, double* out) {
@@ -200,6 +248,18 @@ extern "C" size_t mechgen_capaman_singularity_batch_d(const double* param, size_
 #endif
 }
 
+extern "C" int mechgen_capaman_singularity_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_singularity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::singularity(mechgen::capaman::SingularityPrepared<double>{load<double, 2>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_singularity_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::singularity(params_or_defaults(param), load<float, 12>(in), result));
@@ -229,6 +289,18 @@ extern "C" size_t mechgen_capaman_singularity_batch_f(const float* param, size_t
 #endif
 }
 
+extern "C" int mechgen_capaman_singularity_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_singularity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::singularity(mechgen::capaman::SingularityPrepared<float>{load<float, 2>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
@@ -253,6 +325,26 @@ extern "C" int mechgen_capaman_forward_kinematics_warm_d(const double* param, co
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_kinematics(params_or_defaults(param), load<double, 3>(in), load<double, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 17>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_kinematics(mechgen::capaman::ForwardKinematicsPrepared<double>{load<double, 17>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_kinematics(mechgen::capaman::ForwardKinematicsPrepared<double>{load<double, 17>(prepared)}, load<double, 3>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -283,6 +375,26 @@ extern "C" int mechgen_capaman_forward_kinematics_warm_f(const float* param, con
   return store(status, result, out);
 }
 
+extern "C" int mechgen_capaman_forward_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 17>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_kinematics(mechgen::capaman::ForwardKinematicsPrepared<float>{load<float, 17>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_kinematics(mechgen::capaman::ForwardKinematicsPrepared<float>{load<float, 17>(prepared)}, load<float, 3>(in), load<float, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_forward_velocity_d(const double* param, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_velocity(params_or_defaults(param), load<double, 15>(in), result));
@@ -300,6 +412,18 @@ extern "C" size_t mechgen_capaman_forward_velocity_batch_d(const double* param, 
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_capaman_forward_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_velocity(mechgen::capaman::ForwardVelocityPrepared<double>{load<double, 3>(prepared)}, load<double, 15>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_forward_velocity_f(const float* param, const float* in, float* out) {
@@ -321,6 +445,18 @@ extern "C" size_t mechgen_capaman_forward_velocity_batch_f(const float* param, s
   return failed;
 }
 
+extern "C" int mechgen_capaman_forward_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_velocity(mechgen::capaman::ForwardVelocityPrepared<float>{load<float, 3>(prepared)}, load<float, 15>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_forward_acceleration_d(const double* param, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_acceleration(params_or_defaults(param), load<double, 18>(in), result));
@@ -338,6 +474,18 @@ extern "C" size_t mechgen_capaman_forward_acceleration_batch_d(const double* par
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_capaman_forward_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_acceleration(mechgen::capaman::ForwardAccelerationPrepared<double>{load<double, 3>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_forward_acceleration_f(const float* param, const float* in, float* out) {
@@ -359,6 +507,18 @@ extern "C" size_t mechgen_capaman_forward_acceleration_batch_f(const float* para
   return failed;
 }
 
+extern "C" int mechgen_capaman_forward_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_acceleration(mechgen::capaman::ForwardAccelerationPrepared<float>{load<float, 3>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_inverse_dynamics_d(const double* param, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(params_or_defaults(param), load<double, 36>(in), result));
@@ -378,6 +538,18 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_batch_d(const double* param, 
   return failed;
 }
 
+extern "C" int mechgen_capaman_inverse_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(mechgen::capaman::InverseDynamicsPrepared<double>{load<double, 13>(prepared)}, load<double, 36>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_inverse_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(params_or_defaults(param), load<float, 36>(in), result));
@@ -395,6 +567,18 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_batch_f(const float* param, s
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(mechgen::capaman::InverseDynamicsPrepared<float>{load<float, 13>(prepared)}, load<float, 36>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -421,6 +605,26 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_d(const double* param
   std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 30>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(mechgen::capaman::InverseDynamicsJointPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics_joint(mechgen::capaman::InverseDynamicsJointPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -451,6 +655,26 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param,
   return store(status, result, out);
 }
 
+extern "C" int mechgen_capaman_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 30>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(mechgen::capaman::InverseDynamicsJointPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics_joint(mechgen::capaman::InverseDynamicsJointPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), load<float, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_mass_matrix_d(const double* param, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::mass_matrix(params_or_defaults(param), load<double, 12>(in), result));
@@ -468,6 +692,18 @@ extern "C" size_t mechgen_capaman_mass_matrix_batch_d(const double* param, size_
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_capaman_mass_matrix_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::mass_matrix(mechgen::capaman::MassMatrixPrepared<double>{load<double, 9>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* out) {
@@ -489,6 +725,18 @@ extern "C" size_t mechgen_capaman_mass_matrix_batch_f(const float* param, size_t
   return failed;
 }
 
+extern "C" int mechgen_capaman_mass_matrix_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::mass_matrix(mechgen::capaman::MassMatrixPrepared<float>{load<float, 9>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_forward_dynamics_d(const double* param, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_dynamics(params_or_defaults(param), load<double, 27>(in), result));
@@ -508,6 +756,18 @@ extern "C" size_t mechgen_capaman_forward_dynamics_batch_d(const double* param, 
   return failed;
 }
 
+extern "C" int mechgen_capaman_forward_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics(mechgen::capaman::ForwardDynamicsPrepared<double>{load<double, 13>(prepared)}, load<double, 27>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::forward_dynamics(params_or_defaults(param), load<float, 27>(in), result));
@@ -525,6 +785,18 @@ extern "C" size_t mechgen_capaman_forward_dynamics_batch_f(const float* param, s
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics(mechgen::capaman::ForwardDynamicsPrepared<float>{load<float, 13>(prepared)}, load<float, 27>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -551,6 +823,26 @@ extern "C" int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), load<double, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 30>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(mechgen::capaman::ForwardDynamicsJointPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_dynamics_joint(mechgen::capaman::ForwardDynamicsJointPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -581,6 +873,26 @@ extern "C" int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param,
   return store(status, result, out);
 }
 
+extern "C" int mechgen_capaman_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 30>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(mechgen::capaman::ForwardDynamicsJointPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_dynamics_joint(mechgen::capaman::ForwardDynamicsJointPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), load<float, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_static_forces_d(const double* param, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::static_forces(params_or_defaults(param), load<double, 12>(in), result));
@@ -600,6 +912,18 @@ extern "C" size_t mechgen_capaman_static_forces_batch_d(const double* param, siz
   return failed;
 }
 
+extern "C" int mechgen_capaman_static_forces_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::static_forces(mechgen::capaman::StaticForcesPrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::static_forces(params_or_defaults(param), load<float, 12>(in), result));
@@ -617,6 +941,18 @@ extern "C" size_t mechgen_capaman_static_forces_batch_f(const float* param, size
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_capaman_static_forces_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::static_forces(mechgen::capaman::StaticForcesPrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_energy_d(const double* param, const double* in, double* out) {
@@ -648,6 +984,18 @@ extern "C" size_t mechgen_capaman_energy_batch_d(const double* param, size_t n, 
 #endif
 }
 
+extern "C" int mechgen_capaman_energy_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_energy_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::energy(mechgen::capaman::EnergyPrepared<double>{load<double, 8>(prepared)}, load<double, 24>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::energy(params_or_defaults(param), load<float, 24>(in), result));
@@ -677,6 +1025,18 @@ extern "C" size_t mechgen_capaman_energy_batch_f(const float* param, size_t n, c
 #endif
 }
 
+extern "C" int mechgen_capaman_energy_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_energy_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::energy(mechgen::capaman::EnergyPrepared<float>{load<float, 8>(prepared)}, load<float, 24>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_power_d(const double* param, const double* in, double* out) {
   std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::power(params_or_defaults(param), load<double, 36>(in), result));
@@ -696,6 +1056,18 @@ extern "C" size_t mechgen_capaman_power_batch_d(const double* param, size_t n, c
   return failed;
 }
 
+extern "C" int mechgen_capaman_power_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_power_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::power(mechgen::capaman::PowerPrepared<double>{load<double, 13>(prepared)}, load<double, 36>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_power_f(const float* param, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::power(params_or_defaults(param), load<float, 36>(in), result));
@@ -713,6 +1085,18 @@ extern "C" size_t mechgen_capaman_power_batch_f(const float* param, size_t n, co
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_capaman_power_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_power_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::power(mechgen::capaman::PowerPrepared<float>{load<float, 13>(prepared)}, load<float, 36>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
@@ -739,6 +1123,26 @@ extern "C" int mechgen_capaman_forward_kinematics_sensitivity_warm_d(const doubl
   std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::forward_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), load<double, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::ForwardKinematicsSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 19>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_kinematics_sensitivity(mechgen::capaman::ForwardKinematicsSensitivityPrepared<double>{load<double, 19>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_kinematics_sensitivity(mechgen::capaman::ForwardKinematicsSensitivityPrepared<double>{load<double, 19>(prepared)}, load<double, 3>(in), load<double, 9>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -769,6 +1173,26 @@ extern "C" int mechgen_capaman_forward_kinematics_sensitivity_warm_f(const float
   return store(status, result, out);
 }
 
+extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::ForwardKinematicsSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 19>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::forward_kinematics_sensitivity(mechgen::capaman::ForwardKinematicsSensitivityPrepared<float>{load<float, 19>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_kinematics_sensitivity(mechgen::capaman::ForwardKinematicsSensitivityPrepared<float>{load<float, 19>(prepared)}, load<float, 3>(in), load<float, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_d(const double* param, const double* in, double* out) {
   std::array<double, 90> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<double, 9>(in), result));
@@ -796,6 +1220,26 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_warm_d(const d
   return store(status, result, out);
 }
 
+extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepare_d(const double* param, double* prepared) {
+  mechgen::capaman::InverseDynamicsJointSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics_joint_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 30>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 90> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(mechgen::capaman::InverseDynamicsJointSensitivityPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 90> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics_joint_sensitivity(mechgen::capaman::InverseDynamicsJointSensitivityPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), load<double, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_f(const float* param, const float* in, float* out) {
   std::array<float, 90> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<float, 9>(in), result));
@@ -820,6 +1264,26 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_warm_f(const f
   std::array<float, 90> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::capaman::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<float, 9>(in), load<float, 9>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepare_f(const float* param, float* prepared) {
+  mechgen::capaman::InverseDynamicsJointSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics_joint_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 30>&>(values), prepared);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 90> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(mechgen::capaman::InverseDynamicsJointSensitivityPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 90> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics_joint_sensitivity(mechgen::capaman::InverseDynamicsJointSensitivityPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), load<float, 9>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -861,37 +1325,53 @@ const char* const parameter_names[] = {"b", "h", "c", "r_p", "r_b", "m", "m_b", 
 
 const mechgen_kernel_info kernels[] = {
     {"closure", 12, 9, closure_inputs, closure_outputs, mechgen_capaman_closure_d, mechgen_capaman_closure_f, mechgen_capaman_closure_batch_d,
-     mechgen_capaman_closure_batch_f},
+     mechgen_capaman_closure_batch_f, 6, mechgen_capaman_closure_prepare_d, mechgen_capaman_closure_prepare_f,
+     mechgen_capaman_closure_prepared_d, mechgen_capaman_closure_prepared_f},
     {"jacobians", 12, 108, jacobians_inputs, jacobians_outputs, mechgen_capaman_jacobians_d, mechgen_capaman_jacobians_f, mechgen_capaman_jacobians_batch_d,
-     mechgen_capaman_jacobians_batch_f},
+     mechgen_capaman_jacobians_batch_f, 2, mechgen_capaman_jacobians_prepare_d, mechgen_capaman_jacobians_prepare_f,
+     mechgen_capaman_jacobians_prepared_d, mechgen_capaman_jacobians_prepared_f},
     {"singularity", 12, 2, singularity_inputs, singularity_outputs, mechgen_capaman_singularity_d, mechgen_capaman_singularity_f, mechgen_capaman_singularity_batch_d,
-     mechgen_capaman_singularity_batch_f},
+     mechgen_capaman_singularity_batch_f, 2, mechgen_capaman_singularity_prepare_d, mechgen_capaman_singularity_prepare_f,
+     mechgen_capaman_singularity_prepared_d, mechgen_capaman_singularity_prepared_f},
     {"forward_kinematics", 3, 9, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_capaman_forward_kinematics_d, mechgen_capaman_forward_kinematics_f, mechgen_capaman_forward_kinematics_batch_d,
-     mechgen_capaman_forward_kinematics_batch_f},
+     mechgen_capaman_forward_kinematics_batch_f, 17, mechgen_capaman_forward_kinematics_prepare_d, mechgen_capaman_forward_kinematics_prepare_f,
+     mechgen_capaman_forward_kinematics_prepared_d, mechgen_capaman_forward_kinematics_prepared_f},
     {"forward_velocity", 15, 9, forward_velocity_inputs, forward_velocity_outputs, mechgen_capaman_forward_velocity_d, mechgen_capaman_forward_velocity_f, mechgen_capaman_forward_velocity_batch_d,
-     mechgen_capaman_forward_velocity_batch_f},
+     mechgen_capaman_forward_velocity_batch_f, 3, mechgen_capaman_forward_velocity_prepare_d, mechgen_capaman_forward_velocity_prepare_f,
+     mechgen_capaman_forward_velocity_prepared_d, mechgen_capaman_forward_velocity_prepared_f},
     {"forward_acceleration", 18, 9, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_capaman_forward_acceleration_d, mechgen_capaman_forward_acceleration_f, mechgen_capaman_forward_acceleration_batch_d,
-     mechgen_capaman_forward_acceleration_batch_f},
+     mechgen_capaman_forward_acceleration_batch_f, 3, mechgen_capaman_forward_acceleration_prepare_d, mechgen_capaman_forward_acceleration_prepare_f,
+     mechgen_capaman_forward_acceleration_prepared_d, mechgen_capaman_forward_acceleration_prepared_f},
     {"inverse_dynamics", 36, 12, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_capaman_inverse_dynamics_d, mechgen_capaman_inverse_dynamics_f, mechgen_capaman_inverse_dynamics_batch_d,
-     mechgen_capaman_inverse_dynamics_batch_f},
+     mechgen_capaman_inverse_dynamics_batch_f, 13, mechgen_capaman_inverse_dynamics_prepare_d, mechgen_capaman_inverse_dynamics_prepare_f,
+     mechgen_capaman_inverse_dynamics_prepared_d, mechgen_capaman_inverse_dynamics_prepared_f},
     {"inverse_dynamics_joint", 9, 18, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_capaman_inverse_dynamics_joint_d, mechgen_capaman_inverse_dynamics_joint_f, mechgen_capaman_inverse_dynamics_joint_batch_d,
-     mechgen_capaman_inverse_dynamics_joint_batch_f},
+     mechgen_capaman_inverse_dynamics_joint_batch_f, 30, mechgen_capaman_inverse_dynamics_joint_prepare_d, mechgen_capaman_inverse_dynamics_joint_prepare_f,
+     mechgen_capaman_inverse_dynamics_joint_prepared_d, mechgen_capaman_inverse_dynamics_joint_prepared_f},
     {"mass_matrix", 12, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_capaman_mass_matrix_d, mechgen_capaman_mass_matrix_f, mechgen_capaman_mass_matrix_batch_d,
-     mechgen_capaman_mass_matrix_batch_f},
+     mechgen_capaman_mass_matrix_batch_f, 9, mechgen_capaman_mass_matrix_prepare_d, mechgen_capaman_mass_matrix_prepare_f,
+     mechgen_capaman_mass_matrix_prepared_d, mechgen_capaman_mass_matrix_prepared_f},
     {"forward_dynamics", 27, 12, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_capaman_forward_dynamics_d, mechgen_capaman_forward_dynamics_f, mechgen_capaman_forward_dynamics_batch_d,
-     mechgen_capaman_forward_dynamics_batch_f},
+     mechgen_capaman_forward_dynamics_batch_f, 13, mechgen_capaman_forward_dynamics_prepare_d, mechgen_capaman_forward_dynamics_prepare_f,
+     mechgen_capaman_forward_dynamics_prepared_d, mechgen_capaman_forward_dynamics_prepared_f},
     {"forward_dynamics_joint", 9, 12, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_capaman_forward_dynamics_joint_d, mechgen_capaman_forward_dynamics_joint_f, mechgen_capaman_forward_dynamics_joint_batch_d,
-     mechgen_capaman_forward_dynamics_joint_batch_f},
+     mechgen_capaman_forward_dynamics_joint_batch_f, 30, mechgen_capaman_forward_dynamics_joint_prepare_d, mechgen_capaman_forward_dynamics_joint_prepare_f,
+     mechgen_capaman_forward_dynamics_joint_prepared_d, mechgen_capaman_forward_dynamics_joint_prepared_f},
     {"static_forces", 12, 3, static_forces_inputs, static_forces_outputs, mechgen_capaman_static_forces_d, mechgen_capaman_static_forces_f, mechgen_capaman_static_forces_batch_d,
-     mechgen_capaman_static_forces_batch_f},
+     mechgen_capaman_static_forces_batch_f, 7, mechgen_capaman_static_forces_prepare_d, mechgen_capaman_static_forces_prepare_f,
+     mechgen_capaman_static_forces_prepared_d, mechgen_capaman_static_forces_prepared_f},
     {"energy", 24, 2, energy_inputs, energy_outputs, mechgen_capaman_energy_d, mechgen_capaman_energy_f, mechgen_capaman_energy_batch_d,
-     mechgen_capaman_energy_batch_f},
+     mechgen_capaman_energy_batch_f, 8, mechgen_capaman_energy_prepare_d, mechgen_capaman_energy_prepare_f,
+     mechgen_capaman_energy_prepared_d, mechgen_capaman_energy_prepared_f},
     {"power", 36, 1, power_inputs, power_outputs, mechgen_capaman_power_d, mechgen_capaman_power_f, mechgen_capaman_power_batch_d,
-     mechgen_capaman_power_batch_f},
+     mechgen_capaman_power_batch_f, 13, mechgen_capaman_power_prepare_d, mechgen_capaman_power_prepare_f,
+     mechgen_capaman_power_prepared_d, mechgen_capaman_power_prepared_f},
     {"forward_kinematics_sensitivity", 3, 36, forward_kinematics_sensitivity_inputs, forward_kinematics_sensitivity_outputs, mechgen_capaman_forward_kinematics_sensitivity_d, mechgen_capaman_forward_kinematics_sensitivity_f, mechgen_capaman_forward_kinematics_sensitivity_batch_d,
-     mechgen_capaman_forward_kinematics_sensitivity_batch_f},
+     mechgen_capaman_forward_kinematics_sensitivity_batch_f, 19, mechgen_capaman_forward_kinematics_sensitivity_prepare_d, mechgen_capaman_forward_kinematics_sensitivity_prepare_f,
+     mechgen_capaman_forward_kinematics_sensitivity_prepared_d, mechgen_capaman_forward_kinematics_sensitivity_prepared_f},
     {"inverse_dynamics_joint_sensitivity", 9, 90, inverse_dynamics_joint_sensitivity_inputs, inverse_dynamics_joint_sensitivity_outputs, mechgen_capaman_inverse_dynamics_joint_sensitivity_d, mechgen_capaman_inverse_dynamics_joint_sensitivity_f, mechgen_capaman_inverse_dynamics_joint_sensitivity_batch_d,
-     mechgen_capaman_inverse_dynamics_joint_sensitivity_batch_f},
+     mechgen_capaman_inverse_dynamics_joint_sensitivity_batch_f, 30, mechgen_capaman_inverse_dynamics_joint_sensitivity_prepare_d, mechgen_capaman_inverse_dynamics_joint_sensitivity_prepare_f,
+     mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_d, mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_f},
 };
 
 }  // namespace

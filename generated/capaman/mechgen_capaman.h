@@ -13,7 +13,14 @@
  * size_t mechgen_capaman_<kernel>_batch_d(const double* param, size_t n, const double* in, double* out,
  *                            int* status);
  * n states at once: in and out hold n rows (contiguous), status n statuses; the rows that
- * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK). */
+ * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK).
+ *
+ * int mechgen_capaman_<kernel>_prepare_d(const double* param, double* prepared);
+ * int mechgen_capaman_<kernel>_prepared_d(const double* prepared, const double* in, double* out);
+ * The prepared form: prepare computes the kernel's *_N_PREPARED values that depend on the
+ * parameters alone (when they change; MECHGEN_OK, or the status every call would return,
+ * prepared then untouched); _prepared_d takes them in place of param and returns the same
+ * results without that work per call. *_N_PREPARED may be 0 (prepared is then not used). */
 #ifndef MECHGEN_CAPAMAN_H
 #define MECHGEN_CAPAMAN_H
 
@@ -47,6 +54,11 @@ int mechgen_capaman_closure_d(const double* param, const double* in, double* out
 int mechgen_capaman_closure_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_closure_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_closure_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_CLOSURE_N_PREPARED 6
+int mechgen_capaman_closure_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_closure_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_closure_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_closure_prepared_f(const float* prepared, const float* in, float* out);
 
 /* jacobians: The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose. */
 #define MECHGEN_CAPAMAN_JACOBIANS_N_IN 12
@@ -57,6 +69,11 @@ int mechgen_capaman_jacobians_d(const double* param, const double* in, double* o
 int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_jacobians_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_JACOBIANS_N_PREPARED 2
+int mechgen_capaman_jacobians_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_jacobians_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_jacobians_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_jacobians_prepared_f(const float* prepared, const float* in, float* out);
 
 /* singularity: The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_CAPAMAN_SINGULARITY_N_IN 12
@@ -67,6 +84,11 @@ int mechgen_capaman_singularity_d(const double* param, const double* in, double*
 int mechgen_capaman_singularity_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_singularity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_singularity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_SINGULARITY_N_PREPARED 2
+int mechgen_capaman_singularity_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_singularity_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_singularity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_singularity_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_kinematics: The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. */
 #define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_N_IN 3
@@ -77,9 +99,18 @@ int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, 
 int mechgen_capaman_forward_kinematics_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_N_PREPARED 17
+int mechgen_capaman_forward_kinematics_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_forward_kinematics_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out);
 /* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_capaman_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_capaman_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* forward_velocity: The task rates that given actuated rates produce at a pose. */
 #define MECHGEN_CAPAMAN_FORWARD_VELOCITY_N_IN 15
@@ -90,6 +121,11 @@ int mechgen_capaman_forward_velocity_d(const double* param, const double* in, do
 int mechgen_capaman_forward_velocity_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_FORWARD_VELOCITY_N_PREPARED 3
+int mechgen_capaman_forward_velocity_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_forward_velocity_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_forward_velocity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_forward_velocity_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_acceleration: The task accelerations that given actuated rates and accelerations produce at a pose. */
 #define MECHGEN_CAPAMAN_FORWARD_ACCELERATION_N_IN 18
@@ -100,6 +136,11 @@ int mechgen_capaman_forward_acceleration_d(const double* param, const double* in
 int mechgen_capaman_forward_acceleration_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_FORWARD_ACCELERATION_N_PREPARED 3
+int mechgen_capaman_forward_acceleration_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_forward_acceleration_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out);
 
 /* inverse_dynamics: The actuator forces Q and the multipliers λ along a consistent motion (full state). */
 #define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_N_IN 36
@@ -110,6 +151,11 @@ int mechgen_capaman_inverse_dynamics_d(const double* param, const double* in, do
 int mechgen_capaman_inverse_dynamics_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_N_PREPARED 13
+int mechgen_capaman_inverse_dynamics_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_inverse_dynamics_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out);
 
 /* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. */
 #define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_JOINT_N_IN 9
@@ -120,9 +166,18 @@ int mechgen_capaman_inverse_dynamics_joint_d(const double* param, const double* 
 int mechgen_capaman_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_JOINT_N_PREPARED 30
+int mechgen_capaman_inverse_dynamics_joint_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_inverse_dynamics_joint_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out);
 /* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_capaman_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_capaman_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* mass_matrix: The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major). */
 #define MECHGEN_CAPAMAN_MASS_MATRIX_N_IN 12
@@ -133,6 +188,11 @@ int mechgen_capaman_mass_matrix_d(const double* param, const double* in, double*
 int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_MASS_MATRIX_N_PREPARED 9
+int mechgen_capaman_mass_matrix_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_mass_matrix_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_mass_matrix_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_mass_matrix_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_dynamics: The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state). */
 #define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_N_IN 27
@@ -143,6 +203,11 @@ int mechgen_capaman_forward_dynamics_d(const double* param, const double* in, do
 int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_N_PREPARED 13
+int mechgen_capaman_forward_dynamics_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_forward_dynamics_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_dynamics_joint: The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. */
 #define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_N_IN 9
@@ -153,9 +218,18 @@ int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* 
 int mechgen_capaman_forward_dynamics_joint_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_FORWARD_DYNAMICS_JOINT_N_PREPARED 30
+int mechgen_capaman_forward_dynamics_joint_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_forward_dynamics_joint_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out);
 /* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_capaman_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_capaman_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* static_forces: The actuator forces that hold the mechanism at rest at a pose. */
 #define MECHGEN_CAPAMAN_STATIC_FORCES_N_IN 12
@@ -166,6 +240,11 @@ int mechgen_capaman_static_forces_d(const double* param, const double* in, doubl
 int mechgen_capaman_static_forces_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_static_forces_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_static_forces_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_STATIC_FORCES_N_PREPARED 7
+int mechgen_capaman_static_forces_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_static_forces_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_static_forces_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_static_forces_prepared_f(const float* prepared, const float* in, float* out);
 
 /* energy: The kinetic and potential energy of the mechanism in a state. */
 #define MECHGEN_CAPAMAN_ENERGY_N_IN 24
@@ -176,6 +255,11 @@ int mechgen_capaman_energy_d(const double* param, const double* in, double* out)
 int mechgen_capaman_energy_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_energy_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_energy_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_ENERGY_N_PREPARED 8
+int mechgen_capaman_energy_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_energy_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_energy_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_energy_prepared_f(const float* prepared, const float* in, float* out);
 
 /* power: The mechanical power the actuators deliver along a consistent motion. */
 #define MECHGEN_CAPAMAN_POWER_N_IN 36
@@ -186,6 +270,11 @@ int mechgen_capaman_power_d(const double* param, const double* in, double* out);
 int mechgen_capaman_power_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_power_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_power_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_POWER_N_PREPARED 13
+int mechgen_capaman_power_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_power_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_power_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_power_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_kinematics_sensitivity: The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. With the exact derivatives of every output with respect to b, h, r_p. */
 #define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_SENSITIVITY_N_IN 3
@@ -196,9 +285,18 @@ int mechgen_capaman_forward_kinematics_sensitivity_d(const double* param, const 
 int mechgen_capaman_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_forward_kinematics_sensitivity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_forward_kinematics_sensitivity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_FORWARD_KINEMATICS_SENSITIVITY_N_PREPARED 19
+int mechgen_capaman_forward_kinematics_sensitivity_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_forward_kinematics_sensitivity_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_forward_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_forward_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out);
 /* forward_kinematics_sensitivity from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_forward_kinematics_sensitivity_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_forward_kinematics_sensitivity_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_capaman_forward_kinematics_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_capaman_forward_kinematics_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* inverse_dynamics_joint_sensitivity: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. With the exact derivatives of every output with respect to m, m_b, m_d, m_c. */
 #define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_JOINT_SENSITIVITY_N_IN 9
@@ -209,9 +307,18 @@ int mechgen_capaman_inverse_dynamics_joint_sensitivity_d(const double* param, co
 int mechgen_capaman_inverse_dynamics_joint_sensitivity_f(const float* param, const float* in, float* out);
 size_t mechgen_capaman_inverse_dynamics_joint_sensitivity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_capaman_inverse_dynamics_joint_sensitivity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_CAPAMAN_INVERSE_DYNAMICS_JOINT_SENSITIVITY_N_PREPARED 30
+int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepare_d(const double* param, double* prepared);
+int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepare_f(const float* param, float* prepared);
+int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_f(const float* prepared, const float* in, float* out);
 /* inverse_dynamics_joint_sensitivity from a warm start (e.g. the previous pose): warm_start holds the 9 values x y z yaw pitch roll s1 s2 s3. */
 int mechgen_capaman_inverse_dynamics_joint_sensitivity_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_capaman_inverse_dynamics_joint_sensitivity_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* Every kernel as X(name, NAME), for generic harnesses. */
 #define MECHGEN_CAPAMAN_KERNELS(X) \

@@ -175,4 +175,200 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   return status;
 }
 
+/// singularity's prepared form: the 2 values of its arithmetic that depend on the parameters
+/// alone. prepare_singularity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of singularity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct SingularityPrepared : std::array<T, 2> {};
+
+namespace detail {
+
+/// body's 2 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status singularity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes singularity's prepared values from the parameters: Status::ok, or the status every call
+/// of singularity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_singularity(const Params<T>& p, SingularityPrepared<T>& prepared) noexcept {
+  SingularityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::singularity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// singularity and its details again, reading prepare_singularity's values instead of Params.
+
+/// The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
+/// out: det_Gamma_dep, conditioning_Gamma_dep (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+  const T roll = in[8];
+  const T prepared0 = prepared[0];
+  const T pitch = in[7];
+  const T yaw = in[6];
+  const T prepared1 = prepared[1];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3247595264191645, 0.3247595f);  // (3/16*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(1.6666666666666667, 1.6666666f);  // 5/3
+  const T k8 = ::mechgen::constant<T>(2.3333333333333335, 2.3333333f);  // 7/3
+  const T k9 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(roll);
+  const T t1 = cos(pitch);
+  const T t2 = prepared0 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = t4 * t2;
+  const T t6 = k0 * t5;
+  const T t7 = sin(yaw);
+  const T t8 = t7 * t0;
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
+  const T t11 = t4 * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 - t12;
+  const T t14 = prepared0 * t13;
+  const T t15 = t6 + t14;
+  const T t16 = k1 * t5;
+  const T t17 = t15 + t16;
+  const T t18 = t7 * t2;
+  const T t19 = t4 * t0;
+  const T t20 = t7 * t10;
+  const T t21 = t9 * t20;
+  const T t22 = t19 + t21;
+  const T t23 = prepared0 * t22;
+  const T t24 = k2 * t23;
+  const T t25 = t18 - t24;
+  const T t26 = t18 + t24;
+  const T t27 = t25 - t26;
+  const T t28 = t17 - t27;
+  const T t29 = t14 - t6;
+  const T t30 = t29 - t16;
+  const T t31 = t28 - t30;
+  singular = ::mechgen::either(singular, t3 == T(0));
+  const T t32 = t3 / t3;
+  const T t33 = prepared0 * t10 * t9;
+  const T t34 = t2 * k0;
+  const T t35 = t33 - t34;
+  const T t36 = k3 * t35;
+  const T t37 = t2 - t36;
+  const T t38 = t32 * t37;
+  const T t39 = t33 + t34;
+  const T t40 = k1 * t2;
+  const T t41 = t39 + t40;
+  const T t42 = k3 * t41;
+  const T t43 = t38 + t42;
+  const T t44 = t3 * t31 * t43;
+  const T t45 = t44 * k4;
+  const T t46 = fabs(t45);
+  const T t47 = t4 * t4;
+  const T t48 = t10 * t10;
+  const T t49 = t47 * t48;
+  const T t50 = t7 * t7;
+  const T t51 = t1 * t1;
+  const T t52 = t50 * t51;
+  const T t53 = t49 + t52;
+  const T t54 = prepared1 * t53;
+  const T t55 = t54 + T(2);
+  const T t56 = prepared1 * t51;
+  const T t57 = t56 + T(1);
+  const T t58 = t51 * t47;
+  const T t59 = t50 * t48;
+  const T t60 = t58 + t59;
+  const T t61 = t60 * prepared1;
+  const T t62 = t61 + T(1);
+  const T t63 = t9 * t5;
+  const T t64 = prepared0 * t11;
+  const T t65 = k0 * t64;
+  const T t66 = t63 + t65;
+  const T t67 = t66 * t66;
+  const T t68 = t25 * t25;
+  const T t69 = t68 * k6;
+  const T t70 = t0 * t11;
+  const T t71 = t7 * t9;
+  const T t72 = t70 + t71;
+  const T t73 = t72 * t72;
+  const T t74 = t73 * prepared1;
+  const T t75 = t67 + t69 + t74;
+  const T t76 = t75 + k7;
+  const T t77 = t9 * t18;
+  const T t78 = k2 * t77;
+  const T t79 = prepared0 * t20;
+  const T t80 = t78 + t79;
+  const T t81 = t80 * t80;
+  const T t82 = k6 * t81;
+  const T t83 = t15 * t15;
+  const T t84 = t0 * t20;
+  const T t85 = t4 * t9;
+  const T t86 = t84 - t85;
+  const T t87 = t86 * t86;
+  const T t88 = prepared1 * t87;
+  const T t89 = t82 + t83 + t88;
+  const T t90 = k8 + t89;
+  const T t91 = t39 * t39;
+  const T t92 = t0 * t0;
+  const T t93 = t92 * t56;
+  const T t94 = t91 + t93;
+  const T t95 = k9 + t94;
+  const T t96 = t63 - t65;
+  const T t97 = t96 * t96;
+  const T t98 = t26 * t26;
+  const T t99 = t98 * k6;
+  const T t100 = t97 + t74 + t99;
+  const T t101 = t100 + k7;
+  const T t102 = t35 * t35;
+  const T t103 = t93 + t102;
+  const T t104 = k9 + t103;
+  const T t105 = t29 * t29;
+  const T t106 = t79 - t78;
+  const T t107 = t106 * t106;
+  const T t108 = t107 * k6;
+  const T t109 = t105 + t108 + t88;
+  const T t110 = t109 + k8;
+  const T t111 = t55 * t57 * t62 * t76 * t90 * t95 * t101 * t104 * t110;
+  const T t112 = sqrt(t111);
+  singular = ::mechgen::either(singular, t112 == T(0));
+  const T t113 = t46 / t112;
+  const T t114 = k5 * t113;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45, t114), singular)))) {
+    out[0] = t45;
+    out[1] = t114;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t111 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45, t114));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  ::mechgen::store_if_ok(status, out[1], t114);
+  return status;
+}
+
 }  // namespace mechgen::capaman

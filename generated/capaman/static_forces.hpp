@@ -300,4 +300,337 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   return status;
 }
 
+/// static_forces's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_static_forces computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of static_forces that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct StaticForcesPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status static_forces_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.m * p.g;
+  const T t1 = p.m_c * p.g;
+  const T t2 = p.m_b + p.m_d;
+  const T t3 = t2 * p.g;
+  const T t4 = p.b * t3;
+  const T t5 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.b, p.r_p, t0, t1, t3, t4, t5)))) {
+    prepared[0] = p.b;
+    prepared[1] = p.r_p;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.b, p.r_p, t0, t1, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.b);
+  ::mechgen::store_if_ok(status, prepared[1], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes static_forces's prepared values from the parameters: Status::ok, or the status every call
+/// of static_forces with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_static_forces(const Params<T>& p, StaticForcesPrepared<T>& prepared) noexcept {
+  StaticForcesPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::static_forces_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// static_forces and its details again, reading prepare_static_forces's values instead of Params.
+
+/// The actuator forces that hold the mechanism at rest at a pose.
+/// in:  alpha1 [rad], alpha2 [rad], alpha3 [rad], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], s1 [m], s2 [m], s3 [m]
+/// out: Q1, Q2, Q3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T yaw = in[6];
+  const T prepared1 = prepared[1];
+  const T pitch = in[7];
+  const T roll = in[8];
+  const T prepared2 = prepared[2];
+  const T alpha1 = in[0];
+  const T prepared3 = prepared[3];
+  const T prepared5 = prepared[5];
+  const T alpha2 = in[1];
+  const T prepared4 = prepared[4];
+  const T alpha3 = in[2];
+  const T prepared6 = prepared[6];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(yaw);
+  const T t1 = cos(pitch);
+  const T t2 = prepared1 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = -t3;
+  const T t5 = cos(yaw);
+  const T t6 = t5 * t2;
+  const T t7 = cos(roll);
+  const T t8 = t5 * t7;
+  const T t9 = sin(roll);
+  const T t10 = sin(pitch);
+  const T t11 = t0 * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 + t12;
+  const T t14 = prepared1 * t13;
+  const T t15 = k0 * t14;
+  const T t16 = t3 - t15;
+  const T t17 = t16 * T(0.5);
+  const T t18 = k2 * t6;
+  const T t19 = t0 * t7;
+  const T t20 = t5 * t10;
+  const T t21 = t9 * t20;
+  const T t22 = t19 - t21;
+  const T t23 = prepared1 * t22;
+  const T t24 = -t18 - t23;
+  const T t25 = k1 * t24;
+  const T t26 = t3 + t15;
+  const T t27 = t26 * T(0.5);
+  const T t28 = t23 - t18;
+  const T t29 = k1 * t28;
+  const T t30 = prepared1 * t20;
+  const T t31 = -t30;
+  const T t32 = prepared1 * t11;
+  const T t33 = -t32;
+  const T t34 = -t2;
+  const T t35 = t9 * t6;
+  const T t36 = k2 * t30;
+  const T t37 = t35 + t36;
+  const T t38 = k1 * t37;
+  const T t39 = t9 * t3;
+  const T t40 = k0 * t39;
+  const T t41 = t40 + t32;
+  const T t42 = T(0.5) * t41;
+  const T t43 = prepared1 * t10 * t9;
+  const T t44 = t2 * k2;
+  const T t45 = t44 - t43;
+  const T t46 = k1 * t45;
+  const T t47 = t36 - t35;
+  const T t48 = k1 * t47;
+  const T t49 = t32 - t40;
+  const T t50 = t49 * T(0.5);
+  const T t51 = t43 + t44;
+  const T t52 = k1 * t51;
+  const T t53 = t7 * t20;
+  const T t54 = t0 * t9;
+  const T t55 = t53 + t54;
+  const T t56 = prepared1 * t55;
+  const T t57 = t56 * k1;
+  const T t58 = t7 * t11;
+  const T t59 = t5 * t9;
+  const T t60 = t58 - t59;
+  const T t61 = prepared1 * t60;
+  const T t62 = k1 * t61;
+  const T t63 = t7 * t2;
+  const T t64 = k1 * t63;
+  const T t65 = -t53 - t54;
+  const T t66 = t65 * prepared1;
+  const T t67 = k1 * t66;
+  const T t68 = t59 - t58;
+  const T t69 = t68 * prepared1;
+  const T t70 = t69 * k1;
+  const T t71 = t63 * k3;
+  const T t72 = k4 * t2;
+  const T t73 = t51 + t72;
+  const T t74 = t2 * prepared2;
+  const T t75 = t43 - t44;
+  const T t76 = k1 * t75;
+  const T t77 = t2 - t76;
+  const T t78 = T(1) / t77;
+  const T t79 = t63 * t78;
+  const T t80 = t74 * t79;
+  const T t81 = t79 * t73;
+  const T t82 = k1 * t81;
+  const T t83 = t63 + t82;
+  const T t84 = t80 / t83;
+  const T t85 = t73 * t84;
+  const T t86 = t74 * k4;
+  const T t87 = t85 - t86;
+  const T t88 = t87 * t78;
+  const T t89 = k1 * t88;
+  const T t90 = t84 - t89;
+  const T t91 = prepared2 - t90;
+  const T t92 = k3 * t88;
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(T(-1), T(1), t4, t31);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(T(1), t34);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(T(1), t6, t33);
+  const T t93 = t18 + t23;
+  const T t94 = k4 * t6;
+  const T t95 = -t93 - t94;
+  const T t96 = k1 * t95;
+  const T t97 = T(3) * t32;
+  const T t98 = t97 + t40;
+  const T t99 = t98 * T(0.5);
+  const bool pivot3_ok = ::mechgen::pivot_acceptable(k3, t96, t99, t62);
+  const T t100 = t93 + t94;
+  const T t101 = t16 - t100;
+  const T t102 = t101 * T(0.5);
+  const T t103 = t37 * T(3);
+  const T t104 = t98 + t103;
+  const T t105 = t104 * k5;
+  const T t106 = k2 * t61;
+  const T t107 = t56 + t106;
+  const T t108 = k1 * t107;
+  const bool pivot4_ok = ::mechgen::pivot_acceptable(T(1), t102, t105, t108);
+  const T t109 = t26 - t101;
+  const T t110 = T(0.5) * t109;
+  const T t111 = t35 - t36;
+  const T t112 = t104 * k6;
+  const T t113 = -t111 - t112;
+  const T t114 = k1 * t113;
+  const T t115 = t106 * T(0.5);
+  const T t116 = -t56 - t115;
+  const T t117 = t116 * k0;
+  const bool pivot5_ok = ::mechgen::pivot_acceptable(T(0.5), t110, t114, t117);
+  const T t118 = t101 - t26;
+  const T t119 = t28 - t94;
+  const T t120 = t118 + t119;
+  const T t121 = k1 * t120;
+  const T t122 = t111 + t112;
+  const T t123 = T(3) * t122;
+  const T t124 = t40 - t97;
+  const T t125 = t123 - t124;
+  const T t126 = t125 * T(0.5);
+  const T t127 = t56 + t115;
+  const T t128 = k5 * t61;
+  const T t129 = t127 - t128;
+  const T t130 = t129 * T(3);
+  const bool pivot6_ok = ::mechgen::pivot_acceptable(t121, t126, t130);
+  const bool pivot7_ok = ::mechgen::pivot_acceptable(t77, t64);
+  const T t131 = -t63 - t82;
+  const T t132 = k1 * t131;
+  const bool pivot8_ok = ::mechgen::pivot_acceptable(t132);
+  std::array<T, 9> solution0 = {T(0), T(0), t91, T(0), T(0), t92, T(0), T(0), t84};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok && pivot6_ok && pivot7_ok && pivot8_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 81> system0 = {
+        T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0),
+        T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1), T(0),
+        T(0), T(0), T(1), T(0), T(0), T(1), T(0), T(0), T(1),
+        t4, t6, T(0), t17, t25, T(0), t27, t29, T(0),
+        t31, t33, t34, t38, t42, t46, t48, t50, t52,
+        T(0), T(0), T(0), t57, t62, t64, t67, t70, t71,
+        T(-1), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0.5), k3, T(0), T(0), T(0), T(0),
+        T(0), T(0), T(0), T(0), T(0), T(0), T(0.5), k1, T(0)};
+    solution0 = {T(0), T(0), prepared2, T(0), T(0), T(0), T(0), T(0), T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 9>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t133 = sin(alpha1);
+  const T t134 = solution0[1] * t133;
+  const T t135 = cos(alpha1);
+  const T t136 = prepared3 + solution0[2];
+  const T t137 = t135 * t136;
+  const T t138 = t137 - t134;
+  const T t139 = prepared0 * t138;
+  const T t140 = t135 * prepared5;
+  const T t141 = t140 * T(0.5);
+  const T t142 = t139 + t141;
+  const T t143 = sin(alpha2);
+  const T t144 = t143 * prepared0 * solution0[3];
+  const T t145 = t144 * k0;
+  const T t146 = t143 * solution0[4];
+  const T t147 = cos(alpha2);
+  const T t148 = t147 * prepared4;
+  const T t149 = t146 + t148;
+  const T t150 = prepared0 * t149;
+  const T t151 = solution0[5] + prepared3;
+  const T t152 = prepared0 * t151;
+  const T t153 = t147 * t152;
+  const T t154 = t153 * T(2);
+  const T t155 = t145 + t150 + t154;
+  const T t156 = T(0.5) * t155;
+  const T t157 = sin(alpha3);
+  const T t158 = t157 * prepared0 * solution0[6];
+  const T t159 = t158 * k0;
+  const T t160 = t157 * solution0[7];
+  const T t161 = cos(alpha3);
+  const T t162 = t161 * prepared4;
+  const T t163 = t160 + t162;
+  const T t164 = t163 * prepared0;
+  const T t165 = solution0[8] + prepared3;
+  const T t166 = t165 * t161;
+  const T t167 = prepared0 * t166;
+  const T t168 = t167 * T(2);
+  const T t169 = t164 - t159 + t168;
+  const T t170 = T(0.5) * t169;
+  const T t171 = t120 * t77 * t83;
+  const T t172 = t28 * t28;
+  const T t173 = t93 * t93;
+  const T t174 = t0 * t0;
+  const T t175 = t5 * t5;
+  const T t176 = t174 + t175;
+  const T t177 = t1 * t1;
+  const T t178 = t176 * t177;
+  const T t179 = t178 * prepared6;
+  const T t180 = k7 * t179;
+  const T t181 = t26 * t26;
+  const T t182 = t16 * t16;
+  const T t183 = t181 + t182;
+  const T t184 = t183 * k6;
+  const T t185 = t172 + t173 + t180 + t184;
+  const T t186 = t55 * t55;
+  const T t187 = t60 * t60;
+  const T t188 = t7 * t7;
+  const T t189 = t188 * t177;
+  const T t190 = t186 + t187 + t189;
+  const T t191 = prepared6 * t190;
+  const T t192 = t51 * t51;
+  const T t193 = t111 * t111;
+  const T t194 = t37 * t37;
+  const T t195 = t75 * t75;
+  const T t196 = t10 * t10;
+  const T t197 = t176 * t196;
+  const T t198 = t177 + t197;
+  const T t199 = t198 * prepared6;
+  const T t200 = k7 * t199;
+  const T t201 = t49 * t49;
+  const T t202 = t41 * t41;
+  const T t203 = t201 + t202;
+  const T t204 = t203 * k6;
+  const T t205 = t192 + t193 + t194 + t195 + t200 + t204;
+  const T t206 = t185 * t191 * t205;
+  const T t207 = T(40.5) * t206;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t171, t207));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t142, t156, t170), singular)))) {
+    out[0] = t142;
+    out[1] = t156;
+    out[2] = t170;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t142, t156, t170));
+  ::mechgen::store_if_ok(status, out[0], t142);
+  ::mechgen::store_if_ok(status, out[1], t156);
+  ::mechgen::store_if_ok(status, out[2], t170);
+  return status;
+}
+
 }  // namespace mechgen::capaman

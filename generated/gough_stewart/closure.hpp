@@ -204,4 +204,246 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 1
   return status;
 }
 
+/// closure's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_closure computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of closure that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ClosurePrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status closure_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k4 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T t0 = p.R_b * k0;
+  const T t1 = k1 * p.R_b;
+  const T t2 = k2 * p.R_b;
+  const T t3 = p.R_b * k3;
+  const T t4 = k4 * p.R_b;
+  const T t5 = p.R_b * k5;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes closure's prepared values from the parameters: Status::ok, or the status every call
+/// of closure with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_closure(const Params<T>& p, ClosurePrepared<T>& prepared) noexcept {
+  ClosurePrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::closure_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// closure and its details again, reading prepare_closure's values instead of Params.
+
+/// The closure (loop) equations Γ(q), zero on every assembled pose.
+/// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
+/// out: Gamma1, Gamma2, Gamma3, Gamma4, Gamma5, Gamma6 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> closure(const ClosurePrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 6>& out) noexcept {
+  const T y = in[7];
+  const T yaw = in[9];
+  const T pitch = in[10];
+  const T roll = in[11];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T z = in[8];
+  const T L1 = in[0];
+  const T x = in[6];
+  const T prepared2 = prepared[2];
+  const T L2 = in[1];
+  const T prepared3 = prepared[3];
+  const T L3 = in[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T L4 = in[3];
+  const T prepared6 = prepared[6];
+  const T L5 = in[4];
+  const T L6 = in[5];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.9330127018922193, 0.9330127f);  // (1/24*pow((3 + pow(3, 1/2)), 2))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k5 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.06698729810778067, 0.0669873f);  // (1/24*pow((-3 + pow(3, 1/2)), 2))
+  const T k7 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T t0 = k0 * y;
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
+  const T t3 = t1 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
+  const T t6 = t4 * t5;
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
+  const T t9 = t7 * t8;
+  const T t10 = t1 * t9;
+  const T t11 = t6 + t10;
+  const T t12 = t3 - t11;
+  const T t13 = t12 * prepared0;
+  const T t14 = t0 + t13;
+  const T t15 = t14 + prepared1;
+  const T t16 = t15 * t15;
+  const T t17 = k0 * z;
+  const T t18 = t2 * t8;
+  const T t19 = t7 + t18;
+  const T t20 = t19 * prepared0;
+  const T t21 = t20 - t17;
+  const T t22 = t21 * t21;
+  const T t23 = L1 * L1;
+  const T t24 = T(2) * t23;
+  const T t25 = k0 * x;
+  const T t26 = t4 * t2;
+  const T t27 = t1 * t5;
+  const T t28 = t4 * t9;
+  const T t29 = t27 - t28;
+  const T t30 = t26 + t29;
+  const T t31 = prepared0 * t30;
+  const T t32 = t25 + t31;
+  const T t33 = t32 - prepared2;
+  const T t34 = t33 * t33;
+  const T t35 = t16 + t22 - t24 + t34;
+  const T t36 = t35 * T(0.5);
+  const T t37 = L2 * L2;
+  const T t38 = T(2) * t37;
+  const T t39 = t3 + t11;
+  const T t40 = t39 * prepared0;
+  const T t41 = t0 + t40;
+  const T t42 = t41 - prepared1;
+  const T t43 = t42 * t42;
+  const T t44 = t26 - t29;
+  const T t45 = prepared0 * t44;
+  const T t46 = -t25 - t45;
+  const T t47 = prepared2 + t46;
+  const T t48 = t47 * t47;
+  const T t49 = t7 - t18;
+  const T t50 = prepared0 * t49;
+  const T t51 = t50 - t17;
+  const T t52 = t51 * t51;
+  const T t53 = t43 - t38 + t48 + t52;
+  const T t54 = T(0.5) * t53;
+  const T t55 = prepared0 * t29;
+  const T t56 = prepared0 * t2;
+  const T t57 = t4 * t56;
+  const T t58 = k2 * t57;
+  const T t59 = k3 * x;
+  const T t60 = t58 + t59;
+  const T t61 = t55 - t60;
+  const T t62 = t61 - prepared3;
+  const T t63 = t62 * t62;
+  const T t64 = k1 * t63;
+  const T t65 = L3 * L3;
+  const T t66 = prepared0 * t11;
+  const T t67 = k4 * t66;
+  const T t68 = t1 * t56;
+  const T t69 = k5 * y;
+  const T t70 = t68 + t69;
+  const T t71 = t67 + t70;
+  const T t72 = t71 - prepared4;
+  const T t73 = t72 * t72;
+  const T t74 = t73 * k6;
+  const T t75 = t8 * t56;
+  const T t76 = k7 * t75;
+  const T t77 = prepared0 * t7;
+  const T t78 = t77 * k8;
+  const T t79 = z - t78;
+  const T t80 = t76 + t79;
+  const T t81 = t80 * t80;
+  const T t82 = t64 - t65 + t74 + t81;
+  const T t83 = x * k5;
+  const T t84 = k4 * t57;
+  const T t85 = t84 - t83;
+  const T t86 = t55 + t85;
+  const T t87 = t86 - prepared5;
+  const T t88 = t87 * t87;
+  const T t89 = t88 * k6;
+  const T t90 = t75 * k8;
+  const T t91 = k7 * t77;
+  const T t92 = z + t91;
+  const T t93 = t90 + t92;
+  const T t94 = t93 * t93;
+  const T t95 = L4 * L4;
+  const T t96 = k2 * t66;
+  const T t97 = k3 * y;
+  const T t98 = t68 - t97;
+  const T t99 = t98 - t96;
+  const T t100 = prepared6 + t99;
+  const T t101 = t100 * t100;
+  const T t102 = k1 * t101;
+  const T t103 = t89 + t94 - t95 + t102;
+  const T t104 = L5 * L5;
+  const T t105 = t55 - t85;
+  const T t106 = prepared5 + t105;
+  const T t107 = t106 * t106;
+  const T t108 = t107 * k6;
+  const T t109 = t96 + t98;
+  const T t110 = t109 - prepared6;
+  const T t111 = t110 * t110;
+  const T t112 = k1 * t111;
+  const T t113 = t92 - t90;
+  const T t114 = t113 * t113;
+  const T t115 = t108 - t104 + t112 + t114;
+  const T t116 = t79 - t76;
+  const T t117 = t116 * t116;
+  const T t118 = t70 - t67;
+  const T t119 = prepared4 + t118;
+  const T t120 = t119 * t119;
+  const T t121 = t120 * k6;
+  const T t122 = t55 + t60;
+  const T t123 = prepared3 + t122;
+  const T t124 = t123 * t123;
+  const T t125 = k1 * t124;
+  const T t126 = L6 * L6;
+  const T t127 = t117 + t121 + t125 - t126;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t36, t54, t82, t103, t115, t127)))) {
+    out[0] = t36;
+    out[1] = t54;
+    out[2] = t82;
+    out[3] = t103;
+    out[4] = t115;
+    out[5] = t127;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t36, t54, t82, t103, t115, t127));
+  ::mechgen::store_if_ok(status, out[0], t36);
+  ::mechgen::store_if_ok(status, out[1], t54);
+  ::mechgen::store_if_ok(status, out[2], t82);
+  ::mechgen::store_if_ok(status, out[3], t103);
+  ::mechgen::store_if_ok(status, out[4], t115);
+  ::mechgen::store_if_ok(status, out[5], t127);
+  return status;
+}
+
 }  // namespace mechgen::gough_stewart

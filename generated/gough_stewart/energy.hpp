@@ -326,4 +326,364 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 24
   return status;
 }
 
+/// energy's prepared form: the 6 values of its arithmetic that depend on the parameters
+/// alone. prepare_energy computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of energy that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct EnergyPrepared : std::array<T, 6> {};
+
+namespace detail {
+
+/// body's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status energy_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_p, p.I_pz, p.m_leg, p.r_p, p.I_pxy, p.g)))) {
+    prepared[0] = p.m_p;
+    prepared[1] = p.I_pz;
+    prepared[2] = p.m_leg;
+    prepared[3] = p.r_p;
+    prepared[4] = p.I_pxy;
+    prepared[5] = p.g;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_p, p.I_pz, p.m_leg, p.r_p, p.I_pxy, p.g));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.I_pz);
+  ::mechgen::store_if_ok(status, prepared[2], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[3], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[4], p.I_pxy);
+  ::mechgen::store_if_ok(status, prepared[5], p.g);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes energy's prepared values from the parameters: Status::ok, or the status every call
+/// of energy with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_energy(const Params<T>& p, EnergyPrepared<T>& prepared) noexcept {
+  EnergyPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::energy_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// energy and its details again, reading prepare_energy's values instead of Params.
+
+/// The kinetic and potential energy of the mechanism in a state.
+/// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s]
+/// out: T [J], U [J] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> energy(const EnergyPrepared<T>& prepared, const std::array<T, 24>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T x_d = in[18];
+  const T z_d = in[20];
+  const T y_d = in[19];
+  const T prepared1 = prepared[1];
+  const T yaw = in[9];
+  const T yaw_d = in[21];
+  const T pitch = in[10];
+  const T pitch_d = in[22];
+  const T roll = in[11];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T roll_d = in[23];
+  const T prepared4 = prepared[4];
+  const T z = in[8];
+  const T prepared5 = prepared[5];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.03349364905389034, 0.03349365f);  // (1/48*pow((-3 + pow(3, 1/2)), 2))
+  const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k5 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.46650635094610965, 0.46650636f);  // (1/48*pow((3 + pow(3, 1/2)), 2))
+  const T k7 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
+  const T t0 = x_d * x_d;
+  const T t1 = z_d * z_d;
+  const T t2 = y_d * y_d;
+  const T t3 = t0 + t1 + t2;
+  const T t4 = prepared0 * t3;
+  const T t5 = sin(yaw);
+  const T t6 = cos(pitch);
+  const T t7 = yaw_d * t6;
+  const T t8 = t5 * t7;
+  const T t9 = cos(yaw);
+  const T t10 = sin(pitch);
+  const T t11 = pitch_d * t10;
+  const T t12 = t9 * t11;
+  const T t13 = t8 + t12;
+  const T t14 = cos(roll);
+  const T t15 = t5 * t14;
+  const T t16 = sin(roll);
+  const T t17 = t10 * t16;
+  const T t18 = t9 * t17;
+  const T t19 = t15 - t18;
+  const T t20 = t13 * t19;
+  const T t21 = t9 * t14;
+  const T t22 = t5 * t17;
+  const T t23 = t21 + t22;
+  const T t24 = t5 * t11;
+  const T t25 = t9 * t7;
+  const T t26 = t24 - t25;
+  const T t27 = t23 * t26;
+  const T t28 = t6 * t6;
+  const T t29 = pitch_d * t28 * t16;
+  const T t30 = t20 - t27 - t29;
+  const T t31 = t30 * t30;
+  const T t32 = prepared1 * t31;
+  const T t33 = prepared3 * t6;
+  const T t34 = t9 * t16;
+  const T t35 = t33 * t34;
+  const T t36 = prepared3 * t10;
+  const T t37 = t9 * t36;
+  const T t38 = k1 * t37;
+  const T t39 = t35 - t38;
+  const T t40 = pitch_d * t39;
+  const T t41 = t5 * t33;
+  const T t42 = prepared3 * t23;
+  const T t43 = k2 * t42;
+  const T t44 = t41 + t43;
+  const T t45 = t44 * yaw_d;
+  const T t46 = t45 * k1;
+  const T t47 = t10 * t21;
+  const T t48 = t5 * t16;
+  const T t49 = t47 + t48;
+  const T t50 = prepared3 * roll_d;
+  const T t51 = t49 * t50;
+  const T t52 = x_d * k3;
+  const T t53 = t40 - t46 + t51 - t52;
+  const T t54 = t53 * t53;
+  const T t55 = t10 * t15;
+  const T t56 = t55 - t34;
+  const T t57 = t56 * t50;
+  const T t58 = prepared3 * t19;
+  const T t59 = t9 * t33;
+  const T t60 = k1 * t59;
+  const T t61 = t58 - t60;
+  const T t62 = yaw_d * t61;
+  const T t63 = t33 * t48;
+  const T t64 = k2 * t63;
+  const T t65 = t5 * t36;
+  const T t66 = t65 - t64;
+  const T t67 = pitch_d * t66;
+  const T t68 = k1 * t67;
+  const T t69 = y_d * k3;
+  const T t70 = t57 - t62 - t68 - t69;
+  const T t71 = t70 * t70;
+  const T t72 = prepared3 * t17;
+  const T t73 = t33 * k1;
+  const T t74 = t72 + t73;
+  const T t75 = pitch_d * t74;
+  const T t76 = t14 * roll_d * t33;
+  const T t77 = z_d * k3;
+  const T t78 = t75 - t76 + t77;
+  const T t79 = t78 * t78;
+  const T t80 = t54 + t71 + t79;
+  const T t81 = t72 - t73;
+  const T t82 = pitch_d * t81;
+  const T t83 = t82 - t76 - t77;
+  const T t84 = t83 * t83;
+  const T t85 = t35 + t38;
+  const T t86 = pitch_d * t85;
+  const T t87 = t41 - t43;
+  const T t88 = yaw_d * t87;
+  const T t89 = t88 * k1;
+  const T t90 = t86 + t51 + t89 + t52;
+  const T t91 = t90 * t90;
+  const T t92 = t58 + t60;
+  const T t93 = yaw_d * t92;
+  const T t94 = t64 + t65;
+  const T t95 = pitch_d * t94;
+  const T t96 = t95 * k1;
+  const T t97 = t57 - t93 + t96 + t69;
+  const T t98 = t97 * t97;
+  const T t99 = t84 + t91 + t98;
+  const T t100 = t80 + t99;
+  const T t101 = prepared2 * t100;
+  const T t102 = k0 * t101;
+  const T t103 = t9 * t6;
+  const T t104 = t103 - t19;
+  const T t105 = prepared3 * t104;
+  const T t106 = yaw_d * t105;
+  const T t107 = t6 * t16;
+  const T t108 = t10 - t107;
+  const T t109 = prepared3 * t108;
+  const T t110 = t5 * t109;
+  const T t111 = t110 * pitch_d;
+  const T t112 = k4 * y_d;
+  const T t113 = t57 + t106 - t111 + t112;
+  const T t114 = t113 * t113;
+  const T t115 = t5 * t6;
+  const T t116 = t115 + t23;
+  const T t117 = t116 * prepared3;
+  const T t118 = yaw_d * t117;
+  const T t119 = k4 * x_d;
+  const T t120 = t109 * t9;
+  const T t121 = pitch_d * t120;
+  const T t122 = t118 - t119 + t121 - t51;
+  const T t123 = t122 * t122;
+  const T t124 = k4 * z_d;
+  const T t125 = t17 + t6;
+  const T t126 = t125 * prepared3;
+  const T t127 = pitch_d * t126;
+  const T t128 = t127 - t124 - t76;
+  const T t129 = t128 * t128;
+  const T t130 = t114 + t123 + t129;
+  const T t131 = t17 - t6;
+  const T t132 = t131 * prepared3;
+  const T t133 = pitch_d * t132;
+  const T t134 = t76 - t124 - t133;
+  const T t135 = t134 * t134;
+  const T t136 = t10 + t107;
+  const T t137 = t136 * prepared3;
+  const T t138 = t5 * t137;
+  const T t139 = pitch_d * t138;
+  const T t140 = t103 + t19;
+  const T t141 = prepared3 * t140;
+  const T t142 = yaw_d * t141;
+  const T t143 = t57 + t139 - t142 - t112;
+  const T t144 = t143 * t143;
+  const T t145 = t115 - t23;
+  const T t146 = t145 * prepared3;
+  const T t147 = yaw_d * t146;
+  const T t148 = t9 * t137;
+  const T t149 = pitch_d * t148;
+  const T t150 = t147 - t119 + t149 + t51;
+  const T t151 = t150 * t150;
+  const T t152 = t135 + t144 + t151;
+  const T t153 = t130 + t152;
+  const T t154 = prepared2 * t153;
+  const T t155 = T(0.25) * t154;
+  const T t156 = pitch_d * t17;
+  const T t157 = t14 * t6;
+  const T t158 = roll_d * t157;
+  const T t159 = t156 - t158;
+  const T t160 = t159 * t157;
+  const T t161 = t49 * roll_d;
+  const T t162 = yaw_d * t23;
+  const T t163 = pitch_d * t6;
+  const T t164 = t163 * t34;
+  const T t165 = t161 - t162 + t164;
+  const T t166 = t165 * t49;
+  const T t167 = t163 * t48;
+  const T t168 = yaw_d * t19;
+  const T t169 = roll_d * t56;
+  const T t170 = t167 - t168 + t169;
+  const T t171 = t170 * t56;
+  const T t172 = t160 - t166 - t171;
+  const T t173 = t172 * t172;
+  const T t174 = roll_d * t107;
+  const T t175 = t14 * t11;
+  const T t176 = t174 + t175;
+  const T t177 = t176 * t10;
+  const T t178 = t163 * t21;
+  const T t179 = roll_d * t19;
+  const T t180 = yaw_d * t56;
+  const T t181 = t178 + t179 - t180;
+  const T t182 = t9 * t181;
+  const T t183 = yaw_d * t49;
+  const T t184 = t163 * t15;
+  const T t185 = t23 * roll_d;
+  const T t186 = t183 + t184 - t185;
+  const T t187 = t5 * t186;
+  const T t188 = t182 + t187;
+  const T t189 = t188 * t6;
+  const T t190 = t177 + t189;
+  const T t191 = t190 * t190;
+  const T t192 = t173 + t191;
+  const T t193 = prepared4 * t192;
+  const T t194 = k2 * t33;
+  const T t195 = t72 - t194;
+  const T t196 = pitch_d * t195;
+  const T t197 = z_d * k5;
+  const T t198 = t196 - t76 + t197;
+  const T t199 = t198 * t198;
+  const T t200 = x_d * k5;
+  const T t201 = k1 * t42;
+  const T t202 = t41 - t201;
+  const T t203 = yaw_d * t202;
+  const T t204 = k2 * t203;
+  const T t205 = k2 * t37;
+  const T t206 = t35 + t205;
+  const T t207 = pitch_d * t206;
+  const T t208 = t204 - t200 + t51 + t207;
+  const T t209 = t208 * t208;
+  const T t210 = y_d * k5;
+  const T t211 = k2 * t59;
+  const T t212 = t211 + t58;
+  const T t213 = t212 * yaw_d;
+  const T t214 = t63 * k1;
+  const T t215 = t214 + t65;
+  const T t216 = pitch_d * t215;
+  const T t217 = k2 * t216;
+  const T t218 = t57 - t210 - t213 + t217;
+  const T t219 = t218 * t218;
+  const T t220 = t199 + t209 + t219;
+  const T t221 = t65 - t214;
+  const T t222 = pitch_d * t221;
+  const T t223 = k2 * t222;
+  const T t224 = t58 - t211;
+  const T t225 = yaw_d * t224;
+  const T t226 = t57 - t223 + t210 - t225;
+  const T t227 = t226 * t226;
+  const T t228 = t72 + t194;
+  const T t229 = pitch_d * t228;
+  const T t230 = t229 - t76 - t197;
+  const T t231 = t230 * t230;
+  const T t232 = t35 - t205;
+  const T t233 = pitch_d * t232;
+  const T t234 = t41 + t201;
+  const T t235 = yaw_d * t234;
+  const T t236 = k2 * t235;
+  const T t237 = t200 + t233 + t51 - t236;
+  const T t238 = t237 * t237;
+  const T t239 = t227 + t231 + t238;
+  const T t240 = t220 + t239;
+  const T t241 = prepared2 * t240;
+  const T t242 = t241 * k6;
+  const T t243 = t4 + t32 + t102 + t155 + t193 + t242;
+  const T t244 = t243 * T(0.5);
+  const T t245 = z * prepared0 * prepared5;
+  const T t246 = t245 * T(2);
+  const T t247 = t16 * t33;
+  const T t248 = k7 * t247;
+  const T t249 = t36 * k8;
+  const T t250 = z - t249;
+  const T t251 = t250 - t248;
+  const T t252 = t247 * k8;
+  const T t253 = k7 * t36;
+  const T t254 = z + t253;
+  const T t255 = t254 - t252;
+  const T t256 = t248 + t250;
+  const T t257 = t252 + t254;
+  const T t258 = t251 + t255 + t256 + t257;
+  const T t259 = t258 * prepared5;
+  const T t260 = t259 * prepared2;
+  const T t261 = k4 * z;
+  const T t262 = t137 - t261;
+  const T t263 = t109 - t261;
+  const T t264 = t262 + t263;
+  const T t265 = t264 * prepared5;
+  const T t266 = prepared2 * t265;
+  const T t267 = k9 * t266;
+  const T t268 = t246 + t260 - t267;
+  const T t269 = T(0.5) * t268;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t244, t269)))) {
+    out[0] = t244;
+    out[1] = t269;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t244, t269));
+  ::mechgen::store_if_ok(status, out[0], t244);
+  ::mechgen::store_if_ok(status, out[1], t269);
+  return status;
+}
+
 }  // namespace mechgen::gough_stewart

@@ -1321,4 +1321,1392 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 6>& in,
   return detail::forward_kinematics_finish(p, in, u, out);
 }
 
+/// forward_kinematics's prepared form: the 14 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsPrepared : std::array<T, 14> {};
+
+namespace detail {
+
+/// converge's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_prepare_converge(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k4 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * k1;
+  const T t2 = k2 * p.R_b;
+  const T t3 = p.R_b * k3;
+  const T t4 = k4 * p.R_b;
+  const T t5 = p.R_b * k5;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+/// mode_determinant's 7 prepared values, from the parameters alone (prepared[7] on).
+template <typename T>
+inline Status forward_kinematics_prepare_mode_determinant(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k5 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * k1;
+  const T t2 = k2 * p.R_b;
+  const T t3 = p.R_b * k3;
+  const T t4 = p.R_b * k4;
+  const T t5 = k5 * p.R_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics(const Params<T>& p, ForwardKinematicsPrepared<T>& prepared) noexcept {
+  ForwardKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_converge(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_mode_determinant(p, values.data() + 7);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics and its details again, reading prepare_forward_kinematics's values instead of Params.
+
+namespace detail {
+
+/// The model's initial guess of x, y, z, yaw, pitch, roll (fast, exact at the home pose).
+template <typename T>
+inline Status forward_kinematics_initial_guess(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 6>& in,
+                                std::array<T, 6>& u) noexcept {
+  (void)in;
+  (void)prepared;
+  const T k0 = ::mechgen::constant<T>(0.8, 0.8f);  // 4/5
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = k0;
+    u[3] = T(0);
+    u[4] = T(0);
+    u[5] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), k0, T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], k0);
+  ::mechgen::store_if_ok(status, u[3], T(0));
+  ::mechgen::store_if_ok(status, u[4], T(0));
+  ::mechgen::store_if_ok(status, u[5], T(0));
+  return status;
+}
+
+/// What forward_kinematics computes once x, y, z, yaw, pitch, roll are known.
+template <typename T>
+inline Status forward_kinematics_finish(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 6>& in, const std::array<T, 6>& u,
+                         std::array<T, 6>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  const T z = u[2];
+  const T yaw = u[3];
+  const T pitch = u[4];
+  const T roll = u[5];
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z, yaw, pitch, roll)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = yaw;
+    out[4] = pitch;
+    out[5] = roll;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z, yaw, pitch, roll));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], yaw);
+  ::mechgen::store_if_ok(status, out[4], pitch);
+  ::mechgen::store_if_ok(status, out[5], roll);
+  return status;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
+template <typename T>
+inline Status forward_kinematics_converge(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 6>& estimate,
+                           bool* contracted = nullptr) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T L1 = in[0];
+  const T L2 = in[1];
+  const T L3 = in[2];
+  const T L4 = in[3];
+  const T L5 = in[4];
+  const T L6 = in[5];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(1.9318516525781366, 1.9318516f);  // ((3 + pow(3, 1/2))*1/6*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5176380902050415, 0.5176381f);  // ((-3 + pow(3, 1/2))*-1/6*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k6 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.5, 0.5f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*-1/12)
+  const T k10 = ::mechgen::constant<T>(0.06935035412101476, 0.069350354f);  // (1/12*pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k11 = ::mechgen::constant<T>(1.8660254037844386, 1.8660254f);  // (1/12*pow((3 + pow(3, 1/2)), 2))
+  const T k12 = ::mechgen::constant<T>(3.6048842600537525, 3.6048841f);  // (-1/12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k13 = ::mechgen::constant<T>(0.13397459621556135, 0.1339746f);  // (1/12*pow((-3 + pow(3, 1/2)), 2))
+  const T k14 = ::mechgen::constant<T>(0.9330127018922193, 0.9330127f);  // (1/24*pow((3 + pow(3, 1/2)), 2))
+  const T k15 = ::mechgen::constant<T>(0.06698729810778067, 0.0669873f);  // (1/24*pow((-3 + pow(3, 1/2)), 2))
+  const T k16 = ::mechgen::constant<T>(0.378937381963012, 0.3789374f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k17 = ::mechgen::constant<T>(0.07179676972449082, 0.07179677f);  // (pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -2))
+  const T k18 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k19 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
+  const T k20 = ::mechgen::constant<T>(2.6389584337646843, 2.6389585f);  // ((3 + pow(3, 1/2))*-1/2*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k21 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // (-1/2*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k22 = ::mechgen::constant<T>(-0.5176380902050415, -0.5176381f);  // (-1*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k23 = ::mechgen::constant<T>(-2.8284271247461903, -2.828427f);  // (12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k24 = ::mechgen::constant<T>(-1.9318516525781366, -1.9318516f);  // (pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k25 = ::mechgen::constant<T>(1.9318516525781366, 1.9318516f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k26 = ::mechgen::constant<T>(7.209768520107505, 7.2097683f);  // (-1/6*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k27 = ::mechgen::constant<T>(7.464101615137754, 7.464102f);  // ((3 + pow(3, 1/2))*-2*pow((-3 + pow(3, 1/2)), -1))
+  const T k28 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // ((3 + pow(3, 1/2))*1/6*pow(2, 1/2)*pow(6, 1/2))
+  const T k29 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // ((-3 + pow(3, 1/2))*-1/6*pow(2, 1/2)*pow(6, 1/2))
+  const T k30 = ::mechgen::constant<T>(0.6830127018922193, 0.6830127f);  // ((3 + pow(3, 1/2))*1/24*pow(2, 1/2)*pow(6, 1/2))
+  const T k31 = ::mechgen::constant<T>(0.017949192431122706, 0.017949192f);  // (1/144*pow((-3 + pow(3, 1/2)), 4))
+  const T k32 = ::mechgen::constant<T>(13.928203230275509, 13.928204f);  // (pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), 2))
+  const T k33 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k34 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k35 = ::mechgen::constant<T>(16.0, 16.0f);  // (576*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  const T t0 = L1 * L1;
+  const T t1 = T(2) * t0;
+  const T t2 = L2 * L2;
+  const T t3 = T(2) * t2;
+  const T t4 = L3 * L3;
+  const T t5 = L4 * L4;
+  const T t6 = L5 * L5;
+  const T t7 = L6 * L6;
+  return ::mechgen::newton_solve(
+      estimate, 30, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 6>& u, std::array<T, 6>& delta) noexcept -> Status {
+        const T x = u[0];
+        const T yaw = u[3];
+        const T pitch = u[4];
+        const T roll = u[5];
+        const T y = u[1];
+        const T z = u[2];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t8 = k0 * x;
+        const T t9 = cos(yaw);
+        const T t10 = cos(pitch);
+        const T t11 = t9 * t10;
+        const T t12 = sin(yaw);
+        const T t13 = cos(roll);
+        const T t14 = t12 * t13;
+        const T t15 = sin(pitch);
+        const T t16 = sin(roll);
+        const T t17 = t9 * t16;
+        const T t18 = t15 * t17;
+        const T t19 = t14 - t18;
+        const T t20 = t11 + t19;
+        const T t21 = prepared0 * t20;
+        const T t22 = t8 + t21;
+        const T t23 = t22 - prepared1;
+        const T t24 = k0 * t23;
+        const T t25 = k0 * y;
+        const T t26 = t12 * t10;
+        const T t27 = t9 * t13;
+        const T t28 = t12 * t16;
+        const T t29 = t15 * t28;
+        const T t30 = t27 + t29;
+        const T t31 = t26 - t30;
+        const T t32 = t31 * prepared0;
+        const T t33 = t25 + t32;
+        const T t34 = t33 + prepared2;
+        const T t35 = k0 * t34;
+        const T t36 = k0 * z;
+        const T t37 = t10 * t16;
+        const T t38 = t15 + t37;
+        const T t39 = t38 * prepared0;
+        const T t40 = t36 - t39;
+        const T t41 = k0 * t40;
+        const T t42 = t34 * t21;
+        const T t43 = t23 * t32;
+        const T t44 = t42 - t43;
+        const T t45 = t12 * t39;
+        const T t46 = t34 * t45;
+        const T t47 = t9 * t39;
+        const T t48 = t47 * t23;
+        const T t49 = t15 * t16;
+        const T t50 = t49 - t10;
+        const T t51 = t50 * prepared0;
+        const T t52 = t39 - t36;
+        const T t53 = t51 * t52;
+        const T t54 = t48 + t53;
+        const T t55 = -t46 - t54;
+        const T t56 = t13 * t10;
+        const T t57 = t52 * t56;
+        const T t58 = t15 * t27;
+        const T t59 = t58 + t28;
+        const T t60 = t23 * t59;
+        const T t61 = t15 * t14;
+        const T t62 = t61 - t17;
+        const T t63 = t34 * t62;
+        const T t64 = t60 + t63;
+        const T t65 = t57 - t64;
+        const T t66 = t65 * prepared0;
+        const T t67 = t11 - t19;
+        const T t68 = prepared0 * t67;
+        const T t69 = -t8 - t68;
+        const T t70 = -prepared1 - t69;
+        const T t71 = k0 * t70;
+        const T t72 = t26 + t30;
+        const T t73 = t72 * prepared0;
+        const T t74 = t25 + t73;
+        const T t75 = t74 - prepared2;
+        const T t76 = k0 * t75;
+        const T t77 = t15 - t37;
+        const T t78 = prepared0 * t77;
+        const T t79 = t36 - t78;
+        const T t80 = t79 * k0;
+        const T t81 = prepared1 + t69;
+        const T t82 = t73 * t81;
+        const T t83 = t68 * t75;
+        const T t84 = t82 + t83;
+        const T t85 = t49 + t10;
+        const T t86 = t85 * prepared0;
+        const T t87 = t78 - t36;
+        const T t88 = t86 * t87;
+        const T t89 = t78 * t9;
+        const T t90 = t89 * t81;
+        const T t91 = t12 * t78;
+        const T t92 = t91 * t75;
+        const T t93 = t88 + t90 - t92;
+        const T t94 = t75 * t62;
+        const T t95 = t81 * t59;
+        const T t96 = t87 * t56;
+        const T t97 = t94 - t95 - t96;
+        const T t98 = t97 * prepared0;
+        const T t99 = k1 * x;
+        const T t100 = prepared0 * t10;
+        const T t101 = t9 * t100;
+        const T t102 = k2 * t101;
+        const T t103 = prepared0 * t19;
+        const T t104 = t103 - t102;
+        const T t105 = t104 - t99;
+        const T t106 = prepared3 - t105;
+        const T t107 = t106 * k3;
+        const T t108 = prepared0 * t30;
+        const T t109 = k5 * t108;
+        const T t110 = t12 * t100;
+        const T t111 = k6 * y;
+        const T t112 = t110 + t111;
+        const T t113 = t109 + t112;
+        const T t114 = t113 - prepared4;
+        const T t115 = k4 * t114;
+        const T t116 = t16 * t100;
+        const T t117 = k7 * t116;
+        const T t118 = prepared0 * t15;
+        const T t119 = t118 * k8;
+        const T t120 = z - t119;
+        const T t121 = t117 + t120;
+        const T t122 = T(2) * t121;
+        const T t123 = t105 - prepared3;
+        const T t124 = t110 + t109;
+        const T t125 = t123 * t124;
+        const T t126 = t104 * t114;
+        const T t127 = t125 - t126;
+        const T t128 = k9 * t127;
+        const T t129 = t100 * t17;
+        const T t130 = t9 * t118;
+        const T t131 = k2 * t130;
+        const T t132 = t129 - t131;
+        const T t133 = t132 * t123;
+        const T t134 = k7 * t133;
+        const T t135 = t100 * t28;
+        const T t136 = t135 * k5;
+        const T t137 = t12 * t118;
+        const T t138 = t137 - t136;
+        const T t139 = t138 * t114;
+        const T t140 = k10 * t139;
+        const T t141 = t16 * t118;
+        const T t142 = k2 * t100;
+        const T t143 = t141 + t142;
+        const T t144 = t143 * t121;
+        const T t145 = t140 + t144;
+        const T t146 = -t134 - t145;
+        const T t147 = t146 * k3;
+        const T t148 = prepared0 * t59;
+        const T t149 = t123 * t148;
+        const T t150 = t100 * t13;
+        const T t151 = t121 * t150;
+        const T t152 = k1 * t151;
+        const T t153 = prepared0 * t62;
+        const T t154 = t114 * t153;
+        const T t155 = k2 * t154;
+        const T t156 = t152 + t155;
+        const T t157 = t156 - t149;
+        const T t158 = k11 * t157;
+        const T t159 = x * k6;
+        const T t160 = k5 * t101;
+        const T t161 = t103 + t160;
+        const T t162 = t161 - t159;
+        const T t163 = prepared5 - t162;
+        const T t164 = k4 * t163;
+        const T t165 = k2 * t108;
+        const T t166 = k1 * y;
+        const T t167 = t110 - t166;
+        const T t168 = t167 - t165;
+        const T t169 = -prepared6 - t168;
+        const T t170 = t169 * k3;
+        const T t171 = t116 * k8;
+        const T t172 = k7 * t118;
+        const T t173 = z + t172;
+        const T t174 = t171 + t173;
+        const T t175 = T(2) * t174;
+        const T t176 = prepared6 + t168;
+        const T t177 = t176 * t161;
+        const T t178 = t162 - prepared5;
+        const T t179 = t110 - t165;
+        const T t180 = t178 * t179;
+        const T t181 = t177 - t180;
+        const T t182 = t181 * k9;
+        const T t183 = k2 * t135;
+        const T t184 = t183 + t137;
+        const T t185 = t176 * t184;
+        const T t186 = t185 * k12;
+        const T t187 = t100 * k5;
+        const T t188 = t141 - t187;
+        const T t189 = t188 * t174;
+        const T t190 = k5 * t130;
+        const T t191 = t129 + t190;
+        const T t192 = t178 * t191;
+        const T t193 = t192 * k8;
+        const T t194 = t189 + t193;
+        const T t195 = -t186 - t194;
+        const T t196 = t195 * k4;
+        const T t197 = t178 * t148;
+        const T t198 = k2 * t197;
+        const T t199 = t176 * t153;
+        const T t200 = t174 * t150;
+        const T t201 = t200 * k1;
+        const T t202 = t201 - t199;
+        const T t203 = t202 - t198;
+        const T t204 = k9 * t203;
+        const T t205 = t103 - t160;
+        const T t206 = t159 + t205;
+        const T t207 = prepared5 + t206;
+        const T t208 = k4 * t207;
+        const T t209 = t165 + t167;
+        const T t210 = prepared6 - t209;
+        const T t211 = t210 * k3;
+        const T t212 = t173 - t171;
+        const T t213 = t212 * T(2);
+        const T t214 = t110 + t165;
+        const T t215 = t214 * t207;
+        const T t216 = t209 - prepared6;
+        const T t217 = t205 * t216;
+        const T t218 = t215 - t217;
+        const T t219 = t218 * k9;
+        const T t220 = t141 + t187;
+        const T t221 = t212 * t220;
+        const T t222 = t129 - t190;
+        const T t223 = t222 * t207;
+        const T t224 = t223 * k8;
+        const T t225 = t137 - t183;
+        const T t226 = t225 * t216;
+        const T t227 = k12 * t226;
+        const T t228 = t221 - t224 - t227;
+        const T t229 = k4 * t228;
+        const T t230 = t216 * t153;
+        const T t231 = t230 * k5;
+        const T t232 = t207 * t148;
+        const T t233 = t212 * t150;
+        const T t234 = t233 * k6;
+        const T t235 = t232 + t234;
+        const T t236 = t231 - t235;
+        const T t237 = k13 * t236;
+        const T t238 = t102 + t103;
+        const T t239 = t99 + t238;
+        const T t240 = prepared3 + t239;
+        const T t241 = k3 * t240;
+        const T t242 = t112 - t109;
+        const T t243 = prepared4 + t242;
+        const T t244 = k4 * t243;
+        const T t245 = t120 - t117;
+        const T t246 = t245 * T(2);
+        const T t247 = t110 - t109;
+        const T t248 = t240 * t247;
+        const T t249 = t238 * t243;
+        const T t250 = t249 - t248;
+        const T t251 = t250 * k9;
+        const T t252 = t141 - t142;
+        const T t253 = t252 * t245;
+        const T t254 = t136 + t137;
+        const T t255 = t254 * t243;
+        const T t256 = t255 * k10;
+        const T t257 = t129 + t131;
+        const T t258 = t257 * t240;
+        const T t259 = k7 * t258;
+        const T t260 = t253 - t256 - t259;
+        const T t261 = t260 * k3;
+        const T t262 = t243 * t153;
+        const T t263 = t245 * t150;
+        const T t264 = t263 * k6;
+        const T t265 = t240 * t148;
+        const T t266 = t265 * k5;
+        const T t267 = t264 + t266;
+        const T t268 = -t262 - t267;
+        const T t269 = k9 * t268;
+        const T t270 = t34 * t34;
+        const T t271 = t52 * t52;
+        const T t272 = t270 + t271;
+        const T t273 = t23 * t23;
+        const T t274 = t272 + t273;
+        const T t275 = t274 - t1;
+        const T t276 = t275 * T(0.5);
+        const T t277 = t75 * t75;
+        const T t278 = t81 * t81;
+        const T t279 = t277 + t278;
+        const T t280 = t87 * t87;
+        const T t281 = t279 + t280;
+        const T t282 = t281 - t3;
+        const T t283 = T(0.5) * t282;
+        const T t284 = t121 * t121;
+        const T t285 = t123 * t123;
+        const T t286 = k14 * t285;
+        const T t287 = t286 - t4;
+        const T t288 = t114 * t114;
+        const T t289 = t288 * k15;
+        const T t290 = t287 + t289;
+        const T t291 = t284 + t290;
+        const T t292 = t178 * t178;
+        const T t293 = t292 * k15;
+        const T t294 = t174 * t174;
+        const T t295 = t176 * t176;
+        const T t296 = k14 * t295;
+        const T t297 = t293 + t294 - t5 + t296;
+        const T t298 = t212 * t212;
+        const T t299 = t207 * t207;
+        const T t300 = t299 * k15;
+        const T t301 = t300 - t6;
+        const T t302 = t216 * t216;
+        const T t303 = k14 * t302;
+        const T t304 = t301 + t303;
+        const T t305 = t298 + t304;
+        const T t306 = t245 * t245;
+        const T t307 = t243 * t243;
+        const T t308 = t307 * k15;
+        const T t309 = t240 * t240;
+        const T t310 = k14 * t309;
+        const T t311 = t306 + t308 + t310 - t7;
+        const T t312 = t198 - t202;
+        const T t313 = t186 + t194;
+        const T t314 = T(1) / t313;
+        const T t315 = t228 * t314;
+        const T t316 = t312 * t315;
+        const T t317 = t235 - t231;
+        const T t318 = k2 * t317;
+        const T t319 = t316 + t318;
+        const T t320 = t46 + t54;
+        const T t321 = t320 * t314;
+        const T t322 = t176 * t321;
+        const T t323 = k16 * t34;
+        const T t324 = t322 + t323;
+        const T t325 = t176 * t315;
+        const T t326 = t216 + t325;
+        const T t327 = T(1) / t326;
+        const T t328 = t324 * t327;
+        const T t329 = t319 * t328;
+        const T t330 = k7 * t329;
+        const T t331 = t312 * t321;
+        const T t332 = k7 * t331;
+        const T t333 = t64 - t57;
+        const T t334 = prepared0 * t333;
+        const T t335 = t334 - t332;
+        const T t336 = t330 + t335;
+        const T t337 = t315 * t174;
+        const T t338 = t337 + t212;
+        const T t339 = k17 * t114;
+        const T t340 = t134 + t145;
+        const T t341 = t340 * t314;
+        const T t342 = t176 * t341;
+        const T t343 = t339 + t342;
+        const T t344 = t343 * t327;
+        const T t345 = t338 * t344;
+        const T t346 = t341 * t174;
+        const T t347 = k2 * t121;
+        const T t348 = t346 - t347;
+        const T t349 = t345 - t348;
+        const T t350 = t321 * t174;
+        const T t351 = k18 * t52;
+        const T t352 = t350 + t351;
+        const T t353 = t338 * t328;
+        const T t354 = t352 - t353;
+        const T t355 = T(1) / t354;
+        const T t356 = t349 * t355;
+        const T t357 = t336 * t356;
+        const T t358 = t149 - t156;
+        const T t359 = t312 * t341;
+        const T t360 = t358 - t359;
+        const T t361 = t319 * t344;
+        const T t362 = t360 + t361;
+        const T t363 = k7 * t362;
+        const T t364 = t357 + t363;
+        const T t365 = t260 * t314;
+        const T t366 = t176 * t365;
+        const T t367 = t243 * k17;
+        const T t368 = t366 - t367;
+        const T t369 = t368 * t327;
+        const T t370 = t338 * t369;
+        const T t371 = t370 * k5;
+        const T t372 = t365 * t174;
+        const T t373 = t372 * k5;
+        const T t374 = t245 + t373;
+        const T t375 = t374 - t371;
+        const T t376 = t375 * t355;
+        const T t377 = t178 * t315;
+        const T t378 = t377 - t207;
+        const T t379 = t378 * t328;
+        const T t380 = k19 * t379;
+        const T t381 = t178 * t321;
+        const T t382 = t381 * k19;
+        const T t383 = t23 + t382;
+        const T t384 = t383 - t380;
+        const T t385 = t376 * t384;
+        const T t386 = t178 * t365;
+        const T t387 = t240 - t386;
+        const T t388 = t369 * t378;
+        const T t389 = t387 + t388;
+        const T t390 = t389 * k20;
+        const T t391 = t385 + t390;
+        const T t392 = t356 * t384;
+        const T t393 = t178 * t341;
+        const T t394 = t123 - t393;
+        const T t395 = t344 * t378;
+        const T t396 = t394 + t395;
+        const T t397 = k19 * t396;
+        const T t398 = t392 - t397;
+        const T t399 = T(1) / t398;
+        const T t400 = t391 * t399;
+        const T t401 = t297 * t315;
+        const T t402 = -t298 - t304;
+        const T t403 = t401 - t402;
+        const T t404 = t403 * t328;
+        const T t405 = t297 * t321;
+        const T t406 = k6 * t405;
+        const T t407 = t275 - t406;
+        const T t408 = t407 * k8;
+        const T t409 = t404 + t408;
+        const T t410 = t409 * t356;
+        const T t411 = t403 * t344;
+        const T t412 = t297 * t341;
+        const T t413 = -t284 - t290;
+        const T t414 = k2 * t413;
+        const T t415 = t412 + t414;
+        const T t416 = t411 - t415;
+        const T t417 = t410 + t416;
+        const T t418 = t400 * t417;
+        const T t419 = t369 * t403;
+        const T t420 = k5 * t419;
+        const T t421 = t297 * t365;
+        const T t422 = k5 * t421;
+        const T t423 = t311 + t422;
+        const T t424 = t423 - t420;
+        const T t425 = t409 * t376;
+        const T t426 = t424 + t425;
+        const T t427 = t418 - t426;
+        const T t428 = k18 * t87;
+        const T t429 = t93 * t314;
+        const T t430 = t429 * t174;
+        const T t431 = t430 - t428;
+        const T t432 = k16 * t75;
+        const T t433 = t176 * t429;
+        const T t434 = t433 - t432;
+        const T t435 = t434 * t327;
+        const T t436 = t338 * t435;
+        const T t437 = t431 - t436;
+        const T t438 = t437 * t355;
+        const T t439 = t336 * t438;
+        const T t440 = t319 * t435;
+        const T t441 = t312 * t429;
+        const T t442 = t98 * k1;
+        const T t443 = t441 - t442;
+        const T t444 = t440 - t443;
+        const T t445 = k7 * t444;
+        const T t446 = t439 - t445;
+        const T t447 = k0 * t446;
+        const T t448 = t384 * t438;
+        const T t449 = k0 * t448;
+        const T t450 = t178 * t429;
+        const T t451 = k0 * t81;
+        const T t452 = t450 + t451;
+        const T t453 = t435 * t378;
+        const T t454 = t452 - t453;
+        const T t455 = t454 - t449;
+        const T t456 = t455 * t399;
+        const T t457 = t364 * t456;
+        const T t458 = t447 + t457;
+        const T t459 = t336 * t376;
+        const T t460 = t369 * t319;
+        const T t461 = k5 * t460;
+        const T t462 = t262 + t267;
+        const T t463 = t312 * t365;
+        const T t464 = t463 * k5;
+        const T t465 = t462 + t464;
+        const T t466 = t465 - t461;
+        const T t467 = k7 * t466;
+        const T t468 = t459 + t467;
+        const T t469 = t400 * t364;
+        const T t470 = t468 - t469;
+        const T t471 = T(1) / t470;
+        const T t472 = t458 * t471;
+        const T t473 = t472 * t427;
+        const T t474 = t473 * k19;
+        const T t475 = t417 * t456;
+        const T t476 = k19 * t475;
+        const T t477 = t409 * t438;
+        const T t478 = k8 * t282;
+        const T t479 = t297 * t429;
+        const T t480 = t478 + t479;
+        const T t481 = t403 * t435;
+        const T t482 = t480 - t481;
+        const T t483 = t477 + t482;
+        const T t484 = t476 + t483;
+        const T t485 = t474 + t484;
+        const T t486 = t181 * t429;
+        const T t487 = k7 * t486;
+        const T t488 = t84 + t487;
+        const T t489 = k1 * t488;
+        const T t490 = t315 * t181;
+        const T t491 = t218 + t490;
+        const T t492 = t491 * t435;
+        const T t493 = t492 - t489;
+        const T t494 = t181 * t321;
+        const T t495 = k1 * t44;
+        const T t496 = t494 - t495;
+        const T t497 = t491 * t328;
+        const T t498 = t496 - t497;
+        const T t499 = t498 * t438;
+        const T t500 = t493 + t499;
+        const T t501 = k0 * t500;
+        const T t502 = t498 * t356;
+        const T t503 = k2 * t127;
+        const T t504 = t341 * t181;
+        const T t505 = t504 - t503;
+        const T t506 = t491 * t344;
+        const T t507 = t505 - t506;
+        const T t508 = t502 + t507;
+        const T t509 = t508 * t456;
+        const T t510 = t501 + t509;
+        const T t511 = t400 * t508;
+        const T t512 = t498 * t376;
+        const T t513 = t365 * t181;
+        const T t514 = t248 - t249;
+        const T t515 = k2 * t514;
+        const T t516 = t513 - t515;
+        const T t517 = t369 * t491;
+        const T t518 = t516 - t517;
+        const T t519 = t518 * k5;
+        const T t520 = t512 - t519;
+        const T t521 = t511 - t520;
+        const T t522 = t472 * t521;
+        const T t523 = t510 + t522;
+        const T t524 = t485 / t523;
+        const T t525 = t524 * t521;
+        const T t526 = k0 * t525;
+        const T t527 = t427 - t526;
+        const T t528 = t527 * t471;
+        const T t529 = t364 * t528;
+        const T t530 = t524 * t508;
+        const T t531 = k0 * t530;
+        const T t532 = t529 + t417 - t531;
+        const T t533 = t532 * t399;
+        const T t534 = t533 * k21;
+        const T t535 = t524 * t491;
+        const T t536 = k0 * t535;
+        const T t537 = t319 * t528;
+        const T t538 = k7 * t537;
+        const T t539 = t533 * t378;
+        const T t540 = t539 * k19;
+        const T t541 = t533 * t384;
+        const T t542 = t524 * t498;
+        const T t543 = k0 * t542;
+        const T t544 = t336 * t528;
+        const T t545 = t409 - t541 - t543 + t544;
+        const T t546 = t545 * t355;
+        const T t547 = t338 * t546;
+        const T t548 = t536 + t538 + t540 + t403 + t547;
+        const T t549 = t548 * t327;
+        const T t550 = t549 * k22;
+        const T t551 = t546 * T(-0.5);
+        const T t552 = t524 * k23;
+        const T t553 = t312 * t528;
+        const T t554 = k7 * t553;
+        const T t555 = t178 * t533;
+        const T t556 = t555 * k19;
+        const T t557 = t546 * t174;
+        const T t558 = t176 * t549;
+        const T t559 = t524 * t181;
+        const T t560 = k0 * t559;
+        const T t561 = t554 + t297 + t556 + t557 - t558 + t560;
+        const T t562 = t561 * t314;
+        const T t563 = t562 * k24;
+        const T t564 = k25 * t528;
+        const bool pivot0_ok = ::mechgen::pivot_acceptable(t196, t55, t93, t147, t229, t261);
+        const T t565 = -t216 - t325;
+        const T t566 = k3 * t565;
+        const T t567 = k5 * t324;
+        const T t568 = t432 - t433;
+        const T t569 = t568 * k5;
+        const T t570 = t343 * k26;
+        const T t571 = t367 - t366;
+        const T t572 = t571 * k26;
+        const bool pivot1_ok = ::mechgen::pivot_acceptable(t566, t567, t569, t570, t572);
+        const T t573 = t353 - t352;
+        const T t574 = t573 * k6;
+        const T t575 = t437 * k6;
+        const T t576 = t349 * k27;
+        const T t577 = t375 * T(2);
+        const bool pivot2_ok = ::mechgen::pivot_acceptable(t574, t575, t576, t577);
+        const T t578 = t398 * k28;
+        const T t579 = t449 - t454;
+        const T t580 = k29 * t391;
+        const bool pivot3_ok = ::mechgen::pivot_acceptable(t578, t579, t580);
+        const T t581 = t469 - t468;
+        const T t582 = k4 * t581;
+        const T t583 = -t447 - t457;
+        const T t584 = t583 * k19;
+        const bool pivot4_ok = ::mechgen::pivot_acceptable(t582, t584);
+        const T t585 = -t510 - t522;
+        const T t586 = k30 * t585;
+        const bool pivot5_ok = ::mechgen::pivot_acceptable(t586);
+        std::array<T, 6> solution0 = {t534, t550, t551, t552, t563, t564};  // by the planned elimination
+        if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok)) {
+          // a planned pivot is below a tenth of its column here: the general solve
+          std::array<T, 36> system0 = {
+              t24, t35, t41, t44, t55, t66,
+              t71, t76, t80, t84, t93, t98,
+              t107, t115, t122, t128, t147, t158,
+              t164, t170, t175, t182, t196, t204,
+              t208, t211, t213, t219, t229, t237,
+              t241, t244, t246, t251, t261, t269};
+          solution0 = {t276, t283, t291, t297, t305, t311};
+          if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
+            return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+        }
+        const T t587 = t313 * t470 * t523 * t398 * t354 * t326;
+        const T t588 = t93 * t93;
+        const T t589 = t98 * t98;
+        const T t590 = t84 * t84;
+        const T t591 = t588 + t589 + t590;
+        const T t592 = t591 * T(0.5);
+        const T t593 = t592 + t281;
+        const T t594 = t302 * k32;
+        const T t595 = t218 * t218;
+        const T t596 = k14 * t595;
+        const T t597 = k33 * t298;
+        const T t598 = t228 * t228;
+        const T t599 = t317 * t317;
+        const T t600 = t599 * k15;
+        const T t601 = t594 + t596 + t299 + t597 + t598 + t600;
+        const T t602 = t514 * t514;
+        const T t603 = t307 * k34;
+        const T t604 = t462 * t462;
+        const T t605 = k35 * t306;
+        const T t606 = t260 * t260;
+        const T t607 = t309 + t606;
+        const T t608 = k33 * t607;
+        const T t609 = t602 + t603 + t604 + t605 + t608;
+        const T t610 = t127 * t127;
+        const T t611 = t610 * k15;
+        const T t612 = k17 * t288;
+        const T t613 = t340 * t340;
+        const T t614 = k34 * t284;
+        const T t615 = t358 * t358;
+        const T t616 = k14 * t615;
+        const T t617 = t611 + t612 + t285 + t613 + t614 + t616;
+        const T t618 = t312 * t312;
+        const T t619 = k33 * t295;
+        const T t620 = k35 * t294;
+        const T t621 = t181 * t181;
+        const T t622 = t313 * t313;
+        const T t623 = t292 + t622;
+        const T t624 = k34 * t623;
+        const T t625 = t618 + t619 + t620 + t621 + t624;
+        const T t626 = t334 * t334;
+        const T t627 = t320 * t320;
+        const T t628 = t44 * t44;
+        const T t629 = t626 + t627 + t628;
+        const T t630 = t629 * T(0.5);
+        const T t631 = t630 + t274;
+        const T t632 = t593 * t601 * t609 * t617 * t625 * t631;
+        const T t633 = k31 * t632;
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t587, t633));
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5])); status != Status::ok) return status;
+        delta[0] = solution0[0];
+        delta[1] = solution0[1];
+        delta[2] = solution0[2];
+        delta[3] = solution0[3];
+        delta[4] = solution0[4];
+        delta[5] = solution0[5];
+        return Status::ok;
+      },
+      contracted);
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess.
+/// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m]; warm_start: x, y, z, yaw, pitch, roll (e.g. the previous pose)
+/// out: x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad] (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 6>& in, const std::array<T, 6>& warm_start,
+                  std::array<T, 6>& out) noexcept {
+  std::array<T, 6> estimate = warm_start;
+  const Status solved = detail::forward_kinematics_converge(prepared, in, estimate);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_finish(prepared, in, estimate, out);
+}
+
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status forward_kinematics_mode_determinant(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+  const T roll = in[11];
+  const T prepared7 = prepared[7];
+  const T pitch = in[10];
+  const T z = in[8];
+  const T prepared8 = prepared[8];
+  const T x = in[6];
+  const T yaw = in[9];
+  const T prepared9 = prepared[9];
+  const T y = in[7];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
+  const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k6 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k7 = ::mechgen::constant<T>(3.6048842600537525, 3.6048841f);  // (-1/12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k8 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k9 = ::mechgen::constant<T>(0.378937381963012, 0.3789374f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.06935035412101476, 0.069350354f);  // (1/12*pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.07179676972449082, 0.07179677f);  // (pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -2))
+  const T k12 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k13 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
+  const T k14 = ::mechgen::constant<T>(2.6389584337646843, 2.6389585f);  // ((3 + pow(3, 1/2))*-1/2*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(roll);
+  const T t1 = sin(pitch);
+  const T t2 = prepared7 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = cos(pitch);
+  const T t5 = prepared7 * t4;
+  const T t6 = t5 * k1;
+  const T t7 = t3 - t6;
+  const T t8 = t0 * t5;
+  const T t9 = t8 * k2;
+  const T t10 = k3 * t2;
+  const T t11 = z + t10;
+  const T t12 = t9 + t11;
+  const T t13 = t7 * t12;
+  const T t14 = x * k4;
+  const T t15 = sin(yaw);
+  const T t16 = cos(roll);
+  const T t17 = t15 * t16;
+  const T t18 = cos(yaw);
+  const T t19 = t18 * t0;
+  const T t20 = t1 * t19;
+  const T t21 = t17 - t20;
+  const T t22 = prepared7 * t21;
+  const T t23 = t18 * t5;
+  const T t24 = k1 * t23;
+  const T t25 = t22 + t24;
+  const T t26 = t25 - t14;
+  const T t27 = t26 - prepared8;
+  const T t28 = t5 * t19;
+  const T t29 = t18 * t2;
+  const T t30 = k1 * t29;
+  const T t31 = t28 + t30;
+  const T t32 = t27 * t31;
+  const T t33 = t32 * k2;
+  const T t34 = t18 * t16;
+  const T t35 = t15 * t0;
+  const T t36 = t1 * t35;
+  const T t37 = t34 + t36;
+  const T t38 = prepared7 * t37;
+  const T t39 = k5 * t38;
+  const T t40 = t15 * t5;
+  const T t41 = k6 * y;
+  const T t42 = t40 - t41;
+  const T t43 = t42 - t39;
+  const T t44 = prepared9 + t43;
+  const T t45 = t5 * t35;
+  const T t46 = k5 * t45;
+  const T t47 = t15 * t2;
+  const T t48 = t46 + t47;
+  const T t49 = t44 * t48;
+  const T t50 = t49 * k7;
+  const T t51 = t13 + t33 + t50;
+  const T t52 = t1 * t17;
+  const T t53 = t52 - t19;
+  const T t54 = prepared7 * t53;
+  const T t55 = t44 * t54;
+  const T t56 = t5 * t16;
+  const T t57 = t12 * t56;
+  const T t58 = t57 * k6;
+  const T t59 = t1 * t34;
+  const T t60 = t59 + t35;
+  const T t61 = prepared7 * t60;
+  const T t62 = t27 * t61;
+  const T t63 = k5 * t62;
+  const T t64 = t55 - t58 + t63;
+  const T t65 = t11 - t9;
+  const T t66 = t3 + t6;
+  const T t67 = t65 * t66;
+  const T t68 = t28 - t30;
+  const T t69 = t22 - t24;
+  const T t70 = t14 + t69;
+  const T t71 = prepared8 + t70;
+  const T t72 = t68 * t71;
+  const T t73 = t72 * k2;
+  const T t74 = t47 - t46;
+  const T t75 = t39 + t42;
+  const T t76 = t75 - prepared9;
+  const T t77 = t74 * t76;
+  const T t78 = k7 * t77;
+  const T t79 = t67 - t73 - t78;
+  singular = ::mechgen::either(singular, t51 == T(0));
+  const T t80 = T(1) / t51;
+  const T t81 = t79 * t80;
+  const T t82 = t64 * t81;
+  const T t83 = t71 * t61;
+  const T t84 = t65 * t56;
+  const T t85 = t84 * k4;
+  const T t86 = t76 * t54;
+  const T t87 = t86 * k1;
+  const T t88 = t83 + t85 - t87;
+  const T t89 = k5 * t88;
+  const T t90 = t82 + t89;
+  const T t91 = t4 * t0;
+  const T t92 = t1 + t91;
+  const T t93 = t92 * prepared7;
+  const T t94 = t18 * t93;
+  const T t95 = k8 * x;
+  const T t96 = t18 * t4;
+  const T t97 = t96 + t21;
+  const T t98 = prepared7 * t97;
+  const T t99 = t95 + t98;
+  const T t100 = t99 - prepared10;
+  const T t101 = t94 * t100;
+  const T t102 = t1 * t0;
+  const T t103 = t102 - t4;
+  const T t104 = t103 * prepared7;
+  const T t105 = k8 * z;
+  const T t106 = t93 - t105;
+  const T t107 = t104 * t106;
+  const T t108 = k8 * y;
+  const T t109 = t15 * t4;
+  const T t110 = t109 - t37;
+  const T t111 = t110 * prepared7;
+  const T t112 = t108 + t111;
+  const T t113 = t112 + prepared11;
+  const T t114 = t15 * t93;
+  const T t115 = t113 * t114;
+  const T t116 = t101 + t107 + t115;
+  const T t117 = t116 * t80;
+  const T t118 = t44 * t117;
+  const T t119 = k9 * t113;
+  const T t120 = t118 + t119;
+  const T t121 = t44 * t81;
+  const T t122 = t76 + t121;
+  singular = ::mechgen::either(singular, t122 == T(0));
+  const T t123 = T(1) / t122;
+  const T t124 = t120 * t123;
+  const T t125 = t90 * t124;
+  const T t126 = k3 * t125;
+  const T t127 = t64 * t117;
+  const T t128 = k3 * t127;
+  const T t129 = t100 * t60;
+  const T t130 = t113 * t53;
+  const T t131 = t16 * t4;
+  const T t132 = t106 * t131;
+  const T t133 = t129 + t130 - t132;
+  const T t134 = prepared7 * t133;
+  const T t135 = t134 - t128;
+  const T t136 = t126 + t135;
+  const T t137 = t81 * t12;
+  const T t138 = t137 + t65;
+  const T t139 = k5 * t5;
+  const T t140 = t3 - t139;
+  const T t141 = k3 * t8;
+  const T t142 = t2 * k2;
+  const T t143 = z - t142;
+  const T t144 = t143 - t141;
+  const T t145 = t140 * t144;
+  const T t146 = t45 * k1;
+  const T t147 = t146 + t47;
+  const T t148 = k1 * t38;
+  const T t149 = k4 * y;
+  const T t150 = t40 + t149;
+  const T t151 = t150 - t148;
+  const T t152 = prepared12 + t151;
+  const T t153 = t147 * t152;
+  const T t154 = t153 * k10;
+  const T t155 = k5 * t29;
+  const T t156 = t28 + t155;
+  const T t157 = k6 * x;
+  const T t158 = k5 * t23;
+  const T t159 = t158 + t22;
+  const T t160 = t157 + t159;
+  const T t161 = prepared13 + t160;
+  const T t162 = t156 * t161;
+  const T t163 = k3 * t162;
+  const T t164 = t145 - t154 - t163;
+  const T t165 = t164 * t80;
+  const T t166 = t44 * t165;
+  const T t167 = t152 * k11;
+  const T t168 = t166 - t167;
+  const T t169 = t168 * t123;
+  const T t170 = t138 * t169;
+  const T t171 = t170 * k1;
+  const T t172 = t165 * t12;
+  const T t173 = t172 * k1;
+  const T t174 = t144 + t173;
+  const T t175 = t174 - t171;
+  const T t176 = t117 * t12;
+  const T t177 = k12 * t106;
+  const T t178 = t176 + t177;
+  const T t179 = t138 * t124;
+  const T t180 = t178 - t179;
+  singular = ::mechgen::either(singular, t180 == T(0));
+  const T t181 = T(1) / t180;
+  const T t182 = t175 * t181;
+  const T t183 = t136 * t182;
+  const T t184 = t169 * t90;
+  const T t185 = k1 * t184;
+  const T t186 = t144 * t56;
+  const T t187 = t186 * k4;
+  const T t188 = t161 * t61;
+  const T t189 = t188 * k1;
+  const T t190 = t152 * t54;
+  const T t191 = t187 + t189 + t190;
+  const T t192 = t64 * t165;
+  const T t193 = t192 * k1;
+  const T t194 = t191 + t193;
+  const T t195 = t194 - t185;
+  const T t196 = k3 * t195;
+  const T t197 = t183 + t196;
+  const T t198 = t27 * t81;
+  const T t199 = t198 - t71;
+  const T t200 = t199 * t124;
+  const T t201 = k13 * t200;
+  const T t202 = t27 * t117;
+  const T t203 = t202 * k13;
+  const T t204 = t100 + t203;
+  const T t205 = t204 - t201;
+  const T t206 = t182 * t205;
+  const T t207 = t27 * t165;
+  const T t208 = t161 - t207;
+  const T t209 = t169 * t199;
+  const T t210 = t208 + t209;
+  const T t211 = t210 * k14;
+  const T t212 = t206 + t211;
+  const T t213 = t148 + t150;
+  const T t214 = t213 - prepared12;
+  const T t215 = k11 * t214;
+  const T t216 = t47 - t146;
+  const T t217 = t216 * t214;
+  const T t218 = k10 * t217;
+  const T t219 = t3 + t139;
+  const T t220 = t141 + t143;
+  const T t221 = t219 * t220;
+  const T t222 = t28 - t155;
+  const T t223 = t22 - t158;
+  const T t224 = t223 - t157;
+  const T t225 = t224 - prepared13;
+  const T t226 = t222 * t225;
+  const T t227 = k3 * t226;
+  const T t228 = t218 + t221 + t227;
+  const T t229 = t228 * t80;
+  const T t230 = t44 * t229;
+  const T t231 = t215 + t230;
+  const T t232 = t231 * t123;
+  const T t233 = t138 * t232;
+  const T t234 = t229 * t12;
+  const T t235 = k5 * t220;
+  const T t236 = t234 - t235;
+  const T t237 = t233 - t236;
+  const T t238 = t237 * t181;
+  const T t239 = t238 * t205;
+  const T t240 = t27 * t229;
+  const T t241 = t225 - t240;
+  const T t242 = t232 * t199;
+  const T t243 = t241 + t242;
+  const T t244 = k13 * t243;
+  const T t245 = t239 - t244;
+  singular = ::mechgen::either(singular, t245 == T(0));
+  const T t246 = T(1) / t245;
+  const T t247 = t212 * t246;
+  const T t248 = t136 * t238;
+  const T t249 = t220 * t56;
+  const T t250 = k6 * t249;
+  const T t251 = t214 * t54;
+  const T t252 = k5 * t251;
+  const T t253 = t225 * t61;
+  const T t254 = t253 - t250 - t252;
+  const T t255 = t64 * t229;
+  const T t256 = t254 - t255;
+  const T t257 = t90 * t232;
+  const T t258 = t256 + t257;
+  const T t259 = k3 * t258;
+  const T t260 = t248 + t259;
+  const T t261 = t247 * t260;
+  const T t262 = t197 - t261;
+  const T t263 = t109 + t37;
+  const T t264 = t263 * prepared7;
+  const T t265 = t96 - t21;
+  const T t266 = prepared7 * t265;
+  const T t267 = -t95 - t266;
+  const T t268 = prepared10 + t267;
+  const T t269 = t264 * t268;
+  const T t270 = t108 + t264;
+  const T t271 = t270 - prepared11;
+  const T t272 = t266 * t271;
+  const T t273 = t269 + t272;
+  const T t274 = t44 * t25;
+  const T t275 = t40 - t39;
+  const T t276 = t27 * t275;
+  const T t277 = t274 - t276;
+  const T t278 = t102 + t4;
+  const T t279 = t278 * prepared7;
+  const T t280 = t1 - t91;
+  const T t281 = prepared7 * t280;
+  const T t282 = t281 - t105;
+  const T t283 = t279 * t282;
+  const T t284 = t281 * t18;
+  const T t285 = t284 * t268;
+  const T t286 = t15 * t281;
+  const T t287 = t286 * t271;
+  const T t288 = t283 + t285 - t287;
+  const T t289 = t288 * t80;
+  const T t290 = t277 * t289;
+  const T t291 = k3 * t290;
+  const T t292 = t273 + t291;
+  const T t293 = k6 * t292;
+  const T t294 = t40 + t39;
+  const T t295 = t294 * t71;
+  const T t296 = t69 * t76;
+  const T t297 = t295 - t296;
+  const T t298 = t81 * t277;
+  const T t299 = t297 + t298;
+  const T t300 = k9 * t271;
+  const T t301 = t44 * t289;
+  const T t302 = t301 - t300;
+  const T t303 = t302 * t123;
+  const T t304 = t299 * t303;
+  const T t305 = t304 - t293;
+  const T t306 = t277 * t117;
+  const T t307 = t113 * t98;
+  const T t308 = t100 * t111;
+  const T t309 = t307 - t308;
+  const T t310 = k6 * t309;
+  const T t311 = t306 - t310;
+  const T t312 = t299 * t124;
+  const T t313 = t311 - t312;
+  const T t314 = k12 * t282;
+  const T t315 = t289 * t12;
+  const T t316 = t315 - t314;
+  const T t317 = t138 * t303;
+  const T t318 = t316 - t317;
+  const T t319 = t318 * t181;
+  const T t320 = t313 * t319;
+  const T t321 = t305 + t320;
+  const T t322 = k8 * t321;
+  const T t323 = t313 * t238;
+  const T t324 = t40 + t148;
+  const T t325 = t225 * t324;
+  const T t326 = t223 * t214;
+  const T t327 = t325 - t326;
+  const T t328 = k5 * t327;
+  const T t329 = t229 * t277;
+  const T t330 = t329 - t328;
+  const T t331 = t299 * t232;
+  const T t332 = t330 - t331;
+  const T t333 = t323 + t332;
+  const T t334 = t205 * t319;
+  const T t335 = k8 * t334;
+  const T t336 = t27 * t289;
+  const T t337 = k8 * t268;
+  const T t338 = t336 + t337;
+  const T t339 = t303 * t199;
+  const T t340 = t338 - t339;
+  const T t341 = t340 - t335;
+  const T t342 = t341 * t246;
+  const T t343 = t333 * t342;
+  const T t344 = t322 + t343;
+  const T t345 = t136 * t319;
+  const T t346 = t90 * t303;
+  const T t347 = t64 * t289;
+  const T t348 = t271 * t53;
+  const T t349 = t268 * t60;
+  const T t350 = t282 * t131;
+  const T t351 = t348 - t349 - t350;
+  const T t352 = t351 * prepared7;
+  const T t353 = t352 * k6;
+  const T t354 = t347 - t353;
+  const T t355 = t346 - t354;
+  const T t356 = k3 * t355;
+  const T t357 = t345 - t356;
+  const T t358 = k8 * t357;
+  const T t359 = t260 * t342;
+  const T t360 = t358 + t359;
+  singular = ::mechgen::either(singular, t262 == T(0));
+  const T t361 = t360 / t262;
+  const T t362 = t247 * t333;
+  const T t363 = t313 * t182;
+  const T t364 = t165 * t277;
+  const T t365 = t40 - t148;
+  const T t366 = t161 * t365;
+  const T t367 = t159 * t152;
+  const T t368 = t366 - t367;
+  const T t369 = k5 * t368;
+  const T t370 = t364 - t369;
+  const T t371 = t169 * t299;
+  const T t372 = t370 - t371;
+  const T t373 = t372 * k1;
+  const T t374 = t363 - t373;
+  const T t375 = t362 - t374;
+  const T t376 = t361 * t375;
+  const T t377 = t344 + t376;
+  const T t378 = t51 * t262 * t377 * t245 * t180 * t122;
+  const T t379 = k0 * t378;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t379), singular)))) {
+    out[0] = t379;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t379));
+  ::mechgen::store_if_ok(status, out[0], t379);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
+  const std::array<T, 6> q = {in[0], in[1], in[2], in[3], in[4], in[5]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
+  const std::array<T, 6> home_q = {::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f), ::mechgen::constant<T>(0.8486414901857371, 0.8486415f)};
+  const std::array<T, 6> home_u = {T(0), T(0), ::mechgen::constant<T>(0.8, 0.8f), T(0), T(0), T(0)};
+  std::array<T, 6> u{};
+  Status status = detail::forward_kinematics_initial_guess(prepared, in, u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 6>& at, std::array<T, 6>& estimate, bool& contracted) noexcept {
+        std::array<T, 6> in_at = in;
+        for (std::size_t i = 0; i < 6; ++i) in_at[i] = at[i];
+        return detail::forward_kinematics_converge(prepared, in_at, estimate, &contracted);
+      },
+      [&](const std::array<T, 6>& at, const std::array<T, 6>& estimate, T& det) noexcept {
+        std::array<T, 12> coordinates{};
+        for (std::size_t i = 0; i < 6; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 6; ++i) coordinates[6 + i] = estimate[i];
+        std::array<T, 1> measures{};
+        const Status measured = detail::forward_kinematics_mode_determinant(prepared, coordinates, measures);
+        det = measures[0];
+        return measured;
+      },
+      [&](std::array<T, 6>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 6> home_in{};
+        for (std::size_t i = 0; i < 6; ++i) home_in[i] = home_q[i];
+        return detail::forward_kinematics_initial_guess(prepared, home_in, start);
+      });
+  if (status != Status::ok) return status;
+  return detail::forward_kinematics_finish(prepared, in, u, out);
+}
+
 }  // namespace mechgen::gough_stewart

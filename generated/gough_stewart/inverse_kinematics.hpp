@@ -216,4 +216,258 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   return status;
 }
 
+/// inverse_kinematics's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseKinematicsPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_kinematics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k4 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T t0 = p.R_b * k0;
+  const T t1 = k1 * p.R_b;
+  const T t2 = p.R_b * k2;
+  const T t3 = k3 * p.R_b;
+  const T t4 = k4 * p.R_b;
+  const T t5 = p.R_b * k5;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_kinematics(const Params<T>& p, InverseKinematicsPrepared<T>& prepared) noexcept {
+  InverseKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_kinematics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_kinematics and its details again, reading prepare_inverse_kinematics's values instead of Params.
+
+/// The actuated coordinates that place the dependent (task) coordinates, closed form.
+/// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
+/// out: L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
+  const T y = in[1];
+  const T yaw = in[3];
+  const T pitch = in[4];
+  const T roll = in[5];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T z = in[2];
+  const T x = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/24*pow(24, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.07179676972449082, 0.07179677f);  // (pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -2))
+  const T k4 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k5 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k7 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k8 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k9 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // (1/24*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), 1/2))
+  const T k12 = ::mechgen::constant<T>(13.928203230275509, 13.928204f);  // (pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), 2))
+  const T k13 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = k0 * y;
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
+  const T t3 = t1 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
+  const T t6 = t4 * t5;
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
+  const T t9 = t7 * t8;
+  const T t10 = t1 * t9;
+  const T t11 = t6 + t10;
+  const T t12 = t3 - t11;
+  const T t13 = t12 * prepared0;
+  const T t14 = t0 + t13;
+  const T t15 = t14 + prepared1;
+  const T t16 = t15 * t15;
+  const T t17 = k0 * z;
+  const T t18 = t2 * t8;
+  const T t19 = t7 + t18;
+  const T t20 = t19 * prepared0;
+  const T t21 = t20 - t17;
+  const T t22 = t21 * t21;
+  const T t23 = k0 * x;
+  const T t24 = t4 * t2;
+  const T t25 = t1 * t5;
+  const T t26 = t4 * t9;
+  const T t27 = t25 - t26;
+  const T t28 = t24 + t27;
+  const T t29 = prepared0 * t28;
+  const T t30 = t23 + t29;
+  const T t31 = t30 - prepared2;
+  const T t32 = t31 * t31;
+  const T t33 = t16 + t22 + t32;
+  const T t34 = sqrt(t33);
+  const T t35 = t34 * k1;
+  const T t36 = t3 + t11;
+  const T t37 = t36 * prepared0;
+  const T t38 = t0 + t37;
+  const T t39 = t38 - prepared1;
+  const T t40 = t39 * t39;
+  const T t41 = t24 - t27;
+  const T t42 = prepared0 * t41;
+  const T t43 = -t23 - t42;
+  const T t44 = prepared2 + t43;
+  const T t45 = t44 * t44;
+  const T t46 = t7 - t18;
+  const T t47 = prepared0 * t46;
+  const T t48 = t47 - t17;
+  const T t49 = t48 * t48;
+  const T t50 = t40 + t45 + t49;
+  const T t51 = sqrt(t50);
+  const T t52 = t51 * k1;
+  const T t53 = prepared0 * t11;
+  const T t54 = k4 * t53;
+  const T t55 = prepared0 * t2;
+  const T t56 = t1 * t55;
+  const T t57 = k5 * y;
+  const T t58 = t56 + t57;
+  const T t59 = t54 + t58;
+  const T t60 = t59 - prepared3;
+  const T t61 = t60 * t60;
+  const T t62 = k3 * t61;
+  const T t63 = prepared0 * t27;
+  const T t64 = t4 * t55;
+  const T t65 = k6 * t64;
+  const T t66 = k7 * x;
+  const T t67 = t65 + t66;
+  const T t68 = t63 - t67;
+  const T t69 = t68 - prepared4;
+  const T t70 = t69 * t69;
+  const T t71 = t8 * t55;
+  const T t72 = k9 * t71;
+  const T t73 = prepared0 * t7;
+  const T t74 = t73 * k10;
+  const T t75 = z - t74;
+  const T t76 = t72 + t75;
+  const T t77 = t76 * t76;
+  const T t78 = k8 * t77;
+  const T t79 = t62 + t70 + t78;
+  const T t80 = sqrt(t79);
+  const T t81 = k2 * t80;
+  const T t82 = x * k5;
+  const T t83 = k4 * t64;
+  const T t84 = t83 - t82;
+  const T t85 = t63 + t84;
+  const T t86 = t85 - prepared5;
+  const T t87 = t86 * t86;
+  const T t88 = k6 * t53;
+  const T t89 = k7 * y;
+  const T t90 = t56 - t89;
+  const T t91 = t90 - t88;
+  const T t92 = prepared6 + t91;
+  const T t93 = t92 * t92;
+  const T t94 = t93 * k12;
+  const T t95 = t71 * k10;
+  const T t96 = k9 * t73;
+  const T t97 = z + t96;
+  const T t98 = t95 + t97;
+  const T t99 = t98 * t98;
+  const T t100 = k13 * t99;
+  const T t101 = t87 + t94 + t100;
+  const T t102 = sqrt(t101);
+  const T t103 = k11 * t102;
+  const T t104 = t88 + t90;
+  const T t105 = t104 - prepared6;
+  const T t106 = t105 * t105;
+  const T t107 = t63 - t84;
+  const T t108 = prepared5 + t107;
+  const T t109 = t108 * t108;
+  const T t110 = t109 * k3;
+  const T t111 = t97 - t95;
+  const T t112 = t111 * t111;
+  const T t113 = k8 * t112;
+  const T t114 = t106 + t110 + t113;
+  const T t115 = sqrt(t114);
+  const T t116 = k2 * t115;
+  const T t117 = t75 - t72;
+  const T t118 = t117 * t117;
+  const T t119 = t118 * k13;
+  const T t120 = t58 - t54;
+  const T t121 = prepared3 + t120;
+  const T t122 = t121 * t121;
+  const T t123 = t63 + t67;
+  const T t124 = prepared4 + t123;
+  const T t125 = t124 * t124;
+  const T t126 = t125 * k12;
+  const T t127 = t119 + t122 + t126;
+  const T t128 = sqrt(t127);
+  const T t129 = t128 * k11;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t35, t52, t81, t103, t116, t129)))) {
+    out[0] = t35;
+    out[1] = t52;
+    out[2] = t81;
+    out[3] = t103;
+    out[4] = t116;
+    out[5] = t129;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  outside = ::mechgen::either(outside, !(t50 >= T(0)));
+  outside = ::mechgen::either(outside, !(t79 >= T(0)));
+  outside = ::mechgen::either(outside, !(t101 >= T(0)));
+  outside = ::mechgen::either(outside, !(t114 >= T(0)));
+  outside = ::mechgen::either(outside, !(t127 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t35, t52, t81, t103, t116, t129));
+  ::mechgen::store_if_ok(status, out[0], t35);
+  ::mechgen::store_if_ok(status, out[1], t52);
+  ::mechgen::store_if_ok(status, out[2], t81);
+  ::mechgen::store_if_ok(status, out[3], t103);
+  ::mechgen::store_if_ok(status, out[4], t116);
+  ::mechgen::store_if_ok(status, out[5], t129);
+  return status;
+}
+
 }  // namespace mechgen::gough_stewart

@@ -482,4 +482,521 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_velocity's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseVelocityPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k4 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T t0 = p.R_b * k0;
+  const T t1 = k1 * p.R_b;
+  const T t2 = p.R_b * k2;
+  const T t3 = k3 * p.R_b;
+  const T t4 = k4 * p.R_b;
+  const T t5 = p.R_b * k5;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_velocity(const Params<T>& p, InverseVelocityPrepared<T>& prepared) noexcept {
+  InverseVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_velocity and its details again, reading prepare_inverse_velocity's values instead of Params.
+
+/// The actuated rates that produce given task rates at a pose.
+/// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad], x_d [m/s], y_d [m/s], z_d [m/s], yaw_d [rad/s], pitch_d [rad/s], roll_d [rad/s]
+/// out: L1_d [m/s], L2_d [m/s], L3_d [m/s], L4_d [m/s], L5_d [m/s], L6_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_velocity(const InverseVelocityPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 6>& out) noexcept {
+  const T y = in[1];
+  const T yaw = in[3];
+  const T pitch = in[4];
+  const T roll = in[5];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T z = in[2];
+  const T x = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T y_d = in[7];
+  const T x_d = in[6];
+  const T roll_d = in[11];
+  const T pitch_d = in[10];
+  const T yaw_d = in[9];
+  const T z_d = in[8];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k1 = ::mechgen::constant<T>(-1.4142135623730951, -1.4142135f);  // (-1*pow(2, 1/2))
+  const T k2 = ::mechgen::constant<T>(-1.9318516525781366, -1.9318516f);  // ((3 + pow(3, 1/2))*-1/12*pow(24, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.07179676972449082, 0.07179677f);  // (pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -2))
+  const T k4 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k5 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k8 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k9 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k11 = ::mechgen::constant<T>(-0.5176380902050415, -0.5176381f);  // (-1/12*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), 1/2))
+  const T k12 = ::mechgen::constant<T>(13.928203230275509, 13.928204f);  // (pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), 2))
+  const T k13 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k14 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
+  const T k15 = ::mechgen::constant<T>(1.9318516525781366, 1.9318516f);  // ((3 + pow(3, 1/2))*1/6*pow(6, 1/2))
+  const T k16 = ::mechgen::constant<T>(0.06935035412101476, 0.069350354f);  // (1/12*pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k17 = ::mechgen::constant<T>(3.6048842600537525, 3.6048841f);  // (-1/12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k18 = ::mechgen::constant<T>(4.0, 4.0f);  // (-24*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), -1))
+  const T k19 = ::mechgen::constant<T>(0.5, 0.5f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*-1/12)
+  const T k20 = ::mechgen::constant<T>(0.5176380902050415, 0.5176381f);  // ((-3 + pow(3, 1/2))*-1/6*pow(6, 1/2))
+  const T k21 = ::mechgen::constant<T>(-1.0, -1.0f);  // (-1/12*pow(24, 1/2)*pow(6, 1/2))
+  const T k22 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*-1/24*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), -1/2))
+  const T k23 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1/12*pow((3 + pow(3, 1/2)), -1)*pow(24, 1/2)*pow(6, 1/2))
+  const T k24 = ::mechgen::constant<T>(-0.9659258262890683, -0.9659258f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*1/24*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), -1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = k0 * y;
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
+  const T t3 = t1 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
+  const T t6 = t4 * t5;
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
+  const T t9 = t1 * t8;
+  const T t10 = t7 * t9;
+  const T t11 = t6 + t10;
+  const T t12 = t3 - t11;
+  const T t13 = t12 * prepared0;
+  const T t14 = t0 + t13;
+  const T t15 = t14 + prepared1;
+  const T t16 = t15 * t15;
+  const T t17 = k0 * z;
+  const T t18 = t2 * t8;
+  const T t19 = t7 + t18;
+  const T t20 = t19 * prepared0;
+  const T t21 = t20 - t17;
+  const T t22 = t21 * t21;
+  const T t23 = k0 * x;
+  const T t24 = t4 * t2;
+  const T t25 = t1 * t5;
+  const T t26 = t4 * t8;
+  const T t27 = t7 * t26;
+  const T t28 = t25 - t27;
+  const T t29 = t24 + t28;
+  const T t30 = prepared0 * t29;
+  const T t31 = t23 + t30;
+  const T t32 = t31 - prepared2;
+  const T t33 = t32 * t32;
+  const T t34 = t16 + t22 + t33;
+  outside = ::mechgen::either(outside, !(t34 >= T(0)));
+  const T t35 = sqrt(t34);
+  const T t36 = t35 * k1;
+  const T t37 = t3 + t11;
+  const T t38 = t37 * prepared0;
+  const T t39 = t0 + t38;
+  const T t40 = t39 - prepared1;
+  const T t41 = t40 * t40;
+  const T t42 = t24 - t28;
+  const T t43 = prepared0 * t42;
+  const T t44 = -t23 - t43;
+  const T t45 = prepared2 + t44;
+  const T t46 = t45 * t45;
+  const T t47 = t7 - t18;
+  const T t48 = prepared0 * t47;
+  const T t49 = t48 - t17;
+  const T t50 = t49 * t49;
+  const T t51 = t41 + t46 + t50;
+  outside = ::mechgen::either(outside, !(t51 >= T(0)));
+  const T t52 = sqrt(t51);
+  const T t53 = t52 * k1;
+  const T t54 = prepared0 * t11;
+  const T t55 = k4 * t54;
+  const T t56 = prepared0 * t2;
+  const T t57 = t1 * t56;
+  const T t58 = k5 * y;
+  const T t59 = t57 + t58;
+  const T t60 = t55 + t59;
+  const T t61 = t60 - prepared3;
+  const T t62 = t61 * t61;
+  const T t63 = k3 * t62;
+  const T t64 = k6 * x;
+  const T t65 = t4 * t56;
+  const T t66 = k7 * t65;
+  const T t67 = prepared0 * t28;
+  const T t68 = t67 - t66;
+  const T t69 = t68 - t64;
+  const T t70 = t69 - prepared4;
+  const T t71 = t70 * t70;
+  const T t72 = t8 * t56;
+  const T t73 = k9 * t72;
+  const T t74 = prepared0 * t7;
+  const T t75 = t74 * k10;
+  const T t76 = z - t75;
+  const T t77 = t73 + t76;
+  const T t78 = t77 * t77;
+  const T t79 = k8 * t78;
+  const T t80 = t63 + t71 + t79;
+  outside = ::mechgen::either(outside, !(t80 >= T(0)));
+  const T t81 = sqrt(t80);
+  const T t82 = k2 * t81;
+  const T t83 = x * k5;
+  const T t84 = k4 * t65;
+  const T t85 = t67 + t84;
+  const T t86 = t85 - t83;
+  const T t87 = t86 - prepared5;
+  const T t88 = t87 * t87;
+  const T t89 = k7 * t54;
+  const T t90 = k6 * y;
+  const T t91 = t57 - t90;
+  const T t92 = t91 - t89;
+  const T t93 = prepared6 + t92;
+  const T t94 = t93 * t93;
+  const T t95 = t94 * k12;
+  const T t96 = t72 * k10;
+  const T t97 = k9 * t74;
+  const T t98 = z + t97;
+  const T t99 = t96 + t98;
+  const T t100 = t99 * t99;
+  const T t101 = k13 * t100;
+  const T t102 = t88 + t95 + t101;
+  outside = ::mechgen::either(outside, !(t102 >= T(0)));
+  const T t103 = sqrt(t102);
+  const T t104 = k11 * t103;
+  const T t105 = t89 + t91;
+  const T t106 = t105 - prepared6;
+  const T t107 = t106 * t106;
+  const T t108 = t67 - t84;
+  const T t109 = t83 + t108;
+  const T t110 = prepared5 + t109;
+  const T t111 = t110 * t110;
+  const T t112 = t111 * k3;
+  const T t113 = t98 - t96;
+  const T t114 = t113 * t113;
+  const T t115 = k8 * t114;
+  const T t116 = t107 + t112 + t115;
+  outside = ::mechgen::either(outside, !(t116 >= T(0)));
+  const T t117 = sqrt(t116);
+  const T t118 = t117 * k2;
+  const T t119 = t76 - t73;
+  const T t120 = t119 * t119;
+  const T t121 = t120 * k13;
+  const T t122 = t59 - t55;
+  const T t123 = prepared3 + t122;
+  const T t124 = t123 * t123;
+  const T t125 = t66 + t67;
+  const T t126 = t64 + t125;
+  const T t127 = prepared4 + t126;
+  const T t128 = t127 * t127;
+  const T t129 = t128 * k12;
+  const T t130 = t121 + t124 + t129;
+  outside = ::mechgen::either(outside, !(t130 >= T(0)));
+  const T t131 = sqrt(t130);
+  const T t132 = k11 * t131;
+  const T t133 = t15 * y_d;
+  const T t134 = x_d * t32;
+  const T t135 = t7 * t6;
+  const T t136 = t135 + t9;
+  const T t137 = t32 * t136;
+  const T t138 = t7 * t25;
+  const T t139 = t138 - t26;
+  const T t140 = t15 * t139;
+  const T t141 = t5 * t2;
+  const T t142 = t21 * t141;
+  const T t143 = t137 + t140 - t142;
+  const T t144 = prepared0 * t143;
+  const T t145 = t144 * roll_d;
+  const T t146 = t4 * t20;
+  const T t147 = t146 * t32;
+  const T t148 = t7 * t8;
+  const T t149 = t148 - t2;
+  const T t150 = t149 * prepared0;
+  const T t151 = t150 * t21;
+  const T t152 = t1 * t20;
+  const T t153 = t15 * t152;
+  const T t154 = t147 + t151 + t153;
+  const T t155 = pitch_d * t154;
+  const T t156 = t15 * t30;
+  const T t157 = t32 * t13;
+  const T t158 = t156 - t157;
+  const T t159 = yaw_d * t158;
+  const T t160 = t145 + t155 - t159;
+  const T t161 = t160 * k14;
+  const T t162 = t161 - t134;
+  const T t163 = z_d * t21;
+  const T t164 = t162 + t163;
+  const T t165 = t164 - t133;
+  const T t166 = k0 * t165;
+  const T t167 = t148 + t2;
+  const T t168 = t167 * prepared0;
+  const T t169 = t168 * t49;
+  const T t170 = t48 * t4;
+  const T t171 = t170 * t45;
+  const T t172 = t1 * t48;
+  const T t173 = t172 * t40;
+  const T t174 = t169 + t171 - t173;
+  const T t175 = pitch_d * t174;
+  const T t176 = t40 * t139;
+  const T t177 = t45 * t136;
+  const T t178 = t49 * t141;
+  const T t179 = t176 - t177 - t178;
+  const T t180 = t179 * prepared0;
+  const T t181 = t180 * roll_d;
+  const T t182 = t38 * t45;
+  const T t183 = t43 * t40;
+  const T t184 = t182 + t183;
+  const T t185 = yaw_d * t184;
+  const T t186 = t181 + t185;
+  const T t187 = x_d * t45;
+  const T t188 = z_d * t49;
+  const T t189 = y_d * t40;
+  const T t190 = t187 + t188 - t189;
+  const T t191 = t190 * k0;
+  const T t192 = t191 - t186;
+  const T t193 = t192 - t175;
+  const T t194 = t56 * t5;
+  const T t195 = t77 * t194;
+  const T t196 = k6 * t195;
+  const T t197 = prepared0 * t139;
+  const T t198 = t61 * t197;
+  const T t199 = k7 * t198;
+  const T t200 = prepared0 * t136;
+  const T t201 = t70 * t200;
+  const T t202 = t201 - t196 - t199;
+  const T t203 = t202 * roll_d;
+  const T t204 = t203 * k9;
+  const T t205 = t56 * t9;
+  const T t206 = t205 * k4;
+  const T t207 = t1 * t74;
+  const T t208 = t207 - t206;
+  const T t209 = t208 * t61;
+  const T t210 = k16 * t209;
+  const T t211 = t8 * t74;
+  const T t212 = k7 * t56;
+  const T t213 = t211 + t212;
+  const T t214 = t213 * t77;
+  const T t215 = t56 * t26;
+  const T t216 = t4 * t74;
+  const T t217 = k7 * t216;
+  const T t218 = t215 - t217;
+  const T t219 = t218 * t70;
+  const T t220 = k9 * t219;
+  const T t221 = t210 + t214 + t220;
+  const T t222 = pitch_d * t221;
+  const T t223 = y_d * t61;
+  const T t224 = k7 * t223;
+  const T t225 = x_d * t70;
+  const T t226 = z_d * t77;
+  const T t227 = t226 * k6;
+  const T t228 = t57 + t55;
+  const T t229 = t70 * t228;
+  const T t230 = t68 * t61;
+  const T t231 = t229 - t230;
+  const T t232 = yaw_d * t231;
+  const T t233 = t232 * k10;
+  const T t234 = t204 + t222 - t224 + t225 - t227 - t233;
+  const T t235 = k15 * t234;
+  const T t236 = t56 * k4;
+  const T t237 = t211 - t236;
+  const T t238 = t237 * t99;
+  const T t239 = k4 * t216;
+  const T t240 = t215 + t239;
+  const T t241 = t87 * t240;
+  const T t242 = t241 * k10;
+  const T t243 = k7 * t205;
+  const T t244 = t243 + t207;
+  const T t245 = t93 * t244;
+  const T t246 = t245 * k17;
+  const T t247 = t238 + t242 + t246;
+  const T t248 = pitch_d * t247;
+  const T t249 = t87 * x_d;
+  const T t250 = t248 + t249;
+  const T t251 = t250 * k6;
+  const T t252 = t93 * y_d;
+  const T t253 = t252 * k5;
+  const T t254 = z_d * t99;
+  const T t255 = k18 * t254;
+  const T t256 = t253 - t255;
+  const T t257 = t93 * t85;
+  const T t258 = t57 - t89;
+  const T t259 = t87 * t258;
+  const T t260 = t257 - t259;
+  const T t261 = yaw_d * t260;
+  const T t262 = t256 - t261;
+  const T t263 = t93 * t197;
+  const T t264 = t99 * t194;
+  const T t265 = t264 * k6;
+  const T t266 = t87 * t200;
+  const T t267 = k7 * t266;
+  const T t268 = t263 - t265 + t267;
+  const T t269 = t268 * roll_d;
+  const T t270 = t262 + t269;
+  const T t271 = t251 + t270;
+  const T t272 = t271 * k19;
+  const T t273 = x_d * t110;
+  const T t274 = t57 + t89;
+  const T t275 = t274 * t110;
+  const T t276 = t108 * t106;
+  const T t277 = t275 - t276;
+  const T t278 = yaw_d * t277;
+  const T t279 = k9 * t278;
+  const T t280 = z_d * t113;
+  const T t281 = t280 * k5;
+  const T t282 = t279 + t281;
+  const T t283 = y_d * t106;
+  const T t284 = t283 * k4;
+  const T t285 = t211 + t236;
+  const T t286 = t113 * t285;
+  const T t287 = t215 - t239;
+  const T t288 = t287 * t110;
+  const T t289 = t288 * k10;
+  const T t290 = t207 - t243;
+  const T t291 = t290 * t106;
+  const T t292 = k17 * t291;
+  const T t293 = t286 - t289 - t292;
+  const T t294 = pitch_d * t293;
+  const T t295 = t284 - t294;
+  const T t296 = t110 * t200;
+  const T t297 = t113 * t194;
+  const T t298 = t297 * k5;
+  const T t299 = t106 * t197;
+  const T t300 = t299 * k4;
+  const T t301 = t296 + t298 - t300;
+  const T t302 = t301 * roll_d;
+  const T t303 = t302 * k10;
+  const T t304 = t295 + t303;
+  const T t305 = t304 - t282;
+  const T t306 = t305 - t273;
+  const T t307 = k20 * t306;
+  const T t308 = y_d * t123;
+  const T t309 = t308 * k6;
+  const T t310 = t57 - t55;
+  const T t311 = t127 * t310;
+  const T t312 = t125 * t123;
+  const T t313 = t311 - t312;
+  const T t314 = yaw_d * t313;
+  const T t315 = t119 * t194;
+  const T t316 = t315 * k5;
+  const T t317 = t127 * t200;
+  const T t318 = t317 * k4;
+  const T t319 = t123 * t197;
+  const T t320 = t316 + t318 + t319;
+  const T t321 = t320 * roll_d;
+  const T t322 = z_d * t119;
+  const T t323 = k18 * t322;
+  const T t324 = x_d * t127;
+  const T t325 = t211 - t212;
+  const T t326 = t325 * t119;
+  const T t327 = t206 + t207;
+  const T t328 = t327 * t123;
+  const T t329 = t328 * k16;
+  const T t330 = t215 + t217;
+  const T t331 = t330 * t127;
+  const T t332 = k9 * t331;
+  const T t333 = t326 - t329 - t332;
+  const T t334 = pitch_d * t333;
+  const T t335 = t324 + t334;
+  const T t336 = k5 * t335;
+  const T t337 = t314 - t309 + t321 - t323 - t336;
+  const T t338 = t337 * k19;
+  const T t339 = t133 - t164;
+  const T t340 = t339 / t35;
+  const T t341 = t175 - t192;
+  const T t342 = t341 / t52;
+  const T t343 = t342 * k14;
+  const T t344 = t234 / t81;
+  const T t345 = k21 * t344;
+  const T t346 = -t251 - t270;
+  const T t347 = t346 / t103;
+  const T t348 = t347 * k22;
+  const T t349 = t273 - t305;
+  const T t350 = t349 / t117;
+  const T t351 = t350 * k23;
+  const T t352 = t337 / t131;
+  const T t353 = t352 * k24;
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(t36);
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(t53);
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(t82);
+  const bool pivot3_ok = ::mechgen::pivot_acceptable(t104);
+  const bool pivot4_ok = ::mechgen::pivot_acceptable(t118);
+  const bool pivot5_ok = ::mechgen::pivot_acceptable(t132);
+  std::array<T, 6> solution0 = {t340, t343, t345, t348, t351, t353};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 36> system0 = {
+        t36, T(0), T(0), T(0), T(0), T(0),
+        T(0), t53, T(0), T(0), T(0), T(0),
+        T(0), T(0), t82, T(0), T(0), T(0),
+        T(0), T(0), T(0), t104, T(0), T(0),
+        T(0), T(0), T(0), T(0), t118, T(0),
+        T(0), T(0), T(0), T(0), T(0), t132};
+    solution0 = {t166, t193, t235, t272, t307, t338};
+    if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t354 = t35 * t52 * t117 * t131 * t81 * t103;
+  const T t355 = t34 * t80 * t130 * t51 * t116 * t102;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t354, t355));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]), singular)))) {
+    out[0] = solution0[0];
+    out[1] = solution0[1];
+    out[2] = solution0[2];
+    out[3] = solution0[3];
+    out[4] = solution0[4];
+    out[5] = solution0[5];
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(solution0[0], solution0[1], solution0[2], solution0[3], solution0[4], solution0[5]));
+  ::mechgen::store_if_ok(status, out[0], solution0[0]);
+  ::mechgen::store_if_ok(status, out[1], solution0[1]);
+  ::mechgen::store_if_ok(status, out[2], solution0[2]);
+  ::mechgen::store_if_ok(status, out[3], solution0[3]);
+  ::mechgen::store_if_ok(status, out[4], solution0[4]);
+  ::mechgen::store_if_ok(status, out[5], solution0[5]);
+  return status;
+}
+
 }  // namespace mechgen::gough_stewart

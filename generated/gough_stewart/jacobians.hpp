@@ -473,4 +473,515 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   return status;
 }
 
+/// jacobians's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_jacobians computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of jacobians that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct JacobiansPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status jacobians_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k4 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * k1;
+  const T t2 = k2 * p.R_b;
+  const T t3 = p.R_b * k3;
+  const T t4 = k4 * p.R_b;
+  const T t5 = p.R_b * k5;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes jacobians's prepared values from the parameters: Status::ok, or the status every call
+/// of jacobians with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_jacobians(const Params<T>& p, JacobiansPrepared<T>& prepared) noexcept {
+  JacobiansPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::jacobians_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// jacobians and its details again, reading prepare_jacobians's values instead of Params.
+
+/// The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose.
+/// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
+/// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_1_3, Gamma_dep_1_4, Gamma_dep_1_5, Gamma_dep_1_6, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_dep_2_3, Gamma_dep_2_4, Gamma_dep_2_5, Gamma_dep_2_6, Gamma_dep_3_1, Gamma_dep_3_2, Gamma_dep_3_3, Gamma_dep_3_4, Gamma_dep_3_5, Gamma_dep_3_6, Gamma_dep_4_1, Gamma_dep_4_2, Gamma_dep_4_3, Gamma_dep_4_4, Gamma_dep_4_5, Gamma_dep_4_6, Gamma_dep_5_1, Gamma_dep_5_2, Gamma_dep_5_3, Gamma_dep_5_4, Gamma_dep_5_5, Gamma_dep_5_6, Gamma_dep_6_1, Gamma_dep_6_2, Gamma_dep_6_3, Gamma_dep_6_4, Gamma_dep_6_5, Gamma_dep_6_6, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_1_3, Gamma_ind_1_4, Gamma_ind_1_5, Gamma_ind_1_6, Gamma_ind_2_1, Gamma_ind_2_2, Gamma_ind_2_3, Gamma_ind_2_4, Gamma_ind_2_5, Gamma_ind_2_6, Gamma_ind_3_1, Gamma_ind_3_2, Gamma_ind_3_3, Gamma_ind_3_4, Gamma_ind_3_5, Gamma_ind_3_6, Gamma_ind_4_1, Gamma_ind_4_2, Gamma_ind_4_3, Gamma_ind_4_4, Gamma_ind_4_5, Gamma_ind_4_6, Gamma_ind_5_1, Gamma_ind_5_2, Gamma_ind_5_3, Gamma_ind_5_4, Gamma_ind_5_5, Gamma_ind_5_6, Gamma_ind_6_1, Gamma_ind_6_2, Gamma_ind_6_3, Gamma_ind_6_4, Gamma_ind_6_5, Gamma_ind_6_6 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> jacobians(const JacobiansPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 72>& out) noexcept {
+  const T x = in[6];
+  const T prepared0 = prepared[0];
+  const T yaw = in[9];
+  const T pitch = in[10];
+  const T roll = in[11];
+  const T prepared1 = prepared[1];
+  const T y = in[7];
+  const T prepared2 = prepared[2];
+  const T z = in[8];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T L1 = in[0];
+  const T L2 = in[1];
+  const T L3 = in[2];
+  const T L4 = in[3];
+  const T L5 = in[4];
+  const T L6 = in[5];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(1.9318516525781366, 1.9318516f);  // ((3 + pow(3, 1/2))*1/6*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5176380902050415, 0.5176381f);  // ((-3 + pow(3, 1/2))*-1/6*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k6 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.5, 0.5f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*-1/12)
+  const T k10 = ::mechgen::constant<T>(0.06935035412101476, 0.069350354f);  // (1/12*pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k11 = ::mechgen::constant<T>(1.8660254037844386, 1.8660254f);  // (1/12*pow((3 + pow(3, 1/2)), 2))
+  const T k12 = ::mechgen::constant<T>(3.6048842600537525, 3.6048841f);  // (-1/12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k13 = ::mechgen::constant<T>(0.13397459621556135, 0.1339746f);  // (1/12*pow((-3 + pow(3, 1/2)), 2))
+  const T t0 = k0 * x;
+  const T t1 = cos(yaw);
+  const T t2 = cos(pitch);
+  const T t3 = t1 * t2;
+  const T t4 = sin(yaw);
+  const T t5 = cos(roll);
+  const T t6 = t4 * t5;
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
+  const T t9 = t1 * t8;
+  const T t10 = t7 * t9;
+  const T t11 = t6 - t10;
+  const T t12 = t3 + t11;
+  const T t13 = prepared0 * t12;
+  const T t14 = t0 + t13;
+  const T t15 = t14 - prepared1;
+  const T t16 = k0 * t15;
+  const T t17 = k0 * y;
+  const T t18 = t4 * t2;
+  const T t19 = t1 * t5;
+  const T t20 = t4 * t8;
+  const T t21 = t7 * t20;
+  const T t22 = t19 + t21;
+  const T t23 = t18 - t22;
+  const T t24 = t23 * prepared0;
+  const T t25 = t17 + t24;
+  const T t26 = t25 + prepared2;
+  const T t27 = k0 * t26;
+  const T t28 = k0 * z;
+  const T t29 = t2 * t8;
+  const T t30 = t7 + t29;
+  const T t31 = t30 * prepared0;
+  const T t32 = t28 - t31;
+  const T t33 = k0 * t32;
+  const T t34 = t26 * t13;
+  const T t35 = t15 * t24;
+  const T t36 = t34 - t35;
+  const T t37 = t1 * t31;
+  const T t38 = t37 * t15;
+  const T t39 = t7 * t8;
+  const T t40 = t39 - t2;
+  const T t41 = t40 * prepared0;
+  const T t42 = t31 - t28;
+  const T t43 = t41 * t42;
+  const T t44 = t4 * t31;
+  const T t45 = t26 * t44;
+  const T t46 = -t38 - t43 - t45;
+  const T t47 = t7 * t19;
+  const T t48 = t47 + t20;
+  const T t49 = t15 * t48;
+  const T t50 = t7 * t6;
+  const T t51 = t50 - t9;
+  const T t52 = t26 * t51;
+  const T t53 = t5 * t2;
+  const T t54 = t42 * t53;
+  const T t55 = t54 - t49 - t52;
+  const T t56 = t55 * prepared0;
+  const T t57 = t3 - t11;
+  const T t58 = prepared0 * t57;
+  const T t59 = -t0 - t58;
+  const T t60 = -prepared1 - t59;
+  const T t61 = k0 * t60;
+  const T t62 = t18 + t22;
+  const T t63 = t62 * prepared0;
+  const T t64 = t17 + t63;
+  const T t65 = t64 - prepared2;
+  const T t66 = k0 * t65;
+  const T t67 = t7 - t29;
+  const T t68 = prepared0 * t67;
+  const T t69 = t28 - t68;
+  const T t70 = t69 * k0;
+  const T t71 = prepared1 + t59;
+  const T t72 = t63 * t71;
+  const T t73 = t58 * t65;
+  const T t74 = t72 + t73;
+  const T t75 = t39 + t2;
+  const T t76 = t75 * prepared0;
+  const T t77 = t68 - t28;
+  const T t78 = t76 * t77;
+  const T t79 = t68 * t1;
+  const T t80 = t79 * t71;
+  const T t81 = t4 * t68;
+  const T t82 = t81 * t65;
+  const T t83 = t78 + t80 - t82;
+  const T t84 = t65 * t51;
+  const T t85 = t71 * t48;
+  const T t86 = t77 * t53;
+  const T t87 = t84 - t85 - t86;
+  const T t88 = t87 * prepared0;
+  const T t89 = k1 * x;
+  const T t90 = prepared0 * t2;
+  const T t91 = t1 * t90;
+  const T t92 = k2 * t91;
+  const T t93 = prepared0 * t11;
+  const T t94 = t93 - t92;
+  const T t95 = t94 - t89;
+  const T t96 = prepared3 - t95;
+  const T t97 = t96 * k3;
+  const T t98 = prepared0 * t22;
+  const T t99 = k5 * t98;
+  const T t100 = t4 * t90;
+  const T t101 = k6 * y;
+  const T t102 = t100 + t101;
+  const T t103 = t99 + t102;
+  const T t104 = t103 - prepared4;
+  const T t105 = k4 * t104;
+  const T t106 = t8 * t90;
+  const T t107 = k7 * t106;
+  const T t108 = prepared0 * t7;
+  const T t109 = t108 * k8;
+  const T t110 = z - t109;
+  const T t111 = t107 + t110;
+  const T t112 = T(2) * t111;
+  const T t113 = t95 - prepared3;
+  const T t114 = t100 + t99;
+  const T t115 = t113 * t114;
+  const T t116 = t94 * t104;
+  const T t117 = t115 - t116;
+  const T t118 = k9 * t117;
+  const T t119 = t90 * t20;
+  const T t120 = t119 * k5;
+  const T t121 = t4 * t108;
+  const T t122 = t121 - t120;
+  const T t123 = t122 * t104;
+  const T t124 = k10 * t123;
+  const T t125 = t8 * t108;
+  const T t126 = k2 * t90;
+  const T t127 = t125 + t126;
+  const T t128 = t127 * t111;
+  const T t129 = t90 * t9;
+  const T t130 = t1 * t108;
+  const T t131 = k2 * t130;
+  const T t132 = t129 - t131;
+  const T t133 = t132 * t113;
+  const T t134 = k7 * t133;
+  const T t135 = -t124 - t128 - t134;
+  const T t136 = t135 * k3;
+  const T t137 = t90 * t5;
+  const T t138 = t111 * t137;
+  const T t139 = k1 * t138;
+  const T t140 = prepared0 * t51;
+  const T t141 = t104 * t140;
+  const T t142 = k2 * t141;
+  const T t143 = prepared0 * t48;
+  const T t144 = t113 * t143;
+  const T t145 = t139 + t142 - t144;
+  const T t146 = k11 * t145;
+  const T t147 = x * k6;
+  const T t148 = k5 * t91;
+  const T t149 = t93 + t148;
+  const T t150 = t149 - t147;
+  const T t151 = prepared5 - t150;
+  const T t152 = k4 * t151;
+  const T t153 = k2 * t98;
+  const T t154 = k1 * y;
+  const T t155 = t100 - t154;
+  const T t156 = t155 - t153;
+  const T t157 = -prepared6 - t156;
+  const T t158 = t157 * k3;
+  const T t159 = t106 * k8;
+  const T t160 = k7 * t108;
+  const T t161 = z + t160;
+  const T t162 = t159 + t161;
+  const T t163 = T(2) * t162;
+  const T t164 = prepared6 + t156;
+  const T t165 = t164 * t149;
+  const T t166 = t150 - prepared5;
+  const T t167 = t100 - t153;
+  const T t168 = t166 * t167;
+  const T t169 = t165 - t168;
+  const T t170 = t169 * k9;
+  const T t171 = t90 * k5;
+  const T t172 = t125 - t171;
+  const T t173 = t172 * t162;
+  const T t174 = k5 * t130;
+  const T t175 = t129 + t174;
+  const T t176 = t166 * t175;
+  const T t177 = t176 * k8;
+  const T t178 = k2 * t119;
+  const T t179 = t178 + t121;
+  const T t180 = t164 * t179;
+  const T t181 = t180 * k12;
+  const T t182 = -t173 - t177 - t181;
+  const T t183 = t182 * k4;
+  const T t184 = t164 * t140;
+  const T t185 = t162 * t137;
+  const T t186 = t185 * k1;
+  const T t187 = t166 * t143;
+  const T t188 = k2 * t187;
+  const T t189 = t186 - t184 - t188;
+  const T t190 = k9 * t189;
+  const T t191 = t93 - t148;
+  const T t192 = t147 + t191;
+  const T t193 = prepared5 + t192;
+  const T t194 = k4 * t193;
+  const T t195 = t153 + t155;
+  const T t196 = prepared6 - t195;
+  const T t197 = t196 * k3;
+  const T t198 = t161 - t159;
+  const T t199 = t198 * T(2);
+  const T t200 = t100 + t153;
+  const T t201 = t200 * t193;
+  const T t202 = t195 - prepared6;
+  const T t203 = t191 * t202;
+  const T t204 = t201 - t203;
+  const T t205 = t204 * k9;
+  const T t206 = t125 + t171;
+  const T t207 = t198 * t206;
+  const T t208 = t129 - t174;
+  const T t209 = t208 * t193;
+  const T t210 = t209 * k8;
+  const T t211 = t121 - t178;
+  const T t212 = t211 * t202;
+  const T t213 = k12 * t212;
+  const T t214 = t207 - t210 - t213;
+  const T t215 = k4 * t214;
+  const T t216 = t193 * t143;
+  const T t217 = t198 * t137;
+  const T t218 = t217 * k6;
+  const T t219 = t202 * t140;
+  const T t220 = t219 * k5;
+  const T t221 = t220 - t216 - t218;
+  const T t222 = k13 * t221;
+  const T t223 = t92 + t93;
+  const T t224 = t89 + t223;
+  const T t225 = prepared3 + t224;
+  const T t226 = k3 * t225;
+  const T t227 = t102 - t99;
+  const T t228 = prepared4 + t227;
+  const T t229 = k4 * t228;
+  const T t230 = t110 - t107;
+  const T t231 = t230 * T(2);
+  const T t232 = t100 - t99;
+  const T t233 = t225 * t232;
+  const T t234 = t223 * t228;
+  const T t235 = t234 - t233;
+  const T t236 = t235 * k9;
+  const T t237 = t125 - t126;
+  const T t238 = t237 * t230;
+  const T t239 = t120 + t121;
+  const T t240 = t239 * t228;
+  const T t241 = t240 * k10;
+  const T t242 = t129 + t131;
+  const T t243 = t242 * t225;
+  const T t244 = k7 * t243;
+  const T t245 = t238 - t241 - t244;
+  const T t246 = t245 * k3;
+  const T t247 = t230 * t137;
+  const T t248 = t247 * k6;
+  const T t249 = t225 * t143;
+  const T t250 = t249 * k5;
+  const T t251 = t228 * t140;
+  const T t252 = -t248 - t250 - t251;
+  const T t253 = k9 * t252;
+  const T t254 = T(-2) * L1;
+  const T t255 = L2 * T(-2);
+  const T t256 = T(-2) * L3;
+  const T t257 = T(-2) * L4;
+  const T t258 = T(-2) * L5;
+  const T t259 = T(-2) * L6;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t16, t27, t33, t36, t46, t56, t61, t66, t70, t74, t83, t88, t97, t105, t112, t118, t136, t146, t152, t158, t163, t170, t183, t190, t194, t197, t199, t205, t215, t222, t226, t229, t231, t236, t246, t253, t254, T(0), T(0), T(0), T(0), T(0), T(0), t255, T(0), T(0), T(0), T(0), T(0), T(0), t256, T(0), T(0), T(0), T(0), T(0), T(0), t257, T(0), T(0), T(0), T(0), T(0), T(0), t258, T(0), T(0), T(0), T(0), T(0), T(0), t259)))) {
+    out[0] = t16;
+    out[1] = t27;
+    out[2] = t33;
+    out[3] = t36;
+    out[4] = t46;
+    out[5] = t56;
+    out[6] = t61;
+    out[7] = t66;
+    out[8] = t70;
+    out[9] = t74;
+    out[10] = t83;
+    out[11] = t88;
+    out[12] = t97;
+    out[13] = t105;
+    out[14] = t112;
+    out[15] = t118;
+    out[16] = t136;
+    out[17] = t146;
+    out[18] = t152;
+    out[19] = t158;
+    out[20] = t163;
+    out[21] = t170;
+    out[22] = t183;
+    out[23] = t190;
+    out[24] = t194;
+    out[25] = t197;
+    out[26] = t199;
+    out[27] = t205;
+    out[28] = t215;
+    out[29] = t222;
+    out[30] = t226;
+    out[31] = t229;
+    out[32] = t231;
+    out[33] = t236;
+    out[34] = t246;
+    out[35] = t253;
+    out[36] = t254;
+    out[37] = T(0);
+    out[38] = T(0);
+    out[39] = T(0);
+    out[40] = T(0);
+    out[41] = T(0);
+    out[42] = T(0);
+    out[43] = t255;
+    out[44] = T(0);
+    out[45] = T(0);
+    out[46] = T(0);
+    out[47] = T(0);
+    out[48] = T(0);
+    out[49] = T(0);
+    out[50] = t256;
+    out[51] = T(0);
+    out[52] = T(0);
+    out[53] = T(0);
+    out[54] = T(0);
+    out[55] = T(0);
+    out[56] = T(0);
+    out[57] = t257;
+    out[58] = T(0);
+    out[59] = T(0);
+    out[60] = T(0);
+    out[61] = T(0);
+    out[62] = T(0);
+    out[63] = T(0);
+    out[64] = t258;
+    out[65] = T(0);
+    out[66] = T(0);
+    out[67] = T(0);
+    out[68] = T(0);
+    out[69] = T(0);
+    out[70] = T(0);
+    out[71] = t259;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t16, t27, t33, t36, t46, t56, t61, t66, t70, t74, t83, t88, t97, t105, t112, t118, t136, t146, t152, t158, t163, t170, t183, t190, t194, t197, t199, t205, t215, t222, t226, t229, t231, t236, t246, t253, t254, T(0), T(0), T(0), T(0), T(0), T(0), t255, T(0), T(0), T(0), T(0), T(0), T(0), t256, T(0), T(0), T(0), T(0), T(0), T(0), t257, T(0), T(0), T(0), T(0), T(0), T(0), t258, T(0), T(0), T(0), T(0), T(0), T(0), t259));
+  ::mechgen::store_if_ok(status, out[0], t16);
+  ::mechgen::store_if_ok(status, out[1], t27);
+  ::mechgen::store_if_ok(status, out[2], t33);
+  ::mechgen::store_if_ok(status, out[3], t36);
+  ::mechgen::store_if_ok(status, out[4], t46);
+  ::mechgen::store_if_ok(status, out[5], t56);
+  ::mechgen::store_if_ok(status, out[6], t61);
+  ::mechgen::store_if_ok(status, out[7], t66);
+  ::mechgen::store_if_ok(status, out[8], t70);
+  ::mechgen::store_if_ok(status, out[9], t74);
+  ::mechgen::store_if_ok(status, out[10], t83);
+  ::mechgen::store_if_ok(status, out[11], t88);
+  ::mechgen::store_if_ok(status, out[12], t97);
+  ::mechgen::store_if_ok(status, out[13], t105);
+  ::mechgen::store_if_ok(status, out[14], t112);
+  ::mechgen::store_if_ok(status, out[15], t118);
+  ::mechgen::store_if_ok(status, out[16], t136);
+  ::mechgen::store_if_ok(status, out[17], t146);
+  ::mechgen::store_if_ok(status, out[18], t152);
+  ::mechgen::store_if_ok(status, out[19], t158);
+  ::mechgen::store_if_ok(status, out[20], t163);
+  ::mechgen::store_if_ok(status, out[21], t170);
+  ::mechgen::store_if_ok(status, out[22], t183);
+  ::mechgen::store_if_ok(status, out[23], t190);
+  ::mechgen::store_if_ok(status, out[24], t194);
+  ::mechgen::store_if_ok(status, out[25], t197);
+  ::mechgen::store_if_ok(status, out[26], t199);
+  ::mechgen::store_if_ok(status, out[27], t205);
+  ::mechgen::store_if_ok(status, out[28], t215);
+  ::mechgen::store_if_ok(status, out[29], t222);
+  ::mechgen::store_if_ok(status, out[30], t226);
+  ::mechgen::store_if_ok(status, out[31], t229);
+  ::mechgen::store_if_ok(status, out[32], t231);
+  ::mechgen::store_if_ok(status, out[33], t236);
+  ::mechgen::store_if_ok(status, out[34], t246);
+  ::mechgen::store_if_ok(status, out[35], t253);
+  ::mechgen::store_if_ok(status, out[36], t254);
+  ::mechgen::store_if_ok(status, out[37], T(0));
+  ::mechgen::store_if_ok(status, out[38], T(0));
+  ::mechgen::store_if_ok(status, out[39], T(0));
+  ::mechgen::store_if_ok(status, out[40], T(0));
+  ::mechgen::store_if_ok(status, out[41], T(0));
+  ::mechgen::store_if_ok(status, out[42], T(0));
+  ::mechgen::store_if_ok(status, out[43], t255);
+  ::mechgen::store_if_ok(status, out[44], T(0));
+  ::mechgen::store_if_ok(status, out[45], T(0));
+  ::mechgen::store_if_ok(status, out[46], T(0));
+  ::mechgen::store_if_ok(status, out[47], T(0));
+  ::mechgen::store_if_ok(status, out[48], T(0));
+  ::mechgen::store_if_ok(status, out[49], T(0));
+  ::mechgen::store_if_ok(status, out[50], t256);
+  ::mechgen::store_if_ok(status, out[51], T(0));
+  ::mechgen::store_if_ok(status, out[52], T(0));
+  ::mechgen::store_if_ok(status, out[53], T(0));
+  ::mechgen::store_if_ok(status, out[54], T(0));
+  ::mechgen::store_if_ok(status, out[55], T(0));
+  ::mechgen::store_if_ok(status, out[56], T(0));
+  ::mechgen::store_if_ok(status, out[57], t257);
+  ::mechgen::store_if_ok(status, out[58], T(0));
+  ::mechgen::store_if_ok(status, out[59], T(0));
+  ::mechgen::store_if_ok(status, out[60], T(0));
+  ::mechgen::store_if_ok(status, out[61], T(0));
+  ::mechgen::store_if_ok(status, out[62], T(0));
+  ::mechgen::store_if_ok(status, out[63], T(0));
+  ::mechgen::store_if_ok(status, out[64], t258);
+  ::mechgen::store_if_ok(status, out[65], T(0));
+  ::mechgen::store_if_ok(status, out[66], T(0));
+  ::mechgen::store_if_ok(status, out[67], T(0));
+  ::mechgen::store_if_ok(status, out[68], T(0));
+  ::mechgen::store_if_ok(status, out[69], T(0));
+  ::mechgen::store_if_ok(status, out[70], T(0));
+  ::mechgen::store_if_ok(status, out[71], t259);
+  return status;
+}
+
 }  // namespace mechgen::gough_stewart

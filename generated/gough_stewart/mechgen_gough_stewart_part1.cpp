@@ -90,6 +90,18 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_d(const double* param, siz
 #endif
 }
 
+extern "C" int mechgen_gough_stewart_closure_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_closure_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::closure(mechgen::gough_stewart::ClosurePrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::closure(params_or_defaults(param), load<float, 12>(in), result));
@@ -117,6 +129,18 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_f(const float* param, size
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_gough_stewart_closure_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_closure_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::closure(mechgen::gough_stewart::ClosurePrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out) {
@@ -148,6 +172,18 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_d(const double* param, s
 #endif
 }
 
+extern "C" int mechgen_gough_stewart_jacobians_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 72> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::jacobians(mechgen::gough_stewart::JacobiansPrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 72> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::jacobians(params_or_defaults(param), load<float, 12>(in), result));
@@ -175,6 +211,18 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_f(const float* param, si
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_gough_stewart_jacobians_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 72> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::jacobians(mechgen::gough_stewart::JacobiansPrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out) {
@@ -206,6 +254,18 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_d(const double* param,
 #endif
 }
 
+extern "C" int mechgen_gough_stewart_singularity_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_singularity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::singularity(mechgen::gough_stewart::SingularityPrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::singularity(params_or_defaults(param), load<float, 12>(in), result));
@@ -233,6 +293,18 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_f(const float* param, 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_gough_stewart_singularity_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_singularity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::singularity(mechgen::gough_stewart::SingularityPrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -264,6 +336,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_d(const double*
 #endif
 }
 
+extern "C" int mechgen_gough_stewart_inverse_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(mechgen::gough_stewart::InverseKinematicsPrepared<double>{load<double, 7>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_inverse_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(params_or_defaults(param), load<float, 6>(in), result));
@@ -293,6 +377,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_f(const float* 
 #endif
 }
 
+extern "C" int mechgen_gough_stewart_inverse_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(mechgen::gough_stewart::InverseKinematicsPrepared<float>{load<float, 7>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<double, 6>(in), result));
@@ -317,6 +413,26 @@ extern "C" int mechgen_gough_stewart_forward_kinematics_warm_d(const double* par
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::gough_stewart::forward_kinematics(params_or_defaults(param), load<double, 6>(in), load<double, 6>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_forward_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(mechgen::gough_stewart::ForwardKinematicsPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_kinematics(mechgen::gough_stewart::ForwardKinematicsPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), load<double, 6>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -347,6 +463,26 @@ extern "C" int mechgen_gough_stewart_forward_kinematics_warm_f(const float* para
   return store(status, result, out);
 }
 
+extern "C" int mechgen_gough_stewart_forward_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(mechgen::gough_stewart::ForwardKinematicsPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_kinematics(mechgen::gough_stewart::ForwardKinematicsPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), load<float, 6>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_inverse_velocity_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(params_or_defaults(param), load<double, 12>(in), result));
@@ -364,6 +500,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_d(const double* p
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_inverse_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(mechgen::gough_stewart::InverseVelocityPrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_f(const float* param, const float* in, float* out) {
@@ -385,6 +533,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_f(const float* pa
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_inverse_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(mechgen::gough_stewart::InverseVelocityPrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_forward_velocity_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(params_or_defaults(param), load<double, 18>(in), result));
@@ -402,6 +562,18 @@ extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_d(const double* p
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_forward_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(mechgen::gough_stewart::ForwardVelocityPrepared<double>{load<double, 7>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_f(const float* param, const float* in, float* out) {
@@ -423,6 +595,18 @@ extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_f(const float* pa
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_forward_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(mechgen::gough_stewart::ForwardVelocityPrepared<float>{load<float, 7>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_inverse_acceleration_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(params_or_defaults(param), load<double, 18>(in), result));
@@ -440,6 +624,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_d(const doubl
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_inverse_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(mechgen::gough_stewart::InverseAccelerationPrepared<double>{load<double, 8>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_f(const float* param, const float* in, float* out) {
@@ -461,6 +657,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_f(const float
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_inverse_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(mechgen::gough_stewart::InverseAccelerationPrepared<float>{load<float, 8>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_forward_acceleration_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(params_or_defaults(param), load<double, 24>(in), result));
@@ -478,6 +686,18 @@ extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_d(const doubl
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_forward_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(mechgen::gough_stewart::ForwardAccelerationPrepared<double>{load<double, 8>(prepared)}, load<double, 24>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_f(const float* param, const float* in, float* out) {
@@ -499,6 +719,18 @@ extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_f(const float
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_forward_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(mechgen::gough_stewart::ForwardAccelerationPrepared<float>{load<float, 8>(prepared)}, load<float, 24>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_inverse_dynamics_d(const double* param, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(params_or_defaults(param), load<double, 36>(in), result));
@@ -516,6 +748,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_d(const double* p
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(mechgen::gough_stewart::InverseDynamicsPrepared<double>{load<double, 14>(prepared)}, load<double, 36>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_f(const float* param, const float* in, float* out) {
@@ -537,6 +781,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_f(const float* pa
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_inverse_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(mechgen::gough_stewart::InverseDynamicsPrepared<float>{load<float, 14>(prepared)}, load<float, 36>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(params_or_defaults(param), load<double, 18>(in), result));
@@ -556,6 +812,18 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_task_batch_d(const doub
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(mechgen::gough_stewart::InverseDynamicsTaskPrepared<double>{load<double, 14>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(params_or_defaults(param), load<float, 18>(in), result));
@@ -573,5 +841,17 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_task_batch_f(const floa
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(mechgen::gough_stewart::InverseDynamicsTaskPrepared<float>{load<float, 14>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
 }
 

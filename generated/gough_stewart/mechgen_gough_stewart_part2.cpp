@@ -72,6 +72,26 @@ extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_warm_d(const double*
   return store(status, result, out);
 }
 
+extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 28>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(mechgen::gough_stewart::InverseDynamicsJointPrepared<double>{load<double, 28>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_dynamics_joint(mechgen::gough_stewart::InverseDynamicsJointPrepared<double>{load<double, 28>(prepared)}, load<double, 18>(in), load<double, 6>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(params_or_defaults(param), load<float, 18>(in), result));
@@ -99,6 +119,26 @@ extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_warm_f(const float* 
   return store(status, result, out);
 }
 
+extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 28>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(mechgen::gough_stewart::InverseDynamicsJointPrepared<float>{load<float, 28>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_dynamics_joint(mechgen::gough_stewart::InverseDynamicsJointPrepared<float>{load<float, 28>(prepared)}, load<float, 18>(in), load<float, 6>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_mass_matrix_d(const double* param, const double* in, double* out) {
   std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::mass_matrix(params_or_defaults(param), load<double, 12>(in), result));
@@ -116,6 +156,18 @@ extern "C" size_t mechgen_gough_stewart_mass_matrix_batch_d(const double* param,
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_mass_matrix_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::mass_matrix(mechgen::gough_stewart::MassMatrixPrepared<double>{load<double, 12>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_mass_matrix_f(const float* param, const float* in, float* out) {
@@ -137,6 +189,18 @@ extern "C" size_t mechgen_gough_stewart_mass_matrix_batch_f(const float* param, 
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_mass_matrix_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::mass_matrix(mechgen::gough_stewart::MassMatrixPrepared<float>{load<float, 12>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_forward_dynamics_d(const double* param, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(params_or_defaults(param), load<double, 30>(in), result));
@@ -156,6 +220,18 @@ extern "C" size_t mechgen_gough_stewart_forward_dynamics_batch_d(const double* p
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_forward_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 15>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(mechgen::gough_stewart::ForwardDynamicsPrepared<double>{load<double, 15>(prepared)}, load<double, 30>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(params_or_defaults(param), load<float, 30>(in), result));
@@ -173,5 +249,17 @@ extern "C" size_t mechgen_gough_stewart_forward_dynamics_batch_f(const float* pa
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_forward_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 15>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(mechgen::gough_stewart::ForwardDynamicsPrepared<float>{load<float, 15>(prepared)}, load<float, 30>(in), result));
+  return store(status, result, out);
 }
 

@@ -82,6 +82,26 @@ extern "C" int mechgen_gough_stewart_forward_dynamics_joint_warm_d(const double*
   return store(status, result, out);
 }
 
+extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 29>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(mechgen::gough_stewart::ForwardDynamicsJointPrepared<double>{load<double, 29>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_dynamics_joint(mechgen::gough_stewart::ForwardDynamicsJointPrepared<double>{load<double, 29>(prepared)}, load<double, 18>(in), load<double, 6>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(params_or_defaults(param), load<float, 18>(in), result));
@@ -109,6 +129,26 @@ extern "C" int mechgen_gough_stewart_forward_dynamics_joint_warm_f(const float* 
   return store(status, result, out);
 }
 
+extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 29>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(mechgen::gough_stewart::ForwardDynamicsJointPrepared<float>{load<float, 29>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_dynamics_joint(mechgen::gough_stewart::ForwardDynamicsJointPrepared<float>{load<float, 29>(prepared)}, load<float, 18>(in), load<float, 6>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_static_forces_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::static_forces(params_or_defaults(param), load<double, 6>(in), result));
@@ -128,6 +168,18 @@ extern "C" size_t mechgen_gough_stewart_static_forces_batch_d(const double* para
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_static_forces_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::static_forces(mechgen::gough_stewart::StaticForcesPrepared<double>{load<double, 12>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::static_forces(params_or_defaults(param), load<float, 6>(in), result));
@@ -145,6 +197,18 @@ extern "C" size_t mechgen_gough_stewart_static_forces_batch_f(const float* param
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_static_forces_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::static_forces(mechgen::gough_stewart::StaticForcesPrepared<float>{load<float, 12>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_energy_d(const double* param, const double* in, double* out) {
@@ -176,6 +240,18 @@ extern "C" size_t mechgen_gough_stewart_energy_batch_d(const double* param, size
 #endif
 }
 
+extern "C" int mechgen_gough_stewart_energy_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_energy_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::energy(mechgen::gough_stewart::EnergyPrepared<double>{load<double, 6>(prepared)}, load<double, 24>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::energy(params_or_defaults(param), load<float, 24>(in), result));
@@ -205,6 +281,18 @@ extern "C" size_t mechgen_gough_stewart_energy_batch_f(const float* param, size_
 #endif
 }
 
+extern "C" int mechgen_gough_stewart_energy_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_energy_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::energy(mechgen::gough_stewart::EnergyPrepared<float>{load<float, 6>(prepared)}, load<float, 24>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_power_d(const double* param, const double* in, double* out) {
   std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::power(params_or_defaults(param), load<double, 36>(in), result));
@@ -222,6 +310,18 @@ extern "C" size_t mechgen_gough_stewart_power_batch_d(const double* param, size_
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_power_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_power_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::power(mechgen::gough_stewart::PowerPrepared<double>{load<double, 14>(prepared)}, load<double, 36>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_gough_stewart_power_f(const float* param, const float* in, float* out) {
@@ -243,6 +343,18 @@ extern "C" size_t mechgen_gough_stewart_power_batch_f(const float* param, size_t
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_power_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_power_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::power(mechgen::gough_stewart::PowerPrepared<float>{load<float, 14>(prepared)}, load<float, 36>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_rod_tension_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(params_or_defaults(param), load<double, 18>(in), result));
@@ -262,6 +374,18 @@ extern "C" size_t mechgen_gough_stewart_rod_tension_batch_d(const double* param,
   return failed;
 }
 
+extern "C" int mechgen_gough_stewart_rod_tension_prepare_d(const double* param, double* prepared) {
+  mechgen::gough_stewart::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(mechgen::gough_stewart::RodTensionPrepared<double>{load<double, 14>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_gough_stewart_rod_tension_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(params_or_defaults(param), load<float, 18>(in), result));
@@ -279,5 +403,17 @@ extern "C" size_t mechgen_gough_stewart_rod_tension_batch_f(const float* param, 
     failed += status[row] != 0;
   }
   return failed;
+}
+
+extern "C" int mechgen_gough_stewart_rod_tension_prepare_f(const float* param, float* prepared) {
+  mechgen::gough_stewart::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_gough_stewart_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(mechgen::gough_stewart::RodTensionPrepared<float>{load<float, 14>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
 }
 

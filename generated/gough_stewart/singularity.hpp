@@ -544,4 +544,587 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   return status;
 }
 
+/// singularity's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_singularity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of singularity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct SingularityPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status singularity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k5 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * k1;
+  const T t2 = k2 * p.R_b;
+  const T t3 = p.R_b * k3;
+  const T t4 = p.R_b * k4;
+  const T t5 = k5 * p.R_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes singularity's prepared values from the parameters: Status::ok, or the status every call
+/// of singularity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_singularity(const Params<T>& p, SingularityPrepared<T>& prepared) noexcept {
+  SingularityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::singularity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// singularity and its details again, reading prepare_singularity's values instead of Params.
+
+/// The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free.
+/// in:  L1 [m], L2 [m], L3 [m], L4 [m], L5 [m], L6 [m], x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
+/// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+  const T roll = in[11];
+  const T prepared0 = prepared[0];
+  const T pitch = in[10];
+  const T z = in[8];
+  const T prepared1 = prepared[1];
+  const T x = in[6];
+  const T yaw = in[9];
+  const T prepared2 = prepared[2];
+  const T y = in[7];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T L2 = in[1];
+  const T L5 = in[4];
+  const T L3 = in[2];
+  const T L4 = in[3];
+  const T L1 = in[0];
+  const T L6 = in[5];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
+  const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k6 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k7 = ::mechgen::constant<T>(3.6048842600537525, 3.6048841f);  // (-1/12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k8 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k9 = ::mechgen::constant<T>(0.378937381963012, 0.3789374f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.06935035412101476, 0.069350354f);  // (1/12*pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.07179676972449082, 0.07179677f);  // (pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -2))
+  const T k12 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k13 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
+  const T k14 = ::mechgen::constant<T>(2.6389584337646843, 2.6389585f);  // ((3 + pow(3, 1/2))*-1/2*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k15 = ::mechgen::constant<T>(13.928203230275509, 13.928204f);  // (pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), 2))
+  const T k16 = ::mechgen::constant<T>(0.9330127018922193, 0.9330127f);  // (1/24*pow((3 + pow(3, 1/2)), 2))
+  const T k17 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k18 = ::mechgen::constant<T>(0.06698729810778067, 0.0669873f);  // (1/24*pow((-3 + pow(3, 1/2)), 2))
+  const T k19 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k20 = ::mechgen::constant<T>(16.0, 16.0f);  // (576*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  const T k21 = ::mechgen::constant<T>(2.0, 2.0f);  // (432*pow((pow((-3 + pow(3, 1/2)), 6)*pow((3 + pow(3, 1/2)), 6)), -1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(roll);
+  const T t1 = sin(pitch);
+  const T t2 = prepared0 * t1;
+  const T t3 = t0 * t2;
+  const T t4 = cos(pitch);
+  const T t5 = prepared0 * t4;
+  const T t6 = t5 * k1;
+  const T t7 = t3 - t6;
+  const T t8 = t0 * t5;
+  const T t9 = t8 * k2;
+  const T t10 = k3 * t2;
+  const T t11 = z + t10;
+  const T t12 = t9 + t11;
+  const T t13 = t7 * t12;
+  const T t14 = x * k4;
+  const T t15 = sin(yaw);
+  const T t16 = cos(roll);
+  const T t17 = t15 * t16;
+  const T t18 = cos(yaw);
+  const T t19 = t18 * t0;
+  const T t20 = t1 * t19;
+  const T t21 = t17 - t20;
+  const T t22 = prepared0 * t21;
+  const T t23 = t18 * t5;
+  const T t24 = k1 * t23;
+  const T t25 = t22 + t24;
+  const T t26 = t25 - t14;
+  const T t27 = t26 - prepared1;
+  const T t28 = t5 * t19;
+  const T t29 = t18 * t2;
+  const T t30 = k1 * t29;
+  const T t31 = t28 + t30;
+  const T t32 = t27 * t31;
+  const T t33 = t32 * k2;
+  const T t34 = t18 * t16;
+  const T t35 = t15 * t0;
+  const T t36 = t1 * t35;
+  const T t37 = t34 + t36;
+  const T t38 = prepared0 * t37;
+  const T t39 = k5 * t38;
+  const T t40 = t15 * t5;
+  const T t41 = k6 * y;
+  const T t42 = t40 - t41;
+  const T t43 = t42 - t39;
+  const T t44 = prepared2 + t43;
+  const T t45 = t5 * t35;
+  const T t46 = k5 * t45;
+  const T t47 = t15 * t2;
+  const T t48 = t46 + t47;
+  const T t49 = t44 * t48;
+  const T t50 = t49 * k7;
+  const T t51 = t13 + t33 + t50;
+  const T t52 = t1 * t17;
+  const T t53 = t52 - t19;
+  const T t54 = prepared0 * t53;
+  const T t55 = t44 * t54;
+  const T t56 = t5 * t16;
+  const T t57 = t12 * t56;
+  const T t58 = t57 * k6;
+  const T t59 = t1 * t34;
+  const T t60 = t59 + t35;
+  const T t61 = prepared0 * t60;
+  const T t62 = t27 * t61;
+  const T t63 = k5 * t62;
+  const T t64 = t55 - t58 + t63;
+  const T t65 = t11 - t9;
+  const T t66 = t3 + t6;
+  const T t67 = t65 * t66;
+  const T t68 = t28 - t30;
+  const T t69 = t22 - t24;
+  const T t70 = t14 + t69;
+  const T t71 = prepared1 + t70;
+  const T t72 = t68 * t71;
+  const T t73 = t72 * k2;
+  const T t74 = t47 - t46;
+  const T t75 = t39 + t42;
+  const T t76 = t75 - prepared2;
+  const T t77 = t74 * t76;
+  const T t78 = k7 * t77;
+  const T t79 = t67 - t73 - t78;
+  singular = ::mechgen::either(singular, t51 == T(0));
+  const T t80 = T(1) / t51;
+  const T t81 = t79 * t80;
+  const T t82 = t64 * t81;
+  const T t83 = t71 * t61;
+  const T t84 = t65 * t56;
+  const T t85 = t84 * k4;
+  const T t86 = t76 * t54;
+  const T t87 = t86 * k1;
+  const T t88 = t83 + t85 - t87;
+  const T t89 = k5 * t88;
+  const T t90 = t82 + t89;
+  const T t91 = t4 * t0;
+  const T t92 = t1 + t91;
+  const T t93 = t92 * prepared0;
+  const T t94 = t18 * t93;
+  const T t95 = k8 * x;
+  const T t96 = t18 * t4;
+  const T t97 = t96 + t21;
+  const T t98 = prepared0 * t97;
+  const T t99 = t95 + t98;
+  const T t100 = t99 - prepared3;
+  const T t101 = t94 * t100;
+  const T t102 = t1 * t0;
+  const T t103 = t102 - t4;
+  const T t104 = t103 * prepared0;
+  const T t105 = k8 * z;
+  const T t106 = t93 - t105;
+  const T t107 = t104 * t106;
+  const T t108 = k8 * y;
+  const T t109 = t15 * t4;
+  const T t110 = t109 - t37;
+  const T t111 = t110 * prepared0;
+  const T t112 = t108 + t111;
+  const T t113 = t112 + prepared4;
+  const T t114 = t15 * t93;
+  const T t115 = t113 * t114;
+  const T t116 = t101 + t107 + t115;
+  const T t117 = t116 * t80;
+  const T t118 = t44 * t117;
+  const T t119 = k9 * t113;
+  const T t120 = t118 + t119;
+  const T t121 = t44 * t81;
+  const T t122 = t76 + t121;
+  singular = ::mechgen::either(singular, t122 == T(0));
+  const T t123 = T(1) / t122;
+  const T t124 = t120 * t123;
+  const T t125 = t90 * t124;
+  const T t126 = k3 * t125;
+  const T t127 = t64 * t117;
+  const T t128 = k3 * t127;
+  const T t129 = t100 * t60;
+  const T t130 = t113 * t53;
+  const T t131 = t16 * t4;
+  const T t132 = t106 * t131;
+  const T t133 = t129 + t130 - t132;
+  const T t134 = prepared0 * t133;
+  const T t135 = t134 - t128;
+  const T t136 = t126 + t135;
+  const T t137 = t81 * t12;
+  const T t138 = t137 + t65;
+  const T t139 = k5 * t5;
+  const T t140 = t3 - t139;
+  const T t141 = k3 * t8;
+  const T t142 = t2 * k2;
+  const T t143 = z - t142;
+  const T t144 = t143 - t141;
+  const T t145 = t140 * t144;
+  const T t146 = t45 * k1;
+  const T t147 = t146 + t47;
+  const T t148 = k1 * t38;
+  const T t149 = k4 * y;
+  const T t150 = t40 + t149;
+  const T t151 = t150 - t148;
+  const T t152 = prepared5 + t151;
+  const T t153 = t147 * t152;
+  const T t154 = t153 * k10;
+  const T t155 = k5 * t29;
+  const T t156 = t28 + t155;
+  const T t157 = k6 * x;
+  const T t158 = k5 * t23;
+  const T t159 = t158 + t22;
+  const T t160 = t157 + t159;
+  const T t161 = prepared6 + t160;
+  const T t162 = t156 * t161;
+  const T t163 = k3 * t162;
+  const T t164 = t145 - t154 - t163;
+  const T t165 = t164 * t80;
+  const T t166 = t44 * t165;
+  const T t167 = t152 * k11;
+  const T t168 = t166 - t167;
+  const T t169 = t168 * t123;
+  const T t170 = t138 * t169;
+  const T t171 = t170 * k1;
+  const T t172 = t165 * t12;
+  const T t173 = t172 * k1;
+  const T t174 = t144 + t173;
+  const T t175 = t174 - t171;
+  const T t176 = t117 * t12;
+  const T t177 = k12 * t106;
+  const T t178 = t176 + t177;
+  const T t179 = t138 * t124;
+  const T t180 = t178 - t179;
+  singular = ::mechgen::either(singular, t180 == T(0));
+  const T t181 = T(1) / t180;
+  const T t182 = t175 * t181;
+  const T t183 = t136 * t182;
+  const T t184 = t169 * t90;
+  const T t185 = k1 * t184;
+  const T t186 = t144 * t56;
+  const T t187 = t186 * k4;
+  const T t188 = t161 * t61;
+  const T t189 = t188 * k1;
+  const T t190 = t152 * t54;
+  const T t191 = t187 + t189 + t190;
+  const T t192 = t64 * t165;
+  const T t193 = t192 * k1;
+  const T t194 = t191 + t193;
+  const T t195 = t194 - t185;
+  const T t196 = k3 * t195;
+  const T t197 = t183 + t196;
+  const T t198 = t27 * t81;
+  const T t199 = t198 - t71;
+  const T t200 = t199 * t124;
+  const T t201 = k13 * t200;
+  const T t202 = t27 * t117;
+  const T t203 = t202 * k13;
+  const T t204 = t100 + t203;
+  const T t205 = t204 - t201;
+  const T t206 = t182 * t205;
+  const T t207 = t27 * t165;
+  const T t208 = t161 - t207;
+  const T t209 = t169 * t199;
+  const T t210 = t208 + t209;
+  const T t211 = t210 * k14;
+  const T t212 = t206 + t211;
+  const T t213 = t148 + t150;
+  const T t214 = t213 - prepared5;
+  const T t215 = k11 * t214;
+  const T t216 = t47 - t146;
+  const T t217 = t216 * t214;
+  const T t218 = k10 * t217;
+  const T t219 = t3 + t139;
+  const T t220 = t141 + t143;
+  const T t221 = t219 * t220;
+  const T t222 = t28 - t155;
+  const T t223 = t22 - t158;
+  const T t224 = t223 - t157;
+  const T t225 = t224 - prepared6;
+  const T t226 = t222 * t225;
+  const T t227 = k3 * t226;
+  const T t228 = t218 + t221 + t227;
+  const T t229 = t228 * t80;
+  const T t230 = t44 * t229;
+  const T t231 = t215 + t230;
+  const T t232 = t231 * t123;
+  const T t233 = t138 * t232;
+  const T t234 = t229 * t12;
+  const T t235 = k5 * t220;
+  const T t236 = t234 - t235;
+  const T t237 = t233 - t236;
+  const T t238 = t237 * t181;
+  const T t239 = t238 * t205;
+  const T t240 = t27 * t229;
+  const T t241 = t225 - t240;
+  const T t242 = t232 * t199;
+  const T t243 = t241 + t242;
+  const T t244 = k13 * t243;
+  const T t245 = t239 - t244;
+  singular = ::mechgen::either(singular, t245 == T(0));
+  const T t246 = T(1) / t245;
+  const T t247 = t212 * t246;
+  const T t248 = t136 * t238;
+  const T t249 = t220 * t56;
+  const T t250 = k6 * t249;
+  const T t251 = t214 * t54;
+  const T t252 = k5 * t251;
+  const T t253 = t225 * t61;
+  const T t254 = t253 - t250 - t252;
+  const T t255 = t64 * t229;
+  const T t256 = t254 - t255;
+  const T t257 = t90 * t232;
+  const T t258 = t256 + t257;
+  const T t259 = k3 * t258;
+  const T t260 = t248 + t259;
+  const T t261 = t247 * t260;
+  const T t262 = t197 - t261;
+  const T t263 = t109 + t37;
+  const T t264 = t263 * prepared0;
+  const T t265 = t96 - t21;
+  const T t266 = prepared0 * t265;
+  const T t267 = -t95 - t266;
+  const T t268 = prepared3 + t267;
+  const T t269 = t264 * t268;
+  const T t270 = t108 + t264;
+  const T t271 = t270 - prepared4;
+  const T t272 = t266 * t271;
+  const T t273 = t269 + t272;
+  const T t274 = t44 * t25;
+  const T t275 = t40 - t39;
+  const T t276 = t27 * t275;
+  const T t277 = t274 - t276;
+  const T t278 = t102 + t4;
+  const T t279 = t278 * prepared0;
+  const T t280 = t1 - t91;
+  const T t281 = prepared0 * t280;
+  const T t282 = t281 - t105;
+  const T t283 = t279 * t282;
+  const T t284 = t281 * t18;
+  const T t285 = t284 * t268;
+  const T t286 = t15 * t281;
+  const T t287 = t286 * t271;
+  const T t288 = t283 + t285 - t287;
+  const T t289 = t288 * t80;
+  const T t290 = t277 * t289;
+  const T t291 = k3 * t290;
+  const T t292 = t273 + t291;
+  const T t293 = k6 * t292;
+  const T t294 = t40 + t39;
+  const T t295 = t294 * t71;
+  const T t296 = t69 * t76;
+  const T t297 = t295 - t296;
+  const T t298 = t81 * t277;
+  const T t299 = t297 + t298;
+  const T t300 = k9 * t271;
+  const T t301 = t44 * t289;
+  const T t302 = t301 - t300;
+  const T t303 = t302 * t123;
+  const T t304 = t299 * t303;
+  const T t305 = t304 - t293;
+  const T t306 = t277 * t117;
+  const T t307 = t113 * t98;
+  const T t308 = t100 * t111;
+  const T t309 = t307 - t308;
+  const T t310 = k6 * t309;
+  const T t311 = t306 - t310;
+  const T t312 = t299 * t124;
+  const T t313 = t311 - t312;
+  const T t314 = k12 * t282;
+  const T t315 = t289 * t12;
+  const T t316 = t315 - t314;
+  const T t317 = t138 * t303;
+  const T t318 = t316 - t317;
+  const T t319 = t318 * t181;
+  const T t320 = t313 * t319;
+  const T t321 = t305 + t320;
+  const T t322 = k8 * t321;
+  const T t323 = t313 * t238;
+  const T t324 = t40 + t148;
+  const T t325 = t225 * t324;
+  const T t326 = t223 * t214;
+  const T t327 = t325 - t326;
+  const T t328 = k5 * t327;
+  const T t329 = t229 * t277;
+  const T t330 = t329 - t328;
+  const T t331 = t299 * t232;
+  const T t332 = t330 - t331;
+  const T t333 = t323 + t332;
+  const T t334 = t205 * t319;
+  const T t335 = k8 * t334;
+  const T t336 = t27 * t289;
+  const T t337 = k8 * t268;
+  const T t338 = t336 + t337;
+  const T t339 = t303 * t199;
+  const T t340 = t338 - t339;
+  const T t341 = t340 - t335;
+  const T t342 = t341 * t246;
+  const T t343 = t333 * t342;
+  const T t344 = t322 + t343;
+  const T t345 = t136 * t319;
+  const T t346 = t90 * t303;
+  const T t347 = t64 * t289;
+  const T t348 = t271 * t53;
+  const T t349 = t268 * t60;
+  const T t350 = t282 * t131;
+  const T t351 = t348 - t349 - t350;
+  const T t352 = t351 * prepared0;
+  const T t353 = t352 * k6;
+  const T t354 = t347 - t353;
+  const T t355 = t346 - t354;
+  const T t356 = k3 * t355;
+  const T t357 = t345 - t356;
+  const T t358 = k8 * t357;
+  const T t359 = t260 * t342;
+  const T t360 = t358 + t359;
+  singular = ::mechgen::either(singular, t262 == T(0));
+  const T t361 = t360 / t262;
+  const T t362 = t247 * t333;
+  const T t363 = t313 * t182;
+  const T t364 = t165 * t277;
+  const T t365 = t40 - t148;
+  const T t366 = t161 * t365;
+  const T t367 = t159 * t152;
+  const T t368 = t366 - t367;
+  const T t369 = k5 * t368;
+  const T t370 = t364 - t369;
+  const T t371 = t169 * t299;
+  const T t372 = t370 - t371;
+  const T t373 = t372 * k1;
+  const T t374 = t363 - t373;
+  const T t375 = t362 - t374;
+  const T t376 = t361 * t375;
+  const T t377 = t344 + t376;
+  const T t378 = t51 * t262 * t377 * t245 * t180 * t122;
+  const T t379 = k0 * t378;
+  const T t380 = L2 * L5 * L3 * L4 * L1 * L6;
+  const T t381 = t380 * T(64);
+  const T t382 = fabs(t379);
+  const T t383 = t271 * t271;
+  const T t384 = t268 * t268;
+  const T t385 = t282 * t282;
+  const T t386 = t288 * t288;
+  const T t387 = t352 * t352;
+  const T t388 = t273 * t273;
+  const T t389 = t386 + t387 + t388;
+  const T t390 = t389 * T(0.5);
+  const T t391 = t383 + t384 + t385 + t390;
+  const T t392 = t76 * t76;
+  const T t393 = t392 * k15;
+  const T t394 = t297 * t297;
+  const T t395 = k16 * t394;
+  const T t396 = t71 * t71;
+  const T t397 = t65 * t65;
+  const T t398 = k17 * t397;
+  const T t399 = t79 * t79;
+  const T t400 = t88 * t88;
+  const T t401 = t400 * k18;
+  const T t402 = t393 + t395 + t396 + t398 + t399 + t401;
+  const T t403 = t368 * t368;
+  const T t404 = t152 * t152;
+  const T t405 = t404 * k19;
+  const T t406 = t191 * t191;
+  const T t407 = t144 * t144;
+  const T t408 = k20 * t407;
+  const T t409 = t161 * t161;
+  const T t410 = t164 * t164;
+  const T t411 = t409 + t410;
+  const T t412 = k17 * t411;
+  const T t413 = t403 + t405 + t406 + t408 + t412;
+  const T t414 = t327 * t327;
+  const T t415 = t414 * k18;
+  const T t416 = t214 * t214;
+  const T t417 = k11 * t416;
+  const T t418 = t225 * t225;
+  const T t419 = t228 * t228;
+  const T t420 = t220 * t220;
+  const T t421 = k19 * t420;
+  const T t422 = t254 * t254;
+  const T t423 = k16 * t422;
+  const T t424 = t415 + t417 + t418 + t419 + t421 + t423;
+  const T t425 = t64 * t64;
+  const T t426 = t44 * t44;
+  const T t427 = k17 * t426;
+  const T t428 = t12 * t12;
+  const T t429 = k20 * t428;
+  const T t430 = t277 * t277;
+  const T t431 = t27 * t27;
+  const T t432 = t51 * t51;
+  const T t433 = t431 + t432;
+  const T t434 = k19 * t433;
+  const T t435 = t425 + t427 + t429 + t430 + t434;
+  const T t436 = t113 * t113;
+  const T t437 = t106 * t106;
+  const T t438 = t100 * t100;
+  const T t439 = t134 * t134;
+  const T t440 = t116 * t116;
+  const T t441 = t309 * t309;
+  const T t442 = t439 + t440 + t441;
+  const T t443 = t442 * T(0.5);
+  const T t444 = t436 + t437 + t438 + t443;
+  const T t445 = t391 * t402 * t413 * t424 * t435 * t444;
+  const T t446 = sqrt(t445);
+  singular = ::mechgen::either(singular, t446 == T(0));
+  const T t447 = t382 / t446;
+  const T t448 = t447 * k21;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t379, t381, t448), singular)))) {
+    out[0] = t379;
+    out[1] = t381;
+    out[2] = t448;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t445 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t379, t381, t448));
+  ::mechgen::store_if_ok(status, out[0], t379);
+  ::mechgen::store_if_ok(status, out[1], t381);
+  ::mechgen::store_if_ok(status, out[2], t448);
+  return status;
+}
+
 }  // namespace mechgen::gough_stewart

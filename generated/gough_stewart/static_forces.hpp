@@ -808,4 +808,867 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   return status;
 }
 
+/// static_forces's prepared form: the 12 values of its arithmetic that depend on the parameters
+/// alone. prepare_static_forces computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of static_forces that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct StaticForcesPrepared : std::array<T, 12> {};
+
+namespace detail {
+
+/// body's 12 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status static_forces_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k5 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(0.094734345490753, 0.09473435f);  // (1/24*pow((-3 + pow(3, 1/2)), 2)*pow(2, 1/2))
+  const T t0 = p.R_b * k0;
+  const T t1 = k1 * p.R_b;
+  const T t2 = k2 * p.R_b;
+  const T t3 = k3 * p.R_b;
+  const T t4 = p.R_b * k4;
+  const T t5 = p.R_b * k5;
+  const T t6 = p.m_p * p.g;
+  const T t7 = t6 * k6;
+  const T t8 = p.m_leg * p.g;
+  const T t9 = t7 + t8;
+  const T t10 = t9 * T(3);
+  const T t11 = t9 * k7;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5, p.g, p.m_leg, t9, t10, t11)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    prepared[7] = p.g;
+    prepared[8] = p.m_leg;
+    prepared[9] = t9;
+    prepared[10] = t10;
+    prepared[11] = t11;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, t0, t1, t2, t3, t4, t5, p.g, p.m_leg, t9, t10, t11));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  ::mechgen::store_if_ok(status, prepared[7], p.g);
+  ::mechgen::store_if_ok(status, prepared[8], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[9], t9);
+  ::mechgen::store_if_ok(status, prepared[10], t10);
+  ::mechgen::store_if_ok(status, prepared[11], t11);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes static_forces's prepared values from the parameters: Status::ok, or the status every call
+/// of static_forces with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_static_forces(const Params<T>& p, StaticForcesPrepared<T>& prepared) noexcept {
+  StaticForcesPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::static_forces_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// static_forces and its details again, reading prepare_static_forces's values instead of Params.
+
+/// The actuator forces that hold the mechanism at rest at a pose.
+/// in:  x [m], y [m], z [m], yaw [rad], pitch [rad], roll [rad]
+/// out: Q1, Q2, Q3, Q4, Q5, Q6 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 6>& out) noexcept {
+  const T y = in[1];
+  const T yaw = in[3];
+  const T pitch = in[4];
+  const T roll = in[5];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T z = in[2];
+  const T x = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared10 = prepared[10];
+  const T prepared8 = prepared[8];
+  const T prepared7 = prepared[7];
+  const T prepared11 = prepared[11];
+  const T prepared9 = prepared[9];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))
+  const T k3 = ::mechgen::constant<T>(1.9318516525781366, 1.9318516f);  // ((3 + pow(3, 1/2))*1/6*pow(6, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5176380902050415, 0.5176381f);  // ((-3 + pow(3, 1/2))*-1/6*pow(6, 1/2))
+  const T k5 = ::mechgen::constant<T>(3.8637033051562732, 3.8637033f);  // (-2*pow((-3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k6 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
+  const T k7 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/12*pow(6, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.5, 0.5f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*-1/12)
+  const T k10 = ::mechgen::constant<T>(0.06935035412101476, 0.069350354f);  // (1/12*pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
+  const T k11 = ::mechgen::constant<T>(3.6048842600537525, 3.6048841f);  // (-1/12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k12 = ::mechgen::constant<T>(1.8660254037844386, 1.8660254f);  // (1/12*pow((3 + pow(3, 1/2)), 2))
+  const T k13 = ::mechgen::constant<T>(0.13397459621556135, 0.1339746f);  // (1/12*pow((-3 + pow(3, 1/2)), 2))
+  const T k14 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k15 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
+  const T k16 = ::mechgen::constant<T>(0.3535533905932738, 0.35355338f);  // (1/4*pow(2, 1/2))
+  const T k17 = ::mechgen::constant<T>(-22.392304845413264, -22.392305f);  // (-36*pow((-3 + pow(3, 1/2)), -2))
+  const T k18 = ::mechgen::constant<T>(0.19615242270663188, 0.19615242f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -2)*pow(2, 1/2)*pow(6, 1/2))
+  const T k19 = ::mechgen::constant<T>(0.757874763926024, 0.7578748f);  // (12*pow((3 + pow(3, 1/2)), -2)*pow(2, 1/2))
+  const T k20 = ::mechgen::constant<T>(1.3194792168823422, 1.3194792f);  // (1/24*pow((3 + pow(3, 1/2)), 2)*pow(2, 1/2))
+  const T k21 = ::mechgen::constant<T>(0.48296291314453416, 0.4829629f);  // ((-3 + pow(3, 1/2))*-1/144*pow((3 + pow(3, 1/2)), 2)*pow(6, 1/2))
+  const T k22 = ::mechgen::constant<T>(2.8284271247461903, 2.828427f);  // (-12*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k23 = ::mechgen::constant<T>(0.7320508075688773, 0.73205084f);  // (pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k24 = ::mechgen::constant<T>(0.7846096908265275, 0.7846097f);  // (24*pow((3 + pow(3, 1/2)), -3)*pow(2, 1/2)*pow(6, 1/2))
+  const T k25 = ::mechgen::constant<T>(2.732050807568877, 2.732051f);  // (-1*pow((-3 + pow(3, 1/2)), -1)*pow(2, 1/2)*pow(6, 1/2))
+  const T k26 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k27 = ::mechgen::constant<T>(0.094734345490753, 0.09473435f);  // (1/24*pow((-3 + pow(3, 1/2)), 2)*pow(2, 1/2))
+  const T k28 = ::mechgen::constant<T>(10.555833735058737, 10.555834f);  // (12*pow((-3 + pow(3, 1/2)), -2)*pow(2, 1/2))
+  const T k29 = ::mechgen::constant<T>(0.3535533905932738, 0.35355338f);  // ((-3 + pow(3, 1/2))*(3 + pow(3, 1/2))*-1/24*pow(2, 1/2))
+  const T k30 = ::mechgen::constant<T>(0.07179676972449082, 0.07179677f);  // (pow((-3 + pow(3, 1/2)), 2)*pow((3 + pow(3, 1/2)), -2))
+  const T k31 = ::mechgen::constant<T>(13.928203230275509, 13.928204f);  // (pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), 2))
+  const T k32 = ::mechgen::constant<T>(6.72680560696297, 6.7268057f);  // (-1/144*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), 4)*pow(6, 1/2))
+  const T k33 = ::mechgen::constant<T>(2.070552360820166, 2.0705523f);  // (-24*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), -2)*pow(6, 1/2))
+  const T k34 = ::mechgen::constant<T>(0.2030719309579059, 0.20307194f);  // ((-3 + pow(3, 1/2))*-12*pow((3 + pow(3, 1/2)), -3)*pow(2, 1/2))
+  const T k35 = ::mechgen::constant<T>(18.377974690862036, 18.377975f);  // (1/24*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), 4)*pow(2, 1/2))
+  const T k36 = ::mechgen::constant<T>(2.1213203435596424, 2.1213202f);  // (3/2*pow(2, 1/2))
+  const T k37 = ::mechgen::constant<T>(1.136812145889036, 1.1368121f);  // (18*pow((3 + pow(3, 1/2)), -2)*pow(2, 1/2))
+  const T k38 = ::mechgen::constant<T>(3.2153903091734723, 3.2153902f);  // (-432*pow((-3 + pow(3, 1/2)), -1)*pow((3 + pow(3, 1/2)), -3))
+  const T k39 = ::mechgen::constant<T>(-15.833750602588104, -15.833751f);  // (-18*pow((-3 + pow(3, 1/2)), -2)*pow(2, 1/2))
+  const T k40 = ::mechgen::constant<T>(59.09236172323313, 59.09236f);  // ((3 + pow(3, 1/2))*-18*pow((-3 + pow(3, 1/2)), -3)*pow(2, 1/2))
+  const T k41 = ::mechgen::constant<T>(2.6389584337646843, 2.6389585f);  // (1/12*pow((3 + pow(3, 1/2)), 2)*pow(2, 1/2))
+  const T k42 = ::mechgen::constant<T>(0.6597396084411711, 0.6597396f);  // ((-3 + pow(3, 1/2))*-1/288*pow((3 + pow(3, 1/2)), 3)*pow(2, 1/2))
+  const T k43 = ::mechgen::constant<T>(0.39230484541326377, 0.39230484f);  // ((-3 + pow(3, 1/2))*-2*pow((3 + pow(3, 1/2)), -2)*pow(2, 1/2)*pow(6, 1/2))
+  const T k44 = ::mechgen::constant<T>(0.378937381963012, 0.3789374f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1)*pow(2, 1/2))
+  const T k45 = ::mechgen::constant<T>(1.9318516525781366, 1.9318516f);  // ((3 + pow(3, 1/2))*1/12*pow(24, 1/2))
+  const T k46 = ::mechgen::constant<T>(1.0717967697244908, 1.0717968f);  // (24*pow((3 + pow(3, 1/2)), -2))
+  const T k47 = ::mechgen::constant<T>(0.5176380902050415, 0.5176381f);  // (1/12*pow(24, 1/2)*pow(pow((-3 + pow(3, 1/2)), 2), 1/2))
+  const T k48 = ::mechgen::constant<T>(14.928203230275509, 14.928204f);  // (24*pow((-3 + pow(3, 1/2)), -2))
+  const T k49 = ::mechgen::constant<T>(4.0, 4.0f);  // (144*pow((-3 + pow(3, 1/2)), -2)*pow((3 + pow(3, 1/2)), -2))
+  const T k50 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // (1/6*pow((-3 + pow(3, 1/2)), 2))
+  const T k51 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // (1/6*pow((3 + pow(3, 1/2)), 2))
+  const T k52 = ::mechgen::constant<T>(7.464101615137754, 7.464102f);  // (12*pow((-3 + pow(3, 1/2)), -2))
+  const T k53 = ::mechgen::constant<T>(1.7410254037844386, 1.7410254f);  // (1/288*pow((3 + pow(3, 1/2)), 4))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = k0 * y;
+  const T t1 = sin(yaw);
+  const T t2 = cos(pitch);
+  const T t3 = t1 * t2;
+  const T t4 = cos(yaw);
+  const T t5 = cos(roll);
+  const T t6 = t4 * t5;
+  const T t7 = sin(pitch);
+  const T t8 = sin(roll);
+  const T t9 = t1 * t8;
+  const T t10 = t7 * t9;
+  const T t11 = t6 + t10;
+  const T t12 = t3 - t11;
+  const T t13 = t12 * prepared0;
+  const T t14 = t0 + t13;
+  const T t15 = t14 + prepared1;
+  const T t16 = t15 * t15;
+  const T t17 = k0 * z;
+  const T t18 = t2 * t8;
+  const T t19 = t7 + t18;
+  const T t20 = t19 * prepared0;
+  const T t21 = t20 - t17;
+  const T t22 = t21 * t21;
+  const T t23 = k0 * x;
+  const T t24 = t4 * t2;
+  const T t25 = t1 * t5;
+  const T t26 = t4 * t8;
+  const T t27 = t7 * t26;
+  const T t28 = t25 - t27;
+  const T t29 = t24 + t28;
+  const T t30 = prepared0 * t29;
+  const T t31 = t23 + t30;
+  const T t32 = t31 - prepared2;
+  const T t33 = t32 * t32;
+  const T t34 = t16 + t22 + t33;
+  outside = ::mechgen::either(outside, !(t34 >= T(0)));
+  const T t35 = sqrt(t34);
+  const T t36 = k0 * t32;
+  const T t37 = t24 - t28;
+  const T t38 = prepared0 * t37;
+  const T t39 = -t23 - t38;
+  const T t40 = -prepared2 - t39;
+  const T t41 = k0 * t40;
+  const T t42 = k1 * x;
+  const T t43 = prepared0 * t2;
+  const T t44 = t4 * t43;
+  const T t45 = k2 * t44;
+  const T t46 = prepared0 * t28;
+  const T t47 = t46 - t45;
+  const T t48 = t47 - t42;
+  const T t49 = prepared3 - t48;
+  const T t50 = t49 * k3;
+  const T t51 = x * k5;
+  const T t52 = k6 * t44;
+  const T t53 = t46 + t52;
+  const T t54 = t53 - t51;
+  const T t55 = prepared4 - t54;
+  const T t56 = k4 * t55;
+  const T t57 = t46 - t52;
+  const T t58 = t51 + t57;
+  const T t59 = prepared4 + t58;
+  const T t60 = k4 * t59;
+  const T t61 = t45 + t46;
+  const T t62 = t42 + t61;
+  const T t63 = prepared3 + t62;
+  const T t64 = k3 * t63;
+  const T t65 = k0 * t15;
+  const T t66 = t3 + t11;
+  const T t67 = t66 * prepared0;
+  const T t68 = t0 + t67;
+  const T t69 = t68 - prepared1;
+  const T t70 = k0 * t69;
+  const T t71 = prepared0 * t11;
+  const T t72 = k6 * t71;
+  const T t73 = t1 * t43;
+  const T t74 = k5 * y;
+  const T t75 = t73 + t74;
+  const T t76 = t72 + t75;
+  const T t77 = t76 - prepared5;
+  const T t78 = k4 * t77;
+  const T t79 = k2 * t71;
+  const T t80 = k1 * y;
+  const T t81 = t73 - t80;
+  const T t82 = t81 - t79;
+  const T t83 = -prepared6 - t82;
+  const T t84 = t83 * k3;
+  const T t85 = t79 + t81;
+  const T t86 = prepared6 - t85;
+  const T t87 = t86 * k3;
+  const T t88 = t75 - t72;
+  const T t89 = prepared5 + t88;
+  const T t90 = k4 * t89;
+  const T t91 = t17 - t20;
+  const T t92 = k0 * t91;
+  const T t93 = t7 - t18;
+  const T t94 = prepared0 * t93;
+  const T t95 = t17 - t94;
+  const T t96 = t95 * k0;
+  const T t97 = t8 * t43;
+  const T t98 = k7 * t97;
+  const T t99 = prepared0 * t7;
+  const T t100 = t99 * k8;
+  const T t101 = z - t100;
+  const T t102 = t98 + t101;
+  const T t103 = T(2) * t102;
+  const T t104 = t97 * k8;
+  const T t105 = k7 * t99;
+  const T t106 = z + t105;
+  const T t107 = t104 + t106;
+  const T t108 = T(2) * t107;
+  const T t109 = t106 - t104;
+  const T t110 = t109 * T(2);
+  const T t111 = t101 - t98;
+  const T t112 = t111 * T(2);
+  const T t113 = t15 * t30;
+  const T t114 = t32 * t13;
+  const T t115 = t113 - t114;
+  const T t116 = prepared2 + t39;
+  const T t117 = t67 * t116;
+  const T t118 = t38 * t69;
+  const T t119 = t117 + t118;
+  const T t120 = t48 - prepared3;
+  const T t121 = t73 + t72;
+  const T t122 = t120 * t121;
+  const T t123 = t47 * t77;
+  const T t124 = t122 - t123;
+  const T t125 = k9 * t124;
+  const T t126 = prepared6 + t82;
+  const T t127 = t126 * t53;
+  const T t128 = t54 - prepared4;
+  const T t129 = t73 - t79;
+  const T t130 = t128 * t129;
+  const T t131 = t127 - t130;
+  const T t132 = t131 * k9;
+  const T t133 = t73 + t79;
+  const T t134 = t133 * t59;
+  const T t135 = t85 - prepared6;
+  const T t136 = t57 * t135;
+  const T t137 = t134 - t136;
+  const T t138 = t137 * k9;
+  const T t139 = t73 - t72;
+  const T t140 = t63 * t139;
+  const T t141 = t61 * t89;
+  const T t142 = t141 - t140;
+  const T t143 = t142 * k9;
+  const T t144 = t1 * t20;
+  const T t145 = t15 * t144;
+  const T t146 = t4 * t20;
+  const T t147 = t146 * t32;
+  const T t148 = t7 * t8;
+  const T t149 = t148 - t2;
+  const T t150 = t149 * prepared0;
+  const T t151 = t150 * t21;
+  const T t152 = t147 + t151;
+  const T t153 = -t145 - t152;
+  const T t154 = t148 + t2;
+  const T t155 = t154 * prepared0;
+  const T t156 = t94 - t17;
+  const T t157 = t155 * t156;
+  const T t158 = t94 * t4;
+  const T t159 = t158 * t116;
+  const T t160 = t1 * t94;
+  const T t161 = t160 * t69;
+  const T t162 = t157 + t159 - t161;
+  const T t163 = t43 * t26;
+  const T t164 = t4 * t99;
+  const T t165 = k2 * t164;
+  const T t166 = t163 - t165;
+  const T t167 = t166 * t120;
+  const T t168 = k7 * t167;
+  const T t169 = t43 * t9;
+  const T t170 = t169 * k6;
+  const T t171 = t1 * t99;
+  const T t172 = t171 - t170;
+  const T t173 = t172 * t77;
+  const T t174 = k10 * t173;
+  const T t175 = t8 * t99;
+  const T t176 = k2 * t43;
+  const T t177 = t175 + t176;
+  const T t178 = t177 * t102;
+  const T t179 = t174 + t178;
+  const T t180 = -t168 - t179;
+  const T t181 = t180 * k3;
+  const T t182 = k2 * t169;
+  const T t183 = t182 + t171;
+  const T t184 = t126 * t183;
+  const T t185 = t184 * k11;
+  const T t186 = t43 * k6;
+  const T t187 = t175 - t186;
+  const T t188 = t187 * t107;
+  const T t189 = k6 * t164;
+  const T t190 = t163 + t189;
+  const T t191 = t128 * t190;
+  const T t192 = t191 * k8;
+  const T t193 = t188 + t192;
+  const T t194 = -t185 - t193;
+  const T t195 = t194 * k4;
+  const T t196 = t175 + t186;
+  const T t197 = t109 * t196;
+  const T t198 = t163 - t189;
+  const T t199 = t198 * t59;
+  const T t200 = t199 * k8;
+  const T t201 = t171 - t182;
+  const T t202 = t201 * t135;
+  const T t203 = k11 * t202;
+  const T t204 = t197 - t200 - t203;
+  const T t205 = k4 * t204;
+  const T t206 = t175 - t176;
+  const T t207 = t206 * t111;
+  const T t208 = t170 + t171;
+  const T t209 = t208 * t89;
+  const T t210 = t209 * k10;
+  const T t211 = t163 + t165;
+  const T t212 = t211 * t63;
+  const T t213 = k7 * t212;
+  const T t214 = t207 - t210 - t213;
+  const T t215 = t214 * k3;
+  const T t216 = t5 * t2;
+  const T t217 = t21 * t216;
+  const T t218 = t7 * t6;
+  const T t219 = t218 + t9;
+  const T t220 = t32 * t219;
+  const T t221 = t7 * t25;
+  const T t222 = t221 - t26;
+  const T t223 = t15 * t222;
+  const T t224 = t220 + t223;
+  const T t225 = t217 - t224;
+  const T t226 = t225 * prepared0;
+  const T t227 = t69 * t222;
+  const T t228 = t116 * t219;
+  const T t229 = t156 * t216;
+  const T t230 = t227 - t228 - t229;
+  const T t231 = t230 * prepared0;
+  const T t232 = prepared0 * t219;
+  const T t233 = t120 * t232;
+  const T t234 = t43 * t5;
+  const T t235 = t102 * t234;
+  const T t236 = k1 * t235;
+  const T t237 = prepared0 * t222;
+  const T t238 = t77 * t237;
+  const T t239 = k2 * t238;
+  const T t240 = t236 + t239;
+  const T t241 = t240 - t233;
+  const T t242 = k12 * t241;
+  const T t243 = t128 * t232;
+  const T t244 = k2 * t243;
+  const T t245 = t126 * t237;
+  const T t246 = t107 * t234;
+  const T t247 = t246 * k1;
+  const T t248 = t247 - t245;
+  const T t249 = t248 - t244;
+  const T t250 = k9 * t249;
+  const T t251 = t135 * t237;
+  const T t252 = t251 * k6;
+  const T t253 = t59 * t232;
+  const T t254 = t109 * t234;
+  const T t255 = t254 * k5;
+  const T t256 = t253 + t255;
+  const T t257 = t252 - t256;
+  const T t258 = k13 * t257;
+  const T t259 = t89 * t237;
+  const T t260 = t111 * t234;
+  const T t261 = t260 * k5;
+  const T t262 = t63 * t232;
+  const T t263 = t262 * k6;
+  const T t264 = t261 + t263;
+  const T t265 = -t259 - t264;
+  const T t266 = k9 * t265;
+  const T t267 = t177 - t206;
+  const T t268 = t267 * prepared7;
+  const T t269 = prepared8 * t268;
+  const T t270 = k14 * t269;
+  const T t271 = t154 - t149;
+  const T t272 = t271 * prepared0;
+  const T t273 = t272 * prepared7;
+  const T t274 = t273 * prepared8;
+  const T t275 = t187 - t196;
+  const T t276 = t275 * prepared7;
+  const T t277 = prepared8 * t276;
+  const T t278 = t277 * k15;
+  const T t279 = t274 + t278;
+  const T t280 = -t270 - t279;
+  const T t281 = t280 * k16;
+  const T t282 = T(1) / t21;
+  const T t283 = t15 * t282;
+  const T t284 = t283 * prepared9;
+  const T t285 = t224 - t217;
+  const T t286 = prepared0 * t285;
+  const T t287 = t286 * t282;
+  const T t288 = prepared9 * t287;
+  const T t289 = t283 * t156;
+  const T t290 = t289 - t69;
+  const T t291 = t287 * t156;
+  const T t292 = t231 + t291;
+  const T t293 = T(1) / t292;
+  const T t294 = t290 * t293;
+  const T t295 = t288 * t294;
+  const T t296 = t284 - t295;
+  const T t297 = t283 * t102;
+  const T t298 = t297 * k5;
+  const T t299 = t77 + t298;
+  const T t300 = t299 * k18;
+  const T t301 = t233 - t240;
+  const T t302 = t102 * t287;
+  const T t303 = k19 * t302;
+  const T t304 = t301 + t303;
+  const T t305 = t304 * t294;
+  const T t306 = t305 - t300;
+  const T t307 = t32 * t282;
+  const T t308 = t102 * t307;
+  const T t309 = k7 * t120;
+  const T t310 = t308 - t309;
+  const T t311 = t307 * t156;
+  const T t312 = t311 + t116;
+  const T t313 = t312 * t293;
+  const T t314 = t313 * t304;
+  const T t315 = k20 * t314;
+  const T t316 = t310 - t315;
+  const T t317 = T(1) / t316;
+  const T t318 = t306 * t317;
+  const T t319 = prepared9 * t307;
+  const T t320 = t288 * t313;
+  const T t321 = t319 - t320;
+  const T t322 = t318 * t321;
+  const T t323 = t322 * k20;
+  const T t324 = t296 + t323;
+  const T t325 = t324 * k21;
+  const T t326 = t283 * t107;
+  const T t327 = t326 * k1;
+  const T t328 = t126 - t327;
+  const T t329 = t244 - t248;
+  const T t330 = t287 * t107;
+  const T t331 = k22 * t330;
+  const T t332 = t329 + t331;
+  const T t333 = t332 * t294;
+  const T t334 = k15 * t333;
+  const T t335 = t328 + t334;
+  const T t336 = t307 * t107;
+  const T t337 = t336 * k5;
+  const T t338 = t128 - t337;
+  const T t339 = k23 * t338;
+  const T t340 = t332 * t313;
+  const T t341 = t339 + t340;
+  const T t342 = t341 * t318;
+  const T t343 = t342 * k21;
+  const T t344 = t335 + t343;
+  const T t345 = t185 + t193;
+  const T t346 = t145 + t152;
+  const T t347 = t346 * t282;
+  const T t348 = t347 * t107;
+  const T t349 = k25 * t348;
+  const T t350 = t345 + t349;
+  const T t351 = t347 * t156;
+  const T t352 = t351 + t162;
+  const T t353 = t352 * t293;
+  const T t354 = t332 * t353;
+  const T t355 = k7 * t354;
+  const T t356 = t350 - t355;
+  const T t357 = k24 * t356;
+  const T t358 = t353 * t304;
+  const T t359 = t102 * t347;
+  const T t360 = t168 + t179;
+  const T t361 = k14 * t360;
+  const T t362 = t359 + t361;
+  const T t363 = t362 * k19;
+  const T t364 = t358 - t363;
+  const T t365 = t364 * t317;
+  const T t366 = t341 * t365;
+  const T t367 = t366 - t357;
+  const T t368 = T(1) / t367;
+  const T t369 = t344 * t368;
+  const T t370 = t270 + t279;
+  const T t371 = k26 * t370;
+  const T t372 = prepared9 * t347;
+  const T t373 = t371 + t372;
+  const T t374 = t288 * t353;
+  const T t375 = t373 - t374;
+  const T t376 = t365 * t321;
+  const T t377 = k20 * t376;
+  const T t378 = t375 + t377;
+  const T t379 = t369 * t378;
+  const T t380 = t379 - t325;
+  const T t381 = t115 * t282;
+  const T t382 = t381 * t109;
+  const T t383 = k22 * t382;
+  const T t384 = t383 + t137;
+  const T t385 = t384 * k6;
+  const T t386 = t256 - t252;
+  const T t387 = t109 * t287;
+  const T t388 = k28 * t387;
+  const T t389 = t386 + t388;
+  const T t390 = t381 * t156;
+  const T t391 = t119 - t390;
+  const T t392 = t391 * t293;
+  const T t393 = t389 * t392;
+  const T t394 = t385 + t393;
+  const T t395 = k27 * t394;
+  const T t396 = t304 * t392;
+  const T t397 = k20 * t396;
+  const T t398 = t381 * t102;
+  const T t399 = k29 * t124;
+  const T t400 = t398 + t399;
+  const T t401 = t397 + t400;
+  const T t402 = t401 * t317;
+  const T t403 = t109 * t307;
+  const T t404 = t59 * k8;
+  const T t405 = t403 + t404;
+  const T t406 = t389 * t313;
+  const T t407 = t406 * k27;
+  const T t408 = t405 - t407;
+  const T t409 = t402 * t408;
+  const T t410 = t409 - t395;
+  const T t411 = t332 * t392;
+  const T t412 = t381 * t107;
+  const T t413 = t412 * k22;
+  const T t414 = t131 + t413;
+  const T t415 = t411 + t414;
+  const T t416 = t341 * t402;
+  const T t417 = t415 + t416;
+  const T t418 = t417 * t368;
+  const T t419 = t353 * t389;
+  const T t420 = k15 * t204;
+  const T t421 = t109 * t347;
+  const T t422 = t421 - t420;
+  const T t423 = k28 * t422;
+  const T t424 = t419 - t423;
+  const T t425 = t365 * t408;
+  const T t426 = k31 * t425;
+  const T t427 = t424 - t426;
+  const T t428 = t418 * t427;
+  const T t429 = k30 * t428;
+  const T t430 = t410 + t429;
+  const T t431 = t318 * t408;
+  const T t432 = t389 * t294;
+  const T t433 = t432 * k27;
+  const T t434 = t283 * t109;
+  const T t435 = k7 * t135;
+  const T t436 = t434 - t435;
+  const T t437 = t436 - t433;
+  const T t438 = k19 * t437;
+  const T t439 = t431 + t438;
+  const T t440 = k32 * t439;
+  const T t441 = t427 * t369;
+  const T t442 = t440 + t441;
+  const T t443 = T(1) / t442;
+  const T t444 = t430 * t443;
+  const T t445 = t380 * t444;
+  const T t446 = t418 * t378;
+  const T t447 = k19 * t446;
+  const T t448 = t321 * t402;
+  const T t449 = t288 * t392;
+  const T t450 = t381 * prepared9;
+  const T t451 = t449 + t450;
+  const T t452 = t448 - t451;
+  const T t453 = t452 - t447;
+  const T t454 = t453 * k27;
+  const T t455 = t445 + t454;
+  const T t456 = t381 * t111;
+  const T t457 = t140 - t141;
+  const T t458 = k29 * t457;
+  const T t459 = t456 - t458;
+  const T t460 = k22 * t459;
+  const T t461 = t259 + t264;
+  const T t462 = t111 * t287;
+  const T t463 = t462 * k22;
+  const T t464 = t461 + t463;
+  const T t465 = t464 * t392;
+  const T t466 = t460 + t465;
+  const T t467 = t464 * t313;
+  const T t468 = t111 * t307;
+  const T t469 = k7 * t63;
+  const T t470 = t468 + t469;
+  const T t471 = t470 * k22;
+  const T t472 = t467 - t471;
+  const T t473 = t472 * t402;
+  const T t474 = t466 + t473;
+  const T t475 = k20 * t474;
+  const T t476 = t472 * t365;
+  const T t477 = k20 * t476;
+  const T t478 = t464 * t353;
+  const T t479 = t111 * t347;
+  const T t480 = k14 * t214;
+  const T t481 = t479 - t480;
+  const T t482 = k22 * t481;
+  const T t483 = t478 - t482;
+  const T t484 = t477 + t483;
+  const T t485 = t484 * t418;
+  const T t486 = t485 - t475;
+  const T t487 = t484 * t369;
+  const T t488 = k33 * t487;
+  const T t489 = t464 * t294;
+  const T t490 = t283 * t111;
+  const T t491 = t89 * k8;
+  const T t492 = t490 + t491;
+  const T t493 = k22 * t492;
+  const T t494 = t489 - t493;
+  const T t495 = t472 * t318;
+  const T t496 = k20 * t495;
+  const T t497 = t494 + t496;
+  const T t498 = t497 - t488;
+  const T t499 = t498 * t444;
+  const T t500 = k32 * t499;
+  const T t501 = t486 + t500;
+  const T t502 = t455 / t501;
+  const T t503 = t502 * t111;
+  const T t504 = t503 * k6;
+  const T t505 = t502 * t498;
+  const T t506 = k32 * t505;
+  const T t507 = t380 - t506;
+  const T t508 = t507 * t443;
+  const T t509 = t109 * t508;
+  const T t510 = t484 * t502;
+  const T t511 = t510 * k31;
+  const T t512 = t427 * t508;
+  const T t513 = t512 - t511 - t378;
+  const T t514 = t513 * t368;
+  const T t515 = t514 * t107;
+  const T t516 = k34 * t515;
+  const T t517 = t408 * t508;
+  const T t518 = t517 * k31;
+  const T t519 = t341 * t514;
+  const T t520 = t472 * t502;
+  const T t521 = k35 * t520;
+  const T t522 = k20 * t321;
+  const T t523 = t518 + t519 + t521 + t522;
+  const T t524 = t523 * t317;
+  const T t525 = t304 * t524;
+  const T t526 = t514 * t332;
+  const T t527 = k19 * t526;
+  const T t528 = t389 * t508;
+  const T t529 = t464 * t502;
+  const T t530 = k31 * t529;
+  const T t531 = t525 + t527 - t528 + t530 - t288;
+  const T t532 = t531 * t293;
+  const T t533 = t532 * t156;
+  const T t534 = t533 * k27;
+  const T t535 = t102 * t524;
+  const T t536 = t535 * k30;
+  const T t537 = t509 - t504 - t516 + t534 - t536;
+  const T t538 = prepared11 + t537;
+  const T t539 = t538 * t282;
+  const T t540 = k17 * t539;
+  const T t541 = t532 * k36;
+  const T t542 = k37 * t524;
+  const T t543 = t514 * k38;
+  const T t544 = k39 * t508;
+  const T t545 = t502 * k40;
+  const bool pivot0_ok = ::mechgen::pivot_acceptable(t92, t36, t65, t115, t153, t226);
+  const T t546 = -t311 - t116;
+  const T t547 = k0 * t546;
+  const T t548 = t69 - t289;
+  const T t549 = k0 * t548;
+  const bool pivot1_ok = ::mechgen::pivot_acceptable(t292, t547, t549, t391, t352);
+  const T t550 = T(2) * t316;
+  const T t551 = t300 - t305;
+  const T t552 = t551 * k41;
+  const T t553 = k0 * t401;
+  const T t554 = k12 * t364;
+  const bool pivot2_ok = ::mechgen::pivot_acceptable(t550, t552, t553, t554);
+  const T t555 = t367 * k42;
+  const T t556 = -t335 - t343;
+  const T t557 = t556 * k3;
+  const T t558 = k9 * t417;
+  const bool pivot3_ok = ::mechgen::pivot_acceptable(t555, t557, t558);
+  const T t559 = k43 * t442;
+  const T t560 = -t410 - t429;
+  const T t561 = k0 * t560;
+  const bool pivot4_ok = ::mechgen::pivot_acceptable(t559, t561);
+  const T t562 = -t486 - t500;
+  const T t563 = k44 * t562;
+  const bool pivot5_ok = ::mechgen::pivot_acceptable(t563);
+  std::array<T, 6> solution0 = {t540, t541, t542, t543, t544, t545};  // by the planned elimination
+  if (MECHGEN_GENERAL_SOLVE || !(pivot0_ok && pivot1_ok && pivot2_ok && pivot3_ok && pivot4_ok && pivot5_ok)) {
+    // a planned pivot is below a tenth of its column here: the general solve
+    std::array<T, 36> system0 = {
+        t36, t41, t50, t56, t60, t64,
+        t65, t70, t78, t84, t87, t90,
+        t92, t96, t103, t108, t110, t112,
+        t115, t119, t125, t132, t138, t143,
+        t153, t162, t181, t195, t205, t215,
+        t226, t231, t242, t250, t258, t266};
+    solution0 = {T(0), T(0), prepared10, T(0), t281, T(0)};
+    if (const Status solved = ::mechgen::solve_linear<T, 6>(system0, solution0); solved != Status::ok)
+      return ::mechgen::decide(outside, ::mechgen::either(singular, solved == Status::singular), false);
+  }
+  const T t564 = t35 * solution0[0];
+  const T t565 = k0 * t564;
+  const T t566 = t69 * t69;
+  const T t567 = t116 * t116;
+  const T t568 = t156 * t156;
+  const T t569 = t566 + t567 + t568;
+  outside = ::mechgen::either(outside, !(t569 >= T(0)));
+  const T t570 = sqrt(t569);
+  const T t571 = t570 * solution0[1];
+  const T t572 = k0 * t571;
+  const T t573 = t77 * t77;
+  const T t574 = k30 * t573;
+  const T t575 = t120 * t120;
+  const T t576 = t102 * t102;
+  const T t577 = k46 * t576;
+  const T t578 = t574 + t575 + t577;
+  outside = ::mechgen::either(outside, !(t578 >= T(0)));
+  const T t579 = sqrt(t578);
+  const T t580 = solution0[2] * t579;
+  const T t581 = k45 * t580;
+  const T t582 = t128 * t128;
+  const T t583 = t126 * t126;
+  const T t584 = t583 * k31;
+  const T t585 = t107 * t107;
+  const T t586 = k48 * t585;
+  const T t587 = t582 + t584 + t586;
+  outside = ::mechgen::either(outside, !(t587 >= T(0)));
+  const T t588 = sqrt(t587);
+  const T t589 = solution0[3] * t588;
+  const T t590 = k47 * t589;
+  const T t591 = t135 * t135;
+  const T t592 = t59 * t59;
+  const T t593 = t592 * k30;
+  const T t594 = t109 * t109;
+  const T t595 = k46 * t594;
+  const T t596 = t591 + t593 + t595;
+  outside = ::mechgen::either(outside, !(t596 >= T(0)));
+  const T t597 = sqrt(t596);
+  const T t598 = solution0[4] * t597;
+  const T t599 = t598 * k45;
+  const T t600 = t111 * t111;
+  const T t601 = t600 * k48;
+  const T t602 = t89 * t89;
+  const T t603 = t63 * t63;
+  const T t604 = t603 * k31;
+  const T t605 = t601 + t602 + t604;
+  outside = ::mechgen::either(outside, !(t605 >= T(0)));
+  const T t606 = sqrt(t605);
+  const T t607 = solution0[5] * t606;
+  const T t608 = k47 * t607;
+  const T t609 = t292 * t367 * t442 * t501 * t21 * t316;
+  const T t610 = t457 * t457;
+  const T t611 = t124 * t124;
+  const T t612 = t131 * t131;
+  const T t613 = t137 * t137;
+  const T t614 = t119 * t119;
+  const T t615 = t115 * t115;
+  const T t616 = t614 + t615;
+  const T t617 = k49 * t616;
+  const T t618 = t610 + t611 + t612 + t613 + t617;
+  const T t619 = t329 * t329;
+  const T t620 = t301 * t301;
+  const T t621 = t620 * k31;
+  const T t622 = t461 * t461;
+  const T t623 = t386 * t386;
+  const T t624 = k30 * t623;
+  const T t625 = t231 * t231;
+  const T t626 = t286 * t286;
+  const T t627 = t625 + t626;
+  const T t628 = k49 * t627;
+  const T t629 = t619 + t621 + t622 + t624 + t628;
+  const T t630 = t602 + t573;
+  const T t631 = t630 * k13;
+  const T t632 = t591 + t583;
+  const T t633 = t632 * k12;
+  const T t634 = t566 + t16 + t631 + t633;
+  const T t635 = t22 + t568;
+  const T t636 = T(0.5) * t635;
+  const T t637 = t600 + t585 + t576 + t594 + t636;
+  const T t638 = t162 * t162;
+  const T t639 = t346 * t346;
+  const T t640 = t345 * t345;
+  const T t641 = t204 * t204;
+  const T t642 = t640 + t641;
+  const T t643 = t642 * k50;
+  const T t644 = t360 * t360;
+  const T t645 = t214 * t214;
+  const T t646 = t644 + t645;
+  const T t647 = t646 * k51;
+  const T t648 = t638 + t639 + t643 + t647;
+  const T t649 = t575 + t603;
+  const T t650 = t649 * k31;
+  const T t651 = t567 + t33;
+  const T t652 = t651 * k52;
+  const T t653 = t582 + t592 + t650 + t652;
+  const T t654 = t618 * t629 * t634 * t637 * t648 * t653;
+  const T t655 = t654 * k53;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t609, t655));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t565, t572, t581, t590, t599, t608), singular)))) {
+    out[0] = t565;
+    out[1] = t572;
+    out[2] = t581;
+    out[3] = t590;
+    out[4] = t599;
+    out[5] = t608;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t565, t572, t581, t590, t599, t608));
+  ::mechgen::store_if_ok(status, out[0], t565);
+  ::mechgen::store_if_ok(status, out[1], t572);
+  ::mechgen::store_if_ok(status, out[2], t581);
+  ::mechgen::store_if_ok(status, out[3], t590);
+  ::mechgen::store_if_ok(status, out[4], t599);
+  ::mechgen::store_if_ok(status, out[5], t608);
+  return status;
+}
+
 }  // namespace mechgen::gough_stewart

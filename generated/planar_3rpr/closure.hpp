@@ -93,4 +93,127 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6
   return status;
 }
 
+/// closure's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_closure computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of closure that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ClosurePrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status closure_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(2);
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = k0 * p.R_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.R_b, t0, p.r_p, t1, t2)))) {
+    prepared[0] = p.R_b;
+    prepared[1] = t0;
+    prepared[2] = p.r_p;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.R_b, t0, p.r_p, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes closure's prepared values from the parameters: Status::ok, or the status every call
+/// of closure with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_closure(const Params<T>& p, ClosurePrepared<T>& prepared) noexcept {
+  ClosurePrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::closure_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// closure and its details again, reading prepare_closure's values instead of Params.
+
+/// The closure (loop) equations Γ(q), zero on every assembled pose.
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
+/// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> closure(const ClosurePrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T phi = in[5];
+  const T prepared2 = prepared[2];
+  const T y = in[4];
+  const T L1 = in[0];
+  const T x = in[3];
+  const T L2 = in[1];
+  const T prepared0 = prepared[0];
+  const T L3 = in[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = sin(phi);
+  const T t1 = t0 * prepared2;
+  const T t2 = k0 * t1;
+  const T t3 = cos(phi);
+  const T t4 = t3 * prepared2;
+  const T t5 = T(2) * y;
+  const T t6 = t4 + t5;
+  const T t7 = t2 + t6;
+  const T t8 = t7 - prepared1;
+  const T t9 = t8 * t8;
+  const T t10 = L1 * L1;
+  const T t11 = T(4) * t10;
+  const T t12 = k1 * x;
+  const T t13 = k2 * t1;
+  const T t14 = t12 - t13;
+  const T t15 = t4 + t14;
+  const T t16 = t15 * t15;
+  const T t17 = t16 * T(3);
+  const T t18 = t9 - t11 + t17;
+  const T t19 = T(0.25) * t18;
+  const T t20 = L2 * L2;
+  const T t21 = k3 * t20;
+  const T t22 = t6 - t2;
+  const T t23 = t22 + prepared0;
+  const T t24 = t23 * t23;
+  const T t25 = k4 * t24;
+  const T t26 = t4 - t14;
+  const T t27 = t26 - prepared0;
+  const T t28 = t27 * t27;
+  const T t29 = t25 - t21 + t28;
+  const T t30 = T(0.75) * t29;
+  const T t31 = L3 * L3;
+  const T t32 = t4 - y;
+  const T t33 = t32 - prepared3;
+  const T t34 = t33 * t33;
+  const T t35 = x + t1;
+  const T t36 = t35 - prepared4;
+  const T t37 = t36 * t36;
+  const T t38 = t34 - t31 + t37;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t19, t30, t38)))) {
+    out[0] = t19;
+    out[1] = t30;
+    out[2] = t38;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t19, t30, t38));
+  ::mechgen::store_if_ok(status, out[0], t19);
+  ::mechgen::store_if_ok(status, out[1], t30);
+  ::mechgen::store_if_ok(status, out[2], t38);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -117,4 +117,160 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
   return status;
 }
 
+/// energy's prepared form: the 8 values of its arithmetic that depend on the parameters
+/// alone. prepare_energy computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of energy that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct EnergyPrepared : std::array<T, 8> {};
+
+namespace detail {
+
+/// body's 8 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status energy_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.R_b * T(0.5);
+  const T t1 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_p, p.I_p, p.r_p, p.m_leg, p.g, p.R_b, t0, t1)))) {
+    prepared[0] = p.m_p;
+    prepared[1] = p.I_p;
+    prepared[2] = p.r_p;
+    prepared[3] = p.m_leg;
+    prepared[4] = p.g;
+    prepared[5] = p.R_b;
+    prepared[6] = t0;
+    prepared[7] = t1;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_p, p.I_p, p.r_p, p.m_leg, p.g, p.R_b, t0, t1));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.I_p);
+  ::mechgen::store_if_ok(status, prepared[2], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[3], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[4], p.g);
+  ::mechgen::store_if_ok(status, prepared[5], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[6], t0);
+  ::mechgen::store_if_ok(status, prepared[7], t1);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes energy's prepared values from the parameters: Status::ok, or the status every call
+/// of energy with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_energy(const Params<T>& p, EnergyPrepared<T>& prepared) noexcept {
+  EnergyPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::energy_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// energy and its details again, reading prepare_energy's values instead of Params.
+
+/// The kinetic and potential energy of the mechanism in a state.
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s]
+/// out: T [J], U [J] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> energy(const EnergyPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T x_d = in[9];
+  const T y_d = in[10];
+  const T prepared1 = prepared[1];
+  const T phi_d = in[11];
+  const T phi = in[5];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T y = in[4];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared5 = prepared[5];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = x_d * x_d;
+  const T t1 = y_d * y_d;
+  const T t2 = t0 + t1;
+  const T t3 = prepared0 * t2;
+  const T t4 = sin(phi);
+  const T t5 = t4 * t4;
+  const T t6 = cos(phi);
+  const T t7 = t6 * t6;
+  const T t8 = t5 + t7;
+  const T t9 = phi_d * t8;
+  const T t10 = t9 * t9;
+  const T t11 = prepared1 * t10;
+  const T t12 = t6 * prepared2;
+  const T t13 = t4 * prepared2;
+  const T t14 = k0 * t13;
+  const T t15 = t12 - t14;
+  const T t16 = t15 * phi_d;
+  const T t17 = x_d * T(2);
+  const T t18 = t16 - t17;
+  const T t19 = t18 * t18;
+  const T t20 = k1 * y_d;
+  const T t21 = k2 * t13;
+  const T t22 = t12 + t21;
+  const T t23 = phi_d * t22;
+  const T t24 = t23 - t20;
+  const T t25 = t24 * t24;
+  const T t26 = t25 * T(3);
+  const T t27 = t19 + t26;
+  const T t28 = t27 * prepared3;
+  const T t29 = T(0.125) * t28;
+  const T t30 = t12 + t14;
+  const T t31 = phi_d * t30;
+  const T t32 = t31 - t17;
+  const T t33 = t32 * t32;
+  const T t34 = T(0.25) * t33;
+  const T t35 = t12 - t21;
+  const T t36 = t35 * phi_d;
+  const T t37 = k3 * t36;
+  const T t38 = t37 + y_d;
+  const T t39 = t38 * t38;
+  const T t40 = t34 + t39;
+  const T t41 = phi_d * t13;
+  const T t42 = t41 + y_d;
+  const T t43 = t42 * t42;
+  const T t44 = phi_d * t12;
+  const T t45 = x_d + t44;
+  const T t46 = t45 * t45;
+  const T t47 = t43 + t46;
+  const T t48 = t40 + t47;
+  const T t49 = prepared3 * t48;
+  const T t50 = t49 * T(0.5);
+  const T t51 = t3 + t11 + t29 + t50;
+  const T t52 = t51 * T(0.5);
+  const T t53 = prepared0 * prepared4 * y;
+  const T t54 = t53 * T(4);
+  const T t55 = t12 - y;
+  const T t56 = prepared6 + t55;
+  const T t57 = prepared3 * prepared4 * t56;
+  const T t58 = t57 * T(2);
+  const T t59 = T(2) * y;
+  const T t60 = t59 + t30;
+  const T t61 = prepared7 + t60;
+  const T t62 = t59 + t15;
+  const T t63 = t62 - prepared5;
+  const T t64 = t61 + t63;
+  const T t65 = prepared4 * t64;
+  const T t66 = t65 * prepared3;
+  const T t67 = t54 - t58 + t66;
+  const T t68 = T(0.25) * t67;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t52, t68)))) {
+    out[0] = t52;
+    out[1] = t68;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t52, t68));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  ::mechgen::store_if_ok(status, out[1], t68);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -291,4 +291,326 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// forward_acceleration's prepared form: the 6 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardAccelerationPrepared : std::array<T, 6> {};
+
+namespace detail {
+
+/// body's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(0.5);
+  const T t1 = k0 * p.R_b;
+  const T t2 = p.R_b * T(2);
+  const T t3 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2, t3)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    prepared[5] = t3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2, t3));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], t3);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_acceleration(const Params<T>& p, ForwardAccelerationPrepared<T>& prepared) noexcept {
+  ForwardAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_acceleration and its details again, reading prepare_forward_acceleration's values instead of Params.
+
+/// The task accelerations that given actuated rates and accelerations produce at a pose.
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2]
+/// out: x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_acceleration(const ForwardAccelerationPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+  const T y = in[4];
+  const T phi = in[5];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T L2_d = in[7];
+  const T L2 = in[1];
+  const T L3_d = in[8];
+  const T L3 = in[2];
+  const T L1_d = in[6];
+  const T L1 = in[0];
+  const T L1_dd = in[9];
+  const T L3_dd = in[11];
+  const T prepared5 = prepared[5];
+  const T L2_dd = in[10];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(-2.309401076758503, -2.309401f);  // (-4/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k6 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k7 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(5.333333333333333, 5.3333335f);  // 16/3
+  const T k11 = ::mechgen::constant<T>(0.769800358919501, 0.76980036f);  // (4/9*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = T(2) * y;
+  const T t1 = cos(phi);
+  const T t2 = t1 * prepared0;
+  const T t3 = sin(phi);
+  const T t4 = t3 * prepared0;
+  const T t5 = k1 * t4;
+  const T t6 = t2 - t5;
+  const T t7 = t0 + t6;
+  const T t8 = t7 + prepared1;
+  const T t9 = t2 - y;
+  const T t10 = t9 - prepared2;
+  const T t11 = t3 * t10;
+  const T t12 = x + t4;
+  const T t13 = t12 - prepared3;
+  const T t14 = t1 * t13;
+  const T t15 = t11 - t14;
+  const T t16 = prepared0 * t15;
+  const T t17 = t8 * t16;
+  const T t18 = k3 * x;
+  const T t19 = k4 * t4;
+  const T t20 = t19 - t18;
+  const T t21 = t2 + t20;
+  const T t22 = t21 - prepared1;
+  const T t23 = t6 * t22;
+  const T t24 = t2 + t19;
+  const T t25 = t8 * t24;
+  const T t26 = t23 - t25;
+  const T t27 = t26 * t10;
+  const T t28 = k2 * t27;
+  const T t29 = t17 - t28;
+  const T t30 = t2 - t20;
+  const T t31 = t10 * t30;
+  const T t32 = k1 * t31;
+  const T t33 = t2 + t5;
+  const T t34 = t0 + t33;
+  const T t35 = t34 - prepared4;
+  const T t36 = t13 * t35;
+  const T t37 = t32 + t36;
+  const T t38 = L2_d * L2;
+  const T t39 = t37 * t38;
+  const T t40 = k3 * t39;
+  const T t41 = t22 * t35;
+  const T t42 = t30 * t8;
+  const T t43 = t41 + t42;
+  const T t44 = L3_d * L3;
+  const T t45 = t43 * t44;
+  const T t46 = t10 * t22;
+  const T t47 = t13 * t8;
+  const T t48 = t47 * k4;
+  const T t49 = t46 - t48;
+  const T t50 = L1_d * L1;
+  const T t51 = t49 * t50;
+  const T t52 = T(2) * t51;
+  const T t53 = t40 + t45 + t52;
+  const T t54 = t16 * t16;
+  const T t55 = t10 * t10;
+  const T t56 = t13 * t13;
+  const T t57 = t54 + t55 + t56;
+  const T t58 = t8 * t8;
+  const T t59 = k5 * t58;
+  const T t60 = t22 * t22;
+  const T t61 = t26 * t26;
+  const T t62 = T(0.25) * t61;
+  const T t63 = t59 + t60 + t62;
+  const T t64 = t30 * t33;
+  const T t65 = t2 - t19;
+  const T t66 = t65 * t35;
+  const T t67 = t64 - t66;
+  const T t68 = t67 * t67;
+  const T t69 = t30 * t30;
+  const T t70 = t69 * T(4);
+  const T t71 = t35 * t35;
+  const T t72 = k6 * t71;
+  const T t73 = t68 + t70 + t72;
+  const T t74 = t57 * t63 * t73;
+  const T t75 = T(3) * t74;
+  const T t76 = t26 * t13;
+  const T t77 = t22 * t16;
+  const T t78 = T(2) * t77;
+  const T t79 = t76 - t78;
+  const T t80 = t79 * t35;
+  const T t81 = t49 * t67;
+  const T t82 = t81 * k1;
+  const T t83 = t30 * t29;
+  const T t84 = t83 * T(2);
+  const T t85 = t80 - t82 - t84;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t85, t75));
+  const T t86 = T(1) / t85;
+  const T t87 = t53 * t86;
+  const T t88 = t35 - t33;
+  const T t89 = t33 * t88;
+  const T t90 = t65 - t30;
+  const T t91 = t65 * t90;
+  const T t92 = t91 * T(3);
+  const T t93 = t89 - t92;
+  const T t94 = t87 * t93;
+  const T t95 = t26 * t35;
+  const T t96 = t8 * t67;
+  const T t97 = t95 + t96;
+  const T t98 = t97 * t44;
+  const T t99 = k8 * t98;
+  const T t100 = t29 * t50;
+  const T t101 = t35 * t16;
+  const T t102 = t10 * t67;
+  const T t103 = k2 * t102;
+  const T t104 = t101 + t103;
+  const T t105 = t104 * t38;
+  const T t106 = t100 - t99 - t105;
+  const T t107 = t106 * t86;
+  const T t108 = t107 * t33;
+  const T t109 = k7 * t108;
+  const T t110 = t79 * t50;
+  const T t111 = t26 * t30;
+  const T t112 = t22 * t67;
+  const T t113 = t111 - t112;
+  const T t114 = t113 * t44;
+  const T t115 = k2 * t114;
+  const T t116 = t13 * t67;
+  const T t117 = t30 * t16;
+  const T t118 = t117 * T(2);
+  const T t119 = t116 - t118;
+  const T t120 = t119 * t38;
+  const T t121 = t110 - t115 + t120;
+  const T t122 = t121 * t86;
+  const T t123 = t65 * t122;
+  const T t124 = k9 * t123;
+  const T t125 = t94 - t109 - t124;
+  const T t126 = t87 * t125;
+  const T t127 = L1_dd * L1;
+  const T t128 = t87 * t33;
+  const T t129 = k7 * t107;
+  const T t130 = t128 + t129;
+  const T t131 = t130 * t107;
+  const T t132 = k7 * t131;
+  const T t133 = k3 * t122;
+  const T t134 = t65 * t87;
+  const T t135 = t133 + t134;
+  const T t136 = t135 * t122;
+  const T t137 = k9 * t136;
+  const T t138 = L1_d * L1_d;
+  const T t139 = t126 + t127 - t132 - t137 + t138;
+  const T t140 = t29 * t139;
+  const T t141 = L3_dd * L3;
+  const T t142 = t87 * t2;
+  const T t143 = k2 * t142;
+  const T t144 = t107 - t143;
+  const T t145 = t107 * t144;
+  const T t146 = t145 * k10;
+  const T t147 = L3_d * L3_d;
+  const T t148 = t122 * t4;
+  const T t149 = t107 * t2;
+  const T t150 = k3 * t149;
+  const T t151 = t3 * t3;
+  const T t152 = t1 * t1;
+  const T t153 = t151 + t152;
+  const T t154 = t153 * prepared5;
+  const T t155 = t3 * t13;
+  const T t156 = t1 * t10;
+  const T t157 = t155 + t156;
+  const T t158 = prepared0 * t157;
+  const T t159 = t158 - t154;
+  const T t160 = t159 * t87;
+  const T t161 = t148 - t150 - t160;
+  const T t162 = t87 * t161;
+  const T t163 = t87 * t4;
+  const T t164 = t163 + t122;
+  const T t165 = t164 * t122;
+  const T t166 = t162 + t165;
+  const T t167 = t166 * T(4);
+  const T t168 = t141 - t146 + t147 - t167;
+  const T t169 = t97 * t168;
+  const T t170 = t169 * k8;
+  const T t171 = t87 * t24;
+  const T t172 = k2 * t171;
+  const T t173 = t122 - t172;
+  const T t174 = t173 * t122;
+  const T t175 = T(4) * t174;
+  const T t176 = L2_d * L2_d;
+  const T t177 = t122 * t24;
+  const T t178 = k3 * t177;
+  const T t179 = t6 - t8;
+  const T t180 = t179 * t6;
+  const T t181 = t180 * k5;
+  const T t182 = t22 - t24;
+  const T t183 = t182 * t24;
+  const T t184 = t183 - t181;
+  const T t185 = t87 * t184;
+  const T t186 = t6 * t107;
+  const T t187 = k11 * t186;
+  const T t188 = t178 + t185 - t187;
+  const T t189 = t87 * t188;
+  const T t190 = T(3) * t189;
+  const T t191 = t6 * t87;
+  const T t192 = k8 * t191;
+  const T t193 = t107 + t192;
+  const T t194 = t107 * t193;
+  const T t195 = t194 * k10;
+  const T t196 = L2 * L2_dd;
+  const T t197 = t176 - t175 + t190 - t195 + t196;
+  const T t198 = t104 * t197;
+  const T t199 = t140 - t170 - t198;
+  const T t200 = t199 * t86;
+  const T t201 = k0 * t200;
+  const T t202 = t168 * t113;
+  const T t203 = k2 * t202;
+  const T t204 = t79 * t139;
+  const T t205 = t197 * t119;
+  const T t206 = t204 - t203 + t205;
+  const T t207 = t206 * t86;
+  const T t208 = T(2) * t207;
+  const T t209 = t49 * t139;
+  const T t210 = k1 * t209;
+  const T t211 = t37 * t197;
+  const T t212 = t168 * t43;
+  const T t213 = k2 * t212;
+  const T t214 = t210 + t211 + t213;
+  const T t215 = t214 * t86;
+  const T t216 = k7 * t215;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t201, t208, t216), singular)))) {
+    out[0] = t201;
+    out[1] = t208;
+    out[2] = t216;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t201, t208, t216));
+  ::mechgen::store_if_ok(status, out[0], t201);
+  ::mechgen::store_if_ok(status, out[1], t208);
+  ::mechgen::store_if_ok(status, out[2], t216);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

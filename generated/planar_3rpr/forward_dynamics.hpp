@@ -609,4 +609,665 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_dynamics's prepared form: the 12 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsPrepared : std::array<T, 12> {};
+
+namespace detail {
+
+/// body's 12 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T t0 = p.R_b * T(0.5);
+  const T t1 = k0 * p.R_b;
+  const T t2 = p.R_b * T(2);
+  const T t3 = p.r_p * p.r_p;
+  const T t4 = p.m_p * k1;
+  const T t5 = p.m_leg + t4;
+  const T t6 = p.m_p * p.g;
+  const T t7 = k1 * t6;
+  const T t8 = p.m_leg * p.g;
+  const T t9 = t7 + t8;
+  const T t10 = t9 * k2;
+  const T t11 = k3 * t9;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2, p.m_leg, t3, t5, p.I_p, p.g, t10, t11)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    prepared[5] = p.m_leg;
+    prepared[6] = t3;
+    prepared[7] = t5;
+    prepared[8] = p.I_p;
+    prepared[9] = p.g;
+    prepared[10] = t10;
+    prepared[11] = t11;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2, p.m_leg, t3, t5, p.I_p, p.g, t10, t11));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[6], t3);
+  ::mechgen::store_if_ok(status, prepared[7], t5);
+  ::mechgen::store_if_ok(status, prepared[8], p.I_p);
+  ::mechgen::store_if_ok(status, prepared[9], p.g);
+  ::mechgen::store_if_ok(status, prepared[10], t10);
+  ::mechgen::store_if_ok(status, prepared[11], t11);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics(const Params<T>& p, ForwardDynamicsPrepared<T>& prepared) noexcept {
+  ForwardDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics and its details again, reading prepare_forward_dynamics's values instead of Params.
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state).
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s], Q1, Q2, Q3
+/// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_dynamics(const ForwardDynamicsPrepared<T>& prepared, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+  const T y = in[4];
+  const T phi = in[5];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T prepared3 = prepared[3];
+  const T L1 = in[0];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T phi_d = in[11];
+  const T y_d = in[10];
+  const T prepared6 = prepared[6];
+  const T x_d = in[9];
+  const T L3_d = in[8];
+  const T L2_d = in[7];
+  const T L1_d = in[6];
+  const T prepared7 = prepared[7];
+  const T Q1 = in[12];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T L2 = in[1];
+  const T L3 = in[2];
+  const T Q2 = in[13];
+  const T Q3 = in[14];
+  const T prepared11 = prepared[11];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k6 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k7 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k8 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.09622504486493763, 0.096225046f);  // (1/18*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(5.196152422706632, 5.196152f);  // (3*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k14 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k15 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k16 = ::mechgen::constant<T>(2.598076211353316, 2.598076f);  // (3/2*pow(3, 1/2))
+  const T k17 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k18 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k19 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
+  const T k20 = ::mechgen::constant<T>(0.14433756729740643, 0.14433756f);  // (1/12*pow(3, 1/2))
+  const T k21 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k22 = ::mechgen::constant<T>(0.19245008972987526, 0.19245009f);  // (1/9*pow(3, 1/2))
+  const T k23 = ::mechgen::constant<T>(-0.21650635094610965, -0.21650635f);  // (-1/8*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = T(2) * y;
+  const T t1 = cos(phi);
+  const T t2 = t1 * prepared0;
+  const T t3 = sin(phi);
+  const T t4 = t3 * prepared0;
+  const T t5 = k1 * t4;
+  const T t6 = t2 - t5;
+  const T t7 = t0 + t6;
+  const T t8 = t7 + prepared1;
+  const T t9 = t2 - y;
+  const T t10 = t9 - prepared2;
+  const T t11 = t3 * t10;
+  const T t12 = x + t4;
+  const T t13 = t12 - prepared3;
+  const T t14 = t1 * t13;
+  const T t15 = t11 - t14;
+  const T t16 = prepared0 * t15;
+  const T t17 = t8 * t16;
+  const T t18 = k3 * x;
+  const T t19 = k4 * t4;
+  const T t20 = t19 - t18;
+  const T t21 = t2 + t20;
+  const T t22 = t21 - prepared1;
+  const T t23 = t6 * t22;
+  const T t24 = t2 + t19;
+  const T t25 = t8 * t24;
+  const T t26 = t23 - t25;
+  const T t27 = t26 * t10;
+  const T t28 = k2 * t27;
+  const T t29 = t17 - t28;
+  const T t30 = t29 * L1;
+  const T t31 = t16 * t16;
+  const T t32 = t10 * t10;
+  const T t33 = t13 * t13;
+  const T t34 = t31 + t32 + t33;
+  const T t35 = t8 * t8;
+  const T t36 = k5 * t35;
+  const T t37 = t22 * t22;
+  const T t38 = t26 * t26;
+  const T t39 = T(0.25) * t38;
+  const T t40 = t36 + t37 + t39;
+  const T t41 = t2 - t20;
+  const T t42 = t2 + t5;
+  const T t43 = t41 * t42;
+  const T t44 = t2 - t19;
+  const T t45 = t0 + t42;
+  const T t46 = t45 - prepared4;
+  const T t47 = t44 * t46;
+  const T t48 = t43 - t47;
+  const T t49 = t48 * t48;
+  const T t50 = t41 * t41;
+  const T t51 = t50 * T(4);
+  const T t52 = t46 * t46;
+  const T t53 = k6 * t52;
+  const T t54 = t49 + t51 + t53;
+  const T t55 = t34 * t40 * t54;
+  const T t56 = T(3) * t55;
+  const T t57 = t26 * t13;
+  const T t58 = t22 * t16;
+  const T t59 = T(2) * t58;
+  const T t60 = t57 - t59;
+  const T t61 = t60 * t46;
+  const T t62 = t10 * t22;
+  const T t63 = t13 * t8;
+  const T t64 = t63 * k4;
+  const T t65 = t62 - t64;
+  const T t66 = t65 * t48;
+  const T t67 = t66 * k1;
+  const T t68 = t41 * t29;
+  const T t69 = t68 * T(2);
+  const T t70 = t61 - t67 - t69;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t70, t56));
+  const T t71 = T(1) / t70;
+  const T t72 = t30 * t71;
+  const T t73 = prepared5 * phi_d;
+  const T t74 = t4 * t73;
+  const T t75 = k3 * t74;
+  const T t76 = t44 - t24;
+  const T t77 = phi_d * t76;
+  const T t78 = prepared5 * t77;
+  const T t79 = -t75 - t78;
+  const T t80 = t79 * phi_d;
+  const T t81 = phi_d * t4;
+  const T t82 = t81 + y_d;
+  const T t83 = t82 * y_d;
+  const T t84 = t3 * t3;
+  const T t85 = t1 * t1;
+  const T t86 = t84 + t85;
+  const T t87 = t86 * prepared6;
+  const T t88 = t3 * t13;
+  const T t89 = t1 * t10;
+  const T t90 = t88 + t89;
+  const T t91 = prepared0 * t90;
+  const T t92 = t91 - t87;
+  const T t93 = phi_d * t92;
+  const T t94 = t1 * x_d;
+  const T t95 = t3 * y_d;
+  const T t96 = t94 + t95;
+  const T t97 = prepared0 * t96;
+  const T t98 = t97 - t93;
+  const T t99 = phi_d * t98;
+  const T t100 = phi_d * t2;
+  const T t101 = x_d + t100;
+  const T t102 = x_d * t101;
+  const T t103 = L3_d * L3_d;
+  const T t104 = t83 + t99 + t102 - t103;
+  const T t105 = t22 * t46;
+  const T t106 = t41 * t8;
+  const T t107 = t105 + t106;
+  const T t108 = t104 * t107;
+  const T t109 = t10 * t41;
+  const T t110 = k1 * t109;
+  const T t111 = t13 * t46;
+  const T t112 = t110 + t111;
+  const T t113 = t6 * x_d;
+  const T t114 = k7 * t113;
+  const T t115 = y_d * t24;
+  const T t116 = k3 * t115;
+  const T t117 = t6 - t8;
+  const T t118 = t117 * t6;
+  const T t119 = t118 * k5;
+  const T t120 = t22 - t24;
+  const T t121 = t120 * t24;
+  const T t122 = t121 - t119;
+  const T t123 = phi_d * t122;
+  const T t124 = t114 + t116 + t123;
+  const T t125 = t124 * phi_d;
+  const T t126 = k2 * t125;
+  const T t127 = k3 * y_d;
+  const T t128 = phi_d * t24;
+  const T t129 = t128 - t127;
+  const T t130 = y_d * t129;
+  const T t131 = L2_d * L2_d;
+  const T t132 = k3 * t131;
+  const T t133 = t6 * phi_d;
+  const T t134 = x_d * T(2);
+  const T t135 = t133 - t134;
+  const T t136 = x_d * t135;
+  const T t137 = t136 * k4;
+  const T t138 = t126 + t130 + t132 + t137;
+  const T t139 = t112 * t138;
+  const T t140 = t44 * phi_d;
+  const T t141 = k2 * t140;
+  const T t142 = t141 + y_d;
+  const T t143 = t142 * y_d;
+  const T t144 = x_d * t42;
+  const T t145 = t144 * k4;
+  const T t146 = t44 * y_d;
+  const T t147 = t46 - t42;
+  const T t148 = t42 * t147;
+  const T t149 = t44 - t41;
+  const T t150 = t44 * t149;
+  const T t151 = t150 * T(3);
+  const T t152 = t148 - t151;
+  const T t153 = phi_d * t152;
+  const T t154 = k8 * t153;
+  const T t155 = t146 - t145 - t154;
+  const T t156 = t155 * phi_d;
+  const T t157 = k2 * t156;
+  const T t158 = phi_d * t42;
+  const T t159 = t158 - t134;
+  const T t160 = x_d * t159;
+  const T t161 = t160 * T(0.5);
+  const T t162 = L1_d * L1_d;
+  const T t163 = t143 + t157 - t161 - t162;
+  const T t164 = t163 * t65;
+  const T t165 = t164 * T(2);
+  const T t166 = t108 - t139 + t165;
+  const T t167 = t166 * t71;
+  const T t168 = prepared5 * t2;
+  const T t169 = t168 * T(2);
+  const T t170 = t6 + t42;
+  const T t171 = prepared5 * t170;
+  const T t172 = t171 - t169;
+  const T t173 = t167 * t172;
+  const T t174 = t173 * k3;
+  const T t175 = t163 * t29;
+  const T t176 = t46 * t16;
+  const T t177 = t10 * t48;
+  const T t178 = k2 * t177;
+  const T t179 = t176 + t178;
+  const T t180 = t138 * t179;
+  const T t181 = k2 * t180;
+  const T t182 = t26 * t46;
+  const T t183 = t8 * t48;
+  const T t184 = t182 + t183;
+  const T t185 = t184 * t104;
+  const T t186 = k0 * t185;
+  const T t187 = t175 + t181 - t186;
+  const T t188 = t187 * t71;
+  const T t189 = prepared7 * t188;
+  const T t190 = T(8) * t189;
+  const T t191 = t80 + t174 + t190;
+  const T t192 = t72 * t191;
+  const T t193 = t65 * L1;
+  const T t194 = t193 * t71;
+  const T t195 = t188 * t172;
+  const T t196 = k6 * t195;
+  const T t197 = prepared5 * t4;
+  const T t198 = t197 * k3;
+  const T t199 = prepared5 * t76;
+  const T t200 = t198 + t199;
+  const T t201 = t163 * t60;
+  const T t202 = k3 * t201;
+  const T t203 = t13 * t48;
+  const T t204 = t41 * t16;
+  const T t205 = t204 * T(2);
+  const T t206 = t203 - t205;
+  const T t207 = t138 * t206;
+  const T t208 = t26 * t41;
+  const T t209 = t22 * t48;
+  const T t210 = t208 - t209;
+  const T t211 = t210 * t104;
+  const T t212 = t207 - t202 + t211;
+  const T t213 = t212 * t71;
+  const T t214 = t200 * t213;
+  const T t215 = t214 * k1;
+  const T t216 = prepared5 * t87;
+  const T t217 = t216 * T(0.5);
+  const T t218 = t86 * t86;
+  const T t219 = prepared8 * t218;
+  const T t220 = t44 * t44;
+  const T t221 = t42 * t42;
+  const T t222 = t221 * k5;
+  const T t223 = t220 + t222;
+  const T t224 = t223 * prepared5;
+  const T t225 = T(0.375) * t224;
+  const T t226 = t6 * t6;
+  const T t227 = t24 * t24;
+  const T t228 = t227 * T(3);
+  const T t229 = t226 + t228;
+  const T t230 = prepared5 * t229;
+  const T t231 = T(0.125) * t230;
+  const T t232 = t217 + t219 + t225 + t231;
+  const T t233 = t167 * t232;
+  const T t234 = t233 * k9;
+  const T t235 = t1 * t82;
+  const T t236 = t3 * t101;
+  const T t237 = t235 - t236;
+  const T t238 = prepared0 * t237;
+  const T t239 = t238 * phi_d;
+  const T t240 = prepared9 * t4;
+  const T t241 = t239 - t240;
+  const T t242 = prepared5 * t241;
+  const T t243 = k3 * t242;
+  const T t244 = t6 * t129;
+  const T t245 = t135 * t24;
+  const T t246 = t244 - t245;
+  const T t247 = prepared5 * t246;
+  const T t248 = t44 * t159;
+  const T t249 = k2 * t248;
+  const T t250 = t142 * t42;
+  const T t251 = t250 - t249;
+  const T t252 = t251 * prepared5;
+  const T t253 = k3 * t252;
+  const T t254 = t238 * prepared5;
+  const T t255 = k10 * t254;
+  const T t256 = t247 - t253 + t255;
+  const T t257 = t256 * phi_d;
+  const T t258 = phi_d * t246;
+  const T t259 = prepared5 * t258;
+  const T t260 = t257 - t259;
+  const T t261 = t260 * T(0.5);
+  const T t262 = t159 * t140;
+  const T t263 = k2 * t262;
+  const T t264 = phi_d * t250;
+  const T t265 = t264 - t263;
+  const T t266 = prepared5 * t265;
+  const T t267 = t266 * k4;
+  const T t268 = t261 + t267;
+  const T t269 = t268 - t243;
+  const T t270 = t76 * prepared9;
+  const T t271 = t270 * prepared5;
+  const T t272 = t269 + t271;
+  const T t273 = t215 - t196 - t234 + t272;
+  const T t274 = t194 * t273;
+  const T t275 = t274 * k1;
+  const T t276 = prepared7 * t213;
+  const T t277 = t167 * t200;
+  const T t278 = t277 * k5;
+  const T t279 = t2 * t73;
+  const T t280 = t279 * T(2);
+  const T t281 = phi_d * t170;
+  const T t282 = t281 * prepared5;
+  const T t283 = t282 - t280;
+  const T t284 = t283 * phi_d;
+  const T t285 = k11 * t284;
+  const T t286 = t276 - t278 - t285;
+  const T t287 = prepared10 + t286;
+  const T t288 = t60 * L1;
+  const T t289 = t288 * t71;
+  const T t290 = t287 * t289;
+  const T t291 = t290 * k12;
+  const T t292 = t192 + Q1 - t275 - t291;
+  const T t293 = t232 * t194;
+  const T t294 = k13 * t293;
+  const T t295 = t200 * t289;
+  const T t296 = T(1.5) * t295;
+  const T t297 = t72 * t172;
+  const T t298 = t294 + t296 + t297;
+  const T t299 = t194 * t298;
+  const T t300 = t200 * t194;
+  const T t301 = prepared7 * t289;
+  const T t302 = k1 * t301;
+  const T t303 = t300 + t302;
+  const T t304 = t303 * t289;
+  const T t305 = T(1.5) * t304;
+  const T t306 = t194 * t172;
+  const T t307 = k8 * t306;
+  const T t308 = prepared7 * t72;
+  const T t309 = t307 + t308;
+  const T t310 = t72 * t309;
+  const T t311 = k14 * t310;
+  const T t312 = t299 + t305 + t311;
+  singular = ::mechgen::either(singular, t312 == T(0));
+  const T t313 = T(1) / t312;
+  const T t314 = t292 * t313;
+  const T t315 = t112 * L2;
+  const T t316 = t315 * t71;
+  const T t317 = t200 * t316;
+  const T t318 = L2 * t206;
+  const T t319 = t318 * t71;
+  const T t320 = prepared7 * t319;
+  const T t321 = t320 * T(3);
+  const T t322 = t317 + t321;
+  const T t323 = t322 * t289;
+  const T t324 = L2 * t179;
+  const T t325 = t324 * t71;
+  const T t326 = t325 * t172;
+  const T t327 = t232 * t316;
+  const T t328 = t327 * T(4);
+  const T t329 = t200 * t319;
+  const T t330 = T(1.5) * t329;
+  const T t331 = t326 - t328 - t330;
+  const T t332 = t194 * t331;
+  const T t333 = k3 * t332;
+  const T t334 = t172 * t316;
+  const T t335 = k15 * t334;
+  const T t336 = prepared7 * t325;
+  const T t337 = t336 - t335;
+  const T t338 = t72 * t337;
+  const T t339 = t338 * T(4);
+  const T t340 = t323 - t333 - t339;
+  const T t341 = t340 * t313;
+  const T t342 = t210 * L3;
+  const T t343 = t342 * t71;
+  const T t344 = t200 * t343;
+  const T t345 = T(0.375) * t344;
+  const T t346 = L3 * t107;
+  const T t347 = t346 * t71;
+  const T t348 = t232 * t347;
+  const T t349 = t184 * L3;
+  const T t350 = t349 * t71;
+  const T t351 = t350 * t172;
+  const T t352 = T(0.125) * t351;
+  const T t353 = t348 - t345 - t352;
+  const T t354 = t353 * t316;
+  const T t355 = k17 * t354;
+  const T t356 = t347 * t172;
+  const T t357 = prepared7 * t350;
+  const T t358 = t357 * T(3);
+  const T t359 = t356 - t358;
+  const T t360 = t359 * t325;
+  const T t361 = k7 * t360;
+  const T t362 = prepared7 * t343;
+  const T t363 = T(3) * t362;
+  const T t364 = t200 * t347;
+  const T t365 = t364 - t363;
+  const T t366 = t319 * t365;
+  const T t367 = t355 - t361 + t366;
+  const T t368 = t194 * t353;
+  const T t369 = k9 * t368;
+  const T t370 = t365 * t289;
+  const T t371 = t359 * t72;
+  const T t372 = k7 * t371;
+  const T t373 = t369 + t370 + t372;
+  const T t374 = t373 * t313;
+  const T t375 = t341 * t374 * t312;
+  const T t376 = k2 * t375;
+  const T t377 = t367 - t376;
+  const T t378 = t341 * t341;
+  const T t379 = t378 * t312;
+  const T t380 = t379 * k18;
+  const T t381 = t337 * t325;
+  const T t382 = t319 * t322;
+  const T t383 = T(0.25) * t382;
+  const T t384 = t331 * t316;
+  const T t385 = k15 * t384;
+  const T t386 = t381 + t383 - t385;
+  const T t387 = t386 - t380;
+  singular = ::mechgen::either(singular, t387 == T(0));
+  const T t388 = T(1) / t387;
+  const T t389 = t377 * t388;
+  const T t390 = t292 * t374;
+  const T t391 = t341 * t292;
+  const T t392 = k2 * t391;
+  const T t393 = t287 * t319;
+  const T t394 = t393 * k12;
+  const T t395 = t273 * t316;
+  const T t396 = t325 * t191;
+  const T t397 = Q2 - t392 - t394 - t395 - t396;
+  const T t398 = t397 * t389;
+  const T t399 = t398 * k8;
+  const T t400 = t287 * t343;
+  const T t401 = t400 * T(6);
+  const T t402 = k6 * Q3;
+  const T t403 = t347 * t273;
+  const T t404 = k3 * t403;
+  const T t405 = t350 * t191;
+  const T t406 = t405 * k4;
+  const T t407 = t390 + t399 - t401 - t402 + t404 + t406;
+  const T t408 = t359 * t350;
+  const T t409 = t365 * t343;
+  const T t410 = t409 * T(3);
+  const T t411 = t347 * t353;
+  const T t412 = T(8) * t411;
+  const T t413 = t408 + t410 - t412;
+  const T t414 = t374 * t374;
+  const T t415 = t414 * t312;
+  const T t416 = k16 * t415;
+  const T t417 = t389 * t389;
+  const T t418 = t387 * t417;
+  const T t419 = T(0.75) * t418;
+  const T t420 = t413 + t416 + t419;
+  singular = ::mechgen::either(singular, t420 == T(0));
+  const T t421 = t407 / t420;
+  const T t422 = t389 * t421;
+  const T t423 = k16 * t422;
+  const T t424 = t397 * t388;
+  const T t425 = t424 - t423;
+  const T t426 = t341 * t425;
+  const T t427 = T(0.25) * t426;
+  const T t428 = t421 * t374;
+  const T t429 = k16 * t428;
+  const T t430 = t314 - t427 - t429;
+  const T t431 = k0 * t430;
+  const T t432 = t425 * T(0.125);
+  const T t433 = T(1.5) * t421;
+  const T t434 = t347 * t421;
+  const T t435 = T(1.5) * t434;
+  const T t436 = t430 * t194;
+  const T t437 = k2 * t436;
+  const T t438 = t425 * t316;
+  const T t439 = k20 * t438;
+  const T t440 = t167 - t435 - t437 - t439;
+  const T t441 = t232 * t440;
+  const T t442 = k9 * t441;
+  const T t443 = t343 * t421;
+  const T t444 = t443 * T(3);
+  const T t445 = t430 * t289;
+  const T t446 = t425 * t319;
+  const T t447 = k8 * t446;
+  const T t448 = t213 * T(2);
+  const T t449 = t445 - t444 + t447 + t448;
+  const T t450 = t200 * t449;
+  const T t451 = t450 * k2;
+  const T t452 = t350 * t421;
+  const T t453 = t452 * k21;
+  const T t454 = t425 * t325;
+  const T t455 = T(0.125) * t454;
+  const T t456 = t72 * t430;
+  const T t457 = k0 * t456;
+  const T t458 = t188 + t453 + t455 - t457;
+  const T t459 = t458 * t172;
+  const T t460 = k6 * t459;
+  const T t461 = t451 - t442 - t460 + t272;
+  const T t462 = t65 * t461;
+  const T t463 = prepared7 * t449;
+  const T t464 = k22 * t284;
+  const T t465 = t200 * t440;
+  const T t466 = t465 * k7;
+  const T t467 = t463 - t464 - t466;
+  const T t468 = t467 + prepared11;
+  const T t469 = t468 * t60;
+  const T t470 = T(1.5) * t469;
+  const T t471 = prepared7 * t458;
+  const T t472 = t471 * T(8);
+  const T t473 = t440 * t172;
+  const T t474 = k3 * t473;
+  const T t475 = t80 + t472 + t474;
+  const T t476 = t29 * t475;
+  const T t477 = t476 * k4;
+  const T t478 = t462 + t470 - t477;
+  const T t479 = T(0.75) * t55;
+  const T t480 = t179 * t22;
+  const T t481 = t184 * t13;
+  const T t482 = t481 * T(0.5);
+  const T t483 = t480 + t68 - t482;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t483, t479));
+  const T t484 = T(1) / t483;
+  const T t485 = t478 * t484;
+  const T t486 = k19 * t485;
+  const T t487 = t468 * t206;
+  const T t488 = k16 * t487;
+  const T t489 = t112 * t461;
+  const T t490 = t179 * t475;
+  const T t491 = t488 + t489 + t490;
+  const T t492 = t491 * t484;
+  const T t493 = T(-0.25) * t492;
+  const T t494 = t184 * t475;
+  const T t495 = t494 * T(0.5);
+  const T t496 = t461 * t107;
+  const T t497 = t468 * t210;
+  const T t498 = k16 * t497;
+  const T t499 = t495 + t496 - t498;
+  const T t500 = t499 * t484;
+  const T t501 = t500 * k23;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t431, t432, t433, t486, t493, t501), singular)))) {
+    out[0] = t431;
+    out[1] = t432;
+    out[2] = t433;
+    out[3] = t486;
+    out[4] = t493;
+    out[5] = t501;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t431, t432, t433, t486, t493, t501));
+  ::mechgen::store_if_ok(status, out[0], t431);
+  ::mechgen::store_if_ok(status, out[1], t432);
+  ::mechgen::store_if_ok(status, out[2], t433);
+  ::mechgen::store_if_ok(status, out[3], t486);
+  ::mechgen::store_if_ok(status, out[4], t493);
+  ::mechgen::store_if_ok(status, out[5], t501);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

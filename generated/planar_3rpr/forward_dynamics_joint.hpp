@@ -994,4 +994,1097 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return detail::forward_dynamics_joint_finish(p, in, u, out);
 }
 
+/// forward_dynamics_joint's prepared form: the 22 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsJointPrepared : std::array<T, 22> {};
+
+namespace detail {
+
+/// converge's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_converge(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(0.5);
+  const T t1 = k0 * p.R_b;
+  const T t2 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+/// finish's 12 prepared values, from the parameters alone (prepared[5] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k2 = ::mechgen::constant<T>(0.048112522432468816, 0.048112523f);  // (1/36*pow(3, 1/2))
+  const T t0 = p.R_b * T(0.5);
+  const T t1 = k0 * p.R_b;
+  const T t2 = p.R_b * T(2);
+  const T t3 = p.r_p * p.r_p;
+  const T t4 = p.m_p * k1;
+  const T t5 = p.m_leg + t4;
+  const T t6 = p.m_p * p.g;
+  const T t7 = k1 * t6;
+  const T t8 = p.m_leg * p.g;
+  const T t9 = t7 + t8;
+  const T t10 = t9 * T(0.09375);
+  const T t11 = t9 * k2;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.R_b, t0, p.r_p, t1, t2, p.m_leg, t3, p.I_p, p.g, t5, t10, t11)))) {
+    prepared[0] = p.R_b;
+    prepared[1] = t0;
+    prepared[2] = p.r_p;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    prepared[5] = p.m_leg;
+    prepared[6] = t3;
+    prepared[7] = p.I_p;
+    prepared[8] = p.g;
+    prepared[9] = t5;
+    prepared[10] = t10;
+    prepared[11] = t11;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.R_b, t0, p.r_p, t1, t2, p.m_leg, t3, p.I_p, p.g, t5, t10, t11));
+  ::mechgen::store_if_ok(status, prepared[0], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[6], t3);
+  ::mechgen::store_if_ok(status, prepared[7], p.I_p);
+  ::mechgen::store_if_ok(status, prepared[8], p.g);
+  ::mechgen::store_if_ok(status, prepared[9], t5);
+  ::mechgen::store_if_ok(status, prepared[10], t10);
+  ::mechgen::store_if_ok(status, prepared[11], t11);
+  return status;
+}
+
+/// mode_determinant's 5 prepared values, from the parameters alone (prepared[17] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_mode_determinant(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics_joint(const Params<T>& p, ForwardDynamicsJointPrepared<T>& prepared) noexcept {
+  ForwardDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_converge(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_finish(p, values.data() + 5);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_mode_determinant(p, values.data() + 17);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics_joint and its details again, reading prepare_forward_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The model's initial guess of x, y, phi (fast, exact at the home pose).
+template <typename T>
+inline Status forward_dynamics_joint_initial_guess(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], T(0));
+  return status;
+}
+
+/// What forward_dynamics_joint computes once x, y, phi are known.
+template <typename T>
+inline Status forward_dynamics_joint_finish(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 6>& out) noexcept {
+  const T Q1 = in[6];
+  const T prepared6 = prepared[6];
+  const T phi = u[2];
+  const T prepared7 = prepared[7];
+  const T y = u[1];
+  const T x = u[0];
+  const T prepared5 = prepared[5];
+  const T prepared8 = prepared[8];
+  const T L1 = in[0];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T L2_d = in[4];
+  const T L2 = in[1];
+  const T L3_d = in[5];
+  const T L3 = in[2];
+  const T L1_d = in[3];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T Q2 = in[7];
+  const T Q3 = in[8];
+  const T prepared16 = prepared[16];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.10825317547305482, 0.10825317f);  // (1/16*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k5 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k6 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.769800358919501, 0.76980036f);  // (4/9*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(10.666666666666666, 10.666667f);  // 32/3
+  const T k13 = ::mechgen::constant<T>(9.237604307034012, 9.237604f);  // (16/3*pow(3, 1/2))
+  const T k14 = ::mechgen::constant<T>(3.079201435678004, 3.0792015f);  // (16/9*pow(3, 1/2))
+  const T k15 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k16 = ::mechgen::constant<T>(5.333333333333333, 5.3333335f);  // 16/3
+  const T k17 = ::mechgen::constant<T>(13.856406460551018, 13.856406f);  // (8*pow(3, 1/2))
+  const T k18 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k19 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k20 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k21 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k22 = ::mechgen::constant<T>(20.784609690826528, 20.784609f);  // (12*pow(3, 1/2))
+  const T k23 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k24 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k25 = ::mechgen::constant<T>(0.14433756729740643, 0.14433756f);  // (1/12*pow(3, 1/2))
+  const T k26 = ::mechgen::constant<T>(0.03608439182435161, 0.03608439f);  // (1/48*pow(3, 1/2))
+  const T k27 = ::mechgen::constant<T>(2.598076211353316, 2.598076f);  // (3/2*pow(3, 1/2))
+  const T k28 = ::mechgen::constant<T>(83.13843876330611, 83.138435f);  // (48*pow(3, 1/2))
+  const T k29 = ::mechgen::constant<T>(0.5132002392796673, 0.5132002f);  // (8/27*pow(3, 1/2))
+  const T k30 = ::mechgen::constant<T>(0.012028130608117204, 0.012028131f);  // (1/144*pow(3, 1/2))
+  const T k31 = ::mechgen::constant<T>(0.010416666666666666, 0.010416667f);  // 1/96
+  const T k32 = ::mechgen::constant<T>(0.032075014954979206, 0.032075014f);  // (1/54*pow(3, 1/2))
+  const T k33 = ::mechgen::constant<T>(0.018042195912175804, 0.018042196f);  // (1/96*pow(3, 1/2))
+  const T k34 = ::mechgen::constant<T>(55.42562584220407, 55.425625f);  // (32*pow(3, 1/2))
+  const T k35 = ::mechgen::constant<T>(0.020833333333333332, 0.020833334f);  // 1/48
+  const T k36 = ::mechgen::constant<T>(0.024056261216234408, 0.024056261f);  // (1/72*pow(3, 1/2))
+  const T k37 = ::mechgen::constant<T>(-15.588457268119896, -15.588457f);  // (-9*pow(3, 1/2))
+  const T k38 = ::mechgen::constant<T>(0.2222222222222222, 0.22222222f);  // 2/9
+  const T k39 = ::mechgen::constant<T>(0.016037507477489603, 0.016037507f);  // (1/108*pow(3, 1/2))
+  const T k40 = ::mechgen::constant<T>(62.353829072479584, 62.35383f);  // (36*pow(3, 1/2))
+  const T k41 = ::mechgen::constant<T>(-0.21650635094610965, -0.21650635f);  // (-1/8*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared7;
+  const T t2 = t1 - y;
+  const T t3 = t2 - prepared6;
+  const T t4 = k2 * x;
+  const T t5 = sin(phi);
+  const T t6 = t5 * prepared7;
+  const T t7 = k3 * t6;
+  const T t8 = t7 - t4;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - prepared5;
+  const T t11 = t3 * t10;
+  const T t12 = x + t6;
+  const T t13 = t12 - prepared8;
+  const T t14 = T(2) * y;
+  const T t15 = k1 * t6;
+  const T t16 = t1 - t15;
+  const T t17 = t14 + t16;
+  const T t18 = t17 + prepared5;
+  const T t19 = t13 * t18;
+  const T t20 = t19 * k3;
+  const T t21 = t11 - t20;
+  const T t22 = t21 * L1;
+  const T t23 = t5 * t3;
+  const T t24 = t0 * t13;
+  const T t25 = t23 - t24;
+  const T t26 = prepared7 * t25;
+  const T t27 = t26 * t26;
+  const T t28 = t3 * t3;
+  const T t29 = t13 * t13;
+  const T t30 = t27 + t28 + t29;
+  const T t31 = t18 * t18;
+  const T t32 = k4 * t31;
+  const T t33 = t10 * t10;
+  const T t34 = t16 * t10;
+  const T t35 = t1 + t7;
+  const T t36 = t18 * t35;
+  const T t37 = t34 - t36;
+  const T t38 = t37 * t37;
+  const T t39 = T(0.25) * t38;
+  const T t40 = t32 + t33 + t39;
+  const T t41 = t1 - t8;
+  const T t42 = t1 + t15;
+  const T t43 = t41 * t42;
+  const T t44 = t1 - t7;
+  const T t45 = t14 + t42;
+  const T t46 = t45 - prepared9;
+  const T t47 = t44 * t46;
+  const T t48 = t43 - t47;
+  const T t49 = t48 * t48;
+  const T t50 = t41 * t41;
+  const T t51 = t50 * T(4);
+  const T t52 = t46 * t46;
+  const T t53 = k5 * t52;
+  const T t54 = t49 + t51 + t53;
+  const T t55 = t30 * t40 * t54;
+  const T t56 = T(3) * t55;
+  const T t57 = t37 * t13;
+  const T t58 = t10 * t26;
+  const T t59 = T(2) * t58;
+  const T t60 = t57 - t59;
+  const T t61 = t60 * t46;
+  const T t62 = t21 * t48;
+  const T t63 = t62 * k1;
+  const T t64 = t18 * t26;
+  const T t65 = t37 * t3;
+  const T t66 = k6 * t65;
+  const T t67 = t64 - t66;
+  const T t68 = t41 * t67;
+  const T t69 = t68 * T(2);
+  const T t70 = t61 - t63 - t69;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t70, t56));
+  const T t71 = T(1) / t70;
+  const T t72 = t22 * t71;
+  const T t73 = prepared10 * t6;
+  const T t74 = t73 * k2;
+  const T t75 = t44 - t35;
+  const T t76 = prepared10 * t75;
+  const T t77 = t74 + t76;
+  const T t78 = t3 * t41;
+  const T t79 = k1 * t78;
+  const T t80 = t13 * t46;
+  const T t81 = t79 + t80;
+  const T t82 = L2_d * L2;
+  const T t83 = t81 * t82;
+  const T t84 = k2 * t83;
+  const T t85 = t10 * t46;
+  const T t86 = t41 * t18;
+  const T t87 = t85 + t86;
+  const T t88 = L3_d * L3;
+  const T t89 = t87 * t88;
+  const T t90 = L1_d * L1;
+  const T t91 = t21 * t90;
+  const T t92 = T(2) * t91;
+  const T t93 = t84 + t89 + t92;
+  const T t94 = t93 * t71;
+  const T t95 = t46 - t42;
+  const T t96 = t42 * t95;
+  const T t97 = t44 - t41;
+  const T t98 = t44 * t97;
+  const T t99 = t98 * T(3);
+  const T t100 = t96 - t99;
+  const T t101 = t94 * t100;
+  const T t102 = t37 * t46;
+  const T t103 = t18 * t48;
+  const T t104 = t102 + t103;
+  const T t105 = t104 * t88;
+  const T t106 = k8 * t105;
+  const T t107 = t67 * t90;
+  const T t108 = t46 * t26;
+  const T t109 = t3 * t48;
+  const T t110 = k6 * t109;
+  const T t111 = t108 + t110;
+  const T t112 = t111 * t82;
+  const T t113 = t107 - t106 - t112;
+  const T t114 = t113 * t71;
+  const T t115 = t114 * t42;
+  const T t116 = k7 * t115;
+  const T t117 = t60 * t90;
+  const T t118 = t37 * t41;
+  const T t119 = t10 * t48;
+  const T t120 = t118 - t119;
+  const T t121 = t120 * t88;
+  const T t122 = k6 * t121;
+  const T t123 = t13 * t48;
+  const T t124 = t41 * t26;
+  const T t125 = t124 * T(2);
+  const T t126 = t123 - t125;
+  const T t127 = t126 * t82;
+  const T t128 = t117 - t122 + t127;
+  const T t129 = t128 * t71;
+  const T t130 = t44 * t129;
+  const T t131 = k9 * t130;
+  const T t132 = t101 - t116 - t131;
+  const T t133 = t94 * t132;
+  const T t134 = t94 * t42;
+  const T t135 = k7 * t114;
+  const T t136 = t134 + t135;
+  const T t137 = t136 * t114;
+  const T t138 = k7 * t137;
+  const T t139 = k2 * t129;
+  const T t140 = t44 * t94;
+  const T t141 = t139 + t140;
+  const T t142 = t141 * t129;
+  const T t143 = k9 * t142;
+  const T t144 = L1_d * L1_d;
+  const T t145 = t133 - t138 - t143 + t144;
+  const T t146 = t145 * t60;
+  const T t147 = T(0.1875) * t146;
+  const T t148 = t129 * t6;
+  const T t149 = t114 * t1;
+  const T t150 = k2 * t149;
+  const T t151 = t5 * t5;
+  const T t152 = t0 * t0;
+  const T t153 = t151 + t152;
+  const T t154 = t153 * prepared11;
+  const T t155 = t5 * t13;
+  const T t156 = t0 * t3;
+  const T t157 = t155 + t156;
+  const T t158 = prepared7 * t157;
+  const T t159 = t158 - t154;
+  const T t160 = t159 * t94;
+  const T t161 = t148 - t150 - t160;
+  const T t162 = t94 * t161;
+  const T t163 = t94 * t1;
+  const T t164 = k6 * t163;
+  const T t165 = t114 - t164;
+  const T t166 = t114 * t165;
+  const T t167 = t166 * k5;
+  const T t168 = L3_d * L3_d;
+  const T t169 = T(0.25) * t168;
+  const T t170 = t94 * t6;
+  const T t171 = t170 + t129;
+  const T t172 = t171 * t129;
+  const T t173 = t162 + t167 - t169 + t172;
+  const T t174 = t120 * t173;
+  const T t175 = k10 * t174;
+  const T t176 = t16 * t94;
+  const T t177 = k8 * t176;
+  const T t178 = t114 + t177;
+  const T t179 = t114 * t178;
+  const T t180 = L2_d * L2_d;
+  const T t181 = T(0.1875) * t180;
+  const T t182 = t129 * t35;
+  const T t183 = k2 * t182;
+  const T t184 = t16 - t18;
+  const T t185 = t184 * t16;
+  const T t186 = t185 * k4;
+  const T t187 = t10 - t35;
+  const T t188 = t187 * t35;
+  const T t189 = t188 - t186;
+  const T t190 = t94 * t189;
+  const T t191 = t16 * t114;
+  const T t192 = k11 * t191;
+  const T t193 = t183 + t190 - t192;
+  const T t194 = t94 * t193;
+  const T t195 = T(0.5625) * t194;
+  const T t196 = t94 * t35;
+  const T t197 = k6 * t196;
+  const T t198 = t129 - t197;
+  const T t199 = t198 * t129;
+  const T t200 = T(0.75) * t199;
+  const T t201 = t179 - t181 - t195 + t200;
+  const T t202 = t126 * t201;
+  const T t203 = t202 - t147 - t175;
+  const T t204 = t203 * t71;
+  const T t205 = t77 * t204;
+  const T t206 = t205 * k12;
+  const T t207 = prepared10 * t154;
+  const T t208 = t207 * T(0.5);
+  const T t209 = t153 * t153;
+  const T t210 = prepared12 * t209;
+  const T t211 = t44 * t44;
+  const T t212 = t42 * t42;
+  const T t213 = t212 * k4;
+  const T t214 = t211 + t213;
+  const T t215 = t214 * prepared10;
+  const T t216 = T(0.375) * t215;
+  const T t217 = t16 * t16;
+  const T t218 = t35 * t35;
+  const T t219 = t218 * T(3);
+  const T t220 = t217 + t219;
+  const T t221 = prepared10 * t220;
+  const T t222 = T(0.125) * t221;
+  const T t223 = t208 + t210 + t216 + t222;
+  const T t224 = t145 * t21;
+  const T t225 = t173 * t87;
+  const T t226 = t225 * T(2);
+  const T t227 = t81 * t201;
+  const T t228 = t227 * k14;
+  const T t229 = t224 - t226 - t228;
+  const T t230 = t229 * t71;
+  const T t231 = t223 * t230;
+  const T t232 = k13 * t231;
+  const T t233 = t104 * t173;
+  const T t234 = t145 * t67;
+  const T t235 = k3 * t234;
+  const T t236 = t111 * t201;
+  const T t237 = k14 * t236;
+  const T t238 = t233 + t235 + t237;
+  const T t239 = t238 * t71;
+  const T t240 = prepared10 * t1;
+  const T t241 = t240 * T(2);
+  const T t242 = t16 + t42;
+  const T t243 = prepared10 * t242;
+  const T t244 = t243 - t241;
+  const T t245 = t239 * t244;
+  const T t246 = k7 * t245;
+  const T t247 = t178 * t196;
+  const T t248 = t198 * t16;
+  const T t249 = t94 * t248;
+  const T t250 = t249 * T(0.5);
+  const T t251 = t247 + t250;
+  const T t252 = prepared10 * t251;
+  const T t253 = k15 * t252;
+  const T t254 = t44 * t136;
+  const T t255 = t141 * t42;
+  const T t256 = t254 - t255;
+  const T t257 = t256 * t94;
+  const T t258 = t257 * prepared10;
+  const T t259 = t258 * T(2);
+  const T t260 = t253 - t259;
+  const T t261 = t75 * prepared13;
+  const T t262 = t261 * prepared10;
+  const T t263 = t260 + t262;
+  const T t264 = prepared13 * t73;
+  const T t265 = k2 * t264;
+  const T t266 = t263 + t265;
+  const T t267 = t165 * t170;
+  const T t268 = t171 * t163;
+  const T t269 = t268 * k6;
+  const T t270 = t267 + t269;
+  const T t271 = prepared10 * t270;
+  const T t272 = t178 * t35;
+  const T t273 = t272 * T(2);
+  const T t274 = t273 + t248;
+  const T t275 = prepared10 * t274;
+  const T t276 = k8 * t275;
+  const T t277 = t165 * t6;
+  const T t278 = t171 * t1;
+  const T t279 = k6 * t278;
+  const T t280 = t277 + t279;
+  const T t281 = prepared10 * t280;
+  const T t282 = prepared10 * t256;
+  const T t283 = T(0.375) * t282;
+  const T t284 = t281 - t276 + t283;
+  const T t285 = t284 * t94;
+  const T t286 = t271 - t285;
+  const T t287 = t286 * k16;
+  const T t288 = t266 - t287;
+  const T t289 = t232 - t206 + t246 + t288;
+  const T t290 = t72 * t289;
+  const T t291 = k1 * t290;
+  const T t292 = t67 * L1;
+  const T t293 = t292 * t71;
+  const T t294 = prepared14 * t239;
+  const T t295 = t94 * t73;
+  const T t296 = t295 * k2;
+  const T t297 = t94 * t75;
+  const T t298 = prepared10 * t297;
+  const T t299 = t296 + t298;
+  const T t300 = t94 * t299;
+  const T t301 = k18 * t300;
+  const T t302 = t230 * t244;
+  const T t303 = k19 * t302;
+  const T t304 = t294 + t301 + t303;
+  const T t305 = t293 * t304;
+  const T t306 = k17 * t305;
+  const T t307 = t60 * L1;
+  const T t308 = t307 * t71;
+  const T t309 = prepared14 * t204;
+  const T t310 = prepared10 * t163;
+  const T t311 = t310 * T(2);
+  const T t312 = t94 * t242;
+  const T t313 = prepared10 * t312;
+  const T t314 = t313 - t311;
+  const T t315 = t94 * t314;
+  const T t316 = t315 * T(0.0625);
+  const T t317 = t77 * t230;
+  const T t318 = k0 * t317;
+  const T t319 = t309 + t316 - t318;
+  const T t320 = t319 - prepared15;
+  const T t321 = t308 * t320;
+  const T t322 = t321 * T(32);
+  const T t323 = Q1 - t291 - t306 + t322;
+  const T t324 = t223 * t72;
+  const T t325 = k20 * t324;
+  const T t326 = t77 * t308;
+  const T t327 = T(1.5) * t326;
+  const T t328 = t293 * t244;
+  const T t329 = t325 + t327 + t328;
+  const T t330 = t72 * t329;
+  const T t331 = t77 * t72;
+  const T t332 = prepared14 * t308;
+  const T t333 = k1 * t332;
+  const T t334 = t331 + t333;
+  const T t335 = t334 * t308;
+  const T t336 = T(1.5) * t335;
+  const T t337 = t72 * t244;
+  const T t338 = k18 * t337;
+  const T t339 = prepared14 * t293;
+  const T t340 = t338 + t339;
+  const T t341 = t293 * t340;
+  const T t342 = k9 * t341;
+  const T t343 = t330 + t336 + t342;
+  singular = ::mechgen::either(singular, t343 == T(0));
+  const T t344 = T(1) / t343;
+  const T t345 = t323 * t344;
+  const T t346 = T(4) * t345;
+  const T t347 = t81 * L2;
+  const T t348 = t347 * t71;
+  const T t349 = t77 * t348;
+  const T t350 = L2 * t126;
+  const T t351 = t350 * t71;
+  const T t352 = prepared14 * t351;
+  const T t353 = t352 * T(3);
+  const T t354 = t349 + t353;
+  const T t355 = t354 * t308;
+  const T t356 = L2 * t111;
+  const T t357 = t356 * t71;
+  const T t358 = t357 * t244;
+  const T t359 = t223 * t348;
+  const T t360 = t359 * T(4);
+  const T t361 = t77 * t351;
+  const T t362 = T(1.5) * t361;
+  const T t363 = t358 - t360 - t362;
+  const T t364 = t72 * t363;
+  const T t365 = k2 * t364;
+  const T t366 = t244 * t348;
+  const T t367 = k19 * t366;
+  const T t368 = prepared14 * t357;
+  const T t369 = t368 - t367;
+  const T t370 = t293 * t369;
+  const T t371 = t370 * T(4);
+  const T t372 = t355 - t365 - t371;
+  const T t373 = t372 * t344;
+  const T t374 = t351 * t320;
+  const T t375 = T(32) * t374;
+  const T t376 = t289 * t348;
+  const T t377 = t304 * t357;
+  const T t378 = k17 * t377;
+  const T t379 = t373 * t323;
+  const T t380 = k6 * t379;
+  const T t381 = Q2 + t375 - t376 + t378 - t380;
+  const T t382 = t373 * t373;
+  const T t383 = t382 * t343;
+  const T t384 = t383 * k21;
+  const T t385 = t369 * t357;
+  const T t386 = t351 * t354;
+  const T t387 = T(0.25) * t386;
+  const T t388 = t363 * t348;
+  const T t389 = k19 * t388;
+  const T t390 = t385 + t387 - t389;
+  const T t391 = t390 - t384;
+  singular = ::mechgen::either(singular, t391 == T(0));
+  const T t392 = T(1) / t391;
+  const T t393 = t381 * t392;
+  const T t394 = t120 * L3;
+  const T t395 = t394 * t71;
+  const T t396 = t77 * t395;
+  const T t397 = T(0.375) * t396;
+  const T t398 = L3 * t87;
+  const T t399 = t398 * t71;
+  const T t400 = t223 * t399;
+  const T t401 = t104 * L3;
+  const T t402 = t401 * t71;
+  const T t403 = t402 * t244;
+  const T t404 = T(0.125) * t403;
+  const T t405 = t400 - t397 - t404;
+  const T t406 = t405 * t348;
+  const T t407 = k23 * t406;
+  const T t408 = t399 * t244;
+  const T t409 = prepared14 * t402;
+  const T t410 = t409 * T(3);
+  const T t411 = t408 - t410;
+  const T t412 = t411 * t357;
+  const T t413 = k24 * t412;
+  const T t414 = prepared14 * t395;
+  const T t415 = T(3) * t414;
+  const T t416 = t77 * t399;
+  const T t417 = t416 - t415;
+  const T t418 = t351 * t417;
+  const T t419 = t407 - t413 + t418;
+  const T t420 = t72 * t405;
+  const T t421 = k15 * t420;
+  const T t422 = t417 * t308;
+  const T t423 = t411 * t293;
+  const T t424 = k24 * t423;
+  const T t425 = t421 + t422 + t424;
+  const T t426 = t425 * t344;
+  const T t427 = t373 * t426 * t343;
+  const T t428 = k6 * t427;
+  const T t429 = t419 - t428;
+  const T t430 = t429 * t392;
+  const T t431 = t426 * t323;
+  const T t432 = T(0.125) * t431;
+  const T t433 = t395 * t320;
+  const T t434 = k15 * t433;
+  const T t435 = t304 * t402;
+  const T t436 = k19 * Q3;
+  const T t437 = t399 * t289;
+  const T t438 = k25 * t437;
+  const T t439 = t381 * t430;
+  const T t440 = t439 * k26;
+  const T t441 = t435 - t432 - t434 + t436 - t438 - t440;
+  const T t442 = t411 * t402;
+  const T t443 = t417 * t395;
+  const T t444 = t443 * T(3);
+  const T t445 = t399 * t405;
+  const T t446 = T(8) * t445;
+  const T t447 = t442 + t444 - t446;
+  const T t448 = t426 * t426;
+  const T t449 = t448 * t343;
+  const T t450 = k27 * t449;
+  const T t451 = t430 * t430;
+  const T t452 = t391 * t451;
+  const T t453 = T(0.75) * t452;
+  const T t454 = t447 + t450 + t453;
+  singular = ::mechgen::either(singular, t454 == T(0));
+  const T t455 = t441 / t454;
+  const T t456 = t430 * t455;
+  const T t457 = k22 * t456;
+  const T t458 = t393 + t457;
+  const T t459 = t373 * t458;
+  const T t460 = t426 * t455;
+  const T t461 = t460 * k28;
+  const T t462 = t461 - t459;
+  const T t463 = t346 + t462;
+  const T t464 = k0 * t463;
+  const T t465 = t458 * T(0.125);
+  const T t466 = T(-12) * t455;
+  const T t467 = k29 * t204;
+  const T t468 = t458 * t351;
+  const T t469 = k30 * t468;
+  const T t470 = t395 * t455;
+  const T t471 = -t346 - t462;
+  const T t472 = t471 * t308;
+  const T t473 = k31 * t472;
+  const T t474 = t469 - t467 + t470 - t473;
+  const T t475 = prepared14 * t474;
+  const T t476 = k32 * t315;
+  const T t477 = t399 * t455;
+  const T t478 = t458 * t348;
+  const T t479 = k30 * t478;
+  const T t480 = k19 * t230;
+  const T t481 = t471 * t72;
+  const T t482 = k33 * t481;
+  const T t483 = t477 - t479 - t480 + t482;
+  const T t484 = t77 * t483;
+  const T t485 = t484 * k4;
+  const T t486 = t475 - t476 - t485;
+  const T t487 = prepared16 + t486;
+  const T t488 = t487 * t60;
+  const T t489 = t488 * T(4.5);
+  const T t490 = t223 * t483;
+  const T t491 = t490 * k34;
+  const T t492 = t77 * t474;
+  const T t493 = t492 * k22;
+  const T t494 = t402 * t455;
+  const T t495 = t239 * k4;
+  const T t496 = t471 * t293;
+  const T t497 = t496 * k35;
+  const T t498 = t458 * t357;
+  const T t499 = k36 * t498;
+  const T t500 = t494 + t495 - t497 - t499;
+  const T t501 = t500 * t244;
+  const T t502 = k20 * t501;
+  const T t503 = t493 - t491 + t502 + t288;
+  const T t504 = t21 * t503;
+  const T t505 = T(0.125) * t504;
+  const T t506 = t483 * t244;
+  const T t507 = t500 * prepared14;
+  const T t508 = t507 * T(3);
+  const T t509 = t506 - t301 - t508;
+  const T t510 = t509 * t67;
+  const T t511 = t510 - t489 - t505;
+  const T t512 = T(0.75) * t55;
+  const T t513 = t111 * t10;
+  const T t514 = t104 * t13;
+  const T t515 = t514 * T(0.5);
+  const T t516 = t513 + t68 - t515;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t516, t512));
+  const T t517 = T(1) / t516;
+  const T t518 = t511 * t517;
+  const T t519 = k9 * t518;
+  const T t520 = t487 * t126;
+  const T t521 = t509 * t111;
+  const T t522 = t521 * k38;
+  const T t523 = t81 * t503;
+  const T t524 = t523 * k39;
+  const T t525 = t520 + t522 + t524;
+  const T t526 = t525 * t517;
+  const T t527 = k37 * t526;
+  const T t528 = t503 * t87;
+  const T t529 = t104 * t509;
+  const T t530 = k20 * t529;
+  const T t531 = t487 * t120;
+  const T t532 = k40 * t531;
+  const T t533 = t528 + t530 - t532;
+  const T t534 = t533 * t517;
+  const T t535 = t534 * k41;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t464, t465, t466, t519, t527, t535), singular)))) {
+    out[0] = t464;
+    out[1] = t465;
+    out[2] = t466;
+    out[3] = t519;
+    out[4] = t527;
+    out[5] = t535;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t464, t465, t466, t519, t527, t535));
+  ::mechgen::store_if_ok(status, out[0], t464);
+  ::mechgen::store_if_ok(status, out[1], t465);
+  ::mechgen::store_if_ok(status, out[2], t466);
+  ::mechgen::store_if_ok(status, out[3], t519);
+  ::mechgen::store_if_ok(status, out[4], t527);
+  ::mechgen::store_if_ok(status, out[5], t535);
+  return status;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
+template <typename T>
+inline Status forward_dynamics_joint_converge(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& estimate,
+                           bool* contracted = nullptr) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T L1 = in[0];
+  const T L3 = in[2];
+  const T L2 = in[1];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k6 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T t0 = L1 * L1;
+  const T t1 = T(4) * t0;
+  const T t2 = L3 * L3;
+  const T t3 = L2 * L2;
+  const T t4 = k5 * t3;
+  return ::mechgen::newton_solve(
+      estimate, 30, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 3>& u, std::array<T, 3>& delta) noexcept -> Status {
+        const T y = u[1];
+        const T phi = u[2];
+        const T x = u[0];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t5 = T(2) * y;
+        const T t6 = cos(phi);
+        const T t7 = t6 * prepared0;
+        const T t8 = sin(phi);
+        const T t9 = t8 * prepared0;
+        const T t10 = k1 * t9;
+        const T t11 = t7 - t10;
+        const T t12 = t5 + t11;
+        const T t13 = t12 + prepared1;
+        const T t14 = t7 - y;
+        const T t15 = t14 - prepared2;
+        const T t16 = t8 * t15;
+        const T t17 = x + t9;
+        const T t18 = t17 - prepared3;
+        const T t19 = t6 * t18;
+        const T t20 = t16 - t19;
+        const T t21 = prepared0 * t20;
+        const T t22 = t13 * t21;
+        const T t23 = k3 * x;
+        const T t24 = k4 * t9;
+        const T t25 = t24 - t23;
+        const T t26 = t7 + t25;
+        const T t27 = t26 - prepared1;
+        const T t28 = t11 * t27;
+        const T t29 = t7 + t24;
+        const T t30 = t13 * t29;
+        const T t31 = t28 - t30;
+        const T t32 = t31 * t15;
+        const T t33 = k2 * t32;
+        const T t34 = t22 - t33;
+        const T t35 = t7 + t10;
+        const T t36 = t5 + t35;
+        const T t37 = t36 - prepared4;
+        const T t38 = t37 * t37;
+        const T t39 = t7 - t25;
+        const T t40 = t39 * t39;
+        const T t41 = t40 * T(3);
+        const T t42 = t38 - t1 + t41;
+        const T t43 = t34 * t42;
+        const T t44 = k0 * t43;
+        const T t45 = t31 * t37;
+        const T t46 = t39 * t35;
+        const T t47 = t7 - t24;
+        const T t48 = t47 * t37;
+        const T t49 = t46 - t48;
+        const T t50 = t13 * t49;
+        const T t51 = t45 + t50;
+        const T t52 = t15 * t15;
+        const T t53 = t18 * t18;
+        const T t54 = t52 + t53;
+        const T t55 = t2 - t54;
+        const T t56 = t51 * t55;
+        const T t57 = k4 * t56;
+        const T t58 = t37 * t21;
+        const T t59 = t15 * t49;
+        const T t60 = k2 * t59;
+        const T t61 = t58 + t60;
+        const T t62 = t13 * t13;
+        const T t63 = k0 * t62;
+        const T t64 = t27 * t27;
+        const T t65 = t63 + t64;
+        const T t66 = t65 - t4;
+        const T t67 = t61 * t66;
+        const T t68 = t67 - t44 - t57;
+        const T t69 = t21 * t21;
+        const T t70 = t69 + t54;
+        const T t71 = t31 * t31;
+        const T t72 = T(0.25) * t71;
+        const T t73 = t72 + t65;
+        const T t74 = t49 * t49;
+        const T t75 = t40 * T(4);
+        const T t76 = k5 * t38;
+        const T t77 = t74 + t75 + t76;
+        const T t78 = t70 * t73 * t77;
+        const T t79 = T(3) * t78;
+        const T t80 = t31 * t18;
+        const T t81 = t27 * t21;
+        const T t82 = T(2) * t81;
+        const T t83 = t80 - t82;
+        const T t84 = t83 * t37;
+        const T t85 = t15 * t27;
+        const T t86 = t18 * t13;
+        const T t87 = t86 * k4;
+        const T t88 = t85 - t87;
+        const T t89 = t88 * t49;
+        const T t90 = t89 * k1;
+        const T t91 = t39 * t34;
+        const T t92 = t91 * T(2);
+        const T t93 = t84 - t90 - t92;
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t93, t79));
+        const T t94 = T(1) / t93;
+        const T t95 = t68 * t94;
+        const T t96 = t95 * k2;
+        const T t97 = t83 * t42;
+        const T t98 = t31 * t39;
+        const T t99 = t27 * t49;
+        const T t100 = t98 - t99;
+        const T t101 = t100 * t55;
+        const T t102 = k6 * t101;
+        const T t103 = t18 * t49;
+        const T t104 = t39 * t21;
+        const T t105 = t104 * T(2);
+        const T t106 = t103 - t105;
+        const T t107 = t106 * t66;
+        const T t108 = t107 * T(3);
+        const T t109 = t97 + t102 + t108;
+        const T t110 = t109 * t94;
+        const T t111 = t110 * T(0.25);
+        const T t112 = t88 * t42;
+        const T t113 = t112 * T(0.5);
+        const T t114 = t27 * t37;
+        const T t115 = t39 * t13;
+        const T t116 = t114 + t115;
+        const T t117 = t55 * t116;
+        const T t118 = t15 * t39;
+        const T t119 = k1 * t118;
+        const T t120 = t18 * t37;
+        const T t121 = t119 + t120;
+        const T t122 = t121 * t66;
+        const T t123 = k2 * t122;
+        const T t124 = t117 - t113 - t123;
+        const T t125 = t124 * t94;
+        const T t126 = -t125;
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t96, t111, t126)); status != Status::ok) return status;
+        delta[0] = t96;
+        delta[1] = t111;
+        delta[2] = t126;
+        return Status::ok;
+      },
+      contracted);
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map.
+/// in:  L1 [m], L2 [m], L3 [m], L1_d [m/s], L2_d [m/s], L3_d [m/s], Q1, Q2, Q3; warm_start: x, y, phi (e.g. the previous pose)
+/// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 6>& out) noexcept {
+  std::array<T, 3> estimate = warm_start;
+  const Status solved = detail::forward_dynamics_joint_converge(prepared, in, estimate);
+  if (solved != Status::ok) return solved;
+  return detail::forward_dynamics_joint_finish(prepared, in, estimate, out);
+}
+
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status forward_dynamics_joint_mode_determinant(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 1>& out) noexcept {
+  const T phi = in[5];
+  const T prepared17 = prepared[17];
+  const T x = in[3];
+  const T prepared18 = prepared[18];
+  const T y = in[4];
+  const T prepared19 = prepared[19];
+  const T prepared20 = prepared[20];
+  const T prepared21 = prepared[21];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared17;
+  const T t2 = sin(phi);
+  const T t3 = t2 * prepared17;
+  const T t4 = k0 * t3;
+  const T t5 = t1 - t4;
+  const T t6 = k1 * x;
+  const T t7 = k2 * t3;
+  const T t8 = t7 - t6;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - prepared18;
+  const T t11 = t5 * t10;
+  const T t12 = T(2) * y;
+  const T t13 = t12 + t5;
+  const T t14 = t13 + prepared18;
+  const T t15 = t1 + t7;
+  const T t16 = t14 * t15;
+  const T t17 = t11 - t16;
+  const T t18 = x + t3;
+  const T t19 = t18 - prepared19;
+  const T t20 = t17 * t19;
+  const T t21 = t1 - y;
+  const T t22 = t21 - prepared20;
+  const T t23 = t2 * t22;
+  const T t24 = t0 * t19;
+  const T t25 = t23 - t24;
+  const T t26 = prepared17 * t25;
+  const T t27 = t10 * t26;
+  const T t28 = T(2) * t27;
+  const T t29 = t20 - t28;
+  const T t30 = t1 + t4;
+  const T t31 = t12 + t30;
+  const T t32 = t31 - prepared21;
+  const T t33 = t29 * t32;
+  const T t34 = t22 * t10;
+  const T t35 = t19 * t14;
+  const T t36 = t35 * k2;
+  const T t37 = t34 - t36;
+  const T t38 = t1 - t8;
+  const T t39 = t38 * t30;
+  const T t40 = t1 - t7;
+  const T t41 = t40 * t32;
+  const T t42 = t39 - t41;
+  const T t43 = t37 * t42;
+  const T t44 = t43 * k0;
+  const T t45 = t14 * t26;
+  const T t46 = t17 * t22;
+  const T t47 = k3 * t46;
+  const T t48 = t45 - t47;
+  const T t49 = t38 * t48;
+  const T t50 = t49 * T(2);
+  const T t51 = t33 - t44 - t50;
+  const T t52 = t51 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t52)))) {
+    out[0] = t52;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t52));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (Newton) and velocity map. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(0.458257569495584, 0.45825756f), ::mechgen::constant<T>(0.458257569495584, 0.45825756f), ::mechgen::constant<T>(0.458257569495584, 0.45825756f)};
+  const std::array<T, 3> home_u = {T(0), T(0), T(0)};
+  std::array<T, 3> u{};
+  Status status = detail::forward_dynamics_joint_initial_guess(prepared, in, u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 3>& estimate, bool& contracted) noexcept {
+        std::array<T, 9> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::forward_dynamics_joint_converge(prepared, in_at, estimate, &contracted);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 3>& estimate, T& det) noexcept {
+        std::array<T, 6> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 3; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 1> measures{};
+        const Status measured = detail::forward_dynamics_joint_mode_determinant(prepared, coordinates, measures);
+        det = measures[0];
+        return measured;
+      },
+      [&](std::array<T, 3>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 9> home_in{};
+        for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+        return detail::forward_dynamics_joint_initial_guess(prepared, home_in, start);
+      });
+  if (status != Status::ok) return status;
+  return detail::forward_dynamics_joint_finish(prepared, in, u, out);
+}
+
 }  // namespace mechgen::planar_3rpr

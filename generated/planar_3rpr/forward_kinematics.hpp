@@ -379,4 +379,434 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   return detail::forward_kinematics_finish(p, in, u, out);
 }
 
+/// forward_kinematics's prepared form: the 10 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsPrepared : std::array<T, 10> {};
+
+namespace detail {
+
+/// converge's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_prepare_converge(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(0.5);
+  const T t1 = k0 * p.R_b;
+  const T t2 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+/// mode_determinant's 5 prepared values, from the parameters alone (prepared[5] on).
+template <typename T>
+inline Status forward_kinematics_prepare_mode_determinant(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics(const Params<T>& p, ForwardKinematicsPrepared<T>& prepared) noexcept {
+  ForwardKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_converge(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_mode_determinant(p, values.data() + 5);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics and its details again, reading prepare_forward_kinematics's values instead of Params.
+
+namespace detail {
+
+/// The model's initial guess of x, y, phi (fast, exact at the home pose).
+template <typename T>
+inline Status forward_kinematics_initial_guess(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in,
+                                std::array<T, 3>& u) noexcept {
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], T(0));
+  return status;
+}
+
+/// What forward_kinematics computes once x, y, phi are known.
+template <typename T>
+inline Status forward_kinematics_finish(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& u,
+                         std::array<T, 3>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  const T phi = u[2];
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, phi)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = phi;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, phi));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], phi);
+  return status;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
+template <typename T>
+inline Status forward_kinematics_converge(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& estimate,
+                           bool* contracted = nullptr) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T L1 = in[0];
+  const T L3 = in[2];
+  const T L2 = in[1];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k6 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T t0 = L1 * L1;
+  const T t1 = T(4) * t0;
+  const T t2 = L3 * L3;
+  const T t3 = L2 * L2;
+  const T t4 = k5 * t3;
+  return ::mechgen::newton_solve(
+      estimate, 30, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 3>& u, std::array<T, 3>& delta) noexcept -> Status {
+        const T y = u[1];
+        const T phi = u[2];
+        const T x = u[0];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t5 = T(2) * y;
+        const T t6 = cos(phi);
+        const T t7 = t6 * prepared0;
+        const T t8 = sin(phi);
+        const T t9 = t8 * prepared0;
+        const T t10 = k1 * t9;
+        const T t11 = t7 - t10;
+        const T t12 = t5 + t11;
+        const T t13 = t12 + prepared1;
+        const T t14 = t7 - y;
+        const T t15 = t14 - prepared2;
+        const T t16 = t8 * t15;
+        const T t17 = x + t9;
+        const T t18 = t17 - prepared3;
+        const T t19 = t6 * t18;
+        const T t20 = t16 - t19;
+        const T t21 = prepared0 * t20;
+        const T t22 = t13 * t21;
+        const T t23 = k3 * x;
+        const T t24 = k4 * t9;
+        const T t25 = t24 - t23;
+        const T t26 = t7 + t25;
+        const T t27 = t26 - prepared1;
+        const T t28 = t11 * t27;
+        const T t29 = t7 + t24;
+        const T t30 = t13 * t29;
+        const T t31 = t28 - t30;
+        const T t32 = t31 * t15;
+        const T t33 = k2 * t32;
+        const T t34 = t22 - t33;
+        const T t35 = t7 + t10;
+        const T t36 = t5 + t35;
+        const T t37 = t36 - prepared4;
+        const T t38 = t37 * t37;
+        const T t39 = t7 - t25;
+        const T t40 = t39 * t39;
+        const T t41 = t40 * T(3);
+        const T t42 = t38 - t1 + t41;
+        const T t43 = t34 * t42;
+        const T t44 = k0 * t43;
+        const T t45 = t31 * t37;
+        const T t46 = t39 * t35;
+        const T t47 = t7 - t24;
+        const T t48 = t47 * t37;
+        const T t49 = t46 - t48;
+        const T t50 = t13 * t49;
+        const T t51 = t45 + t50;
+        const T t52 = t15 * t15;
+        const T t53 = t18 * t18;
+        const T t54 = t52 + t53;
+        const T t55 = t2 - t54;
+        const T t56 = t51 * t55;
+        const T t57 = k4 * t56;
+        const T t58 = t37 * t21;
+        const T t59 = t15 * t49;
+        const T t60 = k2 * t59;
+        const T t61 = t58 + t60;
+        const T t62 = t13 * t13;
+        const T t63 = k0 * t62;
+        const T t64 = t27 * t27;
+        const T t65 = t63 + t64;
+        const T t66 = t65 - t4;
+        const T t67 = t61 * t66;
+        const T t68 = t67 - t44 - t57;
+        const T t69 = t21 * t21;
+        const T t70 = t69 + t54;
+        const T t71 = t31 * t31;
+        const T t72 = T(0.25) * t71;
+        const T t73 = t72 + t65;
+        const T t74 = t49 * t49;
+        const T t75 = t40 * T(4);
+        const T t76 = k5 * t38;
+        const T t77 = t74 + t75 + t76;
+        const T t78 = t70 * t73 * t77;
+        const T t79 = T(3) * t78;
+        const T t80 = t31 * t18;
+        const T t81 = t27 * t21;
+        const T t82 = T(2) * t81;
+        const T t83 = t80 - t82;
+        const T t84 = t83 * t37;
+        const T t85 = t15 * t27;
+        const T t86 = t18 * t13;
+        const T t87 = t86 * k4;
+        const T t88 = t85 - t87;
+        const T t89 = t88 * t49;
+        const T t90 = t89 * k1;
+        const T t91 = t39 * t34;
+        const T t92 = t91 * T(2);
+        const T t93 = t84 - t90 - t92;
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t93, t79));
+        const T t94 = T(1) / t93;
+        const T t95 = t68 * t94;
+        const T t96 = t95 * k2;
+        const T t97 = t83 * t42;
+        const T t98 = t31 * t39;
+        const T t99 = t27 * t49;
+        const T t100 = t98 - t99;
+        const T t101 = t100 * t55;
+        const T t102 = k6 * t101;
+        const T t103 = t18 * t49;
+        const T t104 = t39 * t21;
+        const T t105 = t104 * T(2);
+        const T t106 = t103 - t105;
+        const T t107 = t106 * t66;
+        const T t108 = t107 * T(3);
+        const T t109 = t97 + t102 + t108;
+        const T t110 = t109 * t94;
+        const T t111 = t110 * T(0.25);
+        const T t112 = t88 * t42;
+        const T t113 = t112 * T(0.5);
+        const T t114 = t27 * t37;
+        const T t115 = t39 * t13;
+        const T t116 = t114 + t115;
+        const T t117 = t55 * t116;
+        const T t118 = t15 * t39;
+        const T t119 = k1 * t118;
+        const T t120 = t18 * t37;
+        const T t121 = t119 + t120;
+        const T t122 = t121 * t66;
+        const T t123 = k2 * t122;
+        const T t124 = t117 - t113 - t123;
+        const T t125 = t124 * t94;
+        const T t126 = -t125;
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t96, t111, t126)); status != Status::ok) return status;
+        delta[0] = t96;
+        delta[1] = t111;
+        delta[2] = t126;
+        return Status::ok;
+      },
+      contracted);
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess.
+/// in:  L1 [m], L2 [m], L3 [m]; warm_start: x, y, phi (e.g. the previous pose)
+/// out: x [m], y [m], phi [rad] (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 3>& out) noexcept {
+  std::array<T, 3> estimate = warm_start;
+  const Status solved = detail::forward_kinematics_converge(prepared, in, estimate);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_finish(prepared, in, estimate, out);
+}
+
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status forward_kinematics_mode_determinant(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 1>& out) noexcept {
+  const T phi = in[5];
+  const T prepared5 = prepared[5];
+  const T x = in[3];
+  const T prepared6 = prepared[6];
+  const T y = in[4];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared5;
+  const T t2 = sin(phi);
+  const T t3 = t2 * prepared5;
+  const T t4 = k0 * t3;
+  const T t5 = t1 - t4;
+  const T t6 = k1 * x;
+  const T t7 = k2 * t3;
+  const T t8 = t7 - t6;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - prepared6;
+  const T t11 = t5 * t10;
+  const T t12 = T(2) * y;
+  const T t13 = t12 + t5;
+  const T t14 = t13 + prepared6;
+  const T t15 = t1 + t7;
+  const T t16 = t14 * t15;
+  const T t17 = t11 - t16;
+  const T t18 = x + t3;
+  const T t19 = t18 - prepared7;
+  const T t20 = t17 * t19;
+  const T t21 = t1 - y;
+  const T t22 = t21 - prepared8;
+  const T t23 = t2 * t22;
+  const T t24 = t0 * t19;
+  const T t25 = t23 - t24;
+  const T t26 = prepared5 * t25;
+  const T t27 = t10 * t26;
+  const T t28 = T(2) * t27;
+  const T t29 = t20 - t28;
+  const T t30 = t1 + t4;
+  const T t31 = t12 + t30;
+  const T t32 = t31 - prepared9;
+  const T t33 = t29 * t32;
+  const T t34 = t22 * t10;
+  const T t35 = t19 * t14;
+  const T t36 = t35 * k2;
+  const T t37 = t34 - t36;
+  const T t38 = t1 - t8;
+  const T t39 = t38 * t30;
+  const T t40 = t1 - t7;
+  const T t41 = t40 * t32;
+  const T t42 = t39 - t41;
+  const T t43 = t37 * t42;
+  const T t44 = t43 * k0;
+  const T t45 = t14 * t26;
+  const T t46 = t17 * t22;
+  const T t47 = k3 * t46;
+  const T t48 = t45 - t47;
+  const T t49 = t38 * t48;
+  const T t50 = t49 * T(2);
+  const T t51 = t33 - t44 - t50;
+  const T t52 = t51 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t52)))) {
+    out[0] = t52;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t52));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates, by Newton's method on the closure from a warm start or the model's initial guess. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(0.458257569495584, 0.45825756f), ::mechgen::constant<T>(0.458257569495584, 0.45825756f), ::mechgen::constant<T>(0.458257569495584, 0.45825756f)};
+  const std::array<T, 3> home_u = {T(0), T(0), T(0)};
+  std::array<T, 3> u{};
+  Status status = detail::forward_kinematics_initial_guess(prepared, in, u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 3>& estimate, bool& contracted) noexcept {
+        std::array<T, 3> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::forward_kinematics_converge(prepared, in_at, estimate, &contracted);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 3>& estimate, T& det) noexcept {
+        std::array<T, 6> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 3; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 1> measures{};
+        const Status measured = detail::forward_kinematics_mode_determinant(prepared, coordinates, measures);
+        det = measures[0];
+        return measured;
+      },
+      [&](std::array<T, 3>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 3> home_in{};
+        for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+        return detail::forward_kinematics_initial_guess(prepared, home_in, start);
+      });
+  if (status != Status::ok) return status;
+  return detail::forward_kinematics_finish(prepared, in, u, out);
+}
+
 }  // namespace mechgen::planar_3rpr

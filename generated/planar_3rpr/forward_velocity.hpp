@@ -183,4 +183,215 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_velocity's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardVelocityPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(2);
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = k0 * p.R_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_velocity(const Params<T>& p, ForwardVelocityPrepared<T>& prepared) noexcept {
+  ForwardVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_velocity and its details again, reading prepare_forward_velocity's values instead of Params.
+
+/// The task rates that given actuated rates produce at a pose.
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s]
+/// out: x_d [m/s], y_d [m/s], phi_d [rad/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_velocity(const ForwardVelocityPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T phi = in[5];
+  const T prepared0 = prepared[0];
+  const T x = in[3];
+  const T prepared1 = prepared[1];
+  const T y = in[4];
+  const T prepared2 = prepared[2];
+  const T L3_d = in[8];
+  const T L3 = in[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T L1_d = in[6];
+  const T L1 = in[0];
+  const T L2_d = in[7];
+  const T L2 = in[1];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(-2.309401076758503, -2.309401f);  // (-4/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared0;
+  const T t2 = sin(phi);
+  const T t3 = t2 * prepared0;
+  const T t4 = k2 * t3;
+  const T t5 = t1 - t4;
+  const T t6 = k3 * x;
+  const T t7 = k4 * t3;
+  const T t8 = t7 - t6;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - prepared1;
+  const T t11 = t5 * t10;
+  const T t12 = T(2) * y;
+  const T t13 = t12 + t5;
+  const T t14 = t13 + prepared1;
+  const T t15 = t1 + t7;
+  const T t16 = t14 * t15;
+  const T t17 = t11 - t16;
+  const T t18 = t1 + t4;
+  const T t19 = t12 + t18;
+  const T t20 = t19 - prepared2;
+  const T t21 = t17 * t20;
+  const T t22 = t1 - t8;
+  const T t23 = t22 * t18;
+  const T t24 = t1 - t7;
+  const T t25 = t24 * t20;
+  const T t26 = t23 - t25;
+  const T t27 = t14 * t26;
+  const T t28 = t21 + t27;
+  const T t29 = L3_d * L3;
+  const T t30 = t28 * t29;
+  const T t31 = k1 * t30;
+  const T t32 = t1 - y;
+  const T t33 = t32 - prepared3;
+  const T t34 = t2 * t33;
+  const T t35 = x + t3;
+  const T t36 = t35 - prepared4;
+  const T t37 = t0 * t36;
+  const T t38 = t34 - t37;
+  const T t39 = prepared0 * t38;
+  const T t40 = t14 * t39;
+  const T t41 = t17 * t33;
+  const T t42 = k5 * t41;
+  const T t43 = t40 - t42;
+  const T t44 = L1_d * L1;
+  const T t45 = t43 * t44;
+  const T t46 = t20 * t39;
+  const T t47 = t33 * t26;
+  const T t48 = k5 * t47;
+  const T t49 = t46 + t48;
+  const T t50 = L2_d * L2;
+  const T t51 = t49 * t50;
+  const T t52 = t45 - t31 - t51;
+  const T t53 = t39 * t39;
+  const T t54 = t33 * t33;
+  const T t55 = t36 * t36;
+  const T t56 = t53 + t54 + t55;
+  const T t57 = t14 * t14;
+  const T t58 = k6 * t57;
+  const T t59 = t10 * t10;
+  const T t60 = t17 * t17;
+  const T t61 = T(0.25) * t60;
+  const T t62 = t58 + t59 + t61;
+  const T t63 = t26 * t26;
+  const T t64 = t22 * t22;
+  const T t65 = t64 * T(4);
+  const T t66 = t20 * t20;
+  const T t67 = k7 * t66;
+  const T t68 = t63 + t65 + t67;
+  const T t69 = t56 * t62 * t68;
+  const T t70 = T(3) * t69;
+  const T t71 = t17 * t36;
+  const T t72 = t10 * t39;
+  const T t73 = T(2) * t72;
+  const T t74 = t71 - t73;
+  const T t75 = t74 * t20;
+  const T t76 = t33 * t10;
+  const T t77 = t36 * t14;
+  const T t78 = t77 * k4;
+  const T t79 = t76 - t78;
+  const T t80 = t79 * t26;
+  const T t81 = t80 * k2;
+  const T t82 = t22 * t43;
+  const T t83 = t82 * T(2);
+  const T t84 = t75 - t81 - t83;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t84, t70));
+  const T t85 = T(1) / t84;
+  const T t86 = t52 * t85;
+  const T t87 = k0 * t86;
+  const T t88 = t74 * t44;
+  const T t89 = t17 * t22;
+  const T t90 = t10 * t26;
+  const T t91 = t89 - t90;
+  const T t92 = t91 * t29;
+  const T t93 = k5 * t92;
+  const T t94 = t36 * t26;
+  const T t95 = t22 * t39;
+  const T t96 = t95 * T(2);
+  const T t97 = t94 - t96;
+  const T t98 = t97 * t50;
+  const T t99 = t88 - t93 + t98;
+  const T t100 = t99 * t85;
+  const T t101 = T(2) * t100;
+  const T t102 = t33 * t22;
+  const T t103 = k2 * t102;
+  const T t104 = t36 * t20;
+  const T t105 = t103 + t104;
+  const T t106 = t105 * t50;
+  const T t107 = k3 * t106;
+  const T t108 = t10 * t20;
+  const T t109 = t22 * t14;
+  const T t110 = t108 + t109;
+  const T t111 = t110 * t29;
+  const T t112 = t79 * t44;
+  const T t113 = T(2) * t112;
+  const T t114 = t107 + t111 + t113;
+  const T t115 = t114 * t85;
+  const T t116 = t115 * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t87, t101, t116), singular)))) {
+    out[0] = t87;
+    out[1] = t101;
+    out[2] = t116;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t87, t101, t116));
+  ::mechgen::store_if_ok(status, out[0], t87);
+  ::mechgen::store_if_ok(status, out[1], t101);
+  ::mechgen::store_if_ok(status, out[2], t116);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

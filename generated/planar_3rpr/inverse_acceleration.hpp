@@ -251,4 +251,286 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// inverse_acceleration's prepared form: the 6 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseAccelerationPrepared : std::array<T, 6> {};
+
+namespace detail {
+
+/// body's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(2);
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = k0 * p.R_b;
+  const T t3 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2, t3)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    prepared[5] = t3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2, t3));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], t3);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_acceleration(const Params<T>& p, InverseAccelerationPrepared<T>& prepared) noexcept {
+  InverseAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_acceleration and its details again, reading prepare_inverse_acceleration's values instead of Params.
+
+/// The actuated accelerations that produce given task accelerations at a pose and rate.
+/// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
+/// out: L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_acceleration(const InverseAccelerationPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T phi = in[2];
+  const T prepared0 = prepared[0];
+  const T phi_d = in[5];
+  const T y_d = in[4];
+  const T x = in[0];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T phi_dd = in[8];
+  const T x_d = in[3];
+  const T x_dd = in[6];
+  const T y_dd = in[7];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k4 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k8 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared0;
+  const T t2 = sin(phi);
+  const T t3 = t2 * prepared0;
+  const T t4 = k1 * t3;
+  const T t5 = t1 - t4;
+  const T t6 = t5 * phi_d;
+  const T t7 = k0 * t6;
+  const T t8 = t7 + y_d;
+  const T t9 = t8 * y_d;
+  const T t10 = k2 * x;
+  const T t11 = t10 - t4;
+  const T t12 = t1 + t11;
+  const T t13 = k3 * t3;
+  const T t14 = t1 + t13;
+  const T t15 = t12 * t14;
+  const T t16 = T(2) * y;
+  const T t17 = t16 + t14;
+  const T t18 = t17 - prepared2;
+  const T t19 = t5 * t18;
+  const T t20 = t15 - t19;
+  const T t21 = t20 * phi_dd;
+  const T t22 = t21 * k4;
+  const T t23 = y_d * t18;
+  const T t24 = phi_d * t20;
+  const T t25 = k0 * t24;
+  const T t26 = x_d * t12;
+  const T t27 = k3 * t26;
+  const T t28 = t23 - t25 + t27;
+  const T t29 = t20 * t20;
+  const T t30 = t12 * t12;
+  const T t31 = t30 * T(8);
+  const T t32 = t18 * t18;
+  const T t33 = k5 * t32;
+  const T t34 = t29 + t31 + t33;
+  const T t35 = T(0.75) * t34;
+  const T t36 = t30 * T(3);
+  const T t37 = t32 + t36;
+  const T t38 = sqrt(t37);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t38, t35));
+  const T t39 = T(1) / t38;
+  const T t40 = t28 * t39;
+  const T t41 = t40 * t40;
+  const T t42 = x_dd * t12;
+  const T t43 = x_d * t14;
+  const T t44 = t43 * k1;
+  const T t45 = t5 * y_d;
+  const T t46 = t18 - t14;
+  const T t47 = t14 * t46;
+  const T t48 = t5 - t12;
+  const T t49 = t5 * t48;
+  const T t50 = t49 * T(3);
+  const T t51 = t47 - t50;
+  const T t52 = phi_d * t51;
+  const T t53 = k6 * t52;
+  const T t54 = t45 - t44 - t53;
+  const T t55 = t54 * phi_d;
+  const T t56 = t42 + t55;
+  const T t57 = k0 * t56;
+  const T t58 = y_dd * t18;
+  const T t59 = phi_d * t14;
+  const T t60 = x_d * T(2);
+  const T t61 = t59 - t60;
+  const T t62 = x_d * t61;
+  const T t63 = t58 - t62;
+  const T t64 = t63 * T(0.5);
+  const T t65 = t9 - t22 - t41 + t57 + t64;
+  const T t66 = t65 * t39;
+  const T t67 = T(2) * t66;
+  const T t68 = t1 - t11;
+  const T t69 = t68 - prepared1;
+  const T t70 = x_d * t69;
+  const T t71 = t1 - t13;
+  const T t72 = t16 + t71;
+  const T t73 = t72 + prepared1;
+  const T t74 = t73 * y_d;
+  const T t75 = t74 * k1;
+  const T t76 = t71 * t69;
+  const T t77 = t1 + t4;
+  const T t78 = t73 * t77;
+  const T t79 = t76 - t78;
+  const T t80 = t79 * phi_d;
+  const T t81 = t80 * T(0.5);
+  const T t82 = t70 - t75 - t81;
+  const T t83 = t79 * t79;
+  const T t84 = T(0.125) * t83;
+  const T t85 = t73 * t73;
+  const T t86 = k7 * t85;
+  const T t87 = t69 * t69;
+  const T t88 = t86 + t87;
+  const T t89 = t84 + t88;
+  const T t90 = T(2) * t89;
+  const T t91 = sqrt(t88);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t91, t90));
+  const T t92 = T(1) / t91;
+  const T t93 = t82 * t92;
+  const T t94 = t93 * t93;
+  const T t95 = t94 * k2;
+  const T t96 = t71 * x_d;
+  const T t97 = k8 * t96;
+  const T t98 = y_d * t77;
+  const T t99 = k2 * t98;
+  const T t100 = t71 - t73;
+  const T t101 = t100 * t71;
+  const T t102 = t101 * k7;
+  const T t103 = t69 - t77;
+  const T t104 = t103 * t77;
+  const T t105 = t104 - t102;
+  const T t106 = phi_d * t105;
+  const T t107 = t97 + t99 + t106;
+  const T t108 = t107 * phi_d;
+  const T t109 = k0 * t108;
+  const T t110 = k2 * y_d;
+  const T t111 = phi_d * t77;
+  const T t112 = t111 - t110;
+  const T t113 = y_d * t112;
+  const T t114 = x_dd * t69;
+  const T t115 = t79 * phi_dd;
+  const T t116 = t115 * T(0.5);
+  const T t117 = t73 * y_dd;
+  const T t118 = t71 * phi_d;
+  const T t119 = t118 - t60;
+  const T t120 = x_d * t119;
+  const T t121 = t117 - t120;
+  const T t122 = t121 * k1;
+  const T t123 = t95 + t109 + t113 + t114 - t116 - t122;
+  const T t124 = t123 * t92;
+  const T t125 = -t124;
+  const T t126 = phi_d * t3;
+  const T t127 = t126 + y_d;
+  const T t128 = t127 * y_d;
+  const T t129 = t1 - y;
+  const T t130 = t129 - prepared3;
+  const T t131 = t2 * t130;
+  const T t132 = x + t3;
+  const T t133 = t132 - prepared4;
+  const T t134 = t0 * t133;
+  const T t135 = t131 - t134;
+  const T t136 = prepared0 * t135;
+  const T t137 = phi_d * t136;
+  const T t138 = t130 * y_d;
+  const T t139 = t133 * x_d;
+  const T t140 = t137 + t138 - t139;
+  const T t141 = t136 * t136;
+  const T t142 = t141 * T(0.5);
+  const T t143 = t130 * t130;
+  const T t144 = t133 * t133;
+  const T t145 = t143 + t144;
+  const T t146 = t142 + t145;
+  const T t147 = t146 * T(2);
+  const T t148 = sqrt(t145);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t148, t147));
+  const T t149 = T(1) / t148;
+  const T t150 = t140 * t149;
+  const T t151 = t150 * t150;
+  const T t152 = t2 * t2;
+  const T t153 = t0 * t0;
+  const T t154 = t152 + t153;
+  const T t155 = t154 * prepared5;
+  const T t156 = t2 * t133;
+  const T t157 = t0 * t130;
+  const T t158 = t156 + t157;
+  const T t159 = prepared0 * t158;
+  const T t160 = t159 - t155;
+  const T t161 = phi_d * t160;
+  const T t162 = t0 * x_d;
+  const T t163 = t2 * y_d;
+  const T t164 = t162 + t163;
+  const T t165 = prepared0 * t164;
+  const T t166 = t165 - t161;
+  const T t167 = phi_d * t166;
+  const T t168 = phi_dd * t136;
+  const T t169 = x_dd * t133;
+  const T t170 = phi_d * t1;
+  const T t171 = x_d + t170;
+  const T t172 = x_d * t171;
+  const T t173 = t130 * y_dd;
+  const T t174 = t128 - t151 + t167 - t168 + t169 + t172 - t173;
+  const T t175 = t174 * t149;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t67, t125, t175), singular)))) {
+    out[0] = t67;
+    out[1] = t125;
+    out[2] = t175;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t37 >= T(0)));
+  outside = ::mechgen::either(outside, !(t88 >= T(0)));
+  outside = ::mechgen::either(outside, !(t145 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t67, t125, t175));
+  ::mechgen::store_if_ok(status, out[0], t67);
+  ::mechgen::store_if_ok(status, out[1], t125);
+  ::mechgen::store_if_ok(status, out[2], t175);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -319,4 +319,369 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_dynamics's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.m_p * k0;
+  const T t1 = p.m_leg + t0;
+  const T t2 = p.R_b * T(0.5);
+  const T t3 = k1 * p.R_b;
+  const T t4 = p.r_p * p.r_p;
+  const T t5 = p.m_p * p.g;
+  const T t6 = k0 * t5;
+  const T t7 = p.m_leg * p.g;
+  const T t8 = t6 + t7;
+  const T t9 = T(6) * t8;
+  const T t10 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.m_leg, t1, p.R_b, t2, t3, t4, p.I_p, p.g, t9, t10)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.m_leg;
+    prepared[2] = t1;
+    prepared[3] = p.R_b;
+    prepared[4] = t2;
+    prepared[5] = t3;
+    prepared[6] = t4;
+    prepared[7] = p.I_p;
+    prepared[8] = p.g;
+    prepared[9] = t9;
+    prepared[10] = t10;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.m_leg, t1, p.R_b, t2, t3, t4, p.I_p, p.g, t9, t10));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], t3);
+  ::mechgen::store_if_ok(status, prepared[6], t4);
+  ::mechgen::store_if_ok(status, prepared[7], p.I_p);
+  ::mechgen::store_if_ok(status, prepared[8], p.g);
+  ::mechgen::store_if_ok(status, prepared[9], t9);
+  ::mechgen::store_if_ok(status, prepared[10], t10);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics(const Params<T>& p, InverseDynamicsPrepared<T>& prepared) noexcept {
+  InverseDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics and its details again, reading prepare_inverse_dynamics's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ along a consistent motion (full state).
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics(const InverseDynamicsPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+  const T phi = in[5];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T phi_d = in[11];
+  const T phi_dd = in[17];
+  const T prepared2 = prepared[2];
+  const T x_dd = in[15];
+  const T y = in[4];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T x = in[3];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T y_dd = in[16];
+  const T prepared8 = prepared[8];
+  const T y_d = in[10];
+  const T x_d = in[9];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T L1 = in[0];
+  const T L2 = in[1];
+  const T L3 = in[2];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(-0.8660254037844386, -0.8660254f);  // (-1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k4 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k8 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k10 = ::mechgen::constant<T>(-0.21650635094610965, -0.21650635f);  // (-1/8*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(-0.10825317547305482, -0.10825317f);  // (-1/16*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(phi);
+  const T t1 = t0 * prepared0;
+  const T t2 = prepared1 * phi_d;
+  const T t3 = t1 * t2;
+  const T t4 = k1 * t3;
+  const T t5 = cos(phi);
+  const T t6 = t5 * prepared0;
+  const T t7 = k2 * t1;
+  const T t8 = t6 - t7;
+  const T t9 = t6 + t7;
+  const T t10 = t8 - t9;
+  const T t11 = phi_d * t10;
+  const T t12 = prepared1 * t11;
+  const T t13 = -t4 - t12;
+  const T t14 = t13 * phi_d;
+  const T t15 = prepared1 * t6;
+  const T t16 = t15 * T(2);
+  const T t17 = k3 * t1;
+  const T t18 = t6 - t17;
+  const T t19 = t6 + t17;
+  const T t20 = t18 + t19;
+  const T t21 = prepared1 * t20;
+  const T t22 = t21 - t16;
+  const T t23 = t22 * phi_dd;
+  const T t24 = t23 * k2;
+  const T t25 = prepared2 * x_dd;
+  const T t26 = k4 * t25;
+  const T t27 = t14 - t24 + t26;
+  const T t28 = T(2) * y;
+  const T t29 = t28 + t18;
+  const T t30 = t29 + prepared3;
+  const T t31 = t6 - y;
+  const T t32 = t31 - prepared4;
+  const T t33 = t0 * t32;
+  const T t34 = x + t1;
+  const T t35 = t34 - prepared5;
+  const T t36 = t5 * t35;
+  const T t37 = t33 - t36;
+  const T t38 = prepared0 * t37;
+  const T t39 = t30 * t38;
+  const T t40 = k1 * x;
+  const T t41 = t7 - t40;
+  const T t42 = t6 + t41;
+  const T t43 = t42 - prepared3;
+  const T t44 = t18 * t43;
+  const T t45 = t30 * t9;
+  const T t46 = t44 - t45;
+  const T t47 = t46 * t32;
+  const T t48 = k5 * t47;
+  const T t49 = t39 - t48;
+  const T t50 = t27 * t49;
+  const T t51 = t50 * k2;
+  const T t52 = t32 * t43;
+  const T t53 = t35 * t30;
+  const T t54 = t53 * k2;
+  const T t55 = t52 - t54;
+  const T t56 = t0 * t0;
+  const T t57 = t5 * t5;
+  const T t58 = t56 + t57;
+  const T t59 = t58 * prepared6;
+  const T t60 = prepared1 * t59;
+  const T t61 = t60 * T(0.5);
+  const T t62 = t58 * t58;
+  const T t63 = prepared7 * t62;
+  const T t64 = t8 * t8;
+  const T t65 = t19 * t19;
+  const T t66 = t65 * k7;
+  const T t67 = t64 + t66;
+  const T t68 = t67 * prepared1;
+  const T t69 = T(0.375) * t68;
+  const T t70 = t18 * t18;
+  const T t71 = t9 * t9;
+  const T t72 = t71 * T(3);
+  const T t73 = t70 + t72;
+  const T t74 = prepared1 * t73;
+  const T t75 = T(0.125) * t74;
+  const T t76 = t61 + t63 + t69 + t75;
+  const T t77 = t76 * phi_dd;
+  const T t78 = k6 * t77;
+  const T t79 = prepared1 * t1;
+  const T t80 = t79 * k1;
+  const T t81 = prepared1 * t10;
+  const T t82 = t80 + t81;
+  const T t83 = t82 * y_dd;
+  const T t84 = t10 * prepared8;
+  const T t85 = t84 * prepared1;
+  const T t86 = phi_d * t1;
+  const T t87 = t86 + y_d;
+  const T t88 = t5 * t87;
+  const T t89 = phi_d * t6;
+  const T t90 = x_d + t89;
+  const T t91 = t0 * t90;
+  const T t92 = t88 - t91;
+  const T t93 = prepared0 * t92;
+  const T t94 = t93 * phi_d;
+  const T t95 = prepared8 * t1;
+  const T t96 = t94 - t95;
+  const T t97 = prepared1 * t96;
+  const T t98 = k1 * t97;
+  const T t99 = x_dd * t22;
+  const T t100 = phi_d * t19;
+  const T t101 = x_d * T(2);
+  const T t102 = t100 - t101;
+  const T t103 = t8 * phi_d;
+  const T t104 = t102 * t103;
+  const T t105 = k5 * t104;
+  const T t106 = k5 * t103;
+  const T t107 = t106 + y_d;
+  const T t108 = t107 * t19;
+  const T t109 = phi_d * t108;
+  const T t110 = t109 - t105;
+  const T t111 = prepared1 * t110;
+  const T t112 = t99 - t111;
+  const T t113 = k2 * t112;
+  const T t114 = k1 * y_d;
+  const T t115 = phi_d * t9;
+  const T t116 = t115 - t114;
+  const T t117 = t18 * t116;
+  const T t118 = t18 * phi_d;
+  const T t119 = t118 - t101;
+  const T t120 = t119 * t9;
+  const T t121 = t117 - t120;
+  const T t122 = prepared1 * t121;
+  const T t123 = t8 * t102;
+  const T t124 = k5 * t123;
+  const T t125 = t108 - t124;
+  const T t126 = t125 * prepared1;
+  const T t127 = k1 * t126;
+  const T t128 = t93 * prepared1;
+  const T t129 = k6 * t128;
+  const T t130 = t122 - t127 + t129;
+  const T t131 = t130 * phi_d;
+  const T t132 = phi_d * t121;
+  const T t133 = prepared1 * t132;
+  const T t134 = t131 - t133;
+  const T t135 = t134 * T(0.5);
+  const T t136 = t78 + t83 + t85 - t98 - t113 + t135;
+  const T t137 = t55 * t136;
+  const T t138 = t46 * t35;
+  const T t139 = t43 * t38;
+  const T t140 = T(2) * t139;
+  const T t141 = t138 - t140;
+  const T t142 = t6 * t2;
+  const T t143 = t142 * T(2);
+  const T t144 = phi_d * t20;
+  const T t145 = t144 * prepared1;
+  const T t146 = t145 - t143;
+  const T t147 = t146 * phi_d;
+  const T t148 = prepared2 * y_dd;
+  const T t149 = T(6) * t148;
+  const T t150 = t82 * phi_dd;
+  const T t151 = t150 * k3;
+  const T t152 = t147 - t149 - t151;
+  const T t153 = t152 - prepared9;
+  const T t154 = t141 * t153;
+  const T t155 = k8 * t154;
+  const T t156 = t137 - t51 - t155;
+  const T t157 = t38 * t38;
+  const T t158 = t32 * t32;
+  const T t159 = t35 * t35;
+  const T t160 = t157 + t158 + t159;
+  const T t161 = t30 * t30;
+  const T t162 = k7 * t161;
+  const T t163 = t43 * t43;
+  const T t164 = t46 * t46;
+  const T t165 = T(0.25) * t164;
+  const T t166 = t162 + t163 + t165;
+  const T t167 = t6 - t41;
+  const T t168 = t167 * t19;
+  const T t169 = t28 + t19;
+  const T t170 = t169 - prepared10;
+  const T t171 = t8 * t170;
+  const T t172 = t168 - t171;
+  const T t173 = t172 * t172;
+  const T t174 = t167 * t167;
+  const T t175 = t174 * T(4);
+  const T t176 = t170 * t170;
+  const T t177 = k9 * t176;
+  const T t178 = t173 + t175 + t177;
+  const T t179 = t160 * t166 * t178;
+  const T t180 = T(0.75) * t179;
+  const T t181 = t170 * t38;
+  const T t182 = t32 * t172;
+  const T t183 = k5 * t182;
+  const T t184 = t181 + t183;
+  const T t185 = t184 * t43;
+  const T t186 = t167 * t49;
+  const T t187 = t46 * t170;
+  const T t188 = t30 * t172;
+  const T t189 = t187 + t188;
+  const T t190 = t189 * t35;
+  const T t191 = t190 * T(0.5);
+  const T t192 = t185 + t186 - t191;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t192, t180));
+  const T t193 = T(1) / t192;
+  const T t194 = t156 * t193;
+  const T t195 = t194 * L1;
+  const T t196 = k0 * t195;
+  const T t197 = t27 * t184;
+  const T t198 = t35 * t172;
+  const T t199 = t167 * t38;
+  const T t200 = t199 * T(2);
+  const T t201 = t198 - t200;
+  const T t202 = t201 * t153;
+  const T t203 = t202 * T(0.5);
+  const T t204 = t32 * t167;
+  const T t205 = k3 * t204;
+  const T t206 = t35 * t170;
+  const T t207 = t205 + t206;
+  const T t208 = t207 * t136;
+  const T t209 = t197 - t203 + t208;
+  const T t210 = t209 * t193;
+  const T t211 = L2 * t210;
+  const T t212 = t211 * T(-0.5);
+  const T t213 = t46 * t167;
+  const T t214 = t43 * t172;
+  const T t215 = t213 - t214;
+  const T t216 = t215 * t153;
+  const T t217 = t189 * t27;
+  const T t218 = t43 * t170;
+  const T t219 = t167 * t30;
+  const T t220 = t218 + t219;
+  const T t221 = t136 * t220;
+  const T t222 = T(2) * t221;
+  const T t223 = t216 + t217 + t222;
+  const T t224 = t223 * t193;
+  const T t225 = t224 * L3;
+  const T t226 = t225 * k10;
+  const T t227 = k11 * t194;
+  const T t228 = T(-0.25) * t210;
+  const T t229 = k12 * t224;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t196, t212, t226, t227, t228, t229), singular)))) {
+    out[0] = t196;
+    out[1] = t212;
+    out[2] = t226;
+    out[3] = t227;
+    out[4] = t228;
+    out[5] = t229;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t196, t212, t226, t227, t228, t229));
+  ::mechgen::store_if_ok(status, out[0], t196);
+  ::mechgen::store_if_ok(status, out[1], t212);
+  ::mechgen::store_if_ok(status, out[2], t226);
+  ::mechgen::store_if_ok(status, out[3], t227);
+  ::mechgen::store_if_ok(status, out[4], t228);
+  ::mechgen::store_if_ok(status, out[5], t229);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

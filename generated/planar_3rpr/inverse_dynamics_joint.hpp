@@ -818,4 +818,920 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return detail::inverse_dynamics_joint_finish(p, in, u, out);
 }
 
+/// inverse_dynamics_joint's prepared form: the 22 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsJointPrepared : std::array<T, 22> {};
+
+namespace detail {
+
+/// converge's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_converge(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(0.5);
+  const T t1 = k0 * p.R_b;
+  const T t2 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+/// finish's 12 prepared values, from the parameters alone (prepared[5] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = p.m_p * p.g;
+  const T t3 = t2 * T(0.5);
+  const T t4 = p.R_b * T(2);
+  const T t5 = p.r_p * p.r_p;
+  const T t6 = p.m_leg * p.g;
+  const T t7 = T(1.5) * t6;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, p.m_p, p.g, t3, t4, t5, p.I_p, p.m_leg, t7)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = p.m_p;
+    prepared[5] = p.g;
+    prepared[6] = t3;
+    prepared[7] = t4;
+    prepared[8] = t5;
+    prepared[9] = p.I_p;
+    prepared[10] = p.m_leg;
+    prepared[11] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, p.m_p, p.g, t3, t4, t5, p.I_p, p.m_leg, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_p);
+  ::mechgen::store_if_ok(status, prepared[5], p.g);
+  ::mechgen::store_if_ok(status, prepared[6], t3);
+  ::mechgen::store_if_ok(status, prepared[7], t4);
+  ::mechgen::store_if_ok(status, prepared[8], t5);
+  ::mechgen::store_if_ok(status, prepared[9], p.I_p);
+  ::mechgen::store_if_ok(status, prepared[10], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[11], t7);
+  return status;
+}
+
+/// mode_determinant's 5 prepared values, from the parameters alone (prepared[17] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_mode_determinant(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_joint(const Params<T>& p, InverseDynamicsJointPrepared<T>& prepared) noexcept {
+  InverseDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_converge(p, values.data() + 0);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_finish(p, values.data() + 5);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_mode_determinant(p, values.data() + 17);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_joint and its details again, reading prepare_inverse_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The model's initial guess of x, y, phi (fast, exact at the home pose).
+template <typename T>
+inline Status inverse_dynamics_joint_initial_guess(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(T(0), T(0), T(0))))) {
+    u[0] = T(0);
+    u[1] = T(0);
+    u[2] = T(0);
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(T(0), T(0), T(0)));
+  ::mechgen::store_if_ok(status, u[0], T(0));
+  ::mechgen::store_if_ok(status, u[1], T(0));
+  ::mechgen::store_if_ok(status, u[2], T(0));
+  return status;
+}
+
+/// What inverse_dynamics_joint computes once x, y, phi are known.
+template <typename T>
+inline Status inverse_dynamics_joint_finish(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 12>& out) noexcept {
+  const T phi = u[2];
+  const T prepared5 = prepared[5];
+  const T x = u[0];
+  const T prepared6 = prepared[6];
+  const T y = u[1];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared11 = prepared[11];
+  const T prepared9 = prepared[9];
+  const T L3_dd = in[8];
+  const T L3 = in[2];
+  const T prepared12 = prepared[12];
+  const T L3_d = in[5];
+  const T L1_d = in[3];
+  const T L1 = in[0];
+  const T L2_d = in[4];
+  const T L2 = in[1];
+  const T prepared13 = prepared[13];
+  const T L1_dd = in[6];
+  const T L2_dd = in[7];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared10 = prepared[10];
+  const T prepared16 = prepared[16];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k6 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k7 = ::mechgen::constant<T>(5.333333333333333, 5.3333335f);  // 16/3
+  const T k8 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.769800358919501, 0.76980036f);  // (4/9*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k12 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k13 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k14 = ::mechgen::constant<T>(-2.6666666666666665, -2.6666667f);  // -8/3
+  const T k15 = ::mechgen::constant<T>(-1.7320508075688772, -1.7320508f);  // (-1*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared5;
+  const T t2 = sin(phi);
+  const T t3 = t2 * prepared5;
+  const T t4 = k0 * t3;
+  const T t5 = t1 - t4;
+  const T t6 = k1 * x;
+  const T t7 = k2 * t3;
+  const T t8 = t7 - t6;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - prepared6;
+  const T t11 = t5 * t10;
+  const T t12 = T(2) * y;
+  const T t13 = t12 + t5;
+  const T t14 = t13 + prepared6;
+  const T t15 = t1 + t7;
+  const T t16 = t14 * t15;
+  const T t17 = t11 - t16;
+  const T t18 = x + t3;
+  const T t19 = t18 - prepared7;
+  const T t20 = t17 * t19;
+  const T t21 = t1 - y;
+  const T t22 = t21 - prepared8;
+  const T t23 = t2 * t22;
+  const T t24 = t0 * t19;
+  const T t25 = t23 - t24;
+  const T t26 = prepared5 * t25;
+  const T t27 = t10 * t26;
+  const T t28 = T(2) * t27;
+  const T t29 = t20 - t28;
+  const T t30 = L3_dd * L3;
+  const T t31 = t1 + t4;
+  const T t32 = t12 + t31;
+  const T t33 = t32 - prepared12;
+  const T t34 = t17 * t33;
+  const T t35 = t1 - t8;
+  const T t36 = t35 * t31;
+  const T t37 = t1 - t7;
+  const T t38 = t37 * t33;
+  const T t39 = t36 - t38;
+  const T t40 = t14 * t39;
+  const T t41 = t34 + t40;
+  const T t42 = L3_d * L3;
+  const T t43 = t41 * t42;
+  const T t44 = k4 * t43;
+  const T t45 = t14 * t26;
+  const T t46 = t17 * t22;
+  const T t47 = k3 * t46;
+  const T t48 = t45 - t47;
+  const T t49 = L1_d * L1;
+  const T t50 = t48 * t49;
+  const T t51 = t33 * t26;
+  const T t52 = t22 * t39;
+  const T t53 = k3 * t52;
+  const T t54 = t51 + t53;
+  const T t55 = L2_d * L2;
+  const T t56 = t54 * t55;
+  const T t57 = t50 - t44 - t56;
+  const T t58 = t26 * t26;
+  const T t59 = t22 * t22;
+  const T t60 = t19 * t19;
+  const T t61 = t58 + t59 + t60;
+  const T t62 = t14 * t14;
+  const T t63 = k5 * t62;
+  const T t64 = t10 * t10;
+  const T t65 = t17 * t17;
+  const T t66 = T(0.25) * t65;
+  const T t67 = t63 + t64 + t66;
+  const T t68 = t39 * t39;
+  const T t69 = t35 * t35;
+  const T t70 = t69 * T(4);
+  const T t71 = t33 * t33;
+  const T t72 = k6 * t71;
+  const T t73 = t68 + t70 + t72;
+  const T t74 = t61 * t67 * t73;
+  const T t75 = T(3) * t74;
+  const T t76 = t29 * t33;
+  const T t77 = t22 * t10;
+  const T t78 = t19 * t14;
+  const T t79 = t78 * k2;
+  const T t80 = t77 - t79;
+  const T t81 = t80 * t39;
+  const T t82 = t81 * k0;
+  const T t83 = t35 * t48;
+  const T t84 = t83 * T(2);
+  const T t85 = t76 - t82 - t84;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t85, t75));
+  const T t86 = T(1) / t85;
+  const T t87 = t57 * t86;
+  const T t88 = t22 * t35;
+  const T t89 = k0 * t88;
+  const T t90 = t19 * t33;
+  const T t91 = t89 + t90;
+  const T t92 = t91 * t55;
+  const T t93 = k1 * t92;
+  const T t94 = t10 * t33;
+  const T t95 = t35 * t14;
+  const T t96 = t94 + t95;
+  const T t97 = t96 * t42;
+  const T t98 = t80 * t49;
+  const T t99 = T(2) * t98;
+  const T t100 = t93 + t97 + t99;
+  const T t101 = t100 * t86;
+  const T t102 = t101 * t1;
+  const T t103 = k3 * t102;
+  const T t104 = t87 - t103;
+  const T t105 = t87 * t104;
+  const T t106 = t105 * k7;
+  const T t107 = L3_d * L3_d;
+  const T t108 = t29 * t49;
+  const T t109 = t17 * t35;
+  const T t110 = t10 * t39;
+  const T t111 = t109 - t110;
+  const T t112 = t111 * t42;
+  const T t113 = k3 * t112;
+  const T t114 = t19 * t39;
+  const T t115 = t35 * t26;
+  const T t116 = t115 * T(2);
+  const T t117 = t114 - t116;
+  const T t118 = t117 * t55;
+  const T t119 = t108 - t113 + t118;
+  const T t120 = t119 * t86;
+  const T t121 = t120 * t3;
+  const T t122 = t87 * t1;
+  const T t123 = k1 * t122;
+  const T t124 = t2 * t2;
+  const T t125 = t0 * t0;
+  const T t126 = t124 + t125;
+  const T t127 = t126 * prepared13;
+  const T t128 = t2 * t19;
+  const T t129 = t0 * t22;
+  const T t130 = t128 + t129;
+  const T t131 = prepared5 * t130;
+  const T t132 = t131 - t127;
+  const T t133 = t132 * t101;
+  const T t134 = t121 - t123 - t133;
+  const T t135 = t101 * t134;
+  const T t136 = t101 * t3;
+  const T t137 = t136 + t120;
+  const T t138 = t137 * t120;
+  const T t139 = t135 + t138;
+  const T t140 = t139 * T(4);
+  const T t141 = t30 - t106 + t107 - t140;
+  const T t142 = t141 * t111;
+  const T t143 = k3 * t142;
+  const T t144 = t33 - t31;
+  const T t145 = t31 * t144;
+  const T t146 = t37 - t35;
+  const T t147 = t37 * t146;
+  const T t148 = t147 * T(3);
+  const T t149 = t145 - t148;
+  const T t150 = t101 * t149;
+  const T t151 = t87 * t31;
+  const T t152 = k8 * t151;
+  const T t153 = t37 * t120;
+  const T t154 = k9 * t153;
+  const T t155 = t150 - t152 - t154;
+  const T t156 = t101 * t155;
+  const T t157 = L1_dd * L1;
+  const T t158 = t101 * t31;
+  const T t159 = k8 * t87;
+  const T t160 = t158 + t159;
+  const T t161 = t160 * t87;
+  const T t162 = k8 * t161;
+  const T t163 = k1 * t120;
+  const T t164 = t37 * t101;
+  const T t165 = t163 + t164;
+  const T t166 = t165 * t120;
+  const T t167 = k9 * t166;
+  const T t168 = L1_d * L1_d;
+  const T t169 = t156 + t157 - t162 - t167 + t168;
+  const T t170 = t29 * t169;
+  const T t171 = t101 * t15;
+  const T t172 = k3 * t171;
+  const T t173 = t120 - t172;
+  const T t174 = t173 * t120;
+  const T t175 = T(4) * t174;
+  const T t176 = L2_d * L2_d;
+  const T t177 = t120 * t15;
+  const T t178 = k1 * t177;
+  const T t179 = t5 - t14;
+  const T t180 = t179 * t5;
+  const T t181 = t180 * k5;
+  const T t182 = t10 - t15;
+  const T t183 = t182 * t15;
+  const T t184 = t183 - t181;
+  const T t185 = t101 * t184;
+  const T t186 = t5 * t87;
+  const T t187 = k10 * t186;
+  const T t188 = t178 + t185 - t187;
+  const T t189 = t101 * t188;
+  const T t190 = T(3) * t189;
+  const T t191 = t5 * t101;
+  const T t192 = k4 * t191;
+  const T t193 = t87 + t192;
+  const T t194 = t87 * t193;
+  const T t195 = t194 * k7;
+  const T t196 = L2 * L2_dd;
+  const T t197 = t176 - t175 + t190 - t195 + t196;
+  const T t198 = t197 * t117;
+  const T t199 = t170 - t143 + t198;
+  const T t200 = t199 * t86;
+  const T t201 = prepared9 * t200;
+  const T t202 = prepared11 + t201;
+  const T t203 = t29 * t202;
+  const T t204 = t80 * t169;
+  const T t205 = k0 * t204;
+  const T t206 = t91 * t197;
+  const T t207 = t141 * t96;
+  const T t208 = k3 * t207;
+  const T t209 = t205 + t206 + t208;
+  const T t210 = t209 * t86;
+  const T t211 = prepared14 * t210;
+  const T t212 = t126 * t126;
+  const T t213 = t211 * t212;
+  const T t214 = t80 * t213;
+  const T t215 = k8 * t214;
+  const T t216 = t48 * t169;
+  const T t217 = t41 * t141;
+  const T t218 = t217 * k4;
+  const T t219 = t54 * t197;
+  const T t220 = t216 - t218 - t219;
+  const T t221 = t220 * t86;
+  const T t222 = prepared9 * t221;
+  const T t223 = t48 * t222;
+  const T t224 = k6 * t223;
+  const T t225 = t203 + t215 + t224;
+  const T t226 = T(0.75) * t74;
+  const T t227 = t54 * t10;
+  const T t228 = t41 * t19;
+  const T t229 = t228 * T(0.5);
+  const T t230 = t227 + t83 - t229;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t230, t226));
+  const T t231 = T(1) / t230;
+  const T t232 = t225 * t231;
+  const T t233 = t232 * L1;
+  const T t234 = t193 * t171;
+  const T t235 = t173 * t5;
+  const T t236 = t101 * t235;
+  const T t237 = t236 * T(0.5);
+  const T t238 = t234 + t237;
+  const T t239 = prepared15 * t238;
+  const T t240 = k8 * t239;
+  const T t241 = prepared15 * t3;
+  const T t242 = t241 * k1;
+  const T t243 = t37 - t15;
+  const T t244 = prepared15 * t243;
+  const T t245 = t242 + t244;
+  const T t246 = t245 * t200;
+  const T t247 = t37 * t160;
+  const T t248 = t165 * t31;
+  const T t249 = t247 - t248;
+  const T t250 = t249 * t101;
+  const T t251 = t250 * prepared15;
+  const T t252 = t37 * t37;
+  const T t253 = t31 * t31;
+  const T t254 = t253 * k5;
+  const T t255 = t252 + t254;
+  const T t256 = t255 * prepared15;
+  const T t257 = t5 * t5;
+  const T t258 = t15 * t15;
+  const T t259 = t258 * T(3);
+  const T t260 = t257 + t259;
+  const T t261 = prepared15 * t260;
+  const T t262 = t261 * k5;
+  const T t263 = prepared15 * t127;
+  const T t264 = k6 * t263;
+  const T t265 = t256 + t262 + t264;
+  const T t266 = t210 * t265;
+  const T t267 = prepared15 * t1;
+  const T t268 = t267 * T(2);
+  const T t269 = t5 + t31;
+  const T t270 = prepared15 * t269;
+  const T t271 = t270 - t268;
+  const T t272 = t221 * t271;
+  const T t273 = k11 * t272;
+  const T t274 = prepared10 * t241;
+  const T t275 = t274 * k2;
+  const T t276 = t104 * t136;
+  const T t277 = t137 * t102;
+  const T t278 = t277 * k3;
+  const T t279 = t276 + t278;
+  const T t280 = prepared15 * t279;
+  const T t281 = t193 * t15;
+  const T t282 = t281 * T(2);
+  const T t283 = t282 + t235;
+  const T t284 = prepared15 * t283;
+  const T t285 = k4 * t284;
+  const T t286 = t104 * t3;
+  const T t287 = t137 * t1;
+  const T t288 = k3 * t287;
+  const T t289 = t286 + t288;
+  const T t290 = prepared15 * t289;
+  const T t291 = prepared15 * t249;
+  const T t292 = T(0.375) * t291;
+  const T t293 = t290 - t285 + t292;
+  const T t294 = t293 * t101;
+  const T t295 = t280 - t294;
+  const T t296 = k12 * t295;
+  const T t297 = t243 * prepared10;
+  const T t298 = t297 * prepared15;
+  const T t299 = t298 * T(0.5);
+  const T t300 = t240 + t246 - t251 + t266 + t273 + t275 - t296 + t299;
+  const T t301 = t80 * t300;
+  const T t302 = t101 * t241;
+  const T t303 = t302 * k1;
+  const T t304 = t101 * t243;
+  const T t305 = prepared15 * t304;
+  const T t306 = t303 + t305;
+  const T t307 = t101 * t306;
+  const T t308 = t307 * T(0.5);
+  const T t309 = prepared15 * t221;
+  const T t310 = t210 * t271;
+  const T t311 = k13 * t310;
+  const T t312 = t308 + t309 + t311;
+  const T t313 = t312 * t48;
+  const T t314 = k8 * t313;
+  const T t315 = t245 * t210;
+  const T t316 = prepared15 * t200;
+  const T t317 = t316 * T(3);
+  const T t318 = prepared15 * t102;
+  const T t319 = t318 * T(2);
+  const T t320 = t101 * t269;
+  const T t321 = prepared15 * t320;
+  const T t322 = t321 - t319;
+  const T t323 = t101 * t322;
+  const T t324 = t315 + t317 - t323;
+  const T t325 = t324 + prepared16;
+  const T t326 = t325 * t29;
+  const T t327 = t326 * k2;
+  const T t328 = t301 + t314 + t327;
+  const T t329 = t328 * t231;
+  const T t330 = L1 * t329;
+  const T t331 = k3 * t330;
+  const T t332 = -t233 - t331;
+  const T t333 = t332 * T(2);
+  const T t334 = t325 * t117;
+  const T t335 = t312 * t54;
+  const T t336 = T(4) * t335;
+  const T t337 = t91 * t300;
+  const T t338 = t334 - t336 + t337;
+  const T t339 = t338 * t231;
+  const T t340 = t339 * L2;
+  const T t341 = t91 * t213;
+  const T t342 = t54 * t222;
+  const T t343 = t117 * t202;
+  const T t344 = T(0.75) * t343;
+  const T t345 = t341 - t342 + t344;
+  const T t346 = t345 * t231;
+  const T t347 = L2 * t346;
+  const T t348 = t347 * k12;
+  const T t349 = -t340 - t348;
+  const T t350 = t325 * t111;
+  const T t351 = t41 * t312;
+  const T t352 = t351 * T(2);
+  const T t353 = t300 * t96;
+  const T t354 = t350 + t352 - t353;
+  const T t355 = t354 * t231;
+  const T t356 = t355 * L3;
+  const T t357 = t356 * T(0.5);
+  const T t358 = t111 * t202;
+  const T t359 = t41 * t222;
+  const T t360 = k11 * t359;
+  const T t361 = t96 * t213;
+  const T t362 = k6 * t361;
+  const T t363 = t358 + t360 - t362;
+  const T t364 = t363 * t231;
+  const T t365 = t364 * L3;
+  const T t366 = t357 + t365;
+  const T t367 = t366 * k0;
+  const T t368 = t233 * T(-2);
+  const T t369 = t347 * k14;
+  const T t370 = t365 * k0;
+  const T t371 = k15 * t330;
+  const T t372 = -t340;
+  const T t373 = k3 * t356;
+  const T t374 = k3 * t329;
+  const T t375 = -t232 - t374;
+  const T t376 = k12 * t346;
+  const T t377 = -t339 - t376;
+  const T t378 = t377 * T(0.5);
+  const T t379 = t364 * T(2);
+  const T t380 = t355 + t379;
+  const T t381 = k4 * t380;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t333, t349, t367, t368, t369, t370, t371, t372, t373, t375, t378, t381), singular)))) {
+    out[0] = t333;
+    out[1] = t349;
+    out[2] = t367;
+    out[3] = t368;
+    out[4] = t369;
+    out[5] = t370;
+    out[6] = t371;
+    out[7] = t372;
+    out[8] = t373;
+    out[9] = t375;
+    out[10] = t378;
+    out[11] = t381;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t333, t349, t367, t368, t369, t370, t371, t372, t373, t375, t378, t381));
+  ::mechgen::store_if_ok(status, out[0], t333);
+  ::mechgen::store_if_ok(status, out[1], t349);
+  ::mechgen::store_if_ok(status, out[2], t367);
+  ::mechgen::store_if_ok(status, out[3], t368);
+  ::mechgen::store_if_ok(status, out[4], t369);
+  ::mechgen::store_if_ok(status, out[5], t370);
+  ::mechgen::store_if_ok(status, out[6], t371);
+  ::mechgen::store_if_ok(status, out[7], t372);
+  ::mechgen::store_if_ok(status, out[8], t373);
+  ::mechgen::store_if_ok(status, out[9], t375);
+  ::mechgen::store_if_ok(status, out[10], t378);
+  ::mechgen::store_if_ok(status, out[11], t381);
+  return status;
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// Newton's method on the closure from `estimate` (in place, the solution on ok).
+/// At most 30 iterations; stops by mechgen::newton_iterate's rule (a step within the
+/// tolerance, or a next step predicted below rounding); `contracted`, when given, says
+/// whether every step was at most half the one before.
+template <typename T>
+inline Status inverse_dynamics_joint_converge(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& estimate,
+                           bool* contracted = nullptr) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T L1 = in[0];
+  const T L3 = in[2];
+  const T L2 = in[1];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k6 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T t0 = L1 * L1;
+  const T t1 = T(4) * t0;
+  const T t2 = L3 * L3;
+  const T t3 = L2 * L2;
+  const T t4 = k5 * t3;
+  return ::mechgen::newton_solve(
+      estimate, 30, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 3>& u, std::array<T, 3>& delta) noexcept -> Status {
+        const T y = u[1];
+        const T phi = u[2];
+        const T x = u[0];
+        // Status: the checks below set these without branching; the end decides once.
+        ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+        ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+        const T t5 = T(2) * y;
+        const T t6 = cos(phi);
+        const T t7 = t6 * prepared0;
+        const T t8 = sin(phi);
+        const T t9 = t8 * prepared0;
+        const T t10 = k1 * t9;
+        const T t11 = t7 - t10;
+        const T t12 = t5 + t11;
+        const T t13 = t12 + prepared1;
+        const T t14 = t7 - y;
+        const T t15 = t14 - prepared2;
+        const T t16 = t8 * t15;
+        const T t17 = x + t9;
+        const T t18 = t17 - prepared3;
+        const T t19 = t6 * t18;
+        const T t20 = t16 - t19;
+        const T t21 = prepared0 * t20;
+        const T t22 = t13 * t21;
+        const T t23 = k3 * x;
+        const T t24 = k4 * t9;
+        const T t25 = t24 - t23;
+        const T t26 = t7 + t25;
+        const T t27 = t26 - prepared1;
+        const T t28 = t11 * t27;
+        const T t29 = t7 + t24;
+        const T t30 = t13 * t29;
+        const T t31 = t28 - t30;
+        const T t32 = t31 * t15;
+        const T t33 = k2 * t32;
+        const T t34 = t22 - t33;
+        const T t35 = t7 + t10;
+        const T t36 = t5 + t35;
+        const T t37 = t36 - prepared4;
+        const T t38 = t37 * t37;
+        const T t39 = t7 - t25;
+        const T t40 = t39 * t39;
+        const T t41 = t40 * T(3);
+        const T t42 = t38 - t1 + t41;
+        const T t43 = t34 * t42;
+        const T t44 = k0 * t43;
+        const T t45 = t31 * t37;
+        const T t46 = t39 * t35;
+        const T t47 = t7 - t24;
+        const T t48 = t47 * t37;
+        const T t49 = t46 - t48;
+        const T t50 = t13 * t49;
+        const T t51 = t45 + t50;
+        const T t52 = t15 * t15;
+        const T t53 = t18 * t18;
+        const T t54 = t52 + t53;
+        const T t55 = t2 - t54;
+        const T t56 = t51 * t55;
+        const T t57 = k4 * t56;
+        const T t58 = t37 * t21;
+        const T t59 = t15 * t49;
+        const T t60 = k2 * t59;
+        const T t61 = t58 + t60;
+        const T t62 = t13 * t13;
+        const T t63 = k0 * t62;
+        const T t64 = t27 * t27;
+        const T t65 = t63 + t64;
+        const T t66 = t65 - t4;
+        const T t67 = t61 * t66;
+        const T t68 = t67 - t44 - t57;
+        const T t69 = t21 * t21;
+        const T t70 = t69 + t54;
+        const T t71 = t31 * t31;
+        const T t72 = T(0.25) * t71;
+        const T t73 = t72 + t65;
+        const T t74 = t49 * t49;
+        const T t75 = t40 * T(4);
+        const T t76 = k5 * t38;
+        const T t77 = t74 + t75 + t76;
+        const T t78 = t70 * t73 * t77;
+        const T t79 = T(3) * t78;
+        const T t80 = t31 * t18;
+        const T t81 = t27 * t21;
+        const T t82 = T(2) * t81;
+        const T t83 = t80 - t82;
+        const T t84 = t83 * t37;
+        const T t85 = t15 * t27;
+        const T t86 = t18 * t13;
+        const T t87 = t86 * k4;
+        const T t88 = t85 - t87;
+        const T t89 = t88 * t49;
+        const T t90 = t89 * k1;
+        const T t91 = t39 * t34;
+        const T t92 = t91 * T(2);
+        const T t93 = t84 - t90 - t92;
+        singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t93, t79));
+        const T t94 = T(1) / t93;
+        const T t95 = t68 * t94;
+        const T t96 = t95 * k2;
+        const T t97 = t83 * t42;
+        const T t98 = t31 * t39;
+        const T t99 = t27 * t49;
+        const T t100 = t98 - t99;
+        const T t101 = t100 * t55;
+        const T t102 = k6 * t101;
+        const T t103 = t18 * t49;
+        const T t104 = t39 * t21;
+        const T t105 = t104 * T(2);
+        const T t106 = t103 - t105;
+        const T t107 = t106 * t66;
+        const T t108 = t107 * T(3);
+        const T t109 = t97 + t102 + t108;
+        const T t110 = t109 * t94;
+        const T t111 = t110 * T(0.25);
+        const T t112 = t88 * t42;
+        const T t113 = t112 * T(0.5);
+        const T t114 = t27 * t37;
+        const T t115 = t39 * t13;
+        const T t116 = t114 + t115;
+        const T t117 = t55 * t116;
+        const T t118 = t15 * t39;
+        const T t119 = k1 * t118;
+        const T t120 = t18 * t37;
+        const T t121 = t119 + t120;
+        const T t122 = t121 * t66;
+        const T t123 = k2 * t122;
+        const T t124 = t117 - t113 - t123;
+        const T t125 = t124 * t94;
+        const T t126 = -t125;
+        if (const Status status = ::mechgen::decide(outside, singular, ::mechgen::finite(t96, t111, t126)); status != Status::ok) return status;
+        delta[0] = t96;
+        delta[1] = t111;
+        delta[2] = t126;
+        return Status::ok;
+      },
+      contracted);
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps.
+/// in:  L1 [m], L2 [m], L3 [m], L1_d [m/s], L2_d [m/s], L3_d [m/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2]; warm_start: x, y, phi (e.g. the previous pose)
+/// out: Q1, Q2, Q3, Q1_platform, Q2_platform, Q3_platform, Q1_legs, Q2_legs, Q3_legs, lambda1, lambda2, lambda3 (written only on Status::ok)
+/// At most 30 iterations; converged when the largest step is within the tolerance, or
+/// when the next step is predicted below rounding (mechgen::newton_iterate).
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 12>& out) noexcept {
+  std::array<T, 3> estimate = warm_start;
+  const Status solved = detail::inverse_dynamics_joint_converge(prepared, in, estimate);
+  if (solved != Status::ok) return solved;
+  return detail::inverse_dynamics_joint_finish(prepared, in, estimate, out);
+}
+
+namespace detail {
+
+/// det Γ_dep alone (singularity's first output): its sign is the assembly mode the cold start keeps.
+template <typename T>
+inline Status inverse_dynamics_joint_mode_determinant(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 1>& out) noexcept {
+  const T phi = in[5];
+  const T prepared17 = prepared[17];
+  const T x = in[3];
+  const T prepared18 = prepared[18];
+  const T y = in[4];
+  const T prepared19 = prepared[19];
+  const T prepared20 = prepared[20];
+  const T prepared21 = prepared[21];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared17;
+  const T t2 = sin(phi);
+  const T t3 = t2 * prepared17;
+  const T t4 = k0 * t3;
+  const T t5 = t1 - t4;
+  const T t6 = k1 * x;
+  const T t7 = k2 * t3;
+  const T t8 = t7 - t6;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - prepared18;
+  const T t11 = t5 * t10;
+  const T t12 = T(2) * y;
+  const T t13 = t12 + t5;
+  const T t14 = t13 + prepared18;
+  const T t15 = t1 + t7;
+  const T t16 = t14 * t15;
+  const T t17 = t11 - t16;
+  const T t18 = x + t3;
+  const T t19 = t18 - prepared19;
+  const T t20 = t17 * t19;
+  const T t21 = t1 - y;
+  const T t22 = t21 - prepared20;
+  const T t23 = t2 * t22;
+  const T t24 = t0 * t19;
+  const T t25 = t23 - t24;
+  const T t26 = prepared17 * t25;
+  const T t27 = t10 * t26;
+  const T t28 = T(2) * t27;
+  const T t29 = t20 - t28;
+  const T t30 = t1 + t4;
+  const T t31 = t12 + t30;
+  const T t32 = t31 - prepared21;
+  const T t33 = t29 * t32;
+  const T t34 = t22 * t10;
+  const T t35 = t19 * t14;
+  const T t36 = t35 * k2;
+  const T t37 = t34 - t36;
+  const T t38 = t1 - t8;
+  const T t39 = t38 * t30;
+  const T t40 = t1 - t7;
+  const T t41 = t40 * t32;
+  const T t42 = t39 - t41;
+  const T t43 = t37 * t42;
+  const T t44 = t43 * k0;
+  const T t45 = t14 * t26;
+  const T t46 = t17 * t22;
+  const T t47 = k3 * t46;
+  const T t48 = t45 - t47;
+  const T t49 = t38 * t48;
+  const T t50 = t49 * T(2);
+  const T t51 = t33 - t44 - t50;
+  const T t52 = t51 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t52)))) {
+    out[0] = t52;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t52));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (Newton), velocity and acceleration maps. Without a start: the solution reached from the home pose by continuation
+/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).
+/// Newton from the model's initial guess is kept when every step was at most half the one
+/// before and det Γ_dep has home's sign; otherwise the actuated coordinates go from home to
+/// `in` in steps that halve on failure and double on success (each: Newton converging
+/// monotonically, det Γ_dep of home's sign). Status::not_converged or wrong_assembly where
+/// that fails, or where the two ways end at different solutions of home's sign.
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 12>& out) noexcept {
+  const std::array<T, 3> q = {in[0], in[1], in[2]};
+  // the model's declared home pose: det Γ_dep's sign there is the mode kept
+  const std::array<T, 3> home_q = {::mechgen::constant<T>(0.458257569495584, 0.45825756f), ::mechgen::constant<T>(0.458257569495584, 0.45825756f), ::mechgen::constant<T>(0.458257569495584, 0.45825756f)};
+  const std::array<T, 3> home_u = {T(0), T(0), T(0)};
+  std::array<T, 3> u{};
+  Status status = detail::inverse_dynamics_joint_initial_guess(prepared, in, u);
+  if (status != Status::ok) return status;
+  status = ::mechgen::solve_in_home_assembly(
+      q, home_q, home_u, u, ::mechgen::constant<T>(1e-12, 1e-05f),
+      [&](const std::array<T, 3>& at, std::array<T, 3>& estimate, bool& contracted) noexcept {
+        std::array<T, 9> in_at = in;
+        for (std::size_t i = 0; i < 3; ++i) in_at[i] = at[i];
+        return detail::inverse_dynamics_joint_converge(prepared, in_at, estimate, &contracted);
+      },
+      [&](const std::array<T, 3>& at, const std::array<T, 3>& estimate, T& det) noexcept {
+        std::array<T, 6> coordinates{};
+        for (std::size_t i = 0; i < 3; ++i) coordinates[i] = at[i];
+        for (std::size_t i = 0; i < 3; ++i) coordinates[3 + i] = estimate[i];
+        std::array<T, 1> measures{};
+        const Status measured = detail::inverse_dynamics_joint_mode_determinant(prepared, coordinates, measures);
+        det = measures[0];
+        return measured;
+      },
+      [&](std::array<T, 3>& start) noexcept {  // the continuation's start: the guess at home
+        std::array<T, 9> home_in{};
+        for (std::size_t i = 0; i < 3; ++i) home_in[i] = home_q[i];
+        return detail::inverse_dynamics_joint_initial_guess(prepared, home_in, start);
+      });
+  if (status != Status::ok) return status;
+  return detail::inverse_dynamics_joint_finish(prepared, in, u, out);
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -95,4 +95,130 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   return status;
 }
 
+/// inverse_kinematics's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseKinematicsPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_kinematics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(2);
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = k0 * p.R_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.R_b, t0, p.r_p, t1, t2)))) {
+    prepared[0] = p.R_b;
+    prepared[1] = t0;
+    prepared[2] = p.r_p;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.R_b, t0, p.r_p, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_kinematics(const Params<T>& p, InverseKinematicsPrepared<T>& prepared) noexcept {
+  InverseKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_kinematics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_kinematics and its details again, reading prepare_inverse_kinematics's values instead of Params.
+
+/// The actuated coordinates that place the dependent (task) coordinates, closed form.
+/// in:  x [m], y [m], phi [rad]
+/// out: L1 [m], L2 [m], L3 [m] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T phi = in[2];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T x = in[0];
+  const T prepared0 = prepared[0];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k4 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(phi);
+  const T t1 = t0 * prepared2;
+  const T t2 = k0 * t1;
+  const T t3 = cos(phi);
+  const T t4 = t3 * prepared2;
+  const T t5 = T(2) * y;
+  const T t6 = t4 + t5;
+  const T t7 = t2 + t6;
+  const T t8 = t7 - prepared1;
+  const T t9 = t8 * t8;
+  const T t10 = k1 * x;
+  const T t11 = k2 * t1;
+  const T t12 = t10 - t11;
+  const T t13 = t4 + t12;
+  const T t14 = t13 * t13;
+  const T t15 = t14 * T(3);
+  const T t16 = t9 + t15;
+  const T t17 = sqrt(t16);
+  const T t18 = t17 * T(0.5);
+  const T t19 = t6 - t2;
+  const T t20 = t19 + prepared0;
+  const T t21 = t20 * t20;
+  const T t22 = k3 * t21;
+  const T t23 = t4 - t12;
+  const T t24 = t23 - prepared0;
+  const T t25 = t24 * t24;
+  const T t26 = t22 + t25;
+  const T t27 = sqrt(t26);
+  const T t28 = t27 * k4;
+  const T t29 = t4 - y;
+  const T t30 = t29 - prepared3;
+  const T t31 = t30 * t30;
+  const T t32 = x + t1;
+  const T t33 = t32 - prepared4;
+  const T t34 = t33 * t33;
+  const T t35 = t31 + t34;
+  const T t36 = sqrt(t35);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t18, t28, t36)))) {
+    out[0] = t18;
+    out[1] = t28;
+    out[2] = t36;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t16 >= T(0)));
+  outside = ::mechgen::either(outside, !(t26 >= T(0)));
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t18, t28, t36));
+  ::mechgen::store_if_ok(status, out[0], t18);
+  ::mechgen::store_if_ok(status, out[1], t28);
+  ::mechgen::store_if_ok(status, out[2], t36);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -150,4 +150,182 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_velocity's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseVelocityPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(2);
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = k0 * p.R_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_velocity(const Params<T>& p, InverseVelocityPrepared<T>& prepared) noexcept {
+  InverseVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_velocity and its details again, reading prepare_inverse_velocity's values instead of Params.
+
+/// The actuated rates that produce given task rates at a pose.
+/// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s]
+/// out: L1_d [m/s], L2_d [m/s], L3_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_velocity(const InverseVelocityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T phi = in[2];
+  const T prepared0 = prepared[0];
+  const T x = in[0];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T y_d = in[4];
+  const T phi_d = in[5];
+  const T x_d = in[3];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k4 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared0;
+  const T t2 = k0 * x;
+  const T t3 = sin(phi);
+  const T t4 = t3 * prepared0;
+  const T t5 = k1 * t4;
+  const T t6 = t2 - t5;
+  const T t7 = t1 + t6;
+  const T t8 = k2 * t4;
+  const T t9 = t1 + t8;
+  const T t10 = t7 * t9;
+  const T t11 = t1 - t5;
+  const T t12 = T(2) * y;
+  const T t13 = t12 + t9;
+  const T t14 = t13 - prepared2;
+  const T t15 = t11 * t14;
+  const T t16 = t10 - t15;
+  const T t17 = t16 * t16;
+  const T t18 = t7 * t7;
+  const T t19 = t18 * T(8);
+  const T t20 = t14 * t14;
+  const T t21 = k3 * t20;
+  const T t22 = t17 + t19 + t21;
+  const T t23 = T(0.75) * t22;
+  const T t24 = y_d * t14;
+  const T t25 = phi_d * t16;
+  const T t26 = k4 * t25;
+  const T t27 = x_d * t7;
+  const T t28 = k2 * t27;
+  const T t29 = t24 - t26 + t28;
+  const T t30 = t18 * T(3);
+  const T t31 = t20 + t30;
+  const T t32 = sqrt(t31);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t32, t23));
+  const T t33 = t29 / t32;
+  const T t34 = t1 - t8;
+  const T t35 = t1 - t6;
+  const T t36 = t35 - prepared1;
+  const T t37 = t34 * t36;
+  const T t38 = t12 + t34;
+  const T t39 = t38 + prepared1;
+  const T t40 = t1 + t5;
+  const T t41 = t39 * t40;
+  const T t42 = t37 - t41;
+  const T t43 = t42 * t42;
+  const T t44 = T(0.125) * t43;
+  const T t45 = t39 * t39;
+  const T t46 = k5 * t45;
+  const T t47 = t36 * t36;
+  const T t48 = t46 + t47;
+  const T t49 = t44 + t48;
+  const T t50 = T(2) * t49;
+  const T t51 = x_d * t36;
+  const T t52 = t39 * y_d;
+  const T t53 = t52 * k1;
+  const T t54 = t42 * phi_d;
+  const T t55 = t54 * T(0.5);
+  const T t56 = t51 - t53 - t55;
+  const T t57 = sqrt(t48);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t57, t50));
+  const T t58 = t56 / t57;
+  const T t59 = -t58;
+  const T t60 = t1 - y;
+  const T t61 = t60 - prepared3;
+  const T t62 = t3 * t61;
+  const T t63 = x + t4;
+  const T t64 = t63 - prepared4;
+  const T t65 = t0 * t64;
+  const T t66 = t62 - t65;
+  const T t67 = prepared0 * t66;
+  const T t68 = t67 * t67;
+  const T t69 = t68 * T(0.5);
+  const T t70 = t61 * t61;
+  const T t71 = t64 * t64;
+  const T t72 = t70 + t71;
+  const T t73 = t69 + t72;
+  const T t74 = t73 * T(2);
+  const T t75 = phi_d * t67;
+  const T t76 = t61 * y_d;
+  const T t77 = t64 * x_d;
+  const T t78 = t75 + t76 - t77;
+  const T t79 = sqrt(t72);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t79, t74));
+  const T t80 = t78 / t79;
+  const T t81 = -t80;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t33, t59, t81), singular)))) {
+    out[0] = t33;
+    out[1] = t59;
+    out[2] = t81;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t31 >= T(0)));
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
+  outside = ::mechgen::either(outside, !(t72 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t33, t59, t81));
+  ::mechgen::store_if_ok(status, out[0], t33);
+  ::mechgen::store_if_ok(status, out[1], t59);
+  ::mechgen::store_if_ok(status, out[2], t81);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -128,4 +128,163 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   return status;
 }
 
+/// jacobians's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_jacobians computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of jacobians that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct JacobiansPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status jacobians_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(2);
+  const T t1 = k0 * p.R_b;
+  const T t2 = p.R_b * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes jacobians's prepared values from the parameters: Status::ok, or the status every call
+/// of jacobians with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_jacobians(const Params<T>& p, JacobiansPrepared<T>& prepared) noexcept {
+  JacobiansPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::jacobians_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// jacobians and its details again, reading prepare_jacobians's values instead of Params.
+
+/// The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose.
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
+/// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_1_3, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_dep_2_3, Gamma_dep_3_1, Gamma_dep_3_2, Gamma_dep_3_3, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_1_3, Gamma_ind_2_1, Gamma_ind_2_2, Gamma_ind_2_3, Gamma_ind_3_1, Gamma_ind_3_2, Gamma_ind_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> jacobians(const JacobiansPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+  const T phi = in[5];
+  const T prepared0 = prepared[0];
+  const T x = in[3];
+  const T prepared2 = prepared[2];
+  const T y = in[4];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T L1 = in[0];
+  const T L2 = in[1];
+  const T L3 = in[2];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared0;
+  const T t2 = k0 * x;
+  const T t3 = sin(phi);
+  const T t4 = t3 * prepared0;
+  const T t5 = k1 * t4;
+  const T t6 = t2 - t5;
+  const T t7 = t1 + t6;
+  const T t8 = t7 * k2;
+  const T t9 = T(2) * y;
+  const T t10 = k2 * t4;
+  const T t11 = t1 + t10;
+  const T t12 = t9 + t11;
+  const T t13 = t12 - prepared2;
+  const T t14 = t7 * t11;
+  const T t15 = t1 - t5;
+  const T t16 = t15 * t13;
+  const T t17 = t16 - t14;
+  const T t18 = k3 * t17;
+  const T t19 = t1 - t6;
+  const T t20 = prepared1 - t19;
+  const T t21 = t20 * k2;
+  const T t22 = t1 - t10;
+  const T t23 = t9 + t22;
+  const T t24 = t23 + prepared1;
+  const T t25 = t19 - prepared1;
+  const T t26 = t22 * t25;
+  const T t27 = t1 + t5;
+  const T t28 = t24 * t27;
+  const T t29 = t26 - t28;
+  const T t30 = k3 * t29;
+  const T t31 = x + t4;
+  const T t32 = t31 - prepared3;
+  const T t33 = t32 * T(2);
+  const T t34 = t1 - y;
+  const T t35 = prepared4 - t34;
+  const T t36 = T(2) * t35;
+  const T t37 = t34 - prepared4;
+  const T t38 = t3 * t37;
+  const T t39 = t0 * t32;
+  const T t40 = t39 - t38;
+  const T t41 = prepared0 * t40;
+  const T t42 = t41 * T(2);
+  const T t43 = T(-2) * L1;
+  const T t44 = L2 * T(-2);
+  const T t45 = T(-2) * L3;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t8, t13, t18, t21, t24, t30, t33, t36, t42, t43, T(0), T(0), T(0), t44, T(0), T(0), T(0), t45)))) {
+    out[0] = t8;
+    out[1] = t13;
+    out[2] = t18;
+    out[3] = t21;
+    out[4] = t24;
+    out[5] = t30;
+    out[6] = t33;
+    out[7] = t36;
+    out[8] = t42;
+    out[9] = t43;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t44;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t45;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t8, t13, t18, t21, t24, t30, t33, t36, t42, t43, T(0), T(0), T(0), t44, T(0), T(0), T(0), t45));
+  ::mechgen::store_if_ok(status, out[0], t8);
+  ::mechgen::store_if_ok(status, out[1], t13);
+  ::mechgen::store_if_ok(status, out[2], t18);
+  ::mechgen::store_if_ok(status, out[3], t21);
+  ::mechgen::store_if_ok(status, out[4], t24);
+  ::mechgen::store_if_ok(status, out[5], t30);
+  ::mechgen::store_if_ok(status, out[6], t33);
+  ::mechgen::store_if_ok(status, out[7], t36);
+  ::mechgen::store_if_ok(status, out[8], t42);
+  ::mechgen::store_if_ok(status, out[9], t43);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t44);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t45);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -309,4 +309,354 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   return status;
 }
 
+/// mass_matrix's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_mass_matrix computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of mass_matrix that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct MassMatrixPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status mass_matrix_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T t0 = p.R_b * T(0.5);
+  const T t1 = k0 * p.R_b;
+  const T t2 = p.R_b * T(2);
+  const T t3 = p.r_p * p.r_p;
+  const T t4 = p.m_p * k1;
+  const T t5 = p.m_leg + t4;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.R_b, t0, p.r_p, t1, t2, p.m_leg, t3, p.I_p, t5)))) {
+    prepared[0] = p.R_b;
+    prepared[1] = t0;
+    prepared[2] = p.r_p;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    prepared[5] = p.m_leg;
+    prepared[6] = t3;
+    prepared[7] = p.I_p;
+    prepared[8] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.R_b, t0, p.r_p, t1, t2, p.m_leg, t3, p.I_p, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[6], t3);
+  ::mechgen::store_if_ok(status, prepared[7], p.I_p);
+  ::mechgen::store_if_ok(status, prepared[8], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes mass_matrix's prepared values from the parameters: Status::ok, or the status every call
+/// of mass_matrix with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_mass_matrix(const Params<T>& p, MassMatrixPrepared<T>& prepared) noexcept {
+  MassMatrixPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::mass_matrix_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// mass_matrix and its details again, reading prepare_mass_matrix's values instead of Params.
+
+/// The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major).
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
+/// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> mass_matrix(const MassMatrixPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T phi = in[5];
+  const T prepared2 = prepared[2];
+  const T y = in[4];
+  const T x = in[3];
+  const T prepared0 = prepared[0];
+  const T prepared3 = prepared[3];
+  const T L1 = in[0];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T L2 = in[1];
+  const T L3 = in[2];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k5 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k6 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(6.928203230275509, 6.928203f);  // (4*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k11 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k13 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared2;
+  const T t2 = t1 - y;
+  const T t3 = t2 - prepared1;
+  const T t4 = k1 * x;
+  const T t5 = sin(phi);
+  const T t6 = t5 * prepared2;
+  const T t7 = k2 * t6;
+  const T t8 = t7 - t4;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - prepared0;
+  const T t11 = t3 * t10;
+  const T t12 = x + t6;
+  const T t13 = t12 - prepared3;
+  const T t14 = T(2) * y;
+  const T t15 = k3 * t6;
+  const T t16 = t1 - t15;
+  const T t17 = t14 + t16;
+  const T t18 = t17 + prepared0;
+  const T t19 = t13 * t18;
+  const T t20 = t19 * k2;
+  const T t21 = t11 - t20;
+  const T t22 = t21 * L1;
+  const T t23 = t5 * t3;
+  const T t24 = t0 * t13;
+  const T t25 = t23 - t24;
+  const T t26 = prepared2 * t25;
+  const T t27 = t26 * t26;
+  const T t28 = t3 * t3;
+  const T t29 = t13 * t13;
+  const T t30 = t27 + t28 + t29;
+  const T t31 = t18 * t18;
+  const T t32 = k4 * t31;
+  const T t33 = t10 * t10;
+  const T t34 = t16 * t10;
+  const T t35 = t1 + t7;
+  const T t36 = t18 * t35;
+  const T t37 = t34 - t36;
+  const T t38 = t37 * t37;
+  const T t39 = T(0.25) * t38;
+  const T t40 = t32 + t33 + t39;
+  const T t41 = t1 - t8;
+  const T t42 = t1 + t15;
+  const T t43 = t41 * t42;
+  const T t44 = t1 - t7;
+  const T t45 = t14 + t42;
+  const T t46 = t45 - prepared4;
+  const T t47 = t44 * t46;
+  const T t48 = t43 - t47;
+  const T t49 = t48 * t48;
+  const T t50 = t41 * t41;
+  const T t51 = t50 * T(4);
+  const T t52 = t46 * t46;
+  const T t53 = k5 * t52;
+  const T t54 = t49 + t51 + t53;
+  const T t55 = t30 * t40 * t54;
+  const T t56 = T(3) * t55;
+  const T t57 = t37 * t13;
+  const T t58 = t10 * t26;
+  const T t59 = T(2) * t58;
+  const T t60 = t57 - t59;
+  const T t61 = t60 * t46;
+  const T t62 = t21 * t48;
+  const T t63 = t62 * k3;
+  const T t64 = t18 * t26;
+  const T t65 = t37 * t3;
+  const T t66 = k6 * t65;
+  const T t67 = t64 - t66;
+  const T t68 = t41 * t67;
+  const T t69 = t68 * T(2);
+  const T t70 = t61 - t63 - t69;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t70, t56));
+  const T t71 = T(1) / t70;
+  const T t72 = t22 * t71;
+  const T t73 = t5 * t5;
+  const T t74 = t0 * t0;
+  const T t75 = t73 + t74;
+  const T t76 = t75 * prepared6;
+  const T t77 = prepared5 * t76;
+  const T t78 = t77 * T(0.5);
+  const T t79 = t75 * t75;
+  const T t80 = prepared7 * t79;
+  const T t81 = t44 * t44;
+  const T t82 = t42 * t42;
+  const T t83 = t82 * k4;
+  const T t84 = t81 + t83;
+  const T t85 = t84 * prepared5;
+  const T t86 = T(0.375) * t85;
+  const T t87 = t16 * t16;
+  const T t88 = t35 * t35;
+  const T t89 = t88 * T(3);
+  const T t90 = t87 + t89;
+  const T t91 = prepared5 * t90;
+  const T t92 = T(0.125) * t91;
+  const T t93 = t78 + t80 + t86 + t92;
+  const T t94 = t93 * t72;
+  const T t95 = k7 * t94;
+  const T t96 = prepared5 * t6;
+  const T t97 = t96 * k1;
+  const T t98 = t44 - t35;
+  const T t99 = prepared5 * t98;
+  const T t100 = t97 + t99;
+  const T t101 = t60 * L1;
+  const T t102 = t101 * t71;
+  const T t103 = t100 * t102;
+  const T t104 = T(1.5) * t103;
+  const T t105 = t67 * L1;
+  const T t106 = t105 * t71;
+  const T t107 = prepared5 * t1;
+  const T t108 = t107 * T(2);
+  const T t109 = t16 + t42;
+  const T t110 = prepared5 * t109;
+  const T t111 = t110 - t108;
+  const T t112 = t106 * t111;
+  const T t113 = t95 + t104 + t112;
+  const T t114 = t72 * t113;
+  const T t115 = t100 * t72;
+  const T t116 = prepared8 * t102;
+  const T t117 = k3 * t116;
+  const T t118 = t115 + t117;
+  const T t119 = t118 * t102;
+  const T t120 = T(1.5) * t119;
+  const T t121 = t72 * t111;
+  const T t122 = k9 * t121;
+  const T t123 = prepared8 * t106;
+  const T t124 = t122 + t123;
+  const T t125 = t106 * t124;
+  const T t126 = k8 * t125;
+  const T t127 = t114 + t120 + t126;
+  const T t128 = k0 * t127;
+  const T t129 = t3 * t41;
+  const T t130 = k3 * t129;
+  const T t131 = t13 * t46;
+  const T t132 = t130 + t131;
+  const T t133 = t132 * L2;
+  const T t134 = t133 * t71;
+  const T t135 = t100 * t134;
+  const T t136 = t13 * t48;
+  const T t137 = t41 * t26;
+  const T t138 = t137 * T(2);
+  const T t139 = t136 - t138;
+  const T t140 = L2 * t139;
+  const T t141 = t140 * t71;
+  const T t142 = prepared8 * t141;
+  const T t143 = t142 * T(3);
+  const T t144 = t135 + t143;
+  const T t145 = t144 * t102;
+  const T t146 = t46 * t26;
+  const T t147 = t3 * t48;
+  const T t148 = k6 * t147;
+  const T t149 = t146 + t148;
+  const T t150 = L2 * t149;
+  const T t151 = t150 * t71;
+  const T t152 = t151 * t111;
+  const T t153 = t93 * t134;
+  const T t154 = t153 * T(4);
+  const T t155 = t100 * t141;
+  const T t156 = T(1.5) * t155;
+  const T t157 = t152 - t154 - t156;
+  const T t158 = t72 * t157;
+  const T t159 = k1 * t158;
+  const T t160 = t111 * t134;
+  const T t161 = k10 * t160;
+  const T t162 = prepared8 * t151;
+  const T t163 = t162 - t161;
+  const T t164 = t106 * t163;
+  const T t165 = t164 * T(4);
+  const T t166 = t145 - t159 - t165;
+  const T t167 = t166 * T(2);
+  const T t168 = t37 * t41;
+  const T t169 = t10 * t48;
+  const T t170 = t168 - t169;
+  const T t171 = t170 * L3;
+  const T t172 = t171 * t71;
+  const T t173 = t100 * t172;
+  const T t174 = T(0.375) * t173;
+  const T t175 = t10 * t46;
+  const T t176 = t41 * t18;
+  const T t177 = t175 + t176;
+  const T t178 = L3 * t177;
+  const T t179 = t178 * t71;
+  const T t180 = t93 * t179;
+  const T t181 = t37 * t46;
+  const T t182 = t18 * t48;
+  const T t183 = t181 + t182;
+  const T t184 = t183 * L3;
+  const T t185 = t184 * t71;
+  const T t186 = t185 * t111;
+  const T t187 = T(0.125) * t186;
+  const T t188 = t180 - t174 - t187;
+  const T t189 = t72 * t188;
+  const T t190 = k11 * t189;
+  const T t191 = prepared8 * t172;
+  const T t192 = T(3) * t191;
+  const T t193 = t100 * t179;
+  const T t194 = t193 - t192;
+  const T t195 = t194 * t102;
+  const T t196 = t179 * t111;
+  const T t197 = prepared8 * t185;
+  const T t198 = t197 * T(3);
+  const T t199 = t196 - t198;
+  const T t200 = t199 * t106;
+  const T t201 = k12 * t200;
+  const T t202 = t190 + t195 + t201;
+  const T t203 = t202 * k3;
+  const T t204 = t163 * t151;
+  const T t205 = t141 * t144;
+  const T t206 = T(0.25) * t205;
+  const T t207 = t157 * t134;
+  const T t208 = k10 * t207;
+  const T t209 = t204 + t206 - t208;
+  const T t210 = t209 * T(8);
+  const T t211 = t188 * t134;
+  const T t212 = k13 * t211;
+  const T t213 = t199 * t151;
+  const T t214 = k12 * t213;
+  const T t215 = t141 * t194;
+  const T t216 = t212 - t214 + t215;
+  const T t217 = t216 * k3;
+  const T t218 = t199 * t185;
+  const T t219 = t194 * t172;
+  const T t220 = t219 * T(3);
+  const T t221 = t179 * t188;
+  const T t222 = T(8) * t221;
+  const T t223 = t222 - t218 - t220;
+  const T t224 = T(0.5) * t223;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t128, t167, t203, t167, t210, t217, t203, t217, t224), singular)))) {
+    out[0] = t128;
+    out[1] = t167;
+    out[2] = t203;
+    out[3] = t167;
+    out[4] = t210;
+    out[5] = t217;
+    out[6] = t203;
+    out[7] = t217;
+    out[8] = t224;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t128, t167, t203, t167, t210, t217, t203, t217, t224));
+  ::mechgen::store_if_ok(status, out[0], t128);
+  ::mechgen::store_if_ok(status, out[1], t167);
+  ::mechgen::store_if_ok(status, out[2], t203);
+  ::mechgen::store_if_ok(status, out[3], t167);
+  ::mechgen::store_if_ok(status, out[4], t210);
+  ::mechgen::store_if_ok(status, out[5], t217);
+  ::mechgen::store_if_ok(status, out[6], t203);
+  ::mechgen::store_if_ok(status, out[7], t217);
+  ::mechgen::store_if_ok(status, out[8], t224);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -84,6 +84,18 @@ extern "C" size_t mechgen_planar_3rpr_closure_batch_d(const double* param, size_
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_closure_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_closure_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::closure(mechgen::planar_3rpr::ClosurePrepared<double>{load<double, 5>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::closure(params_or_defaults(param), load<float, 6>(in), result));
@@ -111,6 +123,18 @@ extern "C" size_t mechgen_planar_3rpr_closure_batch_f(const float* param, size_t
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_closure_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_closure_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::closure(mechgen::planar_3rpr::ClosurePrepared<float>{load<float, 5>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_jacobians_d(const double* param, const double* in, double* out) {
@@ -142,6 +166,18 @@ extern "C" size_t mechgen_planar_3rpr_jacobians_batch_d(const double* param, siz
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_jacobians_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::jacobians(mechgen::planar_3rpr::JacobiansPrepared<double>{load<double, 5>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::jacobians(params_or_defaults(param), load<float, 6>(in), result));
@@ -169,6 +205,18 @@ extern "C" size_t mechgen_planar_3rpr_jacobians_batch_f(const float* param, size
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_jacobians_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::jacobians(mechgen::planar_3rpr::JacobiansPrepared<float>{load<float, 5>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_singularity_d(const double* param, const double* in, double* out) {
@@ -200,6 +248,18 @@ extern "C" size_t mechgen_planar_3rpr_singularity_batch_d(const double* param, s
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_singularity_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_singularity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::singularity(mechgen::planar_3rpr::SingularityPrepared<double>{load<double, 5>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_singularity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::singularity(params_or_defaults(param), load<float, 6>(in), result));
@@ -227,6 +287,18 @@ extern "C" size_t mechgen_planar_3rpr_singularity_batch_f(const float* param, si
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_singularity_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_singularity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::singularity(mechgen::planar_3rpr::SingularityPrepared<float>{load<float, 5>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -258,6 +330,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_kinematics_batch_d(const double* p
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_inverse_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_kinematics(mechgen::planar_3rpr::InverseKinematicsPrepared<double>{load<double, 5>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_inverse_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::inverse_kinematics(params_or_defaults(param), load<float, 3>(in), result));
@@ -287,6 +371,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_kinematics_batch_f(const float* pa
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_inverse_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_kinematics(mechgen::planar_3rpr::InverseKinematicsPrepared<float>{load<float, 5>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
@@ -314,6 +410,26 @@ extern "C" int mechgen_planar_3rpr_forward_kinematics_warm_d(const double* param
   return store(status, result, out);
 }
 
+extern "C" int mechgen_planar_3rpr_forward_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 10>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_kinematics(mechgen::planar_3rpr::ForwardKinematicsPrepared<double>{load<double, 10>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_3rpr::forward_kinematics(mechgen::planar_3rpr::ForwardKinematicsPrepared<double>{load<double, 10>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_forward_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::forward_kinematics(params_or_defaults(param), load<float, 3>(in), result));
@@ -338,6 +454,26 @@ extern "C" int mechgen_planar_3rpr_forward_kinematics_warm_f(const float* param,
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_3rpr::forward_kinematics(params_or_defaults(param), load<float, 3>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 10>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_kinematics(mechgen::planar_3rpr::ForwardKinematicsPrepared<float>{load<float, 10>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_3rpr::forward_kinematics(mechgen::planar_3rpr::ForwardKinematicsPrepared<float>{load<float, 10>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -370,6 +506,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_velocity_batch_d(const double* par
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_inverse_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_velocity(mechgen::planar_3rpr::InverseVelocityPrepared<double>{load<double, 5>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_inverse_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::inverse_velocity(params_or_defaults(param), load<float, 6>(in), result));
@@ -397,6 +545,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_velocity_batch_f(const float* para
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_velocity(mechgen::planar_3rpr::InverseVelocityPrepared<float>{load<float, 5>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -428,6 +588,18 @@ extern "C" size_t mechgen_planar_3rpr_forward_velocity_batch_d(const double* par
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_forward_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_velocity(mechgen::planar_3rpr::ForwardVelocityPrepared<double>{load<double, 5>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_forward_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::forward_velocity(params_or_defaults(param), load<float, 9>(in), result));
@@ -455,6 +627,18 @@ extern "C" size_t mechgen_planar_3rpr_forward_velocity_batch_f(const float* para
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_forward_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_velocity(mechgen::planar_3rpr::ForwardVelocityPrepared<float>{load<float, 5>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -486,6 +670,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_acceleration_batch_d(const double*
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_inverse_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_acceleration(mechgen::planar_3rpr::InverseAccelerationPrepared<double>{load<double, 6>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_inverse_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::inverse_acceleration(params_or_defaults(param), load<float, 9>(in), result));
@@ -513,6 +709,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_acceleration_batch_f(const float* 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_acceleration(mechgen::planar_3rpr::InverseAccelerationPrepared<float>{load<float, 6>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -544,6 +752,18 @@ extern "C" size_t mechgen_planar_3rpr_forward_acceleration_batch_d(const double*
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_forward_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_acceleration(mechgen::planar_3rpr::ForwardAccelerationPrepared<double>{load<double, 6>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_forward_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::forward_acceleration(params_or_defaults(param), load<float, 12>(in), result));
@@ -571,6 +791,18 @@ extern "C" size_t mechgen_planar_3rpr_forward_acceleration_batch_f(const float* 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_forward_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_acceleration(mechgen::planar_3rpr::ForwardAccelerationPrepared<float>{load<float, 6>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -602,6 +834,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_dynamics_batch_d(const double* par
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics(mechgen::planar_3rpr::InverseDynamicsPrepared<double>{load<double, 11>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_inverse_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics(params_or_defaults(param), load<float, 18>(in), result));
@@ -629,6 +873,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_dynamics_batch_f(const float* para
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics(mechgen::planar_3rpr::InverseDynamicsPrepared<float>{load<float, 11>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -660,6 +916,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_dynamics_task_batch_d(const double
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics_task(mechgen::planar_3rpr::InverseDynamicsTaskPrepared<double>{load<double, 11>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics_task(params_or_defaults(param), load<float, 9>(in), result));
@@ -689,6 +957,18 @@ extern "C" size_t mechgen_planar_3rpr_inverse_dynamics_task_batch_f(const float*
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics_task(mechgen::planar_3rpr::InverseDynamicsTaskPrepared<float>{load<float, 11>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
@@ -716,6 +996,26 @@ extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_warm_d(const double* p
   return store(status, result, out);
 }
 
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 22>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics_joint(mechgen::planar_3rpr::InverseDynamicsJointPrepared<double>{load<double, 22>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_3rpr::inverse_dynamics_joint(mechgen::planar_3rpr::InverseDynamicsJointPrepared<double>{load<double, 22>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
@@ -740,6 +1040,26 @@ extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_warm_f(const float* pa
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_3rpr::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 22>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::inverse_dynamics_joint(mechgen::planar_3rpr::InverseDynamicsJointPrepared<float>{load<float, 22>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_3rpr::inverse_dynamics_joint(mechgen::planar_3rpr::InverseDynamicsJointPrepared<float>{load<float, 22>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -772,6 +1092,18 @@ extern "C" size_t mechgen_planar_3rpr_mass_matrix_batch_d(const double* param, s
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_mass_matrix_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::mass_matrix(mechgen::planar_3rpr::MassMatrixPrepared<double>{load<double, 9>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_mass_matrix_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::mass_matrix(params_or_defaults(param), load<float, 6>(in), result));
@@ -799,6 +1131,18 @@ extern "C" size_t mechgen_planar_3rpr_mass_matrix_batch_f(const float* param, si
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_mass_matrix_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::mass_matrix(mechgen::planar_3rpr::MassMatrixPrepared<float>{load<float, 9>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -830,6 +1174,18 @@ extern "C" size_t mechgen_planar_3rpr_forward_dynamics_batch_d(const double* par
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_forward_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_dynamics(mechgen::planar_3rpr::ForwardDynamicsPrepared<double>{load<double, 12>(prepared)}, load<double, 15>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::forward_dynamics(params_or_defaults(param), load<float, 15>(in), result));
@@ -859,6 +1215,18 @@ extern "C" size_t mechgen_planar_3rpr_forward_dynamics_batch_f(const float* para
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_forward_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_dynamics(mechgen::planar_3rpr::ForwardDynamicsPrepared<float>{load<float, 12>(prepared)}, load<float, 15>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
@@ -886,6 +1254,26 @@ extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_warm_d(const double* p
   return store(status, result, out);
 }
 
+extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 22>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_dynamics_joint(mechgen::planar_3rpr::ForwardDynamicsJointPrepared<double>{load<double, 22>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_3rpr::forward_dynamics_joint(mechgen::planar_3rpr::ForwardDynamicsJointPrepared<double>{load<double, 22>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
@@ -910,6 +1298,26 @@ extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_warm_f(const float* pa
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_3rpr::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 22>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::forward_dynamics_joint(mechgen::planar_3rpr::ForwardDynamicsJointPrepared<float>{load<float, 22>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_3rpr_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_3rpr::forward_dynamics_joint(mechgen::planar_3rpr::ForwardDynamicsJointPrepared<float>{load<float, 22>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -942,6 +1350,18 @@ extern "C" size_t mechgen_planar_3rpr_static_forces_batch_d(const double* param,
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_static_forces_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::static_forces(mechgen::planar_3rpr::StaticForcesPrepared<double>{load<double, 9>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::static_forces(params_or_defaults(param), load<float, 3>(in), result));
@@ -969,6 +1389,18 @@ extern "C" size_t mechgen_planar_3rpr_static_forces_batch_f(const float* param, 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_static_forces_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::static_forces(mechgen::planar_3rpr::StaticForcesPrepared<float>{load<float, 9>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_energy_d(const double* param, const double* in, double* out) {
@@ -1000,6 +1432,18 @@ extern "C" size_t mechgen_planar_3rpr_energy_batch_d(const double* param, size_t
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_energy_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_energy_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::energy(mechgen::planar_3rpr::EnergyPrepared<double>{load<double, 8>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::energy(params_or_defaults(param), load<float, 12>(in), result));
@@ -1027,6 +1471,18 @@ extern "C" size_t mechgen_planar_3rpr_energy_batch_f(const float* param, size_t 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_energy_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_energy_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::energy(mechgen::planar_3rpr::EnergyPrepared<float>{load<float, 8>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_power_d(const double* param, const double* in, double* out) {
@@ -1058,6 +1514,18 @@ extern "C" size_t mechgen_planar_3rpr_power_batch_d(const double* param, size_t 
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_power_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_power_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::power(mechgen::planar_3rpr::PowerPrepared<double>{load<double, 11>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_power_f(const float* param, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::power(params_or_defaults(param), load<float, 18>(in), result));
@@ -1085,6 +1553,18 @@ extern "C" size_t mechgen_planar_3rpr_power_batch_f(const float* param, size_t n
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_power_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_power_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::power(mechgen::planar_3rpr::PowerPrepared<float>{load<float, 11>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_3rpr_rod_tension_d(const double* param, const double* in, double* out) {
@@ -1116,6 +1596,18 @@ extern "C" size_t mechgen_planar_3rpr_rod_tension_batch_d(const double* param, s
 #endif
 }
 
+extern "C" int mechgen_planar_3rpr_rod_tension_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_3rpr::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::rod_tension(mechgen::planar_3rpr::RodTensionPrepared<double>{load<double, 11>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_3rpr_rod_tension_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_3rpr::rod_tension(params_or_defaults(param), load<float, 9>(in), result));
@@ -1143,6 +1635,18 @@ extern "C" size_t mechgen_planar_3rpr_rod_tension_batch_f(const float* param, si
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_3rpr_rod_tension_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_3rpr::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_3rpr_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_3rpr::rod_tension(mechgen::planar_3rpr::RodTensionPrepared<float>{load<float, 11>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
 }
 
 namespace {
@@ -1189,43 +1693,62 @@ const char* const parameter_names[] = {"R_b", "r_p", "m_p", "I_p", "m_leg", "g"}
 
 const mechgen_kernel_info kernels[] = {
     {"closure", 6, 3, closure_inputs, closure_outputs, mechgen_planar_3rpr_closure_d, mechgen_planar_3rpr_closure_f, mechgen_planar_3rpr_closure_batch_d,
-     mechgen_planar_3rpr_closure_batch_f},
+     mechgen_planar_3rpr_closure_batch_f, 5, mechgen_planar_3rpr_closure_prepare_d, mechgen_planar_3rpr_closure_prepare_f,
+     mechgen_planar_3rpr_closure_prepared_d, mechgen_planar_3rpr_closure_prepared_f},
     {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_planar_3rpr_jacobians_d, mechgen_planar_3rpr_jacobians_f, mechgen_planar_3rpr_jacobians_batch_d,
-     mechgen_planar_3rpr_jacobians_batch_f},
+     mechgen_planar_3rpr_jacobians_batch_f, 5, mechgen_planar_3rpr_jacobians_prepare_d, mechgen_planar_3rpr_jacobians_prepare_f,
+     mechgen_planar_3rpr_jacobians_prepared_d, mechgen_planar_3rpr_jacobians_prepared_f},
     {"singularity", 6, 3, singularity_inputs, singularity_outputs, mechgen_planar_3rpr_singularity_d, mechgen_planar_3rpr_singularity_f, mechgen_planar_3rpr_singularity_batch_d,
-     mechgen_planar_3rpr_singularity_batch_f},
+     mechgen_planar_3rpr_singularity_batch_f, 5, mechgen_planar_3rpr_singularity_prepare_d, mechgen_planar_3rpr_singularity_prepare_f,
+     mechgen_planar_3rpr_singularity_prepared_d, mechgen_planar_3rpr_singularity_prepared_f},
     {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_planar_3rpr_inverse_kinematics_d, mechgen_planar_3rpr_inverse_kinematics_f, mechgen_planar_3rpr_inverse_kinematics_batch_d,
-     mechgen_planar_3rpr_inverse_kinematics_batch_f},
+     mechgen_planar_3rpr_inverse_kinematics_batch_f, 5, mechgen_planar_3rpr_inverse_kinematics_prepare_d, mechgen_planar_3rpr_inverse_kinematics_prepare_f,
+     mechgen_planar_3rpr_inverse_kinematics_prepared_d, mechgen_planar_3rpr_inverse_kinematics_prepared_f},
     {"forward_kinematics", 3, 3, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_planar_3rpr_forward_kinematics_d, mechgen_planar_3rpr_forward_kinematics_f, mechgen_planar_3rpr_forward_kinematics_batch_d,
-     mechgen_planar_3rpr_forward_kinematics_batch_f},
+     mechgen_planar_3rpr_forward_kinematics_batch_f, 10, mechgen_planar_3rpr_forward_kinematics_prepare_d, mechgen_planar_3rpr_forward_kinematics_prepare_f,
+     mechgen_planar_3rpr_forward_kinematics_prepared_d, mechgen_planar_3rpr_forward_kinematics_prepared_f},
     {"inverse_velocity", 6, 3, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_planar_3rpr_inverse_velocity_d, mechgen_planar_3rpr_inverse_velocity_f, mechgen_planar_3rpr_inverse_velocity_batch_d,
-     mechgen_planar_3rpr_inverse_velocity_batch_f},
+     mechgen_planar_3rpr_inverse_velocity_batch_f, 5, mechgen_planar_3rpr_inverse_velocity_prepare_d, mechgen_planar_3rpr_inverse_velocity_prepare_f,
+     mechgen_planar_3rpr_inverse_velocity_prepared_d, mechgen_planar_3rpr_inverse_velocity_prepared_f},
     {"forward_velocity", 9, 3, forward_velocity_inputs, forward_velocity_outputs, mechgen_planar_3rpr_forward_velocity_d, mechgen_planar_3rpr_forward_velocity_f, mechgen_planar_3rpr_forward_velocity_batch_d,
-     mechgen_planar_3rpr_forward_velocity_batch_f},
+     mechgen_planar_3rpr_forward_velocity_batch_f, 5, mechgen_planar_3rpr_forward_velocity_prepare_d, mechgen_planar_3rpr_forward_velocity_prepare_f,
+     mechgen_planar_3rpr_forward_velocity_prepared_d, mechgen_planar_3rpr_forward_velocity_prepared_f},
     {"inverse_acceleration", 9, 3, inverse_acceleration_inputs, inverse_acceleration_outputs, mechgen_planar_3rpr_inverse_acceleration_d, mechgen_planar_3rpr_inverse_acceleration_f, mechgen_planar_3rpr_inverse_acceleration_batch_d,
-     mechgen_planar_3rpr_inverse_acceleration_batch_f},
+     mechgen_planar_3rpr_inverse_acceleration_batch_f, 6, mechgen_planar_3rpr_inverse_acceleration_prepare_d, mechgen_planar_3rpr_inverse_acceleration_prepare_f,
+     mechgen_planar_3rpr_inverse_acceleration_prepared_d, mechgen_planar_3rpr_inverse_acceleration_prepared_f},
     {"forward_acceleration", 12, 3, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_planar_3rpr_forward_acceleration_d, mechgen_planar_3rpr_forward_acceleration_f, mechgen_planar_3rpr_forward_acceleration_batch_d,
-     mechgen_planar_3rpr_forward_acceleration_batch_f},
+     mechgen_planar_3rpr_forward_acceleration_batch_f, 6, mechgen_planar_3rpr_forward_acceleration_prepare_d, mechgen_planar_3rpr_forward_acceleration_prepare_f,
+     mechgen_planar_3rpr_forward_acceleration_prepared_d, mechgen_planar_3rpr_forward_acceleration_prepared_f},
     {"inverse_dynamics", 18, 6, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_planar_3rpr_inverse_dynamics_d, mechgen_planar_3rpr_inverse_dynamics_f, mechgen_planar_3rpr_inverse_dynamics_batch_d,
-     mechgen_planar_3rpr_inverse_dynamics_batch_f},
+     mechgen_planar_3rpr_inverse_dynamics_batch_f, 11, mechgen_planar_3rpr_inverse_dynamics_prepare_d, mechgen_planar_3rpr_inverse_dynamics_prepare_f,
+     mechgen_planar_3rpr_inverse_dynamics_prepared_d, mechgen_planar_3rpr_inverse_dynamics_prepared_f},
     {"inverse_dynamics_task", 9, 6, inverse_dynamics_task_inputs, inverse_dynamics_task_outputs, mechgen_planar_3rpr_inverse_dynamics_task_d, mechgen_planar_3rpr_inverse_dynamics_task_f, mechgen_planar_3rpr_inverse_dynamics_task_batch_d,
-     mechgen_planar_3rpr_inverse_dynamics_task_batch_f},
+     mechgen_planar_3rpr_inverse_dynamics_task_batch_f, 11, mechgen_planar_3rpr_inverse_dynamics_task_prepare_d, mechgen_planar_3rpr_inverse_dynamics_task_prepare_f,
+     mechgen_planar_3rpr_inverse_dynamics_task_prepared_d, mechgen_planar_3rpr_inverse_dynamics_task_prepared_f},
     {"inverse_dynamics_joint", 9, 12, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_planar_3rpr_inverse_dynamics_joint_d, mechgen_planar_3rpr_inverse_dynamics_joint_f, mechgen_planar_3rpr_inverse_dynamics_joint_batch_d,
-     mechgen_planar_3rpr_inverse_dynamics_joint_batch_f},
+     mechgen_planar_3rpr_inverse_dynamics_joint_batch_f, 22, mechgen_planar_3rpr_inverse_dynamics_joint_prepare_d, mechgen_planar_3rpr_inverse_dynamics_joint_prepare_f,
+     mechgen_planar_3rpr_inverse_dynamics_joint_prepared_d, mechgen_planar_3rpr_inverse_dynamics_joint_prepared_f},
     {"mass_matrix", 6, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_planar_3rpr_mass_matrix_d, mechgen_planar_3rpr_mass_matrix_f, mechgen_planar_3rpr_mass_matrix_batch_d,
-     mechgen_planar_3rpr_mass_matrix_batch_f},
+     mechgen_planar_3rpr_mass_matrix_batch_f, 9, mechgen_planar_3rpr_mass_matrix_prepare_d, mechgen_planar_3rpr_mass_matrix_prepare_f,
+     mechgen_planar_3rpr_mass_matrix_prepared_d, mechgen_planar_3rpr_mass_matrix_prepared_f},
     {"forward_dynamics", 15, 6, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_planar_3rpr_forward_dynamics_d, mechgen_planar_3rpr_forward_dynamics_f, mechgen_planar_3rpr_forward_dynamics_batch_d,
-     mechgen_planar_3rpr_forward_dynamics_batch_f},
+     mechgen_planar_3rpr_forward_dynamics_batch_f, 12, mechgen_planar_3rpr_forward_dynamics_prepare_d, mechgen_planar_3rpr_forward_dynamics_prepare_f,
+     mechgen_planar_3rpr_forward_dynamics_prepared_d, mechgen_planar_3rpr_forward_dynamics_prepared_f},
     {"forward_dynamics_joint", 9, 6, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_planar_3rpr_forward_dynamics_joint_d, mechgen_planar_3rpr_forward_dynamics_joint_f, mechgen_planar_3rpr_forward_dynamics_joint_batch_d,
-     mechgen_planar_3rpr_forward_dynamics_joint_batch_f},
+     mechgen_planar_3rpr_forward_dynamics_joint_batch_f, 22, mechgen_planar_3rpr_forward_dynamics_joint_prepare_d, mechgen_planar_3rpr_forward_dynamics_joint_prepare_f,
+     mechgen_planar_3rpr_forward_dynamics_joint_prepared_d, mechgen_planar_3rpr_forward_dynamics_joint_prepared_f},
     {"static_forces", 3, 3, static_forces_inputs, static_forces_outputs, mechgen_planar_3rpr_static_forces_d, mechgen_planar_3rpr_static_forces_f, mechgen_planar_3rpr_static_forces_batch_d,
-     mechgen_planar_3rpr_static_forces_batch_f},
+     mechgen_planar_3rpr_static_forces_batch_f, 9, mechgen_planar_3rpr_static_forces_prepare_d, mechgen_planar_3rpr_static_forces_prepare_f,
+     mechgen_planar_3rpr_static_forces_prepared_d, mechgen_planar_3rpr_static_forces_prepared_f},
     {"energy", 12, 2, energy_inputs, energy_outputs, mechgen_planar_3rpr_energy_d, mechgen_planar_3rpr_energy_f, mechgen_planar_3rpr_energy_batch_d,
-     mechgen_planar_3rpr_energy_batch_f},
+     mechgen_planar_3rpr_energy_batch_f, 8, mechgen_planar_3rpr_energy_prepare_d, mechgen_planar_3rpr_energy_prepare_f,
+     mechgen_planar_3rpr_energy_prepared_d, mechgen_planar_3rpr_energy_prepared_f},
     {"power", 18, 1, power_inputs, power_outputs, mechgen_planar_3rpr_power_d, mechgen_planar_3rpr_power_f, mechgen_planar_3rpr_power_batch_d,
-     mechgen_planar_3rpr_power_batch_f},
+     mechgen_planar_3rpr_power_batch_f, 11, mechgen_planar_3rpr_power_prepare_d, mechgen_planar_3rpr_power_prepare_f,
+     mechgen_planar_3rpr_power_prepared_d, mechgen_planar_3rpr_power_prepared_f},
     {"rod_tension", 9, 3, rod_tension_inputs, rod_tension_outputs, mechgen_planar_3rpr_rod_tension_d, mechgen_planar_3rpr_rod_tension_f, mechgen_planar_3rpr_rod_tension_batch_d,
-     mechgen_planar_3rpr_rod_tension_batch_f},
+     mechgen_planar_3rpr_rod_tension_batch_f, 11, mechgen_planar_3rpr_rod_tension_prepare_d, mechgen_planar_3rpr_rod_tension_prepare_f,
+     mechgen_planar_3rpr_rod_tension_prepared_d, mechgen_planar_3rpr_rod_tension_prepared_f},
 };
 
 }  // namespace

@@ -307,4 +307,357 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>
   return status;
 }
 
+/// power's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_power computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of power that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct PowerPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status power_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.m_p * k0;
+  const T t1 = p.m_leg + t0;
+  const T t2 = p.R_b * T(2);
+  const T t3 = p.R_b * T(0.5);
+  const T t4 = k1 * p.R_b;
+  const T t5 = p.m_p * p.g;
+  const T t6 = k0 * t5;
+  const T t7 = p.m_leg * p.g;
+  const T t8 = t6 + t7;
+  const T t9 = T(6) * t8;
+  const T t10 = p.r_p * p.r_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.m_leg, t1, p.R_b, t2, t3, t4, p.g, t9, t10, p.I_p)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.m_leg;
+    prepared[2] = t1;
+    prepared[3] = p.R_b;
+    prepared[4] = t2;
+    prepared[5] = t3;
+    prepared[6] = t4;
+    prepared[7] = p.g;
+    prepared[8] = t9;
+    prepared[9] = t10;
+    prepared[10] = p.I_p;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.m_leg, t1, p.R_b, t2, t3, t4, p.g, t9, t10, p.I_p));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], t3);
+  ::mechgen::store_if_ok(status, prepared[6], t4);
+  ::mechgen::store_if_ok(status, prepared[7], p.g);
+  ::mechgen::store_if_ok(status, prepared[8], t9);
+  ::mechgen::store_if_ok(status, prepared[9], t10);
+  ::mechgen::store_if_ok(status, prepared[10], p.I_p);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes power's prepared values from the parameters: Status::ok, or the status every call
+/// of power with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_power(const Params<T>& p, PowerPrepared<T>& prepared) noexcept {
+  PowerPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::power_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// power and its details again, reading prepare_power's values instead of Params.
+
+/// The mechanical power the actuators deliver along a consistent motion.
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad], L1_d [m/s], L2_d [m/s], L3_d [m/s], x_d [m/s], y_d [m/s], phi_d [rad/s], L1_dd [m/s^2], L2_dd [m/s^2], L3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
+/// out: P [W] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> power(const PowerPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+  const T L2_d = in[7];
+  const T L2 = in[1];
+  const T phi = in[5];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T phi_d = in[11];
+  const T phi_dd = in[17];
+  const T prepared2 = prepared[2];
+  const T x_dd = in[15];
+  const T prepared4 = prepared[4];
+  const T y = in[4];
+  const T prepared5 = prepared[5];
+  const T x = in[3];
+  const T prepared6 = prepared[6];
+  const T y_dd = in[16];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared7 = prepared[7];
+  const T y_d = in[10];
+  const T x_d = in[9];
+  const T prepared3 = prepared[3];
+  const T L3_d = in[8];
+  const T L3 = in[2];
+  const T L1_d = in[6];
+  const T L1 = in[0];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k4 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k7 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k8 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(phi);
+  const T t1 = t0 * prepared0;
+  const T t2 = prepared1 * phi_d;
+  const T t3 = t1 * t2;
+  const T t4 = k1 * t3;
+  const T t5 = cos(phi);
+  const T t6 = t5 * prepared0;
+  const T t7 = k2 * t1;
+  const T t8 = t6 - t7;
+  const T t9 = t6 + t7;
+  const T t10 = t8 - t9;
+  const T t11 = phi_d * t10;
+  const T t12 = prepared1 * t11;
+  const T t13 = -t4 - t12;
+  const T t14 = t13 * phi_d;
+  const T t15 = prepared1 * t6;
+  const T t16 = t15 * T(2);
+  const T t17 = k3 * t1;
+  const T t18 = t6 - t17;
+  const T t19 = t6 + t17;
+  const T t20 = t18 + t19;
+  const T t21 = prepared1 * t20;
+  const T t22 = t21 - t16;
+  const T t23 = t22 * phi_dd;
+  const T t24 = t23 * k2;
+  const T t25 = prepared2 * x_dd;
+  const T t26 = k4 * t25;
+  const T t27 = t14 - t24 + t26;
+  const T t28 = T(2) * y;
+  const T t29 = t28 + t19;
+  const T t30 = t29 - prepared4;
+  const T t31 = t6 - y;
+  const T t32 = t31 - prepared5;
+  const T t33 = t0 * t32;
+  const T t34 = x + t1;
+  const T t35 = t34 - prepared6;
+  const T t36 = t5 * t35;
+  const T t37 = t33 - t36;
+  const T t38 = prepared0 * t37;
+  const T t39 = t30 * t38;
+  const T t40 = k1 * x;
+  const T t41 = t7 - t40;
+  const T t42 = t6 - t41;
+  const T t43 = t42 * t19;
+  const T t44 = t8 * t30;
+  const T t45 = t43 - t44;
+  const T t46 = t32 * t45;
+  const T t47 = k5 * t46;
+  const T t48 = t39 + t47;
+  const T t49 = t27 * t48;
+  const T t50 = t35 * t45;
+  const T t51 = t42 * t38;
+  const T t52 = t51 * T(2);
+  const T t53 = t50 - t52;
+  const T t54 = t6 * t2;
+  const T t55 = t54 * T(2);
+  const T t56 = phi_d * t20;
+  const T t57 = t56 * prepared1;
+  const T t58 = t57 - t55;
+  const T t59 = t58 * phi_d;
+  const T t60 = prepared2 * y_dd;
+  const T t61 = T(6) * t60;
+  const T t62 = prepared1 * t1;
+  const T t63 = t62 * k1;
+  const T t64 = prepared1 * t10;
+  const T t65 = t63 + t64;
+  const T t66 = t65 * phi_dd;
+  const T t67 = t66 * k3;
+  const T t68 = t59 - t61 - t67;
+  const T t69 = t68 - prepared8;
+  const T t70 = t53 * t69;
+  const T t71 = t70 * T(0.5);
+  const T t72 = t32 * t42;
+  const T t73 = k3 * t72;
+  const T t74 = t35 * t30;
+  const T t75 = t73 + t74;
+  const T t76 = t0 * t0;
+  const T t77 = t5 * t5;
+  const T t78 = t76 + t77;
+  const T t79 = t78 * prepared9;
+  const T t80 = prepared1 * t79;
+  const T t81 = t80 * T(0.5);
+  const T t82 = t78 * t78;
+  const T t83 = prepared10 * t82;
+  const T t84 = t8 * t8;
+  const T t85 = t19 * t19;
+  const T t86 = t85 * k6;
+  const T t87 = t84 + t86;
+  const T t88 = t87 * prepared1;
+  const T t89 = T(0.375) * t88;
+  const T t90 = t18 * t18;
+  const T t91 = t9 * t9;
+  const T t92 = t91 * T(3);
+  const T t93 = t90 + t92;
+  const T t94 = prepared1 * t93;
+  const T t95 = T(0.125) * t94;
+  const T t96 = t81 + t83 + t89 + t95;
+  const T t97 = t96 * phi_dd;
+  const T t98 = k0 * t97;
+  const T t99 = t65 * y_dd;
+  const T t100 = t10 * prepared7;
+  const T t101 = t100 * prepared1;
+  const T t102 = phi_d * t1;
+  const T t103 = t102 + y_d;
+  const T t104 = t5 * t103;
+  const T t105 = phi_d * t6;
+  const T t106 = x_d + t105;
+  const T t107 = t0 * t106;
+  const T t108 = t104 - t107;
+  const T t109 = prepared0 * t108;
+  const T t110 = t109 * phi_d;
+  const T t111 = prepared7 * t1;
+  const T t112 = t110 - t111;
+  const T t113 = prepared1 * t112;
+  const T t114 = k1 * t113;
+  const T t115 = x_dd * t22;
+  const T t116 = phi_d * t19;
+  const T t117 = x_d * T(2);
+  const T t118 = t116 - t117;
+  const T t119 = t8 * phi_d;
+  const T t120 = t118 * t119;
+  const T t121 = k5 * t120;
+  const T t122 = k5 * t119;
+  const T t123 = t122 + y_d;
+  const T t124 = t123 * t19;
+  const T t125 = phi_d * t124;
+  const T t126 = t125 - t121;
+  const T t127 = prepared1 * t126;
+  const T t128 = t115 - t127;
+  const T t129 = k2 * t128;
+  const T t130 = k1 * y_d;
+  const T t131 = phi_d * t9;
+  const T t132 = t131 - t130;
+  const T t133 = t18 * t132;
+  const T t134 = t18 * phi_d;
+  const T t135 = t134 - t117;
+  const T t136 = t135 * t9;
+  const T t137 = t133 - t136;
+  const T t138 = prepared1 * t137;
+  const T t139 = t8 * t118;
+  const T t140 = k5 * t139;
+  const T t141 = t124 - t140;
+  const T t142 = t141 * prepared1;
+  const T t143 = k1 * t142;
+  const T t144 = t109 * prepared1;
+  const T t145 = k0 * t144;
+  const T t146 = t138 - t143 + t145;
+  const T t147 = t146 * phi_d;
+  const T t148 = phi_d * t137;
+  const T t149 = prepared1 * t148;
+  const T t150 = t147 - t149;
+  const T t151 = t150 * T(0.5);
+  const T t152 = t98 + t99 + t101 - t114 - t129 + t151;
+  const T t153 = t75 * t152;
+  const T t154 = t49 - t71 + t153;
+  const T t155 = t38 * t38;
+  const T t156 = t32 * t32;
+  const T t157 = t35 * t35;
+  const T t158 = t155 + t156 + t157;
+  const T t159 = t28 + t18;
+  const T t160 = t159 + prepared3;
+  const T t161 = t160 * t160;
+  const T t162 = k6 * t161;
+  const T t163 = t6 + t41;
+  const T t164 = t163 - prepared3;
+  const T t165 = t164 * t164;
+  const T t166 = t18 * t164;
+  const T t167 = t160 * t9;
+  const T t168 = t166 - t167;
+  const T t169 = t168 * t168;
+  const T t170 = T(0.25) * t169;
+  const T t171 = t162 + t165 + t170;
+  const T t172 = t45 * t45;
+  const T t173 = t42 * t42;
+  const T t174 = t173 * T(4);
+  const T t175 = t30 * t30;
+  const T t176 = k7 * t175;
+  const T t177 = t172 + t174 + t176;
+  const T t178 = t158 * t171 * t177;
+  const T t179 = T(0.75) * t178;
+  const T t180 = t48 * t164;
+  const T t181 = t160 * t38;
+  const T t182 = t168 * t32;
+  const T t183 = k5 * t182;
+  const T t184 = t181 - t183;
+  const T t185 = t42 * t184;
+  const T t186 = t168 * t30;
+  const T t187 = t160 * t45;
+  const T t188 = t186 + t187;
+  const T t189 = t188 * t35;
+  const T t190 = t189 * T(0.5);
+  const T t191 = t180 + t185 - t190;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t191, t179));
+  const T t192 = T(1) / t191;
+  const T t193 = t154 * t192;
+  const T t194 = L2_d * L2 * t193;
+  const T t195 = k0 * t194;
+  const T t196 = t168 * t42;
+  const T t197 = t164 * t45;
+  const T t198 = t196 - t197;
+  const T t199 = t198 * t69;
+  const T t200 = t188 * t27;
+  const T t201 = t164 * t30;
+  const T t202 = t42 * t160;
+  const T t203 = t201 + t202;
+  const T t204 = t152 * t203;
+  const T t205 = T(2) * t204;
+  const T t206 = t199 + t200 + t205;
+  const T t207 = t206 * t192;
+  const T t208 = L3_d * t207 * L3;
+  const T t209 = t27 * t184;
+  const T t210 = t209 * k2;
+  const T t211 = t32 * t164;
+  const T t212 = t35 * t160;
+  const T t213 = t212 * k2;
+  const T t214 = t211 - t213;
+  const T t215 = t214 * t152;
+  const T t216 = t168 * t35;
+  const T t217 = t164 * t38;
+  const T t218 = T(2) * t217;
+  const T t219 = t216 - t218;
+  const T t220 = t219 * t69;
+  const T t221 = k8 * t220;
+  const T t222 = t215 - t210 - t221;
+  const T t223 = t222 * t192;
+  const T t224 = t223 * L1_d * L1;
+  const T t225 = T(4) * t224;
+  const T t226 = -t195 - t208 - t225;
+  const T t227 = t226 * k9;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t227), singular)))) {
+    out[0] = t227;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t227));
+  ::mechgen::store_if_ok(status, out[0], t227);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

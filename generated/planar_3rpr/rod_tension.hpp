@@ -331,4 +331,381 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   return status;
 }
 
+/// rod_tension's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_rod_tension computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of rod_tension that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct RodTensionPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status rod_tension_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b * T(2);
+  const T t1 = p.m_p * k0;
+  const T t2 = p.m_leg + t1;
+  const T t3 = p.R_b * T(0.5);
+  const T t4 = k1 * p.R_b;
+  const T t5 = p.r_p * p.r_p;
+  const T t6 = p.m_p * p.g;
+  const T t7 = k0 * t6;
+  const T t8 = p.m_leg * p.g;
+  const T t9 = t7 + t8;
+  const T t10 = T(6) * t9;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.R_b, t0, p.r_p, p.m_leg, t2, t3, t4, t5, p.I_p, p.g, t10)))) {
+    prepared[0] = p.R_b;
+    prepared[1] = t0;
+    prepared[2] = p.r_p;
+    prepared[3] = p.m_leg;
+    prepared[4] = t2;
+    prepared[5] = t3;
+    prepared[6] = t4;
+    prepared[7] = t5;
+    prepared[8] = p.I_p;
+    prepared[9] = p.g;
+    prepared[10] = t10;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.R_b, t0, p.r_p, p.m_leg, t2, t3, t4, t5, p.I_p, p.g, t10));
+  ::mechgen::store_if_ok(status, prepared[0], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[3], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], t3);
+  ::mechgen::store_if_ok(status, prepared[6], t4);
+  ::mechgen::store_if_ok(status, prepared[7], t5);
+  ::mechgen::store_if_ok(status, prepared[8], p.I_p);
+  ::mechgen::store_if_ok(status, prepared[9], p.g);
+  ::mechgen::store_if_ok(status, prepared[10], t10);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes rod_tension's prepared values from the parameters: Status::ok, or the status every call
+/// of rod_tension with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_rod_tension(const Params<T>& p, RodTensionPrepared<T>& prepared) noexcept {
+  RodTensionPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::rod_tension_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// rod_tension and its details again, reading prepare_rod_tension's values instead of Params.
+
+/// The axial force in every rod (distance constraint) along a task motion, positive in tension.
+/// in:  x [m], y [m], phi [rad], x_d [m/s], y_d [m/s], phi_d [rad/s], x_dd [m/s^2], y_dd [m/s^2], phi_dd [rad/s^2]
+/// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T y = in[1];
+  const T phi = in[2];
+  const T prepared2 = prepared[2];
+  const T x = in[0];
+  const T prepared3 = prepared[3];
+  const T phi_d = in[5];
+  const T phi_dd = in[8];
+  const T prepared4 = prepared[4];
+  const T x_dd = in[6];
+  const T prepared0 = prepared[0];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T y_dd = in[7];
+  const T prepared9 = prepared[9];
+  const T y_d = in[4];
+  const T x_d = in[3];
+  const T prepared10 = prepared[10];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(3.4641016151377544, 3.4641016f);  // (2*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k8 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k10 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = T(2) * y;
+  const T t1 = cos(phi);
+  const T t2 = t1 * prepared2;
+  const T t3 = sin(phi);
+  const T t4 = t3 * prepared2;
+  const T t5 = k1 * t4;
+  const T t6 = t2 + t5;
+  const T t7 = t0 + t6;
+  const T t8 = t7 - prepared1;
+  const T t9 = t8 * t8;
+  const T t10 = k2 * x;
+  const T t11 = k3 * t4;
+  const T t12 = t10 - t11;
+  const T t13 = t2 + t12;
+  const T t14 = t13 * t13;
+  const T t15 = t14 * T(3);
+  const T t16 = t9 + t15;
+  const T t17 = sqrt(t16);
+  const T t18 = prepared3 * phi_d;
+  const T t19 = t4 * t18;
+  const T t20 = k2 * t19;
+  const T t21 = t2 - t11;
+  const T t22 = t2 + t11;
+  const T t23 = t21 - t22;
+  const T t24 = phi_d * t23;
+  const T t25 = prepared3 * t24;
+  const T t26 = -t20 - t25;
+  const T t27 = t26 * phi_d;
+  const T t28 = prepared3 * t2;
+  const T t29 = t28 * T(2);
+  const T t30 = t2 - t5;
+  const T t31 = t30 + t6;
+  const T t32 = prepared3 * t31;
+  const T t33 = t32 - t29;
+  const T t34 = t33 * phi_dd;
+  const T t35 = t34 * k3;
+  const T t36 = prepared4 * x_dd;
+  const T t37 = k4 * t36;
+  const T t38 = t27 - t35 + t37;
+  const T t39 = t0 + t30;
+  const T t40 = t39 + prepared0;
+  const T t41 = t2 - y;
+  const T t42 = t41 - prepared5;
+  const T t43 = t3 * t42;
+  const T t44 = x + t4;
+  const T t45 = t44 - prepared6;
+  const T t46 = t1 * t45;
+  const T t47 = t43 - t46;
+  const T t48 = prepared2 * t47;
+  const T t49 = t40 * t48;
+  const T t50 = t2 - t12;
+  const T t51 = t50 - prepared0;
+  const T t52 = t30 * t51;
+  const T t53 = t40 * t22;
+  const T t54 = t52 - t53;
+  const T t55 = t54 * t42;
+  const T t56 = k5 * t55;
+  const T t57 = t49 - t56;
+  const T t58 = t38 * t57;
+  const T t59 = t58 * k3;
+  const T t60 = t42 * t51;
+  const T t61 = t45 * t40;
+  const T t62 = t61 * k3;
+  const T t63 = t60 - t62;
+  const T t64 = t3 * t3;
+  const T t65 = t1 * t1;
+  const T t66 = t64 + t65;
+  const T t67 = t66 * prepared7;
+  const T t68 = prepared3 * t67;
+  const T t69 = t68 * T(0.5);
+  const T t70 = t66 * t66;
+  const T t71 = prepared8 * t70;
+  const T t72 = t21 * t21;
+  const T t73 = t6 * t6;
+  const T t74 = t73 * k7;
+  const T t75 = t72 + t74;
+  const T t76 = t75 * prepared3;
+  const T t77 = T(0.375) * t76;
+  const T t78 = t30 * t30;
+  const T t79 = t22 * t22;
+  const T t80 = t79 * T(3);
+  const T t81 = t78 + t80;
+  const T t82 = prepared3 * t81;
+  const T t83 = T(0.125) * t82;
+  const T t84 = t69 + t71 + t77 + t83;
+  const T t85 = t84 * phi_dd;
+  const T t86 = k6 * t85;
+  const T t87 = prepared3 * t4;
+  const T t88 = t87 * k2;
+  const T t89 = prepared3 * t23;
+  const T t90 = t88 + t89;
+  const T t91 = t90 * y_dd;
+  const T t92 = t23 * prepared9;
+  const T t93 = t92 * prepared3;
+  const T t94 = phi_d * t4;
+  const T t95 = t94 + y_d;
+  const T t96 = t1 * t95;
+  const T t97 = phi_d * t2;
+  const T t98 = x_d + t97;
+  const T t99 = t3 * t98;
+  const T t100 = t96 - t99;
+  const T t101 = prepared2 * t100;
+  const T t102 = t101 * phi_d;
+  const T t103 = prepared9 * t4;
+  const T t104 = t102 - t103;
+  const T t105 = prepared3 * t104;
+  const T t106 = k2 * t105;
+  const T t107 = x_dd * t33;
+  const T t108 = phi_d * t6;
+  const T t109 = x_d * T(2);
+  const T t110 = t108 - t109;
+  const T t111 = t21 * phi_d;
+  const T t112 = t110 * t111;
+  const T t113 = k5 * t112;
+  const T t114 = k5 * t111;
+  const T t115 = t114 + y_d;
+  const T t116 = t115 * t6;
+  const T t117 = phi_d * t116;
+  const T t118 = t117 - t113;
+  const T t119 = prepared3 * t118;
+  const T t120 = t107 - t119;
+  const T t121 = k3 * t120;
+  const T t122 = k2 * y_d;
+  const T t123 = phi_d * t22;
+  const T t124 = t123 - t122;
+  const T t125 = t30 * t124;
+  const T t126 = t30 * phi_d;
+  const T t127 = t126 - t109;
+  const T t128 = t127 * t22;
+  const T t129 = t125 - t128;
+  const T t130 = prepared3 * t129;
+  const T t131 = t21 * t110;
+  const T t132 = k5 * t131;
+  const T t133 = t116 - t132;
+  const T t134 = t133 * prepared3;
+  const T t135 = k2 * t134;
+  const T t136 = t101 * prepared3;
+  const T t137 = k6 * t136;
+  const T t138 = t130 - t135 + t137;
+  const T t139 = t138 * phi_d;
+  const T t140 = phi_d * t129;
+  const T t141 = prepared3 * t140;
+  const T t142 = t139 - t141;
+  const T t143 = t142 * T(0.5);
+  const T t144 = t86 + t91 + t93 - t106 - t121 + t143;
+  const T t145 = t63 * t144;
+  const T t146 = t54 * t45;
+  const T t147 = t51 * t48;
+  const T t148 = T(2) * t147;
+  const T t149 = t146 - t148;
+  const T t150 = t2 * t18;
+  const T t151 = t150 * T(2);
+  const T t152 = phi_d * t31;
+  const T t153 = t152 * prepared3;
+  const T t154 = t153 - t151;
+  const T t155 = t154 * phi_d;
+  const T t156 = prepared4 * y_dd;
+  const T t157 = T(6) * t156;
+  const T t158 = t90 * phi_dd;
+  const T t159 = t158 * k1;
+  const T t160 = t155 - t157 - t159;
+  const T t161 = t160 - prepared10;
+  const T t162 = t149 * t161;
+  const T t163 = k8 * t162;
+  const T t164 = t145 - t59 - t163;
+  const T t165 = t48 * t48;
+  const T t166 = t42 * t42;
+  const T t167 = t45 * t45;
+  const T t168 = t166 + t167;
+  const T t169 = t165 + t168;
+  const T t170 = t54 * t54;
+  const T t171 = T(0.25) * t170;
+  const T t172 = t40 * t40;
+  const T t173 = k7 * t172;
+  const T t174 = t51 * t51;
+  const T t175 = t173 + t174;
+  const T t176 = t171 + t175;
+  const T t177 = t13 * t6;
+  const T t178 = t21 * t8;
+  const T t179 = t177 - t178;
+  const T t180 = t179 * t179;
+  const T t181 = t14 * T(4);
+  const T t182 = k9 * t9;
+  const T t183 = t180 + t181 + t182;
+  const T t184 = t169 * t176 * t183;
+  const T t185 = T(0.75) * t184;
+  const T t186 = t8 * t48;
+  const T t187 = t42 * t179;
+  const T t188 = k5 * t187;
+  const T t189 = t186 + t188;
+  const T t190 = t189 * t51;
+  const T t191 = t13 * t57;
+  const T t192 = t54 * t8;
+  const T t193 = t40 * t179;
+  const T t194 = t192 + t193;
+  const T t195 = t194 * t45;
+  const T t196 = t195 * T(0.5);
+  const T t197 = t190 + t191 - t196;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t197, t185));
+  const T t198 = T(1) / t197;
+  const T t199 = t164 * t198;
+  const T t200 = t17 * t199;
+  const T t201 = k0 * t200;
+  const T t202 = sqrt(t175);
+  const T t203 = t38 * t189;
+  const T t204 = t45 * t179;
+  const T t205 = t13 * t48;
+  const T t206 = t205 * T(2);
+  const T t207 = t204 - t206;
+  const T t208 = t207 * t161;
+  const T t209 = t208 * T(0.5);
+  const T t210 = t42 * t13;
+  const T t211 = k1 * t210;
+  const T t212 = t45 * t8;
+  const T t213 = t211 + t212;
+  const T t214 = t213 * t144;
+  const T t215 = t203 - t209 + t214;
+  const T t216 = t215 * t198;
+  const T t217 = t202 * t216;
+  const T t218 = t217 * k0;
+  const T t219 = t54 * t13;
+  const T t220 = t51 * t179;
+  const T t221 = t219 - t220;
+  const T t222 = t221 * t161;
+  const T t223 = t194 * t38;
+  const T t224 = t51 * t8;
+  const T t225 = t13 * t40;
+  const T t226 = t224 + t225;
+  const T t227 = t144 * t226;
+  const T t228 = T(2) * t227;
+  const T t229 = t222 + t223 + t228;
+  const T t230 = t229 * t198;
+  const T t231 = sqrt(t168);
+  const T t232 = t230 * t231;
+  const T t233 = t232 * k10;
+  const T t234 = t14 * T(8);
+  const T t235 = k11 * t9;
+  const T t236 = t180 + t234 + t235;
+  const T t237 = T(0.75) * t236;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t17, t237));
+  const T t238 = T(0.125) * t170;
+  const T t239 = t238 + t175;
+  const T t240 = T(2) * t239;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t202, t240));
+  const T t241 = t165 * T(0.5);
+  const T t242 = t241 + t168;
+  const T t243 = t242 * T(2);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t231, t243));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t201, t218, t233), singular)))) {
+    out[0] = t201;
+    out[1] = t218;
+    out[2] = t233;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t16 >= T(0)));
+  outside = ::mechgen::either(outside, !(t175 >= T(0)));
+  outside = ::mechgen::either(outside, !(t168 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t201, t218, t233));
+  ::mechgen::store_if_ok(status, out[0], t201);
+  ::mechgen::store_if_ok(status, out[1], t218);
+  ::mechgen::store_if_ok(status, out[2], t233);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -138,4 +138,173 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   return status;
 }
 
+/// singularity's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_singularity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of singularity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct SingularityPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status singularity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = k0 * p.R_b;
+  const T t1 = p.R_b * T(0.5);
+  const T t2 = p.R_b * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2)))) {
+    prepared[0] = p.r_p;
+    prepared[1] = p.R_b;
+    prepared[2] = t0;
+    prepared[3] = t1;
+    prepared[4] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.r_p, p.R_b, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t1);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes singularity's prepared values from the parameters: Status::ok, or the status every call
+/// of singularity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_singularity(const Params<T>& p, SingularityPrepared<T>& prepared) noexcept {
+  SingularityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::singularity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// singularity and its details again, reading prepare_singularity's values instead of Params.
+
+/// The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free.
+/// in:  L1 [m], L2 [m], L3 [m], x [m], y [m], phi [rad]
+/// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T phi = in[5];
+  const T prepared0 = prepared[0];
+  const T x = in[3];
+  const T prepared1 = prepared[1];
+  const T y = in[4];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T L2 = in[1];
+  const T L3 = in[2];
+  const T L1 = in[0];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k5 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(phi);
+  const T t1 = t0 * prepared0;
+  const T t2 = sin(phi);
+  const T t3 = t2 * prepared0;
+  const T t4 = k0 * t3;
+  const T t5 = t1 - t4;
+  const T t6 = k1 * x;
+  const T t7 = k2 * t3;
+  const T t8 = t7 - t6;
+  const T t9 = t1 + t8;
+  const T t10 = t9 - prepared1;
+  const T t11 = t5 * t10;
+  const T t12 = T(2) * y;
+  const T t13 = t12 + t5;
+  const T t14 = t13 + prepared1;
+  const T t15 = t1 + t7;
+  const T t16 = t14 * t15;
+  const T t17 = t11 - t16;
+  const T t18 = x + t3;
+  const T t19 = t18 - prepared2;
+  const T t20 = t17 * t19;
+  const T t21 = t1 - y;
+  const T t22 = t21 - prepared3;
+  const T t23 = t2 * t22;
+  const T t24 = t0 * t19;
+  const T t25 = t23 - t24;
+  const T t26 = prepared0 * t25;
+  const T t27 = t10 * t26;
+  const T t28 = T(2) * t27;
+  const T t29 = t20 - t28;
+  const T t30 = t1 + t4;
+  const T t31 = t12 + t30;
+  const T t32 = t31 - prepared4;
+  const T t33 = t29 * t32;
+  const T t34 = t22 * t10;
+  const T t35 = t19 * t14;
+  const T t36 = t35 * k2;
+  const T t37 = t34 - t36;
+  const T t38 = t1 - t8;
+  const T t39 = t38 * t30;
+  const T t40 = t1 - t7;
+  const T t41 = t40 * t32;
+  const T t42 = t39 - t41;
+  const T t43 = t37 * t42;
+  const T t44 = t43 * k0;
+  const T t45 = t14 * t26;
+  const T t46 = t17 * t22;
+  const T t47 = k3 * t46;
+  const T t48 = t45 - t47;
+  const T t49 = t38 * t48;
+  const T t50 = t49 * T(2);
+  const T t51 = t33 - t44 - t50;
+  const T t52 = t51 * k0;
+  const T t53 = L2 * L3 * L1;
+  const T t54 = T(-8) * t53;
+  const T t55 = fabs(t52);
+  const T t56 = t26 * t26;
+  const T t57 = t22 * t22;
+  const T t58 = t19 * t19;
+  const T t59 = t56 + t57 + t58;
+  const T t60 = t14 * t14;
+  const T t61 = k4 * t60;
+  const T t62 = t10 * t10;
+  const T t63 = t17 * t17;
+  const T t64 = T(0.25) * t63;
+  const T t65 = t61 + t62 + t64;
+  const T t66 = t42 * t42;
+  const T t67 = t38 * t38;
+  const T t68 = t67 * T(4);
+  const T t69 = t32 * t32;
+  const T t70 = k5 * t69;
+  const T t71 = t66 + t68 + t70;
+  const T t72 = t59 * t65 * t71;
+  const T t73 = sqrt(t72);
+  singular = ::mechgen::either(singular, t73 == T(0));
+  const T t74 = t55 / t73;
+  const T t75 = t74 * k4;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t52, t54, t75), singular)))) {
+    out[0] = t52;
+    out[1] = t54;
+    out[2] = t75;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t72 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t52, t54, t75));
+  ::mechgen::store_if_ok(status, out[0], t52);
+  ::mechgen::store_if_ok(status, out[1], t54);
+  ::mechgen::store_if_ok(status, out[2], t75);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

@@ -194,4 +194,238 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   return status;
 }
 
+/// static_forces's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_static_forces computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of static_forces that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct StaticForcesPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status static_forces_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T t0 = p.R_b * T(2);
+  const T t1 = p.m_leg * p.g;
+  const T t2 = p.R_b * T(0.5);
+  const T t3 = k0 * p.R_b;
+  const T t4 = p.m_p * p.g;
+  const T t5 = k1 * t4;
+  const T t6 = t5 + t1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.R_b, t0, p.r_p, p.m_leg, p.g, t1, t2, t3, t6)))) {
+    prepared[0] = p.R_b;
+    prepared[1] = t0;
+    prepared[2] = p.r_p;
+    prepared[3] = p.m_leg;
+    prepared[4] = p.g;
+    prepared[5] = t1;
+    prepared[6] = t2;
+    prepared[7] = t3;
+    prepared[8] = t6;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.R_b, t0, p.r_p, p.m_leg, p.g, t1, t2, t3, t6));
+  ::mechgen::store_if_ok(status, prepared[0], p.R_b);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.r_p);
+  ::mechgen::store_if_ok(status, prepared[3], p.m_leg);
+  ::mechgen::store_if_ok(status, prepared[4], p.g);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  ::mechgen::store_if_ok(status, prepared[6], t2);
+  ::mechgen::store_if_ok(status, prepared[7], t3);
+  ::mechgen::store_if_ok(status, prepared[8], t6);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes static_forces's prepared values from the parameters: Status::ok, or the status every call
+/// of static_forces with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_static_forces(const Params<T>& p, StaticForcesPrepared<T>& prepared) noexcept {
+  StaticForcesPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::static_forces_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// static_forces and its details again, reading prepare_static_forces's values instead of Params.
+
+/// The actuator forces that hold the mechanism at rest at a pose.
+/// in:  x [m], y [m], phi [rad]
+/// out: Q1, Q2, Q3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T y = in[1];
+  const T phi = in[2];
+  const T prepared2 = prepared[2];
+  const T x = in[0];
+  const T prepared5 = prepared[5];
+  const T prepared4 = prepared[4];
+  const T prepared3 = prepared[3];
+  const T prepared6 = prepared[6];
+  const T prepared0 = prepared[0];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k5 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k6 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = T(2) * y;
+  const T t1 = cos(phi);
+  const T t2 = t1 * prepared2;
+  const T t3 = sin(phi);
+  const T t4 = t3 * prepared2;
+  const T t5 = k1 * t4;
+  const T t6 = t2 + t5;
+  const T t7 = t0 + t6;
+  const T t8 = t7 - prepared1;
+  const T t9 = t8 * t8;
+  const T t10 = k2 * x;
+  const T t11 = k3 * t4;
+  const T t12 = t10 - t11;
+  const T t13 = t2 + t12;
+  const T t14 = t13 * t13;
+  const T t15 = t14 * T(3);
+  const T t16 = t9 + t15;
+  const T t17 = sqrt(t16);
+  const T t18 = t4 * prepared5;
+  const T t19 = k2 * t18;
+  const T t20 = t2 - t11;
+  const T t21 = t2 + t11;
+  const T t22 = t20 - t21;
+  const T t23 = t22 * prepared4;
+  const T t24 = t23 * prepared3;
+  const T t25 = t19 + t24;
+  const T t26 = t2 - y;
+  const T t27 = t26 - prepared6;
+  const T t28 = t2 - t12;
+  const T t29 = t28 - prepared0;
+  const T t30 = t27 * t29;
+  const T t31 = x + t4;
+  const T t32 = t31 - prepared7;
+  const T t33 = t2 - t5;
+  const T t34 = t0 + t33;
+  const T t35 = t34 + prepared0;
+  const T t36 = t32 * t35;
+  const T t37 = t36 * k3;
+  const T t38 = t30 - t37;
+  const T t39 = t25 * t38;
+  const T t40 = t33 * t29;
+  const T t41 = t35 * t21;
+  const T t42 = t40 - t41;
+  const T t43 = t42 * t32;
+  const T t44 = t3 * t27;
+  const T t45 = t1 * t32;
+  const T t46 = t44 - t45;
+  const T t47 = prepared2 * t46;
+  const T t48 = t29 * t47;
+  const T t49 = T(2) * t48;
+  const T t50 = t43 - t49;
+  const T t51 = prepared8 * t50;
+  const T t52 = t51 * k1;
+  const T t53 = t39 + t52;
+  const T t54 = t47 * t47;
+  const T t55 = t27 * t27;
+  const T t56 = t32 * t32;
+  const T t57 = t55 + t56;
+  const T t58 = t54 + t57;
+  const T t59 = t42 * t42;
+  const T t60 = T(0.25) * t59;
+  const T t61 = t35 * t35;
+  const T t62 = k4 * t61;
+  const T t63 = t29 * t29;
+  const T t64 = t62 + t63;
+  const T t65 = t60 + t64;
+  const T t66 = t13 * t6;
+  const T t67 = t20 * t8;
+  const T t68 = t66 - t67;
+  const T t69 = t68 * t68;
+  const T t70 = t14 * T(4);
+  const T t71 = k5 * t9;
+  const T t72 = t69 + t70 + t71;
+  const T t73 = t58 * t65 * t72;
+  const T t74 = T(0.75) * t73;
+  const T t75 = t8 * t47;
+  const T t76 = t27 * t68;
+  const T t77 = k6 * t76;
+  const T t78 = t75 + t77;
+  const T t79 = t78 * t29;
+  const T t80 = t35 * t47;
+  const T t81 = t42 * t27;
+  const T t82 = k6 * t81;
+  const T t83 = t80 - t82;
+  const T t84 = t13 * t83;
+  const T t85 = t42 * t8;
+  const T t86 = t35 * t68;
+  const T t87 = t85 + t86;
+  const T t88 = t87 * t32;
+  const T t89 = t88 * T(0.5);
+  const T t90 = t79 + t84 - t89;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t90, t74));
+  const T t91 = T(1) / t90;
+  const T t92 = t53 * t91;
+  const T t93 = t17 * t92;
+  const T t94 = k0 * t93;
+  const T t95 = sqrt(t64);
+  const T t96 = t27 * t13;
+  const T t97 = k1 * t96;
+  const T t98 = t32 * t8;
+  const T t99 = t97 + t98;
+  const T t100 = t25 * t99;
+  const T t101 = t32 * t68;
+  const T t102 = t13 * t47;
+  const T t103 = t102 * T(2);
+  const T t104 = t101 - t103;
+  const T t105 = prepared8 * t104;
+  const T t106 = T(3) * t105;
+  const T t107 = t100 + t106;
+  const T t108 = t107 * t91;
+  const T t109 = t95 * t108;
+  const T t110 = k0 * t109;
+  const T t111 = t42 * t13;
+  const T t112 = t29 * t68;
+  const T t113 = t111 - t112;
+  const T t114 = prepared8 * t113;
+  const T t115 = T(3) * t114;
+  const T t116 = t29 * t8;
+  const T t117 = t13 * t35;
+  const T t118 = t116 + t117;
+  const T t119 = t25 * t118;
+  const T t120 = t119 - t115;
+  const T t121 = t120 * t91;
+  const T t122 = sqrt(t57);
+  const T t123 = t121 * t122;
+  const T t124 = k0 * t123;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t94, t110, t124), singular)))) {
+    out[0] = t94;
+    out[1] = t110;
+    out[2] = t124;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t16 >= T(0)));
+  outside = ::mechgen::either(outside, !(t64 >= T(0)));
+  outside = ::mechgen::either(outside, !(t57 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t94, t110, t124));
+  ::mechgen::store_if_ok(status, out[0], t94);
+  ::mechgen::store_if_ok(status, out[1], t110);
+  ::mechgen::store_if_ok(status, out[2], t124);
+  return status;
+}
+
 }  // namespace mechgen::planar_3rpr

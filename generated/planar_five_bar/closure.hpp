@@ -64,4 +64,92 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 4
   return status;
 }
 
+/// closure's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_closure computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of closure that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ClosurePrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// body's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status closure_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.L_d * p.L_d;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, t0)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = t0;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, t0));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes closure's prepared values from the parameters: Status::ok, or the status every call
+/// of closure with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_closure(const Params<T>& p, ClosurePrepared<T>& prepared) noexcept {
+  ClosurePrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::closure_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// closure and its details again, reading prepare_closure's values instead of Params.
+
+/// The closure (loop) equations Γ(q), zero on every assembled pose.
+/// in:  th1 [rad], th2 [rad], x [m], y [m]
+/// out: Gamma1, Gamma2 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> closure(const ClosurePrepared<T>& prepared, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T y = in[3];
+  const T x = in[2];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T th2 = in[1];
+  using std::cos;
+  using std::sin;
+  const T t0 = sin(th1);
+  const T t1 = prepared0 * t0;
+  const T t2 = t1 - y;
+  const T t3 = t2 * t2;
+  const T t4 = cos(th1);
+  const T t5 = prepared0 * t4;
+  const T t6 = t5 - x;
+  const T t7 = t6 - prepared1;
+  const T t8 = t7 * t7;
+  const T t9 = t3 + t8;
+  const T t10 = t9 - prepared2;
+  const T t11 = cos(th2);
+  const T t12 = prepared0 * t11;
+  const T t13 = t12 - x;
+  const T t14 = prepared1 + t13;
+  const T t15 = t14 * t14;
+  const T t16 = sin(th2);
+  const T t17 = prepared0 * t16;
+  const T t18 = t17 - y;
+  const T t19 = t18 * t18;
+  const T t20 = t15 + t19;
+  const T t21 = t20 - prepared2;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t10, t21)))) {
+    out[0] = t10;
+    out[1] = t21;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t10, t21));
+  ::mechgen::store_if_ok(status, out[0], t10);
+  ::mechgen::store_if_ok(status, out[1], t21);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -99,4 +99,145 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 8>
   return status;
 }
 
+/// energy's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_energy computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of energy that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct EnergyPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status energy_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.d_c * p.d_c;
+  const T t1 = t0 * p.m_c;
+  const T t2 = p.I_c - t1;
+  const T t3 = p.L_p * p.L_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_e, p.d_c, t0, p.m_c, t2, p.L_p, t3, p.m_d, p.g)))) {
+    prepared[0] = p.m_e;
+    prepared[1] = p.d_c;
+    prepared[2] = t0;
+    prepared[3] = p.m_c;
+    prepared[4] = t2;
+    prepared[5] = p.L_p;
+    prepared[6] = t3;
+    prepared[7] = p.m_d;
+    prepared[8] = p.g;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_e, p.d_c, t0, p.m_c, t2, p.L_p, t3, p.m_d, p.g));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_e);
+  ::mechgen::store_if_ok(status, prepared[1], p.d_c);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[6], t3);
+  ::mechgen::store_if_ok(status, prepared[7], p.m_d);
+  ::mechgen::store_if_ok(status, prepared[8], p.g);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes energy's prepared values from the parameters: Status::ok, or the status every call
+/// of energy with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_energy(const Params<T>& p, EnergyPrepared<T>& prepared) noexcept {
+  EnergyPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::energy_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// energy and its details again, reading prepare_energy's values instead of Params.
+
+/// The kinetic and potential energy of the mechanism in a state.
+/// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s]
+/// out: T [J], U [J] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> energy(const EnergyPrepared<T>& prepared, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T x_d = in[6];
+  const T y_d = in[7];
+  const T th1_d = in[4];
+  const T th1 = in[0];
+  const T th2 = in[1];
+  const T th2_d = in[5];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T y = in[3];
+  const T prepared1 = prepared[1];
+  const T prepared8 = prepared[8];
+  const T prepared5 = prepared[5];
+  using std::cos;
+  using std::sin;
+  const T t0 = x_d * x_d;
+  const T t1 = y_d * y_d;
+  const T t2 = t0 + t1;
+  const T t3 = prepared0 * t2;
+  const T t4 = th1_d * th1_d;
+  const T t5 = sin(th1);
+  const T t6 = t5 * t5;
+  const T t7 = cos(th1);
+  const T t8 = t7 * t7;
+  const T t9 = t6 + t8;
+  const T t10 = t4 * t9;
+  const T t11 = sin(th2);
+  const T t12 = t11 * t11;
+  const T t13 = cos(th2);
+  const T t14 = t13 * t13;
+  const T t15 = t12 + t14;
+  const T t16 = th2_d * th2_d;
+  const T t17 = t15 * t16;
+  const T t18 = t10 + t17;
+  const T t19 = t18 * prepared2;
+  const T t20 = t19 * prepared3;
+  const T t21 = th2_d * t15;
+  const T t22 = t21 * t21;
+  const T t23 = th1_d * t9;
+  const T t24 = t23 * t23;
+  const T t25 = t22 + t24;
+  const T t26 = t25 * prepared4;
+  const T t27 = t10 * prepared6;
+  const T t28 = t27 + t2;
+  const T t29 = prepared6 * t17;
+  const T t30 = t29 + t2;
+  const T t31 = t28 + t30;
+  const T t32 = t31 * prepared7;
+  const T t33 = t32 * T(0.5);
+  const T t34 = t3 + t20 + t26 + t33;
+  const T t35 = t34 * T(0.5);
+  const T t36 = prepared0 * y;
+  const T t37 = t5 + t11;
+  const T t38 = t37 * prepared1;
+  const T t39 = t38 * prepared3;
+  const T t40 = t36 + t39;
+  const T t41 = t40 * prepared8;
+  const T t42 = prepared5 * t5;
+  const T t43 = t42 + y;
+  const T t44 = prepared5 * t11;
+  const T t45 = t44 + y;
+  const T t46 = t43 + t45;
+  const T t47 = t46 * prepared7;
+  const T t48 = t47 * prepared8;
+  const T t49 = t48 * T(0.5);
+  const T t50 = t41 + t49;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t35, t50)))) {
+    out[0] = t35;
+    out[1] = t50;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t35, t50));
+  ::mechgen::store_if_ok(status, out[0], t35);
+  ::mechgen::store_if_ok(status, out[1], t50);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

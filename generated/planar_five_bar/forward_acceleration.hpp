@@ -155,4 +155,180 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// forward_acceleration's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardAccelerationPrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// body's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.L_p * p.L_p;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, t0)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = t0;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, t0));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_acceleration(const Params<T>& p, ForwardAccelerationPrepared<T>& prepared) noexcept {
+  ForwardAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_acceleration and its details again, reading prepare_forward_acceleration's values instead of Params.
+
+/// The task accelerations that given actuated rates and accelerations produce at a pose.
+/// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], th1_dd [rad/s^2], th2_dd [rad/s^2]
+/// out: x_dd [m/s^2], y_dd [m/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_acceleration(const ForwardAccelerationPrepared<T>& prepared, const std::array<T, 8>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T y = in[3];
+  const T x = in[2];
+  const T prepared1 = prepared[1];
+  const T th2_d = in[5];
+  const T th2 = in[1];
+  const T th1_d = in[4];
+  const T prepared2 = prepared[2];
+  const T th2_dd = in[7];
+  const T th1_dd = in[6];
+  using std::cos;
+  using std::sin;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = prepared0 * t0;
+  const T t2 = t1 - y;
+  const T t3 = cos(th1);
+  const T t4 = prepared0 * t3;
+  const T t5 = t4 - x;
+  const T t6 = t5 - prepared1;
+  const T t7 = sin(th2);
+  const T t8 = cos(th2);
+  const T t9 = prepared0 * t8;
+  const T t10 = t9 - x;
+  const T t11 = prepared1 + t10;
+  const T t12 = t7 * t11;
+  const T t13 = prepared0 * t7;
+  const T t14 = t13 - y;
+  const T t15 = t14 * t8;
+  const T t16 = t12 - t15;
+  const T t17 = t16 * prepared0;
+  const T t18 = th2_d * t17;
+  const T t19 = t6 * t18;
+  const T t20 = t6 * t0;
+  const T t21 = t2 * t3;
+  const T t22 = t20 - t21;
+  const T t23 = t22 * prepared0;
+  const T t24 = t23 * th1_d;
+  const T t25 = t11 * t24;
+  const T t26 = t19 - t25;
+  const T t27 = t2 * t2;
+  const T t28 = t6 * t6;
+  const T t29 = t27 + t28;
+  const T t30 = t11 * t11;
+  const T t31 = t14 * t14;
+  const T t32 = t30 + t31;
+  const T t33 = t29 * t32;
+  const T t34 = t2 * t11;
+  const T t35 = t14 * t6;
+  const T t36 = t34 - t35;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t36, t33));
+  const T t37 = T(1) / t36;
+  const T t38 = t26 * t37;
+  const T t39 = prepared0 * th2_d;
+  const T t40 = t8 * t39;
+  const T t41 = t38 - t40;
+  const T t42 = t38 * t41;
+  const T t43 = t8 * t11;
+  const T t44 = t14 * t7;
+  const T t45 = t43 + t44;
+  const T t46 = t45 * prepared0;
+  const T t47 = t7 * t7;
+  const T t48 = t8 * t8;
+  const T t49 = t47 + t48;
+  const T t50 = prepared2 * t49;
+  const T t51 = t46 - t50;
+  const T t52 = th2_d * t51;
+  const T t53 = t2 * t18;
+  const T t54 = t14 * t24;
+  const T t55 = t53 - t54;
+  const T t56 = t55 * t37;
+  const T t57 = t56 * t7;
+  const T t58 = t38 * t8;
+  const T t59 = t57 + t58;
+  const T t60 = prepared0 * t59;
+  const T t61 = t52 + t60;
+  const T t62 = t61 * th2_d;
+  const T t63 = t7 * t39;
+  const T t64 = t63 - t56;
+  const T t65 = t56 * t64;
+  const T t66 = th2_dd * t17;
+  const T t67 = t42 - t62 - t65 - t66;
+  const T t68 = t2 * t67;
+  const T t69 = t23 * th1_dd;
+  const T t70 = prepared0 * th1_d;
+  const T t71 = t3 * t70;
+  const T t72 = t38 - t71;
+  const T t73 = t38 * t72;
+  const T t74 = t6 * t3;
+  const T t75 = t0 * t2;
+  const T t76 = t74 + t75;
+  const T t77 = t76 * prepared0;
+  const T t78 = t0 * t0;
+  const T t79 = t3 * t3;
+  const T t80 = t78 + t79;
+  const T t81 = prepared2 * t80;
+  const T t82 = t77 - t81;
+  const T t83 = t82 * th1_d;
+  const T t84 = t56 * t0;
+  const T t85 = t38 * t3;
+  const T t86 = t84 + t85;
+  const T t87 = prepared0 * t86;
+  const T t88 = t83 + t87;
+  const T t89 = t88 * th1_d;
+  const T t90 = t0 * t70;
+  const T t91 = t56 - t90;
+  const T t92 = t56 * t91;
+  const T t93 = t69 - t73 + t89 - t92;
+  const T t94 = t14 * t93;
+  const T t95 = t68 + t94;
+  const T t96 = t95 * t37;
+  const T t97 = t6 * t67;
+  const T t98 = t93 * t11;
+  const T t99 = t97 + t98;
+  const T t100 = t99 * t37;
+  const T t101 = -t100;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t96, t101), singular)))) {
+    out[0] = t96;
+    out[1] = t101;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t96, t101));
+  ::mechgen::store_if_ok(status, out[0], t96);
+  ::mechgen::store_if_ok(status, out[1], t101);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

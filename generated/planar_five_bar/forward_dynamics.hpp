@@ -233,4 +233,282 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_dynamics's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.m_e + p.m_d;
+  const T t1 = p.d_c * p.d_c;
+  const T t2 = t1 * p.m_c;
+  const T t3 = p.I_c - t2;
+  const T t4 = p.L_p * p.L_p;
+  const T t5 = p.g * p.m_d;
+  const T t6 = p.m_c * p.d_c;
+  const T t7 = t6 * p.g;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, p.m_d, t0, t1, p.m_c, t3, t4, p.g, t5, t7)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = p.m_d;
+    prepared[3] = t0;
+    prepared[4] = t1;
+    prepared[5] = p.m_c;
+    prepared[6] = t3;
+    prepared[7] = t4;
+    prepared[8] = p.g;
+    prepared[9] = t5;
+    prepared[10] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, p.m_d, t0, t1, p.m_c, t3, t4, p.g, t5, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], p.m_d);
+  ::mechgen::store_if_ok(status, prepared[3], t0);
+  ::mechgen::store_if_ok(status, prepared[4], t1);
+  ::mechgen::store_if_ok(status, prepared[5], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[6], t3);
+  ::mechgen::store_if_ok(status, prepared[7], t4);
+  ::mechgen::store_if_ok(status, prepared[8], p.g);
+  ::mechgen::store_if_ok(status, prepared[9], t5);
+  ::mechgen::store_if_ok(status, prepared[10], t7);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics(const Params<T>& p, ForwardDynamicsPrepared<T>& prepared) noexcept {
+  ForwardDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics and its details again, reading prepare_forward_dynamics's values instead of Params.
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state).
+/// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s], Q1, Q2
+/// out: th1_dd [rad/s^2], th2_dd [rad/s^2], lambda1, lambda2 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_dynamics(const ForwardDynamicsPrepared<T>& prepared, const std::array<T, 10>& in, std::array<T, 4>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th2 = in[1];
+  const T y = in[3];
+  const T th1 = in[0];
+  const T x = in[2];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared2 = prepared[2];
+  const T th2_d = in[5];
+  const T y_d = in[7];
+  const T x_d = in[6];
+  const T th1_d = in[4];
+  const T prepared8 = prepared[8];
+  const T Q2 = in[9];
+  const T prepared9 = prepared[9];
+  const T Q1 = in[8];
+  const T prepared10 = prepared[10];
+  using std::cos;
+  using std::sin;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th2);
+  const T t1 = prepared0 * t0;
+  const T t2 = t1 - y;
+  const T t3 = cos(th1);
+  const T t4 = prepared0 * t3;
+  const T t5 = t4 - x;
+  const T t6 = t5 - prepared1;
+  const T t7 = sin(th1);
+  const T t8 = t6 * t7;
+  const T t9 = prepared0 * t7;
+  const T t10 = t9 - y;
+  const T t11 = t10 * t3;
+  const T t12 = t8 - t11;
+  const T t13 = t12 * prepared0;
+  const T t14 = t2 * t13;
+  const T t15 = t10 * t10;
+  const T t16 = t6 * t6;
+  const T t17 = t15 + t16;
+  const T t18 = cos(th2);
+  const T t19 = prepared0 * t18;
+  const T t20 = t19 - x;
+  const T t21 = prepared1 + t20;
+  const T t22 = t21 * t21;
+  const T t23 = t2 * t2;
+  const T t24 = t22 + t23;
+  const T t25 = t17 * t24;
+  const T t26 = t10 * t21;
+  const T t27 = t2 * t6;
+  const T t28 = t26 - t27;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t28, t25));
+  const T t29 = T(1) / t28;
+  const T t30 = t14 * t29;
+  const T t31 = t0 * t21;
+  const T t32 = t2 * t18;
+  const T t33 = t31 - t32;
+  const T t34 = t33 * prepared0;
+  const T t35 = t10 * t34;
+  const T t36 = t35 * t29;
+  const T t37 = t30 * t36;
+  const T t38 = t13 * t21;
+  const T t39 = t38 * t29;
+  const T t40 = t6 * t34;
+  const T t41 = t40 * t29;
+  const T t42 = t39 * t41;
+  const T t43 = t37 + t42;
+  const T t44 = t43 * prepared3;
+  const T t45 = t7 * t7;
+  const T t46 = t3 * t3;
+  const T t47 = t45 + t46;
+  const T t48 = prepared4 * t47;
+  const T t49 = t48 * prepared5;
+  const T t50 = t47 * t47;
+  const T t51 = t50 * prepared6;
+  const T t52 = prepared7 * t47;
+  const T t53 = t52 * prepared2;
+  const T t54 = t53 * T(0.5);
+  const T t55 = t39 * t39;
+  const T t56 = t30 * t30;
+  const T t57 = t55 + t56;
+  const T t58 = t57 * prepared3;
+  const T t59 = t49 + t51 + t54 + t58;
+  singular = ::mechgen::either(singular, t59 == T(0));
+  const T t60 = T(1) / t59;
+  const T t61 = t44 * t60;
+  const T t62 = t18 * t21;
+  const T t63 = t2 * t0;
+  const T t64 = t62 + t63;
+  const T t65 = t64 * prepared0;
+  const T t66 = t0 * t0;
+  const T t67 = t18 * t18;
+  const T t68 = t66 + t67;
+  const T t69 = prepared7 * t68;
+  const T t70 = t65 - t69;
+  const T t71 = th2_d * t70;
+  const T t72 = t18 * y_d;
+  const T t73 = x_d * t0;
+  const T t74 = t72 - t73;
+  const T t75 = prepared0 * t74;
+  const T t76 = t71 + t75;
+  const T t77 = th2_d * t76;
+  const T t78 = th2_d * t19;
+  const T t79 = y_d - t78;
+  const T t80 = y_d * t79;
+  const T t81 = th2_d * t1;
+  const T t82 = t81 + x_d;
+  const T t83 = x_d * t82;
+  const T t84 = t77 - t80 - t83;
+  const T t85 = t6 * t84;
+  const T t86 = th1_d * t9;
+  const T t87 = x_d + t86;
+  const T t88 = x_d * t87;
+  const T t89 = th1_d * t4;
+  const T t90 = y_d - t89;
+  const T t91 = t90 * y_d;
+  const T t92 = t6 * t3;
+  const T t93 = t7 * t10;
+  const T t94 = t92 + t93;
+  const T t95 = t94 * prepared0;
+  const T t96 = t95 - t52;
+  const T t97 = t96 * th1_d;
+  const T t98 = y_d * t3;
+  const T t99 = x_d * t7;
+  const T t100 = t98 - t99;
+  const T t101 = prepared0 * t100;
+  const T t102 = -t97 - t101;
+  const T t103 = t102 * th1_d;
+  const T t104 = t88 + t91 + t103;
+  const T t105 = t104 * t21;
+  const T t106 = t85 + t105;
+  const T t107 = t106 * t29;
+  const T t108 = t107 + prepared8;
+  const T t109 = t108 * prepared3;
+  const T t110 = t109 * t41;
+  const T t111 = t104 * t2;
+  const T t112 = t84 * t10;
+  const T t113 = t111 + t112;
+  const T t114 = t113 * t29;
+  const T t115 = t114 * prepared3;
+  const T t116 = t36 * t115;
+  const T t117 = t19 * prepared9;
+  const T t118 = t117 * T(0.5);
+  const T t119 = t39 * t109;
+  const T t120 = t30 * t115;
+  const T t121 = t3 * prepared10;
+  const T t122 = t4 * prepared9;
+  const T t123 = t122 * T(0.5);
+  const T t124 = t119 + Q1 + t120 - t121 - t123;
+  const T t125 = t61 * t124;
+  const T t126 = t18 * prepared10;
+  const T t127 = t110 - Q2 + t116 + t118 - t125 + t126;
+  const T t128 = t61 * t61;
+  const T t129 = t59 * t128;
+  const T t130 = t69 * prepared2;
+  const T t131 = t130 * T(0.5);
+  const T t132 = prepared4 * t68;
+  const T t133 = t132 * prepared5;
+  const T t134 = t68 * t68;
+  const T t135 = t134 * prepared6;
+  const T t136 = t41 * t41;
+  const T t137 = t36 * t36;
+  const T t138 = t136 + t137;
+  const T t139 = t138 * prepared3;
+  const T t140 = t131 + t133 + t135 + t139;
+  const T t141 = t129 - t140;
+  singular = ::mechgen::either(singular, t141 == T(0));
+  const T t142 = t127 / t141;
+  const T t143 = t61 * t142;
+  const T t144 = t124 * t60;
+  const T t145 = t143 + t144;
+  const T t146 = t30 * t145;
+  const T t147 = t36 * t142;
+  const T t148 = t114 - t146 + t147;
+  const T t149 = t148 * prepared3;
+  const T t150 = t2 * t149;
+  const T t151 = t39 * t145;
+  const T t152 = t41 * t142;
+  const T t153 = t151 - t107 - t152;
+  const T t154 = t153 - prepared8;
+  const T t155 = t154 * prepared3;
+  const T t156 = t155 * t21;
+  const T t157 = t150 - t156;
+  const T t158 = t157 * t29;
+  const T t159 = t158 * T(-0.5);
+  const T t160 = t155 * t6;
+  const T t161 = t10 * t149;
+  const T t162 = t160 - t161;
+  const T t163 = t162 * t29;
+  const T t164 = t163 * T(-0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t145, t142, t159, t164), singular)))) {
+    out[0] = t145;
+    out[1] = t142;
+    out[2] = t159;
+    out[3] = t164;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t145, t142, t159, t164));
+  ::mechgen::store_if_ok(status, out[0], t145);
+  ::mechgen::store_if_ok(status, out[1], t142);
+  ::mechgen::store_if_ok(status, out[2], t159);
+  ::mechgen::store_if_ok(status, out[3], t164);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -329,4 +329,398 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 6>&
   return forward_dynamics_joint(p, in, out);
 }
 
+/// forward_dynamics_joint's prepared form: the 14 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsJointPrepared : std::array<T, 14> {};
+
+namespace detail {
+
+/// initial_guess's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = T(2) * p.d;
+  const T t1 = p.L_d * p.L_d;
+  const T t2 = T(4) * t1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, p.L_p, t2)))) {
+    prepared[0] = t0;
+    prepared[1] = p.L_p;
+    prepared[2] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, p.L_p, t2));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  return status;
+}
+
+/// finish's 11 prepared values, from the parameters alone (prepared[3] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.L_p * p.L_p;
+  const T t1 = p.m_e + p.m_d;
+  const T t2 = p.m_c * p.d_c;
+  const T t3 = t2 * p.g;
+  const T t4 = p.g * p.m_d;
+  const T t5 = p.d_c * p.d_c;
+  const T t6 = t5 * p.m_c;
+  const T t7 = p.I_c - t6;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, t0, p.g, p.m_d, t1, p.m_c, t3, t4, t5, t7)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = t0;
+    prepared[3] = p.g;
+    prepared[4] = p.m_d;
+    prepared[5] = t1;
+    prepared[6] = p.m_c;
+    prepared[7] = t3;
+    prepared[8] = t4;
+    prepared[9] = t5;
+    prepared[10] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, t0, p.g, p.m_d, t1, p.m_c, t3, t4, t5, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], p.g);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_d);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  ::mechgen::store_if_ok(status, prepared[6], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[7], t3);
+  ::mechgen::store_if_ok(status, prepared[8], t4);
+  ::mechgen::store_if_ok(status, prepared[9], t5);
+  ::mechgen::store_if_ok(status, prepared[10], t7);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics_joint(const Params<T>& p, ForwardDynamicsJointPrepared<T>& prepared) noexcept {
+  ForwardDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_finish(p, values.data() + 3);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics_joint and its details again, reading prepare_forward_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_dynamics_joint_initial_guess(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in,
+                                std::array<T, 2>& u) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T th2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = sin(th2);
+  const T t2 = t0 - t1;
+  const T t3 = t2 * prepared1;
+  const T t4 = cos(th2);
+  const T t5 = cos(th1);
+  const T t6 = t4 - t5;
+  const T t7 = prepared1 * t6;
+  const T t8 = prepared0 + t7;
+  const ::mechgen::condition<T> singular_t8 = t8 == T(0);
+  singular = ::mechgen::either(singular, singular_t8);
+  const T t9 = T(1) / t8;
+  const T t10 = t3 * t9;
+  const T t11 = t3 * t3;
+  const T t12 = t11 * t9;
+  const T t13 = t12 + t7;
+  const T t14 = prepared0 + t13;
+  const T t15 = t14 * t14;
+  const T t16 = t15 - prepared2;
+  const T t17 = t10 * t10;
+  const T t18 = t17 + T(1);
+  const T t19 = T(1) / t18;
+  const T t20 = t16 * t19;
+  const T t21 = t10 * t14;
+  const T t22 = t21 * t19;
+  const T t23 = t22 * t22;
+  const T t24 = t23 - t20;
+  const T t25 = sqrt(t24);
+  const T t26 = t25 - t22;
+  const T t27 = t10 * t26;
+  const T t28 = prepared1 * t5;
+  const T t29 = t28 * T(2);
+  const T t30 = t27 + t14 + t29;
+  const T t31 = t30 - prepared0;
+  const T t32 = t31 * T(0.5);
+  const T t33 = prepared1 * t0;
+  const T t34 = T(0.5) * t26;
+  const T t35 = t33 + t34;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t32, t35), singular)))) {
+    u[0] = t32;
+    u[1] = t35;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(0)), singular_t8));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t32, t35));
+  ::mechgen::store_if_ok(status, u[0], t32);
+  ::mechgen::store_if_ok(status, u[1], t35);
+  return status;
+}
+
+/// What forward_dynamics_joint computes once x, y are known.
+template <typename T>
+inline Status forward_dynamics_joint_finish(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in, const std::array<T, 2>& u,
+                         std::array<T, 4>& out) noexcept {
+  const T Q1 = in[4];
+  const T prepared3 = prepared[3];
+  const T th1 = in[0];
+  const T x = u[0];
+  const T prepared4 = prepared[4];
+  const T th2_d = in[3];
+  const T th2 = in[1];
+  const T y = u[1];
+  const T th1_d = in[2];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared8 = prepared[8];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared9 = prepared[9];
+  const T prepared13 = prepared[13];
+  const T prepared7 = prepared[7];
+  const T Q2 = in[5];
+  using std::cos;
+  using std::sin;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(th1);
+  const T t1 = prepared3 * t0;
+  const T t2 = t1 - x;
+  const T t3 = t2 - prepared4;
+  const T t4 = sin(th2);
+  const T t5 = cos(th2);
+  const T t6 = prepared3 * t5;
+  const T t7 = t6 - x;
+  const T t8 = prepared4 + t7;
+  const T t9 = t4 * t8;
+  const T t10 = prepared3 * t4;
+  const T t11 = t10 - y;
+  const T t12 = t11 * t5;
+  const T t13 = t9 - t12;
+  const T t14 = t13 * prepared3;
+  const T t15 = th2_d * t14;
+  const T t16 = t3 * t15;
+  const T t17 = sin(th1);
+  const T t18 = t3 * t17;
+  const T t19 = prepared3 * t17;
+  const T t20 = t19 - y;
+  const T t21 = t20 * t0;
+  const T t22 = t18 - t21;
+  const T t23 = t22 * prepared3;
+  const T t24 = t23 * t8;
+  const T t25 = th1_d * t24;
+  const T t26 = t16 - t25;
+  const T t27 = t20 * t20;
+  const T t28 = t3 * t3;
+  const T t29 = t27 + t28;
+  const T t30 = t8 * t8;
+  const T t31 = t11 * t11;
+  const T t32 = t30 + t31;
+  const T t33 = t29 * t32;
+  const T t34 = t20 * t8;
+  const T t35 = t11 * t3;
+  const T t36 = t34 - t35;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t36, t33));
+  const T t37 = T(1) / t36;
+  const T t38 = t26 * t37;
+  const T t39 = th2_d * t6;
+  const T t40 = t38 - t39;
+  const T t41 = t38 * t40;
+  const T t42 = t5 * t8;
+  const T t43 = t11 * t4;
+  const T t44 = t42 + t43;
+  const T t45 = t44 * prepared3;
+  const T t46 = t4 * t4;
+  const T t47 = t5 * t5;
+  const T t48 = t46 + t47;
+  const T t49 = prepared5 * t48;
+  const T t50 = t45 - t49;
+  const T t51 = th2_d * t50;
+  const T t52 = t20 * t15;
+  const T t53 = t11 * t23;
+  const T t54 = th1_d * t53;
+  const T t55 = t52 - t54;
+  const T t56 = t55 * t37;
+  const T t57 = t56 * t4;
+  const T t58 = t38 * t5;
+  const T t59 = t57 + t58;
+  const T t60 = prepared3 * t59;
+  const T t61 = t51 + t60;
+  const T t62 = t61 * th2_d;
+  const T t63 = th2_d * t10;
+  const T t64 = t63 - t56;
+  const T t65 = t56 * t64;
+  const T t66 = t41 - t62 - t65;
+  const T t67 = t66 * t3;
+  const T t68 = th1_d * t1;
+  const T t69 = t38 - t68;
+  const T t70 = t38 * t69;
+  const T t71 = t3 * t0;
+  const T t72 = t17 * t20;
+  const T t73 = t71 + t72;
+  const T t74 = t73 * prepared3;
+  const T t75 = t17 * t17;
+  const T t76 = t0 * t0;
+  const T t77 = t75 + t76;
+  const T t78 = prepared5 * t77;
+  const T t79 = t74 - t78;
+  const T t80 = t79 * th1_d;
+  const T t81 = t56 * t17;
+  const T t82 = t38 * t0;
+  const T t83 = t81 + t82;
+  const T t84 = prepared3 * t83;
+  const T t85 = t80 + t84;
+  const T t86 = t85 * th1_d;
+  const T t87 = th1_d * t19;
+  const T t88 = t56 - t87;
+  const T t89 = t56 * t88;
+  const T t90 = t70 - t86 + t89;
+  const T t91 = t90 * t8;
+  const T t92 = t67 - t91;
+  const T t93 = t92 * t37;
+  const T t94 = t93 - prepared6;
+  const T t95 = t94 * prepared8;
+  const T t96 = t24 * t37;
+  const T t97 = t95 * t96;
+  const T t98 = t53 * t37;
+  const T t99 = t11 * t90;
+  const T t100 = t66 * t20;
+  const T t101 = t99 - t100;
+  const T t102 = t101 * t37;
+  const T t103 = t102 * prepared8;
+  const T t104 = t98 * t103;
+  const T t105 = t0 * prepared10;
+  const T t106 = t1 * prepared11;
+  const T t107 = t106 * T(0.5);
+  const T t108 = Q1 - t97 + t104 - t105 - t107;
+  const T t109 = prepared12 * t77;
+  const T t110 = t109 * prepared9;
+  const T t111 = t77 * t77;
+  const T t112 = t111 * prepared13;
+  const T t113 = t78 * prepared7;
+  const T t114 = t113 * T(0.5);
+  const T t115 = t96 * t96;
+  const T t116 = t98 * t98;
+  const T t117 = t115 + t116;
+  const T t118 = t117 * prepared8;
+  const T t119 = t110 + t112 + t114 + t118;
+  singular = ::mechgen::either(singular, t119 == T(0));
+  const T t120 = T(1) / t119;
+  const T t121 = t108 * t120;
+  const T t122 = t6 * prepared11;
+  const T t123 = t122 * T(0.5);
+  const T t124 = t5 * prepared10;
+  const T t125 = t20 * t14;
+  const T t126 = t125 * t37;
+  const T t127 = t126 * t103;
+  const T t128 = t3 * t14;
+  const T t129 = t128 * t37;
+  const T t130 = t95 * t129;
+  const T t131 = t98 * t126;
+  const T t132 = t96 * t129;
+  const T t133 = t131 + t132;
+  const T t134 = t133 * prepared8;
+  const T t135 = t134 * t120;
+  const T t136 = t135 * t108;
+  const T t137 = Q2 - t123 - t124 - t127 + t130 + t136;
+  const T t138 = t135 * t135;
+  const T t139 = t119 * t138;
+  const T t140 = t49 * prepared7;
+  const T t141 = t140 * T(0.5);
+  const T t142 = prepared12 * t48;
+  const T t143 = t142 * prepared9;
+  const T t144 = t48 * t48;
+  const T t145 = t144 * prepared13;
+  const T t146 = t129 * t129;
+  const T t147 = t126 * t126;
+  const T t148 = t146 + t147;
+  const T t149 = t148 * prepared8;
+  const T t150 = t141 + t143 + t145 + t149;
+  const T t151 = t139 - t150;
+  singular = ::mechgen::either(singular, t151 == T(0));
+  const T t152 = t137 / t151;
+  const T t153 = t152 * t135;
+  const T t154 = t121 - t153;
+  const T t155 = -t152;
+  const T t156 = t152 * t129;
+  const T t157 = t96 * t154;
+  const T t158 = t156 + t93 + t157;
+  const T t159 = t158 - prepared6;
+  const T t160 = t159 * prepared8;
+  const T t161 = t160 * t8;
+  const T t162 = t98 * t154;
+  const T t163 = t152 * t126;
+  const T t164 = t162 - t102 + t163;
+  const T t165 = t164 * prepared8;
+  const T t166 = t11 * t165;
+  const T t167 = t161 + t166;
+  const T t168 = t167 * t37;
+  const T t169 = t168 * T(0.5);
+  const T t170 = t20 * t165;
+  const T t171 = t160 * t3;
+  const T t172 = t170 + t171;
+  const T t173 = t172 * t37;
+  const T t174 = t173 * T(-0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t154, t155, t169, t174), singular)))) {
+    out[0] = t154;
+    out[1] = t155;
+    out[2] = t169;
+    out[3] = t174;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t154, t155, t169, t174));
+  ::mechgen::store_if_ok(status, out[0], t154);
+  ::mechgen::store_if_ok(status, out[1], t155);
+  ::mechgen::store_if_ok(status, out[2], t169);
+  ::mechgen::store_if_ok(status, out[3], t174);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (closed form) and velocity map. In closed form: no iteration.
+/// in:  th1 [rad], th2 [rad], th1_d [rad/s], th2_d [rad/s], Q1, Q2
+/// out: th1_dd [rad/s^2], th2_dd [rad/s^2], lambda1, lambda2 (written only on Status::ok)
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 4>& out) noexcept {
+  std::array<T, 2> u{};
+  const Status solved = detail::forward_dynamics_joint_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_dynamics_joint_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y) is not read.
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in, const std::array<T, 2>& warm_start,
+                  std::array<T, 4>& out) noexcept {
+  (void)warm_start;
+  return forward_dynamics_joint(prepared, in, out);
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -127,4 +127,155 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 2>& in,
   return forward_kinematics(p, in, out);
 }
 
+/// forward_kinematics's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsPrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// initial_guess's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = T(2) * p.d;
+  const T t1 = p.L_d * p.L_d;
+  const T t2 = T(4) * t1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, p.L_p, t2)))) {
+    prepared[0] = t0;
+    prepared[1] = p.L_p;
+    prepared[2] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, p.L_p, t2));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics(const Params<T>& p, ForwardKinematicsPrepared<T>& prepared) noexcept {
+  ForwardKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics and its details again, reading prepare_forward_kinematics's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_kinematics_initial_guess(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 2>& in,
+                                std::array<T, 2>& u) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T th2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = sin(th2);
+  const T t2 = t0 - t1;
+  const T t3 = t2 * prepared1;
+  const T t4 = cos(th2);
+  const T t5 = cos(th1);
+  const T t6 = t4 - t5;
+  const T t7 = prepared1 * t6;
+  const T t8 = prepared0 + t7;
+  const ::mechgen::condition<T> singular_t8 = t8 == T(0);
+  singular = ::mechgen::either(singular, singular_t8);
+  const T t9 = T(1) / t8;
+  const T t10 = t3 * t9;
+  const T t11 = t3 * t3;
+  const T t12 = t11 * t9;
+  const T t13 = t12 + t7;
+  const T t14 = prepared0 + t13;
+  const T t15 = t14 * t14;
+  const T t16 = t15 - prepared2;
+  const T t17 = t10 * t10;
+  const T t18 = t17 + T(1);
+  const T t19 = T(1) / t18;
+  const T t20 = t16 * t19;
+  const T t21 = t10 * t14;
+  const T t22 = t21 * t19;
+  const T t23 = t22 * t22;
+  const T t24 = t23 - t20;
+  const T t25 = sqrt(t24);
+  const T t26 = t25 - t22;
+  const T t27 = t10 * t26;
+  const T t28 = prepared1 * t5;
+  const T t29 = t28 * T(2);
+  const T t30 = t27 + t14 + t29;
+  const T t31 = t30 - prepared0;
+  const T t32 = t31 * T(0.5);
+  const T t33 = prepared1 * t0;
+  const T t34 = T(0.5) * t26;
+  const T t35 = t33 + t34;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t32, t35), singular)))) {
+    u[0] = t32;
+    u[1] = t35;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(0)), singular_t8));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t32, t35));
+  ::mechgen::store_if_ok(status, u[0], t32);
+  ::mechgen::store_if_ok(status, u[1], t35);
+  return status;
+}
+
+/// What forward_kinematics computes once x, y are known.
+template <typename T>
+inline Status forward_kinematics_finish(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 2>& in, const std::array<T, 2>& u,
+                         std::array<T, 2>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y)))) {
+    out[0] = x;
+    out[1] = y;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates. In closed form: no iteration.
+/// in:  th1 [rad], th2 [rad]
+/// out: x [m], y [m] (written only on Status::ok)
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
+  std::array<T, 2> u{};
+  const Status solved = detail::forward_kinematics_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y) is not read.
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 2>& in, const std::array<T, 2>& warm_start,
+                  std::array<T, 2>& out) noexcept {
+  (void)warm_start;
+  return forward_kinematics(prepared, in, out);
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -93,4 +93,116 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_velocity's prepared form: the 2 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardVelocityPrepared : std::array<T, 2> {};
+
+namespace detail {
+
+/// body's 2 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_velocity(const Params<T>& p, ForwardVelocityPrepared<T>& prepared) noexcept {
+  ForwardVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_velocity and its details again, reading prepare_forward_velocity's values instead of Params.
+
+/// The task rates that given actuated rates produce at a pose.
+/// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s]
+/// out: x_d [m/s], y_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_velocity(const ForwardVelocityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T y = in[3];
+  const T th2_d = in[5];
+  const T th2 = in[1];
+  const T prepared1 = prepared[1];
+  const T x = in[2];
+  const T th1_d = in[4];
+  using std::cos;
+  using std::sin;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = prepared0 * t0;
+  const T t2 = t1 - y;
+  const T t3 = sin(th2);
+  const T t4 = cos(th2);
+  const T t5 = prepared0 * t4;
+  const T t6 = t5 - x;
+  const T t7 = prepared1 + t6;
+  const T t8 = t3 * t7;
+  const T t9 = prepared0 * t3;
+  const T t10 = t9 - y;
+  const T t11 = t10 * t4;
+  const T t12 = t8 - t11;
+  const T t13 = t12 * prepared0;
+  const T t14 = th2_d * t13;
+  const T t15 = t2 * t14;
+  const T t16 = cos(th1);
+  const T t17 = prepared0 * t16;
+  const T t18 = t17 - x;
+  const T t19 = t18 - prepared1;
+  const T t20 = t19 * t0;
+  const T t21 = t2 * t16;
+  const T t22 = t20 - t21;
+  const T t23 = t22 * prepared0;
+  const T t24 = t23 * th1_d;
+  const T t25 = t10 * t24;
+  const T t26 = t15 - t25;
+  const T t27 = t2 * t2;
+  const T t28 = t19 * t19;
+  const T t29 = t27 + t28;
+  const T t30 = t7 * t7;
+  const T t31 = t10 * t10;
+  const T t32 = t30 + t31;
+  const T t33 = t29 * t32;
+  const T t34 = t2 * t7;
+  const T t35 = t10 * t19;
+  const T t36 = t34 - t35;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t36, t33));
+  const T t37 = T(1) / t36;
+  const T t38 = t26 * t37;
+  const T t39 = -t38;
+  const T t40 = t19 * t14;
+  const T t41 = t7 * t24;
+  const T t42 = t40 - t41;
+  const T t43 = t42 * t37;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t39, t43), singular)))) {
+    out[0] = t39;
+    out[1] = t43;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t43));
+  ::mechgen::store_if_ok(status, out[0], t39);
+  ::mechgen::store_if_ok(status, out[1], t43);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

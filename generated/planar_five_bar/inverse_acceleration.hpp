@@ -190,4 +190,218 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// inverse_acceleration's prepared form: the 4 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseAccelerationPrepared : std::array<T, 4> {};
+
+namespace detail {
+
+/// body's 4 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.L_p * p.L_p;
+  const T t1 = p.L_d * p.L_d;
+  const T t2 = t0 - t1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, t0, t2)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = t0;
+    prepared[3] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, t0, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_acceleration(const Params<T>& p, InverseAccelerationPrepared<T>& prepared) noexcept {
+  InverseAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_acceleration and its details again, reading prepare_inverse_acceleration's values instead of Params.
+
+/// The actuated accelerations that produce given task accelerations at a pose and rate.
+/// in:  x [m], y [m], x_d [m/s], y_d [m/s], x_dd [m/s^2], y_dd [m/s^2]
+/// out: th1_dd [rad/s^2], th2_dd [rad/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_acceleration(const InverseAccelerationPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T y = in[1];
+  const T x = in[0];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  const T x_d = in[2];
+  const T y_d = in[3];
+  const T y_dd = in[5];
+  const T x_dd = in[4];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared0 * y;
+  const T t1 = t0 * T(-2);
+  const T t2 = -x - prepared1;
+  const T t3 = prepared0 * t2;
+  const T t4 = T(2) * t3;
+  const T t5 = atan2(t1, t4);
+  const T t6 = x + prepared1;
+  const T t7 = t6 * t6;
+  const T t8 = y * y;
+  const T t9 = t7 + t8;
+  const T t10 = prepared3 + t9;
+  const T t11 = prepared2 * t9;
+  const T t12 = sqrt(t11);
+  const ::mechgen::condition<T> singular_t12 = t12 == T(0);
+  singular = ::mechgen::either(singular, singular_t12);
+  const T t13 = t10 / t12;
+  const T t14 = t13 * T(-0.5);
+  const T t15 = acos(t14);
+  const T t16 = t5 - t15;
+  const T t17 = sin(t16);
+  const T t18 = prepared0 * t17;
+  const T t19 = y - t18;
+  const T t20 = t17 * t19;
+  const T t21 = cos(t16);
+  const T t22 = prepared0 * t21;
+  const T t23 = t22 - x;
+  const T t24 = t23 - prepared1;
+  const T t25 = t21 * t24;
+  const T t26 = t20 - t25;
+  const T t27 = prepared0 * t26;
+  const T t28 = t17 * t17;
+  const T t29 = t21 * t21;
+  const T t30 = t28 + t29;
+  const T t31 = t30 * prepared2;
+  const T t32 = t27 + t31;
+  const T t33 = x_d * t24;
+  const T t34 = y_d * t19;
+  const T t35 = t33 - t34;
+  const T t36 = t24 * t24;
+  const T t37 = t19 * t19;
+  const T t38 = t21 * t19;
+  const T t39 = t17 * t24;
+  const T t40 = t38 + t39;
+  const T t41 = prepared0 * t40;
+  const T t42 = t41 * t41;
+  const T t43 = t36 + t37 + t42;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t41, t43));
+  const T t44 = T(1) / t41;
+  const T t45 = t35 * t44;
+  const T t46 = t32 * t45;
+  const T t47 = y_d * t21;
+  const T t48 = x_d * t17;
+  const T t49 = t47 - t48;
+  const T t50 = t49 * prepared0;
+  const T t51 = -t46 - t50;
+  const T t52 = t51 * t45;
+  const T t53 = y_dd * t19;
+  const T t54 = t45 * t18;
+  const T t55 = x_d - t54;
+  const T t56 = x_d * t55;
+  const T t57 = x_dd * t24;
+  const T t58 = t45 * t22;
+  const T t59 = y_d + t58;
+  const T t60 = y_d * t59;
+  const T t61 = t52 - t53 - t56 + t57 - t60;
+  const T t62 = t61 * t44;
+  const T t63 = -t62;
+  const T t64 = x - prepared1;
+  const T t65 = t64 * t64;
+  const T t66 = t8 + t65;
+  const T t67 = t66 + prepared3;
+  const T t68 = t66 * prepared2;
+  const T t69 = sqrt(t68);
+  const ::mechgen::condition<T> singular_t69 = t69 == T(0);
+  singular = ::mechgen::either(singular, singular_t69);
+  const T t70 = t67 / t69;
+  const T t71 = t70 * T(-0.5);
+  const T t72 = acos(t71);
+  const T t73 = prepared1 - x;
+  const T t74 = prepared0 * t73;
+  const T t75 = T(2) * t74;
+  const T t76 = atan2(t1, t75);
+  const T t77 = t72 + t76;
+  const T t78 = sin(t77);
+  const T t79 = prepared0 * t78;
+  const T t80 = t79 - y;
+  const T t81 = y_d * t80;
+  const T t82 = cos(t77);
+  const T t83 = t82 * prepared0;
+  const T t84 = t83 - x;
+  const T t85 = t84 + prepared1;
+  const T t86 = x_d * t85;
+  const T t87 = t81 + t86;
+  const T t88 = t85 * t85;
+  const T t89 = t80 * t80;
+  const T t90 = t78 * t85;
+  const T t91 = t82 * t80;
+  const T t92 = t90 - t91;
+  const T t93 = prepared0 * t92;
+  const T t94 = t93 * t93;
+  const T t95 = t88 + t89 + t94;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t93, t95));
+  const T t96 = T(1) / t93;
+  const T t97 = t87 * t96;
+  const T t98 = t97 * t79;
+  const T t99 = x_d - t98;
+  const T t100 = x_d * t99;
+  const T t101 = t78 * t80;
+  const T t102 = t82 * t85;
+  const T t103 = t101 + t102;
+  const T t104 = prepared0 * t103;
+  const T t105 = t78 * t78;
+  const T t106 = t82 * t82;
+  const T t107 = t105 + t106;
+  const T t108 = prepared2 * t107;
+  const T t109 = t108 - t104;
+  const T t110 = t109 * t97;
+  const T t111 = t82 * y_d;
+  const T t112 = t78 * x_d;
+  const T t113 = t111 - t112;
+  const T t114 = prepared0 * t113;
+  const T t115 = t110 + t114;
+  const T t116 = t97 * t115;
+  const T t117 = x_dd * t85;
+  const T t118 = t97 * t83;
+  const T t119 = t118 + y_d;
+  const T t120 = y_d * t119;
+  const T t121 = y_dd * t80;
+  const T t122 = t100 + t116 - t117 + t120 - t121;
+  const T t123 = t122 * t96;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t63, t123), singular)))) {
+    out[0] = t63;
+    out[1] = t123;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t11 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t14 >= T(-1) && t14 <= T(1)), singular_t12));
+  outside = ::mechgen::either(outside, !(t68 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t71 >= T(-1) && t71 <= T(1)), singular_t69));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t123));
+  ::mechgen::store_if_ok(status, out[0], t63);
+  ::mechgen::store_if_ok(status, out[1], t123);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -290,4 +290,359 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 6>&
   return inverse_dynamics_joint(p, in, out);
 }
 
+/// inverse_dynamics_joint's prepared form: the 14 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsJointPrepared : std::array<T, 14> {};
+
+namespace detail {
+
+/// initial_guess's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = T(2) * p.d;
+  const T t1 = p.L_d * p.L_d;
+  const T t2 = T(4) * t1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, p.L_p, t2)))) {
+    prepared[0] = t0;
+    prepared[1] = p.L_p;
+    prepared[2] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, p.L_p, t2));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  return status;
+}
+
+/// finish's 11 prepared values, from the parameters alone (prepared[3] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.d_c * p.d_c;
+  const T t1 = t0 * p.m_c;
+  const T t2 = p.I_c - t1;
+  const T t3 = p.L_p * p.L_p;
+  const T t4 = p.m_c * p.d_c;
+  const T t5 = t4 * p.g;
+  const T t6 = p.m_e + p.m_d;
+  const T t7 = p.g * p.m_d;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, p.m_c, t2, p.L_p, t3, p.m_d, p.g, t5, p.d, t6, t7)))) {
+    prepared[0] = t0;
+    prepared[1] = p.m_c;
+    prepared[2] = t2;
+    prepared[3] = p.L_p;
+    prepared[4] = t3;
+    prepared[5] = p.m_d;
+    prepared[6] = p.g;
+    prepared[7] = t5;
+    prepared[8] = p.d;
+    prepared[9] = t6;
+    prepared[10] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, p.m_c, t2, p.L_p, t3, p.m_d, p.g, t5, p.d, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], p.m_d);
+  ::mechgen::store_if_ok(status, prepared[6], p.g);
+  ::mechgen::store_if_ok(status, prepared[7], t5);
+  ::mechgen::store_if_ok(status, prepared[8], p.d);
+  ::mechgen::store_if_ok(status, prepared[9], t6);
+  ::mechgen::store_if_ok(status, prepared[10], t7);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_joint(const Params<T>& p, InverseDynamicsJointPrepared<T>& prepared) noexcept {
+  InverseDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_finish(p, values.data() + 3);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_joint and its details again, reading prepare_inverse_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y in closed form (the model's closed_form).
+template <typename T>
+inline Status inverse_dynamics_joint_initial_guess(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in,
+                                std::array<T, 2>& u) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T th2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = sin(th2);
+  const T t2 = t0 - t1;
+  const T t3 = t2 * prepared1;
+  const T t4 = cos(th2);
+  const T t5 = cos(th1);
+  const T t6 = t4 - t5;
+  const T t7 = prepared1 * t6;
+  const T t8 = prepared0 + t7;
+  const ::mechgen::condition<T> singular_t8 = t8 == T(0);
+  singular = ::mechgen::either(singular, singular_t8);
+  const T t9 = T(1) / t8;
+  const T t10 = t3 * t9;
+  const T t11 = t3 * t3;
+  const T t12 = t11 * t9;
+  const T t13 = t12 + t7;
+  const T t14 = prepared0 + t13;
+  const T t15 = t14 * t14;
+  const T t16 = t15 - prepared2;
+  const T t17 = t10 * t10;
+  const T t18 = t17 + T(1);
+  const T t19 = T(1) / t18;
+  const T t20 = t16 * t19;
+  const T t21 = t10 * t14;
+  const T t22 = t21 * t19;
+  const T t23 = t22 * t22;
+  const T t24 = t23 - t20;
+  const T t25 = sqrt(t24);
+  const T t26 = t25 - t22;
+  const T t27 = t10 * t26;
+  const T t28 = prepared1 * t5;
+  const T t29 = t28 * T(2);
+  const T t30 = t27 + t14 + t29;
+  const T t31 = t30 - prepared0;
+  const T t32 = t31 * T(0.5);
+  const T t33 = prepared1 * t0;
+  const T t34 = T(0.5) * t26;
+  const T t35 = t33 + t34;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t32, t35), singular)))) {
+    u[0] = t32;
+    u[1] = t35;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(0)), singular_t8));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t32, t35));
+  ::mechgen::store_if_ok(status, u[0], t32);
+  ::mechgen::store_if_ok(status, u[1], t35);
+  return status;
+}
+
+/// What inverse_dynamics_joint computes once x, y are known.
+template <typename T>
+inline Status inverse_dynamics_joint_finish(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in, const std::array<T, 2>& u,
+                         std::array<T, 4>& out) noexcept {
+  const T prepared3 = prepared[3];
+  const T th1 = in[0];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T th1_dd = in[4];
+  const T prepared10 = prepared[10];
+  const T prepared6 = prepared[6];
+  const T x = u[0];
+  const T prepared11 = prepared[11];
+  const T y = u[1];
+  const T th2_d = in[3];
+  const T th2 = in[1];
+  const T th1_d = in[2];
+  const T th2_dd = in[5];
+  const T prepared9 = prepared[9];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  using std::cos;
+  using std::sin;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = t0 * t0;
+  const T t2 = cos(th1);
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared3 * t4;
+  const T t6 = t5 * prepared4;
+  const T t7 = t4 * t4;
+  const T t8 = t7 * prepared5;
+  const T t9 = prepared7 * t4;
+  const T t10 = t9 * prepared8;
+  const T t11 = t10 * T(0.5);
+  const T t12 = t6 + t8 + t11;
+  const T t13 = t12 * th1_dd;
+  const T t14 = t2 * prepared10;
+  const T t15 = prepared6 * t2;
+  const T t16 = t15 - x;
+  const T t17 = t16 - prepared11;
+  const T t18 = t17 * t0;
+  const T t19 = prepared6 * t0;
+  const T t20 = t19 - y;
+  const T t21 = t20 * t2;
+  const T t22 = t18 - t21;
+  const T t23 = t22 * prepared6;
+  const T t24 = sin(th2);
+  const T t25 = cos(th2);
+  const T t26 = prepared6 * t25;
+  const T t27 = t26 - x;
+  const T t28 = prepared11 + t27;
+  const T t29 = t24 * t28;
+  const T t30 = prepared6 * t24;
+  const T t31 = t30 - y;
+  const T t32 = t31 * t25;
+  const T t33 = t29 - t32;
+  const T t34 = t33 * prepared6;
+  const T t35 = th2_d * t34;
+  const T t36 = t17 * t35;
+  const T t37 = t23 * th1_d;
+  const T t38 = t28 * t37;
+  const T t39 = t36 - t38;
+  const T t40 = t20 * t20;
+  const T t41 = t17 * t17;
+  const T t42 = t40 + t41;
+  const T t43 = t28 * t28;
+  const T t44 = t31 * t31;
+  const T t45 = t43 + t44;
+  const T t46 = t42 * t45;
+  const T t47 = t20 * t28;
+  const T t48 = t31 * t17;
+  const T t49 = t47 - t48;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t49, t46));
+  const T t50 = T(1) / t49;
+  const T t51 = t39 * t50;
+  const T t52 = th2_d * t26;
+  const T t53 = t51 - t52;
+  const T t54 = t51 * t53;
+  const T t55 = t25 * t28;
+  const T t56 = t31 * t24;
+  const T t57 = t55 + t56;
+  const T t58 = t57 * prepared6;
+  const T t59 = t24 * t24;
+  const T t60 = t25 * t25;
+  const T t61 = t59 + t60;
+  const T t62 = prepared7 * t61;
+  const T t63 = t58 - t62;
+  const T t64 = th2_d * t63;
+  const T t65 = t20 * t35;
+  const T t66 = t31 * t37;
+  const T t67 = t65 - t66;
+  const T t68 = t67 * t50;
+  const T t69 = t68 * t24;
+  const T t70 = t51 * t25;
+  const T t71 = t69 + t70;
+  const T t72 = prepared6 * t71;
+  const T t73 = t64 + t72;
+  const T t74 = t73 * th2_d;
+  const T t75 = th2_d * t30;
+  const T t76 = t75 - t68;
+  const T t77 = t68 * t76;
+  const T t78 = th2_dd * t34;
+  const T t79 = t54 - t74 - t77 - t78;
+  const T t80 = t17 * t79;
+  const T t81 = t23 * th1_dd;
+  const T t82 = th1_d * t15;
+  const T t83 = t51 - t82;
+  const T t84 = t51 * t83;
+  const T t85 = t17 * t2;
+  const T t86 = t0 * t20;
+  const T t87 = t85 + t86;
+  const T t88 = t87 * prepared6;
+  const T t89 = t88 - t9;
+  const T t90 = t89 * th1_d;
+  const T t91 = t68 * t0;
+  const T t92 = t51 * t2;
+  const T t93 = t91 + t92;
+  const T t94 = prepared6 * t93;
+  const T t95 = t90 + t94;
+  const T t96 = t95 * th1_d;
+  const T t97 = th1_d * t19;
+  const T t98 = t68 - t97;
+  const T t99 = t68 * t98;
+  const T t100 = t81 - t84 + t96 - t99;
+  const T t101 = t100 * t28;
+  const T t102 = t80 + t101;
+  const T t103 = t102 * t50;
+  const T t104 = t103 - prepared9;
+  const T t105 = t104 * prepared12;
+  const T t106 = t105 * t28;
+  const T t107 = t20 * t79;
+  const T t108 = t31 * t100;
+  const T t109 = t107 + t108;
+  const T t110 = t109 * t50;
+  const T t111 = t110 * prepared12;
+  const T t112 = t31 * t111;
+  const T t113 = t106 + t112;
+  const T t114 = t113 * t50;
+  const T t115 = t23 * t114;
+  const T t116 = t15 * prepared13;
+  const T t117 = t116 * T(0.5);
+  const T t118 = t13 + t14 + t115 + t117;
+  const T t119 = t17 * t105;
+  const T t120 = t20 * t111;
+  const T t121 = t119 + t120;
+  const T t122 = t121 * t50;
+  const T t123 = t122 * t34;
+  const T t124 = t26 * prepared13;
+  const T t125 = t124 * T(0.5);
+  const T t126 = t25 * prepared10;
+  const T t127 = t62 * prepared8;
+  const T t128 = t127 * T(0.5);
+  const T t129 = prepared3 * t61;
+  const T t130 = t129 * prepared4;
+  const T t131 = t61 * t61;
+  const T t132 = t131 * prepared5;
+  const T t133 = t128 + t130 + t132;
+  const T t134 = t133 * th2_dd;
+  const T t135 = t125 - t123 + t126 + t134;
+  const T t136 = t114 * T(0.5);
+  const T t137 = t122 * T(-0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t118, t135, t136, t137), singular)))) {
+    out[0] = t118;
+    out[1] = t135;
+    out[2] = t136;
+    out[3] = t137;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t118, t135, t136, t137));
+  ::mechgen::store_if_ok(status, out[0], t118);
+  ::mechgen::store_if_ok(status, out[1], t135);
+  ::mechgen::store_if_ok(status, out[2], t136);
+  ::mechgen::store_if_ok(status, out[3], t137);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (closed form), velocity and acceleration maps. In closed form: no iteration.
+/// in:  th1 [rad], th2 [rad], th1_d [rad/s], th2_d [rad/s], th1_dd [rad/s^2], th2_dd [rad/s^2]
+/// out: Q1, Q2, lambda1, lambda2 (written only on Status::ok)
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 4>& out) noexcept {
+  std::array<T, 2> u{};
+  const Status solved = detail::inverse_dynamics_joint_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::inverse_dynamics_joint_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y) is not read.
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 6>& in, const std::array<T, 2>& warm_start,
+                  std::array<T, 4>& out) noexcept {
+  (void)warm_start;
+  return inverse_dynamics_joint(prepared, in, out);
+}
+
 }  // namespace mechgen::planar_five_bar

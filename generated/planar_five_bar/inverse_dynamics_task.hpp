@@ -247,4 +247,299 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   return status;
 }
 
+/// inverse_dynamics_task's prepared form: the 12 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_task computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_task that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsTaskPrepared : std::array<T, 12> {};
+
+namespace detail {
+
+/// body's 12 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_task_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.L_p * p.L_p;
+  const T t1 = p.L_d * p.L_d;
+  const T t2 = t0 - t1;
+  const T t3 = p.m_e + p.m_d;
+  const T t4 = p.m_c * p.d_c;
+  const T t5 = t4 * p.g;
+  const T t6 = p.d_c * p.d_c;
+  const T t7 = t6 * p.m_c;
+  const T t8 = p.I_c - t7;
+  const T t9 = p.g * p.m_d;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, t0, t2, p.m_d, t3, p.g, p.m_c, t5, t6, t8, t9)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = t0;
+    prepared[3] = t2;
+    prepared[4] = p.m_d;
+    prepared[5] = t3;
+    prepared[6] = p.g;
+    prepared[7] = p.m_c;
+    prepared[8] = t5;
+    prepared[9] = t6;
+    prepared[10] = t8;
+    prepared[11] = t9;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, t0, t2, p.m_d, t3, p.g, p.m_c, t5, t6, t8, t9));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_d);
+  ::mechgen::store_if_ok(status, prepared[5], t3);
+  ::mechgen::store_if_ok(status, prepared[6], p.g);
+  ::mechgen::store_if_ok(status, prepared[7], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[8], t5);
+  ::mechgen::store_if_ok(status, prepared[9], t6);
+  ::mechgen::store_if_ok(status, prepared[10], t8);
+  ::mechgen::store_if_ok(status, prepared[11], t9);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_task's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_task with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_task(const Params<T>& p, InverseDynamicsTaskPrepared<T>& prepared) noexcept {
+  InverseDynamicsTaskPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_task_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_task and its details again, reading prepare_inverse_dynamics_task's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps.
+/// in:  x [m], y [m], x_d [m/s], y_d [m/s], x_dd [m/s^2], y_dd [m/s^2]
+/// out: Q1, Q2, lambda1, lambda2 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 4>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T y = in[1];
+  const T x = in[0];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  const T x_dd = in[4];
+  const T prepared5 = prepared[5];
+  const T y_dd = in[5];
+  const T prepared6 = prepared[6];
+  const T prepared8 = prepared[8];
+  const T x_d = in[2];
+  const T y_d = in[3];
+  const T prepared7 = prepared[7];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared4 = prepared[4];
+  const T prepared11 = prepared[11];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = y * y;
+  const T t1 = x - prepared1;
+  const T t2 = t1 * t1;
+  const T t3 = t0 + t2;
+  const T t4 = t3 + prepared3;
+  const T t5 = t3 * prepared2;
+  const T t6 = sqrt(t5);
+  const ::mechgen::condition<T> singular_t6 = t6 == T(0);
+  singular = ::mechgen::either(singular, singular_t6);
+  const T t7 = t4 / t6;
+  const T t8 = t7 * T(-0.5);
+  const T t9 = acos(t8);
+  const T t10 = prepared0 * y;
+  const T t11 = t10 * T(-2);
+  const T t12 = prepared1 - x;
+  const T t13 = prepared0 * t12;
+  const T t14 = T(2) * t13;
+  const T t15 = atan2(t11, t14);
+  const T t16 = t9 + t15;
+  const T t17 = sin(t16);
+  const T t18 = prepared0 * t17;
+  const T t19 = t18 - y;
+  const T t20 = x_dd * prepared5;
+  const T t21 = t19 * t20;
+  const T t22 = y_dd + prepared6;
+  const T t23 = t22 * prepared5;
+  const T t24 = cos(t16);
+  const T t25 = t24 * prepared0;
+  const T t26 = t25 - x;
+  const T t27 = t26 + prepared1;
+  const T t28 = t23 * t27;
+  const T t29 = t21 - t28;
+  const T t30 = -x - prepared1;
+  const T t31 = prepared0 * t30;
+  const T t32 = T(2) * t31;
+  const T t33 = atan2(t11, t32);
+  const T t34 = x + prepared1;
+  const T t35 = t34 * t34;
+  const T t36 = t35 + t0;
+  const T t37 = prepared3 + t36;
+  const T t38 = prepared2 * t36;
+  const T t39 = sqrt(t38);
+  const ::mechgen::condition<T> singular_t39 = t39 == T(0);
+  singular = ::mechgen::either(singular, singular_t39);
+  const T t40 = t37 / t39;
+  const T t41 = t40 * T(-0.5);
+  const T t42 = acos(t41);
+  const T t43 = t33 - t42;
+  const T t44 = cos(t43);
+  const T t45 = prepared0 * t44;
+  const T t46 = t45 - x;
+  const T t47 = t46 - prepared1;
+  const T t48 = t47 * t47;
+  const T t49 = sin(t43);
+  const T t50 = prepared0 * t49;
+  const T t51 = y - t50;
+  const T t52 = t51 * t51;
+  const T t53 = t48 + t52;
+  const T t54 = t27 * t27;
+  const T t55 = t19 * t19;
+  const T t56 = t54 + t55;
+  const T t57 = t53 * t56;
+  const T t58 = t19 * t47;
+  const T t59 = t27 * t51;
+  const T t60 = t58 + t59;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t60, t57));
+  const T t61 = T(1) / t60;
+  const T t62 = t29 * t61;
+  const T t63 = t44 * t51;
+  const T t64 = t49 * t47;
+  const T t65 = t63 + t64;
+  const T t66 = prepared0 * t65;
+  const T t67 = t62 * t66;
+  const T t68 = t44 * prepared8;
+  const T t69 = t49 * t51;
+  const T t70 = t44 * t47;
+  const T t71 = t69 - t70;
+  const T t72 = prepared0 * t71;
+  const T t73 = t49 * t49;
+  const T t74 = t44 * t44;
+  const T t75 = t73 + t74;
+  const T t76 = t75 * prepared2;
+  const T t77 = t72 + t76;
+  const T t78 = x_d * t47;
+  const T t79 = y_d * t51;
+  const T t80 = t78 - t79;
+  const T t81 = t66 * t66;
+  const T t82 = t81 + t53;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t66, t82));
+  const T t83 = T(1) / t66;
+  const T t84 = t80 * t83;
+  const T t85 = t77 * t84;
+  const T t86 = y_d * t44;
+  const T t87 = x_d * t49;
+  const T t88 = t86 - t87;
+  const T t89 = t88 * prepared0;
+  const T t90 = -t85 - t89;
+  const T t91 = t90 * t84;
+  const T t92 = y_dd * t51;
+  const T t93 = t84 * t50;
+  const T t94 = x_d - t93;
+  const T t95 = x_d * t94;
+  const T t96 = x_dd * t47;
+  const T t97 = t84 * t45;
+  const T t98 = y_d + t97;
+  const T t99 = y_d * t98;
+  const T t100 = t91 - t92 - t95 + t96 - t99;
+  const T t101 = t100 * t83;
+  const T t102 = t75 * prepared9;
+  const T t103 = prepared7 * t102;
+  const T t104 = t75 * t75;
+  const T t105 = t104 * prepared10;
+  const T t106 = t76 * prepared4;
+  const T t107 = t106 * T(0.5);
+  const T t108 = t103 + t105 + t107;
+  const T t109 = t101 * t108;
+  const T t110 = t45 * prepared11;
+  const T t111 = t110 * T(0.5);
+  const T t112 = t68 - t67 - t109 + t111;
+  const T t113 = t25 * prepared11;
+  const T t114 = t113 * T(0.5);
+  const T t115 = t23 * t47;
+  const T t116 = t51 * t20;
+  const T t117 = t115 + t116;
+  const T t118 = t117 * t61;
+  const T t119 = t17 * t27;
+  const T t120 = t24 * t19;
+  const T t121 = t119 - t120;
+  const T t122 = prepared0 * t121;
+  const T t123 = t118 * t122;
+  const T t124 = y_d * t19;
+  const T t125 = x_d * t27;
+  const T t126 = t124 + t125;
+  const T t127 = t122 * t122;
+  const T t128 = t127 + t56;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t122, t128));
+  const T t129 = T(1) / t122;
+  const T t130 = t126 * t129;
+  const T t131 = t130 * t18;
+  const T t132 = x_d - t131;
+  const T t133 = x_d * t132;
+  const T t134 = t17 * t19;
+  const T t135 = t24 * t27;
+  const T t136 = t134 + t135;
+  const T t137 = prepared0 * t136;
+  const T t138 = t17 * t17;
+  const T t139 = t24 * t24;
+  const T t140 = t138 + t139;
+  const T t141 = prepared2 * t140;
+  const T t142 = t141 - t137;
+  const T t143 = t142 * t130;
+  const T t144 = t24 * y_d;
+  const T t145 = t17 * x_d;
+  const T t146 = t144 - t145;
+  const T t147 = prepared0 * t146;
+  const T t148 = t143 + t147;
+  const T t149 = t130 * t148;
+  const T t150 = x_dd * t27;
+  const T t151 = t130 * t25;
+  const T t152 = t151 + y_d;
+  const T t153 = y_d * t152;
+  const T t154 = y_dd * t19;
+  const T t155 = t133 + t149 - t150 + t153 - t154;
+  const T t156 = t155 * t129;
+  const T t157 = prepared9 * t140;
+  const T t158 = t157 * prepared7;
+  const T t159 = t140 * t140;
+  const T t160 = t159 * prepared10;
+  const T t161 = t141 * prepared4;
+  const T t162 = t161 * T(0.5);
+  const T t163 = t158 + t160 + t162;
+  const T t164 = t156 * t163;
+  const T t165 = t24 * prepared8;
+  const T t166 = t114 - t123 + t164 + t165;
+  const T t167 = t62 * T(-0.5);
+  const T t168 = t118 * T(-0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t112, t166, t167, t168), singular)))) {
+    out[0] = t112;
+    out[1] = t166;
+    out[2] = t167;
+    out[3] = t168;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t8 >= T(-1) && t8 <= T(1)), singular_t6));
+  outside = ::mechgen::either(outside, !(t38 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t41 >= T(-1) && t41 <= T(1)), singular_t39));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t112, t166, t167, t168));
+  ::mechgen::store_if_ok(status, out[0], t112);
+  ::mechgen::store_if_ok(status, out[1], t166);
+  ::mechgen::store_if_ok(status, out[2], t167);
+  ::mechgen::store_if_ok(status, out[3], t168);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

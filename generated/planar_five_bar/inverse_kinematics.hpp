@@ -86,4 +86,117 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   return status;
 }
 
+/// inverse_kinematics's prepared form: the 4 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseKinematicsPrepared : std::array<T, 4> {};
+
+namespace detail {
+
+/// body's 4 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_kinematics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.L_p * p.L_p;
+  const T t1 = p.L_d * p.L_d;
+  const T t2 = t0 - t1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, t0, t2)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = t0;
+    prepared[3] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, t0, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_kinematics(const Params<T>& p, InverseKinematicsPrepared<T>& prepared) noexcept {
+  InverseKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_kinematics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_kinematics and its details again, reading prepare_inverse_kinematics's values instead of Params.
+
+/// The actuated coordinates that place the dependent (task) coordinates, closed form.
+/// in:  x [m], y [m]
+/// out: th1 [rad], th2 [rad] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepared<T>& prepared, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T y = in[1];
+  const T x = in[0];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  using std::acos;
+  using std::atan2;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared0 * y;
+  const T t1 = t0 * T(-2);
+  const T t2 = -x - prepared1;
+  const T t3 = prepared0 * t2;
+  const T t4 = T(2) * t3;
+  const T t5 = atan2(t1, t4);
+  const T t6 = x + prepared1;
+  const T t7 = t6 * t6;
+  const T t8 = y * y;
+  const T t9 = t7 + t8;
+  const T t10 = prepared3 + t9;
+  const T t11 = prepared2 * t9;
+  const T t12 = sqrt(t11);
+  const ::mechgen::condition<T> singular_t12 = t12 == T(0);
+  singular = ::mechgen::either(singular, singular_t12);
+  const T t13 = t10 / t12;
+  const T t14 = t13 * T(-0.5);
+  const T t15 = acos(t14);
+  const T t16 = t5 - t15;
+  const T t17 = x - prepared1;
+  const T t18 = t17 * t17;
+  const T t19 = t8 + t18;
+  const T t20 = t19 + prepared3;
+  const T t21 = t19 * prepared2;
+  const T t22 = sqrt(t21);
+  const ::mechgen::condition<T> singular_t22 = t22 == T(0);
+  singular = ::mechgen::either(singular, singular_t22);
+  const T t23 = t20 / t22;
+  const T t24 = t23 * T(-0.5);
+  const T t25 = acos(t24);
+  const T t26 = prepared1 - x;
+  const T t27 = prepared0 * t26;
+  const T t28 = T(2) * t27;
+  const T t29 = atan2(t1, t28);
+  const T t30 = t25 + t29;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t16, t30), singular)))) {
+    out[0] = t16;
+    out[1] = t30;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t11 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t14 >= T(-1) && t14 <= T(1)), singular_t12));
+  outside = ::mechgen::either(outside, !(t21 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(-1) && t24 <= T(1)), singular_t22));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t16, t30));
+  ::mechgen::store_if_ok(status, out[0], t16);
+  ::mechgen::store_if_ok(status, out[1], t30);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -135,4 +135,163 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_velocity's prepared form: the 4 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseVelocityPrepared : std::array<T, 4> {};
+
+namespace detail {
+
+/// body's 4 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.L_p * p.L_p;
+  const T t1 = p.L_d * p.L_d;
+  const T t2 = t0 - t1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, t0, t2)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = t0;
+    prepared[3] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, t0, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], t0);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_velocity(const Params<T>& p, InverseVelocityPrepared<T>& prepared) noexcept {
+  InverseVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_velocity and its details again, reading prepare_inverse_velocity's values instead of Params.
+
+/// The actuated rates that produce given task rates at a pose.
+/// in:  x [m], y [m], x_d [m/s], y_d [m/s]
+/// out: th1_d [rad/s], th2_d [rad/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_velocity(const InverseVelocityPrepared<T>& prepared, const std::array<T, 4>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T y = in[1];
+  const T x = in[0];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  const T x_d = in[2];
+  const T y_d = in[3];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared0 * y;
+  const T t1 = t0 * T(-2);
+  const T t2 = -x - prepared1;
+  const T t3 = prepared0 * t2;
+  const T t4 = T(2) * t3;
+  const T t5 = atan2(t1, t4);
+  const T t6 = x + prepared1;
+  const T t7 = t6 * t6;
+  const T t8 = y * y;
+  const T t9 = t7 + t8;
+  const T t10 = prepared3 + t9;
+  const T t11 = prepared2 * t9;
+  const T t12 = sqrt(t11);
+  const ::mechgen::condition<T> singular_t12 = t12 == T(0);
+  singular = ::mechgen::either(singular, singular_t12);
+  const T t13 = t10 / t12;
+  const T t14 = t13 * T(-0.5);
+  const T t15 = acos(t14);
+  const T t16 = t5 - t15;
+  const T t17 = cos(t16);
+  const T t18 = prepared0 * t17;
+  const T t19 = t18 - x;
+  const T t20 = t19 - prepared1;
+  const T t21 = t20 * t20;
+  const T t22 = sin(t16);
+  const T t23 = prepared0 * t22;
+  const T t24 = y - t23;
+  const T t25 = t24 * t24;
+  const T t26 = t17 * t24;
+  const T t27 = t22 * t20;
+  const T t28 = t26 + t27;
+  const T t29 = prepared0 * t28;
+  const T t30 = t29 * t29;
+  const T t31 = t21 + t25 + t30;
+  const T t32 = x_d * t20;
+  const T t33 = y_d * t24;
+  const T t34 = t32 - t33;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t29, t31));
+  const T t35 = t34 / t29;
+  const T t36 = -t35;
+  const T t37 = x - prepared1;
+  const T t38 = t37 * t37;
+  const T t39 = t8 + t38;
+  const T t40 = t39 + prepared3;
+  const T t41 = t39 * prepared2;
+  const T t42 = sqrt(t41);
+  const ::mechgen::condition<T> singular_t42 = t42 == T(0);
+  singular = ::mechgen::either(singular, singular_t42);
+  const T t43 = t40 / t42;
+  const T t44 = t43 * T(-0.5);
+  const T t45 = acos(t44);
+  const T t46 = prepared1 - x;
+  const T t47 = prepared0 * t46;
+  const T t48 = T(2) * t47;
+  const T t49 = atan2(t1, t48);
+  const T t50 = t45 + t49;
+  const T t51 = cos(t50);
+  const T t52 = t51 * prepared0;
+  const T t53 = t52 - x;
+  const T t54 = t53 + prepared1;
+  const T t55 = t54 * t54;
+  const T t56 = sin(t50);
+  const T t57 = prepared0 * t56;
+  const T t58 = t57 - y;
+  const T t59 = t58 * t58;
+  const T t60 = t56 * t54;
+  const T t61 = t51 * t58;
+  const T t62 = t60 - t61;
+  const T t63 = prepared0 * t62;
+  const T t64 = t63 * t63;
+  const T t65 = t55 + t59 + t64;
+  const T t66 = y_d * t58;
+  const T t67 = x_d * t54;
+  const T t68 = t66 + t67;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t63, t65));
+  const T t69 = t68 / t63;
+  const T t70 = -t69;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t36, t70), singular)))) {
+    out[0] = t36;
+    out[1] = t70;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t11 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t14 >= T(-1) && t14 <= T(1)), singular_t12));
+  outside = ::mechgen::either(outside, !(t41 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t44 >= T(-1) && t44 <= T(1)), singular_t42));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t36, t70));
+  ::mechgen::store_if_ok(status, out[0], t36);
+  ::mechgen::store_if_ok(status, out[1], t70);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -84,4 +84,110 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   return status;
 }
 
+/// jacobians's prepared form: the 2 values of its arithmetic that depend on the parameters
+/// alone. prepare_jacobians computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of jacobians that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct JacobiansPrepared : std::array<T, 2> {};
+
+namespace detail {
+
+/// body's 2 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status jacobians_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes jacobians's prepared values from the parameters: Status::ok, or the status every call
+/// of jacobians with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_jacobians(const Params<T>& p, JacobiansPrepared<T>& prepared) noexcept {
+  JacobiansPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::jacobians_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// jacobians and its details again, reading prepare_jacobians's values instead of Params.
+
+/// The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose.
+/// in:  th1 [rad], th2 [rad], x [m], y [m]
+/// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_2_1, Gamma_ind_2_2 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> jacobians(const JacobiansPrepared<T>& prepared, const std::array<T, 4>& in, std::array<T, 8>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T x = in[2];
+  const T prepared1 = prepared[1];
+  const T y = in[3];
+  const T th2 = in[1];
+  using std::cos;
+  using std::sin;
+  const T t0 = cos(th1);
+  const T t1 = prepared0 * t0;
+  const T t2 = t1 - x;
+  const T t3 = prepared1 - t2;
+  const T t4 = T(2) * t3;
+  const T t5 = sin(th1);
+  const T t6 = prepared0 * t5;
+  const T t7 = y - t6;
+  const T t8 = t7 * T(2);
+  const T t9 = cos(th2);
+  const T t10 = prepared0 * t9;
+  const T t11 = t10 - x;
+  const T t12 = -prepared1 - t11;
+  const T t13 = t12 * T(2);
+  const T t14 = sin(th2);
+  const T t15 = prepared0 * t14;
+  const T t16 = y - t15;
+  const T t17 = t16 * T(2);
+  const T t18 = t2 - prepared1;
+  const T t19 = t18 * t5;
+  const T t20 = t6 - y;
+  const T t21 = t20 * t0;
+  const T t22 = t21 - t19;
+  const T t23 = prepared0 * t22;
+  const T t24 = T(2) * t23;
+  const T t25 = prepared1 + t11;
+  const T t26 = t14 * t25;
+  const T t27 = t15 - y;
+  const T t28 = t27 * t9;
+  const T t29 = t28 - t26;
+  const T t30 = t29 * prepared0;
+  const T t31 = T(2) * t30;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31)))) {
+    out[0] = t4;
+    out[1] = t8;
+    out[2] = t13;
+    out[3] = t17;
+    out[4] = t24;
+    out[5] = T(0);
+    out[6] = T(0);
+    out[7] = t31;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t4, t8, t13, t17, t24, T(0), T(0), t31));
+  ::mechgen::store_if_ok(status, out[0], t4);
+  ::mechgen::store_if_ok(status, out[1], t8);
+  ::mechgen::store_if_ok(status, out[2], t13);
+  ::mechgen::store_if_ok(status, out[3], t17);
+  ::mechgen::store_if_ok(status, out[4], t24);
+  ::mechgen::store_if_ok(status, out[5], T(0));
+  ::mechgen::store_if_ok(status, out[6], T(0));
+  ::mechgen::store_if_ok(status, out[7], t31);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

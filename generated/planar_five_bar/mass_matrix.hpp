@@ -133,4 +133,176 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   return status;
 }
 
+/// mass_matrix's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_mass_matrix computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of mass_matrix that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct MassMatrixPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status mass_matrix_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.d_c * p.d_c;
+  const T t1 = t0 * p.m_c;
+  const T t2 = p.I_c - t1;
+  const T t3 = p.L_p * p.L_p;
+  const T t4 = p.m_e + p.m_d;
+  const T t5 = -p.m_e - p.m_d;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, p.m_c, t2, p.L_p, t3, p.m_d, p.d, t4, t5)))) {
+    prepared[0] = t0;
+    prepared[1] = p.m_c;
+    prepared[2] = t2;
+    prepared[3] = p.L_p;
+    prepared[4] = t3;
+    prepared[5] = p.m_d;
+    prepared[6] = p.d;
+    prepared[7] = t4;
+    prepared[8] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, p.m_c, t2, p.L_p, t3, p.m_d, p.d, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], p.m_d);
+  ::mechgen::store_if_ok(status, prepared[6], p.d);
+  ::mechgen::store_if_ok(status, prepared[7], t4);
+  ::mechgen::store_if_ok(status, prepared[8], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes mass_matrix's prepared values from the parameters: Status::ok, or the status every call
+/// of mass_matrix with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_mass_matrix(const Params<T>& p, MassMatrixPrepared<T>& prepared) noexcept {
+  MassMatrixPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::mass_matrix_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// mass_matrix and its details again, reading prepare_mass_matrix's values instead of Params.
+
+/// The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major).
+/// in:  th1 [rad], th2 [rad], x [m], y [m]
+/// out: M_1_1, M_1_2, M_2_1, M_2_2 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> mass_matrix(const MassMatrixPrepared<T>& prepared, const std::array<T, 4>& in, std::array<T, 4>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared3 = prepared[3];
+  const T x = in[2];
+  const T prepared6 = prepared[6];
+  const T y = in[3];
+  const T th2 = in[1];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  using std::cos;
+  using std::sin;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = t0 * t0;
+  const T t2 = cos(th1);
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared0 * t4;
+  const T t6 = t5 * prepared1;
+  const T t7 = t4 * t4;
+  const T t8 = t7 * prepared2;
+  const T t9 = prepared4 * t4;
+  const T t10 = t9 * prepared5;
+  const T t11 = t10 * T(0.5);
+  const T t12 = prepared3 * t2;
+  const T t13 = t12 - x;
+  const T t14 = t13 - prepared6;
+  const T t15 = t14 * t0;
+  const T t16 = prepared3 * t0;
+  const T t17 = t16 - y;
+  const T t18 = t17 * t2;
+  const T t19 = t15 - t18;
+  const T t20 = t19 * prepared3;
+  const T t21 = cos(th2);
+  const T t22 = prepared3 * t21;
+  const T t23 = t22 - x;
+  const T t24 = prepared6 + t23;
+  const T t25 = t20 * t24;
+  const T t26 = t17 * t17;
+  const T t27 = t14 * t14;
+  const T t28 = t26 + t27;
+  const T t29 = t24 * t24;
+  const T t30 = sin(th2);
+  const T t31 = prepared3 * t30;
+  const T t32 = t31 - y;
+  const T t33 = t32 * t32;
+  const T t34 = t29 + t33;
+  const T t35 = t28 * t34;
+  const T t36 = t17 * t24;
+  const T t37 = t32 * t14;
+  const T t38 = t36 - t37;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t38, t35));
+  const T t39 = T(1) / t38;
+  const T t40 = t25 * t39;
+  const T t41 = t40 * t40;
+  const T t42 = t32 * t20;
+  const T t43 = t42 * t39;
+  const T t44 = t43 * t43;
+  const T t45 = t41 + t44;
+  const T t46 = t45 * prepared7;
+  const T t47 = t6 + t8 + t11 + t46;
+  const T t48 = t30 * t24;
+  const T t49 = t32 * t21;
+  const T t50 = t48 - t49;
+  const T t51 = t50 * prepared3;
+  const T t52 = t17 * t51;
+  const T t53 = t52 * t39;
+  const T t54 = t43 * t53;
+  const T t55 = t14 * t51;
+  const T t56 = t55 * t39;
+  const T t57 = t40 * t56;
+  const T t58 = t54 + t57;
+  const T t59 = t58 * prepared8;
+  const T t60 = t30 * t30;
+  const T t61 = t21 * t21;
+  const T t62 = t60 + t61;
+  const T t63 = prepared4 * t62;
+  const T t64 = t63 * prepared5;
+  const T t65 = t64 * T(0.5);
+  const T t66 = prepared0 * t62;
+  const T t67 = t66 * prepared1;
+  const T t68 = t62 * t62;
+  const T t69 = t68 * prepared2;
+  const T t70 = t56 * t56;
+  const T t71 = t53 * t53;
+  const T t72 = t70 + t71;
+  const T t73 = t72 * prepared7;
+  const T t74 = t65 + t67 + t69 + t73;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t47, t59, t59, t74), singular)))) {
+    out[0] = t47;
+    out[1] = t59;
+    out[2] = t59;
+    out[3] = t74;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t47, t59, t59, t74));
+  ::mechgen::store_if_ok(status, out[0], t47);
+  ::mechgen::store_if_ok(status, out[1], t59);
+  ::mechgen::store_if_ok(status, out[2], t59);
+  ::mechgen::store_if_ok(status, out[3], t74);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -84,6 +84,18 @@ extern "C" size_t mechgen_planar_five_bar_closure_batch_d(const double* param, s
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_closure_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_closure_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::closure(mechgen::planar_five_bar::ClosurePrepared<double>{load<double, 3>(prepared)}, load<double, 4>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::closure(params_or_defaults(param), load<float, 4>(in), result));
@@ -111,6 +123,18 @@ extern "C" size_t mechgen_planar_five_bar_closure_batch_f(const float* param, si
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_closure_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_closure_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::closure(mechgen::planar_five_bar::ClosurePrepared<float>{load<float, 3>(prepared)}, load<float, 4>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_d(const double* param, const double* in, double* out) {
@@ -142,6 +166,18 @@ extern "C" size_t mechgen_planar_five_bar_jacobians_batch_d(const double* param,
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_jacobians_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 8> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(mechgen::planar_five_bar::JacobiansPrepared<double>{load<double, 2>(prepared)}, load<double, 4>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 8> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(params_or_defaults(param), load<float, 4>(in), result));
@@ -169,6 +205,18 @@ extern "C" size_t mechgen_planar_five_bar_jacobians_batch_f(const float* param, 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_jacobians_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 8> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(mechgen::planar_five_bar::JacobiansPrepared<float>{load<float, 2>(prepared)}, load<float, 4>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_d(const double* param, const double* in, double* out) {
@@ -200,6 +248,18 @@ extern "C" size_t mechgen_planar_five_bar_singularity_batch_d(const double* para
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_singularity_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_singularity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::singularity(mechgen::planar_five_bar::SingularityPrepared<double>{load<double, 2>(prepared)}, load<double, 4>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_singularity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::singularity(params_or_defaults(param), load<float, 4>(in), result));
@@ -227,6 +287,18 @@ extern "C" size_t mechgen_planar_five_bar_singularity_batch_f(const float* param
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_singularity_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_singularity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::singularity(mechgen::planar_five_bar::SingularityPrepared<float>{load<float, 2>(prepared)}, load<float, 4>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -258,6 +330,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_kinematics_batch_d(const doubl
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_inverse_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(mechgen::planar_five_bar::InverseKinematicsPrepared<double>{load<double, 4>(prepared)}, load<double, 2>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(params_or_defaults(param), load<float, 2>(in), result));
@@ -287,6 +371,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_kinematics_batch_f(const float
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_inverse_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(mechgen::planar_five_bar::InverseKinematicsPrepared<float>{load<float, 4>(prepared)}, load<float, 2>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<double, 2>(in), result));
@@ -314,6 +410,26 @@ extern "C" int mechgen_planar_five_bar_forward_kinematics_warm_d(const double* p
   return store(status, result, out);
 }
 
+extern "C" int mechgen_planar_five_bar_forward_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(mechgen::planar_five_bar::ForwardKinematicsPrepared<double>{load<double, 3>(prepared)}, load<double, 2>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_kinematics(mechgen::planar_five_bar::ForwardKinematicsPrepared<double>{load<double, 3>(prepared)}, load<double, 2>(in), load<double, 2>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_forward_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<float, 2>(in), result));
@@ -338,6 +454,26 @@ extern "C" int mechgen_planar_five_bar_forward_kinematics_warm_f(const float* pa
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_kinematics(params_or_defaults(param), load<float, 2>(in), load<float, 2>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(mechgen::planar_five_bar::ForwardKinematicsPrepared<float>{load<float, 3>(prepared)}, load<float, 2>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_kinematics(mechgen::planar_five_bar::ForwardKinematicsPrepared<float>{load<float, 3>(prepared)}, load<float, 2>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -370,6 +506,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_velocity_batch_d(const double*
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_inverse_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(mechgen::planar_five_bar::InverseVelocityPrepared<double>{load<double, 4>(prepared)}, load<double, 4>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_inverse_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(params_or_defaults(param), load<float, 4>(in), result));
@@ -397,6 +545,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_velocity_batch_f(const float* 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(mechgen::planar_five_bar::InverseVelocityPrepared<float>{load<float, 4>(prepared)}, load<float, 4>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -428,6 +588,18 @@ extern "C" size_t mechgen_planar_five_bar_forward_velocity_batch_d(const double*
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_forward_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(mechgen::planar_five_bar::ForwardVelocityPrepared<double>{load<double, 2>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_forward_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(params_or_defaults(param), load<float, 6>(in), result));
@@ -455,6 +627,18 @@ extern "C" size_t mechgen_planar_five_bar_forward_velocity_batch_f(const float* 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_forward_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(mechgen::planar_five_bar::ForwardVelocityPrepared<float>{load<float, 2>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -486,6 +670,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_acceleration_batch_d(const dou
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_inverse_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(mechgen::planar_five_bar::InverseAccelerationPrepared<double>{load<double, 4>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(params_or_defaults(param), load<float, 6>(in), result));
@@ -513,6 +709,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_acceleration_batch_f(const flo
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(mechgen::planar_five_bar::InverseAccelerationPrepared<float>{load<float, 4>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -544,6 +752,18 @@ extern "C" size_t mechgen_planar_five_bar_forward_acceleration_batch_d(const dou
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_forward_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(mechgen::planar_five_bar::ForwardAccelerationPrepared<double>{load<double, 3>(prepared)}, load<double, 8>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_forward_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(params_or_defaults(param), load<float, 8>(in), result));
@@ -571,6 +791,18 @@ extern "C" size_t mechgen_planar_five_bar_forward_acceleration_batch_f(const flo
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_forward_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(mechgen::planar_five_bar::ForwardAccelerationPrepared<float>{load<float, 3>(prepared)}, load<float, 8>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -602,6 +834,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_batch_d(const double*
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(mechgen::planar_five_bar::InverseDynamicsPrepared<double>{load<double, 11>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(params_or_defaults(param), load<float, 12>(in), result));
@@ -629,6 +873,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_batch_f(const float* 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(mechgen::planar_five_bar::InverseDynamicsPrepared<float>{load<float, 11>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -660,6 +916,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_task_batch_d(const do
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(mechgen::planar_five_bar::InverseDynamicsTaskPrepared<double>{load<double, 12>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(params_or_defaults(param), load<float, 6>(in), result));
@@ -689,6 +957,18 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_task_batch_f(const fl
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(mechgen::planar_five_bar::InverseDynamicsTaskPrepared<float>{load<float, 12>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<double, 6>(in), result));
@@ -716,6 +996,26 @@ extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_warm_d(const doubl
   return store(status, result, out);
 }
 
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(mechgen::planar_five_bar::InverseDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_dynamics_joint(mechgen::planar_five_bar::InverseDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), load<double, 2>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<float, 6>(in), result));
@@ -740,6 +1040,26 @@ extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_warm_f(const float
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::inverse_dynamics_joint(params_or_defaults(param), load<float, 6>(in), load<float, 2>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(mechgen::planar_five_bar::InverseDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_dynamics_joint(mechgen::planar_five_bar::InverseDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -772,6 +1092,18 @@ extern "C" size_t mechgen_planar_five_bar_mass_matrix_batch_d(const double* para
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_mass_matrix_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(mechgen::planar_five_bar::MassMatrixPrepared<double>{load<double, 9>(prepared)}, load<double, 4>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_mass_matrix_f(const float* param, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(params_or_defaults(param), load<float, 4>(in), result));
@@ -799,6 +1131,18 @@ extern "C" size_t mechgen_planar_five_bar_mass_matrix_batch_f(const float* param
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_mass_matrix_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(mechgen::planar_five_bar::MassMatrixPrepared<float>{load<float, 9>(prepared)}, load<float, 4>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -830,6 +1174,18 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_batch_d(const double*
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_forward_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(mechgen::planar_five_bar::ForwardDynamicsPrepared<double>{load<double, 11>(prepared)}, load<double, 10>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(params_or_defaults(param), load<float, 10>(in), result));
@@ -859,6 +1215,18 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_batch_f(const float* 
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_forward_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(mechgen::planar_five_bar::ForwardDynamicsPrepared<float>{load<float, 11>(prepared)}, load<float, 10>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<double, 6>(in), result));
@@ -886,6 +1254,26 @@ extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_warm_d(const doubl
   return store(status, result, out);
 }
 
+extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(mechgen::planar_five_bar::ForwardDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_dynamics_joint(mechgen::planar_five_bar::ForwardDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), load<double, 2>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<float, 6>(in), result));
@@ -910,6 +1298,26 @@ extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_warm_f(const float
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::planar_five_bar::forward_dynamics_joint(params_or_defaults(param), load<float, 6>(in), load<float, 2>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(mechgen::planar_five_bar::ForwardDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_dynamics_joint(mechgen::planar_five_bar::ForwardDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), load<float, 2>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -942,6 +1350,18 @@ extern "C" size_t mechgen_planar_five_bar_static_forces_batch_d(const double* pa
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_static_forces_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(mechgen::planar_five_bar::StaticForcesPrepared<double>{load<double, 7>(prepared)}, load<double, 2>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(params_or_defaults(param), load<float, 2>(in), result));
@@ -969,6 +1389,18 @@ extern "C" size_t mechgen_planar_five_bar_static_forces_batch_f(const float* par
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_static_forces_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(mechgen::planar_five_bar::StaticForcesPrepared<float>{load<float, 7>(prepared)}, load<float, 2>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_energy_d(const double* param, const double* in, double* out) {
@@ -1000,6 +1432,18 @@ extern "C" size_t mechgen_planar_five_bar_energy_batch_d(const double* param, si
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_energy_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_energy_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::energy(mechgen::planar_five_bar::EnergyPrepared<double>{load<double, 9>(prepared)}, load<double, 8>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::energy(params_or_defaults(param), load<float, 8>(in), result));
@@ -1027,6 +1471,18 @@ extern "C" size_t mechgen_planar_five_bar_energy_batch_f(const float* param, siz
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_energy_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_energy_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::energy(mechgen::planar_five_bar::EnergyPrepared<float>{load<float, 9>(prepared)}, load<float, 8>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_power_d(const double* param, const double* in, double* out) {
@@ -1058,6 +1514,18 @@ extern "C" size_t mechgen_planar_five_bar_power_batch_d(const double* param, siz
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_power_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_power_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::power(mechgen::planar_five_bar::PowerPrepared<double>{load<double, 11>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_power_f(const float* param, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::power(params_or_defaults(param), load<float, 12>(in), result));
@@ -1085,6 +1553,18 @@ extern "C" size_t mechgen_planar_five_bar_power_batch_f(const float* param, size
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_power_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_power_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::power(mechgen::planar_five_bar::PowerPrepared<float>{load<float, 11>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_d(const double* param, const double* in, double* out) {
@@ -1116,6 +1596,18 @@ extern "C" size_t mechgen_planar_five_bar_rod_tension_batch_d(const double* para
 #endif
 }
 
+extern "C" int mechgen_planar_five_bar_rod_tension_prepare_d(const double* param, double* prepared) {
+  mechgen::planar_five_bar::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(mechgen::planar_five_bar::RodTensionPrepared<double>{load<double, 7>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_planar_five_bar_rod_tension_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(params_or_defaults(param), load<float, 6>(in), result));
@@ -1143,6 +1635,18 @@ extern "C" size_t mechgen_planar_five_bar_rod_tension_batch_f(const float* param
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_planar_five_bar_rod_tension_prepare_f(const float* param, float* prepared) {
+  mechgen::planar_five_bar::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_planar_five_bar_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(mechgen::planar_five_bar::RodTensionPrepared<float>{load<float, 7>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 namespace {
@@ -1189,43 +1693,62 @@ const char* const parameter_names[] = {"d", "L_p", "L_d", "m_c", "d_c", "I_c", "
 
 const mechgen_kernel_info kernels[] = {
     {"closure", 4, 2, closure_inputs, closure_outputs, mechgen_planar_five_bar_closure_d, mechgen_planar_five_bar_closure_f, mechgen_planar_five_bar_closure_batch_d,
-     mechgen_planar_five_bar_closure_batch_f},
+     mechgen_planar_five_bar_closure_batch_f, 3, mechgen_planar_five_bar_closure_prepare_d, mechgen_planar_five_bar_closure_prepare_f,
+     mechgen_planar_five_bar_closure_prepared_d, mechgen_planar_five_bar_closure_prepared_f},
     {"jacobians", 4, 8, jacobians_inputs, jacobians_outputs, mechgen_planar_five_bar_jacobians_d, mechgen_planar_five_bar_jacobians_f, mechgen_planar_five_bar_jacobians_batch_d,
-     mechgen_planar_five_bar_jacobians_batch_f},
+     mechgen_planar_five_bar_jacobians_batch_f, 2, mechgen_planar_five_bar_jacobians_prepare_d, mechgen_planar_five_bar_jacobians_prepare_f,
+     mechgen_planar_five_bar_jacobians_prepared_d, mechgen_planar_five_bar_jacobians_prepared_f},
     {"singularity", 4, 3, singularity_inputs, singularity_outputs, mechgen_planar_five_bar_singularity_d, mechgen_planar_five_bar_singularity_f, mechgen_planar_five_bar_singularity_batch_d,
-     mechgen_planar_five_bar_singularity_batch_f},
+     mechgen_planar_five_bar_singularity_batch_f, 2, mechgen_planar_five_bar_singularity_prepare_d, mechgen_planar_five_bar_singularity_prepare_f,
+     mechgen_planar_five_bar_singularity_prepared_d, mechgen_planar_five_bar_singularity_prepared_f},
     {"inverse_kinematics", 2, 2, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_planar_five_bar_inverse_kinematics_d, mechgen_planar_five_bar_inverse_kinematics_f, mechgen_planar_five_bar_inverse_kinematics_batch_d,
-     mechgen_planar_five_bar_inverse_kinematics_batch_f},
+     mechgen_planar_five_bar_inverse_kinematics_batch_f, 4, mechgen_planar_five_bar_inverse_kinematics_prepare_d, mechgen_planar_five_bar_inverse_kinematics_prepare_f,
+     mechgen_planar_five_bar_inverse_kinematics_prepared_d, mechgen_planar_five_bar_inverse_kinematics_prepared_f},
     {"forward_kinematics", 2, 2, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_planar_five_bar_forward_kinematics_d, mechgen_planar_five_bar_forward_kinematics_f, mechgen_planar_five_bar_forward_kinematics_batch_d,
-     mechgen_planar_five_bar_forward_kinematics_batch_f},
+     mechgen_planar_five_bar_forward_kinematics_batch_f, 3, mechgen_planar_five_bar_forward_kinematics_prepare_d, mechgen_planar_five_bar_forward_kinematics_prepare_f,
+     mechgen_planar_five_bar_forward_kinematics_prepared_d, mechgen_planar_five_bar_forward_kinematics_prepared_f},
     {"inverse_velocity", 4, 2, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_planar_five_bar_inverse_velocity_d, mechgen_planar_five_bar_inverse_velocity_f, mechgen_planar_five_bar_inverse_velocity_batch_d,
-     mechgen_planar_five_bar_inverse_velocity_batch_f},
+     mechgen_planar_five_bar_inverse_velocity_batch_f, 4, mechgen_planar_five_bar_inverse_velocity_prepare_d, mechgen_planar_five_bar_inverse_velocity_prepare_f,
+     mechgen_planar_five_bar_inverse_velocity_prepared_d, mechgen_planar_five_bar_inverse_velocity_prepared_f},
     {"forward_velocity", 6, 2, forward_velocity_inputs, forward_velocity_outputs, mechgen_planar_five_bar_forward_velocity_d, mechgen_planar_five_bar_forward_velocity_f, mechgen_planar_five_bar_forward_velocity_batch_d,
-     mechgen_planar_five_bar_forward_velocity_batch_f},
+     mechgen_planar_five_bar_forward_velocity_batch_f, 2, mechgen_planar_five_bar_forward_velocity_prepare_d, mechgen_planar_five_bar_forward_velocity_prepare_f,
+     mechgen_planar_five_bar_forward_velocity_prepared_d, mechgen_planar_five_bar_forward_velocity_prepared_f},
     {"inverse_acceleration", 6, 2, inverse_acceleration_inputs, inverse_acceleration_outputs, mechgen_planar_five_bar_inverse_acceleration_d, mechgen_planar_five_bar_inverse_acceleration_f, mechgen_planar_five_bar_inverse_acceleration_batch_d,
-     mechgen_planar_five_bar_inverse_acceleration_batch_f},
+     mechgen_planar_five_bar_inverse_acceleration_batch_f, 4, mechgen_planar_five_bar_inverse_acceleration_prepare_d, mechgen_planar_five_bar_inverse_acceleration_prepare_f,
+     mechgen_planar_five_bar_inverse_acceleration_prepared_d, mechgen_planar_five_bar_inverse_acceleration_prepared_f},
     {"forward_acceleration", 8, 2, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_planar_five_bar_forward_acceleration_d, mechgen_planar_five_bar_forward_acceleration_f, mechgen_planar_five_bar_forward_acceleration_batch_d,
-     mechgen_planar_five_bar_forward_acceleration_batch_f},
+     mechgen_planar_five_bar_forward_acceleration_batch_f, 3, mechgen_planar_five_bar_forward_acceleration_prepare_d, mechgen_planar_five_bar_forward_acceleration_prepare_f,
+     mechgen_planar_five_bar_forward_acceleration_prepared_d, mechgen_planar_five_bar_forward_acceleration_prepared_f},
     {"inverse_dynamics", 12, 4, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_planar_five_bar_inverse_dynamics_d, mechgen_planar_five_bar_inverse_dynamics_f, mechgen_planar_five_bar_inverse_dynamics_batch_d,
-     mechgen_planar_five_bar_inverse_dynamics_batch_f},
+     mechgen_planar_five_bar_inverse_dynamics_batch_f, 11, mechgen_planar_five_bar_inverse_dynamics_prepare_d, mechgen_planar_five_bar_inverse_dynamics_prepare_f,
+     mechgen_planar_five_bar_inverse_dynamics_prepared_d, mechgen_planar_five_bar_inverse_dynamics_prepared_f},
     {"inverse_dynamics_task", 6, 4, inverse_dynamics_task_inputs, inverse_dynamics_task_outputs, mechgen_planar_five_bar_inverse_dynamics_task_d, mechgen_planar_five_bar_inverse_dynamics_task_f, mechgen_planar_five_bar_inverse_dynamics_task_batch_d,
-     mechgen_planar_five_bar_inverse_dynamics_task_batch_f},
+     mechgen_planar_five_bar_inverse_dynamics_task_batch_f, 12, mechgen_planar_five_bar_inverse_dynamics_task_prepare_d, mechgen_planar_five_bar_inverse_dynamics_task_prepare_f,
+     mechgen_planar_five_bar_inverse_dynamics_task_prepared_d, mechgen_planar_five_bar_inverse_dynamics_task_prepared_f},
     {"inverse_dynamics_joint", 6, 4, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_planar_five_bar_inverse_dynamics_joint_d, mechgen_planar_five_bar_inverse_dynamics_joint_f, mechgen_planar_five_bar_inverse_dynamics_joint_batch_d,
-     mechgen_planar_five_bar_inverse_dynamics_joint_batch_f},
+     mechgen_planar_five_bar_inverse_dynamics_joint_batch_f, 14, mechgen_planar_five_bar_inverse_dynamics_joint_prepare_d, mechgen_planar_five_bar_inverse_dynamics_joint_prepare_f,
+     mechgen_planar_five_bar_inverse_dynamics_joint_prepared_d, mechgen_planar_five_bar_inverse_dynamics_joint_prepared_f},
     {"mass_matrix", 4, 4, mass_matrix_inputs, mass_matrix_outputs, mechgen_planar_five_bar_mass_matrix_d, mechgen_planar_five_bar_mass_matrix_f, mechgen_planar_five_bar_mass_matrix_batch_d,
-     mechgen_planar_five_bar_mass_matrix_batch_f},
+     mechgen_planar_five_bar_mass_matrix_batch_f, 9, mechgen_planar_five_bar_mass_matrix_prepare_d, mechgen_planar_five_bar_mass_matrix_prepare_f,
+     mechgen_planar_five_bar_mass_matrix_prepared_d, mechgen_planar_five_bar_mass_matrix_prepared_f},
     {"forward_dynamics", 10, 4, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_planar_five_bar_forward_dynamics_d, mechgen_planar_five_bar_forward_dynamics_f, mechgen_planar_five_bar_forward_dynamics_batch_d,
-     mechgen_planar_five_bar_forward_dynamics_batch_f},
+     mechgen_planar_five_bar_forward_dynamics_batch_f, 11, mechgen_planar_five_bar_forward_dynamics_prepare_d, mechgen_planar_five_bar_forward_dynamics_prepare_f,
+     mechgen_planar_five_bar_forward_dynamics_prepared_d, mechgen_planar_five_bar_forward_dynamics_prepared_f},
     {"forward_dynamics_joint", 6, 4, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_planar_five_bar_forward_dynamics_joint_d, mechgen_planar_five_bar_forward_dynamics_joint_f, mechgen_planar_five_bar_forward_dynamics_joint_batch_d,
-     mechgen_planar_five_bar_forward_dynamics_joint_batch_f},
+     mechgen_planar_five_bar_forward_dynamics_joint_batch_f, 14, mechgen_planar_five_bar_forward_dynamics_joint_prepare_d, mechgen_planar_five_bar_forward_dynamics_joint_prepare_f,
+     mechgen_planar_five_bar_forward_dynamics_joint_prepared_d, mechgen_planar_five_bar_forward_dynamics_joint_prepared_f},
     {"static_forces", 2, 2, static_forces_inputs, static_forces_outputs, mechgen_planar_five_bar_static_forces_d, mechgen_planar_five_bar_static_forces_f, mechgen_planar_five_bar_static_forces_batch_d,
-     mechgen_planar_five_bar_static_forces_batch_f},
+     mechgen_planar_five_bar_static_forces_batch_f, 7, mechgen_planar_five_bar_static_forces_prepare_d, mechgen_planar_five_bar_static_forces_prepare_f,
+     mechgen_planar_five_bar_static_forces_prepared_d, mechgen_planar_five_bar_static_forces_prepared_f},
     {"energy", 8, 2, energy_inputs, energy_outputs, mechgen_planar_five_bar_energy_d, mechgen_planar_five_bar_energy_f, mechgen_planar_five_bar_energy_batch_d,
-     mechgen_planar_five_bar_energy_batch_f},
+     mechgen_planar_five_bar_energy_batch_f, 9, mechgen_planar_five_bar_energy_prepare_d, mechgen_planar_five_bar_energy_prepare_f,
+     mechgen_planar_five_bar_energy_prepared_d, mechgen_planar_five_bar_energy_prepared_f},
     {"power", 12, 1, power_inputs, power_outputs, mechgen_planar_five_bar_power_d, mechgen_planar_five_bar_power_f, mechgen_planar_five_bar_power_batch_d,
-     mechgen_planar_five_bar_power_batch_f},
+     mechgen_planar_five_bar_power_batch_f, 11, mechgen_planar_five_bar_power_prepare_d, mechgen_planar_five_bar_power_prepare_f,
+     mechgen_planar_five_bar_power_prepared_d, mechgen_planar_five_bar_power_prepared_f},
     {"rod_tension", 6, 2, rod_tension_inputs, rod_tension_outputs, mechgen_planar_five_bar_rod_tension_d, mechgen_planar_five_bar_rod_tension_f, mechgen_planar_five_bar_rod_tension_batch_d,
-     mechgen_planar_five_bar_rod_tension_batch_f},
+     mechgen_planar_five_bar_rod_tension_batch_f, 7, mechgen_planar_five_bar_rod_tension_prepare_d, mechgen_planar_five_bar_rod_tension_prepare_f,
+     mechgen_planar_five_bar_rod_tension_prepared_d, mechgen_planar_five_bar_rod_tension_prepared_f},
 };
 
 }  // namespace

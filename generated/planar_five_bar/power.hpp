@@ -141,4 +141,190 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 12>
   return status;
 }
 
+/// power's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_power computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of power that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct PowerPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status power_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.m_e + p.m_d;
+  const T t1 = p.d_c * p.d_c;
+  const T t2 = t1 * p.m_c;
+  const T t3 = p.I_c - t2;
+  const T t4 = p.L_p * p.L_p;
+  const T t5 = p.m_c * p.d_c;
+  const T t6 = t5 * p.g;
+  const T t7 = p.g * p.m_d;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d, p.m_d, t0, p.g, t1, p.m_c, t3, t4, t6, t7)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    prepared[2] = p.m_d;
+    prepared[3] = t0;
+    prepared[4] = p.g;
+    prepared[5] = t1;
+    prepared[6] = p.m_c;
+    prepared[7] = t3;
+    prepared[8] = t4;
+    prepared[9] = t6;
+    prepared[10] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d, p.m_d, t0, p.g, t1, p.m_c, t3, t4, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], p.m_d);
+  ::mechgen::store_if_ok(status, prepared[3], t0);
+  ::mechgen::store_if_ok(status, prepared[4], p.g);
+  ::mechgen::store_if_ok(status, prepared[5], t1);
+  ::mechgen::store_if_ok(status, prepared[6], p.m_c);
+  ::mechgen::store_if_ok(status, prepared[7], t3);
+  ::mechgen::store_if_ok(status, prepared[8], t4);
+  ::mechgen::store_if_ok(status, prepared[9], t6);
+  ::mechgen::store_if_ok(status, prepared[10], t7);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes power's prepared values from the parameters: Status::ok, or the status every call
+/// of power with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_power(const Params<T>& p, PowerPrepared<T>& prepared) noexcept {
+  PowerPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::power_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// power and its details again, reading prepare_power's values instead of Params.
+
+/// The mechanical power the actuators deliver along a consistent motion.
+/// in:  th1 [rad], th2 [rad], x [m], y [m], th1_d [rad/s], th2_d [rad/s], x_d [m/s], y_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2]
+/// out: P [W] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> power(const PowerPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 1>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T x = in[2];
+  const T prepared1 = prepared[1];
+  const T y = in[3];
+  const T th2 = in[1];
+  const T x_dd = in[10];
+  const T prepared3 = prepared[3];
+  const T y_dd = in[11];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared2 = prepared[2];
+  const T th1_dd = in[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T th1_d = in[4];
+  const T th2_dd = in[9];
+  const T th2_d = in[5];
+  using std::cos;
+  using std::sin;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(th1);
+  const T t1 = prepared0 * t0;
+  const T t2 = t1 - x;
+  const T t3 = t2 - prepared1;
+  const T t4 = sin(th1);
+  const T t5 = t3 * t4;
+  const T t6 = prepared0 * t4;
+  const T t7 = t6 - y;
+  const T t8 = t7 * t0;
+  const T t9 = t5 - t8;
+  const T t10 = t9 * prepared0;
+  const T t11 = sin(th2);
+  const T t12 = prepared0 * t11;
+  const T t13 = t12 - y;
+  const T t14 = x_dd * prepared3;
+  const T t15 = t13 * t14;
+  const T t16 = y_dd + prepared4;
+  const T t17 = t16 * prepared3;
+  const T t18 = cos(th2);
+  const T t19 = prepared0 * t18;
+  const T t20 = t19 - x;
+  const T t21 = prepared1 + t20;
+  const T t22 = t17 * t21;
+  const T t23 = t15 - t22;
+  const T t24 = t7 * t7;
+  const T t25 = t3 * t3;
+  const T t26 = t24 + t25;
+  const T t27 = t21 * t21;
+  const T t28 = t13 * t13;
+  const T t29 = t27 + t28;
+  const T t30 = t26 * t29;
+  const T t31 = t7 * t21;
+  const T t32 = t13 * t3;
+  const T t33 = t31 - t32;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t33, t30));
+  const T t34 = T(1) / t33;
+  const T t35 = t23 * t34;
+  const T t36 = t10 * t35;
+  const T t37 = t4 * t4;
+  const T t38 = t0 * t0;
+  const T t39 = t37 + t38;
+  const T t40 = prepared5 * t39;
+  const T t41 = t40 * prepared6;
+  const T t42 = t39 * t39;
+  const T t43 = t42 * prepared7;
+  const T t44 = prepared8 * t39;
+  const T t45 = t44 * prepared2;
+  const T t46 = t45 * T(0.5);
+  const T t47 = t41 + t43 + t46;
+  const T t48 = t47 * th1_dd;
+  const T t49 = t0 * prepared9;
+  const T t50 = t1 * prepared10;
+  const T t51 = t50 * T(0.5);
+  const T t52 = t36 + t48 + t49 + t51;
+  const T t53 = t52 * th1_d;
+  const T t54 = t19 * prepared10;
+  const T t55 = t54 * T(0.5);
+  const T t56 = t18 * prepared9;
+  const T t57 = t11 * t11;
+  const T t58 = t18 * t18;
+  const T t59 = t57 + t58;
+  const T t60 = prepared8 * t59;
+  const T t61 = t60 * prepared2;
+  const T t62 = t61 * T(0.5);
+  const T t63 = prepared5 * t59;
+  const T t64 = t63 * prepared6;
+  const T t65 = t59 * t59;
+  const T t66 = t65 * prepared7;
+  const T t67 = t62 + t64 + t66;
+  const T t68 = t67 * th2_dd;
+  const T t69 = t3 * t17;
+  const T t70 = t7 * t14;
+  const T t71 = t69 - t70;
+  const T t72 = t71 * t34;
+  const T t73 = t11 * t21;
+  const T t74 = t13 * t18;
+  const T t75 = t73 - t74;
+  const T t76 = t75 * prepared0;
+  const T t77 = t72 * t76;
+  const T t78 = t55 + t56 + t68 + t77;
+  const T t79 = t78 * th2_d;
+  const T t80 = t53 + t79;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t80), singular)))) {
+    out[0] = t80;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t80));
+  ::mechgen::store_if_ok(status, out[0], t80);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

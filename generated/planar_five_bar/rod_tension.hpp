@@ -147,4 +147,184 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   return status;
 }
 
+/// rod_tension's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_rod_tension computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of rod_tension that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct RodTensionPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status rod_tension_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.L_p * p.L_p;
+  const T t1 = p.L_d * p.L_d;
+  const T t2 = t0 - t1;
+  const T t3 = p.m_e + p.m_d;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_d, p.L_p, p.d, t0, t2, t3, p.g)))) {
+    prepared[0] = p.L_d;
+    prepared[1] = p.L_p;
+    prepared[2] = p.d;
+    prepared[3] = t0;
+    prepared[4] = t2;
+    prepared[5] = t3;
+    prepared[6] = p.g;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_d, p.L_p, p.d, t0, t2, t3, p.g));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_d);
+  ::mechgen::store_if_ok(status, prepared[1], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[2], p.d);
+  ::mechgen::store_if_ok(status, prepared[3], t0);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], t3);
+  ::mechgen::store_if_ok(status, prepared[6], p.g);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes rod_tension's prepared values from the parameters: Status::ok, or the status every call
+/// of rod_tension with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_rod_tension(const Params<T>& p, RodTensionPrepared<T>& prepared) noexcept {
+  RodTensionPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::rod_tension_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// rod_tension and its details again, reading prepare_rod_tension's values instead of Params.
+
+/// The axial force in every rod (distance constraint) along a task motion, positive in tension.
+/// in:  x [m], y [m], x_d [m/s], y_d [m/s], x_dd [m/s^2], y_dd [m/s^2]
+/// out: tension1 [N], tension2 [N] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T y = in[1];
+  const T x = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared4 = prepared[4];
+  const T prepared3 = prepared[3];
+  const T x_dd = in[4];
+  const T prepared5 = prepared[5];
+  const T y_dd = in[5];
+  const T prepared6 = prepared[6];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = y * y;
+  const T t1 = x - prepared2;
+  const T t2 = t1 * t1;
+  const T t3 = t0 + t2;
+  const T t4 = t3 + prepared4;
+  const T t5 = t3 * prepared3;
+  const T t6 = sqrt(t5);
+  const ::mechgen::condition<T> singular_t6 = t6 == T(0);
+  singular = ::mechgen::either(singular, singular_t6);
+  const T t7 = t4 / t6;
+  const T t8 = t7 * T(-0.5);
+  const T t9 = acos(t8);
+  const T t10 = prepared1 * y;
+  const T t11 = t10 * T(-2);
+  const T t12 = prepared2 - x;
+  const T t13 = prepared1 * t12;
+  const T t14 = T(2) * t13;
+  const T t15 = atan2(t11, t14);
+  const T t16 = t9 + t15;
+  const T t17 = sin(t16);
+  const T t18 = prepared1 * t17;
+  const T t19 = t18 - y;
+  const T t20 = x_dd * prepared5;
+  const T t21 = t19 * t20;
+  const T t22 = y_dd + prepared6;
+  const T t23 = t22 * prepared5;
+  const T t24 = cos(t16);
+  const T t25 = t24 * prepared1;
+  const T t26 = t25 - x;
+  const T t27 = t26 + prepared2;
+  const T t28 = t23 * t27;
+  const T t29 = t21 - t28;
+  const T t30 = -x - prepared2;
+  const T t31 = prepared1 * t30;
+  const T t32 = T(2) * t31;
+  const T t33 = atan2(t11, t32);
+  const T t34 = x + prepared2;
+  const T t35 = t34 * t34;
+  const T t36 = t35 + t0;
+  const T t37 = prepared4 + t36;
+  const T t38 = prepared3 * t36;
+  const T t39 = sqrt(t38);
+  const ::mechgen::condition<T> singular_t39 = t39 == T(0);
+  singular = ::mechgen::either(singular, singular_t39);
+  const T t40 = t37 / t39;
+  const T t41 = t40 * T(-0.5);
+  const T t42 = acos(t41);
+  const T t43 = t33 - t42;
+  const T t44 = cos(t43);
+  const T t45 = prepared1 * t44;
+  const T t46 = t45 - x;
+  const T t47 = t46 - prepared2;
+  const T t48 = t47 * t47;
+  const T t49 = sin(t43);
+  const T t50 = prepared1 * t49;
+  const T t51 = y - t50;
+  const T t52 = t51 * t51;
+  const T t53 = t48 + t52;
+  const T t54 = t27 * t27;
+  const T t55 = t19 * t19;
+  const T t56 = t54 + t55;
+  const T t57 = t53 * t56;
+  const T t58 = t19 * t47;
+  const T t59 = t27 * t51;
+  const T t60 = t58 + t59;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t60, t57));
+  const T t61 = T(1) / t60;
+  const T t62 = t29 * t61;
+  const T t63 = prepared0 * t62;
+  const T t64 = t23 * t47;
+  const T t65 = t51 * t20;
+  const T t66 = t64 + t65;
+  const T t67 = t66 * t61;
+  const T t68 = t67 * prepared0;
+  const T t69 = t44 * t51;
+  const T t70 = t49 * t47;
+  const T t71 = t69 + t70;
+  const T t72 = prepared1 * t71;
+  const T t73 = t72 * t72;
+  const T t74 = t73 + t53;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t72, t74));
+  const T t75 = t17 * t27;
+  const T t76 = t24 * t19;
+  const T t77 = t75 - t76;
+  const T t78 = prepared1 * t77;
+  const T t79 = t78 * t78;
+  const T t80 = t79 + t56;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t78, t80));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t63, t68), singular)))) {
+    out[0] = t63;
+    out[1] = t68;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t8 >= T(-1) && t8 <= T(1)), singular_t6));
+  outside = ::mechgen::either(outside, !(t38 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t41 >= T(-1) && t41 <= T(1)), singular_t39));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t63, t68));
+  ::mechgen::store_if_ok(status, out[0], t63);
+  ::mechgen::store_if_ok(status, out[1], t68);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

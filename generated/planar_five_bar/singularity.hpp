@@ -89,4 +89,115 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   return status;
 }
 
+/// singularity's prepared form: the 2 values of its arithmetic that depend on the parameters
+/// alone. prepare_singularity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of singularity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct SingularityPrepared : std::array<T, 2> {};
+
+namespace detail {
+
+/// body's 2 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status singularity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_p, p.d)))) {
+    prepared[0] = p.L_p;
+    prepared[1] = p.d;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_p, p.d));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes singularity's prepared values from the parameters: Status::ok, or the status every call
+/// of singularity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_singularity(const Params<T>& p, SingularityPrepared<T>& prepared) noexcept {
+  SingularityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::singularity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// singularity and its details again, reading prepare_singularity's values instead of Params.
+
+/// The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free.
+/// in:  th1 [rad], th2 [rad], x [m], y [m]
+/// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepared, const std::array<T, 4>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T y = in[3];
+  const T prepared1 = prepared[1];
+  const T th2 = in[1];
+  const T x = in[2];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = prepared0 * t0;
+  const T t2 = t1 - y;
+  const T t3 = cos(th2);
+  const T t4 = prepared0 * t3;
+  const T t5 = t4 - x;
+  const T t6 = prepared1 + t5;
+  const T t7 = t2 * t6;
+  const T t8 = sin(th2);
+  const T t9 = prepared0 * t8;
+  const T t10 = t9 - y;
+  const T t11 = cos(th1);
+  const T t12 = prepared0 * t11;
+  const T t13 = t12 - x;
+  const T t14 = t13 - prepared1;
+  const T t15 = t10 * t14;
+  const T t16 = t15 - t7;
+  const T t17 = t16 * T(4);
+  const T t18 = t14 * t0;
+  const T t19 = t2 * t11;
+  const T t20 = t18 - t19;
+  const T t21 = t20 * prepared0;
+  const T t22 = t8 * t6;
+  const T t23 = t10 * t3;
+  const T t24 = t22 - t23;
+  const T t25 = t24 * prepared0;
+  const T t26 = t21 * t25;
+  const T t27 = t26 * T(4);
+  const T t28 = fabs(t17);
+  const T t29 = t2 * t2;
+  const T t30 = t14 * t14;
+  const T t31 = t29 + t30;
+  const T t32 = t6 * t6;
+  const T t33 = t10 * t10;
+  const T t34 = t32 + t33;
+  const T t35 = t31 * t34;
+  const T t36 = sqrt(t35);
+  singular = ::mechgen::either(singular, t36 == T(0));
+  const T t37 = t28 / t36;
+  const T t38 = t37 * T(0.25);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t17, t27, t38), singular)))) {
+    out[0] = t17;
+    out[1] = t27;
+    out[2] = t38;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t35 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t38));
+  ::mechgen::store_if_ok(status, out[0], t17);
+  ::mechgen::store_if_ok(status, out[1], t27);
+  ::mechgen::store_if_ok(status, out[2], t38);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -144,4 +144,181 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   return status;
 }
 
+/// static_forces's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_static_forces computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of static_forces that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct StaticForcesPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status static_forces_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.m_e + p.m_d;
+  const T t1 = p.g * t0;
+  const T t2 = p.L_p * p.L_p;
+  const T t3 = p.L_d * p.L_d;
+  const T t4 = t2 - t3;
+  const T t5 = p.m_c * p.d_c;
+  const T t6 = t5 * p.g;
+  const T t7 = p.g * p.m_d;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, p.d, p.L_p, t2, t4, t6, t7)))) {
+    prepared[0] = t1;
+    prepared[1] = p.d;
+    prepared[2] = p.L_p;
+    prepared[3] = t2;
+    prepared[4] = t4;
+    prepared[5] = t6;
+    prepared[6] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, p.d, p.L_p, t2, t4, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], p.d);
+  ::mechgen::store_if_ok(status, prepared[2], p.L_p);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t4);
+  ::mechgen::store_if_ok(status, prepared[5], t6);
+  ::mechgen::store_if_ok(status, prepared[6], t7);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes static_forces's prepared values from the parameters: Status::ok, or the status every call
+/// of static_forces with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_static_forces(const Params<T>& p, StaticForcesPrepared<T>& prepared) noexcept {
+  StaticForcesPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::static_forces_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// static_forces and its details again, reading prepare_static_forces's values instead of Params.
+
+/// The actuator forces that hold the mechanism at rest at a pose.
+/// in:  x [m], y [m]
+/// out: Q1, Q2 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prepared, const std::array<T, 2>& in, std::array<T, 2>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T y = in[1];
+  const T x = in[0];
+  const T prepared1 = prepared[1];
+  const T prepared4 = prepared[4];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = y * y;
+  const T t1 = x - prepared1;
+  const T t2 = t1 * t1;
+  const T t3 = t0 + t2;
+  const T t4 = t3 + prepared4;
+  const T t5 = t3 * prepared3;
+  const T t6 = sqrt(t5);
+  const ::mechgen::condition<T> singular_t6 = t6 == T(0);
+  singular = ::mechgen::either(singular, singular_t6);
+  const T t7 = t4 / t6;
+  const T t8 = t7 * T(-0.5);
+  const T t9 = acos(t8);
+  const T t10 = prepared2 * y;
+  const T t11 = t10 * T(-2);
+  const T t12 = prepared1 - x;
+  const T t13 = prepared2 * t12;
+  const T t14 = T(2) * t13;
+  const T t15 = atan2(t11, t14);
+  const T t16 = t9 + t15;
+  const T t17 = cos(t16);
+  const T t18 = t17 * prepared2;
+  const T t19 = t18 - x;
+  const T t20 = t19 + prepared1;
+  const T t21 = prepared0 * t20;
+  const T t22 = -x - prepared1;
+  const T t23 = prepared2 * t22;
+  const T t24 = T(2) * t23;
+  const T t25 = atan2(t11, t24);
+  const T t26 = x + prepared1;
+  const T t27 = t26 * t26;
+  const T t28 = t27 + t0;
+  const T t29 = prepared4 + t28;
+  const T t30 = prepared3 * t28;
+  const T t31 = sqrt(t30);
+  const ::mechgen::condition<T> singular_t31 = t31 == T(0);
+  singular = ::mechgen::either(singular, singular_t31);
+  const T t32 = t29 / t31;
+  const T t33 = t32 * T(-0.5);
+  const T t34 = acos(t33);
+  const T t35 = t25 - t34;
+  const T t36 = cos(t35);
+  const T t37 = prepared2 * t36;
+  const T t38 = t37 - x;
+  const T t39 = t38 - prepared1;
+  const T t40 = t39 * t39;
+  const T t41 = sin(t35);
+  const T t42 = prepared2 * t41;
+  const T t43 = y - t42;
+  const T t44 = t43 * t43;
+  const T t45 = t40 + t44;
+  const T t46 = t20 * t20;
+  const T t47 = sin(t16);
+  const T t48 = prepared2 * t47;
+  const T t49 = t48 - y;
+  const T t50 = t49 * t49;
+  const T t51 = t46 + t50;
+  const T t52 = t45 * t51;
+  const T t53 = t49 * t39;
+  const T t54 = t20 * t43;
+  const T t55 = t53 + t54;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t55, t52));
+  const T t56 = T(1) / t55;
+  const T t57 = t21 * t56;
+  const T t58 = t36 * t43;
+  const T t59 = t41 * t39;
+  const T t60 = t58 + t59;
+  const T t61 = prepared2 * t60;
+  const T t62 = t57 * t61;
+  const T t63 = t36 * prepared5;
+  const T t64 = t37 * prepared6;
+  const T t65 = t64 * T(0.5);
+  const T t66 = t62 + t63 + t65;
+  const T t67 = t47 * t20;
+  const T t68 = t17 * t49;
+  const T t69 = t67 - t68;
+  const T t70 = prepared2 * t69;
+  const T t71 = prepared0 * t39;
+  const T t72 = t71 * t56;
+  const T t73 = t70 * t72;
+  const T t74 = t18 * prepared6;
+  const T t75 = t74 * T(0.5);
+  const T t76 = t17 * prepared5;
+  const T t77 = t75 - t73 + t76;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t66, t77), singular)))) {
+    out[0] = t66;
+    out[1] = t77;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t8 >= T(-1) && t8 <= T(1)), singular_t6));
+  outside = ::mechgen::either(outside, !(t30 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t33 >= T(-1) && t33 <= T(1)), singular_t31));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t66, t77));
+  ::mechgen::store_if_ok(status, out[0], t66);
+  ::mechgen::store_if_ok(status, out[1], t77);
+  return status;
+}
+
 }  // namespace mechgen::planar_five_bar

@@ -71,4 +71,102 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6
   return status;
 }
 
+/// closure's prepared form: the 4 values of its arithmetic that depend on the parameters
+/// alone. prepare_closure computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of closure that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ClosurePrepared : std::array<T, 4> {};
+
+namespace detail {
+
+/// body's 4 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status closure_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.l * p.l;
+  const T t1 = p.s_B - p.s_P;
+  const T t2 = t1 * k0;
+  const T t3 = t1 * T(0.5);
+  const T t4 = t1 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, t2, t3, t4)))) {
+    prepared[0] = t0;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    prepared[3] = t4;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, t2, t3, t4));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes closure's prepared values from the parameters: Status::ok, or the status every call
+/// of closure with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_closure(const Params<T>& p, ClosurePrepared<T>& prepared) noexcept {
+  ClosurePrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::closure_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// closure and its details again, reading prepare_closure's values instead of Params.
+
+/// The closure (loop) equations Γ(q), zero on every assembled pose.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
+/// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> closure(const ClosurePrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T y = in[4];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T z = in[5];
+  const T q1 = in[0];
+  const T q2 = in[1];
+  const T prepared3 = prepared[3];
+  const T q3 = in[2];
+  const T t0 = prepared1 + y;
+  const T t1 = t0 * t0;
+  const T t2 = prepared2 + x;
+  const T t3 = t2 * t2;
+  const T t4 = z - q1;
+  const T t5 = t4 * t4;
+  const T t6 = t1 + t3 + t5;
+  const T t7 = t6 - prepared0;
+  const T t8 = x - prepared2;
+  const T t9 = t8 * t8;
+  const T t10 = z - q2;
+  const T t11 = t10 * t10;
+  const T t12 = t9 + t1 + t11;
+  const T t13 = t12 - prepared0;
+  const T t14 = y - prepared3;
+  const T t15 = t14 * t14;
+  const T t16 = x * x;
+  const T t17 = z - q3;
+  const T t18 = t17 * t17;
+  const T t19 = t15 + t16 + t18;
+  const T t20 = t19 - prepared0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t7, t13, t20)))) {
+    out[0] = t7;
+    out[1] = t13;
+    out[2] = t20;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t7, t13, t20));
+  ::mechgen::store_if_ok(status, out[0], t7);
+  ::mechgen::store_if_ok(status, out[1], t13);
+  ::mechgen::store_if_ok(status, out[2], t20);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

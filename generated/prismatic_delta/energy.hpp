@@ -72,4 +72,104 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
   return status;
 }
 
+/// energy's prepared form: the 4 values of its arithmetic that depend on the parameters
+/// alone. prepare_energy computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of energy that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct EnergyPrepared : std::array<T, 4> {};
+
+namespace detail {
+
+/// body's 4 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status energy_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_plat, p.m_cart, p.m_link, p.g)))) {
+    prepared[0] = p.m_plat;
+    prepared[1] = p.m_cart;
+    prepared[2] = p.m_link;
+    prepared[3] = p.g;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_plat, p.m_cart, p.m_link, p.g));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_plat);
+  ::mechgen::store_if_ok(status, prepared[1], p.m_cart);
+  ::mechgen::store_if_ok(status, prepared[2], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[3], p.g);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes energy's prepared values from the parameters: Status::ok, or the status every call
+/// of energy with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_energy(const Params<T>& p, EnergyPrepared<T>& prepared) noexcept {
+  EnergyPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::energy_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// energy and its details again, reading prepare_energy's values instead of Params.
+
+/// The kinetic and potential energy of the mechanism in a state.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s]
+/// out: T [J], U [J] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> energy(const EnergyPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+  const T y_d = in[10];
+  const T x_d = in[9];
+  const T z_d = in[11];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T q3_d = in[8];
+  const T q2_d = in[7];
+  const T q1_d = in[6];
+  const T prepared2 = prepared[2];
+  const T z = in[5];
+  const T q1 = in[0];
+  const T q3 = in[2];
+  const T q2 = in[1];
+  const T prepared3 = prepared[3];
+  const T t0 = y_d * y_d;
+  const T t1 = x_d * x_d;
+  const T t2 = z_d * z_d;
+  const T t3 = t1 + t2;
+  const T t4 = t0 + t3;
+  const T t5 = t4 * prepared0;
+  const T t6 = q3_d * q3_d;
+  const T t7 = q2_d * q2_d;
+  const T t8 = q1_d * q1_d;
+  const T t9 = t6 + t7 + t8;
+  const T t10 = prepared1 * t9;
+  const T t11 = t6 + t4;
+  const T t12 = t7 + t4;
+  const T t13 = t8 + t4;
+  const T t14 = t11 + t12 + t13;
+  const T t15 = prepared2 * t14;
+  const T t16 = t5 + t10 + t15;
+  const T t17 = t16 * T(0.5);
+  const T t18 = z * prepared0;
+  const T t19 = q1 + q3 + q2;
+  const T t20 = prepared1 * t19;
+  const T t21 = z + q1;
+  const T t22 = z + q3;
+  const T t23 = z + q2;
+  const T t24 = t21 + t22 + t23;
+  const T t25 = t24 * prepared2;
+  const T t26 = t18 + t20 + t25;
+  const T t27 = t26 * prepared3;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t17, t27)))) {
+    out[0] = t17;
+    out[1] = t27;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t17, t27));
+  ::mechgen::store_if_ok(status, out[0], t17);
+  ::mechgen::store_if_ok(status, out[1], t27);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

@@ -160,4 +160,185 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// forward_acceleration's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardAccelerationPrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// body's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * k0;
+  const T t2 = t0 * T(0.5);
+  const T t3 = t0 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t2, t3)))) {
+    prepared[0] = t1;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t2, t3));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_acceleration(const Params<T>& p, ForwardAccelerationPrepared<T>& prepared) noexcept {
+  ForwardAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_acceleration and its details again, reading prepare_forward_acceleration's values instead of Params.
+
+/// The task accelerations that given actuated rates and accelerations produce at a pose.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2]
+/// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_acceleration(const ForwardAccelerationPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+  const T z = in[5];
+  const T q1 = in[0];
+  const T q1_dd = in[9];
+  const T q1_d = in[6];
+  const T prepared0 = prepared[0];
+  const T y = in[4];
+  const T prepared1 = prepared[1];
+  const T x = in[3];
+  const T q3 = in[2];
+  const T q3_d = in[8];
+  const T prepared2 = prepared[2];
+  const T q2 = in[1];
+  const T q2_d = in[7];
+  const T q3_dd = in[11];
+  const T q2_dd = in[10];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q1;
+  const T t1 = t0 * q1_dd;
+  const T t2 = prepared0 + y;
+  const T t3 = x - prepared1;
+  const T t4 = prepared1 + x;
+  const T t5 = t3 - t4;
+  const T t6 = t2 * t5;
+  const T t7 = z - q3;
+  const T t8 = t7 * q3_d;
+  const T t9 = t6 * t8;
+  const T t10 = y - prepared2;
+  const T t11 = t10 * t4;
+  const T t12 = t2 * x;
+  const T t13 = t11 - t12;
+  const T t14 = z - q2;
+  const T t15 = t14 * q2_d;
+  const T t16 = t13 * t15;
+  const T t17 = t3 * t10;
+  const T t18 = t17 - t12;
+  const T t19 = t0 * q1_d;
+  const T t20 = t18 * t19;
+  const T t21 = t9 + t16 - t20;
+  const T t22 = t3 * t3;
+  const T t23 = t2 * t2;
+  const T t24 = t14 * t14;
+  const T t25 = t22 + t23 + t24;
+  const T t26 = t4 * t4;
+  const T t27 = t0 * t0;
+  const T t28 = t23 + t26 + t27;
+  const T t29 = t10 * t10;
+  const T t30 = x * x;
+  const T t31 = t7 * t7;
+  const T t32 = t29 + t30 + t31;
+  const T t33 = t25 * t28 * t32;
+  const T t34 = t7 * t2;
+  const T t35 = t14 * t10;
+  const T t36 = t34 - t35;
+  const T t37 = t36 * t4;
+  const T t38 = t0 * t18;
+  const T t39 = t14 * x;
+  const T t40 = t7 * t3;
+  const T t41 = t39 - t40;
+  const T t42 = t2 * t41;
+  const T t43 = t37 + t38 + t42;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t43, t33));
+  const T t44 = T(1) / t43;
+  const T t45 = t21 * t44;
+  const T t46 = q1_d + t45;
+  const T t47 = t46 * t46;
+  const T t48 = t0 * t10;
+  const T t49 = t34 - t48;
+  const T t50 = t49 * t15;
+  const T t51 = t36 * t19;
+  const T t52 = t0 - t14;
+  const T t53 = t2 * t52;
+  const T t54 = t53 * t8;
+  const T t55 = t50 - t51 + t54;
+  const T t56 = t55 * t44;
+  const T t57 = t56 * t56;
+  const T t58 = t7 * t4;
+  const T t59 = t0 * x;
+  const T t60 = t58 - t59;
+  const T t61 = t60 * t15;
+  const T t62 = t14 * t4;
+  const T t63 = t0 * t3;
+  const T t64 = t62 - t63;
+  const T t65 = t64 * t8;
+  const T t66 = t41 * t19;
+  const T t67 = t61 - t65 + t66;
+  const T t68 = t67 * t44;
+  const T t69 = t68 * t68;
+  const T t70 = t57 + t69;
+  const T t71 = t47 - t1 + t70;
+  const T t72 = t71 * t36;
+  const T t73 = t7 * q3_dd;
+  const T t74 = t45 + q3_d;
+  const T t75 = t74 * t74;
+  const T t76 = t75 - t73 + t70;
+  const T t77 = t76 * t53;
+  const T t78 = t14 * q2_dd;
+  const T t79 = t45 + q2_d;
+  const T t80 = t79 * t79;
+  const T t81 = t78 - t80 - t70;
+  const T t82 = t49 * t81;
+  const T t83 = t72 - t77 + t82;
+  const T t84 = t83 * t44;
+  const T t85 = -t84;
+  const T t86 = t71 * t41;
+  const T t87 = t76 * t64;
+  const T t88 = t81 * t60;
+  const T t89 = t86 - t87 - t88;
+  const T t90 = t89 * t44;
+  const T t91 = -t90;
+  const T t92 = t71 * t18;
+  const T t93 = t81 * t13;
+  const T t94 = t76 * t6;
+  const T t95 = t92 + t93 - t94;
+  const T t96 = t95 * t44;
+  const T t97 = -t96;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t85, t91, t97), singular)))) {
+    out[0] = t85;
+    out[1] = t91;
+    out[2] = t97;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t85, t91, t97));
+  ::mechgen::store_if_ok(status, out[0], t85);
+  ::mechgen::store_if_ok(status, out[1], t91);
+  ::mechgen::store_if_ok(status, out[2], t97);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

@@ -306,4 +306,344 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_dynamics's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.m_plat * k0;
+  const T t1 = p.m_link + t0;
+  const T t2 = p.s_B - p.s_P;
+  const T t3 = t2 * k1;
+  const T t4 = t2 * k2;
+  const T t5 = t2 * T(0.5);
+  const T t6 = p.m_cart + p.m_link;
+  const T t7 = t6 * k0;
+  const T t8 = p.m_plat * p.g;
+  const T t9 = p.m_link * p.g;
+  const T t10 = t9 * T(3);
+  const T t11 = t8 + t10;
+  const T t12 = t11 * k0;
+  const T t13 = t6 * p.g;
+  const T t14 = t13 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t3, t4, t5, t7, t12, t14)))) {
+    prepared[0] = t1;
+    prepared[1] = t3;
+    prepared[2] = t4;
+    prepared[3] = t5;
+    prepared[4] = t7;
+    prepared[5] = t12;
+    prepared[6] = t14;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t3, t4, t5, t7, t12, t14));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t3);
+  ::mechgen::store_if_ok(status, prepared[2], t4);
+  ::mechgen::store_if_ok(status, prepared[3], t5);
+  ::mechgen::store_if_ok(status, prepared[4], t7);
+  ::mechgen::store_if_ok(status, prepared[5], t12);
+  ::mechgen::store_if_ok(status, prepared[6], t14);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics(const Params<T>& p, ForwardDynamicsPrepared<T>& prepared) noexcept {
+  ForwardDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics and its details again, reading prepare_forward_dynamics's values instead of Params.
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state).
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], Q1, Q2, Q3
+/// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_dynamics(const ForwardDynamicsPrepared<T>& prepared, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T z = in[5];
+  const T q2 = in[1];
+  const T q3 = in[2];
+  const T prepared1 = prepared[1];
+  const T y = in[4];
+  const T q1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T x = in[3];
+  const T prepared4 = prepared[4];
+  const T Q1 = in[12];
+  const T z_d = in[11];
+  const T q3_d = in[8];
+  const T x_d = in[9];
+  const T y_d = in[10];
+  const T q2_d = in[7];
+  const T q1_d = in[6];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T Q2 = in[13];
+  const T Q3 = in[14];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q2;
+  const T t1 = z - q3;
+  const T t2 = prepared1 + y;
+  const T t3 = t1 * t2;
+  const T t4 = z - q1;
+  const T t5 = y - prepared2;
+  const T t6 = t4 * t5;
+  const T t7 = t3 - t6;
+  const T t8 = t0 * t7;
+  const T t9 = x - prepared3;
+  const T t10 = t9 * t9;
+  const T t11 = t2 * t2;
+  const T t12 = t0 * t0;
+  const T t13 = t10 + t11 + t12;
+  const T t14 = prepared3 + x;
+  const T t15 = t14 * t14;
+  const T t16 = t4 * t4;
+  const T t17 = t11 + t15 + t16;
+  const T t18 = t5 * t5;
+  const T t19 = x * x;
+  const T t20 = t1 * t1;
+  const T t21 = t18 + t19 + t20;
+  const T t22 = t13 * t17 * t21;
+  const T t23 = t0 * t5;
+  const T t24 = t3 - t23;
+  const T t25 = t24 * t14;
+  const T t26 = t9 * t5;
+  const T t27 = t2 * x;
+  const T t28 = t26 - t27;
+  const T t29 = t4 * t28;
+  const T t30 = t0 * x;
+  const T t31 = t1 * t9;
+  const T t32 = t30 - t31;
+  const T t33 = t2 * t32;
+  const T t34 = t25 + t29 + t33;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t34, t22));
+  const T t35 = T(1) / t34;
+  const T t36 = t8 * t35;
+  const T t37 = t4 * t24;
+  const T t38 = t37 * t35;
+  const T t39 = t36 * t38;
+  const T t40 = t5 * t14;
+  const T t41 = t40 - t27;
+  const T t42 = t0 * t41;
+  const T t43 = t42 * t35;
+  const T t44 = t29 * t35;
+  const T t45 = t43 * t44;
+  const T t46 = t1 * t14;
+  const T t47 = t4 * x;
+  const T t48 = t46 - t47;
+  const T t49 = t0 * t48;
+  const T t50 = t49 * t35;
+  const T t51 = t4 * t32;
+  const T t52 = t51 * t35;
+  const T t53 = t50 * t52;
+  const T t54 = t39 + t45 - t53;
+  const T t55 = prepared0 * t54;
+  const T t56 = t44 * t44;
+  const T t57 = t38 * t38;
+  const T t58 = t52 * t52;
+  const T t59 = t56 + t57 + t58;
+  const T t60 = prepared0 * t59;
+  const T t61 = prepared4 + t60;
+  singular = ::mechgen::either(singular, t61 == T(0));
+  const T t62 = T(1) / t61;
+  const T t63 = t55 * t62;
+  const T t64 = Q1 * k0;
+  const T t65 = z_d - q3_d;
+  const T t66 = t65 * t65;
+  const T t67 = x_d * x_d;
+  const T t68 = y_d * y_d;
+  const T t69 = t67 + t68;
+  const T t70 = -t66 - t69;
+  const T t71 = t9 - t14;
+  const T t72 = t2 * t71;
+  const T t73 = t70 * t72;
+  const T t74 = z_d - q2_d;
+  const T t75 = t74 * t74;
+  const T t76 = t75 + t69;
+  const T t77 = t76 * t41;
+  const T t78 = q1_d - z_d;
+  const T t79 = t78 * t78;
+  const T t80 = t79 + t69;
+  const T t81 = t80 * t28;
+  const T t82 = t73 - t77 + t81;
+  const T t83 = t82 * t35;
+  const T t84 = prepared0 * t83;
+  const T t85 = t84 - prepared5;
+  const T t86 = t85 * t44;
+  const T t87 = t0 * t14;
+  const T t88 = t4 * t9;
+  const T t89 = t87 - t88;
+  const T t90 = t70 * t89;
+  const T t91 = t76 * t48;
+  const T t92 = t80 * t32;
+  const T t93 = t90 + t91 + t92;
+  const T t94 = t93 * t35;
+  const T t95 = t52 * t94;
+  const T t96 = t76 * t7;
+  const T t97 = t4 - t0;
+  const T t98 = t2 * t97;
+  const T t99 = t98 * t70;
+  const T t100 = t80 * t24;
+  const T t101 = t96 - t99 - t100;
+  const T t102 = t101 * t35;
+  const T t103 = t102 * t38;
+  const T t104 = t95 - t103;
+  const T t105 = prepared0 * t104;
+  const T t106 = t64 + t86 + t105;
+  const T t107 = t106 - prepared6;
+  const T t108 = t107 * t63;
+  const T t109 = t85 * t43;
+  const T t110 = Q2 * k0;
+  const T t111 = t36 * t102;
+  const T t112 = t50 * t94;
+  const T t113 = t111 + t112;
+  const T t114 = prepared0 * t113;
+  const T t115 = t108 - t109 + t110 + t114;
+  const T t116 = t115 - prepared6;
+  const T t117 = t50 * t50;
+  const T t118 = t43 * t43;
+  const T t119 = t36 * t36;
+  const T t120 = t117 + t118 + t119;
+  const T t121 = prepared0 * t120;
+  const T t122 = prepared4 + t121;
+  const T t123 = t63 * t63;
+  const T t124 = t61 * t123;
+  const T t125 = t122 - t124;
+  singular = ::mechgen::either(singular, t125 == T(0));
+  const T t126 = T(1) / t125;
+  const T t127 = t116 * t126;
+  const T t128 = t1 * t98;
+  const T t129 = t128 * t35;
+  const T t130 = t38 * t129;
+  const T t131 = t1 * t89;
+  const T t132 = t131 * t35;
+  const T t133 = t52 * t132;
+  const T t134 = t1 * t72;
+  const T t135 = t134 * t35;
+  const T t136 = t135 * t44;
+  const T t137 = t130 + t133 + t136;
+  const T t138 = prepared0 * t137;
+  const T t139 = t138 * t62;
+  const T t140 = t107 * t139;
+  const T t141 = t85 * t135;
+  const T t142 = t61 * t139 * t63;
+  const T t143 = t135 * t43;
+  const T t144 = t36 * t129;
+  const T t145 = t50 * t132;
+  const T t146 = t143 + t144 - t145;
+  const T t147 = prepared0 * t146;
+  const T t148 = t142 - t147;
+  const T t149 = t148 * t126;
+  const T t150 = t116 * t149;
+  const T t151 = k0 * Q3;
+  const T t152 = t102 * t129;
+  const T t153 = t94 * t132;
+  const T t154 = t152 - t153;
+  const T t155 = prepared0 * t154;
+  const T t156 = t140 - t141 + t150 + t151 + t155;
+  const T t157 = t156 - prepared6;
+  const T t158 = t149 * t149;
+  const T t159 = t125 * t158;
+  const T t160 = t129 * t129;
+  const T t161 = t132 * t132;
+  const T t162 = t135 * t135;
+  const T t163 = t160 + t161 + t162;
+  const T t164 = prepared0 * t163;
+  const T t165 = prepared4 + t164;
+  const T t166 = t139 * t139;
+  const T t167 = t61 * t166;
+  const T t168 = t159 - t165 + t167;
+  singular = ::mechgen::either(singular, t168 == T(0));
+  const T t169 = t157 / t168;
+  const T t170 = t169 * t149;
+  const T t171 = t127 - t170;
+  const T t172 = t63 * t171;
+  const T t173 = t107 * t62;
+  const T t174 = t169 * t139;
+  const T t175 = t172 + t173 - t174;
+  const T t176 = -t169;
+  const T t177 = t171 * t43;
+  const T t178 = t169 * t135;
+  const T t179 = t175 * t44;
+  const T t180 = t177 - t178 - t179 + t83;
+  const T t181 = prepared0 * t180;
+  const T t182 = t181 - prepared5;
+  const T t183 = t182 * t28;
+  const T t184 = t175 * t38;
+  const T t185 = t36 * t171;
+  const T t186 = t169 * t129;
+  const T t187 = t184 - t185 + t102 + t186;
+  const T t188 = t24 * t187;
+  const T t189 = t169 * t132;
+  const T t190 = t50 * t171;
+  const T t191 = t52 * t175;
+  const T t192 = t189 + t190 + t191 - t94;
+  const T t193 = t192 * t32;
+  const T t194 = t188 + t193;
+  const T t195 = prepared0 * t194;
+  const T t196 = t195 - t183;
+  const T t197 = t9 * t7;
+  const T t198 = t98 * x;
+  const T t199 = t197 - t25 + t198;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t199, t22));
+  const T t200 = T(1) / t199;
+  const T t201 = t196 * t200;
+  const T t202 = t201 * T(-1.5);
+  const T t203 = t182 * t41;
+  const T t204 = t7 * t187;
+  const T t205 = t192 * t48;
+  const T t206 = t204 - t205;
+  const T t207 = prepared0 * t206;
+  const T t208 = t203 - t207;
+  const T t209 = t208 * t200;
+  const T t210 = t209 * T(-1.5);
+  const T t211 = t182 * t72;
+  const T t212 = t98 * t187;
+  const T t213 = t192 * t89;
+  const T t214 = t212 + t213;
+  const T t215 = prepared0 * t214;
+  const T t216 = t215 - t211;
+  const T t217 = t216 * t200;
+  const T t218 = T(1.5) * t217;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t175, t171, t176, t202, t210, t218), singular)))) {
+    out[0] = t175;
+    out[1] = t171;
+    out[2] = t176;
+    out[3] = t202;
+    out[4] = t210;
+    out[5] = t218;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t175, t171, t176, t202, t210, t218));
+  ::mechgen::store_if_ok(status, out[0], t175);
+  ::mechgen::store_if_ok(status, out[1], t171);
+  ::mechgen::store_if_ok(status, out[2], t176);
+  ::mechgen::store_if_ok(status, out[3], t202);
+  ::mechgen::store_if_ok(status, out[4], t210);
+  ::mechgen::store_if_ok(status, out[5], t218);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

@@ -427,4 +427,493 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return forward_dynamics_joint(p, in, out);
 }
 
+/// forward_dynamics_joint's prepared form: the 12 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsJointPrepared : std::array<T, 12> {};
+
+namespace detail {
+
+/// initial_guess's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * t0;
+  singular = ::mechgen::either(singular, t0 == T(0));
+  const T t2 = T(1) / t0;
+  const T t3 = p.l * p.l;
+  const T t4 = t3 * T(4);
+  const T t5 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t0, t1, t2, t4, t5), singular)))) {
+    prepared[0] = t0;
+    prepared[1] = t1;
+    prepared[2] = t2;
+    prepared[3] = t4;
+    prepared[4] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t0, t1, t2, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  return status;
+}
+
+/// finish's 7 prepared values, from the parameters alone (prepared[5] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.m_cart + p.m_link;
+  const T t1 = t0 * p.g;
+  const T t2 = t1 * k0;
+  const T t3 = p.m_plat * k0;
+  const T t4 = p.m_link + t3;
+  const T t5 = p.s_B - p.s_P;
+  const T t6 = t5 * k1;
+  const T t7 = t5 * T(0.5);
+  const T t8 = t5 * k2;
+  const T t9 = p.m_plat * p.g;
+  const T t10 = p.m_link * p.g;
+  const T t11 = t10 * T(3);
+  const T t12 = t9 + t11;
+  const T t13 = t12 * k0;
+  const T t14 = t0 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t2, t4, t6, t7, t8, t13, t14)))) {
+    prepared[0] = t2;
+    prepared[1] = t4;
+    prepared[2] = t6;
+    prepared[3] = t7;
+    prepared[4] = t8;
+    prepared[5] = t13;
+    prepared[6] = t14;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t2, t4, t6, t7, t8, t13, t14));
+  ::mechgen::store_if_ok(status, prepared[0], t2);
+  ::mechgen::store_if_ok(status, prepared[1], t4);
+  ::mechgen::store_if_ok(status, prepared[2], t6);
+  ::mechgen::store_if_ok(status, prepared[3], t7);
+  ::mechgen::store_if_ok(status, prepared[4], t8);
+  ::mechgen::store_if_ok(status, prepared[5], t13);
+  ::mechgen::store_if_ok(status, prepared[6], t14);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics_joint(const Params<T>& p, ForwardDynamicsJointPrepared<T>& prepared) noexcept {
+  ForwardDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_finish(p, values.data() + 5);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics_joint and its details again, reading prepare_forward_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_dynamics_joint_initial_guess(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T q1 = in[0];
+  const T q2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T q3 = in[2];
+  const T prepared3 = prepared[3];
+  const T prepared0 = prepared[0];
+  const T prepared4 = prepared[4];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q1 - q2;
+  const T t1 = t0 * t0;
+  const T t2 = t1 + prepared1;
+  const T t3 = t2 * prepared2;
+  const T t4 = q1 - q3;
+  const T t5 = t4 * prepared2;
+  const T t6 = t5 * T(2);
+  const T t7 = t0 * prepared2;
+  const T t8 = t7 - t6;
+  const T t9 = t4 * t4;
+  const T t10 = t9 + prepared1;
+  const T t11 = t10 * prepared2;
+  const T t12 = t3 * T(0.5);
+  const T t13 = t11 - t12;
+  const T t14 = t8 * t13;
+  const T t15 = t3 * t7;
+  const T t16 = T(1.5) * t15;
+  const T t17 = t14 - t16;
+  const T t18 = t8 * t8;
+  const T t19 = t7 * t7;
+  const T t20 = t19 * T(3);
+  const T t21 = t18 + t20;
+  const T t22 = T(3) + t21;
+  const T t23 = T(1) / t22;
+  const T t24 = t17 * t23;
+  const T t25 = t24 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t13 * t13;
+  const T t28 = k1 * t27;
+  const T t29 = t3 * t3;
+  const T t30 = t28 + t29;
+  const T t31 = t30 - prepared3;
+  const T t32 = t31 * t23;
+  const T t33 = t26 - t32;
+  const T t34 = sqrt(t33);
+  const T t35 = k0 * t34;
+  const T t36 = t24 - t35;
+  const T t37 = t36 * t7;
+  const T t38 = t37 * T(2);
+  const T t39 = t3 + t38;
+  const T t40 = t39 - prepared0;
+  const T t41 = t40 * T(0.5);
+  const T t42 = t36 * t8;
+  const T t43 = t42 - t13;
+  const T t44 = -prepared4 - t43;
+  const T t45 = t44 * k2;
+  const T t46 = q1 + t36;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t41, t45, t46)))) {
+    u[0] = t41;
+    u[1] = t45;
+    u[2] = t46;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t41, t45, t46));
+  ::mechgen::store_if_ok(status, u[0], t41);
+  ::mechgen::store_if_ok(status, u[1], t45);
+  ::mechgen::store_if_ok(status, u[2], t46);
+  return status;
+}
+
+/// What forward_dynamics_joint computes once x, y, z are known.
+template <typename T>
+inline Status forward_dynamics_joint_finish(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 6>& out) noexcept {
+  const T prepared5 = prepared[5];
+  const T Q1 = in[6];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T y = u[1];
+  const T prepared8 = prepared[8];
+  const T x = u[0];
+  const T z = u[2];
+  const T q3 = in[2];
+  const T q3_d = in[5];
+  const T prepared9 = prepared[9];
+  const T q2 = in[1];
+  const T q2_d = in[4];
+  const T q1 = in[0];
+  const T q1_d = in[3];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T Q2 = in[7];
+  const T Q3 = in[8];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = Q1 * k0;
+  const T t1 = prepared7 + y;
+  const T t2 = x - prepared8;
+  const T t3 = prepared8 + x;
+  const T t4 = t2 - t3;
+  const T t5 = t1 * t4;
+  const T t6 = z - q3;
+  const T t7 = t6 * q3_d;
+  const T t8 = t5 * t7;
+  const T t9 = y - prepared9;
+  const T t10 = t9 * t3;
+  const T t11 = t1 * x;
+  const T t12 = t10 - t11;
+  const T t13 = z - q2;
+  const T t14 = t13 * q2_d;
+  const T t15 = t12 * t14;
+  const T t16 = t2 * t9;
+  const T t17 = t16 - t11;
+  const T t18 = z - q1;
+  const T t19 = t18 * q1_d;
+  const T t20 = t17 * t19;
+  const T t21 = t8 + t15 - t20;
+  const T t22 = t2 * t2;
+  const T t23 = t1 * t1;
+  const T t24 = t13 * t13;
+  const T t25 = t22 + t23 + t24;
+  const T t26 = t3 * t3;
+  const T t27 = t18 * t18;
+  const T t28 = t23 + t26 + t27;
+  const T t29 = t9 * t9;
+  const T t30 = x * x;
+  const T t31 = t6 * t6;
+  const T t32 = t29 + t30 + t31;
+  const T t33 = t25 * t28 * t32;
+  const T t34 = t6 * t1;
+  const T t35 = t13 * t9;
+  const T t36 = t34 - t35;
+  const T t37 = t36 * t3;
+  const T t38 = t18 * t17;
+  const T t39 = t13 * x;
+  const T t40 = t6 * t2;
+  const T t41 = t39 - t40;
+  const T t42 = t1 * t41;
+  const T t43 = t37 + t38 + t42;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t43, t33));
+  const T t44 = T(1) / t43;
+  const T t45 = t21 * t44;
+  const T t46 = t45 + q3_d;
+  const T t47 = t46 * t46;
+  const T t48 = t18 * t9;
+  const T t49 = t34 - t48;
+  const T t50 = t49 * t14;
+  const T t51 = t36 * t19;
+  const T t52 = t18 - t13;
+  const T t53 = t1 * t52;
+  const T t54 = t53 * t7;
+  const T t55 = t50 - t51 + t54;
+  const T t56 = t55 * t44;
+  const T t57 = t56 * t56;
+  const T t58 = t6 * t3;
+  const T t59 = t18 * x;
+  const T t60 = t58 - t59;
+  const T t61 = t60 * t14;
+  const T t62 = t13 * t3;
+  const T t63 = t18 * t2;
+  const T t64 = t62 - t63;
+  const T t65 = t64 * t7;
+  const T t66 = t41 * t19;
+  const T t67 = t61 - t65 + t66;
+  const T t68 = t67 * t44;
+  const T t69 = t68 * t68;
+  const T t70 = t57 + t69;
+  const T t71 = t47 + t70;
+  const T t72 = t5 * t71;
+  const T t73 = q1_d + t45;
+  const T t74 = t73 * t73;
+  const T t75 = t74 + t70;
+  const T t76 = t75 * t17;
+  const T t77 = t45 + q2_d;
+  const T t78 = t77 * t77;
+  const T t79 = t78 + t70;
+  const T t80 = t79 * t12;
+  const T t81 = t72 - t76 + t80;
+  const T t82 = t81 * t44;
+  const T t83 = prepared6 * t82;
+  const T t84 = t83 + prepared10;
+  const T t85 = t38 * t44;
+  const T t86 = t84 * t85;
+  const T t87 = t49 * t79;
+  const T t88 = t75 * t36;
+  const T t89 = t53 * t71;
+  const T t90 = t87 - t88 + t89;
+  const T t91 = t90 * t44;
+  const T t92 = t18 * t36;
+  const T t93 = t92 * t44;
+  const T t94 = t91 * t93;
+  const T t95 = t18 * t41;
+  const T t96 = t95 * t44;
+  const T t97 = t79 * t60;
+  const T t98 = t64 * t71;
+  const T t99 = t75 * t41;
+  const T t100 = t97 - t98 + t99;
+  const T t101 = t100 * t44;
+  const T t102 = t96 * t101;
+  const T t103 = t94 - t102;
+  const T t104 = prepared6 * t103;
+  const T t105 = t86 - t0 + t104;
+  const T t106 = t105 + prepared5;
+  const T t107 = t13 * t49;
+  const T t108 = t107 * t44;
+  const T t109 = t108 * t93;
+  const T t110 = t13 * t12;
+  const T t111 = t110 * t44;
+  const T t112 = t111 * t85;
+  const T t113 = t13 * t60;
+  const T t114 = t113 * t44;
+  const T t115 = t114 * t96;
+  const T t116 = t109 + t112 - t115;
+  const T t117 = prepared6 * t116;
+  const T t118 = t85 * t85;
+  const T t119 = t93 * t93;
+  const T t120 = t96 * t96;
+  const T t121 = t118 + t119 + t120;
+  const T t122 = prepared6 * t121;
+  const T t123 = prepared11 + t122;
+  singular = ::mechgen::either(singular, t123 == T(0));
+  const T t124 = T(1) / t123;
+  const T t125 = t117 * t124;
+  const T t126 = t106 * t125;
+  const T t127 = Q2 * k0;
+  const T t128 = t84 * t111;
+  const T t129 = t108 * t91;
+  const T t130 = t114 * t101;
+  const T t131 = t129 + t130;
+  const T t132 = prepared6 * t131;
+  const T t133 = t126 - t127 - t128 - t132;
+  const T t134 = prepared5 + t133;
+  const T t135 = t6 * t53;
+  const T t136 = t135 * t44;
+  const T t137 = t93 * t136;
+  const T t138 = t6 * t64;
+  const T t139 = t138 * t44;
+  const T t140 = t96 * t139;
+  const T t141 = t6 * t5;
+  const T t142 = t141 * t44;
+  const T t143 = t142 * t85;
+  const T t144 = t137 + t140 + t143;
+  const T t145 = prepared6 * t144;
+  const T t146 = t145 * t124;
+  const T t147 = t123 * t146 * t125;
+  const T t148 = t142 * t111;
+  const T t149 = t108 * t136;
+  const T t150 = t114 * t139;
+  const T t151 = t148 + t149 - t150;
+  const T t152 = prepared6 * t151;
+  const T t153 = t147 - t152;
+  const T t154 = t114 * t114;
+  const T t155 = t111 * t111;
+  const T t156 = t108 * t108;
+  const T t157 = t154 + t155 + t156;
+  const T t158 = prepared6 * t157;
+  const T t159 = prepared11 + t158;
+  const T t160 = t125 * t125;
+  const T t161 = t123 * t160;
+  const T t162 = t159 - t161;
+  singular = ::mechgen::either(singular, t162 == T(0));
+  const T t163 = T(1) / t162;
+  const T t164 = t153 * t163;
+  const T t165 = t134 * t164;
+  const T t166 = t142 * t84;
+  const T t167 = k0 * Q3;
+  const T t168 = t106 * t146;
+  const T t169 = t91 * t136;
+  const T t170 = t101 * t139;
+  const T t171 = t169 - t170;
+  const T t172 = prepared6 * t171;
+  const T t173 = t165 - t166 - t167 + t168 - t172;
+  const T t174 = t173 + prepared5;
+  const T t175 = t164 * t164;
+  const T t176 = t162 * t175;
+  const T t177 = t136 * t136;
+  const T t178 = t139 * t139;
+  const T t179 = t142 * t142;
+  const T t180 = t177 + t178 + t179;
+  const T t181 = prepared6 * t180;
+  const T t182 = prepared11 + t181;
+  const T t183 = t146 * t146;
+  const T t184 = t123 * t183;
+  const T t185 = t176 - t182 + t184;
+  singular = ::mechgen::either(singular, t185 == T(0));
+  const T t186 = t174 / t185;
+  const T t187 = t186 * t146;
+  const T t188 = t134 * t163;
+  const T t189 = t186 * t164;
+  const T t190 = t188 - t189;
+  const T t191 = t190 * t125;
+  const T t192 = t106 * t124;
+  const T t193 = t187 - t191 - t192;
+  const T t194 = t189 - t188;
+  const T t195 = t193 * t85;
+  const T t196 = t190 * t111;
+  const T t197 = t186 * t142;
+  const T t198 = t195 + t196 + t82 - t197;
+  const T t199 = t198 * prepared6;
+  const T t200 = prepared10 + t199;
+  const T t201 = t200 * t17;
+  const T t202 = t186 * t139;
+  const T t203 = t190 * t114;
+  const T t204 = t96 * t193;
+  const T t205 = t202 + t203 + t101 - t204;
+  const T t206 = t205 * t41;
+  const T t207 = t186 * t136;
+  const T t208 = t190 * t108;
+  const T t209 = t93 * t193;
+  const T t210 = t207 - t91 - t208 - t209;
+  const T t211 = t210 * t36;
+  const T t212 = t206 + t211;
+  const T t213 = prepared6 * t212;
+  const T t214 = t201 - t213;
+  const T t215 = t2 * t49;
+  const T t216 = t53 * x;
+  const T t217 = t215 - t37 + t216;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t217, t33));
+  const T t218 = T(1) / t217;
+  const T t219 = t214 * t218;
+  const T t220 = t219 * T(-1.5);
+  const T t221 = t200 * t12;
+  const T t222 = t205 * t60;
+  const T t223 = t210 * t49;
+  const T t224 = t222 - t223;
+  const T t225 = prepared6 * t224;
+  const T t226 = t221 + t225;
+  const T t227 = t226 * t218;
+  const T t228 = T(1.5) * t227;
+  const T t229 = t200 * t5;
+  const T t230 = t210 * t53;
+  const T t231 = t205 * t64;
+  const T t232 = t230 + t231;
+  const T t233 = prepared6 * t232;
+  const T t234 = t233 - t229;
+  const T t235 = t234 * t218;
+  const T t236 = T(-1.5) * t235;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t193, t194, t186, t220, t228, t236), singular)))) {
+    out[0] = t193;
+    out[1] = t194;
+    out[2] = t186;
+    out[3] = t220;
+    out[4] = t228;
+    out[5] = t236;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t193, t194, t186, t220, t228, t236));
+  ::mechgen::store_if_ok(status, out[0], t193);
+  ::mechgen::store_if_ok(status, out[1], t194);
+  ::mechgen::store_if_ok(status, out[2], t186);
+  ::mechgen::store_if_ok(status, out[3], t220);
+  ::mechgen::store_if_ok(status, out[4], t228);
+  ::mechgen::store_if_ok(status, out[5], t236);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (closed form) and velocity map. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], Q1, Q2, Q3
+/// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_dynamics_joint_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_dynamics_joint_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 6>& out) noexcept {
+  (void)warm_start;
+  return forward_dynamics_joint(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta

@@ -169,4 +169,210 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_dynamics's prepared form: the 8 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsPrepared : std::array<T, 8> {};
+
+namespace detail {
+
+/// body's 8 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T t0 = p.m_cart + p.m_link;
+  const T t1 = t0 * p.g;
+  const T t2 = p.m_plat * p.g;
+  const T t3 = p.m_link * p.g;
+  const T t4 = t3 * T(3);
+  const T t5 = t2 + t4;
+  const T t6 = t5 * k0;
+  const T t7 = p.m_plat * k0;
+  const T t8 = p.m_link + t7;
+  const T t9 = p.s_B - p.s_P;
+  const T t10 = t9 * T(0.5);
+  const T t11 = t9 * k1;
+  const T t12 = t9 * k2;
+  const T t13 = t1 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, t1, t6, t8, t10, t11, t12, t13)))) {
+    prepared[0] = t0;
+    prepared[1] = t1;
+    prepared[2] = t6;
+    prepared[3] = t8;
+    prepared[4] = t10;
+    prepared[5] = t11;
+    prepared[6] = t12;
+    prepared[7] = t13;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, t1, t6, t8, t10, t11, t12, t13));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t6);
+  ::mechgen::store_if_ok(status, prepared[3], t8);
+  ::mechgen::store_if_ok(status, prepared[4], t10);
+  ::mechgen::store_if_ok(status, prepared[5], t11);
+  ::mechgen::store_if_ok(status, prepared[6], t12);
+  ::mechgen::store_if_ok(status, prepared[7], t13);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics(const Params<T>& p, InverseDynamicsPrepared<T>& prepared) noexcept {
+  InverseDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics and its details again, reading prepare_inverse_dynamics's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ along a consistent motion (full state).
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics(const InverseDynamicsPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T prepared0 = prepared[0];
+  const T q1_dd = in[12];
+  const T z = in[5];
+  const T q1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T z_dd = in[17];
+  const T prepared4 = prepared[4];
+  const T x = in[3];
+  const T prepared5 = prepared[5];
+  const T y = in[4];
+  const T prepared6 = prepared[6];
+  const T x_dd = in[15];
+  const T q3 = in[2];
+  const T q2 = in[1];
+  const T y_dd = in[16];
+  const T q2_dd = in[13];
+  const T prepared7 = prepared[7];
+  const T q3_dd = in[14];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared0 * q1_dd;
+  const T t1 = z - q1;
+  const T t2 = prepared3 * z_dd;
+  const T t3 = prepared2 + t2;
+  const T t4 = x - prepared4;
+  const T t5 = y - prepared5;
+  const T t6 = t4 * t5;
+  const T t7 = prepared6 + y;
+  const T t8 = t7 * x;
+  const T t9 = t6 - t8;
+  const T t10 = t3 * t9;
+  const T t11 = z - q3;
+  const T t12 = t11 * t7;
+  const T t13 = z - q2;
+  const T t14 = t13 * t5;
+  const T t15 = t12 - t14;
+  const T t16 = x_dd * t15;
+  const T t17 = t13 * x;
+  const T t18 = t11 * t4;
+  const T t19 = t17 - t18;
+  const T t20 = t19 * y_dd;
+  const T t21 = t16 + t20;
+  const T t22 = prepared3 * t21;
+  const T t23 = t10 + t22;
+  const T t24 = t4 * t4;
+  const T t25 = t7 * t7;
+  const T t26 = t13 * t13;
+  const T t27 = t24 + t25 + t26;
+  const T t28 = prepared4 + x;
+  const T t29 = t28 * t28;
+  const T t30 = t1 * t1;
+  const T t31 = t25 + t29 + t30;
+  const T t32 = t5 * t5;
+  const T t33 = x * x;
+  const T t34 = t11 * t11;
+  const T t35 = t32 + t33 + t34;
+  const T t36 = t27 * t31 * t35;
+  const T t37 = t1 * t5;
+  const T t38 = t12 - t37;
+  const T t39 = t4 * t38;
+  const T t40 = t15 * t28;
+  const T t41 = t1 - t13;
+  const T t42 = t7 * t41;
+  const T t43 = t42 * x;
+  const T t44 = t39 - t40 + t43;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t44, t36));
+  const T t45 = T(1) / t44;
+  const T t46 = t23 * t45;
+  const T t47 = t1 * t46;
+  const T t48 = t47 * T(3);
+  const T t49 = t0 - t48;
+  const T t50 = prepared1 + t49;
+  const T t51 = t5 * t28;
+  const T t52 = t51 - t8;
+  const T t53 = t3 * t52;
+  const T t54 = t11 * t28;
+  const T t55 = t1 * x;
+  const T t56 = t54 - t55;
+  const T t57 = y_dd * t56;
+  const T t58 = x_dd * t38;
+  const T t59 = t57 - t58;
+  const T t60 = prepared3 * t59;
+  const T t61 = t53 - t60;
+  const T t62 = t61 * t45;
+  const T t63 = t13 * t62;
+  const T t64 = prepared0 * q2_dd;
+  const T t65 = k0 * t64;
+  const T t66 = t63 + t65;
+  const T t67 = t66 + prepared7;
+  const T t68 = T(3) * t67;
+  const T t69 = t4 - t28;
+  const T t70 = t7 * t69;
+  const T t71 = t3 * t70;
+  const T t72 = t13 * t28;
+  const T t73 = t1 * t4;
+  const T t74 = t72 - t73;
+  const T t75 = y_dd * t74;
+  const T t76 = x_dd * t42;
+  const T t77 = t75 + t76;
+  const T t78 = prepared3 * t77;
+  const T t79 = t71 + t78;
+  const T t80 = t79 * t45;
+  const T t81 = t80 * t11;
+  const T t82 = prepared0 * q3_dd;
+  const T t83 = k0 * t82;
+  const T t84 = t81 + t83;
+  const T t85 = t84 + prepared7;
+  const T t86 = t85 * T(3);
+  const T t87 = T(-1.5) * t46;
+  const T t88 = T(1.5) * t62;
+  const T t89 = t80 * T(1.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t50, t68, t86, t87, t88, t89), singular)))) {
+    out[0] = t50;
+    out[1] = t68;
+    out[2] = t86;
+    out[3] = t87;
+    out[4] = t88;
+    out[5] = t89;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t50, t68, t86, t87, t88, t89));
+  ::mechgen::store_if_ok(status, out[0], t50);
+  ::mechgen::store_if_ok(status, out[1], t68);
+  ::mechgen::store_if_ok(status, out[2], t86);
+  ::mechgen::store_if_ok(status, out[3], t87);
+  ::mechgen::store_if_ok(status, out[4], t88);
+  ::mechgen::store_if_ok(status, out[5], t89);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

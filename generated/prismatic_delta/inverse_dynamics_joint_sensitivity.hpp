@@ -403,4 +403,475 @@ inline Status inverse_dynamics_joint_sensitivity(const Params<T>& p, const std::
   return inverse_dynamics_joint_sensitivity(p, in, out);
 }
 
+/// inverse_dynamics_joint_sensitivity's prepared form: the 14 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_joint_sensitivity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_joint_sensitivity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsJointSensitivityPrepared : std::array<T, 14> {};
+
+namespace detail {
+
+/// initial_guess's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * t0;
+  singular = ::mechgen::either(singular, t0 == T(0));
+  const T t2 = T(1) / t0;
+  const T t3 = p.l * p.l;
+  const T t4 = t3 * T(4);
+  const T t5 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t0, t1, t2, t4, t5), singular)))) {
+    prepared[0] = t0;
+    prepared[1] = t1;
+    prepared[2] = t2;
+    prepared[3] = t4;
+    prepared[4] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t0, t1, t2, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  return status;
+}
+
+/// finish's 9 prepared values, from the parameters alone (prepared[5] on).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.m_plat * p.g;
+  const T t1 = p.m_link * p.g;
+  const T t2 = t1 * T(3);
+  const T t3 = t0 + t2;
+  const T t4 = t3 * k0;
+  const T t5 = p.m_plat * k0;
+  const T t6 = p.m_link + t5;
+  const T t7 = p.s_B - p.s_P;
+  const T t8 = t7 * k1;
+  const T t9 = t7 * T(0.5);
+  const T t10 = t7 * k2;
+  const T t11 = p.m_cart + p.m_link;
+  const T t12 = t11 * p.g;
+  const T t13 = t12 * k0;
+  const T t14 = k0 * p.g;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.g, t4, t6, t8, t9, t10, t11, t13, t14)))) {
+    prepared[0] = p.g;
+    prepared[1] = t4;
+    prepared[2] = t6;
+    prepared[3] = t8;
+    prepared[4] = t9;
+    prepared[5] = t10;
+    prepared[6] = t11;
+    prepared[7] = t13;
+    prepared[8] = t14;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.g, t4, t6, t8, t9, t10, t11, t13, t14));
+  ::mechgen::store_if_ok(status, prepared[0], p.g);
+  ::mechgen::store_if_ok(status, prepared[1], t4);
+  ::mechgen::store_if_ok(status, prepared[2], t6);
+  ::mechgen::store_if_ok(status, prepared[3], t8);
+  ::mechgen::store_if_ok(status, prepared[4], t9);
+  ::mechgen::store_if_ok(status, prepared[5], t10);
+  ::mechgen::store_if_ok(status, prepared[6], t11);
+  ::mechgen::store_if_ok(status, prepared[7], t13);
+  ::mechgen::store_if_ok(status, prepared[8], t14);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_joint_sensitivity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_joint_sensitivity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_joint_sensitivity(const Params<T>& p, InverseDynamicsJointSensitivityPrepared<T>& prepared) noexcept {
+  InverseDynamicsJointSensitivityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_sensitivity_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_sensitivity_prepare_finish(p, values.data() + 5);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_joint_sensitivity and its details again, reading prepare_inverse_dynamics_joint_sensitivity's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_initial_guess(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T q1 = in[0];
+  const T q2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T q3 = in[2];
+  const T prepared3 = prepared[3];
+  const T prepared0 = prepared[0];
+  const T prepared4 = prepared[4];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q1 - q2;
+  const T t1 = t0 * t0;
+  const T t2 = t1 + prepared1;
+  const T t3 = t2 * prepared2;
+  const T t4 = q1 - q3;
+  const T t5 = t4 * prepared2;
+  const T t6 = t5 * T(2);
+  const T t7 = t0 * prepared2;
+  const T t8 = t7 - t6;
+  const T t9 = t4 * t4;
+  const T t10 = t9 + prepared1;
+  const T t11 = t10 * prepared2;
+  const T t12 = t3 * T(0.5);
+  const T t13 = t11 - t12;
+  const T t14 = t8 * t13;
+  const T t15 = t3 * t7;
+  const T t16 = T(1.5) * t15;
+  const T t17 = t14 - t16;
+  const T t18 = t8 * t8;
+  const T t19 = t7 * t7;
+  const T t20 = t19 * T(3);
+  const T t21 = t18 + t20;
+  const T t22 = T(3) + t21;
+  const T t23 = T(1) / t22;
+  const T t24 = t17 * t23;
+  const T t25 = t24 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t13 * t13;
+  const T t28 = k1 * t27;
+  const T t29 = t3 * t3;
+  const T t30 = t28 + t29;
+  const T t31 = t30 - prepared3;
+  const T t32 = t31 * t23;
+  const T t33 = t26 - t32;
+  const T t34 = sqrt(t33);
+  const T t35 = k0 * t34;
+  const T t36 = t24 - t35;
+  const T t37 = t36 * t7;
+  const T t38 = t37 * T(2);
+  const T t39 = t3 + t38;
+  const T t40 = t39 - prepared0;
+  const T t41 = t40 * T(0.5);
+  const T t42 = t36 * t8;
+  const T t43 = t42 - t13;
+  const T t44 = -prepared4 - t43;
+  const T t45 = t44 * k2;
+  const T t46 = q1 + t36;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t41, t45, t46)))) {
+    u[0] = t41;
+    u[1] = t45;
+    u[2] = t46;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t41, t45, t46));
+  ::mechgen::store_if_ok(status, u[0], t41);
+  ::mechgen::store_if_ok(status, u[1], t45);
+  ::mechgen::store_if_ok(status, u[2], t46);
+  return status;
+}
+
+/// What inverse_dynamics_joint_sensitivity computes once x, y, z are known.
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity_finish(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 24>& out) noexcept {
+  const T z = u[2];
+  const T q1 = in[0];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T q1_dd = in[6];
+  const T q1_d = in[3];
+  const T prepared8 = prepared[8];
+  const T y = u[1];
+  const T prepared9 = prepared[9];
+  const T x = u[0];
+  const T q3 = in[2];
+  const T q3_d = in[5];
+  const T prepared10 = prepared[10];
+  const T q2 = in[1];
+  const T q2_d = in[4];
+  const T q2_dd = in[7];
+  const T q3_dd = in[8];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared5 = prepared[5];
+  const T prepared13 = prepared[13];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q1;
+  const T t1 = t0 * q1_dd;
+  const T t2 = prepared8 + y;
+  const T t3 = x - prepared9;
+  const T t4 = prepared9 + x;
+  const T t5 = t3 - t4;
+  const T t6 = t2 * t5;
+  const T t7 = z - q3;
+  const T t8 = t7 * q3_d;
+  const T t9 = t6 * t8;
+  const T t10 = y - prepared10;
+  const T t11 = t10 * t4;
+  const T t12 = t2 * x;
+  const T t13 = t11 - t12;
+  const T t14 = z - q2;
+  const T t15 = t14 * q2_d;
+  const T t16 = t13 * t15;
+  const T t17 = t3 * t10;
+  const T t18 = t17 - t12;
+  const T t19 = t0 * q1_d;
+  const T t20 = t18 * t19;
+  const T t21 = t9 + t16 - t20;
+  const T t22 = t3 * t3;
+  const T t23 = t2 * t2;
+  const T t24 = t14 * t14;
+  const T t25 = t22 + t23 + t24;
+  const T t26 = t4 * t4;
+  const T t27 = t0 * t0;
+  const T t28 = t23 + t26 + t27;
+  const T t29 = t10 * t10;
+  const T t30 = x * x;
+  const T t31 = t7 * t7;
+  const T t32 = t29 + t30 + t31;
+  const T t33 = t25 * t28 * t32;
+  const T t34 = t7 * t2;
+  const T t35 = t14 * t10;
+  const T t36 = t34 - t35;
+  const T t37 = t36 * t4;
+  const T t38 = t0 * t18;
+  const T t39 = t14 * x;
+  const T t40 = t7 * t3;
+  const T t41 = t39 - t40;
+  const T t42 = t2 * t41;
+  const T t43 = t37 + t38 + t42;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t43, t33));
+  const T t44 = T(1) / t43;
+  const T t45 = t21 * t44;
+  const T t46 = q1_d + t45;
+  const T t47 = t46 * t46;
+  const T t48 = t0 * t10;
+  const T t49 = t34 - t48;
+  const T t50 = t49 * t15;
+  const T t51 = t36 * t19;
+  const T t52 = t0 - t14;
+  const T t53 = t2 * t52;
+  const T t54 = t53 * t8;
+  const T t55 = t50 - t51 + t54;
+  const T t56 = t55 * t44;
+  const T t57 = t56 * t56;
+  const T t58 = t7 * t4;
+  const T t59 = t0 * x;
+  const T t60 = t58 - t59;
+  const T t61 = t60 * t15;
+  const T t62 = t14 * t4;
+  const T t63 = t0 * t3;
+  const T t64 = t62 - t63;
+  const T t65 = t64 * t8;
+  const T t66 = t41 * t19;
+  const T t67 = t61 - t65 + t66;
+  const T t68 = t67 * t44;
+  const T t69 = t68 * t68;
+  const T t70 = t57 + t69;
+  const T t71 = t47 - t1 + t70;
+  const T t72 = t71 * t18;
+  const T t73 = t14 * q2_dd;
+  const T t74 = t45 + q2_d;
+  const T t75 = t74 * t74;
+  const T t76 = t73 - t75 - t70;
+  const T t77 = t76 * t13;
+  const T t78 = t7 * q3_dd;
+  const T t79 = t45 + q3_d;
+  const T t80 = t79 * t79;
+  const T t81 = t80 - t78 + t70;
+  const T t82 = t81 * t6;
+  const T t83 = t72 + t77 - t82;
+  const T t84 = t83 * t44;
+  const T t85 = prepared7 * t84;
+  const T t86 = t85 - prepared6;
+  const T t87 = t86 * t18;
+  const T t88 = t71 * t36;
+  const T t89 = t81 * t53;
+  const T t90 = t49 * t76;
+  const T t91 = t88 - t89 + t90;
+  const T t92 = t91 * t44;
+  const T t93 = t92 * t36;
+  const T t94 = t71 * t41;
+  const T t95 = t81 * t64;
+  const T t96 = t76 * t60;
+  const T t97 = t94 - t95 - t96;
+  const T t98 = t97 * t44;
+  const T t99 = t98 * t41;
+  const T t100 = t93 + t99;
+  const T t101 = t100 * prepared7;
+  const T t102 = t87 + t101;
+  const T t103 = t3 * t49;
+  const T t104 = t53 * x;
+  const T t105 = t103 - t37 + t104;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t105, t33));
+  const T t106 = T(1) / t105;
+  const T t107 = t102 * t106;
+  const T t108 = t0 * t107;
+  const T t109 = prepared11 * q1_dd;
+  const T t110 = t109 * k0;
+  const T t111 = t108 + t110;
+  const T t112 = t111 + prepared12;
+  const T t113 = T(3) * t112;
+  const T t114 = t86 * t13;
+  const T t115 = t98 * t60;
+  const T t116 = t92 * t49;
+  const T t117 = t115 - t116;
+  const T t118 = t117 * prepared7;
+  const T t119 = t114 - t118;
+  const T t120 = t119 * t106;
+  const T t121 = t120 * t14;
+  const T t122 = prepared11 * q2_dd;
+  const T t123 = k0 * t122;
+  const T t124 = t121 - t123;
+  const T t125 = prepared12 - t124;
+  const T t126 = t125 * T(3);
+  const T t127 = t86 * t6;
+  const T t128 = t92 * t53;
+  const T t129 = t98 * t64;
+  const T t130 = t128 + t129;
+  const T t131 = prepared7 * t130;
+  const T t132 = t127 + t131;
+  const T t133 = t132 * t106;
+  const T t134 = t7 * t133;
+  const T t135 = prepared11 * q3_dd;
+  const T t136 = k0 * t135;
+  const T t137 = t134 - t136;
+  const T t138 = prepared12 - t137;
+  const T t139 = t138 * T(3);
+  const T t140 = T(1.5) * t107;
+  const T t141 = t120 * T(-1.5);
+  const T t142 = T(-1.5) * t133;
+  const T t143 = q1_dd + prepared5;
+  const T t144 = k0 * q1_dd;
+  const T t145 = t84 - prepared5;
+  const T t146 = t145 * t18;
+  const T t147 = t146 + t100;
+  const T t148 = t147 * t106;
+  const T t149 = t0 * t148;
+  const T t150 = t144 + t149;
+  const T t151 = prepared13 + t150;
+  const T t152 = T(3) * t151;
+  const T t153 = q2_dd + prepared5;
+  const T t154 = t145 * t13;
+  const T t155 = t154 - t117;
+  const T t156 = t155 * t106;
+  const T t157 = t156 * t14;
+  const T t158 = q2_dd * k0;
+  const T t159 = t157 - t158;
+  const T t160 = prepared13 - t159;
+  const T t161 = t160 * T(3);
+  const T t162 = q2 - z;
+  const T t163 = t162 * t156;
+  const T t164 = q3_dd + prepared5;
+  const T t165 = t145 * t6;
+  const T t166 = t165 + t130;
+  const T t167 = t166 * t106;
+  const T t168 = t7 * t167;
+  const T t169 = T(3) * t168;
+  const T t170 = q3_dd - t169;
+  const T t171 = t170 + prepared5;
+  const T t172 = q3 - z;
+  const T t173 = t167 * t172;
+  const T t174 = t148 * T(1.5);
+  const T t175 = t148 * T(0.5);
+  const T t176 = t156 * T(-1.5);
+  const T t177 = t156 * T(-0.5);
+  const T t178 = t167 * T(-1.5);
+  const T t179 = t167 * T(-0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t113, t126, t139, t140, t141, t142, t143, t152, t149, t153, t161, t163, t164, t171, t173, T(0), t174, t175, T(0), t176, t177, T(0), t178, t179), singular)))) {
+    out[0] = t113;
+    out[1] = t126;
+    out[2] = t139;
+    out[3] = t140;
+    out[4] = t141;
+    out[5] = t142;
+    out[6] = t143;
+    out[7] = t152;
+    out[8] = t149;
+    out[9] = t153;
+    out[10] = t161;
+    out[11] = t163;
+    out[12] = t164;
+    out[13] = t171;
+    out[14] = t173;
+    out[15] = T(0);
+    out[16] = t174;
+    out[17] = t175;
+    out[18] = T(0);
+    out[19] = t176;
+    out[20] = t177;
+    out[21] = T(0);
+    out[22] = t178;
+    out[23] = t179;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t113, t126, t139, t140, t141, t142, t143, t152, t149, t153, t161, t163, t164, t171, t173, T(0), t174, t175, T(0), t176, t177, T(0), t178, t179));
+  ::mechgen::store_if_ok(status, out[0], t113);
+  ::mechgen::store_if_ok(status, out[1], t126);
+  ::mechgen::store_if_ok(status, out[2], t139);
+  ::mechgen::store_if_ok(status, out[3], t140);
+  ::mechgen::store_if_ok(status, out[4], t141);
+  ::mechgen::store_if_ok(status, out[5], t142);
+  ::mechgen::store_if_ok(status, out[6], t143);
+  ::mechgen::store_if_ok(status, out[7], t152);
+  ::mechgen::store_if_ok(status, out[8], t149);
+  ::mechgen::store_if_ok(status, out[9], t153);
+  ::mechgen::store_if_ok(status, out[10], t161);
+  ::mechgen::store_if_ok(status, out[11], t163);
+  ::mechgen::store_if_ok(status, out[12], t164);
+  ::mechgen::store_if_ok(status, out[13], t171);
+  ::mechgen::store_if_ok(status, out[14], t173);
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], t174);
+  ::mechgen::store_if_ok(status, out[17], t175);
+  ::mechgen::store_if_ok(status, out[18], T(0));
+  ::mechgen::store_if_ok(status, out[19], t176);
+  ::mechgen::store_if_ok(status, out[20], t177);
+  ::mechgen::store_if_ok(status, out[21], T(0));
+  ::mechgen::store_if_ok(status, out[22], t178);
+  ::mechgen::store_if_ok(status, out[23], t179);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (closed form), velocity and acceleration maps. With the exact derivatives of every output with respect to m_cart, m_link, m_plat. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3, dQ1_dm_cart [1/kg], dQ1_dm_link [1/kg], dQ1_dm_plat [1/kg], dQ2_dm_cart [1/kg], dQ2_dm_link [1/kg], dQ2_dm_plat [1/kg], dQ3_dm_cart [1/kg], dQ3_dm_link [1/kg], dQ3_dm_plat [1/kg], dlambda1_dm_cart [1/kg], dlambda1_dm_link [1/kg], dlambda1_dm_plat [1/kg], dlambda2_dm_cart [1/kg], dlambda2_dm_link [1/kg], dlambda2_dm_plat [1/kg], dlambda3_dm_cart [1/kg], dlambda3_dm_link [1/kg], dlambda3_dm_plat [1/kg] (written only on Status::ok)
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 24>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::inverse_dynamics_joint_sensitivity_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::inverse_dynamics_joint_sensitivity_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status inverse_dynamics_joint_sensitivity(const InverseDynamicsJointSensitivityPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 24>& out) noexcept {
+  (void)warm_start;
+  return inverse_dynamics_joint_sensitivity(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta

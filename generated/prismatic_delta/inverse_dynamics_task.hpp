@@ -212,4 +212,262 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   return status;
 }
 
+/// inverse_dynamics_task's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_task computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_task that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsTaskPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_task_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.l * p.l;
+  const T t1 = p.s_B - p.s_P;
+  const T t2 = t1 * k0;
+  const T t3 = t1 * T(0.5);
+  const T t4 = p.m_plat * p.g;
+  const T t5 = p.m_link * p.g;
+  const T t6 = t5 * T(3);
+  const T t7 = t4 + t6;
+  const T t8 = t7 * k1;
+  const T t9 = p.m_plat * k1;
+  const T t10 = p.m_link + t9;
+  const T t11 = t1 * k2;
+  const T t12 = t0 * p.l;
+  const T t13 = t12 * t12;
+  const T t14 = p.m_cart + p.m_link;
+  const T t15 = t0 * T(2);
+  const T t16 = t14 * p.g;
+  const T t17 = t16 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, t2, t3, t8, t10, t11, t13, t14, t15, t16, t17)))) {
+    prepared[0] = t0;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    prepared[3] = t8;
+    prepared[4] = t10;
+    prepared[5] = t11;
+    prepared[6] = t13;
+    prepared[7] = t14;
+    prepared[8] = t15;
+    prepared[9] = t16;
+    prepared[10] = t17;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, t2, t3, t8, t10, t11, t13, t14, t15, t16, t17));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  ::mechgen::store_if_ok(status, prepared[3], t8);
+  ::mechgen::store_if_ok(status, prepared[4], t10);
+  ::mechgen::store_if_ok(status, prepared[5], t11);
+  ::mechgen::store_if_ok(status, prepared[6], t13);
+  ::mechgen::store_if_ok(status, prepared[7], t14);
+  ::mechgen::store_if_ok(status, prepared[8], t15);
+  ::mechgen::store_if_ok(status, prepared[9], t16);
+  ::mechgen::store_if_ok(status, prepared[10], t17);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_task's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_task with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_task(const Params<T>& p, InverseDynamicsTaskPrepared<T>& prepared) noexcept {
+  InverseDynamicsTaskPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_task_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_task and its details again, reading prepare_inverse_dynamics_task's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T y = in[1];
+  const T prepared2 = prepared[2];
+  const T x = in[0];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T z_dd = in[8];
+  const T prepared5 = prepared[5];
+  const T y_dd = in[7];
+  const T x_dd = in[6];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T y_d = in[4];
+  const T x_d = in[3];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared1 + y;
+  const T t1 = t0 * t0;
+  const T t2 = prepared2 + x;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared0 - t4;
+  const T t6 = sqrt(t5);
+  const T t7 = prepared4 * z_dd;
+  const T t8 = prepared3 + t7;
+  const T t9 = x - prepared2;
+  const T t10 = y - prepared5;
+  const T t11 = t9 * t10;
+  const T t12 = t0 * x;
+  const T t13 = t11 - t12;
+  const T t14 = t8 * t13;
+  const T t15 = t10 * t10;
+  const T t16 = x * x;
+  const T t17 = t15 + t16;
+  const T t18 = prepared0 - t17;
+  const T t19 = sqrt(t18);
+  const T t20 = t9 * t19;
+  const T t21 = t9 * t9;
+  const T t22 = t21 + t1;
+  const T t23 = prepared0 - t22;
+  const T t24 = sqrt(t23);
+  const T t25 = t24 * x;
+  const T t26 = t20 - t25;
+  const T t27 = t26 * y_dd;
+  const T t28 = t0 * t19;
+  const T t29 = t24 * t10;
+  const T t30 = t28 - t29;
+  const T t31 = t30 * x_dd;
+  const T t32 = t27 - t31;
+  const T t33 = prepared4 * t32;
+  const T t34 = t14 + t33;
+  const T t35 = t30 * t2;
+  const T t36 = t24 - t6;
+  const T t37 = t0 * t36;
+  const T t38 = t37 * x;
+  const T t39 = t10 * t6;
+  const T t40 = t28 - t39;
+  const T t41 = t9 * t40;
+  const T t42 = t35 + t38 - t41;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t42, prepared6));
+  const T t43 = T(1) / t42;
+  const T t44 = t34 * t43;
+  const T t45 = t6 * t44;
+  const T t46 = T(3) * t45;
+  const T t47 = x_dd * t2;
+  const T t48 = t0 * y_d;
+  const T t49 = x_d * t2;
+  const T t50 = t48 + t49;
+  const T t51 = prepared8 - t4;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t6, t51));
+  const T t52 = T(1) / t6;
+  const T t53 = t50 * t52;
+  const T t54 = t53 * t53;
+  const T t55 = t0 * y_dd;
+  const T t56 = x_d * x_d;
+  const T t57 = y_d * y_d;
+  const T t58 = t56 + t57;
+  const T t59 = t55 + t58;
+  const T t60 = -t47 - t54 - t59;
+  const T t61 = t60 * t52;
+  const T t62 = z_dd + t61;
+  const T t63 = prepared7 * t62;
+  const T t64 = t46 + t63;
+  const T t65 = t64 + prepared9;
+  const T t66 = t10 * t2;
+  const T t67 = t66 - t12;
+  const T t68 = t8 * t67;
+  const T t69 = x_dd * t40;
+  const T t70 = t6 * x;
+  const T t71 = t19 * t2;
+  const T t72 = t70 - t71;
+  const T t73 = t72 * y_dd;
+  const T t74 = t69 + t73;
+  const T t75 = prepared4 * t74;
+  const T t76 = t68 - t75;
+  const T t77 = t76 * t43;
+  const T t78 = t24 * t77;
+  const T t79 = x_dd * t9;
+  const T t80 = x_d * t9;
+  const T t81 = t80 + t48;
+  const T t82 = prepared8 - t22;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t24, t82));
+  const T t83 = T(1) / t24;
+  const T t84 = t81 * t83;
+  const T t85 = t84 * t84;
+  const T t86 = t79 + t85 + t59;
+  const T t87 = t86 * t83;
+  const T t88 = z_dd - t87;
+  const T t89 = t88 * prepared7;
+  const T t90 = t89 * k0;
+  const T t91 = t78 - t90;
+  const T t92 = prepared10 - t91;
+  const T t93 = t92 * T(3);
+  const T t94 = x_dd * x;
+  const T t95 = t10 * y_dd;
+  const T t96 = t10 * y_d;
+  const T t97 = x_d * x;
+  const T t98 = t96 + t97;
+  const T t99 = prepared8 - t17;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t19, t99));
+  const T t100 = T(1) / t19;
+  const T t101 = t98 * t100;
+  const T t102 = t101 * t101;
+  const T t103 = t94 + t95 + t102 + t58;
+  const T t104 = t103 * t100;
+  const T t105 = z_dd - t104;
+  const T t106 = prepared7 * t105;
+  const T t107 = t9 - t2;
+  const T t108 = t0 * t107;
+  const T t109 = t8 * t108;
+  const T t110 = t37 * x_dd;
+  const T t111 = t9 * t6;
+  const T t112 = t24 * t2;
+  const T t113 = t111 - t112;
+  const T t114 = y_dd * t113;
+  const T t115 = t110 + t114;
+  const T t116 = prepared4 * t115;
+  const T t117 = t109 + t116;
+  const T t118 = t117 * t43;
+  const T t119 = t118 * t19;
+  const T t120 = T(3) * t119;
+  const T t121 = t106 - t120;
+  const T t122 = prepared9 + t121;
+  const T t123 = T(-1.5) * t44;
+  const T t124 = T(1.5) * t77;
+  const T t125 = T(1.5) * t118;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t65, t93, t122, t123, t124, t125), singular)))) {
+    out[0] = t65;
+    out[1] = t93;
+    out[2] = t122;
+    out[3] = t123;
+    out[4] = t124;
+    out[5] = t125;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, !(t18 >= T(0)));
+  outside = ::mechgen::either(outside, !(t23 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t65, t93, t122, t123, t124, t125));
+  ::mechgen::store_if_ok(status, out[0], t65);
+  ::mechgen::store_if_ok(status, out[1], t93);
+  ::mechgen::store_if_ok(status, out[2], t122);
+  ::mechgen::store_if_ok(status, out[3], t123);
+  ::mechgen::store_if_ok(status, out[4], t124);
+  ::mechgen::store_if_ok(status, out[5], t125);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

@@ -122,4 +122,161 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   return status;
 }
 
+/// inverse_kinematics_sensitivity's prepared form: the 6 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_kinematics_sensitivity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_kinematics_sensitivity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseKinematicsSensitivityPrepared : std::array<T, 6> {};
+
+namespace detail {
+
+/// body's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_kinematics_sensitivity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.l * p.l;
+  const T t1 = p.s_B - p.s_P;
+  const T t2 = t1 * k0;
+  const T t3 = t1 * T(0.5);
+  const T t4 = t1 * k1;
+  const T t5 = t1 * k2;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.l, t0, t2, t3, t4, t5)))) {
+    prepared[0] = p.l;
+    prepared[1] = t0;
+    prepared[2] = t2;
+    prepared[3] = t3;
+    prepared[4] = t4;
+    prepared[5] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.l, t0, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.l);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], t3);
+  ::mechgen::store_if_ok(status, prepared[4], t4);
+  ::mechgen::store_if_ok(status, prepared[5], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_kinematics_sensitivity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_kinematics_sensitivity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_kinematics_sensitivity(const Params<T>& p, InverseKinematicsSensitivityPrepared<T>& prepared) noexcept {
+  InverseKinematicsSensitivityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_kinematics_sensitivity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_kinematics_sensitivity and its details again, reading prepare_inverse_kinematics_sensitivity's values instead of Params.
+
+/// The actuated coordinates that place the dependent (task) coordinates, closed form. With the exact derivatives of every output with respect to s_B, s_P, l.
+/// in:  x [m], y [m], z [m]
+/// out: q1 [m], q2 [m], q3 [m], dq1_ds_B [m/m], dq1_ds_P [m/m], dq1_dl [m/m], dq2_ds_B [m/m], dq2_ds_P [m/m], dq2_dl [m/m], dq3_ds_B [m/m], dq3_ds_P [m/m], dq3_dl [m/m] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const InverseKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 12>& out) noexcept {
+  const T z = in[2];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T x = in[0];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared0 = prepared[0];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared2 + y;
+  const T t1 = t0 * t0;
+  const T t2 = prepared3 + x;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared1 - t4;
+  const T t6 = sqrt(t5);
+  const T t7 = z + t6;
+  const T t8 = x - prepared3;
+  const T t9 = t8 * t8;
+  const T t10 = t9 + t1;
+  const T t11 = prepared1 - t10;
+  const T t12 = sqrt(t11);
+  const T t13 = z + t12;
+  const T t14 = y - prepared4;
+  const T t15 = t14 * t14;
+  const T t16 = x * x;
+  const T t17 = t15 + t16;
+  const T t18 = prepared1 - t17;
+  const T t19 = sqrt(t18);
+  const T t20 = z + t19;
+  const T t21 = k0 * x;
+  const T t22 = t0 + t21;
+  const T t23 = t22 + prepared5;
+  singular = ::mechgen::either(singular, t6 == T(0));
+  const T t24 = T(1) / t6;
+  const T t25 = t23 * t24;
+  const T t26 = t25 * k1;
+  const T t27 = t25 * k2;
+  const T t28 = prepared0 * t24;
+  const T t29 = t0 - t21;
+  const T t30 = t29 + prepared5;
+  singular = ::mechgen::either(singular, t12 == T(0));
+  const T t31 = T(1) / t12;
+  const T t32 = t30 * t31;
+  const T t33 = t32 * k1;
+  const T t34 = t32 * k2;
+  const T t35 = prepared0 * t31;
+  singular = ::mechgen::either(singular, t19 == T(0));
+  const T t36 = T(1) / t19;
+  const T t37 = t14 * t36;
+  const T t38 = t37 * k3;
+  const T t39 = t37 * k4;
+  const T t40 = prepared0 * t36;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t7, t13, t20, t26, t27, t28, t33, t34, t35, t38, t39, t40), singular)))) {
+    out[0] = t7;
+    out[1] = t13;
+    out[2] = t20;
+    out[3] = t26;
+    out[4] = t27;
+    out[5] = t28;
+    out[6] = t33;
+    out[7] = t34;
+    out[8] = t35;
+    out[9] = t38;
+    out[10] = t39;
+    out[11] = t40;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, !(t11 >= T(0)));
+  outside = ::mechgen::either(outside, !(t18 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t7, t13, t20, t26, t27, t28, t33, t34, t35, t38, t39, t40));
+  ::mechgen::store_if_ok(status, out[0], t7);
+  ::mechgen::store_if_ok(status, out[1], t13);
+  ::mechgen::store_if_ok(status, out[2], t20);
+  ::mechgen::store_if_ok(status, out[3], t26);
+  ::mechgen::store_if_ok(status, out[4], t27);
+  ::mechgen::store_if_ok(status, out[5], t28);
+  ::mechgen::store_if_ok(status, out[6], t33);
+  ::mechgen::store_if_ok(status, out[7], t34);
+  ::mechgen::store_if_ok(status, out[8], t35);
+  ::mechgen::store_if_ok(status, out[9], t38);
+  ::mechgen::store_if_ok(status, out[10], t39);
+  ::mechgen::store_if_ok(status, out[11], t40);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

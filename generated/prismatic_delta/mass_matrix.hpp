@@ -176,4 +176,207 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   return status;
 }
 
+/// mass_matrix's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_mass_matrix computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of mass_matrix that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct MassMatrixPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status mass_matrix_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T t0 = p.m_cart + p.m_link;
+  const T t1 = t0 * k0;
+  const T t2 = p.m_plat * k0;
+  const T t3 = p.m_link + t2;
+  const T t4 = p.s_B - p.s_P;
+  const T t5 = t4 * T(0.5);
+  const T t6 = t4 * k1;
+  const T t7 = t4 * k2;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t3, t5, t6, t7)))) {
+    prepared[0] = t1;
+    prepared[1] = t3;
+    prepared[2] = t5;
+    prepared[3] = t6;
+    prepared[4] = t7;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t3, t5, t6, t7));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t3);
+  ::mechgen::store_if_ok(status, prepared[2], t5);
+  ::mechgen::store_if_ok(status, prepared[3], t6);
+  ::mechgen::store_if_ok(status, prepared[4], t7);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes mass_matrix's prepared values from the parameters: Status::ok, or the status every call
+/// of mass_matrix with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_mass_matrix(const Params<T>& p, MassMatrixPrepared<T>& prepared) noexcept {
+  MassMatrixPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::mass_matrix_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// mass_matrix and its details again, reading prepare_mass_matrix's values instead of Params.
+
+/// The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major).
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
+/// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> mass_matrix(const MassMatrixPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T z = in[5];
+  const T q1 = in[0];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T prepared3 = prepared[3];
+  const T y = in[4];
+  const T prepared4 = prepared[4];
+  const T q2 = in[1];
+  const T q3 = in[2];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q1;
+  const T t1 = x - prepared2;
+  const T t2 = y - prepared3;
+  const T t3 = t1 * t2;
+  const T t4 = prepared4 + y;
+  const T t5 = t4 * x;
+  const T t6 = t3 - t5;
+  const T t7 = t0 * t6;
+  const T t8 = t1 * t1;
+  const T t9 = t4 * t4;
+  const T t10 = z - q2;
+  const T t11 = t10 * t10;
+  const T t12 = t8 + t9 + t11;
+  const T t13 = prepared2 + x;
+  const T t14 = t13 * t13;
+  const T t15 = t0 * t0;
+  const T t16 = t9 + t14 + t15;
+  const T t17 = t2 * t2;
+  const T t18 = x * x;
+  const T t19 = z - q3;
+  const T t20 = t19 * t19;
+  const T t21 = t17 + t18 + t20;
+  const T t22 = t12 * t16 * t21;
+  const T t23 = t19 * t4;
+  const T t24 = t10 * t2;
+  const T t25 = t23 - t24;
+  const T t26 = t25 * t13;
+  const T t27 = t10 * x;
+  const T t28 = t19 * t1;
+  const T t29 = t27 - t28;
+  const T t30 = t4 * t29;
+  const T t31 = t26 + t7 + t30;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t31, t22));
+  const T t32 = T(1) / t31;
+  const T t33 = t7 * t32;
+  const T t34 = t33 * t33;
+  const T t35 = t0 * t25;
+  const T t36 = t35 * t32;
+  const T t37 = t36 * t36;
+  const T t38 = t0 * t29;
+  const T t39 = t38 * t32;
+  const T t40 = t39 * t39;
+  const T t41 = t34 + t37 + t40;
+  const T t42 = prepared1 * t41;
+  const T t43 = prepared0 + t42;
+  const T t44 = t43 * T(3);
+  const T t45 = t0 * t2;
+  const T t46 = t23 - t45;
+  const T t47 = t10 * t46;
+  const T t48 = t47 * t32;
+  const T t49 = t48 * t36;
+  const T t50 = t2 * t13;
+  const T t51 = t50 - t5;
+  const T t52 = t10 * t51;
+  const T t53 = t52 * t32;
+  const T t54 = t53 * t33;
+  const T t55 = t19 * t13;
+  const T t56 = t0 * x;
+  const T t57 = t55 - t56;
+  const T t58 = t10 * t57;
+  const T t59 = t58 * t32;
+  const T t60 = t59 * t39;
+  const T t61 = t60 - t49 - t54;
+  const T t62 = prepared1 * t61;
+  const T t63 = t62 * T(3);
+  const T t64 = t0 - t10;
+  const T t65 = t4 * t64;
+  const T t66 = t19 * t65;
+  const T t67 = t66 * t32;
+  const T t68 = t36 * t67;
+  const T t69 = t10 * t13;
+  const T t70 = t0 * t1;
+  const T t71 = t69 - t70;
+  const T t72 = t19 * t71;
+  const T t73 = t72 * t32;
+  const T t74 = t39 * t73;
+  const T t75 = t1 - t13;
+  const T t76 = t4 * t75;
+  const T t77 = t19 * t76;
+  const T t78 = t77 * t32;
+  const T t79 = t78 * t33;
+  const T t80 = -t68 - t74 - t79;
+  const T t81 = prepared1 * t80;
+  const T t82 = t81 * T(3);
+  const T t83 = t59 * t59;
+  const T t84 = t53 * t53;
+  const T t85 = t48 * t48;
+  const T t86 = t83 + t84 + t85;
+  const T t87 = prepared1 * t86;
+  const T t88 = prepared0 + t87;
+  const T t89 = t88 * T(3);
+  const T t90 = t78 * t53;
+  const T t91 = t48 * t67;
+  const T t92 = t59 * t73;
+  const T t93 = t90 + t91 - t92;
+  const T t94 = prepared1 * t93;
+  const T t95 = T(3) * t94;
+  const T t96 = t67 * t67;
+  const T t97 = t73 * t73;
+  const T t98 = t78 * t78;
+  const T t99 = t96 + t97 + t98;
+  const T t100 = prepared1 * t99;
+  const T t101 = prepared0 + t100;
+  const T t102 = T(3) * t101;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t44, t63, t82, t63, t89, t95, t82, t95, t102), singular)))) {
+    out[0] = t44;
+    out[1] = t63;
+    out[2] = t82;
+    out[3] = t63;
+    out[4] = t89;
+    out[5] = t95;
+    out[6] = t82;
+    out[7] = t95;
+    out[8] = t102;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t44, t63, t82, t63, t89, t95, t82, t95, t102));
+  ::mechgen::store_if_ok(status, out[0], t44);
+  ::mechgen::store_if_ok(status, out[1], t63);
+  ::mechgen::store_if_ok(status, out[2], t82);
+  ::mechgen::store_if_ok(status, out[3], t63);
+  ::mechgen::store_if_ok(status, out[4], t89);
+  ::mechgen::store_if_ok(status, out[5], t95);
+  ::mechgen::store_if_ok(status, out[6], t82);
+  ::mechgen::store_if_ok(status, out[7], t95);
+  ::mechgen::store_if_ok(status, out[8], t102);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

@@ -13,7 +13,14 @@
  * size_t mechgen_prismatic_delta_<kernel>_batch_d(const double* param, size_t n, const double* in, double* out,
  *                            int* status);
  * n states at once: in and out hold n rows (contiguous), status n statuses; the rows that
- * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK). */
+ * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK).
+ *
+ * int mechgen_prismatic_delta_<kernel>_prepare_d(const double* param, double* prepared);
+ * int mechgen_prismatic_delta_<kernel>_prepared_d(const double* prepared, const double* in, double* out);
+ * The prepared form: prepare computes the kernel's *_N_PREPARED values that depend on the
+ * parameters alone (when they change; MECHGEN_OK, or the status every call would return,
+ * prepared then untouched); _prepared_d takes them in place of param and returns the same
+ * results without that work per call. *_N_PREPARED may be 0 (prepared is then not used). */
 #ifndef MECHGEN_PRISMATIC_DELTA_H
 #define MECHGEN_PRISMATIC_DELTA_H
 
@@ -47,6 +54,11 @@ int mechgen_prismatic_delta_closure_d(const double* param, const double* in, dou
 int mechgen_prismatic_delta_closure_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_closure_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_closure_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_CLOSURE_N_PREPARED 4
+int mechgen_prismatic_delta_closure_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_closure_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_closure_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_closure_prepared_f(const float* prepared, const float* in, float* out);
 
 /* jacobians: The closure Jacobians J_x and J_q (row-major) at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_JACOBIANS_N_IN 6
@@ -57,6 +69,11 @@ int mechgen_prismatic_delta_jacobians_d(const double* param, const double* in, d
 int mechgen_prismatic_delta_jacobians_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_jacobians_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_jacobians_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_JACOBIANS_N_PREPARED 3
+int mechgen_prismatic_delta_jacobians_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_jacobians_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_jacobians_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_jacobians_prepared_f(const float* prepared, const float* in, float* out);
 
 /* singularity: The singularity measures: det J_x vanishes where the direct kinematics is singular, det J_q where the inverse is; the conditioning is Hadamard's ratio |det J_x| / ∏ |row_i|, in [0, 1], scale-free. */
 #define MECHGEN_PRISMATIC_DELTA_SINGULARITY_N_IN 6
@@ -67,6 +84,11 @@ int mechgen_prismatic_delta_singularity_d(const double* param, const double* in,
 int mechgen_prismatic_delta_singularity_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_singularity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_singularity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_SINGULARITY_N_PREPARED 3
+int mechgen_prismatic_delta_singularity_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_singularity_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_singularity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_singularity_prepared_f(const float* prepared, const float* in, float* out);
 
 /* inverse_kinematics: The actuated coordinates that place the dependent (task) coordinates, closed form. */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_KINEMATICS_N_IN 3
@@ -77,6 +99,11 @@ int mechgen_prismatic_delta_inverse_kinematics_d(const double* param, const doub
 int mechgen_prismatic_delta_inverse_kinematics_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_inverse_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_inverse_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_KINEMATICS_N_PREPARED 4
+int mechgen_prismatic_delta_inverse_kinematics_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_inverse_kinematics_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_kinematics: The dependent (task) coordinates for given actuated coordinates. */
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_KINEMATICS_N_IN 3
@@ -87,9 +114,18 @@ int mechgen_prismatic_delta_forward_kinematics_d(const double* param, const doub
 int mechgen_prismatic_delta_forward_kinematics_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_forward_kinematics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_forward_kinematics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_KINEMATICS_N_PREPARED 5
+int mechgen_prismatic_delta_forward_kinematics_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_forward_kinematics_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out);
 /* forward_kinematics from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_forward_kinematics_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_forward_kinematics_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_prismatic_delta_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_prismatic_delta_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* inverse_velocity: The actuated rates that produce given task rates at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_VELOCITY_N_IN 6
@@ -100,6 +136,11 @@ int mechgen_prismatic_delta_inverse_velocity_d(const double* param, const double
 int mechgen_prismatic_delta_inverse_velocity_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_inverse_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_inverse_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_VELOCITY_N_PREPARED 5
+int mechgen_prismatic_delta_inverse_velocity_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_inverse_velocity_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_velocity: The task rates that given actuated rates produce at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_VELOCITY_N_IN 9
@@ -110,6 +151,11 @@ int mechgen_prismatic_delta_forward_velocity_d(const double* param, const double
 int mechgen_prismatic_delta_forward_velocity_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_forward_velocity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_forward_velocity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_VELOCITY_N_PREPARED 3
+int mechgen_prismatic_delta_forward_velocity_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_forward_velocity_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_forward_velocity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_forward_velocity_prepared_f(const float* prepared, const float* in, float* out);
 
 /* inverse_acceleration: The actuated accelerations that produce given task accelerations at a pose and rate. */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_ACCELERATION_N_IN 9
@@ -120,6 +166,11 @@ int mechgen_prismatic_delta_inverse_acceleration_d(const double* param, const do
 int mechgen_prismatic_delta_inverse_acceleration_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_inverse_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_inverse_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_ACCELERATION_N_PREPARED 5
+int mechgen_prismatic_delta_inverse_acceleration_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_inverse_acceleration_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_acceleration: The task accelerations that given actuated rates and accelerations produce at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_ACCELERATION_N_IN 12
@@ -130,6 +181,11 @@ int mechgen_prismatic_delta_forward_acceleration_d(const double* param, const do
 int mechgen_prismatic_delta_forward_acceleration_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_forward_acceleration_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_forward_acceleration_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_ACCELERATION_N_PREPARED 3
+int mechgen_prismatic_delta_forward_acceleration_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_forward_acceleration_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out);
 
 /* inverse_dynamics: The actuator forces Q and the multipliers λ along a consistent motion (full state). */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_N_IN 18
@@ -140,6 +196,11 @@ int mechgen_prismatic_delta_inverse_dynamics_d(const double* param, const double
 int mechgen_prismatic_delta_inverse_dynamics_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_inverse_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_inverse_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_N_PREPARED 8
+int mechgen_prismatic_delta_inverse_dynamics_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_inverse_dynamics_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out);
 
 /* inverse_dynamics_task: The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps. */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_TASK_N_IN 9
@@ -150,6 +211,11 @@ int mechgen_prismatic_delta_inverse_dynamics_task_d(const double* param, const d
 int mechgen_prismatic_delta_inverse_dynamics_task_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_inverse_dynamics_task_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_inverse_dynamics_task_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_TASK_N_PREPARED 11
+int mechgen_prismatic_delta_inverse_dynamics_task_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_inverse_dynamics_task_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out);
 
 /* inverse_dynamics_joint: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (closed form), velocity and acceleration maps. */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_N_IN 9
@@ -160,9 +226,18 @@ int mechgen_prismatic_delta_inverse_dynamics_joint_d(const double* param, const 
 int mechgen_prismatic_delta_inverse_dynamics_joint_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_inverse_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_inverse_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_N_PREPARED 12
+int mechgen_prismatic_delta_inverse_dynamics_joint_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_inverse_dynamics_joint_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out);
 /* inverse_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_inverse_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_inverse_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_prismatic_delta_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_prismatic_delta_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* mass_matrix: The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major). */
 #define MECHGEN_PRISMATIC_DELTA_MASS_MATRIX_N_IN 6
@@ -173,6 +248,11 @@ int mechgen_prismatic_delta_mass_matrix_d(const double* param, const double* in,
 int mechgen_prismatic_delta_mass_matrix_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_mass_matrix_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_mass_matrix_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_MASS_MATRIX_N_PREPARED 5
+int mechgen_prismatic_delta_mass_matrix_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_mass_matrix_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_mass_matrix_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_mass_matrix_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_dynamics: The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state). */
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_N_IN 15
@@ -183,6 +263,11 @@ int mechgen_prismatic_delta_forward_dynamics_d(const double* param, const double
 int mechgen_prismatic_delta_forward_dynamics_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_forward_dynamics_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_forward_dynamics_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_N_PREPARED 7
+int mechgen_prismatic_delta_forward_dynamics_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_forward_dynamics_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_dynamics_joint: The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (closed form) and velocity map. */
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_JOINT_N_IN 9
@@ -193,9 +278,18 @@ int mechgen_prismatic_delta_forward_dynamics_joint_d(const double* param, const 
 int mechgen_prismatic_delta_forward_dynamics_joint_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_forward_dynamics_joint_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_forward_dynamics_joint_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_DYNAMICS_JOINT_N_PREPARED 12
+int mechgen_prismatic_delta_forward_dynamics_joint_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_forward_dynamics_joint_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out);
 /* forward_dynamics_joint from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_forward_dynamics_joint_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_forward_dynamics_joint_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_prismatic_delta_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_prismatic_delta_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* static_forces: The actuator forces that hold the mechanism at rest at a pose. */
 #define MECHGEN_PRISMATIC_DELTA_STATIC_FORCES_N_IN 3
@@ -206,6 +300,11 @@ int mechgen_prismatic_delta_static_forces_d(const double* param, const double* i
 int mechgen_prismatic_delta_static_forces_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_static_forces_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_static_forces_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_STATIC_FORCES_N_PREPARED 7
+int mechgen_prismatic_delta_static_forces_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_static_forces_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_static_forces_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_static_forces_prepared_f(const float* prepared, const float* in, float* out);
 
 /* energy: The kinetic and potential energy of the mechanism in a state. */
 #define MECHGEN_PRISMATIC_DELTA_ENERGY_N_IN 12
@@ -216,6 +315,11 @@ int mechgen_prismatic_delta_energy_d(const double* param, const double* in, doub
 int mechgen_prismatic_delta_energy_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_energy_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_energy_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_ENERGY_N_PREPARED 4
+int mechgen_prismatic_delta_energy_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_energy_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_energy_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_energy_prepared_f(const float* prepared, const float* in, float* out);
 
 /* power: The mechanical power the actuators deliver along a consistent motion. */
 #define MECHGEN_PRISMATIC_DELTA_POWER_N_IN 18
@@ -226,6 +330,11 @@ int mechgen_prismatic_delta_power_d(const double* param, const double* in, doubl
 int mechgen_prismatic_delta_power_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_power_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_power_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_POWER_N_PREPARED 8
+int mechgen_prismatic_delta_power_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_power_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_power_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_power_prepared_f(const float* prepared, const float* in, float* out);
 
 /* rod_tension: The axial force in every rod (distance constraint) along a task motion, positive in tension. */
 #define MECHGEN_PRISMATIC_DELTA_ROD_TENSION_N_IN 9
@@ -236,6 +345,11 @@ int mechgen_prismatic_delta_rod_tension_d(const double* param, const double* in,
 int mechgen_prismatic_delta_rod_tension_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_rod_tension_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_rod_tension_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_ROD_TENSION_N_PREPARED 9
+int mechgen_prismatic_delta_rod_tension_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_rod_tension_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_rod_tension_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_rod_tension_prepared_f(const float* prepared, const float* in, float* out);
 
 /* forward_kinematics_sensitivity: The dependent (task) coordinates for given actuated coordinates. With the exact derivatives of every output with respect to s_B, s_P, l. */
 #define MECHGEN_PRISMATIC_DELTA_FORWARD_KINEMATICS_SENSITIVITY_N_IN 3
@@ -246,9 +360,18 @@ int mechgen_prismatic_delta_forward_kinematics_sensitivity_d(const double* param
 int mechgen_prismatic_delta_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_forward_kinematics_sensitivity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_forward_kinematics_sensitivity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_FORWARD_KINEMATICS_SENSITIVITY_N_PREPARED 10
+int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out);
 /* forward_kinematics_sensitivity from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_forward_kinematics_sensitivity_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_forward_kinematics_sensitivity_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* inverse_kinematics_sensitivity: The actuated coordinates that place the dependent (task) coordinates, closed form. With the exact derivatives of every output with respect to s_B, s_P, l. */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_KINEMATICS_SENSITIVITY_N_IN 3
@@ -259,6 +382,11 @@ int mechgen_prismatic_delta_inverse_kinematics_sensitivity_d(const double* param
 int mechgen_prismatic_delta_inverse_kinematics_sensitivity_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_inverse_kinematics_sensitivity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_inverse_kinematics_sensitivity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_KINEMATICS_SENSITIVITY_N_PREPARED 6
+int mechgen_prismatic_delta_inverse_kinematics_sensitivity_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_inverse_kinematics_sensitivity_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_inverse_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out);
 
 /* inverse_dynamics_joint_sensitivity: The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (closed form), velocity and acceleration maps. With the exact derivatives of every output with respect to m_cart, m_link, m_plat. */
 #define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_SENSITIVITY_N_IN 9
@@ -269,9 +397,18 @@ int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_d(const double* p
 int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_f(const float* param, const float* in, float* out);
 size_t mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_batch_d(const double* param, size_t n, const double* in, double* out, int* status);
 size_t mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_batch_f(const float* param, size_t n, const float* in, float* out, int* status);
+#define MECHGEN_PRISMATIC_DELTA_INVERSE_DYNAMICS_JOINT_SENSITIVITY_N_PREPARED 14
+int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepare_d(const double* param, double* prepared);
+int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepare_f(const float* param, float* prepared);
+int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepared_d(const double* prepared, const double* in, double* out);
+int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepared_f(const float* prepared, const float* in, float* out);
 /* inverse_dynamics_joint_sensitivity from a warm start (e.g. the previous pose): warm_start holds the 3 values x y z. */
 int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_warm_d(const double* param, const double* in, const double* warm_start, double* out);
 int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_warm_f(const float* param, const float* in, const float* warm_start, float* out);
+int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+    double* out);
+int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+    float* out);
 
 /* Every kernel as X(name, NAME), for generic harnesses. */
 #define MECHGEN_PRISMATIC_DELTA_KERNELS(X) \

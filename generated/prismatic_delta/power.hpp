@@ -163,4 +163,204 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>
   return status;
 }
 
+/// power's prepared form: the 8 values of its arithmetic that depend on the parameters
+/// alone. prepare_power computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of power that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct PowerPrepared : std::array<T, 8> {};
+
+namespace detail {
+
+/// body's 8 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status power_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.m_plat * p.g;
+  const T t1 = p.m_link * p.g;
+  const T t2 = t1 * T(3);
+  const T t3 = t0 + t2;
+  const T t4 = t3 * k0;
+  const T t5 = p.m_plat * k0;
+  const T t6 = p.m_link + t5;
+  const T t7 = p.s_B - p.s_P;
+  const T t8 = t7 * k1;
+  const T t9 = t7 * T(0.5);
+  const T t10 = t7 * k2;
+  const T t11 = p.m_cart + p.m_link;
+  const T t12 = t11 * p.g;
+  const T t13 = t12 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t4, t6, t8, t9, t10, t11, t12, t13)))) {
+    prepared[0] = t4;
+    prepared[1] = t6;
+    prepared[2] = t8;
+    prepared[3] = t9;
+    prepared[4] = t10;
+    prepared[5] = t11;
+    prepared[6] = t12;
+    prepared[7] = t13;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t4, t6, t8, t9, t10, t11, t12, t13));
+  ::mechgen::store_if_ok(status, prepared[0], t4);
+  ::mechgen::store_if_ok(status, prepared[1], t6);
+  ::mechgen::store_if_ok(status, prepared[2], t8);
+  ::mechgen::store_if_ok(status, prepared[3], t9);
+  ::mechgen::store_if_ok(status, prepared[4], t10);
+  ::mechgen::store_if_ok(status, prepared[5], t11);
+  ::mechgen::store_if_ok(status, prepared[6], t12);
+  ::mechgen::store_if_ok(status, prepared[7], t13);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes power's prepared values from the parameters: Status::ok, or the status every call
+/// of power with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_power(const Params<T>& p, PowerPrepared<T>& prepared) noexcept {
+  PowerPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::power_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// power and its details again, reading prepare_power's values instead of Params.
+
+/// The mechanical power the actuators deliver along a consistent motion.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: P [W] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> power(const PowerPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T z_dd = in[17];
+  const T prepared2 = prepared[2];
+  const T y = in[4];
+  const T prepared3 = prepared[3];
+  const T x = in[3];
+  const T y_dd = in[16];
+  const T z = in[5];
+  const T q2 = in[1];
+  const T q1 = in[0];
+  const T x_dd = in[15];
+  const T prepared4 = prepared[4];
+  const T q3 = in[2];
+  const T prepared5 = prepared[5];
+  const T q3_dd = in[14];
+  const T prepared7 = prepared[7];
+  const T q3_d = in[8];
+  const T q2_d = in[7];
+  const T q2_dd = in[13];
+  const T q1_d = in[6];
+  const T prepared6 = prepared[6];
+  const T q1_dd = in[12];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared1 * z_dd;
+  const T t1 = prepared0 + t0;
+  const T t2 = prepared2 + y;
+  const T t3 = x - prepared3;
+  const T t4 = prepared3 + x;
+  const T t5 = t3 - t4;
+  const T t6 = t2 * t5;
+  const T t7 = t1 * t6;
+  const T t8 = z - q2;
+  const T t9 = t8 * t4;
+  const T t10 = z - q1;
+  const T t11 = t10 * t3;
+  const T t12 = t9 - t11;
+  const T t13 = y_dd * t12;
+  const T t14 = t10 - t8;
+  const T t15 = t2 * t14;
+  const T t16 = x_dd * t15;
+  const T t17 = t13 + t16;
+  const T t18 = prepared1 * t17;
+  const T t19 = t7 + t18;
+  const T t20 = t3 * t3;
+  const T t21 = t2 * t2;
+  const T t22 = t8 * t8;
+  const T t23 = t20 + t21 + t22;
+  const T t24 = t4 * t4;
+  const T t25 = t10 * t10;
+  const T t26 = t21 + t24 + t25;
+  const T t27 = y - prepared4;
+  const T t28 = t27 * t27;
+  const T t29 = x * x;
+  const T t30 = z - q3;
+  const T t31 = t30 * t30;
+  const T t32 = t28 + t29 + t31;
+  const T t33 = t23 * t26 * t32;
+  const T t34 = t30 * t2;
+  const T t35 = t10 * t27;
+  const T t36 = t34 - t35;
+  const T t37 = t3 * t36;
+  const T t38 = t8 * t27;
+  const T t39 = t34 - t38;
+  const T t40 = t39 * t4;
+  const T t41 = t15 * x;
+  const T t42 = t37 - t40 + t41;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t42, t33));
+  const T t43 = T(1) / t42;
+  const T t44 = t19 * t43;
+  const T t45 = t44 * t30;
+  const T t46 = prepared5 * q3_dd;
+  const T t47 = k0 * t46;
+  const T t48 = t45 + t47;
+  const T t49 = t48 + prepared7;
+  const T t50 = t49 * q3_d;
+  const T t51 = t27 * t4;
+  const T t52 = t2 * x;
+  const T t53 = t51 - t52;
+  const T t54 = t1 * t53;
+  const T t55 = t30 * t4;
+  const T t56 = t10 * x;
+  const T t57 = t55 - t56;
+  const T t58 = y_dd * t57;
+  const T t59 = x_dd * t36;
+  const T t60 = t58 - t59;
+  const T t61 = prepared1 * t60;
+  const T t62 = t54 - t61;
+  const T t63 = t62 * t43;
+  const T t64 = t8 * t63;
+  const T t65 = prepared5 * q2_dd;
+  const T t66 = k0 * t65;
+  const T t67 = t64 + t66;
+  const T t68 = t67 + prepared7;
+  const T t69 = q2_d * t68;
+  const T t70 = prepared5 * q1_dd;
+  const T t71 = t3 * t27;
+  const T t72 = t71 - t52;
+  const T t73 = t1 * t72;
+  const T t74 = x_dd * t39;
+  const T t75 = t8 * x;
+  const T t76 = t30 * t3;
+  const T t77 = t75 - t76;
+  const T t78 = t77 * y_dd;
+  const T t79 = t74 + t78;
+  const T t80 = prepared1 * t79;
+  const T t81 = t73 + t80;
+  const T t82 = t81 * t43;
+  const T t83 = t10 * t82;
+  const T t84 = t83 * T(3);
+  const T t85 = t70 - t84;
+  const T t86 = prepared6 + t85;
+  const T t87 = q1_d * t86;
+  const T t88 = t87 * k0;
+  const T t89 = t50 + t69 + t88;
+  const T t90 = t89 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t90), singular)))) {
+    out[0] = t90;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t90));
+  ::mechgen::store_if_ok(status, out[0], t90);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

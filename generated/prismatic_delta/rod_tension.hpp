@@ -153,4 +153,196 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   return status;
 }
 
+/// rod_tension's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_rod_tension computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of rod_tension that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct RodTensionPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status rod_tension_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T t0 = p.m_plat * p.g;
+  const T t1 = p.m_link * p.g;
+  const T t2 = t1 * T(3);
+  const T t3 = t0 + t2;
+  const T t4 = t3 * k0;
+  const T t5 = p.m_plat * k0;
+  const T t6 = p.m_link + t5;
+  const T t7 = p.s_B - p.s_P;
+  const T t8 = t7 * T(0.5);
+  const T t9 = t7 * k1;
+  const T t10 = t7 * k2;
+  const T t11 = p.l * p.l;
+  const T t12 = t11 * p.l;
+  const T t13 = t12 * t12;
+  const T t14 = t11 * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.l, t4, t6, t8, t9, t10, t11, t13, t14)))) {
+    prepared[0] = p.l;
+    prepared[1] = t4;
+    prepared[2] = t6;
+    prepared[3] = t8;
+    prepared[4] = t9;
+    prepared[5] = t10;
+    prepared[6] = t11;
+    prepared[7] = t13;
+    prepared[8] = t14;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.l, t4, t6, t8, t9, t10, t11, t13, t14));
+  ::mechgen::store_if_ok(status, prepared[0], p.l);
+  ::mechgen::store_if_ok(status, prepared[1], t4);
+  ::mechgen::store_if_ok(status, prepared[2], t6);
+  ::mechgen::store_if_ok(status, prepared[3], t8);
+  ::mechgen::store_if_ok(status, prepared[4], t9);
+  ::mechgen::store_if_ok(status, prepared[5], t10);
+  ::mechgen::store_if_ok(status, prepared[6], t11);
+  ::mechgen::store_if_ok(status, prepared[7], t13);
+  ::mechgen::store_if_ok(status, prepared[8], t14);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes rod_tension's prepared values from the parameters: Status::ok, or the status every call
+/// of rod_tension with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_rod_tension(const Params<T>& p, RodTensionPrepared<T>& prepared) noexcept {
+  RodTensionPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::rod_tension_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// rod_tension and its details again, reading prepare_rod_tension's values instead of Params.
+
+/// The axial force in every rod (distance constraint) along a task motion, positive in tension.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T z_dd = in[8];
+  const T prepared3 = prepared[3];
+  const T x = in[0];
+  const T prepared4 = prepared[4];
+  const T y = in[1];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T y_dd = in[7];
+  const T x_dd = in[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared2 * z_dd;
+  const T t1 = prepared1 + t0;
+  const T t2 = x - prepared3;
+  const T t3 = y - prepared4;
+  const T t4 = t2 * t3;
+  const T t5 = prepared5 + y;
+  const T t6 = t5 * x;
+  const T t7 = t4 - t6;
+  const T t8 = t1 * t7;
+  const T t9 = t3 * t3;
+  const T t10 = x * x;
+  const T t11 = t9 + t10;
+  const T t12 = prepared6 - t11;
+  const T t13 = sqrt(t12);
+  const T t14 = t2 * t13;
+  const T t15 = t2 * t2;
+  const T t16 = t5 * t5;
+  const T t17 = t15 + t16;
+  const T t18 = prepared6 - t17;
+  const T t19 = sqrt(t18);
+  const T t20 = t19 * x;
+  const T t21 = t14 - t20;
+  const T t22 = t21 * y_dd;
+  const T t23 = t5 * t13;
+  const T t24 = t19 * t3;
+  const T t25 = t23 - t24;
+  const T t26 = t25 * x_dd;
+  const T t27 = t22 - t26;
+  const T t28 = prepared2 * t27;
+  const T t29 = t8 + t28;
+  const T t30 = prepared3 + x;
+  const T t31 = t25 * t30;
+  const T t32 = t30 * t30;
+  const T t33 = t16 + t32;
+  const T t34 = prepared6 - t33;
+  const T t35 = sqrt(t34);
+  const T t36 = t19 - t35;
+  const T t37 = t5 * t36;
+  const T t38 = t37 * x;
+  const T t39 = t3 * t35;
+  const T t40 = t23 - t39;
+  const T t41 = t2 * t40;
+  const T t42 = t31 + t38 - t41;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t42, prepared7));
+  const T t43 = T(1) / t42;
+  const T t44 = t29 * t43;
+  const T t45 = prepared0 * t44;
+  const T t46 = t45 * T(3);
+  const T t47 = t3 * t30;
+  const T t48 = t47 - t6;
+  const T t49 = t1 * t48;
+  const T t50 = x_dd * t40;
+  const T t51 = t35 * x;
+  const T t52 = t13 * t30;
+  const T t53 = t51 - t52;
+  const T t54 = t53 * y_dd;
+  const T t55 = t50 + t54;
+  const T t56 = prepared2 * t55;
+  const T t57 = t49 - t56;
+  const T t58 = t57 * t43;
+  const T t59 = t58 * prepared0;
+  const T t60 = T(-3) * t59;
+  const T t61 = t2 - t30;
+  const T t62 = t5 * t61;
+  const T t63 = t1 * t62;
+  const T t64 = t37 * x_dd;
+  const T t65 = t2 * t35;
+  const T t66 = t19 * t30;
+  const T t67 = t65 - t66;
+  const T t68 = y_dd * t67;
+  const T t69 = t64 + t68;
+  const T t70 = prepared2 * t69;
+  const T t71 = t63 + t70;
+  const T t72 = t71 * t43;
+  const T t73 = t72 * prepared0;
+  const T t74 = T(-3) * t73;
+  const T t75 = prepared8 - t33;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t35, t75));
+  const T t76 = prepared8 - t17;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t19, t76));
+  const T t77 = prepared8 - t11;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t13, t77));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t46, t60, t74), singular)))) {
+    out[0] = t46;
+    out[1] = t60;
+    out[2] = t74;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t12 >= T(0)));
+  outside = ::mechgen::either(outside, !(t18 >= T(0)));
+  outside = ::mechgen::either(outside, !(t34 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t46, t60, t74));
+  ::mechgen::store_if_ok(status, out[0], t46);
+  ::mechgen::store_if_ok(status, out[1], t60);
+  ::mechgen::store_if_ok(status, out[2], t74);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

@@ -93,4 +93,121 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   return status;
 }
 
+/// singularity's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_singularity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of singularity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct SingularityPrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// body's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status singularity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * k0;
+  const T t2 = t0 * k1;
+  const T t3 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t2, t3)))) {
+    prepared[0] = t1;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t2, t3));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes singularity's prepared values from the parameters: Status::ok, or the status every call
+/// of singularity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_singularity(const Params<T>& p, SingularityPrepared<T>& prepared) noexcept {
+  SingularityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::singularity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// singularity and its details again, reading prepare_singularity's values instead of Params.
+
+/// The singularity measures: det J_x vanishes where the direct kinematics is singular, det J_q where the inverse is; the conditioning is Hadamard's ratio |det J_x| / ∏ |row_i|, in [0, 1], scale-free.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
+/// out: det_J_x, det_J_q, conditioning_J_x (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T z = in[5];
+  const T q3 = in[2];
+  const T prepared0 = prepared[0];
+  const T y = in[4];
+  const T q2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T q1 = in[0];
+  using std::fabs;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q3;
+  const T t1 = prepared0 + y;
+  const T t2 = t0 * t1;
+  const T t3 = z - q2;
+  const T t4 = y - prepared1;
+  const T t5 = t3 * t4;
+  const T t6 = t2 - t5;
+  const T t7 = prepared2 + x;
+  const T t8 = t6 * t7;
+  const T t9 = z - q1;
+  const T t10 = x - prepared2;
+  const T t11 = t10 * t4;
+  const T t12 = t1 * x;
+  const T t13 = t11 - t12;
+  const T t14 = t9 * t13;
+  const T t15 = t3 * x;
+  const T t16 = t0 * t10;
+  const T t17 = t15 - t16;
+  const T t18 = t1 * t17;
+  const T t19 = t8 + t14 + t18;
+  const T t20 = t9 * t0 * t3;
+  const T t21 = fabs(t19);
+  const T t22 = t10 * t10;
+  const T t23 = t1 * t1;
+  const T t24 = t3 * t3;
+  const T t25 = t22 + t23 + t24;
+  const T t26 = t7 * t7;
+  const T t27 = t9 * t9;
+  const T t28 = t23 + t26 + t27;
+  const T t29 = t4 * t4;
+  const T t30 = x * x;
+  const T t31 = t0 * t0;
+  const T t32 = t29 + t30 + t31;
+  const T t33 = t25 * t28 * t32;
+  const T t34 = sqrt(t33);
+  singular = ::mechgen::either(singular, t34 == T(0));
+  const T t35 = t21 / t34;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t19, t20, t35), singular)))) {
+    out[0] = t19;
+    out[1] = t20;
+    out[2] = t35;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t20, t35));
+  ::mechgen::store_if_ok(status, out[0], t19);
+  ::mechgen::store_if_ok(status, out[1], t20);
+  ::mechgen::store_if_ok(status, out[2], t35);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta

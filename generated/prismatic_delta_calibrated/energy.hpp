@@ -87,4 +87,134 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
   return status;
 }
 
+/// energy's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_energy computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of energy that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct EnergyPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status energy_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.tilt_x, p.tilt_y, p.m_plat, p.m_cart, p.m_link, p.e2, p.e3, p.e1, p.g)))) {
+    prepared[0] = p.tilt_x;
+    prepared[1] = p.tilt_y;
+    prepared[2] = p.m_plat;
+    prepared[3] = p.m_cart;
+    prepared[4] = p.m_link;
+    prepared[5] = p.e2;
+    prepared[6] = p.e3;
+    prepared[7] = p.e1;
+    prepared[8] = p.g;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.tilt_x, p.tilt_y, p.m_plat, p.m_cart, p.m_link, p.e2, p.e3, p.e1, p.g));
+  ::mechgen::store_if_ok(status, prepared[0], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[1], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[2], p.m_plat);
+  ::mechgen::store_if_ok(status, prepared[3], p.m_cart);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[5], p.e2);
+  ::mechgen::store_if_ok(status, prepared[6], p.e3);
+  ::mechgen::store_if_ok(status, prepared[7], p.e1);
+  ::mechgen::store_if_ok(status, prepared[8], p.g);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes energy's prepared values from the parameters: Status::ok, or the status every call
+/// of energy with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_energy(const Params<T>& p, EnergyPrepared<T>& prepared) noexcept {
+  EnergyPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::energy_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// energy and its details again, reading prepare_energy's values instead of Params.
+
+/// The kinetic and potential energy of the mechanism in a state.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s]
+/// out: T [J], U [J] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> energy(const EnergyPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+  const T y_d = in[10];
+  const T x_d = in[9];
+  const T z_d = in[11];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T q3_d = in[8];
+  const T q2_d = in[7];
+  const T q1_d = in[6];
+  const T prepared4 = prepared[4];
+  const T y = in[4];
+  const T z = in[5];
+  const T x = in[3];
+  const T prepared5 = prepared[5];
+  const T q2 = in[1];
+  const T q3 = in[2];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T q1 = in[0];
+  const T prepared8 = prepared[8];
+  const T t0 = y_d * y_d;
+  const T t1 = x_d * x_d;
+  const T t2 = x_d * prepared0;
+  const T t3 = prepared1 * y_d;
+  const T t4 = z_d + t2 + t3;
+  const T t5 = t4 * t4;
+  const T t6 = t1 + t5;
+  const T t7 = t0 + t6;
+  const T t8 = t7 * prepared2;
+  const T t9 = q3_d * q3_d;
+  const T t10 = q2_d * q2_d;
+  const T t11 = q1_d * q1_d;
+  const T t12 = t9 + t10 + t11;
+  const T t13 = prepared3 * t12;
+  const T t14 = t9 + t7;
+  const T t15 = t10 + t7;
+  const T t16 = t11 + t7;
+  const T t17 = t14 + t15 + t16;
+  const T t18 = t17 * prepared4;
+  const T t19 = t8 + t13 + t18;
+  const T t20 = t19 * T(0.5);
+  const T t21 = prepared1 * y;
+  const T t22 = prepared0 * x;
+  const T t23 = z + t22;
+  const T t24 = t21 + t23;
+  const T t25 = t24 * prepared2;
+  const T t26 = prepared5 + q2;
+  const T t27 = q3 + prepared6;
+  const T t28 = prepared7 + q1;
+  const T t29 = t26 + t27 + t28;
+  const T t30 = prepared3 * t29;
+  const T t31 = q2 + t24;
+  const T t32 = prepared5 + t31;
+  const T t33 = q1 + t24;
+  const T t34 = prepared7 + t33;
+  const T t35 = q3 + t24;
+  const T t36 = t35 + prepared6;
+  const T t37 = t32 + t34 + t36;
+  const T t38 = prepared4 * t37;
+  const T t39 = t25 + t30 + t38;
+  const T t40 = t39 * prepared8;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t20, t40)))) {
+    out[0] = t20;
+    out[1] = t40;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t20, t40));
+  ::mechgen::store_if_ok(status, out[0], t20);
+  ::mechgen::store_if_ok(status, out[1], t40);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

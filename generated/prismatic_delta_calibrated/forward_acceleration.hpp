@@ -259,4 +259,314 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// forward_acceleration's prepared form: the 13 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardAccelerationPrepared : std::array<T, 13> {};
+
+namespace detail {
+
+/// body's 13 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k4 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k6 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T t0 = k0 + p.da3;
+  const T t1 = sin(t0);
+  const T t2 = p.dr3 * k1;
+  const T t3 = p.s_B + t2;
+  const T t4 = t1 * t3;
+  const T t5 = p.s_P - t4;
+  const T t6 = t5 * k2;
+  const T t7 = k1 * p.dr2;
+  const T t8 = p.s_B + t7;
+  const T t9 = k3 + p.da2;
+  const T t10 = sin(t9);
+  const T t11 = t8 * t10;
+  const T t12 = p.s_P * T(0.5);
+  const T t13 = t11 + t12;
+  const T t14 = t13 * k2;
+  const T t15 = p.dr1 * k1;
+  const T t16 = p.s_B + t15;
+  const T t17 = k5 + p.da1;
+  const T t18 = sin(t17);
+  const T t19 = t16 * t18;
+  const T t20 = T(2) * t19;
+  const T t21 = p.s_P + t20;
+  const T t22 = k4 * t21;
+  const T t23 = cos(t0);
+  const T t24 = t23 * t3;
+  const T t25 = t24 * k2;
+  const T t26 = cos(t9);
+  const T t27 = t26 * t8;
+  const T t28 = k6 * t27;
+  const T t29 = p.s_P - t28;
+  const T t30 = t29 * T(0.5);
+  const T t31 = cos(t17);
+  const T t32 = t16 * t31;
+  const T t33 = k6 * t32;
+  const T t34 = p.s_P + t33;
+  const T t35 = t34 * T(0.5);
+  const T t36 = p.tilt_x * p.tilt_x;
+  const T t37 = t36 + T(1);
+  const T t38 = p.tilt_y * p.tilt_y;
+  const T t39 = t38 + T(1);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.e2, p.tilt_x, p.tilt_y, t6, p.e3, t14, p.e1, t22, t25, t30, t35, t37, t39)))) {
+    prepared[0] = p.e2;
+    prepared[1] = p.tilt_x;
+    prepared[2] = p.tilt_y;
+    prepared[3] = t6;
+    prepared[4] = p.e3;
+    prepared[5] = t14;
+    prepared[6] = p.e1;
+    prepared[7] = t22;
+    prepared[8] = t25;
+    prepared[9] = t30;
+    prepared[10] = t35;
+    prepared[11] = t37;
+    prepared[12] = t39;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.e2, p.tilt_x, p.tilt_y, t6, p.e3, t14, p.e1, t22, t25, t30, t35, t37, t39));
+  ::mechgen::store_if_ok(status, prepared[0], p.e2);
+  ::mechgen::store_if_ok(status, prepared[1], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[2], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[3], t6);
+  ::mechgen::store_if_ok(status, prepared[4], p.e3);
+  ::mechgen::store_if_ok(status, prepared[5], t14);
+  ::mechgen::store_if_ok(status, prepared[6], p.e1);
+  ::mechgen::store_if_ok(status, prepared[7], t22);
+  ::mechgen::store_if_ok(status, prepared[8], t25);
+  ::mechgen::store_if_ok(status, prepared[9], t30);
+  ::mechgen::store_if_ok(status, prepared[10], t35);
+  ::mechgen::store_if_ok(status, prepared[11], t37);
+  ::mechgen::store_if_ok(status, prepared[12], t39);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_acceleration(const Params<T>& p, ForwardAccelerationPrepared<T>& prepared) noexcept {
+  ForwardAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_acceleration and its details again, reading prepare_forward_acceleration's values instead of Params.
+
+/// The task accelerations that given actuated rates and accelerations produce at a pose.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2]
+/// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_acceleration(const ForwardAccelerationPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T q2 = in[1];
+  const T z = in[5];
+  const T prepared1 = prepared[1];
+  const T x = in[3];
+  const T prepared2 = prepared[2];
+  const T y = in[4];
+  const T prepared3 = prepared[3];
+  const T q3 = in[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T q1_dd = in[9];
+  const T prepared6 = prepared[6];
+  const T q1 = in[0];
+  const T prepared7 = prepared[7];
+  const T q2_d = in[7];
+  const T q1_d = in[6];
+  const T q3_d = in[8];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T q3_dd = in[11];
+  const T q2_dd = in[10];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared1 * x;
+  const T t1 = z + t0;
+  const T t2 = prepared2 * y;
+  const T t3 = t1 + t2;
+  const T t4 = t3 - q2;
+  const T t5 = t4 - prepared0;
+  const T t6 = t3 - q3;
+  const T t7 = t6 - prepared4;
+  const T t8 = prepared2 * t7;
+  const T t9 = t8 + y;
+  const T t10 = prepared3 + t9;
+  const T t11 = t5 * t10;
+  const T t12 = prepared2 * t5;
+  const T t13 = t12 + y;
+  const T t14 = t13 - prepared5;
+  const T t15 = t14 * t7;
+  const T t16 = t11 - t15;
+  const T t17 = t3 - q1;
+  const T t18 = t17 - prepared6;
+  const T t19 = q1_dd * t18;
+  const T t20 = t10 * t18;
+  const T t21 = prepared2 * t18;
+  const T t22 = t21 + y;
+  const T t23 = t22 - prepared7;
+  const T t24 = t23 * t7;
+  const T t25 = t20 - t24;
+  const T t26 = t5 * q2_d;
+  const T t27 = t25 * t26;
+  const T t28 = q1_d * t18;
+  const T t29 = t16 * t28;
+  const T t30 = t5 * t23;
+  const T t31 = t14 * t18;
+  const T t32 = t30 - t31;
+  const T t33 = t7 * q3_d;
+  const T t34 = t32 * t33;
+  const T t35 = t27 - t29 + t34;
+  const T t36 = t7 * t7;
+  const T t37 = prepared1 * t7;
+  const T t38 = t37 + x;
+  const T t39 = t38 - prepared8;
+  const T t40 = t39 * t39;
+  const T t41 = t10 * t10;
+  const T t42 = t36 + t40 + t41;
+  const T t43 = t5 * t5;
+  const T t44 = t14 * t14;
+  const T t45 = t5 * prepared1;
+  const T t46 = x + t45;
+  const T t47 = prepared9 + t46;
+  const T t48 = t47 * t47;
+  const T t49 = t43 + t44 + t48;
+  const T t50 = prepared1 * t18;
+  const T t51 = t50 + x;
+  const T t52 = t51 - prepared10;
+  const T t53 = t52 * t52;
+  const T t54 = t23 * t23;
+  const T t55 = t18 * t18;
+  const T t56 = t53 + t54 + t55;
+  const T t57 = t42 * t49 * t56;
+  const T t58 = t52 * t16;
+  const T t59 = t14 * t39;
+  const T t60 = t47 * t10;
+  const T t61 = t59 - t60;
+  const T t62 = t61 * t18;
+  const T t63 = t5 * t39;
+  const T t64 = t47 * t7;
+  const T t65 = t63 - t64;
+  const T t66 = t23 * t65;
+  const T t67 = t58 + t62 - t66;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t67, t57));
+  const T t68 = T(1) / t67;
+  const T t69 = t35 * t68;
+  const T t70 = t69 * prepared11;
+  const T t71 = t65 * t28;
+  const T t72 = t47 * t18;
+  const T t73 = t52 * t5;
+  const T t74 = t72 - t73;
+  const T t75 = t74 * t33;
+  const T t76 = t39 * t18;
+  const T t77 = t52 * t7;
+  const T t78 = t76 - t77;
+  const T t79 = t78 * t26;
+  const T t80 = t71 + t75 - t79;
+  const T t81 = t80 * t68;
+  const T t82 = prepared2 * t81;
+  const T t83 = t52 * t10;
+  const T t84 = t23 * t39;
+  const T t85 = t83 - t84;
+  const T t86 = t85 * t26;
+  const T t87 = t61 * t28;
+  const T t88 = t23 * t47;
+  const T t89 = t52 * t14;
+  const T t90 = t88 - t89;
+  const T t91 = t90 * t33;
+  const T t92 = t86 + t87 + t91;
+  const T t93 = t92 * t68;
+  const T t94 = t82 - t93;
+  const T t95 = q1_d + t94;
+  const T t96 = t95 * prepared1;
+  const T t97 = -t70 - t96;
+  const T t98 = t69 * t97;
+  const T t99 = t81 * prepared12;
+  const T t100 = t69 * prepared1;
+  const T t101 = t100 - t93;
+  const T t102 = q1_d + t101;
+  const T t103 = prepared2 * t102;
+  const T t104 = t99 + t103;
+  const T t105 = t81 * t104;
+  const T t106 = q1_d - t93;
+  const T t107 = t82 + t101;
+  const T t108 = q1_d + t107;
+  const T t109 = t106 * t108;
+  const T t110 = t19 + t98 - t105 - t109;
+  const T t111 = t16 * t110;
+  const T t112 = q3_d + t101;
+  const T t113 = t112 * prepared2;
+  const T t114 = t99 + t113;
+  const T t115 = t114 * t81;
+  const T t116 = q3_d + t94;
+  const T t117 = prepared1 * t116;
+  const T t118 = -t70 - t117;
+  const T t119 = t69 * t118;
+  const T t120 = q3_dd * t7;
+  const T t121 = q3_d + t107;
+  const T t122 = t93 - q3_d;
+  const T t123 = t121 * t122;
+  const T t124 = t115 - t119 - t120 - t123;
+  const T t125 = t124 * t32;
+  const T t126 = q2_d + t101;
+  const T t127 = prepared2 * t126;
+  const T t128 = t99 + t127;
+  const T t129 = t81 * t128;
+  const T t130 = t5 * q2_dd;
+  const T t131 = q2_d + t94;
+  const T t132 = t131 * prepared1;
+  const T t133 = -t70 - t132;
+  const T t134 = t69 * t133;
+  const T t135 = q2_d + t107;
+  const T t136 = q2_d - t93;
+  const T t137 = t135 * t136;
+  const T t138 = t129 - t130 - t134 + t137;
+  const T t139 = t138 * t25;
+  const T t140 = t111 + t125 + t139;
+  const T t141 = t140 * t68;
+  const T t142 = t78 * t138;
+  const T t143 = t110 * t65;
+  const T t144 = t124 * t74;
+  const T t145 = t142 + t143 - t144;
+  const T t146 = t145 * t68;
+  const T t147 = -t146;
+  const T t148 = t124 * t90;
+  const T t149 = t138 * t85;
+  const T t150 = t61 * t110;
+  const T t151 = t148 + t149 - t150;
+  const T t152 = t151 * t68;
+  const T t153 = -t152;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t141, t147, t153), singular)))) {
+    out[0] = t141;
+    out[1] = t147;
+    out[2] = t153;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t141, t147, t153));
+  ::mechgen::store_if_ok(status, out[0], t141);
+  ::mechgen::store_if_ok(status, out[1], t147);
+  ::mechgen::store_if_ok(status, out[2], t153);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

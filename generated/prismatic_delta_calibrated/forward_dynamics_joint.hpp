@@ -760,4 +760,926 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return forward_dynamics_joint(p, in, out);
 }
 
+/// forward_dynamics_joint's prepared form: the 46 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsJointPrepared : std::array<T, 46> {};
+
+namespace detail {
+
+/// initial_guess's 19 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k6 = ::mechgen::constant<T>(0.08333333333333333, 0.083333336f);  // 1/12
+  const T k7 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k8 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.dl1 + p.l;
+  const T t1 = t0 * t0;
+  const T t2 = t1 * T(4);
+  const T t3 = p.dr1 * k1;
+  const T t4 = p.s_B + t3;
+  const T t5 = k2 + p.da1;
+  const T t6 = sin(t5);
+  const T t7 = t4 * t6;
+  const T t8 = T(2) * t7;
+  const T t9 = p.s_P + t8;
+  const T t10 = k0 * t9;
+  const T t11 = cos(t5);
+  const T t12 = t4 * t11;
+  const T t13 = k3 * t12;
+  const T t14 = p.s_P + t13;
+  const T t15 = t14 * t14;
+  const T t16 = T(0.25) * t15;
+  const T t17 = p.dl3 + p.l;
+  const T t18 = t17 * t17;
+  const T t19 = p.dr3 * k1;
+  const T t20 = p.s_B + t19;
+  const T t21 = t20 * t20;
+  const T t22 = k4 + p.da3;
+  const T t23 = cos(t22);
+  const T t24 = t23 * t23;
+  const T t25 = t21 * t24;
+  const T t26 = sin(t22);
+  const T t27 = t26 * t20;
+  const T t28 = p.s_P - t27;
+  const T t29 = t28 * t28;
+  const T t30 = t25 + t29;
+  const T t31 = t30 * k5;
+  const T t32 = t9 * t9;
+  const T t33 = k6 * t32;
+  const T t34 = t1 - t33;
+  const T t35 = t31 - t16 - t18 + t34;
+  const T t36 = p.e1 - p.e2;
+  const T t37 = k7 + p.da2;
+  const T t38 = cos(t37);
+  const T t39 = t38 * p.dr2;
+  const T t40 = t11 * p.dr1;
+  const T t41 = t36 * p.tilt_x;
+  const T t42 = t38 - t11;
+  const T t43 = t42 * p.s_B;
+  const T t44 = t43 * k0;
+  const T t45 = p.s_P - t39 + t40 + t41 - t44;
+  const T t46 = k1 * p.dr2;
+  const T t47 = p.s_B + t46;
+  const T t48 = sin(t37);
+  const T t49 = t47 * t48;
+  const T t50 = p.s_P * T(0.5);
+  const T t51 = t49 + t50;
+  const T t52 = t51 * t51;
+  const T t53 = k5 * t52;
+  const T t54 = p.dl2 + p.l;
+  const T t55 = t54 * t54;
+  const T t56 = t38 * t47;
+  const T t57 = k3 * t56;
+  const T t58 = p.s_P - t57;
+  const T t59 = t58 * t58;
+  const T t60 = t15 - t59;
+  const T t61 = T(0.25) * t60;
+  const T t62 = t53 - t55 - t61 + t34;
+  const T t63 = p.e1 - p.e3;
+  const T t64 = p.dr3 * t23;
+  const T t65 = t63 * p.tilt_x;
+  const T t66 = t11 - t23;
+  const T t67 = p.s_B * t66;
+  const T t68 = t67 * k0;
+  const T t69 = t64 - t40 - t50 - t65 - t68;
+  const T t70 = t26 * p.dr3;
+  const T t71 = p.s_P * k8;
+  const T t72 = p.dr1 * t6;
+  const T t73 = t63 * p.tilt_y;
+  const T t74 = t26 - t6;
+  const T t75 = p.s_B * t74;
+  const T t76 = t75 * k0;
+  const T t77 = t70 - t71 - t72 - t73 + t76;
+  const T t78 = t48 * p.dr2;
+  const T t79 = t36 * p.tilt_y;
+  const T t80 = t48 - t6;
+  const T t81 = p.s_B * t80;
+  const T t82 = t81 * k0;
+  const T t83 = t78 - t72 - t79 + t82;
+  const T t84 = p.e1 * T(2);
+  const T t85 = p.tilt_x * p.tilt_x;
+  const T t86 = p.tilt_y * p.tilt_y;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t2, t10, t14, t35, p.e3, p.e1, p.e2, t36, p.tilt_x, t45, t62, t63, t69, p.tilt_y, t77, t83, t84, t85, t86)))) {
+    prepared[0] = t2;
+    prepared[1] = t10;
+    prepared[2] = t14;
+    prepared[3] = t35;
+    prepared[4] = p.e3;
+    prepared[5] = p.e1;
+    prepared[6] = p.e2;
+    prepared[7] = t36;
+    prepared[8] = p.tilt_x;
+    prepared[9] = t45;
+    prepared[10] = t62;
+    prepared[11] = t63;
+    prepared[12] = t69;
+    prepared[13] = p.tilt_y;
+    prepared[14] = t77;
+    prepared[15] = t83;
+    prepared[16] = t84;
+    prepared[17] = t85;
+    prepared[18] = t86;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t2, t10, t14, t35, p.e3, p.e1, p.e2, t36, p.tilt_x, t45, t62, t63, t69, p.tilt_y, t77, t83, t84, t85, t86));
+  ::mechgen::store_if_ok(status, prepared[0], t2);
+  ::mechgen::store_if_ok(status, prepared[1], t10);
+  ::mechgen::store_if_ok(status, prepared[2], t14);
+  ::mechgen::store_if_ok(status, prepared[3], t35);
+  ::mechgen::store_if_ok(status, prepared[4], p.e3);
+  ::mechgen::store_if_ok(status, prepared[5], p.e1);
+  ::mechgen::store_if_ok(status, prepared[6], p.e2);
+  ::mechgen::store_if_ok(status, prepared[7], t36);
+  ::mechgen::store_if_ok(status, prepared[8], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[9], t45);
+  ::mechgen::store_if_ok(status, prepared[10], t62);
+  ::mechgen::store_if_ok(status, prepared[11], t63);
+  ::mechgen::store_if_ok(status, prepared[12], t69);
+  ::mechgen::store_if_ok(status, prepared[13], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[14], t77);
+  ::mechgen::store_if_ok(status, prepared[15], t83);
+  ::mechgen::store_if_ok(status, prepared[16], t84);
+  ::mechgen::store_if_ok(status, prepared[17], t85);
+  ::mechgen::store_if_ok(status, prepared[18], t86);
+  return status;
+}
+
+/// finish's 27 prepared values, from the parameters alone (prepared[19] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = p.tilt_y * p.m_plat;
+  const T t1 = p.tilt_y * p.m_link;
+  const T t2 = t1 * T(3);
+  const T t3 = t0 + t2;
+  const T t4 = k0 * p.dr2;
+  const T t5 = p.s_B + t4;
+  const T t6 = k1 + p.da2;
+  const T t7 = sin(t6);
+  const T t8 = t5 * t7;
+  const T t9 = p.s_P * T(0.5);
+  const T t10 = t8 + t9;
+  const T t11 = t10 * k2;
+  const T t12 = k3 + p.da3;
+  const T t13 = cos(t12);
+  const T t14 = p.dr3 * k0;
+  const T t15 = p.s_B + t14;
+  const T t16 = t13 * t15;
+  const T t17 = t16 * k2;
+  const T t18 = cos(t6);
+  const T t19 = t18 * t5;
+  const T t20 = k4 * t19;
+  const T t21 = p.s_P - t20;
+  const T t22 = t21 * T(0.5);
+  const T t23 = sin(t12);
+  const T t24 = t23 * t15;
+  const T t25 = p.s_P - t24;
+  const T t26 = t25 * k2;
+  const T t27 = p.dr1 * k0;
+  const T t28 = p.s_B + t27;
+  const T t29 = k6 + p.da1;
+  const T t30 = sin(t29);
+  const T t31 = t28 * t30;
+  const T t32 = T(2) * t31;
+  const T t33 = p.s_P + t32;
+  const T t34 = k5 * t33;
+  const T t35 = cos(t29);
+  const T t36 = t28 * t35;
+  const T t37 = k4 * t36;
+  const T t38 = p.s_P + t37;
+  const T t39 = t38 * T(0.5);
+  const T t40 = p.tilt_x * p.tilt_x;
+  const T t41 = t40 + T(1);
+  const T t42 = p.tilt_y * p.tilt_y;
+  const T t43 = t42 + T(1);
+  const T t44 = t43 * p.m_plat;
+  const T t45 = t43 * p.m_link;
+  const T t46 = t45 * T(3);
+  const T t47 = t44 + t46;
+  const T t48 = p.tilt_x * t1;
+  const T t49 = p.tilt_x * t0;
+  const T t50 = t49 * k7;
+  const T t51 = t48 + t50;
+  const T t52 = p.g * t0;
+  const T t53 = p.g * t1;
+  const T t54 = t53 * T(3);
+  const T t55 = t52 + t54;
+  const T t56 = t41 * p.m_link;
+  const T t57 = t41 * p.m_plat;
+  const T t58 = k7 * t57;
+  const T t59 = t56 + t58;
+  const T t60 = p.tilt_x * p.m_plat;
+  const T t61 = k7 * t60;
+  const T t62 = p.tilt_x * p.m_link;
+  const T t63 = t61 + t62;
+  const T t64 = p.g * t60;
+  const T t65 = p.g * t62;
+  const T t66 = t65 * T(3);
+  const T t67 = t64 + t66;
+  const T t68 = t67 * k7;
+  const T t69 = p.m_plat * k7;
+  const T t70 = p.m_link + t69;
+  const T t71 = p.m_plat * p.g;
+  const T t72 = p.m_link * p.g;
+  const T t73 = t72 * T(3);
+  const T t74 = t71 + t73;
+  const T t75 = t74 * k7;
+  const T t76 = p.m_cart + p.m_link;
+  const T t77 = t76 * p.g;
+  const T t78 = t76 * k7;
+  const T t79 = t55 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.tilt_y, t3, p.e2, p.tilt_x, t11, p.e3, t17, t22, t26, p.e1, t34, t39, t41, t43, t47, t51, t55, t59, t63, t67, t68, t70, t74, t75, t77, t78, t79)))) {
+    prepared[0] = p.tilt_y;
+    prepared[1] = t3;
+    prepared[2] = p.e2;
+    prepared[3] = p.tilt_x;
+    prepared[4] = t11;
+    prepared[5] = p.e3;
+    prepared[6] = t17;
+    prepared[7] = t22;
+    prepared[8] = t26;
+    prepared[9] = p.e1;
+    prepared[10] = t34;
+    prepared[11] = t39;
+    prepared[12] = t41;
+    prepared[13] = t43;
+    prepared[14] = t47;
+    prepared[15] = t51;
+    prepared[16] = t55;
+    prepared[17] = t59;
+    prepared[18] = t63;
+    prepared[19] = t67;
+    prepared[20] = t68;
+    prepared[21] = t70;
+    prepared[22] = t74;
+    prepared[23] = t75;
+    prepared[24] = t77;
+    prepared[25] = t78;
+    prepared[26] = t79;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.tilt_y, t3, p.e2, p.tilt_x, t11, p.e3, t17, t22, t26, p.e1, t34, t39, t41, t43, t47, t51, t55, t59, t63, t67, t68, t70, t74, t75, t77, t78, t79));
+  ::mechgen::store_if_ok(status, prepared[0], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[1], t3);
+  ::mechgen::store_if_ok(status, prepared[2], p.e2);
+  ::mechgen::store_if_ok(status, prepared[3], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[4], t11);
+  ::mechgen::store_if_ok(status, prepared[5], p.e3);
+  ::mechgen::store_if_ok(status, prepared[6], t17);
+  ::mechgen::store_if_ok(status, prepared[7], t22);
+  ::mechgen::store_if_ok(status, prepared[8], t26);
+  ::mechgen::store_if_ok(status, prepared[9], p.e1);
+  ::mechgen::store_if_ok(status, prepared[10], t34);
+  ::mechgen::store_if_ok(status, prepared[11], t39);
+  ::mechgen::store_if_ok(status, prepared[12], t41);
+  ::mechgen::store_if_ok(status, prepared[13], t43);
+  ::mechgen::store_if_ok(status, prepared[14], t47);
+  ::mechgen::store_if_ok(status, prepared[15], t51);
+  ::mechgen::store_if_ok(status, prepared[16], t55);
+  ::mechgen::store_if_ok(status, prepared[17], t59);
+  ::mechgen::store_if_ok(status, prepared[18], t63);
+  ::mechgen::store_if_ok(status, prepared[19], t67);
+  ::mechgen::store_if_ok(status, prepared[20], t68);
+  ::mechgen::store_if_ok(status, prepared[21], t70);
+  ::mechgen::store_if_ok(status, prepared[22], t74);
+  ::mechgen::store_if_ok(status, prepared[23], t75);
+  ::mechgen::store_if_ok(status, prepared[24], t77);
+  ::mechgen::store_if_ok(status, prepared[25], t78);
+  ::mechgen::store_if_ok(status, prepared[26], t79);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics_joint(const Params<T>& p, ForwardDynamicsJointPrepared<T>& prepared) noexcept {
+  ForwardDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_finish(p, values.data() + 19);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics_joint and its details again, reading prepare_forward_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_dynamics_joint_initial_guess(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T q3 = in[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T q1 = in[0];
+  const T prepared9 = prepared[9];
+  const T prepared8 = prepared[8];
+  const T q2 = in[1];
+  const T prepared6 = prepared[6];
+  const T prepared10 = prepared[10];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared2 = prepared[2];
+  const T prepared11 = prepared[11];
+  const T prepared7 = prepared[7];
+  const T prepared17 = prepared[17];
+  const T prepared18 = prepared[18];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q3 + prepared4;
+  const T t1 = t0 * t0;
+  const T t2 = prepared5 + q1;
+  const T t3 = t2 * t2;
+  const T t4 = t1 - t3;
+  const T t5 = prepared3 + t4;
+  const T t6 = q1 - q2;
+  const T t7 = prepared8 * t6;
+  const T t8 = prepared9 + t7;
+  const T t9 = t5 * t8;
+  const T t10 = prepared6 + q2;
+  const T t11 = t10 * t10;
+  const T t12 = t11 - t3;
+  const T t13 = t12 + prepared10;
+  const T t14 = q1 - q3;
+  const T t15 = t14 * prepared8;
+  const T t16 = t15 - prepared12;
+  const T t17 = t13 * t16;
+  const T t18 = t9 - t17;
+  const T t19 = prepared13 * t14;
+  const T t20 = t19 - prepared14;
+  const T t21 = t20 * t8;
+  const T t22 = prepared13 * t6;
+  const T t23 = t22 - prepared15;
+  const T t24 = t23 * t16;
+  const T t25 = t21 - t24;
+  const ::mechgen::condition<T> singular_t25 = t25 == T(0);
+  singular = ::mechgen::either(singular, singular_t25);
+  const T t26 = T(1) / t25;
+  const T t27 = t18 * t26;
+  const T t28 = prepared1 + t27;
+  const T t29 = t28 * t28;
+  const T t30 = q1 * T(2);
+  const T t31 = prepared13 * t27;
+  const T t32 = t13 * t20;
+  const T t33 = t23 * t5;
+  const T t34 = t32 - t33;
+  const T t35 = t34 * t26;
+  const T t36 = prepared8 * t35;
+  const T t37 = t30 + t31 + t36;
+  const T t38 = t37 + prepared16;
+  const T t39 = t38 * t38;
+  const T t40 = prepared2 + t35;
+  const T t41 = t40 * t40;
+  const T t42 = t29 + t39 + t41;
+  const T t43 = t42 - prepared0;
+  const T t44 = prepared11 + t14;
+  const T t45 = t44 * t8;
+  const T t46 = prepared7 + t6;
+  const T t47 = t46 * t16;
+  const T t48 = t45 - t47;
+  const T t49 = t48 * t26;
+  const T t50 = t49 * t49;
+  const T t51 = t23 * t44;
+  const T t52 = t20 * t46;
+  const T t53 = t51 - t52;
+  const T t54 = t53 * t26;
+  const T t55 = t54 * t54;
+  const T t56 = prepared17 * t55;
+  const T t57 = t50 * prepared18;
+  const T t58 = prepared8 * t54;
+  const T t59 = prepared13 * t58;
+  const T t60 = prepared13 + t59;
+  const T t61 = t49 * t60;
+  const T t62 = t58 - t61;
+  const T t63 = t62 * T(2);
+  const T t64 = t50 + t56 + t57 + t55 + t63;
+  const T t65 = t64 + T(1);
+  const ::mechgen::condition<T> singular_t65 = t65 == T(0);
+  singular = ::mechgen::either(singular, singular_t65);
+  const T t66 = T(1) / t65;
+  const T t67 = t43 * t66;
+  const T t68 = t40 * t54;
+  const T t69 = t28 * t49;
+  const T t70 = t49 * prepared13;
+  const T t71 = t58 - t70;
+  const T t72 = T(1) + t71;
+  const T t73 = t72 * t38;
+  const T t74 = t68 - t69 + t73;
+  const T t75 = t74 * t66;
+  const T t76 = t75 * t75;
+  const T t77 = t76 - t67;
+  const T t78 = sqrt(t77);
+  const T t79 = t78 - t75;
+  const T t80 = t79 * t54;
+  const T t81 = -t80 - t35;
+  const T t82 = t81 * T(0.5);
+  const T t83 = t49 * t79;
+  const T t84 = t83 - t27;
+  const T t85 = t84 * T(0.5);
+  const T t86 = t75 - t78;
+  const T t87 = t86 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t82, t85, t87), singular)))) {
+    u[0] = t82;
+    u[1] = t85;
+    u[2] = t87;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t77 >= T(0)), ::mechgen::either(singular_t25, singular_t65)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t82, t85, t87));
+  ::mechgen::store_if_ok(status, u[0], t82);
+  ::mechgen::store_if_ok(status, u[1], t85);
+  ::mechgen::store_if_ok(status, u[2], t87);
+  return status;
+}
+
+/// What forward_dynamics_joint computes once x, y, z are known.
+template <typename T>
+inline Status forward_dynamics_joint_finish(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 6>& out) noexcept {
+  const T Q1 = in[6];
+  const T prepared20 = prepared[20];
+  const T prepared19 = prepared[19];
+  const T prepared21 = prepared[21];
+  const T q2 = in[1];
+  const T z = u[2];
+  const T prepared22 = prepared[22];
+  const T x = u[0];
+  const T y = u[1];
+  const T prepared23 = prepared[23];
+  const T q3 = in[2];
+  const T prepared24 = prepared[24];
+  const T prepared25 = prepared[25];
+  const T prepared26 = prepared[26];
+  const T prepared27 = prepared[27];
+  const T prepared28 = prepared[28];
+  const T q1 = in[0];
+  const T prepared29 = prepared[29];
+  const T q2_d = in[4];
+  const T q1_d = in[3];
+  const T q3_d = in[5];
+  const T prepared30 = prepared[30];
+  const T prepared31 = prepared[31];
+  const T prepared32 = prepared[32];
+  const T prepared33 = prepared[33];
+  const T prepared34 = prepared[34];
+  const T prepared35 = prepared[35];
+  const T prepared36 = prepared[36];
+  const T prepared37 = prepared[37];
+  const T prepared39 = prepared[39];
+  const T prepared40 = prepared[40];
+  const T prepared42 = prepared[42];
+  const T prepared43 = prepared[43];
+  const T prepared44 = prepared[44];
+  const T Q2 = in[7];
+  const T Q3 = in[8];
+  const T prepared38 = prepared[38];
+  const T prepared45 = prepared[45];
+  const T prepared41 = prepared[41];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared22 * x;
+  const T t1 = z + t0;
+  const T t2 = prepared19 * y;
+  const T t3 = t1 + t2;
+  const T t4 = t3 - q2;
+  const T t5 = t4 - prepared21;
+  const T t6 = prepared19 * t5;
+  const T t7 = t6 + y;
+  const T t8 = t7 - prepared23;
+  const T t9 = t3 - q3;
+  const T t10 = t9 - prepared24;
+  const T t11 = prepared22 * t10;
+  const T t12 = t11 + x;
+  const T t13 = t12 - prepared25;
+  const T t14 = t8 * t13;
+  const T t15 = t5 * prepared22;
+  const T t16 = x + t15;
+  const T t17 = prepared26 + t16;
+  const T t18 = prepared19 * t10;
+  const T t19 = t18 + y;
+  const T t20 = prepared27 + t19;
+  const T t21 = t17 * t20;
+  const T t22 = t14 - t21;
+  const T t23 = t3 - q1;
+  const T t24 = t23 - prepared28;
+  const T t25 = t20 * t24;
+  const T t26 = prepared19 * t24;
+  const T t27 = t26 + y;
+  const T t28 = t27 - prepared29;
+  const T t29 = t28 * t10;
+  const T t30 = t25 - t29;
+  const T t31 = t5 * q2_d;
+  const T t32 = t30 * t31;
+  const T t33 = t5 * t20;
+  const T t34 = t8 * t10;
+  const T t35 = t33 - t34;
+  const T t36 = q1_d * t24;
+  const T t37 = t35 * t36;
+  const T t38 = t5 * t28;
+  const T t39 = t8 * t24;
+  const T t40 = t38 - t39;
+  const T t41 = t10 * q3_d;
+  const T t42 = t40 * t41;
+  const T t43 = t32 - t37 + t42;
+  const T t44 = t10 * t10;
+  const T t45 = t13 * t13;
+  const T t46 = t20 * t20;
+  const T t47 = t44 + t45 + t46;
+  const T t48 = t5 * t5;
+  const T t49 = t8 * t8;
+  const T t50 = t17 * t17;
+  const T t51 = t48 + t49 + t50;
+  const T t52 = prepared22 * t24;
+  const T t53 = t52 + x;
+  const T t54 = t53 - prepared30;
+  const T t55 = t54 * t54;
+  const T t56 = t28 * t28;
+  const T t57 = t24 * t24;
+  const T t58 = t55 + t56 + t57;
+  const T t59 = t47 * t51 * t58;
+  const T t60 = t54 * t35;
+  const T t61 = t22 * t24;
+  const T t62 = t5 * t13;
+  const T t63 = t17 * t10;
+  const T t64 = t62 - t63;
+  const T t65 = t28 * t64;
+  const T t66 = t60 + t61 - t65;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t66, t59));
+  const T t67 = T(1) / t66;
+  const T t68 = t43 * t67;
+  const T t69 = t68 * prepared31;
+  const T t70 = t64 * t36;
+  const T t71 = t17 * t24;
+  const T t72 = t54 * t5;
+  const T t73 = t71 - t72;
+  const T t74 = t73 * t41;
+  const T t75 = t13 * t24;
+  const T t76 = t54 * t10;
+  const T t77 = t75 - t76;
+  const T t78 = t77 * t31;
+  const T t79 = t70 + t74 - t78;
+  const T t80 = t79 * t67;
+  const T t81 = prepared19 * t80;
+  const T t82 = t54 * t20;
+  const T t83 = t28 * t13;
+  const T t84 = t82 - t83;
+  const T t85 = t84 * t31;
+  const T t86 = t22 * t36;
+  const T t87 = t28 * t17;
+  const T t88 = t54 * t8;
+  const T t89 = t87 - t88;
+  const T t90 = t89 * t41;
+  const T t91 = t85 + t86 + t90;
+  const T t92 = t91 * t67;
+  const T t93 = t81 - t92;
+  const T t94 = q1_d + t93;
+  const T t95 = t94 * prepared22;
+  const T t96 = -t69 - t95;
+  const T t97 = t68 * t96;
+  const T t98 = t80 * prepared32;
+  const T t99 = t68 * prepared22;
+  const T t100 = t99 - t92;
+  const T t101 = q1_d + t100;
+  const T t102 = prepared19 * t101;
+  const T t103 = t98 + t102;
+  const T t104 = t80 * t103;
+  const T t105 = q1_d - t92;
+  const T t106 = t81 + t100;
+  const T t107 = q1_d + t106;
+  const T t108 = t105 * t107;
+  const T t109 = t104 - t97 + t108;
+  const T t110 = t22 * t109;
+  const T t111 = q3_d + t100;
+  const T t112 = t111 * prepared19;
+  const T t113 = t98 + t112;
+  const T t114 = t113 * t80;
+  const T t115 = q3_d + t93;
+  const T t116 = prepared22 * t115;
+  const T t117 = -t69 - t116;
+  const T t118 = t68 * t117;
+  const T t119 = q3_d + t106;
+  const T t120 = t92 - q3_d;
+  const T t121 = t119 * t120;
+  const T t122 = t114 - t118 - t121;
+  const T t123 = t89 * t122;
+  const T t124 = q2_d + t100;
+  const T t125 = prepared19 * t124;
+  const T t126 = t98 + t125;
+  const T t127 = t80 * t126;
+  const T t128 = q2_d + t93;
+  const T t129 = t128 * prepared22;
+  const T t130 = -t69 - t129;
+  const T t131 = t68 * t130;
+  const T t132 = q2_d + t106;
+  const T t133 = q2_d - t92;
+  const T t134 = t132 * t133;
+  const T t135 = t127 - t131 + t134;
+  const T t136 = t135 * t84;
+  const T t137 = t110 + t123 + t136;
+  const T t138 = t137 * t67;
+  const T t139 = prepared20 * t138;
+  const T t140 = t109 * t64;
+  const T t141 = t77 * t135;
+  const T t142 = t73 * t122;
+  const T t143 = t140 - t141 + t142;
+  const T t144 = t143 * t67;
+  const T t145 = t144 * prepared33;
+  const T t146 = t35 * t109;
+  const T t147 = t40 * t122;
+  const T t148 = t30 * t135;
+  const T t149 = t146 - t147 - t148;
+  const T t150 = t149 * t67;
+  const T t151 = prepared34 * t150;
+  const T t152 = t151 * T(3);
+  const T t153 = t139 - t145 + t152;
+  const T t154 = t153 - prepared35;
+  const T t155 = t24 * t64;
+  const T t156 = t155 * t67;
+  const T t157 = t154 * t156;
+  const T t158 = t150 * prepared36;
+  const T t159 = prepared37 * t138;
+  const T t160 = t144 * prepared34;
+  const T t161 = t158 + t159 - t160;
+  const T t162 = t161 - prepared39;
+  const T t163 = t35 * t24;
+  const T t164 = t163 * t67;
+  const T t165 = t162 * t164;
+  const T t166 = t61 * t67;
+  const T t167 = t144 * prepared20;
+  const T t168 = k0 * t167;
+  const T t169 = t150 * prepared37;
+  const T t170 = prepared40 * t138;
+  const T t171 = t169 - t168 + t170;
+  const T t172 = t171 - prepared42;
+  const T t173 = t166 * t172;
+  const T t174 = t165 + t173;
+  const T t175 = t174 * T(3);
+  const T t176 = Q1 - t157 + t175;
+  const T t177 = t176 - prepared43;
+  const T t178 = t164 * prepared37;
+  const T t179 = prepared20 * t156;
+  const T t180 = t179 * k0;
+  const T t181 = prepared40 * t166;
+  const T t182 = t178 - t180 + t181;
+  const T t183 = t182 * t166;
+  const T t184 = prepared20 * t166;
+  const T t185 = t156 * prepared33;
+  const T t186 = prepared34 * t164;
+  const T t187 = t186 * T(3);
+  const T t188 = t184 - t185 + t187;
+  const T t189 = t188 * t156;
+  const T t190 = t189 * k0;
+  const T t191 = prepared37 * t166;
+  const T t192 = prepared34 * t156;
+  const T t193 = t164 * prepared36;
+  const T t194 = t191 - t192 + t193;
+  const T t195 = t194 * t164;
+  const T t196 = t183 - t190 + t195;
+  const T t197 = prepared44 + t196;
+  singular = ::mechgen::either(singular, t197 == T(0));
+  const T t198 = T(1) / t197;
+  const T t199 = t177 * t198;
+  const T t200 = t5 * t84;
+  const T t201 = t200 * t67;
+  const T t202 = prepared37 * t201;
+  const T t203 = t30 * t5;
+  const T t204 = t203 * t67;
+  const T t205 = t204 * prepared36;
+  const T t206 = t77 * t5;
+  const T t207 = t206 * t67;
+  const T t208 = t207 * prepared34;
+  const T t209 = t202 - t205 + t208;
+  const T t210 = t209 * t164;
+  const T t211 = t207 * prepared20;
+  const T t212 = t211 * k0;
+  const T t213 = prepared40 * t201;
+  const T t214 = t204 * prepared37;
+  const T t215 = t212 + t213 - t214;
+  const T t216 = t215 * t166;
+  const T t217 = t204 * prepared34;
+  const T t218 = t217 * T(3);
+  const T t219 = prepared20 * t201;
+  const T t220 = t207 * prepared33;
+  const T t221 = t219 - t218 + t220;
+  const T t222 = t221 * t156;
+  const T t223 = t222 * k0;
+  const T t224 = t210 + t216 - t223;
+  const T t225 = t224 * t198;
+  const T t226 = t177 * t225;
+  const T t227 = t207 * t154;
+  const T t228 = t162 * t204;
+  const T t229 = t201 * t172;
+  const T t230 = t228 - t229;
+  const T t231 = t230 * T(3);
+  const T t232 = Q2 - t226 + t227 - t231;
+  const T t233 = t232 - prepared43;
+  const T t234 = t225 * t225;
+  const T t235 = t197 * t234;
+  const T t236 = t221 * t207;
+  const T t237 = t236 * k0;
+  const T t238 = t204 * t209;
+  const T t239 = t215 * t201;
+  const T t240 = t238 - t237 - t239;
+  const T t241 = t240 - prepared44;
+  const T t242 = t235 + t241;
+  singular = ::mechgen::either(singular, t242 == T(0));
+  const T t243 = T(1) / t242;
+  const T t244 = t233 * t243;
+  const T t245 = t89 * t10;
+  const T t246 = t245 * t67;
+  const T t247 = prepared20 * t246;
+  const T t248 = t40 * t10;
+  const T t249 = t248 * t67;
+  const T t250 = prepared34 * t249;
+  const T t251 = t250 * T(3);
+  const T t252 = t73 * t10;
+  const T t253 = t252 * t67;
+  const T t254 = t253 * prepared33;
+  const T t255 = t247 - t251 - t254;
+  const T t256 = t156 * t255;
+  const T t257 = t256 * k0;
+  const T t258 = t249 * prepared37;
+  const T t259 = t253 * prepared20;
+  const T t260 = t259 * k0;
+  const T t261 = prepared40 * t246;
+  const T t262 = t258 + t260 - t261;
+  const T t263 = t262 * t166;
+  const T t264 = t253 * prepared34;
+  const T t265 = t246 * prepared37;
+  const T t266 = t249 * prepared36;
+  const T t267 = t264 - t265 + t266;
+  const T t268 = t267 * t164;
+  const T t269 = t257 + t263 + t268;
+  const T t270 = t269 * t198;
+  const T t271 = t197 * t225 * t270;
+  const T t272 = t207 * t255;
+  const T t273 = t272 * k0;
+  const T t274 = t204 * t267;
+  const T t275 = t262 * t201;
+  const T t276 = t273 + t274 - t275;
+  const T t277 = t271 + t276;
+  const T t278 = t277 * t243;
+  const T t279 = t253 * t154;
+  const T t280 = t177 * t270;
+  const T t281 = t233 * t278;
+  const T t282 = t162 * t249;
+  const T t283 = t246 * t172;
+  const T t284 = t282 - t283;
+  const T t285 = t284 * T(3);
+  const T t286 = t279 - t280 - t281 - Q3 + t285;
+  const T t287 = prepared43 + t286;
+  const T t288 = t262 * t246;
+  const T t289 = t267 * t249;
+  const T t290 = t253 * t255;
+  const T t291 = t290 * k0;
+  const T t292 = t288 - t289 + t291;
+  const T t293 = t292 - prepared44;
+  const T t294 = t270 * t270;
+  const T t295 = t197 * t294;
+  const T t296 = t278 * t278;
+  const T t297 = t242 * t296;
+  const T t298 = t293 + t295 - t297;
+  singular = ::mechgen::either(singular, t298 == T(0));
+  const T t299 = t287 / t298;
+  const T t300 = t278 * t299;
+  const T t301 = t244 - t300;
+  const T t302 = t301 * t225;
+  const T t303 = t299 * t270;
+  const T t304 = t199 + t302 + t303;
+  const T t305 = t304 * k0;
+  const T t306 = t300 - t244;
+  const T t307 = t306 * k0;
+  const T t308 = k0 * t299;
+  const T t309 = t207 * t301;
+  const T t310 = t253 * t299;
+  const T t311 = t144 * T(3);
+  const T t312 = t304 * t156;
+  const T t313 = t309 + t310 - t311 + t312;
+  const T t314 = t313 * prepared34;
+  const T t315 = t204 * t301;
+  const T t316 = t249 * t299;
+  const T t317 = t150 * T(3);
+  const T t318 = t304 * t164;
+  const T t319 = t315 - t316 - t317 + t318;
+  const T t320 = t319 * prepared36;
+  const T t321 = t301 * t201;
+  const T t322 = T(3) * t138;
+  const T t323 = t246 * t299;
+  const T t324 = t304 * t166;
+  const T t325 = t321 + t322 - t323 - t324;
+  const T t326 = prepared37 * t325;
+  const T t327 = t314 - t320 + t326;
+  const T t328 = t327 - prepared38;
+  const T t329 = t35 * t328;
+  const T t330 = t319 * prepared34;
+  const T t331 = T(3) * t330;
+  const T t332 = prepared20 * t325;
+  const T t333 = t313 * prepared33;
+  const T t334 = t332 - t331 + t333;
+  const T t335 = t334 - prepared45;
+  const T t336 = t335 * t64;
+  const T t337 = k0 * t336;
+  const T t338 = t319 * prepared37;
+  const T t339 = prepared40 * t325;
+  const T t340 = prepared20 * t313;
+  const T t341 = t340 * k0;
+  const T t342 = t338 - t339 - t341;
+  const T t343 = t342 + prepared41;
+  const T t344 = t22 * t343;
+  const T t345 = t329 - t337 - t344;
+  const T t346 = t30 * t17;
+  const T t347 = t40 * t13;
+  const T t348 = t60 - t346 - t347;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t348, t59));
+  const T t349 = T(1) / t348;
+  const T t350 = t345 * t349;
+  const T t351 = t350 * T(-0.5);
+  const T t352 = t343 * t84;
+  const T t353 = t335 * t77;
+  const T t354 = k0 * t353;
+  const T t355 = t30 * t328;
+  const T t356 = t352 - t354 + t355;
+  const T t357 = t356 * t349;
+  const T t358 = T(0.5) * t357;
+  const T t359 = t40 * t328;
+  const T t360 = t89 * t343;
+  const T t361 = t335 * t73;
+  const T t362 = t361 * k0;
+  const T t363 = t359 + t360 + t362;
+  const T t364 = t363 * t349;
+  const T t365 = T(0.5) * t364;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t305, t307, t308, t351, t358, t365), singular)))) {
+    out[0] = t305;
+    out[1] = t307;
+    out[2] = t308;
+    out[3] = t351;
+    out[4] = t358;
+    out[5] = t365;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t305, t307, t308, t351, t358, t365));
+  ::mechgen::store_if_ok(status, out[0], t305);
+  ::mechgen::store_if_ok(status, out[1], t307);
+  ::mechgen::store_if_ok(status, out[2], t308);
+  ::mechgen::store_if_ok(status, out[3], t351);
+  ::mechgen::store_if_ok(status, out[4], t358);
+  ::mechgen::store_if_ok(status, out[5], t365);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (closed form) and velocity map. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], Q1, Q2, Q3
+/// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_dynamics_joint_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_dynamics_joint_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 6>& out) noexcept {
+  (void)warm_start;
+  return forward_dynamics_joint(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

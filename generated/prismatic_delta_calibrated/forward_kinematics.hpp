@@ -280,4 +280,356 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   return forward_kinematics(p, in, out);
 }
 
+/// forward_kinematics's prepared form: the 19 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsPrepared : std::array<T, 19> {};
+
+namespace detail {
+
+/// initial_guess's 19 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k6 = ::mechgen::constant<T>(0.08333333333333333, 0.083333336f);  // 1/12
+  const T k7 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k8 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.dl1 + p.l;
+  const T t1 = t0 * t0;
+  const T t2 = t1 * T(4);
+  const T t3 = p.dr1 * k1;
+  const T t4 = p.s_B + t3;
+  const T t5 = k2 + p.da1;
+  const T t6 = sin(t5);
+  const T t7 = t4 * t6;
+  const T t8 = T(2) * t7;
+  const T t9 = p.s_P + t8;
+  const T t10 = k0 * t9;
+  const T t11 = cos(t5);
+  const T t12 = t4 * t11;
+  const T t13 = k3 * t12;
+  const T t14 = p.s_P + t13;
+  const T t15 = t14 * t14;
+  const T t16 = T(0.25) * t15;
+  const T t17 = p.dl3 + p.l;
+  const T t18 = t17 * t17;
+  const T t19 = p.dr3 * k1;
+  const T t20 = p.s_B + t19;
+  const T t21 = t20 * t20;
+  const T t22 = k4 + p.da3;
+  const T t23 = cos(t22);
+  const T t24 = t23 * t23;
+  const T t25 = t21 * t24;
+  const T t26 = sin(t22);
+  const T t27 = t26 * t20;
+  const T t28 = p.s_P - t27;
+  const T t29 = t28 * t28;
+  const T t30 = t25 + t29;
+  const T t31 = t30 * k5;
+  const T t32 = t9 * t9;
+  const T t33 = k6 * t32;
+  const T t34 = t1 - t33;
+  const T t35 = t31 - t16 - t18 + t34;
+  const T t36 = p.e1 - p.e2;
+  const T t37 = k7 + p.da2;
+  const T t38 = cos(t37);
+  const T t39 = t38 * p.dr2;
+  const T t40 = t11 * p.dr1;
+  const T t41 = t36 * p.tilt_x;
+  const T t42 = t38 - t11;
+  const T t43 = t42 * p.s_B;
+  const T t44 = t43 * k0;
+  const T t45 = p.s_P - t39 + t40 + t41 - t44;
+  const T t46 = k1 * p.dr2;
+  const T t47 = p.s_B + t46;
+  const T t48 = sin(t37);
+  const T t49 = t47 * t48;
+  const T t50 = p.s_P * T(0.5);
+  const T t51 = t49 + t50;
+  const T t52 = t51 * t51;
+  const T t53 = k5 * t52;
+  const T t54 = p.dl2 + p.l;
+  const T t55 = t54 * t54;
+  const T t56 = t38 * t47;
+  const T t57 = k3 * t56;
+  const T t58 = p.s_P - t57;
+  const T t59 = t58 * t58;
+  const T t60 = t15 - t59;
+  const T t61 = T(0.25) * t60;
+  const T t62 = t53 - t55 - t61 + t34;
+  const T t63 = p.e1 - p.e3;
+  const T t64 = p.dr3 * t23;
+  const T t65 = t63 * p.tilt_x;
+  const T t66 = t11 - t23;
+  const T t67 = p.s_B * t66;
+  const T t68 = t67 * k0;
+  const T t69 = t64 - t40 - t50 - t65 - t68;
+  const T t70 = t26 * p.dr3;
+  const T t71 = p.s_P * k8;
+  const T t72 = p.dr1 * t6;
+  const T t73 = t63 * p.tilt_y;
+  const T t74 = t26 - t6;
+  const T t75 = p.s_B * t74;
+  const T t76 = t75 * k0;
+  const T t77 = t70 - t71 - t72 - t73 + t76;
+  const T t78 = t48 * p.dr2;
+  const T t79 = t36 * p.tilt_y;
+  const T t80 = t48 - t6;
+  const T t81 = p.s_B * t80;
+  const T t82 = t81 * k0;
+  const T t83 = t78 - t72 - t79 + t82;
+  const T t84 = p.e1 * T(2);
+  const T t85 = p.tilt_x * p.tilt_x;
+  const T t86 = p.tilt_y * p.tilt_y;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t2, t10, t14, t35, p.e3, p.e1, p.e2, t36, p.tilt_x, t45, t62, t63, t69, p.tilt_y, t77, t83, t84, t85, t86)))) {
+    prepared[0] = t2;
+    prepared[1] = t10;
+    prepared[2] = t14;
+    prepared[3] = t35;
+    prepared[4] = p.e3;
+    prepared[5] = p.e1;
+    prepared[6] = p.e2;
+    prepared[7] = t36;
+    prepared[8] = p.tilt_x;
+    prepared[9] = t45;
+    prepared[10] = t62;
+    prepared[11] = t63;
+    prepared[12] = t69;
+    prepared[13] = p.tilt_y;
+    prepared[14] = t77;
+    prepared[15] = t83;
+    prepared[16] = t84;
+    prepared[17] = t85;
+    prepared[18] = t86;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t2, t10, t14, t35, p.e3, p.e1, p.e2, t36, p.tilt_x, t45, t62, t63, t69, p.tilt_y, t77, t83, t84, t85, t86));
+  ::mechgen::store_if_ok(status, prepared[0], t2);
+  ::mechgen::store_if_ok(status, prepared[1], t10);
+  ::mechgen::store_if_ok(status, prepared[2], t14);
+  ::mechgen::store_if_ok(status, prepared[3], t35);
+  ::mechgen::store_if_ok(status, prepared[4], p.e3);
+  ::mechgen::store_if_ok(status, prepared[5], p.e1);
+  ::mechgen::store_if_ok(status, prepared[6], p.e2);
+  ::mechgen::store_if_ok(status, prepared[7], t36);
+  ::mechgen::store_if_ok(status, prepared[8], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[9], t45);
+  ::mechgen::store_if_ok(status, prepared[10], t62);
+  ::mechgen::store_if_ok(status, prepared[11], t63);
+  ::mechgen::store_if_ok(status, prepared[12], t69);
+  ::mechgen::store_if_ok(status, prepared[13], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[14], t77);
+  ::mechgen::store_if_ok(status, prepared[15], t83);
+  ::mechgen::store_if_ok(status, prepared[16], t84);
+  ::mechgen::store_if_ok(status, prepared[17], t85);
+  ::mechgen::store_if_ok(status, prepared[18], t86);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics(const Params<T>& p, ForwardKinematicsPrepared<T>& prepared) noexcept {
+  ForwardKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics and its details again, reading prepare_forward_kinematics's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_kinematics_initial_guess(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T q3 = in[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T q1 = in[0];
+  const T prepared9 = prepared[9];
+  const T prepared8 = prepared[8];
+  const T q2 = in[1];
+  const T prepared6 = prepared[6];
+  const T prepared10 = prepared[10];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared2 = prepared[2];
+  const T prepared11 = prepared[11];
+  const T prepared7 = prepared[7];
+  const T prepared17 = prepared[17];
+  const T prepared18 = prepared[18];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q3 + prepared4;
+  const T t1 = t0 * t0;
+  const T t2 = prepared5 + q1;
+  const T t3 = t2 * t2;
+  const T t4 = t1 - t3;
+  const T t5 = prepared3 + t4;
+  const T t6 = q1 - q2;
+  const T t7 = prepared8 * t6;
+  const T t8 = prepared9 + t7;
+  const T t9 = t5 * t8;
+  const T t10 = prepared6 + q2;
+  const T t11 = t10 * t10;
+  const T t12 = t11 - t3;
+  const T t13 = t12 + prepared10;
+  const T t14 = q1 - q3;
+  const T t15 = t14 * prepared8;
+  const T t16 = t15 - prepared12;
+  const T t17 = t13 * t16;
+  const T t18 = t9 - t17;
+  const T t19 = prepared13 * t14;
+  const T t20 = t19 - prepared14;
+  const T t21 = t20 * t8;
+  const T t22 = prepared13 * t6;
+  const T t23 = t22 - prepared15;
+  const T t24 = t23 * t16;
+  const T t25 = t21 - t24;
+  const ::mechgen::condition<T> singular_t25 = t25 == T(0);
+  singular = ::mechgen::either(singular, singular_t25);
+  const T t26 = T(1) / t25;
+  const T t27 = t18 * t26;
+  const T t28 = prepared1 + t27;
+  const T t29 = t28 * t28;
+  const T t30 = q1 * T(2);
+  const T t31 = prepared13 * t27;
+  const T t32 = t13 * t20;
+  const T t33 = t23 * t5;
+  const T t34 = t32 - t33;
+  const T t35 = t34 * t26;
+  const T t36 = prepared8 * t35;
+  const T t37 = t30 + t31 + t36;
+  const T t38 = t37 + prepared16;
+  const T t39 = t38 * t38;
+  const T t40 = prepared2 + t35;
+  const T t41 = t40 * t40;
+  const T t42 = t29 + t39 + t41;
+  const T t43 = t42 - prepared0;
+  const T t44 = prepared11 + t14;
+  const T t45 = t44 * t8;
+  const T t46 = prepared7 + t6;
+  const T t47 = t46 * t16;
+  const T t48 = t45 - t47;
+  const T t49 = t48 * t26;
+  const T t50 = t49 * t49;
+  const T t51 = t23 * t44;
+  const T t52 = t20 * t46;
+  const T t53 = t51 - t52;
+  const T t54 = t53 * t26;
+  const T t55 = t54 * t54;
+  const T t56 = prepared17 * t55;
+  const T t57 = t50 * prepared18;
+  const T t58 = prepared8 * t54;
+  const T t59 = prepared13 * t58;
+  const T t60 = prepared13 + t59;
+  const T t61 = t49 * t60;
+  const T t62 = t58 - t61;
+  const T t63 = t62 * T(2);
+  const T t64 = t50 + t56 + t57 + t55 + t63;
+  const T t65 = t64 + T(1);
+  const ::mechgen::condition<T> singular_t65 = t65 == T(0);
+  singular = ::mechgen::either(singular, singular_t65);
+  const T t66 = T(1) / t65;
+  const T t67 = t43 * t66;
+  const T t68 = t40 * t54;
+  const T t69 = t28 * t49;
+  const T t70 = t49 * prepared13;
+  const T t71 = t58 - t70;
+  const T t72 = T(1) + t71;
+  const T t73 = t72 * t38;
+  const T t74 = t68 - t69 + t73;
+  const T t75 = t74 * t66;
+  const T t76 = t75 * t75;
+  const T t77 = t76 - t67;
+  const T t78 = sqrt(t77);
+  const T t79 = t78 - t75;
+  const T t80 = t79 * t54;
+  const T t81 = -t80 - t35;
+  const T t82 = t81 * T(0.5);
+  const T t83 = t49 * t79;
+  const T t84 = t83 - t27;
+  const T t85 = t84 * T(0.5);
+  const T t86 = t75 - t78;
+  const T t87 = t86 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t82, t85, t87), singular)))) {
+    u[0] = t82;
+    u[1] = t85;
+    u[2] = t87;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t77 >= T(0)), ::mechgen::either(singular_t25, singular_t65)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t82, t85, t87));
+  ::mechgen::store_if_ok(status, u[0], t82);
+  ::mechgen::store_if_ok(status, u[1], t85);
+  ::mechgen::store_if_ok(status, u[2], t87);
+  return status;
+}
+
+/// What forward_kinematics computes once x, y, z are known.
+template <typename T>
+inline Status forward_kinematics_finish(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& u,
+                         std::array<T, 3>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  const T z = u[2];
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m]
+/// out: x [m], y [m], z [m] (written only on Status::ok)
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_kinematics_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 3>& out) noexcept {
+  (void)warm_start;
+  return forward_kinematics(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -705,4 +705,865 @@ inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::arra
   return forward_kinematics_sensitivity(p, in, out);
 }
 
+/// forward_kinematics_sensitivity's prepared form: the 43 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics_sensitivity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics_sensitivity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsSensitivityPrepared : std::array<T, 43> {};
+
+namespace detail {
+
+/// initial_guess's 19 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_sensitivity_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k6 = ::mechgen::constant<T>(0.08333333333333333, 0.083333336f);  // 1/12
+  const T k7 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k8 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.dl1 + p.l;
+  const T t1 = t0 * t0;
+  const T t2 = t1 * T(4);
+  const T t3 = p.dr1 * k1;
+  const T t4 = p.s_B + t3;
+  const T t5 = k2 + p.da1;
+  const T t6 = sin(t5);
+  const T t7 = t4 * t6;
+  const T t8 = T(2) * t7;
+  const T t9 = p.s_P + t8;
+  const T t10 = k0 * t9;
+  const T t11 = cos(t5);
+  const T t12 = t4 * t11;
+  const T t13 = k3 * t12;
+  const T t14 = p.s_P + t13;
+  const T t15 = t14 * t14;
+  const T t16 = T(0.25) * t15;
+  const T t17 = p.dl3 + p.l;
+  const T t18 = t17 * t17;
+  const T t19 = p.dr3 * k1;
+  const T t20 = p.s_B + t19;
+  const T t21 = t20 * t20;
+  const T t22 = k4 + p.da3;
+  const T t23 = cos(t22);
+  const T t24 = t23 * t23;
+  const T t25 = t21 * t24;
+  const T t26 = sin(t22);
+  const T t27 = t26 * t20;
+  const T t28 = p.s_P - t27;
+  const T t29 = t28 * t28;
+  const T t30 = t25 + t29;
+  const T t31 = t30 * k5;
+  const T t32 = t9 * t9;
+  const T t33 = k6 * t32;
+  const T t34 = t1 - t33;
+  const T t35 = t31 - t16 - t18 + t34;
+  const T t36 = p.e1 - p.e2;
+  const T t37 = k7 + p.da2;
+  const T t38 = cos(t37);
+  const T t39 = t38 * p.dr2;
+  const T t40 = t11 * p.dr1;
+  const T t41 = t36 * p.tilt_x;
+  const T t42 = t38 - t11;
+  const T t43 = t42 * p.s_B;
+  const T t44 = t43 * k0;
+  const T t45 = p.s_P - t39 + t40 + t41 - t44;
+  const T t46 = k1 * p.dr2;
+  const T t47 = p.s_B + t46;
+  const T t48 = sin(t37);
+  const T t49 = t47 * t48;
+  const T t50 = p.s_P * T(0.5);
+  const T t51 = t49 + t50;
+  const T t52 = t51 * t51;
+  const T t53 = k5 * t52;
+  const T t54 = p.dl2 + p.l;
+  const T t55 = t54 * t54;
+  const T t56 = t38 * t47;
+  const T t57 = k3 * t56;
+  const T t58 = p.s_P - t57;
+  const T t59 = t58 * t58;
+  const T t60 = t15 - t59;
+  const T t61 = T(0.25) * t60;
+  const T t62 = t53 - t55 - t61 + t34;
+  const T t63 = p.e1 - p.e3;
+  const T t64 = p.dr3 * t23;
+  const T t65 = t63 * p.tilt_x;
+  const T t66 = t11 - t23;
+  const T t67 = p.s_B * t66;
+  const T t68 = t67 * k0;
+  const T t69 = t64 - t40 - t50 - t65 - t68;
+  const T t70 = t26 * p.dr3;
+  const T t71 = p.s_P * k8;
+  const T t72 = p.dr1 * t6;
+  const T t73 = t63 * p.tilt_y;
+  const T t74 = t26 - t6;
+  const T t75 = p.s_B * t74;
+  const T t76 = t75 * k0;
+  const T t77 = t70 - t71 - t72 - t73 + t76;
+  const T t78 = t48 * p.dr2;
+  const T t79 = t36 * p.tilt_y;
+  const T t80 = t48 - t6;
+  const T t81 = p.s_B * t80;
+  const T t82 = t81 * k0;
+  const T t83 = t78 - t72 - t79 + t82;
+  const T t84 = p.e1 * T(2);
+  const T t85 = p.tilt_x * p.tilt_x;
+  const T t86 = p.tilt_y * p.tilt_y;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t2, t10, t14, t35, p.e3, p.e1, p.e2, t36, p.tilt_x, t45, t62, t63, t69, p.tilt_y, t77, t83, t84, t85, t86)))) {
+    prepared[0] = t2;
+    prepared[1] = t10;
+    prepared[2] = t14;
+    prepared[3] = t35;
+    prepared[4] = p.e3;
+    prepared[5] = p.e1;
+    prepared[6] = p.e2;
+    prepared[7] = t36;
+    prepared[8] = p.tilt_x;
+    prepared[9] = t45;
+    prepared[10] = t62;
+    prepared[11] = t63;
+    prepared[12] = t69;
+    prepared[13] = p.tilt_y;
+    prepared[14] = t77;
+    prepared[15] = t83;
+    prepared[16] = t84;
+    prepared[17] = t85;
+    prepared[18] = t86;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t2, t10, t14, t35, p.e3, p.e1, p.e2, t36, p.tilt_x, t45, t62, t63, t69, p.tilt_y, t77, t83, t84, t85, t86));
+  ::mechgen::store_if_ok(status, prepared[0], t2);
+  ::mechgen::store_if_ok(status, prepared[1], t10);
+  ::mechgen::store_if_ok(status, prepared[2], t14);
+  ::mechgen::store_if_ok(status, prepared[3], t35);
+  ::mechgen::store_if_ok(status, prepared[4], p.e3);
+  ::mechgen::store_if_ok(status, prepared[5], p.e1);
+  ::mechgen::store_if_ok(status, prepared[6], p.e2);
+  ::mechgen::store_if_ok(status, prepared[7], t36);
+  ::mechgen::store_if_ok(status, prepared[8], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[9], t45);
+  ::mechgen::store_if_ok(status, prepared[10], t62);
+  ::mechgen::store_if_ok(status, prepared[11], t63);
+  ::mechgen::store_if_ok(status, prepared[12], t69);
+  ::mechgen::store_if_ok(status, prepared[13], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[14], t77);
+  ::mechgen::store_if_ok(status, prepared[15], t83);
+  ::mechgen::store_if_ok(status, prepared[16], t84);
+  ::mechgen::store_if_ok(status, prepared[17], t85);
+  ::mechgen::store_if_ok(status, prepared[18], t86);
+  return status;
+}
+
+/// finish's 24 prepared values, from the parameters alone (prepared[19] on).
+template <typename T>
+inline Status forward_kinematics_sensitivity_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k4 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k6 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = k0 + p.da3;
+  const T t1 = sin(t0);
+  const T t2 = p.dr3 * k1;
+  const T t3 = p.s_B + t2;
+  const T t4 = t1 * t3;
+  const T t5 = p.s_P - t4;
+  const T t6 = t5 * k2;
+  const T t7 = p.dr1 * k1;
+  const T t8 = p.s_B + t7;
+  const T t9 = k3 + p.da1;
+  const T t10 = sin(t9);
+  const T t11 = t8 * t10;
+  const T t12 = T(2) * t11;
+  const T t13 = p.s_P + t12;
+  const T t14 = k4 * t13;
+  const T t15 = k5 + p.da2;
+  const T t16 = cos(t15);
+  const T t17 = k1 * p.dr2;
+  const T t18 = p.s_B + t17;
+  const T t19 = t16 * t18;
+  const T t20 = k6 * t19;
+  const T t21 = p.s_P - t20;
+  const T t22 = t21 * T(0.5);
+  const T t23 = sin(t15);
+  const T t24 = t18 * t23;
+  const T t25 = p.s_P * T(0.5);
+  const T t26 = t24 + t25;
+  const T t27 = t26 * k2;
+  const T t28 = cos(t0);
+  const T t29 = t28 * t3;
+  const T t30 = t29 * k2;
+  const T t31 = cos(t9);
+  const T t32 = t8 * t31;
+  const T t33 = k6 * t32;
+  const T t34 = p.s_P + t33;
+  const T t35 = t34 * T(0.5);
+  const T t36 = k7 * t21;
+  const T t37 = p.dl3 + p.l;
+  const T t38 = p.dl2 + p.l;
+  const T t39 = p.dl1 + p.l;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t3, t6, p.tilt_y, p.tilt_x, p.e3, p.e1, t8, t10, t14, t16, t18, t22, t23, t27, t28, t30, p.e2, t31, t35, t36, t37, t38, t39)))) {
+    prepared[0] = t1;
+    prepared[1] = t3;
+    prepared[2] = t6;
+    prepared[3] = p.tilt_y;
+    prepared[4] = p.tilt_x;
+    prepared[5] = p.e3;
+    prepared[6] = p.e1;
+    prepared[7] = t8;
+    prepared[8] = t10;
+    prepared[9] = t14;
+    prepared[10] = t16;
+    prepared[11] = t18;
+    prepared[12] = t22;
+    prepared[13] = t23;
+    prepared[14] = t27;
+    prepared[15] = t28;
+    prepared[16] = t30;
+    prepared[17] = p.e2;
+    prepared[18] = t31;
+    prepared[19] = t35;
+    prepared[20] = t36;
+    prepared[21] = t37;
+    prepared[22] = t38;
+    prepared[23] = t39;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t3, t6, p.tilt_y, p.tilt_x, p.e3, p.e1, t8, t10, t14, t16, t18, t22, t23, t27, t28, t30, p.e2, t31, t35, t36, t37, t38, t39));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t3);
+  ::mechgen::store_if_ok(status, prepared[2], t6);
+  ::mechgen::store_if_ok(status, prepared[3], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[4], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[5], p.e3);
+  ::mechgen::store_if_ok(status, prepared[6], p.e1);
+  ::mechgen::store_if_ok(status, prepared[7], t8);
+  ::mechgen::store_if_ok(status, prepared[8], t10);
+  ::mechgen::store_if_ok(status, prepared[9], t14);
+  ::mechgen::store_if_ok(status, prepared[10], t16);
+  ::mechgen::store_if_ok(status, prepared[11], t18);
+  ::mechgen::store_if_ok(status, prepared[12], t22);
+  ::mechgen::store_if_ok(status, prepared[13], t23);
+  ::mechgen::store_if_ok(status, prepared[14], t27);
+  ::mechgen::store_if_ok(status, prepared[15], t28);
+  ::mechgen::store_if_ok(status, prepared[16], t30);
+  ::mechgen::store_if_ok(status, prepared[17], p.e2);
+  ::mechgen::store_if_ok(status, prepared[18], t31);
+  ::mechgen::store_if_ok(status, prepared[19], t35);
+  ::mechgen::store_if_ok(status, prepared[20], t36);
+  ::mechgen::store_if_ok(status, prepared[21], t37);
+  ::mechgen::store_if_ok(status, prepared[22], t38);
+  ::mechgen::store_if_ok(status, prepared[23], t39);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics_sensitivity's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics_sensitivity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics_sensitivity(const Params<T>& p, ForwardKinematicsSensitivityPrepared<T>& prepared) noexcept {
+  ForwardKinematicsSensitivityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_sensitivity_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_kinematics_sensitivity_prepare_finish(p, values.data() + 19);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics_sensitivity and its details again, reading prepare_forward_kinematics_sensitivity's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_kinematics_sensitivity_initial_guess(const ForwardKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T q3 = in[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T q1 = in[0];
+  const T prepared9 = prepared[9];
+  const T prepared8 = prepared[8];
+  const T q2 = in[1];
+  const T prepared6 = prepared[6];
+  const T prepared10 = prepared[10];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared2 = prepared[2];
+  const T prepared11 = prepared[11];
+  const T prepared7 = prepared[7];
+  const T prepared17 = prepared[17];
+  const T prepared18 = prepared[18];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q3 + prepared4;
+  const T t1 = t0 * t0;
+  const T t2 = prepared5 + q1;
+  const T t3 = t2 * t2;
+  const T t4 = t1 - t3;
+  const T t5 = prepared3 + t4;
+  const T t6 = q1 - q2;
+  const T t7 = prepared8 * t6;
+  const T t8 = prepared9 + t7;
+  const T t9 = t5 * t8;
+  const T t10 = prepared6 + q2;
+  const T t11 = t10 * t10;
+  const T t12 = t11 - t3;
+  const T t13 = t12 + prepared10;
+  const T t14 = q1 - q3;
+  const T t15 = t14 * prepared8;
+  const T t16 = t15 - prepared12;
+  const T t17 = t13 * t16;
+  const T t18 = t9 - t17;
+  const T t19 = prepared13 * t14;
+  const T t20 = t19 - prepared14;
+  const T t21 = t20 * t8;
+  const T t22 = prepared13 * t6;
+  const T t23 = t22 - prepared15;
+  const T t24 = t23 * t16;
+  const T t25 = t21 - t24;
+  const ::mechgen::condition<T> singular_t25 = t25 == T(0);
+  singular = ::mechgen::either(singular, singular_t25);
+  const T t26 = T(1) / t25;
+  const T t27 = t18 * t26;
+  const T t28 = prepared1 + t27;
+  const T t29 = t28 * t28;
+  const T t30 = q1 * T(2);
+  const T t31 = prepared13 * t27;
+  const T t32 = t13 * t20;
+  const T t33 = t23 * t5;
+  const T t34 = t32 - t33;
+  const T t35 = t34 * t26;
+  const T t36 = prepared8 * t35;
+  const T t37 = t30 + t31 + t36;
+  const T t38 = t37 + prepared16;
+  const T t39 = t38 * t38;
+  const T t40 = prepared2 + t35;
+  const T t41 = t40 * t40;
+  const T t42 = t29 + t39 + t41;
+  const T t43 = t42 - prepared0;
+  const T t44 = prepared11 + t14;
+  const T t45 = t44 * t8;
+  const T t46 = prepared7 + t6;
+  const T t47 = t46 * t16;
+  const T t48 = t45 - t47;
+  const T t49 = t48 * t26;
+  const T t50 = t49 * t49;
+  const T t51 = t23 * t44;
+  const T t52 = t20 * t46;
+  const T t53 = t51 - t52;
+  const T t54 = t53 * t26;
+  const T t55 = t54 * t54;
+  const T t56 = prepared17 * t55;
+  const T t57 = t50 * prepared18;
+  const T t58 = prepared8 * t54;
+  const T t59 = prepared13 * t58;
+  const T t60 = prepared13 + t59;
+  const T t61 = t49 * t60;
+  const T t62 = t58 - t61;
+  const T t63 = t62 * T(2);
+  const T t64 = t50 + t56 + t57 + t55 + t63;
+  const T t65 = t64 + T(1);
+  const ::mechgen::condition<T> singular_t65 = t65 == T(0);
+  singular = ::mechgen::either(singular, singular_t65);
+  const T t66 = T(1) / t65;
+  const T t67 = t43 * t66;
+  const T t68 = t40 * t54;
+  const T t69 = t28 * t49;
+  const T t70 = t49 * prepared13;
+  const T t71 = t58 - t70;
+  const T t72 = T(1) + t71;
+  const T t73 = t72 * t38;
+  const T t74 = t68 - t69 + t73;
+  const T t75 = t74 * t66;
+  const T t76 = t75 * t75;
+  const T t77 = t76 - t67;
+  const T t78 = sqrt(t77);
+  const T t79 = t78 - t75;
+  const T t80 = t79 * t54;
+  const T t81 = -t80 - t35;
+  const T t82 = t81 * T(0.5);
+  const T t83 = t49 * t79;
+  const T t84 = t83 - t27;
+  const T t85 = t84 * T(0.5);
+  const T t86 = t75 - t78;
+  const T t87 = t86 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t82, t85, t87), singular)))) {
+    u[0] = t82;
+    u[1] = t85;
+    u[2] = t87;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t77 >= T(0)), ::mechgen::either(singular_t25, singular_t65)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t82, t85, t87));
+  ::mechgen::store_if_ok(status, u[0], t82);
+  ::mechgen::store_if_ok(status, u[1], t85);
+  ::mechgen::store_if_ok(status, u[2], t87);
+  return status;
+}
+
+/// What forward_kinematics_sensitivity computes once x, y, z are known.
+template <typename T>
+inline Status forward_kinematics_sensitivity_finish(const ForwardKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& u,
+                         std::array<T, 57>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  const T z = u[2];
+  const T prepared21 = prepared[21];
+  const T prepared22 = prepared[22];
+  const T q3 = in[2];
+  const T prepared23 = prepared[23];
+  const T prepared24 = prepared[24];
+  const T prepared25 = prepared[25];
+  const T q1 = in[0];
+  const T prepared28 = prepared[28];
+  const T prepared29 = prepared[29];
+  const T prepared31 = prepared[31];
+  const T prepared32 = prepared[32];
+  const T prepared33 = prepared[33];
+  const T prepared34 = prepared[34];
+  const T prepared35 = prepared[35];
+  const T prepared19 = prepared[19];
+  const T prepared36 = prepared[36];
+  const T q2 = in[1];
+  const T prepared27 = prepared[27];
+  const T prepared37 = prepared[37];
+  const T prepared38 = prepared[38];
+  const T prepared39 = prepared[39];
+  const T prepared40 = prepared[40];
+  const T prepared41 = prepared[41];
+  const T prepared42 = prepared[42];
+  const T prepared26 = prepared[26];
+  const T prepared30 = prepared[30];
+  const T prepared20 = prepared[20];
+  const T k0 = ::mechgen::constant<T>(-0.5773502691896257, -0.57735026f);  // (-1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k4 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared23 * x;
+  const T t1 = z + t0;
+  const T t2 = prepared22 * y;
+  const T t3 = t1 + t2;
+  const T t4 = t3 - q3;
+  const T t5 = t4 - prepared24;
+  const T t6 = prepared22 * t5;
+  const T t7 = t6 + y;
+  const T t8 = prepared21 + t7;
+  const T t9 = t3 - q1;
+  const T t10 = t9 - prepared25;
+  const T t11 = t8 * t10;
+  const T t12 = prepared22 * t10;
+  const T t13 = t12 + y;
+  const T t14 = t13 - prepared28;
+  const T t15 = t14 * t5;
+  const T t16 = t11 - t15;
+  const T t17 = prepared31 + x;
+  const T t18 = prepared29 * t17;
+  const T t19 = y - prepared33;
+  const T t20 = prepared32 * t19;
+  const T t21 = t18 + t20;
+  const T t22 = t16 * t21;
+  const T t23 = x - prepared35;
+  const T t24 = prepared34 * t23;
+  const T t25 = prepared21 + y;
+  const T t26 = prepared19 * t25;
+  const T t27 = t24 + t26;
+  const T t28 = t3 - q2;
+  const T t29 = t28 - prepared36;
+  const T t30 = t29 * t14;
+  const T t31 = prepared22 * t29;
+  const T t32 = t31 + y;
+  const T t33 = t32 - prepared33;
+  const T t34 = t33 * t10;
+  const T t35 = t30 - t34;
+  const T t36 = t27 * t35;
+  const T t37 = t29 * t8;
+  const T t38 = t33 * t5;
+  const T t39 = t37 - t38;
+  const T t40 = y - prepared28;
+  const T t41 = prepared27 * t40;
+  const T t42 = x - prepared38;
+  const T t43 = prepared37 * t42;
+  const T t44 = t41 + t43;
+  const T t45 = t39 * t44;
+  const T t46 = t22 + t36 - t45;
+  const T t47 = t5 * t5;
+  const T t48 = prepared23 * t5;
+  const T t49 = t48 + x;
+  const T t50 = t49 - prepared35;
+  const T t51 = t50 * t50;
+  const T t52 = t8 * t8;
+  const T t53 = t47 + t51 + t52;
+  const T t54 = t29 * t29;
+  const T t55 = t33 * t33;
+  const T t56 = t29 * prepared23;
+  const T t57 = x + t56;
+  const T t58 = prepared31 + t57;
+  const T t59 = t58 * t58;
+  const T t60 = t54 + t55 + t59;
+  const T t61 = prepared23 * t10;
+  const T t62 = t61 + x;
+  const T t63 = t62 - prepared38;
+  const T t64 = t63 * t63;
+  const T t65 = t14 * t14;
+  const T t66 = t10 * t10;
+  const T t67 = t64 + t65 + t66;
+  const T t68 = t53 * t60 * t67;
+  const T t69 = t63 * t39;
+  const T t70 = t33 * t50;
+  const T t71 = t58 * t8;
+  const T t72 = t70 - t71;
+  const T t73 = t72 * t10;
+  const T t74 = t29 * t50;
+  const T t75 = t58 * t5;
+  const T t76 = t74 - t75;
+  const T t77 = t14 * t76;
+  const T t78 = t69 + t73 - t77;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t78, t68));
+  const T t79 = T(1) / t78;
+  const T t80 = t46 * t79;
+  const T t81 = k0 * t80;
+  const T t82 = k1 * t40;
+  const T t83 = t82 + x;
+  const T t84 = t83 - prepared38;
+  const T t85 = t39 * t84;
+  const T t86 = t25 * t35;
+  const T t87 = k2 * t86;
+  const T t88 = k3 * x;
+  const T t89 = t19 - t88;
+  const T t90 = t89 - prepared39;
+  const T t91 = t16 * t90;
+  const T t92 = t91 * k1;
+  const T t93 = t85 + t87 - t92;
+  const T t94 = t93 * t79;
+  const T t95 = t94 * T(0.5);
+  const T t96 = prepared40 * t35;
+  const T t97 = t16 * prepared41;
+  const T t98 = prepared42 * t39;
+  const T t99 = t96 + t97 - t98;
+  const T t100 = t99 * t79;
+  const T t101 = -t100;
+  const T t102 = t42 * prepared27;
+  const T t103 = prepared37 * t40;
+  const T t104 = t102 - t103;
+  const T t105 = prepared26 * t104;
+  const T t106 = t39 * t105;
+  const T t107 = t106 * t79;
+  const T t108 = t107 * k0;
+  const T t109 = prepared32 * t17;
+  const T t110 = prepared29 * t19;
+  const T t111 = t109 - t110;
+  const T t112 = t111 * prepared30;
+  const T t113 = t16 * t112;
+  const T t114 = t113 * t79;
+  const T t115 = t114 * k1;
+  const T t116 = t25 * prepared34;
+  const T t117 = prepared19 * t23;
+  const T t118 = t116 - t117;
+  const T t119 = t118 * prepared20;
+  const T t120 = t35 * t119;
+  const T t121 = t120 * t79;
+  const T t122 = k0 * t121;
+  const T t123 = t45 * t79;
+  const T t124 = t22 * t79;
+  const T t125 = -t124;
+  const T t126 = t36 * t79;
+  const T t127 = -t126;
+  const T t128 = t98 * t79;
+  const T t129 = t97 * t79;
+  const T t130 = -t129;
+  const T t131 = t96 * t79;
+  const T t132 = -t131;
+  const T t133 = t39 * t10;
+  const T t134 = t133 * t79;
+  const T t135 = t16 * t29;
+  const T t136 = t135 * t79;
+  const T t137 = -t136;
+  const T t138 = t35 * t5;
+  const T t139 = t138 * t79;
+  const T t140 = -t139;
+  const T t141 = t133 - t138 - t135;
+  const T t142 = x * t141;
+  const T t143 = t142 * t79;
+  const T t144 = -t143;
+  const T t145 = y * t141;
+  const T t146 = t145 * t79;
+  const T t147 = -t146;
+  const T t148 = t58 * t10;
+  const T t149 = t63 * t29;
+  const T t150 = t148 - t149;
+  const T t151 = t27 * t150;
+  const T t152 = t44 * t76;
+  const T t153 = t50 * t10;
+  const T t154 = t63 * t5;
+  const T t155 = t153 - t154;
+  const T t156 = t155 * t21;
+  const T t157 = t151 + t152 - t156;
+  const T t158 = t157 * t79;
+  const T t159 = k0 * t158;
+  const T t160 = t84 * t76;
+  const T t161 = t155 * t90;
+  const T t162 = k1 * t161;
+  const T t163 = t25 * t150;
+  const T t164 = k2 * t163;
+  const T t165 = t160 - t162 - t164;
+  const T t166 = t165 * t79;
+  const T t167 = t166 * T(-0.5);
+  const T t168 = prepared42 * t76;
+  const T t169 = prepared40 * t150;
+  const T t170 = t155 * prepared41;
+  const T t171 = t168 + t169 - t170;
+  const T t172 = t171 * t79;
+  const T t173 = -t172;
+  const T t174 = t105 * t76;
+  const T t175 = t174 * t79;
+  const T t176 = k1 * t175;
+  const T t177 = t155 * t112;
+  const T t178 = t177 * t79;
+  const T t179 = t178 * k0;
+  const T t180 = t150 * t119;
+  const T t181 = t180 * t79;
+  const T t182 = k0 * t181;
+  const T t183 = t152 * t79;
+  const T t184 = -t183;
+  const T t185 = t156 * t79;
+  const T t186 = t151 * t79;
+  const T t187 = -t186;
+  const T t188 = t168 * t79;
+  const T t189 = -t188;
+  const T t190 = t170 * t79;
+  const T t191 = t169 * t79;
+  const T t192 = -t191;
+  const T t193 = t10 * t76;
+  const T t194 = t193 * t79;
+  const T t195 = -t194;
+  const T t196 = t155 * t29;
+  const T t197 = t196 * t79;
+  const T t198 = t150 * t5;
+  const T t199 = t198 * t79;
+  const T t200 = -t199;
+  const T t201 = t198 - t196 + t193;
+  const T t202 = t201 * x;
+  const T t203 = t202 * t79;
+  const T t204 = t201 * y;
+  const T t205 = t204 * t79;
+  const T t206 = t14 * t58;
+  const T t207 = t63 * t33;
+  const T t208 = t206 - t207;
+  const T t209 = t27 * t208;
+  const T t210 = t72 * t44;
+  const T t211 = t63 * t8;
+  const T t212 = t14 * t50;
+  const T t213 = t211 - t212;
+  const T t214 = t213 * t21;
+  const T t215 = t209 + t210 + t214;
+  const T t216 = t215 * t79;
+  const T t217 = k1 * t216;
+  const T t218 = t25 * t208;
+  const T t219 = t90 * t213;
+  const T t220 = t219 * T(0.5);
+  const T t221 = t72 * t84;
+  const T t222 = k4 * t221;
+  const T t223 = t218 - t220 - t222;
+  const T t224 = t223 * t79;
+  const T t225 = k0 * t224;
+  const T t226 = t72 * prepared42;
+  const T t227 = prepared40 * t208;
+  const T t228 = prepared41 * t213;
+  const T t229 = t226 + t227 + t228;
+  const T t230 = t229 * t79;
+  const T t231 = t72 * t105;
+  const T t232 = t231 * t79;
+  const T t233 = k0 * t232;
+  const T t234 = t213 * t112;
+  const T t235 = t234 * t79;
+  const T t236 = k0 * t235;
+  const T t237 = t208 * t119;
+  const T t238 = t237 * t79;
+  const T t239 = k1 * t238;
+  const T t240 = t210 * t79;
+  const T t241 = t214 * t79;
+  const T t242 = t209 * t79;
+  const T t243 = t226 * t79;
+  const T t244 = t228 * t79;
+  const T t245 = t227 * t79;
+  const T t246 = t73 * t79;
+  const T t247 = t29 * t213;
+  const T t248 = t247 * t79;
+  const T t249 = t208 * t5;
+  const T t250 = t249 * t79;
+  const T t251 = t249 + t247 + t73;
+  const T t252 = t251 * x;
+  const T t253 = t252 * t79;
+  const T t254 = -t253;
+  const T t255 = t251 * y;
+  const T t256 = t255 * t79;
+  const T t257 = -t256;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(x, y, z, t81, t95, t101, T(0), t108, t115, t122, t123, t125, t127, t128, t130, t132, t134, t137, t140, t144, t147, t159, t167, t173, T(0), t176, t179, t182, t184, t185, t187, t189, t190, t192, t195, t197, t200, t203, t205, t217, t225, t230, T(0), t233, t236, t239, t240, t241, t242, t243, t244, t245, t246, t248, t250, t254, t257), singular)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = t81;
+    out[4] = t95;
+    out[5] = t101;
+    out[6] = T(0);
+    out[7] = t108;
+    out[8] = t115;
+    out[9] = t122;
+    out[10] = t123;
+    out[11] = t125;
+    out[12] = t127;
+    out[13] = t128;
+    out[14] = t130;
+    out[15] = t132;
+    out[16] = t134;
+    out[17] = t137;
+    out[18] = t140;
+    out[19] = t144;
+    out[20] = t147;
+    out[21] = t159;
+    out[22] = t167;
+    out[23] = t173;
+    out[24] = T(0);
+    out[25] = t176;
+    out[26] = t179;
+    out[27] = t182;
+    out[28] = t184;
+    out[29] = t185;
+    out[30] = t187;
+    out[31] = t189;
+    out[32] = t190;
+    out[33] = t192;
+    out[34] = t195;
+    out[35] = t197;
+    out[36] = t200;
+    out[37] = t203;
+    out[38] = t205;
+    out[39] = t217;
+    out[40] = t225;
+    out[41] = t230;
+    out[42] = T(0);
+    out[43] = t233;
+    out[44] = t236;
+    out[45] = t239;
+    out[46] = t240;
+    out[47] = t241;
+    out[48] = t242;
+    out[49] = t243;
+    out[50] = t244;
+    out[51] = t245;
+    out[52] = t246;
+    out[53] = t248;
+    out[54] = t250;
+    out[55] = t254;
+    out[56] = t257;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, t81, t95, t101, T(0), t108, t115, t122, t123, t125, t127, t128, t130, t132, t134, t137, t140, t144, t147, t159, t167, t173, T(0), t176, t179, t182, t184, t185, t187, t189, t190, t192, t195, t197, t200, t203, t205, t217, t225, t230, T(0), t233, t236, t239, t240, t241, t242, t243, t244, t245, t246, t248, t250, t254, t257));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], t81);
+  ::mechgen::store_if_ok(status, out[4], t95);
+  ::mechgen::store_if_ok(status, out[5], t101);
+  ::mechgen::store_if_ok(status, out[6], T(0));
+  ::mechgen::store_if_ok(status, out[7], t108);
+  ::mechgen::store_if_ok(status, out[8], t115);
+  ::mechgen::store_if_ok(status, out[9], t122);
+  ::mechgen::store_if_ok(status, out[10], t123);
+  ::mechgen::store_if_ok(status, out[11], t125);
+  ::mechgen::store_if_ok(status, out[12], t127);
+  ::mechgen::store_if_ok(status, out[13], t128);
+  ::mechgen::store_if_ok(status, out[14], t130);
+  ::mechgen::store_if_ok(status, out[15], t132);
+  ::mechgen::store_if_ok(status, out[16], t134);
+  ::mechgen::store_if_ok(status, out[17], t137);
+  ::mechgen::store_if_ok(status, out[18], t140);
+  ::mechgen::store_if_ok(status, out[19], t144);
+  ::mechgen::store_if_ok(status, out[20], t147);
+  ::mechgen::store_if_ok(status, out[21], t159);
+  ::mechgen::store_if_ok(status, out[22], t167);
+  ::mechgen::store_if_ok(status, out[23], t173);
+  ::mechgen::store_if_ok(status, out[24], T(0));
+  ::mechgen::store_if_ok(status, out[25], t176);
+  ::mechgen::store_if_ok(status, out[26], t179);
+  ::mechgen::store_if_ok(status, out[27], t182);
+  ::mechgen::store_if_ok(status, out[28], t184);
+  ::mechgen::store_if_ok(status, out[29], t185);
+  ::mechgen::store_if_ok(status, out[30], t187);
+  ::mechgen::store_if_ok(status, out[31], t189);
+  ::mechgen::store_if_ok(status, out[32], t190);
+  ::mechgen::store_if_ok(status, out[33], t192);
+  ::mechgen::store_if_ok(status, out[34], t195);
+  ::mechgen::store_if_ok(status, out[35], t197);
+  ::mechgen::store_if_ok(status, out[36], t200);
+  ::mechgen::store_if_ok(status, out[37], t203);
+  ::mechgen::store_if_ok(status, out[38], t205);
+  ::mechgen::store_if_ok(status, out[39], t217);
+  ::mechgen::store_if_ok(status, out[40], t225);
+  ::mechgen::store_if_ok(status, out[41], t230);
+  ::mechgen::store_if_ok(status, out[42], T(0));
+  ::mechgen::store_if_ok(status, out[43], t233);
+  ::mechgen::store_if_ok(status, out[44], t236);
+  ::mechgen::store_if_ok(status, out[45], t239);
+  ::mechgen::store_if_ok(status, out[46], t240);
+  ::mechgen::store_if_ok(status, out[47], t241);
+  ::mechgen::store_if_ok(status, out[48], t242);
+  ::mechgen::store_if_ok(status, out[49], t243);
+  ::mechgen::store_if_ok(status, out[50], t244);
+  ::mechgen::store_if_ok(status, out[51], t245);
+  ::mechgen::store_if_ok(status, out[52], t246);
+  ::mechgen::store_if_ok(status, out[53], t248);
+  ::mechgen::store_if_ok(status, out[54], t250);
+  ::mechgen::store_if_ok(status, out[55], t254);
+  ::mechgen::store_if_ok(status, out[56], t257);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates. With the exact derivatives of every output with respect to s_B, s_P, l, PQ, da1, da2, da3, dr1, dr2, dr3, dl1, dl2, dl3, e1, e2, e3, tilt_x, tilt_y. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m]
+/// out: x [m], y [m], z [m], dx_ds_B [m/m], dx_ds_P [m/m], dx_dl [m/m], dx_dPQ [m/m], dx_dda1 [m/rad], dx_dda2 [m/rad], dx_dda3 [m/rad], dx_ddr1 [m/m], dx_ddr2 [m/m], dx_ddr3 [m/m], dx_ddl1 [m/m], dx_ddl2 [m/m], dx_ddl3 [m/m], dx_de1 [m/m], dx_de2 [m/m], dx_de3 [m/m], dx_dtilt_x [m/1], dx_dtilt_y [m/1], dy_ds_B [m/m], dy_ds_P [m/m], dy_dl [m/m], dy_dPQ [m/m], dy_dda1 [m/rad], dy_dda2 [m/rad], dy_dda3 [m/rad], dy_ddr1 [m/m], dy_ddr2 [m/m], dy_ddr3 [m/m], dy_ddl1 [m/m], dy_ddl2 [m/m], dy_ddl3 [m/m], dy_de1 [m/m], dy_de2 [m/m], dy_de3 [m/m], dy_dtilt_x [m/1], dy_dtilt_y [m/1], dz_ds_B [m/m], dz_ds_P [m/m], dz_dl [m/m], dz_dPQ [m/m], dz_dda1 [m/rad], dz_dda2 [m/rad], dz_dda3 [m/rad], dz_ddr1 [m/m], dz_ddr2 [m/m], dz_ddr3 [m/m], dz_ddl1 [m/m], dz_ddl2 [m/m], dz_ddl3 [m/m], dz_de1 [m/m], dz_de2 [m/m], dz_de3 [m/m], dz_dtilt_x [m/1], dz_dtilt_y [m/1] (written only on Status::ok)
+template <typename T>
+inline Status forward_kinematics_sensitivity(const ForwardKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 57>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_kinematics_sensitivity_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_sensitivity_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_kinematics_sensitivity(const ForwardKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 57>& out) noexcept {
+  (void)warm_start;
+  return forward_kinematics_sensitivity(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

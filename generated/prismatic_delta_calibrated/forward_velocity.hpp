@@ -191,4 +191,240 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_velocity's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardVelocityPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k5 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k6 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T t0 = k0 + p.da3;
+  const T t1 = sin(t0);
+  const T t2 = p.dr3 * k1;
+  const T t3 = p.s_B + t2;
+  const T t4 = t1 * t3;
+  const T t5 = p.s_P - t4;
+  const T t6 = t5 * k2;
+  const T t7 = p.dr1 * k1;
+  const T t8 = p.s_B + t7;
+  const T t9 = k4 + p.da1;
+  const T t10 = sin(t9);
+  const T t11 = t8 * t10;
+  const T t12 = T(2) * t11;
+  const T t13 = p.s_P + t12;
+  const T t14 = k3 * t13;
+  const T t15 = k1 * p.dr2;
+  const T t16 = p.s_B + t15;
+  const T t17 = k5 + p.da2;
+  const T t18 = sin(t17);
+  const T t19 = t16 * t18;
+  const T t20 = p.s_P * T(0.5);
+  const T t21 = t19 + t20;
+  const T t22 = t21 * k2;
+  const T t23 = cos(t0);
+  const T t24 = t23 * t3;
+  const T t25 = t24 * k2;
+  const T t26 = cos(t17);
+  const T t27 = t26 * t16;
+  const T t28 = k6 * t27;
+  const T t29 = p.s_P - t28;
+  const T t30 = t29 * T(0.5);
+  const T t31 = cos(t9);
+  const T t32 = t8 * t31;
+  const T t33 = k6 * t32;
+  const T t34 = p.s_P + t33;
+  const T t35 = t34 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t6, p.tilt_y, p.tilt_x, p.e3, p.e1, t14, p.e2, t22, t25, t30, t35)))) {
+    prepared[0] = t6;
+    prepared[1] = p.tilt_y;
+    prepared[2] = p.tilt_x;
+    prepared[3] = p.e3;
+    prepared[4] = p.e1;
+    prepared[5] = t14;
+    prepared[6] = p.e2;
+    prepared[7] = t22;
+    prepared[8] = t25;
+    prepared[9] = t30;
+    prepared[10] = t35;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t6, p.tilt_y, p.tilt_x, p.e3, p.e1, t14, p.e2, t22, t25, t30, t35));
+  ::mechgen::store_if_ok(status, prepared[0], t6);
+  ::mechgen::store_if_ok(status, prepared[1], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[2], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[3], p.e3);
+  ::mechgen::store_if_ok(status, prepared[4], p.e1);
+  ::mechgen::store_if_ok(status, prepared[5], t14);
+  ::mechgen::store_if_ok(status, prepared[6], p.e2);
+  ::mechgen::store_if_ok(status, prepared[7], t22);
+  ::mechgen::store_if_ok(status, prepared[8], t25);
+  ::mechgen::store_if_ok(status, prepared[9], t30);
+  ::mechgen::store_if_ok(status, prepared[10], t35);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_velocity(const Params<T>& p, ForwardVelocityPrepared<T>& prepared) noexcept {
+  ForwardVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_velocity and its details again, reading prepare_forward_velocity's values instead of Params.
+
+/// The task rates that given actuated rates produce at a pose.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s]
+/// out: x_d [m/s], y_d [m/s], z_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_velocity(const ForwardVelocityPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T q3 = in[2];
+  const T z = in[5];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T y = in[4];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T q1 = in[0];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T q2 = in[1];
+  const T q2_d = in[7];
+  const T prepared7 = prepared[7];
+  const T q1_d = in[6];
+  const T q3_d = in[8];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared2 * x;
+  const T t1 = z + t0;
+  const T t2 = prepared1 * y;
+  const T t3 = t1 + t2;
+  const T t4 = t3 - q3;
+  const T t5 = t4 - prepared3;
+  const T t6 = prepared1 * t5;
+  const T t7 = t6 + y;
+  const T t8 = prepared0 + t7;
+  const T t9 = t3 - q1;
+  const T t10 = t9 - prepared4;
+  const T t11 = t8 * t10;
+  const T t12 = prepared1 * t10;
+  const T t13 = t12 + y;
+  const T t14 = t13 - prepared5;
+  const T t15 = t14 * t5;
+  const T t16 = t11 - t15;
+  const T t17 = t3 - q2;
+  const T t18 = t17 - prepared6;
+  const T t19 = t18 * q2_d;
+  const T t20 = t16 * t19;
+  const T t21 = t18 * t8;
+  const T t22 = prepared1 * t18;
+  const T t23 = t22 + y;
+  const T t24 = t23 - prepared7;
+  const T t25 = t24 * t5;
+  const T t26 = t21 - t25;
+  const T t27 = q1_d * t10;
+  const T t28 = t26 * t27;
+  const T t29 = t18 * t14;
+  const T t30 = t24 * t10;
+  const T t31 = t29 - t30;
+  const T t32 = t5 * q3_d;
+  const T t33 = t31 * t32;
+  const T t34 = t20 - t28 + t33;
+  const T t35 = t5 * t5;
+  const T t36 = prepared2 * t5;
+  const T t37 = t36 + x;
+  const T t38 = t37 - prepared8;
+  const T t39 = t38 * t38;
+  const T t40 = t8 * t8;
+  const T t41 = t35 + t39 + t40;
+  const T t42 = t18 * t18;
+  const T t43 = t24 * t24;
+  const T t44 = t18 * prepared2;
+  const T t45 = x + t44;
+  const T t46 = prepared9 + t45;
+  const T t47 = t46 * t46;
+  const T t48 = t42 + t43 + t47;
+  const T t49 = prepared2 * t10;
+  const T t50 = t49 + x;
+  const T t51 = t50 - prepared10;
+  const T t52 = t51 * t51;
+  const T t53 = t14 * t14;
+  const T t54 = t10 * t10;
+  const T t55 = t52 + t53 + t54;
+  const T t56 = t41 * t48 * t55;
+  const T t57 = t51 * t26;
+  const T t58 = t24 * t38;
+  const T t59 = t46 * t8;
+  const T t60 = t58 - t59;
+  const T t61 = t60 * t10;
+  const T t62 = t18 * t38;
+  const T t63 = t46 * t5;
+  const T t64 = t62 - t63;
+  const T t65 = t14 * t64;
+  const T t66 = t57 + t61 - t65;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t66, t56));
+  const T t67 = T(1) / t66;
+  const T t68 = t34 * t67;
+  const T t69 = -t68;
+  const T t70 = t64 * t27;
+  const T t71 = t46 * t10;
+  const T t72 = t51 * t18;
+  const T t73 = t71 - t72;
+  const T t74 = t73 * t32;
+  const T t75 = t38 * t10;
+  const T t76 = t51 * t5;
+  const T t77 = t75 - t76;
+  const T t78 = t77 * t19;
+  const T t79 = t70 + t74 - t78;
+  const T t80 = t79 * t67;
+  const T t81 = -t80;
+  const T t82 = t51 * t8;
+  const T t83 = t14 * t38;
+  const T t84 = t82 - t83;
+  const T t85 = t84 * t19;
+  const T t86 = t60 * t27;
+  const T t87 = t14 * t46;
+  const T t88 = t51 * t24;
+  const T t89 = t87 - t88;
+  const T t90 = t89 * t32;
+  const T t91 = t85 + t86 + t90;
+  const T t92 = t91 * t67;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t69, t81, t92), singular)))) {
+    out[0] = t69;
+    out[1] = t81;
+    out[2] = t92;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t69, t81, t92));
+  ::mechgen::store_if_ok(status, out[0], t69);
+  ::mechgen::store_if_ok(status, out[1], t81);
+  ::mechgen::store_if_ok(status, out[2], t92);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -236,4 +236,297 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// inverse_acceleration's prepared form: the 15 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseAccelerationPrepared : std::array<T, 15> {};
+
+namespace detail {
+
+/// body's 15 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T t0 = p.dr1 * k1;
+  const T t1 = p.s_B + t0;
+  const T t2 = k2 + p.da1;
+  const T t3 = sin(t2);
+  const T t4 = t1 * t3;
+  const T t5 = T(2) * t4;
+  const T t6 = p.s_P + t5;
+  const T t7 = k0 * t6;
+  const T t8 = p.dl1 + p.l;
+  const T t9 = t8 * t8;
+  const T t10 = cos(t2);
+  const T t11 = t1 * t10;
+  const T t12 = k3 * t11;
+  const T t13 = p.s_P + t12;
+  const T t14 = t13 * T(0.5);
+  const T t15 = p.tilt_y * p.tilt_y;
+  const T t16 = t15 + T(1);
+  const T t17 = t9 * T(2);
+  const T t18 = p.tilt_x * p.tilt_x;
+  const T t19 = t18 + T(1);
+  const T t20 = k4 + p.da2;
+  const T t21 = cos(t20);
+  const T t22 = k1 * p.dr2;
+  const T t23 = p.s_B + t22;
+  const T t24 = t21 * t23;
+  const T t25 = k3 * t24;
+  const T t26 = p.s_P - t25;
+  const T t27 = t26 * T(0.5);
+  const T t28 = sin(t20);
+  const T t29 = t23 * t28;
+  const T t30 = p.s_P * T(0.5);
+  const T t31 = t29 + t30;
+  const T t32 = t31 * k5;
+  const T t33 = p.dl2 + p.l;
+  const T t34 = t33 * t33;
+  const T t35 = k6 + p.da3;
+  const T t36 = sin(t35);
+  const T t37 = p.dr3 * k1;
+  const T t38 = p.s_B + t37;
+  const T t39 = t36 * t38;
+  const T t40 = p.s_P - t39;
+  const T t41 = t40 * k5;
+  const T t42 = cos(t35);
+  const T t43 = t42 * t38;
+  const T t44 = t43 * k5;
+  const T t45 = p.dl3 + p.l;
+  const T t46 = t45 * t45;
+  const T t47 = t46 * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t7, p.tilt_y, t9, t14, t16, p.tilt_x, t17, t19, t27, t32, t34, t41, t44, t46, t47)))) {
+    prepared[0] = t7;
+    prepared[1] = p.tilt_y;
+    prepared[2] = t9;
+    prepared[3] = t14;
+    prepared[4] = t16;
+    prepared[5] = p.tilt_x;
+    prepared[6] = t17;
+    prepared[7] = t19;
+    prepared[8] = t27;
+    prepared[9] = t32;
+    prepared[10] = t34;
+    prepared[11] = t41;
+    prepared[12] = t44;
+    prepared[13] = t46;
+    prepared[14] = t47;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t7, p.tilt_y, t9, t14, t16, p.tilt_x, t17, t19, t27, t32, t34, t41, t44, t46, t47));
+  ::mechgen::store_if_ok(status, prepared[0], t7);
+  ::mechgen::store_if_ok(status, prepared[1], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[2], t9);
+  ::mechgen::store_if_ok(status, prepared[3], t14);
+  ::mechgen::store_if_ok(status, prepared[4], t16);
+  ::mechgen::store_if_ok(status, prepared[5], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[6], t17);
+  ::mechgen::store_if_ok(status, prepared[7], t19);
+  ::mechgen::store_if_ok(status, prepared[8], t27);
+  ::mechgen::store_if_ok(status, prepared[9], t32);
+  ::mechgen::store_if_ok(status, prepared[10], t34);
+  ::mechgen::store_if_ok(status, prepared[11], t41);
+  ::mechgen::store_if_ok(status, prepared[12], t44);
+  ::mechgen::store_if_ok(status, prepared[13], t46);
+  ::mechgen::store_if_ok(status, prepared[14], t47);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_acceleration(const Params<T>& p, InverseAccelerationPrepared<T>& prepared) noexcept {
+  InverseAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_acceleration and its details again, reading prepare_inverse_acceleration's values instead of Params.
+
+/// The actuated accelerations that produce given task accelerations at a pose and rate.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_acceleration(const InverseAccelerationPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T z_dd = in[8];
+  const T y_dd = in[7];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T x = in[0];
+  const T y_d = in[4];
+  const T prepared4 = prepared[4];
+  const T x_d = in[3];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T x_dd = in[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = y - prepared0;
+  const T t1 = t0 * t0;
+  const T t2 = x - prepared3;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared2 - t4;
+  const T t6 = sqrt(t5);
+  const T t7 = prepared1 * t6;
+  const T t8 = t7 - y;
+  const T t9 = prepared0 + t8;
+  const T t10 = y_dd * t9;
+  const T t11 = prepared4 * y_d;
+  const T t12 = x_d * prepared5;
+  const T t13 = prepared5 * t6;
+  const T t14 = x - t13;
+  const T t15 = t14 - prepared3;
+  const T t16 = x_d * t15;
+  const T t17 = y_d * t9;
+  const T t18 = t16 - t17;
+  const T t19 = t15 * t15;
+  const T t20 = t9 * t9;
+  const T t21 = t4 * T(2);
+  const T t22 = t19 + t20 - t21;
+  const T t23 = t22 + prepared6;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t6, t23));
+  const T t24 = T(1) / t6;
+  const T t25 = t18 * t24;
+  const T t26 = t12 + t25;
+  const T t27 = prepared1 * t26;
+  const T t28 = -t11 - t27;
+  const T t29 = y_d * t28;
+  const T t30 = x_dd * t15;
+  const T t31 = prepared7 * x_d;
+  const T t32 = prepared1 * y_d;
+  const T t33 = t25 + t32;
+  const T t34 = t33 * prepared5;
+  const T t35 = t31 + t34;
+  const T t36 = x_d * t35;
+  const T t37 = t12 + t32;
+  const T t38 = t25 + t37;
+  const T t39 = t38 * t25;
+  const T t40 = t10 + t29 - t30 - t36 - t39;
+  const T t41 = t40 * t24;
+  const T t42 = z_dd + t41;
+  const T t43 = prepared8 + x;
+  const T t44 = t43 * t43;
+  const T t45 = y - prepared9;
+  const T t46 = t45 * t45;
+  const T t47 = t44 + t46;
+  const T t48 = prepared10 - t47;
+  const T t49 = sqrt(t48);
+  const T t50 = prepared1 * t49;
+  const T t51 = t50 - y;
+  const T t52 = t51 + prepared9;
+  const T t53 = t52 * y_d;
+  const T t54 = prepared5 * t49;
+  const T t55 = t54 - x;
+  const T t56 = t55 - prepared8;
+  const T t57 = x_d * t56;
+  const T t58 = t53 + t57;
+  const T t59 = t56 * t56;
+  const T t60 = t52 * t52;
+  const T t61 = t59 + t60;
+  const T t62 = t61 * T(0.5);
+  const T t63 = t47 - t62;
+  const T t64 = prepared10 - t63;
+  const T t65 = t64 * T(2);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t49, t65));
+  const T t66 = T(1) / t49;
+  const T t67 = t58 * t66;
+  const T t68 = t67 - t32;
+  const T t69 = t68 * prepared5;
+  const T t70 = t69 - t31;
+  const T t71 = x_d * t70;
+  const T t72 = t12 - t67;
+  const T t73 = prepared1 * t72;
+  const T t74 = -t11 - t73;
+  const T t75 = t74 * y_d;
+  const T t76 = t52 * y_dd;
+  const T t77 = x_dd * t56;
+  const T t78 = t37 - t67;
+  const T t79 = t78 * t67;
+  const T t80 = t71 + t75 + t76 + t77 + t79;
+  const T t81 = t80 * t66;
+  const T t82 = z_dd + t81;
+  const T t83 = prepared11 + y;
+  const T t84 = t83 * t83;
+  const T t85 = x - prepared12;
+  const T t86 = t85 * t85;
+  const T t87 = t84 + t86;
+  const T t88 = prepared13 - t87;
+  const T t89 = sqrt(t88);
+  const T t90 = t89 * prepared1;
+  const T t91 = t90 - y;
+  const T t92 = t91 - prepared11;
+  const T t93 = y_dd * t92;
+  const T t94 = t89 * prepared5;
+  const T t95 = x - t94;
+  const T t96 = t95 - prepared12;
+  const T t97 = x_dd * t96;
+  const T t98 = y_d * t92;
+  const T t99 = t96 * x_d;
+  const T t100 = t98 - t99;
+  const T t101 = t96 * t96;
+  const T t102 = t92 * t92;
+  const T t103 = t87 * T(2);
+  const T t104 = t101 + t102 - t103;
+  const T t105 = t104 + prepared14;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t89, t105));
+  const T t106 = T(1) / t89;
+  const T t107 = t100 * t106;
+  const T t108 = t107 - t32;
+  const T t109 = t108 * prepared5;
+  const T t110 = t109 - t31;
+  const T t111 = x_d * t110;
+  const T t112 = t107 - t12;
+  const T t113 = t112 * prepared1;
+  const T t114 = t113 - t11;
+  const T t115 = t114 * y_d;
+  const T t116 = t107 - t37;
+  const T t117 = t107 * t116;
+  const T t118 = t97 - t93 - t111 - t115 + t117;
+  const T t119 = t118 * t106;
+  const T t120 = z_dd - t119;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t42, t82, t120), singular)))) {
+    out[0] = t42;
+    out[1] = t82;
+    out[2] = t120;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
+  outside = ::mechgen::either(outside, !(t88 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t42, t82, t120));
+  ::mechgen::store_if_ok(status, out[0], t42);
+  ::mechgen::store_if_ok(status, out[1], t82);
+  ::mechgen::store_if_ok(status, out[2], t120);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -280,4 +280,363 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_dynamics's prepared form: the 22 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsPrepared : std::array<T, 22> {};
+
+namespace detail {
+
+/// body's 22 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k5 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k7 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T t0 = p.tilt_x * p.m_plat;
+  const T t1 = k0 * t0;
+  const T t2 = p.tilt_x * p.m_link;
+  const T t3 = t1 + t2;
+  const T t4 = p.tilt_y * p.m_link;
+  const T t5 = p.tilt_x * t4;
+  const T t6 = p.tilt_y * p.m_plat;
+  const T t7 = p.tilt_x * t6;
+  const T t8 = t7 * k0;
+  const T t9 = t5 + t8;
+  const T t10 = p.tilt_x * p.tilt_x;
+  const T t11 = t10 + T(1);
+  const T t12 = t11 * p.m_link;
+  const T t13 = t11 * p.m_plat;
+  const T t14 = k0 * t13;
+  const T t15 = t12 + t14;
+  const T t16 = p.g * t0;
+  const T t17 = p.g * t2;
+  const T t18 = t17 * T(3);
+  const T t19 = t16 + t18;
+  const T t20 = t19 * k0;
+  const T t21 = k1 + p.da3;
+  const T t22 = sin(t21);
+  const T t23 = p.dr3 * k2;
+  const T t24 = p.s_B + t23;
+  const T t25 = t22 * t24;
+  const T t26 = p.s_P - t25;
+  const T t27 = t26 * k3;
+  const T t28 = k2 * p.dr2;
+  const T t29 = p.s_B + t28;
+  const T t30 = k4 + p.da2;
+  const T t31 = sin(t30);
+  const T t32 = t29 * t31;
+  const T t33 = p.s_P * T(0.5);
+  const T t34 = t32 + t33;
+  const T t35 = t34 * k3;
+  const T t36 = p.g * t6;
+  const T t37 = p.g * t4;
+  const T t38 = t37 * T(3);
+  const T t39 = t36 + t38;
+  const T t40 = p.tilt_y * p.tilt_y;
+  const T t41 = t40 + T(1);
+  const T t42 = t41 * p.m_plat;
+  const T t43 = t41 * p.m_link;
+  const T t44 = t43 * T(3);
+  const T t45 = t42 + t44;
+  const T t46 = t4 * T(3);
+  const T t47 = t6 + t46;
+  const T t48 = cos(t21);
+  const T t49 = t48 * t24;
+  const T t50 = t49 * k3;
+  const T t51 = cos(t30);
+  const T t52 = t51 * t29;
+  const T t53 = k5 * t52;
+  const T t54 = p.s_P - t53;
+  const T t55 = t54 * T(0.5);
+  const T t56 = p.m_plat * p.g;
+  const T t57 = p.m_link * p.g;
+  const T t58 = t57 * T(3);
+  const T t59 = t56 + t58;
+  const T t60 = t59 * k0;
+  const T t61 = p.m_plat * k0;
+  const T t62 = p.m_link + t61;
+  const T t63 = p.dr1 * k2;
+  const T t64 = p.s_B + t63;
+  const T t65 = k6 + p.da1;
+  const T t66 = cos(t65);
+  const T t67 = t64 * t66;
+  const T t68 = k5 * t67;
+  const T t69 = p.s_P + t68;
+  const T t70 = t69 * T(0.5);
+  const T t71 = sin(t65);
+  const T t72 = t64 * t71;
+  const T t73 = T(2) * t72;
+  const T t74 = p.s_P + t73;
+  const T t75 = k7 * t74;
+  const T t76 = p.m_cart + p.m_link;
+  const T t77 = t76 * p.g;
+  const T t78 = t77 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.tilt_x, t3, p.tilt_y, t9, t15, t20, p.e2, t27, p.e3, t35, t39, t45, t47, t50, t55, t60, t62, t70, p.e1, t75, t76, t78)))) {
+    prepared[0] = p.tilt_x;
+    prepared[1] = t3;
+    prepared[2] = p.tilt_y;
+    prepared[3] = t9;
+    prepared[4] = t15;
+    prepared[5] = t20;
+    prepared[6] = p.e2;
+    prepared[7] = t27;
+    prepared[8] = p.e3;
+    prepared[9] = t35;
+    prepared[10] = t39;
+    prepared[11] = t45;
+    prepared[12] = t47;
+    prepared[13] = t50;
+    prepared[14] = t55;
+    prepared[15] = t60;
+    prepared[16] = t62;
+    prepared[17] = t70;
+    prepared[18] = p.e1;
+    prepared[19] = t75;
+    prepared[20] = t76;
+    prepared[21] = t78;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.tilt_x, t3, p.tilt_y, t9, t15, t20, p.e2, t27, p.e3, t35, t39, t45, t47, t50, t55, t60, t62, t70, p.e1, t75, t76, t78));
+  ::mechgen::store_if_ok(status, prepared[0], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[1], t3);
+  ::mechgen::store_if_ok(status, prepared[2], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[3], t9);
+  ::mechgen::store_if_ok(status, prepared[4], t15);
+  ::mechgen::store_if_ok(status, prepared[5], t20);
+  ::mechgen::store_if_ok(status, prepared[6], p.e2);
+  ::mechgen::store_if_ok(status, prepared[7], t27);
+  ::mechgen::store_if_ok(status, prepared[8], p.e3);
+  ::mechgen::store_if_ok(status, prepared[9], t35);
+  ::mechgen::store_if_ok(status, prepared[10], t39);
+  ::mechgen::store_if_ok(status, prepared[11], t45);
+  ::mechgen::store_if_ok(status, prepared[12], t47);
+  ::mechgen::store_if_ok(status, prepared[13], t50);
+  ::mechgen::store_if_ok(status, prepared[14], t55);
+  ::mechgen::store_if_ok(status, prepared[15], t60);
+  ::mechgen::store_if_ok(status, prepared[16], t62);
+  ::mechgen::store_if_ok(status, prepared[17], t70);
+  ::mechgen::store_if_ok(status, prepared[18], p.e1);
+  ::mechgen::store_if_ok(status, prepared[19], t75);
+  ::mechgen::store_if_ok(status, prepared[20], t76);
+  ::mechgen::store_if_ok(status, prepared[21], t78);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics(const Params<T>& p, InverseDynamicsPrepared<T>& prepared) noexcept {
+  InverseDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics and its details again, reading prepare_inverse_dynamics's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ along a consistent motion (full state).
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics(const InverseDynamicsPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+  const T z_dd = in[17];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T y_dd = in[16];
+  const T x_dd = in[15];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T q2 = in[1];
+  const T z = in[5];
+  const T prepared0 = prepared[0];
+  const T x = in[3];
+  const T prepared2 = prepared[2];
+  const T y = in[4];
+  const T prepared7 = prepared[7];
+  const T q3 = in[2];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared17 = prepared[17];
+  const T prepared18 = prepared[18];
+  const T q1 = in[0];
+  const T prepared19 = prepared[19];
+  const T prepared20 = prepared[20];
+  const T q1_dd = in[12];
+  const T prepared21 = prepared[21];
+  const T q2_dd = in[13];
+  const T q3_dd = in[14];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z_dd * prepared1;
+  const T t1 = prepared3 * y_dd;
+  const T t2 = x_dd * prepared4;
+  const T t3 = t0 + t1 + t2;
+  const T t4 = t3 + prepared5;
+  const T t5 = prepared0 * x;
+  const T t6 = z + t5;
+  const T t7 = prepared2 * y;
+  const T t8 = t6 + t7;
+  const T t9 = t8 - q2;
+  const T t10 = t9 - prepared6;
+  const T t11 = t8 - q3;
+  const T t12 = t11 - prepared8;
+  const T t13 = prepared2 * t12;
+  const T t14 = t13 + y;
+  const T t15 = prepared7 + t14;
+  const T t16 = t10 * t15;
+  const T t17 = prepared2 * t10;
+  const T t18 = t17 + y;
+  const T t19 = t18 - prepared9;
+  const T t20 = t19 * t12;
+  const T t21 = t16 - t20;
+  const T t22 = t4 * t21;
+  const T t23 = x_dd * prepared3;
+  const T t24 = T(3) * t23;
+  const T t25 = y_dd * prepared11;
+  const T t26 = prepared12 * z_dd;
+  const T t27 = t24 + t25 + t26;
+  const T t28 = prepared10 + t27;
+  const T t29 = prepared0 * t12;
+  const T t30 = t29 + x;
+  const T t31 = t30 - prepared13;
+  const T t32 = t10 * t31;
+  const T t33 = t10 * prepared0;
+  const T t34 = x + t33;
+  const T t35 = prepared14 + t34;
+  const T t36 = t35 * t12;
+  const T t37 = t32 - t36;
+  const T t38 = t28 * t37;
+  const T t39 = t38 * k0;
+  const T t40 = t19 * t31;
+  const T t41 = t35 * t15;
+  const T t42 = t40 - t41;
+  const T t43 = x_dd * prepared1;
+  const T t44 = prepared12 * y_dd;
+  const T t45 = t44 * k0;
+  const T t46 = prepared16 * z_dd;
+  const T t47 = t43 + t45 + t46;
+  const T t48 = prepared15 + t47;
+  const T t49 = t42 * t48;
+  const T t50 = t22 - t39 + t49;
+  const T t51 = t12 * t12;
+  const T t52 = t31 * t31;
+  const T t53 = t15 * t15;
+  const T t54 = t51 + t52 + t53;
+  const T t55 = t10 * t10;
+  const T t56 = t19 * t19;
+  const T t57 = t35 * t35;
+  const T t58 = t55 + t56 + t57;
+  const T t59 = t8 - q1;
+  const T t60 = t59 - prepared18;
+  const T t61 = prepared0 * t60;
+  const T t62 = t61 + x;
+  const T t63 = t62 - prepared17;
+  const T t64 = t63 * t63;
+  const T t65 = prepared2 * t60;
+  const T t66 = t65 + y;
+  const T t67 = t66 - prepared19;
+  const T t68 = t67 * t67;
+  const T t69 = t60 * t60;
+  const T t70 = t64 + t68 + t69;
+  const T t71 = t54 * t58 * t70;
+  const T t72 = t63 * t21;
+  const T t73 = t15 * t60;
+  const T t74 = t67 * t12;
+  const T t75 = t73 - t74;
+  const T t76 = t75 * t35;
+  const T t77 = t10 * t67;
+  const T t78 = t19 * t60;
+  const T t79 = t77 - t78;
+  const T t80 = t79 * t31;
+  const T t81 = t72 - t76 - t80;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t81, t71));
+  const T t82 = T(1) / t81;
+  const T t83 = t50 * t82;
+  const T t84 = t83 * t60;
+  const T t85 = prepared20 * q1_dd;
+  const T t86 = t85 * k0;
+  const T t87 = t84 + t86;
+  const T t88 = t87 + prepared21;
+  const T t89 = t88 * T(3);
+  const T t90 = t63 * t15;
+  const T t91 = t67 * t31;
+  const T t92 = t90 - t91;
+  const T t93 = t48 * t92;
+  const T t94 = t75 * t4;
+  const T t95 = t31 * t60;
+  const T t96 = t63 * t12;
+  const T t97 = t95 - t96;
+  const T t98 = t97 * t28;
+  const T t99 = t98 * k0;
+  const T t100 = t93 - t94 + t99;
+  const T t101 = t100 * t82;
+  const T t102 = t101 * t10;
+  const T t103 = prepared20 * q2_dd;
+  const T t104 = k0 * t103;
+  const T t105 = t102 + t104;
+  const T t106 = t105 + prepared21;
+  const T t107 = t106 * T(3);
+  const T t108 = t35 * t60;
+  const T t109 = t63 * t10;
+  const T t110 = t108 - t109;
+  const T t111 = t110 * t28;
+  const T t112 = t111 * k0;
+  const T t113 = t67 * t35;
+  const T t114 = t63 * t19;
+  const T t115 = t113 - t114;
+  const T t116 = t115 * t48;
+  const T t117 = t4 * t79;
+  const T t118 = t116 - t112 - t117;
+  const T t119 = t118 * t82;
+  const T t120 = t119 * t12;
+  const T t121 = prepared20 * q3_dd;
+  const T t122 = k0 * t121;
+  const T t123 = t120 + t122;
+  const T t124 = t123 + prepared21;
+  const T t125 = t124 * T(3);
+  const T t126 = T(1.5) * t83;
+  const T t127 = t101 * T(1.5);
+  const T t128 = T(1.5) * t119;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t89, t107, t125, t126, t127, t128), singular)))) {
+    out[0] = t89;
+    out[1] = t107;
+    out[2] = t125;
+    out[3] = t126;
+    out[4] = t127;
+    out[5] = t128;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t89, t107, t125, t126, t127, t128));
+  ::mechgen::store_if_ok(status, out[0], t89);
+  ::mechgen::store_if_ok(status, out[1], t107);
+  ::mechgen::store_if_ok(status, out[2], t125);
+  ::mechgen::store_if_ok(status, out[3], t126);
+  ::mechgen::store_if_ok(status, out[4], t127);
+  ::mechgen::store_if_ok(status, out[5], t128);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

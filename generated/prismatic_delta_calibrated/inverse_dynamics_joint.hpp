@@ -602,4 +602,759 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return inverse_dynamics_joint(p, in, out);
 }
 
+/// inverse_dynamics_joint's prepared form: the 43 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsJointPrepared : std::array<T, 43> {};
+
+namespace detail {
+
+/// initial_guess's 19 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k6 = ::mechgen::constant<T>(0.08333333333333333, 0.083333336f);  // 1/12
+  const T k7 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k8 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.dl1 + p.l;
+  const T t1 = t0 * t0;
+  const T t2 = t1 * T(4);
+  const T t3 = p.dr1 * k1;
+  const T t4 = p.s_B + t3;
+  const T t5 = k2 + p.da1;
+  const T t6 = sin(t5);
+  const T t7 = t4 * t6;
+  const T t8 = T(2) * t7;
+  const T t9 = p.s_P + t8;
+  const T t10 = k0 * t9;
+  const T t11 = cos(t5);
+  const T t12 = t4 * t11;
+  const T t13 = k3 * t12;
+  const T t14 = p.s_P + t13;
+  const T t15 = t14 * t14;
+  const T t16 = T(0.25) * t15;
+  const T t17 = p.dl3 + p.l;
+  const T t18 = t17 * t17;
+  const T t19 = p.dr3 * k1;
+  const T t20 = p.s_B + t19;
+  const T t21 = t20 * t20;
+  const T t22 = k4 + p.da3;
+  const T t23 = cos(t22);
+  const T t24 = t23 * t23;
+  const T t25 = t21 * t24;
+  const T t26 = sin(t22);
+  const T t27 = t26 * t20;
+  const T t28 = p.s_P - t27;
+  const T t29 = t28 * t28;
+  const T t30 = t25 + t29;
+  const T t31 = t30 * k5;
+  const T t32 = t9 * t9;
+  const T t33 = k6 * t32;
+  const T t34 = t1 - t33;
+  const T t35 = t31 - t16 - t18 + t34;
+  const T t36 = p.e1 - p.e2;
+  const T t37 = k7 + p.da2;
+  const T t38 = cos(t37);
+  const T t39 = t38 * p.dr2;
+  const T t40 = t11 * p.dr1;
+  const T t41 = t36 * p.tilt_x;
+  const T t42 = t38 - t11;
+  const T t43 = t42 * p.s_B;
+  const T t44 = t43 * k0;
+  const T t45 = p.s_P - t39 + t40 + t41 - t44;
+  const T t46 = k1 * p.dr2;
+  const T t47 = p.s_B + t46;
+  const T t48 = sin(t37);
+  const T t49 = t47 * t48;
+  const T t50 = p.s_P * T(0.5);
+  const T t51 = t49 + t50;
+  const T t52 = t51 * t51;
+  const T t53 = k5 * t52;
+  const T t54 = p.dl2 + p.l;
+  const T t55 = t54 * t54;
+  const T t56 = t38 * t47;
+  const T t57 = k3 * t56;
+  const T t58 = p.s_P - t57;
+  const T t59 = t58 * t58;
+  const T t60 = t15 - t59;
+  const T t61 = T(0.25) * t60;
+  const T t62 = t53 - t55 - t61 + t34;
+  const T t63 = p.e1 - p.e3;
+  const T t64 = p.dr3 * t23;
+  const T t65 = t63 * p.tilt_x;
+  const T t66 = t11 - t23;
+  const T t67 = p.s_B * t66;
+  const T t68 = t67 * k0;
+  const T t69 = t64 - t40 - t50 - t65 - t68;
+  const T t70 = t26 * p.dr3;
+  const T t71 = p.s_P * k8;
+  const T t72 = p.dr1 * t6;
+  const T t73 = t63 * p.tilt_y;
+  const T t74 = t26 - t6;
+  const T t75 = p.s_B * t74;
+  const T t76 = t75 * k0;
+  const T t77 = t70 - t71 - t72 - t73 + t76;
+  const T t78 = t48 * p.dr2;
+  const T t79 = t36 * p.tilt_y;
+  const T t80 = t48 - t6;
+  const T t81 = p.s_B * t80;
+  const T t82 = t81 * k0;
+  const T t83 = t78 - t72 - t79 + t82;
+  const T t84 = p.e1 * T(2);
+  const T t85 = p.tilt_x * p.tilt_x;
+  const T t86 = p.tilt_y * p.tilt_y;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t2, t10, t14, t35, p.e3, p.e1, p.e2, t36, p.tilt_x, t45, t62, t63, t69, p.tilt_y, t77, t83, t84, t85, t86)))) {
+    prepared[0] = t2;
+    prepared[1] = t10;
+    prepared[2] = t14;
+    prepared[3] = t35;
+    prepared[4] = p.e3;
+    prepared[5] = p.e1;
+    prepared[6] = p.e2;
+    prepared[7] = t36;
+    prepared[8] = p.tilt_x;
+    prepared[9] = t45;
+    prepared[10] = t62;
+    prepared[11] = t63;
+    prepared[12] = t69;
+    prepared[13] = p.tilt_y;
+    prepared[14] = t77;
+    prepared[15] = t83;
+    prepared[16] = t84;
+    prepared[17] = t85;
+    prepared[18] = t86;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t2, t10, t14, t35, p.e3, p.e1, p.e2, t36, p.tilt_x, t45, t62, t63, t69, p.tilt_y, t77, t83, t84, t85, t86));
+  ::mechgen::store_if_ok(status, prepared[0], t2);
+  ::mechgen::store_if_ok(status, prepared[1], t10);
+  ::mechgen::store_if_ok(status, prepared[2], t14);
+  ::mechgen::store_if_ok(status, prepared[3], t35);
+  ::mechgen::store_if_ok(status, prepared[4], p.e3);
+  ::mechgen::store_if_ok(status, prepared[5], p.e1);
+  ::mechgen::store_if_ok(status, prepared[6], p.e2);
+  ::mechgen::store_if_ok(status, prepared[7], t36);
+  ::mechgen::store_if_ok(status, prepared[8], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[9], t45);
+  ::mechgen::store_if_ok(status, prepared[10], t62);
+  ::mechgen::store_if_ok(status, prepared[11], t63);
+  ::mechgen::store_if_ok(status, prepared[12], t69);
+  ::mechgen::store_if_ok(status, prepared[13], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[14], t77);
+  ::mechgen::store_if_ok(status, prepared[15], t83);
+  ::mechgen::store_if_ok(status, prepared[16], t84);
+  ::mechgen::store_if_ok(status, prepared[17], t85);
+  ::mechgen::store_if_ok(status, prepared[18], t86);
+  return status;
+}
+
+/// finish's 24 prepared values, from the parameters alone (prepared[19] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = k0 + p.da3;
+  const T t1 = sin(t0);
+  const T t2 = p.dr3 * k1;
+  const T t3 = p.s_B + t2;
+  const T t4 = t1 * t3;
+  const T t5 = p.s_P - t4;
+  const T t6 = t5 * k2;
+  const T t7 = k1 * p.dr2;
+  const T t8 = p.s_B + t7;
+  const T t9 = k3 + p.da2;
+  const T t10 = sin(t9);
+  const T t11 = t8 * t10;
+  const T t12 = p.s_P * T(0.5);
+  const T t13 = t11 + t12;
+  const T t14 = t13 * k2;
+  const T t15 = cos(t0);
+  const T t16 = t15 * t3;
+  const T t17 = t16 * k2;
+  const T t18 = p.dr1 * k1;
+  const T t19 = p.s_B + t18;
+  const T t20 = k5 + p.da1;
+  const T t21 = cos(t20);
+  const T t22 = t19 * t21;
+  const T t23 = k4 * t22;
+  const T t24 = p.s_P + t23;
+  const T t25 = t24 * T(0.5);
+  const T t26 = cos(t9);
+  const T t27 = t26 * t8;
+  const T t28 = k4 * t27;
+  const T t29 = p.s_P - t28;
+  const T t30 = t29 * T(0.5);
+  const T t31 = sin(t20);
+  const T t32 = t19 * t31;
+  const T t33 = T(2) * t32;
+  const T t34 = p.s_P + t33;
+  const T t35 = k6 * t34;
+  const T t36 = p.tilt_y * p.tilt_y;
+  const T t37 = t36 + T(1);
+  const T t38 = p.tilt_x * p.tilt_x;
+  const T t39 = t38 + T(1);
+  const T t40 = p.tilt_y * p.m_link;
+  const T t41 = p.tilt_x * t40;
+  const T t42 = p.tilt_y * p.m_plat;
+  const T t43 = p.tilt_x * t42;
+  const T t44 = t43 * k7;
+  const T t45 = t41 + t44;
+  const T t46 = p.tilt_x * p.m_plat;
+  const T t47 = k7 * t46;
+  const T t48 = p.tilt_x * p.m_link;
+  const T t49 = t47 + t48;
+  const T t50 = t39 * p.m_link;
+  const T t51 = t39 * p.m_plat;
+  const T t52 = k7 * t51;
+  const T t53 = t50 + t52;
+  const T t54 = p.g * t46;
+  const T t55 = p.g * t48;
+  const T t56 = t55 * T(3);
+  const T t57 = t54 + t56;
+  const T t58 = t57 * k7;
+  const T t59 = p.m_plat * p.g;
+  const T t60 = p.m_link * p.g;
+  const T t61 = t60 * T(3);
+  const T t62 = t59 + t61;
+  const T t63 = t62 * k7;
+  const T t64 = p.m_plat * k7;
+  const T t65 = p.m_link + t64;
+  const T t66 = t40 * T(3);
+  const T t67 = t42 + t66;
+  const T t68 = p.g * t42;
+  const T t69 = p.g * t40;
+  const T t70 = t69 * T(3);
+  const T t71 = t68 + t70;
+  const T t72 = t37 * p.m_plat;
+  const T t73 = t37 * p.m_link;
+  const T t74 = t73 * T(3);
+  const T t75 = t72 + t74;
+  const T t76 = p.m_cart + p.m_link;
+  const T t77 = t76 * p.g;
+  const T t78 = t77 * k7;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.e2, p.tilt_x, p.tilt_y, t6, p.e3, t14, t17, p.e1, t25, t30, t35, t37, t39, t45, t49, t53, t58, t63, t65, t67, t71, t75, t76, t78)))) {
+    prepared[0] = p.e2;
+    prepared[1] = p.tilt_x;
+    prepared[2] = p.tilt_y;
+    prepared[3] = t6;
+    prepared[4] = p.e3;
+    prepared[5] = t14;
+    prepared[6] = t17;
+    prepared[7] = p.e1;
+    prepared[8] = t25;
+    prepared[9] = t30;
+    prepared[10] = t35;
+    prepared[11] = t37;
+    prepared[12] = t39;
+    prepared[13] = t45;
+    prepared[14] = t49;
+    prepared[15] = t53;
+    prepared[16] = t58;
+    prepared[17] = t63;
+    prepared[18] = t65;
+    prepared[19] = t67;
+    prepared[20] = t71;
+    prepared[21] = t75;
+    prepared[22] = t76;
+    prepared[23] = t78;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.e2, p.tilt_x, p.tilt_y, t6, p.e3, t14, t17, p.e1, t25, t30, t35, t37, t39, t45, t49, t53, t58, t63, t65, t67, t71, t75, t76, t78));
+  ::mechgen::store_if_ok(status, prepared[0], p.e2);
+  ::mechgen::store_if_ok(status, prepared[1], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[2], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[3], t6);
+  ::mechgen::store_if_ok(status, prepared[4], p.e3);
+  ::mechgen::store_if_ok(status, prepared[5], t14);
+  ::mechgen::store_if_ok(status, prepared[6], t17);
+  ::mechgen::store_if_ok(status, prepared[7], p.e1);
+  ::mechgen::store_if_ok(status, prepared[8], t25);
+  ::mechgen::store_if_ok(status, prepared[9], t30);
+  ::mechgen::store_if_ok(status, prepared[10], t35);
+  ::mechgen::store_if_ok(status, prepared[11], t37);
+  ::mechgen::store_if_ok(status, prepared[12], t39);
+  ::mechgen::store_if_ok(status, prepared[13], t45);
+  ::mechgen::store_if_ok(status, prepared[14], t49);
+  ::mechgen::store_if_ok(status, prepared[15], t53);
+  ::mechgen::store_if_ok(status, prepared[16], t58);
+  ::mechgen::store_if_ok(status, prepared[17], t63);
+  ::mechgen::store_if_ok(status, prepared[18], t65);
+  ::mechgen::store_if_ok(status, prepared[19], t67);
+  ::mechgen::store_if_ok(status, prepared[20], t71);
+  ::mechgen::store_if_ok(status, prepared[21], t75);
+  ::mechgen::store_if_ok(status, prepared[22], t76);
+  ::mechgen::store_if_ok(status, prepared[23], t78);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_joint(const Params<T>& p, InverseDynamicsJointPrepared<T>& prepared) noexcept {
+  InverseDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_finish(p, values.data() + 19);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_joint and its details again, reading prepare_inverse_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status inverse_dynamics_joint_initial_guess(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared3 = prepared[3];
+  const T q3 = in[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T q1 = in[0];
+  const T prepared9 = prepared[9];
+  const T prepared8 = prepared[8];
+  const T q2 = in[1];
+  const T prepared6 = prepared[6];
+  const T prepared10 = prepared[10];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared2 = prepared[2];
+  const T prepared11 = prepared[11];
+  const T prepared7 = prepared[7];
+  const T prepared17 = prepared[17];
+  const T prepared18 = prepared[18];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q3 + prepared4;
+  const T t1 = t0 * t0;
+  const T t2 = prepared5 + q1;
+  const T t3 = t2 * t2;
+  const T t4 = t1 - t3;
+  const T t5 = prepared3 + t4;
+  const T t6 = q1 - q2;
+  const T t7 = prepared8 * t6;
+  const T t8 = prepared9 + t7;
+  const T t9 = t5 * t8;
+  const T t10 = prepared6 + q2;
+  const T t11 = t10 * t10;
+  const T t12 = t11 - t3;
+  const T t13 = t12 + prepared10;
+  const T t14 = q1 - q3;
+  const T t15 = t14 * prepared8;
+  const T t16 = t15 - prepared12;
+  const T t17 = t13 * t16;
+  const T t18 = t9 - t17;
+  const T t19 = prepared13 * t14;
+  const T t20 = t19 - prepared14;
+  const T t21 = t20 * t8;
+  const T t22 = prepared13 * t6;
+  const T t23 = t22 - prepared15;
+  const T t24 = t23 * t16;
+  const T t25 = t21 - t24;
+  const ::mechgen::condition<T> singular_t25 = t25 == T(0);
+  singular = ::mechgen::either(singular, singular_t25);
+  const T t26 = T(1) / t25;
+  const T t27 = t18 * t26;
+  const T t28 = prepared1 + t27;
+  const T t29 = t28 * t28;
+  const T t30 = q1 * T(2);
+  const T t31 = prepared13 * t27;
+  const T t32 = t13 * t20;
+  const T t33 = t23 * t5;
+  const T t34 = t32 - t33;
+  const T t35 = t34 * t26;
+  const T t36 = prepared8 * t35;
+  const T t37 = t30 + t31 + t36;
+  const T t38 = t37 + prepared16;
+  const T t39 = t38 * t38;
+  const T t40 = prepared2 + t35;
+  const T t41 = t40 * t40;
+  const T t42 = t29 + t39 + t41;
+  const T t43 = t42 - prepared0;
+  const T t44 = prepared11 + t14;
+  const T t45 = t44 * t8;
+  const T t46 = prepared7 + t6;
+  const T t47 = t46 * t16;
+  const T t48 = t45 - t47;
+  const T t49 = t48 * t26;
+  const T t50 = t49 * t49;
+  const T t51 = t23 * t44;
+  const T t52 = t20 * t46;
+  const T t53 = t51 - t52;
+  const T t54 = t53 * t26;
+  const T t55 = t54 * t54;
+  const T t56 = prepared17 * t55;
+  const T t57 = t50 * prepared18;
+  const T t58 = prepared8 * t54;
+  const T t59 = prepared13 * t58;
+  const T t60 = prepared13 + t59;
+  const T t61 = t49 * t60;
+  const T t62 = t58 - t61;
+  const T t63 = t62 * T(2);
+  const T t64 = t50 + t56 + t57 + t55 + t63;
+  const T t65 = t64 + T(1);
+  const ::mechgen::condition<T> singular_t65 = t65 == T(0);
+  singular = ::mechgen::either(singular, singular_t65);
+  const T t66 = T(1) / t65;
+  const T t67 = t43 * t66;
+  const T t68 = t40 * t54;
+  const T t69 = t28 * t49;
+  const T t70 = t49 * prepared13;
+  const T t71 = t58 - t70;
+  const T t72 = T(1) + t71;
+  const T t73 = t72 * t38;
+  const T t74 = t68 - t69 + t73;
+  const T t75 = t74 * t66;
+  const T t76 = t75 * t75;
+  const T t77 = t76 - t67;
+  const T t78 = sqrt(t77);
+  const T t79 = t78 - t75;
+  const T t80 = t79 * t54;
+  const T t81 = -t80 - t35;
+  const T t82 = t81 * T(0.5);
+  const T t83 = t49 * t79;
+  const T t84 = t83 - t27;
+  const T t85 = t84 * T(0.5);
+  const T t86 = t75 - t78;
+  const T t87 = t86 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t82, t85, t87), singular)))) {
+    u[0] = t82;
+    u[1] = t85;
+    u[2] = t87;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t77 >= T(0)), ::mechgen::either(singular_t25, singular_t65)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t82, t85, t87));
+  ::mechgen::store_if_ok(status, u[0], t82);
+  ::mechgen::store_if_ok(status, u[1], t85);
+  ::mechgen::store_if_ok(status, u[2], t87);
+  return status;
+}
+
+/// What inverse_dynamics_joint computes once x, y, z are known.
+template <typename T>
+inline Status inverse_dynamics_joint_finish(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 6>& out) noexcept {
+  const T prepared19 = prepared[19];
+  const T q2 = in[1];
+  const T z = u[2];
+  const T prepared20 = prepared[20];
+  const T x = u[0];
+  const T prepared21 = prepared[21];
+  const T y = u[1];
+  const T prepared22 = prepared[22];
+  const T q3 = in[2];
+  const T prepared23 = prepared[23];
+  const T prepared24 = prepared[24];
+  const T prepared25 = prepared[25];
+  const T prepared26 = prepared[26];
+  const T q1 = in[0];
+  const T prepared27 = prepared[27];
+  const T prepared28 = prepared[28];
+  const T q1_d = in[3];
+  const T q3_d = in[5];
+  const T q2_d = in[4];
+  const T prepared29 = prepared[29];
+  const T prepared30 = prepared[30];
+  const T q2_dd = in[7];
+  const T prepared31 = prepared[31];
+  const T q1_dd = in[6];
+  const T q3_dd = in[8];
+  const T prepared32 = prepared[32];
+  const T prepared33 = prepared[33];
+  const T prepared34 = prepared[34];
+  const T prepared35 = prepared[35];
+  const T prepared36 = prepared[36];
+  const T prepared37 = prepared[37];
+  const T prepared38 = prepared[38];
+  const T prepared39 = prepared[39];
+  const T prepared40 = prepared[40];
+  const T prepared41 = prepared[41];
+  const T prepared42 = prepared[42];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared20 * x;
+  const T t1 = z + t0;
+  const T t2 = prepared21 * y;
+  const T t3 = t1 + t2;
+  const T t4 = t3 - q2;
+  const T t5 = t4 - prepared19;
+  const T t6 = t3 - q3;
+  const T t7 = t6 - prepared23;
+  const T t8 = prepared21 * t7;
+  const T t9 = t8 + y;
+  const T t10 = prepared22 + t9;
+  const T t11 = t5 * t10;
+  const T t12 = prepared21 * t5;
+  const T t13 = t12 + y;
+  const T t14 = t13 - prepared24;
+  const T t15 = t14 * t7;
+  const T t16 = t11 - t15;
+  const T t17 = prepared20 * t7;
+  const T t18 = t17 + x;
+  const T t19 = t18 - prepared25;
+  const T t20 = t3 - q1;
+  const T t21 = t20 - prepared26;
+  const T t22 = t19 * t21;
+  const T t23 = prepared20 * t21;
+  const T t24 = t23 + x;
+  const T t25 = t24 - prepared27;
+  const T t26 = t25 * t7;
+  const T t27 = t22 - t26;
+  const T t28 = t5 * t19;
+  const T t29 = t5 * prepared20;
+  const T t30 = x + t29;
+  const T t31 = prepared28 + t30;
+  const T t32 = t31 * t7;
+  const T t33 = t28 - t32;
+  const T t34 = q1_d * t21;
+  const T t35 = t33 * t34;
+  const T t36 = t31 * t21;
+  const T t37 = t25 * t5;
+  const T t38 = t36 - t37;
+  const T t39 = t7 * q3_d;
+  const T t40 = t38 * t39;
+  const T t41 = t5 * q2_d;
+  const T t42 = t27 * t41;
+  const T t43 = t35 + t40 - t42;
+  const T t44 = t7 * t7;
+  const T t45 = t19 * t19;
+  const T t46 = t10 * t10;
+  const T t47 = t44 + t45 + t46;
+  const T t48 = t5 * t5;
+  const T t49 = t14 * t14;
+  const T t50 = t31 * t31;
+  const T t51 = t48 + t49 + t50;
+  const T t52 = t25 * t25;
+  const T t53 = prepared21 * t21;
+  const T t54 = t53 + y;
+  const T t55 = t54 - prepared29;
+  const T t56 = t55 * t55;
+  const T t57 = t21 * t21;
+  const T t58 = t52 + t56 + t57;
+  const T t59 = t47 * t51 * t58;
+  const T t60 = t25 * t16;
+  const T t61 = t14 * t19;
+  const T t62 = t31 * t10;
+  const T t63 = t61 - t62;
+  const T t64 = t63 * t21;
+  const T t65 = t55 * t33;
+  const T t66 = t60 + t64 - t65;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t66, t59));
+  const T t67 = T(1) / t66;
+  const T t68 = t43 * t67;
+  const T t69 = t68 * prepared30;
+  const T t70 = t10 * t21;
+  const T t71 = t55 * t7;
+  const T t72 = t70 - t71;
+  const T t73 = t72 * t41;
+  const T t74 = t16 * t34;
+  const T t75 = t5 * t55;
+  const T t76 = t14 * t21;
+  const T t77 = t75 - t76;
+  const T t78 = t77 * t39;
+  const T t79 = t73 - t74 + t78;
+  const T t80 = t79 * t67;
+  const T t81 = t80 * prepared20;
+  const T t82 = t25 * t10;
+  const T t83 = t55 * t19;
+  const T t84 = t82 - t83;
+  const T t85 = t84 * t41;
+  const T t86 = t63 * t34;
+  const T t87 = t55 * t31;
+  const T t88 = t25 * t14;
+  const T t89 = t87 - t88;
+  const T t90 = t89 * t39;
+  const T t91 = t85 + t86 + t90;
+  const T t92 = t91 * t67;
+  const T t93 = t81 - t92;
+  const T t94 = q2_d + t93;
+  const T t95 = prepared21 * t94;
+  const T t96 = t69 + t95;
+  const T t97 = t68 * t96;
+  const T t98 = t5 * q2_dd;
+  const T t99 = t80 * prepared31;
+  const T t100 = prepared21 * t68;
+  const T t101 = t100 - t92;
+  const T t102 = q2_d + t101;
+  const T t103 = t102 * prepared20;
+  const T t104 = -t99 - t103;
+  const T t105 = t80 * t104;
+  const T t106 = t100 + t93;
+  const T t107 = q2_d + t106;
+  const T t108 = q2_d - t92;
+  const T t109 = t107 * t108;
+  const T t110 = t97 - t98 - t105 + t109;
+  const T t111 = t27 * t110;
+  const T t112 = q1_dd * t21;
+  const T t113 = q1_d + t101;
+  const T t114 = t113 * prepared20;
+  const T t115 = -t99 - t114;
+  const T t116 = t80 * t115;
+  const T t117 = q1_d + t93;
+  const T t118 = prepared21 * t117;
+  const T t119 = t69 + t118;
+  const T t120 = t68 * t119;
+  const T t121 = q1_d - t92;
+  const T t122 = q1_d + t106;
+  const T t123 = t121 * t122;
+  const T t124 = t112 + t116 - t120 - t123;
+  const T t125 = t124 * t33;
+  const T t126 = q3_d + t93;
+  const T t127 = t126 * prepared21;
+  const T t128 = t69 + t127;
+  const T t129 = t128 * t68;
+  const T t130 = q3_d + t101;
+  const T t131 = prepared20 * t130;
+  const T t132 = -t99 - t131;
+  const T t133 = t80 * t132;
+  const T t134 = q3_dd * t7;
+  const T t135 = q3_d + t106;
+  const T t136 = t92 - q3_d;
+  const T t137 = t135 * t136;
+  const T t138 = t129 - t133 - t134 - t137;
+  const T t139 = t138 * t38;
+  const T t140 = t111 + t125 - t139;
+  const T t141 = t140 * t67;
+  const T t142 = t141 * prepared32;
+  const T t143 = t138 * t89;
+  const T t144 = t110 * t84;
+  const T t145 = t63 * t124;
+  const T t146 = t143 + t144 - t145;
+  const T t147 = t146 * t67;
+  const T t148 = t147 * prepared33;
+  const T t149 = t16 * t124;
+  const T t150 = t138 * t77;
+  const T t151 = t110 * t72;
+  const T t152 = t149 + t150 + t151;
+  const T t153 = t152 * t67;
+  const T t154 = t153 * prepared34;
+  const T t155 = t142 + t148 - t154;
+  const T t156 = t155 - prepared35;
+  const T t157 = t16 * t156;
+  const T t158 = prepared37 * t147;
+  const T t159 = t141 * prepared38;
+  const T t160 = t159 * k0;
+  const T t161 = t153 * prepared33;
+  const T t162 = t158 + t160 - t161;
+  const T t163 = t162 - prepared36;
+  const T t164 = t63 * t163;
+  const T t165 = t141 * prepared40;
+  const T t166 = t153 * prepared32;
+  const T t167 = T(3) * t166;
+  const T t168 = prepared38 * t147;
+  const T t169 = t165 - t167 + t168;
+  const T t170 = t169 - prepared39;
+  const T t171 = t170 * t33;
+  const T t172 = t171 * k0;
+  const T t173 = t157 + t164 - t172;
+  const T t174 = t72 * t31;
+  const T t175 = t77 * t19;
+  const T t176 = t60 - t174 - t175;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t176, t59));
+  const T t177 = T(1) / t176;
+  const T t178 = t173 * t177;
+  const T t179 = t178 * t21;
+  const T t180 = prepared41 * q1_dd;
+  const T t181 = t180 * k0;
+  const T t182 = t179 - t181;
+  const T t183 = prepared42 - t182;
+  const T t184 = t183 * T(3);
+  const T t185 = t163 * t84;
+  const T t186 = t72 * t156;
+  const T t187 = t27 * t170;
+  const T t188 = t187 * k0;
+  const T t189 = t185 - t186 + t188;
+  const T t190 = t189 * t177;
+  const T t191 = t5 * t190;
+  const T t192 = prepared41 * q2_dd;
+  const T t193 = k0 * t192;
+  const T t194 = t191 - t193;
+  const T t195 = prepared42 - t194;
+  const T t196 = t195 * T(3);
+  const T t197 = t38 * t170;
+  const T t198 = t197 * k0;
+  const T t199 = t77 * t156;
+  const T t200 = t163 * t89;
+  const T t201 = t198 + t199 - t200;
+  const T t202 = t201 * t177;
+  const T t203 = t202 * t7;
+  const T t204 = prepared41 * q3_dd;
+  const T t205 = k0 * t204;
+  const T t206 = t203 + t205;
+  const T t207 = t206 + prepared42;
+  const T t208 = t207 * T(3);
+  const T t209 = t178 * T(-1.5);
+  const T t210 = t190 * T(-1.5);
+  const T t211 = T(1.5) * t202;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t184, t196, t208, t209, t210, t211), singular)))) {
+    out[0] = t184;
+    out[1] = t196;
+    out[2] = t208;
+    out[3] = t209;
+    out[4] = t210;
+    out[5] = t211;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t184, t196, t208, t209, t210, t211));
+  ::mechgen::store_if_ok(status, out[0], t184);
+  ::mechgen::store_if_ok(status, out[1], t196);
+  ::mechgen::store_if_ok(status, out[2], t208);
+  ::mechgen::store_if_ok(status, out[3], t209);
+  ::mechgen::store_if_ok(status, out[4], t210);
+  ::mechgen::store_if_ok(status, out[5], t211);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (closed form), velocity and acceleration maps. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::inverse_dynamics_joint_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::inverse_dynamics_joint_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 6>& out) noexcept {
+  (void)warm_start;
+  return inverse_dynamics_joint(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

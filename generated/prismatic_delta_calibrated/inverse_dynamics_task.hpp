@@ -378,4 +378,476 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   return status;
 }
 
+/// inverse_dynamics_task's prepared form: the 27 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_task computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_task that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsTaskPrepared : std::array<T, 27> {};
+
+namespace detail {
+
+/// body's 27 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_task_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k7 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = p.m_cart + p.m_link;
+  const T t1 = p.dr1 * k1;
+  const T t2 = p.s_B + t1;
+  const T t3 = k2 + p.da1;
+  const T t4 = sin(t3);
+  const T t5 = t2 * t4;
+  const T t6 = T(2) * t5;
+  const T t7 = p.s_P + t6;
+  const T t8 = k0 * t7;
+  const T t9 = p.dl1 + p.l;
+  const T t10 = t9 * t9;
+  const T t11 = cos(t3);
+  const T t12 = t2 * t11;
+  const T t13 = k3 * t12;
+  const T t14 = p.s_P + t13;
+  const T t15 = t14 * T(0.5);
+  const T t16 = p.tilt_y * p.tilt_y;
+  const T t17 = t16 + T(1);
+  const T t18 = t10 * T(2);
+  const T t19 = p.tilt_x * p.tilt_x;
+  const T t20 = t19 + T(1);
+  const T t21 = k4 + p.da3;
+  const T t22 = sin(t21);
+  const T t23 = p.dr3 * k1;
+  const T t24 = p.s_B + t23;
+  const T t25 = t22 * t24;
+  const T t26 = p.s_P - t25;
+  const T t27 = t26 * k5;
+  const T t28 = cos(t21);
+  const T t29 = t28 * t24;
+  const T t30 = t29 * k5;
+  const T t31 = p.dl3 + p.l;
+  const T t32 = t31 * t31;
+  const T t33 = k6 + p.da2;
+  const T t34 = cos(t33);
+  const T t35 = k1 * p.dr2;
+  const T t36 = p.s_B + t35;
+  const T t37 = t34 * t36;
+  const T t38 = k3 * t37;
+  const T t39 = p.s_P - t38;
+  const T t40 = t39 * T(0.5);
+  const T t41 = sin(t33);
+  const T t42 = t36 * t41;
+  const T t43 = p.s_P * T(0.5);
+  const T t44 = t42 + t43;
+  const T t45 = t44 * k5;
+  const T t46 = p.dl2 + p.l;
+  const T t47 = t46 * t46;
+  const T t48 = p.tilt_y * p.m_plat;
+  const T t49 = p.g * t48;
+  const T t50 = p.tilt_y * p.m_link;
+  const T t51 = p.g * t50;
+  const T t52 = t51 * T(3);
+  const T t53 = t49 + t52;
+  const T t54 = p.tilt_x * t50;
+  const T t55 = p.tilt_x * t48;
+  const T t56 = t55 * k7;
+  const T t57 = t54 + t56;
+  const T t58 = t17 * p.m_plat;
+  const T t59 = t17 * p.m_link;
+  const T t60 = t59 * T(3);
+  const T t61 = t58 + t60;
+  const T t62 = t50 * T(3);
+  const T t63 = t48 + t62;
+  const T t64 = p.m_plat * p.g;
+  const T t65 = p.m_link * p.g;
+  const T t66 = t65 * T(3);
+  const T t67 = t64 + t66;
+  const T t68 = t67 * k7;
+  const T t69 = p.tilt_x * p.m_plat;
+  const T t70 = k7 * t69;
+  const T t71 = p.tilt_x * p.m_link;
+  const T t72 = t70 + t71;
+  const T t73 = p.m_plat * k7;
+  const T t74 = p.m_link + t73;
+  const T t75 = t20 * p.m_link;
+  const T t76 = t20 * p.m_plat;
+  const T t77 = k7 * t76;
+  const T t78 = t75 + t77;
+  const T t79 = p.g * t69;
+  const T t80 = p.g * t71;
+  const T t81 = t80 * T(3);
+  const T t82 = t79 + t81;
+  const T t83 = t82 * k7;
+  const T t84 = t0 * p.g;
+  const T t85 = t32 * T(2);
+  const T t86 = t84 * k7;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, t8, p.tilt_y, t10, t15, t17, p.tilt_x, t18, t20, t27, t30, t32, t40, t45, t47, t53, t57, t61, t63, t68, t72, t74, t78, t83, t84, t85, t86)))) {
+    prepared[0] = t0;
+    prepared[1] = t8;
+    prepared[2] = p.tilt_y;
+    prepared[3] = t10;
+    prepared[4] = t15;
+    prepared[5] = t17;
+    prepared[6] = p.tilt_x;
+    prepared[7] = t18;
+    prepared[8] = t20;
+    prepared[9] = t27;
+    prepared[10] = t30;
+    prepared[11] = t32;
+    prepared[12] = t40;
+    prepared[13] = t45;
+    prepared[14] = t47;
+    prepared[15] = t53;
+    prepared[16] = t57;
+    prepared[17] = t61;
+    prepared[18] = t63;
+    prepared[19] = t68;
+    prepared[20] = t72;
+    prepared[21] = t74;
+    prepared[22] = t78;
+    prepared[23] = t83;
+    prepared[24] = t84;
+    prepared[25] = t85;
+    prepared[26] = t86;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, t8, p.tilt_y, t10, t15, t17, p.tilt_x, t18, t20, t27, t30, t32, t40, t45, t47, t53, t57, t61, t63, t68, t72, t74, t78, t83, t84, t85, t86));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t8);
+  ::mechgen::store_if_ok(status, prepared[2], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[3], t10);
+  ::mechgen::store_if_ok(status, prepared[4], t15);
+  ::mechgen::store_if_ok(status, prepared[5], t17);
+  ::mechgen::store_if_ok(status, prepared[6], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[7], t18);
+  ::mechgen::store_if_ok(status, prepared[8], t20);
+  ::mechgen::store_if_ok(status, prepared[9], t27);
+  ::mechgen::store_if_ok(status, prepared[10], t30);
+  ::mechgen::store_if_ok(status, prepared[11], t32);
+  ::mechgen::store_if_ok(status, prepared[12], t40);
+  ::mechgen::store_if_ok(status, prepared[13], t45);
+  ::mechgen::store_if_ok(status, prepared[14], t47);
+  ::mechgen::store_if_ok(status, prepared[15], t53);
+  ::mechgen::store_if_ok(status, prepared[16], t57);
+  ::mechgen::store_if_ok(status, prepared[17], t61);
+  ::mechgen::store_if_ok(status, prepared[18], t63);
+  ::mechgen::store_if_ok(status, prepared[19], t68);
+  ::mechgen::store_if_ok(status, prepared[20], t72);
+  ::mechgen::store_if_ok(status, prepared[21], t74);
+  ::mechgen::store_if_ok(status, prepared[22], t78);
+  ::mechgen::store_if_ok(status, prepared[23], t83);
+  ::mechgen::store_if_ok(status, prepared[24], t84);
+  ::mechgen::store_if_ok(status, prepared[25], t85);
+  ::mechgen::store_if_ok(status, prepared[26], t86);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_task's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_task with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_task(const Params<T>& p, InverseDynamicsTaskPrepared<T>& prepared) noexcept {
+  InverseDynamicsTaskPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_task_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_task and its details again, reading prepare_inverse_dynamics_task's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T z_dd = in[8];
+  const T y_dd = in[7];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T y = in[1];
+  const T prepared4 = prepared[4];
+  const T x = in[0];
+  const T y_d = in[4];
+  const T prepared5 = prepared[5];
+  const T x_d = in[3];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T x_dd = in[6];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared17 = prepared[17];
+  const T prepared18 = prepared[18];
+  const T prepared19 = prepared[19];
+  const T prepared20 = prepared[20];
+  const T prepared21 = prepared[21];
+  const T prepared22 = prepared[22];
+  const T prepared23 = prepared[23];
+  const T prepared24 = prepared[24];
+  const T prepared25 = prepared[25];
+  const T prepared26 = prepared[26];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = y - prepared1;
+  const T t1 = t0 * t0;
+  const T t2 = x - prepared4;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared3 - t4;
+  const T t6 = sqrt(t5);
+  const T t7 = prepared2 * t6;
+  const T t8 = t7 - y;
+  const T t9 = prepared1 + t8;
+  const T t10 = y_dd * t9;
+  const T t11 = prepared5 * y_d;
+  const T t12 = x_d * prepared6;
+  const T t13 = prepared6 * t6;
+  const T t14 = x - t13;
+  const T t15 = t14 - prepared4;
+  const T t16 = x_d * t15;
+  const T t17 = y_d * t9;
+  const T t18 = t16 - t17;
+  const T t19 = t4 * T(2);
+  const T t20 = t15 * t15;
+  const T t21 = t9 * t9;
+  const T t22 = t20 + t21;
+  const T t23 = t22 - t19;
+  const T t24 = t23 + prepared7;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t6, t24));
+  const T t25 = T(1) / t6;
+  const T t26 = t18 * t25;
+  const T t27 = t12 + t26;
+  const T t28 = prepared2 * t27;
+  const T t29 = -t11 - t28;
+  const T t30 = y_d * t29;
+  const T t31 = x_dd * t15;
+  const T t32 = prepared8 * x_d;
+  const T t33 = prepared2 * y_d;
+  const T t34 = t26 + t33;
+  const T t35 = t34 * prepared6;
+  const T t36 = t32 + t35;
+  const T t37 = x_d * t36;
+  const T t38 = t12 + t33;
+  const T t39 = t26 + t38;
+  const T t40 = t39 * t26;
+  const T t41 = t10 + t30 - t31 - t37 - t40;
+  const T t42 = t41 * t25;
+  const T t43 = z_dd + t42;
+  const T t44 = prepared0 * t43;
+  const T t45 = prepared9 + y;
+  const T t46 = t45 * t45;
+  const T t47 = x - prepared10;
+  const T t48 = t47 * t47;
+  const T t49 = t46 + t48;
+  const T t50 = prepared11 - t49;
+  const T t51 = sqrt(t50);
+  const T t52 = prepared12 + x;
+  const T t53 = t52 * t52;
+  const T t54 = y - prepared13;
+  const T t55 = t54 * t54;
+  const T t56 = t53 + t55;
+  const T t57 = prepared14 - t56;
+  const T t58 = sqrt(t57);
+  const T t59 = prepared6 * t58;
+  const T t60 = t59 - x;
+  const T t61 = t60 - prepared12;
+  const T t62 = t51 * t61;
+  const T t63 = t51 * prepared6;
+  const T t64 = x - t63;
+  const T t65 = t64 - prepared10;
+  const T t66 = t65 * t58;
+  const T t67 = t62 + t66;
+  const T t68 = x_dd * prepared16;
+  const T t69 = T(3) * t68;
+  const T t70 = y_dd * prepared17;
+  const T t71 = prepared18 * z_dd;
+  const T t72 = t69 + t70 + t71;
+  const T t73 = prepared15 + t72;
+  const T t74 = t67 * t73;
+  const T t75 = t74 * k0;
+  const T t76 = prepared2 * t58;
+  const T t77 = t76 - y;
+  const T t78 = t77 + prepared13;
+  const T t79 = t65 * t78;
+  const T t80 = t51 * prepared2;
+  const T t81 = t80 - y;
+  const T t82 = t81 - prepared9;
+  const T t83 = t82 * t61;
+  const T t84 = t79 + t83;
+  const T t85 = x_dd * prepared20;
+  const T t86 = prepared18 * y_dd;
+  const T t87 = t86 * k0;
+  const T t88 = prepared21 * z_dd;
+  const T t89 = t85 + t87 + t88;
+  const T t90 = prepared19 + t89;
+  const T t91 = t84 * t90;
+  const T t92 = z_dd * prepared20;
+  const T t93 = prepared16 * y_dd;
+  const T t94 = x_dd * prepared22;
+  const T t95 = t92 + t93 + t94;
+  const T t96 = t95 + prepared23;
+  const T t97 = t51 * t78;
+  const T t98 = t82 * t58;
+  const T t99 = t97 - t98;
+  const T t100 = t96 * t99;
+  const T t101 = t91 - t75 + t100;
+  const T t102 = t22 - t4;
+  const T t103 = prepared3 + t102;
+  const T t104 = t61 * t61;
+  const T t105 = t78 * t78;
+  const T t106 = t104 + t105;
+  const T t107 = t56 - t106;
+  const T t108 = t107 - prepared14;
+  const T t109 = t65 * t65;
+  const T t110 = t82 * t82;
+  const T t111 = t109 + t110;
+  const T t112 = t111 - t49;
+  const T t113 = -t112 - prepared11;
+  const T t114 = t103 * t108 * t113;
+  const T t115 = t51 * t9;
+  const T t116 = t82 * t6;
+  const T t117 = t115 - t116;
+  const T t118 = t117 * t61;
+  const T t119 = t78 * t6;
+  const T t120 = t9 * t58;
+  const T t121 = t119 - t120;
+  const T t122 = t65 * t121;
+  const T t123 = t99 * t15;
+  const T t124 = t118 - t122 + t123;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t124, t114));
+  const T t125 = T(1) / t124;
+  const T t126 = t101 * t125;
+  const T t127 = t126 * t6;
+  const T t128 = T(3) * t127;
+  const T t129 = t44 - t128;
+  const T t130 = t129 + prepared24;
+  const T t131 = t78 * y_d;
+  const T t132 = x_d * t61;
+  const T t133 = t131 + t132;
+  const T t134 = t106 * T(0.5);
+  const T t135 = t56 - t134;
+  const T t136 = prepared14 - t135;
+  const T t137 = t136 * T(2);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t58, t137));
+  const T t138 = T(1) / t58;
+  const T t139 = t133 * t138;
+  const T t140 = t139 - t33;
+  const T t141 = t140 * prepared6;
+  const T t142 = t141 - t32;
+  const T t143 = x_d * t142;
+  const T t144 = t12 - t139;
+  const T t145 = prepared2 * t144;
+  const T t146 = -t11 - t145;
+  const T t147 = t146 * y_d;
+  const T t148 = t78 * y_dd;
+  const T t149 = x_dd * t61;
+  const T t150 = t38 - t139;
+  const T t151 = t150 * t139;
+  const T t152 = t143 + t147 + t148 + t149 + t151;
+  const T t153 = t152 * t138;
+  const T t154 = z_dd + t153;
+  const T t155 = t154 * prepared0;
+  const T t156 = t82 * t15;
+  const T t157 = t65 * t9;
+  const T t158 = t156 - t157;
+  const T t159 = t90 * t158;
+  const T t160 = t96 * t117;
+  const T t161 = t51 * t15;
+  const T t162 = t65 * t6;
+  const T t163 = t161 - t162;
+  const T t164 = t163 * t73;
+  const T t165 = t164 * k0;
+  const T t166 = t159 - t160 - t165;
+  const T t167 = t166 * t125;
+  const T t168 = t167 * t58;
+  const T t169 = t168 * T(3);
+  const T t170 = t155 - t169;
+  const T t171 = t170 + prepared24;
+  const T t172 = t58 * t15;
+  const T t173 = t61 * t6;
+  const T t174 = t172 + t173;
+  const T t175 = t174 * t73;
+  const T t176 = t175 * k0;
+  const T t177 = t9 * t61;
+  const T t178 = t78 * t15;
+  const T t179 = t177 + t178;
+  const T t180 = t179 * t90;
+  const T t181 = t96 * t121;
+  const T t182 = t180 - t176 + t181;
+  const T t183 = t182 * t125;
+  const T t184 = t51 * t183;
+  const T t185 = y_dd * t82;
+  const T t186 = x_dd * t65;
+  const T t187 = y_d * t82;
+  const T t188 = t65 * x_d;
+  const T t189 = t187 - t188;
+  const T t190 = t49 * T(2);
+  const T t191 = t111 - t190;
+  const T t192 = t191 + prepared25;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t51, t192));
+  const T t193 = T(1) / t51;
+  const T t194 = t189 * t193;
+  const T t195 = t194 - t33;
+  const T t196 = t195 * prepared6;
+  const T t197 = t196 - t32;
+  const T t198 = x_d * t197;
+  const T t199 = t194 - t12;
+  const T t200 = t199 * prepared2;
+  const T t201 = t200 - t11;
+  const T t202 = t201 * y_d;
+  const T t203 = t194 - t38;
+  const T t204 = t194 * t203;
+  const T t205 = t186 - t185 - t198 - t202 + t204;
+  const T t206 = t205 * t193;
+  const T t207 = z_dd - t206;
+  const T t208 = prepared0 * t207;
+  const T t209 = t208 * k0;
+  const T t210 = t184 + t209;
+  const T t211 = t210 + prepared26;
+  const T t212 = T(3) * t211;
+  const T t213 = T(1.5) * t126;
+  const T t214 = t167 * T(1.5);
+  const T t215 = t183 * T(-1.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t130, t171, t212, t213, t214, t215), singular)))) {
+    out[0] = t130;
+    out[1] = t171;
+    out[2] = t212;
+    out[3] = t213;
+    out[4] = t214;
+    out[5] = t215;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, !(t50 >= T(0)));
+  outside = ::mechgen::either(outside, !(t57 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t130, t171, t212, t213, t214, t215));
+  ::mechgen::store_if_ok(status, out[0], t130);
+  ::mechgen::store_if_ok(status, out[1], t171);
+  ::mechgen::store_if_ok(status, out[2], t212);
+  ::mechgen::store_if_ok(status, out[3], t213);
+  ::mechgen::store_if_ok(status, out[4], t214);
+  ::mechgen::store_if_ok(status, out[5], t215);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

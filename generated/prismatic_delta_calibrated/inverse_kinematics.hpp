@@ -130,4 +130,191 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   return status;
 }
 
+/// inverse_kinematics's prepared form: the 14 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseKinematicsPrepared : std::array<T, 14> {};
+
+namespace detail {
+
+/// body's 14 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_kinematics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T t0 = p.dl1 + p.l;
+  const T t1 = t0 * t0;
+  const T t2 = p.dr1 * k1;
+  const T t3 = p.s_B + t2;
+  const T t4 = k2 + p.da1;
+  const T t5 = sin(t4);
+  const T t6 = t3 * t5;
+  const T t7 = T(2) * t6;
+  const T t8 = p.s_P + t7;
+  const T t9 = k0 * t8;
+  const T t10 = cos(t4);
+  const T t11 = t3 * t10;
+  const T t12 = k3 * t11;
+  const T t13 = p.s_P + t12;
+  const T t14 = t13 * T(0.5);
+  const T t15 = k4 + p.da2;
+  const T t16 = cos(t15);
+  const T t17 = k1 * p.dr2;
+  const T t18 = p.s_B + t17;
+  const T t19 = t16 * t18;
+  const T t20 = k3 * t19;
+  const T t21 = p.s_P - t20;
+  const T t22 = t21 * T(0.5);
+  const T t23 = sin(t15);
+  const T t24 = t18 * t23;
+  const T t25 = p.s_P * T(0.5);
+  const T t26 = t24 + t25;
+  const T t27 = t26 * k5;
+  const T t28 = p.dl2 + p.l;
+  const T t29 = t28 * t28;
+  const T t30 = k6 + p.da3;
+  const T t31 = sin(t30);
+  const T t32 = p.dr3 * k1;
+  const T t33 = p.s_B + t32;
+  const T t34 = t31 * t33;
+  const T t35 = p.s_P - t34;
+  const T t36 = t35 * k5;
+  const T t37 = cos(t30);
+  const T t38 = t37 * t33;
+  const T t39 = t38 * k5;
+  const T t40 = p.dl3 + p.l;
+  const T t41 = t40 * t40;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.e1, t1, t9, t14, p.tilt_x, p.tilt_y, p.e2, t22, t27, t29, p.e3, t36, t39, t41)))) {
+    prepared[0] = p.e1;
+    prepared[1] = t1;
+    prepared[2] = t9;
+    prepared[3] = t14;
+    prepared[4] = p.tilt_x;
+    prepared[5] = p.tilt_y;
+    prepared[6] = p.e2;
+    prepared[7] = t22;
+    prepared[8] = t27;
+    prepared[9] = t29;
+    prepared[10] = p.e3;
+    prepared[11] = t36;
+    prepared[12] = t39;
+    prepared[13] = t41;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.e1, t1, t9, t14, p.tilt_x, p.tilt_y, p.e2, t22, t27, t29, p.e3, t36, t39, t41));
+  ::mechgen::store_if_ok(status, prepared[0], p.e1);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t9);
+  ::mechgen::store_if_ok(status, prepared[3], t14);
+  ::mechgen::store_if_ok(status, prepared[4], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[5], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[6], p.e2);
+  ::mechgen::store_if_ok(status, prepared[7], t22);
+  ::mechgen::store_if_ok(status, prepared[8], t27);
+  ::mechgen::store_if_ok(status, prepared[9], t29);
+  ::mechgen::store_if_ok(status, prepared[10], p.e3);
+  ::mechgen::store_if_ok(status, prepared[11], t36);
+  ::mechgen::store_if_ok(status, prepared[12], t39);
+  ::mechgen::store_if_ok(status, prepared[13], t41);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_kinematics(const Params<T>& p, InverseKinematicsPrepared<T>& prepared) noexcept {
+  InverseKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_kinematics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_kinematics and its details again, reading prepare_inverse_kinematics's values instead of Params.
+
+/// The actuated coordinates that place the dependent (task) coordinates, closed form.
+/// in:  x [m], y [m], z [m]
+/// out: q1 [m], q2 [m], q3 [m] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T x = in[0];
+  const T z = in[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = y - prepared2;
+  const T t1 = t0 * t0;
+  const T t2 = x - prepared3;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared1 - t4;
+  const T t6 = sqrt(t5);
+  const T t7 = prepared4 * x;
+  const T t8 = z + t7;
+  const T t9 = prepared5 * y;
+  const T t10 = t8 + t9;
+  const T t11 = t6 + t10;
+  const T t12 = t11 - prepared0;
+  const T t13 = prepared7 + x;
+  const T t14 = t13 * t13;
+  const T t15 = y - prepared8;
+  const T t16 = t15 * t15;
+  const T t17 = t14 + t16;
+  const T t18 = prepared9 - t17;
+  const T t19 = sqrt(t18);
+  const T t20 = t19 + t10;
+  const T t21 = t20 - prepared6;
+  const T t22 = prepared11 + y;
+  const T t23 = t22 * t22;
+  const T t24 = x - prepared12;
+  const T t25 = t24 * t24;
+  const T t26 = t23 + t25;
+  const T t27 = prepared13 - t26;
+  const T t28 = sqrt(t27);
+  const T t29 = t28 + t10;
+  const T t30 = t29 - prepared10;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t12, t21, t30)))) {
+    out[0] = t12;
+    out[1] = t21;
+    out[2] = t30;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, !(t18 >= T(0)));
+  outside = ::mechgen::either(outside, !(t27 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t12, t21, t30));
+  ::mechgen::store_if_ok(status, out[0], t12);
+  ::mechgen::store_if_ok(status, out[1], t21);
+  ::mechgen::store_if_ok(status, out[2], t30);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -180,4 +180,235 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_velocity's prepared form: the 13 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseVelocityPrepared : std::array<T, 13> {};
+
+namespace detail {
+
+/// body's 13 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T t0 = p.dl1 + p.l;
+  const T t1 = t0 * t0;
+  const T t2 = p.dr1 * k1;
+  const T t3 = p.s_B + t2;
+  const T t4 = k2 + p.da1;
+  const T t5 = sin(t4);
+  const T t6 = t3 * t5;
+  const T t7 = T(2) * t6;
+  const T t8 = p.s_P + t7;
+  const T t9 = k0 * t8;
+  const T t10 = cos(t4);
+  const T t11 = t3 * t10;
+  const T t12 = k3 * t11;
+  const T t13 = p.s_P + t12;
+  const T t14 = t13 * T(0.5);
+  const T t15 = t1 * T(2);
+  const T t16 = k4 + p.da2;
+  const T t17 = cos(t16);
+  const T t18 = k1 * p.dr2;
+  const T t19 = p.s_B + t18;
+  const T t20 = t17 * t19;
+  const T t21 = k3 * t20;
+  const T t22 = p.s_P - t21;
+  const T t23 = t22 * T(0.5);
+  const T t24 = sin(t16);
+  const T t25 = t19 * t24;
+  const T t26 = p.s_P * T(0.5);
+  const T t27 = t25 + t26;
+  const T t28 = t27 * k5;
+  const T t29 = p.dl2 + p.l;
+  const T t30 = t29 * t29;
+  const T t31 = k6 + p.da3;
+  const T t32 = cos(t31);
+  const T t33 = p.dr3 * k1;
+  const T t34 = p.s_B + t33;
+  const T t35 = t32 * t34;
+  const T t36 = t35 * k5;
+  const T t37 = sin(t31);
+  const T t38 = t37 * t34;
+  const T t39 = p.s_P - t38;
+  const T t40 = t39 * k5;
+  const T t41 = p.dl3 + p.l;
+  const T t42 = t41 * t41;
+  const T t43 = t42 * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.tilt_x, t1, t9, t14, p.tilt_y, t15, t23, t28, t30, t36, t40, t42, t43)))) {
+    prepared[0] = p.tilt_x;
+    prepared[1] = t1;
+    prepared[2] = t9;
+    prepared[3] = t14;
+    prepared[4] = p.tilt_y;
+    prepared[5] = t15;
+    prepared[6] = t23;
+    prepared[7] = t28;
+    prepared[8] = t30;
+    prepared[9] = t36;
+    prepared[10] = t40;
+    prepared[11] = t42;
+    prepared[12] = t43;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.tilt_x, t1, t9, t14, p.tilt_y, t15, t23, t28, t30, t36, t40, t42, t43));
+  ::mechgen::store_if_ok(status, prepared[0], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t9);
+  ::mechgen::store_if_ok(status, prepared[3], t14);
+  ::mechgen::store_if_ok(status, prepared[4], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[5], t15);
+  ::mechgen::store_if_ok(status, prepared[6], t23);
+  ::mechgen::store_if_ok(status, prepared[7], t28);
+  ::mechgen::store_if_ok(status, prepared[8], t30);
+  ::mechgen::store_if_ok(status, prepared[9], t36);
+  ::mechgen::store_if_ok(status, prepared[10], t40);
+  ::mechgen::store_if_ok(status, prepared[11], t42);
+  ::mechgen::store_if_ok(status, prepared[12], t43);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_velocity(const Params<T>& p, InverseVelocityPrepared<T>& prepared) noexcept {
+  InverseVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_velocity and its details again, reading prepare_inverse_velocity's values instead of Params.
+
+/// The actuated rates that produce given task rates at a pose.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s]
+/// out: q1_d [m/s], q2_d [m/s], q3_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_velocity(const InverseVelocityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T z_d = in[5];
+  const T x = in[0];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T x_d = in[3];
+  const T y_d = in[4];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = y - prepared2;
+  const T t1 = t0 * t0;
+  const T t2 = x - prepared3;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared1 - t4;
+  const T t6 = sqrt(t5);
+  const T t7 = prepared0 * t6;
+  const T t8 = x - t7;
+  const T t9 = t8 - prepared3;
+  const T t10 = t9 * t9;
+  const T t11 = prepared4 * t6;
+  const T t12 = t11 - y;
+  const T t13 = prepared2 + t12;
+  const T t14 = t13 * t13;
+  const T t15 = t4 * T(2);
+  const T t16 = t10 + t14 - t15;
+  const T t17 = t16 + prepared5;
+  const T t18 = x_d * t9;
+  const T t19 = y_d * t13;
+  const T t20 = t18 - t19;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t6, t17));
+  const T t21 = t20 / t6;
+  const T t22 = z_d - t21;
+  const T t23 = prepared6 + x;
+  const T t24 = t23 * t23;
+  const T t25 = y - prepared7;
+  const T t26 = t25 * t25;
+  const T t27 = t24 + t26;
+  const T t28 = prepared8 - t27;
+  const T t29 = sqrt(t28);
+  const T t30 = prepared0 * t29;
+  const T t31 = t30 - x;
+  const T t32 = t31 - prepared6;
+  const T t33 = t32 * t32;
+  const T t34 = prepared4 * t29;
+  const T t35 = t34 - y;
+  const T t36 = t35 + prepared7;
+  const T t37 = t36 * t36;
+  const T t38 = t33 + t37;
+  const T t39 = t38 * T(0.5);
+  const T t40 = t27 - t39;
+  const T t41 = prepared8 - t40;
+  const T t42 = t41 * T(2);
+  const T t43 = t36 * y_d;
+  const T t44 = x_d * t32;
+  const T t45 = t43 + t44;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t29, t42));
+  const T t46 = t45 / t29;
+  const T t47 = z_d + t46;
+  const T t48 = prepared10 + y;
+  const T t49 = t48 * t48;
+  const T t50 = x - prepared9;
+  const T t51 = t50 * t50;
+  const T t52 = t49 + t51;
+  const T t53 = prepared11 - t52;
+  const T t54 = sqrt(t53);
+  const T t55 = t54 * prepared0;
+  const T t56 = x - t55;
+  const T t57 = t56 - prepared9;
+  const T t58 = t57 * t57;
+  const T t59 = t54 * prepared4;
+  const T t60 = t59 - y;
+  const T t61 = t60 - prepared10;
+  const T t62 = t61 * t61;
+  const T t63 = t52 * T(2);
+  const T t64 = t58 + t62 - t63;
+  const T t65 = t64 + prepared12;
+  const T t66 = y_d * t61;
+  const T t67 = t57 * x_d;
+  const T t68 = t66 - t67;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t54, t65));
+  const T t69 = t68 / t54;
+  const T t70 = z_d + t69;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t22, t47, t70), singular)))) {
+    out[0] = t22;
+    out[1] = t47;
+    out[2] = t70;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, !(t28 >= T(0)));
+  outside = ::mechgen::either(outside, !(t53 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t22, t47, t70));
+  ::mechgen::store_if_ok(status, out[0], t22);
+  ::mechgen::store_if_ok(status, out[1], t47);
+  ::mechgen::store_if_ok(status, out[2], t70);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -146,4 +146,198 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   return status;
 }
 
+/// jacobians's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_jacobians computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of jacobians that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct JacobiansPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status jacobians_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T t0 = p.dr1 * k1;
+  const T t1 = p.s_B + t0;
+  const T t2 = k2 + p.da1;
+  const T t3 = cos(t2);
+  const T t4 = t1 * t3;
+  const T t5 = k0 * t4;
+  const T t6 = p.s_P + t5;
+  const T t7 = t6 * T(0.5);
+  const T t8 = sin(t2);
+  const T t9 = t1 * t8;
+  const T t10 = T(2) * t9;
+  const T t11 = p.s_P + t10;
+  const T t12 = k3 * t11;
+  const T t13 = k4 + p.da2;
+  const T t14 = cos(t13);
+  const T t15 = k1 * p.dr2;
+  const T t16 = p.s_B + t15;
+  const T t17 = t14 * t16;
+  const T t18 = k0 * t17;
+  const T t19 = p.s_P - t18;
+  const T t20 = t19 * T(0.5);
+  const T t21 = sin(t13);
+  const T t22 = t16 * t21;
+  const T t23 = p.s_P * T(0.5);
+  const T t24 = t22 + t23;
+  const T t25 = t24 * k5;
+  const T t26 = k6 + p.da3;
+  const T t27 = cos(t26);
+  const T t28 = p.dr3 * k1;
+  const T t29 = p.s_B + t28;
+  const T t30 = t27 * t29;
+  const T t31 = t30 * k5;
+  const T t32 = sin(t26);
+  const T t33 = t32 * t29;
+  const T t34 = p.s_P - t33;
+  const T t35 = t34 * k5;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t7, p.tilt_x, p.e1, p.tilt_y, t12, t20, p.e2, t25, p.e3, t31, t35)))) {
+    prepared[0] = t7;
+    prepared[1] = p.tilt_x;
+    prepared[2] = p.e1;
+    prepared[3] = p.tilt_y;
+    prepared[4] = t12;
+    prepared[5] = t20;
+    prepared[6] = p.e2;
+    prepared[7] = t25;
+    prepared[8] = p.e3;
+    prepared[9] = t31;
+    prepared[10] = t35;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t7, p.tilt_x, p.e1, p.tilt_y, t12, t20, p.e2, t25, p.e3, t31, t35));
+  ::mechgen::store_if_ok(status, prepared[0], t7);
+  ::mechgen::store_if_ok(status, prepared[1], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[2], p.e1);
+  ::mechgen::store_if_ok(status, prepared[3], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[4], t12);
+  ::mechgen::store_if_ok(status, prepared[5], t20);
+  ::mechgen::store_if_ok(status, prepared[6], p.e2);
+  ::mechgen::store_if_ok(status, prepared[7], t25);
+  ::mechgen::store_if_ok(status, prepared[8], p.e3);
+  ::mechgen::store_if_ok(status, prepared[9], t31);
+  ::mechgen::store_if_ok(status, prepared[10], t35);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes jacobians's prepared values from the parameters: Status::ok, or the status every call
+/// of jacobians with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_jacobians(const Params<T>& p, JacobiansPrepared<T>& prepared) noexcept {
+  JacobiansPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::jacobians_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// jacobians and its details again, reading prepare_jacobians's values instead of Params.
+
+/// The closure Jacobians J_x and J_q (row-major) at a pose.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
+/// out: J_x_1_1, J_x_1_2, J_x_1_3, J_x_2_1, J_x_2_2, J_x_2_3, J_x_3_1, J_x_3_2, J_x_3_3, J_q_1_1, J_q_1_2, J_q_1_3, J_q_2_1, J_q_2_2, J_q_2_3, J_q_3_1, J_q_3_2, J_q_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> jacobians(const JacobiansPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T q1 = in[0];
+  const T z = in[5];
+  const T x = in[3];
+  const T prepared3 = prepared[3];
+  const T y = in[4];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T q2 = in[1];
+  const T prepared7 = prepared[7];
+  const T q3 = in[2];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T t0 = prepared1 * x;
+  const T t1 = z + t0;
+  const T t2 = prepared3 * y;
+  const T t3 = t1 + t2;
+  const T t4 = t3 - q1;
+  const T t5 = t4 - prepared2;
+  const T t6 = prepared1 * t5;
+  const T t7 = t6 + x;
+  const T t8 = t7 - prepared0;
+  const T t9 = prepared3 * t5;
+  const T t10 = t9 + y;
+  const T t11 = t10 - prepared4;
+  const T t12 = t3 - q2;
+  const T t13 = t12 - prepared6;
+  const T t14 = t13 * prepared1;
+  const T t15 = x + t14;
+  const T t16 = prepared5 + t15;
+  const T t17 = prepared3 * t13;
+  const T t18 = t17 + y;
+  const T t19 = t18 - prepared7;
+  const T t20 = t3 - q3;
+  const T t21 = t20 - prepared8;
+  const T t22 = prepared1 * t21;
+  const T t23 = t22 + x;
+  const T t24 = t23 - prepared9;
+  const T t25 = prepared3 * t21;
+  const T t26 = t25 + y;
+  const T t27 = prepared10 + t26;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t8, t11, t5, t16, t19, t13, t24, t27, t21, t5, T(0), T(0), T(0), t13, T(0), T(0), T(0), t21)))) {
+    out[0] = t8;
+    out[1] = t11;
+    out[2] = t5;
+    out[3] = t16;
+    out[4] = t19;
+    out[5] = t13;
+    out[6] = t24;
+    out[7] = t27;
+    out[8] = t21;
+    out[9] = t5;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t13;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t21;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t8, t11, t5, t16, t19, t13, t24, t27, t21, t5, T(0), T(0), T(0), t13, T(0), T(0), T(0), t21));
+  ::mechgen::store_if_ok(status, out[0], t8);
+  ::mechgen::store_if_ok(status, out[1], t11);
+  ::mechgen::store_if_ok(status, out[2], t5);
+  ::mechgen::store_if_ok(status, out[3], t16);
+  ::mechgen::store_if_ok(status, out[4], t19);
+  ::mechgen::store_if_ok(status, out[5], t13);
+  ::mechgen::store_if_ok(status, out[6], t24);
+  ::mechgen::store_if_ok(status, out[7], t27);
+  ::mechgen::store_if_ok(status, out[8], t21);
+  ::mechgen::store_if_ok(status, out[9], t5);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t13);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t21);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -308,4 +308,379 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   return status;
 }
 
+/// mass_matrix's prepared form: the 18 values of its arithmetic that depend on the parameters
+/// alone. prepare_mass_matrix computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of mass_matrix that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct MassMatrixPrepared : std::array<T, 18> {};
+
+namespace detail {
+
+/// body's 18 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status mass_matrix_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k5 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k7 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T t0 = p.m_cart + p.m_link;
+  const T t1 = t0 * k0;
+  const T t2 = k1 + p.da3;
+  const T t3 = sin(t2);
+  const T t4 = p.dr3 * k2;
+  const T t5 = p.s_B + t4;
+  const T t6 = t3 * t5;
+  const T t7 = p.s_P - t6;
+  const T t8 = t7 * k3;
+  const T t9 = k2 * p.dr2;
+  const T t10 = p.s_B + t9;
+  const T t11 = k4 + p.da2;
+  const T t12 = sin(t11);
+  const T t13 = t10 * t12;
+  const T t14 = p.s_P * T(0.5);
+  const T t15 = t13 + t14;
+  const T t16 = t15 * k3;
+  const T t17 = cos(t2);
+  const T t18 = t17 * t5;
+  const T t19 = t18 * k3;
+  const T t20 = cos(t11);
+  const T t21 = t20 * t10;
+  const T t22 = k5 * t21;
+  const T t23 = p.s_P - t22;
+  const T t24 = t23 * T(0.5);
+  const T t25 = p.dr1 * k2;
+  const T t26 = p.s_B + t25;
+  const T t27 = k6 + p.da1;
+  const T t28 = cos(t27);
+  const T t29 = t26 * t28;
+  const T t30 = k5 * t29;
+  const T t31 = p.s_P + t30;
+  const T t32 = t31 * T(0.5);
+  const T t33 = sin(t27);
+  const T t34 = t26 * t33;
+  const T t35 = T(2) * t34;
+  const T t36 = p.s_P + t35;
+  const T t37 = k7 * t36;
+  const T t38 = p.tilt_x * p.m_plat;
+  const T t39 = k0 * t38;
+  const T t40 = p.tilt_x * p.m_link;
+  const T t41 = t39 + t40;
+  const T t42 = p.tilt_y * p.m_plat;
+  const T t43 = p.tilt_y * p.m_link;
+  const T t44 = t43 * T(3);
+  const T t45 = t42 + t44;
+  const T t46 = p.m_plat * k0;
+  const T t47 = p.m_link + t46;
+  const T t48 = p.tilt_y * p.tilt_y;
+  const T t49 = t48 + T(1);
+  const T t50 = t49 * p.m_plat;
+  const T t51 = t49 * p.m_link;
+  const T t52 = t51 * T(3);
+  const T t53 = t50 + t52;
+  const T t54 = p.tilt_y * p.tilt_x;
+  const T t55 = p.m_link * t54;
+  const T t56 = p.m_plat * t54;
+  const T t57 = t56 * k0;
+  const T t58 = t55 + t57;
+  const T t59 = p.tilt_x * p.tilt_x;
+  const T t60 = t59 + T(1);
+  const T t61 = t60 * p.m_link;
+  const T t62 = t60 * p.m_plat;
+  const T t63 = k0 * t62;
+  const T t64 = t61 + t63;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, p.e2, p.tilt_x, p.tilt_y, t8, p.e3, t16, p.e1, t19, t24, t32, t37, t41, t45, t47, t53, t58, t64)))) {
+    prepared[0] = t1;
+    prepared[1] = p.e2;
+    prepared[2] = p.tilt_x;
+    prepared[3] = p.tilt_y;
+    prepared[4] = t8;
+    prepared[5] = p.e3;
+    prepared[6] = t16;
+    prepared[7] = p.e1;
+    prepared[8] = t19;
+    prepared[9] = t24;
+    prepared[10] = t32;
+    prepared[11] = t37;
+    prepared[12] = t41;
+    prepared[13] = t45;
+    prepared[14] = t47;
+    prepared[15] = t53;
+    prepared[16] = t58;
+    prepared[17] = t64;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, p.e2, p.tilt_x, p.tilt_y, t8, p.e3, t16, p.e1, t19, t24, t32, t37, t41, t45, t47, t53, t58, t64));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], p.e2);
+  ::mechgen::store_if_ok(status, prepared[2], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[3], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[4], t8);
+  ::mechgen::store_if_ok(status, prepared[5], p.e3);
+  ::mechgen::store_if_ok(status, prepared[6], t16);
+  ::mechgen::store_if_ok(status, prepared[7], p.e1);
+  ::mechgen::store_if_ok(status, prepared[8], t19);
+  ::mechgen::store_if_ok(status, prepared[9], t24);
+  ::mechgen::store_if_ok(status, prepared[10], t32);
+  ::mechgen::store_if_ok(status, prepared[11], t37);
+  ::mechgen::store_if_ok(status, prepared[12], t41);
+  ::mechgen::store_if_ok(status, prepared[13], t45);
+  ::mechgen::store_if_ok(status, prepared[14], t47);
+  ::mechgen::store_if_ok(status, prepared[15], t53);
+  ::mechgen::store_if_ok(status, prepared[16], t58);
+  ::mechgen::store_if_ok(status, prepared[17], t64);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes mass_matrix's prepared values from the parameters: Status::ok, or the status every call
+/// of mass_matrix with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_mass_matrix(const Params<T>& p, MassMatrixPrepared<T>& prepared) noexcept {
+  MassMatrixPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::mass_matrix_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// mass_matrix and its details again, reading prepare_mass_matrix's values instead of Params.
+
+/// The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major).
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
+/// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> mass_matrix(const MassMatrixPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T q2 = in[1];
+  const T z = in[5];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T prepared3 = prepared[3];
+  const T y = in[4];
+  const T prepared4 = prepared[4];
+  const T q3 = in[2];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T q1 = in[0];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared17 = prepared[17];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared2 * x;
+  const T t1 = z + t0;
+  const T t2 = prepared3 * y;
+  const T t3 = t1 + t2;
+  const T t4 = t3 - q2;
+  const T t5 = t4 - prepared1;
+  const T t6 = t3 - q3;
+  const T t7 = t6 - prepared5;
+  const T t8 = prepared3 * t7;
+  const T t9 = t8 + y;
+  const T t10 = prepared4 + t9;
+  const T t11 = t5 * t10;
+  const T t12 = prepared3 * t5;
+  const T t13 = t12 + y;
+  const T t14 = t13 - prepared6;
+  const T t15 = t14 * t7;
+  const T t16 = t11 - t15;
+  const T t17 = t3 - q1;
+  const T t18 = t17 - prepared7;
+  const T t19 = t16 * t18;
+  const T t20 = t7 * t7;
+  const T t21 = prepared2 * t7;
+  const T t22 = t21 + x;
+  const T t23 = t22 - prepared8;
+  const T t24 = t23 * t23;
+  const T t25 = t10 * t10;
+  const T t26 = t20 + t24 + t25;
+  const T t27 = t5 * t5;
+  const T t28 = t14 * t14;
+  const T t29 = t5 * prepared2;
+  const T t30 = x + t29;
+  const T t31 = prepared9 + t30;
+  const T t32 = t31 * t31;
+  const T t33 = t27 + t28 + t32;
+  const T t34 = prepared2 * t18;
+  const T t35 = t34 + x;
+  const T t36 = t35 - prepared10;
+  const T t37 = t36 * t36;
+  const T t38 = prepared3 * t18;
+  const T t39 = t38 + y;
+  const T t40 = t39 - prepared11;
+  const T t41 = t40 * t40;
+  const T t42 = t18 * t18;
+  const T t43 = t37 + t41 + t42;
+  const T t44 = t26 * t33 * t43;
+  const T t45 = t36 * t16;
+  const T t46 = t14 * t23;
+  const T t47 = t31 * t10;
+  const T t48 = t46 - t47;
+  const T t49 = t48 * t18;
+  const T t50 = t5 * t23;
+  const T t51 = t31 * t7;
+  const T t52 = t50 - t51;
+  const T t53 = t40 * t52;
+  const T t54 = t45 + t49 - t53;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t54, t44));
+  const T t55 = T(1) / t54;
+  const T t56 = t19 * t55;
+  const T t57 = t56 * prepared12;
+  const T t58 = t18 * t52;
+  const T t59 = t58 * t55;
+  const T t60 = prepared13 * t59;
+  const T t61 = t60 * k0;
+  const T t62 = t49 * t55;
+  const T t63 = prepared14 * t62;
+  const T t64 = t57 - t61 + t63;
+  const T t65 = t64 * t62;
+  const T t66 = prepared13 * t62;
+  const T t67 = t59 * prepared15;
+  const T t68 = prepared16 * t56;
+  const T t69 = t68 * T(3);
+  const T t70 = t66 - t67 + t69;
+  const T t71 = t70 * t59;
+  const T t72 = t71 * k0;
+  const T t73 = prepared12 * t62;
+  const T t74 = prepared16 * t59;
+  const T t75 = t56 * prepared17;
+  const T t76 = t73 - t74 + t75;
+  const T t77 = t76 * t56;
+  const T t78 = t65 - t72 + t77;
+  const T t79 = prepared0 + t78;
+  const T t80 = t79 * T(3);
+  const T t81 = t36 * t10;
+  const T t82 = t40 * t23;
+  const T t83 = t81 - t82;
+  const T t84 = t5 * t83;
+  const T t85 = t84 * t55;
+  const T t86 = prepared12 * t85;
+  const T t87 = t10 * t18;
+  const T t88 = t40 * t7;
+  const T t89 = t87 - t88;
+  const T t90 = t89 * t5;
+  const T t91 = t90 * t55;
+  const T t92 = t91 * prepared17;
+  const T t93 = t23 * t18;
+  const T t94 = t36 * t7;
+  const T t95 = t93 - t94;
+  const T t96 = t95 * t5;
+  const T t97 = t96 * t55;
+  const T t98 = t97 * prepared16;
+  const T t99 = t86 - t92 + t98;
+  const T t100 = t99 * t56;
+  const T t101 = t97 * prepared13;
+  const T t102 = t101 * k0;
+  const T t103 = prepared14 * t85;
+  const T t104 = t91 * prepared12;
+  const T t105 = t102 + t103 - t104;
+  const T t106 = t105 * t62;
+  const T t107 = t91 * prepared16;
+  const T t108 = t107 * T(3);
+  const T t109 = prepared13 * t85;
+  const T t110 = t97 * prepared15;
+  const T t111 = t109 - t108 + t110;
+  const T t112 = t111 * t59;
+  const T t113 = t112 * k0;
+  const T t114 = t100 + t106 - t113;
+  const T t115 = t114 * T(3);
+  const T t116 = t40 * t31;
+  const T t117 = t36 * t14;
+  const T t118 = t116 - t117;
+  const T t119 = t118 * t7;
+  const T t120 = t119 * t55;
+  const T t121 = prepared13 * t120;
+  const T t122 = t5 * t40;
+  const T t123 = t14 * t18;
+  const T t124 = t122 - t123;
+  const T t125 = t124 * t7;
+  const T t126 = t125 * t55;
+  const T t127 = prepared16 * t126;
+  const T t128 = t127 * T(3);
+  const T t129 = t31 * t18;
+  const T t130 = t36 * t5;
+  const T t131 = t129 - t130;
+  const T t132 = t131 * t7;
+  const T t133 = t132 * t55;
+  const T t134 = t133 * prepared15;
+  const T t135 = t121 - t128 - t134;
+  const T t136 = t59 * t135;
+  const T t137 = t136 * k0;
+  const T t138 = t126 * prepared12;
+  const T t139 = t133 * prepared13;
+  const T t140 = t139 * k0;
+  const T t141 = prepared14 * t120;
+  const T t142 = t138 + t140 - t141;
+  const T t143 = t142 * t62;
+  const T t144 = t133 * prepared16;
+  const T t145 = t120 * prepared12;
+  const T t146 = t126 * prepared17;
+  const T t147 = t144 - t145 + t146;
+  const T t148 = t147 * t56;
+  const T t149 = -t137 - t143 - t148;
+  const T t150 = T(3) * t149;
+  const T t151 = t111 * t97;
+  const T t152 = t151 * k0;
+  const T t153 = t91 * t99;
+  const T t154 = t105 * t85;
+  const T t155 = t153 - t152 - t154;
+  const T t156 = prepared0 - t155;
+  const T t157 = t156 * T(3);
+  const T t158 = t97 * t135;
+  const T t159 = t158 * k0;
+  const T t160 = t91 * t147;
+  const T t161 = t142 * t85;
+  const T t162 = t159 + t160 - t161;
+  const T t163 = t162 * T(3);
+  const T t164 = t142 * t120;
+  const T t165 = t147 * t126;
+  const T t166 = t133 * t135;
+  const T t167 = t166 * k0;
+  const T t168 = t164 - t165 + t167;
+  const T t169 = prepared0 - t168;
+  const T t170 = t169 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t80, t115, t150, t115, t157, t163, t150, t163, t170), singular)))) {
+    out[0] = t80;
+    out[1] = t115;
+    out[2] = t150;
+    out[3] = t115;
+    out[4] = t157;
+    out[5] = t163;
+    out[6] = t150;
+    out[7] = t163;
+    out[8] = t170;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t80, t115, t150, t115, t157, t163, t150, t163, t170));
+  ::mechgen::store_if_ok(status, out[0], t80);
+  ::mechgen::store_if_ok(status, out[1], t115);
+  ::mechgen::store_if_ok(status, out[2], t150);
+  ::mechgen::store_if_ok(status, out[3], t115);
+  ::mechgen::store_if_ok(status, out[4], t157);
+  ::mechgen::store_if_ok(status, out[5], t163);
+  ::mechgen::store_if_ok(status, out[6], t150);
+  ::mechgen::store_if_ok(status, out[7], t163);
+  ::mechgen::store_if_ok(status, out[8], t170);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

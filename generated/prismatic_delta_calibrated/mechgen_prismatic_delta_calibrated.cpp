@@ -84,6 +84,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_d(const doubl
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_closure_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_closure_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::closure(mechgen::prismatic_delta_calibrated::ClosurePrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::closure(params_or_defaults(param), load<float, 6>(in), result));
@@ -111,6 +123,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_f(const float
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_closure_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_closure_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::closure(mechgen::prismatic_delta_calibrated::ClosurePrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_d(const double* param, const double* in, double* out) {
@@ -142,6 +166,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_d(const dou
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_jacobians_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::jacobians(mechgen::prismatic_delta_calibrated::JacobiansPrepared<double>{load<double, 11>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::jacobians(params_or_defaults(param), load<float, 6>(in), result));
@@ -169,6 +205,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_f(const flo
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_jacobians_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::jacobians(mechgen::prismatic_delta_calibrated::JacobiansPrepared<float>{load<float, 11>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_d(const double* param, const double* in, double* out) {
@@ -200,6 +248,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_d(const d
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_singularity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_singularity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(mechgen::prismatic_delta_calibrated::SingularityPrepared<double>{load<double, 11>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(params_or_defaults(param), load<float, 6>(in), result));
@@ -227,6 +287,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_f(const f
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_singularity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_singularity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(mechgen::prismatic_delta_calibrated::SingularityPrepared<float>{load<float, 11>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -258,6 +330,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d(
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_kinematics(mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<double>{load<double, 14>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_kinematics(params_or_defaults(param), load<float, 3>(in), result));
@@ -287,6 +371,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f(
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_kinematics(mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<float>{load<float, 14>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
@@ -314,6 +410,26 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_d(cons
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 19>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<double>{load<double, 19>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_kinematics(mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<double>{load<double, 19>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(params_or_defaults(param), load<float, 3>(in), result));
@@ -338,6 +454,26 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_f(cons
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_calibrated::forward_kinematics(params_or_defaults(param), load<float, 3>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 19>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<float>{load<float, 19>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_kinematics(mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<float>{load<float, 19>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -370,6 +506,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_d(co
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_velocity(mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<double>{load<double, 13>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_velocity(params_or_defaults(param), load<float, 6>(in), result));
@@ -397,6 +545,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f(co
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_velocity(mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<float>{load<float, 13>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -428,6 +588,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_d(co
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_velocity(mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<double>{load<double, 11>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_velocity(params_or_defaults(param), load<float, 9>(in), result));
@@ -455,6 +627,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_f(co
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_velocity(mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<float>{load<float, 11>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -486,6 +670,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 15>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_acceleration(mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<double>{load<double, 15>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_acceleration(params_or_defaults(param), load<float, 9>(in), result));
@@ -513,6 +709,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 15>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_acceleration(mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<float>{load<float, 15>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -544,6 +752,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_acceleration(mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<double>{load<double, 13>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_acceleration(params_or_defaults(param), load<float, 12>(in), result));
@@ -571,6 +791,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_acceleration(mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<float>{load<float, 13>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -602,6 +834,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_d(co
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 22>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics(mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<double>{load<double, 22>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics(params_or_defaults(param), load<float, 18>(in), result));
@@ -629,6 +873,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f(co
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 22>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics(mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<float>{load<float, 22>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -660,6 +916,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 27>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_task(mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<double>{load<double, 27>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_task(params_or_defaults(param), load<float, 9>(in), result));
@@ -689,6 +957,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 27>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_task(mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<float>{load<float, 27>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
@@ -716,6 +996,26 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_d(
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 43>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<double>{load<double, 43>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<double>{load<double, 43>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
@@ -740,6 +1040,26 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_f(
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 43>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<float>{load<float, 43>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<float>{load<float, 43>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -772,6 +1092,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_d(const d
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 18>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::mass_matrix(mechgen::prismatic_delta_calibrated::MassMatrixPrepared<double>{load<double, 18>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::mass_matrix(params_or_defaults(param), load<float, 6>(in), result));
@@ -799,6 +1131,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_f(const f
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 18>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::mass_matrix(mechgen::prismatic_delta_calibrated::MassMatrixPrepared<float>{load<float, 18>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -830,6 +1174,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_d(co
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 27>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics(mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<double>{load<double, 27>(prepared)}, load<double, 15>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics(params_or_defaults(param), load<float, 15>(in), result));
@@ -859,6 +1215,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f(co
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 27>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics(mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<float>{load<float, 27>(prepared)}, load<float, 15>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
@@ -886,6 +1254,26 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_d(
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 46>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<double>{load<double, 46>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_dynamics_joint(mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<double>{load<double, 46>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
@@ -910,6 +1298,26 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_f(
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_calibrated::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 46>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<float>{load<float, 46>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_dynamics_joint(mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<float>{load<float, 46>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -942,6 +1350,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_d(const
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_static_forces_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 15>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::static_forces(mechgen::prismatic_delta_calibrated::StaticForcesPrepared<double>{load<double, 15>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::static_forces(params_or_defaults(param), load<float, 3>(in), result));
@@ -969,6 +1389,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_f(const
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_static_forces_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 15>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::static_forces(mechgen::prismatic_delta_calibrated::StaticForcesPrepared<float>{load<float, 15>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_energy_d(const double* param, const double* in, double* out) {
@@ -1000,6 +1432,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_d(const double
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_energy_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_energy_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::energy(mechgen::prismatic_delta_calibrated::EnergyPrepared<double>{load<double, 9>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::energy(params_or_defaults(param), load<float, 12>(in), result));
@@ -1027,6 +1471,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_f(const float*
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_energy_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_energy_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::energy(mechgen::prismatic_delta_calibrated::EnergyPrepared<float>{load<float, 9>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_power_d(const double* param, const double* in, double* out) {
@@ -1058,6 +1514,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_d(const double*
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_power_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 22>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_power_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::power(mechgen::prismatic_delta_calibrated::PowerPrepared<double>{load<double, 22>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_power_f(const float* param, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::power(params_or_defaults(param), load<float, 18>(in), result));
@@ -1085,6 +1553,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_f(const float* 
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_power_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 22>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_power_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::power(mechgen::prismatic_delta_calibrated::PowerPrepared<float>{load<float, 22>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_d(const double* param, const double* in, double* out) {
@@ -1116,6 +1596,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_d(const d
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 25>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::rod_tension(mechgen::prismatic_delta_calibrated::RodTensionPrepared<double>{load<double, 25>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::rod_tension(params_or_defaults(param), load<float, 9>(in), result));
@@ -1145,6 +1637,18 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_f(const f
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 25>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::rod_tension(mechgen::prismatic_delta_calibrated::RodTensionPrepared<float>{load<float, 25>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
   std::array<double, 57> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), result));
@@ -1172,6 +1676,26 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 43>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 57> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<double>{load<double, 43>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 57> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<double>{load<double, 43>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
   std::array<float, 57> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), result));
@@ -1196,6 +1720,26 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity
   std::array<float, 57> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 43>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 57> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<float>{load<float, 43>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 57> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<float>{load<float, 43>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -1245,45 +1789,65 @@ const char* const parameter_names[] = {"s_B", "s_P", "l", "PQ", "m_cart", "m_lin
 
 const mechgen_kernel_info kernels[] = {
     {"closure", 6, 3, closure_inputs, closure_outputs, mechgen_prismatic_delta_calibrated_closure_d, mechgen_prismatic_delta_calibrated_closure_f, mechgen_prismatic_delta_calibrated_closure_batch_d,
-     mechgen_prismatic_delta_calibrated_closure_batch_f},
+     mechgen_prismatic_delta_calibrated_closure_batch_f, 14, mechgen_prismatic_delta_calibrated_closure_prepare_d, mechgen_prismatic_delta_calibrated_closure_prepare_f,
+     mechgen_prismatic_delta_calibrated_closure_prepared_d, mechgen_prismatic_delta_calibrated_closure_prepared_f},
     {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_prismatic_delta_calibrated_jacobians_d, mechgen_prismatic_delta_calibrated_jacobians_f, mechgen_prismatic_delta_calibrated_jacobians_batch_d,
-     mechgen_prismatic_delta_calibrated_jacobians_batch_f},
+     mechgen_prismatic_delta_calibrated_jacobians_batch_f, 11, mechgen_prismatic_delta_calibrated_jacobians_prepare_d, mechgen_prismatic_delta_calibrated_jacobians_prepare_f,
+     mechgen_prismatic_delta_calibrated_jacobians_prepared_d, mechgen_prismatic_delta_calibrated_jacobians_prepared_f},
     {"singularity", 6, 3, singularity_inputs, singularity_outputs, mechgen_prismatic_delta_calibrated_singularity_d, mechgen_prismatic_delta_calibrated_singularity_f, mechgen_prismatic_delta_calibrated_singularity_batch_d,
-     mechgen_prismatic_delta_calibrated_singularity_batch_f},
+     mechgen_prismatic_delta_calibrated_singularity_batch_f, 11, mechgen_prismatic_delta_calibrated_singularity_prepare_d, mechgen_prismatic_delta_calibrated_singularity_prepare_f,
+     mechgen_prismatic_delta_calibrated_singularity_prepared_d, mechgen_prismatic_delta_calibrated_singularity_prepared_f},
     {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_prismatic_delta_calibrated_inverse_kinematics_d, mechgen_prismatic_delta_calibrated_inverse_kinematics_f, mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d,
-     mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f},
+     mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f, 14, mechgen_prismatic_delta_calibrated_inverse_kinematics_prepare_d, mechgen_prismatic_delta_calibrated_inverse_kinematics_prepare_f,
+     mechgen_prismatic_delta_calibrated_inverse_kinematics_prepared_d, mechgen_prismatic_delta_calibrated_inverse_kinematics_prepared_f},
     {"forward_kinematics", 3, 3, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_prismatic_delta_calibrated_forward_kinematics_d, mechgen_prismatic_delta_calibrated_forward_kinematics_f, mechgen_prismatic_delta_calibrated_forward_kinematics_batch_d,
-     mechgen_prismatic_delta_calibrated_forward_kinematics_batch_f},
+     mechgen_prismatic_delta_calibrated_forward_kinematics_batch_f, 19, mechgen_prismatic_delta_calibrated_forward_kinematics_prepare_d, mechgen_prismatic_delta_calibrated_forward_kinematics_prepare_f,
+     mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_d, mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_f},
     {"inverse_velocity", 6, 3, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_prismatic_delta_calibrated_inverse_velocity_d, mechgen_prismatic_delta_calibrated_inverse_velocity_f, mechgen_prismatic_delta_calibrated_inverse_velocity_batch_d,
-     mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f},
+     mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f, 13, mechgen_prismatic_delta_calibrated_inverse_velocity_prepare_d, mechgen_prismatic_delta_calibrated_inverse_velocity_prepare_f,
+     mechgen_prismatic_delta_calibrated_inverse_velocity_prepared_d, mechgen_prismatic_delta_calibrated_inverse_velocity_prepared_f},
     {"forward_velocity", 9, 3, forward_velocity_inputs, forward_velocity_outputs, mechgen_prismatic_delta_calibrated_forward_velocity_d, mechgen_prismatic_delta_calibrated_forward_velocity_f, mechgen_prismatic_delta_calibrated_forward_velocity_batch_d,
-     mechgen_prismatic_delta_calibrated_forward_velocity_batch_f},
+     mechgen_prismatic_delta_calibrated_forward_velocity_batch_f, 11, mechgen_prismatic_delta_calibrated_forward_velocity_prepare_d, mechgen_prismatic_delta_calibrated_forward_velocity_prepare_f,
+     mechgen_prismatic_delta_calibrated_forward_velocity_prepared_d, mechgen_prismatic_delta_calibrated_forward_velocity_prepared_f},
     {"inverse_acceleration", 9, 3, inverse_acceleration_inputs, inverse_acceleration_outputs, mechgen_prismatic_delta_calibrated_inverse_acceleration_d, mechgen_prismatic_delta_calibrated_inverse_acceleration_f, mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_d,
-     mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_f},
+     mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_f, 15, mechgen_prismatic_delta_calibrated_inverse_acceleration_prepare_d, mechgen_prismatic_delta_calibrated_inverse_acceleration_prepare_f,
+     mechgen_prismatic_delta_calibrated_inverse_acceleration_prepared_d, mechgen_prismatic_delta_calibrated_inverse_acceleration_prepared_f},
     {"forward_acceleration", 12, 3, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_prismatic_delta_calibrated_forward_acceleration_d, mechgen_prismatic_delta_calibrated_forward_acceleration_f, mechgen_prismatic_delta_calibrated_forward_acceleration_batch_d,
-     mechgen_prismatic_delta_calibrated_forward_acceleration_batch_f},
+     mechgen_prismatic_delta_calibrated_forward_acceleration_batch_f, 13, mechgen_prismatic_delta_calibrated_forward_acceleration_prepare_d, mechgen_prismatic_delta_calibrated_forward_acceleration_prepare_f,
+     mechgen_prismatic_delta_calibrated_forward_acceleration_prepared_d, mechgen_prismatic_delta_calibrated_forward_acceleration_prepared_f},
     {"inverse_dynamics", 18, 6, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_f, mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_d,
-     mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f},
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f, 22, mechgen_prismatic_delta_calibrated_inverse_dynamics_prepare_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_prepare_f,
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_prepared_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_prepared_f},
     {"inverse_dynamics_task", 9, 6, inverse_dynamics_task_inputs, inverse_dynamics_task_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_d,
-     mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_f},
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch_f, 27, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepare_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepare_f,
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepared_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepared_f},
     {"inverse_dynamics_joint", 9, 6, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_f, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_d,
-     mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_f},
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_batch_f, 43, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepare_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepare_f,
+     mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_d, mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_f},
     {"mass_matrix", 6, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_prismatic_delta_calibrated_mass_matrix_d, mechgen_prismatic_delta_calibrated_mass_matrix_f, mechgen_prismatic_delta_calibrated_mass_matrix_batch_d,
-     mechgen_prismatic_delta_calibrated_mass_matrix_batch_f},
+     mechgen_prismatic_delta_calibrated_mass_matrix_batch_f, 18, mechgen_prismatic_delta_calibrated_mass_matrix_prepare_d, mechgen_prismatic_delta_calibrated_mass_matrix_prepare_f,
+     mechgen_prismatic_delta_calibrated_mass_matrix_prepared_d, mechgen_prismatic_delta_calibrated_mass_matrix_prepared_f},
     {"forward_dynamics", 15, 6, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_prismatic_delta_calibrated_forward_dynamics_d, mechgen_prismatic_delta_calibrated_forward_dynamics_f, mechgen_prismatic_delta_calibrated_forward_dynamics_batch_d,
-     mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f},
+     mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f, 27, mechgen_prismatic_delta_calibrated_forward_dynamics_prepare_d, mechgen_prismatic_delta_calibrated_forward_dynamics_prepare_f,
+     mechgen_prismatic_delta_calibrated_forward_dynamics_prepared_d, mechgen_prismatic_delta_calibrated_forward_dynamics_prepared_f},
     {"forward_dynamics_joint", 9, 6, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_d, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_f, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_d,
-     mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_f},
+     mechgen_prismatic_delta_calibrated_forward_dynamics_joint_batch_f, 46, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepare_d, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepare_f,
+     mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_d, mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_f},
     {"static_forces", 3, 3, static_forces_inputs, static_forces_outputs, mechgen_prismatic_delta_calibrated_static_forces_d, mechgen_prismatic_delta_calibrated_static_forces_f, mechgen_prismatic_delta_calibrated_static_forces_batch_d,
-     mechgen_prismatic_delta_calibrated_static_forces_batch_f},
+     mechgen_prismatic_delta_calibrated_static_forces_batch_f, 15, mechgen_prismatic_delta_calibrated_static_forces_prepare_d, mechgen_prismatic_delta_calibrated_static_forces_prepare_f,
+     mechgen_prismatic_delta_calibrated_static_forces_prepared_d, mechgen_prismatic_delta_calibrated_static_forces_prepared_f},
     {"energy", 12, 2, energy_inputs, energy_outputs, mechgen_prismatic_delta_calibrated_energy_d, mechgen_prismatic_delta_calibrated_energy_f, mechgen_prismatic_delta_calibrated_energy_batch_d,
-     mechgen_prismatic_delta_calibrated_energy_batch_f},
+     mechgen_prismatic_delta_calibrated_energy_batch_f, 9, mechgen_prismatic_delta_calibrated_energy_prepare_d, mechgen_prismatic_delta_calibrated_energy_prepare_f,
+     mechgen_prismatic_delta_calibrated_energy_prepared_d, mechgen_prismatic_delta_calibrated_energy_prepared_f},
     {"power", 18, 1, power_inputs, power_outputs, mechgen_prismatic_delta_calibrated_power_d, mechgen_prismatic_delta_calibrated_power_f, mechgen_prismatic_delta_calibrated_power_batch_d,
-     mechgen_prismatic_delta_calibrated_power_batch_f},
+     mechgen_prismatic_delta_calibrated_power_batch_f, 22, mechgen_prismatic_delta_calibrated_power_prepare_d, mechgen_prismatic_delta_calibrated_power_prepare_f,
+     mechgen_prismatic_delta_calibrated_power_prepared_d, mechgen_prismatic_delta_calibrated_power_prepared_f},
     {"rod_tension", 9, 3, rod_tension_inputs, rod_tension_outputs, mechgen_prismatic_delta_calibrated_rod_tension_d, mechgen_prismatic_delta_calibrated_rod_tension_f, mechgen_prismatic_delta_calibrated_rod_tension_batch_d,
-     mechgen_prismatic_delta_calibrated_rod_tension_batch_f},
+     mechgen_prismatic_delta_calibrated_rod_tension_batch_f, 25, mechgen_prismatic_delta_calibrated_rod_tension_prepare_d, mechgen_prismatic_delta_calibrated_rod_tension_prepare_f,
+     mechgen_prismatic_delta_calibrated_rod_tension_prepared_d, mechgen_prismatic_delta_calibrated_rod_tension_prepared_f},
     {"forward_kinematics_sensitivity", 3, 57, forward_kinematics_sensitivity_inputs, forward_kinematics_sensitivity_outputs, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_d, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_f, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_d,
-     mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_f},
+     mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_batch_f, 43, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepare_d, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepare_f,
+     mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_d, mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_f},
 };
 
 }  // namespace

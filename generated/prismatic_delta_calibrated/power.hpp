@@ -272,4 +272,355 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>
   return status;
 }
 
+/// power's prepared form: the 22 values of its arithmetic that depend on the parameters
+/// alone. prepare_power computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of power that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct PowerPrepared : std::array<T, 22> {};
+
+namespace detail {
+
+/// body's 22 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status power_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k3 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k4 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T t0 = p.m_plat * p.g;
+  const T t1 = p.m_link * p.g;
+  const T t2 = t1 * T(3);
+  const T t3 = t0 + t2;
+  const T t4 = t3 * k0;
+  const T t5 = p.tilt_x * p.m_plat;
+  const T t6 = k0 * t5;
+  const T t7 = p.tilt_x * p.m_link;
+  const T t8 = t6 + t7;
+  const T t9 = p.tilt_y * p.m_plat;
+  const T t10 = p.tilt_y * p.m_link;
+  const T t11 = t10 * T(3);
+  const T t12 = t9 + t11;
+  const T t13 = p.m_plat * k0;
+  const T t14 = p.m_link + t13;
+  const T t15 = p.dr1 * k2;
+  const T t16 = p.s_B + t15;
+  const T t17 = k3 + p.da1;
+  const T t18 = cos(t17);
+  const T t19 = t16 * t18;
+  const T t20 = k1 * t19;
+  const T t21 = p.s_P + t20;
+  const T t22 = t21 * T(0.5);
+  const T t23 = k4 + p.da3;
+  const T t24 = sin(t23);
+  const T t25 = p.dr3 * k2;
+  const T t26 = p.s_B + t25;
+  const T t27 = t24 * t26;
+  const T t28 = p.s_P - t27;
+  const T t29 = t28 * k5;
+  const T t30 = sin(t17);
+  const T t31 = t16 * t30;
+  const T t32 = T(2) * t31;
+  const T t33 = p.s_P + t32;
+  const T t34 = k6 * t33;
+  const T t35 = cos(t23);
+  const T t36 = t35 * t26;
+  const T t37 = t36 * k5;
+  const T t38 = p.tilt_x * t10;
+  const T t39 = p.tilt_x * t9;
+  const T t40 = t39 * k0;
+  const T t41 = t38 + t40;
+  const T t42 = p.tilt_x * p.tilt_x;
+  const T t43 = t42 + T(1);
+  const T t44 = t43 * p.m_link;
+  const T t45 = t43 * p.m_plat;
+  const T t46 = k0 * t45;
+  const T t47 = t44 + t46;
+  const T t48 = p.g * t5;
+  const T t49 = p.g * t7;
+  const T t50 = t49 * T(3);
+  const T t51 = t48 + t50;
+  const T t52 = t51 * k0;
+  const T t53 = p.g * t9;
+  const T t54 = p.g * t10;
+  const T t55 = t54 * T(3);
+  const T t56 = t53 + t55;
+  const T t57 = p.tilt_y * p.tilt_y;
+  const T t58 = t57 + T(1);
+  const T t59 = t58 * p.m_plat;
+  const T t60 = t58 * p.m_link;
+  const T t61 = t60 * T(3);
+  const T t62 = t59 + t61;
+  const T t63 = k2 * p.dr2;
+  const T t64 = p.s_B + t63;
+  const T t65 = k7 + p.da2;
+  const T t66 = sin(t65);
+  const T t67 = t64 * t66;
+  const T t68 = p.s_P * T(0.5);
+  const T t69 = t67 + t68;
+  const T t70 = t69 * k5;
+  const T t71 = cos(t65);
+  const T t72 = t71 * t64;
+  const T t73 = k1 * t72;
+  const T t74 = p.s_P - t73;
+  const T t75 = t74 * T(0.5);
+  const T t76 = p.m_cart + p.m_link;
+  const T t77 = t76 * p.g;
+  const T t78 = t77 * k0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t4, p.tilt_x, t8, p.tilt_y, t12, t14, t22, p.e1, t29, p.e3, t34, t37, t41, t47, t52, t56, t62, p.e2, t70, t75, t76, t78)))) {
+    prepared[0] = t4;
+    prepared[1] = p.tilt_x;
+    prepared[2] = t8;
+    prepared[3] = p.tilt_y;
+    prepared[4] = t12;
+    prepared[5] = t14;
+    prepared[6] = t22;
+    prepared[7] = p.e1;
+    prepared[8] = t29;
+    prepared[9] = p.e3;
+    prepared[10] = t34;
+    prepared[11] = t37;
+    prepared[12] = t41;
+    prepared[13] = t47;
+    prepared[14] = t52;
+    prepared[15] = t56;
+    prepared[16] = t62;
+    prepared[17] = p.e2;
+    prepared[18] = t70;
+    prepared[19] = t75;
+    prepared[20] = t76;
+    prepared[21] = t78;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t4, p.tilt_x, t8, p.tilt_y, t12, t14, t22, p.e1, t29, p.e3, t34, t37, t41, t47, t52, t56, t62, p.e2, t70, t75, t76, t78));
+  ::mechgen::store_if_ok(status, prepared[0], t4);
+  ::mechgen::store_if_ok(status, prepared[1], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[2], t8);
+  ::mechgen::store_if_ok(status, prepared[3], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[4], t12);
+  ::mechgen::store_if_ok(status, prepared[5], t14);
+  ::mechgen::store_if_ok(status, prepared[6], t22);
+  ::mechgen::store_if_ok(status, prepared[7], p.e1);
+  ::mechgen::store_if_ok(status, prepared[8], t29);
+  ::mechgen::store_if_ok(status, prepared[9], p.e3);
+  ::mechgen::store_if_ok(status, prepared[10], t34);
+  ::mechgen::store_if_ok(status, prepared[11], t37);
+  ::mechgen::store_if_ok(status, prepared[12], t41);
+  ::mechgen::store_if_ok(status, prepared[13], t47);
+  ::mechgen::store_if_ok(status, prepared[14], t52);
+  ::mechgen::store_if_ok(status, prepared[15], t56);
+  ::mechgen::store_if_ok(status, prepared[16], t62);
+  ::mechgen::store_if_ok(status, prepared[17], p.e2);
+  ::mechgen::store_if_ok(status, prepared[18], t70);
+  ::mechgen::store_if_ok(status, prepared[19], t75);
+  ::mechgen::store_if_ok(status, prepared[20], t76);
+  ::mechgen::store_if_ok(status, prepared[21], t78);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes power's prepared values from the parameters: Status::ok, or the status every call
+/// of power with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_power(const Params<T>& p, PowerPrepared<T>& prepared) noexcept {
+  PowerPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::power_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// power and its details again, reading prepare_power's values instead of Params.
+
+/// The mechanical power the actuators deliver along a consistent motion.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: P [W] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> power(const PowerPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T x_dd = in[15];
+  const T prepared2 = prepared[2];
+  const T prepared4 = prepared[4];
+  const T y_dd = in[16];
+  const T prepared5 = prepared[5];
+  const T z_dd = in[17];
+  const T prepared6 = prepared[6];
+  const T prepared1 = prepared[1];
+  const T prepared7 = prepared[7];
+  const T q1 = in[0];
+  const T z = in[5];
+  const T x = in[3];
+  const T prepared3 = prepared[3];
+  const T y = in[4];
+  const T prepared8 = prepared[8];
+  const T q3 = in[2];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared17 = prepared[17];
+  const T q2 = in[1];
+  const T prepared18 = prepared[18];
+  const T prepared19 = prepared[19];
+  const T prepared20 = prepared[20];
+  const T q2_dd = in[13];
+  const T prepared21 = prepared[21];
+  const T q2_d = in[7];
+  const T q3_dd = in[14];
+  const T q3_d = in[8];
+  const T q1_d = in[6];
+  const T q1_dd = in[12];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = x_dd * prepared2;
+  const T t1 = prepared4 * y_dd;
+  const T t2 = t1 * k0;
+  const T t3 = prepared5 * z_dd;
+  const T t4 = t0 + t2 + t3;
+  const T t5 = prepared0 + t4;
+  const T t6 = prepared1 * x;
+  const T t7 = z + t6;
+  const T t8 = prepared3 * y;
+  const T t9 = t7 + t8;
+  const T t10 = t9 - q1;
+  const T t11 = t10 - prepared7;
+  const T t12 = prepared1 * t11;
+  const T t13 = t12 + x;
+  const T t14 = t13 - prepared6;
+  const T t15 = t9 - q3;
+  const T t16 = t15 - prepared9;
+  const T t17 = prepared3 * t16;
+  const T t18 = t17 + y;
+  const T t19 = prepared8 + t18;
+  const T t20 = t14 * t19;
+  const T t21 = prepared3 * t11;
+  const T t22 = t21 + y;
+  const T t23 = t22 - prepared10;
+  const T t24 = prepared1 * t16;
+  const T t25 = t24 + x;
+  const T t26 = t25 - prepared11;
+  const T t27 = t23 * t26;
+  const T t28 = t20 - t27;
+  const T t29 = t5 * t28;
+  const T t30 = t19 * t11;
+  const T t31 = t23 * t16;
+  const T t32 = t30 - t31;
+  const T t33 = z_dd * prepared2;
+  const T t34 = prepared12 * y_dd;
+  const T t35 = x_dd * prepared13;
+  const T t36 = t33 + t34 + t35;
+  const T t37 = t36 + prepared14;
+  const T t38 = t32 * t37;
+  const T t39 = t26 * t11;
+  const T t40 = t14 * t16;
+  const T t41 = t39 - t40;
+  const T t42 = x_dd * prepared12;
+  const T t43 = T(3) * t42;
+  const T t44 = y_dd * prepared16;
+  const T t45 = prepared4 * z_dd;
+  const T t46 = t43 + t44 + t45;
+  const T t47 = prepared15 + t46;
+  const T t48 = t41 * t47;
+  const T t49 = t48 * k0;
+  const T t50 = t29 - t38 + t49;
+  const T t51 = t16 * t16;
+  const T t52 = t26 * t26;
+  const T t53 = t19 * t19;
+  const T t54 = t51 + t52 + t53;
+  const T t55 = t9 - q2;
+  const T t56 = t55 - prepared17;
+  const T t57 = t56 * t56;
+  const T t58 = prepared3 * t56;
+  const T t59 = t58 + y;
+  const T t60 = t59 - prepared18;
+  const T t61 = t60 * t60;
+  const T t62 = t56 * prepared1;
+  const T t63 = x + t62;
+  const T t64 = prepared19 + t63;
+  const T t65 = t64 * t64;
+  const T t66 = t57 + t61 + t65;
+  const T t67 = t14 * t14;
+  const T t68 = t23 * t23;
+  const T t69 = t11 * t11;
+  const T t70 = t67 + t68 + t69;
+  const T t71 = t54 * t66 * t70;
+  const T t72 = t56 * t19;
+  const T t73 = t60 * t16;
+  const T t74 = t72 - t73;
+  const T t75 = t14 * t74;
+  const T t76 = t32 * t64;
+  const T t77 = t56 * t23;
+  const T t78 = t60 * t11;
+  const T t79 = t77 - t78;
+  const T t80 = t79 * t26;
+  const T t81 = t75 - t76 - t80;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t81, t71));
+  const T t82 = T(1) / t81;
+  const T t83 = t50 * t82;
+  const T t84 = t83 * t56;
+  const T t85 = prepared20 * q2_dd;
+  const T t86 = k0 * t85;
+  const T t87 = t84 + t86;
+  const T t88 = t87 + prepared21;
+  const T t89 = t88 * q2_d;
+  const T t90 = t64 * t11;
+  const T t91 = t14 * t56;
+  const T t92 = t90 - t91;
+  const T t93 = t92 * t47;
+  const T t94 = t93 * k0;
+  const T t95 = t23 * t64;
+  const T t96 = t14 * t60;
+  const T t97 = t95 - t96;
+  const T t98 = t97 * t5;
+  const T t99 = t37 * t79;
+  const T t100 = t98 - t94 - t99;
+  const T t101 = t100 * t82;
+  const T t102 = t101 * t16;
+  const T t103 = prepared20 * q3_dd;
+  const T t104 = k0 * t103;
+  const T t105 = t102 + t104;
+  const T t106 = t105 + prepared21;
+  const T t107 = t106 * q3_d;
+  const T t108 = t37 * t74;
+  const T t109 = t56 * t26;
+  const T t110 = t64 * t16;
+  const T t111 = t109 - t110;
+  const T t112 = t47 * t111;
+  const T t113 = t112 * k0;
+  const T t114 = t60 * t26;
+  const T t115 = t64 * t19;
+  const T t116 = t114 - t115;
+  const T t117 = t116 * t5;
+  const T t118 = t108 - t113 + t117;
+  const T t119 = t118 * t82;
+  const T t120 = t119 * t11;
+  const T t121 = prepared20 * q1_dd;
+  const T t122 = t121 * k0;
+  const T t123 = t120 + t122;
+  const T t124 = t123 + prepared21;
+  const T t125 = q1_d * t124;
+  const T t126 = t89 + t107 + t125;
+  const T t127 = t126 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t127), singular)))) {
+    out[0] = t127;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t127));
+  ::mechgen::store_if_ok(status, out[0], t127);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -291,4 +291,383 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   return status;
 }
 
+/// rod_tension's prepared form: the 25 values of its arithmetic that depend on the parameters
+/// alone. prepare_rod_tension computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of rod_tension that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct RodTensionPrepared : std::array<T, 25> {};
+
+namespace detail {
+
+/// body's 25 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status rod_tension_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k5 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T t0 = -p.dl1 - p.l;
+  const T t1 = k0 + p.da3;
+  const T t2 = sin(t1);
+  const T t3 = p.dr3 * k1;
+  const T t4 = p.s_B + t3;
+  const T t5 = t2 * t4;
+  const T t6 = p.s_P - t5;
+  const T t7 = t6 * k2;
+  const T t8 = cos(t1);
+  const T t9 = t8 * t4;
+  const T t10 = t9 * k2;
+  const T t11 = p.dl3 + p.l;
+  const T t12 = t11 * t11;
+  const T t13 = k4 + p.da2;
+  const T t14 = cos(t13);
+  const T t15 = k1 * p.dr2;
+  const T t16 = p.s_B + t15;
+  const T t17 = t14 * t16;
+  const T t18 = k3 * t17;
+  const T t19 = p.s_P - t18;
+  const T t20 = t19 * T(0.5);
+  const T t21 = sin(t13);
+  const T t22 = t16 * t21;
+  const T t23 = p.s_P * T(0.5);
+  const T t24 = t22 + t23;
+  const T t25 = t24 * k2;
+  const T t26 = p.dl2 + p.l;
+  const T t27 = t26 * t26;
+  const T t28 = p.tilt_y * p.m_plat;
+  const T t29 = p.g * t28;
+  const T t30 = p.tilt_y * p.m_link;
+  const T t31 = p.g * t30;
+  const T t32 = t31 * T(3);
+  const T t33 = t29 + t32;
+  const T t34 = p.tilt_x * t30;
+  const T t35 = p.tilt_x * t28;
+  const T t36 = t35 * k5;
+  const T t37 = t34 + t36;
+  const T t38 = p.tilt_y * p.tilt_y;
+  const T t39 = t38 + T(1);
+  const T t40 = t39 * p.m_plat;
+  const T t41 = t39 * p.m_link;
+  const T t42 = t41 * T(3);
+  const T t43 = t40 + t42;
+  const T t44 = t30 * T(3);
+  const T t45 = t28 + t44;
+  const T t46 = p.m_plat * p.g;
+  const T t47 = p.m_link * p.g;
+  const T t48 = t47 * T(3);
+  const T t49 = t46 + t48;
+  const T t50 = t49 * k5;
+  const T t51 = p.tilt_x * p.m_plat;
+  const T t52 = k5 * t51;
+  const T t53 = p.tilt_x * p.m_link;
+  const T t54 = t52 + t53;
+  const T t55 = p.m_plat * k5;
+  const T t56 = p.m_link + t55;
+  const T t57 = p.tilt_x * p.tilt_x;
+  const T t58 = t57 + T(1);
+  const T t59 = t58 * p.m_link;
+  const T t60 = t58 * p.m_plat;
+  const T t61 = k5 * t60;
+  const T t62 = t59 + t61;
+  const T t63 = p.g * t51;
+  const T t64 = p.g * t53;
+  const T t65 = t64 * T(3);
+  const T t66 = t63 + t65;
+  const T t67 = t66 * k5;
+  const T t68 = p.dl1 + p.l;
+  const T t69 = t68 * t68;
+  const T t70 = p.dr1 * k1;
+  const T t71 = p.s_B + t70;
+  const T t72 = k7 + p.da1;
+  const T t73 = sin(t72);
+  const T t74 = t71 * t73;
+  const T t75 = T(2) * t74;
+  const T t76 = p.s_P + t75;
+  const T t77 = k6 * t76;
+  const T t78 = cos(t72);
+  const T t79 = t71 * t78;
+  const T t80 = k3 * t79;
+  const T t81 = p.s_P + t80;
+  const T t82 = t81 * T(0.5);
+  const T t83 = -p.dl2 - p.l;
+  const T t84 = t69 * T(2);
+  const T t85 = t12 * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, t7, t10, t11, t12, t20, p.tilt_x, t25, t27, p.tilt_y, t33, t37, t43, t45, t50, t54, t56, t62, t67, t69, t77, t82, t83, t84, t85)))) {
+    prepared[0] = t0;
+    prepared[1] = t7;
+    prepared[2] = t10;
+    prepared[3] = t11;
+    prepared[4] = t12;
+    prepared[5] = t20;
+    prepared[6] = p.tilt_x;
+    prepared[7] = t25;
+    prepared[8] = t27;
+    prepared[9] = p.tilt_y;
+    prepared[10] = t33;
+    prepared[11] = t37;
+    prepared[12] = t43;
+    prepared[13] = t45;
+    prepared[14] = t50;
+    prepared[15] = t54;
+    prepared[16] = t56;
+    prepared[17] = t62;
+    prepared[18] = t67;
+    prepared[19] = t69;
+    prepared[20] = t77;
+    prepared[21] = t82;
+    prepared[22] = t83;
+    prepared[23] = t84;
+    prepared[24] = t85;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, t7, t10, t11, t12, t20, p.tilt_x, t25, t27, p.tilt_y, t33, t37, t43, t45, t50, t54, t56, t62, t67, t69, t77, t82, t83, t84, t85));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t7);
+  ::mechgen::store_if_ok(status, prepared[2], t10);
+  ::mechgen::store_if_ok(status, prepared[3], t11);
+  ::mechgen::store_if_ok(status, prepared[4], t12);
+  ::mechgen::store_if_ok(status, prepared[5], t20);
+  ::mechgen::store_if_ok(status, prepared[6], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[7], t25);
+  ::mechgen::store_if_ok(status, prepared[8], t27);
+  ::mechgen::store_if_ok(status, prepared[9], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[10], t33);
+  ::mechgen::store_if_ok(status, prepared[11], t37);
+  ::mechgen::store_if_ok(status, prepared[12], t43);
+  ::mechgen::store_if_ok(status, prepared[13], t45);
+  ::mechgen::store_if_ok(status, prepared[14], t50);
+  ::mechgen::store_if_ok(status, prepared[15], t54);
+  ::mechgen::store_if_ok(status, prepared[16], t56);
+  ::mechgen::store_if_ok(status, prepared[17], t62);
+  ::mechgen::store_if_ok(status, prepared[18], t67);
+  ::mechgen::store_if_ok(status, prepared[19], t69);
+  ::mechgen::store_if_ok(status, prepared[20], t77);
+  ::mechgen::store_if_ok(status, prepared[21], t82);
+  ::mechgen::store_if_ok(status, prepared[22], t83);
+  ::mechgen::store_if_ok(status, prepared[23], t84);
+  ::mechgen::store_if_ok(status, prepared[24], t85);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes rod_tension's prepared values from the parameters: Status::ok, or the status every call
+/// of rod_tension with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_rod_tension(const Params<T>& p, RodTensionPrepared<T>& prepared) noexcept {
+  RodTensionPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::rod_tension_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// rod_tension and its details again, reading prepare_rod_tension's values instead of Params.
+
+/// The axial force in every rod (distance constraint) along a task motion, positive in tension.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T y = in[1];
+  const T prepared2 = prepared[2];
+  const T x = in[0];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared10 = prepared[10];
+  const T x_dd = in[6];
+  const T prepared11 = prepared[11];
+  const T y_dd = in[7];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T z_dd = in[8];
+  const T prepared9 = prepared[9];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared16 = prepared[16];
+  const T prepared17 = prepared[17];
+  const T prepared18 = prepared[18];
+  const T prepared19 = prepared[19];
+  const T prepared20 = prepared[20];
+  const T prepared21 = prepared[21];
+  const T prepared22 = prepared[22];
+  const T prepared3 = prepared[3];
+  const T prepared23 = prepared[23];
+  const T prepared24 = prepared[24];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared1 + y;
+  const T t1 = t0 * t0;
+  const T t2 = x - prepared2;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared4 - t4;
+  const T t6 = sqrt(t5);
+  const T t7 = prepared5 + x;
+  const T t8 = t7 * t7;
+  const T t9 = y - prepared7;
+  const T t10 = t9 * t9;
+  const T t11 = t8 + t10;
+  const T t12 = prepared8 - t11;
+  const T t13 = sqrt(t12);
+  const T t14 = prepared6 * t13;
+  const T t15 = t14 - x;
+  const T t16 = t15 - prepared5;
+  const T t17 = t6 * t16;
+  const T t18 = t6 * prepared6;
+  const T t19 = x - t18;
+  const T t20 = t19 - prepared2;
+  const T t21 = t20 * t13;
+  const T t22 = t17 + t21;
+  const T t23 = x_dd * prepared11;
+  const T t24 = T(3) * t23;
+  const T t25 = y_dd * prepared12;
+  const T t26 = prepared13 * z_dd;
+  const T t27 = t24 + t25 + t26;
+  const T t28 = prepared10 + t27;
+  const T t29 = t22 * t28;
+  const T t30 = t29 * k0;
+  const T t31 = prepared9 * t13;
+  const T t32 = t31 - y;
+  const T t33 = t32 + prepared7;
+  const T t34 = t20 * t33;
+  const T t35 = t6 * prepared9;
+  const T t36 = t35 - y;
+  const T t37 = t36 - prepared1;
+  const T t38 = t37 * t16;
+  const T t39 = t34 + t38;
+  const T t40 = x_dd * prepared15;
+  const T t41 = prepared13 * y_dd;
+  const T t42 = t41 * k0;
+  const T t43 = prepared16 * z_dd;
+  const T t44 = t40 + t42 + t43;
+  const T t45 = prepared14 + t44;
+  const T t46 = t39 * t45;
+  const T t47 = z_dd * prepared15;
+  const T t48 = prepared11 * y_dd;
+  const T t49 = x_dd * prepared17;
+  const T t50 = t47 + t48 + t49;
+  const T t51 = t50 + prepared18;
+  const T t52 = t6 * t33;
+  const T t53 = t37 * t13;
+  const T t54 = t52 - t53;
+  const T t55 = t51 * t54;
+  const T t56 = t46 - t30 + t55;
+  const T t57 = y - prepared20;
+  const T t58 = t57 * t57;
+  const T t59 = x - prepared21;
+  const T t60 = t59 * t59;
+  const T t61 = t58 + t60;
+  const T t62 = prepared19 - t61;
+  const T t63 = sqrt(t62);
+  const T t64 = prepared6 * t63;
+  const T t65 = x - t64;
+  const T t66 = t65 - prepared21;
+  const T t67 = t66 * t66;
+  const T t68 = prepared9 * t63;
+  const T t69 = t68 - y;
+  const T t70 = prepared20 + t69;
+  const T t71 = t70 * t70;
+  const T t72 = t67 + t71;
+  const T t73 = t72 - t61;
+  const T t74 = prepared19 + t73;
+  const T t75 = t16 * t16;
+  const T t76 = t33 * t33;
+  const T t77 = t75 + t76;
+  const T t78 = t11 - t77;
+  const T t79 = t78 - prepared8;
+  const T t80 = t20 * t20;
+  const T t81 = t37 * t37;
+  const T t82 = t80 + t81;
+  const T t83 = t82 - t4;
+  const T t84 = -t83 - prepared4;
+  const T t85 = t74 * t79 * t84;
+  const T t86 = t6 * t70;
+  const T t87 = t37 * t63;
+  const T t88 = t86 - t87;
+  const T t89 = t88 * t16;
+  const T t90 = t33 * t63;
+  const T t91 = t70 * t13;
+  const T t92 = t90 - t91;
+  const T t93 = t20 * t92;
+  const T t94 = t54 * t66;
+  const T t95 = t89 - t93 + t94;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t95, t85));
+  const T t96 = T(1) / t95;
+  const T t97 = t56 * t96;
+  const T t98 = prepared0 * t97;
+  const T t99 = t98 * T(3);
+  const T t100 = t37 * t66;
+  const T t101 = t20 * t70;
+  const T t102 = t100 - t101;
+  const T t103 = t45 * t102;
+  const T t104 = t51 * t88;
+  const T t105 = t6 * t66;
+  const T t106 = t20 * t63;
+  const T t107 = t105 - t106;
+  const T t108 = t107 * t28;
+  const T t109 = t108 * k0;
+  const T t110 = t103 - t104 - t109;
+  const T t111 = t110 * t96;
+  const T t112 = t111 * prepared22;
+  const T t113 = t112 * T(3);
+  const T t114 = t13 * t66;
+  const T t115 = t16 * t63;
+  const T t116 = t114 + t115;
+  const T t117 = t116 * t28;
+  const T t118 = t117 * k0;
+  const T t119 = t70 * t16;
+  const T t120 = t33 * t66;
+  const T t121 = t119 + t120;
+  const T t122 = t121 * t45;
+  const T t123 = t51 * t92;
+  const T t124 = t122 - t118 + t123;
+  const T t125 = t124 * t96;
+  const T t126 = prepared3 * t125;
+  const T t127 = t126 * T(3);
+  const T t128 = t61 * T(2);
+  const T t129 = t72 - t128;
+  const T t130 = t129 + prepared23;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t63, t130));
+  const T t131 = t77 * T(0.5);
+  const T t132 = t11 - t131;
+  const T t133 = prepared8 - t132;
+  const T t134 = t133 * T(2);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t13, t134));
+  const T t135 = t4 * T(2);
+  const T t136 = t82 - t135;
+  const T t137 = t136 + prepared24;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t6, t137));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t99, t113, t127), singular)))) {
+    out[0] = t99;
+    out[1] = t113;
+    out[2] = t127;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, !(t12 >= T(0)));
+  outside = ::mechgen::either(outside, !(t62 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t99, t113, t127));
+  ::mechgen::store_if_ok(status, out[0], t99);
+  ::mechgen::store_if_ok(status, out[1], t113);
+  ::mechgen::store_if_ok(status, out[2], t127);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

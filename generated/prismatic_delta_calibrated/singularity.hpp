@@ -154,4 +154,206 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   return status;
 }
 
+/// singularity's prepared form: the 11 values of its arithmetic that depend on the parameters
+/// alone. prepare_singularity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of singularity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct SingularityPrepared : std::array<T, 11> {};
+
+namespace detail {
+
+/// body's 11 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status singularity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T k3 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k6 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T t0 = p.dr1 * k1;
+  const T t1 = p.s_B + t0;
+  const T t2 = k2 + p.da1;
+  const T t3 = cos(t2);
+  const T t4 = t1 * t3;
+  const T t5 = k0 * t4;
+  const T t6 = p.s_P + t5;
+  const T t7 = t6 * T(0.5);
+  const T t8 = k3 + p.da3;
+  const T t9 = sin(t8);
+  const T t10 = p.dr3 * k1;
+  const T t11 = p.s_B + t10;
+  const T t12 = t9 * t11;
+  const T t13 = p.s_P - t12;
+  const T t14 = t13 * k4;
+  const T t15 = k1 * p.dr2;
+  const T t16 = p.s_B + t15;
+  const T t17 = k5 + p.da2;
+  const T t18 = sin(t17);
+  const T t19 = t16 * t18;
+  const T t20 = p.s_P * T(0.5);
+  const T t21 = t19 + t20;
+  const T t22 = t21 * k4;
+  const T t23 = cos(t8);
+  const T t24 = t23 * t11;
+  const T t25 = t24 * k4;
+  const T t26 = cos(t17);
+  const T t27 = t26 * t16;
+  const T t28 = k0 * t27;
+  const T t29 = p.s_P - t28;
+  const T t30 = t29 * T(0.5);
+  const T t31 = sin(t2);
+  const T t32 = t1 * t31;
+  const T t33 = T(2) * t32;
+  const T t34 = p.s_P + t33;
+  const T t35 = k6 * t34;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t7, p.tilt_x, p.e1, p.tilt_y, p.e2, t14, p.e3, t22, t25, t30, t35)))) {
+    prepared[0] = t7;
+    prepared[1] = p.tilt_x;
+    prepared[2] = p.e1;
+    prepared[3] = p.tilt_y;
+    prepared[4] = p.e2;
+    prepared[5] = t14;
+    prepared[6] = p.e3;
+    prepared[7] = t22;
+    prepared[8] = t25;
+    prepared[9] = t30;
+    prepared[10] = t35;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t7, p.tilt_x, p.e1, p.tilt_y, p.e2, t14, p.e3, t22, t25, t30, t35));
+  ::mechgen::store_if_ok(status, prepared[0], t7);
+  ::mechgen::store_if_ok(status, prepared[1], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[2], p.e1);
+  ::mechgen::store_if_ok(status, prepared[3], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[4], p.e2);
+  ::mechgen::store_if_ok(status, prepared[5], t14);
+  ::mechgen::store_if_ok(status, prepared[6], p.e3);
+  ::mechgen::store_if_ok(status, prepared[7], t22);
+  ::mechgen::store_if_ok(status, prepared[8], t25);
+  ::mechgen::store_if_ok(status, prepared[9], t30);
+  ::mechgen::store_if_ok(status, prepared[10], t35);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes singularity's prepared values from the parameters: Status::ok, or the status every call
+/// of singularity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_singularity(const Params<T>& p, SingularityPrepared<T>& prepared) noexcept {
+  SingularityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::singularity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// singularity and its details again, reading prepare_singularity's values instead of Params.
+
+/// The singularity measures: det J_x vanishes where the direct kinematics is singular, det J_q where the inverse is; the conditioning is Hadamard's ratio |det J_x| / ∏ |row_i|, in [0, 1], scale-free.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
+/// out: det_J_x, det_J_q, conditioning_J_x (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T q1 = in[0];
+  const T z = in[5];
+  const T x = in[3];
+  const T prepared3 = prepared[3];
+  const T y = in[4];
+  const T prepared4 = prepared[4];
+  const T q2 = in[1];
+  const T prepared5 = prepared[5];
+  const T q3 = in[2];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  using std::fabs;
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared1 * x;
+  const T t1 = z + t0;
+  const T t2 = prepared3 * y;
+  const T t3 = t1 + t2;
+  const T t4 = t3 - q1;
+  const T t5 = t4 - prepared2;
+  const T t6 = prepared1 * t5;
+  const T t7 = t6 + x;
+  const T t8 = t7 - prepared0;
+  const T t9 = t3 - q2;
+  const T t10 = t9 - prepared4;
+  const T t11 = t3 - q3;
+  const T t12 = t11 - prepared6;
+  const T t13 = prepared3 * t12;
+  const T t14 = t13 + y;
+  const T t15 = prepared5 + t14;
+  const T t16 = t10 * t15;
+  const T t17 = prepared3 * t10;
+  const T t18 = t17 + y;
+  const T t19 = t18 - prepared7;
+  const T t20 = t19 * t12;
+  const T t21 = t16 - t20;
+  const T t22 = t8 * t21;
+  const T t23 = prepared1 * t12;
+  const T t24 = t23 + x;
+  const T t25 = t24 - prepared8;
+  const T t26 = t19 * t25;
+  const T t27 = t10 * prepared1;
+  const T t28 = x + t27;
+  const T t29 = prepared9 + t28;
+  const T t30 = t29 * t15;
+  const T t31 = t26 - t30;
+  const T t32 = t31 * t5;
+  const T t33 = prepared3 * t5;
+  const T t34 = t33 + y;
+  const T t35 = t34 - prepared10;
+  const T t36 = t10 * t25;
+  const T t37 = t29 * t12;
+  const T t38 = t36 - t37;
+  const T t39 = t35 * t38;
+  const T t40 = t39 - t22 - t32;
+  const T t41 = t10 * t5 * t12;
+  const T t42 = fabs(t40);
+  const T t43 = t12 * t12;
+  const T t44 = t25 * t25;
+  const T t45 = t15 * t15;
+  const T t46 = t43 + t44 + t45;
+  const T t47 = t10 * t10;
+  const T t48 = t19 * t19;
+  const T t49 = t29 * t29;
+  const T t50 = t47 + t48 + t49;
+  const T t51 = t8 * t8;
+  const T t52 = t35 * t35;
+  const T t53 = t5 * t5;
+  const T t54 = t51 + t52 + t53;
+  const T t55 = t46 * t50 * t54;
+  const T t56 = sqrt(t55);
+  singular = ::mechgen::either(singular, t56 == T(0));
+  const T t57 = t42 / t56;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t40, t41, t57), singular)))) {
+    out[0] = t40;
+    out[1] = t41;
+    out[2] = t57;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t55 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t40, t41, t57));
+  ::mechgen::store_if_ok(status, out[0], t40);
+  ::mechgen::store_if_ok(status, out[1], t41);
+  ::mechgen::store_if_ok(status, out[2], t57);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

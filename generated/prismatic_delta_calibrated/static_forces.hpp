@@ -221,4 +221,282 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   return status;
 }
 
+/// static_forces's prepared form: the 15 values of its arithmetic that depend on the parameters
+/// alone. prepare_static_forces computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of static_forces that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct StaticForcesPrepared : std::array<T, 15> {};
+
+namespace detail {
+
+/// body's 15 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status static_forces_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(5.759586531581288, 5.7595863f);  // (11/6*Pi)
+  const T k5 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
+  const T t0 = p.m_plat * p.g;
+  const T t1 = p.tilt_y * t0;
+  const T t2 = p.m_link * p.g;
+  const T t3 = p.tilt_y * t2;
+  const T t4 = t3 * T(3);
+  const T t5 = t1 + t4;
+  const T t6 = k0 + p.da3;
+  const T t7 = sin(t6);
+  const T t8 = p.dr3 * k1;
+  const T t9 = p.s_B + t8;
+  const T t10 = t7 * t9;
+  const T t11 = p.s_P - t10;
+  const T t12 = t11 * k2;
+  const T t13 = cos(t6);
+  const T t14 = t13 * t9;
+  const T t15 = t14 * k2;
+  const T t16 = p.dl3 + p.l;
+  const T t17 = t16 * t16;
+  const T t18 = k4 + p.da2;
+  const T t19 = cos(t18);
+  const T t20 = k1 * p.dr2;
+  const T t21 = p.s_B + t20;
+  const T t22 = t19 * t21;
+  const T t23 = k3 * t22;
+  const T t24 = p.s_P - t23;
+  const T t25 = t24 * T(0.5);
+  const T t26 = sin(t18);
+  const T t27 = t21 * t26;
+  const T t28 = p.s_P * T(0.5);
+  const T t29 = t27 + t28;
+  const T t30 = t29 * k2;
+  const T t31 = p.dl2 + p.l;
+  const T t32 = t31 * t31;
+  const T t33 = p.tilt_x * t0;
+  const T t34 = p.tilt_x * t2;
+  const T t35 = t34 * T(3);
+  const T t36 = t33 + t35;
+  const T t37 = t2 * T(3);
+  const T t38 = t0 + t37;
+  const T t39 = p.dl1 + p.l;
+  const T t40 = t39 * t39;
+  const T t41 = p.dr1 * k1;
+  const T t42 = p.s_B + t41;
+  const T t43 = k6 + p.da1;
+  const T t44 = sin(t43);
+  const T t45 = t42 * t44;
+  const T t46 = T(2) * t45;
+  const T t47 = p.s_P + t46;
+  const T t48 = k5 * t47;
+  const T t49 = cos(t43);
+  const T t50 = t42 * t49;
+  const T t51 = k3 * t50;
+  const T t52 = p.s_P + t51;
+  const T t53 = t52 * T(0.5);
+  const T t54 = p.m_cart + p.m_link;
+  const T t55 = t54 * p.g;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.tilt_y, t5, t12, t15, t17, t25, p.tilt_x, t30, t32, t36, t38, t40, t48, t53, t55)))) {
+    prepared[0] = p.tilt_y;
+    prepared[1] = t5;
+    prepared[2] = t12;
+    prepared[3] = t15;
+    prepared[4] = t17;
+    prepared[5] = t25;
+    prepared[6] = p.tilt_x;
+    prepared[7] = t30;
+    prepared[8] = t32;
+    prepared[9] = t36;
+    prepared[10] = t38;
+    prepared[11] = t40;
+    prepared[12] = t48;
+    prepared[13] = t53;
+    prepared[14] = t55;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.tilt_y, t5, t12, t15, t17, t25, p.tilt_x, t30, t32, t36, t38, t40, t48, t53, t55));
+  ::mechgen::store_if_ok(status, prepared[0], p.tilt_y);
+  ::mechgen::store_if_ok(status, prepared[1], t5);
+  ::mechgen::store_if_ok(status, prepared[2], t12);
+  ::mechgen::store_if_ok(status, prepared[3], t15);
+  ::mechgen::store_if_ok(status, prepared[4], t17);
+  ::mechgen::store_if_ok(status, prepared[5], t25);
+  ::mechgen::store_if_ok(status, prepared[6], p.tilt_x);
+  ::mechgen::store_if_ok(status, prepared[7], t30);
+  ::mechgen::store_if_ok(status, prepared[8], t32);
+  ::mechgen::store_if_ok(status, prepared[9], t36);
+  ::mechgen::store_if_ok(status, prepared[10], t38);
+  ::mechgen::store_if_ok(status, prepared[11], t40);
+  ::mechgen::store_if_ok(status, prepared[12], t48);
+  ::mechgen::store_if_ok(status, prepared[13], t53);
+  ::mechgen::store_if_ok(status, prepared[14], t55);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes static_forces's prepared values from the parameters: Status::ok, or the status every call
+/// of static_forces with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_static_forces(const Params<T>& p, StaticForcesPrepared<T>& prepared) noexcept {
+  StaticForcesPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::static_forces_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// static_forces and its details again, reading prepare_static_forces's values instead of Params.
+
+/// The actuator forces that hold the mechanism at rest at a pose.
+/// in:  x [m], y [m], z [m]
+/// out: Q1, Q2, Q3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T x = in[0];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared0 = prepared[0];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T prepared14 = prepared[14];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared2 + y;
+  const T t1 = t0 * t0;
+  const T t2 = x - prepared3;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared4 - t4;
+  const T t6 = sqrt(t5);
+  const T t7 = prepared5 + x;
+  const T t8 = t7 * t7;
+  const T t9 = y - prepared7;
+  const T t10 = t9 * t9;
+  const T t11 = t8 + t10;
+  const T t12 = prepared8 - t11;
+  const T t13 = sqrt(t12);
+  const T t14 = prepared6 * t13;
+  const T t15 = t14 - x;
+  const T t16 = t15 - prepared5;
+  const T t17 = t6 * t16;
+  const T t18 = t6 * prepared6;
+  const T t19 = x - t18;
+  const T t20 = t19 - prepared3;
+  const T t21 = t20 * t13;
+  const T t22 = t17 + t21;
+  const T t23 = prepared1 * t22;
+  const T t24 = prepared0 * t13;
+  const T t25 = t24 - y;
+  const T t26 = t25 + prepared7;
+  const T t27 = t6 * t26;
+  const T t28 = t6 * prepared0;
+  const T t29 = t28 - y;
+  const T t30 = t29 - prepared2;
+  const T t31 = t30 * t13;
+  const T t32 = t27 - t31;
+  const T t33 = prepared9 * t32;
+  const T t34 = t20 * t26;
+  const T t35 = t30 * t16;
+  const T t36 = t34 + t35;
+  const T t37 = t36 * prepared10;
+  const T t38 = t23 - t33 - t37;
+  const T t39 = y - prepared12;
+  const T t40 = t39 * t39;
+  const T t41 = x - prepared13;
+  const T t42 = t41 * t41;
+  const T t43 = t40 + t42;
+  const T t44 = prepared11 - t43;
+  const T t45 = sqrt(t44);
+  const T t46 = prepared6 * t45;
+  const T t47 = x - t46;
+  const T t48 = t47 - prepared13;
+  const T t49 = t48 * t48;
+  const T t50 = prepared0 * t45;
+  const T t51 = t50 - y;
+  const T t52 = prepared12 + t51;
+  const T t53 = t52 * t52;
+  const T t54 = t49 + t53 - t43;
+  const T t55 = prepared11 + t54;
+  const T t56 = t16 * t16;
+  const T t57 = t26 * t26;
+  const T t58 = t11 - t56 - t57;
+  const T t59 = t58 - prepared8;
+  const T t60 = t20 * t20;
+  const T t61 = t30 * t30;
+  const T t62 = t60 + t61 - t4;
+  const T t63 = -t62 - prepared4;
+  const T t64 = t55 * t59 * t63;
+  const T t65 = t6 * t52;
+  const T t66 = t30 * t45;
+  const T t67 = t65 - t66;
+  const T t68 = t67 * t16;
+  const T t69 = t26 * t45;
+  const T t70 = t52 * t13;
+  const T t71 = t69 - t70;
+  const T t72 = t20 * t71;
+  const T t73 = t32 * t48;
+  const T t74 = t68 - t72 + t73;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t74, t64));
+  const T t75 = T(1) / t74;
+  const T t76 = t38 * t75;
+  const T t77 = t76 * t45;
+  const T t78 = t77 + prepared14;
+  const T t79 = t30 * t48;
+  const T t80 = t20 * t52;
+  const T t81 = t79 - t80;
+  const T t82 = prepared10 * t81;
+  const T t83 = t6 * t48;
+  const T t84 = t20 * t45;
+  const T t85 = t83 - t84;
+  const T t86 = prepared1 * t85;
+  const T t87 = t67 * prepared9;
+  const T t88 = t82 - t86 - t87;
+  const T t89 = t88 * t75;
+  const T t90 = t89 * t13;
+  const T t91 = prepared14 - t90;
+  const T t92 = t52 * t16;
+  const T t93 = t26 * t48;
+  const T t94 = t92 + t93;
+  const T t95 = t94 * prepared10;
+  const T t96 = t71 * prepared9;
+  const T t97 = t13 * t48;
+  const T t98 = t16 * t45;
+  const T t99 = t97 + t98;
+  const T t100 = prepared1 * t99;
+  const T t101 = t95 + t96 - t100;
+  const T t102 = t101 * t75;
+  const T t103 = t102 * t6;
+  const T t104 = prepared14 + t103;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t78, t91, t104), singular)))) {
+    out[0] = t78;
+    out[1] = t91;
+    out[2] = t104;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t5 >= T(0)));
+  outside = ::mechgen::either(outside, !(t12 >= T(0)));
+  outside = ::mechgen::either(outside, !(t44 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t78, t91, t104));
+  ::mechgen::store_if_ok(status, out[0], t78);
+  ::mechgen::store_if_ok(status, out[1], t91);
+  ::mechgen::store_if_ok(status, out[2], t104);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_calibrated

@@ -122,4 +122,164 @@ inline ::mechgen::status_of<T> closure(const Params<T>& p, const std::array<T, 6
   return status;
 }
 
+/// closure's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_closure computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of closure that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ClosurePrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status closure_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k2 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T t0 = p.L_b * p.L_b;
+  const T t1 = p.R_b - p.r_p;
+  const T t2 = t0 * k0;
+  const T t3 = k1 * t1;
+  const T t4 = T(4) * t1;
+  const T t5 = k2 * t0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, p.L_a, t1, t2, t3, t4, t5)))) {
+    prepared[0] = t0;
+    prepared[1] = p.L_a;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, p.L_a, t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes closure's prepared values from the parameters: Status::ok, or the status every call
+/// of closure with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_closure(const Params<T>& p, ClosurePrepared<T>& prepared) noexcept {
+  ClosurePrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::closure_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// closure and its details again, reading prepare_closure's values instead of Params.
+
+/// The closure (loop) equations Γ(q), zero on every assembled pose.
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
+/// out: Gamma1, Gamma2, Gamma3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> closure(const ClosurePrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T y = in[4];
+  const T prepared1 = prepared[1];
+  const T th1 = in[0];
+  const T x = in[3];
+  const T prepared2 = prepared[2];
+  const T z = in[5];
+  const T prepared3 = prepared[3];
+  const T th2 = in[1];
+  const T prepared4 = prepared[4];
+  const T th3 = in[2];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k3 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k4 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T t0 = y * y;
+  const T t1 = cos(th1);
+  const T t2 = prepared1 * t1;
+  const T t3 = t2 - x;
+  const T t4 = t3 + prepared2;
+  const T t5 = t4 * t4;
+  const T t6 = sin(th1);
+  const T t7 = t6 * prepared1;
+  const T t8 = z + t7;
+  const T t9 = t8 * t8;
+  const T t10 = t0 + t5 + t9;
+  const T t11 = t10 - prepared0;
+  const T t12 = cos(th2);
+  const T t13 = t12 + k0;
+  const T t14 = prepared1 * t13;
+  const T t15 = t12 - T(1);
+  const T t16 = prepared1 * t15;
+  const T t17 = t16 * k0;
+  const T t18 = k1 * y;
+  const T t19 = t14 + t17 - t18;
+  const T t20 = t19 + prepared4;
+  const T t21 = t20 * t20;
+  const T t22 = k2 * x;
+  const T t23 = t12 + T(3);
+  const T t24 = t23 * prepared1;
+  const T t25 = t24 * k0;
+  const T t26 = t22 + t25 + t16;
+  const T t27 = t26 + prepared4;
+  const T t28 = t27 * t27;
+  const T t29 = t28 * k0;
+  const T t30 = sin(th2);
+  const T t31 = t30 * prepared1;
+  const T t32 = z + t31;
+  const T t33 = t32 * t32;
+  const T t34 = t33 * k3;
+  const T t35 = t21 + t29 + t34;
+  const T t36 = t35 - prepared3;
+  const T t37 = t36 * T(0.421875);
+  const T t38 = cos(th3);
+  const T t39 = t38 - T(1);
+  const T t40 = prepared1 * t39;
+  const T t41 = t38 + k0;
+  const T t42 = prepared1 * t41;
+  const T t43 = t42 * T(3);
+  const T t44 = k4 * y;
+  const T t45 = t40 + t43 + t44;
+  const T t46 = t45 + prepared5;
+  const T t47 = t46 * t46;
+  const T t48 = T(8) * x;
+  const T t49 = t40 * T(3);
+  const T t50 = t38 + T(3);
+  const T t51 = t50 * prepared1;
+  const T t52 = t48 + t49 + t51;
+  const T t53 = prepared5 + t52;
+  const T t54 = t53 * t53;
+  const T t55 = t54 * k0;
+  const T t56 = sin(th3);
+  const T t57 = t56 * prepared1;
+  const T t58 = z + t57;
+  const T t59 = t58 * t58;
+  const T t60 = k5 * t59;
+  const T t61 = t47 + t55 + t60;
+  const T t62 = t61 - prepared6;
+  const T t63 = t62 * T(0.046875);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t11, t37, t63)))) {
+    out[0] = t11;
+    out[1] = t37;
+    out[2] = t63;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t11, t37, t63));
+  ::mechgen::store_if_ok(status, out[0], t11);
+  ::mechgen::store_if_ok(status, out[1], t37);
+  ::mechgen::store_if_ok(status, out[2], t63);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

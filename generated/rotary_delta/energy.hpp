@@ -172,4 +172,218 @@ inline ::mechgen::status_of<T> energy(const Params<T>& p, const std::array<T, 12
   return status;
 }
 
+/// energy's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_energy computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of energy that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct EnergyPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status energy_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.d_a * p.d_a;
+  const T t1 = t0 * p.m_a;
+  const T t2 = t1 - p.I_a;
+  const T t3 = p.L_a * p.L_a;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.d_a, t0, p.m_a, t2, p.m_p, p.m_f, p.L_a, t3, p.g)))) {
+    prepared[0] = p.d_a;
+    prepared[1] = t0;
+    prepared[2] = p.m_a;
+    prepared[3] = t2;
+    prepared[4] = p.m_p;
+    prepared[5] = p.m_f;
+    prepared[6] = p.L_a;
+    prepared[7] = t3;
+    prepared[8] = p.g;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.d_a, t0, p.m_a, t2, p.m_p, p.m_f, p.L_a, t3, p.g));
+  ::mechgen::store_if_ok(status, prepared[0], p.d_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], p.m_a);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_p);
+  ::mechgen::store_if_ok(status, prepared[5], p.m_f);
+  ::mechgen::store_if_ok(status, prepared[6], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[7], t3);
+  ::mechgen::store_if_ok(status, prepared[8], p.g);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes energy's prepared values from the parameters: Status::ok, or the status every call
+/// of energy with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_energy(const Params<T>& p, EnergyPrepared<T>& prepared) noexcept {
+  EnergyPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::energy_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// energy and its details again, reading prepare_energy's values instead of Params.
+
+/// The kinetic and potential energy of the mechanism in a state.
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s]
+/// out: T [J], U [J] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> energy(const EnergyPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 2>& out) noexcept {
+  const T prepared3 = prepared[3];
+  const T th2 = in[1];
+  const T th2_d = in[7];
+  const T prepared4 = prepared[4];
+  const T y_d = in[10];
+  const T x_d = in[9];
+  const T z_d = in[11];
+  const T th1_d = in[6];
+  const T th1 = in[0];
+  const T th3 = in[2];
+  const T th3_d = in[8];
+  const T prepared5 = prepared[5];
+  const T prepared7 = prepared[7];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T prepared8 = prepared[8];
+  const T z = in[5];
+  const T prepared0 = prepared[0];
+  const T prepared6 = prepared[6];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = cos(th2);
+  const T t1 = t0 - T(1);
+  const T t2 = th2_d * t0;
+  const T t3 = t1 * t2;
+  const T t4 = t0 + T(3);
+  const T t5 = t4 * t2;
+  const T t6 = t5 * k0;
+  const T t7 = sin(th2);
+  const T t8 = t7 * t7;
+  const T t9 = t8 * th2_d;
+  const T t10 = k1 * t9;
+  const T t11 = t3 + t6 + t10;
+  const T t12 = t0 * t0;
+  const T t13 = t8 + t12;
+  const T t14 = th2_d * t13;
+  const T t15 = prepared3 * t11 * t14;
+  const T t16 = t15 * T(0.28125);
+  const T t17 = y_d * y_d;
+  const T t18 = x_d * x_d;
+  const T t19 = z_d * z_d;
+  const T t20 = t18 + t19;
+  const T t21 = t17 + t20;
+  const T t22 = prepared4 * t21;
+  const T t23 = t11 * t11;
+  const T t24 = prepared3 * t23;
+  const T t25 = t24 * T(0.03515625);
+  const T t26 = sin(th1);
+  const T t27 = t26 * t26;
+  const T t28 = cos(th1);
+  const T t29 = t28 * t28;
+  const T t30 = t27 + t29;
+  const T t31 = th1_d * t30;
+  const T t32 = t31 * t31;
+  const T t33 = prepared3 * t32;
+  const T t34 = cos(th3);
+  const T t35 = t34 - T(1);
+  const T t36 = sin(th3);
+  const T t37 = t36 * th3_d;
+  const T t38 = t35 * t37;
+  const T t39 = t34 * th3_d;
+  const T t40 = t36 * t39;
+  const T t41 = T(4) * t40;
+  const T t42 = t34 + k0;
+  const T t43 = t42 * t37;
+  const T t44 = T(3) * t43;
+  const T t45 = t38 - t41 + t44;
+  const T t46 = t45 * t45;
+  const T t47 = t46 * prepared3;
+  const T t48 = T(0.01171875) * t47;
+  const T t49 = t36 * t36;
+  const T t50 = t49 * th3_d;
+  const T t51 = t34 + T(3);
+  const T t52 = t51 * t39;
+  const T t53 = t52 * T(0.25);
+  const T t54 = t35 * t39;
+  const T t55 = T(0.75) * t54;
+  const T t56 = t50 + t53 + t55;
+  const T t57 = t56 * t56;
+  const T t58 = prepared3 * t57;
+  const T t59 = t58 * T(0.0625);
+  const T t60 = t7 * t2;
+  const T t61 = k1 * t60;
+  const T t62 = t0 + k0;
+  const T t63 = th2_d * t7;
+  const T t64 = t62 * t63;
+  const T t65 = t1 * t63;
+  const T t66 = t65 * k0;
+  const T t67 = t64 - t61 + t66;
+  const T t68 = t67 * t67;
+  const T t69 = prepared3 * t68;
+  const T t70 = T(0.10546875) * t69;
+  const T t71 = t34 * t34;
+  const T t72 = t71 + t49;
+  const T t73 = t72 * th3_d;
+  const T t74 = t73 * prepared3 * t56;
+  const T t75 = T(0.375) * t74;
+  const T t76 = th3_d * th3_d;
+  const T t77 = t72 * prepared7;
+  const T t78 = t76 * t77;
+  const T t79 = t78 + t21;
+  const T t80 = prepared7 * t30;
+  const T t81 = th1_d * th1_d;
+  const T t82 = t80 * t81;
+  const T t83 = t82 + t21;
+  const T t84 = th2_d * th2_d;
+  const T t85 = t13 * t84;
+  const T t86 = t85 * prepared7;
+  const T t87 = t86 + t21;
+  const T t88 = t79 + t83 + t87;
+  const T t89 = prepared5 * t88;
+  const T t90 = t72 * prepared1;
+  const T t91 = t76 * t90;
+  const T t92 = prepared1 * t30;
+  const T t93 = t92 * t81;
+  const T t94 = t13 * prepared1;
+  const T t95 = t94 * t84;
+  const T t96 = t91 + t93 + t95;
+  const T t97 = t96 * prepared2;
+  const T t98 = t14 * t14;
+  const T t99 = t73 * t73;
+  const T t100 = t98 + t99;
+  const T t101 = prepared3 * t100;
+  const T t102 = t101 * T(0.5625);
+  const T t103 = t22 - t16 - t25 - t33 - t48 - t59 - t70 - t75 + t89 + t97 - t102;
+  const T t104 = T(0.5) * t103;
+  const T t105 = z * prepared4;
+  const T t106 = t36 + t26 + t7;
+  const T t107 = t106 * prepared2;
+  const T t108 = prepared0 * t107;
+  const T t109 = t36 * prepared6;
+  const T t110 = z - t109;
+  const T t111 = t7 * prepared6;
+  const T t112 = z - t111;
+  const T t113 = t26 * prepared6;
+  const T t114 = z - t113;
+  const T t115 = t110 + t112 + t114;
+  const T t116 = prepared5 * t115;
+  const T t117 = t105 - t108 + t116;
+  const T t118 = prepared8 * t117;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t104, t118)))) {
+    out[0] = t104;
+    out[1] = t118;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t104, t118));
+  ::mechgen::store_if_ok(status, out[0], t104);
+  ::mechgen::store_if_ok(status, out[1], t118);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

@@ -353,4 +353,385 @@ inline ::mechgen::status_of<T> forward_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// forward_acceleration's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardAccelerationPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = T(4) * t0;
+  const T t2 = k0 * t0;
+  const T t3 = p.L_a * p.L_a;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2, t3)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2, t3));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_acceleration(const Params<T>& p, ForwardAccelerationPrepared<T>& prepared) noexcept {
+  ForwardAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_acceleration and its details again, reading prepare_forward_acceleration's values instead of Params.
+
+/// The task accelerations that given actuated rates and accelerations produce at a pose.
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2]
+/// out: x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_acceleration(const ForwardAccelerationPrepared<T>& prepared, const std::array<T, 12>& in, std::array<T, 3>& out) noexcept {
+  const T th3_d = in[8];
+  const T th3 = in[2];
+  const T prepared0 = prepared[0];
+  const T z = in[5];
+  const T th1 = in[0];
+  const T x = in[3];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T th2 = in[1];
+  const T y = in[4];
+  const T prepared3 = prepared[3];
+  const T th2_d = in[7];
+  const T th1_d = in[6];
+  const T prepared4 = prepared[4];
+  const T th3_dd = in[11];
+  const T th2_dd = in[10];
+  const T th1_dd = in[9];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(-75.85185185185185, -75.85185f);  // -2048/27
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k2 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k4 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k6 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k7 = ::mechgen::constant<T>(1.7777777777777777, 1.7777778f);  // 16/9
+  const T k8 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.16237976320958225, 0.16237976f);  // (3/32*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k14 = ::mechgen::constant<T>(0.04059494080239556, 0.04059494f);  // (3/128*pow(3, 1/2))
+  const T k15 = ::mechgen::constant<T>(24.633611485424034, 24.633612f);  // (128/9*pow(3, 1/2))
+  const T k16 = ::mechgen::constant<T>(6.158402871356008, 6.158403f);  // (32/9*pow(3, 1/2))
+  const T k17 = ::mechgen::constant<T>(7.111111111111111, 7.111111f);  // 64/9
+  const T k18 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k19 = ::mechgen::constant<T>(56.888888888888886, 56.88889f);  // 512/9
+  const T k20 = ::mechgen::constant<T>(0.08118988160479113, 0.08118988f);  // (3/64*pow(3, 1/2))
+  const T k21 = ::mechgen::constant<T>(0.8888888888888888, 0.8888889f);  // 8/9
+  const T k22 = ::mechgen::constant<T>(49.26722297084807, 49.267223f);  // (256/9*pow(3, 1/2))
+  const T k23 = ::mechgen::constant<T>(18.475208614068023, 18.475208f);  // (32/3*pow(3, 1/2))
+  const T k24 = ::mechgen::constant<T>(-2.6666666666666665, -2.6666667f);  // -8/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th3);
+  const T t1 = t0 * prepared0;
+  const T t2 = th3_d * t1;
+  const T t3 = z + t1;
+  const T t4 = cos(th1);
+  const T t5 = prepared0 * t4;
+  const T t6 = t5 - x;
+  const T t7 = t6 + prepared1;
+  const T t8 = t3 * t7;
+  const T t9 = T(8) * t8;
+  const T t10 = T(8) * x;
+  const T t11 = cos(th3);
+  const T t12 = t11 - T(1);
+  const T t13 = prepared0 * t12;
+  const T t14 = t13 * T(3);
+  const T t15 = t11 + T(3);
+  const T t16 = t15 * prepared0;
+  const T t17 = t10 + t14 + t16;
+  const T t18 = prepared2 + t17;
+  const T t19 = sin(th1);
+  const T t20 = t19 * prepared0;
+  const T t21 = z + t20;
+  const T t22 = t18 * t21;
+  const T t23 = t9 + t22;
+  const T t24 = sin(th2);
+  const T t25 = t24 * prepared0;
+  const T t26 = z + t25;
+  const T t27 = cos(th2);
+  const T t28 = t27 * prepared0;
+  const T t29 = t26 * t28;
+  const T t30 = t27 + k1;
+  const T t31 = prepared0 * t30;
+  const T t32 = t27 - T(1);
+  const T t33 = prepared0 * t32;
+  const T t34 = t33 * k1;
+  const T t35 = k2 * y;
+  const T t36 = t31 + t34 - t35;
+  const T t37 = t36 + prepared3;
+  const T t38 = t37 * t25;
+  const T t39 = t38 * T(0.5625);
+  const T t40 = k3 * x;
+  const T t41 = t27 + T(3);
+  const T t42 = t41 * prepared0;
+  const T t43 = t42 * k1;
+  const T t44 = t40 + t43 + t33;
+  const T t45 = t44 + prepared3;
+  const T t46 = t45 * t25;
+  const T t47 = T(0.1875) * t46;
+  const T t48 = t29 - t39 - t47;
+  const T t49 = t48 * th2_d;
+  const T t50 = t23 * t49;
+  const T t51 = t45 * t21;
+  const T t52 = T(0.375) * t51;
+  const T t53 = t26 * t7;
+  const T t54 = t52 + t53;
+  const T t55 = t11 * prepared0;
+  const T t56 = t3 * t55;
+  const T t57 = t11 + k1;
+  const T t58 = prepared0 * t57;
+  const T t59 = t58 * T(3);
+  const T t60 = k4 * y;
+  const T t61 = t13 + t59 + t60;
+  const T t62 = t61 + prepared2;
+  const T t63 = t62 * t1;
+  const T t64 = T(0.1875) * t63;
+  const T t65 = t18 * t1;
+  const T t66 = t65 * T(0.0625);
+  const T t67 = t56 - t64 - t66;
+  const T t68 = th3_d * t67;
+  const T t69 = t54 * t68;
+  const T t70 = t69 * T(8);
+  const T t71 = t18 * t26;
+  const T t72 = t45 * t3;
+  const T t73 = t72 * T(3);
+  const T t74 = t71 - t73;
+  const T t75 = t21 * t4;
+  const T t76 = t19 * t7;
+  const T t77 = t75 - t76;
+  const T t78 = t77 * prepared0;
+  const T t79 = t78 * th1_d;
+  const T t80 = t74 * t79;
+  const T t81 = t50 - t70 - t80;
+  const T t82 = t62 * t62;
+  const T t83 = t18 * t18;
+  const T t84 = t83 * k1;
+  const T t85 = t3 * t3;
+  const T t86 = k5 * t85;
+  const T t87 = t82 + t84 + t86;
+  const T t88 = t37 * t37;
+  const T t89 = t45 * t45;
+  const T t90 = t89 * k1;
+  const T t91 = t26 * t26;
+  const T t92 = t91 * k6;
+  const T t93 = t88 + t90 + t92;
+  const T t94 = y * y;
+  const T t95 = t7 * t7;
+  const T t96 = t21 * t21;
+  const T t97 = t94 + t95 + t96;
+  const T t98 = t87 * t93 * t97;
+  const T t99 = t98 * T(3);
+  const T t100 = t37 * t18;
+  const T t101 = t45 * t62;
+  const T t102 = t100 + t101;
+  const T t103 = t102 * t21;
+  const T t104 = t26 * t62;
+  const T t105 = t104 * k1;
+  const T t106 = t37 * t3;
+  const T t107 = t105 + t106;
+  const T t108 = t107 * t7;
+  const T t109 = T(8) * t108;
+  const T t110 = y * t74;
+  const T t111 = k2 * t110;
+  const T t112 = t103 + t109 + t111;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t112, t99));
+  const T t113 = T(1) / t112;
+  const T t114 = t81 * t113;
+  const T t115 = t114 * k7;
+  const T t116 = t2 - t115;
+  const T t117 = t116 * t114;
+  const T t118 = t117 * k8;
+  const T t119 = t18 * t55;
+  const T t120 = t119 * T(0.0625);
+  const T t121 = t3 * t1;
+  const T t122 = t62 * t55;
+  const T t123 = T(0.1875) * t122;
+  const T t124 = t11 * t11;
+  const T t125 = t0 * t0;
+  const T t126 = t124 + t125;
+  const T t127 = t126 * prepared4;
+  const T t128 = t120 + t121 + t123 - t127;
+  const T t129 = t128 * th3_d;
+  const T t130 = k9 * t129;
+  const T t131 = t37 * t21;
+  const T t132 = k10 * t131;
+  const T t133 = t26 * y;
+  const T t134 = t132 + t133;
+  const T t135 = t134 * t68;
+  const T t136 = t3 * y;
+  const T t137 = t21 * t62;
+  const T t138 = k8 * t137;
+  const T t139 = t136 - t138;
+  const T t140 = t139 * t49;
+  const T t141 = t107 * t79;
+  const T t142 = t141 * k10;
+  const T t143 = t135 - t140 - t142;
+  const T t144 = t143 * t113;
+  const T t145 = t144 * t1;
+  const T t146 = t114 * t1;
+  const T t147 = t146 * k8;
+  const T t148 = t62 * t7;
+  const T t149 = t18 * y;
+  const T t150 = t149 * k12;
+  const T t151 = t148 + t150;
+  const T t152 = t151 * t49;
+  const T t153 = t102 * t79;
+  const T t154 = T(0.375) * t153;
+  const T t155 = t45 * y;
+  const T t156 = k12 * t155;
+  const T t157 = t37 * t7;
+  const T t158 = t157 - t156;
+  const T t159 = t158 * t68;
+  const T t160 = T(3) * t159;
+  const T t161 = t152 + t154 + t160;
+  const T t162 = t161 * t113;
+  const T t163 = t162 * t55;
+  const T t164 = k11 * t163;
+  const T t165 = t145 - t130 - t147 - t164;
+  const T t166 = t165 * th3_d;
+  const T t167 = th3_d * t55;
+  const T t168 = T(0.375) * t167;
+  const T t169 = t162 - t168;
+  const T t170 = t169 * t162;
+  const T t171 = k13 * t170;
+  const T t172 = t2 * k14;
+  const T t173 = t172 + t144;
+  const T t174 = t144 * t173;
+  const T t175 = t174 * k15;
+  const T t176 = th3_dd * t67;
+  const T t177 = k9 * t176;
+  const T t178 = t166 - t118 + t171 + t175 + t177;
+  const T t179 = t178 * t134;
+  const T t180 = th2_d * t25;
+  const T t181 = t144 * k15;
+  const T t182 = t180 + t181;
+  const T t183 = t144 * t182;
+  const T t184 = k16 * t183;
+  const T t185 = th2_d * t28;
+  const T t186 = T(0.375) * t185;
+  const T t187 = t162 - t186;
+  const T t188 = t187 * t162;
+  const T t189 = k17 * t188;
+  const T t190 = t180 + t115;
+  const T t191 = t190 * t114;
+  const T t192 = k18 * t191;
+  const T t193 = t48 * th2_dd;
+  const T t194 = t26 * t25;
+  const T t195 = t45 * t28;
+  const T t196 = T(0.1875) * t195;
+  const T t197 = t37 * t28;
+  const T t198 = t197 * T(0.5625);
+  const T t199 = t24 * t24;
+  const T t200 = t27 * t27;
+  const T t201 = t199 + t200;
+  const T t202 = t201 * prepared4;
+  const T t203 = t202 - t194 - t196 - t198;
+  const T t204 = t203 * th2_d;
+  const T t205 = t114 * t25;
+  const T t206 = k18 * t205;
+  const T t207 = t162 * t28;
+  const T t208 = k3 * t207;
+  const T t209 = t144 * t25;
+  const T t210 = k16 * t209;
+  const T t211 = t204 + t206 - t208 + t210;
+  const T t212 = th2_d * t211;
+  const T t213 = t184 + t189 + t192 + t193 + t212;
+  const T t214 = t213 * t139;
+  const T t215 = k9 * t214;
+  const T t216 = th1_d * t20;
+  const T t217 = k20 * t216;
+  const T t218 = t144 - t217;
+  const T t219 = t144 * t218;
+  const T t220 = k19 * t219;
+  const T t221 = t114 * t114;
+  const T t222 = k21 * t221;
+  const T t223 = t162 * t5;
+  const T t224 = t144 * t20;
+  const T t225 = k4 * t224;
+  const T t226 = t19 * t19;
+  const T t227 = t4 * t4;
+  const T t228 = t226 + t227;
+  const T t229 = prepared4 * t228;
+  const T t230 = t19 * t21;
+  const T t231 = t7 * t4;
+  const T t232 = t230 + t231;
+  const T t233 = t232 * prepared0;
+  const T t234 = t233 - t229;
+  const T t235 = t234 * th1_d;
+  const T t236 = T(0.375) * t235;
+  const T t237 = t223 + t225 + t236;
+  const T t238 = th1_d * t237;
+  const T t239 = t78 * th1_dd;
+  const T t240 = T(0.375) * t239;
+  const T t241 = th1_d * t5;
+  const T t242 = k3 * t162;
+  const T t243 = t241 - t242;
+  const T t244 = t243 * t162;
+  const T t245 = t238 - t220 - t222 - t240 + t244;
+  const T t246 = t107 * t245;
+  const T t247 = T(0.28125) * t246;
+  const T t248 = t179 - t215 + t247;
+  const T t249 = t248 * t113;
+  const T t250 = k0 * t249;
+  const T t251 = t178 * t54;
+  const T t252 = k22 * t251;
+  const T t253 = t23 * t213;
+  const T t254 = t245 * t74;
+  const T t255 = k3 * t254;
+  const T t256 = t253 - t252 + t255;
+  const T t257 = t256 * t113;
+  const T t258 = k2 * t257;
+  const T t259 = t151 * t213;
+  const T t260 = t178 * t158;
+  const T t261 = t260 * k23;
+  const T t262 = t102 * t245;
+  const T t263 = t259 + t261 - t262;
+  const T t264 = t263 * t113;
+  const T t265 = t264 * k24;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t250, t258, t265), singular)))) {
+    out[0] = t250;
+    out[1] = t258;
+    out[2] = t265;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t250, t258, t265));
+  ::mechgen::store_if_ok(status, out[0], t250);
+  ::mechgen::store_if_ok(status, out[1], t258);
+  ::mechgen::store_if_ok(status, out[2], t265);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

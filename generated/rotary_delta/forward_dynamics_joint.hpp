@@ -901,4 +901,987 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return forward_dynamics_joint(p, in, out);
 }
 
+/// forward_dynamics_joint's prepared form: the 19 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsJointPrepared : std::array<T, 19> {};
+
+namespace detail {
+
+/// initial_guess's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = p.L_a * p.L_a;
+  const T t2 = T(3) * t0;
+  const T t3 = T(1.5) * t0;
+  const T t4 = p.L_b * p.L_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2, t3, t4)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2, t3, t4));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  return status;
+}
+
+/// finish's 13 prepared values, from the parameters alone (prepared[6] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k2 = ::mechgen::constant<T>(0.060892411203593344, 0.06089241f);  // (9/256*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(295.6033378250884, 295.60333f);  // (512/3*pow(3, 1/2))
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = T(4) * t0;
+  const T t2 = k0 * t0;
+  const T t3 = p.m_f * T(3);
+  const T t4 = p.m_p + t3;
+  const T t5 = p.d_a * p.d_a;
+  const T t6 = t5 * p.m_a;
+  const T t7 = t6 - p.I_a;
+  const T t8 = p.L_a * p.L_a;
+  const T t9 = p.m_p * p.g;
+  const T t10 = t9 * k1;
+  const T t11 = p.m_f * p.g;
+  const T t12 = t10 + t11;
+  const T t13 = t12 * k2;
+  const T t14 = p.m_f * p.L_a;
+  const T t15 = p.d_a * p.m_a;
+  const T t16 = t14 + t15;
+  const T t17 = p.g * t16;
+  const T t18 = k3 * t12;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2, p.m_f, t4, t5, p.m_a, t7, t8, t13, t17, t18)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = p.m_f;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    prepared[7] = p.m_a;
+    prepared[8] = t7;
+    prepared[9] = t8;
+    prepared[10] = t13;
+    prepared[11] = t17;
+    prepared[12] = t18;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2, p.m_f, t4, t5, p.m_a, t7, t8, t13, t17, t18));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_f);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  ::mechgen::store_if_ok(status, prepared[7], p.m_a);
+  ::mechgen::store_if_ok(status, prepared[8], t7);
+  ::mechgen::store_if_ok(status, prepared[9], t8);
+  ::mechgen::store_if_ok(status, prepared[10], t13);
+  ::mechgen::store_if_ok(status, prepared[11], t17);
+  ::mechgen::store_if_ok(status, prepared[12], t18);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics_joint(const Params<T>& p, ForwardDynamicsJointPrepared<T>& prepared) noexcept {
+  ForwardDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_finish(p, values.data() + 6);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics_joint and its details again, reading prepare_forward_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_dynamics_joint_initial_guess(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T th3 = in[2];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T th2 = in[1];
+  const T th1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(th3);
+  const T t1 = t0 * prepared0;
+  const T t2 = t1 + prepared1;
+  const T t3 = cos(th2);
+  const T t4 = cos(th1);
+  const T t5 = t3 - t4;
+  const T t6 = t5 * prepared1;
+  const T t7 = t6 * prepared0;
+  const T t8 = sin(th2);
+  const T t9 = t8 * t8;
+  const T t10 = t3 * t3;
+  const T t11 = sin(th1);
+  const T t12 = t11 * t11;
+  const T t13 = t4 * t4;
+  const T t14 = t12 + t13;
+  const T t15 = t9 + t10 - t14;
+  const T t16 = t15 * prepared2;
+  const T t17 = t16 * T(0.5);
+  const T t18 = -t7 - t17;
+  const T t19 = t2 * t18;
+  const T t20 = t0 - t4;
+  const T t21 = t20 * prepared1;
+  const T t22 = prepared0 * t21;
+  const T t23 = t0 * t0;
+  const T t24 = sin(th3);
+  const T t25 = t24 * t24;
+  const T t26 = t14 - t23 - t25;
+  const T t27 = prepared2 * t26;
+  const T t28 = t27 * T(0.5);
+  const T t29 = t28 - t22;
+  const T t30 = t3 * prepared0;
+  const T t31 = t30 + prepared1;
+  const T t32 = t29 * t31;
+  const T t33 = t19 + t32;
+  const T t34 = prepared0 * t4;
+  const T t35 = t34 * T(2);
+  const T t36 = t30 + t35;
+  const T t37 = t36 + prepared3;
+  const T t38 = t2 * t37;
+  const T t39 = t38 * T(0.5);
+  const T t40 = t1 * T(0.5);
+  const T t41 = t34 + t40;
+  const T t42 = t41 + prepared4;
+  const T t43 = t42 * t31;
+  const T t44 = t39 + t43;
+  const ::mechgen::condition<T> singular_t44 = t44 == T(0);
+  singular = ::mechgen::either(singular, singular_t44);
+  const T t45 = T(1) / t44;
+  const T t46 = t33 * t45;
+  const T t47 = t42 * t18;
+  const T t48 = t29 * t37;
+  const T t49 = T(0.5) * t48;
+  const T t50 = t47 - t49;
+  const T t51 = t50 * t45;
+  const T t52 = t24 - t11;
+  const T t53 = t52 * prepared0;
+  const T t54 = t37 * t53;
+  const T t55 = t11 - t8;
+  const T t56 = t55 * prepared0;
+  const T t57 = t42 * t56;
+  const T t58 = t57 * T(2);
+  const T t59 = t54 + t58;
+  const T t60 = t59 * t45;
+  const T t61 = t51 * t60;
+  const T t62 = k0 * t61;
+  const T t63 = t11 * prepared0;
+  const T t64 = t46 - t34;
+  const T t65 = t64 - prepared1;
+  const T t66 = t53 * t31;
+  const T t67 = t2 * t56;
+  const T t68 = t66 - t67;
+  const T t69 = t68 * t45;
+  const T t70 = t65 * t69;
+  const T t71 = t62 + t63 - t70;
+  const T t72 = t60 * t60;
+  const T t73 = t69 * t69;
+  const T t74 = t73 * T(3);
+  const T t75 = t72 + t74;
+  const T t76 = t75 + T(3);
+  const T t77 = T(1) / t76;
+  const T t78 = t71 * t77;
+  const T t79 = t78 * k1;
+  const T t80 = t51 * t51;
+  const T t81 = k2 * t80;
+  const T t82 = t12 * prepared2;
+  const T t83 = t65 * t65;
+  const T t84 = t81 + t82 + t83;
+  const T t85 = t84 - prepared5;
+  const T t86 = t85 * t77;
+  const T t87 = t78 * t78;
+  const T t88 = t87 * T(3);
+  const T t89 = t88 - t86;
+  const T t90 = sqrt(t89);
+  const T t91 = t79 + t90;
+  const T t92 = t91 * t69;
+  const T t93 = t92 * k1;
+  const T t94 = t46 + t93;
+  const T t95 = t91 * t60;
+  const T t96 = k3 * t95;
+  const T t97 = t96 - t51;
+  const T t98 = t97 * k4;
+  const T t99 = -t79 - t90;
+  const T t100 = t99 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t94, t98, t100), singular)))) {
+    u[0] = t94;
+    u[1] = t98;
+    u[2] = t100;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t89 >= T(0)), singular_t44));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t94, t98, t100));
+  ::mechgen::store_if_ok(status, u[0], t94);
+  ::mechgen::store_if_ok(status, u[1], t98);
+  ::mechgen::store_if_ok(status, u[2], t100);
+  return status;
+}
+
+/// What forward_dynamics_joint computes once x, y, z are known.
+template <typename T>
+inline Status forward_dynamics_joint_finish(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 6>& out) noexcept {
+  const T z = u[2];
+  const T th1 = in[0];
+  const T prepared6 = prepared[6];
+  const T x = u[0];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T th3 = in[2];
+  const T th2 = in[1];
+  const T prepared9 = prepared[9];
+  const T y = u[1];
+  const T prepared11 = prepared[11];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared10 = prepared[10];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T Q2 = in[7];
+  const T th2_d = in[4];
+  const T th3_d = in[5];
+  const T th1_d = in[3];
+  const T prepared16 = prepared[16];
+  const T Q1 = in[6];
+  const T prepared17 = prepared[17];
+  const T Q3 = in[8];
+  const T prepared18 = prepared[18];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.01014873520059889, 0.010148735f);  // (3/512*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.024056261216234408, 0.024056261f);  // (1/72*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k4 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k6 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k8 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.027063293868263706, 0.027063293f);  // (1/64*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k12 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(24.633611485424034, 24.633612f);  // (128/9*pow(3, 1/2))
+  const T k14 = ::mechgen::constant<T>(1.7777777777777777, 1.7777778f);  // 16/9
+  const T k15 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k16 = ::mechgen::constant<T>(0.16237976320958225, 0.16237976f);  // (3/32*pow(3, 1/2))
+  const T k17 = ::mechgen::constant<T>(6.158402871356008, 6.158403f);  // (32/9*pow(3, 1/2))
+  const T k18 = ::mechgen::constant<T>(56.888888888888886, 56.88889f);  // 512/9
+  const T k19 = ::mechgen::constant<T>(0.08118988160479113, 0.08118988f);  // (3/64*pow(3, 1/2))
+  const T k20 = ::mechgen::constant<T>(0.8888888888888888, 0.8888889f);  // 8/9
+  const T k21 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k22 = ::mechgen::constant<T>(0.04059494080239556, 0.04059494f);  // (3/128*pow(3, 1/2))
+  const T k23 = ::mechgen::constant<T>(934.25252448423, 934.2525f);  // (131072/243*pow(3, 1/2))
+  const T k24 = ::mechgen::constant<T>(6.320987654320987, 6.3209877f);  // 512/81
+  const T k25 = ::mechgen::constant<T>(18.475208614068023, 18.475208f);  // (32/3*pow(3, 1/2))
+  const T k26 = ::mechgen::constant<T>(2.309401076758503, 2.309401f);  // (4/3*pow(3, 1/2))
+  const T k27 = ::mechgen::constant<T>(0.05412658773652741, 0.054126587f);  // (1/32*pow(3, 1/2))
+  const T k28 = ::mechgen::constant<T>(131.37926125559483, 131.37926f);  // (2048/27*pow(3, 1/2))
+  const T k29 = ::mechgen::constant<T>(606.8148148148148, 606.8148f);  // 16384/27
+  const T k30 = ::mechgen::constant<T>(49.26722297084807, 49.267223f);  // (256/9*pow(3, 1/2))
+  const T k31 = ::mechgen::constant<T>(98.53444594169613, 98.53445f);  // (512/9*pow(3, 1/2))
+  const T k32 = ::mechgen::constant<T>(151.7037037037037, 151.7037f);  // 4096/27
+  const T k33 = ::mechgen::constant<T>(7.111111111111111, 7.111111f);  // 64/9
+  const T k34 = ::mechgen::constant<T>(0.19245008972987526, 0.19245009f);  // (1/9*pow(3, 1/2))
+  const T k35 = ::mechgen::constant<T>(394.13778376678454, 394.1378f);  // (2048/9*pow(3, 1/2))
+  const T k36 = ::mechgen::constant<T>(50.5679012345679, 50.5679f);  // 4096/81
+  const T k37 = ::mechgen::constant<T>(59792.16156699072, 59792.16f);  // (8388608/243*pow(3, 1/2))
+  const T k38 = ::mechgen::constant<T>(4854.518518518518, 4854.5186f);  // 131072/27
+  const T k39 = ::mechgen::constant<T>(25890.765432098764, 25890.766f);  // 2097152/81
+  const T k40 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k41 = ::mechgen::constant<T>(0.009021097956087902, 0.009021098f);  // (1/192*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = t0 * prepared6;
+  const T t2 = z + t1;
+  const T t3 = cos(th1);
+  const T t4 = t2 * t3;
+  const T t5 = prepared6 * t3;
+  const T t6 = t5 - x;
+  const T t7 = t6 + prepared7;
+  const T t8 = t0 * t7;
+  const T t9 = t4 - t8;
+  const T t10 = t9 * prepared6;
+  const T t11 = T(8) * x;
+  const T t12 = cos(th3);
+  const T t13 = t12 - T(1);
+  const T t14 = prepared6 * t13;
+  const T t15 = t14 * T(3);
+  const T t16 = t12 + T(3);
+  const T t17 = t16 * prepared6;
+  const T t18 = t11 + t15 + t17;
+  const T t19 = prepared8 + t18;
+  const T t20 = sin(th2);
+  const T t21 = t20 * prepared6;
+  const T t22 = z + t21;
+  const T t23 = t19 * t22;
+  const T t24 = k2 * x;
+  const T t25 = cos(th2);
+  const T t26 = t25 + T(3);
+  const T t27 = t26 * prepared6;
+  const T t28 = t27 * k3;
+  const T t29 = t25 - T(1);
+  const T t30 = prepared6 * t29;
+  const T t31 = t24 + t28 + t30;
+  const T t32 = t31 + prepared9;
+  const T t33 = sin(th3);
+  const T t34 = t33 * prepared6;
+  const T t35 = z + t34;
+  const T t36 = t32 * t35;
+  const T t37 = t36 * T(3);
+  const T t38 = t23 - t37;
+  const T t39 = t10 * t38;
+  const T t40 = t12 + k3;
+  const T t41 = prepared6 * t40;
+  const T t42 = t41 * T(3);
+  const T t43 = k4 * y;
+  const T t44 = t14 + t42 + t43;
+  const T t45 = t44 + prepared8;
+  const T t46 = t45 * t45;
+  const T t47 = t19 * t19;
+  const T t48 = t47 * k3;
+  const T t49 = t35 * t35;
+  const T t50 = k5 * t49;
+  const T t51 = t46 + t48 + t50;
+  const T t52 = t25 + k3;
+  const T t53 = prepared6 * t52;
+  const T t54 = t30 * k3;
+  const T t55 = k6 * y;
+  const T t56 = t53 + t54 - t55;
+  const T t57 = t56 + prepared9;
+  const T t58 = t57 * t57;
+  const T t59 = t32 * t32;
+  const T t60 = t59 * k3;
+  const T t61 = t22 * t22;
+  const T t62 = t61 * k7;
+  const T t63 = t58 + t60 + t62;
+  const T t64 = y * y;
+  const T t65 = t7 * t7;
+  const T t66 = t2 * t2;
+  const T t67 = t64 + t65 + t66;
+  const T t68 = t51 * t63 * t67;
+  const T t69 = t68 * T(3);
+  const T t70 = t57 * t19;
+  const T t71 = t32 * t45;
+  const T t72 = t70 + t71;
+  const T t73 = t72 * t2;
+  const T t74 = t22 * t45;
+  const T t75 = t74 * k3;
+  const T t76 = t57 * t35;
+  const T t77 = t75 + t76;
+  const T t78 = t77 * t7;
+  const T t79 = T(8) * t78;
+  const T t80 = y * t38;
+  const T t81 = k6 * t80;
+  const T t82 = t73 + t79 + t81;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t82, t69));
+  const T t83 = T(1) / t82;
+  const T t84 = t39 * t83;
+  const T t85 = t25 * prepared6;
+  const T t86 = t22 * t85;
+  const T t87 = t57 * t21;
+  const T t88 = t87 * T(0.5625);
+  const T t89 = t32 * t21;
+  const T t90 = T(0.1875) * t89;
+  const T t91 = t86 - t88 - t90;
+  const T t92 = t35 * t7;
+  const T t93 = T(8) * t92;
+  const T t94 = t19 * t2;
+  const T t95 = t93 + t94;
+  const T t96 = t91 * t95;
+  const T t97 = t96 * t83;
+  const T t98 = t84 * prepared11 * t97;
+  const T t99 = k1 * t98;
+  const T t100 = t35 * y;
+  const T t101 = t2 * t45;
+  const T t102 = k8 * t101;
+  const T t103 = t100 - t102;
+  const T t104 = t91 * t103;
+  const T t105 = t104 * t83;
+  const T t106 = t10 * t77;
+  const T t107 = t106 * t83;
+  const T t108 = prepared11 * t105 * t107;
+  const T t109 = t45 * t7;
+  const T t110 = t19 * y;
+  const T t111 = t110 * k10;
+  const T t112 = t109 + t111;
+  const T t113 = t91 * t112;
+  const T t114 = t113 * t83;
+  const T t115 = t10 * t72;
+  const T t116 = t115 * t83;
+  const T t117 = t114 * prepared11 * t116;
+  const T t118 = k9 * t117;
+  const T t119 = t108 - t99 + t118;
+  const T t120 = t0 * t0;
+  const T t121 = t3 * t3;
+  const T t122 = t120 + t121;
+  const T t123 = t122 * t122;
+  const T t124 = t123 * prepared14;
+  const T t125 = t116 * t116;
+  const T t126 = prepared11 * t125;
+  const T t127 = prepared15 * t122;
+  const T t128 = t127 * prepared10;
+  const T t129 = t107 * t107;
+  const T t130 = prepared11 * t129;
+  const T t131 = t130 * T(64);
+  const T t132 = prepared12 * t122;
+  const T t133 = t132 * prepared13;
+  const T t134 = t84 * t84;
+  const T t135 = t134 * prepared11;
+  const T t136 = t135 * k7;
+  const T t137 = t124 - t126 - t128 - t131 - t133 - t136;
+  singular = ::mechgen::either(singular, t137 == T(0));
+  const T t138 = T(1) / t137;
+  const T t139 = t119 * t138;
+  const T t140 = th2_d * t25;
+  const T t141 = t20 * t140;
+  const T t142 = k11 * t141;
+  const T t143 = th2_d * t20;
+  const T t144 = t52 * t143;
+  const T t145 = t29 * t143;
+  const T t146 = t145 * k3;
+  const T t147 = t144 - t142 + t146;
+  const T t148 = t52 * t140;
+  const T t149 = t29 * t140;
+  const T t150 = t149 * k3;
+  const T t151 = t25 * t25;
+  const T t152 = th2_d * t151;
+  const T t153 = k11 * t152;
+  const T t154 = t148 + t150 - t153;
+  const T t155 = prepared14 * t147 * t154;
+  const T t156 = t155 * T(0.10546875);
+  const T t157 = t57 * t2;
+  const T t158 = k12 * t157;
+  const T t159 = t22 * y;
+  const T t160 = t158 + t159;
+  const T t161 = t12 * prepared6;
+  const T t162 = t35 * t161;
+  const T t163 = t45 * t34;
+  const T t164 = T(0.1875) * t163;
+  const T t165 = t19 * t34;
+  const T t166 = t165 * T(0.0625);
+  const T t167 = t162 - t164 - t166;
+  const T t168 = th3_d * t167;
+  const T t169 = t160 * t168;
+  const T t170 = t91 * th2_d;
+  const T t171 = t103 * t170;
+  const T t172 = t10 * th1_d;
+  const T t173 = t77 * t172;
+  const T t174 = t173 * k12;
+  const T t175 = t169 - t171 - t174;
+  const T t176 = t175 * t83;
+  const T t177 = th2_d * t21;
+  const T t178 = t176 * k13;
+  const T t179 = t177 + t178;
+  const T t180 = t176 * t179;
+  const T t181 = t95 * t170;
+  const T t182 = t32 * t2;
+  const T t183 = T(0.375) * t182;
+  const T t184 = t22 * t7;
+  const T t185 = t183 + t184;
+  const T t186 = t185 * t168;
+  const T t187 = t186 * T(8);
+  const T t188 = t38 * t172;
+  const T t189 = t181 - t187 - t188;
+  const T t190 = t189 * t83;
+  const T t191 = t190 * k14;
+  const T t192 = t177 + t191;
+  const T t193 = t192 * t190;
+  const T t194 = t193 * k8;
+  const T t195 = prepared6 * t140;
+  const T t196 = T(0.375) * t195;
+  const T t197 = t112 * t170;
+  const T t198 = t72 * t172;
+  const T t199 = T(0.375) * t198;
+  const T t200 = t32 * y;
+  const T t201 = k10 * t200;
+  const T t202 = t57 * t7;
+  const T t203 = t202 - t201;
+  const T t204 = t203 * t168;
+  const T t205 = T(3) * t204;
+  const T t206 = t197 + t199 + t205;
+  const T t207 = t206 * t83;
+  const T t208 = t207 - t196;
+  const T t209 = t208 * t207;
+  const T t210 = k15 * t209;
+  const T t211 = t22 * t21;
+  const T t212 = t32 * t85;
+  const T t213 = T(0.1875) * t212;
+  const T t214 = t57 * t85;
+  const T t215 = t214 * T(0.5625);
+  const T t216 = t20 * t20;
+  const T t217 = t216 + t151;
+  const T t218 = t217 * prepared15;
+  const T t219 = t218 - t211 - t213 - t215;
+  const T t220 = t219 * th2_d;
+  const T t221 = t190 * t21;
+  const T t222 = k11 * t221;
+  const T t223 = t207 * t85;
+  const T t224 = k2 * t223;
+  const T t225 = t176 * t21;
+  const T t226 = k17 * t225;
+  const T t227 = t220 + t222 - t224 + t226;
+  const T t228 = th2_d * t227;
+  const T t229 = k16 * t228;
+  const T t230 = t180 + t194 + t210 + t229;
+  const T t231 = t230 * t103;
+  const T t232 = th1_d * t1;
+  const T t233 = k19 * t232;
+  const T t234 = t176 - t233;
+  const T t235 = t176 * t234;
+  const T t236 = k18 * t235;
+  const T t237 = t190 * t190;
+  const T t238 = k20 * t237;
+  const T t239 = t207 * t5;
+  const T t240 = t176 * t1;
+  const T t241 = k4 * t240;
+  const T t242 = t0 * t2;
+  const T t243 = t7 * t3;
+  const T t244 = t242 + t243;
+  const T t245 = t244 * prepared6;
+  const T t246 = t245 - t127;
+  const T t247 = t246 * th1_d;
+  const T t248 = T(0.375) * t247;
+  const T t249 = t239 + t241 + t248;
+  const T t250 = th1_d * t249;
+  const T t251 = th1_d * t5;
+  const T t252 = k2 * t207;
+  const T t253 = t251 - t252;
+  const T t254 = t253 * t207;
+  const T t255 = t250 - t236 - t238 + t254;
+  const T t256 = t77 * t255;
+  const T t257 = t256 * T(0.28125);
+  const T t258 = th3_d * t34;
+  const T t259 = t258 - t191;
+  const T t260 = t259 * t190;
+  const T t261 = t260 * k8;
+  const T t262 = t19 * t161;
+  const T t263 = t262 * T(0.0625);
+  const T t264 = t35 * t34;
+  const T t265 = t45 * t161;
+  const T t266 = T(0.1875) * t265;
+  const T t267 = t12 * t12;
+  const T t268 = t33 * t33;
+  const T t269 = t267 + t268;
+  const T t270 = t269 * prepared15;
+  const T t271 = t263 + t264 + t266 - t270;
+  const T t272 = t271 * th3_d;
+  const T t273 = k16 * t272;
+  const T t274 = t176 * t34;
+  const T t275 = t190 * t34;
+  const T t276 = t275 * k8;
+  const T t277 = t207 * t161;
+  const T t278 = k21 * t277;
+  const T t279 = t274 - t273 - t276 - t278;
+  const T t280 = t279 * th3_d;
+  const T t281 = th3_d * t161;
+  const T t282 = T(0.375) * t281;
+  const T t283 = t207 - t282;
+  const T t284 = t283 * t207;
+  const T t285 = k15 * t284;
+  const T t286 = t258 * k22;
+  const T t287 = t286 + t176;
+  const T t288 = t176 * t287;
+  const T t289 = t288 * k13;
+  const T t290 = t280 - t261 + t285 + t289;
+  const T t291 = t160 * t290;
+  const T t292 = t231 - t257 - t291;
+  const T t293 = t292 * t83;
+  const T t294 = t293 * prepared11;
+  const T t295 = t105 * t294;
+  const T t296 = t295 * k23;
+  const T t297 = t255 * t38;
+  const T t298 = t290 * t185;
+  const T t299 = t298 * k25;
+  const T t300 = t95 * t230;
+  const T t301 = k26 * t300;
+  const T t302 = t297 - t299 + t301;
+  const T t303 = t302 * t83;
+  const T t304 = t303 * prepared11;
+  const T t305 = t97 * t304;
+  const T t306 = k24 * t305;
+  const T t307 = t141 * T(4);
+  const T t308 = t145 * T(3);
+  const T t309 = t26 * t143;
+  const T t310 = t308 - t307 + t309;
+  const T t311 = prepared14 * t310;
+  const T t312 = t217 * t311;
+  const T t313 = k11 * t312;
+  const T t314 = t25 * t29;
+  const T t315 = t25 * t26;
+  const T t316 = k3 * t315;
+  const T t317 = k11 * t216;
+  const T t318 = t314 + t316 + t317;
+  const T t319 = t318 * t311;
+  const T t320 = t319 * k3;
+  const T t321 = t25 * t20;
+  const T t322 = k11 * t321;
+  const T t323 = t20 * t29;
+  const T t324 = t26 * t20;
+  const T t325 = t324 * k3;
+  const T t326 = t323 - t322 + t325;
+  const T t327 = th2_d * t217;
+  const T t328 = t326 * prepared14 * t327;
+  const T t329 = t328 * T(4);
+  const T t330 = T(4) * t151;
+  const T t331 = t25 * t52;
+  const T t332 = t331 * T(3);
+  const T t333 = t314 - t330 + t332;
+  const T t334 = t333 * t147;
+  const T t335 = T(4) * t321;
+  const T t336 = t20 * t52;
+  const T t337 = t336 * T(3);
+  const T t338 = t323 - t335 + t337;
+  const T t339 = t338 * t154;
+  const T t340 = t26 * t140;
+  const T t341 = t340 * k3;
+  const T t342 = t216 * th2_d;
+  const T t343 = k11 * t342;
+  const T t344 = t149 + t341 + t343;
+  const T t345 = t326 * t344;
+  const T t346 = t334 + t339 - t345;
+  const T t347 = t346 * prepared14;
+  const T t348 = t313 + t320 + t329 - t347;
+  const T t349 = th2_d * t348;
+  const T t350 = t349 * T(0.03515625);
+  const T t351 = t203 * t290;
+  const T t352 = t112 * t230;
+  const T t353 = t352 * k3;
+  const T t354 = t255 * t72;
+  const T t355 = k27 * t354;
+  const T t356 = t351 + t353 - t355;
+  const T t357 = t356 * t83;
+  const T t358 = prepared11 * t357;
+  const T t359 = t358 - prepared16;
+  const T t360 = t114 * t359;
+  const T t361 = t360 * k28;
+  const T t362 = t84 * t304;
+  const T t363 = k24 * t362;
+  const T t364 = t107 * t294;
+  const T t365 = k29 * t364;
+  const T t366 = t116 * t359;
+  const T t367 = t366 * k30;
+  const T t368 = prepared17 * t3;
+  const T t369 = t363 + Q1 - t365 - t367 + t368;
+  const T t370 = t139 * t369;
+  const T t371 = t370 * k31;
+  const T t372 = t344 * t311;
+  const T t373 = T(0.01171875) * t372;
+  const T t374 = t327 * t311;
+  const T t375 = t374 * T(0.046875);
+  const T t376 = t25 * prepared17;
+  const T t377 = Q2 - t156 - t296 - t306 - t350 - t361 + t371 + t373 + t375 + t376;
+  const T t378 = t97 * t97;
+  const T t379 = prepared11 * t378;
+  const T t380 = t379 * k7;
+  const T t381 = t318 * t318;
+  const T t382 = prepared14 * t381;
+  const T t383 = t382 * T(0.03515625);
+  const T t384 = t217 * prepared12;
+  const T t385 = t384 * prepared13;
+  const T t386 = t338 * t338;
+  const T t387 = prepared14 * t386;
+  const T t388 = T(0.01171875) * t387;
+  const T t389 = t217 * t217;
+  const T t390 = prepared14 * t389;
+  const T t391 = t390 * T(0.5625);
+  const T t392 = t105 * t105;
+  const T t393 = prepared11 * t392;
+  const T t394 = k32 * t393;
+  const T t395 = t218 * prepared10;
+  const T t396 = prepared14 * t217 * t318;
+  const T t397 = t396 * T(0.28125);
+  const T t398 = t114 * t114;
+  const T t399 = t398 * prepared11;
+  const T t400 = k33 * t399;
+  const T t401 = t380 - t383 + t385 - t388 - t391 + t394 + t395 - t397 + t400;
+  const T t402 = T(0.000102996826171875) * t401;
+  const T t403 = t139 * t139;
+  const T t404 = t403 * t137;
+  const T t405 = t402 + t404;
+  singular = ::mechgen::either(singular, t405 == T(0));
+  const T t406 = T(1) / t405;
+  const T t407 = t377 * t406;
+  const T t408 = t160 * t167;
+  const T t409 = t408 * t83;
+  const T t410 = prepared11 * t409;
+  const T t411 = t107 * t410;
+  const T t412 = t203 * t167;
+  const T t413 = t412 * t83;
+  const T t414 = t413 * prepared11;
+  const T t415 = t116 * t414;
+  const T t416 = k19 * t415;
+  const T t417 = t167 * t185;
+  const T t418 = t417 * t83;
+  const T t419 = t418 * prepared11;
+  const T t420 = t84 * t419;
+  const T t421 = k34 * t420;
+  const T t422 = t411 - t416 - t421;
+  const T t423 = t422 * t138;
+  const T t424 = t139 * t423 * t137;
+  const T t425 = t114 * t414;
+  const T t426 = t97 * t419;
+  const T t427 = k20 * t426;
+  const T t428 = t105 * t410;
+  const T t429 = k33 * t428;
+  const T t430 = t425 - t427 - t429;
+  const T t431 = T(0.002197265625) * t430;
+  const T t432 = t424 - t431;
+  const T t433 = t432 * t406;
+  const T t434 = t433 * t377;
+  const T t435 = t409 * t294;
+  const T t436 = k23 * t435;
+  const T t437 = t413 * t359;
+  const T t438 = k35 * t437;
+  const T t439 = t269 * th3_d;
+  const T t440 = t33 * th3_d;
+  const T t441 = t13 * t440;
+  const T t442 = t16 * t440;
+  const T t443 = t442 * k3;
+  const T t444 = t12 * th3_d;
+  const T t445 = t33 * t444;
+  const T t446 = k11 * t445;
+  const T t447 = t441 + t443 - t446;
+  const T t448 = t439 * prepared14 * t447;
+  const T t449 = t448 * T(0.140625);
+  const T t450 = t369 * t423;
+  const T t451 = t450 * k31;
+  const T t452 = t303 * t419;
+  const T t453 = t452 * k36;
+  const T t454 = t268 * th3_d;
+  const T t455 = t16 * t444;
+  const T t456 = t455 * T(0.25);
+  const T t457 = t13 * t444;
+  const T t458 = T(0.75) * t457;
+  const T t459 = t454 + t456 + t458;
+  const T t460 = t12 * t33;
+  const T t461 = k11 * t460;
+  const T t462 = t33 * t16;
+  const T t463 = t462 * k3;
+  const T t464 = t33 * t13;
+  const T t465 = t463 - t461 + t464;
+  const T t466 = t459 * t465;
+  const T t467 = t33 * t40;
+  const T t468 = T(3) * t467;
+  const T t469 = t460 * T(4);
+  const T t470 = t468 - t469 + t464;
+  const T t471 = t40 * t444;
+  const T t472 = T(0.75) * t471;
+  const T t473 = t267 * th3_d;
+  const T t474 = T(0.25) * t457;
+  const T t475 = t473 - t472 - t474;
+  const T t476 = t470 * t475;
+  const T t477 = t466 + t476;
+  const T t478 = prepared14 * t477;
+  const T t479 = t12 * t16;
+  const T t480 = t12 * t13;
+  const T t481 = t480 * T(3);
+  const T t482 = t268 * T(4);
+  const T t483 = t479 + t481 + t482;
+  const T t484 = t447 * t483;
+  const T t485 = t267 * T(4);
+  const T t486 = t12 * t40;
+  const T t487 = t486 * T(3);
+  const T t488 = t480 - t485 + t487;
+  const T t489 = T(4) * t445;
+  const T t490 = t40 * t440;
+  const T t491 = T(3) * t490;
+  const T t492 = t441 - t489 + t491;
+  const T t493 = t488 * t492;
+  const T t494 = t484 - t493;
+  const T t495 = prepared14 * t494;
+  const T t496 = t495 * T(0.25);
+  const T t497 = t439 * t465;
+  const T t498 = t269 * t447;
+  const T t499 = t497 + t498;
+  const T t500 = t499 * prepared14;
+  const T t501 = T(3) * t500;
+  const T t502 = t478 + t496 + t501;
+  const T t503 = t502 * th3_d;
+  const T t504 = t475 * t492;
+  const T t505 = t447 * t459;
+  const T t506 = t504 + t505;
+  const T t507 = prepared14 * t506;
+  const T t508 = t507 - t503;
+  const T t509 = t508 * T(0.046875);
+  const T t510 = t12 * prepared17;
+  const T t511 = t434 + t436 - t438 + t449 - t451 + Q3 + t453 + t509 + t510;
+  const T t512 = t483 * t483;
+  const T t513 = prepared14 * t512;
+  const T t514 = T(2.574920654296875e-05) * t513;
+  const T t515 = t413 * t413;
+  const T t516 = t515 * prepared11;
+  const T t517 = T(0.421875) * t516;
+  const T t518 = t470 * t470;
+  const T t519 = prepared14 * t518;
+  const T t520 = T(7.724761962890625e-05) * t519;
+  const T t521 = prepared14 * t269 * t483;
+  const T t522 = T(0.00061798095703125) * t521;
+  const T t523 = t269 * t269;
+  const T t524 = prepared14 * t523;
+  const T t525 = t524 * T(0.0037078857421875);
+  const T t526 = t269 * prepared12;
+  const T t527 = t526 * prepared13;
+  const T t528 = t270 * prepared10;
+  const T t529 = t527 + t528;
+  const T t530 = T(0.006591796875) * t529;
+  const T t531 = t418 * t418;
+  const T t532 = t409 * t409;
+  const T t533 = t531 + t532;
+  const T t534 = t533 * prepared11;
+  const T t535 = t517 - t514 - t520 - t522 - t525 + t530 + t534;
+  const T t536 = T(0.015625) * t535;
+  const T t537 = t423 * t423;
+  const T t538 = t537 * t137;
+  const T t539 = t433 * t433;
+  const T t540 = t405 * t539;
+  const T t541 = t536 + t538 - t540;
+  singular = ::mechgen::either(singular, t541 == T(0));
+  const T t542 = t511 / t541;
+  const T t543 = t433 * t542;
+  const T t544 = t407 + t543;
+  const T t545 = t139 * t544;
+  const T t546 = t423 * t542;
+  const T t547 = t369 * t138;
+  const T t548 = t547 * k31;
+  const T t549 = t545 - t546 - t548;
+  const T t550 = k0 * t549;
+  const T t551 = t544 * T(0.000102996826171875);
+  const T t552 = T(0.000102996826171875) * t542;
+  const T t553 = t409 * t542;
+  const T t554 = t544 * t105;
+  const T t555 = t293 * k37;
+  const T t556 = t549 * t107;
+  const T t557 = t556 * T(64);
+  const T t558 = t553 - t554 - t555 - t557;
+  const T t559 = t558 * prepared11;
+  const T t560 = t77 * t559;
+  const T t561 = t549 * t116;
+  const T t562 = t357 * k38;
+  const T t563 = t413 * t542;
+  const T t564 = k19 * t563;
+  const T t565 = t114 * t544;
+  const T t566 = k9 * t565;
+  const T t567 = t561 + t562 + t564 + t566;
+  const T t568 = t567 * prepared11;
+  const T t569 = t568 - prepared18;
+  const T t570 = t569 * t72;
+  const T t571 = t544 * t97;
+  const T t572 = k39 * t303;
+  const T t573 = t84 * t549;
+  const T t574 = t573 * k31;
+  const T t575 = t418 * t542;
+  const T t576 = T(8) * t575;
+  const T t577 = t571 + t572 - t574 - t576;
+  const T t578 = prepared11 * t577;
+  const T t579 = t38 * t578;
+  const T t580 = k1 * t579;
+  const T t581 = t560 - t570 + t580;
+  const T t582 = t68 * T(0.140625);
+  const T t583 = t32 * t103;
+  const T t584 = t160 * t19;
+  const T t585 = t584 * k3;
+  const T t586 = k40 * t78;
+  const T t587 = t583 - t585 - t586;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t587, t582));
+  const T t588 = T(1) / t587;
+  const T t589 = t581 * t588;
+  const T t590 = t589 * T(-0.0010986328125);
+  const T t591 = t569 * t112;
+  const T t592 = t95 * t578;
+  const T t593 = k41 * t592;
+  const T t594 = t103 * t559;
+  const T t595 = t594 * k10;
+  const T t596 = t591 + t593 - t595;
+  const T t597 = t596 * t588;
+  const T t598 = t597 * T(0.0029296875);
+  const T t599 = t185 * t578;
+  const T t600 = k1 * t599;
+  const T t601 = t203 * t569;
+  const T t602 = t160 * t559;
+  const T t603 = k34 * t602;
+  const T t604 = t601 - t600 + t603;
+  const T t605 = t604 * t588;
+  const T t606 = t605 * T(0.0087890625);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t550, t551, t552, t590, t598, t606), singular)))) {
+    out[0] = t550;
+    out[1] = t551;
+    out[2] = t552;
+    out[3] = t590;
+    out[4] = t598;
+    out[5] = t606;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t550, t551, t552, t590, t598, t606));
+  ::mechgen::store_if_ok(status, out[0], t550);
+  ::mechgen::store_if_ok(status, out[1], t551);
+  ::mechgen::store_if_ok(status, out[2], t552);
+  ::mechgen::store_if_ok(status, out[3], t590);
+  ::mechgen::store_if_ok(status, out[4], t598);
+  ::mechgen::store_if_ok(status, out[5], t606);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (closed form) and velocity map. In closed form: no iteration.
+/// in:  th1 [rad], th2 [rad], th3 [rad], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], Q1, Q2, Q3
+/// out: th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_dynamics_joint_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_dynamics_joint_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 6>& out) noexcept {
+  (void)warm_start;
+  return forward_dynamics_joint(prepared, in, out);
+}
+
 }  // namespace mechgen::rotary_delta

@@ -205,4 +205,242 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   return forward_kinematics(p, in, out);
 }
 
+/// forward_kinematics's prepared form: the 6 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsPrepared : std::array<T, 6> {};
+
+namespace detail {
+
+/// initial_guess's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = p.L_a * p.L_a;
+  const T t2 = T(3) * t0;
+  const T t3 = T(1.5) * t0;
+  const T t4 = p.L_b * p.L_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2, t3, t4)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2, t3, t4));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics(const Params<T>& p, ForwardKinematicsPrepared<T>& prepared) noexcept {
+  ForwardKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics and its details again, reading prepare_forward_kinematics's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_kinematics_initial_guess(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T th3 = in[2];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T th2 = in[1];
+  const T th1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(th3);
+  const T t1 = t0 * prepared0;
+  const T t2 = t1 + prepared1;
+  const T t3 = cos(th2);
+  const T t4 = cos(th1);
+  const T t5 = t3 - t4;
+  const T t6 = t5 * prepared1;
+  const T t7 = t6 * prepared0;
+  const T t8 = sin(th2);
+  const T t9 = t8 * t8;
+  const T t10 = t3 * t3;
+  const T t11 = sin(th1);
+  const T t12 = t11 * t11;
+  const T t13 = t4 * t4;
+  const T t14 = t12 + t13;
+  const T t15 = t9 + t10 - t14;
+  const T t16 = t15 * prepared2;
+  const T t17 = t16 * T(0.5);
+  const T t18 = -t7 - t17;
+  const T t19 = t2 * t18;
+  const T t20 = t0 - t4;
+  const T t21 = t20 * prepared1;
+  const T t22 = prepared0 * t21;
+  const T t23 = t0 * t0;
+  const T t24 = sin(th3);
+  const T t25 = t24 * t24;
+  const T t26 = t14 - t23 - t25;
+  const T t27 = prepared2 * t26;
+  const T t28 = t27 * T(0.5);
+  const T t29 = t28 - t22;
+  const T t30 = t3 * prepared0;
+  const T t31 = t30 + prepared1;
+  const T t32 = t29 * t31;
+  const T t33 = t19 + t32;
+  const T t34 = prepared0 * t4;
+  const T t35 = t34 * T(2);
+  const T t36 = t30 + t35;
+  const T t37 = t36 + prepared3;
+  const T t38 = t2 * t37;
+  const T t39 = t38 * T(0.5);
+  const T t40 = t1 * T(0.5);
+  const T t41 = t34 + t40;
+  const T t42 = t41 + prepared4;
+  const T t43 = t42 * t31;
+  const T t44 = t39 + t43;
+  const ::mechgen::condition<T> singular_t44 = t44 == T(0);
+  singular = ::mechgen::either(singular, singular_t44);
+  const T t45 = T(1) / t44;
+  const T t46 = t33 * t45;
+  const T t47 = t42 * t18;
+  const T t48 = t29 * t37;
+  const T t49 = T(0.5) * t48;
+  const T t50 = t47 - t49;
+  const T t51 = t50 * t45;
+  const T t52 = t24 - t11;
+  const T t53 = t52 * prepared0;
+  const T t54 = t37 * t53;
+  const T t55 = t11 - t8;
+  const T t56 = t55 * prepared0;
+  const T t57 = t42 * t56;
+  const T t58 = t57 * T(2);
+  const T t59 = t54 + t58;
+  const T t60 = t59 * t45;
+  const T t61 = t51 * t60;
+  const T t62 = k0 * t61;
+  const T t63 = t11 * prepared0;
+  const T t64 = t46 - t34;
+  const T t65 = t64 - prepared1;
+  const T t66 = t53 * t31;
+  const T t67 = t2 * t56;
+  const T t68 = t66 - t67;
+  const T t69 = t68 * t45;
+  const T t70 = t65 * t69;
+  const T t71 = t62 + t63 - t70;
+  const T t72 = t60 * t60;
+  const T t73 = t69 * t69;
+  const T t74 = t73 * T(3);
+  const T t75 = t72 + t74;
+  const T t76 = t75 + T(3);
+  const T t77 = T(1) / t76;
+  const T t78 = t71 * t77;
+  const T t79 = t78 * k1;
+  const T t80 = t51 * t51;
+  const T t81 = k2 * t80;
+  const T t82 = t12 * prepared2;
+  const T t83 = t65 * t65;
+  const T t84 = t81 + t82 + t83;
+  const T t85 = t84 - prepared5;
+  const T t86 = t85 * t77;
+  const T t87 = t78 * t78;
+  const T t88 = t87 * T(3);
+  const T t89 = t88 - t86;
+  const T t90 = sqrt(t89);
+  const T t91 = t79 + t90;
+  const T t92 = t91 * t69;
+  const T t93 = t92 * k1;
+  const T t94 = t46 + t93;
+  const T t95 = t91 * t60;
+  const T t96 = k3 * t95;
+  const T t97 = t96 - t51;
+  const T t98 = t97 * k4;
+  const T t99 = -t79 - t90;
+  const T t100 = t99 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t94, t98, t100), singular)))) {
+    u[0] = t94;
+    u[1] = t98;
+    u[2] = t100;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t89 >= T(0)), singular_t44));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t94, t98, t100));
+  ::mechgen::store_if_ok(status, u[0], t94);
+  ::mechgen::store_if_ok(status, u[1], t98);
+  ::mechgen::store_if_ok(status, u[2], t100);
+  return status;
+}
+
+/// What forward_kinematics computes once x, y, z are known.
+template <typename T>
+inline Status forward_kinematics_finish(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& u,
+                         std::array<T, 3>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  const T z = u[2];
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates. In closed form: no iteration.
+/// in:  th1 [rad], th2 [rad], th3 [rad]
+/// out: x [m], y [m], z [m] (written only on Status::ok)
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_kinematics_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 3>& out) noexcept {
+  (void)warm_start;
+  return forward_kinematics(prepared, in, out);
+}
+
 }  // namespace mechgen::rotary_delta

@@ -214,4 +214,242 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_velocity's prepared form: the 4 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardVelocityPrepared : std::array<T, 4> {};
+
+namespace detail {
+
+/// body's 4 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = k0 * t0;
+  const T t2 = T(4) * t0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_velocity(const Params<T>& p, ForwardVelocityPrepared<T>& prepared) noexcept {
+  ForwardVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_velocity and its details again, reading prepare_forward_velocity's values instead of Params.
+
+/// The task rates that given actuated rates produce at a pose.
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s]
+/// out: x_d [m/s], y_d [m/s], z_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_velocity(const ForwardVelocityPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th2 = in[1];
+  const T y = in[4];
+  const T prepared2 = prepared[2];
+  const T z = in[5];
+  const T th1 = in[0];
+  const T th3_d = in[8];
+  const T th3 = in[2];
+  const T prepared3 = prepared[3];
+  const T x = in[3];
+  const T th2_d = in[7];
+  const T prepared1 = prepared[1];
+  const T th1_d = in[6];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k2 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k6 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k7 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k8 = ::mechgen::constant<T>(-12.316805742712017, -12.316806f);  // (-64/9*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(-2.6666666666666665, -2.6666667f);  // -8/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(th2);
+  const T t1 = t0 + k1;
+  const T t2 = prepared0 * t1;
+  const T t3 = t0 - T(1);
+  const T t4 = prepared0 * t3;
+  const T t5 = t4 * k1;
+  const T t6 = k2 * y;
+  const T t7 = t2 + t5 - t6;
+  const T t8 = t7 + prepared2;
+  const T t9 = sin(th1);
+  const T t10 = t9 * prepared0;
+  const T t11 = z + t10;
+  const T t12 = t8 * t11;
+  const T t13 = k0 * t12;
+  const T t14 = sin(th2);
+  const T t15 = t14 * prepared0;
+  const T t16 = z + t15;
+  const T t17 = t16 * y;
+  const T t18 = t13 + t17;
+  const T t19 = cos(th3);
+  const T t20 = sin(th3);
+  const T t21 = t20 * prepared0;
+  const T t22 = z + t21;
+  const T t23 = t19 * t22 * prepared0;
+  const T t24 = t19 - T(1);
+  const T t25 = prepared0 * t24;
+  const T t26 = t19 + k1;
+  const T t27 = prepared0 * t26;
+  const T t28 = t27 * T(3);
+  const T t29 = k3 * y;
+  const T t30 = t25 + t28 + t29;
+  const T t31 = t30 + prepared3;
+  const T t32 = t31 * t21;
+  const T t33 = T(0.1875) * t32;
+  const T t34 = T(8) * x;
+  const T t35 = t25 * T(3);
+  const T t36 = t19 + T(3);
+  const T t37 = t36 * prepared0;
+  const T t38 = t34 + t35 + t37;
+  const T t39 = prepared3 + t38;
+  const T t40 = t39 * t21;
+  const T t41 = t40 * T(0.0625);
+  const T t42 = t23 - t33 - t41;
+  const T t43 = th3_d * t42;
+  const T t44 = t18 * t43;
+  const T t45 = t22 * y;
+  const T t46 = t11 * t31;
+  const T t47 = k4 * t46;
+  const T t48 = t45 - t47;
+  const T t49 = t0 * t16 * prepared0;
+  const T t50 = t8 * t15;
+  const T t51 = t50 * T(0.5625);
+  const T t52 = k5 * x;
+  const T t53 = t0 + T(3);
+  const T t54 = t53 * prepared0;
+  const T t55 = t54 * k1;
+  const T t56 = t52 + t55 + t4;
+  const T t57 = t56 + prepared2;
+  const T t58 = t57 * t15;
+  const T t59 = T(0.1875) * t58;
+  const T t60 = t49 - t51 - t59;
+  const T t61 = t60 * th2_d;
+  const T t62 = t48 * t61;
+  const T t63 = t16 * t31;
+  const T t64 = t63 * k1;
+  const T t65 = t8 * t22;
+  const T t66 = t64 + t65;
+  const T t67 = cos(th1);
+  const T t68 = t11 * t67;
+  const T t69 = prepared0 * t67;
+  const T t70 = t69 - x;
+  const T t71 = t70 + prepared1;
+  const T t72 = t9 * t71;
+  const T t73 = t68 - t72;
+  const T t74 = t73 * prepared0;
+  const T t75 = t74 * th1_d;
+  const T t76 = t66 * t75;
+  const T t77 = t76 * k0;
+  const T t78 = t44 - t62 - t77;
+  const T t79 = t31 * t31;
+  const T t80 = t39 * t39;
+  const T t81 = t80 * k1;
+  const T t82 = t22 * t22;
+  const T t83 = k6 * t82;
+  const T t84 = t79 + t81 + t83;
+  const T t85 = t8 * t8;
+  const T t86 = t57 * t57;
+  const T t87 = t86 * k1;
+  const T t88 = t16 * t16;
+  const T t89 = t88 * k7;
+  const T t90 = t85 + t87 + t89;
+  const T t91 = y * y;
+  const T t92 = t71 * t71;
+  const T t93 = t11 * t11;
+  const T t94 = t91 + t92 + t93;
+  const T t95 = t84 * t90 * t94;
+  const T t96 = t95 * T(3);
+  const T t97 = t8 * t39;
+  const T t98 = t57 * t31;
+  const T t99 = t97 + t98;
+  const T t100 = t99 * t11;
+  const T t101 = t66 * t71;
+  const T t102 = T(8) * t101;
+  const T t103 = t39 * t16;
+  const T t104 = t57 * t22;
+  const T t105 = t104 * T(3);
+  const T t106 = t103 - t105;
+  const T t107 = y * t106;
+  const T t108 = k2 * t107;
+  const T t109 = t100 + t102 + t108;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t109, t96));
+  const T t110 = T(1) / t109;
+  const T t111 = t78 * t110;
+  const T t112 = t111 * k8;
+  const T t113 = t22 * t71;
+  const T t114 = T(8) * t113;
+  const T t115 = t39 * t11;
+  const T t116 = t114 + t115;
+  const T t117 = t116 * t61;
+  const T t118 = t57 * t11;
+  const T t119 = T(0.375) * t118;
+  const T t120 = t16 * t71;
+  const T t121 = t119 + t120;
+  const T t122 = t121 * t43;
+  const T t123 = t122 * T(8);
+  const T t124 = t106 * t75;
+  const T t125 = t117 - t123 - t124;
+  const T t126 = t125 * t110;
+  const T t127 = k2 * t126;
+  const T t128 = t31 * t71;
+  const T t129 = t39 * y;
+  const T t130 = t129 * k9;
+  const T t131 = t128 + t130;
+  const T t132 = t131 * t61;
+  const T t133 = t99 * t75;
+  const T t134 = T(0.375) * t133;
+  const T t135 = t57 * y;
+  const T t136 = k9 * t135;
+  const T t137 = t8 * t71;
+  const T t138 = t137 - t136;
+  const T t139 = t138 * t43;
+  const T t140 = T(3) * t139;
+  const T t141 = t132 + t134 + t140;
+  const T t142 = t141 * t110;
+  const T t143 = t142 * k10;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t112, t127, t143), singular)))) {
+    out[0] = t112;
+    out[1] = t127;
+    out[2] = t143;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t112, t127, t143));
+  ::mechgen::store_if_ok(status, out[0], t112);
+  ::mechgen::store_if_ok(status, out[1], t127);
+  ::mechgen::store_if_ok(status, out[2], t143);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

@@ -350,4 +350,387 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// inverse_acceleration's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseAccelerationPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = p.L_a * p.L_a;
+  const T t2 = p.L_b * p.L_b;
+  const T t3 = t2 - t1;
+  const T t4 = k0 * t0;
+  const T t5 = t0 * T(0.5);
+  const T t6 = T(4) * t0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t3, t4, t5, t6)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t3;
+    prepared[4] = t4;
+    prepared[5] = t5;
+    prepared[6] = t6;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t3, t4, t5, t6));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t3);
+  ::mechgen::store_if_ok(status, prepared[4], t4);
+  ::mechgen::store_if_ok(status, prepared[5], t5);
+  ::mechgen::store_if_ok(status, prepared[6], t6);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_acceleration(const Params<T>& p, InverseAccelerationPrepared<T>& prepared) noexcept {
+  InverseAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_acceleration and its details again, reading prepare_inverse_acceleration's values instead of Params.
+
+/// The actuated accelerations that produce given task accelerations at a pose and rate.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_acceleration(const InverseAccelerationPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T z_dd = in[8];
+  const T z = in[2];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T x = in[0];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  const T x_dd = in[6];
+  const T x_d = in[3];
+  const T y_d = in[4];
+  const T z_d = in[5];
+  const T y_dd = in[7];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k2 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.10825317547305482, 0.10825317f);  // (1/16*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z * prepared0;
+  const T t1 = T(2) * t0;
+  const T t2 = prepared1 - x;
+  const T t3 = t2 * prepared0;
+  const T t4 = t3 * T(2);
+  const T t5 = atan2(t1, t4);
+  const T t6 = y * y;
+  const T t7 = x - prepared1;
+  const T t8 = t7 * t7;
+  const T t9 = z * z;
+  const T t10 = t8 + t9;
+  const T t11 = t6 + t10;
+  const T t12 = t11 - prepared3;
+  const T t13 = t10 * prepared2;
+  const T t14 = sqrt(t13);
+  const ::mechgen::condition<T> singular_t14 = t14 == T(0);
+  singular = ::mechgen::either(singular, singular_t14);
+  const T t15 = t12 / t14;
+  const T t16 = t15 * T(-0.5);
+  const T t17 = acos(t16);
+  const T t18 = t5 + t17;
+  const T t19 = sin(t18);
+  const T t20 = t19 * prepared0;
+  const T t21 = z + t20;
+  const T t22 = z_dd * t21;
+  const T t23 = cos(t18);
+  const T t24 = t23 * prepared0;
+  const T t25 = t24 - x;
+  const T t26 = t25 + prepared1;
+  const T t27 = x_dd * t26;
+  const T t28 = y_d * y;
+  const T t29 = t26 * x_d;
+  const T t30 = z_d * t21;
+  const T t31 = t28 - t29 + t30;
+  const T t32 = t21 * t23;
+  const T t33 = t19 * t26;
+  const T t34 = t32 - t33;
+  const T t35 = t34 * prepared0;
+  const T t36 = t35 * t35;
+  const T t37 = t26 * t26;
+  const T t38 = t21 * t21;
+  const T t39 = t36 + t6 + t37 + t38;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t35, t39));
+  const T t40 = T(1) / t35;
+  const T t41 = t31 * t40;
+  const T t42 = t41 * t20;
+  const T t43 = x_d - t42;
+  const T t44 = x_d * t43;
+  const T t45 = t19 * t19;
+  const T t46 = t23 * t23;
+  const T t47 = t45 + t46;
+  const T t48 = prepared2 * t47;
+  const T t49 = t26 * t23;
+  const T t50 = t19 * t21;
+  const T t51 = t49 + t50;
+  const T t52 = t51 * prepared0;
+  const T t53 = t52 - t48;
+  const T t54 = t41 * t53;
+  const T t55 = t19 * x_d;
+  const T t56 = z_d * t23;
+  const T t57 = t55 + t56;
+  const T t58 = t57 * prepared0;
+  const T t59 = t54 + t58;
+  const T t60 = t59 * t41;
+  const T t61 = y_dd * y;
+  const T t62 = t41 * t24;
+  const T t63 = z_d - t62;
+  const T t64 = z_d * t63;
+  const T t65 = y_d * y_d;
+  const T t66 = t22 - t27 + t44 - t60 + t61 + t64 + t65;
+  const T t67 = t66 * t40;
+  const T t68 = -t67;
+  const T t69 = y - prepared4;
+  const T t70 = t69 * t69;
+  const T t71 = prepared5 + x;
+  const T t72 = t71 * t71;
+  const T t73 = t9 + t72;
+  const T t74 = t70 + t73;
+  const T t75 = t74 - prepared3;
+  const T t76 = t71 * prepared0;
+  const T t77 = t69 * prepared0;
+  const T t78 = t77 * k0;
+  const T t79 = t76 - t78;
+  const T t80 = t79 * t79;
+  const T t81 = T(0.25) * t80;
+  const T t82 = t9 * prepared2;
+  const T t83 = t81 + t82;
+  const T t84 = sqrt(t83);
+  const ::mechgen::condition<T> singular_t84 = t84 == T(0);
+  singular = ::mechgen::either(singular, singular_t84);
+  const T t85 = t75 / t84;
+  const T t86 = t85 * T(-0.5);
+  const T t87 = acos(t86);
+  const T t88 = atan2(t1, t79);
+  const T t89 = t87 + t88;
+  const T t90 = sin(t89);
+  const T t91 = t90 * prepared0;
+  const T t92 = z + t91;
+  const T t93 = z_dd * t92;
+  const T t94 = x_d * t91;
+  const T t95 = t92 * t91;
+  const T t96 = T(8) * x;
+  const T t97 = cos(t89);
+  const T t98 = T(3) + t97;
+  const T t99 = t98 * prepared0;
+  const T t100 = t97 - T(1);
+  const T t101 = t100 * prepared0;
+  const T t102 = t101 * T(3);
+  const T t103 = t96 + t99 + t102;
+  const T t104 = prepared6 + t103;
+  const T t105 = prepared0 * t97;
+  const T t106 = t104 * t105;
+  const T t107 = t106 * T(0.0625);
+  const T t108 = k1 + t97;
+  const T t109 = t108 * prepared0;
+  const T t110 = T(3) * t109;
+  const T t111 = k2 * y;
+  const T t112 = t101 + t110 - t111;
+  const T t113 = prepared6 + t112;
+  const T t114 = t113 * t105;
+  const T t115 = T(0.1875) * t114;
+  const T t116 = t90 * t90;
+  const T t117 = t97 * t97;
+  const T t118 = t116 + t117;
+  const T t119 = prepared2 * t118;
+  const T t120 = t119 - t95 - t107 - t115;
+  const T t121 = t104 * x_d;
+  const T t122 = y_d * t113;
+  const T t123 = t122 * k0;
+  const T t124 = z_d * t92;
+  const T t125 = t124 * T(8);
+  const T t126 = t121 - t123 + t125;
+  const T t127 = t104 * t104;
+  const T t128 = T(0.015625) * t127;
+  const T t129 = t92 * t105;
+  const T t130 = t104 * t91;
+  const T t131 = t130 * T(0.0625);
+  const T t132 = t113 * t91;
+  const T t133 = T(0.1875) * t132;
+  const T t134 = t129 - t131 - t133;
+  const T t135 = t134 * t134;
+  const T t136 = t92 * t92;
+  const T t137 = t113 * t113;
+  const T t138 = T(0.046875) * t137;
+  const T t139 = t128 + t135 + t136 + t138;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t134, t139));
+  const T t140 = T(1) / t134;
+  const T t141 = t126 * t140;
+  const T t142 = t120 * t141;
+  const T t143 = t142 * T(0.25);
+  const T t144 = z_d * t105;
+  const T t145 = t144 * T(2);
+  const T t146 = y_d * t91;
+  const T t147 = t146 * k0;
+  const T t148 = t94 + t143 - t145 - t147;
+  const T t149 = t148 * t141;
+  const T t150 = t149 * T(0.0625);
+  const T t151 = t141 * t105;
+  const T t152 = T(0.125) * t151;
+  const T t153 = z_d - t152;
+  const T t154 = z_d * t153;
+  const T t155 = t104 * x_dd;
+  const T t156 = T(0.125) * t155;
+  const T t157 = t141 * t91;
+  const T t158 = t157 * T(0.0625);
+  const T t159 = t158 + x_d;
+  const T t160 = t159 * x_d;
+  const T t161 = k3 * t157;
+  const T t162 = y_d - t161;
+  const T t163 = y_d * t162;
+  const T t164 = y_dd * t113;
+  const T t165 = t164 * k4;
+  const T t166 = t93 + t150 + t154 + t156 + t160 + t163 - t165;
+  const T t167 = t166 * t140;
+  const T t168 = -t167;
+  const T t169 = prepared4 + y;
+  const T t170 = t169 * prepared0;
+  const T t171 = k0 * t170;
+  const T t172 = t76 + t171;
+  const T t173 = atan2(t1, t172);
+  const T t174 = t169 * t169;
+  const T t175 = t174 + t73;
+  const T t176 = t175 - prepared3;
+  const T t177 = T(4) * t82;
+  const T t178 = t172 * t172;
+  const T t179 = t177 + t178;
+  const T t180 = sqrt(t179);
+  const ::mechgen::condition<T> singular_t180 = t180 == T(0);
+  singular = ::mechgen::either(singular, singular_t180);
+  const T t181 = t176 / t180;
+  const T t182 = -t181;
+  const T t183 = acos(t182);
+  const T t184 = t173 + t183;
+  const T t185 = cos(t184);
+  const T t186 = t185 + k1;
+  const T t187 = t186 * prepared0;
+  const T t188 = T(3) * t187;
+  const T t189 = t185 - T(1);
+  const T t190 = prepared0 * t189;
+  const T t191 = t188 + t190 + t111;
+  const T t192 = prepared6 + t191;
+  const T t193 = t192 * y_d;
+  const T t194 = t185 + T(3);
+  const T t195 = t194 * prepared0;
+  const T t196 = T(3) * t190;
+  const T t197 = t96 + t195 + t196;
+  const T t198 = prepared6 + t197;
+  const T t199 = t198 * x_d;
+  const T t200 = t199 * k5;
+  const T t201 = sin(t184);
+  const T t202 = prepared0 * t201;
+  const T t203 = z + t202;
+  const T t204 = t203 * z_d;
+  const T t205 = k2 * t204;
+  const T t206 = t193 + t200 + t205;
+  const T t207 = t203 * t203;
+  const T t208 = t192 * t192;
+  const T t209 = T(0.046875) * t208;
+  const T t210 = t198 * t202;
+  const T t211 = t210 * T(0.0625);
+  const T t212 = t185 * prepared0;
+  const T t213 = t203 * t212;
+  const T t214 = t192 * t202;
+  const T t215 = T(0.1875) * t214;
+  const T t216 = t213 - t211 - t215;
+  const T t217 = t216 * t216;
+  const T t218 = t198 * t198;
+  const T t219 = T(0.015625) * t218;
+  const T t220 = t207 + t209 + t217 + t219;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t216, t220));
+  const T t221 = T(1) / t216;
+  const T t222 = t206 * t221;
+  const T t223 = t222 * t212;
+  const T t224 = t223 * k4;
+  const T t225 = z_d - t224;
+  const T t226 = z_d * t225;
+  const T t227 = t198 * x_dd;
+  const T t228 = T(0.125) * t227;
+  const T t229 = t222 * t202;
+  const T t230 = T(0.1875) * t229;
+  const T t231 = y_d + t230;
+  const T t232 = t231 * y_d;
+  const T t233 = t192 * y_dd;
+  const T t234 = t233 * k4;
+  const T t235 = y_d * t202;
+  const T t236 = t198 * t212;
+  const T t237 = t236 * T(0.0625);
+  const T t238 = t203 * t202;
+  const T t239 = t192 * t212;
+  const T t240 = T(0.1875) * t239;
+  const T t241 = t185 * t185;
+  const T t242 = t201 * t201;
+  const T t243 = t241 + t242;
+  const T t244 = t243 * prepared2;
+  const T t245 = t244 - t237 - t238 - t240;
+  const T t246 = t245 * t222;
+  const T t247 = T(0.25) * t246;
+  const T t248 = x_d * t202;
+  const T t249 = k5 * t248;
+  const T t250 = z_d * t212;
+  const T t251 = k6 * t250;
+  const T t252 = t235 + t247 + t249 - t251;
+  const T t253 = t252 * t222;
+  const T t254 = T(0.1875) * t253;
+  const T t255 = k3 * t229;
+  const T t256 = x_d + t255;
+  const T t257 = x_d * t256;
+  const T t258 = t203 * z_dd;
+  const T t259 = t226 + t228 + t232 + t234 + t254 + t257 + t258;
+  const T t260 = t259 * t221;
+  const T t261 = -t260;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t68, t168, t261), singular)))) {
+    out[0] = t68;
+    out[1] = t168;
+    out[2] = t261;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t13 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t16 >= T(-1) && t16 <= T(1)), singular_t14));
+  outside = ::mechgen::either(outside, !(t83 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t86 >= T(-1) && t86 <= T(1)), singular_t84));
+  outside = ::mechgen::either(outside, !(t179 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t182 >= T(-1) && t182 <= T(1)), singular_t180));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t68, t168, t261));
+  ::mechgen::store_if_ok(status, out[0], t68);
+  ::mechgen::store_if_ok(status, out[1], t168);
+  ::mechgen::store_if_ok(status, out[2], t261);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

@@ -442,4 +442,496 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_dynamics's prepared form: the 12 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsPrepared : std::array<T, 12> {};
+
+namespace detail {
+
+/// body's 12 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = T(4) * t0;
+  const T t2 = k0 * t0;
+  const T t3 = p.m_f * T(3);
+  const T t4 = p.m_p + t3;
+  const T t5 = p.m_p * p.g;
+  const T t6 = t5 * k1;
+  const T t7 = p.m_f * p.g;
+  const T t8 = t6 + t7;
+  const T t9 = t8 * T(3);
+  const T t10 = p.d_a * p.d_a;
+  const T t11 = t10 * p.m_a;
+  const T t12 = t11 - p.I_a;
+  const T t13 = p.L_a * p.L_a;
+  const T t14 = p.m_f * p.L_a;
+  const T t15 = p.d_a * p.m_a;
+  const T t16 = t14 + t15;
+  const T t17 = p.g * t16;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2, p.m_f, t4, t9, t10, p.m_a, t12, t13, t17)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = p.m_f;
+    prepared[5] = t4;
+    prepared[6] = t9;
+    prepared[7] = t10;
+    prepared[8] = p.m_a;
+    prepared[9] = t12;
+    prepared[10] = t13;
+    prepared[11] = t17;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2, p.m_f, t4, t9, t10, p.m_a, t12, t13, t17));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_f);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t9);
+  ::mechgen::store_if_ok(status, prepared[7], t10);
+  ::mechgen::store_if_ok(status, prepared[8], p.m_a);
+  ::mechgen::store_if_ok(status, prepared[9], t12);
+  ::mechgen::store_if_ok(status, prepared[10], t13);
+  ::mechgen::store_if_ok(status, prepared[11], t17);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics(const Params<T>& p, InverseDynamicsPrepared<T>& prepared) noexcept {
+  InverseDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics and its details again, reading prepare_inverse_dynamics's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ along a consistent motion (full state).
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics(const InverseDynamicsPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+  const T z = in[5];
+  const T th1 = in[0];
+  const T prepared0 = prepared[0];
+  const T x = in[3];
+  const T prepared1 = prepared[1];
+  const T th2 = in[1];
+  const T th3 = in[2];
+  const T y = in[4];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T x_dd = in[15];
+  const T prepared5 = prepared[5];
+  const T y_dd = in[16];
+  const T prepared6 = prepared[6];
+  const T z_dd = in[17];
+  const T th1_dd = in[12];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared4 = prepared[4];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared11 = prepared[11];
+  const T th2_d = in[7];
+  const T th2_dd = in[13];
+  const T th3_d = in[8];
+  const T th3_dd = in[14];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(5.196152422706632, 5.196152f);  // (3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k5 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k7 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k8 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k10 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k11 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(56.888888888888886, 56.88889f);  // 512/9
+  const T k13 = ::mechgen::constant<T>(-0.16666666666666666, -0.16666667f);  // -1/6
+  const T k14 = ::mechgen::constant<T>(-1.3333333333333333, -1.3333334f);  // -4/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = t0 * prepared0;
+  const T t2 = z + t1;
+  const T t3 = cos(th1);
+  const T t4 = t2 * t3;
+  const T t5 = prepared0 * t3;
+  const T t6 = t5 - x;
+  const T t7 = t6 + prepared1;
+  const T t8 = t0 * t7;
+  const T t9 = t4 - t8;
+  const T t10 = t9 * prepared0;
+  const T t11 = sin(th2);
+  const T t12 = t11 * prepared0;
+  const T t13 = z + t12;
+  const T t14 = cos(th3);
+  const T t15 = t14 - T(1);
+  const T t16 = prepared0 * t15;
+  const T t17 = t14 + k0;
+  const T t18 = prepared0 * t17;
+  const T t19 = t18 * T(3);
+  const T t20 = k1 * y;
+  const T t21 = t16 + t19 + t20;
+  const T t22 = t21 + prepared2;
+  const T t23 = t13 * t22;
+  const T t24 = t23 * k0;
+  const T t25 = cos(th2);
+  const T t26 = t25 + k0;
+  const T t27 = prepared0 * t26;
+  const T t28 = t25 - T(1);
+  const T t29 = prepared0 * t28;
+  const T t30 = t29 * k0;
+  const T t31 = k2 * y;
+  const T t32 = t27 + t30 - t31;
+  const T t33 = t32 + prepared3;
+  const T t34 = sin(th3);
+  const T t35 = t34 * prepared0;
+  const T t36 = z + t35;
+  const T t37 = t33 * t36;
+  const T t38 = t24 + t37;
+  const T t39 = x_dd * prepared5;
+  const T t40 = t38 * t39;
+  const T t41 = t40 * k3;
+  const T t42 = T(8) * x;
+  const T t43 = t16 * T(3);
+  const T t44 = t14 + T(3);
+  const T t45 = t44 * prepared0;
+  const T t46 = t42 + t43 + t45;
+  const T t47 = prepared2 + t46;
+  const T t48 = t47 * t13;
+  const T t49 = k4 * x;
+  const T t50 = t25 + T(3);
+  const T t51 = t50 * prepared0;
+  const T t52 = t51 * k0;
+  const T t53 = t49 + t52 + t29;
+  const T t54 = t53 + prepared3;
+  const T t55 = t54 * t36;
+  const T t56 = t55 * T(3);
+  const T t57 = t48 - t56;
+  const T t58 = prepared5 * y_dd;
+  const T t59 = t57 * t58;
+  const T t60 = t33 * t47;
+  const T t61 = t54 * t22;
+  const T t62 = t60 + t61;
+  const T t63 = z_dd * prepared5;
+  const T t64 = prepared6 + t63;
+  const T t65 = t62 * t64;
+  const T t66 = k5 * t65;
+  const T t67 = t59 - t41 + t66;
+  const T t68 = t22 * t22;
+  const T t69 = t47 * t47;
+  const T t70 = t69 * k0;
+  const T t71 = t36 * t36;
+  const T t72 = k6 * t71;
+  const T t73 = t68 + t70 + t72;
+  const T t74 = t33 * t33;
+  const T t75 = t54 * t54;
+  const T t76 = t75 * k0;
+  const T t77 = t13 * t13;
+  const T t78 = t77 * k7;
+  const T t79 = t74 + t76 + t78;
+  const T t80 = y * y;
+  const T t81 = t7 * t7;
+  const T t82 = t2 * t2;
+  const T t83 = t80 + t81 + t82;
+  const T t84 = t73 * t79 * t83;
+  const T t85 = t84 * T(0.140625);
+  const T t86 = t36 * y;
+  const T t87 = t2 * t22;
+  const T t88 = k8 * t87;
+  const T t89 = t86 - t88;
+  const T t90 = t54 * t89;
+  const T t91 = t33 * t2;
+  const T t92 = k5 * t91;
+  const T t93 = t13 * y;
+  const T t94 = t92 + t93;
+  const T t95 = t94 * t47;
+  const T t96 = t95 * k0;
+  const T t97 = t38 * t7;
+  const T t98 = k9 * t97;
+  const T t99 = t90 - t96 - t98;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t99, t85));
+  const T t100 = T(1) / t99;
+  const T t101 = t67 * t100;
+  const T t102 = t10 * t101;
+  const T t103 = k0 * t102;
+  const T t104 = t0 * t0;
+  const T t105 = t3 * t3;
+  const T t106 = t104 + t105;
+  const T t107 = t106 * t106;
+  const T t108 = t107 * prepared9;
+  const T t109 = prepared10 * t106;
+  const T t110 = t109 * prepared4;
+  const T t111 = prepared7 * t106;
+  const T t112 = t111 * prepared8;
+  const T t113 = t108 - t110 - t112;
+  const T t114 = th1_dd * t113;
+  const T t115 = prepared11 * t3;
+  const T t116 = t103 - t114 - t115;
+  const T t117 = th2_d * t25;
+  const T t118 = t11 * t117;
+  const T t119 = k10 * t118;
+  const T t120 = th2_d * t11;
+  const T t121 = t26 * t120;
+  const T t122 = t28 * t120;
+  const T t123 = t122 * k0;
+  const T t124 = t121 - t119 + t123;
+  const T t125 = t26 * t117;
+  const T t126 = t28 * t117;
+  const T t127 = t126 * k0;
+  const T t128 = t25 * t25;
+  const T t129 = th2_d * t128;
+  const T t130 = k10 * t129;
+  const T t131 = t125 + t127 - t130;
+  const T t132 = prepared9 * t124 * t131;
+  const T t133 = t132 * T(0.10546875);
+  const T t134 = t11 * t11;
+  const T t135 = t134 + t128;
+  const T t136 = t118 * T(4);
+  const T t137 = t122 * T(3);
+  const T t138 = t50 * t120;
+  const T t139 = t137 - t136 + t138;
+  const T t140 = prepared9 * t139;
+  const T t141 = t135 * t140;
+  const T t142 = k10 * t141;
+  const T t143 = t25 * t28;
+  const T t144 = t25 * t50;
+  const T t145 = k0 * t144;
+  const T t146 = k10 * t134;
+  const T t147 = t143 + t145 + t146;
+  const T t148 = t147 * t140;
+  const T t149 = t148 * k0;
+  const T t150 = t25 * t11;
+  const T t151 = k10 * t150;
+  const T t152 = t11 * t28;
+  const T t153 = t50 * t11;
+  const T t154 = t153 * k0;
+  const T t155 = t152 - t151 + t154;
+  const T t156 = th2_d * t135;
+  const T t157 = t155 * prepared9 * t156;
+  const T t158 = t157 * T(4);
+  const T t159 = T(4) * t128;
+  const T t160 = t25 * t26;
+  const T t161 = t160 * T(3);
+  const T t162 = t143 - t159 + t161;
+  const T t163 = t162 * t124;
+  const T t164 = T(4) * t150;
+  const T t165 = t11 * t26;
+  const T t166 = t165 * T(3);
+  const T t167 = t152 - t164 + t166;
+  const T t168 = t167 * t131;
+  const T t169 = t50 * t117;
+  const T t170 = t169 * k0;
+  const T t171 = t134 * th2_d;
+  const T t172 = k10 * t171;
+  const T t173 = t126 + t170 + t172;
+  const T t174 = t155 * t173;
+  const T t175 = t163 + t168 - t174;
+  const T t176 = t175 * prepared9;
+  const T t177 = t142 + t149 + t158 - t176;
+  const T t178 = th2_d * t177;
+  const T t179 = t178 * T(0.03515625);
+  const T t180 = t147 * t147;
+  const T t181 = prepared9 * t180;
+  const T t182 = t181 * T(0.03515625);
+  const T t183 = t135 * prepared7;
+  const T t184 = t183 * prepared8;
+  const T t185 = t167 * t167;
+  const T t186 = prepared9 * t185;
+  const T t187 = T(0.01171875) * t186;
+  const T t188 = t135 * t135;
+  const T t189 = prepared9 * t188;
+  const T t190 = t189 * T(0.5625);
+  const T t191 = t135 * prepared10;
+  const T t192 = t191 * prepared4;
+  const T t193 = prepared9 * t135 * t147;
+  const T t194 = t193 * T(0.28125);
+  const T t195 = t184 - t182 - t187 - t190 + t192 - t194;
+  const T t196 = th2_dd * t195;
+  const T t197 = t25 * t13 * prepared0;
+  const T t198 = t33 * t12;
+  const T t199 = t198 * T(0.5625);
+  const T t200 = t54 * t12;
+  const T t201 = T(0.1875) * t200;
+  const T t202 = t197 - t199 - t201;
+  const T t203 = t89 * t39;
+  const T t204 = t22 * t7;
+  const T t205 = t47 * y;
+  const T t206 = t205 * k11;
+  const T t207 = t204 + t206;
+  const T t208 = t207 * t64;
+  const T t209 = t208 * k8;
+  const T t210 = t36 * t7;
+  const T t211 = T(8) * t210;
+  const T t212 = t47 * t2;
+  const T t213 = t211 + t212;
+  const T t214 = t213 * t58;
+  const T t215 = T(0.125) * t214;
+  const T t216 = t203 - t209 + t215;
+  const T t217 = t216 * t100;
+  const T t218 = t202 * t217;
+  const T t219 = k4 * t218;
+  const T t220 = t173 * t140;
+  const T t221 = T(0.01171875) * t220;
+  const T t222 = t156 * t140;
+  const T t223 = t222 * T(0.046875);
+  const T t224 = t25 * prepared11;
+  const T t225 = t133 + t179 + t196 - t219 - t221 - t223 - t224;
+  const T t226 = t54 * y;
+  const T t227 = k11 * t226;
+  const T t228 = t33 * t7;
+  const T t229 = t228 - t227;
+  const T t230 = t229 * t64;
+  const T t231 = t230 * k5;
+  const T t232 = t54 * t2;
+  const T t233 = T(0.375) * t232;
+  const T t234 = t13 * t7;
+  const T t235 = t233 + t234;
+  const T t236 = y_dd * t235;
+  const T t237 = x_dd * t94;
+  const T t238 = t236 + t237;
+  const T t239 = t238 * prepared5;
+  const T t240 = t231 + t239;
+  const T t241 = t240 * t100;
+  const T t242 = t14 * t36 * prepared0;
+  const T t243 = t22 * t35;
+  const T t244 = T(0.1875) * t243;
+  const T t245 = t47 * t35;
+  const T t246 = t245 * T(0.0625);
+  const T t247 = t242 - t244 - t246;
+  const T t248 = t241 * t247;
+  const T t249 = k12 * t248;
+  const T t250 = t34 * t34;
+  const T t251 = t250 * th3_d;
+  const T t252 = t14 * th3_d;
+  const T t253 = t44 * t252;
+  const T t254 = t253 * T(0.25);
+  const T t255 = t15 * t252;
+  const T t256 = T(0.75) * t255;
+  const T t257 = t251 + t254 + t256;
+  const T t258 = t14 * t34;
+  const T t259 = k10 * t258;
+  const T t260 = t34 * t44;
+  const T t261 = t260 * k0;
+  const T t262 = t34 * t15;
+  const T t263 = t261 - t259 + t262;
+  const T t264 = t257 * t263;
+  const T t265 = t34 * t17;
+  const T t266 = T(3) * t265;
+  const T t267 = t258 * T(4);
+  const T t268 = t266 - t267 + t262;
+  const T t269 = t17 * t252;
+  const T t270 = T(0.75) * t269;
+  const T t271 = t14 * t14;
+  const T t272 = t271 * th3_d;
+  const T t273 = T(0.25) * t255;
+  const T t274 = t272 - t270 - t273;
+  const T t275 = t268 * t274;
+  const T t276 = t264 + t275;
+  const T t277 = prepared9 * t276;
+  const T t278 = t34 * th3_d;
+  const T t279 = t15 * t278;
+  const T t280 = t44 * t278;
+  const T t281 = t280 * k0;
+  const T t282 = t34 * t252;
+  const T t283 = k10 * t282;
+  const T t284 = t279 + t281 - t283;
+  const T t285 = t14 * t44;
+  const T t286 = t14 * t15;
+  const T t287 = t286 * T(3);
+  const T t288 = t250 * T(4);
+  const T t289 = t285 + t287 + t288;
+  const T t290 = t284 * t289;
+  const T t291 = t271 * T(4);
+  const T t292 = t14 * t17;
+  const T t293 = t292 * T(3);
+  const T t294 = t286 - t291 + t293;
+  const T t295 = T(4) * t282;
+  const T t296 = t17 * t278;
+  const T t297 = T(3) * t296;
+  const T t298 = t279 - t295 + t297;
+  const T t299 = t294 * t298;
+  const T t300 = t290 - t299;
+  const T t301 = prepared9 * t300;
+  const T t302 = t301 * T(0.25);
+  const T t303 = t271 + t250;
+  const T t304 = t303 * th3_d;
+  const T t305 = t304 * t263;
+  const T t306 = t303 * t284;
+  const T t307 = t305 + t306;
+  const T t308 = t307 * prepared9;
+  const T t309 = T(3) * t308;
+  const T t310 = t277 + t302 + t309;
+  const T t311 = t310 * th3_d;
+  const T t312 = t304 * prepared9 * t284;
+  const T t313 = t312 * T(3);
+  const T t314 = t268 * t268;
+  const T t315 = prepared9 * t314;
+  const T t316 = t315 * T(0.01171875);
+  const T t317 = t303 * prepared7;
+  const T t318 = t317 * prepared8;
+  const T t319 = prepared9 * t303 * t289;
+  const T t320 = T(0.09375) * t319;
+  const T t321 = t289 * t289;
+  const T t322 = prepared9 * t321;
+  const T t323 = T(0.00390625) * t322;
+  const T t324 = t303 * t303;
+  const T t325 = prepared9 * t324;
+  const T t326 = t325 * T(0.5625);
+  const T t327 = t303 * prepared10;
+  const T t328 = t327 * prepared4;
+  const T t329 = t318 - t316 - t320 - t323 - t326 + t328;
+  const T t330 = t329 * th3_dd;
+  const T t331 = t14 * prepared11;
+  const T t332 = t330 - t331;
+  const T t333 = k6 * t332;
+  const T t334 = t274 * t298;
+  const T t335 = t284 * t257;
+  const T t336 = t334 + t335;
+  const T t337 = prepared9 * t336;
+  const T t338 = t249 + t311 - t313 + t333 - t337;
+  const T t339 = t338 * T(0.046875);
+  const T t340 = t101 * k13;
+  const T t341 = k10 * t217;
+  const T t342 = t241 * k14;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t116, t225, t339, t340, t341, t342), singular)))) {
+    out[0] = t116;
+    out[1] = t225;
+    out[2] = t339;
+    out[3] = t340;
+    out[4] = t341;
+    out[5] = t342;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t116, t225, t339, t340, t341, t342));
+  ::mechgen::store_if_ok(status, out[0], t116);
+  ::mechgen::store_if_ok(status, out[1], t225);
+  ::mechgen::store_if_ok(status, out[2], t339);
+  ::mechgen::store_if_ok(status, out[3], t340);
+  ::mechgen::store_if_ok(status, out[4], t341);
+  ::mechgen::store_if_ok(status, out[5], t342);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

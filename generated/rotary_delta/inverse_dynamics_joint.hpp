@@ -757,4 +757,840 @@ inline Status inverse_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return inverse_dynamics_joint(p, in, out);
 }
 
+/// inverse_dynamics_joint's prepared form: the 18 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsJointPrepared : std::array<T, 18> {};
+
+namespace detail {
+
+/// initial_guess's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = p.L_a * p.L_a;
+  const T t2 = T(3) * t0;
+  const T t3 = T(1.5) * t0;
+  const T t4 = p.L_b * p.L_b;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2, t3, t4)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2, t3, t4));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  return status;
+}
+
+/// finish's 12 prepared values, from the parameters alone (prepared[6] on).
+template <typename T>
+inline Status inverse_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = T(4) * t0;
+  const T t2 = k0 * t0;
+  const T t3 = p.m_f * T(3);
+  const T t4 = p.m_p + t3;
+  const T t5 = p.L_a * p.L_a;
+  const T t6 = p.m_p * p.g;
+  const T t7 = t6 * k1;
+  const T t8 = p.m_f * p.g;
+  const T t9 = t7 + t8;
+  const T t10 = T(1.125) * t9;
+  const T t11 = p.d_a * p.d_a;
+  const T t12 = t11 * p.m_a;
+  const T t13 = t12 - p.I_a;
+  const T t14 = p.m_f * p.L_a;
+  const T t15 = p.d_a * p.m_a;
+  const T t16 = t14 + t15;
+  const T t17 = p.g * t16;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2, p.m_f, t4, t5, t10, t11, p.m_a, t13, t17)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    prepared[4] = p.m_f;
+    prepared[5] = t4;
+    prepared[6] = t5;
+    prepared[7] = t10;
+    prepared[8] = t11;
+    prepared[9] = p.m_a;
+    prepared[10] = t13;
+    prepared[11] = t17;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2, p.m_f, t4, t5, t10, t11, p.m_a, t13, t17));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], p.m_f);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  ::mechgen::store_if_ok(status, prepared[7], t10);
+  ::mechgen::store_if_ok(status, prepared[8], t11);
+  ::mechgen::store_if_ok(status, prepared[9], p.m_a);
+  ::mechgen::store_if_ok(status, prepared[10], t13);
+  ::mechgen::store_if_ok(status, prepared[11], t17);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_joint(const Params<T>& p, InverseDynamicsJointPrepared<T>& prepared) noexcept {
+  InverseDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::inverse_dynamics_joint_prepare_finish(p, values.data() + 6);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_joint and its details again, reading prepare_inverse_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status inverse_dynamics_joint_initial_guess(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T th3 = in[2];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T th2 = in[1];
+  const T th1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k3 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(th3);
+  const T t1 = t0 * prepared0;
+  const T t2 = t1 + prepared1;
+  const T t3 = cos(th2);
+  const T t4 = cos(th1);
+  const T t5 = t3 - t4;
+  const T t6 = t5 * prepared1;
+  const T t7 = t6 * prepared0;
+  const T t8 = sin(th2);
+  const T t9 = t8 * t8;
+  const T t10 = t3 * t3;
+  const T t11 = sin(th1);
+  const T t12 = t11 * t11;
+  const T t13 = t4 * t4;
+  const T t14 = t12 + t13;
+  const T t15 = t9 + t10 - t14;
+  const T t16 = t15 * prepared2;
+  const T t17 = t16 * T(0.5);
+  const T t18 = -t7 - t17;
+  const T t19 = t2 * t18;
+  const T t20 = t0 - t4;
+  const T t21 = t20 * prepared1;
+  const T t22 = prepared0 * t21;
+  const T t23 = t0 * t0;
+  const T t24 = sin(th3);
+  const T t25 = t24 * t24;
+  const T t26 = t14 - t23 - t25;
+  const T t27 = prepared2 * t26;
+  const T t28 = t27 * T(0.5);
+  const T t29 = t28 - t22;
+  const T t30 = t3 * prepared0;
+  const T t31 = t30 + prepared1;
+  const T t32 = t29 * t31;
+  const T t33 = t19 + t32;
+  const T t34 = prepared0 * t4;
+  const T t35 = t34 * T(2);
+  const T t36 = t30 + t35;
+  const T t37 = t36 + prepared3;
+  const T t38 = t2 * t37;
+  const T t39 = t38 * T(0.5);
+  const T t40 = t1 * T(0.5);
+  const T t41 = t34 + t40;
+  const T t42 = t41 + prepared4;
+  const T t43 = t42 * t31;
+  const T t44 = t39 + t43;
+  const ::mechgen::condition<T> singular_t44 = t44 == T(0);
+  singular = ::mechgen::either(singular, singular_t44);
+  const T t45 = T(1) / t44;
+  const T t46 = t33 * t45;
+  const T t47 = t42 * t18;
+  const T t48 = t29 * t37;
+  const T t49 = T(0.5) * t48;
+  const T t50 = t47 - t49;
+  const T t51 = t50 * t45;
+  const T t52 = t24 - t11;
+  const T t53 = t52 * prepared0;
+  const T t54 = t37 * t53;
+  const T t55 = t11 - t8;
+  const T t56 = t55 * prepared0;
+  const T t57 = t42 * t56;
+  const T t58 = t57 * T(2);
+  const T t59 = t54 + t58;
+  const T t60 = t59 * t45;
+  const T t61 = t51 * t60;
+  const T t62 = k0 * t61;
+  const T t63 = t11 * prepared0;
+  const T t64 = t46 - t34;
+  const T t65 = t64 - prepared1;
+  const T t66 = t53 * t31;
+  const T t67 = t2 * t56;
+  const T t68 = t66 - t67;
+  const T t69 = t68 * t45;
+  const T t70 = t65 * t69;
+  const T t71 = t62 + t63 - t70;
+  const T t72 = t60 * t60;
+  const T t73 = t69 * t69;
+  const T t74 = t73 * T(3);
+  const T t75 = t72 + t74;
+  const T t76 = t75 + T(3);
+  const T t77 = T(1) / t76;
+  const T t78 = t71 * t77;
+  const T t79 = t78 * k1;
+  const T t80 = t51 * t51;
+  const T t81 = k2 * t80;
+  const T t82 = t12 * prepared2;
+  const T t83 = t65 * t65;
+  const T t84 = t81 + t82 + t83;
+  const T t85 = t84 - prepared5;
+  const T t86 = t85 * t77;
+  const T t87 = t78 * t78;
+  const T t88 = t87 * T(3);
+  const T t89 = t88 - t86;
+  const T t90 = sqrt(t89);
+  const T t91 = t79 + t90;
+  const T t92 = t91 * t69;
+  const T t93 = t92 * k1;
+  const T t94 = t46 + t93;
+  const T t95 = t91 * t60;
+  const T t96 = k3 * t95;
+  const T t97 = t96 - t51;
+  const T t98 = t97 * k4;
+  const T t99 = -t79 - t90;
+  const T t100 = t99 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t94, t98, t100), singular)))) {
+    u[0] = t94;
+    u[1] = t98;
+    u[2] = t100;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t89 >= T(0)), singular_t44));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t94, t98, t100));
+  ::mechgen::store_if_ok(status, u[0], t94);
+  ::mechgen::store_if_ok(status, u[1], t98);
+  ::mechgen::store_if_ok(status, u[2], t100);
+  return status;
+}
+
+/// What inverse_dynamics_joint computes once x, y, z are known.
+template <typename T>
+inline Status inverse_dynamics_joint_finish(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 6>& out) noexcept {
+  const T z = u[2];
+  const T th1 = in[0];
+  const T prepared6 = prepared[6];
+  const T x = u[0];
+  const T prepared7 = prepared[7];
+  const T th2 = in[1];
+  const T th3 = in[2];
+  const T y = u[1];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared11 = prepared[11];
+  const T th3_d = in[5];
+  const T th2_d = in[4];
+  const T th1_d = in[3];
+  const T prepared12 = prepared[12];
+  const T th3_dd = in[8];
+  const T th2_dd = in[7];
+  const T th1_dd = in[6];
+  const T prepared13 = prepared[13];
+  const T prepared16 = prepared[16];
+  const T prepared10 = prepared[10];
+  const T prepared14 = prepared[14];
+  const T prepared15 = prepared[15];
+  const T prepared17 = prepared[17];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.5132002392796673, 0.5132002f);  // (8/27*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k2 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k5 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k6 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k7 = ::mechgen::constant<T>(1.7777777777777777, 1.7777778f);  // 16/9
+  const T k8 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.16237976320958225, 0.16237976f);  // (3/32*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
+  const T k14 = ::mechgen::constant<T>(0.04059494080239556, 0.04059494f);  // (3/128*pow(3, 1/2))
+  const T k15 = ::mechgen::constant<T>(24.633611485424034, 24.633612f);  // (128/9*pow(3, 1/2))
+  const T k16 = ::mechgen::constant<T>(6.158402871356008, 6.158403f);  // (32/9*pow(3, 1/2))
+  const T k17 = ::mechgen::constant<T>(7.111111111111111, 7.111111f);  // 64/9
+  const T k18 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k19 = ::mechgen::constant<T>(56.888888888888886, 56.88889f);  // 512/9
+  const T k20 = ::mechgen::constant<T>(0.08118988160479113, 0.08118988f);  // (3/64*pow(3, 1/2))
+  const T k21 = ::mechgen::constant<T>(0.8888888888888888, 0.8888889f);  // 8/9
+  const T k22 = ::mechgen::constant<T>(49.26722297084807, 49.267223f);  // (256/9*pow(3, 1/2))
+  const T k23 = ::mechgen::constant<T>(18.475208614068023, 18.475208f);  // (32/3*pow(3, 1/2))
+  const T k24 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k25 = ::mechgen::constant<T>(131.37926125559483, 131.37926f);  // (2048/27*pow(3, 1/2))
+  const T k26 = ::mechgen::constant<T>(87.58617417039656, 87.586174f);  // (4096/81*pow(3, 1/2))
+  const T k27 = ::mechgen::constant<T>(-0.25660011963983365, -0.2566001f);  // (-4/27*pow(3, 1/2))
+  const T k28 = ::mechgen::constant<T>(0.769800358919501, 0.76980036f);  // (4/9*pow(3, 1/2))
+  const T k29 = ::mechgen::constant<T>(-2.052800957118669, -2.052801f);  // (-32/27*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = t0 * prepared6;
+  const T t2 = z + t1;
+  const T t3 = cos(th1);
+  const T t4 = t2 * t3;
+  const T t5 = prepared6 * t3;
+  const T t6 = t5 - x;
+  const T t7 = t6 + prepared7;
+  const T t8 = t0 * t7;
+  const T t9 = t4 - t8;
+  const T t10 = t9 * prepared6;
+  const T t11 = sin(th2);
+  const T t12 = t11 * prepared6;
+  const T t13 = z + t12;
+  const T t14 = cos(th3);
+  const T t15 = t14 - T(1);
+  const T t16 = prepared6 * t15;
+  const T t17 = t14 + k1;
+  const T t18 = prepared6 * t17;
+  const T t19 = t18 * T(3);
+  const T t20 = k2 * y;
+  const T t21 = t16 + t19 + t20;
+  const T t22 = t21 + prepared8;
+  const T t23 = t13 * t22;
+  const T t24 = t23 * k1;
+  const T t25 = cos(th2);
+  const T t26 = t25 + k1;
+  const T t27 = prepared6 * t26;
+  const T t28 = t25 - T(1);
+  const T t29 = prepared6 * t28;
+  const T t30 = t29 * k1;
+  const T t31 = k3 * y;
+  const T t32 = t27 + t30 - t31;
+  const T t33 = t32 + prepared9;
+  const T t34 = sin(th3);
+  const T t35 = t34 * prepared6;
+  const T t36 = z + t35;
+  const T t37 = t33 * t36;
+  const T t38 = t24 + t37;
+  const T t39 = th3_d * t35;
+  const T t40 = t36 * t7;
+  const T t41 = T(8) * t40;
+  const T t42 = T(8) * x;
+  const T t43 = t16 * T(3);
+  const T t44 = t14 + T(3);
+  const T t45 = t44 * prepared6;
+  const T t46 = t42 + t43 + t45;
+  const T t47 = prepared8 + t46;
+  const T t48 = t47 * t2;
+  const T t49 = t41 + t48;
+  const T t50 = t25 * prepared6;
+  const T t51 = t13 * t50;
+  const T t52 = t33 * t12;
+  const T t53 = t52 * T(0.5625);
+  const T t54 = k4 * x;
+  const T t55 = t25 + T(3);
+  const T t56 = t55 * prepared6;
+  const T t57 = t56 * k1;
+  const T t58 = t54 + t57 + t29;
+  const T t59 = t58 + prepared9;
+  const T t60 = t59 * t12;
+  const T t61 = T(0.1875) * t60;
+  const T t62 = t51 - t53 - t61;
+  const T t63 = t62 * th2_d;
+  const T t64 = t49 * t63;
+  const T t65 = t59 * t2;
+  const T t66 = T(0.375) * t65;
+  const T t67 = t13 * t7;
+  const T t68 = t66 + t67;
+  const T t69 = t14 * prepared6;
+  const T t70 = t36 * t69;
+  const T t71 = t22 * t35;
+  const T t72 = T(0.1875) * t71;
+  const T t73 = t47 * t35;
+  const T t74 = t73 * T(0.0625);
+  const T t75 = t70 - t72 - t74;
+  const T t76 = th3_d * t75;
+  const T t77 = t68 * t76;
+  const T t78 = t77 * T(8);
+  const T t79 = t47 * t13;
+  const T t80 = t59 * t36;
+  const T t81 = t80 * T(3);
+  const T t82 = t79 - t81;
+  const T t83 = t10 * th1_d;
+  const T t84 = t82 * t83;
+  const T t85 = t64 - t78 - t84;
+  const T t86 = t22 * t22;
+  const T t87 = t47 * t47;
+  const T t88 = t87 * k1;
+  const T t89 = t36 * t36;
+  const T t90 = k5 * t89;
+  const T t91 = t86 + t88 + t90;
+  const T t92 = t33 * t33;
+  const T t93 = t59 * t59;
+  const T t94 = t93 * k1;
+  const T t95 = t13 * t13;
+  const T t96 = t95 * k6;
+  const T t97 = t92 + t94 + t96;
+  const T t98 = y * y;
+  const T t99 = t7 * t7;
+  const T t100 = t2 * t2;
+  const T t101 = t98 + t99 + t100;
+  const T t102 = t91 * t97 * t101;
+  const T t103 = t102 * T(3);
+  const T t104 = t33 * t47;
+  const T t105 = t59 * t22;
+  const T t106 = t104 + t105;
+  const T t107 = t106 * t2;
+  const T t108 = t38 * t7;
+  const T t109 = T(8) * t108;
+  const T t110 = y * t82;
+  const T t111 = k3 * t110;
+  const T t112 = t107 + t109 + t111;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t112, t103));
+  const T t113 = T(1) / t112;
+  const T t114 = t85 * t113;
+  const T t115 = t114 * k7;
+  const T t116 = t39 - t115;
+  const T t117 = t116 * t114;
+  const T t118 = t117 * k8;
+  const T t119 = t47 * t69;
+  const T t120 = t119 * T(0.0625);
+  const T t121 = t36 * t35;
+  const T t122 = t22 * t69;
+  const T t123 = T(0.1875) * t122;
+  const T t124 = t14 * t14;
+  const T t125 = t34 * t34;
+  const T t126 = t124 + t125;
+  const T t127 = t126 * prepared12;
+  const T t128 = t120 + t121 + t123 - t127;
+  const T t129 = t128 * th3_d;
+  const T t130 = k9 * t129;
+  const T t131 = t33 * t2;
+  const T t132 = k10 * t131;
+  const T t133 = t13 * y;
+  const T t134 = t132 + t133;
+  const T t135 = t134 * t76;
+  const T t136 = t36 * y;
+  const T t137 = t2 * t22;
+  const T t138 = k8 * t137;
+  const T t139 = t136 - t138;
+  const T t140 = t139 * t63;
+  const T t141 = t38 * t83;
+  const T t142 = t141 * k10;
+  const T t143 = t135 - t140 - t142;
+  const T t144 = t143 * t113;
+  const T t145 = t144 * t35;
+  const T t146 = t114 * t35;
+  const T t147 = t146 * k8;
+  const T t148 = t22 * t7;
+  const T t149 = t47 * y;
+  const T t150 = t149 * k12;
+  const T t151 = t148 + t150;
+  const T t152 = t151 * t63;
+  const T t153 = t106 * t83;
+  const T t154 = T(0.375) * t153;
+  const T t155 = t59 * y;
+  const T t156 = k12 * t155;
+  const T t157 = t33 * t7;
+  const T t158 = t157 - t156;
+  const T t159 = t158 * t76;
+  const T t160 = T(3) * t159;
+  const T t161 = t152 + t154 + t160;
+  const T t162 = t161 * t113;
+  const T t163 = t162 * t69;
+  const T t164 = k11 * t163;
+  const T t165 = t145 - t130 - t147 - t164;
+  const T t166 = t165 * th3_d;
+  const T t167 = th3_d * t69;
+  const T t168 = T(0.375) * t167;
+  const T t169 = t162 - t168;
+  const T t170 = t169 * t162;
+  const T t171 = k13 * t170;
+  const T t172 = t39 * k14;
+  const T t173 = t172 + t144;
+  const T t174 = t144 * t173;
+  const T t175 = t174 * k15;
+  const T t176 = th3_dd * t75;
+  const T t177 = k9 * t176;
+  const T t178 = t166 - t118 + t171 + t175 + t177;
+  const T t179 = t178 * t134;
+  const T t180 = th2_d * t12;
+  const T t181 = t144 * k15;
+  const T t182 = t180 + t181;
+  const T t183 = t144 * t182;
+  const T t184 = k16 * t183;
+  const T t185 = th2_d * t25;
+  const T t186 = prepared6 * t185;
+  const T t187 = T(0.375) * t186;
+  const T t188 = t162 - t187;
+  const T t189 = t188 * t162;
+  const T t190 = k17 * t189;
+  const T t191 = t180 + t115;
+  const T t192 = t191 * t114;
+  const T t193 = k18 * t192;
+  const T t194 = t62 * th2_dd;
+  const T t195 = t13 * t12;
+  const T t196 = t59 * t50;
+  const T t197 = T(0.1875) * t196;
+  const T t198 = t33 * t50;
+  const T t199 = t198 * T(0.5625);
+  const T t200 = t11 * t11;
+  const T t201 = t25 * t25;
+  const T t202 = t200 + t201;
+  const T t203 = t202 * prepared12;
+  const T t204 = t203 - t195 - t197 - t199;
+  const T t205 = t204 * th2_d;
+  const T t206 = t114 * t12;
+  const T t207 = k18 * t206;
+  const T t208 = t162 * t50;
+  const T t209 = k4 * t208;
+  const T t210 = t144 * t12;
+  const T t211 = k16 * t210;
+  const T t212 = t205 + t207 - t209 + t211;
+  const T t213 = th2_d * t212;
+  const T t214 = t184 + t190 + t193 + t194 + t213;
+  const T t215 = t214 * t139;
+  const T t216 = k9 * t215;
+  const T t217 = th1_d * t1;
+  const T t218 = k20 * t217;
+  const T t219 = t144 - t218;
+  const T t220 = t144 * t219;
+  const T t221 = k19 * t220;
+  const T t222 = t114 * t114;
+  const T t223 = k21 * t222;
+  const T t224 = t162 * t5;
+  const T t225 = t144 * t1;
+  const T t226 = k2 * t225;
+  const T t227 = t0 * t0;
+  const T t228 = t3 * t3;
+  const T t229 = t227 + t228;
+  const T t230 = prepared12 * t229;
+  const T t231 = t0 * t2;
+  const T t232 = t7 * t3;
+  const T t233 = t231 + t232;
+  const T t234 = t233 * prepared6;
+  const T t235 = t234 - t230;
+  const T t236 = t235 * th1_d;
+  const T t237 = T(0.375) * t236;
+  const T t238 = t224 + t226 + t237;
+  const T t239 = th1_d * t238;
+  const T t240 = t10 * th1_dd;
+  const T t241 = T(0.375) * t240;
+  const T t242 = th1_d * t5;
+  const T t243 = k4 * t162;
+  const T t244 = t242 - t243;
+  const T t245 = t244 * t162;
+  const T t246 = t239 - t221 - t223 - t241 + t245;
+  const T t247 = t38 * t246;
+  const T t248 = T(0.28125) * t247;
+  const T t249 = t179 - t216 + t248;
+  const T t250 = t249 * t113;
+  const T t251 = prepared11 * t250;
+  const T t252 = t38 * t251;
+  const T t253 = t252 * T(256);
+  const T t254 = t178 * t68;
+  const T t255 = k22 * t254;
+  const T t256 = t49 * t214;
+  const T t257 = t246 * t82;
+  const T t258 = k4 * t257;
+  const T t259 = t256 - t255 + t258;
+  const T t260 = t259 * t113;
+  const T t261 = t260 * prepared11;
+  const T t262 = t82 * t261;
+  const T t263 = t151 * t214;
+  const T t264 = t178 * t158;
+  const T t265 = t264 * k23;
+  const T t266 = t106 * t246;
+  const T t267 = t263 + t265 - t266;
+  const T t268 = t267 * t113;
+  const T t269 = t268 * prepared11;
+  const T t270 = t269 - prepared13;
+  const T t271 = t106 * t270;
+  const T t272 = T(1.125) * t271;
+  const T t273 = t253 + t262 - t272;
+  const T t274 = t102 * T(0.140625);
+  const T t275 = t59 * t139;
+  const T t276 = t134 * t47;
+  const T t277 = t276 * k1;
+  const T t278 = k24 * t108;
+  const T t279 = t275 - t277 - t278;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t279, t274));
+  const T t280 = T(1) / t279;
+  const T t281 = t273 * t280;
+  const T t282 = t10 * t281;
+  const T t283 = k0 * t282;
+  const T t284 = t229 * t229;
+  const T t285 = t284 * prepared16;
+  const T t286 = t230 * prepared10;
+  const T t287 = prepared14 * t229;
+  const T t288 = t287 * prepared15;
+  const T t289 = t285 - t286 - t288;
+  const T t290 = th1_dd * t289;
+  const T t291 = prepared17 * t3;
+  const T t292 = t283 - t290 - t291;
+  const T t293 = t11 * t185;
+  const T t294 = k18 * t293;
+  const T t295 = th2_d * t11;
+  const T t296 = t26 * t295;
+  const T t297 = t28 * t295;
+  const T t298 = t297 * k1;
+  const T t299 = t296 - t294 + t298;
+  const T t300 = t26 * t185;
+  const T t301 = t28 * t185;
+  const T t302 = t301 * k1;
+  const T t303 = th2_d * t201;
+  const T t304 = k18 * t303;
+  const T t305 = t300 + t302 - t304;
+  const T t306 = prepared16 * t299 * t305;
+  const T t307 = t306 * T(0.10546875);
+  const T t308 = t293 * T(4);
+  const T t309 = t297 * T(3);
+  const T t310 = t55 * t295;
+  const T t311 = t309 - t308 + t310;
+  const T t312 = prepared16 * t311;
+  const T t313 = t202 * t312;
+  const T t314 = k18 * t313;
+  const T t315 = t25 * t28;
+  const T t316 = t25 * t55;
+  const T t317 = k1 * t316;
+  const T t318 = k18 * t200;
+  const T t319 = t315 + t317 + t318;
+  const T t320 = t319 * t312;
+  const T t321 = t320 * k1;
+  const T t322 = t25 * t11;
+  const T t323 = k18 * t322;
+  const T t324 = t11 * t28;
+  const T t325 = t55 * t11;
+  const T t326 = t325 * k1;
+  const T t327 = t324 - t323 + t326;
+  const T t328 = th2_d * t202;
+  const T t329 = t327 * prepared16 * t328;
+  const T t330 = t329 * T(4);
+  const T t331 = T(4) * t201;
+  const T t332 = t25 * t26;
+  const T t333 = t332 * T(3);
+  const T t334 = t315 - t331 + t333;
+  const T t335 = t334 * t299;
+  const T t336 = T(4) * t322;
+  const T t337 = t11 * t26;
+  const T t338 = t337 * T(3);
+  const T t339 = t324 - t336 + t338;
+  const T t340 = t339 * t305;
+  const T t341 = t55 * t185;
+  const T t342 = t341 * k1;
+  const T t343 = t200 * th2_d;
+  const T t344 = k18 * t343;
+  const T t345 = t301 + t342 + t344;
+  const T t346 = t327 * t345;
+  const T t347 = t335 + t340 - t346;
+  const T t348 = t347 * prepared16;
+  const T t349 = t314 + t321 + t330 - t348;
+  const T t350 = th2_d * t349;
+  const T t351 = t350 * T(0.03515625);
+  const T t352 = t319 * t319;
+  const T t353 = prepared16 * t352;
+  const T t354 = t353 * T(0.03515625);
+  const T t355 = t202 * prepared14;
+  const T t356 = t355 * prepared15;
+  const T t357 = t339 * t339;
+  const T t358 = prepared16 * t357;
+  const T t359 = T(0.01171875) * t358;
+  const T t360 = t202 * t202;
+  const T t361 = prepared16 * t360;
+  const T t362 = t361 * T(0.5625);
+  const T t363 = t203 * prepared10;
+  const T t364 = prepared16 * t202 * t319;
+  const T t365 = t364 * T(0.28125);
+  const T t366 = t356 - t354 - t359 - t362 + t363 - t365;
+  const T t367 = th2_dd * t366;
+  const T t368 = t151 * t270;
+  const T t369 = t49 * t261;
+  const T t370 = t369 * k1;
+  const T t371 = t139 * t251;
+  const T t372 = t371 * k25;
+  const T t373 = t368 + t370 - t372;
+  const T t374 = t373 * t280;
+  const T t375 = t62 * t374;
+  const T t376 = k3 * t375;
+  const T t377 = t345 * t312;
+  const T t378 = T(0.01171875) * t377;
+  const T t379 = t328 * t312;
+  const T t380 = t379 * T(0.046875);
+  const T t381 = t25 * prepared17;
+  const T t382 = t307 + t351 + t367 - t376 - t378 - t380 - t381;
+  const T t383 = t68 * t261;
+  const T t384 = t134 * t251;
+  const T t385 = k22 * t384;
+  const T t386 = t158 * t270;
+  const T t387 = T(1.125) * t386;
+  const T t388 = t383 - t385 - t387;
+  const T t389 = t388 * t280;
+  const T t390 = t389 * t75;
+  const T t391 = t390 * k26;
+  const T t392 = t125 * th3_d;
+  const T t393 = t14 * th3_d;
+  const T t394 = t44 * t393;
+  const T t395 = t394 * T(0.25);
+  const T t396 = t15 * t393;
+  const T t397 = T(0.75) * t396;
+  const T t398 = t392 + t395 + t397;
+  const T t399 = t14 * t34;
+  const T t400 = k18 * t399;
+  const T t401 = t34 * t44;
+  const T t402 = t401 * k1;
+  const T t403 = t34 * t15;
+  const T t404 = t402 - t400 + t403;
+  const T t405 = t398 * t404;
+  const T t406 = t34 * t17;
+  const T t407 = T(3) * t406;
+  const T t408 = t399 * T(4);
+  const T t409 = t407 - t408 + t403;
+  const T t410 = t17 * t393;
+  const T t411 = T(0.75) * t410;
+  const T t412 = t124 * th3_d;
+  const T t413 = T(0.25) * t396;
+  const T t414 = t412 - t411 - t413;
+  const T t415 = t409 * t414;
+  const T t416 = t405 + t415;
+  const T t417 = prepared16 * t416;
+  const T t418 = t34 * th3_d;
+  const T t419 = t15 * t418;
+  const T t420 = t44 * t418;
+  const T t421 = t420 * k1;
+  const T t422 = t34 * t393;
+  const T t423 = k18 * t422;
+  const T t424 = t419 + t421 - t423;
+  const T t425 = t14 * t44;
+  const T t426 = t14 * t15;
+  const T t427 = t426 * T(3);
+  const T t428 = t125 * T(4);
+  const T t429 = t425 + t427 + t428;
+  const T t430 = t424 * t429;
+  const T t431 = t124 * T(4);
+  const T t432 = t14 * t17;
+  const T t433 = t432 * T(3);
+  const T t434 = t426 - t431 + t433;
+  const T t435 = T(4) * t422;
+  const T t436 = t17 * t418;
+  const T t437 = T(3) * t436;
+  const T t438 = t419 - t435 + t437;
+  const T t439 = t434 * t438;
+  const T t440 = t430 - t439;
+  const T t441 = prepared16 * t440;
+  const T t442 = t441 * T(0.25);
+  const T t443 = t126 * th3_d;
+  const T t444 = t443 * t404;
+  const T t445 = t126 * t424;
+  const T t446 = t444 + t445;
+  const T t447 = t446 * prepared16;
+  const T t448 = T(3) * t447;
+  const T t449 = t417 + t442 + t448;
+  const T t450 = t449 * th3_d;
+  const T t451 = t443 * prepared16 * t424;
+  const T t452 = t451 * T(3);
+  const T t453 = t409 * t409;
+  const T t454 = prepared16 * t453;
+  const T t455 = t454 * T(0.01171875);
+  const T t456 = t126 * prepared14;
+  const T t457 = t456 * prepared15;
+  const T t458 = prepared16 * t126 * t429;
+  const T t459 = T(0.09375) * t458;
+  const T t460 = t429 * t429;
+  const T t461 = prepared16 * t460;
+  const T t462 = T(0.00390625) * t461;
+  const T t463 = t126 * t126;
+  const T t464 = prepared16 * t463;
+  const T t465 = t464 * T(0.5625);
+  const T t466 = t127 * prepared10;
+  const T t467 = t457 - t455 - t459 - t462 - t465 + t466;
+  const T t468 = t467 * th3_dd;
+  const T t469 = t14 * prepared17;
+  const T t470 = t468 - t469;
+  const T t471 = k5 * t470;
+  const T t472 = t414 * t438;
+  const T t473 = t424 * t398;
+  const T t474 = t472 + t473;
+  const T t475 = prepared16 * t474;
+  const T t476 = t391 + t450 - t452 + t471 - t475;
+  const T t477 = t476 * T(0.046875);
+  const T t478 = t281 * k27;
+  const T t479 = t374 * k28;
+  const T t480 = t389 * k29;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t292, t382, t477, t478, t479, t480), singular)))) {
+    out[0] = t292;
+    out[1] = t382;
+    out[2] = t477;
+    out[3] = t478;
+    out[4] = t479;
+    out[5] = t480;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t292, t382, t477, t478, t479, t480));
+  ::mechgen::store_if_ok(status, out[0], t292);
+  ::mechgen::store_if_ok(status, out[1], t382);
+  ::mechgen::store_if_ok(status, out[2], t477);
+  ::mechgen::store_if_ok(status, out[3], t478);
+  ::mechgen::store_if_ok(status, out[4], t479);
+  ::mechgen::store_if_ok(status, out[5], t480);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuator forces Q and the multipliers λ for a joint motion, through the direct kinematics (closed form), velocity and acceleration maps. In closed form: no iteration.
+/// in:  th1 [rad], th2 [rad], th3 [rad], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::inverse_dynamics_joint_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::inverse_dynamics_joint_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status inverse_dynamics_joint(const InverseDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 6>& out) noexcept {
+  (void)warm_start;
+  return inverse_dynamics_joint(prepared, in, out);
+}
+
 }  // namespace mechgen::rotary_delta

@@ -123,4 +123,160 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   return status;
 }
 
+/// inverse_kinematics's prepared form: the 6 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseKinematicsPrepared : std::array<T, 6> {};
+
+namespace detail {
+
+/// body's 6 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_kinematics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = p.L_a * p.L_a;
+  const T t2 = p.L_b * p.L_b;
+  const T t3 = t2 - t1;
+  const T t4 = k0 * t0;
+  const T t5 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t3, t4, t5)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t3;
+    prepared[4] = t4;
+    prepared[5] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t3);
+  ::mechgen::store_if_ok(status, prepared[4], t4);
+  ::mechgen::store_if_ok(status, prepared[5], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_kinematics(const Params<T>& p, InverseKinematicsPrepared<T>& prepared) noexcept {
+  InverseKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_kinematics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_kinematics and its details again, reading prepare_inverse_kinematics's values instead of Params.
+
+/// The actuated coordinates that place the dependent (task) coordinates, closed form.
+/// in:  x [m], y [m], z [m]
+/// out: th1 [rad], th2 [rad], th3 [rad] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  const T z = in[2];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T x = in[0];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  using std::acos;
+  using std::atan2;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z * prepared0;
+  const T t1 = T(2) * t0;
+  const T t2 = prepared1 - x;
+  const T t3 = t2 * prepared0;
+  const T t4 = t3 * T(2);
+  const T t5 = atan2(t1, t4);
+  const T t6 = y * y;
+  const T t7 = x - prepared1;
+  const T t8 = t7 * t7;
+  const T t9 = z * z;
+  const T t10 = t8 + t9;
+  const T t11 = t6 + t10;
+  const T t12 = t11 - prepared3;
+  const T t13 = t10 * prepared2;
+  const T t14 = sqrt(t13);
+  const ::mechgen::condition<T> singular_t14 = t14 == T(0);
+  singular = ::mechgen::either(singular, singular_t14);
+  const T t15 = t12 / t14;
+  const T t16 = t15 * T(-0.5);
+  const T t17 = acos(t16);
+  const T t18 = t5 + t17;
+  const T t19 = y - prepared4;
+  const T t20 = t19 * t19;
+  const T t21 = prepared5 + x;
+  const T t22 = t21 * t21;
+  const T t23 = t9 + t22;
+  const T t24 = t20 + t23;
+  const T t25 = t24 - prepared3;
+  const T t26 = t21 * prepared0;
+  const T t27 = t19 * prepared0;
+  const T t28 = t27 * k0;
+  const T t29 = t26 - t28;
+  const T t30 = t29 * t29;
+  const T t31 = T(0.25) * t30;
+  const T t32 = t9 * prepared2;
+  const T t33 = t31 + t32;
+  const T t34 = sqrt(t33);
+  const ::mechgen::condition<T> singular_t34 = t34 == T(0);
+  singular = ::mechgen::either(singular, singular_t34);
+  const T t35 = t25 / t34;
+  const T t36 = t35 * T(-0.5);
+  const T t37 = acos(t36);
+  const T t38 = atan2(t1, t29);
+  const T t39 = t37 + t38;
+  const T t40 = prepared4 + y;
+  const T t41 = t40 * prepared0;
+  const T t42 = k0 * t41;
+  const T t43 = t26 + t42;
+  const T t44 = atan2(t1, t43);
+  const T t45 = t40 * t40;
+  const T t46 = t45 + t23;
+  const T t47 = t46 - prepared3;
+  const T t48 = T(4) * t32;
+  const T t49 = t43 * t43;
+  const T t50 = t48 + t49;
+  const T t51 = sqrt(t50);
+  const ::mechgen::condition<T> singular_t51 = t51 == T(0);
+  singular = ::mechgen::either(singular, singular_t51);
+  const T t52 = t47 / t51;
+  const T t53 = -t52;
+  const T t54 = acos(t53);
+  const T t55 = t44 + t54;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t18, t39, t55), singular)))) {
+    out[0] = t18;
+    out[1] = t39;
+    out[2] = t55;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t13 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t16 >= T(-1) && t16 <= T(1)), singular_t14));
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t36 >= T(-1) && t36 <= T(1)), singular_t34));
+  outside = ::mechgen::either(outside, !(t50 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t53 >= T(-1) && t53 <= T(1)), singular_t51));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t18, t39, t55));
+  ::mechgen::store_if_ok(status, out[0], t18);
+  ::mechgen::store_if_ok(status, out[1], t39);
+  ::mechgen::store_if_ok(status, out[2], t55);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

@@ -236,4 +236,273 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_velocity's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseVelocityPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = p.L_a * p.L_a;
+  const T t2 = p.L_b * p.L_b;
+  const T t3 = t2 - t1;
+  const T t4 = T(4) * t0;
+  const T t5 = k0 * t0;
+  const T t6 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t3, t4, t5, t6)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t3;
+    prepared[4] = t4;
+    prepared[5] = t5;
+    prepared[6] = t6;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t3, t4, t5, t6));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t3);
+  ::mechgen::store_if_ok(status, prepared[4], t4);
+  ::mechgen::store_if_ok(status, prepared[5], t5);
+  ::mechgen::store_if_ok(status, prepared[6], t6);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_velocity(const Params<T>& p, InverseVelocityPrepared<T>& prepared) noexcept {
+  InverseVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_velocity and its details again, reading prepare_inverse_velocity's values instead of Params.
+
+/// The actuated rates that produce given task rates at a pose.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s]
+/// out: th1_d [rad/s], th2_d [rad/s], th3_d [rad/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_velocity(const InverseVelocityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T z = in[2];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T x = in[0];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  const T y_d = in[4];
+  const T x_d = in[3];
+  const T z_d = in[5];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k2 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(-0.21650635094610965, -0.21650635f);  // (-1/8*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z * prepared0;
+  const T t1 = T(2) * t0;
+  const T t2 = prepared1 - x;
+  const T t3 = t2 * prepared0;
+  const T t4 = t3 * T(2);
+  const T t5 = atan2(t1, t4);
+  const T t6 = y * y;
+  const T t7 = x - prepared1;
+  const T t8 = t7 * t7;
+  const T t9 = z * z;
+  const T t10 = t8 + t9;
+  const T t11 = t6 + t10;
+  const T t12 = t11 - prepared3;
+  const T t13 = t10 * prepared2;
+  const T t14 = sqrt(t13);
+  const ::mechgen::condition<T> singular_t14 = t14 == T(0);
+  singular = ::mechgen::either(singular, singular_t14);
+  const T t15 = t12 / t14;
+  const T t16 = t15 * T(-0.5);
+  const T t17 = acos(t16);
+  const T t18 = t5 + t17;
+  const T t19 = sin(t18);
+  const T t20 = t19 * prepared0;
+  const T t21 = z + t20;
+  const T t22 = cos(t18);
+  const T t23 = t21 * t22;
+  const T t24 = t22 * prepared0;
+  const T t25 = t24 - x;
+  const T t26 = t25 + prepared1;
+  const T t27 = t19 * t26;
+  const T t28 = t23 - t27;
+  const T t29 = t28 * prepared0;
+  const T t30 = t29 * t29;
+  const T t31 = t26 * t26;
+  const T t32 = t21 * t21;
+  const T t33 = t30 + t6 + t31 + t32;
+  const T t34 = y_d * y;
+  const T t35 = t26 * x_d;
+  const T t36 = z_d * t21;
+  const T t37 = t34 - t35 + t36;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t29, t33));
+  const T t38 = t37 / t29;
+  const T t39 = -t38;
+  const T t40 = T(8) * x;
+  const T t41 = y - prepared5;
+  const T t42 = t41 * t41;
+  const T t43 = prepared6 + x;
+  const T t44 = t43 * t43;
+  const T t45 = t9 + t44;
+  const T t46 = t42 + t45;
+  const T t47 = t46 - prepared3;
+  const T t48 = t43 * prepared0;
+  const T t49 = t41 * prepared0;
+  const T t50 = t49 * k0;
+  const T t51 = t48 - t50;
+  const T t52 = t51 * t51;
+  const T t53 = T(0.25) * t52;
+  const T t54 = t9 * prepared2;
+  const T t55 = t53 + t54;
+  const T t56 = sqrt(t55);
+  const ::mechgen::condition<T> singular_t56 = t56 == T(0);
+  singular = ::mechgen::either(singular, singular_t56);
+  const T t57 = t47 / t56;
+  const T t58 = t57 * T(-0.5);
+  const T t59 = acos(t58);
+  const T t60 = atan2(t1, t51);
+  const T t61 = t59 + t60;
+  const T t62 = cos(t61);
+  const T t63 = T(3) + t62;
+  const T t64 = t63 * prepared0;
+  const T t65 = t62 - T(1);
+  const T t66 = t65 * prepared0;
+  const T t67 = t66 * T(3);
+  const T t68 = t40 + t64 + t67;
+  const T t69 = prepared4 + t68;
+  const T t70 = t69 * t69;
+  const T t71 = T(0.015625) * t70;
+  const T t72 = sin(t61);
+  const T t73 = t72 * prepared0;
+  const T t74 = z + t73;
+  const T t75 = prepared0 * t74 * t62;
+  const T t76 = t69 * t73;
+  const T t77 = t76 * T(0.0625);
+  const T t78 = k1 + t62;
+  const T t79 = t78 * prepared0;
+  const T t80 = T(3) * t79;
+  const T t81 = k2 * y;
+  const T t82 = t66 + t80 - t81;
+  const T t83 = prepared4 + t82;
+  const T t84 = t83 * t73;
+  const T t85 = T(0.1875) * t84;
+  const T t86 = t75 - t77 - t85;
+  const T t87 = t86 * t86;
+  const T t88 = t74 * t74;
+  const T t89 = t83 * t83;
+  const T t90 = T(0.046875) * t89;
+  const T t91 = t71 + t87 + t88 + t90;
+  const T t92 = t69 * x_d;
+  const T t93 = y_d * t83;
+  const T t94 = t93 * k0;
+  const T t95 = z_d * t74;
+  const T t96 = t95 * T(8);
+  const T t97 = t92 - t94 + t96;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t86, t91));
+  const T t98 = t97 / t86;
+  const T t99 = T(-0.125) * t98;
+  const T t100 = prepared5 + y;
+  const T t101 = t100 * prepared0;
+  const T t102 = k0 * t101;
+  const T t103 = t48 + t102;
+  const T t104 = atan2(t1, t103);
+  const T t105 = t100 * t100;
+  const T t106 = t105 + t45;
+  const T t107 = t106 - prepared3;
+  const T t108 = T(4) * t54;
+  const T t109 = t103 * t103;
+  const T t110 = t108 + t109;
+  const T t111 = sqrt(t110);
+  const ::mechgen::condition<T> singular_t111 = t111 == T(0);
+  singular = ::mechgen::either(singular, singular_t111);
+  const T t112 = t107 / t111;
+  const T t113 = -t112;
+  const T t114 = acos(t113);
+  const T t115 = t104 + t114;
+  const T t116 = sin(t115);
+  const T t117 = prepared0 * t116;
+  const T t118 = z + t117;
+  const T t119 = t118 * t118;
+  const T t120 = cos(t115);
+  const T t121 = t120 + k1;
+  const T t122 = t121 * prepared0;
+  const T t123 = T(3) * t122;
+  const T t124 = t120 - T(1);
+  const T t125 = prepared0 * t124;
+  const T t126 = t123 + t125 + t81;
+  const T t127 = prepared4 + t126;
+  const T t128 = t127 * t127;
+  const T t129 = T(0.046875) * t128;
+  const T t130 = t120 + T(3);
+  const T t131 = t130 * prepared0;
+  const T t132 = T(3) * t125;
+  const T t133 = t40 + t131 + t132;
+  const T t134 = prepared4 + t133;
+  const T t135 = t134 * t117;
+  const T t136 = t135 * T(0.0625);
+  const T t137 = t118 * t120 * prepared0;
+  const T t138 = t127 * t117;
+  const T t139 = T(0.1875) * t138;
+  const T t140 = t137 - t136 - t139;
+  const T t141 = t140 * t140;
+  const T t142 = t134 * t134;
+  const T t143 = T(0.015625) * t142;
+  const T t144 = t119 + t129 + t141 + t143;
+  const T t145 = t127 * y_d;
+  const T t146 = t134 * x_d;
+  const T t147 = t146 * k3;
+  const T t148 = t118 * z_d;
+  const T t149 = k2 * t148;
+  const T t150 = t145 + t147 + t149;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t140, t144));
+  const T t151 = t150 / t140;
+  const T t152 = t151 * k4;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t39, t99, t152), singular)))) {
+    out[0] = t39;
+    out[1] = t99;
+    out[2] = t152;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t13 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t16 >= T(-1) && t16 <= T(1)), singular_t14));
+  outside = ::mechgen::either(outside, !(t55 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t58 >= T(-1) && t58 <= T(1)), singular_t56));
+  outside = ::mechgen::either(outside, !(t110 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t113 >= T(-1) && t113 <= T(1)), singular_t111));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t39, t99, t152));
+  ::mechgen::store_if_ok(status, out[0], t39);
+  ::mechgen::store_if_ok(status, out[1], t99);
+  ::mechgen::store_if_ok(status, out[2], t152);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

@@ -158,4 +158,189 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   return status;
 }
 
+/// jacobians's prepared form: the 4 values of its arithmetic that depend on the parameters
+/// alone. prepare_jacobians computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of jacobians that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct JacobiansPrepared : std::array<T, 4> {};
+
+namespace detail {
+
+/// body's 4 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status jacobians_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = k0 * t0;
+  const T t2 = T(4) * t0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes jacobians's prepared values from the parameters: Status::ok, or the status every call
+/// of jacobians with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_jacobians(const Params<T>& p, JacobiansPrepared<T>& prepared) noexcept {
+  JacobiansPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::jacobians_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// jacobians and its details again, reading prepare_jacobians's values instead of Params.
+
+/// The closure Jacobians Gamma_dep and Gamma_ind (row-major) at a pose.
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
+/// out: Gamma_dep_1_1, Gamma_dep_1_2, Gamma_dep_1_3, Gamma_dep_2_1, Gamma_dep_2_2, Gamma_dep_2_3, Gamma_dep_3_1, Gamma_dep_3_2, Gamma_dep_3_3, Gamma_ind_1_1, Gamma_ind_1_2, Gamma_ind_1_3, Gamma_ind_2_1, Gamma_ind_2_2, Gamma_ind_2_3, Gamma_ind_3_1, Gamma_ind_3_2, Gamma_ind_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> jacobians(const JacobiansPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th1 = in[0];
+  const T x = in[3];
+  const T prepared1 = prepared[1];
+  const T y = in[4];
+  const T z = in[5];
+  const T th2 = in[1];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T th3 = in[2];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k2 = ::mechgen::constant<T>(1.299038105676658, 1.299038f);  // (3/4*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.4330127018922193, 0.4330127f);  // (1/4*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T t0 = cos(th1);
+  const T t1 = prepared0 * t0;
+  const T t2 = t1 - x;
+  const T t3 = -t2 - prepared1;
+  const T t4 = T(2) * t3;
+  const T t5 = T(2) * y;
+  const T t6 = sin(th1);
+  const T t7 = t6 * prepared0;
+  const T t8 = z + t7;
+  const T t9 = t8 * T(2);
+  const T t10 = k0 * x;
+  const T t11 = cos(th2);
+  const T t12 = t11 + T(3);
+  const T t13 = t12 * prepared0;
+  const T t14 = t13 * k1;
+  const T t15 = t11 - T(1);
+  const T t16 = prepared0 * t15;
+  const T t17 = t10 + t14 + t16;
+  const T t18 = t17 + prepared2;
+  const T t19 = t18 * T(0.75);
+  const T t20 = t11 + k1;
+  const T t21 = prepared0 * t20;
+  const T t22 = t16 * k1;
+  const T t23 = k3 * y;
+  const T t24 = t21 + t22 - t23;
+  const T t25 = -t24 - prepared2;
+  const T t26 = k2 * t25;
+  const T t27 = sin(th2);
+  const T t28 = t27 * prepared0;
+  const T t29 = z + t28;
+  const T t30 = t29 * T(2);
+  const T t31 = T(8) * x;
+  const T t32 = cos(th3);
+  const T t33 = t32 - T(1);
+  const T t34 = prepared0 * t33;
+  const T t35 = t34 * T(3);
+  const T t36 = t32 + T(3);
+  const T t37 = t36 * prepared0;
+  const T t38 = t31 + t35 + t37;
+  const T t39 = prepared3 + t38;
+  const T t40 = T(0.25) * t39;
+  const T t41 = t32 + k1;
+  const T t42 = prepared0 * t41;
+  const T t43 = t42 * T(3);
+  const T t44 = k5 * y;
+  const T t45 = t34 + t43 + t44;
+  const T t46 = t45 + prepared3;
+  const T t47 = k4 * t46;
+  const T t48 = sin(th3);
+  const T t49 = t48 * prepared0;
+  const T t50 = z + t49;
+  const T t51 = t50 * T(2);
+  const T t52 = t8 * t0;
+  const T t53 = t2 + prepared1;
+  const T t54 = t6 * t53;
+  const T t55 = t52 - t54;
+  const T t56 = t55 * prepared0;
+  const T t57 = t56 * T(2);
+  const T t58 = t11 * t29 * prepared0;
+  const T t59 = t24 + prepared2;
+  const T t60 = t59 * t28;
+  const T t61 = t60 * T(0.5625);
+  const T t62 = t18 * t28;
+  const T t63 = T(0.1875) * t62;
+  const T t64 = t58 - t61 - t63;
+  const T t65 = t64 * T(2);
+  const T t66 = t32 * t50 * prepared0;
+  const T t67 = t46 * t49;
+  const T t68 = T(0.1875) * t67;
+  const T t69 = t39 * t49;
+  const T t70 = t69 * T(0.0625);
+  const T t71 = t66 - t68 - t70;
+  const T t72 = T(2) * t71;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t4, t5, t9, t19, t26, t30, t40, t47, t51, t57, T(0), T(0), T(0), t65, T(0), T(0), T(0), t72)))) {
+    out[0] = t4;
+    out[1] = t5;
+    out[2] = t9;
+    out[3] = t19;
+    out[4] = t26;
+    out[5] = t30;
+    out[6] = t40;
+    out[7] = t47;
+    out[8] = t51;
+    out[9] = t57;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t65;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t72;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t4, t5, t9, t19, t26, t30, t40, t47, t51, t57, T(0), T(0), T(0), t65, T(0), T(0), T(0), t72));
+  ::mechgen::store_if_ok(status, out[0], t4);
+  ::mechgen::store_if_ok(status, out[1], t5);
+  ::mechgen::store_if_ok(status, out[2], t9);
+  ::mechgen::store_if_ok(status, out[3], t19);
+  ::mechgen::store_if_ok(status, out[4], t26);
+  ::mechgen::store_if_ok(status, out[5], t30);
+  ::mechgen::store_if_ok(status, out[6], t40);
+  ::mechgen::store_if_ok(status, out[7], t47);
+  ::mechgen::store_if_ok(status, out[8], t51);
+  ::mechgen::store_if_ok(status, out[9], t57);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t65);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t72);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

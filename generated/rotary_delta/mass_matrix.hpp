@@ -349,4 +349,396 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   return status;
 }
 
+/// mass_matrix's prepared form: the 10 values of its arithmetic that depend on the parameters
+/// alone. prepare_mass_matrix computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of mass_matrix that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct MassMatrixPrepared : std::array<T, 10> {};
+
+namespace detail {
+
+/// body's 10 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status mass_matrix_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = p.d_a * p.d_a;
+  const T t1 = t0 * p.m_a;
+  const T t2 = t1 - p.I_a;
+  const T t3 = p.m_f * T(3);
+  const T t4 = p.m_p + t3;
+  const T t5 = p.R_b - p.r_p;
+  const T t6 = k0 * t5;
+  const T t7 = T(4) * t5;
+  const T t8 = p.L_a * p.L_a;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, p.m_a, t2, p.m_f, t4, p.L_a, t5, t6, t7, t8)))) {
+    prepared[0] = t0;
+    prepared[1] = p.m_a;
+    prepared[2] = t2;
+    prepared[3] = p.m_f;
+    prepared[4] = t4;
+    prepared[5] = p.L_a;
+    prepared[6] = t5;
+    prepared[7] = t6;
+    prepared[8] = t7;
+    prepared[9] = t8;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, p.m_a, t2, p.m_f, t4, p.L_a, t5, t6, t7, t8));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], p.m_a);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], p.m_f);
+  ::mechgen::store_if_ok(status, prepared[4], t4);
+  ::mechgen::store_if_ok(status, prepared[5], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[6], t5);
+  ::mechgen::store_if_ok(status, prepared[7], t6);
+  ::mechgen::store_if_ok(status, prepared[8], t7);
+  ::mechgen::store_if_ok(status, prepared[9], t8);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes mass_matrix's prepared values from the parameters: Status::ok, or the status every call
+/// of mass_matrix with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_mass_matrix(const Params<T>& p, MassMatrixPrepared<T>& prepared) noexcept {
+  MassMatrixPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::mass_matrix_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// mass_matrix and its details again, reading prepare_mass_matrix's values instead of Params.
+
+/// The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major).
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
+/// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> mass_matrix(const MassMatrixPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+  const T th1 = in[0];
+  const T prepared2 = prepared[2];
+  const T prepared4 = prepared[4];
+  const T z = in[5];
+  const T prepared5 = prepared[5];
+  const T x = in[3];
+  const T prepared6 = prepared[6];
+  const T th2 = in[1];
+  const T y = in[4];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T th3 = in[2];
+  const T prepared9 = prepared[9];
+  const T prepared3 = prepared[3];
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k3 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k5 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k6 = ::mechgen::constant<T>(0.024056261216234408, 0.024056261f);  // (1/72*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k8 = ::mechgen::constant<T>(0.027063293868263706, 0.027063293f);  // (1/64*pow(3, 1/2))
+  const T k9 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(98.53444594169613, 98.53445f);  // (512/9*pow(3, 1/2))
+  const T k11 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k12 = ::mechgen::constant<T>(0.08118988160479113, 0.08118988f);  // (3/64*pow(3, 1/2))
+  const T k13 = ::mechgen::constant<T>(0.19245008972987526, 0.19245009f);  // (1/9*pow(3, 1/2))
+  const T k14 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k15 = ::mechgen::constant<T>(151.7037037037037, 151.7037f);  // 4096/27
+  const T k16 = ::mechgen::constant<T>(7.111111111111111, 7.111111f);  // 64/9
+  const T k17 = ::mechgen::constant<T>(0.8888888888888888, 0.8888889f);  // 8/9
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = sin(th1);
+  const T t1 = t0 * t0;
+  const T t2 = cos(th1);
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = t4 * t4;
+  const T t6 = t5 * prepared2;
+  const T t7 = t0 * prepared5;
+  const T t8 = z + t7;
+  const T t9 = t8 * t2;
+  const T t10 = prepared5 * t2;
+  const T t11 = t10 - x;
+  const T t12 = t11 + prepared6;
+  const T t13 = t0 * t12;
+  const T t14 = t9 - t13;
+  const T t15 = t14 * prepared5;
+  const T t16 = cos(th2);
+  const T t17 = t16 + k0;
+  const T t18 = prepared5 * t17;
+  const T t19 = t16 - T(1);
+  const T t20 = prepared5 * t19;
+  const T t21 = t20 * k0;
+  const T t22 = k1 * y;
+  const T t23 = t18 + t21 - t22;
+  const T t24 = t23 + prepared7;
+  const T t25 = T(8) * x;
+  const T t26 = cos(th3);
+  const T t27 = t26 - T(1);
+  const T t28 = prepared5 * t27;
+  const T t29 = t28 * T(3);
+  const T t30 = t26 + T(3);
+  const T t31 = t30 * prepared5;
+  const T t32 = t25 + t29 + t31;
+  const T t33 = prepared8 + t32;
+  const T t34 = t24 * t33;
+  const T t35 = k2 * x;
+  const T t36 = t16 + T(3);
+  const T t37 = t36 * prepared5;
+  const T t38 = t37 * k0;
+  const T t39 = t35 + t38 + t20;
+  const T t40 = t39 + prepared7;
+  const T t41 = t26 + k0;
+  const T t42 = prepared5 * t41;
+  const T t43 = t42 * T(3);
+  const T t44 = k3 * y;
+  const T t45 = t28 + t43 + t44;
+  const T t46 = t45 + prepared8;
+  const T t47 = t40 * t46;
+  const T t48 = t34 + t47;
+  const T t49 = t15 * t48;
+  const T t50 = t46 * t46;
+  const T t51 = t33 * t33;
+  const T t52 = t51 * k0;
+  const T t53 = sin(th3);
+  const T t54 = t53 * prepared5;
+  const T t55 = z + t54;
+  const T t56 = t55 * t55;
+  const T t57 = k4 * t56;
+  const T t58 = t50 + t52 + t57;
+  const T t59 = t24 * t24;
+  const T t60 = t40 * t40;
+  const T t61 = t60 * k0;
+  const T t62 = sin(th2);
+  const T t63 = t62 * prepared5;
+  const T t64 = z + t63;
+  const T t65 = t64 * t64;
+  const T t66 = t65 * k5;
+  const T t67 = t59 + t61 + t66;
+  const T t68 = y * y;
+  const T t69 = t12 * t12;
+  const T t70 = t8 * t8;
+  const T t71 = t68 + t69 + t70;
+  const T t72 = t58 * t67 * t71;
+  const T t73 = t72 * T(3);
+  const T t74 = t48 * t8;
+  const T t75 = t64 * t46;
+  const T t76 = t75 * k0;
+  const T t77 = t24 * t55;
+  const T t78 = t76 + t77;
+  const T t79 = t78 * t12;
+  const T t80 = T(8) * t79;
+  const T t81 = t33 * t64;
+  const T t82 = t40 * t55;
+  const T t83 = t82 * T(3);
+  const T t84 = t81 - t83;
+  const T t85 = y * t84;
+  const T t86 = k1 * t85;
+  const T t87 = t74 + t80 + t86;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t87, t73));
+  const T t88 = T(1) / t87;
+  const T t89 = t49 * t88;
+  const T t90 = t89 * t89;
+  const T t91 = prepared4 * t90;
+  const T t92 = prepared9 * t4;
+  const T t93 = t92 * prepared3;
+  const T t94 = t15 * t78;
+  const T t95 = t94 * t88;
+  const T t96 = t95 * t95;
+  const T t97 = prepared4 * t96;
+  const T t98 = t97 * T(64);
+  const T t99 = prepared0 * t4;
+  const T t100 = t99 * prepared1;
+  const T t101 = t15 * t84;
+  const T t102 = t101 * t88;
+  const T t103 = t102 * t102;
+  const T t104 = t103 * prepared4;
+  const T t105 = t104 * k5;
+  const T t106 = t91 - t6 + t93 + t98 + t100 + t105;
+  const T t107 = t16 * t64 * prepared5;
+  const T t108 = t24 * t63;
+  const T t109 = t108 * T(0.5625);
+  const T t110 = t40 * t63;
+  const T t111 = T(0.1875) * t110;
+  const T t112 = t107 - t109 - t111;
+  const T t113 = t55 * t12;
+  const T t114 = T(8) * t113;
+  const T t115 = t33 * t8;
+  const T t116 = t114 + t115;
+  const T t117 = t112 * t116;
+  const T t118 = t117 * t88;
+  const T t119 = t102 * prepared4 * t118;
+  const T t120 = k6 * t119;
+  const T t121 = t55 * y;
+  const T t122 = t8 * t46;
+  const T t123 = k7 * t122;
+  const T t124 = t121 - t123;
+  const T t125 = t112 * t124;
+  const T t126 = t125 * t88;
+  const T t127 = prepared4 * t126 * t95;
+  const T t128 = t46 * t12;
+  const T t129 = t33 * y;
+  const T t130 = t129 * k9;
+  const T t131 = t128 + t130;
+  const T t132 = t112 * t131;
+  const T t133 = t132 * t88;
+  const T t134 = t133 * prepared4 * t89;
+  const T t135 = k8 * t134;
+  const T t136 = t127 - t120 + t135;
+  const T t137 = t136 * k10;
+  const T t138 = t24 * t8;
+  const T t139 = k11 * t138;
+  const T t140 = t64 * y;
+  const T t141 = t139 + t140;
+  const T t142 = t26 * t55 * prepared5;
+  const T t143 = t46 * t54;
+  const T t144 = T(0.1875) * t143;
+  const T t145 = t33 * t54;
+  const T t146 = t145 * T(0.0625);
+  const T t147 = t142 - t144 - t146;
+  const T t148 = t141 * t147;
+  const T t149 = t148 * t88;
+  const T t150 = prepared4 * t149;
+  const T t151 = t95 * t150;
+  const T t152 = t40 * y;
+  const T t153 = k9 * t152;
+  const T t154 = t24 * t12;
+  const T t155 = t154 - t153;
+  const T t156 = t155 * t147;
+  const T t157 = t156 * t88;
+  const T t158 = t157 * prepared4;
+  const T t159 = t89 * t158;
+  const T t160 = k12 * t159;
+  const T t161 = t40 * t8;
+  const T t162 = T(0.375) * t161;
+  const T t163 = t64 * t12;
+  const T t164 = t162 + t163;
+  const T t165 = t147 * t164;
+  const T t166 = t165 * t88;
+  const T t167 = t166 * prepared4;
+  const T t168 = t102 * t167;
+  const T t169 = k13 * t168;
+  const T t170 = t160 - t151 + t169;
+  const T t171 = t170 * k10;
+  const T t172 = t118 * t118;
+  const T t173 = prepared4 * t172;
+  const T t174 = t173 * k5;
+  const T t175 = t16 * t19;
+  const T t176 = t16 * t36;
+  const T t177 = k0 * t176;
+  const T t178 = t62 * t62;
+  const T t179 = k14 * t178;
+  const T t180 = t175 + t177 + t179;
+  const T t181 = t180 * t180;
+  const T t182 = prepared2 * t181;
+  const T t183 = t182 * T(0.03515625);
+  const T t184 = t16 * t16;
+  const T t185 = t178 + t184;
+  const T t186 = t185 * prepared0;
+  const T t187 = t186 * prepared1;
+  const T t188 = t16 * t62;
+  const T t189 = T(4) * t188;
+  const T t190 = t62 * t19;
+  const T t191 = t62 * t17;
+  const T t192 = t191 * T(3);
+  const T t193 = t190 - t189 + t192;
+  const T t194 = t193 * t193;
+  const T t195 = prepared2 * t194;
+  const T t196 = T(0.01171875) * t195;
+  const T t197 = t185 * t185;
+  const T t198 = prepared2 * t197;
+  const T t199 = t198 * T(0.5625);
+  const T t200 = t126 * t126;
+  const T t201 = prepared4 * t200;
+  const T t202 = k15 * t201;
+  const T t203 = t185 * prepared9;
+  const T t204 = t203 * prepared3;
+  const T t205 = prepared2 * t185 * t180;
+  const T t206 = t205 * T(0.28125);
+  const T t207 = t133 * t133;
+  const T t208 = t207 * prepared4;
+  const T t209 = k16 * t208;
+  const T t210 = t174 - t183 + t187 - t196 - t199 + t202 + t204 - t206 + t209;
+  const T t211 = t133 * t158;
+  const T t212 = t118 * t167;
+  const T t213 = k17 * t212;
+  const T t214 = t126 * t150;
+  const T t215 = k16 * t214;
+  const T t216 = t211 - t213 - t215;
+  const T t217 = k4 * t216;
+  const T t218 = t26 * t30;
+  const T t219 = t26 * t27;
+  const T t220 = t219 * T(3);
+  const T t221 = t53 * t53;
+  const T t222 = t221 * T(4);
+  const T t223 = t218 + t220 + t222;
+  const T t224 = t223 * t223;
+  const T t225 = prepared2 * t224;
+  const T t226 = T(2.574920654296875e-05) * t225;
+  const T t227 = t157 * t157;
+  const T t228 = t227 * prepared4;
+  const T t229 = T(0.421875) * t228;
+  const T t230 = t53 * t41;
+  const T t231 = T(3) * t230;
+  const T t232 = t26 * t53;
+  const T t233 = t232 * T(4);
+  const T t234 = t53 * t27;
+  const T t235 = t231 - t233 + t234;
+  const T t236 = t235 * t235;
+  const T t237 = prepared2 * t236;
+  const T t238 = T(7.724761962890625e-05) * t237;
+  const T t239 = t26 * t26;
+  const T t240 = t239 + t221;
+  const T t241 = prepared2 * t240 * t223;
+  const T t242 = T(0.00061798095703125) * t241;
+  const T t243 = t240 * t240;
+  const T t244 = prepared2 * t243;
+  const T t245 = t244 * T(0.0037078857421875);
+  const T t246 = t240 * prepared0;
+  const T t247 = t246 * prepared1;
+  const T t248 = t240 * prepared9;
+  const T t249 = t248 * prepared3;
+  const T t250 = t247 + t249;
+  const T t251 = T(0.006591796875) * t250;
+  const T t252 = t166 * t166;
+  const T t253 = t149 * t149;
+  const T t254 = t252 + t253;
+  const T t255 = t254 * prepared4;
+  const T t256 = t229 - t226 - t238 - t242 - t245 + t251 + t255;
+  const T t257 = k15 * t256;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t106, t137, t171, t137, t210, t217, t171, t217, t257), singular)))) {
+    out[0] = t106;
+    out[1] = t137;
+    out[2] = t171;
+    out[3] = t137;
+    out[4] = t210;
+    out[5] = t217;
+    out[6] = t171;
+    out[7] = t217;
+    out[8] = t257;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t106, t137, t171, t137, t210, t217, t171, t217, t257));
+  ::mechgen::store_if_ok(status, out[0], t106);
+  ::mechgen::store_if_ok(status, out[1], t137);
+  ::mechgen::store_if_ok(status, out[2], t171);
+  ::mechgen::store_if_ok(status, out[3], t137);
+  ::mechgen::store_if_ok(status, out[4], t210);
+  ::mechgen::store_if_ok(status, out[5], t217);
+  ::mechgen::store_if_ok(status, out[6], t171);
+  ::mechgen::store_if_ok(status, out[7], t217);
+  ::mechgen::store_if_ok(status, out[8], t257);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

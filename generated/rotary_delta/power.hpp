@@ -432,4 +432,486 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>
   return status;
 }
 
+/// power's prepared form: the 12 values of its arithmetic that depend on the parameters
+/// alone. prepare_power computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of power that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct PowerPrepared : std::array<T, 12> {};
+
+namespace detail {
+
+/// body's 12 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status power_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = k0 * t0;
+  const T t2 = p.m_p * p.g;
+  const T t3 = t2 * k1;
+  const T t4 = p.m_f * p.g;
+  const T t5 = t3 + t4;
+  const T t6 = t5 * T(3);
+  const T t7 = p.m_f * T(3);
+  const T t8 = p.m_p + t7;
+  const T t9 = T(4) * t0;
+  const T t10 = p.d_a * p.d_a;
+  const T t11 = t10 * p.m_a;
+  const T t12 = t11 - p.I_a;
+  const T t13 = p.L_a * p.L_a;
+  const T t14 = p.m_f * p.L_a;
+  const T t15 = p.d_a * p.m_a;
+  const T t16 = t14 + t15;
+  const T t17 = p.g * t16;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, p.m_f, t6, t8, t9, t10, p.m_a, t12, t13, t17)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = p.m_f;
+    prepared[4] = t6;
+    prepared[5] = t8;
+    prepared[6] = t9;
+    prepared[7] = t10;
+    prepared[8] = p.m_a;
+    prepared[9] = t12;
+    prepared[10] = t13;
+    prepared[11] = t17;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, p.m_f, t6, t8, t9, t10, p.m_a, t12, t13, t17));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], p.m_f);
+  ::mechgen::store_if_ok(status, prepared[4], t6);
+  ::mechgen::store_if_ok(status, prepared[5], t8);
+  ::mechgen::store_if_ok(status, prepared[6], t9);
+  ::mechgen::store_if_ok(status, prepared[7], t10);
+  ::mechgen::store_if_ok(status, prepared[8], p.m_a);
+  ::mechgen::store_if_ok(status, prepared[9], t12);
+  ::mechgen::store_if_ok(status, prepared[10], t13);
+  ::mechgen::store_if_ok(status, prepared[11], t17);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes power's prepared values from the parameters: Status::ok, or the status every call
+/// of power with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_power(const Params<T>& p, PowerPrepared<T>& prepared) noexcept {
+  PowerPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::power_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// power and its details again, reading prepare_power's values instead of Params.
+
+/// The mechanical power the actuators deliver along a consistent motion.
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m], th1_d [rad/s], th2_d [rad/s], th3_d [rad/s], x_d [m/s], y_d [m/s], z_d [m/s], th1_dd [rad/s^2], th2_dd [rad/s^2], th3_dd [rad/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: P [W] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> power(const PowerPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+  const T x = in[3];
+  const T th2 = in[1];
+  const T prepared0 = prepared[0];
+  const T prepared2 = prepared[2];
+  const T y = in[4];
+  const T th1 = in[0];
+  const T prepared1 = prepared[1];
+  const T prepared4 = prepared[4];
+  const T z_dd = in[17];
+  const T prepared5 = prepared[5];
+  const T y_dd = in[16];
+  const T z = in[5];
+  const T x_dd = in[15];
+  const T th3 = in[2];
+  const T prepared6 = prepared[6];
+  const T prepared9 = prepared[9];
+  const T th3_d = in[8];
+  const T prepared7 = prepared[7];
+  const T prepared8 = prepared[8];
+  const T prepared10 = prepared[10];
+  const T prepared3 = prepared[3];
+  const T th3_dd = in[14];
+  const T prepared11 = prepared[11];
+  const T th2_d = in[7];
+  const T th2_dd = in[13];
+  const T th1_d = in[6];
+  const T th1_dd = in[12];
+  using std::cos;
+  using std::sin;
+  const T k0 = ::mechgen::constant<T>(56.888888888888886, 56.88889f);  // 512/9
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k3 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k4 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k7 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k8 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  const T k9 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k10 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k11 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k12 = ::mechgen::constant<T>(5.196152422706632, 5.196152f);  // (3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = k2 * x;
+  const T t1 = cos(th2);
+  const T t2 = t1 + T(3);
+  const T t3 = t2 * prepared0;
+  const T t4 = t3 * k3;
+  const T t5 = t1 - T(1);
+  const T t6 = prepared0 * t5;
+  const T t7 = t0 + t4 + t6;
+  const T t8 = t7 + prepared2;
+  const T t9 = t8 * y;
+  const T t10 = k1 * t9;
+  const T t11 = t1 + k3;
+  const T t12 = prepared0 * t11;
+  const T t13 = t6 * k3;
+  const T t14 = k4 * y;
+  const T t15 = t12 + t13 - t14;
+  const T t16 = t15 + prepared2;
+  const T t17 = cos(th1);
+  const T t18 = prepared0 * t17;
+  const T t19 = t18 - x;
+  const T t20 = t19 + prepared1;
+  const T t21 = t16 * t20;
+  const T t22 = t21 - t10;
+  const T t23 = z_dd * prepared5;
+  const T t24 = prepared4 + t23;
+  const T t25 = t22 * t24;
+  const T t26 = t25 * k5;
+  const T t27 = sin(th1);
+  const T t28 = t27 * prepared0;
+  const T t29 = z + t28;
+  const T t30 = t8 * t29;
+  const T t31 = T(0.375) * t30;
+  const T t32 = sin(th2);
+  const T t33 = t32 * prepared0;
+  const T t34 = z + t33;
+  const T t35 = t34 * t20;
+  const T t36 = t31 + t35;
+  const T t37 = y_dd * t36;
+  const T t38 = t16 * t29;
+  const T t39 = k5 * t38;
+  const T t40 = t34 * y;
+  const T t41 = t39 + t40;
+  const T t42 = x_dd * t41;
+  const T t43 = t37 + t42;
+  const T t44 = t43 * prepared5;
+  const T t45 = t26 + t44;
+  const T t46 = cos(th3);
+  const T t47 = t46 - T(1);
+  const T t48 = prepared0 * t47;
+  const T t49 = t46 + k3;
+  const T t50 = prepared0 * t49;
+  const T t51 = t50 * T(3);
+  const T t52 = k6 * y;
+  const T t53 = t48 + t51 + t52;
+  const T t54 = t53 + prepared6;
+  const T t55 = t54 * t54;
+  const T t56 = T(8) * x;
+  const T t57 = t48 * T(3);
+  const T t58 = t46 + T(3);
+  const T t59 = t58 * prepared0;
+  const T t60 = t56 + t57 + t59;
+  const T t61 = prepared6 + t60;
+  const T t62 = t61 * t61;
+  const T t63 = t62 * k3;
+  const T t64 = sin(th3);
+  const T t65 = t64 * prepared0;
+  const T t66 = z + t65;
+  const T t67 = t66 * t66;
+  const T t68 = k7 * t67;
+  const T t69 = t55 + t63 + t68;
+  const T t70 = t16 * t16;
+  const T t71 = t8 * t8;
+  const T t72 = t71 * k3;
+  const T t73 = t34 * t34;
+  const T t74 = t73 * k8;
+  const T t75 = t70 + t72 + t74;
+  const T t76 = y * y;
+  const T t77 = t20 * t20;
+  const T t78 = t29 * t29;
+  const T t79 = t76 + t77 + t78;
+  const T t80 = t69 * t75 * t79;
+  const T t81 = t80 * T(0.140625);
+  const T t82 = t66 * y;
+  const T t83 = t29 * t54;
+  const T t84 = k9 * t83;
+  const T t85 = t82 - t84;
+  const T t86 = t8 * t85;
+  const T t87 = t41 * t61;
+  const T t88 = t87 * k3;
+  const T t89 = t34 * t54;
+  const T t90 = t89 * k3;
+  const T t91 = t16 * t66;
+  const T t92 = t90 + t91;
+  const T t93 = t92 * t20;
+  const T t94 = k10 * t93;
+  const T t95 = t86 - t88 - t94;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t95, t81));
+  const T t96 = T(1) / t95;
+  const T t97 = t45 * t96;
+  const T t98 = t46 * t66 * prepared0;
+  const T t99 = t54 * t65;
+  const T t100 = T(0.1875) * t99;
+  const T t101 = t61 * t65;
+  const T t102 = t101 * T(0.0625);
+  const T t103 = t98 - t100 - t102;
+  const T t104 = t97 * t103;
+  const T t105 = k0 * t104;
+  const T t106 = t64 * t64;
+  const T t107 = t106 * th3_d;
+  const T t108 = t46 * th3_d;
+  const T t109 = t58 * t108;
+  const T t110 = t109 * T(0.25);
+  const T t111 = t47 * t108;
+  const T t112 = T(0.75) * t111;
+  const T t113 = t107 + t110 + t112;
+  const T t114 = t46 * t64;
+  const T t115 = k11 * t114;
+  const T t116 = t64 * t58;
+  const T t117 = t116 * k3;
+  const T t118 = t64 * t47;
+  const T t119 = t117 - t115 + t118;
+  const T t120 = t113 * t119;
+  const T t121 = t64 * t49;
+  const T t122 = T(3) * t121;
+  const T t123 = t114 * T(4);
+  const T t124 = t122 - t123 + t118;
+  const T t125 = t49 * t108;
+  const T t126 = T(0.75) * t125;
+  const T t127 = t46 * t46;
+  const T t128 = t127 * th3_d;
+  const T t129 = T(0.25) * t111;
+  const T t130 = t128 - t126 - t129;
+  const T t131 = t124 * t130;
+  const T t132 = t120 + t131;
+  const T t133 = prepared9 * t132;
+  const T t134 = t64 * th3_d;
+  const T t135 = t47 * t134;
+  const T t136 = t58 * t134;
+  const T t137 = t136 * k3;
+  const T t138 = t64 * t108;
+  const T t139 = k11 * t138;
+  const T t140 = t135 + t137 - t139;
+  const T t141 = t46 * t58;
+  const T t142 = t46 * t47;
+  const T t143 = t142 * T(3);
+  const T t144 = t106 * T(4);
+  const T t145 = t141 + t143 + t144;
+  const T t146 = t140 * t145;
+  const T t147 = t127 * T(4);
+  const T t148 = t46 * t49;
+  const T t149 = t148 * T(3);
+  const T t150 = t142 - t147 + t149;
+  const T t151 = T(4) * t138;
+  const T t152 = t49 * t134;
+  const T t153 = T(3) * t152;
+  const T t154 = t135 - t151 + t153;
+  const T t155 = t150 * t154;
+  const T t156 = t146 - t155;
+  const T t157 = prepared9 * t156;
+  const T t158 = t157 * T(0.25);
+  const T t159 = t127 + t106;
+  const T t160 = t159 * th3_d;
+  const T t161 = t160 * t119;
+  const T t162 = t159 * t140;
+  const T t163 = t161 + t162;
+  const T t164 = t163 * prepared9;
+  const T t165 = T(3) * t164;
+  const T t166 = t133 + t158 + t165;
+  const T t167 = t166 * th3_d;
+  const T t168 = t160 * prepared9 * t140;
+  const T t169 = t168 * T(3);
+  const T t170 = t124 * t124;
+  const T t171 = prepared9 * t170;
+  const T t172 = t171 * T(0.01171875);
+  const T t173 = t159 * prepared7;
+  const T t174 = t173 * prepared8;
+  const T t175 = prepared9 * t159 * t145;
+  const T t176 = T(0.09375) * t175;
+  const T t177 = t145 * t145;
+  const T t178 = prepared9 * t177;
+  const T t179 = T(0.00390625) * t178;
+  const T t180 = t159 * t159;
+  const T t181 = prepared9 * t180;
+  const T t182 = t181 * T(0.5625);
+  const T t183 = t159 * prepared10;
+  const T t184 = t183 * prepared3;
+  const T t185 = t174 - t172 - t176 - t179 - t182 + t184;
+  const T t186 = t185 * th3_dd;
+  const T t187 = t46 * prepared11;
+  const T t188 = t186 - t187;
+  const T t189 = k7 * t188;
+  const T t190 = t130 * t154;
+  const T t191 = t140 * t113;
+  const T t192 = t190 + t191;
+  const T t193 = prepared9 * t192;
+  const T t194 = t169 - t105 - t167 - t189 + t193;
+  const T t195 = t194 * th3_d;
+  const T t196 = t195 * T(0.046875);
+  const T t197 = th2_d * t1;
+  const T t198 = t32 * t197;
+  const T t199 = k11 * t198;
+  const T t200 = th2_d * t32;
+  const T t201 = t11 * t200;
+  const T t202 = t5 * t200;
+  const T t203 = t202 * k3;
+  const T t204 = t201 - t199 + t203;
+  const T t205 = t11 * t197;
+  const T t206 = t5 * t197;
+  const T t207 = t206 * k3;
+  const T t208 = t1 * t1;
+  const T t209 = th2_d * t208;
+  const T t210 = k11 * t209;
+  const T t211 = t205 + t207 - t210;
+  const T t212 = prepared9 * t204 * t211;
+  const T t213 = t212 * T(0.10546875);
+  const T t214 = t32 * t32;
+  const T t215 = t214 + t208;
+  const T t216 = t198 * T(4);
+  const T t217 = t202 * T(3);
+  const T t218 = t2 * t200;
+  const T t219 = t217 - t216 + t218;
+  const T t220 = prepared9 * t219;
+  const T t221 = t215 * t220;
+  const T t222 = k11 * t221;
+  const T t223 = t1 * t5;
+  const T t224 = t1 * t2;
+  const T t225 = k3 * t224;
+  const T t226 = k11 * t214;
+  const T t227 = t223 + t225 + t226;
+  const T t228 = t227 * t220;
+  const T t229 = t228 * k3;
+  const T t230 = t1 * t32;
+  const T t231 = k11 * t230;
+  const T t232 = t32 * t5;
+  const T t233 = t2 * t32;
+  const T t234 = t233 * k3;
+  const T t235 = t232 - t231 + t234;
+  const T t236 = th2_d * t215;
+  const T t237 = t235 * prepared9 * t236;
+  const T t238 = t237 * T(4);
+  const T t239 = T(4) * t208;
+  const T t240 = t1 * t11;
+  const T t241 = t240 * T(3);
+  const T t242 = t223 - t239 + t241;
+  const T t243 = t242 * t204;
+  const T t244 = T(4) * t230;
+  const T t245 = t32 * t11;
+  const T t246 = t245 * T(3);
+  const T t247 = t232 - t244 + t246;
+  const T t248 = t247 * t211;
+  const T t249 = t2 * t197;
+  const T t250 = t249 * k3;
+  const T t251 = t214 * th2_d;
+  const T t252 = k11 * t251;
+  const T t253 = t206 + t250 + t252;
+  const T t254 = t235 * t253;
+  const T t255 = t243 + t248 - t254;
+  const T t256 = t255 * prepared9;
+  const T t257 = t222 + t229 + t238 - t256;
+  const T t258 = th2_d * t257;
+  const T t259 = t258 * T(0.03515625);
+  const T t260 = t227 * t227;
+  const T t261 = prepared9 * t260;
+  const T t262 = t261 * T(0.03515625);
+  const T t263 = t215 * prepared7;
+  const T t264 = t263 * prepared8;
+  const T t265 = t247 * t247;
+  const T t266 = prepared9 * t265;
+  const T t267 = T(0.01171875) * t266;
+  const T t268 = t215 * t215;
+  const T t269 = prepared9 * t268;
+  const T t270 = t269 * T(0.5625);
+  const T t271 = t215 * prepared10;
+  const T t272 = t271 * prepared3;
+  const T t273 = prepared9 * t215 * t227;
+  const T t274 = t273 * T(0.28125);
+  const T t275 = t264 - t262 - t267 - t270 + t272 - t274;
+  const T t276 = th2_dd * t275;
+  const T t277 = t1 * t34 * prepared0;
+  const T t278 = t16 * t33;
+  const T t279 = t278 * T(0.5625);
+  const T t280 = t8 * t33;
+  const T t281 = T(0.1875) * t280;
+  const T t282 = t277 - t279 - t281;
+  const T t283 = x_dd * prepared5;
+  const T t284 = t85 * t283;
+  const T t285 = t54 * t20;
+  const T t286 = t61 * y;
+  const T t287 = t286 * k1;
+  const T t288 = t285 + t287;
+  const T t289 = t288 * t24;
+  const T t290 = t289 * k9;
+  const T t291 = t66 * t20;
+  const T t292 = T(8) * t291;
+  const T t293 = t61 * t29;
+  const T t294 = t292 + t293;
+  const T t295 = prepared5 * y_dd;
+  const T t296 = t294 * t295;
+  const T t297 = T(0.125) * t296;
+  const T t298 = t284 - t290 + t297;
+  const T t299 = t298 * t96;
+  const T t300 = t282 * t299;
+  const T t301 = k2 * t300;
+  const T t302 = t253 * t220;
+  const T t303 = T(0.01171875) * t302;
+  const T t304 = t236 * t220;
+  const T t305 = t304 * T(0.046875);
+  const T t306 = t1 * prepared11;
+  const T t307 = t301 - t213 - t259 - t276 + t303 + t305 + t306;
+  const T t308 = th2_d * t307;
+  const T t309 = t29 * t17;
+  const T t310 = t27 * t20;
+  const T t311 = t309 - t310;
+  const T t312 = t311 * prepared0;
+  const T t313 = t92 * t283;
+  const T t314 = t313 * k12;
+  const T t315 = t61 * t34;
+  const T t316 = t8 * t66;
+  const T t317 = t316 * T(3);
+  const T t318 = t315 - t317;
+  const T t319 = t318 * t295;
+  const T t320 = t16 * t61;
+  const T t321 = t8 * t54;
+  const T t322 = t320 + t321;
+  const T t323 = t322 * t24;
+  const T t324 = k5 * t323;
+  const T t325 = t319 - t314 + t324;
+  const T t326 = t325 * t96;
+  const T t327 = t312 * t326;
+  const T t328 = k3 * t327;
+  const T t329 = t27 * t27;
+  const T t330 = t17 * t17;
+  const T t331 = t329 + t330;
+  const T t332 = t331 * t331;
+  const T t333 = t332 * prepared9;
+  const T t334 = prepared10 * t331;
+  const T t335 = t334 * prepared3;
+  const T t336 = prepared7 * t331;
+  const T t337 = t336 * prepared8;
+  const T t338 = t333 - t335 - t337;
+  const T t339 = th1_dd * t338;
+  const T t340 = prepared11 * t17;
+  const T t341 = t339 - t328 + t340;
+  const T t342 = th1_d * t341;
+  const T t343 = -t196 - t308 - t342;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t343), singular)))) {
+    out[0] = t343;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t343));
+  ::mechgen::store_if_ok(status, out[0], t343);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

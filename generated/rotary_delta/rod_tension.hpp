@@ -300,4 +300,347 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   return status;
 }
 
+/// rod_tension's prepared form: the 10 values of its arithmetic that depend on the parameters
+/// alone. prepare_rod_tension computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of rod_tension that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct RodTensionPrepared : std::array<T, 10> {};
+
+namespace detail {
+
+/// body's 10 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status rod_tension_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = T(4) * t0;
+  const T t2 = t0 * T(0.5);
+  const T t3 = k0 * t0;
+  const T t4 = p.L_a * p.L_a;
+  const T t5 = p.L_b * p.L_b;
+  const T t6 = t5 - t4;
+  const T t7 = p.m_f * T(3);
+  const T t8 = p.m_p + t7;
+  const T t9 = p.m_p * p.g;
+  const T t10 = t9 * k1;
+  const T t11 = p.m_f * p.g;
+  const T t12 = t10 + t11;
+  const T t13 = t12 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_b, t0, t1, p.L_a, t2, t3, t4, t6, t8, t13)))) {
+    prepared[0] = p.L_b;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = p.L_a;
+    prepared[4] = t2;
+    prepared[5] = t3;
+    prepared[6] = t4;
+    prepared[7] = t6;
+    prepared[8] = t8;
+    prepared[9] = t13;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_b, t0, t1, p.L_a, t2, t3, t4, t6, t8, t13));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_b);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[4], t2);
+  ::mechgen::store_if_ok(status, prepared[5], t3);
+  ::mechgen::store_if_ok(status, prepared[6], t4);
+  ::mechgen::store_if_ok(status, prepared[7], t6);
+  ::mechgen::store_if_ok(status, prepared[8], t8);
+  ::mechgen::store_if_ok(status, prepared[9], t13);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes rod_tension's prepared values from the parameters: Status::ok, or the status every call
+/// of rod_tension with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_rod_tension(const Params<T>& p, RodTensionPrepared<T>& prepared) noexcept {
+  RodTensionPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::rod_tension_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// rod_tension and its details again, reading prepare_rod_tension's values instead of Params.
+
+/// The axial force in every rod (distance constraint) along a task motion, positive in tension.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared2 = prepared[2];
+  const T z = in[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T x = in[0];
+  const T prepared5 = prepared[5];
+  const T y = in[1];
+  const T prepared7 = prepared[7];
+  const T prepared6 = prepared[6];
+  const T x_dd = in[6];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T z_dd = in[8];
+  const T y_dd = in[7];
+  const T prepared1 = prepared[1];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(-1.7320508075688772, -1.7320508f);  // (-1*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k3 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z * prepared3;
+  const T t1 = T(2) * t0;
+  const T t2 = prepared4 + x;
+  const T t3 = t2 * prepared3;
+  const T t4 = prepared5 + y;
+  const T t5 = t4 * prepared3;
+  const T t6 = k1 * t5;
+  const T t7 = t3 + t6;
+  const T t8 = atan2(t1, t7);
+  const T t9 = t4 * t4;
+  const T t10 = z * z;
+  const T t11 = t2 * t2;
+  const T t12 = t10 + t11;
+  const T t13 = t9 + t12;
+  const T t14 = t13 - prepared7;
+  const T t15 = t10 * prepared6;
+  const T t16 = T(4) * t15;
+  const T t17 = t7 * t7;
+  const T t18 = t16 + t17;
+  const T t19 = sqrt(t18);
+  const ::mechgen::condition<T> singular_t19 = t19 == T(0);
+  singular = ::mechgen::either(singular, singular_t19);
+  const T t20 = t14 / t19;
+  const T t21 = -t20;
+  const T t22 = acos(t21);
+  const T t23 = t8 + t22;
+  const T t24 = cos(t23);
+  const T t25 = t24 + k2;
+  const T t26 = t25 * prepared3;
+  const T t27 = T(3) * t26;
+  const T t28 = t24 - T(1);
+  const T t29 = prepared3 * t28;
+  const T t30 = k3 * y;
+  const T t31 = t27 + t29 + t30;
+  const T t32 = prepared2 + t31;
+  const T t33 = y - prepared5;
+  const T t34 = t33 * t33;
+  const T t35 = t34 + t12;
+  const T t36 = t35 - prepared7;
+  const T t37 = t33 * prepared3;
+  const T t38 = t37 * k1;
+  const T t39 = t3 - t38;
+  const T t40 = t39 * t39;
+  const T t41 = T(0.25) * t40;
+  const T t42 = t41 + t15;
+  const T t43 = sqrt(t42);
+  const ::mechgen::condition<T> singular_t43 = t43 == T(0);
+  singular = ::mechgen::either(singular, singular_t43);
+  const T t44 = t36 / t43;
+  const T t45 = t44 * T(-0.5);
+  const T t46 = acos(t45);
+  const T t47 = atan2(t1, t39);
+  const T t48 = t46 + t47;
+  const T t49 = sin(t48);
+  const T t50 = t49 * prepared3;
+  const T t51 = z + t50;
+  const T t52 = t32 * t51;
+  const T t53 = sin(t23);
+  const T t54 = prepared3 * t53;
+  const T t55 = z + t54;
+  const T t56 = cos(t48);
+  const T t57 = t56 - T(1);
+  const T t58 = t57 * prepared3;
+  const T t59 = k2 + t56;
+  const T t60 = t59 * prepared3;
+  const T t61 = T(3) * t60;
+  const T t62 = t58 + t61 - t30;
+  const T t63 = prepared2 + t62;
+  const T t64 = t55 * t63;
+  const T t65 = t52 + t64;
+  const T t66 = x_dd * prepared8;
+  const T t67 = t65 * t66;
+  const T t68 = T(8) * x;
+  const T t69 = t24 + T(3);
+  const T t70 = t69 * prepared3;
+  const T t71 = T(3) * t29;
+  const T t72 = t68 + t70 + t71;
+  const T t73 = prepared2 + t72;
+  const T t74 = t73 * t63;
+  const T t75 = T(3) + t56;
+  const T t76 = t75 * prepared3;
+  const T t77 = t58 * T(3);
+  const T t78 = t68 + t76 + t77;
+  const T t79 = prepared2 + t78;
+  const T t80 = t79 * t32;
+  const T t81 = t74 + t80;
+  const T t82 = z_dd * prepared8;
+  const T t83 = prepared9 + t82;
+  const T t84 = t81 * t83;
+  const T t85 = T(0.125) * t84;
+  const T t86 = t73 * t51;
+  const T t87 = t55 * t79;
+  const T t88 = t86 - t87;
+  const T t89 = prepared8 * y_dd;
+  const T t90 = t88 * t89;
+  const T t91 = k4 * t90;
+  const T t92 = t67 - t85 - t91;
+  const T t93 = prepared1 - x;
+  const T t94 = t93 * prepared3;
+  const T t95 = t94 * T(2);
+  const T t96 = atan2(t1, t95);
+  const T t97 = y * y;
+  const T t98 = x - prepared1;
+  const T t99 = t98 * t98;
+  const T t100 = t99 + t10;
+  const T t101 = t97 + t100;
+  const T t102 = t101 - prepared7;
+  const T t103 = t100 * prepared6;
+  const T t104 = sqrt(t103);
+  const ::mechgen::condition<T> singular_t104 = t104 == T(0);
+  singular = ::mechgen::either(singular, singular_t104);
+  const T t105 = t102 / t104;
+  const T t106 = t105 * T(-0.5);
+  const T t107 = acos(t106);
+  const T t108 = t96 + t107;
+  const T t109 = sin(t108);
+  const T t110 = t109 * prepared3;
+  const T t111 = z + t110;
+  const T t112 = t111 * t111;
+  const T t113 = cos(t108);
+  const T t114 = t113 * prepared3;
+  const T t115 = t114 - x;
+  const T t116 = t115 + prepared1;
+  const T t117 = t116 * t116;
+  const T t118 = t97 + t117;
+  const T t119 = t112 + t118;
+  const T t120 = t63 * t63;
+  const T t121 = T(0.046875) * t120;
+  const T t122 = t79 * t79;
+  const T t123 = T(0.015625) * t122;
+  const T t124 = t51 * t51;
+  const T t125 = t123 + t124;
+  const T t126 = t121 + t125;
+  const T t127 = t73 * t73;
+  const T t128 = T(0.015625) * t127;
+  const T t129 = t55 * t55;
+  const T t130 = t32 * t32;
+  const T t131 = T(0.046875) * t130;
+  const T t132 = t129 + t131;
+  const T t133 = t128 + t132;
+  const T t134 = t119 * t126 * t133;
+  const T t135 = t134 * T(64);
+  const T t136 = t55 * y;
+  const T t137 = t32 * t111;
+  const T t138 = t137 * k5;
+  const T t139 = t136 - t138;
+  const T t140 = t79 * t139;
+  const T t141 = t111 * t63;
+  const T t142 = t51 * y;
+  const T t143 = k3 * t142;
+  const T t144 = t141 + t143;
+  const T t145 = t73 * t144;
+  const T t146 = t145 * k5;
+  const T t147 = t65 * t116;
+  const T t148 = t147 * k1;
+  const T t149 = t140 - t146 - t148;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t149, t135));
+  const T t150 = T(1) / t149;
+  const T t151 = t92 * t150;
+  const T t152 = prepared0 * t151;
+  const T t153 = k0 * t152;
+  const T t154 = t55 * t116;
+  const T t155 = T(8) * t154;
+  const T t156 = t73 * t111;
+  const T t157 = t155 + t156;
+  const T t158 = t157 * t89;
+  const T t159 = t116 * t32;
+  const T t160 = k1 * t159;
+  const T t161 = t73 * y;
+  const T t162 = t160 + t161;
+  const T t163 = t162 * t83;
+  const T t164 = t139 * t66;
+  const T t165 = t164 * T(8);
+  const T t166 = t158 - t163 + t165;
+  const T t167 = t166 * t150;
+  const T t168 = prepared0 * t167;
+  const T t169 = -t168;
+  const T t170 = t116 * t63;
+  const T t171 = t79 * y;
+  const T t172 = t171 * k4;
+  const T t173 = t170 - t172;
+  const T t174 = t173 * t83;
+  const T t175 = t144 * t66;
+  const T t176 = t79 * t111;
+  const T t177 = t116 * t51;
+  const T t178 = t177 * T(8);
+  const T t179 = t176 + t178;
+  const T t180 = t179 * t89;
+  const T t181 = k4 * t180;
+  const T t182 = t174 + t175 + t181;
+  const T t183 = t182 * t150;
+  const T t184 = t183 * prepared0;
+  const T t185 = k1 * t184;
+  const T t186 = t111 * t113;
+  const T t187 = t109 * t116;
+  const T t188 = t186 - t187;
+  const T t189 = t188 * prepared3;
+  const T t190 = t189 * t189;
+  const T t191 = t190 + t119;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t189, t191));
+  const T t192 = prepared3 * t51 * t56;
+  const T t193 = t79 * t50;
+  const T t194 = t193 * T(0.0625);
+  const T t195 = t63 * t50;
+  const T t196 = T(0.1875) * t195;
+  const T t197 = t192 - t194 - t196;
+  const T t198 = t197 * t197;
+  const T t199 = t198 + t126;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t197, t199));
+  const T t200 = t73 * t54;
+  const T t201 = t200 * T(0.0625);
+  const T t202 = t55 * t24 * prepared3;
+  const T t203 = t32 * t54;
+  const T t204 = T(0.1875) * t203;
+  const T t205 = t202 - t201 - t204;
+  const T t206 = t205 * t205;
+  const T t207 = t206 + t133;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t205, t207));
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t153, t169, t185), singular)))) {
+    out[0] = t153;
+    out[1] = t169;
+    out[2] = t185;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t18 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t21 >= T(-1) && t21 <= T(1)), singular_t19));
+  outside = ::mechgen::either(outside, !(t42 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t45 >= T(-1) && t45 <= T(1)), singular_t43));
+  outside = ::mechgen::either(outside, !(t103 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t106 >= T(-1) && t106 <= T(1)), singular_t104));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t153, t169, t185));
+  ::mechgen::store_if_ok(status, out[0], t153);
+  ::mechgen::store_if_ok(status, out[1], t169);
+  ::mechgen::store_if_ok(status, out[2], t185);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

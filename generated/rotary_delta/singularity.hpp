@@ -165,4 +165,196 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   return status;
 }
 
+/// singularity's prepared form: the 4 values of its arithmetic that depend on the parameters
+/// alone. prepare_singularity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of singularity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct SingularityPrepared : std::array<T, 4> {};
+
+namespace detail {
+
+/// body's 4 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status singularity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = k0 * t0;
+  const T t2 = T(4) * t0;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.L_a, t0, t1, t2)))) {
+    prepared[0] = p.L_a;
+    prepared[1] = t0;
+    prepared[2] = t1;
+    prepared[3] = t2;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.L_a, t0, t1, t2));
+  ::mechgen::store_if_ok(status, prepared[0], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[1], t0);
+  ::mechgen::store_if_ok(status, prepared[2], t1);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes singularity's prepared values from the parameters: Status::ok, or the status every call
+/// of singularity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_singularity(const Params<T>& p, SingularityPrepared<T>& prepared) noexcept {
+  SingularityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::singularity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// singularity and its details again, reading prepare_singularity's values instead of Params.
+
+/// The singularity measures: det Gamma_dep vanishes where the direct kinematics is singular, det Gamma_ind where the inverse is; the conditioning is Hadamard's ratio |det Gamma_dep| / ∏ |row_i|, in [0, 1], scale-free.
+/// in:  th1 [rad], th2 [rad], th3 [rad], x [m], y [m], z [m]
+/// out: det_Gamma_dep, det_Gamma_ind, conditioning_Gamma_dep (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T th2 = in[1];
+  const T y = in[4];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T x = in[3];
+  const T th3 = in[2];
+  const T z = in[5];
+  const T th1 = in[0];
+  const T prepared1 = prepared[1];
+  using std::cos;
+  using std::fabs;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3
+  const T k3 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.8888888888888888, 0.8888889f);  // 8/9
+  const T k6 = ::mechgen::constant<T>(21.333333333333332, 21.333334f);  // 64/3
+  const T k7 = ::mechgen::constant<T>(2.3703703703703702, 2.3703704f);  // 64/27
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = cos(th2);
+  const T t1 = t0 + k0;
+  const T t2 = prepared0 * t1;
+  const T t3 = t0 - T(1);
+  const T t4 = prepared0 * t3;
+  const T t5 = t4 * k0;
+  const T t6 = k1 * y;
+  const T t7 = t2 + t5 - t6;
+  const T t8 = t7 + prepared2;
+  const T t9 = T(8) * x;
+  const T t10 = cos(th3);
+  const T t11 = t10 - T(1);
+  const T t12 = prepared0 * t11;
+  const T t13 = t12 * T(3);
+  const T t14 = t10 + T(3);
+  const T t15 = t14 * prepared0;
+  const T t16 = t9 + t13 + t15;
+  const T t17 = prepared3 + t16;
+  const T t18 = t8 * t17;
+  const T t19 = k2 * x;
+  const T t20 = t0 + T(3);
+  const T t21 = t20 * prepared0;
+  const T t22 = t21 * k0;
+  const T t23 = t19 + t22 + t4;
+  const T t24 = t23 + prepared2;
+  const T t25 = t10 + k0;
+  const T t26 = prepared0 * t25;
+  const T t27 = t26 * T(3);
+  const T t28 = k3 * y;
+  const T t29 = t12 + t27 + t28;
+  const T t30 = t29 + prepared3;
+  const T t31 = t24 * t30;
+  const T t32 = t18 + t31;
+  const T t33 = sin(th1);
+  const T t34 = t33 * prepared0;
+  const T t35 = z + t34;
+  const T t36 = t32 * t35;
+  const T t37 = sin(th2);
+  const T t38 = t37 * prepared0;
+  const T t39 = z + t38;
+  const T t40 = t39 * t30;
+  const T t41 = t40 * k0;
+  const T t42 = sin(th3);
+  const T t43 = t42 * prepared0;
+  const T t44 = z + t43;
+  const T t45 = t8 * t44;
+  const T t46 = t41 + t45;
+  const T t47 = cos(th1);
+  const T t48 = prepared0 * t47;
+  const T t49 = t48 - x;
+  const T t50 = t49 + prepared1;
+  const T t51 = t46 * t50;
+  const T t52 = T(8) * t51;
+  const T t53 = t17 * t39;
+  const T t54 = t24 * t44;
+  const T t55 = t54 * T(3);
+  const T t56 = t53 - t55;
+  const T t57 = y * t56;
+  const T t58 = k1 * t57;
+  const T t59 = t36 + t52 + t58;
+  const T t60 = t59 * k4;
+  const T t61 = t0 * t39 * prepared0;
+  const T t62 = t8 * t38;
+  const T t63 = t62 * T(0.5625);
+  const T t64 = t24 * t38;
+  const T t65 = T(0.1875) * t64;
+  const T t66 = t61 - t63 - t65;
+  const T t67 = t35 * t47;
+  const T t68 = t33 * t50;
+  const T t69 = t67 - t68;
+  const T t70 = t69 * prepared0;
+  const T t71 = t10 * t44 * prepared0;
+  const T t72 = t30 * t43;
+  const T t73 = T(0.1875) * t72;
+  const T t74 = t17 * t43;
+  const T t75 = t74 * T(0.0625);
+  const T t76 = t71 - t73 - t75;
+  const T t77 = t66 * t70 * t76;
+  const T t78 = t77 * T(8);
+  const T t79 = fabs(t60);
+  const T t80 = t30 * t30;
+  const T t81 = t17 * t17;
+  const T t82 = t81 * k0;
+  const T t83 = t44 * t44;
+  const T t84 = k6 * t83;
+  const T t85 = t80 + t82 + t84;
+  const T t86 = t8 * t8;
+  const T t87 = t24 * t24;
+  const T t88 = t87 * k0;
+  const T t89 = t39 * t39;
+  const T t90 = t89 * k7;
+  const T t91 = t86 + t88 + t90;
+  const T t92 = y * y;
+  const T t93 = t50 * t50;
+  const T t94 = t35 * t35;
+  const T t95 = t92 + t93 + t94;
+  const T t96 = t85 * t91 * t95;
+  const T t97 = sqrt(t96);
+  singular = ::mechgen::either(singular, t97 == T(0));
+  const T t98 = t79 / t97;
+  const T t99 = k5 * t98;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t60, t78, t99), singular)))) {
+    out[0] = t60;
+    out[1] = t78;
+    out[2] = t99;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t96 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t78, t99));
+  ::mechgen::store_if_ok(status, out[0], t60);
+  ::mechgen::store_if_ok(status, out[1], t78);
+  ::mechgen::store_if_ok(status, out[2], t99);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

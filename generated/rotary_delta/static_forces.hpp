@@ -265,4 +265,309 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   return status;
 }
 
+/// static_forces's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_static_forces computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of static_forces that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct StaticForcesPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status static_forces_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T t0 = p.R_b - p.r_p;
+  const T t1 = T(4) * t0;
+  const T t2 = t0 * T(0.5);
+  const T t3 = k0 * t0;
+  const T t4 = p.L_a * p.L_a;
+  const T t5 = p.L_b * p.L_b;
+  const T t6 = t5 - t4;
+  const T t7 = p.m_p * p.g;
+  const T t8 = t7 * k1;
+  const T t9 = p.m_f * p.g;
+  const T t10 = t8 + t9;
+  const T t11 = p.m_f * p.L_a;
+  const T t12 = p.d_a * p.m_a;
+  const T t13 = t11 + t12;
+  const T t14 = p.g * t13;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, t1, p.L_a, t2, t3, t4, t6, t10, t14)))) {
+    prepared[0] = t0;
+    prepared[1] = t1;
+    prepared[2] = p.L_a;
+    prepared[3] = t2;
+    prepared[4] = t3;
+    prepared[5] = t4;
+    prepared[6] = t6;
+    prepared[7] = t10;
+    prepared[8] = t14;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, t1, p.L_a, t2, t3, t4, t6, t10, t14));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], p.L_a);
+  ::mechgen::store_if_ok(status, prepared[3], t2);
+  ::mechgen::store_if_ok(status, prepared[4], t3);
+  ::mechgen::store_if_ok(status, prepared[5], t4);
+  ::mechgen::store_if_ok(status, prepared[6], t6);
+  ::mechgen::store_if_ok(status, prepared[7], t10);
+  ::mechgen::store_if_ok(status, prepared[8], t14);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes static_forces's prepared values from the parameters: Status::ok, or the status every call
+/// of static_forces with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_static_forces(const Params<T>& p, StaticForcesPrepared<T>& prepared) noexcept {
+  StaticForcesPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::static_forces_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// static_forces and its details again, reading prepare_static_forces's values instead of Params.
+
+/// The actuator forces that hold the mechanism at rest at a pose.
+/// in:  x [m], y [m], z [m]
+/// out: Q1, Q2, Q3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T x = in[0];
+  const T z = in[2];
+  const T prepared2 = prepared[2];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T y = in[1];
+  const T prepared6 = prepared[6];
+  const T prepared5 = prepared[5];
+  const T prepared7 = prepared[7];
+  const T prepared0 = prepared[0];
+  const T prepared8 = prepared[8];
+  using std::acos;
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k3 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))
+  const T k4 = ::mechgen::constant<T>(0.21650635094610965, 0.21650635f);  // (1/8*pow(3, 1/2))
+  const T k5 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k6 = ::mechgen::constant<T>(5.196152422706632, 5.196152f);  // (3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = T(8) * x;
+  const T t1 = z * prepared2;
+  const T t2 = T(2) * t1;
+  const T t3 = prepared3 + x;
+  const T t4 = t3 * prepared2;
+  const T t5 = prepared4 + y;
+  const T t6 = t5 * prepared2;
+  const T t7 = k1 * t6;
+  const T t8 = t4 + t7;
+  const T t9 = atan2(t2, t8);
+  const T t10 = t5 * t5;
+  const T t11 = z * z;
+  const T t12 = t3 * t3;
+  const T t13 = t11 + t12;
+  const T t14 = t10 + t13;
+  const T t15 = t14 - prepared6;
+  const T t16 = t11 * prepared5;
+  const T t17 = T(4) * t16;
+  const T t18 = t8 * t8;
+  const T t19 = t17 + t18;
+  const T t20 = sqrt(t19);
+  const ::mechgen::condition<T> singular_t20 = t20 == T(0);
+  singular = ::mechgen::either(singular, singular_t20);
+  const T t21 = t15 / t20;
+  const T t22 = -t21;
+  const T t23 = acos(t22);
+  const T t24 = t9 + t23;
+  const T t25 = cos(t24);
+  const T t26 = t25 + T(3);
+  const T t27 = t26 * prepared2;
+  const T t28 = t25 - T(1);
+  const T t29 = prepared2 * t28;
+  const T t30 = T(3) * t29;
+  const T t31 = t0 + t27 + t30;
+  const T t32 = prepared1 + t31;
+  const T t33 = y - prepared4;
+  const T t34 = t33 * t33;
+  const T t35 = t34 + t13;
+  const T t36 = t35 - prepared6;
+  const T t37 = t33 * prepared2;
+  const T t38 = t37 * k1;
+  const T t39 = t4 - t38;
+  const T t40 = t39 * t39;
+  const T t41 = T(0.25) * t40;
+  const T t42 = t41 + t16;
+  const T t43 = sqrt(t42);
+  const ::mechgen::condition<T> singular_t43 = t43 == T(0);
+  singular = ::mechgen::either(singular, singular_t43);
+  const T t44 = t36 / t43;
+  const T t45 = t44 * T(-0.5);
+  const T t46 = acos(t45);
+  const T t47 = atan2(t2, t39);
+  const T t48 = t46 + t47;
+  const T t49 = cos(t48);
+  const T t50 = t49 - T(1);
+  const T t51 = t50 * prepared2;
+  const T t52 = k2 + t49;
+  const T t53 = t52 * prepared2;
+  const T t54 = T(3) * t53;
+  const T t55 = k3 * y;
+  const T t56 = t51 + t54 - t55;
+  const T t57 = prepared1 + t56;
+  const T t58 = t32 * t57;
+  const T t59 = T(3) + t49;
+  const T t60 = t59 * prepared2;
+  const T t61 = t51 * T(3);
+  const T t62 = t0 + t60 + t61;
+  const T t63 = prepared1 + t62;
+  const T t64 = t25 + k2;
+  const T t65 = t64 * prepared2;
+  const T t66 = T(3) * t65;
+  const T t67 = t66 + t29 + t55;
+  const T t68 = prepared1 + t67;
+  const T t69 = t63 * t68;
+  const T t70 = t58 + t69;
+  const T t71 = t70 * prepared7;
+  const T t72 = y * y;
+  const T t73 = prepared0 - x;
+  const T t74 = t73 * prepared2;
+  const T t75 = t74 * T(2);
+  const T t76 = atan2(t2, t75);
+  const T t77 = x - prepared0;
+  const T t78 = t77 * t77;
+  const T t79 = t78 + t11;
+  const T t80 = t72 + t79;
+  const T t81 = t80 - prepared6;
+  const T t82 = t79 * prepared5;
+  const T t83 = sqrt(t82);
+  const ::mechgen::condition<T> singular_t83 = t83 == T(0);
+  singular = ::mechgen::either(singular, singular_t83);
+  const T t84 = t81 / t83;
+  const T t85 = t84 * T(-0.5);
+  const T t86 = acos(t85);
+  const T t87 = t76 + t86;
+  const T t88 = cos(t87);
+  const T t89 = t88 * prepared2;
+  const T t90 = t89 - x;
+  const T t91 = t90 + prepared0;
+  const T t92 = t91 * t91;
+  const T t93 = sin(t87);
+  const T t94 = t93 * prepared2;
+  const T t95 = z + t94;
+  const T t96 = t95 * t95;
+  const T t97 = t72 + t92 + t96;
+  const T t98 = t63 * t63;
+  const T t99 = T(0.015625) * t98;
+  const T t100 = sin(t48);
+  const T t101 = t100 * prepared2;
+  const T t102 = z + t101;
+  const T t103 = t102 * t102;
+  const T t104 = t57 * t57;
+  const T t105 = T(0.046875) * t104;
+  const T t106 = t99 + t103 + t105;
+  const T t107 = sin(t24);
+  const T t108 = prepared2 * t107;
+  const T t109 = z + t108;
+  const T t110 = t109 * t109;
+  const T t111 = t68 * t68;
+  const T t112 = T(0.046875) * t111;
+  const T t113 = t32 * t32;
+  const T t114 = T(0.015625) * t113;
+  const T t115 = t110 + t112 + t114;
+  const T t116 = t97 * t106 * t115;
+  const T t117 = t116 * T(64);
+  const T t118 = t109 * y;
+  const T t119 = t68 * t95;
+  const T t120 = t119 * k4;
+  const T t121 = t118 - t120;
+  const T t122 = t63 * t121;
+  const T t123 = t95 * t57;
+  const T t124 = t102 * y;
+  const T t125 = k3 * t124;
+  const T t126 = t123 + t125;
+  const T t127 = t32 * t126;
+  const T t128 = t127 * k4;
+  const T t129 = t68 * t102;
+  const T t130 = t109 * t57;
+  const T t131 = t129 + t130;
+  const T t132 = t131 * t91;
+  const T t133 = t132 * k1;
+  const T t134 = t122 - t128 - t133;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t134, t117));
+  const T t135 = T(1) / t134;
+  const T t136 = t71 * t135;
+  const T t137 = t95 * t88;
+  const T t138 = t93 * t91;
+  const T t139 = t137 - t138;
+  const T t140 = t139 * prepared2;
+  const T t141 = t136 * t140;
+  const T t142 = k0 * t141;
+  const T t143 = t88 * prepared8;
+  const T t144 = t142 - t143;
+  const T t145 = prepared2 * t102 * t49;
+  const T t146 = t63 * t101;
+  const T t147 = t146 * T(0.0625);
+  const T t148 = t57 * t101;
+  const T t149 = T(0.1875) * t148;
+  const T t150 = t145 - t147 - t149;
+  const T t151 = t91 * t68;
+  const T t152 = k1 * t151;
+  const T t153 = t32 * y;
+  const T t154 = t152 + t153;
+  const T t155 = t154 * prepared7;
+  const T t156 = t155 * t135;
+  const T t157 = t150 * t156;
+  const T t158 = t157 * T(3);
+  const T t159 = prepared8 * t49;
+  const T t160 = t158 - t159;
+  const T t161 = t32 * t108;
+  const T t162 = t161 * T(0.0625);
+  const T t163 = t109 * t25 * prepared2;
+  const T t164 = t68 * t108;
+  const T t165 = T(0.1875) * t164;
+  const T t166 = t163 - t162 - t165;
+  const T t167 = t91 * t57;
+  const T t168 = t63 * y;
+  const T t169 = t168 * k5;
+  const T t170 = t167 - t169;
+  const T t171 = t170 * prepared7;
+  const T t172 = t171 * t135;
+  const T t173 = t166 * t172;
+  const T t174 = t173 * k6;
+  const T t175 = t25 * prepared8;
+  const T t176 = t174 - t175;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t144, t160, t176), singular)))) {
+    out[0] = t144;
+    out[1] = t160;
+    out[2] = t176;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t19 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t22 >= T(-1) && t22 <= T(1)), singular_t20));
+  outside = ::mechgen::either(outside, !(t42 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t45 >= T(-1) && t45 <= T(1)), singular_t43));
+  outside = ::mechgen::either(outside, !(t82 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t85 >= T(-1) && t85 <= T(1)), singular_t83));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t144, t160, t176));
+  ::mechgen::store_if_ok(status, out[0], t144);
+  ::mechgen::store_if_ok(status, out[1], t160);
+  ::mechgen::store_if_ok(status, out[2], t176);
+  return status;
+}
+
 }  // namespace mechgen::rotary_delta

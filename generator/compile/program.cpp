@@ -131,17 +131,18 @@ OpCount Program::count_where(const std::function<bool(int)>& selected) const {
   return c;
 }
 
-std::vector<char> Program::bounded_away_from_zero() const {
-  enum : char { unknown, non_negative, positive };  // positive: ≥ some constant c > 0, or NaN
-  std::vector<char> sign(nodes.size(), unknown);
+std::vector<KnownSign> Program::signs() const {
+  using S = KnownSign;
+  std::vector<S> sign(nodes.size(), S::unknown);
   for (size_t id = 0; id < nodes.size(); ++id) {
     const Node& n = nodes[id];
     switch (n.op) {
+      case Node::Op::input: sign[id] = leaves[n.input_slot()].sign; break;
       case Node::Op::constant: {
         const GiNaC::ex value = GiNaC::evalf(n.constant().exact);
         if (!GiNaC::is_a<GiNaC::numeric>(value)) break;
         const GiNaC::numeric x = GiNaC::ex_to<GiNaC::numeric>(value);
-        if (x.is_real()) sign[id] = x.is_positive() ? positive : x.is_zero() ? non_negative : unknown;
+        if (x.is_real()) sign[id] = x.is_positive() ? S::positive : x.is_zero() ? S::non_negative : S::unknown;
         break;
       }
       case Node::Op::mul: {
@@ -150,25 +151,30 @@ std::vector<char> Program::bounded_away_from_zero() const {
         std::map<int, int> times;
         for (int a : n.args) ++times[a];
         bool ok = true;
-        for (const auto& [a, k] : times) ok = ok && (k % 2 == 0 || sign[a] != unknown);
-        if (ok) sign[id] = non_negative;
+        for (const auto& [a, k] : times) ok = ok && (k % 2 == 0 || sign[a] != S::unknown);
+        if (ok) sign[id] = S::non_negative;
         break;
       }
       case Node::Op::add: {
         bool ok = true, one_positive = false;
         for (size_t k = 0; k < n.args.size(); ++k) {
-          ok = ok && !n.negated[k] && sign[n.args[k]] != unknown;
-          one_positive = one_positive || sign[n.args[k]] == positive;
+          ok = ok && !n.negated[k] && sign[n.args[k]] != S::unknown;
+          one_positive = one_positive || sign[n.args[k]] == S::positive;
         }
-        if (ok) sign[id] = one_positive ? positive : non_negative;
+        if (ok) sign[id] = one_positive ? S::positive : S::non_negative;
         break;
       }
       case Node::Op::sqrt: sign[id] = sign[n.args[0]]; break;
       default: break;
     }
   }
+  return sign;
+}
+
+std::vector<char> Program::bounded_away_from_zero() const {
+  const std::vector<KnownSign> sign = signs();
   std::vector<char> bounded(nodes.size(), 0);
-  for (size_t id = 0; id < nodes.size(); ++id) bounded[id] = sign[id] == positive;
+  for (size_t id = 0; id < nodes.size(); ++id) bounded[id] = sign[id] == KnownSign::positive;
   return bounded;
 }
 

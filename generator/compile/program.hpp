@@ -110,6 +110,13 @@ struct ConditionCheck {
   int scale = -1;
 };
 
+/// What is known of a value's sign, by construction (Program::signs).
+enum class KnownSign : char {
+  unknown,
+  non_negative,  ///< ≥ 0 or NaN (a square, a product or root of such values)
+  positive,      ///< ≥ some constant c > 0, or NaN
+};
+
 /// A leaf of a Program: a symbol with the spelling the emitter uses for it.
 struct Leaf {
   GiNaC::symbol symbol;
@@ -117,6 +124,9 @@ struct Leaf {
   bool invariant = false;  ///< a parameter: constant for the duration of a call
   std::string array;       ///< where an input is read from ("in", "u"); empty for parameters
   int index = 0;           ///< its index in that array
+  /// A prepared value (parameter_split.hpp): what the program it was computed in knew of its
+  /// sign, so that a division by it is judged as before the split.
+  KnownSign sign = KnownSign::unknown;
 };
 
 /// A straight-line program: nodes in dependency order, and the node of each output.
@@ -150,6 +160,8 @@ struct Program {
   /// term, the root of one. 1 + x² + y² is one; x² is not (it underflows to 0), nor is 1 − x².
   /// A division by such a node needs no zero check: it can never be zero.
   std::vector<char> bounded_away_from_zero() const;
+  /// Per node: what is known of its sign (the analysis behind bounded_away_from_zero).
+  std::vector<KnownSign> signs() const;
   /// Evaluates the program in double (leaf values by slot), for tests of the optimiser.
   std::vector<double> evaluate(const std::vector<double>& leaf_values) const;
 

@@ -7,7 +7,10 @@
 // <prefix>_<model>.cpp.
 #include "emit/emit_common.hpp"
 #include "emit/literals.hpp"
+#include "emit/prepared_form.hpp"
 #include "emit/source_text.hpp"
+
+#include <stdexcept>
 
 namespace mechgen {
 
@@ -45,6 +48,8 @@ class CAbiEmitter {
   std::string part(const std::vector<const Kernel*>& kernels, size_t number) const;
   void print_helpers(Printer& out) const;
   void print_wrappers(Printer& out, const Kernel& k) const;
+  void print_prepared_wrappers(Printer& out, const Kernel& k, const std::string& scalar) const;
+  const CompiledModelKernel& compiled_kernel(const Kernel& k) const;
   bool simd_batch(const Kernel& k) const;
   void print_simd_include(Printer& out, const std::vector<const Kernel*>& kernels) const;
   void print_model_table(Printer& out) const;
@@ -77,12 +82,19 @@ std::string CAbiEmitter::header() const {
             " * size_t $c$_<kernel>_batch_d(const double* param, size_t n, const double* in, double* out,\n"
             " *                            int* status);\n"
             " * n states at once: in and out hold n rows (contiguous), status n statuses; the rows that\n"
-            " * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK). */\n"
+            " * fail keep their out row untouched. Returns how many rows failed (0: all MECHGEN_OK).$prepared$ */\n"
             "#ifndef $guard$\n#define $guard$\n\n#include <mechgen/status.h>\n#include <mechgen/c_api.h>\n\n"
             "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n",
             {{"c", c_.c_name},
              {"np", std::to_string(model.parameters.size())},
              {"baked", c_.compiled.baked ? "; ignored: these kernels are baked" : ""},
+             {"prepared", c_.compiled.baked ? "" : "\n *\n"
+                 " * int " + c_.c_name + "_<kernel>_prepare_d(const double* param, double* prepared);\n"
+                 " * int " + c_.c_name + "_<kernel>_prepared_d(const double* prepared, const double* in, double* out);\n"
+                 " * The prepared form: prepare computes the kernel's *_N_PREPARED values that depend on the\n"
+                 " * parameters alone (when they change; MECHGEN_OK, or the status every call would return,\n"
+                 " * prepared then untouched); _prepared_d takes them in place of param and returns the same\n"
+                 " * results without that work per call. *_N_PREPARED may be 0 (prepared is then not used)."},
              {"guard", guard}});
   const std::string C = upper(c_.c_name);
   out.print("#define $C$_N_PARAMS $n$\n", {{"C", C}, {"n", std::to_string(model.parameters.size())}});
@@ -128,6 +140,16 @@ void CAbiEmitter::print_kernel_declarations(Printer& out) const {
               "size_t $c$_$k$_batch_d(const double* param, size_t n, const double* in, double* out, int* status);\n"
               "size_t $c$_$k$_batch_f(const float* param, size_t n, const float* in, float* out, int* status);\n",
               v);
+    if (!c_.compiled.baked) {
+      Printer::Vars w = v;
+      w["np"] = std::to_string(prepared_form(c_.compiled, compiled).size);
+      out.print("#define $C$_$K$_N_PREPARED $np$\n"
+                "int $c$_$k$_prepare_d(const double* param, double* prepared);\n"
+                "int $c$_$k$_prepare_f(const float* param, float* prepared);\n"
+                "int $c$_$k$_prepared_d(const double* prepared, const double* in, double* out);\n"
+                "int $c$_$k$_prepared_f(const float* prepared, const float* in, float* out);\n",
+                w);
+    }
     if (k.newton) {
       std::vector<std::string> unknowns;
       for (const GiNaC::symbol& u : k.newton->unknowns) unknowns.push_back(u.get_name());
@@ -139,6 +161,12 @@ void CAbiEmitter::print_kernel_declarations(Printer& out) const {
                 "int $c$_$k$_warm_d(const double* param, const double* in, const double* warm_start, double* out);\n"
                 "int $c$_$k$_warm_f(const float* param, const float* in, const float* warm_start, float* out);\n",
                 w);
+      if (!c_.compiled.baked)
+        out.print("int $c$_$k$_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,\n"
+                  "    double* out);\n"
+                  "int $c$_$k$_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,\n"
+                  "    float* out);\n",
+                  w);
     }
     out.print("\n");
     xmacro += " \\\n  X(" + k.name + ", " + upper(k.name) + ")";
@@ -340,7 +368,62 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
                 "  return store(status, result, out);\n"
                 "}\n\n",
                 v);
+    if (!baked) print_prepared_wrappers(out, k, t);
   }
+}
+
+const CompiledModelKernel& CAbiEmitter::compiled_kernel(const Kernel& k) const {
+  for (const CompiledModelKernel& compiled : c_.compiled.kernels)
+    if (compiled.kernel.name == k.name) return compiled;
+  throw std::logic_error("CAbiEmitter: no compiled kernel " + k.name);
+}
+
+/// <c>_<k>_prepare_d/_f and _prepared_d/_f (and _prepared_warm_ for kernels that take a start).
+void CAbiEmitter::print_prepared_wrappers(Printer& out, const Kernel& k, const std::string& scalar) const {
+  const int size = prepared_form(c_.compiled, compiled_kernel(k)).size;
+  const Printer::Vars v = {{"c", c_.c_name},
+                           {"k", k.name},
+                           {"T", scalar},
+                           {"s", scalar == "double" ? "d" : "f"},
+                           {"ns", c_.cpp_namespace},
+                           {"P", prepared_type(k.name)},
+                           {"np", std::to_string(size)},
+                           {"ni", std::to_string(k.inputs.size())},
+                           {"no", std::to_string(k.outputs.size())},
+                           {"nu", k.newton ? std::to_string(k.newton->unknowns.size()) : "0"},
+                           {"unused", size ? "" : "  (void)prepared;\n"}};
+  Printer::Vars w = v;
+  // the values as the kernel's type (none to read when there are none)
+  const std::string type = c_.cpp_namespace + "::" + prepared_type(k.name) + "<" + scalar + ">";
+  w["values"] = size ? type + "{load<" + scalar + ", " + std::to_string(size) + ">(prepared)}" : type + "{}";
+  out.print("extern \"C\" int $c$_$k$_prepare_$s$(const $T$* param, $T$* prepared) {\n"
+            "  $ns$::$P$<$T$> values;  // read only on ok, when prepare wrote all of it\n"
+            "  const int status = static_cast<int>($ns$::prepare_$k$(params_or_defaults(param), values));\n"
+            "$store$"
+            "}\n\n"
+            "extern \"C\" int $c$_$k$_prepared_$s$(const $T$* prepared, const $T$* in, $T$* out) {\n"
+            "$unused$"
+            "  std::array<$T$, $no$> result;  // read only on ok, when the kernel wrote all of it\n"
+            "  const int status = static_cast<int>($ns$::$k$($values$, load<$T$, $ni$>(in), result));\n"
+            "  return store(status, result, out);\n"
+            "}\n\n",
+            [&] {
+              Printer::Vars x = w;
+              x["store"] = size ? "  return store(status, static_cast<const std::array<" + scalar + ", " +
+                                      std::to_string(size) + ">&>(values), prepared);\n"
+                                : "  (void)prepared;\n  return status;\n";
+              return x;
+            }());
+  if (k.newton)
+    out.print("extern \"C\" int $c$_$k$_prepared_warm_$s$(const $T$* prepared, const $T$* in, const $T$* warm_start,\n"
+              "                                            $T$* out) {\n"
+              "$unused$"
+              "  std::array<$T$, $no$> result;  // read only on ok, when the kernel wrote all of it\n"
+              "  const int status = static_cast<int>(\n"
+              "      $ns$::$k$($values$, load<$T$, $ni$>(in), load<$T$, $nu$>(warm_start), result));\n"
+              "  return store(status, result, out);\n"
+              "}\n\n",
+              w);
 }
 
 /// The mechgen_model_info table: the model as data for generic tools and FFI.
@@ -356,10 +439,15 @@ void CAbiEmitter::print_model_table(Printer& out) const {
             {{"p", quoted_names(parameter_names(model))}});
   for (const CompiledModelKernel& compiled : c_.compiled.kernels) {
     const Kernel& k = compiled.kernel;
+    const bool baked = c_.compiled.baked;
     out.print("    {\"$k$\", $ni$, $no$, $k$_inputs, $k$_outputs, $c$_$k$_d, $c$_$k$_f, $c$_$k$_batch_d,\n"
-              "     $c$_$k$_batch_f},\n",
+              "     $c$_$k$_batch_f, $np$, $prepare$},\n",
               {{"k", k.name}, {"c", c_.c_name}, {"ni", std::to_string(k.inputs.size())},
-               {"no", std::to_string(k.outputs.size())}});
+               {"no", std::to_string(k.outputs.size())},
+               {"np", baked ? "0" : std::to_string(prepared_form(c_.compiled, compiled).size)},
+               {"prepare", baked ? "nullptr, nullptr, nullptr, nullptr"
+                                 : c_.c_name + "_" + k.name + "_prepare_d, " + c_.c_name + "_" + k.name + "_prepare_f,\n     " +
+                                       c_.c_name + "_" + k.name + "_prepared_d, " + c_.c_name + "_" + k.name + "_prepared_f"}});
   }
   out.print("};\n\n}  // namespace\n\n"
             "extern \"C\" const mechgen_model_info $c$_model = {\n"

@@ -1,12 +1,23 @@
 // The C++ target: params.hpp, one header-only template per kernel, and <model>.hpp.
 #include "emit/emit_common.hpp"
 #include "emit/literals.hpp"
+#include "emit/prepared_form.hpp"
 #include "emit/program_printer.hpp"
 #include "emit/source_text.hpp"
 
 namespace mechgen {
 
 namespace {
+
+/// How a kernel's functions read what the parameters decide: from `p` (Params), or from
+/// `prepared`, prepare_<kernel>'s values, with each program split at the parameters.
+struct Form {
+  const Program* guess = nullptr;
+  const Program* step = nullptr;
+  const Program* body = nullptr;
+  const Program* mode_determinant = nullptr;  ///< the cold start's (null when none)
+  bool prepared = false;
+};
 
 class CppEmitter {
  public:
@@ -27,10 +38,12 @@ class CppEmitter {
   std::string params_header() const;
   std::string kernel_header(const CompiledModelKernel& compiled) const;
   void print_operation_counts(Printer& out, const CompiledModelKernel& compiled) const;
-  void print_straight_line(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
-  void print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& v) const;
-  void print_newton(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
-  void print_cold_start(Printer& out, const Kernel& kernel, const Printer::Vars& v) const;
+  void print_straight_line(Printer& out, const Form& form, const Printer::Vars& vars) const;
+  void print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Form& form,
+                           const Printer::Vars& v) const;
+  void print_newton(Printer& out, const CompiledModelKernel& compiled, const Form& form, const Printer::Vars& vars) const;
+  void print_cold_start(Printer& out, const Kernel& kernel, const Form& form, const Printer::Vars& v) const;
+  void print_prepared(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const;
   /// The singularity kernel (its first output det Γ_dep), which the Newton kernels' cold start
   /// checks the assembly mode with; null when the model has none.
   const CompiledModelKernel* assembly_kernel() const {
@@ -38,17 +51,9 @@ class CppEmitter {
       if (k.kernel.id == KernelId::singularity) return &k;
     return nullptr;
   }
-  /// The assembly kernel's program with its first output alone, det Γ_dep: the cold start
-  /// evaluates it twice per call (at home and at the solution) and needs neither det Γ_ind nor
-  /// the conditioning. The program prints only the nodes its outputs need (Program::schedule),
-  /// so this is the same arithmetic as the kernel's first output, without the rest.
-  Program mode_determinant() const {
-    Program det = assembly_kernel()->programs.body;
-    det.outputs.resize(1);
-    return det;
-  }
   std::string umbrella_header() const;
-  void print_body(Printer& out, const Program& program, std::vector<std::string> arrays, const std::string& target) const;
+  void print_body(Printer& out, const Form& form, const Program& program, std::vector<std::string> arrays,
+                  const std::string& target) const;
 
   const EmitContext c_;
 };
@@ -158,34 +163,41 @@ std::string CppEmitter::kernel_header(const CompiledModelKernel& compiled) const
                               {"outputs", described(k.outputs)},
                               {"p", signature_parameters()},
                               {"pass_p", has_parameters() ? "p, " : ""}};
-  if (k.newton) print_newton(out, compiled, vars);
-  else print_straight_line(out, compiled, vars);
+  const std::optional<Program> mode = compiled.programs.newton && !compiled.programs.closed_form
+                                          ? mode_determinant_program(c_.compiled)
+                                          : std::nullopt;
+  const Form with_params{&compiled.programs.guess, &compiled.programs.step, &compiled.programs.body,
+                         mode ? &*mode : nullptr, false};
+  if (k.newton) print_newton(out, compiled, with_params, vars);
+  else print_straight_line(out, with_params, vars);
+  if (has_parameters()) print_prepared(out, compiled, vars);
   out.print("\n}  // namespace $ns$\n", {{"ns", c_.cpp_namespace}});
   return out.text();
 }
 
 /// A function body: the program reading `arrays` and writing `target`, up to its return.
-void CppEmitter::print_body(Printer& out, const Program& program, std::vector<std::string> arrays,
+void CppEmitter::print_body(Printer& out, const Form& form, const Program& program, std::vector<std::string> arrays,
                             const std::string& target) const {
   Printer::Scope scope(out);
   ProgramPrinter body(out, program);
-  body.declare_arrays(std::move(arrays), has_parameters());
+  if (form.prepared) arrays.push_back("prepared");
+  body.declare_arrays(std::move(arrays), has_parameters() && !form.prepared);
   body.print(target);
 }
 
-void CppEmitter::print_straight_line(Printer& out, const CompiledModelKernel& compiled,
-                                     const Printer::Vars& vars) const {
+void CppEmitter::print_straight_line(Printer& out, const Form& form, const Printer::Vars& vars) const {
   out.print("/// $summary$\n/// in:  $inputs$\n/// out: $outputs$ (written only on Status::ok)\n"
             "template <typename T>\n"
             "inline ::mechgen::status_of<T> $k$($p$const std::array<T, $ni$>& in, std::array<T, $no$>& out) noexcept {\n",
             vars);
-  print_body(out, compiled.programs.body, {"in"}, "out");
+  print_body(out, form, *form.body, {"in"}, "out");
   out.print("}\n");
 }
 
 /// detail::<k>_initial_guess and detail::<k>_finish: the guess (or closed form) of the
 /// unknowns, and what the kernel computes from them.
-void CppEmitter::print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& v) const {
+void CppEmitter::print_newton_detail(Printer& out, const CompiledModelKernel& compiled, const Form& form,
+                                     const Printer::Vars& v) const {
   out.print("namespace detail {\n\n");
   out.print(compiled.programs.closed_form
                 ? "/// The exact solution for $unknowns$ in closed form (the model's closed_form).\n"
@@ -195,17 +207,18 @@ void CppEmitter::print_newton_detail(Printer& out, const CompiledModelKernel& co
             "inline Status $k$_initial_guess($p$const std::array<T, $ni$>& in,\n"
             "                                std::array<T, $nu$>& u) noexcept {\n",
             v);
-  print_body(out, compiled.programs.guess, {"in"}, "u");
+  print_body(out, form, *form.guess, {"in"}, "u");
   out.print("}\n\n/// What $k$ computes once $unknowns$ are known.\n"
             "template <typename T>\n"
             "inline Status $k$_finish($p$const std::array<T, $ni$>& in, const std::array<T, $nu$>& u,\n"
             "                         std::array<T, $no$>& out) noexcept {\n",
             v);
-  print_body(out, compiled.programs.body, {"in", "u"}, "out");
+  print_body(out, form, *form.body, {"in", "u"}, "out");
   out.print("}\n\n}  // namespace detail\n\n");
 }
 
-void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const {
+void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled, const Form& form,
+                              const Printer::Vars& vars) const {
   const NewtonIteration& newton = *compiled.kernel.newton;
   Printer::Vars v = vars;
   v["unknowns"] = "";
@@ -217,7 +230,7 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
     const Literal tf = make_literal(GiNaC::numeric(shortest_double(newton.tolerance_float).c_str()));
     v["tol"] = "::mechgen::constant<T>(" + td.double_text + ", " + tf.float_text + ")";
   }
-  print_newton_detail(out, compiled, v);
+  print_newton_detail(out, compiled, form, v);
   if (compiled.programs.closed_form) {
     // The closed form is exact wherever the mechanism assembles on the model's branch: a start
     // would buy nothing. The overload with a start stays, so that a caller (and the C ABI's
@@ -256,8 +269,9 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
               v);
     {
       Printer::Scope scope(out);
-      ProgramPrinter body(out, compiled.programs.step);
-      body.declare_arrays({"in", "u"}, has_parameters());
+      ProgramPrinter body(out, *form.step);
+      if (form.prepared) body.declare_arrays({"in", "u", "prepared"}, false);
+      else body.declare_arrays({"in", "u"}, has_parameters());
       Printer open;
       open.print("return ::mechgen::newton_solve(\n"
                  "    estimate, $max$, $tol$,\n"
@@ -280,14 +294,14 @@ void CppEmitter::print_newton(Printer& out, const CompiledModelKernel& compiled,
             "  return detail::$k$_finish($pass_p$in, estimate, out);\n"
             "}\n\n",
             v);
-  print_cold_start(out, compiled.kernel, v);
+  print_cold_start(out, compiled.kernel, form, v);
 }
 
 /// The overload without a start: from the model's initial guess, and, when the model has a
 /// singularity kernel, kept in the home pose's assembly mode (runtime/mechgen/newton.hpp,
 /// solve_in_home_assembly: the sign of det Γ_dep at home, a retry by continuation from home,
 /// Status::wrong_assembly). The actuated coordinates are the first inputs of every Newton kernel.
-void CppEmitter::print_cold_start(Printer& out, const Kernel& kernel, const Printer::Vars& vars) const {
+void CppEmitter::print_cold_start(Printer& out, const Kernel& kernel, const Form& form, const Printer::Vars& vars) const {
   const CompiledModelKernel* assembly = assembly_kernel();
   if (!assembly) {
     out.print("/// $summary$ Starts from the model's initial guess.\n"
@@ -329,7 +343,7 @@ void CppEmitter::print_cold_start(Printer& out, const Kernel& kernel, const Prin
             "template <typename T>\n"
             "inline Status $k$_mode_determinant($p$const std::array<T, $nall$>& in, std::array<T, 1>& out) noexcept {\n",
             v);
-  print_body(out, mode_determinant(), {"in"}, "out");
+  print_body(out, form, *form.mode_determinant, {"in"}, "out");
   out.print("}\n\n}  // namespace detail\n\n");
   out.print("/// $summary$ Without a start: the solution reached from the home pose by continuation\n"
             "/// in the actuated coordinates without crossing det Γ_dep = 0 (mechgen::solve_in_home_assembly).\n"
@@ -372,6 +386,74 @@ void CppEmitter::print_cold_start(Printer& out, const Kernel& kernel, const Prin
             "  return detail::$k$_finish($pass_p$in, u, out);\n"
             "}\n",
             v);
+}
+
+/// The prepared form: <K>Prepared, prepare_<k> (the parameter-only values of every part of the
+/// kernel, each part's by a detail function of its own), then every function of the kernel
+/// again, reading those values instead of Params.
+void CppEmitter::print_prepared(Printer& out, const CompiledModelKernel& compiled, const Printer::Vars& vars) const {
+  const PreparedForm form = prepared_form(c_.compiled, compiled);
+  Printer::Vars v = vars;
+  v["P"] = prepared_type(compiled.kernel.name);
+  v["np"] = std::to_string(form.size);
+  out.print("\n/// $k$'s prepared form: the $np$ values of its arithmetic that depend on the parameters\n"
+            "/// alone. prepare_$k$ computes them when the parameters change (as firmware does for a new\n"
+            "/// geometry); the overloads of $k$ that take them instead of Params compute the same results,\n"
+            "/// bit for bit, without that work on every call.\n"
+            "template <typename T>\nstruct $P$ : std::array<T, $np$> {};\n\n",
+            v);
+  bool any = false;
+  for (const PreparedForm::Part& part : form.parts) {
+    if (part.split.prepare.outputs.empty()) continue;
+    if (!any) out.print("namespace detail {\n\n");
+    any = true;
+    Printer::Vars w = v;
+    w["part"] = part.function;
+    w["n"] = std::to_string(part.split.prepare.outputs.size());
+    w["first"] = std::to_string(part.first);
+    out.print("/// $part$'s $n$ prepared values, from the parameters alone (prepared[$first$] on).\n"
+              "template <typename T>\n"
+              "inline Status $k$_prepare_$part$(const Params<T>& p, T* prepared) noexcept {\n",
+              w);
+    {
+      Printer::Scope scope(out);
+      ProgramPrinter body(out, part.split.prepare);
+      body.declare_arrays({}, true);
+      body.print("prepared");
+    }
+    out.print("}\n\n");
+  }
+  if (any) out.print("}  // namespace detail\n\n");
+  out.print("/// Computes $k$'s prepared values from the parameters: Status::ok, or the status every call\n"
+            "/// of $k$ with these parameters would return (then `prepared` is left untouched).\n"
+            "template <typename T>\n"
+            "inline Status prepare_$k$(const Params<T>& p, $P$<T>& prepared) noexcept {\n",
+            v);
+  {
+    Printer::Scope scope(out);
+    if (!any) {
+      out.print("(void)p;\nprepared = {};\nreturn Status::ok;\n");
+    } else {
+      out.print("$P$<T> values{};\nStatus status = Status::ok;\n", v);
+      for (const PreparedForm::Part& part : form.parts)
+        if (!part.split.prepare.outputs.empty())
+          out.print("if (status == Status::ok) status = detail::$k$_prepare_$part$(p, values.data() + $first$);\n",
+                    {{"k", compiled.kernel.name}, {"part", part.function}, {"first", std::to_string(part.first)}});
+      out.print("if (status == Status::ok) prepared = values;\nreturn status;\n");
+    }
+  }
+  out.print("}\n\n// $k$ and its details again, reading prepare_$k$'s values instead of Params.\n\n", v);
+  auto kernel_of = [&](const std::string& function) -> const Program* {
+    for (const PreparedForm::Part& part : form.parts)
+      if (part.function == function) return &part.split.kernel;
+    return nullptr;
+  };
+  const Form prepared{kernel_of("initial_guess"), kernel_of("converge"),
+                      kernel_of(compiled.kernel.newton ? "finish" : "body"), kernel_of("mode_determinant"), true};
+  v["p"] = "const " + v["P"] + "<T>& prepared, ";
+  v["pass_p"] = "prepared, ";
+  if (compiled.kernel.newton) print_newton(out, compiled, prepared, v);
+  else print_straight_line(out, prepared, v);
 }
 
 std::string CppEmitter::umbrella_header() const {

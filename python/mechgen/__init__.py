@@ -43,7 +43,9 @@ class _KernelInfo(ctypes.Structure):  # mechgen_kernel_info of <mechgen/c_api.h>
     _fields_ = [("name", ctypes.c_char_p), ("n_in", ctypes.c_int), ("n_out", ctypes.c_int),
                 ("input_names", ctypes.POINTER(ctypes.c_char_p)), ("output_names", ctypes.POINTER(ctypes.c_char_p)),
                 ("run_d", ctypes.c_void_p), ("run_f", ctypes.c_void_p),
-                ("run_batch_d", _batch_d), ("run_batch_f", _batch_f)]
+                ("run_batch_d", _batch_d), ("run_batch_f", _batch_f),
+                ("n_prepared", ctypes.c_int), ("prepare_d", ctypes.c_void_p), ("prepare_f", ctypes.c_void_p),
+                ("run_prepared_d", ctypes.c_void_p), ("run_prepared_f", ctypes.c_void_p)]
 
 
 class _ModelInfo(ctypes.Structure):  # mechgen_model_info of <mechgen/c_api.h>

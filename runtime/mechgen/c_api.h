@@ -15,6 +15,11 @@ typedef int (*mechgen_kernel_f)(const float* param, const float* in, float* out)
  * row whose status is not MECHGEN_OK leaves its out row untouched. Returns how many failed. */
 typedef size_t (*mechgen_batch_kernel_d)(const double* param, size_t n, const double* in, double* out, int* status);
 typedef size_t (*mechgen_batch_kernel_f)(const float* param, size_t n, const float* in, float* out, int* status);
+/* The prepared form: prepare computes a kernel's n_prepared parameter-only values from param
+ * (NULL: the defaults) into prepared, once per parameter set; run_prepared_d/_f then take them
+ * in place of param (a mechgen_kernel_d/_f whose first argument is those values). */
+typedef int (*mechgen_prepare_d)(const double* param, double* prepared);
+typedef int (*mechgen_prepare_f)(const float* param, float* prepared);
 
 typedef struct {
   const char* name;                /* e.g. "inverse_kinematics" */
@@ -25,6 +30,11 @@ typedef struct {
   mechgen_kernel_f run_f;
   mechgen_batch_kernel_d run_batch_d;
   mechgen_batch_kernel_f run_batch_f;
+  int n_prepared;                  /* values of the prepared form (may be 0) */
+  mechgen_prepare_d prepare_d;     /* the prepared form; NULL for baked kernels (no parameters) */
+  mechgen_prepare_f prepare_f;
+  mechgen_kernel_d run_prepared_d; /* (const double* prepared, const double* in, double* out) */
+  mechgen_kernel_f run_prepared_f;
 } mechgen_kernel_info;
 
 typedef struct {

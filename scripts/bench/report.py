@@ -43,6 +43,7 @@ VARIANT_TITLE = {
     "handwritten_double": "hand-written double", "handwritten_float": "hand-written float",
     "reference": "reference (Eigen)", "generic_numeric": "generic numeric",
     "emitted_c_abi": "emitted C ABI double", "sympy": "SymPy cse C99 double",
+    "emitted_prepared": "emitted prepared double", "emitted_prepared_c_abi": "emitted prepared C ABI double",
 }
 # Issue 6: "every emitted dynamics kernel at least 20× faster than the reference/generic numeric path":
 # the generic numeric path (finite differences, assembled M and h, LU), the numeric reference. The
@@ -93,6 +94,19 @@ ISSUE14_TARGETS = [
      "`forward_kinematics`, C ABI, ≤ 1.3× trilateration (inlined)"),
     ("capaman", "forward_kinematics", "emitted_double", "handwritten_double", 2.5,
      "CaPaMan `forward_kinematics` (cold), template, ≤ 2.5× eq. 1 in closed form"),
+    # the prepared form (prepare_<kernel> once, as the hand-written code makes its invariants once)
+    ("prismatic_delta", "inverse_dynamics_task", "emitted_prepared", "handwritten_double", 1.0,
+     "`inverse_dynamics_task`, prepared, template, ≤ 1.0× hand-written eqs. 6–8 + 13–14"),
+    ("prismatic_delta", "inverse_dynamics_task", "emitted_prepared_c_abi", "handwritten_double", 1.0,
+     "`inverse_dynamics_task`, prepared, C ABI, ≤ 1.0× hand-written (inlined)"),
+    ("prismatic_delta", "inverse_kinematics", "emitted_prepared", "handwritten_double", 1.0,
+     "`inverse_kinematics`, prepared, template, ≤ 1.0× Marlin-style IK"),
+    ("prismatic_delta", "inverse_kinematics", "emitted_prepared_c_abi", "handwritten_double", 1.0,
+     "`inverse_kinematics`, prepared, C ABI, ≤ 1.0× Marlin-style IK (inlined)"),
+    ("prismatic_delta", "forward_kinematics", "emitted_prepared", "handwritten_double", 1.3,
+     "`forward_kinematics`, prepared, template, ≤ 1.3× trilateration"),
+    ("prismatic_delta", "forward_kinematics", "emitted_prepared_c_abi", "handwritten_double", 1.3,
+     "`forward_kinematics`, prepared, C ABI, ≤ 1.3× trilateration (inlined)"),
 ]
 
 
@@ -642,8 +656,10 @@ def write_issue14_targets(w, medians, runs, errors):
     w("")
     w("The same ratios of medians (and of the fastest repetitions) for issue 14. \"C ABI\" is "
       "`mechgen_<model>_<kernel>_d`, called out of line as firmware and FFI call it; the SymPy kernel is "
-      "out of line too (bench/sympy), the hand-written code is inlined. The batch throughput is in its own "
-      "table below (bench/batch).")
+      "out of line too (bench/sympy), the hand-written code is inlined. \"prepared\" is the kernels' prepared "
+      "form (`prepare_<kernel>` once for the parameters, then the kernel reading those values; C ABI "
+      "`_prepare_d` / `_prepared_d`), the counterpart of the hand-written code's invariants, which it also "
+      "computes once. The batch throughput is in its own table below (bench/batch).")
     w("")
     w("| target | measured | fastest runs | limit | met? |")
     w("|---|---|---|---|---|")

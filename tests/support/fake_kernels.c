@@ -19,7 +19,8 @@ static int run_f(const float* param, const float* in, float* out) {
   (void)param, (void)in, (void)out;
   return 0;
 }
-static const mechgen_kernel_info kernels[] = {{"inverse_kinematics", 3, 3, names, names, run_d, run_f, NULL, NULL}};
+static const mechgen_kernel_info kernels[] = {{"inverse_kinematics", 3, 3, names, names, run_d, run_f, NULL, NULL,
+                                                     0, NULL, NULL, NULL, NULL}};
 const mechgen_model_info mechgen_prismatic_delta_model = {"prismatic_delta", "0000000000000000", 0, NULL, NULL, 1, kernels};
 #elif defined(FAKE_NO_TABLE)
 int mechgen_prismatic_delta_something_else = 1;

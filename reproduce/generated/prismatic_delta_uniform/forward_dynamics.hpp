@@ -340,4 +340,387 @@ inline ::mechgen::status_of<T> forward_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_dynamics's prepared form: the 10 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsPrepared : std::array<T, 10> {};
+
+namespace detail {
+
+/// body's 10 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k3 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * k0;
+  const T t2 = t0 * T(0.5);
+  const T t3 = t0 * k1;
+  const T t4 = p.m_plat * T(0.5);
+  const T t5 = p.m_link + t4;
+  const T t6 = k2 * p.m_link;
+  const T t7 = k3 * p.m_link;
+  const T t8 = p.m_cart + t7;
+  const T t9 = t8 * T(0.5);
+  const T t10 = p.m_cart + p.m_link;
+  const T t11 = t10 * p.g;
+  const T t12 = t11 * T(0.5);
+  const T t13 = p.m_plat * p.g;
+  const T t14 = p.m_link * p.g;
+  const T t15 = t14 * T(3);
+  const T t16 = t13 + t15;
+  const T t17 = t16 * T(0.5);
+  const T t18 = t16 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_link, t1, t2, t3, t5, t6, t9, t12, t17, t18)))) {
+    prepared[0] = p.m_link;
+    prepared[1] = t1;
+    prepared[2] = t2;
+    prepared[3] = t3;
+    prepared[4] = t5;
+    prepared[5] = t6;
+    prepared[6] = t9;
+    prepared[7] = t12;
+    prepared[8] = t17;
+    prepared[9] = t18;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_link, t1, t2, t3, t5, t6, t9, t12, t17, t18));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], t3);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  ::mechgen::store_if_ok(status, prepared[5], t6);
+  ::mechgen::store_if_ok(status, prepared[6], t9);
+  ::mechgen::store_if_ok(status, prepared[7], t12);
+  ::mechgen::store_if_ok(status, prepared[8], t17);
+  ::mechgen::store_if_ok(status, prepared[9], t18);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics(const Params<T>& p, ForwardDynamicsPrepared<T>& prepared) noexcept {
+  ForwardDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics and its details again, reading prepare_forward_dynamics's values instead of Params.
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a consistent state (full state).
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], Q1, Q2, Q3
+/// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_dynamics(const ForwardDynamicsPrepared<T>& prepared, const std::array<T, 15>& in, std::array<T, 6>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T z = in[5];
+  const T q3 = in[2];
+  const T prepared1 = prepared[1];
+  const T y = in[4];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T q2 = in[1];
+  const T q1 = in[0];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T z_d = in[11];
+  const T q3_d = in[8];
+  const T x_d = in[9];
+  const T y_d = in[10];
+  const T q2_d = in[7];
+  const T q1_d = in[6];
+  const T prepared8 = prepared[8];
+  const T Q3 = in[14];
+  const T Q1 = in[12];
+  const T Q2 = in[13];
+  const T prepared9 = prepared[9];
+  const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q3;
+  const T t1 = prepared1 + y;
+  const T t2 = x - prepared2;
+  const T t3 = prepared2 + x;
+  const T t4 = t2 - t3;
+  const T t5 = t1 * t4;
+  const T t6 = t0 * t5;
+  const T t7 = t2 * t2;
+  const T t8 = t1 * t1;
+  const T t9 = z - q2;
+  const T t10 = t9 * t9;
+  const T t11 = t7 + t8 + t10;
+  const T t12 = t3 * t3;
+  const T t13 = z - q1;
+  const T t14 = t13 * t13;
+  const T t15 = t8 + t12 + t14;
+  const T t16 = y - prepared3;
+  const T t17 = t16 * t16;
+  const T t18 = x * x;
+  const T t19 = t0 * t0;
+  const T t20 = t17 + t18 + t19;
+  const T t21 = t11 * t15 * t20;
+  const T t22 = t0 * t1;
+  const T t23 = t9 * t16;
+  const T t24 = t22 - t23;
+  const T t25 = t24 * t3;
+  const T t26 = t2 * t16;
+  const T t27 = t1 * x;
+  const T t28 = t26 - t27;
+  const T t29 = t13 * t28;
+  const T t30 = t9 * x;
+  const T t31 = t0 * t2;
+  const T t32 = t30 - t31;
+  const T t33 = t1 * t32;
+  const T t34 = t25 + t29 + t33;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t34, t21));
+  const T t35 = T(1) / t34;
+  const T t36 = t6 * t35;
+  const T t37 = prepared0 * t36;
+  const T t38 = k0 * t37;
+  const T t39 = t36 * prepared4;
+  const T t40 = t39 - prepared5;
+  const T t41 = t29 * t35;
+  const T t42 = t40 * t41;
+  const T t43 = t13 * t24;
+  const T t44 = t43 * t35;
+  const T t45 = t13 - t9;
+  const T t46 = t1 * t45;
+  const T t47 = t0 * t46;
+  const T t48 = t47 * t35;
+  const T t49 = t44 * t48;
+  const T t50 = t13 * t32;
+  const T t51 = t50 * t35;
+  const T t52 = t9 * t3;
+  const T t53 = t13 * t2;
+  const T t54 = t52 - t53;
+  const T t55 = t0 * t54;
+  const T t56 = t55 * t35;
+  const T t57 = t51 * t56;
+  const T t58 = t49 + t57;
+  const T t59 = t58 * prepared4;
+  const T t60 = t38 + t42 + t59;
+  const T t61 = prepared0 * t41;
+  const T t62 = k0 * t61;
+  const T t63 = prepared4 * t41;
+  const T t64 = prepared5 + t63;
+  const T t65 = t64 * t41;
+  const T t66 = t44 * t44;
+  const T t67 = t51 * t51;
+  const T t68 = t66 + t67;
+  const T t69 = t68 * prepared4;
+  const T t70 = t62 + t65 + t69;
+  const T t71 = prepared6 + t70;
+  singular = ::mechgen::either(singular, t71 == T(0));
+  const T t72 = T(1) / t71;
+  const T t73 = t60 * t72;
+  const T t74 = z_d - q3_d;
+  const T t75 = t74 * t74;
+  const T t76 = x_d * x_d;
+  const T t77 = y_d * y_d;
+  const T t78 = t76 + t77;
+  const T t79 = -t75 - t78;
+  const T t80 = t79 * t5;
+  const T t81 = z_d - q2_d;
+  const T t82 = t81 * t81;
+  const T t83 = t82 + t78;
+  const T t84 = t16 * t3;
+  const T t85 = t84 - t27;
+  const T t86 = t83 * t85;
+  const T t87 = q1_d - z_d;
+  const T t88 = t87 * t87;
+  const T t89 = t88 + t78;
+  const T t90 = t89 * t28;
+  const T t91 = t80 - t86 + t90;
+  const T t92 = t91 * t35;
+  const T t93 = t92 * prepared4;
+  const T t94 = t93 - prepared8;
+  const T t95 = t36 * t94;
+  const T t96 = T(0.5) * Q3;
+  const T t97 = prepared0 * t92;
+  const T t98 = k0 * t97;
+  const T t99 = t94 * t41;
+  const T t100 = Q1 * T(0.5);
+  const T t101 = t79 * t54;
+  const T t102 = t0 * t3;
+  const T t103 = t13 * x;
+  const T t104 = t102 - t103;
+  const T t105 = t83 * t104;
+  const T t106 = t89 * t32;
+  const T t107 = t101 + t105 + t106;
+  const T t108 = t107 * t35;
+  const T t109 = t51 * t108;
+  const T t110 = t13 * t16;
+  const T t111 = t22 - t110;
+  const T t112 = t83 * t111;
+  const T t113 = t46 * t79;
+  const T t114 = t89 * t24;
+  const T t115 = t112 - t113 - t114;
+  const T t116 = t115 * t35;
+  const T t117 = t116 * t44;
+  const T t118 = t109 - t117;
+  const T t119 = t118 * prepared4;
+  const T t120 = -t99 - t98 - t100 - t119;
+  const T t121 = prepared7 + t120;
+  const T t122 = t121 * t73;
+  const T t123 = t9 * t85;
+  const T t124 = t123 * t35;
+  const T t125 = prepared4 * t124;
+  const T t126 = t125 - prepared5;
+  const T t127 = t126 * t41;
+  const T t128 = prepared0 * t124;
+  const T t129 = t128 * k0;
+  const T t130 = t9 * t111;
+  const T t131 = t130 * t35;
+  const T t132 = t131 * t44;
+  const T t133 = t9 * t104;
+  const T t134 = t133 * t35;
+  const T t135 = t134 * t51;
+  const T t136 = t132 - t135;
+  const T t137 = prepared4 * t136;
+  const T t138 = t127 + t129 + t137;
+  const T t139 = t138 * t72;
+  const T t140 = t121 * t139;
+  const T t141 = Q2 * T(0.5);
+  const T t142 = t94 * t124;
+  const T t143 = t131 * t116;
+  const T t144 = t134 * t108;
+  const T t145 = t143 + t144;
+  const T t146 = t145 * prepared4;
+  const T t147 = t140 - t98 - t141 + t142 - t146;
+  const T t148 = t147 + prepared7;
+  const T t149 = t71 * t139 * t73;
+  const T t150 = t40 * t124;
+  const T t151 = t131 * t48;
+  const T t152 = t134 * t56;
+  const T t153 = t151 - t152;
+  const T t154 = prepared4 * t153;
+  const T t155 = t150 - t38 + t154;
+  const T t156 = t149 - t155;
+  const T t157 = t126 * t124;
+  const T t158 = t134 * t134;
+  const T t159 = t131 * t131;
+  const T t160 = t158 + t159;
+  const T t161 = t160 * prepared4;
+  const T t162 = t157 - t129 + t161;
+  const T t163 = t162 + prepared6;
+  const T t164 = t139 * t139;
+  const T t165 = t71 * t164;
+  const T t166 = t163 - t165;
+  singular = ::mechgen::either(singular, t166 == T(0));
+  const T t167 = T(1) / t166;
+  const T t168 = t156 * t167;
+  const T t169 = t148 * t168;
+  const T t170 = t116 * t48;
+  const T t171 = t108 * t56;
+  const T t172 = t170 - t171;
+  const T t173 = prepared4 * t172;
+  const T t174 = t96 - t95 + t98 - t122 - t169 + t173;
+  const T t175 = t174 - prepared7;
+  const T t176 = t168 * t168;
+  const T t177 = t176 * t166;
+  const T t178 = t40 * t36;
+  const T t179 = t48 * t48;
+  const T t180 = t56 * t56;
+  const T t181 = t179 + t180;
+  const T t182 = t181 * prepared4;
+  const T t183 = t178 - t38 + t182;
+  const T t184 = t183 + prepared6;
+  const T t185 = t73 * t73;
+  const T t186 = t71 * t185;
+  const T t187 = t177 - t184 + t186;
+  singular = ::mechgen::either(singular, t187 == T(0));
+  const T t188 = t175 / t187;
+  const T t189 = t73 * t188;
+  const T t190 = t121 * t72;
+  const T t191 = t148 * t167;
+  const T t192 = t188 * t168;
+  const T t193 = t191 + t192;
+  const T t194 = t139 * t193;
+  const T t195 = t190 + t194;
+  const T t196 = -t189 - t195;
+  const T t197 = -t191 - t192;
+  const T t198 = -t188;
+  const T t199 = t189 + t195;
+  const T t200 = t199 * t41;
+  const T t201 = t124 * t193;
+  const T t202 = t188 * t36;
+  const T t203 = t200 - t201 - t202 + t92;
+  const T t204 = t203 * prepared4;
+  const T t205 = T(6) * t204;
+  const T t206 = t199 + t188 + t193;
+  const T t207 = prepared0 * t206;
+  const T t208 = t205 + t207;
+  const T t209 = t208 - prepared9;
+  const T t210 = t28 * t209;
+  const T t211 = k0 * t210;
+  const T t212 = t131 * t193;
+  const T t213 = t188 * t48;
+  const T t214 = t199 * t44;
+  const T t215 = t212 + t213 + t116 - t214;
+  const T t216 = t215 * t24;
+  const T t217 = t188 * t56;
+  const T t218 = t134 * t193;
+  const T t219 = t51 * t199;
+  const T t220 = t217 - t218 - t219 - t108;
+  const T t221 = t32 * t220;
+  const T t222 = t216 + t221;
+  const T t223 = t222 * prepared4;
+  const T t224 = t223 - t211;
+  const T t225 = t2 * t111;
+  const T t226 = t46 * x;
+  const T t227 = t225 - t25 + t226;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t227, t21));
+  const T t228 = T(1) / t227;
+  const T t229 = t224 * t228;
+  const T t230 = -t229;
+  const T t231 = t85 * t209;
+  const T t232 = k0 * t231;
+  const T t233 = t215 * t111;
+  const T t234 = t104 * t220;
+  const T t235 = t233 - t234;
+  const T t236 = t235 * prepared4;
+  const T t237 = t232 - t236;
+  const T t238 = t237 * t228;
+  const T t239 = -t238;
+  const T t240 = t5 * t209;
+  const T t241 = t240 * k0;
+  const T t242 = t54 * t220;
+  const T t243 = t46 * t215;
+  const T t244 = t242 + t243;
+  const T t245 = t244 * prepared4;
+  const T t246 = t245 - t241;
+  const T t247 = t246 * t228;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t196, t197, t198, t230, t239, t247), singular)))) {
+    out[0] = t196;
+    out[1] = t197;
+    out[2] = t198;
+    out[3] = t230;
+    out[4] = t239;
+    out[5] = t247;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t196, t197, t198, t230, t239, t247));
+  ::mechgen::store_if_ok(status, out[0], t196);
+  ::mechgen::store_if_ok(status, out[1], t197);
+  ::mechgen::store_if_ok(status, out[2], t198);
+  ::mechgen::store_if_ok(status, out[3], t230);
+  ::mechgen::store_if_ok(status, out[4], t239);
+  ::mechgen::store_if_ok(status, out[5], t247);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

@@ -456,4 +456,531 @@ inline Status forward_dynamics_joint(const Params<T>& p, const std::array<T, 9>&
   return forward_dynamics_joint(p, in, out);
 }
 
+/// forward_dynamics_joint's prepared form: the 15 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_dynamics_joint computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_dynamics_joint that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardDynamicsJointPrepared : std::array<T, 15> {};
+
+namespace detail {
+
+/// initial_guess's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * t0;
+  singular = ::mechgen::either(singular, t0 == T(0));
+  const T t2 = T(1) / t0;
+  const T t3 = p.l * p.l;
+  const T t4 = t3 * T(4);
+  const T t5 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t0, t1, t2, t4, t5), singular)))) {
+    prepared[0] = t0;
+    prepared[1] = t1;
+    prepared[2] = t2;
+    prepared[3] = t4;
+    prepared[4] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t0, t1, t2, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  return status;
+}
+
+/// finish's 10 prepared values, from the parameters alone (prepared[5] on).
+template <typename T>
+inline Status forward_dynamics_joint_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k3 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T t0 = p.m_cart + p.m_link;
+  const T t1 = t0 * p.g;
+  const T t2 = t1 * T(0.5);
+  const T t3 = p.s_B - p.s_P;
+  const T t4 = t3 * k0;
+  const T t5 = t3 * T(0.5);
+  const T t6 = t3 * k1;
+  const T t7 = k2 * p.m_link;
+  const T t8 = p.m_plat * T(0.5);
+  const T t9 = p.m_link + t8;
+  const T t10 = k3 * p.m_link;
+  const T t11 = p.m_cart + t10;
+  const T t12 = t11 * T(0.5);
+  const T t13 = p.m_plat * p.g;
+  const T t14 = p.m_link * p.g;
+  const T t15 = t14 * T(3);
+  const T t16 = t13 + t15;
+  const T t17 = t16 * T(0.5);
+  const T t18 = t16 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_link, t2, t4, t5, t6, t7, t9, t12, t17, t18)))) {
+    prepared[0] = p.m_link;
+    prepared[1] = t2;
+    prepared[2] = t4;
+    prepared[3] = t5;
+    prepared[4] = t6;
+    prepared[5] = t7;
+    prepared[6] = t9;
+    prepared[7] = t12;
+    prepared[8] = t17;
+    prepared[9] = t18;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_link, t2, t4, t5, t6, t7, t9, t12, t17, t18));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t4);
+  ::mechgen::store_if_ok(status, prepared[3], t5);
+  ::mechgen::store_if_ok(status, prepared[4], t6);
+  ::mechgen::store_if_ok(status, prepared[5], t7);
+  ::mechgen::store_if_ok(status, prepared[6], t9);
+  ::mechgen::store_if_ok(status, prepared[7], t12);
+  ::mechgen::store_if_ok(status, prepared[8], t17);
+  ::mechgen::store_if_ok(status, prepared[9], t18);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_dynamics_joint(const Params<T>& p, ForwardDynamicsJointPrepared<T>& prepared) noexcept {
+  ForwardDynamicsJointPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_dynamics_joint_prepare_finish(p, values.data() + 5);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_dynamics_joint and its details again, reading prepare_forward_dynamics_joint's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_dynamics_joint_initial_guess(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T q1 = in[0];
+  const T q2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T q3 = in[2];
+  const T prepared3 = prepared[3];
+  const T prepared0 = prepared[0];
+  const T prepared4 = prepared[4];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q1 - q2;
+  const T t1 = t0 * t0;
+  const T t2 = t1 + prepared1;
+  const T t3 = t2 * prepared2;
+  const T t4 = q1 - q3;
+  const T t5 = t4 * prepared2;
+  const T t6 = t5 * T(2);
+  const T t7 = t0 * prepared2;
+  const T t8 = t7 - t6;
+  const T t9 = t4 * t4;
+  const T t10 = t9 + prepared1;
+  const T t11 = t10 * prepared2;
+  const T t12 = t3 * T(0.5);
+  const T t13 = t11 - t12;
+  const T t14 = t8 * t13;
+  const T t15 = t3 * t7;
+  const T t16 = T(1.5) * t15;
+  const T t17 = t14 - t16;
+  const T t18 = t8 * t8;
+  const T t19 = t7 * t7;
+  const T t20 = t19 * T(3);
+  const T t21 = t18 + t20;
+  const T t22 = T(3) + t21;
+  const T t23 = T(1) / t22;
+  const T t24 = t17 * t23;
+  const T t25 = t24 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t13 * t13;
+  const T t28 = k1 * t27;
+  const T t29 = t3 * t3;
+  const T t30 = t28 + t29;
+  const T t31 = t30 - prepared3;
+  const T t32 = t31 * t23;
+  const T t33 = t26 - t32;
+  const T t34 = sqrt(t33);
+  const T t35 = k0 * t34;
+  const T t36 = t24 - t35;
+  const T t37 = t36 * t7;
+  const T t38 = t37 * T(2);
+  const T t39 = t3 + t38;
+  const T t40 = t39 - prepared0;
+  const T t41 = t40 * T(0.5);
+  const T t42 = t36 * t8;
+  const T t43 = t42 - t13;
+  const T t44 = -prepared4 - t43;
+  const T t45 = t44 * k2;
+  const T t46 = q1 + t36;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t41, t45, t46)))) {
+    u[0] = t41;
+    u[1] = t45;
+    u[2] = t46;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t41, t45, t46));
+  ::mechgen::store_if_ok(status, u[0], t41);
+  ::mechgen::store_if_ok(status, u[1], t45);
+  ::mechgen::store_if_ok(status, u[2], t46);
+  return status;
+}
+
+/// What forward_dynamics_joint computes once x, y, z are known.
+template <typename T>
+inline Status forward_dynamics_joint_finish(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& u,
+                         std::array<T, 6>& out) noexcept {
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T y = u[1];
+  const T prepared8 = prepared[8];
+  const T x = u[0];
+  const T z = u[2];
+  const T q3 = in[2];
+  const T q3_d = in[5];
+  const T prepared9 = prepared[9];
+  const T q2 = in[1];
+  const T q2_d = in[4];
+  const T q1 = in[0];
+  const T q1_d = in[3];
+  const T prepared5 = prepared[5];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  const T prepared12 = prepared[12];
+  const T prepared13 = prepared[13];
+  const T Q1 = in[6];
+  const T Q2 = in[7];
+  const T Q3 = in[8];
+  const T prepared14 = prepared[14];
+  const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared7 + y;
+  const T t1 = x - prepared8;
+  const T t2 = prepared8 + x;
+  const T t3 = t1 - t2;
+  const T t4 = t0 * t3;
+  const T t5 = z - q3;
+  const T t6 = t5 * q3_d;
+  const T t7 = t4 * t6;
+  const T t8 = y - prepared9;
+  const T t9 = t8 * t2;
+  const T t10 = t0 * x;
+  const T t11 = t9 - t10;
+  const T t12 = z - q2;
+  const T t13 = t12 * q2_d;
+  const T t14 = t11 * t13;
+  const T t15 = t1 * t8;
+  const T t16 = t15 - t10;
+  const T t17 = z - q1;
+  const T t18 = t17 * q1_d;
+  const T t19 = t16 * t18;
+  const T t20 = t7 + t14 - t19;
+  const T t21 = t1 * t1;
+  const T t22 = t0 * t0;
+  const T t23 = t12 * t12;
+  const T t24 = t21 + t22 + t23;
+  const T t25 = t2 * t2;
+  const T t26 = t17 * t17;
+  const T t27 = t22 + t25 + t26;
+  const T t28 = t8 * t8;
+  const T t29 = x * x;
+  const T t30 = t5 * t5;
+  const T t31 = t28 + t29 + t30;
+  const T t32 = t24 * t27 * t31;
+  const T t33 = t5 * t0;
+  const T t34 = t12 * t8;
+  const T t35 = t33 - t34;
+  const T t36 = t35 * t2;
+  const T t37 = t17 * t16;
+  const T t38 = t12 * x;
+  const T t39 = t5 * t1;
+  const T t40 = t38 - t39;
+  const T t41 = t0 * t40;
+  const T t42 = t36 + t37 + t41;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t42, t32));
+  const T t43 = T(1) / t42;
+  const T t44 = t20 * t43;
+  const T t45 = t44 + q3_d;
+  const T t46 = t45 * t45;
+  const T t47 = t17 * t8;
+  const T t48 = t33 - t47;
+  const T t49 = t48 * t13;
+  const T t50 = t35 * t18;
+  const T t51 = t17 - t12;
+  const T t52 = t0 * t51;
+  const T t53 = t52 * t6;
+  const T t54 = t49 - t50 + t53;
+  const T t55 = t54 * t43;
+  const T t56 = t55 * t55;
+  const T t57 = t5 * t2;
+  const T t58 = t17 * x;
+  const T t59 = t57 - t58;
+  const T t60 = t59 * t13;
+  const T t61 = t12 * t2;
+  const T t62 = t17 * t1;
+  const T t63 = t61 - t62;
+  const T t64 = t63 * t6;
+  const T t65 = t40 * t18;
+  const T t66 = t60 - t64 + t65;
+  const T t67 = t66 * t43;
+  const T t68 = t67 * t67;
+  const T t69 = t56 + t68;
+  const T t70 = t46 + t69;
+  const T t71 = t4 * t70;
+  const T t72 = q1_d + t44;
+  const T t73 = t72 * t72;
+  const T t74 = t73 + t69;
+  const T t75 = t74 * t16;
+  const T t76 = t44 + q2_d;
+  const T t77 = t76 * t76;
+  const T t78 = t77 + t69;
+  const T t79 = t78 * t11;
+  const T t80 = t71 - t75 + t79;
+  const T t81 = t80 * t43;
+  const T t82 = t81 * prepared5;
+  const T t83 = k0 * t82;
+  const T t84 = t12 * t11;
+  const T t85 = t84 * t43;
+  const T t86 = prepared11 * t85;
+  const T t87 = t86 - prepared10;
+  const T t88 = t37 * t43;
+  const T t89 = t87 * t88;
+  const T t90 = prepared5 * t85;
+  const T t91 = t90 * k0;
+  const T t92 = t12 * t48;
+  const T t93 = t92 * t43;
+  const T t94 = t17 * t35;
+  const T t95 = t94 * t43;
+  const T t96 = t93 * t95;
+  const T t97 = t12 * t59;
+  const T t98 = t97 * t43;
+  const T t99 = t17 * t40;
+  const T t100 = t99 * t43;
+  const T t101 = t98 * t100;
+  const T t102 = t96 - t101;
+  const T t103 = prepared11 * t102;
+  const T t104 = t89 + t91 + t103;
+  const T t105 = prepared5 * t88;
+  const T t106 = k0 * t105;
+  const T t107 = prepared11 * t88;
+  const T t108 = prepared10 + t107;
+  const T t109 = t108 * t88;
+  const T t110 = t95 * t95;
+  const T t111 = t100 * t100;
+  const T t112 = t110 + t111;
+  const T t113 = t112 * prepared11;
+  const T t114 = t106 + t109 + t113;
+  const T t115 = prepared12 + t114;
+  singular = ::mechgen::either(singular, t115 == T(0));
+  const T t116 = T(1) / t115;
+  const T t117 = t104 * t116;
+  const T t118 = t81 * prepared11;
+  const T t119 = t118 + prepared13;
+  const T t120 = t119 * t88;
+  const T t121 = Q1 * T(0.5);
+  const T t122 = t48 * t78;
+  const T t123 = t74 * t35;
+  const T t124 = t52 * t70;
+  const T t125 = t122 - t123 + t124;
+  const T t126 = t125 * t43;
+  const T t127 = t126 * t95;
+  const T t128 = t78 * t59;
+  const T t129 = t63 * t70;
+  const T t130 = t74 * t40;
+  const T t131 = t128 - t129 + t130;
+  const T t132 = t131 * t43;
+  const T t133 = t100 * t132;
+  const T t134 = t127 - t133;
+  const T t135 = t134 * prepared11;
+  const T t136 = t83 + t120 - t121 + t135;
+  const T t137 = prepared6 + t136;
+  const T t138 = t117 * t137;
+  const T t139 = Q2 * T(0.5);
+  const T t140 = t119 * t85;
+  const T t141 = t93 * t126;
+  const T t142 = t98 * t132;
+  const T t143 = t141 + t142;
+  const T t144 = prepared11 * t143;
+  const T t145 = t138 + t83 - t139 - t140 - t144;
+  const T t146 = prepared6 + t145;
+  const T t147 = t5 * t4;
+  const T t148 = t147 * t43;
+  const T t149 = prepared5 * t148;
+  const T t150 = k0 * t149;
+  const T t151 = t148 * prepared11;
+  const T t152 = t151 - prepared10;
+  const T t153 = t152 * t88;
+  const T t154 = t5 * t52;
+  const T t155 = t154 * t43;
+  const T t156 = t95 * t155;
+  const T t157 = t5 * t63;
+  const T t158 = t157 * t43;
+  const T t159 = t100 * t158;
+  const T t160 = t156 + t159;
+  const T t161 = t160 * prepared11;
+  const T t162 = t150 + t153 + t161;
+  const T t163 = t162 * t116;
+  const T t164 = t115 * t117 * t163;
+  const T t165 = t152 * t85;
+  const T t166 = t93 * t155;
+  const T t167 = t98 * t158;
+  const T t168 = t166 - t167;
+  const T t169 = prepared11 * t168;
+  const T t170 = t165 - t150 + t169;
+  const T t171 = t164 - t170;
+  const T t172 = t87 * t85;
+  const T t173 = t98 * t98;
+  const T t174 = t93 * t93;
+  const T t175 = t173 + t174;
+  const T t176 = t175 * prepared11;
+  const T t177 = t172 - t91 + t176;
+  const T t178 = t177 + prepared12;
+  const T t179 = t117 * t117;
+  const T t180 = t115 * t179;
+  const T t181 = t178 - t180;
+  singular = ::mechgen::either(singular, t181 == T(0));
+  const T t182 = T(1) / t181;
+  const T t183 = t171 * t182;
+  const T t184 = t146 * t183;
+  const T t185 = t119 * t148;
+  const T t186 = t163 * t137;
+  const T t187 = T(0.5) * Q3;
+  const T t188 = t126 * t155;
+  const T t189 = t132 * t158;
+  const T t190 = t188 - t189;
+  const T t191 = t190 * prepared11;
+  const T t192 = t83 + t184 - t185 + t186 - t187 - t191;
+  const T t193 = prepared6 + t192;
+  const T t194 = t183 * t183;
+  const T t195 = t194 * t181;
+  const T t196 = t152 * t148;
+  const T t197 = t155 * t155;
+  const T t198 = t158 * t158;
+  const T t199 = t197 + t198;
+  const T t200 = t199 * prepared11;
+  const T t201 = t196 - t150 + t200;
+  const T t202 = t201 + prepared12;
+  const T t203 = t163 * t163;
+  const T t204 = t115 * t203;
+  const T t205 = t195 - t202 + t204;
+  singular = ::mechgen::either(singular, t205 == T(0));
+  const T t206 = t193 / t205;
+  const T t207 = t206 * t163;
+  const T t208 = t146 * t182;
+  const T t209 = t206 * t183;
+  const T t210 = t208 - t209;
+  const T t211 = t117 * t210;
+  const T t212 = t137 * t116;
+  const T t213 = t207 - t211 - t212;
+  const T t214 = t209 - t208;
+  const T t215 = t213 * t88;
+  const T t216 = t210 * t85;
+  const T t217 = t206 * t148;
+  const T t218 = t215 + t81 + t216 - t217;
+  const T t219 = t218 * prepared11;
+  const T t220 = t219 * T(6);
+  const T t221 = t206 + t213 - t210;
+  const T t222 = prepared5 * t221;
+  const T t223 = t220 + t222;
+  const T t224 = prepared14 + t223;
+  const T t225 = t16 * t224;
+  const T t226 = k0 * t225;
+  const T t227 = t213 * t95;
+  const T t228 = t206 * t155;
+  const T t229 = t93 * t210;
+  const T t230 = t227 - t228 + t126 + t229;
+  const T t231 = t230 * t35;
+  const T t232 = t206 * t158;
+  const T t233 = t98 * t210;
+  const T t234 = t100 * t213;
+  const T t235 = t232 + t132 + t233 - t234;
+  const T t236 = t40 * t235;
+  const T t237 = t231 - t236;
+  const T t238 = t237 * prepared11;
+  const T t239 = -t226 - t238;
+  const T t240 = t1 * t48;
+  const T t241 = t52 * x;
+  const T t242 = t240 - t36 + t241;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t242, t32));
+  const T t243 = T(1) / t242;
+  const T t244 = t239 * t243;
+  const T t245 = t224 * t11;
+  const T t246 = k0 * t245;
+  const T t247 = t235 * t59;
+  const T t248 = t230 * t48;
+  const T t249 = t247 + t248;
+  const T t250 = t249 * prepared11;
+  const T t251 = t246 + t250;
+  const T t252 = t251 * t243;
+  const T t253 = t224 * t4;
+  const T t254 = k0 * t253;
+  const T t255 = t230 * t52;
+  const T t256 = t235 * t63;
+  const T t257 = t255 - t256;
+  const T t258 = prepared11 * t257;
+  const T t259 = t254 + t258;
+  const T t260 = t259 * t243;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t213, t214, t206, t244, t252, t260), singular)))) {
+    out[0] = t213;
+    out[1] = t214;
+    out[2] = t206;
+    out[3] = t244;
+    out[4] = t252;
+    out[5] = t260;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t213, t214, t206, t244, t252, t260));
+  ::mechgen::store_if_ok(status, out[0], t213);
+  ::mechgen::store_if_ok(status, out[1], t214);
+  ::mechgen::store_if_ok(status, out[2], t206);
+  ::mechgen::store_if_ok(status, out[3], t244);
+  ::mechgen::store_if_ok(status, out[4], t252);
+  ::mechgen::store_if_ok(status, out[5], t260);
+  return status;
+}
+
+}  // namespace detail
+
+/// The actuated accelerations and the multipliers λ that actuator forces Q produce in a joint state, through the direct kinematics (closed form) and velocity map. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], Q1, Q2, Q3
+/// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_dynamics_joint_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_dynamics_joint_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_dynamics_joint(const ForwardDynamicsJointPrepared<T>& prepared, const std::array<T, 9>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 6>& out) noexcept {
+  (void)warm_start;
+  return forward_dynamics_joint(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

@@ -148,4 +148,184 @@ inline Status forward_kinematics(const Params<T>& p, const std::array<T, 3>& in,
   return forward_kinematics(p, in, out);
 }
 
+/// forward_kinematics's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// initial_guess's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * t0;
+  singular = ::mechgen::either(singular, t0 == T(0));
+  const T t2 = T(1) / t0;
+  const T t3 = p.l * p.l;
+  const T t4 = t3 * T(4);
+  const T t5 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t0, t1, t2, t4, t5), singular)))) {
+    prepared[0] = t0;
+    prepared[1] = t1;
+    prepared[2] = t2;
+    prepared[3] = t4;
+    prepared[4] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t0, t1, t2, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics(const Params<T>& p, ForwardKinematicsPrepared<T>& prepared) noexcept {
+  ForwardKinematicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics and its details again, reading prepare_forward_kinematics's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_kinematics_initial_guess(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T q1 = in[0];
+  const T q2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T q3 = in[2];
+  const T prepared3 = prepared[3];
+  const T prepared0 = prepared[0];
+  const T prepared4 = prepared[4];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q1 - q2;
+  const T t1 = t0 * t0;
+  const T t2 = t1 + prepared1;
+  const T t3 = t2 * prepared2;
+  const T t4 = q1 - q3;
+  const T t5 = t4 * prepared2;
+  const T t6 = t5 * T(2);
+  const T t7 = t0 * prepared2;
+  const T t8 = t7 - t6;
+  const T t9 = t4 * t4;
+  const T t10 = t9 + prepared1;
+  const T t11 = t10 * prepared2;
+  const T t12 = t3 * T(0.5);
+  const T t13 = t11 - t12;
+  const T t14 = t8 * t13;
+  const T t15 = t3 * t7;
+  const T t16 = T(1.5) * t15;
+  const T t17 = t14 - t16;
+  const T t18 = t8 * t8;
+  const T t19 = t7 * t7;
+  const T t20 = t19 * T(3);
+  const T t21 = t18 + t20;
+  const T t22 = T(3) + t21;
+  const T t23 = T(1) / t22;
+  const T t24 = t17 * t23;
+  const T t25 = t24 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t13 * t13;
+  const T t28 = k1 * t27;
+  const T t29 = t3 * t3;
+  const T t30 = t28 + t29;
+  const T t31 = t30 - prepared3;
+  const T t32 = t31 * t23;
+  const T t33 = t26 - t32;
+  const T t34 = sqrt(t33);
+  const T t35 = k0 * t34;
+  const T t36 = t24 - t35;
+  const T t37 = t36 * t7;
+  const T t38 = t37 * T(2);
+  const T t39 = t3 + t38;
+  const T t40 = t39 - prepared0;
+  const T t41 = t40 * T(0.5);
+  const T t42 = t36 * t8;
+  const T t43 = t42 - t13;
+  const T t44 = -prepared4 - t43;
+  const T t45 = t44 * k2;
+  const T t46 = q1 + t36;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t41, t45, t46)))) {
+    u[0] = t41;
+    u[1] = t45;
+    u[2] = t46;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t41, t45, t46));
+  ::mechgen::store_if_ok(status, u[0], t41);
+  ::mechgen::store_if_ok(status, u[1], t45);
+  ::mechgen::store_if_ok(status, u[2], t46);
+  return status;
+}
+
+/// What forward_kinematics computes once x, y, z are known.
+template <typename T>
+inline Status forward_kinematics_finish(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& u,
+                         std::array<T, 3>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  const T z = u[2];
+  (void)in;
+  (void)prepared;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(x, y, z)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(x, y, z));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m]
+/// out: x [m], y [m], z [m] (written only on Status::ok)
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_kinematics_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_kinematics(const ForwardKinematicsPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 3>& out) noexcept {
+  (void)warm_start;
+  return forward_kinematics(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

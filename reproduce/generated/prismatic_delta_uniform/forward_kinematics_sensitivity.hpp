@@ -270,4 +270,330 @@ inline Status forward_kinematics_sensitivity(const Params<T>& p, const std::arra
   return forward_kinematics_sensitivity(p, in, out);
 }
 
+/// forward_kinematics_sensitivity's prepared form: the 10 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_kinematics_sensitivity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_kinematics_sensitivity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardKinematicsSensitivityPrepared : std::array<T, 10> {};
+
+namespace detail {
+
+/// initial_guess's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_kinematics_sensitivity_prepare_initial_guess(const Params<T>& p, T* prepared) noexcept {
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * t0;
+  singular = ::mechgen::either(singular, t0 == T(0));
+  const T t2 = T(1) / t0;
+  const T t3 = p.l * p.l;
+  const T t4 = t3 * T(4);
+  const T t5 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t0, t1, t2, t4, t5), singular)))) {
+    prepared[0] = t0;
+    prepared[1] = t1;
+    prepared[2] = t2;
+    prepared[3] = t4;
+    prepared[4] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t0, t1, t2, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t2);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  return status;
+}
+
+/// finish's 5 prepared values, from the parameters alone (prepared[5] on).
+template <typename T>
+inline Status forward_kinematics_sensitivity_prepare_finish(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * k0;
+  const T t2 = t0 * k1;
+  const T t3 = t0 * k2;
+  const T t4 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t2, t3, t4, p.l)))) {
+    prepared[0] = t1;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    prepared[3] = t4;
+    prepared[4] = p.l;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t2, t3, t4, p.l));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], p.l);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_kinematics_sensitivity's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_kinematics_sensitivity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_kinematics_sensitivity(const Params<T>& p, ForwardKinematicsSensitivityPrepared<T>& prepared) noexcept {
+  ForwardKinematicsSensitivityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_kinematics_sensitivity_prepare_initial_guess(p, values.data() + 0);
+  if (status == Status::ok) status = detail::forward_kinematics_sensitivity_prepare_finish(p, values.data() + 5);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_kinematics_sensitivity and its details again, reading prepare_forward_kinematics_sensitivity's values instead of Params.
+
+namespace detail {
+
+/// The exact solution for x, y, z in closed form (the model's closed_form).
+template <typename T>
+inline Status forward_kinematics_sensitivity_initial_guess(const ForwardKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in,
+                                std::array<T, 3>& u) noexcept {
+  const T q1 = in[0];
+  const T q2 = in[1];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T q3 = in[2];
+  const T prepared3 = prepared[3];
+  const T prepared0 = prepared[0];
+  const T prepared4 = prepared[4];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q1 - q2;
+  const T t1 = t0 * t0;
+  const T t2 = t1 + prepared1;
+  const T t3 = t2 * prepared2;
+  const T t4 = q1 - q3;
+  const T t5 = t4 * prepared2;
+  const T t6 = t5 * T(2);
+  const T t7 = t0 * prepared2;
+  const T t8 = t7 - t6;
+  const T t9 = t4 * t4;
+  const T t10 = t9 + prepared1;
+  const T t11 = t10 * prepared2;
+  const T t12 = t3 * T(0.5);
+  const T t13 = t11 - t12;
+  const T t14 = t8 * t13;
+  const T t15 = t3 * t7;
+  const T t16 = T(1.5) * t15;
+  const T t17 = t14 - t16;
+  const T t18 = t8 * t8;
+  const T t19 = t7 * t7;
+  const T t20 = t19 * T(3);
+  const T t21 = t18 + t20;
+  const T t22 = T(3) + t21;
+  const T t23 = T(1) / t22;
+  const T t24 = t17 * t23;
+  const T t25 = t24 * t24;
+  const T t26 = k1 * t25;
+  const T t27 = t13 * t13;
+  const T t28 = k1 * t27;
+  const T t29 = t3 * t3;
+  const T t30 = t28 + t29;
+  const T t31 = t30 - prepared3;
+  const T t32 = t31 * t23;
+  const T t33 = t26 - t32;
+  const T t34 = sqrt(t33);
+  const T t35 = k0 * t34;
+  const T t36 = t24 - t35;
+  const T t37 = t36 * t7;
+  const T t38 = t37 * T(2);
+  const T t39 = t3 + t38;
+  const T t40 = t39 - prepared0;
+  const T t41 = t40 * T(0.5);
+  const T t42 = t36 * t8;
+  const T t43 = t42 - t13;
+  const T t44 = -prepared4 - t43;
+  const T t45 = t44 * k2;
+  const T t46 = q1 + t36;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t41, t45, t46)))) {
+    u[0] = t41;
+    u[1] = t45;
+    u[2] = t46;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t41, t45, t46));
+  ::mechgen::store_if_ok(status, u[0], t41);
+  ::mechgen::store_if_ok(status, u[1], t45);
+  ::mechgen::store_if_ok(status, u[2], t46);
+  return status;
+}
+
+/// What forward_kinematics_sensitivity computes once x, y, z are known.
+template <typename T>
+inline Status forward_kinematics_sensitivity_finish(const ForwardKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& u,
+                         std::array<T, 12>& out) noexcept {
+  const T x = u[0];
+  const T y = u[1];
+  const T z = u[2];
+  const T prepared5 = prepared[5];
+  const T q1 = in[0];
+  const T q2 = in[1];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T q3 = in[2];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
+  const T k2 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared5 + y;
+  const T t1 = z - q1;
+  const T t2 = z - q2;
+  const T t3 = t1 - t2;
+  const T t4 = t0 * t3;
+  const T t5 = y - prepared6;
+  const T t6 = t4 * t5;
+  const T t7 = t6 * T(2);
+  const T t8 = k1 * x;
+  const T t9 = t0 - t8;
+  const T t10 = t9 + prepared7;
+  const T t11 = z - q3;
+  const T t12 = t11 * t0;
+  const T t13 = t1 * t5;
+  const T t14 = t12 - t13;
+  const T t15 = t10 * t14;
+  const T t16 = t0 + t8;
+  const T t17 = t16 + prepared7;
+  const T t18 = t2 * t5;
+  const T t19 = t12 - t18;
+  const T t20 = t17 * t19;
+  const T t21 = t15 - t7 - t20;
+  const T t22 = x - prepared8;
+  const T t23 = t22 * t22;
+  const T t24 = t0 * t0;
+  const T t25 = t2 * t2;
+  const T t26 = t23 + t24 + t25;
+  const T t27 = prepared8 + x;
+  const T t28 = t27 * t27;
+  const T t29 = t1 * t1;
+  const T t30 = t24 + t28 + t29;
+  const T t31 = t5 * t5;
+  const T t32 = x * x;
+  const T t33 = t11 * t11;
+  const T t34 = t31 + t32 + t33;
+  const T t35 = t26 * t30 * t34;
+  const T t36 = t19 * t27;
+  const T t37 = t22 * t5;
+  const T t38 = t0 * x;
+  const T t39 = t37 - t38;
+  const T t40 = t1 * t39;
+  const T t41 = t2 * x;
+  const T t42 = t11 * t22;
+  const T t43 = t41 - t42;
+  const T t44 = t0 * t43;
+  const T t45 = t36 + t40 + t44;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t45, t35));
+  const T t46 = T(1) / t45;
+  const T t47 = t21 * t46;
+  const T t48 = k0 * t47;
+  const T t49 = t47 * k2;
+  const T t50 = t4 + t14 - t19;
+  const T t51 = t50 * prepared9;
+  const T t52 = t51 * t46;
+  const T t53 = -t52;
+  const T t54 = t17 * t43;
+  const T t55 = t2 * t27;
+  const T t56 = t1 * t22;
+  const T t57 = t55 - t56;
+  const T t58 = t5 * t57;
+  const T t59 = t58 * T(2);
+  const T t60 = t11 * t27;
+  const T t61 = t1 * x;
+  const T t62 = t60 - t61;
+  const T t63 = t10 * t62;
+  const T t64 = t54 + t59 + t63;
+  const T t65 = t64 * t46;
+  const T t66 = t65 * k2;
+  const T t67 = k0 * t65;
+  const T t68 = t43 + t62 - t57;
+  const T t69 = t68 * prepared9;
+  const T t70 = t69 * t46;
+  const T t71 = t5 * t27;
+  const T t72 = t71 - t38;
+  const T t73 = t10 * t72;
+  const T t74 = t17 * t39;
+  const T t75 = t22 - t27;
+  const T t76 = t0 * t75;
+  const T t77 = t5 * t76;
+  const T t78 = t77 * T(2);
+  const T t79 = t73 - t74 - t78;
+  const T t80 = t79 * t46;
+  const T t81 = k0 * t80;
+  const T t82 = t80 * k2;
+  const T t83 = t39 - t72 - t76;
+  const T t84 = prepared9 * t83;
+  const T t85 = t84 * t46;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(x, y, z, t48, t49, t53, t66, t67, t70, t81, t82, t85), singular)))) {
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+    out[3] = t48;
+    out[4] = t49;
+    out[5] = t53;
+    out[6] = t66;
+    out[7] = t67;
+    out[8] = t70;
+    out[9] = t81;
+    out[10] = t82;
+    out[11] = t85;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(x, y, z, t48, t49, t53, t66, t67, t70, t81, t82, t85));
+  ::mechgen::store_if_ok(status, out[0], x);
+  ::mechgen::store_if_ok(status, out[1], y);
+  ::mechgen::store_if_ok(status, out[2], z);
+  ::mechgen::store_if_ok(status, out[3], t48);
+  ::mechgen::store_if_ok(status, out[4], t49);
+  ::mechgen::store_if_ok(status, out[5], t53);
+  ::mechgen::store_if_ok(status, out[6], t66);
+  ::mechgen::store_if_ok(status, out[7], t67);
+  ::mechgen::store_if_ok(status, out[8], t70);
+  ::mechgen::store_if_ok(status, out[9], t81);
+  ::mechgen::store_if_ok(status, out[10], t82);
+  ::mechgen::store_if_ok(status, out[11], t85);
+  return status;
+}
+
+}  // namespace detail
+
+/// The dependent (task) coordinates for given actuated coordinates. With the exact derivatives of every output with respect to s_B, s_P, l. In closed form: no iteration.
+/// in:  q1 [m], q2 [m], q3 [m]
+/// out: x [m], y [m], z [m], dx_ds_B [m/m], dx_ds_P [m/m], dx_dl [m/m], dy_ds_B [m/m], dy_ds_P [m/m], dy_dl [m/m], dz_ds_B [m/m], dz_ds_P [m/m], dz_dl [m/m] (written only on Status::ok)
+template <typename T>
+inline Status forward_kinematics_sensitivity(const ForwardKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 12>& out) noexcept {
+  std::array<T, 3> u{};
+  const Status solved = detail::forward_kinematics_sensitivity_initial_guess(prepared, in, u);
+  if (solved != Status::ok) return solved;
+  return detail::forward_kinematics_sensitivity_finish(prepared, in, u, out);
+}
+
+/// The same; the closed form needs no start, and warm_start (x, y, z) is not read.
+template <typename T>
+inline Status forward_kinematics_sensitivity(const ForwardKinematicsSensitivityPrepared<T>& prepared, const std::array<T, 3>& in, const std::array<T, 3>& warm_start,
+                  std::array<T, 12>& out) noexcept {
+  (void)warm_start;
+  return forward_kinematics_sensitivity(prepared, in, out);
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

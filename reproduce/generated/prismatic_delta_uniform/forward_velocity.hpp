@@ -126,4 +126,151 @@ inline ::mechgen::status_of<T> forward_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// forward_velocity's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_forward_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of forward_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct ForwardVelocityPrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// body's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status forward_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * k0;
+  const T t2 = t0 * k1;
+  const T t3 = t0 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t2, t3)))) {
+    prepared[0] = t1;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t2, t3));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes forward_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of forward_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_forward_velocity(const Params<T>& p, ForwardVelocityPrepared<T>& prepared) noexcept {
+  ForwardVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::forward_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// forward_velocity and its details again, reading prepare_forward_velocity's values instead of Params.
+
+/// The task rates that given actuated rates produce at a pose.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s]
+/// out: x_d [m/s], y_d [m/s], z_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> forward_velocity(const ForwardVelocityPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T z = in[5];
+  const T q3 = in[2];
+  const T prepared0 = prepared[0];
+  const T y = in[4];
+  const T q1 = in[0];
+  const T prepared1 = prepared[1];
+  const T q2 = in[1];
+  const T q2_d = in[7];
+  const T q1_d = in[6];
+  const T q3_d = in[8];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q3;
+  const T t1 = prepared0 + y;
+  const T t2 = t0 * t1;
+  const T t3 = z - q1;
+  const T t4 = y - prepared1;
+  const T t5 = t3 * t4;
+  const T t6 = t2 - t5;
+  const T t7 = z - q2;
+  const T t8 = t7 * q2_d;
+  const T t9 = t6 * t8;
+  const T t10 = t7 * t4;
+  const T t11 = t2 - t10;
+  const T t12 = t3 * q1_d;
+  const T t13 = t11 * t12;
+  const T t14 = t3 - t7;
+  const T t15 = t1 * t14;
+  const T t16 = t0 * q3_d;
+  const T t17 = t15 * t16;
+  const T t18 = t9 - t13 + t17;
+  const T t19 = x - prepared2;
+  const T t20 = t19 * t19;
+  const T t21 = t1 * t1;
+  const T t22 = t7 * t7;
+  const T t23 = t20 + t21 + t22;
+  const T t24 = prepared2 + x;
+  const T t25 = t24 * t24;
+  const T t26 = t3 * t3;
+  const T t27 = t21 + t25 + t26;
+  const T t28 = t4 * t4;
+  const T t29 = x * x;
+  const T t30 = t0 * t0;
+  const T t31 = t28 + t29 + t30;
+  const T t32 = t23 * t27 * t31;
+  const T t33 = t11 * t24;
+  const T t34 = t19 * t4;
+  const T t35 = t1 * x;
+  const T t36 = t34 - t35;
+  const T t37 = t3 * t36;
+  const T t38 = t7 * x;
+  const T t39 = t0 * t19;
+  const T t40 = t38 - t39;
+  const T t41 = t1 * t40;
+  const T t42 = t33 + t37 + t41;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t42, t32));
+  const T t43 = T(1) / t42;
+  const T t44 = t18 * t43;
+  const T t45 = -t44;
+  const T t46 = t0 * t24;
+  const T t47 = t3 * x;
+  const T t48 = t46 - t47;
+  const T t49 = t48 * t8;
+  const T t50 = t7 * t24;
+  const T t51 = t3 * t19;
+  const T t52 = t50 - t51;
+  const T t53 = t52 * t16;
+  const T t54 = t40 * t12;
+  const T t55 = t49 - t53 + t54;
+  const T t56 = t55 * t43;
+  const T t57 = t19 - t24;
+  const T t58 = t1 * t57;
+  const T t59 = t58 * t16;
+  const T t60 = t4 * t24;
+  const T t61 = t60 - t35;
+  const T t62 = t61 * t8;
+  const T t63 = t36 * t12;
+  const T t64 = t59 + t62 - t63;
+  const T t65 = t64 * t43;
+  const T t66 = -t65;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t45, t56, t66), singular)))) {
+    out[0] = t45;
+    out[1] = t56;
+    out[2] = t66;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t45, t56, t66));
+  ::mechgen::store_if_ok(status, out[0], t45);
+  ::mechgen::store_if_ok(status, out[1], t56);
+  ::mechgen::store_if_ok(status, out[2], t66);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

@@ -122,4 +122,153 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   return status;
 }
 
+/// inverse_acceleration's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_acceleration computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_acceleration that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseAccelerationPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_acceleration_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * T(0.5);
+  const T t2 = t0 * k0;
+  const T t3 = p.l * p.l;
+  const T t4 = t3 * T(2);
+  const T t5 = t0 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t2, t3, t4, t5)))) {
+    prepared[0] = t1;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    prepared[3] = t4;
+    prepared[4] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t2, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_acceleration's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_acceleration with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_acceleration(const Params<T>& p, InverseAccelerationPrepared<T>& prepared) noexcept {
+  InverseAccelerationPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_acceleration_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_acceleration and its details again, reading prepare_inverse_acceleration's values instead of Params.
+
+/// The actuated accelerations that produce given task accelerations at a pose and rate.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_acceleration(const InverseAccelerationPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T z_dd = in[8];
+  const T x_dd = in[6];
+  const T prepared0 = prepared[0];
+  const T x = in[0];
+  const T prepared1 = prepared[1];
+  const T y = in[1];
+  const T y_d = in[4];
+  const T x_d = in[3];
+  const T prepared3 = prepared[3];
+  const T prepared2 = prepared[2];
+  const T y_dd = in[7];
+  const T prepared4 = prepared[4];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared0 + x;
+  const T t1 = x_dd * t0;
+  const T t2 = prepared1 + y;
+  const T t3 = t2 * y_d;
+  const T t4 = x_d * t0;
+  const T t5 = t3 + t4;
+  const T t6 = t2 * t2;
+  const T t7 = t0 * t0;
+  const T t8 = t6 + t7;
+  const T t9 = prepared3 - t8;
+  const T t10 = prepared2 - t8;
+  const T t11 = sqrt(t10);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t11, t9));
+  const T t12 = T(1) / t11;
+  const T t13 = t5 * t12;
+  const T t14 = t13 * t13;
+  const T t15 = t2 * y_dd;
+  const T t16 = x_d * x_d;
+  const T t17 = y_d * y_d;
+  const T t18 = t16 + t17;
+  const T t19 = t15 + t18;
+  const T t20 = -t1 - t14 - t19;
+  const T t21 = t20 * t12;
+  const T t22 = z_dd + t21;
+  const T t23 = x - prepared0;
+  const T t24 = x_dd * t23;
+  const T t25 = x_d * t23;
+  const T t26 = t25 + t3;
+  const T t27 = t23 * t23;
+  const T t28 = t27 + t6;
+  const T t29 = prepared3 - t28;
+  const T t30 = prepared2 - t28;
+  const T t31 = sqrt(t30);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t31, t29));
+  const T t32 = T(1) / t31;
+  const T t33 = t26 * t32;
+  const T t34 = t33 * t33;
+  const T t35 = t24 + t34 + t19;
+  const T t36 = t35 * t32;
+  const T t37 = z_dd - t36;
+  const T t38 = x_dd * x;
+  const T t39 = y - prepared4;
+  const T t40 = t39 * y_dd;
+  const T t41 = t39 * y_d;
+  const T t42 = x_d * x;
+  const T t43 = t41 + t42;
+  const T t44 = t39 * t39;
+  const T t45 = x * x;
+  const T t46 = t44 + t45;
+  const T t47 = prepared3 - t46;
+  const T t48 = prepared2 - t46;
+  const T t49 = sqrt(t48);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t49, t47));
+  const T t50 = T(1) / t49;
+  const T t51 = t43 * t50;
+  const T t52 = t51 * t51;
+  const T t53 = t38 + t40 + t52 + t18;
+  const T t54 = t53 * t50;
+  const T t55 = z_dd - t54;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t22, t37, t55), singular)))) {
+    out[0] = t22;
+    out[1] = t37;
+    out[2] = t55;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t10 >= T(0)));
+  outside = ::mechgen::either(outside, !(t30 >= T(0)));
+  outside = ::mechgen::either(outside, !(t48 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t22, t37, t55));
+  ::mechgen::store_if_ok(status, out[0], t22);
+  ::mechgen::store_if_ok(status, out[1], t37);
+  ::mechgen::store_if_ok(status, out[2], t55);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

@@ -181,4 +181,224 @@ inline ::mechgen::status_of<T> inverse_dynamics(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_dynamics's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * T(0.5);
+  const T t2 = t0 * k0;
+  const T t3 = t0 * k1;
+  const T t4 = p.m_plat * T(0.5);
+  const T t5 = p.m_link + t4;
+  const T t6 = p.m_plat * p.g;
+  const T t7 = p.m_link * p.g;
+  const T t8 = t7 * T(3);
+  const T t9 = t6 + t8;
+  const T t10 = t9 * T(3);
+  const T t11 = k2 * p.m_link;
+  const T t12 = p.m_cart + t11;
+  const T t13 = p.m_cart + p.m_link;
+  const T t14 = t13 * p.g;
+  const T t15 = t14 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t2, t3, p.m_link, t5, t10, t12, t14, t15)))) {
+    prepared[0] = t1;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    prepared[3] = p.m_link;
+    prepared[4] = t5;
+    prepared[5] = t10;
+    prepared[6] = t12;
+    prepared[7] = t14;
+    prepared[8] = t15;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t2, t3, p.m_link, t5, t10, t12, t14, t15));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  ::mechgen::store_if_ok(status, prepared[3], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  ::mechgen::store_if_ok(status, prepared[5], t10);
+  ::mechgen::store_if_ok(status, prepared[6], t12);
+  ::mechgen::store_if_ok(status, prepared[7], t14);
+  ::mechgen::store_if_ok(status, prepared[8], t15);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics(const Params<T>& p, InverseDynamicsPrepared<T>& prepared) noexcept {
+  InverseDynamicsPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics and its details again, reading prepare_inverse_dynamics's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ along a consistent motion (full state).
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics(const InverseDynamicsPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 6>& out) noexcept {
+  const T z = in[5];
+  const T q1 = in[0];
+  const T prepared0 = prepared[0];
+  const T x = in[3];
+  const T prepared1 = prepared[1];
+  const T y = in[4];
+  const T prepared2 = prepared[2];
+  const T z_dd = in[17];
+  const T prepared4 = prepared[4];
+  const T q2_dd = in[13];
+  const T q3_dd = in[14];
+  const T q1_dd = in[12];
+  const T prepared3 = prepared[3];
+  const T prepared5 = prepared[5];
+  const T x_dd = in[15];
+  const T q3 = in[2];
+  const T q2 = in[1];
+  const T y_dd = in[16];
+  const T prepared6 = prepared[6];
+  const T prepared8 = prepared[8];
+  const T prepared7 = prepared[7];
+  const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q1;
+  const T t1 = x - prepared0;
+  const T t2 = y - prepared1;
+  const T t3 = t1 * t2;
+  const T t4 = prepared2 + y;
+  const T t5 = t4 * x;
+  const T t6 = t3 - t5;
+  const T t7 = z_dd * prepared4;
+  const T t8 = T(6) * t7;
+  const T t9 = q2_dd + q3_dd + q1_dd;
+  const T t10 = t9 * prepared3;
+  const T t11 = t8 + t10;
+  const T t12 = t11 + prepared5;
+  const T t13 = t6 * t12;
+  const T t14 = k0 * t13;
+  const T t15 = z - q3;
+  const T t16 = t15 * t4;
+  const T t17 = z - q2;
+  const T t18 = t17 * t2;
+  const T t19 = t16 - t18;
+  const T t20 = x_dd * t19;
+  const T t21 = t17 * x;
+  const T t22 = t15 * t1;
+  const T t23 = t21 - t22;
+  const T t24 = t23 * y_dd;
+  const T t25 = t20 + t24;
+  const T t26 = t25 * prepared4;
+  const T t27 = t14 + t26;
+  const T t28 = t1 * t1;
+  const T t29 = t4 * t4;
+  const T t30 = t17 * t17;
+  const T t31 = t28 + t29 + t30;
+  const T t32 = prepared0 + x;
+  const T t33 = t32 * t32;
+  const T t34 = t0 * t0;
+  const T t35 = t29 + t33 + t34;
+  const T t36 = t2 * t2;
+  const T t37 = x * x;
+  const T t38 = t15 * t15;
+  const T t39 = t36 + t37 + t38;
+  const T t40 = t31 * t35 * t39;
+  const T t41 = t0 * t2;
+  const T t42 = t16 - t41;
+  const T t43 = t1 * t42;
+  const T t44 = t19 * t32;
+  const T t45 = t0 - t17;
+  const T t46 = t4 * t45;
+  const T t47 = t46 * x;
+  const T t48 = t43 - t44 + t47;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t48, t40));
+  const T t49 = T(1) / t48;
+  const T t50 = t27 * t49;
+  const T t51 = t0 * t50;
+  const T t52 = T(6) * t51;
+  const T t53 = q1_dd * prepared6;
+  const T t54 = T(3) * t53;
+  const T t55 = z_dd * prepared3;
+  const T t56 = t54 - t52 + t55;
+  const T t57 = t56 + prepared8;
+  const T t58 = t57 * k1;
+  const T t59 = q2_dd * prepared6;
+  const T t60 = t55 * k1;
+  const T t61 = t2 * t32;
+  const T t62 = t61 - t5;
+  const T t63 = t12 * t62;
+  const T t64 = k0 * t63;
+  const T t65 = t15 * t32;
+  const T t66 = t0 * x;
+  const T t67 = t65 - t66;
+  const T t68 = y_dd * t67;
+  const T t69 = x_dd * t42;
+  const T t70 = t68 - t69;
+  const T t71 = t70 * prepared4;
+  const T t72 = t71 - t64;
+  const T t73 = t72 * t49;
+  const T t74 = t73 * t17;
+  const T t75 = T(2) * t74;
+  const T t76 = t59 + t60 - t75;
+  const T t77 = t76 + prepared7;
+  const T t78 = t1 - t32;
+  const T t79 = t4 * t78;
+  const T t80 = t12 * t79;
+  const T t81 = t80 * k0;
+  const T t82 = t17 * t32;
+  const T t83 = t0 * t1;
+  const T t84 = t82 - t83;
+  const T t85 = y_dd * t84;
+  const T t86 = x_dd * t46;
+  const T t87 = t85 + t86;
+  const T t88 = t87 * prepared4;
+  const T t89 = t81 + t88;
+  const T t90 = t89 * t49;
+  const T t91 = t15 * t90;
+  const T t92 = T(2) * t91;
+  const T t93 = q3_dd * prepared6;
+  const T t94 = t92 + t60 + t93;
+  const T t95 = prepared7 + t94;
+  const T t96 = -t50;
+  const T t97 = -t73;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t58, t77, t95, t96, t97, t90), singular)))) {
+    out[0] = t58;
+    out[1] = t77;
+    out[2] = t95;
+    out[3] = t96;
+    out[4] = t97;
+    out[5] = t90;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t58, t77, t95, t96, t97, t90));
+  ::mechgen::store_if_ok(status, out[0], t58);
+  ::mechgen::store_if_ok(status, out[1], t77);
+  ::mechgen::store_if_ok(status, out[2], t95);
+  ::mechgen::store_if_ok(status, out[3], t96);
+  ::mechgen::store_if_ok(status, out[4], t97);
+  ::mechgen::store_if_ok(status, out[5], t90);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

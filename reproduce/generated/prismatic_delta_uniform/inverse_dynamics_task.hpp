@@ -224,4 +224,276 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   return status;
 }
 
+/// inverse_dynamics_task's prepared form: the 12 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_dynamics_task computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_dynamics_task that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseDynamicsTaskPrepared : std::array<T, 12> {};
+
+namespace detail {
+
+/// body's 12 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_dynamics_task_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = k0 * p.m_link;
+  const T t1 = p.m_cart + t0;
+  const T t2 = p.s_B - p.s_P;
+  const T t3 = t2 * T(0.5);
+  const T t4 = t2 * k1;
+  const T t5 = p.l * p.l;
+  const T t6 = t5 * T(2);
+  const T t7 = p.m_plat * p.g;
+  const T t8 = p.m_link * p.g;
+  const T t9 = t8 * T(3);
+  const T t10 = t7 + t9;
+  const T t11 = t10 * T(3);
+  const T t12 = p.m_plat * T(0.5);
+  const T t13 = p.m_link + t12;
+  const T t14 = t2 * k2;
+  const T t15 = t5 * p.l;
+  const T t16 = t15 * t15;
+  const T t17 = p.m_cart + p.m_link;
+  const T t18 = t17 * p.g;
+  const T t19 = t18 * T(0.5);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_link, t1, t3, t4, t5, t6, t11, t13, t14, t16, t18, t19)))) {
+    prepared[0] = p.m_link;
+    prepared[1] = t1;
+    prepared[2] = t3;
+    prepared[3] = t4;
+    prepared[4] = t5;
+    prepared[5] = t6;
+    prepared[6] = t11;
+    prepared[7] = t13;
+    prepared[8] = t14;
+    prepared[9] = t16;
+    prepared[10] = t18;
+    prepared[11] = t19;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_link, t1, t3, t4, t5, t6, t11, t13, t14, t16, t18, t19));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  ::mechgen::store_if_ok(status, prepared[5], t6);
+  ::mechgen::store_if_ok(status, prepared[6], t11);
+  ::mechgen::store_if_ok(status, prepared[7], t13);
+  ::mechgen::store_if_ok(status, prepared[8], t14);
+  ::mechgen::store_if_ok(status, prepared[9], t16);
+  ::mechgen::store_if_ok(status, prepared[10], t18);
+  ::mechgen::store_if_ok(status, prepared[11], t19);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_dynamics_task's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_dynamics_task with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_dynamics_task(const Params<T>& p, InverseDynamicsTaskPrepared<T>& prepared) noexcept {
+  InverseDynamicsTaskPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_dynamics_task_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_dynamics_task and its details again, reading prepare_inverse_dynamics_task's values instead of Params.
+
+/// The actuator forces Q and the multipliers λ for a task motion, fused with the inverse kinematics, velocity and acceleration maps.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: Q1, Q2, Q3, lambda1, lambda2, lambda3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 6>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T z_dd = in[8];
+  const T x_dd = in[6];
+  const T prepared2 = prepared[2];
+  const T x = in[0];
+  const T prepared3 = prepared[3];
+  const T y = in[1];
+  const T y_d = in[4];
+  const T x_d = in[3];
+  const T prepared5 = prepared[5];
+  const T prepared4 = prepared[4];
+  const T y_dd = in[7];
+  const T prepared6 = prepared[6];
+  const T prepared7 = prepared[7];
+  const T prepared0 = prepared[0];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared10 = prepared[10];
+  const T prepared11 = prepared[11];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared2 + x;
+  const T t1 = x_dd * t0;
+  const T t2 = prepared3 + y;
+  const T t3 = t2 * y_d;
+  const T t4 = x_d * t0;
+  const T t5 = t3 + t4;
+  const T t6 = t2 * t2;
+  const T t7 = t0 * t0;
+  const T t8 = t6 + t7;
+  const T t9 = prepared5 - t8;
+  const T t10 = prepared4 - t8;
+  const T t11 = sqrt(t10);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t11, t9));
+  const T t12 = T(1) / t11;
+  const T t13 = t5 * t12;
+  const T t14 = t13 * t13;
+  const T t15 = t2 * y_dd;
+  const T t16 = x_d * x_d;
+  const T t17 = y_d * y_d;
+  const T t18 = t16 + t17;
+  const T t19 = t15 + t18;
+  const T t20 = -t1 - t14 - t19;
+  const T t21 = t20 * t12;
+  const T t22 = z_dd + t21;
+  const T t23 = prepared1 * t22;
+  const T t24 = z_dd * prepared7;
+  const T t25 = T(6) * t24;
+  const T t26 = x - prepared2;
+  const T t27 = x_dd * t26;
+  const T t28 = x_d * t26;
+  const T t29 = t28 + t3;
+  const T t30 = t26 * t26;
+  const T t31 = t30 + t6;
+  const T t32 = prepared5 - t31;
+  const T t33 = prepared4 - t31;
+  const T t34 = sqrt(t33);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t34, t32));
+  const T t35 = T(1) / t34;
+  const T t36 = t29 * t35;
+  const T t37 = t36 * t36;
+  const T t38 = t27 + t37 + t19;
+  const T t39 = t38 * t35;
+  const T t40 = z_dd - t39;
+  const T t41 = x_dd * x;
+  const T t42 = y - prepared8;
+  const T t43 = t42 * y_dd;
+  const T t44 = t42 * y_d;
+  const T t45 = x_d * x;
+  const T t46 = t44 + t45;
+  const T t47 = t42 * t42;
+  const T t48 = x * x;
+  const T t49 = t47 + t48;
+  const T t50 = prepared5 - t49;
+  const T t51 = prepared4 - t49;
+  const T t52 = sqrt(t51);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t52, t50));
+  const T t53 = T(1) / t52;
+  const T t54 = t46 * t53;
+  const T t55 = t54 * t54;
+  const T t56 = t41 + t43 + t55 + t18;
+  const T t57 = t56 * t53;
+  const T t58 = z_dd - t57;
+  const T t59 = t40 + t22 + t58;
+  const T t60 = prepared0 * t59;
+  const T t61 = t25 + t60;
+  const T t62 = prepared6 + t61;
+  const T t63 = t26 * t42;
+  const T t64 = t2 * x;
+  const T t65 = t63 - t64;
+  const T t66 = t62 * t65;
+  const T t67 = k0 * t66;
+  const T t68 = t26 * t52;
+  const T t69 = t34 * x;
+  const T t70 = t68 - t69;
+  const T t71 = t70 * y_dd;
+  const T t72 = t2 * t52;
+  const T t73 = t34 * t42;
+  const T t74 = t72 - t73;
+  const T t75 = t74 * x_dd;
+  const T t76 = t71 - t75;
+  const T t77 = t76 * prepared7;
+  const T t78 = -t67 - t77;
+  const T t79 = t74 * t0;
+  const T t80 = t34 - t11;
+  const T t81 = t2 * t80;
+  const T t82 = t81 * x;
+  const T t83 = t42 * t11;
+  const T t84 = t72 - t83;
+  const T t85 = t26 * t84;
+  const T t86 = t79 + t82 - t85;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t86, prepared9));
+  const T t87 = T(1) / t86;
+  const T t88 = t78 * t87;
+  const T t89 = t11 * t88;
+  const T t90 = t89 * T(2);
+  const T t91 = z_dd * prepared0;
+  const T t92 = t91 * k1;
+  const T t93 = t23 - t90 + t92;
+  const T t94 = t93 + prepared10;
+  const T t95 = t40 * prepared1;
+  const T t96 = t42 * t0;
+  const T t97 = t96 - t64;
+  const T t98 = t62 * t97;
+  const T t99 = k0 * t98;
+  const T t100 = x_dd * t84;
+  const T t101 = t11 * x;
+  const T t102 = t52 * t0;
+  const T t103 = t101 - t102;
+  const T t104 = t103 * y_dd;
+  const T t105 = t100 + t104;
+  const T t106 = t105 * prepared7;
+  const T t107 = t106 - t99;
+  const T t108 = t107 * t87;
+  const T t109 = t34 * t108;
+  const T t110 = t109 * T(2);
+  const T t111 = t95 + t110 + t92;
+  const T t112 = prepared10 + t111;
+  const T t113 = k0 * t91;
+  const T t114 = t26 - t0;
+  const T t115 = t2 * t114;
+  const T t116 = t62 * t115;
+  const T t117 = k0 * t116;
+  const T t118 = t81 * x_dd;
+  const T t119 = t26 * t11;
+  const T t120 = t34 * t0;
+  const T t121 = t119 - t120;
+  const T t122 = y_dd * t121;
+  const T t123 = t118 + t122;
+  const T t124 = t123 * prepared7;
+  const T t125 = t117 + t124;
+  const T t126 = t125 * t87;
+  const T t127 = t52 * t126;
+  const T t128 = prepared1 * t58;
+  const T t129 = t128 * T(0.5);
+  const T t130 = t127 - t113 - t129;
+  const T t131 = prepared11 - t130;
+  const T t132 = T(2) * t131;
+  const T t133 = -t108;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t94, t112, t132, t88, t133, t126), singular)))) {
+    out[0] = t94;
+    out[1] = t112;
+    out[2] = t132;
+    out[3] = t88;
+    out[4] = t133;
+    out[5] = t126;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t10 >= T(0)));
+  outside = ::mechgen::either(outside, !(t33 >= T(0)));
+  outside = ::mechgen::either(outside, !(t51 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t94, t112, t132, t88, t133, t126));
+  ::mechgen::store_if_ok(status, out[0], t94);
+  ::mechgen::store_if_ok(status, out[1], t112);
+  ::mechgen::store_if_ok(status, out[2], t132);
+  ::mechgen::store_if_ok(status, out[3], t88);
+  ::mechgen::store_if_ok(status, out[4], t133);
+  ::mechgen::store_if_ok(status, out[5], t126);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

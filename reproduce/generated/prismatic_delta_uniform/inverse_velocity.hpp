@@ -99,4 +99,130 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   return status;
 }
 
+/// inverse_velocity's prepared form: the 5 values of its arithmetic that depend on the parameters
+/// alone. prepare_inverse_velocity computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of inverse_velocity that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct InverseVelocityPrepared : std::array<T, 5> {};
+
+namespace detail {
+
+/// body's 5 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status inverse_velocity_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.l * p.l;
+  const T t1 = t0 * T(2);
+  const T t2 = p.s_B - p.s_P;
+  const T t3 = t2 * k0;
+  const T t4 = t2 * T(0.5);
+  const T t5 = t2 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, t1, t3, t4, t5)))) {
+    prepared[0] = t0;
+    prepared[1] = t1;
+    prepared[2] = t3;
+    prepared[3] = t4;
+    prepared[4] = t5;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, t1, t3, t4, t5));
+  ::mechgen::store_if_ok(status, prepared[0], t0);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  ::mechgen::store_if_ok(status, prepared[3], t4);
+  ::mechgen::store_if_ok(status, prepared[4], t5);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes inverse_velocity's prepared values from the parameters: Status::ok, or the status every call
+/// of inverse_velocity with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_inverse_velocity(const Params<T>& p, InverseVelocityPrepared<T>& prepared) noexcept {
+  InverseVelocityPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::inverse_velocity_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// inverse_velocity and its details again, reading prepare_inverse_velocity's values instead of Params.
+
+/// The actuated rates that produce given task rates at a pose.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s]
+/// out: q1_d [m/s], q2_d [m/s], q3_d [m/s] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> inverse_velocity(const InverseVelocityPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 3>& out) noexcept {
+  const T z_d = in[5];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T y = in[1];
+  const T prepared3 = prepared[3];
+  const T x = in[0];
+  const T y_d = in[4];
+  const T x_d = in[3];
+  const T prepared0 = prepared[0];
+  const T prepared4 = prepared[4];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = prepared2 + y;
+  const T t1 = t0 * t0;
+  const T t2 = prepared3 + x;
+  const T t3 = t2 * t2;
+  const T t4 = t1 + t3;
+  const T t5 = prepared1 - t4;
+  const T t6 = t0 * y_d;
+  const T t7 = x_d * t2;
+  const T t8 = t6 + t7;
+  const T t9 = prepared0 - t4;
+  const T t10 = sqrt(t9);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t10, t5));
+  const T t11 = t8 / t10;
+  const T t12 = z_d - t11;
+  const T t13 = x - prepared3;
+  const T t14 = t13 * t13;
+  const T t15 = t14 + t1;
+  const T t16 = prepared1 - t15;
+  const T t17 = x_d * t13;
+  const T t18 = t17 + t6;
+  const T t19 = prepared0 - t15;
+  const T t20 = sqrt(t19);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t20, t16));
+  const T t21 = t18 / t20;
+  const T t22 = z_d - t21;
+  const T t23 = y - prepared4;
+  const T t24 = t23 * t23;
+  const T t25 = x * x;
+  const T t26 = t24 + t25;
+  const T t27 = prepared1 - t26;
+  const T t28 = t23 * y_d;
+  const T t29 = x_d * x;
+  const T t30 = t28 + t29;
+  const T t31 = prepared0 - t26;
+  const T t32 = sqrt(t31);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t32, t27));
+  const T t33 = t30 / t32;
+  const T t34 = z_d - t33;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t12, t22, t34), singular)))) {
+    out[0] = t12;
+    out[1] = t22;
+    out[2] = t34;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
+  outside = ::mechgen::either(outside, !(t19 >= T(0)));
+  outside = ::mechgen::either(outside, !(t31 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t12, t22, t34));
+  ::mechgen::store_if_ok(status, out[0], t12);
+  ::mechgen::store_if_ok(status, out[1], t22);
+  ::mechgen::store_if_ok(status, out[2], t34);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

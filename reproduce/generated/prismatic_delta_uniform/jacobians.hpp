@@ -86,4 +86,114 @@ inline ::mechgen::status_of<T> jacobians(const Params<T>& p, const std::array<T,
   return status;
 }
 
+/// jacobians's prepared form: the 3 values of its arithmetic that depend on the parameters
+/// alone. prepare_jacobians computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of jacobians that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct JacobiansPrepared : std::array<T, 3> {};
+
+namespace detail {
+
+/// body's 3 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status jacobians_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.s_B - p.s_P;
+  const T t1 = t0 * T(0.5);
+  const T t2 = t0 * k0;
+  const T t3 = t0 * k1;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t2, t3)))) {
+    prepared[0] = t1;
+    prepared[1] = t2;
+    prepared[2] = t3;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t2, t3));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes jacobians's prepared values from the parameters: Status::ok, or the status every call
+/// of jacobians with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_jacobians(const Params<T>& p, JacobiansPrepared<T>& prepared) noexcept {
+  JacobiansPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::jacobians_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// jacobians and its details again, reading prepare_jacobians's values instead of Params.
+
+/// The closure Jacobians J_x and J_q (row-major) at a pose.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
+/// out: J_x_1_1, J_x_1_2, J_x_1_3, J_x_2_1, J_x_2_2, J_x_2_3, J_x_3_1, J_x_3_2, J_x_3_3, J_q_1_1, J_q_1_2, J_q_1_3, J_q_2_1, J_q_2_2, J_q_2_3, J_q_3_1, J_q_3_2, J_q_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> jacobians(const JacobiansPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 18>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T x = in[3];
+  const T prepared1 = prepared[1];
+  const T y = in[4];
+  const T z = in[5];
+  const T q1 = in[0];
+  const T q2 = in[1];
+  const T prepared2 = prepared[2];
+  const T q3 = in[2];
+  const T t0 = prepared0 + x;
+  const T t1 = prepared1 + y;
+  const T t2 = z - q1;
+  const T t3 = x - prepared0;
+  const T t4 = z - q2;
+  const T t5 = y - prepared2;
+  const T t6 = z - q3;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t0, t1, t2, t3, t1, t4, x, t5, t6, t2, T(0), T(0), T(0), t4, T(0), T(0), T(0), t6)))) {
+    out[0] = t0;
+    out[1] = t1;
+    out[2] = t2;
+    out[3] = t3;
+    out[4] = t1;
+    out[5] = t4;
+    out[6] = x;
+    out[7] = t5;
+    out[8] = t6;
+    out[9] = t2;
+    out[10] = T(0);
+    out[11] = T(0);
+    out[12] = T(0);
+    out[13] = t4;
+    out[14] = T(0);
+    out[15] = T(0);
+    out[16] = T(0);
+    out[17] = t6;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t0, t1, t2, t3, t1, t4, x, t5, t6, t2, T(0), T(0), T(0), t4, T(0), T(0), T(0), t6));
+  ::mechgen::store_if_ok(status, out[0], t0);
+  ::mechgen::store_if_ok(status, out[1], t1);
+  ::mechgen::store_if_ok(status, out[2], t2);
+  ::mechgen::store_if_ok(status, out[3], t3);
+  ::mechgen::store_if_ok(status, out[4], t1);
+  ::mechgen::store_if_ok(status, out[5], t4);
+  ::mechgen::store_if_ok(status, out[6], x);
+  ::mechgen::store_if_ok(status, out[7], t5);
+  ::mechgen::store_if_ok(status, out[8], t6);
+  ::mechgen::store_if_ok(status, out[9], t2);
+  ::mechgen::store_if_ok(status, out[10], T(0));
+  ::mechgen::store_if_ok(status, out[11], T(0));
+  ::mechgen::store_if_ok(status, out[12], T(0));
+  ::mechgen::store_if_ok(status, out[13], t4);
+  ::mechgen::store_if_ok(status, out[14], T(0));
+  ::mechgen::store_if_ok(status, out[15], T(0));
+  ::mechgen::store_if_ok(status, out[16], T(0));
+  ::mechgen::store_if_ok(status, out[17], t6);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

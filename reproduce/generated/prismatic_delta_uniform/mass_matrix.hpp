@@ -197,4 +197,235 @@ inline ::mechgen::status_of<T> mass_matrix(const Params<T>& p, const std::array<
   return status;
 }
 
+/// mass_matrix's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_mass_matrix computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of mass_matrix that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct MassMatrixPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status mass_matrix_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k3 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  const T t0 = k0 * p.m_link;
+  const T t1 = p.m_cart + t0;
+  const T t2 = t1 * T(0.5);
+  const T t3 = p.s_B - p.s_P;
+  const T t4 = t3 * T(0.5);
+  const T t5 = t3 * k1;
+  const T t6 = t3 * k2;
+  const T t7 = k3 * p.m_link;
+  const T t8 = p.m_plat * T(0.5);
+  const T t9 = p.m_link + t8;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_link, t2, t4, t5, t6, t7, t9)))) {
+    prepared[0] = p.m_link;
+    prepared[1] = t2;
+    prepared[2] = t4;
+    prepared[3] = t5;
+    prepared[4] = t6;
+    prepared[5] = t7;
+    prepared[6] = t9;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_link, t2, t4, t5, t6, t7, t9));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[1], t2);
+  ::mechgen::store_if_ok(status, prepared[2], t4);
+  ::mechgen::store_if_ok(status, prepared[3], t5);
+  ::mechgen::store_if_ok(status, prepared[4], t6);
+  ::mechgen::store_if_ok(status, prepared[5], t7);
+  ::mechgen::store_if_ok(status, prepared[6], t9);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes mass_matrix's prepared values from the parameters: Status::ok, or the status every call
+/// of mass_matrix with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_mass_matrix(const Params<T>& p, MassMatrixPrepared<T>& prepared) noexcept {
+  MassMatrixPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::mass_matrix_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// mass_matrix and its details again, reading prepare_mass_matrix's values instead of Params.
+
+/// The reduced mass matrix of the actuated coordinates at a pose (symmetric, row-major).
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m]
+/// out: M_1_1, M_1_2, M_1_3, M_2_1, M_2_2, M_2_3, M_3_1, M_3_2, M_3_3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> mass_matrix(const MassMatrixPrepared<T>& prepared, const std::array<T, 6>& in, std::array<T, 9>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T prepared0 = prepared[0];
+  const T z = in[5];
+  const T q1 = in[0];
+  const T prepared2 = prepared[2];
+  const T x = in[3];
+  const T prepared3 = prepared[3];
+  const T y = in[4];
+  const T prepared4 = prepared[4];
+  const T q2 = in[1];
+  const T q3 = in[2];
+  const T prepared5 = prepared[5];
+  const T prepared6 = prepared[6];
+  const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z - q1;
+  const T t1 = x - prepared2;
+  const T t2 = y - prepared3;
+  const T t3 = t1 * t2;
+  const T t4 = prepared4 + y;
+  const T t5 = t4 * x;
+  const T t6 = t3 - t5;
+  const T t7 = t0 * t6;
+  const T t8 = t1 * t1;
+  const T t9 = t4 * t4;
+  const T t10 = z - q2;
+  const T t11 = t10 * t10;
+  const T t12 = t8 + t9 + t11;
+  const T t13 = prepared2 + x;
+  const T t14 = t13 * t13;
+  const T t15 = t0 * t0;
+  const T t16 = t9 + t14 + t15;
+  const T t17 = t2 * t2;
+  const T t18 = x * x;
+  const T t19 = z - q3;
+  const T t20 = t19 * t19;
+  const T t21 = t17 + t18 + t20;
+  const T t22 = t12 * t16 * t21;
+  const T t23 = t19 * t4;
+  const T t24 = t10 * t2;
+  const T t25 = t23 - t24;
+  const T t26 = t25 * t13;
+  const T t27 = t10 * x;
+  const T t28 = t19 * t1;
+  const T t29 = t27 - t28;
+  const T t30 = t4 * t29;
+  const T t31 = t26 + t7 + t30;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t31, t22));
+  const T t32 = T(1) / t31;
+  const T t33 = t7 * t32;
+  const T t34 = prepared0 * t33;
+  const T t35 = k0 * t34;
+  const T t36 = prepared6 * t33;
+  const T t37 = prepared5 + t36;
+  const T t38 = t37 * t33;
+  const T t39 = t0 * t25;
+  const T t40 = t39 * t32;
+  const T t41 = t40 * t40;
+  const T t42 = t0 * t29;
+  const T t43 = t42 * t32;
+  const T t44 = t43 * t43;
+  const T t45 = t41 + t44;
+  const T t46 = t45 * prepared6;
+  const T t47 = t35 + t38 + t46;
+  const T t48 = prepared1 + t47;
+  const T t49 = t48 * T(2);
+  const T t50 = t2 * t13;
+  const T t51 = t50 - t5;
+  const T t52 = t10 * t51;
+  const T t53 = t52 * t32;
+  const T t54 = prepared6 * t53;
+  const T t55 = t54 - prepared5;
+  const T t56 = t55 * t33;
+  const T t57 = prepared0 * t53;
+  const T t58 = t57 * k0;
+  const T t59 = t0 * t2;
+  const T t60 = t23 - t59;
+  const T t61 = t10 * t60;
+  const T t62 = t61 * t32;
+  const T t63 = t62 * t40;
+  const T t64 = t19 * t13;
+  const T t65 = t0 * x;
+  const T t66 = t64 - t65;
+  const T t67 = t10 * t66;
+  const T t68 = t67 * t32;
+  const T t69 = t68 * t43;
+  const T t70 = t63 - t69;
+  const T t71 = prepared6 * t70;
+  const T t72 = -t56 - t58 - t71;
+  const T t73 = t72 * T(2);
+  const T t74 = t1 - t13;
+  const T t75 = t4 * t74;
+  const T t76 = t19 * t75;
+  const T t77 = t76 * t32;
+  const T t78 = prepared0 * t77;
+  const T t79 = k0 * t78;
+  const T t80 = t77 * prepared6;
+  const T t81 = t80 - prepared5;
+  const T t82 = t81 * t33;
+  const T t83 = t0 - t10;
+  const T t84 = t4 * t83;
+  const T t85 = t19 * t84;
+  const T t86 = t85 * t32;
+  const T t87 = t40 * t86;
+  const T t88 = t10 * t13;
+  const T t89 = t0 * t1;
+  const T t90 = t88 - t89;
+  const T t91 = t19 * t90;
+  const T t92 = t91 * t32;
+  const T t93 = t43 * t92;
+  const T t94 = t87 + t93;
+  const T t95 = t94 * prepared6;
+  const T t96 = -t79 - t82 - t95;
+  const T t97 = t96 * T(2);
+  const T t98 = t55 * t53;
+  const T t99 = t68 * t68;
+  const T t100 = t62 * t62;
+  const T t101 = t99 + t100;
+  const T t102 = t101 * prepared6;
+  const T t103 = t98 - t58 + t102;
+  const T t104 = t103 + prepared1;
+  const T t105 = t104 * T(2);
+  const T t106 = t81 * t53;
+  const T t107 = t62 * t86;
+  const T t108 = t68 * t92;
+  const T t109 = t107 - t108;
+  const T t110 = prepared6 * t109;
+  const T t111 = t106 - t79 + t110;
+  const T t112 = T(2) * t111;
+  const T t113 = t81 * t77;
+  const T t114 = t86 * t86;
+  const T t115 = t92 * t92;
+  const T t116 = t114 + t115;
+  const T t117 = t116 * prepared6;
+  const T t118 = t113 - t79 + t117;
+  const T t119 = t118 + prepared1;
+  const T t120 = t119 * T(2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t49, t73, t97, t73, t105, t112, t97, t112, t120), singular)))) {
+    out[0] = t49;
+    out[1] = t73;
+    out[2] = t97;
+    out[3] = t73;
+    out[4] = t105;
+    out[5] = t112;
+    out[6] = t97;
+    out[7] = t112;
+    out[8] = t120;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t49, t73, t97, t73, t105, t112, t97, t112, t120));
+  ::mechgen::store_if_ok(status, out[0], t49);
+  ::mechgen::store_if_ok(status, out[1], t73);
+  ::mechgen::store_if_ok(status, out[2], t97);
+  ::mechgen::store_if_ok(status, out[3], t73);
+  ::mechgen::store_if_ok(status, out[4], t105);
+  ::mechgen::store_if_ok(status, out[5], t112);
+  ::mechgen::store_if_ok(status, out[6], t97);
+  ::mechgen::store_if_ok(status, out[7], t112);
+  ::mechgen::store_if_ok(status, out[8], t120);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

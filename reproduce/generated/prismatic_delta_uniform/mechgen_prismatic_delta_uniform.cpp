@@ -84,6 +84,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_closure_batch_d(const double* 
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_closure_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_closure_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::closure(mechgen::prismatic_delta_uniform::ClosurePrepared<double>{load<double, 4>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_closure_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::closure(params_or_defaults(param), load<float, 6>(in), result));
@@ -111,6 +123,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_closure_batch_f(const float* p
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_closure_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_closure(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_closure_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::closure(mechgen::prismatic_delta_uniform::ClosurePrepared<float>{load<float, 4>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_jacobians_d(const double* param, const double* in, double* out) {
@@ -142,6 +166,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_jacobians_batch_d(const double
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_jacobians_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::jacobians(mechgen::prismatic_delta_uniform::JacobiansPrepared<double>{load<double, 3>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_jacobians_f(const float* param, const float* in, float* out) {
   std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::jacobians(params_or_defaults(param), load<float, 6>(in), result));
@@ -169,6 +205,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_jacobians_batch_f(const float*
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_jacobians_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_jacobians(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::jacobians(mechgen::prismatic_delta_uniform::JacobiansPrepared<float>{load<float, 3>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_singularity_d(const double* param, const double* in, double* out) {
@@ -200,6 +248,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_singularity_batch_d(const doub
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_singularity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_singularity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::singularity(mechgen::prismatic_delta_uniform::SingularityPrepared<double>{load<double, 3>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_singularity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::singularity(params_or_defaults(param), load<float, 6>(in), result));
@@ -227,6 +287,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_singularity_batch_f(const floa
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_singularity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_singularity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_singularity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::singularity(mechgen::prismatic_delta_uniform::SingularityPrepared<float>{load<float, 3>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -258,6 +330,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_kinematics_batch_d(con
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_kinematics(mechgen::prismatic_delta_uniform::InverseKinematicsPrepared<double>{load<double, 4>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_kinematics(params_or_defaults(param), load<float, 3>(in), result));
@@ -287,6 +371,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_kinematics_batch_f(con
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_kinematics(mechgen::prismatic_delta_uniform::InverseKinematicsPrepared<float>{load<float, 4>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_d(const double* param, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_kinematics(params_or_defaults(param), load<double, 3>(in), result));
@@ -314,6 +410,26 @@ extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_warm_d(const d
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_kinematics(mechgen::prismatic_delta_uniform::ForwardKinematicsPrepared<double>{load<double, 5>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::forward_kinematics(mechgen::prismatic_delta_uniform::ForwardKinematicsPrepared<double>{load<double, 5>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_kinematics(params_or_defaults(param), load<float, 3>(in), result));
@@ -338,6 +454,26 @@ extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_warm_f(const f
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_uniform::forward_kinematics(params_or_defaults(param), load<float, 3>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_kinematics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_kinematics(mechgen::prismatic_delta_uniform::ForwardKinematicsPrepared<float>{load<float, 5>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::forward_kinematics(mechgen::prismatic_delta_uniform::ForwardKinematicsPrepared<float>{load<float, 5>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -370,6 +506,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_velocity_batch_d(const
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_velocity(mechgen::prismatic_delta_uniform::InverseVelocityPrepared<double>{load<double, 5>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_velocity(params_or_defaults(param), load<float, 6>(in), result));
@@ -397,6 +545,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_velocity_batch_f(const
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_velocity(mechgen::prismatic_delta_uniform::InverseVelocityPrepared<float>{load<float, 5>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -428,6 +588,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_forward_velocity_batch_d(const
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_forward_velocity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_velocity(mechgen::prismatic_delta_uniform::ForwardVelocityPrepared<double>{load<double, 3>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_velocity_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_velocity(params_or_defaults(param), load<float, 9>(in), result));
@@ -455,6 +627,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_forward_velocity_batch_f(const
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_velocity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_velocity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_velocity(mechgen::prismatic_delta_uniform::ForwardVelocityPrepared<float>{load<float, 3>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -486,6 +670,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_acceleration_batch_d(c
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_acceleration(mechgen::prismatic_delta_uniform::InverseAccelerationPrepared<double>{load<double, 5>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_acceleration(params_or_defaults(param), load<float, 9>(in), result));
@@ -513,6 +709,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_acceleration_batch_f(c
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_acceleration(mechgen::prismatic_delta_uniform::InverseAccelerationPrepared<float>{load<float, 5>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -544,6 +752,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_forward_acceleration_batch_d(c
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_forward_acceleration_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_acceleration(mechgen::prismatic_delta_uniform::ForwardAccelerationPrepared<double>{load<double, 3>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_acceleration_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_acceleration(params_or_defaults(param), load<float, 12>(in), result));
@@ -571,6 +791,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_forward_acceleration_batch_f(c
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_acceleration_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_acceleration(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_acceleration(mechgen::prismatic_delta_uniform::ForwardAccelerationPrepared<float>{load<float, 3>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -602,6 +834,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_dynamics_batch_d(const
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics(mechgen::prismatic_delta_uniform::InverseDynamicsPrepared<double>{load<double, 9>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics(params_or_defaults(param), load<float, 18>(in), result));
@@ -629,6 +873,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_dynamics_batch_f(const
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics(mechgen::prismatic_delta_uniform::InverseDynamicsPrepared<float>{load<float, 9>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -660,6 +916,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_dynamics_task_batch_d(
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_task(mechgen::prismatic_delta_uniform::InverseDynamicsTaskPrepared<double>{load<double, 12>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_task(params_or_defaults(param), load<float, 9>(in), result));
@@ -689,6 +957,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_dynamics_task_batch_f(
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_dynamics_task(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_task(mechgen::prismatic_delta_uniform::InverseDynamicsTaskPrepared<float>{load<float, 12>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
@@ -716,6 +996,26 @@ extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_warm_d(con
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_joint(mechgen::prismatic_delta_uniform::InverseDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::inverse_dynamics_joint(mechgen::prismatic_delta_uniform::InverseDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
@@ -740,6 +1040,26 @@ extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_warm_f(con
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_uniform::inverse_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_joint(mechgen::prismatic_delta_uniform::InverseDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::inverse_dynamics_joint(mechgen::prismatic_delta_uniform::InverseDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -772,6 +1092,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_mass_matrix_batch_d(const doub
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_mass_matrix_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::mass_matrix(mechgen::prismatic_delta_uniform::MassMatrixPrepared<double>{load<double, 7>(prepared)}, load<double, 6>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_mass_matrix_f(const float* param, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::mass_matrix(params_or_defaults(param), load<float, 6>(in), result));
@@ -799,6 +1131,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_mass_matrix_batch_f(const floa
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_mass_matrix_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_mass_matrix(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::mass_matrix(mechgen::prismatic_delta_uniform::MassMatrixPrepared<float>{load<float, 7>(prepared)}, load<float, 6>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -830,6 +1174,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_forward_dynamics_batch_d(const
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 10>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics(mechgen::prismatic_delta_uniform::ForwardDynamicsPrepared<double>{load<double, 10>(prepared)}, load<double, 15>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics(params_or_defaults(param), load<float, 15>(in), result));
@@ -859,6 +1215,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_forward_dynamics_batch_f(const
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_dynamics(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 10>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics(mechgen::prismatic_delta_uniform::ForwardDynamicsPrepared<float>{load<float, 10>(prepared)}, load<float, 15>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics_joint(params_or_defaults(param), load<double, 9>(in), result));
@@ -886,6 +1254,26 @@ extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_warm_d(con
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 15>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics_joint(mechgen::prismatic_delta_uniform::ForwardDynamicsJointPrepared<double>{load<double, 15>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::forward_dynamics_joint(mechgen::prismatic_delta_uniform::ForwardDynamicsJointPrepared<double>{load<double, 15>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), result));
@@ -910,6 +1298,26 @@ extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_warm_f(con
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_uniform::forward_dynamics_joint(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_dynamics_joint(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 15>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_dynamics_joint(mechgen::prismatic_delta_uniform::ForwardDynamicsJointPrepared<float>{load<float, 15>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::forward_dynamics_joint(mechgen::prismatic_delta_uniform::ForwardDynamicsJointPrepared<float>{load<float, 15>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -942,6 +1350,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_static_forces_batch_d(const do
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_static_forces_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::static_forces(mechgen::prismatic_delta_uniform::StaticForcesPrepared<double>{load<double, 7>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_static_forces_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::static_forces(params_or_defaults(param), load<float, 3>(in), result));
@@ -969,6 +1389,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_static_forces_batch_f(const fl
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_static_forces_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_static_forces(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::static_forces(mechgen::prismatic_delta_uniform::StaticForcesPrepared<float>{load<float, 7>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_energy_d(const double* param, const double* in, double* out) {
@@ -1000,6 +1432,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_energy_batch_d(const double* p
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_energy_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_energy_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::energy(mechgen::prismatic_delta_uniform::EnergyPrepared<double>{load<double, 4>(prepared)}, load<double, 12>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_energy_f(const float* param, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::energy(params_or_defaults(param), load<float, 12>(in), result));
@@ -1027,6 +1471,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_energy_batch_f(const float* pa
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_energy_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_energy(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_energy_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::energy(mechgen::prismatic_delta_uniform::EnergyPrepared<float>{load<float, 4>(prepared)}, load<float, 12>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_power_d(const double* param, const double* in, double* out) {
@@ -1058,6 +1514,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_power_batch_d(const double* pa
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_power_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_power_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::power(mechgen::prismatic_delta_uniform::PowerPrepared<double>{load<double, 9>(prepared)}, load<double, 18>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_power_f(const float* param, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::power(params_or_defaults(param), load<float, 18>(in), result));
@@ -1085,6 +1553,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_power_batch_f(const float* par
   }
   return failed;
 #endif
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_power_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_power(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_power_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::power(mechgen::prismatic_delta_uniform::PowerPrepared<float>{load<float, 9>(prepared)}, load<float, 18>(in), result));
+  return store(status, result, out);
 }
 
 extern "C" int mechgen_prismatic_delta_uniform_rod_tension_d(const double* param, const double* in, double* out) {
@@ -1116,6 +1596,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_rod_tension_batch_d(const doub
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_rod_tension_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 10>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::rod_tension(mechgen::prismatic_delta_uniform::RodTensionPrepared<double>{load<double, 10>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_rod_tension_f(const float* param, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::rod_tension(params_or_defaults(param), load<float, 9>(in), result));
@@ -1145,6 +1637,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_rod_tension_batch_f(const floa
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_rod_tension_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_rod_tension(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 10>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::rod_tension(mechgen::prismatic_delta_uniform::RodTensionPrepared<float>{load<float, 10>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_kinematics_sensitivity(params_or_defaults(param), load<double, 3>(in), result));
@@ -1172,6 +1676,26 @@ extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_wa
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardKinematicsSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 10>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_kinematics_sensitivity(mechgen::prismatic_delta_uniform::ForwardKinematicsSensitivityPrepared<double>{load<double, 10>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::forward_kinematics_sensitivity(mechgen::prismatic_delta_uniform::ForwardKinematicsSensitivityPrepared<double>{load<double, 10>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), result));
@@ -1196,6 +1720,26 @@ extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_wa
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_uniform::forward_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::ForwardKinematicsSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 10>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::forward_kinematics_sensitivity(mechgen::prismatic_delta_uniform::ForwardKinematicsSensitivityPrepared<float>{load<float, 10>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::forward_kinematics_sensitivity(mechgen::prismatic_delta_uniform::ForwardKinematicsSensitivityPrepared<float>{load<float, 10>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -1228,6 +1772,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::InverseKinematicsSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_kinematics_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_kinematics_sensitivity(mechgen::prismatic_delta_uniform::InverseKinematicsSensitivityPrepared<double>{load<double, 6>(prepared)}, load<double, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_kinematics_sensitivity(params_or_defaults(param), load<float, 3>(in), result));
@@ -1257,6 +1813,18 @@ extern "C" size_t mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity
 #endif
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::InverseKinematicsSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_kinematics_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 6>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_kinematics_sensitivity(mechgen::prismatic_delta_uniform::InverseKinematicsSensitivityPrepared<float>{load<float, 6>(prepared)}, load<float, 3>(in), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_d(const double* param, const double* in, double* out) {
   std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<double, 9>(in), result));
@@ -1284,6 +1852,26 @@ extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivit
   return store(status, result, out);
 }
 
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepare_d(const double* param, double* prepared) {
+  mechgen::prismatic_delta_uniform::InverseDynamicsJointSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_dynamics_joint_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<double, 17>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
+  std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_joint_sensitivity(mechgen::prismatic_delta_uniform::InverseDynamicsJointSensitivityPrepared<double>{load<double, 17>(prepared)}, load<double, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
+                                            double* out) {
+  std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::inverse_dynamics_joint_sensitivity(mechgen::prismatic_delta_uniform::InverseDynamicsJointSensitivityPrepared<double>{load<double, 17>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
 extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_f(const float* param, const float* in, float* out) {
   std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<float, 9>(in), result));
@@ -1308,6 +1896,26 @@ extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivit
   std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
   const int status = static_cast<int>(
       mechgen::prismatic_delta_uniform::inverse_dynamics_joint_sensitivity(params_or_defaults(param), load<float, 9>(in), load<float, 3>(warm_start), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepare_f(const float* param, float* prepared) {
+  mechgen::prismatic_delta_uniform::InverseDynamicsJointSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::prepare_inverse_dynamics_joint_sensitivity(params_or_defaults(param), values));
+  return store(status, static_cast<const std::array<float, 17>&>(values), prepared);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
+  std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(mechgen::prismatic_delta_uniform::inverse_dynamics_joint_sensitivity(mechgen::prismatic_delta_uniform::InverseDynamicsJointSensitivityPrepared<float>{load<float, 17>(prepared)}, load<float, 9>(in), result));
+  return store(status, result, out);
+}
+
+extern "C" int mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
+                                            float* out) {
+  std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_uniform::inverse_dynamics_joint_sensitivity(mechgen::prismatic_delta_uniform::InverseDynamicsJointSensitivityPrepared<float>{load<float, 17>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
   return store(status, result, out);
 }
 
@@ -1361,49 +1969,71 @@ const char* const parameter_names[] = {"s_B", "s_P", "l", "PQ", "m_cart", "m_lin
 
 const mechgen_kernel_info kernels[] = {
     {"closure", 6, 3, closure_inputs, closure_outputs, mechgen_prismatic_delta_uniform_closure_d, mechgen_prismatic_delta_uniform_closure_f, mechgen_prismatic_delta_uniform_closure_batch_d,
-     mechgen_prismatic_delta_uniform_closure_batch_f},
+     mechgen_prismatic_delta_uniform_closure_batch_f, 4, mechgen_prismatic_delta_uniform_closure_prepare_d, mechgen_prismatic_delta_uniform_closure_prepare_f,
+     mechgen_prismatic_delta_uniform_closure_prepared_d, mechgen_prismatic_delta_uniform_closure_prepared_f},
     {"jacobians", 6, 18, jacobians_inputs, jacobians_outputs, mechgen_prismatic_delta_uniform_jacobians_d, mechgen_prismatic_delta_uniform_jacobians_f, mechgen_prismatic_delta_uniform_jacobians_batch_d,
-     mechgen_prismatic_delta_uniform_jacobians_batch_f},
+     mechgen_prismatic_delta_uniform_jacobians_batch_f, 3, mechgen_prismatic_delta_uniform_jacobians_prepare_d, mechgen_prismatic_delta_uniform_jacobians_prepare_f,
+     mechgen_prismatic_delta_uniform_jacobians_prepared_d, mechgen_prismatic_delta_uniform_jacobians_prepared_f},
     {"singularity", 6, 3, singularity_inputs, singularity_outputs, mechgen_prismatic_delta_uniform_singularity_d, mechgen_prismatic_delta_uniform_singularity_f, mechgen_prismatic_delta_uniform_singularity_batch_d,
-     mechgen_prismatic_delta_uniform_singularity_batch_f},
+     mechgen_prismatic_delta_uniform_singularity_batch_f, 3, mechgen_prismatic_delta_uniform_singularity_prepare_d, mechgen_prismatic_delta_uniform_singularity_prepare_f,
+     mechgen_prismatic_delta_uniform_singularity_prepared_d, mechgen_prismatic_delta_uniform_singularity_prepared_f},
     {"inverse_kinematics", 3, 3, inverse_kinematics_inputs, inverse_kinematics_outputs, mechgen_prismatic_delta_uniform_inverse_kinematics_d, mechgen_prismatic_delta_uniform_inverse_kinematics_f, mechgen_prismatic_delta_uniform_inverse_kinematics_batch_d,
-     mechgen_prismatic_delta_uniform_inverse_kinematics_batch_f},
+     mechgen_prismatic_delta_uniform_inverse_kinematics_batch_f, 4, mechgen_prismatic_delta_uniform_inverse_kinematics_prepare_d, mechgen_prismatic_delta_uniform_inverse_kinematics_prepare_f,
+     mechgen_prismatic_delta_uniform_inverse_kinematics_prepared_d, mechgen_prismatic_delta_uniform_inverse_kinematics_prepared_f},
     {"forward_kinematics", 3, 3, forward_kinematics_inputs, forward_kinematics_outputs, mechgen_prismatic_delta_uniform_forward_kinematics_d, mechgen_prismatic_delta_uniform_forward_kinematics_f, mechgen_prismatic_delta_uniform_forward_kinematics_batch_d,
-     mechgen_prismatic_delta_uniform_forward_kinematics_batch_f},
+     mechgen_prismatic_delta_uniform_forward_kinematics_batch_f, 5, mechgen_prismatic_delta_uniform_forward_kinematics_prepare_d, mechgen_prismatic_delta_uniform_forward_kinematics_prepare_f,
+     mechgen_prismatic_delta_uniform_forward_kinematics_prepared_d, mechgen_prismatic_delta_uniform_forward_kinematics_prepared_f},
     {"inverse_velocity", 6, 3, inverse_velocity_inputs, inverse_velocity_outputs, mechgen_prismatic_delta_uniform_inverse_velocity_d, mechgen_prismatic_delta_uniform_inverse_velocity_f, mechgen_prismatic_delta_uniform_inverse_velocity_batch_d,
-     mechgen_prismatic_delta_uniform_inverse_velocity_batch_f},
+     mechgen_prismatic_delta_uniform_inverse_velocity_batch_f, 5, mechgen_prismatic_delta_uniform_inverse_velocity_prepare_d, mechgen_prismatic_delta_uniform_inverse_velocity_prepare_f,
+     mechgen_prismatic_delta_uniform_inverse_velocity_prepared_d, mechgen_prismatic_delta_uniform_inverse_velocity_prepared_f},
     {"forward_velocity", 9, 3, forward_velocity_inputs, forward_velocity_outputs, mechgen_prismatic_delta_uniform_forward_velocity_d, mechgen_prismatic_delta_uniform_forward_velocity_f, mechgen_prismatic_delta_uniform_forward_velocity_batch_d,
-     mechgen_prismatic_delta_uniform_forward_velocity_batch_f},
+     mechgen_prismatic_delta_uniform_forward_velocity_batch_f, 3, mechgen_prismatic_delta_uniform_forward_velocity_prepare_d, mechgen_prismatic_delta_uniform_forward_velocity_prepare_f,
+     mechgen_prismatic_delta_uniform_forward_velocity_prepared_d, mechgen_prismatic_delta_uniform_forward_velocity_prepared_f},
     {"inverse_acceleration", 9, 3, inverse_acceleration_inputs, inverse_acceleration_outputs, mechgen_prismatic_delta_uniform_inverse_acceleration_d, mechgen_prismatic_delta_uniform_inverse_acceleration_f, mechgen_prismatic_delta_uniform_inverse_acceleration_batch_d,
-     mechgen_prismatic_delta_uniform_inverse_acceleration_batch_f},
+     mechgen_prismatic_delta_uniform_inverse_acceleration_batch_f, 5, mechgen_prismatic_delta_uniform_inverse_acceleration_prepare_d, mechgen_prismatic_delta_uniform_inverse_acceleration_prepare_f,
+     mechgen_prismatic_delta_uniform_inverse_acceleration_prepared_d, mechgen_prismatic_delta_uniform_inverse_acceleration_prepared_f},
     {"forward_acceleration", 12, 3, forward_acceleration_inputs, forward_acceleration_outputs, mechgen_prismatic_delta_uniform_forward_acceleration_d, mechgen_prismatic_delta_uniform_forward_acceleration_f, mechgen_prismatic_delta_uniform_forward_acceleration_batch_d,
-     mechgen_prismatic_delta_uniform_forward_acceleration_batch_f},
+     mechgen_prismatic_delta_uniform_forward_acceleration_batch_f, 3, mechgen_prismatic_delta_uniform_forward_acceleration_prepare_d, mechgen_prismatic_delta_uniform_forward_acceleration_prepare_f,
+     mechgen_prismatic_delta_uniform_forward_acceleration_prepared_d, mechgen_prismatic_delta_uniform_forward_acceleration_prepared_f},
     {"inverse_dynamics", 18, 6, inverse_dynamics_inputs, inverse_dynamics_outputs, mechgen_prismatic_delta_uniform_inverse_dynamics_d, mechgen_prismatic_delta_uniform_inverse_dynamics_f, mechgen_prismatic_delta_uniform_inverse_dynamics_batch_d,
-     mechgen_prismatic_delta_uniform_inverse_dynamics_batch_f},
+     mechgen_prismatic_delta_uniform_inverse_dynamics_batch_f, 9, mechgen_prismatic_delta_uniform_inverse_dynamics_prepare_d, mechgen_prismatic_delta_uniform_inverse_dynamics_prepare_f,
+     mechgen_prismatic_delta_uniform_inverse_dynamics_prepared_d, mechgen_prismatic_delta_uniform_inverse_dynamics_prepared_f},
     {"inverse_dynamics_task", 9, 6, inverse_dynamics_task_inputs, inverse_dynamics_task_outputs, mechgen_prismatic_delta_uniform_inverse_dynamics_task_d, mechgen_prismatic_delta_uniform_inverse_dynamics_task_f, mechgen_prismatic_delta_uniform_inverse_dynamics_task_batch_d,
-     mechgen_prismatic_delta_uniform_inverse_dynamics_task_batch_f},
+     mechgen_prismatic_delta_uniform_inverse_dynamics_task_batch_f, 12, mechgen_prismatic_delta_uniform_inverse_dynamics_task_prepare_d, mechgen_prismatic_delta_uniform_inverse_dynamics_task_prepare_f,
+     mechgen_prismatic_delta_uniform_inverse_dynamics_task_prepared_d, mechgen_prismatic_delta_uniform_inverse_dynamics_task_prepared_f},
     {"inverse_dynamics_joint", 9, 6, inverse_dynamics_joint_inputs, inverse_dynamics_joint_outputs, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_d, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_f, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_batch_d,
-     mechgen_prismatic_delta_uniform_inverse_dynamics_joint_batch_f},
+     mechgen_prismatic_delta_uniform_inverse_dynamics_joint_batch_f, 14, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepare_d, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepare_f,
+     mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepared_d, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_prepared_f},
     {"mass_matrix", 6, 9, mass_matrix_inputs, mass_matrix_outputs, mechgen_prismatic_delta_uniform_mass_matrix_d, mechgen_prismatic_delta_uniform_mass_matrix_f, mechgen_prismatic_delta_uniform_mass_matrix_batch_d,
-     mechgen_prismatic_delta_uniform_mass_matrix_batch_f},
+     mechgen_prismatic_delta_uniform_mass_matrix_batch_f, 7, mechgen_prismatic_delta_uniform_mass_matrix_prepare_d, mechgen_prismatic_delta_uniform_mass_matrix_prepare_f,
+     mechgen_prismatic_delta_uniform_mass_matrix_prepared_d, mechgen_prismatic_delta_uniform_mass_matrix_prepared_f},
     {"forward_dynamics", 15, 6, forward_dynamics_inputs, forward_dynamics_outputs, mechgen_prismatic_delta_uniform_forward_dynamics_d, mechgen_prismatic_delta_uniform_forward_dynamics_f, mechgen_prismatic_delta_uniform_forward_dynamics_batch_d,
-     mechgen_prismatic_delta_uniform_forward_dynamics_batch_f},
+     mechgen_prismatic_delta_uniform_forward_dynamics_batch_f, 10, mechgen_prismatic_delta_uniform_forward_dynamics_prepare_d, mechgen_prismatic_delta_uniform_forward_dynamics_prepare_f,
+     mechgen_prismatic_delta_uniform_forward_dynamics_prepared_d, mechgen_prismatic_delta_uniform_forward_dynamics_prepared_f},
     {"forward_dynamics_joint", 9, 6, forward_dynamics_joint_inputs, forward_dynamics_joint_outputs, mechgen_prismatic_delta_uniform_forward_dynamics_joint_d, mechgen_prismatic_delta_uniform_forward_dynamics_joint_f, mechgen_prismatic_delta_uniform_forward_dynamics_joint_batch_d,
-     mechgen_prismatic_delta_uniform_forward_dynamics_joint_batch_f},
+     mechgen_prismatic_delta_uniform_forward_dynamics_joint_batch_f, 15, mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepare_d, mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepare_f,
+     mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepared_d, mechgen_prismatic_delta_uniform_forward_dynamics_joint_prepared_f},
     {"static_forces", 3, 3, static_forces_inputs, static_forces_outputs, mechgen_prismatic_delta_uniform_static_forces_d, mechgen_prismatic_delta_uniform_static_forces_f, mechgen_prismatic_delta_uniform_static_forces_batch_d,
-     mechgen_prismatic_delta_uniform_static_forces_batch_f},
+     mechgen_prismatic_delta_uniform_static_forces_batch_f, 7, mechgen_prismatic_delta_uniform_static_forces_prepare_d, mechgen_prismatic_delta_uniform_static_forces_prepare_f,
+     mechgen_prismatic_delta_uniform_static_forces_prepared_d, mechgen_prismatic_delta_uniform_static_forces_prepared_f},
     {"energy", 12, 2, energy_inputs, energy_outputs, mechgen_prismatic_delta_uniform_energy_d, mechgen_prismatic_delta_uniform_energy_f, mechgen_prismatic_delta_uniform_energy_batch_d,
-     mechgen_prismatic_delta_uniform_energy_batch_f},
+     mechgen_prismatic_delta_uniform_energy_batch_f, 4, mechgen_prismatic_delta_uniform_energy_prepare_d, mechgen_prismatic_delta_uniform_energy_prepare_f,
+     mechgen_prismatic_delta_uniform_energy_prepared_d, mechgen_prismatic_delta_uniform_energy_prepared_f},
     {"power", 18, 1, power_inputs, power_outputs, mechgen_prismatic_delta_uniform_power_d, mechgen_prismatic_delta_uniform_power_f, mechgen_prismatic_delta_uniform_power_batch_d,
-     mechgen_prismatic_delta_uniform_power_batch_f},
+     mechgen_prismatic_delta_uniform_power_batch_f, 9, mechgen_prismatic_delta_uniform_power_prepare_d, mechgen_prismatic_delta_uniform_power_prepare_f,
+     mechgen_prismatic_delta_uniform_power_prepared_d, mechgen_prismatic_delta_uniform_power_prepared_f},
     {"rod_tension", 9, 3, rod_tension_inputs, rod_tension_outputs, mechgen_prismatic_delta_uniform_rod_tension_d, mechgen_prismatic_delta_uniform_rod_tension_f, mechgen_prismatic_delta_uniform_rod_tension_batch_d,
-     mechgen_prismatic_delta_uniform_rod_tension_batch_f},
+     mechgen_prismatic_delta_uniform_rod_tension_batch_f, 10, mechgen_prismatic_delta_uniform_rod_tension_prepare_d, mechgen_prismatic_delta_uniform_rod_tension_prepare_f,
+     mechgen_prismatic_delta_uniform_rod_tension_prepared_d, mechgen_prismatic_delta_uniform_rod_tension_prepared_f},
     {"forward_kinematics_sensitivity", 3, 12, forward_kinematics_sensitivity_inputs, forward_kinematics_sensitivity_outputs, mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_d, mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_f, mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_batch_d,
-     mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_batch_f},
+     mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_batch_f, 10, mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepare_d, mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepare_f,
+     mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepared_d, mechgen_prismatic_delta_uniform_forward_kinematics_sensitivity_prepared_f},
     {"inverse_kinematics_sensitivity", 3, 12, inverse_kinematics_sensitivity_inputs, inverse_kinematics_sensitivity_outputs, mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_d, mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_f, mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_batch_d,
-     mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_batch_f},
+     mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_batch_f, 6, mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_prepare_d, mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_prepare_f,
+     mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_prepared_d, mechgen_prismatic_delta_uniform_inverse_kinematics_sensitivity_prepared_f},
     {"inverse_dynamics_joint_sensitivity", 9, 24, inverse_dynamics_joint_sensitivity_inputs, inverse_dynamics_joint_sensitivity_outputs, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_d, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_f, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_batch_d,
-     mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_batch_f},
+     mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_batch_f, 17, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepare_d, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepare_f,
+     mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepared_d, mechgen_prismatic_delta_uniform_inverse_dynamics_joint_sensitivity_prepared_f},
 };
 
 }  // namespace

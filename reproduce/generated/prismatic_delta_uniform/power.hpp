@@ -176,4 +176,219 @@ inline ::mechgen::status_of<T> power(const Params<T>& p, const std::array<T, 18>
   return status;
 }
 
+/// power's prepared form: the 9 values of its arithmetic that depend on the parameters
+/// alone. prepare_power computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of power that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct PowerPrepared : std::array<T, 9> {};
+
+namespace detail {
+
+/// body's 9 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status power_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T t0 = k0 * p.m_link;
+  const T t1 = p.m_cart + t0;
+  const T t2 = p.m_plat * T(0.5);
+  const T t3 = p.m_link + t2;
+  const T t4 = p.m_plat * p.g;
+  const T t5 = p.m_link * p.g;
+  const T t6 = t5 * T(3);
+  const T t7 = t4 + t6;
+  const T t8 = t7 * T(3);
+  const T t9 = p.s_B - p.s_P;
+  const T t10 = t9 * k1;
+  const T t11 = t9 * T(0.5);
+  const T t12 = t9 * k2;
+  const T t13 = p.m_cart + p.m_link;
+  const T t14 = t13 * p.g;
+  const T t15 = t14 * T(3);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_link, t1, t3, t8, t10, t11, t12, t14, t15)))) {
+    prepared[0] = p.m_link;
+    prepared[1] = t1;
+    prepared[2] = t3;
+    prepared[3] = t8;
+    prepared[4] = t10;
+    prepared[5] = t11;
+    prepared[6] = t12;
+    prepared[7] = t14;
+    prepared[8] = t15;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_link, t1, t3, t8, t10, t11, t12, t14, t15));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[1], t1);
+  ::mechgen::store_if_ok(status, prepared[2], t3);
+  ::mechgen::store_if_ok(status, prepared[3], t8);
+  ::mechgen::store_if_ok(status, prepared[4], t10);
+  ::mechgen::store_if_ok(status, prepared[5], t11);
+  ::mechgen::store_if_ok(status, prepared[6], t12);
+  ::mechgen::store_if_ok(status, prepared[7], t14);
+  ::mechgen::store_if_ok(status, prepared[8], t15);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes power's prepared values from the parameters: Status::ok, or the status every call
+/// of power with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_power(const Params<T>& p, PowerPrepared<T>& prepared) noexcept {
+  PowerPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::power_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// power and its details again, reading prepare_power's values instead of Params.
+
+/// The mechanical power the actuators deliver along a consistent motion.
+/// in:  q1 [m], q2 [m], q3 [m], x [m], y [m], z [m], q1_d [m/s], q2_d [m/s], q3_d [m/s], x_d [m/s], y_d [m/s], z_d [m/s], q1_dd [m/s^2], q2_dd [m/s^2], q3_dd [m/s^2], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: P [W] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> power(const PowerPrepared<T>& prepared, const std::array<T, 18>& in, std::array<T, 1>& out) noexcept {
+  const T q2_d = in[7];
+  const T q2_dd = in[13];
+  const T prepared1 = prepared[1];
+  const T z_dd = in[17];
+  const T prepared0 = prepared[0];
+  const T prepared2 = prepared[2];
+  const T q3_dd = in[14];
+  const T q1_dd = in[12];
+  const T prepared3 = prepared[3];
+  const T prepared4 = prepared[4];
+  const T y = in[4];
+  const T prepared5 = prepared[5];
+  const T x = in[3];
+  const T prepared6 = prepared[6];
+  const T y_dd = in[16];
+  const T z = in[5];
+  const T q3 = in[2];
+  const T q1 = in[0];
+  const T x_dd = in[15];
+  const T q2 = in[1];
+  const T prepared7 = prepared[7];
+  const T q3_d = in[8];
+  const T q1_d = in[6];
+  const T prepared8 = prepared[8];
+  const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
+  const T k1 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = q2_dd * prepared1;
+  const T t1 = z_dd * prepared0;
+  const T t2 = t1 * k0;
+  const T t3 = z_dd * prepared2;
+  const T t4 = T(6) * t3;
+  const T t5 = q2_dd + q3_dd + q1_dd;
+  const T t6 = t5 * prepared0;
+  const T t7 = t4 + t6;
+  const T t8 = t7 + prepared3;
+  const T t9 = y - prepared4;
+  const T t10 = prepared5 + x;
+  const T t11 = t9 * t10;
+  const T t12 = prepared6 + y;
+  const T t13 = t12 * x;
+  const T t14 = t11 - t13;
+  const T t15 = t8 * t14;
+  const T t16 = k1 * t15;
+  const T t17 = z - q3;
+  const T t18 = t17 * t10;
+  const T t19 = z - q1;
+  const T t20 = t19 * x;
+  const T t21 = t18 - t20;
+  const T t22 = y_dd * t21;
+  const T t23 = t17 * t12;
+  const T t24 = t19 * t9;
+  const T t25 = t23 - t24;
+  const T t26 = x_dd * t25;
+  const T t27 = t22 - t26;
+  const T t28 = t27 * prepared2;
+  const T t29 = t28 - t16;
+  const T t30 = x - prepared5;
+  const T t31 = t30 * t30;
+  const T t32 = t12 * t12;
+  const T t33 = z - q2;
+  const T t34 = t33 * t33;
+  const T t35 = t31 + t32 + t34;
+  const T t36 = t10 * t10;
+  const T t37 = t19 * t19;
+  const T t38 = t32 + t36 + t37;
+  const T t39 = t9 * t9;
+  const T t40 = x * x;
+  const T t41 = t17 * t17;
+  const T t42 = t39 + t40 + t41;
+  const T t43 = t35 * t38 * t42;
+  const T t44 = t30 * t25;
+  const T t45 = t33 * t9;
+  const T t46 = t23 - t45;
+  const T t47 = t46 * t10;
+  const T t48 = t19 - t33;
+  const T t49 = t12 * t48;
+  const T t50 = t49 * x;
+  const T t51 = t44 - t47 + t50;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t51, t43));
+  const T t52 = T(1) / t51;
+  const T t53 = t29 * t52;
+  const T t54 = t53 * t33;
+  const T t55 = T(2) * t54;
+  const T t56 = t0 + t2 - t55;
+  const T t57 = t56 + prepared7;
+  const T t58 = q2_d * t57;
+  const T t59 = t30 - t10;
+  const T t60 = t12 * t59;
+  const T t61 = t8 * t60;
+  const T t62 = t61 * k1;
+  const T t63 = t33 * t10;
+  const T t64 = t19 * t30;
+  const T t65 = t63 - t64;
+  const T t66 = y_dd * t65;
+  const T t67 = x_dd * t49;
+  const T t68 = t66 + t67;
+  const T t69 = t68 * prepared2;
+  const T t70 = t62 + t69;
+  const T t71 = t70 * t52;
+  const T t72 = t17 * t71;
+  const T t73 = T(2) * t72;
+  const T t74 = q3_dd * prepared1;
+  const T t75 = t73 + t2 + t74;
+  const T t76 = prepared7 + t75;
+  const T t77 = t76 * q3_d;
+  const T t78 = t30 * t9;
+  const T t79 = t78 - t13;
+  const T t80 = t79 * t8;
+  const T t81 = k1 * t80;
+  const T t82 = x_dd * t46;
+  const T t83 = t33 * x;
+  const T t84 = t17 * t30;
+  const T t85 = t83 - t84;
+  const T t86 = t85 * y_dd;
+  const T t87 = t82 + t86;
+  const T t88 = t87 * prepared2;
+  const T t89 = t81 + t88;
+  const T t90 = t89 * t52;
+  const T t91 = t19 * t90;
+  const T t92 = T(6) * t91;
+  const T t93 = q1_dd * prepared1;
+  const T t94 = T(3) * t93;
+  const T t95 = t94 - t92 + t1;
+  const T t96 = t95 + prepared8;
+  const T t97 = q1_d * t96;
+  const T t98 = t97 * k0;
+  const T t99 = t58 + t77 + t98;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t99), singular)))) {
+    out[0] = t99;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t99));
+  ::mechgen::store_if_ok(status, out[0], t99);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

@@ -197,4 +197,243 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   return status;
 }
 
+/// rod_tension's prepared form: the 10 values of its arithmetic that depend on the parameters
+/// alone. prepare_rod_tension computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of rod_tension that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct RodTensionPrepared : std::array<T, 10> {};
+
+namespace detail {
+
+/// body's 10 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status rod_tension_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T t0 = p.m_plat * p.g;
+  const T t1 = p.m_link * p.g;
+  const T t2 = t1 * T(3);
+  const T t3 = t0 + t2;
+  const T t4 = t3 * T(3);
+  const T t5 = p.m_plat * T(0.5);
+  const T t6 = p.m_link + t5;
+  const T t7 = p.s_B - p.s_P;
+  const T t8 = t7 * T(0.5);
+  const T t9 = t7 * k0;
+  const T t10 = p.l * p.l;
+  const T t11 = t10 * T(2);
+  const T t12 = t7 * k1;
+  const T t13 = t10 * p.l;
+  const T t14 = t13 * t13;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(p.m_link, t4, t6, t8, t9, p.l, t10, t11, t12, t14)))) {
+    prepared[0] = p.m_link;
+    prepared[1] = t4;
+    prepared[2] = t6;
+    prepared[3] = t8;
+    prepared[4] = t9;
+    prepared[5] = p.l;
+    prepared[6] = t10;
+    prepared[7] = t11;
+    prepared[8] = t12;
+    prepared[9] = t14;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(p.m_link, t4, t6, t8, t9, p.l, t10, t11, t12, t14));
+  ::mechgen::store_if_ok(status, prepared[0], p.m_link);
+  ::mechgen::store_if_ok(status, prepared[1], t4);
+  ::mechgen::store_if_ok(status, prepared[2], t6);
+  ::mechgen::store_if_ok(status, prepared[3], t8);
+  ::mechgen::store_if_ok(status, prepared[4], t9);
+  ::mechgen::store_if_ok(status, prepared[5], p.l);
+  ::mechgen::store_if_ok(status, prepared[6], t10);
+  ::mechgen::store_if_ok(status, prepared[7], t11);
+  ::mechgen::store_if_ok(status, prepared[8], t12);
+  ::mechgen::store_if_ok(status, prepared[9], t14);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes rod_tension's prepared values from the parameters: Status::ok, or the status every call
+/// of rod_tension with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_rod_tension(const Params<T>& p, RodTensionPrepared<T>& prepared) noexcept {
+  RodTensionPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::rod_tension_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// rod_tension and its details again, reading prepare_rod_tension's values instead of Params.
+
+/// The axial force in every rod (distance constraint) along a task motion, positive in tension.
+/// in:  x [m], y [m], z [m], x_d [m/s], y_d [m/s], z_d [m/s], x_dd [m/s^2], y_dd [m/s^2], z_dd [m/s^2]
+/// out: tension1 [N], tension2 [N], tension3 [N] (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared, const std::array<T, 9>& in, std::array<T, 3>& out) noexcept {
+  const T prepared1 = prepared[1];
+  const T z_dd = in[8];
+  const T prepared2 = prepared[2];
+  const T prepared0 = prepared[0];
+  const T x_dd = in[6];
+  const T prepared3 = prepared[3];
+  const T x = in[0];
+  const T x_d = in[3];
+  const T prepared4 = prepared[4];
+  const T y = in[1];
+  const T y_d = in[4];
+  const T prepared7 = prepared[7];
+  const T prepared6 = prepared[6];
+  const T y_dd = in[7];
+  const T prepared8 = prepared[8];
+  const T prepared9 = prepared[9];
+  const T prepared5 = prepared[5];
+  using std::sqrt;
+  const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = z_dd * prepared2;
+  const T t1 = T(6) * t0;
+  const T t2 = x - prepared3;
+  const T t3 = x_dd * t2;
+  const T t4 = x_d * t2;
+  const T t5 = prepared4 + y;
+  const T t6 = t5 * y_d;
+  const T t7 = t4 + t6;
+  const T t8 = t2 * t2;
+  const T t9 = t5 * t5;
+  const T t10 = t8 + t9;
+  const T t11 = prepared7 - t10;
+  const T t12 = prepared6 - t10;
+  const T t13 = sqrt(t12);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t13, t11));
+  const T t14 = T(1) / t13;
+  const T t15 = t7 * t14;
+  const T t16 = t15 * t15;
+  const T t17 = t5 * y_dd;
+  const T t18 = x_d * x_d;
+  const T t19 = y_d * y_d;
+  const T t20 = t18 + t19;
+  const T t21 = t17 + t20;
+  const T t22 = t3 + t16 + t21;
+  const T t23 = t22 * t14;
+  const T t24 = z_dd - t23;
+  const T t25 = prepared3 + x;
+  const T t26 = x_dd * t25;
+  const T t27 = x_d * t25;
+  const T t28 = t6 + t27;
+  const T t29 = t25 * t25;
+  const T t30 = t9 + t29;
+  const T t31 = prepared7 - t30;
+  const T t32 = prepared6 - t30;
+  const T t33 = sqrt(t32);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t33, t31));
+  const T t34 = T(1) / t33;
+  const T t35 = t28 * t34;
+  const T t36 = t35 * t35;
+  const T t37 = -t26 - t36 - t21;
+  const T t38 = t37 * t34;
+  const T t39 = z_dd + t38;
+  const T t40 = x_dd * x;
+  const T t41 = y - prepared8;
+  const T t42 = t41 * y_dd;
+  const T t43 = t41 * y_d;
+  const T t44 = x_d * x;
+  const T t45 = t43 + t44;
+  const T t46 = t41 * t41;
+  const T t47 = x * x;
+  const T t48 = t46 + t47;
+  const T t49 = prepared7 - t48;
+  const T t50 = prepared6 - t48;
+  const T t51 = sqrt(t50);
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t51, t49));
+  const T t52 = T(1) / t51;
+  const T t53 = t45 * t52;
+  const T t54 = t53 * t53;
+  const T t55 = t40 + t42 + t54 + t20;
+  const T t56 = t55 * t52;
+  const T t57 = z_dd - t56;
+  const T t58 = t24 + t39 + t57;
+  const T t59 = prepared0 * t58;
+  const T t60 = t1 + t59;
+  const T t61 = prepared1 + t60;
+  const T t62 = t2 * t41;
+  const T t63 = t5 * x;
+  const T t64 = t62 - t63;
+  const T t65 = t61 * t64;
+  const T t66 = k0 * t65;
+  const T t67 = t2 * t51;
+  const T t68 = t13 * x;
+  const T t69 = t67 - t68;
+  const T t70 = t69 * y_dd;
+  const T t71 = t5 * t51;
+  const T t72 = t13 * t41;
+  const T t73 = t71 - t72;
+  const T t74 = t73 * x_dd;
+  const T t75 = t70 - t74;
+  const T t76 = t75 * prepared2;
+  const T t77 = -t66 - t76;
+  const T t78 = t73 * t25;
+  const T t79 = t13 - t33;
+  const T t80 = t5 * t79;
+  const T t81 = t80 * x;
+  const T t82 = t41 * t33;
+  const T t83 = t71 - t82;
+  const T t84 = t2 * t83;
+  const T t85 = t78 + t81 - t84;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t85, prepared9));
+  const T t86 = T(1) / t85;
+  const T t87 = t77 * t86;
+  const T t88 = t87 * prepared5;
+  const T t89 = t88 * T(-2);
+  const T t90 = t41 * t25;
+  const T t91 = t90 - t63;
+  const T t92 = t61 * t91;
+  const T t93 = k0 * t92;
+  const T t94 = x_dd * t83;
+  const T t95 = t33 * x;
+  const T t96 = t51 * t25;
+  const T t97 = t95 - t96;
+  const T t98 = t97 * y_dd;
+  const T t99 = t94 + t98;
+  const T t100 = t99 * prepared2;
+  const T t101 = t100 - t93;
+  const T t102 = t101 * t86;
+  const T t103 = t102 * prepared5;
+  const T t104 = T(2) * t103;
+  const T t105 = t2 - t25;
+  const T t106 = t5 * t105;
+  const T t107 = t61 * t106;
+  const T t108 = k0 * t107;
+  const T t109 = t80 * x_dd;
+  const T t110 = t2 * t33;
+  const T t111 = t13 * t25;
+  const T t112 = t110 - t111;
+  const T t113 = y_dd * t112;
+  const T t114 = t109 + t113;
+  const T t115 = t114 * prepared2;
+  const T t116 = t108 + t115;
+  const T t117 = t116 * t86;
+  const T t118 = t117 * prepared5;
+  const T t119 = t118 * T(-2);
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t89, t104, t119), singular)))) {
+    out[0] = t89;
+    out[1] = t104;
+    out[2] = t119;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t12 >= T(0)));
+  outside = ::mechgen::either(outside, !(t32 >= T(0)));
+  outside = ::mechgen::either(outside, !(t50 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t89, t104, t119));
+  ::mechgen::store_if_ok(status, out[0], t89);
+  ::mechgen::store_if_ok(status, out[1], t104);
+  ::mechgen::store_if_ok(status, out[2], t119);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform

@@ -115,4 +115,152 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   return status;
 }
 
+/// static_forces's prepared form: the 7 values of its arithmetic that depend on the parameters
+/// alone. prepare_static_forces computes them when the parameters change (as firmware does for a new
+/// geometry); the overloads of static_forces that take them instead of Params compute the same results,
+/// bit for bit, without that work on every call.
+template <typename T>
+struct StaticForcesPrepared : std::array<T, 7> {};
+
+namespace detail {
+
+/// body's 7 prepared values, from the parameters alone (prepared[0] on).
+template <typename T>
+inline Status static_forces_prepare_body(const Params<T>& p, T* prepared) noexcept {
+  const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
+  const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
+  const T t0 = p.m_cart + p.m_link;
+  const T t1 = t0 * p.g;
+  const T t2 = p.m_plat * p.g;
+  const T t3 = p.m_link * p.g;
+  const T t4 = t3 * T(3);
+  const T t5 = t2 + t4;
+  const T t6 = p.s_B - p.s_P;
+  const T t7 = t6 * T(0.5);
+  const T t8 = t6 * k0;
+  const T t9 = t6 * k1;
+  const T t10 = p.l * p.l;
+  const T t11 = t10 * p.l;
+  const T t12 = t11 * t11;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t1, t5, t7, t8, t9, t10, t12)))) {
+    prepared[0] = t1;
+    prepared[1] = t5;
+    prepared[2] = t7;
+    prepared[3] = t8;
+    prepared[4] = t9;
+    prepared[5] = t10;
+    prepared[6] = t12;
+    return ::mechgen::status_ok<T>();
+  }
+  const ::mechgen::status_of<T> status = ::mechgen::decide(::mechgen::finite(t1, t5, t7, t8, t9, t10, t12));
+  ::mechgen::store_if_ok(status, prepared[0], t1);
+  ::mechgen::store_if_ok(status, prepared[1], t5);
+  ::mechgen::store_if_ok(status, prepared[2], t7);
+  ::mechgen::store_if_ok(status, prepared[3], t8);
+  ::mechgen::store_if_ok(status, prepared[4], t9);
+  ::mechgen::store_if_ok(status, prepared[5], t10);
+  ::mechgen::store_if_ok(status, prepared[6], t12);
+  return status;
+}
+
+}  // namespace detail
+
+/// Computes static_forces's prepared values from the parameters: Status::ok, or the status every call
+/// of static_forces with these parameters would return (then `prepared` is left untouched).
+template <typename T>
+inline Status prepare_static_forces(const Params<T>& p, StaticForcesPrepared<T>& prepared) noexcept {
+  StaticForcesPrepared<T> values{};
+  Status status = Status::ok;
+  if (status == Status::ok) status = detail::static_forces_prepare_body(p, values.data() + 0);
+  if (status == Status::ok) prepared = values;
+  return status;
+}
+
+// static_forces and its details again, reading prepare_static_forces's values instead of Params.
+
+/// The actuator forces that hold the mechanism at rest at a pose.
+/// in:  x [m], y [m], z [m]
+/// out: Q1, Q2, Q3 (written only on Status::ok)
+template <typename T>
+inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prepared, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
+  const T prepared0 = prepared[0];
+  const T prepared1 = prepared[1];
+  const T prepared2 = prepared[2];
+  const T x = in[0];
+  const T prepared3 = prepared[3];
+  const T y = in[1];
+  const T prepared4 = prepared[4];
+  const T prepared6 = prepared[6];
+  const T prepared5 = prepared[5];
+  using std::sqrt;
+  // Status: the checks below set these without branching; the end decides once.
+  ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
+  ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
+  const T t0 = x - prepared2;
+  const T t1 = y - prepared3;
+  const T t2 = t0 * t1;
+  const T t3 = prepared4 + y;
+  const T t4 = t3 * x;
+  const T t5 = t2 - t4;
+  const T t6 = prepared1 * t5;
+  const T t7 = t1 * t1;
+  const T t8 = x * x;
+  const T t9 = t7 + t8;
+  const T t10 = prepared5 - t9;
+  const T t11 = sqrt(t10);
+  const T t12 = t3 * t11;
+  const T t13 = t0 * t0;
+  const T t14 = t3 * t3;
+  const T t15 = t13 + t14;
+  const T t16 = prepared5 - t15;
+  const T t17 = sqrt(t16);
+  const T t18 = t17 * t1;
+  const T t19 = t12 - t18;
+  const T t20 = prepared2 + x;
+  const T t21 = t19 * t20;
+  const T t22 = t20 * t20;
+  const T t23 = t14 + t22;
+  const T t24 = prepared5 - t23;
+  const T t25 = sqrt(t24);
+  const T t26 = t17 - t25;
+  const T t27 = t3 * t26;
+  const T t28 = t27 * x;
+  const T t29 = t1 * t25;
+  const T t30 = t12 - t29;
+  const T t31 = t0 * t30;
+  const T t32 = t21 + t28 - t31;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t32, prepared6));
+  const T t33 = T(1) / t32;
+  const T t34 = t6 * t33;
+  const T t35 = t34 * t25;
+  const T t36 = prepared0 + t35;
+  const T t37 = t1 * t20;
+  const T t38 = t37 - t4;
+  const T t39 = prepared1 * t38;
+  const T t40 = t39 * t33;
+  const T t41 = t17 * t40;
+  const T t42 = prepared0 - t41;
+  const T t43 = t0 - t20;
+  const T t44 = t3 * t43;
+  const T t45 = prepared1 * t44;
+  const T t46 = t45 * t33;
+  const T t47 = t46 * t11;
+  const T t48 = prepared0 - t47;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t36, t42, t48), singular)))) {
+    out[0] = t36;
+    out[1] = t42;
+    out[2] = t48;
+    return ::mechgen::status_ok<T>();
+  }
+  // not ok: the domain checks left off the hot path (their NaN reached the results)
+  outside = ::mechgen::either(outside, !(t10 >= T(0)));
+  outside = ::mechgen::either(outside, !(t16 >= T(0)));
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t36, t42, t48));
+  ::mechgen::store_if_ok(status, out[0], t36);
+  ::mechgen::store_if_ok(status, out[1], t42);
+  ::mechgen::store_if_ok(status, out[2], t48);
+  return status;
+}
+
 }  // namespace mechgen::prismatic_delta_uniform
