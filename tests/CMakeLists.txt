@@ -181,10 +181,12 @@ mechgen_test(test_generate_atomic generator/test_generate_atomic.cpp COST 50)
 target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_EXECUTABLE="$<TARGET_FILE:mechgen>")
 add_dependencies(test_generate_atomic mechgen)
 if(MECHGEN_SANITIZE)
-  # each moment is two CaPaMan generations (killed, then recovering): ~16 s under ASan. The
-  # sanitizers look for memory errors along every path, which 6 moments cover (the write phase
-  # has its own pause points); the Release build kills at all 20.
-  target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_KILL_MOMENTS=6)
+  # each moment is two generations (killed, then recovering): ~16 s of CaPaMan under ASan. The
+  # sanitizers look for memory errors along every path (the recovering run's removal of a killed
+  # run's staging folder among them), which 6 moments cover (the write phase has its own pause
+  # points), and those paths are the same for any model: here the prismatic delta, which
+  # generates about six times faster. The Release build kills CaPaMan's at all 20.
+  target_compile_definitions(test_generate_atomic PRIVATE MECHGEN_KILL_MOMENTS=6 MECHGEN_KILL_MODEL="prismatic_delta")
 endif()
 # mechgen runs the kernels through their shared libraries (build/kernels/libmechgen_<model>.so);
 # test_cli also hands it impostors (tests/support/fake_kernels.c), one folder each.

@@ -201,8 +201,8 @@ inline Status singularity_prepare_body(const Params<T>& p, T* prepared) noexcept
 
 }  // namespace detail
 
-/// Computes singularity's prepared values from the parameters: Status::ok, or the status every call
-/// of singularity with these parameters would return (then `prepared` is left untouched).
+/// Computes singularity's prepared values from the parameters: Status::ok, or why no call of singularity
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_singularity(const Params<T>& p, SingularityPrepared<T>& prepared) noexcept {
   SingularityPrepared<T> values{};

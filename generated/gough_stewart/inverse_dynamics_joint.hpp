@@ -4702,8 +4702,8 @@ inline Status inverse_dynamics_joint_prepare_mode_determinant(const Params<T>& p
 
 }  // namespace detail
 
-/// Computes inverse_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
-/// of inverse_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+/// Computes inverse_dynamics_joint's prepared values from the parameters: Status::ok, or why no call of inverse_dynamics_joint
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_inverse_dynamics_joint(const Params<T>& p, InverseDynamicsJointPrepared<T>& prepared) noexcept {
   InverseDynamicsJointPrepared<T> values{};

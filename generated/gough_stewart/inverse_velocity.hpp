@@ -529,8 +529,8 @@ inline Status inverse_velocity_prepare_body(const Params<T>& p, T* prepared) noe
 
 }  // namespace detail
 
-/// Computes inverse_velocity's prepared values from the parameters: Status::ok, or the status every call
-/// of inverse_velocity with these parameters would return (then `prepared` is left untouched).
+/// Computes inverse_velocity's prepared values from the parameters: Status::ok, or why no call of inverse_velocity
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_inverse_velocity(const Params<T>& p, InverseVelocityPrepared<T>& prepared) noexcept {
   InverseVelocityPrepared<T> values{};

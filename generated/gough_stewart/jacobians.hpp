@@ -520,8 +520,8 @@ inline Status jacobians_prepare_body(const Params<T>& p, T* prepared) noexcept {
 
 }  // namespace detail
 
-/// Computes jacobians's prepared values from the parameters: Status::ok, or the status every call
-/// of jacobians with these parameters would return (then `prepared` is left untouched).
+/// Computes jacobians's prepared values from the parameters: Status::ok, or why no call of jacobians
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_jacobians(const Params<T>& p, JacobiansPrepared<T>& prepared) noexcept {
   JacobiansPrepared<T> values{};

@@ -2326,8 +2326,8 @@ inline Status rod_tension_prepare_body(const Params<T>& p, T* prepared) noexcept
 
 }  // namespace detail
 
-/// Computes rod_tension's prepared values from the parameters: Status::ok, or the status every call
-/// of rod_tension with these parameters would return (then `prepared` is left untouched).
+/// Computes rod_tension's prepared values from the parameters: Status::ok, or why no call of rod_tension
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_rod_tension(const Params<T>& p, RodTensionPrepared<T>& prepared) noexcept {
   RodTensionPrepared<T> values{};

@@ -329,8 +329,8 @@ inline Status forward_acceleration_prepare_body(const Params<T>& p, T* prepared)
 
 }  // namespace detail
 
-/// Computes forward_acceleration's prepared values from the parameters: Status::ok, or the status every call
-/// of forward_acceleration with these parameters would return (then `prepared` is left untouched).
+/// Computes forward_acceleration's prepared values from the parameters: Status::ok, or why no call of forward_acceleration
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_forward_acceleration(const Params<T>& p, ForwardAccelerationPrepared<T>& prepared) noexcept {
   ForwardAccelerationPrepared<T> values{};

@@ -130,8 +130,8 @@ inline Status inverse_kinematics_prepare_body(const Params<T>& p, T* prepared) n
 
 }  // namespace detail
 
-/// Computes inverse_kinematics's prepared values from the parameters: Status::ok, or the status every call
-/// of inverse_kinematics with these parameters would return (then `prepared` is left untouched).
+/// Computes inverse_kinematics's prepared values from the parameters: Status::ok, or why no call of inverse_kinematics
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_inverse_kinematics(const Params<T>& p, InverseKinematicsPrepared<T>& prepared) noexcept {
   InverseKinematicsPrepared<T> values{};

@@ -242,8 +242,8 @@ inline Status static_forces_prepare_body(const Params<T>& p, T* prepared) noexce
 
 }  // namespace detail
 
-/// Computes static_forces's prepared values from the parameters: Status::ok, or the status every call
-/// of static_forces with these parameters would return (then `prepared` is left untouched).
+/// Computes static_forces's prepared values from the parameters: Status::ok, or why no call of static_forces
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_static_forces(const Params<T>& p, StaticForcesPrepared<T>& prepared) noexcept {
   StaticForcesPrepared<T> values{};

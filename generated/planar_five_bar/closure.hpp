@@ -92,8 +92,8 @@ inline Status closure_prepare_body(const Params<T>& p, T* prepared) noexcept {
 
 }  // namespace detail
 
-/// Computes closure's prepared values from the parameters: Status::ok, or the status every call
-/// of closure with these parameters would return (then `prepared` is left untouched).
+/// Computes closure's prepared values from the parameters: Status::ok, or why no call of closure
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_closure(const Params<T>& p, ClosurePrepared<T>& prepared) noexcept {
   ClosurePrepared<T> values{};

@@ -142,8 +142,8 @@ inline Status energy_prepare_body(const Params<T>& p, T* prepared) noexcept {
 
 }  // namespace detail
 
-/// Computes energy's prepared values from the parameters: Status::ok, or the status every call
-/// of energy with these parameters would return (then `prepared` is left untouched).
+/// Computes energy's prepared values from the parameters: Status::ok, or why no call of energy
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_energy(const Params<T>& p, EnergyPrepared<T>& prepared) noexcept {
   EnergyPrepared<T> values{};

@@ -399,8 +399,8 @@ inline Status forward_dynamics_joint_prepare_finish(const Params<T>& p, T* prepa
 
 }  // namespace detail
 
-/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or the status every call
-/// of forward_dynamics_joint with these parameters would return (then `prepared` is left untouched).
+/// Computes forward_dynamics_joint's prepared values from the parameters: Status::ok, or why no call of forward_dynamics_joint
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_forward_dynamics_joint(const Params<T>& p, ForwardDynamicsJointPrepared<T>& prepared) noexcept {
   ForwardDynamicsJointPrepared<T> values{};

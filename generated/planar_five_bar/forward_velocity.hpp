@@ -118,8 +118,8 @@ inline Status forward_velocity_prepare_body(const Params<T>& p, T* prepared) noe
 
 }  // namespace detail
 
-/// Computes forward_velocity's prepared values from the parameters: Status::ok, or the status every call
-/// of forward_velocity with these parameters would return (then `prepared` is left untouched).
+/// Computes forward_velocity's prepared values from the parameters: Status::ok, or why no call of forward_velocity
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_forward_velocity(const Params<T>& p, ForwardVelocityPrepared<T>& prepared) noexcept {
   ForwardVelocityPrepared<T> values{};

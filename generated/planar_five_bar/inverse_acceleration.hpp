@@ -222,8 +222,8 @@ inline Status inverse_acceleration_prepare_body(const Params<T>& p, T* prepared)
 
 }  // namespace detail
 
-/// Computes inverse_acceleration's prepared values from the parameters: Status::ok, or the status every call
-/// of inverse_acceleration with these parameters would return (then `prepared` is left untouched).
+/// Computes inverse_acceleration's prepared values from the parameters: Status::ok, or why no call of inverse_acceleration
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_inverse_acceleration(const Params<T>& p, InverseAccelerationPrepared<T>& prepared) noexcept {
   InverseAccelerationPrepared<T> values{};

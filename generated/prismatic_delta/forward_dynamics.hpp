@@ -359,8 +359,8 @@ inline Status forward_dynamics_prepare_body(const Params<T>& p, T* prepared) noe
 
 }  // namespace detail
 
-/// Computes forward_dynamics's prepared values from the parameters: Status::ok, or the status every call
-/// of forward_dynamics with these parameters would return (then `prepared` is left untouched).
+/// Computes forward_dynamics's prepared values from the parameters: Status::ok, or why no call of forward_dynamics
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_forward_dynamics(const Params<T>& p, ForwardDynamicsPrepared<T>& prepared) noexcept {
   ForwardDynamicsPrepared<T> values{};

@@ -276,8 +276,8 @@ inline Status inverse_dynamics_task_prepare_body(const Params<T>& p, T* prepared
 
 }  // namespace detail
 
-/// Computes inverse_dynamics_task's prepared values from the parameters: Status::ok, or the status every call
-/// of inverse_dynamics_task with these parameters would return (then `prepared` is left untouched).
+/// Computes inverse_dynamics_task's prepared values from the parameters: Status::ok, or why no call of inverse_dynamics_task
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_inverse_dynamics_task(const Params<T>& p, InverseDynamicsTaskPrepared<T>& prepared) noexcept {
   InverseDynamicsTaskPrepared<T> values{};

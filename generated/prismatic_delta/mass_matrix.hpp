@@ -218,8 +218,8 @@ inline Status mass_matrix_prepare_body(const Params<T>& p, T* prepared) noexcept
 
 }  // namespace detail
 
-/// Computes mass_matrix's prepared values from the parameters: Status::ok, or the status every call
-/// of mass_matrix with these parameters would return (then `prepared` is left untouched).
+/// Computes mass_matrix's prepared values from the parameters: Status::ok, or why no call of mass_matrix
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_mass_matrix(const Params<T>& p, MassMatrixPrepared<T>& prepared) noexcept {
   MassMatrixPrepared<T> values{};

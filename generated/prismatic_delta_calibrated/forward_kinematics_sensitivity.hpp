@@ -970,8 +970,8 @@ inline Status forward_kinematics_sensitivity_prepare_finish(const Params<T>& p, 
 
 }  // namespace detail
 
-/// Computes forward_kinematics_sensitivity's prepared values from the parameters: Status::ok, or the status every call
-/// of forward_kinematics_sensitivity with these parameters would return (then `prepared` is left untouched).
+/// Computes forward_kinematics_sensitivity's prepared values from the parameters: Status::ok, or why no call of forward_kinematics_sensitivity
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_forward_kinematics_sensitivity(const Params<T>& p, ForwardKinematicsSensitivityPrepared<T>& prepared) noexcept {
   ForwardKinematicsSensitivityPrepared<T> values{};

@@ -426,8 +426,8 @@ inline Status power_prepare_body(const Params<T>& p, T* prepared) noexcept {
 
 }  // namespace detail
 
-/// Computes power's prepared values from the parameters: Status::ok, or the status every call
-/// of power with these parameters would return (then `prepared` is left untouched).
+/// Computes power's prepared values from the parameters: Status::ok, or why no call of power
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_power(const Params<T>& p, PowerPrepared<T>& prepared) noexcept {
   PowerPrepared<T> values{};

@@ -507,8 +507,8 @@ inline Status inverse_dynamics_prepare_body(const Params<T>& p, T* prepared) noe
 
 }  // namespace detail
 
-/// Computes inverse_dynamics's prepared values from the parameters: Status::ok, or the status every call
-/// of inverse_dynamics with these parameters would return (then `prepared` is left untouched).
+/// Computes inverse_dynamics's prepared values from the parameters: Status::ok, or why no call of inverse_dynamics
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_inverse_dynamics(const Params<T>& p, InverseDynamicsPrepared<T>& prepared) noexcept {
   InverseDynamicsPrepared<T> values{};

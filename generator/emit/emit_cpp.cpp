@@ -424,8 +424,8 @@ void CppEmitter::print_prepared(Printer& out, const CompiledModelKernel& compile
     out.print("}\n\n");
   }
   if (any) out.print("}  // namespace detail\n\n");
-  out.print("/// Computes $k$'s prepared values from the parameters: Status::ok, or the status every call\n"
-            "/// of $k$ with these parameters would return (then `prepared` is left untouched).\n"
+  out.print("/// Computes $k$'s prepared values from the parameters: Status::ok, or why no call of $k$\n"
+            "/// with these parameters can succeed (then `prepared` is left untouched).\n"
             "template <typename T>\n"
             "inline Status prepare_$k$(const Params<T>& p, $P$<T>& prepared) noexcept {\n",
             v);

@@ -106,7 +106,8 @@ std::vector<std::string> staging_folders(const fs::path& parent, const std::stri
 
 /// A scratch folder holding two reference generations of a model: `old` made with --bake and
 /// `new` without, so that every file differs between them. The prismatic delta generates fastest;
-/// the kill test (GenerateAtomicKilled) takes CaPaMan, the slowest model: the longest window to kill.
+/// the kill test (GenerateAtomicKilled) takes CaPaMan, the slowest model: the longest window to kill
+/// (the delta under the sanitizers, tests/CMakeLists.txt says why).
 class GenerateAtomic : public ::testing::Test {
  protected:
   explicit GenerateAtomic(std::string model = "prismatic_delta")
@@ -160,9 +161,13 @@ class GenerateAtomic : public ::testing::Test {
 #define MECHGEN_KILL_MOMENTS 20
 #endif
 
+#ifndef MECHGEN_KILL_MODEL
+#define MECHGEN_KILL_MODEL "capaman"
+#endif
+
 class GenerateAtomicKilled : public GenerateAtomic {
  protected:
-  GenerateAtomicKilled() : GenerateAtomic("capaman") {}
+  GenerateAtomicKilled() : GenerateAtomic(MECHGEN_KILL_MODEL) {}  // CaPaMan; the delta under the sanitizers
 };
 
 TEST_F(GenerateAtomicKilled, KilledAtTwentyMomentsTheFolderIsTheOldOrTheNewGeneration) {

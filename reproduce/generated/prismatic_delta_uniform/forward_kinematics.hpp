@@ -189,8 +189,8 @@ inline Status forward_kinematics_prepare_initial_guess(const Params<T>& p, T* pr
 
 }  // namespace detail
 
-/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or the status every call
-/// of forward_kinematics with these parameters would return (then `prepared` is left untouched).
+/// Computes forward_kinematics's prepared values from the parameters: Status::ok, or why no call of forward_kinematics
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_forward_kinematics(const Params<T>& p, ForwardKinematicsPrepared<T>& prepared) noexcept {
   ForwardKinematicsPrepared<T> values{};

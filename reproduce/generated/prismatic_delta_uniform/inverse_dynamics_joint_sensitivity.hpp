@@ -530,8 +530,8 @@ inline Status inverse_dynamics_joint_sensitivity_prepare_finish(const Params<T>&
 
 }  // namespace detail
 
-/// Computes inverse_dynamics_joint_sensitivity's prepared values from the parameters: Status::ok, or the status every call
-/// of inverse_dynamics_joint_sensitivity with these parameters would return (then `prepared` is left untouched).
+/// Computes inverse_dynamics_joint_sensitivity's prepared values from the parameters: Status::ok, or why no call of inverse_dynamics_joint_sensitivity
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_inverse_dynamics_joint_sensitivity(const Params<T>& p, InverseDynamicsJointSensitivityPrepared<T>& prepared) noexcept {
   InverseDynamicsJointSensitivityPrepared<T> values{};

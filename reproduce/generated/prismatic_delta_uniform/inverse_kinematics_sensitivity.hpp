@@ -164,8 +164,8 @@ inline Status inverse_kinematics_sensitivity_prepare_body(const Params<T>& p, T*
 
 }  // namespace detail
 
-/// Computes inverse_kinematics_sensitivity's prepared values from the parameters: Status::ok, or the status every call
-/// of inverse_kinematics_sensitivity with these parameters would return (then `prepared` is left untouched).
+/// Computes inverse_kinematics_sensitivity's prepared values from the parameters: Status::ok, or why no call of inverse_kinematics_sensitivity
+/// with these parameters can succeed (then `prepared` is left untouched).
 template <typename T>
 inline Status prepare_inverse_kinematics_sensitivity(const Params<T>& p, InverseKinematicsSensitivityPrepared<T>& prepared) noexcept {
   InverseKinematicsSensitivityPrepared<T> values{};
