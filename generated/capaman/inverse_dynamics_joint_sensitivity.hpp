@@ -39,7 +39,7 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const Params<T>& 
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -2426,7 +2426,7 @@ inline Status inverse_dynamics_joint_sensitivity_initial_guess(const InverseDyna
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))

@@ -47,7 +47,7 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T pitch_dd = in[16];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -1278,7 +1278,7 @@ inline ::mechgen::status_of<T> inverse_acceleration(const InverseAccelerationPre
   const T pitch_dd = in[16];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(-1.4142135623730951, -1.4142135f);  // (-1*pow(2, 1/2))
   const T k2 = ::mechgen::constant<T>(-1.9318516525781366, -1.9318516f);  // ((3 + pow(3, 1/2))*-1/12*pow(24, 1/2))

@@ -47,7 +47,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T z_d = in[8];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -2389,7 +2389,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPr
   const T prepared13 = prepared[13];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(1.035276180410083, 1.0352762f);  // (2*pow((3 + pow(3, 1/2)), -1)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(0.2679491924311227, 0.2679492f);  // ((-3 + pow(3, 1/2))*-1*pow((3 + pow(3, 1/2)), -1))

@@ -32,7 +32,7 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T x = in[0];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.36602540378443865, 0.36602542f);  // ((-3 + pow(3, 1/2))*-1/12*pow(2, 1/2)*pow(6, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3660254037844386, 1.3660254f);  // ((3 + pow(3, 1/2))*1/12*pow(2, 1/2)*pow(6, 1/2))
@@ -296,7 +296,7 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T prepared6 = prepared[6];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.4142135623730951, 1.4142135f);  // pow(2, 1/2)
   const T k1 = ::mechgen::constant<T>(0.7071067811865476, 0.70710677f);  // (1/2*pow(2, 1/2))
   const T k2 = ::mechgen::constant<T>(0.9659258262890683, 0.9659258f);  // ((3 + pow(3, 1/2))*1/24*pow(24, 1/2))

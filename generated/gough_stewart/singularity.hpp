@@ -39,7 +39,7 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
   const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
   const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))
@@ -631,7 +631,7 @@ inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepare
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((-3 + pow(3, 1/2))*-1/36*pow((3 + pow(3, 1/2)), 3))
   const T k1 = ::mechgen::constant<T>(3.732050807568877, 3.732051f);  // ((3 + pow(3, 1/2))*-1*pow((-3 + pow(3, 1/2)), -1))
   const T k2 = ::mechgen::constant<T>(0.25881904510252074, 0.25881904f);  // ((-3 + pow(3, 1/2))*-1/12*pow(6, 1/2))

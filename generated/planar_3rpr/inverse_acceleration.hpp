@@ -38,7 +38,7 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   const T y_dd = in[7];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
@@ -324,7 +324,7 @@ inline ::mechgen::status_of<T> inverse_acceleration(const InverseAccelerationPre
   const T prepared5 = prepared[5];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))

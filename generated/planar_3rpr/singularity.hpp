@@ -33,7 +33,7 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -205,7 +205,7 @@ inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepare
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))

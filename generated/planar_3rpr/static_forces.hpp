@@ -32,7 +32,7 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T x = in[0];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
@@ -274,7 +274,7 @@ inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prep
   const T prepared8 = prepared[8];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(-0.4330127018922193, -0.4330127f);  // (-1/4*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))

@@ -37,7 +37,7 @@ inline ::mechgen::status_of<T> inverse_acceleration(const Params<T>& p, const st
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -254,7 +254,7 @@ inline ::mechgen::status_of<T> inverse_acceleration(const InverseAccelerationPre
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

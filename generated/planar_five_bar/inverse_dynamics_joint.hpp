@@ -32,7 +32,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T th2 = in[1];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -387,7 +387,7 @@ inline Status inverse_dynamics_joint_initial_guess(const InverseDynamicsJointPre
   const T prepared2 = prepared[2];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

@@ -28,7 +28,7 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T x = in[0];
   using std::acos;
   using std::atan2;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -144,7 +144,7 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T prepared2 = prepared[2];
   using std::acos;
   using std::atan2;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

@@ -30,7 +30,7 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -141,7 +141,7 @@ inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepare
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

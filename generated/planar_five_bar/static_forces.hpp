@@ -33,7 +33,7 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
@@ -218,7 +218,7 @@ inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prep
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

@@ -34,7 +34,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T x_dd = in[6];
   const T y_d = in[4];
   const T x_d = in[3];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -312,7 +312,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPr
   const T prepared8 = prepared[8];
   const T prepared9 = prepared[9];
   const T prepared10 = prepared[10];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly

@@ -27,7 +27,7 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   const T z = in[2];
   const T y = in[1];
   const T x = in[0];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
@@ -191,7 +191,7 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const InverseKinem
   const T prepared4 = prepared[4];
   const T prepared5 = prepared[5];
   const T prepared0 = prepared[0];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(-0.28867513459481287, -0.28867513f);  // (-1/6*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))

@@ -32,7 +32,7 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T y = in[1];
   const T y_dd = in[7];
   const T x_dd = in[6];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
@@ -242,7 +242,7 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   const T x_dd = in[6];
   const T prepared7 = prepared[7];
   const T prepared8 = prepared[8];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

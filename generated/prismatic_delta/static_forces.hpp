@@ -29,7 +29,7 @@ template <typename T>
 inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::array<T, 3>& in, std::array<T, 3>& out) noexcept {
   const T x = in[0];
   const T y = in[1];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   // Status: the checks below set these without branching; the end decides once.
@@ -192,7 +192,7 @@ inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prep
   const T prepared4 = prepared[4];
   const T prepared6 = prepared[6];
   const T prepared5 = prepared[5];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

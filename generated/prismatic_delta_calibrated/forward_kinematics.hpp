@@ -30,7 +30,7 @@ inline Status forward_kinematics_initial_guess(const Params<T>& p, const std::ar
   const T q2 = in[1];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -478,7 +478,7 @@ inline Status forward_kinematics_initial_guess(const ForwardKinematicsPrepared<T
   const T prepared7 = prepared[7];
   const T prepared17 = prepared[17];
   const T prepared18 = prepared[18];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

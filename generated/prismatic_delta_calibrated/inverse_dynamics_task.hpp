@@ -36,7 +36,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T x_dd = in[6];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -602,7 +602,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPr
   const T prepared24 = prepared[24];
   const T prepared25 = prepared[25];
   const T prepared26 = prepared[26];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly

@@ -29,7 +29,7 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T z = in[2];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -265,7 +265,7 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T prepared11 = prepared[11];
   const T prepared12 = prepared[12];
   const T prepared13 = prepared[13];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

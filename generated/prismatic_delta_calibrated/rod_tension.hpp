@@ -34,7 +34,7 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T z_dd = in[8];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -506,7 +506,7 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   const T prepared3 = prepared[3];
   const T prepared23 = prepared[23];
   const T prepared24 = prepared[24];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly

@@ -33,7 +33,7 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.1547005383792515, 1.1547005f);  // (2/3*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(3.6651914291880923, 3.6651914f);  // (7/6*Pi)
@@ -278,7 +278,7 @@ inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepare
   const T prepared9 = prepared[9];
   const T prepared10 = prepared[10];
   using std::fabs;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

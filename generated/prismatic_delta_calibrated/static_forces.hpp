@@ -31,7 +31,7 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   const T x = in[0];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.5707963267948966, 1.5707964f);  // (1/2*Pi)
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -372,7 +372,7 @@ inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prep
   const T prepared12 = prepared[12];
   const T prepared13 = prepared[13];
   const T prepared14 = prepared[14];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold

@@ -33,7 +33,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T th1 = in[0];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
@@ -880,7 +880,7 @@ inline Status inverse_dynamics_joint_initial_guess(const InverseDynamicsJointPre
   const T prepared5 = prepared[5];
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3

@@ -40,7 +40,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
@@ -743,7 +743,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPr
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k2 = ::mechgen::constant<T>(4.618802153517006, 4.618802f);  // (8/3*pow(3, 1/2))

@@ -29,7 +29,7 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T y = in[1];
   using std::acos;
   using std::atan2;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   // Status: the checks below set these without branching; the end decides once.
@@ -192,7 +192,7 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T prepared5 = prepared[5];
   using std::acos;
   using std::atan2;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly

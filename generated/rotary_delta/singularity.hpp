@@ -33,7 +33,7 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
@@ -229,7 +229,7 @@ inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepare
   using std::cos;
   using std::fabs;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   const T k1 = ::mechgen::constant<T>(1.539600717839002, 1.5396007f);  // (8/9*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(2.6666666666666665, 2.6666667f);  // 8/3

@@ -34,7 +34,7 @@ inline ::mechgen::status_of<T> static_forces(const Params<T>& p, const std::arra
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
@@ -355,7 +355,7 @@ inline ::mechgen::status_of<T> static_forces(const StaticForcesPrepared<T>& prep
   using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.649519052838329, 0.649519f);  // (3/8*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.7320508075688772, 1.7320508f);  // pow(3, 1/2)
   const T k2 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3

@@ -106,7 +106,7 @@ void ProgramPrinter::print_math_declarations(const std::vector<int>& order) {
     if (n.op == Node::Op::function) functions.insert(std::string(n.function().c_name));
   }
   for (const std::string& f : functions)
-    out_.print("using $ns$::$f$;\n", {{"ns", policy_.math_using}, {"f", f}});
+    out_.print("using $ns$::$f$;\n", {{"ns", f == "sqrt" ? policy_.sqrt_using : policy_.math_using}, {"f", f}});
 }
 
 /// The program's constants, pooled: `const T k0 = ...;` for those that are not a plain T(v).

@@ -27,6 +27,8 @@ struct PrintingPolicy {
   /// empty): the calls are then unqualified, and a SIMD scalar type's overloads are found by
   /// argument-dependent lookup (runtime/mechgen/simd.hpp).
   std::string math_using = "std";
+  /// The same for sqrt: mechgen's, which never sets errno (mechgen/scalar.hpp).
+  std::string sqrt_using = "::mechgen";
   /// The type of a condition (a bool per state; a mask for a SIMD scalar).
   std::string condition = "::mechgen::condition<T>";
   /// The decision at the end, a Printer template with $finite$ (a condition: the results are

@@ -16,6 +16,10 @@
 #include <limits>
 #include <type_traits>
 
+#if defined(__SSE2__) && !defined(__NO_MATH_ERRNO__)
+#include <emmintrin.h>
+#endif
+
 #if defined(__GNUC__) || defined(__clang__)
 #define MECHGEN_LIKELY(x) __builtin_expect(!!(x), 1)
 #else
@@ -42,6 +46,36 @@ constexpr T constant(double as_double, float as_float) noexcept {
     (void)as_float;
     return static_cast<T>(as_double);
   }
+}
+
+/// The kernels' square root (they call sqrt unqualified after `using ::mechgen::sqrt;`; a SIMD
+/// scalar type's is in simd.hpp): the IEEE operation, correctly rounded, NaN for a negative
+/// argument, and errno untouched. A kernel computes straight through and decides its status at
+/// the end, so a pose outside the workspace does pass a negative argument; <cmath>'s sqrt would
+/// then set errno (EDOM), a side effect no kernel may have, unless the build says
+/// -fno-math-errno (GCC then defines __NO_MATH_ERRNO__, and its sqrt is the instruction already).
+/// Otherwise: SSE2's sqrtsd / sqrtss on x86-64, the FPU's VSQRT.F32 on a Cortex-M4F and other
+/// ARM cores with single-precision VFP; elsewhere (double without a double FPU) <cmath>'s.
+inline double sqrt(double x) noexcept {
+#if defined(__SSE2__) && !defined(__NO_MATH_ERRNO__)
+  const __m128d v = _mm_set_sd(x);
+  return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
+#else
+  return std::sqrt(x);
+#endif
+}
+
+inline float sqrt(float x) noexcept {
+#if defined(__SSE2__) && !defined(__NO_MATH_ERRNO__)
+  const __m128 v = _mm_set_ss(x);
+  return _mm_cvtss_f32(_mm_sqrt_ss(v));
+#elif defined(__GNUC__) && defined(__ARM_FP) && (__ARM_FP & 4) && !defined(__NO_MATH_ERRNO__)
+  float root;
+  __asm__("vsqrt.f32 %0, %1" : "=t"(root) : "t"(x));
+  return root;
+#else
+  return std::sqrt(x);
+#endif
 }
 
 /// The type of a status condition for the scalar T: what T's comparisons return.

@@ -336,10 +336,13 @@ def main():
         w(re.sub(r"\s+", " ", man["compile_flags"]).strip())
     w("```")
     w("")
-    w("\"firmware build\" below adds `-fno-math-errno`: without it GCC cannot use `VSQRT.F32` for "
+    w("\"firmware build\" below adds `-fno-math-errno`. Without it GCC cannot use `VSQRT.F32` for "
       "`std::sqrt(float)` and calls newlib's `sqrtf`, a wrapper that sets the global `errno` for a "
-      "negative argument (which the kernels never pass: they return `outside_workspace` first). "
-      "Firmware normally builds with it (the kernels do not read `errno`). Both builds are measured.")
+      "negative argument; the kernels' own square root (`mechgen::sqrt`, runtime/mechgen/scalar.hpp) "
+      "is `VSQRT.F32` in both builds and never sets `errno`, although a kernel, computing straight "
+      "through, does take the root of a negative number outside the workspace (it then returns "
+      "`outside_workspace`). The other functions of the table (`acos`, `atan2`, ...) are newlib's in both. "
+      "Both builds are measured.")
     w("")
 
     # ---- done when ----

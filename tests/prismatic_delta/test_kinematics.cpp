@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 namespace {
@@ -186,6 +188,23 @@ TEST(PrismaticDeltaKinematics, UnreachablePosesReturnAStatusAndLeaveOutputsAlone
   EXPECT_EQ(delta::inverse_kinematics(p, {0.0, 0.0, HUGE_VAL}, q), Status::non_finite);
   EXPECT_EQ(q, (std::array<double, 3>{7, 7, 7}));
   EXPECT_EQ(delta::closure(p, {nan, 0, 0, 0, 0, 0}, q), Status::non_finite);
+}
+
+TEST(PrismaticDeltaKinematics, AnUnreachablePoseLeavesErrnoAlone) {
+  // Computing straight through, the kernels take the root of a negative number outside the
+  // workspace; their sqrt (mechgen/scalar.hpp) must not set errno there, as <cmath>'s does
+  // unless the build says -fno-math-errno (this one does not).
+  const std::array<double, 3> far = {0.5, 0.0, 0.05};
+  std::array<double, 3> q{}, x{};
+  std::array<double, 6> forces{};
+  std::array<float, 3> q_f{};
+  errno = 0;
+  EXPECT_EQ(delta::inverse_kinematics(p, far, q), Status::outside_workspace);
+  EXPECT_EQ(delta::inverse_kinematics(delta::Params<float>{}, {0.5f, 0.0f, 0.05f}, q_f), Status::outside_workspace);
+  EXPECT_NE(delta::forward_kinematics(p, {0.0, 0.6, 0.2}, x), Status::ok);
+  EXPECT_EQ(delta::inverse_dynamics_task(p, cat<9>(vec(far), Vec3::Zero(), Vec3::Zero()), forces),
+            Status::outside_workspace);
+  EXPECT_EQ(errno, 0) << std::strerror(errno);
 }
 
 TEST(PrismaticDeltaKinematics, SingularPosesReturnSingular) {

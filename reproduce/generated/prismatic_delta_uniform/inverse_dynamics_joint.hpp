@@ -31,7 +31,7 @@ inline Status inverse_dynamics_joint_initial_guess(const Params<T>& p, const std
   const T q1 = in[0];
   const T q2 = in[1];
   const T q3 = in[2];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -456,7 +456,7 @@ inline Status inverse_dynamics_joint_initial_guess(const InverseDynamicsJointPre
   const T prepared3 = prepared[3];
   const T prepared0 = prepared[0];
   const T prepared4 = prepared[4];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.8660254037844386, 0.8660254f);  // (1/2*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(1.3333333333333333, 1.3333334f);  // 4/3
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))

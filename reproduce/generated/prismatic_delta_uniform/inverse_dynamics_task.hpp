@@ -34,7 +34,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const Params<T>& p, const s
   const T y_d = in[4];
   const T x_d = in[3];
   const T y_dd = in[7];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.6666666666666666, 0.6666667f);  // 2/3
   const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
@@ -329,7 +329,7 @@ inline ::mechgen::status_of<T> inverse_dynamics_task(const InverseDynamicsTaskPr
   const T prepared9 = prepared[9];
   const T prepared10 = prepared[10];
   const T prepared11 = prepared[11];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
   const T k1 = ::mechgen::constant<T>(0.3333333333333333, 0.33333334f);  // 1/3
   // Status: the checks below set these without branching; the end decides once.

@@ -34,7 +34,7 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T y = in[1];
   const T y_d = in[4];
   const T y_dd = in[7];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
   const T k1 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k2 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
@@ -290,7 +290,7 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   const T prepared8 = prepared[8];
   const T prepared9 = prepared[9];
   const T prepared5 = prepared[5];
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.16666666666666666, 0.16666667f);  // 1/6
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly

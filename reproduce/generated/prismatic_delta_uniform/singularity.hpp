@@ -31,7 +31,7 @@ inline ::mechgen::status_of<T> singularity(const Params<T>& p, const std::array<
   const T x = in[3];
   const T q1 = in[0];
   using std::fabs;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   const T k0 = ::mechgen::constant<T>(0.28867513459481287, 0.28867513f);  // (1/6*pow(3, 1/2))
   const T k1 = ::mechgen::constant<T>(0.5773502691896257, 0.57735026f);  // (1/3*pow(3, 1/2))
   // Status: the checks below set these without branching; the end decides once.
@@ -154,7 +154,7 @@ inline ::mechgen::status_of<T> singularity(const SingularityPrepared<T>& prepare
   const T x = in[3];
   const T q1 = in[0];
   using std::fabs;
-  using std::sqrt;
+  using ::mechgen::sqrt;
   // Status: the checks below set these without branching; the end decides once.
   ::mechgen::condition<T> outside = false;   // an argument outside its function's domain: no assembly
   ::mechgen::condition<T> singular = false;  // a divisor zero, or a Jacobian below the conditioning threshold
