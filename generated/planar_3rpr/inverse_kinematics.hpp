@@ -56,18 +56,19 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t15 = t14 * t14;
   const T t16 = t15 * T(3);
   const T t17 = t10 + t16;
-  const T t18 = sqrt(t17);
-  const T t19 = t18 * T(0.5);
-  const T t20 = t7 - t3;
-  const T t21 = t20 + p.R_b;
-  const T t22 = t21 * t21;
-  const T t23 = k3 * t22;
-  const T t24 = t5 - t13;
-  const T t25 = t24 - p.R_b;
-  const T t26 = t25 * t25;
-  const T t27 = t23 + t26;
-  const T t28 = sqrt(t27);
-  const T t29 = t28 * k4;
+  const T t18 = t7 - t3;
+  const T t19 = t18 + p.R_b;
+  const T t20 = t19 * t19;
+  const T t21 = k3 * t20;
+  const T t22 = t5 - t13;
+  const T t23 = t22 - p.R_b;
+  const T t24 = t23 * t23;
+  const T t25 = t21 + t24;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t17, t25);
+  const T t26 = roots0.first;
+  const T t27 = roots0.second;
+  const T t28 = t26 * T(0.5);
+  const T t29 = t27 * k4;
   const T t30 = p.R_b * T(0.5);
   const T t31 = t5 - y;
   const T t32 = t31 - t30;
@@ -78,18 +79,18 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t37 = t36 * t36;
   const T t38 = t33 + t37;
   const T t39 = sqrt(t38);
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t19, t29, t39)))) {
-    out[0] = t19;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t28, t29, t39)))) {
+    out[0] = t28;
     out[1] = t29;
     out[2] = t39;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t17 >= T(0)));
-  outside = ::mechgen::either(outside, !(t27 >= T(0)));
+  outside = ::mechgen::either(outside, !(t25 >= T(0)));
   outside = ::mechgen::either(outside, !(t38 >= T(0)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t29, t39));
-  ::mechgen::store_if_ok(status, out[0], t19);
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t28, t29, t39));
+  ::mechgen::store_if_ok(status, out[0], t28);
   ::mechgen::store_if_ok(status, out[1], t29);
   ::mechgen::store_if_ok(status, out[2], t39);
   return status;
@@ -184,18 +185,19 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T t14 = t13 * t13;
   const T t15 = t14 * T(3);
   const T t16 = t9 + t15;
-  const T t17 = sqrt(t16);
-  const T t18 = t17 * T(0.5);
-  const T t19 = t6 - t2;
-  const T t20 = t19 + prepared0;
-  const T t21 = t20 * t20;
-  const T t22 = k3 * t21;
-  const T t23 = t4 - t12;
-  const T t24 = t23 - prepared0;
-  const T t25 = t24 * t24;
-  const T t26 = t22 + t25;
-  const T t27 = sqrt(t26);
-  const T t28 = t27 * k4;
+  const T t17 = t6 - t2;
+  const T t18 = t17 + prepared0;
+  const T t19 = t18 * t18;
+  const T t20 = k3 * t19;
+  const T t21 = t4 - t12;
+  const T t22 = t21 - prepared0;
+  const T t23 = t22 * t22;
+  const T t24 = t20 + t23;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t16, t24);
+  const T t25 = roots0.first;
+  const T t26 = roots0.second;
+  const T t27 = t25 * T(0.5);
+  const T t28 = t26 * k4;
   const T t29 = t4 - y;
   const T t30 = t29 - prepared3;
   const T t31 = t30 * t30;
@@ -204,18 +206,18 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T t34 = t33 * t33;
   const T t35 = t31 + t34;
   const T t36 = sqrt(t35);
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t18, t28, t36)))) {
-    out[0] = t18;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t27, t28, t36)))) {
+    out[0] = t27;
     out[1] = t28;
     out[2] = t36;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t16 >= T(0)));
-  outside = ::mechgen::either(outside, !(t26 >= T(0)));
+  outside = ::mechgen::either(outside, !(t24 >= T(0)));
   outside = ::mechgen::either(outside, !(t35 >= T(0)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t18, t28, t36));
-  ::mechgen::store_if_ok(status, out[0], t18);
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t27, t28, t36));
+  ::mechgen::store_if_ok(status, out[0], t27);
   ::mechgen::store_if_ok(status, out[1], t28);
   ::mechgen::store_if_ok(status, out[2], t36);
   return status;

@@ -47,22 +47,23 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t12 = t10 + t11;
   const T t13 = t8 + t12;
   const T t14 = t6 * t12;
-  const T t15 = sqrt(t14);
-  const ::mechgen::condition<T> singular_t15 = t15 == T(0);
-  singular = ::mechgen::either(singular, singular_t15);
-  const T t16 = t13 / t15;
-  const T t17 = t16 * T(-0.5);
-  const T t18 = acos(t17);
-  const T t19 = t5 - t18;
-  const T t20 = x - p.d;
-  const T t21 = t20 * t20;
-  const T t22 = t11 + t21;
-  const T t23 = t22 + t8;
-  const T t24 = t22 * t6;
-  const T t25 = sqrt(t24);
-  const ::mechgen::condition<T> singular_t25 = t25 == T(0);
-  singular = ::mechgen::either(singular, singular_t25);
-  const T t26 = t23 / t25;
+  const T t15 = x - p.d;
+  const T t16 = t15 * t15;
+  const T t17 = t11 + t16;
+  const T t18 = t17 + t8;
+  const T t19 = t17 * t6;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t14, t19);
+  const T t20 = roots0.first;
+  const T t21 = roots0.second;
+  const ::mechgen::condition<T> singular_t20 = t20 == T(0);
+  singular = ::mechgen::either(singular, singular_t20);
+  const T t22 = t13 / t20;
+  const T t23 = t22 * T(-0.5);
+  const T t24 = acos(t23);
+  const T t25 = t5 - t24;
+  const ::mechgen::condition<T> singular_t21 = t21 == T(0);
+  singular = ::mechgen::either(singular, singular_t21);
+  const T t26 = t18 / t21;
   const T t27 = t26 * T(-0.5);
   const T t28 = acos(t27);
   const T t29 = p.d - x;
@@ -70,18 +71,18 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t31 = T(2) * t30;
   const T t32 = atan2(t1, t31);
   const T t33 = t28 + t32;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t19, t33), singular)))) {
-    out[0] = t19;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t25, t33), singular)))) {
+    out[0] = t25;
     out[1] = t33;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t14 >= T(0)));
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t17 >= T(-1) && t17 <= T(1)), singular_t15));
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t27 >= T(-1) && t27 <= T(1)), singular_t25));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t19, t33));
-  ::mechgen::store_if_ok(status, out[0], t19);
+  outside = ::mechgen::either(outside, !(t19 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t23 >= T(-1) && t23 <= T(1)), singular_t20));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t27 >= T(-1) && t27 <= T(1)), singular_t21));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t25, t33));
+  ::mechgen::store_if_ok(status, out[0], t25);
   ::mechgen::store_if_ok(status, out[1], t33);
   return status;
 }
@@ -160,22 +161,23 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T t9 = t7 + t8;
   const T t10 = prepared3 + t9;
   const T t11 = prepared2 * t9;
-  const T t12 = sqrt(t11);
-  const ::mechgen::condition<T> singular_t12 = t12 == T(0);
-  singular = ::mechgen::either(singular, singular_t12);
-  const T t13 = t10 / t12;
-  const T t14 = t13 * T(-0.5);
-  const T t15 = acos(t14);
-  const T t16 = t5 - t15;
-  const T t17 = x - prepared1;
-  const T t18 = t17 * t17;
-  const T t19 = t8 + t18;
-  const T t20 = t19 + prepared3;
-  const T t21 = t19 * prepared2;
-  const T t22 = sqrt(t21);
-  const ::mechgen::condition<T> singular_t22 = t22 == T(0);
-  singular = ::mechgen::either(singular, singular_t22);
-  const T t23 = t20 / t22;
+  const T t12 = x - prepared1;
+  const T t13 = t12 * t12;
+  const T t14 = t8 + t13;
+  const T t15 = t14 + prepared3;
+  const T t16 = t14 * prepared2;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t11, t16);
+  const T t17 = roots0.first;
+  const T t18 = roots0.second;
+  const ::mechgen::condition<T> singular_t17 = t17 == T(0);
+  singular = ::mechgen::either(singular, singular_t17);
+  const T t19 = t10 / t17;
+  const T t20 = t19 * T(-0.5);
+  const T t21 = acos(t20);
+  const T t22 = t5 - t21;
+  const ::mechgen::condition<T> singular_t18 = t18 == T(0);
+  singular = ::mechgen::either(singular, singular_t18);
+  const T t23 = t15 / t18;
   const T t24 = t23 * T(-0.5);
   const T t25 = acos(t24);
   const T t26 = prepared1 - x;
@@ -183,18 +185,18 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T t28 = T(2) * t27;
   const T t29 = atan2(t1, t28);
   const T t30 = t25 + t29;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t16, t30), singular)))) {
-    out[0] = t16;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t22, t30), singular)))) {
+    out[0] = t22;
     out[1] = t30;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t11 >= T(0)));
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t14 >= T(-1) && t14 <= T(1)), singular_t12));
-  outside = ::mechgen::either(outside, !(t21 >= T(0)));
-  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(-1) && t24 <= T(1)), singular_t22));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t16, t30));
-  ::mechgen::store_if_ok(status, out[0], t16);
+  outside = ::mechgen::either(outside, !(t16 >= T(0)));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t20 >= T(-1) && t20 <= T(1)), singular_t17));
+  outside = ::mechgen::either(outside, ::mechgen::but_not(!(t24 >= T(-1) && t24 <= T(1)), singular_t18));
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t22, t30));
+  ::mechgen::store_if_ok(status, out[0], t22);
   ::mechgen::store_if_ok(status, out[1], t30);
   return status;
 }

@@ -43,14 +43,15 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  const T t10 = sqrt(t9);
-  const T t11 = z + t10;
-  const T t12 = x - t5;
-  const T t13 = t12 * t12;
-  const T t14 = t13 + t4;
-  const T t15 = t0 - t14;
-  const T t16 = sqrt(t15);
-  const T t17 = z + t16;
+  const T t10 = x - t5;
+  const T t11 = t10 * t10;
+  const T t12 = t11 + t4;
+  const T t13 = t0 - t12;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t9, t13);
+  const T t14 = roots0.first;
+  const T t15 = roots0.second;
+  const T t16 = z + t14;
+  const T t17 = z + t15;
   const T t18 = t1 * k1;
   const T t19 = y - t18;
   const T t20 = t19 * t19;
@@ -59,18 +60,18 @@ inline ::mechgen::status_of<T> inverse_kinematics(const Params<T>& p, const std:
   const T t23 = t0 - t22;
   const T t24 = sqrt(t23);
   const T t25 = z + t24;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t11, t17, t25)))) {
-    out[0] = t11;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t16, t17, t25)))) {
+    out[0] = t16;
     out[1] = t17;
     out[2] = t25;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t9 >= T(0)));
-  outside = ::mechgen::either(outside, !(t15 >= T(0)));
+  outside = ::mechgen::either(outside, !(t13 >= T(0)));
   outside = ::mechgen::either(outside, !(t23 >= T(0)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25));
-  ::mechgen::store_if_ok(status, out[0], t11);
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t16, t17, t25));
+  ::mechgen::store_if_ok(status, out[0], t16);
   ::mechgen::store_if_ok(status, out[1], t17);
   ::mechgen::store_if_ok(status, out[2], t25);
   return status;
@@ -147,14 +148,15 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T t3 = t2 * t2;
   const T t4 = t1 + t3;
   const T t5 = prepared0 - t4;
-  const T t6 = sqrt(t5);
-  const T t7 = z + t6;
-  const T t8 = x - prepared2;
-  const T t9 = t8 * t8;
-  const T t10 = t9 + t1;
-  const T t11 = prepared0 - t10;
-  const T t12 = sqrt(t11);
-  const T t13 = z + t12;
+  const T t6 = x - prepared2;
+  const T t7 = t6 * t6;
+  const T t8 = t7 + t1;
+  const T t9 = prepared0 - t8;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t5, t9);
+  const T t10 = roots0.first;
+  const T t11 = roots0.second;
+  const T t12 = z + t10;
+  const T t13 = z + t11;
   const T t14 = y - prepared3;
   const T t15 = t14 * t14;
   const T t16 = x * x;
@@ -162,18 +164,18 @@ inline ::mechgen::status_of<T> inverse_kinematics(const InverseKinematicsPrepare
   const T t18 = prepared0 - t17;
   const T t19 = sqrt(t18);
   const T t20 = z + t19;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t7, t13, t20)))) {
-    out[0] = t7;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::finite(t12, t13, t20)))) {
+    out[0] = t12;
     out[1] = t13;
     out[2] = t20;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t5 >= T(0)));
-  outside = ::mechgen::either(outside, !(t11 >= T(0)));
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   outside = ::mechgen::either(outside, !(t18 >= T(0)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t7, t13, t20));
-  ::mechgen::store_if_ok(status, out[0], t7);
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t12, t13, t20));
+  ::mechgen::store_if_ok(status, out[0], t12);
   ::mechgen::store_if_ok(status, out[1], t13);
   ::mechgen::store_if_ok(status, out[2], t20);
   return status;

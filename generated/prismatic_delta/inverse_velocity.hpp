@@ -53,20 +53,21 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   const T t12 = x_d * t7;
   const T t13 = t11 + t12;
   const T t14 = t0 - t9;
-  const T t15 = sqrt(t14);
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t15, t10));
-  const T t16 = t13 / t15;
-  const T t17 = z_d - t16;
-  const T t18 = x - t6;
-  const T t19 = t18 * t18;
-  const T t20 = t19 + t5;
-  const T t21 = t1 - t20;
-  const T t22 = x_d * t18;
-  const T t23 = t22 + t11;
-  const T t24 = t0 - t20;
-  const T t25 = sqrt(t24);
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t21));
-  const T t26 = t23 / t25;
+  const T t15 = x - t6;
+  const T t16 = t15 * t15;
+  const T t17 = t16 + t5;
+  const T t18 = t1 - t17;
+  const T t19 = x_d * t15;
+  const T t20 = t19 + t11;
+  const T t21 = t0 - t17;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t14, t21);
+  const T t22 = roots0.first;
+  const T t23 = roots0.second;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t22, t10));
+  const T t24 = t13 / t22;
+  const T t25 = z_d - t24;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t23, t18));
+  const T t26 = t20 / t23;
   const T t27 = z_d - t26;
   const T t28 = t2 * k1;
   const T t29 = y - t28;
@@ -82,18 +83,18 @@ inline ::mechgen::status_of<T> inverse_velocity(const Params<T>& p, const std::a
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t38, t33));
   const T t39 = t36 / t38;
   const T t40 = z_d - t39;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t17, t27, t40), singular)))) {
-    out[0] = t17;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t25, t27, t40), singular)))) {
+    out[0] = t25;
     out[1] = t27;
     out[2] = t40;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t14 >= T(0)));
-  outside = ::mechgen::either(outside, !(t24 >= T(0)));
+  outside = ::mechgen::either(outside, !(t21 >= T(0)));
   outside = ::mechgen::either(outside, !(t37 >= T(0)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t17, t27, t40));
-  ::mechgen::store_if_ok(status, out[0], t17);
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t25, t27, t40));
+  ::mechgen::store_if_ok(status, out[0], t25);
   ::mechgen::store_if_ok(status, out[1], t27);
   ::mechgen::store_if_ok(status, out[2], t40);
   return status;
@@ -180,20 +181,21 @@ inline ::mechgen::status_of<T> inverse_velocity(const InverseVelocityPrepared<T>
   const T t7 = x_d * t2;
   const T t8 = t6 + t7;
   const T t9 = prepared0 - t4;
-  const T t10 = sqrt(t9);
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t10, t5));
-  const T t11 = t8 / t10;
-  const T t12 = z_d - t11;
-  const T t13 = x - prepared3;
-  const T t14 = t13 * t13;
-  const T t15 = t14 + t1;
-  const T t16 = prepared1 - t15;
-  const T t17 = x_d * t13;
-  const T t18 = t17 + t6;
-  const T t19 = prepared0 - t15;
-  const T t20 = sqrt(t19);
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t20, t16));
-  const T t21 = t18 / t20;
+  const T t10 = x - prepared3;
+  const T t11 = t10 * t10;
+  const T t12 = t11 + t1;
+  const T t13 = prepared1 - t12;
+  const T t14 = x_d * t10;
+  const T t15 = t14 + t6;
+  const T t16 = prepared0 - t12;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t9, t16);
+  const T t17 = roots0.first;
+  const T t18 = roots0.second;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t17, t5));
+  const T t19 = t8 / t17;
+  const T t20 = z_d - t19;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t18, t13));
+  const T t21 = t15 / t18;
   const T t22 = z_d - t21;
   const T t23 = y - prepared4;
   const T t24 = t23 * t23;
@@ -208,18 +210,18 @@ inline ::mechgen::status_of<T> inverse_velocity(const InverseVelocityPrepared<T>
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t32, t27));
   const T t33 = t30 / t32;
   const T t34 = z_d - t33;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t12, t22, t34), singular)))) {
-    out[0] = t12;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t20, t22, t34), singular)))) {
+    out[0] = t20;
     out[1] = t22;
     out[2] = t34;
     return ::mechgen::status_ok<T>();
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t9 >= T(0)));
-  outside = ::mechgen::either(outside, !(t19 >= T(0)));
+  outside = ::mechgen::either(outside, !(t16 >= T(0)));
   outside = ::mechgen::either(outside, !(t31 >= T(0)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t12, t22, t34));
-  ::mechgen::store_if_ok(status, out[0], t12);
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t20, t22, t34));
+  ::mechgen::store_if_ok(status, out[0], t20);
   ::mechgen::store_if_ok(status, out[1], t22);
   ::mechgen::store_if_ok(status, out[2], t34);
   return status;

@@ -64,18 +64,19 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t22 = t20 + t21;
   const T t23 = p.l * p.l;
   const T t24 = t23 - t22;
-  const T t25 = sqrt(t24);
-  const T t26 = t11 * t25;
-  const T t27 = t11 * t11;
-  const T t28 = t16 * t16;
-  const T t29 = t27 + t28;
-  const T t30 = t23 - t29;
-  const T t31 = sqrt(t30);
-  const T t32 = t31 * x;
-  const T t33 = t26 - t32;
+  const T t25 = t11 * t11;
+  const T t26 = t16 * t16;
+  const T t27 = t25 + t26;
+  const T t28 = t23 - t27;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t24, t28);
+  const T t29 = roots0.first;
+  const T t30 = roots0.second;
+  const T t31 = t11 * t29;
+  const T t32 = t30 * x;
+  const T t33 = t31 - t32;
   const T t34 = t33 * y_dd;
-  const T t35 = t16 * t25;
-  const T t36 = t31 * t13;
+  const T t35 = t16 * t29;
+  const T t36 = t30 * t13;
   const T t37 = t35 - t36;
   const T t38 = t37 * x_dd;
   const T t39 = t34 - t38;
@@ -86,10 +87,10 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t44 = t10 + x;
   const T t45 = t37 * t44;
   const T t46 = t44 * t44;
-  const T t47 = t28 + t46;
+  const T t47 = t26 + t46;
   const T t48 = t23 - t47;
   const T t49 = sqrt(t48);
-  const T t50 = t31 - t49;
+  const T t50 = t30 - t49;
   const T t51 = t16 * t50;
   const T t52 = t51 * x;
   const T t53 = t13 * t49;
@@ -106,7 +107,7 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t63 = t8 * t62;
   const T t64 = x_dd * t54;
   const T t65 = t49 * x;
-  const T t66 = t25 * t44;
+  const T t66 = t29 * t44;
   const T t67 = t65 - t66;
   const T t68 = t67 * y_dd;
   const T t69 = t64 + t68;
@@ -120,7 +121,7 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t77 = t8 * t76;
   const T t78 = t51 * x_dd;
   const T t79 = t11 * t49;
-  const T t80 = t31 * t44;
+  const T t80 = t30 * t44;
   const T t81 = t79 - t80;
   const T t82 = y_dd * t81;
   const T t83 = t78 + t82;
@@ -132,10 +133,10 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   const T t89 = t23 * T(2);
   const T t90 = t89 - t47;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t49, t90));
-  const T t91 = t89 - t29;
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t31, t91));
+  const T t91 = t89 - t27;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t30, t91));
   const T t92 = t89 - t22;
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t25, t92));
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t29, t92));
   if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t60, t74, t88), singular)))) {
     out[0] = t60;
     out[1] = t74;
@@ -144,7 +145,7 @@ inline ::mechgen::status_of<T> rod_tension(const Params<T>& p, const std::array<
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t24 >= T(0)));
-  outside = ::mechgen::either(outside, !(t30 >= T(0)));
+  outside = ::mechgen::either(outside, !(t28 >= T(0)));
   outside = ::mechgen::either(outside, !(t48 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t60, t74, t88));
   ::mechgen::store_if_ok(status, out[0], t60);
@@ -259,18 +260,19 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   const T t10 = x * x;
   const T t11 = t9 + t10;
   const T t12 = prepared6 - t11;
-  const T t13 = sqrt(t12);
-  const T t14 = t2 * t13;
-  const T t15 = t2 * t2;
-  const T t16 = t5 * t5;
-  const T t17 = t15 + t16;
-  const T t18 = prepared6 - t17;
-  const T t19 = sqrt(t18);
-  const T t20 = t19 * x;
-  const T t21 = t14 - t20;
+  const T t13 = t2 * t2;
+  const T t14 = t5 * t5;
+  const T t15 = t13 + t14;
+  const T t16 = prepared6 - t15;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t12, t16);
+  const T t17 = roots0.first;
+  const T t18 = roots0.second;
+  const T t19 = t2 * t17;
+  const T t20 = t18 * x;
+  const T t21 = t19 - t20;
   const T t22 = t21 * y_dd;
-  const T t23 = t5 * t13;
-  const T t24 = t19 * t3;
+  const T t23 = t5 * t17;
+  const T t24 = t18 * t3;
   const T t25 = t23 - t24;
   const T t26 = t25 * x_dd;
   const T t27 = t22 - t26;
@@ -279,10 +281,10 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   const T t30 = prepared3 + x;
   const T t31 = t25 * t30;
   const T t32 = t30 * t30;
-  const T t33 = t16 + t32;
+  const T t33 = t14 + t32;
   const T t34 = prepared6 - t33;
   const T t35 = sqrt(t34);
-  const T t36 = t19 - t35;
+  const T t36 = t18 - t35;
   const T t37 = t5 * t36;
   const T t38 = t37 * x;
   const T t39 = t3 * t35;
@@ -299,7 +301,7 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   const T t49 = t1 * t48;
   const T t50 = x_dd * t40;
   const T t51 = t35 * x;
-  const T t52 = t13 * t30;
+  const T t52 = t17 * t30;
   const T t53 = t51 - t52;
   const T t54 = t53 * y_dd;
   const T t55 = t50 + t54;
@@ -313,7 +315,7 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   const T t63 = t1 * t62;
   const T t64 = t37 * x_dd;
   const T t65 = t2 * t35;
-  const T t66 = t19 * t30;
+  const T t66 = t18 * t30;
   const T t67 = t65 - t66;
   const T t68 = y_dd * t67;
   const T t69 = t64 + t68;
@@ -324,10 +326,10 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   const T t74 = T(-3) * t73;
   const T t75 = prepared8 - t33;
   singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t35, t75));
-  const T t76 = prepared8 - t17;
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t19, t76));
+  const T t76 = prepared8 - t15;
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t18, t76));
   const T t77 = prepared8 - t11;
-  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t13, t77));
+  singular = ::mechgen::either(singular, ::mechgen::ill_conditioned(t17, t77));
   if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t46, t60, t74), singular)))) {
     out[0] = t46;
     out[1] = t60;
@@ -336,7 +338,7 @@ inline ::mechgen::status_of<T> rod_tension(const RodTensionPrepared<T>& prepared
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t12 >= T(0)));
-  outside = ::mechgen::either(outside, !(t18 >= T(0)));
+  outside = ::mechgen::either(outside, !(t16 >= T(0)));
   outside = ::mechgen::either(outside, !(t34 >= T(0)));
   const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t46, t60, t74));
   ::mechgen::store_if_ok(status, out[0], t46);

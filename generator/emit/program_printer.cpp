@@ -126,11 +126,69 @@ void ProgramPrinter::print_constants(const std::vector<int>& order) {
 }
 
 /// One statement per operation among `ids`, each after the status check it needs.
-void ProgramPrinter::print_operations(const std::vector<int>& ids) {
+/// `ids` reordered so that square roots go in pairs of two that neither depends on the other
+/// (mechgen::sqrt_pair: one instruction for both on x86-64): the first root of a pair, and what
+/// depends on it before the second, move to just after the second. A dependency order still;
+/// the roots and everything else are the same operations on the same operands.
+std::vector<int> ProgramPrinter::pair_square_roots(const std::vector<int>& ids) {
+  std::vector<int> order = ids;
+  std::set<int> paired;
+  for (size_t i = 0; i < order.size(); ++i) {
+    const int first = order[i];
+    if (program_.nodes[first].op != Node::Op::sqrt || paired.count(first)) continue;
+    std::set<int> after_first = {first};  // the first root and what depends on it, up to the second
+    size_t j = i + 1;
+    for (; j < order.size(); ++j) {
+      const Node& n = program_.nodes[order[j]];
+      bool depends = false;
+      for (int a : n.args) depends = depends || after_first.count(a) > 0;
+      if (depends) after_first.insert(order[j]);
+      else if (n.op == Node::Op::sqrt && !paired.count(order[j])) break;
+    }
+    if (j == order.size()) continue;
+    const int second = order[j];
+    std::vector<int> reordered(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(i)), moved;
+    for (size_t k = i; k < j; ++k) (after_first.count(order[k]) ? moved : reordered).push_back(order[k]);
+    reordered.push_back(second);
+    reordered.insert(reordered.end(), moved.begin(), moved.end());
+    reordered.insert(reordered.end(), order.begin() + static_cast<std::ptrdiff_t>(j) + 1, order.end());
+    order = std::move(reordered);
+    paired.insert(first);
+    paired.insert(second);
+    root_partner_[second] = first;
+  }
+  return order;
+}
+
+/// `const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(ta, tb);` and the two roots.
+void ProgramPrinter::print_root_pair(int first, int second) {
+  const Node& a = program_.nodes[first];
+  const Node& b = program_.nodes[second];
+  guard(a, first);
+  guard(b, second);
+  const std::string pair = "roots" + std::to_string(pairs_++);
+  names_[first] = "t" + std::to_string(temporaries_++);
+  names_[second] = "t" + std::to_string(temporaries_++);
+  out_.print("const ::mechgen::root_pair<$T$> $pair$ = ::mechgen::sqrt_pair($a$, $b$);\n"
+             "const $T$ $ta$ = $pair$.first;\n"
+             "const $T$ $tb$ = $pair$.second;\n",
+             {{"T", policy_.scalar}, {"pair", pair}, {"a", names_.at(a.args[0])}, {"b", names_.at(b.args[0])},
+              {"ta", names_[first]}, {"tb", names_[second]}});
+  printed_.insert(first);
+  print_ready_conditions();
+}
+
+void ProgramPrinter::print_operations(const std::vector<int>& given) {
+  const std::vector<int> ids = pair_square_roots(given);
   for (int id : ids) {
     const Node& n = program_.nodes[id];
+    if (printed_.count(id) && n.op == Node::Op::sqrt) continue;  // the first root of a pair, printed with the second
     printed_.insert(id);
     if (n.op == Node::Op::input || n.op == Node::Op::constant) continue;
+    if (const auto partner = root_partner_.find(id); partner != root_partner_.end()) {
+      print_root_pair(partner->second, id);
+      continue;
+    }
     if (n.op == Node::Op::solve) {
       print_solve(n, id, systems_++);
       continue;

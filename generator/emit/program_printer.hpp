@@ -61,6 +61,8 @@ class ProgramPrinter {
   void print_math_declarations(const std::vector<int>& order);
   void print_constants(const std::vector<int>& order);
   void print_operations(const std::vector<int>& ids);
+  std::vector<int> pair_square_roots(const std::vector<int>& ids);
+  void print_root_pair(int first, int second);
   void print_outputs(const std::string& target);
   void print_ending(const std::string& target);
   void flush_conditions();
@@ -103,7 +105,10 @@ class ProgramPrinter {
   bool singular_on_hot_path_ = false;  ///< a `singular` condition is set before the end
   std::vector<std::string> declared_arrays_;
   bool has_parameters_ = false;
-  int constants_ = 0, temporaries_ = 0, systems_ = 0, checks_ = 0;  ///< for the names k0, t0, ...
+  /// Square roots printed as one pair (pair_square_roots): the second root of each pair → the
+  /// first, which is printed with it.
+  std::map<int, int> root_partner_;
+  int constants_ = 0, temporaries_ = 0, systems_ = 0, checks_ = 0, pairs_ = 0;  ///< for k0, t0, roots0, ...
 };
 
 }  // namespace mechgen

@@ -31,7 +31,7 @@ namespace {
 /// program_printer.cpp: the locals, members and arrays of the kernels they print) and
 /// generator/derive/kernels.cpp and dynamics_kernels.cpp (the names of derived inputs and
 /// intermediates: Q1.. of the forward dynamics, fd_...);
-/// the numbered ones (t0, k0, system0, solution0, prepared0, pivot0_ok, lambda1, Q1, Gamma1, fk_c1, fd_g1, ...)
+/// the numbered ones (t0, k0, system0, solution0, prepared0, roots0, pivot0_ok, lambda1, Q1, Gamma1, fk_c1, fd_g1, ...)
 /// are matched by `generated_numbered_name`.
 const std::set<std::string>& generated_names() {
   static const std::set<std::string> names = {
@@ -41,7 +41,7 @@ const std::set<std::string>& generated_names() {
   return names;
 }
 
-/// t<N>, k<N>, system<N>, solution<N>, prepared<N>, pivot<N>_ok, lambda<N>..., Q<N>..., Gamma<N>, fk_...,
+/// t<N>, k<N>, system<N>, solution<N>, prepared<N>, roots<N>, pivot<N>_ok, lambda<N>..., Q<N>..., Gamma<N>, fk_...,
 /// fd_..., delta_..., det_...: the generator's numbered temporaries and derived names.
 bool generated_numbered_name(const std::string& name) {
   auto digits_from = [&](size_t from) {
@@ -49,7 +49,7 @@ bool generated_numbered_name(const std::string& name) {
     while (from < name.size() && is_digit(name[from])) ++from;
     return from;
   };
-  for (const char* prefix : {"t", "k", "system", "solution", "Gamma", "prepared"}) {
+  for (const char* prefix : {"t", "k", "system", "solution", "Gamma", "prepared", "roots"}) {
     const size_t n = std::char_traits<char>::length(prefix);
     if (name.compare(0, n, prefix) == 0 && digits_from(n) == name.size()) return true;
   }

@@ -16,7 +16,7 @@
 #include <limits>
 #include <type_traits>
 
-#if defined(__SSE2__) && !defined(__NO_MATH_ERRNO__)
+#if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -77,6 +77,33 @@ inline float sqrt(float x) noexcept {
   return std::sqrt(x);
 #endif
 }
+
+/// Two square roots of a kernel that neither depends on the other.
+template <typename T>
+struct root_pair {
+  T first, second;
+};
+
+/// The roots of a and b, as sqrt(a) and sqrt(b) (the same bits). On x86-64 one SSE2 sqrtpd /
+/// sqrtps for both: the square-root unit takes a pair of lanes in the time of one, and a
+/// kernel's independent roots (the delta's three legs) are what bounds its throughput.
+/// Elsewhere, and for a SIMD scalar type, two roots.
+template <typename T>
+inline root_pair<T> sqrt_pair(const T& a, const T& b) noexcept {
+  return {sqrt(a), sqrt(b)};
+}
+
+#if defined(__SSE2__)
+inline root_pair<double> sqrt_pair(double a, double b) noexcept {
+  const __m128d roots = _mm_sqrt_pd(_mm_set_pd(b, a));
+  return {_mm_cvtsd_f64(roots), _mm_cvtsd_f64(_mm_unpackhi_pd(roots, roots))};
+}
+
+inline root_pair<float> sqrt_pair(float a, float b) noexcept {
+  const __m128 roots = _mm_sqrt_ps(_mm_set_ps(0.0f, 0.0f, b, a));
+  return {_mm_cvtss_f32(roots), _mm_cvtss_f32(_mm_shuffle_ps(roots, roots, 1))};
+}
+#endif
 
 /// The type of a status condition for the scalar T: what T's comparisons return.
 template <typename T>

@@ -141,7 +141,7 @@ TEST(Loader, ReservedNamesFollowOneRule) {
   for (const char* name : {"and", "or", "not", "nullptr", "constexpr", "NAN", "INFINITY", "HUGE_VAL",
                            "EOF", "NULL", "errno", "assert", "M_PI", "FLT_MAX", "DBL_EPSILON", "_Bool",
                            "_x", "a__b", "mechgen_q", "MECHGEN", "MechGenX", "in", "out", "p", "u",
-                           "delta", "estimate", "solved", "status", "T", "system3", "solution0", "prepared", "prepared4",
+                           "delta", "estimate", "solved", "status", "T", "system3", "solution0", "prepared", "prepared4", "roots1",
                            "pivot2_ok", "t0", "k17", "lambda1", "Q2_left", "fk_x", "fd_G1", "std", "sqrt", "fabs",
                            "I", "restrict", "char8_t"})
     EXPECT_FALSE(mechgen::reserved_name_reason(name).empty()) << name;

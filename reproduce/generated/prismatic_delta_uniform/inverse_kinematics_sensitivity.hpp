@@ -47,14 +47,15 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   const T t7 = t6 * t6;
   const T t8 = t4 + t7;
   const T t9 = t0 - t8;
-  const T t10 = sqrt(t9);
-  const T t11 = z + t10;
-  const T t12 = x - t5;
-  const T t13 = t12 * t12;
-  const T t14 = t13 + t4;
-  const T t15 = t0 - t14;
-  const T t16 = sqrt(t15);
-  const T t17 = z + t16;
+  const T t10 = x - t5;
+  const T t11 = t10 * t10;
+  const T t12 = t11 + t4;
+  const T t13 = t0 - t12;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t9, t13);
+  const T t14 = roots0.first;
+  const T t15 = roots0.second;
+  const T t16 = z + t14;
+  const T t17 = z + t15;
   const T t18 = t1 * k1;
   const T t19 = y - t18;
   const T t20 = t19 * t19;
@@ -67,16 +68,16 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   const T t27 = t3 + t26;
   const T t28 = t1 * k3;
   const T t29 = t27 + t28;
-  singular = ::mechgen::either(singular, t10 == T(0));
-  const T t30 = T(1) / t10;
+  singular = ::mechgen::either(singular, t14 == T(0));
+  const T t30 = T(1) / t14;
   const T t31 = t29 * t30;
   const T t32 = t31 * k4;
   const T t33 = t31 * k0;
   const T t34 = p.l * t30;
   const T t35 = t3 - t26;
   const T t36 = t35 + t28;
-  singular = ::mechgen::either(singular, t16 == T(0));
-  const T t37 = T(1) / t16;
+  singular = ::mechgen::either(singular, t15 == T(0));
+  const T t37 = T(1) / t15;
   const T t38 = t36 * t37;
   const T t39 = t38 * k4;
   const T t40 = t38 * k0;
@@ -87,8 +88,8 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   const T t44 = t43 * k1;
   const T t45 = t43 * k5;
   const T t46 = p.l * t42;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t11, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46), singular)))) {
-    out[0] = t11;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t16, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46), singular)))) {
+    out[0] = t16;
     out[1] = t17;
     out[2] = t25;
     out[3] = t32;
@@ -104,10 +105,10 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const Params<T>& p
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t9 >= T(0)));
-  outside = ::mechgen::either(outside, !(t15 >= T(0)));
+  outside = ::mechgen::either(outside, !(t13 >= T(0)));
   outside = ::mechgen::either(outside, !(t23 >= T(0)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t11, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46));
-  ::mechgen::store_if_ok(status, out[0], t11);
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t16, t17, t25, t32, t33, t34, t39, t40, t41, t44, t45, t46));
+  ::mechgen::store_if_ok(status, out[0], t16);
   ::mechgen::store_if_ok(status, out[1], t17);
   ::mechgen::store_if_ok(status, out[2], t25);
   ::mechgen::store_if_ok(status, out[3], t32);
@@ -206,14 +207,15 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const InverseKinem
   const T t3 = t2 * t2;
   const T t4 = t1 + t3;
   const T t5 = prepared1 - t4;
-  const T t6 = sqrt(t5);
-  const T t7 = z + t6;
-  const T t8 = x - prepared3;
-  const T t9 = t8 * t8;
-  const T t10 = t9 + t1;
-  const T t11 = prepared1 - t10;
-  const T t12 = sqrt(t11);
-  const T t13 = z + t12;
+  const T t6 = x - prepared3;
+  const T t7 = t6 * t6;
+  const T t8 = t7 + t1;
+  const T t9 = prepared1 - t8;
+  const ::mechgen::root_pair<T> roots0 = ::mechgen::sqrt_pair(t5, t9);
+  const T t10 = roots0.first;
+  const T t11 = roots0.second;
+  const T t12 = z + t10;
+  const T t13 = z + t11;
   const T t14 = y - prepared4;
   const T t15 = t14 * t14;
   const T t16 = x * x;
@@ -224,16 +226,16 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const InverseKinem
   const T t21 = k0 * x;
   const T t22 = t0 + t21;
   const T t23 = t22 + prepared5;
-  singular = ::mechgen::either(singular, t6 == T(0));
-  const T t24 = T(1) / t6;
+  singular = ::mechgen::either(singular, t10 == T(0));
+  const T t24 = T(1) / t10;
   const T t25 = t23 * t24;
   const T t26 = t25 * k1;
   const T t27 = t25 * k2;
   const T t28 = prepared0 * t24;
   const T t29 = t0 - t21;
   const T t30 = t29 + prepared5;
-  singular = ::mechgen::either(singular, t12 == T(0));
-  const T t31 = T(1) / t12;
+  singular = ::mechgen::either(singular, t11 == T(0));
+  const T t31 = T(1) / t11;
   const T t32 = t30 * t31;
   const T t33 = t32 * k1;
   const T t34 = t32 * k2;
@@ -244,8 +246,8 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const InverseKinem
   const T t38 = t37 * k3;
   const T t39 = t37 * k4;
   const T t40 = prepared0 * t36;
-  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t7, t13, t20, t26, t27, t28, t33, t34, t35, t38, t39, t40), singular)))) {
-    out[0] = t7;
+  if (MECHGEN_LIKELY(::mechgen::all(::mechgen::but_not(::mechgen::finite(t12, t13, t20, t26, t27, t28, t33, t34, t35, t38, t39, t40), singular)))) {
+    out[0] = t12;
     out[1] = t13;
     out[2] = t20;
     out[3] = t26;
@@ -261,10 +263,10 @@ inline ::mechgen::status_of<T> inverse_kinematics_sensitivity(const InverseKinem
   }
   // not ok: the domain checks left off the hot path (their NaN reached the results)
   outside = ::mechgen::either(outside, !(t5 >= T(0)));
-  outside = ::mechgen::either(outside, !(t11 >= T(0)));
+  outside = ::mechgen::either(outside, !(t9 >= T(0)));
   outside = ::mechgen::either(outside, !(t18 >= T(0)));
-  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t7, t13, t20, t26, t27, t28, t33, t34, t35, t38, t39, t40));
-  ::mechgen::store_if_ok(status, out[0], t7);
+  const ::mechgen::status_of<T> status = ::mechgen::decide(outside, singular, ::mechgen::finite(t12, t13, t20, t26, t27, t28, t33, t34, t35, t38, t39, t40));
+  ::mechgen::store_if_ok(status, out[0], t12);
   ::mechgen::store_if_ok(status, out[1], t13);
   ::mechgen::store_if_ok(status, out[2], t20);
   ::mechgen::store_if_ok(status, out[3], t26);
