@@ -53,6 +53,27 @@ int store(int status, const std::array<T, N>& a, T* values) noexcept {
   return status;
 }
 
+template <typename P, typename T, std::size_t... I>
+P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
+  return P{{values[I]...}};
+}
+
+template <typename P, typename T, std::size_t... I>
+void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = p[I]), ...);
+}
+
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  if (status == 0) ((values[I] = a[I]), ...);
+  return status;
+}
+
 }  // namespace
 
 extern "C" int mechgen_capaman_closure_d(const double* param, const double* in, double* out) {
@@ -87,13 +108,15 @@ extern "C" size_t mechgen_capaman_closure_batch_d(const double* param, size_t n,
 extern "C" int mechgen_capaman_closure_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 6>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<6>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_closure_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::closure(mechgen::capaman::ClosurePrepared<double>{load<double, 6>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::closure(load_prepared_each<mechgen::capaman::ClosurePrepared<double>>(prepared, std::make_index_sequence<6>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_closure_f(const float* param, const float* in, float* out) {
@@ -128,13 +151,15 @@ extern "C" size_t mechgen_capaman_closure_batch_f(const float* param, size_t n, 
 extern "C" int mechgen_capaman_closure_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 6>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<6>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_closure_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::closure(mechgen::capaman::ClosurePrepared<float>{load<float, 6>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::closure(load_prepared_each<mechgen::capaman::ClosurePrepared<float>>(prepared, std::make_index_sequence<6>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_jacobians_d(const double* param, const double* in, double* out) {
@@ -169,13 +194,15 @@ extern "C" size_t mechgen_capaman_jacobians_batch_d(const double* param, size_t 
 extern "C" int mechgen_capaman_jacobians_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 108> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::jacobians(mechgen::capaman::JacobiansPrepared<double>{load<double, 2>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::jacobians(load_prepared_each<mechgen::capaman::JacobiansPrepared<double>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<108>{});
 }
 
 extern "C" int mechgen_capaman_jacobians_f(const float* param, const float* in, float* out) {
@@ -210,13 +237,15 @@ extern "C" size_t mechgen_capaman_jacobians_batch_f(const float* param, size_t n
 extern "C" int mechgen_capaman_jacobians_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 108> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::jacobians(mechgen::capaman::JacobiansPrepared<float>{load<float, 2>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::jacobians(load_prepared_each<mechgen::capaman::JacobiansPrepared<float>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<108>{});
 }
 
 extern "C" int mechgen_capaman_singularity_d(const double* param, const double* in, double* out) {
@@ -251,13 +280,15 @@ extern "C" size_t mechgen_capaman_singularity_batch_d(const double* param, size_
 extern "C" int mechgen_capaman_singularity_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_singularity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::singularity(mechgen::capaman::SingularityPrepared<double>{load<double, 2>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::singularity(load_prepared_each<mechgen::capaman::SingularityPrepared<double>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_capaman_singularity_f(const float* param, const float* in, float* out) {
@@ -292,13 +323,15 @@ extern "C" size_t mechgen_capaman_singularity_batch_f(const float* param, size_t
 extern "C" int mechgen_capaman_singularity_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_singularity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::singularity(mechgen::capaman::SingularityPrepared<float>{load<float, 2>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::singularity(load_prepared_each<mechgen::capaman::SingularityPrepared<float>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_d(const double* param, const double* in, double* out) {
@@ -331,21 +364,24 @@ extern "C" int mechgen_capaman_forward_kinematics_warm_d(const double* param, co
 extern "C" int mechgen_capaman_forward_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 17>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<17>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_kinematics(mechgen::capaman::ForwardKinematicsPrepared<double>{load<double, 17>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_kinematics(load_prepared_each<mechgen::capaman::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<17>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::forward_kinematics(mechgen::capaman::ForwardKinematicsPrepared<double>{load<double, 17>(prepared)}, load<double, 3>(in), load<double, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::forward_kinematics(load_prepared_each<mechgen::capaman::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<17>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_f(const float* param, const float* in, float* out) {
@@ -378,21 +414,24 @@ extern "C" int mechgen_capaman_forward_kinematics_warm_f(const float* param, con
 extern "C" int mechgen_capaman_forward_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 17>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<17>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_kinematics(mechgen::capaman::ForwardKinematicsPrepared<float>{load<float, 17>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_kinematics(load_prepared_each<mechgen::capaman::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<17>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::forward_kinematics(mechgen::capaman::ForwardKinematicsPrepared<float>{load<float, 17>(prepared)}, load<float, 3>(in), load<float, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::forward_kinematics(load_prepared_each<mechgen::capaman::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<17>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -417,13 +456,15 @@ extern "C" size_t mechgen_capaman_forward_velocity_batch_d(const double* param, 
 extern "C" int mechgen_capaman_forward_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_velocity(mechgen::capaman::ForwardVelocityPrepared<double>{load<double, 3>(prepared)}, load<double, 15>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_velocity(load_prepared_each<mechgen::capaman::ForwardVelocityPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<15>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_forward_velocity_f(const float* param, const float* in, float* out) {
@@ -448,13 +489,15 @@ extern "C" size_t mechgen_capaman_forward_velocity_batch_f(const float* param, s
 extern "C" int mechgen_capaman_forward_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_velocity(mechgen::capaman::ForwardVelocityPrepared<float>{load<float, 3>(prepared)}, load<float, 15>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_velocity(load_prepared_each<mechgen::capaman::ForwardVelocityPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<15>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -479,13 +522,15 @@ extern "C" size_t mechgen_capaman_forward_acceleration_batch_d(const double* par
 extern "C" int mechgen_capaman_forward_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_acceleration(mechgen::capaman::ForwardAccelerationPrepared<double>{load<double, 3>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_acceleration(load_prepared_each<mechgen::capaman::ForwardAccelerationPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_forward_acceleration_f(const float* param, const float* in, float* out) {
@@ -510,13 +555,15 @@ extern "C" size_t mechgen_capaman_forward_acceleration_batch_f(const float* para
 extern "C" int mechgen_capaman_forward_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_acceleration(mechgen::capaman::ForwardAccelerationPrepared<float>{load<float, 3>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_acceleration(load_prepared_each<mechgen::capaman::ForwardAccelerationPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -541,13 +588,15 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_batch_d(const double* param, 
 extern "C" int mechgen_capaman_inverse_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(mechgen::capaman::InverseDynamicsPrepared<double>{load<double, 13>(prepared)}, load<double, 36>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics(load_prepared_each<mechgen::capaman::InverseDynamicsPrepared<double>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<36>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_f(const float* param, const float* in, float* out) {
@@ -572,13 +621,15 @@ extern "C" size_t mechgen_capaman_inverse_dynamics_batch_f(const float* param, s
 extern "C" int mechgen_capaman_inverse_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics(mechgen::capaman::InverseDynamicsPrepared<float>{load<float, 13>(prepared)}, load<float, 36>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics(load_prepared_each<mechgen::capaman::InverseDynamicsPrepared<float>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<36>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -611,21 +662,24 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_d(const double* param
 extern "C" int mechgen_capaman_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 30>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<30>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(mechgen::capaman::InverseDynamicsJointPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics_joint(load_prepared_each<mechgen::capaman::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<18>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::inverse_dynamics_joint(mechgen::capaman::InverseDynamicsJointPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), load<double, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(load_prepared_each<mechgen::capaman::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<18>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -658,21 +712,24 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_warm_f(const float* param,
 extern "C" int mechgen_capaman_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 30>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<30>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(mechgen::capaman::InverseDynamicsJointPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics_joint(load_prepared_each<mechgen::capaman::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<18>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::inverse_dynamics_joint(mechgen::capaman::InverseDynamicsJointPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), load<float, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint(load_prepared_each<mechgen::capaman::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<18>{});
 }
 
 extern "C" int mechgen_capaman_mass_matrix_d(const double* param, const double* in, double* out) {
@@ -697,13 +754,15 @@ extern "C" size_t mechgen_capaman_mass_matrix_batch_d(const double* param, size_
 extern "C" int mechgen_capaman_mass_matrix_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::mass_matrix(mechgen::capaman::MassMatrixPrepared<double>{load<double, 9>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::mass_matrix(load_prepared_each<mechgen::capaman::MassMatrixPrepared<double>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_mass_matrix_f(const float* param, const float* in, float* out) {
@@ -728,13 +787,15 @@ extern "C" size_t mechgen_capaman_mass_matrix_batch_f(const float* param, size_t
 extern "C" int mechgen_capaman_mass_matrix_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::mass_matrix(mechgen::capaman::MassMatrixPrepared<float>{load<float, 9>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::mass_matrix(load_prepared_each<mechgen::capaman::MassMatrixPrepared<float>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -759,13 +820,15 @@ extern "C" size_t mechgen_capaman_forward_dynamics_batch_d(const double* param, 
 extern "C" int mechgen_capaman_forward_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_dynamics(mechgen::capaman::ForwardDynamicsPrepared<double>{load<double, 13>(prepared)}, load<double, 27>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_dynamics(load_prepared_each<mechgen::capaman::ForwardDynamicsPrepared<double>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<27>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_f(const float* param, const float* in, float* out) {
@@ -790,13 +853,15 @@ extern "C" size_t mechgen_capaman_forward_dynamics_batch_f(const float* param, s
 extern "C" int mechgen_capaman_forward_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_dynamics(mechgen::capaman::ForwardDynamicsPrepared<float>{load<float, 13>(prepared)}, load<float, 27>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_dynamics(load_prepared_each<mechgen::capaman::ForwardDynamicsPrepared<float>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<27>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -829,21 +894,24 @@ extern "C" int mechgen_capaman_forward_dynamics_joint_warm_d(const double* param
 extern "C" int mechgen_capaman_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 30>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<30>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(mechgen::capaman::ForwardDynamicsJointPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_dynamics_joint(load_prepared_each<mechgen::capaman::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::forward_dynamics_joint(mechgen::capaman::ForwardDynamicsJointPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), load<double, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(load_prepared_each<mechgen::capaman::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -876,21 +944,24 @@ extern "C" int mechgen_capaman_forward_dynamics_joint_warm_f(const float* param,
 extern "C" int mechgen_capaman_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 30>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<30>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(mechgen::capaman::ForwardDynamicsJointPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_dynamics_joint(load_prepared_each<mechgen::capaman::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_capaman_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::forward_dynamics_joint(mechgen::capaman::ForwardDynamicsJointPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), load<float, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::forward_dynamics_joint(load_prepared_each<mechgen::capaman::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_capaman_static_forces_d(const double* param, const double* in, double* out) {
@@ -915,13 +986,15 @@ extern "C" size_t mechgen_capaman_static_forces_batch_d(const double* param, siz
 extern "C" int mechgen_capaman_static_forces_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::static_forces(mechgen::capaman::StaticForcesPrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::static_forces(load_prepared_each<mechgen::capaman::StaticForcesPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_capaman_static_forces_f(const float* param, const float* in, float* out) {
@@ -946,13 +1019,15 @@ extern "C" size_t mechgen_capaman_static_forces_batch_f(const float* param, size
 extern "C" int mechgen_capaman_static_forces_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::static_forces(mechgen::capaman::StaticForcesPrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::static_forces(load_prepared_each<mechgen::capaman::StaticForcesPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_capaman_energy_d(const double* param, const double* in, double* out) {
@@ -987,13 +1062,15 @@ extern "C" size_t mechgen_capaman_energy_batch_d(const double* param, size_t n, 
 extern "C" int mechgen_capaman_energy_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_energy_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::energy(mechgen::capaman::EnergyPrepared<double>{load<double, 8>(prepared)}, load<double, 24>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::energy(load_prepared_each<mechgen::capaman::EnergyPrepared<double>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<24>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_capaman_energy_f(const float* param, const float* in, float* out) {
@@ -1028,13 +1105,15 @@ extern "C" size_t mechgen_capaman_energy_batch_f(const float* param, size_t n, c
 extern "C" int mechgen_capaman_energy_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_energy_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::energy(mechgen::capaman::EnergyPrepared<float>{load<float, 8>(prepared)}, load<float, 24>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::energy(load_prepared_each<mechgen::capaman::EnergyPrepared<float>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<24>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_capaman_power_d(const double* param, const double* in, double* out) {
@@ -1059,13 +1138,15 @@ extern "C" size_t mechgen_capaman_power_batch_d(const double* param, size_t n, c
 extern "C" int mechgen_capaman_power_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_power_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::power(mechgen::capaman::PowerPrepared<double>{load<double, 13>(prepared)}, load<double, 36>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::power(load_prepared_each<mechgen::capaman::PowerPrepared<double>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<36>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_capaman_power_f(const float* param, const float* in, float* out) {
@@ -1090,13 +1171,15 @@ extern "C" size_t mechgen_capaman_power_batch_f(const float* param, size_t n, co
 extern "C" int mechgen_capaman_power_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_power_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::power(mechgen::capaman::PowerPrepared<float>{load<float, 13>(prepared)}, load<float, 36>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::power(load_prepared_each<mechgen::capaman::PowerPrepared<float>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<36>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
@@ -1129,21 +1212,24 @@ extern "C" int mechgen_capaman_forward_kinematics_sensitivity_warm_d(const doubl
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::ForwardKinematicsSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 19>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<19>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_kinematics_sensitivity(mechgen::capaman::ForwardKinematicsSensitivityPrepared<double>{load<double, 19>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_kinematics_sensitivity(load_prepared_each<mechgen::capaman::ForwardKinematicsSensitivityPrepared<double>>(prepared, std::make_index_sequence<19>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<36>{});
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::forward_kinematics_sensitivity(mechgen::capaman::ForwardKinematicsSensitivityPrepared<double>{load<double, 19>(prepared)}, load<double, 3>(in), load<double, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::forward_kinematics_sensitivity(load_prepared_each<mechgen::capaman::ForwardKinematicsSensitivityPrepared<double>>(prepared, std::make_index_sequence<19>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<36>{});
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
@@ -1176,21 +1262,24 @@ extern "C" int mechgen_capaman_forward_kinematics_sensitivity_warm_f(const float
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::ForwardKinematicsSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 19>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<19>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::forward_kinematics_sensitivity(mechgen::capaman::ForwardKinematicsSensitivityPrepared<float>{load<float, 19>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::forward_kinematics_sensitivity(load_prepared_each<mechgen::capaman::ForwardKinematicsSensitivityPrepared<float>>(prepared, std::make_index_sequence<19>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<36>{});
 }
 
 extern "C" int mechgen_capaman_forward_kinematics_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::forward_kinematics_sensitivity(mechgen::capaman::ForwardKinematicsSensitivityPrepared<float>{load<float, 19>(prepared)}, load<float, 3>(in), load<float, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::forward_kinematics_sensitivity(load_prepared_each<mechgen::capaman::ForwardKinematicsSensitivityPrepared<float>>(prepared, std::make_index_sequence<19>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<36>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_d(const double* param, const double* in, double* out) {
@@ -1223,21 +1312,24 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_warm_d(const d
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepare_d(const double* param, double* prepared) {
   mechgen::capaman::InverseDynamicsJointSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics_joint_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 30>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<30>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 90> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(mechgen::capaman::InverseDynamicsJointSensitivityPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics_joint_sensitivity(load_prepared_each<mechgen::capaman::InverseDynamicsJointSensitivityPrepared<double>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<90>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 90> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::inverse_dynamics_joint_sensitivity(mechgen::capaman::InverseDynamicsJointSensitivityPrepared<double>{load<double, 30>(prepared)}, load<double, 9>(in), load<double, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(load_prepared_each<mechgen::capaman::InverseDynamicsJointSensitivityPrepared<double>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<90>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_f(const float* param, const float* in, float* out) {
@@ -1270,21 +1362,24 @@ extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_warm_f(const f
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepare_f(const float* param, float* prepared) {
   mechgen::capaman::InverseDynamicsJointSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::capaman::prepare_inverse_dynamics_joint_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 30>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<30>{});
+  return status;
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 90> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(mechgen::capaman::InverseDynamicsJointSensitivityPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::capaman::inverse_dynamics_joint_sensitivity(load_prepared_each<mechgen::capaman::InverseDynamicsJointSensitivityPrepared<float>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<90>{});
 }
 
 extern "C" int mechgen_capaman_inverse_dynamics_joint_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 90> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::capaman::inverse_dynamics_joint_sensitivity(mechgen::capaman::InverseDynamicsJointSensitivityPrepared<float>{load<float, 30>(prepared)}, load<float, 9>(in), load<float, 9>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::capaman::inverse_dynamics_joint_sensitivity(load_prepared_each<mechgen::capaman::InverseDynamicsJointSensitivityPrepared<float>>(prepared, std::make_index_sequence<30>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<9>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<90>{});
 }
 
 namespace {

@@ -59,6 +59,27 @@ int store(int status, const std::array<T, N>& a, T* values) noexcept {
   return status;
 }
 
+template <typename P, typename T, std::size_t... I>
+P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
+  return P{{values[I]...}};
+}
+
+template <typename P, typename T, std::size_t... I>
+void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = p[I]), ...);
+}
+
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  if (status == 0) ((values[I] = a[I]), ...);
+  return status;
+}
+
 }  // namespace
 
 extern "C" int mechgen_gough_stewart_closure_d(const double* param, const double* in, double* out) {
@@ -93,13 +114,15 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_d(const double* param, siz
 extern "C" int mechgen_gough_stewart_closure_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_closure_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::closure(mechgen::gough_stewart::ClosurePrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::closure(load_prepared_each<mechgen::gough_stewart::ClosurePrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_closure_f(const float* param, const float* in, float* out) {
@@ -134,13 +157,15 @@ extern "C" size_t mechgen_gough_stewart_closure_batch_f(const float* param, size
 extern "C" int mechgen_gough_stewart_closure_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_closure_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::closure(mechgen::gough_stewart::ClosurePrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::closure(load_prepared_each<mechgen::gough_stewart::ClosurePrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_d(const double* param, const double* in, double* out) {
@@ -175,13 +200,15 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_d(const double* param, s
 extern "C" int mechgen_gough_stewart_jacobians_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 72> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::jacobians(mechgen::gough_stewart::JacobiansPrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::jacobians(load_prepared_each<mechgen::gough_stewart::JacobiansPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<72>{});
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_f(const float* param, const float* in, float* out) {
@@ -216,13 +243,15 @@ extern "C" size_t mechgen_gough_stewart_jacobians_batch_f(const float* param, si
 extern "C" int mechgen_gough_stewart_jacobians_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 72> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::jacobians(mechgen::gough_stewart::JacobiansPrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::jacobians(load_prepared_each<mechgen::gough_stewart::JacobiansPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<72>{});
 }
 
 extern "C" int mechgen_gough_stewart_singularity_d(const double* param, const double* in, double* out) {
@@ -257,13 +286,15 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_d(const double* param,
 extern "C" int mechgen_gough_stewart_singularity_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_singularity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::singularity(mechgen::gough_stewart::SingularityPrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::singularity(load_prepared_each<mechgen::gough_stewart::SingularityPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_gough_stewart_singularity_f(const float* param, const float* in, float* out) {
@@ -298,13 +329,15 @@ extern "C" size_t mechgen_gough_stewart_singularity_batch_f(const float* param, 
 extern "C" int mechgen_gough_stewart_singularity_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_singularity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::singularity(mechgen::gough_stewart::SingularityPrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::singularity(load_prepared_each<mechgen::gough_stewart::SingularityPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -339,13 +372,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_d(const double*
 extern "C" int mechgen_gough_stewart_inverse_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(mechgen::gough_stewart::InverseKinematicsPrepared<double>{load<double, 7>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_kinematics(load_prepared_each<mechgen::gough_stewart::InverseKinematicsPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_f(const float* param, const float* in, float* out) {
@@ -380,13 +415,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_kinematics_batch_f(const float* 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_kinematics(mechgen::gough_stewart::InverseKinematicsPrepared<float>{load<float, 7>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_kinematics(load_prepared_each<mechgen::gough_stewart::InverseKinematicsPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_d(const double* param, const double* in, double* out) {
@@ -419,21 +456,24 @@ extern "C" int mechgen_gough_stewart_forward_kinematics_warm_d(const double* par
 extern "C" int mechgen_gough_stewart_forward_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(mechgen::gough_stewart::ForwardKinematicsPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_kinematics(load_prepared_each<mechgen::gough_stewart::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::gough_stewart::forward_kinematics(mechgen::gough_stewart::ForwardKinematicsPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), load<double, 6>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(load_prepared_each<mechgen::gough_stewart::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<6>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_f(const float* param, const float* in, float* out) {
@@ -466,21 +506,24 @@ extern "C" int mechgen_gough_stewart_forward_kinematics_warm_f(const float* para
 extern "C" int mechgen_gough_stewart_forward_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(mechgen::gough_stewart::ForwardKinematicsPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_kinematics(load_prepared_each<mechgen::gough_stewart::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::gough_stewart::forward_kinematics(mechgen::gough_stewart::ForwardKinematicsPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), load<float, 6>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_kinematics(load_prepared_each<mechgen::gough_stewart::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<6>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_d(const double* param, const double* in, double* out) {
@@ -505,13 +548,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_d(const double* p
 extern "C" int mechgen_gough_stewart_inverse_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(mechgen::gough_stewart::InverseVelocityPrepared<double>{load<double, 7>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_velocity(load_prepared_each<mechgen::gough_stewart::InverseVelocityPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_f(const float* param, const float* in, float* out) {
@@ -536,13 +581,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_velocity_batch_f(const float* pa
 extern "C" int mechgen_gough_stewart_inverse_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_velocity(mechgen::gough_stewart::InverseVelocityPrepared<float>{load<float, 7>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_velocity(load_prepared_each<mechgen::gough_stewart::InverseVelocityPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -567,13 +614,15 @@ extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_d(const double* p
 extern "C" int mechgen_gough_stewart_forward_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(mechgen::gough_stewart::ForwardVelocityPrepared<double>{load<double, 7>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_velocity(load_prepared_each<mechgen::gough_stewart::ForwardVelocityPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_f(const float* param, const float* in, float* out) {
@@ -598,13 +647,15 @@ extern "C" size_t mechgen_gough_stewart_forward_velocity_batch_f(const float* pa
 extern "C" int mechgen_gough_stewart_forward_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_velocity(mechgen::gough_stewart::ForwardVelocityPrepared<float>{load<float, 7>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_velocity(load_prepared_each<mechgen::gough_stewart::ForwardVelocityPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -629,13 +680,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_d(const doubl
 extern "C" int mechgen_gough_stewart_inverse_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(mechgen::gough_stewart::InverseAccelerationPrepared<double>{load<double, 8>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_acceleration(load_prepared_each<mechgen::gough_stewart::InverseAccelerationPrepared<double>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_f(const float* param, const float* in, float* out) {
@@ -660,13 +713,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_acceleration_batch_f(const float
 extern "C" int mechgen_gough_stewart_inverse_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_acceleration(mechgen::gough_stewart::InverseAccelerationPrepared<float>{load<float, 8>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_acceleration(load_prepared_each<mechgen::gough_stewart::InverseAccelerationPrepared<float>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -691,13 +746,15 @@ extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_d(const doubl
 extern "C" int mechgen_gough_stewart_forward_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(mechgen::gough_stewart::ForwardAccelerationPrepared<double>{load<double, 8>(prepared)}, load<double, 24>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_acceleration(load_prepared_each<mechgen::gough_stewart::ForwardAccelerationPrepared<double>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<24>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_f(const float* param, const float* in, float* out) {
@@ -722,13 +779,15 @@ extern "C" size_t mechgen_gough_stewart_forward_acceleration_batch_f(const float
 extern "C" int mechgen_gough_stewart_forward_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_acceleration(mechgen::gough_stewart::ForwardAccelerationPrepared<float>{load<float, 8>(prepared)}, load<float, 24>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_acceleration(load_prepared_each<mechgen::gough_stewart::ForwardAccelerationPrepared<float>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<24>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -753,13 +812,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_d(const double* p
 extern "C" int mechgen_gough_stewart_inverse_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(mechgen::gough_stewart::InverseDynamicsPrepared<double>{load<double, 14>(prepared)}, load<double, 36>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_dynamics(load_prepared_each<mechgen::gough_stewart::InverseDynamicsPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<36>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_f(const float* param, const float* in, float* out) {
@@ -784,13 +845,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_batch_f(const float* pa
 extern "C" int mechgen_gough_stewart_inverse_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics(mechgen::gough_stewart::InverseDynamicsPrepared<float>{load<float, 14>(prepared)}, load<float, 36>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_dynamics(load_prepared_each<mechgen::gough_stewart::InverseDynamicsPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<36>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -815,13 +878,15 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_task_batch_d(const doub
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics_task(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(mechgen::gough_stewart::InverseDynamicsTaskPrepared<double>{load<double, 14>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_dynamics_task(load_prepared_each<mechgen::gough_stewart::InverseDynamicsTaskPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
@@ -846,12 +911,14 @@ extern "C" size_t mechgen_gough_stewart_inverse_dynamics_task_batch_f(const floa
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics_task(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_task(mechgen::gough_stewart::InverseDynamicsTaskPrepared<float>{load<float, 14>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_dynamics_task(load_prepared_each<mechgen::gough_stewart::InverseDynamicsTaskPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 

@@ -43,6 +43,27 @@ int store(int status, const std::array<T, N>& a, T* values) noexcept {
   return status;
 }
 
+template <typename P, typename T, std::size_t... I>
+P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
+  return P{{values[I]...}};
+}
+
+template <typename P, typename T, std::size_t... I>
+void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = p[I]), ...);
+}
+
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  if (status == 0) ((values[I] = a[I]), ...);
+  return status;
+}
+
 }  // namespace
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -75,21 +96,24 @@ extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_warm_d(const double*
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 28>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<28>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(mechgen::gough_stewart::InverseDynamicsJointPrepared<double>{load<double, 28>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_dynamics_joint(load_prepared_each<mechgen::gough_stewart::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<28>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<24>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::gough_stewart::inverse_dynamics_joint(mechgen::gough_stewart::InverseDynamicsJointPrepared<double>{load<double, 28>(prepared)}, load<double, 18>(in), load<double, 6>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(load_prepared_each<mechgen::gough_stewart::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<28>{}), load_prepared_row(in, std::make_index_sequence<18>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<6>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<24>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -122,21 +146,24 @@ extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_warm_f(const float* 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 28>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<28>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(mechgen::gough_stewart::InverseDynamicsJointPrepared<float>{load<float, 28>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::inverse_dynamics_joint(load_prepared_each<mechgen::gough_stewart::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<28>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<24>{});
 }
 
 extern "C" int mechgen_gough_stewart_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::gough_stewart::inverse_dynamics_joint(mechgen::gough_stewart::InverseDynamicsJointPrepared<float>{load<float, 28>(prepared)}, load<float, 18>(in), load<float, 6>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::gough_stewart::inverse_dynamics_joint(load_prepared_each<mechgen::gough_stewart::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<28>{}), load_prepared_row(in, std::make_index_sequence<18>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<6>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<24>{});
 }
 
 extern "C" int mechgen_gough_stewart_mass_matrix_d(const double* param, const double* in, double* out) {
@@ -161,13 +188,15 @@ extern "C" size_t mechgen_gough_stewart_mass_matrix_batch_d(const double* param,
 extern "C" int mechgen_gough_stewart_mass_matrix_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 36> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::mass_matrix(mechgen::gough_stewart::MassMatrixPrepared<double>{load<double, 12>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::mass_matrix(load_prepared_each<mechgen::gough_stewart::MassMatrixPrepared<double>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<36>{});
 }
 
 extern "C" int mechgen_gough_stewart_mass_matrix_f(const float* param, const float* in, float* out) {
@@ -192,13 +221,15 @@ extern "C" size_t mechgen_gough_stewart_mass_matrix_batch_f(const float* param, 
 extern "C" int mechgen_gough_stewart_mass_matrix_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 36> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::mass_matrix(mechgen::gough_stewart::MassMatrixPrepared<float>{load<float, 12>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::mass_matrix(load_prepared_each<mechgen::gough_stewart::MassMatrixPrepared<float>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<36>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -223,13 +254,15 @@ extern "C" size_t mechgen_gough_stewart_forward_dynamics_batch_d(const double* p
 extern "C" int mechgen_gough_stewart_forward_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 15>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<15>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(mechgen::gough_stewart::ForwardDynamicsPrepared<double>{load<double, 15>(prepared)}, load<double, 30>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_dynamics(load_prepared_each<mechgen::gough_stewart::ForwardDynamicsPrepared<double>>(prepared, std::make_index_sequence<15>{}), load_prepared_row(in, std::make_index_sequence<30>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_f(const float* param, const float* in, float* out) {
@@ -254,12 +287,14 @@ extern "C" size_t mechgen_gough_stewart_forward_dynamics_batch_f(const float* pa
 extern "C" int mechgen_gough_stewart_forward_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 15>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<15>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics(mechgen::gough_stewart::ForwardDynamicsPrepared<float>{load<float, 15>(prepared)}, load<float, 30>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_dynamics(load_prepared_each<mechgen::gough_stewart::ForwardDynamicsPrepared<float>>(prepared, std::make_index_sequence<15>{}), load_prepared_row(in, std::make_index_sequence<30>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 

@@ -53,6 +53,27 @@ int store(int status, const std::array<T, N>& a, T* values) noexcept {
   return status;
 }
 
+template <typename P, typename T, std::size_t... I>
+P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
+  return P{{values[I]...}};
+}
+
+template <typename P, typename T, std::size_t... I>
+void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = p[I]), ...);
+}
+
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  if (status == 0) ((values[I] = a[I]), ...);
+  return status;
+}
+
 }  // namespace
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -85,21 +106,24 @@ extern "C" int mechgen_gough_stewart_forward_dynamics_joint_warm_d(const double*
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 29>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<29>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(mechgen::gough_stewart::ForwardDynamicsJointPrepared<double>{load<double, 29>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_dynamics_joint(load_prepared_each<mechgen::gough_stewart::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<29>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::gough_stewart::forward_dynamics_joint(mechgen::gough_stewart::ForwardDynamicsJointPrepared<double>{load<double, 29>(prepared)}, load<double, 18>(in), load<double, 6>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(load_prepared_each<mechgen::gough_stewart::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<29>{}), load_prepared_row(in, std::make_index_sequence<18>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<6>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -132,21 +156,24 @@ extern "C" int mechgen_gough_stewart_forward_dynamics_joint_warm_f(const float* 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 29>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<29>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(mechgen::gough_stewart::ForwardDynamicsJointPrepared<float>{load<float, 29>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::forward_dynamics_joint(load_prepared_each<mechgen::gough_stewart::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<29>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_gough_stewart_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::gough_stewart::forward_dynamics_joint(mechgen::gough_stewart::ForwardDynamicsJointPrepared<float>{load<float, 29>(prepared)}, load<float, 18>(in), load<float, 6>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::gough_stewart::forward_dynamics_joint(load_prepared_each<mechgen::gough_stewart::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<29>{}), load_prepared_row(in, std::make_index_sequence<18>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<6>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_gough_stewart_static_forces_d(const double* param, const double* in, double* out) {
@@ -171,13 +198,15 @@ extern "C" size_t mechgen_gough_stewart_static_forces_batch_d(const double* para
 extern "C" int mechgen_gough_stewart_static_forces_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::static_forces(mechgen::gough_stewart::StaticForcesPrepared<double>{load<double, 12>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::static_forces(load_prepared_each<mechgen::gough_stewart::StaticForcesPrepared<double>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_static_forces_f(const float* param, const float* in, float* out) {
@@ -202,13 +231,15 @@ extern "C" size_t mechgen_gough_stewart_static_forces_batch_f(const float* param
 extern "C" int mechgen_gough_stewart_static_forces_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::static_forces(mechgen::gough_stewart::StaticForcesPrepared<float>{load<float, 12>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::static_forces(load_prepared_each<mechgen::gough_stewart::StaticForcesPrepared<float>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_energy_d(const double* param, const double* in, double* out) {
@@ -243,13 +274,15 @@ extern "C" size_t mechgen_gough_stewart_energy_batch_d(const double* param, size
 extern "C" int mechgen_gough_stewart_energy_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 6>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<6>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_energy_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::energy(mechgen::gough_stewart::EnergyPrepared<double>{load<double, 6>(prepared)}, load<double, 24>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::energy(load_prepared_each<mechgen::gough_stewart::EnergyPrepared<double>>(prepared, std::make_index_sequence<6>{}), load_prepared_row(in, std::make_index_sequence<24>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_gough_stewart_energy_f(const float* param, const float* in, float* out) {
@@ -284,13 +317,15 @@ extern "C" size_t mechgen_gough_stewart_energy_batch_f(const float* param, size_
 extern "C" int mechgen_gough_stewart_energy_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 6>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<6>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_energy_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::energy(mechgen::gough_stewart::EnergyPrepared<float>{load<float, 6>(prepared)}, load<float, 24>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::energy(load_prepared_each<mechgen::gough_stewart::EnergyPrepared<float>>(prepared, std::make_index_sequence<6>{}), load_prepared_row(in, std::make_index_sequence<24>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_gough_stewart_power_d(const double* param, const double* in, double* out) {
@@ -315,13 +350,15 @@ extern "C" size_t mechgen_gough_stewart_power_batch_d(const double* param, size_
 extern "C" int mechgen_gough_stewart_power_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_power_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::power(mechgen::gough_stewart::PowerPrepared<double>{load<double, 14>(prepared)}, load<double, 36>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::power(load_prepared_each<mechgen::gough_stewart::PowerPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<36>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_gough_stewart_power_f(const float* param, const float* in, float* out) {
@@ -346,13 +383,15 @@ extern "C" size_t mechgen_gough_stewart_power_batch_f(const float* param, size_t
 extern "C" int mechgen_gough_stewart_power_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_power_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::power(mechgen::gough_stewart::PowerPrepared<float>{load<float, 14>(prepared)}, load<float, 36>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::power(load_prepared_each<mechgen::gough_stewart::PowerPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<36>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_gough_stewart_rod_tension_d(const double* param, const double* in, double* out) {
@@ -377,13 +416,15 @@ extern "C" size_t mechgen_gough_stewart_rod_tension_batch_d(const double* param,
 extern "C" int mechgen_gough_stewart_rod_tension_prepare_d(const double* param, double* prepared) {
   mechgen::gough_stewart::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_rod_tension(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(mechgen::gough_stewart::RodTensionPrepared<double>{load<double, 14>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::rod_tension(load_prepared_each<mechgen::gough_stewart::RodTensionPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_gough_stewart_rod_tension_f(const float* param, const float* in, float* out) {
@@ -408,12 +449,14 @@ extern "C" size_t mechgen_gough_stewart_rod_tension_batch_f(const float* param, 
 extern "C" int mechgen_gough_stewart_rod_tension_prepare_f(const float* param, float* prepared) {
   mechgen::gough_stewart::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::gough_stewart::prepare_rod_tension(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_gough_stewart_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::gough_stewart::rod_tension(mechgen::gough_stewart::RodTensionPrepared<float>{load<float, 14>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::gough_stewart::rod_tension(load_prepared_each<mechgen::gough_stewart::RodTensionPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 

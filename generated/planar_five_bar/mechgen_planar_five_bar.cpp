@@ -53,6 +53,27 @@ int store(int status, const std::array<T, N>& a, T* values) noexcept {
   return status;
 }
 
+template <typename P, typename T, std::size_t... I>
+P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
+  return P{{values[I]...}};
+}
+
+template <typename P, typename T, std::size_t... I>
+void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = p[I]), ...);
+}
+
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  if (status == 0) ((values[I] = a[I]), ...);
+  return status;
+}
+
 }  // namespace
 
 extern "C" int mechgen_planar_five_bar_closure_d(const double* param, const double* in, double* out) {
@@ -87,13 +108,15 @@ extern "C" size_t mechgen_planar_five_bar_closure_batch_d(const double* param, s
 extern "C" int mechgen_planar_five_bar_closure_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_closure_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::closure(mechgen::planar_five_bar::ClosurePrepared<double>{load<double, 3>(prepared)}, load<double, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::closure(load_prepared_each<mechgen::planar_five_bar::ClosurePrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_closure_f(const float* param, const float* in, float* out) {
@@ -128,13 +151,15 @@ extern "C" size_t mechgen_planar_five_bar_closure_batch_f(const float* param, si
 extern "C" int mechgen_planar_five_bar_closure_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_closure_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::closure(mechgen::planar_five_bar::ClosurePrepared<float>{load<float, 3>(prepared)}, load<float, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::closure(load_prepared_each<mechgen::planar_five_bar::ClosurePrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_d(const double* param, const double* in, double* out) {
@@ -169,13 +194,15 @@ extern "C" size_t mechgen_planar_five_bar_jacobians_batch_d(const double* param,
 extern "C" int mechgen_planar_five_bar_jacobians_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 8> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(mechgen::planar_five_bar::JacobiansPrepared<double>{load<double, 2>(prepared)}, load<double, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::jacobians(load_prepared_each<mechgen::planar_five_bar::JacobiansPrepared<double>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<8>{});
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_f(const float* param, const float* in, float* out) {
@@ -210,13 +237,15 @@ extern "C" size_t mechgen_planar_five_bar_jacobians_batch_f(const float* param, 
 extern "C" int mechgen_planar_five_bar_jacobians_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 8> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::jacobians(mechgen::planar_five_bar::JacobiansPrepared<float>{load<float, 2>(prepared)}, load<float, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::jacobians(load_prepared_each<mechgen::planar_five_bar::JacobiansPrepared<float>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<8>{});
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_d(const double* param, const double* in, double* out) {
@@ -251,13 +280,15 @@ extern "C" size_t mechgen_planar_five_bar_singularity_batch_d(const double* para
 extern "C" int mechgen_planar_five_bar_singularity_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::singularity(mechgen::planar_five_bar::SingularityPrepared<double>{load<double, 2>(prepared)}, load<double, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::singularity(load_prepared_each<mechgen::planar_five_bar::SingularityPrepared<double>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_f(const float* param, const float* in, float* out) {
@@ -292,13 +323,15 @@ extern "C" size_t mechgen_planar_five_bar_singularity_batch_f(const float* param
 extern "C" int mechgen_planar_five_bar_singularity_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_singularity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::singularity(mechgen::planar_five_bar::SingularityPrepared<float>{load<float, 2>(prepared)}, load<float, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::singularity(load_prepared_each<mechgen::planar_five_bar::SingularityPrepared<float>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -333,13 +366,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_kinematics_batch_d(const doubl
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(mechgen::planar_five_bar::InverseKinematicsPrepared<double>{load<double, 4>(prepared)}, load<double, 2>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_kinematics(load_prepared_each<mechgen::planar_five_bar::InverseKinematicsPrepared<double>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<2>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_f(const float* param, const float* in, float* out) {
@@ -374,13 +409,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_kinematics_batch_f(const float
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_kinematics(mechgen::planar_five_bar::InverseKinematicsPrepared<float>{load<float, 4>(prepared)}, load<float, 2>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_kinematics(load_prepared_each<mechgen::planar_five_bar::InverseKinematicsPrepared<float>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<2>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_d(const double* param, const double* in, double* out) {
@@ -413,21 +450,24 @@ extern "C" int mechgen_planar_five_bar_forward_kinematics_warm_d(const double* p
 extern "C" int mechgen_planar_five_bar_forward_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(mechgen::planar_five_bar::ForwardKinematicsPrepared<double>{load<double, 3>(prepared)}, load<double, 2>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_kinematics(load_prepared_each<mechgen::planar_five_bar::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<2>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::planar_five_bar::forward_kinematics(mechgen::planar_five_bar::ForwardKinematicsPrepared<double>{load<double, 3>(prepared)}, load<double, 2>(in), load<double, 2>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(load_prepared_each<mechgen::planar_five_bar::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<2>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<2>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_f(const float* param, const float* in, float* out) {
@@ -460,21 +500,24 @@ extern "C" int mechgen_planar_five_bar_forward_kinematics_warm_f(const float* pa
 extern "C" int mechgen_planar_five_bar_forward_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(mechgen::planar_five_bar::ForwardKinematicsPrepared<float>{load<float, 3>(prepared)}, load<float, 2>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_kinematics(load_prepared_each<mechgen::planar_five_bar::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<2>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::planar_five_bar::forward_kinematics(mechgen::planar_five_bar::ForwardKinematicsPrepared<float>{load<float, 3>(prepared)}, load<float, 2>(in), load<float, 2>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_kinematics(load_prepared_each<mechgen::planar_five_bar::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<2>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<2>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_d(const double* param, const double* in, double* out) {
@@ -509,13 +552,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_velocity_batch_d(const double*
 extern "C" int mechgen_planar_five_bar_inverse_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(mechgen::planar_five_bar::InverseVelocityPrepared<double>{load<double, 4>(prepared)}, load<double, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_velocity(load_prepared_each<mechgen::planar_five_bar::InverseVelocityPrepared<double>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_f(const float* param, const float* in, float* out) {
@@ -550,13 +595,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_velocity_batch_f(const float* 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_velocity(mechgen::planar_five_bar::InverseVelocityPrepared<float>{load<float, 4>(prepared)}, load<float, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_velocity(load_prepared_each<mechgen::planar_five_bar::InverseVelocityPrepared<float>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -591,13 +638,15 @@ extern "C" size_t mechgen_planar_five_bar_forward_velocity_batch_d(const double*
 extern "C" int mechgen_planar_five_bar_forward_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(mechgen::planar_five_bar::ForwardVelocityPrepared<double>{load<double, 2>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_velocity(load_prepared_each<mechgen::planar_five_bar::ForwardVelocityPrepared<double>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_f(const float* param, const float* in, float* out) {
@@ -632,13 +681,15 @@ extern "C" size_t mechgen_planar_five_bar_forward_velocity_batch_f(const float* 
 extern "C" int mechgen_planar_five_bar_forward_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 2>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<2>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_velocity(mechgen::planar_five_bar::ForwardVelocityPrepared<float>{load<float, 2>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_velocity(load_prepared_each<mechgen::planar_five_bar::ForwardVelocityPrepared<float>>(prepared, std::make_index_sequence<2>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -673,13 +724,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_acceleration_batch_d(const dou
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(mechgen::planar_five_bar::InverseAccelerationPrepared<double>{load<double, 4>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_acceleration(load_prepared_each<mechgen::planar_five_bar::InverseAccelerationPrepared<double>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_f(const float* param, const float* in, float* out) {
@@ -714,13 +767,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_acceleration_batch_f(const flo
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_acceleration(mechgen::planar_five_bar::InverseAccelerationPrepared<float>{load<float, 4>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_acceleration(load_prepared_each<mechgen::planar_five_bar::InverseAccelerationPrepared<float>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -755,13 +810,15 @@ extern "C" size_t mechgen_planar_five_bar_forward_acceleration_batch_d(const dou
 extern "C" int mechgen_planar_five_bar_forward_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(mechgen::planar_five_bar::ForwardAccelerationPrepared<double>{load<double, 3>(prepared)}, load<double, 8>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_acceleration(load_prepared_each<mechgen::planar_five_bar::ForwardAccelerationPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<8>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_f(const float* param, const float* in, float* out) {
@@ -796,13 +853,15 @@ extern "C" size_t mechgen_planar_five_bar_forward_acceleration_batch_f(const flo
 extern "C" int mechgen_planar_five_bar_forward_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_acceleration(mechgen::planar_five_bar::ForwardAccelerationPrepared<float>{load<float, 3>(prepared)}, load<float, 8>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_acceleration(load_prepared_each<mechgen::planar_five_bar::ForwardAccelerationPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<8>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -837,13 +896,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_batch_d(const double*
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(mechgen::planar_five_bar::InverseDynamicsPrepared<double>{load<double, 11>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_dynamics(load_prepared_each<mechgen::planar_five_bar::InverseDynamicsPrepared<double>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_f(const float* param, const float* in, float* out) {
@@ -878,13 +939,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_batch_f(const float* 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics(mechgen::planar_five_bar::InverseDynamicsPrepared<float>{load<float, 11>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_dynamics(load_prepared_each<mechgen::planar_five_bar::InverseDynamicsPrepared<float>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -919,13 +982,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_task_batch_d(const do
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics_task(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(mechgen::planar_five_bar::InverseDynamicsTaskPrepared<double>{load<double, 12>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_dynamics_task(load_prepared_each<mechgen::planar_five_bar::InverseDynamicsTaskPrepared<double>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
@@ -960,13 +1025,15 @@ extern "C" size_t mechgen_planar_five_bar_inverse_dynamics_task_batch_f(const fl
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics_task(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_task(mechgen::planar_five_bar::InverseDynamicsTaskPrepared<float>{load<float, 12>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_dynamics_task(load_prepared_each<mechgen::planar_five_bar::InverseDynamicsTaskPrepared<float>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -999,21 +1066,24 @@ extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_warm_d(const doubl
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(mechgen::planar_five_bar::InverseDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_dynamics_joint(load_prepared_each<mechgen::planar_five_bar::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::planar_five_bar::inverse_dynamics_joint(mechgen::planar_five_bar::InverseDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), load<double, 2>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(load_prepared_each<mechgen::planar_five_bar::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<2>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -1046,21 +1116,24 @@ extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_warm_f(const float
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(mechgen::planar_five_bar::InverseDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::inverse_dynamics_joint(load_prepared_each<mechgen::planar_five_bar::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::planar_five_bar::inverse_dynamics_joint(mechgen::planar_five_bar::InverseDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), load<float, 2>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::planar_five_bar::inverse_dynamics_joint(load_prepared_each<mechgen::planar_five_bar::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<2>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_mass_matrix_d(const double* param, const double* in, double* out) {
@@ -1095,13 +1168,15 @@ extern "C" size_t mechgen_planar_five_bar_mass_matrix_batch_d(const double* para
 extern "C" int mechgen_planar_five_bar_mass_matrix_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(mechgen::planar_five_bar::MassMatrixPrepared<double>{load<double, 9>(prepared)}, load<double, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::mass_matrix(load_prepared_each<mechgen::planar_five_bar::MassMatrixPrepared<double>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_mass_matrix_f(const float* param, const float* in, float* out) {
@@ -1136,13 +1211,15 @@ extern "C" size_t mechgen_planar_five_bar_mass_matrix_batch_f(const float* param
 extern "C" int mechgen_planar_five_bar_mass_matrix_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::mass_matrix(mechgen::planar_five_bar::MassMatrixPrepared<float>{load<float, 9>(prepared)}, load<float, 4>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::mass_matrix(load_prepared_each<mechgen::planar_five_bar::MassMatrixPrepared<float>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<4>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -1177,13 +1254,15 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_batch_d(const double*
 extern "C" int mechgen_planar_five_bar_forward_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(mechgen::planar_five_bar::ForwardDynamicsPrepared<double>{load<double, 11>(prepared)}, load<double, 10>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_dynamics(load_prepared_each<mechgen::planar_five_bar::ForwardDynamicsPrepared<double>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<10>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_f(const float* param, const float* in, float* out) {
@@ -1218,13 +1297,15 @@ extern "C" size_t mechgen_planar_five_bar_forward_dynamics_batch_f(const float* 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics(mechgen::planar_five_bar::ForwardDynamicsPrepared<float>{load<float, 11>(prepared)}, load<float, 10>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_dynamics(load_prepared_each<mechgen::planar_five_bar::ForwardDynamicsPrepared<float>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<10>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -1257,21 +1338,24 @@ extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_warm_d(const doubl
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(mechgen::planar_five_bar::ForwardDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_dynamics_joint(load_prepared_each<mechgen::planar_five_bar::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::planar_five_bar::forward_dynamics_joint(mechgen::planar_five_bar::ForwardDynamicsJointPrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), load<double, 2>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(load_prepared_each<mechgen::planar_five_bar::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<2>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -1304,21 +1388,24 @@ extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_warm_f(const float
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(mechgen::planar_five_bar::ForwardDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::forward_dynamics_joint(load_prepared_each<mechgen::planar_five_bar::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 4> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::planar_five_bar::forward_dynamics_joint(mechgen::planar_five_bar::ForwardDynamicsJointPrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), load<float, 2>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::planar_five_bar::forward_dynamics_joint(load_prepared_each<mechgen::planar_five_bar::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<2>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<4>{});
 }
 
 extern "C" int mechgen_planar_five_bar_static_forces_d(const double* param, const double* in, double* out) {
@@ -1353,13 +1440,15 @@ extern "C" size_t mechgen_planar_five_bar_static_forces_batch_d(const double* pa
 extern "C" int mechgen_planar_five_bar_static_forces_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(mechgen::planar_five_bar::StaticForcesPrepared<double>{load<double, 7>(prepared)}, load<double, 2>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::static_forces(load_prepared_each<mechgen::planar_five_bar::StaticForcesPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<2>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_static_forces_f(const float* param, const float* in, float* out) {
@@ -1394,13 +1483,15 @@ extern "C" size_t mechgen_planar_five_bar_static_forces_batch_f(const float* par
 extern "C" int mechgen_planar_five_bar_static_forces_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::static_forces(mechgen::planar_five_bar::StaticForcesPrepared<float>{load<float, 7>(prepared)}, load<float, 2>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::static_forces(load_prepared_each<mechgen::planar_five_bar::StaticForcesPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<2>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_energy_d(const double* param, const double* in, double* out) {
@@ -1435,13 +1526,15 @@ extern "C" size_t mechgen_planar_five_bar_energy_batch_d(const double* param, si
 extern "C" int mechgen_planar_five_bar_energy_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_energy_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::energy(mechgen::planar_five_bar::EnergyPrepared<double>{load<double, 9>(prepared)}, load<double, 8>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::energy(load_prepared_each<mechgen::planar_five_bar::EnergyPrepared<double>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<8>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_energy_f(const float* param, const float* in, float* out) {
@@ -1476,13 +1569,15 @@ extern "C" size_t mechgen_planar_five_bar_energy_batch_f(const float* param, siz
 extern "C" int mechgen_planar_five_bar_energy_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_energy_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::energy(mechgen::planar_five_bar::EnergyPrepared<float>{load<float, 9>(prepared)}, load<float, 8>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::energy(load_prepared_each<mechgen::planar_five_bar::EnergyPrepared<float>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<8>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_power_d(const double* param, const double* in, double* out) {
@@ -1517,13 +1612,15 @@ extern "C" size_t mechgen_planar_five_bar_power_batch_d(const double* param, siz
 extern "C" int mechgen_planar_five_bar_power_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_power_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::power(mechgen::planar_five_bar::PowerPrepared<double>{load<double, 11>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::power(load_prepared_each<mechgen::planar_five_bar::PowerPrepared<double>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_planar_five_bar_power_f(const float* param, const float* in, float* out) {
@@ -1558,13 +1655,15 @@ extern "C" size_t mechgen_planar_five_bar_power_batch_f(const float* param, size
 extern "C" int mechgen_planar_five_bar_power_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_power_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::power(mechgen::planar_five_bar::PowerPrepared<float>{load<float, 11>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::power(load_prepared_each<mechgen::planar_five_bar::PowerPrepared<float>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_d(const double* param, const double* in, double* out) {
@@ -1599,13 +1698,15 @@ extern "C" size_t mechgen_planar_five_bar_rod_tension_batch_d(const double* para
 extern "C" int mechgen_planar_five_bar_rod_tension_prepare_d(const double* param, double* prepared) {
   mechgen::planar_five_bar::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_rod_tension(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(mechgen::planar_five_bar::RodTensionPrepared<double>{load<double, 7>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::rod_tension(load_prepared_each<mechgen::planar_five_bar::RodTensionPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_f(const float* param, const float* in, float* out) {
@@ -1640,13 +1741,15 @@ extern "C" size_t mechgen_planar_five_bar_rod_tension_batch_f(const float* param
 extern "C" int mechgen_planar_five_bar_rod_tension_prepare_f(const float* param, float* prepared) {
   mechgen::planar_five_bar::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::planar_five_bar::prepare_rod_tension(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_planar_five_bar_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::planar_five_bar::rod_tension(mechgen::planar_five_bar::RodTensionPrepared<float>{load<float, 7>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::planar_five_bar::rod_tension(load_prepared_each<mechgen::planar_five_bar::RodTensionPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 namespace {

@@ -53,6 +53,27 @@ int store(int status, const std::array<T, N>& a, T* values) noexcept {
   return status;
 }
 
+template <typename P, typename T, std::size_t... I>
+P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
+  return P{{values[I]...}};
+}
+
+template <typename P, typename T, std::size_t... I>
+void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = p[I]), ...);
+}
+
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  if (status == 0) ((values[I] = a[I]), ...);
+  return status;
+}
+
 }  // namespace
 
 extern "C" int mechgen_prismatic_delta_closure_d(const double* param, const double* in, double* out) {
@@ -87,13 +108,15 @@ extern "C" size_t mechgen_prismatic_delta_closure_batch_d(const double* param, s
 extern "C" int mechgen_prismatic_delta_closure_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_closure_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::closure(mechgen::prismatic_delta::ClosurePrepared<double>{load<double, 4>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::closure(load_prepared_each<mechgen::prismatic_delta::ClosurePrepared<double>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_closure_f(const float* param, const float* in, float* out) {
@@ -128,13 +151,15 @@ extern "C" size_t mechgen_prismatic_delta_closure_batch_f(const float* param, si
 extern "C" int mechgen_prismatic_delta_closure_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_closure_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::closure(mechgen::prismatic_delta::ClosurePrepared<float>{load<float, 4>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::closure(load_prepared_each<mechgen::prismatic_delta::ClosurePrepared<float>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_jacobians_d(const double* param, const double* in, double* out) {
@@ -169,13 +194,15 @@ extern "C" size_t mechgen_prismatic_delta_jacobians_batch_d(const double* param,
 extern "C" int mechgen_prismatic_delta_jacobians_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::jacobians(mechgen::prismatic_delta::JacobiansPrepared<double>{load<double, 3>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::jacobians(load_prepared_each<mechgen::prismatic_delta::JacobiansPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<18>{});
 }
 
 extern "C" int mechgen_prismatic_delta_jacobians_f(const float* param, const float* in, float* out) {
@@ -210,13 +237,15 @@ extern "C" size_t mechgen_prismatic_delta_jacobians_batch_f(const float* param, 
 extern "C" int mechgen_prismatic_delta_jacobians_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::jacobians(mechgen::prismatic_delta::JacobiansPrepared<float>{load<float, 3>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::jacobians(load_prepared_each<mechgen::prismatic_delta::JacobiansPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<18>{});
 }
 
 extern "C" int mechgen_prismatic_delta_singularity_d(const double* param, const double* in, double* out) {
@@ -251,13 +280,15 @@ extern "C" size_t mechgen_prismatic_delta_singularity_batch_d(const double* para
 extern "C" int mechgen_prismatic_delta_singularity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_singularity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::singularity(mechgen::prismatic_delta::SingularityPrepared<double>{load<double, 3>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::singularity(load_prepared_each<mechgen::prismatic_delta::SingularityPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_singularity_f(const float* param, const float* in, float* out) {
@@ -292,13 +323,15 @@ extern "C" size_t mechgen_prismatic_delta_singularity_batch_f(const float* param
 extern "C" int mechgen_prismatic_delta_singularity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_singularity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::singularity(mechgen::prismatic_delta::SingularityPrepared<float>{load<float, 3>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::singularity(load_prepared_each<mechgen::prismatic_delta::SingularityPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -333,13 +366,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_kinematics_batch_d(const doubl
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_kinematics(mechgen::prismatic_delta::InverseKinematicsPrepared<double>{load<double, 4>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_kinematics(load_prepared_each<mechgen::prismatic_delta::InverseKinematicsPrepared<double>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_f(const float* param, const float* in, float* out) {
@@ -374,13 +409,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_kinematics_batch_f(const float
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_kinematics(mechgen::prismatic_delta::InverseKinematicsPrepared<float>{load<float, 4>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_kinematics(load_prepared_each<mechgen::prismatic_delta::InverseKinematicsPrepared<float>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_d(const double* param, const double* in, double* out) {
@@ -413,21 +450,24 @@ extern "C" int mechgen_prismatic_delta_forward_kinematics_warm_d(const double* p
 extern "C" int mechgen_prismatic_delta_forward_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<5>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics(mechgen::prismatic_delta::ForwardKinematicsPrepared<double>{load<double, 5>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_kinematics(load_prepared_each<mechgen::prismatic_delta::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::forward_kinematics(mechgen::prismatic_delta::ForwardKinematicsPrepared<double>{load<double, 5>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics(load_prepared_each<mechgen::prismatic_delta::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_f(const float* param, const float* in, float* out) {
@@ -460,21 +500,24 @@ extern "C" int mechgen_prismatic_delta_forward_kinematics_warm_f(const float* pa
 extern "C" int mechgen_prismatic_delta_forward_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<5>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics(mechgen::prismatic_delta::ForwardKinematicsPrepared<float>{load<float, 5>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_kinematics(load_prepared_each<mechgen::prismatic_delta::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::forward_kinematics(mechgen::prismatic_delta::ForwardKinematicsPrepared<float>{load<float, 5>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics(load_prepared_each<mechgen::prismatic_delta::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_velocity_d(const double* param, const double* in, double* out) {
@@ -509,13 +552,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_velocity_batch_d(const double*
 extern "C" int mechgen_prismatic_delta_inverse_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<5>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_velocity(mechgen::prismatic_delta::InverseVelocityPrepared<double>{load<double, 5>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_velocity(load_prepared_each<mechgen::prismatic_delta::InverseVelocityPrepared<double>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_velocity_f(const float* param, const float* in, float* out) {
@@ -550,13 +595,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_velocity_batch_f(const float* 
 extern "C" int mechgen_prismatic_delta_inverse_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<5>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_velocity(mechgen::prismatic_delta::InverseVelocityPrepared<float>{load<float, 5>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_velocity(load_prepared_each<mechgen::prismatic_delta::InverseVelocityPrepared<float>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -591,13 +638,15 @@ extern "C" size_t mechgen_prismatic_delta_forward_velocity_batch_d(const double*
 extern "C" int mechgen_prismatic_delta_forward_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_velocity(mechgen::prismatic_delta::ForwardVelocityPrepared<double>{load<double, 3>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_velocity(load_prepared_each<mechgen::prismatic_delta::ForwardVelocityPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_velocity_f(const float* param, const float* in, float* out) {
@@ -632,13 +681,15 @@ extern "C" size_t mechgen_prismatic_delta_forward_velocity_batch_f(const float* 
 extern "C" int mechgen_prismatic_delta_forward_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_velocity(mechgen::prismatic_delta::ForwardVelocityPrepared<float>{load<float, 3>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_velocity(load_prepared_each<mechgen::prismatic_delta::ForwardVelocityPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -673,13 +724,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_acceleration_batch_d(const dou
 extern "C" int mechgen_prismatic_delta_inverse_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<5>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_acceleration(mechgen::prismatic_delta::InverseAccelerationPrepared<double>{load<double, 5>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_acceleration(load_prepared_each<mechgen::prismatic_delta::InverseAccelerationPrepared<double>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_acceleration_f(const float* param, const float* in, float* out) {
@@ -714,13 +767,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_acceleration_batch_f(const flo
 extern "C" int mechgen_prismatic_delta_inverse_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<5>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_acceleration(mechgen::prismatic_delta::InverseAccelerationPrepared<float>{load<float, 5>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_acceleration(load_prepared_each<mechgen::prismatic_delta::InverseAccelerationPrepared<float>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -755,13 +810,15 @@ extern "C" size_t mechgen_prismatic_delta_forward_acceleration_batch_d(const dou
 extern "C" int mechgen_prismatic_delta_forward_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_acceleration(mechgen::prismatic_delta::ForwardAccelerationPrepared<double>{load<double, 3>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_acceleration(load_prepared_each<mechgen::prismatic_delta::ForwardAccelerationPrepared<double>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_acceleration_f(const float* param, const float* in, float* out) {
@@ -796,13 +853,15 @@ extern "C" size_t mechgen_prismatic_delta_forward_acceleration_batch_f(const flo
 extern "C" int mechgen_prismatic_delta_forward_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 3>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<3>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_acceleration(mechgen::prismatic_delta::ForwardAccelerationPrepared<float>{load<float, 3>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_acceleration(load_prepared_each<mechgen::prismatic_delta::ForwardAccelerationPrepared<float>>(prepared, std::make_index_sequence<3>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -837,13 +896,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_batch_d(const double*
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics(mechgen::prismatic_delta::InverseDynamicsPrepared<double>{load<double, 8>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsPrepared<double>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_f(const float* param, const float* in, float* out) {
@@ -878,13 +939,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_batch_f(const float* 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics(mechgen::prismatic_delta::InverseDynamicsPrepared<float>{load<float, 8>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsPrepared<float>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -919,13 +982,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_task_batch_d(const do
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_dynamics_task(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_task(mechgen::prismatic_delta::InverseDynamicsTaskPrepared<double>{load<double, 11>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics_task(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsTaskPrepared<double>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
@@ -960,13 +1025,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_dynamics_task_batch_f(const fl
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_dynamics_task(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_task(mechgen::prismatic_delta::InverseDynamicsTaskPrepared<float>{load<float, 11>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics_task(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsTaskPrepared<float>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -999,21 +1066,24 @@ extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_warm_d(const doubl
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint(mechgen::prismatic_delta::InverseDynamicsJointPrepared<double>{load<double, 12>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics_joint(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::inverse_dynamics_joint(mechgen::prismatic_delta::InverseDynamicsJointPrepared<double>{load<double, 12>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -1046,21 +1116,24 @@ extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_warm_f(const float
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint(mechgen::prismatic_delta::InverseDynamicsJointPrepared<float>{load<float, 12>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics_joint(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::inverse_dynamics_joint(mechgen::prismatic_delta::InverseDynamicsJointPrepared<float>{load<float, 12>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_mass_matrix_d(const double* param, const double* in, double* out) {
@@ -1095,13 +1168,15 @@ extern "C" size_t mechgen_prismatic_delta_mass_matrix_batch_d(const double* para
 extern "C" int mechgen_prismatic_delta_mass_matrix_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 5>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<5>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::mass_matrix(mechgen::prismatic_delta::MassMatrixPrepared<double>{load<double, 5>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::mass_matrix(load_prepared_each<mechgen::prismatic_delta::MassMatrixPrepared<double>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_prismatic_delta_mass_matrix_f(const float* param, const float* in, float* out) {
@@ -1136,13 +1211,15 @@ extern "C" size_t mechgen_prismatic_delta_mass_matrix_batch_f(const float* param
 extern "C" int mechgen_prismatic_delta_mass_matrix_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 5>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<5>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::mass_matrix(mechgen::prismatic_delta::MassMatrixPrepared<float>{load<float, 5>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::mass_matrix(load_prepared_each<mechgen::prismatic_delta::MassMatrixPrepared<float>>(prepared, std::make_index_sequence<5>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -1177,13 +1254,15 @@ extern "C" size_t mechgen_prismatic_delta_forward_dynamics_batch_d(const double*
 extern "C" int mechgen_prismatic_delta_forward_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics(mechgen::prismatic_delta::ForwardDynamicsPrepared<double>{load<double, 7>(prepared)}, load<double, 15>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_dynamics(load_prepared_each<mechgen::prismatic_delta::ForwardDynamicsPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<15>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_f(const float* param, const float* in, float* out) {
@@ -1218,13 +1297,15 @@ extern "C" size_t mechgen_prismatic_delta_forward_dynamics_batch_f(const float* 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics(mechgen::prismatic_delta::ForwardDynamicsPrepared<float>{load<float, 7>(prepared)}, load<float, 15>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_dynamics(load_prepared_each<mechgen::prismatic_delta::ForwardDynamicsPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<15>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -1257,21 +1338,24 @@ extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_warm_d(const doubl
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics_joint(mechgen::prismatic_delta::ForwardDynamicsJointPrepared<double>{load<double, 12>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_dynamics_joint(load_prepared_each<mechgen::prismatic_delta::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::forward_dynamics_joint(mechgen::prismatic_delta::ForwardDynamicsJointPrepared<double>{load<double, 12>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics_joint(load_prepared_each<mechgen::prismatic_delta::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -1304,21 +1388,24 @@ extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_warm_f(const float
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 12>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<12>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics_joint(mechgen::prismatic_delta::ForwardDynamicsJointPrepared<float>{load<float, 12>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_dynamics_joint(load_prepared_each<mechgen::prismatic_delta::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::forward_dynamics_joint(mechgen::prismatic_delta::ForwardDynamicsJointPrepared<float>{load<float, 12>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::forward_dynamics_joint(load_prepared_each<mechgen::prismatic_delta::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<12>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_static_forces_d(const double* param, const double* in, double* out) {
@@ -1353,13 +1440,15 @@ extern "C" size_t mechgen_prismatic_delta_static_forces_batch_d(const double* pa
 extern "C" int mechgen_prismatic_delta_static_forces_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::static_forces(mechgen::prismatic_delta::StaticForcesPrepared<double>{load<double, 7>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::static_forces(load_prepared_each<mechgen::prismatic_delta::StaticForcesPrepared<double>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_static_forces_f(const float* param, const float* in, float* out) {
@@ -1394,13 +1483,15 @@ extern "C" size_t mechgen_prismatic_delta_static_forces_batch_f(const float* par
 extern "C" int mechgen_prismatic_delta_static_forces_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 7>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<7>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::static_forces(mechgen::prismatic_delta::StaticForcesPrepared<float>{load<float, 7>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::static_forces(load_prepared_each<mechgen::prismatic_delta::StaticForcesPrepared<float>>(prepared, std::make_index_sequence<7>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_energy_d(const double* param, const double* in, double* out) {
@@ -1435,13 +1526,15 @@ extern "C" size_t mechgen_prismatic_delta_energy_batch_d(const double* param, si
 extern "C" int mechgen_prismatic_delta_energy_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_energy_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::energy(mechgen::prismatic_delta::EnergyPrepared<double>{load<double, 4>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::energy(load_prepared_each<mechgen::prismatic_delta::EnergyPrepared<double>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_prismatic_delta_energy_f(const float* param, const float* in, float* out) {
@@ -1476,13 +1569,15 @@ extern "C" size_t mechgen_prismatic_delta_energy_batch_f(const float* param, siz
 extern "C" int mechgen_prismatic_delta_energy_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 4>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<4>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_energy_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::energy(mechgen::prismatic_delta::EnergyPrepared<float>{load<float, 4>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::energy(load_prepared_each<mechgen::prismatic_delta::EnergyPrepared<float>>(prepared, std::make_index_sequence<4>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_prismatic_delta_power_d(const double* param, const double* in, double* out) {
@@ -1517,13 +1612,15 @@ extern "C" size_t mechgen_prismatic_delta_power_batch_d(const double* param, siz
 extern "C" int mechgen_prismatic_delta_power_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_power_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::power(mechgen::prismatic_delta::PowerPrepared<double>{load<double, 8>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::power(load_prepared_each<mechgen::prismatic_delta::PowerPrepared<double>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_prismatic_delta_power_f(const float* param, const float* in, float* out) {
@@ -1558,13 +1655,15 @@ extern "C" size_t mechgen_prismatic_delta_power_batch_f(const float* param, size
 extern "C" int mechgen_prismatic_delta_power_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 8>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<8>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_power_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::power(mechgen::prismatic_delta::PowerPrepared<float>{load<float, 8>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::power(load_prepared_each<mechgen::prismatic_delta::PowerPrepared<float>>(prepared, std::make_index_sequence<8>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_prismatic_delta_rod_tension_d(const double* param, const double* in, double* out) {
@@ -1599,13 +1698,15 @@ extern "C" size_t mechgen_prismatic_delta_rod_tension_batch_d(const double* para
 extern "C" int mechgen_prismatic_delta_rod_tension_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_rod_tension(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::rod_tension(mechgen::prismatic_delta::RodTensionPrepared<double>{load<double, 9>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::rod_tension(load_prepared_each<mechgen::prismatic_delta::RodTensionPrepared<double>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_rod_tension_f(const float* param, const float* in, float* out) {
@@ -1640,13 +1741,15 @@ extern "C" size_t mechgen_prismatic_delta_rod_tension_batch_f(const float* param
 extern "C" int mechgen_prismatic_delta_rod_tension_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_rod_tension(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::rod_tension(mechgen::prismatic_delta::RodTensionPrepared<float>{load<float, 9>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::rod_tension(load_prepared_each<mechgen::prismatic_delta::RodTensionPrepared<float>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
@@ -1679,21 +1782,24 @@ extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_warm_d(con
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 10>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<10>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics_sensitivity(mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<double>{load<double, 10>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<double>>(prepared, std::make_index_sequence<10>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::forward_kinematics_sensitivity(mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<double>{load<double, 10>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<double>>(prepared, std::make_index_sequence<10>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
@@ -1726,21 +1832,24 @@ extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_warm_f(con
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 10>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<10>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics_sensitivity(mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<float>{load<float, 10>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::forward_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<float>>(prepared, std::make_index_sequence<10>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_prismatic_delta_forward_kinematics_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::forward_kinematics_sensitivity(mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<float>{load<float, 10>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::forward_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta::ForwardKinematicsSensitivityPrepared<float>>(prepared, std::make_index_sequence<10>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
@@ -1775,13 +1884,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_kinematics_sensitivity_batch_d
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_sensitivity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::InverseKinematicsSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_kinematics_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 6>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<6>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_kinematics_sensitivity(mechgen::prismatic_delta::InverseKinematicsSensitivityPrepared<double>{load<double, 6>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta::InverseKinematicsSensitivityPrepared<double>>(prepared, std::make_index_sequence<6>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
@@ -1816,13 +1927,15 @@ extern "C" size_t mechgen_prismatic_delta_inverse_kinematics_sensitivity_batch_f
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_sensitivity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::InverseKinematicsSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_kinematics_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 6>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<6>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 12> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_kinematics_sensitivity(mechgen::prismatic_delta::InverseKinematicsSensitivityPrepared<float>{load<float, 6>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta::InverseKinematicsSensitivityPrepared<float>>(prepared, std::make_index_sequence<6>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<12>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_d(const double* param, const double* in, double* out) {
@@ -1855,21 +1968,24 @@ extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_warm_d
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_dynamics_joint_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<double>{load<double, 14>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<24>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 24> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<double>{load<double, 14>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<24>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_f(const float* param, const float* in, float* out) {
@@ -1902,21 +2018,24 @@ extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_warm_f
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta::prepare_inverse_dynamics_joint_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<float>{load<float, 14>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<24>{});
 }
 
 extern "C" int mechgen_prismatic_delta_inverse_dynamics_joint_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 24> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<float>{load<float, 14>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta::inverse_dynamics_joint_sensitivity(load_prepared_each<mechgen::prismatic_delta::InverseDynamicsJointSensitivityPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<24>{});
 }
 
 namespace {

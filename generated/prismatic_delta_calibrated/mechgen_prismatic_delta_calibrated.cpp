@@ -53,6 +53,27 @@ int store(int status, const std::array<T, N>& a, T* values) noexcept {
   return status;
 }
 
+template <typename P, typename T, std::size_t... I>
+P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
+  return P{{values[I]...}};
+}
+
+template <typename P, typename T, std::size_t... I>
+void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
+  ((values[I] = p[I]), ...);
+}
+
+template <typename T, std::size_t... I>
+std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
+  return {values[I]...};
+}
+
+template <typename T, std::size_t N, std::size_t... I>
+int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+  if (status == 0) ((values[I] = a[I]), ...);
+  return status;
+}
+
 }  // namespace
 
 extern "C" int mechgen_prismatic_delta_calibrated_closure_d(const double* param, const double* in, double* out) {
@@ -87,13 +108,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_d(const doubl
 extern "C" int mechgen_prismatic_delta_calibrated_closure_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::ClosurePrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_closure_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::closure(mechgen::prismatic_delta_calibrated::ClosurePrepared<double>{load<double, 14>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::closure(load_prepared_each<mechgen::prismatic_delta_calibrated::ClosurePrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_closure_f(const float* param, const float* in, float* out) {
@@ -128,13 +151,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_closure_batch_f(const float
 extern "C" int mechgen_prismatic_delta_calibrated_closure_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::ClosurePrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_closure(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_closure_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::closure(mechgen::prismatic_delta_calibrated::ClosurePrepared<float>{load<float, 14>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::closure(load_prepared_each<mechgen::prismatic_delta_calibrated::ClosurePrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_d(const double* param, const double* in, double* out) {
@@ -169,13 +194,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_d(const dou
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::JacobiansPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 18> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::jacobians(mechgen::prismatic_delta_calibrated::JacobiansPrepared<double>{load<double, 11>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::jacobians(load_prepared_each<mechgen::prismatic_delta_calibrated::JacobiansPrepared<double>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<18>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_f(const float* param, const float* in, float* out) {
@@ -210,13 +237,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_jacobians_batch_f(const flo
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::JacobiansPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_jacobians(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_jacobians_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 18> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::jacobians(mechgen::prismatic_delta_calibrated::JacobiansPrepared<float>{load<float, 11>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::jacobians(load_prepared_each<mechgen::prismatic_delta_calibrated::JacobiansPrepared<float>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<18>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_d(const double* param, const double* in, double* out) {
@@ -251,13 +280,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_d(const d
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::SingularityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(mechgen::prismatic_delta_calibrated::SingularityPrepared<double>{load<double, 11>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::singularity(load_prepared_each<mechgen::prismatic_delta_calibrated::SingularityPrepared<double>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_f(const float* param, const float* in, float* out) {
@@ -292,13 +323,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_singularity_batch_f(const f
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::SingularityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_singularity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_singularity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::singularity(mechgen::prismatic_delta_calibrated::SingularityPrepared<float>{load<float, 11>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::singularity(load_prepared_each<mechgen::prismatic_delta_calibrated::SingularityPrepared<float>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_d(const double* param, const double* in, double* out) {
@@ -333,13 +366,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_d(
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_kinematics(mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<double>{load<double, 14>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_kinematics(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<double>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_f(const float* param, const float* in, float* out) {
@@ -374,13 +409,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_kinematics_batch_f(
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 14>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<14>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_kinematics(mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<float>{load<float, 14>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_kinematics(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseKinematicsPrepared<float>>(prepared, std::make_index_sequence<14>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_d(const double* param, const double* in, double* out) {
@@ -413,21 +450,24 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_d(cons
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 19>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<19>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<double>{load<double, 19>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_kinematics(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<19>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta_calibrated::forward_kinematics(mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<double>{load<double, 19>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<double>>(prepared, std::make_index_sequence<19>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_f(const float* param, const float* in, float* out) {
@@ -460,21 +500,24 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_warm_f(cons
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_kinematics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 19>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<19>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<float>{load<float, 19>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_kinematics(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<19>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta_calibrated::forward_kinematics(mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<float>{load<float, 19>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardKinematicsPrepared<float>>(prepared, std::make_index_sequence<19>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_d(const double* param, const double* in, double* out) {
@@ -509,13 +552,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_d(co
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_velocity(mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<double>{load<double, 13>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_velocity(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<double>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_f(const float* param, const float* in, float* out) {
@@ -550,13 +595,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_velocity_batch_f(co
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_velocity(mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<float>{load<float, 13>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_velocity(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseVelocityPrepared<float>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_d(const double* param, const double* in, double* out) {
@@ -591,13 +638,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_d(co
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_velocity(mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<double>{load<double, 11>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_velocity(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<double>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_f(const float* param, const float* in, float* out) {
@@ -632,13 +681,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_velocity_batch_f(co
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_velocity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 11>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<11>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_velocity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_velocity(mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<float>{load<float, 11>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_velocity(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardVelocityPrepared<float>>(prepared, std::make_index_sequence<11>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_d(const double* param, const double* in, double* out) {
@@ -673,13 +724,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 15>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<15>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_acceleration(mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<double>{load<double, 15>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_acceleration(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<double>>(prepared, std::make_index_sequence<15>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_f(const float* param, const float* in, float* out) {
@@ -714,13 +767,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_acceleration_batch_
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 15>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<15>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_acceleration(mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<float>{load<float, 15>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_acceleration(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseAccelerationPrepared<float>>(prepared, std::make_index_sequence<15>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_d(const double* param, const double* in, double* out) {
@@ -755,13 +810,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_acceleration(mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<double>{load<double, 13>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_acceleration(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<double>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_f(const float* param, const float* in, float* out) {
@@ -796,13 +853,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_acceleration_batch_
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_acceleration(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 13>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<13>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_acceleration_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_acceleration(mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<float>{load<float, 13>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_acceleration(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardAccelerationPrepared<float>>(prepared, std::make_index_sequence<13>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_d(const double* param, const double* in, double* out) {
@@ -837,13 +896,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_d(co
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 22>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<22>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics(mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<double>{load<double, 22>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_dynamics(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<double>>(prepared, std::make_index_sequence<22>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_f(const float* param, const float* in, float* out) {
@@ -878,13 +939,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_batch_f(co
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 22>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<22>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics(mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<float>{load<float, 22>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_dynamics(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseDynamicsPrepared<float>>(prepared, std::make_index_sequence<22>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_d(const double* param, const double* in, double* out) {
@@ -919,13 +982,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics_task(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 27>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<27>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_task(mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<double>{load<double, 27>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_dynamics_task(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<double>>(prepared, std::make_index_sequence<27>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_f(const float* param, const float* in, float* out) {
@@ -960,13 +1025,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_inverse_dynamics_task_batch
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics_task(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 27>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<27>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_task_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_task(mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<float>{load<float, 27>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_dynamics_task(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseDynamicsTaskPrepared<float>>(prepared, std::make_index_sequence<27>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -999,21 +1066,24 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_d(
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 43>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<43>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<double>{load<double, 43>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<43>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<double>{load<double, 43>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<43>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -1046,21 +1116,24 @@ extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_warm_f(
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_inverse_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 43>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<43>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<float>{load<float, 43>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<43>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_inverse_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<float>{load<float, 43>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::inverse_dynamics_joint(load_prepared_each<mechgen::prismatic_delta_calibrated::InverseDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<43>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_d(const double* param, const double* in, double* out) {
@@ -1095,13 +1168,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_d(const d
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::MassMatrixPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 18>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<18>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::mass_matrix(mechgen::prismatic_delta_calibrated::MassMatrixPrepared<double>{load<double, 18>(prepared)}, load<double, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::mass_matrix(load_prepared_each<mechgen::prismatic_delta_calibrated::MassMatrixPrepared<double>>(prepared, std::make_index_sequence<18>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_f(const float* param, const float* in, float* out) {
@@ -1136,13 +1211,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_mass_matrix_batch_f(const f
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::MassMatrixPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_mass_matrix(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 18>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<18>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_mass_matrix_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 9> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::mass_matrix(mechgen::prismatic_delta_calibrated::MassMatrixPrepared<float>{load<float, 18>(prepared)}, load<float, 6>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::mass_matrix(load_prepared_each<mechgen::prismatic_delta_calibrated::MassMatrixPrepared<float>>(prepared, std::make_index_sequence<18>{}), load_prepared_row(in, std::make_index_sequence<6>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<9>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_d(const double* param, const double* in, double* out) {
@@ -1177,13 +1254,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_d(co
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 27>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<27>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics(mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<double>{load<double, 27>(prepared)}, load<double, 15>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_dynamics(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<double>>(prepared, std::make_index_sequence<27>{}), load_prepared_row(in, std::make_index_sequence<15>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_f(const float* param, const float* in, float* out) {
@@ -1218,13 +1297,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_forward_dynamics_batch_f(co
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_dynamics(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 27>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<27>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics(mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<float>{load<float, 27>(prepared)}, load<float, 15>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_dynamics(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardDynamicsPrepared<float>>(prepared, std::make_index_sequence<27>{}), load_prepared_row(in, std::make_index_sequence<15>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_d(const double* param, const double* in, double* out) {
@@ -1257,21 +1338,24 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_d(
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 46>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<46>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<double>{load<double, 46>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_dynamics_joint(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<46>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta_calibrated::forward_dynamics_joint(mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<double>{load<double, 46>(prepared)}, load<double, 9>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<double>>(prepared, std::make_index_sequence<46>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_f(const float* param, const float* in, float* out) {
@@ -1304,21 +1388,24 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_warm_f(
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_dynamics_joint(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 46>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<46>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<float>{load<float, 46>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_dynamics_joint(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<46>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_dynamics_joint_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 6> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta_calibrated::forward_dynamics_joint(mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<float>{load<float, 46>(prepared)}, load<float, 9>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_dynamics_joint(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardDynamicsJointPrepared<float>>(prepared, std::make_index_sequence<46>{}), load_prepared_row(in, std::make_index_sequence<9>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<6>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_d(const double* param, const double* in, double* out) {
@@ -1353,13 +1440,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_d(const
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::StaticForcesPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 15>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<15>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::static_forces(mechgen::prismatic_delta_calibrated::StaticForcesPrepared<double>{load<double, 15>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::static_forces(load_prepared_each<mechgen::prismatic_delta_calibrated::StaticForcesPrepared<double>>(prepared, std::make_index_sequence<15>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_f(const float* param, const float* in, float* out) {
@@ -1394,13 +1483,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_static_forces_batch_f(const
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::StaticForcesPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_static_forces(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 15>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<15>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_static_forces_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::static_forces(mechgen::prismatic_delta_calibrated::StaticForcesPrepared<float>{load<float, 15>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::static_forces(load_prepared_each<mechgen::prismatic_delta_calibrated::StaticForcesPrepared<float>>(prepared, std::make_index_sequence<15>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_energy_d(const double* param, const double* in, double* out) {
@@ -1435,13 +1526,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_d(const double
 extern "C" int mechgen_prismatic_delta_calibrated_energy_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::EnergyPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_energy_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::energy(mechgen::prismatic_delta_calibrated::EnergyPrepared<double>{load<double, 9>(prepared)}, load<double, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::energy(load_prepared_each<mechgen::prismatic_delta_calibrated::EnergyPrepared<double>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_energy_f(const float* param, const float* in, float* out) {
@@ -1476,13 +1569,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_energy_batch_f(const float*
 extern "C" int mechgen_prismatic_delta_calibrated_energy_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::EnergyPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_energy(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 9>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<9>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_energy_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 2> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::energy(mechgen::prismatic_delta_calibrated::EnergyPrepared<float>{load<float, 9>(prepared)}, load<float, 12>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::energy(load_prepared_each<mechgen::prismatic_delta_calibrated::EnergyPrepared<float>>(prepared, std::make_index_sequence<9>{}), load_prepared_row(in, std::make_index_sequence<12>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<2>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_power_d(const double* param, const double* in, double* out) {
@@ -1517,13 +1612,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_d(const double*
 extern "C" int mechgen_prismatic_delta_calibrated_power_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::PowerPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 22>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<22>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_power_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::power(mechgen::prismatic_delta_calibrated::PowerPrepared<double>{load<double, 22>(prepared)}, load<double, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::power(load_prepared_each<mechgen::prismatic_delta_calibrated::PowerPrepared<double>>(prepared, std::make_index_sequence<22>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_power_f(const float* param, const float* in, float* out) {
@@ -1558,13 +1655,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_power_batch_f(const float* 
 extern "C" int mechgen_prismatic_delta_calibrated_power_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::PowerPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_power(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 22>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<22>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_power_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 1> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::power(mechgen::prismatic_delta_calibrated::PowerPrepared<float>{load<float, 22>(prepared)}, load<float, 18>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::power(load_prepared_each<mechgen::prismatic_delta_calibrated::PowerPrepared<float>>(prepared, std::make_index_sequence<22>{}), load_prepared_row(in, std::make_index_sequence<18>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<1>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_d(const double* param, const double* in, double* out) {
@@ -1599,13 +1698,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_d(const d
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::RodTensionPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_rod_tension(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 25>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<25>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::rod_tension(mechgen::prismatic_delta_calibrated::RodTensionPrepared<double>{load<double, 25>(prepared)}, load<double, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::rod_tension(load_prepared_each<mechgen::prismatic_delta_calibrated::RodTensionPrepared<double>>(prepared, std::make_index_sequence<25>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_f(const float* param, const float* in, float* out) {
@@ -1640,13 +1741,15 @@ extern "C" size_t mechgen_prismatic_delta_calibrated_rod_tension_batch_f(const f
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::RodTensionPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_rod_tension(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 25>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<25>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_rod_tension_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 3> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::rod_tension(mechgen::prismatic_delta_calibrated::RodTensionPrepared<float>{load<float, 25>(prepared)}, load<float, 9>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::rod_tension(load_prepared_each<mechgen::prismatic_delta_calibrated::RodTensionPrepared<float>>(prepared, std::make_index_sequence<25>{}), load_prepared_row(in, std::make_index_sequence<9>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<3>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_d(const double* param, const double* in, double* out) {
@@ -1679,21 +1782,24 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepare_d(const double* param, double* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<double> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<double, 43>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<43>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_d(const double* prepared, const double* in, double* out) {
   std::array<double, 57> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<double>{load<double, 43>(prepared)}, load<double, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<double>>(prepared, std::make_index_sequence<43>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<57>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_warm_d(const double* prepared, const double* in, const double* warm_start,
                                             double* out) {
   std::array<double, 57> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<double>{load<double, 43>(prepared)}, load<double, 3>(in), load<double, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<double>>(prepared, std::make_index_sequence<43>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<57>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_f(const float* param, const float* in, float* out) {
@@ -1726,21 +1832,24 @@ extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepare_f(const float* param, float* prepared) {
   mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<float> values;  // read only on ok, when prepare wrote all of it
   const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::prepare_forward_kinematics_sensitivity(params_or_defaults(param), values));
-  return store(status, static_cast<const std::array<float, 43>&>(values), prepared);
+  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<43>{});
+  return status;
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_f(const float* prepared, const float* in, float* out) {
   std::array<float, 57> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<float>{load<float, 43>(prepared)}, load<float, 3>(in), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(
+      mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<float>>(prepared, std::make_index_sequence<43>{}), load_prepared_row(in, std::make_index_sequence<3>{}), result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<57>{});
 }
 
 extern "C" int mechgen_prismatic_delta_calibrated_forward_kinematics_sensitivity_prepared_warm_f(const float* prepared, const float* in, const float* warm_start,
                                             float* out) {
   std::array<float, 57> result;  // read only on ok, when the kernel wrote all of it
-  const int status = static_cast<int>(
-      mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<float>{load<float, 43>(prepared)}, load<float, 3>(in), load<float, 3>(warm_start), result));
-  return store(status, result, out);
+  const int status = static_cast<int>(mechgen::prismatic_delta_calibrated::forward_kinematics_sensitivity(load_prepared_each<mechgen::prismatic_delta_calibrated::ForwardKinematicsSensitivityPrepared<float>>(prepared, std::make_index_sequence<43>{}), load_prepared_row(in, std::make_index_sequence<3>{}),
+                                                load_prepared_row(warm_start, std::make_index_sequence<3>{}),
+                                                result));
+  return store_prepared_row(status, result, out, std::make_index_sequence<57>{});
 }
 
 namespace {

@@ -265,8 +265,32 @@ void CAbiEmitter::print_helpers(Printer& out) const {
             "int store(int status, const std::array<T, N>& a, T* values) noexcept {\n"
             "  if (status == 0) store_each(a, values, std::make_index_sequence<N>{});\n"
             "  return status;\n"
-            "}\n\n}  // namespace\n\n",
-            {{"ns", c_.cpp_namespace}});
+            "}\n\n"
+            "$prepared_helpers$"
+            "}  // namespace\n\n",
+            {{"ns", c_.cpp_namespace},
+             {"prepared_helpers",
+              c_.compiled.baked
+                  ? ""
+                  // the prepared form's own copies: -Os inlines a helper or not by how many calls
+                  // it has, and load<T, N> / store<T, N> keep the callers they had without it
+                  : "template <typename P, typename T, std::size_t... I>\n"
+                    "P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {\n"
+                    "  return P{{values[I]...}};\n"
+                    "}\n\n"
+                    "template <typename P, typename T, std::size_t... I>\n"
+                    "void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {\n"
+                    "  ((values[I] = p[I]), ...);\n"
+                    "}\n\n"
+                    "template <typename T, std::size_t... I>\n"
+                    "std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {\n"
+                    "  return {values[I]...};\n"
+                    "}\n\n"
+                    "template <typename T, std::size_t N, std::size_t... I>\n"
+                    "int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {\n"
+                    "  if (status == 0) ((values[I] = a[I]), ...);\n"
+                    "  return status;\n"
+                    "}\n\n"}});
 }
 
 /// Whether the batch entry points run the kernel on SIMD lanes: a straight-line kernel without
@@ -395,7 +419,8 @@ void CAbiEmitter::print_prepared_wrappers(Printer& out, const Kernel& k, const s
   Printer::Vars w = v;
   // the values as the kernel's type (none to read when there are none)
   const std::string type = c_.cpp_namespace + "::" + prepared_type(k.name) + "<" + scalar + ">";
-  w["values"] = size ? type + "{load<" + scalar + ", " + std::to_string(size) + ">(prepared)}" : type + "{}";
+  w["values"] = size ? "load_prepared_each<" + type + ">(prepared, std::make_index_sequence<" + std::to_string(size) + ">{})"
+                     : type + "{}";
   out.print("extern \"C\" int $c$_$k$_prepare_$s$(const $T$* param, $T$* prepared) {\n"
             "  $ns$::$P$<$T$> values;  // read only on ok, when prepare wrote all of it\n"
             "  const int status = static_cast<int>($ns$::prepare_$k$(params_or_defaults(param), values));\n"
@@ -404,13 +429,14 @@ void CAbiEmitter::print_prepared_wrappers(Printer& out, const Kernel& k, const s
             "extern \"C\" int $c$_$k$_prepared_$s$(const $T$* prepared, const $T$* in, $T$* out) {\n"
             "$unused$"
             "  std::array<$T$, $no$> result;  // read only on ok, when the kernel wrote all of it\n"
-            "  const int status = static_cast<int>($ns$::$k$($values$, load<$T$, $ni$>(in), result));\n"
-            "  return store(status, result, out);\n"
+            "  const int status = static_cast<int>(\n"
+            "      $ns$::$k$($values$, load_prepared_row(in, std::make_index_sequence<$ni$>{}), result));\n"
+            "  return store_prepared_row(status, result, out, std::make_index_sequence<$no$>{});\n"
             "}\n\n",
             [&] {
               Printer::Vars x = w;
-              x["store"] = size ? "  return store(status, static_cast<const std::array<" + scalar + ", " +
-                                      std::to_string(size) + ">&>(values), prepared);\n"
+              x["store"] = size ? "  if (status == 0) store_prepared_each(values, prepared, std::make_index_sequence<" +
+                                      std::to_string(size) + ">{});\n  return status;\n"
                                 : "  (void)prepared;\n  return status;\n";
               return x;
             }());
@@ -419,9 +445,10 @@ void CAbiEmitter::print_prepared_wrappers(Printer& out, const Kernel& k, const s
               "                                            $T$* out) {\n"
               "$unused$"
               "  std::array<$T$, $no$> result;  // read only on ok, when the kernel wrote all of it\n"
-              "  const int status = static_cast<int>(\n"
-              "      $ns$::$k$($values$, load<$T$, $ni$>(in), load<$T$, $nu$>(warm_start), result));\n"
-              "  return store(status, result, out);\n"
+              "  const int status = static_cast<int>($ns$::$k$($values$, load_prepared_row(in, std::make_index_sequence<$ni$>{}),\n"
+              "                                                load_prepared_row(warm_start, std::make_index_sequence<$nu$>{}),\n"
+              "                                                result));\n"
+              "  return store_prepared_row(status, result, out, std::make_index_sequence<$no$>{});\n"
               "}\n\n",
               w);
 }

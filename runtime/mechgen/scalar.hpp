@@ -54,21 +54,33 @@ constexpr T constant(double as_double, float as_float) noexcept {
 /// the end, so a pose outside the workspace does pass a negative argument; <cmath>'s sqrt would
 /// then set errno (EDOM), a side effect no kernel may have, unless the build says
 /// -fno-math-errno (GCC then defines __NO_MATH_ERRNO__, and its sqrt is the instruction already).
-/// Otherwise: SSE2's sqrtsd / sqrtss on x86-64, the FPU's VSQRT.F32 on a Cortex-M4F and other
-/// ARM cores with single-precision VFP; elsewhere (double without a double FPU) <cmath>'s.
+/// Otherwise: SSE2's sqrtsd / sqrtss on x86-64 (GCC and Clang), the FPU's VSQRT.F32 on a
+/// Cortex-M4F and other ARM cores with single-precision VFP; elsewhere (double without a double
+/// FPU, another compiler) <cmath>'s.
 inline double sqrt(double x) noexcept {
-#if defined(__SSE2__) && !defined(__NO_MATH_ERRNO__)
-  const __m128d v = _mm_set_sd(x);
-  return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
+#if defined(__SSE2__) && !defined(__NO_MATH_ERRNO__) && defined(__GNUC__)
+  // in place, in the register x is in: no dependency on another register's upper lanes, and
+  // none of the moves _mm_set_sd would add (the same operand twice reads alike in both asm
+  // dialects); the VEX form where the build is AVX, so that no SSE/AVX transition is paid
+#if defined(__AVX__)
+  __asm__("vsqrtsd %0, %0, %0" : "+x"(x));
+#else
+  __asm__("sqrtsd %0, %0" : "+x"(x));
+#endif
+  return x;
 #else
   return std::sqrt(x);
 #endif
 }
 
 inline float sqrt(float x) noexcept {
-#if defined(__SSE2__) && !defined(__NO_MATH_ERRNO__)
-  const __m128 v = _mm_set_ss(x);
-  return _mm_cvtss_f32(_mm_sqrt_ss(v));
+#if defined(__SSE2__) && !defined(__NO_MATH_ERRNO__) && defined(__GNUC__)
+#if defined(__AVX__)
+  __asm__("vsqrtss %0, %0, %0" : "+x"(x));
+#else
+  __asm__("sqrtss %0, %0" : "+x"(x));
+#endif
+  return x;
 #elif defined(__GNUC__) && defined(__ARM_FP) && (__ARM_FP & 4) && !defined(__NO_MATH_ERRNO__)
   float root;
   __asm__("vsqrt.f32 %0, %1" : "=t"(root) : "t"(x));
@@ -100,7 +112,9 @@ inline root_pair<double> sqrt_pair(double a, double b) noexcept {
 }
 
 inline root_pair<float> sqrt_pair(float a, float b) noexcept {
-  const __m128 roots = _mm_sqrt_ps(_mm_set_ps(0.0f, 0.0f, b, a));
+  // a and b side by side by one unpack of their broadcasts (_mm_set_ps would zero the upper lanes
+  // through the integer unit)
+  const __m128 roots = _mm_sqrt_ps(_mm_unpacklo_ps(_mm_set1_ps(a), _mm_set1_ps(b)));
   return {_mm_cvtss_f32(roots), _mm_cvtss_f32(_mm_shuffle_ps(roots, roots, 1))};
 }
 #endif

@@ -6,6 +6,7 @@
 #include <mechgen/c_api.h>
 #include <mechgen/status.h>
 
+#include "rows.h"
 #include "linked_models.inc" /* MECHGEN_BUILTIN_MODELS(X): the models of mechgen_kernels */
 
 #include <math.h>
@@ -17,27 +18,12 @@ MECHGEN_BUILTIN_MODELS(DECLARE_MODEL)
 #define MODEL_POINTER(m) &mechgen_##m##_model,
 static const mechgen_model_info* const models[] = {MECHGEN_BUILTIN_MODELS(MODEL_POINTER)};
 
-enum { ROWS = 64, MAX_VALUES = 256 };
+enum { MAX_VALUES = 256 };
 static int failures = 0;
 
 static void fail(const mechgen_model_info* m, const mechgen_kernel_info* k, const char* scalar, int row, const char* what) {
   if (failures < 20) printf("FAIL %s/%s %s row %d: %s\n", m->name, k->name, scalar, row, what);
   ++failures;
-}
-
-/* A fixed pseudo-random sequence in [-0.5, 0.5) (an LCG: the same rows on every machine). */
-static double next_value(unsigned long* state) {
-  *state = *state * 6364136223846793005ul + 1442695040888963407ul;
-  return (double)(*state >> 11) / 9007199254740992.0 - 0.5;
-}
-
-/* Rows of three kinds, so that every kernel sees both outcomes: small random values (most
- * kernels accept them), wide ones (many do not assemble), and every fourth row all NaN (which no
- * kernel may return as ok). */
-static void make_rows(int n_in, double* in, unsigned long seed) {
-  for (int row = 0; row < ROWS; ++row)
-    for (int i = 0; i < n_in; ++i)
-      in[row * n_in + i] = row % 4 == 3 ? nan("") : (row % 4 == 1 ? 4.0 : 0.2) * next_value(&seed);
 }
 
 static double in_d[ROWS * MAX_VALUES], out_d[ROWS * MAX_VALUES], one_d[MAX_VALUES];

@@ -5,10 +5,15 @@
 #include "compile/optimiser.hpp"
 #include "compile/sharing.hpp"
 #include "emit/program_printer.hpp"
+#include "../support/program_fixture.hpp"
 
 #include <gtest/gtest.h>
 
+#include <mechgen/scalar.hpp>
+
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 
 namespace {
@@ -16,23 +21,7 @@ namespace {
 using GiNaC::ex;
 using GiNaC::symbol;
 
-struct Fixture {
-  symbol a{"a"}, b{"b"}, x{"x"}, y{"y"};
-  std::vector<mechgen::Leaf> leaves{{a, "p.a", true, "", 0}, {b, "p.b", true, "", 0},
-                                    {x, "x", false, "in", 0}, {y, "y", false, "in", 1}};
-  mechgen::Program program(const std::vector<ex>& outputs) const {
-    mechgen::Kernel k;
-    for (const ex& e : outputs) k.outputs.push_back({"out", e, ""});
-    return mechgen::optimise(k, leaves);
-  }
-  /// The same with an intermediate `s` bound first (which GiNaC does not see through).
-  mechgen::Program program_with(const symbol& s, const ex& value, const std::vector<ex>& outputs) const {
-    mechgen::Kernel k;
-    k.bindings.push_back({s, value, nullptr});
-    for (const ex& e : outputs) k.outputs.push_back({"out", e, ""});
-    return mechgen::optimise(k, leaves);
-  }
-};
+using Fixture = mechgen::testing::ProgramFixture;
 
 ex random_expression(std::mt19937& rng, const std::vector<symbol>& s, int depth) {
   std::uniform_int_distribution<int> pick(0, depth <= 0 ? 1 : 7);
@@ -154,6 +143,52 @@ TEST(Optimiser, NoZeroCheckOfADivisorThatCannotBeZero) {
   const std::string bounded = printed(f.a / (1 + f.x * f.x)), unbounded = printed(f.a / (f.y + f.x * f.x));
   EXPECT_EQ(bounded.find("== T(0)"), std::string::npos) << bounded;
   EXPECT_NE(unbounded.find("== T(0)"), std::string::npos) << unbounded;
+}
+
+TEST(Optimiser, IndependentSquareRootsArePrintedInPairs) {
+  Fixture f;
+  auto printed = [&](const std::vector<ex>& outputs) {
+    const mechgen::Program p = f.program(outputs);
+    mechgen::Printer out;
+    mechgen::ProgramPrinter printer(out, p);
+    printer.declare_arrays({"in"}, true);
+    printer.print("out");
+    return out.text();
+  };
+  auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  // three legs: one pair and one root
+  const std::string legs = printed({GiNaC::sqrt(f.a - f.x * f.x), GiNaC::sqrt(f.a - f.y * f.y), GiNaC::sqrt(f.b - f.x * f.y)});
+  EXPECT_EQ(count(legs, "::mechgen::sqrt_pair("), 1) << legs;
+  EXPECT_EQ(count(legs, " = sqrt("), 1) << legs;
+  // a root of a root cannot wait for it
+  const std::string nested = printed({GiNaC::sqrt(1 + GiNaC::sqrt(f.x * f.x + f.a))});
+  EXPECT_EQ(count(nested, "sqrt_pair"), 0) << nested;
+  EXPECT_EQ(count(nested, " = sqrt("), 2) << nested;
+}
+
+TEST(Optimiser, TheKernelsRootsAreTheIeeeRootsBitForBit) {
+  // mechgen::sqrt and mechgen::sqrt_pair (runtime/mechgen/scalar.hpp) against <cmath>'s
+  const double tiny = std::numeric_limits<double>::denorm_min(), inf = HUGE_VAL, nan = std::nan("");
+  for (double a : {2.0, 0.0, -0.0, -1.0, tiny, inf, nan, 1e300, 0.09}) {
+    const double root = mechgen::sqrt(a), expected = std::sqrt(a);
+    const float root_f = mechgen::sqrt(static_cast<float>(a)), expected_f = std::sqrt(static_cast<float>(a));
+    EXPECT_EQ(std::memcmp(&root, &expected, sizeof root), 0) << a;
+    EXPECT_EQ(std::memcmp(&root_f, &expected_f, sizeof root_f), 0) << a;
+    for (double b : {3.0, -4.0, tiny, nan, 0.0}) {
+      const mechgen::root_pair<double> r = mechgen::sqrt_pair(a, b);
+      const double ra = std::sqrt(a), rb = std::sqrt(b);
+      EXPECT_EQ(std::memcmp(&r.first, &ra, sizeof ra), 0) << a;
+      EXPECT_EQ(std::memcmp(&r.second, &rb, sizeof rb), 0) << b;
+      const mechgen::root_pair<float> g = mechgen::sqrt_pair(static_cast<float>(a), static_cast<float>(b));
+      const float ga = std::sqrt(static_cast<float>(a)), gb = std::sqrt(static_cast<float>(b));
+      EXPECT_EQ(std::memcmp(&g.first, &ga, sizeof ga), 0) << a;
+      EXPECT_EQ(std::memcmp(&g.second, &gb, sizeof gb), 0) << b;
+    }
+  }
 }
 
 TEST(Optimiser, ParameterOnlyPartsOfSumsAreShared) {

@@ -5,6 +5,7 @@
 #include "compile/optimiser.hpp"
 #include "compile/parameter_split.hpp"
 #include "emit/program_printer.hpp"
+#include "../support/program_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,16 +16,7 @@ namespace {
 using GiNaC::ex;
 using GiNaC::symbol;
 
-struct Fixture {
-  symbol a{"a"}, b{"b"}, x{"x"}, y{"y"};
-  std::vector<mechgen::Leaf> leaves{{a, "p.a", true, "", 0}, {b, "p.b", true, "", 0},
-                                    {x, "x", false, "in", 0}, {y, "y", false, "in", 1}};
-  mechgen::Program program(const std::vector<ex>& outputs) const {
-    mechgen::Kernel k;
-    for (const ex& e : outputs) k.outputs.push_back({"out", e, ""});
-    return mechgen::optimise(k, leaves);
-  }
-};
+using Fixture = mechgen::testing::ProgramFixture;
 
 std::string printed(const mechgen::Program& program, const std::vector<std::string>& arrays, bool parameters) {
   mechgen::Printer out;
