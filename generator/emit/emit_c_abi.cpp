@@ -10,7 +10,7 @@
 #include "emit/prepared_form.hpp"
 #include "emit/source_text.hpp"
 
-#include <stdexcept>
+#include <map>
 
 namespace mechgen {
 
@@ -37,7 +37,12 @@ std::string space_separated(const std::vector<std::string>& names) {
 
 class CAbiEmitter {
  public:
-  explicit CAbiEmitter(const EmitContext& context) : c_(context) {}
+  explicit CAbiEmitter(const EmitContext& context) : c_(context) {
+    // each kernel's prepared values, split once (the header, the wrappers and the table need it)
+    if (!c_.compiled.baked)
+      for (const CompiledModelKernel& compiled : c_.compiled.kernels)
+        prepared_size_[compiled.kernel.name] = prepared_form(c_.compiled, compiled).size;
+  }
 
   std::vector<GeneratedFile> files() const;
 
@@ -49,12 +54,12 @@ class CAbiEmitter {
   void print_helpers(Printer& out) const;
   void print_wrappers(Printer& out, const Kernel& k) const;
   void print_prepared_wrappers(Printer& out, const Kernel& k, const std::string& scalar) const;
-  const CompiledModelKernel& compiled_kernel(const Kernel& k) const;
   bool simd_batch(const Kernel& k) const;
   void print_simd_include(Printer& out, const std::vector<const Kernel*>& kernels) const;
   void print_model_table(Printer& out) const;
 
   const EmitContext c_;
+  std::map<std::string, int> prepared_size_;  ///< per kernel name: its *_N_PREPARED (none when baked)
 };
 
 std::string CAbiEmitter::header() const {
@@ -142,7 +147,7 @@ void CAbiEmitter::print_kernel_declarations(Printer& out) const {
               v);
     if (!c_.compiled.baked) {
       Printer::Vars w = v;
-      w["np"] = std::to_string(prepared_form(c_.compiled, compiled).size);
+      w["np"] = std::to_string(prepared_size_.at(k.name));
       out.print("#define $C$_$K$_N_PREPARED $np$\n"
                 "int $c$_$k$_prepare_d(const double* param, double* prepared);\n"
                 "int $c$_$k$_prepare_f(const float* param, float* prepared);\n"
@@ -396,15 +401,9 @@ void CAbiEmitter::print_wrappers(Printer& out, const Kernel& k) const {
   }
 }
 
-const CompiledModelKernel& CAbiEmitter::compiled_kernel(const Kernel& k) const {
-  for (const CompiledModelKernel& compiled : c_.compiled.kernels)
-    if (compiled.kernel.name == k.name) return compiled;
-  throw std::logic_error("CAbiEmitter: no compiled kernel " + k.name);
-}
-
 /// <c>_<k>_prepare_d/_f and _prepared_d/_f (and _prepared_warm_ for kernels that take a start).
 void CAbiEmitter::print_prepared_wrappers(Printer& out, const Kernel& k, const std::string& scalar) const {
-  const int size = prepared_form(c_.compiled, compiled_kernel(k)).size;
+  const int size = prepared_size_.at(k.name);
   const Printer::Vars v = {{"c", c_.c_name},
                            {"k", k.name},
                            {"T", scalar},
@@ -471,7 +470,7 @@ void CAbiEmitter::print_model_table(Printer& out) const {
               "     $c$_$k$_batch_f, $np$, $prepare$},\n",
               {{"k", k.name}, {"c", c_.c_name}, {"ni", std::to_string(k.inputs.size())},
                {"no", std::to_string(k.outputs.size())},
-               {"np", baked ? "0" : std::to_string(prepared_form(c_.compiled, compiled).size)},
+               {"np", baked ? "0" : std::to_string(prepared_size_.at(k.name))},
                {"prepare", baked ? "nullptr, nullptr, nullptr, nullptr"
                                  : c_.c_name + "_" + k.name + "_prepare_d, " + c_.c_name + "_" + k.name + "_prepare_f,\n     " +
                                        c_.c_name + "_" + k.name + "_prepared_d, " + c_.c_name + "_" + k.name + "_prepared_f"}});

@@ -1,8 +1,6 @@
 // prepared_form (prepared_form.hpp).
 #include "emit/prepared_form.hpp"
 
-#include <stdexcept>
-
 namespace mechgen {
 
 std::optional<Program> mode_determinant_program(const CompiledModel& compiled) {
@@ -15,12 +13,6 @@ std::optional<Program> mode_determinant_program(const CompiledModel& compiled) {
       return det;
     }
   return std::nullopt;
-}
-
-const PreparedForm::Part& PreparedForm::part(const std::string& function) const {
-  for (const Part& p : parts)
-    if (p.function == function) return p;
-  throw std::logic_error("PreparedForm: no part " + function);
 }
 
 PreparedForm prepared_form(const CompiledModel& compiled, const CompiledModelKernel& kernel) {

@@ -27,7 +27,6 @@ struct PreparedForm {
   /// converge (the Newton step), finish, and mode_determinant when the model has one.
   std::vector<Part> parts;
   int size = 0;  ///< prepared values in all
-  const Part& part(const std::string& function) const;
 };
 
 PreparedForm prepared_form(const CompiledModel& compiled, const CompiledModelKernel& kernel);
