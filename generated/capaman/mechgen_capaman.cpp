@@ -54,22 +54,22 @@ int store(int status, const std::array<T, N>& a, T* values) noexcept {
 }
 
 template <typename P, typename T, std::size_t... I>
-P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
+MECHGEN_ALWAYS_INLINE P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {
   return P{{values[I]...}};
 }
 
 template <typename P, typename T, std::size_t... I>
-void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
+MECHGEN_ALWAYS_INLINE void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {
   ((values[I] = p[I]), ...);
 }
 
 template <typename T, std::size_t... I>
-std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
+MECHGEN_ALWAYS_INLINE std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {
   return {values[I]...};
 }
 
 template <typename T, std::size_t N, std::size_t... I>
-int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
+MECHGEN_ALWAYS_INLINE int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {
   if (status == 0) ((values[I] = a[I]), ...);
   return status;
 }

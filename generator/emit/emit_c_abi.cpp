@@ -277,22 +277,25 @@ void CAbiEmitter::print_helpers(Printer& out) const {
              {"prepared_helpers",
               c_.compiled.baked
                   ? ""
-                  // the prepared form's own copies: -Os inlines a helper or not by how many calls
-                  // it has, and load<T, N> / store<T, N> keep the callers they had without it
+                  // the prepared form's own copies, always inlined, so that none is left out of
+                  // line: -Os inlines a helper or not by how many calls it has, and identical-code
+                  // folding would give load<T, N> / store<T, N> a copy's callers (the wrappers
+                  // without the prepared form keep their code; forcing load and store themselves
+                  // inline made most wrappers slower on the Cortex-M4F)
                   : "template <typename P, typename T, std::size_t... I>\n"
-                    "P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {\n"
+                    "MECHGEN_ALWAYS_INLINE P load_prepared_each(const T* values, std::index_sequence<I...>) noexcept {\n"
                     "  return P{{values[I]...}};\n"
                     "}\n\n"
                     "template <typename P, typename T, std::size_t... I>\n"
-                    "void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {\n"
+                    "MECHGEN_ALWAYS_INLINE void store_prepared_each(const P& p, T* values, std::index_sequence<I...>) noexcept {\n"
                     "  ((values[I] = p[I]), ...);\n"
                     "}\n\n"
                     "template <typename T, std::size_t... I>\n"
-                    "std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {\n"
+                    "MECHGEN_ALWAYS_INLINE std::array<T, sizeof...(I)> load_prepared_row(const T* values, std::index_sequence<I...>) noexcept {\n"
                     "  return {values[I]...};\n"
                     "}\n\n"
                     "template <typename T, std::size_t N, std::size_t... I>\n"
-                    "int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {\n"
+                    "MECHGEN_ALWAYS_INLINE int store_prepared_row(int status, const std::array<T, N>& a, T* values, std::index_sequence<I...>) noexcept {\n"
                     "  if (status == 0) ((values[I] = a[I]), ...);\n"
                     "  return status;\n"
                     "}\n\n"}});

@@ -4,6 +4,7 @@
 // fallback. No allocation; the matrix is row-major.
 #pragma once
 
+#include "compiler.hpp"
 #include "status.hpp"
 
 #include <array>
@@ -92,7 +93,7 @@ inline constexpr int pivot_growth_limit = 10;
 /// entry of its column is more than pivot_growth_limit times larger. When it fails, the kernel
 /// solves by solve_linear.
 template <typename T, typename... Others>
-inline bool pivot_acceptable(T pivot, Others... others) noexcept {
+MECHGEN_ALWAYS_INLINE bool pivot_acceptable(T pivot, Others... others) noexcept {
   if constexpr (sizeof...(Others) == 0) {
     return pivot != T(0);
   } else {

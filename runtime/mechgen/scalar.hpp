@@ -10,6 +10,7 @@
 // helpers, and the same emitted code then keeps one condition per lane.
 #pragma once
 
+#include "compiler.hpp"
 #include "status.hpp"
 
 #include <cmath>
@@ -18,12 +19,6 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
-#endif
-
-#if defined(__GNUC__) || defined(__clang__)
-#define MECHGEN_LIKELY(x) __builtin_expect(!!(x), 1)
-#else
-#define MECHGEN_LIKELY(x) (x)
 #endif
 
 namespace mechgen {
@@ -144,11 +139,11 @@ constexpr bool all(bool c) noexcept { return c; }
 /// is +0 for a finite x and NaN for an infinite or NaN one, and a sum of those is 0 only when
 /// every term is (summed pairwise, so that the chain stays short).
 template <typename T>
-inline T nan_unless_finite(T x) noexcept {
+MECHGEN_ALWAYS_INLINE T nan_unless_finite(T x) noexcept {
   return x - x;
 }
 template <typename T, typename... Ts>
-inline T nan_unless_finite(T x, T y, Ts... rest) noexcept {
+MECHGEN_ALWAYS_INLINE T nan_unless_finite(T x, T y, Ts... rest) noexcept {
   if constexpr (sizeof...(rest) == 0) {
     return (x - x) + (y - y);
   } else {
@@ -156,7 +151,7 @@ inline T nan_unless_finite(T x, T y, Ts... rest) noexcept {
   }
 }
 template <typename T, typename... Ts>
-inline auto finite(T x, Ts... rest) noexcept {
+MECHGEN_ALWAYS_INLINE auto finite(T x, Ts... rest) noexcept {
   return nan_unless_finite(x, rest...) == T(0);
 }
 
