@@ -327,6 +327,10 @@ void check_run_batch_shapes() {
 static_assert(mechgen::detail::split_lanes<double, mechgen::native_lanes<double>::size>::value &&
                   mechgen::detail::split_lanes<float, mechgen::native_lanes<float>::size>::value,
               "AVX-512 lanes go through two AVX transpositions");
+// and rows of up to 4 values by permutes (check_run_batch_shapes has 1, 2, 3 and 4, then 5 and more)
+static_assert(mechgen::detail::permuted_rows<float, 16, 3>::value && mechgen::detail::permuted_rows<double, 8, 4>::value &&
+                  !mechgen::detail::permuted_rows<float, 16, 5>::value && !mechgen::detail::permuted_rows<float, 8, 3>::value,
+              "AVX-512 lanes of short rows go by permutes");
 #endif
 
 // the machine's width (the register transposition where it applies), half of it when that is
